@@ -1,0 +1,21 @@
+/** The ArcBall / trackball (lecture, after Shoemake 1992 and Bell's hyperbolic sheet). */
+import type { Quat, Vec2, Vec3 } from './types';
+import * as quat from './quat';
+import * as vec3 from './vec3';
+
+const SQRT1_2 = Math.SQRT1_2;
+
+/**
+ * The lecture's ProjectionArcBall, p in normalized screen units (the unit circle is the ball):
+ * `d = ‖p‖; d < 1/√2 ? (p, √(1 − d²)) : (p, 1/(2d))`. The sphere and the hyperbola meet at
+ * d = 1/√2 with the same height 1/√2, so the projection is continuous. Not normalized.
+ */
+export function project(p: Vec2): Vec3 {
+  const d = Math.hypot(p[0], p[1]);
+  return [p[0], p[1], d < SQRT1_2 ? Math.sqrt(1 - d * d) : 1 / (2 * d)];
+}
+
+/** The rotation between the (normalized) projections of two cursor positions. */
+export function rotation(p1: Vec2, p2: Vec2): Quat {
+  return quat.rotationBetween(vec3.normalize(project(p1)), vec3.normalize(project(p2)));
+}

@@ -1,0 +1,53 @@
+import type { EulerConvention, IntrinsicConvention } from './types';
+import { fail } from './fail';
+
+/** The 12 axis sequences: 6 Tait-Bryan (three different axes), 6 proper Euler (first = last). */
+export const TAIT_BRYAN = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'] as const;
+export const PROPER_EULER = ['XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'] as const;
+export const INTRINSIC_CONVENTIONS: readonly IntrinsicConvention[] = [...TAIT_BRYAN, ...PROPER_EULER];
+/** All 24 conventions: intrinsic (upper case) then extrinsic (lower case). */
+export const CONVENTIONS: readonly EulerConvention[] = [
+  ...INTRINSIC_CONVENTIONS,
+  ...INTRINSIC_CONVENTIONS.map((c) => c.toLowerCase() as EulerConvention),
+];
+
+/** What a convention means, decoded once. `axes[i]` is the axis index (0 = x) of `angles[i]`. */
+export interface ConventionInfo {
+  readonly convention: EulerConvention;
+  readonly axes: readonly [number, number, number];
+  readonly intrinsic: boolean;
+  readonly properEuler: boolean;
+}
+
+// A prototype-free table, so that 'constructor' or '__proto__' is not mistaken for a convention.
+const INFO: Readonly<Record<string, ConventionInfo>> = Object.assign(Object.create(null), Object.fromEntries(
+  CONVENTIONS.map((convention) => {
+    const upper = convention.toUpperCase();
+    const axes = [...upper].map((letter) => 'XYZ'.indexOf(letter)) as [number, number, number];
+    const info: ConventionInfo = {
+      convention,
+      axes,
+      intrinsic: convention === upper,
+      properEuler: axes[0] === axes[2],
+    };
+    return [convention, info];
+  }),
+));
+
+/**
+ * Checks that `s` is one of the 24 conventions and returns it typed.
+ * @throws RangeError listing the valid conventions.
+ */
+export function parseConvention(s: string): EulerConvention {
+  if (typeof s === 'string' && INFO[s] !== undefined) return s as EulerConvention;
+  const shown = typeof s === 'string' ? `'${s.slice(0, 20)}'` : String(s);
+  return fail(
+    `Unknown Euler convention ${shown}. Expected three axis letters, all upper case (intrinsic, ` +
+      `rotating axes) or all lower case (extrinsic, fixed axes), no letter twice in a row: ` +
+      `${CONVENTIONS.join(', ')}.`,
+  );
+}
+
+export function conventionInfo(convention: string): ConventionInfo {
+  return INFO[convention] ?? INFO[parseConvention(convention)]!;
+}

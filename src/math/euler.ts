@@ -1,0 +1,124 @@
+/**
+ * Euler angles in 24 conventions (scipy's names): three axis letters, upper case = intrinsic
+ * (rotating axes), lower case = extrinsic (fixed axes). `'XYZ'` is `R = Rx(a0) Ry(a1) Rz(a2)`,
+ * `'xyz'` is `R = Rz(a2) Ry(a1) Rx(a0)`; `angles[i]` turns about the i-th letter. An extrinsic
+ * convention equals the intrinsic one with letters and angles reversed: `'xyz'(a, b, c) = 'ZYX'(c, b, a)`.
+ */
+import type { EulerConvention, Mat3, Quat, Vec3 } from './types';
+import { fail, isFiniteTuple, show } from './fail';
+import { conventionInfo } from './convention';
+import * as mat3 from './mat3';
+import * as quat from './quat';
+
+export { parseConvention, CONVENTIONS, TAIT_BRYAN, PROPER_EULER, conventionInfo } from './convention';
+
+const TWO_PI = 2 * Math.PI;
+const AXIS_ROTATIONS = [mat3.rotationX, mat3.rotationY, mat3.rotationZ];
+
+/** An angle in (−π, π]: the result of a difference or sum of two atan2 needs at most one turn. */
+function wrap(angle: number): number {
+  if (angle > Math.PI) return angle - TWO_PI;
+  if (angle <= -Math.PI) return angle + TWO_PI;
+  return angle;
+}
+
+/**
+ * Euler angles of a unit quaternion, by the direct method of Bernardes & Viollet (2022, "Quaternion
+ * to Euler angles conversion: a direct, general and computationally efficient method"), the one
+ * scipy uses. The middle angle comes from `2 atan2(‖(c, d)‖, ‖(a, b)‖)` and the outer two from the
+ * half sum and half difference `atan2(b, a) ± atan2(d, c)`, where (a, b, c, d) is the quaternion
+ * permuted (and for Tait-Bryan, turned by 45°) for the sequence. No threshold: near gimbal lock the
+ * half difference loses digits, but the rotation depends on it through a factor that vanishes at
+ * the lock, so the angles always rebuild the input. Exactly at the lock (the pair is (0, 0)) the
+ * whole turn goes into the first angle and the last is 0.
+ *
+ * Ranges: Tait-Bryan `angles[1] ∈ [−π/2, π/2]`, proper Euler `angles[1] ∈ [0, π]`, the others in `(−π, π]`.
+ * @throws RangeError for an unknown convention or a zero or non-finite quaternion.
+ */
+export function fromQuat(q: Quat, convention: EulerConvention): Vec3 {
+  const info = conventionInfo(convention);
+  const u = quat.normalize(q);
+  // The method is written for extrinsic sequences; an intrinsic one is the reversed extrinsic one.
+  const i = info.axes[info.intrinsic ? 2 : 0]!;
+  const j = info.axes[1];
+  const k = info.properEuler ? 3 - i - j : info.axes[info.intrinsic ? 0 : 2]!;
+  const sign = ((i - j) * (j - k) * (k - i)) / 2; // +1 for an even permutation of (x, y, z), −1 for odd
+  const w = u[3], qi = u[i]!, qj = u[j]!, qk = u[k]! * sign;
+  const [a, b, c, d] = info.properEuler ? [w, qi, qj, qk] : [w - qj, qi + qk, qj + w, qk - qi];
+  const cd = Math.sqrt(c * c + d * d), ab = Math.sqrt(a * a + b * b);
+  let middle = 2 * Math.atan2(cd, ab);
+  const halfSum = Math.atan2(b, a), halfDiff = Math.atan2(d, c);
+  let first: number, third: number; // in the extrinsic order of application
+  if (cd === 0 || ab === 0) {
+    // Middle = 0: only first + third = 2·halfSum is defined; middle = π: only third − first = 2·halfDiff.
+    // Put it all into the angle that comes first in the caller's convention.
+    if (info.intrinsic) {
+      first = 0;
+      third = cd === 0 ? 2 * halfSum : 2 * halfDiff;
+    } else {
+      third = 0;
+      first = cd === 0 ? 2 * halfSum : -2 * halfDiff;
+    }
+  } else {
+    first = halfSum - halfDiff;
+    third = halfSum + halfDiff;
+  }
+  if (!info.properEuler) {
+    third *= sign;
+    middle -= Math.PI / 2;
+  }
+  const angles: Vec3 = info.intrinsic ? [third, middle, first] : [first, middle, third];
+  return [wrap(angles[0]), angles[1], wrap(angles[2])];
+}
+
+/**
+ * Euler angles of a rotation matrix: `fromQuat(quat.fromMat3(m))`, exact at and near gimbal lock.
+ * @throws RangeError for an unknown convention or a matrix with non-finite entries.
+ */
+export function fromMat3(m: Mat3, convention: EulerConvention): Vec3 {
+  conventionInfo(convention);
+  return fromQuat(quat.fromMat3(m), convention);
+}
+
+/**
+ * The distance in radians from the middle angle to its singular values: ±π/2 (Tait-Bryan) or
+ * 0 and π (proper Euler), where the first and third axes coincide.
+ */
+export function distanceToGimbalLock(angles: Vec3, convention: EulerConvention): number {
+  const info = conventionInfo(convention);
+  const c = Math.abs(Math.cos(angles[1])), s = Math.abs(Math.sin(angles[1]));
+  return info.properEuler ? Math.atan2(s, c) : Math.atan2(c, s);
+}
+
+/** True when the middle angle is within `tolerance` radians of gimbal lock. */
+export function isGimbalLock(angles: Vec3, convention: EulerConvention, tolerance = 1e-6): boolean {
+  return distanceToGimbalLock(angles, convention) <= tolerance;
+}
+
+/** The lecture's Euler interpolation: each angle linearly, `(1 − t) a + t b`. */
+export function lerp(a: Vec3, b: Vec3, t: number): Vec3 {
+  const s = 1 - t;
+  return [s * a[0] + t * b[0], s * a[1] + t * b[1], s * a[2] + t * b[2]];
+}
+
+/**
+ * The map (a0, a1, a2) → rotation, linearized: column i is the world-frame axis about which a
+ * small change of `angles[i]` turns the object (`dR/da_i Rᵀ = [column i]×`). Its determinant is
+ * ±cos a1 (Tait-Bryan) or ±sin a1 (proper Euler): it loses rank at gimbal lock, where two
+ * columns coincide and no change of angles turns about the missing direction.
+ */
+export function jacobian(angles: Vec3, convention: EulerConvention): Mat3 {
+  const info = conventionInfo(convention);
+  if (!isFiniteTuple(angles)) return fail(`The Euler angles ${show(angles)} must be finite numbers of radians.`);
+  // Factors of the product from left to right, as (angle index).
+  const order = info.intrinsic ? [0, 1, 2] : [2, 1, 0];
+  const columns: Vec3[] = [];
+  let prefix = mat3.identity();
+  for (const index of order) {
+    const axis = info.axes[index]!;
+    columns[index] = [prefix[axis]!, prefix[3 + axis]!, prefix[6 + axis]!];
+    prefix = mat3.multiply(prefix, AXIS_ROTATIONS[axis]!(angles[index]!));
+  }
+  const [c0, c1, c2] = columns as [Vec3, Vec3, Vec3];
+  return mat3.unsafeFromArray([c0[0], c1[0], c2[0], c0[1], c1[1], c2[1], c0[2], c1[2], c2[2]]);
+}

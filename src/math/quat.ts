@@ -1,0 +1,244 @@
+/**
+ * Unit quaternions `[x, y, z, w]` = `(n sin(θ/2), cos(θ/2))` for the rotation of angle θ about the
+ * unit axis n (lecture, "Focus sur Quaternions"). `q` and `−q` are the same rotation.
+ */
+import type { EulerConvention, Mat3, Quat, Vec3 } from './types';
+import { fail, isFiniteTuple, show } from './fail';
+import { conventionInfo } from './convention';
+import * as vec3 from './vec3';
+
+export function identity(): Quat {
+  return [0, 0, 0, 1];
+}
+
+/**
+ * Hamilton product `a b` (lecture: `q1 q2 = (s1 w2 + s2 w1 + s1 × s2, w1 w2 − s1 · s2)`).
+ * As rotations, `a b` applies b first, then a: `R(a b) = R(a) R(b)`.
+ */
+export function multiply(a: Quat, b: Quat): Quat {
+  const ax = a[0], ay = a[1], az = a[2], aw = a[3];
+  const bx = b[0], by = b[1], bz = b[2], bw = b[3];
+  return [
+    ax * bw + aw * bx + ay * bz - az * by,
+    ay * bw + aw * by + az * bx - ax * bz,
+    az * bw + aw * bz + ax * by - ay * bx,
+    aw * bw - ax * bx - ay * by - az * bz,
+  ];
+}
+
+/** `q* = (−x, −y, −z, w)`; for a unit q it is the inverse rotation. */
+export function conjugate(q: Quat): Quat {
+  return [-q[0], -q[1], -q[2], q[3]];
+}
+
+/** `−q`: the same rotation, the other end of the 4D sphere (a different path when interpolated). */
+export function negate(q: Quat): Quat {
+  return [-q[0], -q[1], -q[2], -q[3]];
+}
+
+export function dot(a: Quat, b: Quat): number {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+}
+
+/** `‖q‖ = √(q q*) = √(x² + y² + z² + w²)`, without overflow or underflow. */
+export function norm(q: Quat): number {
+  const n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+  if (n2 > 1e-290 && n2 < 1e290) return Math.sqrt(n2);
+  return Math.hypot(q[0], q[1], q[2], q[3]);
+}
+
+/**
+ * `q / ‖q‖`.
+ * @throws RangeError for a zero or non-finite quaternion, which is no rotation.
+ */
+export function normalize(q: Quat): Quat {
+  const n = norm(q);
+  if (!(n > 0) || !Number.isFinite(n) || !isFiniteTuple(q)) {
+    return fail(`The quaternion ${show(q)} cannot be normalized: expected finite components, not all zero.`);
+  }
+  return [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
+}
+
+/**
+ * `q v q*` for a unit q, as `v + w t + s × t` with `t = 2 s × v` (s = vector part): the lecture's
+ * `(w² − s·s) v + 2 (s·v) s + 2 w s × v`, rearranged to use fewer operations.
+ */
+export function rotate(q: Quat, v: Vec3): Vec3 {
+  const x = q[0], y = q[1], z = q[2], w = q[3];
+  const vx = v[0], vy = v[1], vz = v[2];
+  const tx = 2 * (y * vz - z * vy);
+  const ty = 2 * (z * vx - x * vz);
+  const tz = 2 * (x * vy - y * vx);
+  return [
+    vx + w * tx + (y * tz - z * ty),
+    vy + w * ty + (z * tx - x * tz),
+    vz + w * tz + (x * ty - y * tx),
+  ];
+}
+
+/**
+ * `(n sin(θ/2), cos(θ/2))` with `n = axis / ‖axis‖`.
+ * @throws RangeError for a zero or non-finite axis, or a non-finite angle.
+ */
+export function fromAxisAngle(axis: Vec3, angle: number): Quat {
+  const n = vec3.normalize(axis, 'rotation axis');
+  if (!Number.isFinite(angle)) return fail(`The rotation angle ${angle} is not a finite number of radians.`);
+  const s = Math.sin(angle / 2);
+  return [n[0] * s, n[1] * s, n[2] * s, Math.cos(angle / 2)];
+}
+
+/**
+ * The unit quaternion of a rotation matrix, with w ≥ 0. Shepperd's method: of `4w² = 1 + tr`,
+ * `4x² = 1 + Rxx − Ryy − Rzz`, … it takes the square root of the largest (always ≥ 1) and the
+ * others from sums and differences of off-diagonal terms. The lecture's `r = √(1 + tr)` alone
+ * divides by ≈ 0 near angle π; this never does. A matrix slightly off a rotation gives the
+ * normalized result; for a general matrix take `mat3.polar(m).R` first.
+ * @throws RangeError for a matrix with non-finite entries.
+ */
+export function fromMat3(m: Mat3): Quat {
+  const m00 = m[0]!, m01 = m[1]!, m02 = m[2]!;
+  const m10 = m[3]!, m11 = m[4]!, m12 = m[5]!;
+  const m20 = m[6]!, m21 = m[7]!, m22 = m[8]!;
+  const w4 = m00 + m11 + m22;
+  const x4 = m00 - m11 - m22;
+  const y4 = m11 - m00 - m22;
+  const z4 = m22 - m00 - m11;
+  let x: number, y: number, z: number, w: number;
+  if (w4 >= x4 && w4 >= y4 && w4 >= z4) {
+    const r = Math.sqrt(1 + w4), s = 0.5 / r;
+    w = 0.5 * r; x = (m21 - m12) * s; y = (m02 - m20) * s; z = (m10 - m01) * s;
+  } else if (x4 >= y4 && x4 >= z4) {
+    const r = Math.sqrt(1 + x4), s = 0.5 / r;
+    x = 0.5 * r; w = (m21 - m12) * s; y = (m01 + m10) * s; z = (m02 + m20) * s;
+  } else if (y4 >= z4) {
+    const r = Math.sqrt(1 + y4), s = 0.5 / r;
+    y = 0.5 * r; w = (m02 - m20) * s; x = (m01 + m10) * s; z = (m12 + m21) * s;
+  } else {
+    const r = Math.sqrt(1 + z4), s = 0.5 / r;
+    z = 0.5 * r; w = (m10 - m01) * s; x = (m02 + m20) * s; y = (m12 + m21) * s;
+  }
+  const n2 = x * x + y * y + z * z + w * w;
+  if (!Number.isFinite(n2) || !(n2 > 0)) {
+    return fail(`This matrix is not a rotation (its entries are not all finite): ${show(m)}.`);
+  }
+  // One multiplication by 1/‖q‖ (≈ 1 for a rotation) also fixes the sign: w ≥ 0.
+  const k = (w < 0 ? -1 : 1) / Math.sqrt(n2);
+  return [x * k, y * k, z * k, w * k];
+}
+
+/**
+ * The quaternion of Euler angles in one of the 24 conventions (see `euler` and conventions.md):
+ * intrinsic `'XYZ'` is `qx(a0) qy(a1) qz(a2)`, extrinsic `'xyz'` is `qz(a2) qy(a1) qx(a0)`.
+ * @throws RangeError for an unknown convention or a non-finite angle.
+ */
+export function fromEuler(angles: Vec3, convention: EulerConvention): Quat {
+  const info = conventionInfo(convention);
+  if (!isFiniteTuple(angles)) return fail(`The Euler angles ${show(angles)} must be finite numbers of radians.`);
+  const q = [0, 0, 0, 1];
+  for (let i = 0; i < 3; i++) {
+    const half = angles[i]! / 2;
+    multiplyByAxisRotation(q, info.axes[i]!, Math.sin(half), Math.cos(half), info.intrinsic);
+  }
+  return q as unknown as Quat;
+}
+
+/**
+ * q ← q (s eₖ, c) when `onRight` (intrinsic: the new rotation is about the turned axis),
+ * else q ← (s eₖ, c) q (extrinsic: about the fixed axis). The product of the lecture with one
+ * of the factors an elementary rotation, written out to skip the zero terms.
+ */
+function multiplyByAxisRotation(q: number[], k: number, s: number, c: number, onRight: boolean): void {
+  const i1 = (k + 1) % 3, i2 = (k + 2) % 3;
+  const vk = q[k]!, v1 = q[i1]!, v2 = q[i2]!, w = q[3]!;
+  const sign = onRight ? 1 : -1;
+  q[k] = c * vk + s * w;
+  q[i1] = c * v1 + sign * s * v2;
+  q[i2] = c * v2 - sign * s * v1;
+  q[3] = c * w - s * vk;
+}
+
+/**
+ * The smallest rotation taking the direction of u1 to the direction of u2. With a, b the unit
+ * vectors, `‖b − a‖ = 2 sin(θ/2)` and `‖b + a‖ = 2 cos(θ/2)` give the half angle accurately at
+ * every θ (Kahan), and the axis `a × b` is computed as `a × (b − a)` or `a × (b + a)`, whichever
+ * factor is shorter, so that it keeps its digits for nearly equal and nearly opposite vectors.
+ * For exactly opposite vectors: angle π about an axis perpendicular to u1.
+ * @throws RangeError for a zero or non-finite vector.
+ */
+export function rotationBetween(u1: Vec3, u2: Vec3): Quat {
+  const a = vec3.normalize(u1, 'first vector');
+  const b = vec3.normalize(u2, 'second vector');
+  const d = vec3.sub(b, a);
+  const s = vec3.add(b, a);
+  const dn = vec3.length(d), sn = vec3.length(s);
+  const axis = vec3.cross(a, dn < sn ? d : s);
+  const axisLength = vec3.length(axis);
+  if (axisLength === 0) {
+    if (dn <= sn) return identity(); // same direction
+    const p = vec3.anyPerpendicular(a); // opposite: every perpendicular axis gives a smallest rotation
+    return [p[0], p[1], p[2], 0];
+  }
+  const h = Math.sqrt(dn * dn + sn * sn); // = 2 for exactly unit a and b
+  const k = dn / h / axisLength; // sin(θ/2) / ‖axis‖
+  return [axis[0] * k, axis[1] * k, axis[2] * k, sn / h];
+}
+
+/** `a` or `−a`: the one closer to `b` (dot ≥ 0), so that interpolation takes the shorter path. */
+function towards(a: Quat, b: Quat): Quat {
+  return dot(a, b) < 0 ? negate(a) : a;
+}
+
+/**
+ * The lecture's LERP: `((1 − t) a + t b) / ‖(1 − t) a + t b‖`. Same great arc as slerp, but not
+ * constant angular speed. With `shortestPath`, b is replaced by −b when `a · b < 0`.
+ * @throws RangeError when the combination is zero (a = −b at t = ½ without shortestPath).
+ */
+export function nlerp(a: Quat, b: Quat, t: number, shortestPath = true): Quat {
+  const c = shortestPath ? towards(b, a) : b;
+  const s = 1 - t;
+  const q: Quat = [s * a[0] + t * c[0], s * a[1] + t * c[1], s * a[2] + t * c[2], s * a[3] + t * c[3]];
+  if (norm(q) === 0) {
+    return fail('LERP between opposite quaternions passes through zero at this t: use shortestPath or slerp.');
+  }
+  return normalize(q);
+}
+
+/**
+ * The half angle Ω between unit quaternions (cos Ω = a · b) from `2 atan2(‖a − b‖, ‖a + b‖)`,
+ * accurate where `acos(a · b)` loses half its digits (a ≈ b).
+ */
+function arcAngle(a: Quat, b: Quat): number {
+  const d = norm([a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]]);
+  const s = norm([a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]]);
+  return 2 * Math.atan2(d, s);
+}
+
+/**
+ * SLERP (lecture): `sin((1 − t)Ω)/sin Ω · a + sin(tΩ)/sin Ω · b` with `cos Ω = a · b`, for unit a, b.
+ * Exact at t = 0 and t = 1; accurate to the last digits when a ≈ b (Ω from `arcAngle`, no switch
+ * to lerp under a threshold) and, with `shortestPath` (b → −b when a · b < 0), when a ≈ −b.
+ * Exactly opposite a and b without shortestPath: one of the half-turns through a perpendicular.
+ */
+export function slerp(a: Quat, b: Quat, t: number, shortestPath = true): Quat {
+  let c = shortestPath ? towards(b, a) : b;
+  let omega = arcAngle(a, c);
+  if (omega === 0) {
+    const s = 1 - t;
+    return [s * a[0] + t * c[0], s * a[1] + t * c[1], s * a[2] + t * c[2], s * a[3] + t * c[3]];
+  }
+  if (omega === Math.PI) {
+    // b = −a: the great circle is not unique. Go through p ⟂ a, a unit quaternion (−y, x, −w, z).
+    c = [-a[1], a[0], -a[3], a[2]];
+    omega = Math.PI / 2;
+    t *= 2;
+  }
+  const sinOmega = Math.sin(omega);
+  const ca = Math.sin((1 - t) * omega) / sinOmega;
+  const cb = Math.sin(t * omega) / sinOmega;
+  return [ca * a[0] + cb * c[0], ca * a[1] + cb * c[1], ca * a[2] + cb * c[2], ca * a[3] + cb * c[3]];
+}
+
+/** The angle in [0, π] of the rotation taking orientation a to orientation b (unit quaternions). */
+export function angleBetween(a: Quat, b: Quat): number {
+  return 2 * arcAngle(a, towards(b, a));
+}
