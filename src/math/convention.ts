@@ -17,29 +17,42 @@ export interface ConventionInfo {
   readonly axes: readonly [number, number, number];
   readonly intrinsic: boolean;
   readonly properEuler: boolean;
+  /**
+   * For euler.fromQuat (Bernardes & Viollet), written for extrinsic sequences: the axes i, j, k of
+   * the extrinsic twin (for proper Euler, k is the third axis, not i again) and the parity of (i, j, k).
+   */
+  readonly extrinsicAxes: readonly [number, number, number];
+  readonly parity: 1 | -1;
 }
 
-// A prototype-free table, so that 'constructor' or '__proto__' is not mistaken for a convention.
-const INFO: Readonly<Record<string, ConventionInfo>> = Object.assign(Object.create(null), Object.fromEntries(
+const INFO: Readonly<Record<string, ConventionInfo | undefined>> = Object.fromEntries(
   CONVENTIONS.map((convention) => {
     const upper = convention.toUpperCase();
     const axes = [...upper].map((letter) => 'XYZ'.indexOf(letter)) as [number, number, number];
+    const intrinsic = convention === upper, properEuler = axes[0] === axes[2];
+    const i = axes[intrinsic ? 2 : 0], j = axes[1];
+    const k = properEuler ? 3 - i - j : axes[intrinsic ? 0 : 2];
     const info: ConventionInfo = {
-      convention,
-      axes,
-      intrinsic: convention === upper,
-      properEuler: axes[0] === axes[2],
+      convention, axes, intrinsic, properEuler,
+      extrinsicAxes: [i, j, k],
+      parity: ((i - j) * (j - k) * (k - i)) / 2 === 1 ? 1 : -1,
     };
     return [convention, info];
   }),
-));
+);
+
+/** The table entry of s, if s is a convention ('constructor' and other inherited names are not). */
+function lookup(s: string): ConventionInfo | undefined {
+  const info = INFO[s];
+  return info !== undefined && info.convention === s ? info : undefined;
+}
 
 /**
  * Checks that `s` is one of the 24 conventions and returns it typed.
  * @throws RangeError listing the valid conventions.
  */
 export function parseConvention(s: string): EulerConvention {
-  if (typeof s === 'string' && INFO[s] !== undefined) return s as EulerConvention;
+  if (typeof s === 'string' && lookup(s) !== undefined) return s as EulerConvention;
   const shown = typeof s === 'string' ? `'${s.slice(0, 20)}'` : String(s);
   return fail(
     `Unknown Euler convention ${shown}. Expected three axis letters, all upper case (intrinsic, ` +
@@ -49,5 +62,5 @@ export function parseConvention(s: string): EulerConvention {
 }
 
 export function conventionInfo(convention: string): ConventionInfo {
-  return INFO[convention] ?? INFO[parseConvention(convention)]!;
+  return lookup(convention) ?? lookup(parseConvention(convention))!;
 }

@@ -35,29 +35,32 @@ function wrap(angle: number): number {
  * Ranges: Tait-Bryan `angles[1] ∈ [−π/2, π/2]`, proper Euler `angles[1] ∈ [0, π]`, the others in `(−π, π]`.
  * @throws RangeError for an unknown convention or a zero or non-finite quaternion.
  */
-export function fromQuat(q: Quat, convention: EulerConvention): Vec3 {
+export function fromQuat(quaternion: Quat, convention: EulerConvention): Vec3 {
   const info = conventionInfo(convention);
-  const u = quat.normalize(q);
+  // Only ratios of components are used (atan2), so a q of about unit length needs no normalization;
+  // quat.normalize rescales the others and throws its message for a zero or non-finite q.
+  const n2 = quaternion[0] ** 2 + quaternion[1] ** 2 + quaternion[2] ** 2 + quaternion[3] ** 2;
+  const q = n2 > 1e-100 && n2 < 1e100 ? quaternion : quat.normalize(quaternion);
   // The method is written for extrinsic sequences; an intrinsic one is the reversed extrinsic one.
-  const i = info.axes[info.intrinsic ? 2 : 0]!;
-  const j = info.axes[1];
-  const k = info.properEuler ? 3 - i - j : info.axes[info.intrinsic ? 0 : 2]!;
-  const sign = ((i - j) * (j - k) * (k - i)) / 2; // +1 for an even permutation of (x, y, z), −1 for odd
-  const w = u[3], qi = u[i]!, qj = u[j]!, qk = u[k]! * sign;
-  const [a, b, c, d] = info.properEuler ? [w, qi, qj, qk] : [w - qj, qi + qk, qj + w, qk - qi];
-  const cd = Math.sqrt(c * c + d * d), ab = Math.sqrt(a * a + b * b);
-  let middle = 2 * Math.atan2(cd, ab);
+  const [i, j, k] = info.extrinsicAxes;
+  const sign = info.parity;
+  const w = q[3], qi = q[i]!, qj = q[j]!, qk = q[k]! * sign;
+  const proper = info.properEuler;
+  const a = proper ? w : w - qj, b = proper ? qi : qi + qk, c = proper ? qj : qj + w, d = proper ? qk : qk - qi;
+  const ab2 = a * a + b * b, cd2 = c * c + d * d;
+  // 2 atan2(‖(c, d)‖, ‖(a, b)‖), written with one square root
+  let middle = Math.atan2(2 * Math.sqrt(ab2 * cd2), ab2 - cd2);
   const halfSum = Math.atan2(b, a), halfDiff = Math.atan2(d, c);
   let first: number, third: number; // in the extrinsic order of application
-  if (cd === 0 || ab === 0) {
+  if (cd2 === 0 || ab2 === 0) {
     // Middle = 0: only first + third = 2·halfSum is defined; middle = π: only third − first = 2·halfDiff.
     // Put it all into the angle that comes first in the caller's convention.
     if (info.intrinsic) {
       first = 0;
-      third = cd === 0 ? 2 * halfSum : 2 * halfDiff;
+      third = cd2 === 0 ? 2 * halfSum : 2 * halfDiff;
     } else {
       third = 0;
-      first = cd === 0 ? 2 * halfSum : -2 * halfDiff;
+      first = cd2 === 0 ? 2 * halfSum : -2 * halfDiff;
     }
   } else {
     first = halfSum - halfDiff;

@@ -59,6 +59,13 @@ export function determinant(m: Mat3): number {
   );
 }
 
+/** (1e-14)²: the squared ratio |det| / (product of row lengths) under which a matrix is singular. */
+export const SINGULAR = 1e-28;
+
+export function singular(what: string, det: number): never {
+  return fail(`The ${what} is singular (det = ${+det.toPrecision(3)}): it flattens space, so it has no inverse.`);
+}
+
 /**
  * The matrix of cofactors `C` (so `M⁻¹ = Cᵀ / det M` and `(M⁻¹)ᵀ = C / det M`) and det M, or
  * throws when M is singular. "Singular" is scale-free: |det M| below 1e-14 times the product of
@@ -73,11 +80,7 @@ function cofactorsAndDeterminant(m: readonly number[], what: string): { c: numbe
   const r0 = m00 * m00 + m01 * m01 + m02 * m02;
   const r1 = m10 * m10 + m11 * m11 + m12 * m12;
   const r2 = m20 * m20 + m21 * m21 + m22 * m22;
-  if (!(det * det > 1e-28 * r0 * r1 * r2) || !Number.isFinite(det)) {
-    return fail(
-      `The ${what} is singular (det = ${+det.toPrecision(3)}): it flattens space, so it has no inverse.`,
-    );
-  }
+  if (!(det * det > SINGULAR * r0 * r1 * r2) || !Number.isFinite(det)) return singular(what, det);
   const c = [
     c00, c01, c02,
     m02 * m21 - m01 * m22, m00 * m22 - m02 * m20, m01 * m20 - m00 * m21,
@@ -299,8 +302,20 @@ export function polarIteration(m: Mat3, maxSteps = 60): Mat3[] {
  * @throws RangeError when the 3×3 part is singular.
  */
 export function normalMatrix(m4: Mat4): Mat3 {
-  const upperLeft = [m4[0]!, m4[1]!, m4[2]!, m4[4]!, m4[5]!, m4[6]!, m4[8]!, m4[9]!, m4[10]!];
-  const { c, det } = cofactorsAndDeterminant(upperLeft, "model matrix's 3×3 part");
+  const m00 = m4[0]!, m01 = m4[1]!, m02 = m4[2]!, m10 = m4[4]!, m11 = m4[5]!, m12 = m4[6]!;
+  const m20 = m4[8]!, m21 = m4[9]!, m22 = m4[10]!;
+  const c00 = m11 * m22 - m12 * m21, c01 = m12 * m20 - m10 * m22, c02 = m10 * m21 - m11 * m20;
+  const det = m00 * c00 + m01 * c01 + m02 * c02;
+  const r0 = m00 * m00 + m01 * m01 + m02 * m02;
+  const r1 = m10 * m10 + m11 * m11 + m12 * m12;
+  const r2 = m20 * m20 + m21 * m21 + m22 * m22;
+  if (!(det * det > SINGULAR * r0 * r1 * r2) || !Number.isFinite(det)) {
+    return singular("model matrix's 3×3 part", det);
+  }
   const k = 1 / det;
-  return unsafeFromArray(c.map((x) => x * k));
+  return unsafeFromArray([
+    c00 * k, c01 * k, c02 * k,
+    (m02 * m21 - m01 * m22) * k, (m00 * m22 - m02 * m20) * k, (m01 * m20 - m00 * m21) * k,
+    (m01 * m12 - m02 * m11) * k, (m02 * m10 - m00 * m12) * k, (m00 * m11 - m01 * m10) * k,
+  ]);
 }

@@ -36,15 +36,20 @@ export function identity(): Mat4 {
 
 /** `a · b`: b is applied first (lecture: "appliquées de droite à gauche"). */
 export function multiply(a: Mat4, b: Mat4): Mat4 {
-  const out = new Array<number>(16);
-  for (let r = 0; r < 16; r += 4) {
-    const a0 = a[r]!, a1 = a[r + 1]!, a2 = a[r + 2]!, a3 = a[r + 3]!;
-    out[r] = a0 * b[0]! + a1 * b[4]! + a2 * b[8]! + a3 * b[12]!;
-    out[r + 1] = a0 * b[1]! + a1 * b[5]! + a2 * b[9]! + a3 * b[13]!;
-    out[r + 2] = a0 * b[2]! + a1 * b[6]! + a2 * b[10]! + a3 * b[14]!;
-    out[r + 3] = a0 * b[3]! + a1 * b[7]! + a2 * b[11]! + a3 * b[15]!;
-  }
-  return unsafeFromArray(out);
+  const b00 = b[0]!, b01 = b[1]!, b02 = b[2]!, b03 = b[3]!, b10 = b[4]!, b11 = b[5]!, b12 = b[6]!, b13 = b[7]!;
+  const b20 = b[8]!, b21 = b[9]!, b22 = b[10]!, b23 = b[11]!, b30 = b[12]!, b31 = b[13]!, b32 = b[14]!, b33 = b[15]!;
+  const a00 = a[0]!, a01 = a[1]!, a02 = a[2]!, a03 = a[3]!, a10 = a[4]!, a11 = a[5]!, a12 = a[6]!, a13 = a[7]!;
+  const a20 = a[8]!, a21 = a[9]!, a22 = a[10]!, a23 = a[11]!, a30 = a[12]!, a31 = a[13]!, a32 = a[14]!, a33 = a[15]!;
+  return unsafeFromArray([
+    a00 * b00 + a01 * b10 + a02 * b20 + a03 * b30, a00 * b01 + a01 * b11 + a02 * b21 + a03 * b31,
+    a00 * b02 + a01 * b12 + a02 * b22 + a03 * b32, a00 * b03 + a01 * b13 + a02 * b23 + a03 * b33,
+    a10 * b00 + a11 * b10 + a12 * b20 + a13 * b30, a10 * b01 + a11 * b11 + a12 * b21 + a13 * b31,
+    a10 * b02 + a11 * b12 + a12 * b22 + a13 * b32, a10 * b03 + a11 * b13 + a12 * b23 + a13 * b33,
+    a20 * b00 + a21 * b10 + a22 * b20 + a23 * b30, a20 * b01 + a21 * b11 + a22 * b21 + a23 * b31,
+    a20 * b02 + a21 * b12 + a22 * b22 + a23 * b32, a20 * b03 + a21 * b13 + a22 * b23 + a23 * b33,
+    a30 * b00 + a31 * b10 + a32 * b20 + a33 * b30, a30 * b01 + a31 * b11 + a32 * b21 + a33 * b31,
+    a30 * b02 + a31 * b12 + a32 * b22 + a33 * b32, a30 * b03 + a31 * b13 + a32 * b23 + a33 * b33,
+  ]);
 }
 
 /**
@@ -61,11 +66,10 @@ export function invert(m: Mat4): Mat4 {
   const b06 = a20 * a31 - a21 * a30, b07 = a20 * a32 - a22 * a30, b08 = a20 * a33 - a23 * a30;
   const b09 = a21 * a32 - a22 * a31, b10 = a21 * a33 - a23 * a31, b11 = a22 * a33 - a23 * a32;
   const det = b00 * b11 - b01 * b10 + b02 * b09 + b03 * b08 - b04 * b07 + b05 * b06;
-  let rows = 1;
-  for (let r = 0; r < 16; r += 4) rows *= m[r]! * m[r]! + m[r + 1]! * m[r + 1]! + m[r + 2]! * m[r + 2]! + m[r + 3]! * m[r + 3]!;
-  if (!(det * det > 1e-28 * rows) || !Number.isFinite(det)) {
-    return fail(`The 4×4 matrix is singular (det = ${+det.toPrecision(3)}): it has no inverse.`);
-  }
+  const rows =
+    (a00 * a00 + a01 * a01 + a02 * a02 + a03 * a03) * (a10 * a10 + a11 * a11 + a12 * a12 + a13 * a13) *
+    (a20 * a20 + a21 * a21 + a22 * a22 + a23 * a23) * (a30 * a30 + a31 * a31 + a32 * a32 + a33 * a33);
+  if (!(det * det > mat3.SINGULAR * rows) || !Number.isFinite(det)) return mat3.singular('4×4 matrix', det);
   const k = 1 / det;
   return unsafeFromArray([
     (a11 * b11 - a12 * b10 + a13 * b09) * k, (a02 * b10 - a01 * b11 - a03 * b09) * k,

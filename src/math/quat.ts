@@ -91,8 +91,8 @@ export function fromAxisAngle(axis: Vec3, angle: number): Quat {
  * The unit quaternion of a rotation matrix, with w ≥ 0. Shepperd's method: of `4w² = 1 + tr`,
  * `4x² = 1 + Rxx − Ryy − Rzz`, … it takes the square root of the largest (always ≥ 1) and the
  * others from sums and differences of off-diagonal terms. The lecture's `r = √(1 + tr)` alone
- * divides by ≈ 0 near angle π; this never does. A matrix slightly off a rotation gives the
- * normalized result; for a general matrix take `mat3.polar(m).R` first.
+ * divides by ≈ 0 near angle π; this never does. For a matrix that is not a rotation, the result is
+ * off unit length by about as much as the matrix is off a rotation: take `mat3.polar(m).R` first.
  * @throws RangeError for a matrix with non-finite entries.
  */
 export function fromMat3(m: Mat3): Quat {
@@ -117,13 +117,10 @@ export function fromMat3(m: Mat3): Quat {
     const r = Math.sqrt(1 + z4), s = 0.5 / r;
     z = 0.5 * r; w = (m10 - m01) * s; x = (m02 + m20) * s; y = (m12 + m21) * s;
   }
-  const n2 = x * x + y * y + z * z + w * w;
-  if (!Number.isFinite(n2) || !(n2 > 0)) {
+  if (!Number.isFinite(x + y + z + w)) {
     return fail(`This matrix is not a rotation (its entries are not all finite): ${show(m)}.`);
   }
-  // One multiplication by 1/‖q‖ (≈ 1 for a rotation) also fixes the sign: w ≥ 0.
-  const k = (w < 0 ? -1 : 1) / Math.sqrt(n2);
-  return [x * k, y * k, z * k, w * k];
+  return w < 0 ? [-x, -y, -z, -w] : [x, y, z, w];
 }
 
 /**
@@ -133,12 +130,12 @@ export function fromMat3(m: Mat3): Quat {
  */
 export function fromEuler(angles: Vec3, convention: EulerConvention): Quat {
   const info = conventionInfo(convention);
-  if (!isFiniteTuple(angles)) return fail(`The Euler angles ${show(angles)} must be finite numbers of radians.`);
-  const q = [0, 0, 0, 1];
-  for (let i = 0; i < 3; i++) {
-    const half = angles[i]! / 2;
-    multiplyByAxisRotation(q, info.axes[i]!, Math.sin(half), Math.cos(half), info.intrinsic);
-  }
+  const a0 = angles[0] / 2, a1 = angles[1] / 2, a2 = angles[2] / 2;
+  if (!Number.isFinite(a0 + a1 + a2)) return fail(`The Euler angles ${show(angles)} must be finite numbers of radians.`);
+  const q = [0, 0, 0, Math.cos(a0)];
+  q[info.axes[0]] = Math.sin(a0);
+  multiplyByAxisRotation(q, info.axes[1], Math.sin(a1), Math.cos(a1), info.intrinsic);
+  multiplyByAxisRotation(q, info.axes[2], Math.sin(a2), Math.cos(a2), info.intrinsic);
   return q as unknown as Quat;
 }
 
@@ -204,41 +201,45 @@ export function nlerp(a: Quat, b: Quat, t: number, shortestPath = true): Quat {
 }
 
 /**
- * The half angle Ω between unit quaternions (cos Ω = a · b) from `2 atan2(‖a − b‖, ‖a + b‖)`,
- * accurate where `acos(a · b)` loses half its digits (a ≈ b).
+ * `‖a − b‖` and `‖a + b‖` = 2 sin(Ω/2) and 2 cos(Ω/2) for unit quaternions at angle Ω (cos Ω = a · b):
+ * `Ω = 2 atan2(‖a − b‖, ‖a + b‖)` keeps every digit where `acos(a · b)` loses half of them (a ≈ b).
  */
-function arcAngle(a: Quat, b: Quat): number {
-  const d = norm([a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]]);
-  const s = norm([a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]]);
-  return 2 * Math.atan2(d, s);
+function halfChords(a: Quat, b: Quat, sign: number): { d: number; s: number } {
+  const dx = a[0] - sign * b[0], dy = a[1] - sign * b[1], dz = a[2] - sign * b[2], dw = a[3] - sign * b[3];
+  const sx = a[0] + sign * b[0], sy = a[1] + sign * b[1], sz = a[2] + sign * b[2], sw = a[3] + sign * b[3];
+  return { d: Math.sqrt(dx * dx + dy * dy + dz * dz + dw * dw), s: Math.sqrt(sx * sx + sy * sy + sz * sz + sw * sw) };
 }
 
 /**
  * SLERP (lecture): `sin((1 − t)Ω)/sin Ω · a + sin(tΩ)/sin Ω · b` with `cos Ω = a · b`, for unit a, b.
- * Exact at t = 0 and t = 1; accurate to the last digits when a ≈ b (Ω from `arcAngle`, no switch
- * to lerp under a threshold) and, with `shortestPath` (b → −b when a · b < 0), when a ≈ −b.
- * Exactly opposite a and b without shortestPath: one of the half-turns through a perpendicular.
+ * Exact at t = 0 and t = 1; accurate to the last digits when a ≈ b (Ω from `halfChords`, and no
+ * switch to lerp under a threshold) and, with `shortestPath` (b → −b when a · b < 0), when a ≈ −b.
+ * Exactly opposite a and b without shortestPath: the half-turn through one perpendicular quaternion.
  */
 export function slerp(a: Quat, b: Quat, t: number, shortestPath = true): Quat {
-  let c = shortestPath ? towards(b, a) : b;
-  let omega = arcAngle(a, c);
-  if (omega === 0) {
-    const s = 1 - t;
-    return [s * a[0] + t * c[0], s * a[1] + t * c[1], s * a[2] + t * c[2], s * a[3] + t * c[3]];
+  const sign = shortestPath && dot(a, b) < 0 ? -1 : 1;
+  const { d, s } = halfChords(a, b, sign);
+  let ca: number, cb: number;
+  if (d === 0) {
+    ca = 1 - t; cb = t; // a = ±b
+  } else if (s === 0) {
+    // b = −a: the great circle is not unique; go through p = (−y, x, −w, z) ⟂ a, a unit quaternion.
+    const c0 = Math.cos(Math.PI * t), s0 = Math.sin(Math.PI * t);
+    if (t === 1) return [sign * b[0], sign * b[1], sign * b[2], sign * b[3]];
+    return [c0 * a[0] - s0 * a[1], c0 * a[1] + s0 * a[0], c0 * a[2] - s0 * a[3], c0 * a[3] + s0 * a[2]];
+  } else if (t === 0 || t === 1) {
+    ca = 1 - t; cb = sign * t; // exactly a and ±b at the ends
+  } else {
+    const omega = 2 * Math.atan2(d, s);
+    const k = 2 / (d * s); // 1 / sin Ω, as sin Ω = 2 sin(Ω/2) cos(Ω/2) = d s / 2
+    ca = Math.sin((1 - t) * omega) * k;
+    cb = sign * Math.sin(t * omega) * k;
   }
-  if (omega === Math.PI) {
-    // b = −a: the great circle is not unique. Go through p ⟂ a, a unit quaternion (−y, x, −w, z).
-    c = [-a[1], a[0], -a[3], a[2]];
-    omega = Math.PI / 2;
-    t *= 2;
-  }
-  const sinOmega = Math.sin(omega);
-  const ca = Math.sin((1 - t) * omega) / sinOmega;
-  const cb = Math.sin(t * omega) / sinOmega;
-  return [ca * a[0] + cb * c[0], ca * a[1] + cb * c[1], ca * a[2] + cb * c[2], ca * a[3] + cb * c[3]];
+  return [ca * a[0] + cb * b[0], ca * a[1] + cb * b[1], ca * a[2] + cb * b[2], ca * a[3] + cb * b[3]];
 }
 
 /** The angle in [0, π] of the rotation taking orientation a to orientation b (unit quaternions). */
 export function angleBetween(a: Quat, b: Quat): number {
-  return 2 * arcAngle(a, towards(b, a));
+  const { d, s } = halfChords(a, b, dot(a, b) < 0 ? -1 : 1);
+  return 4 * Math.atan2(d, s);
 }
