@@ -14,6 +14,7 @@ const pages = readdirSync(resolve(root, 'pages')).filter((name) => existsSync(re
 function pagesAtTopLevel(): Plugin {
   return {
     name: 'pages-at-top-level',
+    enforce: 'post',
     configureServer(server) {
       server.middlewares.use((req, _res, next) => {
         const first = req.url?.split('/')[1];
@@ -42,7 +43,9 @@ export default defineConfig({
   build: {
     outDir: resolve(import.meta.dirname, 'dist'),
     emptyOutDir: true,
-    rollupOptions: {
+    // three.js and KaTeX make one page's bundle ≈ 850 kB (≈ 230 kB gzip); `npm run bench` watches the budget.
+    chunkSizeWarningLimit: 1200,
+    rolldownOptions: {
       input: {
         index: resolve(root, 'index.html'),
         ...Object.fromEntries(pages.map((page) => [page, resolve(root, 'pages', page, 'index.html')])),

@@ -1,0 +1,35 @@
+/**
+ * The gallery's list: every page of DESIGN.md in the lecture's order. A built page brings its own
+ * meta.ts (found by the glob); the others are shown as coming, with their planned goal.
+ */
+import type { PageMeta } from './ui/page';
+
+const built = import.meta.glob<{ meta: PageMeta }>('./pages/*/meta.ts', { eager: true });
+
+const PLANNED: readonly PageMeta[] = [
+  { id: 'euler', title: 'euler.title', goal: 'euler.goal', section: 'euler.section' },
+  { id: 'axis-angle', title: 'planned.axisAngle.title', goal: 'planned.axisAngle.goal', section: 'planned.section.axisAngle' },
+  { id: 'quaternions', title: 'planned.quaternions.title', goal: 'planned.quaternions.goal', section: 'planned.section.quaternions' },
+  { id: 'interpolation', title: 'planned.interpolation.title', goal: 'planned.interpolation.goal', section: 'planned.section.interpolation' },
+  { id: 'affine', title: 'planned.affine.title', goal: 'planned.affine.goal', section: 'planned.section.affine' },
+  { id: 'transforms', title: 'planned.transforms.title', goal: 'planned.transforms.goal', section: 'planned.section.transforms' },
+  { id: 'camera', title: 'planned.camera.title', goal: 'planned.camera.goal', section: 'planned.section.camera' },
+  { id: 'arcball', title: 'planned.arcball.title', goal: 'planned.arcball.goal', section: 'planned.section.arcball' },
+  { id: 'normals', title: 'planned.normals.title', goal: 'planned.normals.goal', section: 'planned.section.normals' },
+  { id: 'exercises', title: 'planned.exercises.title', goal: 'planned.exercises.goal', section: 'planned.section.exercises' },
+];
+const ORDER = ['representations', ...PLANNED.map((p) => p.id)];
+
+export interface CatalogEntry {
+  readonly meta: PageMeta;
+  readonly built: boolean;
+}
+
+export function catalog(): CatalogEntry[] {
+  const builtMetas = Object.values(built).map((m) => m.meta);
+  const entries = [
+    ...builtMetas.map((meta) => ({ meta, built: true })),
+    ...PLANNED.filter((p) => !builtMetas.some((b) => b.id === p.id)).map((meta) => ({ meta, built: false })),
+  ];
+  return entries.sort((a, b) => ORDER.indexOf(a.meta.id) - ORDER.indexOf(b.meta.id));
+}

@@ -1,0 +1,27 @@
+/** The gallery at `/`: every page from its meta, built ones linked, the others marked as coming. */
+import { detectLang, LANGS, translator } from './i18n';
+import { h } from './ui/dom';
+import { catalog } from './catalog';
+import './ui/styles.css';
+
+const params = new URLSearchParams(window.location.search);
+const lang = detectLang(params.get('lang'), navigator.languages ?? [navigator.language]);
+const t = translator(lang);
+document.documentElement.lang = lang;
+document.title = t('site.title');
+
+const list = h('ul', { class: 'gallery' }, ...catalog().map(({ meta, built }) =>
+  h('li', { class: built ? 'built' : 'coming' },
+    h('h2', {}, built ? h('a', { href: `./${meta.id}/?lang=${lang}`, text: t(meta.title) }) : t(meta.title)),
+    h('p', { text: t(meta.goal) }),
+    h('p', { class: 'section', text: t('gallery.lecture', { section: t(meta.section) }) }),
+    built ? null : h('span', { class: 'badge', text: t('gallery.coming') }))));
+
+document.body.append(
+  h('header', { class: 'site-header' },
+    h('h1', { text: t('site.title') }),
+    h('nav', { class: 'languages', 'aria-label': t('site.language') },
+      ...LANGS.map((l) => h('a', { class: 'lang', href: `?lang=${l}`, hreflang: l, lang: l, 'aria-current': l === lang ? 'true' : undefined, text: l.toUpperCase() })))),
+  h('main', {}, h('p', { class: 'goal', text: t('site.tagline') }), h('h2', { class: 'sr-heading', text: t('gallery.heading') }), list),
+  h('footer', { class: 'site-footer' }, h('p', { text: t('site.footer') })),
+);

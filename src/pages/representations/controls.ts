@@ -1,0 +1,134 @@
+/** Inputs → new states: every representation can be typed or dragged; bad input is explained where it was typed. */
+import { euler, mat3, quat, type EulerConvention, type Vec3 } from '../../math';
+import { h, setText } from '../../ui/dom';
+import { angleSlider, checkbox, numbersField, select } from '../../ui/widgets';
+import { formatNumber } from '../../i18n';
+import type { PageContext } from '../../ui/page';
+import { checkMatrix, middleRangeDeg, quatInput, withAngle, withConvention, withRotation, type Derived, type State } from './state';
+
+const GREEK = ['α', 'β', 'γ'] as const;
+
+export interface Controls {
+  readonly euler: HTMLElement;
+  readonly matrix: HTMLElement;
+  readonly axisAngle: HTMLElement;
+  readonly quaternion: HTMLElement;
+  readonly passive: HTMLElement;
+  update(state: State, derived: Derived): void;
+}
+
+export function createControls(ctx: PageContext<State>): Controls {
+  const { t, lang } = ctx;
+  const set = (f: (s: State) => State) => ctx.setState(f(ctx.getState()));
+  const fmt = (x: number, d = 4) => formatNumber(x, lang, d);
+
+  // Euler angles: three sliders and the convention (24).
+  const conventions = euler.CONVENTIONS.map((c) => ({
+    value: c, text: c, group: c === c.toUpperCase() ? 'intrinsic' : 'extrinsic',
+  }));
+  const conventionSelect = select<EulerConvention>(t('rep.convention'), conventions, (c) => set((s) => withConvention(s, c)));
+  const sliders = GREEK.map((name, i) =>
+    angleSlider({ label: name, name, minDeg: -180, maxDeg: 180, t, lang, onInput: (deg) => set((s) => withAngle(s, i as 0 | 1 | 2, deg)) }));
+  const eulerCard = h('section', { class: 'card', 'aria-labelledby': 'euler-heading' },
+    h('h2', { id: 'euler-heading', text: t('rep.euler') }), conventionSelect.el, ...sliders.map((s) => s.el));
+
+  // Matrix: three rows; a matrix that is not a rotation is explained, with its nearest rotation offered.
+  let draft: number[][] = [];
+  const matrixNote = h('div', { class: 'warning', role: 'status' });
+  const useNearest = h('button', { type: 'button', class: 'primary', hidden: true, text: t('rep.useNearest') });
+  const rows = [0, 1, 2].map((r) => numbersField({
+    label: t('rep.row', { n: r + 1 }), count: 3, t, lang,
+    onCommit: (values) => {
+      draft[r] = values;
+      const check = checkMatrix(mat3.fromRows(draft));
+      if (check.isRotation) {
+        setText(matrixNote, '');
+        useNearest.hidden = true;
+        set((s) => withRotation(s, quat.fromMat3(check.nearest)));
+        return null;
+      }
+      const reasons: string[] = [];
+      if (check.orthogonality > 1e-3) reasons.push(t('rep.failsOrthogonality', { value: check.orthogonality.toExponential(2) }));
+      if (Math.abs(check.determinant - 1) > 1e-3) reasons.push(t('rep.failsDeterminant', { value: fmt(check.determinant) }));
+      setText(matrixNote, t('rep.notRotation', { reasons: reasons.join(lang === 'fr' ? ' ; ' : '; ') }));
+      useNearest.hidden = false;
+      pendingNearest = check.nearest;
+      return null;
+    },
+  }));
+  let pendingNearest = mat3.identity();
+  useNearest.addEventListener('click', () => {
+    useNearest.hidden = true;
+    setText(matrixNote, '');
+    set((s) => withRotation(s, quat.fromMat3(pendingNearest)));
+  });
+  const matrixCard = h('section', { class: 'card', 'aria-labelledby': 'matrix-heading' },
+    h('h2', { id: 'matrix-heading', text: t('rep.matrix') }), ...rows.map((r) => r.el), matrixNote, useNearest);
+
+  // Axis-angle: the axis typed, the angle dragged.
+  let axis: Vec3 = [1, 0, 0];
+  let angleDeg = 0;
+  const axisField = numbersField({
+    label: t('rep.axis'), count: 3, t, lang,
+    onCommit: (values) => {
+      const v = values as unknown as Vec3;
+      if (!(Math.hypot(...v) > 0)) return t('rep.zeroAxis');
+      axis = v;
+      set((s) => withRotation(s, quat.fromAxisAngle(axis, (angleDeg * Math.PI) / 180)));
+      return null;
+    },
+  });
+  const angleInput = angleSlider({
+    label: 'θ', name: 'theta', minDeg: 0, maxDeg: 180, t, lang,
+    onInput: (deg) => {
+      angleDeg = deg;
+      set((s) => withRotation(s, quat.fromAxisAngle(axis, (deg * Math.PI) / 180)));
+    },
+  });
+  const axisCard = h('section', { class: 'card', 'aria-labelledby': 'aa-heading' },
+    h('h2', { id: 'aa-heading', text: t('rep.axisAngle') }), axisField.el, angleInput.el);
+
+  // Quaternion: any non-zero one; a non-unit one is normalized, and the page says so.
+  const quatNote = h('p', { class: 'warning', role: 'status' });
+  const quatField = numbersField({
+    label: 'q', count: 4, t, lang, digits: 5,
+    onCommit: (values) => {
+      const input = quatInput(values);
+      if (!input) return t('rep.zeroQuat');
+      setText(quatNote, Math.abs(input.norm - 1) > 1e-9 ? t('rep.nonUnit', { norm: fmt(input.norm, 6), normalized: input.q.map((x) => fmt(x, 5)).join(lang === 'fr' ? ' ; ' : ', ') }) : '');
+      set((s) => withRotation(s, input.q));
+      return null;
+    },
+  });
+  const quatCard = h('section', { class: 'card', 'aria-labelledby': 'q-heading' },
+    h('h2', { id: 'q-heading', text: t('rep.quaternion') }), quatField.el, quatNote);
+
+  const passive = checkbox(t('rep.passive'), (checked) => set((s) => ({ ...s, passive: checked })));
+
+  let lastConvention: EulerConvention | undefined;
+  return {
+    euler: eulerCard, matrix: matrixCard, axisAngle: axisCard, quaternion: quatCard, passive: passive.el,
+    update(state, d) {
+      conventionSelect.set(state.convention);
+      if (state.convention !== lastConvention) {
+        const [lo, hi] = middleRangeDeg(state.convention);
+        sliders[1]!.setRange(lo, hi);
+        lastConvention = state.convention;
+      }
+      sliders.forEach((s, i) => s.set(state.anglesDeg[i]!));
+      const rowsOfR = mat3.toRows(d.R);
+      draft = rowsOfR.map((r) => [...r]);
+      rows.forEach((field, r) => field.set(rowsOfR[r]!));
+      if (document.activeElement?.closest('.card') !== matrixCard) {
+        setText(matrixNote, '');
+        useNearest.hidden = true;
+      }
+      axis = d.axisAngle.axis;
+      angleDeg = (d.axisAngle.angle * 180) / Math.PI;
+      axisField.set(axis);
+      angleInput.set(angleDeg);
+      quatField.set(d.q);
+      passive.set(state.passive);
+    },
+  };
+}

@@ -1,0 +1,22 @@
+import { runPage } from '../../ui/page';
+import { h } from '../../ui/dom';
+import { meta } from './meta';
+import { derive, parse, serialize, type Derived, type State } from './state';
+import { createView } from './view';
+import { createControls } from './controls';
+
+runPage<State, Derived>({
+  meta, parse, serialize, derive,
+  mount(ctx) {
+    const view = createView(ctx);
+    const controls = createControls(ctx);
+    ctx.demo.append(view.stage, h('div', { class: 'panels' },
+      controls.euler, controls.matrix, controls.axisAngle, controls.quaternion, controls.passive, view.readouts));
+    return {
+      update(state, derived) {
+        controls.update(state, derived);
+        view.update(state, derived);
+      },
+    };
+  },
+});

@@ -1,0 +1,146 @@
+/**
+ * The page's state: one rotation, held as the Euler angles (degrees) of the chosen convention, so
+ * that the angles a student types stay as typed (at gimbal lock too). Everything else is derived.
+ */
+import { axisAngle, euler, mat3, quat, type AxisAngle, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../math';
+import { ParamReader, urlNumbers } from '../../ui/url';
+import { LAYOUTS, type Layout } from '../../ui/readout';
+import type { Parsed } from '../../ui/page';
+
+export interface State {
+  readonly convention: EulerConvention;
+  readonly anglesDeg: Vec3;
+  readonly passive: boolean;
+  readonly layout: Layout;
+}
+
+export const DEFAULT_STATE: State = { convention: 'XYZ', anglesDeg: [30, 20, 45], passive: false, layout: 'lecture' };
+
+const DEG = Math.PI / 180;
+const toRad = (v: Vec3): Vec3 => [v[0] * DEG, v[1] * DEG, v[2] * DEG];
+const toDeg = (v: Vec3): Vec3 => [v[0] / DEG, v[1] / DEG, v[2] / DEG];
+
+/** Slider ranges: the canonical ranges of euler.fromQuat. */
+export function middleRangeDeg(convention: EulerConvention): [number, number] {
+  return euler.conventionInfo(convention).properEuler ? [0, 180] : [-90, 90];
+}
+function inCanonicalRange(anglesDeg: Vec3, convention: EulerConvention): boolean {
+  const [lo, hi] = middleRangeDeg(convention);
+  return Math.abs(anglesDeg[0]) <= 180 && Math.abs(anglesDeg[2]) <= 180 && anglesDeg[1] >= lo && anglesDeg[1] <= hi;
+}
+
+export function parse(params: URLSearchParams): Parsed<State> {
+  const read = new ParamReader(params);
+  const convention = read.oneOf('conv', euler.CONVENTIONS, DEFAULT_STATE.convention);
+  const given = read.numbers('euler', 3, DEFAULT_STATE.anglesDeg, -1e4, 1e4) as unknown as Vec3;
+  // Angles outside the sliders' ranges (e.g. 400°) are the same rotation as canonical ones.
+  const anglesDeg = inCanonicalRange(given, convention) ? given : toDeg(euler.fromQuat(quat.fromEuler(toRad(given), convention), convention));
+  const state: State = {
+    convention,
+    anglesDeg,
+    passive: read.flag('passive', DEFAULT_STATE.passive),
+    layout: read.oneOf('layout', LAYOUTS, DEFAULT_STATE.layout),
+  };
+  return { state, ignored: read.ignored };
+}
+
+export function serialize(state: State): URLSearchParams {
+  const p = new URLSearchParams();
+  p.set('conv', state.convention);
+  p.set('euler', urlNumbers(state.anglesDeg));
+  if (state.passive) p.set('passive', '1');
+  if (state.layout !== DEFAULT_STATE.layout) p.set('layout', state.layout);
+  return p;
+}
+
+// ---- transitions: every input gives a new state through one of these (pure, tested) ----
+
+export function withAngle(state: State, index: 0 | 1 | 2, deg: number): State {
+  const anglesDeg = [...state.anglesDeg] as [number, number, number];
+  anglesDeg[index] = deg;
+  return { ...state, anglesDeg };
+}
+
+export function withRotation(state: State, q: Quat): State {
+  return { ...state, anglesDeg: toDeg(euler.fromQuat(q, state.convention)) };
+}
+
+/** Another convention for the same rotation. */
+export function withConvention(state: State, convention: EulerConvention): State {
+  return withRotation({ ...state, convention }, rotationOf(state));
+}
+
+export function rotationOf(state: State): Quat {
+  return quat.fromEuler(toRad(state.anglesDeg), state.convention);
+}
+
+/** A typed matrix: accepted when within 1e-3 of a rotation (then its nearest rotation is used). */
+export const MATRIX_TOLERANCE = 1e-3;
+export interface MatrixCheck {
+  readonly orthogonality: number;
+  readonly determinant: number;
+  readonly isRotation: boolean;
+  readonly nearest: Mat3;
+}
+export function checkMatrix(m: Mat3): MatrixCheck {
+  const orthogonality = mat3.orthogonalityError(m);
+  const determinant = mat3.determinant(m);
+  return {
+    orthogonality, determinant,
+    isRotation: orthogonality <= MATRIX_TOLERANCE && Math.abs(determinant - 1) <= MATRIX_TOLERANCE,
+    nearest: mat3.polar(m).R,
+  };
+}
+
+/** A typed quaternion: any non-zero one, normalized; its norm is reported. */
+export function quatInput(values: readonly number[]): { q: Quat; norm: number } | null {
+  const q = values as unknown as Quat;
+  const norm = quat.norm(q);
+  return norm > 0 && Number.isFinite(norm) ? { q: quat.normalize(q), norm } : null;
+}
+
+// ---- derive: everything shown, from the state alone ----
+
+export interface Derived {
+  readonly q: Quat;
+  readonly R: Mat3;
+  /** The matrix shown: R (active) or Rᵀ (passive). */
+  readonly shown: Mat3;
+  readonly axisAngle: AxisAngle;
+  readonly checks: { readonly orthogonality: number; readonly determinant: number; readonly norm: number };
+  /** At gimbal lock, the only combination of the outer angles that matters; else null. */
+  readonly lockedCombination: 'α + γ' | 'α − γ' | null;
+  readonly intrinsic: boolean;
+  readonly properEuler: boolean;
+  /** The factors of R in application-independent written order, e.g. ['Rx(α)', 'Ry(β)', 'Rz(γ)']. */
+  readonly product: readonly { axis: 'x' | 'y' | 'z'; index: 0 | 1 | 2 }[];
+}
+
+/** At the lock the first and third rotation axes coincide (same or opposite direction): then only α ± γ matters. */
+export function lockedCombination(state: State): 'α + γ' | 'α − γ' | null {
+  const angles = toRad(state.anglesDeg);
+  if (!euler.isGimbalLock(angles, state.convention, 1e-9)) return null;
+  const j = euler.jacobian(angles, state.convention);
+  const same = j[0]! * j[2]! + j[3]! * j[5]! + j[6]! * j[8]! > 0;
+  return same ? 'α + γ' : 'α − γ';
+}
+
+export function derive(state: State): Derived {
+  const R = mat3.fromEuler(toRad(state.anglesDeg), state.convention);
+  const q = rotationOf(state);
+  const info = euler.conventionInfo(state.convention);
+  const letters = [...state.convention.toLowerCase()] as ('x' | 'y' | 'z')[];
+  const factors = letters.map((axis, index) => ({ axis, index: index as 0 | 1 | 2 }));
+  return {
+    q, R,
+    shown: state.passive ? mat3.transpose(R) : R,
+    axisAngle: axisAngle.fromQuat(q),
+    checks: { orthogonality: mat3.orthogonalityError(R), determinant: mat3.determinant(R), norm: quat.norm(q) },
+    lockedCombination: lockedCombination(state),
+    intrinsic: info.intrinsic,
+    properEuler: info.properEuler,
+    product: info.intrinsic ? factors : [...factors].reverse(),
+  };
+}
+
+export { toDeg, toRad };

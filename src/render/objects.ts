@@ -1,0 +1,60 @@
+/** Labelled building blocks: world axes, a body with its own frame, arrows. Labels are text, not colour alone. */
+import * as THREE from 'three';
+import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
+
+export const AXIS_COLORS = [0xc34a00, 0x007a5a, 0x0a5fa0] as const; // x vermillion, y bluish green, z blue
+const AXIS_NAMES = ['x', 'y', 'z'] as const;
+const BASIS = [new THREE.Vector3(1, 0, 0), new THREE.Vector3(0, 1, 0), new THREE.Vector3(0, 0, 1)];
+
+export function label(text: string, className: string): CSS2DObject {
+  const el = document.createElement('span');
+  el.className = `axis-label ${className}`;
+  el.textContent = text;
+  return new CSS2DObject(el);
+}
+
+export function arrow(direction: THREE.Vector3, length: number, color: number, radius = 0.02): THREE.Group {
+  const group = new THREE.Group();
+  const material = new THREE.MeshStandardMaterial({ color, roughness: 0.5 });
+  const headLength = Math.min(0.22, length * 0.3);
+  const shaft = new THREE.Mesh(new THREE.CylinderGeometry(radius, radius, length - headLength, 16), material);
+  shaft.position.y = (length - headLength) / 2;
+  const head = new THREE.Mesh(new THREE.ConeGeometry(radius * 3.2, headLength, 20), material);
+  head.position.y = length - headLength / 2;
+  group.add(shaft, head);
+  group.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), direction.clone().normalize());
+  return group;
+}
+
+/** The fixed world axes, thin and labelled x, y, z. */
+export function worldAxes(length = 2.2): THREE.Group {
+  const group = new THREE.Group();
+  BASIS.forEach((d, i) => {
+    const points = [d.clone().multiplyScalar(-length * 0.35), d.clone().multiplyScalar(length)];
+    const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints(points), new THREE.LineBasicMaterial({ color: AXIS_COLORS[i], transparent: true, opacity: 0.55 }));
+    const tag = label(AXIS_NAMES[i]!, AXIS_NAMES[i]!);
+    tag.position.copy(d).multiplyScalar(length + 0.15);
+    group.add(line, tag);
+  });
+  return group;
+}
+
+/**
+ * The rotated body: a flat box, lighter on its +x "nose" end, carrying its own frame x′, y′, z′
+ * (the columns of R), so the picture shows where each basis vector went.
+ */
+export function rotatedBody(): THREE.Group {
+  const group = new THREE.Group();
+  const body = new THREE.Mesh(new THREE.BoxGeometry(1.5, 0.5, 1.0), new THREE.MeshStandardMaterial({ color: 0xdfe3ea, roughness: 0.55, metalness: 0.05 }));
+  const nose = new THREE.Mesh(new THREE.BoxGeometry(0.12, 0.5, 1.0), new THREE.MeshStandardMaterial({ color: 0xe69f00, roughness: 0.5 }));
+  nose.position.x = 0.75 + 0.06;
+  const edges = new THREE.LineSegments(new THREE.EdgesGeometry(body.geometry), new THREE.LineBasicMaterial({ color: 0x5a6270 }));
+  group.add(body, nose, edges);
+  BASIS.forEach((d, i) => {
+    group.add(arrow(d, 1.45, AXIS_COLORS[i]!, 0.028));
+    const tag = label(`${AXIS_NAMES[i]}′`, `${AXIS_NAMES[i]} local`);
+    tag.position.copy(d).multiplyScalar(1.62);
+    group.add(tag);
+  });
+  return group;
+}

@@ -1,0 +1,43 @@
+/** Reading and writing URL parameters: validating, with the reason for each one ignored. */
+import { parseNumbers } from './parse';
+import type { Ignored } from './page';
+import { codeNumber } from './readout';
+
+export class ParamReader {
+  readonly ignored: Ignored[] = [];
+  constructor(private readonly params: URLSearchParams) {}
+
+  /** `count` finite numbers, each within [min, max]; else the fallback and a notice. */
+  numbers(name: string, count: number, fallback: readonly number[], min = -1e6, max = 1e6): number[] {
+    const text = this.params.get(name);
+    if (text === null) return [...fallback];
+    const parsed = parseNumbers(text, count);
+    if (!parsed.ok || parsed.values.some((x) => x < min || x > max)) {
+      this.ignored.push({ name, reason: `expected ${count} numbers between ${min} and ${max}` });
+      return [...fallback];
+    }
+    return parsed.values;
+  }
+
+  /** One of `allowed`, else the fallback and a notice. */
+  oneOf<T extends string>(name: string, allowed: readonly T[], fallback: T): T {
+    const text = this.params.get(name);
+    if (text === null) return fallback;
+    if ((allowed as readonly string[]).includes(text)) return text as T;
+    this.ignored.push({ name, reason: `expected one of ${allowed.slice(0, 24).join(', ')}` });
+    return fallback;
+  }
+
+  flag(name: string, fallback: boolean): boolean {
+    const text = this.params.get(name);
+    if (text === null) return fallback;
+    if (text === '1' || text === '0') return text === '1';
+    this.ignored.push({ name, reason: 'expected 0 or 1' });
+    return fallback;
+  }
+}
+
+/** Numbers in a URL: dot decimals, short, comma-separated. */
+export function urlNumbers(values: readonly number[]): string {
+  return values.map((x) => codeNumber(Math.round(x * 1e6) / 1e6)).join(',');
+}

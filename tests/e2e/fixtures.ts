@@ -1,0 +1,33 @@
+/** Shared e2e helpers: every page load fails the test on a console error or an uncaught exception. */
+import { test as base, expect, type Page } from '@playwright/test';
+
+export const test = base.extend<{ consoleErrors: string[] }>({
+  consoleErrors: async ({ page }, use) => {
+    const errors: string[] = [];
+    page.on('console', (m) => {
+      if (m.type() === 'error') errors.push(m.text());
+    });
+    page.on('pageerror', (e) => errors.push(e.message));
+    await use(errors);
+    expect(errors, 'console errors').toEqual([]);
+  },
+});
+export { expect };
+
+/** How many distinct colours a canvas shows (a blank canvas shows one or two). */
+export async function distinctColors(page: Page, selector = '.viewport canvas'): Promise<number> {
+  const canvas = page.locator(selector).first();
+  await expect(canvas).toBeVisible();
+  const png = await canvas.screenshot();
+  return page.evaluate(async (bytes) => {
+    const blob = new Blob([new Uint8Array(bytes)], { type: 'image/png' });
+    const bitmap = await createImageBitmap(blob);
+    const c = new OffscreenCanvas(bitmap.width, bitmap.height);
+    const g = c.getContext('2d')!;
+    g.drawImage(bitmap, 0, 0);
+    const data = g.getImageData(0, 0, bitmap.width, bitmap.height).data;
+    const colors = new Set<number>();
+    for (let i = 0; i < data.length; i += 16) colors.add(((data[i]! >> 3) << 10) | ((data[i + 1]! >> 3) << 5) | (data[i + 2]! >> 3));
+    return colors.size;
+  }, [...png]);
+}

@@ -1,0 +1,28 @@
+import { describe, expect, it } from 'vitest';
+import { parseNumbers } from '../../src/ui/parse';
+import { formatMatrix } from '../../src/ui/readout';
+
+describe('typed numbers', () => {
+  it.each([
+    ['1, 2, 3', [1, 2, 3]], ['[1 2 3]', [1, 2, 3]], ['(1;2;3)', [1, 2, 3]], ['1,5; 2; −3', [1.5, 2, -3]],
+    ['1,5 2,5 3', [1.5, 2.5, 3]], ['  [ -1e-3, .5, 7. ] ', [-0.001, 0.5, 7]], ['{1; 0; 0}', [1, 0, 0]],
+  ])('%s', (text, values) => {
+    expect(parseNumbers(text, 3)).toEqual({ ok: true, values });
+  });
+  it.each(['1, 2', '1, 2, 3, 4', 'a, b, c', '1e999, 0, 0', 'NaN, 1, 2', 'Infinity 1 2', '<img src=x>', '0x10, 1, 2', ''])('rejects %s with a reason', (text) => {
+    const r = parseNumbers(text, 3);
+    expect(r.ok).toBe(false);
+    if (!r.ok) expect(['input.invalidNumber', 'input.wrongCount']).toContain(r.key);
+  });
+});
+
+describe('matrix readout layouts', () => {
+  const rows = [[1, 2, 3], [4, 5, 6], [7, 8, 9]];
+  it('three.js set() takes rows; .elements, gl-matrix and GLSL are column-major', () => {
+    expect(formatMatrix(rows, 'threeSet', 'en')).toBe('new THREE.Matrix3().set(\n  1, 2, 3,\n  4, 5, 6,\n  7, 8, 9\n);');
+    expect(formatMatrix(rows, 'threeElements', 'en')).toContain('  1, 4, 7,\n  2, 5, 8,\n  3, 6, 9');
+    expect(formatMatrix(rows, 'gl', 'en')).toBe('mat3.fromValues(\n  1, 4, 7,\n  2, 5, 8,\n  3, 6, 9\n);');
+    expect(formatMatrix([[0.5, -1, 0], [0, 1, 0], [0, 0, 1]], 'glsl', 'en')).toBe('mat3(\n  0.5, 0.0, 0.0,\n  -1.0, 1.0, 0.0,\n  0.0, 0.0, 1.0\n)');
+    expect(formatMatrix(rows, 'lecture', 'fr').split('\n')[0]).toBe('│ 1,0000  2,0000  3,0000 │');
+  });
+});
