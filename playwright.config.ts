@@ -9,7 +9,7 @@ import { existsSync } from 'node:fs';
 const SYSTEM_CHROMIUM = '/usr/bin/chromium';
 export const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
-const PORT = 4173;
+const PORT = 4179; // not 4173, so a running `npm run preview` does not clash
 
 export default defineConfig({
   testDir: 'tests/e2e',

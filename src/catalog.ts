@@ -7,7 +7,6 @@ import type { PageMeta } from './ui/page';
 const built = import.meta.glob<{ meta: PageMeta }>('./pages/*/meta.ts', { eager: true });
 
 const PLANNED: readonly PageMeta[] = [
-  { id: 'euler', title: 'euler.title', goal: 'euler.goal', section: 'euler.section' },
   { id: 'axis-angle', title: 'planned.axisAngle.title', goal: 'planned.axisAngle.goal', section: 'planned.section.axisAngle' },
   { id: 'quaternions', title: 'planned.quaternions.title', goal: 'planned.quaternions.goal', section: 'planned.section.quaternions' },
   { id: 'interpolation', title: 'planned.interpolation.title', goal: 'planned.interpolation.goal', section: 'planned.section.interpolation' },
@@ -18,7 +17,7 @@ const PLANNED: readonly PageMeta[] = [
   { id: 'normals', title: 'planned.normals.title', goal: 'planned.normals.goal', section: 'planned.section.normals' },
   { id: 'exercises', title: 'planned.exercises.title', goal: 'planned.exercises.goal', section: 'planned.section.exercises' },
 ];
-const ORDER = ['representations', ...PLANNED.map((p) => p.id)];
+const ORDER = ['representations', 'euler', ...PLANNED.map((p) => p.id)];
 
 export interface CatalogEntry {
   readonly meta: PageMeta;

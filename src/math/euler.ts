@@ -125,3 +125,18 @@ export function jacobian(angles: Vec3, convention: EulerConvention): Mat3 {
   const [c0, c1, c2] = columns as [Vec3, Vec3, Vec3];
   return mat3.unsafeFromArray([c0[0], c1[0], c2[0], c0[1], c1[1], c2[1], c0[2], c1[2], c2[2]]);
 }
+
+/** The range of the middle angle returned by fromQuat: [−π/2, π/2] (Tait-Bryan) or [0, π] (proper Euler). */
+export function middleAngleRange(convention: EulerConvention): readonly [number, number] {
+  return conventionInfo(convention).properEuler ? [0, Math.PI] : [-Math.PI / 2, Math.PI / 2];
+}
+
+/**
+ * At gimbal lock the first and third axes coincide, pointing the same way or opposite ways: then
+ * the rotation depends only on `a0 + a2` (returns +1) or `a0 − a2` (returns −1). Off lock: null.
+ */
+export function lockedCombination(angles: Vec3, convention: EulerConvention, tolerance = 1e-6): 1 | -1 | null {
+  if (!isGimbalLock(angles, convention, tolerance)) return null;
+  const j = jacobian(angles, convention);
+  return j[0]! * j[2]! + j[3]! * j[5]! + j[6]! * j[8]! > 0 ? 1 : -1;
+}

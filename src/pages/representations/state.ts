@@ -22,7 +22,8 @@ const toDeg = (v: Vec3): Vec3 => [v[0] / DEG, v[1] / DEG, v[2] / DEG];
 
 /** Slider ranges: the canonical ranges of euler.fromQuat. */
 export function middleRangeDeg(convention: EulerConvention): [number, number] {
-  return euler.conventionInfo(convention).properEuler ? [0, 180] : [-90, 90];
+  const [lo, hi] = euler.middleAngleRange(convention);
+  return [lo / DEG, hi / DEG];
 }
 function inCanonicalRange(anglesDeg: Vec3, convention: EulerConvention): boolean {
   const [lo, hi] = middleRangeDeg(convention);
@@ -116,13 +117,10 @@ export interface Derived {
   readonly product: readonly { axis: 'x' | 'y' | 'z'; index: 0 | 1 | 2 }[];
 }
 
-/** At the lock the first and third rotation axes coincide (same or opposite direction): then only α ± γ matters. */
+/** At gimbal lock, the only combination of the outer angles that matters. */
 export function lockedCombination(state: State): 'α + γ' | 'α − γ' | null {
-  const angles = toRad(state.anglesDeg);
-  if (!euler.isGimbalLock(angles, state.convention, 1e-9)) return null;
-  const j = euler.jacobian(angles, state.convention);
-  const same = j[0]! * j[2]! + j[3]! * j[5]! + j[6]! * j[8]! > 0;
-  return same ? 'α + γ' : 'α − γ';
+  const sign = euler.lockedCombination(toRad(state.anglesDeg), state.convention, 1e-9);
+  return sign === null ? null : sign > 0 ? 'α + γ' : 'α − γ';
 }
 
 export function derive(state: State): Derived {

@@ -1,0 +1,21 @@
+import { runPage } from '../../ui/page';
+import { h } from '../../ui/dom';
+import { meta } from './meta';
+import { derive, parse, serialize, type Derived, type State } from './state';
+import { createView } from './view';
+import { createControls } from './controls';
+
+runPage<State, Derived>({
+  meta, parse, serialize, derive,
+  mount(ctx) {
+    const view = createView(ctx);
+    const controls = createControls(ctx, { paths: view.pathsReadout, tryLost: view.tryReadout });
+    ctx.demo.append(view.stage, h('div', { class: 'panels' }, controls.angles, controls.tryLost, view.lectureCard, controls.paths));
+    return {
+      update(state, derived) {
+        controls.update(state);
+        view.update(state, derived);
+      },
+    };
+  },
+});
