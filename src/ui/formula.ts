@@ -9,7 +9,7 @@ export interface Formula {
 }
 
 export function formula(displayMode = true): Formula {
-  const el = h('div', { class: 'formula' });
+  const el = h('div', { class: 'formula', tabindex: 0 }); // focusable: a wide formula scrolls, by keyboard too
   let last = '';
   return {
     el,

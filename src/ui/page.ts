@@ -145,11 +145,22 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   window.addEventListener('message', (event: MessageEvent<unknown>) => {
     const data = event.data as { type?: unknown; state?: unknown } | null;
     if (!data || data.type !== 'rotations:set-state' || typeof data.state !== 'object' || data.state === null) return;
-    const params = page.serialize(state);
+    const current = page.serialize(state);
+    const params = new URLSearchParams(current);
     for (const [name, value] of Object.entries(data.state as Record<string, unknown>)) {
       if (typeof value === 'string' || typeof value === 'number' || typeof value === 'boolean') params.set(name, String(value));
     }
-    ctx.setState(page.parse(params).state);
+    // What does not parse keeps its current value: bad input never resets the state.
+    let next = page.parse(params);
+    if (next.ignored.length > 0) {
+      for (const { name } of next.ignored) {
+        const kept = current.get(name);
+        if (kept === null) params.delete(name);
+        else params.set(name, kept);
+      }
+      next = page.parse(params);
+    }
+    ctx.setState(next.state);
   });
   if (inIframe) {
     let lastHeight = 0;

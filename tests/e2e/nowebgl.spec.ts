@@ -1,0 +1,15 @@
+/** Without WebGL the page says so, and its numbers and formulas still work. */
+import { test, expect } from './fixtures';
+
+test.use({ launchOptions: { executablePath: '/usr/bin/chromium', args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-webgl', '--disable-3d-apis', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'] } });
+
+for (const path of ['representations/', 'euler/']) {
+  test(`${path} without WebGL: a message, and the numbers still follow`, async ({ page }) => {
+    await page.goto(`${path}?lang=en`);
+    await expect(page.getByText('This browser cannot show the 3D view (WebGL is not available)')).toBeVisible();
+    await expect(page.locator('.viewport canvas')).toHaveCount(0);
+    await expect(page.locator('.katex').first()).toBeVisible();
+    await page.getByRole('slider', { name: 'β' }).fill('45');
+    await expect(page.getByRole('textbox', { name: 'β (°)' })).toHaveValue('45.00');
+  });
+}
