@@ -19,7 +19,7 @@ const layer = (files, forbidden, extra = []) => ({
 });
 
 export default tseslint.config(
-  { ignores: ['dist/**', 'node_modules/**', 'test-results/**', 'playwright-report/**', 'bench/results/**', 'bench/dist/**'] },
+  { ignores: ['dist/**', 'node_modules/**', 'test-results/**', 'playwright-report/**', 'bench/results/**', 'bench/dist/**', 'dist-bench-bare/**'] },
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {
@@ -30,6 +30,8 @@ export default tseslint.config(
       'no-restricted-syntax': ['error', { selector: "AssignmentExpression[left.property.name='innerHTML']", message: 'Build DOM with textContent and elements: no user or URL text is ever inserted as HTML.' }],
     },
   },
+  // Scripts run in Node and, inside page.evaluate(), in the browser: both sets of globals are theirs.
+  { files: ['bench/**/*.mjs', 'scripts/**/*.mjs'], rules: { 'no-undef': 'off' } },
   layer(['src/math/**/*.ts'], ['interop', 'render', 'ui', 'pages', 'i18n'], [
     { group: ['three', 'three/*', 'gl-matrix', 'gl-matrix/*'], message: 'src/math is pure: no three.js or gl-matrix inside it (they are oracles in tests and live in src/interop).' },
   ]),

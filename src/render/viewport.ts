@@ -62,10 +62,13 @@ export function createViewport(t: Translate): Viewport {
   controls.maxDistance = 14;
 
   let pending = false;
+  let drawn = false;
   const draw = () => {
     pending = false;
     renderer.render(scene, camera);
     labels.render(scene, camera);
+    if (!drawn) performance.mark('first-frame'); // read by `npm run bench`
+    drawn = true;
   };
   const requestRender = () => {
     if (pending) return;

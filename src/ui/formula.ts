@@ -1,6 +1,8 @@
-/** A KaTeX formula that re-renders only when its TeX changed (the TeX is built from numbers, never from user text). */
-import katex from 'katex';
-import 'katex/dist/katex.min.css';
+/**
+ * A KaTeX formula that re-renders only when its TeX changed (the TeX is built from numbers, never
+ * from user text). KaTeX loads after the first frame, so the picture never waits for the formulas.
+ */
+import type katexModule from 'katex';
 import { h } from './dom';
 
 export interface Formula {
@@ -8,15 +10,27 @@ export interface Formula {
   set(tex: string): void;
 }
 
+type Katex = typeof katexModule;
+let katexLoading: Promise<Katex> | null = null;
+function loadKatex(): Promise<Katex> {
+  katexLoading ??= Promise.all([import('katex'), import('katex/dist/katex.min.css')]).then(([m]) => m.default);
+  return katexLoading;
+}
+
 export function formula(displayMode = true): Formula {
   const el = h('div', { class: 'formula', tabindex: 0 }); // focusable: a wide formula scrolls, by keyboard too
   let last = '';
+  let rendered = '';
   return {
     el,
     set(tex) {
       if (tex === last) return;
       last = tex;
-      katex.render(tex, el, { displayMode, throwOnError: false, output: 'htmlAndMathml' });
+      void loadKatex().then((katex) => {
+        if (rendered === last) return;
+        rendered = last;
+        katex.render(last, el, { displayMode, throwOnError: false, output: 'htmlAndMathml' });
+      });
     },
   };
 }

@@ -1,0 +1,126 @@
+// `npm run bench`, pages part: builds the site and a bare three.js page, serves both, and in headless
+// Chromium measures per page the gzip bytes of JS+CSS loaded, the time to the first rendered frame,
+// the work per input while a slider is dragged (input → readout and picture drawn), median and p95.
+import { build } from 'vite';
+import { chromium } from '@playwright/test';
+import { createServer } from 'node:http';
+import { existsSync, mkdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
+import { extname, join, resolve } from 'node:path';
+import { gzipSync } from 'node:zlib';
+
+const root = resolve(import.meta.dirname, '..');
+await build({ configFile: join(root, 'vite.config.ts'), logLevel: 'warn' });
+await build({ configFile: false, root: join(root, 'bench/bare'), base: './', logLevel: 'warn', build: { outDir: join(root, 'dist-bench-bare'), emptyOutDir: true } });
+
+const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml', '.woff2': 'font/woff2', '.ttf': 'font/ttf', '.woff': 'font/woff' };
+const server = createServer((req, res) => {
+  const url = new URL(req.url, 'http://x');
+  const [dir, path] = url.pathname.startsWith('/bare/') ? ['dist-bench-bare', url.pathname.slice(6)] : ['dist', url.pathname.slice(1)];
+  let file = join(root, dir, path);
+  if (existsSync(file) && statSync(file).isDirectory()) file = join(file, 'index.html');
+  if (!existsSync(file)) return res.writeHead(404).end();
+  res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
+});
+await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
+const base = `http://127.0.0.1:${server.address().port}/`;
+
+const browser = await chromium.launch({
+  executablePath: existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined,
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+});
+
+const quantile = (xs, q) => { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(q * s.length))]; };
+
+async function measure(name, path, drag) {
+  const firstFrames = [];
+  for (let run = 0; run < 3; run++) {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    let loaded = 0;
+    page.on('response', async (r) => {
+      if (!/\.(js|css)(\?|$)/.test(r.url())) return;
+      try { loaded += gzipSync(await r.body()).length; } catch { /* a response without body */ }
+    });
+    await page.goto(base + path, { waitUntil: 'load' });
+    await page.waitForFunction(() => performance.getEntriesByName('first-frame').length > 0);
+    firstFrames.push(await page.evaluate(() => performance.getEntriesByName('first-frame')[0].startTime));
+    await page.waitForTimeout(200);
+    if (run < 2) await page.close();
+    else {
+      const costs = await drag(page);
+      await page.close();
+      return { name, bytes: loaded, firstFrame: quantile(firstFrames, 0.5), ...costs };
+    }
+  }
+}
+
+/** Drags a slider across: for each input event, the time until the frame that shows it has been drawn. */
+async function dragSlider(page, label) {
+  await page.evaluate(() => {
+    window.__costs = []; window.__sameFrame = 0; window.__inputs = 0;
+    const readout = document.querySelector('.panels');
+    document.addEventListener('input', () => {
+      const t0 = performance.now();
+      const before = window.__lastText;
+      window.__inputs++;
+      // our draw was requested during the input handler, so this callback runs after it, in the same frame
+      requestAnimationFrame(() => {
+        window.__costs.push(performance.now() - t0);
+        const text = readout.innerText;
+        if (text !== before) window.__sameFrame++;
+        window.__lastText = text;
+      });
+    }, true);
+    window.__lastText = readout.innerText;
+  });
+  const box = await page.getByRole('slider', { name: label }).boundingBox();
+  await page.mouse.move(box.x + 2, box.y + box.height / 2);
+  await page.mouse.down();
+  for (let i = 0; i <= 60; i++) {
+    await page.mouse.move(box.x + 2 + (i / 60) * (box.width - 4), box.y + box.height / 2);
+    await page.waitForTimeout(20);
+  }
+  await page.mouse.up();
+  await page.waitForTimeout(100);
+  const { costs, sameFrame, inputs } = await page.evaluate(() => ({ costs: window.__costs, sameFrame: window.__sameFrame, inputs: window.__inputs }));
+  return { median: quantile(costs, 0.5), p95: quantile(costs, 0.95), inputs, sameFrame };
+}
+
+async function dragOrbit(page) {
+  await page.evaluate(() => {
+    window.__costs = [];
+    document.addEventListener('pointermove', () => {
+      const t0 = performance.now();
+      requestAnimationFrame(() => requestAnimationFrame(() => window.__costs.push(performance.now() - t0)));
+    }, true);
+  });
+  const box = await page.locator('canvas').boundingBox();
+  await page.mouse.move(box.x + 100, box.y + 200);
+  await page.mouse.down();
+  for (let i = 0; i <= 60; i++) {
+    await page.mouse.move(box.x + 100 + i * 6, box.y + 200 + i);
+    await page.waitForTimeout(20);
+  }
+  await page.mouse.up();
+  const costs = await page.evaluate(() => window.__costs);
+  return { median: quantile(costs, 0.5), p95: quantile(costs, 0.95), inputs: costs.length, sameFrame: null };
+}
+
+const rows = [
+  await measure('bare three.js (baseline)', 'bare/', dragOrbit),
+  await measure('representations', 'representations/?lang=en', (p) => dragSlider(p, 'β')),
+  await measure('euler', 'euler/?lang=en', (p) => dragSlider(p, 'β')),
+];
+await browser.close();
+server.close();
+
+const bare = rows[0];
+const kb = (b) => (b / 1024).toFixed(1);
+const ms = (x) => x.toFixed(1);
+const table = [
+  '| page | JS+CSS gzip KB | first frame ms | × bare | per input median ms | p95 ms | inputs shown in the next frame |',
+  '|---|---:|---:|---:|---:|---:|---:|',
+  ...rows.map((r) => `| ${r.name} | ${kb(r.bytes)} | ${ms(r.firstFrame)} | ${(r.firstFrame / bare.firstFrame).toFixed(2)} | ${ms(r.median)} | ${ms(r.p95)} | ${r.sameFrame === null ? '—' : `${r.sameFrame}/${r.inputs}`} |`),
+].join('\n');
+mkdirSync(join(root, 'bench/results'), { recursive: true });
+writeFileSync(join(root, 'bench/results/pages.md'), `${table}\n`);
+process.stdout.write(`Pages at 1280×800, headless Chromium (SwiftShader); targets: first frame ≤ 1.5× bare, ≤ 250 KB gzip JS, p95 ≤ 16 ms\n${table}\n`);
