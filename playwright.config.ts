@@ -9,7 +9,12 @@ import { existsSync } from 'node:fs';
 const SYSTEM_CHROMIUM = '/usr/bin/chromium';
 export const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
-const PORT = 4179; // not 4173, so a running `npm run preview` does not clash
+const PORT = 4179;
+
+/** Chromium's launch options, with extra flags for a test that needs them (e.g. no WebGL). */
+export function launchOptions(extraArgs: readonly string[] = []) {
+  return { executablePath: existsSync(SYSTEM_CHROMIUM) ? SYSTEM_CHROMIUM : undefined, args: [...CHROMIUM_ARGS, ...extraArgs] };
+} // not 4173, so a running `npm run preview` does not clash
 
 export default defineConfig({
   testDir: 'tests/e2e',
@@ -21,10 +26,7 @@ export default defineConfig({
   use: {
     baseURL: `http://127.0.0.1:${PORT}/`,
     viewport: { width: 1280, height: 800 },
-    launchOptions: {
-      executablePath: existsSync(SYSTEM_CHROMIUM) ? SYSTEM_CHROMIUM : undefined,
-      args: CHROMIUM_ARGS,
-    },
+    launchOptions: launchOptions(),
   },
   webServer: {
     command: `npx vite preview --port ${PORT} --strictPort`,

@@ -1,7 +1,8 @@
 /** Without WebGL the page says so, and its numbers and formulas still work. */
 import { test, expect } from './fixtures';
+import { launchOptions } from '../../playwright.config';
 
-test.use({ launchOptions: { executablePath: '/usr/bin/chromium', args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-webgl', '--disable-3d-apis', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'] } });
+test.use({ launchOptions: launchOptions(['--disable-webgl', '--disable-3d-apis']) });
 
 for (const path of ['representations/', 'euler/']) {
   test(`${path} without WebGL: a message, and the numbers still follow`, async ({ page }) => {
