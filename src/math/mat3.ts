@@ -67,12 +67,12 @@ export function singular(what: string, det: number): never {
 }
 
 /**
- * The matrix of cofactors `C` (so `M⁻¹ = Cᵀ / det M` and `(M⁻¹)ᵀ = C / det M`) and det M, or
- * throws when M is singular. "Singular" is scale-free: |det M| below 1e-14 times the product of
- * the row lengths (Hadamard's bound, which |det| reaches for orthogonal rows), so that a tiny but
- * well-shaped matrix still inverts and a nearly flat one does not.
+ * `(M⁻¹)ᵀ = C / det M`, C the matrix of cofactors, as 9 numbers row-major; throws when M is
+ * singular. "Singular" is scale-free: |det M| below 1e-14 times the product of the row lengths
+ * (Hadamard's bound, which |det| reaches for orthogonal rows), so that a tiny but well-shaped
+ * matrix still inverts and a nearly flat one does not.
  */
-function cofactorsAndDeterminant(m: readonly number[], what: string): { c: number[]; det: number } {
+function inverseTranspose(m: readonly number[], what: string): number[] {
   const m00 = m[0]!, m01 = m[1]!, m02 = m[2]!, m10 = m[3]!, m11 = m[4]!, m12 = m[5]!;
   const m20 = m[6]!, m21 = m[7]!, m22 = m[8]!;
   const c00 = m11 * m22 - m12 * m21, c01 = m12 * m20 - m10 * m22, c02 = m10 * m21 - m11 * m20;
@@ -81,26 +81,20 @@ function cofactorsAndDeterminant(m: readonly number[], what: string): { c: numbe
   const r1 = m10 * m10 + m11 * m11 + m12 * m12;
   const r2 = m20 * m20 + m21 * m21 + m22 * m22;
   if (!(det * det > SINGULAR * r0 * r1 * r2) || !Number.isFinite(det)) return singular(what, det);
-  const c = [
-    c00, c01, c02,
-    m02 * m21 - m01 * m22, m00 * m22 - m02 * m20, m01 * m20 - m00 * m21,
-    m01 * m12 - m02 * m11, m02 * m10 - m00 * m12, m00 * m11 - m01 * m10,
+  const k = 1 / det;
+  return [
+    c00 * k, c01 * k, c02 * k,
+    (m02 * m21 - m01 * m22) * k, (m00 * m22 - m02 * m20) * k, (m01 * m20 - m00 * m21) * k,
+    (m01 * m12 - m02 * m11) * k, (m02 * m10 - m00 * m12) * k, (m00 * m11 - m01 * m10) * k,
   ];
-  return { c, det };
 }
 
 /**
  * `M⁻¹ = adj(M) / det M`.
- * @throws RangeError when M is singular (see `cofactorsAndDeterminant`).
+ * @throws RangeError when M is singular (see `inverseTranspose`).
  */
 export function invert(m: Mat3): Mat3 {
-  const { c, det } = cofactorsAndDeterminant(m, 'matrix');
-  const k = 1 / det;
-  return unsafeFromArray([
-    c[0]! * k, c[3]! * k, c[6]! * k,
-    c[1]! * k, c[4]! * k, c[7]! * k,
-    c[2]! * k, c[5]! * k, c[8]! * k,
-  ]);
+  return transpose(unsafeFromArray(inverseTranspose(m, 'matrix')));
 }
 
 /** `M v`. */
@@ -285,8 +279,8 @@ export function polarIteration(m: Mat3, maxSteps = 60): Mat3[] {
   const steps: Mat3[] = [m];
   let r: readonly number[] = m;
   for (let i = 0; i < maxSteps; i++) {
-    const { c, det } = cofactorsAndDeterminant(r, 'matrix');
-    const next = r.map((x, j) => 0.5 * (x + c[j]! / det));
+    const invT = inverseTranspose(r, 'matrix');
+    const next = r.map((x, j) => 0.5 * (x + invT[j]!));
     steps.push(unsafeFromArray(next));
     const change = Math.max(...next.map((x, j) => Math.abs(x - r[j]!)));
     r = next;
@@ -302,20 +296,6 @@ export function polarIteration(m: Mat3, maxSteps = 60): Mat3[] {
  * @throws RangeError when the 3×3 part is singular.
  */
 export function normalMatrix(m4: Mat4): Mat3 {
-  const m00 = m4[0]!, m01 = m4[1]!, m02 = m4[2]!, m10 = m4[4]!, m11 = m4[5]!, m12 = m4[6]!;
-  const m20 = m4[8]!, m21 = m4[9]!, m22 = m4[10]!;
-  const c00 = m11 * m22 - m12 * m21, c01 = m12 * m20 - m10 * m22, c02 = m10 * m21 - m11 * m20;
-  const det = m00 * c00 + m01 * c01 + m02 * c02;
-  const r0 = m00 * m00 + m01 * m01 + m02 * m02;
-  const r1 = m10 * m10 + m11 * m11 + m12 * m12;
-  const r2 = m20 * m20 + m21 * m21 + m22 * m22;
-  if (!(det * det > SINGULAR * r0 * r1 * r2) || !Number.isFinite(det)) {
-    return singular("model matrix's 3×3 part", det);
-  }
-  const k = 1 / det;
-  return unsafeFromArray([
-    c00 * k, c01 * k, c02 * k,
-    (m02 * m21 - m01 * m22) * k, (m00 * m22 - m02 * m20) * k, (m01 * m20 - m00 * m21) * k,
-    (m01 * m12 - m02 * m11) * k, (m02 * m10 - m00 * m12) * k, (m00 * m11 - m01 * m10) * k,
-  ]);
+  const upperLeft = [m4[0]!, m4[1]!, m4[2]!, m4[4]!, m4[5]!, m4[6]!, m4[8]!, m4[9]!, m4[10]!];
+  return unsafeFromArray(inverseTranspose(upperLeft, "model matrix's 3×3 part"));
 }

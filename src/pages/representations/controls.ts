@@ -1,12 +1,11 @@
 /** Inputs → new states: every representation can be typed or dragged; bad input is explained where it was typed. */
-import { euler, mat3, quat, type EulerConvention, type Vec3 } from '../../math';
+import { mat3, quat, type Vec3 } from '../../math';
 import { h, setText } from '../../ui/dom';
-import { angleSlider, checkbox, numbersField, select } from '../../ui/widgets';
+import { angleSlider, checkbox, numbersField } from '../../ui/widgets';
+import { eulerInputs } from '../../ui/euler-inputs';
 import { formatNumber } from '../../i18n';
 import type { PageContext } from '../../ui/page';
-import { checkMatrix, middleRangeDeg, quatInput, withAngle, withConvention, withRotation, type Derived, type State } from './state';
-
-const GREEK = ['α', 'β', 'γ'] as const;
+import { checkMatrix, quatInput, withAngle, withConvention, withRotation, type Derived, type State } from './state';
 
 export interface Controls {
   readonly euler: HTMLElement;
@@ -22,15 +21,10 @@ export function createControls(ctx: PageContext<State>): Controls {
   const set = (f: (s: State) => State) => ctx.setState(f(ctx.getState()));
   const fmt = (x: number, d = 4) => formatNumber(x, lang, d);
 
-  // Euler angles: three sliders and the convention (24).
-  const conventions = euler.CONVENTIONS.map((c) => ({
-    value: c, text: c, group: c === c.toUpperCase() ? 'intrinsic' : 'extrinsic',
-  }));
-  const conventionSelect = select<EulerConvention>(t('rep.convention'), conventions, (c) => set((s) => withConvention(s, c)));
-  const sliders = GREEK.map((name, i) =>
-    angleSlider({ label: name, name, minDeg: -180, maxDeg: 180, t, lang, onInput: (deg) => set((s) => withAngle(s, i as 0 | 1 | 2, deg)) }));
+  // Euler angles: the convention (24) and three sliders.
+  const inputs = eulerInputs(t, lang, (c) => set((s) => withConvention(s, c)), (i, deg) => set((s) => withAngle(s, i, deg)));
   const eulerCard = h('section', { class: 'card', 'aria-labelledby': 'euler-heading' },
-    h('h2', { id: 'euler-heading', text: t('rep.euler') }), conventionSelect.el, ...sliders.map((s) => s.el));
+    h('h2', { id: 'euler-heading', text: t('rep.euler') }), ...inputs.elements);
 
   // Matrix: three rows; a matrix that is not a rotation is explained, with its nearest rotation offered.
   let draft: number[][] = [];
@@ -105,17 +99,10 @@ export function createControls(ctx: PageContext<State>): Controls {
 
   const passive = checkbox(t('rep.passive'), (checked) => set((s) => ({ ...s, passive: checked })));
 
-  let lastConvention: EulerConvention | undefined;
   return {
     euler: eulerCard, matrix: matrixCard, axisAngle: axisCard, quaternion: quatCard, passive: passive.el,
     update(state, d) {
-      conventionSelect.set(state.convention);
-      if (state.convention !== lastConvention) {
-        const [lo, hi] = middleRangeDeg(state.convention);
-        sliders[1]!.setRange(lo, hi);
-        lastConvention = state.convention;
-      }
-      sliders.forEach((s, i) => s.set(state.anglesDeg[i]!));
+      inputs.update(state.convention, state.anglesDeg);
       const rowsOfR = mat3.toRows(d.R);
       draft = rowsOfR.map((r) => [...r]);
       rows.forEach((field, r) => field.set(rowsOfR[r]!));
