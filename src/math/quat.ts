@@ -176,8 +176,9 @@ export function rotationBetween(u1: Vec3, u2: Vec3): Quat {
     return [p[0], p[1], p[2], 0];
   }
   const h = Math.sqrt(dn * dn + sn * sn); // = 2 for exactly unit a and b
-  const k = dn / h / axisLength; // sin(θ/2) / ‖axis‖
-  return [axis[0] * k, axis[1] * k, axis[2] * k, sn / h];
+  const sinHalf = dn / h;
+  // divide by ‖axis‖ (never multiply by its reciprocal, which overflows for a subnormal axis)
+  return [(axis[0] / axisLength) * sinHalf, (axis[1] / axisLength) * sinHalf, (axis[2] / axisLength) * sinHalf, sn / h];
 }
 
 /** `a` or `−a`: the one closer to `b` (dot ≥ 0), so that interpolation takes the shorter path. */

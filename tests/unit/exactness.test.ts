@@ -153,6 +153,10 @@ describe('quat.rotationBetween takes the minimal arc, even for nearly opposite v
       }
     });
   }
+  it('nearly opposite with a subnormal component (found by fast-check): still exact', () => {
+    const q = quat.rotationBetween([0, 0, -1e-3], [0, 5e-324, 1e-3]);
+    expect(maxDiff(quat.rotate(q, [0, 0, -1]), [0, 0, 1])).toBeLessThanOrEqual(1e-15);
+  });
   it('where gl-matrix is off by more than 1e-4 at π − 1e-3', () => {
     const u1 = unit([1, 2, 3]), u2 = turned(u1, Math.PI - 1e-3);
     const g = glQuat.rotationTo(glQuat.create(), [...u1], [...u2]);

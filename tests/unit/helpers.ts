@@ -2,6 +2,8 @@ import fc from 'fast-check';
 import { mat3, quat, type Mat3, type Quat, type Vec3 } from '../../src/math';
 
 export const RUNS = 1000;
+// A fixed seed keeps CI deterministic; set FC_SEED to explore others (a failure prints its seed to replay).
+fc.configureGlobal({ seed: Number(process.env.FC_SEED ?? 20261213) });
 
 /** `fc.assert(fc.property(…))` with RUNS runs, typed like fc.property. */
 export function property<Ts extends [unknown, ...unknown[]]>(

@@ -96,6 +96,14 @@ describe('every conversion round-trips among the four representations', () => {
   });
 });
 
+/** W·diag(σ)·Vᵀ: every invertible matrix, with its conditioning bounded (σ ∈ [0.1, 3]) and either sign of det. */
+const sigma = fc.double({ min: 0.1, max: 3, noNaN: true });
+const invertibleWithSign = (signs: number[]) =>
+  fc.tuple(rotation, rotation, sigma, sigma, sigma, fc.constantFrom(...signs)).map(([w, v, s0, s1, s2, sign]) =>
+    mat3.multiply(mat3.multiply(w, mat3.fromRows([[s0, 0, 0], [0, s1, 0], [0, 0, sign * s2]])), mat3.transpose(v)));
+const generalMat3 = invertibleWithSign([1, -1]);
+const positiveDetMat3 = invertibleWithSign([1]);
+
 describe('interpolation', () => {
   it('slerp has constant angular speed along the shortest arc', () => {
     property(unitQuat, unitQuat, unitInterval, unitInterval, (a, b, t, u) => {
@@ -134,9 +142,7 @@ describe('interpolation', () => {
     });
   });
   it('interpolateAffine gives M1 at 0 and M2 at 1', () => {
-    const affine = fc.tuple(fc.array(fc.double({ min: -2, max: 2, noNaN: true }), { minLength: 9, maxLength: 9 }), vec3In(5))
-      .filter(([l]) => Math.abs(mat3.determinant(mat3.fromRows([l.slice(0, 3), l.slice(3, 6), l.slice(6)]))) > 0.05)
-      .map(([l, t]) => mat4.compose(t, mat3.fromRows([l.slice(0, 3), l.slice(3, 6), l.slice(6)])));
+    const affine = fc.tuple(generalMat3, vec3In(5)).map(([l, t]) => mat4.compose(t, l));
     property(affine, affine, (m1, m2) => {
       expect(maxDiff(mat4.interpolateAffine(m1, m2, 0), m1)).toBeLessThanOrEqual(1e-12);
       expect(maxDiff(mat4.interpolateAffine(m1, m2, 1), m2)).toBeLessThanOrEqual(1e-12);
@@ -144,13 +150,6 @@ describe('interpolation', () => {
   });
 });
 
-/** W·diag(σ)·Vᵀ: every invertible matrix, with its conditioning bounded (σ ∈ [0.1, 3]) and either sign of det. */
-const sigma = fc.double({ min: 0.1, max: 3, noNaN: true });
-const invertibleWithSign = (signs: number[]) =>
-  fc.tuple(rotation, rotation, sigma, sigma, sigma, fc.constantFrom(...signs)).map(([w, v, s0, s1, s2, sign]) =>
-    mat3.multiply(mat3.multiply(w, mat3.fromRows([[s0, 0, 0], [0, s1, 0], [0, 0, sign * s2]])), mat3.transpose(v)));
-const generalMat3 = invertibleWithSign([1, -1]);
-const positiveDetMat3 = invertibleWithSign([1]);
 
 describe('polar decomposition M = R D', () => {
   const eigenvaluesOfSymmetric = (d: Mat3) => mat3.svd(d).sigma.map((s, i) => {

@@ -3,7 +3,8 @@ import { h } from '../../ui/dom';
 import { eulerInputs } from '../../ui/euler-inputs';
 import { numbersField } from '../../ui/widgets';
 import type { PageContext } from '../../ui/page';
-import { atLock, middleRangeDeg, withAngle, withConvention, type State } from './state';
+import { middleRangeDeg } from '../../ui/euler-params';
+import { atLock, withAngle, withConvention, type State } from './state';
 
 export interface Controls {
   readonly angles: HTMLElement;

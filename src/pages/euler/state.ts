@@ -5,6 +5,7 @@
 import { euler, mat3, quat, vec3, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../math';
 import { ParamReader, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
+import { canonicalAnglesDeg, convertAnglesDeg, toRad as rad } from '../../ui/euler-params';
 
 export interface State {
   readonly convention: EulerConvention;
@@ -15,26 +16,13 @@ export interface State {
 
 export const DEFAULT_STATE: State = { convention: 'XYZ', anglesDeg: [30, 60, 20], toDeg: [-80, 30, 150] };
 const DEG = Math.PI / 180;
-const rad = (v: Vec3): Vec3 => [v[0] * DEG, v[1] * DEG, v[2] * DEG];
-
-export function middleRangeDeg(convention: EulerConvention): [number, number] {
-  const [lo, hi] = euler.middleAngleRange(convention);
-  return [lo / DEG, hi / DEG];
-}
-
-/** Angles within the sliders: the outer two in [−180, 180], the middle one in its canonical range. */
-function clampToSliders(v: Vec3, convention: EulerConvention): Vec3 | null {
-  const [lo, hi] = middleRangeDeg(convention);
-  return Math.abs(v[0]) <= 180 && Math.abs(v[2]) <= 180 && v[1] >= lo && v[1] <= hi ? v : null;
-}
 
 export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);
   const convention = read.oneOf('conv', euler.CONVENTIONS, DEFAULT_STATE.convention);
-  const fallback = (v: Vec3) => clampToSliders(v, convention) ?? (euler.fromQuat(quat.fromEuler(rad(v), convention), convention).map((x) => x / DEG) as unknown as Vec3);
-  const angles = read.numbers('euler', 3, DEFAULT_STATE.anglesDeg, -1e4, 1e4) as unknown as Vec3;
-  const to = read.numbers('to', 3, DEFAULT_STATE.toDeg, -1e4, 1e4) as unknown as Vec3;
-  return { state: { convention, anglesDeg: fallback(angles), toDeg: fallback(to) }, ignored: read.ignored };
+  const angles = (name: string, fallback: Vec3) => canonicalAnglesDeg(read.numbers(name, 3, fallback, -1e4, 1e4) as unknown as Vec3, convention);
+  const anglesDeg = angles('euler', DEFAULT_STATE.anglesDeg);
+  return { state: { convention, anglesDeg, toDeg: angles('to', DEFAULT_STATE.toDeg) }, ignored: read.ignored };
 }
 
 export function serialize(state: State): URLSearchParams {
@@ -53,8 +41,7 @@ export function withAngle(state: State, index: 0 | 1 | 2, deg: number): State {
 
 /** Another convention: both orientations stay, their angles are re-derived. */
 export function withConvention(state: State, convention: EulerConvention): State {
-  const convert = (v: Vec3) => euler.fromQuat(quat.fromEuler(rad(v), state.convention), convention).map((x) => x / DEG) as unknown as Vec3;
-  return { convention, anglesDeg: convert(state.anglesDeg), toDeg: convert(state.toDeg) };
+  return { convention, anglesDeg: convertAnglesDeg(state.anglesDeg, state.convention, convention), toDeg: convertAnglesDeg(state.toDeg, state.convention, convention) };
 }
 
 /** The middle angle at its singular value nearest to the current one (the "lock it" button). */

@@ -5,6 +5,7 @@
 import { axisAngle, euler, mat3, quat, type AxisAngle, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../math';
 import { ParamReader, urlNumbers } from '../../ui/url';
 import { LAYOUTS, type Layout } from '../../ui/readout';
+import { canonicalAnglesDeg, convertAnglesDeg, toDeg, toRad } from '../../ui/euler-params';
 import type { Parsed } from '../../ui/page';
 
 export interface State {
@@ -16,26 +17,10 @@ export interface State {
 
 export const DEFAULT_STATE: State = { convention: 'XYZ', anglesDeg: [30, 20, 45], passive: false, layout: 'lecture' };
 
-const DEG = Math.PI / 180;
-const toRad = (v: Vec3): Vec3 => [v[0] * DEG, v[1] * DEG, v[2] * DEG];
-const toDeg = (v: Vec3): Vec3 => [v[0] / DEG, v[1] / DEG, v[2] / DEG];
-
-/** Slider ranges: the canonical ranges of euler.fromQuat. */
-export function middleRangeDeg(convention: EulerConvention): [number, number] {
-  const [lo, hi] = euler.middleAngleRange(convention);
-  return [lo / DEG, hi / DEG];
-}
-function inCanonicalRange(anglesDeg: Vec3, convention: EulerConvention): boolean {
-  const [lo, hi] = middleRangeDeg(convention);
-  return Math.abs(anglesDeg[0]) <= 180 && Math.abs(anglesDeg[2]) <= 180 && anglesDeg[1] >= lo && anglesDeg[1] <= hi;
-}
-
 export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);
   const convention = read.oneOf('conv', euler.CONVENTIONS, DEFAULT_STATE.convention);
-  const given = read.numbers('euler', 3, DEFAULT_STATE.anglesDeg, -1e4, 1e4) as unknown as Vec3;
-  // Angles outside the sliders' ranges (e.g. 400°) are the same rotation as canonical ones.
-  const anglesDeg = inCanonicalRange(given, convention) ? given : toDeg(euler.fromQuat(quat.fromEuler(toRad(given), convention), convention));
+  const anglesDeg = canonicalAnglesDeg(read.numbers('euler', 3, DEFAULT_STATE.anglesDeg, -1e4, 1e4) as unknown as Vec3, convention);
   const state: State = {
     convention,
     anglesDeg,
@@ -68,7 +53,7 @@ export function withRotation(state: State, q: Quat): State {
 
 /** Another convention for the same rotation. */
 export function withConvention(state: State, convention: EulerConvention): State {
-  return withRotation({ ...state, convention }, rotationOf(state));
+  return { ...state, convention, anglesDeg: convertAnglesDeg(state.anglesDeg, state.convention, convention) };
 }
 
 export function rotationOf(state: State): Quat {
@@ -141,4 +126,3 @@ export function derive(state: State): Derived {
   };
 }
 
-export { toDeg, toRad };

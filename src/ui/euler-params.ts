@@ -1,0 +1,24 @@
+/** Euler angles in degrees as the sliders and URLs hold them: one rule for every page. */
+import { euler, quat, type EulerConvention, type Vec3 } from '../math';
+
+const DEG = Math.PI / 180;
+export const toRad = (v: Vec3): Vec3 => [v[0] * DEG, v[1] * DEG, v[2] * DEG];
+export const toDeg = (v: Vec3): Vec3 => [v[0] / DEG, v[1] / DEG, v[2] / DEG];
+
+/** The middle slider's range: the canonical range of euler.fromQuat, in degrees. */
+export function middleRangeDeg(convention: EulerConvention): [number, number] {
+  const [lo, hi] = euler.middleAngleRange(convention);
+  return [lo / DEG, hi / DEG];
+}
+
+/** Angles as the sliders show them: unchanged when within their ranges, else the same rotation's canonical angles (e.g. 400° → 40°). */
+export function canonicalAnglesDeg(anglesDeg: Vec3, convention: EulerConvention): Vec3 {
+  const [lo, hi] = middleRangeDeg(convention);
+  const inRange = Math.abs(anglesDeg[0]) <= 180 && Math.abs(anglesDeg[2]) <= 180 && anglesDeg[1] >= lo && anglesDeg[1] <= hi;
+  return inRange ? anglesDeg : toDeg(euler.fromQuat(quat.fromEuler(toRad(anglesDeg), convention), convention));
+}
+
+/** The same rotation's angles in another convention. */
+export function convertAnglesDeg(anglesDeg: Vec3, from: EulerConvention, to: EulerConvention): Vec3 {
+  return toDeg(euler.fromQuat(quat.fromEuler(toRad(anglesDeg), from), to));
+}
