@@ -71,19 +71,43 @@ export function createGimbal(factors: readonly GimbalFactor[]): Gimbal {
   };
 }
 
-/** A polyline that can be moved (its points replaced) without being rebuilt. */
+const DASH = 0.08;
+const GAP = 0.05;
+
+/** The polyline cut into dashes (pairs of points for LineSegments), measured along its length. */
+export function dashes(points: readonly (readonly number[])[]): number[] {
+  const out: number[] = [];
+  let phase = 0; // distance travelled within the current dash + gap period
+  for (let i = 1; i < points.length; i++) {
+    const a = points[i - 1]!;
+    const b = points[i]!;
+    const length = Math.hypot(b[0]! - a[0]!, b[1]! - a[1]!, b[2]! - a[2]!);
+    const at = (s: number) => [0, 1, 2].map((k) => a[k]! + ((b[k]! - a[k]!) * s) / length);
+    let s = 0;
+    while (s < length) {
+      const inDash = phase < DASH;
+      const step = Math.min(length - s, (inDash ? DASH : DASH + GAP) - phase);
+      if (inDash) out.push(...at(s), ...at(s + step));
+      s += step;
+      phase = (phase + step) % (DASH + GAP);
+    }
+  }
+  return out;
+}
+
+/**
+ * A polyline that can be moved (its points replaced) without being rebuilt. Dashed lines are cut
+ * into segments here rather than by LineDashedMaterial, so every line shares one shader program.
+ */
 export function trace(color: number, dashed = false): { line: THREE.Line; set(points: readonly (readonly number[])[]): void } {
   const geometry = new THREE.BufferGeometry();
-  const material = dashed
-    ? new THREE.LineDashedMaterial({ color, dashSize: 0.08, gapSize: 0.05 })
-    : new THREE.LineBasicMaterial({ color });
-  const line = new THREE.Line(geometry, material);
+  const material = new THREE.LineBasicMaterial({ color });
+  const line = dashed ? new THREE.LineSegments(geometry, material) : new THREE.Line(geometry, material);
   return {
     line,
     set(points) {
-      geometry.setAttribute('position', new THREE.Float32BufferAttribute(points.flat() as number[], 3));
+      geometry.setAttribute('position', new THREE.Float32BufferAttribute(dashed ? dashes(points) : points.flat() as number[], 3));
       geometry.computeBoundingSphere();
-      if (dashed) line.computeLineDistances();
     },
   };
 }

@@ -31,7 +31,9 @@ export function worldAxes(length = 2.2): THREE.Group {
   const group = new THREE.Group();
   BASIS.forEach((d, i) => {
     const points = [d.clone().multiplyScalar(-length * 0.35), d.clone().multiplyScalar(length)];
-    const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints(points), new THREE.LineBasicMaterial({ color: AXIS_COLORS[i], transparent: true, opacity: 0.55 }));
+    // A paler opaque colour rather than transparency: one shader program fewer to compile before the first frame.
+    const color = new THREE.Color(AXIS_COLORS[i]).lerp(new THREE.Color(0xffffff), 0.45);
+    const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints(points), new THREE.LineBasicMaterial({ color }));
     const tag = label(AXIS_NAMES[i]!, AXIS_NAMES[i]!);
     tag.position.copy(d).multiplyScalar(length + 0.15);
     group.add(line, tag);
@@ -56,5 +58,20 @@ export function rotatedBody(): THREE.Group {
     tag.position.copy(d).multiplyScalar(1.62);
     group.add(tag);
   });
+  return group;
+}
+
+/** A dot that marks a point of a traced path. */
+export function marker(color: number, radius = 0.06): THREE.Mesh {
+  return new THREE.Mesh(new THREE.SphereGeometry(radius, 20, 12), new THREE.MeshStandardMaterial({ color, roughness: 0.4 }));
+}
+
+/** A thin rod along +x from `from` to `to` ending in a dot: the point of a body whose path is traced. */
+export function tracedPoint(from: number, to: number, color: number): THREE.Group {
+  const group = new THREE.Group();
+  const rod = new THREE.Line(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(from, 0, 0), new THREE.Vector3(to, 0, 0)]), new THREE.LineBasicMaterial({ color }));
+  const dot = marker(color, 0.05);
+  dot.position.x = to;
+  group.add(rod, dot);
   return group;
 }

@@ -6,7 +6,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { CSS2DRenderer } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
-import { h, setText } from '../ui/dom';
+import { h } from '../ui/dom';
 import type { Translate } from '../i18n';
 
 export interface Viewport {
@@ -19,11 +19,12 @@ export interface Viewport {
 
 const HOME = new THREE.Vector3(3.2, 2.4, 4.2);
 
+/** One WebGL2 context, made here so that its absence is a message, not a console error from three.js. */
 function createRenderer(): THREE.WebGLRenderer | null {
   try {
-    const probe = document.createElement('canvas');
-    if (!probe.getContext('webgl2') && !probe.getContext('webgl')) return null;
-    return new THREE.WebGLRenderer({ antialias: true, alpha: true, preserveDrawingBuffer: true });
+    const canvas = document.createElement('canvas');
+    const context = canvas.getContext('webgl2', { antialias: true, alpha: true });
+    return context ? new THREE.WebGLRenderer({ canvas, context }) : null;
   } catch {
     return null;
   }
@@ -33,7 +34,6 @@ export function createViewport(t: Translate): Viewport {
   const el = h('div', { class: 'viewport' });
   const scene = new THREE.Scene();
   const renderer = createRenderer();
-  const describeText = h('p', { class: 'sr-only', hidden: true });
   if (!renderer) {
     el.append(h('p', { class: 'fallback', role: 'status', text: t('viewport.noWebgl') }));
     return { el, scene, webgl: false, requestRender: () => undefined, describe: () => undefined };
@@ -49,7 +49,7 @@ export function createViewport(t: Translate): Viewport {
   canvas.setAttribute('role', 'img');
   const lost = h('p', { class: 'fallback', role: 'status', hidden: true, text: t('viewport.contextLost') });
   const reset = h('button', { type: 'button', class: 'quiet reset', text: t('viewport.reset') });
-  el.append(canvas, labels.domElement, lost, reset, describeText);
+  el.append(canvas, labels.domElement, lost, reset);
 
   scene.add(new THREE.HemisphereLight(0xffffff, 0xb8bcc4, 2.2));
   const sun = new THREE.DirectionalLight(0xffffff, 1.6);
@@ -63,6 +63,7 @@ export function createViewport(t: Translate): Viewport {
 
   let pending = false;
   let drawn = false;
+  let size = { width: 0, height: 0 };
   const draw = () => {
     pending = false;
     renderer.render(scene, camera);
@@ -70,10 +71,25 @@ export function createViewport(t: Translate): Viewport {
     if (!drawn) performance.mark('first-frame'); // read by `npm run bench`
     drawn = true;
   };
+  /** Fits the drawing buffer to the container; false when it has no size or the same one. */
+  const fit = () => {
+    const width = el.clientWidth;
+    const height = el.clientHeight;
+    if (width < 1 || height < 1 || (width === size.width && height === size.height)) return false;
+    size = { width, height };
+    renderer.setSize(width, height, false);
+    labels.setSize(width, height);
+    camera.aspect = width / height;
+    camera.updateProjectionMatrix();
+    return true;
+  };
   const requestRender = () => {
     if (pending) return;
     pending = true;
-    requestAnimationFrame(draw);
+    if (drawn) requestAnimationFrame(draw);
+    // The first frame is drawn as soon as the page has built itself (not a vsync later), at its real
+    // size; a container without a size yet is drawn by the ResizeObserver once it has one.
+    else queueMicrotask(() => { if (fit() || size.width > 0) draw(); });
   };
   controls.addEventListener('change', requestRender);
   reset.addEventListener('click', () => {
@@ -91,13 +107,7 @@ export function createViewport(t: Translate): Viewport {
     requestRender();
   });
   new ResizeObserver(() => {
-    const { width, height } = el.getBoundingClientRect();
-    if (width < 1 || height < 1) return;
-    renderer.setSize(width, height, false);
-    labels.setSize(width, height);
-    camera.aspect = width / height;
-    camera.updateProjectionMatrix();
-    draw();
+    if (fit()) draw();
   }).observe(el);
 
   return {
@@ -105,7 +115,6 @@ export function createViewport(t: Translate): Viewport {
     describe(description) {
       const label = t('viewport.label', { description });
       if (canvas.getAttribute('aria-label') !== label) canvas.setAttribute('aria-label', label);
-      setText(describeText, label);
     },
   };
 }

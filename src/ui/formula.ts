@@ -12,8 +12,12 @@ export interface Formula {
 
 type Katex = typeof katexModule;
 let katexLoading: Promise<Katex> | null = null;
+/** After the first frame is drawn: rAF callbacks run before the frame's draw, the timeout after it. */
+const afterFirstFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => setTimeout(resolve)));
 function loadKatex(): Promise<Katex> {
-  katexLoading ??= Promise.all([import('katex'), import('katex/dist/katex.min.css')]).then(([m]) => m.default);
+  katexLoading ??= afterFirstFrame()
+    .then(() => Promise.all([import('katex'), import('katex/dist/katex.min.css')]))
+    .then(([m]) => m.default);
   return katexLoading;
 }
 

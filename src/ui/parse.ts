@@ -42,3 +42,12 @@ export function parseNumbers(text: string, count: number): ParseResult {
   if (values.length !== count) return { ok: false, key: 'input.wrongCount', vars: { expected: count, count: values.length } };
   return { ok: true, values };
 }
+
+/**
+ * One row of a size×size matrix, or the whole matrix row by row (size² numbers, nested brackets
+ * allowed, as pasted from `[[1,0,0],[0,1,0],[0,0,1]]` or the arguments of `Matrix4.set(…)`).
+ */
+export function parseMatrixRow(text: string, size: number): ParseResult {
+  const whole = parseNumbers(text.replace(/[[\]()]/g, ' '), size * size);
+  return whole.ok ? whole : parseNumbers(text, size);
+}

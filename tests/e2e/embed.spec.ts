@@ -19,7 +19,7 @@ test('embedded in a host page: set-state in, state and resize out', async ({ pag
   await expect(frame.getByRole('textbox', { name: 'β (°)' })).toHaveValue('90.00');
   await expect(frame.getByText('Gimbal lock: the outer and inner rings')).toBeVisible();
   await expect.poll(() => page.evaluate(() => (window as unknown as { received: { type: string; page?: string; state?: Record<string, string> }[] }).received
-    .filter((m) => m.type === 'rotations:state').at(-1))).toEqual({ type: 'rotations:state', page: 'euler', state: { conv: 'XYZ', euler: '5,90,15', to: '-80,30,150' } });
+    .filter((m) => m.type === 'rotations:state').at(-1))).toEqual({ type: 'rotations:state', page: 'euler', state: { conv: 'XYZ', euler: '5,90,15', to: '-80,30,150', t: '0.5' } });
   // garbage messages are ignored
   await page.evaluate(() => (document.getElementById('demo') as HTMLIFrameElement).contentWindow!.postMessage({ type: 'rotations:set-state', state: { euler: '<b>x</b>' } }, '*'));
   await page.evaluate(() => (document.getElementById('demo') as HTMLIFrameElement).contentWindow!.postMessage('nonsense', '*'));

@@ -14,11 +14,14 @@ export const test = base.extend<{ consoleErrors: string[] }>({
 });
 export { expect };
 
-/** How many distinct colours a canvas shows (a blank canvas shows one or two). */
+/**
+ * How many distinct colours a canvas shows (a blank one shows its background's two or three).
+ * The labels, buttons and messages laid over it are hidden for the shot: only WebGL's pixels count.
+ */
 export async function distinctColors(page: Page, selector = '.viewport canvas'): Promise<number> {
   const canvas = page.locator(selector).first();
   await expect(canvas).toBeVisible();
-  const png = await canvas.screenshot();
+  const png = await canvas.screenshot({ style: '.viewport > :not(canvas) { visibility: hidden !important; }' });
   return page.evaluate(async (bytes) => {
     const blob = new Blob([new Uint8Array(bytes)], { type: 'image/png' });
     const bitmap = await createImageBitmap(blob);

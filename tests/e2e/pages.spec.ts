@@ -67,6 +67,24 @@ for (const p of PAGES) {
       expect(consoleErrors).toEqual([]);
     });
 
+    test('a lost WebGL context says so, and the picture comes back when it is restored', async ({ page, consoleErrors }) => {
+      await page.goto(`${p.path}?lang=en`);
+      expect(await distinctColors(page)).toBeGreaterThan(20);
+      // the extension object is only handed out while the context is alive: keep it for the restore
+      await page.locator('.viewport canvas').evaluate((c: HTMLCanvasElement) => {
+        (window as unknown as { lose: WEBGL_lose_context }).lose = c.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+      });
+      const lose = (how: 'loseContext' | 'restoreContext') => page.evaluate((h) => (window as unknown as { lose: WEBGL_lose_context }).lose[h](), how);
+      await lose('loseContext');
+      await expect(page.getByRole('status').filter({ hasText: 'The 3D view was interrupted' })).toBeVisible();
+      await page.getByRole('slider', { name: 'α' }).fill('40'); // the numbers keep working meanwhile
+      await expect(page.getByRole('textbox', { name: 'α (°)' })).toHaveValue('40.00');
+      await lose('restoreContext');
+      await expect(page.getByRole('status').filter({ hasText: 'The 3D view was interrupted' })).toBeHidden();
+      await expect.poll(() => distinctColors(page)).toBeGreaterThan(20);
+      expect(consoleErrors).toEqual([]);
+    });
+
     test('?embed=1 shows only the demo', async ({ page }) => {
       await page.goto(`${p.path}?lang=en&embed=1`);
       await expect(page.locator('.viewport canvas')).toBeVisible();

@@ -156,6 +156,10 @@ describe('quat.rotationBetween takes the minimal arc, even for nearly opposite v
   it('nearly opposite with a subnormal component (found by fast-check): still exact', () => {
     const q = quat.rotationBetween([0, 0, -1e-3], [0, 5e-324, 1e-3]);
     expect(maxDiff(quat.rotate(q, [0, 0, -1]), [0, 0, 1])).toBeLessThanOrEqual(1e-15);
+    // two subnormal components: the axis length has few significant bits unless scaled up first
+    const r = quat.rotationBetween([-1e-3, 0, 0], [1e-3, -5e-324, 5e-324]);
+    expect(Math.abs(quat.norm(r) - 1)).toBeLessThanOrEqual(2.3e-16);
+    expect(maxDiff(quat.rotate(r, [-1, 0, 0]), [1, 0, 0])).toBeLessThanOrEqual(1e-15);
   });
   it('where gl-matrix is off by more than 1e-4 at π − 1e-3', () => {
     const u1 = unit([1, 2, 3]), u2 = turned(u1, Math.PI - 1e-3);

@@ -23,6 +23,11 @@ export function maxDiff(a: unknown, b: unknown): number {
 }
 
 /** Difference of two rotations given as quaternions, up to q ≡ −q. */
+/** The largest difference between two lists of angles, modulo 2π (−π and π are the same angle). */
+export function angleDiff(a: readonly number[], b: readonly number[]): number {
+  return Math.max(...a.map((x, i) => Math.abs(Math.atan2(Math.sin(x - b[i]!), Math.cos(x - b[i]!)))));
+}
+
 export function quatDiff(a: Quat, b: Quat): number {
   return Math.min(maxDiff(a, b), maxDiff(a, quat.negate(b)));
 }

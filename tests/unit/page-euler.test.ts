@@ -7,11 +7,12 @@ import { maxDiff, quatDiff } from './helpers';
 describe('euler page: URL state', () => {
   it('defaults, round trip, garbage ignored with a reason', () => {
     expect(parse(new URLSearchParams(''))).toEqual({ state: DEFAULT_STATE, ignored: [] });
-    const s = { ...DEFAULT_STATE, convention: 'zyz' as const, anglesDeg: [10, 120, -30] as const, toDeg: [1, 2, 3] as const };
+    const s = { ...DEFAULT_STATE, convention: 'zyz' as const, anglesDeg: [10, 120, -30] as const, toDeg: [1, 2, 3] as const, t: 0.25 };
     expect(parse(serialize(s)).state).toEqual(s);
-    const bad = parse(new URLSearchParams('conv=ZZX&euler=1,2&to=<x>'));
+    const bad = parse(new URLSearchParams('conv=ZZX&euler=1,2&to=<x>&t=1.5'));
     expect(bad.state).toEqual(DEFAULT_STATE);
-    expect(bad.ignored.map((i) => i.name)).toEqual(['conv', 'euler', 'to']);
+    expect(bad.ignored.map((i) => i.name)).toEqual(['conv', 'euler', 'to', 't']);
+    expect(parse(new URLSearchParams('t=NaN')).ignored.map((i) => i.name)).toEqual(['t']);
   });
 });
 
@@ -54,6 +55,25 @@ describe('euler page: derive', () => {
     expect(maxDiff(d.paths.euler.at(-1), d.paths.slerp.at(-1))).toBeLessThanOrEqual(1e-12);
     expect(d.paths.slerpTurnDeg).toBeLessThanOrEqual(d.paths.eulerTurnDeg + 1e-9);
     expect(d.paths.slerpTipLength).toBeLessThanOrEqual(d.paths.eulerTipLength + 1e-9);
+  });
+  it('the dots at t: both at the start for t = 0 and at the end for t = 1; slerp turns in proportion to t', () => {
+    const start = derive({ ...DEFAULT_STATE, t: 0 });
+    expect(maxDiff(start.paths.at.euler, start.paths.euler[0])).toBeLessThanOrEqual(1e-14);
+    expect(maxDiff(start.paths.at.slerp, start.paths.euler[0])).toBeLessThanOrEqual(1e-14);
+    expect(start.paths.at.apartDeg).toBeLessThan(1e-6);
+    const end = derive({ ...DEFAULT_STATE, t: 1 });
+    expect(maxDiff(end.paths.at.euler, end.paths.slerp.at(-1))).toBeLessThanOrEqual(1e-12);
+    expect(end.paths.at.eulerTurnDeg).toBeCloseTo(end.paths.eulerTurnDeg, 9);
+    expect(end.paths.at.slerpTurnDeg).toBeCloseTo(end.paths.slerpTurnDeg, 9);
+    fc.assert(fc.property(fc.double({ min: 0, max: 1, noNaN: true }), (t) => {
+      const d = derive({ ...DEFAULT_STATE, t });
+      expect(d.paths.at.slerpTurnDeg).toBeCloseTo(t * d.paths.slerpTurnDeg, 9);
+      // the slerp dot is on the traced path: within a chord's sagitta of the nearest sample
+      const nearest = Math.min(...d.paths.slerp.map((p) => Math.hypot(p[0] - d.paths.at.slerp[0], p[1] - d.paths.at.slerp[1], p[2] - d.paths.at.slerp[2])));
+      expect(nearest).toBeLessThan(d.paths.slerpTipLength / 96);
+    }), { numRuns: 200 });
+    // the two ways part in the middle: here by more than 20°
+    expect(derive({ ...DEFAULT_STATE, t: 0.5 }).paths.at.apartDeg).toBeGreaterThan(20);
   });
   it('changing the convention keeps both orientations', () => {
     const next = withConvention(DEFAULT_STATE, 'zxz');

@@ -2,7 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { arcball, axisAngle, camera, euler, mat3, mat4, quat, vec3, type Mat3, type Quat } from '../../src/math';
-import { angle, maxDiff, property, quatDiff, rotation, unitInterval, unitQuat, unitVec3, vec3In } from './helpers';
+import { angle, angleDiff, maxDiff, property, quatDiff, rotation, unitInterval, unitQuat, unitVec3, vec3In } from './helpers';
 
 const convention = fc.constantFrom(...euler.CONVENTIONS);
 
@@ -21,10 +21,19 @@ describe('rotations are rotations', () => {
       const p = quat.negate(q);
       expect(maxDiff(mat3.fromQuat(p), mat3.fromQuat(q))).toBe(0);
       expect(maxDiff(quat.rotate(p, v), quat.rotate(q, v))).toBe(0);
-      expect(maxDiff(euler.fromQuat(p, c), euler.fromQuat(q, c))).toBeLessThanOrEqual(1e-12);
+      // the same angles, up to 2π: at a half turn an outer angle may come out as −π+ε for q and π for −q
+      expect(angleDiff(euler.fromQuat(p, c), euler.fromQuat(q, c))).toBeLessThanOrEqual(1e-12);
       const a = axisAngle.fromQuat(p), b = axisAngle.fromQuat(q);
       expect(maxDiff(a.axis, b.axis) + Math.abs(a.angle - b.angle)).toBeLessThanOrEqual(1e-15);
     });
+  });
+  it('q ≡ −q at angle = π (found by fast-check): outer angles at the ±π cut, the same rotation', () => {
+    const q: Quat = [-0, 0.9999999999999948, 1.019738423044555e-7, -1.420475453758124e-9];
+    const a = euler.fromQuat(q, 'XYZ'), b = euler.fromQuat(quat.negate(q), 'XYZ');
+    expect(Math.abs(a[2] - b[2])).toBeCloseTo(2 * Math.PI, 12); // −π+ε and π
+    expect(angleDiff(a, b)).toBeLessThanOrEqual(1e-15);
+    expect(maxDiff(mat3.fromEuler(a, 'XYZ'), mat3.fromEuler(b, 'XYZ'))).toBeLessThanOrEqual(1e-15);
+    for (const x of [...a, ...b]) expect(Math.abs(x)).toBeLessThanOrEqual(Math.PI);
   });
   it('the Hamilton product is associative, not commutative, and composes like matrices', () => {
     property(unitQuat, unitQuat, unitQuat, (a, b, c) => {
@@ -152,10 +161,17 @@ describe('interpolation', () => {
 
 
 describe('polar decomposition M = R D', () => {
-  const eigenvaluesOfSymmetric = (d: Mat3) => mat3.svd(d).sigma.map((s, i) => {
-    const { U, V } = mat3.svd(d);
-    return s * Math.sign(U[i]! * V[i]! + U[3 + i]! * V[3 + i]! + U[6 + i]! * V[6 + i]!);
-  });
+  /** Eigenvalues of a symmetric 3×3 matrix in closed form (Smith 1961), independent of our SVD. */
+  const eigenvaluesOfSymmetric = (d: Mat3) => {
+    const [d00, d01, d02, , d11, d12, , , d22] = d as unknown as [number, number, number, number, number, number, number, number, number];
+    const q = (d00 + d11 + d22) / 3;
+    const p = Math.sqrt(((d00 - q) ** 2 + (d11 - q) ** 2 + (d22 - q) ** 2 + 2 * (d01 ** 2 + d02 ** 2 + d12 ** 2)) / 6);
+    if (p === 0) return [q, q, q];
+    const b = mat3.unsafeFromArray(d.map((x, i) => (x - (i % 4 === 0 ? q : 0)) / p));
+    const phi = Math.acos(Math.min(1, Math.max(-1, mat3.determinant(b) / 2))) / 3;
+    const l1 = q + 2 * p * Math.cos(phi), l3 = q + 2 * p * Math.cos(phi + (2 * Math.PI) / 3);
+    return [l1, 3 * q - l1 - l3, l3];
+  };
   it('R·D = M, R a rotation, D symmetric, PSD when det > 0 (one negative eigenvalue when det < 0)', () => {
     property(generalMat3, (m) => {
       const { R, D } = mat3.polar(m);

@@ -1,7 +1,8 @@
 /** Inputs → new states: the convention, α β γ, "go to gimbal lock", the other orientation of the path comparison. */
 import { h } from '../../ui/dom';
 import { eulerInputs } from '../../ui/euler-inputs';
-import { numbersField } from '../../ui/widgets';
+import { numbersField, slider } from '../../ui/widgets';
+import { playback } from '../../ui/playback';
 import type { PageContext } from '../../ui/page';
 import { middleRangeDeg } from '../../ui/euler-params';
 import { atLock, withAngle, withConvention, type State } from './state';
@@ -30,16 +31,29 @@ export function createControls(ctx: PageContext<State>, readouts: { paths: HTMLE
       return null;
     },
   });
+  // t moves a dot along each path; Play runs it to the other orientation (in still steps for reduced motion).
+  const tSlider = slider({ label: t('euler.t'), name: 't', min: 0, max: 1, step: 0.01, unit: '', digits: 2, t, lang, onInput: (value) => {
+    player.stop();
+    set((s) => ({ ...s, t: value }));
+  } });
+  const playButton = h('button', { type: 'button', class: 'primary', text: t('euler.play') });
+  const player = playback({
+    durationMs: 2500,
+    onValue: (value) => set((s) => ({ ...s, t: value })),
+    onPlaying: (playing) => void (playButton.textContent = t(playing ? 'euler.stop' : 'euler.play')),
+  });
+  playButton.addEventListener('click', () => (player.playing ? player.stop() : player.start(ctx.getState().t)));
   return {
     angles: h('section', { class: 'card', 'aria-labelledby': 'angles-heading' },
       h('h2', { id: 'angles-heading', text: t('rep.euler') }), ...inputs.elements, lockButton),
     paths: h('section', { class: 'card', 'aria-labelledby': 'paths-heading' },
-      h('h2', { id: 'paths-heading', text: t('euler.paths') }), toField.el, readouts.paths),
+      h('h2', { id: 'paths-heading', text: t('euler.paths') }), toField.el, tSlider.el, playButton, readouts.paths),
     tryLost: h('section', { class: 'card', 'aria-labelledby': 'try-heading' },
       h('h2', { id: 'try-heading', text: t('euler.try') }), readouts.tryLost),
     update(state) {
       inputs.update(state.convention, state.anglesDeg);
       toField.set(state.toDeg);
+      tSlider.set(state.t);
     },
   };
 }

@@ -12,9 +12,11 @@ export interface State {
   readonly anglesDeg: Vec3;
   /** The other end of the path comparison, as angles of the same convention. */
   readonly toDeg: Vec3;
+  /** How far along both paths their markers are, from 0 (this orientation) to 1 (the other). */
+  readonly t: number;
 }
 
-export const DEFAULT_STATE: State = { convention: 'XYZ', anglesDeg: [30, 60, 20], toDeg: [-80, 30, 150] };
+export const DEFAULT_STATE: State = { convention: 'XYZ', anglesDeg: [30, 60, 20], toDeg: [-80, 30, 150], t: 0.5 };
 const DEG = Math.PI / 180;
 
 export function parse(params: URLSearchParams): Parsed<State> {
@@ -22,7 +24,9 @@ export function parse(params: URLSearchParams): Parsed<State> {
   const convention = read.oneOf('conv', euler.CONVENTIONS, DEFAULT_STATE.convention);
   const angles = (name: string, fallback: Vec3) => canonicalAnglesDeg(read.numbers(name, 3, fallback, -1e4, 1e4) as unknown as Vec3, convention);
   const anglesDeg = angles('euler', DEFAULT_STATE.anglesDeg);
-  return { state: { convention, anglesDeg, toDeg: angles('to', DEFAULT_STATE.toDeg) }, ignored: read.ignored };
+  const toDeg = angles('to', DEFAULT_STATE.toDeg);
+  const [t] = read.numbers('t', 1, [DEFAULT_STATE.t], 0, 1);
+  return { state: { convention, anglesDeg, toDeg, t: t! }, ignored: read.ignored };
 }
 
 export function serialize(state: State): URLSearchParams {
@@ -30,6 +34,7 @@ export function serialize(state: State): URLSearchParams {
   p.set('conv', state.convention);
   p.set('euler', urlNumbers(state.anglesDeg));
   p.set('to', urlNumbers(state.toDeg));
+  p.set('t', urlNumbers([state.t]));
   return p;
 }
 
@@ -41,7 +46,7 @@ export function withAngle(state: State, index: 0 | 1 | 2, deg: number): State {
 
 /** Another convention: both orientations stay, their angles are re-derived. */
 export function withConvention(state: State, convention: EulerConvention): State {
-  return { convention, anglesDeg: convertAnglesDeg(state.anglesDeg, state.convention, convention), toDeg: convertAnglesDeg(state.toDeg, state.convention, convention) };
+  return { ...state, convention, anglesDeg: convertAnglesDeg(state.anglesDeg, state.convention, convention), toDeg: convertAnglesDeg(state.toDeg, state.convention, convention) };
 }
 
 /** The middle angle at its singular value nearest to the current one (the "lock it" button). */
@@ -80,6 +85,15 @@ export interface Derived {
     readonly slerpTurnDeg: number;
     readonly eulerTipLength: number;
     readonly slerpTipLength: number;
+    /** Both paths at the state's t: the tip's position and how far the body has turned so far. */
+    readonly at: {
+      readonly euler: Vec3;
+      readonly slerp: Vec3;
+      readonly eulerTurnDeg: number;
+      readonly slerpTurnDeg: number;
+      /** The angle between the two orientations at t: how far apart the two ways are. */
+      readonly apartDeg: number;
+    };
   };
   /** The lecture's example Rx(α) Ry(π/2) Rz(γ) with the current α and γ. */
   readonly lecture: { readonly rows: number[][]; readonly sumDeg: number };
@@ -124,6 +138,10 @@ export function derive(state: State): Derived {
   const turn = (qs: Quat[]) => qs.slice(1).reduce((sum, x, i) => sum + quat.angleBetween(qs[i]!, x), 0) / DEG;
   const eulerPath = eulerQs.map((x) => quat.rotate(x, TIP));
   const slerpPath = slerpQs.map((x) => quat.rotate(x, TIP));
+  // at t: the Euler path's turn so far is its sampled turn up to t, closed by the exact orientation at t
+  const eulerAtT = quat.fromEuler(euler.lerp(angles, rad(state.toDeg), state.t), state.convention);
+  const slerpAtT = quat.slerp(q, qTo, state.t);
+  const before = eulerQs.slice(0, Math.floor(state.t * SAMPLES) + 1);
 
   const lectureRows = mat3.toRows(mat3.multiply(mat3.multiply(mat3.rotationX(angles[0]), mat3.rotationY(Math.PI / 2)), mat3.rotationZ(angles[2])));
   return {
@@ -139,6 +157,11 @@ export function derive(state: State): Derived {
       euler: eulerPath, slerp: slerpPath,
       eulerTurnDeg: turn(eulerQs), slerpTurnDeg: quat.angleBetween(q, qTo) / DEG,
       eulerTipLength: polylineLength(eulerPath), slerpTipLength: polylineLength(slerpPath),
+      at: {
+        euler: quat.rotate(eulerAtT, TIP), slerp: quat.rotate(slerpAtT, TIP),
+        eulerTurnDeg: turn([...before, eulerAtT]), slerpTurnDeg: quat.angleBetween(q, slerpAtT) / DEG,
+        apartDeg: quat.angleBetween(eulerAtT, slerpAtT) / DEG,
+      },
     },
     lecture: { rows: lectureRows, sumDeg: state.anglesDeg[0] + state.anglesDeg[2] },
   };

@@ -1,15 +1,18 @@
 /** State → the gimbal, the traced paths, the lock diagnostics and the lecture's example. */
 import { createViewport } from '../../render/viewport';
-import { rotatedBody, worldAxes } from '../../render/objects';
+import { marker, rotatedBody, tracedPoint, worldAxes } from '../../render/objects';
 import { createGimbal, trace } from '../../render/gimbal';
 import { h, setText } from '../../ui/dom';
 import { formula, texMatrix, texNumber } from '../../ui/formula';
 import { formatNumber } from '../../i18n';
 import type { PageContext } from '../../ui/page';
 import type { EulerConvention } from '../../math';
-import { TRY_DEG, type Derived, type State } from './state';
+import { TIP, TRY_DEG, type Derived, type State } from './state';
 
 const GREEK = ['α', 'β', 'γ'] as const;
+const BODY_SCALE = 0.7;
+const EULER_PATH_COLOR = 0xe69f00; // orange, dashed
+const SLERP_PATH_COLOR = 0x0a5fa0; // blue, solid
 const AXES = ['x', 'y', 'z'] as const;
 
 export interface View {
@@ -26,13 +29,16 @@ export function createView(ctx: PageContext<State>): View {
   const fmt = (x: number, d = 1) => formatNumber(x, lang, d);
   const viewport = createViewport(t);
   viewport.scene.add(worldAxes(2.6));
-  const eulerTrace = trace(0xe69f00, true);
-  const slerpTrace = trace(0x0a5fa0);
-  viewport.scene.add(eulerTrace.line, slerpTrace.line);
+  const eulerTrace = trace(EULER_PATH_COLOR, true);
+  const slerpTrace = trace(SLERP_PATH_COLOR);
+  const eulerMarker = marker(EULER_PATH_COLOR);
+  const slerpMarker = marker(SLERP_PATH_COLOR);
+  viewport.scene.add(eulerTrace.line, slerpTrace.line, eulerMarker, slerpMarker);
   let gimbal: ReturnType<typeof createGimbal> | null = null;
   let gimbalConvention: EulerConvention | null = null;
   const body = rotatedBody();
-  body.scale.setScalar(0.7);
+  body.scale.setScalar(BODY_SCALE);
+  body.add(tracedPoint(1.45, TIP[0] / BODY_SCALE, 0x5a6270)); // the traced point rides on x′, out beyond the rings' clutter
 
   const ringsNote = h('p', { class: 'explain' });
   const lockNote = h('p', { class: 'warning', role: 'status' });
@@ -47,6 +53,7 @@ export function createView(ctx: PageContext<State>): View {
 
   const pathEuler = h('p', {});
   const pathSlerp = h('p', {});
+  const pathAt = h('p', { class: 'value' });
 
   const tryIntro = h('p', {});
   const tryResult = h('p', { class: 'value', role: 'status' });
@@ -54,7 +61,7 @@ export function createView(ctx: PageContext<State>): View {
 
   return {
     stage, lectureCard,
-    pathsReadout: h('div', {}, pathEuler, pathSlerp),
+    pathsReadout: h('div', {}, pathAt, pathEuler, pathSlerp),
     tryReadout: h('div', {}, tryIntro, tryResult, tryVerdict),
     update(state, d) {
       if (gimbalConvention !== state.convention) {
@@ -67,6 +74,8 @@ export function createView(ctx: PageContext<State>): View {
       gimbal!.set(d.ringAnglesRad, d.locked !== null);
       eulerTrace.set(d.paths.euler);
       slerpTrace.set(d.paths.slerp);
+      eulerMarker.position.set(...d.paths.at.euler);
+      slerpMarker.position.set(...d.paths.at.slerp);
       viewport.requestRender();
       const angles = state.anglesDeg.map((x, i) => `${GREEK[i]} = ${fmt(x)}°`).join(', ');
       viewport.describe(t('euler.describe', { conv: state.convention, angles, lock: d.locked ? t('euler.lockedShort') : '' }));
@@ -85,6 +94,8 @@ export function createView(ctx: PageContext<State>): View {
 
       setText(pathEuler, t('euler.pathEuler', { turn: fmt(d.paths.eulerTurnDeg), length: fmt(d.paths.eulerTipLength, 2) }));
       setText(pathSlerp, t('euler.pathSlerp', { turn: fmt(d.paths.slerpTurnDeg), length: fmt(d.paths.slerpTipLength, 2) }));
+      const at = d.paths.at;
+      setText(pathAt, t('euler.at', { t: fmt(state.t, 2), euler: fmt(at.eulerTurnDeg), slerp: fmt(at.slerpTurnDeg), apart: fmt(at.apartDeg) }));
 
       setText(tryIntro, t('euler.tryIntro', { deg: TRY_DEG, axis: `(${d.weakAxis.map((x) => fmt(x, 3)).join(lang === 'fr' ? ' ; ' : ', ')})` }));
       const [a, b, c] = d.attempt.deltaDeg.map((x) => fmt(x, 2));

@@ -1,11 +1,11 @@
 /** Inputs → new states: every representation can be typed or dragged; bad input is explained where it was typed. */
 import { mat3, quat, type Vec3 } from '../../math';
 import { h, setText } from '../../ui/dom';
-import { angleSlider, checkbox, numbersField } from '../../ui/widgets';
+import { angleSlider, checkbox, matrixField, numbersField } from '../../ui/widgets';
 import { eulerInputs } from '../../ui/euler-inputs';
 import { formatNumber } from '../../i18n';
 import type { PageContext } from '../../ui/page';
-import { checkMatrix, quatInput, withAngle, withConvention, withRotation, type Derived, type State } from './state';
+import { checkMatrix, MATRIX_TOLERANCE, quatInput, withAngle, withConvention, withRotation, type Derived, type State } from './state';
 
 export interface Controls {
   readonly euler: HTMLElement;
@@ -26,38 +26,39 @@ export function createControls(ctx: PageContext<State>): Controls {
   const eulerCard = h('section', { class: 'card', 'aria-labelledby': 'euler-heading' },
     h('h2', { id: 'euler-heading', text: t('rep.euler') }), ...inputs.elements);
 
-  // Matrix: three rows; a matrix that is not a rotation is explained, with its nearest rotation offered.
-  let draft: number[][] = [];
+  // Matrix: typed row by row. A matrix that is not a rotation stays in the fields, explained, while
+  // every other representation shows its nearest rotation; a button puts that one in the fields.
   const matrixNote = h('div', { class: 'warning', role: 'status' });
   const useNearest = h('button', { type: 'button', class: 'primary', hidden: true, text: t('rep.useNearest') });
-  const rows = [0, 1, 2].map((r) => numbersField({
-    label: t('rep.row', { n: r + 1 }), count: 3, t, lang,
-    onCommit: (values) => {
-      draft[r] = values;
-      const check = checkMatrix(mat3.fromRows(draft));
-      if (check.isRotation) {
-        setText(matrixNote, '');
-        useNearest.hidden = true;
-        set((s) => withRotation(s, quat.fromMat3(check.nearest)));
-        return null;
+  let keepTypedMatrix = false; // true during the update caused by a typed non-rotation
+  let nearestRows: readonly (readonly number[])[] = [];
+  const showNearestNote = (text: string) => {
+    setText(matrixNote, text);
+    useNearest.hidden = text === '';
+  };
+  const matrix = matrixField({
+    label: t('rep.matrixInput'), size: 3, t, lang,
+    onCommit: (rows) => {
+      const check = checkMatrix(mat3.fromRows(rows));
+      keepTypedMatrix = !check.isRotation;
+      set((s) => withRotation(s, quat.fromMat3(check.nearest)));
+      keepTypedMatrix = false;
+      if (!check.isRotation) {
+        const reasons: string[] = [];
+        if (check.orthogonality > MATRIX_TOLERANCE) reasons.push(t('rep.failsOrthogonality', { value: check.orthogonality.toExponential(2) }));
+        if (Math.abs(check.determinant - 1) > MATRIX_TOLERANCE) reasons.push(t('rep.failsDeterminant', { value: fmt(check.determinant) }));
+        showNearestNote(t('rep.notRotation', { reasons: reasons.join(lang === 'fr' ? ' ; ' : '; ') }));
+        nearestRows = mat3.toRows(check.nearest);
       }
-      const reasons: string[] = [];
-      if (check.orthogonality > 1e-3) reasons.push(t('rep.failsOrthogonality', { value: check.orthogonality.toExponential(2) }));
-      if (Math.abs(check.determinant - 1) > 1e-3) reasons.push(t('rep.failsDeterminant', { value: fmt(check.determinant) }));
-      setText(matrixNote, t('rep.notRotation', { reasons: reasons.join(lang === 'fr' ? ' ; ' : '; ') }));
-      useNearest.hidden = false;
-      pendingNearest = check.nearest;
       return null;
     },
-  }));
-  let pendingNearest = mat3.identity();
+  });
   useNearest.addEventListener('click', () => {
-    useNearest.hidden = true;
-    setText(matrixNote, '');
-    set((s) => withRotation(s, quat.fromMat3(pendingNearest)));
+    matrix.set(nearestRows);
+    showNearestNote('');
   });
   const matrixCard = h('section', { class: 'card', 'aria-labelledby': 'matrix-heading' },
-    h('h2', { id: 'matrix-heading', text: t('rep.matrix') }), ...rows.map((r) => r.el), matrixNote, useNearest);
+    h('h2', { id: 'matrix-heading', text: t('rep.matrix') }), matrix.el, matrixNote, useNearest);
 
   // Axis-angle: the axis typed, the angle dragged.
   let axis: Vec3 = [1, 0, 0];
@@ -103,12 +104,9 @@ export function createControls(ctx: PageContext<State>): Controls {
     euler: eulerCard, matrix: matrixCard, axisAngle: axisCard, quaternion: quatCard, passive: passive.el,
     update(state, d) {
       inputs.update(state.convention, state.anglesDeg);
-      const rowsOfR = mat3.toRows(d.R);
-      draft = rowsOfR.map((r) => [...r]);
-      rows.forEach((field, r) => field.set(rowsOfR[r]!));
-      if (document.activeElement?.closest('.card') !== matrixCard) {
-        setText(matrixNote, '');
-        useNearest.hidden = true;
+      if (!keepTypedMatrix) {
+        matrix.set(mat3.toRows(d.R));
+        showNearestNote('');
       }
       axis = d.axisAngle.axis;
       angleDeg = (d.axisAngle.angle * 180) / Math.PI;
