@@ -29,28 +29,45 @@ const browser = await chromium.launch({
   args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
 });
 
+const FIRST_FRAME_ROUNDS = 11;
 const quantile = (xs, q) => { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(q * s.length))]; };
 
-async function measure(name, path, drag) {
-  const firstFrames = [];
-  for (let run = 0; run < 3; run++) {
-    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-    let loaded = 0;
-    page.on('response', async (r) => {
-      if (!/\.(js|css)(\?|$)/.test(r.url())) return;
-      try { loaded += gzipSync(await r.body()).length; } catch { /* a response without body */ }
-    });
-    await page.goto(base + path, { waitUntil: 'load' });
-    await page.waitForFunction(() => performance.getEntriesByName('first-frame').length > 0);
-    firstFrames.push(await page.evaluate(() => performance.getEntriesByName('first-frame')[0].startTime));
-    await page.waitForTimeout(200);
-    if (run < 2) await page.close();
-    else {
-      const costs = await drag(page);
-      await page.close();
-      return { name, bytes: loaded, firstFrame: quantile(firstFrames, 0.5), ...costs };
-    }
+/** The JS and CSS a page loads, gzipped after the load (compressing meanwhile would steal the page's CPU). */
+async function bytesLoaded(path) {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  const bodies = [];
+  page.on('response', (r) => { if (/\.(js|css)(\?|$)/.test(r.url())) bodies.push(r.body().catch(() => Buffer.alloc(0))); });
+  await page.goto(base + path, { waitUntil: 'load' });
+  await page.waitForTimeout(500); // KaTeX and its CSS arrive after the first frame: count them too
+  const all = await Promise.all(bodies);
+  await page.close();
+  return all.reduce((sum, body) => sum + gzipSync(body).length, 0);
+}
+
+async function firstFrame(path) {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  await page.goto(base + path, { waitUntil: 'load' });
+  await page.waitForFunction(() => performance.getEntriesByName('first-frame').length > 0);
+  const ms = await page.evaluate(() => performance.getEntriesByName('first-frame')[0].startTime);
+  await page.close();
+  return ms;
+}
+
+async function measureAll(pages) {
+  const frames = pages.map(() => []);
+  for (let round = 0; round < FIRST_FRAME_ROUNDS; round++) {
+    for (const [i, p] of pages.entries()) frames[i].push(await firstFrame(p.path)); // interleaved: drift hits all alike
   }
+  const rows = [];
+  for (const [i, p] of pages.entries()) {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    await page.goto(base + p.path, { waitUntil: 'load' });
+    await page.waitForTimeout(300);
+    const costs = await p.drag(page);
+    await page.close();
+    rows.push({ name: p.name, bytes: await bytesLoaded(p.path), firstFrame: quantile(frames[i], 0.5), ...costs });
+  }
+  return rows;
 }
 
 /** Drags a slider across: for each input event, the time until the frame that shows it has been drawn. */
@@ -105,11 +122,11 @@ async function dragOrbit(page) {
   return { median: quantile(costs, 0.5), p95: quantile(costs, 0.95), inputs: costs.length, sameFrame: null };
 }
 
-const rows = [
-  await measure('bare three.js (baseline)', 'bare/', dragOrbit),
-  await measure('representations', 'representations/?lang=en', (p) => dragSlider(p, 'β')),
-  await measure('euler', 'euler/?lang=en', (p) => dragSlider(p, 'β')),
-];
+const rows = await measureAll([
+  { name: 'bare three.js (baseline)', path: 'bare/', drag: dragOrbit },
+  { name: 'representations', path: 'representations/?lang=en', drag: (p) => dragSlider(p, 'β') },
+  { name: 'euler', path: 'euler/?lang=en', drag: (p) => dragSlider(p, 'β') },
+]);
 await browser.close();
 server.close();
 

@@ -19,7 +19,8 @@ export function fromQuat(q: Quat): AxisAngle {
   if (sn === 0) return { axis: [1, 0, 0], angle: 0 };
   // At exactly π, n and −n are the same rotation: take the one whose first non-zero component is > 0.
   const flip = u[3] === 0 && (s[0] < 0 || (s[0] === 0 && (s[1] < 0 || (s[1] === 0 && s[2] < 0))));
-  return { axis: vec3.scale(s, (flip ? -1 : 1) / sn), angle: 2 * Math.atan2(sn, u[3] * k) };
+  const n = vec3.normalize(s);
+  return { axis: flip ? vec3.scale(n, -1) : n, angle: 2 * Math.atan2(sn, u[3] * k) };
 }
 
 /** `(n, θ)` of a rotation matrix, through its quaternion (accurate at and near π). */

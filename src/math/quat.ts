@@ -56,6 +56,7 @@ export function normalize(q: Quat): Quat {
   if (!(n > 0) || !Number.isFinite(n) || !isFiniteTuple(q)) {
     return fail(`The quaternion ${show(q)} cannot be normalized: expected finite components, not all zero.`);
   }
+  if (n < 2 ** -500) return normalize([q[0] * 2 ** 600, q[1] * 2 ** 600, q[2] * 2 ** 600, q[3] * 2 ** 600]); // as vec3.normalize: a subnormal norm has few significant bits
   return [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
 }
 
@@ -162,30 +163,22 @@ function multiplyByAxisRotation(q: number[], k: number, s: number, c: number, on
  * For exactly opposite vectors: angle π about an axis perpendicular to u1.
  * @throws RangeError for a zero or non-finite vector.
  */
-const TINY = 2 ** -500;
-
 export function rotationBetween(u1: Vec3, u2: Vec3): Quat {
   const a = vec3.normalize(u1, 'first vector');
   const b = vec3.normalize(u2, 'second vector');
   const d = vec3.sub(b, a);
   const s = vec3.add(b, a);
   const dn = vec3.length(d), sn = vec3.length(s);
-  let axis = vec3.cross(a, dn < sn ? d : s);
-  let axisLength = vec3.length(axis);
-  if (axisLength > 0 && axisLength < TINY) {
-    // a subnormal axis has only a few significant bits in its length: scale it up exactly (by a power of two) first
-    axis = vec3.scale(axis, 2 ** 600);
-    axisLength = vec3.length(axis);
-  }
-  if (axisLength === 0) {
+  const axis = vec3.cross(a, dn < sn ? d : s);
+  if (vec3.length(axis) === 0) {
     if (dn <= sn) return identity(); // same direction
     const p = vec3.anyPerpendicular(a); // opposite: every perpendicular axis gives a smallest rotation
     return [p[0], p[1], p[2], 0];
   }
+  const n = vec3.normalize(axis);
   const h = Math.sqrt(dn * dn + sn * sn); // = 2 for exactly unit a and b
   const sinHalf = dn / h;
-  // divide by ‖axis‖ (never multiply by its reciprocal, which overflows for a tiny axis)
-  return [(axis[0] / axisLength) * sinHalf, (axis[1] / axisLength) * sinHalf, (axis[2] / axisLength) * sinHalf, sn / h];
+  return [n[0] * sinHalf, n[1] * sinHalf, n[2] * sinHalf, sn / h];
 }
 
 /** `a` or `−a`: the one closer to `b` (dot ≥ 0), so that interpolation takes the shorter path. */

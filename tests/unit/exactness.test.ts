@@ -161,6 +161,19 @@ describe('quat.rotationBetween takes the minimal arc, even for nearly opposite v
     expect(Math.abs(quat.norm(r) - 1)).toBeLessThanOrEqual(2.3e-16);
     expect(maxDiff(quat.rotate(r, [-1, 0, 0]), [1, 0, 0])).toBeLessThanOrEqual(1e-15);
   });
+  it('nearly the same direction with a subnormal component (found by fast-check): a finite axis, the tiny angle', () => {
+    const aa = axisAngle.between([0, 0, -1e-3], [0, 5e-324, -1e-3]);
+    expect(maxDiff(aa.axis, [1, 0, 0])).toBe(0);
+    expect(aa.angle).toBeGreaterThan(4e-321);
+    expect(aa.angle).toBeLessThan(6e-321);
+  });
+  it('vec3.normalize and quat.normalize of subnormal inputs give unit results', () => {
+    for (const v of [[5e-324, 5e-324, 0], [3e-320, -7e-321, 1e-322], [1e-310, 1e-310, 1e-310]] as Vec3[]) {
+      expect(Math.abs(vec3.length(vec3.normalize(v)) - 1)).toBeLessThanOrEqual(2.3e-16);
+    }
+    expect(maxDiff(vec3.normalize([5e-324, 5e-324, 0]), [Math.SQRT1_2, Math.SQRT1_2, 0])).toBeLessThanOrEqual(1.2e-16);
+    expect(Math.abs(quat.norm(quat.normalize([5e-324, 0, 5e-324, 1e-323])) - 1)).toBeLessThanOrEqual(2.3e-16);
+  });
   it('where gl-matrix is off by more than 1e-4 at π − 1e-3', () => {
     const u1 = unit([1, 2, 3]), u2 = turned(u1, Math.PI - 1e-3);
     const g = glQuat.rotationTo(glQuat.create(), [...u1], [...u2]);
