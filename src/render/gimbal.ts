@@ -107,7 +107,6 @@ export function trace(color: number, dashed = false): { line: THREE.Line; set(po
     line,
     set(points) {
       geometry.setAttribute('position', new THREE.Float32BufferAttribute(dashed ? dashes(points) : points.flat() as number[], 3));
-      geometry.computeBoundingSphere();
     },
   };
 }

@@ -66,6 +66,8 @@ export function createViewport(t: Translate): Viewport {
   let size = { width: 0, height: 0 };
   const draw = () => {
     pending = false;
+    // Our scenes are always wholly in view: culling would only cost a bounding sphere per geometry.
+    scene.traverse((object) => void (object.frustumCulled = false));
     renderer.render(scene, camera);
     labels.render(scene, camera);
     if (!drawn) performance.mark('first-frame'); // read by `npm run bench`
