@@ -17,7 +17,15 @@ export interface Viewport {
   describe(description: string): void;
 }
 
-const HOME = new THREE.Vector3(3.2, 2.4, 4.2);
+const HOME_DIRECTION = new THREE.Vector3(3.2, 2.4, 4.2).normalize();
+const FOV_DEG = 40;
+
+/** The distance at which a sphere of `radius` fills the narrower of the two fields of view. */
+export function homeDistance(radius: number, aspect: number): number {
+  const halfV = (FOV_DEG * Math.PI) / 360;
+  const halfH = Math.atan(Math.tan(halfV) * aspect);
+  return radius / Math.sin(Math.min(halfV, halfH));
+}
 
 /** One WebGL2 context, made here so that its absence is a message, not a console error from three.js. */
 function createRenderer(): THREE.WebGLRenderer | null {
@@ -30,7 +38,8 @@ function createRenderer(): THREE.WebGLRenderer | null {
   }
 }
 
-export function createViewport(t: Translate): Viewport {
+/** `radius`: the part of the scene that the home view keeps in view, whatever the shape of the view. */
+export function createViewport(t: Translate, radius = 2): Viewport {
   const el = h('div', { class: 'viewport' });
   const scene = new THREE.Scene();
   const renderer = createRenderer();
@@ -38,8 +47,14 @@ export function createViewport(t: Translate): Viewport {
     el.append(h('p', { class: 'fallback', role: 'status', text: t('viewport.noWebgl') }));
     return { el, scene, webgl: false, requestRender: () => undefined, describe: () => undefined };
   }
-  const camera = new THREE.PerspectiveCamera(40, 4 / 3, 0.1, 100);
-  camera.position.copy(HOME);
+  const camera = new THREE.PerspectiveCamera(FOV_DEG, 4 / 3, 0.1, 100);
+  let atHome = true; // until the reader turns the view: then a resize keeps their view
+  const goHome = () => {
+    camera.position.copy(HOME_DIRECTION).multiplyScalar(homeDistance(radius, camera.aspect));
+    controls.target.set(0, 0, 0);
+    controls.update();
+    atHome = true;
+  };
   const labels = new CSS2DRenderer();
   labels.domElement.style.position = 'absolute';
   labels.domElement.style.inset = '0';
@@ -59,7 +74,9 @@ export function createViewport(t: Translate): Viewport {
   const controls = new OrbitControls(camera, canvas);
   controls.enablePan = false;
   controls.minDistance = 2.5;
-  controls.maxDistance = 14;
+  controls.maxDistance = 20;
+  controls.addEventListener('start', () => void (atHome = false));
+  goHome();
 
   let pending = false;
   let drawn = false;
@@ -83,6 +100,7 @@ export function createViewport(t: Translate): Viewport {
     labels.setSize(width, height);
     camera.aspect = width / height;
     camera.updateProjectionMatrix();
+    if (atHome) goHome();
     return true;
   };
   const requestRender = () => {
@@ -95,9 +113,7 @@ export function createViewport(t: Translate): Viewport {
   };
   controls.addEventListener('change', requestRender);
   reset.addEventListener('click', () => {
-    camera.position.copy(HOME);
-    controls.target.set(0, 0, 0);
-    controls.update();
+    goHome();
     requestRender();
   });
   canvas.addEventListener('webglcontextlost', (e) => {

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { dashes } from '../../src/render/gimbal';
+import { homeDistance } from '../../src/render/viewport';
 
 const length = (flat: readonly number[], step: number) => {
   let sum = 0;
@@ -27,5 +28,15 @@ describe('dashes of a traced path', () => {
     expect(dashes([])).toEqual([]);
     expect(dashes([[1, 2, 3]])).toEqual([]);
     expect(dashes([[1, 2, 3], [1, 2, 3]])).toEqual([]);
+  });
+});
+
+describe('the home view', () => {
+  it('keeps a sphere of the given radius inside the narrower field of view', () => {
+    const half = (20 * Math.PI) / 180; // the vertical field of view is 40°
+    expect(homeDistance(2, 4 / 3)).toBeCloseTo(2 / Math.sin(half), 12); // landscape: the vertical one
+    const portrait = Math.atan(Math.tan(half) * 0.5);
+    expect(homeDistance(2, 0.5)).toBeCloseTo(2 / Math.sin(portrait), 12); // portrait: the horizontal one
+    expect(homeDistance(2, 0.5)).toBeGreaterThan(homeDistance(2, 4 / 3));
   });
 });

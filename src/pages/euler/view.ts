@@ -27,7 +27,7 @@ export interface View {
 export function createView(ctx: PageContext<State>): View {
   const { t, lang } = ctx;
   const fmt = (x: number, d = 1) => formatNumber(x, lang, d);
-  const viewport = createViewport(t);
+  const viewport = createViewport(t, 2.45); // the outer ring and its labels
   viewport.scene.add(worldAxes(2.6));
   const eulerTrace = trace(EULER_PATH_COLOR, true);
   const slerpTrace = trace(SLERP_PATH_COLOR);
