@@ -1,4 +1,6 @@
 /** Every user-facing string, in English. fr.ts has the same keys (checked by the type and a test). */
+import { LECTURE_SECTIONS } from './sections';
+
 export const en = {
   'site.title': 'Rotations in 3D — an interactive companion',
   'site.tagline': 'See what the lecture says: every picture tied to live numbers and the lecture’s formulas.',
@@ -122,15 +124,7 @@ export const en = {
   'planned.normals.goal': 'Normals by M (wrong) vs (M⁻¹)ᵀ (right) under non-uniform scale and shear.',
   'planned.exercises.title': 'Exercises',
   'planned.exercises.goal': 'The lecture’s exercises and generated ones, checked up to equivalence, with hints.',
-  'planned.section.axisAngle': 'Focus axe-angle, Rodrigues',
-  'planned.section.quaternions': 'Focus sur quaternions',
-  'planned.section.interpolation': 'Interpolation de quaternions',
-  'planned.section.affine': 'Transformations affines : décomposition polaire',
-  'planned.section.transforms': 'Précautions avec l’ordre des transformations',
-  'planned.section.camera': 'View matrix',
-  'planned.section.arcball': 'ArcBall / Trackball',
-  'planned.section.normals': 'Normal transform',
-  'planned.section.exercises': 'Exercices',
+  ...LECTURE_SECTIONS,
 } as const;
 
 export type MessageKey = keyof typeof en;

@@ -1,5 +1,6 @@
 /** Toutes les chaînes visibles, en français (les termes du cours). Mêmes clés que en.ts. */
 import type { Messages } from './en';
+import { LECTURE_SECTIONS } from './sections';
 
 export const fr: Messages = {
   'site.title': 'Rotations 3D — compagnon interactif du cours',
@@ -124,13 +125,5 @@ export const fr: Messages = {
   'planned.normals.goal': 'Normales par M (faux) ou par (M⁻¹)ᵀ (juste) sous échelle non uniforme et cisaillement.',
   'planned.exercises.title': 'Exercices',
   'planned.exercises.goal': 'Les exercices du cours et d’autres générés, corrigés à l’équivalence près, avec indices.',
-  'planned.section.axisAngle': 'Focus axe-angle, Rodrigues',
-  'planned.section.quaternions': 'Focus sur quaternions',
-  'planned.section.interpolation': 'Interpolation de quaternions',
-  'planned.section.affine': 'Transformations affines : décomposition polaire',
-  'planned.section.transforms': 'Précautions avec l’ordre des transformations',
-  'planned.section.camera': 'View matrix',
-  'planned.section.arcball': 'ArcBall / Trackball',
-  'planned.section.normals': 'Normal transform',
-  'planned.section.exercises': 'Exercices',
+  ...LECTURE_SECTIONS,
 };

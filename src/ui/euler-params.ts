@@ -22,3 +22,10 @@ export function canonicalAnglesDeg(anglesDeg: Vec3, convention: EulerConvention)
 export function convertAnglesDeg(anglesDeg: Vec3, from: EulerConvention, to: EulerConvention): Vec3 {
   return toDeg(euler.fromQuat(quat.fromEuler(toRad(anglesDeg), from), to));
 }
+
+/** One of the three angles changed: the transition both pages' sliders use. */
+export function withAngle<S extends { readonly anglesDeg: Vec3 }>(state: S, index: 0 | 1 | 2, deg: number): S {
+  const anglesDeg: [number, number, number] = [...state.anglesDeg];
+  anglesDeg[index] = deg;
+  return { ...state, anglesDeg };
+}

@@ -5,7 +5,7 @@
 import { euler, mat3, quat, vec3, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../math';
 import { ParamReader, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
-import { canonicalAnglesDeg, convertAnglesDeg, toRad as rad } from '../../ui/euler-params';
+import { canonicalAnglesDeg, convertAnglesDeg, toRad as rad, withAngle } from '../../ui/euler-params';
 
 export interface State {
   readonly convention: EulerConvention;
@@ -38,11 +38,7 @@ export function serialize(state: State): URLSearchParams {
   return p;
 }
 
-export function withAngle(state: State, index: 0 | 1 | 2, deg: number): State {
-  const anglesDeg = [...state.anglesDeg] as [number, number, number];
-  anglesDeg[index] = deg;
-  return { ...state, anglesDeg };
-}
+export { withAngle };
 
 /** Another convention: both orientations stay, their angles are re-derived. */
 export function withConvention(state: State, convention: EulerConvention): State {

@@ -41,11 +41,7 @@ export function serialize(state: State): URLSearchParams {
 
 // ---- transitions: every input gives a new state through one of these (pure, tested) ----
 
-export function withAngle(state: State, index: 0 | 1 | 2, deg: number): State {
-  const anglesDeg = [...state.anglesDeg] as [number, number, number];
-  anglesDeg[index] = deg;
-  return { ...state, anglesDeg };
-}
+export { withAngle } from '../../ui/euler-params';
 
 export function withRotation(state: State, q: Quat): State {
   return { ...state, anglesDeg: toDeg(euler.fromQuat(q, state.convention)) };
