@@ -34,3 +34,8 @@ export async function distinctColors(page: Page, selector = '.viewport canvas'):
     return colors.size;
   }, [...png]);
 }
+
+/** Waits until every formula has been typeset (KaTeX loads after the first frame). */
+export async function formulasTypeset(page: Page): Promise<void> {
+  await expect(page.locator('.formula:not(:has(.katex))')).toHaveCount(0);
+}

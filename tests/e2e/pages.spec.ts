@@ -1,6 +1,6 @@
 /** Every built page: what a student and a lecturer meet, in a real Chromium. */
 import AxeBuilder from '@axe-core/playwright';
-import { test, expect, distinctColors } from './fixtures';
+import { test, expect, distinctColors, formulasTypeset } from './fixtures';
 
 const PAGES = [
   { path: 'representations/', title: { en: 'Same rotation, every notation', fr: 'Une rotation, toutes les notations' } },
@@ -28,9 +28,11 @@ for (const p of PAGES) {
       await slider.fill('-35');
       await expect(page.getByRole('textbox', { name: 'γ (°)' })).toHaveValue('-35.00');
       await expect(page).toHaveURL(/euler=[^&]*,-35(&|$)/);
+      await formulasTypeset(page);
       const readout = await page.locator('.panels').innerText();
       await page.reload();
       await expect(page.getByRole('textbox', { name: 'γ (°)' })).toHaveValue('-35.00');
+      await formulasTypeset(page);
       expect(await page.locator('.panels').innerText()).toBe(readout);
     });
 
