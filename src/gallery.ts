@@ -1,6 +1,7 @@
 /** The gallery at `/`: every page from its meta, built ones linked, the others marked as coming. */
 import { detectLang, LANGS, translator } from './i18n';
 import { h } from './ui/dom';
+import { pageHref } from './ui/links';
 import { catalog } from './catalog';
 import './ui/styles.css';
 
@@ -12,7 +13,7 @@ document.title = t('site.title');
 
 const list = h('ul', { class: 'gallery' }, ...catalog().map(({ meta, built }) =>
   h('li', { class: built ? 'built' : 'coming' },
-    h('h2', {}, built ? h('a', { href: `./${meta.id}/?lang=${lang}`, text: t(meta.title) }) : t(meta.title)),
+    h('h2', {}, built ? h('a', { href: pageHref(meta.id, lang), text: t(meta.title) }) : t(meta.title)),
     h('p', { text: t(meta.goal) }),
     h('p', { class: 'section', text: t('gallery.lecture', { section: t(meta.section) }) }),
     built ? null : h('span', { class: 'badge', text: t('gallery.coming') }))));

@@ -5,6 +5,7 @@
  */
 import { detectLang, LANGS, translator, type Lang, type MessageKey, type Translate } from '../i18n';
 import { h, setText } from './dom';
+import { galleryHref } from './links';
 import './styles.css';
 
 export interface PageMeta {
@@ -71,7 +72,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   const own = new URLSearchParams([...url.searchParams].filter(([name]) => !SITE_PARAMS.includes(name)));
   const parsed = page.parse(own);
   let state = parsed.state;
-  const base = `${url.origin}${url.pathname}`;
+  const base = url.href.split(/[?#]/)[0]!; // not origin + path: a file:// page's origin is "null"
 
   const notices = h('div', { class: 'notices', role: 'status', 'aria-live': 'polite' });
   const demo = h('main', { class: 'demo', id: 'demo', tabindex: -1 });
@@ -84,7 +85,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
     document.body.append(
       h('a', { class: 'skip', href: '#demo', text: t('site.skip') }),
       h('header', { class: 'site-header' },
-        h('a', { class: 'home', href: `../?lang=${lang}`, text: t('site.gallery') }),
+        h('a', { class: 'home', href: galleryHref(lang), text: t('site.gallery') }),
         h('h1', { text: t(page.meta.title) }),
         h('nav', { class: 'languages', 'aria-label': t('site.language') }, ...languageLinks),
       ),
