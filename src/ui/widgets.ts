@@ -150,7 +150,7 @@ export interface MatrixFieldOptions {
  * matrix (9 or 16 numbers, row by row, brackets allowed: `[[1,0,0],[0,1,0],[0,0,1]]`), which is
  * how a matrix is pasted from elsewhere.
  */
-export function matrixField(o: MatrixFieldOptions): Widget<readonly (readonly number[])[]> & { readonly rows: readonly TextField[] } {
+export function matrixField(o: MatrixFieldOptions): Widget<readonly (readonly number[])[]> {
   const n = o.size;
   let draft: number[][] = Array.from({ length: n }, (_, r) => Array.from({ length: n }, (_, c) => (r === c ? 1 : 0)));
   const rows = draft.map((_, r) => textField(o.t('input.row', { n: r + 1 }), o, (text) => parseMatrixRow(text, n), (values) => {
@@ -168,7 +168,6 @@ export function matrixField(o: MatrixFieldOptions): Widget<readonly (readonly nu
   const hint = h('p', { class: 'hint', text: o.t('input.matrixHint', { count: n * n }) });
   return {
     el: h('fieldset', { class: 'matrix-field' }, legend, ...rows.map((row) => row.el), hint),
-    rows,
     set(matrix) {
       draft = matrix.map((row) => [...row]);
       rows.forEach((row, r) => row.set(matrix[r]!));
