@@ -6,6 +6,7 @@ import type { EulerConvention, Mat3, Quat, Vec3 } from './types';
 import { fail, isFiniteTuple, show } from './fail';
 import { conventionInfo } from './convention';
 import * as vec3 from './vec3';
+import { TINY_LENGTH, UPSCALE } from './tiny';
 
 export function identity(): Quat {
   return [0, 0, 0, 1];
@@ -56,7 +57,7 @@ export function normalize(q: Quat): Quat {
   if (!(n > 0) || !Number.isFinite(n) || !isFiniteTuple(q)) {
     return fail(`The quaternion ${show(q)} cannot be normalized: expected finite components, not all zero.`);
   }
-  if (n < 2 ** -500) return normalize([q[0] * 2 ** 600, q[1] * 2 ** 600, q[2] * 2 ** 600, q[3] * 2 ** 600]); // as vec3.normalize: a subnormal norm has few significant bits
+  if (n < TINY_LENGTH) return normalize([q[0] * UPSCALE, q[1] * UPSCALE, q[2] * UPSCALE, q[3] * UPSCALE]);
   return [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
 }
 

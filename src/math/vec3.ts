@@ -1,6 +1,7 @@
 /** 3D vectors (column vectors). */
 import type { Vec3 } from './types';
 import { fail, isFiniteTuple, show } from './fail';
+import { TINY_LENGTH, UPSCALE } from './tiny';
 
 export function add(a: Vec3, b: Vec3): Vec3 {
   return [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
@@ -39,10 +40,9 @@ export function normalize(v: Vec3, what = 'vector'): Vec3 {
   if (!(n > 0) || !Number.isFinite(n) || !isFiniteTuple(v)) {
     return fail(`The ${what} ${show(v)} has no direction: expected a finite, non-zero vector.`);
   }
-  if (n < TINY) return normalize(scale(v, 2 ** 600), what); // a subnormal length has few significant bits: scale up exactly first
+  if (n < TINY_LENGTH) return normalize(scale(v, UPSCALE), what);
   return [v[0] / n, v[1] / n, v[2] / n];
 }
-const TINY = 2 ** -500;
 
 /** `(1 − t) a + t b`, exact at t = 0 and t = 1. */
 export function lerp(a: Vec3, b: Vec3, t: number): Vec3 {

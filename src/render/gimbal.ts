@@ -103,6 +103,7 @@ export function trace(color: number, dashed = false): { line: THREE.Line; set(po
   const geometry = new THREE.BufferGeometry();
   const material = new THREE.LineBasicMaterial({ color });
   const line = dashed ? new THREE.LineSegments(geometry, material) : new THREE.Line(geometry, material);
+  line.frustumCulled = false; // its points change with every input: a bounding sphere would go stale
   return {
     line,
     set(points) {

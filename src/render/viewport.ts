@@ -83,8 +83,6 @@ export function createViewport(t: Translate, radius = 2): Viewport {
   let size = { width: 0, height: 0 };
   const draw = () => {
     pending = false;
-    // Our scenes are always wholly in view: culling would only cost a bounding sphere per geometry.
-    scene.traverse((object) => void (object.frustumCulled = false));
     renderer.render(scene, camera);
     labels.render(scene, camera);
     if (!drawn) performance.mark('first-frame'); // read by `npm run bench`
@@ -106,7 +104,7 @@ export function createViewport(t: Translate, radius = 2): Viewport {
   const requestRender = () => {
     if (pending) return;
     pending = true;
-    if (drawn) requestAnimationFrame(draw);
+    if (drawn) requestAnimationFrame(() => { if (pending) draw(); }); // a resize may have drawn it meanwhile
     // The first frame is drawn as soon as the page has built itself (not a vsync later), at its real
     // size; a container without a size yet is drawn by the ResizeObserver once it has one.
     else queueMicrotask(() => { if (fit() || size.width > 0) draw(); });

@@ -21,7 +21,7 @@ export interface View {
   /** Readouts that the controls' cards show under their inputs. */
   readonly pathsReadout: HTMLElement;
   readonly tryReadout: HTMLElement;
-  update(state: State, derived: Derived): void;
+  update(state: State, derived: Derived, previous: State | undefined): void;
 }
 
 export function createView(ctx: PageContext<State>): View {
@@ -63,7 +63,7 @@ export function createView(ctx: PageContext<State>): View {
     stage, lectureCard,
     pathsReadout: h('div', {}, pathAt, pathEuler, pathSlerp),
     tryReadout: h('div', {}, tryIntro, tryResult, tryVerdict),
-    update(state, d) {
+    update(state, d, previous) {
       if (gimbalConvention !== state.convention) {
         if (gimbal) viewport.scene.remove(gimbal.root);
         gimbal = createGimbal(d.ringFactors.map((f) => ({ axis: f.axis, name: GREEK[f.index]! })));
@@ -72,8 +72,11 @@ export function createView(ctx: PageContext<State>): View {
         gimbalConvention = state.convention;
       }
       gimbal!.set(d.ringAnglesRad, d.locked !== null);
-      eulerTrace.set(d.paths.euler);
-      slerpTrace.set(d.paths.slerp);
+      // the paths depend on the two orientations only: moving t (or playing it) leaves them on the GPU as they are
+      if (!previous || previous.convention !== state.convention || previous.anglesDeg !== state.anglesDeg || previous.toDeg !== state.toDeg) {
+        eulerTrace.set(d.paths.euler);
+        slerpTrace.set(d.paths.slerp);
+      }
       eulerMarker.position.set(...d.paths.at.euler);
       slerpMarker.position.set(...d.paths.at.slerp);
       viewport.requestRender();
