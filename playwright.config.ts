@@ -9,7 +9,9 @@ import { existsSync } from 'node:fs';
 const SYSTEM_CHROMIUM = '/usr/bin/chromium';
 export const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
-const PORT = 4179;
+// E2E_PORT and E2E_DIST let two checkouts (or two people) run the suite side by side.
+const PORT = Number(process.env.E2E_PORT ?? 4179);
+const DIST = process.env.E2E_DIST ?? 'dist';
 
 /** Chromium's launch options, with extra flags for a test that needs them (e.g. no WebGL). */
 export function launchOptions(extraArgs: readonly string[] = []) {
@@ -29,7 +31,7 @@ export default defineConfig({
     launchOptions: launchOptions(),
   },
   webServer: {
-    command: `npx vite preview --port ${PORT} --strictPort --bypass-lock`, // a preview left running for screenshots must not stop the tests
+    command: `npx vite preview --port ${PORT} --strictPort --bypass-lock --outDir ${DIST}`, // a preview left running for screenshots must not stop the tests
     url: `http://127.0.0.1:${PORT}/`,
     reuseExistingServer: !process.env.CI,
     timeout: 60_000,

@@ -27,12 +27,63 @@ export function translator(lang: Lang): Translate {
   return (key, vars) => messages[key].replace(/\{(\w+)\}/g, (whole, name: string) => (vars && name in vars ? String(vars[name]) : whole));
 }
 
-/** Numbers for people: `digits` decimals, a decimal comma in French, a real minus sign. */
-export function formatNumber(x: number, lang: Lang, digits = 4): string {
-  if (!Number.isFinite(x)) return String(x);
-  const rounded = Math.abs(x) < 0.5 * 10 ** -digits ? 0 : x;
+/**
+ * The site's one number formatter. `digits` decimals with a decimal comma in French and a real minus
+ * sign; a value past ±10⁶ in × 10ⁿ form (`6.64 × 10²⁹⁹`), as is a non-zero one that the decimals would
+ * show as 0 when `small` is 'scientific' (a norm of 1e−200 is not 0). Non-finite values are never shown
+ * as if they were numbers: `∞`, `−∞`, and `—` for NaN.
+ */
+export function formatNumber(x: number, lang: Lang, digits = 4, small: 'zero' | 'scientific' = 'zero'): string {
+  if (Number.isNaN(x)) return '—';
+  if (!Number.isFinite(x)) return x > 0 ? '∞' : '−∞';
+  const magnitude = Math.abs(x);
+  if (magnitude >= 1e6 || (small === 'scientific' && x !== 0 && magnitude < 0.5 * 10 ** -digits)) return formatScientific(x, lang, Math.max(2, Math.min(digits, 4)));
+  const rounded = magnitude < 0.5 * 10 ** -digits ? 0 : x;
   const text = rounded.toFixed(digits);
-  return (lang === 'fr' ? text.replace('.', ',') : text).replace('-', '−');
+  return decimal(text, lang).replace('-', '−');
+}
+
+/**
+ * A magnitude whose scale matters (an error, a norm, a singular value): `significant` figures, fixed
+ * between 10⁻³ and 10⁶, else `m × 10ⁿ`; exactly 0 is `0`.
+ */
+export function formatMagnitude(x: number, lang: Lang, significant = 3): string {
+  if (!Number.isFinite(x)) return formatNumber(x, lang);
+  if (x === 0) return '0';
+  const magnitude = Math.abs(x);
+  if (magnitude < 1e-3 || magnitude >= 1e6) return formatScientific(x, lang, significant - 1);
+  const digits = Math.max(0, significant - 1 - Math.floor(Math.log10(magnitude)));
+  return decimal(x.toFixed(digits), lang).replace('-', '−');
+}
+
+const SUPERSCRIPT: Record<string, string> = { '-': '⁻', '0': '⁰', '1': '¹', '2': '²', '3': '³', '4': '⁴', '5': '⁵', '6': '⁶', '7': '⁷', '8': '⁸', '9': '⁹' };
+
+/** `m × 10ⁿ` with `decimals` decimals in m, e.g. `−2.90 × 10⁶`, `6,64 × 10²⁹⁹`. */
+export function formatScientific(x: number, lang: Lang, decimals = 2): string {
+  const [mantissa, exponent] = x.toExponential(decimals).split('e') as [string, string];
+  const power = String(Number(exponent)).replace(/./g, (c) => SUPERSCRIPT[c]!);
+  return `${decimal(mantissa, lang).replace('-', '−')} × 10${power}`;
+}
+
+const decimal = (text: string, lang: Lang) => (lang === 'fr' ? text.replace('.', ',') : text);
+
+/**
+ * The separator between the numbers of a tuple: `, ` in English; in French ` ; ` (with a narrow
+ * no-break space before it), since the comma is the decimal mark: `(0,8757 ; −0,4819 ; 0)`.
+ */
+export const listSeparator = (lang: Lang): string => (lang === 'fr' ? '\u202f; ' : ', ');
+
+/** A tuple of numbers for reading, in parentheses, e.g. `(0.8757, −0.4819, 0.0000)`. */
+export function formatTuple(values: readonly number[], lang: Lang, digits = 4): string {
+  return `(${values.map((x) => formatNumber(x, lang, digits)).join(listSeparator(lang))})`;
+}
+
+/** Degrees or radians: the page-wide choice of `?units=`; URLs always hold degrees. */
+export type AngleUnit = 'deg' | 'rad';
+
+/** An angle given in degrees, shown in the reader's unit: `61.0°` or `1.065 rad`. */
+export function formatAngle(deg: number, lang: Lang, unit: AngleUnit, digits = 1): string {
+  return unit === 'deg' ? `${formatNumber(deg, lang, digits)}°` : `${formatNumber((deg * Math.PI) / 180, lang, digits + 2)} rad`;
 }
 
 export type { MessageKey };

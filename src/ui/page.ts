@@ -3,7 +3,7 @@
  * Also the site frame (header, language switch, embed code, footer), `?embed=1`, `?lang=`, URL state,
  * notices for ignored parameters, and the postMessage protocol of DESIGN.md.
  */
-import { detectLang, LANGS, translator, type Lang, type MessageKey, type Translate } from '../i18n';
+import { detectLang, LANGS, translator, type AngleUnit, type Lang, type MessageKey, type Translate } from '../i18n';
 import { h, setText } from './dom';
 import { galleryHref } from './links';
 import './styles.css';
@@ -29,6 +29,8 @@ export interface PageContext<S> {
   readonly t: Translate;
   readonly lang: Lang;
   readonly embed: boolean;
+  /** How the reader wants angles shown (`?units=rad`); URLs and states always hold degrees. */
+  readonly angleUnit: AngleUnit;
   /** The demo's container: everything the page shows goes in here. */
   readonly demo: HTMLElement;
   readonly getState: () => S;
@@ -49,14 +51,23 @@ export interface PageDefinition<S, D> {
   readonly mount: (ctx: PageContext<S>) => PageView<S, D>;
 }
 
-const SITE_PARAMS = ['lang', 'embed'];
+const SITE_PARAMS = ['lang', 'embed', 'units'];
+const ANGLE_UNITS: readonly AngleUnit[] = ['deg', 'rad'];
+
+/** How a page is shown, besides its state: the site's own URL parameters. */
+export interface Presentation {
+  readonly lang: Lang;
+  readonly embed: boolean;
+  readonly angleUnit: AngleUnit;
+}
 const URL_THROTTLE_MS = 150;
 
-/** The page's URL for a state: its own parameters, then lang (and embed when asked). */
-export function stateUrl(base: string, params: URLSearchParams, lang: Lang, embed: boolean): string {
+/** The page's URL for a state: its own parameters, then lang (and units, embed when not the default). */
+export function stateUrl(base: string, params: URLSearchParams, p: Presentation): string {
   const all = new URLSearchParams(params);
-  all.set('lang', lang);
-  if (embed) all.set('embed', '1');
+  all.set('lang', p.lang);
+  if (p.angleUnit === 'rad') all.set('units', 'rad');
+  if (p.embed) all.set('embed', '1');
   return `${base}?${all.toString().replace(/%2C/gi, ',')}`; // commas need no escaping in a query: keep URLs readable
 }
 
@@ -64,6 +75,8 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   const url = new URL(window.location.href);
   const lang = detectLang(url.searchParams.get('lang'), navigator.languages ?? [navigator.language]);
   const embed = url.searchParams.get('embed') === '1';
+  const angleUnit: AngleUnit = url.searchParams.get('units') === 'rad' ? 'rad' : 'deg';
+  const shown: Presentation = { lang, embed, angleUnit };
   const t = translator(lang);
   document.documentElement.lang = lang;
   document.title = `${t(page.meta.title)} — ${t('site.title')}`;
@@ -77,6 +90,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   const notices = h('div', { class: 'notices', role: 'status', 'aria-live': 'polite' });
   const demo = h('main', { class: 'demo', id: 'demo', tabindex: -1 });
   const languageLinks = LANGS.map((l) => h('a', { class: 'lang', hreflang: l, lang: l, 'aria-current': l === lang ? 'true' : undefined, text: l.toUpperCase() }));
+  const unitLinks = ANGLE_UNITS.map((u) => h('a', { class: 'lang', 'data-unit': u, 'aria-current': u === angleUnit ? 'true' : undefined, 'aria-label': t(u === 'deg' ? 'site.degrees' : 'site.radians'), text: u === 'deg' ? '°' : 'rad' }));
   const embedButton = h('button', { type: 'button', class: 'quiet', text: t('embed.copy') });
   const embedStatus = h('span', { class: 'embed-status', role: 'status' });
   const embedFallback = h('textarea', { class: 'embed-code', readonly: true, rows: 3, hidden: true, 'aria-label': t('embed.copy') });
@@ -87,6 +101,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
       h('header', { class: 'site-header' },
         h('a', { class: 'home', href: galleryHref(lang), text: t('site.gallery') }),
         h('h1', { text: t(page.meta.title) }),
+        h('nav', { class: 'units', 'aria-label': t('site.angleUnit') }, ...unitLinks),
         h('nav', { class: 'languages', 'aria-label': t('site.language') }, ...languageLinks),
       ),
       h('p', { class: 'goal', text: t(page.meta.goal) }),
@@ -112,13 +127,14 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   const writeUrl = () => {
     urlTimer = undefined;
     const params = page.serialize(state);
-    history.replaceState(null, '', stateUrl(base, params, lang, embed));
-    for (const link of languageLinks) link.href = stateUrl(base, params, link.hreflang as Lang, false);
+    history.replaceState(null, '', stateUrl(base, params, shown));
+    for (const link of languageLinks) link.href = stateUrl(base, params, { ...shown, lang: link.hreflang as Lang });
+    for (const link of unitLinks) link.href = stateUrl(base, params, { ...shown, angleUnit: link.dataset.unit as AngleUnit });
     if (inIframe) window.parent.postMessage({ type: 'rotations:state', page: page.meta.id, state: Object.fromEntries(params) }, '*');
   };
 
   const ctx: PageContext<S> = {
-    t, lang, embed, demo,
+    t, lang, embed, angleUnit, demo,
     getState: () => state,
     setState: (next) => {
       if (Object.is(next, state)) return;
@@ -133,7 +149,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   writeUrl();
 
   embedButton.addEventListener('click', () => {
-    const src = stateUrl(base, page.serialize(state), lang, true);
+    const src = stateUrl(base, page.serialize(state), { ...shown, embed: true });
     const code = `<iframe src="${src.replace(/&/g, '&amp;').replace(/"/g, '&quot;')}" title="${t(page.meta.title)}" width="100%" height="${Math.ceil(demo.scrollHeight + 40)}" style="border:0" loading="lazy" allow="clipboard-write"></iframe>`;
     embedFallback.value = code;
     navigator.clipboard.writeText(code).then(
