@@ -1,5 +1,5 @@
 /** Every user-facing string, in English. fr.ts has the same keys (checked by the type and a test). */
-import { LECTURE_SECTIONS } from './sections';
+import { LECTURE_SECTIONS_EN } from './sections';
 
 export const en = {
   'site.title': 'Rotations in 3D — an interactive companion',
@@ -17,14 +17,16 @@ export const en = {
   'gallery.open': 'Open',
   'gallery.lecture': 'Lecture: {section}',
   'embed.copy': 'Copy embed code',
+  'embed.compact': 'Compact (3D view and main controls, fits a 16:9 slide)',
   'embed.copied': 'Embed code copied to the clipboard.',
   'embed.copyFailed': 'Copy it from here:',
   'notice.ignored': 'Ignored URL parameter {name}: {reason}',
+  'notice.unknown': 'not a parameter of this page',
   'notice.dismiss': 'Dismiss',
   'viewport.noWebgl': 'This browser cannot show the 3D view (WebGL is not available). The numbers and formulas below still work.',
   'viewport.contextLost': 'The 3D view was interrupted by the graphics driver; it restarts by itself.',
   'viewport.reset': 'Reset view',
-  'viewport.label': '3D view: {description}. Drag to look around.',
+  'viewport.label': '3D view: {description}. Drag to look around, or focus it and use the arrow keys to turn it, + and − to zoom, Home to reset.',
   'input.invalidNumber': 'Not a number: “{text}”. Type digits, e.g. 12.5 or 12,5.',
   'input.wrongCount': 'Expected {expected} numbers, got {count}. Separate them with commas, spaces or semicolons: 1, 2, 3 or [1 2 3].',
   'input.outOfRange': 'Out of range: {value}. Expected between {min} and {max}.',
@@ -32,6 +34,7 @@ export const en = {
   'input.matrixHint': 'Row by row, as in the lecture. To paste a whole matrix, put its {count} numbers (row by row) in any row.',
   'input.value': 'value',
   'input.apply': 'Apply',
+  'formula.scroll': 'Scroll sideways to see the whole formula →',
   'readout.lecture': 'Lecture (rows)',
   'readout.lectureWhy': 'Row-major: each line is one row, as printed on the slides (v′ = R v).',
   'readout.threeSet': 'three.js Matrix4.set(…)',
@@ -46,7 +49,6 @@ export const en = {
   'readout.copy': 'Copy',
   'rep.title': 'Same rotation, every notation',
   'rep.goal': 'Type or drag any representation — matrix, Euler angles (24 conventions), axis-angle, quaternion — and watch all the others follow.',
-  'rep.section': 'Rotations: matrix, Euler angles, axis-angle, quaternion',
   'rep.euler': 'Euler angles',
   'rep.convention': 'Convention',
   'rep.intrinsic': 'Intrinsic (upper case): each rotation turns about the axes as the previous ones moved them, so {name} means R = {product}.',
@@ -84,7 +86,6 @@ export const en = {
   'rep.describe': 'an object turned by the rotation {summary}',
   'euler.title': 'Euler angles & gimbal lock',
   'euler.goal': 'Three nested rings turn the object; at the singular middle angle two rings line up and a degree of freedom is lost.',
-  'euler.section': 'Focus angles d’Euler, limitations: gimbal lock',
   'euler.ringsIntrinsic': 'Rings from outside in: {rings}. Intrinsic: R = {product}, so the outer ring is the first rotation (α) and carries the others.',
   'euler.ringsExtrinsic': 'Rings from outside in: {rings}. Extrinsic: R = {product}, so the outer ring is the last rotation (γ), about a fixed axis; the first one (α) is the inner ring.',
   'euler.lockNow': 'Gimbal lock: the outer and inner rings (highlighted) turn about the same line. Only {what} matters: one degree of freedom is lost.',
@@ -127,7 +128,7 @@ export const en = {
   'planned.normals.goal': 'Normals by M (wrong) vs (M⁻¹)ᵀ (right) under non-uniform scale and shear.',
   'planned.exercises.title': 'Exercises',
   'planned.exercises.goal': 'The lecture’s exercises and generated ones, checked up to equivalence, with hints.',
-  ...LECTURE_SECTIONS,
+  ...LECTURE_SECTIONS_EN,
 } as const;
 
 export type MessageKey = keyof typeof en;

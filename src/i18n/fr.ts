@@ -1,6 +1,6 @@
 /** Toutes les chaînes visibles, en français (les termes du cours). Mêmes clés que en.ts. */
 import type { Messages } from './en';
-import { LECTURE_SECTIONS } from './sections';
+import { LECTURE_SECTIONS_FR } from './sections';
 
 export const fr: Messages = {
   'site.title': 'Rotations 3D — compagnon interactif du cours',
@@ -18,14 +18,16 @@ export const fr: Messages = {
   'gallery.open': 'Ouvrir',
   'gallery.lecture': 'Cours : {section}',
   'embed.copy': 'Copier le code d’intégration',
+  'embed.compact': 'Compact (vue 3D et commandes principales, au format d’une diapositive 16:9)',
   'embed.copied': 'Code d’intégration copié dans le presse-papiers.',
   'embed.copyFailed': 'Copiez-le ici :',
   'notice.ignored': 'Paramètre d’URL ignoré {name} : {reason}',
+  'notice.unknown': 'ce paramètre n’existe pas sur cette page',
   'notice.dismiss': 'Fermer',
   'viewport.noWebgl': 'Ce navigateur ne peut pas afficher la vue 3D (WebGL n’est pas disponible). Les nombres et les formules ci-dessous fonctionnent toujours.',
   'viewport.contextLost': 'La vue 3D a été interrompue par le pilote graphique ; elle redémarre d’elle-même.',
   'viewport.reset': 'Réinitialiser la vue',
-  'viewport.label': 'Vue 3D : {description}. Faites glisser pour tourner autour.',
+  'viewport.label': 'Vue 3D : {description}. Faites glisser pour tourner autour, ou, la vue sélectionnée, tournez-la avec les flèches, zoomez avec + et −, revenez au départ avec la touche Début (Home).',
   'input.invalidNumber': 'Pas un nombre : « {text} ». Tapez des chiffres, par ex. 12,5 ou 12.5.',
   'input.wrongCount': '{expected} nombres attendus, {count} reçus. Séparez-les par des virgules, des espaces ou des points-virgules : 1; 2; 3 ou [1 2 3].',
   'input.outOfRange': 'Hors limites : {value}. Attendu entre {min} et {max}.',
@@ -33,6 +35,7 @@ export const fr: Messages = {
   'input.matrixHint': 'Ligne par ligne, comme dans le cours. Pour coller une matrice entière, mettez ses {count} nombres (ligne par ligne) dans n’importe quelle ligne.',
   'input.value': 'valeur',
   'input.apply': 'Appliquer',
+  'formula.scroll': 'Faites défiler vers la droite pour voir toute la formule →',
   'readout.lecture': 'Cours (lignes)',
   'readout.lectureWhy': 'Par lignes : chaque ligne est une ligne de la matrice, comme sur les transparents (v′ = R v).',
   'readout.threeSet': 'three.js Matrix4.set(…)',
@@ -47,7 +50,6 @@ export const fr: Messages = {
   'readout.copy': 'Copier',
   'rep.title': 'Une rotation, toutes les notations',
   'rep.goal': 'Tapez ou faites glisser n’importe quelle représentation — matrice, angles d’Euler (24 conventions), axe-angle, quaternion — et toutes les autres suivent.',
-  'rep.section': 'Rotations : matrice, angles d’Euler, axe-angle, quaternion',
   'rep.euler': 'Angles d’Euler',
   'rep.convention': 'Convention',
   'rep.intrinsic': 'Intrinsèque (majuscules) : chaque rotation tourne autour des axes tels que les rotations précédentes les ont déplacés, donc {name} signifie R = {product}.',
@@ -85,7 +87,6 @@ export const fr: Messages = {
   'rep.describe': 'un objet tourné par la rotation {summary}',
   'euler.title': 'Angles d’Euler et blocage de cardan',
   'euler.goal': 'Trois anneaux imbriqués tournent l’objet ; à l’angle du milieu singulier, deux anneaux s’alignent et un degré de liberté est perdu.',
-  'euler.section': 'Focus angles d’Euler, limitations : gimbal lock',
   'euler.ringsIntrinsic': 'Anneaux de l’extérieur vers l’intérieur : {rings}. Intrinsèque : R = {product}, l’anneau extérieur est donc la première rotation (α) et entraîne les autres.',
   'euler.ringsExtrinsic': 'Anneaux de l’extérieur vers l’intérieur : {rings}. Extrinsèque : R = {product}, l’anneau extérieur est donc la dernière rotation (γ), autour d’un axe fixe ; la première (α) est l’anneau intérieur.',
   'euler.lockNow': 'Blocage de cardan : les anneaux extérieur et intérieur (en surbrillance) tournent autour de la même droite. Seul {what} compte : un degré de liberté est perdu.',
@@ -128,5 +129,5 @@ export const fr: Messages = {
   'planned.normals.goal': 'Normales par M (faux) ou par (M⁻¹)ᵀ (juste) sous échelle non uniforme et cisaillement.',
   'planned.exercises.title': 'Exercices',
   'planned.exercises.goal': 'Les exercices du cours et d’autres générés, corrigés à l’équivalence près, avec indices.',
-  ...LECTURE_SECTIONS,
+  ...LECTURE_SECTIONS_FR,
 };

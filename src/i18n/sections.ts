@@ -1,12 +1,24 @@
-/** The lecture's own section titles, as its slides name them: French in both languages, so a student finds the slide. */
-export const LECTURE_SECTIONS = {
-  'planned.section.axisAngle': 'Focus axe-angle, Rodrigues',
-  'planned.section.quaternions': 'Focus sur quaternions',
-  'planned.section.interpolation': 'Interpolation de quaternions',
-  'planned.section.affine': 'Transformations affines : décomposition polaire',
-  'planned.section.transforms': 'Précautions avec l’ordre des transformations',
-  'planned.section.camera': 'View matrix',
-  'planned.section.arcball': 'ArcBall / Trackball',
-  'planned.section.normals': 'Normal transform',
-  'planned.section.exercises': 'Exercices',
+/**
+ * The lecture's own section titles, as its slides name them, so a student finds the slide: in French
+ * in both languages, with the English beside it on the English pages.
+ */
+const SECTIONS = {
+  'rep.section': ['Rotations 3D : 3 degrés de liberté, représentation non unique', '3D rotations: 3 degrees of freedom, no unique representation'],
+  'euler.section': ['Focus angles d’Euler ; limitations des angles d’Euler', 'Euler angles and their limitations'],
+  'planned.section.axisAngle': ['Focus axe-angle, Rodrigues', 'Axis-angle, Rodrigues’ formula'],
+  'planned.section.quaternions': ['Focus sur quaternions', 'Quaternions'],
+  'planned.section.interpolation': ['Interpolation de quaternions', 'Interpolating quaternions'],
+  'planned.section.affine': ['Transformations affines : décomposition polaire', 'Affine transformations: polar decomposition'],
+  'planned.section.transforms': ['Précautions avec l’ordre des transformations', 'Mind the order of transformations'],
+  'planned.section.camera': ['View matrix', 'The view matrix'],
+  'planned.section.arcball': ['ArcBall / Trackball', 'ArcBall / trackball'],
+  'planned.section.normals': ['Normal transform', 'Transforming normals'],
+  'planned.section.exercises': ['Exercices', 'Exercises'],
 } as const;
+
+type SectionKey = keyof typeof SECTIONS;
+const each = (f: (fr: string, en: string) => string) =>
+  Object.fromEntries(Object.entries(SECTIONS).map(([key, [fr, en]]) => [key, f(fr, en)])) as Record<SectionKey, string>;
+
+export const LECTURE_SECTIONS_FR = each((fr) => `« ${fr} »`);
+export const LECTURE_SECTIONS_EN = each((fr, en) => `“${fr}” (${en})`);

@@ -5,7 +5,7 @@
  */
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import { CSS2DRenderer } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
+import { CSS2DObject, CSS2DRenderer } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { h } from '../ui/dom';
 import type { Translate } from '../i18n';
 
@@ -19,6 +19,7 @@ export interface Viewport {
 
 const HOME_DIRECTION = new THREE.Vector3(3.2, 2.4, 4.2).normalize();
 const FOV_DEG = 40;
+const LABEL_MARGIN_PX = 22; // half a label's width or height, and a little air
 
 /** The distance at which a sphere of `radius` fills the narrower of the two fields of view. */
 export function homeDistance(radius: number, aspect: number): number {
@@ -26,6 +27,35 @@ export function homeDistance(radius: number, aspect: number): number {
   const halfH = Math.atan(Math.tan(halfV) * aspect);
   return radius / Math.sin(Math.min(halfV, halfH));
 }
+
+/**
+ * The distance along `direction` (unit, towards the camera, which looks at the origin with world y
+ * up) at which every point projects inside the view, `marginPx` from its edges: a label is a point
+ * with a size on screen, so the margin is in pixels. Never nearer than `homeDistance(radius)`.
+ */
+export function fitDistance(points: readonly (readonly [number, number, number])[], radius: number, direction: readonly [number, number, number], widthPx: number, heightPx: number, marginPx: number): number {
+  const aspect = widthPx / heightPx;
+  const tanV = Math.tan((FOV_DEG * Math.PI) / 360);
+  const tanH = tanV * aspect;
+  const usableV = tanV * Math.max(0.2, 1 - (2 * marginPx) / heightPx);
+  const usableH = tanH * Math.max(0.2, 1 - (2 * marginPx) / widthPx);
+  // the camera's frame: back = direction, right = up × back, up' = back × right
+  const [bx, by, bz] = direction;
+  const rl = Math.hypot(bz, bx);
+  const right = [bz / rl, 0, -bx / rl];
+  const up = [by * right[2]! - bz * right[1]!, bz * right[0]! - bx * right[2]!, bx * right[1]! - by * right[0]!];
+  let distance = homeDistance(radius, aspect);
+  for (const p of points) {
+    const depth = p[0] * bx + p[1] * by + p[2] * bz; // towards the camera
+    const x = Math.abs(p[0] * right[0]! + p[2] * right[2]!);
+    const y = Math.abs(p[0] * up[0]! + p[1] * up[1]! + p[2] * up[2]!);
+    distance = Math.max(distance, depth + x / usableH, depth + y / usableV);
+  }
+  return distance;
+}
+
+const ORBIT_STEP_RAD = (5 * Math.PI) / 180;
+const ZOOM_STEP = 1.1;
 
 /** One WebGL2 context, made here so that its absence is a message, not a console error from three.js. */
 function createRenderer(): THREE.WebGLRenderer | null {
@@ -49,8 +79,20 @@ export function createViewport(t: Translate, radius = 2): Viewport {
   }
   const camera = new THREE.PerspectiveCamera(FOV_DEG, 4 / 3, 0.1, 100);
   let atHome = true; // until the reader turns the view: then a resize keeps their view
+  let size = { width: 0, height: 0 }; // the drawing buffer's, in CSS pixels
+  /** Every label where it is now: the home view frames them all, not only the scene's radius. */
+  const labelPoints = () => {
+    const points: [number, number, number][] = [];
+    const at = new THREE.Vector3();
+    scene.updateMatrixWorld();
+    scene.traverseVisible((o) => {
+      if (o instanceof CSS2DObject) points.push(o.getWorldPosition(at).toArray());
+    });
+    return points;
+  };
   const goHome = () => {
-    camera.position.copy(HOME_DIRECTION).multiplyScalar(homeDistance(radius, camera.aspect));
+    const distance = size.width > 0 ? fitDistance(labelPoints(), radius, HOME_DIRECTION.toArray(), size.width, size.height, LABEL_MARGIN_PX) : homeDistance(radius, camera.aspect);
+    camera.position.copy(HOME_DIRECTION).multiplyScalar(distance);
     controls.target.set(0, 0, 0);
     controls.update();
     atHome = true;
@@ -62,6 +104,7 @@ export function createViewport(t: Translate, radius = 2): Viewport {
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   const canvas = renderer.domElement;
   canvas.setAttribute('role', 'img');
+  canvas.tabIndex = 0; // turned by keyboard too: arrows orbit, + and − zoom, Home resets
   const lost = h('p', { class: 'fallback', role: 'status', hidden: true, text: t('viewport.contextLost') });
   const reset = h('button', { type: 'button', class: 'quiet reset', text: t('viewport.reset') });
   el.append(canvas, labels.domElement, lost, reset);
@@ -80,7 +123,6 @@ export function createViewport(t: Translate, radius = 2): Viewport {
 
   let pending = false;
   let drawn = false;
-  let size = { width: 0, height: 0 };
   const draw = () => {
     pending = false;
     renderer.render(scene, camera);
@@ -110,6 +152,33 @@ export function createViewport(t: Translate, radius = 2): Viewport {
     else queueMicrotask(() => { if (fit() || size.width > 0) draw(); });
   };
   controls.addEventListener('change', requestRender);
+  canvas.addEventListener('keydown', (e) => {
+    if (e.altKey || e.ctrlKey || e.metaKey) return;
+    const offset = camera.position.clone().sub(controls.target);
+    const spherical = new THREE.Spherical().setFromVector3(offset);
+    const step = e.shiftKey ? ORBIT_STEP_RAD / 5 : ORBIT_STEP_RAD;
+    switch (e.key) {
+      case 'ArrowLeft': spherical.theta -= step; break;
+      case 'ArrowRight': spherical.theta += step; break;
+      case 'ArrowUp': spherical.phi -= step; break;
+      case 'ArrowDown': spherical.phi += step; break;
+      case '+': case '=': spherical.radius /= ZOOM_STEP; break;
+      case '-': case '−': case '_': spherical.radius *= ZOOM_STEP; break;
+      case 'Home':
+        e.preventDefault();
+        goHome();
+        requestRender();
+        return;
+      default: return;
+    }
+    e.preventDefault();
+    spherical.phi = Math.min(Math.PI - 1e-3, Math.max(1e-3, spherical.phi));
+    spherical.radius = Math.min(controls.maxDistance, Math.max(controls.minDistance, spherical.radius));
+    camera.position.copy(controls.target).add(new THREE.Vector3().setFromSpherical(spherical));
+    atHome = false;
+    controls.update();
+    requestRender();
+  });
   reset.addEventListener('click', () => {
     goHome();
     requestRender();

@@ -4,6 +4,7 @@
  */
 import type katexModule from 'katex';
 import { h } from './dom';
+import { isLang, translator } from '../i18n';
 
 export interface Formula {
   readonly el: HTMLElement;
@@ -21,10 +22,40 @@ function loadKatex(): Promise<Katex> {
   return katexLoading;
 }
 
+/** The smallest font scale a formula is shrunk to before it scrolls (a phone): still legible. */
+const MIN_SCALE = 0.72;
+
+/**
+ * A formula wider than its box is first shrunk (down to MIN_SCALE), then scrolls, and then says so:
+ * at 1024 px every formula fits; on a phone a wide one scrolls with a visible hint.
+ */
+function fit(el: HTMLElement, hint: HTMLElement): void {
+  el.style.fontSize = '';
+  const natural = el.scrollWidth;
+  const room = el.clientWidth;
+  const scale = natural > room + 1 ? Math.max(MIN_SCALE, Math.floor((room / natural) * 100) / 100) : 1;
+  if (scale < 1) el.style.fontSize = `${scale}em`;
+  hint.hidden = !(el.scrollWidth > el.clientWidth + 1);
+}
+
+const fitting = new Map<Element, () => void>();
+const resizes = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver((entries) => {
+  for (const entry of entries) fitting.get(entry.target)?.();
+});
+
 export function formula(displayMode = true): Formula {
-  const el = h('div', { class: 'formula', tabindex: 0 }); // focusable: a wide formula scrolls, by keyboard too
+  const body = h('div', { class: 'formula-body', tabindex: 0 }); // focusable: a wide formula scrolls, by keyboard too
+  const hint = h('p', { class: 'formula-hint', hidden: true, 'aria-hidden': 'true' });
+  const el = h('div', { class: 'formula' }, body, hint);
   let last = '';
   let rendered = '';
+  let width = 0;
+  fitting.set(el, () => {
+    if (el.clientWidth === width) return;
+    width = el.clientWidth;
+    fit(body, hint);
+  });
+  resizes?.observe(el);
   return {
     el,
     set(tex) {
@@ -33,7 +64,11 @@ export function formula(displayMode = true): Formula {
       void loadKatex().then((katex) => {
         if (rendered === last) return;
         rendered = last;
-        katex.render(last, el, { displayMode, throwOnError: false, output: 'htmlAndMathml' });
+        katex.render(last, body, { displayMode, throwOnError: false, output: 'htmlAndMathml' });
+        const lang = document.documentElement.lang;
+        hint.textContent = translator(isLang(lang) ? lang : 'en')('formula.scroll');
+        fit(body, hint);
+        void document.fonts?.ready.then(() => fit(body, hint)); // KaTeX's fonts change its width once loaded
       });
     },
   };

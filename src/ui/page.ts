@@ -49,9 +49,49 @@ export interface PageDefinition<S, D> {
   readonly serialize: (state: S) => URLSearchParams;
   readonly derive: (state: S) => D;
   readonly mount: (ctx: PageContext<S>) => PageView<S, D>;
+  /**
+   * How the state follows a `set-state` message that names only some parameters, as the page's own
+   * controls would (e.g. `conv` alone keeps the orientation, as the select does). `next` is the
+   * current state with the named parameters parsed in. Default: `next`.
+   */
+  readonly follow?: (current: S, next: S, named: ReadonlySet<string>) => S;
 }
 
-const SITE_PARAMS = ['lang', 'embed', 'units'];
+/** URL parameters that remember which names the page asked for: any other one is unknown to it. */
+class AskedParams extends URLSearchParams {
+  readonly asked = new Set<string>();
+  override get(name: string): string | null {
+    this.asked.add(name);
+    return super.get(name);
+  }
+}
+
+/** Parses, and reports every parameter the page does not know as ignored too (a typo says so). */
+function parseReportingUnknown<S>(page: PageDefinition<S, unknown>, params: URLSearchParams, unknownReason: string): Parsed<S> {
+  const asked = new AskedParams(params);
+  const parsed = page.parse(asked);
+  const unknown = [...new Set(asked.keys())].filter((name) => !asked.asked.has(name)).map((name) => ({ name, reason: unknownReason }));
+  return unknown.length === 0 ? parsed : { state: parsed.state, ignored: [...parsed.ignored, ...unknown] };
+}
+
+/**
+ * A `set-state` message's values as URL parameter texts: strings, finite numbers, booleans (1/0),
+ * arrays of finite numbers (`[5, 90, 15]` is `5,90,15`); anything else is reported.
+ */
+export function messageParams(state: Readonly<Record<string, unknown>>): { params: [string, string][]; ignored: Ignored[] } {
+  const params: [string, string][] = [];
+  const ignored: Ignored[] = [];
+  for (const [name, value] of Object.entries(state)) {
+    if (typeof value === 'string') params.push([name, value]);
+    else if (typeof value === 'number' && Number.isFinite(value)) params.push([name, String(value)]);
+    else if (typeof value === 'boolean') params.push([name, value ? '1' : '0']);
+    else if (Array.isArray(value) && value.length > 0 && value.every((x) => typeof x === 'number' && Number.isFinite(x))) params.push([name, value.join(',')]);
+    else ignored.push({ name, reason: 'expected a string, a finite number, a boolean or an array of finite numbers' });
+  }
+  return { params, ignored };
+}
+
+const SITE_PARAMS = ['lang', 'embed', 'units', 'panels'];
 const ANGLE_UNITS: readonly AngleUnit[] = ['deg', 'rad'];
 
 /** How a page is shown, besides its state: the site's own URL parameters. */
@@ -59,6 +99,8 @@ export interface Presentation {
   readonly lang: Lang;
   readonly embed: boolean;
   readonly angleUnit: AngleUnit;
+  /** `?panels=compact`: the 3D view and the main controls only (cards marked `secondary` hidden), for a slide. */
+  readonly compact: boolean;
 }
 const URL_THROTTLE_MS = 150;
 
@@ -68,6 +110,7 @@ export function stateUrl(base: string, params: URLSearchParams, p: Presentation)
   all.set('lang', p.lang);
   if (p.angleUnit === 'rad') all.set('units', 'rad');
   if (p.embed) all.set('embed', '1');
+  if (p.compact) all.set('panels', 'compact');
   return `${base}?${all.toString().replace(/%2C/gi, ',')}`; // commas need no escaping in a query: keep URLs readable
 }
 
@@ -76,14 +119,16 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   const lang = detectLang(url.searchParams.get('lang'), navigator.languages ?? [navigator.language]);
   const embed = url.searchParams.get('embed') === '1';
   const angleUnit: AngleUnit = url.searchParams.get('units') === 'rad' ? 'rad' : 'deg';
-  const shown: Presentation = { lang, embed, angleUnit };
+  const compact = url.searchParams.get('panels') === 'compact';
+  const shown: Presentation = { lang, embed, angleUnit, compact };
   const t = translator(lang);
   document.documentElement.lang = lang;
   document.title = `${t(page.meta.title)} — ${t('site.title')}`;
   document.body.classList.toggle('embed', embed);
+  document.body.classList.toggle('compact', compact);
 
   const own = new URLSearchParams([...url.searchParams].filter(([name]) => !SITE_PARAMS.includes(name)));
-  const parsed = page.parse(own);
+  const parsed = parseReportingUnknown(page, own, t('notice.unknown'));
   let state = parsed.state;
   const base = url.href.split(/[?#]/)[0]!; // not origin + path: a file:// page's origin is "null"
 
@@ -92,6 +137,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   const languageLinks = LANGS.map((l) => h('a', { class: 'lang', hreflang: l, lang: l, 'aria-current': l === lang ? 'true' : undefined, text: l.toUpperCase() }));
   const unitLinks = ANGLE_UNITS.map((u) => h('a', { class: 'lang', 'data-unit': u, 'aria-current': u === angleUnit ? 'true' : undefined, 'aria-label': t(u === 'deg' ? 'site.degrees' : 'site.radians'), text: u === 'deg' ? '°' : 'rad' }));
   const embedButton = h('button', { type: 'button', class: 'quiet', text: t('embed.copy') });
+  const embedCompact = h('input', { type: 'checkbox', id: 'embed-compact', checked: true });
   const embedStatus = h('span', { class: 'embed-status', role: 'status' });
   const embedFallback = h('textarea', { class: 'embed-code', readonly: true, rows: 3, hidden: true, 'aria-label': t('embed.copy') });
 
@@ -111,7 +157,9 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   if (!embed) {
     document.body.append(h('footer', { class: 'site-footer' },
       h('p', { text: t('gallery.lecture', { section: t(page.meta.section) }) }),
-      h('div', { class: 'embed-tools' }, embedButton, embedStatus, embedFallback),
+      h('div', { class: 'embed-tools' }, embedButton,
+        h('span', { class: 'check' }, embedCompact, h('label', { for: 'embed-compact', text: t('embed.compact') })),
+        embedStatus, embedFallback),
       h('p', { text: t('site.footer') })));
   }
 
@@ -149,8 +197,11 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   writeUrl();
 
   embedButton.addEventListener('click', () => {
-    const src = stateUrl(base, page.serialize(state), { ...shown, embed: true });
-    const code = `<iframe src="${src.replace(/&/g, '&amp;').replace(/"/g, '&quot;')}" title="${t(page.meta.title)}" width="100%" height="${Math.ceil(demo.scrollHeight + 40)}" style="border:0" loading="lazy" allow="clipboard-write"></iframe>`;
+    const small = embedCompact.checked;
+    const src = stateUrl(base, page.serialize(state), { ...shown, embed: true, compact: small });
+    // compact fits a 16:9 slide; the full page is as tall as the demo is here (a host may follow rotations:resize)
+    const size = small ? 'width="100%" style="border:0;aspect-ratio:16/9"' : `width="100%" height="${Math.ceil(demo.scrollHeight + 40)}" style="border:0"`;
+    const code = `<iframe src="${escapeAttribute(src)}" title="${escapeAttribute(t(page.meta.title))}" ${size} loading="lazy" allow="clipboard-write"></iframe>`;
     embedFallback.value = code;
     navigator.clipboard.writeText(code).then(
       () => { setText(embedStatus, t('embed.copied')); embedFallback.hidden = true; },
@@ -158,32 +209,46 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
     );
   });
 
-  // A lecturer's slide may set the state: the message carries URL parameters, parsed like a URL.
+  // A lecturer's slide may set the state: the message carries URL parameters, parsed like a URL;
+  // what does not parse keeps its current value (bad input never resets the state) and is answered.
   window.addEventListener('message', (event: MessageEvent<unknown>) => {
     const data = event.data as { type?: unknown; state?: unknown } | null;
-    if (!data || data.type !== 'rotations:set-state' || typeof data.state !== 'object' || data.state === null) return;
+    if (!data || data.type !== 'rotations:set-state') return;
+    const reply = (ignored: readonly Ignored[]) => {
+      if (ignored.length > 0) event.source?.postMessage({ type: 'rotations:error', page: page.meta.id, ignored }, { targetOrigin: '*' });
+    };
+    if (typeof data.state !== 'object' || data.state === null || Array.isArray(data.state)) return reply([{ name: 'state', reason: 'expected an object of URL parameters' }]);
+    const { params: named, ignored: badValues } = messageParams(data.state as Record<string, unknown>);
+    const siteOnly = named.filter(([name]) => SITE_PARAMS.includes(name)).map(([name]) => ({ name, reason: 'set by the page URL only' }));
+    const own = named.filter(([name]) => !SITE_PARAMS.includes(name));
     const current = page.serialize(state);
     const params = new URLSearchParams(current);
-    for (const [name, value] of Object.entries(data.state as Record<string, unknown>)) {
-      if (typeof value === 'string' || typeof value === 'number' || typeof value === 'boolean') params.set(name, String(value));
-    }
-    // What does not parse keeps its current value: bad input never resets the state.
-    let next = page.parse(params);
-    if (next.ignored.length > 0) {
-      for (const { name } of next.ignored) {
+    for (const [name, value] of own) params.set(name, value);
+    let next = parseReportingUnknown(page, params, 'not a parameter of this page');
+    const ignored = next.ignored;
+    if (ignored.length > 0) {
+      for (const { name } of ignored) {
         const kept = current.get(name);
         if (kept === null) params.delete(name);
         else params.set(name, kept);
       }
       next = page.parse(params);
     }
-    ctx.setState(next.state);
+    const accepted = new Set(own.map(([name]) => name).filter((name) => !ignored.some((i) => i.name === name)));
+    if (accepted.size > 0) ctx.setState(page.follow ? page.follow(state, next.state, accepted) : next.state);
+    reply([...badValues, ...siteOnly, ...ignored]);
   });
   if (inIframe) {
+    // The content's own height, both ways: the document's scrollHeight never goes below the iframe's height.
     let lastHeight = 0;
     new ResizeObserver(() => {
-      const height = Math.ceil(document.documentElement.scrollHeight);
+      const height = Math.ceil(document.body.getBoundingClientRect().height);
       if (height !== lastHeight) window.parent.postMessage({ type: 'rotations:resize', page: page.meta.id, height: (lastHeight = height) }, '*');
     }).observe(document.body);
   }
+}
+
+/** Text for an HTML attribute written into embed code (the only HTML this site writes as text). */
+export function escapeAttribute(text: string): string {
+  return text.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
 }

@@ -1,36 +1,89 @@
 /** A lecturer's slide: the page in an iframe, driven by postMessage. */
 import { test, expect } from './fixtures';
+import type { Page } from '@playwright/test';
 
-test('embedded in a host page: set-state in, state and resize out', async ({ page }) => {
-  await page.route('http://127.0.0.1:4179/host.html', (route) => route.fulfill({
+type Received = { type: string; page?: string; state?: Record<string, string>; height?: number; ignored?: { name: string; reason: string }[] };
+
+/** A host page, as a lecturer writes one: it logs every message and sizes the iframe from rotations:resize. */
+async function host(page: Page, src: string, widthPx = 1000): Promise<void> {
+  await page.route('**/host.html', (route) => route.fulfill({
     contentType: 'text/html',
-    body: `<!doctype html><html lang="en"><title>host</title><body>
-      <iframe id="demo" src="/euler/?lang=en&embed=1" title="demo" style="width:1000px;height:700px;border:0"></iframe>
+    body: `<!doctype html><html lang="en"><title>host</title><body style="margin:0">
+      <iframe id="demo" src="${src}" title="demo" style="width:${widthPx}px;height:300px;border:0;display:block"></iframe>
       <script>
         window.received = [];
-        addEventListener('message', (e) => window.received.push(e.data));
+        addEventListener('message', (e) => {
+          window.received.push(e.data);
+          if (e.data && e.data.type === 'rotations:resize') document.getElementById('demo').style.height = e.data.height + 'px';
+        });
       </script></body></html>`,
   }));
   await page.goto('host.html');
+}
+const received = (page: Page) => page.evaluate(() => (window as unknown as { received: Received[] }).received);
+const send = (page: Page, message: unknown) => page.evaluate((m) => (document.getElementById('demo') as HTMLIFrameElement).contentWindow!.postMessage(m, '*'), message);
+const iframeHeight = (page: Page) => page.evaluate(() => document.getElementById('demo')!.getBoundingClientRect().height);
+
+test('embedded in a host page: set-state in, state and resize out', async ({ page }) => {
+  await host(page, '/euler/?lang=en&embed=1');
   const frame = page.frameLocator('#demo');
   await expect(frame.getByRole('slider', { name: 'β' })).toBeVisible();
-  await expect.poll(() => page.evaluate(() => (window as unknown as { received: { type: string }[] }).received.some((m) => m.type === 'rotations:resize'))).toBe(true);
-  await page.evaluate(() => (document.getElementById('demo') as HTMLIFrameElement).contentWindow!.postMessage({ type: 'rotations:set-state', state: { euler: '5,90,15', conv: 'XYZ' } }, '*'));
+  await expect.poll(async () => (await received(page)).some((m) => m.type === 'rotations:resize')).toBe(true);
+  await send(page, { type: 'rotations:set-state', state: { euler: '5,90,15', conv: 'XYZ' } });
   await expect(frame.getByRole('textbox', { name: 'β (°)' })).toHaveValue('90.00');
   await expect(frame.getByText('Gimbal lock: the outer and inner rings')).toBeVisible();
-  await expect.poll(() => page.evaluate(() => (window as unknown as { received: { type: string; page?: string; state?: Record<string, string> }[] }).received
-    .filter((m) => m.type === 'rotations:state').at(-1))).toEqual({ type: 'rotations:state', page: 'euler', state: { conv: 'XYZ', euler: '5,90,15', to: '-80,30,150', t: '0.5' } });
-  // garbage messages are ignored
-  await page.evaluate(() => (document.getElementById('demo') as HTMLIFrameElement).contentWindow!.postMessage({ type: 'rotations:set-state', state: { euler: '<b>x</b>' } }, '*'));
-  await page.evaluate(() => (document.getElementById('demo') as HTMLIFrameElement).contentWindow!.postMessage('nonsense', '*'));
+  await expect.poll(async () => (await received(page)).filter((m) => m.type === 'rotations:state').at(-1))
+    .toEqual({ type: 'rotations:state', page: 'euler', state: { conv: 'XYZ', euler: '5,90,15', to: '-80,30,150', t: '0.5' } });
+  // garbage is answered, and changes nothing
+  await send(page, { type: 'rotations:set-state', state: { euler: '<b>x</b>', tilt: 3, t: { no: 1 } } });
+  await send(page, 'nonsense');
+  await expect.poll(async () => (await received(page)).filter((m) => m.type === 'rotations:error').at(-1)).toEqual({
+    type: 'rotations:error', page: 'euler', ignored: [
+      { name: 't', reason: 'expected a string, a finite number, a boolean or an array of finite numbers' },
+      { name: 'euler', reason: expect.stringContaining('expected 3 numbers') },
+      { name: 'tilt', reason: 'not a parameter of this page' },
+    ],
+  });
   await expect(frame.getByRole('textbox', { name: 'β (°)' })).toHaveValue('90.00');
 });
 
-test('copy embed code gives the iframe for the current state and language', async ({ page, context }) => {
+test('set-state takes arrays of numbers, and conv alone keeps the orientation as the select does', async ({ page }) => {
+  await host(page, '/representations/?lang=en&embed=1&conv=XYZ&euler=10,20,30');
+  const frame = page.frameLocator('#demo');
+  await expect(frame.getByRole('slider', { name: 'β' })).toBeVisible();
+  await send(page, { type: 'rotations:set-state', state: { euler: [5, 60, 15] } });
+  await expect(frame.getByRole('textbox', { name: 'β (°)' })).toHaveValue('60.00');
+  const q = await frame.getByLabel('q', { exact: true }).inputValue();
+  await send(page, { type: 'rotations:set-state', state: { conv: 'zyx' } });
+  await expect(frame.getByRole('combobox', { name: 'Convention' })).toHaveValue('zyx');
+  await expect(frame.getByLabel('q', { exact: true })).toHaveValue(q); // the same rotation, other angles
+  await expect(frame.getByRole('textbox', { name: 'β (°)' })).not.toHaveValue('60.00');
+  expect((await received(page)).filter((m) => m.type === 'rotations:error')).toEqual([]);
+});
+
+test('the embed height follows the content both ways when the host narrows and widens the iframe', async ({ page }) => {
+  await host(page, '/euler/?lang=en&embed=1', 1000);
+  await expect(page.frameLocator('#demo').getByRole('slider', { name: 'β' })).toBeVisible();
+  await expect.poll(() => iframeHeight(page)).toBeGreaterThan(300);
+  const wide = await iframeHeight(page);
+  await page.evaluate(() => void (document.getElementById('demo')!.style.width = '600px'));
+  await expect.poll(() => iframeHeight(page)).toBeGreaterThan(wide + 100); // one column: taller
+  await page.evaluate(() => void (document.getElementById('demo')!.style.width = '1000px'));
+  await expect.poll(() => iframeHeight(page)).toBeLessThan(wide + 2); // and back: no blank band
+  await expect.poll(() => iframeHeight(page)).toBeGreaterThan(wide - 2);
+  const [htmlHeight, bodyHeight] = await page.frameLocator('#demo').locator('body').evaluate((b) => [document.documentElement.scrollHeight, b.getBoundingClientRect().height]);
+  expect(htmlHeight - bodyHeight).toBeLessThan(2); // nothing below the content
+});
+
+test('copy embed code gives the iframe for the current state and language, compact for a slide or full', async ({ page, context, baseURL }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   await page.goto('representations/?lang=fr&euler=1,2,3');
   await page.getByRole('button', { name: 'Copier le code d’intégration' }).click();
   await expect(page.getByText('Code d’intégration copié')).toBeVisible();
-  const code = await page.evaluate(() => navigator.clipboard.readText());
-  expect(code).toMatch(/^<iframe src="http:\/\/127\.0\.0\.1:4179\/representations\/\?conv=XYZ&amp;euler=1,2,3&amp;lang=fr&amp;embed=1"/);
+  const src = `${baseURL}representations/?conv=XYZ&amp;euler=1,2,3&amp;lang=fr&amp;embed=1`;
+  expect(await page.evaluate(() => navigator.clipboard.readText())).toBe(
+    `<iframe src="${src}&amp;panels=compact" title="Une rotation, toutes les notations" width="100%" style="border:0;aspect-ratio:16/9" loading="lazy" allow="clipboard-write"></iframe>`);
+  await page.getByLabel(/^Compact/).uncheck();
+  await page.getByRole('button', { name: 'Copier le code d’intégration' }).click();
+  expect(await page.evaluate(() => navigator.clipboard.readText())).toMatch(new RegExp(`^<iframe src="${src.replace(/[.?]/g, '\\$&')}" title="Une rotation, toutes les notations" width="100%" height="\\d+" style="border:0"`));
 });

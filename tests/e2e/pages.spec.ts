@@ -3,8 +3,8 @@ import AxeBuilder from '@axe-core/playwright';
 import { test, expect, distinctColors, formulasTypeset } from './fixtures';
 
 const PAGES = [
-  { path: 'representations/', title: { en: 'Same rotation, every notation', fr: 'Une rotation, toutes les notations' } },
-  { path: 'euler/', title: { en: 'Euler angles & gimbal lock', fr: 'Angles d’Euler et blocage de cardan' } },
+  { path: 'representations/', title: { en: 'Same rotation, every notation', fr: 'Une rotation, toutes les notations' }, lockState: 'conv=ZXZ&euler=-123.45,0,-67.89' },
+  { path: 'euler/', title: { en: 'Euler angles & gimbal lock', fr: 'Angles d’Euler et blocage de cardan' }, lockState: 'conv=XYZ&euler=-123.45,-90,-67.89' },
 ] as const;
 
 for (const p of PAGES) {
@@ -94,6 +94,80 @@ for (const p of PAGES) {
       await expect(page.locator('footer')).toHaveCount(0);
       await expect(page.getByRole('heading', { level: 1 })).toHaveCount(0);
     });
+
+    test('a compact embed (?panels=compact) fits a 16:9 slide at 1024×576, in both languages', async ({ page }) => {
+      await page.setViewportSize({ width: 1024, height: 576 });
+      for (const lang of ['en', 'fr']) {
+        await page.goto(`${p.path}?lang=${lang}&embed=1&panels=compact`);
+        await expect(page.locator('.viewport canvas')).toBeVisible();
+        await expect(page.getByRole('slider', { name: 'β' })).toBeVisible();
+        expect(await page.evaluate(() => document.documentElement.scrollHeight)).toBeLessThanOrEqual(576);
+        expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(1024);
+      }
+    });
+
+    for (const lang of ['en', 'fr'] as const) {
+      test(`${lang}: at 1024×640 every formula is wholly visible in its box, and every label inside the 3D view`, async ({ page }) => {
+        await page.setViewportSize({ width: 1024, height: 640 });
+        await page.goto(`${p.path}?lang=${lang}&${p.lockState}`);
+        await formulasTypeset(page);
+        await page.evaluate(() => document.fonts.ready);
+        const overflowing = await page.locator('.formula-body').evaluateAll((els) => els
+          .filter((el) => el.scrollWidth > el.clientWidth + 1).map((el) => el.textContent?.slice(0, 60)));
+        expect(overflowing).toEqual([]);
+        await expect(page.locator('.formula-hint:visible')).toHaveCount(0);
+        const box = (await page.locator('.viewport').boundingBox())!;
+        const outside = await page.locator('.axis-label').evaluateAll((els, b) => els
+          .map((el) => ({ text: el.textContent, r: el.getBoundingClientRect() }))
+          .filter(({ r }) => r.width > 0 && (r.left < b.x || r.top < b.y || r.right > b.x + b.width || r.bottom > b.y + b.height))
+          .map(({ text }) => text), box);
+        expect(outside).toEqual([]);
+      });
+    }
+
+    test('at phone width a formula too wide for the screen scrolls and says so', async ({ page }) => {
+      await page.setViewportSize({ width: 390, height: 844 });
+      await page.goto(`${p.path}?lang=en`);
+      await formulasTypeset(page);
+      await page.evaluate(() => document.fonts.ready);
+      const wide = await page.locator('.formula').evaluateAll((els) => els.map((el) => {
+        const body = el.querySelector('.formula-body')!;
+        const hint = el.querySelector('.formula-hint') as HTMLElement;
+        return { scrolls: body.scrollWidth > body.clientWidth + 1, hinted: !hint.hidden };
+      }));
+      for (const w of wide) expect(w.hinted).toBe(w.scrolls);
+      expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(390);
+    });
+
+    test('keyboard: the 3D view takes the focus; arrows turn it, + zooms, Home resets', async ({ page }) => {
+      await page.goto(`${p.path}?lang=en`);
+      const canvas = page.locator('.viewport canvas');
+      await expect(canvas).toHaveAttribute('aria-label', /arrow keys to turn it/);
+      for (let i = 0; i < 60 && !(await canvas.evaluate((el) => el === document.activeElement)); i++) await page.keyboard.press('Tab');
+      await expect(canvas).toBeFocused();
+      const shot = () => canvas.screenshot({ style: '.viewport > :not(canvas) { visibility: hidden !important; }' });
+      const home = await shot();
+      const scrollBefore = await page.evaluate(() => window.scrollY);
+      for (let i = 0; i < 6; i++) await page.keyboard.press('ArrowLeft');
+      await expect.poll(async () => (await shot()).equals(home)).toBe(false);
+      expect(await page.evaluate(() => window.scrollY)).toBe(scrollBefore); // the arrows turn the view, not the page
+      await page.keyboard.press('+');
+      await page.keyboard.press('Home');
+      await expect.poll(async () => (await shot()).equals(home)).toBe(true);
+    });
+
+    test('every region has its own name', async ({ page }) => {
+      await page.goto(`${p.path}?lang=en&passive=1`);
+      const names = await page.locator('section[aria-labelledby]').evaluateAll((els) =>
+        els.map((el) => document.getElementById(el.getAttribute('aria-labelledby')!)?.textContent?.trim()));
+      expect(names.length).toBeGreaterThan(2);
+      expect(new Set(names).size).toBe(names.length);
+    });
+
+    test('an unknown URL parameter is named in a notice', async ({ page }) => {
+      await page.goto(`${p.path}?lang=en&eulr=1,2,3`);
+      await expect(page.locator('.notice')).toContainText('Ignored URL parameter “eulr”: not a parameter of this page');
+    });
   });
 }
 
@@ -102,11 +176,14 @@ test('gallery: every planned page, built ones linked, in FR and EN', async ({ pa
   await expect(page.getByRole('heading', { level: 1, name: 'Rotations in 3D — an interactive companion' })).toBeVisible();
   await expect(page.locator('.gallery li')).toHaveCount(11);
   await expect(page.locator('.gallery li.coming')).toHaveCount(9);
+  // the lecture's section titles: French as on the slides, with their English
+  await expect(page.getByText('Lecture: “Focus sur quaternions” (Quaternions)')).toBeVisible();
   await page.getByRole('link', { name: 'Euler angles & gimbal lock' }).click();
   await expect(page).toHaveURL(/\/euler\/\?.*lang=en/);
   await page.goto('?lang=fr');
   await expect(page.locator('html')).toHaveAttribute('lang', 'fr');
   await expect(page.getByRole('link', { name: 'Une rotation, toutes les notations' })).toBeVisible();
+  await expect(page.getByText('Cours : « Focus sur quaternions »')).toBeVisible();
   const results = await new AxeBuilder({ page }).analyze();
   expect(results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => v.id)).toEqual([]);
   expect(consoleErrors).toEqual([]);
