@@ -1,5 +1,6 @@
 import { defineConfig } from '@playwright/test';
 import { existsSync } from 'node:fs';
+import { resolve } from 'node:path';
 
 /**
  * End-to-end tests in a real Chromium against the built site (`dist/`, served by `vite preview`).
@@ -11,7 +12,7 @@ export const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 // E2E_PORT and E2E_DIST let two checkouts (or two people) run the suite side by side.
 const PORT = Number(process.env.E2E_PORT ?? 4179);
-const DIST = process.env.E2E_DIST ?? 'dist';
+const DIST = resolve(import.meta.dirname, process.env.E2E_DIST ?? 'dist'); // absolute: Vite's root is src/
 
 /** Chromium's launch options, with extra flags for a test that needs them (e.g. no WebGL). */
 export function launchOptions(extraArgs: readonly string[] = []) {

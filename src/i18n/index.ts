@@ -81,9 +81,9 @@ export function formatTuple(values: readonly number[], lang: Lang, digits = 4): 
 /** Degrees or radians: the page-wide choice of `?units=`; URLs always hold degrees. */
 export type AngleUnit = 'deg' | 'rad';
 
-/** An angle given in degrees, shown in the reader's unit: `61.0°` or `1.065 rad`. */
-export function formatAngle(deg: number, lang: Lang, unit: AngleUnit, digits = 1): string {
-  return unit === 'deg' ? `${formatNumber(deg, lang, digits)}°` : `${formatNumber((deg * Math.PI) / 180, lang, digits + 2)} rad`;
+/** An angle given in degrees, shown in the reader's unit: `61.0°` or `1.065 rad` (`small` as for formatNumber). */
+export function formatAngle(deg: number, lang: Lang, unit: AngleUnit, digits = 1, small: 'zero' | 'scientific' = 'zero'): string {
+  return unit === 'deg' ? `${formatNumber(deg, lang, digits, small)}°` : `${formatNumber((deg * Math.PI) / 180, lang, digits + 2, small)} rad`;
 }
 
 export type { MessageKey };

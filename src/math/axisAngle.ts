@@ -1,6 +1,9 @@
-/** Axis-angle `(n, θ)`: the rotation of θ radians about the unit axis n, right-hand rule. */
+/**
+ * Axis-angle `(n, θ)`: the rotation of θ radians about the unit axis n, right-hand rule; and the
+ * rotation vector `θ n` (scipy's rotvec), the same two numbers in one vector.
+ */
 import type { AxisAngle, Mat3, Quat, Vec3 } from './types';
-import { fail } from './fail';
+import { fail, isFiniteTuple, show } from './fail';
 import * as quat from './quat';
 import * as vec3 from './vec3';
 
@@ -26,6 +29,31 @@ export function fromQuat(q: Quat): AxisAngle {
 /** `(n, θ)` of a rotation matrix, through its quaternion (accurate at and near π). */
 export function fromMat3(m: Mat3): AxisAngle {
   return fromQuat(quat.fromMat3(m));
+}
+
+/**
+ * The rotation vector `θ n` (scipy's `as_rotvec`): the unit axis times the angle in radians, with
+ * `‖θ n‖ = θ ∈ [0, π]` (q taken with w ≥ 0; at exactly π, the axis of `fromQuat`). Takes a quaternion
+ * (any non-zero one) or an axis-angle (any axis length, any angle). Exact at and near 0 and π: θ comes
+ * from atan2 (see `fromQuat`), the axis from a normalization, with no difference of close numbers.
+ * @throws RangeError for a zero or non-finite quaternion or axis, or a non-finite angle.
+ */
+export function toRotationVector(rotation: Quat | AxisAngle): Vec3 {
+  const q = 'axis' in rotation ? quat.fromAxisAngle(rotation.axis, rotation.angle) : rotation;
+  const { axis, angle } = fromQuat(q);
+  return vec3.scale(axis, angle);
+}
+
+/**
+ * `(n, θ)` of a rotation vector v: `θ = ‖v‖` radians, `n = v / ‖v‖` (scipy's `from_rotvec`; a vector
+ * longer than π is accepted: it turns past the half turn). The zero vector gives angle 0 about
+ * `[1, 0, 0]`. Exact at every length: no cancellation anywhere.
+ * @throws RangeError for a non-finite vector.
+ */
+export function fromRotationVector(v: Vec3): AxisAngle {
+  if (!isFiniteTuple(v)) return fail(`The rotation vector ${show(v)} must have finite components (radians).`);
+  const angle = vec3.length(v);
+  return angle === 0 ? { axis: [1, 0, 0], angle: 0 } : { axis: vec3.normalize(v), angle };
 }
 
 /**

@@ -199,26 +199,53 @@ function column(a: readonly number[], k: number): Vec3 {
   return [a[k]!, a[3 + k]!, a[6 + k]!];
 }
 
+/** `x · 2^k`, exact, in two steps so that `2^k` itself never overflows or underflows. */
+function timesPowerOfTwo(x: number, k: number): number {
+  const half = Math.trunc(k / 2);
+  return x * 2 ** half * 2 ** (k - half);
+}
+
 /**
- * Singular value decomposition `M = U Σ Vᵀ` by one-sided Jacobi (Hestenes): plane rotations on the
- * right orthogonalize the columns of M V; their lengths are the σ. Accurate for every 3×3 input,
- * including rank-deficient ones. Returns U and V orthogonal (det ±1), σ ≥ 0, unsorted.
+ * `m = 2^exponent · unit` with the largest |entry| of `unit` about 1 (`unit = m` for the zero
+ * matrix). Exact: scaling by a power of two changes exponents only. The SVD and the polar
+ * decomposition work on `unit`, so that no square overflows or underflows at any scale.
  */
-export function svd(m: Mat3): { U: Mat3; sigma: Vec3; V: Mat3 } {
+export function withoutScale(m: Mat3): { unit: Mat3; exponent: number } {
+  const largest = Math.max(...m.map(Math.abs));
+  if (largest === 0 || !Number.isFinite(largest)) return { unit: m, exponent: 0 };
+  const exponent = Math.floor(Math.log2(largest)) + 1;
+  return { unit: unsafeFromArray(m.map((x) => timesPowerOfTwo(x, -exponent))), exponent };
+}
+
+const PAIRS = [[0, 1], [0, 2], [1, 2]] as const;
+
+/**
+ * One-sided Jacobi (Hestenes) on a matrix of entries at most about 1: plane rotations on the right
+ * orthogonalize the columns of M V; their lengths are the σ. A column whose σ is at most
+ * `tinyRatio · σ_max` is replaced by a completion of the basis.
+ */
+function jacobi(m: readonly number[], tinyRatio: number): { U: Mat3; sigma: Vec3; V: Mat3 } {
   const a = [...m];
   const v = [1, 0, 0, 0, 1, 0, 0, 0, 1];
   for (let sweep = 0; sweep < 60; sweep++) {
     let rotated = false;
-    for (const [p, q] of [[0, 1], [0, 2], [1, 2]] as const) {
+    for (const [p, q] of PAIRS) {
+      // The pair's own power-of-two scale: two tiny columns beside a large one keep their squares.
+      let largest = 0;
+      for (let i = 0; i < 3; i++) largest = Math.max(largest, Math.abs(a[3 * i + p]!), Math.abs(a[3 * i + q]!));
+      if (largest === 0) continue;
+      const k = 2 ** Math.min(1022, -Math.floor(Math.log2(largest)));
       let alpha = 0, beta = 0, gamma = 0;
       for (let i = 0; i < 3; i++) {
-        const ap = a[3 * i + p]!, aq = a[3 * i + q]!;
+        const ap = a[3 * i + p]! * k, aq = a[3 * i + q]! * k;
         alpha += ap * ap; beta += aq * aq; gamma += ap * aq;
       }
       if (gamma === 0 || Math.abs(gamma) <= 1e-17 * Math.sqrt(alpha * beta)) continue;
       rotated = true;
       const zeta = (beta - alpha) / (2 * gamma);
-      const t = (zeta >= 0 ? 1 : -1) / (Math.abs(zeta) + Math.sqrt(1 + zeta * zeta));
+      // t = sign ζ / (|ζ| + √(1 + ζ²)); columns of very different lengths give a ζ whose square overflows.
+      const root = Math.abs(zeta) < 1e150 ? Math.sqrt(1 + zeta * zeta) : Math.abs(zeta);
+      const t = (zeta >= 0 ? 1 : -1) / (Math.abs(zeta) + root);
       const c = 1 / Math.sqrt(1 + t * t), s = c * t;
       for (const x of [a, v]) {
         for (let i = 0; i < 3; i++) {
@@ -234,13 +261,30 @@ export function svd(m: Mat3): { U: Mat3; sigma: Vec3; V: Mat3 } {
   // U's columns: the normalized columns of M V; where σ is (numerically) zero, complete the basis.
   const order = [0, 1, 2].sort((i, j) => sigma[j]! - sigma[i]!);
   const [i0, i1, i2] = order as [number, number, number];
-  const tiny = 1e-15 * sigma[i0]!;
+  const tiny = tinyRatio * sigma[i0]!;
   const u: Vec3[] = [];
-  u[i0] = sigma[i0]! > 0 ? vec3.scale(column(a, i0), 1 / sigma[i0]!) : [1, 0, 0];
-  u[i1] = sigma[i1]! > tiny ? vec3.scale(column(a, i1), 1 / sigma[i1]!) : vec3.anyPerpendicular(u[i0]!);
-  u[i2] = sigma[i2]! > tiny ? vec3.scale(column(a, i2), 1 / sigma[i2]!) : vec3.cross(u[i0]!, u[i1]!);
+  u[i0] = sigma[i0]! > 0 ? vec3.normalize(column(a, i0)) : [1, 0, 0];
+  u[i1] = sigma[i1]! > tiny ? vec3.normalize(column(a, i1)) : vec3.anyPerpendicular(u[i0]!);
+  u[i2] = sigma[i2]! > tiny ? vec3.normalize(column(a, i2)) : vec3.cross(u[i0]!, u[i1]!);
   const U = unsafeFromArray([0, 1, 2].flatMap((r) => [u[0]![r]!, u[1]![r]!, u[2]![r]!]));
   return { U, sigma, V: unsafeFromArray(v) };
+}
+
+/**
+ * Singular value decomposition `M = U Σ Vᵀ` by one-sided Jacobi (Hestenes), on M scaled by a power
+ * of two (exact) so that it works at any scale. Accurate for every 3×3 input, including
+ * rank-deficient ones: a σ below 1e-15 σ_max counts as zero, its column of U completes the basis.
+ * Returns U and V orthogonal (det ±1), σ ≥ 0, unsorted.
+ */
+export function svd(m: Mat3): { U: Mat3; sigma: Vec3; V: Mat3 } {
+  const { unit, exponent } = withoutScale(m);
+  const { U, sigma, V } = jacobi(unit, 1e-15);
+  return { U, sigma: sigma.map((x) => timesPowerOfTwo(x, exponent)) as unknown as Vec3, V };
+}
+
+/** The sum of the logarithms of the lengths of the rows (or columns) of m: log of their product, without overflow. */
+function logLengths(m: readonly number[]): number {
+  return [0, 1, 2].reduce((sum, r) => sum + Math.log(vec3.length([m[3 * r]!, m[3 * r + 1]!, m[3 * r + 2]!])), 0);
 }
 
 /**
@@ -249,15 +293,24 @@ export function svd(m: Mat3): { U: Mat3; sigma: Vec3; V: Mat3 } {
  * has a PSD D: the column of W of the smallest σ is flipped, so R is still a rotation (det +1,
  * the nearest one to M) and the reflection goes into D (one negative eigenvalue, −σ_min).
  * R is the rotation nearest to M (Frobenius norm).
+ *
+ * Right at any scale: M is first scaled by a power of two (exact), and one-sided Jacobi, which keeps
+ * every digit of a matrix whose columns have very different lengths, is run on Mᵀ when the rows are
+ * the more unequal (a typed row `1e20, 0, 0`): the side whose lengths' product is the smaller, i.e.
+ * the nearer to |det M| (Hadamard). Only an exactly zero σ is completed: small σ of such graded
+ * matrices are accurate.
  */
 export function polar(m: Mat3): { R: Mat3; D: Mat3 } {
-  const { U, sigma, V } = svd(m);
-  let w = U;
-  if (determinant(U) * determinant(V) < 0) {
+  const { unit } = withoutScale(m);
+  const byRows = logLengths(unit) < logLengths(transpose(unit));
+  const { U, sigma, V } = jacobi(byRows ? transpose(unit) : unit, 0);
+  const [left, right] = byRows ? [V, U] : [U, V]; // M = left Σ rightᵀ
+  let w = left;
+  if (determinant(left) * determinant(right) < 0) {
     const k = sigma[0] <= sigma[1] && sigma[0] <= sigma[2] ? 0 : sigma[1] <= sigma[2] ? 1 : 2;
-    w = unsafeFromArray(U.map((x, i) => (i % 3 === k ? -x : x)));
+    w = unsafeFromArray(left.map((x, i) => (i % 3 === k ? -x : x)));
   }
-  const R = multiply(w, transpose(V));
+  const R = multiply(w, transpose(right));
   const rtm = multiply(transpose(R), m);
   const D = unsafeFromArray(rtm.map((x, i) => 0.5 * (x + rtm[3 * (i % 3) + Math.floor(i / 3)]!)));
   return { R, D };

@@ -61,6 +61,37 @@ export function rotatedBody(): THREE.Group {
   return group;
 }
 
+/**
+ * A line through the origin along a direction that changes (`aim`), with an arrowhead at the
+ * positive end and a label beyond it.
+ */
+export function axisArrow(halfLength: number, color: number, name: string): { group: THREE.Group; aim(direction: readonly [number, number, number]): void } {
+  const group = new THREE.Group();
+  const shaft = arrow(new THREE.Vector3(0, 1, 0), 2 * halfLength, color, 0.018);
+  shaft.position.y = -halfLength;
+  const tag = label(name, 'lost');
+  tag.position.y = halfLength + 0.16;
+  group.add(shaft, tag);
+  const up = new THREE.Vector3(0, 1, 0), to = new THREE.Vector3();
+  return { group, aim: (d) => void group.quaternion.setFromUnitVectors(up, to.set(d[0], d[1], d[2]).normalize()) };
+}
+
+/**
+ * Takes an object out of the scene for good: off its parent, every label in it off the page, its
+ * geometries and materials freed. (three.js removes a CSS2DObject's element only when that object
+ * itself is removed, not when an ancestor is: labels of a removed group would stay on screen.)
+ */
+export function disposeObject(object: THREE.Object3D): void {
+  object.removeFromParent();
+  object.traverse((o) => {
+    if (o instanceof CSS2DObject) o.element.remove();
+    if (o instanceof THREE.Mesh || o instanceof THREE.Line) {
+      (o.geometry as THREE.BufferGeometry).dispose();
+      for (const m of [o.material as THREE.Material | THREE.Material[]].flat()) m.dispose();
+    }
+  });
+}
+
 /** A dot that marks a point of a traced path. */
 export function marker(color: number, radius = 0.06): THREE.Mesh {
   return new THREE.Mesh(new THREE.SphereGeometry(radius, 20, 12), new THREE.MeshStandardMaterial({ color, roughness: 0.4 }));

@@ -23,9 +23,20 @@ export function convertAnglesDeg(anglesDeg: Vec3, from: EulerConvention, to: Eul
   return toDeg(euler.fromQuat(quat.fromEuler(toRad(anglesDeg), from), to));
 }
 
-/** One of the three angles changed: the transition both pages' sliders use. */
-export function withAngle<S extends { readonly anglesDeg: Vec3 }>(state: S, index: 0 | 1 | 2, deg: number): S {
+/** The same angle within [−180°, 180°] (exact: `%` is); unchanged when already there. */
+export function wrapDeg(deg: number): number {
+  if (Math.abs(deg) <= 180) return deg;
+  const r = (deg % 360) + 0; // + 0: no −0
+  return r > 180 ? r - 360 : r < -180 ? r + 360 : r;
+}
+
+/**
+ * One of the three angles changed: the transition both pages' sliders use. Any finite angle is
+ * taken (a field accepts 720°) and the state stays canonical: the angle wrapped, then the same
+ * rotation's canonical angles if the middle one left its range (β = 100° in XYZ).
+ */
+export function withAngle<S extends { readonly anglesDeg: Vec3; readonly convention: EulerConvention }>(state: S, index: 0 | 1 | 2, deg: number): S {
   const anglesDeg: [number, number, number] = [...state.anglesDeg];
-  anglesDeg[index] = deg;
-  return { ...state, anglesDeg };
+  anglesDeg[index] = wrapDeg(deg);
+  return { ...state, anglesDeg: canonicalAnglesDeg(anglesDeg, state.convention) };
 }

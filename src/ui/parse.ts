@@ -1,53 +1,216 @@
 /**
- * Numbers as people type them: `1, 2, 3`, `[1 2 3]`, `(1;2;3)`, decimal commas (`1,5; 2`, `1,5 2,5 3`),
- * a real minus sign `−`. Pure; errors are message keys with their values, shown next to the field.
+ * How the site reads the numbers people type and paste. Pure; errors are message keys with their
+ * values, shown next to the field.
+ *
+ * One rule for lists and decimal marks, per language (URLs always use the English one):
+ * - Spaces (tabs, new lines), `;`, `|` and brackets `[ ] ( ) { }` separate numbers.
+ * - English: `.` is the decimal mark and `,` separates: `1,0` is two numbers.
+ * - French: `,` is the decimal mark (`.` is accepted too), except that a comma separates when a space
+ *   follows it (`1, 0, 0`) or when its group (the text between the separators above) holds another
+ *   comma or a dot (`1,0,0`, `0.5,1`): `1,5` is 1.5, `1,0,0` is three numbers.
+ * Also read: a real minus `−`, the site's own `1,5 × 10⁻³`, Mathematica's `1.5*^-3`, C's `1.0f`, and
+ * code around the numbers (`np.array(…, dtype=…)`, `new THREE.Matrix3().set(…)`, `m.elements = […]`,
+ * `Float32Array(9) […]`, `R =`) is skipped. What the fields show reads back as the same numbers.
  */
-import type { MessageKey } from '../i18n';
+import { formatNumber, type AngleUnit, type Lang, type MessageKey } from '../i18n';
 
-export type ParseResult =
-  | { readonly ok: true; readonly values: number[] }
-  | { readonly ok: false; readonly key: MessageKey; readonly vars: Record<string, string | number> };
+export type ParseError = { readonly ok: false; readonly key: MessageKey; readonly vars: Record<string, string | number> };
+export type ParseResult = { readonly ok: true; readonly values: number[] } | ParseError;
 
-const NUMBER = /^[+-]?(\d+(\.\d*)?|\.\d+)(e[+-]?\d+)?$/i;
+const MAX_CHARS = 2000; // a 4×4 printed by numpy in full precision is about 700
+const NUMBER = /^[+-]?(\d+(\.\d*)?|\.\d+)(e[+-]?\d+)?f?$/i;
+const SUPERSCRIPTS = '⁰¹²³⁴⁵⁶⁷⁸⁹';
 
-export function parseNumber(token: string): number | null {
-  const t = token.trim().replace(/[−–]/g, '-').replace(',', '.');
-  if (!NUMBER.test(t)) return null;
-  const x = Number(t);
-  return Number.isFinite(x) ? x : null;
+/** Minus signs, `× 10ⁿ`, `×10^n` and `*^n` made plain, before anything is split. */
+function normalize(text: string): string {
+  return text.slice(0, MAX_CHARS)
+    .replace(/[−–]/g, '-')
+    .replace(/\s*[×*·]\s*10(?:\^\s*([+-]?\d+)|([⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+))/g, (_, caret: string | undefined, sup: string | undefined) =>
+      `e${caret ?? [...sup!].map((c) => (c === '⁻' ? '-' : c === '⁺' ? '+' : String(SUPERSCRIPTS.indexOf(c)))).join('')}`)
+    .replace(/\*\^/g, 'e');
 }
 
-/**
- * Semicolons separate when present; else commas, when they give `count` parts without spaces
- * inside any; else whitespace (and commas are decimal commas).
- */
-function tokens(text: string, count: number): string[] {
-  const inner = text.trim().replace(/^[[({]\s*/, '').replace(/\s*[\])}]$/, '').trim();
-  if (inner === '') return [];
-  if (inner.includes(';')) return inner.split(';');
-  const byComma = inner.split(',');
-  const commasSeparate = byComma.length === count && byComma.every((part) => !/\S\s+\S/.test(part.trim()));
-  return commasSeparate ? byComma : inner.split(/\s+/);
+/** French: the one comma of a group without a dot, between digits, is a decimal comma. */
+function frenchDecimalCommas(text: string): string {
+  return text.replace(/[^\s,;|│[\](){}](?:[^\s;|│[\](){}]*[^\s,;|│[\](){}])?/g, (group) =>
+    (group.split(',').length === 2 && !group.includes('.') && /\d,\d/.test(group) ? group.replace(',', '.') : group));
 }
 
-/** Exactly `count` finite numbers, or the reason why not. */
-export function parseNumbers(text: string, count: number): ParseResult {
-  const parts = tokens(text.slice(0, 500), count).map((x) => x.trim()).filter((x) => x !== '');
-  const values: number[] = [];
-  for (const part of parts) {
-    const x = parseNumber(part);
-    if (x === null) return { ok: false, key: 'input.invalidNumber', vars: { text: part.slice(0, 30) } };
-    values.push(x);
+/** The numbers of a text and how it groups them into rows (by `;`, new lines, or `] [`). */
+interface Reading {
+  readonly values: number[];
+  /** How many numbers each row holds, in order. */
+  readonly rowCounts: number[];
+}
+
+const PIECES = /(\n)|([[({])|([\])}])|(;)|((?:[^\S\n]|[,|│])+)|([^\s,;|│[\](){}]+)/g;
+const LETTER = /[A-Za-z_$]/;
+
+function read(text: string, lang: Lang): Reading | ParseError {
+  let plain = normalize(text)
+    .replace(/\b[A-Za-z_$][\w$]*\(\d+\)/g, ' ') // a console's length note: Float32Array(9) [ … ]
+    .replace(/^\s*\(\d+\)(?=\s*[[{])/, ' '); //                            (9) [ … ]
+  if (lang === 'fr') plain = frenchDecimalCommas(plain);
+  const pieces = [...plain.matchAll(PIECES)].map((m) => ({ kind: m[1] ? 'row' : m[2] ? 'open' : m[3] ? 'close' : m[4] ? 'row' : m[5] ? 'gap' : 'word', text: m[0] }));
+  const isNumber = (p: { kind: string; text: string }) => p.kind === 'word' && NUMBER.test(p.text);
+  const first = pieces.findIndex(isNumber);
+  const words = (from: number, to: number) => pieces.slice(from, to).filter((p) => p.kind === 'word');
+  const invalid = (word: string): ParseError => ({ ok: false, key: 'input.invalidNumber', vars: { text: word.slice(0, 30) } });
+  if (first < 0) {
+    const word = words(0, pieces.length)[0];
+    return word ? invalid(word.text) : { values: [], rowCounts: [] };
   }
-  if (values.length !== count) return { ok: false, key: 'input.wrongCount', vars: { expected: count, count: values.length } };
-  return { ok: true, values };
+  let last = pieces.length - 1;
+  while (!isNumber(pieces[last]!)) last--;
+  // Code before the numbers is skipped when it opens them (`(`, `[`, `{`, `=`, `:`); after them, only `name=value`.
+  const prefix = pieces.slice(0, first).map((p) => p.text).join('');
+  if (LETTER.test(prefix) && !/[[({=:]/.test(prefix)) return invalid(words(0, first)[0]!.text);
+  const suffix = pieces.slice(last + 1).map((p) => p.text).join('').replace(/\b\w+\s*=\s*[\w.'"]+/g, '');
+  if (LETTER.test(suffix)) return invalid(words(last + 1, pieces.length).find((p) => LETTER.test(p.text))!.text);
+
+  const values: number[] = [];
+  const rowCounts: number[] = [];
+  let inRow = 0;
+  let closed = false; // a bracket closed since the last number: the next opening one starts a row
+  const endRow = () => {
+    if (inRow > 0) rowCounts.push(inRow);
+    inRow = 0;
+  };
+  for (const p of pieces.slice(first, last + 1)) {
+    if (p.kind === 'word') {
+      if (!NUMBER.test(p.text)) return invalid(p.text);
+      const x = Number(p.text.replace(/f$/i, ''));
+      if (!Number.isFinite(x)) return { ok: false, key: 'input.notFinite', vars: { text: p.text.slice(0, 30) } };
+      values.push(x);
+      inRow++;
+      closed = false;
+    } else if (p.kind === 'row' || (p.kind === 'open' && closed)) endRow();
+    else if (p.kind === 'close') closed = true;
+  }
+  endRow();
+  return { values, rowCounts };
+}
+
+/** The fewest decimals (up to `max`) that show x as it is. */
+export function decimalsFor(x: number, max: number): number {
+  for (let d = 0; d < max; d++) if (Math.abs(Number(x.toFixed(d)) - x) <= 1e-9 * Math.max(1, Math.abs(x))) return d;
+  return max;
+}
+
+/** A number as short as it can be shown exactly, through the site's formatter (`1`, `0,5`, `1.00 × 10⁻⁸`). */
+export function shortNumber(x: number, lang: Lang): string {
+  return formatNumber(x, lang, decimalsFor(x, 6), 'scientific');
+}
+
+/** How the text was read, for a message: `1 | 0` (at most 20 numbers). */
+function readAs(values: readonly number[], lang: Lang): string {
+  return values.slice(0, 20).map((x) => shortNumber(x, lang)).join(' | ') + (values.length > 20 ? ' | …' : '');
+}
+
+/** What a numbers field shows: reads back as the same numbers (ASCII minus, so that it can be typed). */
+export function fieldText(values: readonly number[], lang: Lang, digits: number): string {
+  return values.map((x) => formatNumber(x, lang, digits).replace('−', '-')).join(lang === 'fr' ? ' ; ' : ', ');
+}
+
+/** A few numbers written as they are typed, for the hint under a field: `0.6, -0.8, 0` / `0,6 ; -0,8 ; 0`. */
+export function exampleText(count: number, lang: Lang): string {
+  const values = Array.from({ length: count }, (_, i) => [0.6, -0.8][i] ?? 0);
+  return values.map((x) => shortNumber(x, lang).replace('−', '-')).join(lang === 'fr' ? ' ; ' : ', ');
+}
+
+/** Exactly `count` finite numbers, or the reason why not (saying how the text was read). */
+export function parseNumbers(text: string, count: number, lang: Lang): ParseResult {
+  const reading = read(text, lang);
+  if ('ok' in reading) return reading;
+  const { values } = reading;
+  if (values.length === count) return { ok: true, values };
+  if (values.length === 0) return { ok: false, key: count === 1 ? 'input.emptyOne' : 'input.empty', vars: { expected: count } };
+  return { ok: false, key: count === 1 ? 'input.wrongCountOne' : 'input.wrongCount', vars: { expected: count, count: values.length, read: readAs(values, lang) } };
+}
+
+export type MatrixOrder = 'rows' | 'columns';
+
+/** A whole matrix read from one paste, and why in that order. */
+export interface WholeMatrix {
+  /** size × size, row by row. */
+  readonly rows: number[][];
+  /** How many numbers were read: size², or 16 for a 3×3 (its upper-left block is taken). */
+  readonly count: number;
+  readonly order: MatrixOrder;
+  /** 'named': the text names a layout (`name`); 'nested': it gives its rows; 'lecture': a flat list, read as the lecture writes; 'chosen': the reader chose. */
+  readonly why: 'named' | 'nested' | 'lecture' | 'chosen';
+  readonly name: string | null;
+}
+
+export type MatrixParse =
+  | { readonly ok: true; readonly kind: 'row'; readonly values: number[] }
+  | { readonly ok: true; readonly kind: 'whole'; readonly whole: WholeMatrix }
+  | ParseError;
+
+/** Names in a text that tell a flat list's order: code that stores matrices column by column, or takes rows. */
+const COLUMN_NAMES: readonly [RegExp, (m: RegExpMatchArray) => string][] = [
+  [/\belements\b/, () => '.elements'], [/\bfromValues\b/, () => 'fromValues'], [/\bfromArray\b/, () => 'fromArray()'],
+  [/\btoArray\b/, () => 'toArray()'], [/\bmat([34])\s*\(/, (m) => `mat${m[1]}(…)`], [/\bFloat(32|64)Array\b/, (m) => `Float${m[1]}Array`],
+];
+const ROW_NAMES: readonly [RegExp, (m: RegExpMatchArray) => string][] = [[/\.set\s*\(/, () => 'set(…)']];
+
+function namedOrder(text: string): { order: MatrixOrder; name: string } | null {
+  for (const [order, names] of [['columns', COLUMN_NAMES], ['rows', ROW_NAMES]] as const) {
+    for (const [pattern, name] of names) {
+      const m = text.slice(0, MAX_CHARS).match(pattern);
+      if (m) return { order, name: name(m) };
+    }
+  }
+  return null;
 }
 
 /**
- * One row of a size×size matrix, or the whole matrix row by row (size² numbers, nested brackets
- * allowed, as pasted from `[[1,0,0],[0,1,0],[0,0,1]]` or the arguments of `Matrix4.set(…)`).
+ * One row of a size×size matrix, or the whole matrix pasted in one field: size² numbers (or 16 for a
+ * 3×3, whose upper-left 3×3 block is taken). Nested forms (rows in brackets, `;` between rows, one row
+ * per line) are rows; code that names a column-major layout (`.elements`, `fromValues`, `mat3(…)`) is
+ * columns; a flat list is read row by row, as the lecture writes, unless `order` says otherwise.
  */
-export function parseMatrixRow(text: string, size: number): ParseResult {
-  const whole = parseNumbers(text.replace(/[[\]()]/g, ' '), size * size);
-  return whole.ok ? whole : parseNumbers(text, size);
+export function parseMatrix(text: string, size: 3 | 4, lang: Lang, order?: MatrixOrder): MatrixParse {
+  const reading = read(text, lang);
+  if ('ok' in reading) return reading;
+  const { values, rowCounts } = reading;
+  if (values.length === size) return { ok: true, kind: 'row', values };
+  const side = values.length === 9 ? 3 : values.length === 16 ? 4 : 0;
+  if (side < size) {
+    return values.length === 0
+      ? { ok: false, key: 'input.empty', vars: { expected: size } }
+      : { ok: false, key: size === 3 ? 'input.wrongCountMatrix3' : 'input.wrongCountMatrix4', vars: { count: values.length, read: readAs(values, lang) } };
+  }
+  const named = namedOrder(normalize(text));
+  const nested = rowCounts.length === side && rowCounts.every((k) => k === side);
+  const how: Pick<WholeMatrix, 'order' | 'why' | 'name'> = order ? { order, why: 'chosen', name: null }
+    : named ? { ...named, why: 'named' }
+    : { order: 'rows', why: nested ? 'nested' : 'lecture', name: null };
+  const at = (r: number, c: number) => values[how.order === 'rows' ? r * side + c : c * side + r]!;
+  const rows = Array.from({ length: size }, (_, r) => Array.from({ length: size }, (_, c) => at(r, c)));
+  return { ok: true, kind: 'whole', whole: { rows, count: values.length, ...how } };
+}
+
+/**
+ * An angle typed in a slider's field, in the page's unit; the result is in degrees. Radians take a
+ * tiny grammar: a number, times an optional `pi`/`π`, over an optional integer (`1.5708`, `pi/2`,
+ * `-π`, `3pi/4`); no eval. A degree field says what π or `rad` means in degrees, and back.
+ */
+export function parseAngle(text: string, lang: Lang, unit: AngleUnit): { readonly ok: true; readonly deg: number } | ParseError {
+  let plain = normalize(text).trim();
+  if (lang === 'fr') plain = frenchDecimalCommas(plain);
+  const m = /^([+-]?)\s*((?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?)?\s*\*?\s*(pi|π)?\s*(?:\/\s*(\d+))?\s*(°|deg|rad)?$/i.exec(plain);
+  if (!m || (m[2] === undefined && m[3] === undefined) || Number(m[4] ?? 1) === 0) {
+    const list = parseNumbers(text, 1, lang); // a wrong count says how it was read: `1,5` in English is two numbers
+    if (!list.ok && list.key === 'input.wrongCountOne') return list;
+    return { ok: false, key: unit === 'rad' ? 'input.invalidRadians' : 'input.invalidNumber', vars: { text: text.trim().slice(0, 30) } };
+  }
+  const value = (m[1] === '-' ? -1 : 1) * Number(m[2] ?? 1) * (m[3] ? Math.PI : 1) / Number(m[4] ?? 1);
+  if (!Number.isFinite(value)) return { ok: false, key: 'input.notFinite', vars: { text: text.trim().slice(0, 30) } };
+  const radians = m[3] !== undefined || m[5]?.toLowerCase() === 'rad';
+  const degrees = m[5] === '°' || m[5]?.toLowerCase() === 'deg';
+  const expression = text.trim().replace(/\s*(°|deg|rad)$/i, '').slice(0, 30);
+  if (unit === 'deg' && radians) return { ok: false, key: 'input.radiansInDegrees', vars: { text: expression, deg: shortNumber((value * 180) / Math.PI, lang) } };
+  if (unit === 'rad' && degrees) return { ok: false, key: 'input.degreesInRadians', vars: { text: expression, rad: shortNumber((value * Math.PI) / 180, lang) } };
+  return { ok: true, deg: unit === 'rad' ? (value * 180) / Math.PI : value };
 }

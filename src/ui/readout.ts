@@ -52,7 +52,7 @@ export interface MatrixReadout {
 
 export function matrixReadout(t: Translate, lang: Lang, onLayout: (layout: Layout) => void): MatrixReadout {
   const buttons = LAYOUTS.map((layout) => {
-    const b = h('button', { type: 'button', class: 'segment', 'aria-pressed': 'false', 'data-layout': layout, text: t(LABEL[layout][0]) });
+    const b = h('button', { type: 'button', class: 'segment', 'aria-pressed': 'false', 'data-layout': layout });
     b.addEventListener('click', () => onLayout(layout));
     return b;
   });
@@ -66,10 +66,14 @@ export function matrixReadout(t: Translate, lang: Lang, onLayout: (layout: Layou
   return {
     el,
     set(rows, layout) {
-      for (const b of buttons) b.setAttribute('aria-pressed', String(b.dataset.layout === layout));
+      const size = { n: rows.length, count: rows.length ** 2 }; // labels follow the size: Matrix3.set(…) takes 9
+      buttons.forEach((b, i) => {
+        setText(b, t(LABEL[LAYOUTS[i]!][0], size));
+        b.setAttribute('aria-pressed', String(b.dataset.layout === layout));
+      });
       setText(code, formatMatrix(rows, layout, lang));
-      code.setAttribute('aria-label', t(LABEL[layout][0]));
-      setText(why, t(LABEL[layout][1]));
+      code.setAttribute('aria-label', t(LABEL[layout][0], size));
+      setText(why, t(LABEL[layout][1], size));
     },
   };
 }

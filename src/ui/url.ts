@@ -11,9 +11,10 @@ export class ParamReader {
   numbers(name: string, count: number, fallback: readonly number[], min = -1e6, max = 1e6): number[] {
     const text = this.params.get(name);
     if (text === null) return [...fallback];
-    const parsed = parseNumbers(text, count);
+    const parsed = parseNumbers(text, count, 'en'); // URLs: dot decimals, commas between, whatever the page's language
     if (!parsed.ok || parsed.values.some((x) => x < min || x > max)) {
-      this.ignored.push({ name, reason: `expected ${count} numbers between ${min} and ${max}` });
+      const range = `between ${codeNumber(min).replace('-', '−')} and ${codeNumber(max).replace('-', '−')}`;
+      this.ignored.push({ name, reason: count === 1 ? `expected a number ${range}` : `expected ${count} numbers ${range}` });
       return [...fallback];
     }
     return parsed.values;

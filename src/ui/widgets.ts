@@ -1,7 +1,8 @@
 /** Plain-DOM widgets, labelled and keyboard-usable; each keeps the last valid value on bad input. */
 import { h, setText, uid } from './dom';
-import { parseMatrixRow, parseNumber, parseNumbers, type ParseResult } from './parse';
-import { formatNumber, type Lang, type Translate } from '../i18n';
+import { decimalsFor, exampleText, fieldText, parseAngle, parseMatrix, parseNumbers, shortNumber, type ParseError, type WholeMatrix } from './parse';
+import { wrapDeg } from './euler-params';
+import { formatAngle, formatNumber, type AngleUnit, type Lang, type MessageKey, type Translate } from '../i18n';
 
 export interface Widget<T> {
   readonly el: HTMLElement;
@@ -9,18 +10,34 @@ export interface Widget<T> {
   set(value: T): void;
 }
 
-/** The inline message of a field: announced to screen readers, tied to the field by aria-describedby. */
-function fieldError(field: HTMLInputElement): { el: HTMLElement; show(text: string | null): void } {
+/**
+ * The inline message of a field: an error (the field marked invalid) or a note on what was done with
+ * what was typed; announced to screen readers, tied to the field by aria-describedby (after `hints`).
+ * It belongs to the field's text: whoever writes a valid value into the field clears it.
+ */
+function fieldMessage(field: HTMLInputElement, hints: readonly HTMLElement[] = []): { el: HTMLElement; error(text: string | null): void; note(text: string | null): void } {
   const el = h('p', { class: 'field-error', id: uid('error'), 'aria-live': 'polite' });
-  field.setAttribute('aria-describedby', el.id);
-  return {
-    el,
-    show(text) {
-      setText(el, text ?? '');
-      if (text) field.setAttribute('aria-invalid', 'true');
-      else field.removeAttribute('aria-invalid');
-    },
+  field.setAttribute('aria-describedby', [...hints.map((hint) => hint.id), el.id].join(' '));
+  const show = (text: string | null, isError: boolean) => {
+    setText(el, text ?? '');
+    el.classList.toggle('note', !isError);
+    if (text && isError) field.setAttribute('aria-invalid', 'true');
+    else field.removeAttribute('aria-invalid');
   };
+  return { el, error: (text) => show(text, true), note: (text) => show(text, false) };
+}
+
+type Read = { readonly ok: true; readonly value: number } | { readonly ok: false; readonly message: string };
+
+/** How a slider's field shows and reads its value; the value itself stays in the slider's units. */
+interface FieldCodec {
+  /** The field's text (ASCII minus, so that it can be typed back). */
+  text(value: number): string;
+  /** The slider's aria-valuetext. */
+  spoken(value: number): string;
+  read(text: string, min: number, max: number): Read;
+  /** After a typed commit that the page shows otherwise (720° shown as 0°): what was done, or null. */
+  note(typed: number, shown: number, min: number, max: number): string | null;
 }
 
 export interface SliderOptions {
@@ -38,36 +55,56 @@ export interface SliderOptions {
   readonly onInput: (value: number) => void;
 }
 
+const message = (t: Translate, e: ParseError) => t(e.key, e.vars);
+
+/** A plain number field: one number within [min, max], in the page's language. */
+function numberCodec(o: SliderOptions): FieldCodec {
+  return {
+    text: (x) => formatNumber(x, o.lang, o.digits).replace('−', '-'),
+    spoken: (x) => `${formatNumber(x, o.lang, Math.max(0, o.digits - 1))}${o.unit}`,
+    read(text, min, max) {
+      const parsed = parseNumbers(text, 1, o.lang);
+      if (!parsed.ok) return { ok: false, message: message(o.t, parsed) };
+      const x = parsed.values[0]!;
+      if (x < min || x > max) return { ok: false, message: o.t('input.outOfRange', { value: shortNumber(x, o.lang), min: shortNumber(min, o.lang), max: shortNumber(max, o.lang) }) };
+      return { ok: true, value: x };
+    },
+    note: () => null,
+  };
+}
+
 /** A number: a slider and a text field kept in sync (keyboard: arrows, Page Up/Down on both). */
-export function slider(o: SliderOptions): Widget<number> & { setRange(min: number, max: number): void } {
+export function slider(o: SliderOptions, codec: FieldCodec = numberCodec(o)): Widget<number> & { setRange(min: number, max: number): void } {
   const id = uid('slider');
   const range = h('input', { type: 'range', id, min: o.min, max: o.max, step: o.step, name: o.name, 'aria-valuetext': '' });
   const field = h('input', { type: 'text', inputmode: 'decimal', class: 'angle-field', 'aria-label': o.unit ? `${o.label} (${o.unit})` : `${o.label}, ${o.t('input.value')}`, autocomplete: 'off', spellcheck: 'false' });
-  const error = fieldError(field);
-  const el = h('div', { class: 'angle' }, h('label', { for: id, text: o.label }), range, h('span', { class: 'angle-value' }, field, h('span', { text: o.unit, 'aria-hidden': 'true' })), error.el);
+  const msg = fieldMessage(field);
+  const el = h('div', { class: 'angle' }, h('label', { for: id, text: o.label }), range, h('span', { class: 'angle-value' }, field, h('span', { text: o.unit, 'aria-hidden': 'true' })), msg.el);
   let current = 0;
   let min = o.min, max = o.max;
-  const fieldText = (x: number) => formatNumber(x, o.lang, o.digits).replace('−', '-');
+  let fromPage: number | undefined; // the value the page set during a commit, if it did
   const show = (x: number) => {
     current = x;
     range.value = String(x);
-    range.setAttribute('aria-valuetext', `${formatNumber(x, o.lang, Math.max(0, o.digits - 1))}${o.unit}`);
+    range.setAttribute('aria-valuetext', codec.spoken(x));
     if (document.activeElement !== field) {
-      field.value = fieldText(x);
-      error.show(null);
+      field.value = codec.text(x);
+      msg.error(null);
     }
   };
   const commit = (x: number) => {
-    error.show(null);
+    msg.error(null);
     show(x);
+    fromPage = undefined;
     o.onInput(x);
   };
   range.addEventListener('input', () => commit(Number(range.value)));
   field.addEventListener('change', () => {
-    const x = parseNumber(field.value);
-    if (x === null) return error.show(o.t('input.invalidNumber', { text: field.value.slice(0, 30) }));
-    if (x < min || x > max) return error.show(o.t('input.outOfRange', { value: field.value.slice(0, 30), min, max }));
-    commit(x);
+    const typed = codec.read(field.value, min, max);
+    if (!typed.ok) return msg.error(typed.message);
+    commit(typed.value);
+    field.value = codec.text(current); // what the page made of it, e.g. 720° → 0°
+    msg.note(fromPage === undefined ? null : codec.note(typed.value, fromPage, min, max));
   });
   field.addEventListener('keydown', (e) => {
     const steps = { ArrowUp: 10, ArrowDown: -10, PageUp: 100, PageDown: -100 }[e.key];
@@ -75,10 +112,14 @@ export function slider(o: SliderOptions): Widget<number> & { setRange(min: numbe
     e.preventDefault();
     const scale = 10 ** o.digits;
     commit(Math.min(max, Math.max(min, Math.round((current + steps * o.step) * scale) / scale)));
-    field.value = fieldText(current);
+    field.value = codec.text(current);
   });
   return {
-    el, set: show,
+    el,
+    set(x) {
+      fromPage = x;
+      show(x);
+    },
     setRange(lo, hi) {
       min = lo; max = hi;
       range.min = String(lo); range.max = String(hi);
@@ -86,9 +127,28 @@ export function slider(o: SliderOptions): Widget<number> & { setRange(min: numbe
   };
 }
 
-/** An angle in degrees, to 0.1° on the slider (arrows ±1°, Page Up/Down ±10° in the field). */
-export function angleSlider(o: { label: string; name: string; minDeg: number; maxDeg: number; t: Translate; lang: Lang; onInput: (deg: number) => void }): ReturnType<typeof slider> {
-  return slider({ ...o, min: o.minDeg, max: o.maxDeg, step: 0.1, unit: '°', digits: 2 });
+/**
+ * An angle, held in degrees (the slider, `onInput`, states and URLs), shown in the page's unit: in
+ * 'rad' the field shows and takes radians (`1.5708`, `pi/2`, `-π`) and its label says so. The field
+ * takes any finite angle; what the page shows instead (720° as 0°) is said under it.
+ */
+export function angleSlider(o: { label: string; name: string; minDeg: number; maxDeg: number; t: Translate; lang: Lang; unit?: AngleUnit; onInput: (deg: number) => void }): ReturnType<typeof slider> {
+  const unit = o.unit ?? 'deg';
+  const angle = (deg: number) => formatAngle(deg, o.lang, unit, unit === 'deg' ? decimalsFor(deg, 2) : 2);
+  const same = (a: number, b: number) => Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a));
+  return slider({ ...o, min: o.minDeg, max: o.maxDeg, step: 0.1, unit: unit === 'deg' ? '°' : 'rad', digits: 2 }, {
+    text: (deg) => formatNumber(unit === 'deg' ? deg : (deg * Math.PI) / 180, o.lang, unit === 'deg' ? 2 : 4).replace('−', '-'),
+    spoken: (deg) => formatAngle(deg, o.lang, unit, 1),
+    read(text) {
+      const parsed = parseAngle(text, o.lang, unit);
+      return parsed.ok ? { ok: true, value: parsed.deg } : { ok: false, message: message(o.t, parsed) };
+    },
+    note(typed, shown, min, max) {
+      if (same(typed, shown)) return null;
+      if (same(wrapDeg(typed), shown)) return o.t('input.sameAngle', { typed: angle(typed), shown: angle(shown) });
+      return o.t('input.sameRotation', { typed: angle(typed), shown: angle(shown), min: angle(min), max: angle(max) });
+    },
+  });
 }
 
 export interface NumbersFieldOptions {
@@ -107,32 +167,50 @@ type TextField = Widget<readonly number[]> & {
   showError(text: string | null): void;
 };
 
+type Parsed<T> = { readonly ok: true; readonly value: T } | ParseError;
+
 /** A text field of numbers: parsed on change or Enter, its error shown under it, the last valid value kept. */
-function textField(label: string, o: { t: Translate; lang: Lang; digits?: number }, parse: (text: string) => ParseResult, onCommit: (values: number[]) => string | null): TextField {
+function textField<T>(label: string, o: { t: Translate; lang: Lang; digits?: number }, parse: (text: string) => Parsed<T>, onCommit: (value: T) => string | null, hint?: HTMLElement): TextField {
   const id = uid('numbers');
   const field = h('input', { type: 'text', id, inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false', class: 'numbers-field' });
-  const error = fieldError(field);
-  const el = h('div', { class: 'numbers' }, h('label', { for: id, text: label }), field, error.el);
+  const msg = fieldMessage(field, hint ? [hint] : []);
+  const el = h('div', { class: 'numbers' }, h('label', { for: id, text: label }), field, hint, msg.el);
+  let taken = ''; // the text last taken or shown: Enter fires a second, native change, which must not take it again
   field.addEventListener('change', () => {
+    if (field.value === taken) return;
     const parsed = parse(field.value);
-    if (!parsed.ok) return error.show(o.t(parsed.key, parsed.vars));
-    error.show(onCommit(parsed.values));
+    if (!parsed.ok) return msg.error(message(o.t, parsed));
+    taken = field.value;
+    msg.error(onCommit(parsed.value));
   });
   field.addEventListener('keydown', (e) => {
     if (e.key === 'Enter') field.dispatchEvent(new Event('change'));
   });
+  // A one-line field drops or blanks the line breaks of a paste: keep them as ';', which still separates rows.
+  field.addEventListener('paste', (e) => {
+    const text = e.clipboardData?.getData('text/plain') ?? '';
+    if (!/[\r\n]/.test(text.trim())) return;
+    e.preventDefault();
+    field.setRangeText(text.trim().replace(/\s*[\r\n]+\s*/g, ' ; '), field.selectionStart ?? 0, field.selectionEnd ?? 0, 'end');
+  });
   return {
     el,
     set(values, force = false) {
-      if (force || document.activeElement !== field) field.value = values.map((x) => formatNumber(x, o.lang, o.digits ?? 4).replace('−', '-')).join(o.lang === 'fr' ? ' ; ' : ', ');
+      if (!force && document.activeElement === field) return;
+      field.value = taken = fieldText(values, o.lang, o.digits ?? 4);
+      msg.error(null); // the field now shows a valid value: an error about earlier text no longer applies
     },
-    showError: (text) => error.show(text),
+    showError: (text) => msg.error(text),
   };
 }
 
-/** A vector or quaternion typed as text: `1, 2, 3`, `[1 2 3]`, `(1;2;3)`, decimal commas. */
+/** A vector or quaternion typed as text, by the language's rule (parse.ts), with that rule as a hint under it. */
 export function numbersField(o: NumbersFieldOptions): TextField {
-  return textField(o.label, o, (text) => parseNumbers(text, o.count), o.onCommit);
+  const hint = h('p', { class: 'hint', id: uid('hint'), text: o.t('input.numbersHint', { example: exampleText(o.count, o.lang) }) });
+  return textField(o.label, o, (text) => {
+    const parsed = parseNumbers(text, o.count, o.lang);
+    return parsed.ok ? { ok: true, value: parsed.values } : parsed;
+  }, o.onCommit, hint);
 }
 
 export interface MatrixFieldOptions {
@@ -145,30 +223,81 @@ export interface MatrixFieldOptions {
   readonly onCommit: (rows: number[][]) => string | null;
 }
 
+/** The line that says how a whole paste was read. */
+function readAsKey(whole: WholeMatrix): MessageKey {
+  const rows = whole.order === 'rows';
+  switch (whole.why) {
+    case 'lecture': return 'input.readLecture';
+    case 'nested': return 'input.readNested';
+    case 'named': return rows ? 'input.readNamedRows' : 'input.readNamedColumns';
+    case 'chosen': return rows ? 'input.readChosenRows' : 'input.readChosenColumns';
+  }
+}
+
+const close = (a: readonly (readonly number[])[], b: readonly (readonly number[])[]) => a.every((row, r) => row.every((x, c) => Math.abs(x - b[r]![c]!) <= 1e-9));
+
 /**
- * A 3×3 or 4×4 matrix typed row by row, as the lecture writes it. Any row also takes the whole
- * matrix (9 or 16 numbers, row by row, brackets allowed: `[[1,0,0],[0,1,0],[0,0,1]]`), which is
- * how a matrix is pasted from elsewhere.
+ * A 3×3 or 4×4 matrix typed row by row, as the lecture writes it. Any row also takes a whole matrix
+ * pasted from elsewhere (parse.ts: MATLAB, numpy, Mathematica, spreadsheets, three.js, gl-matrix);
+ * a line under the fields says how it was read, with a button that reads the same paste the other way.
  */
 export function matrixField(o: MatrixFieldOptions): Widget<readonly (readonly number[])[]> {
   const n = o.size;
   let draft: number[][] = Array.from({ length: n }, (_, r) => Array.from({ length: n }, (_, c) => (r === c ? 1 : 0)));
-  const rows = draft.map((_, r) => textField(o.t('input.row', { n: r + 1 }), o, (text) => parseMatrixRow(text, n), (values) => {
-    const next = values.length === n * n
-      ? draft.map((_, i) => values.slice(i * n, i * n + n))
-      : draft.map((row, i) => (i === r ? values : [...row]));
-    const error = o.onCommit(next);
+  // The last whole paste, while the fields show it; `shown` is what the page set while taking it.
+  let paste: { text: string; row: number; whole: WholeMatrix; shown?: readonly (readonly number[])[] } | null = null;
+  let committing = false;
+  const readText = h('span');
+  const readOther = h('button', { type: 'button', class: 'quiet' });
+  const readLine = h('div', { class: 'matrix-read', 'aria-live': 'polite', hidden: true }, readText, readOther);
+  const showPaste = (next: typeof paste) => {
+    paste = next;
+    readLine.hidden = next === null;
+    if (!next) return;
+    const { whole } = next;
+    setText(readText, [o.t(readAsKey(whole), { count: whole.count, name: whole.name ?? '' }), whole.count > n * n ? o.t('input.readBlock') : ''].join(' ').trim());
+    setText(readOther, o.t(whole.order === 'rows' ? 'input.readAsColumns' : 'input.readAsRows'));
+  };
+  const commit = (next: number[][]) => {
+    committing = true;
+    try {
+      return o.onCommit(next);
+    } finally {
+      committing = false;
+    }
+  };
+  const takeWhole = (row: number, text: string, whole: WholeMatrix) => {
+    showPaste({ text, row, whole });
+    const error = commit(whole.rows);
     if (error === null) {
-      draft = next;
-      if (values.length === n * n) rows.forEach((row, i) => row.set(next[i]!, true)); // spread what was pasted
+      draft = whole.rows;
+      rows.forEach((field, i) => field.set(draft[i]!, true)); // spread what was pasted
     }
     return error;
+  };
+  const rows = draft.map((_, r) => textField(o.t('input.row', { n: r + 1 }), o, (text) => {
+    const parsed = parseMatrix(text, n, o.lang);
+    return parsed.ok ? { ok: true, value: { parsed, text } } : parsed;
+  }, ({ parsed, text }) => {
+    if (parsed.kind === 'whole') return takeWhole(r, text, parsed.whole);
+    showPaste(null);
+    const next = draft.map((row, i) => (i === r ? parsed.values : [...row]));
+    const error = commit(next);
+    if (error === null) draft = next;
+    return error;
   }));
+  readOther.addEventListener('click', () => {
+    if (!paste) return;
+    const again = parseMatrix(paste.text, n, o.lang, paste.whole.order === 'rows' ? 'columns' : 'rows');
+    if (again.ok && again.kind === 'whole') rows[paste.row]!.showError(takeWhole(paste.row, paste.text, again.whole));
+  });
   const legend = h('legend', { class: 'sr-only', text: o.label }); // the card's heading says it to the eye
-  const hint = h('p', { class: 'hint', text: o.t('input.matrixHint', { count: n * n }) });
+  const hint = h('p', { class: 'hint', text: o.t('input.matrixHint', { example: exampleText(n, o.lang) }) });
   return {
-    el: h('fieldset', { class: 'matrix-field' }, legend, ...rows.map((row) => row.el), hint),
+    el: h('fieldset', { class: 'matrix-field' }, legend, ...rows.map((row) => row.el), readLine, hint),
     set(matrix) {
+      if (paste && committing) paste.shown = matrix;
+      else if (paste && !(paste.shown && close(matrix, paste.shown))) showPaste(null); // the fields no longer show the paste
       draft = matrix.map((row) => [...row]);
       rows.forEach((row, r) => row.set(matrix[r]!));
     },

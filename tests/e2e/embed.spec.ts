@@ -53,19 +53,25 @@ test('set-state takes arrays of numbers, and conv alone keeps the orientation as
   await expect(frame.getByRole('slider', { name: 'β' })).toBeVisible();
   await send(page, { type: 'rotations:set-state', state: { euler: [5, 60, 15] } });
   await expect(frame.getByRole('textbox', { name: 'β (°)' })).toHaveValue('60.00');
-  const q = await frame.getByLabel('q', { exact: true }).inputValue();
+  const q = await frame.getByLabel('q = (x, y, z, w)', { exact: true }).inputValue();
   await send(page, { type: 'rotations:set-state', state: { conv: 'zyx' } });
   await expect(frame.getByRole('combobox', { name: 'Convention' })).toHaveValue('zyx');
-  await expect(frame.getByLabel('q', { exact: true })).toHaveValue(q); // the same rotation, other angles
-  await expect(frame.getByRole('textbox', { name: 'β (°)' })).not.toHaveValue('60.00');
+  await expect(frame.getByLabel('q = (x, y, z, w)', { exact: true })).toHaveValue(q); // the same rotation, other angles
+  // extrinsic zyx is intrinsic XYZ read backwards: the angles swap ends
+  await expect(frame.getByRole('textbox', { name: 'α (°)' })).toHaveValue('15.00');
+  await expect(frame.getByRole('textbox', { name: 'γ (°)' })).toHaveValue('5.00');
   expect((await received(page)).filter((m) => m.type === 'rotations:error')).toEqual([]);
 });
 
 test('the embed height follows the content both ways when the host narrows and widens the iframe', async ({ page }) => {
   await host(page, '/euler/?lang=en&embed=1', 1000);
-  await expect(page.frameLocator('#demo').getByRole('slider', { name: 'β' })).toBeVisible();
+  const frame = page.frameLocator('#demo');
+  await expect(frame.getByRole('slider', { name: 'β' })).toBeVisible();
+  await expect(frame.locator('.formula:not(:has(.katex))')).toHaveCount(0); // typeset after the first frame: the height settles then
+  await frame.locator('body').evaluate(() => document.fonts.ready);
   await expect.poll(() => iframeHeight(page)).toBeGreaterThan(300);
-  const wide = await iframeHeight(page);
+  let wide = 0;
+  await expect.poll(async () => { const before = wide; wide = await iframeHeight(page); return wide === before; }).toBe(true); // settled
   await page.evaluate(() => void (document.getElementById('demo')!.style.width = '600px'));
   await expect.poll(() => iframeHeight(page)).toBeGreaterThan(wide + 100); // one column: taller
   await page.evaluate(() => void (document.getElementById('demo')!.style.width = '1000px'));

@@ -39,5 +39,7 @@ describe('the site’s number formatter', () => {
   it('angles in the reader’s unit', () => {
     expect(formatAngle(90, 'en', 'deg')).toBe('90.0°');
     expect(formatAngle(90, 'fr', 'rad')).toBe('1,571 rad');
+    expect(formatAngle(1e-4, 'en', 'deg', 2, 'scientific')).toBe('1.00 × 10⁻⁴°');
+    expect(formatAngle(1e-4, 'en', 'deg', 2)).toBe('0.00°');
   });
 });

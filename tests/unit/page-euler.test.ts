@@ -1,8 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { euler, mat3, quat } from '../../src/math';
-import { DEFAULT_STATE, TRY_DEG, atLock, derive, parse, serialize, withAngle, withConvention } from '../../src/pages/euler/state';
-import { maxDiff, quatDiff } from './helpers';
+import { euler, mat3, quat, vec3, type Vec3 } from '../../src/math';
+import { middleRangeDeg } from '../../src/ui/euler-params';
+import { DEFAULT_STATE, TRY_DEG, atLock, derive, evaluateLockForm, follow, lockClosedForm, parse, serialize, withConvention, withLostAxisTurn, type LockEntry, type State } from '../../src/pages/euler/state';
+import { angleDiff, maxDiff, quatDiff } from './helpers';
+
+const DEG = Math.PI / 180;
 
 describe('euler page: URL state', () => {
   it('defaults, round trip, garbage ignored with a reason', () => {
@@ -26,29 +29,128 @@ describe('euler page: derive', () => {
       expect(d.ringFactors[0]!.index).toBe(euler.conventionInfo(c).intrinsic ? 0 : 2);
     }));
   });
-  it('at gimbal lock: rank 2, the lost axis cannot be reached; off lock rank 3 and nothing is missed', () => {
+  it('at gimbal lock: rank 2 and no first-order rates; off lock rank 3 with finite rates', () => {
     for (const c of euler.CONVENTIONS) {
       const locked = derive(atLock({ ...DEFAULT_STATE, convention: c, anglesDeg: [20, euler.conventionInfo(c).properEuler ? 5 : 80, 30] }));
       expect(locked.locked).not.toBeNull();
       expect(locked.rank).toBe(2);
       expect(locked.sigma[2]).toBeLessThan(1e-12);
-      expect(locked.attempt.missedDeg).toBeCloseTo(TRY_DEG, 9);
+      expect(locked.lostAxis.rates).toBeNull();
       const free = derive({ ...DEFAULT_STATE, convention: c, anglesDeg: [20, euler.conventionInfo(c).properEuler ? 60 : 30, 30] });
       expect(free.rank).toBe(3);
-      expect(free.attempt.missedDeg).toBeLessThan(1e-9);
+      expect(free.lostAxis.rates).not.toBeNull();
     }
-    // near the lock, the angle changes needed grow like 1 / distance
-    const near = derive(withAngle(DEFAULT_STATE, 1, 89.9));
-    expect(Math.max(...near.attempt.deltaDeg.map(Math.abs))).toBeGreaterThan(100 * TRY_DEG);
   });
-  it("the lecture's example depends on α + γ only", () => {
-    const a = derive({ ...DEFAULT_STATE, anglesDeg: [10, 0, 50] }).lecture;
-    const b = derive({ ...DEFAULT_STATE, anglesDeg: [45, 0, 15] }).lecture;
-    expect(maxDiff(a.rows, b.rows)).toBeLessThanOrEqual(1e-15);
-    expect(a.sumDeg).toBe(60);
-    const r = (60 * Math.PI) / 180;
-    expect(maxDiff(a.rows, [[0, 0, 1], [Math.sin(r), Math.cos(r), 0], [-Math.cos(r), Math.sin(r), 0]])).toBeLessThanOrEqual(1e-15);
+  // the exact turn recomputed here: TRY_DEG about n, in the world frame (before R)
+  const turnedQ = (s: State) => {
+    const d = derive(s);
+    return quat.multiply(quat.fromAxisAngle(d.lostAxis.axis, TRY_DEG * DEG), d.q);
+  };
+  const qOf = (anglesDeg: readonly number[], c: State['convention']) => quat.fromEuler(anglesDeg.map((x) => x * DEG) as unknown as Vec3, c);
+  const jacobianAt = (s: State) => euler.jacobian(s.anglesDeg.map((x) => x * DEG) as unknown as Vec3, s.convention);
+
+  it('at 10, 90, 20 (XYZ, locked): no small change works, but (−80, 85, 110) turns exactly 5° about n: a 90° jump', () => {
+    const s: State = { ...DEFAULT_STATE, anglesDeg: [10, 90, 20] };
+    const d = derive(s);
+    expect([d.locked, d.rank, d.lostAxis.rates]).toEqual([1, 2, null]);
+    // ⟂ x (the outer and inner pivot) and ⟂ the β pivot Rx(α) y
+    expect(maxDiff(d.lostAxis.axis, [0, -Math.sin(10 * DEG), Math.cos(10 * DEG)])).toBeLessThan(1e-12);
+    const equivalents = [[-80, 85, 110], [100, 95, -70]];
+    expect(Math.min(...equivalents.map((e) => maxDiff(d.lostAxis.turnedDeg, e)))).toBeLessThan(1e-9);
+    expect(quatDiff(qOf(d.lostAxis.turnedDeg, 'XYZ'), turnedQ(s))).toBeLessThan(1e-12);
+    expect(d.lostAxis.jumpDeg).toBeCloseTo(90, 9);
+    expect(withLostAxisTurn(s).anglesDeg).toEqual(d.lostAxis.turnedDeg);
   });
+
+  it('at 89.9999°: rank 3, rates of size 1/σ_min ≈ 8 × 10⁵ per unit of turn, and the exact turn still a ≈ 90° jump', () => {
+    const s: State = { ...DEFAULT_STATE, anglesDeg: [10, 89.9999, 20] };
+    const d = derive(s);
+    expect([d.locked, d.rank]).toEqual([null, 3]);
+    expect(d.distanceToLockDeg).toBeCloseTo(1e-4, 12);
+    expect(d.sigma[2] / (Math.SQRT2 * Math.sin((1e-4 * DEG) / 2))).toBeCloseTo(1, 6); // σ_min = √2 sin(d/2)
+    const rates = d.lostAxis.rates!;
+    expect(Math.hypot(...rates) * d.sigma[2]).toBeCloseTo(1, 9);
+    // J · rates = n: to first order these rates turn about n, and about n only
+    expect(maxDiff(mat3.transformVector(jacobianAt(s), rates), d.lostAxis.axis)).toBeLessThan(1e-6);
+    expect(Math.abs(rates[0])).toBeGreaterThan(5e5);
+    expect(quatDiff(qOf(d.lostAxis.turnedDeg, 'XYZ'), turnedQ(s))).toBeLessThan(1e-12);
+    expect(d.lostAxis.jumpDeg).toBeGreaterThan(89.9);
+    expect(d.lostAxis.jumpDeg).toBeLessThan(90.1);
+    expect(Math.max(...d.lostAxis.turnedDeg.map(Math.abs))).toBeLessThanOrEqual(180); // nothing like −2.9 million degrees
+  });
+
+  it('at 30, 60, 20 (free): modest rates, and 5° × rates is close to the exact change', () => {
+    const s: State = { ...DEFAULT_STATE, anglesDeg: [30, 60, 20] };
+    const d = derive(s);
+    expect(d.rank).toBe(3);
+    const rates = d.lostAxis.rates!;
+    expect(Math.hypot(...rates)).toBeCloseTo(1 / d.sigma[2], 9);
+    expect(d.sigma[2]).toBeCloseTo(Math.sqrt(1 - Math.cos(30 * DEG)), 12); // 30° from the lock
+    const change = d.lostAxis.turnedDeg.map((x, i) => x - s.anglesDeg[i]!);
+    expect(maxDiff(change, rates.map((r) => TRY_DEG * r))).toBeLessThan(0.5); // second-order terms only
+    expect(quatDiff(qOf(d.lostAxis.turnedDeg, 'XYZ'), turnedQ(s))).toBeLessThan(1e-12);
+    expect(d.lostAxis.jumpDeg).toBeLessThan(10);
+  });
+
+  it('everywhere: rank 2 exactly when locked, n ⟂ every pivot at the lock, the turned angles exact, nearest and in the sliders’ ranges', () => {
+    fc.assert(fc.property(fc.constantFrom(...euler.CONVENTIONS), fc.double({ min: -180, max: 180, noNaN: true }), fc.boolean(), fc.double({ min: -180, max: 180, noNaN: true }),
+      fc.constantFrom(0, 1e-12, 1e-10, 4e-10, 3e-9, 1e-7, 1e-4, 0.3, 1, 7, 40), (c, a, upper, g, offsetDeg) => {
+        const [from, to] = middleRangeDeg(c);
+        const s: State = { ...DEFAULT_STATE, convention: c, anglesDeg: [a, upper ? to - offsetDeg : from + offsetDeg, g] };
+        const d = derive(s);
+        expect(d.rank === 2).toBe(d.locked !== null);
+        const J = jacobianAt(s);
+        if (d.locked !== null) for (let i = 0; i < 3; i++) expect(Math.abs(vec3.dot([J[i]!, J[3 + i]!, J[6 + i]!], d.lostAxis.axis))).toBeLessThan(1e-9);
+        expect(quatDiff(qOf(d.lostAxis.turnedDeg, c), turnedQ(s))).toBeLessThan(1e-12);
+        expect(d.lostAxis.turnedDeg[1]).toBeGreaterThanOrEqual(from);
+        expect(d.lostAxis.turnedDeg[1]).toBeLessThanOrEqual(to);
+        const jumps = d.lostAxis.turnedDeg.map((x, i) => angleDiff([x * DEG], [s.anglesDeg[i]! * DEG]) / DEG);
+        expect(d.lostAxis.jumpDeg).toBeCloseTo(Math.max(...jumps), 9);
+      }), { numRuns: 600 });
+  });
+
+  it('the lock readout and the rank agree at the edge of the lock (1e-9 rad)', () => {
+    for (const offsetRad of [0, 2e-10, 5e-10, 1.2e-9, 1.5e-9, 1.8e-9, 3e-9, 1e-8]) {
+      const d = derive({ ...DEFAULT_STATE, anglesDeg: [10, 90 - offsetRad / DEG, 20] });
+      expect([offsetRad, d.rank]).toEqual([offsetRad, d.locked ? 2 : 3]);
+    }
+  });
+
+  it('the closed form at the lock is true for all 24 conventions and both locks (against mat3.fromEuler)', () => {
+    for (const c of euler.CONVENTIONS) {
+      const { intrinsic, properEuler } = euler.conventionInfo(c);
+      for (const lock of properEuler ? [0, 180] : [-90, 90]) {
+        const { sign, entries } = lockClosedForm(c, lock);
+        expect(sign).toBe(euler.lockedCombination([0.3, lock * DEG, -1.1], c));
+        fc.assert(fc.property(fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }), fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }), (a, g) => {
+          const combination = intrinsic ? a + sign * g : g + sign * a; // outer ± inner, outer = the leftmost factor
+          const product = mat3.toRows(mat3.fromEuler([a, lock * DEG, g], c));
+          expect(maxDiff(evaluateLockForm(entries, combination), product)).toBeLessThan(1e-14);
+        }), { numRuns: 50 });
+      }
+    }
+  });
+
+  it("XYZ at β = 90° is the lecture's slide (α + γ); at −90° α − γ; the card and the lock readout agree", () => {
+    const slide = lockClosedForm('XYZ', 90);
+    expect(slide.sign).toBe(1);
+    const term = (e: LockEntry) => (e.coefficient === 0 ? '0' : `${e.coefficient < 0 ? '-' : ''}${e.term === 'one' ? '1' : e.term}`);
+    expect(slide.entries.map((row) => row.map(term))).toEqual([['0', '0', '1'], ['sin', 'cos', '0'], ['-cos', 'sin', '0']]);
+    const up = derive({ ...DEFAULT_STATE, anglesDeg: [10, 90, 50] }).lock;
+    const r = 60 * DEG;
+    expect(maxDiff(up.rows, [[0, 0, 1], [Math.sin(r), Math.cos(r), 0], [-Math.cos(r), Math.sin(r), 0]])).toBeLessThanOrEqual(1e-15);
+    expect(up.combinationDeg).toBe(60);
+    const down = derive({ ...DEFAULT_STATE, anglesDeg: [-123.45, -90, -67.89] });
+    expect([down.locked, down.lock.sign, down.lock.middleDeg]).toEqual([-1, -1, -90]);
+    expect(down.lock.combinationDeg).toBeCloseTo(-123.45 + 67.89, 12);
+    expect(down.lock.closedFormError).toBeLessThan(1e-15);
+    // off the lock the card shows the nearest lock, with the reader's α and γ
+    const zxz = derive({ ...DEFAULT_STATE, convention: 'ZXZ', anglesDeg: [10, 150, 20] }).lock;
+    expect([zxz.middleDeg, zxz.sign, zxz.combinationDeg]).toEqual([180, -1, -10]);
+    const extrinsic = derive({ ...DEFAULT_STATE, convention: 'xyz', anglesDeg: [10, 80, 20] }).lock;
+    expect([extrinsic.middleDeg, extrinsic.sign, extrinsic.combinationDeg]).toEqual([90, -1, 10]); // Rz(γ) Ry(90°) Rx(α) = Rz(γ − α) Ry(90°)
+  });
+
   it('paths: both start and end at the two orientations; slerp is the shortest', () => {
     const d = derive(DEFAULT_STATE);
     expect(maxDiff(d.paths.euler[0], d.paths.slerp[0])).toBeLessThanOrEqual(1e-12);
@@ -74,6 +176,15 @@ describe('euler page: derive', () => {
     }), { numRuns: 200 });
     // the two ways part in the middle: here by more than 20°
     expect(derive({ ...DEFAULT_STATE, t: 0.5 }).paths.at.apartDeg).toBeGreaterThan(20);
+  });
+  it('a set-state naming conv alone keeps both orientations, as the select does; named angles are read in the new convention', () => {
+    const named = (...names: string[]) => new Set(names);
+    expect(follow(DEFAULT_STATE, { ...DEFAULT_STATE, convention: 'zxz' }, named('conv'))).toEqual(withConvention(DEFAULT_STATE, 'zxz'));
+    const told = follow(DEFAULT_STATE, { ...DEFAULT_STATE, convention: 'zxz', anglesDeg: [1, 2, 3] }, named('conv', 'euler'));
+    expect(told.anglesDeg).toEqual([1, 2, 3]);
+    expect(told.toDeg).toEqual(withConvention(DEFAULT_STATE, 'zxz').toDeg);
+    const angles: State = { ...DEFAULT_STATE, anglesDeg: [4, 5, 6] };
+    expect(follow(DEFAULT_STATE, angles, named('euler'))).toBe(angles);
   });
   it('changing the convention keeps both orientations', () => {
     const next = withConvention(DEFAULT_STATE, 'zxz');

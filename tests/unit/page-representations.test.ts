@@ -1,7 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { euler, mat3, quat } from '../../src/math';
-import { DEFAULT_STATE, checkMatrix, derive, parse, quatInput, serialize, withAngle, withConvention, withRotation } from '../../src/pages/representations/state';
+import { axisAngle, euler, mat3, quat, type Vec3 } from '../../src/math';
+import {
+  DEFAULT_STATE, derive, follow, parse, quatFromOrder, quatInOrder, serialize, typedMatrix,
+  withAngle, withAxisAngle, withConvention, withMatrix, withQuat, withRotation, withRotationVector,
+} from '../../src/pages/representations/state';
 import { maxDiff, quatDiff, unitQuat } from './helpers';
 
 const params = (s: string) => new URLSearchParams(s);
@@ -35,6 +38,25 @@ describe('representations: URL state', () => {
   });
 });
 
+describe('representations: a set-state message (follow)', () => {
+  it('conv alone keeps the orientation, as the select does; conv with euler reads the angles in it', () => {
+    const current = withMatrix({ ...DEFAULT_STATE, anglesDeg: [5, 60, 15] }, mat3.fromRows([[2, 0, 0], [0, 1, 0], [0, 0, 1]]));
+    const named = (s: string) => new Set(s.split(','));
+    const parsed = (query: string) => {
+      const p = serialize(current);
+      for (const [k, v] of new URLSearchParams(query)) p.set(k, v);
+      return parse(p).state;
+    };
+    const kept = follow(current, parsed('conv=zyx'), named('conv'));
+    expect(kept.convention).toBe('zyx');
+    expect(quatDiff(derive(kept).q, derive(current).q)).toBeLessThanOrEqual(1e-12);
+    expect(kept.typed).toBe(current.typed); // the same rotation: the typed M stays
+    expect(follow(current, parsed('passive=1'), named('passive'))).toMatchObject({ passive: true, anglesDeg: current.anglesDeg, typed: current.typed });
+    const moved = follow(current, parse(new URLSearchParams('conv=zyx&euler=1,2,3')).state, named('conv,euler'));
+    expect(moved).toMatchObject({ convention: 'zyx', anglesDeg: [1, 2, 3], typed: null });
+  });
+});
+
 describe('representations: transitions and derive', () => {
   it('changing the convention keeps the rotation', () => {
     fc.assert(fc.property(unitQuat, fc.constantFrom(...euler.CONVENTIONS), (q, c) => {
@@ -56,15 +78,112 @@ describe('representations: transitions and derive', () => {
     const b = derive({ ...DEFAULT_STATE, anglesDeg: [35, 90, 25] }).R;
     expect(maxDiff(a, b)).toBeLessThanOrEqual(1e-15);
   });
-  it('checks typed matrices and quaternions', () => {
-    const scaled = mat3.fromRows([[2, 0, 0], [0, 1, 0], [0, 0, 1]]);
-    const check = checkMatrix(scaled);
-    expect(check.isRotation).toBe(false);
-    expect(check.determinant).toBe(2);
-    expect(mat3.isRotation(check.nearest)).toBe(true);
-    expect(checkMatrix(mat3.fromRows([[0.7071, -0.7071, 0], [0.7071, 0.7071, 0], [0, 0, 1]])).isRotation).toBe(true);
-    expect(quatInput([0, 0, 0, 2])).toEqual({ q: [0, 0, 0, 1], norm: 2 });
-    expect(quatInput([0, 0, 0, 0])).toBeNull();
+  it('a typed quaternion: any non-zero one, normalized, its norm kept while the field shows it', () => {
+    const s = withQuat(DEFAULT_STATE, [0, 0, 0, 2])!;
+    expect(quatDiff(derive(s).q, [0, 0, 0, 1])).toBeLessThanOrEqual(1e-15);
+    expect(derive(s).nonUnit).toEqual({ norm: 2, normalized: derive(s).quatShown });
+    expect(withQuat(DEFAULT_STATE, [0, 0, 0, 0])).toBeNull();
+    expect(withQuat(DEFAULT_STATE, [1e-200, 0, 0, 0])).not.toBeNull();
+    expect(derive(withQuat(DEFAULT_STATE, [1e-200, 0, 0, 0])!).nonUnit!.norm).toBe(1e-200);
+    expect(derive(withAngle(s, 0, 10)).nonUnit).toBeNull(); // moving anything else forgets what was typed
+    expect(withQuat(DEFAULT_STATE, [0, 0, 0.6, 0.8])!.typed).toBeNull();
     expect(quatDiff(derive(withRotation(DEFAULT_STATE, quat.fromAxisAngle([0, 0, 1], 1))).q, quat.fromAxisAngle([0, 0, 1], 1))).toBeLessThanOrEqual(1e-12);
+  });
+});
+
+const rows = (r: number[][]) => mat3.fromRows(r);
+const REST = [[0.7333, 0.4915, -0.4698], [0.1441, 0.563, 0.8138]];
+
+describe('representations: a typed matrix that is not a rotation', () => {
+  it('the live checks test M as typed, and fail with its numbers; ‖q‖ is that of the nearest rotation', () => {
+    const s = withMatrix({ ...DEFAULT_STATE, anglesDeg: [0, 0, 0] }, rows([[2, 0, 0], [0, 1, 0], [0, 0, 1]]));
+    const d = derive(s);
+    expect(d.checks.of).toBe('M');
+    expect(d.checks.orthogonality).toEqual({ value: 3, pass: false });
+    expect(d.checks.determinant).toEqual({ value: 2, pass: false });
+    expect(d.checks.norm.pass).toBe(true);
+    expect(d.fields).toEqual(rows([[2, 0, 0], [0, 1, 0], [0, 0, 1]])); // the fields keep M
+    expect(maxDiff(d.R, mat3.identity())).toBeLessThanOrEqual(1e-15); // the page turns by its nearest rotation
+    expect(d.typedMatrix).toMatchObject({ kind: 'stretch', stretches: [2, 1, 1] });
+    expect(serialize(s).toString()).toBe(serialize({ ...s, typed: null }).toString()); // typed matrices never go in the URL
+  });
+  it('a rotation typed to 4 decimals is taken as a rotation (the fields then show R, checked)', () => {
+    const s = withMatrix(DEFAULT_STATE, rows([[0.7071, -0.7071, 0], [0.7071, 0.7071, 0], [0, 0, 1]]));
+    expect(s.typed).toBeNull();
+    expect(derive(s).checks).toMatchObject({ of: 'R', orthogonality: { pass: true }, determinant: { pass: true } });
+  });
+  it('passive: the fields hold R, the readout Rᵀ; the typed M stays through a change of view or convention, not a slider', () => {
+    const typed = withMatrix(DEFAULT_STATE, rows([[2, 0, 0], ...REST]));
+    const d = derive({ ...typed, passive: true });
+    expect(d.fields).toEqual(rows([[2, 0, 0], ...REST]));
+    expect(maxDiff(d.shown, mat3.transpose(d.R))).toBe(0);
+    expect(withConvention(typed, 'zxz').typed).toBe(typed.typed);
+    expect(withAngle(typed, 1, 5).typed).toBeNull();
+    const plain = derive({ ...DEFAULT_STATE, passive: true });
+    expect(plain.fields).toEqual(plain.R);
+  });
+  it('a huge row 1e20, 0, 0 gives the nearest rotation of the rows below: 38.35° about x, as for 1e6', () => {
+    for (const big of [1e6, 1e15, 1e20, 1e300]) {
+      const d = derive(withMatrix(DEFAULT_STATE, rows([[big, 0, 0], ...REST])));
+      expect((d.axisAngle.angle * 180) / Math.PI, `${big}`).toBeCloseTo(38.35, 2);
+      expect(maxDiff(d.axisAngle.axis, [1, 0, 0])).toBeLessThanOrEqual(1e-5); // O(1/s) off x: the true answer
+    }
+  });
+  it('says what the matrix is: zero, rank 1, flat, a reflection (det < 0, a negative stretch) or a stretch', () => {
+    expect(typedMatrix(rows([[0, 0, 0], [0, 0, 0], [0, 0, 0]])).kind).toBe('zero');
+    expect(typedMatrix(rows([[1, 2, 3], [2, 4, 6], [-3, -6, -9]])).kind).toBe('rank1');
+    expect(typedMatrix(rows([[1, 2, 3], [2, 4, 6], [0, 0, 1]])).kind).toBe('flat');
+    const mirror = typedMatrix(rows([[1, 0, 0], [0, 1, 0], [0, 0, -1]]));
+    expect(mirror).toMatchObject({ kind: 'reflection', orthogonality: 0, determinant: -1, stretches: [1, 1, -1] });
+    const d = derive(withMatrix(DEFAULT_STATE, rows([[1, 0, 0], [0, 2, 0], [0, 0, -0.5]])));
+    expect(d.typedMatrix).toMatchObject({ kind: 'reflection', stretches: [2, 1, -0.5] });
+    expect(mat3.determinant(d.R)).toBeCloseTo(1, 14);
+    expect(d.checks.orthogonality.pass).toBe(false);
+    expect(typedMatrix(rows([[1e20, 0, 0], [0, 1, 0], [0, 0, 1]])).kind).toBe('stretch'); // graded, not flat
+  });
+  it('huge and tiny matrices: judged by their shape; what overflows a double is Infinity, never NaN', () => {
+    const huge = typedMatrix(rows([[1e200, 0, 0], [0, 1e200, 1e200], [0, -1e200, 1e200]]));
+    expect(huge).toMatchObject({ kind: 'stretch', orthogonality: Infinity, determinant: Infinity });
+    expect(huge.stretches.map((x) => x / 1e200)).toEqual([Math.SQRT2, Math.SQRT2, 1].map((x) => expect.closeTo(x, 12)));
+    const tiny = typedMatrix(rows([[1e-200, 0, 0], [0, 1e-200, 0], [0, 0, -1e-200]]));
+    expect(tiny).toMatchObject({ kind: 'reflection', orthogonality: 1 });
+    expect(tiny.determinant === 0).toBe(true); // −1e-600 underflows: the kind says it is not flat
+  });
+});
+
+describe('representations: axis-angle as asked, the rotation vector, the quaternion order', () => {
+  it('θ up to 360°: the fields keep what was asked, the state and the other forms stay canonical', () => {
+    const s = withAxisAngle(DEFAULT_STATE, [0, 0, 2], 270);
+    const d = derive(s);
+    expect(d.asked).toEqual({ axis: [0, 0, 1], angleDeg: 270 });
+    expect(maxDiff(d.axisAngle.axis, [0, 0, -1])).toBeLessThanOrEqual(1e-15);
+    expect((d.axisAngle.angle * 180) / Math.PI).toBeCloseTo(90, 12);
+    expect(maxDiff(d.rotationVector, [0, 0, -Math.PI / 2])).toBeLessThanOrEqual(1e-15);
+    expect(Math.abs(s.anglesDeg[2])).toBeLessThanOrEqual(180);
+    expect(derive(withAxisAngle(DEFAULT_STATE, [0, 1, 0], 0)).asked.axis).toEqual([0, 1, 0]); // θ = 0 keeps its axis
+    expect(derive(withAxisAngle(DEFAULT_STATE, [0, 1, 0], 360)).asked.angleDeg).toBe(360);
+    expect(derive(withAxisAngle(DEFAULT_STATE, [0, 1, 0], 400)).asked.angleDeg).toBeCloseTo(40, 12);
+    expect(derive(withAxisAngle(DEFAULT_STATE, [0, 1, 0], -90)).asked.angleDeg).toBe(270);
+    expect(derive(DEFAULT_STATE).asked.angleDeg).toBeCloseTo((derive(DEFAULT_STATE).axisAngle.angle * 180) / Math.PI, 12);
+  });
+  it('the rotation vector θn (radians) is one more way in, exact near 0 and π', () => {
+    const v: Vec3 = [0, 0, Math.PI / 2];
+    expect(quatDiff(derive(withRotationVector(DEFAULT_STATE, v)).q, quat.fromAxisAngle([0, 0, 1], Math.PI / 2))).toBeLessThanOrEqual(1e-12);
+    expect(maxDiff(derive(withRotationVector(DEFAULT_STATE, v)).rotationVector, v)).toBeLessThanOrEqual(1e-12);
+    expect(maxDiff(derive(withRotationVector(DEFAULT_STATE, [0, 0, 0])).R, mat3.identity())).toBeLessThanOrEqual(1e-15);
+    expect(maxDiff(derive(DEFAULT_STATE).rotationVector, axisAngle.toRotationVector(derive(DEFAULT_STATE).q))).toBe(0);
+  });
+  it('qorder=wxyz: parsed, serialized, and the q field reads and shows w first', () => {
+    expect(parse(params('qorder=wxyz')).state.qOrder).toBe('wxyz');
+    expect(parse(params('qorder=wxzy')).ignored.map((i) => i.name)).toEqual(['qorder']);
+    expect(serialize({ ...DEFAULT_STATE, qOrder: 'wxyz' }).get('qorder')).toBe('wxyz');
+    expect(serialize(DEFAULT_STATE).has('qorder')).toBe(false);
+    expect(parse(serialize({ ...DEFAULT_STATE, qOrder: 'wxyz' })).state.qOrder).toBe('wxyz');
+    const wFirst = { ...DEFAULT_STATE, qOrder: 'wxyz' as const };
+    expect(quatDiff(derive(withQuat(wFirst, [1, 0, 0, 0])!).q, [0, 0, 0, 1])).toBeLessThanOrEqual(1e-15);
+    const d = derive(wFirst);
+    expect(d.quatShown).toEqual([d.q[3], d.q[0], d.q[1], d.q[2]]);
+    expect(quatFromOrder(quatInOrder(d.q, 'wxyz'), 'wxyz')).toEqual(d.q);
+    expect(derive(withQuat(wFirst, [2, 0, 0, 0])!).nonUnit).toEqual({ norm: 2, normalized: [1, 0, 0, 0] });
   });
 });

@@ -1,5 +1,8 @@
-import { describe, expect, it } from 'vitest';
-import { dashes } from '../../src/render/gimbal';
+import { afterEach, describe, expect, it, vi } from 'vitest';
+import * as THREE from 'three';
+import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
+import { createGimbal, dashes } from '../../src/render/gimbal';
+import { axisArrow, disposeObject } from '../../src/render/objects';
 import { homeDistance } from '../../src/render/viewport';
 
 const length = (flat: readonly number[], step: number) => {
@@ -38,5 +41,49 @@ describe('the home view', () => {
     const portrait = Math.atan(Math.tan(half) * 0.5);
     expect(homeDistance(2, 0.5)).toBeCloseTo(2 / Math.sin(portrait), 12); // portrait: the horizontal one
     expect(homeDistance(2, 0.5)).toBeGreaterThan(homeDistance(2, 4 / 3));
+  });
+});
+
+/** Just enough of a DOM element for CSS2DObject: tests run in Node. */
+class FakeElement {
+  readonly style: Record<string, string> = {};
+  readonly ownerDocument = { defaultView: { Element: FakeElement } };
+  className = '';
+  textContent = '';
+  parentNode: FakeElement[] | null = null;
+  setAttribute(): void {}
+  remove(): void {
+    this.parentNode?.splice(this.parentNode.indexOf(this), 1);
+    this.parentNode = null;
+  }
+}
+
+describe('disposeObject: what leaves the scene takes its labels with it', () => {
+  afterEach(() => void vi.unstubAllGlobals());
+
+  it('removes the object from its parent, every label of its subtree from the page, and frees geometries and materials', () => {
+    vi.stubGlobal('document', { createElement: () => new FakeElement() });
+    const page: FakeElement[] = []; // the label layer, where CSS2DRenderer puts the elements it draws
+    const scene = new THREE.Scene();
+    const gimbal = createGimbal([{ axis: 0, name: 'α' }, { axis: 1, name: 'β' }, { axis: 2, name: 'γ' }]);
+    const lost = axisArrow(2, 0x222222, 'n');
+    gimbal.inner.add(lost.group);
+    scene.add(gimbal.root);
+    const labels: FakeElement[] = [];
+    const freed = new Set<unknown>();
+    const resources = new Set<THREE.BufferGeometry | THREE.Material>();
+    gimbal.root.traverse((o) => {
+      if (o instanceof CSS2DObject) labels.push(o.element as unknown as FakeElement);
+      if (o instanceof THREE.Mesh || o instanceof THREE.Line) [o.geometry, o.material].flat().forEach((r) => resources.add(r));
+    });
+    for (const el of labels) page.push(Object.assign(el, { parentNode: page }));
+    for (const r of resources) r.addEventListener('dispose', () => freed.add(r));
+    expect(labels.map((el) => el.textContent)).toEqual(['α', 'β', 'γ', 'n']);
+
+    disposeObject(gimbal.root);
+    expect(gimbal.root.parent).toBeNull();
+    expect(scene.children).not.toContain(gimbal.root);
+    expect(page).toEqual([]);
+    expect(freed.size).toBe(resources.size);
   });
 });

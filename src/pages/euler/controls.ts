@@ -4,8 +4,8 @@ import { eulerInputs } from '../../ui/euler-inputs';
 import { numbersField, slider } from '../../ui/widgets';
 import { playback } from '../../ui/playback';
 import type { PageContext } from '../../ui/page';
-import { middleRangeDeg } from '../../ui/euler-params';
-import { atLock, withAngle, withConvention, type State } from './state';
+import { canonicalAnglesDeg, wrapDeg } from '../../ui/euler-params';
+import { atLock, withAngle, withConvention, withLostAxisTurn, type State } from './state';
 
 export interface Controls {
   readonly angles: HTMLElement;
@@ -17,17 +17,16 @@ export interface Controls {
 export function createControls(ctx: PageContext<State>, readouts: { paths: HTMLElement; tryLost: HTMLElement }): Controls {
   const { t, lang } = ctx;
   const set = (f: (s: State) => State) => ctx.setState(f(ctx.getState()));
-  const inputs = eulerInputs(t, lang, (c) => set((s) => withConvention(s, c)), (i, deg) => set((s) => withAngle(s, i, deg)));
+  const inputs = eulerInputs(t, lang, (c) => set((s) => withConvention(s, c)), (i, deg) => set((s) => withAngle(s, i, deg)), ctx.angleUnit);
   const lockButton = h('button', { type: 'button', class: 'primary', text: t('euler.lockButton') });
   lockButton.addEventListener('click', () => set(atLock));
+  const applyTurn = h('button', { type: 'button', class: 'primary', text: t('euler.tryApply') });
+  applyTurn.addEventListener('click', () => set(withLostAxisTurn));
   const toField = numbersField({
     label: t('euler.to'), count: 3, t, lang, digits: 1,
+    // any finite angles, kept as the same orientation's canonical angles (as the sliders and the URL do)
     onCommit: (values) => {
-      const [lo, hi] = middleRangeDeg(ctx.getState().convention);
-      if (Math.abs(values[0]!) > 180 || Math.abs(values[2]!) > 180 || values[1]! < lo || values[1]! > hi) {
-        return t('input.outOfRange', { value: values.join(', '), min: `(−180, ${lo}, −180)`, max: `(180, ${hi}, 180)` });
-      }
-      set((s) => ({ ...s, toDeg: [values[0]!, values[1]!, values[2]!] }));
+      set((s) => ({ ...s, toDeg: canonicalAnglesDeg([wrapDeg(values[0]!), wrapDeg(values[1]!), wrapDeg(values[2]!)], s.convention) }));
       return null;
     },
   });
@@ -46,10 +45,10 @@ export function createControls(ctx: PageContext<State>, readouts: { paths: HTMLE
   return {
     angles: h('section', { class: 'card', 'aria-labelledby': 'angles-heading' },
       h('h2', { id: 'angles-heading', text: t('rep.euler') }), ...inputs.elements, lockButton),
-    paths: h('section', { class: 'card', 'aria-labelledby': 'paths-heading' },
+    paths: h('section', { class: 'card secondary', 'aria-labelledby': 'paths-heading' },
       h('h2', { id: 'paths-heading', text: t('euler.paths') }), toField.el, tSlider.el, playButton, readouts.paths),
-    tryLost: h('section', { class: 'card', 'aria-labelledby': 'try-heading' },
-      h('h2', { id: 'try-heading', text: t('euler.try') }), readouts.tryLost),
+    tryLost: h('section', { class: 'card secondary', 'aria-labelledby': 'try-heading' },
+      h('h2', { id: 'try-heading', text: t('euler.try') }), readouts.tryLost, applyTurn),
     update(state) {
       inputs.update(state.convention, state.anglesDeg);
       toField.set(state.toDeg);

@@ -45,17 +45,123 @@ export function withConvention(state: State, convention: EulerConvention): State
   return { ...state, convention, anglesDeg: convertAnglesDeg(state.anglesDeg, state.convention, convention), toDeg: convertAnglesDeg(state.toDeg, state.convention, convention) };
 }
 
+/** The lock value of the middle angle nearest to `middleDeg`: ±90° (Tait-Bryan), 0° or 180° (proper Euler). */
+export function lockMiddleDeg(convention: EulerConvention, middleDeg: number): number {
+  if (euler.conventionInfo(convention).properEuler) return middleDeg < 90 ? 0 : 180;
+  return middleDeg < 0 ? -90 : 90;
+}
+
 /** The middle angle at its singular value nearest to the current one (the "lock it" button). */
 export function atLock(state: State): State {
-  const info = euler.conventionInfo(state.convention);
-  const b = state.anglesDeg[1];
-  const lock = info.properEuler ? (b < 90 ? 0 : 180) : b < 0 ? -90 : 90;
-  return withAngle(state, 1, lock);
+  return withAngle(state, 1, lockMiddleDeg(state.convention, state.anglesDeg[1]));
 }
 
 export const TIP: Vec3 = [1.6, 0, 0]; // the point of the body whose paths are traced (the tip of x′)
 const SAMPLES = 96;
 export const TRY_DEG = 5; // the small rotation asked about the lost axis
+/** Within this distance of the lock the middle angle counts as locked. */
+const LOCK_TOLERANCE_RAD = 1e-9;
+/**
+ * The Jacobian's singular values are √(1 + cos d), 1, √(1 − cos d) at a distance d from the lock, so
+ * σ_min/σ_max = tan(d/2): this threshold makes the numerical rank drop exactly where `locked` says so.
+ */
+const RANK_TOLERANCE = Math.tan(LOCK_TOLERANCE_RAD / 2);
+
+const wrapDeg = (x: number) => x - 360 * Math.ceil((x - 180) / 360); // into (−180, 180]
+
+/**
+ * Of the two triples of angles of one rotation (off the lock there are exactly two, up to turns of
+ * 360°), the one whose largest change from `referenceDeg` is smallest; on a tie, the canonical one.
+ */
+function nearestAnglesDeg(q: Quat, convention: EulerConvention, referenceDeg: Vec3): { anglesDeg: Vec3; jumpDeg: number } {
+  const [a, b, c] = euler.fromQuat(q, convention).map((x) => x / DEG) as unknown as Vec3;
+  const other: Vec3 = [wrapDeg(a + 180), euler.conventionInfo(convention).properEuler ? -b : wrapDeg(180 - b), wrapDeg(c + 180)];
+  const jump = (x: Vec3) => Math.max(...x.map((v, i) => Math.abs(wrapDeg(v - referenceDeg[i]!))));
+  const canonical = { anglesDeg: [a, b, c] as Vec3, jumpDeg: jump([a, b, c]) };
+  const alternative = { anglesDeg: other, jumpDeg: jump(other) };
+  return alternative.jumpDeg < canonical.jumpDeg - 1e-9 ? alternative : canonical;
+}
+
+/** One entry of a matrix at the lock: −1, 0 or 1 times 1, cos φ or sin φ, φ the combination that is left. */
+export interface LockEntry {
+  readonly coefficient: -1 | 0 | 1;
+  readonly term: 'one' | 'cos' | 'sin';
+}
+
+/**
+ * The product at a lock in closed form. With the middle angle at its lock value, its rotation M is a
+ * signed permutation that carries the inner axis onto ± the outer one, so the inner rotation slides
+ * through it: `R_o(outer) M R_i(inner) = R_o(outer ± inner) M`. The entries of `R_o(φ) M` are those
+ * of R_o(φ), moved and signed by M.
+ */
+export function lockClosedForm(convention: EulerConvention, middleDeg: number): { readonly sign: 1 | -1; readonly entries: readonly (readonly LockEntry[])[] } {
+  const info = euler.conventionInfo(convention);
+  const outerAxis = info.axes[info.intrinsic ? 0 : 2]!, innerAxis = info.axes[info.intrinsic ? 2 : 0]!;
+  const M = mat3.toRows(mat3.fromEuler([0, middleDeg * DEG, 0], convention)).map((row) => row.map(Math.round));
+  const sign = M[outerAxis]![innerAxis]! > 0 ? 1 : -1; // e_o · (M e_i)
+  // R_o(φ): 1 on its own axis, cos on the other two diagonal entries, and with p, q the axes after o
+  // (cyclically), −sin at (p, q) and sin at (q, p)
+  const q = (outerAxis + 2) % 3;
+  const rotation = (r: number, k: number): LockEntry => {
+    if (r === outerAxis || k === outerAxis) return { coefficient: r === k ? 1 : 0, term: 'one' };
+    if (r === k) return { coefficient: 1, term: 'cos' };
+    return { coefficient: r === q ? 1 : -1, term: 'sin' };
+  };
+  const entries = [0, 1, 2].map((r) => [0, 1, 2].map((col): LockEntry => {
+    const k = [0, 1, 2].find((row) => M[row]![col] !== 0)!;
+    const e = rotation(r, k);
+    return { coefficient: (e.coefficient * M[k]![col]!) as -1 | 0 | 1, term: e.term };
+  }));
+  return { sign, entries };
+}
+
+/** The closed form's numbers for the combination φ (radians). */
+export function evaluateLockForm(entries: readonly (readonly LockEntry[])[], combinationRad: number): number[][] {
+  const value = { one: 1, cos: Math.cos(combinationRad), sin: Math.sin(combinationRad) };
+  return entries.map((row) => row.map((e) => (e.coefficient === 0 ? 0 : e.coefficient * value[e.term])));
+}
+
+/** The exact angles of the orientation turned TRY_DEG about n (world frame), nearest to the current ones. */
+function turnedAbout(state: State, axis: Vec3): { anglesDeg: Vec3; jumpDeg: number } {
+  const q = quat.fromEuler(rad(state.anglesDeg), state.convention);
+  return nearestAnglesDeg(quat.multiply(quat.fromAxisAngle(axis, TRY_DEG * DEG), q), state.convention, state.anglesDeg);
+}
+
+/** The weakest direction n of the Jacobian J (angles → turn), and its singular values and vectors. */
+function analyse(state: State) {
+  const angles = rad(state.anglesDeg);
+  const info = euler.conventionInfo(state.convention);
+  const J = euler.jacobian(angles, state.convention);
+  const { U, sigma, V } = mat3.svd(J);
+  const sortedIdx = [0, 1, 2].sort((i, j) => sigma[j]! - sigma[i]!);
+  const sorted = sortedIdx.map((i) => sigma[i]!) as unknown as [number, number, number];
+  const k = sortedIdx[2]!;
+  // J v = σ n; n's sign is SVD's whim: orient it along (outer pivot) × (middle pivot), the normal of
+  // the outer ring's plane, so that it does not flip as the angles move.
+  const column = (i: number): Vec3 => [J[i]!, J[3 + i]!, J[6 + i]!];
+  const outer = column(info.intrinsic ? 0 : 2);
+  const n0: Vec3 = [U[k]!, U[3 + k]!, U[6 + k]!];
+  const s = vec3.dot(n0, vec3.cross(outer, column(1))) < 0 ? -1 : 1;
+  const axis = vec3.scale(n0, s);
+  const v = vec3.scale([V[k]!, V[3 + k]!, V[6 + k]!], s);
+  const rank = sorted.filter((x) => x > RANK_TOLERANCE * sorted[0]).length;
+  return { sigma: sorted, rank, axis, v };
+}
+
+/** "Apply this turn": the angles of the orientation turned TRY_DEG about the lost axis n. */
+export function withLostAxisTurn(state: State): State {
+  return { ...state, anglesDeg: turnedAbout(state, analyse(state).axis).anglesDeg };
+}
+
+/**
+ * A set-state message naming `conv` but not the angles keeps both orientations, as the select does;
+ * angles it names are read in the new convention.
+ */
+export function follow(current: State, next: State, named: ReadonlySet<string>): State {
+  if (!named.has('conv')) return next;
+  const kept = withConvention(current, next.convention);
+  return { ...next, anglesDeg: named.has('euler') ? next.anglesDeg : kept.anglesDeg, toDeg: named.has('to') ? next.toDeg : kept.toDeg };
+}
 
 export interface Derived {
   readonly q: Quat;
@@ -67,13 +173,31 @@ export interface Derived {
   readonly properEuler: boolean;
   readonly distanceToLockDeg: number;
   readonly locked: 1 | -1 | null;
-  /** Singular values of the Jacobian (angles → rotation), largest first, and its numerical rank. */
+  /** Singular values of the Jacobian (angles → rotation), largest first, and its numerical rank (2 exactly when locked). */
   readonly sigma: readonly [number, number, number];
   readonly rank: number;
-  /** The world direction the angles turn about least (the lost one at the lock). */
-  readonly weakAxis: Vec3;
-  /** The angle changes (degrees) that best give a TRY_DEG turn about weakAxis, and how much of it they miss. */
-  readonly attempt: { readonly deltaDeg: Vec3; readonly missedDeg: number };
+  /** Turning TRY_DEG about the direction n the angles control least (the lost one at the lock). */
+  readonly lostAxis: {
+    /** n, unit, along (outer pivot) × (middle pivot): at the lock, perpendicular to every pivot. */
+    readonly axis: Vec3;
+    /** First order: dα/dθ, dβ/dθ, dγ/dθ for a turn θ about n (no unit: ° per ° or rad per rad), of size 1/σ_min; null at the lock, where none exist. */
+    readonly rates: Vec3 | null;
+    /** The exact angles (degrees) of the turned orientation, the triple nearest to the current angles. */
+    readonly turnedDeg: Vec3;
+    /** The largest change among the three angles, in degrees. */
+    readonly jumpDeg: number;
+  };
+  /** The product at the lock nearest to the current middle angle, with the current α and γ. */
+  readonly lock: {
+    readonly middleDeg: number;
+    /** What is left at the lock: outer + sign · inner (α ± γ intrinsic, γ ± α extrinsic), as in `locked`. */
+    readonly sign: 1 | -1;
+    readonly combinationDeg: number;
+    readonly entries: readonly (readonly LockEntry[])[];
+    /** The three matrices multiplied out, and how far the closed form is from them. */
+    readonly rows: number[][];
+    readonly closedFormError: number;
+  };
   readonly paths: {
     readonly euler: Vec3[];
     readonly slerp: Vec3[];
@@ -91,9 +215,9 @@ export interface Derived {
       readonly apartDeg: number;
     };
   };
-  /** The lecture's example Rx(α) Ry(π/2) Rz(γ) with the current α and γ. */
-  readonly lecture: { readonly rows: number[][]; readonly sumDeg: number };
 }
+
+const maxAbsDifference = (a: number[][], b: number[][]) => Math.max(...a.flatMap((row, i) => row.map((x, j) => Math.abs(x - b[i]![j]!))));
 
 function polylineLength(points: readonly Vec3[]): number {
   let sum = 0;
@@ -106,23 +230,14 @@ export function derive(state: State): Derived {
   const info = euler.conventionInfo(state.convention);
   const q = quat.fromEuler(angles, state.convention);
   const order = (info.intrinsic ? [0, 1, 2] : [2, 1, 0]) as (0 | 1 | 2)[];
-  const J = euler.jacobian(angles, state.convention);
-  const { U, sigma, V } = mat3.svd(J);
-  const sortedIdx = [0, 1, 2].sort((i, j) => sigma[j]! - sigma[i]!);
-  const sorted = sortedIdx.map((i) => sigma[i]!) as unknown as [number, number, number];
-  const weakest = sortedIdx[2]!;
-  const weakAxis: Vec3 = [U[weakest]!, U[3 + weakest]!, U[6 + weakest]!];
-  const rank = sorted.filter((s) => s > 1e-9 * sorted[0]).length;
-  // Least squares: δ = V Σ⁺ Uᵀ ω for ω = TRY_DEG about weakAxis; what J δ misses is the lost part.
-  const omega = vec3.scale(weakAxis, TRY_DEG * DEG);
-  const delta = [0, 0, 0];
-  for (let k = 0; k < 3; k++) {
-    if (sigma[k]! <= 1e-9 * sorted[0]) continue;
-    const coefficient = (U[k]! * omega[0] + U[3 + k]! * omega[1] + U[6 + k]! * omega[2]) / sigma[k]!;
-    for (let i = 0; i < 3; i++) delta[i] = delta[i]! + V[3 * i + k]! * coefficient;
-  }
-  const achieved = mat3.transformVector(J, delta as unknown as Vec3);
-  const missedDeg = vec3.length(vec3.sub(omega, achieved)) / DEG;
+  const { sigma, rank, axis, v } = analyse(state);
+  const turned = turnedAbout(state, axis);
+
+  const middleDeg = lockMiddleDeg(state.convention, state.anglesDeg[1]);
+  const { sign, entries } = lockClosedForm(state.convention, middleDeg);
+  const [outer, inner] = info.intrinsic ? [state.anglesDeg[0], state.anglesDeg[2]] : [state.anglesDeg[2], state.anglesDeg[0]];
+  const combinationDeg = outer + sign * inner;
+  const lockRows = mat3.toRows(mat3.fromEuler([angles[0], middleDeg * DEG, angles[2]], state.convention));
 
   const qTo = quat.fromEuler(rad(state.toDeg), state.convention);
   const eulerQs: Quat[] = [], slerpQs: Quat[] = [];
@@ -139,16 +254,19 @@ export function derive(state: State): Derived {
   const slerpAtT = quat.slerp(q, qTo, state.t);
   const before = eulerQs.slice(0, Math.floor(state.t * SAMPLES) + 1);
 
-  const lectureRows = mat3.toRows(mat3.multiply(mat3.multiply(mat3.rotationX(angles[0]), mat3.rotationY(Math.PI / 2)), mat3.rotationZ(angles[2])));
   return {
     q, R: mat3.fromQuat(q),
     ringAnglesRad: order.map((i) => angles[i]),
     ringFactors: order.map((i) => ({ axis: info.axes[i]!, index: i })),
     intrinsic: info.intrinsic, properEuler: info.properEuler,
     distanceToLockDeg: euler.distanceToGimbalLock(angles, state.convention) / DEG,
-    locked: euler.lockedCombination(angles, state.convention, 1e-9),
-    sigma: sorted, rank, weakAxis,
-    attempt: { deltaDeg: delta.map((x) => x / DEG) as unknown as Vec3, missedDeg },
+    locked: euler.lockedCombination(angles, state.convention, LOCK_TOLERANCE_RAD),
+    sigma, rank,
+    lostAxis: { axis, rates: rank < 3 ? null : vec3.scale(v, 1 / sigma[2]), turnedDeg: turned.anglesDeg, jumpDeg: turned.jumpDeg },
+    lock: {
+      middleDeg, sign, combinationDeg, entries, rows: lockRows,
+      closedFormError: maxAbsDifference(evaluateLockForm(entries, combinationDeg * DEG), lockRows),
+    },
     paths: {
       euler: eulerPath, slerp: slerpPath,
       eulerTurnDeg: turn(eulerQs), slerpTurnDeg: quat.angleBetween(q, qTo) / DEG,
@@ -159,6 +277,5 @@ export function derive(state: State): Derived {
         apartDeg: quat.angleBetween(eulerAtT, slerpAtT) / DEG,
       },
     },
-    lecture: { rows: lectureRows, sumDeg: state.anglesDeg[0] + state.anglesDeg[2] },
   };
 }

@@ -1,12 +1,12 @@
 import { runPage } from '../../ui/page';
 import { h } from '../../ui/dom';
 import { meta } from './meta';
-import { derive, parse, serialize, type Derived, type State } from './state';
+import { derive, follow, parse, serialize, type Derived, type State } from './state';
 import { createView } from './view';
 import { createControls } from './controls';
 
 runPage<State, Derived>({
-  meta, parse, serialize, derive,
+  meta, parse, serialize, derive, follow,
   mount(ctx) {
     const view = createView(ctx);
     const controls = createControls(ctx);

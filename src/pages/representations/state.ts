@@ -1,21 +1,39 @@
 /**
  * The page's state: one rotation, held as the Euler angles (degrees) of the chosen convention, so
- * that the angles a student types stay as typed (at gimbal lock too). Everything else is derived.
+ * that the angles a student types stay as typed (at gimbal lock too); and, while the fields show it,
+ * what the student typed when it is not the rotation's canonical form (a matrix that is not a
+ * rotation, θ past 180°, a non-unit quaternion). What was typed never goes in the URL. Everything
+ * else is derived.
  */
-import { axisAngle, euler, mat3, quat, type AxisAngle, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../math';
+import { axisAngle, euler, mat3, quat, vec3, type AxisAngle, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../math';
 import { ParamReader, urlNumbers } from '../../ui/url';
 import { LAYOUTS, type Layout } from '../../ui/readout';
-import { canonicalAnglesDeg, convertAnglesDeg, toDeg, toRad } from '../../ui/euler-params';
+import { canonicalAnglesDeg, convertAnglesDeg, toDeg, toRad, withAngle as withEulerAngle } from '../../ui/euler-params';
 import type { Parsed } from '../../ui/page';
+
+/** Where the scalar goes: `[x, y, z, w]` (the lecture, three.js, gl-matrix) or `(w, x, y, z)` (scipy's scalar_first, Eigen's constructor). */
+export type QuatOrder = 'xyzw' | 'wxyz';
+export const QUAT_ORDERS: readonly QuatOrder[] = ['xyzw', 'wxyz'];
+
+/** What the student typed, kept while the fields show it as typed. */
+export type Typed =
+  /** A matrix that is not a rotation: the page turns by its nearest rotation. */
+  | { readonly kind: 'matrix'; readonly m: Mat3 }
+  /** The axis (unit) and θ (degrees, 0…360°) as asked: the same rotation as the canonical (n, θ ≤ 180°). */
+  | { readonly kind: 'axisAngle'; readonly axis: Vec3; readonly angleDeg: number }
+  /** A quaternion that is not unit, `[x, y, z, w]`: the page uses q/‖q‖. */
+  | { readonly kind: 'quat'; readonly q: Quat };
 
 export interface State {
   readonly convention: EulerConvention;
   readonly anglesDeg: Vec3;
   readonly passive: boolean;
   readonly layout: Layout;
+  readonly qOrder: QuatOrder;
+  readonly typed: Typed | null;
 }
 
-export const DEFAULT_STATE: State = { convention: 'XYZ', anglesDeg: [30, 20, 45], passive: false, layout: 'lecture' };
+export const DEFAULT_STATE: State = { convention: 'XYZ', anglesDeg: [30, 20, 45], passive: false, layout: 'lecture', qOrder: 'xyzw', typed: null };
 
 export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);
@@ -26,6 +44,8 @@ export function parse(params: URLSearchParams): Parsed<State> {
     anglesDeg,
     passive: read.flag('passive', DEFAULT_STATE.passive),
     layout: read.oneOf('layout', LAYOUTS, DEFAULT_STATE.layout),
+    qOrder: read.oneOf('qorder', QUAT_ORDERS, DEFAULT_STATE.qOrder),
+    typed: null,
   };
   return { state, ignored: read.ignored };
 }
@@ -36,60 +56,160 @@ export function serialize(state: State): URLSearchParams {
   p.set('euler', urlNumbers(state.anglesDeg));
   if (state.passive) p.set('passive', '1');
   if (state.layout !== DEFAULT_STATE.layout) p.set('layout', state.layout);
+  if (state.qOrder !== DEFAULT_STATE.qOrder) p.set('qorder', state.qOrder);
   return p;
+}
+
+// ---- quaternion order: the API is [x, y, z, w]; the fields may put w first ----
+
+/** q `[x, y, z, w]` in the reader's order. */
+export function quatInOrder(q: Quat, order: QuatOrder): number[] {
+  return order === 'xyzw' ? [...q] : [q[3], q[0], q[1], q[2]];
+}
+
+/** Four numbers typed in the reader's order, as `[x, y, z, w]`. */
+export function quatFromOrder(values: readonly number[], order: QuatOrder): Quat {
+  const [a = 0, b = 0, c = 0, d = 0] = values;
+  return order === 'xyzw' ? [a, b, c, d] : [b, c, d, a];
 }
 
 // ---- transitions: every input gives a new state through one of these (pure, tested) ----
 
-export { withAngle } from '../../ui/euler-params';
-
+/** A new rotation from anywhere: what was typed is forgotten, the fields show the canonical forms. */
 export function withRotation(state: State, q: Quat): State {
-  return { ...state, anglesDeg: toDeg(euler.fromQuat(q, state.convention)) };
+  return { ...state, anglesDeg: toDeg(euler.fromQuat(q, state.convention)), typed: null };
 }
 
-/** Another convention for the same rotation. */
+/** One Euler angle moved. */
+export function withAngle(state: State, index: 0 | 1 | 2, deg: number): State {
+  return { ...withEulerAngle(state, index, deg), typed: null };
+}
+
+/** Another convention for the same rotation (what was typed still describes it). */
 export function withConvention(state: State, convention: EulerConvention): State {
   return { ...state, convention, anglesDeg: convertAnglesDeg(state.anglesDeg, state.convention, convention) };
+}
+
+/**
+ * A set-state message: naming `conv` without `euler` keeps the orientation, as the select does; what
+ * was typed stays while the rotation does (a lecturer turning on the passive view keeps the typed M).
+ */
+export function follow(current: State, next: State, named: ReadonlySet<string>): State {
+  if (named.has('euler')) return next;
+  const anglesDeg = named.has('conv') ? withConvention(current, next.convention).anglesDeg : current.anglesDeg;
+  return { ...next, anglesDeg, typed: current.typed };
+}
+
+/** A typed matrix is taken as a rotation when within this of one (then its nearest rotation replaces it). */
+export const MATRIX_TOLERANCE = 1e-3;
+
+/** A typed matrix: a rotation (within MATRIX_TOLERANCE) is cleaned up; anything else is kept as typed, and its nearest rotation used. */
+export function withMatrix(state: State, m: Mat3): State {
+  const next = withRotation(state, quat.fromMat3(mat3.polar(m).R));
+  const nearlyRotation = mat3.orthogonalityError(m) <= MATRIX_TOLERANCE && Math.abs(mat3.determinant(m) - 1) <= MATRIX_TOLERANCE;
+  return nearlyRotation ? next : { ...next, typed: { kind: 'matrix', m } };
+}
+
+/** An axis (any non-zero length) and θ in degrees, kept as asked within [0°, 360°] (270° stays 270°; 400° is 40°, −90° is 270°). */
+export function withAxisAngle(state: State, axis: Vec3, angleDeg: number): State {
+  const n = vec3.normalize(axis, 'rotation axis');
+  const asked = angleDeg >= 0 && angleDeg <= 360 ? angleDeg : ((angleDeg % 360) + 360) % 360;
+  return { ...withRotation(state, quat.fromAxisAngle(n, (asked * Math.PI) / 180)), typed: { kind: 'axisAngle', axis: n, angleDeg: asked } };
+}
+
+/** A rotation vector θn in radians (scipy's rotvec; any length). */
+export function withRotationVector(state: State, v: Vec3): State {
+  const { axis, angle } = axisAngle.fromRotationVector(v);
+  return withRotation(state, quat.fromAxisAngle(axis, angle));
+}
+
+/** Four numbers typed in the reader's order: any non-zero, finite-norm quaternion (normalized, its norm shown); else null. */
+export function withQuat(state: State, values: readonly number[]): State | null {
+  const q = quatFromOrder(values, state.qOrder);
+  const norm = quat.norm(q);
+  if (!(norm > 0) || !Number.isFinite(norm)) return null;
+  const next = withRotation(state, quat.normalize(q));
+  return Math.abs(norm - 1) > 1e-9 ? { ...next, typed: { kind: 'quat', q } } : next;
 }
 
 export function rotationOf(state: State): Quat {
   return quat.fromEuler(toRad(state.anglesDeg), state.convention);
 }
 
-/** A typed matrix: accepted when within 1e-3 of a rotation (then its nearest rotation is used). */
-export const MATRIX_TOLERANCE = 1e-3;
-export interface MatrixCheck {
+// ---- a typed matrix that is not a rotation: what it is, and what its nearest rotation means ----
+
+/**
+ * zero: every rotation is equally near (the one shown is arbitrary); rank1: rows all parallel,
+ * infinitely many nearest rotations; flat: det 0 (rank 2), one nearest rotation; reflection: det < 0;
+ * stretch: det > 0, M = R D with D positive definite.
+ */
+export type MatrixKind = 'zero' | 'rank1' | 'flat' | 'reflection' | 'stretch';
+
+export interface TypedMatrix {
+  readonly kind: MatrixKind;
+  /** The largest entry of |MᵀM − I| (Infinity when MᵀM overflows). */
   readonly orthogonality: number;
+  /** det M as a double: ±Infinity past 1.8 × 10³⁰⁸, and 0 below 5 × 10⁻³²⁴ even when M is not flat (see kind). */
   readonly determinant: number;
-  readonly isRotation: boolean;
-  readonly nearest: Mat3;
+  /** The eigenvalues of D in M = R D, largest first: the stretches (the last one negative for a reflection). */
+  readonly stretches: Vec3;
 }
-export function checkMatrix(m: Mat3): MatrixCheck {
+
+const rowOf = (m: Mat3, r: number): Vec3 => [m[3 * r]!, m[3 * r + 1]!, m[3 * r + 2]!];
+const isZeroVector = (v: Vec3) => v[0] === 0 && v[1] === 0 && v[2] === 0;
+
+export function typedMatrix(m: Mat3): TypedMatrix {
+  // Classified on m scaled by a power of two (exact): a huge or tiny matrix is judged by its shape.
+  const { unit } = mat3.withoutScale(m);
+  const rows = [0, 1, 2].map((r) => rowOf(unit, r));
+  const columns = [0, 1, 2].map((c) => rowOf(mat3.transpose(unit), c));
+  const detUnit = mat3.determinant(unit);
+  const lengths = (vs: Vec3[]) => vs.reduce((p, v) => p * vec3.length(v) ** 2, 1);
+  const kind: MatrixKind = unit.every((x) => x === 0) ? 'zero'
+    : ([[0, 1], [0, 2], [1, 2]] as const).every(([i, j]) => isZeroVector(vec3.cross(rows[i]!, rows[j]!))) ? 'rank1'
+    : detUnit * detUnit <= mat3.SINGULAR * Math.min(lengths(rows), lengths(columns)) ? 'flat'
+    : detUnit < 0 ? 'reflection' : 'stretch';
+  const sigma = [...mat3.svd(m).sigma].sort((a, b) => b - a) as [number, number, number];
+  if (kind === 'reflection') sigma[2] = -sigma[2];
+  // Past 10¹⁵⁴ MᵀM overflows, and past 10¹⁰³ det M does (where ∞ − ∞ would give NaN): both are then ∞.
   const orthogonality = mat3.orthogonalityError(m);
   const determinant = mat3.determinant(m);
   return {
-    orthogonality, determinant,
-    isRotation: orthogonality <= MATRIX_TOLERANCE && Math.abs(determinant - 1) <= MATRIX_TOLERANCE,
-    nearest: mat3.polar(m).R,
+    kind,
+    orthogonality: Number.isNaN(orthogonality) ? Infinity : orthogonality,
+    determinant: Number.isFinite(determinant) ? determinant : detUnit === 0 ? 0 : Math.sign(detUnit) * Infinity,
+    stretches: sigma,
   };
-}
-
-/** A typed quaternion: any non-zero one, normalized; its norm is reported. */
-export function quatInput(values: readonly number[]): { q: Quat; norm: number } | null {
-  const q = values as unknown as Quat;
-  const norm = quat.norm(q);
-  return norm > 0 && Number.isFinite(norm) ? { q: quat.normalize(q), norm } : null;
 }
 
 // ---- derive: everything shown, from the state alone ----
 
+export interface Check {
+  readonly value: number;
+  readonly pass: boolean;
+}
+
 export interface Derived {
+  /** The rotation the page turns by (the nearest one when a non-rotation was typed), w ≥ 0. */
   readonly q: Quat;
   readonly R: Mat3;
-  /** The matrix shown: R (active) or Rᵀ (passive). */
+  /** The matrix of the readout: R (active) or Rᵀ (passive). */
   readonly shown: Mat3;
+  /** What the matrix fields hold: the typed matrix M, or R. */
+  readonly fields: Mat3;
+  readonly typedMatrix: TypedMatrix | null;
+  /** The canonical axis-angle, θ ∈ [0, π]. */
   readonly axisAngle: AxisAngle;
-  readonly checks: { readonly orthogonality: number; readonly determinant: number; readonly norm: number };
+  /** What the axis and θ fields show: as asked when typed, else the canonical one (θ in degrees). */
+  readonly asked: { readonly axis: Vec3; readonly angleDeg: number };
+  /** θn in radians, ‖θn‖ ≤ π (scipy's rotvec). */
+  readonly rotationVector: Vec3;
+  /** q in the reader's order, as the field shows it. */
+  readonly quatShown: readonly number[];
+  /** A typed non-unit quaternion: its norm and the normalized one (in the reader's order); else null. */
+  readonly nonUnit: { readonly norm: number; readonly normalized: readonly number[] } | null;
+  /** What the live checks test: the typed M when there is one, else R; and ‖q‖ of the rotation used. */
+  readonly checks: { readonly of: 'R' | 'M'; readonly orthogonality: Check; readonly determinant: Check; readonly norm: Check };
   /** At gimbal lock, the only combination of the outer angles that matters; else null. */
   readonly lockedCombination: 'α + γ' | 'α − γ' | null;
   readonly intrinsic: boolean;
@@ -104,21 +224,39 @@ export function lockedCombination(state: State): 'α + γ' | 'α − γ' | null 
   return sign === null ? null : sign > 0 ? 'α + γ' : 'α − γ';
 }
 
+const CHECK_TOLERANCE = 1e-9;
+const check = (value: number, target: number): Check => ({ value, pass: Math.abs(value - target) <= CHECK_TOLERANCE });
+
 export function derive(state: State): Derived {
   const R = mat3.fromEuler(toRad(state.anglesDeg), state.convention);
-  const q = rotationOf(state);
+  const fromAngles = rotationOf(state);
+  const q = fromAngles[3] < 0 ? quat.negate(fromAngles) : fromAngles; // w ≥ 0, as the formula (n sin θ/2, cos θ/2) writes it
   const info = euler.conventionInfo(state.convention);
   const letters = [...state.convention.toLowerCase()] as ('x' | 'y' | 'z')[];
   const factors = letters.map((axis, index) => ({ axis, index: index as 0 | 1 | 2 }));
+  const canonical = axisAngle.fromQuat(q);
+  const typed = state.typed;
+  const matrix = typed?.kind === 'matrix' ? typedMatrix(typed.m) : null;
+  const checked = typed?.kind === 'matrix' ? typed.m : R;
   return {
     q, R,
     shown: state.passive ? mat3.transpose(R) : R,
-    axisAngle: axisAngle.fromQuat(q),
-    checks: { orthogonality: mat3.orthogonalityError(R), determinant: mat3.determinant(R), norm: quat.norm(q) },
+    fields: checked,
+    typedMatrix: matrix,
+    axisAngle: canonical,
+    asked: typed?.kind === 'axisAngle' ? { axis: typed.axis, angleDeg: typed.angleDeg } : { axis: canonical.axis, angleDeg: (canonical.angle * 180) / Math.PI },
+    rotationVector: axisAngle.toRotationVector(q),
+    quatShown: quatInOrder(q, state.qOrder),
+    nonUnit: typed?.kind === 'quat' ? { norm: quat.norm(typed.q), normalized: quatInOrder(quat.normalize(typed.q), state.qOrder) } : null,
+    checks: {
+      of: matrix ? 'M' : 'R',
+      orthogonality: check(matrix ? matrix.orthogonality : mat3.orthogonalityError(R), 0),
+      determinant: check(matrix ? matrix.determinant : mat3.determinant(R), 1),
+      norm: check(quat.norm(q), 1),
+    },
     lockedCombination: lockedCombination(state),
     intrinsic: info.intrinsic,
     properEuler: info.properEuler,
     product: info.intrinsic ? factors : [...factors].reverse(),
   };
 }
-

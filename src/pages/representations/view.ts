@@ -5,10 +5,10 @@ import { quatToThree, threeOrderOf } from '../../interop/three';
 import { h, setText } from '../../ui/dom';
 import { formula, texMatrix, texNumber } from '../../ui/formula';
 import { codeNumber, matrixReadout } from '../../ui/readout';
-import { formatNumber } from '../../i18n';
-import { mat3 } from '../../math';
+import { formatAngle, formatMagnitude, formatNumber, listSeparator, type MessageKey } from '../../i18n';
+import { mat3, vec3 } from '../../math';
 import type { PageContext } from '../../ui/page';
-import type { Derived, State } from './state';
+import { quatInOrder, type Derived, type State } from './state';
 
 const GREEK = ['α', 'β', 'γ'] as const;
 
@@ -19,7 +19,7 @@ export interface View {
 }
 
 export function createView(ctx: PageContext<State>): View {
-  const { t, lang } = ctx;
+  const { t, lang, angleUnit } = ctx;
   const viewport = createViewport(t);
   const body = rotatedBody();
   viewport.scene.add(worldAxes(), body);
@@ -28,11 +28,12 @@ export function createView(ctx: PageContext<State>): View {
   const familyNote = h('p', { class: 'explain' });
   const gimbalNote = h('p', { class: 'warning', role: 'status' });
   const product = formula();
-  const stage = h('div', { class: 'stage' }, viewport.el, h('div', { class: 'card' }, conventionNote, product.el, familyNote, gimbalNote));
+  const stage = h('div', { class: 'stage' }, viewport.el, h('div', { class: 'card secondary' }, conventionNote, product.el, familyNote, gimbalNote));
 
   const checkItems = [h('li'), h('li'), h('li')] as const;
-  const checks = h('section', { class: 'card', 'aria-labelledby': 'checks-heading' },
-    h('h2', { id: 'checks-heading', text: t('rep.checks') }), h('ul', { class: 'checks' }, ...checkItems));
+  const checksNote = h('p', { class: 'explain' });
+  const checks = h('section', { class: 'card secondary', 'aria-labelledby': 'checks-heading' },
+    h('h2', { id: 'checks-heading', text: t('rep.checks') }), h('ul', { class: 'checks' }, ...checkItems), checksNote);
 
   const readout = matrixReadout(t, lang, (layout) => ctx.setState({ ...ctx.getState(), layout }));
   const passiveNote = h('p', { class: 'explain' });
@@ -40,15 +41,20 @@ export function createView(ctx: PageContext<State>): View {
   const readoutCard = h('section', { class: 'card', 'aria-labelledby': 'readout-heading' }, matrixTitle, readout.el, passiveNote);
 
   const threeCode = h('p', { class: 'code' });
-  const threeCard = h('section', { class: 'card', 'aria-labelledby': 'three-heading' },
+  const threeCard = h('section', { class: 'card secondary', 'aria-labelledby': 'three-heading' },
     h('h2', { id: 'three-heading', text: t('rep.threeOrder') }), threeCode, h('p', { class: 'explain', text: t('rep.threeAnglesNote') }));
 
   const quatFormula = formula();
-  const formulaCard = h('section', { class: 'card', 'aria-labelledby': 'formula-heading' },
+  const formulaCard = h('section', { class: 'card secondary', 'aria-labelledby': 'formula-heading' },
     h('h2', { id: 'formula-heading', text: t('rep.formula') }), quatFormula.el);
 
-  const fmt = (x: number, d = 4) => formatNumber(x, lang, d);
-  const tiny = (x: number) => (x === 0 ? '0' : x.toExponential(1).replace('-', '−'));
+  /** An angle given in degrees, as TeX in the reader's unit. */
+  const texAngle = (deg: number, digits: number) => angleUnit === 'deg'
+    ? `${texNumber(deg, lang, digits)}^\\circ`
+    : `${texNumber((deg * Math.PI) / 180, lang, digits + 2)}\\,\\mathrm{rad}`;
+  const texSeparator = lang === 'fr' ? '\\,;\\ ' : ',\\ '; // French: a thin space before ';', as listSeparator
+  const texTuple = (values: readonly number[]) => `(${values.map((x) => texNumber(x, lang, 4)).join(texSeparator)})`;
+  const tooLarge = (x: number) => t('rep.tooLarge', { sign: x < 0 ? '−' : '' });
 
   return {
     stage,
@@ -56,27 +62,33 @@ export function createView(ctx: PageContext<State>): View {
     update(state, d) {
       body.quaternion.copy(quatToThree(d.q));
       viewport.requestRender();
-      const angles = state.anglesDeg.map((x) => `${fmt(x, 1)}°`);
-      viewport.describe(t('rep.describe', { summary: `${state.convention} (${angles.join(', ')})` }));
+      const angles = state.anglesDeg.map((x) => formatAngle(x, lang, angleUnit));
+      viewport.describe(t('rep.describe', { summary: `${state.convention} (${angles.join(listSeparator(lang))})` }));
 
       const factors = d.product.map((f) => `R${f.axis}(${GREEK[f.index]})`).join(' ');
       setText(conventionNote, t(d.intrinsic ? 'rep.intrinsic' : 'rep.extrinsic', { name: state.convention, product: factors }));
       setText(familyNote, t(d.properEuler ? 'rep.proper' : 'rep.tait'));
-      const texFactors = d.product.map((f) => `R_${f.axis}(${texNumber(state.anglesDeg[f.index]!, lang, 1)}^\\circ)`).join('\\,');
-      product.set(`R = ${texFactors} = ${texMatrix(mat3.toRows(d.R), lang, 3)}`);
+      const texFactors = d.product.map((f) => `R_${f.axis}(${texAngle(state.anglesDeg[f.index]!, 1)})`).join('\\,');
+      product.set(`\\begin{aligned}R &= ${texFactors}\\\\ &= ${texMatrix(mat3.toRows(d.R), lang, 3)}\\end{aligned}`);
       setText(gimbalNote, d.lockedCombination ? t('rep.gimbal', { what: d.lockedCombination }) : '');
 
+      // The checks test what the fields hold: the typed M when there is one, else R.
       const [orth, det, norm] = checkItems;
-      setText(orth, `${t('rep.orthogonality')} — ${t('rep.maxError', { value: tiny(d.checks.orthogonality) })}`);
-      setText(det, `${t('rep.determinant')} — det = ${fmt(d.checks.determinant, 12)}`);
-      setText(norm, `${t('rep.unitNorm')} — ‖q‖ = ${fmt(d.checks.norm, 12)}`);
-      orth.className = d.checks.orthogonality < 1e-9 ? 'pass' : 'fail';
-      det.className = Math.abs(d.checks.determinant - 1) < 1e-9 ? 'pass' : 'fail';
-      norm.className = Math.abs(d.checks.norm - 1) < 1e-9 ? 'pass' : 'fail';
+      const { of: m, orthogonality, determinant } = d.checks;
+      setText(orth, t('rep.checkOrthogonality', { m, value: Number.isFinite(orthogonality.value) ? formatMagnitude(orthogonality.value, lang, 3) : tooLarge(1) }));
+      setText(det, t('rep.checkDeterminant', { m, value: Number.isFinite(determinant.value) ? formatNumber(determinant.value, lang, m === 'M' ? 4 : 12, 'scientific') : tooLarge(determinant.value) }));
+      setText(norm, t('rep.checkNorm', { value: formatNumber(d.checks.norm.value, lang, 12) }));
+      orth.className = orthogonality.pass ? 'pass' : 'fail';
+      det.className = determinant.pass ? 'pass' : 'fail';
+      norm.className = d.checks.norm.pass ? 'pass' : 'fail';
+      setText(checksNote, m === 'M' ? t('rep.checksTyped') : '');
 
-      setText(matrixTitle, state.passive ? `Rᵀ (${t('rep.passive')})` : t('rep.matrix'));
+      const title: MessageKey = d.typedMatrix
+        ? (state.passive ? 'rep.matrixNearestPassive' : 'rep.matrixNearest')
+        : (state.passive ? 'rep.matrixPassive' : 'rep.matrix');
+      setText(matrixTitle, t(title));
       readout.set(mat3.toRows(d.shown), state.layout);
-      setText(passiveNote, t(state.passive ? 'rep.passiveNote' : 'rep.activeNote'));
+      setText(passiveNote, t(state.passive ? 'rep.passiveNote' : 'rep.activeNote', { fields: d.typedMatrix ? 'M' : 'R' }));
 
       const twin = threeOrderOf(state.convention);
       const rad = state.anglesDeg.map((x) => (x * Math.PI) / 180);
@@ -89,12 +101,14 @@ export function createView(ctx: PageContext<State>): View {
         setText(threeCode, t(twin.reversed ? 'rep.threeReversed' : 'rep.threeSame', { args: perAxis.map(codeNumber).join(', '), order: twin.order, name: state.convention }));
       }
 
+      // q from (n, θ), in the reader's order, on three short lines (a narrow card).
       const { axis, angle } = d.axisAngle;
-      const half = angle / 2;
-      const n = (x: number) => texNumber(x, lang, 4);
+      const vector = '\\mathbf{n}\\sin\\tfrac{\\theta}{2}', scalar = '\\cos\\tfrac{\\theta}{2}';
+      const parts = state.qOrder === 'wxyz' ? [scalar, vector] : [vector, scalar];
       quatFormula.set(
-        `\\begin{gathered}q = \\left(\\mathbf{n}\\sin\\tfrac{\\theta}{2},\\ \\cos\\tfrac{\\theta}{2}\\right),\\quad \\mathbf{n} = (${axis.map(n).join(',\\ ')}),\\ \\theta = ${texNumber((angle * 180) / Math.PI, lang, 2)}^\\circ` +
-        `\\\\ q = (${[...axis.map((x) => x * Math.sin(half)), Math.cos(half)].map(n).join(',\\ ')})\\end{gathered}`,
+        `\\begin{gathered}q = \\left(${parts.join(texSeparator)}\\right)` +
+        `\\\\ \\mathbf{n} = ${texTuple(axis)},\\quad \\theta = ${texAngle((angle * 180) / Math.PI, 2)}` +
+        `\\\\ q = ${texTuple(quatInOrder([...vec3.scale(axis, Math.sin(angle / 2)), Math.cos(angle / 2)], state.qOrder))}\\end{gathered}`,
       );
     },
   };

@@ -1,0 +1,186 @@
+/** How the fields read what students type and paste (src/ui/parse.ts, widgets.ts), on the representations page. */
+import { test, expect } from './fixtures';
+import type { Locator, Page } from '@playwright/test';
+
+test.use({ permissions: ['clipboard-read', 'clipboard-write'] });
+
+/** A real paste (Ctrl+V) of `text` into `field`, then Enter. */
+async function paste(page: Page, field: Locator, text: string): Promise<void> {
+  await page.evaluate((t) => navigator.clipboard.writeText(t), text);
+  await field.fill('');
+  await field.focus();
+  await page.keyboard.press('ControlOrMeta+V');
+  await field.press('Enter');
+}
+
+const angle = (page: Page, name: string, unit = '°') => page.getByRole('textbox', { name: `${name} (${unit})` });
+const Q = 'q = (x, y, z, w)'; // the quaternion field's label
+const RZ90_Q = '0.00000, 0.00000, 0.70711, 0.70711';
+
+test.describe('pasting a matrix', () => {
+  const RZ90 = {
+    'MATLAB/Octave': '[0 -1 0; 1 0 0; 0 0 1]',
+    'numpy array(…)': 'array([[ 0., -1.,  0.],\n       [ 1.,  0.,  0.],\n       [ 0.,  0.,  1.]])',
+    'numpy printed': '[[ 0. -1.  0.]\n [ 1.  0.  0.]\n [ 0.  0.  1.]]',
+    'Mathematica': '{{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}',
+    'spreadsheet cells': '0\t-1\t0\n1\t0\t0\n0\t0\t1\n',
+    'three.js .elements': 'matrix.elements = [0, 1, 0, -1, 0, 0, 0, 0, 1]',
+    'gl-matrix': 'mat3.fromValues(0, 1, 0, -1, 0, 0, 0, 0, 1)',
+    'three.js Matrix4 .elements (16)': 'Float32Array(16) [0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1]',
+  };
+  for (const [format, text] of Object.entries(RZ90)) {
+    test(`${format}: Rz(90°)`, async ({ page, consoleErrors }) => {
+      await page.goto('representations/?lang=en&euler=0,0,0');
+      await paste(page, page.getByRole('textbox', { name: 'Row 2' }), text);
+      await expect(angle(page, 'γ')).toHaveValue('90.00');
+      await expect(angle(page, 'α')).toHaveValue('0.00');
+      await expect(page.getByLabel(Q, { exact: true })).toHaveValue(RZ90_Q);
+      await expect(page.getByRole('textbox', { name: 'Row 1' })).toHaveValue('0.0000, -1.0000, 0.0000');
+      await expect(page.getByText(/^Read (9|16) numbers (row|column) by (row|column)/)).toBeVisible();
+      if (format.includes('(16)')) await expect(page.getByText('A 4×4 matrix: its upper-left 3×3 block is used.')).toBeVisible();
+      expect(consoleErrors).toEqual([]);
+    });
+  }
+
+  test('a flat list of 9 is read as rows, and a button reads the same paste as columns and back', async ({ page }) => {
+    await page.goto('representations/?lang=en&euler=0,0,0');
+    await paste(page, page.getByRole('textbox', { name: 'Row 1' }), '[0,1,0,-1,0,0,0,0,1]'); // Rz(90°).elements
+    await expect(page.getByText('Read 9 numbers row by row, as the lecture writes them.')).toBeVisible();
+    await expect(angle(page, 'γ')).toHaveValue('-90.00');
+    await page.getByRole('button', { name: 'Read them as columns' }).click();
+    await expect(page.getByText('Read 9 numbers column by column, as you asked.')).toBeVisible();
+    await expect(angle(page, 'γ')).toHaveValue('90.00');
+    await expect(page).toHaveURL(/euler=0,0,90/);
+    await page.getByRole('button', { name: 'Read them as rows' }).click();
+    await expect(angle(page, 'γ')).toHaveValue('-90.00');
+  });
+
+  test('named three.js .elements is read as columns; "Read them as rows" flips it; moving a slider clears the line', async ({ page }) => {
+    await page.goto('representations/?lang=en&euler=0,0,0');
+    await paste(page, page.getByRole('textbox', { name: 'Row 3' }), 'm.elements = [0,1,0,-1,0,0,0,0,1]');
+    await expect(page.getByText('Read 9 numbers column by column, as .elements stores them.')).toBeVisible();
+    await expect(angle(page, 'γ')).toHaveValue('90.00');
+    await page.getByRole('button', { name: 'Read them as rows' }).click();
+    await expect(angle(page, 'γ')).toHaveValue('-90.00');
+    await page.getByRole('slider', { name: 'α' }).fill('10');
+    await expect(page.getByText(/^Read 9 numbers/)).toBeHidden();
+  });
+
+  test('what every readout layout prints pastes back as the same matrix', async ({ page }) => {
+    await page.goto('representations/?lang=en&euler=0,0,90');
+    const code = page.locator('.matrix-code');
+    for (const layout of ['Lecture (rows)', 'three.js Matrix3.set(…)', 'three.js .elements', 'gl-matrix array', 'GLSL constructor']) {
+      await page.getByRole('button', { name: layout }).click();
+      const text = await code.innerText();
+      await page.getByRole('slider', { name: 'γ' }).fill('0');
+      await expect(angle(page, 'γ')).toHaveValue('0.00');
+      await paste(page, page.getByRole('textbox', { name: 'Row 1' }), text);
+      await expect(angle(page, 'γ'), layout).toHaveValue('90.00');
+    }
+  });
+
+  test('the three.js set() tab of a 3×3 says Matrix3 and 9 arguments', async ({ page }) => {
+    await page.goto('representations/?lang=en');
+    await page.getByRole('button', { name: 'three.js Matrix3.set(…)' }).click();
+    await expect(page.locator('.matrix-code')).toContainText('new THREE.Matrix3().set(');
+    await expect(page.getByText('set() takes its 9 arguments row by row')).toBeVisible();
+  });
+});
+
+test.describe('a field’s error belongs to its text', () => {
+  test('an error clears when the field is filled from the state: numbers field, matrix row, slider field', async ({ page, consoleErrors }) => {
+    await page.goto('representations/?lang=en&euler=0,0,0');
+    const q = page.getByLabel(Q, { exact: true });
+    const row = page.getByRole('textbox', { name: 'Row 2' });
+    const beta = angle(page, 'β');
+    for (const field of [q, row, beta]) {
+      await field.fill('abc');
+      await field.press('Tab');
+      await expect(field).toHaveAttribute('aria-invalid', 'true');
+    }
+    await expect(page.getByText('Not a number: “abc”.')).toHaveCount(3);
+    await page.getByRole('slider', { name: 'α' }).fill('30');
+    await expect(q).toHaveValue('0.25882, 0.00000, 0.00000, 0.96593');
+    for (const field of [q, row, beta]) await expect(field).not.toHaveAttribute('aria-invalid', 'true');
+    await expect(page.getByText('Not a number')).toHaveCount(0);
+    expect(consoleErrors).toEqual([]);
+  });
+});
+
+test.describe('counting numbers with commas', () => {
+  test('English: 1,0,0 in q is three numbers; 1,0 in the axis is two; the rule is said under each field', async ({ page }) => {
+    await page.goto('representations/?lang=en&euler=0,0,0');
+    const q = page.getByLabel(Q, { exact: true });
+    await q.fill('1,0,0');
+    await q.press('Enter');
+    await expect(page.getByText('Expected 4 numbers, got 3: read as 1 | 0 | 0.')).toBeVisible();
+    const axis = page.getByRole('textbox', { name: 'Axis n' });
+    await axis.fill('1,0');
+    await axis.press('Enter');
+    await expect(page.getByText('Expected 3 numbers, got 2: read as 1 | 0.')).toBeVisible();
+    await expect(page.locator('.numbers').filter({ has: axis }).getByText('Separate numbers with commas, spaces or semicolons; decimal point: 0.6, -0.8, 0', { exact: true })).toBeVisible();
+    await expect(axis).toHaveAccessibleDescription(/^Separate numbers .* Expected 3 numbers, got 2/);
+  });
+
+  test('French: 1,0,0 is three numbers, 1,5 one; what a field shows pastes back the same', async ({ page }) => {
+    await page.goto('representations/?lang=fr&euler=10,20,30');
+    const q = page.getByLabel(Q, { exact: true });
+    await q.fill('1,0,0');
+    await q.press('Enter');
+    await expect(page.getByText('4 nombres attendus, il y en a 3 : 1 | 0 | 0.')).toBeVisible();
+    const axis = page.getByRole('textbox', { name: 'Axe n' });
+    await axis.fill('1,5 ; 0');
+    await axis.press('Enter');
+    await expect(page.getByText('3 nombres attendus, il y en a 2 : 1,5 | 0.')).toBeVisible();
+    await page.getByRole('slider', { name: 'α' }).fill('10'); // the state fills both fields again
+    const shown = await q.inputValue();
+    expect(shown).toContain(' ; ');
+    await page.getByRole('slider', { name: 'α' }).fill('50');
+    await paste(page, q, shown);
+    await expect(q).not.toHaveAttribute('aria-invalid', 'true');
+    await expect(q).toHaveValue(shown);
+    await expect(angle(page, 'α')).toHaveValue('10,00');
+  });
+});
+
+test.describe('angle fields', () => {
+  test('720 in an Euler field is 0°, and the field says so; 100° in β is the same rotation’s canonical angles', async ({ page }) => {
+    await page.goto('representations/?lang=en&euler=10,20,30');
+    const alpha = angle(page, 'α');
+    await alpha.fill('720');
+    await alpha.press('Enter');
+    await expect(alpha).toHaveValue('0.00');
+    await expect(alpha).not.toHaveAttribute('aria-invalid', 'true');
+    await expect(page.getByText('720° is the same angle as 0°.')).toBeVisible();
+    await expect(page).toHaveURL(/euler=0,20,30/);
+    const beta = angle(page, 'β');
+    await beta.fill('100');
+    await beta.press('Enter');
+    await expect(beta).toHaveValue('80.00');
+    await expect(page.getByText('100° is outside −90° to 90°: the same rotation is shown, with 80° here')).toBeVisible();
+    await expect(page).toHaveURL(/euler=-?180,80,-150(&|$)/);
+  });
+
+  test('a degree field says what pi means in degrees', async ({ page }) => {
+    await page.goto('representations/?lang=en&euler=0,0,0');
+    const alpha = angle(page, 'α');
+    await alpha.fill('pi/2');
+    await alpha.press('Enter');
+    await expect(page.getByText('This field takes degrees: pi/2 rad is 90°.')).toBeVisible();
+    await expect(alpha).toHaveAttribute('aria-invalid', 'true');
+  });
+
+  test('?units=rad: the fields show and take radians (pi/4), the URL keeps degrees', async ({ page }) => {
+    await page.goto('representations/?lang=en&units=rad&euler=90,0,0');
+    const alpha = angle(page, 'α', 'rad');
+    await expect(alpha).toHaveValue('1.5708');
+    await alpha.fill('pi/4');
+    await alpha.press('Enter');
+    await expect(alpha).toHaveValue('0.7854');
+    await expect(page).toHaveURL(/euler=45,0,0/);
+    await alpha.fill('-π');
+    await alpha.press('Enter');
+    await expect(page).toHaveURL(/euler=-180,0,0/);
+    await expect(page.getByRole('slider', { name: 'α' })).toHaveValue('-180');
+  });
+});
