@@ -240,7 +240,8 @@ function jacobi(m: readonly number[], tinyRatio: number): { U: Mat3; sigma: Vec3
         const ap = a[3 * i + p]! * k, aq = a[3 * i + q]! * k;
         alpha += ap * ap; beta += aq * aq; gamma += ap * aq;
       }
-      if (gamma === 0 || Math.abs(gamma) <= 1e-17 * Math.sqrt(alpha * beta)) continue;
+      // rotations at the rounding level change nothing but the sweep count (below ε they never stop)
+      if (gamma === 0 || Math.abs(gamma) <= Number.EPSILON * Math.sqrt(alpha * beta)) continue;
       rotated = true;
       const zeta = (beta - alpha) / (2 * gamma);
       // t = sign ζ / (|ζ| + √(1 + ζ²)); columns of very different lengths give a ζ whose square overflows.

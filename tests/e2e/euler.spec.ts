@@ -59,10 +59,10 @@ test.describe('euler', () => {
     await expect(page.getByText(/dα\/dθ = −?572957\.\d\d, dβ\/dθ = −?0\.00, dγ\/dθ = −?572957\.\d\d .*1\/σ_min = 810285/)).toBeVisible();
     await expect(page.getByText(/Near the lock a small turn about n needs a large jump/)).toBeVisible();
     await page.goto('euler/?lang=fr&units=rad&conv=XYZ&euler=10,89.9999,20');
-    await expect(page.getByText('L’angle du milieu est à 1,7453 × 10⁻⁶ rad du blocage de cardan.')).toBeVisible();
+    await expect(page.getByText('L’angle intermédiaire est à 1,7453 × 10⁻⁶ rad du blocage de cardan.')).toBeVisible();
     await expect(page.getByText(/valeurs singulières 1,414\u202f; 1,000\u202f; 1,23 × 10⁻⁶\./)).toBeVisible();
     await expect(page.getByText(/dα\/dθ = −?572957,\d\d ; dβ\/dθ = −?0,00 ; dγ\/dθ/)).toBeVisible();
-    await expect(page.getByText(/tournée de 0,087 rad autour de n a pour angles \(−1,396 rad\u202f; 1,484 rad\u202f; 1,920 rad\) : l’angle qui bouge le plus saute de 1,571 rad\./)).toBeVisible();
+    await expect(page.getByText(/en tournant de 0,087 rad autour de n a pour angles \(−1,396 rad\u202f; 1,484 rad\u202f; 1,920 rad\) ; l’angle qui varie le plus saute de 1,571 rad\./)).toBeVisible();
   });
 
   test('the lecture card follows the convention and its lock: XYZ at β = −90° says α − γ, as the lock readout does; ZXZ shows its own product', async ({ page }) => {

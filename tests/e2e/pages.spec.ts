@@ -97,8 +97,8 @@ for (const p of PAGES) {
 
     test('a compact embed (?panels=compact) fits a 16:9 slide at 1024×576, in both languages', async ({ page }) => {
       await page.setViewportSize({ width: 1024, height: 576 });
-      for (const lang of ['en', 'fr']) {
-        await page.goto(`${p.path}?lang=${lang}&embed=1&panels=compact`);
+      for (const [lang, state] of [['en', ''], ['fr', ''], ['fr', p.lockState], ['en', p.lockState]]) {
+        await page.goto(`${p.path}?lang=${lang}&embed=1&panels=compact&${state}`);
         await expect(page.locator('.viewport canvas')).toBeVisible();
         await expect(page.getByRole('slider', { name: 'β' })).toBeVisible();
         expect(await page.evaluate(() => document.documentElement.scrollHeight)).toBeLessThanOrEqual(576);
