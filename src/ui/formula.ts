@@ -27,35 +27,56 @@ const MIN_SCALE = 0.72;
 
 /**
  * A formula wider than its box is first shrunk (down to MIN_SCALE), then scrolls, and then says so:
- * at 1024 px every formula fits; on a phone a wide one scrolls with a visible hint.
+ * at 1024 px every formula fits; on a phone a wide one scrolls with a visible hint. Fitted once per
+ * frame, before it is drawn, with one read of the layout (twice only when a shrunk formula may grow):
+ * dragging a slider re-typesets formulas at every input.
  */
-function fit(el: HTMLElement, hint: HTMLElement): void {
-  el.style.fontSize = '';
-  const natural = el.scrollWidth;
-  const room = el.clientWidth;
-  const scale = natural > room + 1 ? Math.max(MIN_SCALE, Math.floor((room / natural) * 100) / 100) : 1;
-  if (scale < 1) el.style.fontSize = `${scale}em`;
-  hint.hidden = !(el.scrollWidth > el.clientWidth + 1);
+function fitter(body: HTMLElement, hint: HTMLElement): () => void {
+  let scale = 1;
+  let pending = false;
+  const fit = () => {
+    pending = false;
+    let room = body.clientWidth;
+    if (room === 0) return; // not laid out (hidden): fitted when it gets a size
+    let natural = body.scrollWidth / scale; // the width scales with the font
+    if (scale < 1 && natural <= room / scale + 1) { // it fits shrunk: how wide is it unshrunk?
+      body.style.fontSize = '';
+      scale = 1;
+      room = body.clientWidth;
+      natural = body.scrollWidth;
+    }
+    const next = natural > room + 1 ? Math.max(MIN_SCALE, Math.floor((room / natural) * 100) / 100) : 1;
+    if (next !== scale) {
+      body.style.fontSize = next < 1 ? `${next}em` : '';
+      scale = next;
+      natural = body.scrollWidth / scale; // not every part of a formula scales with the font
+    }
+    hint.hidden = natural * scale <= room + 1;
+  };
+  return () => {
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(fit);
+  };
 }
 
-const fitting = new Map<Element, () => void>();
+const refits = new Map<Element, () => void>();
 const resizes = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver((entries) => {
-  for (const entry of entries) fitting.get(entry.target)?.();
+  for (const entry of entries) refits.get(entry.target)?.();
 });
+// KaTeX's fonts change the formulas' widths as they arrive (after the first typesetting, often)
+document.fonts?.addEventListener('loadingdone', () => refits.forEach((refit) => refit()));
 
 export function formula(displayMode = true): Formula {
   const body = h('div', { class: 'formula-body', tabindex: 0 }); // focusable: a wide formula scrolls, by keyboard too
-  const hint = h('p', { class: 'formula-hint', hidden: true, 'aria-hidden': 'true' });
+  const lang = document.documentElement.lang;
+  const hint = h('p', { class: 'formula-hint', hidden: true, 'aria-hidden': 'true', text: translator(isLang(lang) ? lang : 'en')('formula.scroll') });
   const el = h('div', { class: 'formula' }, body, hint);
+  const refit = fitter(body, hint);
   let last = '';
   let rendered = '';
-  let width = 0;
-  fitting.set(el, () => {
-    if (el.clientWidth === width) return;
-    width = el.clientWidth;
-    fit(body, hint);
-  });
-  resizes?.observe(el);
+  refits.set(body, refit);
+  resizes?.observe(body);
   return {
     el,
     set(tex) {
@@ -65,10 +86,7 @@ export function formula(displayMode = true): Formula {
         if (rendered === last) return;
         rendered = last;
         katex.render(last, body, { displayMode, throwOnError: false, output: 'htmlAndMathml' });
-        const lang = document.documentElement.lang;
-        hint.textContent = translator(isLang(lang) ? lang : 'en')('formula.scroll');
-        fit(body, hint);
-        void document.fonts?.ready.then(() => fit(body, hint)); // KaTeX's fonts change its width once loaded
+        refit();
       });
     },
   };

@@ -110,8 +110,8 @@ for (const p of PAGES) {
       test(`${lang}: at 1024×640 every formula is wholly visible in its box, and every label inside the 3D view`, async ({ page }) => {
         await page.setViewportSize({ width: 1024, height: 640 });
         await page.goto(`${p.path}?lang=${lang}&${p.lockState}`);
-        await formulasTypeset(page);
         await page.evaluate(() => document.fonts.ready);
+        await formulasTypeset(page);
         const overflowing = await page.locator('.formula-body').evaluateAll((els) => els
           .filter((el) => el.scrollWidth > el.clientWidth + 1).map((el) => el.textContent?.slice(0, 60)));
         expect(overflowing).toEqual([]);
@@ -128,8 +128,8 @@ for (const p of PAGES) {
     test('at phone width a formula too wide for the screen scrolls and says so', async ({ page }) => {
       await page.setViewportSize({ width: 390, height: 844 });
       await page.goto(`${p.path}?lang=en`);
-      await formulasTypeset(page);
       await page.evaluate(() => document.fonts.ready);
+      await formulasTypeset(page);
       const wide = await page.locator('.formula').evaluateAll((els) => els.map((el) => {
         const body = el.querySelector('.formula-body')!;
         const hint = el.querySelector('.formula-hint') as HTMLElement;
@@ -157,11 +157,13 @@ for (const p of PAGES) {
     });
 
     test('every region has its own name', async ({ page }) => {
-      await page.goto(`${p.path}?lang=en&passive=1`);
-      const names = await page.locator('section[aria-labelledby]').evaluateAll((els) =>
-        els.map((el) => document.getElementById(el.getAttribute('aria-labelledby')!)?.textContent?.trim()));
-      expect(names.length).toBeGreaterThan(2);
-      expect(new Set(names).size).toBe(names.length);
+      for (const state of ['', p.path === 'representations/' ? 'passive=1' : 'euler=0,90,0']) {
+        await page.goto(`${p.path}?lang=en&${state}`);
+        const names = await page.locator('section[aria-labelledby]').evaluateAll((els) =>
+          els.map((el) => document.getElementById(el.getAttribute('aria-labelledby')!)?.textContent?.trim()));
+        expect(names.length).toBeGreaterThan(2);
+        expect(new Set(names).size, names.join(' | ')).toBe(names.length);
+      }
     });
 
     test('an unknown URL parameter is named in a notice', async ({ page }) => {
