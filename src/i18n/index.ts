@@ -1,10 +1,23 @@
 /** Language: `?lang=`, else the browser's languages, else English. */
-import { en, type MessageKey, type Messages } from './en';
-import { fr } from './fr';
+import type { MessageKey, Messages } from './en';
 
 export type Lang = 'fr' | 'en';
 export const LANGS: readonly Lang[] = ['fr', 'en'];
-const CATALOGS: Record<Lang, Messages> = { fr, en };
+
+/** A page loads only its own language's messages (every page's strings are in each catalog). */
+const LOADERS: Record<Lang, () => Promise<Messages>> = {
+  en: () => import('./en').then((m) => m.en),
+  fr: () => import('./fr').then((m) => m.fr),
+};
+const loading: Partial<Record<Lang, Promise<void>>> = {};
+const loaded: Partial<Record<Lang, Messages>> = {};
+
+/** Loads a language's messages (once): `translator(lang)` needs them. */
+export function loadMessages(lang: Lang): Promise<void> {
+  return (loading[lang] ??= LOADERS[lang]().then((messages) => {
+    loaded[lang] = messages;
+  }));
+}
 
 export function isLang(s: string | null | undefined): s is Lang {
   return s === 'fr' || s === 'en';
@@ -23,7 +36,8 @@ export type Translate = (key: MessageKey, vars?: Readonly<Record<string, string 
 
 /** Message lookup with `{name}` placeholders filled in (as text: callers put it in textContent). */
 export function translator(lang: Lang): Translate {
-  const messages = CATALOGS[lang];
+  const messages = loaded[lang];
+  if (!messages) throw new Error(`translator(${lang}): call loadMessages('${lang}') first`);
   return (key, vars) => messages[key].replace(/\{(\w+)\}/g, (whole, name: string) => (vars && name in vars ? String(vars[name]) : whole));
 }
 

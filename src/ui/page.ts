@@ -3,7 +3,7 @@
  * Also the site frame (header, language switch, embed code, footer), `?embed=1`, `?lang=`, URL state,
  * notices for ignored parameters, and the postMessage protocol of DESIGN.md.
  */
-import { detectLang, LANGS, translator, type AngleUnit, type Lang, type MessageKey, type Translate } from '../i18n';
+import { detectLang, LANGS, loadMessages, translator, type AngleUnit, type Lang, type MessageKey, type Translate } from '../i18n';
 import { h, setText } from './dom';
 import { galleryHref } from './links';
 import './styles.css';
@@ -15,9 +15,15 @@ export interface PageMeta {
   readonly section: MessageKey;
 }
 
+/** Why a parameter was not used: a message, said in the page's language on the page and in English to a host. */
+export interface Reason {
+  readonly key: MessageKey;
+  readonly vars?: Readonly<Record<string, string | number>>;
+}
+
 export interface Ignored {
   readonly name: string;
-  readonly reason: string;
+  readonly reason: Reason;
 }
 
 export interface Parsed<S> {
@@ -67,12 +73,37 @@ class AskedParams extends URLSearchParams {
 }
 
 /** Parses, and reports every parameter the page does not know as ignored too (a typo says so). */
-function parseReportingUnknown<S>(page: PageDefinition<S, unknown>, params: URLSearchParams, unknownReason: string): Parsed<S> {
+function parseReportingUnknown<S>(page: PageDefinition<S, unknown>, params: URLSearchParams): Parsed<S> {
   const asked = new AskedParams(params);
   const parsed = page.parse(asked);
-  const unknown = [...new Set(asked.keys())].filter((name) => !asked.asked.has(name)).map((name) => ({ name, reason: unknownReason }));
-  return unknown.length === 0 ? parsed : { state: parsed.state, ignored: [...parsed.ignored, ...unknown] };
+  const names = [...asked.keys()];
+  const unknown = [...new Set(names)].filter((name) => !asked.asked.has(name)).map((name) => ({ name, reason: { key: 'reason.unknown' } as const }));
+  // URLSearchParams.get takes the first of a repeated name: say so rather than drop the others silently
+  const repeated = [...new Set(names.filter((name, i) => asked.asked.has(name) && names.indexOf(name) !== i))]
+    .map((name) => ({ name, reason: { key: 'reason.repeated', vars: { count: names.filter((n) => n === name).length } } as const }));
+  const extra = [...unknown, ...repeated];
+  return extra.length === 0 ? parsed : { state: parsed.state, ignored: [...parsed.ignored, ...extra] };
 }
+
+/** The site's own parameters: known values, or a notice (`?lang=de` is English, and says so). */
+function siteParamsIgnored(params: URLSearchParams): Ignored[] {
+  const allowed: Record<string, readonly string[]> = { lang: LANGS, embed: ['0', '1'], units: ANGLE_UNITS, panels: ['all', 'compact'] };
+  return SITE_PARAMS.flatMap((name) => {
+    const value = params.get(name);
+    return value === null || allowed[name]!.includes(value) ? [] : [{ name, reason: { key: 'reason.oneOf', vars: { allowed: allowed[name]!.join(', ') } } as const }];
+  });
+}
+
+/** What a host is told: the reasons in English, whatever the page's language. */
+async function forHost(ignored: readonly Ignored[]): Promise<{ name: string; reason: string }[]> {
+  await loadMessages('en');
+  const english = translator('en');
+  return ignored.map(({ name, reason }) => ({ name, reason: english(reason.key, reason.vars) }));
+}
+
+/** The page's language, and its messages already on their way while the page's modules load. */
+const pageLang = detectLang(new URL(window.location.href).searchParams.get('lang'), navigator.languages ?? [navigator.language]);
+const pageMessages = loadMessages(pageLang);
 
 /**
  * A `set-state` message's values as URL parameter texts: strings, finite numbers, booleans (1/0),
@@ -86,7 +117,7 @@ export function messageParams(state: Readonly<Record<string, unknown>>): { param
     else if (typeof value === 'number' && Number.isFinite(value)) params.push([name, String(value)]);
     else if (typeof value === 'boolean') params.push([name, value ? '1' : '0']);
     else if (Array.isArray(value) && value.length > 0 && value.every((x) => typeof x === 'number' && Number.isFinite(x))) params.push([name, value.join(',')]);
-    else ignored.push({ name, reason: 'expected a string, a finite number, a boolean or an array of finite numbers' });
+    else ignored.push({ name, reason: { key: 'reason.messageValue' } });
   }
   return { params, ignored };
 }
@@ -103,6 +134,7 @@ export interface Presentation {
   readonly compact: boolean;
 }
 const URL_THROTTLE_MS = 150;
+const COMPACT_WIDTH_PX = 1024;
 
 /** The page's URL for a state: its own parameters, then lang (and units, embed when not the default). */
 export function stateUrl(base: string, params: URLSearchParams, p: Presentation): string {
@@ -114,9 +146,10 @@ export function stateUrl(base: string, params: URLSearchParams, p: Presentation)
   return `${base}?${all.toString().replace(/%2C/gi, ',')}`; // commas need no escaping in a query: keep URLs readable
 }
 
-export function runPage<S, D>(page: PageDefinition<S, D>): void {
+export async function runPage<S, D>(page: PageDefinition<S, D>): Promise<void> {
+  await pageMessages;
   const url = new URL(window.location.href);
-  const lang = detectLang(url.searchParams.get('lang'), navigator.languages ?? [navigator.language]);
+  const lang = pageLang;
   const embed = url.searchParams.get('embed') === '1';
   const angleUnit: AngleUnit = url.searchParams.get('units') === 'rad' ? 'rad' : 'deg';
   const compact = url.searchParams.get('panels') === 'compact';
@@ -126,9 +159,16 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   document.title = `${t(page.meta.title)} — ${t('site.title')}`;
   document.body.classList.toggle('embed', embed);
   document.body.classList.toggle('compact', compact);
+  if (compact) {
+    // a slide smaller than 1024 px wide shows the 1024 layout zoomed down (its width is the host's, not ours)
+    const zoom = () => void (document.documentElement.style.zoom = String(Math.min(1, window.innerWidth / COMPACT_WIDTH_PX)));
+    zoom();
+    window.addEventListener('resize', zoom);
+  }
 
   const own = new URLSearchParams([...url.searchParams].filter(([name]) => !SITE_PARAMS.includes(name)));
-  const parsed = parseReportingUnknown(page, own, t('notice.unknown'));
+  const parsed = parseReportingUnknown(page, own);
+  const siteIgnored = siteParamsIgnored(url.searchParams);
   let state = parsed.state;
   const base = url.href.split(/[?#]/)[0]!; // not origin + path: a file:// page's origin is "null"
 
@@ -163,9 +203,9 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
       h('p', { text: t('site.footer') })));
   }
 
-  for (const { name, reason } of parsed.ignored) {
+  for (const { name, reason } of [...siteIgnored, ...parsed.ignored]) {
     const dismiss = h('button', { type: 'button', class: 'quiet', text: t('notice.dismiss') });
-    const notice = h('p', { class: 'notice' }, t('notice.ignored', { name: `“${name.slice(0, 40)}”`, reason }), ' ', dismiss);
+    const notice = h('p', { class: 'notice' }, t('notice.ignored', { name: name.slice(0, 40), reason: t(reason.key, reason.vars) }), ' ', dismiss);
     dismiss.addEventListener('click', () => notice.remove());
     notices.append(notice);
   }
@@ -195,6 +235,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   const view = page.mount(ctx);
   view.update(state, page.derive(state), undefined);
   writeUrl();
+  document.documentElement.dataset.built = '1'; // built (after its messages loaded): e2e tests wait for it
 
   embedButton.addEventListener('click', () => {
     const small = embedCompact.checked;
@@ -215,16 +256,16 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
     const data = event.data as { type?: unknown; state?: unknown } | null;
     if (!data || data.type !== 'rotations:set-state') return;
     const reply = (ignored: readonly Ignored[]) => {
-      if (ignored.length > 0) event.source?.postMessage({ type: 'rotations:error', page: page.meta.id, ignored }, { targetOrigin: '*' });
+      if (ignored.length > 0) void forHost(ignored).then((reasons) => event.source?.postMessage({ type: 'rotations:error', page: page.meta.id, ignored: reasons }, { targetOrigin: '*' }));
     };
-    if (typeof data.state !== 'object' || data.state === null || Array.isArray(data.state)) return reply([{ name: 'state', reason: 'expected an object of URL parameters' }]);
+    if (typeof data.state !== 'object' || data.state === null || Array.isArray(data.state)) return reply([{ name: 'state', reason: { key: 'reason.messageState' } }]);
     const { params: named, ignored: badValues } = messageParams(data.state as Record<string, unknown>);
-    const siteOnly = named.filter(([name]) => SITE_PARAMS.includes(name)).map(([name]) => ({ name, reason: 'set by the page URL only' }));
+    const siteOnly = named.filter(([name]) => SITE_PARAMS.includes(name)).map(([name]) => ({ name, reason: { key: 'reason.siteOnly' } as const }));
     const own = named.filter(([name]) => !SITE_PARAMS.includes(name));
     const current = page.serialize(state);
     const params = new URLSearchParams(current);
     for (const [name, value] of own) params.set(name, value);
-    let next = parseReportingUnknown(page, params, 'not a parameter of this page');
+    let next = parseReportingUnknown(page, params);
     const ignored = next.ignored;
     if (ignored.length > 0) {
       for (const { name } of ignored) {

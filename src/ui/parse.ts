@@ -45,6 +45,8 @@ interface Reading {
 
 const PIECES = /(\n)|([[({])|([\])}])|(;)|((?:[^\S\n]|[,|│])+)|([^\s,;|│[\](){}]+)/g;
 const LETTER = /[A-Za-z_$]/;
+/** Code before the numbers: a name (`R`, `np.array`) or an assignment or prompt (`=`, `:=`, `>>>`). */
+const CODE = /[A-Za-z_$]|^[=:>.]+$/;
 
 function read(text: string, lang: Lang): Reading | ParseError {
   let plain = normalize(text)
@@ -62,11 +64,15 @@ function read(text: string, lang: Lang): Reading | ParseError {
   }
   let last = pieces.length - 1;
   while (!isNumber(pieces[last]!)) last--;
-  // Code before the numbers is skipped when it opens them (`(`, `[`, `{`, `=`, `:`); after them, only `name=value`.
+  // Code before the numbers is skipped when it opens them (`(`, `[`, `{`, `=`, `:`); after them, only
+  // `name=value`. Any other word (`1/2`, `%`) is said not to be a number: never dropped.
   const prefix = pieces.slice(0, first).map((p) => p.text).join('');
+  const stray = words(0, first).find((p) => !CODE.test(p.text));
+  if (stray) return invalid(stray.text);
   if (LETTER.test(prefix) && !/[[({=:]/.test(prefix)) return invalid(words(0, first)[0]!.text);
   const suffix = pieces.slice(last + 1).map((p) => p.text).join('').replace(/\b\w+\s*=\s*[\w.'"]+/g, '');
-  if (LETTER.test(suffix)) return invalid(words(last + 1, pieces.length).find((p) => LETTER.test(p.text))!.text);
+  const trailing = /[^\s,;|│[\](){}]+/.exec(suffix);
+  if (trailing) return invalid(trailing[0]);
 
   const values: number[] = [];
   const rowCounts: number[] = [];
@@ -102,14 +108,22 @@ export function shortNumber(x: number, lang: Lang): string {
   return formatNumber(x, lang, decimalsFor(x, 6), 'scientific');
 }
 
-/** How the text was read, for a message: `1 | 0` (at most 20 numbers). */
+/** How the text was read, for a message: `1 | 0` (at most 20 numbers), signs as typed: `-0,14` read in English is `−0 | 14`. */
 function readAs(values: readonly number[], lang: Lang): string {
-  return values.slice(0, 20).map((x) => shortNumber(x, lang)).join(' | ') + (values.length > 20 ? ' | …' : '');
+  return values.slice(0, 20).map((x) => (Object.is(x, -0) ? '−0' : shortNumber(x, lang))).join(' | ') + (values.length > 20 ? ' | …' : '');
 }
+
+/**
+ * Below this fraction of the largest number of a list, a number is the rounding noise of a computation
+ * (cos 90° = 6 × 10⁻¹⁷ beside 1): shown as 0. Any other number that the decimals would show as 0 is
+ * shown in × 10ⁿ form (a typed `1e-300, 0, 0`).
+ */
+const NOISE = 1e-14;
 
 /** What a numbers field shows: reads back as the same numbers (ASCII minus, so that it can be typed). */
 export function fieldText(values: readonly number[], lang: Lang, digits: number): string {
-  return values.map((x) => formatNumber(x, lang, digits).replace('−', '-')).join(lang === 'fr' ? ' ; ' : ', ');
+  const noise = NOISE * Math.max(...values.map(Math.abs));
+  return values.map((x) => formatNumber(x, lang, digits, Math.abs(x) > noise ? 'scientific' : 'zero').replace('−', '-')).join(lang === 'fr' ? ' ; ' : ', ');
 }
 
 /** A few numbers written as they are typed, for the hint under a field: `0.6, -0.8, 0` / `0,6 ; -0,8 ; 0`. */

@@ -13,8 +13,8 @@ export class ParamReader {
     if (text === null) return [...fallback];
     const parsed = parseNumbers(text, count, 'en'); // URLs: dot decimals, commas between, whatever the page's language
     if (!parsed.ok || parsed.values.some((x) => x < min || x > max)) {
-      const range = `between ${codeNumber(min).replace('-', '−')} and ${codeNumber(max).replace('-', '−')}`;
-      this.ignored.push({ name, reason: count === 1 ? `expected a number ${range}` : `expected ${count} numbers ${range}` });
+      const range = { min: codeNumber(min).replace('-', '−'), max: codeNumber(max).replace('-', '−') };
+      this.ignored.push({ name, reason: count === 1 ? { key: 'reason.number', vars: range } : { key: 'reason.numbers', vars: { count, ...range } } });
       return [...fallback];
     }
     return parsed.values;
@@ -25,7 +25,7 @@ export class ParamReader {
     const text = this.params.get(name);
     if (text === null) return fallback;
     if ((allowed as readonly string[]).includes(text)) return text as T;
-    this.ignored.push({ name, reason: `expected one of ${allowed.slice(0, 24).join(', ')}` });
+    this.ignored.push({ name, reason: { key: 'reason.oneOf', vars: { allowed: allowed.slice(0, 24).join(', ') } } });
     return fallback;
   }
 
@@ -33,7 +33,7 @@ export class ParamReader {
     const text = this.params.get(name);
     if (text === null) return fallback;
     if (text === '1' || text === '0') return text === '1';
-    this.ignored.push({ name, reason: 'expected 0 or 1' });
+    this.ignored.push({ name, reason: { key: 'reason.oneOf', vars: { allowed: '0, 1' } } });
     return fallback;
   }
 }

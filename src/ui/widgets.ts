@@ -157,9 +157,17 @@ export interface NumbersFieldOptions {
   readonly t: Translate;
   readonly lang: Lang;
   readonly digits?: number;
-  /** Returns an error message for values that parse but are not acceptable, or null. */
-  readonly onCommit: (values: number[]) => string | null;
+  /**
+   * The values are angles: shown and typed in this unit (the label says which; radians also as `pi/2`,
+   * as in the angle sliders' fields), and always in degrees for `onCommit` and `set`.
+   */
+  readonly angleUnit?: AngleUnit;
+  /** Returns an error message for values that parse but are not acceptable, a note on what was made of them, or null. */
+  readonly onCommit: (values: number[]) => FieldAnswer;
 }
+
+/** What a commit says under the field: an error (the value refused), a note (taken, and how), or nothing. */
+export type FieldAnswer = string | { readonly note: string } | null;
 
 type TextField = Widget<readonly number[]> & {
   /** `force`: also while the field has the focus (after the field's own text was taken apart). */
@@ -170,7 +178,7 @@ type TextField = Widget<readonly number[]> & {
 type Parsed<T> = { readonly ok: true; readonly value: T } | ParseError;
 
 /** A text field of numbers: parsed on change or Enter, its error shown under it, the last valid value kept. */
-function textField<T>(label: string, o: { t: Translate; lang: Lang; digits?: number }, parse: (text: string) => Parsed<T>, onCommit: (value: T) => string | null, hint?: HTMLElement): TextField {
+function textField<T>(label: string, o: { t: Translate; lang: Lang; digits?: number }, parse: (text: string) => Parsed<T>, onCommit: (value: T) => FieldAnswer, hint?: HTMLElement): TextField {
   const id = uid('numbers');
   const field = h('input', { type: 'text', id, inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false', class: 'numbers-field' });
   const msg = fieldMessage(field, hint ? [hint] : []);
@@ -181,7 +189,9 @@ function textField<T>(label: string, o: { t: Translate; lang: Lang; digits?: num
     const parsed = parse(field.value);
     if (!parsed.ok) return msg.error(message(o.t, parsed));
     taken = field.value;
-    msg.error(onCommit(parsed.value));
+    const answer = onCommit(parsed.value);
+    if (answer !== null && typeof answer === 'object') msg.note(answer.note);
+    else msg.error(answer);
   });
   field.addEventListener('keydown', (e) => {
     if (e.key === 'Enter') field.dispatchEvent(new Event('change'));
@@ -204,13 +214,35 @@ function textField<T>(label: string, o: { t: Translate; lang: Lang; digits?: num
   };
 }
 
-/** A vector or quaternion typed as text, by the language's rule (parse.ts), with that rule as a hint under it. */
+/**
+ * A vector, a quaternion or a few angles typed as text, by the language's rule (parse.ts), with that
+ * rule as a hint under it. Angles in radians are shown with 4 decimals, as the angle sliders' fields.
+ */
 export function numbersField(o: NumbersFieldOptions): TextField {
-  const hint = h('p', { class: 'hint', id: uid('hint'), text: o.t('input.numbersHint', { example: exampleText(o.count, o.lang) }) });
-  return textField(o.label, o, (text) => {
-    const parsed = parseNumbers(text, o.count, o.lang);
-    return parsed.ok ? { ok: true, value: parsed.values } : parsed;
-  }, o.onCommit, hint);
+  const unit = o.angleUnit;
+  const rad = unit === 'rad';
+  // Plain numbers by the list rule; for angles, when a piece is not a number, each piece as an angle
+  // field reads it (`pi/2`, `-π/4`, `90°`, or a message on the wrong unit). `3 pi / 4` is one piece.
+  const parse = (text: string): Parsed<number[]> => {
+    const list = parseNumbers(text, o.count, o.lang);
+    if (list.ok) return { ok: true, value: rad ? list.values.map((x) => (x * 180) / Math.PI) : list.values };
+    if (!unit || list.key !== 'input.invalidNumber') return list;
+    const pieces = text.replace(/[[\](){}]/g, ' ').replace(/\s*([*/])\s*/g, '$1').replace(/(\d)\s+(?=pi|π)/gi, '$1')
+      .split(o.lang === 'fr' ? /[\s;|]+|,(?=\s)/ : /[\s,;|]+/).filter((piece) => piece !== '');
+    const degrees: number[] = [];
+    for (const piece of pieces) {
+      const angle = parseAngle(piece, o.lang, unit);
+      if (!angle.ok) return angle;
+      degrees.push(angle.deg);
+    }
+    if (degrees.length !== o.count) return { ok: false, key: 'input.wrongCount', vars: { expected: o.count, count: degrees.length, read: pieces.join(' | ') } };
+    return { ok: true, value: degrees };
+  };
+  const hint = h('p', { class: 'hint', id: uid('hint'), text: rad ? o.t('input.radiansHint') : o.t('input.numbersHint', { example: exampleText(o.count, o.lang) }) });
+  const label = unit ? `${o.label} (${rad ? 'rad' : '°'})` : o.label;
+  const field = textField(label, { ...o, digits: rad ? 4 : o.digits }, parse, o.onCommit, hint);
+  if (!rad) return field;
+  return { ...field, set: (valuesDeg: readonly number[], force?: boolean) => field.set(valuesDeg.map((x) => (x * Math.PI) / 180), force) };
 }
 
 export interface MatrixFieldOptions {

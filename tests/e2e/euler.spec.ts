@@ -1,5 +1,29 @@
 /** The Euler page: gimbal lock, the lost axis, and the two paths played out. */
+import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
+
+/**
+ * How many pixels of the 3D view show a hue (within 7°, saturated: shading changes a colour's
+ * brightness, not its hue), labels and overlays hidden. 41.5° is the Euler path's orange, 206° slerp's blue.
+ */
+async function pixelsOfHue(page: Page, hueDeg: number): Promise<number> {
+  const png = await page.locator('.viewport canvas').first().screenshot({ style: '.viewport > :not(canvas) { visibility: hidden !important; }' });
+  return page.evaluate(async ([bytes, want]: readonly [readonly number[], number]) => {
+    const bitmap = await createImageBitmap(new Blob([new Uint8Array(bytes)], { type: 'image/png' }));
+    const g = new OffscreenCanvas(bitmap.width, bitmap.height).getContext('2d')!;
+    g.drawImage(bitmap, 0, 0);
+    const data = g.getImageData(0, 0, bitmap.width, bitmap.height).data;
+    let count = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      const [r, gr, b] = [data[i]! / 255, data[i + 1]! / 255, data[i + 2]! / 255];
+      const max = Math.max(r, gr, b), range = max - Math.min(r, gr, b);
+      if (range < 0.35 || range / max < 0.6) continue;
+      const hue = max === r ? 60 * (((gr - b) / range + 6) % 6) : max === gr ? 60 * ((b - r) / range + 2) : 60 * ((r - gr) / range + 4);
+      if (Math.abs(hue - want) < 7) count++;
+    }
+    return count;
+  }, [[...png], hueDeg] as const);
+}
 
 test.describe('euler', () => {
   test('“Go to gimbal lock” locks, says which freedom is lost, and the lost axis cannot be reached to first order', async ({ page }) => {
@@ -107,5 +131,78 @@ test.describe('euler', () => {
     await expect(page.getByText(/^At t = 1\.00/)).toBeVisible({ timeout: 5000 });
     const seen = await page.evaluate(() => [...(window as unknown as { seen: Set<string> }).seen].sort());
     expect(seen).toEqual(['0.00', '0.25', '0.50', '0.75', '1.00']); // and nothing in between
+  });
+
+  test('in radians the other orientation is read and shown in radians (pi/2 too), and its label says so; in degrees too', async ({ page }) => {
+    await page.goto('euler/?lang=en&units=rad');
+    const field = page.getByRole('textbox', { name: 'Other orientation (α, β, γ) (rad)' });
+    await expect(field).toHaveValue('-1.3963, 0.5236, 2.6180'); // −80°, 30°, 150°
+    await field.fill('-1.4, 0.5, 2.6');
+    await field.press('Enter');
+    await expect(page).toHaveURL(/to=-80\.214091,28\.64789,148\.969027&/);
+    await field.fill('pi/2, 0, -π/4');
+    await field.press('Enter');
+    await expect(page).toHaveURL(/to=90,0,-45&/);
+    await field.fill('30°, 0, 0');
+    await field.press('Enter');
+    await expect(page.getByText('This field takes radians: 30° is 0.523599 rad.')).toBeVisible();
+    await expect(field).toHaveAttribute('aria-invalid', 'true');
+    await expect(page).toHaveURL(/to=90,0,-45&/); // the last valid value kept
+    await page.goto('euler/?lang=fr&units=rad');
+    const champ = page.getByRole('textbox', { name: 'Autre orientation (α, β, γ) (rad)' });
+    await champ.fill('1,5 ; pi/4 ; 0');
+    await champ.press('Enter');
+    await expect(page).toHaveURL(/to=85\.943669,45,0&/);
+    await page.goto('euler/?lang=en');
+    await expect(page.getByRole('textbox', { name: 'Other orientation (α, β, γ) (°)' })).toHaveValue('-80.0, 30.0, 150.0');
+  });
+
+  test('angles typed beyond their range are said to be taken as the same angles (390° as 30°), or as the same orientation', async ({ page }) => {
+    await page.goto('euler/?lang=en&euler=30,60,20');
+    const field = page.getByRole('textbox', { name: 'Other orientation (α, β, γ) (°)' });
+    await field.fill('390, 60, 20');
+    await field.press('Enter');
+    await expect(page).toHaveURL(/to=30,60,20&/);
+    await expect(page.getByText('α = 390.0° is the same angle as 30.0°: the Euler path interpolates the angles from (30.0°, 60.0°, 20.0°) to (30.0°, 60.0°, 20.0°).')).toBeVisible();
+    await expect(field).toHaveValue('30.0, 60.0, 20.0');
+    await expect(field).not.toHaveAttribute('aria-invalid', 'true');
+    await field.fill('30, 100, 20');
+    await field.press('Enter');
+    await expect(page).toHaveURL(/to=-150,80,-160&/);
+    await expect(page.getByText(/^\(30\.0°, 100\.0°, 20\.0°\) is the same orientation as \(−150\.0°, 80\.0°, −160\.0°\)/)).toBeVisible();
+  });
+
+  test('from 170° to −170° about x the traced point moves on both paths (it is on no axis of the body)', async ({ page }) => {
+    await page.goto('euler/?lang=en&euler=170,0,0&to=-170,0,0');
+    await expect(page.getByText('the object turns 340.0° in all; the grey point at the end of the rod travels 5.42.')).toBeVisible();
+    await expect(page.getByText('Shortest path, slerp (solid): 20.0°; the grey point travels 0.32.')).toBeVisible();
+  });
+
+  test('scrubbing t turns two thin frames apart on the body: the angles’ (orange) and slerp’s (blue)', async ({ page }) => {
+    // a state where both frames leave the body by t = 0.5 (measured: the dots alone add at most 70 orange pixels and no blue ones)
+    await page.goto('euler/?lang=en&euler=0,0,0&to=0,80,170&t=0');
+    await expect(page.getByText(/^At t = 0\.00/)).toBeVisible();
+    const before = [await pixelsOfHue(page, 41.5), await pixelsOfHue(page, 206)];
+    await page.getByRole('slider', { name: 't' }).fill('0.5');
+    await expect(page.getByText(/^At t = 0\.50/)).toBeVisible();
+    const after = [await pixelsOfHue(page, 41.5), await pixelsOfHue(page, 206)];
+    expect(after[0]! - before[0]!, `orange pixels at t = 0 and 0.5: ${before[0]}, ${after[0]}`).toBeGreaterThan(150);
+    expect(after[1]! - before[1]!, `blue pixels at t = 0 and 0.5: ${before[1]}, ${after[1]}`).toBeGreaterThan(50);
+  });
+
+  test('Play runs the whole path, from 0 to 1, whatever t was (still steps under reduced motion)', async ({ page }) => {
+    await page.emulateMedia({ reducedMotion: 'reduce' });
+    await page.goto('euler/?lang=en&t=0.5');
+    await page.evaluate(() => {
+      const seen = ['0.50'];
+      (window as unknown as { seen: string[] }).seen = seen;
+      new MutationObserver(() => {
+        const t = /At t = ([\d.]+)/.exec(document.body.innerText)?.[1] ?? '';
+        if (seen.at(-1) !== t) seen.push(t);
+      }).observe(document.body, { subtree: true, characterData: true, childList: true });
+    });
+    await page.getByRole('button', { name: 'Play both paths' }).click();
+    await expect(page.getByText(/^At t = 1\.00/)).toBeVisible({ timeout: 5000 });
+    expect(await page.evaluate(() => (window as unknown as { seen: string[] }).seen)).toEqual(['0.50', '0.00', '0.25', '0.50', '0.75', '1.00']);
   });
 });

@@ -95,14 +95,17 @@ for (const p of PAGES) {
       await expect(page.getByRole('heading', { level: 1 })).toHaveCount(0);
     });
 
-    test('a compact embed (?panels=compact) fits a 16:9 slide at 1024×576, in both languages', async ({ page }) => {
-      await page.setViewportSize({ width: 1024, height: 576 });
-      for (const [lang, state] of [['en', ''], ['fr', ''], ['fr', p.lockState], ['en', p.lockState]]) {
-        await page.goto(`${p.path}?lang=${lang}&embed=1&panels=compact&${state}`);
-        await expect(page.locator('.viewport canvas')).toBeVisible();
-        await expect(page.getByRole('slider', { name: 'β' })).toBeVisible();
-        expect(await page.evaluate(() => document.documentElement.scrollHeight)).toBeLessThanOrEqual(576);
-        expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(1024);
+    test('a compact embed (?panels=compact) fits a 16:9 slide at 1024×576 and 640×360, in both languages', async ({ page }) => {
+      for (const [width, height] of [[1024, 576], [640, 360]] as const) {
+        await page.setViewportSize({ width, height });
+        for (const [lang, state] of [['en', ''], ['fr', ''], ['fr', p.lockState], ['en', p.lockState], ['fr', `${p.lockState}&units=rad&layout=threeSet`]]) {
+          await page.goto(`${p.path}?lang=${lang}&embed=1&panels=compact&${state}`);
+          await expect(page.locator('.viewport canvas')).toBeVisible();
+          await expect(page.getByRole('slider', { name: 'β' })).toBeVisible();
+          await formulasTypeset(page);
+          expect(await page.evaluate(() => document.documentElement.scrollHeight), `${width}×${height} ${lang} ${state}`).toBeLessThanOrEqual(height);
+          expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(width);
+        }
       }
     });
 
@@ -166,9 +169,15 @@ for (const p of PAGES) {
       }
     });
 
-    test('an unknown URL parameter is named in a notice', async ({ page }) => {
-      await page.goto(`${p.path}?lang=en&eulr=1,2,3`);
-      await expect(page.locator('.notice')).toContainText('Ignored URL parameter “eulr”: not a parameter of this page');
+    test('an unknown, repeated or unusable URL parameter is named in a notice, in the page’s language', async ({ page }) => {
+      await page.goto(`${p.path}?lang=en&eulr=1,2,3&units=grad&euler=1,2,3&euler=4,5,6`);
+      const notices = page.locator('.notice');
+      await expect(notices.filter({ hasText: 'Ignored URL parameter “eulr”: not a parameter of this page' })).toHaveCount(1);
+      await expect(notices.filter({ hasText: 'Ignored URL parameter “units”: expected one of deg, rad' })).toHaveCount(1);
+      await expect(notices.filter({ hasText: 'Ignored URL parameter “euler”: given 2 times: the first one is used' })).toHaveCount(1);
+      await expect(page.getByRole('textbox', { name: 'α (°)' })).toHaveValue('1.00');
+      await page.goto(`${p.path}?lang=fr&euler=1,2`);
+      await expect(notices).toContainText('Paramètre d’URL « euler » ignoré : il faut 3 nombres entre −10000 et 10000');
     });
   });
 }

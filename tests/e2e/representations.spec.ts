@@ -88,6 +88,36 @@ test.describe('representations', () => {
     expect(consoleErrors).toEqual([]);
   });
 
+  test('a row 1e300 ; 0 ; 0 or 1e-300 ; 0 ; 0 in French: a rotation times a stretch, never called flat; 1e-300 is not shown as 0', async ({ page, consoleErrors }) => {
+    await page.goto('representations/?lang=fr');
+    const note = page.getByRole('status').filter({ hasText: 'M n’est pas une rotation' });
+    await type(page, 'Ligne 1', '1e300 ; 0 ; 0');
+    await expect(note).toContainText('det M = 6,6446 × 10²⁹⁹ au lieu de 1');
+    await expect(note).toContainText(/M est le produit d’une rotation et d’un étirement .* \(1,000 × 10³⁰⁰\s; 1,000\s; 0,6645\)/);
+    await expect(note).not.toContainText('écrase');
+    await expect(page.getByRole('textbox', { name: 'θ (°)' })).toHaveValue('38,35');
+    await type(page, 'Ligne 1', '1e-300 ; 0 ; 0');
+    await page.getByRole('checkbox', { name: 'Vue passive' }).check(); // the fields are written again, from M
+    await expect(row(page, 1, 'fr')).toHaveValue('1,0000 × 10⁻³⁰⁰ ; 0,0000 ; 0,0000');
+    await expect(note).toContainText(/M est le produit d’une rotation et d’un étirement .* \(1,000\s; 1,000\s; 6,645 × 10⁻³⁰¹\)/);
+    await expect(note).not.toContainText('écrase');
+    await type(page, 'Ligne 1', '1 2 3 ; 4 5 6 ; 7 8 9');
+    await expect(note).toContainText('det M = 0 : M écrase l’espace sur un plan');
+    await expectFormattedNumbers(page);
+    expect(consoleErrors).toEqual([]);
+  });
+
+  test('a token that is not a number is named, never dropped; the echo keeps the signs', async ({ page }) => {
+    await page.goto('representations/?lang=en&euler=10,20,30');
+    await row(page, 1).fill('1/2, 0, 0');
+    await row(page, 1).press('Enter');
+    await expect(page.getByText('Not a number: “1/2”.')).toBeVisible();
+    await row(page, 2).fill('0,8067\t-0,1422\t0');
+    await row(page, 2).press('Enter');
+    await expect(page.getByText('got 5: read as 0 | 8067 | −0 | 1422 | 0.')).toBeVisible();
+    await expect(page).toHaveURL(/euler=10,20,30/);
+  });
+
   test('huge and tiny input: ∞ for a double, never Infinity; a tiny norm is not 0', async ({ page, consoleErrors }) => {
     await page.goto('representations/?lang=en&euler=0,0,0');
     await type(page, 'Row 2', '[[1e200, 0, 0], [0, 1e200, 1e200], [0, -1e200, 1e200]]');
@@ -162,6 +192,24 @@ test.describe('representations', () => {
     await expect(page.getByRole('textbox', { name: 'γ (°)' })).toHaveValue('-90.00');
   });
 
+  test('θ = 180°: n and −n are the same rotation, the page says so and which one it shows', async ({ page }) => {
+    await page.goto('representations/?lang=en');
+    const axis = page.getByRole('textbox', { name: 'Axis n (normalized for you)' });
+    const rotationVector = page.getByRole('textbox', { name: 'Rotation vector θn (rad, as scipy’s rotvec)' });
+    await expect(axis).toHaveValue('0.5905, 0.1131, 0.7991');
+    await page.getByRole('slider', { name: 'θ' }).fill('180');
+    await expect(axis).toHaveValue('0.5905, 0.1131, 0.7991');
+    await expect(page.getByText('180.0° about n and 180.0° about −n are the same rotation')).toBeVisible();
+    await expect(page.getByText('use n = (0.5905, 0.1131, 0.7991), the canonical form: for a half turn, the axis whose first non-zero component is positive.')).toBeVisible();
+    await expect(rotationVector).toHaveValue('1.8550, 0.3555, 2.5104');
+    await type(page, 'Axis n (normalized for you)', '-0.5905, -0.1131, -0.7991');
+    await expect(axis).toHaveValue('-0.5905, -0.1131, -0.7991');
+    await expect(page.getByText('use −n = (0.5905, 0.1131, 0.7991), the canonical form')).toBeVisible();
+    await expect(rotationVector).toHaveValue('1.8551, 0.3553, 2.5104'); // π times the axis typed to 4 decimals, turned round
+    await formulasTypeset(page);
+    await expect(page.getByRole('region', { name: 'From axis-angle to quaternion' }).locator('.katex-mathml')).toContainText('0.5905');
+  });
+
   test('the rotation vector θn can be typed (radians)', async ({ page }) => {
     await page.goto('representations/?lang=en&euler=0,0,0');
     await type(page, 'Rotation vector θn (rad, as scipy’s rotvec)', '0, 0, 1.5707963267948966');
@@ -188,6 +236,8 @@ test.describe('representations', () => {
     await expect(page.getByRole('heading', { name: 'Passive matrix Rᵀ' })).toBeVisible();
     await expect(row(page, 1)).toHaveValue('0.0000, -1.0000, 0.0000'); // the fields still hold R
     await expect(page.getByText('the matrix shown is Rᵀ (the fields above hold R)')).toBeVisible();
+    await expect(page.getByText('Row-major: each line is one row, as printed on the slides.')).toBeVisible();
+    await expect(page.getByText('v′ = R v')).toHaveCount(0); // no caption states the active formula beside Rᵀ
     await expect(page).toHaveURL(/passive=1/);
     await type(page, 'Row 1', '0, -2, 0');
     await expect(page.getByRole('heading', { name: 'Nearest rotation, passive: Rᵀ' })).toBeVisible();

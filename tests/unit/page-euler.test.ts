@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { euler, mat3, quat, vec3, type Vec3 } from '../../src/math';
 import { middleRangeDeg } from '../../src/ui/euler-params';
-import { DEFAULT_STATE, TRY_DEG, atLock, derive, evaluateLockForm, follow, lockClosedForm, parse, serialize, withConvention, withLostAxisTurn, type LockEntry, type State } from '../../src/pages/euler/state';
+import { DEFAULT_STATE, TIP, TRY_DEG, atLock, derive, evaluateLockForm, follow, lockClosedForm, parse, serialize, withConvention, withLostAxisTurn, withTo, type LockEntry, type State } from '../../src/pages/euler/state';
 import { angleDiff, maxDiff, quatDiff } from './helpers';
 
 const DEG = Math.PI / 180;
@@ -176,6 +176,40 @@ describe('euler page: derive', () => {
     }), { numRuns: 200 });
     // the two ways part in the middle: here by more than 20°
     expect(derive({ ...DEFAULT_STATE, t: 0.5 }).paths.at.apartDeg).toBeGreaterThan(20);
+  });
+  it('the traced point is on no body axis: from 170° to −170° about x both paths move it (340° and 20° about x)', () => {
+    const length = Math.hypot(...TIP);
+    for (const x of TIP) expect(Math.abs(x) / length).toBeLessThan(0.9);
+    expect(Math.min(...TIP.map(Math.abs)) / length).toBeGreaterThan(0.2);
+    const d = derive({ ...DEFAULT_STATE, anglesDeg: [170, 0, 0], toDeg: [-170, 0, 0] });
+    const radius = Math.hypot(TIP[1], TIP[2]); // its distance from the x axis, which both paths turn about
+    expect(d.paths.eulerTurnDeg).toBeCloseTo(340, 9);
+    expect(d.paths.slerpTurnDeg).toBeCloseTo(20, 9);
+    expect(d.paths.eulerTipLength / (radius * 340 * DEG)).toBeCloseTo(1, 3); // the polyline's chords, a hair short
+    expect(d.paths.slerpTipLength / (radius * 20 * DEG)).toBeCloseTo(1, 3);
+  });
+  it('the orientations at t (the frames drawn on the body): they carry the traced point to the dots, start and end together, part between', () => {
+    fc.assert(fc.property(fc.double({ min: 0, max: 1, noNaN: true }), (t) => {
+      const { at } = derive({ ...DEFAULT_STATE, t }).paths;
+      expect(maxDiff(quat.rotate(at.eulerQ, TIP), at.euler)).toBeLessThan(1e-12);
+      expect(maxDiff(quat.rotate(at.slerpQ, TIP), at.slerp)).toBeLessThan(1e-12);
+      expect(quat.angleBetween(at.eulerQ, at.slerpQ) / DEG).toBeCloseTo(at.apartDeg, 9);
+    }), { numRuns: 100 });
+    const start = derive({ ...DEFAULT_STATE, t: 0 });
+    expect(quatDiff(start.paths.at.eulerQ, start.q)).toBeLessThan(1e-12);
+    expect(quatDiff(start.paths.at.slerpQ, start.q)).toBeLessThan(1e-12);
+    const end = derive({ ...DEFAULT_STATE, t: 1 });
+    expect(quatDiff(end.paths.at.eulerQ, end.paths.at.slerpQ)).toBeLessThan(1e-12);
+  });
+  it('the other orientation typed: kept as canonical angles, and what was done said (whole turns, or the same orientation)', () => {
+    expect(withTo(DEFAULT_STATE, [10, 20, 30])).toEqual({ state: { ...DEFAULT_STATE, toDeg: [10, 20, 30] }, changed: null });
+    expect(withTo(DEFAULT_STATE, [390, 60, -200])).toEqual({ state: { ...DEFAULT_STATE, toDeg: [30, 60, 160] }, changed: 'angles' });
+    const beyond = withTo(DEFAULT_STATE, [30, 100, 20]); // β beyond its slider's 90°: the same orientation's other angles
+    expect(beyond.changed).toBe('orientation');
+    expect(maxDiff(beyond.state.toDeg, [-150, 80, -160])).toBeLessThan(1e-9);
+    const zxz = withTo({ ...DEFAULT_STATE, convention: 'ZXZ' }, [10, -20, 30]);
+    expect(zxz.changed).toBe('orientation');
+    expect(zxz.state.toDeg[1]).toBeCloseTo(20, 9);
   });
   it('a set-state naming conv alone keeps both orientations, as the select does; named angles are read in the new convention', () => {
     const named = (...names: string[]) => new Set(names);

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { axisAngle, euler, mat3, quat, type Vec3 } from '../../src/math';
 import {
-  DEFAULT_STATE, derive, follow, parse, quatFromOrder, quatInOrder, serialize, typedMatrix,
+  DEFAULT_STATE, derive, follow, parse, quatFromOrder, quatInOrder, rotationOf, serialize, typedMatrix,
   withAngle, withAxisAngle, withConvention, withMatrix, withQuat, withRotation, withRotationVector,
 } from '../../src/pages/representations/state';
 import { maxDiff, quatDiff, unitQuat } from './helpers';
@@ -141,6 +141,27 @@ describe('representations: a typed matrix that is not a rotation', () => {
     expect(d.checks.orthogonality.pass).toBe(false);
     expect(typedMatrix(rows([[1e20, 0, 0], [0, 1, 0], [0, 0, 1]])).kind).toBe('stretch'); // graded, not flat
   });
+  it('a row 1e±300, 0, 0 is a rotation times a stretch, as 1e20 is: flat only when the rows (and columns) are', () => {
+    for (const [first, smallest] of [[1e300, 0.6645], [-1e300, 0.6645], [1e-300, 6.645e-301], [1e20, 0.6645]] as const) {
+      const m = typedMatrix(rows([[first, 0, 0], ...REST]));
+      expect(m.kind, `${first}`).toBe(first < 0 ? 'reflection' : 'stretch');
+      expect(Math.abs(m.stretches[2]) / smallest, `${first}`).toBeCloseTo(1, 3);
+      expect(m.determinant / first).toBeCloseTo(0.6645, 3);
+    }
+    expect(typedMatrix(rows([[1e300, 0, 0], [0, 1e-300, 0], [0, 0, 1]])).kind).toBe('stretch'); // det M = 1
+    expect(typedMatrix(rows([[1, 1e-20, 0], [1, -1e-20, 0], [0, 0, 1]]))).toMatchObject({ kind: 'reflection', determinant: -2e-20 }); // orthogonal columns
+  });
+  it('flat and rank 1 to the rounding of what was typed: det M and the last stretches are then 0', () => {
+    for (const m of [[[1, 2, 3], [4, 5, 6], [7, 8, 9]], [[0.1, 0.2, 0.3], [0.4, 0.5, 0.6], [0.7, 0.8, 0.9]], [[1, 2, 3], [4, 5, 6], [0, 0, 0]]]) {
+      const t = typedMatrix(rows(m));
+      expect(t, JSON.stringify(m)).toMatchObject({ kind: 'flat', determinant: 0 });
+      expect(t.stretches[1]).toBeGreaterThan(0.1);
+      expect(t.stretches[2]).toBe(0);
+    }
+    const line = typedMatrix(rows([[0.1, 0.2, 0.3], [0.2, 0.4, 0.6], [0.3, 0.6, 0.9]]));
+    expect(line).toMatchObject({ kind: 'rank1', determinant: 0 });
+    expect(line.stretches.slice(1)).toEqual([0, 0]);
+  });
   it('huge and tiny matrices: judged by their shape; what overflows a double is Infinity, never NaN', () => {
     const huge = typedMatrix(rows([[1e200, 0, 0], [0, 1e200, 1e200], [0, -1e200, 1e200]]));
     expect(huge).toMatchObject({ kind: 'stretch', orthogonality: Infinity, determinant: Infinity });
@@ -165,6 +186,40 @@ describe('representations: axis-angle as asked, the rotation vector, the quatern
     expect(derive(withAxisAngle(DEFAULT_STATE, [0, 1, 0], 400)).asked.angleDeg).toBeCloseTo(40, 12);
     expect(derive(withAxisAngle(DEFAULT_STATE, [0, 1, 0], -90)).asked.angleDeg).toBe(270);
     expect(derive(DEFAULT_STATE).asked.angleDeg).toBeCloseTo((derive(DEFAULT_STATE).axisAngle.angle * 180) / Math.PI, 12);
+  });
+  it('θ = 180°: n and −n give the same rotation; the canonical one (first non-zero component > 0) is shown, and said', () => {
+    const n = derive(DEFAULT_STATE).axisAngle.axis; // (0.5905, 0.1131, 0.7991)
+    const axes: Vec3[] = [n, [-n[0], -n[1], -n[2]], [1, 2, 3], [-1, 2, 0.5], [0, -0.6, 0.8], [0, 0.6, -0.8], [0, 0, -1]];
+    for (const convention of euler.CONVENTIONS) {
+      for (const axis of axes) {
+        const d = derive(withAxisAngle({ ...DEFAULT_STATE, convention }, axis, 180));
+        const asked = d.asked.axis;
+        const first = asked.find((x) => x !== 0)!;
+        const canonical = asked.map((x) => (first > 0 ? x : -x));
+        expect(d.halfTurn, `${convention} ${axis}`).toBe(true);
+        expect(d.axisAngle.angle).toBe(Math.PI);
+        expect(maxDiff(d.axisAngle.axis, canonical), `${convention} ${axis}`).toBeLessThanOrEqual(1e-15);
+        expect(maxDiff(d.rotationVector, canonical.map((x) => Math.PI * x)), `${convention} ${axis}`).toBeLessThanOrEqual(1e-14);
+        expect(d.q[3]).toBe(0);
+        expect(quatDiff(d.q, quat.fromAxisAngle(axis, Math.PI))).toBeLessThanOrEqual(1e-15);
+      }
+    }
+    expect(derive(withAxisAngle(DEFAULT_STATE, [0, 0, 1], 179)).halfTurn).toBe(false);
+    expect(derive(withAxisAngle(DEFAULT_STATE, [0, 0, 1], 270)).halfTurn).toBe(false);
+    expect(derive({ ...DEFAULT_STATE, anglesDeg: [180, 0, 0] })).toMatchObject({ halfTurn: true, axisAngle: { axis: [1, 0, 0] } });
+    let halfTurns = 0;
+    for (const convention of euler.CONVENTIONS) { // sliders at ±180°: the rounding of q picks no sign
+      for (const anglesDeg of [[180, 0, 180], [180, 180, 0], [0, 180, -180], [-180, 0, 0], [90, 180, 90]] as Vec3[]) {
+        const s = { ...DEFAULT_STATE, convention, anglesDeg };
+        if (Math.abs(rotationOf(s)[3]) > 1e-12) continue; // not a half turn
+        halfTurns++;
+        const d = derive(s);
+        const { axis } = d.axisAngle;
+        expect(d.halfTurn, `${convention} ${anglesDeg}`).toBe(true);
+        expect(axis.find((x) => Math.abs(x) > 1e-12)!, `${convention} ${anglesDeg}: ${axis}`).toBeGreaterThan(0);
+      }
+    }
+    expect(halfTurns).toBeGreaterThan(40);
   });
   it('the rotation vector θn (radians) is one more way in, exact near 0 and π', () => {
     const v: Vec3 = [0, 0, Math.PI / 2];

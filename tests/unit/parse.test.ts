@@ -36,6 +36,21 @@ describe('one rule for lists and decimal marks, per language', () => {
     const r = parseNumbers(text, 3, 'en');
     expect(r.ok === false && r.key).toBe('input.invalidNumber');
   });
+  it.each(['1/2, 0, 0', '0, 0, 1/2', '0 1/2 0', '1, 2, 3 %', '½, 0, 0'])('never drops a token that is not a number: %j', (text) => {
+    for (const lang of ['en', 'fr'] as const) {
+      const r = parseNumbers(text, 3, lang);
+      expect(r.ok === false && r.key, `${lang}: ${said(r)}`).toBe('input.invalidNumber');
+    }
+    expect(said(parseNumbers('1/2, 0, 0', 3, 'en'))).toMatch(/^Not a number: “1\/2”\./);
+  });
+  it('code punctuation before the numbers is skipped: a prompt, an assignment', () => {
+    expect(parseNumbers('>>> np.array([0., 0., 1.])', 3, 'en')).toEqual(ok([0, 0, 1]));
+    expect(parseNumbers('v := (1, 2, 3)', 3, 'en')).toEqual(ok([1, 2, 3]));
+  });
+  it('how the text was read shows each token with its sign: a French spreadsheet pasted in English', () => {
+    expect(said(parseNumbers('0,8067\t-0,1422\t0', 3, 'en'))).toBe('Expected 3 numbers, got 5: read as 0 | 8067 | −0 | 1422 | 0.');
+    expect(said(parseMatrix('0,8067\t-0,1422\t0', 3, 'en'))).toBe('Expected 3 numbers for a row, or 9 or 16 for a whole matrix; got 5: read as 0 | 8067 | −0 | 1422 | 0.');
+  });
   it('says when a number is too large to compute with', () => {
     expect(said(parseNumbers('1e999, 0, 0', 3, 'en'))).toBe('Too large to compute with: “1e999”.');
   });
@@ -66,6 +81,13 @@ describe('what a field shows reads back as the same numbers', () => {
       expect(fieldText([0.5, -1, 0], lang, 4)).toBe(lang === 'fr' ? '0,5000 ; -1,0000 ; 0,0000' : '0.5000, -1.0000, 0.0000');
     });
   }
+  it('a value that is not 0 is not shown as 0 (1e-300 typed), but the rounding noise of a computation is', () => {
+    expect(fieldText([1e-300, 0, 0], 'en', 4)).toBe('1.0000 × 10⁻³⁰⁰, 0.0000, 0.0000');
+    expect(fieldText([-2e-5, 0, 1], 'fr', 4)).toBe('-2,0000 × 10⁻⁵ ; 0,0000 ; 1,0000');
+    expect(parseNumbers(fieldText([1e-300, 0, 0], 'fr', 4), 3, 'fr')).toEqual(ok([1e-300, 0, 0]));
+    expect(parseNumbers(fieldText([-2e-5, 3e-7, 1], 'fr', 4), 3, 'fr')).toEqual(ok([-2e-5, 3e-7, 1]));
+    expect(fieldText([Math.cos(Math.PI / 2), -1, 0], 'en', 4)).toBe('0.0000, -1.0000, 0.0000'); // cos 90° = 6 × 10⁻¹⁷
+  });
 });
 
 describe('a matrix: one row, or the whole matrix pasted in any row', () => {

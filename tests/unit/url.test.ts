@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { ParamReader } from '../../src/ui/url';
+import { translator } from '../../src/i18n';
 
 describe('URL numbers: the English rule, and a reason said right', () => {
   it('reads dot decimals with commas between, whatever the page language', () => {
@@ -12,9 +13,11 @@ describe('URL numbers: the English rule, and a reason said right', () => {
     const read = new ParamReader(new URLSearchParams('t=0,5&euler=1,2'));
     expect(read.numbers('t', 1, [0.5], 0, 1)).toEqual([0.5]);
     expect(read.numbers('euler', 3, [0, 0, 0], -1e4, 1e4)).toEqual([0, 0, 0]);
-    expect(read.ignored).toEqual([
-      { name: 't', reason: 'expected a number between 0 and 1' },
-      { name: 'euler', reason: 'expected 3 numbers between −10000 and 10000' },
+    const en = translator('en');
+    expect(read.ignored.map(({ name, reason }) => [name, en(reason.key, reason.vars)])).toEqual([
+      ['t', 'expected a number between 0 and 1'],
+      ['euler', 'expected 3 numbers between −10000 and 10000'],
     ]);
+    expect(translator('fr')(read.ignored[1]!.reason.key, read.ignored[1]!.reason.vars)).toBe('il faut 3 nombres entre −10000 et 10000');
   });
 });

@@ -4,8 +4,11 @@ import { eulerInputs } from '../../ui/euler-inputs';
 import { numbersField, slider } from '../../ui/widgets';
 import { playback } from '../../ui/playback';
 import type { PageContext } from '../../ui/page';
-import { canonicalAnglesDeg, wrapDeg } from '../../ui/euler-params';
-import { atLock, withAngle, withConvention, withLostAxisTurn, type State } from './state';
+import { middleRangeDeg } from '../../ui/euler-params';
+import { formatAngle, listSeparator } from '../../i18n';
+import type { Vec3 } from '../../math';
+import { atLock, withAngle, withConvention, withLostAxisTurn, withTo, type State } from './state';
+import { GREEK, angleTuple } from './view';
 
 export interface Controls {
   readonly angles: HTMLElement;
@@ -22,15 +25,28 @@ export function createControls(ctx: PageContext<State>, readouts: { paths: HTMLE
   lockButton.addEventListener('click', () => set(atLock));
   const applyTurn = h('button', { type: 'button', class: 'primary', text: t('euler.tryApply') });
   applyTurn.addEventListener('click', () => set(withLostAxisTurn));
+  const angle = (deg: number) => formatAngle(deg, lang, ctx.angleUnit, 1);
+  const tuple = (deg: readonly number[]) => angleTuple(deg, lang, ctx.angleUnit);
   const toField = numbersField({
-    label: t('euler.to'), count: 3, t, lang, digits: 1,
-    // any finite angles, kept as the same orientation's canonical angles (as the sliders and the URL do)
+    label: t('euler.to'), count: 3, t, lang, digits: 1, angleUnit: ctx.angleUnit,
+    // any finite angles, kept as the same orientation's canonical angles (as the sliders and the URL do);
+    // when that is not what was typed, the field shows what is kept and says why: the path interpolates those
     onCommit: (values) => {
-      set((s) => ({ ...s, toDeg: canonicalAnglesDeg([wrapDeg(values[0]!), wrapDeg(values[1]!), wrapDeg(values[2]!)], s.convention) }));
-      return null;
+      const typed = values as unknown as Vec3;
+      const { state, changed } = withTo(ctx.getState(), typed);
+      ctx.setState(state);
+      if (!changed) return null;
+      toField.set(state.toDeg, true);
+      const shown = state.toDeg, from = tuple(state.anglesDeg);
+      if (changed === 'orientation') {
+        const [min, max] = middleRangeDeg(state.convention);
+        return { note: t('euler.toSameOrientation', { typed: tuple(typed), shown: tuple(shown), min: angle(min), max: angle(max), from }) };
+      }
+      const changes = typed.flatMap((x, i) => (x === shown[i] ? [] : [t('euler.toSameAngle', { name: GREEK[i]!, typed: angle(x), shown: angle(shown[i]!) })]));
+      return { note: t('euler.toSameAngles', { changes: changes.join(listSeparator(lang)), from, to: tuple(shown) }) };
     },
   });
-  // t moves a dot along each path; Play runs it to the other orientation (in still steps for reduced motion).
+  // t moves a dot along each path and a frame with each; Play runs the whole path, 0 to 1 (in still steps for reduced motion).
   const tSlider = slider({ label: t('euler.t'), name: 't', min: 0, max: 1, step: 0.01, unit: '', digits: 2, t, lang, onInput: (value) => {
     player.stop();
     set((s) => ({ ...s, t: value }));
@@ -41,7 +57,7 @@ export function createControls(ctx: PageContext<State>, readouts: { paths: HTMLE
     onValue: (value) => set((s) => ({ ...s, t: value })),
     onPlaying: (playing) => void (playButton.textContent = t(playing ? 'euler.stop' : 'euler.play')),
   });
-  playButton.addEventListener('click', () => (player.playing ? player.stop() : player.start(ctx.getState().t)));
+  playButton.addEventListener('click', () => (player.playing ? player.stop() : player.start(0)));
   return {
     angles: h('section', { class: 'card', 'aria-labelledby': 'angles-heading' },
       h('h2', { id: 'angles-heading', text: t('rep.euler') }), ...inputs.elements, lockButton),

@@ -5,7 +5,7 @@
 import { euler, mat3, quat, vec3, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../math';
 import { ParamReader, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
-import { canonicalAnglesDeg, convertAnglesDeg, toRad as rad, withAngle } from '../../ui/euler-params';
+import { canonicalAnglesDeg, convertAnglesDeg, toRad as rad, withAngle, wrapDeg } from '../../ui/euler-params';
 
 export interface State {
   readonly convention: EulerConvention;
@@ -40,6 +40,19 @@ export function serialize(state: State): URLSearchParams {
 
 export { withAngle };
 
+/**
+ * The other orientation, typed as any finite angles: kept as the canonical angles of the same
+ * orientation, as the sliders and the URL keep theirs. `changed` says what was done: 'angles', each
+ * angle the same up to whole turns (390° as 30°); 'orientation', the middle angle was beyond its range,
+ * so all three are another triple of the same orientation; null, nothing.
+ */
+export function withTo(state: State, typedDeg: Vec3): { state: State; changed: 'angles' | 'orientation' | null } {
+  const wrapped = typedDeg.map(wrapDeg) as unknown as Vec3;
+  const toDeg = canonicalAnglesDeg(wrapped, state.convention);
+  const differs = (a: Vec3, b: Vec3) => a.some((x, i) => x !== b[i]);
+  return { state: { ...state, toDeg }, changed: differs(toDeg, wrapped) ? 'orientation' : differs(wrapped, typedDeg) ? 'angles' : null };
+}
+
 /** Another convention: both orientations stay, their angles are re-derived. */
 export function withConvention(state: State, convention: EulerConvention): State {
   return { ...state, convention, anglesDeg: convertAnglesDeg(state.anglesDeg, state.convention, convention), toDeg: convertAnglesDeg(state.toDeg, state.convention, convention) };
@@ -56,7 +69,11 @@ export function atLock(state: State): State {
   return withAngle(state, 1, lockMiddleDeg(state.convention, state.anglesDeg[1]));
 }
 
-export const TIP: Vec3 = [1.6, 0, 0]; // the point of the body whose paths are traced (the tip of x′)
+/**
+ * The point of the body whose paths are traced: the tip of a rod off every body axis, so that no
+ * turn about one of them (170° → −170° about x) leaves it where it is.
+ */
+export const TIP: Vec3 = vec3.scale(vec3.normalize([1, 0.6, 0.35]), 1.6);
 const SAMPLES = 96;
 export const TRY_DEG = 5; // the small rotation asked about the lost axis
 /** Within this distance of the lock the middle angle counts as locked. */
@@ -66,8 +83,6 @@ const LOCK_TOLERANCE_RAD = 1e-9;
  * σ_min/σ_max = tan(d/2): this threshold makes the numerical rank drop exactly where `locked` says so.
  */
 const RANK_TOLERANCE = Math.tan(LOCK_TOLERANCE_RAD / 2);
-
-const wrapDeg = (x: number) => x - 360 * Math.ceil((x - 180) / 360); // into (−180, 180]
 
 /**
  * Of the two triples of angles of one rotation (off the lock there are exactly two, up to turns of
@@ -205,8 +220,10 @@ export interface Derived {
     readonly slerpTurnDeg: number;
     readonly eulerTipLength: number;
     readonly slerpTipLength: number;
-    /** Both paths at the state's t: the tip's position and how far the body has turned so far. */
+    /** Both paths at the state's t: the orientation, the tip's position and how far the body has turned so far. */
     readonly at: {
+      readonly eulerQ: Quat;
+      readonly slerpQ: Quat;
       readonly euler: Vec3;
       readonly slerp: Vec3;
       readonly eulerTurnDeg: number;
@@ -272,7 +289,7 @@ export function derive(state: State): Derived {
       eulerTurnDeg: turn(eulerQs), slerpTurnDeg: quat.angleBetween(q, qTo) / DEG,
       eulerTipLength: polylineLength(eulerPath), slerpTipLength: polylineLength(slerpPath),
       at: {
-        euler: quat.rotate(eulerAtT, TIP), slerp: quat.rotate(slerpAtT, TIP),
+        eulerQ: eulerAtT, slerpQ: slerpAtT, euler: quat.rotate(eulerAtT, TIP), slerp: quat.rotate(slerpAtT, TIP),
         eulerTurnDeg: turn([...before, eulerAtT]), slerpTurnDeg: quat.angleBetween(q, slerpAtT) / DEG,
         apartDeg: quat.angleBetween(eulerAtT, slerpAtT) / DEG,
       },

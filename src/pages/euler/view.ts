@@ -1,17 +1,20 @@
 /** State → the gimbal, the lost axis, the traced paths, the lock diagnostics and the lecture's example at the lock. */
+import * as THREE from 'three';
 import { createViewport } from '../../render/viewport';
 import { axisArrow, disposeObject, marker, rotatedBody, tracedPoint, worldAxes } from '../../render/objects';
 import { createGimbal, trace } from '../../render/gimbal';
+import { quatToThree, vec3ToThree } from '../../interop/three';
 import { h, setText } from '../../ui/dom';
 import { formula, texMatrix, texNumber } from '../../ui/formula';
-import { formatAngle, formatMagnitude, formatNumber, formatTuple, listSeparator } from '../../i18n';
+import { formatAngle, formatMagnitude, formatNumber, formatTuple, listSeparator, type AngleUnit, type Lang } from '../../i18n';
 import type { PageContext } from '../../ui/page';
-import type { EulerConvention } from '../../math';
+import { vec3, type EulerConvention, type Vec3 } from '../../math';
 import { TIP, TRY_DEG, type Derived, type LockEntry, type State } from './state';
 
-const GREEK = ['α', 'β', 'γ'] as const;
+export const GREEK = ['α', 'β', 'γ'] as const;
 const GREEK_TEX = ['\\alpha', '\\beta', '\\gamma'] as const;
 const BODY_SCALE = 0.7;
+const FRAME_LENGTH = 1.45 * BODY_SCALE; // the body's arrows x′, y′, z′
 const EULER_PATH_COLOR = 0xe69f00; // orange, dashed
 const SLERP_PATH_COLOR = 0x0a5fa0; // blue, solid
 const LOST_AXIS_COLOR = 0x222222; // black: the one colour the axes, rings and paths do not use
@@ -20,6 +23,30 @@ const DEG = Math.PI / 180;
 /** The slide's own example and closed form ("Limitations des angles d'Euler"), as it prints them. */
 const SLIDE_TEX = '\\begin{aligned}&R_x(\\alpha)\\,R_y(\\pi/2)\\,R_z(\\gamma)\\\\&\\quad= \\begin{pmatrix} 0 & 0 & 1 \\\\ \\sin(\\alpha+\\gamma) & \\cos(\\alpha+\\gamma) & 0 \\\\ -\\cos(\\alpha+\\gamma) & \\sin(\\alpha+\\gamma) & 0 \\end{pmatrix}\\end{aligned}';
 const LOCK_RAD_TEX: Readonly<Record<number, string>> = { [-90]: '-\\pi/2', 0: '0', 90: '\\pi/2', 180: '\\pi' };
+
+/** Angles in the reader's unit, as a tuple: `(30.0°, 60.0°, 20.0°)`. */
+export function angleTuple(deg: readonly number[], lang: Lang, unit: AngleUnit, digits = 1): string {
+  return `(${deg.map((x) => formatAngle(x, lang, unit, digits)).join(listSeparator(lang))})`;
+}
+
+/**
+ * A light copy of the body's frame x′, y′, z′ and of its rod to the traced point, in a path's colour,
+ * to be turned to that path's orientation at t: thin rods, of the meshes' shader program (a 1 px line
+ * was lost among the rings).
+ */
+function ghostFrame(color: number): THREE.Group {
+  const ends: Vec3[] = [[FRAME_LENGTH, 0, 0], [0, FRAME_LENGTH, 0], [0, 0, FRAME_LENGTH], TIP];
+  const material = new THREE.MeshStandardMaterial({ color, emissive: color, emissiveIntensity: 0.5 });
+  const ghost = new THREE.Group();
+  for (const end of ends) {
+    const to = vec3ToThree(end);
+    const rod = new THREE.Mesh(new THREE.CylinderGeometry(0.011, 0.011, to.length(), 6), material);
+    rod.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), to.clone().normalize());
+    rod.position.copy(to).multiplyScalar(0.5);
+    ghost.add(rod);
+  }
+  return ghost;
+}
 
 export interface View {
   readonly stage: HTMLElement;
@@ -34,7 +61,7 @@ export function createView(ctx: PageContext<State>): View {
   const { t, lang, angleUnit } = ctx;
   const fmt = (x: number, d = 1) => formatNumber(x, lang, d);
   const angle = (deg: number, digits = 1) => formatAngle(deg, lang, angleUnit, digits);
-  const angles = (deg: readonly number[]) => `(${deg.map((x) => angle(x)).join(listSeparator(lang))})`;
+  const angles = (deg: readonly number[]) => angleTuple(deg, lang, angleUnit);
   // a distance to the lock of 10⁻⁴° is not 0,00°: tiny non-zero values in × 10ⁿ form
   const distance = (deg: number) => (angleUnit === 'deg' ? `${formatNumber(deg, lang, 2, 'scientific')}°` : `${formatNumber(deg * DEG, lang, 4, 'scientific')} rad`);
 
@@ -45,12 +72,17 @@ export function createView(ctx: PageContext<State>): View {
   const eulerMarker = marker(EULER_PATH_COLOR);
   const slerpMarker = marker(SLERP_PATH_COLOR);
   const lostAxis = axisArrow(2.15, LOST_AXIS_COLOR, 'n');
-  viewport.scene.add(eulerTrace.line, slerpTrace.line, eulerMarker, slerpMarker, lostAxis.group);
+  // t shown on the body itself: its frame where each path has turned it by then (the body stays at α, β, γ)
+  const eulerGhost = ghostFrame(EULER_PATH_COLOR);
+  const slerpGhost = ghostFrame(SLERP_PATH_COLOR);
+  viewport.scene.add(eulerTrace.line, slerpTrace.line, eulerMarker, slerpMarker, eulerGhost, slerpGhost, lostAxis.group);
   let gimbal: ReturnType<typeof createGimbal> | null = null;
   let gimbalConvention: EulerConvention | null = null;
   const body = rotatedBody();
   body.scale.setScalar(BODY_SCALE);
-  body.add(tracedPoint(1.45, TIP[0] / BODY_SCALE, 0x5a6270)); // the traced point rides on x′, out beyond the rings' clutter
+  const tip = tracedPoint(0, vec3.length(TIP) / BODY_SCALE, 0x5a6270); // along +x, from the body's centre
+  tip.quaternion.setFromUnitVectors(new THREE.Vector3(1, 0, 0), vec3ToThree(vec3.normalize(TIP)));
+  body.add(tip);
 
   const ringsNote = h('p', { class: 'explain secondary' }); // a compact embed keeps the lock readout only
   const lockNote = h('p', { class: 'warning', role: 'status' });
@@ -100,6 +132,8 @@ export function createView(ctx: PageContext<State>): View {
       }
       eulerMarker.position.set(...d.paths.at.euler);
       slerpMarker.position.set(...d.paths.at.slerp);
+      eulerGhost.quaternion.copy(quatToThree(d.paths.at.eulerQ));
+      slerpGhost.quaternion.copy(quatToThree(d.paths.at.slerpQ));
       viewport.requestRender();
       const named = state.anglesDeg.map((x, i) => `${GREEK[i]} = ${angle(x)}`).join(listSeparator(lang));
       viewport.describe(t('euler.describe', { conv: state.convention, angles: named, lock: d.locked ? t('euler.lockedShort') : '' }));

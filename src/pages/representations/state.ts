@@ -141,7 +141,9 @@ export function rotationOf(state: State): Quat {
 /**
  * zero: every rotation is equally near (the one shown is arbitrary); rank1: rows all parallel,
  * infinitely many nearest rotations; flat: det 0 (rank 2), one nearest rotation; reflection: det < 0;
- * stretch: det > 0, M = R D with D positive definite.
+ * stretch: det > 0, M = R D with D positive definite. Rank 1 and flat are judged to the rounding of
+ * the typed entries (`1 2 3; 4 5 6; 7 8 9` is flat), by directions only: a row `1e300, 0, 0` or
+ * `1e-300, 0, 0` does not make M flat.
  */
 export type MatrixKind = 'zero' | 'rank1' | 'flat' | 'reflection' | 'stretch';
 
@@ -149,35 +151,50 @@ export interface TypedMatrix {
   readonly kind: MatrixKind;
   /** The largest entry of |MᵀM − I| (Infinity when MᵀM overflows). */
   readonly orthogonality: number;
-  /** det M as a double: ±Infinity past 1.8 × 10³⁰⁸, and 0 below 5 × 10⁻³²⁴ even when M is not flat (see kind). */
+  /**
+   * det M as a double: ±Infinity past 1.8 × 10³⁰⁸, and 0 below 5 × 10⁻³²⁴ even when M is not flat (see
+   * kind); 0 when M is flat or rank 1 (what a double computes then is the rounding of the entries).
+   */
   readonly determinant: number;
-  /** The eigenvalues of D in M = R D, largest first: the stretches (the last one negative for a reflection). */
+  /** The eigenvalues of D in M = R D, largest first: the stretches (the last one negative for a reflection, 0 where M flattens). */
   readonly stretches: Vec3;
 }
 
 const rowOf = (m: Mat3, r: number): Vec3 => [m[3 * r]!, m[3 * r + 1]!, m[3 * r + 2]!];
-const isZeroVector = (v: Vec3) => v[0] === 0 && v[1] === 0 && v[2] === 0;
+/** v / ‖v‖ (the zero vector stays zero): how M's rows and columns lie, whatever their lengths. */
+const direction = (v: Vec3): Vec3 => {
+  const length = Math.hypot(...v);
+  return length > 0 ? [v[0] / length, v[1] / length, v[2] / length] : v;
+};
+/** Within the rounding of their entries (sin of the angle below 10⁻¹⁴, as mat3.SINGULAR for a volume). */
+const parallel = (u: Vec3, v: Vec3) => vec3.dot(vec3.cross(u, v), vec3.cross(u, v)) <= mat3.SINGULAR;
+const volume = ([a, b, c]: Vec3[]) => vec3.dot(a!, vec3.cross(b!, c!));
+const logLengths = (vs: Vec3[]) => vs.reduce((sum, v) => sum + Math.log(Math.hypot(...v)), 0);
 
 export function typedMatrix(m: Mat3): TypedMatrix {
-  // Classified on m scaled by a power of two (exact): a huge or tiny matrix is judged by its shape.
-  const { unit } = mat3.withoutScale(m);
-  const rows = [0, 1, 2].map((r) => rowOf(unit, r));
-  const columns = [0, 1, 2].map((c) => rowOf(mat3.transpose(unit), c));
-  const detUnit = mat3.determinant(unit);
-  const lengths = (vs: Vec3[]) => vs.reduce((p, v) => p * vec3.length(v) ** 2, 1);
-  const kind: MatrixKind = unit.every((x) => x === 0) ? 'zero'
-    : ([[0, 1], [0, 2], [1, 2]] as const).every(([i, j]) => isZeroVector(vec3.cross(rows[i]!, rows[j]!))) ? 'rank1'
-    : detUnit * detUnit <= mat3.SINGULAR * Math.min(lengths(rows), lengths(columns)) ? 'flat'
-    : detUnit < 0 ? 'reflection' : 'stretch';
-  const sigma = [...mat3.svd(m).sigma].sort((a, b) => b - a) as [number, number, number];
+  const rows = [0, 1, 2].map((r) => rowOf(m, r));
+  const columns = [0, 1, 2].map((c) => rowOf(mat3.transpose(m), c));
+  // det M over the product of the lengths (Hadamard), by rows and by columns: either one not ~0 proves
+  // det M ≠ 0 (a row 1e300, 0, 0 scales one row; [[1, 10⁻²⁰], [1, −10⁻²⁰]] one column).
+  const [byRows, byColumns] = [rows, columns].map((vs) => volume(vs.map(direction)));
+  const signed = Math.abs(byRows!) >= Math.abs(byColumns!) ? byRows! : byColumns!;
+  const allParallel = (vs: Vec3[]) => ([[0, 1], [0, 2], [1, 2]] as const).every(([i, j]) => parallel(direction(vs[i]!), direction(vs[j]!)));
+  const kind: MatrixKind = m.every((x) => x === 0) ? 'zero'
+    : allParallel(rows) && allParallel(columns) ? 'rank1'
+    : signed * signed <= mat3.SINGULAR ? 'flat'
+    : signed < 0 ? 'reflection' : 'stretch';
+  // σ from the side that polar works on (rows when their lengths' product is the smaller): accurate when graded.
+  const sigma = [...mat3.svd(logLengths(rows) < logLengths(columns) ? mat3.transpose(m) : m).sigma].sort((a, b) => b - a) as [number, number, number];
   if (kind === 'reflection') sigma[2] = -sigma[2];
+  if (kind === 'flat' || kind === 'rank1') sigma[2] = 0;
+  if (kind === 'rank1') sigma[1] = 0;
   // Past 10¹⁵⁴ MᵀM overflows, and past 10¹⁰³ det M does (where ∞ − ∞ would give NaN): both are then ∞.
   const orthogonality = mat3.orthogonalityError(m);
   const determinant = mat3.determinant(m);
   return {
     kind,
     orthogonality: Number.isNaN(orthogonality) ? Infinity : orthogonality,
-    determinant: Number.isFinite(determinant) ? determinant : detUnit === 0 ? 0 : Math.sign(detUnit) * Infinity,
+    determinant: kind === 'reflection' || kind === 'stretch' ? (Number.isFinite(determinant) ? determinant : Math.sign(signed) * Infinity) : 0,
     stretches: sigma,
   };
 }
@@ -202,6 +219,8 @@ export interface Derived {
   readonly axisAngle: AxisAngle;
   /** What the axis and θ fields show: as asked when typed, else the canonical one (θ in degrees). */
   readonly asked: { readonly axis: Vec3; readonly angleDeg: number };
+  /** θ = 180° (to 10⁻⁹°): n and −n give the same rotation, and the canonical axis is the one whose first non-zero component is > 0. */
+  readonly halfTurn: boolean;
   /** θn in radians, ‖θn‖ ≤ π (scipy's rotvec). */
   readonly rotationVector: Vec3;
   /** q in the reader's order, as the field shows it. */
@@ -224,18 +243,39 @@ export function lockedCombination(state: State): 'α + γ' | 'α − γ' | null 
   return sign === null ? null : sign > 0 ? 'α + γ' : 'α − γ';
 }
 
+/** θ this near 180° (degrees) is a half turn, as the θ field shows it. */
+export const HALF_TURN_TOLERANCE_DEG = 1e-9;
+
+/**
+ * The quaternion of a half turn about ±axis, exactly: w = 0 and the axis whose first non-zero
+ * component is > 0, as axisAngle.fromQuat writes it (q from the Euler angles has a w of ±10⁻¹⁶, whose
+ * sign would pick n or −n at random). Components at the rounding level of the others are 0, so that
+ * the first non-zero one is one that the fields show.
+ */
+function halfTurn(axis: Vec3): Quat {
+  const largest = Math.max(...axis.map(Math.abs));
+  const clean = axis.map((x) => (Math.abs(x) <= 1e-12 * largest ? 0 : x)) as unknown as Vec3;
+  const first = clean.find((x) => x !== 0)!;
+  const n = vec3.normalize(first > 0 ? clean : vec3.scale(clean, -1));
+  return [n[0], n[1], n[2], 0];
+}
+
 const CHECK_TOLERANCE = 1e-9;
 const check = (value: number, target: number): Check => ({ value, pass: Math.abs(value - target) <= CHECK_TOLERANCE });
 
 export function derive(state: State): Derived {
   const R = mat3.fromEuler(toRad(state.anglesDeg), state.convention);
   const fromAngles = rotationOf(state);
-  const q = fromAngles[3] < 0 ? quat.negate(fromAngles) : fromAngles; // w ≥ 0, as the formula (n sin θ/2, cos θ/2) writes it
+  const nearest = fromAngles[3] < 0 ? quat.negate(fromAngles) : fromAngles; // w ≥ 0, as the formula (n sin θ/2, cos θ/2) writes it
   const info = euler.conventionInfo(state.convention);
   const letters = [...state.convention.toLowerCase()] as ('x' | 'y' | 'z')[];
   const factors = letters.map((axis, index) => ({ axis, index: index as 0 | 1 | 2 }));
-  const canonical = axisAngle.fromQuat(q);
   const typed = state.typed;
+  const askedAxis = typed?.kind === 'axisAngle' ? typed : null;
+  const isHalfTurn = Math.abs((askedAxis ? askedAxis.angleDeg : (axisAngle.fromQuat(nearest).angle * 180) / Math.PI) - 180) <= HALF_TURN_TOLERANCE_DEG;
+  // At a half turn, the axis typed (exact: its zeros are zeros) or the one of q decides between n and −n.
+  const q = isHalfTurn ? halfTurn(askedAxis ? askedAxis.axis : [nearest[0], nearest[1], nearest[2]]) : nearest;
+  const canonical = axisAngle.fromQuat(q);
   const matrix = typed?.kind === 'matrix' ? typedMatrix(typed.m) : null;
   const checked = typed?.kind === 'matrix' ? typed.m : R;
   return {
@@ -244,7 +284,8 @@ export function derive(state: State): Derived {
     fields: checked,
     typedMatrix: matrix,
     axisAngle: canonical,
-    asked: typed?.kind === 'axisAngle' ? { axis: typed.axis, angleDeg: typed.angleDeg } : { axis: canonical.axis, angleDeg: (canonical.angle * 180) / Math.PI },
+    asked: askedAxis ? { axis: askedAxis.axis, angleDeg: askedAxis.angleDeg } : { axis: canonical.axis, angleDeg: (canonical.angle * 180) / Math.PI },
+    halfTurn: isHalfTurn,
     rotationVector: axisAngle.toRotationVector(q),
     quatShown: quatInOrder(q, state.qOrder),
     nonUnit: typed?.kind === 'quat' ? { norm: quat.norm(typed.q), normalized: quatInOrder(quat.normalize(typed.q), state.qOrder) } : null,
