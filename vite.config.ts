@@ -104,7 +104,6 @@ export default defineConfig(({ mode }) => ({
   test: {
     root: import.meta.dirname,
     include: ['tests/unit/**/*.test.ts'],
-    setupFiles: ['tests/unit/messages-setup.ts'],
     environment: 'node',
     server: { deps: { inline: ['gl-matrix'] } },
     // One instance of gl-matrix's ES modules for tests and src/interop, so that the oracle's

@@ -1,5 +1,5 @@
 /** The gallery at `/`: every page from its meta, built ones linked, the others marked as coming. */
-import { detectLang, LANGS, loadMessages, translator } from './i18n';
+import { detectLang, LANGS, translator } from './i18n';
 import { h } from './ui/dom';
 import { pageHref } from './ui/links';
 import { catalog } from './catalog';
@@ -7,7 +7,6 @@ import './ui/styles.css';
 
 const params = new URLSearchParams(window.location.search);
 const lang = detectLang(params.get('lang'), navigator.languages ?? [navigator.language]);
-await loadMessages(lang);
 const t = translator(lang);
 document.documentElement.lang = lang;
 document.title = t('site.title');
@@ -27,4 +26,3 @@ document.body.append(
   h('main', {}, h('p', { class: 'goal', text: t('site.tagline') }), h('h2', { class: 'sr-heading', text: t('gallery.heading') }), list),
   h('footer', { class: 'site-footer' }, h('p', { text: t('site.footer') })),
 );
-document.documentElement.dataset.built = '1';

@@ -1,23 +1,16 @@
 /** Language: `?lang=`, else the browser's languages, else English. */
-import type { MessageKey, Messages } from './en';
+import { en, type MessageKey, type Messages } from './en';
+import { fr } from './fr';
 
 export type Lang = 'fr' | 'en';
 export const LANGS: readonly Lang[] = ['fr', 'en'];
 
-/** A page loads only its own language's messages (every page's strings are in each catalog). */
-const LOADERS: Record<Lang, () => Promise<Messages>> = {
-  en: () => import('./en').then((m) => m.en),
-  fr: () => import('./fr').then((m) => m.fr),
-};
-const loading: Partial<Record<Lang, Promise<void>>> = {};
-const loaded: Partial<Record<Lang, Messages>> = {};
-
-/** Loads a language's messages (once): `translator(lang)` needs them. */
-export function loadMessages(lang: Lang): Promise<void> {
-  return (loading[lang] ??= LOADERS[lang]().then((messages) => {
-    loaded[lang] = messages;
-  }));
-}
+/**
+ * Both catalogs are in every page's bundle: loading only the reader's language (a dynamic import)
+ * saved 6 KB gzip but cost the first frame a round trip after every module had loaded (+100 ms
+ * measured). Splitting them by page, statically, is what keeps them small as pages are added.
+ */
+const CATALOGS: Record<Lang, Messages> = { en, fr };
 
 export function isLang(s: string | null | undefined): s is Lang {
   return s === 'fr' || s === 'en';
@@ -36,8 +29,7 @@ export type Translate = (key: MessageKey, vars?: Readonly<Record<string, string 
 
 /** Message lookup with `{name}` placeholders filled in (as text: callers put it in textContent). */
 export function translator(lang: Lang): Translate {
-  const messages = loaded[lang];
-  if (!messages) throw new Error(`translator(${lang}): call loadMessages('${lang}') first`);
+  const messages = CATALOGS[lang];
   return (key, vars) => messages[key].replace(/\{(\w+)\}/g, (whole, name: string) => (vars && name in vars ? String(vars[name]) : whole));
 }
 

@@ -3,7 +3,7 @@
  * Also the site frame (header, language switch, embed code, footer), `?embed=1`, `?lang=`, URL state,
  * notices for ignored parameters, and the postMessage protocol of DESIGN.md.
  */
-import { detectLang, LANGS, loadMessages, translator, type AngleUnit, type Lang, type MessageKey, type Translate } from '../i18n';
+import { detectLang, LANGS, translator, type AngleUnit, type Lang, type MessageKey, type Translate } from '../i18n';
 import { h, setText } from './dom';
 import { galleryHref } from './links';
 import './styles.css';
@@ -94,16 +94,9 @@ function siteParamsIgnored(params: URLSearchParams): Ignored[] {
   });
 }
 
+const english = translator('en');
 /** What a host is told: the reasons in English, whatever the page's language. */
-async function forHost(ignored: readonly Ignored[]): Promise<{ name: string; reason: string }[]> {
-  await loadMessages('en');
-  const english = translator('en');
-  return ignored.map(({ name, reason }) => ({ name, reason: english(reason.key, reason.vars) }));
-}
-
-/** The page's language, and its messages already on their way while the page's modules load. */
-const pageLang = detectLang(new URL(window.location.href).searchParams.get('lang'), navigator.languages ?? [navigator.language]);
-const pageMessages = loadMessages(pageLang);
+const forHost = (ignored: readonly Ignored[]) => ignored.map(({ name, reason }) => ({ name, reason: english(reason.key, reason.vars) }));
 
 /**
  * A `set-state` message's values as URL parameter texts: strings, finite numbers, booleans (1/0),
@@ -146,10 +139,9 @@ export function stateUrl(base: string, params: URLSearchParams, p: Presentation)
   return `${base}?${all.toString().replace(/%2C/gi, ',')}`; // commas need no escaping in a query: keep URLs readable
 }
 
-export async function runPage<S, D>(page: PageDefinition<S, D>): Promise<void> {
-  await pageMessages;
+export function runPage<S, D>(page: PageDefinition<S, D>): void {
   const url = new URL(window.location.href);
-  const lang = pageLang;
+  const lang = detectLang(url.searchParams.get('lang'), navigator.languages ?? [navigator.language]);
   const embed = url.searchParams.get('embed') === '1';
   const angleUnit: AngleUnit = url.searchParams.get('units') === 'rad' ? 'rad' : 'deg';
   const compact = url.searchParams.get('panels') === 'compact';
@@ -235,7 +227,6 @@ export async function runPage<S, D>(page: PageDefinition<S, D>): Promise<void> {
   const view = page.mount(ctx);
   view.update(state, page.derive(state), undefined);
   writeUrl();
-  document.documentElement.dataset.built = '1'; // built (after its messages loaded): e2e tests wait for it
 
   embedButton.addEventListener('click', () => {
     const small = embedCompact.checked;
@@ -256,7 +247,7 @@ export async function runPage<S, D>(page: PageDefinition<S, D>): Promise<void> {
     const data = event.data as { type?: unknown; state?: unknown } | null;
     if (!data || data.type !== 'rotations:set-state') return;
     const reply = (ignored: readonly Ignored[]) => {
-      if (ignored.length > 0) void forHost(ignored).then((reasons) => event.source?.postMessage({ type: 'rotations:error', page: page.meta.id, ignored: reasons }, { targetOrigin: '*' }));
+      if (ignored.length > 0) event.source?.postMessage({ type: 'rotations:error', page: page.meta.id, ignored: forHost(ignored) }, { targetOrigin: '*' });
     };
     if (typeof data.state !== 'object' || data.state === null || Array.isArray(data.state)) return reply([{ name: 'state', reason: { key: 'reason.messageState' } }]);
     const { params: named, ignored: badValues } = messageParams(data.state as Record<string, unknown>);

@@ -1,17 +1,7 @@
 /** Shared e2e helpers: every page load fails the test on a console error or an uncaught exception. */
 import { test as base, expect, type Page } from '@playwright/test';
 
-/** A page of ours builds itself once its language's messages have loaded: wait for that after each load. */
-const built = (page: Page) => page.waitForFunction(() => !document.querySelector('script[type="module"]') || document.documentElement.dataset.built === '1');
-
 export const test = base.extend<{ consoleErrors: string[] }>({
-  page: async ({ page }, use) => {
-    const goto = page.goto.bind(page);
-    const reload = page.reload.bind(page);
-    page.goto = async (...args) => { const response = await goto(...args); await built(page); return response; };
-    page.reload = async (...args) => { const response = await reload(...args); await built(page); return response; };
-    await use(page);
-  },
   consoleErrors: async ({ page }, use) => {
     const errors: string[] = [];
     page.on('console', (m) => {
