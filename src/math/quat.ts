@@ -182,6 +182,40 @@ export function rotationBetween(u1: Vec3, u2: Vec3): Quat {
   return [n[0] * sinHalf, n[1] * sinHalf, n[2] * sinHalf, sn / h];
 }
 
+/**
+ * The same rotation (q ≡ −q): every component of `a` within `tolerance` of `b`'s, or of `−b`'s.
+ * Component-wise, as gl-matrix's `quat.equals` but up to sign, so that 4 typed decimals pass at 1e-4.
+ */
+export function equals(a: Quat, b: Quat, tolerance = 1e-12): boolean {
+  let same = 0, opposite = 0;
+  for (let i = 0; i < 4; i++) {
+    same = Math.max(same, Math.abs(a[i]! - b[i]!));
+    opposite = Math.max(opposite, Math.abs(a[i]! + b[i]!));
+  }
+  return Math.min(same, opposite) <= tolerance; // false for NaN
+}
+
+/**
+ * The one of `q` and `−q` with w ≥ 0 (scipy's `as_quat(canonical=True)`): at w = 0, the one whose
+ * first non-zero component of x, y, z is positive. −0 becomes 0.
+ */
+export function canonical(q: Quat): Quat {
+  const lead = q[3] !== 0 ? q[3] : q[0] !== 0 ? q[0] : q[1] !== 0 ? q[1] : q[2];
+  return lead < 0 ? [-q[0] + 0, -q[1] + 0, -q[2] + 0, -q[3] + 0] : [q[0] + 0, q[1] + 0, q[2] + 0, q[3] + 0];
+}
+
+/** How far ‖q‖² may be from 1 for q to be taken as it is by the interpolations (rounding of computed unit quaternions). */
+const UNIT_NORM2_TOLERANCE = 1e-14;
+
+/**
+ * `q` as a unit quaternion for the interpolations: itself when ‖q‖² is 1 to rounding, else `q / ‖q‖`
+ * (a non-unit input is the same rotation; interpolating it unnormalized would give a meaningless value).
+ * @throws RangeError for a zero or non-finite quaternion.
+ */
+function asUnit(q: Quat): Quat {
+  return Math.abs(dot(q, q) - 1) <= UNIT_NORM2_TOLERANCE ? q : normalize(q);
+}
+
 /** `a` or `−a`: the one closer to `b` (dot ≥ 0), so that interpolation takes the shorter path. */
 function towards(a: Quat, b: Quat): Quat {
   return dot(a, b) < 0 ? negate(a) : a;
@@ -189,10 +223,13 @@ function towards(a: Quat, b: Quat): Quat {
 
 /**
  * The lecture's LERP: `((1 − t) a + t b) / ‖(1 − t) a + t b‖`. Same great arc as slerp, but not
- * constant angular speed. With `shortestPath`, b is replaced by −b when `a · b < 0`.
- * @throws RangeError when the combination is zero (a = −b at t = ½ without shortestPath).
+ * constant angular speed. With `shortestPath`, b is replaced by −b when `a · b < 0`. Non-unit inputs
+ * are normalized first (they are the same rotations).
+ * @throws RangeError when the combination is zero (a = −b at t = ½ without shortestPath), or an input
+ * is zero or non-finite.
  */
-export function nlerp(a: Quat, b: Quat, t: number, shortestPath = true): Quat {
+export function nlerp(qa: Quat, qb: Quat, t: number, shortestPath = true): Quat {
+  const a = asUnit(qa), b = asUnit(qb);
   const c = shortestPath ? towards(b, a) : b;
   const s = 1 - t;
   const q: Quat = [s * a[0] + t * c[0], s * a[1] + t * c[1], s * a[2] + t * c[2], s * a[3] + t * c[3]];
@@ -213,17 +250,21 @@ function halfChords(a: Quat, b: Quat, sign: number): { d: number; s: number } {
 }
 
 /**
- * SLERP (lecture): `sin((1 − t)Ω)/sin Ω · a + sin(tΩ)/sin Ω · b` with `cos Ω = a · b`, for unit a, b.
+ * SLERP (lecture): `sin((1 − t)Ω)/sin Ω · a + sin(tΩ)/sin Ω · b` with `cos Ω = a · b`.
  * Exact at t = 0 and t = 1; accurate to the last digits when a ≈ b (Ω from `halfChords`, and no
- * switch to lerp under a threshold) and, with `shortestPath` (b → −b when a · b < 0), when a ≈ −b.
- * Exactly opposite a and b without shortestPath: the half-turn through one perpendicular quaternion.
+ * switch to lerp under a threshold) and, with `shortestPath` (b → −b when a · b < 0), when a ≈ −b;
+ * exactly opposite a and b are the same rotation: the shortest path stays at a. Without
+ * shortestPath, exactly opposite a and b give the half-turn through one perpendicular quaternion.
+ * Non-unit inputs are normalized first (they are the same rotations).
+ * @throws RangeError when an input is zero or non-finite.
  */
-export function slerp(a: Quat, b: Quat, t: number, shortestPath = true): Quat {
+export function slerp(qa: Quat, qb: Quat, t: number, shortestPath = true): Quat {
+  const a = asUnit(qa), b = asUnit(qb);
   const sign = shortestPath && dot(a, b) < 0 ? -1 : 1;
   const { d, s } = halfChords(a, b, sign);
   let ca: number, cb: number;
   if (d === 0) {
-    ca = 1 - t; cb = t; // a = ±b
+    ca = 1 - t; cb = sign * t; // a = sign·b: (1 − t) a + t (sign b) = a
   } else if (s === 0) {
     // b = −a: the great circle is not unique; go through p = (−y, x, −w, z) ⟂ a, a unit quaternion.
     const c0 = Math.cos(Math.PI * t), s0 = Math.sin(Math.PI * t);
