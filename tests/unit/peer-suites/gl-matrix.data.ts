@@ -22,8 +22,8 @@ export const slerp: Case<{ a: Q; b: Q; t: number }, Q>[] = [
   { name: 'a == b', source: q('slerp where a == b'), input: { a: [0, 0, 0, 1], b: [0, 0, 0, 1], t: 0.5 }, expected: [0, 0, 0, 1], tolerance: EQUALISH },
   // quatA = rotateX([1, 0, 0, 0], π) = [cos(π/2), 0, 0, −1]: exactly b at t = 1.
   { name: 'theta == 180°: t = 1 gives b', source: q('slerp where theta == 180deg'), input: { a: [1, 0, 0, 0], b: [Math.cos(Math.PI / 2), 0, 0, -1], t: 1 }, expected: [0, 0, 0, -1], tolerance: EQUALISH },
-  // The known defect of issue 14: a and −a are the same rotation, the shortest path does not move
-  // (it returned (1 − 2t)·a, the zero quaternion at ½). The lead's fix was in the tree when this ran.
+  // The defect issue 14 found (fixed): a and −a are the same rotation, the shortest path does not move
+  // (it returned (1 − 2t)·a, the zero quaternion at ½).
   { name: 'a == −b: [1, 0, 0, 0] to [−1, 0, 0, 0] at ½ stays [1, 0, 0, 0]', source: q('slerp where a == -b'), input: { a: [1, 0, 0, 0], b: [-1, 0, 0, 0], t: 0.5 }, expected: [1, 0, 0, 0], tolerance: EQUALISH },
   {
     name: 'non-unit [1, 2, 3, 4] and [5, 6, 7, 8] at ½ (gl-matrix: [3, 4, 5, 6])', source: q('slerp with a separate output quaternion'), input: { a: [1, 2, 3, 4], b: [5, 6, 7, 8], t: 0.5 }, expected: HALFWAY, tolerance: EQUALISH,

@@ -3,10 +3,9 @@
  * test name), its input, its expected value and its tolerance; the adapters translate the peer's
  * layout (column-major arrays, scalar-first quaternions, per-axis Euler angles, degrees) into ours.
  * A case passes, or is not applicable (a peer-only feature, said in one line), or is a documented
- * convention difference (checked against our documented behaviour), or is a known defect (`it.fails`).
+ * convention difference (checked against our documented behaviour).
  */
 import { expect, it } from 'vitest';
-import { quat } from '../../../src/math';
 
 export interface Source {
   repo: string;
@@ -18,8 +17,7 @@ export interface Source {
 export type Status =
   | { kind: 'pass' }
   | { kind: 'not-applicable'; reason: string }
-  | { kind: 'convention'; difference: string }
-  | { kind: 'expected-to-fail'; defect: string };
+  | { kind: 'convention'; difference: string };
 
 export interface Case<Input, Expected> {
   name: string;
@@ -29,17 +27,10 @@ export interface Case<Input, Expected> {
   /** The largest difference accepted, in the units of the comparison (0: exact). */
   tolerance: number;
   status?: Status;
-  /** A function of `quat` the case calls that the lead adds (issue 14); skipped until it exists. */
-  needs?: 'equals' | 'canonical';
 }
 
 export const notApplicable = (reason: string): Status => ({ kind: 'not-applicable', reason });
 export const convention = (difference: string): Status => ({ kind: 'convention', difference });
-
-/** Whether `quat.<name>` exists yet (the lead adds `equals` and `canonical`). */
-export function hasQuat(name: string): boolean {
-  return typeof (quat as unknown as Record<string, unknown>)[name] === 'function';
-}
 
 /**
  * One `it` per case: `measure(input, expected)` returns the difference between what our math gives
@@ -51,8 +42,6 @@ export function runCases<I, E>(cases: readonly Case<I, E>[], measure: (input: I,
     const title = `${c.name} [${c.source.test}]`;
     const check = () => expect(measure(c.input, c.expected)).toBeLessThanOrEqual(c.tolerance);
     if (status.kind === 'not-applicable') it.skip(`${title} — not applicable: ${status.reason}`, check);
-    else if (c.needs && !hasQuat(c.needs)) it.skip(`${title} — needs quat.${c.needs}`, check);
-    else if (status.kind === 'expected-to-fail') it.fails(`${title} — expected to fail until ${status.defect}`, check);
     else if (status.kind === 'convention') it(`${title} — convention difference: ${status.difference}`, check);
     else it(title, check);
   }

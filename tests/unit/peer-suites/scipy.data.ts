@@ -27,7 +27,7 @@ export const fromQuatAsQuat: Case<{ q: Q; close: Close }, Q>[] = [
 
 /** `as_quat(canonical=True)`: w > 0, or w = 0 and the first non-zero component > 0. */
 const canonicalCase = (name: string, test: string, q: Q, expected: Q): Case<{ q: Q; close: Close }, Q> =>
-  ({ name, source: at(test), input: { q, close }, expected, tolerance: 0, needs: 'canonical' });
+  ({ name, source: at(test), input: { q, close }, expected, tolerance: 0 });
 const n = (q: Q) => { const l = Math.hypot(...q); return q.map((c) => c / l); };
 export const canonical: Case<{ q: Q; close: Close }, Q>[] = [
   canonicalCase('w < 0', 'test_quat_canonical', [0, 0, 0, -1], [0, 0, 0, 1]),

@@ -80,9 +80,9 @@ export const algebra: Case<{ op: 'conjugate' | 'premultiply'; a: Q; b: Q }, Q>[]
 
 /** `equals` is component-wise in three.js; our `quat.equals` is "the same rotation" (q ≡ −q). */
 export const equals: Case<{ a: Q; b: Q }, boolean>[] = [
-  { name: '(2, 3, 4, 5) and its negation', source: q('equals'), input: { a: [2, 3, 4, 5], b: [-2, -3, -4, -5] }, expected: true, tolerance: 0, needs: 'equals', status: convention('three: !a.equals(−a) (components); quat.equals: q ≡ −q, the same rotation') },
-  { name: 'a copy of b equals b', source: q('equals'), input: { a: [-2, -3, -4, -5], b: [-2, -3, -4, -5] }, expected: true, tolerance: 0, needs: 'equals' },
-  { name: '(2, 3, 4, 5) and (2, −3, 4, 5) differ', source: q('equals'), input: { a: [2, 3, 4, 5], b: [2, -3, 4, 5] }, expected: false, tolerance: 0, needs: 'equals' },
+  { name: '(2, 3, 4, 5) and its negation', source: q('equals'), input: { a: [2, 3, 4, 5], b: [-2, -3, -4, -5] }, expected: true, tolerance: 0, status: convention('three: !a.equals(−a) (components); quat.equals: q ≡ −q, the same rotation') },
+  { name: 'a copy of b equals b', source: q('equals'), input: { a: [-2, -3, -4, -5], b: [-2, -3, -4, -5] }, expected: true, tolerance: 0 },
+  { name: '(2, 3, 4, 5) and (2, −3, 4, 5) differ', source: q('equals'), input: { a: [2, 3, 4, 5], b: [2, -3, 4, 5] }, expected: false, tolerance: 0 },
 ];
 
 /** Per order: `setFromEuler` vs `setFromRotationMatrix(makeRotationFromEuler)`, for Euler(0.1, −0.3, 0.25). */
