@@ -1,8 +1,8 @@
-/** The gallery at `/`: every page from its meta, built ones linked, the others marked as coming. */
+/** The gallery at `/`: every page from its meta, grouped by the lecture's parts, built ones linked, the others marked as coming. */
 import { detectLang, LANGS, translator } from './i18n';
 import { h } from './ui/dom';
 import { pageHref } from './ui/links';
-import { catalog } from './catalog';
+import { catalog, PARTS } from './catalog';
 import './ui/styles.css';
 
 const params = new URLSearchParams(window.location.search);
@@ -11,18 +11,21 @@ const t = translator(lang);
 document.documentElement.lang = lang;
 document.title = t('site.title');
 
-const list = h('ul', { class: 'gallery' }, ...catalog().map(({ meta, built }) =>
-  h('li', { class: built ? 'built' : 'coming' },
-    h('h2', {}, built ? h('a', { href: pageHref(meta.id, lang), text: t(meta.title) }) : t(meta.title)),
-    h('p', { text: t(meta.goal) }),
-    h('p', { class: 'section', text: t('gallery.lecture', { section: t(meta.section) }) }),
-    built ? null : h('span', { class: 'badge', text: t('gallery.coming') }))));
+const entries = catalog();
+const parts = PARTS.map((part) => h('section', { class: 'part', 'aria-labelledby': `part-${part.ids[0]}` },
+  h('h2', { id: `part-${part.ids[0]}`, text: t(part.title) }),
+  h('ul', { class: 'gallery' }, ...entries.filter(({ meta }) => part.ids.includes(meta.id)).map(({ meta, built }) =>
+    h('li', { class: built ? 'built' : 'coming' },
+      h('h3', {}, built ? h('a', { href: pageHref(meta.id, lang), text: t(meta.title) }) : t(meta.title)),
+      h('p', { text: t(meta.goal) }),
+      h('p', { class: 'section', text: t('gallery.lecture', { section: t(meta.section) }) }),
+      built ? null : h('span', { class: 'badge', text: t('gallery.coming') }))))));
 
 document.body.append(
   h('header', { class: 'site-header' },
     h('h1', { text: t('site.title') }),
     h('nav', { class: 'languages', 'aria-label': t('site.language') },
       ...LANGS.map((l) => h('a', { class: 'lang', href: `?lang=${l}`, hreflang: l, lang: l, 'aria-current': l === lang ? 'true' : undefined, text: l.toUpperCase() })))),
-  h('main', {}, h('p', { class: 'goal', text: t('site.tagline') }), h('h2', { class: 'sr-heading', text: t('gallery.heading') }), list),
+  h('main', {}, h('p', { class: 'goal', text: t('site.tagline') }), ...parts),
   h('footer', { class: 'site-footer' }, h('p', { text: t('site.footer') })),
 );

@@ -11,3 +11,6 @@ export const galleryHref = (lang: Lang): string => (OFFLINE ? `./index.html?lang
 
 /** From the gallery, a page. */
 export const pageHref = (id: string, lang: Lang): string => (OFFLINE ? `./${id}.html?lang=${lang}` : `./${id}/?lang=${lang}`);
+
+/** From a page, another page. */
+export const siblingHref = (id: string, lang: Lang): string => (OFFLINE ? `./${id}.html?lang=${lang}` : `../${id}/?lang=${lang}`);

@@ -5,7 +5,8 @@
  */
 import { detectLang, LANGS, translator, type AngleUnit, type Lang, type MessageKey, type Translate } from '../i18n';
 import { h, setText } from './dom';
-import { galleryHref } from './links';
+import { galleryHref, siblingHref } from './links';
+import { lectureNeighbours } from '../catalog';
 import './styles.css';
 
 export interface PageMeta {
@@ -183,6 +184,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
         h('nav', { class: 'languages', 'aria-label': t('site.language') }, ...languageLinks),
       ),
       h('p', { class: 'goal', text: t(page.meta.goal) }),
+      lectureOrder(page.meta.id, t, lang),
     );
   }
   document.body.append(notices, demo);
@@ -278,6 +280,14 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
       if (height !== lastHeight) window.parent.postMessage({ type: 'rotations:resize', page: page.meta.id, height: (lastHeight = height) }, '*');
     }).observe(document.body);
   }
+}
+
+/** The previous and the next page of the lecture, by their titles. */
+function lectureOrder(id: string, t: Translate, lang: Lang): HTMLElement {
+  const { previous, next } = lectureNeighbours(id);
+  return h('nav', { class: 'lecture-order', 'aria-label': t('site.lectureOrder') },
+    previous && h('a', { rel: 'prev', href: siblingHref(previous.id, lang), text: `← ${t(previous.title)}` }),
+    next && h('a', { rel: 'next', href: siblingHref(next.id, lang), text: `${t(next.title)} →` }));
 }
 
 /** Text for an HTML attribute written into embed code (the only HTML this site writes as text). */

@@ -133,12 +133,13 @@ for (const p of PAGES) {
       await page.goto(`${p.path}?lang=en`);
       await page.evaluate(() => document.fonts.ready);
       await formulasTypeset(page);
-      const wide = await page.locator('.formula').evaluateAll((els) => els.map((el) => {
+      // the hint follows the fit, a frame after each typesetting or font arrival: it settles to the truth
+      const mismatched = () => page.locator('.formula').evaluateAll((els) => els.filter((el) => {
         const body = el.querySelector('.formula-body')!;
         const hint = el.querySelector('.formula-hint') as HTMLElement;
-        return { scrolls: body.scrollWidth > body.clientWidth + 1, hinted: !hint.hidden };
-      }));
-      for (const w of wide) expect(w.hinted).toBe(w.scrolls);
+        return body.clientWidth > 0 && (body.scrollWidth > body.clientWidth + 1) === hint.hidden;
+      }).length);
+      await expect.poll(mismatched, { timeout: 3000 }).toBe(0);
       expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(390);
     });
 
@@ -182,6 +183,16 @@ for (const p of PAGES) {
   });
 }
 
+test('each page links to the previous and the next page of the lecture, in its language', async ({ page }) => {
+  await page.goto('representations/?lang=fr');
+  const order = page.getByRole('navigation', { name: 'Dans l’ordre du cours' });
+  await expect(order.getByRole('link')).toHaveCount(1); // the first page: no previous one
+  await order.getByRole('link', { name: 'Angles d’Euler et blocage de cardan →' }).click();
+  await expect(page).toHaveURL(/\/euler\/\?.*lang=fr/);
+  await page.getByRole('navigation', { name: 'Dans l’ordre du cours' }).getByRole('link', { name: '← Une rotation, toutes les notations' }).click();
+  await expect(page).toHaveURL(/\/representations\/\?.*lang=fr/);
+});
+
 test('gallery: every planned page, built ones linked, in FR and EN', async ({ page, consoleErrors }) => {
   await page.goto('?lang=en');
   await expect(page.getByRole('heading', { level: 1, name: 'Rotations in 3D — an interactive companion' })).toBeVisible();
@@ -189,6 +200,9 @@ test('gallery: every planned page, built ones linked, in FR and EN', async ({ pa
   await expect(page.locator('.gallery li.coming')).toHaveCount(9);
   // the lecture's section titles: French as on the slides, with their English
   await expect(page.getByText('Lecture: “Focus sur quaternions” (Quaternions)')).toBeVisible();
+  // grouped by the lecture's parts, in its order
+  await expect(page.getByRole('heading', { level: 2 })).toHaveText(['Representing rotations', 'Interpolating rotations and transforms', 'Transforms, the camera, the ArcBall and normals', 'Exercises']);
+  await expect(page.getByRole('region', { name: 'Representing rotations' }).getByRole('heading', { level: 3 })).toHaveText(['Same rotation, every notation', 'Euler angles & gimbal lock', 'Axis-angle & Rodrigues', 'Quaternions']);
   await page.getByRole('link', { name: 'Euler angles & gimbal lock' }).click();
   await expect(page).toHaveURL(/\/euler\/\?.*lang=en/);
   await page.goto('?lang=fr');
