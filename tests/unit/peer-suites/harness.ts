@@ -37,12 +37,19 @@ export const convention = (difference: string): Status => ({ kind: 'convention',
  * and the peer's expected value (0 when a boolean property holds, Infinity when it does not).
  */
 export function runCases<I, E>(cases: readonly Case<I, E>[], measure: (input: I, expected: E) => number): void {
+  // a peer-only feature is not a skipped test: the cases are listed, each with its one-line reason
+  const notApplicableCases = cases.filter((c) => c.status?.kind === 'not-applicable');
+  if (notApplicableCases.length > 0) {
+    it(`${notApplicableCases.length} case(s) not applicable, each with its reason`, () => {
+      for (const c of notApplicableCases) expect(c.status?.kind === 'not-applicable' && c.status.reason.trim().length > 0, c.name).toBe(true);
+    });
+  }
   for (const c of cases) {
     const status = c.status ?? { kind: 'pass' };
+    if (status.kind === 'not-applicable') continue;
     const title = `${c.name} [${c.source.test}]`;
     const check = () => expect(measure(c.input, c.expected)).toBeLessThanOrEqual(c.tolerance);
-    if (status.kind === 'not-applicable') it.skip(`${title} — not applicable: ${status.reason}`, check);
-    else if (status.kind === 'convention') it(`${title} — convention difference: ${status.difference}`, check);
+    if (status.kind === 'convention') it(`${title} — convention difference: ${status.difference}`, check);
     else it(title, check);
   }
 }
