@@ -210,7 +210,7 @@ function timesPowerOfTwo(x: number, k: number): number {
  * matrix). Exact: scaling by a power of two changes exponents only. The SVD and the polar
  * decomposition work on `unit`, so that no square overflows or underflows at any scale.
  */
-export function withoutScale(m: Mat3): { unit: Mat3; exponent: number } {
+function withoutScale(m: Mat3): { unit: Mat3; exponent: number } {
   const largest = Math.max(...m.map(Math.abs));
   if (largest === 0 || !Number.isFinite(largest)) return { unit: m, exponent: 0 };
   const exponent = Math.floor(Math.log2(largest)) + 1;

@@ -103,7 +103,7 @@ const forHost = (ignored: readonly Ignored[]) => ignored.map(({ name, reason }) 
  * A `set-state` message's values as URL parameter texts: strings, finite numbers, booleans (1/0),
  * arrays of finite numbers (`[5, 90, 15]` is `5,90,15`); anything else is reported.
  */
-export function messageParams(state: Readonly<Record<string, unknown>>): { params: [string, string][]; ignored: Ignored[] } {
+function messageParams(state: Readonly<Record<string, unknown>>): { params: [string, string][]; ignored: Ignored[] } {
   const params: [string, string][] = [];
   const ignored: Ignored[] = [];
   for (const [name, value] of Object.entries(state)) {
@@ -291,6 +291,6 @@ function lectureOrder(id: string, t: Translate, lang: Lang): HTMLElement {
 }
 
 /** Text for an HTML attribute written into embed code (the only HTML this site writes as text). */
-export function escapeAttribute(text: string): string {
+function escapeAttribute(text: string): string {
   return text.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
 }

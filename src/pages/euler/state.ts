@@ -59,7 +59,7 @@ export function withConvention(state: State, convention: EulerConvention): State
 }
 
 /** The lock value of the middle angle nearest to `middleDeg`: ±90° (Tait-Bryan), 0° or 180° (proper Euler). */
-export function lockMiddleDeg(convention: EulerConvention, middleDeg: number): number {
+function lockMiddleDeg(convention: EulerConvention, middleDeg: number): number {
   if (euler.conventionInfo(convention).properEuler) return middleDeg < 90 ? 0 : 180;
   return middleDeg < 0 ? -90 : 90;
 }

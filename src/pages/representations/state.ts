@@ -13,7 +13,7 @@ import type { Parsed } from '../../ui/page';
 
 /** Where the scalar goes: `[x, y, z, w]` (the lecture, three.js, gl-matrix) or `(w, x, y, z)` (scipy's scalar_first, Eigen's constructor). */
 export type QuatOrder = 'xyzw' | 'wxyz';
-export const QUAT_ORDERS: readonly QuatOrder[] = ['xyzw', 'wxyz'];
+const QUAT_ORDERS: readonly QuatOrder[] = ['xyzw', 'wxyz'];
 
 /** What the student typed, kept while the fields show it as typed. */
 export type Typed =
