@@ -2,10 +2,44 @@
 import AxeBuilder from '@axe-core/playwright';
 import { test, expect, distinctColors, formulasTypeset } from './fixtures';
 
-const PAGES = [
-  { path: 'representations/', title: { en: 'Same rotation, every notation', fr: 'Une rotation, toutes les notations' }, lockState: 'conv=ZXZ&euler=-123.45,0,-67.89' },
-  { path: 'euler/', title: { en: 'Euler angles & gimbal lock', fr: 'Angles d’Euler et blocage de cardan' }, lockState: 'conv=XYZ&euler=-123.45,-90,-67.89' },
-] as const;
+/** What the generic checks need to know of a page: one entry per page joins it to all of them. */
+interface PageEntry {
+  readonly path: string;
+  readonly title: { readonly en: string; readonly fr: string };
+  /** A state with the page's fullest readouts (a lock, a singular case): the fit and compact checks use it. */
+  readonly richState: string;
+  /**
+   * An angle slider (step 0.1°, Page Up +10°) by its accessible name, the text field beside it, and the
+   * one URL parameter it writes: `state(deg)` sets it alone (`name=value`), `url(deg)` matches it in the URL.
+   */
+  readonly slider: { readonly name: string; readonly field: string; state(deg: number): string; url(deg: number): RegExp };
+  /** The page's own parameter (the slider's) given a malformed value, and the start of the French notice about it. */
+  readonly malformed: { readonly value: string; readonly fr: string };
+  /** States besides the default where every region must still have its own name. */
+  readonly regionStates: readonly string[];
+}
+
+const escaped = (deg: number) => String(deg).replace(/[.]/g, '\\.');
+const eulerSlider = {
+  name: 'α', field: 'α (°)',
+  state: (deg: number) => `euler=${deg},20,30`,
+  url: (deg: number) => new RegExp(`euler=${escaped(deg)},`),
+};
+const eulerMalformed = { value: '1,2', fr: 'Paramètre d’URL « euler » ignoré : il faut 3 nombres entre −10000 et 10000' };
+
+const PAGES: readonly PageEntry[] = [
+  {
+    path: 'representations/', title: { en: 'Same rotation, every notation', fr: 'Une rotation, toutes les notations' },
+    richState: 'conv=ZXZ&euler=-123.45,0,-67.89', slider: eulerSlider, malformed: eulerMalformed, regionStates: ['passive=1'],
+  },
+  {
+    path: 'euler/', title: { en: 'Euler angles & gimbal lock', fr: 'Angles d’Euler et blocage de cardan' },
+    richState: 'conv=XYZ&euler=-123.45,-90,-67.89', slider: eulerSlider, malformed: eulerMalformed, regionStates: ['euler=0,90,0'],
+  },
+  // one entry per new page, here
+];
+
+const paramName = (p: PageEntry) => p.slider.state(0).split('=')[0]!;
 
 for (const p of PAGES) {
   test.describe(p.path, () => {
@@ -24,47 +58,46 @@ for (const p of PAGES) {
 
     test('a slider moves the readouts and the URL; reload restores the state', async ({ page }) => {
       await page.goto(`${p.path}?lang=en`);
-      const slider = page.getByRole('slider', { name: 'γ' });
-      await slider.fill('-35');
-      await expect(page.getByRole('textbox', { name: 'γ (°)' })).toHaveValue('-35.00');
-      await expect(page).toHaveURL(/euler=[^&]*,-35(&|$)/);
+      await page.getByRole('slider', { name: p.slider.name }).fill('-35');
+      await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('-35.00');
+      await expect(page).toHaveURL(p.slider.url(-35));
       await formulasTypeset(page);
       const readout = await page.locator('.panels').innerText();
       await page.reload();
-      await expect(page.getByRole('textbox', { name: 'γ (°)' })).toHaveValue('-35.00');
+      await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('-35.00');
       await formulasTypeset(page);
       expect(await page.locator('.panels').innerText()).toBe(readout);
     });
 
     test('keyboard only: Tab to a slider, arrows and Page Up move it', async ({ page }) => {
-      await page.goto(`${p.path}?lang=en&euler=10,20,30`);
-      const slider = page.getByRole('slider', { name: 'α' });
+      await page.goto(`${p.path}?lang=en&${p.slider.state(10)}`);
+      const slider = page.getByRole('slider', { name: p.slider.name });
       for (let i = 0; i < 40 && !(await slider.evaluate((el) => el === document.activeElement)); i++) await page.keyboard.press('Tab');
       await expect(slider).toBeFocused();
       await page.keyboard.press('ArrowRight');
-      await expect(page.getByRole('textbox', { name: 'α (°)' })).toHaveValue('10.10');
+      await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('10.10');
       await page.keyboard.press('Tab');
       await page.keyboard.press('PageUp');
-      await expect(page.getByRole('textbox', { name: 'α (°)' })).toHaveValue('20.10');
-      await expect(page).toHaveURL(/euler=20\.1,/);
+      await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('20.10');
+      await expect(page).toHaveURL(p.slider.url(20.1));
     });
 
     test('language switch keeps the state', async ({ page }) => {
-      await page.goto(`${p.path}?lang=en&euler=11,22,33`);
+      await page.goto(`${p.path}?lang=en&${p.slider.state(22)}`);
       await page.getByRole('link', { name: 'FR' }).click();
       await expect(page.getByRole('heading', { level: 1, name: p.title.fr })).toBeVisible();
-      await expect(page.getByRole('textbox', { name: 'β (°)' })).toHaveValue('22,00');
+      await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('22,00');
     });
 
     test('hostile URL parameters change nothing dangerous and leave a working page with a notice', async ({ page, consoleErrors }) => {
       let dialogs = 0;
       page.on('dialog', (d) => { dialogs++; void d.dismiss(); });
-      await page.goto(`${p.path}?lang=en&conv=<img src=x onerror=alert(1)>&euler=1e999,NaN,<script>alert(2)</script>&to=1,2&layout="><b>x</b>&passive=<svg/onload=alert(3)>`);
+      await page.goto(`${p.path}?lang=en&conv=<img src=x onerror=alert(1)>&euler=1e999,NaN,<script>alert(2)</script>&to=1,2&layout="><b>x</b>&passive=<svg/onload=alert(3)>&${paramName(p)}=<svg/onload=alert(4)>`);
       await expect(page.getByRole('heading', { level: 1 })).toBeVisible();
       await expect(page.locator('.notice').first()).toContainText('Ignored URL parameter');
       await expect(page.locator('img[src="x"], b, svg[onload]')).toHaveCount(0);
-      await page.getByRole('slider', { name: 'α' }).fill('12');
-      await expect(page.getByRole('textbox', { name: 'α (°)' })).toHaveValue('12.00');
+      await page.getByRole('slider', { name: p.slider.name }).fill('12');
+      await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('12.00');
       expect(dialogs).toBe(0);
       expect(consoleErrors).toEqual([]);
     });
@@ -79,8 +112,8 @@ for (const p of PAGES) {
       const lose = (how: 'loseContext' | 'restoreContext') => page.evaluate((h) => (window as unknown as { lose: WEBGL_lose_context }).lose[h](), how);
       await lose('loseContext');
       await expect(page.getByRole('status').filter({ hasText: 'The 3D view was interrupted' })).toBeVisible();
-      await page.getByRole('slider', { name: 'α' }).fill('40'); // the numbers keep working meanwhile
-      await expect(page.getByRole('textbox', { name: 'α (°)' })).toHaveValue('40.00');
+      await page.getByRole('slider', { name: p.slider.name }).fill('40'); // the numbers keep working meanwhile
+      await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('40.00');
       await lose('restoreContext');
       await expect(page.getByRole('status').filter({ hasText: 'The 3D view was interrupted' })).toBeHidden();
       await expect.poll(() => distinctColors(page)).toBeGreaterThan(20);
@@ -98,10 +131,10 @@ for (const p of PAGES) {
     test('a compact embed (?panels=compact) fits a 16:9 slide at 1024×576 and 640×360, in both languages', async ({ page }) => {
       for (const [width, height] of [[1024, 576], [640, 360]] as const) {
         await page.setViewportSize({ width, height });
-        for (const [lang, state] of [['en', ''], ['fr', ''], ['fr', p.lockState], ['en', p.lockState], ['fr', `${p.lockState}&units=rad&layout=threeSet`]]) {
+        for (const [lang, state] of [['en', ''], ['fr', ''], ['fr', p.richState], ['en', p.richState], ['fr', `${p.richState}&units=rad&layout=threeSet`]]) {
           await page.goto(`${p.path}?lang=${lang}&embed=1&panels=compact&${state}`);
           await expect(page.locator('.viewport canvas')).toBeVisible();
-          await expect(page.getByRole('slider', { name: 'β' })).toBeVisible();
+          await expect(page.getByRole('slider', { name: p.slider.name })).toBeVisible();
           await formulasTypeset(page);
           expect(await page.evaluate(() => document.documentElement.scrollHeight), `${width}×${height} ${lang} ${state}`).toBeLessThanOrEqual(height);
           expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(width);
@@ -112,7 +145,7 @@ for (const p of PAGES) {
     for (const lang of ['en', 'fr'] as const) {
       test(`${lang}: at 1024×640 every formula is wholly visible in its box, and every label inside the 3D view`, async ({ page }) => {
         await page.setViewportSize({ width: 1024, height: 640 });
-        await page.goto(`${p.path}?lang=${lang}&${p.lockState}`);
+        await page.goto(`${p.path}?lang=${lang}&${p.richState}`);
         await page.evaluate(() => document.fonts.ready);
         await formulasTypeset(page);
         const overflowing = await page.locator('.formula-body').evaluateAll((els) => els
@@ -161,7 +194,7 @@ for (const p of PAGES) {
     });
 
     test('every region has its own name', async ({ page }) => {
-      for (const state of ['', p.path === 'representations/' ? 'passive=1' : 'euler=0,90,0']) {
+      for (const state of ['', ...p.regionStates]) {
         await page.goto(`${p.path}?lang=en&${state}`);
         const names = await page.locator('section[aria-labelledby]').evaluateAll((els) =>
           els.map((el) => document.getElementById(el.getAttribute('aria-labelledby')!)?.textContent?.trim()));
@@ -171,14 +204,14 @@ for (const p of PAGES) {
     });
 
     test('an unknown, repeated or unusable URL parameter is named in a notice, in the page’s language', async ({ page }) => {
-      await page.goto(`${p.path}?lang=en&eulr=1,2,3&units=grad&euler=1,2,3&euler=4,5,6`);
+      await page.goto(`${p.path}?lang=en&eulr=1,2,3&units=grad&${p.slider.state(1)}&${p.slider.state(4)}`);
       const notices = page.locator('.notice');
       await expect(notices.filter({ hasText: 'Ignored URL parameter “eulr”: not a parameter of this page' })).toHaveCount(1);
       await expect(notices.filter({ hasText: 'Ignored URL parameter “units”: expected one of deg, rad' })).toHaveCount(1);
-      await expect(notices.filter({ hasText: 'Ignored URL parameter “euler”: given 2 times: the first one is used' })).toHaveCount(1);
-      await expect(page.getByRole('textbox', { name: 'α (°)' })).toHaveValue('1.00');
-      await page.goto(`${p.path}?lang=fr&euler=1,2`);
-      await expect(notices).toContainText('Paramètre d’URL « euler » ignoré : il faut 3 nombres entre −10000 et 10000');
+      await expect(notices.filter({ hasText: `Ignored URL parameter “${paramName(p)}”: given 2 times: the first one is used` })).toHaveCount(1);
+      await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('1.00');
+      await page.goto(`${p.path}?lang=fr&${paramName(p)}=${p.malformed.value}`);
+      await expect(notices).toContainText(p.malformed.fr);
     });
   });
 }
