@@ -1,6 +1,7 @@
 // `npm run bench`, pages part: builds the site and a bare three.js page, serves both, and in headless
-// Chromium measures per page the gzip bytes of JS+CSS loaded, the time to the first rendered frame,
-// the work per input while a slider is dragged (input → readout and picture drawn), median and p95.
+// Chromium measures per page the gzip bytes of JS+CSS loaded, the time to the first rendered frame
+// (wall clock, and the steadier main-thread busy time from a trace), the work per input while a slider
+// is dragged (input → readout and picture drawn), median and p95.
 import { build } from 'vite';
 import { chromium } from '@playwright/test';
 import { createServer } from 'node:http';
@@ -29,8 +30,9 @@ const browser = await chromium.launch({
   args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
 });
 
-const FIRST_FRAME_ROUNDS = 11;
+const FIRST_FRAME_ROUNDS = 15;
 const quantile = (xs, q) => { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(q * s.length))]; };
+const spread = (xs) => ({ median: quantile(xs, 0.5), min: Math.min(...xs), max: Math.max(...xs) });
 
 /** The JS and CSS a page loads, gzipped after the load (compressing meanwhile would steal the page's CPU). */
 async function bytesLoaded(path) {
@@ -53,10 +55,43 @@ async function firstFrame(path) {
   return ms;
 }
 
+/**
+ * Main-thread busy time until the first frame, from a trace: the CPU time of the renderer main thread's
+ * tasks before the page's `first-frame` mark. Unlike the wall clock it leaves out the time the thread
+ * waits (network, other processes on the same cores), which is what made the ratio jump between runs.
+ */
+async function busyUntilFirstFrame(path) {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  await browser.startTracing(page, { categories: ['toplevel', 'blink.user_timing', '__metadata'] });
+  await page.goto(base + path, { waitUntil: 'load' });
+  await page.waitForFunction(() => performance.getEntriesByName('first-frame').length > 0);
+  const { traceEvents } = JSON.parse((await browser.stopTracing()).toString('utf8'));
+  await page.close();
+  const mark = traceEvents.find((e) => e.name === 'first-frame' && e.cat.includes('blink.user_timing'));
+  const main = traceEvents.find((e) => e.ph === 'M' && e.name === 'thread_name' && e.args.name === 'CrRendererMain' && e.pid === mark.pid);
+  // The thread's CPU time in its top-level tasks (their name has changed across Chromium versions),
+  // nested ones counted once: CPU time, not the task's wall time, so that other processes competing
+  // for the cores (a build, a second page) do not count. A task that holds the mark counts up to it.
+  const tasks = traceEvents
+    .filter((e) => e.pid === mark.pid && e.tid === main.tid && e.ph === 'X' && /RunTask$/.test(e.name) && e.ts <= mark.ts && e.tdur !== undefined)
+    .sort((a, b) => a.ts - b.ts);
+  let busyUs = 0, end = -Infinity;
+  for (const e of tasks) {
+    if (e.ts < end) continue; // inside a task already counted
+    busyUs += e.ts + e.dur <= mark.ts ? e.tdur : mark.tts - e.tts;
+    end = e.ts + e.dur;
+  }
+  return busyUs / 1000;
+}
+
 async function measureAll(pages) {
   const frames = pages.map(() => []);
+  const busy = pages.map(() => []);
   for (let round = 0; round < FIRST_FRAME_ROUNDS; round++) {
-    for (const [i, p] of pages.entries()) frames[i].push(await firstFrame(p.path)); // interleaved: drift hits all alike
+    for (const [i, p] of pages.entries()) { // interleaved: drift hits all alike
+      frames[i].push(await firstFrame(p.path));
+      busy[i].push(await busyUntilFirstFrame(p.path));
+    }
   }
   const rows = [];
   for (const [i, p] of pages.entries()) {
@@ -65,7 +100,7 @@ async function measureAll(pages) {
     await page.waitForTimeout(300);
     const costs = await p.drag(page);
     await page.close();
-    rows.push({ name: p.name, bytes: await bytesLoaded(p.path), firstFrame: quantile(frames[i], 0.5), ...costs });
+    rows.push({ name: p.name, bytes: await bytesLoaded(p.path), firstFrame: spread(frames[i]), busy: spread(busy[i]), ...costs });
   }
   return rows;
 }
@@ -133,11 +168,12 @@ server.close();
 const bare = rows[0];
 const kb = (b) => (b / 1024).toFixed(1);
 const ms = (x) => x.toFixed(1);
+const range = (x) => `${ms(x.median)} (${ms(x.min)}–${ms(x.max)})`;
 const table = [
-  '| page | JS+CSS gzip KB | first frame ms | × bare | per input median ms | p95 ms | inputs shown in the next frame |',
-  '|---|---:|---:|---:|---:|---:|---:|',
-  ...rows.map((r) => `| ${r.name} | ${kb(r.bytes)} | ${ms(r.firstFrame)} | ${(r.firstFrame / bare.firstFrame).toFixed(2)} | ${ms(r.median)} | ${ms(r.p95)} | ${r.sameFrame === null ? '—' : `${r.sameFrame}/${r.inputs}`} |`),
+  `| page | JS+CSS gzip KB | first frame, wall ms (min–max) | × bare | main-thread busy until first frame ms (min–max) | × bare | per input median ms | p95 ms | inputs shown in the next frame |`,
+  '|---|---:|---:|---:|---:|---:|---:|---:|---:|',
+  ...rows.map((r) => `| ${r.name} | ${kb(r.bytes)} | ${range(r.firstFrame)} | ${(r.firstFrame.median / bare.firstFrame.median).toFixed(2)} | ${range(r.busy)} | ${(r.busy.median / bare.busy.median).toFixed(2)} | ${ms(r.median)} | ${ms(r.p95)} | ${r.sameFrame === null ? '—' : `${r.sameFrame}/${r.inputs}`} |`),
 ].join('\n');
 mkdirSync(join(root, 'bench/results'), { recursive: true });
 writeFileSync(join(root, 'bench/results/pages.md'), `${table}\n`);
-process.stdout.write(`Pages at 1280×800, headless Chromium (SwiftShader); targets: first frame ≤ 1.5× bare, ≤ 250 KB gzip JS, p95 ≤ 16 ms\n${table}\n`);
+process.stdout.write(`Pages at 1280×800, headless Chromium (SwiftShader); medians of ${FIRST_FRAME_ROUNDS} interleaved rounds; targets: busy until first frame ≤ 1.5× bare, ≤ 250 KB gzip JS, p95 ≤ 16 ms\n${table}\n`);
