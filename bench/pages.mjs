@@ -85,22 +85,23 @@ async function busyUntilFirstFrame(path) {
 }
 
 async function measureAll(pages) {
-  const frames = pages.map(() => []);
-  const busy = pages.map(() => []);
+  const paths = [...new Set(pages.map((p) => p.path))]; // a page measured for two inputs loads the same way
+  const frames = new Map(paths.map((path) => [path, []]));
+  const busy = new Map(paths.map((path) => [path, []]));
   for (let round = 0; round < FIRST_FRAME_ROUNDS; round++) {
-    for (const [i, p] of pages.entries()) { // interleaved: drift hits all alike
-      frames[i].push(await firstFrame(p.path));
-      busy[i].push(await busyUntilFirstFrame(p.path));
+    for (const path of paths) { // interleaved: drift hits all alike
+      frames.get(path).push(await firstFrame(path));
+      busy.get(path).push(await busyUntilFirstFrame(path));
     }
   }
   const rows = [];
-  for (const [i, p] of pages.entries()) {
+  for (const p of pages) {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     await page.goto(base + p.path, { waitUntil: 'load' });
     await page.waitForTimeout(300);
     const costs = await p.drag(page);
     await page.close();
-    rows.push({ name: p.name, bytes: await bytesLoaded(p.path), firstFrame: spread(frames[i]), busy: spread(busy[i]), ...costs });
+    rows.push({ name: p.name, bytes: await bytesLoaded(p.path), firstFrame: spread(frames.get(p.path)), busy: spread(busy.get(p.path)), ...costs });
   }
   return rows;
 }
@@ -161,6 +162,7 @@ const rows = await measureAll([
   { name: 'bare three.js (baseline)', path: 'bare/', drag: dragOrbit },
   { name: 'representations', path: 'representations/?lang=en', drag: (p) => dragSlider(p, 'β') },
   { name: 'euler', path: 'euler/?lang=en', drag: (p) => dragSlider(p, 'β') },
+  { name: 'euler, scrubbing t', path: 'euler/?lang=en', drag: (p) => dragSlider(p, 't') },
 ]);
 await browser.close();
 server.close();

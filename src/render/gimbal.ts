@@ -98,15 +98,19 @@ export function dashes(points: readonly (readonly number[])[]): number[] {
 /**
  * A polyline that can be moved (its points replaced) without being rebuilt. Dashed lines are cut
  * into segments here rather than by LineDashedMaterial, so every line shares one shader program.
+ * The same points (the same array, as a memoized derive hands back while they hold) are not uploaded again.
  */
 export function trace(color: number, dashed = false): { line: THREE.Line; set(points: readonly (readonly number[])[]): void } {
   const geometry = new THREE.BufferGeometry();
   const material = new THREE.LineBasicMaterial({ color });
   const line = dashed ? new THREE.LineSegments(geometry, material) : new THREE.Line(geometry, material);
   line.frustumCulled = false; // its points change with every input: a bounding sphere would go stale
+  let shown: readonly (readonly number[])[] | null = null;
   return {
     line,
     set(points) {
+      if (points === shown) return;
+      shown = points;
       geometry.setAttribute('position', new THREE.Float32BufferAttribute(dashed ? dashes(points) : points.flat() as number[], 3));
     },
   };

@@ -20,6 +20,17 @@ describe('euler page: URL state', () => {
 });
 
 describe('euler page: derive', () => {
+  it('scrubbing t recomputes only what depends on t: the paths and the orientation readouts are reused', () => {
+    const at = (t: number, toDeg: Vec3 = DEFAULT_STATE.toDeg) => derive({ ...DEFAULT_STATE, anglesDeg: [...DEFAULT_STATE.anglesDeg], toDeg: [...toDeg], t });
+    const first = at(0.2), scrubbed = at(0.7);
+    expect(scrubbed.paths.euler).toBe(first.paths.euler);
+    expect(scrubbed.lostAxis).toBe(first.lostAxis);
+    expect(scrubbed.paths.at.slerp).not.toEqual(first.paths.at.slerp);
+    expect(at(0.7, [10, 20, 30]).paths.euler).not.toBe(first.paths.euler);
+    // the memo changes no number: scrubbing back gives what a first derive at that t gives
+    expect(at(0.2)).toEqual(first);
+  });
+
   it('the rings compose to the rotation of the convention (outer ring = leftmost factor)', () => {
     fc.assert(fc.property(fc.constantFrom(...euler.CONVENTIONS), (c) => {
       const d = derive({ ...DEFAULT_STATE, convention: c, anglesDeg: [25, 40, -70] });

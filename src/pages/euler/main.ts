@@ -12,9 +12,9 @@ runPage<State, Derived>({
     const controls = createControls(ctx, { paths: view.pathsReadout, tryLost: view.tryReadout });
     ctx.demo.append(view.stage, h('div', { class: 'panels' }, controls.angles, controls.tryLost, view.lectureCard, controls.paths));
     return {
-      update(state, derived, previous) {
+      update(state, derived) {
         controls.update(state);
-        view.update(state, derived, previous);
+        view.update(state, derived);
       },
     };
   },

@@ -5,6 +5,7 @@
 import { euler, mat3, quat, vec3, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../math';
 import { ParamReader, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
+import { memoLast } from '../../ui/memo';
 import { canonicalAnglesDeg, convertAnglesDeg, toRad as rad, withAngle, wrapDeg } from '../../ui/euler-params';
 
 export interface State {
@@ -15,6 +16,8 @@ export interface State {
   /** How far along both paths their markers are, from 0 (this orientation) to 1 (the other). */
   readonly t: number;
 }
+/** What the orientation-only parts of the page read. */
+type Orientation = Pick<State, 'anglesDeg' | 'convention'>;
 
 export const DEFAULT_STATE: State = { convention: 'XYZ', anglesDeg: [30, 60, 20], toDeg: [-80, 30, 150], t: 0.5 };
 const DEG = Math.PI / 180;
@@ -137,13 +140,13 @@ export function evaluateLockForm(entries: readonly (readonly LockEntry[])[], com
 }
 
 /** The exact angles of the orientation turned TRY_DEG about n (world frame), nearest to the current ones. */
-function turnedAbout(state: State, axis: Vec3): { anglesDeg: Vec3; jumpDeg: number } {
+function turnedAbout(state: Orientation, axis: Vec3): { anglesDeg: Vec3; jumpDeg: number } {
   const q = quat.fromEuler(rad(state.anglesDeg), state.convention);
   return nearestAnglesDeg(quat.multiply(quat.fromAxisAngle(axis, TRY_DEG * DEG), q), state.convention, state.anglesDeg);
 }
 
 /** The weakest direction n of the Jacobian J (angles → turn), and its singular values and vectors. */
-function analyse(state: State) {
+function analyse(state: Orientation) {
   const angles = rad(state.anglesDeg);
   const info = euler.conventionInfo(state.convention);
   const J = euler.jacobian(angles, state.convention);
@@ -242,55 +245,72 @@ function polylineLength(points: readonly Vec3[]): number {
   return sum;
 }
 
-export function derive(state: State): Derived {
-  const angles = rad(state.anglesDeg);
-  const info = euler.conventionInfo(state.convention);
-  const q = quat.fromEuler(angles, state.convention);
+/** What depends on the orientation alone (not on `to` or `t`). */
+const orientationOf = memoLast((anglesDeg: Vec3, convention: EulerConvention) => {
+  const state = { anglesDeg, convention };
+  const angles = rad(anglesDeg);
+  const info = euler.conventionInfo(convention);
+  const q = quat.fromEuler(angles, convention);
   const order = (info.intrinsic ? [0, 1, 2] : [2, 1, 0]) as (0 | 1 | 2)[];
   const { sigma, rank, axis, v } = analyse(state);
   const turned = turnedAbout(state, axis);
 
-  const middleDeg = lockMiddleDeg(state.convention, state.anglesDeg[1]);
-  const { sign, entries } = lockClosedForm(state.convention, middleDeg);
-  const [outer, inner] = info.intrinsic ? [state.anglesDeg[0], state.anglesDeg[2]] : [state.anglesDeg[2], state.anglesDeg[0]];
+  const middleDeg = lockMiddleDeg(convention, anglesDeg[1]);
+  const { sign, entries } = lockClosedForm(convention, middleDeg);
+  const [outer, inner] = info.intrinsic ? [anglesDeg[0], anglesDeg[2]] : [anglesDeg[2], anglesDeg[0]];
   const combinationDeg = outer + sign * inner;
-  const lockRows = mat3.toRows(mat3.fromEuler([angles[0], middleDeg * DEG, angles[2]], state.convention));
-
-  const qTo = quat.fromEuler(rad(state.toDeg), state.convention);
-  const eulerQs: Quat[] = [], slerpQs: Quat[] = [];
-  for (let i = 0; i <= SAMPLES; i++) {
-    const t = i / SAMPLES;
-    eulerQs.push(quat.fromEuler(euler.lerp(angles, rad(state.toDeg), t), state.convention));
-    slerpQs.push(quat.slerp(q, qTo, t));
-  }
-  const turn = (qs: Quat[]) => qs.slice(1).reduce((sum, x, i) => sum + quat.angleBetween(qs[i]!, x), 0) / DEG;
-  const eulerPath = eulerQs.map((x) => quat.rotate(x, TIP));
-  const slerpPath = slerpQs.map((x) => quat.rotate(x, TIP));
-  // at t: the Euler path's turn so far is its sampled turn up to t, closed by the exact orientation at t
-  const eulerAtT = quat.fromEuler(euler.lerp(angles, rad(state.toDeg), state.t), state.convention);
-  const slerpAtT = quat.slerp(q, qTo, state.t);
-  const before = eulerQs.slice(0, Math.floor(state.t * SAMPLES) + 1);
-
+  const lockRows = mat3.toRows(mat3.fromEuler([angles[0], middleDeg * DEG, angles[2]], convention));
   return {
     q, R: mat3.fromQuat(q),
     ringAnglesRad: order.map((i) => angles[i]),
     ringFactors: order.map((i) => ({ axis: info.axes[i]!, index: i })),
     intrinsic: info.intrinsic, properEuler: info.properEuler,
-    distanceToLockDeg: euler.distanceToGimbalLock(angles, state.convention) / DEG,
-    locked: euler.lockedCombination(angles, state.convention, LOCK_TOLERANCE_RAD),
+    distanceToLockDeg: euler.distanceToGimbalLock(angles, convention) / DEG,
+    locked: euler.lockedCombination(angles, convention, LOCK_TOLERANCE_RAD),
     sigma, rank,
     lostAxis: { axis, rates: rank < 3 ? null : vec3.scale(v, 1 / sigma[2]), turnedDeg: turned.anglesDeg, jumpDeg: turned.jumpDeg },
     lock: {
       middleDeg, sign, combinationDeg, entries, rows: lockRows,
       closedFormError: maxAbsDifference(evaluateLockForm(entries, combinationDeg * DEG), lockRows),
     },
+  };
+});
+
+const turnDeg = (qs: readonly Quat[]) => qs.slice(1).reduce((sum, x, i) => sum + quat.angleBetween(qs[i]!, x), 0) / DEG;
+
+/** The two whole paths from the orientation to `to` (not on `t`: scrubbing t reuses them). */
+const pathsOf = memoLast((anglesDeg: Vec3, toDeg: Vec3, convention: EulerConvention) => {
+  const angles = rad(anglesDeg);
+  const q = quat.fromEuler(angles, convention);
+  const qTo = quat.fromEuler(rad(toDeg), convention);
+  const eulerQs: Quat[] = [], slerpQs: Quat[] = [];
+  for (let i = 0; i <= SAMPLES; i++) {
+    const t = i / SAMPLES;
+    eulerQs.push(quat.fromEuler(euler.lerp(angles, rad(toDeg), t), convention));
+    slerpQs.push(quat.slerp(q, qTo, t));
+  }
+  const eulerPath = eulerQs.map((x) => quat.rotate(x, TIP));
+  const slerpPath = slerpQs.map((x) => quat.rotate(x, TIP));
+  return {
+    q, qTo, eulerQs, euler: eulerPath, slerp: slerpPath,
+    eulerTurnDeg: turnDeg(eulerQs), slerpTurnDeg: quat.angleBetween(q, qTo) / DEG,
+    eulerTipLength: polylineLength(eulerPath), slerpTipLength: polylineLength(slerpPath),
+  };
+});
+
+export function derive(state: State): Derived {
+  const { q, qTo, eulerQs, ...paths } = pathsOf(state.anglesDeg, state.toDeg, state.convention);
+  // at t: the Euler path's turn so far is its sampled turn up to t, closed by the exact orientation at t
+  const eulerAtT = quat.fromEuler(euler.lerp(rad(state.anglesDeg), rad(state.toDeg), state.t), state.convention);
+  const slerpAtT = quat.slerp(q, qTo, state.t);
+  const before = eulerQs.slice(0, Math.floor(state.t * SAMPLES) + 1);
+  return {
+    ...orientationOf(state.anglesDeg, state.convention),
     paths: {
-      euler: eulerPath, slerp: slerpPath,
-      eulerTurnDeg: turn(eulerQs), slerpTurnDeg: quat.angleBetween(q, qTo) / DEG,
-      eulerTipLength: polylineLength(eulerPath), slerpTipLength: polylineLength(slerpPath),
+      ...paths,
       at: {
         eulerQ: eulerAtT, slerpQ: slerpAtT, euler: quat.rotate(eulerAtT, TIP), slerp: quat.rotate(slerpAtT, TIP),
-        eulerTurnDeg: turn([...before, eulerAtT]), slerpTurnDeg: quat.angleBetween(q, slerpAtT) / DEG,
+        eulerTurnDeg: turnDeg([...before, eulerAtT]), slerpTurnDeg: quat.angleBetween(q, slerpAtT) / DEG,
         apartDeg: quat.angleBetween(eulerAtT, slerpAtT) / DEG,
       },
     },

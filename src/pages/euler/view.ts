@@ -54,7 +54,7 @@ export interface View {
   /** Readouts that the controls' cards show under their inputs. */
   readonly pathsReadout: HTMLElement;
   readonly tryReadout: HTMLElement;
-  update(state: State, derived: Derived, previous: State | undefined): void;
+  update(state: State, derived: Derived): void;
 }
 
 export function createView(ctx: PageContext<State>): View {
@@ -114,7 +114,7 @@ export function createView(ctx: PageContext<State>): View {
     stage, lectureCard,
     pathsReadout: h('div', {}, pathAt, pathEuler, pathSlerp),
     tryReadout: h('div', {}, tryIntro, tryRates, tryExact, tryVerdict),
-    update(state, d, previous) {
+    update(state, d) {
       if (gimbalConvention !== state.convention) {
         body.removeFromParent(); // the body moves on to the new rings; the old ones go, labels and all
         if (gimbal) disposeObject(gimbal.root);
@@ -125,11 +125,9 @@ export function createView(ctx: PageContext<State>): View {
       }
       gimbal!.set(d.ringAnglesRad, d.locked !== null);
       lostAxis.aim(d.lostAxis.axis);
-      // the paths depend on the two orientations only: moving t (or playing it) leaves them on the GPU as they are
-      if (!previous || previous.convention !== state.convention || previous.anglesDeg !== state.anglesDeg || previous.toDeg !== state.toDeg) {
-        eulerTrace.set(d.paths.euler);
-        slerpTrace.set(d.paths.slerp);
-      }
+      // scrubbing t hands back the same paths (derive is memoized): the traces keep them on the GPU
+      eulerTrace.set(d.paths.euler);
+      slerpTrace.set(d.paths.slerp);
       eulerMarker.position.set(...d.paths.at.euler);
       slerpMarker.position.set(...d.paths.at.slerp);
       eulerGhost.quaternion.copy(quatToThree(d.paths.at.eulerQ));
