@@ -163,6 +163,8 @@ const rows = await measureAll([
   { name: 'representations', path: 'representations/?lang=en', drag: (p) => dragSlider(p, 'β') },
   { name: 'euler', path: 'euler/?lang=en', drag: (p) => dragSlider(p, 'β') },
   { name: 'euler, scrubbing t', path: 'euler/?lang=en', drag: (p) => dragSlider(p, 't') },
+  { name: 'axis-angle', path: 'axis-angle/?lang=en', drag: (p) => dragSlider(p, 'θ') },
+  { name: 'quaternions', path: 'quaternions/?lang=en', drag: (p) => dragSlider(p, 'θ₁') },
 ]);
 await browser.close();
 server.close();

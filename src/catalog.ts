@@ -8,8 +8,6 @@ import type { MessageKey } from './i18n';
 const built = import.meta.glob<{ meta: PageMeta }>('./pages/*/meta.ts', { eager: true });
 
 const PLANNED: readonly PageMeta[] = [
-  { id: 'axis-angle', title: 'planned.axisAngle.title', goal: 'planned.axisAngle.goal', section: 'planned.section.axisAngle' },
-  { id: 'quaternions', title: 'planned.quaternions.title', goal: 'planned.quaternions.goal', section: 'planned.section.quaternions' },
   { id: 'interpolation', title: 'planned.interpolation.title', goal: 'planned.interpolation.goal', section: 'planned.section.interpolation' },
   { id: 'affine', title: 'planned.affine.title', goal: 'planned.affine.goal', section: 'planned.section.affine' },
   { id: 'transforms', title: 'planned.transforms.title', goal: 'planned.transforms.goal', section: 'planned.section.transforms' },

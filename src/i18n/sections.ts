@@ -5,8 +5,8 @@
 const SECTIONS = {
   'rep.section': ['Rotations 3D : 3 degrés de liberté, représentation non unique', '3D rotations: 3 degrees of freedom, no unique representation'],
   'euler.section': ['Focus angles d’Euler ; limitations des angles d’Euler', 'Euler angles and their limitations'],
-  'planned.section.axisAngle': ['Focus axe-angle, Rodrigues', 'Axis-angle, Rodrigues’ formula'],
-  'planned.section.quaternions': ['Focus sur quaternions', 'Quaternions'],
+  'axisAngle.section': ['Focus axe-angle, Rodrigues', 'Axis-angle, Rodrigues’ formula'],
+  'quaternions.section': ['Focus sur quaternions', 'Quaternions'],
   'planned.section.interpolation': ['Interpolation de quaternions', 'Interpolating quaternions'],
   'planned.section.affine': ['Transformations affines : décomposition polaire', 'Affine transformations: polar decomposition'],
   'planned.section.transforms': ['Précautions avec l’ordre des transformations', 'Mind the order of transformations'],

@@ -106,3 +106,45 @@ export function tracedPoint(from: number, to: number, color: number): THREE.Grou
   group.add(rod, dot);
   return group;
 }
+
+/** A 3-vector, as the scene draws it (world coordinates). */
+type Point = readonly [number, number, number];
+
+export interface VectorArrow {
+  readonly group: THREE.Group;
+  /** The arrow from `from` to `to`, its label (name and components) beside the tip; hidden when it has no length. */
+  set(from: Point, to: Point, text: string): void;
+}
+
+/**
+ * An arrow of any length between two points, updated in place (no new geometry per frame), with a
+ * label in the arrow's own colour: what it is and its numbers, so colour is never the only clue.
+ */
+export function vectorArrow(color: number, radius = 0.022): VectorArrow {
+  const group = new THREE.Group();
+  const material = new THREE.MeshStandardMaterial({ color, roughness: 0.5 });
+  const shaftGeometry = new THREE.CylinderGeometry(radius, radius, 1, 14).translate(0, 0.5, 0); // base at 0, length 1
+  const shaft = new THREE.Mesh(shaftGeometry, material);
+  const head = new THREE.Mesh(new THREE.ConeGeometry(radius * 3.2, 1, 20).translate(0, -0.5, 0), material); // tip at 0
+  const tag = label('', 'vector');
+  tag.element.style.color = `#${new THREE.Color(color).getHexString()}`;
+  group.add(shaft, head, tag);
+  const up = new THREE.Vector3(0, 1, 0), d = new THREE.Vector3();
+  return {
+    group,
+    set(from, to, text) {
+      d.set(to[0] - from[0], to[1] - from[1], to[2] - from[2]);
+      const length = d.length();
+      group.visible = length > 1e-9;
+      if (!group.visible) return;
+      const headLength = Math.min(0.2, length * 0.35);
+      group.position.set(from[0], from[1], from[2]);
+      group.quaternion.setFromUnitVectors(up, d.divideScalar(length));
+      shaft.scale.y = length - headLength;
+      head.scale.set(Math.min(1, headLength / 0.2), headLength, Math.min(1, headLength / 0.2));
+      head.position.y = length;
+      tag.position.y = length + 0.14;
+      if (tag.element.textContent !== text) tag.element.textContent = text;
+    },
+  };
+}

@@ -1,43 +1,7 @@
 /** Every built page: what a student and a lecturer meet, in a real Chromium. */
 import AxeBuilder from '@axe-core/playwright';
 import { test, expect, distinctColors, formulasTypeset } from './fixtures';
-
-/** What the generic checks need to know of a page: one entry per page joins it to all of them. */
-interface PageEntry {
-  readonly path: string;
-  readonly title: { readonly en: string; readonly fr: string };
-  /** A state with the page's fullest readouts (a lock, a singular case): the fit and compact checks use it. */
-  readonly richState: string;
-  /**
-   * An angle slider (step 0.1°, Page Up +10°) by its accessible name, the text field beside it, and the
-   * one URL parameter it writes: `state(deg)` sets it alone (`name=value`), `url(deg)` matches it in the URL.
-   */
-  readonly slider: { readonly name: string; readonly field: string; state(deg: number): string; url(deg: number): RegExp };
-  /** The page's own parameter (the slider's) given a malformed value, and the start of the French notice about it. */
-  readonly malformed: { readonly value: string; readonly fr: string };
-  /** States besides the default where every region must still have its own name. */
-  readonly regionStates: readonly string[];
-}
-
-const escaped = (deg: number) => String(deg).replace(/[.]/g, '\\.');
-const eulerSlider = {
-  name: 'α', field: 'α (°)',
-  state: (deg: number) => `euler=${deg},20,30`,
-  url: (deg: number) => new RegExp(`euler=${escaped(deg)},`),
-};
-const eulerMalformed = { value: '1,2', fr: 'Paramètre d’URL « euler » ignoré : il faut 3 nombres entre −10000 et 10000' };
-
-const PAGES: readonly PageEntry[] = [
-  {
-    path: 'representations/', title: { en: 'Same rotation, every notation', fr: 'Une rotation, toutes les notations' },
-    richState: 'conv=ZXZ&euler=-123.45,0,-67.89', slider: eulerSlider, malformed: eulerMalformed, regionStates: ['passive=1'],
-  },
-  {
-    path: 'euler/', title: { en: 'Euler angles & gimbal lock', fr: 'Angles d’Euler et blocage de cardan' },
-    richState: 'conv=XYZ&euler=-123.45,-90,-67.89', slider: eulerSlider, malformed: eulerMalformed, regionStates: ['euler=0,90,0'],
-  },
-  // one entry per new page, here
-];
+import { PAGES, type PageEntry } from './page-entries';
 
 const paramName = (p: PageEntry) => p.slider.state(0).split('=')[0]!;
 
@@ -230,12 +194,12 @@ test('gallery: every planned page, built ones linked, in FR and EN', async ({ pa
   await page.goto('?lang=en');
   await expect(page.getByRole('heading', { level: 1, name: 'Rotations in 3D — an interactive companion' })).toBeVisible();
   await expect(page.locator('.gallery li')).toHaveCount(11);
-  await expect(page.locator('.gallery li.coming')).toHaveCount(9);
+  await expect(page.locator('.gallery li.coming')).toHaveCount(7);
   // the lecture's section titles: French as on the slides, with their English
   await expect(page.getByText('Lecture: “Focus sur quaternions” (Quaternions)')).toBeVisible();
   // grouped by the lecture's parts, in its order
   await expect(page.getByRole('heading', { level: 2 })).toHaveText(['Representing rotations', 'Interpolating rotations and transforms', 'Transforms, the camera, the ArcBall and normals', 'Exercises']);
-  await expect(page.getByRole('region', { name: 'Representing rotations' }).getByRole('heading', { level: 3 })).toHaveText(['Same rotation, every notation', 'Euler angles & gimbal lock', 'Axis-angle & Rodrigues', 'Quaternions']);
+  await expect(page.getByRole('region', { name: 'Representing rotations' }).getByRole('heading', { level: 3 })).toHaveText(['Same rotation, every notation', 'Euler angles & gimbal lock', 'Axis-angle & Rodrigues', 'Quaternions: the algebra, and how they rotate']);
   await page.getByRole('link', { name: 'Euler angles & gimbal lock' }).click();
   await expect(page).toHaveURL(/\/euler\/\?.*lang=en/);
   await page.goto('?lang=fr');

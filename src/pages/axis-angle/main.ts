@@ -1,0 +1,22 @@
+import { runPage } from '../../ui/page';
+import { h } from '../../ui/dom';
+import { meta } from './meta';
+import { derive, follow, parse, serialize, type Derived, type State } from './state';
+import { createView } from './view';
+import { createControls } from './controls';
+
+runPage<State, Derived>({
+  meta, parse, serialize, derive, follow,
+  mount(ctx) {
+    const view = createView(ctx, (which, u) => controls.dragTo(which, u));
+    const controls = createControls(ctx, { main: view.mainReadout, equivalences: view.equivalenceReadout, between: view.betweenReadout });
+    view.stageCard.prepend(controls.viewSelect);
+    ctx.demo.append(view.stage, h('div', { class: 'panels' }, controls.main, view.formulaCard, view.matrixCard, controls.equivalences, controls.between));
+    return {
+      update(state, derived) {
+        controls.update(state, derived);
+        view.update(state, derived);
+      },
+    };
+  },
+});

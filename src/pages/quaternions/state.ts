@@ -1,0 +1,359 @@
+/**
+ * The quaternions page: two quaternions q1, q2 as typed, in the lecture's order (x, y, z, w), of any
+ * non-zero length (the page turns by q/‖q‖ and says so), and a vector v. Every number is kept to the
+ * 7 significant digits the URL writes, so a link opens exactly the page it was copied from. Everything
+ * shown is derived here, purely.
+ */
+import { mat3, quat, vec3, type Mat3, type Quat, type Vec3 } from '../../math';
+import { ParamReader } from '../../ui/url';
+import type { Parsed } from '../../ui/page';
+
+export interface State {
+  readonly q1: Quat;
+  readonly q2: Quat;
+  readonly v: Vec3;
+  /**
+   * The unit axis each θ slider turns its quaternion about: the quaternion's own axis (its first
+   * non-zero component positive), kept through θ = 0, where q has none. Not in the URL.
+   */
+  readonly axis1: Vec3;
+  readonly axis2: Vec3;
+}
+
+export type Which = 1 | 2;
+
+const DEG = Math.PI / 180;
+const SIGNIFICANT = 7;
+/** The largest component (or coordinate of v) a URL or a field takes. */
+export const COMPONENT_LIMIT = 1e6;
+/** ‖q‖ within this of 1 is unit: 7 significant digits leave a computed unit quaternion about 10⁻⁷ off. */
+const UNIT_TOLERANCE = 1e-6;
+
+/** x as the URL writes it, 7 significant digits: tiny quaternions keep their scale, w near 180° its digits. */
+export function toUrlPrecision(x: number): number {
+  return Number(x.toPrecision(SIGNIFICANT)) + 0; // + 0: no −0
+}
+
+const rounded = <T extends readonly number[]>(values: T): T => values.map(toUrlPrecision) as unknown as T;
+
+/** The URL's text of x (already at URL precision): `0.5`, `-0.1736132`, `8.726646e-7`. */
+function urlText(x: number): string {
+  const [mantissa, exponent] = toUrlPrecision(x).toPrecision(SIGNIFICANT).split('e') as [string, string | undefined];
+  const short = mantissa.includes('.') ? mantissa.replace(/\.?0+$/, '') : mantissa;
+  return exponent ? `${short}e${exponent}` : short;
+}
+
+/** q's axis s/‖s‖, signed so that its first non-zero component is positive; `fallback` when s = 0. */
+export function axisOf(q: Quat, fallback: Vec3): Vec3 {
+  const s: Vec3 = [q[0], q[1], q[2]];
+  if (s.every((x) => x === 0)) return fallback;
+  const n = vec3.normalize(s);
+  return n.find((x) => x !== 0)! > 0 ? n : (n.map((x) => -x + 0) as unknown as Vec3); // + 0: no −0
+}
+
+/** θ in degrees, in [−360°, 360°], such that the unit q is (n sin(θ/2), cos(θ/2)) with n = ±axis (q's own axis up to sign). */
+export function angleAboutDeg(u: Quat, axis: Vec3): number {
+  const s: Vec3 = [u[0], u[1], u[2]];
+  const sign = vec3.dot(s, axis) < 0 ? -1 : 1;
+  return (2 * Math.atan2(sign * vec3.length(s), u[3])) / DEG;
+}
+
+// 90° about z, then 90° about x: q1 q2 = (½, ½, ½, ½) and q2 q1 = (½, −½, ½, ½), two 120° turns about different axes
+const DEFAULT_Q1: Quat = rounded(quat.fromAxisAngle([0, 0, 1], 90 * DEG));
+const DEFAULT_Q2: Quat = rounded(quat.fromAxisAngle([1, 0, 0], 90 * DEG));
+export const DEFAULT_STATE: State = {
+  q1: DEFAULT_Q1, q2: DEFAULT_Q2, v: [1, 0, 0.5],
+  axis1: axisOf(DEFAULT_Q1, [0, 0, 1]), axis2: axisOf(DEFAULT_Q2, [0, 0, 1]),
+};
+
+export function parse(params: URLSearchParams): Parsed<State> {
+  const read = new ParamReader(params);
+  const quaternion = (name: string, fallback: Quat): Quat => {
+    const q = rounded(read.numbers(name, 4, fallback, -COMPONENT_LIMIT, COMPONENT_LIMIT) as unknown as Quat);
+    if (quat.norm(q) > 0) return q;
+    read.ignored.push({ name, reason: { key: 'quaternions.reasonZero' } });
+    return fallback;
+  };
+  const q1 = quaternion('q1', DEFAULT_STATE.q1);
+  const q2 = quaternion('q2', DEFAULT_STATE.q2);
+  const v = rounded(read.numbers('v', 3, DEFAULT_STATE.v, -COMPONENT_LIMIT, COMPONENT_LIMIT) as unknown as Vec3);
+  return { state: { q1, q2, v, axis1: axisOf(q1, DEFAULT_STATE.axis1), axis2: axisOf(q2, DEFAULT_STATE.axis2) }, ignored: read.ignored };
+}
+
+export function serialize(state: State): URLSearchParams {
+  const p = new URLSearchParams();
+  p.set('q1', state.q1.map(urlText).join(','));
+  p.set('q2', state.q2.map(urlText).join(','));
+  p.set('v', state.v.map(urlText).join(','));
+  return p;
+}
+
+/** A set-state message keeps what it does not name (q2 alone leaves q1, its axis and v as they are). */
+export function follow(current: State, next: State, named: ReadonlySet<string>): State {
+  return {
+    q1: named.has('q1') ? next.q1 : current.q1, axis1: named.has('q1') ? next.axis1 : current.axis1,
+    q2: named.has('q2') ? next.q2 : current.q2, axis2: named.has('q2') ? next.axis2 : current.axis2,
+    v: named.has('v') ? next.v : current.v,
+  };
+}
+
+/** Why typed numbers are refused: the zero quaternion is no rotation; past COMPONENT_LIMIT no URL takes them. */
+export type Refusal = 'zero' | 'tooLarge';
+
+const tooLarge = (values: readonly number[]) => values.some((x) => Math.abs(x) > COMPONENT_LIMIT);
+
+/** A typed quaternion, kept as typed (to URL precision) with its own axis; or why not. */
+export function withQuat(state: State, which: Which, typed: Quat): State | Refusal {
+  if (tooLarge(typed)) return 'tooLarge';
+  const q = rounded(typed);
+  if (!(quat.norm(q) > 0)) return 'zero';
+  return which === 1 ? { ...state, q1: q, axis1: axisOf(q, state.axis1) } : { ...state, q2: q, axis2: axisOf(q, state.axis2) };
+}
+
+/** Below this, a component of a unit quaternion from sin and cos is their rounding (cos 90° = 6 × 10⁻¹⁷): 0. */
+const NOISE = 1e-15;
+
+/** A θ slider: the unit quaternion of θ about the slider's axis (180° is exactly (n, 0)). */
+export function withAngle(state: State, which: Which, deg: number): State {
+  const q = rounded(quat.fromAxisAngle(which === 1 ? state.axis1 : state.axis2, deg * DEG).map((x) => (Math.abs(x) < NOISE ? 0 : x)) as unknown as Quat);
+  return which === 1 ? { ...state, q1: q } : { ...state, q2: q };
+}
+
+/** q1 → −q1 (exactly: it is already at URL precision); the axis stays, θ1 moves by 360°. */
+export function negate1(state: State): State {
+  return { ...state, q1: state.q1.map((x) => -x + 0) as unknown as Quat };
+}
+
+export function withVector(state: State, typed: Vec3): State | Refusal {
+  return tooLarge(typed) ? 'tooLarge' : { ...state, v: rounded(typed) };
+}
+
+// ---- the algebra of 1, i, j, k ----
+
+export const UNITS = ['1', 'i', 'j', 'k'] as const;
+export type Unit = (typeof UNITS)[number];
+const BASIS: Readonly<Record<Unit, Quat>> = { 1: [0, 0, 0, 1], i: [1, 0, 0, 0], j: [0, 1, 0, 0], k: [0, 0, 1, 0] };
+const COMPONENT_UNITS: readonly Unit[] = ['i', 'j', 'k', '1']; // (x, y, z, w)
+
+/** The product a b of two of 1, i, j, k, computed by quat.multiply: ± one of them. */
+export function unitProduct(a: Unit, b: Unit): { readonly sign: 1 | -1; readonly unit: Unit } {
+  const p = quat.multiply(BASIS[a], BASIS[b]);
+  const at = p.findIndex((x) => x !== 0);
+  return { sign: p[at]! > 0 ? 1 : -1, unit: COMPONENT_UNITS[at]! };
+}
+
+// ---- quaternion → matrix → quaternion ----
+
+/** The lecture's shortcut (affine part): `r = √(1 + trace)`, `q = ((M_zy − M_yz)/2r, (M_xz − M_zx)/2r, (M_yx − M_xy)/2r, r/2)`. */
+export function traceShortcut(m: Mat3): { readonly trace: number; readonly r: number; readonly q: Quat } {
+  const M = (row: number, col: number) => m[3 * row + col]!;
+  const trace = M(0, 0) + M(1, 1) + M(2, 2);
+  const r = Math.sqrt(1 + trace);
+  return { trace, r, q: [(M(2, 1) - M(1, 2)) / (2 * r), (M(0, 2) - M(2, 0)) / (2 * r), (M(1, 0) - M(0, 1)) / (2 * r), r / 2] };
+}
+
+/**
+ * The component quat.fromMat3 takes its square root for: the largest of 4w² = 1 + tr, 4x² = 1 + M_xx − M_yy − M_zz,
+ * 4y², 4z² (ties as it breaks them), so that it never divides by a small number.
+ */
+function appBranch(m: Mat3): 'w' | 'x' | 'y' | 'z' {
+  const xx = m[0]!, yy = m[4]!, zz = m[8]!;
+  const w4 = xx + yy + zz, x4 = xx - yy - zz, y4 = yy - xx - zz, z4 = zz - xx - yy;
+  if (w4 >= x4 && w4 >= y4 && w4 >= z4) return 'w';
+  if (x4 >= y4 && x4 >= z4) return 'x';
+  return y4 >= z4 ? 'y' : 'z';
+}
+
+/** The largest component difference of two quaternions as rotations (q ≡ −q); NaN when either has one. */
+function rotationError(a: Quat, b: Quat): number {
+  const diff = (sign: number) => Math.max(...a.map((x, i) => Math.abs(x - sign * b[i]!)));
+  return Math.min(diff(1), diff(-1));
+}
+
+/** A double's relative rounding, 2⁻⁵³: an error of 10ᵏ times this has lost about k of the 16 digits. */
+const ROUNDING = Number.EPSILON / 2;
+
+/** About how many of the 16 significant digits an error of a unit-sized result has lost (all 16 when it is not a number). */
+export function digitsLost(error: number): number {
+  if (!Number.isFinite(error)) return 16;
+  return error <= ROUNDING ? 0 : Math.min(16, Math.round(Math.log10(error / ROUNDING)));
+}
+
+// ---- derive: everything shown ----
+
+export interface VectorForm {
+  /** s1 w2 + s2 w1, the same in both orders. */
+  readonly symmetric: Vec3;
+  /** s1 × s2 (for q1 q2) or s2 × s1 (for q2 q1). */
+  readonly cross: Vec3;
+  /** w1 w2 − s1·s2, the same in both orders. */
+  readonly scalar: number;
+}
+
+export interface Derived {
+  /** q1/‖q1‖ and q2/‖q2‖: the rotations the page turns by. */
+  readonly u1: Quat;
+  readonly u2: Quat;
+  readonly norm1: number;
+  readonly norm2: number;
+  readonly unit1: boolean;
+  readonly unit2: boolean;
+  /** The sliders’ θ (degrees, [−360°, 360°]) about the state's axes. */
+  readonly angle1Deg: number;
+  readonly angle2Deg: number;
+  /** Of q1 as typed: q1*, ‖q1‖, q1⁻¹ = q1* / ‖q1‖² and q1 q1⁻¹ (= 1). */
+  readonly algebra: { readonly conjugate: Quat; readonly inverse: Quat; readonly identity: Quat };
+  readonly product: {
+    readonly p12: Quat;
+    readonly p21: Quat;
+    /** The lecture's component form of q1 q2: per component its four products, as the lecture adds and subtracts them. */
+    readonly terms12: readonly (readonly [number, number, number, number])[];
+    readonly vector12: VectorForm;
+    readonly vector21: VectorForm;
+    /** q1 q2 − q2 q1, and 2 (s1 × s2, 0). */
+    readonly difference: Quat;
+    readonly twiceCross: Quat;
+  };
+  readonly composition: {
+    readonly R2v: Vec3;
+    /** R1 (R2 v), and (q1 q2) v (q1 q2)*. */
+    readonly R1R2v: Vec3;
+    readonly p12v: Vec3;
+    /** R2 (R1 v): the other order. */
+    readonly R2R1v: Vec3;
+    /** max |R(q1 q2) − R1 R2|, and how far R1 R2 is from R2 R1. */
+    readonly matrixError: number;
+    readonly orderDifference: number;
+  };
+  /** v turned by q1, the lecture's way: q_v = (v, 0), q q_v, (q q_v) q*; its vector form; R v. */
+  readonly rotation: {
+    readonly qv: Quat;
+    readonly left: Quat;
+    readonly result: Quat;
+    readonly vPrime: Vec3;
+    readonly scaled: Vec3;
+    readonly along: Vec3;
+    readonly turned: Vec3;
+    readonly lecture: Vec3;
+    readonly matrix: Vec3;
+    /** The largest difference between the three ways. */
+    readonly agreement: number;
+  };
+  readonly negation: {
+    readonly minus: Quat;
+    /** max |R(−q1) − R(q1)| (0: each entry is a product of two components, or 1 minus one). */
+    readonly sameR: number;
+    /** θ1 of −q1 about the same axis (θ1 ∓ 360°). */
+    readonly angleDeg: number;
+    readonly minusR: Mat3;
+    readonly minusRDeterminant: number;
+  };
+  /** q v q* with a non-unit q: q1 as typed, or 2 q1 when q1 is unit; it scales v by ‖q‖². */
+  readonly scaling: { readonly q: Quat; readonly typed: boolean; readonly normSquared: number; readonly result: Vec3; readonly rotated: Vec3 };
+  readonly matrix: {
+    readonly R: Mat3;
+    readonly trace: number;
+    readonly r: number;
+    readonly shortcut: Quat;
+    readonly app: Quat;
+    readonly branch: 'w' | 'x' | 'y' | 'z';
+    /** The rotation itself, w ≥ 0, and how far each result is from it. */
+    readonly exact: Quat;
+    readonly shortcutError: number;
+    readonly appError: number;
+  };
+  /** The scene: the two products' bodies, v and v′, and the short arc from v to v′ about ±n1. */
+  readonly scene: { readonly arc: readonly Vec3[] };
+}
+
+const ARC_SAMPLES = 48;
+const IDENTITY: Quat = [0, 0, 0, 1];
+const pure = (v: Vec3): Quat => [v[0], v[1], v[2], 0];
+const vectorPart = (q: Quat): Vec3 => [q[0], q[1], q[2]];
+const maxAbs = (a: readonly number[], b: readonly number[]) => Math.max(...a.map((x, i) => Math.abs(x - b[i]!)));
+const scaleQuat = (q: Quat, k: number): Quat => [q[0] * k, q[1] * k, q[2] * k, q[3] * k];
+const sandwich = (q: Quat, v: Vec3): Vec3 => vectorPart(quat.multiply(quat.multiply(q, pure(v)), quat.conjugate(q)));
+
+function vectorForm(a: Quat, b: Quat): VectorForm {
+  const sa = vectorPart(a), sb = vectorPart(b);
+  return { symmetric: vec3.add(vec3.scale(sa, b[3]), vec3.scale(sb, a[3])), cross: vec3.cross(sa, sb), scalar: a[3] * b[3] - vec3.dot(sa, sb) };
+}
+
+export function derive(state: State): Derived {
+  const u1 = quat.normalize(state.q1), u2 = quat.normalize(state.q2);
+  const norm1 = quat.norm(state.q1), norm2 = quat.norm(state.q2);
+  const [x1, y1, z1, w1] = u1, [x2, y2, z2, w2] = u2;
+  const s1 = vectorPart(u1);
+  const v = state.v;
+
+  const p12 = quat.multiply(u1, u2), p21 = quat.multiply(u2, u1);
+  const twice = vec3.scale(vec3.cross(s1, vectorPart(u2)), 2);
+
+  const R1 = mat3.fromQuat(u1), R2 = mat3.fromQuat(u2);
+  const R1R2 = mat3.multiply(R1, R2);
+  const R2v = quat.rotate(u2, v);
+
+  const qv = pure(v);
+  const left = quat.multiply(u1, qv);
+  const result = quat.multiply(left, quat.conjugate(u1));
+  const scaled = vec3.scale(v, w1 * w1 - vec3.dot(s1, s1));
+  const along = vec3.scale(s1, 2 * vec3.dot(s1, v));
+  const turned = vec3.scale(vec3.cross(s1, v), 2 * w1);
+  const lecture = vec3.add(vec3.add(scaled, along), turned);
+  const matrix = mat3.transformVector(R1, v);
+  const vPrime = vectorPart(result);
+
+  const minus = quat.negate(u1);
+  const minusR = mat3.fromRows(mat3.toRows(R1).map((row) => row.map((x) => -x)));
+
+  const unit1 = Math.abs(norm1 - 1) <= UNIT_TOLERANCE;
+  const scalingQ = unit1 ? scaleQuat(u1, 2) : state.q1;
+
+  const shortcut = traceShortcut(R1);
+  const app = quat.fromMat3(R1);
+  const exact = quat.canonical(u1);
+
+  // the short way from v to v′ (angle ≤ 180°): a picture of the rotation, the same for q1 and −q1
+  const arc = Array.from({ length: ARC_SAMPLES + 1 }, (_, i) => quat.rotate(quat.slerp(IDENTITY, exact, i / ARC_SAMPLES), v));
+
+  return {
+    u1, u2, norm1, norm2, unit1, unit2: Math.abs(norm2 - 1) <= UNIT_TOLERANCE,
+    angle1Deg: angleAboutDeg(u1, state.axis1), angle2Deg: angleAboutDeg(u2, state.axis2),
+    algebra: {
+      conjugate: quat.conjugate(state.q1),
+      inverse: scaleQuat(quat.conjugate(u1), 1 / norm1), // q*/‖q‖², as (q/‖q‖)*/‖q‖: no overflow of ‖q‖²
+      identity: quat.multiply(state.q1, scaleQuat(quat.conjugate(u1), 1 / norm1)),
+    },
+    product: {
+      p12, p21,
+      terms12: [
+        [x1 * w2, w1 * x2, y1 * z2, z1 * y2],
+        [y1 * w2, w1 * y2, z1 * x2, x1 * z2],
+        [z1 * w2, w1 * z2, x1 * y2, y1 * x2],
+        [w1 * w2, x1 * x2, y1 * y2, z1 * z2],
+      ],
+      vector12: vectorForm(u1, u2), vector21: vectorForm(u2, u1),
+      difference: [p12[0] - p21[0], p12[1] - p21[1], p12[2] - p21[2], p12[3] - p21[3]],
+      twiceCross: pure(twice),
+    },
+    composition: {
+      R2v, R1R2v: quat.rotate(u1, R2v), p12v: sandwich(p12, v), R2R1v: quat.rotate(u2, quat.rotate(u1, v)),
+      matrixError: maxAbs(mat3.fromQuat(p12), R1R2),
+      orderDifference: maxAbs(R1R2, mat3.multiply(R2, R1)),
+    },
+    rotation: {
+      qv, left, result, vPrime, scaled, along, turned, lecture, matrix,
+      agreement: Math.max(maxAbs(vPrime, lecture), maxAbs(vPrime, matrix), maxAbs(lecture, matrix)),
+    },
+    negation: {
+      minus, sameR: maxAbs(mat3.fromQuat(minus), R1), angleDeg: angleAboutDeg(minus, state.axis1),
+      minusR, minusRDeterminant: mat3.determinant(minusR),
+    },
+    scaling: { q: scalingQ, typed: !unit1, normSquared: quat.dot(scalingQ, scalingQ), result: sandwich(scalingQ, v), rotated: vPrime },
+    matrix: {
+      R: R1, trace: shortcut.trace, r: shortcut.r, shortcut: shortcut.q, app, branch: appBranch(R1),
+      exact, shortcutError: rotationError(shortcut.q, exact), appError: rotationError(app, exact),
+    },
+    scene: { arc },
+  };
+}

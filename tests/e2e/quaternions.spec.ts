@@ -1,0 +1,110 @@
+/** The quaternions page: the table of 1, i, j, k, q and −q, a non-unit q, bad input, and the trace shortcut near 180°. */
+import type { Page } from '@playwright/test';
+import { test, expect } from './fixtures';
+
+const Q1 = 'q₁ = (x, y, z, w)';
+async function type(page: Page, name: string, text: string) {
+  const field = page.getByRole('textbox', { name, exact: true });
+  await field.fill(text);
+  await field.press('Enter');
+}
+/** The 3D view's own pixels (labels and buttons hidden), once the frame after the last change is drawn. */
+async function canvasShot(page: Page): Promise<Buffer> {
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+  return page.locator('.viewport canvas').screenshot({ style: '.viewport > :not(canvas) { visibility: hidden !important; }' });
+}
+
+test.describe('quaternions', () => {
+  test('the product table: a cell says its product both ways, by mouse and by keyboard (one tab stop, arrows move)', async ({ page }) => {
+    await page.goto('quaternions/?lang=en');
+    const table = page.getByRole('table', { name: /Products of 1, i, j, k/ });
+    await expect(table.getByRole('columnheader')).toHaveCount(5);
+    await expect(table.getByRole('rowheader')).toHaveCount(4);
+    const said = page.getByRole('status').filter({ hasText: /^. · . = / });
+    await table.getByRole('button', { name: 'j · k = i' }).click();
+    await expect(said).toHaveText('j · k = i, but k · j = −i: swapping the factors changes the sign.');
+    await expect(table.getByRole('button', { name: 'j · k = i' })).toHaveAttribute('aria-pressed', 'true');
+    await expect(table.locator('button[tabindex="0"]')).toHaveCount(1);
+    await page.keyboard.press('ArrowLeft');
+    await expect(said).toHaveText('j · j = −1: i, j and k each square to −1.');
+    await expect(table.getByRole('button', { name: 'j · j = −1' })).toBeFocused();
+    await page.keyboard.press('ArrowUp');
+    await page.keyboard.press('ArrowLeft');
+    await page.keyboard.press('ArrowLeft');
+    await expect(said).toHaveText('i · 1 = i and 1 · i = i: 1 commutes with everything.');
+    await page.goto('quaternions/?lang=fr');
+    await page.getByRole('table').getByRole('button', { name: 'k · i = j' }).click();
+    await expect(page.getByRole('status').filter({ hasText: /^k · i/ })).toHaveText('k · i = j, mais i · k = −j : échanger les facteurs change le signe.');
+  });
+
+  test('−q1 keeps the picture: the same pixels, the numbers negated, θ1 moved by 360°', async ({ page, consoleErrors }) => {
+    await page.goto('quaternions/?lang=en');
+    const q1 = page.getByRole('textbox', { name: Q1, exact: true });
+    await expect(q1).toHaveValue('0.0000, 0.0000, 0.7071, 0.7071');
+    const before = await canvasShot(page);
+    await page.getByRole('button', { name: 'Negate q₁: q₁ → −q₁' }).click();
+    await expect(q1).toHaveValue('0.0000, 0.0000, -0.7071, -0.7071');
+    await expect(page.getByRole('textbox', { name: 'θ₁ (°)' })).toHaveValue('-270.00');
+    await expect(page).toHaveURL(/q1=0,0,-0\.7071068,-0\.7071068&/);
+    await expect(page.getByText('−q₁ = (0.0000, 0.0000, 0.7071, 0.7071): θ₁ = −270.00° about n₁ becomes 90.00° about n₁')).toBeVisible();
+    expect((await canvasShot(page)).equals(before)).toBe(true);
+    await page.getByRole('slider', { name: 'θ₁' }).fill('100'); // the shot does see a change of rotation
+    expect((await canvasShot(page)).equals(before)).toBe(false);
+    expect(consoleErrors).toEqual([]);
+  });
+
+  test('a typed non-unit q is normalized and said so; the URL keeps what was typed; q v q* with it scales by ‖q‖²', async ({ page }) => {
+    await page.goto('quaternions/?lang=en');
+    await type(page, Q1, '0, 0, 2, 2');
+    await expect(page.getByRole('status').filter({ hasText: '‖q₁‖ =' })).toHaveText('‖q₁‖ = 2.828427: not a unit quaternion, normalized to q₁/‖q₁‖ = (0.0000, 0.0000, 0.7071, 0.7071).');
+    await expect(page).toHaveURL(/q1=0,0,2,2&/);
+    await expect(page.getByRole('textbox', { name: 'θ₁ (°)' })).toHaveValue('90.00');
+    await expect(page.getByText('q₁ as typed, (0.0000, 0.0000, 2.0000, 2.0000), has ‖q₁‖ = 2.828427')).toBeVisible();
+    await expect(page.getByText('q v q* = (0.0000, 8.0000, 4.0000) = 8.000000 × R v, with R v = (0.0000, 1.0000, 0.5000)')).toBeVisible();
+    await page.reload();
+    await expect(page.getByRole('status').filter({ hasText: '‖q₁‖ =' })).toContainText('normalized to');
+    await page.getByRole('slider', { name: 'θ₁' }).fill('45'); // the slider gives a unit quaternion again
+    await expect(page.getByRole('status').filter({ hasText: '‖q₁‖ =' })).toHaveCount(0);
+  });
+
+  test('bad input: a message at the field, the state kept (zero, too few numbers, not finite)', async ({ page, consoleErrors }) => {
+    await page.goto('quaternions/?lang=en&q1=0,0,1,1');
+    await expect(page).toHaveURL(/q1=0,0,1,1&/);
+    const q1 = page.getByRole('textbox', { name: Q1, exact: true });
+    // everything the page shows but the fields' own messages
+    const readout = () => page.locator('.panels').evaluate((el) => {
+      const clone = el.cloneNode(true) as HTMLElement;
+      clone.querySelectorAll('.field-error').forEach((x) => x.remove());
+      return clone.textContent;
+    });
+    const kept = await readout();
+    for (const [text, message] of [
+      ['0, 0, 0, 0', 'The zero quaternion is no rotation: at least one component must be non-zero.'],
+      ['1, 2', 'Expected 4 numbers, got 2: read as 1 | 2.'],
+      ['1e999, 0, 0, 1', 'Too large to compute with: “1e999”.'],
+      ['3e6, 0, 0, 1', 'Each number must be between −1000000 and 1000000.'],
+    ]) {
+      await type(page, Q1, text!);
+      await expect(page.getByText(message!, { exact: true })).toBeVisible();
+      await expect(q1).toHaveAttribute('aria-invalid', 'true');
+      await expect(page).toHaveURL(/q1=0,0,1,1&/);
+      await expect(page.getByRole('textbox', { name: 'θ₁ (°)' })).toHaveValue('90.00');
+    }
+    expect(await readout()).toBe(kept);
+    expect(consoleErrors).toEqual([]);
+  });
+
+  test('the trace shortcut near 180°: digits lost, then no result at 180°, while the site’s branch keeps every digit', async ({ page }) => {
+    await page.goto('quaternions/?lang=en');
+    await expect(page.getByText(/^Shortcut: q = .*\(no digit lost\)$/)).toBeVisible();
+    await page.getByRole('button', { name: 'θ₁ = 179.9999°, nearly a half turn' }).click();
+    await expect(page.getByRole('textbox', { name: 'θ₁ (°)' })).toHaveValue('180.00');
+    const shortcut = page.getByText(/^Shortcut: q = /);
+    await expect(shortcut).toContainText(/about (9|10|11|12) of the 16 digits lost/);
+    await expect(page.getByText(/^This site \(quat\.fromMat3\).*here 4z² = 1 − Mxx − Myy \+ Mzz.*\((no digit lost|about 1 of the 16 digits lost)\)$/)).toBeVisible();
+    await page.getByRole('button', { name: 'θ₁ = 180.0000°' }).click();
+    await expect(page).toHaveURL(/q1=0,0,1,0&/);
+    await expect(page.getByText('Shortcut: r = 0.0000, so it divides 0 by 0 (or takes the root of a number below 0): no result at all.')).toBeVisible();
+    await expect(page.getByText(/^This site \(quat\.fromMat3\).*q = \(0\.0000, 0\.0000, 1\.0000, 0\.0000\), off by 0 \(no digit lost\)$/)).toBeVisible();
+  });
+});
