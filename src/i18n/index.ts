@@ -1,16 +1,30 @@
 /** Language: `?lang=`, else the browser's languages, else English. */
-import { en, type MessageKey, type Messages } from './en';
+import { en, type CommonKey, type Messages } from './en';
 import { fr } from './fr';
 
 export type Lang = 'fr' | 'en';
 export const LANGS: readonly Lang[] = ['fr', 'en'];
 
 /**
- * Both catalogs are in every page's bundle: loading only the reader's language (a dynamic import)
- * saved 6 KB gzip but cost the first frame a round trip after every module had loaded (+100 ms
- * measured). Splitting them by page, statically, is what keeps them small as pages are added.
+ * The site's shared strings are in every bundle, in both languages; each page's own strings are in
+ * its own `messages.ts`, bundled with that page only. (Loading only the reader's language, by a
+ * dynamic import, saved 6 KB gzip but cost the first frame a round trip: +100 ms measured.)
  */
 const CATALOGS: Record<Lang, Messages> = { en, fr };
+
+/**
+ * Each page's messages.ts adds its keys here (declaration merging), so `MessageKey` names every
+ * string of the site and a mistyped key fails the typecheck wherever it is written.
+ */
+// eslint-disable-next-line @typescript-eslint/no-empty-object-type
+export interface PageMessages {}
+export type MessageKey = CommonKey | keyof PageMessages;
+
+/** A page's own strings, in both languages (the same keys: a test checks). */
+export interface PageCatalog {
+  readonly en: Readonly<Record<string, string>>;
+  readonly fr: Readonly<Record<string, string>>;
+}
 
 export function isLang(s: string | null | undefined): s is Lang {
   return s === 'fr' || s === 'en';
@@ -27,10 +41,11 @@ export function detectLang(param: string | null, browserLanguages: readonly stri
 
 export type Translate = (key: MessageKey, vars?: Readonly<Record<string, string | number>>) => string;
 
-/** Message lookup with `{name}` placeholders filled in (as text: callers put it in textContent). */
-export function translator(lang: Lang): Translate {
-  const messages = CATALOGS[lang];
-  return (key, vars) => messages[key].replace(/\{(\w+)\}/g, (whole, name: string) => (vars && name in vars ? String(vars[name]) : whole));
+/** Message lookup (the shared strings, then the page's own) with `{name}` placeholders filled in, as text: callers put it in textContent. */
+export function translator(lang: Lang, page?: PageCatalog): Translate {
+  const shared: Readonly<Record<string, string>> = CATALOGS[lang];
+  const own = page?.[lang] ?? {};
+  return (key, vars) => (shared[key] ?? own[key] ?? key).replace(/\{(\w+)\}/g, (whole, name: string) => (vars && name in vars ? String(vars[name]) : whole));
 }
 
 /**
@@ -92,4 +107,3 @@ export function formatAngle(deg: number, lang: Lang, unit: AngleUnit, digits = 1
   return unit === 'deg' ? `${formatNumber(deg, lang, digits, small)}°` : `${formatNumber((deg * Math.PI) / 180, lang, digits + 2, small)} rad`;
 }
 
-export type { MessageKey };

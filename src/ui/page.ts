@@ -3,7 +3,7 @@
  * Also the site frame (header, language switch, embed code, footer), `?embed=1`, `?lang=`, URL state,
  * notices for ignored parameters, and the postMessage protocol of DESIGN.md.
  */
-import { detectLang, LANGS, translator, type AngleUnit, type Lang, type MessageKey, type Translate } from '../i18n';
+import { detectLang, LANGS, translator, type AngleUnit, type Lang, type MessageKey, type PageCatalog, type Translate } from '../i18n';
 import { h, setText } from './dom';
 import { galleryHref, siblingHref } from './links';
 import { lectureNeighbours } from '../catalog';
@@ -50,6 +50,8 @@ export interface PageView<S, D> {
 
 export interface PageDefinition<S, D> {
   readonly meta: PageMeta;
+  /** The page's own strings (its messages.ts); the shared ones come with every page. */
+  readonly messages: PageCatalog;
   /** Validating, with defaults; every unusable parameter is reported, never thrown. */
   readonly parse: (params: URLSearchParams) => Parsed<S>;
   /** The page's own parameters (degrees in URLs), without lang and embed. */
@@ -95,9 +97,8 @@ function siteParamsIgnored(params: URLSearchParams): Ignored[] {
   });
 }
 
-const english = translator('en');
 /** What a host is told: the reasons in English, whatever the page's language. */
-const forHost = (ignored: readonly Ignored[]) => ignored.map(({ name, reason }) => ({ name, reason: english(reason.key, reason.vars) }));
+const forHost = (ignored: readonly Ignored[], english: Translate) => ignored.map(({ name, reason }) => ({ name, reason: english(reason.key, reason.vars) }));
 
 /**
  * A `set-state` message's values as URL parameter texts: strings, finite numbers, booleans (1/0),
@@ -147,7 +148,8 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   const angleUnit: AngleUnit = url.searchParams.get('units') === 'rad' ? 'rad' : 'deg';
   const compact = url.searchParams.get('panels') === 'compact';
   const shown: Presentation = { lang, embed, angleUnit, compact };
-  const t = translator(lang);
+  const t = translator(lang, page.messages);
+  const english = translator('en', page.messages); // what a host is told
   document.documentElement.lang = lang;
   document.title = `${t(page.meta.title)} — ${t('site.title')}`;
   document.body.classList.toggle('embed', embed);
@@ -249,7 +251,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
     const data = event.data as { type?: unknown; state?: unknown } | null;
     if (!data || data.type !== 'rotations:set-state') return;
     const reply = (ignored: readonly Ignored[]) => {
-      if (ignored.length > 0) event.source?.postMessage({ type: 'rotations:error', page: page.meta.id, ignored: forHost(ignored) }, { targetOrigin: '*' });
+      if (ignored.length > 0) event.source?.postMessage({ type: 'rotations:error', page: page.meta.id, ignored: forHost(ignored, english) }, { targetOrigin: '*' });
     };
     if (typeof data.state !== 'object' || data.state === null || Array.isArray(data.state)) return reply([{ name: 'state', reason: { key: 'reason.messageState' } }]);
     const { params: named, ignored: badValues } = messageParams(data.state as Record<string, unknown>);

@@ -1,19 +1,35 @@
 import { describe, expect, it } from 'vitest';
 import { en } from '../../src/i18n/en';
 import { fr } from '../../src/i18n/fr';
-import { detectLang, formatNumber, translator } from '../../src/i18n';
+import { detectLang, formatNumber, translator, type PageCatalog } from '../../src/i18n';
+import { messages as representations } from '../../src/pages/representations/messages';
+import { messages as eulerPage } from '../../src/pages/euler/messages';
+import { messages as axisAngle } from '../../src/pages/axis-angle/messages';
+import { messages as quaternions } from '../../src/pages/quaternions/messages';
+
+/** The shared catalog and every page's own: each a whole, and none repeating another's key. */
+const CATALOGS: Record<string, PageCatalog> = { shared: { en, fr }, representations, euler: eulerPage, 'axis-angle': axisAngle, quaternions };
 
 describe('i18n', () => {
-  it('fr and en have the same keys, none empty, the same placeholders', () => {
-    expect(Object.keys(fr).sort()).toEqual(Object.keys(en).sort());
+  it.each(Object.entries(CATALOGS))('%s: fr and en have the same keys, none empty, the same placeholders', (_, catalog) => {
+    expect(Object.keys(catalog.fr).sort()).toEqual(Object.keys(catalog.en).sort());
     const holes = (s: string) => [...s.matchAll(/\{(\w+)\}/g)].map((m) => m[1]).sort();
-    for (const key of Object.keys(en) as (keyof typeof en)[]) {
-      expect(fr[key].trim(), key).not.toBe('');
-      expect(holes(fr[key]), key).toEqual(holes(en[key]));
+    for (const key of Object.keys(catalog.en)) {
+      expect(catalog.fr[key]!.trim(), key).not.toBe('');
+      expect(holes(catalog.fr[key]!), key).toEqual(holes(catalog.en[key]!));
     }
   });
+  it('no key is in two catalogs (a page’s string never shadows a shared one)', () => {
+    const keys = Object.values(CATALOGS).flatMap((c) => Object.keys(c.en));
+    expect(keys.length).toBe(new Set(keys).size);
+  });
+  it('a page’s translator finds its own strings and the shared ones', () => {
+    const t = translator('fr', eulerPage);
+    expect(t('euler.t')).toBe(eulerPage.fr['euler.t']);
+    expect(t('site.gallery')).toBe('Toutes les pages');
+  });
   it('uses the lecture’s French terms', () => {
-    const all = Object.values(fr).join(' ');
+    const all = Object.values(CATALOGS).map((c) => Object.values(c.fr).join(' ')).join(' ');
     for (const term of ['angles d’Euler', 'blocage de cardan', 'axe-angle', 'quaternion unitaire', 'matrice de rotation', 'intrinsèque', 'extrinsèque']) {
       expect(all.toLowerCase()).toContain(term.toLowerCase());
     }

@@ -60,7 +60,7 @@ export function createControls(ctx: PageContext<State>, readouts: { paths: HTMLE
   playButton.addEventListener('click', () => (player.playing ? player.stop() : player.start(0)));
   return {
     angles: h('section', { class: 'card', 'aria-labelledby': 'angles-heading' },
-      h('h2', { id: 'angles-heading', text: t('rep.euler') }), ...inputs.elements, lockButton),
+      h('h2', { id: 'angles-heading', text: t('shared.eulerAngles') }), ...inputs.elements, lockButton),
     paths: h('section', { class: 'card secondary', 'aria-labelledby': 'paths-heading' },
       h('h2', { id: 'paths-heading', text: t('euler.paths') }), toField.el, tSlider.el, playButton, readouts.paths),
     tryLost: h('section', { class: 'card secondary', 'aria-labelledby': 'try-heading' },

@@ -1,12 +1,13 @@
 import { runPage } from '../../ui/page';
 import { h } from '../../ui/dom';
 import { meta } from './meta';
+import { messages } from './messages';
 import { derive, follow, parse, serialize, type Derived, type State } from './state';
 import { createView } from './view';
 import { createControls } from './controls';
 
 runPage<State, Derived>({
-  meta, parse, serialize, derive, follow,
+  meta, messages, parse, serialize, derive, follow,
   mount(ctx) {
     const view = createView(ctx);
     const controls = createControls(ctx, { paths: view.pathsReadout, tryLost: view.tryReadout });

@@ -31,7 +31,7 @@ export function createControls(ctx: PageContext<State>): Controls {
   // Euler angles: the convention (24) and three sliders.
   const inputs = eulerInputs(t, lang, (c) => set((s) => withConvention(s, c)), (i, deg) => set((s) => withAngle(s, i, deg)), angleUnit);
   const eulerCard = h('section', { class: 'card', 'aria-labelledby': 'euler-heading' },
-    h('h2', { id: 'euler-heading', text: t('rep.euler') }), ...inputs.elements);
+    h('h2', { id: 'euler-heading', text: t('shared.eulerAngles') }), ...inputs.elements);
 
   // Matrix: typed row by row. A matrix that is not a rotation stays in the fields (in the state),
   // explained, while everything else shows its nearest rotation; a button puts that one in the fields.
