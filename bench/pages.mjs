@@ -125,7 +125,9 @@ async function dragSlider(page, label) {
     }, true);
     window.__lastText = readout.innerText;
   });
-  const box = await page.getByRole('slider', { name: label }).boundingBox();
+  const slider = page.getByRole('slider', { name: label, exact: true });
+  await slider.scrollIntoViewIfNeeded(); // a slider below the fold (t) is dragged where it is seen
+  const box = await slider.boundingBox();
   await page.mouse.move(box.x + 2, box.y + box.height / 2);
   await page.mouse.down();
   for (let i = 0; i <= 60; i++) {

@@ -95,8 +95,8 @@ const decimal = (text: string, lang: Lang) => (lang === 'fr' ? text.replace('.',
 export const listSeparator = (lang: Lang): string => (lang === 'fr' ? '\u202f; ' : ', ');
 
 /** A tuple of numbers for reading, in parentheses, e.g. `(0.8757, −0.4819, 0.0000)`. */
-export function formatTuple(values: readonly number[], lang: Lang, digits = 4): string {
-  return `(${values.map((x) => formatNumber(x, lang, digits)).join(listSeparator(lang))})`;
+export function formatTuple(values: readonly number[], lang: Lang, digits = 4, small: 'zero' | 'scientific' = 'zero'): string {
+  return `(${values.map((x) => formatNumber(x, lang, digits, small)).join(listSeparator(lang))})`;
 }
 
 /** Degrees or radians: the page-wide choice of `?units=`; URLs always hold degrees. */

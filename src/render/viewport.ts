@@ -12,12 +12,15 @@ import type { Translate } from '../i18n';
 export interface Viewport {
   readonly el: HTMLElement;
   readonly scene: THREE.Scene;
+  /** The camera that draws the scene (null without WebGL): for pages that pick points under the pointer. */
+  readonly camera: THREE.PerspectiveCamera | null;
   readonly webgl: boolean;
   requestRender(): void;
   describe(description: string): void;
 }
 
-const HOME_DIRECTION = new THREE.Vector3(3.2, 2.4, 4.2).normalize();
+/** Where the home view looks from: pages that lay out objects for it (side by side on screen) read it. */
+export const HOME_DIRECTION: Readonly<THREE.Vector3> = new THREE.Vector3(3.2, 2.4, 4.2).normalize();
 const FOV_DEG = 40;
 const LABEL_MARGIN_PX = 22; // half a label's width or height, and a little air
 
@@ -75,7 +78,7 @@ export function createViewport(t: Translate, radius = 2): Viewport {
   const renderer = createRenderer();
   if (!renderer) {
     el.append(h('p', { class: 'fallback', role: 'status', text: t('viewport.noWebgl') }));
-    return { el, scene, webgl: false, requestRender: () => undefined, describe: () => undefined };
+    return { el, scene, camera: null, webgl: false, requestRender: () => undefined, describe: () => undefined };
   }
   const camera = new THREE.PerspectiveCamera(FOV_DEG, 4 / 3, 0.1, 100);
   let atHome = true; // until the reader turns the view: then a resize keeps their view
@@ -196,7 +199,7 @@ export function createViewport(t: Translate, radius = 2): Viewport {
   }).observe(el);
 
   return {
-    el, scene, webgl: true, requestRender,
+    el, scene, camera, webgl: true, requestRender,
     describe(description) {
       const label = t('viewport.label', { description });
       if (canvas.getAttribute('aria-label') !== label) canvas.setAttribute('aria-label', label);

@@ -219,7 +219,7 @@ describe('10⁶ composed random small rotations stay rotations when renormalized
     expect(Math.abs(mat3.determinant(m) - 1)).toBeLessThanOrEqual(1e-13);
     expect(mat3.orthogonalityError(mat3.fromQuat(q))).toBeLessThanOrEqual(1e-13);
     expect(maxDiff(m, mat3.fromQuat(q))).toBeLessThanOrEqual(1e-9);
-  });
+  }, 60_000); // 10⁶ steps: about 2 s alone, several times that on a loaded machine
 });
 
 export type { EulerConvention };

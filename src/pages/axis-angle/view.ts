@@ -215,19 +215,13 @@ export function createView(ctx: PageContext<State>, drag: (which: 'u1' | 'u2', u
   /** `+ 0.5000` or `- 1.0000` (never `+ -1.0000`), for a coefficient after the first term. */
   const plus = (x: number) => (tex(x).startsWith('-') ? `- ${tex(-x)}` : `+ ${tex(x)}`);
   /** Tiny non-zero values in × 10ⁿ form, not as 0.0000 (the cross product of nearly parallel vectors). */
-  const texSmall = (x: number) => {
-    if (x === 0 || Math.abs(x) >= 5e-5) return tex(x);
-    const [mantissa, exponent] = x.toExponential(2).split('e') as [string, string]; // as formatScientific: 9.999e−7 is 1.00 × 10⁻⁶
-    return `${texNumber(Number(mantissa), lang, 2)}\\times 10^{${Number(exponent)}}`;
-  };
+  const texSmall = (x: number) => texNumber(x, lang, 4, 'scientific'); // ‖u1×u2‖ of nearly parallel vectors is not 0
   const col = (v: readonly number[], number = tex) => `\\begin{pmatrix}${v.map((x) => number(x)).join('\\\\')}\\end{pmatrix}`;
   const texAngle = (deg: number) => (angleUnit === 'deg' ? `${tex(deg, 2)}^\\circ` : `${tex(deg * DEG, 4)}\\,\\mathrm{rad}`);
   const matrix = (m: Mat3) => texMatrix(mat3.toRows(m), lang, 4);
 
   // ---- dragging u1 and u2 on the sphere (the typed fields do the same from the keyboard) ----
-  let camera: THREE.Camera | null = null;
-  // the viewport keeps its camera to itself: the scene is told which one draws it
-  viewport.scene.onBeforeRender = (_renderer, _scene, drawing) => void (camera = drawing);
+  const { camera } = viewport;
   let current: { state: State; derived: Derived } | null = null;
   let dragging: 'u1' | 'u2' | null = null;
   const raycaster = new THREE.Raycaster();

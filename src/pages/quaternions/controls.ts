@@ -9,7 +9,6 @@ import {
   COMPONENT_LIMIT, UNITS, negate1, unitProduct, withAngle, withQuat, withVector,
   type Derived, type Refusal, type State, type Unit, type Which,
 } from './state';
-import { quatText } from './view';
 
 export interface Controls {
   readonly inputs: HTMLElement;
@@ -127,7 +126,7 @@ export function createControls(ctx: PageContext<State>, readouts: { algebra: HTM
     theta.set(angleDeg);
     setText(about, t('quaternions.about', { sub: SUB[which], axis: formatTuple(axis, lang, 4) }));
     const sub = SUB[which];
-    setText(nonUnit, unit ? '' : t('quaternions.nonUnit', { sub, norm: formatMagnitude(norm, lang, 7), normalized: quatText(u, lang) }));
+    setText(nonUnit, unit ? '' : t('quaternions.nonUnit', { sub, norm: formatMagnitude(norm, lang, 7), normalized: formatTuple(u, lang, 4, 'scientific') }));
     setText(nonUnitMore, unit ? '' : t('quaternions.nonUnitMore', { sub, squared: formatMagnitude(norm ** 2, lang, 7) }));
     nonUnitMore.hidden = unit;
   };

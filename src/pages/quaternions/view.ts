@@ -4,13 +4,13 @@
  * matrix and the trace shortcut, and a picture of q1 itself.
  */
 import type * as THREE from 'three';
-import { createViewport } from '../../render/viewport';
+import { createViewport, HOME_DIRECTION } from '../../render/viewport';
 import { axisArrow, label, rotatedBody, vectorArrow, worldAxes } from '../../render/objects';
 import { trace } from '../../render/gimbal';
 import { quatToThree } from '../../interop/three';
 import { h, setText } from '../../ui/dom';
 import { formula, texMatrix, texNumber } from '../../ui/formula';
-import { formatAngle, formatMagnitude, formatNumber, formatTuple, listSeparator, type Lang } from '../../i18n';
+import { formatAngle, formatMagnitude, formatNumber, formatTuple } from '../../i18n';
 import type { PageContext } from '../../ui/page';
 import { mat3, vec3, type Vec3 } from '../../math';
 import { digitsLost, type Derived, type State } from './state';
@@ -19,7 +19,7 @@ const V_COLOR = 0x5a6270; // grey
 const V_PRIME_COLOR = 0xcc79a7; // reddish purple (Okabe-Ito): none of the axes' colours
 const AXIS_COLOR = 0x222222;
 /** The home view's direction (viewport.ts): the bodies sit left and right of the centre as seen from it. */
-const HOME: Vec3 = vec3.normalize([3.2, 2.4, 4.2]);
+const HOME = HOME_DIRECTION.toArray() as Vec3;
 const SCREEN_RIGHT = vec3.normalize(vec3.cross([0, 1, 0], HOME));
 const SCREEN_UP = vec3.cross(HOME, SCREEN_RIGHT);
 const BODY_OFFSET = 1.8;
@@ -70,15 +70,10 @@ function card(id: string, title: string, ...children: (Node | null)[]): HTMLElem
   return h('section', { class: 'card secondary', 'aria-labelledby': id }, h('h2', { id, text: title }), ...children);
 }
 
-/** A quaternion as typed or normalized: a tiny component that is there (w near 180°) is not shown as 0. */
-export function quatText(q: readonly number[], lang: Lang): string {
-  return `(${q.map((x) => formatNumber(x, lang, 4, 'scientific')).join(listSeparator(lang))})`;
-}
-
 export function createView(ctx: PageContext<State>): View {
   const { t, lang, angleUnit } = ctx;
   const tuple = (values: readonly number[]) => formatTuple(values, lang, 4);
-  const quat = (q: readonly number[]) => quatText(q, lang);
+  const quat = (q: readonly number[]) => formatTuple(q, lang, 4, 'scientific');
   const magnitude = (x: number) => formatMagnitude(x, lang, 3);
   const angle = (deg: number) => formatAngle(deg, lang, angleUnit, 2);
   const texSeparator = lang === 'fr' ? '\\,;\\ ' : ',\\ ';
