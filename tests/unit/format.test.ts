@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { formatAngle, formatMagnitude, formatNumber, formatScientific, formatTuple } from '../../src/i18n';
+import { texNumber } from '../../src/ui/tex';
 
 describe('the site’s number formatter', () => {
   it('fixed decimals in the sane range, a decimal comma and a real minus in French', () => {
@@ -41,5 +42,15 @@ describe('the site’s number formatter', () => {
     expect(formatAngle(90, 'fr', 'rad')).toBe('1,571 rad');
     expect(formatAngle(1e-4, 'en', 'deg', 2, 'scientific')).toBe('1.00 × 10⁻⁴°');
     expect(formatAngle(1e-4, 'en', 'deg', 2)).toBe('0.00°');
+  });
+});
+
+describe("small: 'scientific' in tuples and TeX: a tiny non-zero value is not shown as 0", () => {
+  it('formatTuple and texNumber', () => {
+    expect(formatTuple([1.234e-7, 0.5, 0], 'fr', 4, 'scientific')).toBe('(1,2340 × 10⁻⁷\u202f; 0,5000\u202f; 0,0000)');
+    expect(formatTuple([1.234e-7, 0.5], 'en', 4)).toBe('(0.0000, 0.5000)');
+    expect(texNumber(-1.234e-7, 'fr', 4, 'scientific')).toBe('-1{,}23\\times 10^{-7}');
+    expect(texNumber(9.9996e-7, 'en', 4, 'scientific')).toBe('1.00\\times 10^{-6}');
+    expect(texNumber(1e-7, 'en', 4)).toBe('0.0000');
   });
 });

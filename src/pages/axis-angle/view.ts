@@ -10,7 +10,8 @@ import { label, marker, rotatedBody, tracedPoint, vectorArrow, worldAxes, type V
 import { trace } from '../../render/gimbal';
 import { quatToThree } from '../../interop/three';
 import { h, setText } from '../../ui/dom';
-import { formula, texMatrix, texNumber } from '../../ui/formula';
+import { formula } from '../../ui/formula';
+import { texMatrix, texNumber } from '../../ui/tex';
 import { formatAngle, formatMagnitude, formatNumber, formatTuple, type Lang, type MessageKey } from '../../i18n';
 import type { PageContext } from '../../ui/page';
 import { mat3, vec3, type Mat3, type Vec3 } from '../../math';

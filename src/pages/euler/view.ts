@@ -5,7 +5,8 @@ import { axisArrow, disposeObject, marker, rotatedBody, tracedPoint, worldAxes }
 import { createGimbal, trace } from '../../render/gimbal';
 import { quatToThree, vec3ToThree } from '../../interop/three';
 import { h, setText } from '../../ui/dom';
-import { formula, texMatrix, texNumber } from '../../ui/formula';
+import { formula } from '../../ui/formula';
+import { texMatrix, texNumber } from '../../ui/tex';
 import { formatAngle, formatMagnitude, formatNumber, formatTuple, listSeparator, type AngleUnit, type Lang } from '../../i18n';
 import type { PageContext } from '../../ui/page';
 import { vec3, type EulerConvention, type Vec3 } from '../../math';

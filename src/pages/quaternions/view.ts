@@ -9,7 +9,8 @@ import { axisArrow, label, rotatedBody, vectorArrow, worldAxes } from '../../ren
 import { trace } from '../../render/gimbal';
 import { quatToThree } from '../../interop/three';
 import { h, setText } from '../../ui/dom';
-import { formula, texMatrix, texNumber } from '../../ui/formula';
+import { formula } from '../../ui/formula';
+import { texMatrix, texNumber } from '../../ui/tex';
 import { formatAngle, formatMagnitude, formatNumber, formatTuple } from '../../i18n';
 import type { PageContext } from '../../ui/page';
 import { mat3, vec3, type Vec3 } from '../../math';
