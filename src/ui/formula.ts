@@ -61,8 +61,17 @@ function fitter(body: HTMLElement, hint: HTMLElement): () => void {
 }
 
 const refits = new Map<Element, () => void>();
+/**
+ * Refitted when its box gets narrower or wider, never for a change of height alone: the fit changes
+ * the font size, so the height, and reacting to that would shrink and grow it again every frame.
+ */
+const fittedWidths = new WeakMap<Element, number>();
 const resizes = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver((entries) => {
-  for (const entry of entries) refits.get(entry.target)?.();
+  for (const entry of entries) {
+    if (fittedWidths.get(entry.target) === entry.contentRect.width) continue;
+    fittedWidths.set(entry.target, entry.contentRect.width);
+    refits.get(entry.target)?.();
+  }
 });
 // KaTeX's fonts change the formulas' widths as they arrive (after the first typesetting, often)
 document.fonts?.addEventListener('loadingdone', () => refits.forEach((refit) => refit()));

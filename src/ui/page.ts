@@ -180,13 +180,13 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
     document.body.append(
       h('a', { class: 'skip', href: '#demo', text: t('site.skip') }),
       h('header', { class: 'site-header' },
-        h('a', { class: 'home', href: galleryHref(lang), text: t('site.gallery') }),
+        h('a', { class: 'home', href: galleryHref(lang, angleUnit), text: t('site.gallery') }),
         h('h1', { text: t(page.meta.title) }),
         h('nav', { class: 'units', 'aria-label': t('site.angleUnit') }, ...unitLinks),
         h('nav', { class: 'languages', 'aria-label': t('site.language') }, ...languageLinks),
       ),
       h('p', { class: 'goal', text: t(page.meta.goal) }),
-      lectureOrder(page.meta.id, t, lang),
+      lectureOrder(page.meta.id, t, lang, angleUnit),
     );
   }
   document.body.append(notices, demo);
@@ -285,11 +285,11 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
 }
 
 /** The previous and the next page of the lecture, by their titles. */
-function lectureOrder(id: string, t: Translate, lang: Lang): HTMLElement {
+function lectureOrder(id: string, t: Translate, lang: Lang, unit: AngleUnit): HTMLElement {
   const { previous, next } = lectureNeighbours(id);
   return h('nav', { class: 'lecture-order', 'aria-label': t('site.lectureOrder') },
-    previous && h('a', { rel: 'prev', href: siblingHref(previous.id, lang), text: `← ${t(previous.title)}` }),
-    next && h('a', { rel: 'next', href: siblingHref(next.id, lang), text: `${t(next.title)} →` }));
+    previous && h('a', { rel: 'prev', href: siblingHref(previous.id, lang, unit), text: `← ${t(previous.title)}` }),
+    next && h('a', { rel: 'next', href: siblingHref(next.id, lang, unit), text: `${t(next.title)} →` }));
 }
 
 /** Text for an HTML attribute written into embed code (the only HTML this site writes as text). */

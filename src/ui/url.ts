@@ -38,7 +38,23 @@ export class ParamReader {
   }
 }
 
-/** Numbers in a URL: dot decimals, short, comma-separated. */
+/** How many significant digits a URL keeps: typed values come back as typed, tiny and huge ones keep their scale. */
+const URL_DIGITS = 10;
+
+/** x as a URL keeps it: 10 significant digits, never −0. A page whose state must reload exactly rounds with this. */
+export function urlPrecision(x: number): number {
+  return Number(x.toPrecision(URL_DIGITS)) + 0;
+}
+
+/**
+ * A number in a URL: dot decimal, the shortest text of its 10-digit rounding (`20.1`, `-0.1736481777`,
+ * `1e-7`, `1e300`): no fixed decimals that would turn 1e-7 into 0, no `+` (a query reads it as a space).
+ */
+export function urlNumber(x: number): string {
+  return String(urlPrecision(x)).replace('e+', 'e');
+}
+
+/** Numbers in a URL: comma-separated. */
 export function urlNumbers(values: readonly number[]): string {
-  return values.map((x) => codeNumber(Math.round(x * 1e6) / 1e6)).join(',');
+  return values.map(urlNumber).join(',');
 }

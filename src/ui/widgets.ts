@@ -162,6 +162,8 @@ export interface NumbersFieldOptions {
    * as in the angle sliders' fields), and always in degrees for `onCommit` and `set`.
    */
   readonly angleUnit?: AngleUnit;
+  /** The values a field takes, as the URL takes them (ParamReader.numbers' default): a typed state is a state a link can carry. */
+  readonly range?: readonly [number, number];
   /** Returns an error message for values that parse but are not acceptable, a note on what was made of them, or null. */
   readonly onCommit: (values: number[]) => FieldAnswer;
 }
@@ -238,9 +240,17 @@ export function numbersField(o: NumbersFieldOptions): TextField {
     if (degrees.length !== o.count) return { ok: false, key: 'input.wrongCount', vars: { expected: o.count, count: degrees.length, read: pieces.join(' | ') } };
     return { ok: true, value: degrees };
   };
+  const [min, max] = o.range ?? [-1e6, 1e6];
+  const inRange = (text: string): Parsed<number[]> => {
+    const parsed = parse(text);
+    const outside = parsed.ok ? parsed.value.find((x) => x < min || x > max) : undefined;
+    if (outside === undefined) return parsed;
+    const shown = (x: number) => shortNumber(rad ? (x * Math.PI) / 180 : x, o.lang);
+    return { ok: false, key: 'input.outOfRange', vars: { value: shown(outside), min: shown(min), max: shown(max) } };
+  };
   const hint = h('p', { class: 'hint', id: uid('hint'), text: rad ? o.t('input.radiansHint') : o.t('input.numbersHint', { example: exampleText(o.count, o.lang) }) });
   const label = unit ? `${o.label} (${rad ? 'rad' : '°'})` : o.label;
-  const field = textField(label, { ...o, digits: rad ? 4 : o.digits }, parse, o.onCommit, hint);
+  const field = textField(label, { ...o, digits: rad ? 4 : o.digits }, inRange, o.onCommit, hint);
   if (!rad) return field;
   return { ...field, set: (valuesDeg: readonly number[], force?: boolean) => field.set(valuesDeg.map((x) => (x * Math.PI) / 180), force) };
 }

@@ -104,7 +104,7 @@ test.describe('axis-angle', () => {
     await expect(canvas(page)).toHaveAttribute('aria-label', /u₁ = \(1\.0000, 0\.0000, 0\.0000\) taken to u₂ = \(0\.0000, 1\.0000, 0\.0000\): 90\.00° about n = \(0\.0000, 0\.0000, 1\.0000\)/);
     await expect(page.locator('.axis-label', { hasText: 'n (0.0000, 0.0000, 1.0000)' })).toBeVisible();
     await expect(page.locator('.axis-label', { hasText: 'θ = 90.0°' })).toBeVisible();
-    await expect(page.getByText(/arccos\(u₁·u₂\) = 1\.570796326794897; .* it keeps 16 of about 16 significant digits/)).toBeVisible();
+    await expect(page.getByText(/arccos\(u₁·u₂\) = 1\.570796326794897; .* no more than rounding, no digit lost\./)).toBeVisible();
     await expect(page).toHaveURL(/u1=2,0,0&u2=0,1,0/);
   });
 
@@ -161,8 +161,11 @@ test.describe('axis-angle', () => {
     await page.getByRole('button', { name: 'nearly parallel' }).click();
     await expect(cases).toHaveText(/^Nearly parallel \(θ = 0\.000057°\)/);
     await expect(page.locator('.axis-label', { hasText: 'possible axes' })).toBeHidden();
-    await expect(page.getByText(/arccos is off by \d\.\d × 10⁻⁵ \(relative\): it keeps 4 of about 16 significant digits, 12 lost; atan2 keeps 1[56]\./)).toBeVisible();
-    await expect(page).toHaveURL(/u2=1,0,0\.000001/);
+    await expect(page.getByText(/arccos differs from the reference by \d\.\d × 10⁻⁵ \(relative\): about 1[12] of the 16 significant digits lost, [45] left\./)).toBeVisible();
+    await expect(page).toHaveURL(/u2=1,0,0\.000001(&|$)/);
+    // the link keeps what the page shows: a reload is still nearly parallel, with the same θ
+    await page.reload();
+    await expect(cases).toHaveText(/^Nearly parallel \(θ = 0\.000057°\)/);
   });
 
   test('a set-state naming only angle keeps everything else, a dragged u1 included', async ({ page }) => {
@@ -179,5 +182,42 @@ test.describe('axis-angle', () => {
     await expect(page.getByText(/^θ = 80,00° : cos θ = 0,1736 ; sin θ = 0,9848 ; 1 − cos θ = 0,8264\. Avec v·n = −0,8640, \(1 − cos θ\)\(v·n\) = −0,7140\.$/)).toBeVisible();
     await expect(page.getByText(/^Petite coquille à repérer sur la diapositive de résumé : elle écrit K² sous la matrice n nᵀ/)).toBeVisible();
     await expect(page.locator('.axis-label', { hasText: 'v′ (1,7644\u202f; 0,4219\u202f; −0,4785)' })).toBeVisible();
+  });
+
+  test('a typed tiny component and a huge vector survive the URL: u₂ = (1, 1e-7, 0) reloads nearly parallel; 1e300, which no link carries, is refused at the field', async ({ page }) => {
+    await page.goto('axis-angle/?lang=en&view=between&u1=1,0,0');
+    await type(page, 'u₂', '1, 1e-7, 0');
+    await expect(page).toHaveURL(/u2=1,1e-7,0(&|$)/);
+    await type(page, 'Vector v', '1e300, 0, 0');
+    await expect(page.getByText('Out of range: 1.00 × 10³⁰⁰. Expected between −1.00 × 10⁶ and 1.00 × 10⁶.')).toBeVisible(); // a field takes what a link can carry
+    await page.reload();
+    await expect(page.getByText(/^Nearly parallel/)).toBeVisible();
+  });
+
+  test('at 1024 px the page settles: no formula keeps resizing it (a host following rotations:resize would jump)', async ({ page }) => {
+    await page.setViewportSize({ width: 1024, height: 640 });
+    await page.goto('axis-angle/?lang=en&axis=0,0,1&angle=45&v=1,0,0');
+    await page.evaluate(() => document.fonts.ready);
+    await page.waitForTimeout(500);
+    const changes = await page.evaluate(() => new Promise<number>((done) => {
+      let last = document.body.getBoundingClientRect().height, count = 0, frames = 0;
+      const step = () => {
+        const height = document.body.getBoundingClientRect().height;
+        if (height !== last) count++;
+        last = height;
+        if (++frames < 40) requestAnimationFrame(step); else done(count);
+      };
+      requestAnimationFrame(step);
+    }));
+    expect(changes).toBeLessThanOrEqual(1); // settling, at most once (the loop changed it at 62 of 64 frames)
+  });
+
+  test('a compact embed of the rotation between two vectors shows u₁, u₂ and ψ, and fits 1024×576', async ({ page }) => {
+    await page.setViewportSize({ width: 1024, height: 576 });
+    await page.goto('axis-angle/?lang=en&embed=1&panels=compact&view=between');
+    await expect(page.getByRole('textbox', { name: 'u₁', exact: true })).toBeVisible();
+    await expect(page.getByRole('textbox', { name: 'u₂', exact: true })).toBeVisible();
+    await expect(page.getByRole('slider', { name: 'θ', exact: true })).toBeHidden();
+    expect(await page.evaluate(() => document.documentElement.scrollHeight)).toBeLessThanOrEqual(576);
   });
 });

@@ -139,7 +139,7 @@ test.describe('euler', () => {
     await expect(field).toHaveValue('-1.3963, 0.5236, 2.6180'); // −80°, 30°, 150°
     await field.fill('-1.4, 0.5, 2.6');
     await field.press('Enter');
-    await expect(page).toHaveURL(/to=-80\.214091,28\.64789,148\.969027&/);
+    await expect(page).toHaveURL(/to=-80\.21409132,28\.64788976,148\.9690267&/); // the URL keeps 10 significant digits
     await field.fill('pi/2, 0, -π/4');
     await field.press('Enter');
     await expect(page).toHaveURL(/to=90,0,-45&/);
@@ -152,7 +152,7 @@ test.describe('euler', () => {
     const champ = page.getByRole('textbox', { name: 'Autre orientation (α, β, γ) (rad)' });
     await champ.fill('1,5 ; pi/4 ; 0');
     await champ.press('Enter');
-    await expect(page).toHaveURL(/to=85\.943669,45,0&/);
+    await expect(page).toHaveURL(/to=85\.94366927,45,0&/);
     await page.goto('euler/?lang=en');
     await expect(page.getByRole('textbox', { name: 'Other orientation (α, β, γ) (°)' })).toHaveValue('-80.0, 30.0, 150.0');
   });

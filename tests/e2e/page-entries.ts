@@ -37,14 +37,10 @@ export const PAGES: readonly PageEntry[] = [
   {
     path: 'quaternions/', title: { en: 'Quaternions: the algebra, and how they rotate', fr: 'Quaternions : l’algèbre et les rotations' },
     richState: 'q1=0,0,2,0.000002&v=0.3,-1,0.8', regionStates: ['q1=0,0,2,0'],
-    // θ₁ turns q1 about its axis, z here: q1 = (0, 0, sin(θ/2), cos(θ/2)), written with 7 significant digits, no trailing zeros
+    // θ₁ turns q1 about its axis, z here: q1 = (0, 0, sin(θ/2), cos(θ/2)), written with the URL's 10 significant digits
     slider: (() => {
-      const short = (x: number) => {
-        const [mantissa, exponent] = Number(x.toPrecision(7)).toPrecision(7).split('e') as [string, string | undefined];
-        const text = mantissa.includes('.') ? mantissa.replace(/\.?0+$/, '') : mantissa;
-        return exponent ? `${text}e${exponent}` : text;
-      };
-      const aboutZ = (deg: number) => `0,0,${short(Math.sin((deg * (Math.PI / 180)) / 2) + 0)},${short(Math.cos((deg * (Math.PI / 180)) / 2))}`;
+      const short = (x: number) => String(Number(x.toPrecision(10)) + 0).replace('e+', 'e');
+      const aboutZ = (deg: number) => `0,0,${short(Math.sin((deg * (Math.PI / 180)) / 2))},${short(Math.cos((deg * (Math.PI / 180)) / 2))}`;
       return { name: 'θ₁', field: 'θ₁ (°)', state: (deg: number) => `q1=${aboutZ(deg)}`, url: (deg: number) => new RegExp(`q1=${aboutZ(deg).replace(/[.]/g, '\\.')}(&|$)`) };
     })(),
     malformed: { value: '1,2', fr: 'Paramètre d’URL « q1 » ignoré : il faut 4 nombres entre −1000000 et 1000000' },

@@ -188,6 +188,10 @@ test('each page links to the previous and the next page of the lecture, in its l
   await expect(page).toHaveURL(/\/euler\/\?.*lang=fr/);
   await page.getByRole('navigation', { name: 'Dans l’ordre du cours' }).getByRole('link', { name: '← Une rotation, toutes les notations' }).click();
   await expect(page).toHaveURL(/\/representations\/\?.*lang=fr/);
+  // radians, once chosen, follow the reader to the next page and back to the gallery
+  await page.goto('euler/?lang=en&units=rad');
+  await expect(page.getByRole('link', { name: 'Axis-angle & Rodrigues →' })).toHaveAttribute('href', '../axis-angle/?lang=en&units=rad');
+  await expect(page.getByRole('link', { name: 'All pages' })).toHaveAttribute('href', '../?lang=en&units=rad');
 });
 
 test('gallery: every planned page, built ones linked, in FR and EN', async ({ page, consoleErrors }) => {

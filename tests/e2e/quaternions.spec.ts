@@ -45,7 +45,7 @@ test.describe('quaternions', () => {
     await page.getByRole('button', { name: 'Negate q₁: q₁ → −q₁' }).click();
     await expect(q1).toHaveValue('0.0000, 0.0000, -0.7071, -0.7071');
     await expect(page.getByRole('textbox', { name: 'θ₁ (°)' })).toHaveValue('-270.00');
-    await expect(page).toHaveURL(/q1=0,0,-0\.7071068,-0\.7071068&/);
+    await expect(page).toHaveURL(/q1=0,0,-0\.7071067812,-0\.7071067812&/);
     await expect(page.getByText('−q₁ = (0.0000, 0.0000, 0.7071, 0.7071): θ₁ = −270.00° about n₁ becomes 90.00° about n₁')).toBeVisible();
     expect((await canvasShot(page)).equals(before)).toBe(true);
     await page.getByRole('slider', { name: 'θ₁' }).fill('100'); // the shot does see a change of rotation
@@ -82,7 +82,7 @@ test.describe('quaternions', () => {
       ['0, 0, 0, 0', 'The zero quaternion is no rotation: at least one component must be non-zero.'],
       ['1, 2', 'Expected 4 numbers, got 2: read as 1 | 2.'],
       ['1e999, 0, 0, 1', 'Too large to compute with: “1e999”.'],
-      ['3e6, 0, 0, 1', 'Each number must be between −1000000 and 1000000.'],
+      ['3e6, 0, 0, 1', 'Out of range: 3.00 × 10⁶. Expected between −1.00 × 10⁶ and 1.00 × 10⁶.'],
     ]) {
       await type(page, Q1, text!);
       await expect(page.getByText(message!, { exact: true })).toBeVisible();

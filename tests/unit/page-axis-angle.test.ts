@@ -3,7 +3,7 @@ import fc from 'fast-check';
 import * as THREE from 'three';
 import { mat3, vec3, type Vec3 } from '../../src/math';
 import {
-  DEFAULT_STATE, NEARLY, derive, digitsKept, follow, hasDirection, parse, serialize, withAngle, withAxis, withOppositeAxis, withOtherTurn,
+  DEFAULT_STATE, NEARLY, derive, digitsLost, follow, hasDirection, parse, serialize, withAngle, withAxis, withOppositeAxis, withOtherTurn,
   withPreset, withTwist, withU, withV, wrapTurnDeg, type State,
 } from '../../src/pages/axis-angle/state';
 import { maxDiff } from './helpers';
@@ -187,7 +187,7 @@ describe('axis-angle page: rotation between two vectors', () => {
     expect(maxDiff(b.axis, b.slideAxis)).toBeLessThan(1e-15);
     expect(b.acosRad).toBeCloseTo(Math.acos(0.36), 15);
     expect(b.angleRad).toBeCloseTo(Math.acos(0.36), 15);
-    expect(b.acosDigits).toBeGreaterThanOrEqual(14);
+    expect(b.acosLost).toBe(0); // an ordinary angle: arccos is correctly rounded, nothing is lost
   });
   it('the twist: for any ψ the image of u1 stays on u2, while the object’s frame turns about u2', () => {
     fc.assert(fc.property(direction, direction, finite(-180, 180), (u1, u2, twistDeg) => {
@@ -247,16 +247,20 @@ describe('axis-angle page: rotation between two vectors', () => {
     expect(b.case).toBe('nearlyParallel');
     const exact = Math.atan(NEARLY); // u1 = (1, 0, 0), u2 = (1, 0, 10⁻⁶), both exact
     expect(Math.abs(b.angleRad - exact) / exact).toBeLessThan(4e-16);
-    expect(b.acosDigits).toBeLessThanOrEqual(5);
-    expect(b.acosDigits).toBeGreaterThanOrEqual(3);
+    expect(16 - b.acosLost).toBeLessThanOrEqual(5);
+    expect(16 - b.acosLost).toBeGreaterThanOrEqual(3);
     expect(b.acosRelative).toBeGreaterThan(1e-6);
-    expect(b.atan2Digits).toBeGreaterThanOrEqual(15); // the cross product of (1, 0, 0) loses nothing here
+    expect(Math.abs(b.atan2Rad - exact) / exact).toBeLessThan(4e-16); // the reference: atan2 of the vectors as given
   });
-  it('digitsKept: 16 for equal values, the exponent of the relative difference otherwise', () => {
-    expect(digitsKept(1, 1)).toBe(16);
-    expect(digitsKept(1.0001, 1)).toBe(4); // 1.0001 − 1 is 1.00000000000655 × 10⁻⁴: still 4 digits
-    expect(digitsKept(0, 1)).toBe(0);
-    expect(digitsKept(1e-20, 0)).toBe(0);
-    expect(digitsKept(NaN, 1)).toBe(0);
+  it('digitsLost: none within rounding, log10(relative difference / ε) beyond', () => {
+    expect(digitsLost(1, 1)).toBe(0);
+    expect(digitsLost(1 + Number.EPSILON, 1)).toBe(0);
+    expect(digitsLost(1.0001, 1)).toBe(12); // 10⁻⁴ / 2.2 × 10⁻¹⁶ ≈ 10¹²: 4 digits left
+    expect(digitsLost(0, 1)).toBe(16);
+    expect(digitsLost(NaN, 1)).toBe(16);
+  });
+  it("'u1 = (2, 0, 0), u2 = (0, 3, 3)': arccos(0) is correctly rounded: no digit lost (a newcomer's review found “1 lost” here)", () => {
+    const b = derive({ ...DEFAULT_STATE, u1: [2, 0, 0], u2: [0, 3, 3] }).between;
+    expect(b.acosLost).toBe(0);
   });
 });

@@ -72,10 +72,11 @@ export function createControls(ctx: PageContext<State>, readouts: { main: HTMLEl
   ];
   const between = h('section', { class: 'card secondary', 'aria-labelledby': 'aa-between-heading' },
     h('h2', { id: 'aa-between-heading', text: t('axisAngle.between') }),
-    h('p', { class: 'explain', text: t('axisAngle.betweenIntro') }),
-    u1Field.el, u1Note, u2Field.el, u2Note, twistInput.el, h('p', { class: 'explain', text: t('axisAngle.twistHint') }),
-    h('div', { class: 'segments', role: 'group', 'aria-label': t('axisAngle.presets') }, ...presets.map(([preset, text]) => button(text, () => set((s) => withPreset(s, preset))))),
+    h('p', { class: 'explain secondary', text: t('axisAngle.betweenIntro') }),
+    u1Field.el, u1Note, u2Field.el, u2Note, twistInput.el, h('p', { class: 'explain secondary', text: t('axisAngle.twistHint') }),
+    h('div', { class: 'segments secondary', role: 'group', 'aria-label': t('axisAngle.presets') }, ...presets.map(([preset, text]) => button(text, () => set((s) => withPreset(s, preset))))),
     readouts.between);
+  readouts.between.classList.add('secondary');
 
   const normalizedNote = (el: HTMLElement, typed: Vec3, d: Derived['between']['u1']) => {
     setText(el, d.normalized ? t('axisAngle.uNormalized', { typed: formatTuple(typed, lang, 4), length: formatNumber(d.length, lang, 4, 'scientific'), unit: formatTuple(d.unit, lang, 4) }) : '');
@@ -89,6 +90,9 @@ export function createControls(ctx: PageContext<State>, readouts: { main: HTMLEl
       if (next) ctx.setState(next);
     },
     update(state, d) {
+      // a compact embed shows the controls of the view it shows: u1, u2 and ψ with the rotation between them
+      main.classList.toggle('secondary', state.view === 'between');
+      between.classList.toggle('secondary', state.view !== 'between');
       axisField.set(state.axis);
       angleInput.set(state.angleDeg);
       vField.set(state.v);

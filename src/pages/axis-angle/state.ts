@@ -199,15 +199,21 @@ const matrixDiff = (a: Mat3, b: Mat3) => maxAbs(a.map((x, i) => x - b[i]!));
 const vectorDiff = (a: Vec3, b: Vec3) => maxAbs(vec3.sub(a, b));
 
 /**
- * How many significant digits of `ref` `x` keeps, 0 to 16 (a double holds about 16): `−log10` of the
- * relative difference, rounded down.
+ * How many significant digits an angle computed as `x` loses against `reference`: none while they
+ * differ by no more than rounding (4 ε relative), else log10 of the relative difference over ε
+ * (a double holds about 16 digits). At ordinary angles arccos loses none; near 0 or 180°, many.
  */
-export function digitsKept(x: number, ref: number): number {
-  if (x === ref) return 16;
-  if (ref === 0 || !Number.isFinite(x)) return 0;
-  // + 1e-9: a difference of 10⁻⁴ computed as 1.00000000000655 × 10⁻⁴ still keeps 4 digits
-  return Math.max(0, Math.min(16, Math.floor(1e-9 - Math.log10(Math.abs(x - ref) / Math.abs(ref)))));
+export function digitsLost(x: number, reference: number): number {
+  const relative = reference === 0 ? Math.abs(x) : Math.abs(x - reference) / Math.abs(reference);
+  if (!Number.isFinite(relative)) return 16;
+  return relative <= 4 * Number.EPSILON ? 0 : Math.min(16, Math.round(Math.log10(relative / Number.EPSILON)));
 }
+
+/** v scaled by a power of two (exact) so that its largest component is about 1: no overflow, no rounding. */
+const exactlyScaled = (v: Vec3): Vec3 => {
+  const largest = Math.max(...v.map(Math.abs));
+  return vec3.scale(v, 2 ** -Math.round(Math.log2(largest)));
+};
 
 export type BetweenCase = 'general' | 'equal' | 'opposite' | 'nearlyParallel' | 'nearlyOpposite';
 
@@ -226,9 +232,8 @@ export interface Between {
   /** The smallest rotation, as the app computes it (axisAngle.between): its axis and angle. */
   readonly axis: Vec3;
   readonly angleRad: number;
-  /** Significant digits kept by arccos and by atan2 against the app's θ, and arccos's relative difference. */
-  readonly acosDigits: number;
-  readonly atan2Digits: number;
+  /** Significant digits arccos loses against atan2 on u1, u2 as given (the reference), and its relative difference. */
+  readonly acosLost: number;
   readonly acosRelative: number;
   readonly case: BetweenCase;
   /** The smallest rotation, then ψ about u2: `R = R(u2, ψ) R(n, θ)`. */
@@ -254,7 +259,10 @@ const smallestRotation = memoLast((given1: Vec3, given2: Vec3) => {
   const crossLength = vec3.length(cross);
   const smallest = axisAngle.between(a, b);
   const acosRad = Math.acos(Math.max(-1, Math.min(1, dot)));
-  const atan2Rad = Math.atan2(crossLength, dot);
+  // the reference: atan2 of the vectors as given, not normalized (it needs no unit length, and
+  // normalizing rounds each component, which moves a θ of 10⁻⁶ in its 11th digit)
+  const g1 = exactlyScaled(given1), g2 = exactlyScaled(given2);
+  const atan2Rad = Math.atan2(vec3.length(vec3.cross(g1, g2)), vec3.dot(g1, g2));
   const ref = smallest.angle;
   const kase: BetweenCase = ref === 0 ? 'equal' : ref === Math.PI ? 'opposite'
     : ref < NEAR_RAD ? 'nearlyParallel' : Math.PI - ref < NEAR_RAD ? 'nearlyOpposite' : 'general';
@@ -271,8 +279,8 @@ const smallestRotation = memoLast((given1: Vec3, given2: Vec3) => {
     u1, u2, dot, cross, crossLength,
     slideAxis: crossLength > 0 ? vec3.scale(cross, 1 / crossLength) : null,
     acosRad, atan2Rad, axis: smallest.axis, angleRad: ref,
-    acosDigits: digitsKept(acosRad, ref), atan2Digits: digitsKept(atan2Rad, ref),
-    acosRelative: ref === 0 ? Math.abs(acosRad) : Math.abs(acosRad - ref) / ref,
+    acosLost: digitsLost(acosRad, atan2Rad),
+    acosRelative: atan2Rad === 0 ? Math.abs(acosRad) : Math.abs(acosRad - atan2Rad) / atan2Rad,
     case: kase, arc, axesCircle,
   };
 });

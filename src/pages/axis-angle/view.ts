@@ -421,7 +421,7 @@ export function createView(ctx: PageContext<State>, drag: (which: 'u1' | 'u2', u
       setText(caseNote, key ? t(key, { n: tuple(b.axis), angle: angle(b.angleRad / DEG, 6) }) : '');
       setText(digitsNote, t('axisAngle.digits', {
         acos: radians(b.acosRad), atan2: radians(b.atan2Rad), app: radians(b.angleRad), relative: formatMagnitude(b.acosRelative, lang, 2),
-        kept: b.acosDigits, lost: 16 - b.acosDigits, atan2Kept: b.atan2Digits,
+        verdict: b.acosLost === 0 ? t('axisAngle.digitsNone') : t('axisAngle.digitsLost', { lost: b.acosLost, kept: 16 - b.acosLost }),
       }));
       setText(twistNote, t('axisAngle.twist', { twist: angle(state.twistDeg), carried: tuple(b.image), u2: tuple(b.u2.unit), error: formatMagnitude(b.imageError, lang, 2), axis: `${'xyz'[b.frameAxis.index]}′`, image: tuple(b.frameAxis.image) }));
     },

@@ -28,8 +28,8 @@ export function createControls(ctx: PageContext<State>, readouts: { paths: HTMLE
   const angle = (deg: number) => formatAngle(deg, lang, ctx.angleUnit, 1);
   const tuple = (deg: readonly number[]) => angleTuple(deg, lang, ctx.angleUnit);
   const toField = numbersField({
-    label: t('euler.to'), count: 3, t, lang, digits: 1, angleUnit: ctx.angleUnit,
-    // any finite angles, kept as the same orientation's canonical angles (as the sliders and the URL do);
+    label: t('euler.to'), count: 3, t, lang, digits: 1, angleUnit: ctx.angleUnit, range: [-1e4, 1e4],
+    // any angles within ±10000° (as the URL), kept as the same orientation's canonical angles (as the sliders and the URL do);
     // when that is not what was typed, the field shows what is kept and says why: the path interpolates those
     onCommit: (values) => {
       const typed = values as unknown as Vec3;

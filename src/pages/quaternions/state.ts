@@ -5,7 +5,7 @@
  * shown is derived here, purely.
  */
 import { mat3, quat, vec3, type Mat3, type Quat, type Vec3 } from '../../math';
-import { ParamReader } from '../../ui/url';
+import { ParamReader, urlNumbers, urlPrecision } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 
 export interface State {
@@ -23,25 +23,12 @@ export interface State {
 export type Which = 1 | 2;
 
 const DEG = Math.PI / 180;
-const SIGNIFICANT = 7;
 /** The largest component (or coordinate of v) a URL or a field takes. */
 export const COMPONENT_LIMIT = 1e6;
-/** ‖q‖ within this of 1 is unit: 7 significant digits leave a computed unit quaternion about 10⁻⁷ off. */
+/** ‖q‖ within this of 1 is unit: a computed unit quaternion written with the URL's digits is about 10⁻¹⁰ off, a typed one with 7 digits 10⁻⁷. */
 const UNIT_TOLERANCE = 1e-6;
 
-/** x as the URL writes it, 7 significant digits: tiny quaternions keep their scale, w near 180° its digits. */
-export function toUrlPrecision(x: number): number {
-  return Number(x.toPrecision(SIGNIFICANT)) + 0; // + 0: no −0
-}
-
-const rounded = <T extends readonly number[]>(values: T): T => values.map(toUrlPrecision) as unknown as T;
-
-/** The URL's text of x (already at URL precision): `0.5`, `-0.1736132`, `8.726646e-7`. */
-function urlText(x: number): string {
-  const [mantissa, exponent] = toUrlPrecision(x).toPrecision(SIGNIFICANT).split('e') as [string, string | undefined];
-  const short = mantissa.includes('.') ? mantissa.replace(/\.?0+$/, '') : mantissa;
-  return exponent ? `${short}e${exponent}` : short;
-}
+const rounded = <T extends readonly number[]>(values: T): T => values.map(urlPrecision) as unknown as T;
 
 /** q's axis s/‖s‖, signed so that its first non-zero component is positive; `fallback` when s = 0. */
 export function axisOf(q: Quat, fallback: Vec3): Vec3 {
@@ -82,9 +69,9 @@ export function parse(params: URLSearchParams): Parsed<State> {
 
 export function serialize(state: State): URLSearchParams {
   const p = new URLSearchParams();
-  p.set('q1', state.q1.map(urlText).join(','));
-  p.set('q2', state.q2.map(urlText).join(','));
-  p.set('v', state.v.map(urlText).join(','));
+  p.set('q1', urlNumbers(state.q1));
+  p.set('q2', urlNumbers(state.q2));
+  p.set('v', urlNumbers(state.v));
   return p;
 }
 
