@@ -1,6 +1,6 @@
 /** The quaternions page: the table of 1, i, j, k, q and −q, a non-unit q, bad input, and the trace shortcut near 180°. */
 import type { Page } from '@playwright/test';
-import { test, expect } from './fixtures';
+import { test, expect, formulasTypeset } from './fixtures';
 
 const Q1 = 'q₁ = (x, y, z, w)';
 async function type(page: Page, name: string, text: string) {
@@ -77,6 +77,7 @@ test.describe('quaternions', () => {
       clone.querySelectorAll('.field-error').forEach((x) => x.remove());
       return clone.textContent;
     });
+    await formulasTypeset(page); // the formulas arrive after the first frame: compare what is there once typeset
     const kept = await readout();
     for (const [text, message] of [
       ['0, 0, 0, 0', 'The zero quaternion is no rotation: at least one component must be non-zero.'],
