@@ -25,7 +25,7 @@ describe('i18n', () => {
   });
   it('a page’s translator finds its own strings and the shared ones', () => {
     const t = translator('fr', eulerPage);
-    expect(t('euler.t')).toBe(eulerPage.fr['euler.t']);
+    expect(t('euler.play')).toBe(eulerPage.fr['euler.play']);
     expect(t('site.gallery')).toBe('Toutes les pages');
   });
   it('uses the lecture’s French terms', () => {

@@ -1,8 +1,8 @@
 /** Inputs → new states: the convention, α β γ, "go to gimbal lock", the other orientation of the path comparison. */
 import { h } from '../../ui/dom';
 import { eulerInputs } from '../../ui/euler-inputs';
-import { numbersField, slider } from '../../ui/widgets';
-import { playback } from '../../ui/playback';
+import { numbersField } from '../../ui/widgets';
+import { scrubber } from '../../ui/scrub';
 import type { PageContext } from '../../ui/page';
 import { middleRangeDeg } from '../../ui/euler-params';
 import { formatAngle, listSeparator } from '../../i18n';
@@ -46,29 +46,19 @@ export function createControls(ctx: PageContext<State>, readouts: { paths: HTMLE
       return { note: t('euler.toSameAngles', { changes: changes.join(listSeparator(lang)), from, to: tuple(shown) }) };
     },
   });
-  // t moves a dot along each path and a frame with each; Play runs the whole path, 0 to 1 (in still steps for reduced motion).
-  const tSlider = slider({ label: t('euler.t'), name: 't', min: 0, max: 1, step: 0.01, unit: '', digits: 2, t, lang, onInput: (value) => {
-    player.stop();
-    set((s) => ({ ...s, t: value }));
-  } });
-  const playButton = h('button', { type: 'button', class: 'primary', text: t('euler.play') });
-  const player = playback({
-    durationMs: 2500,
-    onValue: (value) => set((s) => ({ ...s, t: value })),
-    onPlaying: (playing) => void (playButton.textContent = t(playing ? 'euler.stop' : 'euler.play')),
-  });
-  playButton.addEventListener('click', () => (player.playing ? player.stop() : player.start(0)));
+  // t moves a dot along each path and a frame with each; Play runs the whole path.
+  const tScrubber = scrubber({ t, lang, playLabel: t('euler.play'), onT: (value) => set((s) => ({ ...s, t: value })) });
   return {
     angles: h('section', { class: 'card', 'aria-labelledby': 'angles-heading' },
       h('h2', { id: 'angles-heading', text: t('shared.eulerAngles') }), ...inputs.elements, lockButton),
     paths: h('section', { class: 'card secondary', 'aria-labelledby': 'paths-heading' },
-      h('h2', { id: 'paths-heading', text: t('euler.paths') }), toField.el, tSlider.el, playButton, readouts.paths),
+      h('h2', { id: 'paths-heading', text: t('euler.paths') }), toField.el, tScrubber.el, readouts.paths),
     tryLost: h('section', { class: 'card secondary', 'aria-labelledby': 'try-heading' },
       h('h2', { id: 'try-heading', text: t('euler.try') }), readouts.tryLost, applyTurn),
     update(state) {
       inputs.update(state.convention, state.anglesDeg);
       toField.set(state.toDeg);
-      tSlider.set(state.t);
+      tScrubber.set(state.t);
     },
   };
 }

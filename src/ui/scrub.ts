@@ -1,0 +1,42 @@
+/**
+ * The parameter t ∈ [0, 1] of an interpolation: a slider with its field, and a Play button that runs
+ * t from 0 to 1 (smoothly, or in still steps when the reader asked for reduced motion). Every page
+ * that interpolates uses this one, so they look and behave alike.
+ */
+import { h } from './dom';
+import { playback } from './playback';
+import { slider } from './widgets';
+import type { Lang, Translate } from '../i18n';
+
+export interface Scrubber {
+  readonly el: HTMLElement;
+  /** Shows the state's t (no callback). */
+  set(t: number): void;
+  stop(): void;
+}
+
+export function scrubber(o: {
+  t: Translate;
+  lang: Lang;
+  /** What Play runs, e.g. "Play both paths". */
+  playLabel: string;
+  durationMs?: number;
+  onT: (t: number) => void;
+}): Scrubber {
+  const tSlider = slider({ label: o.t('shared.t'), name: 't', min: 0, max: 1, step: 0.01, unit: '', digits: 2, t: o.t, lang: o.lang, onInput: (value) => {
+    player.stop();
+    o.onT(value);
+  } });
+  const playButton = h('button', { type: 'button', class: 'primary', text: o.playLabel });
+  const player = playback({
+    durationMs: o.durationMs ?? 2500,
+    onValue: o.onT,
+    onPlaying: (playing) => void (playButton.textContent = playing ? o.t('shared.stop') : o.playLabel),
+  });
+  playButton.addEventListener('click', () => (player.playing ? player.stop() : player.start(0)));
+  return {
+    el: h('div', { class: 'scrubber' }, tSlider.el, playButton),
+    set: (t) => tSlider.set(t),
+    stop: () => player.stop(),
+  };
+}
