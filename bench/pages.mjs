@@ -160,6 +160,32 @@ async function dragOrbit(page) {
   return { median: quantile(costs, 0.5), p95: quantile(costs, 0.95), inputs: costs.length, sameFrame: null };
 }
 
+/**
+ * Presses Play and records every frame until it stops: the interval between frames (what the reader sees:
+ * ≤ 16.7 ms is every frame at 60 Hz) and the script work inside each frame's animation callbacks (the
+ * page's update and three.js's draw), read from a wrapped requestAnimationFrame.
+ */
+async function playFrames(page, label) {
+  await page.evaluate(() => {
+    const raf = window.requestAnimationFrame.bind(window);
+    window.__work = new Map();
+    window.requestAnimationFrame = (callback) => raf((ts) => {
+      const t0 = performance.now();
+      try { callback(ts); } finally { window.__work.set(ts, (window.__work.get(ts) ?? 0) + performance.now() - t0); }
+    });
+  });
+  const button = page.getByRole('button', { name: label });
+  await button.scrollIntoViewIfNeeded();
+  await page.waitForTimeout(300);
+  await page.evaluate(() => window.__work.clear());
+  await button.click();
+  await page.waitForFunction((text) => [...document.querySelectorAll('button')].some((b) => b.textContent === text), label, { timeout: 15000 });
+  const frames = await page.evaluate(() => [...window.__work.entries()].sort((a, b) => a[0] - b[0]));
+  const intervals = frames.slice(1).map(([ts], i) => ts - frames[i][0]);
+  const work = frames.map(([, w]) => w);
+  return { frames: frames.length, interval: { median: quantile(intervals, 0.5), p95: quantile(intervals, 0.95) }, work: { median: quantile(work, 0.5), p95: quantile(work, 0.95) } };
+}
+
 const rows = await measureAll([
   { name: 'bare three.js (baseline)', path: 'bare/', drag: dragOrbit },
   { name: 'representations', path: 'representations/?lang=en', drag: (p) => dragSlider(p, 'β') },
@@ -168,6 +194,18 @@ const rows = await measureAll([
   { name: 'axis-angle', path: 'axis-angle/?lang=en', drag: (p) => dragSlider(p, 'θ') },
   { name: 'quaternions', path: 'quaternions/?lang=en', drag: (p) => dragSlider(p, 'θ₁') },
 ]);
+const PLAYS = [
+  { name: 'bare three.js (baseline)', path: 'bare/', button: 'Play' },
+  { name: 'euler', path: 'euler/?lang=en', button: 'Play both paths' },
+];
+const plays = [];
+for (const p of PLAYS) {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  await page.goto(base + p.path, { waitUntil: 'load' });
+  await page.waitForTimeout(300);
+  plays.push({ name: p.name, ...(await playFrames(page, p.button)) });
+  await page.close();
+}
 await browser.close();
 server.close();
 
@@ -180,6 +218,11 @@ const table = [
   '|---|---:|---:|---:|---:|---:|---:|---:|---:|',
   ...rows.map((r) => `| ${r.name} | ${kb(r.bytes)} | ${range(r.firstFrame)} | ${(r.firstFrame.median / bare.firstFrame.median).toFixed(2)} | ${range(r.busy)} | ${(r.busy.median / bare.busy.median).toFixed(2)} | ${ms(r.median)} | ${ms(r.p95)} | ${r.sameFrame === null ? '—' : `${r.sameFrame}/${r.inputs}`} |`),
 ].join('\n');
+const playTable = [
+  '| Play (t from 0 to 1) | frames | frame interval median ms | p95 ms | script work per frame median ms | p95 ms |',
+  '|---|---:|---:|---:|---:|---:|',
+  ...plays.map((p) => `| ${p.name} | ${p.frames} | ${ms(p.interval.median)} | ${ms(p.interval.p95)} | ${ms(p.work.median)} | ${ms(p.work.p95)} |`),
+].join('\n');
 mkdirSync(join(root, 'bench/results'), { recursive: true });
-writeFileSync(join(root, 'bench/results/pages.md'), `${table}\n`);
-process.stdout.write(`Pages at 1280×800, headless Chromium (SwiftShader); medians of ${FIRST_FRAME_ROUNDS} interleaved rounds; targets: busy until first frame ≤ 1.5× bare, ≤ 250 KB gzip JS, p95 ≤ 16 ms\n${table}\n`);
+writeFileSync(join(root, 'bench/results/pages.md'), `${table}\n\n${playTable}\n`);
+process.stdout.write(`Pages at 1280×800, headless Chromium (SwiftShader); medians of ${FIRST_FRAME_ROUNDS} interleaved rounds; targets: busy until first frame ≤ 1.5× bare, ≤ 250 KB gzip JS, p95 ≤ 16 ms\n${table}\n\n${playTable}\n`);

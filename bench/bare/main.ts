@@ -21,3 +21,18 @@ const draw = () => {
 };
 controls.addEventListener('change', () => requestAnimationFrame(draw));
 draw();
+
+// Play: the baseline of the Play rows, the mesh turned and drawn once per frame for 2.5 s.
+const play = document.getElementById('play')!;
+play.addEventListener('click', () => {
+  play.textContent = 'Stop';
+  const start = performance.now();
+  const spin = (now: number) => {
+    const t = Math.min(1, (now - start) / 2500);
+    scene.children[1]!.rotation.y = t * Math.PI;
+    renderer.render(scene, camera);
+    if (t < 1) requestAnimationFrame(spin);
+    else play.textContent = 'Play';
+  };
+  requestAnimationFrame(spin);
+});

@@ -76,6 +76,22 @@ const resizes = typeof ResizeObserver === 'undefined' ? null : new ResizeObserve
 // KaTeX's fonts change the formulas' widths as they arrive (after the first typesetting, often)
 document.fonts?.addEventListener('loadingdone', () => refits.forEach((refit) => refit()));
 
+/**
+ * Formulas out of sight are typeset when the page is idle (within IDLE_MS), so that a slider or Play
+ * pays only for the formulas on screen; one coming into sight is typeset at once. Screen readers and
+ * the e2e tests still find every formula current shortly after (`data-pending` marks the others).
+ */
+const IDLE_MS = 150;
+const inSight = new WeakMap<Element, boolean>();
+const onSight = new Map<Element, () => void>();
+const sights = typeof IntersectionObserver === 'undefined' ? null : new IntersectionObserver((entries) => {
+  for (const entry of entries) {
+    inSight.set(entry.target, entry.isIntersecting);
+    if (entry.isIntersecting) onSight.get(entry.target)?.();
+  }
+}, { rootMargin: '100px' });
+const whenIdle = (run: () => void) => (typeof requestIdleCallback === 'function' ? requestIdleCallback(run, { timeout: IDLE_MS }) : setTimeout(run, IDLE_MS));
+
 export function formula(displayMode = true): Formula {
   const body = h('div', { class: 'formula-body', tabindex: 0 }); // focusable: a wide formula scrolls, by keyboard too
   const lang = document.documentElement.lang;
@@ -84,18 +100,35 @@ export function formula(displayMode = true): Formula {
   const refit = fitter(body, hint);
   let last = '';
   let rendered = '';
+  let idle = false;
   refits.set(body, refit);
   resizes?.observe(body);
+  sights?.observe(body);
+  const render = (katex: Katex) => {
+    if (rendered === last) return;
+    rendered = last;
+    el.removeAttribute('data-pending');
+    katex.render(last, body, { displayMode, throwOnError: false, output: 'htmlAndMathml' });
+    refit();
+  };
+  onSight.set(body, () => {
+    if (rendered !== last) void loadKatex().then(render);
+  });
   return {
     el,
     set(tex) {
       if (tex === last) return;
       last = tex;
+      el.setAttribute('data-pending', '');
       void loadKatex().then((katex) => {
-        if (rendered === last) return;
-        rendered = last;
-        katex.render(last, body, { displayMode, throwOnError: false, output: 'htmlAndMathml' });
-        refit();
+        // before the observer's first answer a formula counts as in sight (the first typesetting is at once)
+        if (inSight.get(body) !== false) return render(katex);
+        if (idle) return;
+        idle = true;
+        whenIdle(() => {
+          idle = false;
+          render(katex);
+        });
       });
     },
   };

@@ -37,6 +37,6 @@ export async function distinctColors(page: Page, selector = '.viewport canvas'):
 
 /** Waits until every formula has been typeset (KaTeX loads after the first frame) and fitted to its box (a frame later). */
 export async function formulasTypeset(page: Page): Promise<void> {
-  await expect(page.locator('.formula:not(:has(.katex))')).toHaveCount(0);
+  await expect(page.locator('.formula:not(:has(.katex)), .formula[data-pending]')).toHaveCount(0);
   await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
 }
