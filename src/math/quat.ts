@@ -126,6 +126,18 @@ export function fromMat3(m: Mat3): Quat {
 }
 
 /**
+ * The lecture's shortcut (affine part, step 5): `r = √(1 + trace)`,
+ * `q = ((m₂₁ − m₁₂)/2r, (m₀₂ − m₂₀)/2r, (m₁₀ − m₀₁)/2r, r/2)`, exactly as the slide writes it, to
+ * show where it fails: near angle π, 1 + trace → 0 and digits are lost (at π it divides 0 by 0,
+ * and for a non-rotation with trace < −1 r is NaN). `fromMat3` is the conversion to use.
+ */
+export function fromMat3Shortcut(m: Mat3): { readonly trace: number; readonly r: number; readonly q: Quat } {
+  const trace = m[0]! + m[4]! + m[8]!;
+  const r = Math.sqrt(1 + trace);
+  return { trace, r, q: [(m[7]! - m[5]!) / (2 * r), (m[2]! - m[6]!) / (2 * r), (m[3]! - m[1]!) / (2 * r), r / 2] };
+}
+
+/**
  * The quaternion of Euler angles in one of the 24 conventions (see `euler` and conventions.md):
  * intrinsic `'XYZ'` is `qx(a0) qy(a1) qz(a2)`, extrinsic `'xyz'` is `qz(a2) qy(a1) qx(a0)`.
  * @throws RangeError for an unknown convention or a non-finite angle.

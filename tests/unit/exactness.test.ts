@@ -223,3 +223,26 @@ describe('10⁶ composed random small rotations stay rotations when renormalized
 });
 
 export type { EulerConvention };
+
+describe('quat.fromMat3Shortcut is the slide’s r = √(1 + trace), kept to show where it fails', () => {
+  it('agrees with the closed form (n sin(θ/2), cos(θ/2)) away from angle π', () => {
+    const random = seeded(11);
+    for (let i = 0; i < 1000; i++) {
+      const n = unit([random() - 0.5, random() - 0.5, random() - 0.5]);
+      const theta = random() * 2.5; // trace ≥ 1 + 2 cos 2.5 > −1
+      const { q, r, trace } = quat.fromMat3Shortcut(rodrigues(n, theta));
+      expect(trace).toBeCloseTo(1 + 2 * Math.cos(theta), 12);
+      expect(r).toBeCloseTo(2 * Math.cos(theta / 2), 12);
+      expect(quatDiff(q, qAxisAngle(n, theta))).toBeLessThan(1e-12);
+    }
+  });
+  it('loses digits as the angle nears π, and divides 0 by 0 at angle = π (fromMat3 does not)', () => {
+    const n = unit([1, 2, 3]);
+    const near = quatDiff(quat.fromMat3Shortcut(rodrigues(n, Math.PI - 1e-6)).q, qAxisAngle(n, Math.PI - 1e-6));
+    expect(near).toBeGreaterThan(1e-12);
+    expect(quatDiff(quat.fromMat3(rodrigues(n, Math.PI - 1e-6)), qAxisAngle(n, Math.PI - 1e-6))).toBeLessThan(1e-15);
+    const halfTurn = quat.fromMat3Shortcut(mat3.fromRows([[-1, 0, 0], [0, -1, 0], [0, 0, 1]]));
+    expect(halfTurn.r).toBe(0);
+    expect(halfTurn.q.slice(0, 3).every(Number.isNaN)).toBe(true);
+  });
+});

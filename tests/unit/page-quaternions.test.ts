@@ -4,7 +4,7 @@ import * as THREE from 'three';
 import { mat3, quat, vec3, type Quat, type Vec3 } from '../../src/math';
 import {
   DEFAULT_STATE, UNITS, angleAboutDeg, axisOf, derive, digitsLost, follow, negate1, parse, serialize,
-  traceShortcut, unitProduct, withAngle, withQuat, withVector, type State, type Unit,
+  unitProduct, withAngle, withQuat, withVector, type State, type Unit,
 } from '../../src/pages/quaternions/state';
 import { maxDiff, quatDiff, unitQuat } from './helpers';
 import { urlPrecision } from '../../src/ui/url';
@@ -231,7 +231,7 @@ describe('quaternions page: quaternion → matrix → quaternion', () => {
       // the picture's arc goes halfway round: it ends at v′
       expect(maxDiff(d.scene.arc.at(-1)!, d.rotation.vPrime)).toBeLessThan(1e-14);
     }
-    const halfTurn = traceShortcut(mat3.fromRows([[-1, 0, 0], [0, -1, 0], [0, 0, 1]]));
+    const halfTurn = quat.fromMat3Shortcut(mat3.fromRows([[-1, 0, 0], [0, -1, 0], [0, 0, 1]]));
     expect(halfTurn.r).toBe(0);
     expect(halfTurn.q.slice(0, 3).every(Number.isNaN)).toBe(true); // 0 / 0
   });

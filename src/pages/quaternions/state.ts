@@ -131,13 +131,6 @@ export function unitProduct(a: Unit, b: Unit): { readonly sign: 1 | -1; readonly
 
 // ---- quaternion → matrix → quaternion ----
 
-/** The lecture's shortcut (affine part): `r = √(1 + trace)`, `q = ((M_zy − M_yz)/2r, (M_xz − M_zx)/2r, (M_yx − M_xy)/2r, r/2)`. */
-export function traceShortcut(m: Mat3): { readonly trace: number; readonly r: number; readonly q: Quat } {
-  const M = (row: number, col: number) => m[3 * row + col]!;
-  const trace = M(0, 0) + M(1, 1) + M(2, 2);
-  const r = Math.sqrt(1 + trace);
-  return { trace, r, q: [(M(2, 1) - M(1, 2)) / (2 * r), (M(0, 2) - M(2, 0)) / (2 * r), (M(1, 0) - M(0, 1)) / (2 * r), r / 2] };
-}
 
 /**
  * The component quat.fromMat3 takes its square root for: the largest of 4w² = 1 + tr, 4x² = 1 + M_xx − M_yy − M_zz,
@@ -296,7 +289,7 @@ export function derive(state: State): Derived {
   const unit1 = Math.abs(norm1 - 1) <= UNIT_TOLERANCE;
   const scalingQ = unit1 ? scaleQuat(u1, 2) : state.q1;
 
-  const shortcut = traceShortcut(R1);
+  const shortcut = quat.fromMat3Shortcut(R1);
   const app = quat.fromMat3(R1);
   const exact = quat.canonical(u1);
 
