@@ -73,8 +73,13 @@ export function singular(what: string, det: number): never {
  * matrix still inverts and a nearly flat one does not.
  */
 function inverseTranspose(m: readonly number[], what: string): number[] {
-  const m00 = m[0]!, m01 = m[1]!, m02 = m[2]!, m10 = m[3]!, m11 = m[4]!, m12 = m[5]!;
-  const m20 = m[6]!, m21 = m[7]!, m22 = m[8]!;
+  return cofactorsOverDet(m[0]!, m[1]!, m[2]!, m[3]!, m[4]!, m[5]!, m[6]!, m[7]!, m[8]!, what);
+}
+
+/** `inverseTranspose` of the matrix of these entries, row by row: with no array to read from (normalMatrix reads a 4×4). */
+function cofactorsOverDet(
+  m00: number, m01: number, m02: number, m10: number, m11: number, m12: number, m20: number, m21: number, m22: number, what: string,
+): number[] {
   const c00 = m11 * m22 - m12 * m21, c01 = m12 * m20 - m10 * m22, c02 = m10 * m21 - m11 * m20;
   const det = m00 * c00 + m01 * c01 + m02 * c02;
   const r0 = m00 * m00 + m01 * m01 + m02 * m02;
@@ -350,6 +355,5 @@ export function polarIteration(m: Mat3, maxSteps = 60): Mat3[] {
  * @throws RangeError when the 3×3 part is singular.
  */
 export function normalMatrix(m4: Mat4): Mat3 {
-  const upperLeft = [m4[0]!, m4[1]!, m4[2]!, m4[4]!, m4[5]!, m4[6]!, m4[8]!, m4[9]!, m4[10]!];
-  return unsafeFromArray(inverseTranspose(upperLeft, "model matrix's 3×3 part"));
+  return unsafeFromArray(cofactorsOverDet(m4[0]!, m4[1]!, m4[2]!, m4[4]!, m4[5]!, m4[6]!, m4[8]!, m4[9]!, m4[10]!, "model matrix's 3×3 part"));
 }
