@@ -1,5 +1,6 @@
 /** Euler angles in degrees as the sliders and URLs hold them: one rule for every page. */
 import { euler, quat, type EulerConvention, type Vec3 } from '../math';
+import type { ParamReader } from './url';
 
 const DEG = Math.PI / 180;
 export const toRad = (v: Vec3): Vec3 => [v[0] * DEG, v[1] * DEG, v[2] * DEG];
@@ -39,4 +40,9 @@ export function withAngle<S extends { readonly anglesDeg: Vec3; readonly convent
   const anglesDeg: [number, number, number] = [...state.anglesDeg];
   anglesDeg[index] = wrapDeg(deg);
   return { ...state, anglesDeg: canonicalAnglesDeg(anglesDeg, state.convention) };
+}
+
+/** A URL parameter of three Euler angles in degrees (within ±10⁴°, as every page's fields), kept canonical. */
+export function eulerAnglesParam(read: ParamReader, name: string, fallback: Vec3, convention: EulerConvention): Vec3 {
+  return canonicalAnglesDeg(read.numbers(name, 3, fallback, -1e4, 1e4) as unknown as Vec3, convention);
 }

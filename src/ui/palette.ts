@@ -1,3 +1,5 @@
+import { h } from './dom';
+
 /**
  * One colour per interpolation method, the same on every page and in every plot (Okabe-Ito hues,
  * darkened where needed for text on white): the naive component-wise lerp is always vermillion, the
@@ -18,3 +20,8 @@ export const METHOD_COLOURS = {
   /** key frames and other references */
   reference: '#6b7280',
 } as const;
+
+/** A method's name in its colour after a swatch of it: the same tag in every table, legend and readout. */
+export function methodTag(name: string, colour: string): HTMLElement {
+  return h('span', { class: 'method-tag' }, h('span', { class: 'swatch', style: `background: ${colour}`, 'aria-hidden': 'true' }), h('span', { class: 'method-name', style: `color: ${colour}`, text: name }));
+}

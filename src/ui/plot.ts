@@ -73,6 +73,9 @@ function valueAt(xs: readonly number[], ys: readonly (number | null)[], x: numbe
   return a + ((b - a) * (x - xs[i]!)) / (xs[j]! - xs[i]!);
 }
 
+/** uPlot's canvas pixels per CSS pixel (its bbox is in canvas pixels). */
+const devicePixelRatioOf = (chart: uPlot) => chart.ctx.canvas.width / Math.max(1, chart.width);
+
 let library: Promise<typeof uPlot> | null = null;
 function loadLibrary(): Promise<typeof uPlot> {
   library ??= Promise.all([import('uplot'), import('uplot/dist/uPlot.min.css')]).then(([module]) => module.default);
@@ -86,6 +89,7 @@ export function plot(o: PlotOptions): Plot {
   const el = h('figure', { class: 'plot', 'aria-labelledby': headingId }, h('figcaption', { id: headingId, class: 'plot-title', text: o.title }), host);
   let data: Data = [[]];
   let cursorX = 0;
+  let legendIdx = -1; // the sample the legend shows while not hovering (-1: to be set again)
   let chart: uPlot | null = null;
   let width = 0;
   const line = h('div', { class: 'plot-cursor', 'aria-hidden': 'true' });
@@ -99,14 +103,19 @@ export function plot(o: PlotOptions): Plot {
     line.hidden = !inside;
     if (!inside) return;
     const left = chart.valToPos(cursorX, 'x');
+    const overHeight = chart.bbox.height / devicePixelRatioOf(chart); // the plotting area, without a layout read
     line.style.transform = `translateX(${left}px)`;
     dots.forEach((dot, i) => {
       const y = valueAt(xs, data[i + 1]!, cursorX);
       const top = y === null ? NaN : chart!.valToPos(y, 'y');
-      dot.hidden = !Number.isFinite(top) || top < 0 || top > chart!.over.clientHeight;
+      dot.hidden = !Number.isFinite(top) || top < 0 || top > overHeight;
       if (!dot.hidden) dot.style.transform = `translate(${left}px, ${top}px)`;
     });
-    if (chart.cursor.idx === null || chart.cursor.idx === undefined) chart.setLegend({ idx: nearestIndex(xs, cursorX) }, false);
+    if (chart.cursor.idx !== null && chart.cursor.idx !== undefined) return; // hovering: the legend follows the pointer
+    const idx = nearestIndex(xs, cursorX);
+    if (idx === legendIdx) return;
+    legendIdx = idx;
+    chart.setLegend({ idx }, false);
   };
 
   const create = (U: typeof uPlot) => {
@@ -142,7 +151,7 @@ export function plot(o: PlotOptions): Plot {
       ],
       cursor: { points: { size: 7 }, drag: { x: false, y: false } },
       legend: { live: true, markers: { fill: (_u, i) => o.series[i - 1]?.color ?? ink } },
-      hooks: { setCursor: [() => placeCursor()] },
+      hooks: { setCursor: [() => { legendIdx = -1; placeCursor(); }] }, // the pointer moved or left: the legend is set again
     }, data, host);
     host.style.minHeight = '';
     const wrap = chart.root.querySelector('.u-wrap');
@@ -171,6 +180,7 @@ export function plot(o: PlotOptions): Plot {
     el,
     setData(xs, ys) {
       data = [[...xs], ...ys.map((series) => series.map((y) => (y === null || !Number.isFinite(y) ? null : y)))];
+      legendIdx = -1;
       if (!chart) return;
       chart.setData(data);
       placeCursor();

@@ -6,7 +6,7 @@ import { euler, mat3, quat, vec3, type EulerConvention, type Mat3, type Quat, ty
 import { ParamReader, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
-import { canonicalAnglesDeg, convertAnglesDeg, toRad as rad, withAngle, wrapDeg } from '../../ui/euler-params';
+import { canonicalAnglesDeg, convertAnglesDeg, toRad as rad, withAngle, wrapDeg, eulerAnglesParam } from '../../ui/euler-params';
 
 export interface State {
   readonly convention: EulerConvention;
@@ -25,7 +25,7 @@ const DEG = Math.PI / 180;
 export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);
   const convention = read.oneOf('conv', euler.CONVENTIONS, DEFAULT_STATE.convention);
-  const angles = (name: string, fallback: Vec3) => canonicalAnglesDeg(read.numbers(name, 3, fallback, -1e4, 1e4) as unknown as Vec3, convention);
+  const angles = (name: string, fallback: Vec3) => eulerAnglesParam(read, name, fallback, convention);
   const anglesDeg = angles('euler', DEFAULT_STATE.anglesDeg);
   const toDeg = angles('to', DEFAULT_STATE.toDeg);
   const [t] = read.numbers('t', 1, [DEFAULT_STATE.t], 0, 1);

@@ -8,7 +8,7 @@
 import { axisAngle, euler, mat3, quat, vec3, type AxisAngle, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../math';
 import { ParamReader, urlNumbers } from '../../ui/url';
 import { LAYOUTS, type Layout } from '../../ui/readout';
-import { canonicalAnglesDeg, convertAnglesDeg, toDeg, toRad, withAngle as withEulerAngle } from '../../ui/euler-params';
+import { convertAnglesDeg, toDeg, toRad, withAngle as withEulerAngle, eulerAnglesParam } from '../../ui/euler-params';
 import type { Parsed } from '../../ui/page';
 
 /** Where the scalar goes: `[x, y, z, w]` (the lecture, three.js, gl-matrix) or `(w, x, y, z)` (scipy's scalar_first, Eigen's constructor). */
@@ -38,7 +38,7 @@ export const DEFAULT_STATE: State = { convention: 'XYZ', anglesDeg: [30, 20, 45]
 export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);
   const convention = read.oneOf('conv', euler.CONVENTIONS, DEFAULT_STATE.convention);
-  const anglesDeg = canonicalAnglesDeg(read.numbers('euler', 3, DEFAULT_STATE.anglesDeg, -1e4, 1e4) as unknown as Vec3, convention);
+  const anglesDeg = eulerAnglesParam(read, 'euler', DEFAULT_STATE.anglesDeg, convention);
   const state: State = {
     convention,
     anglesDeg,
