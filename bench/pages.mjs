@@ -193,10 +193,16 @@ const rows = await measureAll([
   { name: 'euler, scrubbing t', path: 'euler/?lang=en', drag: (p) => dragSlider(p, 't') },
   { name: 'axis-angle', path: 'axis-angle/?lang=en', drag: (p) => dragSlider(p, 'θ') },
   { name: 'quaternions', path: 'quaternions/?lang=en', drag: (p) => dragSlider(p, 'θ₁') },
+  { name: 'interpolation', path: 'interpolation/?lang=en', drag: (p) => dragSlider(p, 'α') },
+  { name: 'interpolation, scrubbing t', path: 'interpolation/?lang=en', drag: (p) => dragSlider(p, 't') },
+  { name: 'affine', path: 'affine/?lang=en', drag: (p) => dragSlider(p, 'α₂') },
+  { name: 'affine, scrubbing t', path: 'affine/?lang=en', drag: (p) => dragSlider(p, 't') },
 ]);
 const PLAYS = [
   { name: 'bare three.js (baseline)', path: 'bare/', button: 'Play' },
   { name: 'euler', path: 'euler/?lang=en', button: 'Play both paths' },
+  { name: 'interpolation (four methods, three plots)', path: 'interpolation/?lang=en', button: 'Play all four' },
+  { name: 'affine (three methods, det plot)', path: 'affine/?lang=en', button: 'Play the three motions' },
 ];
 const plays = [];
 for (const p of PLAYS) {

@@ -8,8 +8,6 @@ import type { MessageKey } from './i18n';
 const built = import.meta.glob<{ meta: PageMeta }>('./pages/*/meta.ts', { eager: true });
 
 const PLANNED: readonly PageMeta[] = [
-  { id: 'interpolation', title: 'interpolation.title', goal: 'interpolation.goal', section: 'interpolation.section' },
-  { id: 'affine', title: 'affine.title', goal: 'affine.goal', section: 'affine.section' },
   { id: 'transforms', title: 'planned.transforms.title', goal: 'planned.transforms.goal', section: 'planned.section.transforms' },
   { id: 'camera', title: 'planned.camera.title', goal: 'planned.camera.goal', section: 'planned.section.camera' },
   { id: 'arcball', title: 'planned.arcball.title', goal: 'planned.arcball.goal', section: 'planned.section.arcball' },

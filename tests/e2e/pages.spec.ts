@@ -54,6 +54,26 @@ const PAGES: readonly PageEntry[] = [
     slider: { name: 'θ', field: 'θ (°)', state: (deg: number) => `angle=${deg}`, url: (deg: number) => new RegExp(`angle=${escaped(deg)}(&|$)`) },
     malformed: { value: '1,2', fr: 'Paramètre d’URL « angle » ignoré : il faut un nombre entre −10000 et 10000' },
   },
+  {
+    path: 'affine/', title: { en: 'Affine interpolation & polar decomposition', fr: 'Interpolation affine et décomposition polaire' },
+    richState: 'm2=-1,0,0,0,0,1,0,0.5,0,0,-0.5,0,0,0,0,1&t=0.5', regionStates: ['m2=1,0,0,0,0,1,0,0,0,0,0,0,0,0,0,1&polar=m2'],
+    // α₁ turns M₁ about x (M₁ is the identity by default): m1 = Rx(α₁), written with the URL's 10 significant digits
+    slider: (() => {
+      const short = (x: number) => String(Number(x.toPrecision(10)) + 0).replace('e+', 'e');
+      const aboutX = (deg: number) => {
+        const c = short(Math.cos(deg * (Math.PI / 180))), s = Math.sin(deg * (Math.PI / 180));
+        return `1,0,0,0,0,${c},${short(-s)},0,0,${short(s)},${c},0,0,0,0,1`;
+      };
+      return { name: 'α₁', field: 'α₁ (°)', state: (deg: number) => `m1=${aboutX(deg)}`, url: (deg: number) => new RegExp(`m1=${aboutX(deg).replace(/[.]/g, '\\.')}(&|$)`) };
+    })(),
+    malformed: { value: '1,2', fr: 'Paramètre d’URL « m1 » ignoré : il faut 16 nombres entre −1000000 et 1000000' },
+  },
+  {
+    path: 'interpolation/', title: { en: 'LERP vs SLERP', fr: 'LERP ou SLERP' },
+    richState: 'from=179,30,20&to=-179,30,20&shortest=0', regionStates: ['from=179,30,20&to=-179,30,20&shortest=0'],
+    slider: { name: 'α', field: 'α (°)', state: (deg: number) => `from=${deg},20,30`, url: (deg: number) => new RegExp(`from=${escaped(deg)},`) },
+    malformed: { value: '1,2', fr: 'Paramètre d’URL « from » ignoré : il faut 3 nombres entre −10000 et 10000' },
+  },
   // one entry per new page, here
 ];
 
@@ -252,7 +272,7 @@ test('gallery: every planned page, built ones linked, in FR and EN', async ({ pa
   await page.goto('?lang=en');
   await expect(page.getByRole('heading', { level: 1, name: 'Rotations in 3D — an interactive companion' })).toBeVisible();
   await expect(page.locator('.gallery li')).toHaveCount(11);
-  await expect(page.locator('.gallery li.coming')).toHaveCount(7);
+  await expect(page.locator('.gallery li.coming')).toHaveCount(5);
   // the lecture's section titles: French as on the slides, with their English
   await expect(page.getByText('Lecture: “Focus sur quaternions” (Quaternions)')).toBeVisible();
   // grouped by the lecture's parts, in its order

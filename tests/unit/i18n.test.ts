@@ -6,9 +6,11 @@ import { messages as representations } from '../../src/pages/representations/mes
 import { messages as eulerPage } from '../../src/pages/euler/messages';
 import { messages as axisAngle } from '../../src/pages/axis-angle/messages';
 import { messages as quaternions } from '../../src/pages/quaternions/messages';
+import { messages as affine } from '../../src/pages/affine/messages';
+import { messages as interpolation } from '../../src/pages/interpolation/messages';
 
 /** The shared catalog and every page's own: each a whole, and none repeating another's key. */
-const CATALOGS: Record<string, PageCatalog> = { shared: { en, fr }, representations, euler: eulerPage, 'axis-angle': axisAngle, quaternions };
+const CATALOGS: Record<string, PageCatalog> = { shared: { en, fr }, representations, euler: eulerPage, 'axis-angle': axisAngle, quaternions, affine, interpolation };
 
 describe('i18n', () => {
   it.each(Object.entries(CATALOGS))('%s: fr and en have the same keys, none empty, the same placeholders', (_, catalog) => {

@@ -1,0 +1,299 @@
+/**
+ * Interpolating between two orientations four ways, at the same t: the matrices entry by entry, the
+ * Euler angles, the quaternions' LERP (normalized) and SLERP. Everything shown is derived here, purely.
+ */
+import { axisAngle, euler, mat3, quat, vec3, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../math';
+import { ParamReader, urlNumbers } from '../../ui/url';
+import type { Parsed } from '../../ui/page';
+import { memoLast } from '../../ui/memo';
+import { canonicalAnglesDeg, convertAnglesDeg, toRad as rad, withAngle as withEulerAngle, wrapDeg, eulerAnglesParam } from '../../ui/euler-params';
+
+export interface State {
+  readonly convention: EulerConvention;
+  /** The two ends, as Euler angles of `convention` (degrees, canonical as the sliders keep them). */
+  readonly fromDeg: Vec3;
+  readonly toDeg: Vec3;
+  readonly t: number;
+  /** The lecture's algorithm: `if dot(q1, q2) < 0: q2 = −q2` before LERP and SLERP. */
+  readonly shortest: boolean;
+}
+
+export const METHODS = ['matrix', 'euler', 'lerp', 'slerp'] as const;
+export type Method = (typeof METHODS)[number];
+
+/** The lecture's comparison: two orientations 118° apart, far enough for every method to show its flaw (the matrix lerp's det is 0.27 at t = ½). */
+export const DEFAULT_STATE: State = { convention: 'XYZ', fromDeg: [0, 0, 0], toDeg: [100, 30, 40], t: 0.5, shortest: true };
+
+/** Named states: each a lesson of the lecture. */
+export const PRESETS = {
+  lecture: DEFAULT_STATE,
+  /**
+   * β near its lock at both ends, where only α + γ matters much: two orientations 20° apart whose α and γ
+   * differ by 180° each. The Euler lerp sweeps α + γ through a whole turn: it wanders 359°.
+   */
+  gimbal: { convention: 'XYZ', fromDeg: [120, 80, 30], toDeg: [-60, 80, -150], t: 0.5, shortest: true },
+  /**
+   * Two orientations 2° apart across α = ±180°: q1 · q2 = cos 179° ≈ −1. Taken the long way, LERP's
+   * combination (1 − t) q1 + t q2 nearly vanishes at t = ½ and its angular speed spikes there.
+   */
+  opposite: { convention: 'XYZ', fromDeg: [179, 30, 20], toDeg: [-179, 30, 20], t: 0.5, shortest: false },
+  identical: { convention: 'XYZ', fromDeg: [30, 40, 50], toDeg: [30, 40, 50], t: 0.5, shortest: true },
+} as const satisfies Record<string, State>;
+export type Preset = keyof typeof PRESETS;
+
+const DEG = Math.PI / 180;
+
+export function parse(params: URLSearchParams): Parsed<State> {
+  const read = new ParamReader(params);
+  const convention = read.oneOf('conv', euler.CONVENTIONS, DEFAULT_STATE.convention);
+  const angles = (name: string, fallback: Vec3) => eulerAnglesParam(read, name, fallback, convention);
+  const fromDeg = angles('from', DEFAULT_STATE.fromDeg);
+  const toDeg = angles('to', DEFAULT_STATE.toDeg);
+  const [t] = read.numbers('t', 1, [DEFAULT_STATE.t], 0, 1);
+  const shortest = read.flag('shortest', DEFAULT_STATE.shortest);
+  return { state: { convention, fromDeg, toDeg, t: t!, shortest }, ignored: read.ignored };
+}
+
+export function serialize(state: State): URLSearchParams {
+  const p = new URLSearchParams();
+  p.set('conv', state.convention);
+  p.set('from', urlNumbers(state.fromDeg));
+  p.set('to', urlNumbers(state.toDeg));
+  p.set('t', urlNumbers([state.t]));
+  p.set('shortest', state.shortest ? '1' : '0');
+  return p;
+}
+
+/** One angle of the start changed (a slider): kept canonical, as on the other pages. */
+export function withFromAngle(state: State, index: 0 | 1 | 2, deg: number): State {
+  return { ...state, fromDeg: withEulerAngle({ anglesDeg: state.fromDeg, convention: state.convention }, index, deg).anglesDeg };
+}
+
+/** The end typed as any finite angles: kept as the same orientation's canonical angles; `changed` says whether they differ from what was typed. */
+export function withTo(state: State, typedDeg: Vec3): { state: State; changed: boolean } {
+  const toDeg = canonicalAnglesDeg(typedDeg.map(wrapDeg) as unknown as Vec3, state.convention);
+  return { state: { ...state, toDeg }, changed: toDeg.some((x, i) => x !== typedDeg[i]) };
+}
+
+/** Another convention: both orientations stay, their angles are re-derived (so the Euler path changes, the others do not). */
+export function withConvention(state: State, convention: EulerConvention): State {
+  return { ...state, convention, fromDeg: convertAnglesDeg(state.fromDeg, state.convention, convention), toDeg: convertAnglesDeg(state.toDeg, state.convention, convention) };
+}
+
+export function withPreset(state: State, preset: Preset): State {
+  const p = PRESETS[preset];
+  return { ...state, ...p, fromDeg: [...p.fromDeg], toDeg: [...p.toDeg] };
+}
+
+/** A set-state naming `conv` but not the ends keeps both orientations, as the select does; `t` alone keeps the rest (the default). */
+export function follow(current: State, next: State, named: ReadonlySet<string>): State {
+  if (!named.has('conv')) return next;
+  const kept = withConvention(current, next.convention);
+  return { ...next, fromDeg: named.has('from') ? next.fromDeg : kept.fromDeg, toDeg: named.has('to') ? next.toDeg : kept.toDeg };
+}
+
+/** The point of the body whose paths are traced, on the unit sphere: off every body axis, so that no turn about one of them leaves it in place. */
+export const TIP: Vec3 = vec3.normalize([1, 0.6, 0.35]);
+/** Samples of t for the traces and the plots (t = i / SAMPLES): t = ½ is one of them. */
+export const SAMPLES = 100;
+/** The step of the central difference for the angular speed. */
+const SPEED_STEP = 1e-5;
+/** At or below this determinant the matrix lerp has no polar rotation worth the name (flat, or turned inside out). */
+const FLAT_DET = 1e-9;
+
+/** The quaternions of both ends, and which q2 LERP and SLERP use. */
+interface Ends {
+  readonly q1: Quat;
+  readonly q2: Quat;
+  readonly R1: Mat3;
+  readonly R2: Mat3;
+  readonly fromRad: Vec3;
+  readonly toRad: Vec3;
+  readonly convention: EulerConvention;
+  readonly shortest: boolean;
+}
+
+const endsOf = memoLast((fromDeg: Vec3, toDeg: Vec3, convention: EulerConvention, shortest: boolean): Ends => {
+  const fromRad = rad(fromDeg), toRad = rad(toDeg);
+  const q1 = quat.fromEuler(fromRad, convention), q2 = quat.fromEuler(toRad, convention);
+  return { q1, q2, R1: mat3.fromQuat(q1), R2: mat3.fromQuat(q2), fromRad, toRad, convention, shortest };
+});
+
+/** Below this norm, (1 − t) q1 + t q2 is 0 up to the rounding of q1 and q2: LERP has no direction to normalize. */
+const LERP_ZERO = 1e-9;
+
+/** LERP, or null where its combination vanishes (q2 = −q1 at t = ½, the long way): no rotation there. */
+function lerpAt(e: Ends, t: number): Quat | null {
+  const q2 = e.shortest && quat.dot(e.q1, e.q2) < 0 ? quat.negate(e.q2) : e.q2;
+  const sum = e.q1.map((x, i) => (1 - t) * x + t * q2[i]!);
+  return Math.hypot(...sum) < LERP_ZERO ? null : quat.nlerp(e.q1, e.q2, t, e.shortest);
+}
+
+/** Each method's orientation at t, as a quaternion (the matrix lerp: its polar rotation, null where det ≤ 0); and M(t) itself. */
+function rotationsAt(e: Ends, t: number): { M: Mat3; det: number; q: Record<Method, Quat | null> } {
+  const M = mat3.lerp(e.R1, e.R2, t);
+  const det = mat3.determinant(M);
+  return {
+    M, det,
+    q: {
+      matrix: det > FLAT_DET ? quat.fromMat3(mat3.polar(M).R) : null,
+      euler: quat.fromEuler(euler.lerp(e.fromRad, e.toRad, t), e.convention),
+      lerp: lerpAt(e, t),
+      slerp: quat.slerp(e.q1, e.q2, t, e.shortest),
+    },
+  };
+}
+
+const angleFrom = (q1: Quat, q: Quat | null) => (q === null ? null : quat.angleBetween(q1, q) / DEG);
+
+/**
+ * |dθ/dt| in degrees per unit of t, θ the angle turned: a central difference (one-sided at the ends);
+ * null where the method has no rotation at t (`here`, the methods' rotations at t).
+ */
+function speedsAt(e: Ends, t: number, here: Record<Method, Quat | null>): Record<Method, number | null> {
+  const lo = Math.max(0, t - SPEED_STEP), hi = Math.min(1, t + SPEED_STEP);
+  const a = rotationsAt(e, lo).q, b = rotationsAt(e, hi).q;
+  const speed = (m: Method) => {
+    const qa = a[m], qb = b[m];
+    return qa === null || qb === null || here[m] === null ? null : quat.angleBetween(qa, qb) / DEG / (hi - lo);
+  };
+  return { matrix: speed('matrix'), euler: speed('euler'), lerp: speed('lerp'), slerp: speed('slerp') };
+}
+
+export interface Curves {
+  /** t = i / SAMPLES */
+  readonly ts: readonly number[];
+  /** The traced point's path for each method; the matrix lerp's leaves the sphere. */
+  readonly paths: Readonly<Record<Method, readonly Vec3[]>>;
+  /** The SLERP path not taken (the other sign of q2): both ways are drawn when q1 · q2 < 0. */
+  readonly otherSlerpPath: readonly Vec3[];
+  /** Per sample; null where undefined (the matrix lerp where det ≤ 0, LERP through 0). */
+  readonly speedDeg: Readonly<Record<Method, readonly (number | null)[]>>;
+  readonly angleDeg: Readonly<Record<Method, readonly (number | null)[]>>;
+  readonly det: readonly number[];
+  readonly orthogonalityError: readonly number[];
+  /** The whole turn of each method (sum of the sampled steps), degrees. */
+  readonly totalTurnDeg: Readonly<Record<Method, number>>;
+}
+
+/** One value per method. */
+export function perMethod<T>(f: (m: Method) => T): Record<Method, T> {
+  return { matrix: f('matrix'), euler: f('euler'), lerp: f('lerp'), slerp: f('slerp') };
+}
+
+/** Everything over t ∈ [0, 1]: not on t itself, so scrubbing t reuses it (and the traces upload nothing). */
+const curvesOf = memoLast((fromDeg: Vec3, toDeg: Vec3, convention: EulerConvention, shortest: boolean): Curves => {
+  const e = endsOf(fromDeg, toDeg, convention, shortest);
+  const ts = Array.from({ length: SAMPLES + 1 }, (_, i) => i / SAMPLES);
+  const at = ts.map((t) => rotationsAt(e, t));
+  const speeds = ts.map((t, i) => speedsAt(e, t, at[i]!.q));
+  const turned = (m: Method) => {
+    let sum = 0;
+    for (let i = 1; i < at.length; i++) {
+      const a = at[i - 1]!.q[m], b = at[i]!.q[m];
+      if (a && b) sum += quat.angleBetween(a, b) / DEG;
+    }
+    return sum;
+  };
+  const other = { ...e, shortest: !shortest };
+  return {
+    ts,
+    paths: {
+      matrix: at.map((r) => mat3.transformVector(r.M, TIP)),
+      euler: at.map((r) => quat.rotate(r.q.euler!, TIP)),
+      // LERP's path is SLERP's great circle (only the speed differs); where it is undefined, SLERP's point keeps the line whole
+      lerp: at.map((r) => quat.rotate(r.q.lerp ?? r.q.slerp!, TIP)),
+      slerp: at.map((r) => quat.rotate(r.q.slerp!, TIP)),
+    },
+    otherSlerpPath: ts.map((t) => quat.rotate(quat.slerp(e.q1, e.q2, t, other.shortest), TIP)),
+    speedDeg: perMethod((m) => speeds.map((s) => s[m])),
+    angleDeg: perMethod((m) => at.map((r) => angleFrom(e.q1, r.q[m]))),
+    det: at.map((r) => r.det),
+    orthogonalityError: at.map((r) => mat3.orthogonalityError(r.M)),
+    totalTurnDeg: perMethod(turned),
+  };
+});
+
+/**
+ * The angle Ω between two unit quaternions in 4D, cos Ω = a · b, in [0, π] (not folded as the angle
+ * between rotations is): from the half chords ‖a − b‖ = 2 sin(Ω/2), ‖a + b‖ = 2 cos(Ω/2), every digit kept.
+ */
+export function quatArc(a: Quat, b: Quat): number {
+  const d = Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]);
+  const s = Math.hypot(a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]);
+  return 2 * Math.atan2(d, s);
+}
+
+/** The shortest-path facts: independent of t. */
+const endsFactsOf = memoLast((fromDeg: Vec3, toDeg: Vec3, convention: EulerConvention, shortest: boolean) => {
+  const e = endsOf(fromDeg, toDeg, convention, shortest);
+  const dot = quat.dot(e.q1, e.q2);
+  const flipped = shortest && dot < 0;
+  const q2Used = flipped ? quat.negate(e.q2) : e.q2;
+  /** θ: the angle between the two orientations, in [0°, 180°]; the other way round is 360° − θ. */
+  const thetaDeg = quat.angleBetween(e.q1, e.q2) / DEG;
+  // Ω of the lecture's formula, cos Ω = q1 · q2 (the q2 used): 2Ω is what SLERP turns
+  const omegaRad = quatArc(e.q1, q2Used);
+  const relative = axisAngle.fromMat3(mat3.multiply(mat3.transpose(e.R1), e.R2));
+  return {
+    q1: e.q1, q2: e.q2, q2Used, R1: e.R1, R2: e.R2, dot, flipped, thetaDeg, omegaRad,
+    /** log(R1ᵀ R2) as axis-angle: the lecture's R1 exp(t log(R1ᵀ R2)) turns about this axis. */
+    log: relative,
+    /** −q2 is R2, but −R2 is not a rotation: its determinant. */
+    minusR2Det: mat3.determinant(mat3.fromRows(mat3.toRows(e.R2).map((row) => row.map((x) => -x)))),
+  };
+});
+
+export interface Derived {
+  readonly curves: Curves;
+  readonly ends: ReturnType<typeof endsFactsOf>;
+  /** Every method at the state's t. */
+  readonly at: {
+    readonly q: Readonly<Record<Method, Quat | null>>;
+    /** The component-wise lerp M(t) as it is (not a rotation), its determinant and max |MᵀM − I|. */
+    readonly M: Mat3;
+    readonly det: number;
+    readonly orthogonalityError: number;
+    /** The Euler angles at t (degrees). */
+    readonly eulerDeg: Vec3;
+    readonly angleDeg: Readonly<Record<Method, number | null>>;
+    readonly speedDeg: Readonly<Record<Method, number | null>>;
+    /** The traced point at t for each method. */
+    readonly points: Readonly<Record<Method, Vec3>>;
+    /** SLERP's two weights, sin((1 − t)Ω)/sin Ω and sin(tΩ)/sin Ω (their limits 1 − t and t when Ω = 0). */
+    readonly weights: readonly [number, number];
+    /** R1 exp(t log(R1ᵀ R2)), through axis-angle, and its largest difference from the shortest-path SLERP's matrix. */
+    readonly manifold: Mat3;
+    readonly manifoldDifference: number;
+  };
+}
+
+export function derive(state: State): Derived {
+  const args = [state.fromDeg, state.toDeg, state.convention, state.shortest] as const;
+  const e = endsOf(...args);
+  const ends = endsFactsOf(...args);
+  const { t } = state;
+  const r = rotationsAt(e, t);
+  const omega = ends.omegaRad;
+  const weights: readonly [number, number] = Math.sin(omega) === 0 ? [1 - t, t] : [Math.sin((1 - t) * omega) / Math.sin(omega), Math.sin(t * omega) / Math.sin(omega)];
+  const manifold = mat3.multiply(e.R1, mat3.fromAxisAngle(ends.log.axis, t * ends.log.angle));
+  const shortestSlerp = mat3.fromQuat(quat.slerp(e.q1, e.q2, t, true));
+  return {
+    curves: curvesOf(...args),
+    ends,
+    at: {
+      q: r.q, M: r.M, det: r.det, orthogonalityError: mat3.orthogonalityError(r.M),
+      eulerDeg: euler.lerp(state.fromDeg, state.toDeg, t),
+      angleDeg: perMethod((m) => angleFrom(e.q1, r.q[m])),
+      speedDeg: speedsAt(e, t, r.q),
+      points: {
+        matrix: mat3.transformVector(r.M, TIP),
+        euler: quat.rotate(r.q.euler!, TIP),
+        lerp: quat.rotate(r.q.lerp ?? r.q.slerp!, TIP),
+        slerp: quat.rotate(r.q.slerp!, TIP),
+      },
+      weights, manifold,
+      manifoldDifference: Math.max(...manifold.map((x, i) => Math.abs(x - shortestSlerp[i]!))),
+    },
+  };
+}

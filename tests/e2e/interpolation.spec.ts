@@ -1,0 +1,127 @@
+/** The interpolation page: four methods at one t, the shortest-path check, the presets, the plots. */
+import type { Page } from '@playwright/test';
+import { test, expect } from './fixtures';
+
+/** The 3D view's pixels in each quarter (matrix lerp top left, Euler top right, LERP bottom left, SLERP bottom right), labels hidden. */
+async function quarters(page: Page): Promise<string[]> {
+  const png = await page.locator('.viewport canvas').screenshot({ style: '.viewport > :not(canvas) { visibility: hidden !important; }' });
+  return page.evaluate(async (bytes) => {
+    const bitmap = await createImageBitmap(new Blob([new Uint8Array(bytes)], { type: 'image/png' }));
+    const g = new OffscreenCanvas(bitmap.width, bitmap.height).getContext('2d')!;
+    g.drawImage(bitmap, 0, 0);
+    const w = Math.floor(bitmap.width / 2), h = Math.floor(bitmap.height / 2);
+    return [[0, 0], [w, 0], [0, h], [w, h]].map(([x, y]) => {
+      const data = g.getImageData(x!, y!, w, h).data;
+      let hash = 0;
+      for (let i = 0; i < data.length; i += 4) hash = (hash * 31 + data[i]! + 7 * data[i + 1]! + 13 * data[i + 2]!) % 1_000_000_007;
+      return String(hash);
+    });
+  }, [...png]);
+}
+
+const row = (page: Page, name: string) => page.locator('table.interp-methods tbody tr').filter({ has: page.getByRole('rowheader', { name, exact: true }) });
+
+test.describe('interpolation', () => {
+  test('the t slider moves all four bodies and markers, and every method’s numbers', async ({ page }) => {
+    await page.goto('interpolation/?lang=en&t=0.2');
+    await expect(page.getByRole('textbox', { name: 't, value' })).toHaveValue('0.20');
+    const before = await quarters(page);
+    const cells = async () => Promise.all(['Matrix lerp', 'Euler lerp', 'LERP', 'SLERP'].map((m) => row(page, m).locator('td').first().innerText()));
+    const numbers = await cells();
+    await page.getByRole('slider', { name: 't' }).fill('0.8');
+    await expect(page).toHaveURL(/t=0\.8(&|$)/);
+    await expect.poll(async () => (await quarters(page)).filter((q, i) => q !== before[i]).length).toBe(4);
+    const after = await cells();
+    after.forEach((x, i) => expect(x).not.toBe(numbers[i]));
+    // SLERP turns at a constant speed: the angle from R1 at t = 0.8 is 0.8 θ, θ = 117.9° between these ends
+    await expect(row(page, 'SLERP').locator('td').first()).toHaveText('94.3°');
+  });
+
+  test('the shortest-path check changes the SLERP path when q1 · q2 < 0, and nothing otherwise', async ({ page }) => {
+    await page.goto('interpolation/?lang=en&from=179,30,20&to=-179,30,20');
+    const check = page.getByRole('checkbox', { name: 'Shortest path (if q1 · q2 < 0, use −q2)' });
+    await expect(check).toBeChecked();
+    await expect(page.getByText('q1 · q2 < 0: the two ways round from R1 to R2')).toBeVisible();
+    await expect(row(page, 'SLERP').locator('td').nth(2)).toHaveText('2.0°');
+    await expect(row(page, 'Euler lerp').locator('td').nth(2)).toHaveText('358.0°');
+    const short = await quarters(page);
+    await check.uncheck();
+    await expect(page).toHaveURL(/shortest=0/);
+    await expect(row(page, 'SLERP').locator('td').nth(2)).toHaveText('358.0°');
+    await expect(page.getByText('Not checked: LERP and SLERP go the long way')).toBeVisible();
+    await expect.poll(async () => (await quarters(page))[3]).not.toBe(short[3]);
+    // the Euler lerp and the matrix lerp do not use quaternions: their turns stay as they were
+    await expect(row(page, 'Euler lerp').locator('td').nth(2)).toHaveText('358.0°');
+    await expect(row(page, 'Matrix lerp').locator('td').nth(2)).toHaveText('2.0°');
+
+    await page.goto('interpolation/?lang=en&from=0,0,0&to=100,30,40');
+    await expect(page.getByText('q1 · q2 ≥ 0: q1 → q2 is already the short way')).toBeVisible();
+    const positive = await quarters(page);
+    await check.uncheck();
+    await expect(page).toHaveURL(/shortest=0/);
+    expect(await quarters(page)).toEqual(positive);
+  });
+
+  test('a preset: nearly opposite quaternions, the long way, spike LERP’s speed at t = ½', async ({ page }) => {
+    await page.goto('interpolation/?lang=en&t=0.3');
+    await page.getByRole('button', { name: 'Nearly opposite quaternions' }).click();
+    await expect(page).toHaveURL(/conv=XYZ&from=179,30,20&to=-179,30,20&t=0\.5&shortest=0/);
+    await expect(page.getByRole('textbox', { name: 'α (°)' })).toHaveValue('179.00');
+    await expect(page.getByRole('checkbox', { name: /Shortest path/ })).not.toBeChecked();
+    const speed = async (m: string) => Number((await row(page, m).locator('td').nth(1).innerText()).replace(/[^\d.]/g, ''));
+    expect(await speed('LERP')).toBeGreaterThan(50 * (await speed('SLERP')));
+    expect(await speed('SLERP')).toBeCloseTo(358, 0);
+    // the plot of the angular speeds is drawn, its legend naming each method
+    const plot = page.getByRole('figure', { name: /Angular speed/ });
+    await plot.scrollIntoViewIfNeeded();
+    await expect(plot.locator('canvas')).toBeVisible();
+    await expect(plot.locator('.u-legend')).toContainText('LERP');
+    await expect(plot.locator('.u-legend')).toContainText('Matrix lerp');
+  });
+
+  test('the matrix lerp between a 180° pair goes flat at t = ½: det 0, its angle undefined, said in words', async ({ page }) => {
+    await page.goto('interpolation/?lang=en&from=0,0,0&to=180,0,0&t=0.5');
+    await expect(page.getByText('Matrix lerp: det M = 0.000, max |MᵀM − I| = 1.000: not a rotation')).toBeVisible();
+    await expect(row(page, 'Matrix lerp').locator('td').first()).toHaveText('undefined');
+    await expect(row(page, 'SLERP').locator('td').first()).toHaveText('90.0°');
+  });
+
+  test('SLERP’s formula shows Ω and its weights; R1 exp(t log(R1ᵀR2)) is SLERP to rounding', async ({ page }) => {
+    await page.goto('interpolation/?lang=fr&t=0.25');
+    await expect(page.locator('.formula .katex').first()).toBeVisible();
+    await expect(page.getByText(/Son plus grand écart à la matrice de SLERP à ce t : .* × 10⁻¹[⁵⁶⁷]\. C’est SLERP\./)).toBeVisible();
+  });
+
+  test('a typed end that is not 3 numbers is refused where it was typed, the last state kept', async ({ page, consoleErrors }) => {
+    await page.goto('interpolation/?lang=en');
+    const field = page.getByRole('textbox', { name: 'End R2 (α, β, γ) (°)' });
+    await field.fill('10, 20');
+    await field.press('Enter');
+    await expect(field).toHaveAttribute('aria-invalid', 'true');
+    await expect(page).toHaveURL(/to=100,30,40/);
+    await field.fill('370, 20, 30');
+    await field.press('Enter');
+    await expect(page).toHaveURL(/to=10,20,30/);
+    await expect(page.getByText('(370.0°, 20.0°, 30.0°) is the same orientation as (10.0°, 20.0°, 30.0°)')).toBeVisible();
+    expect(consoleErrors).toEqual([]);
+  });
+
+  test('a lecturer’s set-state: t alone keeps the ends; conv alone keeps both orientations', async ({ page }) => {
+    await page.goto('interpolation/?lang=en&from=10,20,30&to=-40,50,60&shortest=0');
+    await page.evaluate(() => window.postMessage({ type: 'rotations:set-state', state: { t: 0.9 } }, '*'));
+    await expect(page).toHaveURL(/from=10,20,30&to=-40,50,60&t=0\.9&shortest=0/);
+    const slerp = await row(page, 'SLERP').locator('td').first().innerText();
+    await page.evaluate(() => window.postMessage({ type: 'rotations:set-state', state: { conv: 'zxz' } }, '*'));
+    await expect(page.getByRole('combobox', { name: 'Convention' })).toHaveValue('zxz');
+    await expect(row(page, 'SLERP').locator('td').first()).toHaveText(slerp);
+  });
+
+  test('Play runs t from 0 to 1 (in still steps under reduced motion)', async ({ page }) => {
+    await page.emulateMedia({ reducedMotion: 'reduce' });
+    await page.goto('interpolation/?lang=en&t=0.7');
+    await page.getByRole('button', { name: 'Play all four' }).click();
+    await expect(page.getByRole('button', { name: 'Stop' })).toBeVisible();
+    await expect(page.getByRole('textbox', { name: 't, value' })).toHaveValue('1.00', { timeout: 8000 });
+    await expect(page.getByRole('button', { name: 'Play all four' })).toBeVisible();
+  });
+});
