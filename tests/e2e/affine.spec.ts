@@ -17,7 +17,7 @@ test.describe('affine', () => {
     for (let i = 0; i < 3; i++) expect(after[i]).not.toBe(before[i]);
     await expect(methods.filter({ hasText: 'rigid only' })).toContainText('det = 1.000');
     await expect(page.getByText('q(0.20) = ')).toBeVisible();
-    await expect(page.getByText(/Same as mat4\.interpolateAffine \(the app’s function\) to (0|\d\.\d × 10⁻[⁰¹²³⁴⁵⁶⁷⁸⁹]+)\./)).toBeVisible();
+    await expect(page.getByText(/Checked against mat4\.interpolateAffine, the app’s own function: largest difference (0|\d\.\d × 10⁻[⁰¹²³⁴⁵⁶⁷⁸⁹]+)\./)).toBeVisible();
   });
 
   test('the builder writes the key: γ₂ and the translation of M₂ go into m2', async ({ page }) => {

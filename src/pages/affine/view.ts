@@ -178,7 +178,8 @@ export function createView(ctx: PageContext<State>): View {
           lane.onion.forEach((o, i) => setMatrix(o, d.onion[i]![lane.method]));
           lane.path.set(d.nosePaths[lane.method]);
         }
-        keyLabels.forEach((l, i) => l.position.set(...mat4.transformPoint(i === 0 ? state.m1 : state.m2, [0, BOX[1] / 2 + 0.35, 0])));
+        // each key named beside its centre, M₁ on the left and M₂ on the right: apart even when the two boxes overlap
+        keyLabels.forEach((l, i) => l.position.set(...mat4.transformPoint(i === 0 ? state.m1 : state.m2, [0, 0, 0])).addScaledVector(right, i === 0 ? -1.35 : 1.35));
       }
       for (const lane of lanes) {
         const M = d.at.M[lane.method];
