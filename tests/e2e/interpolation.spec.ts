@@ -37,6 +37,27 @@ test.describe('interpolation', () => {
     await expect(row(page, 'SLERP').locator('td').first()).toHaveText('94.3°');
   });
 
+  test('the plots follow t: a cursor line, the legend’s values at t in the page’s language; hover reads any t, leaving comes back', async ({ page }) => {
+    await page.goto('interpolation/?lang=fr&t=0.25');
+    const plot = page.getByRole('figure', { name: /Vitesse angulaire/ });
+    await plot.scrollIntoViewIfNeeded();
+    const legend = plot.locator('.u-legend');
+    await expect(legend).toContainText('0,25'); // t in French, the values beside it
+    const slerp = legend.locator('tr', { hasText: 'SLERP' }).locator('.u-value');
+    await expect(slerp).toHaveText('117,9'); // SLERP: θ per unit of t at every t, θ = 117,9° between these ends
+    const cursor = plot.locator('.plot-cursor');
+    const x = async () => (await cursor.boundingBox())!.x;
+    const at25 = await x();
+    await page.getByRole('slider', { name: 't' }).fill('0.75');
+    await expect(legend).toContainText('0,75');
+    await expect.poll(x).toBeGreaterThan(at25 + 50);
+    const over = (await plot.locator('.u-over').boundingBox())!;
+    await page.mouse.move(over.x + 2, over.y + over.height / 2);
+    await expect(legend).toContainText('0,00'); // the pointer's t, at the left end
+    await page.mouse.move(over.x + over.width / 2, over.y - 80);
+    await expect(legend).toContainText('0,75'); // back to the page's t
+  });
+
   test('the shortest-path check changes the SLERP path when q1 · q2 < 0, and nothing otherwise', async ({ page }) => {
     await page.goto('interpolation/?lang=en&from=179,30,20&to=-179,30,20');
     const check = page.getByRole('checkbox', { name: 'Shortest path (if q1 · q2 < 0, use −q2)' });
