@@ -39,6 +39,8 @@ export const en = {
   'viewport.label': '3D view: {description}. Drag to look around, or focus it and use the arrow keys to turn it, + and − to zoom, Home to reset.',
   'input.invalidNumber': 'Not a number: “{text}”. Type digits, e.g. 12.5.',
   'input.invalidRadians': 'Not an angle in radians: “{text}”. Type e.g. 1.5708, pi/2 or -π/4.',
+  'input.mixedSeparators': '“{text}”: one number or two? The numbers are separated by commas and by spaces, and in English the decimal mark is a point (10.5). Separate them all the same way.',
+  'input.thousands': '“{text}”: a thousands separator or a decimal comma? Write 1000 or 1.000.',
   'input.notFinite': 'Too large to compute with: “{text}”.',
   'input.empty': 'Empty: type {expected} numbers.',
   'input.emptyOne': 'Empty: type a number.',

@@ -40,6 +40,8 @@ export const fr: Messages = {
   'viewport.label': 'Vue 3D : {description}. Faites-la tourner à la souris, ou au clavier une fois sélectionnée : les flèches pour tourner, + et − pour zoomer, la touche Début (Home) pour revenir à la vue initiale.',
   'input.invalidNumber': 'Pas un nombre : « {text} ». Tapez des chiffres, par ex. 12,5.',
   'input.invalidRadians': 'Pas un angle en radians : « {text} ». Tapez par ex. 1,5708, pi/2 ou -π/4.',
+  'input.mixedSeparators': '« {text} » : un nombre ou deux ? Les nombres sont séparés tantôt par des virgules, tantôt par des espaces : séparez-les tous de la même façon (1,5 ; 2 ; 3).',
+  'input.thousands': '« {text} » : séparateur de milliers ou virgule décimale ? Écrivez 1000 ou 1,000.',
   'input.notFinite': 'Nombre trop grand pour le calcul : « {text} ».',
   'input.empty': 'Champ vide : tapez {expected} nombres.',
   'input.emptyOne': 'Champ vide : tapez un nombre.',

@@ -17,6 +17,11 @@ export interface Viewport {
   readonly webgl: boolean;
   requestRender(): void;
   describe(description: string): void;
+  /**
+   * Points (world) that the home view keeps in view besides the labels: a scene wider than its radius
+   * (objects side by side) stays whole on a narrow screen. Goes home again when the view is there.
+   */
+  frame(points: readonly (readonly [number, number, number])[]): void;
 }
 
 /** Where the home view looks from: pages that lay out objects for it (side by side on screen) read it. */
@@ -78,14 +83,15 @@ export function createViewport(t: Translate, radius = 2): Viewport {
   const renderer = createRenderer();
   if (!renderer) {
     el.append(h('p', { class: 'fallback', role: 'status', text: t('viewport.noWebgl') }));
-    return { el, scene, camera: null, webgl: false, requestRender: () => undefined, describe: () => undefined };
+    return { el, scene, camera: null, webgl: false, requestRender: () => undefined, describe: () => undefined, frame: () => undefined };
   }
   const camera = new THREE.PerspectiveCamera(FOV_DEG, 4 / 3, 0.1, 100);
   let atHome = true; // until the reader turns the view: then a resize keeps their view
   let size = { width: 0, height: 0 }; // the drawing buffer's, in CSS pixels
-  /** Every label where it is now: the home view frames them all, not only the scene's radius. */
-  const labelPoints = () => {
-    const points: [number, number, number][] = [];
+  /** Every label where it is now, and the points the page asked for: the home view frames them all, not only the scene's radius. */
+  let framed: readonly (readonly [number, number, number])[] = [];
+  const framedPoints = () => {
+    const points: (readonly [number, number, number])[] = [...framed];
     const at = new THREE.Vector3();
     scene.updateMatrixWorld();
     scene.traverseVisible((o) => {
@@ -94,7 +100,7 @@ export function createViewport(t: Translate, radius = 2): Viewport {
     return points;
   };
   const goHome = () => {
-    const distance = size.width > 0 ? fitDistance(labelPoints(), radius, HOME_DIRECTION.toArray(), size.width, size.height, LABEL_MARGIN_PX) : homeDistance(radius, camera.aspect);
+    const distance = size.width > 0 ? fitDistance(framedPoints(), radius, HOME_DIRECTION.toArray(), size.width, size.height, LABEL_MARGIN_PX) : homeDistance(radius, camera.aspect);
     camera.position.copy(HOME_DIRECTION).multiplyScalar(distance);
     controls.target.set(0, 0, 0);
     controls.update();
@@ -203,6 +209,12 @@ export function createViewport(t: Translate, radius = 2): Viewport {
     describe(description) {
       const label = t('viewport.label', { description });
       if (canvas.getAttribute('aria-label') !== label) canvas.setAttribute('aria-label', label);
+    },
+    frame(points) {
+      framed = points;
+      if (!atHome || size.width === 0) return;
+      goHome();
+      requestRender();
     },
   };
 }

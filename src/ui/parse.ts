@@ -8,6 +8,11 @@
  * - French: `,` is the decimal mark (`.` is accepted too), except that a comma separates when a space
  *   follows it (`1, 0, 0`) or when its group (the text between the separators above) holds another
  *   comma or a dot (`1,0,0`, `0.5,1`): `1,5` is 1.5, `1,0,0` is three numbers.
+ * - Spreadsheet cells (tabs between them, no comma followed by a space): a cell's one comma between
+ *   digits is its decimal mark in both languages, since it cannot separate numbers there (in English,
+ *   `1,000` is refused: a thousands separator or a decimal comma?).
+ * - Numbers separated both by a bare comma and by spaces (`10,5 20` in English) are refused: is
+ *   `10,5` one number or two? Separate them all the same way.
  * Also read: a real minus `−`, the site's own `1,5 × 10⁻³`, Mathematica's `1.5*^-3`, C's `1.0f`, and
  * code around the numbers (`np.array(…, dtype=…)`, `new THREE.Matrix3().set(…)`, `m.elements = […]`,
  * `Float32Array(9) […]`, `R =`) is skipped. What the fields show reads back as the same numbers.
@@ -52,7 +57,12 @@ function read(text: string, lang: Lang): Reading | ParseError {
   let plain = normalize(text)
     .replace(/\b[A-Za-z_$][\w$]*\(\d+\)/g, ' ') // a console's length note: Float32Array(9) [ … ]
     .replace(/^\s*\(\d+\)(?=\s*[[{])/, ' '); //                            (9) [ … ]
-  if (lang === 'fr') plain = frenchDecimalCommas(plain);
+  const cells = /\t/.test(plain) && !/,\s/.test(plain);
+  if (cells && lang === 'en') {
+    const grouped = /(?:^|[\s;|])([+-]?\d{1,3},\d{3})(?=$|[\s;|])/.exec(plain);
+    if (grouped) return { ok: false, key: 'input.thousands', vars: { text: grouped[1]! } };
+  }
+  if (lang === 'fr' || cells) plain = frenchDecimalCommas(plain);
   const pieces = [...plain.matchAll(PIECES)].map((m) => ({ kind: m[1] ? 'row' : m[2] ? 'open' : m[3] ? 'close' : m[4] ? 'row' : m[5] ? 'gap' : 'word', text: m[0] }));
   const isNumber = (p: { kind: string; text: string }) => p.kind === 'word' && NUMBER.test(p.text);
   const first = pieces.findIndex(isNumber);
@@ -74,6 +84,11 @@ function read(text: string, lang: Lang): Reading | ParseError {
   const trailing = /[^\s,;|│[\](){}]+/.exec(suffix);
   if (trailing) return invalid(trailing[0]);
 
+  const between = pieces.slice(first, last + 1);
+  const tight = between.findIndex((p, i) => p.kind === 'gap' && p.text === ',' && isNumber(between[i - 1]!) && isNumber(between[i + 1]!));
+  const spaced = between.some((p, i) => p.kind === 'gap' && !/[,|│]/.test(p.text) && isNumber(between[i - 1]!) && isNumber(between[i + 1]!));
+  if (tight > 0 && spaced) return { ok: false, key: 'input.mixedSeparators', vars: { text: `${between[tight - 1]!.text},${between[tight + 1]!.text}` } };
+
   const values: number[] = [];
   const rowCounts: number[] = [];
   let inRow = 0;
@@ -82,7 +97,7 @@ function read(text: string, lang: Lang): Reading | ParseError {
     if (inRow > 0) rowCounts.push(inRow);
     inRow = 0;
   };
-  for (const p of pieces.slice(first, last + 1)) {
+  for (const p of between) {
     if (p.kind === 'word') {
       if (!NUMBER.test(p.text)) return invalid(p.text);
       const x = Number(p.text.replace(/f$/i, ''));

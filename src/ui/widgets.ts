@@ -179,6 +179,18 @@ type TextField = Widget<readonly number[]> & {
 
 type Parsed<T> = { readonly ok: true; readonly value: T } | ParseError;
 
+/** The range of the URL's numbers (ParamReader.numbers' default): what a field takes, a link can carry. */
+const FIELD_RANGE: readonly [number, number] = [-1e6, 1e6];
+
+/** The error for the first value outside [min, max], or null; `shown` gives a value in the field's unit. */
+function outOfRange(values: readonly number[], range: readonly [number, number] = FIELD_RANGE, lang: Lang, shown = (x: number) => x): ParseError | null {
+  const [min, max] = range;
+  const outside = values.find((x) => x < min || x > max);
+  if (outside === undefined) return null;
+  const text = (x: number) => shortNumber(shown(x), lang);
+  return { ok: false, key: 'input.outOfRange', vars: { value: text(outside), min: text(min), max: text(max) } };
+}
+
 /** A text field of numbers: parsed on change or Enter, its error shown under it, the last valid value kept. */
 function textField<T>(label: string, o: { t: Translate; lang: Lang; digits?: number }, parse: (text: string) => Parsed<T>, onCommit: (value: T) => FieldAnswer, hint?: HTMLElement): TextField {
   const id = uid('numbers');
@@ -199,11 +211,20 @@ function textField<T>(label: string, o: { t: Translate; lang: Lang; digits?: num
     if (e.key === 'Enter') field.dispatchEvent(new Event('change'));
   });
   // A one-line field drops or blanks the line breaks of a paste: keep them as ';', which still separates rows.
+  // A paste that is a whole value by itself (a vector, a whole matrix) replaces the field's text and is
+  // taken at once: added to the numbers already there it would be neither.
   field.addEventListener('paste', (e) => {
-    const text = e.clipboardData?.getData('text/plain') ?? '';
-    if (!/[\r\n]/.test(text.trim())) return;
+    const text = (e.clipboardData?.getData('text/plain') ?? '').trim();
+    const oneLine = text.replace(/\s*[\r\n]+\s*/g, ' ; ');
+    if (text !== '' && parse(oneLine).ok) {
+      e.preventDefault();
+      field.value = oneLine;
+      field.dispatchEvent(new Event('change'));
+      return;
+    }
+    if (!/[\r\n]/.test(text)) return;
     e.preventDefault();
-    field.setRangeText(text.trim().replace(/\s*[\r\n]+\s*/g, ' ; '), field.selectionStart ?? 0, field.selectionEnd ?? 0, 'end');
+    field.setRangeText(oneLine, field.selectionStart ?? 0, field.selectionEnd ?? 0, 'end');
   });
   return {
     el,
@@ -240,13 +261,10 @@ export function numbersField(o: NumbersFieldOptions): TextField {
     if (degrees.length !== o.count) return { ok: false, key: 'input.wrongCount', vars: { expected: o.count, count: degrees.length, read: pieces.join(' | ') } };
     return { ok: true, value: degrees };
   };
-  const [min, max] = o.range ?? [-1e6, 1e6];
+  const shown = (x: number) => (rad ? (x * Math.PI) / 180 : x);
   const inRange = (text: string): Parsed<number[]> => {
     const parsed = parse(text);
-    const outside = parsed.ok ? parsed.value.find((x) => x < min || x > max) : undefined;
-    if (outside === undefined) return parsed;
-    const shown = (x: number) => shortNumber(rad ? (x * Math.PI) / 180 : x, o.lang);
-    return { ok: false, key: 'input.outOfRange', vars: { value: shown(outside), min: shown(min), max: shown(max) } };
+    return (parsed.ok && outOfRange(parsed.value, o.range, o.lang, shown)) || parsed;
   };
   const hint = h('p', { class: 'hint', id: uid('hint'), text: rad ? o.t('input.radiansHint') : o.t('input.numbersHint', { example: exampleText(o.count, o.lang) }) });
   const label = unit ? `${o.label} (${rad ? 'rad' : '°'})` : o.label;
@@ -261,6 +279,8 @@ export interface MatrixFieldOptions {
   readonly t: Translate;
   readonly lang: Lang;
   readonly digits?: number;
+  /** The entries a field takes (default ±10⁶, as the URL takes them). */
+  readonly range?: readonly [number, number];
   /** The whole matrix, row by row; returns an error message for the row just typed, or null. */
   readonly onCommit: (rows: number[][]) => string | null;
 }
@@ -319,7 +339,8 @@ export function matrixField(o: MatrixFieldOptions): Widget<readonly (readonly nu
   };
   const rows = draft.map((_, r) => textField(o.t('input.row', { n: r + 1 }), o, (text) => {
     const parsed = parseMatrix(text, n, o.lang);
-    return parsed.ok ? { ok: true, value: { parsed, text } } : parsed;
+    if (!parsed.ok) return parsed;
+    return outOfRange(parsed.kind === 'row' ? parsed.values : parsed.whole.rows.flat(), o.range, o.lang) ?? { ok: true, value: { parsed, text } };
   }, ({ parsed, text }) => {
     if (parsed.kind === 'whole') return takeWhole(r, text, parsed.whole);
     showPaste(null);

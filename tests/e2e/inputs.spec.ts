@@ -42,6 +42,25 @@ test.describe('pasting a matrix', () => {
     });
   }
 
+  test('a whole matrix pasted into a row that holds numbers replaces them and is taken at once (no Enter)', async ({ page, consoleErrors }) => {
+    await page.goto('representations/?lang=en&euler=0,0,0');
+    const row1 = page.getByRole('textbox', { name: 'Row 1' });
+    await expect(row1).toHaveValue('1.0000, 0.0000, 0.0000');
+    await page.evaluate((t) => navigator.clipboard.writeText(t), RZ90['numpy array(…)']);
+    await row1.click(); // the caret after the row's numbers, nothing selected
+    await page.keyboard.press('End');
+    await page.keyboard.press('ControlOrMeta+V');
+    await expect(angle(page, 'γ')).toHaveValue('90.00');
+    await expect(row1).toHaveValue('0.0000, -1.0000, 0.0000');
+    expect(consoleErrors).toEqual([]);
+  });
+
+  test('a French spreadsheet’s cells pasted in English: the comma in each cell is its decimal mark', async ({ page }) => {
+    await page.goto('representations/?lang=en&euler=0,0,0');
+    await paste(page, page.getByRole('textbox', { name: 'Row 1' }), '0,5\t-0,8660254\t0\n0,8660254\t0,5\t0\n0\t0\t1');
+    await expect(angle(page, 'γ')).toHaveValue('60.00');
+  });
+
   test('a flat list of 9 is read as rows, and a button reads the same paste as columns and back', async ({ page }) => {
     await page.goto('representations/?lang=en&euler=0,0,0');
     await paste(page, page.getByRole('textbox', { name: 'Row 1' }), '[0,1,0,-1,0,0,0,0,1]'); // Rz(90°).elements
@@ -120,6 +139,14 @@ test.describe('counting numbers with commas', () => {
     await expect(page.getByText('Expected 3 numbers, got 2: read as 1 | 0.')).toBeVisible();
     await expect(page.locator('.numbers').filter({ has: axis }).getByText('Separate numbers with commas, spaces or semicolons; decimal point: 0.6, -0.8, 0', { exact: true })).toBeVisible();
     await expect(axis).toHaveAccessibleDescription(/^Separate numbers .* Expected 3 numbers, got 2/);
+  });
+
+  test('English: 10,5 20 mixes a bare comma and a space: refused, one number or two?', async ({ page }) => {
+    await page.goto('representations/?lang=en');
+    const axis = page.getByRole('textbox', { name: 'Axis n' });
+    await axis.fill('10,5 20');
+    await axis.press('Enter');
+    await expect(page.getByText('“10,5”: one number or two? The numbers are separated by commas and by spaces')).toBeVisible();
   });
 
   test('French: 1,0,0 is three numbers, 1,5 one; what a field shows pastes back the same', async ({ page }) => {

@@ -5,6 +5,10 @@ import { translator, type Lang } from '../../src/i18n';
 import { mat3 } from '../../src/math';
 
 const ok = (values: number[]) => ({ ok: true, values });
+const whole = (r: MatrixParse) => {
+  if (!r.ok || r.kind !== 'whole') throw new Error(`not a whole matrix: ${JSON.stringify(r)}`);
+  return r.whole;
+};
 const said = (r: { ok: boolean; key?: string; vars?: Record<string, string | number> }, lang: Lang = 'en') =>
   (r.ok ? 'ok' : translator(lang)(r.key as never, r.vars));
 
@@ -47,9 +51,21 @@ describe('one rule for lists and decimal marks, per language', () => {
     expect(parseNumbers('>>> np.array([0., 0., 1.])', 3, 'en')).toEqual(ok([0, 0, 1]));
     expect(parseNumbers('v := (1, 2, 3)', 3, 'en')).toEqual(ok([1, 2, 3]));
   });
-  it('how the text was read shows each token with its sign: a French spreadsheet pasted in English', () => {
-    expect(said(parseNumbers('0,8067\t-0,1422\t0', 3, 'en'))).toBe('Expected 3 numbers, got 5: read as 0 | 8067 | −0 | 1422 | 0.');
-    expect(said(parseMatrix('0,8067\t-0,1422\t0', 3, 'en'))).toBe('Expected 3 numbers for a row, or 9 or 16 for a whole matrix; got 5: read as 0 | 8067 | −0 | 1422 | 0.');
+  it('spreadsheet cells (tabs): a cell’s comma is its decimal mark in both languages; 1,000 is asked about in English', () => {
+    expect(parseNumbers('0,8067\t-0,1422\t0', 3, 'en')).toEqual(ok([0.8067, -0.1422, 0]));
+    expect(whole(parseMatrix('0,6\t-0,8\t0\n0,8\t0,6\t0\n0\t0\t1', 3, 'en')).rows).toEqual([[0.6, -0.8, 0], [0.8, 0.6, 0], [0, 0, 1]]);
+    expect(parseNumbers('1.5\t2\t3', 3, 'en')).toEqual(ok([1.5, 2, 3]));
+    expect(said(parseNumbers('1,000\t0\t0', 3, 'en'))).toBe('“1,000”: a thousands separator or a decimal comma? Write 1000 or 1.000.');
+    expect(parseNumbers('1,000\t0\t0', 3, 'fr')).toEqual(ok([1, 0, 0]));
+  });
+  it('how the text was read shows each token with its sign: -0,14 in English is −0 and 14', () => {
+    expect(said(parseNumbers('0,8067, -0,1422', 3, 'en'))).toBe('Expected 3 numbers, got 4: read as 0 | 8067 | −0 | 1422.');
+  });
+  it('numbers separated both by a bare comma and by spaces are refused: is 10,5 one number or two?', () => {
+    expect(said(parseNumbers('10,5 20', 3, 'en'))).toBe('“10,5”: one number or two? The numbers are separated by commas and by spaces, and in English the decimal mark is a point (10.5). Separate them all the same way.');
+    expect(parseNumbers('10,5 20', 2, 'fr')).toEqual(ok([10.5, 20]));
+    expect(parseNumbers('1,0,0 2', 4, 'fr')).toMatchObject({ ok: false, key: 'input.mixedSeparators' });
+    for (const text of ['1,2,3', '1, 2, 3', '1 2 3', '[1,2,3]', '{{1,0,0},{0,1,0},{0,0,1}}']) expect(parseMatrix(text, 3, 'en').ok, text).toBe(true);
   });
   it('says when a number is too large to compute with', () => {
     expect(said(parseNumbers('1e999, 0, 0', 3, 'en'))).toBe('Too large to compute with: “1e999”.');
@@ -91,10 +107,6 @@ describe('what a field shows reads back as the same numbers', () => {
 });
 
 describe('a matrix: one row, or the whole matrix pasted in any row', () => {
-  const whole = (r: MatrixParse) => {
-    if (!r.ok || r.kind !== 'whole') throw new Error(`not a whole matrix: ${JSON.stringify(r)}`);
-    return r.whole;
-  };
   const I = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
   const RZ90 = [[0, -1, 0], [1, 0, 0], [0, 0, 1]]; // rows
   it('takes one row of 3 or 4 numbers', () => {

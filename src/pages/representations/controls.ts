@@ -39,7 +39,8 @@ export function createControls(ctx: PageContext<State>): Controls {
   const matrixNote = h('div', { class: 'warning', role: 'status' });
   const useNearest = h('button', { type: 'button', class: 'primary', hidden: true, text: t('rep.useNearest') });
   const matrix = matrixField({
-    label: t('rep.matrixInput'), size: 3, t, lang,
+    // any finite entries: the URL keeps the rotation found, not the typed matrix (1e300 shows a stretch)
+    label: t('rep.matrixInput'), size: 3, t, lang, range: [-Number.MAX_VALUE, Number.MAX_VALUE],
     onCommit: (rows) => {
       set((s) => withMatrix(s, mat3.fromRows(rows)));
       return null;
