@@ -102,9 +102,12 @@ test.describe('interpolation', () => {
 
   test('the matrix lerp between a 180° pair goes flat at t = ½: det 0, its angle undefined, said in words', async ({ page }) => {
     await page.goto('interpolation/?lang=en&from=0,0,0&to=180,0,0&t=0.5');
-    await expect(page.getByText('Matrix lerp: det M = 0.000, max |MᵀM − I| = 1.000: not a rotation')).toBeVisible();
+    await expect(page.getByText('Matrix lerp: det M = 0.000, max |MᵀM − I| = 1.00: not a rotation')).toBeVisible();
     await expect(row(page, 'Matrix lerp').locator('td').first()).toHaveText('undefined');
     await expect(row(page, 'SLERP').locator('td').first()).toHaveText('90.0°');
+    // at the ends the matrix lerp is R1 or R2: a rotation, said so (the review found "not a rotation" there)
+    await page.getByRole('slider', { name: 't' }).fill('0');
+    await expect(page.getByText(/^Matrix lerp: det M = 1\.000, max \|MᵀM − I\| = (0|\d\.\d\d × 10⁻¹[56]): a rotation here, as at the ends/)).toBeVisible();
   });
 
   test('SLERP’s formula shows Ω and its weights; R1 exp(t log(R1ᵀR2)) is SLERP to rounding', async ({ page }) => {

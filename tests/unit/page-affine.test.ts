@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { mat3, mat4, quat, type Mat4, type Vec3 } from '../../src/math';
-import { DEFAULT_STATE, derive, fromBuild, isAffine, parse, polarOf, quatDistance, serialize, shortcutQuat, toBuild, withBuildAngle, withKeyRows, type State } from '../../src/pages/affine/state';
+import { DEFAULT_STATE, derive, fromBuild, isAffine, naiveDetShape, parse, polarOf, quatDistance, serialize, shortcutQuat, toBuild, withBuildAngle, withKeyRows, type State } from '../../src/pages/affine/state';
 import { maxDiff } from './helpers';
 
 const DEG = Math.PI / 180;
@@ -45,6 +45,17 @@ describe('affine page: URL state', () => {
   });
 });
 
+describe('affine page: the builder reads any scale', () => {
+  it('a stretch of 10⁶ or 10²⁰ along x is read as K = diag(s, 1, 1), no turn (found by the review: it read α = 90°)', () => {
+    for (const s of [1e6, 1e20]) {
+      const b = toBuild(mat4.fromMat3(mat3.fromRows([[s, 0, 0], [0, 1, 0], [0, 0, 1]])));
+      expect(b.eulerDeg.map((x) => x + 0)).toEqual([0, 0, 0]);
+      expect(b.scale).toEqual([s, 1, 1]);
+      expect(b.shear).toEqual([0, 0, 0]);
+    }
+  });
+});
+
 describe('affine page: derive', () => {
   it('the seven steps equal mat4.interpolateAffine for random keys and t', () => {
     fc.assert(fc.property(keyArb, keyArb, finite(0, 1), (m1, m2, t) => {
@@ -69,19 +80,30 @@ describe('affine page: derive', () => {
   it('the default keys: the naive lerp flattens the body half-way; the curves hold det for each method', () => {
     const d = derive(DEFAULT_STATE);
     expect(Math.abs(d.at.det.naive)).toBeLessThan(0.01); // flat, just turned inside out
-    expect(d.crossesZero).toBe(true);
+    expect(d.naive.shape).toBe('crosses');
     const [det1, det2] = [1, mat3.determinant(mat4.linearPart(DEFAULT_STATE.m2))];
     expect(d.curves.det.steps[0]).toBeCloseTo(det1, 12);
     expect(d.curves.det.naive.at(-1)).toBeCloseTo(det2, 12);
     expect(d.curves.det.steps.every((x) => x > 0.9)).toBe(true); // det D(t) between 1 and 0.96
     expect(d.curves.det.rigid.every((x) => Math.abs(x - 1) < 1e-12)).toBe(true);
-    expect(Math.min(...d.curves.det.naive)).toBeCloseTo(d.naiveMinDet, 15);
+    expect(Math.min(...d.curves.det.naive)).toBeCloseTo(d.naive.min, 15);
+    // the 7 steps' det never goes below the smaller key's (det^⅓ is concave on positive definite D), but rises above both here
+    expect(d.steps.min).toBeGreaterThanOrEqual(Math.min(det1, det2) - 1e-12);
+    expect(d.steps.max).toBeGreaterThan(Math.max(det1, det2));
   });
 
   it('a naive lerp that crosses 0: det changes sign, the body turns inside out', () => {
     const m2 = mat4.fromMat3(mat3.fromRows([[-1.2, 0, 0], [0, -1, 0], [0, 0, 1]])); // 180° about z with a stretch
     const d = derive({ ...DEFAULT_STATE, m1: mat4.identity(), m2 });
-    expect(d.crossesZero).toBe(true);
+    expect(d.naive.shape).toBe('crosses');
+  });
+
+  it('a naive lerp that only touches 0: 180° about z gives det (1 − 2t)², flat at t = ½ and never below; a flat key is reached only at its end', () => {
+    const halfTurn = derive({ ...DEFAULT_STATE, m1: mat4.identity(), m2: mat4.fromMat3(mat3.fromRows([[-1, 0, 0], [0, -1, 0], [0, 0, 1]])) });
+    expect(halfTurn.naive).toMatchObject({ shape: 'touches', tAtMin: 0.5 });
+    const flatKey = naiveDetShape([0, 0.5, 1], [1, 0.5, 0]);
+    expect(flatKey).toMatchObject({ shape: 'touches', tAtMin: 1 });
+    expect(naiveDetShape([0, 0.5, 1], [1, 0.3, 0.9])).toMatchObject({ shape: 'positive', min: 0.3 });
   });
 
   it('scrubbing t recomputes only what depends on t: the keys, curves, paths and polar parts are reused', () => {

@@ -1,5 +1,7 @@
 /** Inputs → new states: t, each key built from translation / Euler angles / scale / shear or typed as a 4×4, the key decomposed. */
 import { h } from '../../ui/dom';
+import { shortNumber } from '../../ui/parse';
+import { listSeparator } from '../../i18n';
 import { angleSlider, matrixField, numbersField, select } from '../../ui/widgets';
 import { scrubber } from '../../ui/scrub';
 import { sameValue } from '../../ui/memo';
@@ -48,7 +50,7 @@ function keyCard(ctx: PageContext<State>, key: Key) {
     label: t('affine.matrix', { sub }), size: 4, t, lang, digits: 4,
     onCommit: (rows) => {
       const next = withKeyRows(ctx.getState(), key, rows);
-      if ('error' in next) return t('affine.projective', { row: rows[3]!.map((x) => String(x)).join(', ') });
+      if ('error' in next) return t('affine.projective', { row: rows[3]!.map((x) => shortNumber(x, lang)).join(listSeparator(lang)) });
       ctx.setState(next);
       return null;
     },

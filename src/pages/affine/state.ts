@@ -50,7 +50,8 @@ export function fromBuild(b: Build): Mat4 {
 /**
  * The builder's values of any affine matrix: Gram–Schmidt on the columns of its linear part L gives
  * L = Q K with Q a rotation (its third column e0 × e1, so kzz takes the sign of det L) and K upper
- * triangular; a column that depends on the ones before is completed by a perpendicular.
+ * triangular; a column that depends on the ones before (what is left of it off them is below 1e-14
+ * of its own length, whatever the other columns' scale) is completed by a perpendicular.
  */
 export function toBuild(m: Mat4): Build {
   const L = mat4.linearPart(m);
@@ -61,7 +62,7 @@ export function toBuild(m: Mat4): Build {
   const kxy = vec3.dot(e0, c1);
   const w1 = vec3.sub(c1, vec3.scale(e0, kxy));
   const kyy = vec3.length(w1);
-  const e1 = kyy > 1e-14 * Math.max(kxx, vec3.length(c1)) ? vec3.scale(w1, 1 / kyy) : vec3.normalize(vec3.cross(e0, Math.abs(e0[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0]));
+  const e1 = kyy > 1e-14 * vec3.length(c1) ? vec3.scale(w1, 1 / kyy) : vec3.normalize(vec3.cross(e0, Math.abs(e0[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0]));
   const e2 = vec3.cross(e0, e1);
   const Q = mat3.fromRows([[e0[0], e1[0], e2[0]], [e0[1], e1[1], e2[1]], [e0[2], e1[2], e2[2]]]);
   const eulerDeg = canonicalAnglesDeg(toDeg(euler.fromMat3(Q, 'XYZ')), 'XYZ');
@@ -197,6 +198,19 @@ export const NOSE: Vec3 = [0.81, 0, 0];
 
 const det4 = (m: Mat4) => mat3.determinant(mat4.linearPart(m));
 
+/**
+ * What the naive lerp's det does on the way: it 'crosses' 0 when it goes below (the body turns inside
+ * out), 'touches' 0 when it reaches 0 and comes back (flat for an instant: a 180° pair), else stays
+ * 'positive' (down to `min`). Zero is taken relative to the largest |det| on the way (rounding).
+ */
+export function naiveDetShape(ts: readonly number[], dets: readonly number[]): { readonly shape: 'crosses' | 'touches' | 'positive'; readonly min: number; readonly tAtMin: number } {
+  const zero = 1e-12 * Math.max(...dets.map(Math.abs));
+  let at = 0;
+  dets.forEach((d, i) => { if (d < dets[at]!) at = i; });
+  const min = dets[at]!;
+  return { shape: min < -zero ? 'crosses' : min <= zero ? 'touches' : 'positive', min, tAtMin: ts[at]! };
+}
+
 /** What depends on the keys only (not on t): scrubbing t reuses all of it. */
 const keysOf = memoLast((m1: Mat4, m2: Mat4) => {
   const k1 = keyParts(m1), k2 = keyParts(m2);
@@ -206,14 +220,7 @@ const keysOf = memoLast((m1: Mat4, m2: Mat4) => {
   const det = Object.fromEntries(METHODS.map((m) => [m, samples.map((s) => det4(s[m]))])) as Record<Method, number[]>;
   const nosePaths = Object.fromEntries(METHODS.map((m) => [m, samples.map((s) => mat4.transformPoint(s[m], NOSE))])) as Record<Method, Vec3[]>;
   const onion = ONION_T.map((t) => methodsAt(m1, m2, k1, k2, t).M);
-  const naiveDet = det.naive;
-  // where the naive lerp's det changes sign between samples: the body turns inside out there
-  const crossings = naiveDet.flatMap((d, i) => (i > 0 && Math.sign(d) !== Math.sign(naiveDet[i - 1]!) && d !== 0 ? [ts[i]!] : []));
-  return {
-    k1, k2, dot, flipped: dot < 0,
-    curves: { ts, det }, nosePaths, onion,
-    naiveMinDet: Math.min(...naiveDet), crossesZero: crossings.length > 0 || naiveDet.some((d) => d === 0),
-  };
+  return { k1, k2, dot, flipped: dot < 0, curves: { ts, det }, nosePaths, onion, naive: naiveDetShape(ts, det.naive), steps: { min: Math.min(...det.steps), max: Math.max(...det.steps) } };
 });
 
 // ---------------------------------------------------------------------------------------------

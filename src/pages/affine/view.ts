@@ -178,6 +178,11 @@ export function createView(ctx: PageContext<State>): View {
           lane.onion.forEach((o, i) => setMatrix(o, d.onion[i]![lane.method]));
           lane.path.set(d.nosePaths[lane.method]);
         }
+        // the three lanes are wider than they are tall: the home view keeps the outer ones whole (a phone, a compact embed)
+        const box = new THREE.Box3();
+        viewport.scene.updateMatrixWorld();
+        for (const lane of lanes) box.expandByObject(lane.ghosts[0]!).expandByObject(lane.ghosts[1]!);
+        viewport.frame([0, 1, 2, 3, 4, 5, 6, 7].map((i) => [i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z] as const));
         // each key named beside its centre, M₁ on the left and M₂ on the right: apart even when the two boxes overlap
         keyLabels.forEach((l, i) => l.position.set(...mat4.transformPoint(i === 0 ? state.m1 : state.m2, [0, 0, 0])).addScaledVector(right, i === 0 ? -1.35 : 1.35));
       }
@@ -185,7 +190,7 @@ export function createView(ctx: PageContext<State>): View {
         const M = d.at.M[lane.method];
         setMatrix(lane.moving, M);
         lane.tip.position.set(...mat4.transformPoint(M, NOSE));
-        const text = `${t(METHOD_NAME[lane.method])}\ndet ${fmt(d.at.det[lane.method], 2)}`;
+        const text = `${t(METHOD_NAME[lane.method])}\ndet ${fmt(d.at.det[lane.method], 3)}`;
         if (lane.name.element.textContent !== text) lane.name.element.textContent = text;
       }
       viewport.requestRender();
@@ -234,7 +239,9 @@ export function createView(ctx: PageContext<State>): View {
         svdFormula.set(`\\begin{gathered}W = ${tex2(p.W)}\\quad \\Sigma = ${tex2(Sigma)}\\\\ V = ${tex2(p.V)}\\quad W V^{\\mathsf T} = ${tex2(p.O)}\\end{gathered}`);
         polarFormula.set(`R = ${tex2(p.R)}\\quad D = ${tex2(p.D)}`);
         const kind = { positive: 'affine.polarPositive', negative: 'affine.polarNegative', singular: 'affine.polarSingular' } as const;
-        setText(polarNote, t(kind[p.kind], { detO: fmt(p.detO, 3), eigen: tuple(p.dEigen, 3), agree: mag(p.svdAgrees) }));
+        // with a repeated smallest σ, the rotation nearest a reflection is not unique: mat3.polar may pick another
+        const tie = p.kind === 'negative' && p.svdAgrees > 1e-9;
+        setText(polarNote, t(tie ? 'affine.polarNegativeTie' : kind[p.kind], { detO: fmt(p.detO, 3), eigen: tuple(p.dEigen, 3), agree: mag(p.svdAgrees), sigma: tuple(p.sigma, 3) }));
         setText(polarWarning, p.kind === 'negative' ? t('affine.polarNegativeWarning') : p.kind === 'singular' ? t('affine.polarSingularWarning') : '');
         iterBody.replaceChildren();
         iterTable.hidden = p.iteration === null;
@@ -256,7 +263,15 @@ export function createView(ctx: PageContext<State>): View {
       if (shownCurves !== d.curves) {
         shownCurves = d.curves;
         detPlot.setData(d.curves.ts, METHODS.map((m) => d.curves.det[m]));
-        setText(detNote, t(d.crossesZero ? 'affine.detCrosses' : 'affine.detStays', { min: fmt(d.naiveMinDet, 3) }));
+        const naive = { crosses: 'affine.detCrosses', touches: 'affine.detTouches', positive: 'affine.detPositive' } as const;
+        const keysPositive = d.k1.det > 0 && d.k2.det > 0;
+        setText(detNote, [
+          t(naive[d.naive.shape], { min: fmt(d.naive.min, 3), t: fmt(d.naive.tAtMin, 2) }),
+          keysPositive
+            ? t('affine.detStepsPositive', { low: fmt(Math.min(d.k1.det, d.k2.det), 3), high: fmt(d.steps.max, 3) })
+            : t('affine.detStepsSign', { low: fmt(d.steps.min, 3), high: fmt(d.steps.max, 3) }),
+          t('affine.detRigid'),
+        ].join(' '));
       }
       detPlot.setCursor(state.t);
     },

@@ -213,7 +213,7 @@ export function createView(ctx: PageContext<State>): View {
         setText(r.speed, orUndefined(at.speedDeg[m], (x) => formatNumber(x * toUnit, lang, angleUnit === 'rad' ? 3 : 1)));
         setText(r.turn, angle(curves.totalTurnDeg[m]));
       }
-      setText(matrixAtT, t('interp.matrixNote', { det: fmt(at.det, 3), error: fmt(at.orthogonalityError, 3) }));
+      setText(matrixAtT, t(mat3.isRotation(at.M) ? 'interp.matrixNoteRotation' : 'interp.matrixNote', { det: fmt(at.det, 3), error: formatMagnitude(at.orthogonalityError, lang, 3) }));
 
       // shortest path
       const theta = ends.thetaDeg;
