@@ -92,6 +92,32 @@ export function disposeObject(object: THREE.Object3D): void {
   });
 }
 
+/** Where the viewport's sun shines from (viewport.ts), for shading baked into a mesh. */
+const SUN_DIRECTION = new THREE.Vector3(4, 6, 5).normalize();
+
+/**
+ * A see-through reference sphere (paths are drawn on it and behind it): its shading is baked into
+ * vertex colours from the viewport's lights, a sky-to-ground tint and the sun, so that it reads as a
+ * ball without per-pixel lighting. Several of them fill much of a view, and per-pixel lighting of
+ * blended pixels is what a software renderer (a lecture-hall PC without a GPU) pays most for (the
+ * interpolation page's Play in `npm run bench`). Not to be rotated: the light is baked in world space.
+ */
+export function glassSphere(radius = 1, color = 0xc8ccd4, opacity = 0.16): THREE.Mesh {
+  const geometry = new THREE.SphereGeometry(radius, 32, 16);
+  const normal = new THREE.Vector3(), base = new THREE.Color(color), sky = new THREE.Color(0xffffff), ground = new THREE.Color(0xb8bcc4);
+  const normals = geometry.getAttribute('normal');
+  const colors = new Float32Array(normals.count * 3);
+  const shade = new THREE.Color();
+  for (let i = 0; i < normals.count; i++) {
+    normal.fromBufferAttribute(normals, i);
+    const hemisphere = shade.copy(ground).lerp(sky, 0.5 + 0.5 * normal.y).multiplyScalar(0.7);
+    const tone = hemisphere.addScalar(0.45 * Math.max(0, normal.dot(SUN_DIRECTION))).multiply(base);
+    colors.set([Math.min(1, tone.r), Math.min(1, tone.g), Math.min(1, tone.b)], 3 * i);
+  }
+  geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
+  return new THREE.Mesh(geometry, new THREE.MeshBasicMaterial({ vertexColors: true, transparent: true, opacity, depthWrite: false }));
+}
+
 /** A dot that marks a point of a traced path. */
 export function marker(color: number, radius = 0.06): THREE.Mesh {
   return new THREE.Mesh(new THREE.SphereGeometry(radius, 20, 12), new THREE.MeshStandardMaterial({ color, roughness: 0.4 }));

@@ -65,11 +65,30 @@ export function fitDistance(points: readonly (readonly [number, number, number])
 const ORBIT_STEP_RAD = (5 * Math.PI) / 180;
 const ZOOM_STEP = 1.1;
 
-/** One WebGL2 context, made here so that its absence is a message, not a console error from three.js. */
+/** A renderer in software (SwiftShader, llvmpipe, WARP): a lecture-hall PC without a usable GPU, or a VM. */
+export function isSoftwareRenderer(name: string): boolean {
+  return /SwiftShader|llvmpipe|softpipe|Software Rasterizer|Microsoft Basic Render|\bWARP\b/i.test(name);
+}
+
+function rendererName(gl: WebGL2RenderingContext): string {
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  return String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER) ?? '');
+}
+
+/**
+ * One WebGL2 context, made here so that its absence is a message, not a console error from three.js.
+ * Multisampled, except on a software renderer: there antialiasing halves the frames of Play (measured
+ * in `npm run bench`), and smooth motion matters more than smooth edges.
+ */
 function createRenderer(): THREE.WebGLRenderer | null {
   try {
-    const canvas = document.createElement('canvas');
-    const context = canvas.getContext('webgl2', { antialias: true, alpha: true });
+    let canvas = document.createElement('canvas');
+    let context = canvas.getContext('webgl2', { antialias: true, alpha: true });
+    if (context && isSoftwareRenderer(rendererName(context))) {
+      context.getExtension('WEBGL_lose_context')?.loseContext();
+      canvas = document.createElement('canvas');
+      context = canvas.getContext('webgl2', { antialias: false, alpha: true });
+    }
     return context ? new THREE.WebGLRenderer({ canvas, context }) : null;
   } catch {
     return null;

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { fitDistance, homeDistance } from '../../src/render/viewport';
+import { fitDistance, homeDistance, isSoftwareRenderer } from '../../src/render/viewport';
 
 const FOV_HALF = (20 * Math.PI) / 180;
 
@@ -40,4 +40,15 @@ describe('the home view frames every label', () => {
     }));
     expect(worst).toBeCloseTo(0, 6);
   });
+});
+
+describe('a software renderer is known by its name (no multisampling there)', () => {
+  it.each([
+    'ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver)',
+    'llvmpipe (LLVM 15.0.6, 256 bits)', 'Mesa OffScreen softpipe', 'ANGLE (Microsoft, Microsoft Basic Render Driver Direct3D11 vs_5_0 ps_5_0)',
+  ])('software: %s', (name) => expect(isSoftwareRenderer(name)).toBe(true));
+  it.each([
+    'ANGLE (Intel, Intel(R) UHD Graphics 620 Direct3D11 vs_5_0 ps_5_0, D3D11)', 'Apple M1', 'ANGLE (NVIDIA, NVIDIA GeForce RTX 3060 (0x00002503) Direct3D11 vs_5_0 ps_5_0, D3D11)',
+    'Mesa Intel(R) Xe Graphics (TGL GT2)', 'AMD Radeon Pro 5500M OpenGL Engine', 'WebKit WebGL', '',
+  ])('a GPU, or not said: %s', (name) => expect(isSoftwareRenderer(name)).toBe(false));
 });

@@ -5,7 +5,7 @@
  */
 import * as THREE from 'three';
 import { createViewport, HOME_DIRECTION } from '../../render/viewport';
-import { disposeObject, label, marker, rotatedBody, tracedPoint } from '../../render/objects';
+import { disposeObject, glassSphere, label, marker, rotatedBody, tracedPoint } from '../../render/objects';
 import { trace } from '../../render/gimbal';
 import { mat3ToThreeMatrix4, vec3ToThree } from '../../interop/three';
 import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
@@ -52,8 +52,7 @@ function createSlot(method: Method, name: string, position: THREE.Vector3): Slot
   const colour = new THREE.Color(METHOD_COLOUR[method]).getHex();
   const group = new THREE.Group();
   group.position.copy(position);
-  const sphere = new THREE.Mesh(new THREE.SphereGeometry(1, 32, 16),
-    new THREE.MeshStandardMaterial({ color: 0xc8ccd4, transparent: true, opacity: 0.16, depthWrite: false, roughness: 0.9 }));
+  const sphere = glassSphere();
   const body = rotatedBody();
   body.matrixAutoUpdate = false;
   // its frame's x′ y′ z′ names, four times over, would hide the paths: the coloured arrows say it
