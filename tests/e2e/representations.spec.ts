@@ -112,9 +112,9 @@ test.describe('representations', () => {
     await row(page, 1).fill('1/2, 0, 0');
     await row(page, 1).press('Enter');
     await expect(page.getByText('Not a number: “1/2”.')).toBeVisible();
-    await row(page, 2).fill('0,8067\t-0,1422\t0');
+    await row(page, 2).fill('0,8067, -0,1422');
     await row(page, 2).press('Enter');
-    await expect(page.getByText('got 5: read as 0 | 8067 | −0 | 1422 | 0.')).toBeVisible();
+    await expect(page.getByText('got 4: read as 0 | 8067 | −0 | 1422.')).toBeVisible();
     await expect(page).toHaveURL(/euler=10,20,30/);
   });
 
