@@ -10,8 +10,8 @@ const SECTIONS = {
   'interpolation.section': ['Interpolation de quaternions', 'Interpolating quaternions'],
   'affine.section': ['Transformations affines : décomposition polaire', 'Affine transformations: polar decomposition'],
   'planned.section.transforms': ['Précautions avec l’ordre des transformations', 'Mind the order of transformations'],
-  'planned.section.camera': ['View matrix', 'The view matrix'],
-  'planned.section.arcball': ['ArcBall / Trackball', 'ArcBall / trackball'],
+  'camera.section': ['View matrix', 'The view matrix'],
+  'arcball.section': ['ArcBall / Trackball', 'ArcBall / trackball'],
   'planned.section.normals': ['Normal transform', 'Transforming normals'],
   'planned.section.exercises': ['Exercices', 'Exercises'],
 } as const;

@@ -22,7 +22,49 @@ export interface Viewport {
    * (objects side by side) stays whole on a narrow screen. Goes home again when the view is there.
    */
   frame(points: readonly (readonly [number, number, number])[]): void;
+  /** Drags on the view that are the page's, not the orbit's (a handle, the object itself); the first handler that grabs wins. */
+  onDrag(handler: DragHandler): void;
+  /** A second view of the same scene through the page's camera, in a corner of the same canvas, drawn with the main one. */
+  inset(o: InsetOptions): Inset;
 }
+
+/** Where the pointer is on the view. */
+export interface PointerAt {
+  /** CSS pixels from the canvas's top-left corner. */
+  readonly px: readonly [number, number];
+  /** The canvas's size in CSS pixels. */
+  readonly size: readonly [number, number];
+  /** The main view's normalized device coordinates, [−1, 1]², y up. */
+  readonly ndc: readonly [number, number];
+}
+
+export interface DragHandler {
+  /** A press (mouse, pen or touch; the primary button): true takes this drag, so the view does not orbit and the pointer is captured. */
+  grab(at: PointerAt): boolean;
+  move(at: PointerAt): void;
+  release?(): void;
+  /** While no button is pressed: true shows a grab cursor. */
+  hover?(at: PointerAt): boolean;
+}
+
+export interface InsetOptions {
+  /** The page's camera: its matrices are the page's (e.g. from src/math's View); the viewport sets its aspect to the inset's. */
+  readonly camera: THREE.PerspectiveCamera;
+  /** The inset's rectangle in CSS pixels from the canvas's top-left, for a canvas of this size. */
+  place(width: number, height: number): { x: number; y: number; width: number; height: number };
+  /** Its caption, on its corner (and for screen readers, in the view's description). */
+  readonly label: string;
+}
+
+export interface Inset {
+  rect(): { x: number; y: number; width: number; height: number };
+  contains(at: PointerAt): boolean;
+}
+
+/** Layers of objects seen in one view only (object.layers.set(…)): the main view's camera draws layers 0 and 1, an inset's 0 and 2. */
+export const LAYER_MAIN_ONLY = 1;
+export const LAYER_INSET_ONLY = 2;
+const NO_INSET: Inset = { rect: () => ({ x: 0, y: 0, width: 0, height: 0 }), contains: () => false };
 
 /** Where the home view looks from: pages that lay out objects for it (side by side on screen) read it. */
 export const HOME_DIRECTION: Readonly<THREE.Vector3> = new THREE.Vector3(3.2, 2.4, 4.2).normalize();
@@ -102,9 +144,10 @@ export function createViewport(t: Translate, radius = 2): Viewport {
   const renderer = createRenderer();
   if (!renderer) {
     el.append(h('p', { class: 'fallback', role: 'status', text: t('viewport.noWebgl') }));
-    return { el, scene, camera: null, webgl: false, requestRender: () => undefined, describe: () => undefined, frame: () => undefined };
+    return { el, scene, camera: null, webgl: false, requestRender: () => undefined, describe: () => undefined, frame: () => undefined, onDrag: () => undefined, inset: () => NO_INSET };
   }
   const camera = new THREE.PerspectiveCamera(FOV_DEG, 4 / 3, 0.1, 100);
+  camera.layers.enable(LAYER_MAIN_ONLY);
   let atHome = true; // until the reader turns the view: then a resize keeps their view
   let size = { width: 0, height: 0 }; // the drawing buffer's, in CSS pixels
   /** Every label where it is now, and the points the page asked for: the home view frames them all, not only the scene's radius. */
@@ -151,9 +194,36 @@ export function createViewport(t: Translate, radius = 2): Viewport {
 
   let pending = false;
   let drawn = false;
+  const insets: { o: InsetOptions; frame: HTMLElement; rect: { x: number; y: number; width: number; height: number } }[] = [];
+  const placeInsets = () => {
+    for (const inset of insets) {
+      inset.rect = inset.o.place(size.width, size.height);
+      const { x, y, width, height } = inset.rect;
+      Object.assign(inset.frame.style, { left: `${x}px`, top: `${y}px`, width: `${width}px`, height: `${height}px` });
+      inset.o.camera.aspect = width / Math.max(1, height);
+      inset.o.camera.updateProjectionMatrix();
+    }
+  };
+  const drawInsets = () => {
+    for (const { o, rect } of insets) {
+      if (rect.width < 1 || rect.height < 1) continue;
+      const bottom = size.height - rect.y - rect.height; // three.js counts from the bottom
+      renderer.setViewport(rect.x, bottom, rect.width, rect.height);
+      renderer.setScissor(rect.x, bottom, rect.width, rect.height);
+      renderer.setScissorTest(true);
+      renderer.setClearColor(0xf7f8fa, 1);
+      renderer.clear();
+      renderer.render(scene, o.camera);
+    }
+    if (insets.length === 0) return;
+    renderer.setScissorTest(false);
+    renderer.setClearColor(0x000000, 0);
+    renderer.setViewport(0, 0, size.width, size.height);
+  };
   const draw = () => {
     pending = false;
     renderer.render(scene, camera);
+    drawInsets();
     labels.render(scene, camera);
     if (!drawn) performance.mark('first-frame'); // read by `npm run bench`
     drawn = true;
@@ -168,6 +238,7 @@ export function createViewport(t: Translate, radius = 2): Viewport {
     labels.setSize(width, height);
     camera.aspect = width / height;
     camera.updateProjectionMatrix();
+    placeInsets();
     if (atHome) goHome();
     return true;
   };
@@ -223,6 +294,46 @@ export function createViewport(t: Translate, radius = 2): Viewport {
     if (fit()) draw();
   }).observe(el);
 
+  // The page's drags, in the capture phase: a press that a handler takes never reaches the orbit controls.
+  const handlers: DragHandler[] = [];
+  let dragging: DragHandler | null = null;
+  const pointerAt = (e: PointerEvent): PointerAt => {
+    const r = canvas.getBoundingClientRect();
+    const x = e.clientX - r.left, y = e.clientY - r.top;
+    return { px: [x, y], size: [r.width, r.height], ndc: [(x / r.width) * 2 - 1, 1 - (y / r.height) * 2] };
+  };
+  canvas.addEventListener('pointerdown', (e) => {
+    if (e.button !== 0 || dragging) return;
+    const at = pointerAt(e);
+    dragging = handlers.find((handler) => handler.grab(at)) ?? null;
+    if (!dragging) return;
+    e.stopImmediatePropagation();
+    e.preventDefault();
+    canvas.setPointerCapture(e.pointerId);
+    canvas.focus({ preventScroll: true });
+    el.style.cursor = 'grabbing';
+  }, { capture: true });
+  canvas.addEventListener('pointermove', (e) => {
+    if (dragging) {
+      e.stopImmediatePropagation();
+      dragging.move(pointerAt(e));
+    } else if (e.buttons === 0 && handlers.length > 0) {
+      const at = pointerAt(e);
+      el.style.cursor = handlers.some((handler) => handler.hover?.(at)) ? 'grab' : '';
+    }
+  }, { capture: true });
+  const release = (e: PointerEvent) => {
+    if (!dragging) return;
+    e.stopImmediatePropagation();
+    const done = dragging;
+    dragging = null;
+    if (canvas.hasPointerCapture(e.pointerId)) canvas.releasePointerCapture(e.pointerId);
+    el.style.cursor = '';
+    done.release?.();
+  };
+  canvas.addEventListener('pointerup', release, { capture: true });
+  canvas.addEventListener('pointercancel', release, { capture: true });
+
   return {
     el, scene, camera, webgl: true, requestRender,
     describe(description) {
@@ -234,6 +345,22 @@ export function createViewport(t: Translate, radius = 2): Viewport {
       if (!atHome || size.width === 0) return;
       goHome();
       requestRender();
+    },
+    onDrag(handler) {
+      handlers.push(handler);
+    },
+    inset(o) {
+      o.camera.layers.enable(LAYER_INSET_ONLY);
+      const frame = h('div', { class: 'inset-frame', 'aria-hidden': 'true' }, h('span', { class: 'inset-label', text: o.label }));
+      el.insertBefore(frame, reset);
+      const inset = { o, frame, rect: { x: 0, y: 0, width: 0, height: 0 } };
+      insets.push(inset);
+      if (size.width > 0) placeInsets();
+      requestRender();
+      return {
+        rect: () => inset.rect,
+        contains: (at) => at.px[0] >= inset.rect.x && at.px[0] <= inset.rect.x + inset.rect.width && at.px[1] >= inset.rect.y && at.px[1] <= inset.rect.y + inset.rect.height,
+      };
     },
   };
 }
