@@ -107,6 +107,25 @@ test.describe('representations', () => {
     expect(consoleErrors).toEqual([]);
   });
 
+  test('the body turns under the pointer (the lecture’s ArcBall): the angles and the URL follow; a drag beside it orbits the view', async ({ page }) => {
+    await page.goto('representations/?lang=en&euler=0,0,0');
+    const canvas = page.locator('.viewport canvas');
+    const box = (await canvas.boundingBox())!;
+    const [cx, cy] = [box.x + box.width / 2, box.y + box.height / 2];
+    await page.mouse.move(cx, cy);
+    await page.mouse.down();
+    for (let i = 1; i <= 10; i++) await page.mouse.move(cx + i * 6, cy);
+    await page.mouse.up();
+    await expect(page).not.toHaveURL(/euler=0,0,0(&|$)/);
+    const turned = page.url();
+    // beside the body: the view orbits, the rotation stays
+    await page.mouse.move(box.x + 12, box.y + 12);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 80, box.y + 40);
+    await page.mouse.up();
+    expect(page.url()).toBe(turned);
+  });
+
   test('a token that is not a number is named, never dropped; the echo keeps the signs', async ({ page }) => {
     await page.goto('representations/?lang=en&euler=10,20,30');
     await row(page, 1).fill('1/2, 0, 0');

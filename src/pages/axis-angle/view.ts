@@ -5,7 +5,7 @@
  */
 import * as THREE from 'three';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
-import { createViewport } from '../../render/viewport';
+import { createViewport, type PointerAt } from '../../render/viewport';
 import { label, marker, rotatedBody, tracedPoint, vectorArrow, worldAxes, type VectorArrow } from '../../render/objects';
 import { trace } from '../../render/gimbal';
 import { quatToThree } from '../../interop/three';
@@ -227,55 +227,30 @@ export function createView(ctx: PageContext<State>, drag: (which: 'u1' | 'u2', u
   let dragging: 'u1' | 'u2' | null = null;
   const raycaster = new THREE.Raycaster();
   const sphere = new THREE.Sphere(new THREE.Vector3(), SPHERE_RADIUS);
-  const canvas = viewport.el.querySelector('canvas');
-  const ndc = (e: PointerEvent) => {
-    const r = canvas!.getBoundingClientRect();
-    return new THREE.Vector2(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1);
-  };
   /** The handle under the pointer: the tip of u1 or u2 nearest to it on screen, within GRAB_PX. */
-  const handleAt = (e: PointerEvent): 'u1' | 'u2' | null => {
+  const handleAt = (at: PointerAt): 'u1' | 'u2' | null => {
     if (!camera || !current || current.state.view !== 'between') return null;
-    const r = canvas!.getBoundingClientRect();
-    const p = ndc(e);
     let best: 'u1' | 'u2' | null = null, bestPx = GRAB_PX;
     for (const which of ['u1', 'u2'] as const) {
       const tip = new THREE.Vector3(...current.derived.between[which].unit).multiplyScalar(SPHERE_RADIUS).project(camera);
-      const px = Math.hypot(((tip.x - p.x) * r.width) / 2, ((tip.y - p.y) * r.height) / 2);
+      const px = Math.hypot(((tip.x - at.ndc[0]) * at.size[0]) / 2, ((tip.y - at.ndc[1]) * at.size[1]) / 2);
       if (px < bestPx) [best, bestPx] = [which, px];
     }
     return best;
   };
   /** The point of the sphere under the pointer; off the sphere, the nearest point of its outline. */
-  const pointOnSphere = (e: PointerEvent): Vec3 => {
-    raycaster.setFromCamera(ndc(e), camera!);
+  const pointOnSphere = (at: PointerAt): Vec3 => {
+    raycaster.setFromCamera(new THREE.Vector2(...at.ndc), camera!);
     const hit = raycaster.ray.intersectSphere(sphere, new THREE.Vector3()) ?? raycaster.ray.closestPointToPoint(sphere.center, new THREE.Vector3());
     return hit.normalize().toArray() as unknown as Vec3;
   };
-  if (canvas) {
-    // in the capture phase, before the orbit controls see the press: a grabbed tip does not turn the view
-    viewport.el.addEventListener('pointerdown', (e) => {
-      dragging = handleAt(e);
-      if (!dragging) return;
-      e.stopPropagation();
-      e.preventDefault();
-      canvas.setPointerCapture(e.pointerId);
-      viewport.el.style.cursor = 'grabbing';
-    }, { capture: true });
-    viewport.el.addEventListener('pointermove', (e) => {
-      if (dragging) {
-        e.stopPropagation();
-        drag(dragging, pointOnSphere(e));
-      } else if (e.buttons === 0) viewport.el.style.cursor = handleAt(e) ? 'grab' : '';
-    }, { capture: true });
-    const release = (e: PointerEvent) => {
-      if (!dragging) return;
-      dragging = null;
-      if (canvas.hasPointerCapture(e.pointerId)) canvas.releasePointerCapture(e.pointerId);
-      viewport.el.style.cursor = '';
-    };
-    viewport.el.addEventListener('pointerup', release, { capture: true });
-    viewport.el.addEventListener('pointercancel', release, { capture: true });
-  }
+  // a grabbed tip does not turn the view
+  viewport.onDrag({
+    grab: (at) => (dragging = handleAt(at)) !== null,
+    move: (at) => { if (dragging) drag(dragging, pointOnSphere(at)); },
+    release: () => void (dragging = null),
+    hover: (at) => handleAt(at) !== null,
+  });
 
   const names = { par: 'v∥', perp: 'v⊥', prime: 'v′', cross: 'n×v', terms: ['cos θ v', 'sin θ n×v', '(1 − cos θ)(v·n) n'] } as const;
 

@@ -1,15 +1,16 @@
 /** State → picture and readouts: the body turned by R, the checks, the matrix in every layout, three.js, formulas. */
 import { createViewport } from '../../render/viewport';
 import { rotatedBody, worldAxes } from '../../render/objects';
+import { arcballControl } from '../../render/arcball-control';
 import { quatToThree, threeOrderOf } from '../../interop/three';
 import { h, setText } from '../../ui/dom';
 import { formula } from '../../ui/formula';
 import { texMatrix, texNumber } from '../../ui/tex';
 import { codeNumber, matrixReadout } from '../../ui/readout';
 import { formatAngle, formatMagnitude, formatNumber, listSeparator, type MessageKey } from '../../i18n';
-import { mat3, vec3 } from '../../math';
+import { mat3, vec3, type Quat } from '../../math';
 import type { PageContext } from '../../ui/page';
-import { quatInOrder, type Derived, type State } from './state';
+import { quatInOrder, withRotation, type Derived, type State } from './state';
 
 const GREEK = ['α', 'β', 'γ'] as const;
 
@@ -24,6 +25,9 @@ export function createView(ctx: PageContext<State>): View {
   const viewport = createViewport(t);
   const body = rotatedBody();
   viewport.scene.add(worldAxes(), body);
+  // the body itself turns under the pointer, as the lecture's ArcBall turns it; the fields follow
+  let shown: Quat = [0, 0, 0, 1];
+  arcballControl(viewport, { radius: 0.95, orientation: () => shown, onTurn: (q) => ctx.setState(withRotation(ctx.getState(), q)) });
 
   const conventionNote = h('p', { class: 'explain' });
   const familyNote = h('p', { class: 'explain' });
@@ -61,6 +65,7 @@ export function createView(ctx: PageContext<State>): View {
     stage,
     readouts: h('div', { class: 'panels-group' }, checks, readoutCard, threeCard, formulaCard),
     update(state, d) {
+      shown = d.q;
       body.quaternion.copy(quatToThree(d.q));
       viewport.requestRender();
       const angles = state.anglesDeg.map((x) => formatAngle(x, lang, angleUnit));
