@@ -108,4 +108,23 @@ test.describe('quaternions', () => {
     await expect(page.getByText('Shortcut: r = 0.0000, so it divides 0 by 0 (or takes the root of a number below 0): no result at all.')).toBeVisible();
     await expect(page.getByText(/^This site \(quat\.fromMat3\).*q = \(0\.0000, 0\.0000, 1\.0000, 0\.0000\), off by 0 \(no digit lost\)$/)).toBeVisible();
   });
+
+  test('a product’s body turns under the pointer (the ArcBall): q1 changes, q2 stays', async ({ page }) => {
+    await page.goto('quaternions/?lang=en');
+    const before = new URL(page.url()).searchParams;
+    const canvas = page.locator('.viewport canvas');
+    await expect(canvas).toBeVisible();
+    const q2 = () => new URL(page.url()).searchParams.get('q2');
+    const q2Before = q2();
+    // the q₁q₂ body sits left of the centre, below it: grab it by its label's position
+    const tag = page.locator('.viewport .axis-label', { hasText: 'q₁q₂' }).first();
+    const t = (await tag.boundingBox())!;
+    const [x, y] = [t.x + t.width / 2, t.y + t.height / 2 + 45];
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    for (let i = 1; i <= 8; i++) await page.mouse.move(x + i * 5, y);
+    await page.mouse.up();
+    await expect.poll(() => new URL(page.url()).searchParams.get('q1')).not.toBe(before.get('q1'));
+    expect(q2()).toBe(q2Before);
+  });
 });

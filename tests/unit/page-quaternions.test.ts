@@ -4,7 +4,7 @@ import * as THREE from 'three';
 import { mat3, quat, vec3, type Quat, type Vec3 } from '../../src/math';
 import {
   DEFAULT_STATE, UNITS, angleAboutDeg, axisOf, derive, digitsLost, follow, negate1, parse, serialize,
-  unitProduct, withAngle, withQuat, withVector, type State, type Unit,
+  unitProduct, withAngle, withProductTurned, withQuat, withVector, type State, type Unit,
 } from '../../src/pages/quaternions/state';
 import { maxDiff, quatDiff, unitQuat } from './helpers';
 import { urlPrecision } from '../../src/ui/url';
@@ -252,5 +252,20 @@ describe('quaternions page: quaternion → matrix → quaternion', () => {
     expect(maxDiff(d.scene.arc.at(-1)!, d.rotation.vPrime)).toBeLessThan(1e-15);
     expect(maxDiff(d.scene.arc[24]!, quat.rotate(quat.fromAxisAngle([0, 0, 1], -45 * DEG), DEFAULT_STATE.v))).toBeLessThan(1e-6);
     expect(quatDiff(d.matrix.exact, quat.fromAxisAngle([0, 0, 1], 270 * DEG))).toBeLessThan(1e-7);
+  });
+});
+
+describe('quaternions page: a product’s body turned with the pointer (the ArcBall)', () => {
+  it('the body dragged turns by the turn; q₂ and ‖q₁‖ are kept', () => {
+    fc.assert(fc.property(unitQuat, unitQuat, unitQuat, fc.double({ min: 0.5, max: 3, noNaN: true }), (q1, q2, turn, scale) => {
+      const state = { ...DEFAULT_STATE, q1: q1.map((x) => x * scale) as unknown as Quat, q2 };
+      for (const product of ['q1q2', 'q2q1'] as const) {
+        const next = withProductTurned(state, product, turn);
+        expect(next.q2).toBe(state.q2);
+        expect(quat.norm(next.q1)).toBeCloseTo(scale, 6); // the URL's 10 digits
+        const [before, after] = [derive(state), derive(next)].map((d) => (product === 'q1q2' ? d.product.p12 : d.product.p21));
+        expect(quatDiff(after!, quat.multiply(turn, before!))).toBeLessThan(1e-8);
+      }
+    }), { numRuns: 300 });
   });
 });

@@ -97,6 +97,19 @@ export function withQuat(state: State, which: Which, typed: Quat): State | Refus
   return which === 1 ? { ...state, q1: q, axis1: axisOf(q, state.axis1) } : { ...state, q2: q, axis2: axisOf(q, state.axis2) };
 }
 
+/**
+ * One of the two products' bodies turned by `turn` (a unit quaternion, in the world: the ArcBall's step)
+ * with q₂ kept: the body dragged follows the pointer, and q₁ takes the turn, as seen through the product.
+ * q₁q₂ → turn q₁q₂ needs q₁ ← turn q₁; q₂q₁ → turn q₂q₁ needs q₁ ← q₂⁻¹ turn q₂ q₁ (the same turn,
+ * conjugated by q₂): the other body then turns otherwise. q₁'s norm is kept.
+ */
+export function withProductTurned(state: State, product: 'q1q2' | 'q2q1', turn: Quat): State {
+  const u2 = quat.normalize(state.q2);
+  const applied = product === 'q1q2' ? turn : quat.multiply(quat.multiply(quat.conjugate(u2), turn), u2);
+  const next = withQuat(state, 1, quat.multiply(applied, state.q1));
+  return typeof next === 'string' ? state : next;
+}
+
 /** Below this, a component of a unit quaternion from sin and cos is their rounding (cos 90° = 6 × 10⁻¹⁷): 0. */
 const NOISE = 1e-15;
 

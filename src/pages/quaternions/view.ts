@@ -6,6 +6,7 @@
 import type * as THREE from 'three';
 import { createViewport, HOME_DIRECTION } from '../../render/viewport';
 import { axisArrow, label, rotatedBody, vectorArrow, worldAxes } from '../../render/objects';
+import { arcballControl } from '../../render/arcball-control';
 import { trace } from '../../render/gimbal';
 import { quatToThree } from '../../interop/three';
 import { h, setText } from '../../ui/dom';
@@ -13,8 +14,8 @@ import { formula } from '../../ui/formula';
 import { texMatrix, texNumber } from '../../ui/tex';
 import { formatAngle, formatMagnitude, formatNumber, formatTuple } from '../../i18n';
 import type { PageContext } from '../../ui/page';
-import { mat3, vec3, type Vec3 } from '../../math';
-import { digitsLost, type Derived, type State } from './state';
+import { mat3, quat, vec3, type Vec3 } from '../../math';
+import { digitsLost, withProductTurned, type Derived, type State } from './state';
 
 const V_COLOR = 0x5a6270; // grey
 const V_PRIME_COLOR = 0xcc79a7; // reddish purple (Okabe-Ito): none of the axes' colours
@@ -74,7 +75,7 @@ function card(id: string, title: string, ...children: (Node | null)[]): HTMLElem
 export function createView(ctx: PageContext<State>): View {
   const { t, lang, angleUnit } = ctx;
   const tuple = (values: readonly number[]) => formatTuple(values, lang, 4);
-  const quat = (q: readonly number[]) => formatTuple(q, lang, 4, 'scientific');
+  const quatText = (q: readonly number[]) => formatTuple(q, lang, 4, 'scientific');
   const magnitude = (x: number) => formatMagnitude(x, lang, 3);
   const angle = (deg: number) => formatAngle(deg, lang, angleUnit, 2);
   const texSeparator = lang === 'fr' ? '\\,;\\ ' : ',\\ ';
@@ -83,6 +84,7 @@ export function createView(ctx: PageContext<State>): View {
 
   // ---- the scene ----
   const viewport = createViewport(t, 2.3);
+  let shown: Derived['product'] | null = null;
   viewport.scene.add(worldAxes(1.6));
   const bodies = ([-1, 1] as const).map((side, i) => {
     const body = rotatedBody();
@@ -92,6 +94,16 @@ export function createView(ctx: PageContext<State>): View {
     const title = label(i === 0 ? 'q₁q₂' : 'q₂q₁', 'product');
     title.position.set(at[0], at[1] + 1.15, at[2]);
     viewport.scene.add(body, title);
+    // each product's body turns under the pointer (the ArcBall); q₁ takes the turn, q₂ stays: the other body turns otherwise
+    const product = i === 0 ? 'q1q2' : 'q2q1';
+    arcballControl(viewport, {
+      center: at, radius: 0.95 * BODY_SCALE,
+      orientation: () => (shown ? shown[product === 'q1q2' ? 'p12' : 'p21'] : [0, 0, 0, 1]),
+      onTurn: (next) => {
+        const before = shown![product === 'q1q2' ? 'p12' : 'p21'];
+        ctx.setState(withProductTurned(ctx.getState(), product, quat.multiply(next, quat.conjugate(before))));
+      },
+    });
     return body;
   }) as [THREE.Group, THREE.Group];
   const vArrow = vectorArrow(V_COLOR);
@@ -201,6 +213,7 @@ export function createView(ctx: PageContext<State>): View {
       const rotation = d.rotation;
 
       // the scene
+      shown = d.product;
       bodies[0].quaternion.copy(quatToThree(d.product.p12));
       bodies[1].quaternion.copy(quatToThree(d.product.p21));
       const length = vec3.length(v);
@@ -215,9 +228,9 @@ export function createView(ctx: PageContext<State>): View {
       setText(drawnNote, drawn === 1 ? '' : t('quaternions.drawnScale', { factor: magnitude(drawn) }));
 
       // the algebra of q1 as typed
-      setText(conjugate, t('quaternions.conjugate', { value: quat(d.algebra.conjugate) }));
+      setText(conjugate, t('quaternions.conjugate', { value: quatText(d.algebra.conjugate) }));
       setText(norm, t('quaternions.norm', { value: formatMagnitude(d.norm1, lang, 7) }));
-      setText(inverse, t(d.unit1 ? 'quaternions.inverseUnit' : 'quaternions.inverse', { value: quat(d.algebra.inverse), identity: tuple(d.algebra.identity) }));
+      setText(inverse, t(d.unit1 ? 'quaternions.inverseUnit' : 'quaternions.inverse', { value: quatText(d.algebra.inverse), identity: tuple(d.algebra.identity) }));
 
       // the product
       const p = d.product;
@@ -252,7 +265,7 @@ export function createView(ctx: PageContext<State>): View {
       // q and −q
       const n = d.negation;
       setText(minusLine, t('quaternions.minus', {
-        value: quat(n.minus), angle: angle(d.angle1Deg), minusAngle: angle(n.angleDeg), otherAngle: angle(-n.angleDeg), full: angleUnit === 'deg' ? '360°' : '2π',
+        value: quatText(n.minus), angle: angle(d.angle1Deg), minusAngle: angle(n.angleDeg), otherAngle: angle(-n.angleDeg), full: angleUnit === 'deg' ? '360°' : '2π',
       }));
       setText(sameR, t('quaternions.sameR', { value: magnitude(n.sameR) }));
       minusRFormula.set(`-R(q_1) = ${texMatrix(mat3.toRows(n.minusR), lang, 4)},\\quad \\det(-R) = ${texNumber(n.minusRDeterminant, lang, 4)}`);
@@ -260,8 +273,8 @@ export function createView(ctx: PageContext<State>): View {
       // unit or not
       const s = d.scaling;
       setText(unitNote, s.typed
-        ? t('quaternions.unitTyped', { norm: formatMagnitude(d.norm1, lang, 7), typed: quat(state.q1) })
-        : t('quaternions.unitExample', { q: quat(s.q) }));
+        ? t('quaternions.unitTyped', { norm: formatMagnitude(d.norm1, lang, 7), typed: quatText(state.q1) })
+        : t('quaternions.unitExample', { q: quatText(s.q) }));
       setText(unitNumbers, t('quaternions.unitNumbers', { result: tuple(s.result), factor: formatMagnitude(s.normSquared, lang, 7), rotated: tuple(s.rotated) }));
 
       // the matrix, and back
@@ -270,11 +283,11 @@ export function createView(ctx: PageContext<State>): View {
       setText(traceLine, t('quaternions.trace', {
         trace: formatNumber(m.trace, lang, 6), onePlus: formatNumber(1 + m.trace, lang, 4, 'scientific'), r: formatNumber(m.r, lang, 4, 'scientific'),
       }));
-      setText(exactLine, t('quaternions.exact', { q: quat(m.exact) }));
+      setText(exactLine, t('quaternions.exact', { q: quatText(m.exact) }));
       setText(shortcutLine, Number.isFinite(m.shortcutError)
-        ? t('quaternions.shortcutResult', { q: quat(m.shortcut), error: magnitude(m.shortcutError), lost: lost(m.shortcutError) })
+        ? t('quaternions.shortcutResult', { q: quatText(m.shortcut), error: magnitude(m.shortcutError), lost: lost(m.shortcutError) })
         : t('quaternions.shortcutBroken', { r: formatNumber(m.r, lang, 4) }));
-      setText(appLine, t('quaternions.appResult', { branch: BRANCH_TEXT[m.branch], q: quat(m.app), error: magnitude(m.appError), lost: lost(m.appError) }));
+      setText(appLine, t('quaternions.appResult', { branch: BRANCH_TEXT[m.branch], q: quatText(m.app), error: magnitude(m.appError), lost: lost(m.appError) }));
 
       // the picture of q1
       const u = d.u1;
