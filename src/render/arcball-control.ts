@@ -20,6 +20,23 @@ export function arcballStep(q: Quat, p1: Vec2, p2: Vec2, cameraOrientation: Quat
   return quat.normalize(quat.multiply(inWorld, q));
 }
 
+/**
+ * The pointer in the lecture's normalized screen units for a ball (centre and radius in the world) seen
+ * by `camera`: its outline on screen is the unit circle, y up.
+ */
+export function pointerInBall(camera: THREE.PerspectiveCamera, at: PointerAt, center: Vec3, radius: number): Vec2 {
+  camera.updateMatrixWorld();
+  const toPx = (p: THREE.Vector3) => [((p.x + 1) / 2) * at.size[0], ((1 - p.y) / 2) * at.size[1]] as const;
+  const middle = new THREE.Vector3(...center);
+  const c = toPx(middle.clone().project(camera));
+  const distance = camera.position.distanceTo(middle);
+  // the outline of a sphere seen from `distance` is a circle of angular radius asin(r / distance)
+  const edge = new THREE.Vector3(0, Math.tan(Math.asin(Math.min(1, radius / distance))) * distance, -distance).applyMatrix4(camera.matrixWorld);
+  const e = toPx(edge.project(camera));
+  const r = Math.max(8, Math.hypot(e[0] - c[0], e[1] - c[1]));
+  return [(at.px[0] - c[0]) / r, (c[1] - at.px[1]) / r];
+}
+
 export function arcballControl(viewport: Viewport, o: {
   /** The ball's centre in the world (default: the origin). */
   readonly center?: Vec3;
@@ -31,22 +48,8 @@ export function arcballControl(viewport: Viewport, o: {
 }): void {
   const camera = viewport.camera;
   if (!camera) return;
-  const center = new THREE.Vector3(...(o.center ?? [0, 0, 0]));
-  /** The ball on screen, in CSS pixels: its centre and its radius (the centre's distance to its outline). */
-  const ball = (at: PointerAt) => {
-    camera.updateMatrixWorld();
-    const toPx = (p: THREE.Vector3) => [((p.x + 1) / 2) * at.size[0], ((1 - p.y) / 2) * at.size[1]] as const;
-    const c = toPx(center.clone().project(camera));
-    const distance = camera.position.distanceTo(center);
-    // the outline of a sphere seen from `distance` is a circle of angular radius asin(r / distance)
-    const edge = new THREE.Vector3(0, Math.tan(Math.asin(Math.min(1, o.radius / distance))) * distance, -distance).applyMatrix4(camera.matrixWorld);
-    const e = toPx(edge.project(camera));
-    return { c, r: Math.max(8, Math.hypot(e[0] - c[0], e[1] - c[1])) };
-  };
-  const screen = (at: PointerAt): Vec2 => {
-    const { c, r } = ball(at);
-    return [(at.px[0] - c[0]) / r, (c[1] - at.px[1]) / r];
-  };
+  const center: Vec3 = o.center ?? [0, 0, 0];
+  const screen = (at: PointerAt) => pointerInBall(camera, at, center, o.radius);
   const inside = (at: PointerAt) => Math.hypot(...screen(at)) <= 1;
   let last: Vec2 | null = null;
   viewport.onDrag({

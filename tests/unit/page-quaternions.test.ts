@@ -3,9 +3,10 @@ import fc from 'fast-check';
 import * as THREE from 'three';
 import { mat3, quat, vec3, type Quat, type Vec3 } from '../../src/math';
 import {
-  DEFAULT_STATE, UNITS, angleAboutDeg, axisOf, derive, digitsLost, follow, negate1, parse, serialize,
+  DEFAULT_STATE, UNITS, derive, digitsLost, follow, negate1, parse, serialize,
   unitProduct, withAngle, withProductTurned, withQuat, withVector, type State, type Unit,
 } from '../../src/pages/quaternions/state';
+import { angleAboutDeg, axisOf } from '../../src/ui/quat-params';
 import { maxDiff, quatDiff, unitQuat } from './helpers';
 import { urlPrecision } from '../../src/ui/url';
 

@@ -5,6 +5,7 @@
  * shown is derived here, purely.
  */
 import { mat3, quat, vec3, type Mat3, type Quat, type Vec3 } from '../../math';
+import { angleAboutDeg, axisOf } from '../../ui/quat-params';
 import { ParamReader, urlNumbers, urlPrecision } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 
@@ -29,21 +30,6 @@ export const COMPONENT_LIMIT = 1e6;
 const UNIT_TOLERANCE = 1e-6;
 
 const rounded = <T extends readonly number[]>(values: T): T => values.map(urlPrecision) as unknown as T;
-
-/** q's axis s/‖s‖, signed so that its first non-zero component is positive; `fallback` when s = 0. */
-export function axisOf(q: Quat, fallback: Vec3): Vec3 {
-  const s: Vec3 = [q[0], q[1], q[2]];
-  if (s.every((x) => x === 0)) return fallback;
-  const n = vec3.normalize(s);
-  return n.find((x) => x !== 0)! > 0 ? n : (n.map((x) => -x + 0) as unknown as Vec3); // + 0: no −0
-}
-
-/** θ in degrees, in [−360°, 360°], such that the unit q is (n sin(θ/2), cos(θ/2)) with n = ±axis (q's own axis up to sign). */
-export function angleAboutDeg(u: Quat, axis: Vec3): number {
-  const s: Vec3 = [u[0], u[1], u[2]];
-  const sign = vec3.dot(s, axis) < 0 ? -1 : 1;
-  return (2 * Math.atan2(sign * vec3.length(s), u[3])) / DEG;
-}
 
 // 90° about z, then 90° about x: q1 q2 = (½, ½, ½, ½) and q2 q1 = (½, −½, ½, ½), two 120° turns about different axes
 const DEFAULT_Q1: Quat = rounded(quat.fromAxisAngle([0, 0, 1], 90 * DEG));
