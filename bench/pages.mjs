@@ -140,7 +140,8 @@ async function dragSlider(page, label) {
   return { median: quantile(costs, 0.5), p95: quantile(costs, 0.95), inputs, sameFrame };
 }
 
-async function dragOrbit(page) {
+/** Drags on the canvas (from the centre of `from`, a selector over it, `below` px lower; else its left side): for each move, the time until the second frame after it. */
+async function dragOrbit(page, from, below = 0) {
   await page.evaluate(() => {
     window.__costs = [];
     document.addEventListener('pointermove', () => {
@@ -149,10 +150,13 @@ async function dragOrbit(page) {
     }, true);
   });
   const box = await page.locator('canvas').boundingBox();
-  await page.mouse.move(box.x + 100, box.y + 200);
+  const start = from ? await page.locator(from).boundingBox() : null;
+  const [x0, y0] = start ? [start.x + start.width / 2, start.y + start.height / 2 + below] : [box.x + 100, box.y + 200];
+  const step = start ? 1 : 6; // within a small target (an inset), small moves
+  await page.mouse.move(x0, y0);
   await page.mouse.down();
   for (let i = 0; i <= 60; i++) {
-    await page.mouse.move(box.x + 100 + i * 6, box.y + 200 + i);
+    await page.mouse.move(x0 + i * step, y0 + i * step / 6);
     await page.waitForTimeout(20);
   }
   await page.mouse.up();
@@ -187,7 +191,7 @@ async function playFrames(page, label) {
 }
 
 const rows = await measureAll([
-  { name: 'bare three.js (baseline)', path: 'bare/', drag: dragOrbit },
+  { name: 'bare three.js (baseline)', path: 'bare/', drag: (p) => dragOrbit(p) },
   { name: 'representations', path: 'representations/?lang=en', drag: (p) => dragSlider(p, 'β') },
   { name: 'euler', path: 'euler/?lang=en', drag: (p) => dragSlider(p, 'β') },
   { name: 'euler, scrubbing t', path: 'euler/?lang=en', drag: (p) => dragSlider(p, 't') },
@@ -197,6 +201,11 @@ const rows = await measureAll([
   { name: 'interpolation, scrubbing t', path: 'interpolation/?lang=en', drag: (p) => dragSlider(p, 't') },
   { name: 'affine', path: 'affine/?lang=en', drag: (p) => dragSlider(p, 'α₂') },
   { name: 'affine, scrubbing t', path: 'affine/?lang=en', drag: (p) => dragSlider(p, 't') },
+  { name: 'camera', path: 'camera/?lang=en', drag: (p) => dragSlider(p, 'θ') },
+  { name: 'camera, orbiting the world view (two views drawn)', path: 'camera/?lang=en', drag: (p) => dragOrbit(p) },
+  { name: 'camera, dragging the inset (two views drawn)', path: 'camera/?lang=en', drag: (p) => dragOrbit(p, '.inset-frame') },
+  { name: 'arcball', path: 'arcball/?lang=en', drag: (p) => dragSlider(p, 'θ') },
+  { name: 'arcball, dragging the object', path: 'arcball/?lang=en', drag: (p) => dragOrbit(p, '.viewport canvas', 30) }, // on the object, clear of the p1/p2 handles
 ]);
 const PLAYS = [
   { name: 'bare three.js (baseline)', path: 'bare/', button: 'Play' },

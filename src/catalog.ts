@@ -9,8 +9,6 @@ const built = import.meta.glob<{ meta: PageMeta }>('./pages/*/meta.ts', { eager:
 
 const PLANNED: readonly PageMeta[] = [
   { id: 'transforms', title: 'planned.transforms.title', goal: 'planned.transforms.goal', section: 'planned.section.transforms' },
-  { id: 'camera', title: 'camera.title', goal: 'camera.goal', section: 'camera.section' },
-  { id: 'arcball', title: 'arcball.title', goal: 'arcball.goal', section: 'arcball.section' },
   { id: 'normals', title: 'planned.normals.title', goal: 'planned.normals.goal', section: 'planned.section.normals' },
   { id: 'exercises', title: 'planned.exercises.title', goal: 'planned.exercises.goal', section: 'planned.section.exercises' },
 ];

@@ -74,6 +74,23 @@ const PAGES: readonly PageEntry[] = [
     slider: { name: 'α', field: 'α (°)', state: (deg: number) => `from=${deg},20,30`, url: (deg: number) => new RegExp(`from=${escaped(deg)},`) },
     malformed: { value: '1,2', fr: 'Paramètre d’URL « from » ignoré : il faut 3 nombres entre −10000 et 10000' },
   },
+  {
+    path: 'camera/', title: { en: 'The view matrix', fr: 'La matrice View' },
+    richState: 'mode=roll&theta=30&phi=0&roll=35&p=0,0,-3', regionStates: ['mode=lookat&eye=1,2,3&up=1,1,0'],
+    slider: { name: 'θ', field: 'θ (°)', state: (deg: number) => `theta=${deg}`, url: (deg: number) => new RegExp(`theta=${escaped(deg)}(&|$)`) },
+    malformed: { value: '1,2', fr: 'Paramètre d’URL « theta » ignoré : il faut un nombre entre −10000 et 10000' },
+  },
+  {
+    path: 'arcball/', title: { en: 'ArcBall', fr: 'ArcBall' },
+    richState: 'p1=0.9,-0.6&p2=-0.2,0.1&gesture=square&size=0.9&t=1', regionStates: ['mode=spherical&gesture=lrl&t=0.5'],
+    // θ turns q about its axis, z here: q = (0, 0, sin(θ/2), cos(θ/2)), written with the URL's 10 significant digits
+    slider: (() => {
+      const short = (x: number) => String(Number(x.toPrecision(10)) + 0).replace('e+', 'e');
+      const aboutZ = (deg: number) => `0,0,${short(Math.sin((deg * (Math.PI / 180)) / 2))},${short(Math.cos((deg * (Math.PI / 180)) / 2))}`;
+      return { name: 'θ', field: 'θ (°)', state: (deg: number) => `q=${aboutZ(deg)}`, url: (deg: number) => new RegExp(`q=${aboutZ(deg).replace(/[.]/g, '\\.')}(&|$)`) };
+    })(),
+    malformed: { value: '1,2', fr: 'Paramètre d’URL « q » ignoré : il faut 4 nombres entre −1000000 et 1000000' },
+  },
   // one entry per new page, here
 ];
 
@@ -272,7 +289,7 @@ test('gallery: every planned page, built ones linked, in FR and EN', async ({ pa
   await page.goto('?lang=en');
   await expect(page.getByRole('heading', { level: 1, name: 'Rotations in 3D — an interactive companion' })).toBeVisible();
   await expect(page.locator('.gallery li')).toHaveCount(11);
-  await expect(page.locator('.gallery li.coming')).toHaveCount(5);
+  await expect(page.locator('.gallery li.coming')).toHaveCount(3);
   // the lecture's section titles: French as on the slides, with their English
   await expect(page.getByText('Lecture: “Focus sur quaternions” (Quaternions)')).toBeVisible();
   // grouped by the lecture's parts, in its order

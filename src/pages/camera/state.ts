@@ -1,0 +1,393 @@
+/**
+ * The camera page: Cam = [right up back eye] and View = Cam⁻¹, built by src/math from one of three
+ * inputs: look-at (eye, target, up), the spherical camera (θ, φ, radius about the target), or the
+ * spherical camera plus its missing third angle, the roll. The state keeps each mode's inputs; what
+ * the camera *is* (and what the other modes' controls show) is derived from the mode's own inputs.
+ */
+import { camera, mat4, quat, vec3, type Mat4, type Quat, type Vec3 } from '../../math';
+import { ParamReader, urlNumbers } from '../../ui/url';
+import { wrapDeg } from '../../ui/euler-params';
+import type { Ignored, Parsed } from '../../ui/page';
+import type { MessageKey } from '../../i18n';
+
+export type Mode = 'lookat' | 'spherical' | 'roll';
+export const MODES: readonly Mode[] = ['lookat', 'spherical', 'roll'];
+
+export interface State {
+  readonly mode: Mode;
+  /** Look-at's inputs (mode 'lookat'). */
+  readonly eye: Vec3;
+  readonly up: Vec3;
+  /** What the camera looks at, in every mode (the spherical camera turns about it). */
+  readonly target: Vec3;
+  /** A world point, shown in world and in view coordinates. */
+  readonly p: Vec3;
+  /** The spherical camera's inputs (modes 'spherical' and 'roll'), degrees: θ the azimuth, φ the polar angle from +y. */
+  readonly thetaDeg: number;
+  readonly phiDeg: number;
+  readonly radius: number;
+  /** The third angle (mode 'roll' only): the camera turned about its own back axis. */
+  readonly rollDeg: number;
+}
+
+export const DEFAULT_STATE: State = {
+  mode: 'spherical', eye: [3.2, 2.4, 4.2], up: [0, 1, 0], target: [0, 0, 0], p: [0.9, 0.9, 0.55],
+  thetaDeg: -30, phiDeg: 70, radius: 4, rollDeg: 0, // seen side-on from the world view's home direction
+};
+
+export const THETA_RANGE_DEG = [-180, 180] as const;
+export const PHI_RANGE_DEG = [0, 180] as const;
+export const ROLL_RANGE_DEG = [-180, 180] as const;
+export const RADIUS_RANGE = [1.5, 8] as const;
+const DEG = Math.PI / 180;
+const WORLD_UP: Vec3 = [0, 1, 0];
+
+/**
+ * The badly oriented model (the slide's "mauvaise orientation de la forme"): a house tipped 35° about
+ * its own front axis, then turned 30° about y. Its up is not the world's: a spherical camera, whose up
+ * always leans towards +y, sees it tipped from its front whatever θ and φ.
+ */
+export const MODEL_TILT_DEG = 35;
+export const MODEL_ORIENTATION: Quat = quat.multiply(quat.fromAxisAngle([0, 1, 0], 30 * DEG), quat.fromAxisAngle([0, 0, 1], MODEL_TILT_DEG * DEG));
+export const MODEL_UP: Vec3 = quat.rotate(MODEL_ORIENTATION, [0, 1, 0]);
+export const MODEL_FRONT: Vec3 = quat.rotate(MODEL_ORIENTATION, [0, 0, 1]);
+
+// ---- the camera, from each mode's inputs ----
+
+export interface Camera {
+  readonly eye: Vec3;
+  readonly target: Vec3;
+  /** Cam's first three columns: the camera's axes in world coordinates (the lecture's names). */
+  readonly right: Vec3;
+  readonly up: Vec3;
+  readonly back: Vec3;
+  /** Cam (view → world) = camera.frame, View (world → view) = camera.lookAt. */
+  readonly Cam: Mat4;
+  readonly View: Mat4;
+}
+
+/** Why look-at refuses its inputs: the lecture's cases, each with its message. */
+export type Problem = 'nonFinite' | 'sameEyeTarget' | 'zeroUp' | 'upParallel';
+export const PROBLEM_TEXT: Readonly<Record<Problem, MessageKey>> = {
+  nonFinite: 'camera.problemNonFinite', sameEyeTarget: 'camera.problemSame', zeroUp: 'camera.problemZeroUp', upParallel: 'camera.problemParallel',
+};
+
+export type LookAt = { readonly ok: true; readonly camera: Camera } | { readonly ok: false; readonly problem: Problem; readonly message: string };
+
+/** camera.frame and camera.lookAt of (eye, target, up), or which case they refuse and the math module's own message. */
+export function lookAtCamera(eye: Vec3, target: Vec3, up: Vec3): LookAt {
+  try {
+    const Cam = camera.frame(eye, target, up);
+    const View = camera.lookAt(eye, target, up);
+    const column = (c: number): Vec3 => [Cam[c]!, Cam[4 + c]!, Cam[8 + c]!];
+    return { ok: true, camera: { eye, target, right: column(0), up: column(1), back: column(2), Cam, View } };
+  } catch (e) {
+    const message = e instanceof Error ? e.message : String(e);
+    const problem: Problem = ![...eye, ...target, ...up].every(Number.isFinite) ? 'nonFinite'
+      : vec3.length(vec3.sub(eye, target)) === 0 ? 'sameEyeTarget'
+      : !(vec3.length(up) > 0) ? 'zeroUp' : 'upParallel';
+    return { ok: false, problem, message };
+  }
+}
+
+/**
+ * The spherical camera's up hint: the direction of decreasing φ on the sphere, (−cos φ sin θ, sin φ, −cos φ cos θ).
+ * For 0 < φ < 180° it gives the very camera that up = y gives (y lies between it and back); at the poles,
+ * where y is parallel to the view direction, it is the limit φ → 0⁺ (or 180°⁻) at this θ.
+ */
+export function sphericalUpHint(thetaDeg: number, phiDeg: number): Vec3 {
+  const t = thetaDeg * DEG, f = phiDeg * DEG;
+  return [-Math.cos(f) * Math.sin(t), Math.sin(f), -Math.cos(f) * Math.cos(t)];
+}
+
+/** The camera turned by `rollDeg` about its back axis: right and up turn in their plane, back and eye stay. */
+function rolledUp(right: Vec3, up: Vec3, rollDeg: number): Vec3 {
+  const r = rollDeg * DEG;
+  return vec3.add(vec3.scale(right, -Math.sin(r)), vec3.scale(up, Math.cos(r)));
+}
+
+export interface SphericalCamera {
+  readonly camera: Camera;
+  /** camera.lookAt(eye, target, y), as a naive spherical camera calls it: null when it works, its message at the poles. */
+  readonly refusal: string | null;
+}
+
+/** The spherical camera at (θ, φ, radius) about target, turned by roll (0 in mode 'spherical'). */
+export function sphericalCamera(thetaDeg: number, phiDeg: number, radius: number, target: Vec3, rollDeg: number): SphericalCamera {
+  const eye = camera.spherical(thetaDeg * DEG, phiDeg * DEG, radius, target);
+  const straight = lookAtCamera(eye, target, sphericalUpHint(thetaDeg, phiDeg));
+  if (!straight.ok) throw new RangeError(straight.message); // radius > 0: never
+  const rolled = rollDeg === 0 ? straight : lookAtCamera(eye, target, rolledUp(straight.camera.right, straight.camera.up, rollDeg));
+  if (!rolled.ok) throw new RangeError(rolled.message);
+  const naive = lookAtCamera(eye, target, WORLD_UP);
+  return { camera: rolled.camera, refusal: naive.ok ? null : naive.message };
+}
+
+export interface Angles {
+  readonly thetaDeg: number;
+  readonly phiDeg: number;
+  readonly radius: number;
+  readonly rollDeg: number;
+}
+
+/**
+ * Any camera written as the spherical camera plus roll: θ, φ, radius of its eye about its target, and the
+ * roll that takes the spherical camera's right to its right. θ is kept as given at the poles (it has no value there).
+ */
+export function anglesOf(c: Camera, thetaDeg: number): Angles {
+  const d = vec3.sub(c.eye, c.target);
+  const radius = vec3.length(d);
+  const phiDeg = Math.acos(Math.max(-1, Math.min(1, d[1] / radius))) / DEG;
+  const horizontal = Math.hypot(d[0], d[2]);
+  const theta = horizontal > 1e-12 * radius ? Math.atan2(d[0], d[2]) / DEG + 0 : thetaDeg;
+  const t = theta * DEG;
+  const sphericalRight: Vec3 = [Math.cos(t), 0, -Math.sin(t)];
+  const sphericalUp = sphericalUpHint(theta, phiDeg);
+  const rollDeg = Math.atan2(vec3.dot(c.right, sphericalUp), vec3.dot(c.right, sphericalRight)) / DEG + 0;
+  return { thetaDeg: theta, phiDeg, radius, rollDeg };
+}
+
+/** The camera that a state describes: from its mode's inputs only. */
+export function currentCamera(state: State): SphericalCamera {
+  if (state.mode === 'lookat') {
+    const c = lookAtCamera(state.eye, state.target, state.up);
+    if (!c.ok) throw new RangeError(c.message); // parse and the transitions keep look-at's inputs valid
+    return { camera: c.camera, refusal: null };
+  }
+  return sphericalCamera(state.thetaDeg, state.phiDeg, state.radius, state.target, state.mode === 'roll' ? state.rollDeg : 0);
+}
+
+// ---- URL ----
+
+/** Mode not named: look-at when eye or up is named, the roll when roll is, else the spherical camera. */
+function inferredMode(params: URLSearchParams): Mode {
+  if (params.has('eye') || params.has('up')) return 'lookat';
+  if (params.has('roll')) return 'roll';
+  return DEFAULT_STATE.mode;
+}
+
+export function parse(params: URLSearchParams): Parsed<State> {
+  const read = new ParamReader(params);
+  const mode = params.get('mode') === null ? inferredMode(params) : read.oneOf('mode', MODES, DEFAULT_STATE.mode);
+  const vector = (name: string, fallback: Vec3) => read.numbers(name, 3, fallback) as unknown as Vec3;
+  let eye = vector('eye', DEFAULT_STATE.eye);
+  let target = vector('target', DEFAULT_STATE.target);
+  let up = vector('up', DEFAULT_STATE.up);
+  const p = vector('p', DEFAULT_STATE.p);
+  const [thetaDeg] = read.numbers('theta', 1, [DEFAULT_STATE.thetaDeg], -1e4, 1e4);
+  const [phiDeg] = read.numbers('phi', 1, [DEFAULT_STATE.phiDeg], PHI_RANGE_DEG[0], PHI_RANGE_DEG[1]);
+  const [rollDeg] = read.numbers('roll', 1, [DEFAULT_STATE.rollDeg], -1e4, 1e4);
+  const [radius] = read.numbers('radius', 1, [DEFAULT_STATE.radius], RADIUS_RANGE[0], RADIUS_RANGE[1]);
+  // look-at's three vectors together may be refused (eye = target, up ∥ the view direction): the ones named
+  // are given back their defaults, up first, until the camera exists; each one given back is reported
+  const ignored: Ignored[] = [];
+  for (const name of ['up', 'eye', 'target'] as const) {
+    const c = lookAtCamera(eye, target, up);
+    if (c.ok) break;
+    if (!params.has(name) || read.ignored.some((i) => i.name === name)) continue;
+    ignored.push({ name, reason: { key: 'camera.reasonCamera', vars: { why: c.message } } });
+    if (name === 'up') up = DEFAULT_STATE.up;
+    else if (name === 'eye') eye = DEFAULT_STATE.eye;
+    else target = DEFAULT_STATE.target;
+  }
+  if (!lookAtCamera(eye, target, up).ok) [eye, target, up] = [DEFAULT_STATE.eye, DEFAULT_STATE.target, DEFAULT_STATE.up];
+  const state: State = { mode, eye, target, up, p, thetaDeg: wrapDeg(thetaDeg!), phiDeg: phiDeg!, radius: radius!, rollDeg: wrapDeg(rollDeg!) };
+  return { state, ignored: [...read.ignored, ...ignored] };
+}
+
+/** The mode and its own inputs only: a link says what makes the camera, nothing stale from another mode. */
+export function serialize(state: State): URLSearchParams {
+  const out = new URLSearchParams();
+  out.set('mode', state.mode);
+  if (state.mode === 'lookat') {
+    out.set('eye', urlNumbers(state.eye));
+    out.set('target', urlNumbers(state.target));
+    out.set('up', urlNumbers(state.up));
+  } else {
+    out.set('theta', urlNumbers([state.thetaDeg]));
+    out.set('phi', urlNumbers([state.phiDeg]));
+    if (state.mode === 'roll') out.set('roll', urlNumbers([state.rollDeg]));
+    out.set('radius', urlNumbers([state.radius]));
+    out.set('target', urlNumbers(state.target));
+  }
+  out.set('p', urlNumbers(state.p));
+  return out;
+}
+
+// ---- transitions: every input gives a new state through one of these (pure, tested) ----
+
+export type Answer = { readonly ok: true; readonly state: State } | { readonly ok: false; readonly problem: Problem; readonly message: string };
+
+/** Look-at's three inputs for the camera as it is (what its fields show): the spherical camera's up is y, the roll's its rolled up. */
+export function lookAtOf(state: State): Pick<State, 'eye' | 'target' | 'up'> {
+  if (state.mode === 'lookat') return state;
+  const now = currentCamera(state).camera;
+  return { eye: now.eye, target: now.target, up: state.mode === 'roll' ? now.up : WORLD_UP };
+}
+
+/**
+ * Look-at's eye, target or up typed: the mode becomes look-at, starting from the camera as it is (its
+ * eye, and up y from the spherical camera, its rolled up from the roll). Refused with the math module's
+ * message when camera.lookAt refuses: the state is kept.
+ */
+export function withLookAt(state: State, changes: Partial<Pick<State, 'eye' | 'target' | 'up'>>): Answer {
+  const now = lookAtOf(state);
+  const eye = changes.eye ?? now.eye, target = changes.target ?? now.target, up = changes.up ?? now.up;
+  const c = lookAtCamera(eye, target, up);
+  if (!c.ok) return c;
+  return { ok: true, state: { ...state, mode: 'lookat', eye, target, up } };
+}
+
+/**
+ * θ, φ, radius or roll moved (or the spherical camera's target): from look-at, the camera as it is,
+ * written as θ, φ, radius and roll; the mode becomes 'roll' when the roll is moved or the camera has one, else 'spherical'.
+ */
+export function withSpherical(state: State, changes: Partial<Pick<State, 'thetaDeg' | 'phiDeg' | 'radius' | 'rollDeg' | 'target'>>): State {
+  const base: Angles = state.mode === 'lookat' ? anglesOf(currentCamera(state).camera, state.thetaDeg)
+    : { thetaDeg: state.thetaDeg, phiDeg: state.phiDeg, radius: state.radius, rollDeg: state.mode === 'roll' ? state.rollDeg : 0 };
+  const rollDeg = wrapDeg(changes.rollDeg ?? base.rollDeg);
+  const mode: Mode = changes.rollDeg !== undefined || state.mode === 'roll' || Math.abs(rollDeg) > 1e-9 ? 'roll' : 'spherical';
+  return {
+    ...state, mode,
+    thetaDeg: wrapDeg(changes.thetaDeg ?? base.thetaDeg),
+    phiDeg: Math.min(PHI_RANGE_DEG[1], Math.max(PHI_RANGE_DEG[0], changes.phiDeg ?? base.phiDeg)),
+    radius: Math.min(RADIUS_RANGE[1], Math.max(RADIUS_RANGE[0], changes.radius ?? base.radius)),
+    rollDeg: mode === 'roll' ? rollDeg : 0,
+    target: changes.target ?? state.target,
+  };
+}
+
+/** The mode chosen: the camera is carried over as each mode can hold it (the spherical one drops the roll: it has none). */
+export function withMode(state: State, mode: Mode): State {
+  if (mode === state.mode) return state;
+  if (mode === 'lookat') {
+    const c = currentCamera(state).camera;
+    // its own up: at a pole, y would be refused
+    return { ...state, mode, eye: c.eye, target: c.target, up: state.mode === 'roll' || c.up[1] < 0.999999 ? c.up : WORLD_UP };
+  }
+  const moved = withSpherical(state, {});
+  return { ...moved, mode, rollDeg: mode === 'roll' ? moved.rollDeg : 0 };
+}
+
+export function withP(state: State, p: Vec3): State | null {
+  return p.every(Number.isFinite) ? { ...state, p } : null;
+}
+
+/** The named views of the tipped model (its front, its side), spherical: θ, φ towards its front or its side. */
+export type Preset = 'front' | 'side' | 'upright' | 'pole';
+
+export function withPreset(state: State, preset: Preset): State {
+  const towards = (d: Vec3) => ({ thetaDeg: Math.atan2(d[0], d[2]) / DEG + 0, phiDeg: Math.acos(d[1]) / DEG });
+  switch (preset) {
+    case 'front': return { ...withMode(state, 'spherical'), ...towards(MODEL_FRONT), target: [0, 0, 0] };
+    // along the model's right: its up and y then both lie in the picture's plane… seen edge-on
+    case 'side': return { ...withMode(state, 'spherical'), ...towards(vec3.normalize(vec3.cross(MODEL_UP, MODEL_FRONT))), target: [0, 0, 0] };
+    case 'upright': {
+      // the front view, then the roll that cancels the model's tilt on screen
+      const front = { ...withMode(state, 'roll'), ...towards(MODEL_FRONT), target: [0, 0, 0] as Vec3, rollDeg: 0 };
+      const tilt = modelTiltDeg(currentCamera(front).camera);
+      return { ...front, rollDeg: tilt === null ? 0 : wrapDeg(-tilt) };
+    }
+    case 'pole': return { ...withMode(state, 'spherical'), phiDeg: 0 };
+  }
+}
+
+const FIELDS: Readonly<Record<string, keyof State>> = {
+  mode: 'mode', eye: 'eye', target: 'target', up: 'up', p: 'p', theta: 'thetaDeg', phi: 'phiDeg', roll: 'rollDeg', radius: 'radius',
+};
+
+/**
+ * A set-state message changes what it names as the page's controls would: naming only `theta` moves θ
+ * (from look-at, the camera as it is, written in θ, φ, radius), and keeps the rest exactly.
+ */
+export function follow(current: State, next: State, named: ReadonlySet<string>): State {
+  let state = named.has('mode') ? withMode(current, next.mode) : current;
+  const lookAtNames = (['eye', 'up'] as const).filter((n) => named.has(n));
+  if (lookAtNames.length > 0 || (named.has('target') && state.mode === 'lookat')) {
+    const answer = withLookAt(state, Object.fromEntries([...lookAtNames, ...(named.has('target') ? ['target' as const] : [])].map((n) => [n, next[FIELDS[n] as 'eye']])));
+    if (answer.ok) state = answer.state;
+  }
+  const sphericalNames = (['theta', 'phi', 'radius', 'roll'] as const).filter((n) => named.has(n));
+  if (sphericalNames.length > 0 || (named.has('target') && state.mode !== 'lookat')) {
+    state = withSpherical(state, {
+      ...Object.fromEntries(sphericalNames.map((n) => [FIELDS[n], next[FIELDS[n]!]])),
+      ...(named.has('target') && lookAtNames.length === 0 ? { target: next.target } : {}),
+    });
+  }
+  if (named.has('p')) state = { ...state, p: next.p };
+  return state;
+}
+
+// ---- derive: everything shown, from the state alone ----
+
+/** (x, y, z, w) ↦ M (x, y, z, w): the lecture's identities act on points (w = 1) and directions (w = 0). */
+export function apply4(m: Mat4, v: readonly [number, number, number, number]): [number, number, number, number] {
+  return [0, 1, 2, 3].map((r) => m[4 * r]! * v[0] + m[4 * r + 1]! * v[1] + m[4 * r + 2]! * v[2] + m[4 * r + 3]! * v[3]) as [number, number, number, number];
+}
+
+const maxAbs = (values: readonly number[]) => Math.max(...values.map(Math.abs));
+const IDENTITY4 = mat4.identity();
+
+/**
+ * The model's up as the camera sees it: its angle on screen from the picture's up, positive towards the
+ * picture's right (degrees); null when the camera looks along it (it has no direction on screen).
+ */
+export function modelTiltDeg(c: Camera): number | null {
+  const x = vec3.dot(MODEL_UP, c.right), y = vec3.dot(MODEL_UP, c.up);
+  return Math.hypot(x, y) < 1e-6 ? null : Math.atan2(x, y) / DEG + 0;
+}
+
+type Vec4 = [number, number, number, number];
+
+export interface Derived {
+  readonly camera: Camera;
+  /** The camera in every mode's terms: what the sliders show (θ, φ, radius and roll of this camera). */
+  readonly angles: Angles;
+  /** camera.lookAt(eye, target, y) refused (the spherical camera at a pole): its message, else null. */
+  readonly refusal: string | null;
+  /** φ at 0° or 180°: up y is along the view direction. */
+  readonly atPole: boolean;
+  /** Cam · View and View · Cam, and how far each is from I. */
+  readonly camView: Mat4;
+  readonly viewCam: Mat4;
+  readonly camViewError: number;
+  readonly viewCamError: number;
+  /** The lecture's four identities: Cam × e₁…e₄ (= right, up, back, eye) and View × (right, up, back, eye) (= e₁…e₄). */
+  readonly camColumns: readonly Vec4[];
+  readonly viewOfFrame: readonly Vec4[];
+  readonly identitiesError: number;
+  /** p in view coordinates (View · p), and Cam · (View · p), which is p again. */
+  readonly pView: Vec3;
+  readonly pBack: Vec3;
+  /** p in front of the camera (z_view < 0: the camera looks along −z). */
+  readonly pInFront: boolean;
+  /** The tipped model's up on screen (degrees from the picture's up), null when seen along it. */
+  readonly modelTiltDeg: number | null;
+}
+
+export function derive(state: State): Derived {
+  const { camera: c, refusal } = currentCamera(state);
+  const angles = state.mode === 'lookat' ? anglesOf(c, state.thetaDeg)
+    : { thetaDeg: state.thetaDeg, phiDeg: state.phiDeg, radius: state.radius, rollDeg: state.mode === 'roll' ? state.rollDeg : 0 };
+  const camView = mat4.multiply(c.Cam, c.View);
+  const viewCam = mat4.multiply(c.View, c.Cam);
+  const e = (i: number): Vec4 => [0, 1, 2, 3].map((j) => (j === i ? 1 : 0)) as Vec4;
+  const camColumns = [0, 1, 2, 3].map((i) => apply4(c.Cam, e(i)));
+  const frameVectors: Vec4[] = [[...c.right, 0], [...c.up, 0], [...c.back, 0], [...c.eye, 1]];
+  const viewOfFrame = frameVectors.map((v) => apply4(c.View, v));
+  const identitiesError = Math.max(
+    ...camColumns.map((col, i) => maxAbs(col.map((x, j) => x - frameVectors[i]![j]!))),
+    ...viewOfFrame.map((v, i) => maxAbs(v.map((x, j) => x - e(i)[j]!))),
+  );
+  const pView = mat4.transformPoint(c.View, state.p);
+  return {
+    camera: c, angles, refusal,
+    atPole: state.mode !== 'lookat' && (state.phiDeg === 0 || state.phiDeg === 180),
+    camView, viewCam,
+    camViewError: maxAbs(camView.map((x, i) => x - IDENTITY4[i]!)),
+    viewCamError: maxAbs(viewCam.map((x, i) => x - IDENTITY4[i]!)),
+    camColumns, viewOfFrame, identitiesError,
+    pView, pBack: mat4.transformPoint(c.Cam, pView), pInFront: pView[2] < 0,
+    modelTiltDeg: modelTiltDeg(c),
+  };
+}

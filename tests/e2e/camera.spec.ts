@@ -1,0 +1,121 @@
+/** The camera page: look-at typed, refused inputs, the spherical camera dragged and stuck, the pole. */
+import type { Page } from '@playwright/test';
+import { test, expect, formulasTypeset } from './fixtures';
+
+async function type(page: Page, name: string, text: string) {
+  const field = page.getByRole('textbox', { name, exact: true });
+  await field.fill(text);
+  await field.press('Enter');
+}
+/** The small view's pixels only (its frame and the labels hidden). */
+async function insetShot(page: Page): Promise<Buffer> {
+  const frame = (await page.locator('.inset-frame').boundingBox())!;
+  return page.screenshot({ clip: { x: frame.x + 3, y: frame.y + 20, width: frame.width - 6, height: frame.height - 23 }, style: '.viewport > :not(canvas) { visibility: hidden !important; }' });
+}
+const viewText = async (page: Page) => {
+  await formulasTypeset(page);
+  return page.getByRole('region', { name: 'Cam and View' }).locator('.formula').nth(1).innerText();
+};
+
+test.describe('camera', () => {
+  test('typing eye and target moves the small view’s picture, View and p’s view coordinates; the URL says look-at', async ({ page }) => {
+    await page.goto('camera/?lang=en');
+    await formulasTypeset(page);
+    const picture = await insetShot(page);
+    const view = await viewText(page);
+    await type(page, 'Eye', '0, 0, 5');
+    await expect(page).toHaveURL(/mode=lookat&eye=0,0,5&target=0,0,0&up=0,1,0/);
+    await expect(page.getByText('View · p = (0.9000, 0.9000, −4.4500)')).toBeVisible();
+    await expect.poll(async () => (await insetShot(page)).equals(picture)).toBe(false);
+    expect(await viewText(page)).not.toBe(view);
+    await expect(page.getByRole('combobox', { name: 'The camera is set by' })).toHaveValue('lookat');
+    // the sliders show that camera: θ = 0, φ = 90°, radius 5
+    await expect(page.getByRole('textbox', { name: 'θ (°)' })).toHaveValue('0.00');
+    await expect(page.getByRole('textbox', { name: 'φ (°)' })).toHaveValue('90.00');
+    await type(page, 'Target', '0, 0, 1');
+    await expect(page.getByText('View · p = (0.9000, 0.9000, −4.4500)')).toBeVisible();
+    await expect(page).toHaveURL(/target=0,0,1&/);
+    await expect(page.getByText(/^Cam · View = I: largest difference from I/)).toBeVisible();
+  });
+
+  test('eye = target, up along the view direction, zero up: camera.lookAt’s message at the field, the last camera kept', async ({ page, consoleErrors }) => {
+    await page.goto('camera/?lang=en&eye=0,0,5');
+    await formulasTypeset(page);
+    const view = await viewText(page);
+    const picture = await insetShot(page);
+    await type(page, 'Eye', '0, 0, 0');
+    const eyeField = page.getByRole('textbox', { name: 'Eye', exact: true });
+    await expect(eyeField).toHaveAttribute('aria-invalid', 'true');
+    await expect(page.getByText('The eye is the target: the camera has no direction to look in. The last camera is kept. camera.lookAt says: “The camera cannot look at its own position: eye and target must differ.”')).toBeVisible();
+    await type(page, 'Up', '0, 0, 2');
+    await expect(page.getByText(/^up is along the view direction: .*“The up vector \(0, 0, 2\) is parallel to the view direction: choose an up that is not\.”$/)).toBeVisible();
+    await type(page, 'Up', '0, 0, 0');
+    await expect(page.getByText(/^up = 0 gives no up direction\./)).toBeVisible();
+    expect(await viewText(page)).toBe(view);
+    expect((await insetShot(page)).equals(picture)).toBe(true);
+    await expect(page).toHaveURL(/eye=0,0,5&/);
+    // French: the reason in French, the math module's words quoted
+    await page.goto('camera/?lang=fr&eye=0,0,5');
+    await type(page, 'Œil (eye)', '0 ; 0 ; 0');
+    await expect(page.getByText(/^L’œil est sur la cible : .* camera\.lookAt répond : « The camera cannot look at its own position/)).toBeVisible();
+    // a refused camera in the URL: a notice, and a working page
+    await page.goto('camera/?lang=en&eye=1,1,1&target=1,1,1');
+    await expect(page.locator('.notice')).toContainText('Ignored URL parameter “eye”: the camera does not exist: The camera cannot look at its own position');
+    expect(consoleErrors).toEqual([]);
+  });
+
+  test('dragging the small view orbits the camera: θ and φ change, the URL follows; outside it the world view turns', async ({ page }) => {
+    await page.goto('camera/?lang=en');
+    const frame = (await page.locator('.inset-frame').boundingBox())!;
+    const from = { x: frame.x + frame.width / 2, y: frame.y + frame.height / 2 };
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    for (let i = 1; i <= 6; i++) await page.mouse.move(from.x + 8 * i, from.y + 4 * i);
+    await page.mouse.up();
+    const theta = Number(await page.getByRole('textbox', { name: 'θ (°)' }).inputValue());
+    const phi = Number(await page.getByRole('textbox', { name: 'φ (°)' }).inputValue());
+    expect(theta).toBeLessThan(-35); // dragged right: the camera goes left (θ decreases), as the world view's own orbit
+    expect(phi).toBeLessThan(70);
+    await expect.poll(() => Number(new URL(page.url()).searchParams.get('theta'))).toBeCloseTo(theta, 2);
+    expect(Number(new URL(page.url()).searchParams.get('phi'))).toBeCloseTo(phi, 2);
+    // a drag elsewhere on the canvas turns the world view, not the camera
+    const box = (await page.locator('.viewport canvas').boundingBox())!;
+    await page.mouse.move(box.x + 40, box.y + box.height - 60);
+    await page.mouse.down();
+    for (let i = 1; i <= 6; i++) await page.mouse.move(box.x + 40 + 10 * i, box.y + box.height - 60);
+    await page.mouse.up();
+    await expect(page.getByRole('textbox', { name: 'θ (°)' })).toHaveValue(theta.toFixed(2));
+  });
+
+  test('the spherical camera is stuck: the house tipped from its front; the roll sets it upright; at the pole lookAt refuses', async ({ page }) => {
+    await page.goto('camera/?lang=en');
+    await page.getByRole('button', { name: 'Its front, spherical' }).click();
+    await expect(page.getByText('The house’s up on screen: −35.00° from the picture’s up.')).toBeVisible();
+    await expect(page.getByText(/^The spherical camera cannot cancel it from here/)).toBeVisible();
+    await expect(page).toHaveURL(/mode=spherical&theta=30&phi=90&/);
+    // θ, φ moved near the front: still tipped
+    await page.getByRole('slider', { name: 'φ' }).fill('70');
+    await expect(page.getByText(/^The house’s up on screen: −\d\d\.\d\d°/)).toBeVisible();
+    await page.getByRole('button', { name: 'Its front + roll' }).click();
+    await expect(page.getByText('The house stands upright in the picture.')).toBeVisible();
+    await expect(page).toHaveURL(/mode=roll&theta=30&phi=90&roll=35&/);
+    await expect(page.getByRole('combobox', { name: 'The camera is set by' })).toHaveValue('roll');
+    await page.getByRole('button', { name: 'φ = 0° (the pole)' }).click();
+    await expect(page.getByRole('status').filter({ hasText: 'φ = 0.00°: up y is parallel to the view direction' }))
+      .toContainText('camera.lookAt(eye, target, y) refuses it: “The up vector (0, 1, 0) is parallel to the view direction: choose an up that is not.”');
+    // at the pole θ spins the picture, the eye stays
+    const eye = await page.getByRole('textbox', { name: 'Eye', exact: true }).inputValue();
+    const picture = await insetShot(page);
+    await page.getByRole('slider', { name: 'θ' }).fill('80');
+    await expect.poll(async () => (await insetShot(page)).equals(picture)).toBe(false);
+    await expect(page.getByRole('textbox', { name: 'Eye', exact: true })).toHaveValue(eye);
+  });
+
+  test('the four identities and p in view coordinates, in French with decimal commas', async ({ page }) => {
+    await page.goto('camera/?lang=fr&eye=0,0,5&p=1,2,3');
+    await expect(page.getByText('View · p = (1,0000 ; 2,0000 ; −2,0000)', { exact: false })).toBeVisible();
+    await expect(page.getByText('Cam · (View · p) = (1,0000 ; 2,0000 ; 3,0000) : on retrouve p.')).toBeVisible();
+    await expect(page.getByText(/^Plus grand écart des huit : /)).toBeVisible();
+    await expect(page.getByRole('list', { name: 'Légende des vues 3D' })).toContainText('back (0,0000 ; 0,0000 ; 1,0000)');
+  });
+});
