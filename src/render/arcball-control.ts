@@ -42,6 +42,8 @@ export function arcballControl(viewport: Viewport, o: {
   readonly center?: Vec3;
   /** The ball's radius in world units: a press inside its outline on screen grabs the object. */
   readonly radius: number;
+  /** When the object may be dragged now (default: always). */
+  enabled?(): boolean;
   orientation(): Quat;
   /** The new orientation, after each move: write it to the state as the page's sliders do. */
   onTurn(next: Quat): void;
@@ -50,7 +52,7 @@ export function arcballControl(viewport: Viewport, o: {
   if (!camera) return;
   const center: Vec3 = o.center ?? [0, 0, 0];
   const screen = (at: PointerAt) => pointerInBall(camera, at, center, o.radius);
-  const inside = (at: PointerAt) => Math.hypot(...screen(at)) <= 1;
+  const inside = (at: PointerAt) => (o.enabled?.() ?? true) && Math.hypot(...screen(at)) <= 1;
   let last: Vec2 | null = null;
   viewport.onDrag({
     grab(at) {

@@ -148,4 +148,26 @@ test.describe('interpolation', () => {
     await expect(page.getByRole('textbox', { name: 't, value' })).toHaveValue('1.00', { timeout: 8000 });
     await expect(page.getByRole('button', { name: 'Play all four' })).toBeVisible();
   });
+
+  test('at t = 0 a body dragged turns R1 (the ArcBall): the α β γ sliders and the URL follow; in between, a drag orbits the view', async ({ page }) => {
+    await page.goto('interpolation/?lang=en&t=0.5');
+    const canvas = page.locator('.viewport canvas');
+    const box = (await canvas.boundingBox())!;
+    const slerp = page.locator('.viewport .axis-label', { hasText: /^SLERP$/ });
+    const drag = async () => {
+      const tag = (await slerp.boundingBox())!;
+      const [x, y] = [tag.x + tag.width / 2, tag.y + tag.height / 2 + 0.22 * box.height];
+      await page.mouse.move(x, y);
+      await page.mouse.down();
+      for (let i = 1; i <= 8; i++) await page.mouse.move(x + i * 5, y);
+      await page.mouse.up();
+    };
+    await drag();
+    await expect(page).toHaveURL(/from=0,0,0&/); // t = ½: the view orbited, no end moved
+    await page.getByRole('slider', { name: 't' }).fill('0');
+    await drag();
+    await expect(page).not.toHaveURL(/from=0,0,0&/);
+    await expect(page).toHaveURL(/to=100,30,40&/);
+    await expect(page.getByRole('textbox', { name: 'β (°)' })).not.toHaveValue('0.00');
+  });
 });

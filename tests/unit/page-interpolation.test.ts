@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { euler, mat3, quat } from '../../src/math';
+import { euler, mat3, quat, type Vec3 } from '../../src/math';
 import { toRad } from '../../src/ui/euler-params';
-import { DEFAULT_STATE, METHODS, PRESETS, SAMPLES, TIP, derive, follow, parse, quatArc, serialize, withConvention, withFromAngle, withPreset, withTo, type State } from '../../src/pages/interpolation/state';
+import { DEFAULT_STATE, METHODS, PRESETS, SAMPLES, TIP, derive, follow, parse, quatArc, serialize, withConvention, withFromAngle, withEndTurned, withPreset, withTo, type State } from '../../src/pages/interpolation/state';
 import { maxDiff, quatDiff } from './helpers';
 
 const DEG = Math.PI / 180;
@@ -191,3 +191,15 @@ describe('interpolation page: derive', () => {
   });
 });
 
+
+describe('interpolation page: an end turned with the pointer (the ArcBall at t = 0 or 1)', () => {
+  it('the end takes the new orientation as its canonical angles; the other end stays', () => {
+    const q = quat.fromAxisAngle([1, 2, 3], 1.1);
+    for (const end of ['from', 'to'] as const) {
+      const next = withEndTurned(DEFAULT_STATE, end, q);
+      const angles = end === 'from' ? next.fromDeg : next.toDeg;
+      expect(quat.angleBetween(quat.fromEuler(angles.map((x) => (x * Math.PI) / 180) as unknown as Vec3, next.convention), q)).toBeLessThan(1e-12);
+      expect(end === 'from' ? next.toDeg : next.fromDeg).toBe(end === 'from' ? DEFAULT_STATE.toDeg : DEFAULT_STATE.fromDeg);
+    }
+  });
+});

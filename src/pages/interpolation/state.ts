@@ -6,7 +6,7 @@ import { axisAngle, euler, mat3, quat, vec3, type EulerConvention, type Mat3, ty
 import { ParamReader, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
-import { canonicalAnglesDeg, convertAnglesDeg, toRad as rad, withAngle as withEulerAngle, wrapDeg, eulerAnglesParam } from '../../ui/euler-params';
+import { canonicalAnglesDeg, convertAnglesDeg, toDeg, toRad as rad, withAngle as withEulerAngle, wrapDeg, eulerAnglesParam } from '../../ui/euler-params';
 
 export interface State {
   readonly convention: EulerConvention;
@@ -73,6 +73,12 @@ export function withFromAngle(state: State, index: 0 | 1 | 2, deg: number): Stat
 export function withTo(state: State, typedDeg: Vec3): { state: State; changed: boolean } {
   const toDeg = canonicalAnglesDeg(typedDeg.map(wrapDeg) as unknown as Vec3, state.convention);
   return { state: { ...state, toDeg }, changed: toDeg.some((x, i) => x !== typedDeg[i]) };
+}
+
+/** An end turned with the pointer (the ArcBall, at t = 0 or 1): its angles are the new orientation's canonical ones. */
+export function withEndTurned(state: State, end: 'from' | 'to', q: Quat): State {
+  const anglesDeg = canonicalAnglesDeg(toDeg(euler.fromQuat(q, state.convention)), state.convention);
+  return end === 'from' ? { ...state, fromDeg: anglesDeg } : { ...state, toDeg: anglesDeg };
 }
 
 /** Another convention: both orientations stay, their angles are re-derived (so the Euler path changes, the others do not). */

@@ -7,6 +7,7 @@ import * as THREE from 'three';
 import { createViewport, HOME_DIRECTION } from '../../render/viewport';
 import { disposeObject, glassSphere, label, marker, rotatedBody, tracedPoint } from '../../render/objects';
 import { trace } from '../../render/gimbal';
+import { arcballControl } from '../../render/arcball-control';
 import { mat3ToThreeMatrix4, vec3ToThree } from '../../interop/three';
 import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { h, setText } from '../../ui/dom';
@@ -16,8 +17,8 @@ import { METHOD_COLOURS, methodTag } from '../../ui/palette';
 import { texMatrix, texNumber } from '../../ui/tex';
 import { formatAngle, formatMagnitude, formatNumber, formatTuple, listSeparator, type MessageKey } from '../../i18n';
 import type { PageContext } from '../../ui/page';
-import { mat3, vec3, type Vec3 } from '../../math';
-import { METHODS, SAMPLES, TIP, perMethod, type Derived, type Method, type State } from './state';
+import { mat3, vec3, type Quat, type Vec3 } from '../../math';
+import { METHODS, SAMPLES, TIP, perMethod, withEndTurned, type Derived, type Method, type State } from './state';
 
 const DEG = Math.PI / 180;
 const BODY_SCALE = 0.55; // the body and its frame inside the unit sphere
@@ -98,6 +99,16 @@ export function createView(ctx: PageContext<State>): View {
     viewport.scene.add(slot.group);
     return slot;
   });
+  // at t = 0 every body shows R1 and at t = 1 R2: there, dragging any of them turns that end (the ArcBall)
+  let shownEnds: { t: number; q1: Quat; q2: Quat } | null = null;
+  const atEnd = () => shownEnds !== null && (shownEnds.t === 0 || shownEnds.t === 1);
+  for (const m of METHODS) {
+    arcballControl(viewport, {
+      center: slots[m].group.position.toArray(), radius: 1, enabled: atEnd,
+      orientation: () => (shownEnds!.t === 0 ? shownEnds!.q1 : shownEnds!.q2),
+      onTurn: (next) => ctx.setState(withEndTurned(ctx.getState(), shownEnds!.t === 0 ? 'from' : 'to', next)),
+    });
+  }
   const otherWay = trace(OTHER_WAY, true); // in the SLERP slot: the way round not taken, when q1 · q2 < 0
   slots.slerp.group.add(otherWay.line);
   const bodyMatrix = new THREE.Matrix4();
@@ -176,6 +187,7 @@ export function createView(ctx: PageContext<State>): View {
     stage, scrubberSlot, plots, shortestReadout, slerpCard, numbersCard,
     update(state, d) {
       const { at, curves, ends } = d;
+      shownEnds = { t: state.t, q1: ends.q1, q2: ends.q2 };
       if (curves !== shownCurves) {
         // only when the ends change: scrubbing t hands back the same curves
         shownCurves = curves;
