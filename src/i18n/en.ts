@@ -45,6 +45,7 @@ export const en = {
   'input.empty': 'Empty: type {expected} numbers.',
   'input.emptyOne': 'Empty: type a number.',
   'input.wrongCount': 'Expected {expected} numbers, got {count}: read as {read}.',
+  'input.wrongCountComma': 'Expected {expected} numbers, got {count}: read as {read}. In English the decimal mark is a point: write 0.3, not 0,3.',
   'input.wrongCountOne': 'Expected one number, got {count}: read as {read}.',
   'input.wrongCountMatrix3': 'Expected 3 numbers for a row, or 9 or 16 for a whole matrix; got {count}: read as {read}.',
   'input.wrongCountMatrix4': 'Expected 4 numbers for a row, or 16 for the whole matrix; got {count}: read as {read}.',

@@ -46,6 +46,7 @@ export const fr: Messages = {
   'input.empty': 'Champ vide : tapez {expected} nombres.',
   'input.emptyOne': 'Champ vide : tapez un nombre.',
   'input.wrongCount': '{expected} nombres attendus, il y en a {count} : {read}.',
+  'input.wrongCountComma': '{expected} nombres attendus, il y en a {count} : {read}. Une virgule suivie d’un chiffre sépare ici deux nombres : écrivez 0,3 seul entre deux séparateurs, ou 0.3.',
   'input.wrongCountOne': 'Un seul nombre attendu, il y en a {count} : {read}.',
   'input.wrongCountMatrix3': '3 nombres attendus pour une ligne, ou 9 ou 16 pour une matrice entière ; il y en a {count} : {read}.',
   'input.wrongCountMatrix4': '4 nombres attendus pour une ligne, ou 16 pour la matrice entière ; il y en a {count} : {read}.',

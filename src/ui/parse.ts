@@ -154,7 +154,9 @@ export function parseNumbers(text: string, count: number, lang: Lang): ParseResu
   const { values } = reading;
   if (values.length === count) return { ok: true, values };
   if (values.length === 0) return { ok: false, key: count === 1 ? 'input.emptyOne' : 'input.empty', vars: { expected: count } };
-  return { ok: false, key: count === 1 ? 'input.wrongCountOne' : 'input.wrongCount', vars: { expected: count, count: values.length, read: readAs(values, lang) } };
+  // `0,3; 0,2` in English: a decimal comma, most likely; the message says how to write it
+  const commaKey = lang === 'en' && /\d,\d/.test(text) ? 'input.wrongCountComma' : 'input.wrongCount';
+  return { ok: false, key: count === 1 ? 'input.wrongCountOne' : commaKey, vars: { expected: count, count: values.length, read: readAs(values, lang) } };
 }
 
 export type MatrixOrder = 'rows' | 'columns';

@@ -14,7 +14,7 @@ async function insetShot(page: Page): Promise<Buffer> {
 }
 const viewText = async (page: Page) => {
   await formulasTypeset(page);
-  return page.getByRole('region', { name: 'Cam and View' }).locator('.formula').nth(1).innerText();
+  return page.getByRole('region', { name: 'Cam and View = Cam⁻¹' }).locator('.formula').nth(1).innerText();
 };
 
 test.describe('camera', () => {
@@ -100,7 +100,7 @@ test.describe('camera', () => {
     await expect(page.getByText('The house stands upright in the picture.')).toBeVisible();
     await expect(page).toHaveURL(/mode=roll&theta=30&phi=90&roll=35&/);
     await expect(page.getByRole('combobox', { name: 'The camera is set by' })).toHaveValue('roll');
-    await page.getByRole('button', { name: 'φ = 0° (the pole)' }).click();
+    await page.getByRole('button', { name: 'φ = 0 (the pole)' }).click();
     await expect(page.getByRole('status').filter({ hasText: 'φ = 0.00°: up y is parallel to the view direction' }))
       .toContainText('camera.lookAt(eye, target, y) refuses it: “The up vector (0, 1, 0) is parallel to the view direction: choose an up that is not.”');
     // at the pole θ spins the picture, the eye stays

@@ -1,6 +1,6 @@
 /** The interpolation page: four methods at one t, the shortest-path check, the presets, the plots. */
 import type { Page } from '@playwright/test';
-import { test, expect } from './fixtures';
+import { test, expect, formulasTypeset } from './fixtures';
 
 /** The 3D view's pixels in each quarter (matrix lerp top left, Euler top right, LERP bottom left, SLERP bottom right), labels hidden. */
 async function quarters(page: Page): Promise<string[]> {
@@ -60,6 +60,7 @@ test.describe('interpolation', () => {
 
   test('the shortest-path check changes the SLERP path when q1 · q2 < 0, and nothing otherwise', async ({ page }) => {
     await page.goto('interpolation/?lang=en&from=179,30,20&to=-179,30,20');
+    await formulasTypeset(page); // the page's layout settled: the check box does not move under the click
     const check = page.getByRole('checkbox', { name: 'Shortest path (if q1 · q2 < 0, use −q2)' });
     await expect(check).toBeChecked();
     await expect(page.getByText('q1 · q2 < 0: the two ways round from R1 to R2')).toBeVisible();

@@ -171,3 +171,11 @@ describe('arcball page: no preferred axis', () => {
     });
   });
 });
+
+describe('arcball page: a typed tiny q is a rotation', () => {
+  it('q = (1e-300, 0, 0, 0) is kept (180° about x), not refused as the zero quaternion; rounding noise of sin/cos is still 0', () => {
+    const next = withQuat(DEFAULT_STATE, [1e-300, 0, 0, 0]);
+    expect(next?.q).toEqual([1e-300, 0, 0, 0]);
+    expect(withAngle(DEFAULT_STATE, 180).q.filter((x) => x === 0).length).toBe(3);
+  });
+});

@@ -26,11 +26,14 @@ describe('one rule for lists and decimal marks, per language', () => {
     expect(parseNumbers(text, 3, 'fr')).toEqual(ok(values));
   });
   it('a comma between two digits is two numbers in English, one decimal number in French', () => {
-    expect(said(parseNumbers('1,0', 3, 'en'))).toBe('Expected 3 numbers, got 2: read as 1 | 0.');
+    expect(said(parseNumbers('1,0', 3, 'en'))).toBe('Expected 3 numbers, got 2: read as 1 | 0. In English the decimal mark is a point: write 0.3, not 0,3.');
     expect(said(parseNumbers('1,0', 3, 'fr'), 'fr')).toBe('3 nombres attendus, il y en a 1 : 1.');
   });
+  it('a wrong count with a comma between digits says how to write a decimal (0,3; 0,2 typed in English)', () => {
+    expect(said(parseNumbers('0,3; 0,2', 2, 'en'))).toBe('Expected 2 numbers, got 4: read as 0 | 3 | 0 | 2. In English the decimal mark is a point: write 0.3, not 0,3.');
+  });
   it('a wrong count says how the text was read, with the right plural and the language’s decimals', () => {
-    expect(said(parseNumbers('1,0,0', 4, 'en'))).toBe('Expected 4 numbers, got 3: read as 1 | 0 | 0.');
+    expect(said(parseNumbers('1 0 0', 4, 'en'))).toBe('Expected 4 numbers, got 3: read as 1 | 0 | 0.');
     expect(said(parseNumbers('1,0,0', 4, 'fr'), 'fr')).toBe('4 nombres attendus, il y en a 3 : 1 | 0 | 0.');
     expect(said(parseNumbers('1,5 2', 3, 'fr'), 'fr')).toBe('3 nombres attendus, il y en a 2 : 1,5 | 2.');
     expect(said(parseNumbers('0.5 -2', 1, 'en'))).toBe('Expected one number, got 2: read as 0.5 | −2.');
@@ -59,7 +62,7 @@ describe('one rule for lists and decimal marks, per language', () => {
     expect(parseNumbers('1,000\t0\t0', 3, 'fr')).toEqual(ok([1, 0, 0]));
   });
   it('how the text was read shows each token with its sign: -0,14 in English is −0 and 14', () => {
-    expect(said(parseNumbers('0,8067, -0,1422', 3, 'en'))).toBe('Expected 3 numbers, got 4: read as 0 | 8067 | −0 | 1422.');
+    expect(said(parseNumbers('0,8067, -0,1422', 3, 'en'))).toBe('Expected 3 numbers, got 4: read as 0 | 8067 | −0 | 1422. In English the decimal mark is a point: write 0.3, not 0,3.');
   });
   it('numbers separated both by a bare comma and by spaces are refused: is 10,5 one number or two?', () => {
     expect(said(parseNumbers('10,5 20', 3, 'en'))).toBe('“10,5”: one number or two? The numbers are separated by commas and by spaces, and in English the decimal mark is a point (10.5). Separate them all the same way.');

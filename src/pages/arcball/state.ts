@@ -49,13 +49,16 @@ const POLE_MARGIN_RAD = 1 * DEG;
 export const GESTURE_STEPS = 240;
 /** The second start of the invariance check: the first, turned 90° about x. */
 export const SECOND_START: Quat = quat.fromAxisAngle([1, 0, 0], 90 * DEG);
-/** Below this a component of a quaternion from sin and cos is their rounding (cos 90° = 6 × 10⁻¹⁷): 0. */
+/** Below this fraction of the largest, a component computed from sin and cos is their rounding (cos 90° = 6 × 10⁻¹⁷): 0. A typed 1e-300 is kept. */
 const NOISE = 1e-15;
 /** ‖q‖ within this of 1 is unit (the URL writes 10 digits). */
 const UNIT_TOLERANCE = 1e-6;
 
 const IDENTITY: Quat = [0, 0, 0, 1];
-const rounded = <T extends readonly number[]>(values: T): T => values.map((x) => urlPrecision(Math.abs(x) < NOISE ? 0 : x)) as unknown as T;
+const rounded = <T extends readonly number[]>(values: T): T => {
+  const noise = NOISE * Math.max(...values.map(Math.abs));
+  return values.map((x) => urlPrecision(Math.abs(x) < noise ? 0 : x)) as unknown as T;
+};
 
 const DEFAULT_Q: Quat = rounded(quat.fromAxisAngle([0, 0, 1], 30 * DEG)); // about the view axis: the θ slider rolls the object
 export const DEFAULT_STATE: State = {

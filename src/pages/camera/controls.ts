@@ -64,7 +64,8 @@ export function createControls(ctx: PageContext<State>, readouts: { stuck: HTMLE
     b.addEventListener('click', () => set((s) => withPreset(s, preset)));
     return b;
   };
-  const stuck = h('section', { class: 'card', 'aria-labelledby': 'camera-stuck-heading' },
+  // a compact embed shows Cam and View instead: the page's subject, in a slide
+  const stuck = h('section', { class: 'card secondary', 'aria-labelledby': 'camera-stuck-heading' },
     h('h2', { id: 'camera-stuck-heading', text: t('camera.stuck') }),
     h('p', { class: 'explain secondary', text: t('camera.stuckIntro') }),
     h('div', { class: 'segments', role: 'group', 'aria-label': t('camera.presets') },

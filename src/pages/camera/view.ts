@@ -179,10 +179,12 @@ export function createView(ctx: PageContext<State>, orbit: (dThetaDeg: number, d
 
   const camFormula = formula();
   const viewFormula = formula();
-  const productNote = h('p', { class: 'value' });
-  const matricesCard = h('section', { class: 'card secondary', 'aria-labelledby': 'camera-matrices-heading' },
+  const bothFormula = formula(); // a compact embed: the two, their numbers only
+  const productNote = h('p', { class: 'value secondary' }); // a compact embed has no room for it under the two matrices
+  const matricesCard = h('section', { class: 'card camera-matrices', 'aria-labelledby': 'camera-matrices-heading' },
     h('h2', { id: 'camera-matrices-heading', text: t('camera.matrices') }),
-    h('p', { class: 'explain', text: t('camera.matricesIntro') }), camFormula.el, viewFormula.el, productNote);
+    h('p', { class: 'explain', text: t('camera.matricesIntro') }), camFormula.el, viewFormula.el, productNote,
+    h('div', { class: 'camera-compact-only' }, bothFormula.el));
 
   const identitiesFormula = formula();
   const identitiesNote = h('p', { class: 'value' });
@@ -240,10 +242,12 @@ export function createView(ctx: PageContext<State>, orbit: (dThetaDeg: number, d
         : state.mode !== 'lookat' && Math.min(phi, 180 - phi) < 5 ? t('camera.nearPole', { phi: angle(phi) }) : '');
 
       // ---- Cam and View ----
-      camFormula.set(`\\mathrm{Cam} = ${texColoured(c.Cam, lang, (r, col) => (r < 3 ? COLUMN_COLORS[col]! : null))}`
-        + ` = \\begin{pmatrix}${colour(COLORS.right, '\\textit{right}')} & ${colour(COLORS.up, '\\textit{up}')} & ${colour(COLORS.back, '\\textit{back}')} & ${colour(COLORS.eye, '\\textit{eye}')}\\\\ 0&0&0&1\\end{pmatrix}`);
-      viewFormula.set(`\\mathrm{View} = ${texColoured(c.View, lang, (r, col) => (r < 3 && col < 3 ? COLUMN_COLORS[r]! : null))}`
-        + ` = \\begin{pmatrix} O^{\\mathsf T} & -O^{\\mathsf T}\\,\\textit{eye}\\\\ 0 & 1\\end{pmatrix}`);
+      // the symbols, then the numbers under them: one line would not fit a card at 1024 px (nor a compact embed)
+      camFormula.set(`\\begin{aligned}\\mathrm{Cam} &= \\begin{pmatrix}${colour(COLORS.right, '\\textit{right}')} & ${colour(COLORS.up, '\\textit{up}')} & ${colour(COLORS.back, '\\textit{back}')} & ${colour(COLORS.eye, '\\textit{eye}')}\\\\ 0&0&0&1\\end{pmatrix}`
+        + `\\\\ &= ${texColoured(c.Cam, lang, (r, col) => (r < 3 ? COLUMN_COLORS[col]! : null))}\\end{aligned}`);
+      viewFormula.set(`\\begin{aligned}\\mathrm{View} &= \\begin{pmatrix} O^{\\mathsf T} & -O^{\\mathsf T}\\,\\textit{eye}\\\\ 0 & 1\\end{pmatrix}`
+        + `\\\\ &= ${texColoured(c.View, lang, (r, col) => (r < 3 && col < 3 ? COLUMN_COLORS[r]! : null))}\\end{aligned}`);
+      bothFormula.set(`\\begin{aligned}\\mathrm{Cam} &= ${texColoured(c.Cam, lang, (r, col) => (r < 3 ? COLUMN_COLORS[col]! : null))}\\\\ \\mathrm{View} &= ${texColoured(c.View, lang, (r, col) => (r < 3 && col < 3 ? COLUMN_COLORS[r]! : null))}\\end{aligned}`);
       setText(productNote, t('camera.product', { error: formatMagnitude(d.camViewError, lang, 2), error2: formatMagnitude(d.viewCamError, lang, 2) }));
 
       // ---- the four identities ----
