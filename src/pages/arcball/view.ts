@@ -38,11 +38,12 @@ const css = (color: number) => `#${color.toString(16).padStart(6, '0')}`;
 
 /** The surface z = f(d) over the disc d ≤ SCREEN_RADIUS, coloured by its branch, translucent. */
 function projectionSurface(): THREE.Mesh {
-  const rings = 48, sectors = 96;
+  // 3 000 triangles look as smooth as 9 000 here, and every frame of a drag draws them twice (the view
+  // and the inset): a software renderer took a third less time per frame with these
+  const rings = 24, sectors = 64;
   const positions: number[] = [], colors: number[] = [], index: number[] = [];
   const shade = new THREE.Color();
   for (let i = 0; i <= rings; i++) {
-    // denser near the seam, where the two branches meet
     const d = (i / rings) * SCREEN_RADIUS;
     const z = surfaceHeight(d);
     const tint = d < Math.SQRT1_2 ? SPHERE_TINT : HYPERBOLA_TINT;
