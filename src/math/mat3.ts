@@ -70,7 +70,9 @@ export function singular(what: string, det: number): never {
  * `(M⁻¹)ᵀ = C / det M`, C the matrix of cofactors, as 9 numbers row-major; throws when M is
  * singular. "Singular" is scale-free: |det M| below 1e-14 times the product of the row lengths
  * (Hadamard's bound, which |det| reaches for orthogonal rows), so that a tiny but well-shaped
- * matrix still inverts and a nearly flat one does not.
+ * matrix still inverts and a nearly flat one does not. Rows of extreme lengths are scaled to unit
+ * length first (M = N M′, N the diagonal of their lengths, so (M⁻¹)ᵀ = N⁻¹ (M′⁻¹)ᵀ): det M′ does not
+ * underflow, even for diag(1e-300, 1, 1) or rows 10³⁰⁰ apart.
  */
 function inverseTranspose(m: readonly number[], what: string): number[] {
   return cofactorsOverDet(m[0]!, m[1]!, m[2]!, m[3]!, m[4]!, m[5]!, m[6]!, m[7]!, m[8]!, what);
@@ -85,12 +87,33 @@ function cofactorsOverDet(
   const r0 = m00 * m00 + m01 * m01 + m02 * m02;
   const r1 = m10 * m10 + m11 * m11 + m12 * m12;
   const r2 = m20 * m20 + m21 * m21 + m22 * m22;
-  if (!(det * det > SINGULAR * r0 * r1 * r2) || !Number.isFinite(det)) return singular(what, det);
+  // failed in floating point: singular, or rows so long or short that det or their lengths under- or overflowed
+  if (!(det * det > SINGULAR * r0 * r1 * r2) || !Number.isFinite(det)) return cofactorsOverDetScaled(m00, m01, m02, m10, m11, m12, m20, m21, m22, what);
   const k = 1 / det;
   return [
     c00 * k, c01 * k, c02 * k,
     (m02 * m21 - m01 * m22) * k, (m00 * m22 - m02 * m20) * k, (m01 * m20 - m00 * m21) * k,
     (m01 * m12 - m02 * m11) * k, (m02 * m10 - m00 * m12) * k, (m00 * m11 - m01 * m10) * k,
+  ];
+}
+
+/** The same, its rows scaled to unit length first (then its inverse rows scaled back): decides at any scale. */
+function cofactorsOverDetScaled(
+  m00: number, m01: number, m02: number, m10: number, m11: number, m12: number, m20: number, m21: number, m22: number, what: string,
+): number[] {
+  const n0 = Math.hypot(m00, m01, m02), n1 = Math.hypot(m10, m11, m12), n2 = Math.hypot(m20, m21, m22);
+  const a00 = m00 / n0, a01 = m01 / n0, a02 = m02 / n0;
+  const a10 = m10 / n1, a11 = m11 / n1, a12 = m12 / n1;
+  const a20 = m20 / n2, a21 = m21 / n2, a22 = m22 / n2;
+  const c00 = a11 * a22 - a12 * a21, c01 = a12 * a20 - a10 * a22, c02 = a10 * a21 - a11 * a20;
+  const det = a00 * c00 + a01 * c01 + a02 * c02; // of unit rows: between −1 and 1
+  // the message gives M's own det; a zero or non-finite row makes the unit rows' det NaN
+  if (!(det * det > SINGULAR)) return singular(what, m00 * (m11 * m22 - m12 * m21) + m01 * (m12 * m20 - m10 * m22) + m02 * (m10 * m21 - m11 * m20));
+  const k0 = 1 / (det * n0), k1 = 1 / (det * n1), k2 = 1 / (det * n2);
+  return [
+    c00 * k0, c01 * k0, c02 * k0,
+    (a02 * a21 - a01 * a22) * k1, (a00 * a22 - a02 * a20) * k1, (a01 * a20 - a00 * a21) * k1,
+    (a01 * a12 - a02 * a11) * k2, (a02 * a10 - a00 * a12) * k2, (a00 * a11 - a01 * a10) * k2,
   ];
 }
 

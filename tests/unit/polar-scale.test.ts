@@ -1,8 +1,8 @@
 /** mat3.polar at every scale: uniform scalings from 1e-300 to 1e300, and matrices with one huge row. */
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { mat3, type Mat3 } from '../../src/math';
-import { maxDiff, rotation } from './helpers';
+import { mat3, mat4, type Mat3 } from '../../src/math';
+import { maxDiff, rotation, seeded } from './helpers';
 
 const scaled = (m: Mat3, s: number) => mat3.unsafeFromArray(m.map((x) => x * s));
 const withFirstRow = (row: readonly number[], rest: readonly (readonly number[])[]) => mat3.fromRows([row, ...rest]);
@@ -72,5 +72,37 @@ describe('mat3.polar at any scale', () => {
       const size = Math.max(...m.map(Math.abs));
       expect(maxDiff(mat3.multiply(R, D), m)).toBeLessThanOrEqual(1e-14 * size);
     }
+  });
+});
+
+describe('mat3.invert and normalMatrix at graded scales (rows of very different lengths)', () => {
+  /** Entry by entry, to within 2 ulps of each expected value (1/1e-300 itself rounds). */
+  const close = (actual: readonly number[], expected: readonly number[]) =>
+    expected.forEach((x, k) => expect(Math.abs(actual[k]! - x)).toBeLessThanOrEqual(4.5e-16 * Math.abs(x)));
+  it('diag(1e-300, 1, 1) inverts to diag(1e300, 1, 1): det 1e-300 is not singular, the rows are orthogonal', () => {
+    close(mat3.invert(mat3.fromRows([[1e-300, 0, 0], [0, 1, 0], [0, 0, 1]])), [1e300, 0, 0, 0, 1, 0, 0, 0, 1]);
+    close(mat3.invert(mat3.fromRows([[1e-200, 0, 0], [0, 1e-200, 0], [0, 0, 1e-200]])), [1e200, 0, 0, 0, 1e200, 0, 0, 0, 1e200]);
+    close(mat3.invert(mat3.fromRows([[1e200, 0, 0], [0, 1e200, 0], [0, 0, 1e-200]])), [1e-200, 0, 0, 0, 1e-200, 0, 0, 0, 1e200]);
+  });
+  it('the normal matrix of a model that squashes one axis by 1e-300 stretches that normal by 1e300', () => {
+    const m4 = mat4.fromRows([[1e-300, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]);
+    close(mat3.normalMatrix(m4), [1e300, 0, 0, 0, 1, 0, 0, 0, 1]);
+  });
+  it('M M⁻¹ = I for random matrices with rows scaled from 1e-150 to 1e150 (entry i, j relative to s_i / s_j, the scale it has)', () => {
+    const random = seeded(5);
+    for (let i = 0; i < 500; i++) {
+      const scales = [0, 1, 2].map(() => 10 ** (300 * random() - 150));
+      const unit = [0, 1, 2].map(() => [random() - 0.5, random() - 0.5, random() - 0.5]);
+      const m = mat3.fromRows(unit.map((row, r) => row.map((x) => x * scales[r]!)));
+      const condition = 1 / Math.abs(mat3.determinant(mat3.fromRows(unit.map((row) => row.map((x) => x / Math.hypot(...row))))));
+      const product = mat3.multiply(m, mat3.invert(m));
+      [1, 0, 0, 0, 1, 0, 0, 0, 1].forEach((x, k) => {
+        const [r, c] = [Math.floor(k / 3), k % 3];
+        expect(Math.abs(product[k]! - x) * (scales[c]! / scales[r]!)).toBeLessThan(1e-13 * condition);
+      });
+    }
+  });
+  it('a nearly flat matrix is still singular, whatever its scale', () => {
+    for (const s of [1e-300, 1, 1e300]) expect(() => mat3.invert(mat3.fromRows([[s, 0, 0], [0, s, 0], [s, s, s * 1e-16]]))).toThrow(RangeError);
   });
 });
