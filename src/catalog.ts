@@ -8,8 +8,6 @@ import type { MessageKey } from './i18n';
 const built = import.meta.glob<{ meta: PageMeta }>('./pages/*/meta.ts', { eager: true });
 
 const PLANNED: readonly PageMeta[] = [
-  { id: 'transforms', title: 'planned.transforms.title', goal: 'planned.transforms.goal', section: 'planned.section.transforms' },
-  { id: 'normals', title: 'planned.normals.title', goal: 'planned.normals.goal', section: 'planned.section.normals' },
   { id: 'exercises', title: 'planned.exercises.title', goal: 'planned.exercises.goal', section: 'planned.section.exercises' },
 ];
 /** The lecture's parts, in its order: the gallery's groups, and the order of the pages' previous/next links. */

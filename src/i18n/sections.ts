@@ -9,10 +9,10 @@ const SECTIONS = {
   'quaternions.section': ['Focus sur quaternions', 'Quaternions'],
   'interpolation.section': ['Interpolation de quaternions', 'Interpolating quaternions'],
   'affine.section': ['Transformations affines : décomposition polaire', 'Affine transformations: polar decomposition'],
-  'planned.section.transforms': ['Précautions avec l’ordre des transformations', 'Mind the order of transformations'],
+  'transforms.section': ['Précautions avec l’ordre des transformations', 'Mind the order of transformations'],
   'camera.section': ['View matrix', 'The view matrix'],
   'arcball.section': ['ArcBall / Trackball', 'ArcBall / trackball'],
-  'planned.section.normals': ['Normal transform', 'Transforming normals'],
+  'normals.section': ['Normal transform', 'Transforming normals'],
   'planned.section.exercises': ['Exercices', 'Exercises'],
 } as const;
 

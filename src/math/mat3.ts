@@ -118,6 +118,21 @@ function cofactorsOverDetScaled(
 }
 
 /**
+ * The matrix of cofactors `C`, `Cᵢⱼ = (−1)^(i+j)` times the minor of row i, column j: `C = det(M) (M⁻¹)ᵀ`
+ * when M is invertible, and defined for every M, since `Mᵀ C = det(M) I` always. For normals it is
+ * `(M⁻¹)ᵀ` up to a factor (a flip when det < 0), so it still turns them right when M flattens space
+ * to a plane (rank 2: then every normal goes to ± the plane's normal, or 0).
+ */
+export function cofactor(m: Mat3): Mat3 {
+  const [m00, m01, m02, m10, m11, m12, m20, m21, m22] = m as unknown as readonly [number, number, number, number, number, number, number, number, number];
+  return unsafeFromArray([
+    m11 * m22 - m12 * m21, m12 * m20 - m10 * m22, m10 * m21 - m11 * m20,
+    m02 * m21 - m01 * m22, m00 * m22 - m02 * m20, m01 * m20 - m00 * m21,
+    m01 * m12 - m02 * m11, m02 * m10 - m00 * m12, m00 * m11 - m01 * m10,
+  ]);
+}
+
+/**
  * `M⁻¹ = adj(M) / det M`.
  * @throws RangeError when M is singular (see `inverseTranspose`).
  */

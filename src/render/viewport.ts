@@ -68,6 +68,12 @@ const NO_INSET: Inset = { rect: () => ({ x: 0, y: 0, width: 0, height: 0 }), con
 
 /** Where the home view looks from: pages that lay out objects for it (side by side on screen) read it. */
 export const HOME_DIRECTION: Readonly<THREE.Vector3> = new THREE.Vector3(3.2, 2.4, 4.2).normalize();
+/** The home view's right and up (world): objects laid out along them sit side by side on screen (lanes, a grid). */
+export function homeScreenBasis(): { right: THREE.Vector3; up: THREE.Vector3 } {
+  const back = HOME_DIRECTION.clone();
+  const right = new THREE.Vector3(0, 1, 0).cross(back).normalize();
+  return { right, up: back.clone().cross(right) };
+}
 const FOV_DEG = 40;
 const LABEL_MARGIN_PX = 22; // half a label's width or height, and a little air
 

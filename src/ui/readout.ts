@@ -3,6 +3,7 @@
  * arguments), three.js `.elements`, gl-matrix and GLSL (column-major), each with its one-line why.
  */
 import { h, setText } from './dom';
+import { copyButton } from './code';
 import { formatNumber, type Lang, type MessageKey, type Translate } from '../i18n';
 
 export const LAYOUTS = ['lecture', 'threeSet', 'threeElements', 'gl', 'glsl'] as const;
@@ -58,11 +59,9 @@ export function matrixReadout(t: Translate, lang: Lang, onLayout: (layout: Layou
   });
   const code = h('pre', { class: 'matrix-code', tabindex: 0 });
   const why = h('p', { class: 'why' });
-  const copy = h('button', { type: 'button', class: 'quiet', text: t('readout.copy') });
-  copy.addEventListener('click', () => void navigator.clipboard?.writeText(code.textContent ?? '').catch(() => undefined));
   const el = h('div', { class: 'readout' },
     h('div', { class: 'segments', role: 'group', 'aria-label': t('readout.layout') }, ...buttons),
-    code, h('div', { class: 'readout-foot' }, why, copy));
+    code, h('div', { class: 'readout-foot' }, why, copyButton(t, () => code.textContent ?? '')));
   return {
     el,
     set(rows, layout) {

@@ -7,7 +7,7 @@ import * as gl from '../../src/interop/gl-matrix';
 const CONTRACT: Record<string, string[]> = {
   vec3: ['add', 'sub', 'scale', 'dot', 'cross', 'length', 'normalize', 'lerp'],
   quat: ['identity', 'multiply', 'conjugate', 'norm', 'dot', 'normalize', 'rotate', 'fromAxisAngle', 'fromMat3', 'fromEuler', 'rotationBetween', 'nlerp', 'slerp'],
-  mat3: ['fromRows', 'toRows', 'identity', 'multiply', 'transpose', 'determinant', 'invert', 'transformVector', 'fromQuat', 'fromAxisAngle', 'fromEuler', 'isRotation', 'lerp', 'polar', 'normalMatrix'],
+  mat3: ['fromRows', 'toRows', 'identity', 'multiply', 'transpose', 'determinant', 'invert', 'transformVector', 'fromQuat', 'fromAxisAngle', 'fromEuler', 'isRotation', 'lerp', 'polar', 'normalMatrix', 'cofactor'],
   mat4: ['fromRows', 'toRows', 'identity', 'multiply', 'invert', 'transformPoint', 'transformDirection', 'fromTranslation', 'fromMat3', 'compose', 'toColumnMajor', 'fromColumnMajor', 'interpolateAffine'],
   euler: ['fromMat3', 'fromQuat', 'isGimbalLock', 'lerp', 'parseConvention'],
   axisAngle: ['fromQuat', 'fromMat3', 'rotate', 'between'],

@@ -218,6 +218,26 @@ describe('transforms', () => {
       expect(Math.abs(vec3.dot(n2, t2)) / (vec3.length(n2) * vec3.length(t2))).toBeLessThanOrEqual(1e-12);
     });
   });
+  it('cofactor is det(M) (M⁻¹)ᵀ, and Mᵀ C = det(M) I for every M', () => {
+    property(generalMat3, (m) => {
+      const c = mat3.cofactor(m);
+      const det = mat3.determinant(m);
+      expect(maxDiff(c, mat3.fromRows(mat3.toRows(mat3.normalMatrix(mat4.fromMat3(m))).map((r) => r.map((x) => x * det))))).toBeLessThanOrEqual(1e-12);
+      expect(maxDiff(mat3.multiply(mat3.transpose(m), c), mat3.fromRows([[det, 0, 0], [0, det, 0], [0, 0, det]]))).toBeLessThanOrEqual(1e-12);
+    });
+  });
+  it('cofactor of a matrix flattening space to a plane (rank 2): normals still go to the plane\'s normal', () => {
+    property(rotation, rotation, sigma, sigma, unitVec3, (w, v, s0, s1, n) => {
+      const flat = mat3.multiply(mat3.multiply(w, mat3.fromRows([[s0, 0, 0], [0, s1, 0], [0, 0, 0]])), mat3.transpose(v)); // image: span of w's first two columns
+      const planeNormal = mat3.transformVector(w, [0, 0, 1]);
+      const c = mat3.cofactor(flat);
+      expect(Math.abs(mat3.determinant(c))).toBeLessThanOrEqual(1e-12);
+      expect(maxDiff(mat3.multiply(mat3.transpose(flat), c), mat3.fromRows([[0, 0, 0], [0, 0, 0], [0, 0, 0]]))).toBeLessThanOrEqual(1e-12);
+      const image = mat3.transformVector(c, n);
+      fc.pre(vec3.length(image) > 1e-6);
+      expect(vec3.length(vec3.cross(vec3.normalize(image), planeNormal))).toBeLessThanOrEqual(1e-9); // along ± the plane's normal
+    });
+  });
   it('lookAt sends the eye to the origin and the target onto −Z; frame is its inverse', () => {
     property(vec3In(10), vec3In(10), unitVec3, (eye, target, up) => {
       const toTarget = vec3.sub(target, eye);

@@ -4,7 +4,7 @@
  * values; the polar decomposition by SVD and by the iteration; det over t; the order of operations.
  */
 import * as THREE from 'three';
-import { createViewport, HOME_DIRECTION } from '../../render/viewport';
+import { createViewport, homeScreenBasis } from '../../render/viewport';
 import { label, marker } from '../../render/objects';
 import { trace } from '../../render/gimbal';
 import { mat4ToThree } from '../../interop/three';
@@ -78,7 +78,7 @@ export function createView(ctx: PageContext<State>): View {
 
   // ---- the scene: three lanes, left to right on the home view's screen
   const viewport = createViewport(t, 3.4);
-  const right = new THREE.Vector3(HOME_DIRECTION.z, 0, -HOME_DIRECTION.x).normalize();
+  const { right } = homeScreenBasis();
   const lanes = METHODS.map((method, k) => {
     const group = new THREE.Group();
     group.position.copy(right).multiplyScalar((k - 1) * LANE_SPACING).add(new THREE.Vector3(0, -0.2, 0));

@@ -4,7 +4,7 @@
  * and SLERP's formula with its numbers.
  */
 import * as THREE from 'three';
-import { createViewport, HOME_DIRECTION } from '../../render/viewport';
+import { createViewport, homeScreenBasis } from '../../render/viewport';
 import { disposeObject, glassSphere, label, marker, rotatedBody, tracedPoint } from '../../render/objects';
 import { trace } from '../../render/gimbal';
 import { arcballControl } from '../../render/arcball-control';
@@ -32,13 +32,6 @@ const FAINT_SLERP = new THREE.Color(METHOD_COLOURS.slerp).lerp(new THREE.Color(0
 const OTHER_WAY = 0x6b7280;
 /** Ticks along each path every 0.1 of t: their spacing is the method's speed. */
 const TICK_EVERY = SAMPLES / 10;
-
-/** The camera's right and up at home: the slots are laid out in that plane, so they sit side by side on screen. */
-function screenBasis(): { right: THREE.Vector3; up: THREE.Vector3 } {
-  const back = HOME_DIRECTION.clone();
-  const right = new THREE.Vector3(0, 1, 0).cross(back).normalize();
-  return { right, up: back.clone().cross(right) };
-}
 
 interface Slot {
   readonly group: THREE.Group;
@@ -92,7 +85,7 @@ export function createView(ctx: PageContext<State>): View {
   const name = (m: Method) => t(METHOD_NAME[m]);
 
   const viewport = createViewport(t, 2.6);
-  const { right, up } = screenBasis();
+  const { right, up } = homeScreenBasis();
   const slots = perMethod((m) => {
     const [r, u] = SLOTS[m];
     const slot = createSlot(m, name(m), right.clone().multiplyScalar(r).add(up.clone().multiplyScalar(u)));
