@@ -206,12 +206,15 @@ const rows = await measureAll([
   { name: 'camera, dragging the inset (two views drawn)', path: 'camera/?lang=en', drag: (p) => dragOrbit(p, '.inset-frame') },
   { name: 'arcball', path: 'arcball/?lang=en', drag: (p) => dragSlider(p, 'θ') },
   { name: 'arcball, dragging the object', path: 'arcball/?lang=en', drag: (p) => dragOrbit(p, '.viewport canvas', 30) }, // on the object, clear of the p1/p2 handles
+  { name: 'transforms', path: 'transforms/?lang=en', drag: (p) => dragSlider(p, 'α') },
+  { name: 'transforms, about the barycenter', path: 'transforms/?lang=en&mode=barycenter', drag: (p) => dragSlider(p, 'α') },
 ]);
 const PLAYS = [
   { name: 'bare three.js (baseline)', path: 'bare/', button: 'Play' },
   { name: 'euler', path: 'euler/?lang=en', button: 'Play both paths' },
   { name: 'interpolation (four methods, three plots)', path: 'interpolation/?lang=en', button: 'Play all four' },
   { name: 'affine (three methods, det plot)', path: 'affine/?lang=en', button: 'Play the three motions' },
+  { name: 'transforms (TR and RT, step by step)', path: 'transforms/?lang=en', button: 'Play the steps' },
 ];
 const plays = [];
 for (const p of PLAYS) {

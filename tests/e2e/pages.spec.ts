@@ -91,6 +91,18 @@ const PAGES: readonly PageEntry[] = [
     })(),
     malformed: { value: '1,2', fr: 'Paramètre d’URL « q » ignoré : il faut 4 nombres entre −1000000 et 1000000' },
   },
+  {
+    path: 'transforms/', title: { en: 'Order of transformations', fr: 'Ordre des transformations' },
+    richState: 'mode=inverse&conv=ZXZ&euler=-123.45,40,-67.89&trans=1.5,-2,0.5&s=-1.5&t=0.5', slider: eulerSlider, malformed: eulerMalformed,
+    regionStates: ['mode=pivot', 'mode=barycenter&t=0.3', 'mode=inverse&s=-2'],
+  },
+  {
+    path: 'normals/', title: { en: 'Transforming normals', fr: 'Transformer les normales' },
+    richState: 'scale=1.2,1,0&shear=0.5,0,0&mesh=teapot&turn=-123.45', regionStates: ['scale=-1.5,0.75,1&flip=0', 'm=0.6,-0.48,0.64,0.8,0.36,-0.48,0,0.8,0.6'],
+    // θ turns the mesh about y before K: it writes turn alone
+    slider: { name: 'θ', field: 'θ (°)', state: (deg: number) => `turn=${deg}`, url: (deg: number) => new RegExp(`turn=${escaped(deg)}(&|$)`) },
+    malformed: { value: '1,2', fr: 'Paramètre d’URL « turn » ignoré : il faut un nombre entre −10000 et 10000' },
+  },
   // one entry per new page, here
 ];
 
@@ -289,7 +301,7 @@ test('gallery: every planned page, built ones linked, in FR and EN', async ({ pa
   await page.goto('?lang=en');
   await expect(page.getByRole('heading', { level: 1, name: 'Rotations in 3D — an interactive companion' })).toBeVisible();
   await expect(page.locator('.gallery li')).toHaveCount(11);
-  await expect(page.locator('.gallery li.coming')).toHaveCount(3);
+  await expect(page.locator('.gallery li.coming')).toHaveCount(1);
   // the lecture's section titles: French as on the slides, with their English
   await expect(page.getByText('Lecture: “Focus sur quaternions” (Quaternions)')).toBeVisible();
   // grouped by the lecture's parts, in its order

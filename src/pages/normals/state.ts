@@ -1,0 +1,358 @@
+/**
+ * Normals under a model matrix M: the same mesh with its normals transformed by M (wrong) and by
+ * N = (M⁻¹)ᵀ (right; when M is singular, the cofactor matrix det(M)·(M⁻¹)ᵀ, which exists for every M).
+ * M = K · R_y(θ): K built from scales (its diagonal) and shears (above it), or typed whole as m;
+ * the mesh is turned by θ about y first. Everything shown is derived here, purely.
+ */
+import { mat3, mat4, vec3, type Mat3, type Mat4, type Vec3 } from '../../math';
+import { MESH_IDS, meshData, type MeshData, type MeshId } from '../../render/meshes';
+import { ParamReader, urlNumbers, urlPrecision } from '../../ui/url';
+import { wrapDeg } from '../../ui/euler-params';
+import { memoLast } from '../../ui/memo';
+import { codeNumber, formatMatrix } from '../../ui/readout';
+import type { Parsed } from '../../ui/page';
+
+export interface State {
+  /** K's diagonal: sx, sy, sz. */
+  readonly scale: Vec3;
+  /** K's entries above the diagonal: xy (row x, column y), xz, yz. */
+  readonly shear: Vec3;
+  /** The linear part typed whole (row by row): wins over scale and shear when given. */
+  readonly m: Mat3 | null;
+  /** The turn about y applied first: M = K · R_y(θ). Degrees, within ±180°. */
+  readonly turnDeg: number;
+  readonly mesh: MeshId;
+  /** Flip the front face when det M < 0, as three.js does: off, a renderer culls the mesh's outside. */
+  readonly flip: boolean;
+  /** The arrows n′ and t′ at a few vertices (off: the shading alone, for a slide). */
+  readonly arrows: boolean;
+}
+
+export const NEUTRAL_SCALE: Vec3 = [1, 1, 1];
+export const NEUTRAL_SHEAR: Vec3 = [0, 0, 0];
+
+export const DEFAULT_STATE: State = { scale: [2, 0.5, 1], shear: NEUTRAL_SHEAR, m: null, turnDeg: 0, mesh: 'sphere', flip: true, arrows: true };
+
+/** Scales, shears and the entries of m stay within this: the scene shows the mesh at its true size up to ~2. */
+export const ENTRY_RANGE = [-10, 10] as const;
+export const TURN_URL_RANGE = [-1e4, 1e4] as const;
+
+/** K: scales on the diagonal, shears above it; so x′ = sx·x + xy·y + xz·z, y′ = sy·y + yz·z, z′ = sz·z. */
+export function buildK(scale: Vec3, shear: Vec3): Mat3 {
+  return mat3.fromRows([[scale[0], shear[0], shear[1]], [0, scale[1], shear[2]], [0, 0, scale[2]]]);
+}
+
+/** The linear part before the turn: m when given, else K. */
+export const linearOf = (s: State): Mat3 => s.m ?? buildK(s.scale, s.shear);
+
+/** M = L · R_y(θ). */
+export function modelOf(s: State): Mat3 {
+  return mat3.multiply(linearOf(s), mat3.rotationY((s.turnDeg * Math.PI) / 180));
+}
+
+const rounded3 = (rows: readonly (readonly number[])[]): Mat3 => mat3.fromRows(rows.map((r) => r.map(urlPrecision)));
+
+export function parse(params: URLSearchParams): Parsed<State> {
+  const read = new ParamReader(params);
+  const [lo, hi] = ENTRY_RANGE;
+  const mValues = params.get('m') === null ? null : read.numbers('m', 9, [], lo, hi);
+  const m = mValues && mValues.length === 9 ? mat3.fromRows([0, 1, 2].map((r) => mValues.slice(3 * r, 3 * r + 3))) : null;
+  // with m given, scale and shear are not in use: neutral unless named
+  const scale = read.numbers('scale', 3, m ? NEUTRAL_SCALE : DEFAULT_STATE.scale, lo, hi) as unknown as Vec3;
+  const shear = read.numbers('shear', 3, m ? NEUTRAL_SHEAR : DEFAULT_STATE.shear, lo, hi) as unknown as Vec3;
+  const [turn] = read.numbers('turn', 1, [DEFAULT_STATE.turnDeg], TURN_URL_RANGE[0], TURN_URL_RANGE[1]);
+  const mesh = read.oneOf<MeshId>('mesh', MESH_IDS, DEFAULT_STATE.mesh);
+  const flip = read.flag('flip', DEFAULT_STATE.flip);
+  const arrows = read.flag('arrows', DEFAULT_STATE.arrows);
+  return { state: { scale, shear, m, turnDeg: wrapDeg(turn!), mesh, flip, arrows }, ignored: read.ignored };
+}
+
+/** m when given (scale and shear are then not written: m wins), else scale and shear. */
+export function serialize(s: State): URLSearchParams {
+  const p = new URLSearchParams();
+  if (s.m) p.set('m', urlNumbers(s.m));
+  else {
+    p.set('scale', urlNumbers(s.scale));
+    p.set('shear', urlNumbers(s.shear));
+  }
+  p.set('turn', urlNumbers([s.turnDeg]));
+  p.set('mesh', s.mesh);
+  p.set('flip', s.flip ? '1' : '0');
+  p.set('arrows', s.arrows ? '1' : '0');
+  return p;
+}
+
+/** A scale or a shear typed: M is built from them again (m dropped). */
+export function withBuild(s: State, part: 'scale' | 'shear', values: Vec3): State {
+  return { ...s, [part]: values.map(urlPrecision) as unknown as Vec3, m: null };
+}
+
+/** A whole linear part typed: it wins; scale and shear go back to neutral (they are not in use). */
+export function withMatrix(s: State, rows: readonly (readonly number[])[]): State {
+  return { ...s, m: rounded3(rows), scale: NEUTRAL_SCALE, shear: NEUTRAL_SHEAR };
+}
+
+/** A set-state naming scale or shear (not m) builds M from them, as their fields do. */
+export function follow(_current: State, next: State, named: ReadonlySet<string>): State {
+  return (named.has('scale') || named.has('shear')) && !named.has('m') ? { ...next, m: null } : next;
+}
+
+export const PRESETS = ['stretch', 'shear', 'rotation', 'uniform', 'mirror', 'flat'] as const;
+export type Preset = (typeof PRESETS)[number];
+
+/** A rotation with short exact entries: R_z(53.13°) R_x(53.13°) (cos 0.6, sin 0.8), so MᵀM = I to the last digit. */
+const ROTATION_ROWS = [[0.6, -0.48, 0.64], [0.8, 0.36, -0.48], [0, 0.8, 0.6]];
+
+const PRESET_LINEAR: Record<Preset, Pick<State, 'scale' | 'shear' | 'm'>> = {
+  stretch: { scale: [2, 0.5, 1], shear: NEUTRAL_SHEAR, m: null },
+  shear: { scale: NEUTRAL_SCALE, shear: [1, 0, 0], m: null },
+  rotation: { scale: NEUTRAL_SCALE, shear: NEUTRAL_SHEAR, m: mat3.fromRows(ROTATION_ROWS) },
+  uniform: { scale: [1.5, 1.5, 1.5], shear: NEUTRAL_SHEAR, m: null },
+  mirror: { scale: [-1.5, 0.75, 1], shear: NEUTRAL_SHEAR, m: null },
+  flat: { scale: [1, 1, 0], shear: NEUTRAL_SHEAR, m: null },
+};
+
+/** A preset sets the linear part only: θ, the mesh and the winding fix are kept. */
+export function withPreset(s: State, preset: Preset): State {
+  return { ...s, ...PRESET_LINEAR[preset] };
+}
+
+export function presetOf(s: State): Preset | null {
+  const same = (a: readonly number[] | null, b: readonly number[] | null) => (a === null || b === null ? a === b : a.every((x, i) => x === b[i]));
+  return PRESETS.find((p) => {
+    const l = PRESET_LINEAR[p];
+    return same(l.m, s.m) && (s.m !== null || (same(l.scale, s.scale) && same(l.shear, s.shear)));
+  }) ?? null;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Where the home view looks from (src/render/viewport.ts HOME_DIRECTION; a unit test keeps them equal)
+
+const BACK = vec3.normalize([3.2, 2.4, 4.2]);
+/** The home view's right and up: the two lanes sit side by side along `right`. */
+export const SCREEN_RIGHT: Vec3 = vec3.normalize([BACK[2], 0, -BACK[0]]);
+export const SCREEN_UP: Vec3 = vec3.cross(BACK, SCREEN_RIGHT);
+/** Towards the camera of the home view: a vertex whose transformed normal points this way is on the visible side. */
+export const TOWARDS_VIEWER: Vec3 = BACK;
+
+// ---------------------------------------------------------------------------------------------
+
+const DEG = 180 / Math.PI;
+/** The angle between two vectors, degrees, accurate at 0°, 90° and 180° (atan2 of |a × b| and a · b). */
+export function angleDeg(a: Vec3, b: Vec3): number {
+  return Math.atan2(vec3.length(vec3.cross(a, b)), vec3.dot(a, b)) * DEG;
+}
+
+/** a · b of the unit vectors along a and b (the cosine of their angle); NaN when one is zero. */
+const unitDot = (a: Vec3, b: Vec3) => vec3.dot(a, b) / (vec3.length(a) * vec3.length(b));
+
+/** Shorter than this against |M| · |n| counts as zero: a singular M sends some normals to 0. */
+const VANISHES = 1e-12;
+
+export type Kind = 'regular' | 'mirror' | 'singular';
+
+export interface Sample {
+  readonly index: number;
+  readonly p: Vec3;
+  readonly n: Vec3;
+  /** The tangent at p, ⟂ n, where M n is furthest from perpendicular to M t. */
+  readonly t: Vec3;
+  readonly Mp: Vec3;
+  readonly Mt: Vec3;
+  readonly Mn: Vec3;
+  /** N n (or C n when M is singular). */
+  readonly Nn: Vec3;
+  /** n′ · t′ of the unit vectors, and their angle (degrees): by M, and by N. NaN where a vector vanishes. */
+  readonly wrong: { readonly dot: number; readonly angleDeg: number };
+  readonly right: { readonly dot: number; readonly angleDeg: number };
+}
+
+export interface Derived {
+  readonly mesh: MeshData;
+  readonly M: Mat3;
+  readonly det: number;
+  readonly kind: Kind;
+  /** (M⁻¹)ᵀ, null when M is singular. */
+  readonly N: Mat3 | null;
+  /** The cofactor matrix det(M)·(M⁻¹)ᵀ: defined for every M. */
+  readonly C: Mat3;
+  /** The right lane's normal matrix: N, or C when M is singular. */
+  readonly rightNormal: Mat3;
+  /** Nᵀ M (= I), or Cᵀ M (= det M · I) when singular; and the wrong choice's Mᵀ M. */
+  readonly NtM: Mat3;
+  readonly MtM: Mat3;
+  /** Mᵀ M = c I (M a rotation or a reflection times a uniform scale √c): c, else null. N = M / c then. */
+  readonly similarity: number | null;
+  /** Largest entry of |N − M|: how far M is from its own normal matrix (0 for a rotation). */
+  readonly nMinusM: number | null;
+  /** The largest angle between M n and N n over all vertices, and where: null when none has both. */
+  readonly maxError: { readonly deg: number; readonly index: number; readonly Mp: Vec3 } | null;
+  /** Vertices where M n or N n vanishes (a singular M): left out of the largest error. */
+  readonly vanished: number;
+  readonly samples: readonly Sample[];
+  /** The scene: both lanes draw k·M (k ≤ 1 keeps a large M in view), moved by ∓offset along the screen's right. */
+  readonly layout: { readonly k: number; readonly offset: Vec3; readonly halfHeight: number; readonly halfWidth: number; readonly box: { readonly min: Vec3; readonly max: Vec3 } };
+  /** The right lane's uModel (4×4, row by row), its (uModel⁻¹)ᵀ (null when singular) and w of (uModel⁻¹)ᵀ (n, 0) at sample 1. */
+  readonly model4: Mat4;
+  readonly model4NormalT: Mat4 | null;
+  readonly w: number | null;
+  /** Singular M of rank 2: the unit normal of the plane it flattens onto (C's columns lie along it); null otherwise or when C = 0. */
+  readonly plane: Vec3 | null;
+}
+
+/** How many arrows each lane shows. */
+export const SAMPLE_COUNT = 8;
+/** The transformed mesh is drawn at its size up to this radius, scaled down beyond (normals do not change under a uniform scale). */
+const FIT_RADIUS = 2.2;
+/** Room between the two lanes (the arrows stick out of the mesh). */
+const LANE_GAP = 1.3;
+
+/** The tangent ⟂ n where the wrong normal M n is furthest from perpendicular to M t (36 directions of the tangent plane). */
+function worstTangent(M: Mat3, n: Vec3): Vec3 {
+  const e1 = vec3.normalize(vec3.anyPerpendicular(n));
+  const e2 = vec3.cross(n, e1);
+  const Mn = mat3.transformVector(M, n);
+  let best = e1, worst = -1;
+  for (let i = 0; i < 36; i++) {
+    const a = (i * Math.PI) / 36;
+    const t = vec3.add(vec3.scale(e1, Math.cos(a)), vec3.scale(e2, Math.sin(a)));
+    const c = Math.abs(unitDot(Mn, mat3.transformVector(M, t)));
+    if (c > worst + 1e-12) { worst = c; best = t; }
+  }
+  // the sign that makes the angle between M n and M t at most 90°: its distance from 90° is the lie
+  return unitDot(Mn, mat3.transformVector(M, best)) < 0 ? vec3.scale(best, -1) : best;
+}
+
+/** Vertices on the visible side (N n towards the viewer), spread apart: farthest-point sampling of M p. */
+function pickSamples(Mp: readonly Vec3[], Nn: readonly Vec3[]): number[] {
+  const facing = (i: number) => {
+    const l = vec3.length(Nn[i]!);
+    return l > 0 ? vec3.dot(Nn[i]!, TOWARDS_VIEWER) / l : -1;
+  };
+  // well inside the visible side (arrows seen, not edge-on), else as far as it goes
+  const all = Mp.map((_, i) => i);
+  let candidates = all.filter((i) => facing(i) > 0.6);
+  if (candidates.length < SAMPLE_COUNT) candidates = all.filter((i) => facing(i) > 0.2);
+  if (candidates.length < SAMPLE_COUNT) candidates = all.filter((i) => facing(i) > 0);
+  if (candidates.length === 0) return [];
+  const first = candidates.reduce((a, b) => (facing(b) > facing(a) + 1e-12 ? b : a));
+  const chosen = [first];
+  const nearest = candidates.map((i) => vec3.length(vec3.sub(Mp[i]!, Mp[first]!)));
+  while (chosen.length < Math.min(SAMPLE_COUNT, candidates.length)) {
+    let at = 0;
+    nearest.forEach((d, j) => { if (d > nearest[at]! + 1e-12) at = j; });
+    if (!(nearest[at]! > 1e-9)) break; // the rest coincide with those chosen (a flattened or zero M)
+    const pick = candidates[at]!;
+    chosen.push(pick);
+    candidates.forEach((i, j) => { nearest[j] = Math.min(nearest[j]!, vec3.length(vec3.sub(Mp[i]!, Mp[pick]!))); });
+  }
+  return chosen;
+}
+
+const transposeTimes = (a: Mat3, b: Mat3) => mat3.multiply(mat3.transpose(a), b);
+const maxAbsDiff = (a: readonly number[], b: readonly number[]) => Math.max(...a.map((x, i) => Math.abs(x - b[i]!)));
+
+/** Mᵀ M = c I to rounding: c, else null. */
+function similarityOf(MtM: Mat3): number | null {
+  const c = (MtM[0]! + MtM[4]! + MtM[8]!) / 3;
+  if (!(c > 0)) return null;
+  return maxAbsDiff(MtM, mat3.fromRows([[c, 0, 0], [0, c, 0], [0, 0, c]])) <= 1e-12 * c ? c : null;
+}
+
+const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
+  const mesh = meshData(meshId);
+  const det = mat3.determinant(M);
+  let N: Mat3 | null;
+  try {
+    N = mat3.normalMatrix(mat4.fromMat3(M));
+  } catch {
+    N = null; // singular (scale-free test): (M⁻¹)ᵀ does not exist
+  }
+  const C = mat3.cofactor(M);
+  const kind: Kind = N === null ? 'singular' : det < 0 ? 'mirror' : 'regular';
+  const rightNormal = N ?? C;
+  const MtM = transposeTimes(M, M);
+
+  const size = Math.max(...M.map(Math.abs), Number.MIN_VALUE);
+  const rightSize = Math.max(...rightNormal.map(Math.abs), Number.MIN_VALUE);
+  const Mp = mesh.positions.map((p) => mat3.transformVector(M, p));
+  const Mn = mesh.normals.map((n) => mat3.transformVector(M, n));
+  const Nn = mesh.normals.map((n) => mat3.transformVector(rightNormal, n));
+  let maxError: Derived['maxError'] = null;
+  let vanished = 0;
+  Mn.forEach((a, i) => {
+    const b = Nn[i]!;
+    if (!(vec3.length(a) > VANISHES * size) || !(vec3.length(b) > VANISHES * rightSize)) {
+      vanished++;
+      return;
+    }
+    const deg = angleDeg(a, b);
+    if (!maxError || deg > maxError.deg) maxError = { deg, index: i, Mp: Mp[i]! };
+  });
+
+  const samples = pickSamples(Mp, Nn).map((i): Sample => {
+    const n = mesh.normals[i]!;
+    const t = worstTangent(M, n);
+    const Mt = mat3.transformVector(M, t);
+    const pair = (nPrime: Vec3) => ({ dot: unitDot(nPrime, Mt), angleDeg: vec3.length(nPrime) > 0 && vec3.length(Mt) > 0 ? angleDeg(nPrime, Mt) : NaN });
+    return { index: i, p: mesh.positions[i]!, n, t, Mp: Mp[i]!, Mt, Mn: Mn[i]!, Nn: Nn[i]!, wrong: pair(Mn[i]!), right: pair(Nn[i]!) };
+  });
+
+  const radius = Math.max(...Mp.map((p) => vec3.length(p)));
+  const k = radius > FIT_RADIUS ? FIT_RADIUS / radius : 1;
+  const halfWidth = k * Math.max(...Mp.map((p) => Math.abs(vec3.dot(p, SCREEN_RIGHT))));
+  const halfHeight = k * Math.max(...Mp.map((p) => Math.abs(vec3.dot(p, SCREEN_UP))));
+  const offset = vec3.scale(SCREEN_RIGHT, Math.max(halfWidth, 0.6) + LANE_GAP / 2);
+  const box = { min: [0, 1, 2].map((i) => k * Math.min(...Mp.map((p) => p[i]!))) as unknown as Vec3, max: [0, 1, 2].map((i) => k * Math.max(...Mp.map((p) => p[i]!))) as unknown as Vec3 };
+  const model4 = mat4.compose(offset, mat3.fromRows(mat3.toRows(M).map((r) => r.map((x) => k * x))));
+  let model4NormalT: Mat4 | null = null;
+  if (N) {
+    const inv = mat4.toRows(mat4.invert(model4));
+    model4NormalT = mat4.fromRows([0, 1, 2, 3].map((r) => [0, 1, 2, 3].map((c) => inv[c]![r]!)));
+  }
+  const first = samples[0];
+  const w = model4NormalT && first ? model4NormalT[12]! * first.n[0] + model4NormalT[13]! * first.n[1] + model4NormalT[14]! * first.n[2] : null;
+
+  const columns = [0, 1, 2].map((c): Vec3 => [C[c]!, C[3 + c]!, C[6 + c]!]);
+  const longest = columns.reduce((a, b) => (vec3.length(b) > vec3.length(a) ? b : a));
+  const plane = kind === 'singular' && vec3.length(longest) > VANISHES * size * size ? vec3.normalize(longest) : null;
+
+  return {
+    mesh, M, det, kind, N, C, rightNormal, plane,
+    NtM: transposeTimes(rightNormal, M), MtM,
+    similarity: similarityOf(MtM),
+    nMinusM: N ? maxAbsDiff(N, M) : null,
+    maxError, vanished, samples,
+    layout: { k, offset, halfHeight, halfWidth, box },
+    model4, model4NormalT, w,
+  };
+});
+
+export function derive(s: State): Derived {
+  return deriveFor(modelOf(s), s.mesh);
+}
+
+// ---------------------------------------------------------------------------------------------
+// What the shader and the libraries take
+
+/** A 3×3 (row by row) as GLSL and WebGL take it: column by column (uniformMatrix3fv, mat3(…), three.js Matrix3.elements). */
+export function glslMat3(m: Mat3): number[] {
+  return [0, 1, 2].flatMap((c) => [m[c]!, m[3 + c]!, m[6 + c]!]);
+}
+
+/** The lecture's GLSL, and what to write instead (a mat3, .xyz kept, normalized). */
+export const GLSL_LECTURE = 'mat4 normalTransform = transpose(inverse(Model));\nvec4 normal = normalTransform * vec4(vertex_normal, 0.0);';
+export const GLSL_FIXED = '// computed once per draw, on the CPU:\n// transpose(inverse(mat3(Model)))\nuniform mat3 uNormalMatrix;\n\nvec3 n = normalize(uNormalMatrix * vertex_normal);';
+
+/** The uniform of the right lane for this M: the numbers the page hands to the shader (GLSL mat3, column by column). */
+export function uniformSnippet(d: Derived): string {
+  return `// uNormalMatrix for this M, as GLSL writes it\n${formatMatrix(mat3.toRows(d.rightNormal), 'glsl', 'en')}`;
+}
+
+/** three.js: getNormalMatrix of the model matrix, and the Matrix3 it gives for this M (null when singular: three.js gives zeros). */
+export function threeSnippet(d: Derived): string {
+  const call = 'const normalMatrix = new THREE.Matrix3()\n  .getNormalMatrix(mesh.matrixWorld);';
+  if (!d.N) return `${call}\n// M is singular: Matrix3.invert() gives the zero matrix, every normal is lost`;
+  const rows = mat3.toRows(d.N).map((r) => `//   ${r.map(codeNumber).join(', ')}`);
+  return `${call}\n// for this M: normalMatrix.set(\n${rows.join(',\n')}\n// );`;
+}

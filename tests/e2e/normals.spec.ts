@@ -1,0 +1,148 @@
+/** The normals page: two renders under one M, normals by M and by (M⁻¹)ᵀ; typed M, presets, det < 0, singular M, bad input. */
+import type { Page } from '@playwright/test';
+import { test, expect } from './fixtures';
+
+/** The canvas (labels hidden) as a PNG. */
+async function shot(page: Page): Promise<Buffer> {
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+  return page.locator('.viewport canvas').screenshot({ style: '.viewport > :not(canvas) { visibility: hidden !important; }' });
+}
+
+type Highlights = { left: [number, number]; right: [number, number]; mean: [number, number] };
+
+/**
+ * Each render's highlight seen from its silhouette: the centroid of its brightest pixels minus the
+ * centroid of its pixels (those that differ from the empty view's), for the left and the right half
+ * of the canvas (arrows hidden). Same mesh, camera and light: the same highlight means the same normals.
+ */
+function highlights(page: Page, png: Buffer, emptyPng: Buffer): Promise<Highlights> {
+  return page.evaluate(async ([bytes, emptyBytes]: number[][]) => {
+    const decode = async (b: number[]) => {
+      const bitmap = await createImageBitmap(new Blob([new Uint8Array(b)], { type: 'image/png' }));
+      const c = new OffscreenCanvas(bitmap.width, bitmap.height);
+      const g = c.getContext('2d')!;
+      g.drawImage(bitmap, 0, 0);
+      return g.getImageData(0, 0, bitmap.width, bitmap.height);
+    };
+    const { data, width, height } = await decode(bytes!);
+    const empty = (await decode(emptyBytes!)).data;
+    const half = (from: number, to: number) => {
+      let n = 0, sx = 0, sy = 0, sum = 0, max = 0;
+      const lum: [number, number, number][] = [];
+      for (let y = 0; y < height; y++) for (let x = from; x < to; x++) {
+        const i = 4 * (y * width + x);
+        if (Math.abs(data[i]! - empty[i]!) + Math.abs(data[i + 1]! - empty[i + 1]!) + Math.abs(data[i + 2]! - empty[i + 2]!) < 6) continue;
+        const l = 0.3 * data[i]! + 0.59 * data[i + 1]! + 0.11 * data[i + 2]!;
+        n++; sx += x; sy += y; sum += l; max = Math.max(max, l);
+        lum.push([x, y, l]);
+      }
+      const bright = lum.filter((p) => p[2] >= max - 6);
+      const bx = bright.reduce((s, p) => s + p[0], 0) / bright.length, by = bright.reduce((s, p) => s + p[1], 0) / bright.length;
+      return { offset: [bx - sx / n, by - sy / n] as [number, number], mean: sum / n };
+    };
+    const l = half(0, Math.floor(width / 2)), r = half(Math.floor(width / 2), width);
+    return { left: l.offset, right: r.offset, mean: [l.mean, r.mean] as [number, number] };
+  }, [[...png], [...emptyPng]]);
+}
+
+/** The view with nothing in it: M = 0 draws no pixel. */
+async function emptyView(page: Page): Promise<Buffer> {
+  await page.goto('normals/?lang=en&scale=0,0,0&arrows=0');
+  return shot(page);
+}
+
+const distance = (a: readonly number[], b: readonly number[]) => Math.hypot(a[0]! - b[0]!, a[1]! - b[1]!);
+
+test.describe('normals', () => {
+  test('the default stretch: both renders named, the largest error, 90° kept by N only, the derivation with numbers', async ({ page }) => {
+    await page.goto('normals/?lang=en');
+    await expect(page.locator('.axis-label', { hasText: 'by M (wrong)' })).toBeVisible();
+    await expect(page.locator('.axis-label', { hasText: 'by (M⁻¹)ᵀ (right)' })).toBeVisible();
+    await expect(page.locator('.normals-legend')).toHaveText('normals by M (wrong) normals by N = (M⁻¹)ᵀ (right)');
+    // over the sphere the largest angle is 2·atan(4) − 90° = 61.93°
+    await expect(page.getByText('Largest angle between M n and N n over the 1106 vertices: 61.93°')).toBeVisible();
+    const rows = page.getByRole('table', { name: 'The angle between n′ and t′ = M t' }).locator('tbody tr');
+    await expect(rows).toHaveCount(8);
+    for (const row of await rows.all()) {
+      await expect(row.locator('td').nth(1)).toHaveText('90.00°');
+      await expect(row.locator('td').nth(0)).not.toHaveText('90.00°');
+    }
+    await expect(page.getByText('Your M stretches unevenly (Mᵀ M is not a multiple of I)')).toBeVisible();
+    await expect(page.getByRole('region', { name: 'Why N = (M⁻¹)ᵀ, with your M' }).locator('.katex').first()).toBeVisible();
+  });
+
+  test('typed M with a shear makes the two renders differ in pixels; a rotation (N = M) does not, and lights the sphere as the identity does', async ({ page }) => {
+    const empty = await emptyView(page);
+    await page.goto('normals/?lang=en&m=1,0,0,0,1,0,0,0,1&arrows=0');
+    const identity = await highlights(page, await shot(page), empty);
+    // the two renders' highlights, one against the other: apart by the parallax alone when their normals agree
+    const apart = (h: Highlights) => [h.left[0] - h.right[0], h.left[1] - h.right[1]];
+
+    await page.locator('summary', { hasText: 'Type or paste K as a 3×3 matrix (m)' }).click();
+    const row1 = page.getByRole('textbox', { name: 'Row 1' });
+    await row1.fill('1 1.2 0');
+    await row1.press('Enter');
+    await expect(page).toHaveURL(/[?&]m=1,1\.2,0,0,1,0,0,0,1&/);
+    await expect(page.getByText('K is the matrix typed below (m), which wins')).toBeVisible();
+    const sheared = await highlights(page, await shot(page), empty);
+    expect(distance(apart(sheared), apart(identity))).toBeGreaterThan(12);
+
+    // N = M: a turned sphere is lit as the unturned one in both renders (and the mat3 uniform's layout is right)
+    await page.getByRole('button', { name: 'Rotation (N = M)' }).click();
+    await expect(page.getByText('Your M is a rotation: Mᵀ M = I, so (M⁻¹)ᵀ = M.')).toBeVisible();
+    const rotated = await highlights(page, await shot(page), empty);
+    expect(distance(rotated.left, identity.left)).toBeLessThan(3);
+    expect(distance(rotated.right, identity.right)).toBeLessThan(3);
+  });
+
+  test('a scale typed drops m; a wrong count or a non-number is refused at the field and the state kept', async ({ page, consoleErrors }) => {
+    await page.goto('normals/?lang=en&m=0.6,-0.48,0.64,0.8,0.36,-0.48,0,0.8,0.6');
+    const scale = page.getByRole('textbox', { name: 'Scales sx, sy, sz (K’s diagonal)' });
+    await scale.fill('1, 2');
+    await scale.press('Enter');
+    await expect(page.getByText('Expected 3 numbers, got 2')).toBeVisible();
+    await expect(scale).toHaveAttribute('aria-invalid', 'true');
+    await page.waitForTimeout(300);
+    await expect(page).toHaveURL(/[?&]m=0\.6,-0\.48,/);
+    await scale.fill('1, 2, 3');
+    await scale.press('Enter');
+    await expect(page).toHaveURL(/[?&]scale=1,2,3&shear=0,0,0&/);
+    await expect(page).not.toHaveURL(/[?&]m=/);
+    await page.locator('summary', { hasText: 'Type or paste K as a 3×3 matrix (m)' }).click();
+    const row2 = page.getByRole('textbox', { name: 'Row 2' });
+    await row2.fill('0 NaN 0');
+    await row2.press('Enter');
+    await expect(row2).toHaveAttribute('aria-invalid', 'true');
+    await page.waitForTimeout(300);
+    await expect(page).toHaveURL(/[?&]scale=1,2,3&/);
+    expect(consoleErrors).toEqual([]);
+  });
+
+  test('det < 0: the mirror is said, and without the front-face flip the renderer shows the inside, dark', async ({ page }) => {
+    const empty = await emptyView(page);
+    await page.goto('normals/?lang=en&arrows=0');
+    await page.getByRole('button', { name: 'Mirror (det < 0)' }).click();
+    await expect(page.getByText('det M = −1.1250 < 0: M is a mirror.')).toBeVisible();
+    await expect(page.getByRole('status').filter({ hasText: 'the triangles’ winding is reversed, so the front face is flipped too' })).toBeVisible();
+    const outside = await highlights(page, await shot(page), empty);
+    await page.getByRole('checkbox', { name: 'Flip the front face when det M < 0' }).uncheck();
+    await expect(page).toHaveURL(/[?&]flip=0(&|$)/);
+    await expect(page.getByText('Not flipped: both renders show the inside of the mesh')).toBeVisible();
+    const inside = await highlights(page, await shot(page), empty);
+    expect(inside.mean[1]).toBeLessThan(outside.mean[1] - 20);
+  });
+
+  test('singular M: (M⁻¹)ᵀ does not exist, the cofactor matrix gives ± the plane’s normal, M n is 90° off', async ({ page }) => {
+    await page.goto('normals/?lang=fr&scale=1,1,0');
+    await expect(page.getByRole('status').filter({ hasText: 'M est singulière : (M⁻¹)ᵀ n’existe pas ; le rendu de droite utilise la comatrice' })).toBeVisible();
+    await expect(page.getByText('Plus grand angle entre M n et N n sur les 1106 sommets : 90,00°')).toBeVisible();
+    await expect(page.getByText(/chaque normale va sur ± la normale du plan \((0|−0),0000\s;\s(0|−0),0000\s;\s(1|−1),0000\)/)).toBeVisible();
+    await expect(page.getByText('Matrix3.invert() gives the zero matrix')).toBeVisible();
+  });
+
+  test('a bad m in the URL is named in a notice; the page keeps the default', async ({ page }) => {
+    await page.goto('normals/?lang=en&m=1,2,3');
+    await expect(page.locator('.notice')).toContainText('Ignored URL parameter “m”: expected 9 numbers between −10 and 10');
+    await expect(page.getByRole('button', { name: 'Stretch (2, 0.5, 1)' })).toHaveAttribute('aria-pressed', 'true');
+  });
+});

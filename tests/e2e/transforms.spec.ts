@@ -1,0 +1,115 @@
+/** The transforms page: TR vs RT, the pivot, the barycenter, the inverse; s refused at 0; the GLSL constructor compiled for real. */
+import { test, expect } from './fixtures';
+
+test.describe('transforms', () => {
+  test('TR vs RT: the steps one factor at a time, the two blocks live, the code built both ways', async ({ page }) => {
+    await page.goto('transforms/?lang=en&t=0.25');
+    await expect(page.getByRole('status').filter({ hasText: 'Step 1 of 2: the right factors act first. In M₁ = TR, R turns it by 60.0° about the origin; in M₂ = RT, T moves it by t = (2.000, 0.000, 0.000).' })).toBeVisible();
+    await page.getByRole('slider', { name: 't' }).fill('0.75');
+    await expect(page.getByRole('status').filter({ hasText: 'Step 2 of 2: then the left factors.' })).toContainText('the teapot swings along an arc about the origin');
+    await expect(page.getByText('RT sends the teapot’s origin to Rt = (1.000, 1.732, 0.000), not to t')).toBeVisible();
+    await expect(page.getByRole('figure').filter({ hasText: 'three.js: multiply and premultiply' }).locator('pre')).toContainText('const RT = T.clone().premultiply(R); // R·T = M₂');
+    await page.getByRole('textbox', { name: 'Translation t' }).fill('0, 1, 0');
+    await page.getByRole('textbox', { name: 'Translation t' }).press('Enter');
+    await expect(page).toHaveURL(/trans=0,1,0&/);
+    await expect(page.getByText('RT sends the teapot’s origin to Rt = (−0.866, 0.500, 0.000), not to t')).toBeVisible();
+  });
+
+  test('the mode switch: each mode its heading, its fields, its numbers and its URL', async ({ page, consoleErrors }) => {
+    await page.goto('transforms/?lang=en');
+    const modes = page.getByRole('group', { name: 'What to show' });
+    await modes.getByRole('button', { name: 'About p₀' }).click();
+    await expect(modes.getByRole('button', { name: 'About p₀' })).toHaveAttribute('aria-pressed', 'true');
+    await expect(modes.getByRole('button', { name: 'TR vs RT' })).toHaveAttribute('aria-pressed', 'false');
+    await expect(page.getByRole('heading', { level: 2, name: 'Rotation about a point p₀' })).toBeVisible();
+    await expect(page.getByRole('textbox', { name: 'Pivot p₀' })).toBeVisible();
+    await expect(page.getByRole('textbox', { name: 'Translation t' })).toBeHidden();
+    await expect(page).toHaveURL(/mode=pivot&conv=XYZ&euler=0,0,60&p0=1\.5,1,0&t=1/);
+    await expect(page.getByText('Check: M p₀ = (1.5000, 1.0000, 0.0000) = p₀')).toBeVisible();
+    await expect(page.getByText('R alone turns about the origin: it would carry p₀ along the dashed arc to R p₀ = (−0.116, 1.799, 0.000)')).toBeVisible();
+
+    await modes.getByRole('button', { name: 'About the barycenter' }).click();
+    await expect(page.getByRole('heading', { level: 2, name: 'Rotation about the barycenter of a mesh' })).toBeVisible();
+    await expect(page.getByText(/^The teapot’s N = \d+ vertices pᵢ/)).toBeVisible();
+    await expect(page.getByText(/p̄ and the box centre are 0\.06\d\d apart/)).toBeVisible();
+
+    await modes.getByRole('button', { name: 'Inverse of sR + t' }).click();
+    await expect(page.getByRole('heading', { level: 2, name: 'The inverse of M = [sR t; 0 1]' })).toBeVisible();
+    await expect(page).toHaveURL(/mode=inverse&.*&s=0\.5&/);
+    await expect(page.getByText('det M = s³ = 0.1250 (s = 0.500): M has an inverse for every s ≠ 0.')).toBeVisible();
+    await expect(page.getByText(/^M M⁻¹ = I: largest difference/)).toBeVisible();
+    expect(consoleErrors).toEqual([]);
+  });
+
+  test('s = 0 is refused at the field (no inverse), the last s kept; a negative s is a point reflection, said so', async ({ page, consoleErrors }) => {
+    await page.goto('transforms/?lang=en&mode=inverse&s=2');
+    const s = page.getByRole('textbox', { name: 'Scale s' });
+    await s.fill('0');
+    await s.press('Enter');
+    await expect(page.getByText('s = 0 squashes everything onto the point t: M has no inverse (det M = s³ = 0). The last s is kept.')).toBeVisible();
+    await expect(s).toHaveAttribute('aria-invalid', 'true');
+    await page.waitForTimeout(300);
+    await expect(page).toHaveURL(/&s=2&/);
+    await s.fill('-1.5');
+    await s.press('Enter');
+    await expect(page).toHaveURL(/&s=-1\.5&/);
+    await expect(page.getByText('s = −1.500 < 0, so det M = −3.3750 < 0')).toBeVisible();
+    await page.goto('transforms/?lang=fr&mode=inverse&s=0');
+    await expect(page.locator('.notice')).toContainText('Paramètre d’URL « s » ignoré : s = 0 n’a pas d’inverse (det M = s³ = 0)');
+    expect(consoleErrors).toEqual([]);
+  });
+
+  test('the GLSL constructor the page prints, compiled in a WebGL2 shader: M * vec4(p, 1.0) is the page’s own M p', async ({ page }) => {
+    await page.goto('transforms/?lang=en&mode=inverse&conv=ZXZ&euler=-123.45,40,-67.89&trans=1.5,-2,0.5&s=-1.5');
+    const storage = page.getByRole('region', { name: 'One matrix, handed to three.js, gl-matrix and GLSL' });
+    const code = storage.locator('.readout pre');
+    const lecture = (await code.innerText()).split('\n').map((line) => line.replace(/[│]/g, '').trim().split(/\s+/).map((x) => Number(x.replace('−', '-'))));
+    expect(lecture).toHaveLength(4);
+    await storage.getByRole('button', { name: 'GLSL constructor' }).click();
+    await expect(code).toContainText('mat4(');
+    const glsl = await code.innerText();
+    const p = [0.3, -1.2, 2.5];
+    const expected = lecture.slice(0, 3).map((row) => row[0]! * p[0]! + row[1]! * p[1]! + row[2]! * p[2]! + row[3]!);
+    const pixel = await page.evaluate(({ glsl, p, expected }) => {
+      const canvas = document.createElement('canvas');
+      canvas.width = canvas.height = 1;
+      const gl = canvas.getContext('webgl2')!;
+      const shader = (type: number, source: string) => {
+        const s = gl.createShader(type)!;
+        gl.shaderSource(s, source);
+        gl.compileShader(s);
+        if (!gl.getShaderParameter(s, gl.COMPILE_STATUS)) throw new Error(gl.getShaderInfoLog(s) ?? 'compile');
+        return s;
+      };
+      const program = gl.createProgram()!;
+      gl.attachShader(program, shader(gl.VERTEX_SHADER, '#version 300 es\nvoid main() { gl_Position = vec4(0.0, 0.0, 0.0, 1.0); gl_PointSize = 4.0; }'));
+      gl.attachShader(program, shader(gl.FRAGMENT_SHADER, `#version 300 es
+precision highp float;
+out vec4 colour;
+void main() {
+  mat4 M = ${glsl};
+  vec4 r = M * vec4(${p.map((x) => x.toFixed(6)).join(', ')}, 1.0);
+  vec3 expected = vec3(${expected.map((x) => x.toFixed(6)).join(', ')});
+  bool ok = all(lessThan(abs(r.xyz - expected), vec3(1e-3))) && abs(r.w - 1.0) < 1e-6;
+  colour = ok ? vec4(0.0, 1.0, 0.0, 1.0) : vec4(1.0, 0.0, 0.0, 1.0);
+}`));
+      gl.linkProgram(program);
+      gl.useProgram(program);
+      gl.clearColor(0, 0, 1, 1);
+      gl.clear(gl.COLOR_BUFFER_BIT);
+      gl.drawArrays(gl.POINTS, 0, 1);
+      const out = new Uint8Array(4);
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, out);
+      return Array.from(out);
+    }, { glsl, p, expected });
+    expect(pixel).toEqual([0, 255, 0, 255]);
+  });
+
+  test('Play runs the steps to the end: the pivot comes back, M p₀ = p₀', async ({ page }) => {
+    await page.goto('transforms/?lang=en&mode=pivot&t=0');
+    await expect(page.getByRole('status').filter({ hasText: 'Step 1 of 3: T(−p₀) brings p₀ to the origin' })).toBeVisible();
+    await page.getByRole('button', { name: 'Play the steps' }).click();
+    await expect(page.getByRole('textbox', { name: 't, value' })).toHaveValue('1.00', { timeout: 10_000 });
+    await expect(page.getByRole('status').filter({ hasText: 'Done (t = 1). The teapot has turned about p₀' })).toBeVisible();
+  });
+});
