@@ -208,6 +208,9 @@ const rows = await measureAll([
   { name: 'arcball, dragging the object', path: 'arcball/?lang=en', drag: (p) => dragOrbit(p, '.viewport canvas', 30) }, // on the object, clear of the p1/p2 handles
   { name: 'transforms', path: 'transforms/?lang=en', drag: (p) => dragSlider(p, 'α') },
   { name: 'transforms, about the barycenter', path: 'transforms/?lang=en&mode=barycenter', drag: (p) => dragSlider(p, 'α') },
+  { name: 'normals', path: 'normals/?lang=en', drag: (p) => dragSlider(p, 'θ') },
+  { name: 'normals, orbiting the two renders', path: 'normals/?lang=en', drag: (p) => dragOrbit(p) },
+  { name: 'normals, orbiting the teapot', path: 'normals/?lang=en&mesh=teapot', drag: (p) => dragOrbit(p) },
 ]);
 const PLAYS = [
   { name: 'bare three.js (baseline)', path: 'bare/', button: 'Play' },
