@@ -53,10 +53,14 @@ export function multiply(a: Mat4, b: Mat4): Mat4 {
 }
 
 /**
- * The inverse, by cofactors over 2×2 minors (Laplace expansion on two rows).
- * @throws RangeError when m is singular: |det| below 1e-14 times the product of the row lengths.
+ * The inverse. An affine M = [A t; 0 1] inverts as [A⁻¹, −A⁻¹t; 0 1], decided by A alone (mat3's
+ * scale-free test): a tiny A beside a long t, diag(1e-15, 1, 1) moved by (1, 0, 0), still inverts.
+ * Any other M by cofactors over 2×2 minors (Laplace expansion on two rows).
+ * @throws RangeError when m is singular: |det| below 1e-14 times the product of the row lengths
+ * (of A's rows, for an affine M).
  */
 export function invert(m: Mat4): Mat4 {
+  if (m[12] === 0 && m[13] === 0 && m[14] === 0 && m[15] === 1) return invertAffine(m);
   const a00 = m[0]!, a01 = m[1]!, a02 = m[2]!, a03 = m[3]!;
   const a10 = m[4]!, a11 = m[5]!, a12 = m[6]!, a13 = m[7]!;
   const a20 = m[8]!, a21 = m[9]!, a22 = m[10]!, a23 = m[11]!;
@@ -80,6 +84,24 @@ export function invert(m: Mat4): Mat4 {
     (a30 * b04 - a31 * b02 + a33 * b00) * k, (a21 * b02 - a20 * b04 - a23 * b00) * k,
     (a11 * b07 - a10 * b09 - a12 * b06) * k, (a00 * b09 - a01 * b07 + a02 * b06) * k,
     (a31 * b01 - a30 * b03 - a32 * b00) * k, (a20 * b03 - a21 * b01 + a22 * b00) * k,
+  ]);
+}
+
+function invertAffine(m: Mat4): Mat4 {
+  let n: Mat3; // (A⁻¹)ᵀ
+  try {
+    n = mat3.normalMatrix(m);
+  } catch {
+    return mat3.singular('4×4 matrix', mat3.determinant(linearPart(m)));
+  }
+  const i00 = n[0]!, i01 = n[3]!, i02 = n[6]!, i10 = n[1]!, i11 = n[4]!, i12 = n[7]!, i20 = n[2]!, i21 = n[5]!, i22 = n[8]!;
+  const tx = m[3]!, ty = m[7]!, tz = m[11]!;
+  if (!Number.isFinite(tx) || !Number.isFinite(ty) || !Number.isFinite(tz)) return mat3.singular('4×4 matrix', NaN);
+  return unsafeFromArray([
+    i00, i01, i02, -(i00 * tx + i01 * ty + i02 * tz),
+    i10, i11, i12, -(i10 * tx + i11 * ty + i12 * tz),
+    i20, i21, i22, -(i20 * tx + i21 * ty + i22 * tz),
+    0, 0, 0, 1,
   ]);
 }
 

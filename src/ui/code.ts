@@ -10,8 +10,14 @@ export interface CodeBlock {
   set(code: string): void;
 }
 
+export interface CopyButton {
+  readonly el: HTMLElement;
+  /** What it copies, in its accessible name ("Copy GLSL"): a page has several Copy buttons. */
+  name(what: string): void;
+}
+
 /** A Copy button for the text `text()` gives at the moment of the click; its status says what happened. */
-export function copyButton(t: Translate, text: () => string): HTMLElement {
+export function copyButton(t: Translate, text: () => string, what: string): CopyButton {
   const button = h('button', { type: 'button', class: 'quiet', text: t('readout.copy') });
   const status = h('span', { class: 'copy-status', role: 'status' });
   button.addEventListener('click', () => {
@@ -20,7 +26,12 @@ export function copyButton(t: Translate, text: () => string): HTMLElement {
     if (!navigator.clipboard) return done('readout.copyFailed');
     navigator.clipboard.writeText(text()).then(() => done('readout.copied'), () => done('readout.copyFailed'));
   });
-  return h('span', { class: 'copy' }, button, status);
+  const name = (label: string) => {
+    const full = t('readout.copyWhat', { what: label });
+    if (button.getAttribute('aria-label') !== full) button.setAttribute('aria-label', full);
+  };
+  name(what);
+  return { el: h('span', { class: 'copy' }, button, status), name };
 }
 
 /** `label` names the code for screen readers and above it (e.g. "three.js", "GLSL"). */
@@ -28,7 +39,7 @@ export function codeBlock(t: Translate, o: { label: string; caption?: boolean })
   const code = h('pre', { class: 'matrix-code', tabindex: 0, 'aria-label': o.label });
   const el = h('figure', { class: 'code-block' },
     ...(o.caption === false ? [] : [h('figcaption', { text: o.label })]),
-    code, copyButton(t, () => code.textContent ?? ''));
+    code, copyButton(t, () => code.textContent ?? '', o.label).el);
   return {
     el,
     set(text) {

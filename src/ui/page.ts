@@ -222,9 +222,11 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
     getState: () => state,
     setState: (next) => {
       if (Object.is(next, state)) return;
+      // derived before it is taken: a derive that throws (a page's bug) leaves the state as it was, not half-changed
+      const derived = page.derive(next);
       const previous = state;
       state = next;
-      view.update(state, page.derive(state), previous);
+      view.update(state, derived, previous);
       urlTimer ??= window.setTimeout(writeUrl, URL_THROTTLE_MS);
     },
   };

@@ -155,8 +155,9 @@ export function parseNumbers(text: string, count: number, lang: Lang): ParseResu
   if (values.length === count) return { ok: true, values };
   if (values.length === 0) return { ok: false, key: count === 1 ? 'input.emptyOne' : 'input.empty', vars: { expected: count } };
   // `0,3; 0,2` in English: a decimal comma, most likely; the message says how to write it
-  const commaKey = lang === 'en' && /\d,\d/.test(text) ? 'input.wrongCountComma' : 'input.wrongCount';
-  return { ok: false, key: count === 1 ? 'input.wrongCountOne' : commaKey, vars: { expected: count, count: values.length, read: readAs(values, lang) } };
+  const comma = lang === 'en' && /\d,\d/.test(text);
+  const key = count === 1 ? (comma ? 'input.wrongCountOneComma' : 'input.wrongCountOne') : comma ? 'input.wrongCountComma' : 'input.wrongCount';
+  return { ok: false, key, vars: { expected: count, count: values.length, read: readAs(values, lang) } };
 }
 
 export type MatrixOrder = 'rows' | 'columns';
@@ -232,8 +233,9 @@ export function parseAngle(text: string, lang: Lang, unit: AngleUnit): { readonl
   if (lang === 'fr') plain = frenchDecimalCommas(plain);
   const m = /^([+-]?)\s*((?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?)?\s*\*?\s*(pi|π)?\s*(?:\/\s*(\d+))?\s*(°|deg|rad)?$/i.exec(plain);
   if (!m || (m[2] === undefined && m[3] === undefined) || Number(m[4] ?? 1) === 0) {
+    if (plain === '') return { ok: false, key: 'input.emptyOne', vars: {} };
     const list = parseNumbers(text, 1, lang); // a wrong count says how it was read: `1,5` in English is two numbers
-    if (!list.ok && list.key === 'input.wrongCountOne') return list;
+    if (!list.ok && (list.key === 'input.wrongCountOne' || list.key === 'input.wrongCountOneComma')) return list;
     return { ok: false, key: unit === 'rad' ? 'input.invalidRadians' : 'input.invalidNumber', vars: { text: text.trim().slice(0, 30) } };
   }
   const value = (m[1] === '-' ? -1 : 1) * Number(m[2] ?? 1) * (m[3] ? Math.PI : 1) / Number(m[4] ?? 1);

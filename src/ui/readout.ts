@@ -59,9 +59,10 @@ export function matrixReadout(t: Translate, lang: Lang, onLayout: (layout: Layou
   });
   const code = h('pre', { class: 'matrix-code', tabindex: 0 });
   const why = h('p', { class: 'why' });
+  const copy = copyButton(t, () => code.textContent ?? '', '');
   const el = h('div', { class: 'readout' },
     h('div', { class: 'segments', role: 'group', 'aria-label': t('readout.layout') }, ...buttons),
-    code, h('div', { class: 'readout-foot' }, why, copyButton(t, () => code.textContent ?? '')));
+    code, h('div', { class: 'readout-foot' }, why, copy.el));
   return {
     el,
     set(rows, layout) {
@@ -72,6 +73,7 @@ export function matrixReadout(t: Translate, lang: Lang, onLayout: (layout: Layou
       });
       setText(code, formatMatrix(rows, layout, lang));
       code.setAttribute('aria-label', t(LABEL[layout][0], size));
+      copy.name(t(LABEL[layout][0], size));
       setText(why, t(LABEL[layout][1], size));
     },
   };

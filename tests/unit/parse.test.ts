@@ -194,7 +194,12 @@ describe('an angle typed in a slider field', () => {
     expect(deg('−12,5', 'fr', 'deg')).toBe(-12.5);
     expect(deg('45°', 'en', 'deg')).toBe(45);
     expect(deg('1e999', 'en', 'deg')).toBe('Too large to compute with: “1e999”.');
-    expect(deg('12,5', 'en', 'deg')).toBe('Expected one number, got 2: read as 12 | 5.');
+    expect(deg('12,5', 'en', 'deg')).toBe('Expected one number, got 2: read as 12 | 5. In English the decimal mark is a point: write 0.3, not 0,3.');
+    expect(deg('12 5', 'en', 'deg')).toBe('Expected one number, got 2: read as 12 | 5.');
+  });
+  it('an empty angle field asks for a number, as every field does', () => {
+    expect(deg('', 'en', 'deg')).toBe('Empty: type a number.');
+    expect(deg('  ', 'fr', 'rad')).toBe(translator('fr')('input.emptyOne', {}));
   });
   it('radians: a number times an optional pi or π over an optional integer', () => {
     expect(deg('1.5708', 'en', 'rad')).toBeCloseTo(90.0002, 4);

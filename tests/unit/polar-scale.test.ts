@@ -88,6 +88,12 @@ describe('mat3.invert and normalMatrix at graded scales (rows of very different 
     const m4 = mat4.fromRows([[1e-300, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]);
     close(mat3.normalMatrix(m4), [1e300, 0, 0, 0, 1, 0, 0, 0, 1]);
   });
+  it('mat4.invert of an affine M is decided by its 3×3 part: diag(1e-15, 1, 1) moved by (1, 0, 0) inverts, and so does 1e-300 beside a translation', () => {
+    close(mat4.invert(mat4.compose([1, 0, 0], mat3.fromRows([[1e-15, 0, 0], [0, 1, 0], [0, 0, 1]]))), [1e15, 0, 0, -1e15, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+    close(mat4.invert(mat4.compose([1e-10, 2, 3], mat3.fromRows([[1e-300, 0, 0], [0, 1, 0], [0, 0, 2]]))), [1e300, 0, 0, -1e290, 0, 1, 0, -2, 0, 0, 0.5, -1.5, 0, 0, 0, 1]);
+    expect(() => mat4.invert(mat4.compose([1, 0, 0], mat3.fromRows([[1, 2, 3], [2, 4, 6], [0, 0, 1]])))).toThrow(/4×4 matrix is singular/);
+    expect(() => mat4.invert(mat4.fromRows([[1, 0, 0, Number.NaN], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]))).toThrow(RangeError);
+  });
   it('M M⁻¹ = I for random matrices with rows scaled from 1e-150 to 1e150 (entry i, j relative to s_i / s_j, the scale it has)', () => {
     const random = seeded(5);
     for (let i = 0; i < 500; i++) {
