@@ -20,10 +20,12 @@ export function scrubber(o: {
   lang: Lang;
   /** What Play runs, e.g. "Play both paths". */
   playLabel: string;
+  /** The slider's name on screen, when "t" already names something else on the page (the lecture's translation t). */
+  label?: string;
   durationMs?: number;
   onT: (t: number) => void;
 }): Scrubber {
-  const tSlider = slider({ label: o.t('shared.t'), name: 't', min: 0, max: 1, step: 0.01, unit: '', digits: 2, t: o.t, lang: o.lang, onInput: (value) => {
+  const tSlider = slider({ label: o.label ?? o.t('shared.t'), name: 't', min: 0, max: 1, step: 0.01, unit: '', digits: 2, t: o.t, lang: o.lang, onInput: (value) => {
     player.stop();
     o.onT(value);
   } });
