@@ -89,7 +89,7 @@ test.describe('pasting a matrix', () => {
     await page.goto('representations/?lang=en&euler=0,0,90');
     const code = page.locator('.matrix-code');
     for (const layout of ['Lecture (rows)', 'three.js Matrix3.set(…)', 'three.js .elements', 'gl-matrix array', 'GLSL constructor']) {
-      await page.getByRole('button', { name: layout }).click();
+      await page.getByRole('button', { name: layout, exact: true }).click();
       const text = await code.innerText();
       await page.getByRole('slider', { name: 'γ' }).fill('0');
       await expect(angle(page, 'γ')).toHaveValue('0.00');
@@ -100,7 +100,7 @@ test.describe('pasting a matrix', () => {
 
   test('the three.js set() tab of a 3×3 says Matrix3 and 9 arguments', async ({ page }) => {
     await page.goto('representations/?lang=en');
-    await page.getByRole('button', { name: 'three.js Matrix3.set(…)' }).click();
+    await page.getByRole('button', { name: 'three.js Matrix3.set(…)', exact: true }).click();
     await expect(page.locator('.matrix-code')).toContainText('new THREE.Matrix3().set(');
     await expect(page.getByText('set() takes its 9 arguments row by row')).toBeVisible();
   });

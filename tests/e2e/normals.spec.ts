@@ -58,11 +58,11 @@ test.describe('normals', () => {
     await page.goto('normals/?lang=en');
     await expect(page.locator('.axis-label', { hasText: 'by M (wrong)' })).toBeVisible();
     await expect(page.locator('.axis-label', { hasText: 'by (M⁻¹)ᵀ (right)' })).toBeVisible();
-    await expect(page.locator('.normals-legend')).toHaveText('normals by M (wrong) normals by N = (M⁻¹)ᵀ (right)');
+    await expect(page.locator('.normals-legend')).toHaveText('normals by M (wrong) normals by N = (M⁻¹)ᵀ (right)', { useInnerText: true }); // as it is seen: the cofactor's name is hidden
     // over the sphere the largest angle is 2·atan(4) − 90° = 61.93°
     await expect(page.getByText('Largest angle between M n and N n over the 1106 vertices: 61.93°')).toBeVisible();
     const rows = page.getByRole('table', { name: 'The angle between n′ and t′ = M t' }).locator('tbody tr');
-    await expect(rows).toHaveCount(8);
+    await expect(rows).toHaveCount(5);
     for (const row of await rows.all()) {
       await expect(row.locator('td').nth(1)).toHaveText('90.00°');
       await expect(row.locator('td').nth(0)).not.toHaveText('90.00°');
@@ -137,7 +137,26 @@ test.describe('normals', () => {
     await expect(page.getByRole('status').filter({ hasText: 'M est singulière : (M⁻¹)ᵀ n’existe pas ; le rendu de droite utilise la comatrice' })).toBeVisible();
     await expect(page.getByText('Plus grand angle entre M n et N n sur les 1106 sommets : 90,00°')).toBeVisible();
     await expect(page.getByText(/chaque normale va sur ± la normale du plan \((0|−0),0000\s;\s(0|−0),0000\s;\s(1|−1),0000\)/)).toBeVisible();
-    await expect(page.getByText('Matrix3.invert() gives the zero matrix')).toBeVisible();
+    await expect(page.getByText('Matrix3.invert() donne la matrice nulle')).toBeVisible(); // French comments on a French page
+    // the right render is named by what it uses, on the view and in its card
+    await expect(page.getByText('normales par la comatrice C = det(M)(M⁻¹)ᵀ (juste)')).toBeVisible();
+    await expect(page.getByText('normales par N = (M⁻¹)ᵀ (juste)')).toBeHidden();
+  });
+
+  test('tiny scales do not crash the page: (M⁻¹)ᵀ exists, the inputs, the table and the claims follow the numbers', async ({ page, consoleErrors }) => {
+    await page.goto('normals/?lang=en&scale=1e-15,1,1');
+    await expect(page.getByRole('textbox', { name: 'Scales sx, sy, sz (K’s diagonal)' })).not.toHaveValue('');
+    const rows = page.getByRole('table', { name: 'The angle between n′ and t′ = M t' }).locator('tbody tr');
+    await expect(rows).toHaveCount(5);
+    await expect(page.getByText(/^det M = 1\.0000 × 10⁻¹⁵/)).toBeVisible();
+    await page.goto('normals/?lang=en&m=1,2,3,4,5,6,7,8,9&mesh=teapot');
+    await expect(page.locator('.axis-label', { hasText: 'by cofactor C = det(M)(M⁻¹)ᵀ' })).toBeVisible();
+    await expect(page.getByText('the wrong normal is exactly 90° off the right one')).toBeVisible();
+    await expect(page.getByText('always less than 90°')).toHaveCount(0);
+    await page.goto('normals/?lang=en&m=1,0,0,0,1,0,0,0,0.001&mesh=cube');
+    await expect(page.getByText('n is an eigenvector of Mᵀ M')).toBeVisible();
+    await expect(page.getByText('M n stays within 0.005° of the right normal at every vertex')).toBeVisible();
+    expect(consoleErrors).toEqual([]);
   });
 
   test('a bad m in the URL is named in a notice; the page keeps the default', async ({ page }) => {

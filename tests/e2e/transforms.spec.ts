@@ -6,7 +6,7 @@ test.describe('transforms', () => {
     await page.goto('transforms/?lang=en&t=0.25');
     await expect(page.getByRole('status').filter({ hasText: 'Step 1 of 2: the right factors act first. In M₁ = TR, R turns it by 60.0° about the origin; in M₂ = RT, T moves it by t = (2.000, 0.000, 0.000).' })).toBeVisible();
     await page.getByRole('slider', { name: 't' }).fill('0.75');
-    await expect(page.getByRole('status').filter({ hasText: 'Step 2 of 2: then the left factors.' })).toContainText('the teapot swings along an arc about the origin');
+    await expect(page.getByRole('status').filter({ hasText: 'Step 2 of 2: then the left factors.' })).toContainText('the teapot swings along an arc about R’s axis through the origin');
     await expect(page.getByText('RT sends the teapot’s origin to Rt = (1.000, 1.732, 0.000), not to t')).toBeVisible();
     await expect(page.getByRole('figure').filter({ hasText: 'three.js: multiply and premultiply' }).locator('pre')).toContainText('const RT = T.clone().premultiply(R); // R·T = M₂');
     await page.getByRole('textbox', { name: 'Translation t' }).fill('0, 1, 0');
@@ -65,7 +65,7 @@ test.describe('transforms', () => {
     const code = storage.locator('.readout pre');
     const lecture = (await code.innerText()).split('\n').map((line) => line.replace(/[│]/g, '').trim().split(/\s+/).map((x) => Number(x.replace('−', '-'))));
     expect(lecture).toHaveLength(4);
-    await storage.getByRole('button', { name: 'GLSL constructor' }).click();
+    await storage.getByRole('button', { name: 'GLSL constructor', exact: true }).click();
     await expect(code).toContainText('mat4(');
     const glsl = await code.innerText();
     const p = [0.3, -1.2, 2.5];
@@ -110,6 +110,93 @@ void main() {
     await expect(page.getByRole('status').filter({ hasText: 'Step 1 of 3: T(−p₀) brings p₀ to the origin' })).toBeVisible();
     await page.getByRole('button', { name: 'Play the steps' }).click();
     await expect(page.getByRole('textbox', { name: 't, value' })).toHaveValue('1.00', { timeout: 10_000 });
-    await expect(page.getByRole('status').filter({ hasText: 'Done (t = 1). The teapot has turned about p₀' })).toBeVisible();
+    await expect(page.getByRole('status').filter({ hasText: 'Done. The teapot has turned about p₀' })).toBeVisible();
+  });
+  test('TR = RT when Rt = t: said, and why; otherwise t swings on a circle about R’s axis, of the radius derive gives', async ({ page }) => {
+    const cases = [
+      ['euler=0,0,90&trans=0,0,2', 't lies on the axis of R, n = (0.000, 0.000, 1.000): the turn leaves t where it is'],
+      ['euler=0,0,90&trans=0,0,0', 't = 0: there is no move'],
+      ['euler=0,0,0&trans=1,2,3', 'R = I: there is no turn'],
+    ] as const;
+    for (const [state, why] of cases) {
+      await page.goto(`transforms/?lang=en&mode=order&${state}&t=1`);
+      await expect(page.getByRole('heading', { level: 2, name: 'Here TR = RT' })).toBeVisible();
+      await expect(page.getByText(`Here TR = RT: ${why}`)).toBeVisible();
+      await expect(page.getByRole('status').filter({ hasText: 'M₁ = TR and M₂ = RT end at the same place.' })).toContainText(why);
+      await expect(page.getByText(/TR is not RT|not at t|not to t|along the arc/)).toHaveCount(0);
+    }
+    await page.goto('transforms/?lang=en&mode=order&conv=ZYX&euler=30,45,60&trans=1,2,3');
+    await expect(page.getByRole('heading', { level: 2, name: 'TR is not RT' })).toBeVisible();
+    const note = page.getByText(/^RT sends the teapot’s origin to Rt/);
+    await expect(note).toContainText('R turns t by 69.4° about its axis n = (');
+    await expect(note).toContainText('of radius ‖t − (t·n) n‖ = 2.954');
+    await expect(note).toContainText('‖Rt − t‖ = 3.362');
+  });
+
+  test('the exercises page is named as coming (it is not built): no dead link', async ({ page }) => {
+    for (const lang of ['en', 'fr'] as const) {
+      await page.goto(`transforms/?lang=${lang}`);
+      const card = page.getByRole('region', { name: lang === 'en' ? 'The lecture’s exercises' : 'Les exercices du cours' });
+      await expect(card).toContainText(lang === 'en' ? 'A page of exercises, to try them yourself first, is coming.' : 'est en préparation.');
+      await expect(card.getByRole('link')).toHaveCount(0);
+    }
+  });
+
+  test('at 1024×640 and 1280×800 the steps card shows its formulas whole, without its own scroll bar, even at the page’s end', async ({ page }) => {
+    for (const [width, height] of [[1024, 640], [1280, 800]] as const) {
+      await page.setViewportSize({ width, height });
+      for (const lang of ['en', 'fr'] as const) {
+        for (const state of ['mode=order', 'mode=order&euler=0,0,90&trans=0,0,2&t=0.75', 'mode=pivot&t=0.3', 'mode=barycenter', 'mode=inverse&s=-1.5&t=0.5']) {
+          await page.goto(`transforms/?lang=${lang}&${state}`);
+          await page.evaluate(() => document.fonts.ready);
+          const card = page.locator('.stage > .card');
+          await expect(card.locator('.katex').first()).toBeVisible();
+          // the stage sticks under the top of the window: scrolled down (to the end), all of the card is in sight
+          for (const y of ['innerHeight', 'scrollHeight'] as const) {
+            await page.evaluate((to) => window.scrollTo(0, to === 'innerHeight' ? window.innerHeight : document.documentElement.scrollHeight), y);
+            const fit = await card.evaluate((el) => ({ scroll: el.scrollHeight - el.clientHeight, top: el.getBoundingClientRect().top, bottom: el.getBoundingClientRect().bottom, window: window.innerHeight }));
+            expect(fit.scroll, `${width}×${height} ${lang} ${state}`).toBeLessThanOrEqual(1);
+            expect(fit.bottom, `${width}×${height} ${lang} ${state} scrolled by ${y}`).toBeLessThanOrEqual(fit.window);
+            expect(fit.top).toBeGreaterThanOrEqual(0);
+          }
+        }
+      }
+    }
+  });
+
+  test('the labels in the view do not overlap one another nor the Reset view button', async ({ page }) => {
+    const shots = [[1280, 800, ''], [1024, 640, ''], [1024, 576, '&embed=1&panels=compact']] as const;
+    for (const [width, height, extra] of shots) {
+      await page.setViewportSize({ width, height });
+      for (const lang of ['en', 'fr'] as const) {
+        for (const mode of ['order', 'pivot', 'barycenter', 'inverse']) {
+          await page.goto(`transforms/?lang=${lang}&mode=${mode}${extra}`);
+          await expect(page.locator('.viewport canvas')).toBeVisible();
+          await page.waitForTimeout(200);
+          const clashes = await page.locator('.viewport').evaluate((viewport) => {
+            const boxes = [...viewport.querySelectorAll<HTMLElement>('.axis-label')]
+              .filter((el) => el.offsetParent !== null && getComputedStyle(el).display !== 'none' && el.textContent !== '')
+              .map((el) => ({ text: el.textContent!, r: el.getBoundingClientRect() }));
+            const button = [...viewport.querySelectorAll('button')].map((b) => ({ text: b.textContent!, r: b.getBoundingClientRect() }));
+            const meet = (a: DOMRect, b: DOMRect) => a.width > 0 && b.width > 0 && a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+            const out: string[] = [];
+            boxes.forEach((a, i) => [...boxes.slice(i + 1), ...button].forEach((b) => meet(a.r, b.r) && out.push(`${a.text} / ${b.text}`)));
+            return out;
+          });
+          expect(clashes, `${width}×${height}${extra} ${lang} ${mode}`).toEqual([]);
+        }
+      }
+    }
+  });
+
+  test('smaller things: a tiny det M in scientific form, trans in pivot mode ignored with a notice, French code comments', async ({ page }) => {
+    await page.goto('transforms/?lang=en&mode=inverse&s=0.01');
+    await expect(page.getByText('det M = s³ = 1.0000 × 10⁻⁶ (s = 0.010): M has an inverse for every s ≠ 0.')).toBeVisible();
+    await page.goto('transforms/?lang=en&mode=pivot&trans=1,2,3');
+    await expect(page.locator('.notice')).toContainText('Ignored URL parameter “trans”: not used in this mode (only mode=order, barycenter, inverse)');
+    await page.goto('transforms/?lang=fr&mode=pivot');
+    const code = page.getByRole('figure').filter({ hasText: 'three.js : multiply et premultiply' }).locator('pre');
+    await expect(code).toContainText('// T(p₀)·R·T(−p₀), écrit comme se lit la formule');
+    await expect(code).not.toContainText(/the |numerically/);
   });
 });

@@ -6,7 +6,7 @@ import { mat4ToThree } from '../../src/interop/three';
 import { HOME_DIRECTION, homeScreenBasis } from '../../src/render/viewport';
 import { MESH_IDS } from '../../src/render/meshes';
 import {
-  DEFAULT_STATE, PRESETS, SAMPLE_COUNT, SCREEN_RIGHT, TOWARDS_VIEWER, angleDeg, buildK, derive, follow, glslMat3, modelOf, parse, presetOf, serialize,
+  DEFAULT_STATE, PRESETS, SAMPLE_COUNT, glslFixed, SCREEN_RIGHT, TOWARDS_VIEWER, angleDeg, buildK, derive, follow, glslMat3, modelOf, parse, presetOf, serialize,
   threeSnippet, uniformSnippet, withBuild, withMatrix, withPreset, type State,
 } from '../../src/pages/normals/state';
 import { maxDiff } from './helpers';
@@ -137,10 +137,9 @@ describe('normals page: derive', () => {
     expect(derive(withM(mat3.fromRows([[1, 0, 0], [0, 0, 0], [0, 0, 0]]))).plane).toBeNull();
   });
 
-  it.each(MESH_IDS)('%s: 8 spread arrows on the visible side, 90° by N, at most 90° by M', (mesh) => {
+  it.each(MESH_IDS)('%s: 5 spread arrows on the visible side, 90° by N, at most 90° by M', (mesh) => {
     const d = derive({ ...withPreset(DEFAULT_STATE, 'shear'), mesh });
-    // a cube shows 7 corners at most (3 faces meet at each, with their own normals): one arrow per corner
-    expect(d.samples.length).toBe(mesh === 'cube' ? 6 : SAMPLE_COUNT);
+    expect(d.samples.length).toBe(SAMPLE_COUNT);
     expect(new Set(d.samples.map((s) => vec3.normalize(s.Mp).map((x) => x.toFixed(9)).join())).size).toBe(d.samples.length);
     for (const s of d.samples) {
       expect(vec3.dot(vec3.normalize(s.Nn), TOWARDS_VIEWER)).toBeGreaterThan(0);
@@ -176,7 +175,7 @@ describe('normals page: what the shader and the libraries get', () => {
     // GLSL: mat3(c0, c1, c2), m[j] is column j: M times e_j
     const packed = glslMat3(M);
     for (let j = 0; j < 3; j++) expect(packed.slice(3 * j, 3 * j + 3)).toEqual(mat3.transformVector(M, [0, 1, 2].map((i) => (i === j ? 1 : 0)) as unknown as Vec3));
-    const uniform = uniformSnippet(derive(withM(M)));
+    const uniform = uniformSnippet(derive(withM(M)), 'en');
     const numbers = [...uniform.split('\n').slice(1).join(' ').matchAll(/-?\d+(\.\d+)?/g)].map((m) => Number(m[0])).slice(1); // after "mat3"
     expect(maxDiff(numbers, glslMat3(derive(withM(M)).N!))).toBeLessThan(5e-7);
   });
@@ -185,10 +184,88 @@ describe('normals page: what the shader and the libraries get', () => {
     const d = derive(withM(M));
     const three = new THREE.Matrix3().getNormalMatrix(mat4ToThree(mat4.fromMat3(d.M)));
     expect(maxDiff(glslMat3(d.N!), three.elements)).toBeLessThan(1e-15);
-    const shown = [...threeSnippet(d).split('normalMatrix.set(')[1]!.matchAll(/-?\d+(\.\d+)?/g)].map((m) => Number(m[0]));
+    const shown = [...threeSnippet(d, 'en').split('normalMatrix.set(')[1]!.matchAll(/-?\d+(\.\d+)?/g)].map((m) => Number(m[0]));
     expect(maxDiff(shown, d.N!)).toBeLessThan(5e-7);
     const flat = new THREE.Matrix3().getNormalMatrix(mat4ToThree(mat4.fromMat3(buildK([1, 1, 0], [0, 0, 0]))));
     expect(flat.elements.every((x) => x === 0)).toBe(true);
-    expect(threeSnippet(derive(withPreset(DEFAULT_STATE, 'flat')))).toContain('zero matrix');
+    expect(threeSnippet(derive(withPreset(DEFAULT_STATE, 'flat')), 'en')).toContain('zero matrix');
+    // on a French page the snippets' comments are French
+    const fr = [glslFixed('fr'), uniformSnippet(d, 'fr'), threeSnippet(d, 'fr'), threeSnippet(derive(withPreset(DEFAULT_STATE, 'flat')), 'fr')].join('\n');
+    expect(fr).toContain('// calculée une fois par objet, sur le CPU');
+    expect(fr).not.toMatch(/\/\/.*\b(the|this|for|computed|gives|every|as)\b/);
+  });
+});
+
+describe('normals page: derive never throws, and says only what the numbers show', () => {
+  /** Entries of graded size 10^e, e in −300…300, with whole rows zeroed or made dependent (rank 1, rank 2). */
+  const graded = fc.tuple(
+    fc.array(fc.tuple(finite(-1, 1), fc.integer({ min: -300, max: 300 })), { minLength: 9, maxLength: 9 }),
+    fc.constantFrom('full', 'zero-row', 'rank1', 'rank2', 'zero'),
+  ).map(([entries, shape]) => {
+    const rows = [0, 1, 2].map((r) => entries.slice(3 * r, 3 * r + 3).map(([x, e]) => x * 10 ** e));
+    if (shape === 'zero-row') rows[1] = [0, 0, 0];
+    if (shape === 'rank1') { rows[1] = rows[0]!.map((x) => 2 * x); rows[2] = rows[0]!.map((x) => -x); }
+    if (shape === 'rank2') rows[2] = rows[0]!.map((x, i) => x + rows[1]![i]!);
+    if (shape === 'zero') rows.forEach((_, i) => { rows[i] = [0, 0, 0]; });
+    return mat3.fromRows(rows);
+  });
+  const finiteOrNaN = (xs: readonly number[]) => xs.every((x) => Number.isFinite(x) || Number.isNaN(x));
+
+  it('over M with entries 1e−300…1e300, zero rows, rank 1 and 2: no throw; what is drawn is finite, the rest finite or NaN/null', () => {
+    fc.assert(fc.property(graded, fc.constantFrom(...MESH_IDS), (M, mesh) => {
+      const d = derive({ ...DEFAULT_STATE, m: M, scale: [1, 1, 1], mesh });
+      const { k, offset, halfWidth, halfHeight, box } = d.layout;
+      expect([k, ...offset, halfWidth, halfHeight, ...box.min, ...box.max, ...d.drawn, ...d.model4, ...d.laneNormals.wrong, ...d.laneNormals.right].every(Number.isFinite)).toBe(true);
+      for (const s of d.samples) {
+        expect([...s.Mp, ...s.Mn, ...s.Nn, ...s.Mt].every(Number.isFinite)).toBe(true);
+        expect(finiteOrNaN([s.wrong.dot, s.wrong.angleDeg, s.right.dot, s.right.angleDeg])).toBe(true);
+      }
+      if (d.maxError) expect(d.maxError.deg).toBeGreaterThanOrEqual(0);
+      if (d.model4NormalT) expect(d.model4NormalT.every(Number.isFinite)).toBe(true);
+    }), { numRuns: 150 });
+  });
+
+  it('tiny but invertible (scale 1e−15, m = diag(1e−20, 1, 1), 1e−300 I): (M⁻¹)ᵀ used, 90° by N, drawn to fit', () => {
+    for (const s of [
+      parse(new URLSearchParams('scale=1e-15,1,1')).state,
+      parse(new URLSearchParams('m=1e-20,0,0,0,1,0,0,0,1')).state,
+      parse(new URLSearchParams('m=1e-300,0,0,0,1e-300,0,0,0,1e-300&mesh=torus')).state,
+    ]) {
+      const d = derive(s);
+      expect(d.kind).toBe('regular');
+      expect(d.samples.length).toBeGreaterThan(3);
+      for (const x of d.samples) expect(Math.abs(x.right.angleDeg - 90)).toBeLessThan(1e-9);
+      expect(d.model4NormalT).not.toBeNull();
+      expect(Math.max(...d.drawn.map(Math.abs))).toBeGreaterThan(0.5);
+    }
+    // 1e−300 I: a uniform scale, M n has the right direction everywhere
+    const tiny = derive(parse(new URLSearchParams('m=1e-300,0,0,0,1e-300,0,0,0,1e-300')).state);
+    expect(tiny.maxError!.deg).toBeLessThan(1e-5);
+  });
+
+  it('(M n)·(N n) = nᵀ Mᵀ (M⁻¹)ᵀ n = n · n > 0 for every invertible M (det < 0 too): under 90°; with the cofactor, det(M) n · n = 0: exactly 90°', () => {
+    fc.assert(fc.property(invertible, fc.boolean(), (M, mirror) => {
+      const m = mirror ? mat3.multiply(M, mat3.fromRows([[-1, 0, 0], [0, 1, 0], [0, 0, 1]])) : M;
+      const d = derive(withM(m));
+      expect(d.claims.wrongVsRight).toBe('under90');
+      d.mesh.normals.slice(0, 50).forEach((n) => {
+        expect(vec3.dot(mat3.transformVector(d.M, n), mat3.transformVector(d.N!, n))).toBeCloseTo(vec3.dot(n, n), 9);
+      });
+      expect(d.maxError!.deg).toBeLessThan(90);
+    }), { numRuns: 100 });
+    const flat = derive(parse(new URLSearchParams('m=1,2,3,4,5,6,7,8,9&mesh=teapot')).state);
+    expect(flat.kind).toBe('singular');
+    expect(flat.claims.wrongVsRight).toBe('exactly90');
+    expect(flat.maxError!.deg).toBeCloseTo(90, 6);
+  });
+
+  it('a diagonal M on the cube: M n stays normal (n an eigenvector of MᵀM): not called ≠ 0, no error claimed', () => {
+    const d = derive(parse(new URLSearchParams('m=1,0,0,0,1,0,0,0,0.001&mesh=cube')).state);
+    expect(d.similarity).toBeNull();
+    expect(Math.abs(d.samples[0]!.wrong.dot)).toBeLessThan(5e-5);
+    expect(d.claims.wrongNormalAtFirst).toBe(true);
+    expect(d.claims.noVisibleError).toBe(true);
+    const stretch = derive(DEFAULT_STATE);
+    expect([stretch.claims.wrongNormalAtFirst, stretch.claims.noVisibleError]).toEqual([false, false]);
   });
 });

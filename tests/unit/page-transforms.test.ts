@@ -6,9 +6,15 @@ import { euler, mat3, mat4, type EulerConvention, type Mat4, type Vec3 } from '.
 import { meshData } from '../../src/render/meshes';
 import { formatMatrix } from '../../src/ui/readout';
 import {
-  DEFAULT_STATE, MODES, chainOf, chainSnippet, derive, follow, meshCentres, object3dSnippet, parse, productsSnippet, rotationFactors, serialize,
+  DEFAULT_STATE, MODES, chainOf, chainSnippet, derive, exercisesPage, follow, meshCentres, object3dSnippet, parse, productsSnippet, rotationFactors, serialize,
   stepsProduct, withConvention, withScale, type Snippet, type State,
 } from '../../src/pages/transforms/state';
+import { messages } from '../../src/pages/transforms/messages';
+import { translator } from '../../src/i18n';
+import type { CatalogEntry } from '../../src/catalog';
+
+const en = translator('en', messages);
+const fr = translator('fr', messages);
 import { maxDiff } from './helpers';
 
 const finite = (min: number, max: number) => fc.double({ min, max, noNaN: true, noDefaultInfinity: true });
@@ -54,6 +60,13 @@ describe('transforms page: URL state', () => {
     expect(withScale(DEFAULT_STATE, 1e-3)).toEqual({ problem: 'range' });
     expect(withScale(DEFAULT_STATE, -2)).toEqual({ ...DEFAULT_STATE, s: -2 });
   });
+  it('an input the mode does not use is ignored with a notice, not dropped silently', () => {
+    const pivot = parse(new URLSearchParams('mode=pivot&trans=1,2,3&p0=1,0,0'));
+    expect(pivot.state).toMatchObject({ mode: 'pivot', trans: DEFAULT_STATE.trans, p0: [1, 0, 0] });
+    expect(pivot.ignored).toEqual([{ name: 'trans', reason: { key: 'transforms.reasonOtherMode', vars: { modes: 'order, barycenter, inverse' } } }]);
+    expect(parse(new URLSearchParams('mode=order&p0=1,0,0&s=2')).ignored.map((i) => [i.name, i.reason.key])).toEqual([['p0', 'transforms.reasonOtherMode'], ['s', 'transforms.reasonOtherMode']]);
+    expect(parse(new URLSearchParams('mode=inverse&trans=1,2,3&s=2')).ignored).toEqual([]);
+  });
   it('set-state: conv alone keeps the orientation; p0 alone opens the pivot; what is not named is kept exactly', () => {
     const current: State = { ...DEFAULT_STATE, anglesDeg: [10, 20, 30], p0: [Math.PI, 0, 1] };
     const next = { ...parse(serialize(current)).state, convention: 'ZYX' as EulerConvention };
@@ -78,6 +91,35 @@ describe('transforms page: derive', () => {
     const d = derive(DEFAULT_STATE);
     expect(d.order.Rt[0]).toBeCloseTo(1, 15);
     expect(d.order.Rt[1]).toBeCloseTo(Math.sqrt(3), 15);
+  });
+  it('TR = RT exactly when Rt = t: t = 0, R = I, or t on R’s axis; derive says which', () => {
+    const order = (query: string) => derive(parse(new URLSearchParams(query)).state).order;
+    expect(order('mode=order&euler=0,0,90&trans=0,0,2').commute).toBe('axis');
+    expect(order('mode=order&euler=0,0,90&trans=0,0,0').commute).toBe('zero');
+    expect(order('mode=order&euler=0,0,0&trans=1,2,3').commute).toBe('identity');
+    expect(order('mode=order&conv=ZYX&euler=30,45,60&trans=1,2,3').commute).toBeNull();
+    expect(derive(DEFAULT_STATE).order.commute).toBeNull();
+    // on a slanted axis too, up to rounding: t = 2.5 n
+    const d = derive(parse(new URLSearchParams('conv=ZYX&euler=30,45,60')).state);
+    expect(derive({ ...DEFAULT_STATE, convention: 'ZYX', anglesDeg: [30, 45, 60], trans: d.order.axis.map((x) => 2.5 * x) as unknown as Vec3 }).order.commute).toBe('axis');
+  });
+  it('t swings about R’s axis: on a circle of radius ‖t − (t·n)n‖ by R’s angle, the chord ‖Rt − t‖', () => {
+    const d = derive(parse(new URLSearchParams('mode=order&conv=ZYX&euler=30,45,60&trans=1,2,3')).state);
+    expect(d.angleDeg).toBeCloseTo(69.4, 1);
+    expect(d.order.radius).toBeCloseTo(2.954, 3);
+    fc.assert(fc.property(stateArb, (s) => {
+      const { order, angleDeg } = derive(s);
+      const off = (p: readonly number[]) => Math.hypot(...p.map((x, i) => x - order.centre[i]!));
+      expect(Math.abs(off(s.trans) - order.radius)).toBeLessThan(1e-9);
+      expect(Math.abs(off(order.Rt) - order.radius)).toBeLessThan(1e-9);
+      expect(Math.abs(order.chord - 2 * order.radius * Math.sin((angleDeg * Math.PI) / 360))).toBeLessThan(1e-9);
+      expect(maxDiff(mat3.transformVector(derive(s).R, order.axis), order.axis)).toBeLessThan(1e-9);
+    }));
+  });
+  it('the exercises note links their page only once it is built', () => {
+    const entry = (id: string, built: boolean): CatalogEntry => ({ meta: { id, title: 'planned.exercises.title', goal: 'planned.exercises.goal', section: 'planned.section.exercises' }, built });
+    expect(exercisesPage([entry('transforms', true), entry('exercises', false)])).toBe('coming');
+    expect(exercisesPage([entry('transforms', true), entry('exercises', true)])).toBe('link');
   });
   it('the pivot’s matrix keeps p0 fixed and is T(p0) R T(−p0) = [R, p0 − R p0; 0 1]', () => {
     fc.assert(fc.property(stateArb, (s) => {
@@ -143,10 +185,18 @@ describe('transforms page: the code snippets, run against three.js and gl-matrix
   it('multiply/premultiply, Object3D and the chain of local calls build the mode’s matrices (every mode, every convention)', () => {
     fc.assert(fc.property(stateArb, (s) => {
       const d = derive(s);
-      expect(runThree(productsSnippet(s, d))).toBeLessThan(1e-6);
-      expect(runThree(object3dSnippet(s, d))).toBeLessThan(1e-6);
+      expect(runThree(productsSnippet(s, d, en))).toBeLessThan(1e-6);
+      expect(runThree(object3dSnippet(s, d, fr))).toBeLessThan(1e-6);
       expect(runThree(chainSnippet(chainOf(s, d)))).toBeLessThan(1e-6);
     }), { numRuns: 120 });
+  });
+  it('the snippets’ comments are in the page’s language', () => {
+    for (const mode of MODES) {
+      const s: State = { ...DEFAULT_STATE, mode, convention: 'ZXY' };
+      const code = [productsSnippet(s, derive(s), fr).code, object3dSnippet(s, derive(s), fr).code].join('\n');
+      const comments = code.split('\n').map((line) => line.split('//')[1] ?? '').join(' ');
+      expect(comments).not.toMatch(/\b(the|numerically|written|built|no three)\b/);
+    }
   });
   it('the default state’s snippets read as a student writes them', () => {
     const d = derive(DEFAULT_STATE);
@@ -155,7 +205,7 @@ describe('transforms page: the code snippets, run against three.js and gl-matrix
       'const a = new THREE.Object3D();', 'a.translateX(2);', 'a.rotateZ(60 * deg);', 'a.updateMatrix(); // a.matrix = M₁',
       'const b = new THREE.Object3D();', 'b.rotateZ(60 * deg);', 'b.translateX(2);', 'b.updateMatrix(); // b.matrix = M₂',
     ].join('\n'));
-    expect(object3dSnippet(DEFAULT_STATE, d).code).toContain("obj.rotation.set(0, 0, 60 * deg, 'XYZ');");
+    expect(object3dSnippet(DEFAULT_STATE, d, en).code).toContain("obj.rotation.set(0, 0, 60 * deg, 'XYZ');");
   });
   it('the layouts of the storage card: Matrix4.set(…), .elements, gl-matrix’s mat4.fromValues(…) give M (6 decimals)', () => {
     fc.assert(fc.property(stateArb, (s) => {

@@ -11,6 +11,7 @@ import { wrapDeg } from '../../ui/euler-params';
 import { memoLast } from '../../ui/memo';
 import { codeNumber, formatMatrix } from '../../ui/readout';
 import type { Parsed } from '../../ui/page';
+import type { Lang } from '../../i18n';
 
 export interface State {
   /** K's diagonal: sx, sy, sz. */
@@ -146,7 +147,11 @@ export function angleDeg(a: Vec3, b: Vec3): number {
 /** a · b of the unit vectors along a and b (the cosine of their angle); NaN when one is zero. */
 const unitDot = (a: Vec3, b: Vec3) => vec3.dot(a, b) / (vec3.length(a) * vec3.length(b));
 
-/** Shorter than this against |M| · |n| counts as zero: a singular M sends some normals to 0. */
+/**
+ * A singular M (or its cofactor matrix) sends some normals and tangents to 0, and rounding leaves them at
+ * ~1e−17: shorter than this (the matrix over its largest |entry|, unit n) counts as 0. An invertible M sends
+ * no vector to 0, however short it comes out (diag(1e−20, 1, 1) makes e_x 1e−20 long): there, only 0 is 0.
+ */
 const VANISHES = 1e-12;
 
 export type Kind = 'regular' | 'mirror' | 'singular';
@@ -160,7 +165,7 @@ export interface Sample {
   readonly Mp: Vec3;
   readonly Mt: Vec3;
   readonly Mn: Vec3;
-  /** N n (or C n when M is singular). */
+  /** Where p is drawn (k M p, before the lane's offset); M t, M n and N n (or C n) with M and N (or C) over their largest |entry|: the directions, never under- or overflowed. */
   readonly Nn: Vec3;
   /** n′ · t′ of the unit vectors, and their angle (degrees): by M, and by N. NaN where a vector vanishes. */
   readonly wrong: { readonly dot: number; readonly angleDeg: number };
@@ -190,25 +195,40 @@ export interface Derived {
   /** Vertices where M n or N n vanishes (a singular M): left out of the largest error. */
   readonly vanished: number;
   readonly samples: readonly Sample[];
-  /** The scene: both lanes draw k·M (k ≤ 1 keeps a large M in view), moved by ∓offset along the screen's right. */
+  /** The scene: both lanes draw k·M (k fits a large or a tiny M into the view), moved by ∓offset along the screen's right. */
   readonly layout: { readonly k: number; readonly offset: Vec3; readonly halfHeight: number; readonly halfWidth: number; readonly box: { readonly min: Vec3; readonly max: Vec3 } };
   /** The right lane's uModel (4×4, row by row), its (uModel⁻¹)ᵀ (null when singular) and w of (uModel⁻¹)ᵀ (n, 0) at sample 1. */
+  /** What both lanes draw: k · M, computed without under- or overflow. */
+  readonly drawn: Mat3;
+  /** The lanes' normal matrices as the shader gets them: M and N (or C), each over its largest |entry| (the same directions). */
+  readonly laneNormals: { readonly wrong: Mat3; readonly right: Mat3 };
   readonly model4: Mat4;
   readonly model4NormalT: Mat4 | null;
   readonly w: number | null;
   /** Singular M of rank 2: the unit normal of the plane it flattens onto (C's columns lie along it); null otherwise or when C = 0. */
   readonly plane: Vec3 | null;
+  /** What the page may claim, decided from the numbers. */
+  readonly claims: {
+    /** M invertible: (M n)·(N n) = nᵀ Mᵀ (M⁻¹)ᵀ n = n · n > 0, under 90° (det < 0 too). Singular: (M n)·(C n) = det(M) n · n = 0, exactly 90°. */
+    readonly wrongVsRight: 'under90' | 'exactly90';
+    /** At arrow 1, |cos(M n, M t)| < ZERO_COS (shown 0.0000): M n is normal there (n is an eigenvector of Mᵀ M). */
+    readonly wrongNormalAtFirst: boolean;
+    /** The largest error is below NO_ERROR_DEG (shown 0.00°). */
+    readonly noVisibleError: boolean;
+  };
 }
 
 /** How many arrows each lane shows. */
-export const SAMPLE_COUNT = 8;
+export const SAMPLE_COUNT = 5;
 /** The transformed mesh is drawn at its size up to this radius, scaled down beyond (normals do not change under a uniform scale). */
 const FIT_RADIUS = 2.2;
 /** Room between the two lanes (the arrows stick out of the mesh). */
-const LANE_GAP = 1.3;
+const LANE_GAP = 0.7;
 
 /** The tangent ⟂ n where the wrong normal M n is furthest from perpendicular to M t (36 directions of the tangent plane). */
-function worstTangent(M: Mat3, n: Vec3): Vec3 {
+function worstTangent(M: Mat3, n: Vec3, zero: number): Vec3 {
+  // a tangent M sends to (nearly) 0 has no direction: it is not a candidate (a flattening M)
+  const cosine = (a: Vec3, b: Vec3) => (vec3.length(b) > zero ? unitDot(a, b) : NaN);
   const e1 = vec3.normalize(vec3.anyPerpendicular(n));
   const e2 = vec3.cross(n, e1);
   const Mn = mat3.transformVector(M, n);
@@ -216,18 +236,18 @@ function worstTangent(M: Mat3, n: Vec3): Vec3 {
   for (let i = 0; i < 36; i++) {
     const a = (i * Math.PI) / 36;
     const t = vec3.add(vec3.scale(e1, Math.cos(a)), vec3.scale(e2, Math.sin(a)));
-    const c = Math.abs(unitDot(Mn, mat3.transformVector(M, t)));
+    const c = Math.abs(cosine(Mn, mat3.transformVector(M, t)));
     if (c > worst + 1e-12) { worst = c; best = t; }
   }
   // the sign that makes the angle between M n and M t at most 90°: its distance from 90° is the lie
-  return unitDot(Mn, mat3.transformVector(M, best)) < 0 ? vec3.scale(best, -1) : best;
+  return cosine(Mn, mat3.transformVector(M, best)) < 0 ? vec3.scale(best, -1) : best;
 }
 
 /** Vertices on the visible side (N n towards the viewer), spread apart: farthest-point sampling of M p. */
-function pickSamples(Mp: readonly Vec3[], Nn: readonly Vec3[]): number[] {
+function pickSamples(Mp: readonly Vec3[], Nn: readonly Vec3[], zero: number): number[] {
   const facing = (i: number) => {
     const l = vec3.length(Nn[i]!);
-    return l > 0 ? vec3.dot(Nn[i]!, TOWARDS_VIEWER) / l : -1;
+    return l > zero ? vec3.dot(Nn[i]!, TOWARDS_VIEWER) / l : -1;
   };
   // well inside the visible side (arrows seen, not edge-on), else as far as it goes
   const all = Mp.map((_, i) => i);
@@ -259,30 +279,57 @@ function similarityOf(MtM: Mat3): number | null {
   return maxAbsDiff(MtM, mat3.fromRows([[c, 0, 0], [0, c, 0], [0, 0, c]])) <= 1e-12 * c ? c : null;
 }
 
+/** The largest |entry| (0 for the zero matrix). */
+const maxAbs = (m: readonly number[]) => Math.max(...m.map(Math.abs));
+/** m over its largest |entry|: the same directions (a positive factor), entries within ±1, so nothing under- or overflows. */
+const unitScaled = (m: Mat3): Mat3 => {
+  const s = maxAbs(m);
+  return s > 0 ? mat3.fromRows(mat3.toRows(m).map((r) => r.map((x) => x / s))) : m;
+};
+
+/** A cosine below this shows as 0.0000 (4 decimals): M n then counts as normal, and is not called "≠ 0". */
+export const ZERO_COS = 5e-5;
+/** An angle below this shows as 0.00°: no error is claimed. */
+export const NO_ERROR_DEG = 0.005;
+/** A mesh drawn smaller than this radius is scaled up to it (a tiny M: 1e−300 I is a uniform scale, the normals do not change). */
+const MIN_RADIUS = 0.5;
+
 const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
   const mesh = meshData(meshId);
   const det = mat3.determinant(M);
+  // mat3.normalMatrix decides, with its scale-free test (|det| against the rows' lengths): a tiny but
+  // well-shaped M inverts, a flat one throws, and then the cofactor matrix takes over
   let N: Mat3 | null;
   try {
     N = mat3.normalMatrix(mat4.fromMat3(M));
-  } catch {
-    N = null; // singular (scale-free test): (M⁻¹)ᵀ does not exist
+  } catch (e) {
+    if (!(e instanceof RangeError)) throw e;
+    N = null;
   }
   const C = mat3.cofactor(M);
   const kind: Kind = N === null ? 'singular' : det < 0 ? 'mirror' : 'regular';
   const rightNormal = N ?? C;
   const MtM = transposeTimes(M, M);
 
-  const size = Math.max(...M.map(Math.abs), Number.MIN_VALUE);
-  const rightSize = Math.max(...rightNormal.map(Math.abs), Number.MIN_VALUE);
-  const Mp = mesh.positions.map((p) => mat3.transformVector(M, p));
-  const Mn = mesh.normals.map((n) => mat3.transformVector(M, n));
-  const Nn = mesh.normals.map((n) => mat3.transformVector(rightNormal, n));
+  // directions and shapes from M and its normal matrix scaled to entries within ±1: any M, no under- or overflow
+  const scaleM = maxAbs(M);
+  const unitM = unitScaled(M);
+  const unitRight = unitScaled(N ?? mat3.cofactor(unitM));
+  // drawn = kUnit · unitM = k · M: fitted into the view, larger than MIN_RADIUS and smaller than FIT_RADIUS
+  const radius = Math.max(...mesh.positions.map((p) => vec3.length(mat3.transformVector(unitM, p))));
+  const trueRadius = radius * scaleM; // may over- or underflow: it is only compared
+  const kUnit = trueRadius > FIT_RADIUS ? FIT_RADIUS / radius : radius > 0 && trueRadius < MIN_RADIUS ? MIN_RADIUS / radius : radius > 0 ? scaleM : 1;
+  const k = scaleM > 0 ? kUnit / scaleM : 1;
+  const drawn = mat3.fromRows(mat3.toRows(unitM).map((r) => r.map((x) => kUnit * x)));
+  const Mp = mesh.positions.map((p) => mat3.transformVector(drawn, p));
+  const Mn = mesh.normals.map((n) => mat3.transformVector(unitM, n));
+  const Nn = mesh.normals.map((n) => mat3.transformVector(unitRight, n));
+  const zero = N ? 0 : VANISHES;
   let maxError: Derived['maxError'] = null;
   let vanished = 0;
   Mn.forEach((a, i) => {
     const b = Nn[i]!;
-    if (!(vec3.length(a) > VANISHES * size) || !(vec3.length(b) > VANISHES * rightSize)) {
+    if (!(vec3.length(a) > zero) || !(vec3.length(b) > zero)) {
       vanished++;
       return;
     }
@@ -290,41 +337,53 @@ const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
     if (!maxError || deg > maxError.deg) maxError = { deg, index: i, Mp: Mp[i]! };
   });
 
-  const samples = pickSamples(Mp, Nn).map((i): Sample => {
+  const samples = pickSamples(Mp, Nn, zero).map((i): Sample => {
     const n = mesh.normals[i]!;
-    const t = worstTangent(M, n);
-    const Mt = mat3.transformVector(M, t);
-    const pair = (nPrime: Vec3) => ({ dot: unitDot(nPrime, Mt), angleDeg: vec3.length(nPrime) > 0 && vec3.length(Mt) > 0 ? angleDeg(nPrime, Mt) : NaN });
+    const t = worstTangent(unitM, n, zero);
+    const Mt = mat3.transformVector(unitM, t);
+    const pair = (nPrime: Vec3) => vec3.length(nPrime) > zero && vec3.length(Mt) > zero
+      ? { dot: unitDot(nPrime, Mt), angleDeg: angleDeg(nPrime, Mt) }
+      : { dot: NaN, angleDeg: NaN };
     return { index: i, p: mesh.positions[i]!, n, t, Mp: Mp[i]!, Mt, Mn: Mn[i]!, Nn: Nn[i]!, wrong: pair(Mn[i]!), right: pair(Nn[i]!) };
   });
 
-  const radius = Math.max(...Mp.map((p) => vec3.length(p)));
-  const k = radius > FIT_RADIUS ? FIT_RADIUS / radius : 1;
-  const halfWidth = k * Math.max(...Mp.map((p) => Math.abs(vec3.dot(p, SCREEN_RIGHT))));
-  const halfHeight = k * Math.max(...Mp.map((p) => Math.abs(vec3.dot(p, SCREEN_UP))));
+  const halfWidth = Math.max(...Mp.map((p) => Math.abs(vec3.dot(p, SCREEN_RIGHT))));
+  const halfHeight = Math.max(...Mp.map((p) => Math.abs(vec3.dot(p, SCREEN_UP))));
   const offset = vec3.scale(SCREEN_RIGHT, Math.max(halfWidth, 0.6) + LANE_GAP / 2);
-  const box = { min: [0, 1, 2].map((i) => k * Math.min(...Mp.map((p) => p[i]!))) as unknown as Vec3, max: [0, 1, 2].map((i) => k * Math.max(...Mp.map((p) => p[i]!))) as unknown as Vec3 };
-  const model4 = mat4.compose(offset, mat3.fromRows(mat3.toRows(M).map((r) => r.map((x) => k * x))));
+  const box = { min: [0, 1, 2].map((i) => Math.min(...Mp.map((p) => p[i]!))) as unknown as Vec3, max: [0, 1, 2].map((i) => Math.max(...Mp.map((p) => p[i]!))) as unknown as Vec3 };
+  const model4 = mat4.compose(offset, drawn);
+  // (uModel⁻¹)ᵀ = [A⁻ᵀ 0; −(A⁻¹t)ᵀ 1] with A = k M, A⁻ᵀ = N / k: from N, no 4×4 inverse to fail; null when
+  // its entries overflow (an M whose rows are 10³⁰⁰ apart: A⁻ᵀ has no floating-point value)
   let model4NormalT: Mat4 | null = null;
   if (N) {
-    const inv = mat4.toRows(mat4.invert(model4));
-    model4NormalT = mat4.fromRows([0, 1, 2, 3].map((r) => [0, 1, 2, 3].map((c) => inv[c]![r]!)));
+    const AinvT = mat3.toRows(N).map((r) => r.map((x) => x / k));
+    const last = [0, 1, 2].map((c) => -(AinvT[0]![c]! * offset[0] + AinvT[1]![c]! * offset[1] + AinvT[2]![c]! * offset[2]));
+    const rows = [[...AinvT[0]!, 0], [...AinvT[1]!, 0], [...AinvT[2]!, 0], [...last, 1]];
+    if (rows.flat().every(Number.isFinite)) model4NormalT = mat4.fromRows(rows);
   }
   const first = samples[0];
   const w = model4NormalT && first ? model4NormalT[12]! * first.n[0] + model4NormalT[13]! * first.n[1] + model4NormalT[14]! * first.n[2] : null;
 
-  const columns = [0, 1, 2].map((c): Vec3 => [C[c]!, C[3 + c]!, C[6 + c]!]);
+  const unitC = mat3.cofactor(unitM);
+  const columns = [0, 1, 2].map((c): Vec3 => [unitC[c]!, unitC[3 + c]!, unitC[6 + c]!]);
   const longest = columns.reduce((a, b) => (vec3.length(b) > vec3.length(a) ? b : a));
-  const plane = kind === 'singular' && vec3.length(longest) > VANISHES * size * size ? vec3.normalize(longest) : null;
+  const plane = kind === 'singular' && vec3.length(longest) > VANISHES ? vec3.normalize(longest) : null;
 
+  const similarUnit = similarityOf(transposeTimes(unitM, unitM));
   return {
     mesh, M, det, kind, N, C, rightNormal, plane,
     NtM: transposeTimes(rightNormal, M), MtM,
-    similarity: similarityOf(MtM),
+    similarity: similarUnit === null ? null : similarUnit * scaleM * scaleM,
     nMinusM: N ? maxAbsDiff(N, M) : null,
     maxError, vanished, samples,
     layout: { k, offset, halfHeight, halfWidth, box },
+    drawn, laneNormals: { wrong: unitM, right: unitRight },
     model4, model4NormalT, w,
+    claims: {
+      wrongVsRight: N ? 'under90' : 'exactly90',
+      wrongNormalAtFirst: !!first && Math.abs(first.wrong.dot) < ZERO_COS,
+      noVisibleError: maxError !== null && (maxError as { deg: number }).deg < NO_ERROR_DEG,
+    },
   };
 });
 
@@ -340,19 +399,26 @@ export function glslMat3(m: Mat3): number[] {
   return [0, 1, 2].flatMap((c) => [m[c]!, m[3 + c]!, m[6 + c]!]);
 }
 
-/** The lecture's GLSL, and what to write instead (a mat3, .xyz kept, normalized). */
+/** The lecture's GLSL. */
 export const GLSL_LECTURE = 'mat4 normalTransform = transpose(inverse(Model));\nvec4 normal = normalTransform * vec4(vertex_normal, 0.0);';
-export const GLSL_FIXED = '// computed once per draw, on the CPU:\n// transpose(inverse(mat3(Model)))\nuniform mat3 uNormalMatrix;\n\nvec3 n = normalize(uNormalMatrix * vertex_normal);';
+/** What to write instead of the lecture's GLSL (a mat3, .xyz kept, normalized), its comments in the page's language. */
+export function glslFixed(lang: Lang): string {
+  const once = lang === 'fr' ? 'calculée une fois par objet, sur le CPU :' : 'computed once per draw, on the CPU:';
+  return `// ${once}\n// transpose(inverse(mat3(Model)))\nuniform mat3 uNormalMatrix;\n\nvec3 n = normalize(uNormalMatrix * vertex_normal);`;
+}
 
 /** The uniform of the right lane for this M: the numbers the page hands to the shader (GLSL mat3, column by column). */
-export function uniformSnippet(d: Derived): string {
-  return `// uNormalMatrix for this M, as GLSL writes it\n${formatMatrix(mat3.toRows(d.rightNormal), 'glsl', 'en')}`;
+export function uniformSnippet(d: Derived, lang: Lang): string {
+  const comment = lang === 'fr' ? 'uNormalMatrix pour cette M, écrite en GLSL' : 'uNormalMatrix for this M, as GLSL writes it';
+  return `// ${comment}\n${formatMatrix(mat3.toRows(d.rightNormal), 'glsl', 'en')}`;
 }
 
 /** three.js: getNormalMatrix of the model matrix, and the Matrix3 it gives for this M (null when singular: three.js gives zeros). */
-export function threeSnippet(d: Derived): string {
+export function threeSnippet(d: Derived, lang: Lang): string {
   const call = 'const normalMatrix = new THREE.Matrix3()\n  .getNormalMatrix(mesh.matrixWorld);';
-  if (!d.N) return `${call}\n// M is singular: Matrix3.invert() gives the zero matrix, every normal is lost`;
+  if (!d.N) {
+    return `${call}\n// ${lang === 'fr' ? 'M est singulière : Matrix3.invert() donne la matrice nulle, toutes les normales sont perdues' : 'M is singular: Matrix3.invert() gives the zero matrix, every normal is lost'}`;
+  }
   const rows = mat3.toRows(d.N).map((r) => `//   ${r.map(codeNumber).join(', ')}`);
-  return `${call}\n// for this M: normalMatrix.set(\n${rows.join(',\n')}\n// );`;
+  return `${call}\n// ${lang === 'fr' ? 'pour cette M :' : 'for this M:'} normalMatrix.set(\n${rows.join(',\n')}\n// );`;
 }

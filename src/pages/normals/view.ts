@@ -18,7 +18,7 @@ import { METHOD_COLOURS, methodTag } from '../../ui/palette';
 import { formatAngle, formatMagnitude, formatNumber, formatTuple, type MessageKey } from '../../i18n';
 import type { PageContext } from '../../ui/page';
 import { mat3, mat4, vec3, type Mat3, type Mat4, type Vec3 } from '../../math';
-import { GLSL_FIXED, GLSL_LECTURE, SAMPLE_COUNT, SCREEN_UP as SCREEN_UP_DIR, glslMat3, threeSnippet, uniformSnippet, type Derived, type State } from './state';
+import { GLSL_LECTURE, SAMPLE_COUNT, glslFixed, SCREEN_UP as SCREEN_UP_DIR, glslMat3, threeSnippet, uniformSnippet, type Derived, type State } from './state';
 
 export const WRONG_COLOUR = METHOD_COLOURS.componentwise;
 export const RIGHT_COLOUR = METHOD_COLOURS.slerp;
@@ -87,11 +87,12 @@ export function createView(ctx: PageContext<State>): View {
   const { t, lang, angleUnit } = ctx;
   const fmt = (x: number, d = 3) => formatNumber(x, lang, d);
   const tuple = (v: readonly number[], d = 3) => formatTuple(v, lang, d);
-  const small = (x: number) => formatNumber(x, lang, 4, 'scientific');
+  /** n′ · t′ and the products that should be 0: 4 decimals, below ZERO_COS shown as 0 (and called 0). */
+  const cosine = (x: number) => (Number.isNaN(x) ? '—' : formatNumber(x, lang, 4));
   const angle = (deg: number, d = 1) => (Number.isNaN(deg) ? '—' : formatAngle(deg, lang, angleUnit, d));
   const tex = (m: Mat3, d = 3) => texMatrix(mat3.toRows(m), lang, d);
   const texTuple = (v: readonly number[], d = 3) => `(${v.map((x) => texNumber(x, lang, d)).join(lang === 'fr' ? ';\\ ' : ',\\ ')})`;
-  const texSmall = (x: number) => texNumber(x, lang, 4, 'scientific');
+  const texZero = (x: number) => texNumber(x, lang, 4);
   const T = '^{\\mathsf T}';
 
   // ---- the scene: two lanes, left (by M) and right (by N), along the home view's right
@@ -123,18 +124,22 @@ export function createView(ctx: PageContext<State>): View {
 
   // ---- the stage's card: the two lanes named, the largest error, det
   const wrongName = t('normals.byM'), rightName = t('normals.byN');
+  // the right render's name follows what it uses: N, or the cofactor matrix when M is singular
+  const rightTag = methodTag(rightName, RIGHT_COLOUR), cofactorTag = methodTag(t('normals.byC'), RIGHT_COLOUR);
+  cofactorTag.hidden = true;
   const maxLine = h('p', { class: 'normals-max' });
   const detLine = h('p', { class: 'value' });
   const stageWarning = h('p', { class: 'warning', role: 'status' });
   const stage = h('div', { class: 'stage' }, viewport.el,
     h('section', { class: 'card', 'aria-labelledby': 'normals-lanes-heading' },
       h('h2', { id: 'normals-lanes-heading', class: 'sr-only', text: t('normals.lanesHeading') }),
-      h('p', { class: 'normals-legend secondary' }, methodTag(wrongName, WRONG_COLOUR), ' ', methodTag(rightName, RIGHT_COLOUR)),
+      h('p', { class: 'normals-legend secondary' }, methodTag(wrongName, WRONG_COLOUR), ' ', rightTag, cofactorTag),
       h('p', { class: 'explain', text: t('normals.legend') }),
       maxLine, detLine, stageWarning));
 
   // ---- the arrows as numbers
   const tableBody = h('tbody');
+  const past90 = h('p', { class: 'explain' });
   const tableCard = h('section', { class: 'card secondary', 'aria-labelledby': 'normals-table-heading' },
     h('h2', { id: 'normals-table-heading', text: t('normals.tableHeading') }),
     h('p', { class: 'explain', text: t('normals.tableIntro') }),
@@ -147,7 +152,7 @@ export function createView(ctx: PageContext<State>): View {
         h('th', { scope: 'col', text: t('normals.dotByM') }),
         h('th', { scope: 'col', text: t('normals.dotByN') }))),
       tableBody)),
-    h('p', { class: 'explain', text: t('normals.neverPast90') }));
+    past90);
 
   // ---- the derivation, live
   const derivationSteps = [formula(), formula(), formula(), formula()];
@@ -172,7 +177,7 @@ export function createView(ctx: PageContext<State>): View {
   lectureCode.set(GLSL_LECTURE);
   const wNote = h('p', {});
   const fixedCode = codeBlock(t, { label: t('normals.glslFixed') });
-  fixedCode.set(GLSL_FIXED);
+  fixedCode.set(glslFixed(lang));
   const uniformCode = codeBlock(t, { label: t('normals.glslUniform') });
   const threeCode = codeBlock(t, { label: t('normals.threeCode') });
   const codeCard = h('section', { class: 'card secondary', 'aria-labelledby': 'normals-code-heading' },
@@ -214,23 +219,23 @@ export function createView(ctx: PageContext<State>): View {
       for (const lane of lanes) lane.arrows.visible = state.arrows;
       if (shownMatrices !== d) {
         shownMatrices = d;
-        const { k, offset, halfHeight } = d.layout;
+        const { offset, halfHeight } = d.layout;
         lanes.forEach((lane, li) => {
           const sign = li === 0 ? -1 : 1;
           const shift = vec3.scale(offset, sign);
-          const model: Mat4 = mat4.compose(shift, mat3.fromRows(mat3.toRows(d.M).map((r) => r.map((x) => k * x))));
+          const model: Mat4 = mat4.compose(shift, d.drawn);
           (lane.material.uniforms.uModel!.value as THREE.Matrix4).copy(mat4ToThree(model));
           // GLSL takes a mat3 column by column (three.js uploads Matrix3.elements as they are)
-          (lane.material.uniforms.uNormalMatrix!.value as THREE.Matrix3).fromArray(glslMat3(lane.which === 'wrong' ? d.M : d.rightNormal));
-          const at = (p: Vec3): Vec3 => vec3.add(shift, vec3.scale(p, k));
+          (lane.material.uniforms.uNormalMatrix!.value as THREE.Matrix3).fromArray(glslMat3(d.laneNormals[lane.which])); // over their largest entry: float32 neither over- nor underflows
+          const at = (p: Vec3): Vec3 => vec3.add(shift, p);
           lane.normals.forEach((arrow, i) => {
             const s = d.samples[i];
             const n = s ? (lane.which === 'wrong' ? s.Mn : s.Nn) : null;
             arrow.group.visible = !!s && !!n && vec3.length(n) > 0;
             if (!s || !n || vec3.length(n) === 0) return;
             const from = at(s.Mp);
-            const pair = lane.which === 'wrong' ? s.wrong : s.right;
-            arrow.set(from, vec3.add(from, vec3.scale(vec3.normalize(n), ARROW_LENGTH)), angle(pair.angleDeg));
+            // the arrow's number on the view, its angles in the table: eight angle labels cluttered both renders
+            arrow.set(from, vec3.add(from, vec3.scale(vec3.normalize(n), ARROW_LENGTH)), lane.which === 'right' ? String(i + 1) : '');
           });
           lane.tangents.forEach((arrow, i) => {
             const s = d.samples[i];
@@ -242,14 +247,20 @@ export function createView(ctx: PageContext<State>): View {
           lane.worst.visible = d.maxError !== null;
           if (d.maxError) lane.worst.position.set(...at(d.maxError.Mp));
           lane.name.position.set(...vec3.add(shift, vec3.scale(SCREEN_UP_DIR, halfHeight + ARROW_LENGTH + 0.3)));
-          setText(lane.name.element, t(lane.which === 'wrong' ? 'normals.viewByM' : 'normals.viewByN'));
+          setText(lane.name.element, t(lane.which === 'wrong' ? 'normals.viewByM' : singular ? 'normals.viewByC' : 'normals.viewByN'));
         });
-        // both meshes whole in the home view, with room for the arrows (a phone, a compact embed)
-        const { min, max } = d.layout.box;
+        rightTag.hidden = singular;
+        cofactorTag.hidden = !singular;
+        // both meshes whole in the home view, tightly: their own drawn points (not their boxes' corners, which
+        // project wider) and the arrows' tips, so the two renders fill the view (a phone, a compact embed)
+        const stride = Math.max(1, Math.floor(d.mesh.positions.length / 600));
         const corners: [number, number, number][] = [];
-        for (const sign of [-1, 1]) for (let i = 0; i < 8; i++) {
-          const c = [i & 1 ? max[0] : min[0], i & 2 ? max[1] : min[1], i & 4 ? max[2] : min[2]].map((x, j) => x + sign * offset[j]! + (x > 0 ? 0.25 : -0.25));
-          corners.push(c as [number, number, number]);
+        for (const sign of [-1, 1]) {
+          const shift = vec3.scale(offset, sign);
+          for (let i = 0; i < d.mesh.positions.length; i += stride) corners.push(vec3.add(shift, mat3.transformVector(d.drawn, d.mesh.positions[i]!)) as unknown as [number, number, number]);
+          for (const s of d.samples) for (const n of [s.Mn, s.Nn, s.Mt]) {
+            if (vec3.length(n) > 0) corners.push(vec3.add(vec3.add(shift, s.Mp), vec3.scale(vec3.normalize(n), ARROW_LENGTH)) as unknown as [number, number, number]);
+          }
         }
         viewport.frame(corners);
       }
@@ -260,7 +271,7 @@ export function createView(ctx: PageContext<State>): View {
       setText(maxLine, d.maxError
         ? t('normals.maxError', { angle: angle(d.maxError.deg, 2), vertex: d.maxError.index + 1, count: d.mesh.positions.length })
         : t('normals.maxErrorNone'));
-      setText(detLine, `det M = ${fmt(d.det, 4)}${d.layout.k < 1 ? ` · ${t('normals.drawnAt', { k: fmt(d.layout.k, 2) })}` : ''}`);
+      setText(detLine, `det M = ${formatNumber(d.det, lang, 4, 'scientific')}${d.layout.k !== 1 ? ` · ${t('normals.drawnAt', { k: fmt(d.layout.k, 2) })}` : ''}`);
       setText(stageWarning, singular ? t('normals.stageSingular') : d.kind === 'mirror' ? t(state.flip ? 'normals.stageMirror' : 'normals.stageMirrorUnfixed') : '');
 
       // ---- the table
@@ -268,34 +279,37 @@ export function createView(ctx: PageContext<State>): View {
         h('th', { scope: 'row', text: `${i + 1} (${s.index + 1})` }),
         h('td', { text: angle(s.wrong.angleDeg, 2) }),
         h('td', { text: angle(s.right.angleDeg, 2) }),
-        h('td', { text: Number.isNaN(s.wrong.dot) ? '—' : small(s.wrong.dot) }),
-        h('td', { text: Number.isNaN(s.right.dot) ? '—' : small(s.right.dot) }))));
+        h('td', { text: cosine(s.wrong.dot) }),
+        h('td', { text: cosine(s.right.dot) }))));
+      setText(past90, t(d.claims.wrongVsRight === 'under90' ? 'normals.neverPast90' : 'normals.exactly90'));
 
       // ---- the derivation with sample 1
       const s = d.samples[0];
       const Nname = singular ? 'C' : 'N';
       if (s) {
         setText(derivationNotes[0]!, t('normals.step1'));
-        derivationSteps[0]!.set(`\\begin{aligned}n &= ${texTuple(s.n)}\\\\ t &= ${texTuple(s.t)}\\\\ n\\cdot t &= ${texSmall(vec3.dot(s.n, s.t))}\\end{aligned}`);
+        derivationSteps[0]!.set(`\\begin{aligned}n &= ${texTuple(s.n)}\\\\ t &= ${texTuple(s.t)}\\\\ n\\cdot t &= ${texZero(vec3.dot(s.n, s.t))}\\end{aligned}`);
         setText(derivationNotes[1]!, t('normals.step2'));
         derivationSteps[1]!.set(`\\begin{aligned}t' &= M\\,t = ${texTuple(s.Mt)}\\\\ n' \\cdot t' &= 0\\ \\Rightarrow\\ (N n)${T}(M t) = 0\\end{aligned}`);
         setText(derivationNotes[2]!, t('normals.step3'));
-        derivationSteps[2]!.set(`\\begin{aligned}(${Nname}\\,n)${T}(M\\,t) &= n${T}(${Nname}${T}M)\\,t\\\\ &= ${texSmall(vec3.dot(s.Nn, s.Mt))}\\end{aligned}`);
+        derivationSteps[2]!.set(`\\begin{aligned}(${Nname}\\,n)${T}(M\\,t) &= n${T}(${Nname}${T}M)\\,t\\\\ &= ${texZero(vec3.dot(s.n, mat3.transformVector(d.NtM, s.t)))}\\end{aligned}`);
       }
       setText(derivationNotes[3]!, t(singular ? 'normals.step4Singular' : 'normals.step4'));
       derivationSteps[3]!.set(singular
         ? `\\begin{gathered}C = \\det(M)\\,(M^{-1})${T} = ${tex(d.C)}\\\\ C${T}M = \\det(M)\\,I = ${tex(d.NtM)}\\end{gathered}`
         : `\\begin{gathered}N${T}M = \\mathrm{Id}\\ \\Rightarrow\\ N = (M^{-1})${T} = ${tex(d.N!)}\\\\ N${T}M = ${tex(d.NtM)}\\end{gathered}`);
       wrongFormula.set(s
-        ? `\\begin{gathered}M${T}M = ${tex(d.MtM)}\\\\ (M n)${T}(M t) = n${T}(M${T}M)\\,t = ${texSmall(vec3.dot(s.Mn, s.Mt))}\\end{gathered}`
+        ? `\\begin{gathered}M${T}M = ${tex(d.MtM)}\\\\ (M n)${T}(M t) = n${T}(M${T}M)\\,t = ${texZero(vec3.dot(s.n, mat3.transformVector(d.MtM, s.t)))}\\end{gathered}`
         : `M${T}M = ${tex(d.MtM)}`);
-      setText(wrongNote, d.similarity === null ? t('normals.wrongNote') : t('normals.wrongNoteSimilar', { c: fmt(d.similarity, 4) }));
+      setText(wrongNote, d.similarity !== null ? t('normals.wrongNoteSimilar', { c: fmt(d.similarity, 4) })
+        : d.claims.wrongNormalAtFirst ? t('normals.wrongNoteHere') : t('normals.wrongNote'));
 
       // ---- the special cases
       const c = d.similarity;
       setText(caseHere, singular ? t('normals.hereSingular')
         : c !== null && Math.abs(c - 1) <= 1e-12 ? t(d.det > 0 ? 'normals.hereRotation' : 'normals.hereOrthogonalMirror', { diff: formatMagnitude(d.nMinusM!, lang, 2) })
         : c !== null ? t('normals.hereUniform', { c: fmt(c, 4), s: fmt(Math.sqrt(c), 4) })
+        : d.claims.noVisibleError ? t('normals.hereGeneralNoError')
         : t('normals.hereGeneral', { angle: d.maxError ? angle(d.maxError.deg, 2) : '—' }));
       setText(caseRotation, t('normals.caseRotation'));
       setText(caseUniform, t('normals.caseUniform'));
@@ -306,8 +320,8 @@ export function createView(ctx: PageContext<State>): View {
         const last = mat4.toRows(d.model4NormalT)[3]!;
         setText(wNote, t('normals.wNote', { offset: tuple(d.layout.offset, 3), row: tuple(last, 3), w: fmt(d.w, 4) }));
       } else setText(wNote, t('normals.wNoteSingular'));
-      uniformCode.set(uniformSnippet(d));
-      threeCode.set(threeSnippet(d));
+      uniformCode.set(uniformSnippet(d, lang));
+      threeCode.set(threeSnippet(d, lang));
 
       // ---- det < 0, singular
       setText(mirrorState, d.kind === 'mirror' ? t('normals.mirrorNow', { det: fmt(d.det, 4) }) : singular ? t('normals.mirrorSingular') : t('normals.mirrorNot', { det: fmt(d.det, 4) }));

@@ -13,6 +13,8 @@ import { LAYOUTS, type Layout } from '../../ui/readout';
 import { convertAnglesDeg, toRad, withAngle as withEulerAngle, eulerAnglesParam } from '../../ui/euler-params';
 import { memoLast } from '../../ui/memo';
 import type { Parsed } from '../../ui/page';
+import type { CatalogEntry } from '../../catalog';
+import type { Translate } from '../../i18n';
 
 export const MODES = ['order', 'pivot', 'barycenter', 'inverse'] as const;
 export type Mode = (typeof MODES)[number];
@@ -77,7 +79,19 @@ export function parse(params: URLSearchParams): Parsed<State> {
   }
   const [t] = read.numbers('t', 1, [DEFAULT_STATE.t], 0, 1);
   const layout = read.oneOf('layout', LAYOUTS, DEFAULT_STATE.layout);
-  return { state: { mode, convention, anglesDeg, trans, s: s!, p0, t: t!, layout }, ignored: read.ignored };
+  // an input the mode does not use is said to be ignored (not dropped silently from the URL), and not kept
+  const unused = (name: 'trans' | 'p0' | 's', usedBy: readonly Mode[]) => {
+    if (!params.has(name) || usedBy.includes(mode) || read.ignored.some((i) => i.name === name)) return false;
+    read.ignored.push({ name, reason: { key: 'transforms.reasonOtherMode', vars: { modes: usedBy.join(', ') } } });
+    return true;
+  };
+  const state: State = {
+    mode, convention, anglesDeg, t: t!, layout,
+    trans: unused('trans', MODES.filter((m) => m !== 'pivot')) ? DEFAULT_STATE.trans : trans,
+    p0: unused('p0', ['pivot']) ? DEFAULT_STATE.p0 : p0,
+    s: unused('s', ['inverse']) ? DEFAULT_STATE.s : s!,
+  };
+  return { state, ignored: read.ignored };
 }
 
 /** The mode and its own inputs (as the camera page): a link says what makes M, nothing stale from another mode. */
@@ -245,10 +259,23 @@ export const meshCentres = memoLast((): MeshCentres => {
 const maxAbs = (a: readonly number[], b: readonly number[]) => Math.max(...a.map((x, i) => Math.abs(x - b[i]!)));
 const IDENTITY4 = mat4.identity();
 
+/** Why TR = RT, when it is: no translation, no turn, or t on R's axis (the turn leaves it in place); null when they differ. */
+export type Commute = 'zero' | 'identity' | 'axis' | null;
+
+/** Rt = t within this fraction of ‖t‖ (t on the axis up to the shown decimals, and rounding): TR = RT. */
+export const COMMUTE_TOLERANCE = 1e-6;
+
 export interface OrderParts {
   readonly TR: Mat4;
   readonly RT: Mat4;
   readonly Rt: Vec3;
+  readonly commute: Commute;
+  /** R's unit axis n (the turn is by angleDeg about it; z when R = I). */
+  readonly axis: Vec3;
+  /** t swings to Rt on a circle about R's axis: its centre (t·n) n and radius ‖t − (t·n) n‖, by angleDeg; the chord ‖Rt − t‖. */
+  readonly centre: Vec3;
+  readonly radius: number;
+  readonly chord: number;
   /** The products of the factors, T(t)·R and R·T(t), against the closed forms [R t] and [R Rt]: their largest difference. */
   readonly productError: number;
 }
@@ -334,6 +361,24 @@ function inverseParts(R: Mat3, t: Vec3, s: number): InverseParts {
   return { M, det, inverse, numeric, inverseError: maxAbs(inverse, numeric), product, productError: maxAbs(product, IDENTITY4), reflection: det < 0 };
 }
 
+/** Where R carries t: about its axis n, on the circle of centre (t·n) n; and whether it stays (TR = RT). */
+function orbit(q: Quat, angleRad: number, trans: Vec3, Rt: Vec3): Pick<OrderParts, 'commute' | 'axis' | 'centre' | 'radius' | 'chord'> {
+  const v: Vec3 = q[3] < 0 ? [-q[0], -q[1], -q[2]] : [q[0], q[1], q[2]];
+  const sin = vec3.length(v);
+  const axis: Vec3 = sin === 0 ? [0, 0, 1] : vec3.scale(v, 1 / sin);
+  const centre = vec3.scale(axis, vec3.dot(trans, axis));
+  const radius = vec3.length(vec3.sub(trans, centre));
+  const chord = vec3.length(vec3.sub(Rt, trans));
+  const length = vec3.length(trans);
+  const commute: Commute = length === 0 ? 'zero' : angleRad <= COMMUTE_TOLERANCE ? 'identity' : radius <= COMMUTE_TOLERANCE * length ? 'axis' : null;
+  return { commute, axis, centre, radius, chord };
+}
+
+/** The note on the exercises: a link to their page once it is built, else named as coming. */
+export function exercisesPage(entries: readonly CatalogEntry[]): 'link' | 'coming' {
+  return entries.some((e) => e.meta.id === 'exercises' && e.built) ? 'link' : 'coming';
+}
+
 /** Everything but t: scrubbing reuses it (the lanes' paths included). */
 const partsOf = memoLast((mode: Mode, convention: EulerConvention, anglesDeg: Vec3, trans: Vec3, s: number, p0: Vec3) => {
   const R = mat3.fromEuler(toRad(anglesDeg), convention);
@@ -342,7 +387,7 @@ const partsOf = memoLast((mode: Mode, convention: EulerConvention, anglesDeg: Ve
   const Rt = mat3.transformVector(R, trans);
   const TR = mat4.compose(trans, R), RT = mat4.compose(Rt, R);
   const T = mat4.fromTranslation(trans), R4 = mat4.fromMat3(R);
-  const order: OrderParts = { TR, RT, Rt, productError: Math.max(maxAbs(mat4.multiply(T, R4), TR), maxAbs(mat4.multiply(R4, T), RT)) };
+  const order: OrderParts = { TR, RT, Rt, ...orbit(q, (angleDeg * Math.PI) / 180, trans, Rt), productError: Math.max(maxAbs(mat4.multiply(T, R4), TR), maxAbs(mat4.multiply(R4, T), RT)) };
   const pivot = pivotParts(R, q, p0);
   const mesh = meshCentres();
   const barycenter = vec3.add(mesh.barycenter, trans), boxCentre = vec3.add(mesh.boxCentre, trans);
@@ -402,8 +447,8 @@ function threeRotation(convention: EulerConvention, anglesDeg: Vec3): string {
 
 const translation = (v: Vec3) => `new THREE.Matrix4().makeTranslation(${v.map(num).join(', ')})`;
 
-/** `a.multiply(b)` is a·b, `a.premultiply(b)` is b·a: the mode's M built both ways where it has several factors. */
-export function productsSnippet(state: State, d: Derived): Snippet {
+/** `a.multiply(b)` is a·b, `a.premultiply(b)` is b·a: the mode's M built both ways where it has several factors. Its comments in the page's language (`t`). */
+export function productsSnippet(state: State, d: Derived, t: Translate): Snippet {
   const lines = [DEG_LINE, `const R = ${threeRotation(state.convention, state.anglesDeg)};`];
   const minus = (v: Vec3) => vec3.scale(v, -1);
   switch (state.mode) {
@@ -415,9 +460,9 @@ export function productsSnippet(state: State, d: Derived): Snippet {
       const p = state.mode === 'pivot' ? d.pivot.point : d.barycenter.point;
       const name = state.mode === 'pivot' ? 'p₀' : 'p̄';
       lines.push(
-        `// T(${name})·R·T(−${name}), written as the formula reads`,
+        `// T(${name})·R·T(−${name}), ${t('transforms.codeAsWritten')}`,
         `const M = ${translation(p)}`, '  .multiply(R)', `  .multiply(${translation(minus(p))});`,
-        '// the same M, built in the order its steps act on a point',
+        `// ${t('transforms.codeAsActing')}`,
         `const M2 = ${translation(minus(p))}`, '  .premultiply(R)', `  .premultiply(${translation(p)});`,
       );
       const M = state.mode === 'pivot' ? d.pivot.M : d.barycenter.M;
@@ -427,7 +472,7 @@ export function productsSnippet(state: State, d: Derived): Snippet {
       const s = num(state.s);
       lines.push(
         `const M = ${translation(state.trans)}`, '  .multiply(R)', `  .multiply(new THREE.Matrix4().makeScale(${s}, ${s}, ${s})); // T·R·S = [sR t; 0 1]`,
-        'const inverse = M.clone().invert(); // numerically',
+        'const inverse = M.clone().invert();',
         `const inverse2 = new THREE.Matrix4().makeScale(1 / ${s}, 1 / ${s}, 1 / ${s})`, '  .multiply(R.clone().transpose())', `  .multiply(${translation(minus(state.trans))}); // S(1/s)·Rᵀ·T(−t)`,
       );
       return { code: lines.join('\n'), checks: [{ expr: 'M', matrix: d.inverse.M }, { expr: 'inverse', matrix: d.inverse.inverse }, { expr: 'inverse2', matrix: d.inverse.inverse }] };
@@ -436,9 +481,9 @@ export function productsSnippet(state: State, d: Derived): Snippet {
 }
 
 /** The rotation of an Object3D: its Euler when three.js has the order, else its quaternion. */
-function objectRotation(name: string, convention: EulerConvention, anglesDeg: Vec3, q: Quat): string {
+function objectRotation(name: string, convention: EulerConvention, anglesDeg: Vec3, q: Quat, t: Translate): string {
   const twin = threeOrderOf(convention);
-  if (!twin) return `${name}.quaternion.set(${q.map(num).join(', ')}); // ${convention}: no three.js Euler order`;
+  if (!twin) return `${name}.quaternion.set(${q.map(num).join(', ')}); // ${t('transforms.codeNoEulerOrder', { convention })}`;
   const inOrder = twin.reversed ? [anglesDeg[2], anglesDeg[1], anglesDeg[0]] : [...anglesDeg];
   const perAxis = [0, 0, 0];
   [...twin.order].forEach((letter, i) => (perAxis['XYZ'.indexOf(letter)] = inOrder[i]!));
@@ -446,14 +491,14 @@ function objectRotation(name: string, convention: EulerConvention, anglesDeg: Ve
 }
 
 /** Object3D composes matrix = T(position)·R(quaternion)·S(scale): the mode's M, which is always of that form. */
-export function object3dSnippet(state: State, d: Derived): Snippet {
+export function object3dSnippet(state: State, d: Derived, t: Translate): Snippet {
   const position = mat4.translationPart(d.M);
   const s = state.mode === 'inverse' ? state.s : 1;
   const code = [
     DEG_LINE,
     'const obj = new THREE.Object3D();',
     `obj.position.set(${position.map(num).join(', ')});`,
-    objectRotation('obj', state.convention, state.anglesDeg, d.q),
+    objectRotation('obj', state.convention, state.anglesDeg, d.q, t),
     ...(s === 1 ? [] : [`obj.scale.setScalar(${num(s)});`]),
     `obj.updateMatrix(); // obj.matrix = T·R${s === 1 ? '' : '·S'}`,
   ].join('\n');

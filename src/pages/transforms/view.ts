@@ -17,12 +17,13 @@ import { matrixReadout } from '../../ui/readout';
 import { texMatrix, texNumber } from '../../ui/tex';
 import { decimalsFor } from '../../ui/parse';
 import { siblingHref } from '../../ui/links';
+import { catalog } from '../../catalog';
 import { formatAngle, formatMagnitude, formatNumber, formatTuple, type MessageKey } from '../../i18n';
 import type { PageContext } from '../../ui/page';
 import { mat3, mat4, vec3, type Mat4, type Vec3 } from '../../math';
 import {
-  MESH, chainOf, chainSnippet, object3dSnippet, productsSnippet,
-  type Call, type Derived, type LaneId, type Mode, type State, type StepName,
+  MESH, chainOf, meshCentres, chainSnippet, exercisesPage, object3dSnippet, productsSnippet,
+  stepsProduct, type Call, type Derived, type LaneId, type Mode, type State, type StepName,
 } from './state';
 
 /** Each lane's colour: M₁ = TR blue, M₂ = RT purple (Okabe-Ito, darkened for text on white); the pivot's and the centres'. */
@@ -44,6 +45,14 @@ const setMatrix = (o: THREE.Object3D, m: Mat4) => {
   o.matrix.copy(mat4ToThree(m));
   o.matrixWorldNeedsUpdate = true;
 };
+
+/** A box on the home view's screen plane, in its right and up coordinates: minRight, minUp, maxRight, maxUp. */
+type ScreenBox = readonly [number, number, number, number];
+/** The world axes' lengths to try, the usual one first: its labels go where no teapot, point or name is. */
+const AXIS_LENGTHS = [1.7, 1.4, 2.2, 2.6, 3.0, 3.4, 3.8, 4.2, 1.1, 0.8];
+const AXIS_LENGTH = AXIS_LENGTHS[0]!;
+/** Half a label on the home view (scene units, at the framed distance) and the gap to what it names. */
+const LABEL_HALF = 0.16;
 
 function coloured(text: string, colour: string): ReturnType<typeof label> {
   const tag = label(text, 'vector');
@@ -78,7 +87,41 @@ export function createView(ctx: PageContext<State>): View {
 
   // ---- the scene ----
   const viewport = createViewport(t, 2);
-  const { right } = homeScreenBasis();
+  const { right, up } = homeScreenBasis();
+  const onScreen = (p: THREE.Vector3) => [p.dot(right), p.dot(up)] as const;
+  const vertices = meshData(MESH).positions;
+  /** Where the teapot placed by m covers the home view. */
+  const teapotBox = (m: Mat4): ScreenBox => {
+    const pts = vertices.map((c) => onScreen(new THREE.Vector3(...mat4.transformPoint(m, c))));
+    return [Math.min(...pts.map((p) => p[0])), Math.min(...pts.map((p) => p[1])), Math.max(...pts.map((p) => p[0])), Math.max(...pts.map((p) => p[1]))];
+  };
+  const pointBox = (p: THREE.Vector3, half = LABEL_HALF): ScreenBox => {
+    const [x, y] = onScreen(p);
+    return [x - half, y - half, x + half, y + half];
+  };
+  /** A label's point just above (side 1) or below (−1) the teapot placed by m, on screen. */
+  const besideTeapot = (m: Mat4, side: 1 | -1): THREE.Vector3 => {
+    const centre = new THREE.Vector3(...mat4.transformPoint(m, meshCentres().boxCentre));
+    const box = teapotBox(m);
+    const edge = side === 1 ? box[3] : box[1];
+    return centre.addScaledVector(up, edge - onScreen(centre)[1] + side * 0.14);
+  };
+  /** Each axis as long as the first length whose label is clear of the obstacles (its line and label scaled together). */
+  const placeAxes = (axes: THREE.Group, obstacles: readonly ScreenBox[]) => {
+    [0, 1, 2].forEach((i) => {
+      const line = axes.children[2 * i]!, tag = axes.children[2 * i + 1]!;
+      const direction = new THREE.Vector3().setComponent(i, 1);
+      const at = (length: number) => direction.clone().multiplyScalar(length + 0.15);
+      // how far the label is outside the nearest obstacle (negative: inside it)
+      const clearance = (length: number) => {
+        const [x, y] = onScreen(at(length));
+        return Math.min(...obstacles.map((b) => Math.max(b[0] - LABEL_HALF - x, x - b[2] - LABEL_HALF, b[1] - LABEL_HALF - y, y - b[3] - LABEL_HALF)));
+      };
+      const length = AXIS_LENGTHS.find((l) => clearance(l) > 0) ?? AXIS_LENGTHS.reduce((a, b) => (clearance(b) > clearance(a) ? b : a));
+      line.scale.setScalar(length / AXIS_LENGTH);
+      tag.position.copy(at(length));
+    });
+  };
   const teapot = meshGeometry(meshData(MESH));
   const ghostMaterial = new THREE.MeshBasicMaterial({ color: 0x9aa0aa, transparent: true, opacity: 0.22, depthWrite: false });
   const body = (colour: string, opacity = 1) => {
@@ -98,9 +141,10 @@ export function createView(ctx: PageContext<State>): View {
     const radii = trace(hex(COLOURS.reference), true); // the origin to where a turn starts and ends: it turns about the origin
     const centre = marker(hex(COLOURS.m1), 0.05);
     const name = label('', 'method');
-    group.add(worldAxes(1.7), ghost, moving, path.line, radii.line, centre, name);
+    const axes = worldAxes(AXIS_LENGTH);
+    group.add(axes, ghost, moving, path.line, radii.line, centre, name);
     viewport.scene.add(group);
-    return { group, ghost, moving, path, radii, centre, name, id: null as LaneId | null };
+    return { group, axes, ghost, moving, path, radii, centre, name, id: null as LaneId | null };
   });
   // the pivot p₀ (or p̄), fixed; the same point carried along by M(t); R alone, in faint
   const pivotDot = marker(hex(COLOURS.p0), 0.06);
@@ -111,10 +155,12 @@ export function createView(ctx: PageContext<State>): View {
   const aloneTag = coloured('R p₀', COLOURS.reference);
   const boxDot = marker(hex(COLOURS.box), 0.035);
   const boxTag = coloured('', COLOURS.box);
+  // the bounding box itself, about the teapot where it starts: its centre is then plainly the box's, and p̄ is not
+  const boxOutline = new THREE.LineSegments(new THREE.EdgesGeometry(new THREE.BoxGeometry(1, 1, 1)), new THREE.LineBasicMaterial({ color: hex(COLOURS.box), transparent: true, opacity: 0.55 }));
   const atM = body(COLOURS.m1, 0.3); // inverse: the teapot at M, while it goes there and comes back
   const atMTag = coloured('M', COLOURS.m1);
   const startTag = coloured('', COLOURS.reference);
-  lanes[0]!.group.add(pivotDot, pivotTag, carried, aloneArc.line, aloneDot, aloneTag, boxDot, boxTag, atM, atMTag, startTag);
+  lanes[0]!.group.add(pivotDot, pivotTag, carried, aloneArc.line, aloneDot, aloneTag, boxDot, boxTag, atM, atMTag, startTag, boxOutline);
 
   // ---- the stage's card: t, what the step does, the mode's M ----
   const scrubSlot = h('div', {});
@@ -122,7 +168,7 @@ export function createView(ctx: PageContext<State>): View {
   const stageFormula = formula();
   const stageHeading = h('h2', { id: 'transforms-stage-heading', class: 'sr-only', text: t('transforms.stageHeading') });
   const stage = h('div', { class: 'stage' }, viewport.el,
-    h('section', { class: 'card', 'aria-labelledby': 'transforms-stage-heading' }, stageHeading, scrubSlot, stepNote, stageFormula.el));
+    h('section', { class: 'card transforms-stage-card', 'aria-labelledby': 'transforms-stage-heading' }, stageHeading, scrubSlot, stepNote, stageFormula.el));
 
   // ---- the mode's card ----
   const modeHeading = h('h2', { id: 'transforms-mode-heading' });
@@ -156,7 +202,9 @@ export function createView(ctx: PageContext<State>): View {
 
   const exercisesCard = h('section', { class: 'card secondary', 'aria-labelledby': 'transforms-exercises-heading' },
     h('h2', { id: 'transforms-exercises-heading', text: t('transforms.exercisesHeading') }),
-    h('p', {}, t('transforms.exercisesNote'), ' ', h('a', { href: siblingHref('exercises', lang, angleUnit), text: t('transforms.exercisesLink') })));
+    h('p', {}, t('transforms.exercisesNote'), ' ', ...(exercisesPage(catalog()) === 'link'
+      ? [t('transforms.exercisesGo'), ' ', h('a', { href: siblingHref('exercises', lang, angleUnit), text: t('transforms.exercisesLink') }), '.']
+      : [t('transforms.exercisesComing')])));
 
   /** The product a chain of calls builds, factor by factor (consecutive translations as one T(v)). */
   const texChain = (calls: readonly Call[], scale: number) => {
@@ -193,6 +241,9 @@ export function createView(ctx: PageContext<State>): View {
     update(state, d) {
       const mode = state.mode;
       const angle = formatAngle(d.angleDeg, lang, angleUnit, 1);
+      const { commute } = d.order;
+      const heading = t(mode === 'order' && commute ? 'transforms.orderHeadingSame' : MODE_HEADING[mode]);
+      const why = commute ? t(`transforms.orderWhy_${commute}`, { axis: tuple(d.order.axis) }) : '';
 
       // ---- the scene: what does not depend on t, when it changes ----
       if (shownParts !== d.lanes) {
@@ -223,7 +274,7 @@ export function createView(ctx: PageContext<State>): View {
         const point = mode === 'pivot' ? d.pivot.point : d.barycenter.point;
         for (const o of [pivotDot, pivotTag, carried]) o.visible = pivotLike;
         for (const o of [aloneArc.line, aloneDot, aloneTag]) o.visible = mode === 'pivot';
-        for (const o of [boxDot, boxTag]) o.visible = mode === 'barycenter';
+        for (const o of [boxDot, boxTag, boxOutline]) o.visible = mode === 'barycenter';
         for (const o of [atM, atMTag]) o.visible = mode === 'inverse';
         startTag.visible = mode !== 'order';
         (pivotDot.material as THREE.MeshStandardMaterial).color.set(mode === 'pivot' ? COLOURS.p0 : COLOURS.barycenter);
@@ -240,16 +291,31 @@ export function createView(ctx: PageContext<State>): View {
         }
         if (mode === 'barycenter') {
           boxDot.position.set(...d.barycenter.boxCentre);
+          boxOutline.position.set(...d.barycenter.boxCentre);
+          boxOutline.scale.set(...vec3.sub(d.barycenter.mesh.boxMax, d.barycenter.mesh.boxMin));
           boxTag.position.set(...d.barycenter.boxCentre).add(new THREE.Vector3(0.35, -0.22, 0));
           setText(boxTag.element, t('transforms.boxCentreShort'));
         }
         if (mode === 'inverse') {
           setMatrix(atM, d.inverse.M);
-          atMTag.position.set(...mat4.transformPoint(d.inverse.M, [0, 1.05 * Math.abs(state.s), 0]));
+          atMTag.position.copy(besideTeapot(d.inverse.M, 1));
         }
         const start = d.lanes[0]!.start;
         setText(startTag.element, t(mode === 'inverse' ? 'transforms.startInverse' : 'transforms.start'));
-        startTag.position.set(...mat4.transformPoint(start, [0, -1.15, 0]));
+        startTag.position.copy(besideTeapot(start, -1));
+        // the axes' labels clear of each teapot where it starts and ends, of the points and of their names
+        lanes.forEach((l, i) => {
+          const lane = d.lanes[i];
+          if (!lane) return;
+          const obstacles = [teapotBox(lane.start), teapotBox(mat4.multiply(stepsProduct(lane.steps, 1), lane.start))];
+          if (order) obstacles.push(pointBox(l.name.position));
+          if (i === 0) {
+            const shown = [pivotDot, pivotTag, aloneDot, aloneTag, boxDot, boxTag, atMTag, startTag].filter((o) => o.visible);
+            obstacles.push(...shown.map((o) => pointBox(o.position)));
+            if (mode === 'inverse') obstacles.push(teapotBox(d.inverse.M));
+          }
+          placeAxes(l.axes, obstacles);
+        });
         // what moves, centred on the view's target (the teapot may sit at t, far from the origin), and
         // kept whole by the home view: every lane's path with the teapot about it (a phone, a compact embed)
         const box = new THREE.Box3();
@@ -262,7 +328,6 @@ export function createView(ctx: PageContext<State>): View {
         for (const l of lanes) l.group.position.sub(centre);
         // the teapot about each point of the paths, as the home view sees it: a disc in its screen plane
         const reach = mode === 'inverse' ? Math.max(1, Math.abs(state.s)) : 1;
-        const { up } = homeScreenBasis();
         const framed: [number, number, number][] = [];
         lanes.forEach((l, i) => {
           d.lanes[i]?.path.forEach((p, k) => {
@@ -291,10 +356,11 @@ export function createView(ctx: PageContext<State>): View {
       const done = state.t === 1;
       const head = done ? t('transforms.stepDone') : t('transforms.stepOf', { k: index + 1, n: count });
       const body = mode === 'order'
-        ? t(index === 0 ? 'transforms.orderRight' : 'transforms.orderLeft', { m1: stepText(d.lanes[0]!.steps[index]!.name), m2: stepText(d.lanes[1]!.steps[index]!.name) })
+        ? t(index === 0 ? 'transforms.orderRight' : commute ? 'transforms.orderLeftSame' : 'transforms.orderLeft', { m1: stepText(d.lanes[0]!.steps[index]!.name), m2: stepText(d.lanes[1]!.steps[index]!.name), why })
         : stepText(step.name);
-      setText(stepNote, done ? `${head} ${t(`transforms.done_${mode}` as MessageKey)}` : `${head} ${body}`);
-      viewport.describe(t('transforms.describe', { mode: t(MODE_HEADING[mode]), step: stepNote.textContent ?? '' }));
+      const doneText = mode === 'order' && commute ? t('transforms.done_orderSame', { why }) : t(`transforms.done_${mode}` as MessageKey);
+      setText(stepNote, done ? `${head} ${doneText}` : `${head} ${body}`);
+      viewport.describe(t('transforms.describe', { mode: heading, step: stepNote.textContent ?? '' }));
 
       // ---- the stage's formula: the mode's M with its numbers ----
       const R = d.R;
@@ -317,7 +383,7 @@ export function createView(ctx: PageContext<State>): View {
       }
 
       // ---- the mode's card ----
-      setText(modeHeading, t(MODE_HEADING[mode]));
+      setText(modeHeading, heading);
       const Rtex = texMatrix(mat3.toRows(R), lang, 3);
       warning.hidden = true;
       setText(warning, '');
@@ -328,7 +394,8 @@ export function createView(ctx: PageContext<State>): View {
             + 'M_2 = RT &= \\left(\\begin{array}{c|c} R & 0 \\\\ \\hline 0 & 1\\end{array}\\right)\\left(\\begin{array}{c|c} I & t \\\\ \\hline 0 & 1\\end{array}\\right) = \\left(\\begin{array}{c|c} R & Rt \\\\ \\hline 0 & 1\\end{array}\\right)\\end{aligned}');
           formulaB.set(`R = ${Rtex}\\quad t = ${texVec(state.trans)}\\quad Rt = ${texVec(d.order.Rt)}`);
           setText(noteA, t('transforms.orderCheck', { error: mag(d.order.productError) }));
-          setText(noteB, t('transforms.orderArc', { length: fmt(vec3.length(state.trans), 3), Rt: tuple(d.order.Rt), angle, diff: tuple(vec3.sub(state.trans, d.order.Rt)) }));
+          setText(noteB, commute ? t('transforms.orderSame', { why })
+            : t('transforms.orderArc', { Rt: tuple(d.order.Rt), angle, axis: tuple(d.order.axis), radius: fmt(d.order.radius, 3), chord: fmt(d.order.chord, 3), diff: tuple(vec3.sub(state.trans, d.order.Rt)) }));
           formulaC.set(`TR - RT = \\left(\\begin{array}{c|c} 0 & t - Rt \\\\ \\hline 0 & 0\\end{array}\\right),\\quad t - Rt = ${texVec(vec3.sub(state.trans, d.order.Rt))}`);
           setText(noteC, '');
           setText(kind, t('transforms.orderRightToLeft'));
@@ -370,12 +437,12 @@ export function createView(ctx: PageContext<State>): View {
           formulaA.set(`\\begin{aligned}M^{-1} &= \\big(T(t)\\,R\\,S(s)\\big)^{-1} = S(\\tfrac1s)\\,R^{\\mathsf T}\\,T(-t)\\\\ &= \\left(\\begin{array}{c|c} \\tfrac{1}{s} R^{\\mathsf T} & -\\tfrac{1}{s} R^{\\mathsf T} t \\\\ \\hline 0 & 1\\end{array}\\right),\\quad \\tfrac1s = ${tex(1 / state.s, 4)}\\end{aligned}`);
           formulaB.set(`\\mathtt{mat4.invert}(M) = ${texBlock(inv.numeric, 4)}`);
           setText(noteA, t('transforms.inverseCheck', { error: mag(inv.inverseError) }));
-          setText(noteB, t('transforms.detNote', { s: fmt(state.s, 3), det: fmt(inv.det, 4) }));
+          setText(noteB, t('transforms.detNote', { s: fmt(state.s, 3), det: formatNumber(inv.det, lang, 4, 'scientific') }));
           formulaC.set(`M\\,M^{-1} = ${texBlock(inv.product, 4)}`);
           setText(noteC, t('transforms.productCheck', { error: mag(inv.productError) }));
           if (inv.reflection) {
             warning.hidden = false;
-            setText(warning, t('transforms.reflection', { s: fmt(state.s, 3), det: fmt(inv.det, 4) }));
+            setText(warning, t('transforms.reflection', { s: fmt(state.s, 3), det: formatNumber(inv.det, lang, 4, 'scientific') }));
           }
           setText(kind, t('transforms.inverseSteps'));
           break;
@@ -386,8 +453,8 @@ export function createView(ctx: PageContext<State>): View {
       setText(storageIntro, t(mode === 'order' ? 'transforms.storageIntroOrder' : 'transforms.storageIntro'));
       layoutShown = state.layout;
       readout.set(mat4.toRows(d.M), layoutShown);
-      products.set(productsSnippet(state, d).code);
-      object3d.set(object3dSnippet(state, d).code);
+      products.set(productsSnippet(state, d, t).code);
+      object3d.set(object3dSnippet(state, d, t).code);
       setText(object3dNote, t(mode === 'order' ? 'transforms.object3dOrder' : mode === 'inverse' ? 'transforms.object3dInverse' : 'transforms.object3dPivot'));
       const c = chainOf(state, d);
       chain.set(chainSnippet(c).code);
