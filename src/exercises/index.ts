@@ -1,0 +1,52 @@
+/**
+ * The exercises of the /exercises/ page (contract: exercises-api.md): `generate(id, seed)` is
+ * deterministic; `check(instance, answer)` says correct up to equivalence and a tolerance, or
+ * names the mistake; it never throws.
+ */
+import { onlyLengthWrong, same, TOLERANCE, wellFormed } from './answers';
+import { DEFINITIONS, type Definition } from './catalog';
+import { message } from './messages';
+import { seeded } from './random';
+import type { Answer, AnswerKind, AxisAngleAnswer, Instance, Lang, Verdict } from './types';
+
+export type { Answer, AnswerKind, AxisAngleAnswer, Instance, Lang, Mistake, Verdict } from './types';
+export { TOLERANCE } from './answers';
+
+export const EXERCISES: readonly { readonly id: string; readonly kind: AnswerKind }[] = DEFINITIONS.map(({ id, kind }) => ({ id, kind }));
+
+function definition(id: string): Definition {
+  const found = DEFINITIONS.find((d) => d.id === id);
+  if (!found) throw new RangeError(`Unknown exercise “${String(id).slice(0, 40)}”: expected one of ${DEFINITIONS.map((d) => d.id).join(', ')}.`);
+  return found;
+}
+
+/** The same id and seed always give the same instance. @throws RangeError for an unknown id. */
+export function generate(id: string, seed: number): Instance {
+  const d = definition(id);
+  const params = d.make(seeded(seed));
+  return { id, seed, params, answer: d.answer(params) };
+}
+
+export function check(instance: Instance, answer: unknown, lang: Lang = 'en'): Verdict {
+  const found = DEFINITIONS.find((d) => d.id === instance?.id);
+  if (!found || !wellFormed(found.kind, answer)) return { correct: false, mistake: 'malformed', message: message('malformed', lang) };
+  const given = answer as Answer;
+  try {
+    const conv = found.conv?.(instance.params);
+    // an axis-angle's axis is asked unit: the right rotation with a longer axis is named, not passed
+    if (found.kind === 'axisAngle' && Math.abs(Math.hypot(...(given as AxisAngleAnswer).axis) - 1) > TOLERANCE) {
+      const rotation = same(found.kind, given, found.answer(instance.params), conv);
+      return rotation ? { correct: false, mistake: 'not-normalized', message: message('not-normalized', lang) } : { correct: false, message: message('wrong', lang) };
+    }
+    const right = found.accepts ? found.accepts(instance.params, given) : same(found.kind, given, found.answer(instance.params), conv);
+    if (right) return { correct: true, message: message('correct', lang) };
+    for (const [mistake, wrong] of found.mistakes(instance.params)) {
+      if (same(found.kind, given, wrong, conv)) return { correct: false, mistake, message: message(mistake, lang) };
+    }
+    if (onlyLengthWrong(found.kind, given, found.answer(instance.params))) return { correct: false, mistake: 'not-normalized', message: message('not-normalized', lang) };
+  } catch {
+    // an answer the math refuses (e.g. an axis of zero length) is not of the right shape
+    return { correct: false, mistake: 'malformed', message: message('malformed', lang) };
+  }
+  return { correct: false, message: message('wrong', lang) };
+}
