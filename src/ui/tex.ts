@@ -14,3 +14,8 @@ export function texNumber(x: number, lang: 'fr' | 'en', digits = 3, small: 'zero
 export function texMatrix(rows: readonly (readonly number[])[], lang: 'fr' | 'en', digits = 3): string {
   return `\\begin{pmatrix}${rows.map((r) => r.map((x) => texNumber(x, lang, digits)).join(' & ')).join(' \\\\ ')}\\end{pmatrix}`;
 }
+
+/** A column vector (a point, a translation) as TeX. */
+export function texColumn(values: readonly number[], lang: 'fr' | 'en', digits = 3): string {
+  return texMatrix(values.map((x) => [x]), lang, digits);
+}

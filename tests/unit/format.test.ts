@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { formatAngle, formatMagnitude, formatNumber, formatScientific, formatTuple } from '../../src/i18n';
-import { texNumber } from '../../src/ui/tex';
+import { texColumn, texNumber } from '../../src/ui/tex';
 
 describe('the site’s number formatter', () => {
   it('fixed decimals in the sane range, a decimal comma and a real minus in French', () => {
@@ -50,6 +50,7 @@ describe("small: 'scientific' in tuples and TeX: a tiny non-zero value is not sh
     expect(formatTuple([1.234e-7, 0.5, 0], 'fr', 4, 'scientific')).toBe('(1,2340 × 10⁻⁷\u202f; 0,5000\u202f; 0,0000)');
     expect(formatTuple([1.234e-7, 0.5], 'en', 4)).toBe('(0.0000, 0.5000)');
     expect(texNumber(-1.234e-7, 'fr', 4, 'scientific')).toBe('-1{,}23\\times 10^{-7}');
+    expect(texColumn([1, -0.5, 0], 'fr', 2)).toBe('\\begin{pmatrix}1{,}00 \\\\ -0{,}50 \\\\ 0{,}00\\end{pmatrix}');
     expect(texNumber(9.9996e-7, 'en', 4, 'scientific')).toBe('1.00\\times 10^{-6}');
     expect(texNumber(1e-7, 'en', 4)).toBe('0.0000');
   });

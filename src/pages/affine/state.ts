@@ -9,6 +9,7 @@ import { ParamReader, urlNumbers, urlPrecision } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
 import { canonicalAnglesDeg, toDeg, toRad, wrapDeg } from '../../ui/euler-params';
+import { maxAbsDiff } from '../../ui/numeric';
 
 export type Key = 'm1' | 'm2';
 export const METHODS = ['naive', 'steps', 'rigid'] as const;
@@ -258,7 +259,6 @@ export interface Polar {
   readonly iteration: readonly IterationRow[] | null;
 }
 
-const maxAbs = (a: readonly number[], b: readonly number[]) => Math.max(...a.map((x, i) => Math.abs(x - b[i]!)));
 
 /** The columns of m in the order `order`, each times `signs`. */
 function columns(m: Mat3, order: readonly number[], signs: readonly number[] = [1, 1, 1]): Mat3 {
@@ -282,7 +282,7 @@ export const polarOf = memoLast((M: Mat3): Polar => {
   let iteration: IterationRow[] | null = null;
   if (!singular) {
     try {
-      iteration = mat3.polarIteration(M).map((Ri, i) => ({ i, Ri, toLimit: maxAbs(Ri, O), orthogonality: mat3.orthogonalityError(Ri) }));
+      iteration = mat3.polarIteration(M).map((Ri, i) => ({ i, Ri, toLimit: maxAbsDiff(Ri, O), orthogonality: mat3.orthogonalityError(Ri) }));
     } catch {
       iteration = null; // nearly singular for the inverse's own test: the iteration cannot start
     }
@@ -290,7 +290,7 @@ export const polarOf = memoLast((M: Mat3): Polar => {
   return {
     M, det, kind, W, sigma, V, O, detO: mat3.determinant(O), R, D,
     dEigen: [sigma[0], sigma[1], kind === 'negative' ? -sigma[2] : sigma[2]],
-    svdAgrees: maxAbs(flipped, R), iteration,
+    svdAgrees: maxAbsDiff(flipped, R), iteration,
   };
 });
 
@@ -311,6 +311,6 @@ export function derive(state: State): Derived {
   const keys = keysOf(state.m1, state.m2);
   const { steps, M } = methodsAt(state.m1, state.m2, keys.k1, keys.k2, state.t);
   const det = { naive: det4(M.naive), steps: det4(M.steps), rigid: det4(M.rigid) };
-  const agreement = maxAbs(M.steps, mat4.interpolateAffine(state.m1, state.m2, state.t));
+  const agreement = maxAbsDiff(M.steps, mat4.interpolateAffine(state.m1, state.m2, state.t));
   return { ...keys, at: { steps, M, det, agreement }, polar: polarOf(mat4.linearPart(state[state.polar])) };
 }

@@ -10,7 +10,7 @@ import { trace } from '../../render/gimbal';
 import { mat4ToThree } from '../../interop/three';
 import { h, setText } from '../../ui/dom';
 import { formula } from '../../ui/formula';
-import { texMatrix, texNumber } from '../../ui/tex';
+import { texColumn, texMatrix, texNumber } from '../../ui/tex';
 import { formatMatrix } from '../../ui/readout';
 import { plot } from '../../ui/plot';
 import { METHOD_COLOURS, methodTag } from '../../ui/palette';
@@ -74,7 +74,7 @@ export function createView(ctx: PageContext<State>): View {
   const tex = (m: Mat3) => texMatrix(rows3(m), lang, 3);
   /** Two matrices side by side must fit a 460 px card: 2 decimals there. */
   const tex2 = (m: Mat3) => texMatrix(rows3(m), lang, 2);
-  const texVec = (v: readonly number[], d = 3) => `\\begin{pmatrix}${v.map((x) => texNumber(x, lang, d)).join(' \\\\ ')}\\end{pmatrix}`;
+  const texVec = (v: readonly number[], d = 3) => texColumn(v, lang, d);
 
   // ---- the scene: three lanes, left to right on the home view's screen
   const viewport = createViewport(t, 3.4);

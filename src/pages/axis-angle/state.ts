@@ -9,6 +9,7 @@ import { ParamReader, urlNumbers } from '../../ui/url';
 import { wrapDeg } from '../../ui/euler-params';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
+import { maxAbs } from '../../ui/numeric';
 
 /** What the 3D view shows: v taken apart, the formula's three terms tip to tail, or u1 → u2. */
 export type SceneView = 'parts' | 'terms' | 'between';
@@ -194,7 +195,6 @@ function combine(terms: readonly (readonly [number, Mat3])[]): Mat3 {
   return mat3.fromRows([0, 1, 2].map((r) => [0, 1, 2].map((c) => terms.reduce((sum, [k, m]) => sum + k * m[3 * r + c]!, 0))));
 }
 
-const maxAbs = (values: readonly number[]) => Math.max(...values.map(Math.abs));
 const matrixDiff = (a: Mat3, b: Mat3) => maxAbs(a.map((x, i) => x - b[i]!));
 const vectorDiff = (a: Vec3, b: Vec3) => maxAbs(vec3.sub(a, b));
 

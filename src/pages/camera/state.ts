@@ -9,6 +9,7 @@ import { ParamReader, urlNumbers } from '../../ui/url';
 import { wrapDeg } from '../../ui/euler-params';
 import type { Ignored, Parsed } from '../../ui/page';
 import type { MessageKey } from '../../i18n';
+import { maxAbs } from '../../ui/numeric';
 
 export type Mode = 'lookat' | 'spherical' | 'roll';
 export const MODES: readonly Mode[] = ['lookat', 'spherical', 'roll'];
@@ -325,7 +326,6 @@ export function apply4(m: Mat4, v: readonly [number, number, number, number]): [
   return [0, 1, 2, 3].map((r) => m[4 * r]! * v[0] + m[4 * r + 1]! * v[1] + m[4 * r + 2]! * v[2] + m[4 * r + 3]! * v[3]) as [number, number, number, number];
 }
 
-const maxAbs = (values: readonly number[]) => Math.max(...values.map(Math.abs));
 const IDENTITY4 = mat4.identity();
 
 /**

@@ -12,6 +12,7 @@ import { memoLast } from '../../ui/memo';
 import { codeNumber, formatMatrix } from '../../ui/readout';
 import type { Parsed } from '../../ui/page';
 import type { Lang } from '../../i18n';
+import { maxAbs, maxAbsDiff } from '../../ui/numeric';
 
 export interface State {
   /** K's diagonal: sx, sy, sz. */
@@ -270,7 +271,6 @@ function pickSamples(Mp: readonly Vec3[], Nn: readonly Vec3[], zero: number): nu
 }
 
 const transposeTimes = (a: Mat3, b: Mat3) => mat3.multiply(mat3.transpose(a), b);
-const maxAbsDiff = (a: readonly number[], b: readonly number[]) => Math.max(...a.map((x, i) => Math.abs(x - b[i]!)));
 
 /** Mᵀ M = c I to rounding: c, else null. */
 function similarityOf(MtM: Mat3): number | null {
@@ -280,7 +280,6 @@ function similarityOf(MtM: Mat3): number | null {
 }
 
 /** The largest |entry| (0 for the zero matrix). */
-const maxAbs = (m: readonly number[]) => Math.max(...m.map(Math.abs));
 /** m over its largest |entry|: the same directions (a positive factor), entries within ±1, so nothing under- or overflows. */
 const unitScaled = (m: Mat3): Mat3 => {
   const s = maxAbs(m);

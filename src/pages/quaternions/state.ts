@@ -8,6 +8,7 @@ import { mat3, quat, vec3, type Mat3, type Quat, type Vec3 } from '../../math';
 import { angleAboutDeg, axisOf } from '../../ui/quat-params';
 import { ParamReader, urlNumbers, urlPrecision } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
+import { maxAbsDiff } from '../../ui/numeric';
 
 export interface State {
   readonly q1: Quat;
@@ -249,7 +250,6 @@ const ARC_SAMPLES = 48;
 const IDENTITY: Quat = [0, 0, 0, 1];
 const pure = (v: Vec3): Quat => [v[0], v[1], v[2], 0];
 const vectorPart = (q: Quat): Vec3 => [q[0], q[1], q[2]];
-const maxAbs = (a: readonly number[], b: readonly number[]) => Math.max(...a.map((x, i) => Math.abs(x - b[i]!)));
 const scaleQuat = (q: Quat, k: number): Quat => [q[0] * k, q[1] * k, q[2] * k, q[3] * k];
 const sandwich = (q: Quat, v: Vec3): Vec3 => vectorPart(quat.multiply(quat.multiply(q, pure(v)), quat.conjugate(q)));
 
@@ -317,15 +317,15 @@ export function derive(state: State): Derived {
     },
     composition: {
       R2v, R1R2v: quat.rotate(u1, R2v), p12v: sandwich(p12, v), R2R1v: quat.rotate(u2, quat.rotate(u1, v)),
-      matrixError: maxAbs(mat3.fromQuat(p12), R1R2),
-      orderDifference: maxAbs(R1R2, mat3.multiply(R2, R1)),
+      matrixError: maxAbsDiff(mat3.fromQuat(p12), R1R2),
+      orderDifference: maxAbsDiff(R1R2, mat3.multiply(R2, R1)),
     },
     rotation: {
       qv, left, result, vPrime, scaled, along, turned, lecture, matrix,
-      agreement: Math.max(maxAbs(vPrime, lecture), maxAbs(vPrime, matrix), maxAbs(lecture, matrix)),
+      agreement: Math.max(maxAbsDiff(vPrime, lecture), maxAbsDiff(vPrime, matrix), maxAbsDiff(lecture, matrix)),
     },
     negation: {
-      minus, sameR: maxAbs(mat3.fromQuat(minus), R1), angleDeg: angleAboutDeg(minus, state.axis1),
+      minus, sameR: maxAbsDiff(mat3.fromQuat(minus), R1), angleDeg: angleAboutDeg(minus, state.axis1),
       minusR, minusRDeterminant: mat3.determinant(minusR),
     },
     scaling: { q: scalingQ, typed: !unit1, normSquared: quat.dot(scalingQ, scalingQ), result: sandwich(scalingQ, v), rotated: vPrime },

@@ -15,6 +15,7 @@ import { memoLast } from '../../ui/memo';
 import type { Parsed } from '../../ui/page';
 import type { CatalogEntry } from '../../catalog';
 import type { Translate } from '../../i18n';
+import { maxAbsDiff } from '../../ui/numeric';
 
 export const MODES = ['order', 'pivot', 'barycenter', 'inverse'] as const;
 export type Mode = (typeof MODES)[number];
@@ -256,7 +257,6 @@ export const meshCentres = memoLast((): MeshCentres => {
 
 // ---- derive ----
 
-const maxAbs = (a: readonly number[], b: readonly number[]) => Math.max(...a.map((x, i) => Math.abs(x - b[i]!)));
 const IDENTITY4 = mat4.identity();
 
 /** Why TR = RT, when it is: no translation, no turn, or t on R's axis (the turn leaves it in place); null when they differ. */
@@ -345,7 +345,7 @@ function pivotParts(R: Mat3, q: Quat, point: Vec3): PivotParts {
   const M = mat4.compose(offset, R);
   const product = mat4.multiply(mat4.multiply(mat4.fromTranslation(point), mat4.fromMat3(R)), mat4.fromTranslation(vec3.scale(point, -1)));
   const Mp = mat4.transformPoint(M, point);
-  return { point, M, offset, productError: maxAbs(product, M), Mp, fixedError: maxAbs(Mp, point), Rp, moved: vec3.length(vec3.sub(Rp, point)),
+  return { point, M, offset, productError: maxAbsDiff(product, M), Mp, fixedError: maxAbsDiff(Mp, point), Rp, moved: vec3.length(vec3.sub(Rp, point)),
     aloneArc: Array.from({ length: ARC_SAMPLES + 1 }, (_, i) => quat.rotate(quat.slerp(IDENTITY_QUAT, q, i / ARC_SAMPLES), point)),
   };
 }
@@ -358,7 +358,7 @@ function inverseParts(R: Mat3, t: Vec3, s: number): InverseParts {
   const numeric = mat4.invert(M);
   const product = mat4.multiply(M, inverse);
   const det = mat3.determinant(mat4.linearPart(M));
-  return { M, det, inverse, numeric, inverseError: maxAbs(inverse, numeric), product, productError: maxAbs(product, IDENTITY4), reflection: det < 0 };
+  return { M, det, inverse, numeric, inverseError: maxAbsDiff(inverse, numeric), product, productError: maxAbsDiff(product, IDENTITY4), reflection: det < 0 };
 }
 
 /** Where R carries t: about its axis n, on the circle of centre (t·n) n; and whether it stays (TR = RT). */
@@ -387,7 +387,7 @@ const partsOf = memoLast((mode: Mode, convention: EulerConvention, anglesDeg: Ve
   const Rt = mat3.transformVector(R, trans);
   const TR = mat4.compose(trans, R), RT = mat4.compose(Rt, R);
   const T = mat4.fromTranslation(trans), R4 = mat4.fromMat3(R);
-  const order: OrderParts = { TR, RT, Rt, ...orbit(q, (angleDeg * Math.PI) / 180, trans, Rt), productError: Math.max(maxAbs(mat4.multiply(T, R4), TR), maxAbs(mat4.multiply(R4, T), RT)) };
+  const order: OrderParts = { TR, RT, Rt, ...orbit(q, (angleDeg * Math.PI) / 180, trans, Rt), productError: Math.max(maxAbsDiff(mat4.multiply(T, R4), TR), maxAbsDiff(mat4.multiply(R4, T), RT)) };
   const pivot = pivotParts(R, q, p0);
   const mesh = meshCentres();
   const barycenter = vec3.add(mesh.barycenter, trans), boxCentre = vec3.add(mesh.boxCentre, trans);

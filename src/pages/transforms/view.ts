@@ -14,7 +14,7 @@ import { h, setText } from '../../ui/dom';
 import { formula } from '../../ui/formula';
 import { codeBlock } from '../../ui/code';
 import { matrixReadout } from '../../ui/readout';
-import { texMatrix, texNumber } from '../../ui/tex';
+import { texColumn, texMatrix, texNumber } from '../../ui/tex';
 import { decimalsFor } from '../../ui/parse';
 import { siblingHref } from '../../ui/links';
 import { catalog } from '../../catalog';
@@ -76,7 +76,7 @@ export function createView(ctx: PageContext<State>): View {
   const tuple = (v: readonly number[], d = 3) => formatTuple(v, lang, d);
   const mag = (x: number) => formatMagnitude(x, lang, 2);
   const tex = (x: number, d = 3) => texNumber(x, lang, d);
-  const texVec = (v: readonly number[], d = 3) => `\\begin{pmatrix}${v.map((x) => tex(x, d)).join(' \\\\ ')}\\end{pmatrix}`;
+  const texVec = (v: readonly number[], d = 3) => texColumn(v, lang, d);
   /** A 4×4 as its blocks: the linear part | the translation, over 0 0 0 | 1. */
   const texBlock = (m: Mat4, d = 3) => {
     const rows = mat4.toRows(m);
@@ -168,7 +168,7 @@ export function createView(ctx: PageContext<State>): View {
   const stageFormula = formula();
   const stageHeading = h('h2', { id: 'transforms-stage-heading', class: 'sr-only', text: t('transforms.stageHeading') });
   const stage = h('div', { class: 'stage' }, viewport.el,
-    h('section', { class: 'card transforms-stage-card', 'aria-labelledby': 'transforms-stage-heading' }, stageHeading, scrubSlot, stepNote, stageFormula.el));
+    h('section', { class: 'card', 'aria-labelledby': 'transforms-stage-heading' }, stageHeading, scrubSlot, stepNote, stageFormula.el));
 
   // ---- the mode's card ----
   const modeHeading = h('h2', { id: 'transforms-mode-heading' });
