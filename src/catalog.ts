@@ -8,7 +8,7 @@ import type { MessageKey } from './i18n';
 const built = import.meta.glob<{ meta: PageMeta }>('./pages/*/meta.ts', { eager: true });
 
 const PLANNED: readonly PageMeta[] = [
-  { id: 'exercises', title: 'planned.exercises.title', goal: 'planned.exercises.goal', section: 'planned.section.exercises' },
+  { id: 'exercises', title: 'exercises.title', goal: 'exercises.goal', section: 'exercises.section' },
 ];
 /** The lecture's parts, in its order: the gallery's groups, and the order of the pages' previous/next links. */
 export const PARTS: readonly { readonly title: MessageKey; readonly ids: readonly string[] }[] = [

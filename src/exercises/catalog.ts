@@ -8,7 +8,7 @@ import { DEG } from './answers';
 import type { Random } from './random';
 import type { Answer, AnswerKind, Mistake } from './types';
 
-type Params = Record<string, unknown>;
+export type Params = Record<string, unknown>;
 
 export interface Definition {
   readonly id: string;
@@ -23,33 +23,33 @@ export interface Definition {
   accepts?(params: Params, answer: Answer): boolean;
 }
 
-const rows = (m: Mat3 | ReturnType<typeof mat4.identity>): number[] => [...m];
-const TAIT_BRYAN = euler.CONVENTIONS.filter((c) => new Set(c.toUpperCase()).size === 3);
+export const rows = (m: Mat3 | ReturnType<typeof mat4.identity>): number[] => [...m];
+export const TAIT_BRYAN = euler.CONVENTIONS.filter((c) => new Set(c.toUpperCase()).size === 3);
 /** Unit axes with small integer coordinates: (1, 2, 2)/3 is nicer to type than a random direction. */
-const AXES: readonly Vec3[] = ([[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 2, 2], [2, 1, 2], [2, -2, 1], [1, -2, 2], [0, 3, 4], [4, 0, 3], [3, 4, 0]] as Vec3[]).map((v) => vec3.normalize(v));
-const smallVec = (r: Random, min = -3, max = 3): Vec3 => [r.int(min, max), r.int(min, max), r.int(min, max)];
-const nonZeroVec = (r: Random): Vec3 => {
+export const AXES: readonly Vec3[] = ([[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 2, 2], [2, 1, 2], [2, -2, 1], [1, -2, 2], [0, 3, 4], [4, 0, 3], [3, 4, 0]] as Vec3[]).map((v) => vec3.normalize(v));
+export const smallVec = (r: Random, min = -3, max = 3): Vec3 => [r.int(min, max), r.int(min, max), r.int(min, max)];
+export const nonZeroVec = (r: Random): Vec3 => {
   for (;;) {
     const v = smallVec(r);
     if (vec3.length(v) > 0) return v;
   }
 };
-const angleDeg = (r: Random) => r.pick([-1, 1]) * r.int(10, 170);
-const niceQuat = (r: Random): Quat => quat.fromAxisAngle(r.pick(AXES), angleDeg(r) * DEG);
-const rotationParam = (r: Random): Mat3 => mat3.fromQuat(niceQuat(r));
-const eulerDeg = (r: Random, conv: EulerConvention): Vec3 => {
+export const angleDeg = (r: Random) => r.pick([-1, 1]) * r.int(10, 170);
+export const niceQuat = (r: Random): Quat => quat.fromAxisAngle(r.pick(AXES), angleDeg(r) * DEG);
+export const rotationParam = (r: Random): Mat3 => mat3.fromQuat(niceQuat(r));
+export const eulerDeg = (r: Random, conv: EulerConvention): Vec3 => {
   const [lo, hi] = euler.middleAngleRange(conv).map((x) => x / DEG) as [number, number];
   return [r.int(-170, 170), r.int(Math.ceil(lo) + 15, Math.floor(hi) - 15), r.int(-170, 170)];
 };
-const toRad = (v: readonly number[]): Vec3 => [v[0]! * DEG, v[1]! * DEG, v[2]! * DEG];
-const toDeg = (v: readonly number[]): Vec3 => [v[0]! / DEG, v[1]! / DEG, v[2]! / DEG];
+export const toRad = (v: readonly number[]): Vec3 => [v[0]! * DEG, v[1]! * DEG, v[2]! * DEG];
+export const toDeg = (v: readonly number[]): Vec3 => [v[0]! / DEG, v[1]! / DEG, v[2]! / DEG];
 /** The factors multiplied the other way: XYZ = Rx Ry Rz becomes Rz Ry Rx, which is the extrinsic xyz. */
-const reversedConv = (c: EulerConvention): EulerConvention => (c === c.toUpperCase() ? c.toLowerCase() : c.toUpperCase()) as EulerConvention;
+export const reversedConv = (c: EulerConvention): EulerConvention => (c === c.toUpperCase() ? c.toLowerCase() : c.toUpperCase()) as EulerConvention;
 
 /** [A, t; 0 0 0 1] as 16 numbers. */
-const affine = (A: Mat3, t: Vec3): number[] => rows(mat4.compose(t, A));
+export const affine = (A: Mat3, t: Vec3): number[] => rows(mat4.compose(t, A));
 
-function aboutPoint(R: Mat3, p0: Vec3): readonly (readonly [Mistake, Answer])[] {
+export function aboutPoint(R: Mat3, p0: Vec3): readonly (readonly [Mistake, Answer])[] {
   const Rp = mat3.transformVector(R, p0);
   const right = affine(R, vec3.sub(p0, Rp));
   return [
@@ -61,7 +61,7 @@ function aboutPoint(R: Mat3, p0: Vec3): readonly (readonly [Mistake, Answer])[] 
     ['transposed', transpose4(right)],
   ];
 }
-const chunk = (values: readonly number[], n: number): number[][] => Array.from({ length: values.length / n }, (_, i) => values.slice(i * n, i * n + n));
+export const chunk = (values: readonly number[], n: number): number[][] => Array.from({ length: values.length / n }, (_, i) => values.slice(i * n, i * n + n));
 
 export const DEFINITIONS: readonly Definition[] = [
   {
@@ -214,25 +214,25 @@ export const DEFINITIONS: readonly Definition[] = [
   },
 ];
 
-function mean(points: readonly Vec3[]): Vec3 {
+export function mean(points: readonly Vec3[]): Vec3 {
   return vec3.scale(points.reduce((s, p) => vec3.add(s, p), [0, 0, 0] as Vec3), 1 / points.length);
 }
-function scale3(m: Mat3, k: number): Mat3 {
+export function scale3(m: Mat3, k: number): Mat3 {
   return mat3.fromRows(chunk([...m].map((x) => x * k), 3));
 }
-function inverseSrt(p: Params, block: (R: Mat3) => Mat3, sign: 1 | -1): number[] {
+export function inverseSrt(p: Params, block: (R: Mat3) => Mat3, sign: 1 | -1): number[] {
   const s = p.s as number, R = mat3.fromRows(chunk(p.R as number[], 3)), t = p.t as Vec3;
   const A = scale3(block(R), 1 / s);
   return affine(A, vec3.scale(mat3.transformVector(A, t), -sign));
 }
-function transpose4(m: readonly number[]): number[] {
+export function transpose4(m: readonly number[]): number[] {
   return m.map((_, k) => m[(k % 4) * 4 + Math.floor(k / 4)]!);
 }
-function isOrthogonalUpToScale(m: Mat3): boolean {
+export function isOrthogonalUpToScale(m: Mat3): boolean {
   const g = mat3.multiply(mat3.transpose(m), m);
   return Math.abs(g[1]!) + Math.abs(g[2]!) + Math.abs(g[5]!) < 1e-9 && Math.abs(g[0]! - g[4]!) + Math.abs(g[0]! - g[8]!) < 1e-9;
 }
-function isProper(c: EulerConvention): boolean {
+export function isProper(c: EulerConvention): boolean {
   return c[0]!.toUpperCase() === c[2]!.toUpperCase();
 }
-const round3 = (x: number) => Math.round(x * 1000) / 1000;
+export const round3 = (x: number) => Math.round(x * 1000) / 1000;

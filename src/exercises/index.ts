@@ -4,13 +4,20 @@
  * names the mistake; it never throws.
  */
 import { onlyLengthWrong, same, TOLERANCE, wellFormed } from './answers';
-import { DEFINITIONS, type Definition } from './catalog';
+import { DEFINITIONS as CONTRACT, type Definition } from './catalog';
+import { MORE } from './more';
+import { ORDER } from './order';
 import { message } from './messages';
 import { seeded } from './random';
 import type { Answer, AnswerKind, AxisAngleAnswer, Instance, Lang, Verdict } from './types';
 
 export type { Answer, AnswerKind, AxisAngleAnswer, Instance, Lang, Mistake, Verdict } from './types';
 export { TOLERANCE } from './answers';
+export { ORDER } from './order';
+
+
+/** Every definition, in ORDER (for the tests and the page's texts). */
+export const DEFINITIONS: readonly Definition[] = ORDER.flatMap((id) => [...CONTRACT, ...MORE].filter((d) => d.id === id));
 
 export const EXERCISES: readonly { readonly id: string; readonly kind: AnswerKind }[] = DEFINITIONS.map(({ id, kind }) => ({ id, kind }));
 
@@ -49,4 +56,13 @@ export function check(instance: Instance, answer: unknown, lang: Lang = 'en'): V
     return { correct: false, mistake: 'malformed', message: message('malformed', lang) };
   }
   return { correct: false, message: message('wrong', lang) };
+}
+
+/**
+ * What is wrong with a typed expression before it is checked (unknown name, syntax, not a 4×4), said
+ * where it was typed; null when it can be checked. Only for exercises of kind 'expression'.
+ */
+export function expressionProblem(id: string, text: string, lang: Lang = 'en'): string | null {
+  void id; void text; void lang;
+  return null; // the lead engineer is writing this (mathjs)
 }

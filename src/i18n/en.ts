@@ -111,8 +111,8 @@ export const en = {
   'arcball.goal': 'The sphere/hyperbola projection, rotations between projected points, the twist drift.',
   'normals.title': 'Transforming normals',
   'normals.goal': 'Normals by M (wrong) vs (M⁻¹)ᵀ (right) under non-uniform scale and shear.',
-  'planned.exercises.title': 'Exercises',
-  'planned.exercises.goal': 'The lecture’s exercises and generated ones, checked up to equivalence, with hints.',
+  'exercises.title': 'Exercises',
+  'exercises.goal': 'The lecture’s exercises and generated ones, checked up to equivalence, with hints.',
   ...LECTURE_SECTIONS_EN,
 } as const;
 

@@ -112,7 +112,7 @@ export const fr: Messages = {
   'arcball.goal': 'La projection sphère/hyperbole, la rotation entre deux points projetés, la dérive de twist.',
   'normals.title': 'Transformer les normales',
   'normals.goal': 'Normales par M (faux) ou par (M⁻¹)ᵀ (juste) sous échelle non uniforme et cisaillement.',
-  'planned.exercises.title': 'Exercices',
-  'planned.exercises.goal': 'Les exercices du cours et d’autres générés, corrigés à l’équivalence près, avec indices.',
+  'exercises.title': 'Exercices',
+  'exercises.goal': 'Les exercices du cours et d’autres générés, corrigés à l’équivalence près, avec indices.',
   ...LECTURE_SECTIONS_FR,
 };

@@ -13,7 +13,7 @@ const SECTIONS = {
   'camera.section': ['View matrix', 'The view matrix'],
   'arcball.section': ['ArcBall / Trackball', 'ArcBall / trackball'],
   'normals.section': ['Normal transform', 'Transforming normals'],
-  'planned.section.exercises': ['Exercices', 'Exercises'],
+  'exercises.section': ['Exercices', 'Exercises'],
 } as const;
 
 type SectionKey = keyof typeof SECTIONS;

@@ -75,10 +75,10 @@ class AskedParams extends URLSearchParams {
   }
 }
 
-/** Parses, and reports every parameter the page does not know as ignored too (a typo says so). */
-function parseReportingUnknown<S>(page: PageDefinition<S, unknown>, params: URLSearchParams): Parsed<S> {
+/** Parses, and reports every parameter the page does not know as ignored too (a typo says so). Also for links into a page (tests). */
+export function parseReportingUnknown<S>(parse: (params: URLSearchParams) => Parsed<S>, params: URLSearchParams): Parsed<S> {
   const asked = new AskedParams(params);
-  const parsed = page.parse(asked);
+  const parsed = parse(asked);
   const names = [...asked.keys()];
   const unknown = [...new Set(names)].filter((name) => !asked.asked.has(name)).map((name) => ({ name, reason: { key: 'reason.unknown' } as const }));
   // URLSearchParams.get takes the first of a repeated name: say so rather than drop the others silently
@@ -162,7 +162,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   }
 
   const own = new URLSearchParams([...url.searchParams].filter(([name]) => !SITE_PARAMS.includes(name)));
-  const parsed = parseReportingUnknown(page, own);
+  const parsed = parseReportingUnknown(page.parse, own);
   const siteIgnored = siteParamsIgnored(url.searchParams);
   let state = parsed.state;
   const base = url.href.split(/[?#]/)[0]!; // not origin + path: a file:// page's origin is "null"
@@ -262,7 +262,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
     const current = page.serialize(state);
     const params = new URLSearchParams(current);
     for (const [name, value] of own) params.set(name, value);
-    let next = parseReportingUnknown(page, params);
+    let next = parseReportingUnknown(page.parse, params);
     const ignored = next.ignored;
     if (ignored.length > 0) {
       for (const { name } of ignored) {

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { check, EXERCISES, generate, type Instance } from '../../src/exercises';
-import { DEFINITIONS } from '../../src/exercises/catalog';
+import { check, DEFINITIONS, EXERCISES, generate, ORDER, type Instance } from '../../src/exercises';
+import { DEFINITIONS as CONTRACT } from '../../src/exercises/catalog';
+import { MORE } from '../../src/exercises/more';
 import { same } from '../../src/exercises/answers';
 
 const SEEDS = Array.from({ length: 200 }, (_, i) => i + 1);
@@ -10,6 +11,12 @@ describe('the exercises engine (contract: exercises-api.md)', () => {
   it('offers every id of the contract with its kind', () => {
     expect(EXERCISES.map((e) => e.id)).toEqual(expect.arrayContaining(CONTRACT_IDS));
     expect(Object.fromEntries(EXERCISES.map((e) => [e.id, e.kind]))).toMatchObject({ 'rotate-about-point': 'mat4', 'inverse-srt': 'mat4', 'euler-to-quat': 'quat', 'matrix-to-euler': 'euler', 'quat-to-axis-angle': 'axisAngle', 'rodrigues': 'vec3', 'normal-matrix': 'mat3', 'gimbal-lock': 'number' });
+  });
+  it('lists every defined exercise once, in the lecture’s order', () => {
+    const defined = [...CONTRACT, ...MORE].map((d) => d.id);
+    expect(new Set(defined).size).toBe(defined.length);
+    expect(defined.filter((id) => !ORDER.includes(id))).toEqual([]);
+    expect(EXERCISES.map((e) => e.id)).toEqual(ORDER.filter((id) => defined.includes(id)));
   });
   it('an unknown id throws a RangeError that lists the ids', () => {
     expect(() => generate('nope', 1)).toThrow(RangeError);

@@ -117,7 +117,7 @@ describe('transforms page: derive', () => {
     }));
   });
   it('the exercises note links their page only once it is built', () => {
-    const entry = (id: string, built: boolean): CatalogEntry => ({ meta: { id, title: 'planned.exercises.title', goal: 'planned.exercises.goal', section: 'planned.section.exercises' }, built });
+    const entry = (id: string, built: boolean): CatalogEntry => ({ meta: { id, title: 'exercises.title', goal: 'exercises.goal', section: 'exercises.section' }, built });
     expect(exercisesPage([entry('transforms', true), entry('exercises', false)])).toBe('coming');
     expect(exercisesPage([entry('transforms', true), entry('exercises', true)])).toBe('link');
   });

@@ -1,0 +1,3 @@
+import type { Definition } from './catalog';
+
+export const MORE_TRANSFORMS: readonly Definition[] = [];

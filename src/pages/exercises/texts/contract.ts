@@ -1,0 +1,3 @@
+import type { ExerciseText } from './types';
+
+export const CONTRACT_TEXTS: Readonly<Record<string, ExerciseText>> = {};

@@ -1,0 +1,3 @@
+import type { ExerciseText } from './types';
+
+export const MORE_ROTATIONS_TEXTS: Readonly<Record<string, ExerciseText>> = {};

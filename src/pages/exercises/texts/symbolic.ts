@@ -1,0 +1,3 @@
+import type { ExerciseText } from './types';
+
+export const SYMBOLIC_TEXTS: Readonly<Record<string, ExerciseText>> = {};
