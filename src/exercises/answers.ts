@@ -61,3 +61,11 @@ export function onlyLengthWrong(kind: AnswerKind, answer: Answer, unit: Answer):
   if (length < 1e-9 || Math.abs(length - 1) <= TOLERANCE) return false;
   return same(kind, v.map((x) => x / length), unit);
 }
+
+/** A 4×4 with the right linear block and last row but another translation: 'translation-sign'. */
+export function onlyTranslationWrong(kind: AnswerKind, answer: Answer, right: Answer): boolean {
+  if (kind !== 'mat4') return false;
+  const a = answer as readonly number[], b = right as readonly number[];
+  const keep = [0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, 15];
+  return keep.every((k) => Math.abs(a[k]! - b[k]!) <= TOLERANCE);
+}

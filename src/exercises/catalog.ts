@@ -6,7 +6,7 @@
 import { arcball, axisAngle, camera, euler, mat3, mat4, quat, vec3, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../math';
 import { DEG } from './answers';
 import type { Random } from './random';
-import type { Answer, AnswerKind, Mistake } from './types';
+import type { Answer, AnswerKind, Instance, Lang, Mistake } from './types';
 
 export type Params = Record<string, unknown>;
 
@@ -21,7 +21,11 @@ export interface Definition {
   conv?(params: Params): EulerConvention;
   /** For exercises with several right answers that are not one equivalence class (a locking angle). */
   accepts?(params: Params, answer: Answer): boolean;
+  /** The whole verdict, for answers not compared by value (an expression, evaluated at instances). */
+  judge?(instance: Instance, answer: Answer): Judgement;
 }
+
+export type Judgement = { readonly correct: true } | { readonly correct: false; readonly mistake?: Mistake; readonly message?: (lang: Lang) => string };
 
 export const rows = (m: Mat3 | ReturnType<typeof mat4.identity>): number[] => [...m];
 export const TAIT_BRYAN = euler.CONVENTIONS.filter((c) => new Set(c.toUpperCase()).size === 3);

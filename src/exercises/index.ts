@@ -3,10 +3,11 @@
  * deterministic; `check(instance, answer)` says correct up to equivalence and a tolerance, or
  * names the mistake; it never throws.
  */
-import { onlyLengthWrong, same, TOLERANCE, wellFormed } from './answers';
+import { onlyLengthWrong, onlyTranslationWrong, same, TOLERANCE, wellFormed } from './answers';
 import { DEFINITIONS as CONTRACT, type Definition } from './catalog';
 import { MORE } from './more';
 import { ORDER } from './order';
+import { SYMBOLIC_DEFINITIONS } from './symbolic';
 import { message } from './messages';
 import { seeded } from './random';
 import type { Answer, AnswerKind, AxisAngleAnswer, Instance, Lang, Verdict } from './types';
@@ -14,10 +15,11 @@ import type { Answer, AnswerKind, AxisAngleAnswer, Instance, Lang, Verdict } fro
 export type { Answer, AnswerKind, AxisAngleAnswer, Instance, Lang, Mistake, Verdict } from './types';
 export { TOLERANCE } from './answers';
 export { ORDER } from './order';
+export { exampleInstance, expressionProblem } from './symbolic';
 
 
 /** Every definition, in ORDER (for the tests and the page's texts). */
-export const DEFINITIONS: readonly Definition[] = ORDER.flatMap((id) => [...CONTRACT, ...MORE].filter((d) => d.id === id));
+export const DEFINITIONS: readonly Definition[] = ORDER.flatMap((id) => [...CONTRACT, ...MORE, ...SYMBOLIC_DEFINITIONS].filter((d) => d.id === id));
 
 export const EXERCISES: readonly { readonly id: string; readonly kind: AnswerKind }[] = DEFINITIONS.map(({ id, kind }) => ({ id, kind }));
 
@@ -39,6 +41,11 @@ export function check(instance: Instance, answer: unknown, lang: Lang = 'en'): V
   if (!found || !wellFormed(found.kind, answer)) return { correct: false, mistake: 'malformed', message: message('malformed', lang) };
   const given = answer as Answer;
   try {
+    if (found.judge) {
+      const verdict = found.judge(instance, given);
+      if (verdict.correct) return { correct: true, message: message('correct', lang) };
+      return { correct: false, ...(verdict.mistake && { mistake: verdict.mistake }), message: verdict.message?.(lang) ?? message(verdict.mistake ?? 'wrong', lang) };
+    }
     const conv = found.conv?.(instance.params);
     // an axis-angle's axis is asked unit: the right rotation with a longer axis is named, not passed
     if (found.kind === 'axisAngle' && Math.abs(Math.hypot(...(given as AxisAngleAnswer).axis) - 1) > TOLERANCE) {
@@ -51,18 +58,10 @@ export function check(instance: Instance, answer: unknown, lang: Lang = 'en'): V
       if (same(found.kind, given, wrong, conv)) return { correct: false, mistake, message: message(mistake, lang) };
     }
     if (onlyLengthWrong(found.kind, given, found.answer(instance.params))) return { correct: false, mistake: 'not-normalized', message: message('not-normalized', lang) };
+    if (onlyTranslationWrong(found.kind, given, found.answer(instance.params))) return { correct: false, mistake: 'translation-sign', message: message('translation-sign', lang) };
   } catch {
     // an answer the math refuses (e.g. an axis of zero length) is not of the right shape
     return { correct: false, mistake: 'malformed', message: message('malformed', lang) };
   }
   return { correct: false, message: message('wrong', lang) };
-}
-
-/**
- * What is wrong with a typed expression before it is checked (unknown name, syntax, not a 4×4), said
- * where it was typed; null when it can be checked. Only for exercises of kind 'expression'.
- */
-export function expressionProblem(id: string, text: string, lang: Lang = 'en'): string | null {
-  void id; void text; void lang;
-  return null; // the lead engineer is writing this (mathjs)
 }

@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { check, DEFINITIONS, EXERCISES, generate, ORDER, type Instance } from '../../src/exercises';
 import { DEFINITIONS as CONTRACT } from '../../src/exercises/catalog';
 import { MORE } from '../../src/exercises/more';
+import { SYMBOLIC_DEFINITIONS } from '../../src/exercises/symbolic';
 import { same } from '../../src/exercises/answers';
 
 const SEEDS = Array.from({ length: 200 }, (_, i) => i + 1);
@@ -13,7 +14,7 @@ describe('the exercises engine (contract: exercises-api.md)', () => {
     expect(Object.fromEntries(EXERCISES.map((e) => [e.id, e.kind]))).toMatchObject({ 'rotate-about-point': 'mat4', 'inverse-srt': 'mat4', 'euler-to-quat': 'quat', 'matrix-to-euler': 'euler', 'quat-to-axis-angle': 'axisAngle', 'rodrigues': 'vec3', 'normal-matrix': 'mat3', 'gimbal-lock': 'number' });
   });
   it('lists every defined exercise once, in the lecture’s order', () => {
-    const defined = [...CONTRACT, ...MORE].map((d) => d.id);
+    const defined = [...CONTRACT, ...MORE, ...SYMBOLIC_DEFINITIONS].map((d) => d.id);
     expect(new Set(defined).size).toBe(defined.length);
     expect(defined.filter((id) => !ORDER.includes(id))).toEqual([]);
     expect(EXERCISES.map((e) => e.id)).toEqual(ORDER.filter((id) => defined.includes(id)));
@@ -45,7 +46,8 @@ describe('the exercises engine (contract: exercises-api.md)', () => {
           if (verdict.mistake === mistake) named++;
         }
       }
-      expect(named).toBeGreaterThan(0);
+      // an expression's mistakes are found by evaluating it: tests/unit/exercises-symbolic.test.ts
+      if (d.kind !== 'expression') expect(named).toBeGreaterThan(0);
     });
     it('malformed shapes and non-finite numbers are refused as malformed, never thrown', () => {
       const instance = instances[0]!;
