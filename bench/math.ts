@@ -9,6 +9,7 @@ import { mat3 as glMat3, mat4 as glMat4, quat as glQuat, vec3 as glVec3 } from '
 import { euler, mat3, mat4, quat, type Mat4, type Quat, type Vec3 } from '../src/math';
 import { mat4ToThree, quatToThree } from '../src/interop/three';
 import { seeded } from '../tests/unit/helpers';
+import { check, generate } from '../src/exercises';
 
 const N = 1024;
 const random = seeded(42);
@@ -92,4 +93,19 @@ const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.len
   mkdirSync('bench/results', { recursive: true });
   writeFileSync('bench/results/math.md', `${table}\n`);
   process.stdout.write(`Math, ns/op (median of 15 rounds; target: ≤ 1.5× the faster peer)\n${table}\n(checksum ${sink.toExponential(3)})\n`);
+}
+
+// The exercises: what one Check costs (an expression is parsed once and evaluated at 4 instances).
+{
+  const ids = ['quat-product', 'matrix-to-euler', 'rotate-about-point', 'inverse-srt-expr'];
+  const rows = ids.map((id) => {
+    const instances = Array.from({ length: 64 }, (_, k) => generate(id, k + 1));
+    const time = timer((i) => (check(instances[i & 63]!, instances[i & 63]!.answer).correct ? 1 : 0));
+    time(20);
+    const samples = Array.from({ length: 9 }, () => time(10));
+    return `| check(${id}) | ${(median(samples) / 1000).toFixed(1)} |`;
+  });
+  const table = ['| exercise | µs per Check |', '|---|---:|', ...rows].join('\n');
+  writeFileSync('bench/results/exercises.md', `${table}\n`);
+  process.stdout.write(`\nExercises, one Check (median of 9 rounds; a keypress budget is 16 ms)\n${table}\n`);
 }

@@ -17,6 +17,7 @@ const MESSAGES: Record<Lang, Record<Key, string>> = {
     'translation-sign': 'The linear part is right but not the translation: check its sign and which side R acts on.',
     malformed: 'The answer does not have the expected shape, or a number is not finite.',
     'sphere-only': 'Past d = 1/√2 the lecture’s ArcBall leaves the sphere for the hyperbola z = 1/(2d).',
+    'slide-k-squared': 'K² = n nᵀ − I, not n nᵀ: the slide’s summary writes K² where it means n nᵀ (its full matrix is right). Use cos θ I + sin θ K + (1 − cos θ) n nᵀ, or I + sin θ K + (1 − cos θ) K², the same matrix.',
   },
   fr: {
     correct: 'Juste (à 10⁻³ près sur chaque nombre, aux formes équivalentes près).',
@@ -31,6 +32,7 @@ const MESSAGES: Record<Lang, Record<Key, string>> = {
     'translation-sign': 'La partie linéaire est juste, pas la translation : vérifiez son signe et de quel côté R agit.',
     malformed: 'La réponse n’a pas la forme attendue, ou un nombre n’est pas fini.',
     'sphere-only': 'Au-delà de d = 1/√2, l’ArcBall du cours quitte la sphère pour l’hyperbole z = 1/(2d).',
+    'slide-k-squared': 'K² = n nᵀ − I, et non n nᵀ : le résumé du cours écrit K² là où il faut lire n nᵀ (sa matrice développée, elle, est juste). Prenez cos θ I + sin θ K + (1 − cos θ) n nᵀ, ou I + sin θ K + (1 − cos θ) K², qui est la même matrice.',
   },
 };
 

@@ -23,7 +23,9 @@ export type Mistake =
   | 'translation-sign'
   | 'malformed'
   /** ArcBall: the sphere's z = √(1 − d²) used past d = 1/√2, where the lecture switches to the hyperbola. */
-  | 'sphere-only';
+  | 'sphere-only'
+  /** Rodrigues: the slide's summary cos θ I + sin θ K + (1 − cos θ) K², where K² = n nᵀ − I is not the n nᵀ meant. */
+  | 'slide-k-squared';
 
 export interface Instance {
   readonly id: string;

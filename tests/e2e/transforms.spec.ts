@@ -133,12 +133,13 @@ void main() {
     await expect(note).toContainText('‖Rt − t‖ = 3.362');
   });
 
-  test('the exercises page is named as coming (it is not built): no dead link', async ({ page }) => {
+  test('the exercises card links the sheet of the lecture’s three exercises, which opens them in order', async ({ page }) => {
     for (const lang of ['en', 'fr'] as const) {
       await page.goto(`transforms/?lang=${lang}`);
       const card = page.getByRole('region', { name: lang === 'en' ? 'The lecture’s exercises' : 'Les exercices du cours' });
-      await expect(card).toContainText(lang === 'en' ? 'A page of exercises, to try them yourself first, is coming.' : 'est en préparation.');
-      await expect(card.getByRole('link')).toHaveCount(0);
+      await card.getByRole('link', { name: lang === 'en' ? 'the sheet of these three exercises' : 'la feuille de ces trois exercices' }).click();
+      await expect(page).toHaveURL(new RegExp(`exercises/\\?lang=${lang}&sheet=rotate-about-point,rotate-about-barycenter,inverse-srt,`));
+      await expect(page.getByRole('heading', { level: 2 }).first()).toContainText(lang === 'en' ? 'Rotat' : 'Rotation');
     }
   });
 

@@ -6,12 +6,12 @@ import { euler, mat3, mat4, type EulerConvention, type Mat4, type Vec3 } from '.
 import { meshData } from '../../src/render/meshes';
 import { formatMatrix } from '../../src/ui/readout';
 import {
-  DEFAULT_STATE, MODES, chainOf, chainSnippet, derive, exercisesPage, follow, meshCentres, object3dSnippet, parse, productsSnippet, rotationFactors, serialize,
+  DEFAULT_STATE, MODES, chainOf, chainSnippet, derive, follow, LECTURE_EXERCISES, meshCentres, object3dSnippet, parse, productsSnippet, rotationFactors, serialize,
   stepsProduct, withConvention, withScale, type Snippet, type State,
 } from '../../src/pages/transforms/state';
 import { messages } from '../../src/pages/transforms/messages';
 import { translator } from '../../src/i18n';
-import type { CatalogEntry } from '../../src/catalog';
+import { ORDER } from '../../src/exercises/order';
 
 const en = translator('en', messages);
 const fr = translator('fr', messages);
@@ -116,10 +116,8 @@ describe('transforms page: derive', () => {
       expect(maxDiff(mat3.transformVector(derive(s).R, order.axis), order.axis)).toBeLessThan(1e-9);
     }));
   });
-  it('the exercises note links their page only once it is built', () => {
-    const entry = (id: string, built: boolean): CatalogEntry => ({ meta: { id, title: 'exercises.title', goal: 'exercises.goal', section: 'exercises.section' }, built });
-    expect(exercisesPage([entry('transforms', true), entry('exercises', false)])).toBe('coming');
-    expect(exercisesPage([entry('transforms', true), entry('exercises', true)])).toBe('link');
+  it('the exercises note links a sheet of exercises that exist', () => {
+    expect(LECTURE_EXERCISES.filter((id) => !ORDER.includes(id))).toEqual([]);
   });
   it('the pivot’s matrix keeps p0 fixed and is T(p0) R T(−p0) = [R, p0 − R p0; 0 1]', () => {
     fc.assert(fc.property(stateArb, (s) => {

@@ -99,9 +99,8 @@ const en = {
 
   'transforms.exercisesHeading': 'The lecture’s exercises',
   'transforms.exercisesNote': 'The slide “Exercices sur les Transformations Affines” asks for three matrices: a rotation R about any point p₀, the rotation of a mesh about its barycenter, and the inverse of M = [sR t; 0 1]. This page shows them worked out, in its last three modes.',
-  'transforms.exercisesGo': 'To try them yourself first, go to',
-  'transforms.exercisesLink': 'the exercises page',
-  'transforms.exercisesComing': 'A page of exercises, to try them yourself first, is coming.',
+  'transforms.exercisesGo': 'To try them yourself first, in numbers and then as formulas, with hints and checked answers:',
+  'transforms.exercisesLink': 'the sheet of these three exercises',
 };
 
 const fr: Record<keyof typeof en, string> = {
@@ -202,9 +201,8 @@ const fr: Record<keyof typeof en, string> = {
 
   'transforms.exercisesHeading': 'Les exercices du cours',
   'transforms.exercisesNote': 'La diapositive « Exercices sur les Transformations Affines » demande trois matrices : une rotation R autour d’un point p₀ quelconque, la rotation d’un maillage autour de son barycentre, et l’inverse de M = [sR t ; 0 1]. Cette page les montre résolues, dans ses trois derniers modes.',
-  'transforms.exercisesGo': 'Pour les chercher d’abord vous-même, rendez-vous sur',
-  'transforms.exercisesLink': 'la page d’exercices',
-  'transforms.exercisesComing': 'Une page d’exercices, pour les chercher d’abord vous-même, est en préparation.',
+  'transforms.exercisesGo': 'Pour les chercher d’abord vous-même, en nombres puis en formules, avec indices et correction :',
+  'transforms.exercisesLink': 'la feuille de ces trois exercices',
 };
 
 export const messages: PageCatalog = { en, fr };

@@ -13,7 +13,6 @@ import { LAYOUTS, type Layout } from '../../ui/readout';
 import { convertAnglesDeg, toRad, withAngle as withEulerAngle, eulerAnglesParam } from '../../ui/euler-params';
 import { memoLast } from '../../ui/memo';
 import type { Parsed } from '../../ui/page';
-import type { CatalogEntry } from '../../catalog';
 import type { Translate } from '../../i18n';
 import { maxAbsDiff } from '../../ui/numeric';
 
@@ -374,10 +373,8 @@ function orbit(q: Quat, angleRad: number, trans: Vec3, Rt: Vec3): Pick<OrderPart
   return { commute, axis, centre, radius, chord };
 }
 
-/** The note on the exercises: a link to their page once it is built, else named as coming. */
-export function exercisesPage(entries: readonly CatalogEntry[]): 'link' | 'coming' {
-  return entries.some((e) => e.meta.id === 'exercises' && e.built) ? 'link' : 'coming';
-}
+/** The lecture's three affine exercises on the exercises page, in numbers and then as formulas: the sheet this page links to. */
+export const LECTURE_EXERCISES = ['rotate-about-point', 'rotate-about-barycenter', 'inverse-srt', 'rotate-about-point-expr', 'rotate-about-barycenter-expr', 'inverse-srt-expr'] as const;
 
 /** Everything but t: scrubbing reuses it (the lanes' paths included). */
 const partsOf = memoLast((mode: Mode, convention: EulerConvention, anglesDeg: Vec3, trans: Vec3, s: number, p0: Vec3) => {

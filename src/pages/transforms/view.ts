@@ -17,12 +17,11 @@ import { matrixReadout } from '../../ui/readout';
 import { texColumn, texMatrix, texNumber } from '../../ui/tex';
 import { decimalsFor } from '../../ui/parse';
 import { siblingHref } from '../../ui/links';
-import { catalog } from '../../catalog';
 import { formatAngle, formatMagnitude, formatNumber, formatTuple, type MessageKey } from '../../i18n';
 import type { PageContext } from '../../ui/page';
 import { mat3, mat4, vec3, type Mat4, type Vec3 } from '../../math';
 import {
-  MESH, chainOf, meshCentres, chainSnippet, exercisesPage, object3dSnippet, productsSnippet,
+  MESH, chainOf, meshCentres, chainSnippet, LECTURE_EXERCISES, object3dSnippet, productsSnippet,
   stepsProduct, type Call, type Derived, type LaneId, type Mode, type State, type StepName,
 } from './state';
 
@@ -202,9 +201,8 @@ export function createView(ctx: PageContext<State>): View {
 
   const exercisesCard = h('section', { class: 'card secondary', 'aria-labelledby': 'transforms-exercises-heading' },
     h('h2', { id: 'transforms-exercises-heading', text: t('transforms.exercisesHeading') }),
-    h('p', {}, t('transforms.exercisesNote'), ' ', ...(exercisesPage(catalog()) === 'link'
-      ? [t('transforms.exercisesGo'), ' ', h('a', { href: siblingHref('exercises', lang, angleUnit), text: t('transforms.exercisesLink') }), '.']
-      : [t('transforms.exercisesComing')])));
+    h('p', {}, t('transforms.exercisesNote'), ' ', t('transforms.exercisesGo'), ' ',
+      h('a', { href: `${siblingHref('exercises', lang, angleUnit)}&sheet=${LECTURE_EXERCISES.join(',')}`, text: t('transforms.exercisesLink') }), '.'));
 
   /** The product a chain of calls builds, factor by factor (consecutive translations as one T(v)). */
   const texChain = (calls: readonly Call[], scale: number) => {
