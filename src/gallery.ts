@@ -3,6 +3,9 @@ import { detectLang, LANGS, translator } from './i18n';
 import { h } from './ui/dom';
 import { pageHref } from './ui/links';
 import { catalog, PARTS } from './catalog';
+import { ORDER } from './exercises/order'; // alone: the engine (and its expression parser) loads on the exercises page only
+import { messages as exercisesMessages } from './pages/exercises/messages';
+import { progressStore, resetButton } from './ui/progress';
 import './ui/styles.css';
 
 const params = new URLSearchParams(window.location.search);
@@ -10,6 +13,19 @@ const lang = detectLang(params.get('lang'), navigator.languages ?? [navigator.la
 const t = translator(lang);
 document.documentElement.lang = lang;
 document.title = t('site.title');
+
+/** The exercises card: how many are solved in this browser, and a reset that asks first. */
+function exercisesProgress(): HTMLElement {
+  const tx = translator(lang, exercisesMessages);
+  const store = progressStore();
+  const line = h('p', { class: 'ex-progress' });
+  const show = () => void (line.textContent = tx('exercises.progressAll', { solved: store.solvedCount(ORDER), total: ORDER.length }));
+  show();
+  return h('div', { class: 'ex-progress-row' }, line, resetButton({ reset: tx('exercises.reset'), confirm: tx('exercises.resetConfirm'), done: tx('exercises.resetDone') }, () => {
+    store.reset();
+    show();
+  }));
+}
 
 const entries = catalog();
 const parts = PARTS.map((part) => h('section', { class: 'part', 'aria-labelledby': `part-${part.ids[0]}` },
@@ -19,7 +35,8 @@ const parts = PARTS.map((part) => h('section', { class: 'part', 'aria-labelledby
       h('h3', {}, built ? h('a', { href: pageHref(meta.id, lang), text: t(meta.title) }) : t(meta.title)),
       h('p', { text: t(meta.goal) }),
       h('p', { class: 'section', text: t('gallery.lecture', { section: t(meta.section) }) }),
-      built ? null : h('span', { class: 'badge', text: t('gallery.coming') }))))));
+      built ? null : h('span', { class: 'badge', text: t('gallery.coming') }),
+      built && meta.id === 'exercises' ? exercisesProgress() : null)))));
 
 document.body.append(
   h('header', { class: 'site-header' },

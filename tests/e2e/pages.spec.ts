@@ -13,7 +13,9 @@ interface PageEntry {
    * An angle slider (step 0.1°, Page Up +10°) by its accessible name, the text field beside it, and the
    * one URL parameter it writes: `state(deg)` sets it alone (`name=value`), `url(deg)` matches it in the URL.
    */
-  readonly slider: { readonly name: string; readonly field: string; state(deg: number): string; url(deg: number): RegExp };
+  readonly slider?: { readonly name: string; readonly field: string; state(deg: number): string; url(deg: number): RegExp };
+  /** A page with no 3D view and no angle slider (the exercises): its own parameter for the URL checks; the canvas and slider checks are skipped. */
+  readonly noView?: { readonly param: string };
   /** The page's own parameter (the slider's) given a malformed value, and the start of the French notice about it. */
   readonly malformed: { readonly value: string; readonly fr: string };
   /** States besides the default where every region must still have its own name. */
@@ -103,10 +105,17 @@ const PAGES: readonly PageEntry[] = [
     slider: { name: 'θ', field: 'θ (°)', state: (deg: number) => `turn=${deg}`, url: (deg: number) => new RegExp(`turn=${escaped(deg)}(&|$)`) },
     malformed: { value: '1,2', fr: 'Paramètre d’URL « turn » ignoré : il faut un nombre entre −10000 et 10000' },
   },
+  {
+    path: 'exercises/', title: { en: 'Exercises', fr: 'Exercices' },
+    richState: 'sheet=matrix-to-euler,rotate-about-point,quat-product&seed=3', regionStates: ['sheet=rodrigues,normal-matrix&seed=2', 'ex=quat-product&seed=3&print=1'],
+    noView: { param: 'seed' },
+    malformed: { value: 'abc', fr: 'Paramètre d’URL « seed » ignoré : il faut un entier de 1 à 999999' },
+  },
   // one entry per new page, here
 ];
 
-const paramName = (p: PageEntry) => p.slider.state(0).split('=')[0]!;
+const paramName = (p: PageEntry) => p.slider?.state(0).split('=')[0] ?? p.noView!.param;
+const skipNoView = (p: PageEntry) => test.skip(!p.slider, 'no 3D view and no angle slider on this page');
 
 for (const p of PAGES) {
   test.describe(p.path, () => {
@@ -115,7 +124,7 @@ for (const p of PAGES) {
         await page.goto(`${p.path}?lang=${lang}`);
         await expect(page.getByRole('heading', { level: 1, name: p.title[lang] })).toBeVisible();
         await expect(page.locator('html')).toHaveAttribute('lang', lang);
-        expect(await distinctColors(page)).toBeGreaterThan(20);
+        if (p.slider) expect(await distinctColors(page)).toBeGreaterThan(20);
         const results = await new AxeBuilder({ page }).analyze();
         const serious = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
         expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(' | ')}`)).toEqual([]);
@@ -124,36 +133,39 @@ for (const p of PAGES) {
     }
 
     test('a slider moves the readouts and the URL; reload restores the state', async ({ page }) => {
+      skipNoView(p);
       await page.goto(`${p.path}?lang=en`);
-      await page.getByRole('slider', { name: p.slider.name }).fill('-35');
-      await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('-35.00');
-      await expect(page).toHaveURL(p.slider.url(-35));
+      await page.getByRole('slider', { name: p.slider!.name }).fill('-35');
+      await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('-35.00');
+      await expect(page).toHaveURL(p.slider!.url(-35));
       await formulasTypeset(page);
       const readout = await page.locator('.panels').innerText();
       await page.reload();
-      await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('-35.00');
+      await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('-35.00');
       await formulasTypeset(page);
       expect(await page.locator('.panels').innerText()).toBe(readout);
     });
 
     test('keyboard only: Tab to a slider, arrows and Page Up move it', async ({ page }) => {
-      await page.goto(`${p.path}?lang=en&${p.slider.state(10)}`);
-      const slider = page.getByRole('slider', { name: p.slider.name });
+      skipNoView(p);
+      await page.goto(`${p.path}?lang=en&${p.slider!.state(10)}`);
+      const slider = page.getByRole('slider', { name: p.slider!.name });
       for (let i = 0; i < 40 && !(await slider.evaluate((el) => el === document.activeElement)); i++) await page.keyboard.press('Tab');
       await expect(slider).toBeFocused();
       await page.keyboard.press('ArrowRight');
-      await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('10.10');
+      await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('10.10');
       await page.keyboard.press('Tab');
       await page.keyboard.press('PageUp');
-      await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('20.10');
-      await expect(page).toHaveURL(p.slider.url(20.1));
+      await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('20.10');
+      await expect(page).toHaveURL(p.slider!.url(20.1));
     });
 
     test('language switch keeps the state', async ({ page }) => {
-      await page.goto(`${p.path}?lang=en&${p.slider.state(22)}`);
+      skipNoView(p);
+      await page.goto(`${p.path}?lang=en&${p.slider!.state(22)}`);
       await page.getByRole('link', { name: 'FR' }).click();
       await expect(page.getByRole('heading', { level: 1, name: p.title.fr })).toBeVisible();
-      await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('22,00');
+      await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('22,00');
     });
 
     test('hostile URL parameters change nothing dangerous and leave a working page with a notice', async ({ page, consoleErrors }) => {
@@ -163,13 +175,16 @@ for (const p of PAGES) {
       await expect(page.getByRole('heading', { level: 1 })).toBeVisible();
       await expect(page.locator('.notice').first()).toContainText('Ignored URL parameter');
       await expect(page.locator('img[src="x"], b, svg[onload]')).toHaveCount(0);
-      await page.getByRole('slider', { name: p.slider.name }).fill('12');
-      await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('12.00');
+      if (p.slider) {
+        await page.getByRole('slider', { name: p.slider!.name }).fill('12');
+        await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('12.00');
+      }
       expect(dialogs).toBe(0);
       expect(consoleErrors).toEqual([]);
     });
 
     test('a lost WebGL context says so, and the picture comes back when it is restored', async ({ page, consoleErrors }) => {
+      skipNoView(p);
       await page.goto(`${p.path}?lang=en`);
       expect(await distinctColors(page)).toBeGreaterThan(20);
       // the extension object is only handed out while the context is alive: keep it for the restore
@@ -179,8 +194,8 @@ for (const p of PAGES) {
       const lose = (how: 'loseContext' | 'restoreContext') => page.evaluate((h) => (window as unknown as { lose: WEBGL_lose_context }).lose[h](), how);
       await lose('loseContext');
       await expect(page.getByRole('status').filter({ hasText: 'The 3D view was interrupted' })).toBeVisible();
-      await page.getByRole('slider', { name: p.slider.name }).fill('40'); // the numbers keep working meanwhile
-      await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('40.00');
+      await page.getByRole('slider', { name: p.slider!.name }).fill('40'); // the numbers keep working meanwhile
+      await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('40.00');
       await lose('restoreContext');
       await expect(page.getByRole('status').filter({ hasText: 'The 3D view was interrupted' })).toBeHidden();
       await expect.poll(() => distinctColors(page)).toBeGreaterThan(20);
@@ -189,19 +204,20 @@ for (const p of PAGES) {
 
     test('?embed=1 shows only the demo', async ({ page }) => {
       await page.goto(`${p.path}?lang=en&embed=1`);
-      await expect(page.locator('.viewport canvas')).toBeVisible();
+      await expect(page.locator(p.slider ? '.viewport canvas' : '#demo')).toBeVisible();
       await expect(page.locator('header.site-header')).toHaveCount(0);
       await expect(page.locator('footer')).toHaveCount(0);
       await expect(page.getByRole('heading', { level: 1 })).toHaveCount(0);
     });
 
     test('a compact embed (?panels=compact) fits a 16:9 slide at 1024×576 and 640×360, in both languages', async ({ page }) => {
+      skipNoView(p);
       for (const [width, height] of [[1024, 576], [640, 360]] as const) {
         await page.setViewportSize({ width, height });
         for (const [lang, state] of [['en', ''], ['fr', ''], ['fr', p.richState], ['en', p.richState], ['fr', `${p.richState}&units=rad&layout=threeSet`]]) {
           await page.goto(`${p.path}?lang=${lang}&embed=1&panels=compact&${state}`);
           await expect(page.locator('.viewport canvas')).toBeVisible();
-          await expect(page.getByRole('slider', { name: p.slider.name })).toBeVisible();
+          await expect(page.getByRole('slider', { name: p.slider!.name })).toBeVisible();
           await formulasTypeset(page);
           expect(await page.evaluate(() => document.documentElement.scrollHeight), `${width}×${height} ${lang} ${state}`).toBeLessThanOrEqual(height);
           expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(width);
@@ -219,6 +235,7 @@ for (const p of PAGES) {
           .filter((el) => el.scrollWidth > el.clientWidth + 1).map((el) => el.textContent?.slice(0, 60)));
         expect(overflowing).toEqual([]);
         await expect(page.locator('.formula-hint:visible')).toHaveCount(0);
+        if (!p.slider) return;
         const box = (await page.locator('.viewport').boundingBox())!;
         const outside = await page.locator('.axis-label').evaluateAll((els, b) => els
           .map((el) => ({ text: el.textContent, r: el.getBoundingClientRect() }))
@@ -244,6 +261,7 @@ for (const p of PAGES) {
     });
 
     test('keyboard: the 3D view takes the focus; arrows turn it, + zooms, Home resets', async ({ page }) => {
+      skipNoView(p);
       await page.goto(`${p.path}?lang=en`);
       const canvas = page.locator('.viewport canvas');
       await expect(canvas).toHaveAttribute('aria-label', /arrow keys to turn it/);
@@ -271,12 +289,13 @@ for (const p of PAGES) {
     });
 
     test('an unknown, repeated or unusable URL parameter is named in a notice, in the page’s language', async ({ page }) => {
-      await page.goto(`${p.path}?lang=en&eulr=1,2,3&units=grad&${p.slider.state(1)}&${p.slider.state(4)}`);
+      const state = (n: number) => p.slider?.state(n) ?? `${paramName(p)}=${n}`;
+      await page.goto(`${p.path}?lang=en&eulr=1,2,3&units=grad&${state(1)}&${state(4)}`);
       const notices = page.locator('.notice');
       await expect(notices.filter({ hasText: 'Ignored URL parameter “eulr”: not a parameter of this page' })).toHaveCount(1);
       await expect(notices.filter({ hasText: 'Ignored URL parameter “units”: expected one of deg, rad' })).toHaveCount(1);
       await expect(notices.filter({ hasText: `Ignored URL parameter “${paramName(p)}”: given 2 times: the first one is used` })).toHaveCount(1);
-      await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('1.00');
+      if (p.slider) await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('1.00');
       await page.goto(`${p.path}?lang=fr&${paramName(p)}=${p.malformed.value}`);
       await expect(notices).toContainText(p.malformed.fr);
     });
@@ -301,7 +320,7 @@ test('gallery: every planned page, built ones linked, in FR and EN', async ({ pa
   await page.goto('?lang=en');
   await expect(page.getByRole('heading', { level: 1, name: 'Rotations in 3D — an interactive companion' })).toBeVisible();
   await expect(page.locator('.gallery li')).toHaveCount(11);
-  await expect(page.locator('.gallery li.coming')).toHaveCount(1);
+  await expect(page.locator('.gallery li.coming')).toHaveCount(0);
   // the lecture's section titles: French as on the slides, with their English
   await expect(page.getByText('Lecture: “Focus sur quaternions” (Quaternions)')).toBeVisible();
   // grouped by the lecture's parts, in its order
@@ -319,7 +338,7 @@ test('gallery: every planned page, built ones linked, in FR and EN', async ({ pa
 });
 
 // Without WebGL the page says so, and its numbers and formulas still work: a browser of its own, WebGL off.
-for (const { path, slider } of PAGES) {
+for (const { path, slider } of PAGES.filter((p) => p.slider)) {
   test(`${path} without WebGL: a message, and the numbers still follow`, async ({ playwright, baseURL }) => {
     const browser = await playwright.chromium.launch(launchOptions(['--disable-webgl', '--disable-3d-apis']));
     try {
@@ -328,8 +347,8 @@ for (const { path, slider } of PAGES) {
       await expect(page.getByText('This browser cannot show the 3D view (WebGL is not available)')).toBeVisible();
       await expect(page.locator('.viewport canvas')).toHaveCount(0);
       await expect(page.locator('.katex').first()).toBeVisible();
-      await page.getByRole('slider', { name: slider.name }).fill('45');
-      await expect(page.getByRole('textbox', { name: slider.field })).toHaveValue('45.00');
+      await page.getByRole('slider', { name: slider!.name }).fill('45');
+      await expect(page.getByRole('textbox', { name: slider!.field })).toHaveValue('45.00');
     } finally {
       await browser.close();
     }

@@ -1,0 +1,188 @@
+/**
+ * What the page shows for its state: the list (grouped by lecture part, with the sheet builder), one
+ * exercise, a sheet, or the print view. An exercise's text (statement, hints, solution, concept link)
+ * comes from texts/; until it has one, its id and its numbers stand in, so nothing breaks.
+ */
+import { h, setText } from '../../ui/dom';
+import { richText } from '../../ui/rich';
+import { siblingHref } from '../../ui/links';
+import { stateUrl, type PageContext } from '../../ui/page';
+import { resetButton, type ProgressStore } from '../../ui/progress';
+import { formatNumber, listSeparator, type Lang, type MessageKey, type Translate } from '../../i18n';
+import { check, type AnswerKind, type Instance } from '../../exercises';
+import { catalog } from '../../catalog';
+import { TEXTS } from './texts';
+import { answerFields } from './controls';
+import { kindOf, partOf, serialize, type State } from './state';
+
+export const KIND_NAME = {
+  number: 'exercises.kindNumber', vec3: 'exercises.kindVec3', quat: 'exercises.kindQuat', mat3: 'exercises.kindMat3',
+  mat4: 'exercises.kindMat4', euler: 'exercises.kindEuler', axisAngle: 'exercises.kindAxisAngle', expression: 'exercises.kindExpression',
+} as const satisfies Record<AnswerKind, MessageKey>;
+
+export const titleOf = (id: string, lang: Lang): string => TEXTS[id]?.title[lang] ?? id;
+
+/** A parameter's value as read in a statement: numbers through the site's formatter, lists as tuples. */
+function paramText(value: unknown, lang: Lang): string {
+  if (typeof value === 'number') return formatNumber(value, lang, Number.isInteger(value) ? 0 : 4);
+  if (Array.isArray(value)) return `(${value.map((v) => paramText(v, lang)).join(listSeparator(lang))})`;
+  return typeof value === 'string' ? value : '—';
+}
+
+const statementOf = (instance: Instance, lang: Lang) => TEXTS[instance.id]?.statement(instance.params, lang);
+const hintsOf = (instance: Instance, lang: Lang) => TEXTS[instance.id]?.hints(instance.params, lang) ?? [];
+const solutionOf = (instance: Instance, lang: Lang) => TEXTS[instance.id]?.solution(instance.params, lang) ?? [];
+
+/** The statement as rich text, or (no text yet) the exercise's numbers, one per line. */
+function statement(t: Translate, lang: Lang, instance: Instance): HTMLElement {
+  const text = statementOf(instance, lang);
+  if (text !== undefined) return h('div', { class: 'ex-statement' }, ...text.split(/\n{2,}/).map((para) => richText(para)));
+  return h('div', { class: 'ex-statement' }, h('p', { text: t('exercises.noText') }),
+    h('ul', { class: 'ex-params' }, ...Object.entries(instance.params).map(([name, value]) => h('li', { class: 'value', text: `${name} = ${paramText(value, lang)}` }))));
+}
+
+/** The concept page's link, carrying the language and the angle unit, opened at this exercise's state. */
+function conceptLink(ctx: PageContext<State>, instance: Instance): HTMLElement | null {
+  const text = TEXTS[instance.id];
+  if (!text) return null;
+  const { page, query } = text.concept(instance.params);
+  const extra = new URLSearchParams(query as Record<string, string>).toString().replace(/%2C/gi, ',');
+  const pageTitle = catalog().find((entry) => entry.meta.id === page)?.meta.title;
+  const href = siblingHref(page, ctx.lang, ctx.angleUnit) + (extra ? `&${extra}` : '');
+  return h('p', { class: 'ex-concept' }, h('a', { href, text: ctx.t('exercises.concept', { page: pageTitle ? ctx.t(pageTitle) : page }) }));
+}
+
+export interface ExerciseCard {
+  readonly el: HTMLElement;
+}
+
+/**
+ * One exercise, interactive: statement, tolerance, fields, Check (Enter in any field too) with the
+ * verdict announced, hints one at a time, the solution, the concept link; solved → progress.
+ * `n` numbers it in a sheet.
+ */
+export function exerciseCard(ctx: PageContext<State>, store: ProgressStore, instance: Instance, o: { n?: number; onSolved: () => void }): ExerciseCard {
+  const { t, lang } = ctx;
+  const id = instance.id;
+  const kind = kindOf(id);
+  const headingId = `ex-${o.n ?? 0}-${id}`;
+  const title = titleOf(id, lang);
+  const fields = answerFields(t, lang, instance, kind);
+  const verdict = h('p', { class: 'ex-verdict', role: 'status' });
+  const solvedLine = h('p', { class: 'ex-solved' });
+  const showSolved = () => {
+    const seeds = store.solvedSeeds(id);
+    const others = seeds.filter((s) => s !== instance.seed);
+    setText(solvedLine, seeds.includes(instance.seed) ? t('exercises.solvedThis', { seed: instance.seed }) : others.length > 0 ? t('exercises.solvedOther', { seeds: others.join(listSeparator(lang)) }) : t('exercises.notSolved'));
+    solvedLine.classList.toggle('done', seeds.includes(instance.seed));
+  };
+  showSolved();
+
+  const checkButton = h('button', { type: 'button', class: 'primary', text: t('exercises.check') });
+  const runCheck = () => {
+    const answer = fields.read();
+    if (answer === null) {
+      setText(verdict, '');
+      verdict.className = 'ex-verdict';
+      return;
+    }
+    const result = check(instance, answer, lang);
+    verdict.className = `ex-verdict ${result.correct ? 'right' : 'wrong'}`;
+    setText(verdict, `${t(result.correct ? 'exercises.right' : 'exercises.wrong')} ${result.message}`);
+    if (result.correct) {
+      store.markSolved(id, instance.seed);
+      showSolved();
+      o.onSolved();
+    }
+  };
+  checkButton.addEventListener('click', runCheck);
+  // Enter in any field checks, after the field itself took its text (its own keydown runs first)
+  fields.el.addEventListener('keydown', (e) => {
+    if (e.key === 'Enter' && e.target instanceof HTMLInputElement) runCheck();
+  });
+  const save = () => store.saveWork(id, instance.seed, { lang, fields: fields.texts() });
+  fields.el.addEventListener('input', () => {
+    save();
+    setText(verdict, ''); // the verdict was about the answer as it was checked
+    verdict.className = 'ex-verdict';
+  });
+  fields.el.addEventListener('change', save); // a whole matrix pasted is spread over the rows without an input event
+  const work = store.work(id, instance.seed);
+  if (work) fields.restore(work);
+
+  const hints = hintsOf(instance, lang);
+  const hintList = h('ul', { class: 'ex-hints', 'aria-live': 'polite' });
+  const hintButton = h('button', { type: 'button', class: 'quiet' });
+  let shown = 0;
+  const showHintButton = () => {
+    const done = shown >= hints.length;
+    hintButton.disabled = done;
+    setText(hintButton, hints.length === 0 ? t('exercises.noHints') : done ? t('exercises.allHints') : t('exercises.nextHint', { n: shown + 1, total: hints.length }));
+  };
+  hintButton.addEventListener('click', () => {
+    if (shown >= hints.length) return;
+    hintList.append(h('li', {}, h('strong', { text: `${t('exercises.hintOf', { n: shown + 1, total: hints.length })} ` }), richText(hints[shown]!, { tag: 'span' })));
+    shown++;
+    showHintButton();
+  });
+  showHintButton();
+
+  const steps = solutionOf(instance, lang);
+  const solution = h('ol', { class: 'ex-solution', hidden: true, id: `${headingId}-solution`, 'aria-label': t('exercises.solutionHeading') }, ...steps.map((step) => richText(step, { tag: 'li' })));
+  const solutionButton = h('button', { type: 'button', class: 'quiet', 'aria-expanded': 'false', 'aria-controls': solution.id, text: t('exercises.showSolution'), disabled: steps.length === 0 });
+  solutionButton.addEventListener('click', () => {
+    solution.hidden = !solution.hidden;
+    solutionButton.setAttribute('aria-expanded', String(!solution.hidden));
+    setText(solutionButton, t(solution.hidden ? 'exercises.showSolution' : 'exercises.hideSolution'));
+  });
+
+  const el = h('section', { class: 'card ex-card', 'aria-labelledby': headingId, 'data-exercise': id },
+    h('h2', { id: headingId, text: o.n === undefined ? title : t('exercises.numbered', { n: o.n, title }) }),
+    h('p', { class: 'ex-meta' }, `${t('exercises.fromPart', { part: t(partOf(id)) })} · ${t('exercises.instance', { seed: instance.seed })}`),
+    statement(t, lang, instance),
+    h('p', { class: 'ex-tolerance', text: t('exercises.tolerance') }),
+    h('div', { class: 'ex-answer', role: 'group', 'aria-label': `${t('exercises.answerHeading')} — ${title}` }, fields.el,
+      h('div', { class: 'ex-actions' }, checkButton, hintButton, solutionButton)),
+    verdict, solvedLine, hintList, solution, conceptLink(ctx, instance));
+  return { el };
+}
+
+/** An absolute link to a state of this page, in the reader's language and unit. */
+export function pageUrl(ctx: PageContext<State>, params: URLSearchParams): string {
+  return stateUrl(window.location.href.split(/[?#]/)[0]!, params, { lang: ctx.lang, embed: false, angleUnit: ctx.angleUnit, compact: false });
+}
+
+/** The print view: every statement numbered, then every solution, from a new page on. */
+export function printView(ctx: PageContext<State>, state: State, instances: readonly Instance[]): HTMLElement {
+  const { t, lang } = ctx;
+  const printButton = h('button', { type: 'button', class: 'primary', text: t('exercises.print') });
+  printButton.addEventListener('click', () => window.print());
+  const numbered = (instance: Instance, i: number) => t('exercises.numbered', { n: i + 1, title: titleOf(instance.id, lang) });
+  return h('div', { class: 'ex-print' },
+    h('section', { class: 'card ex-print-tools', 'aria-labelledby': 'ex-print-tools' },
+      h('h2', { id: 'ex-print-tools', class: 'sr-only', text: t('exercises.print') }),
+      h('p', { text: t('exercises.printIntro', { seed: state.seed }) }),
+      h('p', { class: 'ex-actions' }, printButton, h('a', { href: pageUrl(ctx, serialize({ ...state, print: false })), text: t('exercises.interactive') }))),
+    h('section', { class: 'ex-statements', 'aria-labelledby': 'ex-statements' },
+      h('h2', { id: 'ex-statements', text: t('exercises.printHeading') }),
+      ...instances.map((instance, i) => h('article', { class: 'ex-print-item' }, h('h3', { text: numbered(instance, i) }), statement(t, lang, instance)))),
+    h('section', { class: 'ex-solutions', 'aria-labelledby': 'ex-solutions' },
+      h('h2', { id: 'ex-solutions', text: t('exercises.solutionsHeading') }),
+      ...instances.map((instance, i) => h('article', { class: 'ex-print-item' }, h('h3', { text: numbered(instance, i) }),
+        h('ol', { class: 'ex-solution' }, ...solutionOf(instance, lang).map((step) => richText(step, { tag: 'li' })))))));
+}
+
+/** The progress line of a sheet or of the whole list, kept current. */
+export function progressLine(t: Translate, count: () => number, total: number, key: 'exercises.progressAll' | 'exercises.sheetProgress'): { el: HTMLElement; refresh(): void } {
+  const el = h('p', { class: 'ex-progress' });
+  const refresh = () => setText(el, t(key, { solved: count(), total }));
+  refresh();
+  return { el, refresh };
+}
+
+export function resetProgress(t: Translate, store: ProgressStore, after: () => void): HTMLElement {
+  return resetButton({ reset: t('exercises.reset'), confirm: t('exercises.resetConfirm'), done: t('exercises.resetDone') }, () => {
+    store.reset();
+    after();
+  });
+}

@@ -1,0 +1,152 @@
+/**
+ * The exercises' progress, kept in the browser (localStorage): which exercise ids were solved and for
+ * which seeds, and the work typed by id and seed (the fields' texts, with the language they were
+ * typed in). A storage that is missing, blocked (a sandboxed iframe, a private window) or holds
+ * something else is an empty record: nothing here ever throws. Imports no engine: the gallery uses it.
+ */
+import { h, setText } from './dom';
+
+export const PROGRESS_KEY = 'rotations:exercises-progress';
+
+/** The fields' texts of one exercise instance, in the order of its fields. */
+export interface Work {
+  readonly lang: string;
+  readonly fields: readonly string[];
+}
+
+export interface Progress {
+  /** id → the seeds it was solved for, in the order solved. */
+  readonly solved: Readonly<Record<string, readonly number[]>>;
+  /** `id@seed` → what was typed. */
+  readonly work: Readonly<Record<string, Work>>;
+}
+
+/** What a store needs of localStorage (tests pass their own). */
+export type Store = Pick<Storage, 'getItem' | 'setItem' | 'removeItem'>;
+
+const EMPTY: Progress = { solved: {}, work: {} };
+/** Typed work kept for at most this many instances: the oldest is dropped first. */
+const MAX_WORK = 200;
+const MAX_TEXT = 2000;
+
+function defaultStore(): Store | null {
+  try {
+    return window.localStorage; // reading the property itself throws where storage is blocked
+  } catch {
+    return null;
+  }
+}
+
+const isRecord = (x: unknown): x is Record<string, unknown> => typeof x === 'object' && x !== null && !Array.isArray(x);
+
+/** Only what has the right shape is kept: a corrupt or foreign entry is dropped, the rest stays. */
+function clean(raw: unknown): Progress {
+  if (!isRecord(raw)) return EMPTY;
+  const solved: Record<string, number[]> = {};
+  if (isRecord(raw.solved)) {
+    for (const [id, seeds] of Object.entries(raw.solved)) {
+      if (!Array.isArray(seeds)) continue;
+      const good = seeds.filter((s): s is number => Number.isInteger(s) && s >= 1);
+      if (good.length > 0) solved[id] = [...new Set(good)];
+    }
+  }
+  const work: Record<string, Work> = {};
+  if (isRecord(raw.work)) {
+    for (const [key, w] of Object.entries(raw.work)) {
+      if (isRecord(w) && typeof w.lang === 'string' && Array.isArray(w.fields) && w.fields.every((f) => typeof f === 'string')) {
+        work[key] = { lang: w.lang, fields: (w.fields as string[]).map((f) => f.slice(0, MAX_TEXT)) };
+      }
+    }
+  }
+  return { solved, work };
+}
+
+export interface ProgressStore {
+  read(): Progress;
+  markSolved(id: string, seed: number): void;
+  /** The seeds `id` was solved for (none: []). */
+  solvedSeeds(id: string): readonly number[];
+  /** How many of `ids` were solved for at least one seed (or for `seed`, when given). */
+  solvedCount(ids: readonly string[], seed?: number): number;
+  saveWork(id: string, seed: number, work: Work): void;
+  work(id: string, seed: number): Work | null;
+  reset(): void;
+}
+
+export function progressStore(store: Store | null = defaultStore()): ProgressStore {
+  const read = (): Progress => {
+    try {
+      const text = store?.getItem(PROGRESS_KEY);
+      return text ? clean(JSON.parse(text)) : EMPTY;
+    } catch {
+      return EMPTY;
+    }
+  };
+  const write = (p: Progress) => {
+    try {
+      store?.setItem(PROGRESS_KEY, JSON.stringify(p));
+    } catch {
+      // full or blocked: the page works on, it only forgets
+    }
+  };
+  const solvedSeeds = (id: string) => read().solved[id] ?? [];
+  return {
+    read,
+    solvedSeeds,
+    markSolved(id, seed) {
+      const p = read();
+      const seeds = p.solved[id] ?? [];
+      if (!seeds.includes(seed)) write({ ...p, solved: { ...p.solved, [id]: [...seeds, seed] } });
+    },
+    solvedCount(ids, seed) {
+      const { solved } = read();
+      return [...new Set(ids)].filter((id) => (seed === undefined ? (solved[id]?.length ?? 0) > 0 : solved[id]?.includes(seed) === true)).length;
+    },
+    saveWork(id, seed, work) {
+      const p = read();
+      const key = `${id}@${seed}`;
+      const rest = Object.entries(p.work).filter(([k]) => k !== key).slice(-(MAX_WORK - 1));
+      write({ ...p, work: Object.fromEntries([...rest, [key, { lang: work.lang, fields: work.fields.map((f) => f.slice(0, MAX_TEXT)) }]]) });
+    },
+    work: (id, seed) => read().work[`${id}@${seed}`] ?? null,
+    reset() {
+      try {
+        store?.removeItem(PROGRESS_KEY);
+      } catch {
+        // blocked: nothing was kept either
+      }
+    },
+  };
+}
+
+/** How long "Really reset?" waits for the second press. */
+const CONFIRM_MS = 4000;
+
+/**
+ * A Reset button that asks first, by keyboard too: the first press turns it into "Really reset?"
+ * for a few seconds, a second press resets. (No window.confirm: it blocks, and embeds may forbid it.)
+ */
+export function resetButton(labels: { readonly reset: string; readonly confirm: string; readonly done: string }, onReset: () => void): HTMLElement {
+  const button = h('button', { type: 'button', class: 'quiet reset-progress', text: labels.reset });
+  const status = h('span', { class: 'copy-status', role: 'status' });
+  let timer: number | undefined;
+  const calm = () => {
+    timer = undefined;
+    button.classList.remove('confirming');
+    setText(button, labels.reset);
+  };
+  button.addEventListener('click', () => {
+    if (timer === undefined) {
+      button.classList.add('confirming');
+      setText(button, labels.confirm);
+      setText(status, '');
+      timer = window.setTimeout(calm, CONFIRM_MS);
+      return;
+    }
+    window.clearTimeout(timer);
+    calm();
+    onReset();
+    setText(status, labels.done);
+  });
+  return h('span', { class: 'copy' }, button, status);
+}
