@@ -164,6 +164,24 @@ async function dragOrbit(page, from, below = 0) {
   return { median: quantile(costs, 0.5), p95: quantile(costs, 0.95), inputs: costs.length, sameFrame: null };
 }
 
+/** Types an answer key by key, then Enter (which checks): for each key, the time until the frame after it. */
+async function typeAndCheck(page, label, text) {
+  await page.evaluate(() => {
+    window.__costs = [];
+    document.addEventListener('keydown', () => {
+      const t0 = performance.now();
+      requestAnimationFrame(() => window.__costs.push(performance.now() - t0));
+    }, true);
+  });
+  const field = page.getByLabel(label, { exact: true }).first();
+  await field.click();
+  for (const key of text) { await page.keyboard.type(key); await page.waitForTimeout(15); }
+  await page.keyboard.press('Enter');
+  await page.waitForTimeout(200);
+  const costs = await page.evaluate(() => window.__costs);
+  return { median: quantile(costs, 0.5), p95: quantile(costs, 0.95), inputs: costs.length, sameFrame: null };
+}
+
 /**
  * Presses Play and records every frame until it stops: the interval between frames (what the reader sees:
  * ≤ 16.7 ms is every frame at 60 Hz) and the script work inside each frame's animation callbacks (the
@@ -211,6 +229,8 @@ const rows = await measureAll([
   { name: 'normals', path: 'normals/?lang=en', drag: (p) => dragSlider(p, 'θ') },
   { name: 'normals, orbiting the two renders', path: 'normals/?lang=en', drag: (p) => dragOrbit(p) },
   { name: 'normals, orbiting the teapot', path: 'normals/?lang=en&mesh=teapot', drag: (p) => dragOrbit(p) },
+  { name: 'exercises, a 4×4 answer typed and checked', path: 'exercises/?lang=en&ex=inverse-srt&seed=3', drag: (p) => typeAndCheck(p, 'Row 1', '4, 0, 0, 0') },
+  { name: 'exercises, a formula typed and checked', path: 'exercises/?lang=en&ex=inverse-srt-expr', drag: (p) => typeAndCheck(p, 'Expression', "[(1/s)*R', -(1/s)*R'*t; 0, 1]") },
 ]);
 const PLAYS = [
   { name: 'bare three.js (baseline)', path: 'bare/', button: 'Play' },

@@ -1,10 +1,9 @@
-/** The gallery at `/`: every page from its meta, grouped by the lecture's parts, built ones linked, the others marked as coming. */
+/** The gallery at `/`: every page from its meta, grouped by the lecture's parts, with the exercises' progress. */
 import { detectLang, LANGS, translator } from './i18n';
 import { h } from './ui/dom';
 import { pageHref } from './ui/links';
 import { catalog, PARTS } from './catalog';
 import { ORDER } from './exercises/order'; // alone: the engine (and its expression parser) loads on the exercises page only
-import { messages as exercisesMessages } from './pages/exercises/messages';
 import { progressStore, resetButton } from './ui/progress';
 import './ui/styles.css';
 
@@ -16,27 +15,25 @@ document.title = t('site.title');
 
 /** The exercises card: how many are solved in this browser, and a reset that asks first. */
 function exercisesProgress(): HTMLElement {
-  const tx = translator(lang, exercisesMessages);
   const store = progressStore();
   const line = h('p', { class: 'ex-progress' });
-  const show = () => void (line.textContent = tx('exercises.progressAll', { solved: store.solvedCount(ORDER), total: ORDER.length }));
+  const show = () => void (line.textContent = t('exercises.progressAll', { solved: store.solvedCount(ORDER), total: ORDER.length }));
   show();
-  return h('div', { class: 'ex-progress-row' }, line, resetButton({ reset: tx('exercises.reset'), confirm: tx('exercises.resetConfirm'), done: tx('exercises.resetDone') }, () => {
+  return h('div', { class: 'ex-progress-row' }, line, resetButton({ reset: t('exercises.reset'), confirm: t('exercises.resetConfirm'), done: t('exercises.resetDone') }, () => {
     store.reset();
     show();
   }));
 }
 
-const entries = catalog();
+const pages = catalog();
 const parts = PARTS.map((part) => h('section', { class: 'part', 'aria-labelledby': `part-${part.ids[0]}` },
   h('h2', { id: `part-${part.ids[0]}`, text: t(part.title) }),
-  h('ul', { class: 'gallery' }, ...entries.filter(({ meta }) => part.ids.includes(meta.id)).map(({ meta, built }) =>
-    h('li', { class: built ? 'built' : 'coming' },
-      h('h3', {}, built ? h('a', { href: pageHref(meta.id, lang), text: t(meta.title) }) : t(meta.title)),
+  h('ul', { class: 'gallery' }, ...pages.filter((meta) => part.ids.includes(meta.id)).map((meta) =>
+    h('li', {},
+      h('h3', {}, h('a', { href: pageHref(meta.id, lang), text: t(meta.title) })),
       h('p', { text: t(meta.goal) }),
       h('p', { class: 'section', text: t('gallery.lecture', { section: t(meta.section) }) }),
-      built ? null : h('span', { class: 'badge', text: t('gallery.coming') }),
-      built && meta.id === 'exercises' ? exercisesProgress() : null)))));
+      meta.id === 'exercises' ? exercisesProgress() : null)))));
 
 document.body.append(
   h('header', { class: 'site-header' },

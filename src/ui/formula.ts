@@ -15,7 +15,8 @@ type Katex = typeof katexModule;
 let katexLoading: Promise<Katex> | null = null;
 /** After the first frame is drawn: rAF callbacks run before the frame's draw, the timeout after it. */
 const afterFirstFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => setTimeout(resolve)));
-function loadKatex(): Promise<Katex> {
+/** KaTeX and its CSS, loaded once, after the first frame. */
+export function loadKatex(): Promise<Katex> {
   katexLoading ??= afterFirstFrame()
     .then(() => Promise.all([import('katex'), import('katex/dist/katex.min.css')]))
     .then(([m]) => m.default);
@@ -74,7 +75,7 @@ const resizes = typeof ResizeObserver === 'undefined' ? null : new ResizeObserve
   }
 });
 // KaTeX's fonts change the formulas' widths as they arrive (after the first typesetting, often)
-document.fonts?.addEventListener('loadingdone', () => refits.forEach((refit) => refit()));
+if (typeof document !== 'undefined') document.fonts?.addEventListener('loadingdone', () => refits.forEach((refit) => refit())); // (not in Node: rich.ts's pure part is unit-tested)
 
 /**
  * Formulas out of sight are typeset when the page is idle (within IDLE_MS), so that a slider or Play

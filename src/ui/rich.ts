@@ -4,8 +4,8 @@
  * formula.ts (the page's words never wait for it). Used by the exercises page (statements, hints,
  * solutions) and meant for any page that writes sentences with formulas in them.
  */
-import type katexModule from 'katex';
 import { h } from './dom';
+import { formula, loadKatex } from './formula';
 
 export type RichPiece =
   | { readonly kind: 'text'; readonly text: string }
@@ -33,20 +33,11 @@ export function splitRich(text: string): RichPiece[] {
   return pieces;
 }
 
-type Katex = typeof katexModule;
-let katexLoading: Promise<Katex> | null = null;
-function loadKatex(): Promise<Katex> {
-  katexLoading ??= new Promise<void>((resolve) => requestAnimationFrame(() => setTimeout(resolve)))
-    .then(() => Promise.all([import('katex'), import('katex/dist/katex.min.css')]))
-    .then(([m]) => m.default);
-  return katexLoading;
-}
-
 /**
  * The text as a paragraph-like element (`tag`, default `p`; a text with display math is a `div`).
  * Each TeX piece is a `.tex` element, marked `data-pending` until typeset; KaTeX writes HTML and
- * MathML (screen readers read the formula; its TeX stays in an annotation). A display formula
- * wider than its box scrolls sideways by itself (focusable, so by keyboard too).
+ * MathML (screen readers read the formula; its TeX stays in an annotation). A display formula is
+ * the pages' `formula()`: wider than its box, it shrinks, then scrolls and says so.
  */
 export function richText(text: string, o: { tag?: 'p' | 'div' | 'span' | 'li'; class?: string } = {}): HTMLElement {
   const pieces = splitRich(text);
@@ -57,12 +48,18 @@ export function richText(text: string, o: { tag?: 'p' | 'div' | 'span' | 'li'; c
       el.append(document.createTextNode(piece.text));
       continue;
     }
-    const display = piece.kind === 'display';
-    const box = h(display ? 'div' : 'span', { class: display ? 'tex tex-display' : 'tex', 'data-pending': '', tabindex: display ? 0 : undefined });
+    if (piece.kind === 'display') {
+      const display = formula(true);
+      display.el.classList.add('tex', 'tex-display');
+      display.set(piece.tex);
+      el.append(display.el);
+      continue;
+    }
+    const box = h('span', { class: 'tex', 'data-pending': '' });
     box.textContent = piece.tex; // readable (as TeX) until KaTeX arrives, and if it never does
     el.append(box);
     void loadKatex().then((katex) => {
-      katex.render(piece.tex, box, { displayMode: display, throwOnError: false, output: 'htmlAndMathml' });
+      katex.render(piece.tex, box, { displayMode: false, throwOnError: false, output: 'htmlAndMathml' });
       box.removeAttribute('data-pending');
     });
   }

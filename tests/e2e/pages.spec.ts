@@ -316,11 +316,11 @@ test('each page links to the previous and the next page of the lecture, in its l
   await expect(page.getByRole('link', { name: 'All pages' })).toHaveAttribute('href', '../?lang=en&units=rad');
 });
 
-test('gallery: every planned page, built ones linked, in FR and EN', async ({ page, consoleErrors }) => {
+test('gallery: every page, linked, in FR and EN', async ({ page, consoleErrors }) => {
   await page.goto('?lang=en');
   await expect(page.getByRole('heading', { level: 1, name: 'Rotations in 3D — an interactive companion' })).toBeVisible();
   await expect(page.locator('.gallery li')).toHaveCount(11);
-  await expect(page.locator('.gallery li.coming')).toHaveCount(0);
+  await expect(page.locator('.gallery li h3 a')).toHaveCount(11);
   // the lecture's section titles: French as on the slides, with their English
   await expect(page.getByText('Lecture: “Focus sur quaternions” (Quaternions)')).toBeVisible();
   // grouped by the lecture's parts, in its order

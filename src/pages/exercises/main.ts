@@ -17,6 +17,8 @@ runPage<State, Derived>({
     document.body.classList.add('exercises-page');
     const root = h('div', { class: 'ex-root' });
     ctx.demo.append(root);
+    // no 3D view marks the first frame here: the first one that shows the exercise (read by `npm run bench`)
+    requestAnimationFrame(() => setTimeout(() => performance.mark('first-frame')));
     const back = () => h('p', { class: 'ex-back' }, h('a', { href: siblingHref('exercises', lang, ctx.angleUnit), text: `← ${t('exercises.allExercises')}` }));
     let shown: string | null = null;
     return {

@@ -47,7 +47,7 @@ function conceptLink(ctx: PageContext<State>, instance: Instance): HTMLElement |
   if (!text) return null;
   const { page, query } = text.concept(instance.params);
   const extra = new URLSearchParams(query as Record<string, string>).toString().replace(/%2C/gi, ',');
-  const pageTitle = catalog().find((entry) => entry.meta.id === page)?.meta.title;
+  const pageTitle = catalog().find((meta) => meta.id === page)?.title;
   const href = siblingHref(page, ctx.lang, ctx.angleUnit) + (extra ? `&${extra}` : '');
   return h('p', { class: 'ex-concept' }, h('a', { href, text: ctx.t('exercises.concept', { page: pageTitle ? ctx.t(pageTitle) : page }) }));
 }
