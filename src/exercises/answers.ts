@@ -4,7 +4,7 @@
  * the same rotation, at gimbal lock too); numbers and matrices entry by entry within TOLERANCE.
  */
 import { mat3, quat, type EulerConvention, type Quat, type Vec3 } from '../math';
-import type { Answer, AnswerKind, AxisAngleAnswer } from './types';
+import type { Answer, AnswerKind, AxisAngleAnswer, Mistake } from './types';
 
 /** Stated on the page: 4 typed decimals pass. */
 export const TOLERANCE = 1e-3;
@@ -69,3 +69,14 @@ export function onlyTranslationWrong(kind: AnswerKind, answer: Answer, right: An
   const keep = [0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, 15];
   return keep.every((k) => Math.abs(a[k]! - b[k]!) <= TOLERANCE);
 }
+
+/**
+ * Slips any exercise of a kind may show, beyond its own list: `wrong` is the slip made on the right
+ * answer; `read` undoes it on a given answer, so that every form of it is recognized (any split of
+ * the angles at a gimbal lock, typed in radians).
+ */
+export const GENERIC: readonly { readonly mistake: Mistake; readonly kind: AnswerKind; wrong(right: Answer): Answer; read(given: Answer): Answer }[] = [
+  // the lecture and three.js write q = (x, y, z, w); some texts and libraries put w first
+  { mistake: 'scalar-first', kind: 'quat', wrong: (q) => { const [x, y, z, w] = q as readonly number[]; return [w!, x!, y!, z!]; }, read: (q) => { const [w, x, y, z] = q as readonly number[]; return [x!, y!, z!, w!]; } },
+  { mistake: 'degrees-radians', kind: 'euler', wrong: (a) => (a as readonly number[]).map((x) => x * DEG), read: (a) => (a as readonly number[]).map((x) => x / DEG) },
+];

@@ -4,9 +4,9 @@
  * student is likely to give, each built from the right one and named.
  */
 import { arcball, axisAngle, camera, euler, mat3, mat4, quat, vec3, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../math';
-import { DEG } from './answers';
+import { DEG, GENERIC, same, TOLERANCE } from './answers';
 import type { Random } from './random';
-import type { Answer, AnswerKind, Instance, Lang, Mistake } from './types';
+import type { Answer, AnswerKind, AxisAngleAnswer, Instance, Lang, Mistake } from './types';
 
 export type Params = Record<string, unknown>;
 
@@ -21,6 +21,10 @@ export interface Definition {
   conv?(params: Params): EulerConvention;
   /** For exercises with several right answers that are not one equivalence class (a locking angle). */
   accepts?(params: Params, answer: Answer): boolean;
+  /** An instance where a listed mistake gives the right answer is meant (drawParams keeps it). */
+  readonly coincidenceIsThePoint?: boolean;
+  /** A mistake's sentence for this exercise, where the general one would not fit its answer (a vector, not a matrix). */
+  explain?: Partial<Record<Mistake, Readonly<Record<Lang, string>>>>;
   /** The whole verdict, for answers not compared by value (an expression, evaluated at instances). */
   judge?(instance: Instance, answer: Answer): Judgement;
 }
@@ -40,7 +44,35 @@ export const nonZeroVec = (r: Random): Vec3 => {
 };
 export const angleDeg = (r: Random) => r.pick([-1, 1]) * r.int(10, 170);
 export const niceQuat = (r: Random): Quat => quat.fromAxisAngle(r.pick(AXES), angleDeg(r) * DEG);
-export const rotationParam = (r: Random): Mat3 => mat3.fromQuat(niceQuat(r));
+
+/**
+ * Unit quaternions with one-decimal components (x² + y² + z² + w² = n² over n²): typed exactly, so a
+ * product or a dot product of them is exact too, and their rotation matrices have two-decimal entries.
+ */
+const RATIONAL: readonly (readonly [number, number, number, number, number])[] = [
+  [1, 1, 1, 1, 2], [0, 0, 3, 4, 5], [1, 2, 2, 4, 5], [1, 1, 7, 7, 10], [1, 3, 3, 9, 10], [1, 5, 5, 7, 10],
+];
+
+/** A rational unit quaternion: one of RATIONAL's, its components permuted and signed at random. */
+export function rationalQuat(r: Random): Quat {
+  const [a, b, c, d, n] = r.pick(RATIONAL);
+  const rest = [a, b, c, d];
+  const out: number[] = [];
+  while (rest.length > 0) out.push(rest.splice(r.int(0, rest.length - 1), 1)[0]! * r.pick([-1, 1]));
+  return out.map((x) => x / n + 0) as unknown as Quat; // + 0: no −0
+}
+
+/**
+ * A rotation a statement prints exactly (entries of at most 2 decimals, from a rational quaternion),
+ * so that a student computing from the printed R finds the engine's numbers, even after a 1/s = 4;
+ * neither a half turn (Rᵀ = R: the passive form would be right) nor nearly I.
+ */
+export function exactRotation(r: Random): Mat3 {
+  for (;;) {
+    const q = rationalQuat(r);
+    if (Math.abs(q[3]) >= 0.1 && Math.abs(q[3]) <= 0.95) return mat3.fromRows(chunk(rows(mat3.fromQuat(q)).map((x) => Math.round(x * 1e6) / 1e6 + 0), 3)); // drop 1e-16 noise
+  }
+}
 export const eulerDeg = (r: Random, conv: EulerConvention): Vec3 => {
   const [lo, hi] = euler.middleAngleRange(conv).map((x) => x / DEG) as [number, number];
   return [r.int(-170, 170), r.int(Math.ceil(lo) + 15, Math.floor(hi) - 15), r.int(-170, 170)];
@@ -70,24 +102,26 @@ export const chunk = (values: readonly number[], n: number): number[][] => Array
 export const DEFINITIONS: readonly Definition[] = [
   {
     id: 'rotate-about-point', kind: 'mat4',
-    make: (r) => ({ R: rows(rotationParam(r)), p0: nonZeroVec(r) }),
+    make: (r) => ({ R: rows(exactRotation(r)), p0: nonZeroVec(r) }),
     answer: (p) => { const R = mat3.fromRows(chunk(p.R as number[], 3)); const p0 = p.p0 as Vec3; return affine(R, vec3.sub(p0, mat3.transformVector(R, p0))); },
     mistakes: (p) => aboutPoint(mat3.fromRows(chunk(p.R as number[], 3)), p.p0 as Vec3),
   },
   {
     id: 'rotate-about-barycenter', kind: 'mat4',
-    make: (r) => ({ R: rows(rotationParam(r)), points: Array.from({ length: r.int(3, 5) }, () => smallVec(r, -4, 4)) }),
+    make: (r) => ({ R: rows(exactRotation(r)), points: Array.from({ length: r.int(3, 5) }, () => smallVec(r, -4, 4)) }),
     answer: (p) => { const R = mat3.fromRows(chunk(p.R as number[], 3)); const c = mean(p.points as Vec3[]); return affine(R, vec3.sub(c, mat3.transformVector(R, c))); },
     mistakes: (p) => aboutPoint(mat3.fromRows(chunk(p.R as number[], 3)), mean(p.points as Vec3[])),
   },
   {
     id: 'inverse-srt', kind: 'mat4',
-    make: (r) => ({ s: r.pick([0.5, 2, 3, 4, 0.25]), R: rows(rotationParam(r)), t: nonZeroVec(r) }),
+    make: (r) => ({ s: r.pick([0.5, 2, 3, 4, 0.25]), R: rows(exactRotation(r)), t: nonZeroVec(r) }),
     answer: (p) => inverseSrt(p, (R) => mat3.transpose(R), 1),
     mistakes: (p) => {
       const s = p.s as number, R = mat3.fromRows(chunk(p.R as number[], 3)), t = p.t as Vec3;
-      const A = scale3(mat3.transpose(R), 1 / s);
+      const A = scale3(mat3.transpose(R), 1 / s), sA = scale3(mat3.transpose(R), s);
       return [
+        ['scale-not-inverted', affine(sA, vec3.scale(mat3.transformVector(sA, t), -1))], // s where 1/s is meant, in both blocks
+        ['scale-not-inverted', affine(sA, vec3.scale(mat3.transformVector(A, t), -1))],
         ['translation-sign', affine(A, vec3.scale(t, -1))],
         ['translation-sign', affine(A, mat3.transformVector(A, t))],
         ['translation-sign', affine(A, vec3.scale(mat3.transformVector(mat3.transpose(R), t), -1))],
@@ -149,6 +183,7 @@ export const DEFINITIONS: readonly Definition[] = [
     mistakes: (p) => [
       ['passive', [...quat.rotate(quat.fromAxisAngle(p.axis as Vec3, -(p.angleDeg as number) * DEG), p.v as Vec3)]],
       ['degrees-radians', [...quat.rotate(quat.fromAxisAngle(p.axis as Vec3, p.angleDeg as number), p.v as Vec3)]],
+      ['slide-k-squared', kSquaredSlide(p.axis as Vec3, (p.angleDeg as number) * DEG, p.v as Vec3)],
     ],
   },
   {
@@ -163,16 +198,17 @@ export const DEFINITIONS: readonly Definition[] = [
       for (;;) {
         const q1 = niceQuat(r), q2 = niceQuat(r);
         // the long way round must differ: q1·q2 away from 0 and the pair away from equal
-        if (Math.abs(quat.dot(q1, q2)) > 0.2 && Math.abs(quat.dot(q1, q2)) < 0.95) return { q1: [...q1], q2: [...(r.next() < 0.5 ? q2 : quat.negate(q2))], t: r.pick([0.25, 0.5, 0.75, 0.3, 0.6]) };
+        if (Math.abs(quat.dot(q1, q2)) > 0.2 && Math.abs(quat.dot(q1, q2)) < 0.95) return { q1: [...q1], q2: [...(r.next() < 0.5 ? q2 : quat.negate(q2))], t: r.pick([0.25, 0.75, 0.3, 0.6, 0.4]) }; // not 0.5, where q(t) and q(1 − t) meet
       }
     },
     answer: (p) => [...quat.slerp(p.q1 as Quat, p.q2 as Quat, p.t as number)],
     mistakes: (p) => {
       const q1 = p.q1 as Quat, q2 = p.q2 as Quat, t = p.t as number;
       const lerp = q1.map((x, i) => (1 - t) * x + t * (quat.dot(q1, q2) < 0 ? -q2[i]! : q2[i]!));
+      const far = quat.dot(q1, q2) < 0 ? q2 : quat.negate(q2); // the far side of q2, whichever sign it was given with
       return [
-        ['long-path', [...quat.slerp(q1, q2, t, false)]],
-        ['reversed-order', [...quat.slerp(q1, q2, 1 - t)]],
+        ['long-path', [...quat.slerp(q1, far, t, false)]],
+        ['swapped-t', [...quat.slerp(q1, q2, 1 - t)]],
         ['not-normalized', lerp],
       ];
     },
@@ -197,7 +233,7 @@ export const DEFINITIONS: readonly Definition[] = [
     answer: (p) => rows(mat3.normalMatrix(mat4.fromMat3(mat3.fromRows(chunk(p.M as number[], 3))))),
     mistakes: (p) => {
       const M = mat3.fromRows(chunk(p.M as number[], 3));
-      return [['not-inverse-transpose', rows(M)], ['not-inverse-transpose', rows(mat3.invert(M))], ['not-inverse-transpose', rows(mat3.transpose(M))]];
+      return [['not-inverse-transpose', rows(M)], ['not-inverse-transpose', rows(mat3.invert(M))], ['not-inverse-transpose', rows(mat3.transpose(M))], ['cofactor', rows(mat3.cofactor(M))]];
     },
   },
   {
@@ -217,6 +253,39 @@ export const DEFINITIONS: readonly Definition[] = [
     mistakes: (p) => (isProper(p.conv as EulerConvention) ? [['degrees-radians', Math.PI]] : [['degrees-radians', Math.PI / 2], ['degrees-radians', -Math.PI / 2]]),
   },
 ];
+
+/** The slides' K² formula applied to v (“Axe Angle en Matrice” labels n nᵀ as K², the summary repeats it): cos θ v + sin θ K v + (1 − cos θ) K² v, with K² v = n × (n × v). */
+export function kSquaredSlide(n: Vec3, thetaRad: number, v: Vec3): number[] {
+  const Kv = vec3.cross(n, v), K2v = vec3.cross(n, Kv);
+  return [0, 1, 2].map((i) => Math.cos(thetaRad) * v[i]! + Math.sin(thetaRad) * Kv[i]! + (1 - Math.cos(thetaRad)) * K2v[i]!);
+}
+
+/** The answer is right (`check`'s test): accepted, or equal to the right one up to equivalence, an axis-angle's axis unit. */
+export function isRight(d: Definition, params: Params, given: Answer): boolean {
+  if (d.accepts) return d.accepts(params, given);
+  if (d.kind === 'axisAngle' && Math.abs(Math.hypot(...(given as AxisAngleAnswer).axis) - 1) > TOLERANCE) return false;
+  return same(d.kind, given, d.answer(params), d.conv?.(params));
+}
+
+/** A listed (or generic) mistake that would pass as right: the instance teaches nothing about it. */
+export function mistakeIsRight(d: Definition, params: Params): boolean {
+  const right = d.answer(params);
+  return d.mistakes(params).some(([, wrong]) => isRight(d, params, wrong)) || GENERIC.some((g) => g.kind === d.kind && isRight(d, params, g.wrong(right)));
+}
+
+/** Redraws allowed before an instance whose mistake coincides with its answer is kept (it never happened over 3000 seeds). */
+const REDRAWS = 50;
+
+/**
+ * The parameters of one instance, from the seeded stream: drawn again (from the same stream, so
+ * still deterministic) while a likely mistake coincides with the right answer, unless the definition
+ * says the coincidence is the point.
+ */
+export function drawParams(d: Definition, random: Random): Params {
+  let params = d.make(random);
+  for (let k = 0; k < REDRAWS && !d.coincidenceIsThePoint && mistakeIsRight(d, params); k++) params = d.make(random);
+  return params;
+}
 
 export function mean(points: readonly Vec3[]): Vec3 {
   return vec3.scale(points.reduce((s, p) => vec3.add(s, p), [0, 0, 0] as Vec3), 1 / points.length);

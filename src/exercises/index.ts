@@ -3,18 +3,19 @@
  * deterministic; `check(instance, answer)` says correct up to equivalence and a tolerance, or
  * names the mistake; it never throws.
  */
-import { onlyLengthWrong, onlyTranslationWrong, same, TOLERANCE, wellFormed } from './answers';
-import { DEFINITIONS as CONTRACT, type Definition } from './catalog';
+import { GENERIC, onlyLengthWrong, onlyTranslationWrong, same, TOLERANCE, wellFormed } from './answers';
+import { DEFINITIONS as CONTRACT, drawParams, isRight, type Definition } from './catalog';
 import { MORE } from './more';
 import { ORDER } from './order';
 import { SYMBOLIC_DEFINITIONS } from './symbolic';
-import { message } from './messages';
+import { correctMessage, message } from './messages';
 import { seeded } from './random';
 import type { Answer, AnswerKind, AxisAngleAnswer, Instance, Lang, Verdict } from './types';
 
 export type { Answer, AnswerKind, AxisAngleAnswer, Instance, Lang, Mistake, Verdict } from './types';
 export { TOLERANCE } from './answers';
 export { ORDER } from './order';
+export { toleranceNote } from './messages';
 export { exampleInstance, expressionProblem } from './symbolic';
 
 
@@ -29,21 +30,31 @@ function definition(id: string): Definition {
   return found;
 }
 
-/** The same id and seed always give the same instance. @throws RangeError for an unknown id. */
+/** The same id and seed always give the same instance, never one whose likely mistake is right. @throws RangeError for an unknown id. */
 export function generate(id: string, seed: number): Instance {
   const d = definition(id);
-  const params = d.make(seeded(seed));
+  const params = drawParams(d, seeded(seed ^ idHash(id))); // the id mixed in: a sheet's exercises at one seed draw different numbers
   return { id, seed, params, answer: d.answer(params) };
+}
+
+/** FNV-1a of the id: each exercise its own stream of numbers for the same seed. */
+function idHash(id: string): number {
+  let h = 0x811c9dc5;
+  for (let i = 0; i < id.length; i++) h = Math.imul(h ^ id.charCodeAt(i), 0x01000193);
+  return h >>> 0;
 }
 
 export function check(instance: Instance, answer: unknown, lang: Lang = 'en'): Verdict {
   const found = DEFINITIONS.find((d) => d.id === instance?.id);
-  if (!found || !wellFormed(found.kind, answer)) return { correct: false, mistake: 'malformed', message: message('malformed', lang) };
+  if (!found || !wellFormed(found.kind, answer)) {
+    const zeroAxis = found?.kind === 'axisAngle' && wellFormed('vec3', (answer as AxisAngleAnswer | null)?.axis) && Math.hypot(...(answer as AxisAngleAnswer).axis) <= 1e-9;
+    return { correct: false, mistake: 'malformed', message: message(zeroAxis ? 'zero-axis' : 'malformed', lang) };
+  }
   const given = answer as Answer;
   try {
     if (found.judge) {
       const verdict = found.judge(instance, given);
-      if (verdict.correct) return { correct: true, message: message('correct', lang) };
+      if (verdict.correct) return { correct: true, message: correctMessage(found.kind, lang) };
       return { correct: false, ...(verdict.mistake && { mistake: verdict.mistake }), message: verdict.message?.(lang) ?? message(verdict.mistake ?? 'wrong', lang) };
     }
     const conv = found.conv?.(instance.params);
@@ -52,10 +63,12 @@ export function check(instance: Instance, answer: unknown, lang: Lang = 'en'): V
       const rotation = same(found.kind, given, found.answer(instance.params), conv);
       return rotation ? { correct: false, mistake: 'not-normalized', message: message('not-normalized', lang) } : { correct: false, message: message('wrong', lang) };
     }
-    const right = found.accepts ? found.accepts(instance.params, given) : same(found.kind, given, found.answer(instance.params), conv);
-    if (right) return { correct: true, message: message('correct', lang) };
+    if (isRight(found, instance.params, given)) return { correct: true, message: correctMessage(found.kind, lang) };
     for (const [mistake, wrong] of found.mistakes(instance.params)) {
-      if (same(found.kind, given, wrong, conv)) return { correct: false, mistake, message: message(mistake, lang) };
+      if (same(found.kind, given, wrong, conv)) return { correct: false, mistake, message: found.explain?.[mistake]?.[lang] ?? message(mistake, lang) };
+    }
+    for (const g of GENERIC) {
+      if (g.kind === found.kind && same(found.kind, g.read(given), found.answer(instance.params), conv)) return { correct: false, mistake: g.mistake, message: message(g.mistake, lang) };
     }
     if (onlyLengthWrong(found.kind, given, found.answer(instance.params))) return { correct: false, mistake: 'not-normalized', message: message('not-normalized', lang) };
     if (onlyTranslationWrong(found.kind, given, found.answer(instance.params))) return { correct: false, mistake: 'translation-sign', message: message('translation-sign', lang) };

@@ -24,6 +24,8 @@ export const lockSign = (conv: EulerConvention, betaDeg: number): 1 | -1 => eule
 export const wrap180 = (deg: number) => { const r = (((deg + 180) % 360) + 360) % 360 - 180; return r === -180 ? 180 : r + 0; };
 
 const matrix = (p: Params, key = 'R') => mat3.fromRows(chunk(p[key] as number[], 3));
+/** The middle angle of a matrix at the lock, in degrees, as the engine reads it. */
+const beta = (p: Params) => Math.round(euler.fromMat3(matrix(p), p.conv as EulerConvention)[1] / DEG);
 /** The unit quaternion a given q stands for (q itself when it is unit). */
 export const unitOf = (q: readonly number[]): Quat => quat.normalize(q as unknown as Quat);
 /** q2 as the shortest path takes it: −q2 when q1 · q2 < 0 (the lecture's `if dot(q1, q2) < 0: q2 = −q2`). */
@@ -49,6 +51,8 @@ export const MORE_ROTATIONS: readonly Definition[] = [
         ['reversed-order', rows(mat3.fromEuler(toRad(a), reversedConv(conv)))], // intrinsic read as extrinsic, or the reverse
         ['passive', rows(mat3.transpose(R))],
         ['degrees-radians', rows(mat3.fromEuler(a, conv))],
+        // the first Euler slide prints R_x and R_z transposed (a turn by −angle), R_y active
+        ['slide-euler-matrices', rows(mat3.fromEuler(toRad([...conv.toLowerCase()].map((l, k) => (l === 'y' ? a[k]! : -a[k]!))), conv))],
       ];
     },
   },
@@ -70,9 +74,12 @@ export const MORE_ROTATIONS: readonly Definition[] = [
     conv: (p) => p.conv as EulerConvention,
     mistakes: (p) => {
       const conv = p.conv as EulerConvention, R = matrix(p);
+      const reversed = toDeg(euler.fromMat3(R, reversedConv(conv)));
+      // a proper Euler lock turns about the outer axis (β = 0°), both orders reading it alike, or is a half
+      // turn (β = 180°), its own inverse: those locks are the point, and these slips do not exist there
       return [
-        ['passive', toDeg(euler.fromMat3(mat3.transpose(R), conv))],
-        ['reversed-order', toDeg(euler.fromMat3(R, reversedConv(conv)))],
+        ...(isProper(conv) && beta(p) === 180 ? [] : [['passive', toDeg(euler.fromMat3(mat3.transpose(R), conv))] as const]),
+        ...(isProper(conv) ? [] : [['reversed-order', reversed] as const]),
         ['degrees-radians', [...euler.fromMat3(R, conv)]],
       ];
     },
@@ -84,7 +91,7 @@ export const MORE_ROTATIONS: readonly Definition[] = [
     mistakes: (p) => {
       const n = p.axis as Vec3, theta = (p.angleDeg as number) * DEG, K = crossMatrix(n);
       return [
-        // the slide's summary: K² where n nᵀ is meant
+        // the slides' formula (“Axe Angle en Matrice”, then the summary): K² where n nᵀ is meant
         ['slide-k-squared', rows(combine3([[Math.cos(theta), mat3.identity()], [Math.sin(theta), K], [1 - Math.cos(theta), mat3.multiply(K, K)]]))],
         ['transposed', rows(mat3.fromAxisAngle(n, -theta))],
         ['degrees-radians', rows(mat3.fromAxisAngle(n, p.angleDeg as number))],
@@ -128,7 +135,7 @@ export const MORE_ROTATIONS: readonly Definition[] = [
       return [
         ['long-path', [...quat.nlerp(q1, quat.negate(near), t, false)]], // the sign rule forgotten, or applied the wrong way
         ['not-normalized', lerp4(q1, near, t)], // the raw LERP
-        ['reversed-order', [...quat.nlerp(q1, q2, 1 - t)]],
+        ['swapped-t', [...quat.nlerp(q1, q2, 1 - t)]],
       ];
     },
   },

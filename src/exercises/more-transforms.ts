@@ -7,35 +7,18 @@
  */
 import { arcball, camera, mat3, mat4, quat, vec3, type Mat3, type Quat, type Vec2, type Vec3 } from '../math';
 import { DEG } from './answers';
-import { affine, AXES, chunk, isOrthogonalUpToScale, nonZeroVec, rows, smallVec, transpose4, type Definition, type Params } from './catalog';
+import { affine, AXES, chunk, exactRotation, isOrthogonalUpToScale, nonZeroVec, rationalQuat, rows, smallVec, transpose4, type Definition, type Params } from './catalog';
 import type { Random } from './random';
-
-/**
- * Unit quaternions with one-decimal components (x² + y² + z² + w² = n² over n²): typed exactly, so a
- * product or a dot product of them is exact too, and their rotation matrices have two-decimal entries.
- */
-const RATIONAL: readonly (readonly [number, number, number, number, number])[] = [
-  [1, 1, 1, 1, 2], [0, 0, 3, 4, 5], [1, 2, 2, 4, 5], [1, 1, 7, 7, 10], [1, 3, 3, 9, 10], [1, 5, 5, 7, 10],
-];
-
-/** A rational unit quaternion: one of RATIONAL's, its components permuted and signed at random. */
-export function rationalQuat(r: Random): Quat {
-  const [a, b, c, d, n] = r.pick(RATIONAL);
-  const rest = [a, b, c, d];
-  const out: number[] = [];
-  while (rest.length > 0) out.push(rest.splice(r.int(0, rest.length - 1), 1)[0]! * r.pick([-1, 1]));
-  return out.map((x) => x / n + 0) as unknown as Quat; // + 0: no −0
-}
 
 export const matrixOf = (values: unknown): Mat3 => mat3.fromRows(chunk(values as number[], 3));
 
 // ---- shortest-path-angle ----
 
-/** |q1 · q2| and the angle it gives, in degrees: θ = 2 arccos |q1 · q2|. */
+/** q1 · q2 and the angles it gives, in degrees: θ = 2 arccos |q1 · q2| the short way, 360° − θ the long way. */
 export function shortestPath(p: Params): { dot: number; angleDeg: number; longDeg: number } {
   const q1 = p.q1 as Quat, q2 = p.q2 as Quat;
-  const dot = quat.dot(q1, q2);
-  return { dot, angleDeg: quat.angleBetween(q1, q2) / DEG, longDeg: (2 * Math.acos(Math.max(-1, Math.min(1, dot)))) / DEG };
+  const dot = quat.dot(q1, q2), angleDeg = quat.angleBetween(q1, q2) / DEG;
+  return { dot, angleDeg, longDeg: 360 - angleDeg };
 }
 
 // ---- polar-decomposition ----
@@ -125,19 +108,15 @@ export const MORE_TRANSFORMS: readonly Definition[] = [
     },
     answer: (p) => shortestPath(p).angleDeg,
     mistakes: (p) => {
-      const { dot, angleDeg, longDeg } = shortestPath(p);
-      return [...(dot < 0 ? [['long-path', longDeg] as const] : []), ['degrees-radians', angleDeg * DEG]];
+      const { angleDeg, longDeg } = shortestPath(p);
+      return [['long-path', longDeg], ['half-angle', angleDeg / 2], ['degrees-radians', angleDeg * DEG]];
     },
   },
   {
     id: 'polar-decomposition', kind: 'mat3',
     make: (r) => {
-      for (;;) {
-        const q = rationalQuat(r);
-        if (Math.abs(q[3]) < 0.1 || Math.abs(q[3]) > 0.95) continue; // neither a half turn (Rᵀ = R) nor nearly I
-        const R = mat3.fromQuat(q), D = smallSpd(r);
-        return { M: rows(mat3.multiply(R, D)).map((x) => Math.round(x * 1e6) / 1e6 + 0) }; // exact to 4 decimals: drop 1e-16 noise
-      }
+      const R = exactRotation(r), D = smallSpd(r);
+      return { M: rows(mat3.multiply(R, D)).map((x) => Math.round(x * 1e6) / 1e6 + 0) }; // exact to 4 decimals: drop 1e-16 noise
     },
     answer: (p) => rows(mat3.polar(matrixOf(p.M)).R),
     mistakes: (p) => [['transposed', rows(mat3.transpose(mat3.polar(matrixOf(p.M)).R))]],
@@ -147,11 +126,9 @@ export const MORE_TRANSFORMS: readonly Definition[] = [
     make: (r) => {
       const order: Order = r.pick(['rotate-first', 'translate-first']);
       for (;;) {
-        const q = rationalQuat(r);
-        if (Math.abs(q[3]) < 0.1 || Math.abs(q[3]) > 0.95) continue; // neither a half turn (Rᵀ = R) nor nearly I
-        const R = mat3.fromQuat(q), t = nonZeroVec(r);
+        const R = exactRotation(r), t = nonZeroVec(r);
         // T R ≠ R T: t off the rotation's axis
-        if (vec3.length(vec3.sub(mat3.transformVector(R, t), t)) >= 1) return { order, R: rows(R).map((x) => Math.round(x * 1e6) / 1e6 + 0), t };
+        if (vec3.length(vec3.sub(mat3.transformVector(R, t), t)) >= 1) return { order, R: rows(R), t };
       }
     },
     answer: (p) => orderProducts(p)[p.order === 'rotate-first' ? 'TR' : 'RT'],
@@ -176,6 +153,12 @@ export const MORE_TRANSFORMS: readonly Definition[] = [
       }
     },
     answer: (p) => [...cameraFromView(p).eye],
+    explain: {
+      'translation-sign': {
+        en: 'Not the camera’s position: View = [Rᵀ, −Rᵀe; 0 1], so its last column t = −Rᵀ e and e = −R t (R the transpose of View’s rotation block): not t, −t or −Rᵀ t.',
+        fr: 'Ce n’est pas la position de la caméra : View = [Rᵀ, −Rᵀe ; 0 1], donc sa dernière colonne vaut t = −Rᵀ e et e = −R t (R la transposée du bloc de rotation de View) : ni t, ni −t, ni −Rᵀ t.',
+      },
+    },
     mistakes: (p) => {
       const { R, t, Rt } = cameraFromView(p);
       return [

@@ -6,8 +6,8 @@
  */
 import type { Vec3 } from '../math';
 import { onlyTranslationWrong, same } from './answers';
-import { DEFINITIONS as CONTRACT, rotationParam, rows, smallVec, type Definition, type Judgement, type Params } from './catalog';
-import { column, compileExpression, matrix, type Evaluation, type Value } from './expression';
+import { DEFINITIONS as CONTRACT, drawParams, exactRotation, rows, smallVec, type Definition, type Judgement, type Params } from './catalog';
+import { column, compileExpression, IDENTITY3, matrix, type Evaluation, type Value } from './expression';
 import { seeded, type Random } from './random';
 import type { Instance, Lang } from './types';
 
@@ -19,6 +19,8 @@ interface Symbolic {
   readonly symbols: readonly string[];
   readonly scope: (numeric: Params) => ReadonlyMap<string, Value>;
   readonly canonical: string;
+  /** The size of a matrix the expression may not invert (the statement forbids inv of the 4×4). */
+  readonly noInverseOf?: number;
 }
 
 const numeric = (id: string) => CONTRACT.find((d) => d.id === id)!;
@@ -29,30 +31,31 @@ const DRAWS = 4;
 const SYMBOLIC: readonly Symbolic[] = [
   {
     id: 'rotate-about-point-expr', numeric: numeric('rotate-about-point'), draw: (r) => numeric('rotate-about-point').make(r),
-    symbols: ['R', 'p0'], scope: (p) => new Map([['R', mat3Value(p.R)], ['p0', column(p.p0 as Vec3)]]),
+    symbols: ['R', 'p0', 'I'], scope: (p) => new Map([['R', mat3Value(p.R)], ['p0', column(p.p0 as Vec3)], ['I', IDENTITY3]]),
     canonical: '[R, p0 - R*p0; 0, 1]',
   },
   {
     id: 'rotate-about-barycenter-expr', numeric: numeric('rotate-about-barycenter'),
-    draw: (r) => ({ R: rows(rotationParam(r)), points: [smallVec(r, -4, 4), smallVec(r, -4, 4), smallVec(r, -4, 4)] }),
-    symbols: ['R', 'p1', 'p2', 'p3', 'N'],
-    scope: (p) => new Map<string, Value>([['R', mat3Value(p.R)], ...(p.points as Vec3[]).map((q, i) => [`p${i + 1}`, column(q)] as [string, Value]), ['N', 3]]),
+    draw: (r) => ({ R: rows(exactRotation(r)), points: [smallVec(r, -4, 4), smallVec(r, -4, 4), smallVec(r, -4, 4)] }),
+    symbols: ['R', 'p1', 'p2', 'p3', 'N', 'I'],
+    scope: (p) => new Map<string, Value>([['R', mat3Value(p.R)], ...(p.points as Vec3[]).map((q, i) => [`p${i + 1}`, column(q)] as [string, Value]), ['N', 3], ['I', IDENTITY3]]),
     canonical: '[R, (p1 + p2 + p3)/N - R*(p1 + p2 + p3)/N; 0, 1]',
   },
   {
     id: 'inverse-srt-expr', numeric: numeric('inverse-srt'), draw: (r) => numeric('inverse-srt').make(r),
-    symbols: ['s', 'R', 't'], scope: (p) => new Map<string, Value>([['s', p.s as number], ['R', mat3Value(p.R)], ['t', column(p.t as Vec3)]]),
+    symbols: ['s', 'R', 't', 'I'], scope: (p) => new Map<string, Value>([['s', p.s as number], ['R', mat3Value(p.R)], ['t', column(p.t as Vec3)], ['I', IDENTITY3]]),
     canonical: "[(1/s)*R', -(1/s)*R'*t; 0, 1]",
+    noInverseOf: 4,
   },
 ];
 
-/** The same numeric instances for every check of one instance (they depend on its seed only). */
+/** The same numeric instances for every check of one instance (they depend on its seed only), none where a mistake would pass. */
 function draws(s: Symbolic, seed: number): Params[] {
-  return Array.from({ length: DRAWS }, (_, k) => s.draw(seeded(1_000_003 * (k + 1) + seed)));
+  return Array.from({ length: DRAWS }, (_, k) => drawParams({ ...s.numeric, make: s.draw }, seeded(1_000_003 * (k + 1) + seed)));
 }
 
 function evaluations(s: Symbolic, seed: number, text: string): { params: Params; result: Evaluation }[] {
-  const run = compileExpression(text);
+  const run = compileExpression(text, s.noInverseOf === undefined ? {} : { noInverseOf: s.noInverseOf });
   return draws(s, seed).map((params) => ({ params, result: run(s.scope(params), 4, 4) }));
 }
 

@@ -24,8 +24,20 @@ export type Mistake =
   | 'malformed'
   /** ArcBall: the sphere's z = √(1 − d²) used past d = 1/√2, where the lecture switches to the hyperbola. */
   | 'sphere-only'
-  /** Rodrigues: the slide's summary cos θ I + sin θ K + (1 − cos θ) K², where K² = n nᵀ − I is not the n nᵀ meant. */
-  | 'slide-k-squared';
+  /** An interpolation with t and 1 − t swapped: it starts at q2. */
+  | 'swapped-t'
+  /** det M · (M⁻¹)ᵀ, the cofactor matrix, where (M⁻¹)ᵀ itself was asked. */
+  | 'cofactor'
+  /** A quaternion's angle halved: arccos |q1 · q2| without the factor 2. */
+  | 'half-angle'
+  /** Rodrigues: the slides' cos θ I + sin θ K + (1 − cos θ) K², where K² = n nᵀ − I is not the n nᵀ meant (“Axe Angle en Matrice” labels n nᵀ as K², the summary repeats it). */
+  | 'slide-k-squared'
+  /** Euler angles to a matrix: the product of the first Euler slide's matrices, whose R_x and R_z are printed transposed. */
+  | 'slide-euler-matrices'
+  /** A quaternion typed (w, x, y, z), the real part first, where the lecture writes (x, y, z, w). */
+  | 'scalar-first'
+  /** The inverse of [sR, t; 0 1] with s where 1/s is meant. */
+  | 'scale-not-inverted';
 
 export interface Instance {
   readonly id: string;

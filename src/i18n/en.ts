@@ -19,7 +19,7 @@ export const en = {
   'part.exercises': 'Exercises',
   'gallery.lecture': 'Lecture: {section}',
   'embed.copy': 'Copy embed code',
-  'embed.compact': 'Compact (3D view and main controls, fits a 16:9 slide)',
+  'embed.compact': 'Compact (the main part only, to fit a 16:9 slide)',
   'embed.copied': 'Embed code copied to the clipboard.',
   'embed.copyFailed': 'Copy it from here:',
   'notice.ignored': 'Ignored URL parameter “{name}”: {reason}',

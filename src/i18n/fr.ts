@@ -20,7 +20,7 @@ export const fr: Messages = {
   'part.exercises': 'Exercices',
   'gallery.lecture': 'Cours : {section}',
   'embed.copy': 'Copier le code d’intégration',
-  'embed.compact': 'Compact (vue 3D et commandes principales, pour une diapositive 16:9)',
+  'embed.compact': 'Compact (l’essentiel seulement, pour une diapositive 16:9)',
   'embed.copied': 'Code d’intégration copié dans le presse-papiers.',
   'embed.copyFailed': 'Copiez-le ici :',
   'notice.ignored': 'Paramètre d’URL « {name} » ignoré : {reason}',

@@ -126,7 +126,7 @@ describe('matrix-to-euler-at-lock', () => {
     expect(check(instance, [20, 90, -30]).correct).toBe(false);
   });
   it('names the inverse rotation, the reversed convention and radians', () => {
-    for (const m of ['passive', 'reversed-order', 'degrees-radians']) expect(namedOver(instances, m)).toBeGreaterThan(100);
+    for (const m of ['passive', 'reversed-order', 'degrees-radians']) expect(namedOver(instances, m)).toBeGreaterThan(80);
   });
 });
 
@@ -219,7 +219,7 @@ describe('nlerp', () => {
       expect(check(i, gl(q1, q2, t, false)).mistake).toBe('long-path');
       const raw = q1.map((x, k) => (1 - t) * x - t * q2[k]!);
       expect(check(i, raw).mistake).toBe('not-normalized');
-      expect(check(i, gl(q1, q2, 1 - t)).mistake).toBe('reversed-order');
+      expect(check(i, gl(q1, q2, 1 - t)).mistake).toBe('swapped-t');
     }
   });
 });

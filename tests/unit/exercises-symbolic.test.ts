@@ -10,7 +10,7 @@ describe('expressions: the lecture’s three affine exercises, checked at random
     ['rotate-about-point-expr', ['[R, p0 - R*p0; 0, 1]', '[R, -(R*p0) + p0; 0, 1]']],
     ['rotate-about-point-expr', ['[R, p0 - R p0; 0, 1]', '[R, 0; 0, 1] + [0*R, p0 - R*p0; 0, 0]', 'c = R*p0; [R, p0 - c; 0, 1]', '[[1,0,0;0,1,0;0,0,1], p0; 0, 1] * [R, 0; 0, 1] * [[1,0,0;0,1,0;0,0,1], -p0; 0, 1]']],
     ['rotate-about-barycenter-expr', ['[R, (p1 + p2 + p3)/N - R*(p1 + p2 + p3)/N; 0, 1]', 'c = (p1+p2+p3)/3; [R, c - R*c; 0, 1]']],
-    ['inverse-srt-expr', ["[(1/s)*R', -(1/s)*R'*t; 0, 1]", '[R^T/s, -R^T*t/s; 0, 1]', 'inv([s*R, t; 0, 1])', '[s R, t; 0, 1]^-1', "[transpose(R)/s, -(1/s) transpose(R) t; 0, 1]"]],
+    ['inverse-srt-expr', ["[(1/s)*R', -(1/s)*R'*t; 0, 1]", '[R^T/s, -R^T*t/s; 0, 1]', "[transpose(R)/s, -(1/s) transpose(R) t; 0, 1]"]],
   ])('%s accepts equivalent forms', (id, answers) => {
     for (const answer of answers as string[]) expect(verdicts(id, answer).every((v) => v.correct), answer).toBe(true);
   });
@@ -30,7 +30,9 @@ describe('expressions: the lecture’s three affine exercises, checked at random
     ['rotate-about-barycenter-expr', '[R, R*(p1+p2+p3)/N - (p1+p2+p3)/N; 0, 1]', 'translation-sign'],
     ['inverse-srt-expr', "[(1/s)*R', -t; 0, 1]", 'translation-sign'],
     ['inverse-srt-expr', "[(1/s)*R', -(1/s)*R*t; 0, 1]", 'translation-sign'],
-    ['inverse-srt-expr', "[s*R', -(1/s)*R'*t; 0, 1]", undefined],
+    ['inverse-srt-expr', "[s*R', -(1/s)*R'*t; 0, 1]", 'scale-not-inverted'],
+    ['inverse-srt-expr', "[s*R', -s*R'*t; 0, 1]", 'scale-not-inverted'],
+    ['inverse-srt-expr', "[R', -R'*t; 0, 1]", undefined],
     ['inverse-srt-expr', '[(1/s)*R, -(1/s)*R*t; 0, 1]', 'transposed'],
   ])('%s: %s is wrong (%s)', (id, answer, mistake) => {
     for (const v of verdicts(id, answer)) {

@@ -45,7 +45,7 @@ export function convProduct(conv: EulerConvention, middle?: string, letter = 'R'
 
 /** The convention in words: its name, intrinsic or extrinsic, R as a product, and about which axes each angle turns. */
 export function convWords(conv: EulerConvention, lang: Lang): string {
-  const [a, b, c] = axesOf(conv).map(axisName) as [string, string, string];
+  const [a, b, c] = axesOf(conv).map((k) => `$${axisName(k)}$`) as [string, string, string];
   const R = `$R = ${convProduct(conv)}$`;
   if (isIntrinsic(conv)) {
     return say(lang,
@@ -61,8 +61,8 @@ export function convWords(conv: EulerConvention, lang: Lang): string {
 export function activeNote(lang: Lang): string {
   const Rx = 'R_x(\\alpha) = \\begin{pmatrix}1 & 0 & 0\\\\ 0 & \\cos\\alpha & -\\sin\\alpha\\\\ 0 & \\sin\\alpha & \\cos\\alpha\\end{pmatrix}';
   return say(lang,
-    `The elementary rotations are the active ones, which turn the vector: $${Rx}$, and likewise $R_y$, $R_z$. The first slide on Euler angles prints their transposes (the passive form), hence its signs of $\\sin$ the other way round; the slide on gimbal lock uses the active form, as here.`,
-    `Les rotations élémentaires sont les rotations actives, qui font tourner le vecteur : $${Rx}$, et de même $R_y$, $R_z$. La première diapositive sur les angles d’Euler imprime leurs transposées (la forme passive), d’où ses signes de $\\sin$ inversés ; celle du gimbal lock utilise la forme active, comme ici.`);
+    `The elementary rotations are the active ones, which turn the vector: $${Rx}$, and likewise $R_y$, $R_z$. The first slide on Euler angles prints $R_x$ and $R_z$ transposed (their passive form), hence their signs of $\\sin$ the other way round; its $R_y$, and the slide on gimbal lock, use the active form, as here.`,
+    `Les rotations élémentaires sont les rotations actives, qui font tourner le vecteur : $${Rx}$, et de même $R_y$, $R_z$. La première diapositive sur les angles d’Euler imprime $R_x$ et $R_z$ transposées (leur forme passive), d’où leurs signes de $\\sin$ inversés ; son $R_y$, et la diapositive du gimbal lock, utilisent la forme active, comme ici.`);
 }
 
 /** Degrees ↔ radians, as the exercises hold angles. */

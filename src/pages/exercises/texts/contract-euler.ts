@@ -24,7 +24,7 @@ const eulerToQuat: ExerciseText = {
   title: { en: 'Euler angles to a quaternion', fr: 'Des angles d’Euler au quaternion' },
   statement: (p, lang) => say(lang,
     `A rotation is given by its Euler angles ${slide(lang, EULER_SLIDE)} in the convention ${convWords(convOf(p), lang)}: $$${anglesTex(p.anglesDeg as Vec3, lang)}.$$ Give its unit quaternion $q = (x, y, z, w)$, vector part first, as the lecture writes it.`,
-    `Une rotation est donnée par ses angles d’Euler ${slide(lang, EULER_SLIDE)} dans la convention ${convWords(convOf(p), lang)} : $$${anglesTex(p.anglesDeg as Vec3, lang)}.$$ Donner son quaternion unitaire $q = (x, y, z, w)$, partie vectorielle d’abord, comme l’écrit le cours.`),
+    `Une rotation est donnée par ses angles d’Euler ${slide(lang, EULER_SLIDE)} dans la convention ${convWords(convOf(p), lang)} : $$${anglesTex(p.anglesDeg as Vec3, lang)}.$$ Donnez son quaternion unitaire $q = (x ;\\ y ;\\ z ;\\ w)$, partie vectorielle d’abord, comme l’écrit le cours.`),
   hints: (p, lang) => [
     say(lang, 'Each factor of the product is a turn about one coordinate axis, whose quaternion is immediate; the product of quaternions composes rotations just as the product of matrices does.', 'Chaque facteur du produit est une rotation autour d’un axe de coordonnées, dont le quaternion est immédiat ; le produit de quaternions compose les rotations comme le produit de matrices.'),
     say(lang,
@@ -75,7 +75,7 @@ const matrixToEuler: ExerciseText = {
   title: { en: 'Euler angles of a matrix', fr: 'Angles d’Euler d’une matrice' },
   statement: (p, lang) => say(lang,
     `Take the rotation $$R = ${tmFlat(p.R as number[], lang)}.$$ Give its Euler angles $(\\alpha, \\beta, \\gamma)$ in degrees ${slide(lang, EULER_SLIDE)}, in the convention ${convWords(convOf(p), lang)}; with $\\beta$ in $[-90^\\circ, 90^\\circ]$.`,
-    `Soit la rotation $$R = ${tmFlat(p.R as number[], lang)}.$$ Donner ses angles d’Euler $(\\alpha, \\beta, \\gamma)$ en degrés ${slide(lang, EULER_SLIDE)}, dans la convention ${convWords(convOf(p), lang)} ; avec $\\beta$ dans $[-90^\\circ, 90^\\circ]$.`),
+    `Soit la rotation $$R = ${tmFlat(p.R as number[], lang)}.$$ Donnez ses angles d’Euler $(\\alpha ;\\ \\beta ;\\ \\gamma)$ en degrés ${slide(lang, EULER_SLIDE)}, dans la convention ${convWords(convOf(p), lang)} ; avec $\\beta$ dans $[-90^\\circ, 90^\\circ]$.`),
   hints: (p, lang) => {
     const x = taitBryanEntries(convOf(p));
     return [
@@ -89,7 +89,7 @@ const matrixToEuler: ExerciseText = {
   solution: (p, lang) => {
     const conv = convOf(p), R = mat3Of(p, 'R'), x = taitBryanEntries(conv);
     const e = (y: Entry) => tn(mat3.toRows(R)[y.row]![y.col]!, lang);
-    const atan2 = (s: Entry, c: Entry) => `\\operatorname{atan2}(${signed(s, entryName(s))}, ${entryName(c)}) = \\operatorname{atan2}(${tn(valueOf(R, s), lang)}${argSep(lang)}${tn(valueOf(R, c), lang)}) = ${tdeg(Math.atan2(valueOf(R, s), valueOf(R, c)) / DEG, lang)}`;
+    const atan2 = (s: Entry, c: Entry) => `\\operatorname{atan2}(${signed(s, entryName(s))}${argSep(lang)}${entryName(c)}) = \\operatorname{atan2}(${tn(valueOf(R, s), lang)}${argSep(lang)}${tn(valueOf(R, c), lang)}) = ${tdeg(Math.atan2(valueOf(R, s), valueOf(R, c)) / DEG, lang)}`;
     const answer = engineAnswer<number[]>('matrix-to-euler', p);
     const entries = `\\begin{gathered}${entryName(x.sb)} = ${signed(x.sb, '\\sin\\beta')} \\\\ ${entryName(x.sa)} = ${signed(x.sa, '\\sin\\alpha\\cos\\beta')},\\ ${entryName(x.ca)} = \\cos\\alpha\\cos\\beta \\\\ ${entryName(x.sc)} = ${signed(x.sc, '\\sin\\gamma\\cos\\beta')},\\ ${entryName(x.cc)} = \\cos\\gamma\\cos\\beta\\end{gathered}`;
     return [
@@ -101,7 +101,7 @@ const matrixToEuler: ExerciseText = {
       say(lang, `$$\\begin{gathered}\\alpha = ${atan2(x.sa, x.ca)} \\\\ \\gamma = ${atan2(x.sc, x.cc)}\\end{gathered}$$`, `$$\\begin{gathered}\\alpha = ${atan2(x.sa, x.ca)} \\\\ \\gamma = ${atan2(x.sc, x.cc)}\\end{gathered}$$`),
       say(lang,
         `So $$(\\alpha, \\beta, \\gamma) = ${tdegTuple(answer, lang)}.$$ The other triple of the same rotation, $(\\alpha \\pm 180^\\circ, 180^\\circ - \\beta, \\gamma \\pm 180^\\circ)$, is accepted too, but its $\\beta$ is outside $[-90^\\circ, 90^\\circ]$.`,
-        `D’où $$(\\alpha, \\beta, \\gamma) = ${tdegTuple(answer, lang)}.$$ L’autre triplet de la même rotation, $(\\alpha \\pm 180^\\circ, 180^\\circ - \\beta, \\gamma \\pm 180^\\circ)$, est accepté aussi, mais son $\\beta$ sort de $[-90^\\circ, 90^\\circ]$.`),
+        `D’où $$(\\alpha ;\\ \\beta ;\\ \\gamma) = ${tdegTuple(answer, lang)}.$$ L’autre triplet de la même rotation, $(\\alpha \\pm 180^\\circ ;\\ 180^\\circ - \\beta ;\\ \\gamma \\pm 180^\\circ)$, est accepté aussi, mais son $\\beta$ sort de $[-90^\\circ, 90^\\circ]$.`),
     ];
   },
   concept: (p) => ({ page: 'euler', query: { conv: convOf(p), euler: urlNumbers(engineAnswer<number[]>('matrix-to-euler', p)) } }),
@@ -118,7 +118,7 @@ const gimbalLock: ExerciseText = {
   title: { en: 'Where the gimbal locks', fr: 'Où survient le gimbal lock' },
   statement: (p, lang) => say(lang,
     `Euler angles in the convention ${convWords(convOf(p), lang)}. For which value of the middle angle $\\beta$ does this convention lose a degree of freedom? This is the gimbal lock ${slide(lang, 'Limitations des angles d’Euler')}. Give one value, in degrees.`,
-    `Angles d’Euler dans la convention ${convWords(convOf(p), lang)}. Pour quelle valeur de l’angle du milieu $\\beta$ cette convention perd-elle un degré de liberté ? C’est le gimbal lock, ou blocage de cardan ${slide(lang, 'Limitations des angles d’Euler')}. Donner une valeur, en degrés.`),
+    `Angles d’Euler dans la convention ${convWords(convOf(p), lang)}. Pour quelle valeur de l’angle du milieu $\\beta$ cette convention perd-elle un degré de liberté ? C’est le gimbal lock, ou blocage de cardan ${slide(lang, 'Limitations des angles d’Euler')}. Donnez une valeur, en degrés.`),
   hints: (p, lang) => [
     say(lang, 'The lock comes when the middle rotation lines up the axes of the first and third rotations: both angles then turn about the same axis.', 'Le blocage survient quand la rotation du milieu aligne les axes de la première et de la troisième rotation : les deux angles tournent alors autour du même axe.'),
     isProper(convOf(p))

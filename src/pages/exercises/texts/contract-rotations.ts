@@ -12,7 +12,7 @@ import { tdeg, tn, tt } from './format';
 import type { ExerciseText, Params } from './types';
 
 const QUAT_SLIDE = 'Rotation: Focus sur Quaternions';
-const XYZW = (lang: Lang) => say(lang, 'as $(x, y, z, w)$, vector part first', 'sous la forme $(x, y, z, w)$, partie vectorielle d’abord');
+const XYZW = (lang: Lang) => say(lang, 'as $(x, y, z, w)$, vector part first', 'sous la forme $(x ;\\ y ;\\ z ;\\ w)$, partie vectorielle d’abord');
 const quatOf = (p: Params, key: string): Quat => p[key] as Quat;
 const vecPart = (q: Quat): Vec3 => [q[0], q[1], q[2]];
 const MINUS_Q = (lang: Lang, q = 'q') => say(lang, `($-${q}$ is the same rotation and is just as right.)`, `($-${q}$ représente la même rotation : c’est tout aussi juste.)`);
@@ -27,11 +27,11 @@ const quatToAxisAngle: ExerciseText = {
   title: { en: 'Axis and angle of a quaternion', fr: 'Axe et angle d’un quaternion' },
   statement: (p, lang) => say(lang,
     `The unit quaternion $$q = (x, y, z, w) = ${tt(quatOf(p, 'q'), lang)}$$ represents a rotation ${slide(lang, QUAT_SLIDE)}. Give its axis $n$ (a unit vector, 3 numbers) and its angle $\\theta$ in degrees.`,
-    `Le quaternion unitaire $$q = (x, y, z, w) = ${tt(quatOf(p, 'q'), lang)}$$ représente une rotation ${slide(lang, QUAT_SLIDE)}. Donner son axe $n$ (un vecteur unitaire, 3 nombres) et son angle $\\theta$ en degrés.`),
+    `Le quaternion unitaire $$q = (x ;\\ y ;\\ z ;\\ w) = ${tt(quatOf(p, 'q'), lang)}$$ représente une rotation ${slide(lang, QUAT_SLIDE)}. Donnez son axe $n$ (un vecteur unitaire, 3 nombres) et son angle $\\theta$ en degrés.`),
   hints: (_p, lang) => [
-    say(lang, 'The lecture writes a unit quaternion $q = (s, w) = (n \\sin\\frac{\\theta}{2}, \\cos\\frac{\\theta}{2})$: read $\\theta$ and $n$ off it.', 'Le cours écrit un quaternion unitaire $q = (s, w) = (n \\sin\\frac{\\theta}{2}, \\cos\\frac{\\theta}{2})$ : il suffit d’y lire $\\theta$ et $n$.'),
-    say(lang, '$\\|s\\| = |\\sin\\frac{\\theta}{2}|$ and $w = \\cos\\frac{\\theta}{2}$, so $\\frac{\\theta}{2} = \\operatorname{atan2}(\\|s\\|, w)$ (more accurate than $\\arccos w$), and $n = s / \\|s\\|$.', '$\\|s\\| = |\\sin\\frac{\\theta}{2}|$ et $w = \\cos\\frac{\\theta}{2}$, donc $\\frac{\\theta}{2} = \\operatorname{atan2}(\\|s\\|, w)$ (plus précis que $\\arccos w$), et $n = s / \\|s\\|$.'),
-    say(lang, 'Here: compute the length of the vector part $(x, y, z)$ first; if $w < 0$, you may take $-q$ first (the same rotation) to get $\\theta$ in $[0^\\circ, 180^\\circ]$.', 'Ici : calculez d’abord la norme de la partie vectorielle $(x, y, z)$ ; si $w < 0$, vous pouvez d’abord prendre $-q$ (la même rotation) pour avoir $\\theta$ dans $[0^\\circ, 180^\\circ]$.'),
+    say(lang, 'The lecture writes a unit quaternion $q = (s, w) = (n \\sin\\frac{\\theta}{2}, \\cos\\frac{\\theta}{2})$: read $\\theta$ and $n$ off it.', 'Le cours écrit un quaternion unitaire $q = (s ;\\ w) = (n \\sin\\frac{\\theta}{2} ;\\ \\cos\\frac{\\theta}{2})$ : il suffit d’y lire $\\theta$ et $n$.'),
+    say(lang, '$\\|s\\| = |\\sin\\frac{\\theta}{2}|$ and $w = \\cos\\frac{\\theta}{2}$, so $\\frac{\\theta}{2} = \\operatorname{atan2}(\\|s\\|, w)$ (more accurate than $\\arccos w$), and $n = s / \\|s\\|$.', '$\\|s\\| = |\\sin\\frac{\\theta}{2}|$ et $w = \\cos\\frac{\\theta}{2}$, donc $\\frac{\\theta}{2} = \\operatorname{atan2}(\\|s\\| ;\\ w)$ (plus précis que $\\arccos w$), et $n = s / \\|s\\|$.'),
+    say(lang, 'Here: compute the length of the vector part $(x, y, z)$ first; if $w < 0$, you may take $-q$ first (the same rotation) to get $\\theta$ in $[0^\\circ, 180^\\circ]$.', 'Ici : calculez d’abord la norme de la partie vectorielle $(x ;\\ y ;\\ z)$ ; si $w < 0$, vous pouvez d’abord prendre $-q$ (la même rotation) pour avoir $\\theta$ dans $[0^\\circ, 180^\\circ]$.'),
   ],
   solution: (p, lang) => {
     const q = quatOf(p, 'q'), flip = q[3] < 0, u: Quat = flip ? quat.negate(q) : q, s = vecPart(u), sn = vec3.length(s);
@@ -43,7 +43,7 @@ const quatToAxisAngle: ExerciseText = {
         `$s = ${tt(s, lang)}$, $\\|s\\| = ${tn(sn, lang)}$ et $w = ${tn(u[3], lang)}$ : $$\\tfrac{\\theta}{2} = \\operatorname{atan2}(${tn(sn, lang)}${argSep(lang)}${tn(u[3], lang)}) = ${tdeg(Math.atan2(sn, u[3]) / DEG, lang)}.$$`),
       say(lang,
         `So $$n = s / \\|s\\| = ${tt(axis, lang)}, \\qquad \\theta = ${tdeg(angleDeg, lang)}.$$ $(-n, -\\theta)$ and $(n, \\theta + 360^\\circ)$ are the same rotation and are accepted too.`,
-        `D’où $$n = s / \\|s\\| = ${tt(axis, lang)}, \\qquad \\theta = ${tdeg(angleDeg, lang)}.$$ $(-n, -\\theta)$ et $(n, \\theta + 360^\\circ)$ représentent la même rotation et sont acceptés aussi.`),
+        `D’où $$n = s / \\|s\\| = ${tt(axis, lang)}, \\qquad \\theta = ${tdeg(angleDeg, lang)}.$$ $(-n ;\\ -\\theta)$ et $(n ;\\ \\theta + 360^\\circ)$ représentent la même rotation et sont acceptés aussi.`),
     ];
   },
   concept: (p) => ({ page: 'quaternions', query: { q1: urlNumbers(quatOf(p, 'q')) } }),
@@ -53,9 +53,9 @@ const quatProduct: ExerciseText = {
   title: { en: 'Product of two quaternions', fr: 'Produit de deux quaternions' },
   statement: (p, lang) => say(lang,
     `Take $$\\begin{gathered}q_1 = ${tt(quatOf(p, 'q1'), lang)} \\\\ q_2 = ${tt(quatOf(p, 'q2'), lang)}\\end{gathered}$$ Compute the product $q_1 q_2$ ${slide(lang, QUAT_SLIDE)}, the rotation $q_2$ followed by $q_1$, ${XYZW(lang)}.`,
-    `Soient $$\\begin{gathered}q_1 = ${tt(quatOf(p, 'q1'), lang)} \\\\ q_2 = ${tt(quatOf(p, 'q2'), lang)}\\end{gathered}$$ Calculer le produit $q_1 q_2$ ${slide(lang, QUAT_SLIDE)}, la rotation $q_2$ suivie de $q_1$, ${XYZW(lang)}.`),
+    `Soient $$\\begin{gathered}q_1 = ${tt(quatOf(p, 'q1'), lang)} \\\\ q_2 = ${tt(quatOf(p, 'q2'), lang)}\\end{gathered}$$ Calculez le produit $q_1 q_2$ ${slide(lang, QUAT_SLIDE)}, la rotation $q_2$ suivie de $q_1$, ${XYZW(lang)}.`),
   hints: (_p, lang) => [
-    say(lang, 'Split each quaternion into its vector part and its real part, $q = (s, w)$; the product is not commutative, so keep the order.', 'Séparez chaque quaternion en partie vectorielle et partie réelle, $q = (s, w)$ ; le produit n’est pas commutatif : gardez l’ordre.'),
+    say(lang, 'Split each quaternion into its vector part and its real part, $q = (s, w)$; the product is not commutative, so keep the order.', 'Séparez chaque quaternion en partie vectorielle et partie réelle, $q = (s ;\\ w)$ ; le produit n’est pas commutatif : gardez l’ordre.'),
     say(lang, '$q_1 q_2 = (w_1 s_2 + w_2 s_1 + s_1 \\times s_2,\\ w_1 w_2 - s_1 \\cdot s_2)$.', '$q_1 q_2 = (w_1 s_2 + w_2 s_1 + s_1 \\times s_2 ;\\ w_1 w_2 - s_1 \\cdot s_2)$.'),
     say(lang, 'Here: compute $s_1 \\times s_2$ and $s_1 \\cdot s_2$ first, then add up the vector part.', 'Ici : calculez d’abord $s_1 \\times s_2$ et $s_1 \\cdot s_2$, puis faites la somme de la partie vectorielle.'),
   ],
@@ -81,12 +81,12 @@ const rodrigues: ExerciseText = {
   title: { en: 'Rodrigues’ formula', fr: 'Formule de Rodrigues' },
   statement: (p, lang) => say(lang,
     `Rotate $v = ${tt(vec3Of(p, 'v'), lang)}$ about the unit axis $n = ${axisTex(vec3Of(p, 'axis'), lang)}$ by $\\theta = ${tdeg(p.angleDeg as number, lang)}$ ${slide(lang, 'Rotation: Focus Axe Angle - Rodrigues')}. Give $v'$ (3 numbers).`,
-    `Faire tourner $v = ${tt(vec3Of(p, 'v'), lang)}$ autour de l’axe unitaire $n = ${axisTex(vec3Of(p, 'axis'), lang)}$ d’un angle $\\theta = ${tdeg(p.angleDeg as number, lang)}$ ${slide(lang, 'Rotation: Focus Axe Angle - Rodrigues')}. Donner $v'$ (3 nombres).`),
+    `Faites tourner $v = ${tt(vec3Of(p, 'v'), lang)}$ autour de l’axe unitaire $n = ${axisTex(vec3Of(p, 'axis'), lang)}$ d’un angle $\\theta = ${tdeg(p.angleDeg as number, lang)}$ ${slide(lang, 'Rotation: Focus Axe Angle - Rodrigues')}. Donnez $v'$ (3 nombres).`),
   hints: (_p, lang) => [
     say(lang, 'Split $v$ into its part along $n$, which does not move, and its part perpendicular to $n$, which turns by $\\theta$ in the plane perpendicular to $n$.', 'Décomposez $v$ en sa partie selon $n$, qui ne bouge pas, et sa partie orthogonale à $n$, qui tourne de $\\theta$ dans le plan orthogonal à $n$.'),
     say(lang,
-      'Rodrigues: $v\' = \\cos\\theta\\, v + \\sin\\theta\\, n \\times v + (1 - \\cos\\theta)(v \\cdot n)\\, n$. (Through the matrix it is $R = \\cos\\theta\\, I + \\sin\\theta\\, K + (1 - \\cos\\theta)\\, n n^T$; the summary slide writes $K^2$ for $n n^T$, but $K^2 = n n^T - I$.)',
-      'Rodrigues : $v\' = \\cos\\theta\\, v + \\sin\\theta\\, n \\times v + (1 - \\cos\\theta)(v \\cdot n)\\, n$. (Avec la matrice : $R = \\cos\\theta\\, I + \\sin\\theta\\, K + (1 - \\cos\\theta)\\, n n^T$ ; la diapositive de résumé écrit $K^2$ pour $n n^T$, mais $K^2 = n n^T - I$.)'),
+      'Rodrigues: $v\' = \\cos\\theta\\, v + \\sin\\theta\\, n \\times v + (1 - \\cos\\theta)(v \\cdot n)\\, n$. (Through the matrix it is $R = \\cos\\theta\\, I + \\sin\\theta\\, K + (1 - \\cos\\theta)\\, n n^T$; the slide “Rotation: Focus Axe Angle en Matrice” labels $n n^T$ as $K^2$ under its brace, and the summary repeats it, but $K^2 = n n^T - I$.)',
+      'Rodrigues : $v\' = \\cos\\theta\\, v + \\sin\\theta\\, n \\times v + (1 - \\cos\\theta)(v \\cdot n)\\, n$. (Avec la matrice : $R = \\cos\\theta\\, I + \\sin\\theta\\, K + (1 - \\cos\\theta)\\, n n^T$ ; la diapositive « Rotation: Focus Axe Angle en Matrice » nomme $n n^T$ « $K^2$ » sous son accolade, et le résumé le reprend, mais $K^2 = n n^T - I$.)'),
     say(lang, 'Here: compute $v \\cdot n$ and $n \\times v$, then the three terms, and add them up.', 'Ici : calculez $v \\cdot n$ et $n \\times v$, puis les trois termes, et additionnez-les.'),
   ],
   solution: (p, lang) => {
@@ -109,10 +109,10 @@ const rotationBetween: ExerciseText = {
   title: { en: 'Rotation between two vectors', fr: 'Rotation entre deux vecteurs' },
   statement: (p, lang) => say(lang,
     `Take $$u_1 = ${tt(vec3Of(p, 'u1'), lang)}, \\quad u_2 = ${tt(vec3Of(p, 'u2'), lang)}.$$ Give the unit quaternion of the smallest rotation that takes the direction of $u_1$ to the direction of $u_2$ ${slide(lang, 'Rotation: Focus Axe Angle')}, ${XYZW(lang)}. The vectors are not unit.`,
-    `Soient $$u_1 = ${tt(vec3Of(p, 'u1'), lang)}, \\quad u_2 = ${tt(vec3Of(p, 'u2'), lang)}.$$ Donner le quaternion unitaire de la plus petite rotation qui amène la direction de $u_1$ sur celle de $u_2$ ${slide(lang, 'Rotation: Focus Axe Angle')}, ${XYZW(lang)}. Les vecteurs ne sont pas unitaires.`),
+    `Soient $$u_1 = ${tt(vec3Of(p, 'u1'), lang)}, \\quad u_2 = ${tt(vec3Of(p, 'u2'), lang)}.$$ Donnez le quaternion unitaire de la plus petite rotation qui amène la direction de $u_1$ sur celle de $u_2$ ${slide(lang, 'Rotation: Focus Axe Angle')}, ${XYZW(lang)}. Les vecteurs ne sont pas unitaires.`),
   hints: (_p, lang) => [
     say(lang, 'The smallest rotation turns in the plane of $u_1$ and $u_2$: its axis is perpendicular to both, its angle is the angle between them.', 'La plus petite rotation tourne dans le plan de $u_1$ et $u_2$ : son axe est orthogonal aux deux, son angle est l’angle entre eux.'),
-    say(lang, 'With unit vectors: $n = \\frac{u_1 \\times u_2}{\\|u_1 \\times u_2\\|}$, $\\theta = \\arccos(u_1 \\cdot u_2)$, then $q = (n \\sin\\frac{\\theta}{2}, \\cos\\frac{\\theta}{2})$.', 'Avec des vecteurs unitaires : $n = \\frac{u_1 \\times u_2}{\\|u_1 \\times u_2\\|}$, $\\theta = \\arccos(u_1 \\cdot u_2)$, puis $q = (n \\sin\\frac{\\theta}{2}, \\cos\\frac{\\theta}{2})$.'),
+    say(lang, 'With unit vectors: $n = \\frac{u_1 \\times u_2}{\\|u_1 \\times u_2\\|}$, $\\theta = \\arccos(u_1 \\cdot u_2)$, then $q = (n \\sin\\frac{\\theta}{2}, \\cos\\frac{\\theta}{2})$.', 'Avec des vecteurs unitaires : $n = \\frac{u_1 \\times u_2}{\\|u_1 \\times u_2\\|}$, $\\theta = \\arccos(u_1 \\cdot u_2)$, puis $q = (n \\sin\\frac{\\theta}{2} ;\\ \\cos\\frac{\\theta}{2})$.'),
     say(lang, 'Here: normalize $u_1$ and $u_2$ first — the lecture’s formulas assume unit vectors.', 'Ici : normalisez d’abord $u_1$ et $u_2$ — les formules du cours supposent des vecteurs unitaires.'),
   ],
   solution: (p, lang) => {
@@ -137,7 +137,7 @@ const slerp: ExerciseText = {
   title: { en: 'SLERP between two quaternions', fr: 'SLERP entre deux quaternions' },
   statement: (p, lang) => say(lang,
     `Take $$\\begin{gathered}q_1 = ${tt(quatOf(p, 'q1'), lang)} \\\\ q_2 = ${tt(quatOf(p, 'q2'), lang)}\\end{gathered}$$ Give the SLERP interpolation of $q_1$ and $q_2$ at $t = ${tn(p.t as number, lang)}$, along the shortest path ${slide(lang, 'Interpolation de Quaternions - SLERP')}, ${XYZW(lang)}.`,
-    `Soient $$\\begin{gathered}q_1 = ${tt(quatOf(p, 'q1'), lang)} \\\\ q_2 = ${tt(quatOf(p, 'q2'), lang)}\\end{gathered}$$ Donner l’interpolation SLERP de $q_1$ et $q_2$ en $t = ${tn(p.t as number, lang)}$, par le chemin le plus court ${slide(lang, 'Interpolation de Quaternions - SLERP')}, ${XYZW(lang)}.`),
+    `Soient $$\\begin{gathered}q_1 = ${tt(quatOf(p, 'q1'), lang)} \\\\ q_2 = ${tt(quatOf(p, 'q2'), lang)}\\end{gathered}$$ Donnez l’interpolation SLERP de $q_1$ et $q_2$ en $t = ${tn(p.t as number, lang)}$, par le chemin le plus court ${slide(lang, 'Interpolation de Quaternions - SLERP')}, ${XYZW(lang)}.`),
   hints: (_p, lang) => [
     say(lang, '$q$ and $-q$ are the same rotation but not the same path: check which of $q_2$ and $-q_2$ is nearer to $q_1$ before interpolating.', '$q$ et $-q$ sont la même rotation, mais pas le même chemin : regardez lequel de $q_2$ et $-q_2$ est le plus proche de $q_1$ avant d’interpoler.'),
     say(lang, 'If $q_1 \\cdot q_2 < 0$, replace $q_2$ by $-q_2$; then $q(t) = \\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega}\\, q_1 + \\frac{\\sin(t\\Omega)}{\\sin\\Omega}\\, q_2$ with $\\cos\\Omega = q_1 \\cdot q_2$.', 'Si $q_1 \\cdot q_2 < 0$, remplacez $q_2$ par $-q_2$ ; puis $q(t) = \\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega}\\, q_1 + \\frac{\\sin(t\\Omega)}{\\sin\\Omega}\\, q_2$ avec $\\cos\\Omega = q_1 \\cdot q_2$.'),
@@ -175,10 +175,10 @@ const arcballProject: ExerciseText = {
   title: { en: 'ArcBall projection', fr: 'Projection ArcBall' },
   statement: (p, lang) => say(lang,
     `The cursor is at $p = ${tt(p.p as number[], lang)}$ in normalized screen units (the unit circle is the ball’s outline). Give $\\mathrm{ProjectionArcBall}(p)$, the lecture’s projection ${slide(lang, 'Interaction avec la caméra - Métaphore ArcBall / Trackball', true)}, not normalized: 3 numbers.`,
-    `Le curseur est en $p = ${tt(p.p as number[], lang)}$, en coordonnées écran normalisées (le cercle unité est le contour de la boule). Donner $\\mathrm{ProjectionArcBall}(p)$, la projection du cours ${slide(lang, 'Interaction avec la caméra - Métaphore ArcBall / Trackball', true)}, non normalisée : 3 nombres.`),
+    `Le curseur est en $p = ${tt(p.p as number[], lang)}$, en coordonnées écran normalisées (le cercle unité est le contour de la boule). Donnez $\\mathrm{ProjectionArcBall}(p)$, la projection du cours ${slide(lang, 'Interaction avec la caméra - Métaphore ArcBall / Trackball', true)}, non normalisée : 3 nombres.`),
   hints: (_p, lang) => [
     say(lang, 'The cursor is lifted onto a surface over the screen: the sphere near the centre, a hyperbola further out, so that every point of the screen has a height.', 'Le curseur est relevé sur une surface au-dessus de l’écran : la sphère près du centre, une hyperbole plus loin, pour que tout point de l’écran ait une hauteur.'),
-    say(lang, '$d = \\|p\\|$; if $d < 1/\\sqrt{2}$, $q = (p, \\sqrt{1 - d^2})$, else $q = (p, \\frac{1}{2d})$.', '$d = \\|p\\|$ ; si $d < 1/\\sqrt{2}$, $q = (p, \\sqrt{1 - d^2})$, sinon $q = (p, \\frac{1}{2d})$.'),
+    say(lang, '$d = \\|p\\|$; if $d < 1/\\sqrt{2}$, $q = (p, \\sqrt{1 - d^2})$, else $q = (p, \\frac{1}{2d})$.', '$d = \\|p\\|$ ; si $d < 1/\\sqrt{2}$, $q = (p ;\\ \\sqrt{1 - d^2})$, sinon $q = (p ;\\ \\frac{1}{2d})$.'),
     say(lang, `Here: compute $d$ and compare it with $1/\\sqrt{2} \\approx ${tn(Math.SQRT1_2, lang)}$.`, `Ici : calculez $d$ et comparez-le à $1/\\sqrt{2} \\approx ${tn(Math.SQRT1_2, lang)}$.`),
   ],
   solution: (p, lang) => {

@@ -36,7 +36,7 @@ const rotateAboutPoint: ExerciseText = {
   title: { en: 'Rotate about a point', fr: 'Rotation autour d’un point' },
   statement: (p, lang) => say(lang,
     `The lecture’s first exercise ${slide(lang, AFFINE_SLIDE, true)}: express, as a $4\\times 4$ block matrix, the affine transform that applies the rotation $R$ about the point $p_0$. Here $$R = ${tmFlat(p.R as number[], lang)}, \\quad p_0 = ${tc(vec3Of(p, 'p0'), lang)}.$$ Give $M$ ${ROWS_4(lang)}.`,
-    `Premier exercice du cours ${slide(lang, AFFINE_SLIDE, true)} : exprimer, sous forme de matrice bloc $4\\times 4$, la transformation affine qui applique la rotation $R$ autour du point $p_0$. Ici $$R = ${tmFlat(p.R as number[], lang)}, \\quad p_0 = ${tc(vec3Of(p, 'p0'), lang)}.$$ Donner $M$ ${ROWS_4(lang)}.`),
+    `Premier exercice du cours ${slide(lang, AFFINE_SLIDE, true)} : exprimez, sous forme de matrice bloc $4\\times 4$, la transformation affine qui applique la rotation $R$ autour du point $p_0$. Ici $$R = ${tmFlat(p.R as number[], lang)}, \\quad p_0 = ${tc(vec3Of(p, 'p0'), lang)}.$$ Donnez $M$ ${ROWS_4(lang)}.`),
   hints: (p, lang) => [
     say(lang, 'A rotation matrix always turns about the origin. Bring $p_0$ to the origin first, and put it back afterwards.', 'Une matrice de rotation tourne toujours autour de l’origine. Ramenez d’abord $p_0$ à l’origine, puis remettez-le en place.'),
     say(lang, `$M = T(p_0)\\,R\\,T(-p_0)$, applied right to left; multiply the blocks: $M = ${BLOCK('R', 't')}$ with $t = p_0 - R\\,p_0$.`, `$M = T(p_0)\\,R\\,T(-p_0)$, appliquées de droite à gauche ; en multipliant les blocs, $M = ${BLOCK('R', 't')}$ avec $t = p_0 - R\\,p_0$.`),
@@ -55,7 +55,7 @@ const rotateAboutBarycenter: ExerciseText = {
     const points = p.points as Vec3[], R = tmFlat(p.R as number[], lang), N = points.length;
     return say(lang,
       `The lecture’s second exercise ${slide(lang, AFFINE_SLIDE, true)}: a shape is a triangle mesh with vertices $(p_i)_{i \\in [1, N]}$; express the affine transform that turns it by $R$ about its barycenter. Here $N = ${N}$, $$${pointsTex(points, lang)}$$ and $$R = ${R}.$$ Give $M$ ${ROWS_4(lang)}.`,
-      `Deuxième exercice du cours ${slide(lang, AFFINE_SLIDE, true)} : une forme est un maillage triangulaire de sommets $(p_i)_{i \\in [1, N]}$ ; exprimer la transformation affine qui la fait tourner de $R$ autour de son barycentre. Ici $N = ${N}$, $$${pointsTex(points, lang)}$$ et $$R = ${R}.$$ Donner $M$ ${ROWS_4(lang)}.`);
+      `Deuxième exercice du cours ${slide(lang, AFFINE_SLIDE, true)} : une forme est un maillage triangulaire de sommets $(p_i)_{i \\in [1, N]}$ ; exprimez la transformation affine qui la fait tourner de $R$ autour de son barycentre. Ici $N = ${N}$, $$${pointsTex(points, lang)}$$ et $$R = ${R}.$$ Donnez $M$ ${ROWS_4(lang)}.`);
   },
   hints: (_p, lang) => [
     say(lang, 'This is the rotation about a point, the point being the barycenter of the vertices.', 'C’est la rotation autour d’un point, ce point étant le barycentre des sommets.'),
@@ -81,7 +81,7 @@ const inverseSrt: ExerciseText = {
     const values = `$$s = ${tn(p.s as number, lang)}, \\quad R = ${tmFlat(p.R as number[], lang)}, \\quad t = ${tc(vec3Of(p, 't'), lang)}.$$`;
     return say(lang,
       `The lecture’s third exercise ${slide(lang, AFFINE_SLIDE, true)}: $M$ is the affine transform of scale factor $s$, rotation $R$ and translation $t$, $M = ${BLOCK('sR', 't')}$. Express $M^{-1}$ in terms of $s$, $R$ and $t$, then compute it for ${values} Give $M^{-1}$ ${ROWS_4(lang)}.`,
-      `Troisième exercice du cours ${slide(lang, AFFINE_SLIDE, true)} : $M$ est la transformation affine de facteur d’échelle $s$, de rotation $R$ et de translation $t$, $M = ${BLOCK('sR', 't')}$. Exprimer $M^{-1}$ en fonction de $s$, $R$ et $t$, puis la calculer pour ${values} Donner $M^{-1}$ ${ROWS_4(lang)}.`);
+      `Troisième exercice du cours ${slide(lang, AFFINE_SLIDE, true)} : $M$ est la transformation affine de facteur d’échelle $s$, de rotation $R$ et de translation $t$, $M = ${BLOCK('sR', 't')}$. Exprimez $M^{-1}$ en fonction de $s$, $R$ et $t$, puis calculez-la pour ${values} Donnez $M^{-1}$ ${ROWS_4(lang)}.`);
   },
   hints: (_p, lang) => [
     say(lang, `$M$ applies $x \\mapsto sR\\,x + t$: undo the translation first, then the scaled rotation.`, `$M$ applique $x \\mapsto sR\\,x + t$ : on défait d’abord la translation, puis la rotation mise à l’échelle.`),
@@ -115,7 +115,7 @@ const viewMatrix: ExerciseText = {
     const values = `$$\\begin{gathered}\\mathit{eye} = ${tt(vec3Of(p, 'eye'), lang)}, \\quad \\mathit{target} = ${tt(vec3Of(p, 'target'), lang)} \\\\ \\mathit{up} = ${tt(vec3Of(p, 'up'), lang)}\\end{gathered}$$`;
     return say(lang,
       `A camera sits at $\\mathit{eye}$ and looks at $\\mathit{target}$, with $\\mathit{up}$ as its rough vertical ${slide(lang, 'View matrix - Rappel')}: ${values} It looks along $-\\mathit{back}$, with $\\mathit{back} = (\\mathit{eye} - \\mathit{target}) / \\|\\mathit{eye} - \\mathit{target}\\|$, as gluLookAt, three.js and gl-matrix do. Give the matrix View (world coordinates → view coordinates) ${ROWS_4(lang)}.`,
-      `Une caméra est placée en $\\mathit{eye}$ et regarde $\\mathit{target}$, avec $\\mathit{up}$ comme verticale approximative ${slide(lang, 'View matrix - Rappel')} : ${values} Elle regarde selon $-\\mathit{back}$, avec $\\mathit{back} = (\\mathit{eye} - \\mathit{target}) / \\|\\mathit{eye} - \\mathit{target}\\|$, comme gluLookAt, three.js et gl-matrix. Donner la matrice View (coordonnées monde → coordonnées vue) ${ROWS_4(lang)}.`);
+      `Une caméra est placée en $\\mathit{eye}$ et regarde $\\mathit{target}$, avec $\\mathit{up}$ comme verticale approximative ${slide(lang, 'View matrix - Rappel')} : ${values} Elle regarde selon $-\\mathit{back}$, avec $\\mathit{back} = (\\mathit{eye} - \\mathit{target}) / \\|\\mathit{eye} - \\mathit{target}\\|$, comme gluLookAt, three.js et gl-matrix. Donnez la matrice View (coordonnées monde → coordonnées vue) ${ROWS_4(lang)}.`);
   },
   hints: (_p, lang) => [
     say(lang, 'View is the inverse of Cam, the matrix whose columns are the camera’s axes right, up, back and its position eye.', 'View est l’inverse de Cam, la matrice dont les colonnes sont les axes de la caméra right, up, back et sa position eye.'),
@@ -146,10 +146,10 @@ const normalMatrix: ExerciseText = {
   title: { en: 'Transforming normals', fr: 'Transformation des normales' },
   statement: (p, lang) => say(lang,
     `An object is transformed by a model matrix whose linear part is $$M = ${tmFlat(p.M as number[], lang)}.$$ Give the matrix $N$ that transforms its normals, $n' = N\\,n$ ${slide(lang, 'Normal Transform')}, row by row (9 numbers).`,
-    `Un objet est transformé par une matrice Model dont la partie linéaire est $$M = ${tmFlat(p.M as number[], lang)}.$$ Donner la matrice $N$ qui transforme ses normales, $n' = N\\,n$ ${slide(lang, 'Normal Transform')}, ligne par ligne (9 nombres).`),
+    `Un objet est transformé par une matrice Model dont la partie linéaire est $$M = ${tmFlat(p.M as number[], lang)}.$$ Donnez la matrice $N$ qui transforme ses normales, $n' = N\\,n$ ${slide(lang, 'Normal Transform')}, ligne par ligne (9 nombres).`),
   hints: (_p, lang) => [
     say(lang, 'A normal must stay perpendicular to every tangent $t$, which $M$ carries to $t\' = M\\,t$. $M$ itself does not do that here: it is not a rotation times a scale.', 'Une normale doit rester orthogonale à toute tangente $t$, que $M$ envoie sur $t\' = M\\,t$. $M$ elle-même ne le fait pas ici : ce n’est pas une rotation multipliée par une échelle.'),
-    say(lang, `$(N n)\\cdot(M t) = n^T (N^T M)\\, t = 0$ for every $t \\perp n$ as soon as $N^T M = I$, that is $N = (M^{-1})^T$.`, `$(N n)\\cdot(M t) = n^T (N^T M)\\, t = 0$ pour toute $t \\perp n$ dès que $N^T M = I$, c’est-à-dire $N = (M^{-1})^T$.`),
+    say(lang, `$(N n)\\cdot(M t) = n^T (N^T M)\\, t = 0$ for every $t \\perp n$ as soon as $N^T M = I$, that is $N = (M^{-1})^T$.`, `$(N n)\\cdot(M t) = n^T (N^T M)\\, t = 0$ pour tout vecteur tangent $t \\perp n$ dès que $N^T M = I$, c’est-à-dire $N = (M^{-1})^T$.`),
     say(lang, 'Here: compute $\\det M$, then $M^{-1}$ (cofactors over the determinant), then transpose it.', 'Ici : calculez $\\det M$, puis $M^{-1}$ (les cofacteurs divisés par le déterminant), puis transposez.'),
   ],
   solution: (p, lang) => {

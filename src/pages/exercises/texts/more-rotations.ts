@@ -2,7 +2,7 @@
  * The texts of the rotation exercises beyond the contract (src/exercises/more-rotations.ts): each
  * statement with the instance's numbers, hints without them, and a solution whose last step is the
  * engine's own answer. Where the lecture's slides have a slip (the first Euler slide's transposed
- * R_x and R_z, the summary's K² for n nᵀ) the text uses the correct form and says how it relates.
+ * R_x and R_z, the K² under n nᵀ on “Axe Angle en Matrice”, repeated in the summary) the text uses the correct form and says how it relates.
  */
 import { euler, mat3, quat, vec3, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../../math';
 import { chunk, toRad } from '../../../exercises/catalog';
@@ -143,7 +143,7 @@ const matrixToEulerAtLock: ExerciseText = {
     const sinPhi = R[e.sin]! * e.sinSign, cosPhi = R[e.cos]! * e.cosSign;
     const read = `$${entry(e.sin)} = ${signed(e.sinSign, '\\sin\\varphi')} = ${tn(R[e.sin]!, lang)}$`
       + by(lang, ' and ', ' et ') + `$${entry(e.cos)} = ${signed(e.cosSign, '\\cos\\varphi')} = ${tn(R[e.cos]!, lang)}$`;
-    const atan = `$\\varphi = \\operatorname{atan2}(${tn(sinPhi, lang)},\\ ${tn(cosPhi, lang)}) = ${tdeg(phi, lang)}$`;
+    const atan = `$\\varphi = \\operatorname{atan2}(${tn(sinPhi, lang)}${sep(lang)}${tn(cosPhi, lang)}) = ${tdeg(phi, lang)}$`;
     const other = tdegs([phi - s * 20, beta, 20], lang);
     return [
       by(lang, `The middle angle: ${middle}, so $\\beta = ${tdeg(beta, lang)}$.`, `L’angle du milieu : ${middle}, donc $\\beta = ${tdeg(beta, lang)}$.`),
@@ -171,8 +171,8 @@ const axisAngleToMatrix: ExerciseText = {
       'Write $K$, the matrix of the cross product ($K v = n \\times v$), and $n n^\\top$, from the components of $n$.',
       'Écrivez $K$, la matrice du produit vectoriel ($K v = n \\times v$), et $n n^\\top$, à partir des composantes de $n$.'),
     by(lang,
-      '$R = \\cos\\theta\\, I + \\sin\\theta\\, K + (1 - \\cos\\theta)\\, n n^\\top$. The summary slide writes $K^2$ for the last matrix, but $K^2 = n n^\\top - I$: with $K^2$ the formula is $R = I + \\sin\\theta\\, K + (1 - \\cos\\theta)\\, K^2$. The slide’s full matrix is right.',
-      '$R = \\cos\\theta\\, I + \\sin\\theta\\, K + (1 - \\cos\\theta)\\, n n^\\top$. Le résumé du cours écrit $K^2$ pour la dernière matrice, mais $K^2 = n n^\\top - I$ : avec $K^2$, la formule devient $R = I + \\sin\\theta\\, K + (1 - \\cos\\theta)\\, K^2$. La matrice développée de la diapositive, elle, est juste.'),
+      '$R = \\cos\\theta\\, I + \\sin\\theta\\, K + (1 - \\cos\\theta)\\, n n^\\top$. The slide “Rotation: Focus Axe Angle en Matrice” labels the last matrix $K^2$ under its brace (the summary repeats it), but $K^2 = n n^\\top - I$: with $K^2$ the formula is $R = I + \\sin\\theta\\, K + (1 - \\cos\\theta)\\, K^2$. The slides’ full matrices are right.',
+      '$R = \\cos\\theta\\, I + \\sin\\theta\\, K + (1 - \\cos\\theta)\\, n n^\\top$. La diapositive « Rotation: Focus Axe Angle en Matrice » nomme la dernière matrice $K^2$ sous son accolade (le résumé le reprend), mais $K^2 = n n^\\top - I$ : avec $K^2$, la formule devient $R = I + \\sin\\theta\\, K + (1 - \\cos\\theta)\\, K^2$. Les matrices développées des diapositives, elles, sont justes.'),
     by(lang,
       'Check: $R n = n$ (the axis does not move) and $\\operatorname{tr} R = 1 + 2\\cos\\theta$.',
       'Vérifiez : $R n = n$ (l’axe ne bouge pas) et $\\operatorname{tr} R = 1 + 2\\cos\\theta$.'),
@@ -184,8 +184,8 @@ const axisAngleToMatrix: ExerciseText = {
     return [
       trig,
       by(lang,
-        `From the components of $n$: ${parts}($K^2 = n n^\\top - I$, not $n n^\\top$: the slide’s summary writes one for the other.)`,
-        `À partir des composantes de $n$ : ${parts}($K^2 = n n^\\top - I$, et non $n n^\\top$ : le résumé du cours écrit l’une pour l’autre.)`),
+        `From the components of $n$: ${parts}($K^2 = n n^\\top - I$, not $n n^\\top$: the slide “Axe Angle en Matrice”, then the summary, write one for the other.)`,
+        `À partir des composantes de $n$ : ${parts}($K^2 = n n^\\top - I$, et non $n n^\\top$ : la diapositive « Axe Angle en Matrice », puis le résumé, écrivent l’une pour l’autre.)`),
       `$$\\begin{aligned} R &= \\cos\\theta\\, I + \\sin\\theta\\, K + (1 - \\cos\\theta)\\, n n^\\top \\\\ &= ${tmFlat(answerOf('axis-angle-to-matrix', p), lang)} \\end{aligned}$$`,
     ];
   },

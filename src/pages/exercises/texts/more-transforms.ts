@@ -52,8 +52,8 @@ const shortestPathAngle: ExerciseText = {
     const { dot, angleDeg, longDeg } = shortestPath(p);
     const sign = dot < 0
       ? say(lang,
-        `It is negative: $q_1$ and $q_2$ are more than a half turn apart in the 4D space of quaternions. The lecture takes $-q_2$, the same rotation, and $q_1 \\cdot (-q_2) = ${tn(-dot, lang)}$. (Taken as it is, $2 \\arccos(${tn(dot, lang)}) = ${tdeg(longDeg, lang)}$: the long way round.)`,
-        `Il est négatif : $q_1$ et $q_2$ sont à plus d’un demi-tour l’un de l’autre dans l’espace 4D des quaternions. Le cours prend $-q_2$, la même rotation, et $q_1 \\cdot (-q_2) = ${tn(-dot, lang)}$. (Pris tel quel, $2 \\arccos(${tn(dot, lang)}) = ${tdeg(longDeg, lang)}$ : c’est le grand tour.)`)
+        `It is negative: in the 4D space of quaternions $q_1$ and $q_2$ are more than $90^\\circ$ apart ($\\arccos(${tn(dot, lang)}) = ${tdeg(longDeg / 2, lang)}$), so the rotation from $q_1$ to $q_2$ taken as it is turns by twice that, $2 \\arccos(${tn(dot, lang)}) = ${tdeg(longDeg, lang)}$: more than a half turn, the long way round. The lecture takes $-q_2$, the same orientation, and $q_1 \\cdot (-q_2) = ${tn(-dot, lang)}$.`,
+        `Il est négatif : dans l’espace 4D des quaternions, $q_1$ et $q_2$ sont à plus de $90^\\circ$ l’un de l’autre ($\\arccos(${tn(dot, lang)}) = ${tdeg(longDeg / 2, lang)}$), donc la rotation de $q_1$ à $q_2$ prise telle quelle fait tourner du double, $2 \\arccos(${tn(dot, lang)}) = ${tdeg(longDeg, lang)}$ : plus d’un demi-tour, c’est le grand tour. Le cours prend $-q_2$, la même orientation, et $q_1 \\cdot (-q_2) = ${tn(-dot, lang)}$.`)
       : say(lang, 'It is positive: $q_2$ is kept, the path from $q_1$ to $q_2$ is already the short one.', 'Il est positif : on garde $q_2$, le chemin de $q_1$ à $q_2$ est déjà le plus court.');
     return [
       `$$q_1 \\cdot q_2 = x_1 x_2 + y_1 y_2 + z_1 z_2 + w_1 w_2$$ $$= ${sumOfProducts(p.q1 as number[], p.q2 as number[], lang)} = ${tn(dot, lang)}$$`,
@@ -148,7 +148,7 @@ const cameraPosition: ExerciseText = {
     const view = `$$\\text{View} = ${tmFlat(cameraFromView(p).view, lang)}$$`;
     return say(lang,
       `A camera’s View matrix (world coordinates → view coordinates, built as gluLookAt and camera.lookAt build it) is ${view} Where is the camera? Give its position $e$ (the eye) in world coordinates, $${ts(['x', 'y', 'z'], lang)}$.`,
-      `La matrice View d’une caméra (coordonnées monde → coordonnées caméra, construite comme le font gluLookAt et camera.lookAt) est ${view} Où se trouve la caméra ? Donnez sa position $e$ (eye) en coordonnées monde, $${ts(['x', 'y', 'z'], lang)}$.`);
+      `La matrice View d’une caméra (coordonnées monde → coordonnées vue, construite comme le font gluLookAt et camera.lookAt) est ${view} Où se trouve la caméra ? Donnez sa position $e$ (eye) en coordonnées monde, $${ts(['x', 'y', 'z'], lang)}$.`);
   },
   hints: (_p, lang) => [
     say(lang,
@@ -172,7 +172,7 @@ const cameraPosition: ExerciseText = {
         `De $t = -R^T e$ et $R R^T = I$ : $e = -R t$, avec $R t = ${tt(Rt, lang)}$.`),
       say(lang,
         `$$e = -R t = ${tt(eye, lang)}$$ Check: $\\text{View} \\, ${ts(['e', '1'], lang)} = ${tt([0, 0, 0, 1], lang)}$, the eye is the origin of view space.`,
-        `$$e = -R t = ${tt(eye, lang)}$$ Vérification : $\\text{View} \\, ${ts(['e', '1'], lang)} = ${tt([0, 0, 0, 1], lang)}$, l’œil est l’origine de l’espace caméra.`),
+        `$$e = -R t = ${tt(eye, lang)}$$ Vérification : $\\text{View} \\, ${ts(['e', '1'], lang)} = ${tt([0, 0, 0, 1], lang)}$, l’œil est l’origine de l’espace vue.`),
     ];
   },
   concept: (p) => ({ page: 'camera', query: { mode: 'lookat', eye: urlNumbers(p.eye as number[]), target: urlNumbers(p.target as number[]), up: urlNumbers(p.up as number[]) } }),
@@ -232,7 +232,7 @@ const transformNormal: ExerciseText = {
       'Les vecteurs tangents suivent $M$ ($t\' = M t$), mais la normale doit leur rester orthogonale : $n\' \\cdot t\' = 0$.'),
     say(lang,
       '$(N n) \\cdot (M t) = n^T (N^T M) t$ vanishes for every tangent $t$ when $N^T M = I$, that is $N = (M^{-1})^T$.',
-      '$(N n) \\cdot (M t) = n^T (N^T M) t$ s’annule pour tout tangent $t$ si $N^T M = I$, c’est-à-dire $N = (M^{-1})^T$.'),
+      '$(N n) \\cdot (M t) = n^T (N^T M) t$ s’annule pour tout vecteur tangent $t$ si $N^T M = I$, c’est-à-dire $N = (M^{-1})^T$.'),
     say(lang,
       '$N n$ is not a unit vector in general: divide it by its norm. (The length of $n$ does not matter, so you may compute with its integer direction.)',
       '$N n$ n’est pas unitaire en général : divisez-le par sa norme. (La longueur de $n$ n’intervient pas : vous pouvez calculer avec sa direction entière.)'),

@@ -12,8 +12,8 @@ const by = (lang: Lang, en: string, fr: string) => (lang === 'fr' ? fr : en);
 
 /** How an expression is typed: said once per statement. */
 const SYNTAX = {
-  en: 'Type it as an expression: blocks as “[A, b; 0, 1]” (a 0 stands for the zero block its place needs), products with “*” (or a space), the transpose as “R\'” or “R^T”, the inverse as “inv(M)” or “M^-1”; you may name an intermediate value first: “c = …; [R, …; 0, 1]”. It is checked by evaluating it at several random instances of the symbols.',
-  fr: 'Tapez-la comme une expression : les blocs sous la forme « [A, b; 0, 1] » (un 0 désigne le bloc nul de la taille voulue), les produits avec « * » (ou une espace), la transposée « R\' » ou « R^T », l’inverse « inv(M) » ou « M^-1 » ; vous pouvez d’abord nommer une valeur intermédiaire : « c = …; [R, …; 0, 1] ». Elle est vérifiée en l’évaluant en plusieurs instances tirées au hasard.',
+  en: 'Type it as an expression: blocks as “[A, b; 0, 1]” (a 0 stands for the zero block its place needs), products with “*” (or a space), “I” the 3×3 identity (as in T(v) = [I, v; 0, 1]), the transpose as “R\'” or “R^T”, the inverse as “inv(M)” or “M^-1”; you may name an intermediate value first: “c = …; [R, …; 0, 1]”. It is checked by evaluating it at several random instances of the symbols.',
+  fr: 'Tapez-la comme une expression : les blocs sous la forme « [A, b; 0, 1] » (un 0 désigne le bloc nul de la taille voulue), les produits avec « * » (ou une espace), « I » pour l’identité 3×3 (comme dans T(v) = [I, v; 0, 1]), la transposée « R\' » ou « R^T », l’inverse « inv(M) » ou « M^-1 » ; vous pouvez d’abord nommer une valeur intermédiaire : « c = …; [R, …; 0, 1] ». Elle est vérifiée en l’évaluant pour plusieurs valeurs des symboles tirées au hasard.',
 };
 const SLIDE = { en: 'the lecture’s exercise (“Exercices sur les Transformations Affines”)', fr: 'l’exercice du cours (« Exercices sur les Transformations Affines »)' };
 
@@ -33,8 +33,8 @@ export const SYMBOLIC_TEXTS: Readonly<Record<string, ExerciseText>> = {
   'rotate-about-point-expr': {
     title: { en: 'Rotate about a point, as a formula', fr: 'Rotation autour d’un point, en formule' },
     statement: (_p, lang) => by(lang,
-      `From ${SLIDE.en}: give the 4×4 matrix that rotates by $R$ (3×3) about the point $p_0$ (a column) instead of about the origin, as an expression in R and p0. ${SYNTAX.en}`,
-      `D’après ${SLIDE.fr} : donnez la matrice 4×4 qui tourne de $R$ (3×3) autour du point $p_0$ (une colonne) au lieu de l’origine, comme une expression en R et p0. ${SYNTAX.fr}`),
+      `From ${SLIDE.en}: give the 4×4 matrix that rotates by $R$ (3×3) about the point $p_0$ (a column) instead of about the origin, as an expression in R and p0 (and I). ${SYNTAX.en}`,
+      `D’après ${SLIDE.fr} : donnez la matrice 4×4 qui fait tourner de $R$ (3×3) autour du point $p_0$ (une colonne) au lieu de l’origine, comme une expression en R et p0 (et I). ${SYNTAX.fr}`),
     hints: (_p, lang) => [
       by(lang, 'Bring $p_0$ to the origin, rotate, bring it back: three matrices, the first applied on the right.', 'Ramenez $p_0$ à l’origine, tournez, puis remettez-le en place : trois matrices, la première appliquée à droite.'),
       by(lang, `$M = T(p_0)\\, R\\, T(-p_0)$ with $T(v) = ${T('v')}$: multiply the blocks.`, `$M = T(p_0)\\, R\\, T(-p_0)$ avec $T(v) = ${T('v')}$ : multipliez les blocs.`),
@@ -51,8 +51,8 @@ export const SYMBOLIC_TEXTS: Readonly<Record<string, ExerciseText>> = {
   'rotate-about-barycenter-expr': {
     title: { en: 'Rotate about the barycenter, as a formula', fr: 'Rotation autour du barycentre, en formule' },
     statement: (_p, lang) => by(lang,
-      `From ${SLIDE.en}: an object is the triangle of the points $p_1, p_2, p_3$ (columns; $N = 3$). Give the 4×4 matrix that rotates it by $R$ about its barycenter, as an expression in R, p1, p2, p3 and N. ${SYNTAX.en}`,
-      `D’après ${SLIDE.fr} : un objet est le triangle des points $p_1, p_2, p_3$ (des colonnes ; $N = 3$). Donnez la matrice 4×4 qui le fait tourner de $R$ autour de son barycentre, comme une expression en R, p1, p2, p3 et N. ${SYNTAX.fr}`),
+      `From ${SLIDE.en}: an object is the triangle of the points $p_1, p_2, p_3$ (columns; $N = 3$). Give the 4×4 matrix that rotates it by $R$ about its barycenter, as an expression in R, p1, p2, p3 and N (and I). ${SYNTAX.en}`,
+      `D’après ${SLIDE.fr} : un objet est le triangle des points $p_1, p_2, p_3$ (des colonnes ; $N = 3$). Donnez la matrice 4×4 qui le fait tourner de $R$ autour de son barycentre, comme une expression en R, p1, p2, p3 et N (et I). ${SYNTAX.fr}`),
     hints: (_p, lang) => [
       by(lang, 'First the barycenter: $\\bar p = \\frac{1}{N}\\sum_i p_i$.', 'D’abord le barycentre : $\\bar p = \\frac{1}{N}\\sum_i p_i$.'),
       by(lang, 'Then it is a rotation about a point, the point being $\\bar p$: $T(\\bar p)\\,R\\,T(-\\bar p)$.', 'Ensuite, c’est une rotation autour d’un point, ce point étant $\\bar p$ : $T(\\bar p)\\,R\\,T(-\\bar p)$.'),
@@ -66,10 +66,10 @@ export const SYMBOLIC_TEXTS: Readonly<Record<string, ExerciseText>> = {
     concept: transformsAt('rotate-about-barycenter-expr', 'barycenter', () => ({})),
   },
   'inverse-srt-expr': {
-    title: { en: 'The inverse of sR + t, as a formula', fr: 'L’inverse de sR + t, en formule' },
+    title: { en: 'The inverse of M = [sR t; 0 1], as a formula', fr: 'L’inverse de M = [sR t; 0 1], en formule' },
     statement: (_p, lang) => by(lang,
-      `From ${SLIDE.en}: $M = ${block('sR', 't')}$ with $s \\neq 0$ a uniform scale, $R$ a rotation and $t$ a translation (a column). Give $M^{-1}$ as an expression in s, R and t, without inv(…) of a 4×4 (you may use R'). ${SYNTAX.en}`,
-      `D’après ${SLIDE.fr} : $M = ${block('sR', 't')}$ avec $s \\neq 0$ un facteur d’échelle uniforme, $R$ une rotation et $t$ une translation (une colonne). Donnez $M^{-1}$ comme une expression en s, R et t, sans inv(…) d’une 4×4 (R' est permis). ${SYNTAX.fr}`),
+      `From ${SLIDE.en}: $M = ${block('sR', 't')}$ with $s \\neq 0$ a uniform scale, $R$ a rotation and $t$ a translation (a column). Give $M^{-1}$ as an expression in s, R and t (and I), without inverting the 4×4 (no inv(…) or ^-1 of it; R' is allowed). ${SYNTAX.en}`,
+      `D’après ${SLIDE.fr} : $M = ${block('sR', 't')}$ avec $s \\neq 0$ un facteur d’échelle uniforme, $R$ une rotation et $t$ une translation (une colonne). Donnez $M^{-1}$ comme une expression en s, R et t (et I), sans inverser la 4×4 (ni inv(…) ni ^-1 de celle-ci ; R' est permis). ${SYNTAX.fr}`),
     hints: (_p, lang) => [
       by(lang, '$M = T(t)\\,(sR)$: undo the factors in the reverse order.', '$M = T(t)\\,(sR)$ : défaites les facteurs dans l’ordre inverse.'),
       by(lang, '$(sR)^{-1} = \\frac{1}{s} R^T$, since $R^T R = I$; and $T(t)^{-1} = T(-t)$.', '$(sR)^{-1} = \\frac{1}{s} R^T$, puisque $R^T R = I$ ; et $T(t)^{-1} = T(-t)$.'),
@@ -78,7 +78,7 @@ export const SYMBOLIC_TEXTS: Readonly<Record<string, ExerciseText>> = {
     solution: (_p, lang) => [
       `$M = ${T('t')}${block('sR', '0')} \\;\\Rightarrow\\; M^{-1} = ${block('sR', '0')}^{-1}${T('t')}^{-1}$`,
       `$= ${block('\\frac{1}{s}R^T', '0')}${T('-t')} = ${block('\\frac{1}{s}R^T', '-\\frac{1}{s}R^T t')}$`,
-      by(lang, 'Check: $M^{-1}M$ has linear part $\\frac{1}{s}R^T sR = I$ and translation $\\frac{1}{s}R^T t - \\frac{1}{s}R^T t = 0$. Typed: “[(1/s)*R\', -(1/s)*R\'*t; 0, 1]”. Only −t as the translation is the classic slip.', 'Vérification : $M^{-1}M$ a pour partie linéaire $\\frac{1}{s}R^T sR = I$ et pour translation $\\frac{1}{s}R^T t - \\frac{1}{s}R^T t = 0$. À taper : « [(1/s)*R\', -(1/s)*R\'*t; 0, 1] ». Mettre seulement −t en translation est l’erreur classique.'),
+      by(lang, 'Check: $M^{-1}M$ has linear part $\\frac{1}{s}R^T sR = I$ and translation $\\frac{1}{s}R^T t - \\frac{1}{s}R^T t = 0$. Typed: “[(1/s)*R\', -(1/s)*R\'*t; 0, 1]”. The classic slip is to put just −t as the translation.', 'Vérification : $M^{-1}M$ a pour partie linéaire $\\frac{1}{s}R^T sR = I$ et pour translation $\\frac{1}{s}R^T t - \\frac{1}{s}R^T t = 0$. À taper : « [(1/s)*R\', -(1/s)*R\'*t; 0, 1] ». Mettre seulement −t en translation est l’erreur classique.'),
     ],
     concept: transformsAt('inverse-srt-expr', 'inverse', (p) => ({ s: urlNumbers([p.s as number]), trans: urlNumbers(p.t as Vec3) })),
   },
