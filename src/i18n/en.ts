@@ -6,6 +6,7 @@ export const en = {
   'site.tagline': 'See what the lecture says: every picture tied to live numbers and the lecture’s formulas.',
   'site.gallery': 'All pages',
   'site.language': 'Language',
+  'site.footerDegrees': 'Companion to the lecture “Rotations” (3D computer graphics). The math runs in radians; angles here are in degrees, as in the lecture.',
   'site.footer': 'Companion to the lecture “Rotations” (3D computer graphics). The math runs in radians; angles are shown in degrees or radians (the switch at the top).',
   'site.conventions': 'Conventions',
   'site.angleUnit': 'Angles in',

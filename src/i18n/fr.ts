@@ -7,6 +7,7 @@ export const fr: Messages = {
   'site.tagline': 'Voir ce que dit le cours : chaque figure est reliée en direct aux valeurs numériques et aux formules du cours.',
   'site.gallery': 'Toutes les pages',
   'site.language': 'Langue',
+  'site.footerDegrees': 'Complément interactif du cours « Rotations » (informatique graphique 3D). Les calculs se font en radians ; ici, les angles sont en degrés, comme dans le cours.',
   'site.footer': 'Complément interactif du cours « Rotations » (informatique graphique 3D). Les calculs se font en radians ; les angles s’affichent en degrés ou en radians (au choix, en haut de la page).',
   'site.conventions': 'Conventions',
   'site.angleUnit': 'Angles en',

@@ -64,6 +64,13 @@ export interface PageDefinition<S, D> {
    * current state with the named parameters parsed in. Default: `next`.
    */
   readonly follow?: (current: S, next: S, named: ReadonlySet<string>) => S;
+  /** false: the page shows no angle in the reader's unit (the exercises are in degrees): no °/rad switch. */
+  readonly angleUnits?: boolean;
+  /**
+   * false: a page without a 3D view (the exercises), whose compact embed is its main card reflowing
+   * to the host's width; by default the compact 1024-px layout (view beside controls) is zoomed down.
+   */
+  readonly compactZoom?: boolean;
 }
 
 /** URL parameters that remember which names the page asked for: any other one is unknown to it. */
@@ -154,7 +161,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   document.title = `${t(page.meta.title)} — ${t('site.title')}`;
   document.body.classList.toggle('embed', embed);
   document.body.classList.toggle('compact', compact);
-  if (compact) {
+  if (compact && page.compactZoom !== false) {
     // a slide smaller than 1024 px wide shows the 1024 layout zoomed down (its width is the host's, not ours)
     const zoom = () => void (document.documentElement.style.zoom = String(Math.min(1, window.innerWidth / COMPACT_WIDTH_PX)));
     zoom();
@@ -182,7 +189,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
       h('header', { class: 'site-header' },
         h('a', { class: 'home', href: galleryHref(lang, angleUnit), text: t('site.gallery') }),
         h('h1', { text: t(page.meta.title) }),
-        h('nav', { class: 'units', 'aria-label': t('site.angleUnit') }, ...unitLinks),
+        page.angleUnits !== false && h('nav', { class: 'units', 'aria-label': t('site.angleUnit') }, ...unitLinks),
         h('nav', { class: 'languages', 'aria-label': t('site.language') }, ...languageLinks),
       ),
       h('p', { class: 'goal', text: t(page.meta.goal) }),
@@ -196,7 +203,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
       h('div', { class: 'embed-tools' }, embedButton,
         h('span', { class: 'check' }, embedCompact, h('label', { for: 'embed-compact', text: t('embed.compact') })),
         embedStatus, embedFallback),
-      h('p', { text: t('site.footer') })));
+      h('p', { text: t(page.angleUnits === false ? 'site.footerDegrees' : 'site.footer') })));
   }
 
   for (const { name, reason } of [...siteIgnored, ...parsed.ignored]) {

@@ -10,10 +10,12 @@
  *   comma or a dot (`1,0,0`, `0.5,1`): `1,5` is 1.5, `1,0,0` is three numbers.
  * - Spreadsheet cells (tabs between them, no comma followed by a space): a cell's one comma between
  *   digits is its decimal mark in both languages, since it cannot separate numbers there (in English,
- *   `1,000` is refused: a thousands separator or a decimal comma?).
+ *   cells that are all like `1,000` are refused: a thousands separator or a decimal comma? One cell
+ *   that cannot be a thousand, `0,682` or `0,5`, says they are decimals).
  * - Numbers separated both by a bare comma and by spaces (`10,5 20` in English) are refused: is
  *   `10,5` one number or two? Separate them all the same way.
- * Also read: a real minus `−`, the site's own `1,5 × 10⁻³`, Mathematica's `1.5*^-3`, C's `1.0f`, and
+ * Also read: a real minus `−`, the site's own `1,5 × 10⁻³`, Mathematica's `1.5*^-3`, C's `1.0f`, three.js's
+ * console output (`Vector3 {x: 1, y: 2, z: 3}`, `Quaternion {_x: …, _w: …}`, in x, y, z, w order), and
  * code around the numbers (`np.array(…, dtype=…)`, `new THREE.Matrix3().set(…)`, `m.elements = […]`,
  * `Float32Array(9) […]`, `R =`) is skipped. What the fields show reads back as the same numbers.
  */
@@ -41,6 +43,19 @@ function frenchDecimalCommas(text: string): string {
     (group.split(',').length === 2 && !group.includes('.') && /\d,\d/.test(group) ? group.replace(',', '.') : group));
 }
 
+/**
+ * An object printed by a console, three.js's `Vector3 {x: 1, y: 2, z: 3}` or `Quaternion {_x: …, _y: …,
+ * _z: …, _w: …}` (other keys, as `isQuaternion: true`, skipped): its numbers in x, y, z, w order, as
+ * text to read on; null when the braces hold no such keys (a plain `{1; 0; 0}`).
+ */
+function objectValues(body: string): string | null {
+  const pairs = body.split(/,\s*(?=[A-Za-z_$][\w$]*\s*:)/).map((pair) => /^\s*([A-Za-z_$][\w$]*)\s*:\s*(.*?)\s*$/.exec(pair));
+  if (pairs.some((pair) => pair === null)) return null;
+  const axes = pairs.filter((pair) => /^_?[xyzw]$/.test(pair![1]!)).map((pair) => ({ axis: 'xyzw'.indexOf(pair![1]!.replace('_', '')), value: pair![2]! }));
+  if (axes.length < 2 || new Set(axes.map((a) => a.axis)).size !== axes.length) return null;
+  return ` ${axes.sort((a, b) => a.axis - b.axis).map((a) => a.value).join(' ')} `;
+}
+
 /** The numbers of a text and how it groups them into rows (by `;`, new lines, or `] [`). */
 interface Reading {
   readonly values: number[];
@@ -57,10 +72,13 @@ function read(text: string, lang: Lang): Reading | ParseError {
   let plain = normalize(text)
     .replace(/\b[A-Za-z_$][\w$]*\(\d+\)/g, ' ') // a console's length note: Float32Array(9) [ … ]
     .replace(/^\s*\(\d+\)(?=\s*[[{])/, ' '); //                            (9) [ … ]
+  plain = plain.replace(/(?:[A-Za-z_$][\w$]*\s*)?\{([^{}]*)\}/, (whole, body: string) => objectValues(body) ?? whole);
   const cells = /\t/.test(plain) && !/,\s/.test(plain);
   if (cells && lang === 'en') {
-    const grouped = /(?:^|[\s;|])([+-]?\d{1,3},\d{3})(?=$|[\s;|])/.exec(plain);
-    if (grouped) return { ok: false, key: 'input.thousands', vars: { text: grouped[1]! } };
+    // `1,250` alone could be a thousand; a cell that cannot be a thousands group (`0,682`, `0,5`) says the commas are decimal
+    const commaCells = plain.match(/(?<=^|[\s;|])[+-]?\d+,\d+(?=$|[\s;|])/g) ?? [];
+    const grouped = commaCells.find((cell) => /^[+-]?[1-9]\d{0,2},\d{3}$/.test(cell));
+    if (grouped && commaCells.every((cell) => /^[+-]?[1-9]\d{0,2},\d{3}$/.test(cell))) return { ok: false, key: 'input.thousands', vars: { text: grouped } };
   }
   if (lang === 'fr' || cells) plain = frenchDecimalCommas(plain);
   const pieces = [...plain.matchAll(PIECES)].map((m) => ({ kind: m[1] ? 'row' : m[2] ? 'open' : m[3] ? 'close' : m[4] ? 'row' : m[5] ? 'gap' : 'word', text: m[0] }));
@@ -226,9 +244,11 @@ export function parseMatrix(text: string, size: 3 | 4, lang: Lang, order?: Matri
 /**
  * An angle typed in a slider's field, in the page's unit; the result is in degrees. Radians take a
  * tiny grammar: a number, times an optional `pi`/`π`, over an optional integer (`1.5708`, `pi/2`,
- * `-π`, `3pi/4`); no eval. A degree field says what π or `rad` means in degrees, and back.
+ * `-π`, `3pi/4`); no eval. A degree field says what π or `rad` means in degrees, and back; with
+ * `convert`, an angle marked with the other unit (`1.5708 rad`, `pi/2 rad` in degrees, `90°` in
+ * radians) is taken, converted (a bare `pi/2` in degrees is still asked about: a slip, most likely).
  */
-export function parseAngle(text: string, lang: Lang, unit: AngleUnit): { readonly ok: true; readonly deg: number } | ParseError {
+export function parseAngle(text: string, lang: Lang, unit: AngleUnit, convert = false): { readonly ok: true; readonly deg: number } | ParseError {
   let plain = normalize(text).trim();
   if (lang === 'fr') plain = frenchDecimalCommas(plain);
   const m = /^([+-]?)\s*((?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?)?\s*\*?\s*(pi|π)?\s*(?:\/\s*(\d+))?\s*(°|deg|rad)?$/i.exec(plain);
@@ -242,6 +262,8 @@ export function parseAngle(text: string, lang: Lang, unit: AngleUnit): { readonl
   if (!Number.isFinite(value)) return { ok: false, key: 'input.notFinite', vars: { text: text.trim().slice(0, 30) } };
   const radians = m[3] !== undefined || m[5]?.toLowerCase() === 'rad';
   const degrees = m[5] === '°' || m[5]?.toLowerCase() === 'deg';
+  if (convert && unit === 'deg' && m[5]?.toLowerCase() === 'rad') return { ok: true, deg: (value * 180) / Math.PI };
+  if (convert && unit === 'rad' && degrees) return { ok: true, deg: value };
   const expression = text.trim().replace(/\s*(°|deg|rad)$/i, '').slice(0, 30);
   if (unit === 'deg' && radians) return { ok: false, key: 'input.radiansInDegrees', vars: { text: expression, deg: shortNumber((value * 180) / Math.PI, lang) } };
   if (unit === 'rad' && degrees) return { ok: false, key: 'input.degreesInRadians', vars: { text: expression, rad: shortNumber((value * Math.PI) / 180, lang) } };

@@ -1,17 +1,27 @@
 /**
  * The exercises' progress, kept in the browser (localStorage): which exercise ids were solved and for
- * which seeds, and the work typed by id and seed (the fields' texts, with the language they were
- * typed in). A storage that is missing, blocked (a sandboxed iframe, a private window) or holds
+ * which seeds, and the work by id and seed (the fields' texts, with the language they were typed in,
+ * the hints shown and whether the solution was open). A storage that is missing, blocked (a sandboxed iframe, a private window) or holds
  * something else is an empty record: nothing here ever throws. Imports no engine: the gallery uses it.
  */
 import { h, setText } from './dom';
 
 export const PROGRESS_KEY = 'rotations:exercises-progress';
 
-/** The fields' texts of one exercise instance, in the order of its fields. */
+/** The fields' texts of one exercise instance, in the order of its fields, and how far the reader looked. */
 export interface Work {
   readonly lang: string;
   readonly fields: readonly string[];
+  /** How many hints were shown. */
+  readonly hints?: number;
+  /** Whether the solution was open. */
+  readonly solution?: boolean;
+}
+
+/** A work record as stored: the texts cut short, the hints a small count, the solution a flag. */
+function cleanWork(w: Record<string, unknown> & { lang: string; fields: string[] }): Work {
+  const hints = typeof w.hints === 'number' && Number.isInteger(w.hints) && w.hints > 0 ? Math.min(w.hints, 20) : undefined;
+  return { lang: w.lang, fields: w.fields.map((f) => f.slice(0, MAX_TEXT)), ...(hints ? { hints } : {}), ...(w.solution === true ? { solution: true } : {}) };
 }
 
 export interface Progress {
@@ -54,7 +64,7 @@ function clean(raw: unknown): Progress {
   if (isRecord(raw.work)) {
     for (const [key, w] of Object.entries(raw.work)) {
       if (isRecord(w) && typeof w.lang === 'string' && Array.isArray(w.fields) && w.fields.every((f) => typeof f === 'string')) {
-        work[key] = { lang: w.lang, fields: (w.fields as string[]).map((f) => f.slice(0, MAX_TEXT)) };
+        work[key] = cleanWork(w as typeof w & { lang: string; fields: string[] });
       }
     }
   }
@@ -106,7 +116,7 @@ export function progressStore(store: Store | null = defaultStore()): ProgressSto
       const p = read();
       const key = `${id}@${seed}`;
       const rest = Object.entries(p.work).filter(([k]) => k !== key).slice(-(MAX_WORK - 1));
-      write({ ...p, work: Object.fromEntries([...rest, [key, { lang: work.lang, fields: work.fields.map((f) => f.slice(0, MAX_TEXT)) }]]) });
+      write({ ...p, work: Object.fromEntries([...rest, [key, cleanWork({ ...work, fields: [...work.fields] })]]) });
     },
     work: (id, seed) => read().work[`${id}@${seed}`] ?? null,
     reset() {

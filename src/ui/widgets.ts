@@ -13,9 +13,11 @@ export interface Widget<T> {
 /**
  * The inline message of a field: an error (the field marked invalid) or a note on what was done with
  * what was typed; announced to screen readers, tied to the field by aria-describedby (after `hints`).
- * It belongs to the field's text: whoever writes a valid value into the field clears it.
+ * It belongs to the field's text: whoever writes a valid value into the field clears it, and an error
+ * goes as soon as the text being typed is valid (`clearWhenValid`), not on blur: a message vanishing on
+ * blur moves what is under it between mousedown and mouseup, and the click (on Check) is lost.
  */
-function fieldMessage(field: HTMLInputElement, hints: readonly HTMLElement[] = []): { el: HTMLElement; error(text: string | null): void; note(text: string | null): void } {
+function fieldMessage(field: HTMLInputElement, hints: readonly HTMLElement[] = []): { el: HTMLElement; error(text: string | null): void; note(text: string | null): void; clearWhenValid(valid: (text: string) => boolean): void } {
   const el = h('p', { class: 'field-error', id: uid('error'), 'aria-live': 'polite' });
   field.setAttribute('aria-describedby', [...hints.map((hint) => hint.id), el.id].join(' '));
   const show = (text: string | null, isError: boolean) => {
@@ -24,7 +26,10 @@ function fieldMessage(field: HTMLInputElement, hints: readonly HTMLElement[] = [
     if (text && isError) field.setAttribute('aria-invalid', 'true');
     else field.removeAttribute('aria-invalid');
   };
-  return { el, error: (text) => show(text, true), note: (text) => show(text, false) };
+  const clearWhenValid = (valid: (text: string) => boolean) => field.addEventListener('input', () => {
+    if (field.getAttribute('aria-invalid') === 'true' && valid(field.value)) show(null, true);
+  });
+  return { el, error: (text) => show(text, true), note: (text) => show(text, false), clearWhenValid };
 }
 
 type Read = { readonly ok: true; readonly value: number } | { readonly ok: false; readonly message: string };
@@ -79,6 +84,7 @@ export function slider(o: SliderOptions, codec: FieldCodec = numberCodec(o)): Wi
   const range = h('input', { type: 'range', id, min: o.min, max: o.max, step: o.step, name: o.name, 'aria-valuetext': '' });
   const field = h('input', { type: 'text', inputmode: 'decimal', class: 'angle-field', 'aria-label': o.unit ? `${o.label} (${o.unit})` : `${o.label}, ${o.t('input.value')}`, autocomplete: 'off', spellcheck: 'false' });
   const msg = fieldMessage(field);
+  msg.clearWhenValid((text) => codec.read(text, min, max).ok);
   const el = h('div', { class: 'angle' }, h('label', { for: id, text: o.label }), range, h('span', { class: 'angle-value' }, field, h('span', { text: o.unit, 'aria-hidden': 'true' })), msg.el);
   let current = 0;
   let min = o.min, max = o.max;
@@ -162,6 +168,8 @@ export interface NumbersFieldOptions {
    * as in the angle sliders' fields), and always in degrees for `onCommit` and `set`.
    */
   readonly angleUnit?: AngleUnit;
+  /** Angles typed with the other unit's mark (`1.5708 rad` in degrees, `90°` in radians) are taken, converted. */
+  readonly otherUnit?: boolean;
   /** The values a field takes, as the URL takes them (ParamReader.numbers' default): a typed state is a state a link can carry. */
   readonly range?: readonly [number, number];
   /** Returns an error message for values that parse but are not acceptable, a note on what was made of them, or null. */
@@ -196,6 +204,7 @@ function textField<T>(label: string, o: { t: Translate; lang: Lang; digits?: num
   const id = uid('numbers');
   const field = h('input', { type: 'text', id, inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false', class: 'numbers-field' });
   const msg = fieldMessage(field, hint ? [hint] : []);
+  msg.clearWhenValid((text) => parse(text).ok);
   const el = h('div', { class: 'numbers' }, h('label', { for: id, text: label }), field, hint, msg.el);
   let taken = ''; // the text last taken or shown: Enter fires a second, native change, which must not take it again
   field.addEventListener('change', () => {
@@ -245,16 +254,16 @@ export function numbersField(o: NumbersFieldOptions): TextField {
   const unit = o.angleUnit;
   const rad = unit === 'rad';
   // Plain numbers by the list rule; for angles, when a piece is not a number, each piece as an angle
-  // field reads it (`pi/2`, `-π/4`, `90°`, or a message on the wrong unit). `3 pi / 4` is one piece.
+  // field reads it (`pi/2`, `-π/4`, `90°`, or a message on the wrong unit). `3 pi / 4` and `90 deg` are one piece.
   const parse = (text: string): Parsed<number[]> => {
     const list = parseNumbers(text, o.count, o.lang);
     if (list.ok) return { ok: true, value: rad ? list.values.map((x) => (x * 180) / Math.PI) : list.values };
     if (!unit || list.key !== 'input.invalidNumber') return list;
-    const pieces = text.replace(/[[\](){}]/g, ' ').replace(/\s*([*/])\s*/g, '$1').replace(/(\d)\s+(?=pi|π)/gi, '$1')
+    const pieces = text.replace(/[[\](){}]/g, ' ').replace(/\s*([*/])\s*/g, '$1').replace(/(\d)\s+(?=pi|π)/gi, '$1').replace(/\s+(?=°|(?:deg|rad)(?![a-z]))/gi, '')
       .split(o.lang === 'fr' ? /[\s;|]+|,(?=\s)/ : /[\s,;|]+/).filter((piece) => piece !== '');
     const degrees: number[] = [];
     for (const piece of pieces) {
-      const angle = parseAngle(piece, o.lang, unit);
+      const angle = parseAngle(piece, o.lang, unit, o.otherUnit);
       if (!angle.ok) return angle;
       degrees.push(angle.deg);
     }

@@ -85,7 +85,7 @@ for (const [kind, { id, solve }] of Object.entries(SOLVERS)) {
   for (const seed of [1, 2]) {
     test(`${kind}: ${id} seed ${seed}, solved by typing the answer read from its statement`, async ({ page, consoleErrors }) => {
       await page.goto(`exercises/?lang=en&ex=${id}&seed=${seed}`);
-      await expect(page.getByRole('heading', { level: 2 }).nth(1)).not.toHaveText(id); // its text has landed
+      await expect(page.locator('.ex-card h2').first()).not.toHaveText(id); // its text has landed
       await fill(page, await solve(page));
       await page.getByRole('button', { name: 'Check' }).click();
       const text = await verdict(page).innerText();
@@ -201,4 +201,133 @@ test('progress: a solved exercise is ticked on the list and counted in the galle
   await expect(card.getByText(/^1 of \d+ solved$/)).toBeVisible();
   await page.keyboard.press('Enter');
   await expect(card.getByText(/^0 of \d+ solved$/)).toBeVisible();
+});
+
+test('after a field error, the first click on Check checks (the message goes as the text becomes valid, not on blur)', async ({ page }) => {
+  for (const [id, name, bad, good] of [['gimbal-lock', 'Answer', 'abc', '0'], ['quat-product', 'Quaternion [x, y, z, w], scalar w last', '1, 2', '0, 0, 0, 1']] as const) {
+    await page.goto(`exercises/?lang=en&ex=${id}&seed=1`);
+    const field = page.getByRole('textbox', { name, exact: true });
+    await field.fill(bad);
+    await page.getByRole('button', { name: 'Check' }).click();
+    await expect(field).toHaveAttribute('aria-invalid', 'true');
+    await field.fill(good);
+    await expect(field).not.toHaveAttribute('aria-invalid', 'true'); // while typing, before any blur
+    await page.getByRole('button', { name: 'Check' }).click();
+    await expect(verdict(page)).toHaveText(/^[✓✗]/);
+  }
+});
+
+test('at 1024×640, Enter in the last row of a 4×4 brings the verdict into view', async ({ page }) => {
+  await page.setViewportSize({ width: 1024, height: 640 });
+  await page.goto('exercises/?lang=en&ex=inverse-srt&seed=1');
+  for (const n of [1, 2, 3]) await page.getByRole('textbox', { name: `Row ${n}` }).fill('1, 0, 0, 0');
+  await page.getByRole('textbox', { name: 'Row 4' }).fill('0, 0, 0, 1');
+  await page.getByRole('textbox', { name: 'Row 4' }).press('Enter');
+  await expect(verdict(page)).toHaveText(/^[✓✗]/);
+  await expect(verdict(page)).toBeInViewport({ ratio: 1 });
+});
+
+test('angles in degrees: no °/rad switch here, said once, units carried on links, angle fields take a unit', async ({ page }) => {
+  await page.goto('exercises/?lang=en&ex=quat-to-axis-angle&seed=1&units=rad');
+  await expect(page.getByRole('navigation', { name: 'Angles in' })).toHaveCount(0);
+  await expect(page.getByText(/^Angles are in degrees, as in the lecture/)).toHaveCount(1);
+  await expect(page.getByRole('link', { name: '← All exercises' })).toHaveAttribute('href', /units=rad/);
+  const angle = page.getByRole('textbox', { name: 'Angle θ (°)' });
+  for (const text of ['90°', '90 deg', '1.5708 rad', 'pi/2 rad']) {
+    await angle.fill(text);
+    await angle.press('Tab');
+    await expect(angle, text).not.toHaveAttribute('aria-invalid', 'true');
+  }
+  await page.goto('exercises/?lang=en&ex=quat-to-axis-angle&seed=1');
+  const right = await SOLVERS.axisAngle!.solve(page);
+  const deg = Number(right['Angle θ (°)']);
+  await fill(page, { ...right, 'Angle θ (°)': `${((deg * DEG)).toFixed(6)} rad` });
+  await page.getByRole('button', { name: 'Check' }).click();
+  await expect(verdict(page)).toHaveText(/^✓/);
+});
+
+test('every unusable ex, seed, sheet or print value is said in a notice (FR/EN); a repeated id appears once and every count agrees', async ({ page }) => {
+  const cases: [string, RegExp][] = [
+    ['lang=en&ex=nope', /Ignored URL parameter “ex”: no exercise “nope”/],
+    ['lang=en&ex=rodrigues&seed=-5', /Ignored URL parameter “seed”: expected a whole number from 1 to 999999: seed 1 is shown/],
+    ['lang=fr&ex=rodrigues&seed=0', /Paramètre d’URL « seed » ignoré : il faut un entier de 1 à 999999 : voici le tirage 1/],
+    ['lang=en&ex=rodrigues&seed=1.5', /“seed”/],
+    ['lang=en&sheet=', /“sheet”/],
+    ['lang=fr&sheet=nope', /« sheet »/],
+    ['lang=en&print=1', /“print”: the print view needs an exercise/],
+    ['lang=en&ex=rodrigues&print=yes', /“print”/],
+    ['lang=en&sheet=rodrigues,nope,rodrigues', /“rodrigues” is given more than once: it appears once/],
+  ];
+  for (const [query, notice] of cases) {
+    await page.goto(`exercises/?${query}`);
+    await expect(page.locator('.notice').filter({ hasText: notice }), query).toBeVisible();
+  }
+  await expect(page.getByRole('heading', { name: 'A sheet of 1 exercise, seed 1' })).toBeVisible();
+  await expect(page.getByText('0 of 1 solved on this sheet')).toBeVisible();
+  await expect(page.locator('.ex-card')).toHaveCount(1);
+});
+
+test('layout: the exercise first, its tools in its footer, no “Seed 3” heading; embedded, no way out to the list', async ({ page }) => {
+  await page.goto('exercises/?lang=en&ex=rodrigues&seed=3');
+  await expect(page.locator('main h2').first()).toHaveText('Rodrigues’ formula');
+  await expect(page.getByRole('heading', { name: /^Seed \d+$/ })).toHaveCount(0);
+  const card = page.locator('.ex-card');
+  await expect(card.getByRole('link', { name: 'New instance (other numbers)' })).toBeVisible();
+  await expect(card.getByRole('link', { name: 'Print view (with solutions)' })).toBeVisible();
+  const [check, tools] = await Promise.all([card.getByRole('button', { name: 'Check' }).boundingBox(), card.getByRole('link', { name: 'New instance (other numbers)' }).boundingBox()]);
+  expect(tools!.y).toBeGreaterThan(check!.y);
+  await page.goto('exercises/?lang=en&sheet=rodrigues,gimbal-lock&seed=3');
+  await expect(page.locator('main h2').first()).toHaveText('A sheet of 2 exercises, seed 3');
+  await expect(page.locator('.ex-sheet-head').getByRole('link', { name: 'New instance (other numbers)' })).toBeVisible();
+  await page.goto('exercises/?lang=en&ex=rodrigues&seed=3&embed=1');
+  await expect(page.getByRole('link', { name: '← All exercises' })).toHaveCount(0);
+});
+
+test('the concept link (which may show the answer) comes once answered or the solution opened', async ({ page }) => {
+  await page.goto('exercises/?lang=en&ex=euler-to-matrix&seed=2');
+  const concept = page.getByRole('link', { name: /^See it on the “.+” page$/ });
+  await expect(concept).toHaveCount(0);
+  await expect(page.getByText(/page shows it; its link comes once you have answered or opened the solution/)).toBeVisible();
+  await page.getByRole('button', { name: 'Show the solution' }).click();
+  await expect(concept.first()).toBeVisible();
+});
+
+test('kept across a reload: the hints shown and the open solution; Back after New instance keeps the language', async ({ page }) => {
+  await page.goto('exercises/?lang=fr&ex=rodrigues&seed=6');
+  await page.getByRole('button', { name: /^Afficher l’indice 1 sur/ }).click();
+  await page.getByRole('button', { name: /^Afficher l’indice 2 sur/ }).click();
+  await page.getByRole('button', { name: 'Voir le corrigé' }).click();
+  await page.reload();
+  await expect(page.locator('.ex-hints li')).toHaveCount(2);
+  await expect(page.getByRole('list', { name: 'Corrigé' })).toBeVisible();
+  await page.getByRole('link', { name: 'Nouveau tirage (d’autres nombres)' }).click();
+  await expect(page).toHaveURL(/seed=(?!6&)\d+.*lang=fr/);
+  await page.goBack();
+  await expect(page).toHaveURL(/seed=6.*lang=fr/);
+  await expect(page.getByRole('button', { name: 'Vérifier' })).toBeVisible();
+});
+
+test('print: a header with the title, the seed and a name/date line, room to answer under each statement', async ({ page }) => {
+  await page.goto('exercises/?lang=fr&sheet=rodrigues,rotate-about-point&seed=4&print=1');
+  await page.emulateMedia({ media: 'print' });
+  await expect(page.getByText('Feuille d’exercices : 2 exercices')).toBeVisible();
+  await expect(page.locator('.ex-print-head').getByText('Tirage 4')).toBeVisible();
+  await expect(page.getByText(/^Nom : _+ +Date : _+$/)).toBeVisible();
+  const rooms = page.locator('.ex-statements .ex-answer-space');
+  await expect(rooms).toHaveCount(2);
+  const [vector, matrix] = await Promise.all([rooms.nth(0).boundingBox(), rooms.nth(1).boundingBox()]);
+  expect(matrix!.height).toBeGreaterThan(vector!.height); // a 4×4 needs more room than a vector
+  expect((await page.pdf()).length).toBeGreaterThan(1000);
+});
+
+test('embedded compact at 400 px: the card reflows at full size (no zoom), its answer field as wide as the card', async ({ page }) => {
+  await page.setViewportSize({ width: 400, height: 700 });
+  await page.goto('exercises/?lang=en&ex=quat-product&seed=2&embed=1&panels=compact');
+  await expect(page.locator('.ex-card')).toBeVisible();
+  expect(await page.evaluate(() => document.documentElement.style.zoom)).toBe('');
+  const fontPx = await page.locator('.ex-card p').first().evaluate((el) => parseFloat(getComputedStyle(el).fontSize));
+  expect(fontPx).toBeGreaterThanOrEqual(14);
+  const field = await page.getByRole('textbox').first().boundingBox();
+  const card = await page.locator('.ex-card').boundingBox();
+  expect(field!.width).toBeGreaterThan(card!.width * 0.7);
 });

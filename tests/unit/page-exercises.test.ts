@@ -39,6 +39,15 @@ describe('exercises page state', () => {
     expect(state.sheet).toEqual([A, B]);
     expect(ignored).toEqual([{ name: 'sheet', reason: { key: 'exercises.reasonSomeUnknown', vars: { ids: '“typo”' } } }]);
   });
+  it('a repeated id appears once on the sheet, and says so: every count is of the same exercises', () => {
+    const { state, ignored } = read(`sheet=${A},typo,${A},${B}`);
+    expect(state.sheet).toEqual([A, B]);
+    expect(ignored).toEqual([
+      { name: 'sheet', reason: { key: 'exercises.reasonSomeUnknown', vars: { ids: '“typo”' } } },
+      { name: 'sheet', reason: { key: 'exercises.reasonRepeated', vars: { ids: `“${A}”` } } },
+    ]);
+    expect(derive(state).instances).toHaveLength(2);
+  });
   it('bad seeds, print alone, ex with sheet, an empty or endless sheet: reported, defaults kept', () => {
     for (const seed of ['0', '-3', '1.5', 'abc', '', String(MAX_SEED + 1), '1e3']) {
       const { state, ignored } = read(`ex=${A}&seed=${seed}`);
@@ -57,7 +66,7 @@ describe('exercises page state', () => {
   it('round trip: serialize then parse gives the same state, with nothing ignored', () => {
     const states: State[] = [
       DEFAULT_STATE, { ...DEFAULT_STATE, seed: 5 }, { ex: B, sheet: null, seed: 1, print: false }, { ex: A, sheet: null, seed: 99, print: true },
-      { ex: null, sheet: [C, A, C], seed: 3, print: false }, { ex: null, sheet: [B], seed: MAX_SEED, print: true },
+      { ex: null, sheet: [C, A, B], seed: 3, print: false }, { ex: null, sheet: [B], seed: MAX_SEED, print: true },
     ];
     for (const s of states) expect(read(serialize(s).toString())).toEqual({ state: s, ignored: [] });
     expect(serialize({ ex: A, sheet: null, seed: 1, print: false }).toString()).toBe(`ex=${A}&seed=1`); // a link to exactly this instance

@@ -61,6 +61,19 @@ describe('one rule for lists and decimal marks, per language', () => {
     expect(said(parseNumbers('1,000\t0\t0', 3, 'en'))).toBe('“1,000”: a thousands separator or a decimal comma? Write 1000 or 1.000.');
     expect(parseNumbers('1,000\t0\t0', 3, 'fr')).toEqual(ok([1, 0, 0]));
   });
+  it('English spreadsheet cells with decimal commas (tabs between them): read as decimals when any cell cannot be a thousands group', () => {
+    expect(parseNumbers('0,682\t0,5\t-0,534', 3, 'en')).toEqual(ok([0.682, 0.5, -0.534]));
+    expect(parseNumbers('0,682\t1,250\t0', 3, 'en')).toEqual(ok([0.682, 1.25, 0]));
+    expect(said(parseNumbers('1,250\t2,500\t0', 3, 'en'))).toBe('“1,250”: a thousands separator or a decimal comma? Write 1000 or 1.000.');
+  });
+  it('three.js console output: Vector3 {x, y, z} and Quaternion {_x, _y, _z, _w}, in x, y, z, w order', () => {
+    expect(parseNumbers('Vector3 {x: 1, y: 2, z: 3}', 3, 'en')).toEqual(ok([1, 2, 3]));
+    expect(parseNumbers('Vector3 {x: 0.5, y: -2, z: 3}', 3, 'fr')).toEqual(ok([0.5, -2, 3]));
+    expect(parseNumbers('Quaternion {isQuaternion: true, _x: 0, _y: 0, _z: 0.7071, _w: 0.7071, _onChangeCallback: ƒ}', 4, 'en')).toEqual(ok([0, 0, 0.7071, 0.7071]));
+    expect(parseNumbers('Quaternion {_x: 0.1, _y: 0.2, _z: 0.3, _w: 0.9}', 4, 'en')).toEqual(ok([0.1, 0.2, 0.3, 0.9]));
+    expect(parseNumbers('{w: 1, x: 0, y: 0, z: 0}', 4, 'en')).toEqual(ok([0, 0, 0, 1]));
+    expect(parseNumbers('{x: 0,5, y: 1, z: 0}', 3, 'fr')).toEqual(ok([0.5, 1, 0]));
+  });
   it('how the text was read shows each token with its sign: -0,14 in English is −0 and 14', () => {
     expect(said(parseNumbers('0,8067, -0,1422', 3, 'en'))).toBe('Expected 3 numbers, got 4: read as 0 | 8067 | −0 | 1422. In English the decimal mark is a point: write 0.3, not 0,3.');
   });
@@ -219,6 +232,18 @@ describe('an angle typed in a slider field', () => {
     expect(deg('π/2', 'fr', 'deg')).toBe('Ce champ attend des degrés : π/2 rad, c’est 90°.');
     expect(deg('1.5 rad', 'en', 'deg')).toBe('This field takes degrees: 1.5 rad is 85.943669°.');
     expect(deg('90°', 'en', 'rad')).toBe('This field takes radians: 90° is 1.570796 rad.');
+  });
+  it('convert: an angle marked with the other unit is taken, converted; a bare pi in degrees is still asked about', () => {
+    const conv = (text: string, unit: 'deg' | 'rad', lang: Lang = 'en') => {
+      const r = parseAngle(text, lang, unit, true);
+      return r.ok ? r.deg : translator(lang)(r.key, r.vars);
+    };
+    expect(conv('1.5708 rad', 'deg')).toBeCloseTo(90.0002, 4);
+    expect(conv('pi/2 rad', 'deg')).toBeCloseTo(90, 12);
+    expect(conv('1,5708rad', 'deg', 'fr')).toBeCloseTo(90.0002, 4);
+    expect(conv('90 deg', 'deg')).toBe(90);
+    expect(conv('90°', 'rad')).toBe(90);
+    expect(conv('pi/2', 'deg')).toBe('This field takes degrees: pi/2 rad is 90°.');
   });
   it('what an angle field shows reads back as the same angle', () => {
     for (const lang of ['en', 'fr'] as const) {

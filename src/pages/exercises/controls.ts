@@ -32,10 +32,13 @@ interface Field {
   showError(text: string | null): void;
 }
 
-/** A numbers field that remembers its last taken value. */
-function numbers(t: Translate, lang: Lang, label: string, count: number): Field {
+/**
+ * A numbers field that remembers its last taken value. An angle field is in degrees, as the lecture's
+ * exercises (its label says °), and takes `90°`, `90 deg`, `1.5708 rad` or `pi/2 rad` too.
+ */
+function numbers(t: Translate, lang: Lang, label: string, count: number, angle = false): Field {
   let last: number[] | null = null;
-  const field = numbersField({ label, count, t, lang, digits: 4, onCommit: (values) => ((last = values), null) });
+  const field = numbersField({ label, count, t, lang, digits: 4, ...(angle ? { angleUnit: 'deg', otherUnit: true } : {}), onCommit: (values) => ((last = values), null) });
   return { el: field.el, input: field.el.querySelector('input')!, count, value: () => last, showError: field.showError };
 }
 
@@ -52,6 +55,10 @@ function expression(t: Translate, lang: Lang, id: string): Field {
   };
   const problem = () => (input.value.trim() === '' ? null : expressionProblem(id, input.value, lang));
   input.addEventListener('change', () => showError(problem()));
+  // as the framework's fields: an error goes while typing, not on blur (which would move Check under the pointer)
+  input.addEventListener('input', () => {
+    if (input.getAttribute('aria-invalid') === 'true' && problem() === null) showError(null);
+  });
   const el = h('div', { class: 'numbers ex-expression-field' }, h('label', { for: inputId, text: t('exercises.fieldExpression') }), input, hint, error);
   return { el, input, count: null, value: () => (input.value.trim() === '' || problem() ? null : input.value), showError };
 }
@@ -63,10 +70,10 @@ function fieldsOf(t: Translate, lang: Lang, instance: Instance, kind: AnswerKind
     case 'number': return { fields: [numbers(t, lang, t('exercises.fieldNumber'), 1)] };
     case 'vec3': return { fields: [numbers(t, lang, t('exercises.fieldVec3'), 3)] };
     case 'quat': return { fields: [numbers(t, lang, t('exercises.fieldQuat'), 4)] };
-    case 'axisAngle': return { fields: [numbers(t, lang, t('exercises.fieldAxis'), 3), numbers(t, lang, t('exercises.fieldAngle'), 1)] };
+    case 'axisAngle': return { fields: [numbers(t, lang, t('exercises.fieldAxis'), 3), numbers(t, lang, t('exercises.fieldAngle'), 1, true)] };
     case 'euler': {
       const conv = typeof instance.params.conv === 'string' && /^[xyzXYZ]{3}$/.test(instance.params.conv) ? instance.params.conv : null;
-      return { fields: GREEK.map((angle, i) => numbers(t, lang, conv ? t('exercises.fieldEuler', { angle, axis: conv[i]! }) : `${angle} (°)`, 1)) };
+      return { fields: GREEK.map((angle, i) => numbers(t, lang, conv ? t('exercises.fieldEuler', { angle, axis: conv[i]! }) : angle, 1, true)) };
     }
     case 'expression': return { fields: [expression(t, lang, instance.id)] };
     case 'mat3': case 'mat4': {

@@ -10,7 +10,7 @@ import type { MessageKey } from '../../i18n';
 
 export interface State {
   readonly ex: string | null;
-  /** A lecturer's sheet, in the order given (an id may come back: it is the same instance). */
+  /** A lecturer's sheet, in the order given, each exercise once (a repeated id would be the same instance). */
   readonly sheet: readonly string[] | null;
   /** A positive integer: the same seed always gives the same numbers. */
   readonly seed: number;
@@ -68,8 +68,10 @@ export function parse(params: URLSearchParams): Parsed<State> {
     if (ids.length > MAX_SHEET) ignored.push({ name: 'sheet', reason: { key: 'exercises.reasonLongSheet', vars: { max: MAX_SHEET } } });
     else if (known.length === 0) ignored.push({ name: 'sheet', reason: { key: ids.length === 0 ? 'exercises.reasonEmptySheet' : 'exercises.reasonUnknownIds', vars: { ids: listed(unknown) } } });
     else {
-      sheet = known;
+      sheet = [...new Set(known)];
+      const repeated = [...new Set(known.filter((id, i) => known.indexOf(id) !== i))];
       if (unknown.length > 0) ignored.push({ name: 'sheet', reason: { key: 'exercises.reasonSomeUnknown', vars: { ids: listed(unknown) } } });
+      if (repeated.length > 0) ignored.push({ name: 'sheet', reason: { key: 'exercises.reasonRepeated', vars: { ids: listed(repeated) } } });
     }
   }
   if (exText !== null) {

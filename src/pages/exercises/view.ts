@@ -9,7 +9,7 @@ import { siblingHref } from '../../ui/links';
 import { stateUrl, type PageContext } from '../../ui/page';
 import { resetButton, type ProgressStore } from '../../ui/progress';
 import { formatNumber, listSeparator, type Lang, type MessageKey, type Translate } from '../../i18n';
-import { check, type AnswerKind, type Instance } from '../../exercises';
+import { check, toleranceNote, type AnswerKind, type Instance } from '../../exercises';
 import { catalog } from '../../catalog';
 import { TEXTS } from './texts';
 import { answerFields } from './controls';
@@ -41,15 +41,23 @@ function statement(t: Translate, lang: Lang, instance: Instance): HTMLElement {
     h('ul', { class: 'ex-params' }, ...Object.entries(instance.params).map(([name, value]) => h('li', { class: 'value', text: `${name} = ${paramText(value, lang)}` }))));
 }
 
-/** The concept page's link, carrying the language and the angle unit, opened at this exercise's state. */
-function conceptLink(ctx: PageContext<State>, instance: Instance): HTMLElement | null {
+/**
+ * The concept page, opened at this exercise's state, carrying the language and the angle unit. That
+ * page may show the answer (the matrix asked, the angles sought): `link` is its link, given once the
+ * exercise is answered or its solution opened; `before` says where it will be until then.
+ */
+function concept(ctx: PageContext<State>, instance: Instance): { link: HTMLElement; before: HTMLElement } | null {
   const text = TEXTS[instance.id];
   if (!text) return null;
   const { page, query } = text.concept(instance.params);
   const extra = new URLSearchParams(query as Record<string, string>).toString().replace(/%2C/gi, ',');
   const pageTitle = catalog().find((meta) => meta.id === page)?.title;
+  const name = pageTitle ? ctx.t(pageTitle) : page;
   const href = siblingHref(page, ctx.lang, ctx.angleUnit) + (extra ? `&${extra}` : '');
-  return h('p', { class: 'ex-concept' }, h('a', { href, text: ctx.t('exercises.concept', { page: pageTitle ? ctx.t(pageTitle) : page }) }));
+  return {
+    link: h('p', { class: 'ex-concept' }, h('a', { href, text: ctx.t('exercises.concept', { page: name }) })),
+    before: h('p', { class: 'ex-concept ex-concept-later', text: ctx.t('exercises.conceptLater', { page: name }) }),
+  };
 }
 
 export interface ExerciseCard {
@@ -57,11 +65,12 @@ export interface ExerciseCard {
 }
 
 /**
- * One exercise, interactive: statement, tolerance, fields, Check (Enter in any field too) with the
- * verdict announced, hints one at a time, the solution, the concept link; solved → progress.
- * `n` numbers it in a sheet.
+ * One exercise, interactive: statement, fields with their kind's tolerance, Check (Enter in any field
+ * too) with the verdict right under it, brought into view and announced; hints one at a time, the
+ * solution, the concept link once answered; solved → progress. The typed work, the hints shown and the
+ * solution's state are kept across a reload. `n` numbers it in a sheet; `tools` is its footer.
  */
-export function exerciseCard(ctx: PageContext<State>, store: ProgressStore, instance: Instance, o: { n?: number; onSolved: () => void }): ExerciseCard {
+export function exerciseCard(ctx: PageContext<State>, store: ProgressStore, instance: Instance, o: { n?: number; tools?: HTMLElement; onSolved: () => void }): ExerciseCard {
   const { t, lang } = ctx;
   const id = instance.id;
   const kind = kindOf(id);
@@ -70,6 +79,7 @@ export function exerciseCard(ctx: PageContext<State>, store: ProgressStore, inst
   const fields = answerFields(t, lang, instance, kind);
   const verdict = h('p', { class: 'ex-verdict', role: 'status' });
   const solvedLine = h('p', { class: 'ex-solved' });
+  const solvedHere = () => store.solvedSeeds(id).includes(instance.seed);
   const showSolved = () => {
     const seeds = store.solvedSeeds(id);
     const others = seeds.filter((s) => s !== instance.seed);
@@ -78,7 +88,15 @@ export function exerciseCard(ctx: PageContext<State>, store: ProgressStore, inst
   };
   showSolved();
 
+  const about = concept(ctx, instance);
+  // one place, after the solution: under the verdict when the solution is closed
+  const conceptBox = h('div', { class: 'ex-concept-box' });
+  const showConcept = (open: boolean) => {
+    if (about) conceptBox.replaceChildren(open ? about.link : about.before);
+  };
+
   const checkButton = h('button', { type: 'button', class: 'primary', text: t('exercises.check') });
+  const reducedMotion = () => window.matchMedia('(prefers-reduced-motion: reduce)').matches;
   const runCheck = () => {
     const answer = fields.read();
     if (answer === null) {
@@ -92,23 +110,17 @@ export function exerciseCard(ctx: PageContext<State>, store: ProgressStore, inst
     if (result.correct) {
       store.markSolved(id, instance.seed);
       showSolved();
+      showConcept(true);
       o.onSolved();
     }
+    // Enter in the last row of a 4×4 at 1024×640 leaves the verdict below the fold
+    verdict.scrollIntoView({ block: 'nearest', behavior: reducedMotion() ? 'auto' : 'smooth' });
   };
   checkButton.addEventListener('click', runCheck);
   // Enter in any field checks, after the field itself took its text (its own keydown runs first)
   fields.el.addEventListener('keydown', (e) => {
     if (e.key === 'Enter' && e.target instanceof HTMLInputElement) runCheck();
   });
-  const save = () => store.saveWork(id, instance.seed, { lang, fields: fields.texts() });
-  fields.el.addEventListener('input', () => {
-    save();
-    setText(verdict, ''); // the verdict was about the answer as it was checked
-    verdict.className = 'ex-verdict';
-  });
-  fields.el.addEventListener('change', save); // a whole matrix pasted is spread over the rows without an input event
-  const work = store.work(id, instance.seed);
-  if (work) fields.restore(work);
 
   const hints = hintsOf(instance, lang);
   const hintList = h('ul', { class: 'ex-hints', 'aria-live': 'polite' });
@@ -119,31 +131,56 @@ export function exerciseCard(ctx: PageContext<State>, store: ProgressStore, inst
     hintButton.disabled = done;
     setText(hintButton, hints.length === 0 ? t('exercises.noHints') : done ? t('exercises.allHints') : t('exercises.nextHint', { n: shown + 1, total: hints.length }));
   };
-  hintButton.addEventListener('click', () => {
-    if (shown >= hints.length) return;
+  const showHint = () => {
     hintList.append(h('li', {}, h('strong', { text: `${t('exercises.hintOf', { n: shown + 1, total: hints.length })} ` }), richText(hints[shown]!, { tag: 'span' })));
     shown++;
     showHintButton();
-  });
-  showHintButton();
+  };
 
   const steps = solutionOf(instance, lang);
   const solution = h('ol', { class: 'ex-solution', hidden: true, id: `${headingId}-solution`, 'aria-label': t('exercises.solutionHeading') }, ...steps.map((step) => richText(step, { tag: 'li' })));
   const solutionButton = h('button', { type: 'button', class: 'quiet', 'aria-expanded': 'false', 'aria-controls': solution.id, text: t('exercises.showSolution'), disabled: steps.length === 0 });
-  solutionButton.addEventListener('click', () => {
-    solution.hidden = !solution.hidden;
-    solutionButton.setAttribute('aria-expanded', String(!solution.hidden));
-    setText(solutionButton, t(solution.hidden ? 'exercises.showSolution' : 'exercises.hideSolution'));
+  const showSolution = (open: boolean) => {
+    solution.hidden = !open;
+    solutionButton.setAttribute('aria-expanded', String(open));
+    setText(solutionButton, t(open ? 'exercises.hideSolution' : 'exercises.showSolution'));
+    if (open) showConcept(true);
+  };
+
+  const save = () => store.saveWork(id, instance.seed, { lang, fields: fields.texts(), hints: shown, solution: !solution.hidden });
+  hintButton.addEventListener('click', () => {
+    if (shown >= hints.length) return;
+    showHint();
+    save();
   });
+  solutionButton.addEventListener('click', () => {
+    showSolution(solution.hidden);
+    save();
+  });
+  fields.el.addEventListener('input', () => {
+    save();
+    setText(verdict, ''); // the verdict was about the answer as it was checked
+    verdict.className = 'ex-verdict';
+  });
+  fields.el.addEventListener('change', save); // a whole matrix pasted is spread over the rows without an input event
+
+  const work = store.work(id, instance.seed);
+  if (work) {
+    fields.restore(work);
+    while (shown < Math.min(work.hints ?? 0, hints.length)) showHint();
+  }
+  showHintButton();
+  showConcept(solvedHere());
+  if (work?.solution && steps.length > 0) showSolution(true);
 
   const el = h('section', { class: 'card ex-card', 'aria-labelledby': headingId, 'data-exercise': id },
     h('h2', { id: headingId, text: o.n === undefined ? title : t('exercises.numbered', { n: o.n, title }) }),
     h('p', { class: 'ex-meta' }, `${t('exercises.fromPart', { part: t(partOf(id)) })} · ${t('exercises.instance', { seed: instance.seed })}`),
     statement(t, lang, instance),
-    h('p', { class: 'ex-tolerance', text: t('exercises.tolerance') }),
     h('div', { class: 'ex-answer', role: 'group', 'aria-label': `${t('exercises.answerHeading')} — ${title}` }, fields.el,
+      h('p', { class: 'ex-tolerance', text: toleranceNote(kind, lang) }),
       h('div', { class: 'ex-actions' }, checkButton, hintButton, solutionButton)),
-    verdict, solvedLine, hintList, solution, conceptLink(ctx, instance));
+    verdict, solvedLine, hintList, solution, conceptBox, o.tools);
   return { el };
 }
 
@@ -152,20 +189,30 @@ export function pageUrl(ctx: PageContext<State>, params: URLSearchParams): strin
   return stateUrl(window.location.href.split(/[?#]/)[0]!, params, { lang: ctx.lang, embed: false, angleUnit: ctx.angleUnit, compact: false });
 }
 
-/** The print view: every statement numbered, then every solution, from a new page on. */
+/**
+ * The print view: a header (the sheet's or the exercise's title, the seed, a line for the name and
+ * the date), every statement numbered with room to answer, then every solution from a new page on.
+ */
 export function printView(ctx: PageContext<State>, state: State, instances: readonly Instance[]): HTMLElement {
   const { t, lang } = ctx;
   const printButton = h('button', { type: 'button', class: 'primary', text: t('exercises.print') });
   printButton.addEventListener('click', () => window.print());
   const numbered = (instance: Instance, i: number) => t('exercises.numbered', { n: i + 1, title: titleOf(instance.id, lang) });
+  const title = state.sheet ? t('exercises.sheetTitle', { count: instances.length }) : titleOf(instances[0]!.id, lang);
+  // room to answer, sized in the CSS by the answer's kind (a 4×4 needs more than a number)
+  const room = (instance: Instance) => h('div', { class: 'ex-answer-space', 'data-kind': kindOf(instance.id), 'aria-hidden': 'true' });
   return h('div', { class: 'ex-print' },
     h('section', { class: 'card ex-print-tools', 'aria-labelledby': 'ex-print-tools' },
       h('h2', { id: 'ex-print-tools', class: 'sr-only', text: t('exercises.print') }),
       h('p', { text: t('exercises.printIntro', { seed: state.seed }) }),
       h('p', { class: 'ex-actions' }, printButton, h('a', { href: pageUrl(ctx, serialize({ ...state, print: false })), text: t('exercises.interactive') }))),
+    h('header', { class: 'ex-print-head' },
+      h('p', { class: 'ex-print-title', text: title }),
+      h('p', { class: 'ex-print-seed', text: t('exercises.instance', { seed: state.seed }) }),
+      h('p', { class: 'ex-name-date', text: t('exercises.nameDate') })),
     h('section', { class: 'ex-statements', 'aria-labelledby': 'ex-statements' },
       h('h2', { id: 'ex-statements', text: t('exercises.printHeading') }),
-      ...instances.map((instance, i) => h('article', { class: 'ex-print-item' }, h('h3', { text: numbered(instance, i) }), statement(t, lang, instance)))),
+      ...instances.map((instance, i) => h('article', { class: 'ex-print-item' }, h('h3', { text: numbered(instance, i) }), statement(t, lang, instance), room(instance)))),
     h('section', { class: 'ex-solutions', 'aria-labelledby': 'ex-solutions' },
       h('h2', { id: 'ex-solutions', text: t('exercises.solutionsHeading') }),
       ...instances.map((instance, i) => h('article', { class: 'ex-print-item' }, h('h3', { text: numbered(instance, i) }),
