@@ -133,17 +133,20 @@ void main() {
     await expect(note).toContainText('‖Rt − t‖ = 3.362');
   });
 
+  const LECTURE_SHEET = 'rotate-about-point,rotate-about-barycenter,inverse-srt,rotate-about-point-expr,rotate-about-barycenter-expr,inverse-srt-expr';
   test('the exercises card links the sheet of the lecture’s three exercises, which opens them in order', async ({ page }) => {
     for (const lang of ['en', 'fr'] as const) {
       await page.goto(`transforms/?lang=${lang}`);
       const card = page.getByRole('region', { name: lang === 'en' ? 'The lecture’s exercises' : 'Les exercices du cours' });
       await card.getByRole('link', { name: lang === 'en' ? 'the sheet of these three exercises' : 'la feuille de ces trois exercices' }).click();
-      await expect(page).toHaveURL(new RegExp(`exercises/\\?lang=${lang}&sheet=rotate-about-point,rotate-about-barycenter,inverse-srt,`));
-      await expect(page.getByRole('heading', { level: 2 }).first()).toContainText(lang === 'en' ? 'Rotat' : 'Rotation');
+      await expect(page).toHaveURL(new RegExp(`exercises/\\?sheet=${LECTURE_SHEET}&.*lang=${lang}`));
+      await expect(page.locator('.ex-card h2')).toHaveCount(6);
+      await expect(page.locator('.ex-card h2').first()).toContainText(lang === 'en' ? 'Rotate about a point' : 'Rotation autour d’un point');
     }
   });
 
   test('at 1024×640 and 1280×800 the steps card shows its formulas whole, without its own scroll bar, even at the page’s end', async ({ page }) => {
+    test.slow(); // 20 and 24 page loads: near the default timeout on a busy 2-core machine
     for (const [width, height] of [[1024, 640], [1280, 800]] as const) {
       await page.setViewportSize({ width, height });
       for (const lang of ['en', 'fr'] as const) {
@@ -166,6 +169,7 @@ void main() {
   });
 
   test('the labels in the view do not overlap one another nor the Reset view button', async ({ page }) => {
+    test.slow(); // 20 and 24 page loads: near the default timeout on a busy 2-core machine
     const shots = [[1280, 800, ''], [1024, 640, ''], [1024, 576, '&embed=1&panels=compact']] as const;
     for (const [width, height, extra] of shots) {
       await page.setViewportSize({ width, height });
