@@ -26,7 +26,7 @@ describe('the review of the exercises’ content', () => {
       }
     }
     expect(failures.slice(0, 10)).toEqual([]);
-  });
+  }, 30_000); // a 3000-seed sweep: ~2.5 s alone, longer beside other test files
   it('no instance (seeds 1…3000) has a listed mistake equal to its right answer', () => {
     const failures: string[] = [];
     for (const d of DEFINITIONS.filter((x) => x.kind !== 'expression')) {
@@ -36,7 +36,7 @@ describe('the review of the exercises’ content', () => {
       }
     }
     expect(failures.slice(0, 10)).toEqual([]);
-  });
+  }, 30_000); // a 3000-seed sweep: ~2.5 s alone, longer beside other test files
   it('the matrices printed in the affine exercises are exact (at most 2 decimals)', () => {
     for (const id of ['rotate-about-point', 'rotate-about-barycenter', 'inverse-srt']) {
       for (const seed of SWEEP.slice(0, 300)) {
