@@ -19,7 +19,7 @@ const layer = (files, forbidden, extra = []) => ({
 });
 
 export default tseslint.config(
-  { ignores: ['dist/**', 'node_modules/**', 'test-results/**', 'playwright-report/**', 'bench/results/**', 'bench/dist/**', 'dist-bench-bare/**'] },
+  { ignores: ['dist/**', 'node_modules/**', 'test-results/**', 'playwright-report/**', 'bench/results/**', 'bench/dist/**', 'dist-bench-bare/**', 'dist-lib/**'] },
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {

@@ -16,9 +16,10 @@ export const PARTS: readonly { readonly title: MessageKey; readonly ids: readonl
 ];
 const ORDER = PARTS.flatMap((part) => part.ids);
 
-/** Every page's meta, in the lecture's order. */
+/** Every lecture page's meta, in the lecture's order. */
 export function catalog(): PageMeta[] {
-  return Object.values(metas).map((m) => m.meta).sort((a, b) => ORDER.indexOf(a.id) - ORDER.indexOf(b.id));
+  // the lecture's pages only: the lecturer's page has a meta too, but is no step of the lecture
+  return Object.values(metas).map((m) => m.meta).filter((meta) => ORDER.includes(meta.id)).sort((a, b) => ORDER.indexOf(a.id) - ORDER.indexOf(b.id));
 }
 
 /** The pages just before and after `id` in the lecture's order. */

@@ -40,6 +40,12 @@ document.body.append(
     h('h1', { text: t('site.title') }),
     h('nav', { class: 'languages', 'aria-label': t('site.language') },
       ...LANGS.map((l) => h('a', { class: 'lang', href: `?lang=${l}`, hreflang: l, lang: l, 'aria-current': l === lang ? 'true' : undefined, text: l.toUpperCase() })))),
-  h('main', {}, h('p', { class: 'goal', text: t('site.tagline') }), ...parts),
+  h('main', {}, h('p', { class: 'goal', text: t('site.tagline') }), ...parts,
+    h('section', { class: 'part', 'aria-labelledby': 'part-lecturers' },
+      h('h2', { id: 'part-lecturers', text: t('gallery.forLecturers') }),
+      h('ul', { class: 'gallery' },
+        h('li', {}, h('h3', {}, h('a', { href: pageHref('lecturer', lang), text: t('gallery.lecturerTitle') })), h('p', { text: t('gallery.lecturerGoal') })),
+        // TypeDoc's pages (English only) are part of the hosted site, not of the offline files
+        import.meta.env.MODE === 'offline' ? null : h('li', {}, h('h3', {}, h('a', { href: './api/', hreflang: 'en', text: t('gallery.apiTitle') })), h('p', { text: t('gallery.apiGoal') }))))),
   h('footer', { class: 'site-footer' }, h('p', { text: t('site.footer') })),
 );

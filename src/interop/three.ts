@@ -2,10 +2,13 @@
  * The boundary with three.js, the only code that knows its layouts: `Matrix4.set(n11, n12, …)`
  * takes the entries row by row, while `Matrix4.elements` stores them column by column; `Euler`
  * takes its angles per axis (x, y, z) whatever its order, and its orders are intrinsic Tait-Bryan only.
+ * `three` is a peer: this module imports it, never bundles it.
+ * @module
  */
 import * as THREE from 'three';
 import { euler, mat4, type EulerConvention, type Mat3, type Mat4, type Quat, type Vec3 } from '../math';
 
+/** The same matrix as a three.js Matrix4: `set()` row by row, so `.elements` is `mat4.toColumnMajor(m)`. */
 export function mat4ToThree(m: Mat4): THREE.Matrix4 {
   const r = m;
   return new THREE.Matrix4().set(
@@ -14,6 +17,10 @@ export function mat4ToThree(m: Mat4): THREE.Matrix4 {
   );
 }
 
+/**
+ * A three.js Matrix4 as a Mat4: its column-major `.elements` read back into rows.
+ * @throws RangeError when an entry is not finite.
+ */
 export function mat4FromThree(m: THREE.Matrix4): Mat4 {
   return mat4.fromColumnMajor(m.elements);
 }
@@ -23,14 +30,17 @@ export function mat3ToThreeMatrix4(m: Mat3): THREE.Matrix4 {
   return mat4ToThree(mat4.fromMat3(m));
 }
 
+/** The same quaternion as a three.js Quaternion: `[x, y, z, w]` in both, no reordering. */
 export function quatToThree(q: Quat): THREE.Quaternion {
   return new THREE.Quaternion(q[0], q[1], q[2], q[3]);
 }
 
+/** A three.js Quaternion as `[x, y, z, w]`. */
 export function quatFromThree(q: THREE.Quaternion): Quat {
   return [q.x, q.y, q.z, q.w];
 }
 
+/** `[x, y, z]` as a three.js Vector3. */
 export function vec3ToThree(v: Vec3): THREE.Vector3 {
   return new THREE.Vector3(v[0], v[1], v[2]);
 }

@@ -1,4 +1,8 @@
-/** The ArcBall / trackball (lecture, after Shoemake 1992 and Bell's hyperbolic sheet). */
+/**
+ * The ArcBall / trackball (lecture, after Shoemake 1992 and Bell's hyperbolic sheet). Screen points are
+ * in normalized units: the ball is the unit circle, centred on the viewport, y up.
+ * @module
+ */
 import type { Quat, Vec2, Vec3 } from './types';
 import * as quat from './quat';
 import * as vec3 from './vec3';
@@ -15,7 +19,11 @@ export function project(p: Vec2): Vec3 {
   return [p[0], p[1], d < SQRT1_2 ? Math.sqrt(1 - d * d) : 1 / (2 * d)];
 }
 
-/** The rotation between the (normalized) projections of two cursor positions. */
+/**
+ * The rotation of a drag from p1 to p2 (normalized screen units): `quat.rotationBetween(u1, u2)` with
+ * `u = project(p) / ‖project(p)‖`, i.e. about `u1 × u2` by `θ = arccos(u1 · u2)` (computed robustly).
+ * Apply it to the orientation at the start of the drag: `q = rotation(p1, p2) q_start`.
+ */
 export function rotation(p1: Vec2, p2: Vec2): Quat {
   return quat.rotationBetween(vec3.normalize(project(p1)), vec3.normalize(project(p2)));
 }

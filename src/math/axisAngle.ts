@@ -1,6 +1,8 @@
 /**
  * Axis-angle `(n, θ)`: the rotation of θ radians about the unit axis n, right-hand rule; and the
- * rotation vector `θ n` (scipy's rotvec), the same two numbers in one vector.
+ * rotation vector `θ n` (scipy's rotvec), the same two numbers in one vector. Angles in radians;
+ * `(n, θ)`, `(−n, −θ)` and `(n, θ + 2π)` are the same rotation.
+ * @module
  */
 import type { AxisAngle, Mat3, Quat, Vec3 } from './types';
 import { fail, isFiniteTuple, show } from './fail';

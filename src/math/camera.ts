@@ -1,6 +1,8 @@
 /**
  * The view matrix (lecture, "View matrix"): Cam = [right up back eye] takes camera coordinates to
- * world coordinates, View = Cam⁻¹ takes world to camera coordinates. The camera looks along −Z.
+ * world coordinates, View = Cam⁻¹ takes world to camera coordinates. The camera looks along −Z,
+ * y is up on screen, x to the right (OpenGL, three.js, gl-matrix).
+ * @module
  */
 import type { Mat4, Vec3 } from './types';
 import { fail, isFiniteTuple, show } from './fail';

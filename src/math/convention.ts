@@ -61,6 +61,10 @@ export function parseConvention(s: string): EulerConvention {
   );
 }
 
+/**
+ * The decoded convention (axes, intrinsic or not, proper Euler or not).
+ * @throws RangeError for anything else than the 24 conventions.
+ */
 export function conventionInfo(convention: string): ConventionInfo {
   return lookup(convention) ?? lookup(parseConvention(convention))!;
 }

@@ -3,6 +3,8 @@
  * (rotating axes), lower case = extrinsic (fixed axes). `'XYZ'` is `R = Rx(a0) Ry(a1) Rz(a2)`,
  * `'xyz'` is `R = Rz(a2) Ry(a1) Rx(a0)`; `angles[i]` turns about the i-th letter. An extrinsic
  * convention equals the intrinsic one with letters and angles reversed: `'xyz'(a, b, c) = 'ZYX'(c, b, a)`.
+ * Angles in radians. Gimbal lock: the middle angle at ±π/2 (Tait-Bryan) or 0, π (proper Euler).
+ * @module
  */
 import type { EulerConvention, Mat3, Quat, Vec3 } from './types';
 import { fail, isFiniteTuple, show } from './fail';
@@ -93,7 +95,11 @@ export function distanceToGimbalLock(angles: Vec3, convention: EulerConvention):
   return info.properEuler ? Math.atan2(s, c) : Math.atan2(c, s);
 }
 
-/** True when the middle angle is within `tolerance` radians of gimbal lock. */
+/**
+ * Gimbal lock: the middle angle within `tolerance` radians of ±π/2 (Tait-Bryan) or of 0 or π (proper
+ * Euler). There the first and third axes coincide, the rotation depends only on `a0 ± a2`, and one
+ * direction of turn cannot be reached by a small change of the angles.
+ */
 export function isGimbalLock(angles: Vec3, convention: EulerConvention, tolerance = 1e-6): boolean {
   return distanceToGimbalLock(angles, convention) <= tolerance;
 }

@@ -2,6 +2,15 @@
  * The math module: pure functions on readonly values, no DOM, no three.js, no gl-matrix.
  * Conventions (radians, column vectors, active rotations, [x, y, z, w], row-major, the 24 Euler
  * conventions) are written once in ./conventions.md and tested there identity by identity.
+ *
+ * As a library (`npm run build:lib` gives `dist-lib/math.js` and its `.d.ts`):
+ * ```js
+ * import { quat } from './dist-lib/math.js';
+ * const q = quat.multiply(quat.fromAxisAngle([0, 0, 1], Math.PI / 2), quat.fromAxisAngle([1, 0, 0], Math.PI / 2));
+ * console.log(q); // ≈ [0.5, 0.5, 0.5, 0.5]: first 90° about x, then 90° about z
+ * ```
+ * Every error is a `RangeError` whose message says what was wrong and what is expected.
+ * @module
  */
 export * as vec3 from './vec3';
 export * as quat from './quat';

@@ -1,6 +1,7 @@
 /**
  * 3×3 matrices, stored row-major (`m[3 * row + col]`, as printed in the lecture), acting on column
- * vectors: `v' = M v`.
+ * vectors: `v' = M v`. Build one with `fromRows`, read it with `toRows`.
+ * @module
  */
 import type { EulerConvention, Mat3, Mat4, Quat, Vec3 } from './types';
 import { fail, isFiniteTuple, show } from './fail';
@@ -30,6 +31,7 @@ export function toRows(m: Mat3): number[][] {
   return [[m[0]!, m[1]!, m[2]!], [m[3]!, m[4]!, m[5]!], [m[6]!, m[7]!, m[8]!]];
 }
 
+/** `I`, the 3×3 identity. */
 export function identity(): Mat3 {
   return unsafeFromArray([1, 0, 0, 0, 1, 0, 0, 0, 1]);
 }
@@ -47,10 +49,15 @@ export function multiply(a: Mat3, b: Mat3): Mat3 {
   ]);
 }
 
+/** `Mᵀ`, `(Mᵀ)ᵢⱼ = Mⱼᵢ`; for a rotation, its inverse. */
 export function transpose(m: Mat3): Mat3 {
   return unsafeFromArray([m[0]!, m[3]!, m[6]!, m[1]!, m[4]!, m[7]!, m[2]!, m[5]!, m[8]!]);
 }
 
+/**
+ * `det M`, by cofactors along the first row: `m00 (m11 m22 − m12 m21) − m01 (m10 m22 − m12 m20) + m02 (m10 m21 − m11 m20)`.
+ * +1 for a rotation, −1 for a reflection, 0 when M flattens space.
+ */
 export function determinant(m: Mat3): number {
   return (
     m[0]! * (m[4]! * m[8]! - m[5]! * m[7]!) -
@@ -140,7 +147,7 @@ export function invert(m: Mat3): Mat3 {
   return transpose(unsafeFromArray(inverseTranspose(m, 'matrix')));
 }
 
-/** `M v`. */
+/** `M v` (v a column vector): `(M v)ᵢ = Σⱼ Mᵢⱼ vⱼ`. */
 export function transformVector(m: Mat3, v: Vec3): Vec3 {
   const x = v[0], y = v[1], z = v[2];
   return [m[0]! * x + m[1]! * y + m[2]! * z, m[3]! * x + m[4]! * y + m[5]! * z, m[6]! * x + m[7]! * y + m[8]! * z];

@@ -1,6 +1,8 @@
 /**
  * Unit quaternions `[x, y, z, w]` = `(n sin(θ/2), cos(θ/2))` for the rotation of angle θ about the
- * unit axis n (lecture, "Focus sur Quaternions"). `q` and `−q` are the same rotation.
+ * unit axis n (lecture, "Focus sur Quaternions"). `q` and `−q` are the same rotation. Angles in
+ * radians; a rotation's quaternion has unit norm (functions that need one say so).
+ * @module
  */
 import type { EulerConvention, Mat3, Quat, Vec3 } from './types';
 import { fail, isFiniteTuple, show } from './fail';
@@ -8,6 +10,7 @@ import { conventionInfo } from './convention';
 import * as vec3 from './vec3';
 import { TINY_LENGTH, UPSCALE } from './tiny';
 
+/** `(0, 0, 0, 1)`: the rotation by angle 0. */
 export function identity(): Quat {
   return [0, 0, 0, 1];
 }
@@ -37,6 +40,11 @@ export function negate(q: Quat): Quat {
   return [-q[0], -q[1], -q[2], -q[3]];
 }
 
+/**
+ * `a · b = ax bx + ay by + az bz + aw bw`. For unit quaternions it is `cos Ω`, Ω their angle on the 4D
+ * sphere (half the angle of the rotation between them when `a · b ≥ 0`); `a · b < 0` means that
+ * interpolating towards b takes the long way round, and −b the short one.
+ */
 export function dot(a: Quat, b: Quat): number {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
 }

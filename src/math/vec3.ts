@@ -1,30 +1,37 @@
-/** 3D vectors (column vectors). */
+/**
+ * 3D vectors `[x, y, z]` (column vectors, right-handed axes).
+ * @module
+ */
 import type { Vec3 } from './types';
 import { fail, isFiniteTuple, show } from './fail';
 import { TINY_LENGTH, UPSCALE } from './tiny';
 
+/** `a + b`, component by component. */
 export function add(a: Vec3, b: Vec3): Vec3 {
   return [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
 }
 
+/** `a − b`, component by component. */
 export function sub(a: Vec3, b: Vec3): Vec3 {
   return [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 }
 
+/** `s v`, each component times s. */
 export function scale(v: Vec3, s: number): Vec3 {
   return [v[0] * s, v[1] * s, v[2] * s];
 }
 
+/** `a · b = ax bx + ay by + az bz` (`‖a‖ ‖b‖ cos` of their angle). */
 export function dot(a: Vec3, b: Vec3): number {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-/** `a × b` (right-handed). */
+/** `a × b = (ay bz − az by, az bx − ax bz, ax by − ay bx)` (right-handed: x × y = z). */
 export function cross(a: Vec3, b: Vec3): Vec3 {
   return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 }
 
-/** Euclidean length, without overflow or underflow for very large or small components. */
+/** `‖v‖ = √(x² + y² + z²)`, without overflow or underflow for very large or small components. */
 export function length(v: Vec3): number {
   const n2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
   if (n2 > 1e-290 && n2 < 1e290) return Math.sqrt(n2);

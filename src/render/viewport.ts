@@ -7,6 +7,8 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { CSS2DObject, CSS2DRenderer } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { h } from '../ui/dom';
+import { registerFigureView } from '../ui/figure';
+import { drawLabels, exportFovDeg, labelScale, labelStyle, ndcToImage, type FigureLabel } from './figure';
 import type { Translate } from '../i18n';
 
 export interface Viewport {
@@ -26,6 +28,12 @@ export interface Viewport {
   onDrag(handler: DragHandler): void;
   /** A second view of the same scene through the page's camera, in a corner of the same canvas, drawn with the main one. */
   inset(o: InsetOptions): Inset;
+  /**
+   * The view drawn at `width` × `height` (pixel ratio 1) into a 2D canvas, with its insets and labels,
+   * framed as on screen (same camera; a narrower image widens the field so what was seen stays):
+   * one frame, read back in the same task, then the view is drawn again at its own size.
+   */
+  figure(width: number, height: number, transparent: boolean): HTMLCanvasElement;
 }
 
 /** Where the pointer is on the view. */
@@ -150,7 +158,11 @@ export function createViewport(t: Translate, radius = 2): Viewport {
   const renderer = createRenderer();
   if (!renderer) {
     el.append(h('p', { class: 'fallback', role: 'status', text: t('viewport.noWebgl') }));
-    return { el, scene, camera: null, webgl: false, requestRender: () => undefined, describe: () => undefined, frame: () => undefined, onDrag: () => undefined, inset: () => NO_INSET };
+    registerFigureView({ el, render: null });
+    const figure = () => {
+      throw new Error('no WebGL');
+    };
+    return { el, scene, camera: null, webgl: false, requestRender: () => undefined, describe: () => undefined, frame: () => undefined, onDrag: () => undefined, inset: () => NO_INSET, figure };
   }
   const camera = new THREE.PerspectiveCamera(FOV_DEG, 4 / 3, 0.1, 100);
   camera.layers.enable(LAYER_MAIN_ONLY);
@@ -210,26 +222,28 @@ export function createViewport(t: Translate, radius = 2): Viewport {
       inset.o.camera.updateProjectionMatrix();
     }
   };
-  const drawInsets = () => {
-    for (const { o, rect } of insets) {
-      if (rect.width < 1 || rect.height < 1) continue;
-      const bottom = size.height - rect.y - rect.height; // three.js counts from the bottom
+  /** Each inset in its rectangle of a drawing buffer `height` CSS pixels high (the view's, or a figure's). */
+  const drawInsets = (rects: readonly { x: number; y: number; width: number; height: number }[], width: number, height: number) => {
+    insets.forEach(({ o }, i) => {
+      const rect = rects[i]!;
+      if (rect.width < 1 || rect.height < 1) return;
+      const bottom = height - rect.y - rect.height; // three.js counts from the bottom
       renderer.setViewport(rect.x, bottom, rect.width, rect.height);
       renderer.setScissor(rect.x, bottom, rect.width, rect.height);
       renderer.setScissorTest(true);
       renderer.setClearColor(0xf7f8fa, 1);
       renderer.clear();
       renderer.render(scene, o.camera);
-    }
+    });
     if (insets.length === 0) return;
     renderer.setScissorTest(false);
     renderer.setClearColor(0x000000, 0);
-    renderer.setViewport(0, 0, size.width, size.height);
+    renderer.setViewport(0, 0, width, height);
   };
   const draw = () => {
     pending = false;
     renderer.render(scene, camera);
-    drawInsets();
+    drawInsets(insets.map((inset) => inset.rect), size.width, size.height);
     labels.render(scene, camera);
     if (!drawn) performance.mark('first-frame'); // read by `npm run bench`
     drawn = true;
@@ -340,8 +354,74 @@ export function createViewport(t: Translate, radius = 2): Viewport {
   canvas.addEventListener('pointerup', release, { capture: true });
   canvas.addEventListener('pointercancel', release, { capture: true });
 
+  /** The labels as the figure's camera sees them (those the view shows: visible, on its layers, in front), at image pixels. */
+  const figureLabels = (shot: THREE.PerspectiveCamera, width: number, height: number): FigureLabel[] => {
+    const found: FigureLabel[] = [];
+    const at = new THREE.Vector3();
+    scene.updateMatrixWorld();
+    scene.traverseVisible((o) => {
+      if (!(o instanceof CSS2DObject) || !o.layers.test(shot.layers)) return;
+      const text = o.element.textContent ?? '';
+      if (text.trim() === '') return;
+      o.getWorldPosition(at).project(shot);
+      if (at.z < -1 || at.z > 1) return;
+      found.push({ lines: text.split('\n'), at: ndcToImage([at.x, at.y], width, height), center: [o.center.x, o.center.y], style: labelStyle(o.element) });
+    });
+    return found;
+  };
+  const figure = (width: number, height: number, transparent: boolean): HTMLCanvasElement => {
+    const image = h('canvas', { width, height });
+    const g = image.getContext('2d');
+    if (!g) throw new Error('no 2D canvas');
+    if (!transparent) {
+      g.fillStyle = '#ffffff';
+      g.fillRect(0, 0, width, height);
+    }
+    const view = size.width > 0 ? size : { width, height };
+    const shot = camera.clone();
+    shot.aspect = width / height;
+    shot.fov = exportFovDeg(camera.fov, view.width / view.height, shot.aspect);
+    shot.updateProjectionMatrix();
+    const rects = insets.map(({ o }) => o.place(width, height));
+    const background = scene.background;
+    const pixelRatio = renderer.getPixelRatio();
+    try {
+      if (transparent) scene.background = null;
+      renderer.setPixelRatio(1);
+      renderer.setSize(width, height, false);
+      renderer.setClearColor(0x000000, 0);
+      renderer.render(scene, shot);
+      insets.forEach(({ o }, i) => {
+        o.camera.aspect = rects[i]!.width / Math.max(1, rects[i]!.height);
+        o.camera.updateProjectionMatrix();
+      });
+      drawInsets(rects, width, height);
+      g.drawImage(canvas, 0, 0); // in the same task as the render: no preserveDrawingBuffer needed
+    } finally {
+      scene.background = background;
+      renderer.setPixelRatio(pixelRatio);
+      renderer.setSize(size.width, size.height, false);
+      placeInsets();
+      if (size.width > 0) draw(); // the screen's own frame again, before the browser shows the resized canvas
+    }
+    const scale = labelScale(view.height, camera.fov, height, shot.fov);
+    drawLabels(g, figureLabels(shot, width, height), scale);
+    insets.forEach((inset, i) => { // the inset's frame and caption, as on screen, scaled with it
+      const rect = rects[i]!;
+      const k = rect.width / Math.max(1, inset.rect.width);
+      const frameStyle = getComputedStyle(inset.frame);
+      g.strokeStyle = frameStyle.borderTopColor;
+      g.lineWidth = (parseFloat(frameStyle.borderTopWidth) || 2) * k;
+      g.strokeRect(rect.x, rect.y, rect.width, rect.height);
+      const caption = inset.frame.firstElementChild as HTMLElement;
+      drawLabels(g, [{ lines: [inset.o.label], at: [rect.x + caption.offsetLeft * k, rect.y + caption.offsetTop * k], center: [0, 0], style: labelStyle(caption) }], k);
+    });
+    return image;
+  };
+  registerFigureView({ el, render: figure });
+
   return {
-    el, scene, camera, webgl: true, requestRender,
+    el, scene, camera, webgl: true, requestRender, figure,
     describe(description) {
       const label = t('viewport.label', { description });
       if (canvas.getAttribute('aria-label') !== label) canvas.setAttribute('aria-label', label);

@@ -5,6 +5,7 @@
 import type katexModule from 'katex';
 import { h } from './dom';
 import { isLang, translator } from '../i18n';
+import type { NamedFormula } from '../render/figure';
 
 export interface Formula {
   readonly el: HTMLElement;
@@ -93,6 +94,28 @@ const sights = typeof IntersectionObserver === 'undefined' ? null : new Intersec
 }, { rootMargin: '100px' });
 const whenIdle = (run: () => void) => (typeof requestIdleCallback === 'function' ? requestIdleCallback(run, { timeout: IDLE_MS }) : setTimeout(run, IDLE_MS));
 
+/** Every formula of the page with its TeX now: "Download figure" exports the ones shown. */
+const registry: { readonly el: HTMLElement; readonly tex: () => string }[] = [];
+
+/**
+ * The page's formulas that are shown (not hidden, not in a card a compact embed leaves out), in page
+ * order, each named by its card's heading (numbered when a card has several); the first is the main one.
+ */
+export function pageFormulas(): NamedFormula[] {
+  const shown = registry.filter((f) => f.el.isConnected && f.el.getClientRects().length > 0 && f.tex() !== '')
+    .sort((a, b) => (a.el.compareDocumentPosition(b.el) & Node.DOCUMENT_POSITION_FOLLOWING ? -1 : 1));
+  const headingOf = (el: HTMLElement) => {
+    const heading = el.closest('section, .card')?.querySelector('h2, h3') ?? document.querySelector('h1');
+    return heading?.textContent?.trim() || document.title;
+  };
+  const names = shown.map((f) => headingOf(f.el));
+  return shown.map((f, i) => {
+    const same = names.filter((name) => name === names[i]);
+    const name = same.length > 1 ? `${names[i]} (${names.slice(0, i + 1).filter((n) => n === names[i]).length})` : names[i]!;
+    return { name, tex: f.tex() };
+  });
+}
+
 export function formula(displayMode = true): Formula {
   const body = h('div', { class: 'formula-body', tabindex: 0 }); // focusable: a wide formula scrolls, by keyboard too
   const lang = document.documentElement.lang;
@@ -103,6 +126,7 @@ export function formula(displayMode = true): Formula {
   let rendered = '';
   let idle = false;
   refits.set(body, refit);
+  registry.push({ el, tex: () => last });
   resizes?.observe(body);
   sights?.observe(body);
   const render = (katex: Katex) => {

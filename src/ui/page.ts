@@ -5,8 +5,10 @@
  */
 import { detectLang, LANGS, translator, type AngleUnit, type Lang, type MessageKey, type PageCatalog, type Translate } from '../i18n';
 import { h, setText } from './dom';
+import { iframeCode } from './embed';
 import { galleryHref, siblingHref } from './links';
 import { lectureNeighbours } from '../catalog';
+import { figurePanel } from './figure';
 import './styles.css';
 
 export interface PageMeta {
@@ -203,6 +205,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
       h('div', { class: 'embed-tools' }, embedButton,
         h('span', { class: 'check' }, embedCompact, h('label', { for: 'embed-compact', text: t('embed.compact') })),
         embedStatus, embedFallback),
+      figurePanel({ t, pageId: page.meta.id, title: `${t(page.meta.title)} — ${t('site.title')}`, params: () => page.serialize(state), url: () => stateUrl(base, page.serialize(state), shown) }),
       h('p', { text: t(page.angleUnits === false ? 'site.footerDegrees' : 'site.footer') })));
   }
 
@@ -245,8 +248,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
     const small = embedCompact.checked;
     const src = stateUrl(base, page.serialize(state), { ...shown, embed: true, compact: small });
     // compact fits a 16:9 slide; the full page is as tall as the demo is here (a host may follow rotations:resize)
-    const size = small ? 'width="100%" style="border:0;aspect-ratio:16/9"' : `width="100%" height="${Math.ceil(demo.scrollHeight + 40)}" style="border:0"`;
-    const code = `<iframe src="${escapeAttribute(src)}" title="${escapeAttribute(t(page.meta.title))}" ${size} loading="lazy" allow="clipboard-write"></iframe>`;
+    const code = iframeCode(src, t(page.meta.title), small ? 'fluid' : { widthPx: '100%', heightPx: Math.ceil(demo.scrollHeight + 40) });
     embedFallback.value = code;
     navigator.clipboard.writeText(code).then(
       () => { setText(embedStatus, t('embed.copied')); embedFallback.hidden = true; },
@@ -299,9 +301,4 @@ function lectureOrder(id: string, t: Translate, lang: Lang, unit: AngleUnit): HT
   return h('nav', { class: 'lecture-order', 'aria-label': t('site.lectureOrder') },
     previous && h('a', { rel: 'prev', href: siblingHref(previous.id, lang, unit), text: `← ${t(previous.title)}` }),
     next && h('a', { rel: 'next', href: siblingHref(next.id, lang, unit), text: `${t(next.title)} →` }));
-}
-
-/** Text for an HTML attribute written into embed code (the only HTML this site writes as text). */
-function escapeAttribute(text: string): string {
-  return text.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
 }

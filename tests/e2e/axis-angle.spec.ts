@@ -180,7 +180,7 @@ test.describe('axis-angle', () => {
   test('French: the formula’s numbers with decimal commas, the slide’s slip said kindly', async ({ page }) => {
     await page.goto('axis-angle/?lang=fr');
     await expect(page.getByText(/^θ = 80,00° : cos θ = 0,1736 ; sin θ = 0,9848 ; 1 − cos θ = 0,8264\. Avec v·n = −0,8640, \(1 − cos θ\)\(v·n\) = −0,7140\.$/)).toBeVisible();
-    await expect(page.getByText(/^Petite coquille à repérer sur la diapositive de résumé : elle écrit K² sous la matrice n nᵀ/)).toBeVisible();
+    await expect(page.getByText(/^Petite coquille à repérer : la diapositive « Axe Angle en Matrice » nomme K² la matrice n nᵀ/)).toBeVisible();
     await expect(page.locator('.axis-label', { hasText: 'v′ (1,7644\u202f; 0,4219\u202f; −0,4785)' })).toBeVisible();
   });
 

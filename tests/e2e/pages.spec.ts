@@ -2,6 +2,7 @@
 import AxeBuilder from '@axe-core/playwright';
 import { test, expect, distinctColors, formulasTypeset } from './fixtures';
 import { launchOptions } from '../../playwright.config';
+import { downloadPng, pngSize, pngStats } from './figure-helpers';
 
 /** What the generic checks need to know of a page: one entry per page joins it to all of them. */
 interface PageEntry {
@@ -319,12 +320,12 @@ test('each page links to the previous and the next page of the lecture, in its l
 test('gallery: every page, linked, in FR and EN', async ({ page, consoleErrors }) => {
   await page.goto('?lang=en');
   await expect(page.getByRole('heading', { level: 1, name: 'Rotations in 3D — an interactive companion' })).toBeVisible();
-  await expect(page.locator('.gallery li')).toHaveCount(11);
-  await expect(page.locator('.gallery li h3 a')).toHaveCount(11);
+  await expect(page.locator('.gallery li')).toHaveCount(13); // the eleven pages, the lecturer's page and the API reference
+  await expect(page.locator('.gallery li h3 a')).toHaveCount(13);
   // the lecture's section titles: French as on the slides, with their English
   await expect(page.getByText('Lecture: “Focus sur quaternions” (Quaternions)')).toBeVisible();
   // grouped by the lecture's parts, in its order
-  await expect(page.getByRole('heading', { level: 2 })).toHaveText(['Representing rotations', 'Interpolating rotations and transforms', 'Transforms, the camera, the ArcBall and normals', 'Exercises']);
+  await expect(page.getByRole('heading', { level: 2 })).toHaveText(['Representing rotations', 'Interpolating rotations and transforms', 'Transforms, the camera, the ArcBall and normals', 'Exercises', 'For lecturers']);
   await expect(page.getByRole('region', { name: 'Representing rotations' }).getByRole('heading', { level: 3 })).toHaveText(['Same rotation, every notation', 'Euler angles & gimbal lock', 'Axis-angle & Rodrigues', 'Quaternions: the algebra, and how they rotate']);
   await page.getByRole('link', { name: 'Euler angles & gimbal lock' }).click();
   await expect(page).toHaveURL(/\/euler\/\?.*lang=en/);
@@ -336,6 +337,18 @@ test('gallery: every page, linked, in FR and EN', async ({ page, consoleErrors }
   expect(results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => v.id)).toEqual([]);
   expect(consoleErrors).toEqual([]);
 });
+
+// Download figure: every page with a view gives a PNG rendered at the size chosen, not blank.
+for (const { path } of PAGES.filter((p) => p.slider)) {
+  test(`${path} Download figure: a 1280 × 720 PNG of the view, not blank`, async ({ page }) => {
+    await page.goto(`${path}?lang=en`);
+    await formulasTypeset(page);
+    const { name, png } = await downloadPng(page, { size: '1280 × 720 (16:9)', background: 'White' });
+    expect(name).toMatch(/^[a-z-]+_.*_1280x720\.png$/);
+    expect(pngSize(png)).toEqual([1280, 720]);
+    expect((await pngStats(page, png)).variance).toBeGreaterThan(20);
+  });
+}
 
 // Without WebGL the page says so, and its numbers and formulas still work: a browser of its own, WebGL off.
 for (const { path, slider } of PAGES.filter((p) => p.slider)) {

@@ -13,9 +13,10 @@ import { messages as arcballPage } from '../../src/pages/arcball/messages';
 import { messages as transformsPage } from '../../src/pages/transforms/messages';
 import { messages as normalsPage } from '../../src/pages/normals/messages';
 import { messages as exercisesPage } from '../../src/pages/exercises/messages';
+import { messages as lecturerPage } from '../../src/pages/lecturer/messages';
 
 /** The shared catalog and every page's own: each a whole, and none repeating another's key. */
-const CATALOGS: Record<string, PageCatalog> = { shared: { en, fr }, representations, euler: eulerPage, 'axis-angle': axisAngle, quaternions, affine, interpolation, arcball: arcballPage, camera: cameraPage, transforms: transformsPage, normals: normalsPage, exercises: exercisesPage };
+const CATALOGS: Record<string, PageCatalog> = { shared: { en, fr }, representations, euler: eulerPage, 'axis-angle': axisAngle, quaternions, affine, interpolation, arcball: arcballPage, camera: cameraPage, transforms: transformsPage, normals: normalsPage, exercises: exercisesPage, lecturer: lecturerPage };
 
 describe('i18n', () => {
   it.each(Object.entries(CATALOGS))('%s: fr and en have the same keys, none empty, the same placeholders', (_, catalog) => {

@@ -1,0 +1,122 @@
+/**
+ * The embed builder: a page, its language, full or compact, a size (16:9 presets or free values); the
+ * page itself as a live preview at that size (scaled to fit), and the <iframe> code of the state it reports.
+ */
+import { formatNumber, LANGS, translator, type Lang } from '../../i18n';
+import { h, setText, uid } from '../../ui/dom';
+import { select } from '../../ui/widgets';
+import { codeBlock } from '../../ui/code';
+import type { PageContext } from '../../ui/page';
+import { HEIGHT_RANGE_PX, SIZE_PRESETS, WIDTH_RANGE_PX, type Derived, type State } from './state';
+import { iframeCode } from '../../ui/embed';
+import { PAGE_IDS, type PageId } from './slides';
+import { listenTo, messageLog, pageTitle, pageUrl } from './view';
+
+export interface Builder {
+  readonly el: HTMLElement;
+  update(state: State, derived: Derived, previous: State | undefined): void;
+}
+
+/** A whole number of pixels within a range, typed; a bad value is said beside it and the last good one kept. */
+function sizeField(ctx: PageContext<State>, label: string, range: readonly [number, number], onValue: (px: number) => void) {
+  const id = uid('size');
+  const input = h('input', { id, type: 'number', inputmode: 'numeric', min: range[0], max: range[1], step: 1, 'aria-describedby': `${id}-error` });
+  const error = h('span', { id: `${id}-error`, class: 'field-error', role: 'status' });
+  input.addEventListener('input', () => {
+    const px = Number(input.value);
+    const ok = input.value.trim() !== '' && Number.isInteger(px) && px >= range[0] && px <= range[1];
+    input.setAttribute('aria-invalid', String(!ok));
+    setText(error, ok ? '' : ctx.t('lecturer.sizeInvalid', { min: range[0], max: range[1] }));
+    if (ok) onValue(px);
+  });
+  return {
+    el: h('div', { class: 'size-field' }, h('label', { for: id, text: label }), input, error),
+    set(px: number) {
+      if (document.activeElement !== input) input.value = String(px);
+    },
+  };
+}
+
+export function embedBuilder(ctx: PageContext<State>): Builder {
+  const { t } = ctx;
+  const set = (change: Partial<State>) => ctx.setState({ ...ctx.getState(), ...change });
+  const embedLang = (s: State): Lang => s.embedLang ?? ctx.lang;
+
+  const page = select(t('lecturer.pickPage'), PAGE_IDS.map((id) => ({ value: id, text: pageTitle(t, id) })), (id: PageId) => set({ page: id }));
+  const language = select(t('lecturer.embedLang'), LANGS.map((l) => ({ value: l, text: l.toUpperCase() })), (l: Lang) => set({ embedLang: l === ctx.lang ? null : l }));
+  const layoutName = uid('layout');
+  const layoutRadio = (compact: boolean) => {
+    const input = h('input', { type: 'radio', name: layoutName, id: uid('layout'), value: compact ? 'compact' : 'full' });
+    input.addEventListener('change', () => input.checked && set({ compact }));
+    return { input, el: h('span', { class: 'check' }, input, h('label', { for: input.id, text: t(compact ? 'lecturer.compact' : 'lecturer.full') })) };
+  };
+  const compactRadio = layoutRadio(true), fullRadio = layoutRadio(false);
+  const width = sizeField(ctx, t('lecturer.width'), WIDTH_RANGE_PX, (widthPx) => set({ widthPx }));
+  const height = sizeField(ctx, t('lecturer.height'), HEIGHT_RANGE_PX, (heightPx) => set({ heightPx }));
+  const presets = SIZE_PRESETS.map(([w, hPx]) => {
+    const button = h('button', { type: 'button', class: 'segment', 'aria-pressed': 'false', text: t('lecturer.preset', { w, h: hPx }) });
+    button.addEventListener('click', () => set({ widthPx: w, heightPx: hPx }));
+    return button;
+  });
+
+  const frame = h('iframe', { class: 'builder-frame' });
+  const frameBox = h('div', { class: 'builder-preview' }, frame);
+  const scaleNote = h('p', { class: 'builder-scale' });
+  const code = codeBlock(t, { label: t('lecturer.code') });
+  const log = messageLog(t, 'lecturer.builderLog');
+  /** The preview's state as it last reported it (its own parameters): what the code embeds. */
+  let reported = new URLSearchParams();
+
+  const codeFor = (s: State) => {
+    const src = pageUrl(ctx, s.page, reported, { lang: embedLang(s), embed: true, compact: s.compact });
+    return iframeCode(src, pageTitle(translator(embedLang(s)), s.page), { widthPx: s.widthPx, heightPx: s.heightPx });
+  };
+  listenTo(frame, (data, line) => {
+    log.add(line);
+    if (data.type !== 'rotations:state' || typeof data.state !== 'object' || data.state === null) return;
+    reported = new URLSearchParams(Object.entries(data.state as Record<string, unknown>).map(([k, v]) => [k, String(v)]));
+    code.set(codeFor(ctx.getState()));
+  });
+
+  // the preview at the embed's own size, scaled down to the card: what the slide will show
+  const fit = () => {
+    const s = ctx.getState();
+    const scale = Math.min(1, frameBox.clientWidth / s.widthPx);
+    frame.style.transform = `scale(${scale})`;
+    frameBox.style.height = `${Math.ceil(s.heightPx * scale)}px`;
+    setText(scaleNote, t('lecturer.scale', { percent: formatNumber(100 * scale, ctx.lang, 0) }));
+  };
+  new ResizeObserver(fit).observe(frameBox);
+
+  const layoutGroup = h('fieldset', { class: 'builder-layout' }, h('legend', { text: t('lecturer.layout') }), compactRadio.el, fullRadio.el);
+  const sizeGroup = h('fieldset', { class: 'builder-size' }, h('legend', { text: t('lecturer.size') }),
+    h('div', { class: 'segments' }, ...presets), width.el, height.el);
+  const el = h('section', { class: 'card lecturer-builder', id: 'builder', 'aria-labelledby': 'builder-heading' },
+    h('h2', { id: 'builder-heading', text: t('lecturer.builderHeading') }),
+    h('p', { text: t('lecturer.builderIntro') }),
+    h('div', { class: 'builder-controls' }, page.el, language.el, layoutGroup, sizeGroup),
+    frameBox, scaleNote, code.el, log.el);
+
+  return {
+    el,
+    update(state, derived, previous) {
+      page.set(state.page);
+      language.set(embedLang(state));
+      compactRadio.input.checked = state.compact;
+      fullRadio.input.checked = !state.compact;
+      width.set(state.widthPx);
+      height.set(state.heightPx);
+      presets.forEach((button, i) => button.setAttribute('aria-pressed', String(i === derived.preset)));
+      frame.width = String(state.widthPx);
+      frame.height = String(state.heightPx);
+      frame.title = t('lecturer.previewOf', { page: pageTitle(t, state.page) });
+      // another page starts from its default; another language or layout keeps the state the preview reported
+      if (!previous || previous.page !== state.page) reported = new URLSearchParams();
+      if (!previous || previous.page !== state.page || previous.compact !== state.compact || embedLang(previous) !== embedLang(state)) {
+        frame.src = pageUrl(ctx, state.page, reported, { lang: embedLang(state), embed: true, compact: state.compact });
+      }
+      code.set(codeFor(state));
+      fit();
+    },
+  };
+}
