@@ -8,8 +8,15 @@
 import * as THREE from 'three';
 import { euler, mat4, type EulerConvention, type Mat3, type Mat4, type Quat, type Vec3 } from '../math';
 
-/** The same matrix as a three.js Matrix4: `set()` row by row, so `.elements` is `mat4.toColumnMajor(m)`. */
+/**
+ * The same matrix as a three.js Matrix4: `set()` row by row, so `.elements` is `mat4.toColumnMajor(m)`.
+ * @throws RangeError unless `m` is 16 finite numbers.
+ */
 export function mat4ToThree(m: Mat4): THREE.Matrix4 {
+  // (the library's interop imports only the math module's public names: its checks are not one of them)
+  if (!(Array.isArray(m) || ArrayBuffer.isView(m)) || m.length !== 16 || !Array.from(m as ArrayLike<unknown>).every((x) => typeof x === 'number' && Number.isFinite(x))) {
+    throw new RangeError(`A 4×4 matrix is 16 finite numbers, row by row: got ${Array.isArray(m) ? `${m.length} values` : typeof m}.`);
+  }
   const r = m;
   return new THREE.Matrix4().set(
     r[0]!, r[1]!, r[2]!, r[3]!, r[4]!, r[5]!, r[6]!, r[7]!,

@@ -53,7 +53,7 @@ export function toRotationVector(rotation: Quat | AxisAngle): Vec3 {
  * @throws RangeError for a non-finite vector.
  */
 export function fromRotationVector(v: Vec3): AxisAngle {
-  if (!isFiniteTuple(v)) return fail(`The rotation vector ${show(v)} must have finite components (radians).`);
+  if (!isFiniteTuple(v, 3)) return fail(`The rotation vector ${show(v)} must be 3 finite components (radians).`);
   const angle = vec3.length(v);
   return angle === 0 ? { axis: [1, 0, 0], angle: 0 } : { axis: vec3.normalize(v), angle };
 }

@@ -10,7 +10,7 @@ import * as vec3 from './vec3';
 
 /** right, up', back (orthonormal, right-handed) of a camera at eye looking at target. */
 function basis(eye: Vec3, target: Vec3, up: Vec3): { right: Vec3; up: Vec3; back: Vec3 } {
-  if (!isFiniteTuple([...eye, ...target, ...up])) {
+  if (![eye, target, up].every((v) => isFiniteTuple(v, 3))) {
     return fail(`The camera's eye ${show(eye)}, target ${show(target)} and up ${show(up)} must be finite.`);
   }
   const toEye = vec3.sub(eye, target);

@@ -118,7 +118,7 @@ export function lerp(a: Vec3, b: Vec3, t: number): Vec3 {
  */
 export function jacobian(angles: Vec3, convention: EulerConvention): Mat3 {
   const info = conventionInfo(convention);
-  if (!isFiniteTuple(angles)) return fail(`The Euler angles ${show(angles)} must be finite numbers of radians.`);
+  if (!isFiniteTuple(angles, 3)) return fail(`The Euler angles ${show(angles)} must be 3 finite numbers of radians.`);
   // Factors of the product from left to right, as (angle index).
   const order = info.intrinsic ? [0, 1, 2] : [2, 1, 0];
   const columns: Vec3[] = [];

@@ -1,7 +1,7 @@
 /**
  * The math module: pure functions on readonly values, no DOM, no three.js, no gl-matrix.
  * Conventions (radians, column vectors, active rotations, [x, y, z, w], row-major, the 24 Euler
- * conventions) are written once in ./conventions.md and tested there identity by identity.
+ * conventions) are written once in the conventions (this reference's front page) and tested there identity by identity.
  *
  * As a library (`npm run build:lib` gives `dist-lib/math.js` and its `.d.ts`):
  * ```js

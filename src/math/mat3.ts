@@ -22,7 +22,7 @@ export function fromRows(rows: readonly (readonly number[])[]): Mat3 {
     return fail('A 3×3 matrix needs exactly 3 rows of 3 numbers each.');
   }
   const flat = rows.flat();
-  if (!isFiniteTuple(flat)) return fail(`Every entry of a 3×3 matrix must be a finite number: ${show(flat)}.`);
+  if (!isFiniteTuple(flat, 9)) return fail(`Every entry of a 3×3 matrix must be a finite number: ${show(flat)}.`);
   return unsafeFromArray(flat);
 }
 
@@ -216,12 +216,12 @@ export function rotationZ(angle: number): Mat3 {
 
 /**
  * The matrix of Euler angles: intrinsic `'XYZ'` is `Rx(a0) Ry(a1) Rz(a2)`, extrinsic `'xyz'` is
- * `Rz(a2) Ry(a1) Rx(a0)` (see conventions.md).
+ * `Rz(a2) Ry(a1) Rx(a0)` (see the conventions, the reference's front page).
  * @throws RangeError for an unknown convention or a non-finite angle.
  */
 export function fromEuler(angles: Vec3, convention: EulerConvention): Mat3 {
   const info = conventionInfo(convention);
-  if (!isFiniteTuple(angles)) return fail(`The Euler angles ${show(angles)} must be finite numbers of radians.`);
+  if (!isFiniteTuple(angles, 3)) return fail(`The Euler angles ${show(angles)} must be 3 finite numbers of radians.`);
   const [r0, r1, r2] = [0, 1, 2].map((i) => axisRotation(info.axes[i]!, angles[i]!)) as [Mat3, Mat3, Mat3];
   return info.intrinsic ? multiply(multiply(r0, r1), r2) : multiply(multiply(r2, r1), r0);
 }

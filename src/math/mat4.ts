@@ -23,7 +23,7 @@ export function fromRows(rows: readonly (readonly number[])[]): Mat4 {
     return fail('A 4×4 matrix needs exactly 4 rows of 4 numbers each.');
   }
   const flat = rows.flat();
-  if (!isFiniteTuple(flat)) return fail(`Every entry of a 4×4 matrix must be a finite number: ${show(flat)}.`);
+  if (!isFiniteTuple(flat, 16)) return fail(`Every entry of a 4×4 matrix must be a finite number: ${show(flat)}.`);
   return unsafeFromArray(flat);
 }
 
@@ -167,7 +167,7 @@ export function fromColumnMajor(a: ArrayLike<number>): Mat4 {
   if (a.length !== 16) return fail(`A column-major 4×4 matrix has 16 numbers, not ${a.length}.`);
   const out = new Array<number>(16);
   for (let r = 0; r < 4; r++) for (let c = 0; c < 4; c++) out[4 * r + c] = a[4 * c + r]!;
-  if (!isFiniteTuple(out)) return fail(`Every entry of a 4×4 matrix must be a finite number: ${show(out)}.`);
+  if (!isFiniteTuple(out, 16)) return fail(`Every entry of a 4×4 matrix must be a finite number: ${show(out)}.`);
   return unsafeFromArray(out);
 }
 

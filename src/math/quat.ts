@@ -61,8 +61,8 @@ export function norm(q: Quat): number {
  * @throws RangeError for a zero or non-finite quaternion, which is no rotation.
  */
 export function normalize(q: Quat): Quat {
-  const n = norm(q);
-  if (!(n > 0) || !Number.isFinite(n) || !isFiniteTuple(q)) {
+  const n = isFiniteTuple(q, 4) ? norm(q) : Number.NaN;
+  if (!(n > 0) || !Number.isFinite(n)) {
     return fail(`The quaternion ${show(q)} cannot be normalized: expected finite components, not all zero.`);
   }
   if (n < TINY_LENGTH) return normalize([q[0] * UPSCALE, q[1] * UPSCALE, q[2] * UPSCALE, q[3] * UPSCALE]);
@@ -146,14 +146,14 @@ export function fromMat3Shortcut(m: Mat3): { readonly trace: number; readonly r:
 }
 
 /**
- * The quaternion of Euler angles in one of the 24 conventions (see `euler` and conventions.md):
+ * The quaternion of Euler angles in one of the 24 conventions (see `euler` and the conventions, the reference's front page):
  * intrinsic `'XYZ'` is `qx(a0) qy(a1) qz(a2)`, extrinsic `'xyz'` is `qz(a2) qy(a1) qx(a0)`.
  * @throws RangeError for an unknown convention or a non-finite angle.
  */
 export function fromEuler(angles: Vec3, convention: EulerConvention): Quat {
   const info = conventionInfo(convention);
+  if (!isFiniteTuple(angles, 3)) return fail(`The Euler angles ${show(angles)} must be 3 finite numbers of radians.`);
   const a0 = angles[0] / 2, a1 = angles[1] / 2, a2 = angles[2] / 2;
-  if (!Number.isFinite(a0 + a1 + a2)) return fail(`The Euler angles ${show(angles)} must be finite numbers of radians.`);
   const q = [0, 0, 0, Math.cos(a0)];
   q[info.axes[0]] = Math.sin(a0);
   multiplyByAxisRotation(q, info.axes[1], Math.sin(a1), Math.cos(a1), info.intrinsic);

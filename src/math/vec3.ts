@@ -43,8 +43,8 @@ export function length(v: Vec3): number {
  * @throws RangeError for a zero or non-finite vector, which has no direction.
  */
 export function normalize(v: Vec3, what = 'vector'): Vec3 {
-  const n = length(v);
-  if (!(n > 0) || !Number.isFinite(n) || !isFiniteTuple(v)) {
+  const n = isFiniteTuple(v, 3) ? length(v) : Number.NaN;
+  if (!(n > 0) || !Number.isFinite(n)) {
     return fail(`The ${what} ${show(v)} has no direction: expected a finite, non-zero vector.`);
   }
   if (n < TINY_LENGTH) return normalize(scale(v, UPSCALE), what);

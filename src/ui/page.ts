@@ -139,6 +139,8 @@ export interface Presentation {
 }
 const URL_THROTTLE_MS = 150;
 const COMPACT_WIDTH_PX = 1024;
+/** Below this width a compact embed stacks (styles.css, the same width) rather than zooming to an unreadable size. */
+const COMPACT_STACK_PX = 560;
 
 /** The page's URL for a state: its own parameters, then lang (and units, embed when not the default). */
 export function stateUrl(base: string, params: URLSearchParams, p: Presentation): string {
@@ -164,8 +166,9 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   document.body.classList.toggle('embed', embed);
   document.body.classList.toggle('compact', compact);
   if (compact && page.compactZoom !== false) {
-    // a slide smaller than 1024 px wide shows the 1024 layout zoomed down (its width is the host's, not ours)
-    const zoom = () => void (document.documentElement.style.zoom = String(Math.min(1, window.innerWidth / COMPACT_WIDTH_PX)));
+    // a slide smaller than 1024 px wide shows the 1024 layout zoomed down (its width is the host's, not ours);
+    // a narrow column or a phone (below COMPACT_STACK_PX) gets the view above its controls at full size instead
+    const zoom = () => void (document.documentElement.style.zoom = window.innerWidth < COMPACT_STACK_PX ? '' : String(Math.min(1, window.innerWidth / COMPACT_WIDTH_PX)));
     zoom();
     window.addEventListener('resize', zoom);
   }

@@ -93,3 +93,18 @@ test('copy embed code gives the iframe for the current state and language, compa
   await page.getByRole('button', { name: 'Copier le code d’intégration' }).click();
   expect(await page.evaluate(() => navigator.clipboard.readText())).toMatch(new RegExp(`^<iframe src="${src.replace(/[.?]/g, '\\$&')}" title="Une rotation, toutes les notations" width="100%" height="\\d+" style="border:0"`));
 });
+
+test('a compact embed in a narrow column (360 px) stacks the view above its controls at full size, not zoomed to unreadable text', async ({ page }) => {
+  await page.setViewportSize({ width: 360, height: 640 });
+  await page.goto('euler/?lang=en&embed=1&panels=compact');
+  await expect(page.locator('.viewport canvas')).toBeVisible();
+  expect(await page.evaluate(() => document.documentElement.style.zoom)).toBe('');
+  const label = await page.getByRole('slider', { name: 'α', exact: true }).evaluate((el) => parseFloat(getComputedStyle(el.closest('.card') ?? el).fontSize));
+  expect(label).toBeGreaterThanOrEqual(13);
+  const view = (await page.locator('.viewport').boundingBox())!;
+  const slider = (await page.getByRole('slider', { name: 'α', exact: true }).boundingBox())!;
+  expect(slider.y).toBeGreaterThan(view.y + view.height - 1); // below the view
+  expect(view.width).toBeGreaterThan(300);
+  await page.setViewportSize({ width: 800, height: 450 }); // a slide: the 1024 layout, zoomed
+  await expect.poll(() => page.evaluate(() => document.documentElement.style.zoom)).toBe(String(800 / 1024));
+});

@@ -78,8 +78,13 @@ for (const path of ['euler/?conv=XYZ&euler=0,90,0', 'camera/', 'normals/', 'axis
     await page.goto(`${path}${path.includes('?') ? '&' : '?'}lang=en`);
     await formulasTypeset(page);
     await openFigurePanel(page);
-    const options = await figurePanel(page).getByRole('combobox', { name: 'Formula', exact: true }).locator('option').allTextContents();
-    expect(options.length).toBeGreaterThan(0);
+    const select = figurePanel(page).getByRole('combobox', { name: 'Formula', exact: true });
+    // the list is made when the panel opens and when it is focused: on a busy machine a formula may be typeset just after
+    await expect(async () => {
+      await select.focus();
+      expect(await select.locator('option').count()).toBeGreaterThan(0);
+    }).toPass();
+    const options = await select.locator('option').allTextContents();
     for (let i = 0; i < options.length; i++) {
       await figurePanel(page).getByRole('combobox', { name: 'Formula', exact: true }).selectOption({ index: i });
       const { name, text } = await downloadText(page, 'Download SVG');

@@ -75,8 +75,16 @@ test('a bad size is said where it was typed and the last valid one kept', async 
   await expect(page.getByText('Expected a whole number of pixels from 240 to 3840')).toBeVisible();
   await expect(page).toHaveURL(/w=1280/);
   await width.fill('800');
+  await width.press('Enter');
   await expect(page).toHaveURL(/w=800/);
   await expect(page.getByText('Expected a whole number of pixels from 240 to 3840')).toHaveCount(0);
+  // typed key by key, a size on the way (1e3 on the way to 1e300) is never taken
+  await width.fill('');
+  await width.pressSequentially('1e300');
+  await width.press('Enter');
+  await expect(page.getByText('Expected a whole number of pixels from 240 to 3840')).toBeVisible();
+  await expect(page).toHaveURL(/w=800/);
+  await expect(page.locator('.builder-code, code, textarea').filter({ hasText: 'width="1000"' })).toHaveCount(0);
 });
 
 test('the postMessage demo: a set-state changes the page and the log shows rotations:state; a bad value, rotations:error', async ({ page }) => {

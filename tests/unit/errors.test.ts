@@ -52,7 +52,7 @@ describe('bad input gets a RangeError a student understands', () => {
       rangeError(() => euler.fromQuat([0, 0, 0, 1], bad as EulerConvention), /Unknown Euler convention/);
     }
     expect(euler.parseConvention('zyz')).toBe('zyz');
-    rangeError(() => mat3.fromEuler([0, NaN, 0], 'XYZ'), /Euler angles \(0, NaN, 0\) must be finite/);
+    rangeError(() => mat3.fromEuler([0, NaN, 0], 'XYZ'), /Euler angles \(0, NaN, 0\) must be 3 finite numbers/);
   });
   it('lookAt with up parallel to the view direction, or eye = target', () => {
     rangeError(() => camera.lookAt([0, 5, 0], [0, 0, 0], [0, 1, 0]), /up vector \(0, 1, 0\) is parallel to the view direction/);

@@ -109,6 +109,10 @@ describe('texToSvg (MathJax, the SVG download)', () => {
       expect(error, tex).toBeNull();
       expect(svg).toMatch(/^<\?xml[^>]*>\n<svg [^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"/);
       expect(svg).toContain('<path');
+      // well-formed XML: no attribute declared twice on the root (the xlink namespace was)
+      const root = /<svg [^>]*>/.exec(svg)![0];
+      const names = [...root.matchAll(/\s([\w:-]+)=/g)].map((m) => m[1]);
+      expect(new Set(names).size, root).toBe(names.length);
     }
   });
   test('an unknown macro is reported, not drawn silently', async () => {

@@ -17,17 +17,26 @@ export interface Builder {
   update(state: State, derived: Derived, previous: State | undefined): void;
 }
 
-/** A whole number of pixels within a range, typed; a bad value is said beside it and the last good one kept. */
+/**
+ * A whole number of pixels within a range: checked as it is typed, taken when committed (Enter, leaving
+ * the field) — not at each keystroke, where `1e3` on the way to `1e300` would be a size nobody asked for.
+ * A bad value is said beside it and the last good one kept.
+ */
 function sizeField(ctx: PageContext<State>, label: string, range: readonly [number, number], onValue: (px: number) => void) {
   const id = uid('size');
   const input = h('input', { id, type: 'number', inputmode: 'numeric', min: range[0], max: range[1], step: 1, 'aria-describedby': `${id}-error` });
   const error = h('span', { id: `${id}-error`, class: 'field-error', role: 'status' });
-  input.addEventListener('input', () => {
+  const read = () => {
     const px = Number(input.value);
     const ok = input.value.trim() !== '' && Number.isInteger(px) && px >= range[0] && px <= range[1];
     input.setAttribute('aria-invalid', String(!ok));
     setText(error, ok ? '' : ctx.t('lecturer.sizeInvalid', { min: range[0], max: range[1] }));
-    if (ok) onValue(px);
+    return ok ? px : null;
+  };
+  input.addEventListener('input', read);
+  input.addEventListener('change', () => {
+    const px = read();
+    if (px !== null) onValue(px);
   });
   return {
     el: h('div', { class: 'size-field' }, h('label', { for: id, text: label }), input, error),
