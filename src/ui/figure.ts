@@ -163,7 +163,7 @@ export function figurePanel(o: FigurePanelOptions): HTMLElement {
     const formulas = pageFormulas();
     const chosen = formulaSelect.value;
     formulaSelect.replaceChildren(...formulas.map((f, i) => h('option', { value: i, text: f.name })));
-    if (Number(chosen) < formulas.length) formulaSelect.value = chosen;
+    if (chosen !== '' && Number(chosen) < formulas.length) formulaSelect.value = chosen; // ('' before the first list: keep the first formula shown)
     formulaControls.hidden = formulas.length === 0;
     noFormulas.hidden = formulas.length > 0;
   };

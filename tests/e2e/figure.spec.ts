@@ -85,6 +85,7 @@ for (const path of ['euler/?conv=XYZ&euler=0,90,0', 'camera/', 'normals/', 'axis
       expect(await select.locator('option').count()).toBeGreaterThan(0);
     }).toPass();
     const options = await select.locator('option').allTextContents();
+    await expect(select).toHaveValue('0'); // the first formula is shown as chosen, not a blank select
     for (let i = 0; i < options.length; i++) {
       await figurePanel(page).getByRole('combobox', { name: 'Formula', exact: true }).selectOption({ index: i });
       const { name, text } = await downloadText(page, 'Download SVG');

@@ -21,7 +21,7 @@ const PARSERS: Record<PageId, (params: URLSearchParams) => Parsed<unknown>> = {
 };
 
 const root = resolve(import.meta.dirname, '../..');
-const lecture = readFileSync(resolve(root, '../shared/lecture/rotations-lecture-fr.md'), 'utf8').split('\n');
+const lecture = readFileSync(resolve(root, 'tests/fixtures/rotations-lecture-fr.md'), 'utf8').split('\n');
 /** A line as the map shows it: no Markdown bold, no link brackets, one kind of apostrophe. */
 const plain = (line: string) => line.replace(/\*\*/g, '').replace(/^<(.*)>$/, '$1').replace(/’/g, "'").trim();
 

@@ -111,7 +111,7 @@ interface Comment { summary: { text: string }[] }
 
 describe('API reference', () => {
   it('every public name of math-api.md is in TypeDoc’s output, with a comment', () => {
-    const contract = readFileSync(resolve(root, '../shared/math-api.md'), 'utf8');
+    const contract = readFileSync(resolve(root, 'tests/fixtures/math-api.md'), 'utf8');
     const names = contractNames(contract);
     expect(names).toEqual(expect.arrayContaining(['Quat', 'AxisAngle', 'vec3.lerp', 'quat.multiply', 'mat4.interpolateAffine', 'arcball.rotation', 'eulerToThree', 'mat4FromGl']));
     expect(names.length).toBeGreaterThan(70);
