@@ -7,16 +7,8 @@ import { h, setText, uid } from './dom';
 import { pageFormulas } from './formula';
 import { FIGURE_SIZES, figureFileName, texSnippet, type NamedFormula } from '../render/figure';
 import type { Translate } from '../i18n';
+import { currentFigureView, type FigureView } from './figure-views';
 
-/** A page's 3D view as "Download figure" sees it: `render` is null without WebGL. */
-export interface FigureView {
-  readonly el: HTMLElement;
-  readonly render: ((width: number, height: number, transparent: boolean) => HTMLCanvasElement) | null;
-}
-const views: FigureView[] = [];
-export function registerFigureView(view: FigureView): void {
-  views.push(view);
-}
 
 export interface FigureOptions {
   readonly width: number;
@@ -129,8 +121,11 @@ export interface FigurePanelOptions {
   readonly title: string;
 }
 
-/** The footer's "Download figure" panel (a <details>, keyboard-usable, every control labelled). */
-export function figurePanel(o: FigurePanelOptions): HTMLElement {
+/**
+ * The footer's "Download figure" panel (a <details>, keyboard-usable, every control labelled): its
+ * body, put into `panel` (page.ts loads this module when the panel is first opened).
+ */
+export function fillFigurePanel(panel: HTMLDetailsElement, o: FigurePanelOptions): void {
   const { t } = o;
   const id = (name: string) => uid(`figure-${name}`);
   const sizeId = id('size'), backgroundId = id('background'), readoutId = id('readout'), formulaId = id('formula');
@@ -152,9 +147,9 @@ export function figurePanel(o: FigurePanelOptions): HTMLElement {
     WITH_SVG && h('span', { class: 'field' }, h('label', { for: formulaId, text: t('figure.formula') }), formulaSelect), WITH_SVG && svgButton, texButton);
   const formulaPart = h('fieldset', { class: 'figure-formulas' }, h('legend', { text: t('figure.formulas') }), formulaControls, noFormulas);
   const status = h('p', { class: 'figure-status', role: 'status' });
-  const panel = h('details', { class: 'figure-tools' }, h('summary', { text: t('figure.open') }), h('div', { class: 'figure-body' }, pngPart, formulaPart, status));
+  panel.append(h('div', { class: 'figure-body' }, pngPart, formulaPart, status));
 
-  const view = () => views.find((v) => v.el.isConnected) ?? null;
+  const view = currentFigureView;
   const refresh = () => {
     const v = view();
     pngPart.hidden = v === null;
@@ -170,6 +165,7 @@ export function figurePanel(o: FigurePanelOptions): HTMLElement {
   panel.addEventListener('toggle', () => {
     if (panel.open) refresh();
   });
+  refresh(); // it is open now: this module was loaded by the first opening
   formulaSelect.addEventListener('focus', refresh);
 
   let busy = false;
@@ -214,5 +210,4 @@ export function figurePanel(o: FigurePanelOptions): HTMLElement {
     download(new Blob([svg], { type: 'image/svg+xml' }), name);
     setText(status, t('figure.done', { file: name }));
   }));
-  return panel;
 }

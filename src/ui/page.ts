@@ -8,7 +8,6 @@ import { h, setText } from './dom';
 import { iframeCode } from './embed';
 import { galleryHref, siblingHref } from './links';
 import { lectureNeighbours } from '../catalog';
-import { figurePanel } from './figure';
 import './styles.css';
 
 export interface PageMeta {
@@ -203,12 +202,20 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   }
   document.body.append(notices, demo);
   if (!embed) {
+    // the panel's code (about 5 KB, and its label drawing) loads when it is first opened
+    const figureTools = h('details', { class: 'figure-tools' }, h('summary', { text: t('figure.open') }));
+    let figureLoading = false;
+    figureTools.addEventListener('toggle', () => {
+      if (!figureTools.open || figureLoading) return;
+      figureLoading = true;
+      void import('./figure').then((m) => m.fillFigurePanel(figureTools, { t, pageId: page.meta.id, title: `${t(page.meta.title)} — ${t('site.title')}`, params: () => page.serialize(state), url: () => stateUrl(base, page.serialize(state), shown) }));
+    });
     document.body.append(h('footer', { class: 'site-footer' },
       h('p', { text: t('gallery.lecture', { section: t(page.meta.section) }) }),
       h('div', { class: 'embed-tools' }, embedButton,
         h('span', { class: 'check' }, embedCompact, h('label', { for: 'embed-compact', text: t('embed.compact') })),
         embedStatus, embedFallback),
-      figurePanel({ t, pageId: page.meta.id, title: `${t(page.meta.title)} — ${t('site.title')}`, params: () => page.serialize(state), url: () => stateUrl(base, page.serialize(state), shown) }),
+      figureTools,
       h('p', { text: t(page.angleUnits === false ? 'site.footerDegrees' : 'site.footer') })));
   }
 
