@@ -88,8 +88,6 @@ for (const [kind, { id, solve }] of Object.entries(SOLVERS)) {
       await expect(page.locator('.ex-card h2').first()).not.toHaveText(id); // its text has landed
       await fill(page, await solve(page));
       await page.getByRole('button', { name: 'Check' }).click();
-      const text = await verdict(page).innerText();
-      test.skip(kind === 'expression' && !text.startsWith('✓'), 'the expression checker (src/exercises/symbolic.ts) has not landed: re-run when it does');
       await expect(verdict(page)).toHaveText(/^✓ Right\. Correct/);
       await expect(page.getByText(`Solved for seed ${seed}.`)).toBeVisible();
       expect(consoleErrors).toEqual([]);
