@@ -17,6 +17,14 @@ export { parseConvention, CONVENTIONS, TAIT_BRYAN, PROPER_EULER, conventionInfo 
 const TWO_PI = 2 * Math.PI;
 const AXIS_ROTATIONS = [mat3.rotationX, mat3.rotationY, mat3.rotationZ];
 
+/**
+ * Gimbal lock for fromQuat: ‖(c, d)‖ ≤ LOCK_ROUNDING ‖(a, b)‖ (or the reverse). A rotation built at
+ * the lock and converted back (mat3.fromEuler, quat.fromMat3) leaves that pair at about 10⁻¹⁶, a few
+ * roundings; 10⁻¹⁴ keeps a margin for products of a few matrices, and dropping the pair then moves
+ * the rebuilt matrix by at most about 2·10⁻¹⁴.
+ */
+const LOCK_ROUNDING = 1e-14;
+
 /** An angle in (−π, π]: the result of a difference or sum of two atan2 needs at most one turn. */
 function wrap(angle: number): number {
   if (angle > Math.PI) return angle - TWO_PI;
@@ -31,8 +39,11 @@ function wrap(angle: number): number {
  * half sum and half difference `atan2(b, a) ± atan2(d, c)`, where (a, b, c, d) is the quaternion
  * permuted (and for Tait-Bryan, turned by 45°) for the sequence. No threshold: near gimbal lock the
  * half difference loses digits, but the rotation depends on it through a factor that vanishes at
- * the lock, so the angles always rebuild the input. Exactly at the lock (the pair is (0, 0)) the
- * whole turn goes into the first angle and the last is 0.
+ * the lock, so the angles always rebuild the input. At the lock (one pair of components at rounding
+ * level, `LOCK_ROUNDING` times the other: the middle angle within 2·10⁻¹⁴ rad of 0 or π before the
+ * Tait-Bryan shift) the split of the turn between the outer angles is rounding noise, so it is not
+ * used: the middle angle is exactly at the lock, the whole turn goes into the first angle and the
+ * last is 0 (scipy's rule), which rebuilds the input to rounding.
  *
  * Ranges: Tait-Bryan `angles[1] ∈ [−π/2, π/2]`, proper Euler `angles[1] ∈ [0, π]`, the others in `(−π, π]`.
  * @throws RangeError for an unknown convention or a zero or non-finite quaternion.
@@ -50,21 +61,23 @@ export function fromQuat(quaternion: Quat, convention: EulerConvention): Vec3 {
   const proper = info.properEuler;
   const a = proper ? w : w - qj, b = proper ? qi : qi + qk, c = proper ? qj : qj + w, d = proper ? qk : qk - qi;
   const ab2 = a * a + b * b, cd2 = c * c + d * d;
-  // 2 atan2(‖(c, d)‖, ‖(a, b)‖), written with one square root
-  let middle = Math.atan2(2 * Math.sqrt(ab2 * cd2), ab2 - cd2);
   const halfSum = Math.atan2(b, a), halfDiff = Math.atan2(d, c);
-  let first: number, third: number; // in the extrinsic order of application
-  if (cd2 === 0 || ab2 === 0) {
+  const lockedAtZero = cd2 <= LOCK_ROUNDING ** 2 * ab2, lockedAtPi = ab2 <= LOCK_ROUNDING ** 2 * cd2;
+  let middle: number, first: number, third: number; // in the extrinsic order of application
+  if (lockedAtZero || lockedAtPi) {
     // Middle = 0: only first + third = 2·halfSum is defined; middle = π: only third − first = 2·halfDiff.
     // Put it all into the angle that comes first in the caller's convention.
+    middle = lockedAtZero ? 0 : Math.PI;
     if (info.intrinsic) {
       first = 0;
-      third = cd2 === 0 ? 2 * halfSum : 2 * halfDiff;
+      third = lockedAtZero ? 2 * halfSum : 2 * halfDiff;
     } else {
       third = 0;
-      first = cd2 === 0 ? 2 * halfSum : -2 * halfDiff;
+      first = lockedAtZero ? 2 * halfSum : -2 * halfDiff;
     }
   } else {
+    // 2 atan2(‖(c, d)‖, ‖(a, b)‖), written with one square root
+    middle = Math.atan2(2 * Math.sqrt(ab2 * cd2), ab2 - cd2);
     first = halfSum - halfDiff;
     third = halfSum + halfDiff;
   }
@@ -73,7 +86,8 @@ export function fromQuat(quaternion: Quat, convention: EulerConvention): Vec3 {
     middle -= Math.PI / 2;
   }
   const angles: Vec3 = info.intrinsic ? [third, middle, first] : [first, middle, third];
-  return [wrap(angles[0]), angles[1], wrap(angles[2])];
+  // + 0: the locked last angle is 0, not the −0 that an odd parity's sign makes of it (shown "−0").
+  return [wrap(angles[0]), angles[1], wrap(angles[2]) + 0];
 }
 
 /**
