@@ -122,9 +122,9 @@ export const DEFINITIONS: readonly Definition[] = [
       return [
         ['scale-not-inverted', affine(sA, vec3.scale(mat3.transformVector(sA, t), -1))], // s where 1/s is meant, in both blocks
         ['scale-not-inverted', affine(sA, vec3.scale(mat3.transformVector(A, t), -1))],
+        ['translation-not-scaled', affine(A, vec3.scale(mat3.transformVector(mat3.transpose(R), t), -1))], // −Rᵀ t: the 1/s forgotten (first: when Rᵀ t = t it is also −t, and the 1/s is what is missing)
         ['translation-sign', affine(A, vec3.scale(t, -1))],
         ['translation-sign', affine(A, mat3.transformVector(A, t))],
-        ['translation-sign', affine(A, vec3.scale(mat3.transformVector(mat3.transpose(R), t), -1))],
         ['transposed', inverseSrt(p, (M) => M, 1)],
       ];
     },
@@ -209,6 +209,7 @@ export const DEFINITIONS: readonly Definition[] = [
       return [
         ['long-path', [...quat.slerp(q1, far, t, false)]],
         ['swapped-t', [...quat.slerp(q1, q2, 1 - t)]],
+        ['nlerp', [...quat.nlerp(q1, q2, t)]], // an instance where it passes for SLERP is drawn again (drawParams)
         ['not-normalized', lerp],
       ];
     },

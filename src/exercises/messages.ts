@@ -24,6 +24,8 @@ const MESSAGES: Record<Lang, Record<Key, string>> = {
     'half-angle': 'This is half the angle: a unit quaternion’s w is cos(θ/2), so θ = 2 arccos |q1 · q2|.',
     'zero-axis': 'The axis has zero length: a rotation needs a direction.',
     'scale-not-inverted': 'The scale is not inverted: M⁻¹ undoes the scale s with 1/s, in the linear part and in the translation.',
+    'translation-not-scaled': 'The linear part is right, but the translation lacks its 1/s: M⁻¹ = [(1/s) Rᵀ, −(1/s) Rᵀ t; 0 1], the scale is undone on t too (−Rᵀ t forgets it).',
+    nlerp: 'This is NLERP (the normalized LERP), not SLERP: the two agree only at t = 0, ½ and 1. In between, SLERP turns by t times the whole angle and NLERP does not: q(t) = sin((1 − t)Ω)/sin Ω q1 + sin(tΩ)/sin Ω q2, with cos Ω = q1 · q2.',
   },
   fr: {
     wrong: 'Ce n’est pas la bonne réponse : reprenez l’énoncé pas à pas, ou ouvrez un indice.',
@@ -45,6 +47,8 @@ const MESSAGES: Record<Lang, Record<Key, string>> = {
     'half-angle': 'C’est la moitié de l’angle : le w d’un quaternion unitaire vaut cos(θ/2), donc θ = 2 arccos |q1 · q2|.',
     'zero-axis': 'L’axe est de longueur nulle : une rotation a besoin d’une direction.',
     'scale-not-inverted': 'L’échelle n’est pas inversée : M⁻¹ défait le facteur s par 1/s, dans la partie linéaire comme dans la translation.',
+    'translation-not-scaled': 'La partie linéaire est juste, mais il manque le 1/s dans la translation : M⁻¹ = [(1/s) Rᵀ, −(1/s) Rᵀ t ; 0 1], l’échelle est défaite sur t aussi (−Rᵀ t l’oublie).',
+    nlerp: 'C’est la NLERP (la LERP normalisée), pas la SLERP : elles ne coïncident qu’en t = 0, ½ et 1. Entre les deux, la SLERP tourne de t fois l’angle total, la NLERP non : q(t) = sin((1 − t)Ω)/sin Ω q1 + sin(tΩ)/sin Ω q2, avec cos Ω = q1 · q2.',
   },
 };
 

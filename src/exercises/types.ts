@@ -37,7 +37,11 @@ export type Mistake =
   /** A quaternion typed (w, x, y, z), the real part first, where the lecture writes (x, y, z, w). */
   | 'scalar-first'
   /** The inverse of [sR, t; 0 1] with s where 1/s is meant. */
-  | 'scale-not-inverted';
+  | 'scale-not-inverted'
+  /** The inverse of [sR, t; 0 1] with its translation −Rᵀt: the 1/s forgotten there (the linear part has it). */
+  | 'translation-not-scaled'
+  /** NLERP (normalized LERP) given for SLERP: they agree only at t = 0, ½ and 1. */
+  | 'nlerp';
 
 export interface Instance {
   readonly id: string;

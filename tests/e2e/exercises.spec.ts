@@ -88,7 +88,7 @@ for (const [kind, { id, solve }] of Object.entries(SOLVERS)) {
       await expect(page.locator('.ex-card h2').first()).not.toHaveText(id); // its text has landed
       await fill(page, await solve(page));
       await page.getByRole('button', { name: 'Check' }).click();
-      await expect(verdict(page)).toHaveText(/^✓ Right\. Correct/);
+      await expect(verdict(page)).toHaveText(/^✓ Correct\. Checked/);
       await expect(page.getByText(`Solved for seed ${seed}.`)).toBeVisible();
       expect(consoleErrors).toEqual([]);
     });

@@ -3,10 +3,10 @@
  * (`sheet`, in the given order), all with one `seed`; `print=1` is the printable version of an
  * exercise or a sheet. Unknown ids are reported (the framework's notice) and never thrown.
  */
-import { EXERCISES, generate, ORDER, type AnswerKind, type Instance } from '../../exercises';
+import { EXERCISES, generate, ORDER, type AnswerKind, type Instance, type Verdict } from '../../exercises';
 import { ParamReader } from '../../ui/url';
 import type { Ignored, Parsed } from '../../ui/page';
-import type { MessageKey } from '../../i18n';
+import type { MessageKey, Translate } from '../../i18n';
 
 export interface State {
   readonly ex: string | null;
@@ -127,4 +127,12 @@ export function nextSeed(current: number, random: () => number = Math.random): n
 /** The query of a sheet at a seed, as the builder links to it. */
 export function sheetQuery(ids: readonly string[], seed: number, print: boolean): URLSearchParams {
   return serialize({ ex: null, sheet: ids, seed, print });
+}
+
+/**
+ * The verdict line under Check. A right answer's message already says so ("Correct." / "Juste.",
+ * then the tolerance), so it only gets the ✓; a wrong one's message is the reason, after "✗ Not yet.".
+ */
+export function verdictText(verdict: Pick<Verdict, 'correct' | 'message'>, t: Translate): string {
+  return verdict.correct ? `✓ ${verdict.message}` : `${t('exercises.wrong')} ${verdict.message}`;
 }

@@ -13,7 +13,7 @@ import { check, toleranceNote, type AnswerKind, type Instance } from '../../exer
 import { catalog } from '../../catalog';
 import { TEXTS } from './texts';
 import { answerFields } from './controls';
-import { kindOf, partOf, serialize, type State } from './state';
+import { kindOf, partOf, serialize, verdictText, type State } from './state';
 
 export const KIND_NAME = {
   number: 'exercises.kindNumber', vec3: 'exercises.kindVec3', quat: 'exercises.kindQuat', mat3: 'exercises.kindMat3',
@@ -106,7 +106,7 @@ export function exerciseCard(ctx: PageContext<State>, store: ProgressStore, inst
     }
     const result = check(instance, answer, lang);
     verdict.className = `ex-verdict ${result.correct ? 'right' : 'wrong'}`;
-    setText(verdict, `${t(result.correct ? 'exercises.right' : 'exercises.wrong')} ${result.message}`);
+    setText(verdict, verdictText(result, t));
     if (result.correct) {
       store.markSolved(id, instance.seed);
       showSolved();
