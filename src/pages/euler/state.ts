@@ -6,6 +6,7 @@ import { euler, mat3, quat, vec3, type EulerConvention, type Mat3, type Quat, ty
 import { ParamReader, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
+import { claims } from '../../ui/claims';
 import { canonicalAnglesDeg, convertAnglesDeg, toRad as rad, withAngle, wrapDeg, eulerAnglesParam } from '../../ui/euler-params';
 
 export interface State {
@@ -80,12 +81,19 @@ export const TIP: Vec3 = vec3.scale(vec3.normalize([1, 0.6, 0.35]), 1.6);
 const SAMPLES = 96;
 export const TRY_DEG = 5; // the small rotation asked about the lost axis
 /** Within this distance of the lock the middle angle counts as locked. */
-const LOCK_TOLERANCE_RAD = 1e-9;
+export const LOCK_TOLERANCE_RAD = 1e-9;
+/**
+ * Closer than this to the lock (and not locked) a small turn about n is "near": TRY_DEG × the rates
+ * is then off the exact change by more than 7 % (at 10°, 7 %; at 5°, 21 %; from 10° on it stays below).
+ */
+export const NEAR_LOCK_DEG = 10;
+/** The rounding of degrees → radians at the lock (90° is 6 × 10⁻¹⁷ rad off π/2): the distance shown is 0 below it, and only there. */
+export const LOCK_ROUNDING_RAD = 1e-15;
 /**
  * The Jacobian's singular values are √(1 + cos d), 1, √(1 − cos d) at a distance d from the lock, so
  * σ_min/σ_max = tan(d/2): this threshold makes the numerical rank drop exactly where `locked` says so.
  */
-const RANK_TOLERANCE = Math.tan(LOCK_TOLERANCE_RAD / 2);
+export const RANK_TOLERANCE = Math.tan(LOCK_TOLERANCE_RAD / 2);
 
 /**
  * Of the two triples of angles of one rotation (off the lock there are exactly two, up to turns of
@@ -190,6 +198,8 @@ export interface Derived {
   readonly intrinsic: boolean;
   readonly properEuler: boolean;
   readonly distanceToLockDeg: number;
+  /** The distance the page prints: 0 at the lock to the rounding of the conversion (LOCK_ROUNDING_RAD), else distanceToLockDeg. */
+  readonly distanceShownDeg: number;
   readonly locked: 1 | -1 | null;
   /** Singular values of the Jacobian (angles → rotation), largest first, and its numerical rank (2 exactly when locked). */
   readonly sigma: readonly [number, number, number];
@@ -204,6 +214,8 @@ export interface Derived {
     readonly turnedDeg: Vec3;
     /** The largest change among the three angles, in degrees. */
     readonly jumpDeg: number;
+    /** What the turn asks of the angles: locked (a flip), near the lock (a jump), or free (the rates hold). */
+    readonly verdict: 'locked' | 'near' | 'free';
   };
   /** The product at the lock nearest to the current middle angle, with the current α and γ. */
   readonly lock: {
@@ -215,6 +227,8 @@ export interface Derived {
     /** The three matrices multiplied out, and how far the closed form is from them. */
     readonly rows: number[][];
     readonly closedFormError: number;
+    /** The lecture's own slide: XYZ at β = 90°. */
+    readonly isSlide: boolean;
   };
   readonly paths: {
     readonly euler: Vec3[];
@@ -260,18 +274,23 @@ const orientationOf = memoLast((anglesDeg: Vec3, convention: EulerConvention) =>
   const [outer, inner] = info.intrinsic ? [anglesDeg[0], anglesDeg[2]] : [anglesDeg[2], anglesDeg[0]];
   const combinationDeg = outer + sign * inner;
   const lockRows = mat3.toRows(mat3.fromEuler([angles[0], middleDeg * DEG, angles[2]], convention));
+  const locked = euler.lockedCombination(angles, convention, LOCK_TOLERANCE_RAD);
+  const distanceToLockDeg = euler.distanceToGimbalLock(angles, convention) / DEG;
   return {
     q, R: mat3.fromQuat(q),
     ringAnglesRad: order.map((i) => angles[i]),
     ringFactors: order.map((i) => ({ axis: info.axes[i]!, index: i })),
     intrinsic: info.intrinsic, properEuler: info.properEuler,
-    distanceToLockDeg: euler.distanceToGimbalLock(angles, convention) / DEG,
-    locked: euler.lockedCombination(angles, convention, LOCK_TOLERANCE_RAD),
+    distanceToLockDeg, distanceShownDeg: distanceToLockDeg * DEG <= LOCK_ROUNDING_RAD ? 0 : distanceToLockDeg, locked,
     sigma, rank,
-    lostAxis: { axis, rates: rank < 3 ? null : vec3.scale(v, 1 / sigma[2]), turnedDeg: turned.anglesDeg, jumpDeg: turned.jumpDeg },
+    lostAxis: {
+      axis, rates: rank < 3 ? null : vec3.scale(v, 1 / sigma[2]), turnedDeg: turned.anglesDeg, jumpDeg: turned.jumpDeg,
+      verdict: locked !== null ? 'locked' as const : distanceToLockDeg < NEAR_LOCK_DEG ? 'near' as const : 'free' as const,
+    },
     lock: {
       middleDeg, sign, combinationDeg, entries, rows: lockRows,
       closedFormError: maxAbsDifference(evaluateLockForm(entries, combinationDeg * DEG), lockRows),
+      isSlide: convention === 'XYZ' && middleDeg === 90,
     },
   };
 });
@@ -316,3 +335,14 @@ export function derive(state: State): Derived {
     },
   };
 }
+
+/** Every conditional sentence of the page, the derived value that chooses it, and its tolerance. */
+export const CLAIMS = claims([
+  { predicate: 'locked', messages: ['euler.lockNow', 'euler.tryIntroLocked', 'euler.tryIntro', 'euler.lockedShort'], tolerance: 'the middle angle within LOCK_TOLERANCE_RAD = 10⁻⁹ rad of its lock (±90° Tait-Bryan, 0° or 180° proper Euler); the rings are highlighted then too' },
+  { predicate: 'rank', messages: ['euler.rank', 'euler.rankSingular', 'euler.tryRates', 'euler.tryRatesNone'], tolerance: 'singular values of the Jacobian above RANK_TOLERANCE · σ_max = tan(10⁻⁹/2) σ_max: σ_min/σ_max = tan(d/2), so rank 2 exactly when locked' },
+  { predicate: 'distanceShownDeg', messages: ['euler.lockDistance'], tolerance: 'printed as 0 only within LOCK_ROUNDING_RAD = 10⁻¹⁵ rad (the rounding of 90° to π/2), else the distance itself' },
+  { predicate: 'lock.sign', messages: ['euler.lectureSum', 'euler.lectureDifference'], tolerance: 'none: the sign of e_outer · M e_inner, M the middle rotation at its lock (a signed permutation, entries rounded to −1, 0, 1)' },
+  { predicate: 'lock.isSlide', messages: ['euler.lectureIsSlide', 'euler.lectureSlide'], tolerance: 'none: the convention is XYZ and the nearest lock is β = 90°' },
+  { predicate: 'lostAxis.verdict', messages: ['euler.tryLocked', 'euler.tryNear', 'euler.tryFree'], tolerance: 'locked, else near when the distance to the lock is below NEAR_LOCK_DEG = 10° (from 10° on, TRY_DEG × the rates is within 7 % of the exact change)' },
+  { predicate: 'intrinsic', messages: ['euler.ringsIntrinsic', 'euler.ringsExtrinsic'], tolerance: 'none: the convention’s case' },
+]);

@@ -23,6 +23,7 @@ const AXES = ['x', 'y', 'z'] as const;
 const DEG = Math.PI / 180;
 /** The slide's own example and closed form ("Limitations des angles d'Euler"), as it prints them. */
 const SLIDE_TEX = '\\begin{aligned}&R_x(\\alpha)\\,R_y(\\pi/2)\\,R_z(\\gamma)\\\\&\\quad= \\begin{pmatrix} 0 & 0 & 1 \\\\ \\sin(\\alpha+\\gamma) & \\cos(\\alpha+\\gamma) & 0 \\\\ -\\cos(\\alpha+\\gamma) & \\sin(\\alpha+\\gamma) & 0 \\end{pmatrix}\\end{aligned}';
+const TRY_VERDICT = { locked: 'euler.tryLocked', near: 'euler.tryNear', free: 'euler.tryFree' } as const;
 const LOCK_RAD_TEX: Readonly<Record<number, string>> = { [-90]: '-\\pi/2', 0: '0', 90: '\\pi/2', 180: '\\pi' };
 
 /** Angles in the reader's unit, as a tuple: `(30.0°, 60.0°, 20.0°)`. */
@@ -144,8 +145,7 @@ export function createView(ctx: PageContext<State>): View {
       const product = d.ringFactors.map((f) => `R${AXES[f.axis]}(${GREEK[f.index]})`).join(' ');
       setText(ringsNote, t(d.intrinsic ? 'euler.ringsIntrinsic' : 'euler.ringsExtrinsic', { rings, product }));
       setText(lockNote, d.locked ? t('euler.lockNow', { what: combination }) : '');
-      // within the lock's tolerance (90° in binary is 6 × 10⁻¹⁷ rad off π/2) the middle angle is at the lock
-      setText(distanceNote, t('euler.lockDistance', { distance: distance(d.locked ? 0 : d.distanceToLockDeg) }));
+      setText(distanceNote, t('euler.lockDistance', { distance: distance(d.distanceShownDeg) }));
       // σ_max and σ_mid stay in [1, √2]; σ_min is the one whose scale matters
       const sigma = [fmt(d.sigma[0], 3), fmt(d.sigma[1], 3), formatMagnitude(d.sigma[2], lang, 3)].join(listSeparator(lang));
       setText(rankNote, t(d.rank < 3 ? 'euler.rankSingular' : 'euler.rank', { rank: d.rank, sigma }));
@@ -167,9 +167,8 @@ export function createView(ctx: PageContext<State>): View {
       setText(lectureIntro, t('euler.lectureIntro', { middle: `${GREEK[1]} = ${angle(lock.middleDeg, 0)}` }));
       setText(lectureCheck, t('euler.lectureCheck', { error: formatMagnitude(lock.closedFormError, lang, 2) }));
       setText(lectureNote, t(lock.sign > 0 ? 'euler.lectureSum' : 'euler.lectureDifference', { what: combination, value: angle(lock.combinationDeg) }));
-      const isSlide = state.convention === 'XYZ' && lock.middleDeg === 90;
-      setText(slideNote, t(isSlide ? 'euler.lectureIsSlide' : 'euler.lectureSlide'));
-      slideFormula.el.hidden = isSlide;
+      setText(slideNote, t(lock.isSlide ? 'euler.lectureIsSlide' : 'euler.lectureSlide'));
+      slideFormula.el.hidden = lock.isSlide;
 
       setText(pathEuler, t('euler.pathEuler', { turn: angle(d.paths.eulerTurnDeg), length: fmt(d.paths.eulerTipLength, 2) }));
       setText(pathSlerp, t('euler.pathSlerp', { turn: angle(d.paths.slerpTurnDeg), length: fmt(d.paths.slerpTipLength, 2) }));
@@ -186,7 +185,7 @@ export function createView(ctx: PageContext<State>): View {
         setText(tryRates, t('euler.tryRatesNone', { sigma: formatMagnitude(d.sigma[2], lang, 3) }));
       }
       setText(tryExact, t('euler.tryExact', { deg: turn, angles: angles(lost.turnedDeg), jump: angle(lost.jumpDeg) }));
-      setText(tryVerdict, t(d.locked ? 'euler.tryLocked' : d.distanceToLockDeg < 10 ? 'euler.tryNear' : 'euler.tryFree', { deg: turn }));
+      setText(tryVerdict, t(TRY_VERDICT[lost.verdict], { deg: turn }));
     },
   };
 }

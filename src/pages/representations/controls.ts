@@ -1,12 +1,12 @@
 /** Inputs → new states: every representation can be typed or dragged; bad input is explained where it was typed. */
-import { mat3, vec3, type Vec3 } from '../../math';
+import { mat3, type Vec3 } from '../../math';
 import { h, setText } from '../../ui/dom';
 import { angleSlider, checkbox, matrixField, numbersField } from '../../ui/widgets';
 import { eulerInputs } from '../../ui/euler-inputs';
 import { formatAngle, formatMagnitude, formatNumber, formatTuple, listSeparator, type MessageKey } from '../../i18n';
 import type { PageContext } from '../../ui/page';
 import {
-  HALF_TURN_TOLERANCE_DEG, MATRIX_TOLERANCE, withAngle, withAxisAngle, withConvention, withMatrix, withQuat, withRotationVector,
+  withAngle, withAxisAngle, withConvention, withMatrix, withQuat, withRotationVector,
   type Derived, type MatrixKind, type State,
 } from './state';
 
@@ -112,8 +112,8 @@ export function createControls(ctx: PageContext<State>): Controls {
       if (!typed) setText(matrixNote, '');
       else {
         const reasons: string[] = [];
-        if (typed.orthogonality > MATRIX_TOLERANCE) reasons.push(t('rep.failsOrthogonality', { value: magnitude(typed.orthogonality) }));
-        if (!(Math.abs(typed.determinant - 1) <= MATRIX_TOLERANCE)) reasons.push(t('rep.failsDeterminant', { value: determinant(typed.determinant, typed.kind) }));
+        if (d.fails!.orthogonality) reasons.push(t('rep.failsOrthogonality', { value: magnitude(typed.orthogonality) }));
+        if (d.fails!.determinant) reasons.push(t('rep.failsDeterminant', { value: determinant(typed.determinant, typed.kind) }));
         const stretches = `(${typed.stretches.map((x) => formatMagnitude(x, lang, 4)).join(listSeparator(lang))})`;
         setText(matrixNote, `${t('rep.notRotation', { reasons: reasons.join(lang === 'fr' ? ' ; ' : '; ') })} ${t(NEAREST[typed.kind], { stretches })}`);
       }
@@ -121,10 +121,9 @@ export function createControls(ctx: PageContext<State>): Controls {
       axisField.set(d.asked.axis);
       angleInput.set(d.asked.angleDeg);
       const canonicalDeg = (d.axisAngle.angle * 180) / Math.PI;
-      const flipped = vec3.dot(d.asked.axis, d.axisAngle.axis) < 0;
       setText(otherWay, d.halfTurn
-        ? t('rep.halfTurn', { angle: formatAngle(180, lang, angleUnit), which: flipped ? '−n' : 'n', axis: formatTuple(d.axisAngle.axis, lang, 4) })
-        : d.asked.angleDeg > 180 && d.asked.angleDeg < 360 - HALF_TURN_TOLERANCE_DEG
+        ? t('rep.halfTurn', { angle: formatAngle(180, lang, angleUnit), which: d.halfTurnAxis, axis: formatTuple(d.axisAngle.axis, lang, 4) })
+        : d.otherWay
           ? t('rep.otherWay', { asked: formatAngle(d.asked.angleDeg, lang, angleUnit), canonical: formatAngle(canonicalDeg, lang, angleUnit) })
           : '');
       rotationVectorField.set(d.rotationVector);

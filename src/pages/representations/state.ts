@@ -10,6 +10,7 @@ import { ParamReader, urlNumbers } from '../../ui/url';
 import { LAYOUTS, type Layout } from '../../ui/readout';
 import { convertAnglesDeg, toDeg, toRad, withAngle as withEulerAngle, eulerAnglesParam } from '../../ui/euler-params';
 import type { Parsed } from '../../ui/page';
+import { claims } from '../../ui/claims';
 
 /** Where the scalar goes: `[x, y, z, w]` (the lecture, three.js, gl-matrix) or `(w, x, y, z)` (scipy's scalar_first, Eigen's constructor). */
 export type QuatOrder = 'xyzw' | 'wxyz';
@@ -123,13 +124,15 @@ export function withRotationVector(state: State, v: Vec3): State {
   return withRotation(state, quat.fromAxisAngle(axis, angle));
 }
 
+/** A typed quaternion is unit when its norm is within this of 1 (else its norm is shown and q/‖q‖ used). */
+export const UNIT_TOLERANCE = 1e-9;
 /** Four numbers typed in the reader's order: any non-zero, finite-norm quaternion (normalized, its norm shown); else null. */
 export function withQuat(state: State, values: readonly number[]): State | null {
   const q = quatFromOrder(values, state.qOrder);
   const norm = quat.norm(q);
   if (!(norm > 0) || !Number.isFinite(norm)) return null;
   const next = withRotation(state, quat.normalize(q));
-  return Math.abs(norm - 1) > 1e-9 ? { ...next, typed: { kind: 'quat', q } } : next;
+  return Math.abs(norm - 1) > UNIT_TOLERANCE ? { ...next, typed: { kind: 'quat', q } } : next;
 }
 
 export function rotationOf(state: State): Quat {
@@ -215,12 +218,18 @@ export interface Derived {
   /** What the matrix fields hold: the typed matrix M, or R. */
   readonly fields: Mat3;
   readonly typedMatrix: TypedMatrix | null;
+  /** Why a typed M is not a rotation (at least one is true, as withMatrix kept it): MᵀM ≠ I, det M ≠ 1, each beyond MATRIX_TOLERANCE. */
+  readonly fails: { readonly orthogonality: boolean; readonly determinant: boolean } | null;
   /** The canonical axis-angle, θ ∈ [0, π]. */
   readonly axisAngle: AxisAngle;
   /** What the axis and θ fields show: as asked when typed, else the canonical one (θ in degrees). */
   readonly asked: { readonly axis: Vec3; readonly angleDeg: number };
   /** θ = 180° (to 10⁻⁹°): n and −n give the same rotation, and the canonical axis is the one whose first non-zero component is > 0. */
   readonly halfTurn: boolean;
+  /** At a half turn, which of n (as asked) and −n the canonical axis is. */
+  readonly halfTurnAxis: 'n' | '−n';
+  /** θ asked in (180°, 360°) (past the half turn's tolerance): the same rotation is 360° − θ about −n. */
+  readonly otherWay: boolean;
   /** θn in radians, ‖θn‖ ≤ π (scipy's rotvec). */
   readonly rotationVector: Vec3;
   /** q in the reader's order, as the field shows it. */
@@ -237,9 +246,12 @@ export interface Derived {
   readonly product: readonly { axis: 'x' | 'y' | 'z'; index: 0 | 1 | 2 }[];
 }
 
+/** Within this distance (radians) of the lock the middle angle counts as locked, as on the Euler page. */
+export const LOCK_TOLERANCE_RAD = 1e-9;
+
 /** At gimbal lock, the only combination of the outer angles that matters. */
 export function lockedCombination(state: State): 'α + γ' | 'α − γ' | null {
-  const sign = euler.lockedCombination(toRad(state.anglesDeg), state.convention, 1e-9);
+  const sign = euler.lockedCombination(toRad(state.anglesDeg), state.convention, LOCK_TOLERANCE_RAD);
   return sign === null ? null : sign > 0 ? 'α + γ' : 'α − γ';
 }
 
@@ -260,7 +272,8 @@ function halfTurn(axis: Vec3): Quat {
   return [n[0], n[1], n[2], 0];
 }
 
-const CHECK_TOLERANCE = 1e-9;
+/** A live check passes within this of its target (0 for ‖MᵀM − I‖, 1 for det and ‖q‖). */
+export const CHECK_TOLERANCE = 1e-9;
 const check = (value: number, target: number): Check => ({ value, pass: Math.abs(value - target) <= CHECK_TOLERANCE });
 
 export function derive(state: State): Derived {
@@ -283,9 +296,12 @@ export function derive(state: State): Derived {
     shown: state.passive ? mat3.transpose(R) : R,
     fields: checked,
     typedMatrix: matrix,
+    fails: matrix && { orthogonality: !(matrix.orthogonality <= MATRIX_TOLERANCE), determinant: !(Math.abs(matrix.determinant - 1) <= MATRIX_TOLERANCE) },
     axisAngle: canonical,
     asked: askedAxis ? { axis: askedAxis.axis, angleDeg: askedAxis.angleDeg } : { axis: canonical.axis, angleDeg: (canonical.angle * 180) / Math.PI },
     halfTurn: isHalfTurn,
+    halfTurnAxis: askedAxis && vec3.dot(askedAxis.axis, canonical.axis) < 0 ? '−n' : 'n',
+    otherWay: !isHalfTurn && askedAxis !== null && askedAxis.angleDeg > 180 && askedAxis.angleDeg < 360 - HALF_TURN_TOLERANCE_DEG,
     rotationVector: axisAngle.toRotationVector(q),
     quatShown: quatInOrder(q, state.qOrder),
     nonUnit: typed?.kind === 'quat' ? { norm: quat.norm(typed.q), normalized: quatInOrder(quat.normalize(typed.q), state.qOrder) } : null,
@@ -301,3 +317,19 @@ export function derive(state: State): Derived {
     product: info.intrinsic ? factors : [...factors].reverse(),
   };
 }
+
+/** Every conditional sentence of the page, the derived value that chooses it, and its tolerance. */
+export const CLAIMS = claims([
+  { predicate: 'typedMatrix', messages: ['rep.matrixTyped', 'rep.matrixEdit', 'rep.matrixNearest', 'rep.matrixNearestPassive', 'rep.matrix', 'rep.matrixPassive', 'rep.notRotation', 'rep.checksTyped'], tolerance: 'a typed M is kept (not a rotation) when ‖MᵀM − I‖max > MATRIX_TOLERANCE = 10⁻³ or |det M − 1| > 10⁻³ (withMatrix); else its nearest rotation replaces it' },
+  { predicate: 'fails.orthogonality', messages: ['rep.failsOrthogonality'], tolerance: '‖MᵀM − I‖max > MATRIX_TOLERANCE = 10⁻³' },
+  { predicate: 'fails.determinant', messages: ['rep.failsDeterminant'], tolerance: '|det M − 1| > MATRIX_TOLERANCE = 10⁻³' },
+  { predicate: 'typedMatrix.kind', messages: ['rep.nearestZero', 'rep.nearestRank1', 'rep.nearestFlat', 'rep.nearestReflection', 'rep.nearestStretch'], tolerance: 'by directions: rows and columns pairwise parallel to sin² ≤ mat3.SINGULAR = 10⁻²⁸ (rank 1); the det of the normalized rows or columns, squared, ≤ 10⁻²⁸ (flat, rank 2); else its sign' },
+  { predicate: 'halfTurn', messages: ['rep.halfTurn'], tolerance: '|θ − 180°| ≤ HALF_TURN_TOLERANCE_DEG = 10⁻⁹°' },
+  { predicate: 'halfTurnAxis', messages: ['rep.halfTurn'], tolerance: 'none: the sign of n_asked · n_canonical' },
+  { predicate: 'otherWay', messages: ['rep.otherWay'], tolerance: 'θ asked in (180°, 360° − 10⁻⁹°), not a half turn' },
+  { predicate: 'nonUnit', messages: ['rep.nonUnit'], tolerance: '|‖q‖ − 1| > UNIT_TOLERANCE = 10⁻⁹ (withQuat)' },
+  { predicate: 'checks.*.pass', messages: ['rep.checkOrthogonality', 'rep.checkDeterminant', 'rep.checkNorm'], tolerance: 'within CHECK_TOLERANCE = 10⁻⁹ of 0 (‖MᵀM − I‖max) or of 1 (det, ‖q‖)' },
+  { predicate: 'lockedCombination', messages: ['rep.gimbal'], tolerance: 'the middle angle within LOCK_TOLERANCE_RAD = 10⁻⁹ rad of its lock' },
+  { predicate: 'properEuler', messages: ['rep.proper', 'rep.tait'], tolerance: 'none: first letter = last letter' },
+  { predicate: 'intrinsic', messages: ['rep.intrinsic', 'rep.extrinsic'], tolerance: 'none: the convention’s case' },
+]);
