@@ -108,7 +108,7 @@ describe('arcball page: the drift of a closed gesture', () => {
     for (const gesture of GESTURES) {
       const d = derive({ ...DEFAULT_STATE, gesture, size: 0.6, t: 1 }).gesture;
       const start = vec3.normalize(arcball.project(d.path[0]!));
-      expect(Math.abs(vec3.dot(d.trackball.axis, start)), gesture).toBeCloseTo(1, 9);
+      expect(Math.abs(vec3.dot(d.trackball.axis!, start)), gesture).toBeCloseTo(1, 9);
     }
   });
   it('going back along the same path undoes the trackball exactly: the drift comes from the loop, not the return', () => {

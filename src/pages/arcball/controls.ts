@@ -6,8 +6,8 @@ import { formatAngle, formatMagnitude, formatNumber, formatTuple, listSeparator 
 import type { PageContext } from '../../ui/page';
 import { quat, type Quat, type Vec2 } from '../../math';
 import {
-  DRIFT_SIZES, GESTURES, MODES, SCREEN_RADIUS, SIZE_RANGE, withAngle, withCursor, withCursorMove, withGesture, withMode, withQuat, withSize, withT,
-  type Derived, type Gesture, type Mode, type Press, type State,
+  DRIFT_SIZES, GESTURES, SECOND_START_DEG, MODES, SCREEN_RADIUS, SIZE_RANGE, withAngle, withCursor, withCursorMove, withGesture, withMode, withQuat, withSize, withT,
+  type Derived, type Gesture, type Mode, type Press, type Residual, type State,
 } from './state';
 
 export interface Controls {
@@ -139,16 +139,12 @@ export function createControls(ctx: PageContext<State>, o: {
   const invarianceNote = h('p', { class: 'value' });
   const invariance = h('section', { class: 'card secondary', 'aria-labelledby': 'arcball-invariance-heading' },
     h('h2', { id: 'arcball-invariance-heading', text: t('arcball.invariance') }),
-    h('p', { class: 'explain', text: t('arcball.invarianceIntro') }), invarianceNote);
+    h('p', { class: 'explain', text: t('arcball.invarianceIntro', { angle: formatAngle(SECOND_START_DEG, lang, angleUnit, 0) }) }), invarianceNote);
   const beyond = h('section', { class: 'card secondary', 'aria-labelledby': 'arcball-beyond-heading' },
     h('h2', { id: 'arcball-beyond-heading', text: t('arcball.beyond') }),
     h('p', { text: t('arcball.shoemake') }), h('p', { text: t('arcball.three') }));
 
-  const turnOf = (q: Quat) => {
-    const c = quat.canonical(q);
-    const s = Math.hypot(c[0], c[1], c[2]);
-    return { angleRad: 2 * Math.atan2(s, c[3]), axis: s > 0 ? [c[0] / s, c[1] / s, c[2] / s] : [1, 0, 0] };
-  };
+  const turnText = (r: Residual) => (r.axis ? t('arcball.turnAbout', { angle: angle(r.angleRad), axis: tuple(r.axis) }) : t('arcball.turnNone'));
 
   return {
     object, cursors, drift, invariance, beyond,
@@ -166,20 +162,20 @@ export function createControls(ctx: PageContext<State>, o: {
       gestureChoice.set(state.gesture);
       size.set(state.size);
       play.set(state.t);
-      for (const [way, now, end] of [['arcball', g.trackballTurn, g.trackball], ['spherical', g.sphericalTurn, g.spherical]] as const) {
-        setText(rows[way].now, angle(turnOf(now).angleRad));
+      for (const [way, now, end] of [['arcball', g.trackballNow, g.trackball], ['spherical', g.sphericalNow, g.spherical]] as const) {
+        setText(rows[way].now, angle(now.angleRad));
         setText(rows[way].end, angle(end.angleRad, 4));
-        setText(rows[way].axis, end.angleRad > 1e-9 ? tuple(end.axis) : '—');
+        setText(rows[way].axis, end.axis ? tuple(end.axis) : '—');
       }
       setText(sphericalNote, t('arcball.spherical', { theta: angle(g.theta), phi: angle(g.phi) }));
-      setText(bySize, t('arcball.bySize', {
+      setText(bySize, t(g.bySizeGrows ? 'arcball.bySize' : 'arcball.bySizePlain', {
         sizes: DRIFT_SIZES.map((s) => formatNumber(s, lang, 1)).join(listSeparator(lang)),
         angles: g.bySize.map((s) => angle(s.angleRad, 1)).join(listSeparator(lang)),
       }));
 
-      const [a, b] = d.invariance.turns.map(turnOf);
+      const [a, b] = d.invariance.residuals;
       setText(invarianceNote, t('arcball.invarianceResult', {
-        angle1: angle(a!.angleRad), axis1: tuple(a!.axis), angle2: angle(b!.angleRad), axis2: tuple(b!.axis),
+        turn1: turnText(a), turn2: turnText(b),
         diff: formatMagnitude(d.invariance.difference, lang, 2),
       }));
     },

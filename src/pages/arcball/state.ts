@@ -12,6 +12,7 @@ import { arcballStep } from '../../render/arcball-control';
 import { ParamReader, urlNumbers, urlPrecision } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
+import { claims } from '../../ui/claims';
 
 export type Mode = 'arcball' | 'spherical';
 export const MODES: readonly Mode[] = ['arcball', 'spherical'];
@@ -48,11 +49,20 @@ const POLE_MARGIN_RAD = 1 * DEG;
 /** Samples of a gesture: the moves a mouse reports along it. */
 export const GESTURE_STEPS = 240;
 /** The second start of the invariance check: the first, turned 90° about x. */
-export const SECOND_START: Quat = quat.fromAxisAngle([1, 0, 0], 90 * DEG);
+export const SECOND_START_DEG = 90;
+export const SECOND_START: Quat = quat.fromAxisAngle([1, 0, 0], SECOND_START_DEG * DEG);
 /** Below this fraction of the largest, a component computed from sin and cos is their rounding (cos 90° = 6 × 10⁻¹⁷): 0. A typed 1e-300 is kept. */
 const NOISE = 1e-15;
 /** ‖q‖ within this of 1 is unit (the URL writes 10 digits). */
-const UNIT_TOLERANCE = 1e-6;
+export const UNIT_TOLERANCE = 1e-6;
+/** ‖ProjectionArcBall(p)‖ within this of 1 is 1: its rounding (on the sphere it is exactly 1, on the hyperbola ≥ 1). */
+export const LENGTH_TOLERANCE = 1e-12;
+/** Below this ‖q̂₁ × q̂₂‖ (the sine of R's angle), R's axis is its rounding: R is the identity to that (rad). */
+export const AXIS_TOLERANCE = 1e-9;
+/** A residual angle (rad) at most this is rounding (the spherical camera's is 6 × 10⁻¹⁷): no axis is shown. */
+export const RESIDUAL_TOLERANCE = 1e-9;
+/** The fewest and most decimals a distance d is shown with: more when fewer would cross 1/√2. */
+const D_DIGITS = [4, 17] as const;
 
 const IDENTITY: Quat = [0, 0, 0, 1];
 const rounded = <T extends readonly number[]>(values: T): T => {
@@ -162,20 +172,49 @@ export function surfaceHeight(d: number): number {
   return arcball.project([d, 0])[2];
 }
 
+/**
+ * The fewest decimals (from `min`) at which x, rounded, stays on its side of `bound` (below it, or at
+ * least it): a shown d = 0.7071 would read as below 1/√2 = 0.70710678… when d is at or past it.
+ */
+export function digitsKeeping(x: number, bound: number, [min, max]: readonly [number, number]): number {
+  const below = x < bound;
+  for (let digits = min; digits < max; digits++) {
+    const shown = Number(x.toFixed(digits));
+    if ((shown < bound) === below) return digits;
+  }
+  return max;
+}
+
 export interface Projection {
   readonly p: Vec2;
   readonly d: number;
+  /** The decimals d is shown with: enough to stay on its side of 1/√2. */
+  readonly dDigits: number;
   /** Which part of the surface p projects on (d < 1/√2: the sphere). */
   readonly branch: 'sphere' | 'hyperbola';
-  /** ProjectionArcBall(p), not normalized, and normalized. */
+  /** ProjectionArcBall(p), not normalized, its length, and normalized. */
   readonly q: Vec3;
+  readonly length: number;
+  /**
+   * ‖q‖ against 1: 'one' within LENGTH_TOLERANCE (the whole sphere, and the hyperbola at d = 1/√2),
+   * else 'longer' (the hyperbola: ‖q‖² = d² + 1/(4d²) ≥ 1). Never shorter.
+   */
+  readonly lengthVsOne: 'one' | 'longer';
+  /** The decimals ‖q‖ is shown with when longer: enough that it reads more than 1. */
+  readonly lengthDigits: number;
   readonly unit: Vec3;
 }
 
 export function projection(p: Vec2): Projection {
   const q = arcball.project(p);
   const d = Math.hypot(p[0], p[1]);
-  return { p, d, branch: d < Math.SQRT1_2 ? 'sphere' : 'hyperbola', q, unit: vec3.normalize(q) };
+  const length = vec3.length(q);
+  const lengthVsOne = Math.abs(length - 1) <= LENGTH_TOLERANCE ? 'one' : length > 1 ? 'longer' : null;
+  if (lengthVsOne === null) throw new RangeError(`‖ProjectionArcBall(p)‖ = ${length} < 1`); // never: the lecture's surface is outside the unit sphere
+  return {
+    p, d, dDigits: digitsKeeping(d, Math.SQRT1_2, D_DIGITS), branch: d < Math.SQRT1_2 ? 'sphere' : 'hyperbola',
+    q, length, lengthVsOne, lengthDigits: lengthVsOne === 'one' ? 0 : digitsKeeping(length, 1 + Number.EPSILON, D_DIGITS), unit: vec3.normalize(q),
+  };
 }
 
 /** The slide's algorithm: q1, q2, then the rotation between (q̂1, q̂2): axis q̂1 × q̂2 / ‖…‖, angle atan2(‖×‖, ·). */
@@ -186,7 +225,9 @@ const between = memoLast((p1: Vec2, p2: Vec2) => {
   const angleRad = Math.atan2(crossLength, vec3.dot(a.unit, b.unit));
   const R = arcball.rotation(p1, p2);
   return {
-    q1: a, q2: b, dot: vec3.dot(a.unit, b.unit), cross, axis: crossLength > 0 ? vec3.scale(cross, 1 / crossLength) : null,
+    q1: a, q2: b, dot: vec3.dot(a.unit, b.unit), cross, crossLength,
+    /** R's axis, null when ‖q̂₁ × q̂₂‖ ≤ AXIS_TOLERANCE (q̂₁ and q̂₂ the same direction to that: R is the identity). */
+    axis: crossLength > AXIS_TOLERANCE ? vec3.scale(cross, 1 / crossLength) : null,
     angleRad, R, matrix: mat3.fromQuat(R),
     /** R q̂1 = q̂2: how far from it. */
     imageError: Math.max(...vec3.sub(quat.rotate(R, a.unit), b.unit).map(Math.abs)),
@@ -245,16 +286,17 @@ export function sphericalTurn(from: Vec2, to: Vec2): { readonly thetaRad: number
   return { thetaRad, phiRad, turn: quat.fromMat3(mat3.transpose(O)) };
 }
 
-/** The rotation left over (angle in [0, π], unit axis; axis [1, 0, 0] when none). */
+/** A rotation as angle in [0, π] and unit axis; axis null when the angle is at most RESIDUAL_TOLERANCE (rounding). */
 export interface Residual {
   readonly angleRad: number;
-  readonly axis: Vec3;
+  readonly axis: Vec3 | null;
 }
 
-function residual(turn: Quat): Residual {
+export function residual(turn: Quat): Residual {
   const c = quat.canonical(turn);
   const s = Math.hypot(c[0], c[1], c[2]);
-  return { angleRad: 2 * Math.atan2(s, c[3]), axis: s > 0 ? [c[0] / s, c[1] / s, c[2] / s] : [1, 0, 0] };
+  const angleRad = 2 * Math.atan2(s, c[3]);
+  return { angleRad, axis: angleRad > RESIDUAL_TOLERANCE ? [c[0] / s, c[1] / s, c[2] / s] : null };
 }
 
 /** The sizes at which the residual is also shown: larger loops, larger drift. */
@@ -282,9 +324,11 @@ export interface Derived {
     /** Where the cursor is at t, and how far along (index of the move). */
     readonly cursor: Vec2;
     readonly step: number;
-    /** The rotation done so far by each way at t, and the object as shown (the page's mode). */
+    /** The rotation done so far by each way at t (and as angle, axis), and the object as shown (the page's mode). */
     readonly trackballTurn: Quat;
     readonly sphericalTurn: Quat;
+    readonly trackballNow: Residual;
+    readonly sphericalNow: Residual;
     readonly theta: number;
     readonly phi: number;
     readonly shown: Quat;
@@ -292,12 +336,16 @@ export interface Derived {
     readonly trackball: Residual;
     readonly spherical: Residual;
     readonly bySize: readonly { readonly size: number; readonly angleRad: number }[];
+    /** Each size of bySize leaves more drift than the one before ("larger loops, larger drift"). */
+    readonly bySizeGrows: boolean;
   };
   /**
    * No preferred axis: the same move p1 → p2 from q and from another start; the rotation each one
    * underwent (q′ q⁻¹) is the same, and so is a point's screen motion.
    */
-  readonly invariance: { readonly starts: readonly [Quat, Quat]; readonly turns: readonly [Quat, Quat]; readonly difference: number };
+  readonly invariance: {
+    readonly starts: readonly [Quat, Quat]; readonly turns: readonly [Quat, Quat]; readonly residuals: readonly [Residual, Residual]; readonly difference: number;
+  };
 }
 
 export function derive(state: State): Derived {
@@ -315,10 +363,25 @@ export function derive(state: State): Derived {
     unitQ, qNorm: Math.abs(qNorm - 1) <= UNIT_TOLERANCE ? 1 : qNorm, angleDeg: angleAboutDeg(state.q, state.axis),
     between: between(state.p1, state.p2),
     gesture: {
-      path: d.path, cursor, step, trackballTurn, sphericalTurn: sph.turn, theta: sph.thetaRad, phi: sph.phiRad,
+      path: d.path, cursor, step, trackballTurn, sphericalTurn: sph.turn, trackballNow: residual(trackballTurn), sphericalNow: residual(sph.turn),
+      theta: sph.thetaRad, phi: sph.phiRad,
       shown: quat.normalize(quat.multiply(turnNow, unitQ)),
-      trackball: d.trackball, spherical: d.spherical, bySize: d.bySize,
+      trackball: d.trackball, spherical: d.spherical, bySize: d.bySize, bySizeGrows: d.bySize.every((s, i) => i === 0 || s.angleRad > d.bySize[i - 1]!.angleRad),
     },
-    invariance: { starts, turns, difference: quat.angleBetween(turns[0], turns[1]) },
+    invariance: { starts, turns, residuals: [residual(turns[0]), residual(turns[1])], difference: quat.angleBetween(turns[0], turns[1]) },
   };
 }
+
+/**
+ * Every conditional sentence of the page and the predicate that decides it (in derive, or projection
+ * and residual above), with its tolerance: the audit list (tests/unit/claims-arcball.test.ts checks
+ * each against its own computation at the boundary states).
+ */
+export const CLAIMS = claims([
+  { predicate: 'Projection.branch', messages: ['arcball.onSphere', 'arcball.onHyperbola'], tolerance: 'none: d < 1/√2 exactly, as ProjectionArcBall chooses; d shown with the decimals that keep it on its side (Projection.dDigits)' },
+  { predicate: 'Projection.lengthVsOne', messages: ['arcball.lengthOne', 'arcball.lengthLonger'], tolerance: '|‖q‖ − 1| ≤ LENGTH_TOLERANCE = 10⁻¹²: 1 (the sphere, and the hyperbola at d = 1/√2), else longer; ‖q‖ shown with the decimals that read more than 1' },
+  { predicate: 'between.axis', messages: ['arcball.rotation', 'arcball.rotationNone'], tolerance: '‖q̂₁ × q̂₂‖ ≤ AXIS_TOLERANCE = 10⁻⁹: the same direction, R the identity (its angle at most 10⁻⁹ rad)' },
+  { predicate: 'Derived.qNorm', messages: ['arcball.nonUnit'], tolerance: '|‖q‖ − 1| ≤ UNIT_TOLERANCE = 10⁻⁶: unit (the URL writes 10 digits)' },
+  { predicate: 'Residual.axis', messages: ['arcball.turnAbout', 'arcball.turnNone'], tolerance: 'angle ≤ RESIDUAL_TOLERANCE = 10⁻⁹ rad: no rotation, no axis (the spherical camera comes back to 6 × 10⁻¹⁷)' },
+  { predicate: 'Derived.gesture.bySize', messages: ['arcball.bySize', 'arcball.bySizePlain'], tolerance: 'none: each of DRIFT_SIZES leaves strictly more drift than the one before (bySizeGrows), or the plain list' },
+]);

@@ -270,7 +270,9 @@ export function createView(ctx: PageContext<State>, on: {
         part.direction.set([0, 0, 0], pr.unit, `q̂${which === 'p1' ? '₁' : '₂'}`);
         const name = which === 'p1' ? 'p₁' : 'p₂';
         setText(projected[which], t('arcball.projected', {
-          name, d: formatNumber(pr.d, lang, 4), branch: t(pr.branch === 'sphere' ? 'arcball.onSphere' : 'arcball.onHyperbola'), q: tuple(pr.q), unit: tuple(pr.unit),
+          name, d: formatNumber(pr.d, lang, pr.dDigits), branch: t(pr.branch === 'sphere' ? 'arcball.onSphere' : 'arcball.onHyperbola'), q: tuple(pr.q),
+          length: pr.lengthVsOne === 'one' ? t('arcball.lengthOne') : t('arcball.lengthLonger', { length: formatNumber(pr.length, lang, pr.lengthDigits) }),
+          unit: tuple(pr.unit),
         }));
       }
       const angleDeg = b.angleRad / DEG;
@@ -295,12 +297,13 @@ export function createView(ctx: PageContext<State>, on: {
       const line = (i: 1 | 2) => {
         const pr = i === 1 ? b.q1 : b.q2;
         const sphere = pr.branch === 'sphere';
-        return `d_${i} &= \\lVert p_${i}\\rVert = ${tex(pr.d)} ${sphere ? '<' : '\\ge'} \\tfrac{1}{\\sqrt2}\\\\` +
-          `q_${i} &= ${sphere ? `\\bigl(p_${i},\\ \\sqrt{1-d_${i}^2}\\bigr)` : `\\bigl(p_${i},\\ \\tfrac{1}{2d_${i}}\\bigr)`} = ${texTuple(pr.q)}\\\\` +
+        const length = pr.lengthVsOne === 'one' ? '= 1' : `= ${tex(pr.length, pr.lengthDigits)} > 1`;
+        return `d_${i} &= \\lVert p_${i}\\rVert = ${tex(pr.d, pr.dDigits)} ${sphere ? '<' : '\\ge'} \\tfrac{1}{\\sqrt2}\\\\` +
+          `q_${i} &= ${sphere ? `\\bigl(p_${i},\\ \\sqrt{1-d_${i}^2}\\bigr)` : `\\bigl(p_${i},\\ \\tfrac{1}{2d_${i}}\\bigr)`} = ${texTuple(pr.q)},\\quad \\lVert q_${i}\\rVert ${length}\\\\` +
           `\\hat q_${i} &= ${texTuple(pr.unit)}\\\\`;
       };
       algorithm.set(`\\begin{aligned}${line(1)}${line(2)}` +
-        `n &= \\frac{\\hat q_1\\times\\hat q_2}{\\lVert\\hat q_1\\times\\hat q_2\\rVert} = ${b.axis ? texTuple(b.axis) : '\\frac{0}{0}'}\\\\` +
+        `n &= \\frac{\\hat q_1\\times\\hat q_2}{\\lVert\\hat q_1\\times\\hat q_2\\rVert} = ${b.axis ? texTuple(b.axis) : `\\text{—}\\quad (\\lVert\\hat q_1\\times\\hat q_2\\rVert = ${texNumber(b.crossLength, lang, 2, 'scientific')} \\le 10^{-9})`}\\\\` +
         `\\theta &= \\operatorname{atan2}(\\lVert\\hat q_1\\times\\hat q_2\\rVert,\\ \\hat q_1\\cdot\\hat q_2) = ${texAngle(angleDeg)}\\end{aligned}`);
 
       viewport.describe(t('arcball.describe', {
