@@ -57,7 +57,7 @@ test.describe('camera', () => {
     // French: the reason in French, the math module's words quoted
     await page.goto('camera/?lang=fr&eye=0,0,5');
     await type(page, 'Œil (eye)', '0 ; 0 ; 0');
-    await expect(page.getByText(/^L’œil est sur la cible : .* camera\.lookAt répond : « The camera cannot look at its own position/)).toBeVisible();
+    await expect(page.getByText(/^L’œil est confondu avec la cible : .* camera\.lookAt répond : « The camera cannot look at its own position/)).toBeVisible();
     // a refused camera in the URL: a notice, and a working page
     await page.goto('camera/?lang=en&eye=1,1,1&target=1,1,1');
     await expect(page.locator('.notice')).toContainText('Ignored URL parameter “eye”: the camera does not exist: The camera cannot look at its own position');
@@ -101,14 +101,44 @@ test.describe('camera', () => {
     await expect(page).toHaveURL(/mode=roll&theta=30&phi=90&roll=35&/);
     await expect(page.getByRole('combobox', { name: 'The camera is set by' })).toHaveValue('roll');
     await page.getByRole('button', { name: 'φ = 0 (the pole)' }).click();
-    await expect(page.getByRole('status').filter({ hasText: 'φ = 0.00°: up y is parallel to the view direction' }))
-      .toContainText('camera.lookAt(eye, target, y) refuses it: “The up vector (0, 1, 0) is parallel to the view direction: choose an up that is not.”');
+    await expect(page.getByRole('status').filter({ hasText: 'φ = 0.00°: the eye is on the vertical through the target, and up y is along the view direction' }))
+      .toContainText('camera.lookAt(eye, target, y) refuses y here: “The up vector (0, 1, 0) is parallel to the view direction: choose an up that is not.”');
+    // at the pole θ is the roll: the page names the θ that sets the house upright, and does not say it cannot
+    await expect(page.getByText('Here θ is the roll: θ = 120.00° sets the house upright.')).toBeVisible();
+    await expect(page.getByText(/cannot cancel it/)).toHaveCount(0);
     // at the pole θ spins the picture, the eye stays
     const eye = await page.getByRole('textbox', { name: 'Eye', exact: true }).inputValue();
     const picture = await insetShot(page);
     await page.getByRole('slider', { name: 'θ' }).fill('80');
     await expect.poll(async () => (await insetShot(page)).equals(picture)).toBe(false);
     await expect(page.getByRole('textbox', { name: 'Eye', exact: true })).toHaveValue(eye);
+  });
+
+  test('at the pole θ = 120° sets the house upright, from the same eye; φ = 180° too; in radians every angle of the prose is in radians', async ({ page }) => {
+    await page.goto('camera/?lang=en&theta=120&phi=0');
+    await expect(page.getByText('The house stands upright in the picture.')).toBeVisible();
+    await expect(page.getByText('Here θ is the roll: θ = 120.00° sets the house upright.')).toBeVisible();
+    await page.goto('camera/?lang=en&theta=0&phi=180');
+    await expect(page.getByText('Here θ is the roll: θ = −60.00° sets the house upright.')).toBeVisible();
+    await expect(page.getByRole('status').filter({ hasText: 'the limit as φ tends to 180° at this θ' })).toBeVisible();
+    await page.goto('camera/?lang=en&units=rad&theta=-30&phi=0');
+    await expect(page.getByText(/φ is its angle from \+y \(1\.57 rad on the horizon\)/)).toBeVisible();
+    await expect(page.getByText(/tipped 0\.61 rad about its own front axis/)).toBeVisible();
+    await expect(page.getByText('Here θ is the roll: θ = 2.0944 rad sets the house upright.')).toBeVisible();
+    await expect(page.locator('main')).not.toContainText(/\d\s*°/);
+  });
+
+  test('a look-at camera far away switched to the spherical camera keeps its distance (no silent clamp to 8); eye = target in a link keeps up', async ({ page }) => {
+    await page.goto('camera/?lang=en&mode=lookat&eye=1000,2,3&target=0,0,0&up=0,1,0');
+    const view = await viewText(page);
+    await page.getByRole('combobox', { name: 'The camera is set by' }).selectOption('spherical');
+    await expect(page.getByRole('textbox', { name: 'Radius, value' })).toHaveValue('1000.01');
+    await expect(page).toHaveURL(/radius=1000\.006/);
+    expect(await viewText(page)).toBe(view);
+    await page.goto('camera/?lang=en&mode=lookat&eye=1,1,1&target=1,1,1&up=0,0,1');
+    await expect(page.locator('.notice')).toContainText('Ignored URL parameter “eye”');
+    await expect(page.locator('.notice')).not.toContainText('“up”');
+    await expect(page.getByRole('textbox', { name: 'Up', exact: true })).toHaveValue('0, 0, 1');
   });
 
   test('the four identities and p in view coordinates, in French with decimal commas', async ({ page }) => {

@@ -47,8 +47,10 @@ describe('camera page: URL state', () => {
     expect(parallel.ignored.map((i) => i.name)).toEqual(['up']);
     expect(parallel.state).toMatchObject({ mode: 'lookat', eye: [5, 0, 0], up: DEFAULT_STATE.up });
     expect(derive(parallel.state).camera.eye).toEqual([5, 0, 0]);
-    // eye straight above the target: y is refused too, so the eye goes back as well
-    expect(parse(new URLSearchParams('eye=0,5,0&up=0,2,0')).ignored.map((i) => i.name)).toEqual(['up', 'eye']);
+    // eye straight above the target with up = 2y: giving up back its default y would not do, the eye's default does: up is kept
+    const above = parse(new URLSearchParams('eye=0,5,0&up=0,2,0'));
+    expect(above.ignored.map((i) => i.name)).toEqual(['eye']);
+    expect(above.state).toMatchObject({ eye: DEFAULT_STATE.eye, up: [0, 2, 0] });
     const zero = parse(new URLSearchParams('up=0,0,0'));
     expect(zero.ignored.map((i) => i.name)).toEqual(['up']);
   });
@@ -112,7 +114,7 @@ describe('camera page: the camera', () => {
     // the target is straight ahead, on −z at the distance
     const d = derive({ ...DEFAULT_STATE, p: [0, 0, 0] });
     expect(maxDiff(d.pView, [0, 0, -DEFAULT_STATE.radius])).toBeLessThan(1e-14);
-    expect(d.pInFront).toBe(true);
+    expect(d.pSide).toBe('front');
   });
   it('the spherical camera’s eye: target + r (sin φ sin θ, cos φ, sin φ cos θ), looking at the target with up towards y', () => {
     const s = sphericalCamera(90, 90, 2, [1, 0, 0], 0);

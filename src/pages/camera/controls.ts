@@ -2,9 +2,10 @@
 import { h } from '../../ui/dom';
 import { angleSlider, numbersField, select, slider } from '../../ui/widgets';
 import type { PageContext } from '../../ui/page';
+import { formatAngle } from '../../i18n';
 import type { Vec3 } from '../../math';
 import {
-  MODES, PHI_RANGE_DEG, PROBLEM_TEXT, RADIUS_RANGE, ROLL_RANGE_DEG, THETA_RANGE_DEG, lookAtOf, withLookAt, withMode, withP, withPreset, withSpherical,
+  MODEL_TILT_DEG, MODES, PHI_RANGE_DEG, PROBLEM_TEXT, RADIUS_RANGE, ROLL_RANGE_DEG, THETA_RANGE_DEG, lookAtOf, withLookAt, withMode, withP, withPreset, withSpherical,
   type Derived, type Mode, type Preset, type State,
 } from './state';
 
@@ -53,10 +54,11 @@ export function createControls(ctx: PageContext<State>, readouts: { stuck: HTMLE
     label: t('camera.radius'), name: 'radius', min: RADIUS_RANGE[0], max: RADIUS_RANGE[1], step: 0.01, unit: '', digits: 2, t, lang,
     onInput: (r) => spherical({ radius: r }),
   });
+  let radiusRange: [number, number] = [...RADIUS_RANGE];
   const lookAtGroup = h('div', { class: 'secondary' }, eyeField.el, targetField.el, upField.el);
   const main = h('section', { class: 'card camera-controls', 'aria-labelledby': 'camera-controls-heading' },
     h('h2', { id: 'camera-controls-heading', text: t('camera.controls') }), modeChoice.el,
-    theta.el, phi.el, roll.el, radius.el, h('p', { class: 'explain secondary', text: t('camera.sphericalHint') }),
+    theta.el, phi.el, roll.el, radius.el, h('p', { class: 'explain secondary', text: t('camera.sphericalHint', { horizon: formatAngle(90, lang, angleUnit, 0) }) }),
     lookAtGroup, h('div', { class: 'secondary' }, pField.el));
 
   const button = (text: string, preset: Preset) => {
@@ -67,7 +69,7 @@ export function createControls(ctx: PageContext<State>, readouts: { stuck: HTMLE
   // a compact embed shows Cam and View instead: the page's subject, in a slide
   const stuck = h('section', { class: 'card secondary', 'aria-labelledby': 'camera-stuck-heading' },
     h('h2', { id: 'camera-stuck-heading', text: t('camera.stuck') }),
-    h('p', { class: 'explain secondary', text: t('camera.stuckIntro') }),
+    h('p', { class: 'explain secondary', text: t('camera.stuckIntro', { tilt: formatAngle(MODEL_TILT_DEG, lang, angleUnit, 0) }) }),
     h('div', { class: 'segments', role: 'group', 'aria-label': t('camera.presets') },
       button(t('camera.presetFront'), 'front'), button(t('camera.presetSide'), 'side'), button(t('camera.presetUpright'), 'upright'), button(t('camera.presetPole'), 'pole')),
     readouts.stuck);
@@ -89,6 +91,11 @@ export function createControls(ctx: PageContext<State>, readouts: { stuck: HTMLE
       theta.set(d.angles.thetaDeg);
       phi.set(d.angles.phiDeg);
       roll.set(d.angles.rollDeg);
+      // a camera carried over from look-at keeps its distance: the slider widens to it (and stays so), never clamps it
+      if (d.angles.radius < radiusRange[0] || d.angles.radius > radiusRange[1]) {
+        radiusRange = [Math.min(radiusRange[0], d.angles.radius), Math.max(radiusRange[1], d.angles.radius)];
+        radius.setRange(...radiusRange);
+      }
       radius.set(d.angles.radius);
     },
   };

@@ -10,6 +10,7 @@ import { wrapDeg } from '../../ui/euler-params';
 import type { Ignored, Parsed } from '../../ui/page';
 import type { MessageKey } from '../../i18n';
 import { maxAbs } from '../../ui/numeric';
+import { claims } from '../../ui/claims';
 
 export type Mode = 'lookat' | 'spherical' | 'roll';
 export const MODES: readonly Mode[] = ['lookat', 'spherical', 'roll'];
@@ -39,8 +40,25 @@ export const DEFAULT_STATE: State = {
 export const THETA_RANGE_DEG = [-180, 180] as const;
 export const PHI_RANGE_DEG = [0, 180] as const;
 export const ROLL_RANGE_DEG = [-180, 180] as const;
+/** The radius slider's range; a camera carried over from look-at keeps its own distance, whatever it is (the slider widens to it). */
 export const RADIUS_RANGE = [1.5, 8] as const;
+/** What a URL's radius may be: positive, up to the distance of two look-at points of the URL (±10⁶ each). */
+const RADIUS_URL_MAX = 1e7;
 const DEG = Math.PI / 180;
+/**
+ * At the pole: |sin φ| ≤ this. The eye is then within 10⁻¹² r of the vertical through the target (θ moves
+ * it by less), and camera.lookAt's own test refuses up = y (|y × back| ≤ 10⁻¹²). On sin φ, not φ = 0 or
+ * 180 exactly: sin(180°) is 1.2 × 10⁻¹⁶ in floating point, not 0.
+ */
+export const POLE_SIN_TOLERANCE = 1e-12;
+/** Within this of a pole (not at it), θ and the roll almost become one angle: said. */
+export const NEAR_POLE_DEG = 5;
+/** The house is upright when its up is within this of the picture's up (degrees; the tilt is shown otherwise, never as 0.00). */
+export const UPRIGHT_TOLERANCE_DEG = 1e-6;
+/** The camera looks along the house's up when its up's projection on the picture is shorter than this (it has no direction there). */
+export const ALONG_TOLERANCE = 1e-6;
+/** p is in the camera's plane when |z_view| ≤ this × max(1, ‖p‖, ‖eye‖): the rounding of View · p. */
+export const PLANE_TOLERANCE = 1e-12;
 const WORLD_UP: Vec3 = [0, 1, 0];
 
 /**
@@ -178,22 +196,33 @@ export function parse(params: URLSearchParams): Parsed<State> {
   const [thetaDeg] = read.numbers('theta', 1, [DEFAULT_STATE.thetaDeg], -1e4, 1e4);
   const [phiDeg] = read.numbers('phi', 1, [DEFAULT_STATE.phiDeg], PHI_RANGE_DEG[0], PHI_RANGE_DEG[1]);
   const [rollDeg] = read.numbers('roll', 1, [DEFAULT_STATE.rollDeg], -1e4, 1e4);
-  const [radius] = read.numbers('radius', 1, [DEFAULT_STATE.radius], RADIUS_RANGE[0], RADIUS_RANGE[1]);
-  // look-at's three vectors together may be refused (eye = target, up ∥ the view direction): the ones named
-  // are given back their defaults, up first, until the camera exists; each one given back is reported
-  const ignored: Ignored[] = [];
-  for (const name of ['up', 'eye', 'target'] as const) {
-    const c = lookAtCamera(eye, target, up);
-    if (c.ok) break;
-    if (!params.has(name) || read.ignored.some((i) => i.name === name)) continue;
-    ignored.push({ name, reason: { key: 'camera.reasonCamera', vars: { why: c.message } } });
-    if (name === 'up') up = DEFAULT_STATE.up;
-    else if (name === 'eye') eye = DEFAULT_STATE.eye;
-    else target = DEFAULT_STATE.target;
+  let [radius] = read.numbers('radius', 1, [DEFAULT_STATE.radius], 0, RADIUS_URL_MAX);
+  if (radius === 0) {
+    read.ignored.push({ name: 'radius', reason: { key: 'camera.reasonRadius' } });
+    radius = DEFAULT_STATE.radius;
   }
-  if (!lookAtCamera(eye, target, up).ok) [eye, target, up] = [DEFAULT_STATE.eye, DEFAULT_STATE.target, DEFAULT_STATE.up];
+  // look-at's three vectors together may be refused (eye = target, up ∥ the view direction): as few of the
+  // named ones as make the camera exist are given back their defaults, each reported with what was wrong;
+  // eye = target is the eye's (or the target's) fault, not up's: up is kept
+  const ignored: Ignored[] = [];
+  const refused = lookAtCamera(eye, target, up);
+  if (!refused.ok) {
+    const order = refused.problem === 'sameEyeTarget' ? ['eye', 'target', 'up'] as const : ['up', 'eye', 'target'] as const;
+    const named = order.filter((name) => params.has(name) && !read.ignored.some((i) => i.name === name));
+    const subsets = [...named.map((a) => [a]), ...named.flatMap((a, i) => named.slice(i + 1).map((b) => [a, b])), named];
+    const given = { eye, target, up };
+    const back = subsets.find((names) => lookAtCamera(...vectors(given, names)).ok) ?? ['eye', 'target', 'up'];
+    [eye, target, up] = vectors(given, back);
+    for (const name of back) if (named.includes(name)) ignored.push({ name, reason: { key: 'camera.reasonCamera', vars: { why: refused.message } } });
+  }
   const state: State = { mode, eye, target, up, p, thetaDeg: wrapDeg(thetaDeg!), phiDeg: phiDeg!, radius: radius!, rollDeg: wrapDeg(rollDeg!) };
   return { state, ignored: [...read.ignored, ...ignored] };
+}
+
+/** eye, target, up as given, the ones named in `back` given back their defaults. */
+function vectors(given: Pick<State, 'eye' | 'target' | 'up'>, back: readonly ('eye' | 'target' | 'up')[]): [Vec3, Vec3, Vec3] {
+  const pick = (name: 'eye' | 'target' | 'up') => (back.includes(name) ? DEFAULT_STATE[name] : given[name]);
+  return [pick('eye'), pick('target'), pick('up')];
 }
 
 /** The mode and its own inputs only: a link says what makes the camera, nothing stale from another mode. */
@@ -252,7 +281,7 @@ export function withSpherical(state: State, changes: Partial<Pick<State, 'thetaD
     ...state, mode,
     thetaDeg: wrapDeg(changes.thetaDeg ?? base.thetaDeg),
     phiDeg: Math.min(PHI_RANGE_DEG[1], Math.max(PHI_RANGE_DEG[0], changes.phiDeg ?? base.phiDeg)),
-    radius: Math.min(RADIUS_RANGE[1], Math.max(RADIUS_RANGE[0], changes.radius ?? base.radius)),
+    radius: changes.radius ?? base.radius, // kept: a look-at camera 1000 away stays 1000 away (the slider widens to it)
     rollDeg: mode === 'roll' ? rollDeg : 0,
     target: changes.target ?? state.target,
   };
@@ -334,7 +363,19 @@ const IDENTITY4 = mat4.identity();
  */
 export function modelTiltDeg(c: Camera): number | null {
   const x = vec3.dot(MODEL_UP, c.right), y = vec3.dot(MODEL_UP, c.up);
-  return Math.hypot(x, y) < 1e-6 ? null : Math.atan2(x, y) / DEG + 0;
+  return Math.hypot(x, y) < ALONG_TOLERANCE ? null : Math.atan2(x, y) / DEG + 0;
+}
+
+/** |sin φ| ≤ POLE_SIN_TOLERANCE: the eye on the vertical through the target, where θ no longer moves it. */
+export const atPoleDeg = (phiDeg: number): boolean => Math.abs(Math.sin(phiDeg * DEG)) <= POLE_SIN_TOLERANCE;
+
+/**
+ * At a pole, the θ that sets the house upright: there the spherical camera's up is −cos φ (sin θ, 0, cos θ),
+ * which must point along the house's up seen from above (or below).
+ */
+function uprightThetaAtPoleDeg(phiDeg: number): number {
+  const c = Math.sign(Math.cos(phiDeg * DEG));
+  return Math.atan2(-c * MODEL_UP[0], -c * MODEL_UP[2]) / DEG + 0;
 }
 
 type Vec4 = [number, number, number, number];
@@ -345,8 +386,11 @@ export interface Derived {
   readonly angles: Angles;
   /** camera.lookAt(eye, target, y) refused (the spherical camera at a pole): its message, else null. */
   readonly refusal: string | null;
-  /** φ at 0° or 180°: up y is along the view direction. */
+  /** The spherical camera at a pole (atPoleDeg): up y along the view direction, θ a roll; which pole (0 or 180). */
   readonly atPole: boolean;
+  readonly poleDeg: 0 | 180;
+  /** The spherical camera within NEAR_POLE_DEG of a pole, not at it. */
+  readonly nearPole: boolean;
   /** Cam · View and View · Cam, and how far each is from I. */
   readonly camView: Mat4;
   readonly viewCam: Mat4;
@@ -359,10 +403,19 @@ export interface Derived {
   /** p in view coordinates (View · p), and Cam · (View · p), which is p again. */
   readonly pView: Vec3;
   readonly pBack: Vec3;
-  /** p in front of the camera (z_view < 0: the camera looks along −z). */
-  readonly pInFront: boolean;
   /** The tipped model's up on screen (degrees from the picture's up), null when seen along it. */
   readonly modelTiltDeg: number | null;
+  /** |tilt| ≤ UPRIGHT_TOLERANCE_DEG. */
+  readonly upright: boolean;
+  /**
+   * Why the picture is as it is, by the mode: 'roll' (the third angle turns it), 'pole' (the spherical camera
+   * at a pole, where θ acts as the roll: uprightThetaDeg sets the house upright), 'stuck' (the spherical
+   * camera elsewhere, tipped: it cannot cancel the tilt from here), or null (nothing to say).
+   */
+  readonly tiltWhy: 'roll' | 'pole' | 'stuck' | null;
+  readonly uprightThetaDeg: number | null;
+  /** p in front (z_view < 0), in the camera's plane (|z_view| within PLANE_TOLERANCE) or behind. */
+  readonly pSide: 'front' | 'plane' | 'behind';
 }
 
 export function derive(state: State): Derived {
@@ -380,14 +433,36 @@ export function derive(state: State): Derived {
     ...viewOfFrame.map((v, i) => maxAbs(v.map((x, j) => x - e(i)[j]!))),
   );
   const pView = mat4.transformPoint(c.View, state.p);
+  const spherical = state.mode !== 'lookat';
+  const atPole = spherical && atPoleDeg(state.phiDeg);
+  const tilt = modelTiltDeg(c);
+  const upright = tilt !== null && Math.abs(tilt) <= UPRIGHT_TOLERANCE_DEG;
+  const tiltWhy = state.mode === 'roll' ? 'roll' : !spherical ? null : atPole ? 'pole' : tilt !== null && !upright ? 'stuck' : null;
+  const planeTolerance = PLANE_TOLERANCE * Math.max(1, vec3.length(state.p), vec3.length(c.eye));
   return {
-    camera: c, angles, refusal,
-    atPole: state.mode !== 'lookat' && (state.phiDeg === 0 || state.phiDeg === 180),
+    camera: c, angles, refusal, atPole, poleDeg: state.phiDeg < 90 ? 0 : 180,
+    nearPole: spherical && !atPole && Math.min(state.phiDeg, 180 - state.phiDeg) < NEAR_POLE_DEG,
     camView, viewCam,
     camViewError: maxAbs(camView.map((x, i) => x - IDENTITY4[i]!)),
     viewCamError: maxAbs(viewCam.map((x, i) => x - IDENTITY4[i]!)),
     camColumns, viewOfFrame, identitiesError,
-    pView, pBack: mat4.transformPoint(c.Cam, pView), pInFront: pView[2] < 0,
-    modelTiltDeg: modelTiltDeg(c),
+    pView, pBack: mat4.transformPoint(c.Cam, pView),
+    pSide: Math.abs(pView[2]) <= planeTolerance ? 'plane' : pView[2] < 0 ? 'front' : 'behind',
+    modelTiltDeg: tilt, upright, tiltWhy, uprightThetaDeg: tiltWhy === 'pole' ? uprightThetaAtPoleDeg(state.phiDeg) : null,
   };
 }
+
+/**
+ * Every conditional sentence of the page and the predicate that decides it in derive (or in the
+ * transitions), with its tolerance: the audit list, checked by tests/unit/claims-camera.test.ts.
+ */
+export const CLAIMS = claims([
+  { predicate: 'Derived.atPole', messages: ['camera.pole', 'camera.tiltPole'], tolerance: '|sin φ| ≤ POLE_SIN_TOLERANCE = 10⁻¹² (φ = 180° gives 1.2 × 10⁻¹⁶): the eye within 10⁻¹² r of the vertical, θ a roll' },
+  { predicate: 'Derived.refusal', messages: ['camera.poleRefusal'], tolerance: 'camera.lookAt(eye, target, y) itself: |y × back| ≤ 10⁻¹² ‖y‖, its message quoted' },
+  { predicate: 'Derived.nearPole', messages: ['camera.nearPole'], tolerance: 'not at the pole, and min(φ, 180° − φ) < NEAR_POLE_DEG = 5°' },
+  { predicate: 'Derived.modelTiltDeg', messages: ['camera.tilt', 'camera.tiltNone'], tolerance: 'the house’s up projected on the picture shorter than ALONG_TOLERANCE = 10⁻⁶: no direction on screen' },
+  { predicate: 'Derived.upright', messages: ['camera.tiltUpright'], tolerance: '|tilt| ≤ UPRIGHT_TOLERANCE_DEG = 10⁻⁶°; a tilt past it is shown, in × 10ⁿ form if the decimals would read 0' },
+  { predicate: 'Derived.tiltWhy', messages: ['camera.tiltRoll', 'camera.tiltPole', 'camera.tiltSpherical'], tolerance: 'the mode; at the pole (atPole) θ is the roll, and uprightThetaDeg sets the house upright; elsewhere the spherical camera, tipped (not upright), cannot cancel it' },
+  { predicate: 'Derived.pSide', messages: ['camera.pFront', 'camera.pPlane', 'camera.pBehind'], tolerance: '|z_view| ≤ PLANE_TOLERANCE × max(1, ‖p‖, ‖eye‖) = 10⁻¹² ×: in the camera’s plane; else its sign' },
+  { predicate: 'lookAtCamera → Problem', messages: ['camera.problemSame', 'camera.problemZeroUp', 'camera.problemParallel', 'camera.problemNonFinite'], tolerance: 'camera.lookAt’s own tests: eye = target exactly, |up × back| ≤ 10⁻¹² ‖up‖; a URL gives back the defaults of as few named vectors as make the camera exist' },
+]);

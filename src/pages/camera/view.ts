@@ -233,13 +233,18 @@ export function createView(ctx: PageContext<State>, orbit: (dThetaDeg: number, d
 
       // ---- the spherical camera, stuck ----
       const tilt = d.modelTiltDeg;
-      setText(tiltNote, tilt === null ? t('camera.tiltNone') : Math.abs(tilt) < 0.05 ? t('camera.tiltUpright') : t('camera.tilt', { tilt: angle(tilt) }));
-      setText(tiltWhy, state.mode === 'roll' ? t('camera.tiltRoll', { roll: angle(state.rollDeg) })
-        : state.mode === 'spherical' && tilt !== null && Math.abs(tilt) >= 0.05 ? t('camera.tiltSpherical') : '');
+      setText(tiltNote, tilt === null ? t('camera.tiltNone') : d.upright ? t('camera.tiltUpright') : t('camera.tilt', { tilt: formatAngle(tilt, lang, angleUnit, 2, 'scientific') }));
+      const why = {
+        roll: () => t('camera.tiltRoll', { roll: angle(state.rollDeg) }),
+        pole: () => t('camera.tiltPole', { theta: angle(d.uprightThetaDeg!) }),
+        stuck: () => t('camera.tiltSpherical'),
+      } as const;
+      setText(tiltWhy, d.tiltWhy === null ? '' : why[d.tiltWhy]());
       tiltWhy.hidden = tiltWhy.textContent === '';
       const phi = d.angles.phiDeg;
-      setText(poleNote, d.refusal !== null ? t('camera.pole', { phi: angle(phi), math: d.refusal })
-        : state.mode !== 'lookat' && Math.min(phi, 180 - phi) < 5 ? t('camera.nearPole', { phi: angle(phi) }) : '');
+      const refusal = d.refusal === null ? '' : t('camera.poleRefusal', { math: d.refusal });
+      setText(poleNote, d.atPole ? `${t('camera.pole', { phi: angle(phi), pole: formatAngle(d.poleDeg, lang, angleUnit, 0) })} ${refusal}`.trim()
+        : d.nearPole ? t('camera.nearPole', { phi: angle(phi) }) : refusal);
 
       // ---- Cam and View ----
       // the symbols, then the numbers under them: one line would not fit a card at 1024 px (nor a compact embed)
@@ -262,8 +267,8 @@ export function createView(ctx: PageContext<State>, orbit: (dThetaDeg: number, d
       setText(pWorldNote, t('camera.pWorld', { p: tuple(state.p) }));
       pFormula.set(`\\begin{aligned}\\mathrm{View}\\,p &= \\mathrm{View}\\,${texTuple([...state.p, 1])}^{\\mathsf T}\\\\&= ${texTuple([...d.pView, 1])}^{\\mathsf T}\\end{aligned}`);
       setText(pViewNote, t('camera.pView', {
-        pv: tuple(d.pView), x: formatNumber(x, lang, 4), y: formatNumber(y, lang, 4), z: formatNumber(z, lang, 4),
-        where: t(d.pInFront ? 'camera.pFront' : 'camera.pBehind'),
+        pv: tuple(d.pView), x: formatNumber(x, lang, 4), y: formatNumber(y, lang, 4), z: formatNumber(z, lang, 4, 'scientific'), // z < 0 never reads −0.0000
+        where: t(({ front: 'camera.pFront', plane: 'camera.pPlane', behind: 'camera.pBehind' } as const)[d.pSide]),
       }));
       setText(pBackNote, t('camera.pBack', { p: tuple(d.pBack) }));
     },
