@@ -27,6 +27,24 @@ test.describe('arcball', () => {
     expect(consoleErrors).toEqual([]);
   });
 
+  test('on the hyperbola q is longer than 1 (never shorter), ‖q‖ per point', async ({ page }) => {
+    await page.goto('arcball/?lang=en');
+    await expect(page.getByText(/^p₂: d = 0\.8276, on the hyperbola .* ‖q‖ = 1\.0247 > 1, normalized/)).toBeVisible();
+    await expect(page.getByText(/^p₁: d = 0\.3606, on the sphere .* ‖q‖ = 1, normalized/)).toBeVisible();
+    await expect(page.getByText(/q is longer than 1 there/)).toBeVisible();
+    await expect(page.locator('main')).not.toContainText('shorter');
+  });
+
+  test('at 1/√2 d is shown with the digits that keep it on its side; p₁ = p₂: R the identity; in French, longer too', async ({ page }) => {
+    // just past 1/√2 = 0.70710678…: 0.7071 would read as below it
+    await page.goto('arcball/?lang=en&p1=0.7071067812,0&p2=0.7071067812,0');
+    await expect(page.getByText(/^p₁: d = 0\.70711, on the hyperbola .* ‖q‖ = 1, normalized/)).toBeVisible();
+    await expect(page.getByText('p₁ and p₂ project on the same direction (‖q̂₁ × q̂₂‖ ≤ 10⁻⁹): R is the identity.')).toBeVisible();
+    await page.goto('arcball/?lang=fr');
+    await expect(page.getByText(/‖q‖ = 1,0247 > 1/)).toBeVisible();
+    await expect(page.getByText(/q y est plus long que 1/)).toBeVisible();
+  });
+
   test('a pointer drag on the object turns it: q and the URL change; a drag outside the ball turns the view, not q', async ({ page }) => {
     await page.goto('arcball/?lang=en');
     const box = (await page.locator('.viewport canvas').boundingBox())!;

@@ -138,7 +138,7 @@ test.describe('camera', () => {
     await page.goto('camera/?lang=en&mode=lookat&eye=1,1,1&target=1,1,1&up=0,0,1');
     await expect(page.locator('.notice')).toContainText('Ignored URL parameter “eye”');
     await expect(page.locator('.notice')).not.toContainText('“up”');
-    await expect(page.getByRole('textbox', { name: 'Up', exact: true })).toHaveValue('0, 0, 1');
+    await expect(page.getByRole('textbox', { name: 'Up', exact: true })).toHaveValue('0.0000, 0.0000, 1.0000');
   });
 
   test('the four identities and p in view coordinates, in French with decimal commas', async ({ page }) => {

@@ -9,7 +9,7 @@ import fc from 'fast-check';
 import * as THREE from 'three';
 import { mat4 as gl, type mat4 as GlMat4 } from './gl64';
 import {
-  CLAIMS, DEFAULT_STATE, MODEL_UP, derive, parse, serialize, withMode, withPreset, withSpherical, lookAtCamera, type State,
+  CLAIMS, DEFAULT_STATE, MODEL_UP, derive, droppedRollDeg, parse, serialize, withMode, withPreset, withSpherical, lookAtCamera, type State,
 } from '../../src/pages/camera/state';
 import { messages } from '../../src/pages/camera/messages';
 import type { Vec3 } from '../../src/math';
@@ -127,6 +127,31 @@ describe('camera claims: the roll', () => {
       expect(angleGap(d.modelTiltDeg!, ownTilt(straight.right, straight.up) + roll)).toBeLessThan(1e-9);
     });
   }
+});
+
+describe('camera claims: a roll dropped is said (the spherical camera has none)', () => {
+  const cases: readonly (readonly [string, State, number | null])[] = [
+    ['a look-at camera with up (1, 1, 0)', { ...DEFAULT_STATE, mode: 'lookat', eye: [0, 0, 4], target: [0, 0, 0], up: [1, 1, 0] }, -45],
+    ['the roll mode at 35°', { ...DEFAULT_STATE, mode: 'roll', rollDeg: 35 }, 35],
+    ['the roll mode at 180°', { ...DEFAULT_STATE, mode: 'roll', rollDeg: 180 }, 180],
+    ['the roll mode at 0', { ...DEFAULT_STATE, mode: 'roll', rollDeg: 0 }, null],
+    ['a look-at camera with up y', { ...DEFAULT_STATE, mode: 'lookat', eye: [0, 0, 4], target: [0, 0, 0], up: [0, 1, 0] }, null],
+  ];
+  for (const [name, s, roll] of cases) {
+    it(`${name}: ${roll === null ? 'nothing dropped' : `the roll ${roll}° dropped, and the picture turns back by it (gl-matrix)`}`, () => {
+      const dropped = droppedRollDeg(s, 'spherical');
+      if (roll === null) return expect(dropped).toBeNull();
+      expect(angleGap(dropped!, roll)).toBeLessThan(1e-9);
+      const before = derive(s).camera, after = derive(withMode(s, 'spherical')).camera;
+      const own = (c: typeof before) => glView(c.eye, c.target, c.up);
+      const [b, a] = [own(before), own(after)];
+      expect(angleGap(ownTilt(b.right, b.up) - ownTilt(a.right, a.up), roll)).toBeLessThan(1e-9);
+    });
+  }
+  it('choosing look-at or the roll mode drops nothing', () => {
+    const s: State = { ...DEFAULT_STATE, mode: 'roll', rollDeg: 35 };
+    expect([droppedRollDeg(s, 'lookat'), droppedRollDeg(s, 'roll')]).toEqual([null, null]);
+  });
 });
 
 describe('camera claims: p in front, beside or behind', () => {

@@ -1,11 +1,11 @@
 /** Inputs → new states: the mode; look-at's eye, target, up; θ, φ, roll, radius (sliders or a drag on the small view); p; the named views. */
-import { h } from '../../ui/dom';
+import { h, setText } from '../../ui/dom';
 import { angleSlider, numbersField, select, slider } from '../../ui/widgets';
 import type { PageContext } from '../../ui/page';
 import { formatAngle } from '../../i18n';
 import type { Vec3 } from '../../math';
 import {
-  MODEL_TILT_DEG, MODES, PHI_RANGE_DEG, PROBLEM_TEXT, RADIUS_RANGE, ROLL_RANGE_DEG, THETA_RANGE_DEG, lookAtOf, withLookAt, withMode, withP, withPreset, withSpherical,
+  MODEL_TILT_DEG, MODES, droppedRollDeg, PHI_RANGE_DEG, PROBLEM_TEXT, RADIUS_RANGE, ROLL_RANGE_DEG, THETA_RANGE_DEG, lookAtOf, withLookAt, withMode, withP, withPreset, withSpherical,
   type Derived, type Mode, type Preset, type State,
 } from './state';
 
@@ -23,7 +23,17 @@ export function createControls(ctx: PageContext<State>, readouts: { stuck: HTMLE
   const { t, lang, angleUnit } = ctx;
   const set = (f: (s: State) => State) => ctx.setState(f(ctx.getState()));
 
-  const modeChoice = select<Mode>(t('camera.mode'), MODES.map((value) => ({ value, text: t(MODE_TEXT[value]) })), (mode) => set((s) => withMode(s, mode)));
+  // a mode that cannot hold the camera's roll drops it: said under the choice, until the state changes again
+  const modeNote = h('p', { class: 'explain', role: 'status' });
+  let noted: State | null = null;
+  const modeChoice = select<Mode>(t('camera.mode'), MODES.map((value) => ({ value, text: t(MODE_TEXT[value]) })), (mode) => {
+    const s = ctx.getState();
+    const dropped = droppedRollDeg(s, mode);
+    const next = withMode(s, mode);
+    noted = dropped === null ? null : next;
+    setText(modeNote, dropped === null ? '' : t('camera.rollDropped', { roll: formatAngle(dropped, lang, angleUnit, 2) }));
+    ctx.setState(next);
+  });
   /** A look-at vector typed: taken, or why camera.lookAt refuses it, at the field, and the camera kept. */
   const lookAtField = (label: string, which: 'eye' | 'target' | 'up') => numbersField({
     label, count: 3, t, lang,
@@ -57,7 +67,7 @@ export function createControls(ctx: PageContext<State>, readouts: { stuck: HTMLE
   let radiusRange: [number, number] = [...RADIUS_RANGE];
   const lookAtGroup = h('div', { class: 'secondary' }, eyeField.el, targetField.el, upField.el);
   const main = h('section', { class: 'card camera-controls', 'aria-labelledby': 'camera-controls-heading' },
-    h('h2', { id: 'camera-controls-heading', text: t('camera.controls') }), modeChoice.el,
+    h('h2', { id: 'camera-controls-heading', text: t('camera.controls') }), modeChoice.el, modeNote,
     theta.el, phi.el, roll.el, radius.el, h('p', { class: 'explain secondary', text: t('camera.sphericalHint', { horizon: formatAngle(90, lang, angleUnit, 0) }) }),
     lookAtGroup, h('div', { class: 'secondary' }, pField.el));
 
@@ -82,6 +92,10 @@ export function createControls(ctx: PageContext<State>, readouts: { stuck: HTMLE
       ctx.setState(withSpherical(s, { thetaDeg: thetaDeg + dThetaDeg, phiDeg: phiDeg + dPhiDeg }));
     },
     update(state, d) {
+      if (noted !== state) {
+        noted = null;
+        setText(modeNote, '');
+      }
       modeChoice.set(state.mode);
       const look = lookAtOf(state);
       eyeField.set(look.eye);

@@ -276,7 +276,7 @@ export function withSpherical(state: State, changes: Partial<Pick<State, 'thetaD
   const base: Angles = state.mode === 'lookat' ? anglesOf(currentCamera(state).camera, state.thetaDeg)
     : { thetaDeg: state.thetaDeg, phiDeg: state.phiDeg, radius: state.radius, rollDeg: state.mode === 'roll' ? state.rollDeg : 0 };
   const rollDeg = wrapDeg(changes.rollDeg ?? base.rollDeg);
-  const mode: Mode = changes.rollDeg !== undefined || state.mode === 'roll' || Math.abs(rollDeg) > 1e-9 ? 'roll' : 'spherical';
+  const mode: Mode = changes.rollDeg !== undefined || state.mode === 'roll' || Math.abs(rollDeg) > ROLL_TOLERANCE_DEG ? 'roll' : 'spherical';
   return {
     ...state, mode,
     thetaDeg: wrapDeg(changes.thetaDeg ?? base.thetaDeg),
@@ -285,6 +285,16 @@ export function withSpherical(state: State, changes: Partial<Pick<State, 'thetaD
     rollDeg: mode === 'roll' ? rollDeg : 0,
     target: changes.target ?? state.target,
   };
+}
+
+/** A roll within this of 0 (degrees) is none: the mode stays 'spherical', and none is dropped. */
+export const ROLL_TOLERANCE_DEG = 1e-9;
+
+/** The roll that choosing `mode` drops (the spherical camera has none), for the page to say so; null when none is. */
+export function droppedRollDeg(state: State, mode: Mode): number | null {
+  if (mode !== 'spherical' || state.mode === 'spherical') return null;
+  const roll = state.mode === 'roll' ? state.rollDeg : anglesOf(currentCamera(state).camera, state.thetaDeg).rollDeg;
+  return Math.abs(roll) > ROLL_TOLERANCE_DEG ? roll : null;
 }
 
 /** The mode chosen: the camera is carried over as each mode can hold it (the spherical one drops the roll: it has none). */
@@ -464,5 +474,6 @@ export const CLAIMS = claims([
   { predicate: 'Derived.upright', messages: ['camera.tiltUpright'], tolerance: '|tilt| ≤ UPRIGHT_TOLERANCE_DEG = 10⁻⁶°; a tilt past it is shown, in × 10ⁿ form if the decimals would read 0' },
   { predicate: 'Derived.tiltWhy', messages: ['camera.tiltRoll', 'camera.tiltPole', 'camera.tiltSpherical'], tolerance: 'the mode; at the pole (atPole) θ is the roll, and uprightThetaDeg sets the house upright; elsewhere the spherical camera, tipped (not upright), cannot cancel it' },
   { predicate: 'Derived.pSide', messages: ['camera.pFront', 'camera.pPlane', 'camera.pBehind'], tolerance: '|z_view| ≤ PLANE_TOLERANCE × max(1, ‖p‖, ‖eye‖) = 10⁻¹² ×: in the camera’s plane; else its sign' },
+  { predicate: 'droppedRollDeg', messages: ['camera.rollDropped'], tolerance: '|roll| > ROLL_TOLERANCE_DEG = 10⁻⁹°: choosing the spherical camera drops it, said at the mode' },
   { predicate: 'lookAtCamera → Problem', messages: ['camera.problemSame', 'camera.problemZeroUp', 'camera.problemParallel', 'camera.problemNonFinite'], tolerance: 'camera.lookAt’s own tests: eye = target exactly, |up × back| ≤ 10⁻¹² ‖up‖; a URL gives back the defaults of as few named vectors as make the camera exist' },
 ]);
