@@ -120,7 +120,7 @@ test.describe('camera', () => {
     await expect(page.getByText('Here θ is the roll: θ = 120.00° sets the house upright.')).toBeVisible();
     await page.goto('camera/?lang=en&theta=0&phi=180');
     await expect(page.getByText('Here θ is the roll: θ = −60.00° sets the house upright.')).toBeVisible();
-    await expect(page.getByRole('status').filter({ hasText: 'the limit as φ tends to 180° at this θ' })).toBeVisible();
+    await expect(page.getByRole('status').filter({ hasText: 'the limit as φ tends to 180.00° at this θ' })).toBeVisible();
     await page.goto('camera/?lang=en&units=rad&theta=-30&phi=0');
     await expect(page.getByText(/φ is its angle from \+y \(1\.57 rad on the horizon\)/)).toBeVisible();
     await expect(page.getByText(/tipped 0\.61 rad about its own front axis/)).toBeVisible();

@@ -243,7 +243,7 @@ export function createView(ctx: PageContext<State>, orbit: (dThetaDeg: number, d
       tiltWhy.hidden = tiltWhy.textContent === '';
       const phi = d.angles.phiDeg;
       const refusal = d.refusal === null ? '' : t('camera.poleRefusal', { math: d.refusal });
-      setText(poleNote, d.atPole ? `${t('camera.pole', { phi: angle(phi), pole: formatAngle(d.poleDeg, lang, angleUnit, 0) })} ${refusal}`.trim()
+      setText(poleNote, d.atPole ? `${t('camera.pole', { phi: angle(phi), pole: angle(d.poleDeg) })} ${refusal}`.trim()
         : d.nearPole ? t('camera.nearPole', { phi: angle(phi) }) : refusal);
 
       // ---- Cam and View ----
