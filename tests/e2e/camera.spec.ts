@@ -141,6 +141,15 @@ test.describe('camera', () => {
     await expect(page.getByRole('textbox', { name: 'Up', exact: true })).toHaveValue('0.0000, 0.0000, 1.0000');
   });
 
+  test('choosing the spherical camera from a rolled one says the roll it drops, until the next change', async ({ page }) => {
+    await page.goto('camera/?lang=en&mode=roll&roll=35');
+    await page.getByRole('combobox', { name: 'The camera is set by' }).selectOption('spherical');
+    const note = page.getByText('The spherical camera has no roll: the camera’s roll of 35.00° is dropped');
+    await expect(note).toBeVisible();
+    await page.getByRole('slider', { name: 'θ' }).fill('10');
+    await expect(note).toHaveCount(0);
+  });
+
   test('the four identities and p in view coordinates, in French with decimal commas', async ({ page }) => {
     await page.goto('camera/?lang=fr&eye=0,0,5&p=1,2,3');
     await expect(page.getByText('View · p = (1,0000 ; 2,0000 ; −2,0000)', { exact: false })).toBeVisible();
