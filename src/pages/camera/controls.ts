@@ -1,10 +1,11 @@
 /** Inputs → new states: the mode; look-at's eye, target, up; θ, φ, roll, radius (sliders or a drag on the small view); p; the named views. */
-import { h } from '../../ui/dom';
+import { h, setText } from '../../ui/dom';
 import { angleSlider, numbersField, select, slider } from '../../ui/widgets';
 import type { PageContext } from '../../ui/page';
+import { formatAngle } from '../../i18n';
 import type { Vec3 } from '../../math';
 import {
-  MODES, PHI_RANGE_DEG, PROBLEM_TEXT, RADIUS_RANGE, ROLL_RANGE_DEG, THETA_RANGE_DEG, lookAtOf, withLookAt, withMode, withP, withPreset, withSpherical,
+  MODEL_TILT_DEG, MODES, droppedRollDeg, PHI_RANGE_DEG, PROBLEM_TEXT, RADIUS_RANGE, ROLL_RANGE_DEG, THETA_RANGE_DEG, lookAtOf, withLookAt, withMode, withP, withPreset, withSpherical,
   type Derived, type Mode, type Preset, type State,
 } from './state';
 
@@ -22,7 +23,17 @@ export function createControls(ctx: PageContext<State>, readouts: { stuck: HTMLE
   const { t, lang, angleUnit } = ctx;
   const set = (f: (s: State) => State) => ctx.setState(f(ctx.getState()));
 
-  const modeChoice = select<Mode>(t('camera.mode'), MODES.map((value) => ({ value, text: t(MODE_TEXT[value]) })), (mode) => set((s) => withMode(s, mode)));
+  // a mode that cannot hold the camera's roll drops it: said under the choice, until the state changes again
+  const modeNote = h('p', { class: 'explain', role: 'status' });
+  let noted: State | null = null;
+  const modeChoice = select<Mode>(t('camera.mode'), MODES.map((value) => ({ value, text: t(MODE_TEXT[value]) })), (mode) => {
+    const s = ctx.getState();
+    const dropped = droppedRollDeg(s, mode);
+    const next = withMode(s, mode);
+    noted = dropped === null ? null : next;
+    setText(modeNote, dropped === null ? '' : t('camera.rollDropped', { roll: formatAngle(dropped, lang, angleUnit, 2) }));
+    ctx.setState(next);
+  });
   /** A look-at vector typed: taken, or why camera.lookAt refuses it, at the field, and the camera kept. */
   const lookAtField = (label: string, which: 'eye' | 'target' | 'up') => numbersField({
     label, count: 3, t, lang,
@@ -53,10 +64,11 @@ export function createControls(ctx: PageContext<State>, readouts: { stuck: HTMLE
     label: t('camera.radius'), name: 'radius', min: RADIUS_RANGE[0], max: RADIUS_RANGE[1], step: 0.01, unit: '', digits: 2, t, lang,
     onInput: (r) => spherical({ radius: r }),
   });
+  let radiusRange: [number, number] = [...RADIUS_RANGE];
   const lookAtGroup = h('div', { class: 'secondary' }, eyeField.el, targetField.el, upField.el);
   const main = h('section', { class: 'card camera-controls', 'aria-labelledby': 'camera-controls-heading' },
-    h('h2', { id: 'camera-controls-heading', text: t('camera.controls') }), modeChoice.el,
-    theta.el, phi.el, roll.el, radius.el, h('p', { class: 'explain secondary', text: t('camera.sphericalHint') }),
+    h('h2', { id: 'camera-controls-heading', text: t('camera.controls') }), modeChoice.el, modeNote,
+    theta.el, phi.el, roll.el, radius.el, h('p', { class: 'explain secondary', text: t('camera.sphericalHint', { horizon: formatAngle(90, lang, angleUnit, 0) }) }),
     lookAtGroup, h('div', { class: 'secondary' }, pField.el));
 
   const button = (text: string, preset: Preset) => {
@@ -67,7 +79,7 @@ export function createControls(ctx: PageContext<State>, readouts: { stuck: HTMLE
   // a compact embed shows Cam and View instead: the page's subject, in a slide
   const stuck = h('section', { class: 'card secondary', 'aria-labelledby': 'camera-stuck-heading' },
     h('h2', { id: 'camera-stuck-heading', text: t('camera.stuck') }),
-    h('p', { class: 'explain secondary', text: t('camera.stuckIntro') }),
+    h('p', { class: 'explain secondary', text: t('camera.stuckIntro', { tilt: formatAngle(MODEL_TILT_DEG, lang, angleUnit, 0) }) }),
     h('div', { class: 'segments', role: 'group', 'aria-label': t('camera.presets') },
       button(t('camera.presetFront'), 'front'), button(t('camera.presetSide'), 'side'), button(t('camera.presetUpright'), 'upright'), button(t('camera.presetPole'), 'pole')),
     readouts.stuck);
@@ -80,6 +92,10 @@ export function createControls(ctx: PageContext<State>, readouts: { stuck: HTMLE
       ctx.setState(withSpherical(s, { thetaDeg: thetaDeg + dThetaDeg, phiDeg: phiDeg + dPhiDeg }));
     },
     update(state, d) {
+      if (noted !== state) {
+        noted = null;
+        setText(modeNote, '');
+      }
       modeChoice.set(state.mode);
       const look = lookAtOf(state);
       eyeField.set(look.eye);
@@ -89,6 +105,11 @@ export function createControls(ctx: PageContext<State>, readouts: { stuck: HTMLE
       theta.set(d.angles.thetaDeg);
       phi.set(d.angles.phiDeg);
       roll.set(d.angles.rollDeg);
+      // a camera carried over from look-at keeps its distance: the slider widens to it (and stays so), never clamps it
+      if (d.angles.radius < radiusRange[0] || d.angles.radius > radiusRange[1]) {
+        radiusRange = [Math.min(radiusRange[0], d.angles.radius), Math.max(radiusRange[1], d.angles.radius)];
+        radius.setRange(...radiusRange);
+      }
       radius.set(d.angles.radius);
     },
   };
