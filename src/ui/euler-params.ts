@@ -1,4 +1,9 @@
-/** Euler angles in degrees as the sliders and URLs hold them: one rule for every page. */
+/**
+ * Euler angles in degrees as the sliders and URLs hold them: one rule for every page. Angles are kept
+ * exactly as typed (400°, β = 100° in XYZ): the Euler lerp interpolates them and their quaternion's
+ * sign follows them. A slider whose range cannot show a value clamps its thumb; its field and the URL
+ * keep the value. The same rotation's canonical angles may be shown beside, never instead.
+ */
 import { euler, quat, type EulerConvention, type Vec3 } from '../math';
 import type { ParamReader } from './url';
 
@@ -12,7 +17,7 @@ export function middleRangeDeg(convention: EulerConvention): [number, number] {
   return [lo / DEG, hi / DEG];
 }
 
-/** Angles as the sliders show them: unchanged when within their ranges, else the same rotation's canonical angles (e.g. 400° → 40°). */
+/** The same rotation's angles within the sliders' ranges: unchanged when already there, else euler.fromQuat's (400° → 40°). A form to show beside the typed angles. */
 export function canonicalAnglesDeg(anglesDeg: Vec3, convention: EulerConvention): Vec3 {
   const [lo, hi] = middleRangeDeg(convention);
   const inRange = Math.abs(anglesDeg[0]) <= 180 && Math.abs(anglesDeg[2]) <= 180 && anglesDeg[1] >= lo && anglesDeg[1] <= hi;
@@ -31,18 +36,14 @@ export function wrapDeg(deg: number): number {
   return r > 180 ? r - 360 : r < -180 ? r + 360 : r;
 }
 
-/**
- * One of the three angles changed: the transition both pages' sliders use. Any finite angle is
- * taken (a field accepts 720°) and the state stays canonical: the angle wrapped, then the same
- * rotation's canonical angles if the middle one left its range (β = 100° in XYZ).
- */
-export function withAngle<S extends { readonly anglesDeg: Vec3; readonly convention: EulerConvention }>(state: S, index: 0 | 1 | 2, deg: number): S {
+/** One of the three angles changed (a slider or its field): any finite angle, kept as typed (720° stays 720°). */
+export function withAngle<S extends { readonly anglesDeg: Vec3 }>(state: S, index: 0 | 1 | 2, deg: number): S {
   const anglesDeg: [number, number, number] = [...state.anglesDeg];
-  anglesDeg[index] = wrapDeg(deg);
-  return { ...state, anglesDeg: canonicalAnglesDeg(anglesDeg, state.convention) };
+  anglesDeg[index] = deg;
+  return { ...state, anglesDeg };
 }
 
-/** A URL parameter of three Euler angles in degrees (within ±10⁴°, as every page's fields), kept canonical. */
-export function eulerAnglesParam(read: ParamReader, name: string, fallback: Vec3, convention: EulerConvention): Vec3 {
-  return canonicalAnglesDeg(read.numbers(name, 3, fallback, -1e4, 1e4) as unknown as Vec3, convention);
+/** A URL parameter of three Euler angles in degrees (within ±10⁴°, as every page's fields), kept as written. */
+export function eulerAnglesParam(read: ParamReader, name: string, fallback: Vec3): Vec3 {
+  return read.numbers(name, 3, fallback, -1e4, 1e4) as unknown as Vec3;
 }

@@ -157,18 +157,18 @@ test.describe('euler', () => {
     await expect(page.getByRole('textbox', { name: 'Other orientation (α, β, γ) (°)' })).toHaveValue('-80.0, 30.0, 150.0');
   });
 
-  test('angles typed beyond their range are said to be taken as the same angles (390° as 30°), or as the same orientation', async ({ page }) => {
+  test('angles typed beyond their range are kept as typed, the same angles (390° as 30°) or the same orientation said beside', async ({ page }) => {
     await page.goto('euler/?lang=en&euler=30,60,20');
     const field = page.getByRole('textbox', { name: 'Other orientation (α, β, γ) (°)' });
     await field.fill('390, 60, 20');
     await field.press('Enter');
-    await expect(page).toHaveURL(/to=30,60,20&/);
-    await expect(page.getByText('α = 390.0° is the same angle as 30.0°: the Euler path interpolates the angles from (30.0°, 60.0°, 20.0°) to (30.0°, 60.0°, 20.0°).')).toBeVisible();
-    await expect(field).toHaveValue('30.0, 60.0, 20.0');
+    await expect(page).toHaveURL(/to=390,60,20&/);
+    await expect(page.getByText('α = 390.0° is the same angle as 30.0°: the Euler path interpolates the angles as typed, from (30.0°, 60.0°, 20.0°) to (390.0°, 60.0°, 20.0°).')).toBeVisible();
+    await expect(field).toHaveValue('390, 60, 20');
     await expect(field).not.toHaveAttribute('aria-invalid', 'true');
     await field.fill('30, 100, 20');
     await field.press('Enter');
-    await expect(page).toHaveURL(/to=-150,80,-160&/);
+    await expect(page).toHaveURL(/to=30,100,20&/);
     await expect(page.getByText(/^\(30\.0°, 100\.0°, 20\.0°\) is the same orientation as \(−150\.0°, 80\.0°, −160\.0°\)/)).toBeVisible();
   });
 

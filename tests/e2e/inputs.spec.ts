@@ -171,21 +171,24 @@ test.describe('counting numbers with commas', () => {
 });
 
 test.describe('angle fields', () => {
-  test('720 in an Euler field is 0°, and the field says so; 100° in β is the same rotation’s canonical angles', async ({ page }) => {
+  test('720 in an Euler field stays 720°, and 100° in β stays 100°: the field and the URL keep them, the thumb stops at its end', async ({ page }) => {
     await page.goto('representations/?lang=en&euler=10,20,30');
     const alpha = angle(page, 'α');
     await alpha.fill('720');
     await alpha.press('Enter');
-    await expect(alpha).toHaveValue('0.00');
+    await expect(page).toHaveURL(/euler=720,20,30/);
+    await expect(alpha).toHaveValue('720.00');
     await expect(alpha).not.toHaveAttribute('aria-invalid', 'true');
-    await expect(page.getByText('720° is the same angle as 0°.')).toBeVisible();
-    await expect(page).toHaveURL(/euler=0,20,30/);
+    await expect(page.getByRole('slider', { name: 'α' })).toHaveValue('180');
     const beta = angle(page, 'β');
     await beta.fill('100');
     await beta.press('Enter');
-    await expect(beta).toHaveValue('80.00');
-    await expect(page.getByText('100° is outside −90° to 90°: the same rotation is shown, with 80° here')).toBeVisible();
-    await expect(page).toHaveURL(/euler=-?180,80,-150(&|$)/);
+    await expect(page).toHaveURL(/euler=720,100,30(&|$)/);
+    await expect(beta).toHaveValue('100.00');
+    await expect(page.getByRole('slider', { name: 'β' })).toHaveValue('90');
+    await page.reload();
+    await expect(angle(page, 'β')).toHaveValue('100.00');
+    await expect(page).toHaveURL(/euler=720,100,30(&|$)/);
   });
 
   test('a degree field says what pi means in degrees', async ({ page }) => {

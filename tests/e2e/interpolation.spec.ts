@@ -1,6 +1,7 @@
 /** The interpolation page: four methods at one t, the shortest-path check, the presets, the plots. */
 import type { Page } from '@playwright/test';
 import { test, expect, formulasTypeset } from './fixtures';
+import { downloadText } from './figure-helpers';
 
 /** The 3D view's pixels in each quarter (matrix lerp top left, Euler top right, LERP bottom left, SLERP bottom right), labels hidden. */
 async function quarters(page: Page): Promise<string[]> {
@@ -114,7 +115,7 @@ test.describe('interpolation', () => {
   test('SLERP’s formula shows Ω and its weights; R1 exp(t log(R1ᵀR2)) is SLERP to rounding', async ({ page }) => {
     await page.goto('interpolation/?lang=fr&t=0.25');
     await expect(page.locator('.formula .katex').first()).toBeVisible();
-    await expect(page.getByText(/Son plus grand écart à la matrice de SLERP à ce t : .* × 10⁻¹[⁵⁶⁷]\. C’est SLERP\./)).toBeVisible();
+    await expect(page.getByText(/Son plus grand écart à la matrice de SLERP pour ce t : .* × 10⁻¹[⁵⁶⁷]\. C’est SLERP\./)).toBeVisible();
   });
 
   test('a typed end that is not 3 numbers is refused where it was typed, the last state kept', async ({ page, consoleErrors }) => {
@@ -126,9 +127,50 @@ test.describe('interpolation', () => {
     await expect(page).toHaveURL(/to=100,30,40/);
     await field.fill('370, 20, 30');
     await field.press('Enter');
-    await expect(page).toHaveURL(/to=10,20,30/);
-    await expect(page.getByText('(370.0°, 20.0°, 30.0°) is the same orientation as (10.0°, 20.0°, 30.0°)')).toBeVisible();
+    await expect(page).toHaveURL(/to=370,20,30/); // kept as typed, the canonical form beside
+    await expect(page.getByText('R2 = (370.0°, 20.0°, 30.0°): the angles as typed. Within the sliders’ ranges the same orientation is (10.0°, 20.0°, 30.0°)')).toBeVisible();
     expect(consoleErrors).toEqual([]);
+  });
+
+  test('Euler angles are kept as typed: the URL keeps to=-170,95,60 after load and after another field is edited (issue 21, item 1)', async ({ page }) => {
+    await page.goto('interpolation/?lang=en&conv=ZYX&from=10,80,-30&to=-170,95,60');
+    const field = page.getByRole('textbox', { name: 'End R2 (α, β, γ) (°)' });
+    await expect(field).toHaveValue('-170.0, 95.0, 60.0');
+    await expect(page).toHaveURL(/from=10,80,-30&to=-170,95,60&/);
+    await expect(page.getByText(/^R2 = \(−170\.0°, 95\.0°, 60\.0°\): the angles as typed\. Within the sliders’ ranges the same orientation is \(10\.0°, 85\.0°, −120\.0°\)/)).toBeVisible();
+    const alpha = page.getByRole('textbox', { name: 'α (°)' });
+    await alpha.fill('400');
+    await alpha.press('Enter');
+    await expect(page).toHaveURL(/from=400,80,-30&to=-170,95,60&/);
+    await expect(alpha).toHaveValue('400.00');
+    await expect(page.getByRole('slider', { name: 'α' })).toHaveValue('180'); // the thumb stops at its end
+    await page.getByRole('slider', { name: 't' }).fill('0.3');
+    await expect(page).toHaveURL(/from=400,80,-30&to=-170,95,60&t=0\.3/);
+    await expect(field).toHaveValue('-170.0, 95.0, 60.0');
+  });
+
+  test('the typed angles give q2 its sign: to = (0, 0, 250) unchecked goes the long way, 250° (issue 21, item 1)', async ({ page }) => {
+    await page.goto('interpolation/?lang=en&conv=ZYX&from=0,0,0&to=0,0,250&shortest=0');
+    await expect(page.getByText('Not checked: LERP and SLERP go the long way, q1 → q2, a turn of 250.0°.')).toBeVisible();
+    await expect(row(page, 'SLERP').locator('td').nth(2)).toHaveText('250.0°');
+    await expect(row(page, 'Euler lerp').locator('td').nth(2)).toHaveText('250.0°');
+    await page.getByRole('checkbox', { name: /Shortest path/ }).check();
+    await expect(row(page, 'SLERP').locator('td').nth(2)).toHaveText('110.0°');
+  });
+
+  test('the matrix lerp through det = 0 jumps 180°: its total turn counts the jump, and says so (issue 21, item 10)', async ({ page }) => {
+    await page.goto('interpolation/?lang=en&conv=zxz&from=40,0,-10&to=90,180,45&t=0.25');
+    await expect(row(page, 'Matrix lerp').locator('td').nth(2)).toHaveText('180.0°');
+    await expect(page.getByText('Matrix lerp jumps 180.0° between t = 0.49 and t = 0.51, across the t where it is undefined: its turn in all includes the jump.')).toBeVisible();
+    await expect(row(page, 'Matrix lerp').locator('td').first()).toHaveText('0.0°');
+  });
+
+  test('the TeX export at shortest = 0 carries the caveat: the SLERP shown turns 358°, not log’s θ = 2° (issue 21, item 15)', async ({ page }) => {
+    await page.goto('interpolation/?lang=en&from=179,30,20&to=-179,30,20&shortest=0');
+    await formulasTypeset(page);
+    const { text } = await downloadText(page, /Download TeX/);
+    expect(text).toContain('\\theta &= 2.0^\\circ');
+    expect(text).toContain('\\text{SLERP } q_1 \\to q_2:\\ 2\\Omega &= 358.0^\\circ = 360^\\circ - \\theta');
   });
 
   test('a lecturer’s set-state: t alone keeps the ends; conv alone keeps both orientations', async ({ page }) => {

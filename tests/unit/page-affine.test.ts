@@ -41,7 +41,8 @@ describe('affine page: URL state', () => {
     const b = toBuild(DEFAULT_STATE.m2);
     expect(b.eulerDeg[2]).toBeCloseTo(170, 7); // from 10-digit URL entries
     expect(b.scale.map((x) => +x.toFixed(9))).toEqual([1.5, 0.8, 0.8]);
-    expect(withBuildAngle(b, 0, 370).eulerDeg[0]).toBeCloseTo(10, 12);
+    expect(withBuildAngle(b, 0, 370).eulerDeg[0]).toBe(370); // kept as typed (issue 21, item 1)
+    expect(maxDiff(fromBuild(withBuildAngle(b, 0, 370)), fromBuild(withBuildAngle(b, 0, 10)))).toBeLessThanOrEqual(1e-12);
   });
 });
 

@@ -212,15 +212,17 @@ describe('euler page: derive', () => {
     const end = derive({ ...DEFAULT_STATE, t: 1 });
     expect(quatDiff(end.paths.at.eulerQ, end.paths.at.slerpQ)).toBeLessThan(1e-12);
   });
-  it('the other orientation typed: kept as canonical angles, and what was done said (whole turns, or the same orientation)', () => {
-    expect(withTo(DEFAULT_STATE, [10, 20, 30])).toEqual({ state: { ...DEFAULT_STATE, toDeg: [10, 20, 30] }, changed: null });
-    expect(withTo(DEFAULT_STATE, [390, 60, -200])).toEqual({ state: { ...DEFAULT_STATE, toDeg: [30, 60, 160] }, changed: 'angles' });
-    const beyond = withTo(DEFAULT_STATE, [30, 100, 20]); // β beyond its slider's 90°: the same orientation's other angles
+  it('the other orientation typed: kept as typed (issue 21, item 1), its canonical angles said beside (whole turns, or the same orientation)', () => {
+    expect(withTo(DEFAULT_STATE, [10, 20, 30])).toEqual({ state: { ...DEFAULT_STATE, toDeg: [10, 20, 30] }, canonicalDeg: [10, 20, 30], changed: null });
+    expect(withTo(DEFAULT_STATE, [390, 60, -200])).toEqual({ state: { ...DEFAULT_STATE, toDeg: [390, 60, -200] }, canonicalDeg: [30, 60, 160], changed: 'angles' });
+    const beyond = withTo(DEFAULT_STATE, [30, 100, 20]); // β beyond its slider's 90°: the same orientation's other angles, beside
     expect(beyond.changed).toBe('orientation');
-    expect(maxDiff(beyond.state.toDeg, [-150, 80, -160])).toBeLessThan(1e-9);
+    expect(beyond.state.toDeg).toEqual([30, 100, 20]);
+    expect(maxDiff(beyond.canonicalDeg, [-150, 80, -160])).toBeLessThan(1e-9);
     const zxz = withTo({ ...DEFAULT_STATE, convention: 'ZXZ' }, [10, -20, 30]);
     expect(zxz.changed).toBe('orientation');
-    expect(zxz.state.toDeg[1]).toBeCloseTo(20, 9);
+    expect(zxz.state.toDeg).toEqual([10, -20, 30]);
+    expect(zxz.canonicalDeg[1]).toBeCloseTo(20, 9);
   });
   it('a set-state naming conv alone keeps both orientations, as the select does; named angles are read in the new convention', () => {
     const named = (...names: string[]) => new Set(names);

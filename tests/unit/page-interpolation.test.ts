@@ -19,23 +19,29 @@ describe('interpolation page: URL state', () => {
     expect(bad.state).toEqual(DEFAULT_STATE);
     expect(bad.ignored.map((i) => i.name)).toEqual(['conv', 'from', 'to', 't', 'shortest']);
   });
-  it('angles beyond the sliders are kept as the same orientation’s canonical angles', () => {
-    const s = parse(new URLSearchParams('from=390,0,0&to=0,100,0')).state;
-    expect(s.fromDeg[0]).toBeCloseTo(30, 12);
-    expect(quatDiff(quat.fromEuler(toRad(s.toDeg), 'XYZ'), quat.fromEuler(toRad([0, 100, 0]), 'XYZ'))).toBeLessThan(1e-12);
-    expect(s.toDeg[1]).toBeLessThanOrEqual(90);
+  it('angles beyond the sliders are kept exactly as written, and written back so (issue 21, item 1)', () => {
+    const s = parse(new URLSearchParams('conv=ZYX&from=390,0,0&to=0,100,0')).state;
+    expect(s.fromDeg).toEqual([390, 0, 0]);
+    expect(s.toDeg).toEqual([0, 100, 0]);
+    expect(serialize(s).get('from')).toBe('390,0,0');
+    expect(serialize(s).get('to')).toBe('0,100,0');
+    const issue = parse(new URLSearchParams('conv=ZYX&from=10,80,-30&to=-170,95,60')).state;
+    expect(issue.toDeg).toEqual([-170, 95, 60]);
+    expect(derive(issue).ends.canonicalDeg.to).not.toBeNull(); // shown beside, never instead
+    expect(derive(issue).ends.canonicalDeg.from).toBeNull();
   });
 });
 
 describe('interpolation page: transitions', () => {
-  it('a convention keeps both orientations; the typed end is kept canonical and says so', () => {
+  it('a convention keeps both orientations; the typed ends are kept as typed', () => {
     const s = withConvention(DEFAULT_STATE, 'zxz');
     for (const [a, b] of [[s.fromDeg, DEFAULT_STATE.fromDeg], [s.toDeg, DEFAULT_STATE.toDeg]] as const) {
       expect(quatDiff(quat.fromEuler(toRad(a), 'zxz'), quat.fromEuler(toRad(b), 'XYZ'))).toBeLessThan(1e-12);
     }
-    expect(withTo(DEFAULT_STATE, [10, 20, 30])).toEqual({ state: { ...DEFAULT_STATE, toDeg: [10, 20, 30] }, changed: false });
-    expect(withTo(DEFAULT_STATE, [370, 20, 30]).changed).toBe(true);
-    expect(withFromAngle(DEFAULT_STATE, 0, 400).fromDeg).toEqual([40, 0, 0]);
+    expect(withTo(DEFAULT_STATE, [10, 20, 30])).toEqual({ ...DEFAULT_STATE, toDeg: [10, 20, 30] });
+    expect(withTo(DEFAULT_STATE, [370, 20, 30]).toDeg).toEqual([370, 20, 30]);
+    expect(withFromAngle(DEFAULT_STATE, 0, 400).fromDeg).toEqual([400, 0, 0]);
+    expect(withFromAngle(DEFAULT_STATE, 1, 100).fromDeg).toEqual([0, 100, 0]);
   });
   it('follow: t alone keeps everything else; conv alone keeps both orientations and re-derives the angles', () => {
     const current = state({ fromDeg: [10, 20, 30], toDeg: [-40, 50, 60], shortest: false });

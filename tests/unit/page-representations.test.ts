@@ -30,9 +30,9 @@ describe('representations: URL state', () => {
     expect(parse(params('euler=1e999,0,0')).ignored[0]!.name).toBe('euler');
     expect(parse(params('euler=NaN,0,0')).state.anglesDeg).toEqual(DEFAULT_STATE.anglesDeg);
   });
-  it('canonicalizes angles outside the sliders (same rotation)', () => {
+  it('keeps angles outside the sliders as written (issue 21, item 1), the rotation theirs', () => {
     const { state } = parse(params('conv=XYZ&euler=400,100,-200'));
-    expect(Math.abs(state.anglesDeg[1])).toBeLessThanOrEqual(90);
+    expect(state.anglesDeg).toEqual([400, 100, -200]);
     const same = mat3.fromEuler([400, 100, -200].map((x) => (x * Math.PI) / 180) as unknown as [number, number, number], 'XYZ');
     expect(maxDiff(derive(state).R, same)).toBeLessThanOrEqual(1e-12);
   });

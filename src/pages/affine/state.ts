@@ -8,7 +8,7 @@ import { euler, mat3, mat4, quat, vec3, type Mat3, type Mat4, type Quat, type Ve
 import { ParamReader, urlNumbers, urlPrecision } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
-import { canonicalAnglesDeg, toDeg, toRad, wrapDeg } from '../../ui/euler-params';
+import { canonicalAnglesDeg, toDeg, toRad } from '../../ui/euler-params';
 import { maxAbsDiff } from '../../ui/numeric';
 
 export type Key = 'm1' | 'm2';
@@ -70,11 +70,11 @@ export function toBuild(m: Mat4): Build {
   return { translation: mat4.translationPart(m), eulerDeg, scale: [kxx, vec3.dot(e1, c1), vec3.dot(e2, c2)], shear: [kxy, vec3.dot(e0, c2), vec3.dot(e1, c2)] };
 }
 
-/** The builder's angles as the sliders keep them: α, γ within ±180°, β within ±90° (else the same rotation's canonical angles). */
+/** One of the builder's angles typed or slid: kept as typed (370° stays 370°; the slider's thumb stops at its end). */
 export function withBuildAngle(b: Build, index: 0 | 1 | 2, deg: number): Build {
   const eulerDeg: [number, number, number] = [...b.eulerDeg];
-  eulerDeg[index] = wrapDeg(deg);
-  return { ...b, eulerDeg: canonicalAnglesDeg(eulerDeg, 'XYZ') };
+  eulerDeg[index] = deg;
+  return { ...b, eulerDeg };
 }
 
 /**

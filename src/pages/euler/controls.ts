@@ -29,21 +29,20 @@ export function createControls(ctx: PageContext<State>, readouts: { paths: HTMLE
   const tuple = (deg: readonly number[]) => angleTuple(deg, lang, ctx.angleUnit);
   const toField = numbersField({
     label: t('euler.to'), count: 3, t, lang, digits: 1, angleUnit: ctx.angleUnit, range: [-1e4, 1e4],
-    // any angles within ±10000° (as the URL), kept as the same orientation's canonical angles (as the sliders and the URL do);
-    // when that is not what was typed, the field shows what is kept and says why: the path interpolates those
+    // any angles within ±10000° (as the URL), kept as typed (as the sliders and the URL keep theirs);
+    // beyond the sliders' ranges, the field says which canonical angles are the same orientation: the path interpolates the typed ones
     onCommit: (values) => {
       const typed = values as unknown as Vec3;
-      const { state, changed } = withTo(ctx.getState(), typed);
+      const { state, changed, canonicalDeg: shown } = withTo(ctx.getState(), typed);
       ctx.setState(state);
       if (!changed) return null;
-      toField.set(state.toDeg, true);
-      const shown = state.toDeg, from = tuple(state.anglesDeg);
+      const from = tuple(state.anglesDeg);
       if (changed === 'orientation') {
         const [min, max] = middleRangeDeg(state.convention);
         return { note: t('euler.toSameOrientation', { typed: tuple(typed), shown: tuple(shown), min: angle(min), max: angle(max), from }) };
       }
       const changes = typed.flatMap((x, i) => (x === shown[i] ? [] : [t('euler.toSameAngle', { name: GREEK[i]!, typed: angle(x), shown: angle(shown[i]!) })]));
-      return { note: t('euler.toSameAngles', { changes: changes.join(listSeparator(lang)), from, to: tuple(shown) }) };
+      return { note: t('euler.toSameAngles', { changes: changes.join(listSeparator(lang)), from, to: tuple(typed) }) };
     },
   });
   // t moves a dot along each path and a frame with each; Play runs the whole path.

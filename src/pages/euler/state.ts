@@ -25,7 +25,7 @@ const DEG = Math.PI / 180;
 export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);
   const convention = read.oneOf('conv', euler.CONVENTIONS, DEFAULT_STATE.convention);
-  const angles = (name: string, fallback: Vec3) => eulerAnglesParam(read, name, fallback, convention);
+  const angles = (name: string, fallback: Vec3) => eulerAnglesParam(read, name, fallback);
   const anglesDeg = angles('euler', DEFAULT_STATE.anglesDeg);
   const toDeg = angles('to', DEFAULT_STATE.toDeg);
   const [t] = read.numbers('t', 1, [DEFAULT_STATE.t], 0, 1);
@@ -44,16 +44,17 @@ export function serialize(state: State): URLSearchParams {
 export { withAngle };
 
 /**
- * The other orientation, typed as any finite angles: kept as the canonical angles of the same
- * orientation, as the sliders and the URL keep theirs. `changed` says what was done: 'angles', each
- * angle the same up to whole turns (390° as 30°); 'orientation', the middle angle was beyond its range,
- * so all three are another triple of the same orientation; null, nothing.
+ * The other orientation, typed as any finite angles: kept as typed, as the sliders and the URL keep
+ * theirs (the Euler path interpolates these). `canonicalDeg` is the same orientation within the
+ * sliders' ranges, to show beside; `changed` says how it differs: 'angles', each angle the same up to
+ * whole turns (390° as 30°); 'orientation', the middle angle is beyond its range, so all three are
+ * another triple of the same orientation; null, not at all.
  */
-export function withTo(state: State, typedDeg: Vec3): { state: State; changed: 'angles' | 'orientation' | null } {
+export function withTo(state: State, typedDeg: Vec3): { state: State; canonicalDeg: Vec3; changed: 'angles' | 'orientation' | null } {
   const wrapped = typedDeg.map(wrapDeg) as unknown as Vec3;
-  const toDeg = canonicalAnglesDeg(wrapped, state.convention);
+  const canonicalDeg = canonicalAnglesDeg(wrapped, state.convention);
   const differs = (a: Vec3, b: Vec3) => a.some((x, i) => x !== b[i]);
-  return { state: { ...state, toDeg }, changed: differs(toDeg, wrapped) ? 'orientation' : differs(wrapped, typedDeg) ? 'angles' : null };
+  return { state: { ...state, toDeg: [...typedDeg] }, canonicalDeg, changed: differs(canonicalDeg, wrapped) ? 'orientation' : differs(wrapped, typedDeg) ? 'angles' : null };
 }
 
 /** Another convention: both orientations stay, their angles are re-derived. */
@@ -61,10 +62,13 @@ export function withConvention(state: State, convention: EulerConvention): State
   return { ...state, convention, anglesDeg: convertAnglesDeg(state.anglesDeg, state.convention, convention), toDeg: convertAnglesDeg(state.toDeg, state.convention, convention) };
 }
 
-/** The lock value of the middle angle nearest to `middleDeg`: ±90° (Tait-Bryan), 0° or 180° (proper Euler). */
+/**
+ * The lock value of the middle angle nearest to `middleDeg`: 90° + k 180° (Tait-Bryan), k 180° (proper
+ * Euler); within the slider's range ±90°, or 0° and 180°. A typed β = 300° is near 270°, not 90°.
+ */
 function lockMiddleDeg(convention: EulerConvention, middleDeg: number): number {
-  if (euler.conventionInfo(convention).properEuler) return middleDeg < 90 ? 0 : 180;
-  return middleDeg < 0 ? -90 : 90;
+  if (euler.conventionInfo(convention).properEuler) return 180 * Math.round(middleDeg / 180) + 0; // + 0: no −0
+  return 90 + 180 * Math.round((middleDeg - 90) / 180);
 }
 
 /** The middle angle at its singular value nearest to the current one (the "lock it" button). */

@@ -4,7 +4,7 @@ import { eulerInputs } from '../../ui/euler-inputs';
 import { checkbox, numbersField } from '../../ui/widgets';
 import { scrubber } from '../../ui/scrub';
 import type { PageContext } from '../../ui/page';
-import { formatAngle, listSeparator, type MessageKey } from '../../i18n';
+import type { MessageKey } from '../../i18n';
 import type { Vec3 } from '../../math';
 import { withConvention, withFromAngle, withPreset, withTo, type Preset, type State } from './state';
 
@@ -19,20 +19,17 @@ const PRESET_NAMES: Readonly<Record<Preset, MessageKey>> = {
   lecture: 'interp.presetLecture', gimbal: 'interp.presetGimbal', opposite: 'interp.presetOpposite', identical: 'interp.presetIdentical',
 };
 
-export function createControls(ctx: PageContext<State>, readouts: { shortest: HTMLElement }): Controls {
+/** `readouts.canonical`: the view's note on the ends' angles within the sliders' ranges, under the inputs. */
+export function createControls(ctx: PageContext<State>, readouts: { shortest: HTMLElement; canonical: HTMLElement }): Controls {
   const { t, lang } = ctx;
   const set = (f: (s: State) => State) => ctx.setState(f(ctx.getState()));
   const start = eulerInputs(t, lang, (c) => set((s) => withConvention(s, c)), (i, deg) => set((s) => withFromAngle(s, i, deg)), ctx.angleUnit);
-  const tuple = (deg: readonly number[]) => `(${deg.map((x) => formatAngle(x, lang, ctx.angleUnit, 1)).join(listSeparator(lang))})`;
   const toField = numbersField({
     label: t('interp.to'), count: 3, t, lang, digits: 1, angleUnit: ctx.angleUnit, range: [-1e4, 1e4],
+    // kept as typed (400°, β beyond its slider): the Euler lerp interpolates these angles
     onCommit: (values) => {
-      const typed = values as unknown as Vec3;
-      const { state, changed } = withTo(ctx.getState(), typed);
-      ctx.setState(state);
-      if (!changed) return null;
-      toField.set(state.toDeg, true);
-      return { note: t('interp.toSameOrientation', { typed: tuple(typed), shown: tuple(state.toDeg) }) };
+      ctx.setState(withTo(ctx.getState(), values as unknown as Vec3));
+      return null;
     },
   });
   const presetButtons = (Object.keys(PRESET_NAMES) as Preset[]).map((preset) => {
@@ -45,7 +42,7 @@ export function createControls(ctx: PageContext<State>, readouts: { shortest: HT
   return {
     ends: h('section', { class: 'card', 'aria-labelledby': 'interp-ends-heading' },
       h('h2', { id: 'interp-ends-heading', text: t('interp.ends') }),
-      h('p', { class: 'explain secondary', text: t('interp.startIntro') }), ...start.elements, toField.el,
+      h('p', { class: 'explain secondary', text: t('interp.startIntro') }), ...start.elements, toField.el, readouts.canonical,
       h('div', { class: 'segments secondary', role: 'group', 'aria-label': t('interp.presets') }, ...presetButtons)),
     scrubber: tScrubber.el,
     shortest: h('section', { class: 'card secondary', 'aria-labelledby': 'interp-shortest-heading' },

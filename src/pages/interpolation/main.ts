@@ -10,7 +10,7 @@ runPage<State, Derived>({
   meta, messages, parse, serialize, derive, follow,
   mount(ctx) {
     const view = createView(ctx);
-    const controls = createControls(ctx, { shortest: view.shortestReadout });
+    const controls = createControls(ctx, { shortest: view.shortestReadout, canonical: view.canonicalNote });
     view.scrubberSlot.append(controls.scrubber);
     ctx.demo.append(view.stage, h('div', { class: 'panels' }, controls.ends, view.plots, controls.shortest, view.slerpCard, view.numbersCard));
     return {

@@ -6,11 +6,15 @@ import { axisAngle, euler, mat3, quat, vec3, type EulerConvention, type Mat3, ty
 import { ParamReader, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
-import { canonicalAnglesDeg, convertAnglesDeg, toDeg, toRad as rad, withAngle as withEulerAngle, wrapDeg, eulerAnglesParam } from '../../ui/euler-params';
+import { canonicalAnglesDeg, convertAnglesDeg, toDeg, toRad as rad, withAngle as withEulerAngle, eulerAnglesParam } from '../../ui/euler-params';
+import { claims } from '../../ui/claims';
 
 export interface State {
   readonly convention: EulerConvention;
-  /** The two ends, as Euler angles of `convention` (degrees, canonical as the sliders keep them). */
+  /**
+   * The two ends, as Euler angles of `convention` in degrees, exactly as typed (400°, β beyond its
+   * slider): the Euler lerp interpolates these, and q2's sign (so which way is long) follows them.
+   */
   readonly fromDeg: Vec3;
   readonly toDeg: Vec3;
   readonly t: number;
@@ -46,7 +50,7 @@ const DEG = Math.PI / 180;
 export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);
   const convention = read.oneOf('conv', euler.CONVENTIONS, DEFAULT_STATE.convention);
-  const angles = (name: string, fallback: Vec3) => eulerAnglesParam(read, name, fallback, convention);
+  const angles = (name: string, fallback: Vec3) => eulerAnglesParam(read, name, fallback);
   const fromDeg = angles('from', DEFAULT_STATE.fromDeg);
   const toDeg = angles('to', DEFAULT_STATE.toDeg);
   const [t] = read.numbers('t', 1, [DEFAULT_STATE.t], 0, 1);
@@ -64,20 +68,19 @@ export function serialize(state: State): URLSearchParams {
   return p;
 }
 
-/** One angle of the start changed (a slider): kept canonical, as on the other pages. */
+/** One angle of the start changed (a slider or its field): kept as typed, as on the other pages. */
 export function withFromAngle(state: State, index: 0 | 1 | 2, deg: number): State {
   return { ...state, fromDeg: withEulerAngle({ anglesDeg: state.fromDeg, convention: state.convention }, index, deg).anglesDeg };
 }
 
-/** The end typed as any finite angles: kept as the same orientation's canonical angles; `changed` says whether they differ from what was typed. */
-export function withTo(state: State, typedDeg: Vec3): { state: State; changed: boolean } {
-  const toDeg = canonicalAnglesDeg(typedDeg.map(wrapDeg) as unknown as Vec3, state.convention);
-  return { state: { ...state, toDeg }, changed: toDeg.some((x, i) => x !== typedDeg[i]) };
+/** The end typed as any finite angles: kept as typed. */
+export function withTo(state: State, typedDeg: Vec3): State {
+  return { ...state, toDeg: [...typedDeg] };
 }
 
 /** An end turned with the pointer (the ArcBall, at t = 0 or 1): its angles are the new orientation's canonical ones. */
 export function withEndTurned(state: State, end: 'from' | 'to', q: Quat): State {
-  const anglesDeg = canonicalAnglesDeg(toDeg(euler.fromQuat(q, state.convention)), state.convention);
+  const anglesDeg = toDeg(euler.fromQuat(q, state.convention));
   return end === 'from' ? { ...state, fromDeg: anglesDeg } : { ...state, toDeg: anglesDeg };
 }
 
@@ -178,8 +181,40 @@ export interface Curves {
   readonly angleDeg: Readonly<Record<Method, readonly (number | null)[]>>;
   readonly det: readonly number[];
   readonly orthogonalityError: readonly number[];
-  /** The whole turn of each method (sum of the sampled steps), degrees. */
+  /**
+   * The whole turn of each method, degrees: the sum of the sampled steps, a step across samples where
+   * the method has no rotation included (the matrix lerp through det = 0 jumps there: its turn counts).
+   */
   readonly totalTurnDeg: Readonly<Record<Method, number>>;
+  /** The largest turn made across samples without a rotation (a jump), with the t where it is undefined; null when there is none. */
+  readonly jump: Readonly<Record<Method, Jump | null>>;
+}
+
+/** A turn made across the samples where a method is undefined: from the last t before to the first after. */
+export interface Jump {
+  readonly fromT: number;
+  readonly toT: number;
+  readonly turnDeg: number;
+}
+
+/** A step across undefined samples counts as a jump when it turns more than this (degrees): a rounding-level step is no jump. */
+export const JUMP_DEG = 1e-6;
+
+/** Of a method's sampled rotations (null where undefined), the whole turn and its largest jump across undefined samples. */
+function turnOf(ts: readonly number[], qs: readonly (Quat | null)[]): { totalDeg: number; jump: Jump | null } {
+  let totalDeg = 0;
+  let jump: Jump | null = null;
+  let last: { q: Quat; i: number } | null = null;
+  qs.forEach((q, i) => {
+    if (q === null) return;
+    if (last !== null) {
+      const stepDeg = quat.angleBetween(last.q, q) / DEG;
+      totalDeg += stepDeg;
+      if (i - last.i > 1 && stepDeg > JUMP_DEG && stepDeg > (jump?.turnDeg ?? 0)) jump = { fromT: ts[last.i]!, toT: ts[i]!, turnDeg: stepDeg };
+    }
+    last = { q, i };
+  });
+  return { totalDeg, jump };
 }
 
 /** One value per method. */
@@ -193,14 +228,7 @@ const curvesOf = memoLast((fromDeg: Vec3, toDeg: Vec3, convention: EulerConventi
   const ts = Array.from({ length: SAMPLES + 1 }, (_, i) => i / SAMPLES);
   const at = ts.map((t) => rotationsAt(e, t));
   const speeds = ts.map((t, i) => speedsAt(e, t, at[i]!.q));
-  const turned = (m: Method) => {
-    let sum = 0;
-    for (let i = 1; i < at.length; i++) {
-      const a = at[i - 1]!.q[m], b = at[i]!.q[m];
-      if (a && b) sum += quat.angleBetween(a, b) / DEG;
-    }
-    return sum;
-  };
+  const turns = perMethod((m) => turnOf(ts, at.map((r) => r.q[m])));
   const other = { ...e, shortest: !shortest };
   return {
     ts,
@@ -216,7 +244,8 @@ const curvesOf = memoLast((fromDeg: Vec3, toDeg: Vec3, convention: EulerConventi
     angleDeg: perMethod((m) => at.map((r) => angleFrom(e.q1, r.q[m]))),
     det: at.map((r) => r.det),
     orthogonalityError: at.map((r) => mat3.orthogonalityError(r.M)),
-    totalTurnDeg: perMethod(turned),
+    totalTurnDeg: perMethod((m) => turns[m].totalDeg),
+    jump: perMethod((m) => turns[m].jump),
   };
 });
 
@@ -229,6 +258,9 @@ export function quatArc(a: Quat, b: Quat): number {
   const s = Math.hypot(a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]);
   return 2 * Math.atan2(d, s);
 }
+
+/** `canonical` when it is not `typed` (the typed angles are outside the sliders' ranges), else null. */
+const differs = (canonical: Vec3, typed: Vec3): Vec3 | null => (canonical.some((x, i) => x !== typed[i]) ? canonical : null);
 
 /** The shortest-path facts: independent of t. */
 const endsFactsOf = memoLast((fromDeg: Vec3, toDeg: Vec3, convention: EulerConvention, shortest: boolean) => {
@@ -243,8 +275,24 @@ const endsFactsOf = memoLast((fromDeg: Vec3, toDeg: Vec3, convention: EulerConve
   const relative = axisAngle.fromMat3(mat3.multiply(mat3.transpose(e.R1), e.R2));
   return {
     q1: e.q1, q2: e.q2, q2Used, R1: e.R1, R2: e.R2, dot, flipped, thetaDeg, omegaRad,
+    /** q1 · q2 ≥ 0: q1 → q2 is the short way already (at 0 both ways turn 180°). */
+    shortAlready: dot >= 0,
+    /** Which way LERP and SLERP go when there are two: 'short' (−q2 used) or 'long' (q2 kept); null when q1 → q2 is short already. */
+    way: dot >= 0 ? null : flipped ? 'short' as const : 'long' as const,
+    /** Ω = 0: both ends are the same quaternion (SLERP's sin Ω = 0, its weights are their limits). */
+    omegaZero: omegaRad === 0,
+    /** Each end's angles within the sliders' ranges when the typed ones are not (the same orientation, shown beside); else null. */
+    canonicalDeg: {
+      from: differs(canonicalAnglesDeg(fromDeg, convention), fromDeg),
+      to: differs(canonicalAnglesDeg(toDeg, convention), toDeg),
+    },
     /** log(R1ᵀ R2) as axis-angle: the lecture's R1 exp(t log(R1ᵀ R2)) turns about this axis. */
     log: relative,
+    /**
+     * log's axis is opposite to the axis SLERP turns about from R1 (the vector part of q1* q2, q2 the one
+     * used): both ways are as short at θ = 180°, and log may take the other one. Decided by the sign.
+     */
+    logAgainstSlerp: vec3.dot(relative.axis, quat.multiply(quat.conjugate(e.q1), q2Used).slice(0, 3) as unknown as Vec3) < 0,
     /** −q2 is R2, but −R2 is not a rotation: its determinant. */
     minusR2Det: mat3.determinant(mat3.fromRows(mat3.toRows(e.R2).map((row) => row.map((x) => -x)))),
   };
@@ -271,8 +319,31 @@ export interface Derived {
     /** R1 exp(t log(R1ᵀ R2)), through axis-angle, and its largest difference from the shortest-path SLERP's matrix. */
     readonly manifold: Mat3;
     readonly manifoldDifference: number;
+    /**
+     * What the manifold formula is to the SLERP shown: 'same' (log turns about SLERP's axis); 'long' (the
+     * SLERP shown goes the long way, log the short one); 'halfTurn' (θ = 180° to rounding: both ways
+     * are as short and log turns about the other axis).
+     */
+    readonly manifoldIs: 'same' | 'long' | 'halfTurn';
+    /** M(t) is a rotation (mat3.isRotation: max |MᵀM − I| and |det M − 1| ≤ ROTATION_TOLERANCE). */
+    readonly isRotation: boolean;
   };
 }
+
+/** M(t) counts as a rotation when max |MᵀM − I| and |det M − 1| are at most this. */
+export const ROTATION_TOLERANCE = 1e-9;
+
+/** The predicates behind every conditional sentence of the page, with their tolerances. */
+export const CLAIMS = claims([
+  { predicate: 'ends.shortAlready', messages: ['interp.oneWay', 'interp.bothWays'], tolerance: 'the exact sign of q1 · q2 (q1 · q2 = 0 counts as short: both ways turn 180°)' },
+  { predicate: 'ends.way', messages: ['interp.takesShort', 'interp.takesLong'], tolerance: 'exact: q1 · q2 < 0 and the check' },
+  { predicate: 'ends.omegaZero', messages: ['interp.omegaZero', 'interp.slerpNote'], tolerance: 'Ω = 0 exactly (quatArc: ‖q1 − q2‖ = 0)' },
+  { predicate: 'ends.canonicalDeg', messages: ['interp.canonicalFrom', 'interp.canonicalTo'], tolerance: 'exact: the typed angles outside the sliders’ ranges (|α|, |γ| ≤ 180°, β in its range)' },
+  { predicate: 'at.isRotation', messages: ['interp.matrixNoteRotation', 'interp.matrixNote'], tolerance: `max |MᵀM − I| and |det M − 1| ≤ ROTATION_TOLERANCE = ${ROTATION_TOLERANCE}` },
+  { predicate: 'at.manifoldIs', messages: ['interp.manifoldSame', 'interp.manifoldShort', 'interp.manifoldHalfTurn'], tolerance: 'exact: the SLERP shown goes the long way, or the sign of log’s axis · SLERP’s axis (opposite only at θ = 180° to rounding)' },
+  { predicate: 'at.q (null)', messages: ['interp.undefined'], tolerance: `det M(t) ≤ FLAT_DET = ${FLAT_DET} (matrix lerp); ‖(1 − t) q1 + t q2‖ < LERP_ZERO = ${LERP_ZERO} (LERP)` },
+  { predicate: 'curves.jump', messages: ['interp.jump'], tolerance: `a step across undefined samples turning more than JUMP_DEG = ${JUMP_DEG}°` },
+]);
 
 export function derive(state: State): Derived {
   const args = [state.fromDeg, state.toDeg, state.convention, state.shortest] as const;
@@ -284,6 +355,7 @@ export function derive(state: State): Derived {
   const weights: readonly [number, number] = Math.sin(omega) === 0 ? [1 - t, t] : [Math.sin((1 - t) * omega) / Math.sin(omega), Math.sin(t * omega) / Math.sin(omega)];
   const manifold = mat3.multiply(e.R1, mat3.fromAxisAngle(ends.log.axis, t * ends.log.angle));
   const shortestSlerp = mat3.fromQuat(quat.slerp(e.q1, e.q2, t, true));
+  const manifoldDifference = Math.max(...manifold.map((x, i) => Math.abs(x - shortestSlerp[i]!)));
   return {
     curves: curvesOf(...args),
     ends,
@@ -298,8 +370,8 @@ export function derive(state: State): Derived {
         lerp: quat.rotate(r.q.lerp ?? r.q.slerp!, TIP),
         slerp: quat.rotate(r.q.slerp!, TIP),
       },
-      weights, manifold,
-      manifoldDifference: Math.max(...manifold.map((x, i) => Math.abs(x - shortestSlerp[i]!))),
+      weights, manifold, manifoldDifference, isRotation: mat3.isRotation(r.M, ROTATION_TOLERANCE),
+      manifoldIs: ends.way === 'long' ? 'long' : ends.logAgainstSlerp ? 'halfTurn' : 'same',
     },
   };
 }

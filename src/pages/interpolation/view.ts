@@ -74,6 +74,8 @@ export interface View {
   readonly shortestReadout: HTMLElement;
   readonly slerpCard: HTMLElement;
   readonly numbersCard: HTMLElement;
+  /** Under the ends' inputs: their angles within the sliders' ranges, when the typed ones are not. */
+  readonly canonicalNote: HTMLElement;
   update(state: State, derived: Derived): void;
 }
 
@@ -122,7 +124,9 @@ export function createView(ctx: PageContext<State>): View {
     h('thead', {}, h('tr', {}, column('interp.method'), column('interp.angleFromStart'), column('interp.speed', { unit: speedUnitShort }), column('interp.totalTurn'))),
     h('tbody', {}, ...METHODS.map((m) => rows[m].row)));
   const matrixAtT = h('p', { class: 'explain matrix-at' }); // a compact embed leaves it to the picture
-  const stage = h('div', { class: 'stage' }, viewport.el, h('div', { class: 'card' }, scrubberSlot, table, matrixAtT));
+  const jumpNote = h('p', { class: 'explain' });
+  const stage = h('div', { class: 'stage' }, viewport.el, h('div', { class: 'card' }, scrubberSlot, table, jumpNote, matrixAtT));
+  const canonicalNote = h('div', { class: 'explain' });
 
   // plots over t
   const angleUnitText = angleUnit === 'rad' ? 'rad' : '°';
@@ -175,9 +179,10 @@ export function createView(ctx: PageContext<State>): View {
   const tickPoints = (points: readonly Vec3[]) => new THREE.Float32BufferAttribute(points.filter((_, i) => i % TICK_EVERY === 0).flat(), 3);
   const quatText = (q: readonly number[] | null) => (q === null ? t('interp.undefined') : formatTuple(q, lang, 4));
   const orUndefined = (x: number | null, f: (x: number) => string) => (x === null ? t('interp.undefined') : f(x));
+  const angleTuple = (deg: readonly number[]) => `(${deg.map((x) => angle(x)).join(listSeparator(lang))})`;
 
   return {
-    stage, scrubberSlot, plots, shortestReadout, slerpCard, numbersCard,
+    stage, scrubberSlot, plots, shortestReadout, slerpCard, numbersCard, canonicalNote,
     update(state, d) {
       const { at, curves, ends } = d;
       shownEnds = { t: state.t, q1: ends.q1, q2: ends.q2 };
@@ -190,7 +195,7 @@ export function createView(ctx: PageContext<State>): View {
           slots[m].ticks.geometry.setAttribute('position', tickPoints(curves.paths[m]));
         }
         otherWay.set(curves.otherSlerpPath);
-        otherWay.line.visible = ends.dot < 0;
+        otherWay.line.visible = !ends.shortAlready;
         const inUnit = (ys: readonly (number | null)[]) => ys.map((y) => (y === null ? null : y * toUnit));
         speedPlot.setData(curves.ts, METHODS.map((m) => inUnit(curves.speedDeg[m])));
         anglePlot.setData(curves.ts, METHODS.map((m) => inUnit(curves.angleDeg[m])));
@@ -217,15 +222,27 @@ export function createView(ctx: PageContext<State>): View {
         setText(r.speed, orUndefined(at.speedDeg[m], (x) => formatNumber(x * toUnit, lang, angleUnit === 'rad' ? 3 : 1)));
         setText(r.turn, angle(curves.totalTurnDeg[m]));
       }
-      setText(matrixAtT, t(mat3.isRotation(at.M) ? 'interp.matrixNoteRotation' : 'interp.matrixNote', { det: fmt(at.det, 3), error: formatMagnitude(at.orthogonalityError, lang, 3) }));
+      const jumps = METHODS.flatMap((m) => {
+        const jump = curves.jump[m];
+        return jump === null ? [] : [t('interp.jump', { method: name(m), jump: angle(jump.turnDeg), from: fmt(jump.fromT, 2), to: fmt(jump.toT, 2) })];
+      });
+      setText(jumpNote, jumps.join(' '));
+      jumpNote.hidden = jumps.length === 0;
+      setText(matrixAtT, t(at.isRotation ? 'interp.matrixNoteRotation' : 'interp.matrixNote', { det: fmt(at.det, 3), error: formatMagnitude(at.orthogonalityError, lang, 3) }));
+      const canonical = (['from', 'to'] as const).flatMap((end) => {
+        const c = ends.canonicalDeg[end];
+        return c === null ? [] : [t(end === 'from' ? 'interp.canonicalFrom' : 'interp.canonicalTo', { typed: angleTuple(end === 'from' ? state.fromDeg : state.toDeg), canonical: angleTuple(c) })];
+      });
+      canonicalNote.replaceChildren(...canonical.map((text) => h('p', { text })));
 
       // shortest path
       const theta = ends.thetaDeg;
-      setText(dotLine, t('interp.dot', { dot: fmt(ends.dot, 4), q1: formatTuple(ends.q1, lang, 4), q2: formatTuple(ends.q2, lang, 4) }));
-      setText(bothWays, ends.dot < 0
-        ? t('interp.bothWays', { long: angle(360 - theta), theta: angle(theta) })
-        : t('interp.oneWay', { theta: angle(theta) }));
-      setText(takenWay, ends.dot >= 0 ? '' : t(state.shortest ? 'interp.takesShort' : 'interp.takesLong', { long: angle(360 - theta), theta: angle(theta) }));
+      // a q1 · q2 that 4 decimals would show as 0 is shown in × 10ⁿ form: its sign decides the sentences below
+      setText(dotLine, t('interp.dot', { dot: formatNumber(ends.dot, lang, 4, 'scientific'), q1: formatTuple(ends.q1, lang, 4), q2: formatTuple(ends.q2, lang, 4) }));
+      setText(bothWays, ends.shortAlready
+        ? t('interp.oneWay', { theta: angle(theta) })
+        : t('interp.bothWays', { long: angle(360 - theta), theta: angle(theta) }));
+      setText(takenWay, ends.way === null ? '' : t(ends.way === 'short' ? 'interp.takesShort' : 'interp.takesLong', { long: angle(360 - theta), theta: angle(theta) }));
       setText(minusDet, t('interp.minusDet', { det: fmt(ends.minusR2Det, 3) }));
 
       // SLERP's formula with its numbers
@@ -238,19 +255,22 @@ export function createView(ctx: PageContext<State>): View {
         + `\\cos\\Omega &= q_1\\cdot ${q2Tex} = ${texNumber(Math.cos(ends.omegaRad), lang, 4)},\\quad \\Omega = ${texAngle(omegaDeg)}\\\\`
         + `q(${texNumber(state.t, lang, 2)}) &= ${texNumber(w1, lang, 4)}\\,q_1 + ${texNumber(w2, lang, 4)}\\,${q2Tex}`
         + '\\end{aligned}');
-      setText(slerpNote, ends.omegaRad === 0 ? t('interp.omegaZero') : t('interp.slerpNote', { omega: angle(omegaDeg), twice: angle(2 * omegaDeg) }));
+      setText(slerpNote, ends.omegaZero ? t('interp.omegaZero') : t('interp.slerpNote', { omega: angle(omegaDeg), twice: angle(2 * omegaDeg) }));
       const { axis, angle: logAngleRad } = ends.log;
       manifoldFormula.set('\\begin{aligned}'
         + 'R_1 \\exp\\!\\big(t \\log(R_1^{\\mathsf T} R_2)\\big) &= R_1\\,R_{n}(t\\,\\theta)\\\\'
         + `n = ${formatTupleTex(axis, lang)},\\ \\theta &= ${texAngle(logAngleRad / DEG)}`
+        // the exported TeX carries the note's caveat: the SLERP shown turns the other way round, 2Ω = 360° − θ
+        + (at.manifoldIs === 'long' ? `\\\\ \\text{SLERP } q_1 \\to q_2:\\ 2\\Omega &= ${texAngle(2 * omegaDeg)} = ${angleUnit === 'deg' ? '360^\\circ' : '2\\pi'} - \\theta` : '')
         + '\\end{aligned}');
-      setText(manifoldNote, t(state.shortest || ends.dot >= 0 ? 'interp.manifoldSame' : 'interp.manifoldShort', { difference: formatMagnitude(at.manifoldDifference, lang, 2) }));
+      const manifoldKey = ({ same: 'interp.manifoldSame', long: 'interp.manifoldShort', halfTurn: 'interp.manifoldHalfTurn' } as const)[at.manifoldIs];
+      setText(manifoldNote, t(manifoldKey, { difference: formatMagnitude(at.manifoldDifference, lang, 2) }));
 
       // the numbers at t
       setText(numbersIntro, t('interp.numbersIntro', { t: fmt(state.t, 2) }));
       matrixFormula.set(`M(${texNumber(state.t, lang, 2)}) = (1-t)\\,R_1 + t\\,R_2 = ${texMatrix(mat3.toRows(at.M), lang, 3)}`);
       setText(matrixNote, t('interp.matrixNumbers', { det: fmt(at.det, 4), error: formatMagnitude(at.orthogonalityError, lang, 3), length: fmt(vec3.length(at.points.matrix), 3) }));
-      setText(eulerLine, t('interp.eulerAngles', { angles: `(${at.eulerDeg.map((x) => angle(x)).join(listSeparator(lang))})` }));
+      setText(eulerLine, t('interp.eulerAngles', { angles: angleTuple(at.eulerDeg) }));
       for (const m of ['euler', 'lerp', 'slerp'] as const) setText(quatLines[m], `q(t) = ${quatText(at.q[m])}`);
     },
   };

@@ -38,7 +38,7 @@ export const DEFAULT_STATE: State = { convention: 'XYZ', anglesDeg: [30, 20, 45]
 export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);
   const convention = read.oneOf('conv', euler.CONVENTIONS, DEFAULT_STATE.convention);
-  const anglesDeg = eulerAnglesParam(read, 'euler', DEFAULT_STATE.anglesDeg, convention);
+  const anglesDeg = eulerAnglesParam(read, 'euler', DEFAULT_STATE.anglesDeg);
   const state: State = {
     convention,
     anglesDeg,

@@ -67,7 +67,7 @@ export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);
   const mode = params.get('mode') === null ? inferredMode(params) : read.oneOf('mode', MODES, DEFAULT_STATE.mode);
   const convention = read.oneOf('conv', euler.CONVENTIONS, DEFAULT_STATE.convention);
-  const anglesDeg = eulerAnglesParam(read, 'euler', DEFAULT_STATE.anglesDeg, convention);
+  const anglesDeg = eulerAnglesParam(read, 'euler', DEFAULT_STATE.anglesDeg);
   const vector = (name: string, fallback: Vec3) => read.numbers(name, 3, fallback, VECTOR_RANGE[0], VECTOR_RANGE[1]) as unknown as Vec3;
   const trans = vector('trans', DEFAULT_STATE.trans);
   const p0 = vector('p0', DEFAULT_STATE.p0);
