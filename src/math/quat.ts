@@ -292,6 +292,15 @@ export function slerp(qa: Quat, qb: Quat, t: number, shortestPath = true): Quat 
     return [c0 * a[0] - s0 * a[1], c0 * a[1] + s0 * a[0], c0 * a[2] - s0 * a[3], c0 * a[3] + s0 * a[2]];
   } else if (t === 0 || t === 1) {
     ca = 1 - t; cb = sign * t; // exactly a and ±b at the ends
+  } else if (s < d) {
+    // Ω > 90°, the long way (sign = 1): the two weights grow as 1/sin Ω and cancel when b ≈ −a. Turn from a
+    // towards p, the unit quaternion ⟂ a in the plane of a and b instead: cos(tΩ) a + sin(tΩ) p, the same arc.
+    const omega = 2 * Math.atan2(d, s);
+    const c = dot(a, b);
+    const r: Quat = [b[0] - c * a[0], b[1] - c * a[1], b[2] - c * a[2], b[3] - c * a[3]];
+    const p = norm(r) > 0 ? normalize(r) : [-a[1], a[0], -a[3], a[2]]; // b = −a to rounding: as when exactly opposite
+    const ct = Math.cos(t * omega), st = Math.sin(t * omega);
+    return [ct * a[0] + st * p[0], ct * a[1] + st * p[1], ct * a[2] + st * p[2], ct * a[3] + st * p[3]];
   } else {
     const omega = 2 * Math.atan2(d, s);
     const k = 2 / (d * s); // 1 / sin Ω, as sin Ω = 2 sin(Ω/2) cos(Ω/2) = d s / 2

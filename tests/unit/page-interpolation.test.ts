@@ -137,7 +137,8 @@ describe('interpolation page: derive', () => {
       const d = derive(state({ fromDeg: from, toDeg: to, t, shortest }));
       const [w1, w2] = d.at.weights;
       const q = d.ends.q1.map((x, i) => w1 * x + w2 * d.ends.q2Used[i]!);
-      expect(maxDiff(q, d.at.q.slerp)).toBeLessThan(1e-9);
+      // the weights grow as 1 / sin Ω: their rounding too (SLERP itself turns from q1 without them when Ω > 90°)
+      expect(maxDiff(q, d.at.q.slerp)).toBeLessThan(1e-9 * Math.max(1, 1 / Math.sin(d.ends.omegaRad)));
       expect(Math.cos(d.ends.omegaRad)).toBeCloseTo(quat.dot(d.ends.q1, d.ends.q2Used), 12);
     }), { numRuns: 200 });
   });

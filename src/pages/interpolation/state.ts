@@ -200,15 +200,20 @@ export interface Jump {
 /** A step across undefined samples counts as a jump when it turns more than this (degrees): a rounding-level step is no jump. */
 export const JUMP_DEG = 1e-6;
 
-/** Of a method's sampled rotations (null where undefined), the whole turn and its largest jump across undefined samples. */
-function turnOf(ts: readonly number[], qs: readonly (Quat | null)[]): { totalDeg: number; jump: Jump | null } {
+/**
+ * Of a method's sampled rotations (null where undefined), the whole turn and its largest jump across
+ * undefined samples. `signed`: the quaternions' signs are continuous along the path (Euler, LERP, SLERP),
+ * so a step turns twice its 4D arc (LERP through q = 0 between q1 and −q1 turns 360°, not 0°); the matrix
+ * lerp's polar rotations have no sign of their own, so its steps are the angles between rotations.
+ */
+function turnOf(ts: readonly number[], qs: readonly (Quat | null)[], signed: boolean): { totalDeg: number; jump: Jump | null } {
   let totalDeg = 0;
   let jump: Jump | null = null;
   let last: { q: Quat; i: number } | null = null;
   qs.forEach((q, i) => {
     if (q === null) return;
     if (last !== null) {
-      const stepDeg = quat.angleBetween(last.q, q) / DEG;
+      const stepDeg = (signed ? 2 * quatArc(last.q, q) : quat.angleBetween(last.q, q)) / DEG;
       totalDeg += stepDeg;
       if (i - last.i > 1 && stepDeg > JUMP_DEG && stepDeg > (jump?.turnDeg ?? 0)) jump = { fromT: ts[last.i]!, toT: ts[i]!, turnDeg: stepDeg };
     }
@@ -228,7 +233,7 @@ const curvesOf = memoLast((fromDeg: Vec3, toDeg: Vec3, convention: EulerConventi
   const ts = Array.from({ length: SAMPLES + 1 }, (_, i) => i / SAMPLES);
   const at = ts.map((t) => rotationsAt(e, t));
   const speeds = ts.map((t, i) => speedsAt(e, t, at[i]!.q));
-  const turns = perMethod((m) => turnOf(ts, at.map((r) => r.q[m])));
+  const turns = perMethod((m) => turnOf(ts, at.map((r) => r.q[m]), m !== 'matrix'));
   const other = { ...e, shortest: !shortest };
   return {
     ts,
