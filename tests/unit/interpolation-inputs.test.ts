@@ -43,6 +43,18 @@ describe('slerp and nlerp between a quaternion and its opposite (the same rotati
     }
   });
 
+  it('nearly opposite without shortestPath (q2 = −q1 to rounding, a typed 360°): a whole turn about the axis left, unit at every t', () => {
+    const b: Quat = [Math.sin(Math.PI), 0, 0, Math.cos(Math.PI)]; // (1.2e-16, 0, 0, −1): 360° about x
+    for (const t of TS) {
+      const s = quat.slerp([0, 0, 0, 1], b, t, false);
+      expect(Math.abs(quat.norm(s) - 1), `t=${t}`).toBeLessThanOrEqual(4.5e-16);
+      expect(maxDiff(s, [Math.sin(Math.PI * t), 0, 0, Math.cos(Math.PI * t)]), `t=${t}`).toBeLessThanOrEqual(1e-15);
+    }
+    // and a long way of 350°: the same great circle as the lecture's weights give, to their rounding
+    const c: Quat = [Math.sin((175 * Math.PI) / 180), 0, 0, Math.cos((175 * Math.PI) / 180)];
+    expect(maxDiff(quat.slerp([0, 0, 0, 1], c, 0.3, false), [Math.sin((0.3 * 175 * Math.PI) / 180), 0, 0, Math.cos((0.3 * 175 * Math.PI) / 180)])).toBeLessThanOrEqual(1e-15);
+  });
+
   it('exactly opposite without shortestPath: the long way, a half turn, unit at every t', () => {
     const a: Quat = [0, 0, 0, 1];
     const half = quat.slerp(a, [0, 0, 0, -1], 0.5, false);
