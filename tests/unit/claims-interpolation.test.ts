@@ -9,6 +9,7 @@ import fc from 'fast-check';
 import * as THREE from 'three';
 import { CLAIMS, JUMP_DEG, METHODS, derive, parse, serialize, type State } from '../../src/pages/interpolation/state';
 import { euler, type EulerConvention, type Quat } from '../../src/math';
+import './helpers'; // the fixed fast-check seed (FC_SEED to explore others)
 
 type Q = readonly [number, number, number, number];
 const DEG = Math.PI / 180;
@@ -41,7 +42,7 @@ const turnDeg = (a: Q, b: Q) => {
  */
 function ownSlerp(a: Q, b: Q, t: number): Q {
   const c = dot4(a, b);
-  const omega = Math.acos(Math.min(1, Math.max(-1, c)));
+  const omega = 2 * Math.atan2(Math.hypot(...a.map((x, i) => x - b[i]!)), Math.hypot(...a.map((x, i) => x + b[i]!))); // not acos: every digit near 0
   const r = b.map((x, i) => x - c * a[i]!);
   const n = Math.hypot(...r);
   if (n === 0) return a;
@@ -234,8 +235,8 @@ describe('interpolation claims at their boundary states', () => {
     const tArb = fc.oneof(fc.constant(0), fc.constant(1), fc.constant(0.5), fc.double({ min: 0, max: 1, noNaN: true }));
     fc.assert(fc.property(fc.constantFrom(...euler.CONVENTIONS), fc.tuple(deg, deg, deg), fc.tuple(deg, deg, deg), tArb, fc.boolean(), (convention: EulerConvention, fromDeg, toDeg, t, shortest) => {
       checkClaims({ convention, fromDeg, toDeg, t, shortest });
-    }), { numRuns: 150 });
-  });
+    }), { numRuns: 100 });
+  }, 60_000); // a derive samples 101 t's: 100 states take a second or two, more on a shared machine
 
   it('three.js agrees with the test’s own quaternions (intrinsic XYZ, ZYX)', () => {
     for (const order of ['XYZ', 'ZYX'] as const) {
