@@ -4,6 +4,8 @@ import type { PageCatalog } from '../../i18n';
 const en = {
   'interp.matrix': 'Matrix lerp',
   'interp.euler': 'Euler lerp',
+  'interp.matrixLabel': 'Matrix lerp',
+  'interp.eulerLabel': 'Euler lerp',
   'interp.lerp': 'LERP',
   'interp.slerp': 'SLERP',
   'interp.method': 'Method',
@@ -65,6 +67,8 @@ const en = {
 const fr: Record<keyof typeof en, string> = {
   'interp.matrix': 'Interpolation des matrices',
   'interp.euler': 'Interpolation des angles d’Euler',
+  'interp.matrixLabel': 'Matrices',
+  'interp.eulerLabel': 'Angles d’Euler',
   'interp.lerp': 'LERP',
   'interp.slerp': 'SLERP',
   'interp.method': 'Méthode',

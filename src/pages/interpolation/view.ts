@@ -28,6 +28,8 @@ export const METHOD_COLOUR: Readonly<Record<Method, string>> = {
   matrix: METHOD_COLOURS.componentwise, euler: METHOD_COLOURS.eulerLerp, lerp: METHOD_COLOURS.nlerp, slerp: METHOD_COLOURS.slerp,
 };
 export const METHOD_NAME: Readonly<Record<Method, MessageKey>> = { matrix: 'interp.matrix', euler: 'interp.euler', lerp: 'interp.lerp', slerp: 'interp.slerp' };
+/** The names over the four spheres: short enough for two side by side. */
+const METHOD_LABEL: Readonly<Record<Method, MessageKey>> = { matrix: 'interp.matrixLabel', euler: 'interp.eulerLabel', lerp: 'interp.lerp', slerp: 'interp.slerp' };
 const FAINT_SLERP = new THREE.Color(METHOD_COLOURS.slerp).lerp(new THREE.Color(0xffffff), 0.6).getHex();
 const OTHER_WAY = 0x6b7280;
 /** Ticks along each path every 0.1 of t: their spacing is the method's speed. */
@@ -90,7 +92,7 @@ export function createView(ctx: PageContext<State>): View {
   const { right, up } = homeScreenBasis();
   const slots = perMethod((m) => {
     const [r, u] = SLOTS[m];
-    const slot = createSlot(m, name(m), right.clone().multiplyScalar(r).add(up.clone().multiplyScalar(u)));
+    const slot = createSlot(m, t(METHOD_LABEL[m]), right.clone().multiplyScalar(r).add(up.clone().multiplyScalar(u)));
     viewport.scene.add(slot.group);
     return slot;
   });
