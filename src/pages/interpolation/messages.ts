@@ -93,7 +93,7 @@ const fr: Record<keyof typeof en, string> = {
   'interp.presetGimbal': 'Près du blocage de cardan',
   'interp.presetOpposite': 'Quaternions presque opposés',
   'interp.presetIdentical': 'Extrémités identiques',
-  'interp.play': 'Lancer les quatre animations',
+  'interp.play': 'Lancer l’animation',
   'interp.plots': 'En fonction de t, de 0 à 1',
   'interp.plotsIntro': 'La ligne verticale marque le t actuel ; survolez une courbe pour lire n’importe quel t. L’angle depuis R1 est celui de la rotation R1ᵀR(t), entre 0° et 180° : un chemin de plus d’un demi-tour redescend.',
   'interp.lectureSlip': 'La diapositive du cours écrit t R1 + (1 − t) R2, qui part de R2 : le même segment parcouru à l’envers. Dans les deux cas, l’objet rétrécit et se cisaille en chemin.',

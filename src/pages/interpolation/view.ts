@@ -28,7 +28,7 @@ export const METHOD_COLOUR: Readonly<Record<Method, string>> = {
   matrix: METHOD_COLOURS.componentwise, euler: METHOD_COLOURS.eulerLerp, lerp: METHOD_COLOURS.nlerp, slerp: METHOD_COLOURS.slerp,
 };
 export const METHOD_NAME: Readonly<Record<Method, MessageKey>> = { matrix: 'interp.matrix', euler: 'interp.euler', lerp: 'interp.lerp', slerp: 'interp.slerp' };
-/** The names over the four spheres: short enough for two side by side. */
+/** The names over the four spheres and in the table: short enough for two side by side, and for a compact embed. */
 const METHOD_LABEL: Readonly<Record<Method, MessageKey>> = { matrix: 'interp.matrixLabel', euler: 'interp.eulerLabel', lerp: 'interp.lerp', slerp: 'interp.slerp' };
 const FAINT_SLERP = new THREE.Color(METHOD_COLOURS.slerp).lerp(new THREE.Color(0xffffff), 0.6).getHex();
 const OTHER_WAY = 0x6b7280;
@@ -117,7 +117,7 @@ export function createView(ctx: PageContext<State>): View {
   const scrubberSlot = h('div', {});
   const rows = perMethod((m) => {
     const cells = { angle: h('td', { class: 'value' }), speed: h('td', { class: 'value' }), turn: h('td', { class: 'value' }) };
-    const row = h('tr', {}, h('th', { scope: 'row' }, methodTag(name(m), METHOD_COLOUR[m])), cells.angle, cells.speed, cells.turn);
+    const row = h('tr', {}, h('th', { scope: 'row' }, methodTag(t(METHOD_LABEL[m]), METHOD_COLOUR[m])), cells.angle, cells.speed, cells.turn);
     return { row, ...cells };
   });
   const atHeading = h('caption', { class: 'sr-only' }); // the t field above says it to the eye
