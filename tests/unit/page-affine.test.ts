@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { mat3, mat4, quat, type Mat4, type Vec3 } from '../../src/math';
-import { DEFAULT_STATE, derive, fromBuild, isAffine, naiveDetShape, parse, polarOf, quatDistance, serialize, shortcutQuat, toBuild, withBuildAngle, withKeyRows, type State } from '../../src/pages/affine/state';
+import { DEFAULT_STATE, derive, fromBuild, detPath, isAffine, parse, polarOf, quatDistance, serialize, shortcutQuat, toBuild, withBuildAngle, withKeyRows, type State } from '../../src/pages/affine/state';
 import { maxDiff } from './helpers';
 
 const DEG = Math.PI / 180;
@@ -90,6 +90,7 @@ describe('affine page: derive', () => {
     // the 7 steps' det never goes below the smaller key's (det^⅓ is concave on positive definite D), but rises above both here
     expect(d.steps.min).toBeGreaterThanOrEqual(Math.min(det1, det2) - 1e-12);
     expect(d.steps.max).toBeGreaterThan(Math.max(det1, det2));
+    expect(d.stepsRise).toBe(true);
   });
 
   it('a naive lerp that crosses 0: det changes sign, the body turns inside out', () => {
@@ -101,9 +102,9 @@ describe('affine page: derive', () => {
   it('a naive lerp that only touches 0: 180° about z gives det (1 − 2t)², flat at t = ½ and never below; a flat key is reached only at its end', () => {
     const halfTurn = derive({ ...DEFAULT_STATE, m1: mat4.identity(), m2: mat4.fromMat3(mat3.fromRows([[-1, 0, 0], [0, -1, 0], [0, 0, 1]])) });
     expect(halfTurn.naive).toMatchObject({ shape: 'touches', tAtMin: 0.5 });
-    const flatKey = naiveDetShape([0, 0.5, 1], [1, 0.5, 0]);
-    expect(flatKey).toMatchObject({ shape: 'touches', tAtMin: 1 });
-    expect(naiveDetShape([0, 0.5, 1], [1, 0.3, 0.9])).toMatchObject({ shape: 'positive', min: 0.3 });
+    const flatKey = detPath([0, 0.5, 1], [1, 0.5, 0]);
+    expect(flatKey).toMatchObject({ shape: 'touches', tAtZero: 1 });
+    expect(detPath([0, 0.5, 1], [1, 0.3, 0.9])).toMatchObject({ shape: 'positive', min: 0.3 });
   });
 
   it('scrubbing t recomputes only what depends on t: the keys, curves, paths and polar parts are reused', () => {

@@ -10,6 +10,7 @@ import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
 import { canonicalAnglesDeg, toDeg, toRad, wrapDeg } from '../../ui/euler-params';
 import { maxAbsDiff } from '../../ui/numeric';
+import { claims } from '../../ui/claims';
 
 export type Key = 'm1' | 'm2';
 export const METHODS = ['naive', 'steps', 'rigid'] as const;
@@ -199,18 +200,66 @@ export const NOSE: Vec3 = [0.81, 0, 0];
 
 const det4 = (m: Mat4) => mat3.determinant(mat4.linearPart(m));
 
+/** Below this fraction of the largest |det| on the way, a det is 0 to the rounding. */
+export const DET_ZERO = 1e-12;
+/** A det curve whose values differ by at most this fraction of its largest |det| is constant (identical keys, pure turns). */
+export const DET_CONSTANT = 1e-9;
+
 /**
- * What the naive lerp's det does on the way: it 'crosses' 0 when it goes below (the body turns inside
- * out), 'touches' 0 when it reaches 0 and comes back (flat for an instant: a 180° pair), else stays
- * 'positive' (down to `min`). Zero is taken relative to the largest |det| on the way (rounding).
+ * What a method's det does on the way from t = 0 to t = 1: 'constant', 'crosses' 0 (values of both
+ * signs: the body goes through flat and turns over), 'touches' 0 without changing sign (flat for an
+ * instant, or a flat key), else stays 'positive' or 'negative'. Zero is relative to the largest |det|.
  */
-export function naiveDetShape(ts: readonly number[], dets: readonly number[]): { readonly shape: 'crosses' | 'touches' | 'positive'; readonly min: number; readonly tAtMin: number } {
-  const zero = 1e-12 * Math.max(...dets.map(Math.abs));
-  let at = 0;
-  dets.forEach((d, i) => { if (d < dets[at]!) at = i; });
-  const min = dets[at]!;
-  return { shape: min < -zero ? 'crosses' : min <= zero ? 'touches' : 'positive', min, tAtMin: ts[at]! };
+export type DetShape = 'constant' | 'crosses' | 'touches' | 'positive' | 'negative';
+
+export interface DetPath {
+  readonly shape: DetShape;
+  /** det at t = 0 and at t = 1: the order of the sentence's "from … to …". */
+  readonly start: number;
+  readonly end: number;
+  readonly min: number;
+  readonly max: number;
+  readonly tAtMin: number;
+  /** Where |det| is least: the t a 'touches' names. */
+  readonly tAtZero: number;
 }
+
+export function detPath(ts: readonly number[], dets: readonly number[]): DetPath {
+  const largest = Math.max(...dets.map(Math.abs));
+  const zero = DET_ZERO * largest;
+  let atMin = 0, atMax = 0, atZero = 0;
+  dets.forEach((d, i) => {
+    if (d < dets[atMin]!) atMin = i;
+    if (d > dets[atMax]!) atMax = i;
+    if (Math.abs(d) < Math.abs(dets[atZero]!)) atZero = i;
+  });
+  const min = dets[atMin]!, max = dets[atMax]!;
+  const shape: DetShape = max - min <= DET_CONSTANT * largest ? 'constant'
+    : min < -zero && max > zero ? 'crosses'
+      : Math.abs(dets[atZero]!) <= zero ? 'touches'
+        : min > 0 ? 'positive' : 'negative';
+  return { shape, start: dets[0]!, end: dets.at(-1)!, min, max, tAtMin: ts[atMin]!, tAtZero: ts[atZero]! };
+}
+
+/** A key's det is positive when it is above DET_ZERO times the larger of the two keys' |det| (else 0 or below, to the rounding). */
+export const keysPositive = (det1: number, det2: number): boolean => {
+  const zero = DET_ZERO * Math.max(Math.abs(det1), Math.abs(det2));
+  return det1 > zero && det2 > zero;
+};
+
+/** The seven steps' det rises above both keys' when its largest is above the larger key's by more than DET_CONSTANT of it. */
+export const stepsRiseAbove = (stepsMax: number, det1: number, det2: number): boolean => stepsMax > Math.max(det1, det2) * (1 + DET_CONSTANT);
+
+/** The naive lerp at t: 'inside' out or flat when det ≤ DET_ZERO × the keys' larger |det|, 'flat' below FLAT_FRACTION of the smaller key's |det|. */
+export const FLAT_FRACTION = 0.25;
+export type Verdict = 'inside' | 'flat' | 'none';
+export function naiveVerdict(det: number, det1: number, det2: number): Verdict {
+  if (det <= DET_ZERO * Math.max(Math.abs(det1), Math.abs(det2))) return 'inside';
+  return det < FLAT_FRACTION * Math.min(Math.abs(det1), Math.abs(det2)) ? 'flat' : 'none';
+}
+
+/** Below this r = √(1 + trace) the slide's shortcut is said to lose digits (the angle is within about 23° of 180°). */
+export const SHORTCUT_NEAR_180 = 0.2;
 
 /** What depends on the keys only (not on t): scrubbing t reuses all of it. */
 const keysOf = memoLast((m1: Mat4, m2: Mat4) => {
@@ -221,7 +270,15 @@ const keysOf = memoLast((m1: Mat4, m2: Mat4) => {
   const det = Object.fromEntries(METHODS.map((m) => [m, samples.map((s) => det4(s[m]))])) as Record<Method, number[]>;
   const nosePaths = Object.fromEntries(METHODS.map((m) => [m, samples.map((s) => mat4.transformPoint(s[m], NOSE))])) as Record<Method, Vec3[]>;
   const onion = ONION_T.map((t) => methodsAt(m1, m2, k1, k2, t).M);
-  return { k1, k2, dot, flipped: dot < 0, curves: { ts, det }, nosePaths, onion, naive: naiveDetShape(ts, det.naive), steps: { min: Math.min(...det.steps), max: Math.max(...det.steps) } };
+  const positive = keysPositive(k1.det, k2.det);
+  const steps = detPath(ts, det.steps);
+  // the key whose shortcut is the worse (the smaller r): the one the warning names
+  const worst = k1.shortcut.r <= k2.shortcut.r ? k1 : k2;
+  return {
+    k1, k2, dot, flipped: dot < 0, curves: { ts, det }, nosePaths, onion,
+    keysPositive: positive, naive: detPath(ts, det.naive), steps, stepsRise: positive && stepsRiseAbove(steps.max, k1.det, k2.det),
+    shortcutNear180: worst.shortcut.r < SHORTCUT_NEAR_180 ? worst : null,
+  };
 });
 
 // ---------------------------------------------------------------------------------------------
@@ -236,11 +293,71 @@ export interface IterationRow {
   readonly orthogonality: number;
 }
 
+/** A σ at most this fraction of σ₁ is 0 to the rounding (the rank counts the others); two σ closer than it are equal. */
+export const SIGMA_ROUNDING = 1e-14;
+/** Two rotations agree when no entry of their difference exceeds this. */
+export const AGREE_TOLERANCE = 1e-9;
+/** An error ‖Rᵢ − W Vᵀ‖ at most this is at the rounding level (the limit's entries are at most 1). */
+export const ITERATION_ROUNDING = 1e-13;
+/** The iteration has converged when its last error is at most this. */
+export const CONVERGED = 1e-12;
+/** A step "roughly halves" the error when it multiplies it by a factor in this band. */
+export const HALVING_BAND = [0.4, 0.6] as const;
+/** A step "squares" the error when the error before it is below this and the one after at most its square (or at the rounding level). */
+export const SQUARING_BELOW = 0.5;
+
+/** What one step of the iteration does to its error, from row i − 1 to row i of the table. */
+export type StepKind = 'grows' | 'slower' | 'halves' | 'faster' | 'squares' | 'rounding';
+
+export function stepKind(before: number, after: number): StepKind {
+  if (before <= ITERATION_ROUNDING && after <= ITERATION_ROUNDING) return 'rounding';
+  if (after > before) return 'grows';
+  if (before < SQUARING_BELOW && after <= Math.max(before * before, ITERATION_ROUNDING)) return 'squares';
+  const ratio = after / before;
+  return ratio < HALVING_BAND[0] ? 'faster' : ratio <= HALVING_BAND[1] ? 'halves' : 'slower';
+}
+
+/** Consecutive steps of one kind: steps `from`..`to` (rows of the table), the error multiplied by `factor` over them. */
+export interface IterationPhase {
+  readonly kind: StepKind;
+  readonly from: number;
+  readonly to: number;
+  readonly factor: number;
+}
+
+/** The table's rows read as phases: what the sentence under it says, decided from the errors it shows. */
+export function iterationPhases(errors: readonly number[]): IterationPhase[] {
+  const phases: IterationPhase[] = [];
+  for (let i = 1; i < errors.length; i++) {
+    const kind = stepKind(errors[i - 1]!, errors[i]!);
+    const last = phases.at(-1);
+    if (last?.kind === kind) phases[phases.length - 1] = { ...last, to: i, factor: errors[i]! / errors[last.from - 1]! };
+    else phases.push({ kind, from: i, to: i, factor: errors[i]! / errors[i - 1]! });
+  }
+  return phases;
+}
+
+export type PolarReading = 'positive' | 'negative' | 'negativeTie' | 'rank2' | 'rank1' | 'rank0';
+
 export interface Polar {
   readonly M: Mat3;
   readonly det: number;
-  /** 'singular' when σ_min is 0 to the rounding (|det| tiny against the row lengths). */
+  /** How many σ are above SIGMA_ROUNDING σ₁ (0 for M = 0). */
+  readonly rank: 0 | 1 | 2 | 3;
+  /** 'singular' when rank < 3; else the sign of det M. */
   readonly kind: 'positive' | 'negative' | 'singular';
+  /**
+   * Whether R (a rotation, with D = √(MᵀM) when det M ≥ 0) is the only one with M = R D. R is fixed on
+   * the span of the vᵢ of nonzero σ (R vᵢ = M vᵢ / σᵢ); on the null space of M, of dimension 3 − rank,
+   * it is any rotation of det 1 there: one choice for dimension ≤ 1, infinitely many for 2 or 3. So
+   * unique for rank 3 and 2, not for rank 1 and 0. With det M < 0 the flipped column is the smallest
+   * σ's: unique unless that σ is tied with σ₂.
+   */
+  readonly unique: boolean;
+  /** det M < 0 and σ₂ = σ₃ (to SIGMA_ROUNDING σ₁): the flipped direction can be any in their plane. */
+  readonly tie: boolean;
+  /** Which sentence tells the decomposition: kind, rank and tie in one. */
+  readonly reading: PolarReading;
   /** SVD M = W Σ Vᵀ, σ descending. */
   readonly W: Mat3;
   readonly sigma: Vec3;
@@ -255,8 +372,16 @@ export interface Polar {
   readonly dEigen: Vec3;
   /** How far the SVD's R = W Vᵀ (or its flipped twin) is from mat3.polar's R. */
   readonly svdAgrees: number;
+  /** svdAgrees ≤ AGREE_TOLERANCE: the two computations gave the same R. */
+  readonly agrees: boolean;
   /** The iteration R₀ = M, Rᵢ₊₁ = ½(Rᵢ + Rᵢ⁻ᵀ); null when M is singular (R₀⁻¹ does not exist). */
   readonly iteration: readonly IterationRow[] | null;
+  /** Why there is no iteration: M singular (rank < 3), or of rank 3 but refused by the inverse (|det| ≤ 10⁻¹⁴ × its rows' lengths' product, mat3.SINGULAR). */
+  readonly iterationStart: 'runs' | 'singular' | 'refused';
+  /** What its table shows, step by step (empty without an iteration). */
+  readonly phases: readonly IterationPhase[];
+  /** Its last error is at most CONVERGED. */
+  readonly converged: boolean;
 }
 
 
@@ -271,13 +396,16 @@ export const polarOf = memoLast((M: Mat3): Polar => {
   const order = [0, 1, 2].sort((i, j) => svd.sigma[j]! - svd.sigma[i]!);
   const sigma = order.map((i) => svd.sigma[i]!) as unknown as Vec3;
   const V = columns(svd.V, order);
+  const rank = sigma.filter((x) => x > SIGMA_ROUNDING * sigma[0]).length as 0 | 1 | 2 | 3;
   // W's column of a zero σ is a completion: its sign is free, so O is made a rotation there
-  const singular = !(sigma[2] > 1e-14 * sigma[0]);
+  const singular = rank < 3;
   const W0 = columns(svd.U, order);
   const W = singular && mat3.determinant(W0) * mat3.determinant(V) < 0 ? columns(W0, [0, 1, 2], [1, 1, -1]) : W0;
   const O = mat3.multiply(W, mat3.transpose(V));
   const { R, D } = mat3.polar(M);
-  const kind = singular ? 'singular' : det > 0 ? 'positive' : 'negative';
+  // the sign mat3.polar itself decides by (det W · det V), not a det at the rounding level
+  const kind: Polar['kind'] = singular ? 'singular' : mat3.determinant(W0) * mat3.determinant(V) > 0 ? 'positive' : 'negative';
+  const tie = kind === 'negative' && sigma[1] - sigma[2] <= SIGMA_ROUNDING * sigma[0];
   const flipped = kind === 'negative' ? mat3.multiply(columns(W, [0, 1, 2], [1, 1, -1]), mat3.transpose(V)) : O;
   let iteration: IterationRow[] | null = null;
   if (!singular) {
@@ -287,10 +415,13 @@ export const polarOf = memoLast((M: Mat3): Polar => {
       iteration = null; // nearly singular for the inverse's own test: the iteration cannot start
     }
   }
+  const svdAgrees = maxAbsDiff(flipped, R);
   return {
-    M, det, kind, W, sigma, V, O, detO: mat3.determinant(O), R, D,
+    M, det, rank, kind, reading: kind !== 'singular' ? (tie ? 'negativeTie' : kind) : rank === 2 ? 'rank2' : rank === 1 ? 'rank1' : 'rank0', unique: rank >= 2 && !tie, tie, W, sigma, V, O, detO: mat3.determinant(O), R, D,
     dEigen: [sigma[0], sigma[1], kind === 'negative' ? -sigma[2] : sigma[2]],
-    svdAgrees: maxAbsDiff(flipped, R), iteration,
+    svdAgrees, agrees: svdAgrees <= AGREE_TOLERANCE, iteration, iterationStart: iteration ? 'runs' : singular ? 'singular' : 'refused',
+    phases: iteration ? iterationPhases(iteration.map((row) => row.toLimit)) : [],
+    converged: iteration !== null && iteration.at(-1)!.toLimit <= CONVERGED,
   };
 });
 
@@ -305,6 +436,8 @@ export interface Derived extends ReturnType<typeof keysOf> {
     readonly agreement: number;
   };
   readonly polar: Polar;
+  /** The naive lerp at this t: inside out or flat, almost flat, or neither. */
+  readonly verdict: Verdict;
 }
 
 export function derive(state: State): Derived {
@@ -312,5 +445,80 @@ export function derive(state: State): Derived {
   const { steps, M } = methodsAt(state.m1, state.m2, keys.k1, keys.k2, state.t);
   const det = { naive: det4(M.naive), steps: det4(M.steps), rigid: det4(M.rigid) };
   const agreement = maxAbsDiff(M.steps, mat4.interpolateAffine(state.m1, state.m2, state.t));
-  return { ...keys, at: { steps, M, det, agreement }, polar: polarOf(mat4.linearPart(state[state.polar])) };
+  return { ...keys, at: { steps, M, det, agreement }, polar: polarOf(mat4.linearPart(state[state.polar])), verdict: naiveVerdict(det.naive, keys.k1.det, keys.k2.det) };
 }
+
+/** Every predicate behind a conditional sentence of the page, with its tolerance: the table a reviewer audits. */
+export const CLAIMS = claims([
+  {
+    predicate: 'polar.rank',
+    messages: ['affine.polarRank2', 'affine.polarRank1', 'affine.polarRank0', 'affine.polarRank2Warning', 'affine.polarRank1Warning', 'affine.polarRank0Warning'],
+    tolerance: 'σᵢ counts as 0 when σᵢ ≤ SIGMA_ROUNDING σ₁ = 10⁻¹⁴ σ₁ (rank 0 when σ₁ = 0)',
+  },
+  {
+    predicate: 'polar.unique',
+    messages: ['affine.polarRank2Warning', 'affine.polarRank1Warning', 'affine.polarRank0Warning', 'affine.polarNegative', 'affine.polarNegativeTie'],
+    tolerance: 'R unique ⇔ rank ≥ 2 and no tie: the null space of M (dimension 3 − rank) leaves a rotation free only when its dimension is 2 or 3',
+  },
+  {
+    predicate: 'polar.iterationStart',
+    messages: ['affine.iterCannot', 'affine.iterRefused'],
+    tolerance: 'singular: rank < 3 (above); refused: rank 3 but |det M| ≤ 10⁻¹⁴ × the product of its rows’ lengths (mat3.SINGULAR, the inverse’s own test)',
+  },
+  {
+    predicate: 'polar.kind',
+    messages: ['affine.polarPositive', 'affine.polarNegative', 'affine.polarNegativeWarning', 'affine.iterPositive', 'affine.iterNegative'],
+    tolerance: 'rank 3 (above), then the sign of det W · det V of the SVD (the sign mat3.polar flips by): exact',
+  },
+  {
+    predicate: 'polar.tie',
+    messages: ['affine.polarNegativeTie'],
+    tolerance: 'det M < 0 and σ₂ − σ₃ ≤ SIGMA_ROUNDING σ₁ = 10⁻¹⁴ σ₁',
+  },
+  {
+    predicate: 'polar.agrees',
+    messages: ['affine.polarAgrees', 'affine.polarDiffers'],
+    tolerance: 'largest entry of the SVD’s R − mat3.polar’s R ≤ AGREE_TOLERANCE = 10⁻⁹',
+  },
+  {
+    predicate: 'polar.phases (stepKind)',
+    messages: ['affine.phaseGrows', 'affine.phaseSlower', 'affine.phaseHalves', 'affine.phaseFaster', 'affine.phaseSquares', 'affine.phaseRounding'],
+    tolerance: 'from eᵢ₋₁ to eᵢ (the table’s ‖Rᵢ − W Vᵀ‖): rounding when both ≤ 10⁻¹³; grows when eᵢ > eᵢ₋₁; squares when eᵢ₋₁ < 0.5 and eᵢ ≤ max(eᵢ₋₁², 10⁻¹³); else halves for eᵢ/eᵢ₋₁ in [0.4, 0.6], faster below, slower above',
+  },
+  {
+    predicate: 'polar.converged',
+    messages: ['affine.iterPositive', 'affine.iterNegative', 'affine.iterNotConverged'],
+    tolerance: 'last ‖Rᵢ − W Vᵀ‖ ≤ CONVERGED = 10⁻¹²',
+  },
+  {
+    predicate: 'keysPositive',
+    messages: ['affine.detCrosses', 'affine.detTouches', 'affine.detPositive', 'affine.detStepsRises', 'affine.detStepsBetween', 'affine.detNaiveSignCrosses', 'affine.detStepsSignCrosses'],
+    tolerance: 'both keys’ det > DET_ZERO = 10⁻¹² times the larger |det|',
+  },
+  {
+    predicate: 'naive.shape, steps.shape (detPath)',
+    messages: ['affine.detCrosses', 'affine.detTouches', 'affine.detPositive', 'affine.detNaiveConstant', 'affine.detNaiveSignCrosses', 'affine.detNaiveSignTouches', 'affine.detNaiveSignStays',
+      'affine.detStepsConstant', 'affine.detStepsSignCrosses', 'affine.detStepsSignTouches', 'affine.detStepsSignStays'],
+    tolerance: 'over 101 samples of t: constant when max − min ≤ DET_CONSTANT = 10⁻⁹ of the largest |det|; 0 when |det| ≤ DET_ZERO = 10⁻¹² of it; crosses when values of both signs; start and end are det at t = 0 and t = 1',
+  },
+  {
+    predicate: 'stepsRise',
+    messages: ['affine.detStepsRises', 'affine.detStepsBetween'],
+    tolerance: 'the 7 steps’ largest det > (1 + 10⁻⁹) × the larger key’s',
+  },
+  {
+    predicate: 'verdict (naiveVerdict)',
+    messages: ['affine.verdictInside', 'affine.verdictFlat'],
+    tolerance: 'inside (or flat) when the naive det ≤ 10⁻¹² × the keys’ larger |det|; flat below FLAT_FRACTION = ¼ of the smaller',
+  },
+  {
+    predicate: 'flipped',
+    messages: ['affine.slerpKept', 'affine.slerpFlipped'],
+    tolerance: 'q₁ · q₂ < 0, exact: the test quat.slerp itself makes',
+  },
+  {
+    predicate: 'shortcutNear180, k.shortcut.q',
+    messages: ['affine.shortcutNear180', 'affine.shortcutKey', 'affine.shortcutFailsKey'],
+    tolerance: 'r = √(1 + trace) < SHORTCUT_NEAR_180 = 0.2 for the warning; the shortcut fails where 1 + trace ≤ 0 or it gives a non-finite q',
+  },
+]);

@@ -18,8 +18,29 @@ import { siblingHref } from '../../ui/links';
 import { formatAngle, formatMagnitude, formatNumber, formatTuple, type MessageKey } from '../../i18n';
 import type { PageContext } from '../../ui/page';
 import { mat3, mat4, type Mat3, type Mat4 } from '../../math';
-import { METHODS, NOSE, ONION_T, type Derived, type Method, type State } from './state';
+import { METHODS, NOSE, ONION_T, type DetPath, type DetShape, type Derived, type IterationPhase, type Method, type PolarReading, type State, type StepKind } from './state';
 
+const VERDICT = { inside: 'affine.verdictInside', flat: 'affine.verdictFlat' } as const;
+const POLAR_NOTE: Record<PolarReading, MessageKey> = {
+  positive: 'affine.polarPositive', negative: 'affine.polarNegative', negativeTie: 'affine.polarNegativeTie', rank2: 'affine.polarRank2', rank1: 'affine.polarRank1', rank0: 'affine.polarRank0',
+};
+const POLAR_WARNING: Record<PolarReading, MessageKey | null> = {
+  positive: null, negative: 'affine.polarNegativeWarning', negativeTie: 'affine.polarNegativeWarning', rank2: 'affine.polarRank2Warning', rank1: 'affine.polarRank1Warning', rank0: 'affine.polarRank0Warning',
+};
+const PHASE: Record<StepKind, MessageKey> = {
+  grows: 'affine.phaseGrows', slower: 'affine.phaseSlower', halves: 'affine.phaseHalves', faster: 'affine.phaseFaster', squares: 'affine.phaseSquares', rounding: 'affine.phaseRounding',
+};
+/** The naive lerp's det, keys both positive: the shape of its dip. */
+const NAIVE_POSITIVE: Record<DetShape, MessageKey> = {
+  constant: 'affine.detNaiveConstant', crosses: 'affine.detCrosses', touches: 'affine.detTouches', positive: 'affine.detPositive', negative: 'affine.detNaiveSignStays',
+};
+/** A key with det ≤ 0: where each det goes, from t = 0 to t = 1. */
+const NAIVE_SIGN: Record<DetShape, MessageKey> = {
+  constant: 'affine.detNaiveConstant', crosses: 'affine.detNaiveSignCrosses', touches: 'affine.detNaiveSignTouches', positive: 'affine.detNaiveSignStays', negative: 'affine.detNaiveSignStays',
+};
+const STEPS_SIGN: Record<DetShape, MessageKey> = {
+  constant: 'affine.detStepsConstant', crosses: 'affine.detStepsSignCrosses', touches: 'affine.detStepsSignTouches', positive: 'affine.detStepsSignStays', negative: 'affine.detStepsSignStays',
+};
 export const METHOD_COLOUR: Record<Method, string> = { naive: METHOD_COLOURS.componentwise, steps: METHOD_COLOURS.slerp, rigid: METHOD_COLOURS.rigid };
 export const METHOD_NAME: Record<Method, MessageKey> = { naive: 'affine.naive', steps: 'affine.steps', rigid: 'affine.rigid' };
 const METHOD_WHAT: Record<Method, MessageKey> = { naive: 'affine.naiveWhat', steps: 'affine.stepsWhat', rigid: 'affine.rigidWhat' };
@@ -200,9 +221,7 @@ export function createView(ctx: PageContext<State>): View {
         setText(row.det, `det = ${fmt(d.at.det[row.method], 3)}`);
         setText(row.matrix, formatMatrix(rows4(d.at.M[row.method]), 'lecture', lang));
       }
-      const naiveDet = d.at.det.naive;
-      setText(verdict, naiveDet <= 0 ? t('affine.verdictInside', { det: fmt(naiveDet, 3) })
-        : naiveDet < 0.25 * Math.min(Math.abs(d.k1.det), Math.abs(d.k2.det)) ? t('affine.verdictFlat', { det: fmt(naiveDet, 3) }) : '');
+      setText(verdict, d.verdict === 'none' ? '' : t(VERDICT[d.verdict], { det: fmt(d.at.det.naive, 3) }));
 
       // the seven steps
       const { k1, k2 } = d, s = d.at.steps;
@@ -216,8 +235,8 @@ export function createView(ctx: PageContext<State>): View {
         ? t('affine.shortcutKey', { sub: n === 1 ? '₁' : '₂', trace: fmt(k.trace, 4), r: formatNumber(k.shortcut.r, lang, 4, 'scientific'), q: tuple(k.shortcut.q, 4), error: mag(k.shortcut.error!) })
         : t('affine.shortcutFailsKey', { sub: n === 1 ? '₁' : '₂', trace: fmt(k.trace, 4) });
       setText(shortcutNote, `${shortcut(k1, 1)} ${shortcut(k2, 2)}`);
-      const worst = [k1, k2].reduce((a, b) => (a.shortcut.r <= b.shortcut.r ? a : b));
-      setText(shortcutWarning, worst.shortcut.r < 0.2
+      const worst = d.shortcutNear180;
+      setText(shortcutWarning, worst
         ? t('affine.shortcutNear180', { angle: formatAngle(worst.angleDeg, lang, angleUnit, 2), r: formatNumber(worst.shortcut.r, lang, 2, 'scientific') })
         : '');
       setText(stepNotes[4]!, `q(${fmt(state.t, 2)}) = ${tuple(s.q, 4)}`);
@@ -238,23 +257,26 @@ export function createView(ctx: PageContext<State>): View {
         setText(svdIntro, t('affine.svdIntro', { key, det: fmt(p.det, 4) }));
         svdFormula.set(`\\begin{gathered}W = ${tex2(p.W)}\\quad \\Sigma = ${tex2(Sigma)}\\\\ V = ${tex2(p.V)}\\quad W V^{\\mathsf T} = ${tex2(p.O)}\\end{gathered}`);
         polarFormula.set(`R = ${tex2(p.R)}\\quad D = ${tex2(p.D)}`);
-        const kind = { positive: 'affine.polarPositive', negative: 'affine.polarNegative', singular: 'affine.polarSingular' } as const;
-        // with a repeated smallest σ, the rotation nearest a reflection is not unique: mat3.polar may pick another
-        const tie = p.kind === 'negative' && p.svdAgrees > 1e-9;
-        setText(polarNote, t(tie ? 'affine.polarNegativeTie' : kind[p.kind], { detO: fmt(p.detO, 3), eigen: tuple(p.dEigen, 3), agree: mag(p.svdAgrees), sigma: tuple(p.sigma, 3) }));
-        setText(polarWarning, p.kind === 'negative' ? t('affine.polarNegativeWarning') : p.kind === 'singular' ? t('affine.polarSingularWarning') : '');
+        const vars = { detO: fmt(p.detO, 3), eigen: tuple(p.dEigen, 3), agree: mag(p.svdAgrees), sigma: tuple(p.sigma, 3) };
+        setText(polarNote, [t(POLAR_NOTE[p.reading], vars), ...(p.rank > 0 ? [t(p.agrees ? 'affine.polarAgrees' : 'affine.polarDiffers', vars)] : [])].join(' '));
+        const warning = POLAR_WARNING[p.reading];
+        setText(polarWarning, warning ? t(warning) : '');
         iterBody.replaceChildren();
         iterTable.hidden = p.iteration === null;
         if (p.iteration) {
-          const shown = p.iteration.length > 12 ? [...p.iteration.slice(0, 10), ...p.iteration.slice(-2)] : p.iteration;
-          for (const row of shown) {
+          // every row: the sentence above the table reads its phases from them all
+          for (const row of p.iteration) {
             iterBody.append(h('tr', {}, h('th', { scope: 'row', text: String(row.i) }), h('td', { text: mag(row.toLimit) }), h('td', { text: mag(row.orthogonality) }), h('td', { text: fmt(mat3.determinant(row.Ri), 4) })));
           }
+          const steps = (ph: IterationPhase) => ph.from === ph.to ? t('affine.iterStep', { n: ph.from }) : t('affine.iterSteps', { from: ph.from, to: ph.to });
+          const phases = p.phases.map((ph) => t(PHASE[ph.kind], { steps: steps(ph), factor: mag(ph.factor) })).join(t('affine.iterThen'));
+          setText(iterIntro, t('affine.iterIntro', { key, phases }));
           const last = p.iteration.at(-1)!;
-          setText(iterIntro, t('affine.iterIntro', { key }));
-          setText(iterNote, t(p.kind === 'negative' ? 'affine.iterNegative' : 'affine.iterPositive', { count: p.iteration.length - 1, iterations: t(p.iteration.length === 2 ? 'affine.iteration' : 'affine.iterations'), det: fmt(mat3.determinant(last.Ri), 4) }));
+          const count = p.iteration.length - 1;
+          const end = !p.converged ? 'affine.iterNotConverged' : p.kind === 'negative' ? 'affine.iterNegative' : 'affine.iterPositive';
+          setText(iterNote, t(end, { count, iterations: t(count === 1 ? 'affine.iteration' : 'affine.iterations'), det: fmt(mat3.determinant(last.Ri), 4), error: mag(last.toLimit) }));
         } else {
-          setText(iterIntro, t('affine.iterCannot', { key }));
+          setText(iterIntro, t(p.iterationStart === 'refused' ? 'affine.iterRefused' : 'affine.iterCannot', { key }));
           setText(iterNote, '');
         }
       }
@@ -263,13 +285,12 @@ export function createView(ctx: PageContext<State>): View {
       if (shownCurves !== d.curves) {
         shownCurves = d.curves;
         detPlot.setData(d.curves.ts, METHODS.map((m) => d.curves.det[m]));
-        const naive = { crosses: 'affine.detCrosses', touches: 'affine.detTouches', positive: 'affine.detPositive' } as const;
-        const keysPositive = d.k1.det > 0 && d.k2.det > 0;
+        const ends = (path: DetPath) => ({ start: fmt(path.start, 3), end: fmt(path.end, 3), min: fmt(path.min, 3), t: fmt(path.tAtMin, 2), tZero: fmt(path.tAtZero, 2) });
+        const naive = d.keysPositive ? NAIVE_POSITIVE[d.naive.shape] : NAIVE_SIGN[d.naive.shape];
+        const steps = d.keysPositive ? (d.steps.shape === 'constant' ? 'affine.detStepsConstant' : d.stepsRise ? 'affine.detStepsRises' : 'affine.detStepsBetween') : STEPS_SIGN[d.steps.shape];
         setText(detNote, [
-          t(naive[d.naive.shape], { min: fmt(d.naive.min, 3), t: fmt(d.naive.tAtMin, 2) }),
-          keysPositive
-            ? t('affine.detStepsPositive', { low: fmt(Math.min(d.k1.det, d.k2.det), 3), high: fmt(d.steps.max, 3) })
-            : t('affine.detStepsSign', { low: fmt(d.steps.min, 3), high: fmt(d.steps.max, 3) }),
+          t(naive, ends(d.naive)),
+          t(steps, { ...ends(d.steps), low: fmt(Math.min(d.k1.det, d.k2.det), 3), high: fmt(d.stepsRise ? d.steps.max : Math.max(d.k1.det, d.k2.det), 3) }),
           t('affine.detRigid'),
         ].join(' '));
       }
