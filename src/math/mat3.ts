@@ -315,8 +315,13 @@ function jacobi(m: readonly number[], tinyRatio: number): { U: Mat3; sigma: Vec3
   const tiny = tinyRatio * sigma[i0]!;
   const u: Vec3[] = [];
   u[i0] = sigma[i0]! > 0 ? vec3.normalize(column(a, i0)) : [1, 0, 0];
-  u[i1] = sigma[i1]! > tiny ? vec3.normalize(column(a, i1)) : vec3.anyPerpendicular(u[i0]!);
-  u[i2] = sigma[i2]! > tiny ? vec3.normalize(column(a, i2)) : vec3.cross(u[i0]!, u[i1]!);
+  // a column so small beside its pair that their products underflowed (subnormal entries) was never
+  // rotated and may still lean on the others: it is completed as a zero σ's column would be
+  const apart = (u: Vec3, ...others: Vec3[]) => others.every((o) => Math.abs(vec3.dot(u, o)) <= 1e-8);
+  const c1 = sigma[i1]! > tiny ? vec3.normalize(column(a, i1)) : null;
+  u[i1] = c1 && apart(c1, u[i0]!) ? c1 : vec3.anyPerpendicular(u[i0]!);
+  const c2 = sigma[i2]! > tiny ? vec3.normalize(column(a, i2)) : null;
+  u[i2] = c2 && apart(c2, u[i0]!, u[i1]!) ? c2 : vec3.cross(u[i0]!, u[i1]!);
   const U = unsafeFromArray([0, 1, 2].flatMap((r) => [u[0]![r]!, u[1]![r]!, u[2]![r]!]));
   return { U, sigma, V: unsafeFromArray(v) };
 }

@@ -112,3 +112,13 @@ describe('mat3.invert and normalMatrix at graded scales (rows of very different 
     for (const s of [1e-300, 1, 1e300]) expect(() => mat3.invert(mat3.fromRows([[s, 0, 0], [0, s, 0], [s, s, s * 1e-16]]))).toThrow(RangeError);
   });
 });
+
+describe('mat3.polar with subnormal entries', () => {
+  it('a column of subnormals beside a normal one (their products underflow, Jacobi cannot rotate them) is completed: R stays a rotation', () => {
+    const m = mat3.fromRows([[0.5, -1.4e-246, 5e-324], [2.8e-249, 0.001, 0], [5e-324, 0, 0]]);
+    const { R, D } = mat3.polar(m);
+    expect(mat3.isRotation(R)).toBe(true); // it had a third row (1e-323, 0, 0): not even orthogonal
+    expect(maxDiff(mat3.multiply(R, D), m)).toBeLessThanOrEqual(1e-15);
+    expect(maxDiff(R, mat3.identity())).toBeLessThanOrEqual(1e-15);
+  });
+});

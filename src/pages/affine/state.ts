@@ -297,22 +297,26 @@ export interface IterationRow {
 export const SIGMA_ROUNDING = 1e-14;
 /** Two rotations agree when no entry of their difference exceeds this. */
 export const AGREE_TOLERANCE = 1e-9;
-/** An error ‖Rᵢ − W Vᵀ‖ at most this is at the rounding level (the limit's entries are at most 1). */
+/**
+ * An error ‖Rᵢ − W Vᵀ‖ at most `roundingLevel` is at the rounding level: 10⁻¹³ (the limit's entries are
+ * at most 1), or 10⁻¹⁵ κ for M of condition κ = σ₁/σ₃ (W Vᵀ and the iterates then agree only to about ε κ).
+ */
 export const ITERATION_ROUNDING = 1e-13;
-/** The iteration has converged when its last error is at most this. */
-export const CONVERGED = 1e-12;
+export const ROUNDING_PER_CONDITION = 1e-15;
+export const roundingLevel = (sigma: Vec3): number => Math.max(ITERATION_ROUNDING, ROUNDING_PER_CONDITION * sigma[0] / sigma[2]);
+/** The iteration has converged when its last error is at most the rounding level. */
 /** A step "roughly halves" the error when it multiplies it by a factor in this band. */
 export const HALVING_BAND = [0.4, 0.6] as const;
-/** A step "squares" the error when the error before it is below this and the one after at most its square (or at the rounding level). */
-export const SQUARING_BELOW = 0.5;
+/** A step "about squares" the error when the error before it is at most this and the one after at most twice its square (or at the rounding level). */
+export const SQUARING_BELOW = 0.25;
 
 /** What one step of the iteration does to its error, from row i − 1 to row i of the table. */
 export type StepKind = 'grows' | 'slower' | 'halves' | 'faster' | 'squares' | 'rounding';
 
-export function stepKind(before: number, after: number): StepKind {
-  if (before <= ITERATION_ROUNDING && after <= ITERATION_ROUNDING) return 'rounding';
+export function stepKind(before: number, after: number, rounding: number): StepKind {
+  if (before <= rounding && after <= rounding) return 'rounding';
   if (after > before) return 'grows';
-  if (before < SQUARING_BELOW && after <= Math.max(before * before, ITERATION_ROUNDING)) return 'squares';
+  if (before <= SQUARING_BELOW && after <= Math.max(2 * before * before, rounding)) return 'squares';
   const ratio = after / before;
   return ratio < HALVING_BAND[0] ? 'faster' : ratio <= HALVING_BAND[1] ? 'halves' : 'slower';
 }
@@ -326,10 +330,10 @@ export interface IterationPhase {
 }
 
 /** The table's rows read as phases: what the sentence under it says, decided from the errors it shows. */
-export function iterationPhases(errors: readonly number[]): IterationPhase[] {
+export function iterationPhases(errors: readonly number[], rounding: number): IterationPhase[] {
   const phases: IterationPhase[] = [];
   for (let i = 1; i < errors.length; i++) {
-    const kind = stepKind(errors[i - 1]!, errors[i]!);
+    const kind = stepKind(errors[i - 1]!, errors[i]!, rounding);
     const last = phases.at(-1);
     if (last?.kind === kind) phases[phases.length - 1] = { ...last, to: i, factor: errors[i]! / errors[last.from - 1]! };
     else phases.push({ kind, from: i, to: i, factor: errors[i]! / errors[i - 1]! });
@@ -380,7 +384,9 @@ export interface Polar {
   readonly iterationStart: 'runs' | 'singular' | 'refused';
   /** What its table shows, step by step (empty without an iteration). */
   readonly phases: readonly IterationPhase[];
-  /** Its last error is at most CONVERGED. */
+  /** The errors at most this are at the rounding level (roundingLevel). */
+  readonly rounding: number;
+  /** Its last error is at the rounding level. */
   readonly converged: boolean;
 }
 
@@ -416,12 +422,13 @@ export const polarOf = memoLast((M: Mat3): Polar => {
     }
   }
   const svdAgrees = maxAbsDiff(flipped, R);
+  const rounding = roundingLevel(sigma);
   return {
     M, det, rank, kind, reading: kind !== 'singular' ? (tie ? 'negativeTie' : kind) : rank === 2 ? 'rank2' : rank === 1 ? 'rank1' : 'rank0', unique: rank >= 2 && !tie, tie, W, sigma, V, O, detO: mat3.determinant(O), R, D,
     dEigen: [sigma[0], sigma[1], kind === 'negative' ? -sigma[2] : sigma[2]],
     svdAgrees, agrees: svdAgrees <= AGREE_TOLERANCE, iteration, iterationStart: iteration ? 'runs' : singular ? 'singular' : 'refused',
-    phases: iteration ? iterationPhases(iteration.map((row) => row.toLimit)) : [],
-    converged: iteration !== null && iteration.at(-1)!.toLimit <= CONVERGED,
+    phases: iteration ? iterationPhases(iteration.map((row) => row.toLimit), rounding) : [], rounding,
+    converged: iteration !== null && iteration.at(-1)!.toLimit <= rounding,
   };
 });
 
@@ -483,12 +490,12 @@ export const CLAIMS = claims([
   {
     predicate: 'polar.phases (stepKind)',
     messages: ['affine.phaseGrows', 'affine.phaseSlower', 'affine.phaseHalves', 'affine.phaseFaster', 'affine.phaseSquares', 'affine.phaseRounding'],
-    tolerance: 'from eᵢ₋₁ to eᵢ (the table’s ‖Rᵢ − W Vᵀ‖): rounding when both ≤ 10⁻¹³; grows when eᵢ > eᵢ₋₁; squares when eᵢ₋₁ < 0.5 and eᵢ ≤ max(eᵢ₋₁², 10⁻¹³); else halves for eᵢ/eᵢ₋₁ in [0.4, 0.6], faster below, slower above',
+    tolerance: 'from eᵢ₋₁ to eᵢ (the table’s ‖Rᵢ − W Vᵀ‖), ρ = max(10⁻¹³, 10⁻¹⁵ σ₁/σ₃) the rounding level: rounding when both ≤ ρ; grows when eᵢ > eᵢ₋₁; squares when eᵢ₋₁ ≤ 0.25 and eᵢ ≤ max(2 eᵢ₋₁², ρ); else halves for eᵢ/eᵢ₋₁ in [0.4, 0.6], faster below, slower above',
   },
   {
     predicate: 'polar.converged',
     messages: ['affine.iterPositive', 'affine.iterNegative', 'affine.iterNotConverged'],
-    tolerance: 'last ‖Rᵢ − W Vᵀ‖ ≤ CONVERGED = 10⁻¹²',
+    tolerance: 'last ‖Rᵢ − W Vᵀ‖ ≤ ρ = max(10⁻¹³, 10⁻¹⁵ σ₁/σ₃), the rounding level',
   },
   {
     predicate: 'keysPositive',

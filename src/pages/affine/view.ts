@@ -269,7 +269,7 @@ export function createView(ctx: PageContext<State>): View {
             iterBody.append(h('tr', {}, h('th', { scope: 'row', text: String(row.i) }), h('td', { text: mag(row.toLimit) }), h('td', { text: mag(row.orthogonality) }), h('td', { text: fmt(mat3.determinant(row.Ri), 4) })));
           }
           const steps = (ph: IterationPhase) => ph.from === ph.to ? t('affine.iterStep', { n: ph.from }) : t('affine.iterSteps', { from: ph.from, to: ph.to });
-          const phases = p.phases.map((ph) => t(PHASE[ph.kind], { steps: steps(ph), factor: mag(ph.factor) })).join(t('affine.iterThen'));
+          const phases = p.phases.map((ph) => t(PHASE[ph.kind], { steps: steps(ph), factor: mag(ph.factor), rounding: mag(p.rounding) })).join(t('affine.iterThen'));
           setText(iterIntro, t('affine.iterIntro', { key, phases }));
           const last = p.iteration.at(-1)!;
           const count = p.iteration.length - 1;
