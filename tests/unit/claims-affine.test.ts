@@ -198,10 +198,10 @@ describe('affine CLAIMS: what the iteration’s table shows (item 9)', () => {
         for (let i = ph.from; i <= ph.to; i++, covered++) {
           const [a, b] = [e[i - 1]!, e[i]!];
           if (ph.kind === 'grows') expect(b).toBeGreaterThan(a);
-          if (ph.kind === 'halves') expect(b / a).toBeGreaterThanOrEqual(0.4), expect(b / a).toBeLessThanOrEqual(0.6);
+          if (ph.kind === 'halves') expect([b / a >= 0.4, b / a <= 0.6]).toEqual([true, true]);
           if (ph.kind === 'faster') expect(b / a).toBeLessThan(0.4);
-          if (ph.kind === 'slower') expect(b / a).toBeGreaterThan(0.6), expect(b).toBeLessThanOrEqual(a);
-          if (ph.kind === 'squares') expect(a).toBeLessThanOrEqual(0.25), expect(b).toBeLessThanOrEqual(Math.max(2 * a * a, floor));
+          if (ph.kind === 'slower') expect([b / a > 0.6, b <= a]).toEqual([true, true]);
+          if (ph.kind === 'squares') expect([a <= 0.25, b <= Math.max(2 * a * a, floor)]).toEqual([true, true]);
           if (ph.kind === 'rounding') expect(Math.max(a, b)).toBeLessThanOrEqual(floor);
         }
         expect(ph.factor).toBeCloseTo(e[ph.to]! / e[ph.from - 1]!, 12);
