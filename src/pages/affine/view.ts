@@ -90,6 +90,8 @@ export interface View {
 export function createView(ctx: PageContext<State>): View {
   const { t, lang, angleUnit } = ctx;
   const fmt = (x: number, d = 3) => formatNumber(x, lang, d);
+  /** A number a sentence's claim rests on (det > 0, positive definite): a tiny non-zero one is never shown as 0. */
+  const fmtClaim = (x: number, d = 3) => formatNumber(x, lang, d, 'scientific');
   const tuple = (v: readonly number[], d = 3) => formatTuple(v, lang, d);
   const mag = (x: number) => formatMagnitude(x, lang, 2);
   const tex = (m: Mat3) => texMatrix(rows3(m), lang, 3);
@@ -221,7 +223,7 @@ export function createView(ctx: PageContext<State>): View {
         setText(row.det, `det = ${fmt(d.at.det[row.method], 3)}`);
         setText(row.matrix, formatMatrix(rows4(d.at.M[row.method]), 'lecture', lang));
       }
-      setText(verdict, d.verdict === 'none' ? '' : t(VERDICT[d.verdict], { det: fmt(d.at.det.naive, 3) }));
+      setText(verdict, d.verdict === 'none' ? '' : t(VERDICT[d.verdict], { det: fmtClaim(d.at.det.naive, 3) }));
 
       // the seven steps
       const { k1, k2 } = d, s = d.at.steps;
@@ -254,10 +256,10 @@ export function createView(ctx: PageContext<State>): View {
         const p = d.polar;
         const key = state.polar === 'm1' ? 'M₁' : 'M₂';
         const Sigma = mat3.fromRows([[p.sigma[0], 0, 0], [0, p.sigma[1], 0], [0, 0, p.sigma[2]]]);
-        setText(svdIntro, t('affine.svdIntro', { key, det: fmt(p.det, 4) }));
+        setText(svdIntro, t('affine.svdIntro', { key, det: fmtClaim(p.det, 4) }));
         svdFormula.set(`\\begin{gathered}W = ${tex2(p.W)}\\quad \\Sigma = ${tex2(Sigma)}\\\\ V = ${tex2(p.V)}\\quad W V^{\\mathsf T} = ${tex2(p.O)}\\end{gathered}`);
         polarFormula.set(`R = ${tex2(p.R)}\\quad D = ${tex2(p.D)}`);
-        const vars = { detO: fmt(p.detO, 3), eigen: tuple(p.dEigen, 3), agree: mag(p.svdAgrees), sigma: tuple(p.sigma, 3) };
+        const vars = { detO: fmt(p.detO, 3), eigen: formatTuple(p.dEigen, lang, 3, 'scientific'), agree: mag(p.svdAgrees), sigma: formatTuple(p.sigma, lang, 3, 'scientific') };
         setText(polarNote, [t(POLAR_NOTE[p.reading], vars), ...(p.rank > 0 ? [t(p.agrees ? 'affine.polarAgrees' : 'affine.polarDiffers', vars)] : [])].join(' '));
         const warning = POLAR_WARNING[p.reading];
         setText(polarWarning, warning ? t(warning) : '');
@@ -285,12 +287,12 @@ export function createView(ctx: PageContext<State>): View {
       if (shownCurves !== d.curves) {
         shownCurves = d.curves;
         detPlot.setData(d.curves.ts, METHODS.map((m) => d.curves.det[m]));
-        const ends = (path: DetPath) => ({ start: fmt(path.start, 3), end: fmt(path.end, 3), min: fmt(path.min, 3), t: fmt(path.tAtMin, 2), tZero: fmt(path.tAtZero, 2) });
+        const ends = (path: DetPath) => ({ start: fmtClaim(path.start, 3), end: fmtClaim(path.end, 3), min: fmtClaim(path.min, 3), t: fmt(path.tAtMin, 2), tZero: fmt(path.tAtZero, 2) });
         const naive = d.keysPositive ? NAIVE_POSITIVE[d.naive.shape] : NAIVE_SIGN[d.naive.shape];
         const steps = d.keysPositive ? (d.steps.shape === 'constant' ? 'affine.detStepsConstant' : d.stepsRise ? 'affine.detStepsRises' : 'affine.detStepsBetween') : STEPS_SIGN[d.steps.shape];
         setText(detNote, [
           t(naive, ends(d.naive)),
-          t(steps, { ...ends(d.steps), low: fmt(Math.min(d.k1.det, d.k2.det), 3), high: fmt(d.stepsRise ? d.steps.max : Math.max(d.k1.det, d.k2.det), 3) }),
+          t(steps, { ...ends(d.steps), low: fmtClaim(Math.min(d.k1.det, d.k2.det), 3), high: fmtClaim(d.stepsRise ? d.steps.max : Math.max(d.k1.det, d.k2.det), 3) }),
           t('affine.detRigid'),
         ].join(' '));
       }
