@@ -13,6 +13,7 @@ import { codeNumber, formatMatrix } from '../../ui/readout';
 import type { Parsed } from '../../ui/page';
 import type { Lang } from '../../i18n';
 import { maxAbs, maxAbsDiff } from '../../ui/numeric';
+import { claims } from '../../ui/claims';
 
 export interface State {
   /** K's diagonal: sx, sy, sz. */
@@ -168,10 +169,19 @@ export interface Sample {
   readonly Mn: Vec3;
   /** Where p is drawn (k M p, before the lane's offset); M t, M n and N n (or C n) with M and N (or C) over their largest |entry|: the directions, never under- or overflowed. */
   readonly Nn: Vec3;
+  /** t′ = M t with M itself (not over its largest entry): the numbers the derivation prints. */
+  readonly tPrime: Vec3;
   /** n′ · t′ of the unit vectors, and their angle (degrees): by M, and by N. NaN where a vector vanishes. */
   readonly wrong: { readonly dot: number; readonly angleDeg: number };
   readonly right: { readonly dot: number; readonly angleDeg: number };
+  /** |n′ · t′| by M below ZERO_COS (shown 0.0000): M n is normal at this vertex. */
+  readonly wrongPerpendicular: boolean;
+  /** The decimals that show the angle by M below 90° when it is not perpendicular (null: "< 90°"; see digitsBelow). */
+  readonly wrongDigits: number | null;
 }
+
+/** What the special-cases card says about this M (one sentence, chosen by the predicates of CLAIMS). */
+export type CaseHere = 'singular' | 'rotation' | 'orthogonalMirror' | 'uniform' | 'eigenCube' | 'eigen' | 'nearlyEigen' | 'general';
 
 export interface Derived {
   readonly mesh: MeshData;
@@ -189,6 +199,8 @@ export interface Derived {
   readonly MtM: Mat3;
   /** Mᵀ M = c I (M a rotation or a reflection times a uniform scale √c): c, else null. N = M / c then. */
   readonly similarity: number | null;
+  /** √c, computed without under- or overflow (c itself may underflow: 1e−300 I): the uniform scale s of M = s Q. */
+  readonly uniformScale: number | null;
   /** Largest entry of |N − M|: how far M is from its own normal matrix (0 for a rotation). */
   readonly nMinusM: number | null;
   /** The largest angle between M n and N n over all vertices, and where: null when none has both. */
@@ -208,14 +220,26 @@ export interface Derived {
   readonly w: number | null;
   /** Singular M of rank 2: the unit normal of the plane it flattens onto (C's columns lie along it); null otherwise or when C = 0. */
   readonly plane: Vec3 | null;
-  /** What the page may claim, decided from the numbers. */
+  /** What the page may claim, decided from the numbers (the predicates of CLAIMS). */
   readonly claims: {
     /** M invertible: (M n)·(N n) = nᵀ Mᵀ (M⁻¹)ᵀ n = n · n > 0, under 90° (det < 0 too). Singular: (M n)·(C n) = det(M) n · n = 0, exactly 90°. */
     readonly wrongVsRight: 'under90' | 'exactly90';
+    /** Under 90°: the decimals that show the largest error below 90° (null: none up to MAX_BOUND_DIGITS, "< 90°" is shown). */
+    readonly maxErrorDigits: number | null;
     /** At arrow 1, |cos(M n, M t)| < ZERO_COS (shown 0.0000): M n is normal there (n is an eigenvector of Mᵀ M). */
     readonly wrongNormalAtFirst: boolean;
     /** The largest error is below NO_ERROR_DEG (shown 0.00°). */
     readonly noVisibleError: boolean;
+    /** Every normal of the mesh is an eigenvector of Mᵀ M (M as shown, the turn included), to EIGEN_TOLERANCE: M n ∥ N n everywhere. */
+    readonly eigenNormals: boolean;
+    /** The special case this M is. */
+    readonly caseHere: CaseHere;
+    /** The note under (M n)ᵀ(M t): M similar (Mᵀ M = s² I), M n normal at arrow 1 all the same, or not normal there. */
+    readonly wrongNote: 'similar' | 'normalHere' | 'notNormal';
+    /** Both lanes are drawn at k·M with k ≠ 1 (a large or a tiny M fitted into the view). */
+    readonly drawnScaled: boolean;
+    /** Singular M of rank 2 (C ≠ 0: a plane's normal) or rank ≤ 1 (C = 0: no normal left). */
+    readonly flattened: 'plane' | 'lineOrPoint' | null;
   };
 }
 
@@ -276,7 +300,7 @@ const transposeTimes = (a: Mat3, b: Mat3) => mat3.multiply(mat3.transpose(a), b)
 function similarityOf(MtM: Mat3): number | null {
   const c = (MtM[0]! + MtM[4]! + MtM[8]!) / 3;
   if (!(c > 0)) return null;
-  return maxAbsDiff(MtM, mat3.fromRows([[c, 0, 0], [0, c, 0], [0, 0, c]])) <= 1e-12 * c ? c : null;
+  return maxAbsDiff(MtM, mat3.fromRows([[c, 0, 0], [0, c, 0], [0, 0, c]])) <= SIMILAR_TOLERANCE * c ? c : null;
 }
 
 /** The largest |entry| (0 for the zero matrix). */
@@ -290,6 +314,37 @@ const unitScaled = (m: Mat3): Mat3 => {
 export const ZERO_COS = 5e-5;
 /** An angle below this shows as 0.00°: no error is claimed. */
 export const NO_ERROR_DEG = 0.005;
+/** Mᵀ M = c I when its largest distance from c I is at most this times c (rounding of a product of unit-sized entries). */
+export const SIMILAR_TOLERANCE = 1e-12;
+/** A similarity with |c − 1| ≤ this is orthogonal: a rotation, or a rotation and a mirror. */
+export const ORTHOGONAL_TOLERANCE = 1e-12;
+/** n is an eigenvector of Mᵀ M when |Mᵀ M n × n| ≤ this · |Mᵀ M n| (n unit; M over its largest entry): rounding only. */
+export const EIGEN_TOLERANCE = 1e-9;
+/** The most decimals a bounded angle is shown with; beyond, "< 90°" is written (an angle within 10⁻⁶° of 90°). */
+export const MAX_BOUND_DIGITS = 6;
+/** The decimals the table and the largest error are shown with, when nothing forces more. */
+export const ANGLE_DIGITS = 2;
+
+/**
+ * The decimals (at least `min`) that show `deg` strictly below `boundDeg`, both as formatAngle writes it in degrees
+ * (`d` decimals) and in radians (`d + 2`): 89.998° shown as 90.00° beside "less than 90°" would be false at the
+ * digits shown. null when none up to MAX_BOUND_DIGITS does (the value is then written "< bound").
+ */
+export function digitsBelow(deg: number, boundDeg: number, min: number): number | null {
+  if (!(deg < boundDeg)) return deg > boundDeg || Number.isNaN(deg) ? min : null;
+  for (let d = min; d <= MAX_BOUND_DIGITS; d++) {
+    if (Number(deg.toFixed(d)) < boundDeg && Number(((deg * Math.PI) / 180).toFixed(d + 2)) < (boundDeg * Math.PI) / 180) return d;
+  }
+  return null;
+}
+
+/** Every normal an eigenvector of A (= Mᵀ M over a positive factor): A n ∥ n, to EIGEN_TOLERANCE. */
+function normalsAreEigenvectors(A: Mat3, normals: readonly Vec3[]): boolean {
+  return normals.every((n) => {
+    const An = mat3.transformVector(A, n);
+    return vec3.length(vec3.cross(An, n)) <= EIGEN_TOLERANCE * vec3.length(An);
+  });
+}
 /** A mesh drawn smaller than this radius is scaled up to it (a tiny M: 1e−300 I is a uniform scale, the normals do not change). */
 const MIN_RADIUS = 0.5;
 
@@ -343,7 +398,12 @@ const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
     const pair = (nPrime: Vec3) => vec3.length(nPrime) > zero && vec3.length(Mt) > zero
       ? { dot: unitDot(nPrime, Mt), angleDeg: angleDeg(nPrime, Mt) }
       : { dot: NaN, angleDeg: NaN };
-    return { index: i, p: mesh.positions[i]!, n, t, Mp: Mp[i]!, Mt, Mn: Mn[i]!, Nn: Nn[i]!, wrong: pair(Mn[i]!), right: pair(Nn[i]!) };
+    const wrong = pair(Mn[i]!);
+    const wrongPerpendicular = Math.abs(wrong.dot) < ZERO_COS;
+    return {
+      index: i, p: mesh.positions[i]!, n, t, Mp: Mp[i]!, Mt, Mn: Mn[i]!, Nn: Nn[i]!, tPrime: mat3.transformVector(M, t), wrong, right: pair(Nn[i]!),
+      wrongPerpendicular, wrongDigits: wrongPerpendicular ? ANGLE_DIGITS : digitsBelow(wrong.angleDeg, 90, ANGLE_DIGITS),
+    };
   });
 
   const halfWidth = Math.max(...Mp.map((p) => Math.abs(vec3.dot(p, SCREEN_RIGHT))));
@@ -368,11 +428,24 @@ const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
   const longest = columns.reduce((a, b) => (vec3.length(b) > vec3.length(a) ? b : a));
   const plane = kind === 'singular' && vec3.length(longest) > VANISHES ? vec3.normalize(longest) : null;
 
-  const similarUnit = similarityOf(transposeTimes(unitM, unitM));
+  const unitMtM = transposeTimes(unitM, unitM);
+  const similarUnit = similarityOf(unitMtM);
+  const similarity = similarUnit === null ? null : similarUnit * scaleM * scaleM;
+  const largest = maxError as Derived['maxError']; // assigned in the forEach: TypeScript still sees null
+  const noVisibleError = largest !== null && largest.deg < NO_ERROR_DEG;
+  const eigenNormals = N !== null && similarUnit === null && normalsAreEigenvectors(unitMtM, mesh.normals);
+  const caseHere: CaseHere = kind === 'singular' ? 'singular'
+    : similarity !== null && Math.abs(similarity - 1) <= ORTHOGONAL_TOLERANCE ? (det > 0 ? 'rotation' : 'orthogonalMirror')
+    : similarity !== null ? 'uniform'
+    : eigenNormals ? (meshId === 'cube' ? 'eigenCube' : 'eigen')
+    : noVisibleError ? 'nearlyEigen'
+    : 'general';
+  const wrongNormalAtFirst = !!first && first.wrongPerpendicular;
   return {
     mesh, M, det, kind, N, C, rightNormal, plane,
     NtM: transposeTimes(rightNormal, M), MtM,
-    similarity: similarUnit === null ? null : similarUnit * scaleM * scaleM,
+    similarity,
+    uniformScale: similarUnit === null ? null : Math.sqrt(similarUnit) * scaleM,
     nMinusM: N ? maxAbsDiff(N, M) : null,
     maxError, vanished, samples,
     layout: { k, offset, halfHeight, halfWidth, box },
@@ -380,8 +453,14 @@ const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
     model4, model4NormalT, w,
     claims: {
       wrongVsRight: N ? 'under90' : 'exactly90',
-      wrongNormalAtFirst: !!first && Math.abs(first.wrong.dot) < ZERO_COS,
-      noVisibleError: maxError !== null && (maxError as { deg: number }).deg < NO_ERROR_DEG,
+      maxErrorDigits: largest && N ? digitsBelow(largest.deg, 90, ANGLE_DIGITS) : ANGLE_DIGITS,
+      wrongNormalAtFirst,
+      noVisibleError,
+      eigenNormals,
+      caseHere,
+      wrongNote: similarity !== null ? 'similar' : wrongNormalAtFirst ? 'normalHere' : 'notNormal',
+      drawnScaled: k !== 1,
+      flattened: kind !== 'singular' ? null : plane ? 'plane' : 'lineOrPoint',
     },
   };
 });
@@ -389,6 +468,30 @@ const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
 export function derive(s: State): Derived {
   return deriveFor(modelOf(s), s.mesh);
 }
+
+/**
+ * Every conditional sentence of the page and the predicate that chooses it (a field of Derived['claims'] or of a
+ * sample), with its tolerance: the view only picks the message named here. Tested at their boundaries against
+ * three.js and the test's own lines in tests/unit/claims-normals.test.ts.
+ */
+export const CLAIMS = claims([
+  { predicate: 'claims.wrongVsRight', messages: ['normals.neverPast90', 'normals.exactly90'],
+    tolerance: 'M singular when mat3.normalMatrix refuses it: |det M| ≤ 10⁻¹⁴ × the product of its rows’ lengths (scale-free); then the cofactor matrix, and exactly 90°' },
+  { predicate: 'claims.maxErrorDigits', messages: ['normals.maxError', 'normals.hereGeneral', 'normals.neverPast90'],
+    tolerance: 'under 90°, the largest error is shown with the fewest decimals (2…6) that read strictly below 90° in ° and in rad (89.998° as 89.998°); none: “< 90.00°”' },
+  { predicate: 'samples[i].wrongPerpendicular, samples[i].wrongDigits', messages: ['normals.tableCaption'],
+    tolerance: '|cos(M n, M t)| < ZERO_COS = 5·10⁻⁵ (shown 0.0000) is perpendicular; otherwise ∠ by M is shown with the decimals that keep it below 90°' },
+  { predicate: 'claims.wrongNote', messages: ['normals.wrongNoteSimilar', 'normals.wrongNoteHere', 'normals.wrongNote'],
+    tolerance: 'similar: ‖Mᵀ M − c I‖max ≤ SIMILAR_TOLERANCE = 10⁻¹² c (M over its largest entry); normal at arrow 1: |cos(M n, M t)| < ZERO_COS = 5·10⁻⁵' },
+  { predicate: 'claims.caseHere', messages: ['normals.hereSingular', 'normals.hereRotation', 'normals.hereOrthogonalMirror', 'normals.hereUniform', 'normals.hereGeneralNoError', 'normals.hereEigen', 'normals.hereNearlyEigen', 'normals.hereGeneral'],
+    tolerance: 'orthogonal: similar with |c − 1| ≤ ORTHOGONAL_TOLERANCE = 10⁻¹², rotation if det > 0; eigen: |Mᵀ M n × n| ≤ EIGEN_TOLERANCE = 10⁻⁹ |Mᵀ M n| for every normal n of the mesh (the cube’s clause only on the cube); nearly: largest error < NO_ERROR_DEG = 0.005°' },
+  { predicate: 'claims.drawnScaled', messages: ['normals.drawnAt'], tolerance: 'k ≠ 1 exactly (k = 1 whenever M’s mesh fits between radii 0.5 and 2.2)' },
+  { predicate: 'kind', messages: ['normals.stageSingular', 'normals.stageMirror', 'normals.stageMirrorUnfixed', 'normals.mirrorNow', 'normals.mirrorNot', 'normals.mirrorSingular'],
+    tolerance: 'singular as claims.wrongVsRight; mirror: det M < 0, no tolerance (an invertible M has det ≠ 0)' },
+  { predicate: 'claims.flattened', messages: ['normals.singularNow', 'normals.singularRank1', 'normals.singularNot'],
+    tolerance: 'rank 2 when a column of the cofactor matrix of M over its largest entry is longer than VANISHES = 10⁻¹²; rank ≤ 1 otherwise' },
+  { predicate: 'maxError', messages: ['normals.maxErrorNone'], tolerance: 'no vertex whose M n and N n (or C n) are both longer than VANISHES = 10⁻¹² (singular M; 0 for an invertible one)' },
+]);
 
 // ---------------------------------------------------------------------------------------------
 // What the shader and the libraries take

@@ -18,7 +18,7 @@ import { METHOD_COLOURS, methodTag } from '../../ui/palette';
 import { formatAngle, formatMagnitude, formatNumber, formatTuple, type MessageKey } from '../../i18n';
 import type { PageContext } from '../../ui/page';
 import { mat3, mat4, vec3, type Mat3, type Mat4, type Vec3 } from '../../math';
-import { GLSL_LECTURE, SAMPLE_COUNT, glslFixed, SCREEN_UP as SCREEN_UP_DIR, glslMat3, threeSnippet, uniformSnippet, type Derived, type State } from './state';
+import { ANGLE_DIGITS, GLSL_LECTURE, SAMPLE_COUNT, glslFixed, SCREEN_UP as SCREEN_UP_DIR, glslMat3, threeSnippet, uniformSnippet, type CaseHere, type Derived, type State } from './state';
 
 export const WRONG_COLOUR = METHOD_COLOURS.componentwise;
 export const RIGHT_COLOUR = METHOD_COLOURS.slerp;
@@ -79,6 +79,11 @@ export interface View {
   update(state: State, derived: Derived): void;
 }
 
+const CASE_TEXT: Record<CaseHere, MessageKey> = {
+  singular: 'normals.hereSingular', rotation: 'normals.hereRotation', orthogonalMirror: 'normals.hereOrthogonalMirror', uniform: 'normals.hereUniform',
+  eigenCube: 'normals.hereGeneralNoError', eigen: 'normals.hereEigen', nearlyEigen: 'normals.hereNearlyEigen', general: 'normals.hereGeneral',
+};
+
 export const MESH_NAME = { sphere: 'normals.meshSphere', torus: 'normals.meshTorus', cube: 'normals.meshCube', teapot: 'normals.meshTeapot' } as const satisfies Record<MeshId, MessageKey>;
 
 const hex = (colour: string) => new THREE.Color(colour).getHex();
@@ -90,8 +95,10 @@ export function createView(ctx: PageContext<State>): View {
   /** n′ · t′ and the products that should be 0: 4 decimals, below ZERO_COS shown as 0 (and called 0). */
   const cosine = (x: number) => (Number.isNaN(x) ? '—' : formatNumber(x, lang, 4));
   const angle = (deg: number, d = 1) => (Number.isNaN(deg) ? '—' : formatAngle(deg, lang, angleUnit, d));
+  /** An angle said to be below 90°, with the decimals derive chose to keep it so (null: “< 90.00°”). */
+  const below90 = (deg: number, digits: number | null) => (digits === null ? `< ${angle(90, ANGLE_DIGITS)}` : angle(deg, digits));
   const tex = (m: Mat3, d = 3) => texMatrix(mat3.toRows(m), lang, d);
-  const texTuple = (v: readonly number[], d = 3) => `(${v.map((x) => texNumber(x, lang, d)).join(lang === 'fr' ? ';\\ ' : ',\\ ')})`;
+  const texTuple = (v: readonly number[], d = 3, small: 'zero' | 'scientific' = 'zero') => `(${v.map((x) => texNumber(x, lang, d, small)).join(lang === 'fr' ? ';\\ ' : ',\\ ')})`;
   const texZero = (x: number) => texNumber(x, lang, 4);
   const T = '^{\\mathsf T}';
 
@@ -265,19 +272,21 @@ export function createView(ctx: PageContext<State>): View {
         viewport.frame(corners);
       }
       viewport.requestRender();
-      viewport.describe(t('normals.describe', { mesh: t(MESH_NAME[state.mesh]), error: d.maxError ? angle(d.maxError.deg) : '—' }));
+      const maxError = d.maxError ? below90(d.maxError.deg, d.claims.maxErrorDigits) : '—';
+      viewport.describe(t('normals.describe', { mesh: t(MESH_NAME[state.mesh]), error: maxError }));
 
       // ---- the stage card
       setText(maxLine, d.maxError
-        ? t('normals.maxError', { angle: angle(d.maxError.deg, 2), vertex: d.maxError.index + 1, count: d.mesh.positions.length })
+        ? t('normals.maxError', { angle: maxError, vertex: d.maxError.index + 1, count: d.mesh.positions.length })
         : t('normals.maxErrorNone'));
-      setText(detLine, `det M = ${formatNumber(d.det, lang, 4, 'scientific')}${d.layout.k !== 1 ? ` · ${t('normals.drawnAt', { k: fmt(d.layout.k, 2) })}` : ''}`);
+      const det = formatNumber(d.det, lang, 4, 'scientific');
+      setText(detLine, `det M = ${det}${d.claims.drawnScaled ? ` · ${t('normals.drawnAt', { k: formatMagnitude(d.layout.k, lang, 3) })}` : ''}`);
       setText(stageWarning, singular ? t('normals.stageSingular') : d.kind === 'mirror' ? t(state.flip ? 'normals.stageMirror' : 'normals.stageMirrorUnfixed') : '');
 
       // ---- the table
       tableBody.replaceChildren(...d.samples.map((s, i) => h('tr', {},
         h('th', { scope: 'row', text: `${i + 1} (${s.index + 1})` }),
-        h('td', { text: angle(s.wrong.angleDeg, 2) }),
+        h('td', { text: below90(s.wrong.angleDeg, s.wrongDigits) }),
         h('td', { text: angle(s.right.angleDeg, 2) }),
         h('td', { text: cosine(s.wrong.dot) }),
         h('td', { text: cosine(s.right.dot) }))));
@@ -290,7 +299,7 @@ export function createView(ctx: PageContext<State>): View {
         setText(derivationNotes[0]!, t('normals.step1'));
         derivationSteps[0]!.set(`\\begin{aligned}n &= ${texTuple(s.n)}\\\\ t &= ${texTuple(s.t)}\\\\ n\\cdot t &= ${texZero(vec3.dot(s.n, s.t))}\\end{aligned}`);
         setText(derivationNotes[1]!, t('normals.step2'));
-        derivationSteps[1]!.set(`\\begin{aligned}t' &= M\\,t = ${texTuple(s.Mt)}\\\\ n' \\cdot t' &= 0\\ \\Rightarrow\\ (N n)${T}(M t) = 0\\end{aligned}`);
+        derivationSteps[1]!.set(`\\begin{aligned}t' &= M\\,t = ${texTuple(s.tPrime, 3, 'scientific')}\\\\ n' \\cdot t' &= 0\\ \\Rightarrow\\ (N n)${T}(M t) = 0\\end{aligned}`);
         setText(derivationNotes[2]!, t('normals.step3'));
         derivationSteps[2]!.set(`\\begin{aligned}(${Nname}\\,n)${T}(M\\,t) &= n${T}(${Nname}${T}M)\\,t\\\\ &= ${texZero(vec3.dot(s.n, mat3.transformVector(d.NtM, s.t)))}\\end{aligned}`);
       }
@@ -299,18 +308,14 @@ export function createView(ctx: PageContext<State>): View {
         ? `\\begin{gathered}C = \\det(M)\\,(M^{-1})${T} = ${tex(d.C)}\\\\ C${T}M = \\det(M)\\,I = ${tex(d.NtM)}\\end{gathered}`
         : `\\begin{gathered}N${T}M = \\mathrm{Id}\\ \\Rightarrow\\ N = (M^{-1})${T} = ${tex(d.N!)}\\\\ N${T}M = ${tex(d.NtM)}\\end{gathered}`);
       wrongFormula.set(s
-        ? `\\begin{gathered}M${T}M = ${tex(d.MtM)}\\\\ (M n)${T}(M t) = n${T}(M${T}M)\\,t = ${texZero(vec3.dot(s.n, mat3.transformVector(d.MtM, s.t)))}\\end{gathered}`
+        ? `\\begin{gathered}M${T}M = ${tex(d.MtM)}\\\\ (M n)${T}(M t) = n${T}(M${T}M)\\,t = ${texNumber(vec3.dot(s.n, mat3.transformVector(d.MtM, s.t)), lang, 4, s.wrongPerpendicular ? 'zero' : 'scientific')}\\end{gathered}`
         : `M${T}M = ${tex(d.MtM)}`);
-      setText(wrongNote, d.similarity !== null ? t('normals.wrongNoteSimilar', { c: fmt(d.similarity, 4) })
-        : d.claims.wrongNormalAtFirst ? t('normals.wrongNoteHere') : t('normals.wrongNote'));
+      const s4 = d.uniformScale === null ? '' : formatMagnitude(d.uniformScale, lang, 4);
+      setText(wrongNote, d.claims.wrongNote === 'similar' ? t('normals.wrongNoteSimilar', { s: s4 })
+        : d.claims.wrongNote === 'normalHere' ? t('normals.wrongNoteHere') : t('normals.wrongNote'));
 
       // ---- the special cases
-      const c = d.similarity;
-      setText(caseHere, singular ? t('normals.hereSingular')
-        : c !== null && Math.abs(c - 1) <= 1e-12 ? t(d.det > 0 ? 'normals.hereRotation' : 'normals.hereOrthogonalMirror', { diff: formatMagnitude(d.nMinusM!, lang, 2) })
-        : c !== null ? t('normals.hereUniform', { c: fmt(c, 4), s: fmt(Math.sqrt(c), 4) })
-        : d.claims.noVisibleError ? t('normals.hereGeneralNoError')
-        : t('normals.hereGeneral', { angle: d.maxError ? angle(d.maxError.deg, 2) : '—' }));
+      setText(caseHere, t(CASE_TEXT[d.claims.caseHere], { diff: d.nMinusM === null ? '' : formatMagnitude(d.nMinusM, lang, 2), s: s4, angle: maxError }));
       setText(caseRotation, t('normals.caseRotation'));
       setText(caseUniform, t('normals.caseUniform'));
       setText(caseTranslation, t('normals.caseTranslation', { offset: tuple(d.layout.offset, 3) }));
@@ -324,14 +329,13 @@ export function createView(ctx: PageContext<State>): View {
       threeCode.set(threeSnippet(d, lang));
 
       // ---- det < 0, singular
-      setText(mirrorState, d.kind === 'mirror' ? t('normals.mirrorNow', { det: fmt(d.det, 4) }) : singular ? t('normals.mirrorSingular') : t('normals.mirrorNot', { det: fmt(d.det, 4) }));
+      setText(mirrorState, d.kind === 'mirror' ? t('normals.mirrorNow', { det }) : singular ? t('normals.mirrorSingular') : t('normals.mirrorNot', { det }));
       setText(mirrorSeen, d.kind === 'mirror' ? t(state.flip ? 'normals.mirrorFixed' : 'normals.mirrorUnfixed') : '');
-      setText(singularText, singular
-        ? (d.plane ? t('normals.singularNow', { plane: tuple(d.plane, 4) }) : t('normals.singularRank1'))
-        : t('normals.singularNot'));
+      setText(singularText, d.claims.flattened === 'plane' ? t('normals.singularNow', { plane: tuple(d.plane!, 4) })
+        : d.claims.flattened === 'lineOrPoint' ? t('normals.singularRank1') : t('normals.singularNot'));
       singularFormula.set(singular
         ? `\\begin{gathered}M = ${tex(d.M)}\\quad C = ${tex(d.C)}\\\\ M${T}C = \\det(M)\\,I = 0\\end{gathered}`
-        : `\\begin{gathered}C = \\det(M)\\,(M^{-1})${T} = ${texNumber(d.det, lang, 4)}\\,N\\\\ C = ${tex(d.C)}\\end{gathered}`);
+        : `\\begin{gathered}C = \\det(M)\\,(M^{-1})${T} = ${texNumber(d.det, lang, 4, 'scientific')}\\,N\\\\ C = ${tex(d.C)}\\end{gathered}`);
     },
   };
 }
