@@ -423,7 +423,8 @@ export function createViewport(t: Translate, radius = 2): Viewport {
   return {
     el, scene, camera, webgl: true, requestRender, figure,
     describe(description) {
-      const label = t('viewport.label', { description });
+      // the label puts its own period after the description: a description that is a sentence brings one too
+      const label = t('viewport.label', { description: description.trimEnd().replace(/\.+$/, '') });
       if (canvas.getAttribute('aria-label') !== label) canvas.setAttribute('aria-label', label);
     },
     frame(points) {

@@ -96,6 +96,31 @@ export function parseReportingUnknown<S>(parse: (params: URLSearchParams) => Par
   return extra.length === 0 ? parsed : { state: parsed.state, ignored: [...parsed.ignored, ...extra] };
 }
 
+/**
+ * A `set-state` message's own parameters (URL texts) applied to the current state: parsed over the current URL, what
+ * does not parse keeps its current value, and the page's follow takes what was accepted (null: nothing was).
+ * Only parameters the host named are reported: the current URL may hold inputs the message makes unused
+ * (another mode's), which the host never sent.
+ */
+export function stateFromMessage<S>(page: Pick<PageDefinition<S, unknown>, 'parse' | 'serialize' | 'follow'>, current: S, own: readonly (readonly [string, string])[]): { state: S | null; ignored: readonly Ignored[] } {
+  const sent = new Set(own.map(([name]) => name));
+  const url = page.serialize(current);
+  const params = new URLSearchParams(url);
+  for (const [name, value] of own) params.set(name, value);
+  let next = parseReportingUnknown(page.parse, params);
+  const ignored = next.ignored.filter(({ name }) => sent.has(name));
+  if (ignored.length > 0) {
+    for (const { name } of ignored) {
+      const kept = url.get(name);
+      if (kept === null) params.delete(name);
+      else params.set(name, kept);
+    }
+    next = page.parse(params);
+  }
+  const accepted = new Set([...sent].filter((name) => !ignored.some((i) => i.name === name)));
+  return { state: accepted.size === 0 ? null : page.follow ? page.follow(current, next.state, accepted) : next.state, ignored };
+}
+
 /** The site's own parameters: known values, or a notice (`?lang=de` is English, and says so). */
 function siteParamsIgnored(params: URLSearchParams): Ignored[] {
   const allowed: Record<string, readonly string[]> = { lang: LANGS, embed: ['0', '1'], units: ANGLE_UNITS, panels: ['all', 'compact'] };
@@ -278,22 +303,9 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
     const { params: named, ignored: badValues } = messageParams(data.state as Record<string, unknown>);
     const siteOnly = named.filter(([name]) => SITE_PARAMS.includes(name)).map(([name]) => ({ name, reason: { key: 'reason.siteOnly' } as const }));
     const own = named.filter(([name]) => !SITE_PARAMS.includes(name));
-    const current = page.serialize(state);
-    const params = new URLSearchParams(current);
-    for (const [name, value] of own) params.set(name, value);
-    let next = parseReportingUnknown(page.parse, params);
-    const ignored = next.ignored;
-    if (ignored.length > 0) {
-      for (const { name } of ignored) {
-        const kept = current.get(name);
-        if (kept === null) params.delete(name);
-        else params.set(name, kept);
-      }
-      next = page.parse(params);
-    }
-    const accepted = new Set(own.map(([name]) => name).filter((name) => !ignored.some((i) => i.name === name)));
-    if (accepted.size > 0) ctx.setState(page.follow ? page.follow(state, next.state, accepted) : next.state);
-    reply([...badValues, ...siteOnly, ...ignored]);
+    const next = stateFromMessage(page, state, own);
+    if (next.state !== null) ctx.setState(next.state);
+    reply([...badValues, ...siteOnly, ...next.ignored]);
   });
   if (inIframe) {
     // The content's own height, both ways: the document's scrollHeight never goes below the iframe's height.

@@ -28,7 +28,10 @@ export function createControls(ctx: PageContext<State>): Controls {
     return { mode, b };
   });
   const rotation = eulerInputs(t, lang, (c) => set((s) => withConvention(s, c)), (i, deg) => set((s) => withAngle(s, i, deg)), angleUnit);
-  rotation.elements[0]!.classList.add('secondary'); // a compact embed shows the convention its URL names
+  const [convention, ...angles] = rotation.elements;
+  convention!.classList.add('secondary'); // a compact embed shows the convention its URL names
+  // what the case of the letters means, beside the select that chooses it
+  const conventionHint = h('p', { class: 'hint secondary', text: t('transforms.conventionHint') });
   const vectorField = (label: string, key: 'trans' | 'p0') => numbersField({
     label, count: 3, t, lang, digits: 3, range: VECTOR_RANGE,
     onCommit: (values): FieldAnswer => {
@@ -57,7 +60,7 @@ export function createControls(ctx: PageContext<State>): Controls {
     h('h2', { id: 'transforms-controls-heading', text: t('transforms.controls') }),
     h('div', { class: 'segments', role: 'group', 'aria-label': t('transforms.mode') }, ...modeButtons.map((m) => m.b)),
     h('p', { class: 'explain secondary', text: t('transforms.rotationHint') }),
-    ...rotation.elements, trans.el, p0.el, scale.el, scaleHint);
+    convention!, conventionHint, ...angles, trans.el, p0.el, scale.el, scaleHint);
 
   return {
     main, scrub: tScrubber.el,

@@ -15,6 +15,7 @@ import { memoLast } from '../../ui/memo';
 import type { Parsed } from '../../ui/page';
 import type { Translate } from '../../i18n';
 import { maxAbsDiff } from '../../ui/numeric';
+import { claims } from '../../ui/claims';
 
 export const MODES = ['order', 'pivot', 'barycenter', 'inverse'] as const;
 export type Mode = (typeof MODES)[number];
@@ -258,11 +259,34 @@ export const meshCentres = memoLast((): MeshCentres => {
 
 const IDENTITY4 = mat4.identity();
 
-/** Why TR = RT, when it is: no translation, no turn, or t on R's axis (the turn leaves it in place); null when they differ. */
-export type Commute = 'zero' | 'identity' | 'axis' | null;
+/**
+ * Why R leaves a point v in place (Rt = t: TR = RT; R p₀ = p₀: M = R), when it does: v = 0, no turn, v on R's
+ * axis, or v and R v equal at every decimal the page prints ('digits'); null when R moves it.
+ */
+export type Commute = 'zero' | 'identity' | 'axis' | 'digits' | null;
 
-/** Rt = t within this fraction of ‖t‖ (t on the axis up to the shown decimals, and rounding): TR = RT. */
+/** Rt = t within this fraction of ‖t‖ (t on the axis up to the shown decimals, and rounding): TR = RT. R = I within this angle (radians). */
 export const COMMUTE_TOLERANCE = 1e-6;
+/** The decimals the page prints t, Rt, p₀ and R p₀ with, and the most it goes to so that two that differ read apart. */
+export const VECTOR_DIGITS = 3;
+export const MAX_VECTOR_DIGITS = 12;
+/** The decimals R's angle is printed with, and the most it goes to so that a turn that is not I never reads 0. */
+export const ANGLE_DIGITS = 1;
+export const MAX_ANGLE_DIGITS = 6;
+
+/** The fewest decimals (min…max) at which a and b print apart, as toFixed rounds them; null: equal at every one. */
+export function digitsApart(a: readonly number[], b: readonly number[], min: number, max: number): number | null {
+  for (let d = min; d <= max; d++) if (a.some((x, i) => Number(x.toFixed(d)) !== Number(b[i]!.toFixed(d)))) return d;
+  return null;
+}
+
+/** The decimals that print a turn of angleDeg (≠ 0) as non-zero, in degrees (d) and in radians (d + 2, as formatAngle does). */
+function angleDigitsOf(angleDeg: number): number {
+  for (let d = ANGLE_DIGITS; d < MAX_ANGLE_DIGITS; d++) {
+    if (Number(angleDeg.toFixed(d)) !== 0 && Number(((angleDeg * Math.PI) / 180).toFixed(d + 2)) !== 0) return d;
+  }
+  return MAX_ANGLE_DIGITS;
+}
 
 export interface OrderParts {
   readonly TR: Mat4;
@@ -275,6 +299,8 @@ export interface OrderParts {
   readonly centre: Vec3;
   readonly radius: number;
   readonly chord: number;
+  /** The decimals t and Rt are printed with: VECTOR_DIGITS, or more so that they read apart when TR ≠ RT. */
+  readonly digits: number;
   /** The products of the factors, T(t)·R and R·T(t), against the closed forms [R t] and [R Rt]: their largest difference. */
   readonly productError: number;
 }
@@ -292,6 +318,10 @@ export interface PivotParts {
   /** R alone moves p to R p, by ‖R p − p‖. */
   readonly Rp: Vec3;
   readonly moved: number;
+  /** Why R leaves p in place (then R p = p and M = R), or null when it moves it. */
+  readonly fixed: Commute;
+  /** The decimals p and R p are printed with: VECTOR_DIGITS, or more so that they read apart when R moves p. */
+  readonly digits: number;
   /** The arc from p to R p about the origin: where R alone carries p. */
   readonly aloneArc: readonly Vec3[];
 }
@@ -323,6 +353,8 @@ export interface Derived {
   readonly q: Quat;
   /** R's angle (degrees, 0…180) and axis: the rotation the animation turns by. */
   readonly angleDeg: number;
+  /** The decimals the angle is printed with: ANGLE_DIGITS, or more so that a turn R ≠ I never reads 0. */
+  readonly angleDigits: number;
   readonly factors: readonly Factor[];
   readonly order: OrderParts;
   readonly pivot: PivotParts;
@@ -338,13 +370,14 @@ export interface Derived {
 
 const ARC_SAMPLES = 48;
 
-function pivotParts(R: Mat3, q: Quat, point: Vec3): PivotParts {
+function pivotParts(R: Mat3, q: Quat, angleRad: number, point: Vec3): PivotParts {
   const Rp = mat3.transformVector(R, point);
   const offset = vec3.sub(point, Rp);
   const M = mat4.compose(offset, R);
   const product = mat4.multiply(mat4.multiply(mat4.fromTranslation(point), mat4.fromMat3(R)), mat4.fromTranslation(vec3.scale(point, -1)));
   const Mp = mat4.transformPoint(M, point);
-  return { point, M, offset, productError: maxAbsDiff(product, M), Mp, fixedError: maxAbsDiff(Mp, point), Rp, moved: vec3.length(vec3.sub(Rp, point)),
+  const { commute: fixed, digits } = orbit(q, angleRad, point, Rp);
+  return { point, M, offset, productError: maxAbsDiff(product, M), Mp, fixedError: maxAbsDiff(Mp, point), Rp, moved: vec3.length(vec3.sub(Rp, point)), fixed, digits,
     aloneArc: Array.from({ length: ARC_SAMPLES + 1 }, (_, i) => quat.rotate(quat.slerp(IDENTITY_QUAT, q, i / ARC_SAMPLES), point)),
   };
 }
@@ -360,8 +393,8 @@ function inverseParts(R: Mat3, t: Vec3, s: number): InverseParts {
   return { M, det, inverse, numeric, inverseError: maxAbsDiff(inverse, numeric), product, productError: maxAbsDiff(product, IDENTITY4), reflection: det < 0 };
 }
 
-/** Where R carries t: about its axis n, on the circle of centre (t·n) n; and whether it stays (TR = RT). */
-function orbit(q: Quat, angleRad: number, trans: Vec3, Rt: Vec3): Pick<OrderParts, 'commute' | 'axis' | 'centre' | 'radius' | 'chord'> {
+/** Where R carries t: about its axis n, on the circle of centre (t·n) n; and whether it stays (TR = RT), at the digits printed. */
+function orbit(q: Quat, angleRad: number, trans: Vec3, Rt: Vec3): Pick<OrderParts, 'commute' | 'axis' | 'centre' | 'radius' | 'chord' | 'digits'> {
   const v: Vec3 = q[3] < 0 ? [-q[0], -q[1], -q[2]] : [q[0], q[1], q[2]];
   const sin = vec3.length(v);
   const axis: Vec3 = sin === 0 ? [0, 0, 1] : vec3.scale(v, 1 / sin);
@@ -369,8 +402,9 @@ function orbit(q: Quat, angleRad: number, trans: Vec3, Rt: Vec3): Pick<OrderPart
   const radius = vec3.length(vec3.sub(trans, centre));
   const chord = vec3.length(vec3.sub(Rt, trans));
   const length = vec3.length(trans);
-  const commute: Commute = length === 0 ? 'zero' : angleRad <= COMMUTE_TOLERANCE ? 'identity' : radius <= COMMUTE_TOLERANCE * length ? 'axis' : null;
-  return { commute, axis, centre, radius, chord };
+  const apart = digitsApart(trans, Rt, VECTOR_DIGITS, MAX_VECTOR_DIGITS);
+  const commute: Commute = length === 0 ? 'zero' : angleRad <= COMMUTE_TOLERANCE ? 'identity' : radius <= COMMUTE_TOLERANCE * length ? 'axis' : apart === null ? 'digits' : null;
+  return { commute, axis, centre, radius, chord, digits: commute === null ? apart! : VECTOR_DIGITS };
 }
 
 /** The lecture's three affine exercises on the exercises page, in numbers and then as formulas: the sheet this page links to. */
@@ -381,14 +415,15 @@ const partsOf = memoLast((mode: Mode, convention: EulerConvention, anglesDeg: Ve
   const R = mat3.fromEuler(toRad(anglesDeg), convention);
   const q = quat.fromMat3(R);
   const angleDeg = (2 * Math.atan2(Math.hypot(q[0], q[1], q[2]), Math.abs(q[3])) * 180) / Math.PI;
+  const angleRad = (angleDeg * Math.PI) / 180;
   const Rt = mat3.transformVector(R, trans);
   const TR = mat4.compose(trans, R), RT = mat4.compose(Rt, R);
   const T = mat4.fromTranslation(trans), R4 = mat4.fromMat3(R);
-  const order: OrderParts = { TR, RT, Rt, ...orbit(q, (angleDeg * Math.PI) / 180, trans, Rt), productError: Math.max(maxAbsDiff(mat4.multiply(T, R4), TR), maxAbsDiff(mat4.multiply(R4, T), RT)) };
-  const pivot = pivotParts(R, q, p0);
+  const order: OrderParts = { TR, RT, Rt, ...orbit(q, angleRad, trans, Rt), productError: Math.max(maxAbsDiff(mat4.multiply(T, R4), TR), maxAbsDiff(mat4.multiply(R4, T), RT)) };
+  const pivot = pivotParts(R, q, angleRad, p0);
   const mesh = meshCentres();
   const barycenter = vec3.add(mesh.barycenter, trans), boxCentre = vec3.add(mesh.boxCentre, trans);
-  const bary: BarycenterParts = { ...pivotParts(R, q, barycenter), mesh, barycenter, boxCentre, distance: vec3.length(vec3.sub(barycenter, boxCentre)) };
+  const bary: BarycenterParts = { ...pivotParts(R, q, angleRad, barycenter), mesh, barycenter, boxCentre, distance: vec3.length(vec3.sub(barycenter, boxCentre)) };
   const inverse = inverseParts(R, trans, s);
   const minus = (v: Vec3) => vec3.scale(v, -1);
   const I = mat4.identity();
@@ -404,7 +439,8 @@ const partsOf = memoLast((mode: Mode, convention: EulerConvention, anglesDeg: Ve
           { kind: 'translate', v: minus(trans), name: 'Tminus' }, { kind: 'rotate', q: quat.conjugate(q), name: 'Rt' }, { kind: 'scale', s: 1 / s, name: 'Sinv' },
         ])];
   const M = mode === 'order' ? TR : mode === 'pivot' ? pivot.M : mode === 'barycenter' ? bary.M : inverse.M;
-  return { R, q, angleDeg, factors: rotationFactors(convention, anglesDeg), order, pivot, barycenter: bary, inverse, M, lanes };
+  const angleDigits = angleRad <= COMMUTE_TOLERANCE ? ANGLE_DIGITS : angleDigitsOf(angleDeg);
+  return { R, q, angleDeg, angleDigits, factors: rotationFactors(convention, anglesDeg), order, pivot, barycenter: bary, inverse, M, lanes };
 });
 
 export function derive(state: State): Derived {
@@ -413,6 +449,23 @@ export function derive(state: State): Derived {
   const count = parts.lanes[0]!.steps.length;
   return { ...parts, at, phase: { ...phaseAt(count, state.t), count } };
 }
+
+/**
+ * Every conditional sentence of the page and the predicate that chooses it (a field of Derived), with its tolerance:
+ * the view only picks the message named here. Tested at their boundaries against gl-matrix, three.js and the
+ * test's own lines in tests/unit/claims-transforms.test.ts.
+ */
+export const CLAIMS = claims([
+  { predicate: 'order.commute', messages: ['transforms.orderHeading', 'transforms.orderHeadingSame', 'transforms.orderLeft', 'transforms.orderLeftSame', 'transforms.done_order', 'transforms.done_orderSame', 'transforms.orderArc', 'transforms.orderSame', 'transforms.orderWhy_zero', 'transforms.orderWhy_identity', 'transforms.orderWhy_axis', 'transforms.orderWhy_digits'],
+    tolerance: 'TR = RT when t = 0 exactly; R = I when its angle ≤ COMMUTE_TOLERANCE = 10⁻⁶ rad; t on R’s axis when its distance from the axis ≤ 10⁻⁶ ‖t‖; or t and Rt equal at every decimal up to MAX_VECTOR_DIGITS = 12 (never “≠” between two that read alike)' },
+  { predicate: 'order.digits', messages: ['transforms.orderArc'], tolerance: 'TR ≠ RT: t and Rt printed with the fewest decimals (VECTOR_DIGITS = 3 … 12) at which they read apart' },
+  { predicate: 'pivot.fixed', messages: ['transforms.pivotAlone', 'transforms.pivotFixed_zero', 'transforms.pivotFixed_identity', 'transforms.pivotFixed_axis', 'transforms.pivotFixed_digits'],
+    tolerance: 'as order.commute with p₀ for t: R p₀ = p₀ and M = R when p₀ = 0, R = I (≤ 10⁻⁶ rad), p₀ within 10⁻⁶ ‖p₀‖ of R’s axis, or p₀ and R p₀ equal to 12 decimals' },
+  { predicate: 'pivot.digits', messages: ['transforms.pivotAlone'], tolerance: 'R p₀ ≠ p₀: both printed with the fewest decimals (3 … 12) at which they read apart' },
+  { predicate: 'angleDigits', messages: ['transforms.stepR', 'transforms.stepRt', 'transforms.orderArc'], tolerance: 'R ≠ I (angle > 10⁻⁶ rad): its angle printed with the fewest decimals (1 … 6) at which it does not read 0, in ° and in rad' },
+  { predicate: 'inverse.reflection', messages: ['transforms.reflection'], tolerance: 'det M = s³ < 0, i.e. s < 0: exact (s is never 0)' },
+  { predicate: 'scaleProblem', messages: ['transforms.scaleZero', 'transforms.scaleRange', 'transforms.reasonScaleZero', 'transforms.reasonScaleRange'], tolerance: 's = 0 exactly; |s| outside [SCALE_MIN, SCALE_MAX] = [0.01, 100]' },
+]);
 
 // ---- code for three.js: generated here, run against three.js in the unit tests ----
 

@@ -21,7 +21,7 @@ import { formatAngle, formatMagnitude, formatNumber, formatTuple, type MessageKe
 import type { PageContext } from '../../ui/page';
 import { mat3, mat4, vec3, type Mat4, type Vec3 } from '../../math';
 import {
-  MESH, chainOf, meshCentres, chainSnippet, LECTURE_EXERCISES, object3dSnippet, productsSnippet,
+  MAX_VECTOR_DIGITS, MESH, chainOf, meshCentres, chainSnippet, LECTURE_EXERCISES, object3dSnippet, productsSnippet,
   stepsProduct, type Call, type Derived, type LaneId, type Mode, type State, type StepName,
 } from './state';
 
@@ -238,10 +238,10 @@ export function createView(ctx: PageContext<State>): View {
     stage, scrubSlot, modeCard, storageCard, exercisesCard,
     update(state, d) {
       const mode = state.mode;
-      const angle = formatAngle(d.angleDeg, lang, angleUnit, 1);
+      const angle = formatAngle(d.angleDeg, lang, angleUnit, d.angleDigits);
       const { commute } = d.order;
       const heading = t(mode === 'order' && commute ? 'transforms.orderHeadingSame' : MODE_HEADING[mode]);
-      const why = commute ? t(`transforms.orderWhy_${commute}`, { axis: tuple(d.order.axis) }) : '';
+      const why = commute ? t(`transforms.orderWhy_${commute}`, { axis: tuple(d.order.axis), digits: MAX_VECTOR_DIGITS, chord: mag(d.order.chord) }) : '';
 
       // ---- the scene: what does not depend on t, when it changes ----
       if (shownParts !== d.lanes) {
@@ -271,7 +271,7 @@ export function createView(ctx: PageContext<State>): View {
         const pivotLike = mode === 'pivot' || mode === 'barycenter';
         const point = mode === 'pivot' ? d.pivot.point : d.barycenter.point;
         for (const o of [pivotDot, pivotTag, carried]) o.visible = pivotLike;
-        for (const o of [aloneArc.line, aloneDot, aloneTag]) o.visible = mode === 'pivot';
+        for (const o of [aloneArc.line, aloneDot, aloneTag]) o.visible = mode === 'pivot' && d.pivot.fixed === null; // R p₀ = p₀: no arc to draw
         for (const o of [boxDot, boxTag, boxOutline]) o.visible = mode === 'barycenter';
         for (const o of [atM, atMTag]) o.visible = mode === 'inverse';
         startTag.visible = mode !== 'order';
@@ -390,11 +390,12 @@ export function createView(ctx: PageContext<State>): View {
           setText(intro, t('transforms.orderIntro'));
           formulaA.set('\\begin{aligned}M_1 = TR &= \\left(\\begin{array}{c|c} I & t \\\\ \\hline 0 & 1\\end{array}\\right)\\left(\\begin{array}{c|c} R & 0 \\\\ \\hline 0 & 1\\end{array}\\right) = \\left(\\begin{array}{c|c} R & t \\\\ \\hline 0 & 1\\end{array}\\right)\\\\'
             + 'M_2 = RT &= \\left(\\begin{array}{c|c} R & 0 \\\\ \\hline 0 & 1\\end{array}\\right)\\left(\\begin{array}{c|c} I & t \\\\ \\hline 0 & 1\\end{array}\\right) = \\left(\\begin{array}{c|c} R & Rt \\\\ \\hline 0 & 1\\end{array}\\right)\\end{aligned}');
-          formulaB.set(`R = ${Rtex}\\quad t = ${texVec(state.trans)}\\quad Rt = ${texVec(d.order.Rt)}`);
+          const dg = d.order.digits;
+          formulaB.set(`R = ${Rtex}\\quad t = ${texVec(state.trans, dg)}\\quad Rt = ${texVec(d.order.Rt, dg)}`);
           setText(noteA, t('transforms.orderCheck', { error: mag(d.order.productError) }));
           setText(noteB, commute ? t('transforms.orderSame', { why })
-            : t('transforms.orderArc', { Rt: tuple(d.order.Rt), angle, axis: tuple(d.order.axis), radius: fmt(d.order.radius, 3), chord: fmt(d.order.chord, 3), diff: tuple(vec3.sub(state.trans, d.order.Rt)) }));
-          formulaC.set(`TR - RT = \\left(\\begin{array}{c|c} 0 & t - Rt \\\\ \\hline 0 & 0\\end{array}\\right),\\quad t - Rt = ${texVec(vec3.sub(state.trans, d.order.Rt))}`);
+            : t('transforms.orderArc', { Rt: tuple(d.order.Rt, dg), angle, axis: tuple(d.order.axis), radius: mag(d.order.radius), chord: mag(d.order.chord), diff: tuple(vec3.sub(state.trans, d.order.Rt), dg) }));
+          formulaC.set(`TR - RT = \\left(\\begin{array}{c|c} 0 & t - Rt \\\\ \\hline 0 & 0\\end{array}\\right),\\quad t - Rt = ${texVec(vec3.sub(state.trans, d.order.Rt), dg)}`);
           setText(noteC, '');
           setText(kind, t('transforms.orderRightToLeft'));
           break;
@@ -413,11 +414,16 @@ export function createView(ctx: PageContext<State>): View {
             setText(intro, t('transforms.baryIntro', { n: b.mesh.count, t: tuple(state.trans) }));
             formulaA.set(`\\begin{aligned}\\bar p &= \\frac{1}{N}\\sum_{i=1}^{N} p_i = \\frac{1}{${b.mesh.count}}\\sum_{i=1}^{${b.mesh.count}} p_i = ${texVec(b.barycenter, 4)}\\\\ c_{\\text{box}} &= \\tfrac12\\,(\\min_i p_i + \\max_i p_i) = ${texVec(b.boxCentre, 4)}\\end{aligned}`);
           }
-          formulaB.set(`\\begin{aligned}${p} - R\\,${p} &= ${texVec(parts.point)} - ${texVec(parts.Rp)} = ${texVec(parts.offset)}\\end{aligned}`);
+          formulaB.set(`\\begin{aligned}${p} - R\\,${p} &= ${texVec(parts.point, parts.digits)} - ${texVec(parts.Rp, parts.digits)} = ${texVec(parts.offset, parts.digits)}\\end{aligned}`);
           setText(noteA, t('transforms.fixedCheck', { p: name, Mp: tuple(parts.Mp, 4), error: mag(parts.fixedError), product: mag(parts.productError) }));
-          if (pivot) {
-            setText(noteB, t('transforms.pivotAlone', { Rp: tuple(parts.Rp), moved: fmt(parts.moved, 3) }));
-            formulaC.set(`R\\,p_0 = ${texVec(parts.Rp)} \\neq p_0 = ${texVec(parts.point)}`);
+          if (pivot && parts.fixed) {
+            setText(noteB, t(`transforms.pivotFixed_${parts.fixed}`, { axis: tuple(d.order.axis), digits: MAX_VECTOR_DIGITS, moved: mag(parts.moved) }));
+            formulaC.set(`R\\,p_0 = p_0 = ${texVec(parts.point)},\\quad M = \\left(\\begin{array}{c|c} R & p_0 - R\\,p_0 \\\\ \\hline 0 & 1\\end{array}\\right) = \\left(\\begin{array}{c|c} R & 0 \\\\ \\hline 0 & 1\\end{array}\\right)`);
+            setText(noteC, '');
+            setText(kind, t('transforms.pivotSteps'));
+          } else if (pivot) {
+            setText(noteB, t('transforms.pivotAlone', { Rp: tuple(parts.Rp, parts.digits), moved: mag(parts.moved) }));
+            formulaC.set(`R\\,p_0 = ${texVec(parts.Rp, parts.digits)} \\neq p_0 = ${texVec(parts.point, parts.digits)}`);
             setText(noteC, '');
             setText(kind, t('transforms.pivotSteps'));
           } else {
