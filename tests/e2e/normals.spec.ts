@@ -164,4 +164,29 @@ test.describe('normals', () => {
     await expect(page.locator('.notice')).toContainText('Ignored URL parameter “m”: expected 9 numbers between −10 and 10');
     await expect(page.getByRole('button', { name: 'Stretch (2, 0.5, 1)' })).toHaveAttribute('aria-pressed', 'true');
   });
+
+  test('issue 21: t′ is printed as M t; an angle just under 90° never reads 90.00°; the cube’s clause only when its normals are eigenvectors of MᵀM', async ({ page, consoleErrors }) => {
+    await page.goto('normals/?lang=en');
+    const derivation = page.getByRole('region', { name: 'Why N = (M⁻¹)ᵀ, with your M' });
+    // diag(2, 0.5, 1) t, not (0.379, −0.203, −0.222): M over its largest entry
+    await expect(derivation.locator('.steps li').nth(1).locator('.katex-html')).toContainText('(0.759, −0.406, −0.443)');
+    await expect(derivation.locator('.steps li').nth(1)).toContainText('the green arrow shows its direction only');
+
+    await page.goto('normals/?lang=en&m=1,2,0,0.5,1.0001,0,0,0,1');
+    await expect(page.getByText('M is invertible: (M n) · (N n)')).toContainText('always less than 90° off');
+    await expect(page.locator('.normals-max')).toContainText(': 89.998°, at vertex');
+    await expect(page.getByText(/90\.00°, at vertex/)).toHaveCount(0);
+    await page.goto('normals/?lang=en&m=1,2,0,0.5,1.0001,0,0,0,1&units=rad');
+    await expect(page.locator('.normals-max')).toContainText(': 1.57076 rad, at vertex'); // π/2 = 1.570796…: not 1.5708
+
+    const here = page.locator('.normals-here').first();
+    await page.goto('normals/?lang=en&mesh=cube&m=1,0,0,0,1,0,0,0,0.5&turn=90');
+    await expect(here).toContainText('the cube’s normals are eigenvectors of Mᵀ M, so M scales the cube along its own axes');
+    await page.goto('normals/?lang=en&mesh=cube&scale=1,1,0.5&turn=0.0001');
+    await expect(here).toContainText('its normals are close to eigenvectors of Mᵀ M, though not on them');
+    await expect(here).not.toContainText('cube');
+    await page.goto('normals/?lang=en&mesh=cube&m=1,0,0,0,1,0,0,0,0.5&turn=30');
+    await expect(here).toContainText('M n is off by up to 33.00°');
+    expect(consoleErrors).toEqual([]);
+  });
 });

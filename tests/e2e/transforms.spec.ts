@@ -204,4 +204,40 @@ void main() {
     await expect(code).toContainText('// T(p₀)·R·T(−p₀), écrit comme se lit la formule');
     await expect(code).not.toContainText(/the |numerically/);
   });
+
+  test('issue 21: p₀ on R’s axis is said fixed, M = R (no “≠”, no arc); the XYZ/xyz choice is explained; the view’s label has no double period', async ({ page, consoleErrors }) => {
+    await page.goto('transforms/?lang=en&mode=pivot&euler=0,0,60&p0=0,0,5');
+    const card = page.getByRole('region', { name: 'Rotation about a point p₀' });
+    await expect(card).toContainText('p₀ lies on the axis of R, n = (0.000, 0.000, 1.000): R alone leaves it where it is, R p₀ = p₀, so p₀ − R p₀ = 0 and M = R.');
+    await expect(card.locator('.katex-html')).not.toContainText(['≠']);
+    await expect(card).not.toContainText('away');
+    await expect(page.getByText('XYZ (upper case) is intrinsic')).toContainText('xyz (lower case) is extrinsic');
+    await page.goto('transforms/?lang=en&mode=order');
+    const label = page.locator('.viewport canvas');
+    await expect(label).toHaveAttribute('aria-label', /not at t\. Drag to look around/);
+    expect(await label.getAttribute('aria-label')).not.toContain('..');
+    await page.goto('transforms/?lang=en&mode=order&euler=0,0,0.0001&trans=1,0,0');
+    await expect(page.getByText(/^RT sends the teapot’s origin to Rt = \(1\.000000, 0\.000002, 0\.000000\), not to t: R turns t by 0\.0001°/)).toBeVisible();
+    expect(consoleErrors).toEqual([]);
+  });
+
+  test('issue 21, item 20: a host’s set-state {mode: pivot, p0, euler, conv} is taken, and no parameter it did not send is answered', async ({ page }) => {
+    await page.route('**/host.html', (route) => route.fulfill({
+      contentType: 'text/html',
+      body: `<!doctype html><html lang="en"><title>host</title><body>
+        <iframe id="demo" src="/transforms/?lang=en&embed=1&mode=inverse&trans=1,2,3&s=2" title="demo" style="width:1000px;height:700px;border:0"></iframe>
+        <script>window.received = []; addEventListener('message', (e) => window.received.push(e.data));</script></body></html>`,
+    }));
+    await page.goto('host.html');
+    const frame = page.frameLocator('#demo');
+    await expect(frame.getByRole('heading', { level: 2, name: 'The inverse of M = [sR t; 0 1]' })).toBeVisible();
+    const post = (state: Record<string, unknown>) => page.evaluate((s) => (document.getElementById('demo') as HTMLIFrameElement).contentWindow!.postMessage({ type: 'rotations:set-state', state: s }, '*'), state);
+    const received = () => page.evaluate(() => (window as unknown as { received: { type: string; state?: Record<string, string>; ignored?: { name: string }[] }[] }).received);
+    await post({ mode: 'pivot', p0: [0, 0, 5], euler: [0, 0, 60], conv: 'XYZ' });
+    await expect(frame.getByRole('heading', { level: 2, name: 'Rotation about a point p₀' })).toBeVisible();
+    await expect.poll(async () => (await received()).filter((m) => m.type === 'rotations:state').at(-1)?.state?.p0).toBe('0,0,5');
+    // a parameter it did send and the mode does not use is answered, and only that one
+    await post({ trans: '4,5,6' });
+    await expect.poll(async () => (await received()).filter((m) => m.type === 'rotations:error').map((m) => m.ignored!.map((i) => i.name))).toEqual([['trans']]);
+  });
 });

@@ -74,6 +74,8 @@ export function createView(ctx: PageContext<State>): View {
   const fmt = (x: number, d = 3) => formatNumber(x, lang, d);
   const tuple = (v: readonly number[], d = 3) => formatTuple(v, lang, d);
   const mag = (x: number) => formatMagnitude(x, lang, 2);
+  /** A length that may be tiny (a chord, a radius, how far R moves p₀): 4 significant figures, 1.745 × 10⁻⁶ rather than 0.000. */
+  const length = (x: number) => formatMagnitude(x, lang, 4);
   const tex = (x: number, d = 3) => texNumber(x, lang, d);
   const texVec = (v: readonly number[], d = 3) => texColumn(v, lang, d);
   /** A 4×4 as its blocks: the linear part | the translation, over 0 0 0 | 1. */
@@ -241,7 +243,7 @@ export function createView(ctx: PageContext<State>): View {
       const angle = formatAngle(d.angleDeg, lang, angleUnit, d.angleDigits);
       const { commute } = d.order;
       const heading = t(mode === 'order' && commute ? 'transforms.orderHeadingSame' : MODE_HEADING[mode]);
-      const why = commute ? t(`transforms.orderWhy_${commute}`, { axis: tuple(d.order.axis), digits: MAX_VECTOR_DIGITS, chord: mag(d.order.chord) }) : '';
+      const why = commute ? t(`transforms.orderWhy_${commute}`, { axis: tuple(d.order.axis), digits: MAX_VECTOR_DIGITS, chord: length(d.order.chord) }) : '';
 
       // ---- the scene: what does not depend on t, when it changes ----
       if (shownParts !== d.lanes) {
@@ -394,7 +396,7 @@ export function createView(ctx: PageContext<State>): View {
           formulaB.set(`R = ${Rtex}\\quad t = ${texVec(state.trans, dg)}\\quad Rt = ${texVec(d.order.Rt, dg)}`);
           setText(noteA, t('transforms.orderCheck', { error: mag(d.order.productError) }));
           setText(noteB, commute ? t('transforms.orderSame', { why })
-            : t('transforms.orderArc', { Rt: tuple(d.order.Rt, dg), angle, axis: tuple(d.order.axis), radius: mag(d.order.radius), chord: mag(d.order.chord), diff: tuple(vec3.sub(state.trans, d.order.Rt), dg) }));
+            : t('transforms.orderArc', { Rt: tuple(d.order.Rt, dg), angle, axis: tuple(d.order.axis), radius: length(d.order.radius), chord: length(d.order.chord), diff: tuple(vec3.sub(state.trans, d.order.Rt), dg) }));
           formulaC.set(`TR - RT = \\left(\\begin{array}{c|c} 0 & t - Rt \\\\ \\hline 0 & 0\\end{array}\\right),\\quad t - Rt = ${texVec(vec3.sub(state.trans, d.order.Rt), dg)}`);
           setText(noteC, '');
           setText(kind, t('transforms.orderRightToLeft'));
@@ -417,12 +419,12 @@ export function createView(ctx: PageContext<State>): View {
           formulaB.set(`\\begin{aligned}${p} - R\\,${p} &= ${texVec(parts.point, parts.digits)} - ${texVec(parts.Rp, parts.digits)} = ${texVec(parts.offset, parts.digits)}\\end{aligned}`);
           setText(noteA, t('transforms.fixedCheck', { p: name, Mp: tuple(parts.Mp, 4), error: mag(parts.fixedError), product: mag(parts.productError) }));
           if (pivot && parts.fixed) {
-            setText(noteB, t(`transforms.pivotFixed_${parts.fixed}`, { axis: tuple(d.order.axis), digits: MAX_VECTOR_DIGITS, moved: mag(parts.moved) }));
+            setText(noteB, t(`transforms.pivotFixed_${parts.fixed}`, { axis: tuple(d.order.axis), digits: MAX_VECTOR_DIGITS, moved: length(parts.moved) }));
             formulaC.set(`R\\,p_0 = p_0 = ${texVec(parts.point)},\\quad M = \\left(\\begin{array}{c|c} R & p_0 - R\\,p_0 \\\\ \\hline 0 & 1\\end{array}\\right) = \\left(\\begin{array}{c|c} R & 0 \\\\ \\hline 0 & 1\\end{array}\\right)`);
             setText(noteC, '');
             setText(kind, t('transforms.pivotSteps'));
           } else if (pivot) {
-            setText(noteB, t('transforms.pivotAlone', { Rp: tuple(parts.Rp, parts.digits), moved: mag(parts.moved) }));
+            setText(noteB, t('transforms.pivotAlone', { Rp: tuple(parts.Rp, parts.digits), moved: length(parts.moved) }));
             formulaC.set(`R\\,p_0 = ${texVec(parts.Rp, parts.digits)} \\neq p_0 = ${texVec(parts.point, parts.digits)}`);
             setText(noteC, '');
             setText(kind, t('transforms.pivotSteps'));
