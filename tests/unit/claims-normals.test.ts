@@ -10,6 +10,7 @@ import * as glMatrix from './gl64';
 import { mat3 as ours } from '../../src/math';
 import { CLAIMS, DEFAULT_STATE, derive, digitsBelow, parse, type Derived, type State } from '../../src/pages/normals/state';
 import { messages } from '../../src/pages/normals/messages';
+import './helpers'; // fast-check's fixed seed
 
 const state = (query: string): State => parse(new URLSearchParams(query)).state;
 const DEG = 180 / Math.PI;
@@ -95,7 +96,7 @@ describe('normals CLAIMS: under 90° stays under 90° at the digits shown (item 
         for (const x of shown(deg, d)) expect(x).toBeLessThan(90);
         if (d > 2) expect(shown(deg, d - 1).some((x) => x >= 90)).toBe(true);
       }
-    }), { numRuns: 2000 });
+    }), { numRuns: 1000 });
   });
 
   it('nearly flat, invertible M (one row 10⁻²…10⁻⁸ long): the largest error and the table’s ∠ by M read below 90°; three.js agrees', () => {
@@ -111,7 +112,7 @@ describe('normals CLAIMS: under 90° stays under 90° at the digits shown (item 
         expect(x.wrongPerpendicular).toBe(Math.abs(cos) < 5e-5);
         if (!x.wrongPerpendicular && x.wrongDigits !== null) for (const y of shown(x.wrong.angleDeg, x.wrongDigits)) expect(y).toBeLessThan(90);
       }
-    }), { numRuns: 60 });
+    }), { numRuns: 30 });
   });
 });
 

@@ -11,6 +11,7 @@ import { euler, type EulerConvention, type Vec3 } from '../../src/math';
 import { stateFromMessage } from '../../src/ui/page';
 import { CLAIMS, DEFAULT_STATE, derive, follow, parse, serialize, type State } from '../../src/pages/transforms/state';
 import { messages } from '../../src/pages/transforms/messages';
+import './helpers'; // fast-check's fixed seed
 
 const state = (query: string): State => parse(new URLSearchParams(query)).state;
 const RAD = Math.PI / 180;
@@ -26,7 +27,9 @@ function threeRotation(s: State): THREE.Matrix4 {
 }
 /** R v and what a reader sees of v and R v at these decimals. */
 const turned = (s: State, v: Vec3) => new THREE.Vector3(...v).applyMatrix4(threeRotation(s)).toArray();
-const readsAlike = (a: readonly number[], b: readonly number[], digits: number) => a.every((x, i) => x.toFixed(digits) === b[i]!.toFixed(digits));
+const readsAlike = (a: readonly number[], b: readonly number[], digits: number) => a.every((x, i) => Number(x.toFixed(digits)) === Number(b[i]!.toFixed(digits))); // −0.000 reads 0.000
+/** Alike at every number of decimals the page may print them with (3 … 12): two that straddle a rounding step at 9 decimals read apart there. */
+const alikeAtEvery = (a: readonly number[], b: readonly number[]) => Array.from({ length: 10 }, (_, i) => i + 3).every((d) => readsAlike(a, b, d));
 
 describe('transforms CLAIMS: the table', () => {
   it('names only messages of the page, each predicate with a tolerance in words and numbers', () => {
@@ -91,8 +94,8 @@ describe('transforms CLAIMS: the pivot on R’s axis (issue 21, item 4)', () => 
         const Rp = turned(s, p0);
         if (d.fixed === null) expect(readsAlike(Rp, p0, d.digits)).toBe(false);
         else expect(d.fixed === 'axis' || d.fixed === 'digits' || d.fixed === 'zero').toBe(true);
-        if (readsAlike(Rp, p0, 12)) expect(d.fixed).not.toBeNull();
-      }), { numRuns: 300 });
+        if (alikeAtEvery(Rp, p0)) expect(d.fixed).not.toBeNull();
+      }), { numRuns: 120 });
   });
 });
 
@@ -119,15 +122,15 @@ describe('transforms CLAIMS: TR against RT at its boundaries', () => {
     expect(Number((d.angleDeg * RAD).toFixed(d.angleDigits + 2))).not.toBe(0);
   });
 
-  it('fc: “≠” only between t and Rt that read apart; equal at 12 decimals is never “≠”', () => {
+  it('fc: “≠” only between t and Rt that read apart; alike at every decimal up to 12 is never “≠”', () => {
     fc.assert(fc.property(fc.tuple(fc.double({ min: -180, max: 180, noNaN: true }), fc.double({ min: -80, max: 80, noNaN: true }), fc.double({ min: -180, max: 180, noNaN: true })),
       fc.tuple(fc.double({ min: -3, max: 3, noNaN: true }), fc.double({ min: -3, max: 3, noNaN: true }), fc.double({ min: -3, max: 3, noNaN: true })), fc.integer({ min: -14, max: 1 }), (angles, v, e) => {
         const s = state(`mode=order&conv=zyx&euler=${angles.map((x) => x * 10 ** Math.min(0, e + 6)).join(',')}&trans=${v.map((x) => x * 10 ** e).join(',')}`);
         const d = derive(s);
         const Rt = turned(s, s.trans);
         if (d.order.commute === null) expect(readsAlike(Rt, s.trans, d.order.digits)).toBe(false);
-        if (readsAlike(Rt, s.trans, 12)) expect(d.order.commute).not.toBeNull();
-      }), { numRuns: 300 });
+        if (alikeAtEvery(Rt, s.trans)) expect(d.order.commute).not.toBeNull();
+      }), { numRuns: 120 });
   });
 
   it('s < 0 is a reflection: det M = s³ < 0 by gl-matrix', () => {

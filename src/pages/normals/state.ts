@@ -433,7 +433,8 @@ const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
   const similarity = similarUnit === null ? null : similarUnit * scaleM * scaleM;
   const largest = maxError as Derived['maxError']; // assigned in the forEach: TypeScript still sees null
   const noVisibleError = largest !== null && largest.deg < NO_ERROR_DEG;
-  const eigenNormals = N !== null && similarUnit === null && normalsAreEigenvectors(unitMtM, mesh.normals);
+  // eigenvectors of Mᵀ M make M n ∥ N n: only a mesh with no visible error can have them (and only then is it worth the loop)
+  const eigenNormals = N !== null && similarUnit === null && noVisibleError && normalsAreEigenvectors(unitMtM, mesh.normals);
   const caseHere: CaseHere = kind === 'singular' ? 'singular'
     : similarity !== null && Math.abs(similarity - 1) <= ORTHOGONAL_TOLERANCE ? (det > 0 ? 'rotation' : 'orthogonalMirror')
     : similarity !== null ? 'uniform'
