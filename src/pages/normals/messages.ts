@@ -109,7 +109,7 @@ const fr: Record<keyof typeof en, string> = {
   'normals.stageSingular': 'M est singulière : (M⁻¹)ᵀ n’existe pas ; le rendu de droite utilise la comatrice det(M)·(M⁻¹)ᵀ.',
   'normals.stageMirror': 'det M < 0, un miroir : l’orientation des triangles est inversée, la face avant l’est donc aussi (comme le fait three.js).',
   'normals.stageMirrorUnfixed': 'det M < 0, un miroir, et la face avant n’est pas inversée : le moteur de rendu élimine l’extérieur et montre l’intérieur du maillage.',
-  'normals.describe': 'le maillage ({mesh}) deux fois sous M : à gauche, ses normales transformées par M, à droite par (M⁻¹)ᵀ ; le plus grand angle entre elles vaut {error}',
+  'normals.describe': 'le maillage ({mesh}), deux fois transformé par M : à gauche, ses normales transformées par M, à droite par (M⁻¹)ᵀ ; le plus grand angle entre elles vaut {error}',
   'normals.tableHeading': 'Les flèches : n′ reste-t-elle perpendiculaire à t′ ?',
   'normals.tableIntro': 'Au sommet de chaque flèche, la tangente t retenue est celle pour laquelle M n s’éloigne le plus de la perpendiculaire à M t. n′ · t′ est le produit scalaire des vecteurs unitaires : le cosinus de leur angle.',
   'normals.tableCaption': 'L’angle entre n′ et t′ = M t, et n′ · t′, dans chaque rendu',
