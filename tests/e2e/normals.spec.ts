@@ -139,8 +139,8 @@ test.describe('normals', () => {
     await expect(page.getByText(/chaque normale va sur ± la normale du plan \((0|−0),0000\s;\s(0|−0),0000\s;\s(1|−1),0000\)/)).toBeVisible();
     await expect(page.getByText('Matrix3.invert() donne la matrice nulle')).toBeVisible(); // French comments on a French page
     // the right render is named by what it uses, on the view and in its card
-    await expect(page.getByText('normales par la comatrice C = det(M)(M⁻¹)ᵀ (juste)')).toBeVisible();
-    await expect(page.getByText('normales par N = (M⁻¹)ᵀ (juste)')).toBeHidden();
+    await expect(page.getByText('normales par la comatrice C = det(M)(M⁻¹)ᵀ (justes)')).toBeVisible();
+    await expect(page.getByText('normales par N = (M⁻¹)ᵀ (justes)')).toBeHidden();
   });
 
   test('tiny scales do not crash the page: (M⁻¹)ᵀ exists, the inputs, the table and the claims follow the numbers', async ({ page, consoleErrors }) => {
@@ -155,7 +155,7 @@ test.describe('normals', () => {
     await expect(page.getByText('always less than 90°')).toHaveCount(0);
     await page.goto('normals/?lang=en&m=1,0,0,0,1,0,0,0,0.001&mesh=cube');
     await expect(page.getByText('n is an eigenvector of Mᵀ M')).toBeVisible();
-    await expect(page.getByText('M n stays within 0.005° of the right normal at every vertex')).toBeVisible();
+    await expect(page.getByText('M n has the right direction at every vertex: the cube’s normals are eigenvectors of Mᵀ M')).toBeVisible();
     expect(consoleErrors).toEqual([]);
   });
 
