@@ -148,7 +148,8 @@ test.describe('normals', () => {
     await expect(page.getByRole('textbox', { name: 'Scales sx, sy, sz (K’s diagonal)' })).not.toHaveValue('');
     const rows = page.getByRole('table', { name: 'The angle between n′ and t′ = M t' }).locator('tbody tr');
     await expect(rows).toHaveCount(5);
-    await expect(page.getByText(/^det M = 1\.0000 × 10⁻¹⁵/)).toBeVisible();
+    await expect(page.locator('p.value', { hasText: /^det M = 1\.0000 × 10⁻¹⁵/ })).toBeVisible();
+    await expect(page.getByText('det M = 1.0000 × 10⁻¹⁵ > 0: no mirror.')).toBeVisible(); // not “det M = 0.0000 > 0”
     await page.goto('normals/?lang=en&m=1,2,3,4,5,6,7,8,9&mesh=teapot');
     await expect(page.locator('.axis-label', { hasText: 'by cofactor C = det(M)(M⁻¹)ᵀ' })).toBeVisible();
     await expect(page.getByText('the wrong normal is exactly 90° off the right one')).toBeVisible();
