@@ -139,8 +139,8 @@ test.describe('normals', () => {
     await expect(page.getByText(/chaque normale va sur ± la normale du plan \((0|−0),0000\s;\s(0|−0),0000\s;\s(1|−1),0000\)/)).toBeVisible();
     await expect(page.getByText('Matrix3.invert() donne la matrice nulle')).toBeVisible(); // French comments on a French page
     // the right render is named by what it uses, on the view and in its card
-    await expect(page.getByText('normales par la comatrice C = det(M)(M⁻¹)ᵀ (juste)')).toBeVisible();
-    await expect(page.getByText('normales par N = (M⁻¹)ᵀ (juste)')).toBeHidden();
+    await expect(page.getByText('normales par la comatrice C = det(M)(M⁻¹)ᵀ (justes)')).toBeVisible();
+    await expect(page.getByText('normales par N = (M⁻¹)ᵀ (justes)')).toBeHidden();
   });
 
   test('tiny scales do not crash the page: (M⁻¹)ᵀ exists, the inputs, the table and the claims follow the numbers', async ({ page, consoleErrors }) => {
@@ -148,14 +148,15 @@ test.describe('normals', () => {
     await expect(page.getByRole('textbox', { name: 'Scales sx, sy, sz (K’s diagonal)' })).not.toHaveValue('');
     const rows = page.getByRole('table', { name: 'The angle between n′ and t′ = M t' }).locator('tbody tr');
     await expect(rows).toHaveCount(5);
-    await expect(page.getByText(/^det M = 1\.0000 × 10⁻¹⁵/)).toBeVisible();
+    await expect(page.locator('p.value', { hasText: /^det M = 1\.0000 × 10⁻¹⁵/ })).toBeVisible();
+    await expect(page.getByText('det M = 1.0000 × 10⁻¹⁵ > 0: no mirror.')).toBeVisible(); // not “det M = 0.0000 > 0”
     await page.goto('normals/?lang=en&m=1,2,3,4,5,6,7,8,9&mesh=teapot');
     await expect(page.locator('.axis-label', { hasText: 'by cofactor C = det(M)(M⁻¹)ᵀ' })).toBeVisible();
     await expect(page.getByText('the wrong normal is exactly 90° off the right one')).toBeVisible();
     await expect(page.getByText('always less than 90°')).toHaveCount(0);
     await page.goto('normals/?lang=en&m=1,0,0,0,1,0,0,0,0.001&mesh=cube');
     await expect(page.getByText('n is an eigenvector of Mᵀ M')).toBeVisible();
-    await expect(page.getByText('M n stays within 0.005° of the right normal at every vertex')).toBeVisible();
+    await expect(page.getByText('M n has the right direction at every vertex: the cube’s normals are eigenvectors of Mᵀ M')).toBeVisible();
     expect(consoleErrors).toEqual([]);
   });
 
@@ -163,5 +164,30 @@ test.describe('normals', () => {
     await page.goto('normals/?lang=en&m=1,2,3');
     await expect(page.locator('.notice')).toContainText('Ignored URL parameter “m”: expected 9 numbers between −10 and 10');
     await expect(page.getByRole('button', { name: 'Stretch (2, 0.5, 1)' })).toHaveAttribute('aria-pressed', 'true');
+  });
+
+  test('issue 21: t′ is printed as M t; an angle just under 90° never reads 90.00°; the cube’s clause only when its normals are eigenvectors of MᵀM', async ({ page, consoleErrors }) => {
+    await page.goto('normals/?lang=en');
+    const derivation = page.getByRole('region', { name: 'Why N = (M⁻¹)ᵀ, with your M' });
+    // diag(2, 0.5, 1) t, not (0.379, −0.203, −0.222): M over its largest entry
+    await expect(derivation.locator('.steps li').nth(1).locator('.katex-html')).toContainText('(0.759, −0.406, −0.443)');
+    await expect(derivation.locator('.steps li').nth(1)).toContainText('the green arrow shows its direction only');
+
+    await page.goto('normals/?lang=en&m=1,2,0,0.5,1.0001,0,0,0,1');
+    await expect(page.getByText('M is invertible: (M n) · (N n)')).toContainText('always less than 90° off');
+    await expect(page.locator('.normals-max')).toContainText(': 89.998°, at vertex');
+    await expect(page.getByText(/90\.00°, at vertex/)).toHaveCount(0);
+    await page.goto('normals/?lang=en&m=1,2,0,0.5,1.0001,0,0,0,1&units=rad');
+    await expect(page.locator('.normals-max')).toContainText(': 1.57076 rad, at vertex'); // π/2 = 1.570796…: not 1.5708
+
+    const here = page.locator('.normals-here').first();
+    await page.goto('normals/?lang=en&mesh=cube&m=1,0,0,0,1,0,0,0,0.5&turn=90');
+    await expect(here).toContainText('the cube’s normals are eigenvectors of Mᵀ M, so M scales the cube along its own axes');
+    await page.goto('normals/?lang=en&mesh=cube&scale=1,1,0.5&turn=0.0001');
+    await expect(here).toContainText('its normals are close to eigenvectors of Mᵀ M, though not on them');
+    await expect(here).not.toContainText('cube');
+    await page.goto('normals/?lang=en&mesh=cube&m=1,0,0,0,1,0,0,0,0.5&turn=30');
+    await expect(here).toContainText('M n is off by up to 33.00°');
+    expect(consoleErrors).toEqual([]);
   });
 });
