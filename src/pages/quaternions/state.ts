@@ -1,12 +1,14 @@
 /**
  * The quaternions page: two quaternions q1, q2 as typed, in the lecture's order (x, y, z, w), of any
- * non-zero length (the page turns by q/‖q‖ and says so), and a vector v. Every number is kept to the
- * 7 significant digits the URL writes, so a link opens exactly the page it was copied from. Everything
- * shown is derived here, purely.
+ * non-zero length (the page turns by q/‖q‖ and says so), and a vector v. Every number is kept as typed
+ * or computed, and the URL writes it to the last bit, so a link opens exactly the page it was copied
+ * from. Everything shown is derived here, purely; every conditional sentence is decided by a predicate
+ * of CLAIMS (below), with its tolerance.
  */
 import { mat3, quat, vec3, type Mat3, type Quat, type Vec3 } from '../../math';
 import { angleAboutDeg, axisOf } from '../../ui/quat-params';
-import { ParamReader, urlNumbers, urlPrecision } from '../../ui/url';
+import { ParamReader, urlNumbers } from '../../ui/url';
+import { claims } from '../../ui/claims';
 import type { Parsed } from '../../ui/page';
 import { maxAbsDiff } from '../../ui/numeric';
 
@@ -27,30 +29,34 @@ export type Which = 1 | 2;
 const DEG = Math.PI / 180;
 /** The largest component (or coordinate of v) a URL or a field takes. */
 export const COMPONENT_LIMIT = 1e6;
-/** ‖q‖ within this of 1 is unit: a computed unit quaternion written with the URL's digits is about 10⁻¹⁰ off, a typed one with 7 digits 10⁻⁷. */
-const UNIT_TOLERANCE = 1e-6;
-
-const rounded = <T extends readonly number[]>(values: T): T => values.map(urlPrecision) as unknown as T;
+/**
+ * ‖q‖ is said to be 1 when it reads 1.000000 at the 7 significant digits the page shows it with: half a
+ * unit of the 7th digit. A unit quaternion typed with 7 digits, (0, 0, 0.7071068, 0.7071068), is unit.
+ */
+export const UNIT_TOLERANCE = 5e-7;
 
 // 90° about z, then 90° about x: q1 q2 = (½, ½, ½, ½) and q2 q1 = (½, −½, ½, ½), two 120° turns about different axes
-const DEFAULT_Q1: Quat = rounded(quat.fromAxisAngle([0, 0, 1], 90 * DEG));
-const DEFAULT_Q2: Quat = rounded(quat.fromAxisAngle([1, 0, 0], 90 * DEG));
+const DEFAULT_Q1: Quat = quat.fromAxisAngle([0, 0, 1], 90 * DEG);
+const DEFAULT_Q2: Quat = quat.fromAxisAngle([1, 0, 0], 90 * DEG);
 export const DEFAULT_STATE: State = {
   q1: DEFAULT_Q1, q2: DEFAULT_Q2, v: [1, 0, 0.5],
   axis1: axisOf(DEFAULT_Q1, [0, 0, 1]), axis2: axisOf(DEFAULT_Q2, [0, 0, 1]),
 };
 
+/** The numbers as given, −0 made 0 (a URL writes both as 0): a link gives back exactly this state. */
+const kept = <T extends readonly number[]>(values: T): T => values.map((x) => x + 0) as unknown as T;
+
 export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);
   const quaternion = (name: string, fallback: Quat): Quat => {
-    const q = rounded(read.numbers(name, 4, fallback, -COMPONENT_LIMIT, COMPONENT_LIMIT) as unknown as Quat);
+    const q = kept(read.numbers(name, 4, fallback, -COMPONENT_LIMIT, COMPONENT_LIMIT) as unknown as Quat);
     if (quat.norm(q) > 0) return q;
     read.ignored.push({ name, reason: { key: 'quaternions.reasonZero' } });
     return fallback;
   };
   const q1 = quaternion('q1', DEFAULT_STATE.q1);
   const q2 = quaternion('q2', DEFAULT_STATE.q2);
-  const v = rounded(read.numbers('v', 3, DEFAULT_STATE.v, -COMPONENT_LIMIT, COMPONENT_LIMIT) as unknown as Vec3);
+  const v = kept(read.numbers('v', 3, DEFAULT_STATE.v, -COMPONENT_LIMIT, COMPONENT_LIMIT) as unknown as Vec3);
   return { state: { q1, q2, v, axis1: axisOf(q1, DEFAULT_STATE.axis1), axis2: axisOf(q2, DEFAULT_STATE.axis2) }, ignored: read.ignored };
 }
 
@@ -76,10 +82,10 @@ export type Refusal = 'zero' | 'tooLarge';
 
 const tooLarge = (values: readonly number[]) => values.some((x) => Math.abs(x) > COMPONENT_LIMIT);
 
-/** A typed quaternion, kept as typed (to URL precision) with its own axis; or why not. */
+/** A typed quaternion, kept as typed with its own axis; or why not. */
 export function withQuat(state: State, which: Which, typed: Quat): State | Refusal {
   if (tooLarge(typed)) return 'tooLarge';
-  const q = rounded(typed);
+  const q = kept(typed);
   if (!(quat.norm(q) > 0)) return 'zero';
   return which === 1 ? { ...state, q1: q, axis1: axisOf(q, state.axis1) } : { ...state, q2: q, axis2: axisOf(q, state.axis2) };
 }
@@ -102,17 +108,17 @@ const NOISE = 1e-15;
 
 /** A θ slider: the unit quaternion of θ about the slider's axis (180° is exactly (n, 0)). */
 export function withAngle(state: State, which: Which, deg: number): State {
-  const q = rounded(quat.fromAxisAngle(which === 1 ? state.axis1 : state.axis2, deg * DEG).map((x) => (Math.abs(x) < NOISE ? 0 : x)) as unknown as Quat);
+  const q = quat.fromAxisAngle(which === 1 ? state.axis1 : state.axis2, deg * DEG).map((x) => (Math.abs(x) < NOISE ? 0 : x + 0)) as unknown as Quat;
   return which === 1 ? { ...state, q1: q } : { ...state, q2: q };
 }
 
-/** q1 → −q1 (exactly: it is already at URL precision); the axis stays, θ1 moves by 360°. */
+/** q1 → −q1 (exactly); the axis stays, θ1 moves by 360°. */
 export function negate1(state: State): State {
   return { ...state, q1: state.q1.map((x) => -x + 0) as unknown as Quat };
 }
 
 export function withVector(state: State, typed: Vec3): State | Refusal {
-  return tooLarge(typed) ? 'tooLarge' : { ...state, v: rounded(typed) };
+  return tooLarge(typed) ? 'tooLarge' : { ...state, v: kept(typed) };
 }
 
 // ---- the algebra of 1, i, j, k ----
@@ -158,6 +164,58 @@ export function digitsLost(error: number): number {
   if (!Number.isFinite(error)) return 16;
   return error <= ROUNDING ? 0 : Math.min(16, Math.round(Math.log10(error / ROUNDING)));
 }
+
+// ---- the claims: every conditional sentence, decided here by a named predicate ----
+
+/**
+ * s₁ × s₂ = 0 (q₁q₂ = q₂q₁) when ‖s₁ × s₂‖ ≤ this × ‖s₁‖ ‖s₂‖: normalizing q rounds each component by
+ * 2⁻⁵³ (relative), so parallel vector parts typed as decimals, (0.1, 0.2, 0.3) and (0.3, 0.6, 0.9), cross to about 10⁻¹⁶.
+ */
+export const COMMUTE_TOLERANCE = 1e-12;
+/** q₁q₂ = −q₂q₁ when ‖q₁q₂ + q₂q₁‖ ≤ this (unit quaternions: relative to their size, 1). */
+export const ANTICOMMUTE_TOLERANCE = 1e-12;
+/** R₂R₁ v is v's image by R₁R₂ when they differ by at most this × ‖v‖. */
+export const SAME_VECTOR_TOLERANCE = 1e-12;
+
+/** How the two orders compare: q₁q₂ = q₂q₁, q₁q₂ = −q₂q₁ (another quaternion, the same rotation), or neither. */
+export type Order = 'commute' | 'antiCommute' | 'neither';
+/** R₂(R₁ v) against R₁(R₂ v): v = 0 (unchanged by any rotation), the same vector, or another one. */
+export type VectorOrder = 'zero' | 'same' | 'other';
+/** The trace shortcut: a quaternion, or none, because 1 + trace < 0 (its root is not real) or r = 0 (it divides by 0). */
+export type Shortcut = 'result' | 'negativeRoot' | 'divideByZero';
+/** Digits an error has lost: none, some (a count), or all 16 (not a number, or no digit left). */
+export interface Lost { readonly kind: 'none' | 'some' | 'all'; readonly count: number }
+
+/** The order of two unit quaternions, from their vector parts and from q₁q₂ + q₂q₁ = 2 (s₁w₂ + s₂w₁, w₁w₂ − s₁·s₂). */
+function order(u1: Quat, u2: Quat): Order {
+  const s1: Vec3 = [u1[0], u1[1], u1[2]], s2: Vec3 = [u2[0], u2[1], u2[2]];
+  if (vec3.length(vec3.cross(s1, s2)) <= COMMUTE_TOLERANCE * vec3.length(s1) * vec3.length(s2)) return 'commute';
+  const p12 = quat.multiply(u1, u2), p21 = quat.multiply(u2, u1);
+  return quat.norm([p12[0] + p21[0], p12[1] + p21[1], p12[2] + p21[2], p12[3] + p21[3]]) <= ANTICOMMUTE_TOLERANCE ? 'antiCommute' : 'neither';
+}
+
+function lost(error: number): Lost {
+  const count = digitsLost(error);
+  return { kind: count === 0 ? 'none' : count === 16 ? 'all' : 'some', count };
+}
+
+/**
+ * The page's conditional sentences and the predicates that decide them (fields of `derive(state).claims`,
+ * `unit1`/`unit2`, and unitProduct for the table), with their tolerances: one place to audit them.
+ */
+export const CLAIMS = claims([
+  { predicate: 'claims.order', messages: ['quaternions.product', 'quaternions.productCommute', 'quaternions.productAntiCommute', 'quaternions.commute', 'quaternions.antiCommute'],
+    tolerance: `commute: ‖s₁ × s₂‖ ≤ ${COMMUTE_TOLERANCE} ‖s₁‖ ‖s₂‖; anti-commute: ‖q₁q₂ + q₂q₁‖ ≤ ${ANTICOMMUTE_TOLERANCE} (unit q₁, q₂)` },
+  { predicate: 'claims.vector (with claims.order)', messages: ['quaternions.stepOther', 'quaternions.stepOtherSameV', 'quaternions.stepOtherZero', 'quaternions.stepOtherCommute'],
+    tolerance: `v = 0 exactly; same: ‖R₂R₁v − R₁R₂v‖ ≤ ${SAME_VECTOR_TOLERANCE} ‖v‖` },
+  { predicate: 'unit1, unit2', messages: ['quaternions.nonUnit', 'quaternions.nonUnitMore', 'quaternions.inverse', 'quaternions.inverseUnit', 'quaternions.unitTyped', 'quaternions.unitExample'],
+    tolerance: `|‖q‖ − 1| < ${UNIT_TOLERANCE}: ‖q‖ reads 1.000000 at the 7 significant digits shown` },
+  { predicate: 'claims.shortcut', messages: ['quaternions.shortcutResult', 'quaternions.shortcutNegative', 'quaternions.shortcutZero'],
+    tolerance: 'exact: 1 + trace < 0, r = 0, else a result' },
+  { predicate: 'claims.shortcutLost, claims.appLost', messages: ['quaternions.lostNone', 'quaternions.lostDigits', 'quaternions.lostAll'],
+    tolerance: 'error ≤ 2⁻⁵³: none; log₁₀(error / 2⁻⁵³) rounded, 16 (or not a number): all' },
+  { predicate: 'unitProduct', messages: ['quaternions.pickedOne', 'quaternions.pickedSquare', 'quaternions.pickedSwap'], tolerance: 'exact: products of 1, i, j, k' },
+]);
 
 // ---- derive: everything shown ----
 
@@ -242,9 +300,25 @@ export interface Derived {
     readonly shortcutError: number;
     readonly appError: number;
   };
-  /** The scene: the two products' bodies, v and v′, and the short arc from v to v′ about ±n1. */
-  readonly scene: { readonly arc: readonly Vec3[] };
+  /** The predicates of CLAIMS. */
+  readonly claims: {
+    readonly order: Order;
+    readonly vector: VectorOrder;
+    /** ‖R₂R₁ v − R₁R₂ v‖. */
+    readonly vectorDistance: number;
+    readonly shortcut: Shortcut;
+    readonly shortcutLost: Lost;
+    readonly appLost: Lost;
+  };
+  /**
+   * The scene: the two products' bodies, v and v′, and the short arc from v to v′ about ±n1; v and v′
+   * are drawn `drawnScale` times their length (1 when it is already between DRAWN_MIN and DRAWN_MAX).
+   */
+  readonly scene: { readonly arc: readonly Vec3[]; readonly drawnScale: number };
 }
+
+/** v and v′ are drawn between these lengths (their labels say their real coordinates). */
+const DRAWN_MIN = 0.6, DRAWN_MAX = 1.5;
 
 const ARC_SAMPLES = 48;
 const IDENTITY: Quat = [0, 0, 0, 1];
@@ -292,6 +366,10 @@ export function derive(state: State): Derived {
   const app = quat.fromMat3(R1);
   const exact = quat.canonical(u1);
 
+  const R1R2v = quat.rotate(u1, R2v), R2R1v = quat.rotate(u2, quat.rotate(u1, v));
+  const vectorDistance = vec3.length(vec3.sub(R2R1v, R1R2v));
+  const vLength = vec3.length(v);
+
   // the short way from v to v′ (angle ≤ 180°): a picture of the rotation, the same for q1 and −q1
   const arc = Array.from({ length: ARC_SAMPLES + 1 }, (_, i) => quat.rotate(quat.slerp(IDENTITY, exact, i / ARC_SAMPLES), v));
 
@@ -316,7 +394,7 @@ export function derive(state: State): Derived {
       twiceCross: pure(twice),
     },
     composition: {
-      R2v, R1R2v: quat.rotate(u1, R2v), p12v: sandwich(p12, v), R2R1v: quat.rotate(u2, quat.rotate(u1, v)),
+      R2v, R1R2v, p12v: sandwich(p12, v), R2R1v,
       matrixError: maxAbsDiff(mat3.fromQuat(p12), R1R2),
       orderDifference: maxAbsDiff(R1R2, mat3.multiply(R2, R1)),
     },
@@ -333,6 +411,13 @@ export function derive(state: State): Derived {
       R: R1, trace: shortcut.trace, r: shortcut.r, shortcut: shortcut.q, app, branch: appBranch(R1),
       exact, shortcutError: rotationError(shortcut.q, exact), appError: rotationError(app, exact),
     },
-    scene: { arc },
+    claims: {
+      order: order(u1, u2),
+      vector: v.every((x) => x === 0) ? 'zero' : vectorDistance <= SAME_VECTOR_TOLERANCE * vLength ? 'same' : 'other',
+      vectorDistance,
+      shortcut: 1 + shortcut.trace < 0 ? 'negativeRoot' : shortcut.r === 0 ? 'divideByZero' : 'result',
+      shortcutLost: lost(rotationError(shortcut.q, exact)), appLost: lost(rotationError(app, exact)),
+    },
+    scene: { arc, drawnScale: vLength === 0 ? 1 : Math.min(DRAWN_MAX, Math.max(DRAWN_MIN, vLength)) / vLength },
   };
 }

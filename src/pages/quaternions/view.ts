@@ -15,7 +15,8 @@ import { texMatrix, texNumber } from '../../ui/tex';
 import { formatAngle, formatMagnitude, formatNumber, formatTuple } from '../../i18n';
 import type { PageContext } from '../../ui/page';
 import { mat3, quat, vec3, type Vec3 } from '../../math';
-import { digitsLost, withProductTurned, type Derived, type State } from './state';
+import type { MessageKey } from '../../i18n';
+import { withProductTurned, type Derived, type Lost, type Order, type VectorOrder, type State } from './state';
 
 const V_COLOR = 0x5a6270; // grey
 const V_PRIME_COLOR = 0xcc79a7; // reddish purple (Okabe-Ito): none of the axes' colours
@@ -27,11 +28,18 @@ const SCREEN_UP = vec3.cross(HOME, SCREEN_RIGHT);
 const BODY_OFFSET = 1.8;
 const BODY_DROP = 0.45; // below the centre, where v and v′ seldom go (they start at the origin and are drawn up to 1.5 long)
 const BODY_SCALE = 0.6;
-/** v and v′ are drawn between these lengths (their labels say their real coordinates). */
-const DRAWN_MIN = 0.6, DRAWN_MAX = 1.5;
 
 const BRANCH_TEXT: Readonly<Record<Derived['matrix']['branch'], string>> = {
   w: '4w² = 1 + trace', x: '4x² = 1 + Mxx − Myy − Mzz', y: '4y² = 1 − Mxx + Myy − Mzz', z: '4z² = 1 − Mxx − Myy + Mzz',
+};
+
+/** The sentences each predicate of CLAIMS (state.ts) picks. */
+const HEADING: Readonly<Record<Order, MessageKey>> = {
+  commute: 'quaternions.productCommute', antiCommute: 'quaternions.productAntiCommute', neither: 'quaternions.product',
+};
+const ORDER_NOTE: Readonly<Record<Order, MessageKey | null>> = { commute: 'quaternions.commute', antiCommute: 'quaternions.antiCommute', neither: null };
+const OTHER_ORDER: Readonly<Record<VectorOrder, MessageKey>> = {
+  other: 'quaternions.stepOther', same: 'quaternions.stepOtherSameV', zero: 'quaternions.stepOtherZero',
 };
 
 const COMPONENT_TEX = String.raw`q_1 q_2 = \begin{pmatrix} x_1 w_2 + w_1 x_2 + y_1 z_2 - z_1 y_2 \\ y_1 w_2 + w_1 y_2 + z_1 x_2 - x_1 z_2 \\ z_1 w_2 + w_1 z_2 + x_1 y_2 - y_1 x_2 \\ w_1 w_2 - x_1 x_2 - y_1 y_2 - z_1 z_2 \end{pmatrix}`;
@@ -132,7 +140,7 @@ export function createView(ctx: PageContext<State>): View {
   vectorFormula.set(VECTOR_TEX);
   const symmetric = line(), cross = line(), products = line(), difference = line();
   const commuteNote = h('p', { class: 'explain' });
-  const product = card('product-heading', t('quaternions.product'),
+  const product = card('product-heading', '',
     h('p', { text: t('quaternions.componentIntro') }), componentFormula.el, componentNumbers.el,
     h('p', { text: t('quaternions.vectorIntro') }), vectorFormula.el, symmetric, cross, products, difference, commuteNote);
 
@@ -195,11 +203,8 @@ export function createView(ctx: PageContext<State>): View {
   const pictureCard = card('picture-heading', t('quaternions.picture'), h('p', { text: t('quaternions.pictureIntro') }),
     h('div', { class: 'quat-picture-box' }, picture), pictureValues, h('p', { class: 'explain', text: t('quaternions.pictureMinus') }));
 
-  const lost = (error: number): string => {
-    if (Number.isNaN(error)) return t('quaternions.lostAll');
-    const count = digitsLost(error);
-    return count === 0 ? t('quaternions.lostNone') : t('quaternions.lostDigits', { count });
-  };
+  const lost = (l: Lost): string => (l.kind === 'none' ? t('quaternions.lostNone') : l.kind === 'all' ? t('quaternions.lostAll') : t('quaternions.lostDigits', { count: l.count }));
+  const productHeading = product.querySelector('h2')!;
   /** Four products added as the lecture writes them (its signs kept, a negative number in parentheses). */
   const termsTex = (terms: readonly number[], ops: readonly string[]) => terms.map((x, i) => {
     const n = texNumber(x, lang, 4);
@@ -216,8 +221,7 @@ export function createView(ctx: PageContext<State>): View {
       shown = d.product;
       bodies[0].quaternion.copy(quatToThree(d.product.p12));
       bodies[1].quaternion.copy(quatToThree(d.product.p21));
-      const length = vec3.length(v);
-      const drawn = length === 0 ? 1 : Math.min(DRAWN_MAX, Math.max(DRAWN_MIN, length)) / length;
+      const drawn = d.scene.drawnScale;
       vArrow.set([0, 0, 0], vec3.scale(v, drawn), `v ${tuple(v)}`);
       vPrimeArrow.set([0, 0, 0], vec3.scale(rotation.vPrime, drawn), `v′ ${tuple(rotation.vPrime)}`);
       arc.set(d.scene.arc.map((p) => vec3.scale(p, drawn)));
@@ -240,15 +244,18 @@ export function createView(ctx: PageContext<State>): View {
       setText(symmetric, t('quaternions.symmetric', { value: tuple(p.vector12.symmetric), scalar: formatNumber(p.vector12.scalar, lang, 4) }));
       setText(cross, t('quaternions.cross', { cross12: tuple(p.vector12.cross), cross21: tuple(p.vector21.cross) }));
       setText(products, t('quaternions.products', { p12: tuple(p.p12), p21: tuple(p.p21) }));
-      setText(difference, t('quaternions.difference', { difference: tuple(p.difference), twice: tuple(p.twiceCross) }));
-      setText(commuteNote, vec3.length(p.vector12.cross) < 1e-12 ? t('quaternions.commute') : '');
+      // in × 10ⁿ form when tiny: a difference that is not 0 never reads 0.0000
+      setText(difference, t('quaternions.difference', { difference: quatText(p.difference), twice: quatText(p.twiceCross) }));
+      const order = d.claims.order, note = ORDER_NOTE[order];
+      setText(productHeading, t(HEADING[order]));
+      setText(commuteNote, note ? t(note) : '');
 
       // the composition
       const c = d.composition;
       setText(stepR2, t('quaternions.stepR2', { value: tuple(c.R2v) }));
       setText(stepR1, t('quaternions.stepR1', { value: tuple(c.R1R2v) }));
       setText(stepProduct, t('quaternions.stepProduct', { value: tuple(c.p12v) }));
-      setText(stepOther, t('quaternions.stepOther', { value: tuple(c.R2R1v) }));
+      setText(stepOther, t(order === 'neither' ? OTHER_ORDER[d.claims.vector] : 'quaternions.stepOtherCommute', { value: tuple(c.R2R1v), distance: magnitude(d.claims.vectorDistance) }));
       setText(matrixCheck, t('quaternions.matrixCheck', { error: magnitude(c.matrixError), order: magnitude(c.orderDifference) }));
 
       // q v q*
@@ -279,15 +286,16 @@ export function createView(ctx: PageContext<State>): View {
 
       // the matrix, and back
       const m = d.matrix;
+      const onePlus = formatNumber(1 + m.trace, lang, 4, 'scientific');
       matrixNumbers.set(`R(q_1) = ${texMatrix(mat3.toRows(m.R), lang, 4)}`);
       setText(traceLine, t('quaternions.trace', {
-        trace: formatNumber(m.trace, lang, 6), onePlus: formatNumber(1 + m.trace, lang, 4, 'scientific'), r: formatNumber(m.r, lang, 4, 'scientific'),
+        trace: formatNumber(m.trace, lang, 6), onePlus, r: formatNumber(m.r, lang, 4, 'scientific'),
       }));
       setText(exactLine, t('quaternions.exact', { q: quatText(m.exact) }));
-      setText(shortcutLine, Number.isFinite(m.shortcutError)
-        ? t('quaternions.shortcutResult', { q: quatText(m.shortcut), error: magnitude(m.shortcutError), lost: lost(m.shortcutError) })
-        : t('quaternions.shortcutBroken', { r: formatNumber(m.r, lang, 4) }));
-      setText(appLine, t('quaternions.appResult', { branch: BRANCH_TEXT[m.branch], q: quatText(m.app), error: magnitude(m.appError), lost: lost(m.appError) }));
+      setText(shortcutLine, d.claims.shortcut === 'result'
+        ? t('quaternions.shortcutResult', { q: quatText(m.shortcut), error: magnitude(m.shortcutError), lost: lost(d.claims.shortcutLost) })
+        : t(d.claims.shortcut === 'negativeRoot' ? 'quaternions.shortcutNegative' : 'quaternions.shortcutZero', { onePlus }));
+      setText(appLine, t('quaternions.appResult', { branch: BRANCH_TEXT[m.branch], q: quatText(m.app), error: magnitude(m.appError), lost: lost(d.claims.appLost) }));
 
       // the picture of q1
       const u = d.u1;
