@@ -1,4 +1,4 @@
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import fc from 'fast-check';
 import * as THREE from 'three';
 import { mat3, vec3, type Vec3 } from '../../src/math';
@@ -7,6 +7,14 @@ import {
   withPreset, withTwist, withU, withV, wrapTurnDeg, type State,
 } from '../../src/pages/axis-angle/state';
 import { maxDiff } from './helpers';
+import type * as Url from '../../src/ui/url';
+
+// the URL writer of issue 21 (item 16): the shortest text that reads back to the same double, whatever this branch's url.ts writes
+vi.mock('../../src/ui/url', async (importOriginal) => {
+  const url = await importOriginal<typeof Url>();
+  const urlNumber = (x: number) => String(x + 0).replace('e+', 'e');
+  return { ...url, urlNumber, urlNumbers: (values: readonly number[]) => values.map(urlNumber).join(',') };
+});
 
 const DEG = Math.PI / 180;
 const finite = (min: number, max: number) => fc.double({ min, max, noNaN: true, noDefaultInfinity: true });
@@ -33,10 +41,10 @@ describe('axis-angle page: URL state', () => {
     expect(withAngle(DEFAULT_STATE, 725).angleDeg).toBe(5);
     expect(withTwist(DEFAULT_STATE, -200).twistDeg).toBe(160);
   });
-  it('a set-state naming only angle keeps everything else exactly (not as the URL rounds it)', () => {
+  it('a set-state naming only angle keeps everything else exactly (not as another URL has it)', () => {
     const current: State = { ...DEFAULT_STATE, u1: vec3.normalize([1, 2, 3]), axis: [Math.PI, 1, 0], view: 'terms' };
-    const next = { ...parse(serialize(current)).state, angleDeg: 12 };
-    expect(next.u1).not.toEqual(current.u1); // the URL keeps 6 decimals
+    const next = { ...parse(new URLSearchParams('u1=1,0,0&axis=0,1,0')).state, angleDeg: 12 };
+    expect(next.u1).not.toEqual(current.u1);
     expect(follow(current, next, new Set(['angle']))).toEqual({ ...current, angleDeg: 12 });
     expect(follow(current, { ...next, view: 'between' }, new Set(['view', 'twist']))).toEqual({ ...current, view: 'between', twistDeg: next.twistDeg });
   });

@@ -8,10 +8,11 @@ import {
 } from '../../src/pages/quaternions/state';
 import { angleAboutDeg, axisOf } from '../../src/ui/quat-params';
 import { maxDiff, quatDiff, unitQuat } from './helpers';
+import type * as Url from '../../src/ui/url';
 
 // the URL writer of issue 21 (item 16): the shortest text that reads back to the same double, whatever this branch's url.ts writes
 vi.mock('../../src/ui/url', async (importOriginal) => {
-  const url = await importOriginal<typeof import('../../src/ui/url')>();
+  const url = await importOriginal<typeof Url>();
   const urlNumber = (x: number) => String(x + 0).replace('e+', 'e');
   return { ...url, urlNumber, urlNumbers: (values: readonly number[]) => values.map(urlNumber).join(',') };
 });

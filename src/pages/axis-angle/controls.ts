@@ -1,7 +1,7 @@
 /** Inputs → new states: the axis, θ and v; the named cases; u1, u2 (typed or dragged) and the twist ψ. */
 import { h, setText } from '../../ui/dom';
 import { angleSlider, numbersField, select } from '../../ui/widgets';
-import { formatAngle, formatNumber, formatTuple } from '../../i18n';
+import { formatAngle, formatMagnitude, formatTuple } from '../../i18n';
 import type { PageContext } from '../../ui/page';
 import type { Vec3 } from '../../math';
 import {
@@ -79,7 +79,7 @@ export function createControls(ctx: PageContext<State>, readouts: { main: HTMLEl
   readouts.between.classList.add('secondary');
 
   const normalizedNote = (el: HTMLElement, typed: Vec3, d: Derived['between']['u1']) => {
-    setText(el, d.normalized ? t('axisAngle.uNormalized', { typed: formatTuple(typed, lang, 4), length: formatNumber(d.length, lang, 4, 'scientific'), unit: formatTuple(d.unit, lang, 4) }) : '');
+    setText(el, d.normalized ? t('axisAngle.uNormalized', { typed: formatTuple(typed, lang, 4), length: formatMagnitude(d.length, lang, 7), unit: formatTuple(d.unit, lang, 4) }) : '');
     el.hidden = !d.normalized;
   };
 

@@ -2,7 +2,8 @@
  * Axis-angle & Rodrigues: a rotation (n, θ) applied to a vector v, taken apart as the lecture does;
  * and the rotation between two vectors u1 → u2 with its free twist ψ about u2. The axis and u1, u2 are
  * kept as given (any non-zero length, so that a link gives back what was typed) and normalized here.
- * Everything shown is derived here, purely.
+ * Everything shown is derived here, purely; every conditional sentence is decided by a predicate of
+ * CLAIMS (below), with its tolerance. The state is never rounded: the URL writes every bit of it.
  */
 import { axisAngle, mat3, quat, vec3, type Mat3, type Quat, type Vec3 } from '../../math';
 import { ParamReader, urlNumbers } from '../../ui/url';
@@ -10,6 +11,7 @@ import { wrapDeg } from '../../ui/euler-params';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
 import { maxAbs } from '../../ui/numeric';
+import { claims } from '../../ui/claims';
 
 /** What the 3D view shows: v taken apart, the formula's three terms tip to tail, or u1 → u2. */
 export type SceneView = 'parts' | 'terms' | 'between';
@@ -155,9 +157,17 @@ export function withPreset(state: State, preset: BetweenPreset): State {
 // ---- derive: everything shown, from the state alone ----
 
 /** θ this near a multiple of 180° (degrees) is at it, as the slider's field shows it. */
-const SPECIAL_TOLERANCE_DEG = 1e-9;
-/** A given vector this near unit length (relative) is not said to be normalized: the URL keeps 6 decimals. */
-const UNIT_TOLERANCE = 5e-6;
+export const SPECIAL_TOLERANCE_DEG = 1e-9;
+/**
+ * A given vector is said to be normalized unless its length reads 1.000000 at the 7 significant digits
+ * the page shows it with: half a unit of the 7th digit.
+ */
+export const UNIT_TOLERANCE = 5e-7;
+/**
+ * u1 and u2 are parallel (or opposite) when the angle between them as given is within this of 0 (or π),
+ * in radians: decimals typed in proportion, (0.1, 0.2, 0.3) and (0.3, 0.6, 0.9), are about 10⁻¹⁶ apart in binary.
+ */
+export const ALIGNED_TOLERANCE_RAD = 1e-12;
 /** Below this distance from 0 or 180° (radians), u1 and u2 are nearly parallel or nearly opposite. */
 export const NEAR_RAD = 0.01;
 const ARC_SAMPLES = 48;
@@ -177,7 +187,7 @@ export interface Normalized {
 
 function normalized(v: Vec3): Normalized {
   const length = vec3.length(v);
-  return { unit: vec3.normalize(v), length, normalized: Math.abs(length - 1) > UNIT_TOLERANCE };
+  return { unit: vec3.normalize(v), length, normalized: !(Math.abs(length - 1) < UNIT_TOLERANCE) };
 }
 
 /** The cross-product matrix K of n: `K v = n × v` (the lecture's K). */
@@ -216,6 +226,14 @@ const exactlyScaled = (v: Vec3): Vec3 => {
 };
 
 export type BetweenCase = 'general' | 'equal' | 'opposite' | 'nearlyParallel' | 'nearlyOpposite';
+/**
+ * What ψ does to the angle φ of R = R(u2, ψ) R(n, θ): with n ⟂ u2, cos(φ/2) = cos(ψ/2) cos(θ/2). In general
+ * ψ = 0 gives the smallest, φ = θ; with u1 = −u2 (θ = π) every ψ gives a half turn; with u1 = u2 (θ = 0), φ = |ψ|.
+ */
+export type TwistEffect = 'smallestAtZero' | 'allHalfTurns' | 'turnIsPsi';
+const TWIST_EFFECT: Readonly<Record<BetweenCase, TwistEffect>> = {
+  general: 'smallestAtZero', nearlyParallel: 'smallestAtZero', nearlyOpposite: 'smallestAtZero', equal: 'turnIsPsi', opposite: 'allHalfTurns',
+};
 
 export interface Between {
   readonly u1: Normalized;
@@ -235,9 +253,12 @@ export interface Between {
   /** Significant digits arccos loses against atan2 on u1, u2 as given (the reference), and its relative difference. */
   readonly acosLost: number;
   readonly acosRelative: number;
+  /** Parallel, opposite (within ALIGNED_TOLERANCE_RAD of the angle as given), nearly so (within NEAR_RAD), or neither. */
   readonly case: BetweenCase;
-  /** The smallest rotation, then ψ about u2: `R = R(u2, ψ) R(n, θ)`. */
+  readonly twistEffect: TwistEffect;
+  /** The smallest rotation, then ψ about u2: `R = R(u2, ψ) R(n, θ)`, and its angle φ in [0, π] (radians). */
   readonly q: Quat;
+  readonly turnRad: number;
   readonly R: Mat3;
   /** R u1: on u2 for every ψ, and how far from it. */
   readonly image: Vec3;
@@ -264,8 +285,9 @@ const smallestRotation = memoLast((given1: Vec3, given2: Vec3) => {
   const g1 = exactlyScaled(given1), g2 = exactlyScaled(given2);
   const atan2Rad = Math.atan2(vec3.length(vec3.cross(g1, g2)), vec3.dot(g1, g2));
   const ref = smallest.angle;
-  const kase: BetweenCase = ref === 0 ? 'equal' : ref === Math.PI ? 'opposite'
-    : ref < NEAR_RAD ? 'nearlyParallel' : Math.PI - ref < NEAR_RAD ? 'nearlyOpposite' : 'general';
+  // decided on the vectors as given (the reference), not on their rounded normalizations
+  const kase: BetweenCase = atan2Rad <= ALIGNED_TOLERANCE_RAD ? 'equal' : Math.PI - atan2Rad <= ALIGNED_TOLERANCE_RAD ? 'opposite'
+    : atan2Rad < NEAR_RAD ? 'nearlyParallel' : Math.PI - atan2Rad < NEAR_RAD ? 'nearlyOpposite' : 'general';
   const arc = Array.from({ length: ARC_SAMPLES + 1 }, (_, i) => vec3.scale(axisAngle.rotate(a, smallest.axis, (i / ARC_SAMPLES) * smallest.angle), SPHERE_RADIUS));
   let axesCircle: Vec3[] | null = null;
   if (kase === 'opposite' || kase === 'nearlyOpposite') {
@@ -281,7 +303,7 @@ const smallestRotation = memoLast((given1: Vec3, given2: Vec3) => {
     acosRad, atan2Rad, axis: smallest.axis, angleRad: ref,
     acosLost: digitsLost(acosRad, atan2Rad),
     acosRelative: atan2Rad === 0 ? Math.abs(acosRad) : Math.abs(acosRad - atan2Rad) / atan2Rad,
-    case: kase, arc, axesCircle,
+    case: kase, twistEffect: TWIST_EFFECT[kase], arc, axesCircle,
   };
 });
 
@@ -293,7 +315,8 @@ function between(state: State): Between {
   const R = mat3.fromQuat(q);
   const image = quat.rotate(q, a);
   const index = [0, 1, 2].reduce((best, i) => (Math.abs(a[i]!) < Math.abs(a[best]!) ? i : best), 0) as 0 | 1 | 2;
-  return { ...smallest, q, R, image, imageError: vectorDiff(image, b), frameAxis: { index, image: [R[index]!, R[3 + index]!, R[6 + index]!] } };
+  const turnRad = 2 * Math.atan2(vec3.length([q[0], q[1], q[2]]), Math.abs(q[3]));
+  return { ...smallest, q, turnRad, R, image, imageError: vectorDiff(image, b), frameAxis: { index, image: [R[index]!, R[3 + index]!, R[6 + index]!] } };
 }
 
 export interface Derived {
@@ -411,6 +434,23 @@ const rodrigues = memoLast((axis: Vec3, angleDeg: number, v: Vec3): Omit<Derived
     termsDrawing: termsDrawing(terms),
   };
 });
+
+/**
+ * The page's conditional sentences and the predicates that decide them (fields of `derive(state)`), with
+ * their tolerances: one place to audit them.
+ */
+export const CLAIMS = claims([
+  { predicate: 'special', messages: ['axisAngle.identity', 'axisAngle.halfTurn', 'axisAngle.canonical', 'axisAngle.canonicalIdentity'],
+    tolerance: `θ within ${SPECIAL_TOLERANCE_DEG}° of a multiple of 360° (identity) or of 180° + k·360° (half turn)` },
+  { predicate: 'n.normalized, between.u1.normalized, between.u2.normalized', messages: ['axisAngle.axisNormalized', 'axisAngle.uNormalized'],
+    tolerance: `|‖v‖ − 1| ≥ ${UNIT_TOLERANCE}: the length does not read 1.000000 at the 7 significant digits shown` },
+  { predicate: 'between.case', messages: ['axisAngle.caseEqual', 'axisAngle.caseOpposite', 'axisAngle.caseNearlyParallel', 'axisAngle.caseNearlyOpposite'],
+    tolerance: `angle between u₁ and u₂ as given (atan2) within ${ALIGNED_TOLERANCE_RAD} rad of 0 or π: parallel, opposite; within ${NEAR_RAD} rad: nearly` },
+  { predicate: 'between.twistEffect', messages: ['axisAngle.twistWhy', 'axisAngle.twistWhyOpposite', 'axisAngle.twistWhyEqual'],
+    tolerance: 'from between.case: opposite → every ψ a half turn; parallel → a turn of |ψ|; else ψ = 0 the smallest' },
+  { predicate: 'between.acosLost', messages: ['axisAngle.digitsNone', 'axisAngle.digitsLost'],
+    tolerance: 'arccos within 4 ε (relative) of atan2 on the vectors as given: no digit lost' },
+]);
 
 export function derive(state: State): Derived {
   return { ...rodrigues(state.axis, state.angleDeg, state.v), between: between(state) };

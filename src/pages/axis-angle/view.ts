@@ -15,7 +15,7 @@ import { texMatrix, texNumber } from '../../ui/tex';
 import { formatAngle, formatMagnitude, formatNumber, formatTuple, type Lang, type MessageKey } from '../../i18n';
 import type { PageContext } from '../../ui/page';
 import { mat3, vec3, type Mat3, type Vec3 } from '../../math';
-import { SPHERE_RADIUS, otherTurnDeg, type Derived, type State } from './state';
+import { SPHERE_RADIUS, otherTurnDeg, type Derived, type State, type TwistEffect } from './state';
 
 const DEG = Math.PI / 180;
 /** Dark enough for their labels to read on the view's near-white (contrast ≥ 4.5), and apart from the world axes' hues. */
@@ -32,6 +32,10 @@ const AXES_CIRCLE_RADIUS = 1.25;
 /** How near (px) to a tip of u1 or u2 a press grabs it. */
 const GRAB_PX = 28;
 const X_AXIS = new THREE.Vector3(1, 0, 0);
+/** The sentence each twist effect (CLAIMS, state.ts) picks. */
+const TWIST_WHY: Readonly<Record<TwistEffect, MessageKey>> = {
+  smallestAtZero: 'axisAngle.twistWhy', allHalfTurns: 'axisAngle.twistWhyOpposite', turnIsPsi: 'axisAngle.twistWhyEqual',
+};
 const css = (color: number) => `#${color.toString(16).padStart(6, '0')}`;
 
 export interface View {
@@ -208,8 +212,9 @@ export function createView(ctx: PageContext<State>, drag: (which: 'u1' | 'u2', u
   const caseNote = h('p', { class: 'warning', role: 'status' });
   const digitsNote = h('p', { class: 'value' });
   const twistNote = h('p', { class: 'value' });
+  const twistWhy = h('p', { class: 'explain' });
   const betweenReadout = h('div', {}, betweenFormula.el, caseNote, digitsNote,
-    h('p', { class: 'explain', text: t('axisAngle.digitsWhy') }), twistNote, h('p', { class: 'explain', text: t('axisAngle.twistWhy') }));
+    h('p', { class: 'explain', text: t('axisAngle.digitsWhy') }), twistNote, twistWhy);
 
   // ---- TeX ----
   const tex = (x: number, digits = 4) => texNumber(x, lang, digits);
@@ -347,7 +352,7 @@ export function createView(ctx: PageContext<State>, drag: (which: 'u1' | 'u2', u
       dragHint.hidden = view !== 'between';
 
       // ---- the main card ----
-      setText(axisNote, d.n.normalized ? t('axisAngle.axisNormalized', { typed: tuple(state.axis), length: formatNumber(d.n.length, lang, 4, 'scientific'), n: tuple(n) }) : '');
+      setText(axisNote, d.n.normalized ? t('axisAngle.axisNormalized', { typed: tuple(state.axis), length: formatMagnitude(d.n.length, lang, 7), n: tuple(n) }) : '');
       axisNote.hidden = !d.n.normalized;
       setText(specialNote, d.special === 'identity' ? t('axisAngle.identity', { angle: angle(state.angleDeg) })
         : d.special === 'halfTurn' ? t('axisAngle.halfTurn', { angle: angle(state.angleDeg) }) : '');
@@ -393,12 +398,14 @@ export function createView(ctx: PageContext<State>, drag: (which: 'u1' | 'u2', u
         equal: 'axisAngle.caseEqual', opposite: 'axisAngle.caseOpposite', nearlyOpposite: 'axisAngle.caseNearlyOpposite', nearlyParallel: 'axisAngle.caseNearlyParallel',
       };
       const key = caseKey[b.case];
-      setText(caseNote, key ? t(key, { n: tuple(b.axis), angle: angle(b.angleRad / DEG, 6) }) : '');
+      // × 10ⁿ when tiny: a nearly parallel θ never reads 0.000000°
+      setText(caseNote, key ? t(key, { n: tuple(b.axis), angle: formatAngle(b.angleRad / DEG, lang, angleUnit, 6, 'scientific') }) : '');
       setText(digitsNote, t('axisAngle.digits', {
         acos: radians(b.acosRad), atan2: radians(b.atan2Rad), app: radians(b.angleRad), relative: formatMagnitude(b.acosRelative, lang, 2),
         verdict: b.acosLost === 0 ? t('axisAngle.digitsNone') : t('axisAngle.digitsLost', { lost: b.acosLost, kept: 16 - b.acosLost }),
       }));
-      setText(twistNote, t('axisAngle.twist', { twist: angle(state.twistDeg), carried: tuple(b.image), u2: tuple(b.u2.unit), error: formatMagnitude(b.imageError, lang, 2), axis: `${'xyz'[b.frameAxis.index]}′`, image: tuple(b.frameAxis.image) }));
+      setText(twistWhy, t(TWIST_WHY[b.twistEffect]));
+      setText(twistNote, t('axisAngle.twist', { twist: angle(state.twistDeg), turn: angle(b.turnRad / DEG), carried: tuple(b.image), u2: tuple(b.u2.unit), error: formatMagnitude(b.imageError, lang, 2), axis: `${'xyz'[b.frameAxis.index]}′`, image: tuple(b.frameAxis.image) }));
     },
   };
 }
