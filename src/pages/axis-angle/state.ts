@@ -52,11 +52,14 @@ export function hasDirection(v: Vec3): boolean {
   return v.every(Number.isFinite) && length > 0 && Number.isFinite(length);
 }
 
+/** The numbers as given, −0 made 0 (a URL writes both as 0): a link gives back exactly this state. */
+const kept = (v: Vec3): Vec3 => v.map((x) => x + 0) as unknown as Vec3;
+
 export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);
   // a vector without a direction is reported as such (its numbers parsed fine)
   const direction = (name: string, fallback: Vec3): Vec3 => {
-    const v = read.numbers(name, 3, fallback) as unknown as Vec3;
+    const v = kept(read.numbers(name, 3, fallback) as unknown as Vec3);
     if (hasDirection(v)) return v;
     read.ignored.push({ name, reason: { key: 'axisAngle.reasonZero' } });
     return fallback;
@@ -68,7 +71,7 @@ export function parse(params: URLSearchParams): Parsed<State> {
   const u2 = direction('u2', DEFAULT_STATE.u2);
   const [twistDeg] = read.numbers('twist', 1, [DEFAULT_STATE.twistDeg], -1e4, 1e4);
   const view = read.oneOf('view', VIEWS, DEFAULT_STATE.view);
-  return { state: { axis, angleDeg: wrapTurnDeg(angleDeg!), v, u1, u2, twistDeg: wrapDeg(twistDeg!), view }, ignored: read.ignored };
+  return { state: { axis, angleDeg: wrapTurnDeg(angleDeg!) + 0, v, u1, u2, twistDeg: wrapDeg(twistDeg!) + 0, view }, ignored: read.ignored };
 }
 
 export function serialize(state: State): URLSearchParams {
@@ -105,24 +108,24 @@ const rodriguesView = (view: SceneView): SceneView => (view === 'between' ? 'par
 
 /** A typed axis: null when it has no direction (the field says so and the state stays). */
 export function withAxis(state: State, axis: Vec3): State | null {
-  return hasDirection(axis) ? { ...state, axis, view: rodriguesView(state.view) } : null;
+  return hasDirection(axis) ? { ...state, axis: kept(axis), view: rodriguesView(state.view) } : null;
 }
 
 export function withAngle(state: State, deg: number): State {
-  return { ...state, angleDeg: wrapTurnDeg(deg), view: rodriguesView(state.view) };
+  return { ...state, angleDeg: wrapTurnDeg(deg) + 0, view: rodriguesView(state.view) };
 }
 
 export function withV(state: State, v: Vec3): State | null {
-  return hasDirection(v) ? { ...state, v, view: rodriguesView(state.view) } : null;
+  return hasDirection(v) ? { ...state, v: kept(v), view: rodriguesView(state.view) } : null;
 }
 
 /** u1 or u2 typed or dragged: null when it has no direction. The view shows u1 → u2. */
 export function withU(state: State, which: 'u1' | 'u2', u: Vec3): State | null {
-  return hasDirection(u) ? { ...state, [which]: u, view: 'between' } : null;
+  return hasDirection(u) ? { ...state, [which]: kept(u), view: 'between' } : null;
 }
 
 export function withTwist(state: State, deg: number): State {
-  return { ...state, twistDeg: wrapDeg(deg), view: 'between' };
+  return { ...state, twistDeg: wrapDeg(deg) + 0, view: 'between' };
 }
 
 /** The same rotation written (−n, −θ): the picture does not move. */
@@ -151,7 +154,7 @@ export function withPreset(state: State, preset: BetweenPreset): State {
     nearlyOpposite: vec3.add(vec3.scale(a, -1), vec3.scale(p, NEARLY)),
     nearlyParallel: vec3.add(a, vec3.scale(p, NEARLY)),
   }[preset];
-  return { ...state, u1: a, u2: u2.map((x) => x + 0) as unknown as Vec3, view: 'between' };
+  return { ...state, u1: kept(a), u2: kept(u2), view: 'between' };
 }
 
 // ---- derive: everything shown, from the state alone ----
@@ -159,10 +162,11 @@ export function withPreset(state: State, preset: BetweenPreset): State {
 /** θ this near a multiple of 180° (degrees) is at it, as the slider's field shows it. */
 export const SPECIAL_TOLERANCE_DEG = 1e-9;
 /**
- * A given vector is said to be normalized unless its length reads 1.000000 at the 7 significant digits
- * the page shows it with: half a unit of the 7th digit.
+ * A given vector is said to be normalized unless its length reads 1 at the significant digits the page
+ * shows it with (7): 1 + 4.9 × 10⁻⁷ reads 1.000000 and is unit, 1 − 6 × 10⁻⁸ reads 0.9999999 and is not.
  */
-export const UNIT_TOLERANCE = 5e-7;
+export const LENGTH_DIGITS = 7;
+const readsOne = (length: number) => Number(length.toPrecision(LENGTH_DIGITS)) === 1;
 /**
  * u1 and u2 are parallel (or opposite) when the angle between them as given is within this of 0 (or π),
  * in radians: decimals typed in proportion, (0.1, 0.2, 0.3) and (0.3, 0.6, 0.9), are about 10⁻¹⁶ apart in binary.
@@ -187,7 +191,7 @@ export interface Normalized {
 
 function normalized(v: Vec3): Normalized {
   const length = vec3.length(v);
-  return { unit: vec3.normalize(v), length, normalized: !(Math.abs(length - 1) < UNIT_TOLERANCE) };
+  return { unit: vec3.normalize(v), length, normalized: !readsOne(length) };
 }
 
 /** The cross-product matrix K of n: `K v = n × v` (the lecture's K). */
@@ -443,7 +447,7 @@ export const CLAIMS = claims([
   { predicate: 'special', messages: ['axisAngle.identity', 'axisAngle.halfTurn', 'axisAngle.canonical', 'axisAngle.canonicalIdentity'],
     tolerance: `θ within ${SPECIAL_TOLERANCE_DEG}° of a multiple of 360° (identity) or of 180° + k·360° (half turn)` },
   { predicate: 'n.normalized, between.u1.normalized, between.u2.normalized', messages: ['axisAngle.axisNormalized', 'axisAngle.uNormalized'],
-    tolerance: `|‖v‖ − 1| ≥ ${UNIT_TOLERANCE}: the length does not read 1.000000 at the 7 significant digits shown` },
+    tolerance: `the length does not read 1 at the ${LENGTH_DIGITS} significant digits shown (|‖v‖ − 1| ≥ 5 × 10⁻⁷ above 1, 5 × 10⁻⁸ below)` },
   { predicate: 'between.case', messages: ['axisAngle.caseEqual', 'axisAngle.caseOpposite', 'axisAngle.caseNearlyParallel', 'axisAngle.caseNearlyOpposite'],
     tolerance: `angle between u₁ and u₂ as given (atan2) within ${ALIGNED_TOLERANCE_RAD} rad of 0 or π: parallel, opposite; within ${NEAR_RAD} rad: nearly` },
   { predicate: 'between.twistEffect', messages: ['axisAngle.twistWhy', 'axisAngle.twistWhyOpposite', 'axisAngle.twistWhyEqual'],

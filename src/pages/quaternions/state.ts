@@ -30,10 +30,11 @@ const DEG = Math.PI / 180;
 /** The largest component (or coordinate of v) a URL or a field takes. */
 export const COMPONENT_LIMIT = 1e6;
 /**
- * ‖q‖ is said to be 1 when it reads 1.000000 at the 7 significant digits the page shows it with: half a
- * unit of the 7th digit. A unit quaternion typed with 7 digits, (0, 0, 0.7071068, 0.7071068), is unit.
+ * ‖q‖ is said to be 1 when it reads 1 at the significant digits the page shows it with (7): 1 + 4.9 × 10⁻⁷
+ * reads 1.000000, 1 − 6 × 10⁻⁸ reads 0.9999999. A unit quaternion typed with 7 digits, (0, 0, 0.7071068, 0.7071068), is unit.
  */
-export const UNIT_TOLERANCE = 5e-7;
+export const NORM_DIGITS = 7;
+const readsOne = (norm: number) => Number(norm.toPrecision(NORM_DIGITS)) === 1;
 
 // 90° about z, then 90° about x: q1 q2 = (½, ½, ½, ½) and q2 q1 = (½, −½, ½, ½), two 120° turns about different axes
 const DEFAULT_Q1: Quat = quat.fromAxisAngle([0, 0, 1], 90 * DEG);
@@ -209,7 +210,7 @@ export const CLAIMS = claims([
   { predicate: 'claims.vector (with claims.order)', messages: ['quaternions.stepOther', 'quaternions.stepOtherSameV', 'quaternions.stepOtherZero', 'quaternions.stepOtherCommute'],
     tolerance: `v = 0 exactly; same: ‖R₂R₁v − R₁R₂v‖ ≤ ${SAME_VECTOR_TOLERANCE} ‖v‖` },
   { predicate: 'unit1, unit2', messages: ['quaternions.nonUnit', 'quaternions.nonUnitMore', 'quaternions.inverse', 'quaternions.inverseUnit', 'quaternions.unitTyped', 'quaternions.unitExample'],
-    tolerance: `|‖q‖ − 1| < ${UNIT_TOLERANCE}: ‖q‖ reads 1.000000 at the 7 significant digits shown` },
+    tolerance: `‖q‖ reads 1 at the ${NORM_DIGITS} significant digits shown (|‖q‖ − 1| < 5 × 10⁻⁷ above 1, 5 × 10⁻⁸ below)` },
   { predicate: 'claims.shortcut', messages: ['quaternions.shortcutResult', 'quaternions.shortcutNegative', 'quaternions.shortcutZero'],
     tolerance: 'exact: 1 + trace < 0, r = 0, else a result' },
   { predicate: 'claims.shortcutLost, claims.appLost', messages: ['quaternions.lostNone', 'quaternions.lostDigits', 'quaternions.lostAll'],
@@ -359,7 +360,7 @@ export function derive(state: State): Derived {
   const minus = quat.negate(u1);
   const minusR = mat3.fromRows(mat3.toRows(R1).map((row) => row.map((x) => -x)));
 
-  const unit1 = Math.abs(norm1 - 1) <= UNIT_TOLERANCE;
+  const unit1 = readsOne(norm1);
   const scalingQ = unit1 ? scaleQuat(u1, 2) : state.q1;
 
   const shortcut = quat.fromMat3Shortcut(R1);
@@ -374,7 +375,7 @@ export function derive(state: State): Derived {
   const arc = Array.from({ length: ARC_SAMPLES + 1 }, (_, i) => quat.rotate(quat.slerp(IDENTITY, exact, i / ARC_SAMPLES), v));
 
   return {
-    u1, u2, norm1, norm2, unit1, unit2: Math.abs(norm2 - 1) <= UNIT_TOLERANCE,
+    u1, u2, norm1, norm2, unit1, unit2: readsOne(norm2),
     angle1Deg: angleAboutDeg(u1, state.axis1), angle2Deg: angleAboutDeg(u2, state.axis2),
     algebra: {
       conjugate: quat.conjugate(state.q1),
