@@ -173,6 +173,8 @@ export function digitsLost(error: number): number {
  * 2⁻⁵³ (relative), so parallel vector parts typed as decimals, (0.1, 0.2, 0.3) and (0.3, 0.6, 0.9), cross to about 10⁻¹⁶.
  */
 export const COMMUTE_TOLERANCE = 1e-12;
+/** …or when q₁q₂ − q₂q₁ = 2 (s₁ × s₂, 0) is at most this: unit products that close are equal to their own rounding (a few 2⁻⁵³). */
+export const PRODUCT_ROUNDING = 1e-15;
 /** q₁q₂ = −q₂q₁ when ‖q₁q₂ + q₂q₁‖ ≤ this (unit quaternions: relative to their size, 1). */
 export const ANTICOMMUTE_TOLERANCE = 1e-12;
 /** R₂R₁ v is v's image by R₁R₂ when they differ by at most this × ‖v‖. */
@@ -190,7 +192,8 @@ export interface Lost { readonly kind: 'none' | 'some' | 'all'; readonly count: 
 /** The order of two unit quaternions, from their vector parts and from q₁q₂ + q₂q₁ = 2 (s₁w₂ + s₂w₁, w₁w₂ − s₁·s₂). */
 function order(u1: Quat, u2: Quat): Order {
   const s1: Vec3 = [u1[0], u1[1], u1[2]], s2: Vec3 = [u2[0], u2[1], u2[2]];
-  if (vec3.length(vec3.cross(s1, s2)) <= COMMUTE_TOLERANCE * vec3.length(s1) * vec3.length(s2)) return 'commute';
+  const cross = vec3.length(vec3.cross(s1, s2));
+  if (cross <= COMMUTE_TOLERANCE * vec3.length(s1) * vec3.length(s2) || 2 * cross <= PRODUCT_ROUNDING) return 'commute';
   const p12 = quat.multiply(u1, u2), p21 = quat.multiply(u2, u1);
   return quat.norm([p12[0] + p21[0], p12[1] + p21[1], p12[2] + p21[2], p12[3] + p21[3]]) <= ANTICOMMUTE_TOLERANCE ? 'antiCommute' : 'neither';
 }
@@ -206,7 +209,7 @@ function lost(error: number): Lost {
  */
 export const CLAIMS = claims([
   { predicate: 'claims.order', messages: ['quaternions.product', 'quaternions.productCommute', 'quaternions.productAntiCommute', 'quaternions.commute', 'quaternions.antiCommute'],
-    tolerance: `commute: ‖s₁ × s₂‖ ≤ ${COMMUTE_TOLERANCE} ‖s₁‖ ‖s₂‖; anti-commute: ‖q₁q₂ + q₂q₁‖ ≤ ${ANTICOMMUTE_TOLERANCE} (unit q₁, q₂)` },
+    tolerance: `commute: ‖s₁ × s₂‖ ≤ ${COMMUTE_TOLERANCE} ‖s₁‖ ‖s₂‖ or ‖q₁q₂ − q₂q₁‖ ≤ ${PRODUCT_ROUNDING}; anti-commute: ‖q₁q₂ + q₂q₁‖ ≤ ${ANTICOMMUTE_TOLERANCE} (unit q₁, q₂)` },
   { predicate: 'claims.vector (with claims.order)', messages: ['quaternions.stepOther', 'quaternions.stepOtherSameV', 'quaternions.stepOtherZero', 'quaternions.stepOtherCommute'],
     tolerance: `v = 0 exactly; same: ‖R₂R₁v − R₁R₂v‖ ≤ ${SAME_VECTOR_TOLERANCE} ‖v‖` },
   { predicate: 'unit1, unit2', messages: ['quaternions.nonUnit', 'quaternions.nonUnitMore', 'quaternions.inverse', 'quaternions.inverseUnit', 'quaternions.unitTyped', 'quaternions.unitExample'],
