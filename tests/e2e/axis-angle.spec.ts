@@ -66,11 +66,11 @@ test.describe('axis-angle', () => {
   test('a typed non-unit axis is normalized and the page says so; from the URL too', async ({ page }) => {
     await page.goto('axis-angle/?lang=en');
     await type(page, 'Axis n', '1, 1, 0');
-    await expect(page.getByText('The axis (1.0000, 1.0000, 0.0000) has length 1.4142: it is normalized for you, n = (0.7071, 0.7071, 0.0000).')).toBeVisible();
+    await expect(page.getByText('The axis (1.0000, 1.0000, 0.0000) has length 1.414214: it is normalized for you, n = (0.7071, 0.7071, 0.0000).')).toBeVisible();
     await expect(page.locator('.axis-label', { hasText: 'n (0.7071, 0.7071, 0.0000)' })).toBeVisible();
     await expect(page).toHaveURL(/axis=1,1,0&/);
     await page.goto('axis-angle/?lang=fr&axis=0,0,2');
-    await expect(page.getByText('L’axe (0,0000\u202f; 0,0000\u202f; 2,0000) a pour norme 2,0000 : il est normalisé pour vous, n = (0,0000\u202f; 0,0000\u202f; 1,0000).')).toBeVisible();
+    await expect(page.getByText('L’axe (0,0000\u202f; 0,0000\u202f; 2,0000) a pour norme 2,000000 : on le normalise, n = (0,0000\u202f; 0,0000\u202f; 1,0000).')).toBeVisible();
   });
 
   test('bad input: a message at the field, the state kept, nothing in the console', async ({ page, consoleErrors }) => {
@@ -99,7 +99,7 @@ test.describe('axis-angle', () => {
     await page.goto('axis-angle/?lang=en');
     await type(page, 'u₁', '2, 0, 0');
     await expect(page.getByRole('combobox', { name: 'The 3D view shows' })).toHaveValue('between');
-    await expect(page.getByText('(2.0000, 0.0000, 0.0000) has length 2.0000: normalized for you to (1.0000, 0.0000, 0.0000).')).toBeVisible();
+    await expect(page.getByText('(2.0000, 0.0000, 0.0000) has length 2.000000: normalized for you to (1.0000, 0.0000, 0.0000).')).toBeVisible();
     await type(page, 'u₂', '0, 1, 0');
     await expect(canvas(page)).toHaveAttribute('aria-label', /u₁ = \(1\.0000, 0\.0000, 0\.0000\) taken to u₂ = \(0\.0000, 1\.0000, 0\.0000\): 90\.00° about n = \(0\.0000, 0\.0000, 1\.0000\)/);
     await expect(page.locator('.axis-label', { hasText: 'n (0.0000, 0.0000, 1.0000)' })).toBeVisible();
@@ -135,7 +135,7 @@ test.describe('axis-angle', () => {
 
   test('the twist ψ turns the object about u2 while the image of u1 stays on u2', async ({ page }) => {
     await page.goto('axis-angle/?lang=en&view=between&u1=1,0,0&u2=0,1,0');
-    const twist = page.getByText(/^ψ = .*: R = R\(u₂, ψ\) R\(n, θ\) takes u₁ to/);
+    const twist = page.getByText(/^ψ = .*: R = R\(u₂, ψ\) R\(n, θ\), a turn of .*, takes u₁ to/);
     await expect(twist).toHaveText(/^ψ = 0\.00°: .* takes u₁ to \(0\.0000, 1\.0000, 0\.0000\), on u₂ = \(0\.0000, 1\.0000, 0\.0000\) to (0|\d\.\d × 10⁻¹[⁵⁶⁷]); the object’s y′ axis is now \(−1\.0000, 0\.0000, 0\.0000\)\.$/);
     const before = await shot(page);
     await page.getByRole('slider', { name: 'ψ' }).fill('90');
@@ -146,13 +146,33 @@ test.describe('axis-angle', () => {
     await expect(page.locator('.axis-label', { hasText: 'θ = 90.0°' })).toBeVisible(); // the smallest rotation is the same
   });
 
+  test('what ψ does: opposite vectors, every ψ a half turn; parallel ones, a turn of |ψ|; else ψ = 0 the smallest (item 7)', async ({ page }) => {
+    test.slow(); // four page loads
+    const why = page.getByText(/^Turning about u₂ afterwards/);
+    const twist = page.getByText(/^ψ = .*: R = R\(u₂, ψ\) R\(n, θ\), a turn of /);
+    await page.goto('axis-angle/?lang=en&u1=0,0,1&u2=0,0,-2&twist=90&view=between');
+    await expect(why).toContainText('every ψ gives a half turn');
+    await expect(why).not.toContainText('smallest, θ itself');
+    await expect(twist).toHaveText(/^ψ = 90\.00°: R = R\(u₂, ψ\) R\(n, θ\), a turn of 180\.00°, /);
+    await page.getByRole('slider', { name: 'ψ' }).fill('-30');
+    await expect(twist).toHaveText(/^ψ = −30\.00°: .*, a turn of 180\.00°, /);
+    await page.goto('axis-angle/?lang=en&u1=0,0,1&u2=0,0,2&twist=90&view=between');
+    await expect(why).toContainText('a turn of |ψ| about u₂ itself; ψ = 0, the identity, is the smallest');
+    await expect(twist).toHaveText(/, a turn of 90\.00°, /);
+    await page.goto('axis-angle/?lang=en&u1=1,0,0&u2=0,1,0&twist=90&view=between');
+    await expect(why).toContainText('so ψ = 0 gives the smallest, θ itself');
+    await expect(twist).toHaveText(/, a turn of 120\.00°, /); // cos(φ/2) = cos 45° cos 45° = ½
+    await page.goto('axis-angle/?lang=fr&u1=0,0,1&u2=0,0,-2&twist=90&view=between');
+    await expect(page.getByText(/^Tourner ensuite autour de u₂/)).toContainText('tout ψ donne un demi-tour');
+  });
+
   test('the named cases of u1 → u2: equal, opposite (the circle of axes, the one picked), nearly opposite, nearly parallel (digits lost)', async ({ page }) => {
     await page.goto('axis-angle/?lang=en&u1=1,0,0');
     const cases = page.getByRole('status').filter({ hasText: /u₁|Nearly/ });
     await page.getByRole('button', { name: 'u₁ = u₂' }).click();
-    await expect(cases).toHaveText(/^u₁ = u₂: u₁ × u₂ = 0, so the slide’s n is 0\/0/);
+    await expect(cases).toHaveText(/^u₁ and u₂ point the same way: u₁ × u₂ = 0 \(to 10⁻¹²\), so the slide’s n is 0\/0/);
     await page.getByRole('button', { name: 'u₁ = −u₂' }).click();
-    await expect(cases).toHaveText(/^u₁ = −u₂: .* every axis perpendicular to u₁ gives a smallest rotation: the dashed circle of possible axes\. The app picks n = \(0\.0000, 0\.0000, 1\.0000\)\.$/);
+    await expect(cases).toHaveText(/^u₁ and u₂ point opposite ways: .* every axis perpendicular to u₁ gives a smallest rotation: the dashed circle of possible axes\. The app picks n = \(0\.0000, 0\.0000, 1\.0000\)\.$/);
     await expect(page.locator('.axis-label', { hasText: 'possible axes' })).toBeVisible();
     await expect(page.locator('.axis-label', { hasText: 'θ = 180.0°' })).toBeVisible();
     await page.getByRole('button', { name: 'nearly opposite' }).click();
@@ -163,9 +183,12 @@ test.describe('axis-angle', () => {
     await expect(page.locator('.axis-label', { hasText: 'possible axes' })).toBeHidden();
     await expect(page.getByText(/arccos differs from the reference by \d\.\d × 10⁻⁵ \(relative\): about 1[12] of the 16 significant digits lost, [45] left\./)).toBeVisible();
     await expect(page).toHaveURL(/u2=1,0,0\.000001(&|$)/);
-    // the link keeps what the page shows: a reload is still nearly parallel, with the same θ
+    // the link keeps what the page shows: a reload is still nearly parallel, with the same θ to its 16 digits and the same digits lost
+    const digits = page.getByText(/^θ in radians: arccos/);
+    const shown = await digits.textContent();
     await page.reload();
     await expect(cases).toHaveText(/^Nearly parallel \(θ = 0\.000057°\)/);
+    await expect(digits).toHaveText(shown!);
   });
 
   test('a set-state naming only angle keeps everything else, a dragged u1 included', async ({ page }) => {

@@ -45,7 +45,7 @@ test.describe('quaternions', () => {
     await page.getByRole('button', { name: 'Negate q₁: q₁ → −q₁' }).click();
     await expect(q1).toHaveValue('0.0000, 0.0000, -0.7071, -0.7071');
     await expect(page.getByRole('textbox', { name: 'θ₁ (°)' })).toHaveValue('-270.00');
-    await expect(page).toHaveURL(/q1=0,0,-0\.7071067812,-0\.7071067812&/);
+    await expect(page).toHaveURL(/q1=0,0,-0\.70710678\d*,-0\.70710678\d*&/); // every digit the URL writes of −sin 45°, −cos 45°
     await expect(page.getByText('−q₁ = (0.0000, 0.0000, 0.7071, 0.7071): θ₁ = −270.00° about n₁ becomes 90.00° about n₁')).toBeVisible();
     expect((await canvasShot(page)).equals(before)).toBe(true);
     await page.getByRole('slider', { name: 'θ₁' }).fill('100'); // the shot does see a change of rotation
@@ -105,8 +105,32 @@ test.describe('quaternions', () => {
     await expect(page.getByText(/^This site \(quat\.fromMat3\).*here 4z² = 1 − Mxx − Myy \+ Mzz.*\((no digit lost|about 1 of the 16 digits lost)\)$/)).toBeVisible();
     await page.getByRole('button', { name: 'θ₁ = 180.0000°' }).click();
     await expect(page).toHaveURL(/q1=0,0,1,0&/);
-    await expect(page.getByText('Shortcut: r = 0.0000, so it divides 0 by 0 (or takes the root of a number below 0): no result at all.')).toBeVisible();
+    await expect(page.getByText('Shortcut: r = 0, and it divides by 2r = 0: no result at all.')).toBeVisible();
     await expect(page.getByText(/^This site \(quat\.fromMat3\).*q = \(0\.0000, 0\.0000, 1\.0000, 0\.0000\), off by 0 \(no digit lost\)$/)).toBeVisible();
+  });
+
+  test('factors that commute: the heading, the note and the other order say so; v = 0 is unchanged, yet the orders differ (item 6)', async ({ page }) => {
+    test.slow(); // six page loads
+    const heading = page.locator('#product-heading');
+    const other = page.getByText(/^The other order, /);
+    await page.goto('quaternions/?lang=en&q1=0,0,1,1&q2=0,0,-2,1');
+    await expect(heading).toHaveText('The product: here q₁q₂ = q₂q₁');
+    await expect(page.getByText(/^Here s₁ × s₂ = 0 .*so q₁ and q₂ commute\.$/)).toBeVisible();
+    await expect(other).toHaveText(/is the same vector: here R₁R₂ = R₂R₁, and the two objects are turned alike\.$/);
+    await page.goto('quaternions/?lang=en&q1=0,0,1,1&q2=0,0,-2,1&v=0,0,0');
+    await expect(heading).toHaveText('The product: here q₁q₂ = q₂q₁');
+    await expect(other).toHaveText(/is the same vector: here R₁R₂ = R₂R₁/);
+    await page.goto('quaternions/?lang=en&v=0,0,0'); // the default factors do not commute
+    await expect(heading).toHaveText('The product: q₁q₂ ≠ q₂q₁');
+    await expect(other).toHaveText(/is 0 too: a zero vector is unchanged by any rotation\. Yet the orders are two rotations: the right-hand object is turned otherwise\.$/);
+    await page.goto('quaternions/?lang=en&q1=1,0,0,0&q2=0,1,0,0'); // i and j: ij = −ji, one rotation
+    await expect(heading).toHaveText('The product: here q₁q₂ = −q₂q₁');
+    await expect(other).toHaveText(/is the same vector: here R₁R₂ = R₂R₁/);
+    await page.goto('quaternions/?lang=en');
+    await expect(heading).toHaveText('The product: q₁q₂ ≠ q₂q₁');
+    await expect(other).toHaveText(/is another vector, \d\.\d+ away: the right-hand object is turned otherwise\.$/);
+    await page.goto('quaternions/?lang=fr&q1=0,0,1,1&q2=0,0,-2,1');
+    await expect(heading).toHaveText('Le produit : ici q₁q₂ = q₂q₁');
   });
 
   test('a product’s body turns under the pointer (the ArcBall): q1 changes, q2 stays', async ({ page }) => {
