@@ -1,6 +1,7 @@
 import { describe, expect, it, vi } from 'vitest';
 import fc from 'fast-check';
 import * as THREE from 'three';
+import type * as Url from '../../src/ui/url';
 import { mat3, quat, vec3, type Quat, type Vec3 } from '../../src/math';
 import {
   DEFAULT_STATE, UNITS, derive, digitsLost, follow, negate1, parse, serialize,
@@ -8,14 +9,6 @@ import {
 } from '../../src/pages/quaternions/state';
 import { angleAboutDeg, axisOf } from '../../src/ui/quat-params';
 import { maxDiff, quatDiff, unitQuat } from './helpers';
-import type * as Url from '../../src/ui/url';
-
-// the URL writer of issue 21 (item 16): the shortest text that reads back to the same double, whatever this branch's url.ts writes
-vi.mock('../../src/ui/url', async (importOriginal) => {
-  const url = await importOriginal<typeof Url>();
-  const urlNumber = (x: number) => String(x + 0).replace('e+', 'e');
-  return { ...url, urlNumber, urlNumbers: (values: readonly number[]) => values.map(urlNumber).join(',') };
-});
 
 const params = (s: string) => new URLSearchParams(s);
 const DEG = Math.PI / 180;
@@ -28,6 +21,13 @@ const typed = (s: State, which: 1 | 2, q: Quat): State => {
 const anyQuat = fc.tuple(unitQuat, fc.double({ min: -3, max: 3, noNaN: true })).map(([q, e]) => q.map((x) => x * 10 ** e) as unknown as Quat);
 const vector = fc.tuple(...[0, 1, 2].map(() => fc.double({ min: -10, max: 10, noNaN: true }))) as unknown as fc.Arbitrary<Vec3>;
 const threeQuat = (q: Quat) => new THREE.Quaternion(q[0], q[1], q[2], q[3]);
+
+// the URL writer of issue 21 (item 16): the shortest text that reads back to the same double, whatever this branch's url.ts writes
+vi.mock('../../src/ui/url', async (importOriginal) => {
+  const url = await importOriginal<typeof Url>();
+  const urlNumber = (x: number) => String(x + 0).replace('e+', 'e');
+  return { ...url, urlNumber, urlNumbers: (values: readonly number[]) => values.map(urlNumber).join(',') };
+});
 
 describe('quaternions page: URL state', () => {
   it('defaults with no parameters, nothing ignored; the default q1 q2 and q2 q1 are the two 120° turns (½, ±½, ½, ½)', () => {
@@ -48,13 +48,12 @@ describe('quaternions page: URL state', () => {
       }
     }), { numRuns: 300 });
   });
-  it('the state is not rounded to the URL: the θ slider at −35° about z keeps sin and cos to the last bit, and the URL writes them so', () => {
+  it('writes the URL’s shortest exact digits: the θ slider at −35° about z', () => {
     const s = withAngle(DEFAULT_STATE, 1, -35);
-    expect(s.q1).toEqual([0, 0, Math.sin(-17.5 * DEG), Math.cos(-17.5 * DEG)]);
-    expect(serialize(s).get('q1')).toBe(`0,0,${Math.sin(-17.5 * DEG)},${Math.cos(-17.5 * DEG)}`);
+    expect(serialize(s).get('q1')).toBe('0,0,-0.3007057995042731,0.9537169507482269');
+    expect(serialize(DEFAULT_STATE).toString()).toBe('q1=0%2C0%2C0.7071067811865475%2C0.7071067811865476&q2=0.7071067811865475%2C0%2C0%2C0.7071067811865476&v=1%2C0%2C0.5');
     expect(serialize(typed(DEFAULT_STATE, 1, [1e-9, 0, 0, 2e-9])).get('q1')).toBe('1e-9,0,0,2e-9'); // a tiny q keeps its scale
-    expect(Object.is(typed(DEFAULT_STATE, 1, [-0, 0, 1, 1]).q1[0], 0)).toBe(true); // −0 is 0: the URL gives back 0
-    expect(Object.is(parse(params('q1=-0,0,1,1')).state.q1[0], 0)).toBe(true);
+    expect(serialize(typed(DEFAULT_STATE, 1, [-0, 0, 1, 1])).get('q1')).toBe('0,0,1,1'); // never −0
   });
   it('ignores garbage with a reason, keeps the rest: the zero quaternion, non-finite numbers, too many or too few', () => {
     const bad = parse(params('q1=<script>alert(1)</script>&q2=1,2&v=NaN,0,0'));

@@ -8,9 +8,9 @@
 import { mat3, quat, vec3, type Mat3, type Quat, type Vec3 } from '../../math';
 import { angleAboutDeg, axisOf } from '../../ui/quat-params';
 import { ParamReader, urlNumbers } from '../../ui/url';
-import { claims } from '../../ui/claims';
 import type { Parsed } from '../../ui/page';
 import { maxAbsDiff } from '../../ui/numeric';
+import { claims } from '../../ui/claims';
 
 export interface State {
   readonly q1: Quat;
@@ -36,28 +36,28 @@ export const COMPONENT_LIMIT = 1e6;
 export const NORM_DIGITS = 7;
 const readsOne = (norm: number) => Number(norm.toPrecision(NORM_DIGITS)) === 1;
 
+/** The values as their URL gives them back (−0 is 0): a state and its link are one state. */
+const asInUrl = <T extends readonly number[]>(values: T): T => values.map((x) => x + 0) as unknown as T;
+
 // 90° about z, then 90° about x: q1 q2 = (½, ½, ½, ½) and q2 q1 = (½, −½, ½, ½), two 120° turns about different axes
-const DEFAULT_Q1: Quat = quat.fromAxisAngle([0, 0, 1], 90 * DEG);
-const DEFAULT_Q2: Quat = quat.fromAxisAngle([1, 0, 0], 90 * DEG);
+const DEFAULT_Q1: Quat = asInUrl(quat.fromAxisAngle([0, 0, 1], 90 * DEG));
+const DEFAULT_Q2: Quat = asInUrl(quat.fromAxisAngle([1, 0, 0], 90 * DEG));
 export const DEFAULT_STATE: State = {
   q1: DEFAULT_Q1, q2: DEFAULT_Q2, v: [1, 0, 0.5],
   axis1: axisOf(DEFAULT_Q1, [0, 0, 1]), axis2: axisOf(DEFAULT_Q2, [0, 0, 1]),
 };
 
-/** The numbers as given, −0 made 0 (a URL writes both as 0): a link gives back exactly this state. */
-const kept = <T extends readonly number[]>(values: T): T => values.map((x) => x + 0) as unknown as T;
-
 export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);
   const quaternion = (name: string, fallback: Quat): Quat => {
-    const q = kept(read.numbers(name, 4, fallback, -COMPONENT_LIMIT, COMPONENT_LIMIT) as unknown as Quat);
+    const q = asInUrl(read.numbers(name, 4, fallback, -COMPONENT_LIMIT, COMPONENT_LIMIT) as unknown as Quat);
     if (quat.norm(q) > 0) return q;
     read.ignored.push({ name, reason: { key: 'quaternions.reasonZero' } });
     return fallback;
   };
   const q1 = quaternion('q1', DEFAULT_STATE.q1);
   const q2 = quaternion('q2', DEFAULT_STATE.q2);
-  const v = kept(read.numbers('v', 3, DEFAULT_STATE.v, -COMPONENT_LIMIT, COMPONENT_LIMIT) as unknown as Vec3);
+  const v = asInUrl(read.numbers('v', 3, DEFAULT_STATE.v, -COMPONENT_LIMIT, COMPONENT_LIMIT) as unknown as Vec3);
   return { state: { q1, q2, v, axis1: axisOf(q1, DEFAULT_STATE.axis1), axis2: axisOf(q2, DEFAULT_STATE.axis2) }, ignored: read.ignored };
 }
 
@@ -86,7 +86,7 @@ const tooLarge = (values: readonly number[]) => values.some((x) => Math.abs(x) >
 /** A typed quaternion, kept as typed with its own axis; or why not. */
 export function withQuat(state: State, which: Which, typed: Quat): State | Refusal {
   if (tooLarge(typed)) return 'tooLarge';
-  const q = kept(typed);
+  const q = asInUrl(typed);
   if (!(quat.norm(q) > 0)) return 'zero';
   return which === 1 ? { ...state, q1: q, axis1: axisOf(q, state.axis1) } : { ...state, q2: q, axis2: axisOf(q, state.axis2) };
 }
@@ -109,7 +109,7 @@ const NOISE = 1e-15;
 
 /** A θ slider: the unit quaternion of θ about the slider's axis (180° is exactly (n, 0)). */
 export function withAngle(state: State, which: Which, deg: number): State {
-  const q = quat.fromAxisAngle(which === 1 ? state.axis1 : state.axis2, deg * DEG).map((x) => (Math.abs(x) < NOISE ? 0 : x + 0)) as unknown as Quat;
+  const q = asInUrl(quat.fromAxisAngle(which === 1 ? state.axis1 : state.axis2, deg * DEG).map((x) => (Math.abs(x) < NOISE ? 0 : x)) as unknown as Quat);
   return which === 1 ? { ...state, q1: q } : { ...state, q2: q };
 }
 
@@ -119,7 +119,7 @@ export function negate1(state: State): State {
 }
 
 export function withVector(state: State, typed: Vec3): State | Refusal {
-  return tooLarge(typed) ? 'tooLarge' : { ...state, v: kept(typed) };
+  return tooLarge(typed) ? 'tooLarge' : { ...state, v: asInUrl(typed) };
 }
 
 // ---- the algebra of 1, i, j, k ----
