@@ -41,10 +41,10 @@ describe('axis-angle page: URL state', () => {
     expect(withAngle(DEFAULT_STATE, 725).angleDeg).toBe(5);
     expect(withTwist(DEFAULT_STATE, -200).twistDeg).toBe(160);
   });
-  it('a set-state naming only angle keeps everything else exactly (not as another URL has it)', () => {
+  it('a set-state naming only angle keeps everything else exactly', () => {
     const current: State = { ...DEFAULT_STATE, u1: vec3.normalize([1, 2, 3]), axis: [Math.PI, 1, 0], view: 'terms' };
-    const next = { ...parse(new URLSearchParams('u1=1,0,0&axis=0,1,0')).state, angleDeg: 12 };
-    expect(next.u1).not.toEqual(current.u1);
+    const next = { ...parse(serialize(current)).state, angleDeg: 12 };
+    expect(next.u1).toEqual(current.u1); // the URL keeps every digit (issue 21, item 16)
     expect(follow(current, next, new Set(['angle']))).toEqual({ ...current, angleDeg: 12 });
     expect(follow(current, { ...next, view: 'between' }, new Set(['view', 'twist']))).toEqual({ ...current, view: 'between', twistDeg: next.twistDeg });
   });
