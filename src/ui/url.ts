@@ -38,20 +38,13 @@ export class ParamReader {
   }
 }
 
-/** How many significant digits a URL keeps: typed values come back as typed, tiny and huge ones keep their scale. */
-const URL_DIGITS = 10;
-
-/** x as a URL keeps it: 10 significant digits, never −0. A page whose state must reload exactly rounds with this. */
-export function urlPrecision(x: number): number {
-  return Number(x.toPrecision(URL_DIGITS)) + 0;
-}
-
 /**
- * A number in a URL: dot decimal, the shortest text of its 10-digit rounding (`20.1`, `-0.1736481777`,
- * `1e-7`, `1e300`): no fixed decimals that would turn 1e-7 into 0, no `+` (a query reads it as a space).
+ * A number in a URL: dot decimal, the shortest text that reads back as the very same double (`20.1`,
+ * `-0.17364817766693033`, `1e-7`, `1e300`), so that a link is the state it was made from; no fixed
+ * decimals that would turn 1e-7 into 0, no `+` (a query reads it as a space), never −0.
  */
 export function urlNumber(x: number): string {
-  return String(urlPrecision(x)).replace('e+', 'e');
+  return String(x + 0).replace('e+', 'e'); // + 0: −0 is 0
 }
 
 /** Numbers in a URL: comma-separated. */

@@ -139,7 +139,7 @@ test.describe('euler', () => {
     await expect(field).toHaveValue('-1.3963, 0.5236, 2.6180'); // −80°, 30°, 150°
     await field.fill('-1.4, 0.5, 2.6');
     await field.press('Enter');
-    await expect(page).toHaveURL(/to=-80\.21409132,28\.64788976,148\.9690267&/); // the URL keeps 10 significant digits
+    await expect(page).toHaveURL(/to=-80\.21409131831524,28\.64788975654116,148\.96902673401405&/); // the URL keeps every digit
     await field.fill('pi/2, 0, -π/4');
     await field.press('Enter');
     await expect(page).toHaveURL(/to=90,0,-45&/);

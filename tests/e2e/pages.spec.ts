@@ -43,9 +43,9 @@ const PAGES: readonly PageEntry[] = [
   {
     path: 'quaternions/', title: { en: 'Quaternions: the algebra, and how they rotate', fr: 'Quaternions : l’algèbre et les rotations' },
     richState: 'q1=0,0,2,0.000002&v=0.3,-1,0.8', regionStates: ['q1=0,0,2,0'],
-    // θ₁ turns q1 about its axis, z here: q1 = (0, 0, sin(θ/2), cos(θ/2)), written with the URL's 10 significant digits
+    // θ₁ turns q1 about its axis, z here: q1 = (0, 0, sin(θ/2), cos(θ/2)), written with the URL's shortest exact digits
     slider: (() => {
-      const short = (x: number) => String(Number(x.toPrecision(10)) + 0).replace('e+', 'e');
+      const short = (x: number) => String(x + 0).replace('e+', 'e');
       const aboutZ = (deg: number) => `0,0,${short(Math.sin((deg * (Math.PI / 180)) / 2))},${short(Math.cos((deg * (Math.PI / 180)) / 2))}`;
       return { name: 'θ₁', field: 'θ₁ (°)', state: (deg: number) => `q1=${aboutZ(deg)}`, url: (deg: number) => new RegExp(`q1=${aboutZ(deg).replace(/[.]/g, '\\.')}(&|$)`) };
     })(),
@@ -60,9 +60,9 @@ const PAGES: readonly PageEntry[] = [
   {
     path: 'affine/', title: { en: 'Affine interpolation & polar decomposition', fr: 'Interpolation affine et décomposition polaire' },
     richState: 'm2=-1,0,0,0,0,1,0,0.5,0,0,-0.5,0,0,0,0,1&t=0.5', regionStates: ['m2=1,0,0,0,0,1,0,0,0,0,0,0,0,0,0,1&polar=m2'],
-    // α₁ turns M₁ about x (M₁ is the identity by default): m1 = Rx(α₁), written with the URL's 10 significant digits
+    // α₁ turns M₁ about x (M₁ is the identity by default): m1 = Rx(α₁), written with the URL's shortest exact digits
     slider: (() => {
-      const short = (x: number) => String(Number(x.toPrecision(10)) + 0).replace('e+', 'e');
+      const short = (x: number) => String(x + 0).replace('e+', 'e');
       const aboutX = (deg: number) => {
         const c = short(Math.cos(deg * (Math.PI / 180))), s = Math.sin(deg * (Math.PI / 180));
         return `1,0,0,0,0,${c},${short(-s)},0,0,${short(s)},${c},0,0,0,0,1`;
@@ -86,9 +86,9 @@ const PAGES: readonly PageEntry[] = [
   {
     path: 'arcball/', title: { en: 'ArcBall', fr: 'ArcBall' },
     richState: 'p1=0.9,-0.6&p2=-0.2,0.1&gesture=square&size=0.9&t=1', regionStates: ['mode=spherical&gesture=lrl&t=0.5'],
-    // θ turns q about its axis, z here: q = (0, 0, sin(θ/2), cos(θ/2)), written with the URL's 10 significant digits
+    // θ turns q about its axis, z here: q = (0, 0, sin(θ/2), cos(θ/2)), written with the URL's shortest exact digits
     slider: (() => {
-      const short = (x: number) => String(Number(x.toPrecision(10)) + 0).replace('e+', 'e');
+      const short = (x: number) => String(x + 0).replace('e+', 'e');
       const aboutZ = (deg: number) => `0,0,${short(Math.sin((deg * (Math.PI / 180)) / 2))},${short(Math.cos((deg * (Math.PI / 180)) / 2))}`;
       return { name: 'θ', field: 'θ (°)', state: (deg: number) => `q=${aboutZ(deg)}`, url: (deg: number) => new RegExp(`q=${aboutZ(deg).replace(/[.]/g, '\\.')}(&|$)`) };
     })(),

@@ -54,7 +54,7 @@ describe('arcball page: URL state', () => {
     expect(zero.q).toEqual([0, 0, 0, 1]);
     const back = withAngle(zero, -35);
     expect(back.axis).toEqual([0, 0, 1]);
-    expect(serialize(back).get('q')).toBe(`0,0,${Number(Math.sin((-35 * DEG) / 2).toPrecision(10))},${Number(Math.cos((-35 * DEG) / 2).toPrecision(10))}`);
+    expect(serialize(back).get('q')).toBe(`0,0,${Math.sin((-35 * DEG) / 2)},${Math.cos((-35 * DEG) / 2)}`);
     expect(derive(parse(serialize(back)).state).angleDeg).toBeCloseTo(-35, 8);
   });
   it('a set-state naming only q keeps the rest; naming p1 keeps q', () => {

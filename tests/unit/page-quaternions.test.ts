@@ -8,7 +8,6 @@ import {
 } from '../../src/pages/quaternions/state';
 import { angleAboutDeg, axisOf } from '../../src/ui/quat-params';
 import { maxDiff, quatDiff, unitQuat } from './helpers';
-import { urlPrecision } from '../../src/ui/url';
 
 const params = (s: string) => new URLSearchParams(s);
 const DEG = Math.PI / 180;
@@ -41,13 +40,12 @@ describe('quaternions page: URL state', () => {
       }
     }), { numRuns: 300 });
   });
-  it('writes the URL’s 10 significant digits, no trailing zeros: the θ slider at −35° about z', () => {
+  it('writes the URL’s shortest exact digits: the θ slider at −35° about z', () => {
     const s = withAngle(DEFAULT_STATE, 1, -35);
-    expect(serialize(s).get('q1')).toBe('0,0,-0.3007057995,0.9537169507');
-    expect(serialize(DEFAULT_STATE).toString()).toBe('q1=0%2C0%2C0.7071067812%2C0.7071067812&q2=0.7071067812%2C0%2C0%2C0.7071067812&v=1%2C0%2C0.5');
+    expect(serialize(s).get('q1')).toBe('0,0,-0.3007057995042731,0.9537169507482269');
+    expect(serialize(DEFAULT_STATE).toString()).toBe('q1=0%2C0%2C0.7071067811865475%2C0.7071067811865476&q2=0.7071067811865475%2C0%2C0%2C0.7071067811865476&v=1%2C0%2C0.5');
     expect(serialize(typed(DEFAULT_STATE, 1, [1e-9, 0, 0, 2e-9])).get('q1')).toBe('1e-9,0,0,2e-9'); // a tiny q keeps its scale
-    expect(urlPrecision(-0)).toBe(0);
-    expect(Object.is(urlPrecision(-1e-30 * 1e-300), 0)).toBe(true);
+    expect(serialize(typed(DEFAULT_STATE, 1, [-0, 0, 1, 1])).get('q1')).toBe('0,0,1,1'); // never −0
   });
   it('ignores garbage with a reason, keeps the rest: the zero quaternion, non-finite numbers, too many or too few', () => {
     const bad = parse(params('q1=<script>alert(1)</script>&q2=1,2&v=NaN,0,0'));
@@ -115,7 +113,7 @@ describe('quaternions page: typed input and the sliders', () => {
     const identity = withAngle(DEFAULT_STATE, 1, 0);
     expect(identity.q1).toEqual([0, 0, 0, 1]);
     expect(identity.axis1).toEqual([0, 0, 1]);
-    expect(withAngle(identity, 1, 30).q1).toEqual([0, 0, urlPrecision(Math.sin(15 * DEG)), urlPrecision(Math.cos(15 * DEG))]);
+    expect(withAngle(identity, 1, 30).q1).toEqual([0, 0, Math.sin(15 * DEG), Math.cos(15 * DEG)]);
     expect(derive(negate1(identity)).angle1Deg).toBe(360);
   });
   it('a typed q gets its own axis, its first non-zero component positive: (0, 0, −0.7, 0.7) is −90° about z', () => {

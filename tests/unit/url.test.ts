@@ -1,4 +1,7 @@
 import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import * as normals from '../../src/pages/normals/state';
+import * as axisAngle from '../../src/pages/axis-angle/state';
 import { ParamReader, urlNumbers } from '../../src/ui/url';
 import { translator } from '../../src/i18n';
 
@@ -22,11 +25,34 @@ describe('URL numbers: the English rule, and a reason said right', () => {
   });
 });
 
-describe('urlNumbers: what a URL keeps', () => {
-  it('10 significant digits, shortest text, tiny and huge values kept, no “+”, no −0', () => {
-    expect(urlNumbers([20.1, -35, 0.1 + 0.2])).toBe('20.1,-35,0.3');
-    expect(urlNumbers([1e-7, 1e-300, 1e300, 1e20])).toBe('1e-7,1e-300,1e300,100000000000000000000');
-    expect(urlNumbers([-0, 1234.56789, Math.SQRT1_2])).toBe('0,1234.56789,0.7071067812');
-    for (const x of [1e-7, 1e-300, 1e300, -2.5e-12]) expect(new ParamReader(new URLSearchParams(`v=${urlNumbers([x])}`)).numbers('v', 1, [0], -Infinity, Infinity)).toEqual([x]);
+describe('urlNumbers: what a URL keeps (item 16: every digit)', () => {
+  const readBack = (text: string) => new ParamReader(new URLSearchParams(`v=${text}`)).numbers('v', 1, [NaN], -Infinity, Infinity)[0]!;
+  it('the shortest text that reads back as the same double: tiny and huge values kept, no “+”, no −0', () => {
+    expect(urlNumbers([20.1, -35, 0.1 + 0.2])).toBe('20.1,-35,0.30000000000000004');
+    expect(urlNumbers([1e-7, 1e-300, 1e300, 1e20, 1.5e21])).toBe('1e-7,1e-300,1e300,100000000000000000000,1.5e21');
+    expect(urlNumbers([-0, 1234.56789, Math.SQRT1_2])).toBe('0,1234.56789,0.7071067811865476');
+    // the axis-angle "nearly parallel" preset's θ, which 10 digits reloaded as 1.000008249947458e-6
+    expect(readBack(urlNumbers([1.000000000025539e-6]))).toBe(1.000000000025539e-6);
+  });
+  it('for any finite double x, the URL text reads back as x bit for bit (−0 as 0)', () => {
+    fc.assert(fc.property(fc.double({ noNaN: true, noDefaultInfinity: true }), (x) => {
+      const text = urlNumbers([x]);
+      expect(text).not.toMatch(/[+\s]/);
+      expect(Object.is(readBack(text), x + 0)).toBe(true);
+      expect(new URLSearchParams(`v=${text}`).get('v')).toBe(text);
+    }), { numRuns: 2000 });
+  });
+  it('a page state round-trips exactly: normals’ m of random doubles, the axis-angle nearly-parallel preset', () => {
+    fc.assert(fc.property(fc.array(fc.double({ min: -10, max: 10, noNaN: true }), { minLength: 9, maxLength: 9 }), (entries) => {
+      const m = [0, 1, 2].map((r) => entries.slice(3 * r, 3 * r + 3));
+      const state = normals.withMatrix(normals.parse(new URLSearchParams()).state, m);
+      const back = normals.parse(new URLSearchParams(normals.serialize(state).toString())).state;
+      expect([...back.m!].every((x, i) => Object.is(x, state.m![i]! + 0))).toBe(true);
+    }), { numRuns: 300 });
+    const preset = axisAngle.withPreset(axisAngle.parse(new URLSearchParams()).state, 'nearlyParallel');
+    const back = axisAngle.parse(new URLSearchParams(axisAngle.serialize(preset).toString()));
+    expect(back.ignored).toEqual([]);
+    expect(back.state.u2).toEqual(preset.u2);
+    expect(axisAngle.derive(back.state)).toEqual(axisAngle.derive(preset));
   });
 });

@@ -5,7 +5,7 @@
  * dropped). Everything shown is derived here, purely.
  */
 import { euler, mat3, mat4, quat, vec3, type Mat3, type Mat4, type Quat, type Vec3 } from '../../math';
-import { ParamReader, urlNumbers, urlPrecision } from '../../ui/url';
+import { ParamReader, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
 import { canonicalAnglesDeg, toDeg, toRad, wrapDeg } from '../../ui/euler-params';
@@ -39,13 +39,13 @@ export interface Build {
 
 const DEG = Math.PI / 180;
 
-/** The 16 numbers as a URL keeps them, so that a reload gives back the very same state. */
-const rounded = (values: readonly number[]): Mat4 => mat4.fromRows([0, 1, 2, 3].map((r) => values.slice(4 * r, 4 * r + 4).map(urlPrecision)));
+/** The 16 numbers as their URL gives them back (−0 is 0), so that a reload gives back the very same state. */
+const asInUrl = (values: readonly number[]): Mat4 => mat4.fromRows([0, 1, 2, 3].map((r) => values.slice(4 * r, 4 * r + 4).map((x) => x + 0)));
 
 export function fromBuild(b: Build): Mat4 {
   const [kxx, kyy, kzz] = b.scale, [kxy, kxz, kyz] = b.shear;
   const K = mat3.fromRows([[kxx, kxy, kxz], [0, kyy, kyz], [0, 0, kzz]]);
-  return rounded(mat4.compose(b.translation, mat3.multiply(mat3.fromEuler(toRad(b.eulerDeg), 'XYZ'), K)));
+  return asInUrl(mat4.compose(b.translation, mat3.multiply(mat3.fromEuler(toRad(b.eulerDeg), 'XYZ'), K)));
 }
 
 /**
@@ -120,7 +120,7 @@ export function serialize(state: State): URLSearchParams {
 export function withKeyRows(state: State, key: Key, rows: readonly (readonly number[])[]): State | { error: 'projective' } {
   const values = rows.flat();
   if (!isAffine(values)) return { error: 'projective' };
-  return { ...state, [key]: rounded(values) };
+  return { ...state, [key]: asInUrl(values) };
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -9,7 +9,7 @@
 import { arcball, camera, mat3, mat4, quat, vec3, type Quat, type Vec2, type Vec3 } from '../../math';
 import { angleAboutDeg, axisOf } from '../../ui/quat-params';
 import { arcballStep } from '../../render/arcball-control';
-import { ParamReader, urlNumbers, urlPrecision } from '../../ui/url';
+import { ParamReader, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
 
@@ -22,7 +22,7 @@ export const GESTURES: readonly Gesture[] = ['circle', 'square', 'lrl'];
 export interface State {
   readonly p1: Vec2;
   readonly p2: Vec2;
-  /** The object's orientation, kept to the URL's digits (any non-zero length; turned by q/‖q‖). */
+  /** The object's orientation, kept as typed (any non-zero length; turned by q/‖q‖). */
   readonly q: Quat;
   /** The axis the θ slider turns q about: q's own axis, kept through θ = 0 (where q has none). Not in the URL. */
   readonly axis: Vec3;
@@ -51,13 +51,13 @@ export const GESTURE_STEPS = 240;
 export const SECOND_START: Quat = quat.fromAxisAngle([1, 0, 0], 90 * DEG);
 /** Below this fraction of the largest, a component computed from sin and cos is their rounding (cos 90° = 6 × 10⁻¹⁷): 0. A typed 1e-300 is kept. */
 const NOISE = 1e-15;
-/** ‖q‖ within this of 1 is unit (the URL writes 10 digits). */
+/** ‖q‖ within this of 1 is unit (a typed q with 7 digits is 10⁻⁷ off). */
 const UNIT_TOLERANCE = 1e-6;
 
 const IDENTITY: Quat = [0, 0, 0, 1];
 const rounded = <T extends readonly number[]>(values: T): T => {
   const noise = NOISE * Math.max(...values.map(Math.abs));
-  return values.map((x) => urlPrecision(Math.abs(x) < noise ? 0 : x)) as unknown as T;
+  return values.map((x) => (Math.abs(x) < noise ? 0 : x + 0)) as unknown as T; // + 0: as the URL gives it back, −0 is 0
 };
 
 const DEFAULT_Q: Quat = rounded(quat.fromAxisAngle([0, 0, 1], 30 * DEG)); // about the view axis: the θ slider rolls the object

@@ -6,7 +6,7 @@
  */
 import { mat3, mat4, vec3, type Mat3, type Mat4, type Vec3 } from '../../math';
 import { MESH_IDS, meshData, type MeshData, type MeshId } from '../../render/meshes';
-import { ParamReader, urlNumbers, urlPrecision } from '../../ui/url';
+import { ParamReader, urlNumbers } from '../../ui/url';
 import { wrapDeg } from '../../ui/euler-params';
 import { memoLast } from '../../ui/memo';
 import { codeNumber, formatMatrix } from '../../ui/readout';
@@ -52,8 +52,6 @@ export function modelOf(s: State): Mat3 {
   return mat3.multiply(linearOf(s), mat3.rotationY((s.turnDeg * Math.PI) / 180));
 }
 
-const rounded3 = (rows: readonly (readonly number[])[]): Mat3 => mat3.fromRows(rows.map((r) => r.map(urlPrecision)));
-
 export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);
   const [lo, hi] = ENTRY_RANGE;
@@ -86,12 +84,12 @@ export function serialize(s: State): URLSearchParams {
 
 /** A scale or a shear typed: M is built from them again (m dropped). */
 export function withBuild(s: State, part: 'scale' | 'shear', values: Vec3): State {
-  return { ...s, [part]: values.map(urlPrecision) as unknown as Vec3, m: null };
+  return { ...s, [part]: values, m: null };
 }
 
 /** A whole linear part typed: it wins; scale and shear go back to neutral (they are not in use). */
 export function withMatrix(s: State, rows: readonly (readonly number[])[]): State {
-  return { ...s, m: rounded3(rows), scale: NEUTRAL_SCALE, shear: NEUTRAL_SHEAR };
+  return { ...s, m: mat3.fromRows(rows), scale: NEUTRAL_SCALE, shear: NEUTRAL_SHEAR };
 }
 
 /** A set-state naming scale or shear (not m) builds M from them, as their fields do. */

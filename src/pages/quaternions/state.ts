@@ -6,7 +6,7 @@
  */
 import { mat3, quat, vec3, type Mat3, type Quat, type Vec3 } from '../../math';
 import { angleAboutDeg, axisOf } from '../../ui/quat-params';
-import { ParamReader, urlNumbers, urlPrecision } from '../../ui/url';
+import { ParamReader, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { maxAbsDiff } from '../../ui/numeric';
 
@@ -27,14 +27,15 @@ export type Which = 1 | 2;
 const DEG = Math.PI / 180;
 /** The largest component (or coordinate of v) a URL or a field takes. */
 export const COMPONENT_LIMIT = 1e6;
-/** ‖q‖ within this of 1 is unit: a computed unit quaternion written with the URL's digits is about 10⁻¹⁰ off, a typed one with 7 digits 10⁻⁷. */
+/** ‖q‖ within this of 1 is unit: a typed one with 7 digits is 10⁻⁷ off. */
 const UNIT_TOLERANCE = 1e-6;
 
-const rounded = <T extends readonly number[]>(values: T): T => values.map(urlPrecision) as unknown as T;
+/** The values as their URL gives them back (−0 is 0): a state and its link are one state. */
+const asInUrl = <T extends readonly number[]>(values: T): T => values.map((x) => x + 0) as unknown as T;
 
 // 90° about z, then 90° about x: q1 q2 = (½, ½, ½, ½) and q2 q1 = (½, −½, ½, ½), two 120° turns about different axes
-const DEFAULT_Q1: Quat = rounded(quat.fromAxisAngle([0, 0, 1], 90 * DEG));
-const DEFAULT_Q2: Quat = rounded(quat.fromAxisAngle([1, 0, 0], 90 * DEG));
+const DEFAULT_Q1: Quat = asInUrl(quat.fromAxisAngle([0, 0, 1], 90 * DEG));
+const DEFAULT_Q2: Quat = asInUrl(quat.fromAxisAngle([1, 0, 0], 90 * DEG));
 export const DEFAULT_STATE: State = {
   q1: DEFAULT_Q1, q2: DEFAULT_Q2, v: [1, 0, 0.5],
   axis1: axisOf(DEFAULT_Q1, [0, 0, 1]), axis2: axisOf(DEFAULT_Q2, [0, 0, 1]),
@@ -43,14 +44,14 @@ export const DEFAULT_STATE: State = {
 export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);
   const quaternion = (name: string, fallback: Quat): Quat => {
-    const q = rounded(read.numbers(name, 4, fallback, -COMPONENT_LIMIT, COMPONENT_LIMIT) as unknown as Quat);
+    const q = asInUrl(read.numbers(name, 4, fallback, -COMPONENT_LIMIT, COMPONENT_LIMIT) as unknown as Quat);
     if (quat.norm(q) > 0) return q;
     read.ignored.push({ name, reason: { key: 'quaternions.reasonZero' } });
     return fallback;
   };
   const q1 = quaternion('q1', DEFAULT_STATE.q1);
   const q2 = quaternion('q2', DEFAULT_STATE.q2);
-  const v = rounded(read.numbers('v', 3, DEFAULT_STATE.v, -COMPONENT_LIMIT, COMPONENT_LIMIT) as unknown as Vec3);
+  const v = asInUrl(read.numbers('v', 3, DEFAULT_STATE.v, -COMPONENT_LIMIT, COMPONENT_LIMIT) as unknown as Vec3);
   return { state: { q1, q2, v, axis1: axisOf(q1, DEFAULT_STATE.axis1), axis2: axisOf(q2, DEFAULT_STATE.axis2) }, ignored: read.ignored };
 }
 
@@ -76,10 +77,10 @@ export type Refusal = 'zero' | 'tooLarge';
 
 const tooLarge = (values: readonly number[]) => values.some((x) => Math.abs(x) > COMPONENT_LIMIT);
 
-/** A typed quaternion, kept as typed (to URL precision) with its own axis; or why not. */
+/** A typed quaternion, kept as typed with its own axis; or why not. */
 export function withQuat(state: State, which: Which, typed: Quat): State | Refusal {
   if (tooLarge(typed)) return 'tooLarge';
-  const q = rounded(typed);
+  const q = asInUrl(typed);
   if (!(quat.norm(q) > 0)) return 'zero';
   return which === 1 ? { ...state, q1: q, axis1: axisOf(q, state.axis1) } : { ...state, q2: q, axis2: axisOf(q, state.axis2) };
 }
@@ -102,17 +103,17 @@ const NOISE = 1e-15;
 
 /** A θ slider: the unit quaternion of θ about the slider's axis (180° is exactly (n, 0)). */
 export function withAngle(state: State, which: Which, deg: number): State {
-  const q = rounded(quat.fromAxisAngle(which === 1 ? state.axis1 : state.axis2, deg * DEG).map((x) => (Math.abs(x) < NOISE ? 0 : x)) as unknown as Quat);
+  const q = asInUrl(quat.fromAxisAngle(which === 1 ? state.axis1 : state.axis2, deg * DEG).map((x) => (Math.abs(x) < NOISE ? 0 : x)) as unknown as Quat);
   return which === 1 ? { ...state, q1: q } : { ...state, q2: q };
 }
 
-/** q1 → −q1 (exactly: it is already at URL precision); the axis stays, θ1 moves by 360°. */
+/** q1 → −q1 (exactly); the axis stays, θ1 moves by 360°. */
 export function negate1(state: State): State {
   return { ...state, q1: state.q1.map((x) => -x + 0) as unknown as Quat };
 }
 
 export function withVector(state: State, typed: Vec3): State | Refusal {
-  return tooLarge(typed) ? 'tooLarge' : { ...state, v: rounded(typed) };
+  return tooLarge(typed) ? 'tooLarge' : { ...state, v: asInUrl(typed) };
 }
 
 // ---- the algebra of 1, i, j, k ----

@@ -416,7 +416,7 @@ export function derive(state: State): Derived {
 
 // ---- code for three.js: generated here, run against three.js in the unit tests ----
 
-/** A number the reader typed (or the page computed), as code: the URL's 10 significant digits, so the code gives M to ≈ 1e-10. */
+/** A number the reader typed (or the page computed), as code: the URL's shortest exact text, so the code gives M as the page holds it. */
 const num = (x: number) => urlNumber(x);
 const degrees = (deg: number) => (deg === 0 ? '0' : `${num(deg)} * deg`);
 
