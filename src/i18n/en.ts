@@ -54,7 +54,7 @@ export const en = {
   'reason.oneOf': 'expected one of {allowed}',
   'reason.unknown': 'not a parameter of this page',
   'reason.repeated': 'given {count} times: the first one is used',
-  'reason.messageValue': 'expected a string, a finite number, a boolean or an array of finite numbers',
+  'reason.messageValue': 'expected a string, a finite number, a boolean or an array of finite numbers (nested arrays are read row by row)',
   'reason.messageState': 'expected an object of URL parameters',
   'reason.siteOnly': 'set by the page URL only',
   'notice.dismiss': 'Dismiss',

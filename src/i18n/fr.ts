@@ -55,7 +55,7 @@ export const fr: Messages = {
   'reason.oneOf': 'valeurs possibles : {allowed}',
   'reason.unknown': 'ce paramètre n’existe pas sur cette page',
   'reason.repeated': 'donné {count} fois : seule la première valeur est prise',
-  'reason.messageValue': 'il faut une chaîne, un nombre fini, un booléen ou un tableau de nombres finis',
+  'reason.messageValue': 'il faut une chaîne, un nombre fini, un booléen ou un tableau de nombres finis (des tableaux imbriqués sont lus ligne par ligne)',
   'reason.messageState': 'il faut un objet de paramètres d’URL',
   'reason.siteOnly': 'réglé uniquement par l’URL de la page',
   'notice.dismiss': 'Fermer',

@@ -8,6 +8,7 @@ import { h, setText } from './dom';
 import { iframeCode } from './embed';
 import { galleryHref, siblingHref } from './links';
 import { lectureNeighbours } from '../catalog';
+import { urlNumber, urlNumbers } from './url';
 import './styles.css';
 
 export interface PageMeta {
@@ -108,19 +109,38 @@ function siteParamsIgnored(params: URLSearchParams): Ignored[] {
 /** What a host is told: the reasons in English, whatever the page's language. */
 const forHost = (ignored: readonly Ignored[], english: Translate) => ignored.map(({ name, reason }) => ({ name, reason: english(reason.key, reason.vars) }));
 
+/** Finite numbers, or non-empty arrays of them at any depth, flattened in order: a matrix's rows one after the other. */
+function flatNumbers(value: readonly unknown[]): number[] | null {
+  const flat: number[] = [];
+  for (const x of value) {
+    if (typeof x === 'number' && Number.isFinite(x)) flat.push(x);
+    else if (Array.isArray(x) && x.length > 0) {
+      const inner = flatNumbers(x);
+      if (inner === null) return null;
+      flat.push(...inner);
+    } else return null;
+  }
+  return flat;
+}
+
 /**
  * A `set-state` message's values as URL parameter texts: strings, finite numbers, booleans (1/0),
- * arrays of finite numbers (`[5, 90, 15]` is `5,90,15`); anything else is reported.
+ * arrays of finite numbers (`[5, 90, 15]` is `5,90,15`), and nested ones as a JS author writes a matrix
+ * (`[[1, 2, 0], [0, 0.5, 0], [0, 0, 1]]`, row by row); anything else is reported. Numbers are written
+ * as the URL writes them, every digit kept.
  */
-function messageParams(state: Readonly<Record<string, unknown>>): { params: [string, string][]; ignored: Ignored[] } {
+export function messageParams(state: Readonly<Record<string, unknown>>): { params: [string, string][]; ignored: Ignored[] } {
   const params: [string, string][] = [];
   const ignored: Ignored[] = [];
   for (const [name, value] of Object.entries(state)) {
     if (typeof value === 'string') params.push([name, value]);
-    else if (typeof value === 'number' && Number.isFinite(value)) params.push([name, String(value)]);
+    else if (typeof value === 'number' && Number.isFinite(value)) params.push([name, urlNumber(value)]);
     else if (typeof value === 'boolean') params.push([name, value ? '1' : '0']);
-    else if (Array.isArray(value) && value.length > 0 && value.every((x) => typeof x === 'number' && Number.isFinite(x))) params.push([name, value.join(',')]);
-    else ignored.push({ name, reason: { key: 'reason.messageValue' } });
+    else {
+      const numbers = Array.isArray(value) && value.length > 0 ? flatNumbers(value) : null;
+      if (numbers) params.push([name, urlNumbers(numbers)]);
+      else ignored.push({ name, reason: { key: 'reason.messageValue' } });
+    }
   }
   return { params, ignored };
 }
@@ -228,31 +248,67 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
 
   const inIframe = window.parent !== window;
   let urlTimer: number | undefined;
-  const writeUrl = () => {
+  /** `push`: a history entry of its own (a discrete change); else the current one follows the state (a drag). */
+  const writeUrl = (entry: 'push' | 'replace' | 'none' = 'replace') => {
     urlTimer = undefined;
     const params = page.serialize(state);
-    history.replaceState(null, '', stateUrl(base, params, shown));
+    const href = stateUrl(base, params, shown);
+    if (entry === 'replace') history.replaceState(null, '', href);
+    else if (entry === 'push' && href !== window.location.href) history.pushState(null, '', href);
     for (const link of languageLinks) link.href = stateUrl(base, params, { ...shown, lang: link.hreflang as Lang });
     for (const link of unitLinks) link.href = stateUrl(base, params, { ...shown, angleUnit: link.dataset.unit as AngleUnit });
     if (inIframe) window.parent.postMessage({ type: 'rotations:state', page: page.meta.id, state: Object.fromEntries(params) }, '*');
   };
 
+  // History: a discrete change (a select, a checkbox or radio, a committed text field, a button in the
+  // demo) makes an entry of its own, so that Back undoes it; a slider's input, a drag, an animation or a
+  // host's set-state follow in the current entry. A state set while such an event is being dispatched is discrete.
+  let discreteEvent: Event | null = null;
+  const discrete = (event: Event) => {
+    const target = event.target as Element | null;
+    const isRange = target instanceof HTMLInputElement && target.type === 'range';
+    if (event.type === 'change' ? !isRange : target?.closest('button') !== null) discreteEvent = event;
+  };
+  demo.addEventListener('change', discrete, true);
+  demo.addEventListener('click', discrete, true);
+  // in an iframe, the host's Back button is the host's: the embedded page never adds entries to it
+  const isDiscrete = () => !inIframe && discreteEvent !== null && discreteEvent.eventPhase !== Event.NONE;
+
+  const show = (next: S) => {
+    // derived before it is taken: a derive that throws (a page's bug) leaves the state as it was, not half-changed
+    const derived = page.derive(next);
+    const previous = state;
+    state = next;
+    view.update(state, derived, previous);
+  };
   const ctx: PageContext<S> = {
     t, lang, embed, angleUnit, demo,
     getState: () => state,
     setState: (next) => {
       if (Object.is(next, state)) return;
-      // derived before it is taken: a derive that throws (a page's bug) leaves the state as it was, not half-changed
-      const derived = page.derive(next);
-      const previous = state;
-      state = next;
-      view.update(state, derived, previous);
-      urlTimer ??= window.setTimeout(writeUrl, URL_THROTTLE_MS);
+      if (!isDiscrete()) {
+        show(next);
+        urlTimer ??= window.setTimeout(writeUrl, URL_THROTTLE_MS);
+        return;
+      }
+      if (urlTimer !== undefined) {
+        window.clearTimeout(urlTimer);
+        writeUrl(); // the entry left behind holds the state as it was (a drag's end not yet written)
+      }
+      show(next);
+      writeUrl('push');
     },
   };
   const view = page.mount(ctx);
   view.update(state, page.derive(state), undefined);
   writeUrl();
+  // Back and Forward: the entry's URL read again, shown without a new entry (its notices were said when it was made)
+  window.addEventListener('popstate', () => {
+    window.clearTimeout(urlTimer);
+    const params = new URLSearchParams([...new URL(window.location.href).searchParams].filter(([name]) => !SITE_PARAMS.includes(name)));
+    show(page.parse(params).state);
+    writeUrl('none');
+  });
 
   embedButton.addEventListener('click', () => {
     const small = embedCompact.checked;

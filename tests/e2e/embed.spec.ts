@@ -39,7 +39,7 @@ test('embedded in a host page: set-state in, state and resize out', async ({ pag
   await send(page, 'nonsense');
   await expect.poll(async () => (await received(page)).filter((m) => m.type === 'rotations:error').at(-1)).toEqual({
     type: 'rotations:error', page: 'euler', ignored: [
-      { name: 't', reason: 'expected a string, a finite number, a boolean or an array of finite numbers' },
+      { name: 't', reason: 'expected a string, a finite number, a boolean or an array of finite numbers (nested arrays are read row by row)' },
       { name: 'euler', reason: expect.stringContaining('expected 3 numbers') },
       { name: 'tilt', reason: 'not a parameter of this page' },
     ],
@@ -60,6 +60,17 @@ test('set-state takes arrays of numbers, and conv alone keeps the orientation as
   // extrinsic zyx is intrinsic XYZ read backwards: the angles swap ends
   await expect(frame.getByRole('textbox', { name: 'α (°)' })).toHaveValue('15.00');
   await expect(frame.getByRole('textbox', { name: 'γ (°)' })).toHaveValue('5.00');
+  expect((await received(page)).filter((m) => m.type === 'rotations:error')).toEqual([]);
+});
+
+test('set-state takes a matrix as nested arrays, row by row, as its string form (item 20)', async ({ page }) => {
+  await host(page, '/normals/?lang=en&embed=1');
+  const frame = page.frameLocator('#demo');
+  await expect(frame.getByRole('slider', { name: 'θ' })).toBeVisible();
+  await send(page, { type: 'rotations:set-state', state: { m: [[1, 2, 0], [0, 0.5, 0], [0, 0, 1]] } });
+  await expect(frame.getByRole('textbox', { name: 'Row 1' })).toHaveValue('1.0000, 2.0000, 0.0000');
+  await expect(frame.getByRole('textbox', { name: 'Row 2' })).toHaveValue('0.0000, 0.5000, 0.0000');
+  await expect.poll(async () => (await received(page)).filter((m) => m.type === 'rotations:state').at(-1)?.state?.m).toBe('1,2,0,0,0.5,0,0,0,1');
   expect((await received(page)).filter((m) => m.type === 'rotations:error')).toEqual([]);
 });
 

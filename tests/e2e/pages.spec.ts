@@ -367,3 +367,30 @@ for (const { path, slider } of PAGES.filter((p) => p.slider)) {
     }
   });
 }
+
+// History (item 21): discrete changes make entries of their own, drags follow in the current one; Back restores each state.
+test('history: a mode, then a preset, then Back twice restores each state, and the page does not leave', async ({ page }) => {
+  await page.goto('camera/?lang=en&theta=30');
+  const mode = page.getByRole('combobox', { name: 'The camera is set by' });
+  const theta = page.getByRole('textbox', { name: 'θ (°)' });
+  await expect(mode).toHaveValue('spherical');
+  const entries = await page.evaluate(() => history.length);
+  await page.getByRole('slider', { name: 'θ' }).fill('40'); // a slider follows in the first entry
+  await expect(page).toHaveURL(/theta=40(&|$)/);
+  await mode.selectOption('lookat');
+  await expect(page).toHaveURL(/mode=lookat/);
+  await page.getByRole('button', { name: 'φ = 0 (the pole)' }).click();
+  await expect(page).toHaveURL(/phi=0(&|$)/);
+  await expect(mode).toHaveValue('spherical');
+  expect(await page.evaluate(() => history.length)).toBe(entries + 2);
+  await page.goBack();
+  await expect(page).toHaveURL(/mode=lookat/);
+  await expect(mode).toHaveValue('lookat');
+  await page.goBack();
+  await expect(page).toHaveURL(/camera\/\?.*theta=40(&|$)/);
+  await expect(mode).toHaveValue('spherical');
+  await expect(theta).toHaveValue('40.00');
+  await expect(page.getByRole('heading', { level: 1, name: 'The view matrix' })).toBeVisible();
+  await page.goForward();
+  await expect(mode).toHaveValue('lookat');
+});
