@@ -43,13 +43,19 @@ function frenchDecimalCommas(text: string): string {
     (group.split(',').length === 2 && !group.includes('.') && /\d,\d/.test(group) ? group.replace(',', '.') : group));
 }
 
+/** A key of an object's text: a name, bare or quoted as JSON writes it (`x`, `_w`, `"w"`, `'y'`). */
+const KEY = String.raw`["']?([A-Za-z_$][\w$]*)["']?`;
+const PAIR_START = new RegExp(String.raw`\s*[,;]\s*(?=["']?[A-Za-z_$][\w$]*["']?\s*:)`); // no group: split() would keep it
+const PAIR = new RegExp(String.raw`^\s*${KEY}\s*:\s*(.*?)\s*$`);
+
 /**
- * An object printed by a console, three.js's `Vector3 {x: 1, y: 2, z: 3}` or `Quaternion {_x: …, _y: …,
- * _z: …, _w: …}` (other keys, as `isQuaternion: true`, skipped): its numbers in x, y, z, w order, as
- * text to read on; null when the braces hold no such keys (a plain `{1; 0; 0}`).
+ * An object printed by a console or written as JSON, three.js's `Vector3 {x: 1, y: 2, z: 3}`,
+ * `Quaternion {_x: …, _y: …, _z: …, _w: …}`, `{"w": 1, "x": 0, …}`, or the lines of an expanded
+ * object (`_x: 0 ; _y: 0.7071 ; …`), other keys (as `isQuaternion: true`) skipped: its numbers by
+ * their names, in x, y, z, w order, as text to read on; null when it holds no such keys (a plain `{1; 0; 0}`).
  */
 function objectValues(body: string): string | null {
-  const pairs = body.split(/,\s*(?=[A-Za-z_$][\w$]*\s*:)/).map((pair) => /^\s*([A-Za-z_$][\w$]*)\s*:\s*(.*?)\s*$/.exec(pair));
+  const pairs = body.split(PAIR_START).map((pair) => PAIR.exec(pair));
   if (pairs.some((pair) => pair === null)) return null;
   const axes = pairs.filter((pair) => /^_?[xyzw]$/.test(pair![1]!)).map((pair) => ({ axis: 'xyzw'.indexOf(pair![1]!.replace('_', '')), value: pair![2]! }));
   if (axes.length < 2 || new Set(axes.map((a) => a.axis)).size !== axes.length) return null;
@@ -73,6 +79,7 @@ function read(text: string, lang: Lang): Reading | ParseError {
     .replace(/\b[A-Za-z_$][\w$]*\(\d+\)/g, ' ') // a console's length note: Float32Array(9) [ … ]
     .replace(/^\s*\(\d+\)(?=\s*[[{])/, ' '); //                            (9) [ … ]
   plain = plain.replace(/(?:[A-Za-z_$][\w$]*\s*)?\{([^{}]*)\}/, (whole, body: string) => objectValues(body) ?? whole);
+  if (!/[{}]/.test(plain) && /:/.test(plain)) plain = objectValues(plain) ?? plain; // an expanded object's lines, without braces
   const cells = /\t/.test(plain) && !/,\s/.test(plain);
   if (cells && lang === 'en') {
     // `1,250` alone could be a thousand; a cell that cannot be a thousands group (`0,682`, `0,5`) says the commas are decimal
@@ -106,6 +113,14 @@ function read(text: string, lang: Lang): Reading | ParseError {
   const tight = between.findIndex((p, i) => p.kind === 'gap' && p.text === ',' && isNumber(between[i - 1]!) && isNumber(between[i + 1]!));
   const spaced = between.some((p, i) => p.kind === 'gap' && !/[,|│]/.test(p.text) && isNumber(between[i - 1]!) && isNumber(between[i + 1]!));
   if (tight > 0 && spaced) return { ok: false, key: 'input.mixedSeparators', vars: { text: `${between[tight - 1]!.text},${between[tight + 1]!.text}` } };
+  // `1,,2` or `1 ; ; 2`: a number left out, most likely; never read as if the separators were one
+  const previous = (i: number) => between.slice(0, i).reverse().find((q) => q.kind !== 'gap');
+  const empty = between.findIndex((p, i) => (p.kind === 'gap' && /,[^\S\n]*,/.test(p.text)) || (p.text === ';' && previous(i)?.text === ';'));
+  if (empty > 0) {
+    const before = between.slice(0, empty).reverse().find(isNumber)!.text;
+    const after = between.slice(empty).find(isNumber)!.text;
+    return { ok: false, key: 'input.emptyEntry', vars: { before, after, text: pieces.slice(first, last + 1).map((p) => p.text).join('').slice(0, 40) } };
+  }
 
   const values: number[] = [];
   const rowCounts: number[] = [];
@@ -184,7 +199,10 @@ export type MatrixOrder = 'rows' | 'columns';
 export interface WholeMatrix {
   /** size × size, row by row. */
   readonly rows: number[][];
-  /** How many numbers were read: size², or 16 for a 3×3 (its upper-left block is taken). */
+  /**
+   * How many numbers were read: size²; or 16 for a 3×3 (its upper-left block is taken); or, for a 4×4,
+   * 9 (a 3×3: the linear part) or 12 (a 3×4: [R | t]), the rest of the identity around them.
+   */
   readonly count: number;
   readonly order: MatrixOrder;
   /** 'named': the text names a layout (`name`); 'nested': it gives its rows; 'lecture': a flat list, read as the lecture writes; 'chosen': the reader chose. */
@@ -214,9 +232,13 @@ function namedOrder(text: string): { order: MatrixOrder; name: string } | null {
   return null;
 }
 
+/** The shape of a whole matrix of `count` numbers, rows × columns: 3×3, 3×4 ([R | t], its last row left out) or 4×4. */
+const SHAPES: Readonly<Record<number, readonly [number, number]>> = { 9: [3, 3], 12: [3, 4], 16: [4, 4] };
+
 /**
  * One row of a size×size matrix, or the whole matrix pasted in one field: size² numbers (or 16 for a
- * 3×3, whose upper-left 3×3 block is taken). Nested forms (rows in brackets, `;` between rows, one row
+ * 3×3, whose upper-left 3×3 block is taken; or 9 or 12 for a 4×4, a 3×3 linear part or a 3×4 [R | t],
+ * completed by the identity's last row and column). Nested forms (rows in brackets, `;` between rows, one row
  * per line) are rows; code that names a column-major layout (`.elements`, `fromValues`, `mat3(…)`) is
  * columns; a flat list is read row by row, as the lecture writes, unless `order` says otherwise.
  */
@@ -225,18 +247,18 @@ export function parseMatrix(text: string, size: 3 | 4, lang: Lang, order?: Matri
   if ('ok' in reading) return reading;
   const { values, rowCounts } = reading;
   if (values.length === size) return { ok: true, kind: 'row', values };
-  const side = values.length === 9 ? 3 : values.length === 16 ? 4 : 0;
-  if (side < size) {
+  const [height, width] = SHAPES[values.length] ?? [0, 0];
+  if (height === 0 || (size === 3 && width !== height)) {
     return values.length === 0
       ? { ok: false, key: 'input.empty', vars: { expected: size } }
       : { ok: false, key: size === 3 ? 'input.wrongCountMatrix3' : 'input.wrongCountMatrix4', vars: { count: values.length, read: readAs(values, lang) } };
   }
   const named = namedOrder(normalize(text));
-  const nested = rowCounts.length === side && rowCounts.every((k) => k === side);
+  const nested = rowCounts.length === height && rowCounts.every((k) => k === width);
   const how: Pick<WholeMatrix, 'order' | 'why' | 'name'> = order ? { order, why: 'chosen', name: null }
     : named ? { ...named, why: 'named' }
     : { order: 'rows', why: nested ? 'nested' : 'lecture', name: null };
-  const at = (r: number, c: number) => values[how.order === 'rows' ? r * side + c : c * side + r]!;
+  const at = (r: number, c: number) => (r < height && c < width ? values[how.order === 'rows' ? r * width + c : c * height + r]! : r === c ? 1 : 0);
   const rows = Array.from({ length: size }, (_, r) => Array.from({ length: size }, (_, c) => at(r, c)));
   return { ok: true, kind: 'whole', whole: { rows, count: values.length, ...how } };
 }

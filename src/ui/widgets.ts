@@ -180,10 +180,23 @@ export interface NumbersFieldOptions {
 export type FieldAnswer = string | { readonly note: string } | null;
 
 type TextField = Widget<readonly number[]> & {
-  /** `force`: also while the field has the focus (after the field's own text was taken apart). */
+  /**
+   * `force`: also while the field has the focus (after the field's own text was taken apart). Text
+   * typed that reads as these values stays as typed (`1e-300, 1, 1` is not rewritten `0.0000, 1.0000, 1.0000`).
+   */
   set(values: readonly number[], force?: boolean): void;
   showError(text: string | null): void;
+  /**
+   * The numbers read from `text`, each one whose text is still the one the field showed for a value
+   * replaced by that value itself: the shown digits of a value never replace it (editing y of a shown
+   * `0.0000, 1.0000, 1.0000` that holds 1e-300 keeps 1e-300).
+   */
+  keep(text: string, values: readonly number[]): number[];
 };
+
+/** Equal to rounding: a text typed in radians and the degrees it is held in may differ in the last bit. */
+const sameNumbers = (a: readonly number[], b: readonly number[]) =>
+  a.length === b.length && a.every((x, i) => Object.is(x, b[i]) || Math.abs(x - b[i]!) <= 1e-15 * Math.abs(x));
 
 type Parsed<T> = { readonly ok: true; readonly value: T } | ParseError;
 
@@ -199,19 +212,27 @@ function outOfRange(values: readonly number[], range: readonly [number, number] 
   return { ok: false, key: 'input.outOfRange', vars: { value: text(outside), min: text(min), max: text(max) } };
 }
 
+/** The errors of a text that is numbers, only not as many as the field takes: a paste of some of them is part of what is being typed. */
+const COUNT_KEYS: ReadonlySet<MessageKey> = new Set<MessageKey>(['input.wrongCount', 'input.wrongCountComma', 'input.wrongCountOne', 'input.wrongCountOneComma',
+  'input.wrongCountMatrix3', 'input.wrongCountMatrix4', 'input.empty', 'input.emptyOne']);
+
 /** A text field of numbers: parsed on change or Enter, its error shown under it, the last valid value kept. */
-function textField<T>(label: string, o: { t: Translate; lang: Lang; digits?: number }, parse: (text: string) => Parsed<T>, onCommit: (value: T) => FieldAnswer, hint?: HTMLElement): TextField {
+function textField<T>(label: string, o: { t: Translate; lang: Lang; digits?: number }, parse: (text: string) => Parsed<T>, onCommit: (value: T) => FieldAnswer, hint: HTMLElement | undefined,
+  numbers: (text: string) => readonly number[] | null): TextField {
   const id = uid('numbers');
   const field = h('input', { type: 'text', id, inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false', class: 'numbers-field' });
   const msg = fieldMessage(field, hint ? [hint] : []);
   msg.clearWhenValid((text) => parse(text).ok);
   const el = h('div', { class: 'numbers' }, h('label', { for: id, text: label }), field, hint, msg.el);
   let taken = ''; // the text last taken or shown: Enter fires a second, native change, which must not take it again
+  let shown: { readonly tokens: readonly string[]; readonly values: readonly number[] } | null = null; // what the field last wrote, value by value
+  const separator = o.lang === 'fr' ? ' ; ' : ', '; // fieldText's
   field.addEventListener('change', () => {
     if (field.value === taken) return;
     const parsed = parse(field.value);
     if (!parsed.ok) return msg.error(message(o.t, parsed));
     taken = field.value;
+    shown = null; // the text is now the reader's own
     const answer = onCommit(parsed.value);
     if (answer !== null && typeof answer === 'object') msg.note(answer.note);
     else msg.error(answer);
@@ -221,14 +242,23 @@ function textField<T>(label: string, o: { t: Translate; lang: Lang; digits?: num
   });
   // A one-line field drops or blanks the line breaks of a paste: keep them as ';', which still separates rows.
   // A paste that is a whole value by itself (a vector, a whole matrix) replaces the field's text and is
-  // taken at once: added to the numbers already there it would be neither.
+  // taken at once: added to the numbers already there it would be neither. A paste that is not numbers
+  // (and does not complete the text into some) is refused where it was pasted: the text stays as it was.
   field.addEventListener('paste', (e) => {
     const text = (e.clipboardData?.getData('text/plain') ?? '').trim();
     const oneLine = text.replace(/\s*[\r\n]+\s*/g, ' ; ');
-    if (text !== '' && parse(oneLine).ok) {
+    if (text === '') return;
+    const alone = parse(oneLine);
+    if (alone.ok) {
       e.preventDefault();
       field.value = oneLine;
       field.dispatchEvent(new Event('change'));
+      return;
+    }
+    const [start, end] = [field.selectionStart ?? field.value.length, field.selectionEnd ?? field.value.length];
+    if (!COUNT_KEYS.has(alone.key) && !parse(field.value.slice(0, start) + oneLine + field.value.slice(end)).ok) {
+      e.preventDefault();
+      msg.error(o.t('input.pasteRefused', { text: oneLine.slice(0, 60), reason: message(o.t, alone) }));
       return;
     }
     if (!/[\r\n]/.test(text)) return;
@@ -239,10 +269,18 @@ function textField<T>(label: string, o: { t: Translate; lang: Lang; digits?: num
     el,
     set(values, force = false) {
       if (!force && document.activeElement === field) return;
-      field.value = taken = fieldText(values, o.lang, o.digits ?? 4);
       msg.error(null); // the field now shows a valid value: an error about earlier text no longer applies
+      const typed = field.value === taken ? numbers(taken) : null;
+      if (!force && typed && sameNumbers(typed, values)) return; // kept as typed
+      field.value = taken = fieldText(values, o.lang, o.digits ?? 4);
+      shown = { tokens: taken.split(separator), values };
     },
     showError: (text) => msg.error(text),
+    keep(text, values) {
+      const tokens = text.split(separator).map((token) => token.trim());
+      if (!shown || tokens.length !== shown.tokens.length || values.length !== shown.values.length) return [...values];
+      return values.map((x, i) => (tokens[i] === shown!.tokens[i] ? shown!.values[i]! : x));
+    },
   };
 }
 
@@ -257,7 +295,10 @@ export function numbersField(o: NumbersFieldOptions): TextField {
   // field reads it (`pi/2`, `-π/4`, `90°`, or a message on the wrong unit). `3 pi / 4` and `90 deg` are one piece.
   const parse = (text: string): Parsed<number[]> => {
     const list = parseNumbers(text, o.count, o.lang);
-    if (list.ok) return { ok: true, value: rad ? list.values.map((x) => (x * 180) / Math.PI) : list.values };
+    if (list.ok) {
+      const values = field.keep(text, list.values);
+      return { ok: true, value: rad ? values.map((x) => (x * 180) / Math.PI) : values };
+    }
     if (!unit || list.key !== 'input.invalidNumber') return list;
     const pieces = text.replace(/[[\](){}]/g, ' ').replace(/\s*([*/])\s*/g, '$1').replace(/(\d)\s+(?=pi|π)/gi, '$1').replace(/\s+(?=°|(?:deg|rad)(?![a-z]))/gi, '')
       .split(o.lang === 'fr' ? /[\s;|]+|,(?=\s)/ : /[\s,;|]+/).filter((piece) => piece !== '');
@@ -277,7 +318,10 @@ export function numbersField(o: NumbersFieldOptions): TextField {
   };
   const hint = h('p', { class: 'hint', id: uid('hint'), text: rad ? o.t('input.radiansHint') : o.t('input.numbersHint', { example: exampleText(o.count, o.lang) }) });
   const label = unit ? `${o.label} (${rad ? 'rad' : '°'})` : o.label;
-  const field = textField(label, { ...o, digits: rad ? 4 : o.digits }, inRange, o.onCommit, hint);
+  const field: TextField = textField(label, { ...o, digits: rad ? 4 : o.digits }, inRange, o.onCommit, hint, (text) => {
+    const parsed = parse(text);
+    return parsed.ok ? parsed.value.map(shown) : null; // in the field's unit, as `set` is given them
+  });
   if (!rad) return field;
   return { ...field, set: (valuesDeg: readonly number[], force?: boolean) => field.set(valuesDeg.map((x) => (x * Math.PI) / 180), force) };
 }
@@ -326,7 +370,8 @@ export function matrixField(o: MatrixFieldOptions): Widget<readonly (readonly nu
     readLine.hidden = next === null;
     if (!next) return;
     const { whole } = next;
-    setText(readText, [o.t(readAsKey(whole), { count: whole.count, name: whole.name ?? '' }), whole.count > n * n ? o.t('input.readBlock') : ''].join(' ').trim());
+    const completed = whole.count === 9 ? 'input.readLinear' : 'input.readAffine'; // into a 4×4
+    setText(readText, [o.t(readAsKey(whole), { count: whole.count, name: whole.name ?? '' }), whole.count > n * n ? o.t('input.readBlock') : whole.count < n * n ? o.t(completed) : ''].join(' ').trim());
     setText(readOther, o.t(whole.order === 'rows' ? 'input.readAsColumns' : 'input.readAsRows'));
   };
   const commit = (next: number[][]) => {
@@ -346,9 +391,10 @@ export function matrixField(o: MatrixFieldOptions): Widget<readonly (readonly nu
     }
     return error;
   };
-  const rows = draft.map((_, r) => textField(o.t('input.row', { n: r + 1 }), o, (text) => {
-    const parsed = parseMatrix(text, n, o.lang);
-    if (!parsed.ok) return parsed;
+  const rows: TextField[] = draft.map((_, r) => textField(o.t('input.row', { n: r + 1 }), o, (text) => {
+    const read = parseMatrix(text, n, o.lang);
+    if (!read.ok) return read;
+    const parsed = read.kind === 'row' ? { ...read, values: rows[r]!.keep(text, read.values) } : read;
     return outOfRange(parsed.kind === 'row' ? parsed.values : parsed.whole.rows.flat(), o.range, o.lang) ?? { ok: true, value: { parsed, text } };
   }, ({ parsed, text }) => {
     if (parsed.kind === 'whole') return takeWhole(r, text, parsed.whole);
@@ -357,6 +403,17 @@ export function matrixField(o: MatrixFieldOptions): Widget<readonly (readonly nu
     const error = commit(next);
     if (error === null) draft = next;
     return error;
+  }, undefined, (text) => {
+    const read = parseMatrix(text, n, o.lang);
+    return read.ok && read.kind === 'row' ? read.values : null;
+  }));
+  // The line says how a whole matrix is read as soon as a row holds one, not when it is committed on blur:
+  // appearing then, it would move what is under it between mousedown and mouseup, and the click is lost
+  rows.forEach((row, r) => row.el.addEventListener('input', (e) => {
+    const text = (e.target as HTMLInputElement).value;
+    const parsed = parseMatrix(text, n, o.lang);
+    if (parsed.ok && parsed.kind === 'whole') showPaste({ text, row: r, whole: parsed.whole });
+    else if (paste?.row === r) showPaste(null);
   }));
   readOther.addEventListener('click', () => {
     if (!paste) return;

@@ -185,7 +185,7 @@ test.describe('angle fields', () => {
     await beta.press('Enter');
     await expect(beta).toHaveValue('80.00');
     await expect(page.getByText('100° is outside −90° to 90°: the same rotation is shown, with 80° here')).toBeVisible();
-    await expect(page).toHaveURL(/euler=-?180,80,-150(&|$)/);
+    await expect(page).toHaveURL(/euler=-?180,80(\.0000000000000\d)?,-1(50|49\.9999999999999\d)(&|$)/); // every digit of the canonical angles computed
   });
 
   test('a degree field says what pi means in degrees', async ({ page }) => {
@@ -209,5 +209,81 @@ test.describe('angle fields', () => {
     await alpha.press('Enter');
     await expect(page).toHaveURL(/euler=-180,0,0/);
     await expect(page.getByRole('slider', { name: 'α' })).toHaveValue('-180');
+  });
+});
+
+test.describe('a field never shows a number it does not hold (item 17)', () => {
+  test('typed 1e-300, 1, 1 stays as typed; editing another row or component keeps 1e-300 (M not made singular)', async ({ page }) => {
+    await page.goto('normals/?lang=en&m=1,0,0,0,1,0,0,0,1');
+    await page.locator('details.normals-m').evaluate((d) => void ((d as HTMLDetailsElement).open = true));
+    const row1 = page.getByRole('textbox', { name: 'Row 1' });
+    const row2 = page.getByRole('textbox', { name: 'Row 2' });
+    await row1.fill('1e-300, 1, 1');
+    await row1.press('Enter');
+    await expect(page).toHaveURL(/m=1e-300,1,1,0,1,0,0,0,1&/);
+    await row2.fill('0, 2, 0');
+    await row2.press('Enter');
+    await expect(page).toHaveURL(/m=1e-300,1,1,0,2,0,0,0,1&/);
+    await expect(row1).toHaveValue('1e-300, 1, 1');
+  });
+  test('a value shown with fewer digits than it holds is kept when another component of the field is edited', async ({ page }) => {
+    await page.goto('normals/?lang=en&m=1e-300,1,1,0,1,0,0,0,1');
+    await page.locator('details.normals-m').evaluate((d) => void ((d as HTMLDetailsElement).open = true));
+    const row1 = page.getByRole('textbox', { name: 'Row 1' });
+    const shown = await row1.inputValue();
+    expect(shown.split(', ')).toHaveLength(3);
+    await row1.fill(shown.split(', ').map((x, i) => (i === 1 ? '2' : x)).join(', '));
+    await row1.press('Enter');
+    await expect(page).toHaveURL(/m=1e-300,2,1,0,1,0,0,0,1&/);
+  });
+});
+
+test.describe('pasting and typing (item 19)', () => {
+  test('1,,2,3 is refused, said where, and the state kept', async ({ page }) => {
+    await page.goto('representations/?lang=en&euler=0,0,0');
+    const q = page.getByLabel(Q, { exact: true });
+    await q.fill('1,,2,3');
+    await q.press('Enter');
+    await expect(page.getByText('A number is missing between 1 and 2 in “1,,2,3”: type it, or remove a separator.')).toBeVisible();
+    await expect(angle(page, 'γ')).toHaveValue('0.00');
+  });
+  test('JSON with quoted keys and three.js console lines are read by component name', async ({ page }) => {
+    await page.goto('representations/?lang=en&euler=0,0,0');
+    const q = page.getByLabel(Q, { exact: true });
+    await paste(page, q, '{"w":0.7071067811865476,"x":0,"y":0,"z":0.7071067811865476}');
+    await expect(angle(page, 'γ')).toHaveValue('90.00');
+    await paste(page, q, '_x: 0\n_y: 0\n_z: 0\n_w: 1');
+    await expect(angle(page, 'γ')).toHaveValue('0.00');
+  });
+  test('a refused paste leaves the old text and quotes what was pasted', async ({ page }) => {
+    await page.goto('representations/?lang=en&euler=0,0,0');
+    const q = page.getByLabel(Q, { exact: true });
+    await q.fill('0, 0, 0, 1');
+    await page.evaluate((t) => navigator.clipboard.writeText(t), 'hello');
+    await q.focus();
+    await page.keyboard.press('End');
+    await page.keyboard.press('ControlOrMeta+V');
+    await expect(q).toHaveValue('0, 0, 0, 1');
+    await expect(page.getByText('Not pasted (the field keeps its text): “hello”. Not a number: “hello”.')).toBeVisible();
+  });
+  test('a 3×4 [R | t] pasted into a 4×4 row is taken, its last row 0, 0, 0, 1, and the page says so', async ({ page }) => {
+    await page.goto('affine/?lang=en');
+    await page.locator('details.key-matrix').first().evaluate((d) => void ((d as HTMLDetailsElement).open = true));
+    const key = page.getByRole('group', { name: 'M₁ as a 4×4 matrix' });
+    await paste(page, key.getByRole('textbox', { name: 'Row 1' }), '[[0, -1, 0, 5], [1, 0, 0, 6], [0, 0, 1, 7]]');
+    await expect(key.getByText('Read 12 numbers row by row, as the text gives its rows. A 3×4 matrix [R | t]: its last row is 0, 0, 0, 1.')).toBeVisible();
+    await expect(key.getByRole('textbox', { name: 'Row 4' })).toHaveValue('0.0000, 0.0000, 0.0000, 1.0000');
+    await expect(key.getByRole('textbox', { name: 'Row 1' })).toHaveValue('0.0000, -1.0000, 0.0000, 5.0000');
+    await paste(page, key.getByRole('textbox', { name: 'Row 2' }), '[[2, 0, 0], [0, 1, 0], [0, 0, 1]]');
+    await expect(key.getByText('A 3×3 matrix: taken as the linear part, with no translation')).toBeVisible();
+    await expect(key.getByRole('textbox', { name: 'Row 1' })).toHaveValue('2.0000, 0.0000, 0.0000, 0.0000');
+  });
+  test('exercises: a numpy matrix typed into Row 1, then the first click on Check checks (no layout shift on blur)', async ({ page }) => {
+    await page.goto('exercises/?lang=en&ex=normal-matrix&seed=1');
+    const row1 = page.getByRole('textbox', { name: 'Row 1' });
+    await row1.fill('array([[1., 0., 0.], [0., 1., 0.], [0., 0., 1.]])'); // typed or dropped: no paste event
+    await expect(page.getByText('Read 9 numbers row by row, as the text gives its rows.')).toBeVisible();
+    await page.getByRole('button', { name: 'Check' }).click();
+    await expect(page.locator('.ex-verdict').first()).toHaveText(/^[✓✗]/);
   });
 });

@@ -127,6 +127,9 @@ for (const p of PAGES) {
         await expect(page.locator('html')).toHaveAttribute('lang', lang);
         if (p.slider) expect(await distinctColors(page)).toBeGreaterThan(20);
         const results = await new AxeBuilder({ page }).analyze();
+        // axe 4.14 runs WCAG 2.5.3 (label-content-name-mismatch: a link's name holds its visible text, “click rad”); it applies to the °/rad links
+        const ran = p.noView ? [...results.passes, ...results.violations, ...results.incomplete, ...results.inapplicable] : results.passes;
+        expect(ran.map((r) => r.id)).toContain('label-content-name-mismatch');
         const serious = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
         expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(' | ')}`)).toEqual([]);
         expect(consoleErrors).toEqual([]);

@@ -188,7 +188,8 @@ describe('a matrix: one row, or the whole matrix pasted in any row', () => {
   });
   it('says what is wrong with anything else, and how it was read', () => {
     expect(said(parseMatrix('1, 2', 3, 'en'))).toBe('Expected 3 numbers for a row, or 9 or 16 for a whole matrix; got 2: read as 1 | 2.');
-    expect(said(parseMatrix('1 2 3 4 5 6 7 8 9', 4, 'en'))).toBe('Expected 4 numbers for a row, or 16 for the whole matrix; got 9: read as 1 | 2 | 3 | 4 | 5 | 6 | 7 | 8 | 9.');
+    expect(said(parseMatrix('1 2 3 4 5 6 7 8', 4, 'en'))).toBe('Expected 4 numbers for a row, or a whole matrix: 16 numbers, or 9 (a 3×3: the linear part) or 12 (a 3×4: [R | t]); got 8: read as 1 | 2 | 3 | 4 | 5 | 6 | 7 | 8.');
+    expect(said(parseMatrix('1 2 3 4 5 6 7 8 9 10 11 12', 3, 'en'))).toMatch(/^Expected 3 numbers for a row, or 9 or 16/); // a 3×4 has no 3×3 of its own
     const r = parseMatrix('1, x, 3', 3, 'en');
     expect(r.ok === false && r.key).toBe('input.invalidNumber');
     const html = parseMatrix('<b>1</b>, 2, 3', 3, 'en');
@@ -269,5 +270,43 @@ describe('matrix readout layouts', () => {
       expect(t('readout.threeSetWhy', { n: 3, count: 9 })).toContain(' 9 ');
       expect(t('readout.glslWhy', { n: 4, count: 16 })).toContain('mat4(…)');
     }
+  });
+});
+
+describe('pasting and typing (item 19)', () => {
+  it.each([['1,,2,3', 'en', '1', '2'], ['1, , 2, 3', 'en', '1', '2'], ['0, 0,, 1', 'en', '0', '1'], ['1 ; ; 2 ; 3', 'fr', '1', '2'], ['1,5 ; 2,,3 ; 4', 'fr', '2', '3']] as const)(
+    'an empty entry is refused, said where: %j', (text, lang, before, after) => {
+      const r = parseNumbers(text, 3, lang);
+      expect(r.ok === false && r.key).toBe('input.emptyEntry');
+      expect(r.ok === false && r.vars).toMatchObject({ before, after });
+      expect(parseNumbers(text, 4, lang).ok).toBe(false); // never (1, 2, 3) silently
+    });
+  it('says it in words, quoting the text', () => {
+    expect(said(parseNumbers('1,,2,3', 4, 'en'))).toBe('A number is missing between 1 and 2 in “1,,2,3”: type it, or remove a separator.');
+    expect(said(parseNumbers('1 ; ; 2 ; 3', 4, 'fr'), 'fr')).toBe('Il manque un nombre entre 1 et 2 dans « 1 ; ; 2 ; 3 » : tapez-le, ou retirez un séparateur.');
+  });
+  it('one separator, a trailing comma or blank lines are still fine', () => {
+    expect(parseNumbers('[1, 2, 3,]', 3, 'en')).toEqual(ok([1, 2, 3]));
+    expect(parseNumbers('1, 2 ; 3', 3, 'en')).toEqual(ok([1, 2, 3]));
+    expect(whole(parseMatrix('1 0 0\n\n0 1 0\n\n0 0 1\n', 3, 'en')).rows).toEqual([[1, 0, 0], [0, 1, 0], [0, 0, 1]]);
+  });
+  it('JSON with quoted keys and three.js console lines, components by name, in x, y, z, w order', () => {
+    expect(parseNumbers('{"w":1,"x":0,"y":0.5,"z":-2}', 4, 'en')).toEqual(ok([0, 0.5, -2, 1]));
+    expect(parseNumbers("{'x': 1, 'y': 2, 'z': 3}", 3, 'fr')).toEqual(ok([1, 2, 3]));
+    expect(parseNumbers('{ "x": 1e-7, "y": 0, "z": 1 }', 3, 'en')).toEqual(ok([1e-7, 0, 1]));
+    expect(parseNumbers('_x: 0, _y: 0.7071, _z: 0, _w: 0.7071', 4, 'en')).toEqual(ok([0, 0.7071, 0, 0.7071]));
+    expect(parseNumbers('_x: 0 ; _y: 0 ; _z: 0.7071 ; _w: 0.7071', 4, 'en')).toEqual(ok([0, 0, 0.7071, 0.7071])); // an expanded object's lines, pasted
+    expect(parseNumbers('Quaternion {"_w": 1, "_x": 0, "_y": 0, "_z": 0}', 4, 'en')).toEqual(ok([0, 0, 0, 1]));
+    expect(parseNumbers('{"x": 1, "y": 2}', 3, 'en').ok).toBe(false); // two components for three: said, not filled
+  });
+  it('a 3×3 pasted into a 4×4 row is its linear part, a 3×4 its [R | t]; the rest is the identity’s', () => {
+    expect(whole(parseMatrix('[[0, -1, 0], [1, 0, 0], [0, 0, 1]]', 4, 'en'))).toMatchObject({
+      rows: [[0, -1, 0, 0], [1, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], count: 9, why: 'nested' });
+    expect(whole(parseMatrix('[[1, 0, 0, 5], [0, 1, 0, 6], [0, 0, 1, 7]]', 4, 'en'))).toMatchObject({
+      rows: [[1, 0, 0, 5], [0, 1, 0, 6], [0, 0, 1, 7], [0, 0, 0, 1]], count: 12, why: 'nested' });
+    expect(whole(parseMatrix('1 2 3 4 5 6 7 8 9 10 11 12', 4, 'en')).rows).toEqual([[1, 2, 3, 4], [5, 6, 7, 8], [9, 10, 11, 12], [0, 0, 0, 1]]);
+    // named column-major: 4 columns of 3
+    expect(whole(parseMatrix('mat3(1, 2, 3, 4, 5, 6, 7, 8, 9)', 4, 'en')).rows).toEqual([[1, 4, 7, 0], [2, 5, 8, 0], [3, 6, 9, 0], [0, 0, 0, 1]]);
+    expect(whole(parseMatrix('1 2 3 4 5 6 7 8 9 10 11 12', 4, 'en', 'columns')).rows).toEqual([[1, 4, 7, 10], [2, 5, 8, 11], [3, 6, 9, 12], [0, 0, 0, 1]]);
   });
 });
