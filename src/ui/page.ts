@@ -3,12 +3,14 @@
  * Also the site frame (header, language switch, embed code, footer), `?embed=1`, `?lang=`, URL state,
  * notices for ignored parameters, and the postMessage protocol of DESIGN.md.
  */
-import { detectLang, LANGS, translator, type AngleUnit, type Lang, type MessageKey, type PageCatalog, type Translate } from '../i18n';
+import { detectLang, formatNumber, LANGS, listSeparator, translator, type AngleUnit, type Lang, type MessageKey, type PageCatalog, type Translate } from '../i18n';
 import { h, setText } from './dom';
 import { iframeCode } from './embed';
 import { galleryHref, siblingHref } from './links';
 import { lectureNeighbours } from '../catalog';
 import { urlNumber, urlNumbers } from './url';
+import { parseNumbers } from './parse';
+import { looksLikeRadians } from './angle-units';
 import './styles.css';
 
 export interface PageMeta {
@@ -68,6 +70,8 @@ export interface PageDefinition<S, D> {
   readonly follow?: (current: S, next: S, named: ReadonlySet<string>) => S;
   /** false: the page shows no angle in the reader's unit (the exercises are in degrees): no °/rad switch. */
   readonly angleUnits?: boolean;
+  /** The URL parameters that are angles (in degrees, as every URL angle): with `?units=rad`, one that looks like radians is asked about. */
+  readonly angleParams?: readonly string[];
   /**
    * false: a page without a 3D view (the exercises), whose compact embed is its main card reflowing
    * to the host's width; by default the compact 1024-px layout (view beside controls) is zoomed down.
@@ -244,6 +248,26 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
     const notice = h('p', { class: 'notice' }, t('notice.ignored', { name: name.slice(0, 40), reason: t(reason.key, reason.vars) }), ' ', dismiss);
     dismiss.addEventListener('click', () => notice.remove());
     notices.append(notice);
+  }
+
+  // URL angles are in degrees whatever the unit shown: with units=rad, say so where it bites (angle=3.14159 is 3.14159°)
+  if (angleUnit === 'rad') {
+    for (const name of page.angleParams ?? []) {
+      const text = own.get(name);
+      if (text === null || parsed.ignored.some((i) => i.name === name)) continue;
+      const read = parseNumbers(text, text.split(',').length, 'en');
+      // every angle 0 or radian-like (at most 2π, not whole), and one not 0: euler=0,1.5708,0; never euler=0,45,3.5
+      if (!read.ok || !read.values.every((x) => x === 0 || looksLikeRadians(x)) || read.values.every((x) => x === 0)) continue;
+      const list = (values: readonly number[], digits: number) => values.map((x) => formatNumber(x, lang, digits)).join(listSeparator(lang));
+      const asRadians = new URLSearchParams(url.searchParams);
+      asRadians.set(name, urlNumbers(read.values.map((x) => (x * 180) / Math.PI)));
+      const dismiss = h('button', { type: 'button', class: 'quiet', text: t('notice.dismiss') });
+      const vars = { name, value: text, rad: list(read.values.map((x) => (x * Math.PI) / 180), 4), deg: list(read.values.map((x) => (x * 180) / Math.PI), 2) };
+      const notice = h('p', { class: 'notice' }, t('notice.degreesInUrl', vars), ' ',
+        h('a', { href: `${base}?${asRadians.toString().replace(/%2C/gi, ',')}`, text: t('notice.meantRadians', vars) }), ' ', dismiss);
+      dismiss.addEventListener('click', () => notice.remove());
+      notices.append(notice);
+    }
   }
 
   const inIframe = window.parent !== window;

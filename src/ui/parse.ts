@@ -20,6 +20,7 @@
  * `Float32Array(9) […]`, `R =`) is skipped. What the fields show reads back as the same numbers.
  */
 import { formatNumber, type AngleUnit, type Lang, type MessageKey } from '../i18n';
+import { EXACT_REDUCTION_ABOVE_RAD, reduceRadians } from './angle-units';
 
 export type ParseError = { readonly ok: false; readonly key: MessageKey; readonly vars: Record<string, string | number> };
 export type ParseResult = { readonly ok: true; readonly values: number[] } | ParseError;
@@ -270,7 +271,7 @@ export function parseMatrix(text: string, size: 3 | 4, lang: Lang, order?: Matri
  * `convert`, an angle marked with the other unit (`1.5708 rad`, `pi/2 rad` in degrees, `90°` in
  * radians) is taken, converted (a bare `pi/2` in degrees is still asked about: a slip, most likely).
  */
-export function parseAngle(text: string, lang: Lang, unit: AngleUnit, convert = false): { readonly ok: true; readonly deg: number } | ParseError {
+export function parseAngle(text: string, lang: Lang, unit: AngleUnit, convert = false): { readonly ok: true; readonly deg: number; readonly reduced?: true } | ParseError {
   let plain = normalize(text).trim();
   if (lang === 'fr') plain = frenchDecimalCommas(plain);
   const m = /^([+-]?)\s*((?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?)?\s*\*?\s*(pi|π)?\s*(?:\/\s*(\d+))?\s*(°|deg|rad)?$/i.exec(plain);
@@ -284,10 +285,16 @@ export function parseAngle(text: string, lang: Lang, unit: AngleUnit, convert = 
   if (!Number.isFinite(value)) return { ok: false, key: 'input.notFinite', vars: { text: text.trim().slice(0, 30) } };
   const radians = m[3] !== undefined || m[5]?.toLowerCase() === 'rad';
   const degrees = m[5] === '°' || m[5]?.toLowerCase() === 'deg';
-  if (convert && unit === 'deg' && m[5]?.toLowerCase() === 'rad') return { ok: true, deg: (value * 180) / Math.PI };
+  // a huge angle in radians is reduced modulo 2π exactly before it becomes degrees, which would lose it
+  const huge = Math.abs(value) > EXACT_REDUCTION_ABOVE_RAD;
+  const fromRadians = (): { readonly ok: true; readonly deg: number; readonly reduced?: true } => {
+    const deg = ((huge ? reduceRadians(value) : value) * 180) / Math.PI;
+    return huge ? { ok: true, deg, reduced: true } : { ok: true, deg };
+  };
+  if (convert && unit === 'deg' && m[5]?.toLowerCase() === 'rad') return fromRadians();
   if (convert && unit === 'rad' && degrees) return { ok: true, deg: value };
   const expression = text.trim().replace(/\s*(°|deg|rad)$/i, '').slice(0, 30);
   if (unit === 'deg' && radians) return { ok: false, key: 'input.radiansInDegrees', vars: { text: expression, deg: shortNumber((value * 180) / Math.PI, lang) } };
   if (unit === 'rad' && degrees) return { ok: false, key: 'input.degreesInRadians', vars: { text: expression, rad: shortNumber((value * Math.PI) / 180, lang) } };
-  return { ok: true, deg: unit === 'rad' ? (value * 180) / Math.PI : value };
+  return unit === 'rad' ? fromRadians() : { ok: true, deg: value };
 }

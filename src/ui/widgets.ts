@@ -2,6 +2,7 @@
 import { h, setText, uid } from './dom';
 import { decimalsFor, exampleText, fieldText, parseAngle, parseMatrix, parseNumbers, shortNumber, type ParseError, type WholeMatrix } from './parse';
 import { wrapDeg } from './euler-params';
+import { looksLikeDegrees, nearFractionOfPi, piText } from './angle-units';
 import { formatAngle, formatNumber, type AngleUnit, type Lang, type MessageKey, type Translate } from '../i18n';
 
 export interface Widget<T> {
@@ -17,11 +18,16 @@ export interface Widget<T> {
  * goes as soon as the text being typed is valid (`clearWhenValid`), not on blur: a message vanishing on
  * blur moves what is under it between mousedown and mouseup, and the click (on Check) is lost.
  */
-function fieldMessage(field: HTMLInputElement, hints: readonly HTMLElement[] = []): { el: HTMLElement; error(text: string | null): void; note(text: string | null): void; clearWhenValid(valid: (text: string) => boolean): void } {
+function fieldMessage(field: HTMLInputElement, hints: readonly HTMLElement[] = []): { el: HTMLElement; error(text: string | null): void; note(text: string | null, action?: Action): void; clearWhenValid(valid: (text: string) => boolean): void } {
   const el = h('p', { class: 'field-error', id: uid('error'), 'aria-live': 'polite' });
   field.setAttribute('aria-describedby', [...hints.map((hint) => hint.id), el.id].join(' '));
-  const show = (text: string | null, isError: boolean) => {
+  const show = (text: string | null, isError: boolean, action?: Action) => {
     setText(el, text ?? '');
+    if (text && action) {
+      const button = h('button', { type: 'button', class: 'quiet', text: action.label });
+      button.addEventListener('click', action.run);
+      el.append(' ', button);
+    }
     el.classList.toggle('note', !isError);
     if (text && isError) field.setAttribute('aria-invalid', 'true');
     else field.removeAttribute('aria-invalid');
@@ -29,10 +35,20 @@ function fieldMessage(field: HTMLInputElement, hints: readonly HTMLElement[] = [
   const clearWhenValid = (valid: (text: string) => boolean) => field.addEventListener('input', () => {
     if (field.getAttribute('aria-invalid') === 'true' && valid(field.value)) show(null, true);
   });
-  return { el, error: (text) => show(text, true), note: (text) => show(text, false), clearWhenValid };
+  return { el, error: (text) => show(text, true), note: (text, action) => show(text, false, action), clearWhenValid };
 }
 
-type Read = { readonly ok: true; readonly value: number } | { readonly ok: false; readonly message: string };
+/** A button in a field's note: what it says, and what it does. */
+interface Action {
+  readonly label: string;
+  readonly run: () => void;
+}
+
+/**
+ * A value read from a field: with `said`, what the reading did (a huge angle reduced), said instead of
+ * the page's note; with `ask`, another reading the value looks like (90 typed in radians: 90°?), offered.
+ */
+type Read = { readonly ok: true; readonly value: number; readonly said?: string; readonly ask?: { readonly text: string; readonly label: string; readonly value: number } } | { readonly ok: false; readonly message: string };
 
 /** How a slider's field shows and reads its value; the value itself stays in the slider's units. */
 interface FieldCodec {
@@ -110,7 +126,16 @@ export function slider(o: SliderOptions, codec: FieldCodec = numberCodec(o)): Wi
     if (!typed.ok) return msg.error(typed.message);
     commit(typed.value);
     field.value = codec.text(current); // what the page made of it, e.g. 720° → 0°
-    msg.note(fromPage === undefined ? null : codec.note(typed.value, fromPage, min, max));
+    const note = typed.said ?? (fromPage === undefined ? null : codec.note(typed.value, fromPage, min, max));
+    const { ask } = typed;
+    msg.note([note, ask?.text].filter((text) => text).join(' ') || null, ask && {
+      label: ask.label,
+      run: () => {
+        commit(ask.value);
+        field.value = codec.text(current);
+        msg.note(null);
+      },
+    });
   });
   field.addEventListener('keydown', (e) => {
     const steps = { ArrowUp: 10, ArrowDown: -10, PageUp: 100, PageDown: -100 }[e.key];
@@ -140,6 +165,20 @@ export function slider(o: SliderOptions, codec: FieldCodec = numberCodec(o)): Wi
  */
 export function angleSlider(o: { label: string; name: string; minDeg: number; maxDeg: number; t: Translate; lang: Lang; unit?: AngleUnit; onInput: (deg: number) => void }): ReturnType<typeof slider> {
   const unit = o.unit ?? 'deg';
+  // a plain number that looks like the other unit: 90 typed in radians (90°?), 3.1416 in degrees (π rad?)
+  const otherUnit = (text: string, deg: number): { ask?: { text: string; label: string; value: number } } => {
+    const plain = parseNumbers(text, 1, o.lang);
+    if (!plain.ok) return {};
+    const typed = plain.values[0]!;
+    if (unit === 'rad' && looksLikeDegrees(typed)) {
+      const vars = { deg: shortNumber(typed, o.lang), rad: formatNumber((typed * Math.PI) / 180, o.lang, 4) };
+      return { ask: { text: o.t('input.meantDegrees', vars), label: o.t('input.useDegrees', vars), value: typed } };
+    }
+    const fraction = unit === 'deg' ? nearFractionOfPi(deg) : null;
+    if (!fraction) return {};
+    const vars = { pi: piText(fraction.k, fraction.n), deg: shortNumber((180 * fraction.k) / fraction.n, o.lang) };
+    return { ask: { text: o.t('input.meantRadians', vars), label: o.t('input.useRadians', vars), value: (180 * fraction.k) / fraction.n } };
+  };
   const angle = (deg: number) => formatAngle(deg, o.lang, unit, unit === 'deg' ? decimalsFor(deg, 2) : 2);
   const same = (a: number, b: number) => Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a));
   return slider({ ...o, min: o.minDeg, max: o.maxDeg, step: 0.1, unit: unit === 'deg' ? '°' : 'rad', digits: 2 }, {
@@ -147,7 +186,9 @@ export function angleSlider(o: { label: string; name: string; minDeg: number; ma
     spoken: (deg) => formatAngle(deg, o.lang, unit, 1),
     read(text) {
       const parsed = parseAngle(text, o.lang, unit);
-      return parsed.ok ? { ok: true, value: parsed.deg } : { ok: false, message: message(o.t, parsed) };
+      if (!parsed.ok) return { ok: false, message: message(o.t, parsed) };
+      const said = parsed.reduced ? o.t('input.sameAngle', { typed: `${text.trim().slice(0, 30)} rad`, shown: angle(parsed.deg) }) : undefined;
+      return { ok: true, value: parsed.deg, ...(said ? { said } : {}), ...otherUnit(text, parsed.deg) };
     },
     note(typed, shown, min, max) {
       if (same(typed, shown)) return null;

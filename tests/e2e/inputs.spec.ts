@@ -287,3 +287,43 @@ test.describe('pasting and typing (item 19)', () => {
     await expect(page.locator('.ex-verdict').first()).toHaveText(/^[✓✗]/);
   });
 });
+
+test.describe('radians and degrees, where they bite (item 18)', () => {
+  test('?units=rad with a URL angle that looks like radians: the rule is said, and a link takes it as radians', async ({ page }) => {
+    await page.goto('axis-angle/?lang=en&angle=3.14159&units=rad');
+    await expect(page.getByText('Angles in a URL are in degrees, whatever the unit shown: angle=3.14159 is 3.14159°, that is 0.0548 rad.')).toBeVisible();
+    await expect(angle(page, 'θ', 'rad')).toHaveValue('0.0548');
+    await page.getByRole('link', { name: 'Did you mean 3.14159 rad = 180.00°?' }).click();
+    await expect(angle(page, 'θ', 'rad')).toHaveValue('3.1416');
+    await expect(page).toHaveURL(/angle=179\.999847960504\d*(&|$)/);
+    await expect(page.getByText('Angles in a URL are in degrees')).toHaveCount(0); // 180° is not asked about
+  });
+  test('90 typed in radians: the same angle as 2.0354 rad, or did you mean 90°? A button takes it', async ({ page }) => {
+    await page.goto('axis-angle/?lang=en&angle=30&units=rad');
+    const theta = angle(page, 'θ', 'rad');
+    await theta.fill('90');
+    await theta.press('Enter');
+    await expect(page.getByText('Did you mean 90° (1.5708 rad)?')).toBeVisible();
+    await page.getByRole('button', { name: 'Use 90°' }).click();
+    await expect(theta).toHaveValue('1.5708');
+    await expect(page).toHaveURL(/angle=90(&|$)/);
+  });
+  test('3.1416 typed in degrees: did you mean π rad = 180°? A button takes it', async ({ page }) => {
+    await page.goto('axis-angle/?lang=en&angle=30');
+    const theta = angle(page, 'θ');
+    await theta.fill('3.1416');
+    await theta.press('Enter');
+    await expect(page.getByText('Did you mean π rad = 180°?')).toBeVisible();
+    await page.getByRole('button', { name: 'Use π rad' }).click();
+    await expect(theta).toHaveValue('180.00');
+    await expect(page).toHaveURL(/angle=180(&|$)/);
+  });
+  test('1e300 rad is reduced exactly: 4.0993 rad, not 3.0718', async ({ page }) => {
+    await page.goto('axis-angle/?lang=en&angle=30&units=rad');
+    const theta = angle(page, 'θ', 'rad');
+    await theta.fill('1e300');
+    await theta.press('Enter');
+    await expect(page.getByText('1e300 rad is the same angle as 4.0993 rad.')).toBeVisible();
+    await expect(theta).toHaveValue(/^(4\.0993|-2\.1839)$/); // as the page shows it, within its range
+  });
+});

@@ -7,7 +7,7 @@ import { createView } from './view';
 import { createControls } from './controls';
 
 runPage<State, Derived>({
-  meta, messages, parse, serialize, derive, follow,
+  meta, messages, parse, serialize, derive, follow, angleParams: ['angle', 'twist'],
   mount(ctx) {
     const view = createView(ctx, (which, u) => controls.dragTo(which, u));
     const controls = createControls(ctx, { main: view.mainReadout, equivalences: view.equivalenceReadout, between: view.betweenReadout });

@@ -7,7 +7,7 @@ import { createView } from './view';
 import { createControls } from './controls';
 
 runPage<State, Derived>({
-  meta, messages, parse, serialize, derive, follow,
+  meta, messages, parse, serialize, derive, follow, angleParams: ['theta', 'phi', 'roll'],
   mount(ctx) {
     const view = createView(ctx, (dTheta, dPhi) => controls.orbit(dTheta, dPhi));
     const controls = createControls(ctx, { stuck: view.stuckReadout });

@@ -12,7 +12,7 @@ const en = {
   'lecturer.slideLabel': 'Slide {n}',
   'lecturer.nothing': 'Nothing to show',
   'lecturer.open': 'Open {page}',
-  'lecturer.openLabel': 'Open slide {n} on the page {page}',
+  'lecturer.openLabel': 'Open {page}: slide {n}', // the visible text first (WCAG 2.5.3)
   'lecturer.params': 'State: {params}',
   'lecturer.link': 'Link',
   'lecturer.linkOf': 'the link of slide {n}',
@@ -64,7 +64,7 @@ const fr: Record<keyof typeof en, string> = {
   'lecturer.slideLabel': 'Diapositive {n}',
   'lecturer.nothing': 'Rien à montrer',
   'lecturer.open': 'Ouvrir {page}',
-  'lecturer.openLabel': 'Ouvrir la diapositive {n} sur la page {page}',
+  'lecturer.openLabel': 'Ouvrir {page} : diapositive {n}',
   'lecturer.params': 'État : {params}',
   'lecturer.link': 'Lien',
   'lecturer.linkOf': 'le lien de la diapositive {n}',

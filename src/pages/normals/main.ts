@@ -7,7 +7,7 @@ import { createView } from './view';
 import { createControls } from './controls';
 
 runPage<State, Derived>({
-  meta, messages, parse, serialize, derive, follow,
+  meta, messages, parse, serialize, derive, follow, angleParams: ['turn'],
   mount(ctx) {
     const view = createView(ctx);
     const controls = createControls(ctx);
