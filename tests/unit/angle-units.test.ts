@@ -4,12 +4,12 @@ import fc from 'fast-check';
 import { looksLikeDegrees, looksLikeRadians, nearFractionOfPi, piText, reduceRadians } from '../../src/ui/angle-units';
 
 describe('reduceRadians: x mod 2π exactly, against values computed independently (mpmath, 400 digits)', () => {
-  it.each([
-    [1e300, 4.0993128230273538652], [1e22, 5.2630079146204995036], [2 ** 1000, 6.1233033169032636981],
-    [Number.MAX_VALUE, 3.1366306784390059653], [123456789, 1.4300726427748224562], [-1e300, 2.1838724841522326117],
-    [5e15, 4.2653052781709765126], [1e6, 5.9256211400938514329],
+  it.each([ // mpmath's 20 digits, as text: a literal that long is not a double
+    [1e300, '4.0993128230273538652'], [1e22, '5.2630079146204995036'], [2 ** 1000, '6.1233033169032636981'],
+    [Number.MAX_VALUE, '3.1366306784390059653'], [123456789, '1.4300726427748224562'], [-1e300, '2.1838724841522326117'],
+    [5e15, '4.2653052781709765126'], [1e6, '5.9256211400938514329'],
   ])('%d rad', (x, expected) => {
-    expect(reduceRadians(x)).toBeCloseTo(expected, 14);
+    expect(reduceRadians(x)).toBeCloseTo(Number(expected), 14);
   });
   it('1e300 is 4.0993 rad, not the 3.0718 of converting it to degrees first, then reducing modulo 360°', () => {
     expect(reduceRadians(1e300)).toBeCloseTo(4.0993, 4);

@@ -36,7 +36,7 @@ describe('axis-angle page: URL state', () => {
   it('a set-state naming only angle keeps everything else exactly (not as the URL rounds it)', () => {
     const current: State = { ...DEFAULT_STATE, u1: vec3.normalize([1, 2, 3]), axis: [Math.PI, 1, 0], view: 'terms' };
     const next = { ...parse(serialize(current)).state, angleDeg: 12 };
-    expect(next.u1).not.toEqual(current.u1); // the URL keeps 6 decimals
+    expect(next.u1).toEqual(current.u1); // the URL keeps every digit (issue 21, item 16)
     expect(follow(current, next, new Set(['angle']))).toEqual({ ...current, angleDeg: 12 });
     expect(follow(current, { ...next, view: 'between' }, new Set(['view', 'twist']))).toEqual({ ...current, view: 'between', twistDeg: next.twistDeg });
   });

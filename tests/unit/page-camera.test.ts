@@ -55,7 +55,7 @@ describe('camera page: URL state', () => {
   it('a set-state naming only theta keeps everything else exactly; from look-at it starts from the camera as it is', () => {
     const current: State = { ...DEFAULT_STATE, phiDeg: 71.123456789012, radius: Math.PI, p: [Math.E, 0, 1] };
     const next = { ...parse(serialize(current)).state, thetaDeg: 12 };
-    expect(next.phiDeg).not.toBe(current.phiDeg); // the URL keeps 10 digits
+    expect(next.phiDeg).toBe(current.phiDeg); // the URL keeps every digit (issue 21, item 16)
     expect(follow(current, next, new Set(['theta']))).toEqual({ ...current, thetaDeg: 12 });
     const look = lookAtState([0, 0, 4], [0, 0, 0], [0, 1, 0]);
     const moved = follow(look, { ...parse(serialize(look)).state, thetaDeg: 90 }, new Set(['theta']));
