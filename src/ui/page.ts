@@ -9,7 +9,7 @@ import { iframeCode } from './embed';
 import { galleryHref, siblingHref } from './links';
 import { lectureNeighbours } from '../catalog';
 import { urlNumber, urlNumbers } from './url';
-import { parseNumbers } from './parse';
+import { parseNumbers, shortNumber } from './parse';
 import { looksLikeRadians } from './angle-units';
 import './styles.css';
 
@@ -262,7 +262,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
       const asRadians = new URLSearchParams(url.searchParams);
       asRadians.set(name, urlNumbers(read.values.map((x) => (x * 180) / Math.PI)));
       const dismiss = h('button', { type: 'button', class: 'quiet', text: t('notice.dismiss') });
-      const vars = { name, value: text, rad: list(read.values.map((x) => (x * Math.PI) / 180), 4), deg: list(read.values.map((x) => (x * 180) / Math.PI), 2) };
+      const vars = { name, value: text, typed: read.values.map((x) => shortNumber(x, lang)).join(listSeparator(lang)), rad: list(read.values.map((x) => (x * Math.PI) / 180), 4), deg: list(read.values.map((x) => (x * 180) / Math.PI), 2) };
       const notice = h('p', { class: 'notice' }, t('notice.degreesInUrl', vars), ' ',
         h('a', { href: `${base}?${asRadians.toString().replace(/%2C/gi, ',')}`, text: t('notice.meantRadians', vars) }), ' ', dismiss);
       dismiss.addEventListener('click', () => notice.remove());

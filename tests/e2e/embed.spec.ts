@@ -33,7 +33,8 @@ test('embedded in a host page: set-state in, state and resize out', async ({ pag
   await expect(frame.getByRole('textbox', { name: 'β (°)' })).toHaveValue('90.00');
   await expect(frame.getByText('Gimbal lock: the outer and inner rings')).toBeVisible();
   await expect.poll(async () => (await received(page)).filter((m) => m.type === 'rotations:state').at(-1))
-    .toEqual({ type: 'rotations:state', page: 'euler', state: { conv: 'XYZ', euler: '5,90,15', to: '-80,30,150', t: '0.5' } });
+    // `to` is the default's canonical angles, computed: every digit of them (−80, 30, 150 to rounding) until they are kept as given
+    .toEqual({ type: 'rotations:state', page: 'euler', state: { conv: 'XYZ', euler: '5,90,15', to: expect.stringMatching(/^-80(\.0{10,}\d+)?,30(\.0{10,}\d+)?,(150|149\.9{10,}\d+)$/), t: '0.5' } });
   // garbage is answered, and changes nothing
   await send(page, { type: 'rotations:set-state', state: { euler: '<b>x</b>', tilt: 3, t: { no: 1 } } });
   await send(page, 'nonsense');
@@ -68,6 +69,7 @@ test('set-state takes a matrix as nested arrays, row by row, as its string form 
   const frame = page.frameLocator('#demo');
   await expect(frame.getByRole('slider', { name: 'θ' })).toBeVisible();
   await send(page, { type: 'rotations:set-state', state: { m: [[1, 2, 0], [0, 0.5, 0], [0, 0, 1]] } });
+  await frame.locator('details.normals-m').evaluate((d) => void ((d as HTMLDetailsElement).open = true)); // the rows, in their details
   await expect(frame.getByRole('textbox', { name: 'Row 1' })).toHaveValue('1.0000, 2.0000, 0.0000');
   await expect(frame.getByRole('textbox', { name: 'Row 2' })).toHaveValue('0.0000, 0.5000, 0.0000');
   await expect.poll(async () => (await received(page)).filter((m) => m.type === 'rotations:state').at(-1)?.state?.m).toBe('1,2,0,0,0.5,0,0,0,1');
