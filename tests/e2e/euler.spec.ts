@@ -152,7 +152,7 @@ test.describe('euler', () => {
     const champ = page.getByRole('textbox', { name: 'Autre orientation (α, β, γ) (rad)' });
     await champ.fill('1,5 ; pi/4 ; 0');
     await champ.press('Enter');
-    await expect(page).toHaveURL(/to=85\.94366927,45,0&/);
+    await expect(page).toHaveURL(/to=85\.94366926962348,45,0&/);
     await page.goto('euler/?lang=en');
     await expect(page.getByRole('textbox', { name: 'Other orientation (α, β, γ) (°)' })).toHaveValue('-80.0, 30.0, 150.0');
   });
