@@ -33,13 +33,14 @@ test('embedded in a host page: set-state in, state and resize out', async ({ pag
   await expect(frame.getByRole('textbox', { name: 'β (°)' })).toHaveValue('90.00');
   await expect(frame.getByText('Gimbal lock: the outer and inner rings')).toBeVisible();
   await expect.poll(async () => (await received(page)).filter((m) => m.type === 'rotations:state').at(-1))
-    .toEqual({ type: 'rotations:state', page: 'euler', state: { conv: 'XYZ', euler: '5,90,15', to: '-80,30,150', t: '0.5' } });
+    // `to` is the default's canonical angles, computed: every digit of them (−80, 30, 150 to rounding) until they are kept as given
+    .toEqual({ type: 'rotations:state', page: 'euler', state: { conv: 'XYZ', euler: '5,90,15', to: expect.stringMatching(/^-80(\.0{10,}\d+)?,30(\.0{10,}\d+)?,(150|149\.9{10,}\d+)$/), t: '0.5' } });
   // garbage is answered, and changes nothing
   await send(page, { type: 'rotations:set-state', state: { euler: '<b>x</b>', tilt: 3, t: { no: 1 } } });
   await send(page, 'nonsense');
   await expect.poll(async () => (await received(page)).filter((m) => m.type === 'rotations:error').at(-1)).toEqual({
     type: 'rotations:error', page: 'euler', ignored: [
-      { name: 't', reason: 'expected a string, a finite number, a boolean or an array of finite numbers' },
+      { name: 't', reason: 'expected a string, a finite number, a boolean or an array of finite numbers (nested arrays are read row by row)' },
       { name: 'euler', reason: expect.stringContaining('expected 3 numbers') },
       { name: 'tilt', reason: 'not a parameter of this page' },
     ],
@@ -60,6 +61,18 @@ test('set-state takes arrays of numbers, and conv alone keeps the orientation as
   // extrinsic zyx is intrinsic XYZ read backwards: the angles swap ends
   await expect(frame.getByRole('textbox', { name: 'α (°)' })).toHaveValue('15.00');
   await expect(frame.getByRole('textbox', { name: 'γ (°)' })).toHaveValue('5.00');
+  expect((await received(page)).filter((m) => m.type === 'rotations:error')).toEqual([]);
+});
+
+test('set-state takes a matrix as nested arrays, row by row, as its string form (item 20)', async ({ page }) => {
+  await host(page, '/normals/?lang=en&embed=1');
+  const frame = page.frameLocator('#demo');
+  await expect(frame.getByRole('slider', { name: 'θ' })).toBeVisible();
+  await send(page, { type: 'rotations:set-state', state: { m: [[1, 2, 0], [0, 0.5, 0], [0, 0, 1]] } });
+  await frame.locator('details.normals-m').evaluate((d) => void ((d as HTMLDetailsElement).open = true)); // the rows, in their details
+  await expect(frame.getByRole('textbox', { name: 'Row 1' })).toHaveValue('1.0000, 2.0000, 0.0000');
+  await expect(frame.getByRole('textbox', { name: 'Row 2' })).toHaveValue('0.0000, 0.5000, 0.0000');
+  await expect.poll(async () => (await received(page)).filter((m) => m.type === 'rotations:state').at(-1)?.state?.m).toBe('1,2,0,0,0.5,0,0,0,1');
   expect((await received(page)).filter((m) => m.type === 'rotations:error')).toEqual([]);
 });
 

@@ -214,3 +214,119 @@ test.describe('angle fields', () => {
     await expect(page.getByRole('slider', { name: 'α' })).toHaveValue('-180');
   });
 });
+
+test.describe('a field never shows a number it does not hold (item 17)', () => {
+  test('typed 1e-300, 1, 1 stays as typed; editing another row or component keeps 1e-300 (M not made singular)', async ({ page }) => {
+    await page.goto('normals/?lang=en&m=1,0,0,0,1,0,0,0,1');
+    await page.locator('details.normals-m').evaluate((d) => void ((d as HTMLDetailsElement).open = true));
+    const row1 = page.getByRole('textbox', { name: 'Row 1' });
+    const row2 = page.getByRole('textbox', { name: 'Row 2' });
+    await row1.fill('1e-300, 1, 1');
+    await row1.press('Enter');
+    await expect(page).toHaveURL(/m=1e-300,1,1,0,1,0,0,0,1&/);
+    await row2.fill('0, 2, 0');
+    await row2.press('Enter');
+    await expect(page).toHaveURL(/m=1e-300,1,1,0,2,0,0,0,1&/);
+    await expect(row1).toHaveValue('1e-300, 1, 1');
+  });
+  test('a value shown with fewer digits than it holds is kept when another component of the field is edited', async ({ page }) => {
+    await page.goto('normals/?lang=en&m=1e-300,1,1,0,1,0,0,0,1');
+    await page.locator('details.normals-m').evaluate((d) => void ((d as HTMLDetailsElement).open = true));
+    const row1 = page.getByRole('textbox', { name: 'Row 1' });
+    const shown = await row1.inputValue();
+    expect(shown.split(', ')).toHaveLength(3);
+    await row1.fill(shown.split(', ').map((x, i) => (i === 1 ? '2' : x)).join(', '));
+    await row1.press('Enter');
+    await expect(page).toHaveURL(/m=1e-300,2,1,0,1,0,0,0,1&/);
+  });
+});
+
+test.describe('pasting and typing (item 19)', () => {
+  test('1,,2,3 is refused, said where, and the state kept', async ({ page }) => {
+    await page.goto('representations/?lang=en&euler=0,0,0');
+    const q = page.getByLabel(Q, { exact: true });
+    await q.fill('1,,2,3');
+    await q.press('Enter');
+    await expect(page.getByText('A number is missing between 1 and 2 in “1,,2,3”: type it, or remove a separator.')).toBeVisible();
+    await expect(angle(page, 'γ')).toHaveValue('0.00');
+  });
+  test('JSON with quoted keys and three.js console lines are read by component name', async ({ page }) => {
+    await page.goto('representations/?lang=en&euler=0,0,0');
+    const q = page.getByLabel(Q, { exact: true });
+    await paste(page, q, '{"w":0.7071067811865476,"x":0,"y":0,"z":0.7071067811865476}');
+    await expect(angle(page, 'γ')).toHaveValue('90.00');
+    await paste(page, q, '_x: 0\n_y: 0\n_z: 0\n_w: 1');
+    await expect(angle(page, 'γ')).toHaveValue('0.00');
+  });
+  test('a refused paste leaves the old text and quotes what was pasted', async ({ page }) => {
+    await page.goto('representations/?lang=en&euler=0,0,0');
+    const q = page.getByLabel(Q, { exact: true });
+    await q.fill('0, 0, 0, 1');
+    await page.evaluate((t) => navigator.clipboard.writeText(t), 'hello');
+    await q.focus();
+    await page.keyboard.press('End');
+    await page.keyboard.press('ControlOrMeta+V');
+    await expect(q).toHaveValue('0, 0, 0, 1');
+    await expect(page.getByText('Not pasted (the field keeps its text): “hello”. Not a number: “hello”.')).toBeVisible();
+  });
+  test('a 3×4 [R | t] pasted into a 4×4 row is taken, its last row 0, 0, 0, 1, and the page says so', async ({ page }) => {
+    await page.goto('affine/?lang=en');
+    await page.locator('details.key-matrix').first().evaluate((d) => void ((d as HTMLDetailsElement).open = true));
+    const key = page.getByRole('group', { name: 'M₁ as a 4×4 matrix' });
+    await paste(page, key.getByRole('textbox', { name: 'Row 1' }), '[[0, -1, 0, 5], [1, 0, 0, 6], [0, 0, 1, 7]]');
+    await expect(key.getByText('Read 12 numbers row by row, as the text gives its rows. A 3×4 matrix [R | t]: its last row is 0, 0, 0, 1.')).toBeVisible();
+    await expect(key.getByRole('textbox', { name: 'Row 4' })).toHaveValue('0.0000, 0.0000, 0.0000, 1.0000');
+    await expect(key.getByRole('textbox', { name: 'Row 1' })).toHaveValue('0.0000, -1.0000, 0.0000, 5.0000');
+    await paste(page, key.getByRole('textbox', { name: 'Row 2' }), '[[2, 0, 0], [0, 1, 0], [0, 0, 1]]');
+    await expect(key.getByText('A 3×3 matrix: taken as the linear part, with no translation')).toBeVisible();
+    await expect(key.getByRole('textbox', { name: 'Row 1' })).toHaveValue('2.0000, 0.0000, 0.0000, 0.0000');
+  });
+  test('exercises: a numpy matrix typed into Row 1, then the first click on Check checks (no layout shift on blur)', async ({ page }) => {
+    await page.goto('exercises/?lang=en&ex=normal-matrix&seed=1');
+    const row1 = page.getByRole('textbox', { name: 'Row 1' });
+    await row1.fill('array([[1., 0., 0.], [0., 1., 0.], [0., 0., 1.]])'); // typed or dropped: no paste event
+    await expect(page.getByText('Read 9 numbers row by row, as the text gives its rows.')).toBeVisible();
+    await page.getByRole('button', { name: 'Check' }).click();
+    await expect(page.locator('.ex-verdict').first()).toHaveText(/^[✓✗]/);
+  });
+});
+
+test.describe('radians and degrees, where they bite (item 18)', () => {
+  test('?units=rad with a URL angle that looks like radians: the rule is said, and a link takes it as radians', async ({ page }) => {
+    await page.goto('axis-angle/?lang=en&angle=3.14159&units=rad');
+    await expect(page.getByText('Angles in a URL are in degrees, whatever the unit shown: angle=3.14159 is 3.14159°, that is 0.0548 rad.')).toBeVisible();
+    await expect(angle(page, 'θ', 'rad')).toHaveValue('0.0548');
+    await page.getByRole('link', { name: 'Did you mean 3.14159 rad = 180.00°?' }).click();
+    await expect(angle(page, 'θ', 'rad')).toHaveValue('3.1416');
+    await expect(page).toHaveURL(/angle=179\.999847960504\d*(&|$)/);
+    await expect(page.getByText('Angles in a URL are in degrees')).toHaveCount(0); // 180° is not asked about
+  });
+  test('90 typed in radians: the same angle as 2.0354 rad, or did you mean 90°? A button takes it', async ({ page }) => {
+    await page.goto('axis-angle/?lang=en&angle=30&units=rad');
+    const theta = angle(page, 'θ', 'rad');
+    await theta.fill('90');
+    await theta.press('Enter');
+    await expect(page.getByText('Did you mean 90° (1.5708 rad)?')).toBeVisible();
+    await page.getByRole('button', { name: 'Use 90°' }).click();
+    await expect(theta).toHaveValue('1.5708');
+    await expect(page).toHaveURL(/angle=90(&|$)/);
+  });
+  test('3.1416 typed in degrees: did you mean π rad = 180°? A button takes it', async ({ page }) => {
+    await page.goto('axis-angle/?lang=en&angle=30');
+    const theta = angle(page, 'θ');
+    await theta.fill('3.1416');
+    await theta.press('Enter');
+    await expect(page.getByText('Did you mean π rad = 180°?')).toBeVisible();
+    await page.getByRole('button', { name: 'Use π rad' }).click();
+    await expect(theta).toHaveValue('180.00');
+    await expect(page).toHaveURL(/angle=180(&|$)/);
+  });
+  test('1e300 rad is reduced exactly: 4.0993 rad, not 3.0718', async ({ page }) => {
+    await page.goto('axis-angle/?lang=en&angle=30&units=rad');
+    const theta = angle(page, 'θ', 'rad');
+    await theta.fill('1e300');
+    await theta.press('Enter');
+    await expect(page.getByText('1e300 rad is the same angle as 4.0993 rad.')).toBeVisible();
+    await expect(theta).toHaveValue(/^(4\.0993|-2\.1839)$/); // as the page shows it, within its range
+  });
+});
