@@ -92,10 +92,12 @@ describe('euler page: lock, rank, distance, verdict against an independent compu
 
   it('the slide note: only XYZ with β nearest to +90° is the lecture’s own example', () => {
     for (const c of euler.CONVENTIONS) {
-      for (const beta of [-90, -30, 0, 30, 89.999, 90, 120, 180]) {
+      // angles as typed: β beyond the middle range has its own nearest lock (β = 181° is nearest 270° ≡ −90°)
+      for (const beta of [-90, -30, 0, 30, 89.999, 90, 120, 179, 181, 450]) {
         const s = state(c, [10, beta, 20]);
-        const nearest = isProper(c) ? (s.anglesDeg[1] < 90 ? 0 : 180) : s.anglesDeg[1] < 0 ? -90 : 90;
-        expect(derive(s).lock.isSlide).toBe(c === 'XYZ' && nearest === 90);
+        const locks = isProper(c) ? [-180, 0, 180, 360, 540] : [-90, 90, 270, 450];
+        const nearest = locks.reduce((a, b) => (Math.abs(b - beta) <= Math.abs(a - beta) ? b : a)); // a tie (β = 0 in XYZ) goes up
+        expect(derive(s).lock.isSlide).toBe(c === 'XYZ' && (nearest === 90 || nearest === 450));
       }
     }
   });

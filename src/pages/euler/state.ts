@@ -294,7 +294,7 @@ const orientationOf = memoLast((anglesDeg: Vec3, convention: EulerConvention) =>
     lock: {
       middleDeg, sign, combinationDeg, entries, rows: lockRows,
       closedFormError: maxAbsDifference(evaluateLockForm(entries, combinationDeg * DEG), lockRows),
-      isSlide: convention === 'XYZ' && middleDeg === 90,
+      isSlide: convention === 'XYZ' && ((middleDeg % 360) + 360) % 360 === 90, // a typed β = 450° is the slide's lock too
     },
   };
 });
