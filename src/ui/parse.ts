@@ -152,6 +152,19 @@ export function decimalsFor(x: number, max: number): number {
   return max;
 }
 
+/**
+ * The decimals a field shows x with: `digits`, or as many as x was written with when that is more
+ * (12.345 in a 1-decimal field shows 12.345), up to 10 significant figures. A computed value with all
+ * its figures (29.999999999999996) is rounded to `digits`. So a typed or linked value is shown as held.
+ */
+export function fieldDecimals(x: number, digits: number): number {
+  const text = String(Math.abs(x));
+  if (text.includes('e')) return digits;
+  const [whole = '', fraction = ''] = text.split('.');
+  const significant = (whole === '0' ? fraction.replace(/^0+/, '') : whole + fraction).length;
+  return significant <= 10 ? Math.max(digits, fraction.length) : digits;
+}
+
 /** A number as short as it can be shown exactly, through the site's formatter (`1`, `0,5`, `1.00 × 10⁻⁸`). */
 export function shortNumber(x: number, lang: Lang): string {
   return formatNumber(x, lang, decimalsFor(x, 6), 'scientific');
@@ -172,7 +185,16 @@ const NOISE = 1e-14;
 /** What a numbers field shows: reads back as the same numbers (ASCII minus, so that it can be typed). */
 export function fieldText(values: readonly number[], lang: Lang, digits: number): string {
   const noise = NOISE * Math.max(...values.map(Math.abs));
-  return values.map((x) => formatNumber(x, lang, digits, Math.abs(x) > noise ? 'scientific' : 'zero').replace('−', '-')).join(lang === 'fr' ? ' ; ' : ', ');
+  return values.map((x) => formatNumber(x, lang, fieldDecimals(x, digits), Math.abs(x) > noise || typedLooking(x) ? 'scientific' : 'zero').replace('−', '-')).join(lang === 'fr' ? ' ; ' : ', ');
+}
+
+/**
+ * A tiny value someone wrote (1e-300, 2.5e-20) rather than rounding noise of a computation (cos 90° =
+ * 6.123233995736766e-17): its shortest text has few significant digits. Such a value is shown, not zeroed.
+ */
+function typedLooking(x: number): boolean {
+  const mantissa = Math.abs(x).toExponential().split('e')[0]!.replace('.', '');
+  return x !== 0 && mantissa.length <= 6;
 }
 
 /** A few numbers written as they are typed, for the hint under a field: `0.6, -0.8, 0` / `0,6 ; -0,8 ; 0`. */

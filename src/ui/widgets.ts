@@ -1,6 +1,6 @@
 /** Plain-DOM widgets, labelled and keyboard-usable; each keeps the last valid value on bad input. */
 import { h, setText, uid } from './dom';
-import { decimalsFor, exampleText, fieldText, parseAngle, parseMatrix, parseNumbers, shortNumber, type ParseError, type WholeMatrix } from './parse';
+import { decimalsFor, exampleText, fieldDecimals, fieldText, parseAngle, parseMatrix, parseNumbers, shortNumber, type ParseError, type WholeMatrix } from './parse';
 import { wrapDeg } from './euler-params';
 import { looksLikeDegrees, nearFractionOfPi, piText } from './angle-units';
 import { formatAngle, formatNumber, type AngleUnit, type Lang, type MessageKey, type Translate } from '../i18n';
@@ -81,7 +81,7 @@ const message = (t: Translate, e: ParseError) => t(e.key, e.vars);
 /** A plain number field: one number within [min, max], in the page's language. */
 function numberCodec(o: SliderOptions): FieldCodec {
   return {
-    text: (x) => formatNumber(x, o.lang, o.digits).replace('−', '-'),
+    text: (x) => formatNumber(x, o.lang, fieldDecimals(x, o.digits)).replace('−', '-'),
     spoken: (x) => `${formatNumber(x, o.lang, Math.max(0, o.digits - 1))}${o.unit}`,
     read(text, min, max) {
       const parsed = parseNumbers(text, 1, o.lang);
@@ -182,7 +182,7 @@ export function angleSlider(o: { label: string; name: string; minDeg: number; ma
   const angle = (deg: number) => formatAngle(deg, o.lang, unit, unit === 'deg' ? decimalsFor(deg, 2) : 2);
   const same = (a: number, b: number) => Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a));
   return slider({ ...o, min: o.minDeg, max: o.maxDeg, step: 0.1, unit: unit === 'deg' ? '°' : 'rad', digits: 2 }, {
-    text: (deg) => formatNumber(unit === 'deg' ? deg : (deg * Math.PI) / 180, o.lang, unit === 'deg' ? 2 : 4).replace('−', '-'),
+    text: (deg) => (unit === 'deg' ? formatNumber(deg, o.lang, fieldDecimals(deg, 2)) : formatNumber((deg * Math.PI) / 180, o.lang, 4)).replace('−', '-'),
     spoken: (deg) => formatAngle(deg, o.lang, unit, 1),
     read(text) {
       const parsed = parseAngle(text, o.lang, unit);

@@ -24,7 +24,7 @@ test.describe('affine', () => {
     await page.goto(`affine/?lang=en&m2=${identity}`);
     await page.getByRole('textbox', { name: 'γ₂ (°)' }).fill('90');
     await page.getByRole('textbox', { name: 'γ₂ (°)' }).press('Enter');
-    await expect(page).toHaveURL(/m2=6\.123233996e-17,-1,0,0,1,6\.123233996e-17,0,0,0,0,1,0,0,0,0,1/);
+    await expect(page).toHaveURL(/m2=6\.123233995736766e-17,-1,0,0,1,6\.123233995736766e-17,0,0,0,0,1,0,0,0,0,1/);
     const m2 = page.getByRole('region', { name: 'Key frame M₂' });
     await m2.getByRole('textbox', { name: 'Translation p₂' }).fill('1, 2, 3');
     await m2.getByRole('textbox', { name: 'Translation p₂' }).press('Enter');

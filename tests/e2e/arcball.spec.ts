@@ -8,7 +8,7 @@ async function type(page: Page, name: string, text: string) {
   await field.press('Enter');
 }
 /** The default q in the URL: 30° about z. */
-const DEFAULT_Q = '0,0,0.2588190451,0.9659258263';
+const DEFAULT_Q = '0,0,0.25881904510252074,0.9659258262890683'; // 30° about z, every digit
 const urlParam = (page: Page, name: string) => new URL(page.url()).searchParams.get(name);
 
 test.describe('arcball', () => {

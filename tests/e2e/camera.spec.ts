@@ -92,7 +92,7 @@ test.describe('camera', () => {
     await page.getByRole('button', { name: 'Its front, spherical' }).click();
     await expect(page.getByText('The house’s up on screen: −35.00° from the picture’s up.')).toBeVisible();
     await expect(page.getByText(/^The spherical camera cannot cancel it from here/)).toBeVisible();
-    await expect(page).toHaveURL(/mode=spherical&theta=30&phi=90&/);
+    await expect(page).toHaveURL(/mode=spherical&theta=(30|29\.99999999999999\d)&phi=90&/); // θ computed from the look-at eye, every digit
     // θ, φ moved near the front: still tipped
     await page.getByRole('slider', { name: 'φ' }).fill('70');
     await expect(page.getByText(/^The house’s up on screen: −\d\d\.\d\d°/)).toBeVisible();

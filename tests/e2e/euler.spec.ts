@@ -72,7 +72,7 @@ test.describe('euler', () => {
     await expect(page.locator('.axis-label', { hasText: /^n$/ })).toBeVisible();
     await expect(page.getByText('Exactly, the orientation turned 5.0° about n has the angles (−80.0°, 85.0°, 110.0°): the angle that moves most jumps by 90.0°.')).toBeVisible();
     await page.getByRole('button', { name: 'Apply this turn' }).click();
-    await expect(page).toHaveURL(/euler=-80,85,110&/);
+    await expect(page).toHaveURL(/euler=-(80|79\.999999999999\d+),85,(110|109\.99999999999\d+)&/); // computed angles, every digit
     await expect(page.getByRole('textbox', { name: 'β (°)' })).toHaveValue('85.00');
   });
 

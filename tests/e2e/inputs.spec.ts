@@ -233,8 +233,8 @@ test.describe('a field never shows a number it does not hold (item 17)', () => {
     await page.goto('normals/?lang=en&m=1e-300,1,1,0,1,0,0,0,1');
     await page.locator('details.normals-m').evaluate((d) => void ((d as HTMLDetailsElement).open = true));
     const row1 = page.getByRole('textbox', { name: 'Row 1' });
+    await expect(row1).toHaveValue(/^1\.0+ × 10⁻³⁰⁰, 1\.0+, 1\.0+$/); // held, so shown: never 0.0000
     const shown = await row1.inputValue();
-    expect(shown.split(', ')).toHaveLength(3);
     await row1.fill(shown.split(', ').map((x, i) => (i === 1 ? '2' : x)).join(', '));
     await row1.press('Enter');
     await expect(page).toHaveURL(/m=1e-300,2,1,0,1,0,0,0,1&/);

@@ -67,7 +67,9 @@ const PAGES: readonly PageEntry[] = [
         const c = short(Math.cos(deg * (Math.PI / 180))), s = Math.sin(deg * (Math.PI / 180));
         return `1,0,0,0,0,${c},${short(-s)},0,0,${short(s)},${c},0,0,0,0,1`;
       };
-      return { name: 'α₁', field: 'α₁ (°)', state: (deg: number) => `m1=${aboutX(deg)}`, url: (deg: number) => new RegExp(`m1=${aboutX(deg).replace(/[.]/g, '\\.')}(&|$)`) };
+      // the page builds Rx its own way: the last digits of cos and sin may differ from the test's
+      const loose = (text: string) => text.split(',').map((x) => (x.length > 14 ? `${x.slice(0, 13).replace(/[.]/g, '\\.')}\\d*` : x.replace(/[.]/g, '\\.'))).join(',');
+      return { name: 'α₁', field: 'α₁ (°)', state: (deg: number) => `m1=${aboutX(deg)}`, url: (deg: number) => new RegExp(`m1=${loose(aboutX(deg))}(&|$)`) };
     })(),
     malformed: { value: '1,2', fr: 'Paramètre d’URL « m1 » ignoré : il faut 16 nombres entre −1000000 et 1000000' },
   },

@@ -98,7 +98,7 @@ test.describe('representations', () => {
     await expect(page.getByRole('textbox', { name: 'θ (°)' })).toHaveValue('38,35');
     await type(page, 'Ligne 1', '1e-300 ; 0 ; 0');
     await page.getByRole('checkbox', { name: 'Vue passive' }).check(); // the fields are written again, from M
-    await expect(row(page, 1, 'fr')).toHaveValue('1,0000 × 10⁻³⁰⁰ ; 0,0000 ; 0,0000');
+    await expect(row(page, 1, 'fr')).toHaveValue('1e-300 ; 0 ; 0'); // the same numbers: kept as typed, never 0
     await expect(note).toContainText(/M est le produit d’une rotation et d’un étirement .* \(1,000\s; 1,000\s; 6,645 × 10⁻³⁰¹\)/);
     await expect(note).not.toContainText('écrase');
     await type(page, 'Ligne 1', '1 2 3 ; 4 5 6 ; 7 8 9');
@@ -205,7 +205,7 @@ test.describe('representations', () => {
     await type(page, 'Axis n (normalized for you)', '0, 0, 1');
     await page.getByRole('slider', { name: 'θ' }).fill('270');
     await expect(page.getByRole('textbox', { name: 'θ (°)' })).toHaveValue('270.00');
-    await expect(page.getByRole('textbox', { name: 'Axis n (normalized for you)' })).toHaveValue('0.0000, 0.0000, 1.0000');
+    await expect(page.getByRole('textbox', { name: 'Axis n (normalized for you)' })).toHaveValue('0, 0, 1'); // kept as typed
     await expect(page.getByText('270.0° about n is 90.0° about −n')).toBeVisible();
     await expect(page.getByRole('textbox', { name: 'Rotation vector θn (rad, as scipy’s rotvec)' })).toHaveValue('0.0000, 0.0000, -1.5708');
     await expect(page.getByRole('textbox', { name: 'γ (°)' })).toHaveValue('-90.00');

@@ -247,3 +247,12 @@ describe('interpolation claims at their boundary states', () => {
     }
   });
 });
+
+describe('interpolation: the angular speed at the digits shown', () => {
+  // M(t) = (1 − t) I + t Rz(θ) turns by φ(t) = atan2(t sin θ, 1 − t + t cos θ): at t = ½, φ′ = 2 sin θ / (1 + cos θ) rad per t
+  it.each([90, 150, 179, 179.9])('the matrix lerp to %s° about x, at t = ½, within 0.05 °/t of the closed form', (deg) => {
+    const exactDeg = (2 * Math.sin(deg * DEG)) / (1 + Math.cos(deg * DEG)) / DEG;
+    const shown = derive(state(`conv=XYZ&from=0,0,0&to=${deg},0,0&t=0.5`)).at.speedDeg.matrix!;
+    expect(Math.abs(shown - exactDeg)).toBeLessThan(0.05); // the table shows 1 decimal (131312.2 °/t at 179.9°)
+  });
+});

@@ -115,10 +115,15 @@ describe('what a field shows reads back as the same numbers', () => {
   }
   it('a value that is not 0 is not shown as 0 (1e-300 typed), but the rounding noise of a computation is', () => {
     expect(fieldText([1e-300, 0, 0], 'en', 4)).toBe('1.0000 × 10⁻³⁰⁰, 0.0000, 0.0000');
-    expect(fieldText([-2e-5, 0, 1], 'fr', 4)).toBe('-2,0000 × 10⁻⁵ ; 0,0000 ; 1,0000');
+    expect(fieldText([-2e-5, 0, 1], 'fr', 4)).toBe('-0,00002 ; 0,0000 ; 1,0000'); // shown with the decimals it was written with
     expect(parseNumbers(fieldText([1e-300, 0, 0], 'fr', 4), 3, 'fr')).toEqual(ok([1e-300, 0, 0]));
     expect(parseNumbers(fieldText([-2e-5, 3e-7, 1], 'fr', 4), 3, 'fr')).toEqual(ok([-2e-5, 3e-7, 1]));
     expect(fieldText([Math.cos(Math.PI / 2), -1, 0], 'en', 4)).toBe('0.0000, -1.0000, 0.0000'); // cos 90° = 6 × 10⁻¹⁷
+    // a typed 1e-300 beside 1 is held, so it is shown (issue 21, item 17); computed noise is not a short decimal
+    expect(fieldText([1e-300, 1, 1], 'en', 4)).toBe('1.0000 × 10⁻³⁰⁰, 1.0000, 1.0000');
+    expect(parseNumbers(fieldText([1e-300, 1, 1], 'en', 4), 3, 'en')).toEqual(ok([1e-300, 1, 1]));
+    expect(fieldText([2.5e-20, -3, 0], 'fr', 4)).toBe('2,5000 × 10⁻²⁰ ; -3,0000 ; 0,0000');
+    expect(fieldText([Math.sin(Math.PI), 2, Math.cos(Math.PI / 2) * Math.sin(1)], 'en', 4)).toBe('0.0000, 2.0000, 0.0000');
   });
 });
 
@@ -308,5 +313,14 @@ describe('pasting and typing (item 19)', () => {
     // named column-major: 4 columns of 3
     expect(whole(parseMatrix('mat3(1, 2, 3, 4, 5, 6, 7, 8, 9)', 4, 'en')).rows).toEqual([[1, 4, 7, 0], [2, 5, 8, 0], [3, 6, 9, 0], [0, 0, 0, 1]]);
     expect(whole(parseMatrix('1 2 3 4 5 6 7 8 9 10 11 12', 4, 'en', 'columns')).rows).toEqual([[1, 4, 7, 10], [2, 5, 8, 11], [3, 6, 9, 12], [0, 0, 0, 1]]);
+  });
+});
+
+describe('a field shows a held value with the decimals it was written with (issue 21, item 17)', () => {
+  it('12.345 in a 1-decimal field is 12.345; a computed 29.999999999999996 is 30.0', () => {
+    expect(fieldText([12.345, -5, 7], 'en', 1)).toBe('12.345, -5.0, 7.0');
+    expect(fieldText([29.999999999999996, 0.1 + 0.2, 1], 'en', 1)).toBe('30.0, 0.3, 1.0');
+    expect(fieldText([1.23456, 2, 3], 'fr', 4)).toBe('1,23456 ; 2,0000 ; 3,0000');
+    expect(parseNumbers(fieldText([12.345, 0.123456789, -3], 'en', 1), 3, 'en')).toEqual(ok([12.345, 0.123456789, -3]));
   });
 });

@@ -238,8 +238,10 @@ export function createView(ctx: PageContext<State>): View {
         : t('affine.shortcutFailsKey', { sub: n === 1 ? '₁' : '₂', trace: fmt(k.trace, 4) });
       setText(shortcutNote, `${shortcut(k1, 1)} ${shortcut(k2, 2)}`);
       const worst = d.shortcutNear180;
-      setText(shortcutWarning, worst
-        ? t('affine.shortcutNear180', { angle: formatAngle(worst.angleDeg, lang, angleUnit, 2), r: formatNumber(worst.shortcut.r, lang, 2, 'scientific') })
+      // said only where the shortcut gives a q (r = 0 is the key's own 'divides by zero' line); its error as measured, never assumed
+      setText(shortcutWarning, worst && worst.shortcut.error !== null
+        ? t('affine.shortcutNear180', { angle: formatAngle(worst.angleDeg, lang, angleUnit, 2), r: formatNumber(worst.shortcut.r, lang, 2, 'scientific'),
+          gain: mag(1 / (2 * worst.shortcut.r)), error: mag(worst.shortcut.error) })
         : '');
       setText(stepNotes[4]!, `q(${fmt(state.t, 2)}) = ${tuple(s.q, 4)}`);
       stepFormulas[4]!.set(`q(t) = \\mathrm{SLERP}(q_1, q_2, t) = \\frac{\\sin((1-t)\\,\\Omega)}{\\sin\\Omega}\\,q_1 + \\frac{\\sin(t\\,\\Omega)}{\\sin\\Omega}\\,q_2`);
@@ -271,7 +273,7 @@ export function createView(ctx: PageContext<State>): View {
             iterBody.append(h('tr', {}, h('th', { scope: 'row', text: String(row.i) }), h('td', { text: mag(row.toLimit) }), h('td', { text: mag(row.orthogonality) }), h('td', { text: fmt(mat3.determinant(row.Ri), 4) })));
           }
           const steps = (ph: IterationPhase) => ph.from === ph.to ? t('affine.iterStep', { n: ph.from }) : t('affine.iterSteps', { from: ph.from, to: ph.to });
-          const phases = p.phases.map((ph) => t(PHASE[ph.kind], { steps: steps(ph), factor: mag(ph.factor), rounding: mag(p.rounding) })).join(t('affine.iterThen'));
+          const phases = p.phases.map((ph) => t(PHASE[ph.kind], { steps: steps(ph), each: ph.from === ph.to ? '' : t('affine.phaseEach'), factor: mag(ph.factor), rounding: mag(p.rounding) })).join(t('affine.iterThen'));
           setText(iterIntro, t('affine.iterIntro', { key, phases }));
           const last = p.iteration.at(-1)!;
           const count = p.iteration.length - 1;

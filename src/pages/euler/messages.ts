@@ -73,7 +73,7 @@ const fr: Record<keyof typeof en, string> = {
   'euler.toSameOrientation': '{typed} est la même orientation que {shown} (β entre {min} et {max}, comme sur son curseur) : le chemin d’Euler interpole les angles tels que saisis, de {from} à {typed}.',
   'euler.pathEuler': 'En interpolant les trois angles (pointillés) : l’objet tourne de {turn} en tout ; le point gris au bout de la tige parcourt {length}.',
   'euler.pathSlerp': 'Plus court chemin, SLERP (trait plein) : {turn} ; le point gris parcourt {length}.',
-  'euler.play': 'Parcourir les deux chemins',
+  'euler.play': 'Lancer les deux chemins',
   'euler.at': 'À t = {t} : en interpolant les angles, l’objet a tourné de {euler}, par SLERP de {slerp} ; les deux orientations sont à {apart} l’une de l’autre : les repères fins orange et bleu sur l’objet, et les points sur les chemins.',
   'euler.describe': 'trois anneaux de cardan, convention {conv}, angles {angles}{lock}',
   'euler.lockedShort': ', en blocage de cardan',

@@ -160,11 +160,20 @@ const angleFrom = (q1: Quat, q: Quat | null) => (q === null ? null : quat.angleB
  * null where the method has no rotation at t (`here`, the methods' rotations at t).
  */
 function speedsAt(e: Ends, t: number, here: Record<Method, Quat | null>): Record<Method, number | null> {
-  const lo = Math.max(0, t - SPEED_STEP), hi = Math.min(1, t + SPEED_STEP);
-  const a = rotationsAt(e, lo).q, b = rotationsAt(e, hi).q;
+  // two differences, of steps h and h/2, combined (Richardson): the error goes from h² to h⁴, so the
+  // digits shown stay true near a spike (the matrix lerp by a turn of 179.9°: 131312.2 °/t, not 131289.2)
+  const difference = (step: number) => {
+    const lo = Math.max(0, t - step), hi = Math.min(1, t + step);
+    const a = rotationsAt(e, lo).q, b = rotationsAt(e, hi).q;
+    return (m: Method) => {
+      const qa = a[m], qb = b[m];
+      return qa === null || qb === null ? null : quat.angleBetween(qa, qb) / DEG / (hi - lo);
+    };
+  };
+  const coarse = difference(SPEED_STEP), fine = difference(SPEED_STEP / 2);
   const speed = (m: Method) => {
-    const qa = a[m], qb = b[m];
-    return qa === null || qb === null || here[m] === null ? null : quat.angleBetween(qa, qb) / DEG / (hi - lo);
+    const c = coarse(m), f = fine(m);
+    return c === null || f === null || here[m] === null ? null : t - SPEED_STEP < 0 || t + SPEED_STEP > 1 ? f : (4 * f - c) / 3;
   };
   return { matrix: speed('matrix'), euler: speed('euler'), lerp: speed('lerp'), slerp: speed('slerp') };
 }

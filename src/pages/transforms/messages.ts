@@ -126,7 +126,7 @@ const fr: Record<keyof typeof en, string> = {
   'transforms.scaleRange': '|s| doit être compris entre {min} et {max}. La dernière valeur de s est conservée.',
   'transforms.reasonScaleZero': 's = 0 n’a pas d’inverse (det M = s³ = 0)',
   'transforms.reasonScaleRange': 'il faut |s| entre {min} et {max}',
-  'transforms.play': 'Animer les étapes',
+  'transforms.play': 'Lancer les étapes',
   'transforms.reasonOtherMode': 'inutilisé dans ce mode (seulement mode={modes})',
   'transforms.codeAsWritten': 'écrit comme se lit la formule',
   'transforms.codeAsActing': 'la même M, construite dans l’ordre où ses étapes agissent sur un point',
