@@ -317,7 +317,7 @@ function jacobi(m: readonly number[], tinyRatio: number): { U: Mat3; sigma: Vec3
   u[i0] = sigma[i0]! > 0 ? vec3.normalize(column(a, i0)) : [1, 0, 0];
   // a column so small beside its pair that their products underflowed (subnormal entries) was never
   // rotated and may still lean on the others: it is completed as a zero σ's column would be
-  const apart = (u: Vec3, ...others: Vec3[]) => others.every((o) => Math.abs(vec3.dot(u, o)) <= 1e-8);
+  const apart = (u: Vec3, ...others: Vec3[]) => others.every((o) => Math.abs(vec3.dot(u, o)) <= 1e-12); // a normal column is ⟂ to 10⁻¹⁵
   const c1 = sigma[i1]! > tiny ? vec3.normalize(column(a, i1)) : null;
   u[i1] = c1 && apart(c1, u[i0]!) ? c1 : vec3.anyPerpendicular(u[i0]!);
   const c2 = sigma[i2]! > tiny ? vec3.normalize(column(a, i2)) : null;

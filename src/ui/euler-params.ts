@@ -5,11 +5,13 @@
  * keep the value. The same rotation's canonical angles may be shown beside, never instead.
  */
 import { euler, quat, type EulerConvention, type Vec3 } from '../math';
-import type { ParamReader } from './url';
+import { snapNoise, type ParamReader } from './url';
 
 const DEG = Math.PI / 180;
 export const toRad = (v: Vec3): Vec3 => [v[0] * DEG, v[1] * DEG, v[2] * DEG];
 export const toDeg = (v: Vec3): Vec3 => [v[0] / DEG, v[1] / DEG, v[2] / DEG];
+/** Angles computed from a rotation, in degrees, without their rounding noise (30.000000000000018 → 30): for links. */
+const computedDeg = (v: Vec3): Vec3 => [snapNoise(v[0] / DEG), snapNoise(v[1] / DEG), snapNoise(v[2] / DEG)];
 
 /** The middle slider's range: the canonical range of euler.fromQuat, in degrees. */
 export function middleRangeDeg(convention: EulerConvention): [number, number] {
@@ -21,12 +23,12 @@ export function middleRangeDeg(convention: EulerConvention): [number, number] {
 export function canonicalAnglesDeg(anglesDeg: Vec3, convention: EulerConvention): Vec3 {
   const [lo, hi] = middleRangeDeg(convention);
   const inRange = Math.abs(anglesDeg[0]) <= 180 && Math.abs(anglesDeg[2]) <= 180 && anglesDeg[1] >= lo && anglesDeg[1] <= hi;
-  return inRange ? anglesDeg : toDeg(euler.fromQuat(quat.fromEuler(toRad(anglesDeg), convention), convention));
+  return inRange ? anglesDeg : computedDeg(euler.fromQuat(quat.fromEuler(toRad(anglesDeg), convention), convention));
 }
 
 /** The same rotation's angles in another convention. */
 export function convertAnglesDeg(anglesDeg: Vec3, from: EulerConvention, to: EulerConvention): Vec3 {
-  return toDeg(euler.fromQuat(quat.fromEuler(toRad(anglesDeg), from), to));
+  return computedDeg(euler.fromQuat(quat.fromEuler(toRad(anglesDeg), from), to));
 }
 
 /** The same angle within [−180°, 180°] (exact: `%` is); unchanged when already there. */

@@ -51,3 +51,15 @@ export function urlNumber(x: number): string {
 export function urlNumbers(values: readonly number[]): string {
   return values.map(urlNumber).join(',');
 }
+
+/**
+ * A value a page computed from others (an angle from a vector, the same rotation in another convention)
+ * that is a short decimal but for its rounding (29.999999999999996 → 30, 35.00000000000001 → 35): that
+ * decimal, so that a link does not carry the noise. Within 10⁻¹⁴ of the value (relative; absolute below
+ * 1), far below every tolerance and digit shown. Never for what a user typed: that is kept as typed.
+ */
+export function snapNoise(x: number): number {
+  if (!Number.isFinite(x)) return x;
+  const snapped = Number(x.toFixed(9)) + 0;
+  return Math.abs(snapped - x) <= 1e-14 * Math.max(1, Math.abs(x)) ? snapped : x;
+}

@@ -28,7 +28,7 @@ test.describe('affine', () => {
     const m2 = page.getByRole('region', { name: 'Key frame M₂' });
     await m2.getByRole('textbox', { name: 'Translation p₂' }).fill('1, 2, 3');
     await m2.getByRole('textbox', { name: 'Translation p₂' }).press('Enter');
-    await expect(page).toHaveURL(/m2=6\.123233996e-17,-1,0,1,1,6\.123233996e-17,0,2,0,0,1,3,0,0,0,1/);
+    await expect(page).toHaveURL(/m2=6\.123233995736766e-17,-1,0,1,1,6\.123233995736766e-17,0,2,0,0,1,3,0,0,0,1/);
     await expect(page.getByRole('textbox', { name: 'γ₂ (°)' })).toHaveValue('90.00');
   });
 

@@ -1,6 +1,7 @@
 /** Item 18: radians and degrees, where a value looks like the other unit; huge radians reduced exactly. */
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import './helpers'; // the fixed fast-check seed (FC_SEED to explore others)
 import { looksLikeDegrees, looksLikeRadians, nearFractionOfPi, piText, reduceRadians } from '../../src/ui/angle-units';
 
 describe('reduceRadians: x mod 2π exactly, against values computed independently (mpmath, 400 digits)', () => {

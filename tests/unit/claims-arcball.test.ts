@@ -4,6 +4,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import './helpers'; // the fixed fast-check seed (FC_SEED to explore others)
 import * as THREE from 'three';
 import { DEFAULT_STATE, DRIFT_SIZES, GESTURES, CLAIMS, derive, gesturePath, projection, sphericalTurn, type State } from '../../src/pages/arcball/state';
 import { messages } from '../../src/pages/arcball/messages';

@@ -3,22 +3,15 @@
  * nearly so, each side of the tolerance, θ at 0, π and 2π, lengths near a displayed digit — each checked
  * against three.js or a few lines of this file, never the page's own helpers.
  */
-import { describe, expect, it, vi } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import './helpers'; // the fixed fast-check seed (FC_SEED to explore others)
 import * as THREE from 'three';
 import {
   ALIGNED_TOLERANCE_RAD, CLAIMS, DEFAULT_STATE, derive, parse, serialize, withPreset, type BetweenPreset, type State,
 } from '../../src/pages/axis-angle/state';
 import { formatMagnitude } from '../../src/i18n';
 import type { Vec3 } from '../../src/math';
-import type * as Url from '../../src/ui/url';
-
-// the URL writer of issue 21 (item 16): the shortest text that reads back to the same double, whatever this branch's url.ts writes
-vi.mock('../../src/ui/url', async (importOriginal) => {
-  const url = await importOriginal<typeof Url>();
-  const urlNumber = (x: number) => String(x + 0).replace('e+', 'e');
-  return { ...url, urlNumber, urlNumbers: (values: readonly number[]) => values.map(urlNumber).join(',') };
-});
 
 const DEG = Math.PI / 180;
 const V = (v: Vec3) => new THREE.Vector3(...v);

@@ -6,6 +6,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import './helpers'; // the fixed fast-check seed (FC_SEED to explore others)
 import * as THREE from 'three';
 import { mat4 as gl, type mat4 as GlMat4 } from './gl64';
 import {

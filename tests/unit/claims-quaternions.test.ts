@@ -4,8 +4,9 @@
  * both orders agree on, angles 0, π and 2π, the r = √(1 + trace) shortcut near 180°, norms near a shown
  * digit — each checked against three.js or a few lines of this file, never the page's own helpers.
  */
-import { describe, expect, it, vi } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import './helpers'; // the fixed fast-check seed (FC_SEED to explore others)
 import * as THREE from 'three';
 import {
   ANTICOMMUTE_TOLERANCE, CLAIMS, COMMUTE_TOLERANCE, DEFAULT_STATE, derive, negate1, parse, serialize,
@@ -13,14 +14,6 @@ import {
 } from '../../src/pages/quaternions/state';
 import { formatMagnitude } from '../../src/i18n';
 import type { Quat, Vec3 } from '../../src/math';
-import type * as Url from '../../src/ui/url';
-
-// the URL writer of issue 21 (item 16): the shortest text that reads back to the same double, whatever this branch's url.ts writes
-vi.mock('../../src/ui/url', async (importOriginal) => {
-  const url = await importOriginal<typeof Url>();
-  const urlNumber = (x: number) => String(x + 0).replace('e+', 'e');
-  return { ...url, urlNumber, urlNumbers: (values: readonly number[]) => values.map(urlNumber).join(',') };
-});
 
 const fromUrl = (query: string) => {
   const parsed = parse(new URLSearchParams(query));
@@ -211,5 +204,14 @@ describe('quaternions: links keep every digit (item 16)', () => {
     const back = parse(serialize(preset)).state;
     expect(derive(back).claims.shortcutLost).toEqual(derive(preset).claims.shortcutLost);
     expect(derive(back).matrix.shortcutError).toBe(derive(preset).matrix.shortcutError);
+  });
+});
+
+describe('quaternions: the same vector near the commuting threshold (review)', () => {
+  it('q₂ 5·10⁻¹³ off q₁’s axis: the orders differ, and v = (1, 0, 0), off the line they agree on, is another vector', () => {
+    const s = fromUrl('q1=0,0,0.7071067811865475,0.7071067811865476&q2=5e-13,0,0.25881904510252074,0.9659258262890683&v=1,0,0');
+    const d = derive(s);
+    expect(d.claims.order).toBe('neither');
+    expect(d.claims.vector).toBe('other');
   });
 });

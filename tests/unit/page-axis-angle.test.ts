@@ -1,4 +1,4 @@
-import { describe, expect, it, vi } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import * as THREE from 'three';
 import { mat3, vec3, type Vec3 } from '../../src/math';
@@ -7,14 +7,6 @@ import {
   withPreset, withTwist, withU, withV, wrapTurnDeg, type State,
 } from '../../src/pages/axis-angle/state';
 import { maxDiff } from './helpers';
-import type * as Url from '../../src/ui/url';
-
-// the URL writer of issue 21 (item 16): the shortest text that reads back to the same double, whatever this branch's url.ts writes
-vi.mock('../../src/ui/url', async (importOriginal) => {
-  const url = await importOriginal<typeof Url>();
-  const urlNumber = (x: number) => String(x + 0).replace('e+', 'e');
-  return { ...url, urlNumber, urlNumbers: (values: readonly number[]) => values.map(urlNumber).join(',') };
-});
 
 const DEG = Math.PI / 180;
 const finite = (min: number, max: number) => fc.double({ min, max, noNaN: true, noDefaultInfinity: true });

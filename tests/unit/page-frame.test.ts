@@ -1,6 +1,7 @@
 /** The page frame's pure parts (src/ui/page.ts): what a postMessage set-state becomes. */
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import './helpers'; // the fixed fast-check seed (FC_SEED to explore others)
 import { messageParams } from '../../src/ui/page';
 import * as normals from '../../src/pages/normals/state';
 import { ParamReader } from '../../src/ui/url';

@@ -1,7 +1,6 @@
-import { describe, expect, it, vi } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import * as THREE from 'three';
-import type * as Url from '../../src/ui/url';
 import { mat3, quat, vec3, type Quat, type Vec3 } from '../../src/math';
 import {
   DEFAULT_STATE, UNITS, derive, digitsLost, follow, negate1, parse, serialize,
@@ -21,13 +20,6 @@ const typed = (s: State, which: 1 | 2, q: Quat): State => {
 const anyQuat = fc.tuple(unitQuat, fc.double({ min: -3, max: 3, noNaN: true })).map(([q, e]) => q.map((x) => x * 10 ** e) as unknown as Quat);
 const vector = fc.tuple(...[0, 1, 2].map(() => fc.double({ min: -10, max: 10, noNaN: true }))) as unknown as fc.Arbitrary<Vec3>;
 const threeQuat = (q: Quat) => new THREE.Quaternion(q[0], q[1], q[2], q[3]);
-
-// the URL writer of issue 21 (item 16): the shortest text that reads back to the same double, whatever this branch's url.ts writes
-vi.mock('../../src/ui/url', async (importOriginal) => {
-  const url = await importOriginal<typeof Url>();
-  const urlNumber = (x: number) => String(x + 0).replace('e+', 'e');
-  return { ...url, urlNumber, urlNumbers: (values: readonly number[]) => values.map(urlNumber).join(',') };
-});
 
 describe('quaternions page: URL state', () => {
   it('defaults with no parameters, nothing ignored; the default q1 q2 and q2 q1 are the two 120° turns (½, ±½, ½, ½)', () => {

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import * as normals from '../../src/pages/normals/state';
 import * as axisAngle from '../../src/pages/axis-angle/state';
-import { ParamReader, urlNumbers } from '../../src/ui/url';
+import { ParamReader, snapNoise, urlNumbers } from '../../src/ui/url';
 import { translator } from '../../src/i18n';
 
 describe('URL numbers: the English rule, and a reason said right', () => {
@@ -54,5 +54,22 @@ describe('urlNumbers: what a URL keeps (item 16: every digit)', () => {
     expect(back.ignored).toEqual([]);
     expect(back.state.u2).toEqual(preset.u2);
     expect(axisAngle.derive(back.state)).toEqual(axisAngle.derive(preset));
+  });
+});
+
+describe('snapNoise: a computed value without its rounding noise (review)', () => {
+  it('snaps within 10⁻¹⁴ to a 9-decimal value, and leaves everything else as it is', () => {
+    expect(snapNoise(29.999999999999996)).toBe(30);
+    expect(snapNoise(35.00000000000001)).toBe(35);
+    expect(snapNoise(-79.99999999999991)).toBe(-80);
+    expect(snapNoise(6.123233995736766e-17)).toBe(0);
+    expect(snapNoise(-1e-16)).toBe(0); // never −0
+    expect(Object.is(snapNoise(-1e-15), 0)).toBe(true);
+    for (const x of [0.1234567891234, 12.3456789, 1e-7, 0.5 + 1e-10, 1e300, -2.5e-20 + 1, Math.PI]) {
+      const s = snapNoise(x);
+      expect(Math.abs(s - x)).toBeLessThanOrEqual(1e-14 * Math.max(1, Math.abs(x)));
+    }
+    expect(snapNoise(Math.PI)).toBe(Math.PI); // no short decimal within 10⁻¹⁴
+    expect(snapNoise(Infinity)).toBe(Infinity);
   });
 });

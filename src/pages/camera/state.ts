@@ -5,7 +5,7 @@
  * the camera *is* (and what the other modes' controls show) is derived from the mode's own inputs.
  */
 import { camera, mat4, quat, vec3, type Mat4, type Quat, type Vec3 } from '../../math';
-import { ParamReader, urlNumbers } from '../../ui/url';
+import { ParamReader, snapNoise, urlNumbers } from '../../ui/url';
 import { wrapDeg } from '../../ui/euler-params';
 import type { Ignored, Parsed } from '../../ui/page';
 import type { MessageKey } from '../../i18n';
@@ -163,7 +163,7 @@ export function anglesOf(c: Camera, thetaDeg: number): Angles {
   const sphericalRight: Vec3 = [Math.cos(t), 0, -Math.sin(t)];
   const sphericalUp = sphericalUpHint(theta, phiDeg);
   const rollDeg = Math.atan2(vec3.dot(c.right, sphericalUp), vec3.dot(c.right, sphericalRight)) / DEG + 0;
-  return { thetaDeg: theta, phiDeg, radius, rollDeg };
+  return { thetaDeg: snapNoise(theta), phiDeg: snapNoise(phiDeg), radius, rollDeg: snapNoise(rollDeg) };
 }
 
 /** The camera that a state describes: from its mode's inputs only. */
@@ -317,7 +317,7 @@ export function withP(state: State, p: Vec3): State | null {
 export type Preset = 'front' | 'side' | 'upright' | 'pole';
 
 export function withPreset(state: State, preset: Preset): State {
-  const towards = (d: Vec3) => ({ thetaDeg: Math.atan2(d[0], d[2]) / DEG + 0, phiDeg: Math.acos(d[1]) / DEG });
+  const towards = (d: Vec3) => ({ thetaDeg: snapNoise(Math.atan2(d[0], d[2]) / DEG), phiDeg: snapNoise(Math.acos(d[1]) / DEG) });
   switch (preset) {
     case 'front': return { ...withMode(state, 'spherical'), ...towards(MODEL_FRONT), target: [0, 0, 0] };
     // along the model's right: its up and y then both lie in the picture's plane… seen edge-on

@@ -3,7 +3,7 @@
  * the Euler-angle path with the shortest one. Everything shown is derived here, purely.
  */
 import { euler, mat3, quat, vec3, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../math';
-import { ParamReader, urlNumbers } from '../../ui/url';
+import { ParamReader, snapNoise, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
 import { claims } from '../../ui/claims';
@@ -154,7 +154,8 @@ export function evaluateLockForm(entries: readonly (readonly LockEntry[])[], com
 /** The exact angles of the orientation turned TRY_DEG about n (world frame), nearest to the current ones. */
 function turnedAbout(state: Orientation, axis: Vec3): { anglesDeg: Vec3; jumpDeg: number } {
   const q = quat.fromEuler(rad(state.anglesDeg), state.convention);
-  return nearestAnglesDeg(quat.multiply(quat.fromAxisAngle(axis, TRY_DEG * DEG), q), state.convention, state.anglesDeg);
+  const turned = nearestAnglesDeg(quat.multiply(quat.fromAxisAngle(axis, TRY_DEG * DEG), q), state.convention, state.anglesDeg);
+  return { ...turned, anglesDeg: turned.anglesDeg.map(snapNoise) as unknown as Vec3 }; // computed: shown and linked without noise
 }
 
 /** The weakest direction n of the Jacobian J (angles → turn), and its singular values and vectors. */

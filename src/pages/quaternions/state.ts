@@ -180,6 +180,17 @@ export const ANTICOMMUTE_TOLERANCE = 1e-12;
 /** R₂R₁ v is v's image by R₁R₂ when they differ by at most this × ‖v‖. */
 export const SAME_VECTOR_TOLERANCE = 1e-12;
 
+/**
+ * R₂R₁ v = R₁R₂ v within SAME_VECTOR_TOLERANCE ‖v‖; and, when the orders differ, far closer than the orders
+ * themselves differ (≤ ON_LINE_FRACTION of it): a near-commuting pair (R₁R₂ − R₂R₁ of 10⁻¹²) moves every v by
+ * about that much, so only a v on the line both orders agree on is the same vector there.
+ */
+export function sameVector(distance: number, vLength: number, order: Order, orderDifference: number): boolean {
+  return distance <= SAME_VECTOR_TOLERANCE * vLength && (order !== 'neither' || distance <= ON_LINE_FRACTION * orderDifference * vLength);
+}
+/** See sameVector. */
+export const ON_LINE_FRACTION = 1e-3;
+
 /** How the two orders compare: q₁q₂ = q₂q₁, q₁q₂ = −q₂q₁ (another quaternion, the same rotation), or neither. */
 export type Order = 'commute' | 'antiCommute' | 'neither';
 /** R₂(R₁ v) against R₁(R₂ v): v = 0 (unchanged by any rotation), the same vector, or another one. */
@@ -211,7 +222,7 @@ export const CLAIMS = claims([
   { predicate: 'claims.order', messages: ['quaternions.product', 'quaternions.productCommute', 'quaternions.productAntiCommute', 'quaternions.commute', 'quaternions.antiCommute'],
     tolerance: `commute: ‖s₁ × s₂‖ ≤ ${COMMUTE_TOLERANCE} ‖s₁‖ ‖s₂‖ or ‖q₁q₂ − q₂q₁‖ ≤ ${PRODUCT_ROUNDING}; anti-commute: ‖q₁q₂ + q₂q₁‖ ≤ ${ANTICOMMUTE_TOLERANCE} (unit q₁, q₂)` },
   { predicate: 'claims.vector (with claims.order)', messages: ['quaternions.stepOther', 'quaternions.stepOtherSameV', 'quaternions.stepOtherZero', 'quaternions.stepOtherCommute'],
-    tolerance: `v = 0 exactly; same: ‖R₂R₁v − R₁R₂v‖ ≤ ${SAME_VECTOR_TOLERANCE} ‖v‖` },
+    tolerance: `v = 0 exactly; same: ‖R₂R₁v − R₁R₂v‖ ≤ ${SAME_VECTOR_TOLERANCE} ‖v‖ and, when q₁q₂ ≠ ±q₂q₁, ≤ ${ON_LINE_FRACTION} × max |R₁R₂ − R₂R₁| ‖v‖` },
   { predicate: 'unit1, unit2', messages: ['quaternions.nonUnit', 'quaternions.nonUnitMore', 'quaternions.inverse', 'quaternions.inverseUnit', 'quaternions.unitTyped', 'quaternions.unitExample'],
     tolerance: `‖q‖ reads 1 at the ${NORM_DIGITS} significant digits shown (|‖q‖ − 1| < 5 × 10⁻⁷ above 1, 5 × 10⁻⁸ below)` },
   { predicate: 'claims.shortcut', messages: ['quaternions.shortcutResult', 'quaternions.shortcutNegative', 'quaternions.shortcutZero'],
@@ -372,6 +383,8 @@ export function derive(state: State): Derived {
 
   const R1R2v = quat.rotate(u1, R2v), R2R1v = quat.rotate(u2, quat.rotate(u1, v));
   const vectorDistance = vec3.length(vec3.sub(R2R1v, R1R2v));
+  const orderDifference = maxAbsDiff(R1R2, mat3.multiply(R2, R1));
+  const orderOfFactors = order(u1, u2);
   const vLength = vec3.length(v);
 
   // the short way from v to v′ (angle ≤ 180°): a picture of the rotation, the same for q1 and −q1
@@ -400,7 +413,7 @@ export function derive(state: State): Derived {
     composition: {
       R2v, R1R2v, p12v: sandwich(p12, v), R2R1v,
       matrixError: maxAbsDiff(mat3.fromQuat(p12), R1R2),
-      orderDifference: maxAbsDiff(R1R2, mat3.multiply(R2, R1)),
+      orderDifference,
     },
     rotation: {
       qv, left, result, vPrime, scaled, along, turned, lecture, matrix,
@@ -416,8 +429,8 @@ export function derive(state: State): Derived {
       exact, shortcutError: rotationError(shortcut.q, exact), appError: rotationError(app, exact),
     },
     claims: {
-      order: order(u1, u2),
-      vector: v.every((x) => x === 0) ? 'zero' : vectorDistance <= SAME_VECTOR_TOLERANCE * vLength ? 'same' : 'other',
+      order: orderOfFactors,
+      vector: v.every((x) => x === 0) ? 'zero' : sameVector(vectorDistance, vLength, orderOfFactors, orderDifference) ? 'same' : 'other',
       vectorDistance,
       shortcut: 1 + shortcut.trace < 0 ? 'negativeRoot' : shortcut.r === 0 ? 'divideByZero' : 'result',
       shortcutLost: lost(rotationError(shortcut.q, exact)), appLost: lost(rotationError(app, exact)),
