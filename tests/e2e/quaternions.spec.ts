@@ -99,7 +99,7 @@ test.describe('quaternions', () => {
     await page.goto('quaternions/?lang=en');
     await expect(page.getByText(/^Shortcut: q = .*\(no digit lost\)$/)).toBeVisible();
     await page.getByRole('button', { name: 'θ₁ = 179.9999°, nearly a half turn' }).click();
-    await expect(page.getByRole('textbox', { name: 'θ₁ (°)' })).toHaveValue('180.00');
+    await expect(page.getByRole('textbox', { name: 'θ₁ (°)' })).toHaveValue('179.9999'); // the preset's angle as held, not rounded up to the half turn it is not
     const shortcut = page.getByText(/^Shortcut: q = /);
     await expect(shortcut).toContainText(/about (9|10|11|12) of the 16 digits lost/);
     await expect(page.getByText(/^This site \(quat\.fromMat3\).*here 4z² = 1 − Mxx − Myy \+ Mzz.*\((no digit lost|about 1 of the 16 digits lost)\)$/)).toBeVisible();

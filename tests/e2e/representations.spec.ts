@@ -117,12 +117,20 @@ test.describe('representations', () => {
     for (let i = 1; i <= 10; i++) await page.mouse.move(cx + i * 6, cy);
     await page.mouse.up();
     await expect(page).not.toHaveURL(/euler=0,0,0(&|$)/);
+    // the URL is written at most every 150 ms: wait until it no longer changes (the last move is in it)
+    const settled = async () => expect.poll(async () => {
+      const before = page.url();
+      await page.evaluate(() => new Promise((resolve) => setTimeout(resolve, 300)));
+      return page.url() === before;
+    }).toBe(true);
+    await settled();
     const turned = page.url();
     // beside the body: the view orbits, the rotation stays
     await page.mouse.move(box.x + 12, box.y + 12);
     await page.mouse.down();
     await page.mouse.move(box.x + 80, box.y + 40);
     await page.mouse.up();
+    await settled();
     expect(page.url()).toBe(turned);
   });
 

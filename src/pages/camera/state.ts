@@ -326,7 +326,7 @@ export function withPreset(state: State, preset: Preset): State {
       // the front view, then the roll that cancels the model's tilt on screen
       const front = { ...withMode(state, 'roll'), ...towards(MODEL_FRONT), target: [0, 0, 0] as Vec3, rollDeg: 0 };
       const tilt = modelTiltDeg(currentCamera(front).camera);
-      return { ...front, rollDeg: tilt === null ? 0 : wrapDeg(-tilt) };
+      return { ...front, rollDeg: tilt === null ? 0 : snapNoise(wrapDeg(-tilt)) };
     }
     case 'pole': return { ...withMode(state, 'spherical'), phiDeg: 0 };
   }
