@@ -10,7 +10,7 @@ import fc from 'fast-check';
 import * as THREE from 'three';
 import {
   CHECK_TOLERANCE, CLAIMS, DEFAULT_STATE, HALF_TURN_TOLERANCE_DEG, LOCK_TOLERANCE_RAD, MATRIX_TOLERANCE, UNIT_TOLERANCE,
-  derive, parse, withAxisAngle, withMatrix, withQuat,
+  derive, parse, typedMatrix, withAxisAngle, withMatrix, withQuat,
 } from '../../src/pages/representations/state';
 import { messages } from '../../src/pages/representations/messages';
 import { euler, mat3, type EulerConvention, type Vec3 } from '../../src/math';
@@ -190,4 +190,18 @@ describe('representations page: gimbal lock, at and near the lock', () => {
       }
     });
   }
+});
+
+describe('representations: a mirror has no unique nearest rotation (review)', () => {
+  // ‖M − R‖² = ‖M‖² + 3 − 2 tr(MᵀR): every R maximizing tr(MᵀR) is nearest; for diag(1, 1, −1), Rx(φ) gives tr = 1 for every φ
+  const frobenius = (a: readonly number[], b: readonly number[]) => Math.hypot(...a.map((x, i) => x - b[i]!));
+  const rx = (phi: number) => [1, 0, 0, 0, Math.cos(phi), -Math.sin(phi), 0, Math.sin(phi), Math.cos(phi)];
+  it.each([[[1, 0, 0, 0, 1, 0, 0, 0, -1], true], [[2, 0, 0, 0, 1, 0, 0, 0, -1], true], [[1, 0, 0, 0, 1, 0, 0, 0, -0.5], false], [[2, 0, 0, 0, 2, 0, 0, 0, -2], true]] as const)('%j: tie %s', (m, tie) => {
+    const typed = typedMatrix(mat3.fromRows([m.slice(0, 3), m.slice(3, 6), m.slice(6, 9)] as never));
+    expect(typed.kind).toBe('reflection');
+    expect(typed.tie).toBe(tie);
+    const distances = [0, 0.7, Math.PI / 2, Math.PI].map((phi) => frobenius(m, rx(phi)));
+    // the test's own check: a tie is exactly when these rotations about x are all equally near
+    expect(Math.max(...distances) - Math.min(...distances) < 1e-12).toBe(tie);
+  });
 });

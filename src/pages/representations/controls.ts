@@ -115,7 +115,7 @@ export function createControls(ctx: PageContext<State>): Controls {
         if (d.fails!.orthogonality) reasons.push(t('rep.failsOrthogonality', { value: magnitude(typed.orthogonality) }));
         if (d.fails!.determinant) reasons.push(t('rep.failsDeterminant', { value: determinant(typed.determinant, typed.kind) }));
         const stretches = `(${typed.stretches.map((x) => formatMagnitude(x, lang, 4)).join(listSeparator(lang))})`;
-        setText(matrixNote, `${t('rep.notRotation', { reasons: reasons.join(lang === 'fr' ? ' ; ' : '; ') })} ${t(NEAREST[typed.kind], { stretches })}`);
+        setText(matrixNote, `${t('rep.notRotation', { reasons: reasons.join(lang === 'fr' ? ' ; ' : '; ') })} ${t(typed.tie ? 'rep.nearestReflectionTie' : NEAREST[typed.kind], { stretches })}`);
       }
 
       axisField.set(d.asked.axis);

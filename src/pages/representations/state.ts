@@ -161,7 +161,15 @@ export interface TypedMatrix {
   readonly determinant: number;
   /** The eigenvalues of D in M = R D, largest first: the stretches (the last one negative for a reflection, 0 where M flattens). */
   readonly stretches: Vec3;
+  /**
+   * A reflection whose two smallest stretches are equal (|σ₂| − |σ₃| ≤ REFLECTION_TIE σ₁, a mirror diag(1, 1, −1)):
+   * infinitely many rotations are then equally near M, none is "the" nearest.
+   */
+  readonly tie: boolean;
 }
+
+/** Two stretches of a reflection this close (relative to the largest) are equal: see TypedMatrix.tie. */
+export const REFLECTION_TIE = 1e-12;
 
 const rowOf = (m: Mat3, r: number): Vec3 => [m[3 * r]!, m[3 * r + 1]!, m[3 * r + 2]!];
 /** v / ‖v‖ (the zero vector stays zero): how M's rows and columns lie, whatever their lengths. */
@@ -199,6 +207,7 @@ export function typedMatrix(m: Mat3): TypedMatrix {
     orthogonality: Number.isNaN(orthogonality) ? Infinity : orthogonality,
     determinant: kind === 'reflection' || kind === 'stretch' ? (Number.isFinite(determinant) ? determinant : Math.sign(signed) * Infinity) : 0,
     stretches: sigma,
+    tie: kind === 'reflection' && sigma[1] + sigma[2] <= REFLECTION_TIE * sigma[0], // σ₃ is negative here
   };
 }
 
@@ -323,6 +332,7 @@ export const CLAIMS = claims([
   { predicate: 'typedMatrix', messages: ['rep.matrixTyped', 'rep.matrixEdit', 'rep.matrixNearest', 'rep.matrixNearestPassive', 'rep.matrix', 'rep.matrixPassive', 'rep.notRotation', 'rep.checksTyped'], tolerance: 'a typed M is kept (not a rotation) when ‖MᵀM − I‖max > MATRIX_TOLERANCE = 10⁻³ or |det M − 1| > 10⁻³ (withMatrix); else its nearest rotation replaces it' },
   { predicate: 'fails.orthogonality', messages: ['rep.failsOrthogonality'], tolerance: '‖MᵀM − I‖max > MATRIX_TOLERANCE = 10⁻³' },
   { predicate: 'fails.determinant', messages: ['rep.failsDeterminant'], tolerance: '|det M − 1| > MATRIX_TOLERANCE = 10⁻³' },
+  { predicate: 'typedMatrix.tie', messages: ['rep.nearestReflectionTie', 'rep.nearestReflection'], tolerance: `a reflection with |σ₂| − |σ₃| ≤ REFLECTION_TIE = ${REFLECTION_TIE} σ₁: no unique nearest rotation` },
   { predicate: 'typedMatrix.kind', messages: ['rep.nearestZero', 'rep.nearestRank1', 'rep.nearestFlat', 'rep.nearestReflection', 'rep.nearestStretch'], tolerance: 'by directions: rows and columns pairwise parallel to sin² ≤ mat3.SINGULAR = 10⁻²⁸ (rank 1); the det of the normalized rows or columns, squared, ≤ 10⁻²⁸ (flat, rank 2); else its sign' },
   { predicate: 'halfTurn', messages: ['rep.halfTurn'], tolerance: '|θ − 180°| ≤ HALF_TURN_TOLERANCE_DEG = 10⁻⁹°' },
   { predicate: 'halfTurnAxis', messages: ['rep.halfTurn'], tolerance: 'none: the sign of n_asked · n_canonical' },
