@@ -1,6 +1,6 @@
 /** The axis-angle page: Rodrigues taken apart, the named cases, and the rotation between two vectors, typed or dragged. */
 import type { Page } from '@playwright/test';
-import { test, expect } from './fixtures';
+import { test, expect, formulasTypeset } from './fixtures';
 
 async function type(page: Page, name: string, text: string) {
   const field = page.getByRole('textbox', { name, exact: true });
@@ -221,7 +221,7 @@ test.describe('axis-angle', () => {
     await page.setViewportSize({ width: 1024, height: 640 });
     await page.goto('axis-angle/?lang=en&axis=0,0,1&angle=45&v=1,0,0');
     await page.evaluate(() => document.fonts.ready);
-    await page.waitForTimeout(500);
+    await formulasTypeset(page); // KaTeX comes late on a loaded machine: its one settling is not a loop
     const changes = await page.evaluate(() => new Promise<number>((done) => {
       let last = document.body.getBoundingClientRect().height, count = 0, frames = 0;
       const step = () => {

@@ -163,7 +163,8 @@ test.describe('representations', () => {
     await type(page, 'Row 1', '[[1, 0, 0], [0, 1, 0], [0, 0, -1]]');
     const note = page.getByRole('status').filter({ hasText: 'M is not a rotation' });
     await expect(note).toContainText('det M = −1.0000 instead of 1. det M < 0: M is a reflection');
-    await expect(note).toContainText('one negative eigenvalue (eigenvalues (1.000, 1.000, −1.000))');
+    // a mirror: its two smallest stretches are equal, so no rotation is the nearest (issue 21's review)
+    await expect(note).toContainText('Its two smallest stretches are equal (eigenvalues of D (1.000, 1.000, −1.000)), so no rotation is the nearest');
     await expect(page.getByRole('region', { name: 'Live checks' }).locator('li.pass').first()).toHaveText('MᵀM = I — largest error 0');
     await type(page, 'Row 1', '0 0 0 0 0 0 0 0 0');
     await expect(note).toContainText('The zero matrix is equally far from every rotation: none is nearest. The page turns by one of them, an arbitrary choice.');
