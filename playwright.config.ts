@@ -8,15 +8,26 @@ import { resolve } from 'node:path';
  * no browser is ever downloaded by the tests.
  */
 const SYSTEM_CHROMIUM = '/usr/bin/chromium';
-export const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+export const CHROMIUM_ARGS = [
+  '--headless',
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+];
 // E2E_PORT and E2E_DIST let two checkouts (or two people) run the suite side by side.
 const PORT = Number(process.env.E2E_PORT ?? 4179);
 const DIST = resolve(import.meta.dirname, process.env.E2E_DIST ?? 'dist'); // absolute: Vite's root is src/
 
 /** Chromium's launch options, with extra flags for a test that needs them (e.g. no WebGL). */
 export function launchOptions(extraArgs: readonly string[] = []) {
-  return { executablePath: existsSync(SYSTEM_CHROMIUM) ? SYSTEM_CHROMIUM : undefined, args: [...CHROMIUM_ARGS, ...extraArgs] };
+  return {
+    executablePath: existsSync(SYSTEM_CHROMIUM) ? SYSTEM_CHROMIUM : undefined,
+    args: [...CHROMIUM_ARGS, ...extraArgs],
+  };
 } // not 4173, so a running `npm run preview` does not clash
 
 export default defineConfig({

@@ -5,7 +5,9 @@ import { resolve } from 'node:path';
 
 const root = resolve(import.meta.dirname, 'src');
 /** Every folder of src/pages with an index.html is a page, served at /<page>/. */
-const pages = readdirSync(resolve(root, 'pages')).filter((name) => existsSync(resolve(root, 'pages', name, 'index.html')));
+const pages = readdirSync(resolve(root, 'pages')).filter((name) =>
+  existsSync(resolve(root, 'pages', name, 'index.html')),
+);
 
 /**
  * Pages live in src/pages/<page>/ but are served at /<page>/: in dev the URL is rewritten, in the
@@ -40,43 +42,57 @@ function pagesAtTopLevel(): Plugin {
  */
 function offlineSingleFile(page: string): Plugin[] {
   const escape = (text: string) => text.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
-  return [{
-    name: 'offline-woff2-only',
-    enforce: 'pre',
-    transform(code, id) {
-      if (!/katex(\.min)?\.css$/.test(id)) return null;
-      return code.replace(/,\s*url\([^)]+\.woff\)\s*format\("woff"\)\s*,\s*url\([^)]+\.ttf\)\s*format\("truetype"\)/g, '');
+  return [
+    {
+      name: 'offline-woff2-only',
+      enforce: 'pre',
+      transform(code, id) {
+        if (!/katex(\.min)?\.css$/.test(id)) return null;
+        return code.replace(
+          /,\s*url\([^)]+\.woff\)\s*format\("woff"\)\s*,\s*url\([^)]+\.ttf\)\s*format\("truetype"\)/g,
+          '',
+        );
+      },
     },
-  }, {
-    name: 'offline-single-file',
-    enforce: 'post',
-    // after every plugin's generateBundle (Vite's own fill in the final code there): inline, then keep only the page
-    writeBundle(options, bundle) {
-      const outDir = options.dir!;
-      const html = Object.values(bundle).find((file) => file.type === 'asset' && file.fileName.endsWith('.html'));
-      if (!html || html.type !== 'asset') throw new Error(`offline build of ${page}: no HTML emitted`);
-      let text = String(html.source).replace(/<link rel="modulepreload"[^>]*>\s*/g, '');
-      for (const file of Object.values(bundle)) {
-        if (file.type === 'chunk') {
-          // "</script" or "<!--" inside the code would end or confuse an inline script
-          const code = file.code.replace(/<\/script/gi, '<\\/script').replace(/<!--/g, '<\\!--');
-          text = text.replace(new RegExp(`<script type="module" crossorigin src="[^"]*${escape(file.fileName)}"></script>`), () => `<script type="module">${code}</script>`);
-        } else if (file.fileName.endsWith('.css')) {
-          text = text.replace(new RegExp(`<link rel="stylesheet" crossorigin href="[^"]*${escape(file.fileName)}">`), () => `<style>${String(file.source)}</style>`);
+    {
+      name: 'offline-single-file',
+      enforce: 'post',
+      // after every plugin's generateBundle (Vite's own fill in the final code there): inline, then keep only the page
+      writeBundle(options, bundle) {
+        const outDir = options.dir!;
+        const html = Object.values(bundle).find((file) => file.type === 'asset' && file.fileName.endsWith('.html'));
+        if (!html || html.type !== 'asset') throw new Error(`offline build of ${page}: no HTML emitted`);
+        let text = String(html.source).replace(/<link rel="modulepreload"[^>]*>\s*/g, '');
+        for (const file of Object.values(bundle)) {
+          if (file.type === 'chunk') {
+            // "</script" or "<!--" inside the code would end or confuse an inline script
+            const code = file.code.replace(/<\/script/gi, '<\\/script').replace(/<!--/g, '<\\!--');
+            text = text.replace(
+              new RegExp(`<script type="module" crossorigin src="[^"]*${escape(file.fileName)}"></script>`),
+              () => `<script type="module">${code}</script>`,
+            );
+          } else if (file.fileName.endsWith('.css')) {
+            text = text.replace(
+              new RegExp(`<link rel="stylesheet" crossorigin href="[^"]*${escape(file.fileName)}">`),
+              () => `<style>${String(file.source)}</style>`,
+            );
+          }
         }
-      }
-      const icon = readFileSync(resolve(import.meta.dirname, 'public/favicon.svg')).toString('base64');
-      text = text.replace(/href="[^"]*favicon\.svg"/, `href="data:image/svg+xml;base64,${icon}"`);
-      if (/<script[^>]+src=|<link rel="stylesheet"|__VITE_PRELOAD__/.test(text)) throw new Error(`offline build of ${page}: something was left outside the file`);
-      for (const name of Object.keys(bundle)) rmSync(resolve(outDir, name), { force: true });
-      for (const dir of ['assets', 'pages']) rmSync(resolve(outDir, dir), { recursive: true, force: true });
-      writeFileSync(resolve(outDir, `${page}.html`), text);
+        const icon = readFileSync(resolve(import.meta.dirname, 'public/favicon.svg')).toString('base64');
+        text = text.replace(/href="[^"]*favicon\.svg"/, `href="data:image/svg+xml;base64,${icon}"`);
+        if (/<script[^>]+src=|<link rel="stylesheet"|__VITE_PRELOAD__/.test(text))
+          throw new Error(`offline build of ${page}: something was left outside the file`);
+        for (const name of Object.keys(bundle)) rmSync(resolve(outDir, name), { force: true });
+        for (const dir of ['assets', 'pages']) rmSync(resolve(outDir, dir), { recursive: true, force: true });
+        writeFileSync(resolve(outDir, `${page}.html`), text);
+      },
     },
-  }];
+  ];
 }
 
 const offlinePage = process.env.OFFLINE_PAGE ?? 'index';
-const htmlOf = (page: string) => (page === 'index' ? resolve(root, 'index.html') : resolve(root, 'pages', page, 'index.html'));
+const htmlOf = (page: string) =>
+  page === 'index' ? resolve(root, 'index.html') : resolve(root, 'pages', page, 'index.html');
 
 export default defineConfig(({ mode }) => ({
   root,
@@ -85,22 +101,25 @@ export default defineConfig(({ mode }) => ({
   plugins: mode === 'offline' ? offlineSingleFile(offlinePage) : [pagesAtTopLevel()],
   server: { host: '127.0.0.1', port: 5173 },
   preview: { host: '127.0.0.1', port: 4173 },
-  build: mode === 'offline' ? {
-    outDir: resolve(import.meta.dirname, 'dist-offline'),
-    emptyOutDir: false, // scripts/build-offline.mjs builds one page per run into the same folder
-    chunkSizeWarningLimit: 4000,
-    assetsInlineLimit: Number.MAX_SAFE_INTEGER, // KaTeX's fonts as data: URLs
-    modulePreload: false,
-    rolldownOptions: { input: htmlOf(offlinePage), output: { codeSplitting: false } },
-  } : {
-    outDir: resolve(import.meta.dirname, 'dist'),
-    emptyOutDir: true,
-    // three.js and KaTeX make one page's bundle ≈ 850 kB (≈ 230 kB gzip); `npm run bench` watches the budget.
-    chunkSizeWarningLimit: 1200,
-    rolldownOptions: {
-      input: { index: htmlOf('index'), ...Object.fromEntries(pages.map((page) => [page, htmlOf(page)])) },
-    },
-  },
+  build:
+    mode === 'offline'
+      ? {
+          outDir: resolve(import.meta.dirname, 'dist-offline'),
+          emptyOutDir: false, // scripts/build-offline.mjs builds one page per run into the same folder
+          chunkSizeWarningLimit: 4000,
+          assetsInlineLimit: Number.MAX_SAFE_INTEGER, // KaTeX's fonts as data: URLs
+          modulePreload: false,
+          rolldownOptions: { input: htmlOf(offlinePage), output: { codeSplitting: false } },
+        }
+      : {
+          outDir: resolve(import.meta.dirname, 'dist'),
+          emptyOutDir: true,
+          // three.js and KaTeX make one page's bundle ≈ 850 kB (≈ 230 kB gzip); `npm run bench` watches the budget.
+          chunkSizeWarningLimit: 1200,
+          rolldownOptions: {
+            input: { index: htmlOf('index'), ...Object.fromEntries(pages.map((page) => [page, htmlOf(page)])) },
+          },
+        },
   test: {
     root: import.meta.dirname,
     include: ['tests/unit/**/*.test.ts'],

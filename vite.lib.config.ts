@@ -23,13 +23,20 @@ const PEERS = ['three', 'gl-matrix'];
  */
 function withJsExtensions(text: string, sourceFile: string): string {
   // comments are kept as they are (a JSDoc example may show an import)
-  return text.replace(/(\/\*[\s\S]*?\*\/)|(from\s+|import\()(['"])(\.{1,2}\/[^'"]*)\3/g, (all, comment?: string, head?: string, quote?: string, spec?: string) => {
-    if (comment !== undefined || head === undefined || spec === undefined) return all;
-    const target = resolve(dirname(sourceFile), spec);
-    const file = existsSync(`${target}.ts`) ? `${spec}.js` : existsSync(resolve(target, 'index.ts')) ? `${spec}/index.js` : null;
-    if (file === null) throw new Error(`build:lib: cannot resolve ${spec} from ${sourceFile}`);
-    return `${head}${quote}${file}${quote}`;
-  });
+  return text.replace(
+    /(\/\*[\s\S]*?\*\/)|(from\s+|import\()(['"])(\.{1,2}\/[^'"]*)\3/g,
+    (all, comment?: string, head?: string, quote?: string, spec?: string) => {
+      if (comment !== undefined || head === undefined || spec === undefined) return all;
+      const target = resolve(dirname(sourceFile), spec);
+      const file = existsSync(`${target}.ts`)
+        ? `${spec}.js`
+        : existsSync(resolve(target, 'index.ts'))
+          ? `${spec}/index.js`
+          : null;
+      if (file === null) throw new Error(`build:lib: cannot resolve ${spec} from ${sourceFile}`);
+      return `${head}${quote}${file}${quote}`;
+    },
+  );
 }
 
 /** After the bundle: the declarations (tsc with tsconfig.lib.json, which also fails on any type error) and package.json. */
@@ -42,9 +49,16 @@ function declarations(): Plugin {
       outDir = resolve(config.root, config.build.outDir);
     },
     closeBundle() {
-      const parsed = ts.getParsedCommandLineOfConfigFile(resolve(here, 'tsconfig.lib.json'), {}, {
-        ...ts.sys, onUnRecoverableConfigFileDiagnostic: (d) => { throw new Error(ts.flattenDiagnosticMessageText(d.messageText, '\n')); },
-      });
+      const parsed = ts.getParsedCommandLineOfConfigFile(
+        resolve(here, 'tsconfig.lib.json'),
+        {},
+        {
+          ...ts.sys,
+          onUnRecoverableConfigFileDiagnostic: (d) => {
+            throw new Error(ts.flattenDiagnosticMessageText(d.messageText, '\n'));
+          },
+        },
+      );
       if (!parsed) throw new Error('build:lib: cannot read tsconfig.lib.json');
       const program = ts.createProgram(parsed.fileNames, { ...parsed.options, declarationDir: outDir });
       const emitted = program.emit(undefined, (fileName, text, _bom, _onError, sources) => {
@@ -54,16 +68,24 @@ function declarations(): Plugin {
       });
       const diagnostics = [...ts.getPreEmitDiagnostics(program), ...emitted.diagnostics];
       if (diagnostics.length > 0) {
-        const host = { getCanonicalFileName: (f: string) => f, getCurrentDirectory: () => here, getNewLine: () => '\n' };
+        const host = {
+          getCanonicalFileName: (f: string) => f,
+          getCurrentDirectory: () => here,
+          getNewLine: () => '\n',
+        };
         throw new Error(`build:lib: type errors\n${ts.formatDiagnostics(diagnostics, host)}`);
       }
       // math.js's types are math/index.d.ts: one line beside it, so that `import … from './math.js'` finds them
       writeFileSync(resolve(outDir, 'math.d.ts'), "export * from './math/index.js';\n");
-      const root = JSON.parse(readFileSync(resolve(here, 'package.json'), 'utf8')) as { version: string; dependencies: Record<string, string> };
+      const root = JSON.parse(readFileSync(resolve(here, 'package.json'), 'utf8')) as {
+        version: string;
+        dependencies: Record<string, string>;
+      };
       const pkg = {
         name: 'rotations-math',
         version: root.version,
-        description: 'The math of the 3D rotations lecture companion: quaternions, matrices, Euler angles, axis-angle, camera, ArcBall.',
+        description:
+          'The math of the 3D rotations lecture companion: quaternions, matrices, Euler angles, axis-angle, camera, ArcBall.',
         type: 'module',
         sideEffects: false,
         exports: {
@@ -85,7 +107,8 @@ function mathAsImport(): Plugin {
     name: 'lib-math-as-import',
     enforce: 'pre',
     resolveId(source, importer) {
-      if (source === '../math' && importer && dirname(importer) === resolve(src, 'interop')) return { id: '../math.js', external: true };
+      if (source === '../math' && importer && dirname(importer) === resolve(src, 'interop'))
+        return { id: '../math.js', external: true };
       return null;
     },
   };

@@ -13,22 +13,48 @@ import { check, generate } from '../src/exercises';
 
 const N = 1024;
 const random = seeded(42);
-const qs: Quat[] = Array.from({ length: N }, () => quat.normalize([random() - 0.5, random() - 0.5, random() - 0.5, random() - 0.5]));
+const qs: Quat[] = Array.from({ length: N }, () =>
+  quat.normalize([random() - 0.5, random() - 0.5, random() - 0.5, random() - 0.5]),
+);
 const vs: Vec3[] = Array.from({ length: N }, () => [random() * 4 - 2, random() * 4 - 2, random() * 4 - 2]);
 const es: Vec3[] = Array.from({ length: N }, () => [random() * 6 - 3, random() * 3 - 1.5, random() * 6 - 3]);
 const ts = Array.from({ length: N }, () => random());
 const m3s = qs.map(mat3.fromQuat);
-const m4s: Mat4[] = qs.map((q, i) => mat4.compose(vs[i]!, mat3.multiply(mat3.fromQuat(q), mat3.fromRows([[1.5, 0.2, 0], [0, 0.8, 0], [0.1, 0, 1.2]]))));
+const m4s: Mat4[] = qs.map((q, i) =>
+  mat4.compose(
+    vs[i]!,
+    mat3.multiply(
+      mat3.fromQuat(q),
+      mat3.fromRows([
+        [1.5, 0.2, 0],
+        [0, 0.8, 0],
+        [0.1, 0, 1.2],
+      ]),
+    ),
+  ),
+);
 
 const three = {
-  q: qs.map(quatToThree), v: vs.map((v) => new THREE.Vector3(...v)), e: es.map((e) => new THREE.Euler(e[0], e[1], e[2], 'XYZ')),
-  m4: m4s.map(mat4ToThree), r4: m3s.map((m) => mat4ToThree(mat4.fromMat3(m))),
-  outQ: new THREE.Quaternion(), outV: new THREE.Vector3(), outM: new THREE.Matrix4(), outN: new THREE.Matrix3(), outE: new THREE.Euler(),
+  q: qs.map(quatToThree),
+  v: vs.map((v) => new THREE.Vector3(...v)),
+  e: es.map((e) => new THREE.Euler(e[0], e[1], e[2], 'XYZ')),
+  m4: m4s.map(mat4ToThree),
+  r4: m3s.map((m) => mat4ToThree(mat4.fromMat3(m))),
+  outQ: new THREE.Quaternion(),
+  outV: new THREE.Vector3(),
+  outM: new THREE.Matrix4(),
+  outN: new THREE.Matrix3(),
+  outE: new THREE.Euler(),
 };
 const gl = {
-  q: qs.map((q) => [...q]), v: vs.map((v) => [...v]), m3: m3s.map((m) => [0, 1, 2].flatMap((c) => [m[c]!, m[3 + c]!, m[6 + c]!])),
+  q: qs.map((q) => [...q]),
+  v: vs.map((v) => [...v]),
+  m3: m3s.map((m) => [0, 1, 2].flatMap((c) => [m[c]!, m[3 + c]!, m[6 + c]!])),
   m4: m4s.map((m) => Array.from(mat4.toColumnMajor(m))),
-  outQ: glQuat.create(), outV: glVec3.create(), outM: glMat4.create(), outN: glMat3.create(),
+  outQ: glQuat.create(),
+  outV: glVec3.create(),
+  outM: glMat4.create(),
+  outN: glMat3.create(),
 };
 const DEG = 180 / Math.PI;
 
@@ -42,15 +68,59 @@ const all = (r: ArrayLike<number>): number => {
 const q4 = (q: THREE.Quaternion) => q.x + q.y + q.z + q.w;
 const v3 = (v: THREE.Vector3 | THREE.Euler) => v.x + v.y + v.z;
 const cases: { name: string; ours: Op; three?: Op; gl?: Op }[] = [
-  { name: 'quat.multiply', ours: (i) => all(quat.multiply(qs[i]!, qs[(i + 1) & 1023]!)), three: (i) => q4(three.outQ.multiplyQuaternions(three.q[i]!, three.q[(i + 1) & 1023]!)), gl: (i) => all(glQuat.multiply(gl.outQ, gl.q[i]!, gl.q[(i + 1) & 1023]!)) },
-  { name: 'quat.rotate', ours: (i) => all(quat.rotate(qs[i]!, vs[i]!)), three: (i) => v3(three.outV.copy(three.v[i]!).applyQuaternion(three.q[i]!)), gl: (i) => all(glVec3.transformQuat(gl.outV, gl.v[i]!, gl.q[i]!)) },
-  { name: 'quat.slerp', ours: (i) => all(quat.slerp(qs[i]!, qs[(i + 1) & 1023]!, ts[i]!)), three: (i) => q4(three.outQ.slerpQuaternions(three.q[i]!, three.q[(i + 1) & 1023]!, ts[i]!)), gl: (i) => all(glQuat.slerp(gl.outQ, gl.q[i]!, gl.q[(i + 1) & 1023]!, ts[i]!)) },
-  { name: 'quat.fromMat3', ours: (i) => all(quat.fromMat3(m3s[i]!)), three: (i) => q4(three.outQ.setFromRotationMatrix(three.r4[i]!)), gl: (i) => all(glQuat.fromMat3(gl.outQ, gl.m3[i]!)) },
-  { name: 'quat.fromEuler', ours: (i) => all(quat.fromEuler(es[i]!, 'XYZ')), three: (i) => q4(three.outQ.setFromEuler(three.e[i]!)), gl: (i) => all(glQuat.fromEuler(gl.outQ, es[i]![0] * DEG, es[i]![1] * DEG, es[i]![2] * DEG, 'xyz')) },
-  { name: 'euler.fromMat3', ours: (i) => all(euler.fromMat3(m3s[i]!, 'XYZ')), three: (i) => v3(three.outE.setFromRotationMatrix(three.r4[i]!, 'XYZ')) },
-  { name: 'mat4.multiply', ours: (i) => all(mat4.multiply(m4s[i]!, m4s[(i + 1) & 1023]!)), three: (i) => all(three.outM.multiplyMatrices(three.m4[i]!, three.m4[(i + 1) & 1023]!).elements), gl: (i) => all(glMat4.multiply(gl.outM, gl.m4[i]!, gl.m4[(i + 1) & 1023]!)) },
-  { name: 'mat4.invert', ours: (i) => all(mat4.invert(m4s[i]!)), three: (i) => all(three.outM.copy(three.m4[i]!).invert().elements), gl: (i) => all(glMat4.invert(gl.outM, gl.m4[i]!)!) },
-  { name: 'mat3.normalMatrix', ours: (i) => all(mat3.normalMatrix(m4s[i]!)), three: (i) => all(three.outN.getNormalMatrix(three.m4[i]!).elements), gl: (i) => all(glMat3.normalFromMat4(gl.outN, gl.m4[i]!)!) },
+  {
+    name: 'quat.multiply',
+    ours: (i) => all(quat.multiply(qs[i]!, qs[(i + 1) & 1023]!)),
+    three: (i) => q4(three.outQ.multiplyQuaternions(three.q[i]!, three.q[(i + 1) & 1023]!)),
+    gl: (i) => all(glQuat.multiply(gl.outQ, gl.q[i]!, gl.q[(i + 1) & 1023]!)),
+  },
+  {
+    name: 'quat.rotate',
+    ours: (i) => all(quat.rotate(qs[i]!, vs[i]!)),
+    three: (i) => v3(three.outV.copy(three.v[i]!).applyQuaternion(three.q[i]!)),
+    gl: (i) => all(glVec3.transformQuat(gl.outV, gl.v[i]!, gl.q[i]!)),
+  },
+  {
+    name: 'quat.slerp',
+    ours: (i) => all(quat.slerp(qs[i]!, qs[(i + 1) & 1023]!, ts[i]!)),
+    three: (i) => q4(three.outQ.slerpQuaternions(three.q[i]!, three.q[(i + 1) & 1023]!, ts[i]!)),
+    gl: (i) => all(glQuat.slerp(gl.outQ, gl.q[i]!, gl.q[(i + 1) & 1023]!, ts[i]!)),
+  },
+  {
+    name: 'quat.fromMat3',
+    ours: (i) => all(quat.fromMat3(m3s[i]!)),
+    three: (i) => q4(three.outQ.setFromRotationMatrix(three.r4[i]!)),
+    gl: (i) => all(glQuat.fromMat3(gl.outQ, gl.m3[i]!)),
+  },
+  {
+    name: 'quat.fromEuler',
+    ours: (i) => all(quat.fromEuler(es[i]!, 'XYZ')),
+    three: (i) => q4(three.outQ.setFromEuler(three.e[i]!)),
+    gl: (i) => all(glQuat.fromEuler(gl.outQ, es[i]![0] * DEG, es[i]![1] * DEG, es[i]![2] * DEG, 'xyz')),
+  },
+  {
+    name: 'euler.fromMat3',
+    ours: (i) => all(euler.fromMat3(m3s[i]!, 'XYZ')),
+    three: (i) => v3(three.outE.setFromRotationMatrix(three.r4[i]!, 'XYZ')),
+  },
+  {
+    name: 'mat4.multiply',
+    ours: (i) => all(mat4.multiply(m4s[i]!, m4s[(i + 1) & 1023]!)),
+    three: (i) => all(three.outM.multiplyMatrices(three.m4[i]!, three.m4[(i + 1) & 1023]!).elements),
+    gl: (i) => all(glMat4.multiply(gl.outM, gl.m4[i]!, gl.m4[(i + 1) & 1023]!)),
+  },
+  {
+    name: 'mat4.invert',
+    ours: (i) => all(mat4.invert(m4s[i]!)),
+    three: (i) => all(three.outM.copy(three.m4[i]!).invert().elements),
+    gl: (i) => all(glMat4.invert(gl.outM, gl.m4[i]!)!),
+  },
+  {
+    name: 'mat3.normalMatrix',
+    ours: (i) => all(mat3.normalMatrix(m4s[i]!)),
+    three: (i) => all(three.outN.getNormalMatrix(three.m4[i]!).elements),
+    gl: (i) => all(glMat3.normalFromMat4(gl.outN, gl.m4[i]!)!),
+  },
 ];
 
 let sink = 0;
@@ -59,11 +129,15 @@ let sink = 0;
  * monomorphic and is inlined, as in real code), returning ns per call.
  */
 function timer(op: Op): (loops: number) => number {
-  const loop = new Function('op', 'N', `return function (loops) {
+  const loop = new Function(
+    'op',
+    'N',
+    `return function (loops) {
     let s = 0;
     for (let l = 0; l < loops; l++) for (let i = 0; i < N; i++) s += op(i);
     return s;
-  }`)(op, N) as (loops: number) => number;
+  }`,
+  )(op, N) as (loops: number) => number;
   return (loops) => {
     const start = performance.now();
     sink += loop(loops);
@@ -83,7 +157,9 @@ const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.len
     const byName = { three: c.three ? peers.shift() : undefined, gl: c.gl ? peers.shift() : undefined };
     const fastest = Math.min(...[byName.three, byName.gl].filter((x): x is number => x !== undefined));
     const cell = (x?: number) => (x === undefined ? '—' : x.toFixed(1));
-    rows.push(`| ${c.name} | ${cell(ours)} | ${cell(byName.three)} | ${cell(byName.gl)} | ${(ours / fastest).toFixed(2)}× |`);
+    rows.push(
+      `| ${c.name} | ${cell(ours)} | ${cell(byName.three)} | ${cell(byName.gl)} | ${(ours / fastest).toFixed(2)}× |`,
+    );
   }
   const table = [
     '| op | ours ns/op | three.js ns/op | gl-matrix (f64) ns/op | ours / faster peer |',
@@ -92,7 +168,9 @@ const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.len
   ].join('\n');
   mkdirSync('bench/results', { recursive: true });
   writeFileSync('bench/results/math.md', `${table}\n`);
-  process.stdout.write(`Math, ns/op (median of 15 rounds; target: ≤ 1.5× the faster peer)\n${table}\n(checksum ${sink.toExponential(3)})\n`);
+  process.stdout.write(
+    `Math, ns/op (median of 15 rounds; target: ≤ 1.5× the faster peer)\n${table}\n(checksum ${sink.toExponential(3)})\n`,
+  );
 }
 
 // The exercises: what one Check costs (an expression is parsed once and evaluated at 4 instances).

@@ -11,12 +11,28 @@ import { gzipSync } from 'node:zlib';
 
 const root = resolve(import.meta.dirname, '..');
 await build({ configFile: join(root, 'vite.config.ts'), logLevel: 'warn' });
-await build({ configFile: false, root: join(root, 'bench/bare'), base: './', logLevel: 'warn', build: { outDir: join(root, 'dist-bench-bare'), emptyOutDir: true } });
+await build({
+  configFile: false,
+  root: join(root, 'bench/bare'),
+  base: './',
+  logLevel: 'warn',
+  build: { outDir: join(root, 'dist-bench-bare'), emptyOutDir: true },
+});
 
-const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml', '.woff2': 'font/woff2', '.ttf': 'font/ttf', '.woff': 'font/woff' };
+const TYPES = {
+  '.html': 'text/html',
+  '.js': 'text/javascript',
+  '.css': 'text/css',
+  '.svg': 'image/svg+xml',
+  '.woff2': 'font/woff2',
+  '.ttf': 'font/ttf',
+  '.woff': 'font/woff',
+};
 const server = createServer((req, res) => {
   const url = new URL(req.url, 'http://x');
-  const [dir, path] = url.pathname.startsWith('/bare/') ? ['dist-bench-bare', url.pathname.slice(6)] : ['dist', url.pathname.slice(1)];
+  const [dir, path] = url.pathname.startsWith('/bare/')
+    ? ['dist-bench-bare', url.pathname.slice(6)]
+    : ['dist', url.pathname.slice(1)];
   let file = join(root, dir, path);
   if (existsSync(file) && statSync(file).isDirectory()) file = join(file, 'index.html');
   if (!existsSync(file)) return res.writeHead(404).end();
@@ -27,18 +43,32 @@ const base = `http://127.0.0.1:${server.address().port}/`;
 
 const browser = await chromium.launch({
   executablePath: existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined,
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+  args: [
+    '--headless',
+    '--no-sandbox',
+    '--disable-gpu',
+    '--disable-quic',
+    '--no-first-run',
+    '--disable-background-networking',
+    '--disable-component-update',
+    '--disable-sync',
+  ],
 });
 
 const FIRST_FRAME_ROUNDS = 15;
-const quantile = (xs, q) => { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(q * s.length))]; };
+const quantile = (xs, q) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s[Math.min(s.length - 1, Math.floor(q * s.length))];
+};
 const spread = (xs) => ({ median: quantile(xs, 0.5), min: Math.min(...xs), max: Math.max(...xs) });
 
 /** The JS and CSS a page loads, gzipped after the load (compressing meanwhile would steal the page's CPU). */
 async function bytesLoaded(path) {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   const bodies = [];
-  page.on('response', (r) => { if (/\.(js|css)(\?|$)/.test(r.url())) bodies.push(r.body().catch(() => Buffer.alloc(0))); });
+  page.on('response', (r) => {
+    if (/\.(js|css)(\?|$)/.test(r.url())) bodies.push(r.body().catch(() => Buffer.alloc(0)));
+  });
   await page.goto(base + path, { waitUntil: 'load' });
   await page.waitForTimeout(500); // KaTeX and its CSS arrive after the first frame: count them too
   const all = await Promise.all(bodies);
@@ -68,14 +98,25 @@ async function busyUntilFirstFrame(path) {
   const { traceEvents } = JSON.parse((await browser.stopTracing()).toString('utf8'));
   await page.close();
   const mark = traceEvents.find((e) => e.name === 'first-frame' && e.cat.includes('blink.user_timing'));
-  const main = traceEvents.find((e) => e.ph === 'M' && e.name === 'thread_name' && e.args.name === 'CrRendererMain' && e.pid === mark.pid);
+  const main = traceEvents.find(
+    (e) => e.ph === 'M' && e.name === 'thread_name' && e.args.name === 'CrRendererMain' && e.pid === mark.pid,
+  );
   // The thread's CPU time in its top-level tasks (their name has changed across Chromium versions),
   // nested ones counted once: CPU time, not the task's wall time, so that other processes competing
   // for the cores (a build, a second page) do not count. A task that holds the mark counts up to it.
   const tasks = traceEvents
-    .filter((e) => e.pid === mark.pid && e.tid === main.tid && e.ph === 'X' && /RunTask$/.test(e.name) && e.ts <= mark.ts && e.tdur !== undefined)
+    .filter(
+      (e) =>
+        e.pid === mark.pid &&
+        e.tid === main.tid &&
+        e.ph === 'X' &&
+        /RunTask$/.test(e.name) &&
+        e.ts <= mark.ts &&
+        e.tdur !== undefined,
+    )
     .sort((a, b) => a.ts - b.ts);
-  let busyUs = 0, end = -Infinity;
+  let busyUs = 0,
+    end = -Infinity;
   for (const e of tasks) {
     if (e.ts < end) continue; // inside a task already counted
     busyUs += e.ts + e.dur <= mark.ts ? e.tdur : mark.tts - e.tts;
@@ -89,7 +130,8 @@ async function measureAll(pages) {
   const frames = new Map(paths.map((path) => [path, []]));
   const busy = new Map(paths.map((path) => [path, []]));
   for (let round = 0; round < FIRST_FRAME_ROUNDS; round++) {
-    for (const path of paths) { // interleaved: drift hits all alike
+    for (const path of paths) {
+      // interleaved: drift hits all alike
       frames.get(path).push(await firstFrame(path));
       busy.get(path).push(await busyUntilFirstFrame(path));
     }
@@ -101,7 +143,13 @@ async function measureAll(pages) {
     await page.waitForTimeout(300);
     const costs = await p.drag(page);
     await page.close();
-    rows.push({ name: p.name, bytes: await bytesLoaded(p.path), firstFrame: spread(frames.get(p.path)), busy: spread(busy.get(p.path)), ...costs });
+    rows.push({
+      name: p.name,
+      bytes: await bytesLoaded(p.path),
+      firstFrame: spread(frames.get(p.path)),
+      busy: spread(busy.get(p.path)),
+      ...costs,
+    });
   }
   return rows;
 }
@@ -109,20 +157,26 @@ async function measureAll(pages) {
 /** Drags a slider across: for each input event, the time until the frame that shows it has been drawn. */
 async function dragSlider(page, label) {
   await page.evaluate(() => {
-    window.__costs = []; window.__sameFrame = 0; window.__inputs = 0;
+    window.__costs = [];
+    window.__sameFrame = 0;
+    window.__inputs = 0;
     const readout = document.querySelector('.panels');
-    document.addEventListener('input', () => {
-      const t0 = performance.now();
-      const before = window.__lastText;
-      window.__inputs++;
-      // our draw was requested during the input handler, so this callback runs after it, in the same frame
-      requestAnimationFrame(() => {
-        window.__costs.push(performance.now() - t0);
-        const text = readout.innerText;
-        if (text !== before) window.__sameFrame++;
-        window.__lastText = text;
-      });
-    }, true);
+    document.addEventListener(
+      'input',
+      () => {
+        const t0 = performance.now();
+        const before = window.__lastText;
+        window.__inputs++;
+        // our draw was requested during the input handler, so this callback runs after it, in the same frame
+        requestAnimationFrame(() => {
+          window.__costs.push(performance.now() - t0);
+          const text = readout.innerText;
+          if (text !== before) window.__sameFrame++;
+          window.__lastText = text;
+        });
+      },
+      true,
+    );
     window.__lastText = readout.innerText;
   });
   const slider = page.getByRole('slider', { name: label, exact: true });
@@ -136,7 +190,11 @@ async function dragSlider(page, label) {
   }
   await page.mouse.up();
   await page.waitForTimeout(100);
-  const { costs, sameFrame, inputs } = await page.evaluate(() => ({ costs: window.__costs, sameFrame: window.__sameFrame, inputs: window.__inputs }));
+  const { costs, sameFrame, inputs } = await page.evaluate(() => ({
+    costs: window.__costs,
+    sameFrame: window.__sameFrame,
+    inputs: window.__inputs,
+  }));
   return { median: quantile(costs, 0.5), p95: quantile(costs, 0.95), inputs, sameFrame };
 }
 
@@ -144,10 +202,14 @@ async function dragSlider(page, label) {
 async function dragOrbit(page, from, below = 0) {
   await page.evaluate(() => {
     window.__costs = [];
-    document.addEventListener('pointermove', () => {
-      const t0 = performance.now();
-      requestAnimationFrame(() => requestAnimationFrame(() => window.__costs.push(performance.now() - t0)));
-    }, true);
+    document.addEventListener(
+      'pointermove',
+      () => {
+        const t0 = performance.now();
+        requestAnimationFrame(() => requestAnimationFrame(() => window.__costs.push(performance.now() - t0)));
+      },
+      true,
+    );
   });
   const box = await page.locator('canvas').boundingBox();
   const start = from ? await page.locator(from).boundingBox() : null;
@@ -156,7 +218,7 @@ async function dragOrbit(page, from, below = 0) {
   await page.mouse.move(x0, y0);
   await page.mouse.down();
   for (let i = 0; i <= 60; i++) {
-    await page.mouse.move(x0 + i * step, y0 + i * step / 6);
+    await page.mouse.move(x0 + i * step, y0 + (i * step) / 6);
     await page.waitForTimeout(20);
   }
   await page.mouse.up();
@@ -168,14 +230,21 @@ async function dragOrbit(page, from, below = 0) {
 async function typeAndCheck(page, label, text) {
   await page.evaluate(() => {
     window.__costs = [];
-    document.addEventListener('keydown', () => {
-      const t0 = performance.now();
-      requestAnimationFrame(() => window.__costs.push(performance.now() - t0));
-    }, true);
+    document.addEventListener(
+      'keydown',
+      () => {
+        const t0 = performance.now();
+        requestAnimationFrame(() => window.__costs.push(performance.now() - t0));
+      },
+      true,
+    );
   });
   const field = page.getByLabel(label, { exact: true }).first();
   await field.click();
-  for (const key of text) { await page.keyboard.type(key); await page.waitForTimeout(15); }
+  for (const key of text) {
+    await page.keyboard.type(key);
+    await page.waitForTimeout(15);
+  }
   await page.keyboard.press('Enter');
   await page.waitForTimeout(200);
   const costs = await page.evaluate(() => window.__costs);
@@ -191,21 +260,34 @@ async function playFrames(page, label) {
   await page.evaluate(() => {
     const raf = window.requestAnimationFrame.bind(window);
     window.__work = new Map();
-    window.requestAnimationFrame = (callback) => raf((ts) => {
-      const t0 = performance.now();
-      try { callback(ts); } finally { window.__work.set(ts, (window.__work.get(ts) ?? 0) + performance.now() - t0); }
-    });
+    window.requestAnimationFrame = (callback) =>
+      raf((ts) => {
+        const t0 = performance.now();
+        try {
+          callback(ts);
+        } finally {
+          window.__work.set(ts, (window.__work.get(ts) ?? 0) + performance.now() - t0);
+        }
+      });
   });
   const button = page.getByRole('button', { name: label });
   await button.scrollIntoViewIfNeeded();
   await page.waitForTimeout(300);
   await page.evaluate(() => window.__work.clear());
   await button.click();
-  await page.waitForFunction((text) => [...document.querySelectorAll('button')].some((b) => b.textContent === text), label, { timeout: 15000 });
+  await page.waitForFunction(
+    (text) => [...document.querySelectorAll('button')].some((b) => b.textContent === text),
+    label,
+    { timeout: 15000 },
+  );
   const frames = await page.evaluate(() => [...window.__work.entries()].sort((a, b) => a[0] - b[0]));
   const intervals = frames.slice(1).map(([ts], i) => ts - frames[i][0]);
   const work = frames.map(([, w]) => w);
-  return { frames: frames.length, interval: { median: quantile(intervals, 0.5), p95: quantile(intervals, 0.95) }, work: { median: quantile(work, 0.5), p95: quantile(work, 0.95) } };
+  return {
+    frames: frames.length,
+    interval: { median: quantile(intervals, 0.5), p95: quantile(intervals, 0.95) },
+    work: { median: quantile(work, 0.5), p95: quantile(work, 0.95) },
+  };
 }
 
 const rows = await measureAll([
@@ -221,16 +303,32 @@ const rows = await measureAll([
   { name: 'affine, scrubbing t', path: 'affine/?lang=en', drag: (p) => dragSlider(p, 't') },
   { name: 'camera', path: 'camera/?lang=en', drag: (p) => dragSlider(p, 'θ') },
   { name: 'camera, orbiting the world view (two views drawn)', path: 'camera/?lang=en', drag: (p) => dragOrbit(p) },
-  { name: 'camera, dragging the inset (two views drawn)', path: 'camera/?lang=en', drag: (p) => dragOrbit(p, '.inset-frame') },
+  {
+    name: 'camera, dragging the inset (two views drawn)',
+    path: 'camera/?lang=en',
+    drag: (p) => dragOrbit(p, '.inset-frame'),
+  },
   { name: 'arcball', path: 'arcball/?lang=en', drag: (p) => dragSlider(p, 'θ') },
   { name: 'arcball, dragging the object', path: 'arcball/?lang=en', drag: (p) => dragOrbit(p, '.viewport canvas', 30) }, // on the object, clear of the p1/p2 handles
   { name: 'transforms', path: 'transforms/?lang=en', drag: (p) => dragSlider(p, 'α') },
-  { name: 'transforms, about the barycenter', path: 'transforms/?lang=en&mode=barycenter', drag: (p) => dragSlider(p, 'α') },
+  {
+    name: 'transforms, about the barycenter',
+    path: 'transforms/?lang=en&mode=barycenter',
+    drag: (p) => dragSlider(p, 'α'),
+  },
   { name: 'normals', path: 'normals/?lang=en', drag: (p) => dragSlider(p, 'θ') },
   { name: 'normals, orbiting the two renders', path: 'normals/?lang=en', drag: (p) => dragOrbit(p) },
   { name: 'normals, orbiting the teapot', path: 'normals/?lang=en&mesh=teapot', drag: (p) => dragOrbit(p) },
-  { name: 'exercises, a 4×4 answer typed and checked', path: 'exercises/?lang=en&ex=inverse-srt&seed=3', drag: (p) => typeAndCheck(p, 'Row 1', '4, 0, 0, 0') },
-  { name: 'exercises, a formula typed and checked', path: 'exercises/?lang=en&ex=inverse-srt-expr', drag: (p) => typeAndCheck(p, 'Expression', "[(1/s)*R', -(1/s)*R'*t; 0, 1]") },
+  {
+    name: 'exercises, a 4×4 answer typed and checked',
+    path: 'exercises/?lang=en&ex=inverse-srt&seed=3',
+    drag: (p) => typeAndCheck(p, 'Row 1', '4, 0, 0, 0'),
+  },
+  {
+    name: 'exercises, a formula typed and checked',
+    path: 'exercises/?lang=en&ex=inverse-srt-expr',
+    drag: (p) => typeAndCheck(p, 'Expression', "[(1/s)*R', -(1/s)*R'*t; 0, 1]"),
+  },
 ]);
 const PLAYS = [
   { name: 'bare three.js (baseline)', path: 'bare/', button: 'Play' },
@@ -257,13 +355,21 @@ const range = (x) => `${ms(x.median)} (${ms(x.min)}–${ms(x.max)})`;
 const table = [
   `| page | JS+CSS gzip KB | first frame, wall ms (min–max) | × bare | main-thread busy until first frame ms (min–max) | × bare | per input median ms | p95 ms | inputs shown in the next frame |`,
   '|---|---:|---:|---:|---:|---:|---:|---:|---:|',
-  ...rows.map((r) => `| ${r.name} | ${kb(r.bytes)} | ${range(r.firstFrame)} | ${(r.firstFrame.median / bare.firstFrame.median).toFixed(2)} | ${range(r.busy)} | ${(r.busy.median / bare.busy.median).toFixed(2)} | ${ms(r.median)} | ${ms(r.p95)} | ${r.sameFrame === null ? '—' : `${r.sameFrame}/${r.inputs}`} |`),
+  ...rows.map(
+    (r) =>
+      `| ${r.name} | ${kb(r.bytes)} | ${range(r.firstFrame)} | ${(r.firstFrame.median / bare.firstFrame.median).toFixed(2)} | ${range(r.busy)} | ${(r.busy.median / bare.busy.median).toFixed(2)} | ${ms(r.median)} | ${ms(r.p95)} | ${r.sameFrame === null ? '—' : `${r.sameFrame}/${r.inputs}`} |`,
+  ),
 ].join('\n');
 const playTable = [
   '| Play (t from 0 to 1) | frames | frame interval median ms | p95 ms | script work per frame median ms | p95 ms |',
   '|---|---:|---:|---:|---:|---:|',
-  ...plays.map((p) => `| ${p.name} | ${p.frames} | ${ms(p.interval.median)} | ${ms(p.interval.p95)} | ${ms(p.work.median)} | ${ms(p.work.p95)} |`),
+  ...plays.map(
+    (p) =>
+      `| ${p.name} | ${p.frames} | ${ms(p.interval.median)} | ${ms(p.interval.p95)} | ${ms(p.work.median)} | ${ms(p.work.p95)} |`,
+  ),
 ].join('\n');
 mkdirSync(join(root, 'bench/results'), { recursive: true });
 writeFileSync(join(root, 'bench/results/pages.md'), `${table}\n\n${playTable}\n`);
-process.stdout.write(`Pages at 1280×800, headless Chromium (SwiftShader); medians of ${FIRST_FRAME_ROUNDS} interleaved rounds; targets: busy until first frame ≤ 1.5× bare, ≤ 250 KB gzip JS, p95 ≤ 16 ms\n${table}\n\n${playTable}\n`);
+process.stdout.write(
+  `Pages at 1280×800, headless Chromium (SwiftShader); medians of ${FIRST_FRAME_ROUNDS} interleaved rounds; targets: busy until first frame ≤ 1.5× bare, ≤ 250 KB gzip JS, p95 ≤ 16 ms\n${table}\n\n${playTable}\n`,
+);

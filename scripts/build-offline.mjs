@@ -5,7 +5,9 @@ import { existsSync, readdirSync, rmSync } from 'node:fs';
 import { resolve } from 'node:path';
 
 const root = resolve(import.meta.dirname, '..');
-const pages = readdirSync(resolve(root, 'src/pages')).filter((name) => existsSync(resolve(root, 'src/pages', name, 'index.html')));
+const pages = readdirSync(resolve(root, 'src/pages')).filter((name) =>
+  existsSync(resolve(root, 'src/pages', name, 'index.html')),
+);
 rmSync(resolve(root, 'dist-offline'), { recursive: true, force: true });
 for (const page of ['index', ...pages]) {
   process.env.OFFLINE_PAGE = page;

@@ -11,7 +11,8 @@ try {
   // no Playwright browser registered
 }
 if (!existsSync(SYSTEM_CHROMIUM) && !(bundled && existsSync(bundled))) {
-  process.stderr.write(`No Chromium for the end-to-end tests (looked for ${SYSTEM_CHROMIUM} and Playwright's own browser).
+  process.stderr
+    .write(`No Chromium for the end-to-end tests (looked for ${SYSTEM_CHROMIUM} and Playwright's own browser).
 Get one of them, then run npm test again:
   - Debian/Ubuntu:  sudo apt-get install chromium      (CI does this: .ci/run)
   - any system:     npx playwright install chromium

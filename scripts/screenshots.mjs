@@ -3,10 +3,24 @@ import { chromium } from '@playwright/test';
 import { mkdirSync } from 'node:fs';
 
 const base = process.env.BASE ?? 'http://127.0.0.1:4173/';
-const paths = process.argv.slice(2).length ? process.argv.slice(2) : ['?lang=en', 'representations/?lang=en', 'representations/?lang=fr'];
+const paths = process.argv.slice(2).length
+  ? process.argv.slice(2)
+  : ['?lang=en', 'representations/?lang=en', 'representations/?lang=fr'];
 const sizes = (process.env.SIZES ?? '1280x800').split(',').map((s) => s.split('x').map(Number));
 mkdirSync('screenshots', { recursive: true });
-const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'] });
+const browser = await chromium.launch({
+  executablePath: '/usr/bin/chromium',
+  args: [
+    '--headless',
+    '--no-sandbox',
+    '--disable-gpu',
+    '--disable-quic',
+    '--no-first-run',
+    '--disable-background-networking',
+    '--disable-component-update',
+    '--disable-sync',
+  ],
+});
 for (const [width, height] of sizes) {
   const page = await browser.newPage({ viewport: { width, height } });
   page.on('console', (m) => console.log(`[console ${m.type()}] ${m.text()}`));

@@ -5,6 +5,10 @@ import { JSX } from 'typedoc';
 /** @param {import('typedoc').Application} app */
 export function load(app) {
   app.renderer.hooks.on('sidebar.begin', (context) =>
-    JSX.createElement('nav', { class: 'site-links', 'aria-label': 'Site' },
-      JSX.createElement('a', { href: context.relativeURL('../') }, '← All pages (the gallery)')));
+    JSX.createElement(
+      'nav',
+      { class: 'site-links', 'aria-label': 'Site' },
+      JSX.createElement('a', { href: context.relativeURL('../') }, '← All pages (the gallery)'),
+    ),
+  );
 }

@@ -19,7 +19,10 @@ const ORDER = PARTS.flatMap((part) => part.ids);
 /** Every lecture page's meta, in the lecture's order. */
 export function catalog(): PageMeta[] {
   // the lecture's pages only: the lecturer's page has a meta too, but is no step of the lecture
-  return Object.values(metas).map((m) => m.meta).filter((meta) => ORDER.includes(meta.id)).sort((a, b) => ORDER.indexOf(a.id) - ORDER.indexOf(b.id));
+  return Object.values(metas)
+    .map((m) => m.meta)
+    .filter((meta) => ORDER.includes(meta.id))
+    .sort((a, b) => ORDER.indexOf(a.id) - ORDER.indexOf(b.id));
 }
 
 /** The pages just before and after `id` in the lecture's order. */

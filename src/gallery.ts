@@ -17,35 +17,97 @@ document.title = t('site.title');
 function exercisesProgress(): HTMLElement {
   const store = progressStore();
   const line = h('p', { class: 'ex-progress' });
-  const show = () => void (line.textContent = t('exercises.progressAll', { solved: store.solvedCount(ORDER), total: ORDER.length }));
+  const show = () =>
+    void (line.textContent = t('exercises.progressAll', { solved: store.solvedCount(ORDER), total: ORDER.length }));
   show();
-  return h('div', { class: 'ex-progress-row' }, line, resetButton({ reset: t('exercises.reset'), confirm: t('exercises.resetConfirm'), done: t('exercises.resetDone') }, () => {
-    store.reset();
-    show();
-  }));
+  return h(
+    'div',
+    { class: 'ex-progress-row' },
+    line,
+    resetButton(
+      { reset: t('exercises.reset'), confirm: t('exercises.resetConfirm'), done: t('exercises.resetDone') },
+      () => {
+        store.reset();
+        show();
+      },
+    ),
+  );
 }
 
 const pages = catalog();
-const parts = PARTS.map((part) => h('section', { class: 'part', 'aria-labelledby': `part-${part.ids[0]}` },
-  h('h2', { id: `part-${part.ids[0]}`, text: t(part.title) }),
-  h('ul', { class: 'gallery' }, ...pages.filter((meta) => part.ids.includes(meta.id)).map((meta) =>
-    h('li', {},
-      h('h3', {}, h('a', { href: pageHref(meta.id, lang), text: t(meta.title) })),
-      h('p', { text: t(meta.goal) }),
-      h('p', { class: 'section', text: t('gallery.lecture', { section: t(meta.section) }) }),
-      meta.id === 'exercises' ? exercisesProgress() : null)))));
+const parts = PARTS.map((part) =>
+  h(
+    'section',
+    { class: 'part', 'aria-labelledby': `part-${part.ids[0]}` },
+    h('h2', { id: `part-${part.ids[0]}`, text: t(part.title) }),
+    h(
+      'ul',
+      { class: 'gallery' },
+      ...pages
+        .filter((meta) => part.ids.includes(meta.id))
+        .map((meta) =>
+          h(
+            'li',
+            {},
+            h('h3', {}, h('a', { href: pageHref(meta.id, lang), text: t(meta.title) })),
+            h('p', { text: t(meta.goal) }),
+            h('p', { class: 'section', text: t('gallery.lecture', { section: t(meta.section) }) }),
+            meta.id === 'exercises' ? exercisesProgress() : null,
+          ),
+        ),
+    ),
+  ),
+);
 
 document.body.append(
-  h('header', { class: 'site-header' },
+  h(
+    'header',
+    { class: 'site-header' },
     h('h1', { text: t('site.title') }),
-    h('nav', { class: 'languages', 'aria-label': t('site.language') },
-      ...LANGS.map((l) => h('a', { class: 'lang', href: `?lang=${l}`, hreflang: l, lang: l, 'aria-current': l === lang ? 'true' : undefined, text: l.toUpperCase() })))),
-  h('main', {}, h('p', { class: 'goal', text: t('site.tagline') }), ...parts,
-    h('section', { class: 'part', 'aria-labelledby': 'part-lecturers' },
+    h(
+      'nav',
+      { class: 'languages', 'aria-label': t('site.language') },
+      ...LANGS.map((l) =>
+        h('a', {
+          class: 'lang',
+          href: `?lang=${l}`,
+          hreflang: l,
+          lang: l,
+          'aria-current': l === lang ? 'true' : undefined,
+          text: l.toUpperCase(),
+        }),
+      ),
+    ),
+  ),
+  h(
+    'main',
+    {},
+    h('p', { class: 'goal', text: t('site.tagline') }),
+    ...parts,
+    h(
+      'section',
+      { class: 'part', 'aria-labelledby': 'part-lecturers' },
       h('h2', { id: 'part-lecturers', text: t('gallery.forLecturers') }),
-      h('ul', { class: 'gallery' },
-        h('li', {}, h('h3', {}, h('a', { href: pageHref('lecturer', lang), text: t('gallery.lecturerTitle') })), h('p', { text: t('gallery.lecturerGoal') })),
+      h(
+        'ul',
+        { class: 'gallery' },
+        h(
+          'li',
+          {},
+          h('h3', {}, h('a', { href: pageHref('lecturer', lang), text: t('gallery.lecturerTitle') })),
+          h('p', { text: t('gallery.lecturerGoal') }),
+        ),
         // TypeDoc's pages (English only) are part of the hosted site, not of the offline files
-        import.meta.env.MODE === 'offline' ? null : h('li', {}, h('h3', {}, h('a', { href: './api/', hreflang: 'en', text: t('gallery.apiTitle') })), h('p', { text: t('gallery.apiGoal') }))))),
+        import.meta.env.MODE === 'offline'
+          ? null
+          : h(
+              'li',
+              {},
+              h('h3', {}, h('a', { href: './api/', hreflang: 'en', text: t('gallery.apiTitle') })),
+              h('p', { text: t('gallery.apiGoal') }),
+            ),
+      ),
+    ),
+  ),
   h('footer', { class: 'site-footer' }, h('p', { text: t('site.footer') })),
 );

@@ -10,7 +10,8 @@ import type { Answer, AnswerKind, AxisAngleAnswer, Mistake } from './types';
 export const TOLERANCE = 1e-3;
 export const DEG = Math.PI / 180;
 
-const finite = (values: readonly unknown[]): values is number[] => values.every((x) => typeof x === 'number' && Number.isFinite(x));
+const finite = (values: readonly unknown[]): values is number[] =>
+  values.every((x) => typeof x === 'number' && Number.isFinite(x));
 const LENGTH: Partial<Record<AnswerKind, number>> = { vec3: 3, quat: 4, mat3: 9, mat4: 16, euler: 3 };
 
 /** The answer has the kind's shape with finite numbers (an axis-angle's axis not zero). */
@@ -19,7 +20,15 @@ export function wellFormed(kind: AnswerKind, answer: unknown): boolean {
   if (kind === 'expression') return typeof answer === 'string' && answer.trim().length > 0;
   if (kind === 'axisAngle') {
     const a = answer as AxisAngleAnswer | null;
-    return typeof a === 'object' && a !== null && Array.isArray(a.axis) && a.axis.length === 3 && finite(a.axis) && finite([a.angleDeg]) && Math.hypot(...a.axis) > 1e-9;
+    return (
+      typeof a === 'object' &&
+      a !== null &&
+      Array.isArray(a.axis) &&
+      a.axis.length === 3 &&
+      finite(a.axis) &&
+      finite([a.angleDeg]) &&
+      Math.hypot(...a.axis) > 1e-9
+    );
   }
   return Array.isArray(answer) && answer.length === LENGTH[kind] && finite(answer);
 }
@@ -39,17 +48,39 @@ export function rotationOf(kind: 'axisAngle' | 'euler', answer: Answer, conv?: E
 /** Equal up to the kind's equivalence (both answers well formed). */
 export function same(kind: AnswerKind, a: Answer, b: Answer, conv?: EulerConvention): boolean {
   switch (kind) {
-    case 'number': return Math.abs((a as number) - (b as number)) <= TOLERANCE;
+    case 'number':
+      return Math.abs((a as number) - (b as number)) <= TOLERANCE;
     case 'quat': {
-      const p = a as readonly number[], q = b as readonly number[];
-      return Math.min(maxDiff(p, q), maxDiff(p, q.map((x) => -x))) <= TOLERANCE;
+      const p = a as readonly number[],
+        q = b as readonly number[];
+      return (
+        Math.min(
+          maxDiff(p, q),
+          maxDiff(
+            p,
+            q.map((x) => -x),
+          ),
+        ) <= TOLERANCE
+      );
     }
-    case 'axisAngle': case 'euler': {
-      const p = rotationOf(kind, a, conv), q = rotationOf(kind, b, conv);
-      return Math.min(maxDiff(p, q), maxDiff(p, q.map((x) => -x))) <= TOLERANCE;
+    case 'axisAngle':
+    case 'euler': {
+      const p = rotationOf(kind, a, conv),
+        q = rotationOf(kind, b, conv);
+      return (
+        Math.min(
+          maxDiff(p, q),
+          maxDiff(
+            p,
+            q.map((x) => -x),
+          ),
+        ) <= TOLERANCE
+      );
     }
-    case 'expression': return a === b;
-    default: return maxDiff(a as readonly number[], b as readonly number[]) <= TOLERANCE;
+    case 'expression':
+      return a === b;
+    default:
+      return maxDiff(a as readonly number[], b as readonly number[]) <= TOLERANCE;
   }
 }
 
@@ -59,13 +90,18 @@ export function onlyLengthWrong(kind: AnswerKind, answer: Answer, unit: Answer):
   const v = answer as readonly number[];
   const length = Math.hypot(...v);
   if (length < 1e-9 || Math.abs(length - 1) <= TOLERANCE) return false;
-  return same(kind, v.map((x) => x / length), unit);
+  return same(
+    kind,
+    v.map((x) => x / length),
+    unit,
+  );
 }
 
 /** A 4×4 with the right linear block and last row but another translation: 'translation-sign'. */
 export function onlyTranslationWrong(kind: AnswerKind, answer: Answer, right: Answer): boolean {
   if (kind !== 'mat4') return false;
-  const a = answer as readonly number[], b = right as readonly number[];
+  const a = answer as readonly number[],
+    b = right as readonly number[];
   const keep = [0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, 15];
   return keep.every((k) => Math.abs(a[k]! - b[k]!) <= TOLERANCE);
 }
@@ -75,8 +111,29 @@ export function onlyTranslationWrong(kind: AnswerKind, answer: Answer, right: An
  * answer; `read` undoes it on a given answer, so that every form of it is recognized (any split of
  * the angles at a gimbal lock, typed in radians).
  */
-export const GENERIC: readonly { readonly mistake: Mistake; readonly kind: AnswerKind; wrong(right: Answer): Answer; read(given: Answer): Answer }[] = [
+export const GENERIC: readonly {
+  readonly mistake: Mistake;
+  readonly kind: AnswerKind;
+  wrong(right: Answer): Answer;
+  read(given: Answer): Answer;
+}[] = [
   // the lecture and three.js write q = (x, y, z, w); some texts and libraries put w first
-  { mistake: 'scalar-first', kind: 'quat', wrong: (q) => { const [x, y, z, w] = q as readonly number[]; return [w!, x!, y!, z!]; }, read: (q) => { const [w, x, y, z] = q as readonly number[]; return [x!, y!, z!, w!]; } },
-  { mistake: 'degrees-radians', kind: 'euler', wrong: (a) => (a as readonly number[]).map((x) => x * DEG), read: (a) => (a as readonly number[]).map((x) => x / DEG) },
+  {
+    mistake: 'scalar-first',
+    kind: 'quat',
+    wrong: (q) => {
+      const [x, y, z, w] = q as readonly number[];
+      return [w!, x!, y!, z!];
+    },
+    read: (q) => {
+      const [w, x, y, z] = q as readonly number[];
+      return [x!, y!, z!, w!];
+    },
+  },
+  {
+    mistake: 'degrees-radians',
+    kind: 'euler',
+    wrong: (a) => (a as readonly number[]).map((x) => x * DEG),
+    read: (a) => (a as readonly number[]).map((x) => x / DEG),
+  },
 ];

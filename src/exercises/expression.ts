@@ -18,7 +18,12 @@ type Matrix = Exclude<Value, number>;
 
 export const matrix = (rows: number, cols: number, data: readonly number[]): Matrix => ({ rows, cols, data });
 export const column = (v: readonly number[]): Matrix => matrix(v.length, 1, v);
-const identity = (n: number): Matrix => matrix(n, n, Array.from({ length: n * n }, (_, k) => (k % (n + 1) === 0 ? 1 : 0)));
+const identity = (n: number): Matrix =>
+  matrix(
+    n,
+    n,
+    Array.from({ length: n * n }, (_, k) => (k % (n + 1) === 0 ? 1 : 0)),
+  );
 /** The symbol I of the hints' T(v) = [I, v; 0, 1]. */
 export const IDENTITY3 = identity(3);
 
@@ -56,7 +61,11 @@ const at = (m: Matrix, i: number, j: number) => m.data[i * m.cols + j]!;
 
 function transpose(v: Value): Value {
   if (typeof v === 'number') return v;
-  return matrix(v.cols, v.rows, Array.from({ length: v.data.length }, (_, k) => at(v, k % v.rows, Math.floor(k / v.rows))));
+  return matrix(
+    v.cols,
+    v.rows,
+    Array.from({ length: v.data.length }, (_, k) => at(v, k % v.rows, Math.floor(k / v.rows))),
+  );
 }
 
 /** A 1 × 1 product (p' q) is a number. */
@@ -64,16 +73,34 @@ const simplify = (m: Matrix): Value => (m.rows === 1 && m.cols === 1 ? m.data[0]
 
 function add(a: Value, b: Value, sign: 1 | -1, op: string): Value {
   if (typeof a === 'number' && typeof b === 'number') return a + sign * b;
-  if (typeof a === 'number' || typeof b === 'number' || a.rows !== b.rows || a.cols !== b.cols) return fail({ key: 'shapes', op, a: shape(a), b: shape(b) });
-  return matrix(a.rows, a.cols, a.data.map((x, k) => x + sign * b.data[k]!));
+  if (typeof a === 'number' || typeof b === 'number' || a.rows !== b.rows || a.cols !== b.cols)
+    return fail({ key: 'shapes', op, a: shape(a), b: shape(b) });
+  return matrix(
+    a.rows,
+    a.cols,
+    a.data.map((x, k) => x + sign * b.data[k]!),
+  );
 }
 
 function multiply(a: Value, b: Value): Value {
-  if (typeof a === 'number') return typeof b === 'number' ? a * b : matrix(b.rows, b.cols, b.data.map((x) => a * x));
-  if (typeof b === 'number') return matrix(a.rows, a.cols, a.data.map((x) => x * b));
+  if (typeof a === 'number')
+    return typeof b === 'number'
+      ? a * b
+      : matrix(
+          b.rows,
+          b.cols,
+          b.data.map((x) => a * x),
+        );
+  if (typeof b === 'number')
+    return matrix(
+      a.rows,
+      a.cols,
+      a.data.map((x) => x * b),
+    );
   if (a.cols !== b.rows) return fail({ key: 'shapes', op: '*', a: shape(a), b: shape(b) });
   const data = Array.from({ length: a.rows * b.cols }, (_, k) => {
-    const i = Math.floor(k / b.cols), j = k % b.cols;
+    const i = Math.floor(k / b.cols),
+      j = k % b.cols;
     let sum = 0;
     for (let l = 0; l < a.cols; l++) sum += at(a, i, l) * at(b, l, j);
     return sum;
@@ -87,7 +114,10 @@ function inverse(v: Value, options: Options): Value {
   if (v.rows !== v.cols) return fail({ key: 'shapes', op: 'inv', a: shape(v), b: '' });
   if (v.rows === options.noInverseOf) return fail({ key: 'noInverse', size: v.rows });
   const n = v.rows;
-  const a = Array.from({ length: n }, (_, i) => [...v.data.slice(i * n, i * n + n), ...Array.from({ length: n }, (_, j) => (i === j ? 1 : 0))]);
+  const a = Array.from({ length: n }, (_, i) => [
+    ...v.data.slice(i * n, i * n + n),
+    ...Array.from({ length: n }, (_, j) => (i === j ? 1 : 0)),
+  ]);
   const scale = Math.max(...v.data.map(Math.abs));
   for (let c = 0; c < n; c++) {
     let p = c;
@@ -102,11 +132,16 @@ function inverse(v: Value, options: Options): Value {
       a[r] = a[r]!.map((x, j) => x - f * a[c]![j]!);
     }
   }
-  return matrix(n, n, a.flatMap((row) => row.slice(n)));
+  return matrix(
+    n,
+    n,
+    a.flatMap((row) => row.slice(n)),
+  );
 }
 
 function power(base: Value, exponent: MathNode, scope: Scope, options: Options): Value {
-  if (exponent.type === 'SymbolNode' && (exponent as unknown as { name: string }).name === 'T' && !scope.has('T')) return transpose(base);
+  if (exponent.type === 'SymbolNode' && (exponent as unknown as { name: string }).name === 'T' && !scope.has('T'))
+    return transpose(base);
   const e = evaluate(exponent, scope, options);
   if (typeof base === 'number' && typeof e === 'number') return base ** e;
   if (typeof base !== 'number' && typeof e === 'number' && Number.isInteger(e) && base.rows === base.cols) {
@@ -127,7 +162,17 @@ function blocks(rows: readonly (readonly Value[])[]): Value {
   const sameCount = rows.every((r) => r.length === rows[0]!.length);
   const width = (v: Value) => (typeof v === 'number' ? 1 : v.cols);
   const height = (v: Value) => (typeof v === 'number' ? 1 : v.rows);
-  const colWidths = sameCount ? rows[0]!.map((_, j) => Math.max(1, ...rows.map((r) => r[j]!).filter((v) => !isZero(v)).map(width))) : null;
+  const colWidths = sameCount
+    ? rows[0]!.map((_, j) =>
+        Math.max(
+          1,
+          ...rows
+            .map((r) => r[j]!)
+            .filter((v) => !isZero(v))
+            .map(width),
+        ),
+      )
+    : null;
   const assembled = rows.map((row) => {
     const h = Math.max(1, ...row.filter((v) => !isZero(v)).map(height));
     const pieces = row.map((v, j) => {
@@ -142,7 +187,13 @@ function blocks(rows: readonly (readonly Value[])[]): Value {
     return matrix(h, cols, data);
   });
   if (!assembled.every((m) => m.cols === assembled[0]!.cols)) return fail({ key: 'blocks' });
-  return simplify(matrix(assembled.reduce((s, m) => s + m.rows, 0), assembled[0]!.cols, assembled.flatMap((m) => [...m.data])));
+  return simplify(
+    matrix(
+      assembled.reduce((s, m) => s + m.rows, 0),
+      assembled[0]!.cols,
+      assembled.flatMap((m) => [...m.data]),
+    ),
+  );
 }
 
 type Scope = Map<string, Value>;
@@ -160,15 +211,20 @@ interface Node {
 }
 
 /** A size typed as eye(3) or zeros(3, 1): a whole number from 1 to 4. */
-const size = (v: Value, name: string): number => (typeof v === 'number' && Number.isInteger(v) && v >= 1 && v <= 4 ? v : fail({ key: 'size', name }));
+const size = (v: Value, name: string): number =>
+  typeof v === 'number' && Number.isInteger(v) && v >= 1 && v <= 4 ? v : fail({ key: 'size', name });
 const FUNCTIONS: Readonly<Record<string, (args: readonly Value[], options: Options) => Value | undefined>> = {
   inv: (a, options) => (a.length === 1 ? inverse(a[0]!, options) : undefined),
   transpose: (a) => (a.length === 1 ? transpose(a[0]!) : undefined),
   // MATLAB's habits: eye(3), eye(3, 3), zeros(3, 1), zeros(3)
-  eye: (a) => (a.length === 1 || (a.length === 2 && size(a[0]!, 'eye') === size(a[1]!, 'eye')) ? identity(size(a[0]!, 'eye')) : undefined),
+  eye: (a) =>
+    a.length === 1 || (a.length === 2 && size(a[0]!, 'eye') === size(a[1]!, 'eye'))
+      ? identity(size(a[0]!, 'eye'))
+      : undefined,
   zeros: (a) => {
     if (a.length < 1 || a.length > 2) return undefined;
-    const rows = size(a[0]!, 'zeros'), cols = size(a[a.length - 1]!, 'zeros');
+    const rows = size(a[0]!, 'zeros'),
+      cols = size(a[a.length - 1]!, 'zeros');
     return simplify(matrix(rows, cols, new Array<number>(rows * cols).fill(0)));
   },
 };
@@ -177,14 +233,21 @@ const BINARY: Readonly<Record<string, (a: Value, b: Value) => Value>> = {
   subtract: (a, b) => add(a, b, -1, '−'),
   multiply,
   // 1/s R' is read 1/(s R'): an implicit product binds tighter than /
-  divide: (a, b) => (typeof b === 'number' ? (b === 0 ? fail({ key: 'singular' }) : multiply(a, 1 / b)) : fail({ key: 'divideByMatrix', shape: shape(b) })),
+  divide: (a, b) =>
+    typeof b === 'number'
+      ? b === 0
+        ? fail({ key: 'singular' })
+        : multiply(a, 1 / b)
+      : fail({ key: 'divideByMatrix', shape: shape(b) }),
 };
 
 function evaluate(mathNode: MathNode, scope: Scope, options: Options): Value {
   const node = mathNode as unknown as Node;
   switch (node.type) {
     case 'ConstantNode':
-      return typeof node.value === 'number' ? node.value : fail({ key: 'unsupported', what: String(node.value).slice(0, 20) });
+      return typeof node.value === 'number'
+        ? node.value
+        : fail({ key: 'unsupported', what: String(node.value).slice(0, 20) });
     case 'SymbolNode': {
       const value = scope.get(node.name!);
       return value ?? fail({ key: 'unknownName', name: node.name!.slice(0, 20), known: [...scope.keys()].join(', ') });
@@ -199,16 +262,27 @@ function evaluate(mathNode: MathNode, scope: Scope, options: Options): Value {
       if (fn === 'ctranspose' || fn === 'transpose') return transpose(evaluate(args[0]!, scope, options));
       if (fn === 'pow') return power(evaluate(args[0]!, scope, options), args[1]!, scope, options);
       const binary = BINARY[fn];
-      return binary && args.length === 2 ? binary(evaluate(args[0]!, scope, options), evaluate(args[1]!, scope, options)) : fail({ key: 'unsupported', what: node.op ?? fn });
+      return binary && args.length === 2
+        ? binary(evaluate(args[0]!, scope, options), evaluate(args[1]!, scope, options))
+        : fail({ key: 'unsupported', what: node.op ?? fn });
     }
     case 'FunctionNode': {
       const name = (node.fn as Node).name ?? '';
       const f = Object.hasOwn(FUNCTIONS, name) ? FUNCTIONS[name] : undefined;
-      return (f && f(node.args!.map((x) => evaluate(x, scope, options)), options)) ?? fail({ key: 'unknownFunction', name: name.slice(0, 20) });
+      return (
+        (f &&
+          f(
+            node.args!.map((x) => evaluate(x, scope, options)),
+            options,
+          )) ??
+        fail({ key: 'unknownFunction', name: name.slice(0, 20) })
+      );
     }
     case 'ArrayNode': {
       const items = node.items!;
-      const rows = items.every((item) => item.type === 'ArrayNode') ? items.map((row) => ((row as unknown as Node).items ?? []).map((x) => evaluate(x, scope, options))) : [items.map((x) => evaluate(x, scope, options))];
+      const rows = items.every((item) => item.type === 'ArrayNode')
+        ? items.map((row) => ((row as unknown as Node).items ?? []).map((x) => evaluate(x, scope, options)))
+        : [items.map((x) => evaluate(x, scope, options))];
       return rows.length === 0 || rows[0]!.length === 0 ? fail({ key: 'blocks' }) : blocks(rows);
     }
     case 'BlockNode': {
@@ -236,41 +310,70 @@ const shapeFr = (shape: string) => (shape === 'number' ? 'nombre' : shape);
 const MESSAGES: Record<Lang, (p: Problem) => string> = {
   en: (p) => {
     switch (p.key) {
-      case 'syntax': return `The expression cannot be read near character ${p.char}: check the brackets, commas and operators.`;
-      case 'unknownName': return `Unknown name “${p.name}”: the expression may use ${p.known}.`;
-      case 'unknownFunction': return `Unknown function “${p.name}”: use inv(…), transpose(…), ' or ^T.`;
-      case 'unsupported': return `“${p.what}” is not part of these expressions: use + − * /, ', ^T, ^-1, inv(…), brackets [A, b; 0, 1].`;
-      case 'shapes': return p.b ? `The sizes do not match: ${p.a} ${p.op} ${p.b}.` : `${p.op} needs a square matrix, not ${p.a}.`;
-      case 'singular': return 'A division by zero or the inverse of a singular matrix.';
-      case 'noInverse': return `Without inverting the ${p.size}×${p.size}: use Rᵀ (R' or R^T), the inverse of a rotation, and 1/s, as the statement asks.`;
-      case 'divideByMatrix': return `A division by a ${p.shape} matrix: 1/s R' is read 1/(s R'), an implicit product binding tighter than /. Write (1/s)*R', or R'/s.`;
-      case 'size': return `${p.name}(…) takes sizes from 1 to 4, as in eye(3) or zeros(3, 1).`;
-      case 'blocks': return 'The blocks of the matrix do not fit together: each row of blocks must have the same height, each column the same width (0 stands for a zero block).';
-      case 'rowLengths': return 'Every row of the matrix needs the same number of blocks: write 0 for a zero block, as in [R, t; 0, 1] (not 0 0 0 1: the 0 under R is its whole zero row).';
-      case 'reassigned': return `“${p.name}” is given by the statement: name your intermediate value otherwise.`;
-      case 'result': return `The expression gives a ${p.shape}, but a ${p.expected} matrix is asked.`;
+      case 'syntax':
+        return `The expression cannot be read near character ${p.char}: check the brackets, commas and operators.`;
+      case 'unknownName':
+        return `Unknown name “${p.name}”: the expression may use ${p.known}.`;
+      case 'unknownFunction':
+        return `Unknown function “${p.name}”: use inv(…), transpose(…), ' or ^T.`;
+      case 'unsupported':
+        return `“${p.what}” is not part of these expressions: use + − * /, ', ^T, ^-1, inv(…), brackets [A, b; 0, 1].`;
+      case 'shapes':
+        return p.b ? `The sizes do not match: ${p.a} ${p.op} ${p.b}.` : `${p.op} needs a square matrix, not ${p.a}.`;
+      case 'singular':
+        return 'A division by zero or the inverse of a singular matrix.';
+      case 'noInverse':
+        return `Without inverting the ${p.size}×${p.size}: use Rᵀ (R' or R^T), the inverse of a rotation, and 1/s, as the statement asks.`;
+      case 'divideByMatrix':
+        return `A division by a ${p.shape} matrix: 1/s R' is read 1/(s R'), an implicit product binding tighter than /. Write (1/s)*R', or R'/s.`;
+      case 'size':
+        return `${p.name}(…) takes sizes from 1 to 4, as in eye(3) or zeros(3, 1).`;
+      case 'blocks':
+        return 'The blocks of the matrix do not fit together: each row of blocks must have the same height, each column the same width (0 stands for a zero block).';
+      case 'rowLengths':
+        return 'Every row of the matrix needs the same number of blocks: write 0 for a zero block, as in [R, t; 0, 1] (not 0 0 0 1: the 0 under R is its whole zero row).';
+      case 'reassigned':
+        return `“${p.name}” is given by the statement: name your intermediate value otherwise.`;
+      case 'result':
+        return `The expression gives a ${p.shape}, but a ${p.expected} matrix is asked.`;
     }
   },
   fr: (p) => {
     switch (p.key) {
-      case 'syntax': return `L’expression est illisible vers le caractère ${p.char} : vérifiez les crochets, les virgules et les opérateurs.`;
-      case 'unknownName': return `Nom inconnu « ${p.name} » : l’expression peut utiliser ${p.known}.`;
-      case 'unknownFunction': return `Fonction inconnue « ${p.name} » : utilisez inv(…), transpose(…), ' ou ^T.`;
-      case 'unsupported': return `« ${p.what} » ne fait pas partie de ces expressions : utilisez + − * /, ', ^T, ^-1, inv(…), les crochets [A, b; 0, 1].`;
-      case 'shapes': return p.b ? `Les tailles ne correspondent pas : ${shapeFr(p.a)} ${p.op} ${shapeFr(p.b)}.` : `${p.op} demande une matrice carrée, pas ${shapeFr(p.a)}.`;
-      case 'singular': return 'Une division par zéro, ou l’inverse d’une matrice singulière.';
-      case 'noInverse': return `Sans inverser la ${p.size}×${p.size} : utilisez Rᵀ (R' ou R^T), l’inverse d’une rotation, et 1/s, comme le demande l’énoncé.`;
-      case 'divideByMatrix': return `Une division par une matrice ${p.shape} : 1/s R' se lit 1/(s R'), le produit implicite étant prioritaire sur /. Écrivez (1/s)*R', ou R'/s.`;
-      case 'size': return `${p.name}(…) prend des tailles de 1 à 4, comme dans eye(3) ou zeros(3, 1).`;
-      case 'blocks': return 'Les blocs de la matrice ne s’assemblent pas : chaque ligne de blocs doit avoir la même hauteur, chaque colonne la même largeur (0 désigne un bloc nul).';
-      case 'rowLengths': return 'Chaque ligne de la matrice doit avoir le même nombre de blocs : écrivez 0 pour un bloc nul, comme dans [R, t; 0, 1] (et non 0 0 0 1 : le 0 sous R est toute sa ligne nulle).';
-      case 'reassigned': return `« ${p.name} » est donné par l’énoncé : nommez autrement votre valeur intermédiaire.`;
-      case 'result': return `L’expression donne ${p.shape === 'number' ? 'un nombre' : `une matrice ${p.shape}`}, alors qu’une matrice ${p.expected} est demandée.`;
+      case 'syntax':
+        return `L’expression est illisible vers le caractère ${p.char} : vérifiez les crochets, les virgules et les opérateurs.`;
+      case 'unknownName':
+        return `Nom inconnu « ${p.name} » : l’expression peut utiliser ${p.known}.`;
+      case 'unknownFunction':
+        return `Fonction inconnue « ${p.name} » : utilisez inv(…), transpose(…), ' ou ^T.`;
+      case 'unsupported':
+        return `« ${p.what} » ne fait pas partie de ces expressions : utilisez + − * /, ', ^T, ^-1, inv(…), les crochets [A, b; 0, 1].`;
+      case 'shapes':
+        return p.b
+          ? `Les tailles ne correspondent pas : ${shapeFr(p.a)} ${p.op} ${shapeFr(p.b)}.`
+          : `${p.op} demande une matrice carrée, pas ${shapeFr(p.a)}.`;
+      case 'singular':
+        return 'Une division par zéro, ou l’inverse d’une matrice singulière.';
+      case 'noInverse':
+        return `Sans inverser la ${p.size}×${p.size} : utilisez Rᵀ (R' ou R^T), l’inverse d’une rotation, et 1/s, comme le demande l’énoncé.`;
+      case 'divideByMatrix':
+        return `Une division par une matrice ${p.shape} : 1/s R' se lit 1/(s R'), le produit implicite étant prioritaire sur /. Écrivez (1/s)*R', ou R'/s.`;
+      case 'size':
+        return `${p.name}(…) prend des tailles de 1 à 4, comme dans eye(3) ou zeros(3, 1).`;
+      case 'blocks':
+        return 'Les blocs de la matrice ne s’assemblent pas : chaque ligne de blocs doit avoir la même hauteur, chaque colonne la même largeur (0 désigne un bloc nul).';
+      case 'rowLengths':
+        return 'Chaque ligne de la matrice doit avoir le même nombre de blocs : écrivez 0 pour un bloc nul, comme dans [R, t; 0, 1] (et non 0 0 0 1 : le 0 sous R est toute sa ligne nulle).';
+      case 'reassigned':
+        return `« ${p.name} » est donné par l’énoncé : nommez autrement votre valeur intermédiaire.`;
+      case 'result':
+        return `L’expression donne ${p.shape === 'number' ? 'un nombre' : `une matrice ${p.shape}`}, alors qu’une matrice ${p.expected} est demandée.`;
     }
   },
 };
 
-export type Evaluation = { readonly ok: true; readonly value: Matrix } | { readonly ok: false; readonly message: (lang: Lang) => string };
+export type Evaluation =
+  { readonly ok: true; readonly value: Matrix } | { readonly ok: false; readonly message: (lang: Lang) => string };
 
 /** A number token followed by spaces and another number, inside brackets: MATLAB's entry separator. */
 const SPACED_NUMBERS = /(?<![\w.])(\d+\.?\d*|\.\d+)\s+(?=\.?\d)/g;
@@ -280,18 +383,35 @@ const SPACED_NUMBERS = /(?<![\w.])(\d+\.?\d*|\.\d+)\s+(?=\.?\d)/g;
  * ASCII, and inside brackets `0 0 0 1` as MATLAB reads it, four entries (mathjs would multiply them).
  */
 export function normalizeExpression(text: string): string {
-  const ascii = text.replace(/[−–]/g, '-').replace(/[×·⋅∗]/g, '*').replace(/ᵀ/g, "'").replace(/⁻¹/g, '^-1').replace(/[’′]/g, "'");
-  let depth = 0, out = '', segment = '';
-  const flush = () => { out += depth > 0 ? segment.replace(SPACED_NUMBERS, '$1, ') : segment; segment = ''; };
+  const ascii = text
+    .replace(/[−–]/g, '-')
+    .replace(/[×·⋅∗]/g, '*')
+    .replace(/ᵀ/g, "'")
+    .replace(/⁻¹/g, '^-1')
+    .replace(/[’′]/g, "'");
+  let depth = 0,
+    out = '',
+    segment = '';
+  const flush = () => {
+    out += depth > 0 ? segment.replace(SPACED_NUMBERS, '$1, ') : segment;
+    segment = '';
+  };
   for (const c of ascii) {
-    if (c === '[' || c === ']') { flush(); depth = Math.max(0, depth + (c === '[' ? 1 : -1)); out += c; } else segment += c;
+    if (c === '[' || c === ']') {
+      flush();
+      depth = Math.max(0, depth + (c === '[' ? 1 : -1));
+      out += c;
+    } else segment += c;
   }
   flush();
   return out;
 }
 
 /** Parses once; evaluates at a scope of symbols; the result must be `rows × cols`. */
-export function compileExpression(text: string, options: Options = {}): (scope: ReadonlyMap<string, Value>, rows: number, cols: number) => Evaluation {
+export function compileExpression(
+  text: string,
+  options: Options = {},
+): (scope: ReadonlyMap<string, Value>, rows: number, cols: number) => Evaluation {
   let node: MathNode | null = null;
   let problem: Problem | null = null;
   try {
@@ -299,13 +419,16 @@ export function compileExpression(text: string, options: Options = {}): (scope: 
   } catch (e) {
     // mathjs refuses rows of different lengths in a literal, as in [R, t; 0, 0, 0, 1]
     const rowLengths = e instanceof Error && /dimension/i.test(e.message);
-    problem = rowLengths ? { key: 'rowLengths' } : { key: 'syntax', char: typeof (e as { char?: unknown }).char === 'number' ? (e as { char: number }).char : 0 };
+    problem = rowLengths
+      ? { key: 'rowLengths' }
+      : { key: 'syntax', char: typeof (e as { char?: unknown }).char === 'number' ? (e as { char: number }).char : 0 };
   }
   return (scope, rows, cols) => {
     if (problem || !node) return failed(problem!);
     try {
       const value = evaluate(node, new Map(scope), options);
-      if (typeof value === 'number' || value.rows !== rows || value.cols !== cols) return failed({ key: 'result', shape: shape(value), expected: `${rows}×${cols}` });
+      if (typeof value === 'number' || value.rows !== rows || value.cols !== cols)
+        return failed({ key: 'result', shape: shape(value), expected: `${rows}×${cols}` });
       if (!value.data.every(Number.isFinite)) return failed({ key: 'singular' });
       return { ok: true, value };
     } catch (e) {

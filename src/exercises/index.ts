@@ -18,22 +18,32 @@ export { ORDER } from './order';
 export { toleranceNote } from './messages';
 export { exampleInstance, expressionProblem } from './symbolic';
 
-
 /** Every definition, in ORDER (for the tests and the page's texts). */
-export const DEFINITIONS: readonly Definition[] = ORDER.flatMap((id) => [...CONTRACT, ...MORE, ...SYMBOLIC_DEFINITIONS].filter((d) => d.id === id));
+export const DEFINITIONS: readonly Definition[] = ORDER.flatMap((id) =>
+  [...CONTRACT, ...MORE, ...SYMBOLIC_DEFINITIONS].filter((d) => d.id === id),
+);
 
-export const EXERCISES: readonly { readonly id: string; readonly kind: AnswerKind }[] = DEFINITIONS.map(({ id, kind }) => ({ id, kind }));
+export const EXERCISES: readonly { readonly id: string; readonly kind: AnswerKind }[] = DEFINITIONS.map(
+  ({ id, kind }) => ({ id, kind }),
+);
 
 function definition(id: string): Definition {
   const found = DEFINITIONS.find((d) => d.id === id);
-  if (!found) throw new RangeError(`Unknown exercise “${String(id).slice(0, 40)}”: expected one of ${DEFINITIONS.map((d) => d.id).join(', ')}.`);
+  if (!found)
+    throw new RangeError(
+      `Unknown exercise “${String(id).slice(0, 40)}”: expected one of ${DEFINITIONS.map((d) => d.id).join(', ')}.`,
+    );
   return found;
 }
 
-/** The same id and seed always give the same instance, never one whose likely mistake is right. @throws RangeError for an unknown id. */
+/**
+ * The same id and seed always give the same instance, never one whose likely mistake is right. @throws RangeError for
+ * an unknown id.
+ */
 export function generate(id: string, seed: number): Instance {
   const d = definition(id);
-  const params = drawParams(d, seeded(seed ^ idHash(id))); // the id mixed in: a sheet's exercises at one seed draw different numbers
+  // the id mixed in: a sheet's exercises at one seed draw different numbers
+  const params = drawParams(d, seeded(seed ^ idHash(id)));
   return { id, seed, params, answer: d.answer(params) };
 }
 
@@ -47,7 +57,10 @@ function idHash(id: string): number {
 export function check(instance: Instance, answer: unknown, lang: Lang = 'en'): Verdict {
   const found = DEFINITIONS.find((d) => d.id === instance?.id);
   if (!found || !wellFormed(found.kind, answer)) {
-    const zeroAxis = found?.kind === 'axisAngle' && wellFormed('vec3', (answer as AxisAngleAnswer | null)?.axis) && Math.hypot(...(answer as AxisAngleAnswer).axis) <= 1e-9;
+    const zeroAxis =
+      found?.kind === 'axisAngle' &&
+      wellFormed('vec3', (answer as AxisAngleAnswer | null)?.axis) &&
+      Math.hypot(...(answer as AxisAngleAnswer).axis) <= 1e-9;
     return { correct: false, mistake: 'malformed', message: message(zeroAxis ? 'zero-axis' : 'malformed', lang) };
   }
   const given = answer as Answer;
@@ -55,23 +68,33 @@ export function check(instance: Instance, answer: unknown, lang: Lang = 'en'): V
     if (found.judge) {
       const verdict = found.judge(instance, given);
       if (verdict.correct) return { correct: true, message: correctMessage(found.kind, lang) };
-      return { correct: false, ...(verdict.mistake && { mistake: verdict.mistake }), message: verdict.message?.(lang) ?? message(verdict.mistake ?? 'wrong', lang) };
+      return {
+        correct: false,
+        ...(verdict.mistake && { mistake: verdict.mistake }),
+        message: verdict.message?.(lang) ?? message(verdict.mistake ?? 'wrong', lang),
+      };
     }
     const conv = found.conv?.(instance.params);
     // an axis-angle's axis is asked unit: the right rotation with a longer axis is named, not passed
     if (found.kind === 'axisAngle' && Math.abs(Math.hypot(...(given as AxisAngleAnswer).axis) - 1) > TOLERANCE) {
       const rotation = same(found.kind, given, found.answer(instance.params), conv);
-      return rotation ? { correct: false, mistake: 'not-normalized', message: message('not-normalized', lang) } : { correct: false, message: message('wrong', lang) };
+      return rotation
+        ? { correct: false, mistake: 'not-normalized', message: message('not-normalized', lang) }
+        : { correct: false, message: message('wrong', lang) };
     }
     if (isRight(found, instance.params, given)) return { correct: true, message: correctMessage(found.kind, lang) };
     for (const [mistake, wrong] of found.mistakes(instance.params)) {
-      if (same(found.kind, given, wrong, conv)) return { correct: false, mistake, message: found.explain?.[mistake]?.[lang] ?? message(mistake, lang) };
+      if (same(found.kind, given, wrong, conv))
+        return { correct: false, mistake, message: found.explain?.[mistake]?.[lang] ?? message(mistake, lang) };
     }
     for (const g of GENERIC) {
-      if (g.kind === found.kind && same(found.kind, g.read(given), found.answer(instance.params), conv)) return { correct: false, mistake: g.mistake, message: message(g.mistake, lang) };
+      if (g.kind === found.kind && same(found.kind, g.read(given), found.answer(instance.params), conv))
+        return { correct: false, mistake: g.mistake, message: message(g.mistake, lang) };
     }
-    if (onlyLengthWrong(found.kind, given, found.answer(instance.params))) return { correct: false, mistake: 'not-normalized', message: message('not-normalized', lang) };
-    if (onlyTranslationWrong(found.kind, given, found.answer(instance.params))) return { correct: false, mistake: 'translation-sign', message: message('translation-sign', lang) };
+    if (onlyLengthWrong(found.kind, given, found.answer(instance.params)))
+      return { correct: false, mistake: 'not-normalized', message: message('not-normalized', lang) };
+    if (onlyTranslationWrong(found.kind, given, found.answer(instance.params)))
+      return { correct: false, mistake: 'translation-sign', message: message('translation-sign', lang) };
   } catch {
     // an answer the math refuses (e.g. an axis of zero length) is not of the right shape
     return { correct: false, mistake: 'malformed', message: message('malformed', lang) };

@@ -30,9 +30,15 @@ export type Mistake =
   | 'cofactor'
   /** A quaternion's angle halved: arccos |q1 · q2| without the factor 2. */
   | 'half-angle'
-  /** Rodrigues: the slides' cos θ I + sin θ K + (1 − cos θ) K², where K² = n nᵀ − I is not the n nᵀ meant (“Axe Angle en Matrice” labels n nᵀ as K², the summary repeats it). */
+  /**
+   * Rodrigues: the slides' cos θ I + sin θ K + (1 − cos θ) K², where K² = n nᵀ − I is not the n nᵀ meant (“Axe Angle en
+   * Matrice” labels n nᵀ as K², the summary repeats it).
+   */
   | 'slide-k-squared'
-  /** Euler angles to a matrix: the product of the first Euler slide's matrices, whose R_x and R_z are printed transposed. */
+  /**
+   * Euler angles to a matrix: the product of the first Euler slide's matrices, whose R_x and R_z are printed
+   * transposed.
+   */
   | 'slide-euler-matrices'
   /** A quaternion typed (w, x, y, z), the real part first, where the lecture writes (x, y, z, w). */
   | 'scalar-first'

@@ -1,4 +1,7 @@
-/** The strings every page shares, in English (each page's own are in its messages.ts). fr.ts has the same keys (checked by the type and a test). */
+/**
+ * The strings every page shares, in English (each page's own are in its messages.ts). fr.ts has the same keys (checked
+ * by the type and a test).
+ */
 import { LECTURE_SECTIONS_EN } from './sections';
 
 export const en = {
@@ -6,8 +9,10 @@ export const en = {
   'site.tagline': 'See what the lecture says: every picture tied to live numbers and the lecture’s formulas.',
   'site.gallery': 'All pages',
   'site.language': 'Language',
-  'site.footerDegrees': 'Companion to the lecture “Rotations” (3D computer graphics). The math runs in radians; angles here are in degrees, as in the lecture.',
-  'site.footer': 'Companion to the lecture “Rotations” (3D computer graphics). The math runs in radians; angles are shown in degrees or radians (the switch at the top).',
+  'site.footerDegrees':
+    'Companion to the lecture “Rotations” (3D computer graphics). The math runs in radians; angles here are in degrees, as in the lecture.',
+  'site.footer':
+    'Companion to the lecture “Rotations” (3D computer graphics). The math runs in radians; angles are shown in degrees or radians (the switch at the top).',
   'site.conventions': 'Conventions',
   'site.angleUnit': 'Angles in',
   'site.degrees': '° — angles in degrees', // the visible text first (WCAG 2.5.3): “click rad” works
@@ -21,9 +26,11 @@ export const en = {
   'gallery.lecture': 'Lecture: {section}',
   'gallery.forLecturers': 'For lecturers',
   'gallery.lecturerTitle': 'The lecture, slide by slide',
-  'gallery.lecturerGoal': 'Every slide with the page and state that shows it: open it, embed it in your slides, or download its figure; an embed builder and the postMessage API.',
+  'gallery.lecturerGoal':
+    'Every slide with the page and state that shows it: open it, embed it in your slides, or download its figure; an embed builder and the postMessage API.',
   'gallery.apiTitle': 'The math module: API reference',
-  'gallery.apiGoal': 'Every function of src/math and its interop with three.js and gl-matrix, with its formula and conventions; usable from your own page or Node (npm run build:lib).',
+  'gallery.apiGoal':
+    'Every function of src/math and its interop with three.js and gl-matrix, with its formula and conventions; usable from your own page or Node (npm run build:lib).',
   'embed.copy': 'Copy embed code',
   'embed.compact': 'Compact (the main part only, to fit a 16:9 slide)',
   'embed.copied': 'Embed code copied to the clipboard.',
@@ -45,7 +52,8 @@ export const en = {
   'figure.rendering': 'Rendering…',
   'figure.typesetting': 'Typesetting…',
   'figure.done': 'Downloaded {file}',
-  'figure.noWebgl': 'No picture: this browser cannot draw the 3D view (WebGL is not available). The formulas can still be downloaded.',
+  'figure.noWebgl':
+    'No picture: this browser cannot draw the 3D view (WebGL is not available). The formulas can still be downloaded.',
   'figure.failed': 'The figure could not be made (the 3D view may have been interrupted): try again.',
   'figure.svgFailed': 'This formula could not be typeset as SVG ({error}); its TeX can still be downloaded.',
   'notice.ignored': 'Ignored URL parameter “{name}”: {reason}',
@@ -54,44 +62,56 @@ export const en = {
   'reason.oneOf': 'expected one of {allowed}',
   'reason.unknown': 'not a parameter of this page',
   'reason.repeated': 'given {count} times: the first one is used',
-  'reason.messageValue': 'expected a string, a finite number, a boolean or an array of finite numbers (nested arrays are read row by row)',
+  'reason.messageValue':
+    'expected a string, a finite number, a boolean or an array of finite numbers (nested arrays are read row by row)',
   'reason.messageState': 'expected an object of URL parameters',
   'reason.siteOnly': 'set by the page URL only',
   'notice.dismiss': 'Dismiss',
-  'notice.degreesInUrl': 'Angles in a URL are in degrees, whatever the unit shown: {name}={value} is {typed}°, that is {rad} rad.',
+  'notice.degreesInUrl':
+    'Angles in a URL are in degrees, whatever the unit shown: {name}={value} is {typed}°, that is {rad} rad.',
   'notice.meantRadians': 'Did you mean {typed} rad = {deg}°?',
-  'viewport.noWebgl': 'This browser cannot show the 3D view (WebGL is not available). The numbers and formulas below still work.',
+  'viewport.noWebgl':
+    'This browser cannot show the 3D view (WebGL is not available). The numbers and formulas below still work.',
   'viewport.contextLost': 'The 3D view was interrupted by the graphics driver; it restarts by itself.',
   'viewport.reset': 'Reset view',
-  'viewport.label': '3D view: {description}. Drag to look around, or focus it and use the arrow keys to turn it, + and − to zoom, Home to reset.',
+  'viewport.label':
+    '3D view: {description}. Drag to look around, or focus it and use the arrow keys to turn it, + and − to zoom, Home to reset.',
   'input.invalidNumber': 'Not a number: “{text}”. Type digits, e.g. 12.5.',
   'input.invalidRadians': 'Not an angle in radians: “{text}”. Type e.g. 1.5708, pi/2 or -π/4.',
-  'input.mixedSeparators': '“{text}”: one number or two? The numbers are separated by commas and by spaces, and in English the decimal mark is a point (10.5). Separate them all the same way.',
+  'input.mixedSeparators':
+    '“{text}”: one number or two? The numbers are separated by commas and by spaces, and in English the decimal mark is a point (10.5). Separate them all the same way.',
   'input.thousands': '“{text}”: a thousands separator or a decimal comma? Write 1000 or 1.000.',
   'input.notFinite': 'Too large to compute with: “{text}”.',
   'input.emptyEntry': 'A number is missing between {before} and {after} in “{text}”: type it, or remove a separator.',
   'input.empty': 'Empty: type {expected} numbers.',
   'input.emptyOne': 'Empty: type a number.',
   'input.wrongCount': 'Expected {expected} numbers, got {count}: read as {read}.',
-  'input.wrongCountComma': 'Expected {expected} numbers, got {count}: read as {read}. In English the decimal mark is a point: write 0.3, not 0,3.',
+  'input.wrongCountComma':
+    'Expected {expected} numbers, got {count}: read as {read}. In English the decimal mark is a point: write 0.3, not 0,3.',
   'input.wrongCountOne': 'Expected one number, got {count}: read as {read}.',
-  'input.wrongCountOneComma': 'Expected one number, got {count}: read as {read}. In English the decimal mark is a point: write 0.3, not 0,3.',
-  'input.wrongCountMatrix3': 'Expected 3 numbers for a row, or 9 or 16 for a whole matrix; got {count}: read as {read}.',
-  'input.wrongCountMatrix4': 'Expected 4 numbers for a row, or a whole matrix: 16 numbers, or 9 (a 3×3: the linear part) or 12 (a 3×4: [R | t]); got {count}: read as {read}.',
+  'input.wrongCountOneComma':
+    'Expected one number, got {count}: read as {read}. In English the decimal mark is a point: write 0.3, not 0,3.',
+  'input.wrongCountMatrix3':
+    'Expected 3 numbers for a row, or 9 or 16 for a whole matrix; got {count}: read as {read}.',
+  'input.wrongCountMatrix4':
+    'Expected 4 numbers for a row, or a whole matrix: 16 numbers, or 9 (a 3×3: the linear part) or 12 (a 3×4: [R | t]); got {count}: read as {read}.',
   'input.outOfRange': 'Out of range: {value}. Expected between {min} and {max}.',
   'input.pasteRefused': 'Not pasted (the field keeps its text): “{text}”. {reason}',
   'input.radiansInDegrees': 'This field takes degrees: {text} rad is {deg}°.',
   'input.degreesInRadians': 'This field takes radians: {text}° is {rad} rad.',
   'input.sameAngle': '{typed} is the same angle as {shown}.',
-  'input.sameRotation': '{typed} is outside {min} to {max}: the same rotation is shown, with {shown} here and the other values adjusted.',
+  'input.sameRotation':
+    '{typed} is outside {min} to {max}: the same rotation is shown, with {shown} here and the other values adjusted.',
   'input.meantDegrees': 'Did you mean {deg}° ({rad} rad)?',
   'input.useDegrees': 'Use {deg}°',
   'input.meantRadians': 'Did you mean {pi} rad = {deg}°?',
   'input.useRadians': 'Use {pi} rad',
   'input.numbersHint': 'Separate numbers with commas, spaces or semicolons; decimal point: {example}',
-  'input.radiansHint': 'In radians, separated by commas, spaces or semicolons; decimal point; π as pi: 1.5708, pi/4, -π/2',
+  'input.radiansHint':
+    'In radians, separated by commas, spaces or semicolons; decimal point; π as pi: 1.5708, pi/4, -π/2',
   'input.row': 'Row {n}',
-  'input.matrixHint': 'Row by row, as in the lecture: {example}. A whole matrix can be pasted into any row, from MATLAB, numpy, Mathematica, a spreadsheet, three.js or gl-matrix.',
+  'input.matrixHint':
+    'Row by row, as in the lecture: {example}. A whole matrix can be pasted into any row, from MATLAB, numpy, Mathematica, a spreadsheet, three.js or gl-matrix.',
   'input.readLecture': 'Read {count} numbers row by row, as the lecture writes them.',
   'input.readNested': 'Read {count} numbers row by row, as the text gives its rows.',
   'input.readNamedRows': 'Read {count} numbers row by row, as {name} takes them.',
@@ -99,7 +119,8 @@ export const en = {
   'input.readChosenRows': 'Read {count} numbers row by row, as you asked.',
   'input.readChosenColumns': 'Read {count} numbers column by column, as you asked.',
   'input.readBlock': 'A 4×4 matrix: its upper-left 3×3 block is used.',
-  'input.readLinear': 'A 3×3 matrix: taken as the linear part, with no translation (the last row and column are the identity’s).',
+  'input.readLinear':
+    'A 3×3 matrix: taken as the linear part, with no translation (the last row and column are the identity’s).',
   'input.readAffine': 'A 3×4 matrix [R | t]: its last row is 0, 0, 0, 1.',
   'input.readAsColumns': 'Read them as columns',
   'input.readAsRows': 'Read them as rows',
@@ -111,7 +132,8 @@ export const en = {
   'readout.threeSet': 'three.js Matrix{n}.set(…)',
   'readout.threeSetWhy': 'Row-major: set() takes its {count} arguments row by row, like the slides.',
   'readout.threeElements': 'three.js .elements',
-  'readout.threeElementsWhy': 'Column-major: .elements stores the matrix column after column, so it reads as the transpose.',
+  'readout.threeElementsWhy':
+    'Column-major: .elements stores the matrix column after column, so it reads as the transpose.',
   'readout.gl': 'gl-matrix array',
   'readout.glWhy': 'Column-major: gl-matrix (mat{n}.fromValues) stores matrices as WebGL expects them.',
   'readout.glsl': 'GLSL constructor',
@@ -122,24 +144,30 @@ export const en = {
   'readout.copyWhat': 'Copy {what}',
   'readout.copyFailed': 'Not copied: select the code and copy it.',
   'rep.title': 'Same rotation, every notation',
-  'rep.goal': 'Type or drag any representation — matrix, Euler angles (24 conventions), axis-angle, rotation vector, quaternion — and watch all the others follow.',
+  'rep.goal':
+    'Type or drag any representation — matrix, Euler angles (24 conventions), axis-angle, rotation vector, quaternion — and watch all the others follow.',
   'shared.eulerAngles': 'Euler angles',
   'shared.convention': 'Convention',
   'shared.t': 't',
   'shared.plotAgainst': '{y} against {x}',
   'shared.stop': 'Stop',
   'euler.title': 'Euler angles & gimbal lock',
-  'euler.goal': 'Three nested rings turn the object; at the singular middle angle two rings line up and a degree of freedom is lost.',
+  'euler.goal':
+    'Three nested rings turn the object; at the singular middle angle two rings line up and a degree of freedom is lost.',
   'quaternions.title': 'Quaternions: the algebra, and how they rotate',
-  'quaternions.goal': 'Multiply 1, i, j, k and two quaternions, turn a vector with q v q*, and see why q and −q are one rotation, what a non-unit q does, and how q comes back from its matrix.',
+  'quaternions.goal':
+    'Multiply 1, i, j, k and two quaternions, turn a vector with q v q*, and see why q and −q are one rotation, what a non-unit q does, and how q comes back from its matrix.',
   'axisAngle.title': 'Axis-angle & Rodrigues',
-  'axisAngle.goal': 'Turn a vector v by θ about an axis n and watch Rodrigues’ formula at work: v∥, v⊥, n×v, its three terms and its matrix; then the rotation that takes one vector onto another, and its free twist.',
+  'axisAngle.goal':
+    'Turn a vector v by θ about an axis n and watch Rodrigues’ formula at work: v∥, v⊥, n×v, its three terms and its matrix; then the rotation that takes one vector onto another, and its free twist.',
   'interpolation.title': 'LERP vs SLERP',
-  'interpolation.goal': 'Matrix, Euler, LERP and SLERP side by side; paths on the sphere, angular speed, shortest path.',
+  'interpolation.goal':
+    'Matrix, Euler, LERP and SLERP side by side; paths on the sphere, angular speed, shortest path.',
   'affine.title': 'Affine interpolation & polar decomposition',
   'affine.goal': 'M = R D by SVD and by the iteration R ← ½(R + R⁻ᵀ); the lecture’s seven steps.',
   'transforms.title': 'Order of transformations',
-  'transforms.goal': 'TR vs RT, rotating about a point or a mesh’s barycenter, the inverse of [sR t; 0 1], and one matrix handed to three.js, gl-matrix and GLSL.',
+  'transforms.goal':
+    'TR vs RT, rotating about a point or a mesh’s barycenter, the inverse of [sR t; 0 1], and one matrix handed to three.js, gl-matrix and GLSL.',
   'camera.title': 'The view matrix',
   'camera.goal': 'Cam = [right up back eye], View = Cam⁻¹; the spherical camera and its missing degree of freedom.',
   'arcball.title': 'ArcBall',

@@ -41,11 +41,17 @@ export function detectLang(param: string | null, browserLanguages: readonly stri
 
 export type Translate = (key: MessageKey, vars?: Readonly<Record<string, string | number>>) => string;
 
-/** Message lookup (the shared strings, then the page's own) with `{name}` placeholders filled in, as text: callers put it in textContent. */
+/**
+ * Message lookup (the shared strings, then the page's own) with `{name}` placeholders filled in, as text: callers put
+ * it in textContent.
+ */
 export function translator(lang: Lang, page?: PageCatalog): Translate {
   const shared: Readonly<Record<string, string>> = CATALOGS[lang];
   const own = page?.[lang] ?? {};
-  return (key, vars) => (shared[key] ?? own[key] ?? key).replace(/\{(\w+)\}/g, (whole, name: string) => (vars && name in vars ? String(vars[name]) : whole));
+  return (key, vars) =>
+    (shared[key] ?? own[key] ?? key).replace(/\{(\w+)\}/g, (whole, name: string) =>
+      vars && name in vars ? String(vars[name]) : whole,
+    );
 }
 
 /**
@@ -58,7 +64,8 @@ export function formatNumber(x: number, lang: Lang, digits = 4, small: 'zero' | 
   if (Number.isNaN(x)) return '—';
   if (!Number.isFinite(x)) return x > 0 ? '∞' : '−∞';
   const magnitude = Math.abs(x);
-  if (magnitude >= 1e6 || (small === 'scientific' && x !== 0 && magnitude < 0.5 * 10 ** -digits)) return formatScientific(x, lang, Math.max(2, Math.min(digits, 4)));
+  if (magnitude >= 1e6 || (small === 'scientific' && x !== 0 && magnitude < 0.5 * 10 ** -digits))
+    return formatScientific(x, lang, Math.max(2, Math.min(digits, 4)));
   const rounded = magnitude < 0.5 * 10 ** -digits ? 0 : x;
   const text = rounded.toFixed(digits);
   return decimal(text, lang).replace('-', '−');
@@ -77,7 +84,19 @@ export function formatMagnitude(x: number, lang: Lang, significant = 3): string 
   return decimal(x.toFixed(digits), lang).replace('-', '−');
 }
 
-const SUPERSCRIPT: Record<string, string> = { '-': '⁻', '0': '⁰', '1': '¹', '2': '²', '3': '³', '4': '⁴', '5': '⁵', '6': '⁶', '7': '⁷', '8': '⁸', '9': '⁹' };
+const SUPERSCRIPT: Record<string, string> = {
+  '-': '⁻',
+  '0': '⁰',
+  '1': '¹',
+  '2': '²',
+  '3': '³',
+  '4': '⁴',
+  '5': '⁵',
+  '6': '⁶',
+  '7': '⁷',
+  '8': '⁸',
+  '9': '⁹',
+};
 
 /** `m × 10ⁿ` with `decimals` decimals in m, e.g. `−2.90 × 10⁶`, `6,64 × 10²⁹⁹`. */
 export function formatScientific(x: number, lang: Lang, decimals = 2): string {
@@ -95,7 +114,12 @@ const decimal = (text: string, lang: Lang) => (lang === 'fr' ? text.replace('.',
 export const listSeparator = (lang: Lang): string => (lang === 'fr' ? '\u202f; ' : ', ');
 
 /** A tuple of numbers for reading, in parentheses, e.g. `(0.8757, −0.4819, 0.0000)`. */
-export function formatTuple(values: readonly number[], lang: Lang, digits = 4, small: 'zero' | 'scientific' = 'zero'): string {
+export function formatTuple(
+  values: readonly number[],
+  lang: Lang,
+  digits = 4,
+  small: 'zero' | 'scientific' = 'zero',
+): string {
   return `(${values.map((x) => formatNumber(x, lang, digits, small)).join(listSeparator(lang))})`;
 }
 
@@ -103,7 +127,14 @@ export function formatTuple(values: readonly number[], lang: Lang, digits = 4, s
 export type AngleUnit = 'deg' | 'rad';
 
 /** An angle given in degrees, shown in the reader's unit: `61.0°` or `1.065 rad` (`small` as for formatNumber). */
-export function formatAngle(deg: number, lang: Lang, unit: AngleUnit, digits = 1, small: 'zero' | 'scientific' = 'zero'): string {
-  return unit === 'deg' ? `${formatNumber(deg, lang, digits, small)}°` : `${formatNumber((deg * Math.PI) / 180, lang, digits + 2, small)} rad`;
+export function formatAngle(
+  deg: number,
+  lang: Lang,
+  unit: AngleUnit,
+  digits = 1,
+  small: 'zero' | 'scientific' = 'zero',
+): string {
+  return unit === 'deg'
+    ? `${formatNumber(deg, lang, digits, small)}°`
+    : `${formatNumber((deg * Math.PI) / 180, lang, digits + 2, small)} rad`;
 }
-

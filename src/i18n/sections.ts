@@ -3,7 +3,10 @@
  * in both languages, with the English beside it on the English pages.
  */
 const SECTIONS = {
-  'rep.section': ['Rotations 3D : 3 degrés de liberté, représentation non unique', '3D rotations: 3 degrees of freedom, no unique representation'],
+  'rep.section': [
+    'Rotations 3D : 3 degrés de liberté, représentation non unique',
+    '3D rotations: 3 degrees of freedom, no unique representation',
+  ],
   'euler.section': ['Focus angles d’Euler ; limitations des angles d’Euler', 'Euler angles and their limitations'],
   'axisAngle.section': ['Focus axe-angle, Rodrigues', 'Axis-angle, Rodrigues’ formula'],
   'quaternions.section': ['Focus sur quaternions', 'Quaternions'],

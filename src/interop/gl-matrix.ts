@@ -7,7 +7,9 @@
 import { mat4 as glMat4 } from 'gl-matrix';
 import { mat4, type Mat4 } from '../math';
 
-/** A gl-matrix `mat4` (its own array type, Float32Array unless set otherwise) of m: `out[4 * col + row] = m[row][col]`. */
+/**
+ * A gl-matrix `mat4` (its own array type, Float32Array unless set otherwise) of m: `out[4 * col + row] = m[row][col]`.
+ */
 export function mat4ToGl(m: Mat4): glMat4 {
   const out = glMat4.create();
   const columnMajor = mat4.toColumnMajor(m);

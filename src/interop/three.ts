@@ -14,13 +14,33 @@ import { euler, mat4, type EulerConvention, type Mat3, type Mat4, type Quat, typ
  */
 export function mat4ToThree(m: Mat4): THREE.Matrix4 {
   // (the library's interop imports only the math module's public names: its checks are not one of them)
-  if (!(Array.isArray(m) || ArrayBuffer.isView(m)) || m.length !== 16 || !Array.from(m as ArrayLike<unknown>).every((x) => typeof x === 'number' && Number.isFinite(x))) {
-    throw new RangeError(`A 4×4 matrix is 16 finite numbers, row by row: got ${Array.isArray(m) ? `${m.length} values` : typeof m}.`);
+  if (
+    !(Array.isArray(m) || ArrayBuffer.isView(m)) ||
+    m.length !== 16 ||
+    !Array.from(m as ArrayLike<unknown>).every((x) => typeof x === 'number' && Number.isFinite(x))
+  ) {
+    throw new RangeError(
+      `A 4×4 matrix is 16 finite numbers, row by row: got ${Array.isArray(m) ? `${m.length} values` : typeof m}.`,
+    );
   }
   const r = m;
   return new THREE.Matrix4().set(
-    r[0]!, r[1]!, r[2]!, r[3]!, r[4]!, r[5]!, r[6]!, r[7]!,
-    r[8]!, r[9]!, r[10]!, r[11]!, r[12]!, r[13]!, r[14]!, r[15]!,
+    r[0]!,
+    r[1]!,
+    r[2]!,
+    r[3]!,
+    r[4]!,
+    r[5]!,
+    r[6]!,
+    r[7]!,
+    r[8]!,
+    r[9]!,
+    r[10]!,
+    r[11]!,
+    r[12]!,
+    r[13]!,
+    r[14]!,
+    r[15]!,
   );
 }
 

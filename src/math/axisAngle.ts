@@ -65,7 +65,9 @@ export function fromRotationVector(v: Vec3): AxisAngle {
 export function rotate(v: Vec3, axis: Vec3, angle: number): Vec3 {
   const n = vec3.normalize(axis, 'rotation axis');
   if (!Number.isFinite(angle)) return fail(`The rotation angle ${angle} is not a finite number of radians.`);
-  const c = Math.cos(angle), s = Math.sin(angle), h = Math.sin(angle / 2);
+  const c = Math.cos(angle),
+    s = Math.sin(angle),
+    h = Math.sin(angle / 2);
   const nxv = vec3.cross(n, v);
   const k = 2 * h * h * vec3.dot(n, v); // (1 − cos θ)(n · v), with 1 − cos θ = 2 sin²(θ/2)
   return [c * v[0] + s * nxv[0] + k * n[0], c * v[1] + s * nxv[1] + k * n[1], c * v[2] + s * nxv[2] + k * n[2]];

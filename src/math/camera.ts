@@ -33,10 +33,22 @@ function basis(eye: Vec3, target: Vec3, up: Vec3): { right: Vec3; up: Vec3; back
 export function lookAt(eye: Vec3, target: Vec3, up: Vec3): Mat4 {
   const { right: r, up: u, back: b } = basis(eye, target, up);
   return [
-    r[0], r[1], r[2], -vec3.dot(r, eye),
-    u[0], u[1], u[2], -vec3.dot(u, eye),
-    b[0], b[1], b[2], -vec3.dot(b, eye),
-    0, 0, 0, 1,
+    r[0],
+    r[1],
+    r[2],
+    -vec3.dot(r, eye),
+    u[0],
+    u[1],
+    u[2],
+    -vec3.dot(u, eye),
+    b[0],
+    b[1],
+    b[2],
+    -vec3.dot(b, eye),
+    0,
+    0,
+    0,
+    1,
   ] as unknown as Mat4;
 }
 
@@ -47,12 +59,7 @@ export function lookAt(eye: Vec3, target: Vec3, up: Vec3): Mat4 {
  */
 export function frame(eye: Vec3, target: Vec3, up: Vec3): Mat4 {
   const { right: r, up: u, back: b } = basis(eye, target, up);
-  return [
-    r[0], u[0], b[0], eye[0],
-    r[1], u[1], b[1], eye[1],
-    r[2], u[2], b[2], eye[2],
-    0, 0, 0, 1,
-  ] as unknown as Mat4;
+  return [r[0], u[0], b[0], eye[0], r[1], u[1], b[1], eye[1], r[2], u[2], b[2], eye[2], 0, 0, 0, 1] as unknown as Mat4;
 }
 
 /**
@@ -62,5 +69,9 @@ export function frame(eye: Vec3, target: Vec3, up: Vec3): Mat4 {
  */
 export function spherical(theta: number, phi: number, radius: number, target: Vec3): Vec3 {
   const s = Math.sin(phi);
-  return [target[0] + radius * s * Math.sin(theta), target[1] + radius * Math.cos(phi), target[2] + radius * s * Math.cos(theta)];
+  return [
+    target[0] + radius * s * Math.sin(theta),
+    target[1] + radius * Math.cos(phi),
+    target[2] + radius * s * Math.cos(theta),
+  ];
 }

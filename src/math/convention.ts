@@ -29,11 +29,16 @@ const INFO: Readonly<Record<string, ConventionInfo | undefined>> = Object.fromEn
   CONVENTIONS.map((convention) => {
     const upper = convention.toUpperCase();
     const axes = [...upper].map((letter) => 'XYZ'.indexOf(letter)) as [number, number, number];
-    const intrinsic = convention === upper, properEuler = axes[0] === axes[2];
-    const i = axes[intrinsic ? 2 : 0], j = axes[1];
+    const intrinsic = convention === upper,
+      properEuler = axes[0] === axes[2];
+    const i = axes[intrinsic ? 2 : 0],
+      j = axes[1];
     const k = properEuler ? 3 - i - j : axes[intrinsic ? 0 : 2];
     const info: ConventionInfo = {
-      convention, axes, intrinsic, properEuler,
+      convention,
+      axes,
+      intrinsic,
+      properEuler,
       extrinsicAxes: [i, j, k],
       parity: ((i - j) * (j - k) * (k - i)) / 2 === 1 ? 1 : -1,
     };

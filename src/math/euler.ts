@@ -57,12 +57,21 @@ export function fromQuat(quaternion: Quat, convention: EulerConvention): Vec3 {
   // The method is written for extrinsic sequences; an intrinsic one is the reversed extrinsic one.
   const [i, j, k] = info.extrinsicAxes;
   const sign = info.parity;
-  const w = q[3], qi = q[i]!, qj = q[j]!, qk = q[k]! * sign;
+  const w = q[3],
+    qi = q[i]!,
+    qj = q[j]!,
+    qk = q[k]! * sign;
   const proper = info.properEuler;
-  const a = proper ? w : w - qj, b = proper ? qi : qi + qk, c = proper ? qj : qj + w, d = proper ? qk : qk - qi;
-  const ab2 = a * a + b * b, cd2 = c * c + d * d;
-  const halfSum = Math.atan2(b, a), halfDiff = Math.atan2(d, c);
-  const lockedAtZero = cd2 <= LOCK_ROUNDING ** 2 * ab2, lockedAtPi = ab2 <= LOCK_ROUNDING ** 2 * cd2;
+  const a = proper ? w : w - qj,
+    b = proper ? qi : qi + qk,
+    c = proper ? qj : qj + w,
+    d = proper ? qk : qk - qi;
+  const ab2 = a * a + b * b,
+    cd2 = c * c + d * d;
+  const halfSum = Math.atan2(b, a),
+    halfDiff = Math.atan2(d, c);
+  const lockedAtZero = cd2 <= LOCK_ROUNDING ** 2 * ab2,
+    lockedAtPi = ab2 <= LOCK_ROUNDING ** 2 * cd2;
   let middle: number, first: number, third: number; // in the extrinsic order of application
   if (lockedAtZero || lockedAtPi) {
     // Middle = 0: only first + third = 2·halfSum is defined; middle = π: only third − first = 2·halfDiff.
@@ -105,7 +114,8 @@ export function fromMat3(m: Mat3, convention: EulerConvention): Vec3 {
  */
 export function distanceToGimbalLock(angles: Vec3, convention: EulerConvention): number {
   const info = conventionInfo(convention);
-  const c = Math.abs(Math.cos(angles[1])), s = Math.abs(Math.sin(angles[1]));
+  const c = Math.abs(Math.cos(angles[1])),
+    s = Math.abs(Math.sin(angles[1]));
   return info.properEuler ? Math.atan2(s, c) : Math.atan2(c, s);
 }
 

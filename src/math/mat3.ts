@@ -28,7 +28,11 @@ export function fromRows(rows: readonly (readonly number[])[]): Mat3 {
 
 /** The rows of m, as new arrays: `toRows(m)[row][col]`. */
 export function toRows(m: Mat3): number[][] {
-  return [[m[0]!, m[1]!, m[2]!], [m[3]!, m[4]!, m[5]!], [m[6]!, m[7]!, m[8]!]];
+  return [
+    [m[0]!, m[1]!, m[2]!],
+    [m[3]!, m[4]!, m[5]!],
+    [m[6]!, m[7]!, m[8]!],
+  ];
 }
 
 /** `I`, the 3×3 identity. */
@@ -38,14 +42,34 @@ export function identity(): Mat3 {
 
 /** `a · b`: as a transform, b is applied first, then a. */
 export function multiply(a: Mat3, b: Mat3): Mat3 {
-  const a00 = a[0]!, a01 = a[1]!, a02 = a[2]!, a10 = a[3]!, a11 = a[4]!, a12 = a[5]!;
-  const a20 = a[6]!, a21 = a[7]!, a22 = a[8]!;
-  const b00 = b[0]!, b01 = b[1]!, b02 = b[2]!, b10 = b[3]!, b11 = b[4]!, b12 = b[5]!;
-  const b20 = b[6]!, b21 = b[7]!, b22 = b[8]!;
+  const a00 = a[0]!,
+    a01 = a[1]!,
+    a02 = a[2]!,
+    a10 = a[3]!,
+    a11 = a[4]!,
+    a12 = a[5]!;
+  const a20 = a[6]!,
+    a21 = a[7]!,
+    a22 = a[8]!;
+  const b00 = b[0]!,
+    b01 = b[1]!,
+    b02 = b[2]!,
+    b10 = b[3]!,
+    b11 = b[4]!,
+    b12 = b[5]!;
+  const b20 = b[6]!,
+    b21 = b[7]!,
+    b22 = b[8]!;
   return unsafeFromArray([
-    a00 * b00 + a01 * b10 + a02 * b20, a00 * b01 + a01 * b11 + a02 * b21, a00 * b02 + a01 * b12 + a02 * b22,
-    a10 * b00 + a11 * b10 + a12 * b20, a10 * b01 + a11 * b11 + a12 * b21, a10 * b02 + a11 * b12 + a12 * b22,
-    a20 * b00 + a21 * b10 + a22 * b20, a20 * b01 + a21 * b11 + a22 * b21, a20 * b02 + a21 * b12 + a22 * b22,
+    a00 * b00 + a01 * b10 + a02 * b20,
+    a00 * b01 + a01 * b11 + a02 * b21,
+    a00 * b02 + a01 * b12 + a02 * b22,
+    a10 * b00 + a11 * b10 + a12 * b20,
+    a10 * b01 + a11 * b11 + a12 * b21,
+    a10 * b02 + a11 * b12 + a12 * b22,
+    a20 * b00 + a21 * b10 + a22 * b20,
+    a20 * b01 + a21 * b11 + a22 * b21,
+    a20 * b02 + a21 * b12 + a22 * b22,
   ]);
 }
 
@@ -55,7 +79,8 @@ export function transpose(m: Mat3): Mat3 {
 }
 
 /**
- * `det M`, by cofactors along the first row: `m00 (m11 m22 − m12 m21) − m01 (m10 m22 − m12 m20) + m02 (m10 m21 − m11 m20)`.
+ * `det M`, by cofactors along the first row: `m00 (m11 m22 − m12 m21) − m01 (m10 m22 − m12 m20) + m02 (m10 m21 − m11
+ * m20)`.
  * +1 for a rotation, −1 for a reflection, 0 when M flattens space.
  */
 export function determinant(m: Mat3): number {
@@ -85,42 +110,93 @@ function inverseTranspose(m: readonly number[], what: string): number[] {
   return cofactorsOverDet(m[0]!, m[1]!, m[2]!, m[3]!, m[4]!, m[5]!, m[6]!, m[7]!, m[8]!, what);
 }
 
-/** `inverseTranspose` of the matrix of these entries, row by row: with no array to read from (normalMatrix reads a 4×4). */
+/**
+ * `inverseTranspose` of the matrix of these entries, row by row: with no array to read from (normalMatrix reads a 4×4).
+ */
 function cofactorsOverDet(
-  m00: number, m01: number, m02: number, m10: number, m11: number, m12: number, m20: number, m21: number, m22: number, what: string,
+  m00: number,
+  m01: number,
+  m02: number,
+  m10: number,
+  m11: number,
+  m12: number,
+  m20: number,
+  m21: number,
+  m22: number,
+  what: string,
 ): number[] {
-  const c00 = m11 * m22 - m12 * m21, c01 = m12 * m20 - m10 * m22, c02 = m10 * m21 - m11 * m20;
+  const c00 = m11 * m22 - m12 * m21,
+    c01 = m12 * m20 - m10 * m22,
+    c02 = m10 * m21 - m11 * m20;
   const det = m00 * c00 + m01 * c01 + m02 * c02;
   const r0 = m00 * m00 + m01 * m01 + m02 * m02;
   const r1 = m10 * m10 + m11 * m11 + m12 * m12;
   const r2 = m20 * m20 + m21 * m21 + m22 * m22;
   // failed in floating point: singular, or rows so long or short that det or their lengths under- or overflowed
-  if (!(det * det > SINGULAR * r0 * r1 * r2) || !Number.isFinite(det)) return cofactorsOverDetScaled(m00, m01, m02, m10, m11, m12, m20, m21, m22, what);
+  if (!(det * det > SINGULAR * r0 * r1 * r2) || !Number.isFinite(det))
+    return cofactorsOverDetScaled(m00, m01, m02, m10, m11, m12, m20, m21, m22, what);
   const k = 1 / det;
   return [
-    c00 * k, c01 * k, c02 * k,
-    (m02 * m21 - m01 * m22) * k, (m00 * m22 - m02 * m20) * k, (m01 * m20 - m00 * m21) * k,
-    (m01 * m12 - m02 * m11) * k, (m02 * m10 - m00 * m12) * k, (m00 * m11 - m01 * m10) * k,
+    c00 * k,
+    c01 * k,
+    c02 * k,
+    (m02 * m21 - m01 * m22) * k,
+    (m00 * m22 - m02 * m20) * k,
+    (m01 * m20 - m00 * m21) * k,
+    (m01 * m12 - m02 * m11) * k,
+    (m02 * m10 - m00 * m12) * k,
+    (m00 * m11 - m01 * m10) * k,
   ];
 }
 
 /** The same, its rows scaled to unit length first (then its inverse rows scaled back): decides at any scale. */
 function cofactorsOverDetScaled(
-  m00: number, m01: number, m02: number, m10: number, m11: number, m12: number, m20: number, m21: number, m22: number, what: string,
+  m00: number,
+  m01: number,
+  m02: number,
+  m10: number,
+  m11: number,
+  m12: number,
+  m20: number,
+  m21: number,
+  m22: number,
+  what: string,
 ): number[] {
-  const n0 = Math.hypot(m00, m01, m02), n1 = Math.hypot(m10, m11, m12), n2 = Math.hypot(m20, m21, m22);
-  const a00 = m00 / n0, a01 = m01 / n0, a02 = m02 / n0;
-  const a10 = m10 / n1, a11 = m11 / n1, a12 = m12 / n1;
-  const a20 = m20 / n2, a21 = m21 / n2, a22 = m22 / n2;
-  const c00 = a11 * a22 - a12 * a21, c01 = a12 * a20 - a10 * a22, c02 = a10 * a21 - a11 * a20;
+  const n0 = Math.hypot(m00, m01, m02),
+    n1 = Math.hypot(m10, m11, m12),
+    n2 = Math.hypot(m20, m21, m22);
+  const a00 = m00 / n0,
+    a01 = m01 / n0,
+    a02 = m02 / n0;
+  const a10 = m10 / n1,
+    a11 = m11 / n1,
+    a12 = m12 / n1;
+  const a20 = m20 / n2,
+    a21 = m21 / n2,
+    a22 = m22 / n2;
+  const c00 = a11 * a22 - a12 * a21,
+    c01 = a12 * a20 - a10 * a22,
+    c02 = a10 * a21 - a11 * a20;
   const det = a00 * c00 + a01 * c01 + a02 * c02; // of unit rows: between −1 and 1
   // the message gives M's own det; a zero or non-finite row makes the unit rows' det NaN
-  if (!(det * det > SINGULAR)) return singular(what, m00 * (m11 * m22 - m12 * m21) + m01 * (m12 * m20 - m10 * m22) + m02 * (m10 * m21 - m11 * m20));
-  const k0 = 1 / (det * n0), k1 = 1 / (det * n1), k2 = 1 / (det * n2);
+  if (!(det * det > SINGULAR))
+    return singular(
+      what,
+      m00 * (m11 * m22 - m12 * m21) + m01 * (m12 * m20 - m10 * m22) + m02 * (m10 * m21 - m11 * m20),
+    );
+  const k0 = 1 / (det * n0),
+    k1 = 1 / (det * n1),
+    k2 = 1 / (det * n2);
   return [
-    c00 * k0, c01 * k0, c02 * k0,
-    (a02 * a21 - a01 * a22) * k1, (a00 * a22 - a02 * a20) * k1, (a01 * a20 - a00 * a21) * k1,
-    (a01 * a12 - a02 * a11) * k2, (a02 * a10 - a00 * a12) * k2, (a00 * a11 - a01 * a10) * k2,
+    c00 * k0,
+    c01 * k0,
+    c02 * k0,
+    (a02 * a21 - a01 * a22) * k1,
+    (a00 * a22 - a02 * a20) * k1,
+    (a01 * a20 - a00 * a21) * k1,
+    (a01 * a12 - a02 * a11) * k2,
+    (a02 * a10 - a00 * a12) * k2,
+    (a00 * a11 - a01 * a10) * k2,
   ];
 }
 
@@ -131,11 +207,27 @@ function cofactorsOverDetScaled(
  * to a plane (rank 2: then every normal goes to ± the plane's normal, or 0).
  */
 export function cofactor(m: Mat3): Mat3 {
-  const [m00, m01, m02, m10, m11, m12, m20, m21, m22] = m as unknown as readonly [number, number, number, number, number, number, number, number, number];
+  const [m00, m01, m02, m10, m11, m12, m20, m21, m22] = m as unknown as readonly [
+    number,
+    number,
+    number,
+    number,
+    number,
+    number,
+    number,
+    number,
+    number,
+  ];
   return unsafeFromArray([
-    m11 * m22 - m12 * m21, m12 * m20 - m10 * m22, m10 * m21 - m11 * m20,
-    m02 * m21 - m01 * m22, m00 * m22 - m02 * m20, m01 * m20 - m00 * m21,
-    m01 * m12 - m02 * m11, m02 * m10 - m00 * m12, m00 * m11 - m01 * m10,
+    m11 * m22 - m12 * m21,
+    m12 * m20 - m10 * m22,
+    m10 * m21 - m11 * m20,
+    m02 * m21 - m01 * m22,
+    m00 * m22 - m02 * m20,
+    m01 * m20 - m00 * m21,
+    m01 * m12 - m02 * m11,
+    m02 * m10 - m00 * m12,
+    m00 * m11 - m01 * m10,
   ]);
 }
 
@@ -149,7 +241,9 @@ export function invert(m: Mat3): Mat3 {
 
 /** `M v` (v a column vector): `(M v)ᵢ = Σⱼ Mᵢⱼ vⱼ`. */
 export function transformVector(m: Mat3, v: Vec3): Vec3 {
-  const x = v[0], y = v[1], z = v[2];
+  const x = v[0],
+    y = v[1],
+    z = v[2];
   return [m[0]! * x + m[1]! * y + m[2]! * z, m[3]! * x + m[4]! * y + m[5]! * z, m[6]! * x + m[7]! * y + m[8]! * z];
 }
 
@@ -160,15 +254,32 @@ export function transformVector(m: Mat3, v: Vec3): Vec3 {
  * Valid for unit quaternions only (as the lecture warns): normalize first.
  */
 export function fromQuat(q: Quat): Mat3 {
-  const x = q[0], y = q[1], z = q[2], w = q[3];
-  const x2 = x + x, y2 = y + y, z2 = z + z;
-  const xx = x * x2, yy = y * y2, zz = z * z2;
-  const xy = x * y2, xz = x * z2, yz = y * z2;
-  const wx = w * x2, wy = w * y2, wz = w * z2;
+  const x = q[0],
+    y = q[1],
+    z = q[2],
+    w = q[3];
+  const x2 = x + x,
+    y2 = y + y,
+    z2 = z + z;
+  const xx = x * x2,
+    yy = y * y2,
+    zz = z * z2;
+  const xy = x * y2,
+    xz = x * z2,
+    yz = y * z2;
+  const wx = w * x2,
+    wy = w * y2,
+    wz = w * z2;
   return unsafeFromArray([
-    1 - (yy + zz), xy - wz, xz + wy,
-    xy + wz, 1 - (xx + zz), yz - wx,
-    xz - wy, yz + wx, 1 - (xx + yy),
+    1 - (yy + zz),
+    xy - wz,
+    xz + wy,
+    xy + wz,
+    1 - (xx + zz),
+    yz - wx,
+    xz - wy,
+    yz + wx,
+    1 - (xx + yy),
   ]);
 }
 
@@ -183,19 +294,30 @@ export function fromQuat(q: Quat): Mat3 {
 export function fromAxisAngle(axis: Vec3, angle: number): Mat3 {
   const n = vec3.normalize(axis, 'rotation axis');
   if (!Number.isFinite(angle)) return fail(`The rotation angle ${angle} is not a finite number of radians.`);
-  const c = Math.cos(angle), s = Math.sin(angle);
-  const sh = Math.sin(angle / 2), t = 2 * sh * sh;
-  const x = n[0], y = n[1], z = n[2];
+  const c = Math.cos(angle),
+    s = Math.sin(angle);
+  const sh = Math.sin(angle / 2),
+    t = 2 * sh * sh;
+  const x = n[0],
+    y = n[1],
+    z = n[2];
   return unsafeFromArray([
-    c + x * x * t, x * y * t - z * s, x * z * t + y * s,
-    x * y * t + z * s, c + y * y * t, y * z * t - x * s,
-    x * z * t - y * s, y * z * t + x * s, c + z * z * t,
+    c + x * x * t,
+    x * y * t - z * s,
+    x * z * t + y * s,
+    x * y * t + z * s,
+    c + y * y * t,
+    y * z * t - x * s,
+    x * z * t - y * s,
+    y * z * t + x * s,
+    c + z * z * t,
   ]);
 }
 
 /** The active rotation about the basis axis k (0 = x, 1 = y, 2 = z). */
 function axisRotation(k: number, angle: number): Mat3 {
-  const c = Math.cos(angle), s = Math.sin(angle);
+  const c = Math.cos(angle),
+    s = Math.sin(angle);
   if (k === 0) return unsafeFromArray([1, 0, 0, 0, c, -s, 0, s, c]);
   if (k === 1) return unsafeFromArray([c, 0, s, 0, 1, 0, -s, 0, c]);
   return unsafeFromArray([c, -s, 0, s, c, 0, 0, 0, 1]);
@@ -267,7 +389,11 @@ function withoutScale(m: Mat3): { unit: Mat3; exponent: number } {
   return { unit: unsafeFromArray(m.map((x) => timesPowerOfTwo(x, -exponent))), exponent };
 }
 
-const PAIRS = [[0, 1], [0, 2], [1, 2]] as const;
+const PAIRS = [
+  [0, 1],
+  [0, 2],
+  [1, 2],
+] as const;
 
 /**
  * One-sided Jacobi (Hestenes) on a matrix of entries at most about 1: plane rotations on the right
@@ -285,10 +411,15 @@ function jacobi(m: readonly number[], tinyRatio: number): { U: Mat3; sigma: Vec3
       for (let i = 0; i < 3; i++) largest = Math.max(largest, Math.abs(a[3 * i + p]!), Math.abs(a[3 * i + q]!));
       if (largest === 0) continue;
       const k = 2 ** Math.min(1022, -Math.floor(Math.log2(largest)));
-      let alpha = 0, beta = 0, gamma = 0;
+      let alpha = 0,
+        beta = 0,
+        gamma = 0;
       for (let i = 0; i < 3; i++) {
-        const ap = a[3 * i + p]! * k, aq = a[3 * i + q]! * k;
-        alpha += ap * ap; beta += aq * aq; gamma += ap * aq;
+        const ap = a[3 * i + p]! * k,
+          aq = a[3 * i + q]! * k;
+        alpha += ap * ap;
+        beta += aq * aq;
+        gamma += ap * aq;
       }
       // rotations at the rounding level change nothing but the sweep count (below ε they never stop)
       if (gamma === 0 || Math.abs(gamma) <= Number.EPSILON * Math.sqrt(alpha * beta)) continue;
@@ -297,10 +428,12 @@ function jacobi(m: readonly number[], tinyRatio: number): { U: Mat3; sigma: Vec3
       // t = sign ζ / (|ζ| + √(1 + ζ²)); columns of very different lengths give a ζ whose square overflows.
       const root = Math.abs(zeta) < 1e150 ? Math.sqrt(1 + zeta * zeta) : Math.abs(zeta);
       const t = (zeta >= 0 ? 1 : -1) / (Math.abs(zeta) + root);
-      const c = 1 / Math.sqrt(1 + t * t), s = c * t;
+      const c = 1 / Math.sqrt(1 + t * t),
+        s = c * t;
       for (const x of [a, v]) {
         for (let i = 0; i < 3; i++) {
-          const xp = x[3 * i + p]!, xq = x[3 * i + q]!;
+          const xp = x[3 * i + p]!,
+            xq = x[3 * i + q]!;
           x[3 * i + p] = c * xp - s * xq;
           x[3 * i + q] = s * xp + c * xq;
         }
@@ -317,7 +450,8 @@ function jacobi(m: readonly number[], tinyRatio: number): { U: Mat3; sigma: Vec3
   u[i0] = sigma[i0]! > 0 ? vec3.normalize(column(a, i0)) : [1, 0, 0];
   // a column so small beside its pair that their products underflowed (subnormal entries) was never
   // rotated and may still lean on the others: it is completed as a zero σ's column would be
-  const apart = (u: Vec3, ...others: Vec3[]) => others.every((o) => Math.abs(vec3.dot(u, o)) <= 1e-12); // a normal column is ⟂ to 10⁻¹⁵
+  // a normal column is ⟂ to 10⁻¹⁵
+  const apart = (u: Vec3, ...others: Vec3[]) => others.every((o) => Math.abs(vec3.dot(u, o)) <= 1e-12);
   const c1 = sigma[i1]! > tiny ? vec3.normalize(column(a, i1)) : null;
   u[i1] = c1 && apart(c1, u[i0]!) ? c1 : vec3.anyPerpendicular(u[i0]!);
   const c2 = sigma[i2]! > tiny ? vec3.normalize(column(a, i2)) : null;
@@ -405,5 +539,18 @@ export function polarIteration(m: Mat3, maxSteps = 60): Mat3[] {
  * @throws RangeError when the 3×3 part is singular.
  */
 export function normalMatrix(m4: Mat4): Mat3 {
-  return unsafeFromArray(cofactorsOverDet(m4[0]!, m4[1]!, m4[2]!, m4[4]!, m4[5]!, m4[6]!, m4[8]!, m4[9]!, m4[10]!, "model matrix's 3×3 part"));
+  return unsafeFromArray(
+    cofactorsOverDet(
+      m4[0]!,
+      m4[1]!,
+      m4[2]!,
+      m4[4]!,
+      m4[5]!,
+      m4[6]!,
+      m4[8]!,
+      m4[9]!,
+      m4[10]!,
+      "model matrix's 3×3 part",
+    ),
+  );
 }

@@ -39,19 +39,55 @@ export function identity(): Mat4 {
 
 /** `a · b`: b is applied first (lecture: "appliquées de droite à gauche"). */
 export function multiply(a: Mat4, b: Mat4): Mat4 {
-  const b00 = b[0]!, b01 = b[1]!, b02 = b[2]!, b03 = b[3]!, b10 = b[4]!, b11 = b[5]!, b12 = b[6]!, b13 = b[7]!;
-  const b20 = b[8]!, b21 = b[9]!, b22 = b[10]!, b23 = b[11]!, b30 = b[12]!, b31 = b[13]!, b32 = b[14]!, b33 = b[15]!;
-  const a00 = a[0]!, a01 = a[1]!, a02 = a[2]!, a03 = a[3]!, a10 = a[4]!, a11 = a[5]!, a12 = a[6]!, a13 = a[7]!;
-  const a20 = a[8]!, a21 = a[9]!, a22 = a[10]!, a23 = a[11]!, a30 = a[12]!, a31 = a[13]!, a32 = a[14]!, a33 = a[15]!;
+  const b00 = b[0]!,
+    b01 = b[1]!,
+    b02 = b[2]!,
+    b03 = b[3]!,
+    b10 = b[4]!,
+    b11 = b[5]!,
+    b12 = b[6]!,
+    b13 = b[7]!;
+  const b20 = b[8]!,
+    b21 = b[9]!,
+    b22 = b[10]!,
+    b23 = b[11]!,
+    b30 = b[12]!,
+    b31 = b[13]!,
+    b32 = b[14]!,
+    b33 = b[15]!;
+  const a00 = a[0]!,
+    a01 = a[1]!,
+    a02 = a[2]!,
+    a03 = a[3]!,
+    a10 = a[4]!,
+    a11 = a[5]!,
+    a12 = a[6]!,
+    a13 = a[7]!;
+  const a20 = a[8]!,
+    a21 = a[9]!,
+    a22 = a[10]!,
+    a23 = a[11]!,
+    a30 = a[12]!,
+    a31 = a[13]!,
+    a32 = a[14]!,
+    a33 = a[15]!;
   return unsafeFromArray([
-    a00 * b00 + a01 * b10 + a02 * b20 + a03 * b30, a00 * b01 + a01 * b11 + a02 * b21 + a03 * b31,
-    a00 * b02 + a01 * b12 + a02 * b22 + a03 * b32, a00 * b03 + a01 * b13 + a02 * b23 + a03 * b33,
-    a10 * b00 + a11 * b10 + a12 * b20 + a13 * b30, a10 * b01 + a11 * b11 + a12 * b21 + a13 * b31,
-    a10 * b02 + a11 * b12 + a12 * b22 + a13 * b32, a10 * b03 + a11 * b13 + a12 * b23 + a13 * b33,
-    a20 * b00 + a21 * b10 + a22 * b20 + a23 * b30, a20 * b01 + a21 * b11 + a22 * b21 + a23 * b31,
-    a20 * b02 + a21 * b12 + a22 * b22 + a23 * b32, a20 * b03 + a21 * b13 + a22 * b23 + a23 * b33,
-    a30 * b00 + a31 * b10 + a32 * b20 + a33 * b30, a30 * b01 + a31 * b11 + a32 * b21 + a33 * b31,
-    a30 * b02 + a31 * b12 + a32 * b22 + a33 * b32, a30 * b03 + a31 * b13 + a32 * b23 + a33 * b33,
+    a00 * b00 + a01 * b10 + a02 * b20 + a03 * b30,
+    a00 * b01 + a01 * b11 + a02 * b21 + a03 * b31,
+    a00 * b02 + a01 * b12 + a02 * b22 + a03 * b32,
+    a00 * b03 + a01 * b13 + a02 * b23 + a03 * b33,
+    a10 * b00 + a11 * b10 + a12 * b20 + a13 * b30,
+    a10 * b01 + a11 * b11 + a12 * b21 + a13 * b31,
+    a10 * b02 + a11 * b12 + a12 * b22 + a13 * b32,
+    a10 * b03 + a11 * b13 + a12 * b23 + a13 * b33,
+    a20 * b00 + a21 * b10 + a22 * b20 + a23 * b30,
+    a20 * b01 + a21 * b11 + a22 * b21 + a23 * b31,
+    a20 * b02 + a21 * b12 + a22 * b22 + a23 * b32,
+    a20 * b03 + a21 * b13 + a22 * b23 + a23 * b33,
+    a30 * b00 + a31 * b10 + a32 * b20 + a33 * b30,
+    a30 * b01 + a31 * b11 + a32 * b21 + a33 * b31,
+    a30 * b02 + a31 * b12 + a32 * b22 + a33 * b32,
+    a30 * b03 + a31 * b13 + a32 * b23 + a33 * b33,
   ]);
 }
 
@@ -64,29 +100,59 @@ export function multiply(a: Mat4, b: Mat4): Mat4 {
  */
 export function invert(m: Mat4): Mat4 {
   if (m[12] === 0 && m[13] === 0 && m[14] === 0 && m[15] === 1) return invertAffine(m);
-  const a00 = m[0]!, a01 = m[1]!, a02 = m[2]!, a03 = m[3]!;
-  const a10 = m[4]!, a11 = m[5]!, a12 = m[6]!, a13 = m[7]!;
-  const a20 = m[8]!, a21 = m[9]!, a22 = m[10]!, a23 = m[11]!;
-  const a30 = m[12]!, a31 = m[13]!, a32 = m[14]!, a33 = m[15]!;
-  const b00 = a00 * a11 - a01 * a10, b01 = a00 * a12 - a02 * a10, b02 = a00 * a13 - a03 * a10;
-  const b03 = a01 * a12 - a02 * a11, b04 = a01 * a13 - a03 * a11, b05 = a02 * a13 - a03 * a12;
-  const b06 = a20 * a31 - a21 * a30, b07 = a20 * a32 - a22 * a30, b08 = a20 * a33 - a23 * a30;
-  const b09 = a21 * a32 - a22 * a31, b10 = a21 * a33 - a23 * a31, b11 = a22 * a33 - a23 * a32;
+  const a00 = m[0]!,
+    a01 = m[1]!,
+    a02 = m[2]!,
+    a03 = m[3]!;
+  const a10 = m[4]!,
+    a11 = m[5]!,
+    a12 = m[6]!,
+    a13 = m[7]!;
+  const a20 = m[8]!,
+    a21 = m[9]!,
+    a22 = m[10]!,
+    a23 = m[11]!;
+  const a30 = m[12]!,
+    a31 = m[13]!,
+    a32 = m[14]!,
+    a33 = m[15]!;
+  const b00 = a00 * a11 - a01 * a10,
+    b01 = a00 * a12 - a02 * a10,
+    b02 = a00 * a13 - a03 * a10;
+  const b03 = a01 * a12 - a02 * a11,
+    b04 = a01 * a13 - a03 * a11,
+    b05 = a02 * a13 - a03 * a12;
+  const b06 = a20 * a31 - a21 * a30,
+    b07 = a20 * a32 - a22 * a30,
+    b08 = a20 * a33 - a23 * a30;
+  const b09 = a21 * a32 - a22 * a31,
+    b10 = a21 * a33 - a23 * a31,
+    b11 = a22 * a33 - a23 * a32;
   const det = b00 * b11 - b01 * b10 + b02 * b09 + b03 * b08 - b04 * b07 + b05 * b06;
   const rows =
-    (a00 * a00 + a01 * a01 + a02 * a02 + a03 * a03) * (a10 * a10 + a11 * a11 + a12 * a12 + a13 * a13) *
-    (a20 * a20 + a21 * a21 + a22 * a22 + a23 * a23) * (a30 * a30 + a31 * a31 + a32 * a32 + a33 * a33);
+    (a00 * a00 + a01 * a01 + a02 * a02 + a03 * a03) *
+    (a10 * a10 + a11 * a11 + a12 * a12 + a13 * a13) *
+    (a20 * a20 + a21 * a21 + a22 * a22 + a23 * a23) *
+    (a30 * a30 + a31 * a31 + a32 * a32 + a33 * a33);
   if (!(det * det > mat3.SINGULAR * rows) || !Number.isFinite(det)) return mat3.singular('4×4 matrix', det);
   const k = 1 / det;
   return unsafeFromArray([
-    (a11 * b11 - a12 * b10 + a13 * b09) * k, (a02 * b10 - a01 * b11 - a03 * b09) * k,
-    (a31 * b05 - a32 * b04 + a33 * b03) * k, (a22 * b04 - a21 * b05 - a23 * b03) * k,
-    (a12 * b08 - a10 * b11 - a13 * b07) * k, (a00 * b11 - a02 * b08 + a03 * b07) * k,
-    (a32 * b02 - a30 * b05 - a33 * b01) * k, (a20 * b05 - a22 * b02 + a23 * b01) * k,
-    (a10 * b10 - a11 * b08 + a13 * b06) * k, (a01 * b08 - a00 * b10 - a03 * b06) * k,
-    (a30 * b04 - a31 * b02 + a33 * b00) * k, (a21 * b02 - a20 * b04 - a23 * b00) * k,
-    (a11 * b07 - a10 * b09 - a12 * b06) * k, (a00 * b09 - a01 * b07 + a02 * b06) * k,
-    (a31 * b01 - a30 * b03 - a32 * b00) * k, (a20 * b03 - a21 * b01 + a22 * b00) * k,
+    (a11 * b11 - a12 * b10 + a13 * b09) * k,
+    (a02 * b10 - a01 * b11 - a03 * b09) * k,
+    (a31 * b05 - a32 * b04 + a33 * b03) * k,
+    (a22 * b04 - a21 * b05 - a23 * b03) * k,
+    (a12 * b08 - a10 * b11 - a13 * b07) * k,
+    (a00 * b11 - a02 * b08 + a03 * b07) * k,
+    (a32 * b02 - a30 * b05 - a33 * b01) * k,
+    (a20 * b05 - a22 * b02 + a23 * b01) * k,
+    (a10 * b10 - a11 * b08 + a13 * b06) * k,
+    (a01 * b08 - a00 * b10 - a03 * b06) * k,
+    (a30 * b04 - a31 * b02 + a33 * b00) * k,
+    (a21 * b02 - a20 * b04 - a23 * b00) * k,
+    (a11 * b07 - a10 * b09 - a12 * b06) * k,
+    (a00 * b09 - a01 * b07 + a02 * b06) * k,
+    (a31 * b01 - a30 * b03 - a32 * b00) * k,
+    (a20 * b03 - a21 * b01 + a22 * b00) * k,
   ]);
 }
 
@@ -97,20 +163,44 @@ function invertAffine(m: Mat4): Mat4 {
   } catch {
     return mat3.singular('4×4 matrix', mat3.determinant(linearPart(m)));
   }
-  const i00 = n[0]!, i01 = n[3]!, i02 = n[6]!, i10 = n[1]!, i11 = n[4]!, i12 = n[7]!, i20 = n[2]!, i21 = n[5]!, i22 = n[8]!;
-  const tx = m[3]!, ty = m[7]!, tz = m[11]!;
+  const i00 = n[0]!,
+    i01 = n[3]!,
+    i02 = n[6]!,
+    i10 = n[1]!,
+    i11 = n[4]!,
+    i12 = n[7]!,
+    i20 = n[2]!,
+    i21 = n[5]!,
+    i22 = n[8]!;
+  const tx = m[3]!,
+    ty = m[7]!,
+    tz = m[11]!;
   if (!Number.isFinite(tx) || !Number.isFinite(ty) || !Number.isFinite(tz)) return mat3.singular('4×4 matrix', NaN);
   return unsafeFromArray([
-    i00, i01, i02, -(i00 * tx + i01 * ty + i02 * tz),
-    i10, i11, i12, -(i10 * tx + i11 * ty + i12 * tz),
-    i20, i21, i22, -(i20 * tx + i21 * ty + i22 * tz),
-    0, 0, 0, 1,
+    i00,
+    i01,
+    i02,
+    -(i00 * tx + i01 * ty + i02 * tz),
+    i10,
+    i11,
+    i12,
+    -(i10 * tx + i11 * ty + i12 * tz),
+    i20,
+    i21,
+    i22,
+    -(i20 * tx + i21 * ty + i22 * tz),
+    0,
+    0,
+    0,
+    1,
   ]);
 }
 
 /** `M (p, 1)`, divided by the resulting w (which is 1 for every affine M). */
 export function transformPoint(m: Mat4, p: Vec3): Vec3 {
-  const x = p[0], y = p[1], z = p[2];
+  const x = p[0],
+    y = p[1],
+    z = p[2];
   const w = m[12]! * x + m[13]! * y + m[14]! * z + m[15]!;
   const k = w === 1 ? 1 : 1 / w;
   return [
@@ -122,13 +212,16 @@ export function transformPoint(m: Mat4, p: Vec3): Vec3 {
 
 /** `M (d, 0)`: directions ignore the translation. Not normalized (three.js `transformDirection` normalizes). */
 export function transformDirection(m: Mat4, d: Vec3): Vec3 {
-  const x = d[0], y = d[1], z = d[2];
+  const x = d[0],
+    y = d[1],
+    z = d[2];
   return [m[0]! * x + m[1]! * y + m[2]! * z, m[4]! * x + m[5]! * y + m[6]! * z, m[8]! * x + m[9]! * y + m[10]! * z];
 }
 
 /** `[[linear, t], [0, 1]]`: first the linear part, then the translation (the lecture's `TR`). */
 export function compose(translation: Vec3, linear: Mat3): Mat4 {
-  const l = linear, t = translation;
+  const l = linear,
+    t = translation;
   return unsafeFromArray([l[0]!, l[1]!, l[2]!, t[0], l[3]!, l[4]!, l[5]!, t[1], l[6]!, l[7]!, l[8]!, t[2], 0, 0, 0, 1]);
 }
 

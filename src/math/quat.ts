@@ -20,8 +20,14 @@ export function identity(): Quat {
  * As rotations, `a b` applies b first, then a: `R(a b) = R(a) R(b)`.
  */
 export function multiply(a: Quat, b: Quat): Quat {
-  const ax = a[0], ay = a[1], az = a[2], aw = a[3];
-  const bx = b[0], by = b[1], bz = b[2], bw = b[3];
+  const ax = a[0],
+    ay = a[1],
+    az = a[2],
+    aw = a[3];
+  const bx = b[0],
+    by = b[1],
+    bz = b[2],
+    bw = b[3];
   return [
     ax * bw + aw * bx + ay * bz - az * by,
     ay * bw + aw * by + az * bx - ax * bz,
@@ -74,16 +80,17 @@ export function normalize(q: Quat): Quat {
  * `(w² − s·s) v + 2 (s·v) s + 2 w s × v`, rearranged to use fewer operations.
  */
 export function rotate(q: Quat, v: Vec3): Vec3 {
-  const x = q[0], y = q[1], z = q[2], w = q[3];
-  const vx = v[0], vy = v[1], vz = v[2];
+  const x = q[0],
+    y = q[1],
+    z = q[2],
+    w = q[3];
+  const vx = v[0],
+    vy = v[1],
+    vz = v[2];
   const tx = 2 * (y * vz - z * vy);
   const ty = 2 * (z * vx - x * vz);
   const tz = 2 * (x * vy - y * vx);
-  return [
-    vx + w * tx + (y * tz - z * ty),
-    vy + w * ty + (z * tx - x * tz),
-    vz + w * tz + (x * ty - y * tx),
-  ];
+  return [vx + w * tx + (y * tz - z * ty), vy + w * ty + (z * tx - x * tz), vz + w * tz + (x * ty - y * tx)];
 }
 
 /**
@@ -106,26 +113,48 @@ export function fromAxisAngle(axis: Vec3, angle: number): Quat {
  * @throws RangeError for a matrix with non-finite entries.
  */
 export function fromMat3(m: Mat3): Quat {
-  const m00 = m[0]!, m01 = m[1]!, m02 = m[2]!;
-  const m10 = m[3]!, m11 = m[4]!, m12 = m[5]!;
-  const m20 = m[6]!, m21 = m[7]!, m22 = m[8]!;
+  const m00 = m[0]!,
+    m01 = m[1]!,
+    m02 = m[2]!;
+  const m10 = m[3]!,
+    m11 = m[4]!,
+    m12 = m[5]!;
+  const m20 = m[6]!,
+    m21 = m[7]!,
+    m22 = m[8]!;
   const w4 = m00 + m11 + m22;
   const x4 = m00 - m11 - m22;
   const y4 = m11 - m00 - m22;
   const z4 = m22 - m00 - m11;
   let x: number, y: number, z: number, w: number;
   if (w4 >= x4 && w4 >= y4 && w4 >= z4) {
-    const r = Math.sqrt(1 + w4), s = 0.5 / r;
-    w = 0.5 * r; x = (m21 - m12) * s; y = (m02 - m20) * s; z = (m10 - m01) * s;
+    const r = Math.sqrt(1 + w4),
+      s = 0.5 / r;
+    w = 0.5 * r;
+    x = (m21 - m12) * s;
+    y = (m02 - m20) * s;
+    z = (m10 - m01) * s;
   } else if (x4 >= y4 && x4 >= z4) {
-    const r = Math.sqrt(1 + x4), s = 0.5 / r;
-    x = 0.5 * r; w = (m21 - m12) * s; y = (m01 + m10) * s; z = (m02 + m20) * s;
+    const r = Math.sqrt(1 + x4),
+      s = 0.5 / r;
+    x = 0.5 * r;
+    w = (m21 - m12) * s;
+    y = (m01 + m10) * s;
+    z = (m02 + m20) * s;
   } else if (y4 >= z4) {
-    const r = Math.sqrt(1 + y4), s = 0.5 / r;
-    y = 0.5 * r; w = (m02 - m20) * s; x = (m01 + m10) * s; z = (m12 + m21) * s;
+    const r = Math.sqrt(1 + y4),
+      s = 0.5 / r;
+    y = 0.5 * r;
+    w = (m02 - m20) * s;
+    x = (m01 + m10) * s;
+    z = (m12 + m21) * s;
   } else {
-    const r = Math.sqrt(1 + z4), s = 0.5 / r;
-    z = 0.5 * r; w = (m10 - m01) * s; x = (m02 + m20) * s; y = (m12 + m21) * s;
+    const r = Math.sqrt(1 + z4),
+      s = 0.5 / r;
+    z = 0.5 * r;
+    w = (m10 - m01) * s;
+    x = (m02 + m20) * s;
+    y = (m12 + m21) * s;
   }
   if (!Number.isFinite(x + y + z + w)) {
     return fail(`This matrix is not a rotation (its entries are not all finite): ${show(m)}.`);
@@ -146,14 +175,17 @@ export function fromMat3Shortcut(m: Mat3): { readonly trace: number; readonly r:
 }
 
 /**
- * The quaternion of Euler angles in one of the 24 conventions (see `euler` and the conventions, the reference's front page):
+ * The quaternion of Euler angles in one of the 24 conventions (see `euler` and the conventions, the reference's front
+ * page):
  * intrinsic `'XYZ'` is `qx(a0) qy(a1) qz(a2)`, extrinsic `'xyz'` is `qz(a2) qy(a1) qx(a0)`.
  * @throws RangeError for an unknown convention or a non-finite angle.
  */
 export function fromEuler(angles: Vec3, convention: EulerConvention): Quat {
   const info = conventionInfo(convention);
   if (!isFiniteTuple(angles, 3)) return fail(`The Euler angles ${show(angles)} must be 3 finite numbers of radians.`);
-  const a0 = angles[0] / 2, a1 = angles[1] / 2, a2 = angles[2] / 2;
+  const a0 = angles[0] / 2,
+    a1 = angles[1] / 2,
+    a2 = angles[2] / 2;
   const q = [0, 0, 0, Math.cos(a0)];
   q[info.axes[0]] = Math.sin(a0);
   multiplyByAxisRotation(q, info.axes[1], Math.sin(a1), Math.cos(a1), info.intrinsic);
@@ -167,8 +199,12 @@ export function fromEuler(angles: Vec3, convention: EulerConvention): Quat {
  * of the factors an elementary rotation, written out to skip the zero terms.
  */
 function multiplyByAxisRotation(q: number[], k: number, s: number, c: number, onRight: boolean): void {
-  const i1 = (k + 1) % 3, i2 = (k + 2) % 3;
-  const vk = q[k]!, v1 = q[i1]!, v2 = q[i2]!, w = q[3]!;
+  const i1 = (k + 1) % 3,
+    i2 = (k + 2) % 3;
+  const vk = q[k]!,
+    v1 = q[i1]!,
+    v2 = q[i2]!,
+    w = q[3]!;
   const sign = onRight ? 1 : -1;
   q[k] = c * vk + s * w;
   q[i1] = c * v1 + sign * s * v2;
@@ -189,7 +225,8 @@ export function rotationBetween(u1: Vec3, u2: Vec3): Quat {
   const b = vec3.normalize(u2, 'second vector');
   const d = vec3.sub(b, a);
   const s = vec3.add(b, a);
-  const dn = vec3.length(d), sn = vec3.length(s);
+  const dn = vec3.length(d),
+    sn = vec3.length(s);
   const axis = vec3.cross(a, dn < sn ? d : s);
   if (vec3.length(axis) === 0) {
     if (dn <= sn) return identity(); // same direction
@@ -207,7 +244,8 @@ export function rotationBetween(u1: Vec3, u2: Vec3): Quat {
  * Component-wise, as gl-matrix's `quat.equals` but up to sign, so that 4 typed decimals pass at 1e-4.
  */
 export function equals(a: Quat, b: Quat, tolerance = 1e-12): boolean {
-  let same = 0, opposite = 0;
+  let same = 0,
+    opposite = 0;
   for (let i = 0; i < 4; i++) {
     same = Math.max(same, Math.abs(a[i]! - b[i]!));
     opposite = Math.max(opposite, Math.abs(a[i]! + b[i]!));
@@ -224,7 +262,9 @@ export function canonical(q: Quat): Quat {
   return lead < 0 ? [-q[0] + 0, -q[1] + 0, -q[2] + 0, -q[3] + 0] : [q[0] + 0, q[1] + 0, q[2] + 0, q[3] + 0];
 }
 
-/** How far ‖q‖² may be from 1 for q to be taken as it is by the interpolations (rounding of computed unit quaternions). */
+/**
+ * How far ‖q‖² may be from 1 for q to be taken as it is by the interpolations (rounding of computed unit quaternions).
+ */
 const UNIT_NORM2_TOLERANCE = 1e-14;
 
 /**
@@ -249,7 +289,8 @@ function towards(a: Quat, b: Quat): Quat {
  * is zero or non-finite.
  */
 export function nlerp(qa: Quat, qb: Quat, t: number, shortestPath = true): Quat {
-  const a = asUnit(qa), b = asUnit(qb);
+  const a = asUnit(qa),
+    b = asUnit(qb);
   const c = shortestPath ? towards(b, a) : b;
   const s = 1 - t;
   const q: Quat = [s * a[0] + t * c[0], s * a[1] + t * c[1], s * a[2] + t * c[2], s * a[3] + t * c[3]];
@@ -264,8 +305,14 @@ export function nlerp(qa: Quat, qb: Quat, t: number, shortestPath = true): Quat 
  * `Ω = 2 atan2(‖a − b‖, ‖a + b‖)` keeps every digit where `acos(a · b)` loses half of them (a ≈ b).
  */
 function halfChords(a: Quat, b: Quat, sign: number): { d: number; s: number } {
-  const dx = a[0] - sign * b[0], dy = a[1] - sign * b[1], dz = a[2] - sign * b[2], dw = a[3] - sign * b[3];
-  const sx = a[0] + sign * b[0], sy = a[1] + sign * b[1], sz = a[2] + sign * b[2], sw = a[3] + sign * b[3];
+  const dx = a[0] - sign * b[0],
+    dy = a[1] - sign * b[1],
+    dz = a[2] - sign * b[2],
+    dw = a[3] - sign * b[3];
+  const sx = a[0] + sign * b[0],
+    sy = a[1] + sign * b[1],
+    sz = a[2] + sign * b[2],
+    sw = a[3] + sign * b[3];
   return { d: Math.sqrt(dx * dx + dy * dy + dz * dz + dw * dw), s: Math.sqrt(sx * sx + sy * sy + sz * sz + sw * sw) };
 }
 
@@ -279,19 +326,23 @@ function halfChords(a: Quat, b: Quat, sign: number): { d: number; s: number } {
  * @throws RangeError when an input is zero or non-finite.
  */
 export function slerp(qa: Quat, qb: Quat, t: number, shortestPath = true): Quat {
-  const a = asUnit(qa), b = asUnit(qb);
+  const a = asUnit(qa),
+    b = asUnit(qb);
   const sign = shortestPath && dot(a, b) < 0 ? -1 : 1;
   const { d, s } = halfChords(a, b, sign);
   let ca: number, cb: number;
   if (d === 0) {
-    ca = 1 - t; cb = sign * t; // a = sign·b: (1 − t) a + t (sign b) = a
+    ca = 1 - t;
+    cb = sign * t; // a = sign·b: (1 − t) a + t (sign b) = a
   } else if (s === 0) {
     // b = −a: the great circle is not unique; go through p = (−y, x, −w, z) ⟂ a, a unit quaternion.
-    const c0 = Math.cos(Math.PI * t), s0 = Math.sin(Math.PI * t);
+    const c0 = Math.cos(Math.PI * t),
+      s0 = Math.sin(Math.PI * t);
     if (t === 1) return [sign * b[0], sign * b[1], sign * b[2], sign * b[3]];
     return [c0 * a[0] - s0 * a[1], c0 * a[1] + s0 * a[0], c0 * a[2] - s0 * a[3], c0 * a[3] + s0 * a[2]];
   } else if (t === 0 || t === 1) {
-    ca = 1 - t; cb = sign * t; // exactly a and ±b at the ends
+    ca = 1 - t;
+    cb = sign * t; // exactly a and ±b at the ends
   } else if (s < d) {
     // Ω > 90°, the long way (sign = 1): the two weights grow as 1/sin Ω and cancel when b ≈ −a. Turn from a
     // towards p, the unit quaternion ⟂ a in the plane of a and b instead: cos(tΩ) a + sin(tΩ) p, the same arc.
@@ -299,7 +350,8 @@ export function slerp(qa: Quat, qb: Quat, t: number, shortestPath = true): Quat 
     const c = dot(a, b);
     const r: Quat = [b[0] - c * a[0], b[1] - c * a[1], b[2] - c * a[2], b[3] - c * a[3]];
     const p = norm(r) > 0 ? normalize(r) : [-a[1], a[0], -a[3], a[2]]; // b = −a to rounding: as when exactly opposite
-    const ct = Math.cos(t * omega), st = Math.sin(t * omega);
+    const ct = Math.cos(t * omega),
+      st = Math.sin(t * omega);
     return [ct * a[0] + st * p[0], ct * a[1] + st * p[1], ct * a[2] + st * p[2], ct * a[3] + st * p[3]];
   } else {
     const omega = 2 * Math.atan2(d, s);

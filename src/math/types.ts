@@ -34,8 +34,7 @@ export interface AxisAngle {
 
 /** Intrinsic (rotating axes) Euler conventions: upper case. */
 export type IntrinsicConvention =
-  | 'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX'
-  | 'XYX' | 'XZX' | 'YXY' | 'YZY' | 'ZXZ' | 'ZYZ';
+  'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX' | 'XYX' | 'XZX' | 'YXY' | 'YZY' | 'ZXZ' | 'ZYZ';
 /** Extrinsic (fixed axes) Euler conventions: lower case. */
 export type ExtrinsicConvention = Lowercase<IntrinsicConvention>;
 /** One of the 24 conventions: `'XYZ'` is `Rx(a0) Ry(a1) Rz(a2)`, `'xyz'` is `Rz(a2) Ry(a1) Rx(a0)`. */

@@ -59,7 +59,9 @@ export function lerp(a: Vec3, b: Vec3, t: number): Vec3 {
 
 /** Any unit vector perpendicular to the unit vector a: a × (the basis axis least aligned with a). */
 export function anyPerpendicular(a: Vec3): Vec3 {
-  const ax = Math.abs(a[0]), ay = Math.abs(a[1]), az = Math.abs(a[2]);
+  const ax = Math.abs(a[0]),
+    ay = Math.abs(a[1]),
+    az = Math.abs(a[2]);
   const e: Vec3 = ax <= ay && ax <= az ? [1, 0, 0] : ay <= az ? [0, 1, 0] : [0, 0, 1];
   return normalize(cross(a, e));
 }

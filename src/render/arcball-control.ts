@@ -31,23 +31,30 @@ export function pointerInBall(camera: THREE.PerspectiveCamera, at: PointerAt, ce
   const c = toPx(middle.clone().project(camera));
   const distance = camera.position.distanceTo(middle);
   // the outline of a sphere seen from `distance` is a circle of angular radius asin(r / distance)
-  const edge = new THREE.Vector3(0, Math.tan(Math.asin(Math.min(1, radius / distance))) * distance, -distance).applyMatrix4(camera.matrixWorld);
+  const edge = new THREE.Vector3(
+    0,
+    Math.tan(Math.asin(Math.min(1, radius / distance))) * distance,
+    -distance,
+  ).applyMatrix4(camera.matrixWorld);
   const e = toPx(edge.project(camera));
   const r = Math.max(8, Math.hypot(e[0] - c[0], e[1] - c[1]));
   return [(at.px[0] - c[0]) / r, (c[1] - at.px[1]) / r];
 }
 
-export function arcballControl(viewport: Viewport, o: {
-  /** The ball's centre in the world (default: the origin). */
-  readonly center?: Vec3;
-  /** The ball's radius in world units: a press inside its outline on screen grabs the object. */
-  readonly radius: number;
-  /** When the object may be dragged now (default: always). */
-  enabled?(): boolean;
-  orientation(): Quat;
-  /** The new orientation, after each move: write it to the state as the page's sliders do. */
-  onTurn(next: Quat): void;
-}): void {
+export function arcballControl(
+  viewport: Viewport,
+  o: {
+    /** The ball's centre in the world (default: the origin). */
+    readonly center?: Vec3;
+    /** The ball's radius in world units: a press inside its outline on screen grabs the object. */
+    readonly radius: number;
+    /** When the object may be dragged now (default: always). */
+    enabled?(): boolean;
+    orientation(): Quat;
+    /** The new orientation, after each move: write it to the state as the page's sliders do. */
+    onTurn(next: Quat): void;
+  },
+): void {
   const camera = viewport.camera;
   if (!camera) return;
   const center: Vec3 = o.center ?? [0, 0, 0];

@@ -9,7 +9,11 @@ export interface FigureSize {
   readonly height: number;
 }
 /** The sizes offered: two 16:9 slides and a square. */
-export const FIGURE_SIZES: readonly FigureSize[] = [{ width: 1920, height: 1080 }, { width: 1280, height: 720 }, { width: 1080, height: 1080 }];
+export const FIGURE_SIZES: readonly FigureSize[] = [
+  { width: 1920, height: 1080 },
+  { width: 1280, height: 720 },
+  { width: 1080, height: 1080 },
+];
 
 const STATE_NAME_MAX = 100;
 const clean = (s: string) => s.replace(/[^A-Za-z0-9,._-]+/g, '-');
@@ -21,7 +25,10 @@ const clean = (s: string) => s.replace(/[^A-Za-z0-9,._-]+/g, '-');
 export function figureFileName(pageId: string, params: URLSearchParams, suffix: string, ext: string): string {
   let state = clean([...params].map(([name, value]) => `${name}-${value}`).join('_'));
   if (state.length > STATE_NAME_MAX) state = state.slice(0, STATE_NAME_MAX).replace(/[-_,.]+$/, '');
-  const name = [clean(pageId), state, clean(suffix)].filter((part) => part !== '').join('_').replace(/^[-_,.]+/, '');
+  const name = [clean(pageId), state, clean(suffix)]
+    .filter((part) => part !== '')
+    .join('_')
+    .replace(/^[-_,.]+/, '');
   return `${name || 'figure'}.${ext}`;
 }
 
@@ -41,7 +48,10 @@ export function ndcToImage(ndc: readonly [number, number], width: number, height
   return [((ndc[0] + 1) / 2) * width, ((1 - ndc[1]) / 2) * height];
 }
 
-/** How much larger the scene is drawn in the image than on screen: labels grow with it, so they keep their size next to the objects. */
+/**
+ * How much larger the scene is drawn in the image than on screen: labels grow with it, so they keep their size next to
+ * the objects.
+ */
 export function labelScale(viewHeightPx: number, fovDeg: number, imageHeightPx: number, imageFovDeg: number): number {
   const perUnit = (height: number, fov: number) => height / Math.tan((fov * Math.PI) / 360);
   return perUnit(imageHeightPx, imageFovDeg) / perUnit(viewHeightPx, fovDeg);
@@ -72,7 +82,10 @@ export function texSnippet(title: string, url: string, formulas: readonly NamedF
 /** A label as it looks on screen, where it goes in the image. */
 export interface FigureLabel {
   readonly lines: readonly string[];
-  /** The label's anchor in image pixels, and which point of its box sits there (CSS2DObject.center: 0.5, 0.5 is the middle). */
+  /**
+   * The label's anchor in image pixels, and which point of its box sits there (CSS2DObject.center: 0.5, 0.5 is the
+   * middle).
+   */
   readonly at: readonly [number, number];
   readonly center: readonly [number, number];
   readonly style: LabelStyle;
@@ -111,14 +124,17 @@ export function drawLabels(g: CanvasRenderingContext2D, labels: readonly FigureL
     const lineHeight = size * 1.15;
     const textWidth = Math.max(...lines.map((line) => g.measureText(line).width));
     const [padX, padY] = [style.paddingPx[0] * scale, style.paddingPx[1] * scale];
-    const boxWidth = textWidth + 2 * padX, boxHeight = lines.length * lineHeight + 2 * padY;
-    const left = at[0] - center[0] * boxWidth, top = at[1] - center[1] * boxHeight;
+    const boxWidth = textWidth + 2 * padX,
+      boxHeight = lines.length * lineHeight + 2 * padY;
+    const left = at[0] - center[0] * boxWidth,
+      top = at[1] - center[1] * boxHeight;
     if (style.background) {
       g.fillStyle = style.background;
       g.beginPath();
       g.roundRect(left, top, boxWidth, boxHeight, style.radiusPx * scale);
       g.fill();
-    } else { // no box: a white halo keeps the text legible over the scene
+    } else {
+      // no box: a white halo keeps the text legible over the scene
       g.strokeStyle = 'rgba(255, 255, 255, 0.9)';
       g.lineWidth = 3 * scale;
       g.lineJoin = 'round';

@@ -21,7 +21,13 @@ export interface Gimbal {
   set(anglesRad: readonly number[], locked: boolean): void;
 }
 
-function ring(radius: number, pivot: number, next: number, color: number, name: string): { group: THREE.Group; materials: THREE.MeshStandardMaterial[] } {
+function ring(
+  radius: number,
+  pivot: number,
+  next: number,
+  color: number,
+  name: string,
+): { group: THREE.Group; materials: THREE.MeshStandardMaterial[] } {
   const group = new THREE.Group();
   const material = new THREE.MeshStandardMaterial({ color, roughness: 0.45, metalness: 0.15 });
   const torus = new THREE.Mesh(new THREE.TorusGeometry(radius, 0.035, 12, 96), material);
@@ -63,10 +69,12 @@ export function createGimbal(factors: readonly GimbalFactor[]): Gimbal {
     set(anglesRad, locked) {
       factors.forEach((f, k) => pivots[k]!.quaternion.setFromAxisAngle(BASIS[f.axis]!, anglesRad[k]!));
       // at the lock, the outer and inner rings turn about the same line: show them in one warning colour
-      [0, 2].forEach((k) => rings[k]!.materials.forEach((m) => {
-        m.color.setHex(locked ? LOCK_COLOR : rings[k]!.color);
-        m.emissive.setHex(locked ? 0x3a1030 : 0x000000);
-      }));
+      [0, 2].forEach((k) =>
+        rings[k]!.materials.forEach((m) => {
+          m.color.setHex(locked ? LOCK_COLOR : rings[k]!.color);
+          m.emissive.setHex(locked ? 0x3a1030 : 0x000000);
+        }),
+      );
     },
   };
 }
@@ -100,7 +108,10 @@ export function dashes(points: readonly (readonly number[])[]): number[] {
  * into segments here rather than by LineDashedMaterial, so every line shares one shader program.
  * The same points (the same array, as a memoized derive hands back while they hold) are not uploaded again.
  */
-export function trace(color: number, dashed = false): { line: THREE.Line; set(points: readonly (readonly number[])[]): void } {
+export function trace(
+  color: number,
+  dashed = false,
+): { line: THREE.Line; set(points: readonly (readonly number[])[]): void } {
   const geometry = new THREE.BufferGeometry();
   const material = new THREE.LineBasicMaterial({ color });
   const line = dashed ? new THREE.LineSegments(geometry, material) : new THREE.Line(geometry, material);
@@ -111,7 +122,10 @@ export function trace(color: number, dashed = false): { line: THREE.Line; set(po
     set(points) {
       if (points === shown) return;
       shown = points;
-      geometry.setAttribute('position', new THREE.Float32BufferAttribute(dashed ? dashes(points) : points.flat() as number[], 3));
+      geometry.setAttribute(
+        'position',
+        new THREE.Float32BufferAttribute(dashed ? dashes(points) : (points.flat() as number[]), 3),
+      );
     },
   };
 }

@@ -23,15 +23,22 @@ export interface MeshData {
   readonly triangles: readonly (readonly [number, number, number])[];
 }
 
-/** Every mesh fits in a ball of this radius about the origin (the teapot's body is centred, its spout and handle are not). */
+/**
+ * Every mesh fits in a ball of this radius about the origin (the teapot's body is centred, its spout and handle are
+ * not).
+ */
 const RADIUS = 1;
 
 function generator(id: MeshId): THREE.BufferGeometry {
   switch (id) {
-    case 'sphere': return new THREE.SphereGeometry(1, 48, 24);
-    case 'torus': return new THREE.TorusGeometry(0.68, 0.3, 24, 64);
-    case 'cube': return new THREE.BoxGeometry(1.1, 1.1, 1.1);
-    case 'teapot': return new TeapotGeometry(1, 6);
+    case 'sphere':
+      return new THREE.SphereGeometry(1, 48, 24);
+    case 'torus':
+      return new THREE.TorusGeometry(0.68, 0.3, 24, 64);
+    case 'cube':
+      return new THREE.BoxGeometry(1.1, 1.1, 1.1);
+    case 'teapot':
+      return new TeapotGeometry(1, 6);
   }
 }
 
@@ -41,7 +48,8 @@ function readData(id: MeshId): MeshData {
   const normal = geometry.getAttribute('normal');
   const index = geometry.getIndex();
   let scale = 0;
-  for (let i = 0; i < position.count; i++) scale = Math.max(scale, Math.hypot(position.getX(i), position.getY(i), position.getZ(i)));
+  for (let i = 0; i < position.count; i++)
+    scale = Math.max(scale, Math.hypot(position.getX(i), position.getY(i), position.getZ(i)));
   scale = RADIUS / scale;
   // Copies of one position are merged (a cube's are not: its faces stay flat) and their generator
   // normals averaged: those are the surface's own, outwards, which recomputing from the triangles

@@ -33,7 +33,10 @@ export function worldAxes(length = 2.2): THREE.Group {
     const points = [d.clone().multiplyScalar(-length * 0.35), d.clone().multiplyScalar(length)];
     // A paler opaque colour rather than transparency: one shader program fewer to compile before the first frame.
     const color = new THREE.Color(AXIS_COLORS[i]).lerp(new THREE.Color(0xffffff), 0.45);
-    const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints(points), new THREE.LineBasicMaterial({ color }));
+    const line = new THREE.Line(
+      new THREE.BufferGeometry().setFromPoints(points),
+      new THREE.LineBasicMaterial({ color }),
+    );
     const tag = label(AXIS_NAMES[i]!, AXIS_NAMES[i]!);
     tag.position.copy(d).multiplyScalar(length + 0.15);
     group.add(line, tag);
@@ -47,10 +50,19 @@ export function worldAxes(length = 2.2): THREE.Group {
  */
 export function rotatedBody(): THREE.Group {
   const group = new THREE.Group();
-  const body = new THREE.Mesh(new THREE.BoxGeometry(1.5, 0.5, 1.0), new THREE.MeshStandardMaterial({ color: 0xdfe3ea, roughness: 0.55, metalness: 0.05 }));
-  const nose = new THREE.Mesh(new THREE.BoxGeometry(0.12, 0.5, 1.0), new THREE.MeshStandardMaterial({ color: 0xe69f00, roughness: 0.5 }));
+  const body = new THREE.Mesh(
+    new THREE.BoxGeometry(1.5, 0.5, 1.0),
+    new THREE.MeshStandardMaterial({ color: 0xdfe3ea, roughness: 0.55, metalness: 0.05 }),
+  );
+  const nose = new THREE.Mesh(
+    new THREE.BoxGeometry(0.12, 0.5, 1.0),
+    new THREE.MeshStandardMaterial({ color: 0xe69f00, roughness: 0.5 }),
+  );
   nose.position.x = 0.75 + 0.06;
-  const edges = new THREE.LineSegments(new THREE.EdgesGeometry(body.geometry), new THREE.LineBasicMaterial({ color: 0x5a6270 }));
+  const edges = new THREE.LineSegments(
+    new THREE.EdgesGeometry(body.geometry),
+    new THREE.LineBasicMaterial({ color: 0x5a6270 }),
+  );
   group.add(body, nose, edges);
   BASIS.forEach((d, i) => {
     group.add(arrow(d, 1.45, AXIS_COLORS[i]!, 0.028));
@@ -65,14 +77,19 @@ export function rotatedBody(): THREE.Group {
  * A line through the origin along a direction that changes (`aim`), with an arrowhead at the
  * positive end and a label beyond it.
  */
-export function axisArrow(halfLength: number, color: number, name: string): { group: THREE.Group; aim(direction: readonly [number, number, number]): void } {
+export function axisArrow(
+  halfLength: number,
+  color: number,
+  name: string,
+): { group: THREE.Group; aim(direction: readonly [number, number, number]): void } {
   const group = new THREE.Group();
   const shaft = arrow(new THREE.Vector3(0, 1, 0), 2 * halfLength, color, 0.018);
   shaft.position.y = -halfLength;
   const tag = label(name, 'lost');
   tag.position.y = halfLength + 0.16;
   group.add(shaft, tag);
-  const up = new THREE.Vector3(0, 1, 0), to = new THREE.Vector3();
+  const up = new THREE.Vector3(0, 1, 0),
+    to = new THREE.Vector3();
   return { group, aim: (d) => void group.quaternion.setFromUnitVectors(up, to.set(d[0], d[1], d[2]).normalize()) };
 }
 
@@ -104,29 +121,44 @@ const SUN_DIRECTION = new THREE.Vector3(4, 6, 5).normalize();
  */
 export function glassSphere(radius = 1, color = 0xc8ccd4, opacity = 0.16): THREE.Mesh {
   const geometry = new THREE.SphereGeometry(radius, 32, 16);
-  const normal = new THREE.Vector3(), base = new THREE.Color(color), sky = new THREE.Color(0xffffff), ground = new THREE.Color(0xb8bcc4);
+  const normal = new THREE.Vector3(),
+    base = new THREE.Color(color),
+    sky = new THREE.Color(0xffffff),
+    ground = new THREE.Color(0xb8bcc4);
   const normals = geometry.getAttribute('normal');
   const colors = new Float32Array(normals.count * 3);
   const shade = new THREE.Color();
   for (let i = 0; i < normals.count; i++) {
     normal.fromBufferAttribute(normals, i);
-    const hemisphere = shade.copy(ground).lerp(sky, 0.5 + 0.5 * normal.y).multiplyScalar(0.7);
+    const hemisphere = shade
+      .copy(ground)
+      .lerp(sky, 0.5 + 0.5 * normal.y)
+      .multiplyScalar(0.7);
     const tone = hemisphere.addScalar(0.45 * Math.max(0, normal.dot(SUN_DIRECTION))).multiply(base);
     colors.set([Math.min(1, tone.r), Math.min(1, tone.g), Math.min(1, tone.b)], 3 * i);
   }
   geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
-  return new THREE.Mesh(geometry, new THREE.MeshBasicMaterial({ vertexColors: true, transparent: true, opacity, depthWrite: false }));
+  return new THREE.Mesh(
+    geometry,
+    new THREE.MeshBasicMaterial({ vertexColors: true, transparent: true, opacity, depthWrite: false }),
+  );
 }
 
 /** A dot that marks a point of a traced path. */
 export function marker(color: number, radius = 0.06): THREE.Mesh {
-  return new THREE.Mesh(new THREE.SphereGeometry(radius, 20, 12), new THREE.MeshStandardMaterial({ color, roughness: 0.4 }));
+  return new THREE.Mesh(
+    new THREE.SphereGeometry(radius, 20, 12),
+    new THREE.MeshStandardMaterial({ color, roughness: 0.4 }),
+  );
 }
 
 /** A thin rod along +x from `from` to `to` ending in a dot: the point of a body whose path is traced. */
 export function tracedPoint(from: number, to: number, color: number): THREE.Group {
   const group = new THREE.Group();
-  const rod = new THREE.Line(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(from, 0, 0), new THREE.Vector3(to, 0, 0)]), new THREE.LineBasicMaterial({ color }));
+  const rod = new THREE.Line(
+    new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(from, 0, 0), new THREE.Vector3(to, 0, 0)]),
+    new THREE.LineBasicMaterial({ color }),
+  );
   const dot = marker(color, 0.05);
   dot.position.x = to;
   group.add(rod, dot);
@@ -155,7 +187,8 @@ export function vectorArrow(color: number, radius = 0.022): VectorArrow {
   const tag = label('', 'vector');
   tag.element.style.color = `#${new THREE.Color(color).getHexString()}`;
   group.add(shaft, head, tag);
-  const up = new THREE.Vector3(0, 1, 0), d = new THREE.Vector3();
+  const up = new THREE.Vector3(0, 1, 0),
+    d = new THREE.Vector3();
   return {
     group,
     set(from, to, text) {

@@ -24,9 +24,14 @@ export interface Viewport {
    * (objects side by side) stays whole on a narrow screen. Goes home again when the view is there.
    */
   frame(points: readonly (readonly [number, number, number])[]): void;
-  /** Drags on the view that are the page's, not the orbit's (a handle, the object itself); the first handler that grabs wins. */
+  /**
+   * Drags on the view that are the page's, not the orbit's (a handle, the object itself); the first handler that grabs
+   * wins.
+   */
   onDrag(handler: DragHandler): void;
-  /** A second view of the same scene through the page's camera, in a corner of the same canvas, drawn with the main one. */
+  /**
+   * A second view of the same scene through the page's camera, in a corner of the same canvas, drawn with the main one.
+   */
   inset(o: InsetOptions): Inset;
   /**
    * The view drawn at `width` × `height` (pixel ratio 1) into a 2D canvas, with its insets and labels,
@@ -47,7 +52,10 @@ export interface PointerAt {
 }
 
 export interface DragHandler {
-  /** A press (mouse, pen or touch; the primary button): true takes this drag, so the view does not orbit and the pointer is captured. */
+  /**
+   * A press (mouse, pen or touch; the primary button): true takes this drag, so the view does not orbit and the pointer
+   * is captured.
+   */
   grab(at: PointerAt): boolean;
   move(at: PointerAt): void;
   release?(): void;
@@ -56,7 +64,10 @@ export interface DragHandler {
 }
 
 export interface InsetOptions {
-  /** The page's camera: its matrices are the page's (e.g. from src/math's View); the viewport sets its aspect to the inset's. */
+  /**
+   * The page's camera: its matrices are the page's (e.g. from src/math's View); the viewport sets its aspect to the
+   * inset's.
+   */
   readonly camera: THREE.PerspectiveCamera;
   /** The inset's rectangle in CSS pixels from the canvas's top-left, for a canvas of this size. */
   place(width: number, height: number): { x: number; y: number; width: number; height: number };
@@ -69,7 +80,10 @@ export interface Inset {
   contains(at: PointerAt): boolean;
 }
 
-/** Layers of objects seen in one view only (object.layers.set(…)): the main view's camera draws layers 0 and 1, an inset's 0 and 2. */
+/**
+ * Layers of objects seen in one view only (object.layers.set(…)): the main view's camera draws layers 0 and 1, an
+ * inset's 0 and 2.
+ */
 export const LAYER_MAIN_ONLY = 1;
 export const LAYER_INSET_ONLY = 2;
 const NO_INSET: Inset = { rect: () => ({ x: 0, y: 0, width: 0, height: 0 }), contains: () => false };
@@ -97,7 +111,14 @@ export function homeDistance(radius: number, aspect: number): number {
  * up) at which every point projects inside the view, `marginPx` from its edges: a label is a point
  * with a size on screen, so the margin is in pixels. Never nearer than `homeDistance(radius)`.
  */
-export function fitDistance(points: readonly (readonly [number, number, number])[], radius: number, direction: readonly [number, number, number], widthPx: number, heightPx: number, marginPx: number): number {
+export function fitDistance(
+  points: readonly (readonly [number, number, number])[],
+  radius: number,
+  direction: readonly [number, number, number],
+  widthPx: number,
+  heightPx: number,
+  marginPx: number,
+): number {
   const aspect = widthPx / heightPx;
   const tanV = Math.tan((FOV_DEG * Math.PI) / 360);
   const tanH = tanV * aspect;
@@ -162,13 +183,27 @@ export function createViewport(t: Translate, radius = 2): Viewport {
     const figure = () => {
       throw new Error('no WebGL');
     };
-    return { el, scene, camera: null, webgl: false, requestRender: () => undefined, describe: () => undefined, frame: () => undefined, onDrag: () => undefined, inset: () => NO_INSET, figure };
+    return {
+      el,
+      scene,
+      camera: null,
+      webgl: false,
+      requestRender: () => undefined,
+      describe: () => undefined,
+      frame: () => undefined,
+      onDrag: () => undefined,
+      inset: () => NO_INSET,
+      figure,
+    };
   }
   const camera = new THREE.PerspectiveCamera(FOV_DEG, 4 / 3, 0.1, 100);
   camera.layers.enable(LAYER_MAIN_ONLY);
   let atHome = true; // until the reader turns the view: then a resize keeps their view
   let size = { width: 0, height: 0 }; // the drawing buffer's, in CSS pixels
-  /** Every label where it is now, and the points the page asked for: the home view frames them all, not only the scene's radius. */
+  /**
+   * Every label where it is now, and the points the page asked for: the home view frames them all, not only the scene's
+   * radius.
+   */
   let framed: readonly (readonly [number, number, number])[] = [];
   const framedPoints = () => {
     const points: (readonly [number, number, number])[] = [...framed];
@@ -180,7 +215,10 @@ export function createViewport(t: Translate, radius = 2): Viewport {
     return points;
   };
   const goHome = () => {
-    const distance = size.width > 0 ? fitDistance(framedPoints(), radius, HOME_DIRECTION.toArray(), size.width, size.height, LABEL_MARGIN_PX) : homeDistance(radius, camera.aspect);
+    const distance =
+      size.width > 0
+        ? fitDistance(framedPoints(), radius, HOME_DIRECTION.toArray(), size.width, size.height, LABEL_MARGIN_PX)
+        : homeDistance(radius, camera.aspect);
     camera.position.copy(HOME_DIRECTION).multiplyScalar(distance);
     controls.target.set(0, 0, 0);
     controls.update();
@@ -212,7 +250,11 @@ export function createViewport(t: Translate, radius = 2): Viewport {
 
   let pending = false;
   let drawn = false;
-  const insets: { o: InsetOptions; frame: HTMLElement; rect: { x: number; y: number; width: number; height: number } }[] = [];
+  const insets: {
+    o: InsetOptions;
+    frame: HTMLElement;
+    rect: { x: number; y: number; width: number; height: number };
+  }[] = [];
   const placeInsets = () => {
     for (const inset of insets) {
       inset.rect = inset.o.place(size.width, size.height);
@@ -223,7 +265,11 @@ export function createViewport(t: Translate, radius = 2): Viewport {
     }
   };
   /** Each inset in its rectangle of a drawing buffer `height` CSS pixels high (the view's, or a figure's). */
-  const drawInsets = (rects: readonly { x: number; y: number; width: number; height: number }[], width: number, height: number) => {
+  const drawInsets = (
+    rects: readonly { x: number; y: number; width: number; height: number }[],
+    width: number,
+    height: number,
+  ) => {
     insets.forEach(({ o }, i) => {
       const rect = rects[i]!;
       if (rect.width < 1 || rect.height < 1) return;
@@ -243,7 +289,11 @@ export function createViewport(t: Translate, radius = 2): Viewport {
   const draw = () => {
     pending = false;
     renderer.render(scene, camera);
-    drawInsets(insets.map((inset) => inset.rect), size.width, size.height);
+    drawInsets(
+      insets.map((inset) => inset.rect),
+      size.width,
+      size.height,
+    );
     labels.render(scene, camera);
     if (!drawn) performance.mark('first-frame'); // read by `npm run bench`
     drawn = true;
@@ -265,10 +315,16 @@ export function createViewport(t: Translate, radius = 2): Viewport {
   const requestRender = () => {
     if (pending) return;
     pending = true;
-    if (drawn) requestAnimationFrame(() => { if (pending) draw(); }); // a resize may have drawn it meanwhile
+    if (drawn)
+      requestAnimationFrame(() => {
+        if (pending) draw();
+      }); // a resize may have drawn it meanwhile
     // The first frame is drawn as soon as the page has built itself (not a vsync later), at its real
     // size; a container without a size yet is drawn by the ResizeObserver once it has one.
-    else queueMicrotask(() => { if (fit() || size.width > 0) draw(); });
+    else
+      queueMicrotask(() => {
+        if (fit() || size.width > 0) draw();
+      });
   };
   controls.addEventListener('change', requestRender);
   canvas.addEventListener('keydown', (e) => {
@@ -277,18 +333,34 @@ export function createViewport(t: Translate, radius = 2): Viewport {
     const spherical = new THREE.Spherical().setFromVector3(offset);
     const step = e.shiftKey ? ORBIT_STEP_RAD / 5 : ORBIT_STEP_RAD;
     switch (e.key) {
-      case 'ArrowLeft': spherical.theta -= step; break;
-      case 'ArrowRight': spherical.theta += step; break;
-      case 'ArrowUp': spherical.phi -= step; break;
-      case 'ArrowDown': spherical.phi += step; break;
-      case '+': case '=': spherical.radius /= ZOOM_STEP; break;
-      case '-': case '−': case '_': spherical.radius *= ZOOM_STEP; break;
+      case 'ArrowLeft':
+        spherical.theta -= step;
+        break;
+      case 'ArrowRight':
+        spherical.theta += step;
+        break;
+      case 'ArrowUp':
+        spherical.phi -= step;
+        break;
+      case 'ArrowDown':
+        spherical.phi += step;
+        break;
+      case '+':
+      case '=':
+        spherical.radius /= ZOOM_STEP;
+        break;
+      case '-':
+      case '−':
+      case '_':
+        spherical.radius *= ZOOM_STEP;
+        break;
       case 'Home':
         e.preventDefault();
         goHome();
         requestRender();
         return;
-      default: return;
+      default:
+        return;
     }
     e.preventDefault();
     spherical.phi = Math.min(Math.PI - 1e-3, Math.max(1e-3, spherical.phi));
@@ -319,29 +391,38 @@ export function createViewport(t: Translate, radius = 2): Viewport {
   let dragging: DragHandler | null = null;
   const pointerAt = (e: PointerEvent): PointerAt => {
     const r = canvas.getBoundingClientRect();
-    const x = e.clientX - r.left, y = e.clientY - r.top;
+    const x = e.clientX - r.left,
+      y = e.clientY - r.top;
     return { px: [x, y], size: [r.width, r.height], ndc: [(x / r.width) * 2 - 1, 1 - (y / r.height) * 2] };
   };
-  canvas.addEventListener('pointerdown', (e) => {
-    if (e.button !== 0 || dragging) return;
-    const at = pointerAt(e);
-    dragging = handlers.find((handler) => handler.grab(at)) ?? null;
-    if (!dragging) return;
-    e.stopImmediatePropagation();
-    e.preventDefault();
-    canvas.setPointerCapture(e.pointerId);
-    canvas.focus({ preventScroll: true });
-    el.style.cursor = 'grabbing';
-  }, { capture: true });
-  canvas.addEventListener('pointermove', (e) => {
-    if (dragging) {
-      e.stopImmediatePropagation();
-      dragging.move(pointerAt(e));
-    } else if (e.buttons === 0 && handlers.length > 0) {
+  canvas.addEventListener(
+    'pointerdown',
+    (e) => {
+      if (e.button !== 0 || dragging) return;
       const at = pointerAt(e);
-      el.style.cursor = handlers.some((handler) => handler.hover?.(at)) ? 'grab' : '';
-    }
-  }, { capture: true });
+      dragging = handlers.find((handler) => handler.grab(at)) ?? null;
+      if (!dragging) return;
+      e.stopImmediatePropagation();
+      e.preventDefault();
+      canvas.setPointerCapture(e.pointerId);
+      canvas.focus({ preventScroll: true });
+      el.style.cursor = 'grabbing';
+    },
+    { capture: true },
+  );
+  canvas.addEventListener(
+    'pointermove',
+    (e) => {
+      if (dragging) {
+        e.stopImmediatePropagation();
+        dragging.move(pointerAt(e));
+      } else if (e.buttons === 0 && handlers.length > 0) {
+        const at = pointerAt(e);
+        el.style.cursor = handlers.some((handler) => handler.hover?.(at)) ? 'grab' : '';
+      }
+    },
+    { capture: true },
+  );
   const release = (e: PointerEvent) => {
     if (!dragging) return;
     e.stopImmediatePropagation();
@@ -354,7 +435,10 @@ export function createViewport(t: Translate, radius = 2): Viewport {
   canvas.addEventListener('pointerup', release, { capture: true });
   canvas.addEventListener('pointercancel', release, { capture: true });
 
-  /** The labels as the figure's camera sees them (those the view shows: visible, on its layers, in front), at image pixels. */
+  /**
+   * The labels as the figure's camera sees them (those the view shows: visible, on its layers, in front), at image
+   * pixels.
+   */
   const figureLabels = (shot: THREE.PerspectiveCamera, width: number, height: number): FigureLabel[] => {
     const found: FigureLabel[] = [];
     const at = new THREE.Vector3();
@@ -365,7 +449,12 @@ export function createViewport(t: Translate, radius = 2): Viewport {
       if (text.trim() === '') return;
       o.getWorldPosition(at).project(shot);
       if (at.z < -1 || at.z > 1) return;
-      found.push({ lines: text.split('\n'), at: ndcToImage([at.x, at.y], width, height), center: [o.center.x, o.center.y], style: labelStyle(o.element) });
+      found.push({
+        lines: text.split('\n'),
+        at: ndcToImage([at.x, at.y], width, height),
+        center: [o.center.x, o.center.y],
+        style: labelStyle(o.element),
+      });
     });
     return found;
   };
@@ -406,7 +495,8 @@ export function createViewport(t: Translate, radius = 2): Viewport {
     }
     const scale = labelScale(view.height, camera.fov, height, shot.fov);
     drawLabels(g, figureLabels(shot, width, height), scale);
-    insets.forEach((inset, i) => { // the inset's frame and caption, as on screen, scaled with it
+    insets.forEach((inset, i) => {
+      // the inset's frame and caption, as on screen, scaled with it
       const rect = rects[i]!;
       const k = rect.width / Math.max(1, inset.rect.width);
       const frameStyle = getComputedStyle(inset.frame);
@@ -414,14 +504,30 @@ export function createViewport(t: Translate, radius = 2): Viewport {
       g.lineWidth = (parseFloat(frameStyle.borderTopWidth) || 2) * k;
       g.strokeRect(rect.x, rect.y, rect.width, rect.height);
       const caption = inset.frame.firstElementChild as HTMLElement;
-      drawLabels(g, [{ lines: [inset.o.label], at: [rect.x + caption.offsetLeft * k, rect.y + caption.offsetTop * k], center: [0, 0], style: labelStyle(caption) }], k);
+      drawLabels(
+        g,
+        [
+          {
+            lines: [inset.o.label],
+            at: [rect.x + caption.offsetLeft * k, rect.y + caption.offsetTop * k],
+            center: [0, 0],
+            style: labelStyle(caption),
+          },
+        ],
+        k,
+      );
     });
     return image;
   };
   registerFigureView({ el, render: figure });
 
   return {
-    el, scene, camera, webgl: true, requestRender, figure,
+    el,
+    scene,
+    camera,
+    webgl: true,
+    requestRender,
+    figure,
     describe(description) {
       // the label puts its own period after the description: a description that is a sentence brings one too
       const label = t('viewport.label', { description: description.trimEnd().replace(/\.+$/, '') });
@@ -438,7 +544,11 @@ export function createViewport(t: Translate, radius = 2): Viewport {
     },
     inset(o) {
       o.camera.layers.enable(LAYER_INSET_ONLY);
-      const frame = h('div', { class: 'inset-frame', 'aria-hidden': 'true' }, h('span', { class: 'inset-label', text: o.label }));
+      const frame = h(
+        'div',
+        { class: 'inset-frame', 'aria-hidden': 'true' },
+        h('span', { class: 'inset-label', text: o.label }),
+      );
       el.insertBefore(frame, reset);
       const inset = { o, frame, rect: { x: 0, y: 0, width: 0, height: 0 } };
       insets.push(inset);
@@ -446,7 +556,11 @@ export function createViewport(t: Translate, radius = 2): Viewport {
       requestRender();
       return {
         rect: () => inset.rect,
-        contains: (at) => at.px[0] >= inset.rect.x && at.px[0] <= inset.rect.x + inset.rect.width && at.px[1] >= inset.rect.y && at.px[1] <= inset.rect.y + inset.rect.height,
+        contains: (at) =>
+          at.px[0] >= inset.rect.x &&
+          at.px[0] <= inset.rect.x + inset.rect.width &&
+          at.px[1] >= inset.rect.y &&
+          at.px[1] <= inset.rect.y + inset.rect.height,
       };
     },
   };

@@ -9,17 +9,26 @@ const TWO_PI = 2 * Math.PI;
  * A number typed or linked as degrees that looks like radians: not 0, at most 2π in size, and not a
  * whole number of degrees (`3.14159`, `1.5708`, `0.5`; never `45`, `-90` or `7.5`).
  */
-export const looksLikeRadians = (deg: number): boolean => deg !== 0 && Math.abs(deg) <= TWO_PI && !Number.isInteger(deg);
+export const looksLikeRadians = (deg: number): boolean =>
+  deg !== 0 && Math.abs(deg) <= TWO_PI && !Number.isInteger(deg);
 
-/** A number typed as radians that looks like degrees: a whole number larger than 2π (`90`, `-180`, `45`; never `3` or `1.5`). */
+/**
+ * A number typed as radians that looks like degrees: a whole number larger than 2π (`90`, `-180`, `45`; never `3` or
+ * `1.5`).
+ */
 export const looksLikeDegrees = (rad: number): boolean => Number.isInteger(rad) && Math.abs(rad) > TWO_PI;
 
 /** The fractions of π a degree field is asked about: π/12 … 2π. */
 const DENOMINATORS = [1, 2, 3, 4, 6, 8, 12] as const;
-/** How near (radians) a typed number must be to k π / n to be read as it: `3.1416` and `3.14159` are π, `3.1` is not. */
+/**
+ * How near (radians) a typed number must be to k π / n to be read as it: `3.1416` and `3.14159` are π, `3.1` is not.
+ */
 const FRACTION_TOLERANCE_RAD = 5e-4;
 
-/** k π / n, smallest n first, that a number typed in degrees is within FRACTION_TOLERANCE_RAD of; null when none, or when it does not look like radians. */
+/**
+ * k π / n, smallest n first, that a number typed in degrees is within FRACTION_TOLERANCE_RAD of; null when none, or
+ * when it does not look like radians.
+ */
 export function nearFractionOfPi(deg: number): { readonly k: number; readonly n: number } | null {
   if (!looksLikeRadians(deg)) return null;
   for (const n of DENOMINATORS) {
@@ -50,7 +59,9 @@ function twoPi(): bigint {
   const guard = 32n;
   const one = 1n << (BigInt(PI_BITS) + guard);
   const atanInverse = (x: bigint) => {
-    let term = one / x, sum = term, k = 1n;
+    let term = one / x,
+      sum = term,
+      k = 1n;
     const x2 = x * x;
     while (term !== 0n) {
       term /= x2;
@@ -77,7 +88,8 @@ export function reduceRadians(x: number): number {
   const mantissa = (bits & ((1n << 52n) - 1n)) | (biased === 0 ? 0n : 1n << 52n);
   const exponent = (biased === 0 ? 1 : biased) - 1075; // |x| = mantissa · 2^exponent
   const scale = Math.max(0, exponent) + 53 + 64; // bits below the point kept through the division
-  if (scale > PI_BITS || exponent + scale < 0) return ((x % (2 * Math.PI)) + 2 * Math.PI) % (2 * Math.PI); // small: plain arithmetic is exact enough
+  // small: plain arithmetic is exact enough
+  if (scale > PI_BITS || exponent + scale < 0) return ((x % (2 * Math.PI)) + 2 * Math.PI) % (2 * Math.PI);
   const period = twoPi() >> BigInt(PI_BITS - scale); // ⌊2π · 2^scale⌋
   const scaled = mantissa << BigInt(exponent + scale); // |x| · 2^scale
   const rest = scaled % period; // |x| mod 2π, · 2^scale (off by at most |x|/2π units of 2^-scale)

@@ -24,7 +24,10 @@ export function copyButton(t: Translate, text: () => string, what: string): Copy
     const done = (key: 'readout.copied' | 'readout.copyFailed') => setText(status, t(key));
     // without a clipboard (an http page, a denied permission) the code stays selectable in place
     if (!navigator.clipboard) return done('readout.copyFailed');
-    navigator.clipboard.writeText(text()).then(() => done('readout.copied'), () => done('readout.copyFailed'));
+    navigator.clipboard.writeText(text()).then(
+      () => done('readout.copied'),
+      () => done('readout.copyFailed'),
+    );
   });
   const name = (label: string) => {
     const full = t('readout.copyWhat', { what: label });
@@ -37,9 +40,13 @@ export function copyButton(t: Translate, text: () => string, what: string): Copy
 /** `label` names the code for screen readers and above it (e.g. "three.js", "GLSL"). */
 export function codeBlock(t: Translate, o: { label: string; caption?: boolean }): CodeBlock {
   const code = h('pre', { class: 'matrix-code', tabindex: 0, 'aria-label': o.label });
-  const el = h('figure', { class: 'code-block' },
+  const el = h(
+    'figure',
+    { class: 'code-block' },
     ...(o.caption === false ? [] : [h('figcaption', { text: o.label })]),
-    code, copyButton(t, () => code.textContent ?? '', o.label).el);
+    code,
+    copyButton(t, () => code.textContent ?? '', o.label).el,
+  );
   return {
     el,
     set(text) {

@@ -11,11 +11,30 @@ export interface EulerInputs {
 }
 
 /** `unit`: the page's `ctx.angleUnit` (the fields show radians in 'rad'; values stay in degrees). */
-export function eulerInputs(t: Translate, lang: Lang, onConvention: (c: EulerConvention) => void, onAngle: (index: 0 | 1 | 2, deg: number) => void, unit: AngleUnit = 'deg'): EulerInputs {
-  const conventionSelect = select<EulerConvention>(t('shared.convention'),
-    euler.CONVENTIONS.map((c) => ({ value: c, text: c, group: c === c.toUpperCase() ? 'intrinsic' : 'extrinsic' })), onConvention);
+export function eulerInputs(
+  t: Translate,
+  lang: Lang,
+  onConvention: (c: EulerConvention) => void,
+  onAngle: (index: 0 | 1 | 2, deg: number) => void,
+  unit: AngleUnit = 'deg',
+): EulerInputs {
+  const conventionSelect = select<EulerConvention>(
+    t('shared.convention'),
+    euler.CONVENTIONS.map((c) => ({ value: c, text: c, group: c === c.toUpperCase() ? 'intrinsic' : 'extrinsic' })),
+    onConvention,
+  );
   const sliders = GREEK.map((name, i) =>
-    angleSlider({ label: name, name, minDeg: -180, maxDeg: 180, t, lang, unit, onInput: (deg) => onAngle(i as 0 | 1 | 2, deg) }));
+    angleSlider({
+      label: name,
+      name,
+      minDeg: -180,
+      maxDeg: 180,
+      t,
+      lang,
+      unit,
+      onInput: (deg) => onAngle(i as 0 | 1 | 2, deg),
+    }),
+  );
   let lastConvention: EulerConvention | undefined;
   return {
     elements: [conventionSelect.el, ...sliders.map((s) => s.el)],

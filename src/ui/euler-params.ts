@@ -19,10 +19,14 @@ export function middleRangeDeg(convention: EulerConvention): [number, number] {
   return [lo / DEG, hi / DEG];
 }
 
-/** The same rotation's angles within the sliders' ranges: unchanged when already there, else euler.fromQuat's (400° → 40°). A form to show beside the typed angles. */
+/**
+ * The same rotation's angles within the sliders' ranges: unchanged when already there, else euler.fromQuat's (400° →
+ * 40°). A form to show beside the typed angles.
+ */
 export function canonicalAnglesDeg(anglesDeg: Vec3, convention: EulerConvention): Vec3 {
   const [lo, hi] = middleRangeDeg(convention);
-  const inRange = Math.abs(anglesDeg[0]) <= 180 && Math.abs(anglesDeg[2]) <= 180 && anglesDeg[1] >= lo && anglesDeg[1] <= hi;
+  const inRange =
+    Math.abs(anglesDeg[0]) <= 180 && Math.abs(anglesDeg[2]) <= 180 && anglesDeg[1] >= lo && anglesDeg[1] <= hi;
   return inRange ? anglesDeg : computedDeg(euler.fromQuat(quat.fromEuler(toRad(anglesDeg), convention), convention));
 }
 

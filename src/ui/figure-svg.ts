@@ -31,8 +31,11 @@ export function texToSvg(tex: string, display = true): { svg: string; error: str
   const node = document.convert(tex, { display });
   const svg = adaptor.firstChild(node) as Parameters<typeof adaptor.outerHTML>[0];
   const text = adaptor.outerHTML(svg);
-  const error = /data-mjx-error="([^"]*)"/.exec(text)?.[1] ?? (/<merror|data-mml-node="merror"/.test(text) ? 'merror' : null);
+  const error =
+    /data-mjx-error="([^"]*)"/.exec(text)?.[1] ?? (/<merror|data-mml-node="merror"/.test(text) ? 'merror' : null);
   // a standalone file needs the xlink namespace MathJax's <use> refer to: declared once (MathJax may already)
-  const withXlink = /<svg [^>]*xmlns:xlink=/.test(text) ? text : text.replace('<svg ', '<svg xmlns:xlink="http://www.w3.org/1999/xlink" ');
+  const withXlink = /<svg [^>]*xmlns:xlink=/.test(text)
+    ? text
+    : text.replace('<svg ', '<svg xmlns:xlink="http://www.w3.org/1999/xlink" ');
   return { svg: `<?xml version="1.0" encoding="UTF-8"?>\n${withXlink}`, error };
 }

@@ -9,7 +9,6 @@ import { FIGURE_SIZES, figureFileName, texSnippet, type NamedFormula } from '../
 import type { Translate } from '../i18n';
 import { currentFigureView, type FigureView } from './figure-views';
 
-
 export interface FigureOptions {
   readonly width: number;
   readonly height: number;
@@ -19,13 +18,19 @@ export interface FigureOptions {
 }
 
 const INK = '#1b1d21';
-/** The offline single-file pages leave MathJax out (it would be inlined: 1.2 MB each): there, the TeX export only, and no formula in the PNG. */
+/**
+ * The offline single-file pages leave MathJax out (it would be inlined: 1.2 MB each): there, the TeX export only, and
+ * no formula in the PNG.
+ */
 const WITH_SVG = import.meta.env.MODE !== 'offline';
-const texToSvg = () => (WITH_SVG ? import('./figure-svg') : Promise.reject(new Error('offline'))).then((m) => m.texToSvg);
+const texToSvg = () =>
+  (WITH_SVG ? import('./figure-svg') : Promise.reject(new Error('offline'))).then((m) => m.texToSvg);
 
 /** An SVG's text as an image `widthPx` wide (its own aspect kept). */
 async function svgImage(svg: string, widthPx: number, heightPx: number): Promise<HTMLImageElement> {
-  const sized = svg.replace(/<svg ([^>]*?)width="[^"]*" height="[^"]*"/, `<svg $1width="${widthPx}" height="${heightPx}"`).replace('<svg ', `<svg color="${INK}" `);
+  const sized = svg
+    .replace(/<svg ([^>]*?)width="[^"]*" height="[^"]*"/, `<svg $1width="${widthPx}" height="${heightPx}"`)
+    .replace('<svg ', `<svg color="${INK}" `);
   const image = new Image(widthPx, heightPx);
   image.src = `data:image/svg+xml;charset=utf-8,${encodeURIComponent(sized)}`;
   await image.decode();
@@ -95,7 +100,13 @@ export async function makeFigure(view: FigureView, o: FigureOptions): Promise<HT
     g.font = headingFont;
     g.textBaseline = 'top';
     heading.lines.forEach((line, i) => g.fillText(line, heading.x, heading.y + i * headingPx * 1.2));
-    g.drawImage(formulaImage.image, formulaImage.x, formulaImage.y, formulaImage.image.width, formulaImage.image.height);
+    g.drawImage(
+      formulaImage.image,
+      formulaImage.x,
+      formulaImage.y,
+      formulaImage.image.width,
+      formulaImage.image.height,
+    );
   }
   return image;
 }
@@ -128,24 +139,55 @@ export interface FigurePanelOptions {
 export function fillFigurePanel(panel: HTMLDetailsElement, o: FigurePanelOptions): void {
   const { t } = o;
   const id = (name: string) => uid(`figure-${name}`);
-  const sizeId = id('size'), backgroundId = id('background'), readoutId = id('readout'), formulaId = id('formula');
-  const size = h('select', { id: sizeId }, ...FIGURE_SIZES.map((s, i) => h('option', { value: i, text: `${s.width} × ${s.height}${s.width === s.height ? ` (${t('figure.square')})` : ' (16:9)'}` })));
-  const background = h('select', { id: backgroundId },
-    h('option', { value: 'transparent', text: t('figure.transparent') }), h('option', { value: 'white', text: t('figure.white') }));
+  const sizeId = id('size'),
+    backgroundId = id('background'),
+    readoutId = id('readout'),
+    formulaId = id('formula');
+  const size = h(
+    'select',
+    { id: sizeId },
+    ...FIGURE_SIZES.map((s, i) =>
+      h('option', {
+        value: i,
+        text: `${s.width} × ${s.height}${s.width === s.height ? ` (${t('figure.square')})` : ' (16:9)'}`,
+      }),
+    ),
+  );
+  const background = h(
+    'select',
+    { id: backgroundId },
+    h('option', { value: 'transparent', text: t('figure.transparent') }),
+    h('option', { value: 'white', text: t('figure.white') }),
+  );
   const readout = h('input', { type: 'checkbox', id: readoutId });
   const pngButton = h('button', { type: 'button', text: t('figure.downloadPng') });
-  const pngPart = h('fieldset', { class: 'figure-png' }, h('legend', { text: t('figure.png') }),
+  const pngPart = h(
+    'fieldset',
+    { class: 'figure-png' },
+    h('legend', { text: t('figure.png') }),
     h('span', { class: 'field' }, h('label', { for: sizeId, text: t('figure.size') }), size),
     h('span', { class: 'field' }, h('label', { for: backgroundId, text: t('figure.background') }), background),
     WITH_SVG && h('span', { class: 'check' }, readout, h('label', { for: readoutId, text: t('figure.readout') })),
-    pngButton);
+    pngButton,
+  );
   const formulaSelect = h('select', { id: formulaId });
   const svgButton = h('button', { type: 'button', text: t('figure.downloadSvg') });
   const texButton = h('button', { type: 'button', text: t('figure.downloadTex') });
   const noFormulas = h('p', { class: 'explain', hidden: true, text: t('figure.noFormulas') });
-  const formulaControls = h('div', { class: 'figure-formula-controls' },
-    WITH_SVG && h('span', { class: 'field' }, h('label', { for: formulaId, text: t('figure.formula') }), formulaSelect), WITH_SVG && svgButton, texButton);
-  const formulaPart = h('fieldset', { class: 'figure-formulas' }, h('legend', { text: t('figure.formulas') }), formulaControls, noFormulas);
+  const formulaControls = h(
+    'div',
+    { class: 'figure-formula-controls' },
+    WITH_SVG && h('span', { class: 'field' }, h('label', { for: formulaId, text: t('figure.formula') }), formulaSelect),
+    WITH_SVG && svgButton,
+    texButton,
+  );
+  const formulaPart = h(
+    'fieldset',
+    { class: 'figure-formulas' },
+    h('legend', { text: t('figure.formulas') }),
+    formulaControls,
+    noFormulas,
+  );
   const status = h('p', { class: 'figure-status', role: 'status' });
   panel.append(h('div', { class: 'figure-body' }, pngPart, formulaPart, status));
 
@@ -180,34 +222,51 @@ export function fillFigurePanel(panel: HTMLDetailsElement, o: FigurePanelOptions
       busy = false;
     }
   };
-  pngButton.addEventListener('click', () => void run(async () => {
-    const v = view();
-    if (!v?.render) return setText(status, t('figure.noWebgl'));
-    setText(status, t('figure.rendering'));
-    await nextPaint();
-    const { width, height } = FIGURE_SIZES[Number(size.value)]!;
-    const main = readout.checked ? (pageFormulas()[0] ?? null) : null;
-    const canvas = await makeFigure(v, { width, height, transparent: background.value === 'transparent', readout: main });
-    const blob = await new Promise<Blob | null>((resolve) => canvas.toBlob(resolve, 'image/png'));
-    if (!blob) throw new Error('no PNG');
-    const name = figureFileName(o.pageId, o.params(), `${width}x${height}${main ? '_formula' : ''}`, 'png');
-    download(blob, name);
-    setText(status, t('figure.done', { file: name }));
-  }));
-  texButton.addEventListener('click', () => void run(async () => {
-    const name = figureFileName(o.pageId, o.params(), 'formulas', 'tex');
-    download(new Blob([texSnippet(o.title, o.url(), pageFormulas())], { type: 'application/x-tex' }), name);
-    setText(status, t('figure.done', { file: name }));
-  }));
-  svgButton.addEventListener('click', () => void run(async () => {
-    const index = Number(formulaSelect.value);
-    const chosen = pageFormulas()[index]; // its TeX now: the state may have moved since the list was made
-    if (!chosen) return;
-    setText(status, t('figure.typesetting'));
-    const { svg, error } = (await texToSvg())(chosen.tex);
-    if (error) return setText(status, t('figure.svgFailed', { error }));
-    const name = figureFileName(o.pageId, o.params(), `formula-${index + 1}`, 'svg');
-    download(new Blob([svg], { type: 'image/svg+xml' }), name);
-    setText(status, t('figure.done', { file: name }));
-  }));
+  pngButton.addEventListener(
+    'click',
+    () =>
+      void run(async () => {
+        const v = view();
+        if (!v?.render) return setText(status, t('figure.noWebgl'));
+        setText(status, t('figure.rendering'));
+        await nextPaint();
+        const { width, height } = FIGURE_SIZES[Number(size.value)]!;
+        const main = readout.checked ? (pageFormulas()[0] ?? null) : null;
+        const canvas = await makeFigure(v, {
+          width,
+          height,
+          transparent: background.value === 'transparent',
+          readout: main,
+        });
+        const blob = await new Promise<Blob | null>((resolve) => canvas.toBlob(resolve, 'image/png'));
+        if (!blob) throw new Error('no PNG');
+        const name = figureFileName(o.pageId, o.params(), `${width}x${height}${main ? '_formula' : ''}`, 'png');
+        download(blob, name);
+        setText(status, t('figure.done', { file: name }));
+      }),
+  );
+  texButton.addEventListener(
+    'click',
+    () =>
+      void run(async () => {
+        const name = figureFileName(o.pageId, o.params(), 'formulas', 'tex');
+        download(new Blob([texSnippet(o.title, o.url(), pageFormulas())], { type: 'application/x-tex' }), name);
+        setText(status, t('figure.done', { file: name }));
+      }),
+  );
+  svgButton.addEventListener(
+    'click',
+    () =>
+      void run(async () => {
+        const index = Number(formulaSelect.value);
+        const chosen = pageFormulas()[index]; // its TeX now: the state may have moved since the list was made
+        if (!chosen) return;
+        setText(status, t('figure.typesetting'));
+        const { svg, error } = (await texToSvg())(chosen.tex);
+        if (error) return setText(status, t('figure.svgFailed', { error }));
+        const name = figureFileName(o.pageId, o.params(), `formula-${index + 1}`, 'svg');
+        download(new Blob([svg], { type: 'image/svg+xml' }), name);
+        setText(status, t('figure.done', { file: name }));
+      }),
+  );
 }

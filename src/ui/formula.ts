@@ -41,7 +41,8 @@ function fitter(body: HTMLElement, hint: HTMLElement): () => void {
     let room = body.clientWidth;
     if (room === 0) return; // not laid out (hidden): fitted when it gets a size
     let natural = body.scrollWidth / scale; // the width scales with the font
-    if (scale < 1 && natural <= room / scale + 1) { // it fits shrunk: how wide is it unshrunk?
+    if (scale < 1 && natural <= room / scale + 1) {
+      // it fits shrunk: how wide is it unshrunk?
       body.style.fontSize = '';
       scale = 1;
       room = body.clientWidth;
@@ -68,15 +69,19 @@ const refits = new Map<Element, () => void>();
  * the font size, so the height, and reacting to that would shrink and grow it again every frame.
  */
 const fittedWidths = new WeakMap<Element, number>();
-const resizes = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver((entries) => {
-  for (const entry of entries) {
-    if (fittedWidths.get(entry.target) === entry.contentRect.width) continue;
-    fittedWidths.set(entry.target, entry.contentRect.width);
-    refits.get(entry.target)?.();
-  }
-});
+const resizes =
+  typeof ResizeObserver === 'undefined'
+    ? null
+    : new ResizeObserver((entries) => {
+        for (const entry of entries) {
+          if (fittedWidths.get(entry.target) === entry.contentRect.width) continue;
+          fittedWidths.set(entry.target, entry.contentRect.width);
+          refits.get(entry.target)?.();
+        }
+      });
 // KaTeX's fonts change the formulas' widths as they arrive (after the first typesetting, often)
-if (typeof document !== 'undefined') document.fonts?.addEventListener('loadingdone', () => refits.forEach((refit) => refit())); // (not in Node: rich.ts's pure part is unit-tested)
+if (typeof document !== 'undefined')
+  document.fonts?.addEventListener('loadingdone', () => refits.forEach((refit) => refit())); // (not in Node: rich.ts's pure part is unit-tested)
 
 /**
  * Formulas out of sight are typeset when the page is idle (within IDLE_MS), so that a slider or Play
@@ -86,13 +91,20 @@ if (typeof document !== 'undefined') document.fonts?.addEventListener('loadingdo
 const IDLE_MS = 150;
 const inSight = new WeakMap<Element, boolean>();
 const onSight = new Map<Element, () => void>();
-const sights = typeof IntersectionObserver === 'undefined' ? null : new IntersectionObserver((entries) => {
-  for (const entry of entries) {
-    inSight.set(entry.target, entry.isIntersecting);
-    if (entry.isIntersecting) onSight.get(entry.target)?.();
-  }
-}, { rootMargin: '100px' });
-const whenIdle = (run: () => void) => (typeof requestIdleCallback === 'function' ? requestIdleCallback(run, { timeout: IDLE_MS }) : setTimeout(run, IDLE_MS));
+const sights =
+  typeof IntersectionObserver === 'undefined'
+    ? null
+    : new IntersectionObserver(
+        (entries) => {
+          for (const entry of entries) {
+            inSight.set(entry.target, entry.isIntersecting);
+            if (entry.isIntersecting) onSight.get(entry.target)?.();
+          }
+        },
+        { rootMargin: '100px' },
+      );
+const whenIdle = (run: () => void) =>
+  typeof requestIdleCallback === 'function' ? requestIdleCallback(run, { timeout: IDLE_MS }) : setTimeout(run, IDLE_MS);
 
 /** Every formula of the page with its TeX now: "Download figure" exports the ones shown. */
 const registry: { readonly el: HTMLElement; readonly tex: () => string }[] = [];
@@ -102,7 +114,8 @@ const registry: { readonly el: HTMLElement; readonly tex: () => string }[] = [];
  * order, each named by its card's heading (numbered when a card has several); the first is the main one.
  */
 export function pageFormulas(): NamedFormula[] {
-  const shown = registry.filter((f) => f.el.isConnected && f.el.getClientRects().length > 0 && f.tex() !== '')
+  const shown = registry
+    .filter((f) => f.el.isConnected && f.el.getClientRects().length > 0 && f.tex() !== '')
     .sort((a, b) => (a.el.compareDocumentPosition(b.el) & Node.DOCUMENT_POSITION_FOLLOWING ? -1 : 1));
   const headingOf = (el: HTMLElement) => {
     const heading = el.closest('section, .card')?.querySelector('h2, h3') ?? document.querySelector('h1');
@@ -111,7 +124,8 @@ export function pageFormulas(): NamedFormula[] {
   const names = shown.map((f) => headingOf(f.el));
   return shown.map((f, i) => {
     const same = names.filter((name) => name === names[i]);
-    const name = same.length > 1 ? `${names[i]} (${names.slice(0, i + 1).filter((n) => n === names[i]).length})` : names[i]!;
+    const name =
+      same.length > 1 ? `${names[i]} (${names.slice(0, i + 1).filter((n) => n === names[i]).length})` : names[i]!;
     return { name, tex: f.tex() };
   });
 }
@@ -119,7 +133,12 @@ export function pageFormulas(): NamedFormula[] {
 export function formula(displayMode = true): Formula {
   const body = h('div', { class: 'formula-body', tabindex: 0 }); // focusable: a wide formula scrolls, by keyboard too
   const lang = document.documentElement.lang;
-  const hint = h('p', { class: 'formula-hint', hidden: true, 'aria-hidden': 'true', text: translator(isLang(lang) ? lang : 'en')('formula.scroll') });
+  const hint = h('p', {
+    class: 'formula-hint',
+    hidden: true,
+    'aria-hidden': 'true',
+    text: translator(isLang(lang) ? lang : 'en')('formula.scroll'),
+  });
   const el = h('div', { class: 'formula' }, body, hint);
   const refit = fitter(body, hint);
   let last = '';

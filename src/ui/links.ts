@@ -10,10 +10,13 @@ const OFFLINE = import.meta.env.MODE === 'offline';
 const carried = (lang: Lang, unit: AngleUnit) => `?lang=${lang}${unit === 'rad' ? '&units=rad' : ''}`;
 
 /** From a page, the gallery. */
-export const galleryHref = (lang: Lang, unit: AngleUnit = 'deg'): string => (OFFLINE ? `./index.html${carried(lang, unit)}` : `../${carried(lang, unit)}`);
+export const galleryHref = (lang: Lang, unit: AngleUnit = 'deg'): string =>
+  OFFLINE ? `./index.html${carried(lang, unit)}` : `../${carried(lang, unit)}`;
 
 /** From the gallery, a page. */
-export const pageHref = (id: string, lang: Lang): string => (OFFLINE ? `./${id}.html?lang=${lang}` : `./${id}/?lang=${lang}`);
+export const pageHref = (id: string, lang: Lang): string =>
+  OFFLINE ? `./${id}.html?lang=${lang}` : `./${id}/?lang=${lang}`;
 
 /** From a page, another page. */
-export const siblingHref = (id: string, lang: Lang, unit: AngleUnit = 'deg'): string => (OFFLINE ? `./${id}.html${carried(lang, unit)}` : `../${id}/${carried(lang, unit)}`);
+export const siblingHref = (id: string, lang: Lang, unit: AngleUnit = 'deg'): string =>
+  OFFLINE ? `./${id}.html${carried(lang, unit)}` : `../${id}/${carried(lang, unit)}`;

@@ -3,7 +3,18 @@
  * Also the site frame (header, language switch, embed code, footer), `?embed=1`, `?lang=`, URL state,
  * notices for ignored parameters, and the postMessage protocol of DESIGN.md.
  */
-import { detectLang, formatNumber, LANGS, listSeparator, translator, type AngleUnit, type Lang, type MessageKey, type PageCatalog, type Translate } from '../i18n';
+import {
+  detectLang,
+  formatNumber,
+  LANGS,
+  listSeparator,
+  translator,
+  type AngleUnit,
+  type Lang,
+  type MessageKey,
+  type PageCatalog,
+  type Translate,
+} from '../i18n';
 import { h, setText } from './dom';
 import { iframeCode } from './embed';
 import { galleryHref, siblingHref } from './links';
@@ -70,7 +81,10 @@ export interface PageDefinition<S, D> {
   readonly follow?: (current: S, next: S, named: ReadonlySet<string>) => S;
   /** false: the page shows no angle in the reader's unit (the exercises are in degrees): no °/rad switch. */
   readonly angleUnits?: boolean;
-  /** The URL parameters that are angles (in degrees, as every URL angle): with `?units=rad`, one that looks like radians is asked about. */
+  /**
+   * The URL parameters that are angles (in degrees, as every URL angle): with `?units=rad`, one that looks like radians
+   * is asked about.
+   */
   readonly angleParams?: readonly string[];
   /**
    * false: a page without a 3D view (the exercises), whose compact embed is its main card reflowing
@@ -88,15 +102,27 @@ class AskedParams extends URLSearchParams {
   }
 }
 
-/** Parses, and reports every parameter the page does not know as ignored too (a typo says so). Also for links into a page (tests). */
-export function parseReportingUnknown<S>(parse: (params: URLSearchParams) => Parsed<S>, params: URLSearchParams): Parsed<S> {
+/**
+ * Parses, and reports every parameter the page does not know as ignored too (a typo says so). Also for links into a
+ * page (tests).
+ */
+export function parseReportingUnknown<S>(
+  parse: (params: URLSearchParams) => Parsed<S>,
+  params: URLSearchParams,
+): Parsed<S> {
   const asked = new AskedParams(params);
   const parsed = parse(asked);
   const names = [...asked.keys()];
-  const unknown = [...new Set(names)].filter((name) => !asked.asked.has(name)).map((name) => ({ name, reason: { key: 'reason.unknown' } as const }));
+  const unknown = [...new Set(names)]
+    .filter((name) => !asked.asked.has(name))
+    .map((name) => ({ name, reason: { key: 'reason.unknown' } as const }));
   // URLSearchParams.get takes the first of a repeated name: say so rather than drop the others silently
-  const repeated = [...new Set(names.filter((name, i) => asked.asked.has(name) && names.indexOf(name) !== i))]
-    .map((name) => ({ name, reason: { key: 'reason.repeated', vars: { count: names.filter((n) => n === name).length } } as const }));
+  const repeated = [...new Set(names.filter((name, i) => asked.asked.has(name) && names.indexOf(name) !== i))].map(
+    (name) => ({
+      name,
+      reason: { key: 'reason.repeated', vars: { count: names.filter((n) => n === name).length } } as const,
+    }),
+  );
   const extra = [...unknown, ...repeated];
   return extra.length === 0 ? parsed : { state: parsed.state, ignored: [...parsed.ignored, ...extra] };
 }
@@ -107,7 +133,11 @@ export function parseReportingUnknown<S>(parse: (params: URLSearchParams) => Par
  * Only parameters the host named are reported: the current URL may hold inputs the message makes unused
  * (another mode's), which the host never sent.
  */
-export function stateFromMessage<S>(page: Pick<PageDefinition<S, unknown>, 'parse' | 'serialize' | 'follow'>, current: S, own: readonly (readonly [string, string])[]): { state: S | null; ignored: readonly Ignored[] } {
+export function stateFromMessage<S>(
+  page: Pick<PageDefinition<S, unknown>, 'parse' | 'serialize' | 'follow'>,
+  current: S,
+  own: readonly (readonly [string, string])[],
+): { state: S | null; ignored: readonly Ignored[] } {
   const sent = new Set(own.map(([name]) => name));
   const url = page.serialize(current);
   const params = new URLSearchParams(url);
@@ -123,22 +153,35 @@ export function stateFromMessage<S>(page: Pick<PageDefinition<S, unknown>, 'pars
     next = page.parse(params);
   }
   const accepted = new Set([...sent].filter((name) => !ignored.some((i) => i.name === name)));
-  return { state: accepted.size === 0 ? null : page.follow ? page.follow(current, next.state, accepted) : next.state, ignored };
+  return {
+    state: accepted.size === 0 ? null : page.follow ? page.follow(current, next.state, accepted) : next.state,
+    ignored,
+  };
 }
 
 /** The site's own parameters: known values, or a notice (`?lang=de` is English, and says so). */
 function siteParamsIgnored(params: URLSearchParams): Ignored[] {
-  const allowed: Record<string, readonly string[]> = { lang: LANGS, embed: ['0', '1'], units: ANGLE_UNITS, panels: ['all', 'compact'] };
+  const allowed: Record<string, readonly string[]> = {
+    lang: LANGS,
+    embed: ['0', '1'],
+    units: ANGLE_UNITS,
+    panels: ['all', 'compact'],
+  };
   return SITE_PARAMS.flatMap((name) => {
     const value = params.get(name);
-    return value === null || allowed[name]!.includes(value) ? [] : [{ name, reason: { key: 'reason.oneOf', vars: { allowed: allowed[name]!.join(', ') } } as const }];
+    return value === null || allowed[name]!.includes(value)
+      ? []
+      : [{ name, reason: { key: 'reason.oneOf', vars: { allowed: allowed[name]!.join(', ') } } as const }];
   });
 }
 
 /** What a host is told: the reasons in English, whatever the page's language. */
-const forHost = (ignored: readonly Ignored[], english: Translate) => ignored.map(({ name, reason }) => ({ name, reason: english(reason.key, reason.vars) }));
+const forHost = (ignored: readonly Ignored[], english: Translate) =>
+  ignored.map(({ name, reason }) => ({ name, reason: english(reason.key, reason.vars) }));
 
-/** Finite numbers, or non-empty arrays of them at any depth, flattened in order: a matrix's rows one after the other. */
+/**
+ * Finite numbers, or non-empty arrays of them at any depth, flattened in order: a matrix's rows one after the other.
+ */
 function flatNumbers(value: readonly unknown[]): number[] | null {
   const flat: number[] = [];
   for (const x of value) {
@@ -158,7 +201,10 @@ function flatNumbers(value: readonly unknown[]): number[] | null {
  * (`[[1, 2, 0], [0, 0.5, 0], [0, 0, 1]]`, row by row); anything else is reported. Numbers are written
  * as the URL writes them, every digit kept.
  */
-export function messageParams(state: Readonly<Record<string, unknown>>): { params: [string, string][]; ignored: Ignored[] } {
+export function messageParams(state: Readonly<Record<string, unknown>>): {
+  params: [string, string][];
+  ignored: Ignored[];
+} {
   const params: [string, string][] = [];
   const ignored: Ignored[] = [];
   for (const [name, value] of Object.entries(state)) {
@@ -216,7 +262,9 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   if (compact && page.compactZoom !== false) {
     // a slide smaller than 1024 px wide shows the 1024 layout zoomed down (its width is the host's, not ours);
     // a narrow column or a phone (below COMPACT_STACK_PX) gets the view above its controls at full size instead
-    const zoom = () => void (document.documentElement.style.zoom = window.innerWidth < COMPACT_STACK_PX ? '' : String(Math.min(1, window.innerWidth / COMPACT_WIDTH_PX)));
+    const zoom = () =>
+      void (document.documentElement.style.zoom =
+        window.innerWidth < COMPACT_STACK_PX ? '' : String(Math.min(1, window.innerWidth / COMPACT_WIDTH_PX)));
     zoom();
     window.addEventListener('resize', zoom);
   }
@@ -229,17 +277,41 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
 
   const notices = h('div', { class: 'notices', role: 'status', 'aria-live': 'polite' });
   const demo = h('main', { class: 'demo', id: 'demo', tabindex: -1 });
-  const languageLinks = LANGS.map((l) => h('a', { class: 'lang', hreflang: l, lang: l, 'aria-current': l === lang ? 'true' : undefined, text: l.toUpperCase() }));
-  const unitLinks = ANGLE_UNITS.map((u) => h('a', { class: 'lang', 'data-unit': u, 'aria-current': u === angleUnit ? 'true' : undefined, 'aria-label': t(u === 'deg' ? 'site.degrees' : 'site.radians'), text: u === 'deg' ? '°' : 'rad' }));
+  const languageLinks = LANGS.map((l) =>
+    h('a', {
+      class: 'lang',
+      hreflang: l,
+      lang: l,
+      'aria-current': l === lang ? 'true' : undefined,
+      text: l.toUpperCase(),
+    }),
+  );
+  const unitLinks = ANGLE_UNITS.map((u) =>
+    h('a', {
+      class: 'lang',
+      'data-unit': u,
+      'aria-current': u === angleUnit ? 'true' : undefined,
+      'aria-label': t(u === 'deg' ? 'site.degrees' : 'site.radians'),
+      text: u === 'deg' ? '°' : 'rad',
+    }),
+  );
   const embedButton = h('button', { type: 'button', class: 'quiet', text: t('embed.copy') });
   const embedCompact = h('input', { type: 'checkbox', id: 'embed-compact', checked: true });
   const embedStatus = h('span', { class: 'embed-status', role: 'status' });
-  const embedFallback = h('textarea', { class: 'embed-code', readonly: true, rows: 3, hidden: true, 'aria-label': t('embed.copy') });
+  const embedFallback = h('textarea', {
+    class: 'embed-code',
+    readonly: true,
+    rows: 3,
+    hidden: true,
+    'aria-label': t('embed.copy'),
+  });
 
   if (!embed) {
     document.body.append(
       h('a', { class: 'skip', href: '#demo', text: t('site.skip') }),
-      h('header', { class: 'site-header' },
+      h(
+        'header',
+        { class: 'site-header' },
         h('a', { class: 'home', href: galleryHref(lang, angleUnit), text: t('site.gallery') }),
         h('h1', { text: t(page.meta.title) }),
         page.angleUnits !== false && h('nav', { class: 'units', 'aria-label': t('site.angleUnit') }, ...unitLinks),
@@ -257,39 +329,85 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
     figureTools.addEventListener('toggle', () => {
       if (!figureTools.open || figureLoading) return;
       figureLoading = true;
-      void import('./figure').then((m) => m.fillFigurePanel(figureTools, { t, pageId: page.meta.id, title: `${t(page.meta.title)} — ${t('site.title')}`, params: () => page.serialize(state), url: () => stateUrl(base, page.serialize(state), shown) }));
+      void import('./figure').then((m) =>
+        m.fillFigurePanel(figureTools, {
+          t,
+          pageId: page.meta.id,
+          title: `${t(page.meta.title)} — ${t('site.title')}`,
+          params: () => page.serialize(state),
+          url: () => stateUrl(base, page.serialize(state), shown),
+        }),
+      );
     });
-    document.body.append(h('footer', { class: 'site-footer' },
-      h('p', { text: t('gallery.lecture', { section: t(page.meta.section) }) }),
-      h('div', { class: 'embed-tools' }, embedButton,
-        h('span', { class: 'check' }, embedCompact, h('label', { for: 'embed-compact', text: t('embed.compact') })),
-        embedStatus, embedFallback),
-      figureTools,
-      h('p', { text: t(page.angleUnits === false ? 'site.footerDegrees' : 'site.footer') })));
+    document.body.append(
+      h(
+        'footer',
+        { class: 'site-footer' },
+        h('p', { text: t('gallery.lecture', { section: t(page.meta.section) }) }),
+        h(
+          'div',
+          { class: 'embed-tools' },
+          embedButton,
+          h('span', { class: 'check' }, embedCompact, h('label', { for: 'embed-compact', text: t('embed.compact') })),
+          embedStatus,
+          embedFallback,
+        ),
+        figureTools,
+        h('p', { text: t(page.angleUnits === false ? 'site.footerDegrees' : 'site.footer') }),
+      ),
+    );
   }
 
   for (const { name, reason } of [...siteIgnored, ...parsed.ignored]) {
     const dismiss = h('button', { type: 'button', class: 'quiet', text: t('notice.dismiss') });
-    const notice = h('p', { class: 'notice' }, t('notice.ignored', { name: name.slice(0, 40), reason: t(reason.key, reason.vars) }), ' ', dismiss);
+    const notice = h(
+      'p',
+      { class: 'notice' },
+      t('notice.ignored', { name: name.slice(0, 40), reason: t(reason.key, reason.vars) }),
+      ' ',
+      dismiss,
+    );
     dismiss.addEventListener('click', () => notice.remove());
     notices.append(notice);
   }
 
-  // URL angles are in degrees whatever the unit shown: with units=rad, say so where it bites (angle=3.14159 is 3.14159°)
+  // URL angles are in degrees whatever the unit shown: with units=rad, say so where it bites (angle=3.14159 is
+  // 3.14159°)
   if (angleUnit === 'rad') {
     for (const name of page.angleParams ?? []) {
       const text = own.get(name);
       if (text === null || parsed.ignored.some((i) => i.name === name)) continue;
       const read = parseNumbers(text, text.split(',').length, 'en');
       // every angle 0 or radian-like (at most 2π, not whole), and one not 0: euler=0,1.5708,0; never euler=0,45,3.5
-      if (!read.ok || !read.values.every((x) => x === 0 || looksLikeRadians(x)) || read.values.every((x) => x === 0)) continue;
-      const list = (values: readonly number[], digits: number) => values.map((x) => formatNumber(x, lang, digits)).join(listSeparator(lang));
+      if (!read.ok || !read.values.every((x) => x === 0 || looksLikeRadians(x)) || read.values.every((x) => x === 0))
+        continue;
+      const list = (values: readonly number[], digits: number) =>
+        values.map((x) => formatNumber(x, lang, digits)).join(listSeparator(lang));
       const asRadians = new URLSearchParams(url.searchParams);
       asRadians.set(name, urlNumbers(read.values.map((x) => (x * 180) / Math.PI)));
       const dismiss = h('button', { type: 'button', class: 'quiet', text: t('notice.dismiss') });
-      const vars = { name, value: text, typed: read.values.map((x) => shortNumber(x, lang)).join(listSeparator(lang)), rad: list(read.values.map((x) => (x * Math.PI) / 180), 4), deg: list(read.values.map((x) => (x * 180) / Math.PI), 2) };
-      const notice = h('p', { class: 'notice' }, t('notice.degreesInUrl', vars), ' ',
-        h('a', { href: `${base}?${asRadians.toString().replace(/%2C/gi, ',')}`, text: t('notice.meantRadians', vars) }), ' ', dismiss);
+      const vars = {
+        name,
+        value: text,
+        typed: read.values.map((x) => shortNumber(x, lang)).join(listSeparator(lang)),
+        rad: list(
+          read.values.map((x) => (x * Math.PI) / 180),
+          4,
+        ),
+        deg: list(
+          read.values.map((x) => (x * 180) / Math.PI),
+          2,
+        ),
+      };
+      const notice = h(
+        'p',
+        { class: 'notice' },
+        t('notice.degreesInUrl', vars),
+        ' ',
+        h('a', { href: `${base}?${asRadians.toString().replace(/%2C/gi, ',')}`, text: t('notice.meantRadians', vars) }),
+        ' ',
+        dismiss,
+      );
       dismiss.addEventListener('click', () => notice.remove());
       notices.append(notice);
     }
@@ -305,8 +423,13 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
     if (entry === 'replace') history.replaceState(null, '', href);
     else if (entry === 'push' && href !== window.location.href) history.pushState(null, '', href);
     for (const link of languageLinks) link.href = stateUrl(base, params, { ...shown, lang: link.hreflang as Lang });
-    for (const link of unitLinks) link.href = stateUrl(base, params, { ...shown, angleUnit: link.dataset.unit as AngleUnit });
-    if (inIframe) window.parent.postMessage({ type: 'rotations:state', page: page.meta.id, state: Object.fromEntries(params) }, '*');
+    for (const link of unitLinks)
+      link.href = stateUrl(base, params, { ...shown, angleUnit: link.dataset.unit as AngleUnit });
+    if (inIframe)
+      window.parent.postMessage(
+        { type: 'rotations:state', page: page.meta.id, state: Object.fromEntries(params) },
+        '*',
+      );
   };
 
   // History: a discrete change (a select, a checkbox or radio, a committed text field, a button in the
@@ -331,7 +454,11 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
     view.update(state, derived, previous);
   };
   const ctx: PageContext<S> = {
-    t, lang, embed, angleUnit, demo,
+    t,
+    lang,
+    embed,
+    angleUnit,
+    demo,
     getState: () => state,
     setState: (next) => {
       if (Object.is(next, state)) return;
@@ -354,7 +481,9 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   // Back and Forward: the entry's URL read again, shown without a new entry (its notices were said when it was made)
   window.addEventListener('popstate', () => {
     window.clearTimeout(urlTimer);
-    const params = new URLSearchParams([...new URL(window.location.href).searchParams].filter(([name]) => !SITE_PARAMS.includes(name)));
+    const params = new URLSearchParams(
+      [...new URL(window.location.href).searchParams].filter(([name]) => !SITE_PARAMS.includes(name)),
+    );
     show(page.parse(params).state);
     writeUrl('none');
   });
@@ -363,11 +492,22 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
     const small = embedCompact.checked;
     const src = stateUrl(base, page.serialize(state), { ...shown, embed: true, compact: small });
     // compact fits a 16:9 slide; the full page is as tall as the demo is here (a host may follow rotations:resize)
-    const code = iframeCode(src, t(page.meta.title), small ? 'fluid' : { widthPx: '100%', heightPx: Math.ceil(demo.scrollHeight + 40) });
+    const code = iframeCode(
+      src,
+      t(page.meta.title),
+      small ? 'fluid' : { widthPx: '100%', heightPx: Math.ceil(demo.scrollHeight + 40) },
+    );
     embedFallback.value = code;
     navigator.clipboard.writeText(code).then(
-      () => { setText(embedStatus, t('embed.copied')); embedFallback.hidden = true; },
-      () => { setText(embedStatus, t('embed.copyFailed')); embedFallback.hidden = false; embedFallback.select(); },
+      () => {
+        setText(embedStatus, t('embed.copied'));
+        embedFallback.hidden = true;
+      },
+      () => {
+        setText(embedStatus, t('embed.copyFailed'));
+        embedFallback.hidden = false;
+        embedFallback.select();
+      },
     );
   });
 
@@ -377,11 +517,18 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
     const data = event.data as { type?: unknown; state?: unknown } | null;
     if (!data || data.type !== 'rotations:set-state') return;
     const reply = (ignored: readonly Ignored[]) => {
-      if (ignored.length > 0) event.source?.postMessage({ type: 'rotations:error', page: page.meta.id, ignored: forHost(ignored, english) }, { targetOrigin: '*' });
+      if (ignored.length > 0)
+        event.source?.postMessage(
+          { type: 'rotations:error', page: page.meta.id, ignored: forHost(ignored, english) },
+          { targetOrigin: '*' },
+        );
     };
-    if (typeof data.state !== 'object' || data.state === null || Array.isArray(data.state)) return reply([{ name: 'state', reason: { key: 'reason.messageState' } }]);
+    if (typeof data.state !== 'object' || data.state === null || Array.isArray(data.state))
+      return reply([{ name: 'state', reason: { key: 'reason.messageState' } }]);
     const { params: named, ignored: badValues } = messageParams(data.state as Record<string, unknown>);
-    const siteOnly = named.filter(([name]) => SITE_PARAMS.includes(name)).map(([name]) => ({ name, reason: { key: 'reason.siteOnly' } as const }));
+    const siteOnly = named
+      .filter(([name]) => SITE_PARAMS.includes(name))
+      .map(([name]) => ({ name, reason: { key: 'reason.siteOnly' } as const }));
     const own = named.filter(([name]) => !SITE_PARAMS.includes(name));
     const next = stateFromMessage(page, state, own);
     if (next.state !== null) ctx.setState(next.state);
@@ -392,7 +539,8 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
     let lastHeight = 0;
     new ResizeObserver(() => {
       const height = Math.ceil(document.body.getBoundingClientRect().height);
-      if (height !== lastHeight) window.parent.postMessage({ type: 'rotations:resize', page: page.meta.id, height: (lastHeight = height) }, '*');
+      if (height !== lastHeight)
+        window.parent.postMessage({ type: 'rotations:resize', page: page.meta.id, height: (lastHeight = height) }, '*');
     }).observe(document.body);
   }
 }
@@ -400,7 +548,10 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
 /** The previous and the next page of the lecture, by their titles. */
 function lectureOrder(id: string, t: Translate, lang: Lang, unit: AngleUnit): HTMLElement {
   const { previous, next } = lectureNeighbours(id);
-  return h('nav', { class: 'lecture-order', 'aria-label': t('site.lectureOrder') },
+  return h(
+    'nav',
+    { class: 'lecture-order', 'aria-label': t('site.lectureOrder') },
     previous && h('a', { rel: 'prev', href: siblingHref(previous.id, lang, unit), text: `← ${t(previous.title)}` }),
-    next && h('a', { rel: 'next', href: siblingHref(next.id, lang, unit), text: `${t(next.title)} →` }));
+    next && h('a', { rel: 'next', href: siblingHref(next.id, lang, unit), text: `${t(next.title)} →` }),
+  );
 }

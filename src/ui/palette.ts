@@ -23,5 +23,10 @@ export const METHOD_COLOURS = {
 
 /** A method's name in its colour after a swatch of it: the same tag in every table, legend and readout. */
 export function methodTag(name: string, colour: string): HTMLElement {
-  return h('span', { class: 'method-tag' }, h('span', { class: 'swatch', style: `background: ${colour}`, 'aria-hidden': 'true' }), h('span', { class: 'method-name', style: `color: ${colour}`, text: name }));
+  return h(
+    'span',
+    { class: 'method-tag' },
+    h('span', { class: 'swatch', style: `background: ${colour}`, 'aria-hidden': 'true' }),
+    h('span', { class: 'method-name', style: `color: ${colour}`, text: name }),
+  );
 }

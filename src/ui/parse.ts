@@ -22,7 +22,11 @@
 import { formatNumber, type AngleUnit, type Lang, type MessageKey } from '../i18n';
 import { EXACT_REDUCTION_ABOVE_RAD, reduceRadians } from './angle-units';
 
-export type ParseError = { readonly ok: false; readonly key: MessageKey; readonly vars: Record<string, string | number> };
+export type ParseError = {
+  readonly ok: false;
+  readonly key: MessageKey;
+  readonly vars: Record<string, string | number>;
+};
 export type ParseResult = { readonly ok: true; readonly values: number[] } | ParseError;
 
 const MAX_CHARS = 2000; // a 4×4 printed by numpy in full precision is about 700
@@ -31,17 +35,22 @@ const SUPERSCRIPTS = '⁰¹²³⁴⁵⁶⁷⁸⁹';
 
 /** Minus signs, `× 10ⁿ`, `×10^n` and `*^n` made plain, before anything is split. */
 function normalize(text: string): string {
-  return text.slice(0, MAX_CHARS)
+  return text
+    .slice(0, MAX_CHARS)
     .replace(/[−–]/g, '-')
-    .replace(/\s*[×*·]\s*10(?:\^\s*([+-]?\d+)|([⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+))/g, (_, caret: string | undefined, sup: string | undefined) =>
-      `e${caret ?? [...sup!].map((c) => (c === '⁻' ? '-' : c === '⁺' ? '+' : String(SUPERSCRIPTS.indexOf(c)))).join('')}`)
+    .replace(
+      /\s*[×*·]\s*10(?:\^\s*([+-]?\d+)|([⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+))/g,
+      (_, caret: string | undefined, sup: string | undefined) =>
+        `e${caret ?? [...sup!].map((c) => (c === '⁻' ? '-' : c === '⁺' ? '+' : String(SUPERSCRIPTS.indexOf(c)))).join('')}`,
+    )
     .replace(/\*\^/g, 'e');
 }
 
 /** French: the one comma of a group without a dot, between digits, is a decimal comma. */
 function frenchDecimalCommas(text: string): string {
   return text.replace(/[^\s,;|│[\](){}](?:[^\s;|│[\](){}]*[^\s,;|│[\](){}])?/g, (group) =>
-    (group.split(',').length === 2 && !group.includes('.') && /\d,\d/.test(group) ? group.replace(',', '.') : group));
+    group.split(',').length === 2 && !group.includes('.') && /\d,\d/.test(group) ? group.replace(',', '.') : group,
+  );
 }
 
 /** A key of an object's text: a name, bare or quoted as JSON writes it (`x`, `_w`, `"w"`, `'y'`). */
@@ -58,9 +67,14 @@ const PAIR = new RegExp(String.raw`^\s*${KEY}\s*:\s*(.*?)\s*$`);
 function objectValues(body: string): string | null {
   const pairs = body.split(PAIR_START).map((pair) => PAIR.exec(pair));
   if (pairs.some((pair) => pair === null)) return null;
-  const axes = pairs.filter((pair) => /^_?[xyzw]$/.test(pair![1]!)).map((pair) => ({ axis: 'xyzw'.indexOf(pair![1]!.replace('_', '')), value: pair![2]! }));
+  const axes = pairs
+    .filter((pair) => /^_?[xyzw]$/.test(pair![1]!))
+    .map((pair) => ({ axis: 'xyzw'.indexOf(pair![1]!.replace('_', '')), value: pair![2]! }));
   if (axes.length < 2 || new Set(axes.map((a) => a.axis)).size !== axes.length) return null;
-  return ` ${axes.sort((a, b) => a.axis - b.axis).map((a) => a.value).join(' ')} `;
+  return ` ${axes
+    .sort((a, b) => a.axis - b.axis)
+    .map((a) => a.value)
+    .join(' ')} `;
 }
 
 /** The numbers of a text and how it groups them into rows (by `;`, new lines, or `] [`). */
@@ -83,17 +97,26 @@ function read(text: string, lang: Lang): Reading | ParseError {
   if (!/[{}]/.test(plain) && /:/.test(plain)) plain = objectValues(plain) ?? plain; // an expanded object's lines, without braces
   const cells = /\t/.test(plain) && !/,\s/.test(plain);
   if (cells && lang === 'en') {
-    // `1,250` alone could be a thousand; a cell that cannot be a thousands group (`0,682`, `0,5`) says the commas are decimal
+    // `1,250` alone could be a thousand; a cell that cannot be a thousands group (`0,682`, `0,5`) says the commas are
+    // decimal
     const commaCells = plain.match(/(?<=^|[\s;|])[+-]?\d+,\d+(?=$|[\s;|])/g) ?? [];
     const grouped = commaCells.find((cell) => /^[+-]?[1-9]\d{0,2},\d{3}$/.test(cell));
-    if (grouped && commaCells.every((cell) => /^[+-]?[1-9]\d{0,2},\d{3}$/.test(cell))) return { ok: false, key: 'input.thousands', vars: { text: grouped } };
+    if (grouped && commaCells.every((cell) => /^[+-]?[1-9]\d{0,2},\d{3}$/.test(cell)))
+      return { ok: false, key: 'input.thousands', vars: { text: grouped } };
   }
   if (lang === 'fr' || cells) plain = frenchDecimalCommas(plain);
-  const pieces = [...plain.matchAll(PIECES)].map((m) => ({ kind: m[1] ? 'row' : m[2] ? 'open' : m[3] ? 'close' : m[4] ? 'row' : m[5] ? 'gap' : 'word', text: m[0] }));
+  const pieces = [...plain.matchAll(PIECES)].map((m) => ({
+    kind: m[1] ? 'row' : m[2] ? 'open' : m[3] ? 'close' : m[4] ? 'row' : m[5] ? 'gap' : 'word',
+    text: m[0],
+  }));
   const isNumber = (p: { kind: string; text: string }) => p.kind === 'word' && NUMBER.test(p.text);
   const first = pieces.findIndex(isNumber);
   const words = (from: number, to: number) => pieces.slice(from, to).filter((p) => p.kind === 'word');
-  const invalid = (word: string): ParseError => ({ ok: false, key: 'input.invalidNumber', vars: { text: word.slice(0, 30) } });
+  const invalid = (word: string): ParseError => ({
+    ok: false,
+    key: 'input.invalidNumber',
+    vars: { text: word.slice(0, 30) },
+  });
   if (first < 0) {
     const word = words(0, pieces.length)[0];
     return word ? invalid(word.text) : { values: [], rowCounts: [] };
@@ -102,25 +125,59 @@ function read(text: string, lang: Lang): Reading | ParseError {
   while (!isNumber(pieces[last]!)) last--;
   // Code before the numbers is skipped when it opens them (`(`, `[`, `{`, `=`, `:`); after them, only
   // `name=value`. Any other word (`1/2`, `%`) is said not to be a number: never dropped.
-  const prefix = pieces.slice(0, first).map((p) => p.text).join('');
+  const prefix = pieces
+    .slice(0, first)
+    .map((p) => p.text)
+    .join('');
   const stray = words(0, first).find((p) => !CODE.test(p.text));
   if (stray) return invalid(stray.text);
   if (LETTER.test(prefix) && !/[[({=:]/.test(prefix)) return invalid(words(0, first)[0]!.text);
-  const suffix = pieces.slice(last + 1).map((p) => p.text).join('').replace(/\b\w+\s*=\s*[\w.'"]+/g, '');
+  const suffix = pieces
+    .slice(last + 1)
+    .map((p) => p.text)
+    .join('')
+    .replace(/\b\w+\s*=\s*[\w.'"]+/g, '');
   const trailing = /[^\s,;|│[\](){}]+/.exec(suffix);
   if (trailing) return invalid(trailing[0]);
 
   const between = pieces.slice(first, last + 1);
-  const tight = between.findIndex((p, i) => p.kind === 'gap' && p.text === ',' && isNumber(between[i - 1]!) && isNumber(between[i + 1]!));
-  const spaced = between.some((p, i) => p.kind === 'gap' && !/[,|│]/.test(p.text) && isNumber(between[i - 1]!) && isNumber(between[i + 1]!));
-  if (tight > 0 && spaced) return { ok: false, key: 'input.mixedSeparators', vars: { text: `${between[tight - 1]!.text},${between[tight + 1]!.text}` } };
+  const tight = between.findIndex(
+    (p, i) => p.kind === 'gap' && p.text === ',' && isNumber(between[i - 1]!) && isNumber(between[i + 1]!),
+  );
+  const spaced = between.some(
+    (p, i) => p.kind === 'gap' && !/[,|│]/.test(p.text) && isNumber(between[i - 1]!) && isNumber(between[i + 1]!),
+  );
+  if (tight > 0 && spaced)
+    return {
+      ok: false,
+      key: 'input.mixedSeparators',
+      vars: { text: `${between[tight - 1]!.text},${between[tight + 1]!.text}` },
+    };
   // `1,,2` or `1 ; ; 2`: a number left out, most likely; never read as if the separators were one
-  const previous = (i: number) => between.slice(0, i).reverse().find((q) => q.kind !== 'gap');
-  const empty = between.findIndex((p, i) => (p.kind === 'gap' && /,[^\S\n]*,/.test(p.text)) || (p.text === ';' && previous(i)?.text === ';'));
+  const previous = (i: number) =>
+    between
+      .slice(0, i)
+      .reverse()
+      .find((q) => q.kind !== 'gap');
+  const empty = between.findIndex(
+    (p, i) => (p.kind === 'gap' && /,[^\S\n]*,/.test(p.text)) || (p.text === ';' && previous(i)?.text === ';'),
+  );
   if (empty > 0) {
     const before = between.slice(0, empty).reverse().find(isNumber)!.text;
     const after = between.slice(empty).find(isNumber)!.text;
-    return { ok: false, key: 'input.emptyEntry', vars: { before, after, text: pieces.slice(first, last + 1).map((p) => p.text).join('').slice(0, 40) } };
+    return {
+      ok: false,
+      key: 'input.emptyEntry',
+      vars: {
+        before,
+        after,
+        text: pieces
+          .slice(first, last + 1)
+          .map((p) => p.text)
+          .join('')
+          .slice(0, 40),
+      },
+    };
   }
 
   const values: number[] = [];
@@ -170,9 +227,17 @@ export function shortNumber(x: number, lang: Lang): string {
   return formatNumber(x, lang, decimalsFor(x, 6), 'scientific');
 }
 
-/** How the text was read, for a message: `1 | 0` (at most 20 numbers), signs as typed: `-0,14` read in English is `−0 | 14`. */
+/**
+ * How the text was read, for a message: `1 | 0` (at most 20 numbers), signs as typed: `-0,14` read in English is `−0 |
+ * 14`.
+ */
 function readAs(values: readonly number[], lang: Lang): string {
-  return values.slice(0, 20).map((x) => (Object.is(x, -0) ? '−0' : shortNumber(x, lang))).join(' | ') + (values.length > 20 ? ' | …' : '');
+  return (
+    values
+      .slice(0, 20)
+      .map((x) => (Object.is(x, -0) ? '−0' : shortNumber(x, lang)))
+      .join(' | ') + (values.length > 20 ? ' | …' : '')
+  );
 }
 
 /**
@@ -185,7 +250,16 @@ const NOISE = 1e-14;
 /** What a numbers field shows: reads back as the same numbers (ASCII minus, so that it can be typed). */
 export function fieldText(values: readonly number[], lang: Lang, digits: number): string {
   const noise = NOISE * Math.max(...values.map(Math.abs));
-  return values.map((x) => formatNumber(x, lang, fieldDecimals(x, digits), Math.abs(x) > noise || typedLooking(x) ? 'scientific' : 'zero').replace('−', '-')).join(lang === 'fr' ? ' ; ' : ', ');
+  return values
+    .map((x) =>
+      formatNumber(
+        x,
+        lang,
+        fieldDecimals(x, digits),
+        Math.abs(x) > noise || typedLooking(x) ? 'scientific' : 'zero',
+      ).replace('−', '-'),
+    )
+    .join(lang === 'fr' ? ' ; ' : ', ');
 }
 
 /**
@@ -209,10 +283,18 @@ export function parseNumbers(text: string, count: number, lang: Lang): ParseResu
   if ('ok' in reading) return reading;
   const { values } = reading;
   if (values.length === count) return { ok: true, values };
-  if (values.length === 0) return { ok: false, key: count === 1 ? 'input.emptyOne' : 'input.empty', vars: { expected: count } };
+  if (values.length === 0)
+    return { ok: false, key: count === 1 ? 'input.emptyOne' : 'input.empty', vars: { expected: count } };
   // `0,3; 0,2` in English: a decimal comma, most likely; the message says how to write it
   const comma = lang === 'en' && /\d,\d/.test(text);
-  const key = count === 1 ? (comma ? 'input.wrongCountOneComma' : 'input.wrongCountOne') : comma ? 'input.wrongCountComma' : 'input.wrongCount';
+  const key =
+    count === 1
+      ? comma
+        ? 'input.wrongCountOneComma'
+        : 'input.wrongCountOne'
+      : comma
+        ? 'input.wrongCountComma'
+        : 'input.wrongCount';
   return { ok: false, key, vars: { expected: count, count: values.length, read: readAs(values, lang) } };
 }
 
@@ -228,7 +310,10 @@ export interface WholeMatrix {
    */
   readonly count: number;
   readonly order: MatrixOrder;
-  /** 'named': the text names a layout (`name`); 'nested': it gives its rows; 'lecture': a flat list, read as the lecture writes; 'chosen': the reader chose. */
+  /**
+   * 'named': the text names a layout (`name`); 'nested': it gives its rows; 'lecture': a flat list, read as the lecture
+   * writes; 'chosen': the reader chose.
+   */
   readonly why: 'named' | 'nested' | 'lecture' | 'chosen';
   readonly name: string | null;
 }
@@ -240,13 +325,20 @@ export type MatrixParse =
 
 /** Names in a text that tell a flat list's order: code that stores matrices column by column, or takes rows. */
 const COLUMN_NAMES: readonly [RegExp, (m: RegExpMatchArray) => string][] = [
-  [/\belements\b/, () => '.elements'], [/\bfromValues\b/, () => 'fromValues'], [/\bfromArray\b/, () => 'fromArray()'],
-  [/\btoArray\b/, () => 'toArray()'], [/\bmat([34])\s*\(/, (m) => `mat${m[1]}(…)`], [/\bFloat(32|64)Array\b/, (m) => `Float${m[1]}Array`],
+  [/\belements\b/, () => '.elements'],
+  [/\bfromValues\b/, () => 'fromValues'],
+  [/\bfromArray\b/, () => 'fromArray()'],
+  [/\btoArray\b/, () => 'toArray()'],
+  [/\bmat([34])\s*\(/, (m) => `mat${m[1]}(…)`],
+  [/\bFloat(32|64)Array\b/, (m) => `Float${m[1]}Array`],
 ];
 const ROW_NAMES: readonly [RegExp, (m: RegExpMatchArray) => string][] = [[/\.set\s*\(/, () => 'set(…)']];
 
 function namedOrder(text: string): { order: MatrixOrder; name: string } | null {
-  for (const [order, names] of [['columns', COLUMN_NAMES], ['rows', ROW_NAMES]] as const) {
+  for (const [order, names] of [
+    ['columns', COLUMN_NAMES],
+    ['rows', ROW_NAMES],
+  ] as const) {
     for (const [pattern, name] of names) {
       const m = text.slice(0, MAX_CHARS).match(pattern);
       if (m) return { order, name: name(m) };
@@ -274,14 +366,21 @@ export function parseMatrix(text: string, size: 3 | 4, lang: Lang, order?: Matri
   if (height === 0 || (size === 3 && width !== height)) {
     return values.length === 0
       ? { ok: false, key: 'input.empty', vars: { expected: size } }
-      : { ok: false, key: size === 3 ? 'input.wrongCountMatrix3' : 'input.wrongCountMatrix4', vars: { count: values.length, read: readAs(values, lang) } };
+      : {
+          ok: false,
+          key: size === 3 ? 'input.wrongCountMatrix3' : 'input.wrongCountMatrix4',
+          vars: { count: values.length, read: readAs(values, lang) },
+        };
   }
   const named = namedOrder(normalize(text));
   const nested = rowCounts.length === height && rowCounts.every((k) => k === width);
-  const how: Pick<WholeMatrix, 'order' | 'why' | 'name'> = order ? { order, why: 'chosen', name: null }
-    : named ? { ...named, why: 'named' }
-    : { order: 'rows', why: nested ? 'nested' : 'lecture', name: null };
-  const at = (r: number, c: number) => (r < height && c < width ? values[how.order === 'rows' ? r * width + c : c * height + r]! : r === c ? 1 : 0);
+  const how: Pick<WholeMatrix, 'order' | 'why' | 'name'> = order
+    ? { order, why: 'chosen', name: null }
+    : named
+      ? { ...named, why: 'named' }
+      : { order: 'rows', why: nested ? 'nested' : 'lecture', name: null };
+  const at = (r: number, c: number) =>
+    r < height && c < width ? values[how.order === 'rows' ? r * width + c : c * height + r]! : r === c ? 1 : 0;
   const rows = Array.from({ length: size }, (_, r) => Array.from({ length: size }, (_, c) => at(r, c)));
   return { ok: true, kind: 'whole', whole: { rows, count: values.length, ...how } };
 }
@@ -293,17 +392,29 @@ export function parseMatrix(text: string, size: 3 | 4, lang: Lang, order?: Matri
  * `convert`, an angle marked with the other unit (`1.5708 rad`, `pi/2 rad` in degrees, `90°` in
  * radians) is taken, converted (a bare `pi/2` in degrees is still asked about: a slip, most likely).
  */
-export function parseAngle(text: string, lang: Lang, unit: AngleUnit, convert = false): { readonly ok: true; readonly deg: number; readonly reduced?: true } | ParseError {
+export function parseAngle(
+  text: string,
+  lang: Lang,
+  unit: AngleUnit,
+  convert = false,
+): { readonly ok: true; readonly deg: number; readonly reduced?: true } | ParseError {
   let plain = normalize(text).trim();
   if (lang === 'fr') plain = frenchDecimalCommas(plain);
-  const m = /^([+-]?)\s*((?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?)?\s*\*?\s*(pi|π)?\s*(?:\/\s*(\d+))?\s*(°|deg|rad)?$/i.exec(plain);
+  const m =
+    /^([+-]?)\s*((?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?)?\s*\*?\s*(pi|π)?\s*(?:\/\s*(\d+))?\s*(°|deg|rad)?$/i.exec(
+      plain,
+    );
   if (!m || (m[2] === undefined && m[3] === undefined) || Number(m[4] ?? 1) === 0) {
     if (plain === '') return { ok: false, key: 'input.emptyOne', vars: {} };
     const list = parseNumbers(text, 1, lang); // a wrong count says how it was read: `1,5` in English is two numbers
     if (!list.ok && (list.key === 'input.wrongCountOne' || list.key === 'input.wrongCountOneComma')) return list;
-    return { ok: false, key: unit === 'rad' ? 'input.invalidRadians' : 'input.invalidNumber', vars: { text: text.trim().slice(0, 30) } };
+    return {
+      ok: false,
+      key: unit === 'rad' ? 'input.invalidRadians' : 'input.invalidNumber',
+      vars: { text: text.trim().slice(0, 30) },
+    };
   }
-  const value = (m[1] === '-' ? -1 : 1) * Number(m[2] ?? 1) * (m[3] ? Math.PI : 1) / Number(m[4] ?? 1);
+  const value = ((m[1] === '-' ? -1 : 1) * Number(m[2] ?? 1) * (m[3] ? Math.PI : 1)) / Number(m[4] ?? 1);
   if (!Number.isFinite(value)) return { ok: false, key: 'input.notFinite', vars: { text: text.trim().slice(0, 30) } };
   const radians = m[3] !== undefined || m[5]?.toLowerCase() === 'rad';
   const degrees = m[5] === '°' || m[5]?.toLowerCase() === 'deg';
@@ -315,8 +426,21 @@ export function parseAngle(text: string, lang: Lang, unit: AngleUnit, convert = 
   };
   if (convert && unit === 'deg' && m[5]?.toLowerCase() === 'rad') return fromRadians();
   if (convert && unit === 'rad' && degrees) return { ok: true, deg: value };
-  const expression = text.trim().replace(/\s*(°|deg|rad)$/i, '').slice(0, 30);
-  if (unit === 'deg' && radians) return { ok: false, key: 'input.radiansInDegrees', vars: { text: expression, deg: shortNumber((value * 180) / Math.PI, lang) } };
-  if (unit === 'rad' && degrees) return { ok: false, key: 'input.degreesInRadians', vars: { text: expression, rad: shortNumber((value * Math.PI) / 180, lang) } };
+  const expression = text
+    .trim()
+    .replace(/\s*(°|deg|rad)$/i, '')
+    .slice(0, 30);
+  if (unit === 'deg' && radians)
+    return {
+      ok: false,
+      key: 'input.radiansInDegrees',
+      vars: { text: expression, deg: shortNumber((value * 180) / Math.PI, lang) },
+    };
+  if (unit === 'rad' && degrees)
+    return {
+      ok: false,
+      key: 'input.degreesInRadians',
+      vars: { text: expression, rad: shortNumber((value * Math.PI) / 180, lang) },
+    };
   return unit === 'rad' ? fromRadians() : { ok: true, deg: value };
 }

@@ -11,7 +11,11 @@ export interface Playback {
 
 export const REDUCED_STEP = 0.25;
 
-export function playback(o: { durationMs: number; onValue: (t: number) => void; onPlaying: (playing: boolean) => void }): Playback {
+export function playback(o: {
+  durationMs: number;
+  onValue: (t: number) => void;
+  onPlaying: (playing: boolean) => void;
+}): Playback {
   let timer: number | null = null;
   let frame: number | null = null;
   const reduced = () => window.matchMedia('(prefers-reduced-motion: reduce)').matches;
@@ -23,7 +27,9 @@ export function playback(o: { durationMs: number; onValue: (t: number) => void; 
     if (was) o.onPlaying(false);
   };
   return {
-    get playing() { return frame !== null || timer !== null; },
+    get playing() {
+      return frame !== null || timer !== null;
+    },
     stop,
     start(from) {
       stop();
@@ -33,7 +39,10 @@ export function playback(o: { durationMs: number; onValue: (t: number) => void; 
         const step = (t: number) => {
           o.onValue(t);
           if (t >= 1) return stop();
-          timer = window.setTimeout(() => step(Math.min(1, (Math.floor(t / REDUCED_STEP + 1e-9) + 1) * REDUCED_STEP)), o.durationMs / 4);
+          timer = window.setTimeout(
+            () => step(Math.min(1, (Math.floor(t / REDUCED_STEP + 1e-9) + 1) * REDUCED_STEP)),
+            o.durationMs / 4,
+          );
         };
         step(t0);
         return;

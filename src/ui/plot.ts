@@ -53,7 +53,8 @@ function tickDecimals(splits: readonly number[]): number {
 
 /** Index of the sample nearest x (xs ascending). */
 function nearestIndex(xs: readonly number[], x: number): number {
-  let lo = 0, hi = xs.length - 1;
+  let lo = 0,
+    hi = xs.length - 1;
   while (hi - lo > 1) {
     const mid = (lo + hi) >> 1;
     if (xs[mid]! <= x) lo = mid;
@@ -67,7 +68,8 @@ function valueAt(xs: readonly number[], ys: readonly (number | null)[], x: numbe
   if (xs.length === 0) return null;
   const i = nearestIndex(xs, x);
   const j = xs[i]! <= x ? Math.min(i + 1, xs.length - 1) : Math.max(i - 1, 0);
-  const a = ys[i], b = ys[j];
+  const a = ys[i],
+    b = ys[j];
   if (a === null || a === undefined) return null;
   if (b === null || b === undefined || i === j) return a;
   return a + ((b - a) * (x - xs[i]!)) / (xs[j]! - xs[i]!);
@@ -86,14 +88,21 @@ export function plot(o: PlotOptions): Plot {
   const height = o.height ?? 180;
   const headingId = `plot-${Math.random().toString(36).slice(2, 9)}`;
   const host = h('div', { class: 'plot-host', style: `min-height: ${height + 40}px` });
-  const el = h('figure', { class: 'plot', 'aria-labelledby': headingId }, h('figcaption', { id: headingId, class: 'plot-title', text: o.title }), host);
+  const el = h(
+    'figure',
+    { class: 'plot', 'aria-labelledby': headingId },
+    h('figcaption', { id: headingId, class: 'plot-title', text: o.title }),
+    host,
+  );
   let data: Data = [[]];
   let cursorX = 0;
   let legendIdx = -1; // the sample the legend shows while not hovering (-1: to be set again)
   let chart: uPlot | null = null;
   let width = 0;
   const line = h('div', { class: 'plot-cursor', 'aria-hidden': 'true' });
-  const dots = o.series.map((s) => h('div', { class: 'plot-dot', 'aria-hidden': 'true', style: `background: ${s.color}` }));
+  const dots = o.series.map((s) =>
+    h('div', { class: 'plot-dot', 'aria-hidden': 'true', style: `background: ${s.color}` }),
+  );
 
   const number = (x: number, digits: number) => formatNumber(x, o.lang, digits);
   const placeCursor = () => {
@@ -124,35 +133,60 @@ export function plot(o: PlotOptions): Plot {
     const grid = style.getPropertyValue('--line').trim() || '#d9d9d3';
     const font = '12px system-ui, sans-serif';
     const axis = (label: string, size: number): uPlot.Axis => ({
-      label, stroke: ink, font, labelFont: font, labelSize: 16, size,
-      grid: { stroke: grid, width: 1 }, ticks: { stroke: grid, width: 1 },
+      label,
+      stroke: ink,
+      font,
+      labelFont: font,
+      labelSize: 16,
+      size,
+      grid: { stroke: grid, width: 1 },
+      ticks: { stroke: grid, width: 1 },
       values: (_u, splits) => splits.map((v) => number(v, tickDecimals(splits))),
     });
     const [lo, hi] = o.yRange ?? [Infinity, -Infinity];
     width = Math.floor(host.clientWidth);
-    chart = new U({
-      width: Math.max(200, width), height,
-      scales: {
-        x: { time: false },
-        y: { range: (_u, min, max) => {
-          const a = Math.min(min, lo), b = Math.max(max, hi);
-          const pad = (b - a || Math.abs(a) || 1) * 0.06;
-          return [a - pad, b + pad];
-        } },
+    chart = new U(
+      {
+        width: Math.max(200, width),
+        height,
+        scales: {
+          x: { time: false },
+          y: {
+            range: (_u, min, max) => {
+              const a = Math.min(min, lo),
+                b = Math.max(max, hi);
+              const pad = (b - a || Math.abs(a) || 1) * 0.06;
+              return [a - pad, b + pad];
+            },
+          },
+        },
+        axes: [axis(o.xLabel, 34), axis(o.yLabel, 50)],
+        series: [
+          { label: o.xLabel, value: (_u, v) => (v === null ? '—' : number(v, 2)) },
+          ...o.series.map((s): uPlot.Series => ({
+            label: s.label,
+            stroke: s.color,
+            width: 2,
+            points: { show: false },
+            spanGaps: false,
+            ...(s.dash ? { dash: [...s.dash] } : {}),
+            value: (_u, v) => (v === null || !Number.isFinite(v) ? '—' : number(v, o.digits)),
+          })),
+        ],
+        cursor: { points: { size: 7 }, drag: { x: false, y: false } },
+        legend: { live: true, markers: { fill: (_u, i) => o.series[i - 1]?.color ?? ink } },
+        hooks: {
+          setCursor: [
+            () => {
+              legendIdx = -1;
+              placeCursor();
+            },
+          ],
+        }, // the pointer moved or left: the legend is set again
       },
-      axes: [axis(o.xLabel, 34), axis(o.yLabel, 50)],
-      series: [
-        { label: o.xLabel, value: (_u, v) => (v === null ? '—' : number(v, 2)) },
-        ...o.series.map((s): uPlot.Series => ({
-          label: s.label, stroke: s.color, width: 2, points: { show: false }, spanGaps: false,
-          ...(s.dash ? { dash: [...s.dash] } : {}),
-          value: (_u, v) => (v === null || !Number.isFinite(v) ? '—' : number(v, o.digits)),
-        })),
-      ],
-      cursor: { points: { size: 7 }, drag: { x: false, y: false } },
-      legend: { live: true, markers: { fill: (_u, i) => o.series[i - 1]?.color ?? ink } },
-      hooks: { setCursor: [() => { legendIdx = -1; placeCursor(); }] }, // the pointer moved or left: the legend is set again
-    }, data, host);
+      data,
+      host,
+    );
     host.style.minHeight = '';
     const wrap = chart.root.querySelector('.u-wrap');
     wrap?.setAttribute('role', 'img');
@@ -170,11 +204,14 @@ export function plot(o: PlotOptions): Plot {
     chart.setSize({ width: Math.max(200, width), height });
     placeCursor();
   }).observe(host);
-  new IntersectionObserver((entries, observer) => {
-    if (!entries.some((e) => e.isIntersecting)) return;
-    observer.disconnect();
-    void loadLibrary().then(create);
-  }, { rootMargin: '300px' }).observe(host);
+  new IntersectionObserver(
+    (entries, observer) => {
+      if (!entries.some((e) => e.isIntersecting)) return;
+      observer.disconnect();
+      void loadLibrary().then(create);
+    },
+    { rootMargin: '300px' },
+  ).observe(host);
 
   return {
     el,

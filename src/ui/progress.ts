@@ -1,7 +1,8 @@
 /**
  * The exercises' progress, kept in the browser (localStorage): which exercise ids were solved and for
  * which seeds, and the work by id and seed (the fields' texts, with the language they were typed in,
- * the hints shown and whether the solution was open). A storage that is missing, blocked (a sandboxed iframe, a private window) or holds
+ * the hints shown and whether the solution was open). A storage that is missing, blocked (a sandboxed iframe, a private
+ * window) or holds
  * something else is an empty record: nothing here ever throws. Imports no engine: the gallery uses it.
  */
 import { h, setText } from './dom';
@@ -20,8 +21,14 @@ export interface Work {
 
 /** A work record as stored: the texts cut short, the hints a small count, the solution a flag. */
 function cleanWork(w: Record<string, unknown> & { lang: string; fields: string[] }): Work {
-  const hints = typeof w.hints === 'number' && Number.isInteger(w.hints) && w.hints > 0 ? Math.min(w.hints, 20) : undefined;
-  return { lang: w.lang, fields: w.fields.map((f) => f.slice(0, MAX_TEXT)), ...(hints ? { hints } : {}), ...(w.solution === true ? { solution: true } : {}) };
+  const hints =
+    typeof w.hints === 'number' && Number.isInteger(w.hints) && w.hints > 0 ? Math.min(w.hints, 20) : undefined;
+  return {
+    lang: w.lang,
+    fields: w.fields.map((f) => f.slice(0, MAX_TEXT)),
+    ...(hints ? { hints } : {}),
+    ...(w.solution === true ? { solution: true } : {}),
+  };
 }
 
 export interface Progress {
@@ -63,7 +70,12 @@ function clean(raw: unknown): Progress {
   const work: Record<string, Work> = {};
   if (isRecord(raw.work)) {
     for (const [key, w] of Object.entries(raw.work)) {
-      if (isRecord(w) && typeof w.lang === 'string' && Array.isArray(w.fields) && w.fields.every((f) => typeof f === 'string')) {
+      if (
+        isRecord(w) &&
+        typeof w.lang === 'string' &&
+        Array.isArray(w.fields) &&
+        w.fields.every((f) => typeof f === 'string')
+      ) {
         work[key] = cleanWork(w as typeof w & { lang: string; fields: string[] });
       }
     }
@@ -110,12 +122,16 @@ export function progressStore(store: Store | null = defaultStore()): ProgressSto
     },
     solvedCount(ids, seed) {
       const { solved } = read();
-      return [...new Set(ids)].filter((id) => (seed === undefined ? (solved[id]?.length ?? 0) > 0 : solved[id]?.includes(seed) === true)).length;
+      return [...new Set(ids)].filter((id) =>
+        seed === undefined ? (solved[id]?.length ?? 0) > 0 : solved[id]?.includes(seed) === true,
+      ).length;
     },
     saveWork(id, seed, work) {
       const p = read();
       const key = `${id}@${seed}`;
-      const rest = Object.entries(p.work).filter(([k]) => k !== key).slice(-(MAX_WORK - 1));
+      const rest = Object.entries(p.work)
+        .filter(([k]) => k !== key)
+        .slice(-(MAX_WORK - 1));
       write({ ...p, work: Object.fromEntries([...rest, [key, cleanWork({ ...work, fields: [...work.fields] })]]) });
     },
     work: (id, seed) => read().work[`${id}@${seed}`] ?? null,
@@ -136,7 +152,10 @@ const CONFIRM_MS = 4000;
  * A Reset button that asks first, by keyboard too: the first press turns it into "Really reset?"
  * for a few seconds, a second press resets. (No window.confirm: it blocks, and embeds may forbid it.)
  */
-export function resetButton(labels: { readonly reset: string; readonly confirm: string; readonly done: string }, onReset: () => void): HTMLElement {
+export function resetButton(
+  labels: { readonly reset: string; readonly confirm: string; readonly done: string },
+  onReset: () => void,
+): HTMLElement {
   const button = h('button', { type: 'button', class: 'quiet reset-progress', text: labels.reset });
   const status = h('span', { class: 'copy-status', role: 'status' });
   let timer: number | undefined;

@@ -3,7 +3,9 @@ import { quat, vec3, type Quat, type Vec3 } from '../math';
 
 const DEG = Math.PI / 180;
 
-/** q's own axis, its first non-zero component positive (so that q and −q share it); `fallback` when q has none (θ = 0). */
+/**
+ * q's own axis, its first non-zero component positive (so that q and −q share it); `fallback` when q has none (θ = 0).
+ */
 export function axisOf(q: Quat, fallback: Vec3): Vec3 {
   const s: Vec3 = [q[0], q[1], q[2]];
   if (s.every((x) => x === 0)) return fallback;
@@ -11,7 +13,10 @@ export function axisOf(q: Quat, fallback: Vec3): Vec3 {
   return n.find((x) => x !== 0)! > 0 ? n : (n.map((x) => -x + 0) as unknown as Vec3); // + 0: no −0
 }
 
-/** θ in degrees, in [−360°, 360°], such that q normalized is (n sin(θ/2), cos(θ/2)) with n = ±axis (q's own axis up to sign). */
+/**
+ * θ in degrees, in [−360°, 360°], such that q normalized is (n sin(θ/2), cos(θ/2)) with n = ±axis (q's own axis up to
+ * sign).
+ */
 export function angleAboutDeg(q: Quat, axis: Vec3): number {
   const u = quat.normalize(q);
   const s: Vec3 = [u[0], u[1], u[2]];

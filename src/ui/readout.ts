@@ -60,9 +60,13 @@ export function matrixReadout(t: Translate, lang: Lang, onLayout: (layout: Layou
   const code = h('pre', { class: 'matrix-code', tabindex: 0 });
   const why = h('p', { class: 'why' });
   const copy = copyButton(t, () => code.textContent ?? '', '');
-  const el = h('div', { class: 'readout' },
+  const el = h(
+    'div',
+    { class: 'readout' },
     h('div', { class: 'segments', role: 'group', 'aria-label': t('readout.layout') }, ...buttons),
-    code, h('div', { class: 'readout-foot' }, why, copy.el));
+    code,
+    h('div', { class: 'readout-foot' }, why, copy.el),
+  );
   return {
     el,
     set(rows, layout) {

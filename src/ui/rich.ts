@@ -8,8 +8,7 @@ import { h } from './dom';
 import { formula, loadKatex } from './formula';
 
 export type RichPiece =
-  | { readonly kind: 'text'; readonly text: string }
-  | { readonly kind: 'inline' | 'display'; readonly tex: string };
+  { readonly kind: 'text'; readonly text: string } | { readonly kind: 'inline' | 'display'; readonly tex: string };
 
 /**
  * The pieces of a text, in order. A `$` with no closing partner stays in the prose, as typed; an
@@ -19,7 +18,8 @@ export function splitRich(text: string): RichPiece[] {
   const pieces: RichPiece[] = [];
   const push = (piece: RichPiece) => {
     const last = pieces[pieces.length - 1];
-    if (piece.kind === 'text' && last?.kind === 'text') pieces[pieces.length - 1] = { kind: 'text', text: last.text + piece.text };
+    if (piece.kind === 'text' && last?.kind === 'text')
+      pieces[pieces.length - 1] = { kind: 'text', text: last.text + piece.text };
     else if (piece.kind !== 'text' || piece.text !== '') pieces.push(piece);
   };
   const pattern = /\$\$([^$]+)\$\$|\$([^$]+)\$/g;

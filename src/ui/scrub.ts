@@ -25,10 +25,21 @@ export function scrubber(o: {
   durationMs?: number;
   onT: (t: number) => void;
 }): Scrubber {
-  const tSlider = slider({ label: o.label ?? o.t('shared.t'), name: 't', min: 0, max: 1, step: 0.01, unit: '', digits: 2, t: o.t, lang: o.lang, onInput: (value) => {
-    player.stop();
-    o.onT(value);
-  } });
+  const tSlider = slider({
+    label: o.label ?? o.t('shared.t'),
+    name: 't',
+    min: 0,
+    max: 1,
+    step: 0.01,
+    unit: '',
+    digits: 2,
+    t: o.t,
+    lang: o.lang,
+    onInput: (value) => {
+      player.stop();
+      o.onT(value);
+    },
+  });
   const playButton = h('button', { type: 'button', class: 'primary', text: o.playLabel });
   const player = playback({
     durationMs: o.durationMs ?? 2500,

@@ -1,6 +1,12 @@
-/** Numbers and matrices written as TeX for the formulas (pure: no DOM, unit-tested). In TeX math, `-` is set as a minus sign. */
+/**
+ * Numbers and matrices written as TeX for the formulas (pure: no DOM, unit-tested). In TeX math, `-` is set as a minus
+ * sign.
+ */
 
-/** A number for TeX: fixed decimals, a decimal comma `{,}` in French; with `small: 'scientific'`, a tiny non-zero value as m × 10ⁿ, not 0. */
+/**
+ * A number for TeX: fixed decimals, a decimal comma `{,}` in French; with `small: 'scientific'`, a tiny non-zero value
+ * as m × 10ⁿ, not 0.
+ */
 export function texNumber(x: number, lang: 'fr' | 'en', digits = 3, small: 'zero' | 'scientific' = 'zero'): string {
   if (small === 'scientific' && x !== 0 && Math.abs(x) < 0.5 * 10 ** -digits) {
     const [mantissa, exponent] = x.toExponential(2).split('e') as [string, string]; // as formatScientific: 9.999e−7 is 1.00 × 10⁻⁶
@@ -17,5 +23,9 @@ export function texMatrix(rows: readonly (readonly number[])[], lang: 'fr' | 'en
 
 /** A column vector (a point, a translation) as TeX. */
 export function texColumn(values: readonly number[], lang: 'fr' | 'en', digits = 3): string {
-  return texMatrix(values.map((x) => [x]), lang, digits);
+  return texMatrix(
+    values.map((x) => [x]),
+    lang,
+    digits,
+  );
 }

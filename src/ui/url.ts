@@ -14,7 +14,11 @@ export class ParamReader {
     const parsed = parseNumbers(text, count, 'en'); // URLs: dot decimals, commas between, whatever the page's language
     if (!parsed.ok || parsed.values.some((x) => x < min || x > max)) {
       const range = { min: codeNumber(min).replace('-', '−'), max: codeNumber(max).replace('-', '−') };
-      this.ignored.push({ name, reason: count === 1 ? { key: 'reason.number', vars: range } : { key: 'reason.numbers', vars: { count, ...range } } });
+      this.ignored.push({
+        name,
+        reason:
+          count === 1 ? { key: 'reason.number', vars: range } : { key: 'reason.numbers', vars: { count, ...range } },
+      });
       return [...fallback];
     }
     return parsed.values;

@@ -1,6 +1,17 @@
 /** Plain-DOM widgets, labelled and keyboard-usable; each keeps the last valid value on bad input. */
 import { h, setText, uid } from './dom';
-import { decimalsFor, exampleText, fieldDecimals, fieldText, parseAngle, parseMatrix, parseNumbers, shortNumber, type ParseError, type WholeMatrix } from './parse';
+import {
+  decimalsFor,
+  exampleText,
+  fieldDecimals,
+  fieldText,
+  parseAngle,
+  parseMatrix,
+  parseNumbers,
+  shortNumber,
+  type ParseError,
+  type WholeMatrix,
+} from './parse';
 import { wrapDeg } from './euler-params';
 import { looksLikeDegrees, nearFractionOfPi, piText } from './angle-units';
 import { formatAngle, formatNumber, type AngleUnit, type Lang, type MessageKey, type Translate } from '../i18n';
@@ -18,7 +29,15 @@ export interface Widget<T> {
  * goes as soon as the text being typed is valid (`clearWhenValid`), not on blur: a message vanishing on
  * blur moves what is under it between mousedown and mouseup, and the click (on Check) is lost.
  */
-function fieldMessage(field: HTMLInputElement, hints: readonly HTMLElement[] = []): { el: HTMLElement; error(text: string | null): void; note(text: string | null, action?: Action): void; clearWhenValid(valid: (text: string) => boolean): void } {
+function fieldMessage(
+  field: HTMLInputElement,
+  hints: readonly HTMLElement[] = [],
+): {
+  el: HTMLElement;
+  error(text: string | null): void;
+  note(text: string | null, action?: Action): void;
+  clearWhenValid(valid: (text: string) => boolean): void;
+} {
   const el = h('p', { class: 'field-error', id: uid('error'), 'aria-live': 'polite' });
   field.setAttribute('aria-describedby', [...hints.map((hint) => hint.id), el.id].join(' '));
   const show = (text: string | null, isError: boolean, action?: Action) => {
@@ -32,9 +51,10 @@ function fieldMessage(field: HTMLInputElement, hints: readonly HTMLElement[] = [
     if (text && isError) field.setAttribute('aria-invalid', 'true');
     else field.removeAttribute('aria-invalid');
   };
-  const clearWhenValid = (valid: (text: string) => boolean) => field.addEventListener('input', () => {
-    if (field.getAttribute('aria-invalid') === 'true' && valid(field.value)) show(null, true);
-  });
+  const clearWhenValid = (valid: (text: string) => boolean) =>
+    field.addEventListener('input', () => {
+      if (field.getAttribute('aria-invalid') === 'true' && valid(field.value)) show(null, true);
+    });
   return { el, error: (text) => show(text, true), note: (text, action) => show(text, false, action), clearWhenValid };
 }
 
@@ -48,7 +68,14 @@ interface Action {
  * A value read from a field: with `said`, what the reading did (a huge angle reduced), said instead of
  * the page's note; with `ask`, another reading the value looks like (90 typed in radians: 90°?), offered.
  */
-type Read = { readonly ok: true; readonly value: number; readonly said?: string; readonly ask?: { readonly text: string; readonly label: string; readonly value: number } } | { readonly ok: false; readonly message: string };
+type Read =
+  | {
+      readonly ok: true;
+      readonly value: number;
+      readonly said?: string;
+      readonly ask?: { readonly text: string; readonly label: string; readonly value: number };
+    }
+  | { readonly ok: false; readonly message: string };
 
 /** How a slider's field shows and reads its value; the value itself stays in the slider's units. */
 interface FieldCodec {
@@ -87,7 +114,15 @@ function numberCodec(o: SliderOptions): FieldCodec {
       const parsed = parseNumbers(text, 1, o.lang);
       if (!parsed.ok) return { ok: false, message: message(o.t, parsed) };
       const x = parsed.values[0]!;
-      if (x < min || x > max) return { ok: false, message: o.t('input.outOfRange', { value: shortNumber(x, o.lang), min: shortNumber(min, o.lang), max: shortNumber(max, o.lang) }) };
+      if (x < min || x > max)
+        return {
+          ok: false,
+          message: o.t('input.outOfRange', {
+            value: shortNumber(x, o.lang),
+            min: shortNumber(min, o.lang),
+            max: shortNumber(max, o.lang),
+          }),
+        };
       return { ok: true, value: x };
     },
     note: () => null,
@@ -95,15 +130,41 @@ function numberCodec(o: SliderOptions): FieldCodec {
 }
 
 /** A number: a slider and a text field kept in sync (keyboard: arrows, Page Up/Down on both). */
-export function slider(o: SliderOptions, codec: FieldCodec = numberCodec(o)): Widget<number> & { setRange(min: number, max: number): void } {
+export function slider(
+  o: SliderOptions,
+  codec: FieldCodec = numberCodec(o),
+): Widget<number> & { setRange(min: number, max: number): void } {
   const id = uid('slider');
-  const range = h('input', { type: 'range', id, min: o.min, max: o.max, step: o.step, name: o.name, 'aria-valuetext': '' });
-  const field = h('input', { type: 'text', inputmode: 'decimal', class: 'angle-field', 'aria-label': o.unit ? `${o.label} (${o.unit})` : `${o.label}, ${o.t('input.value')}`, autocomplete: 'off', spellcheck: 'false' });
+  const range = h('input', {
+    type: 'range',
+    id,
+    min: o.min,
+    max: o.max,
+    step: o.step,
+    name: o.name,
+    'aria-valuetext': '',
+  });
+  const field = h('input', {
+    type: 'text',
+    inputmode: 'decimal',
+    class: 'angle-field',
+    'aria-label': o.unit ? `${o.label} (${o.unit})` : `${o.label}, ${o.t('input.value')}`,
+    autocomplete: 'off',
+    spellcheck: 'false',
+  });
   const msg = fieldMessage(field);
   msg.clearWhenValid((text) => codec.read(text, min, max).ok);
-  const el = h('div', { class: 'angle' }, h('label', { for: id, text: o.label }), range, h('span', { class: 'angle-value' }, field, h('span', { text: o.unit, 'aria-hidden': 'true' })), msg.el);
+  const el = h(
+    'div',
+    { class: 'angle' },
+    h('label', { for: id, text: o.label }),
+    range,
+    h('span', { class: 'angle-value' }, field, h('span', { text: o.unit, 'aria-hidden': 'true' })),
+    msg.el,
+  );
   let current = 0;
-  let min = o.min, max = o.max;
+  let min = o.min,
+    max = o.max;
   let fromPage: number | undefined; // the value the page set during a commit, if it did
   const show = (x: number) => {
     current = x;
@@ -128,14 +189,17 @@ export function slider(o: SliderOptions, codec: FieldCodec = numberCodec(o)): Wi
     field.value = codec.text(current); // what the page made of it, e.g. 720° → 0°
     const note = typed.said ?? (fromPage === undefined ? null : codec.note(typed.value, fromPage, min, max));
     const { ask } = typed;
-    msg.note([note, ask?.text].filter((text) => text).join(' ') || null, ask && {
-      label: ask.label,
-      run: () => {
-        commit(ask.value);
-        field.value = codec.text(current);
-        msg.note(null);
+    msg.note(
+      [note, ask?.text].filter((text) => text).join(' ') || null,
+      ask && {
+        label: ask.label,
+        run: () => {
+          commit(ask.value);
+          field.value = codec.text(current);
+          msg.note(null);
+        },
       },
-    });
+    );
   });
   field.addEventListener('keydown', (e) => {
     const steps = { ArrowUp: 10, ArrowDown: -10, PageUp: 100, PageDown: -100 }[e.key];
@@ -152,8 +216,10 @@ export function slider(o: SliderOptions, codec: FieldCodec = numberCodec(o)): Wi
       show(x);
     },
     setRange(lo, hi) {
-      min = lo; max = hi;
-      range.min = String(lo); range.max = String(hi);
+      min = lo;
+      max = hi;
+      range.min = String(lo);
+      range.max = String(hi);
     },
   };
 }
@@ -163,7 +229,16 @@ export function slider(o: SliderOptions, codec: FieldCodec = numberCodec(o)): Wi
  * 'rad' the field shows and takes radians (`1.5708`, `pi/2`, `-π`) and its label says so. The field
  * takes any finite angle; what the page shows instead (720° as 0°) is said under it.
  */
-export function angleSlider(o: { label: string; name: string; minDeg: number; maxDeg: number; t: Translate; lang: Lang; unit?: AngleUnit; onInput: (deg: number) => void }): ReturnType<typeof slider> {
+export function angleSlider(o: {
+  label: string;
+  name: string;
+  minDeg: number;
+  maxDeg: number;
+  t: Translate;
+  lang: Lang;
+  unit?: AngleUnit;
+  onInput: (deg: number) => void;
+}): ReturnType<typeof slider> {
   const unit = o.unit ?? 'deg';
   // a plain number that looks like the other unit: 90 typed in radians (90°?), 3.1416 in degrees (π rad?)
   const otherUnit = (text: string, deg: number): { ask?: { text: string; label: string; value: number } } => {
@@ -177,25 +252,45 @@ export function angleSlider(o: { label: string; name: string; minDeg: number; ma
     const fraction = unit === 'deg' ? nearFractionOfPi(deg) : null;
     if (!fraction) return {};
     const vars = { pi: piText(fraction.k, fraction.n), deg: shortNumber((180 * fraction.k) / fraction.n, o.lang) };
-    return { ask: { text: o.t('input.meantRadians', vars), label: o.t('input.useRadians', vars), value: (180 * fraction.k) / fraction.n } };
+    return {
+      ask: {
+        text: o.t('input.meantRadians', vars),
+        label: o.t('input.useRadians', vars),
+        value: (180 * fraction.k) / fraction.n,
+      },
+    };
   };
   const angle = (deg: number) => formatAngle(deg, o.lang, unit, unit === 'deg' ? decimalsFor(deg, 2) : 2);
   const same = (a: number, b: number) => Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a));
-  return slider({ ...o, min: o.minDeg, max: o.maxDeg, step: 0.1, unit: unit === 'deg' ? '°' : 'rad', digits: 2 }, {
-    text: (deg) => (unit === 'deg' ? formatNumber(deg, o.lang, fieldDecimals(deg, 2)) : formatNumber((deg * Math.PI) / 180, o.lang, 4)).replace('−', '-'),
-    spoken: (deg) => formatAngle(deg, o.lang, unit, 1),
-    read(text) {
-      const parsed = parseAngle(text, o.lang, unit);
-      if (!parsed.ok) return { ok: false, message: message(o.t, parsed) };
-      const said = parsed.reduced ? o.t('input.sameAngle', { typed: `${text.trim().slice(0, 30)} rad`, shown: angle(parsed.deg) }) : undefined;
-      return { ok: true, value: parsed.deg, ...(said ? { said } : {}), ...otherUnit(text, parsed.deg) };
+  return slider(
+    { ...o, min: o.minDeg, max: o.maxDeg, step: 0.1, unit: unit === 'deg' ? '°' : 'rad', digits: 2 },
+    {
+      text: (deg) =>
+        (unit === 'deg'
+          ? formatNumber(deg, o.lang, fieldDecimals(deg, 2))
+          : formatNumber((deg * Math.PI) / 180, o.lang, 4)
+        ).replace('−', '-'),
+      spoken: (deg) => formatAngle(deg, o.lang, unit, 1),
+      read(text) {
+        const parsed = parseAngle(text, o.lang, unit);
+        if (!parsed.ok) return { ok: false, message: message(o.t, parsed) };
+        const said = parsed.reduced
+          ? o.t('input.sameAngle', { typed: `${text.trim().slice(0, 30)} rad`, shown: angle(parsed.deg) })
+          : undefined;
+        return { ok: true, value: parsed.deg, ...(said ? { said } : {}), ...otherUnit(text, parsed.deg) };
+      },
+      note(typed, shown, min, max) {
+        if (same(typed, shown)) return null;
+        if (same(wrapDeg(typed), shown)) return o.t('input.sameAngle', { typed: angle(typed), shown: angle(shown) });
+        return o.t('input.sameRotation', {
+          typed: angle(typed),
+          shown: angle(shown),
+          min: angle(min),
+          max: angle(max),
+        });
+      },
     },
-    note(typed, shown, min, max) {
-      if (same(typed, shown)) return null;
-      if (same(wrapDeg(typed), shown)) return o.t('input.sameAngle', { typed: angle(typed), shown: angle(shown) });
-      return o.t('input.sameRotation', { typed: angle(typed), shown: angle(shown), min: angle(min), max: angle(max) });
-    },
-  });
+  );
 }
 
 export interface NumbersFieldOptions {
@@ -211,9 +306,14 @@ export interface NumbersFieldOptions {
   readonly angleUnit?: AngleUnit;
   /** Angles typed with the other unit's mark (`1.5708 rad` in degrees, `90°` in radians) are taken, converted. */
   readonly otherUnit?: boolean;
-  /** The values a field takes, as the URL takes them (ParamReader.numbers' default): a typed state is a state a link can carry. */
+  /**
+   * The values a field takes, as the URL takes them (ParamReader.numbers' default): a typed state is a state a link can
+   * carry.
+   */
   readonly range?: readonly [number, number];
-  /** Returns an error message for values that parse but are not acceptable, a note on what was made of them, or null. */
+  /**
+   * Returns an error message for values that parse but are not acceptable, a note on what was made of them, or null.
+   */
   readonly onCommit: (values: number[]) => FieldAnswer;
 }
 
@@ -245,7 +345,12 @@ type Parsed<T> = { readonly ok: true; readonly value: T } | ParseError;
 const FIELD_RANGE: readonly [number, number] = [-1e6, 1e6];
 
 /** The error for the first value outside [min, max], or null; `shown` gives a value in the field's unit. */
-function outOfRange(values: readonly number[], range: readonly [number, number] = FIELD_RANGE, lang: Lang, shown = (x: number) => x): ParseError | null {
+function outOfRange(
+  values: readonly number[],
+  range: readonly [number, number] = FIELD_RANGE,
+  lang: Lang,
+  shown = (x: number) => x,
+): ParseError | null {
   const [min, max] = range;
   const outside = values.find((x) => x < min || x > max);
   if (outside === undefined) return null;
@@ -253,20 +358,45 @@ function outOfRange(values: readonly number[], range: readonly [number, number] 
   return { ok: false, key: 'input.outOfRange', vars: { value: text(outside), min: text(min), max: text(max) } };
 }
 
-/** The errors of a text that is numbers, only not as many as the field takes: a paste of some of them is part of what is being typed. */
-const COUNT_KEYS: ReadonlySet<MessageKey> = new Set<MessageKey>(['input.wrongCount', 'input.wrongCountComma', 'input.wrongCountOne', 'input.wrongCountOneComma',
-  'input.wrongCountMatrix3', 'input.wrongCountMatrix4', 'input.empty', 'input.emptyOne']);
+/**
+ * The errors of a text that is numbers, only not as many as the field takes: a paste of some of them is part of what is
+ * being typed.
+ */
+const COUNT_KEYS: ReadonlySet<MessageKey> = new Set<MessageKey>([
+  'input.wrongCount',
+  'input.wrongCountComma',
+  'input.wrongCountOne',
+  'input.wrongCountOneComma',
+  'input.wrongCountMatrix3',
+  'input.wrongCountMatrix4',
+  'input.empty',
+  'input.emptyOne',
+]);
 
 /** A text field of numbers: parsed on change or Enter, its error shown under it, the last valid value kept. */
-function textField<T>(label: string, o: { t: Translate; lang: Lang; digits?: number }, parse: (text: string) => Parsed<T>, onCommit: (value: T) => FieldAnswer, hint: HTMLElement | undefined,
-  numbers: (text: string) => readonly number[] | null): TextField {
+function textField<T>(
+  label: string,
+  o: { t: Translate; lang: Lang; digits?: number },
+  parse: (text: string) => Parsed<T>,
+  onCommit: (value: T) => FieldAnswer,
+  hint: HTMLElement | undefined,
+  numbers: (text: string) => readonly number[] | null,
+): TextField {
   const id = uid('numbers');
-  const field = h('input', { type: 'text', id, inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false', class: 'numbers-field' });
+  const field = h('input', {
+    type: 'text',
+    id,
+    inputmode: 'decimal',
+    autocomplete: 'off',
+    spellcheck: 'false',
+    class: 'numbers-field',
+  });
   const msg = fieldMessage(field, hint ? [hint] : []);
   msg.clearWhenValid((text) => parse(text).ok);
   const el = h('div', { class: 'numbers' }, h('label', { for: id, text: label }), field, hint, msg.el);
   let taken = ''; // the text last taken or shown: Enter fires a second, native change, which must not take it again
-  let shown: { readonly tokens: readonly string[]; readonly values: readonly number[] } | null = null; // what the field last wrote, value by value
+  // what the field last wrote, value by value
+  let shown: { readonly tokens: readonly string[]; readonly values: readonly number[] } | null = null;
   const separator = o.lang === 'fr' ? ' ; ' : ', '; // fieldText's
   field.addEventListener('change', () => {
     if (field.value === taken) return;
@@ -341,15 +471,25 @@ export function numbersField(o: NumbersFieldOptions): TextField {
       return { ok: true, value: rad ? values.map((x) => (x * 180) / Math.PI) : values };
     }
     if (!unit || list.key !== 'input.invalidNumber') return list;
-    const pieces = text.replace(/[[\](){}]/g, ' ').replace(/\s*([*/])\s*/g, '$1').replace(/(\d)\s+(?=pi|π)/gi, '$1').replace(/\s+(?=°|(?:deg|rad)(?![a-z]))/gi, '')
-      .split(o.lang === 'fr' ? /[\s;|]+|,(?=\s)/ : /[\s,;|]+/).filter((piece) => piece !== '');
+    const pieces = text
+      .replace(/[[\](){}]/g, ' ')
+      .replace(/\s*([*/])\s*/g, '$1')
+      .replace(/(\d)\s+(?=pi|π)/gi, '$1')
+      .replace(/\s+(?=°|(?:deg|rad)(?![a-z]))/gi, '')
+      .split(o.lang === 'fr' ? /[\s;|]+|,(?=\s)/ : /[\s,;|]+/)
+      .filter((piece) => piece !== '');
     const degrees: number[] = [];
     for (const piece of pieces) {
       const angle = parseAngle(piece, o.lang, unit, o.otherUnit);
       if (!angle.ok) return angle;
       degrees.push(angle.deg);
     }
-    if (degrees.length !== o.count) return { ok: false, key: 'input.wrongCount', vars: { expected: o.count, count: degrees.length, read: pieces.join(' | ') } };
+    if (degrees.length !== o.count)
+      return {
+        ok: false,
+        key: 'input.wrongCount',
+        vars: { expected: o.count, count: degrees.length, read: pieces.join(' | ') },
+      };
     return { ok: true, value: degrees };
   };
   const shown = (x: number) => (rad ? (x * Math.PI) / 180 : x);
@@ -357,14 +497,25 @@ export function numbersField(o: NumbersFieldOptions): TextField {
     const parsed = parse(text);
     return (parsed.ok && outOfRange(parsed.value, o.range, o.lang, shown)) || parsed;
   };
-  const hint = h('p', { class: 'hint', id: uid('hint'), text: rad ? o.t('input.radiansHint') : o.t('input.numbersHint', { example: exampleText(o.count, o.lang) }) });
+  const hint = h('p', {
+    class: 'hint',
+    id: uid('hint'),
+    text: rad ? o.t('input.radiansHint') : o.t('input.numbersHint', { example: exampleText(o.count, o.lang) }),
+  });
   const label = unit ? `${o.label} (${rad ? 'rad' : '°'})` : o.label;
   const field: TextField = textField(label, { ...o, digits: rad ? 4 : o.digits }, inRange, o.onCommit, hint, (text) => {
     const parsed = parse(text);
     return parsed.ok ? parsed.value.map(shown) : null; // in the field's unit, as `set` is given them
   });
   if (!rad) return field;
-  return { ...field, set: (valuesDeg: readonly number[], force?: boolean) => field.set(valuesDeg.map((x) => (x * Math.PI) / 180), force) };
+  return {
+    ...field,
+    set: (valuesDeg: readonly number[], force?: boolean) =>
+      field.set(
+        valuesDeg.map((x) => (x * Math.PI) / 180),
+        force,
+      ),
+  };
 }
 
 export interface MatrixFieldOptions {
@@ -383,14 +534,19 @@ export interface MatrixFieldOptions {
 function readAsKey(whole: WholeMatrix): MessageKey {
   const rows = whole.order === 'rows';
   switch (whole.why) {
-    case 'lecture': return 'input.readLecture';
-    case 'nested': return 'input.readNested';
-    case 'named': return rows ? 'input.readNamedRows' : 'input.readNamedColumns';
-    case 'chosen': return rows ? 'input.readChosenRows' : 'input.readChosenColumns';
+    case 'lecture':
+      return 'input.readLecture';
+    case 'nested':
+      return 'input.readNested';
+    case 'named':
+      return rows ? 'input.readNamedRows' : 'input.readNamedColumns';
+    case 'chosen':
+      return rows ? 'input.readChosenRows' : 'input.readChosenColumns';
   }
 }
 
-const close = (a: readonly (readonly number[])[], b: readonly (readonly number[])[]) => a.every((row, r) => row.every((x, c) => Math.abs(x - b[r]![c]!) <= 1e-9));
+const close = (a: readonly (readonly number[])[], b: readonly (readonly number[])[]) =>
+  a.every((row, r) => row.every((x, c) => Math.abs(x - b[r]![c]!) <= 1e-9));
 
 /**
  * A 3×3 or 4×4 matrix typed row by row, as the lecture writes it. Any row also takes a whole matrix
@@ -412,7 +568,15 @@ export function matrixField(o: MatrixFieldOptions): Widget<readonly (readonly nu
     if (!next) return;
     const { whole } = next;
     const completed = whole.count === 9 ? 'input.readLinear' : 'input.readAffine'; // into a 4×4
-    setText(readText, [o.t(readAsKey(whole), { count: whole.count, name: whole.name ?? '' }), whole.count > n * n ? o.t('input.readBlock') : whole.count < n * n ? o.t(completed) : ''].join(' ').trim());
+    setText(
+      readText,
+      [
+        o.t(readAsKey(whole), { count: whole.count, name: whole.name ?? '' }),
+        whole.count > n * n ? o.t('input.readBlock') : whole.count < n * n ? o.t(completed) : '',
+      ]
+        .join(' ')
+        .trim(),
+    );
     setText(readOther, o.t(whole.order === 'rows' ? 'input.readAsColumns' : 'input.readAsRows'));
   };
   const commit = (next: number[][]) => {
@@ -432,30 +596,46 @@ export function matrixField(o: MatrixFieldOptions): Widget<readonly (readonly nu
     }
     return error;
   };
-  const rows: TextField[] = draft.map((_, r) => textField(o.t('input.row', { n: r + 1 }), o, (text) => {
-    const read = parseMatrix(text, n, o.lang);
-    if (!read.ok) return read;
-    const parsed = read.kind === 'row' ? { ...read, values: rows[r]!.keep(text, read.values) } : read;
-    return outOfRange(parsed.kind === 'row' ? parsed.values : parsed.whole.rows.flat(), o.range, o.lang) ?? { ok: true, value: { parsed, text } };
-  }, ({ parsed, text }) => {
-    if (parsed.kind === 'whole') return takeWhole(r, text, parsed.whole);
-    showPaste(null);
-    const next = draft.map((row, i) => (i === r ? parsed.values : [...row]));
-    const error = commit(next);
-    if (error === null) draft = next;
-    return error;
-  }, undefined, (text) => {
-    const read = parseMatrix(text, n, o.lang);
-    return read.ok && read.kind === 'row' ? read.values : null;
-  }));
+  const rows: TextField[] = draft.map((_, r) =>
+    textField(
+      o.t('input.row', { n: r + 1 }),
+      o,
+      (text) => {
+        const read = parseMatrix(text, n, o.lang);
+        if (!read.ok) return read;
+        const parsed = read.kind === 'row' ? { ...read, values: rows[r]!.keep(text, read.values) } : read;
+        return (
+          outOfRange(parsed.kind === 'row' ? parsed.values : parsed.whole.rows.flat(), o.range, o.lang) ?? {
+            ok: true,
+            value: { parsed, text },
+          }
+        );
+      },
+      ({ parsed, text }) => {
+        if (parsed.kind === 'whole') return takeWhole(r, text, parsed.whole);
+        showPaste(null);
+        const next = draft.map((row, i) => (i === r ? parsed.values : [...row]));
+        const error = commit(next);
+        if (error === null) draft = next;
+        return error;
+      },
+      undefined,
+      (text) => {
+        const read = parseMatrix(text, n, o.lang);
+        return read.ok && read.kind === 'row' ? read.values : null;
+      },
+    ),
+  );
   // The line says how a whole matrix is read as soon as a row holds one, not when it is committed on blur:
   // appearing then, it would move what is under it between mousedown and mouseup, and the click is lost
-  rows.forEach((row, r) => row.el.addEventListener('input', (e) => {
-    const text = (e.target as HTMLInputElement).value;
-    const parsed = parseMatrix(text, n, o.lang);
-    if (parsed.ok && parsed.kind === 'whole') showPaste({ text, row: r, whole: parsed.whole });
-    else if (paste?.row === r) showPaste(null);
-  }));
+  rows.forEach((row, r) =>
+    row.el.addEventListener('input', (e) => {
+      const text = (e.target as HTMLInputElement).value;
+      const parsed = parseMatrix(text, n, o.lang);
+      if (parsed.ok && parsed.kind === 'whole') showPaste({ text, row: r, whole: parsed.whole });
+      else if (paste?.row === r) showPaste(null);
+    }),
+  );
   readOther.addEventListener('click', () => {
     if (!paste) return;
     const again = parseMatrix(paste.text, n, o.lang, paste.whole.order === 'rows' ? 'columns' : 'rows');
@@ -467,7 +647,8 @@ export function matrixField(o: MatrixFieldOptions): Widget<readonly (readonly nu
     el: h('fieldset', { class: 'matrix-field' }, legend, ...rows.map((row) => row.el), readLine, hint),
     set(matrix) {
       if (paste && committing) paste.shown = matrix;
-      else if (paste && !(paste.shown && close(matrix, paste.shown))) showPaste(null); // the fields no longer show the paste
+      // the fields no longer show the paste
+      else if (paste && !(paste.shown && close(matrix, paste.shown))) showPaste(null);
       draft = matrix.map((row) => [...row]);
       rows.forEach((row, r) => row.set(matrix[r]!));
     },
@@ -475,21 +656,33 @@ export function matrixField(o: MatrixFieldOptions): Widget<readonly (readonly nu
 }
 
 /** A labelled select whose options are values with display texts. */
-export function select<T extends string>(label: string, options: readonly { value: T; text: string; group?: string }[], onChange: (value: T) => void): Widget<T> {
+export function select<T extends string>(
+  label: string,
+  options: readonly { value: T; text: string; group?: string }[],
+  onChange: (value: T) => void,
+): Widget<T> {
   const id = uid('select');
   const el = h('select', { id });
   const groups = new Map<string, HTMLElement>();
   for (const option of options) {
-    const parent = option.group ? groups.get(option.group) ?? el.appendChild(h('optgroup', { label: option.group })) : el;
+    const parent = option.group
+      ? (groups.get(option.group) ?? el.appendChild(h('optgroup', { label: option.group })))
+      : el;
     if (option.group) groups.set(option.group, parent);
     parent.appendChild(h('option', { value: option.value, text: option.text }));
   }
   el.addEventListener('change', () => onChange(el.value as T));
-  return { el: h('div', { class: 'select' }, h('label', { for: id, text: label }), el), set: (value) => void (el.value = value) };
+  return {
+    el: h('div', { class: 'select' }, h('label', { for: id, text: label }), el),
+    set: (value) => void (el.value = value),
+  };
 }
 
 export function checkbox(label: string, onChange: (checked: boolean) => void): Widget<boolean> {
   const input = h('input', { type: 'checkbox', id: uid('check') });
   input.addEventListener('change', () => onChange(input.checked));
-  return { el: h('div', { class: 'check' }, input, h('label', { for: input.id, text: label })), set: (v) => void (input.checked = v) };
+  return {
+    el: h('div', { class: 'check' }, input, h('label', { for: input.id, text: label })),
+    set: (v) => void (input.checked = v),
+  };
 }

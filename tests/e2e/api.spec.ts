@@ -3,7 +3,10 @@ import { test, expect } from './fixtures';
 
 // TypeDoc's page has no <main>: its content column is .col-content.
 
-test('/api/ answers, lists the math namespaces, shows quat.multiply with its formula, links to the gallery', async ({ page, consoleErrors }) => {
+test('/api/ answers, lists the math namespaces, shows quat.multiply with its formula, links to the gallery', async ({
+  page,
+  consoleErrors,
+}) => {
   const response = await page.goto('api/');
   expect(response?.status()).toBe(200);
   await expect(page.getByRole('heading', { level: 1, name: 'Rotations in 3D — the math module' })).toBeVisible();

@@ -12,12 +12,19 @@ const DEFAULT_Q = '0,0,0.25881904510252074,0.9659258262890683'; // 30° about z,
 const urlParam = (page: Page, name: string) => new URL(page.url()).searchParams.get(name);
 
 test.describe('arcball', () => {
-  test('typed p₁ and p₂ are projected on the sphere or the hyperbola, with the rotation between; out of range is refused, the last kept', async ({ page, consoleErrors }) => {
+  test('typed p₁ and p₂ are projected on the sphere or the hyperbola, with the rotation between; out of range is refused, the last kept', async ({
+    page,
+    consoleErrors,
+  }) => {
     await page.goto('arcball/?lang=en');
     await type(page, 'p₁ (x, y)', '0.5, 0');
-    await expect(page.getByText('p₁: d = 0.5000, on the sphere (d < 1/√2): q = (0.5000, 0.0000, 0.8660)')).toBeVisible();
+    await expect(
+      page.getByText('p₁: d = 0.5000, on the sphere (d < 1/√2): q = (0.5000, 0.0000, 0.8660)'),
+    ).toBeVisible();
     await type(page, 'p₂ (x, y)', '1, 0');
-    await expect(page.getByText('p₂: d = 1.0000, on the hyperbola (d ≥ 1/√2): q = (1.0000, 0.0000, 0.5000)')).toBeVisible();
+    await expect(
+      page.getByText('p₂: d = 1.0000, on the hyperbola (d ≥ 1/√2): q = (1.0000, 0.0000, 0.5000)'),
+    ).toBeVisible();
     // q̂₁ = (½, 0, √3/2) at 30° from the screen, q̂₂ = (2, 0, 1)/√5 at 26.57°: 33.43° about y
     await expect(page.getByText('R turns q̂₁ to q̂₂: 33.43° about n = (0.0000, 1.0000, 0.0000).')).toBeVisible();
     await expect(page).toHaveURL(/p1=0\.5,0&p2=1,0/);
@@ -35,22 +42,29 @@ test.describe('arcball', () => {
     await expect(page.locator('main')).not.toContainText('shorter');
   });
 
-  test('at 1/√2 d is shown with the digits that keep it on its side; p₁ = p₂: R the identity; in French, longer too', async ({ page }) => {
+  test('at 1/√2 d is shown with the digits that keep it on its side; p₁ = p₂: R the identity; in French, longer too', async ({
+    page,
+  }) => {
     // just past 1/√2 = 0.70710678…: 0.7071 would read as below it
     await page.goto('arcball/?lang=en&p1=0.7071067812,0&p2=0.7071067812,0');
     await expect(page.getByText(/^p₁: d = 0\.70711, on the hyperbola .* ‖q‖ = 1, normalized/)).toBeVisible();
-    await expect(page.getByText('p₁ and p₂ project on the same direction (‖q̂₁ × q̂₂‖ ≤ 10⁻⁹): R is the identity.')).toBeVisible();
+    await expect(
+      page.getByText('p₁ and p₂ project on the same direction (‖q̂₁ × q̂₂‖ ≤ 10⁻⁹): R is the identity.'),
+    ).toBeVisible();
     await page.goto('arcball/?lang=fr');
     await expect(page.getByText(/‖q‖ = 1,0247 > 1/)).toBeVisible();
     await expect(page.getByText(/q y est plus long que 1/)).toBeVisible();
   });
 
-  test('a pointer drag on the object turns it: q and the URL change; a drag outside the ball turns the view, not q', async ({ page }) => {
+  test('a pointer drag on the object turns it: q and the URL change; a drag outside the ball turns the view, not q', async ({
+    page,
+  }) => {
     await page.goto('arcball/?lang=en');
     const box = (await page.locator('.viewport canvas').boundingBox())!;
     const q0 = await page.getByRole('textbox', { name: 'Orientation q (x, y, z, w)' }).inputValue();
     // near the ball's centre (the origin, at the view's centre), a little below it: on the object, off the handles
-    const x = box.x + box.width / 2, y = box.y + box.height / 2 + 30;
+    const x = box.x + box.width / 2,
+      y = box.y + box.height / 2 + 30;
     await page.mouse.move(x, y);
     await page.mouse.down();
     for (let i = 1; i <= 10; i++) await page.mouse.move(x + 8 * i, y - 3 * i);
@@ -75,7 +89,8 @@ test.describe('arcball', () => {
     let at: { x: number; y: number } | null = null;
     for (let dy = 0; dy <= 48 && !at; dy += 3) {
       await page.mouse.move(tag.x + tag.width / 2, tag.y + tag.height / 2 - dy);
-      if ((await page.locator('.viewport').evaluate((el) => (el as HTMLElement).style.cursor)) === 'grab') at = { x: tag.x + tag.width / 2, y: tag.y + tag.height / 2 - dy };
+      if ((await page.locator('.viewport').evaluate((el) => (el as HTMLElement).style.cursor)) === 'grab')
+        at = { x: tag.x + tag.width / 2, y: tag.y + tag.height / 2 - dy };
     }
     expect(at).not.toBeNull();
     await page.mouse.down();
@@ -98,10 +113,14 @@ test.describe('arcball', () => {
     await expect(page.getByText('Cursor at (0.05, 0.00), pressed: the arrows turn the object.')).toBeVisible();
     for (let i = 0; i < 4; i++) await page.keyboard.press('ArrowUp');
     await expect.poll(() => urlParam(page, 'q')).not.toBe(DEFAULT_Q);
-    await expect(page.getByRole('textbox', { name: 'Orientation q (x, y, z, w)' })).not.toHaveValue('0.0000, 0.0000, 0.2588, 0.9659');
+    await expect(page.getByRole('textbox', { name: 'Orientation q (x, y, z, w)' })).not.toHaveValue(
+      '0.0000, 0.0000, 0.2588, 0.9659',
+    );
   });
 
-  test('a closed gesture played to its end leaves the ArcBall turned and the spherical camera back', async ({ page }) => {
+  test('a closed gesture played to its end leaves the ArcBall turned and the spherical camera back', async ({
+    page,
+  }) => {
     await page.goto('arcball/?lang=en');
     await page.getByRole('combobox', { name: 'Gesture' }).selectOption('square');
     await page.getByRole('slider', { name: 't' }).fill('1');
@@ -114,7 +133,9 @@ test.describe('arcball', () => {
     expect(left).toBeGreaterThan(10);
     // a larger square drifts more
     await page.getByRole('slider', { name: 'Size' }).fill('0.8');
-    await expect.poll(async () => Number((await arcball.getByRole('cell').nth(1).innerText()).replace('°', ''))).toBeGreaterThan(left);
+    await expect
+      .poll(async () => Number((await arcball.getByRole('cell').nth(1).innerText()).replace('°', '')))
+      .toBeGreaterThan(left);
   });
 
   test('a set-state naming only q keeps p₁, p₂ and the gesture', async ({ page }) => {

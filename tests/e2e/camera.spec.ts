@@ -10,7 +10,10 @@ async function type(page: Page, name: string, text: string) {
 /** The small view's pixels only (its frame and the labels hidden). */
 async function insetShot(page: Page): Promise<Buffer> {
   const frame = (await page.locator('.inset-frame').boundingBox())!;
-  return page.screenshot({ clip: { x: frame.x + 3, y: frame.y + 20, width: frame.width - 6, height: frame.height - 23 }, style: '.viewport > :not(canvas) { visibility: hidden !important; }' });
+  return page.screenshot({
+    clip: { x: frame.x + 3, y: frame.y + 20, width: frame.width - 6, height: frame.height - 23 },
+    style: '.viewport > :not(canvas) { visibility: hidden !important; }',
+  });
 }
 const viewText = async (page: Page) => {
   await formulasTypeset(page);
@@ -18,7 +21,9 @@ const viewText = async (page: Page) => {
 };
 
 test.describe('camera', () => {
-  test('typing eye and target moves the small view’s picture, View and p’s view coordinates; the URL says look-at', async ({ page }) => {
+  test('typing eye and target moves the small view’s picture, View and p’s view coordinates; the URL says look-at', async ({
+    page,
+  }) => {
     await page.goto('camera/?lang=en');
     await formulasTypeset(page);
     const picture = await insetShot(page);
@@ -38,7 +43,10 @@ test.describe('camera', () => {
     await expect(page.getByText(/^Cam · View = I: largest difference from I/)).toBeVisible();
   });
 
-  test('eye = target, up along the view direction, zero up: camera.lookAt’s message at the field, the last camera kept', async ({ page, consoleErrors }) => {
+  test('eye = target, up along the view direction, zero up: camera.lookAt’s message at the field, the last camera kept', async ({
+    page,
+    consoleErrors,
+  }) => {
     await page.goto('camera/?lang=en&eye=0,0,5');
     await formulasTypeset(page);
     const view = await viewText(page);
@@ -46,9 +54,17 @@ test.describe('camera', () => {
     await type(page, 'Eye', '0, 0, 0');
     const eyeField = page.getByRole('textbox', { name: 'Eye', exact: true });
     await expect(eyeField).toHaveAttribute('aria-invalid', 'true');
-    await expect(page.getByText('The eye is the target: the camera has no direction to look in. The last camera is kept. camera.lookAt says: “The camera cannot look at its own position: eye and target must differ.”')).toBeVisible();
+    await expect(
+      page.getByText(
+        'The eye is the target: the camera has no direction to look in. The last camera is kept. camera.lookAt says: “The camera cannot look at its own position: eye and target must differ.”',
+      ),
+    ).toBeVisible();
     await type(page, 'Up', '0, 0, 2');
-    await expect(page.getByText(/^up is along the view direction: .*“The up vector \(0, 0, 2\) is parallel to the view direction: choose an up that is not\.”$/)).toBeVisible();
+    await expect(
+      page.getByText(
+        /^up is along the view direction: .*“The up vector \(0, 0, 2\) is parallel to the view direction: choose an up that is not\.”$/,
+      ),
+    ).toBeVisible();
     await type(page, 'Up', '0, 0, 0');
     await expect(page.getByText(/^up = 0 gives no up direction\./)).toBeVisible();
     expect(await viewText(page)).toBe(view);
@@ -57,14 +73,22 @@ test.describe('camera', () => {
     // French: the reason in French, the math module's words quoted
     await page.goto('camera/?lang=fr&eye=0,0,5');
     await type(page, 'Œil (eye)', '0 ; 0 ; 0');
-    await expect(page.getByText(/^L’œil est confondu avec la cible : .* camera\.lookAt répond : « The camera cannot look at its own position/)).toBeVisible();
+    await expect(
+      page.getByText(
+        /^L’œil est confondu avec la cible : .* camera\.lookAt répond : « The camera cannot look at its own position/,
+      ),
+    ).toBeVisible();
     // a refused camera in the URL: a notice, and a working page
     await page.goto('camera/?lang=en&eye=1,1,1&target=1,1,1');
-    await expect(page.locator('.notice')).toContainText('Ignored URL parameter “eye”: the camera does not exist: The camera cannot look at its own position');
+    await expect(page.locator('.notice')).toContainText(
+      'Ignored URL parameter “eye”: the camera does not exist: The camera cannot look at its own position',
+    );
     expect(consoleErrors).toEqual([]);
   });
 
-  test('dragging the small view orbits the camera: θ and φ change, the URL follows; outside it the world view turns', async ({ page }) => {
+  test('dragging the small view orbits the camera: θ and φ change, the URL follows; outside it the world view turns', async ({
+    page,
+  }) => {
     await page.goto('camera/?lang=en');
     const frame = (await page.locator('.inset-frame').boundingBox())!;
     const from = { x: frame.x + frame.width / 2, y: frame.y + frame.height / 2 };
@@ -87,7 +111,9 @@ test.describe('camera', () => {
     await expect(page.getByRole('textbox', { name: 'θ (°)' })).toHaveValue(theta.toFixed(2));
   });
 
-  test('the spherical camera is stuck: the house tipped from its front; the roll sets it upright; at the pole lookAt refuses', async ({ page }) => {
+  test('the spherical camera is stuck: the house tipped from its front; the roll sets it upright; at the pole lookAt refuses', async ({
+    page,
+  }) => {
     await page.goto('camera/?lang=en');
     await page.getByRole('button', { name: 'Its front, spherical' }).click();
     await expect(page.getByText('The house’s up on screen: −35.00° from the picture’s up.')).toBeVisible();
@@ -101,8 +127,13 @@ test.describe('camera', () => {
     await expect(page).toHaveURL(/mode=roll&theta=30&phi=90&roll=35&/);
     await expect(page.getByRole('combobox', { name: 'The camera is set by' })).toHaveValue('roll');
     await page.getByRole('button', { name: 'φ = 0 (the pole)' }).click();
-    await expect(page.getByRole('status').filter({ hasText: 'φ = 0.00°: the eye is on the vertical through the target, and up y is along the view direction' }))
-      .toContainText('camera.lookAt(eye, target, y) refuses y here: “The up vector (0, 1, 0) is parallel to the view direction: choose an up that is not.”');
+    await expect(
+      page.getByRole('status').filter({
+        hasText: 'φ = 0.00°: the eye is on the vertical through the target, and up y is along the view direction',
+      }),
+    ).toContainText(
+      'camera.lookAt(eye, target, y) refuses y here: “The up vector (0, 1, 0) is parallel to the view direction: choose an up that is not.”',
+    );
     // at the pole θ is the roll: the page names the θ that sets the house upright, and does not say it cannot
     await expect(page.getByText('Here θ is the roll: θ = 120.00° sets the house upright.')).toBeVisible();
     await expect(page.getByText(/cannot cancel it/)).toHaveCount(0);
@@ -114,13 +145,17 @@ test.describe('camera', () => {
     await expect(page.getByRole('textbox', { name: 'Eye', exact: true })).toHaveValue(eye);
   });
 
-  test('at the pole θ = 120° sets the house upright, from the same eye; φ = 180° too; in radians every angle of the prose is in radians', async ({ page }) => {
+  test('at the pole θ = 120° sets the house upright, from the same eye; φ = 180° too; in radians every angle of the prose is in radians', async ({
+    page,
+  }) => {
     await page.goto('camera/?lang=en&theta=120&phi=0');
     await expect(page.getByText('The house stands upright in the picture.')).toBeVisible();
     await expect(page.getByText('Here θ is the roll: θ = 120.00° sets the house upright.')).toBeVisible();
     await page.goto('camera/?lang=en&theta=0&phi=180');
     await expect(page.getByText('Here θ is the roll: θ = −60.00° sets the house upright.')).toBeVisible();
-    await expect(page.getByRole('status').filter({ hasText: 'the limit as φ tends to 180.00° at this θ' })).toBeVisible();
+    await expect(
+      page.getByRole('status').filter({ hasText: 'the limit as φ tends to 180.00° at this θ' }),
+    ).toBeVisible();
     await page.goto('camera/?lang=en&units=rad&theta=-30&phi=0');
     await expect(page.getByText(/φ is its angle from \+y \(1\.57 rad on the horizon\)/)).toBeVisible();
     await expect(page.getByText(/tipped 0\.61 rad about its own front axis/)).toBeVisible();
@@ -128,7 +163,9 @@ test.describe('camera', () => {
     await expect(page.locator('main')).not.toContainText(/\d\s*°/);
   });
 
-  test('a look-at camera far away switched to the spherical camera keeps its distance (no silent clamp to 8); eye = target in a link keeps up', async ({ page }) => {
+  test('a look-at camera far away switched to the spherical camera keeps its distance (no silent clamp to 8); eye = target in a link keeps up', async ({
+    page,
+  }) => {
     await page.goto('camera/?lang=en&mode=lookat&eye=1000,2,3&target=0,0,0&up=0,1,0');
     const view = await viewText(page);
     await page.getByRole('combobox', { name: 'The camera is set by' }).selectOption('spherical');
@@ -141,7 +178,9 @@ test.describe('camera', () => {
     await expect(page.getByRole('textbox', { name: 'Up', exact: true })).toHaveValue('0.0000, 0.0000, 1.0000');
   });
 
-  test('choosing the spherical camera from a rolled one says the roll it drops, until the next change', async ({ page }) => {
+  test('choosing the spherical camera from a rolled one says the roll it drops, until the next change', async ({
+    page,
+  }) => {
     await page.goto('camera/?lang=en&mode=roll&roll=35');
     await page.getByRole('combobox', { name: 'The camera is set by' }).selectOption('spherical');
     const note = page.getByText('The spherical camera has no roll: the camera’s roll of 35.00° is dropped');
@@ -155,6 +194,8 @@ test.describe('camera', () => {
     await expect(page.getByText('View · p = (1,0000 ; 2,0000 ; −2,0000)', { exact: false })).toBeVisible();
     await expect(page.getByText('Cam · (View · p) = (1,0000 ; 2,0000 ; 3,0000) : on retrouve p.')).toBeVisible();
     await expect(page.getByText(/^Plus grand écart des huit : /)).toBeVisible();
-    await expect(page.getByRole('list', { name: 'Légende des vues 3D' })).toContainText('back (0,0000 ; 0,0000 ; 1,0000)');
+    await expect(page.getByRole('list', { name: 'Légende des vues 3D' })).toContainText(
+      'back (0,0000 ; 0,0000 ; 1,0000)',
+    );
   });
 });

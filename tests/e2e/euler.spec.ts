@@ -7,26 +7,40 @@ import { test, expect } from './fixtures';
  * brightness, not its hue), labels and overlays hidden. 41.5° is the Euler path's orange, 206° slerp's blue.
  */
 async function pixelsOfHue(page: Page, hueDeg: number): Promise<number> {
-  const png = await page.locator('.viewport canvas').first().screenshot({ style: '.viewport > :not(canvas) { visibility: hidden !important; }' });
-  return page.evaluate(async ([bytes, want]: readonly [readonly number[], number]) => {
-    const bitmap = await createImageBitmap(new Blob([new Uint8Array(bytes)], { type: 'image/png' }));
-    const g = new OffscreenCanvas(bitmap.width, bitmap.height).getContext('2d')!;
-    g.drawImage(bitmap, 0, 0);
-    const data = g.getImageData(0, 0, bitmap.width, bitmap.height).data;
-    let count = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      const [r, gr, b] = [data[i]! / 255, data[i + 1]! / 255, data[i + 2]! / 255];
-      const max = Math.max(r, gr, b), range = max - Math.min(r, gr, b);
-      if (range < 0.35 || range / max < 0.6) continue;
-      const hue = max === r ? 60 * (((gr - b) / range + 6) % 6) : max === gr ? 60 * ((b - r) / range + 2) : 60 * ((r - gr) / range + 4);
-      if (Math.abs(hue - want) < 7) count++;
-    }
-    return count;
-  }, [[...png], hueDeg] as const);
+  const png = await page
+    .locator('.viewport canvas')
+    .first()
+    .screenshot({ style: '.viewport > :not(canvas) { visibility: hidden !important; }' });
+  return page.evaluate(
+    async ([bytes, want]: readonly [readonly number[], number]) => {
+      const bitmap = await createImageBitmap(new Blob([new Uint8Array(bytes)], { type: 'image/png' }));
+      const g = new OffscreenCanvas(bitmap.width, bitmap.height).getContext('2d')!;
+      g.drawImage(bitmap, 0, 0);
+      const data = g.getImageData(0, 0, bitmap.width, bitmap.height).data;
+      let count = 0;
+      for (let i = 0; i < data.length; i += 4) {
+        const [r, gr, b] = [data[i]! / 255, data[i + 1]! / 255, data[i + 2]! / 255];
+        const max = Math.max(r, gr, b),
+          range = max - Math.min(r, gr, b);
+        if (range < 0.35 || range / max < 0.6) continue;
+        const hue =
+          max === r
+            ? 60 * (((gr - b) / range + 6) % 6)
+            : max === gr
+              ? 60 * ((b - r) / range + 2)
+              : 60 * ((r - gr) / range + 4);
+        if (Math.abs(hue - want) < 7) count++;
+      }
+      return count;
+    },
+    [[...png], hueDeg] as const,
+  );
 }
 
 test.describe('euler', () => {
-  test('“Go to gimbal lock” locks, says which freedom is lost, and the lost axis cannot be reached to first order', async ({ page }) => {
+  test('“Go to gimbal lock” locks, says which freedom is lost, and the lost axis cannot be reached to first order', async ({
+    page,
+  }) => {
     await page.goto('euler/?lang=en&conv=XYZ&euler=30,60,20');
     await expect(page.getByText('rank 3;')).toBeVisible();
     await page.getByRole('button', { name: 'Go to gimbal lock' }).click();
@@ -36,7 +50,9 @@ test.describe('euler', () => {
     await expect(page).toHaveURL(/euler=30,90,20/);
   });
 
-  test('each convention change takes the old rings’ labels away: the count of labels stays the same', async ({ page }) => {
+  test('each convention change takes the old rings’ labels away: the count of labels stays the same', async ({
+    page,
+  }) => {
     await page.goto('euler/?lang=en');
     const labels = page.locator('.axis-label');
     await expect(labels.filter({ hasText: 'β' })).toHaveCount(1);
@@ -47,10 +63,13 @@ test.describe('euler', () => {
       await expect(page).toHaveURL(new RegExp(`conv=${c}&`));
       await expect(labels).toHaveCount(count);
     }
-    for (const name of ['α', 'β', 'γ', 'n']) await expect(labels.filter({ hasText: new RegExp(`^${name}$`) })).toHaveCount(1);
+    for (const name of ['α', 'β', 'γ', 'n'])
+      await expect(labels.filter({ hasText: new RegExp(`^${name}$`) })).toHaveCount(1);
   });
 
-  test('a lecturer’s set-state changing conv alone: labels stay as many, the orientation is kept, as with the select', async ({ page }) => {
+  test('a lecturer’s set-state changing conv alone: labels stay as many, the orientation is kept, as with the select', async ({
+    page,
+  }) => {
     await page.goto('euler/?lang=en&conv=XYZ&euler=30,60,20');
     const labels = page.locator('.axis-label');
     await expect(labels.filter({ hasText: 'β' })).toHaveCount(1);
@@ -64,45 +83,69 @@ test.describe('euler', () => {
     await expect(page.getByRole('textbox', { name: 'α (°)' })).toHaveValue('30.00');
   });
 
-  test('at 10, 90, 20 the exact turn about n is given (−80, 85, 110), with its jump, and “Apply this turn” sets it', async ({ page }) => {
+  test('at 10, 90, 20 the exact turn about n is given (−80, 85, 110), with its jump, and “Apply this turn” sets it', async ({
+    page,
+  }) => {
     await page.goto('euler/?lang=en&conv=XYZ&euler=10,90,20');
     await expect(page.getByText('The middle angle is 0.00° from gimbal lock.')).toBeVisible();
-    await expect(page.getByText(/rank 2; singular values 1\.414, 1\.000, \d\.\d\d × 10⁻[⁰¹²³⁴⁵⁶⁷⁸⁹]+: numerically singular/)).toBeVisible();
+    await expect(
+      page.getByText(/rank 2; singular values 1\.414, 1\.000, \d\.\d\d × 10⁻[⁰¹²³⁴⁵⁶⁷⁸⁹]+: numerically singular/),
+    ).toBeVisible();
     await expect(page.getByText('n = (0.000, −0.174, 0.985) (the black arrow n)')).toBeVisible();
     await expect(page.locator('.axis-label', { hasText: /^n$/ })).toBeVisible();
-    await expect(page.getByText('Exactly, the orientation turned 5.0° about n has the angles (−80.0°, 85.0°, 110.0°): the angle that moves most jumps by 90.0°.')).toBeVisible();
+    await expect(
+      page.getByText(
+        'Exactly, the orientation turned 5.0° about n has the angles (−80.0°, 85.0°, 110.0°): the angle that moves most jumps by 90.0°.',
+      ),
+    ).toBeVisible();
     await page.getByRole('button', { name: 'Apply this turn' }).click();
     await expect(page).toHaveURL(/euler=-(80|79\.999999999999\d+),85,(110|109\.99999999999\d+)&/); // computed angles, every digit
     await expect(page.getByRole('textbox', { name: 'β (°)' })).toHaveValue('85.00');
   });
 
-  test('near the lock: rank 3 with a tiny σ_min, rates of 1/σ_min, the distance in × 10ⁿ form; French and radians too', async ({ page }) => {
+  test('near the lock: rank 3 with a tiny σ_min, rates of 1/σ_min, the distance in × 10ⁿ form; French and radians too', async ({
+    page,
+  }) => {
     await page.goto('euler/?lang=en&conv=XYZ&euler=10,89.9999,20');
     await expect(page.getByText('The middle angle is 1.00 × 10⁻⁴° from gimbal lock.')).toBeVisible();
     await expect(page.getByText(/rank 3; singular values 1\.414, 1\.000, 1\.23 × 10⁻⁶\./)).toBeVisible();
-    await expect(page.getByText(/dα\/dθ = −?572957\.\d\d, dβ\/dθ = −?0\.00, dγ\/dθ = −?572957\.\d\d .*1\/σ_min = 810285/)).toBeVisible();
+    await expect(
+      page.getByText(/dα\/dθ = −?572957\.\d\d, dβ\/dθ = −?0\.00, dγ\/dθ = −?572957\.\d\d .*1\/σ_min = 810285/),
+    ).toBeVisible();
     await expect(page.getByText(/Near the lock a small turn about n needs a large jump/)).toBeVisible();
     await page.goto('euler/?lang=fr&units=rad&conv=XYZ&euler=10,89.9999,20');
     await expect(page.getByText('L’angle intermédiaire est à 1,7453 × 10⁻⁶ rad du blocage de cardan.')).toBeVisible();
     await expect(page.getByText(/valeurs singulières 1,414\u202f; 1,000\u202f; 1,23 × 10⁻⁶\./)).toBeVisible();
     await expect(page.getByText(/dα\/dθ = −?572957,\d\d ; dβ\/dθ = −?0,00 ; dγ\/dθ/)).toBeVisible();
-    await expect(page.getByText(/en tournant de 0,087 rad autour de n a pour angles \(−1,396 rad\u202f; 1,484 rad\u202f; 1,920 rad\) ; l’angle qui varie le plus saute de 1,571 rad\./)).toBeVisible();
+    await expect(
+      page.getByText(
+        /en tournant de 0,087 rad autour de n a pour angles \(−1,396 rad\u202f; 1,484 rad\u202f; 1,920 rad\) ; l’angle qui varie le plus saute de 1,571 rad\./,
+      ),
+    ).toBeVisible();
   });
 
-  test('the lecture card follows the convention and its lock: XYZ at β = −90° says α − γ, as the lock readout does; ZXZ shows its own product', async ({ page }) => {
+  test('the lecture card follows the convention and its lock: XYZ at β = −90° says α − γ, as the lock readout does; ZXZ shows its own product', async ({
+    page,
+  }) => {
     const tex = () => page.locator('#lecture-heading ~ .formula annotation').first().textContent();
     await page.goto('euler/?lang=en&conv=XYZ&euler=-123.45,-90,-67.89');
     await expect(page.getByText('Only α − γ matters')).toBeVisible();
     await expect(page.getByText('Only α − γ = −55.6° matters')).toBeVisible();
-    await expect.poll(tex).toContain('R_x(\\alpha)\\,R_y(-90^\\circ)\\,R_z(\\gamma) = R_x(\\alpha-\\gamma)\\,R_y(-90^\\circ)');
+    await expect
+      .poll(tex)
+      .toContain('R_x(\\alpha)\\,R_y(-90^\\circ)\\,R_z(\\gamma) = R_x(\\alpha-\\gamma)\\,R_y(-90^\\circ)');
     await expect(page.getByText('The lecture’s slide shows the same for XYZ at β = π/2:')).toBeVisible();
     await expect(page.getByText(/differ by at most (0|\d\.\d × 10⁻[⁰¹²³⁴⁵⁶⁷⁸⁹]+)\./)).toBeVisible();
     await page.goto('euler/?lang=en&conv=ZXZ&euler=10,180,20');
     await expect(page.getByText('Only α − γ matters')).toBeVisible();
-    await expect.poll(tex).toContain('R_z(\\alpha)\\,R_x(180^\\circ)\\,R_z(\\gamma) = R_z(\\alpha-\\gamma)\\,R_x(180^\\circ)');
+    await expect
+      .poll(tex)
+      .toContain('R_z(\\alpha)\\,R_x(180^\\circ)\\,R_z(\\gamma) = R_z(\\alpha-\\gamma)\\,R_x(180^\\circ)');
     await page.goto('euler/?lang=en&conv=XYZ&euler=30,60,20');
     await expect(page.getByText('This is the lecture’s own example')).toBeVisible();
-    await expect.poll(tex).toContain('R_x(\\alpha)\\,R_y(90^\\circ)\\,R_z(\\gamma) = R_x(\\alpha+\\gamma)\\,R_y(90^\\circ)');
+    await expect
+      .poll(tex)
+      .toContain('R_x(\\alpha)\\,R_y(90^\\circ)\\,R_z(\\gamma) = R_x(\\alpha+\\gamma)\\,R_y(90^\\circ)');
   });
 
   test('the t slider moves the dots along both paths; Play runs them to the other orientation', async ({ page }) => {
@@ -114,7 +157,10 @@ test.describe('euler', () => {
     await expect(page).toHaveURL(/t=0\.5/);
     await page.getByRole('button', { name: 'Play both paths' }).click();
     await expect(page.getByRole('button', { name: 'Stop' })).toBeVisible();
-    await expect(at).toContainText('At t = 1.00: interpolating the angles has turned the object 98.3°, slerp 81.2°; the two orientations are 0.0° apart', { timeout: 5000 });
+    await expect(at).toContainText(
+      'At t = 1.00: interpolating the angles has turned the object 98.3°, slerp 81.2°; the two orientations are 0.0° apart',
+      { timeout: 5000 },
+    );
     await expect(page.getByRole('button', { name: 'Play both paths' })).toBeVisible();
     await expect(page).toHaveURL(/t=1(&|$)/);
   });
@@ -125,7 +171,10 @@ test.describe('euler', () => {
     await page.evaluate(() => {
       const seen = new Set<string>();
       (window as unknown as { seen: Set<string> }).seen = seen;
-      new MutationObserver(() => seen.add(/At t = ([\d.]+)/.exec(document.body.innerText)?.[1] ?? '')).observe(document.body, { subtree: true, characterData: true, childList: true });
+      new MutationObserver(() => seen.add(/At t = ([\d.]+)/.exec(document.body.innerText)?.[1] ?? '')).observe(
+        document.body,
+        { subtree: true, characterData: true, childList: true },
+      );
     });
     await page.getByRole('button', { name: 'Play both paths' }).click();
     await expect(page.getByText(/^At t = 1\.00/)).toBeVisible({ timeout: 5000 });
@@ -133,7 +182,9 @@ test.describe('euler', () => {
     expect(seen).toEqual(['0.00', '0.25', '0.50', '0.75', '1.00']); // and nothing in between
   });
 
-  test('in radians the other orientation is read and shown in radians (pi/2 too), and its label says so; in degrees too', async ({ page }) => {
+  test('in radians the other orientation is read and shown in radians (pi/2 too), and its label says so; in degrees too', async ({
+    page,
+  }) => {
     await page.goto('euler/?lang=en&units=rad');
     const field = page.getByRole('textbox', { name: 'Other orientation (α, β, γ) (rad)' });
     await expect(field).toHaveValue('-1.3963, 0.5236, 2.6180'); // −80°, 30°, 150°
@@ -154,31 +205,47 @@ test.describe('euler', () => {
     await champ.press('Enter');
     await expect(page).toHaveURL(/to=85\.94366926962348,45,0&/);
     await page.goto('euler/?lang=en');
-    await expect(page.getByRole('textbox', { name: 'Other orientation (α, β, γ) (°)' })).toHaveValue('-80.0, 30.0, 150.0');
+    await expect(page.getByRole('textbox', { name: 'Other orientation (α, β, γ) (°)' })).toHaveValue(
+      '-80.0, 30.0, 150.0',
+    );
   });
 
-  test('angles typed beyond their range are kept as typed, the same angles (390° as 30°) or the same orientation said beside', async ({ page }) => {
+  test('angles typed beyond their range are kept as typed, the same angles (390° as 30°) or the same orientation said beside', async ({
+    page,
+  }) => {
     await page.goto('euler/?lang=en&euler=30,60,20');
     const field = page.getByRole('textbox', { name: 'Other orientation (α, β, γ) (°)' });
     await field.fill('390, 60, 20');
     await field.press('Enter');
     await expect(page).toHaveURL(/to=390,60,20&/);
-    await expect(page.getByText('α = 390.0° is the same angle as 30.0°: the Euler path interpolates the angles as typed, from (30.0°, 60.0°, 20.0°) to (390.0°, 60.0°, 20.0°).')).toBeVisible();
+    await expect(
+      page.getByText(
+        'α = 390.0° is the same angle as 30.0°: the Euler path interpolates the angles as typed, from (30.0°, 60.0°, 20.0°) to (390.0°, 60.0°, 20.0°).',
+      ),
+    ).toBeVisible();
     await expect(field).toHaveValue('390, 60, 20');
     await expect(field).not.toHaveAttribute('aria-invalid', 'true');
     await field.fill('30, 100, 20');
     await field.press('Enter');
     await expect(page).toHaveURL(/to=30,100,20&/);
-    await expect(page.getByText(/^\(30\.0°, 100\.0°, 20\.0°\) is the same orientation as \(−150\.0°, 80\.0°, −160\.0°\)/)).toBeVisible();
+    await expect(
+      page.getByText(/^\(30\.0°, 100\.0°, 20\.0°\) is the same orientation as \(−150\.0°, 80\.0°, −160\.0°\)/),
+    ).toBeVisible();
   });
 
-  test('from 170° to −170° about x the traced point moves on both paths (it is on no axis of the body)', async ({ page }) => {
+  test('from 170° to −170° about x the traced point moves on both paths (it is on no axis of the body)', async ({
+    page,
+  }) => {
     await page.goto('euler/?lang=en&euler=170,0,0&to=-170,0,0');
-    await expect(page.getByText('the object turns 340.0° in all; the grey point at the end of the rod travels 5.42.')).toBeVisible();
+    await expect(
+      page.getByText('the object turns 340.0° in all; the grey point at the end of the rod travels 5.42.'),
+    ).toBeVisible();
     await expect(page.getByText('Shortest path, slerp (solid): 20.0°; the grey point travels 0.32.')).toBeVisible();
   });
 
-  test('scrubbing t turns two thin frames apart on the body: the angles’ (orange) and slerp’s (blue)', async ({ page }) => {
+  test('scrubbing t turns two thin frames apart on the body: the angles’ (orange) and slerp’s (blue)', async ({
+    page,
+  }) => {
     // a state where both frames leave the body by t = 0.5 (measured: the dots alone add at most 70 orange pixels and no blue ones)
     await page.goto('euler/?lang=en&euler=0,0,0&to=0,80,170&t=0');
     await expect(page.getByText(/^At t = 0\.00/)).toBeVisible();
@@ -203,6 +270,13 @@ test.describe('euler', () => {
     });
     await page.getByRole('button', { name: 'Play both paths' }).click();
     await expect(page.getByText(/^At t = 1\.00/)).toBeVisible({ timeout: 5000 });
-    expect(await page.evaluate(() => (window as unknown as { seen: string[] }).seen)).toEqual(['0.50', '0.00', '0.25', '0.50', '0.75', '1.00']);
+    expect(await page.evaluate(() => (window as unknown as { seen: string[] }).seen)).toEqual([
+      '0.50',
+      '0.00',
+      '0.25',
+      '0.50',
+      '0.75',
+      '1.00',
+    ]);
   });
 });

@@ -8,70 +8,137 @@ const nums = (s: string) => (s.match(/-?\d+(?:\.\d+)?/g) ?? []).map(Number);
 /** The TeX of the statement (KaTeX keeps it in a MathML annotation), once typeset. */
 async function statementTex(page: Page): Promise<string> {
   await expect(page.locator('.ex-statement .tex[data-pending]')).toHaveCount(0);
-  const tex = (await page.locator('.ex-statement annotation[encoding="application/x-tex"]').allTextContents()).join(' ');
+  const tex = (await page.locator('.ex-statement annotation[encoding="application/x-tex"]').allTextContents()).join(
+    ' ',
+  );
   return tex.replace(/\{,\}/g, '.').replace(/;/g, ','); // French: decimal comma, ' ; ' between numbers
 }
 const prose = (page: Page) => page.locator('.ex-statement').first().innerText();
-const tuples = (tex: string) => [...tex.matchAll(/\(([^()]*)\)/g)].map((m) => m[1]!).filter((s) => /^[\s\d.,\\-]+$/.test(s)).map(nums);
-const pmatrices = (tex: string) => [...tex.matchAll(/\\begin\{pmatrix\}(.*?)\\end\{pmatrix\}/g)].map((m) => m[1]!.split('\\\\').map(nums));
+const tuples = (tex: string) =>
+  [...tex.matchAll(/\(([^()]*)\)/g)]
+    .map((m) => m[1]!)
+    .filter((s) => /^[\s\d.,\\-]+$/.test(s))
+    .map(nums);
+const pmatrices = (tex: string) =>
+  [...tex.matchAll(/\\begin\{pmatrix\}(.*?)\\end\{pmatrix\}/g)].map((m) => m[1]!.split('\\\\').map(nums));
 const qmul = ([x1, y1, z1, w1]: number[], [x2, y2, z2, w2]: number[]) => [
-  w1! * x2! + x1! * w2! + y1! * z2! - z1! * y2!, w1! * y2! - x1! * z2! + y1! * w2! + z1! * x2!,
-  w1! * z2! + x1! * y2! - y1! * x2! + z1! * w2!, w1! * w2! - x1! * x2! - y1! * y2! - z1! * z2!];
-const cross = (a: number[], b: number[]) => [a[1]! * b[2]! - a[2]! * b[1]!, a[2]! * b[0]! - a[0]! * b[2]!, a[0]! * b[1]! - a[1]! * b[0]!];
+  w1! * x2! + x1! * w2! + y1! * z2! - z1! * y2!,
+  w1! * y2! - x1! * z2! + y1! * w2! + z1! * x2!,
+  w1! * z2! + x1! * y2! - y1! * x2! + z1! * w2!,
+  w1! * w2! - x1! * x2! - y1! * y2! - z1! * z2!,
+];
+const cross = (a: number[], b: number[]) => [
+  a[1]! * b[2]! - a[2]! * b[1]!,
+  a[2]! * b[0]! - a[0]! * b[2]!,
+  a[0]! * b[1]! - a[1]! * b[0]!,
+];
 const dot = (a: number[], b: number[]) => a.reduce((s, x, i) => s + x * b[i]!, 0);
 const row = (values: number[]) => values.map((x) => x.toFixed(5)).join(', ');
 
 /** One exercise of each answer kind, with its right answer computed here from the statement's numbers. */
 const SOLVERS: Record<string, { id: string; solve(page: Page): Promise<Record<string, string>> }> = {
-  number: { id: 'gimbal-lock', async solve(page) {
-    const conv = /convention (\w{3})/.exec(await prose(page))![1]!;
-    return { Answer: new Set(conv.toUpperCase()).size === 3 ? '90' : '0' };
-  } },
-  vec3: { id: 'rodrigues', async solve(page) {
-    const tex = await statementTex(page);
-    const [v, axis] = tuples(tex) as [number[], number[]];
-    const n = axis.map((x) => x / Math.hypot(...axis)); // written (1, 2, 2)/3 or as it is
-    const th = Number(/\\theta = (-?[\d.]+)\^\\circ/.exec(tex)![1]) * DEG;
-    const nxv = cross(n, v), nv = dot(n, v);
-    return { 'Vector (x, y, z)': row(v.map((x, i) => x * Math.cos(th) + nxv[i]! * Math.sin(th) + n[i]! * nv * (1 - Math.cos(th)))) };
-  } },
-  quat: { id: 'quat-product', async solve(page) {
-    const [q1, q2] = tuples(await statementTex(page)) as [number[], number[]];
-    return { 'Quaternion [x, y, z, w], scalar w last': row(qmul(q1, q2)) };
-  } },
-  mat3: { id: 'normal-matrix', async solve(page) {
-    const [M] = pmatrices(await statementTex(page)) as [number[][]];
-    const N = new Matrix3().set(...(M.flat() as [number, number, number, number, number, number, number, number, number])).invert().transpose();
-    const e = N.elements; // column-major
-    return { 'Row 1': row([e[0]!, e[3]!, e[6]!]), 'Row 2': row([e[1]!, e[4]!, e[7]!]), 'Row 3': row([e[2]!, e[5]!, e[8]!]) };
-  } },
-  mat4: { id: 'rotate-about-point', async solve(page) {
-    const [R, p0] = pmatrices(await statementTex(page)) as [number[][], number[][]];
-    const p = p0.flat();
-    const t = p.map((x, i) => x - dot(R[i]!, p));
-    return { 'Row 1': row([...R[0]!, t[0]!]), 'Row 2': row([...R[1]!, t[1]!]), 'Row 3': row([...R[2]!, t[2]!]), 'Row 4': '0, 0, 0, 1' };
-  } },
-  euler: { id: 'matrix-to-euler', async solve(page) {
-    const [R] = pmatrices(await statementTex(page)) as [number[][]];
-    const conv = /convention (\w{3})/.exec(await prose(page))![1]!;
-    // three.js orders are intrinsic (R = R_A R_B R_C); an extrinsic abc is the intrinsic CBA
-    const order = (conv === conv.toUpperCase() ? conv : [...conv.toUpperCase()].reverse().join('')) as 'XYZ';
-    const m = new Matrix4().set(...([...R[0]!, 0, ...R[1]!, 0, ...R[2]!, 0, 0, 0, 0, 1] as Parameters<Matrix4['set']>));
-    const e = new Euler().setFromRotationMatrix(m, order);
-    const angle = (axis: string) => (e[axis.toLowerCase() as 'x'] / DEG).toFixed(4);
-    return Object.fromEntries([...conv].map((axis, i) => [`${'αβγ'[i]}, about ${axis} (°)`, angle(axis)]));
-  } },
-  axisAngle: { id: 'quat-to-axis-angle', async solve(page) {
-    const q = tuples(await statementTex(page)).find((t) => t.length === 4)!;
-    const half = Math.acos(Math.max(-1, Math.min(1, q[3]!)));
-    return { 'Unit axis n (x, y, z)': row(q.slice(0, 3).map((x) => x / Math.sin(half))), 'Angle θ (°)': ((2 * half) / DEG).toFixed(4) };
-  } },
+  number: {
+    id: 'gimbal-lock',
+    async solve(page) {
+      const conv = /convention (\w{3})/.exec(await prose(page))![1]!;
+      return { Answer: new Set(conv.toUpperCase()).size === 3 ? '90' : '0' };
+    },
+  },
+  vec3: {
+    id: 'rodrigues',
+    async solve(page) {
+      const tex = await statementTex(page);
+      const [v, axis] = tuples(tex) as [number[], number[]];
+      const n = axis.map((x) => x / Math.hypot(...axis)); // written (1, 2, 2)/3 or as it is
+      const th = Number(/\\theta = (-?[\d.]+)\^\\circ/.exec(tex)![1]) * DEG;
+      const nxv = cross(n, v),
+        nv = dot(n, v);
+      return {
+        'Vector (x, y, z)': row(
+          v.map((x, i) => x * Math.cos(th) + nxv[i]! * Math.sin(th) + n[i]! * nv * (1 - Math.cos(th))),
+        ),
+      };
+    },
+  },
+  quat: {
+    id: 'quat-product',
+    async solve(page) {
+      const [q1, q2] = tuples(await statementTex(page)) as [number[], number[]];
+      return { 'Quaternion [x, y, z, w], scalar w last': row(qmul(q1, q2)) };
+    },
+  },
+  mat3: {
+    id: 'normal-matrix',
+    async solve(page) {
+      const [M] = pmatrices(await statementTex(page)) as [number[][]];
+      const N = new Matrix3()
+        .set(...(M.flat() as [number, number, number, number, number, number, number, number, number]))
+        .invert()
+        .transpose();
+      const e = N.elements; // column-major
+      return {
+        'Row 1': row([e[0]!, e[3]!, e[6]!]),
+        'Row 2': row([e[1]!, e[4]!, e[7]!]),
+        'Row 3': row([e[2]!, e[5]!, e[8]!]),
+      };
+    },
+  },
+  mat4: {
+    id: 'rotate-about-point',
+    async solve(page) {
+      const [R, p0] = pmatrices(await statementTex(page)) as [number[][], number[][]];
+      const p = p0.flat();
+      const t = p.map((x, i) => x - dot(R[i]!, p));
+      return {
+        'Row 1': row([...R[0]!, t[0]!]),
+        'Row 2': row([...R[1]!, t[1]!]),
+        'Row 3': row([...R[2]!, t[2]!]),
+        'Row 4': '0, 0, 0, 1',
+      };
+    },
+  },
+  euler: {
+    id: 'matrix-to-euler',
+    async solve(page) {
+      const [R] = pmatrices(await statementTex(page)) as [number[][]];
+      const conv = /convention (\w{3})/.exec(await prose(page))![1]!;
+      // three.js orders are intrinsic (R = R_A R_B R_C); an extrinsic abc is the intrinsic CBA
+      const order = (conv === conv.toUpperCase() ? conv : [...conv.toUpperCase()].reverse().join('')) as 'XYZ';
+      const m = new Matrix4().set(
+        ...([...R[0]!, 0, ...R[1]!, 0, ...R[2]!, 0, 0, 0, 0, 1] as Parameters<Matrix4['set']>),
+      );
+      const e = new Euler().setFromRotationMatrix(m, order);
+      const angle = (axis: string) => (e[axis.toLowerCase() as 'x'] / DEG).toFixed(4);
+      return Object.fromEntries([...conv].map((axis, i) => [`${'αβγ'[i]}, about ${axis} (°)`, angle(axis)]));
+    },
+  },
+  axisAngle: {
+    id: 'quat-to-axis-angle',
+    async solve(page) {
+      const q = tuples(await statementTex(page)).find((t) => t.length === 4)!;
+      const half = Math.acos(Math.max(-1, Math.min(1, q[3]!)));
+      return {
+        'Unit axis n (x, y, z)': row(q.slice(0, 3).map((x) => x / Math.sin(half))),
+        'Angle θ (°)': ((2 * half) / DEG).toFixed(4),
+      };
+    },
+  },
   expression: { id: 'rotate-about-point-expr', solve: async () => ({ Expression: '[R, p0 - R*p0; 0, 1]' }) },
 };
-const KIND_LABEL: Record<string, string> = { number: 'a number', vec3: 'a vector', quat: 'a quaternion', mat3: 'a 3×3 matrix', mat4: 'a 4×4 matrix', euler: 'Euler angles', axisAngle: 'an axis and an angle', expression: 'an expression' };
+const KIND_LABEL: Record<string, string> = {
+  number: 'a number',
+  vec3: 'a vector',
+  quat: 'a quaternion',
+  mat3: 'a 3×3 matrix',
+  mat4: 'a 4×4 matrix',
+  euler: 'Euler angles',
+  axisAngle: 'an axis and an angle',
+  expression: 'an expression',
+};
 
 async function fill(page: Page, values: Record<string, string>) {
-  for (const [name, value] of Object.entries(values)) await page.getByRole('textbox', { name, exact: true }).fill(value);
+  for (const [name, value] of Object.entries(values))
+    await page.getByRole('textbox', { name, exact: true }).fill(value);
 }
 const verdict = (page: Page) => page.locator('.ex-verdict').first();
 
@@ -83,7 +150,10 @@ test('every answer kind on the list has a solver here', async ({ page }) => {
 
 for (const [kind, { id, solve }] of Object.entries(SOLVERS)) {
   for (const seed of [1, 2]) {
-    test(`${kind}: ${id} seed ${seed}, solved by typing the answer read from its statement`, async ({ page, consoleErrors }) => {
+    test(`${kind}: ${id} seed ${seed}, solved by typing the answer read from its statement`, async ({
+      page,
+      consoleErrors,
+    }) => {
       await page.goto(`exercises/?lang=en&ex=${id}&seed=${seed}`);
       await expect(page.locator('.ex-card h2').first()).not.toHaveText(id); // its text has landed
       await fill(page, await solve(page));
@@ -95,7 +165,9 @@ for (const [kind, { id, solve }] of Object.entries(SOLVERS)) {
   }
 }
 
-test('a transposed matrix and a reversed product are named; Enter checks; a bad field stops the check', async ({ page }) => {
+test('a transposed matrix and a reversed product are named; Enter checks; a bad field stops the check', async ({
+  page,
+}) => {
   await page.goto('exercises/?lang=en&ex=rotate-about-point&seed=3');
   const right = await SOLVERS.mat4!.solve(page);
   const rows = Object.values(right).map(nums);
@@ -111,14 +183,24 @@ test('a transposed matrix and a reversed product are named; Enter checks; a bad 
   await page.goto('exercises/?lang=fr&ex=quat-product&seed=3');
   const [q1, q2] = tuples(await statementTex(page)) as [number[], number[]];
   const field = page.getByRole('textbox', { name: 'Quaternion [x ; y ; z ; w], partie réelle w en dernier' });
-  await field.fill(qmul(q2, q1).map((x) => x.toFixed(5).replace('.', ',')).join(' ; '));
+  await field.fill(
+    qmul(q2, q1)
+      .map((x) => x.toFixed(5).replace('.', ','))
+      .join(' ; '),
+  );
   await field.press('Enter');
   await expect(verdict(page)).toHaveText(/^✗ Pas encore\. Les facteurs sont multipliés dans l’autre ordre/);
 });
 
-test('hints one at a time, the solution, and the concept link to a page that loads with no notice', async ({ page, consoleErrors }) => {
+test('hints one at a time, the solution, and the concept link to a page that loads with no notice', async ({
+  page,
+  consoleErrors,
+}) => {
   await page.goto('exercises/?lang=en&ex=rodrigues&seed=5');
-  await page.getByRole('button', { name: 'Show hint 1 of 3' }).or(page.getByRole('button', { name: 'Show hint 1 of 2' })).click();
+  await page
+    .getByRole('button', { name: 'Show hint 1 of 3' })
+    .or(page.getByRole('button', { name: 'Show hint 1 of 2' }))
+    .click();
   await expect(page.locator('.ex-hints li')).toHaveCount(1);
   await expect(page.locator('.ex-hints li').first()).toContainText(/^Hint 1 of [23]/);
   await page.getByRole('button', { name: /Show hint 2 of/ }).click();
@@ -139,15 +221,25 @@ test('typed work survives a reload and a language switch', async ({ page }) => {
   await page.goto('exercises/?lang=en&ex=quat-product&seed=4');
   await page.getByRole('textbox', { name: 'Quaternion [x, y, z, w], scalar w last' }).fill('0.5, -0.25, 0, 1');
   await page.reload();
-  await expect(page.getByRole('textbox', { name: 'Quaternion [x, y, z, w], scalar w last' })).toHaveValue('0.5, -0.25, 0, 1');
+  await expect(page.getByRole('textbox', { name: 'Quaternion [x, y, z, w], scalar w last' })).toHaveValue(
+    '0.5, -0.25, 0, 1',
+  );
   await page.getByRole('link', { name: 'FR' }).click();
-  await expect(page.getByRole('textbox', { name: 'Quaternion [x ; y ; z ; w], partie réelle w en dernier' })).toHaveValue('0,5 ; -0,25 ; 0 ; 1');
+  await expect(
+    page.getByRole('textbox', { name: 'Quaternion [x ; y ; z ; w], partie réelle w en dernier' }),
+  ).toHaveValue('0,5 ; -0,25 ; 0 ; 1');
 });
 
-test('the sheet builder: picked order, moved, a seed; its link opens the exercises in that order; the print view', async ({ page }) => {
+test('the sheet builder: picked order, moved, a seed; its link opens the exercises in that order; the print view', async ({
+  page,
+}) => {
   await page.goto('exercises/?lang=en');
   for (const id of ['quat-product', 'rodrigues', 'normal-matrix']) {
-    await page.locator('.ex-list li').filter({ has: page.locator(`a[href*="ex=${id}&"]`) }).getByRole('checkbox').check();
+    await page
+      .locator('.ex-list li')
+      .filter({ has: page.locator(`a[href*="ex=${id}&"]`) })
+      .getByRole('checkbox')
+      .check();
   }
   const order = page.getByRole('list', { name: 'The sheet, in order' });
   const titles = await order.locator('.ex-order-title').allTextContents();
@@ -157,7 +249,9 @@ test('the sheet builder: picked order, moved, a seed; its link opens the exercis
   await page.getByLabel(/^Seed/).fill('17');
   await page.getByRole('link', { name: 'Open the sheet' }).click();
   await expect(page).toHaveURL(/sheet=[^&]+&seed=17/);
-  await expect(page.locator('.ex-card h2')).toHaveText([titles[1]!, titles[0]!, ...titles.slice(2)].map((t, i) => `Exercise ${i + 1}: ${t}`));
+  await expect(page.locator('.ex-card h2')).toHaveText(
+    [titles[1]!, titles[0]!, ...titles.slice(2)].map((t, i) => `Exercise ${i + 1}: ${t}`),
+  );
   await expect(page.getByText(`0 of ${titles.length} solved on this sheet`)).toBeVisible();
 
   await page.getByRole('link', { name: 'Print view (with solutions)' }).click();
@@ -174,22 +268,34 @@ test('the sheet builder: picked order, moved, a seed; its link opens the exercis
 
 test('unknown ex and sheet ids: a notice naming them, and the list', async ({ page, consoleErrors }) => {
   await page.goto('exercises/?lang=en&ex=<b>nope</b>');
-  await expect(page.locator('.notice')).toContainText('Ignored URL parameter “ex”: no exercise “<b>nope</b>”: the list of exercises is shown');
+  await expect(page.locator('.notice')).toContainText(
+    'Ignored URL parameter “ex”: no exercise “<b>nope</b>”: the list of exercises is shown',
+  );
   await expect(page.locator('b')).toHaveCount(0);
   await expect(page.getByRole('heading', { name: 'Every exercise, in the lecture’s order' })).toBeVisible();
   await page.goto('exercises/?lang=fr&sheet=foo,bar');
-  await expect(page.locator('.notice')).toContainText('Paramètre d’URL « sheet » ignoré : aucun exercice “foo”, “bar” : voici la liste des exercices');
+  await expect(page.locator('.notice')).toContainText(
+    'Paramètre d’URL « sheet » ignoré : aucun exercice “foo”, “bar” : voici la liste des exercices',
+  );
   await expect(page.getByRole('heading', { name: 'Tous les exercices, dans l’ordre du cours' })).toBeVisible();
   expect(consoleErrors).toEqual([]);
 });
 
-test('progress: a solved exercise is ticked on the list and counted in the gallery; reset asks first', async ({ page }) => {
+test('progress: a solved exercise is ticked on the list and counted in the gallery; reset asks first', async ({
+  page,
+}) => {
   await page.goto('exercises/?lang=en&ex=gimbal-lock&seed=1');
   await fill(page, await SOLVERS.number!.solve(page));
   await page.getByRole('button', { name: 'Check' }).click();
   await expect(verdict(page)).toHaveText(/^✓/);
   await page.getByRole('link', { name: '← All exercises' }).click();
-  await expect(page.locator('.ex-list li').filter({ has: page.getByRole('link', { name: /gimbal/i }) }).first().locator('.ex-mark')).toBeVisible();
+  await expect(
+    page
+      .locator('.ex-list li')
+      .filter({ has: page.getByRole('link', { name: /gimbal/i }) })
+      .first()
+      .locator('.ex-mark'),
+  ).toBeVisible();
   await page.goto('?lang=en');
   const card = page.locator('.gallery li').filter({ has: page.getByRole('link', { name: 'Exercises' }) });
   await expect(card.getByText(/^1 of \d+ solved$/)).toBeVisible();
@@ -201,8 +307,13 @@ test('progress: a solved exercise is ticked on the list and counted in the galle
   await expect(card.getByText(/^0 of \d+ solved$/)).toBeVisible();
 });
 
-test('after a field error, the first click on Check checks (the message goes as the text becomes valid, not on blur)', async ({ page }) => {
-  for (const [id, name, bad, good] of [['gimbal-lock', 'Answer', 'abc', '0'], ['quat-product', 'Quaternion [x, y, z, w], scalar w last', '1, 2', '0, 0, 0, 1']] as const) {
+test('after a field error, the first click on Check checks (the message goes as the text becomes valid, not on blur)', async ({
+  page,
+}) => {
+  for (const [id, name, bad, good] of [
+    ['gimbal-lock', 'Answer', 'abc', '0'],
+    ['quat-product', 'Quaternion [x, y, z, w], scalar w last', '1, 2', '0, 0, 0, 1'],
+  ] as const) {
     await page.goto(`exercises/?lang=en&ex=${id}&seed=1`);
     const field = page.getByRole('textbox', { name, exact: true });
     await field.fill(bad);
@@ -225,7 +336,9 @@ test('at 1024×640, Enter in the last row of a 4×4 brings the verdict into view
   await expect(verdict(page)).toBeInViewport({ ratio: 1 });
 });
 
-test('angles in degrees: no °/rad switch here, said once, units carried on links, angle fields take a unit', async ({ page }) => {
+test('angles in degrees: no °/rad switch here, said once, units carried on links, angle fields take a unit', async ({
+  page,
+}) => {
   await page.goto('exercises/?lang=en&ex=quat-to-axis-angle&seed=1&units=rad');
   await expect(page.getByRole('navigation', { name: 'Angles in' })).toHaveCount(0);
   await expect(page.getByText(/^Angles are in degrees, as in the lecture/)).toHaveCount(1);
@@ -239,16 +352,24 @@ test('angles in degrees: no °/rad switch here, said once, units carried on link
   await page.goto('exercises/?lang=en&ex=quat-to-axis-angle&seed=1');
   const right = await SOLVERS.axisAngle!.solve(page);
   const deg = Number(right['Angle θ (°)']);
-  await fill(page, { ...right, 'Angle θ (°)': `${((deg * DEG)).toFixed(6)} rad` });
+  await fill(page, { ...right, 'Angle θ (°)': `${(deg * DEG).toFixed(6)} rad` });
   await page.getByRole('button', { name: 'Check' }).click();
   await expect(verdict(page)).toHaveText(/^✓/);
 });
 
-test('every unusable ex, seed, sheet or print value is said in a notice (FR/EN); a repeated id appears once and every count agrees', async ({ page }) => {
+test('every unusable ex, seed, sheet or print value is said in a notice (FR/EN); a repeated id appears once and every count agrees', async ({
+  page,
+}) => {
   const cases: [string, RegExp][] = [
     ['lang=en&ex=nope', /Ignored URL parameter “ex”: no exercise “nope”/],
-    ['lang=en&ex=rodrigues&seed=-5', /Ignored URL parameter “seed”: expected a whole number from 1 to 999999: seed 1 is shown/],
-    ['lang=fr&ex=rodrigues&seed=0', /Paramètre d’URL « seed » ignoré : il faut un entier de 1 à 999999 : voici le tirage 1/],
+    [
+      'lang=en&ex=rodrigues&seed=-5',
+      /Ignored URL parameter “seed”: expected a whole number from 1 to 999999: seed 1 is shown/,
+    ],
+    [
+      'lang=fr&ex=rodrigues&seed=0',
+      /Paramètre d’URL « seed » ignoré : il faut un entier de 1 à 999999 : voici le tirage 1/,
+    ],
     ['lang=en&ex=rodrigues&seed=1.5', /“seed”/],
     ['lang=en&sheet=', /“sheet”/],
     ['lang=fr&sheet=nope', /« sheet »/],
@@ -265,18 +386,25 @@ test('every unusable ex, seed, sheet or print value is said in a notice (FR/EN);
   await expect(page.locator('.ex-card')).toHaveCount(1);
 });
 
-test('layout: the exercise first, its tools in its footer, no “Seed 3” heading; embedded, no way out to the list', async ({ page }) => {
+test('layout: the exercise first, its tools in its footer, no “Seed 3” heading; embedded, no way out to the list', async ({
+  page,
+}) => {
   await page.goto('exercises/?lang=en&ex=rodrigues&seed=3');
   await expect(page.locator('main h2').first()).toHaveText('Rodrigues’ formula');
   await expect(page.getByRole('heading', { name: /^Seed \d+$/ })).toHaveCount(0);
   const card = page.locator('.ex-card');
   await expect(card.getByRole('link', { name: 'New instance (other numbers)' })).toBeVisible();
   await expect(card.getByRole('link', { name: 'Print view (with solutions)' })).toBeVisible();
-  const [check, tools] = await Promise.all([card.getByRole('button', { name: 'Check' }).boundingBox(), card.getByRole('link', { name: 'New instance (other numbers)' }).boundingBox()]);
+  const [check, tools] = await Promise.all([
+    card.getByRole('button', { name: 'Check' }).boundingBox(),
+    card.getByRole('link', { name: 'New instance (other numbers)' }).boundingBox(),
+  ]);
   expect(tools!.y).toBeGreaterThan(check!.y);
   await page.goto('exercises/?lang=en&sheet=rodrigues,gimbal-lock&seed=3');
   await expect(page.locator('main h2').first()).toHaveText('A sheet of 2 exercises, seed 3');
-  await expect(page.locator('.ex-sheet-head').getByRole('link', { name: 'New instance (other numbers)' })).toBeVisible();
+  await expect(
+    page.locator('.ex-sheet-head').getByRole('link', { name: 'New instance (other numbers)' }),
+  ).toBeVisible();
   await page.goto('exercises/?lang=en&ex=rodrigues&seed=3&embed=1');
   await expect(page.getByRole('link', { name: '← All exercises' })).toHaveCount(0);
 });
@@ -285,12 +413,16 @@ test('the concept link (which may show the answer) comes once answered or the so
   await page.goto('exercises/?lang=en&ex=euler-to-matrix&seed=2');
   const concept = page.getByRole('link', { name: /^See it on the “.+” page$/ });
   await expect(concept).toHaveCount(0);
-  await expect(page.getByText(/page shows it; its link comes once you have answered or opened the solution/)).toBeVisible();
+  await expect(
+    page.getByText(/page shows it; its link comes once you have answered or opened the solution/),
+  ).toBeVisible();
   await page.getByRole('button', { name: 'Show the solution' }).click();
   await expect(concept.first()).toBeVisible();
 });
 
-test('kept across a reload: the hints shown and the open solution; Back after New instance keeps the language', async ({ page }) => {
+test('kept across a reload: the hints shown and the open solution; Back after New instance keeps the language', async ({
+  page,
+}) => {
   await page.goto('exercises/?lang=fr&ex=rodrigues&seed=6');
   await page.getByRole('button', { name: /^Afficher l’indice 1 sur/ }).click();
   await page.getByRole('button', { name: /^Afficher l’indice 2 sur/ }).click();
@@ -305,7 +437,9 @@ test('kept across a reload: the hints shown and the open solution; Back after Ne
   await expect(page.getByRole('button', { name: 'Vérifier' })).toBeVisible();
 });
 
-test('print: a header with the title, the seed and a name/date line, room to answer under each statement', async ({ page }) => {
+test('print: a header with the title, the seed and a name/date line, room to answer under each statement', async ({
+  page,
+}) => {
   await page.goto('exercises/?lang=fr&sheet=rodrigues,rotate-about-point&seed=4&print=1');
   await page.emulateMedia({ media: 'print' });
   await expect(page.getByText('Feuille d’exercices : 2 exercices')).toBeVisible();
@@ -318,12 +452,17 @@ test('print: a header with the title, the seed and a name/date line, room to ans
   expect((await page.pdf()).length).toBeGreaterThan(1000);
 });
 
-test('embedded compact at 400 px: the card reflows at full size (no zoom), its answer field as wide as the card', async ({ page }) => {
+test('embedded compact at 400 px: the card reflows at full size (no zoom), its answer field as wide as the card', async ({
+  page,
+}) => {
   await page.setViewportSize({ width: 400, height: 700 });
   await page.goto('exercises/?lang=en&ex=quat-product&seed=2&embed=1&panels=compact');
   await expect(page.locator('.ex-card')).toBeVisible();
   expect(await page.evaluate(() => document.documentElement.style.zoom)).toBe('');
-  const fontPx = await page.locator('.ex-card p').first().evaluate((el) => parseFloat(getComputedStyle(el).fontSize));
+  const fontPx = await page
+    .locator('.ex-card p')
+    .first()
+    .evaluate((el) => parseFloat(getComputedStyle(el).fontSize));
   expect(fontPx).toBeGreaterThanOrEqual(14);
   const field = await page.getByRole('textbox').first().boundingBox();
   const card = await page.locator('.ex-card').boundingBox();

@@ -17,7 +17,10 @@ export async function openFigurePanel(page: Page): Promise<void> {
 }
 
 async function downloaded(page: Page, button: string | RegExp): Promise<{ download: Download; bytes: Buffer }> {
-  const [download] = await Promise.all([page.waitForEvent('download'), figurePanel(page).getByRole('button', { name: button }).click()]);
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    figurePanel(page).getByRole('button', { name: button }).click(),
+  ]);
   return { download, bytes: await readFile((await download.path())!) };
 }
 
@@ -27,13 +30,18 @@ export async function downloadPng(page: Page, choice: FigureChoice): Promise<{ n
   const panel = figurePanel(page);
   await panel.getByRole('combobox', { name: 'Size' }).selectOption({ label: choice.size });
   await panel.getByRole('combobox', { name: 'Background' }).selectOption({ label: choice.background });
-  await panel.getByRole('checkbox', { name: 'With the main formula beside the view' }).setChecked(choice.readout ?? false);
+  await panel
+    .getByRole('checkbox', { name: 'With the main formula beside the view' })
+    .setChecked(choice.readout ?? false);
   const { download, bytes } = await downloaded(page, 'Download PNG');
   await expect(page.locator('.figure-status')).toHaveText(`Downloaded ${download.suggestedFilename()}`);
   return { name: download.suggestedFilename(), png: bytes };
 }
 
-export async function downloadText(page: Page, button: 'Download SVG' | RegExp): Promise<{ name: string; text: string }> {
+export async function downloadText(
+  page: Page,
+  button: 'Download SVG' | RegExp,
+): Promise<{ name: string; text: string }> {
   await openFigurePanel(page);
   const { download, bytes } = await downloaded(page, button);
   return { name: download.suggestedFilename(), text: bytes.toString('utf8') };
@@ -55,29 +63,49 @@ export interface PngStats {
 }
 
 /** Reads the PNG's pixels in the browser: its variance, its corners, and how many pixels of a colour are in some rectangles. */
-export async function pngStats(page: Page, png: Buffer, color: readonly number[] = [0, 0, 0], rects: readonly (readonly [number, number, number, number])[] = []): Promise<PngStats> {
-  return page.evaluate(async ({ base64, color, rects }) => {
-    const bitmap = await createImageBitmap(await (await fetch(`data:image/png;base64,${base64}`)).blob());
-    const c = new OffscreenCanvas(bitmap.width, bitmap.height);
-    const g = c.getContext('2d')!;
-    g.drawImage(bitmap, 0, 0);
-    const { data, width, height } = g.getImageData(0, 0, bitmap.width, bitmap.height);
-    let sum = 0, sum2 = 0, n = 0;
-    for (let i = 0; i < data.length; i += 4 * 7) {
-      const y = (0.3 * data[i]! + 0.6 * data[i + 1]! + 0.1 * data[i + 2]!) * (data[i + 3]! / 255);
-      sum += y; sum2 += y * y; n++;
-    }
-    const at = (x: number, y: number) => [...data.subarray((y * width + x) * 4, (y * width + x) * 4 + 4)];
-    const matches = rects.map(([x0, y0, w, h]) => {
-      let count = 0;
-      for (let y = Math.max(0, Math.round(y0)); y < Math.min(height, y0 + h); y++) {
-        for (let x = Math.max(0, Math.round(x0)); x < Math.min(width, x0 + w); x++) {
-          const p = at(x, y);
-          if (p[3]! > 200 && Math.abs(p[0]! - color[0]!) + Math.abs(p[1]! - color[1]!) + Math.abs(p[2]! - color[2]!) < 60) count++;
-        }
+export async function pngStats(
+  page: Page,
+  png: Buffer,
+  color: readonly number[] = [0, 0, 0],
+  rects: readonly (readonly [number, number, number, number])[] = [],
+): Promise<PngStats> {
+  return page.evaluate(
+    async ({ base64, color, rects }) => {
+      const bitmap = await createImageBitmap(await (await fetch(`data:image/png;base64,${base64}`)).blob());
+      const c = new OffscreenCanvas(bitmap.width, bitmap.height);
+      const g = c.getContext('2d')!;
+      g.drawImage(bitmap, 0, 0);
+      const { data, width, height } = g.getImageData(0, 0, bitmap.width, bitmap.height);
+      let sum = 0,
+        sum2 = 0,
+        n = 0;
+      for (let i = 0; i < data.length; i += 4 * 7) {
+        const y = (0.3 * data[i]! + 0.6 * data[i + 1]! + 0.1 * data[i + 2]!) * (data[i + 3]! / 255);
+        sum += y;
+        sum2 += y * y;
+        n++;
       }
-      return count;
-    });
-    return { variance: sum2 / n - (sum / n) ** 2, corners: [at(0, 0), at(width - 1, 0), at(0, height - 1), at(width - 1, height - 1)], matches };
-  }, { base64: png.toString('base64'), color, rects });
+      const at = (x: number, y: number) => [...data.subarray((y * width + x) * 4, (y * width + x) * 4 + 4)];
+      const matches = rects.map(([x0, y0, w, h]) => {
+        let count = 0;
+        for (let y = Math.max(0, Math.round(y0)); y < Math.min(height, y0 + h); y++) {
+          for (let x = Math.max(0, Math.round(x0)); x < Math.min(width, x0 + w); x++) {
+            const p = at(x, y);
+            if (
+              p[3]! > 200 &&
+              Math.abs(p[0]! - color[0]!) + Math.abs(p[1]! - color[1]!) + Math.abs(p[2]! - color[2]!) < 60
+            )
+              count++;
+          }
+        }
+        return count;
+      });
+      return {
+        variance: sum2 / n - (sum / n) ** 2,
+        corners: [at(0, 0), at(width - 1, 0), at(0, height - 1), at(width - 1, height - 1)],
+        matches,
+      };
+    },
+    { base64: png.toString('base64'), color, rects },
+  );
 }

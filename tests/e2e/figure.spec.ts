@@ -5,7 +5,9 @@ import { launchOptions } from '../../playwright.config';
 
 const LOCK = 'euler/?lang=en&conv=XYZ&euler=0,90,0';
 
-test('euler at the lock: transparent corners, white corners, the size asked, a file named after the state', async ({ page }) => {
+test('euler at the lock: transparent corners, white corners, the size asked, a file named after the state', async ({
+  page,
+}) => {
   await page.goto(LOCK);
   const transparent = await downloadPng(page, { size: '1280 × 720 (16:9)', background: 'Transparent' });
   expect(transparent.name).toMatch(/^euler_conv-XYZ_euler-0,90,0_.*_1280x720\.png$/);
@@ -34,7 +36,10 @@ test('the labels are drawn into the image, where the view shows them', async ({ 
   const cx = 960 + (box.x + box.width / 2 - view.x - view.width / 2) * k;
   const cy = 540 + (box.y + box.height / 2 - view.y - view.height / 2) * k;
   const r = 14 * k;
-  const stats = await pngStats(page, png, color, [[cx - r, cy - r, 2 * r, 2 * r], [0, 0, 2 * r, 2 * r]]);
+  const stats = await pngStats(page, png, color, [
+    [cx - r, cy - r, 2 * r, 2 * r],
+    [0, 0, 2 * r, 2 * r],
+  ]);
   expect(stats.matches[0]).toBeGreaterThan(20); // the letter's pixels
   expect(stats.matches[1]).toBe(0); // and not in an empty corner
 });
@@ -44,7 +49,15 @@ test('camera: the inset is composited where it is on screen, with its caption', 
   const { png } = await downloadPng(page, { size: '1280 × 720 (16:9)', background: 'Transparent' });
   expect(pngSize(png)).toEqual([1280, 720]);
   // the inset is drawn over its own opaque clear colour in the top-right corner: opaque there, transparent at the top-left
-  const stats = await pngStats(page, png, [0xf7, 0xf8, 0xfa], [[1280 - 120, 100, 60, 60], [20, 100, 60, 60]]);
+  const stats = await pngStats(
+    page,
+    png,
+    [0xf7, 0xf8, 0xfa],
+    [
+      [1280 - 120, 100, 60, 60],
+      [20, 100, 60, 60],
+    ],
+  );
   expect(stats.matches[0]).toBeGreaterThan(1000);
   expect(stats.matches[1]).toBe(0);
 });
@@ -55,7 +68,15 @@ test('with the main formula beside the view: the formula typeset in the image', 
   expect(name).toMatch(/_1920x1080_formula\.png$/);
   expect(pngSize(png)).toEqual([1920, 1080]);
   // black ink in the right-hand panel (the formula), none in the view's empty top-left corner
-  const stats = await pngStats(page, png, [0x1b, 0x1d, 0x21], [[1250, 200, 650, 700], [0, 0, 200, 200]]);
+  const stats = await pngStats(
+    page,
+    png,
+    [0x1b, 0x1d, 0x21],
+    [
+      [1250, 200, 650, 700],
+      [0, 0, 200, 200],
+    ],
+  );
   expect(stats.matches[0]).toBeGreaterThan(2000);
   expect(stats.matches[1]).toBe(0);
 });
@@ -72,7 +93,14 @@ test('the TeX download holds every formula shown, the main one first, each named
 });
 
 // every formula of these pages typesets in MathJax too (pmatrix, aligned, \operatorname, \mathbf, \textcolor, \mathsf…)
-for (const path of ['euler/?conv=XYZ&euler=0,90,0', 'camera/', 'normals/', 'axis-angle/', 'quaternions/', 'transforms/?mode=inverse']) {
+for (const path of [
+  'euler/?conv=XYZ&euler=0,90,0',
+  'camera/',
+  'normals/',
+  'axis-angle/',
+  'quaternions/',
+  'transforms/?mode=inverse',
+]) {
   test(`${path}: every formula shown downloads as an SVG of paths`, async ({ page }) => {
     test.setTimeout(60_000);
     await page.goto(`${path}${path.includes('?') ? '&' : '?'}lang=en`);
@@ -112,7 +140,10 @@ test('the panel is in the footer, labelled and keyboard-usable; not in an embed'
   await expect(page.getByRole('group', { name: 'The 3D view as a picture (PNG), for a slide' })).toBeHidden();
 });
 
-test('without WebGL the panel says so where the PNG button is; the formulas still download', async ({ playwright, baseURL }) => {
+test('without WebGL the panel says so where the PNG button is; the formulas still download', async ({
+  playwright,
+  baseURL,
+}) => {
   const browser = await playwright.chromium.launch(launchOptions(['--disable-webgl', '--disable-3d-apis']));
   try {
     const page = await browser.newPage({ baseURL });

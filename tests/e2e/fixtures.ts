@@ -22,17 +22,21 @@ export async function distinctColors(page: Page, selector = '.viewport canvas'):
   const canvas = page.locator(selector).first();
   await expect(canvas).toBeVisible();
   const png = await canvas.screenshot({ style: '.viewport > :not(canvas) { visibility: hidden !important; }' });
-  return page.evaluate(async (bytes) => {
-    const blob = new Blob([new Uint8Array(bytes)], { type: 'image/png' });
-    const bitmap = await createImageBitmap(blob);
-    const c = new OffscreenCanvas(bitmap.width, bitmap.height);
-    const g = c.getContext('2d')!;
-    g.drawImage(bitmap, 0, 0);
-    const data = g.getImageData(0, 0, bitmap.width, bitmap.height).data;
-    const colors = new Set<number>();
-    for (let i = 0; i < data.length; i += 16) colors.add(((data[i]! >> 3) << 10) | ((data[i + 1]! >> 3) << 5) | (data[i + 2]! >> 3));
-    return colors.size;
-  }, [...png]);
+  return page.evaluate(
+    async (bytes) => {
+      const blob = new Blob([new Uint8Array(bytes)], { type: 'image/png' });
+      const bitmap = await createImageBitmap(blob);
+      const c = new OffscreenCanvas(bitmap.width, bitmap.height);
+      const g = c.getContext('2d')!;
+      g.drawImage(bitmap, 0, 0);
+      const data = g.getImageData(0, 0, bitmap.width, bitmap.height).data;
+      const colors = new Set<number>();
+      for (let i = 0; i < data.length; i += 16)
+        colors.add(((data[i]! >> 3) << 10) | ((data[i + 1]! >> 3) << 5) | (data[i + 2]! >> 3));
+      return colors.size;
+    },
+    [...png],
+  );
 }
 
 /** Waits until every formula has been typeset (KaTeX loads after the first frame) and fitted to its box (a frame later). */

@@ -22,7 +22,7 @@ test.describe('pasting a matrix', () => {
     'MATLAB/Octave': '[0 -1 0; 1 0 0; 0 0 1]',
     'numpy array(…)': 'array([[ 0., -1.,  0.],\n       [ 1.,  0.,  0.],\n       [ 0.,  0.,  1.]])',
     'numpy printed': '[[ 0. -1.  0.]\n [ 1.  0.  0.]\n [ 0.  0.  1.]]',
-    'Mathematica': '{{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}',
+    Mathematica: '{{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}',
     'spreadsheet cells': '0\t-1\t0\n1\t0\t0\n0\t0\t1\n',
     'three.js .elements': 'matrix.elements = [0, 1, 0, -1, 0, 0, 0, 0, 1]',
     'gl-matrix': 'mat3.fromValues(0, 1, 0, -1, 0, 0, 0, 0, 1)',
@@ -37,12 +37,16 @@ test.describe('pasting a matrix', () => {
       await expect(page.getByLabel(Q, { exact: true })).toHaveValue(RZ90_Q);
       await expect(page.getByRole('textbox', { name: 'Row 1' })).toHaveValue('0.0000, -1.0000, 0.0000');
       await expect(page.getByText(/^Read (9|16) numbers (row|column) by (row|column)/)).toBeVisible();
-      if (format.includes('(16)')) await expect(page.getByText('A 4×4 matrix: its upper-left 3×3 block is used.')).toBeVisible();
+      if (format.includes('(16)'))
+        await expect(page.getByText('A 4×4 matrix: its upper-left 3×3 block is used.')).toBeVisible();
       expect(consoleErrors).toEqual([]);
     });
   }
 
-  test('a whole matrix pasted into a row that holds numbers replaces them and is taken at once (no Enter)', async ({ page, consoleErrors }) => {
+  test('a whole matrix pasted into a row that holds numbers replaces them and is taken at once (no Enter)', async ({
+    page,
+    consoleErrors,
+  }) => {
     await page.goto('representations/?lang=en&euler=0,0,0');
     const row1 = page.getByRole('textbox', { name: 'Row 1' });
     await expect(row1).toHaveValue('1.0000, 0.0000, 0.0000');
@@ -55,7 +59,9 @@ test.describe('pasting a matrix', () => {
     expect(consoleErrors).toEqual([]);
   });
 
-  test('a French spreadsheet’s cells pasted in English: the comma in each cell is its decimal mark', async ({ page }) => {
+  test('a French spreadsheet’s cells pasted in English: the comma in each cell is its decimal mark', async ({
+    page,
+  }) => {
     await page.goto('representations/?lang=en&euler=0,0,0');
     await paste(page, page.getByRole('textbox', { name: 'Row 1' }), '0,5\t-0,8660254\t0\n0,8660254\t0,5\t0\n0\t0\t1');
     await expect(angle(page, 'γ')).toHaveValue('60.00');
@@ -74,7 +80,9 @@ test.describe('pasting a matrix', () => {
     await expect(angle(page, 'γ')).toHaveValue('-90.00');
   });
 
-  test('named three.js .elements is read as columns; "Read them as rows" flips it; moving a slider clears the line', async ({ page }) => {
+  test('named three.js .elements is read as columns; "Read them as rows" flips it; moving a slider clears the line', async ({
+    page,
+  }) => {
     await page.goto('representations/?lang=en&euler=0,0,0');
     await paste(page, page.getByRole('textbox', { name: 'Row 3' }), 'm.elements = [0,1,0,-1,0,0,0,0,1]');
     await expect(page.getByText('Read 9 numbers column by column, as .elements stores them.')).toBeVisible();
@@ -88,7 +96,13 @@ test.describe('pasting a matrix', () => {
   test('what every readout layout prints pastes back as the same matrix', async ({ page }) => {
     await page.goto('representations/?lang=en&euler=0,0,90');
     const code = page.locator('.matrix-code');
-    for (const layout of ['Lecture (rows)', 'three.js Matrix3.set(…)', 'three.js .elements', 'gl-matrix array', 'GLSL constructor']) {
+    for (const layout of [
+      'Lecture (rows)',
+      'three.js Matrix3.set(…)',
+      'three.js .elements',
+      'gl-matrix array',
+      'GLSL constructor',
+    ]) {
       await page.getByRole('button', { name: layout, exact: true }).click();
       const text = await code.innerText();
       await page.getByRole('slider', { name: 'γ' }).fill('0');
@@ -107,7 +121,10 @@ test.describe('pasting a matrix', () => {
 });
 
 test.describe('a field’s error belongs to its text', () => {
-  test('an error clears when the field is filled from the state: numbers field, matrix row, slider field', async ({ page, consoleErrors }) => {
+  test('an error clears when the field is filled from the state: numbers field, matrix row, slider field', async ({
+    page,
+    consoleErrors,
+  }) => {
     await page.goto('representations/?lang=en&euler=0,0,0');
     const q = page.getByLabel(Q, { exact: true });
     const row = page.getByRole('textbox', { name: 'Row 2' });
@@ -127,7 +144,9 @@ test.describe('a field’s error belongs to its text', () => {
 });
 
 test.describe('counting numbers with commas', () => {
-  test('English: 1,0,0 in q is three numbers; 1,0 in the axis is two; the rule is said under each field', async ({ page }) => {
+  test('English: 1,0,0 in q is three numbers; 1,0 in the axis is two; the rule is said under each field', async ({
+    page,
+  }) => {
     await page.goto('representations/?lang=en&euler=0,0,0');
     const q = page.getByLabel(Q, { exact: true });
     await q.fill('1,0,0');
@@ -137,7 +156,12 @@ test.describe('counting numbers with commas', () => {
     await axis.fill('1,0');
     await axis.press('Enter');
     await expect(page.getByText('Expected 3 numbers, got 2: read as 1 | 0.')).toBeVisible();
-    await expect(page.locator('.numbers').filter({ has: axis }).getByText('Separate numbers with commas, spaces or semicolons; decimal point: 0.6, -0.8, 0', { exact: true })).toBeVisible();
+    await expect(
+      page
+        .locator('.numbers')
+        .filter({ has: axis })
+        .getByText('Separate numbers with commas, spaces or semicolons; decimal point: 0.6, -0.8, 0', { exact: true }),
+    ).toBeVisible();
     await expect(axis).toHaveAccessibleDescription(/^Separate numbers .* Expected 3 numbers, got 2/);
   });
 
@@ -146,7 +170,9 @@ test.describe('counting numbers with commas', () => {
     const axis = page.getByRole('textbox', { name: 'Axis n' });
     await axis.fill('10,5 20');
     await axis.press('Enter');
-    await expect(page.getByText('“10,5”: one number or two? The numbers are separated by commas and by spaces')).toBeVisible();
+    await expect(
+      page.getByText('“10,5”: one number or two? The numbers are separated by commas and by spaces'),
+    ).toBeVisible();
   });
 
   test('French: 1,0,0 is three numbers, 1,5 one; what a field shows pastes back the same', async ({ page }) => {
@@ -171,7 +197,9 @@ test.describe('counting numbers with commas', () => {
 });
 
 test.describe('angle fields', () => {
-  test('720 in an Euler field stays 720°, and 100° in β stays 100°: the field and the URL keep them, the thumb stops at its end', async ({ page }) => {
+  test('720 in an Euler field stays 720°, and 100° in β stays 100°: the field and the URL keep them, the thumb stops at its end', async ({
+    page,
+  }) => {
     await page.goto('representations/?lang=en&euler=10,20,30');
     const alpha = angle(page, 'α');
     await alpha.fill('720');
@@ -216,7 +244,9 @@ test.describe('angle fields', () => {
 });
 
 test.describe('a field never shows a number it does not hold (item 17)', () => {
-  test('typed 1e-300, 1, 1 stays as typed; editing another row or component keeps 1e-300 (M not made singular)', async ({ page }) => {
+  test('typed 1e-300, 1, 1 stays as typed; editing another row or component keeps 1e-300 (M not made singular)', async ({
+    page,
+  }) => {
     await page.goto('normals/?lang=en&m=1,0,0,0,1,0,0,0,1');
     await page.locator('details.normals-m').evaluate((d) => void ((d as HTMLDetailsElement).open = true));
     const row1 = page.getByRole('textbox', { name: 'Row 1' });
@@ -229,13 +259,20 @@ test.describe('a field never shows a number it does not hold (item 17)', () => {
     await expect(page).toHaveURL(/m=1e-300,1,1,0,2,0,0,0,1&/);
     await expect(row1).toHaveValue('1e-300, 1, 1');
   });
-  test('a value shown with fewer digits than it holds is kept when another component of the field is edited', async ({ page }) => {
+  test('a value shown with fewer digits than it holds is kept when another component of the field is edited', async ({
+    page,
+  }) => {
     await page.goto('normals/?lang=en&m=1e-300,1,1,0,1,0,0,0,1');
     await page.locator('details.normals-m').evaluate((d) => void ((d as HTMLDetailsElement).open = true));
     const row1 = page.getByRole('textbox', { name: 'Row 1' });
     await expect(row1).toHaveValue(/^1\.0+ × 10⁻³⁰⁰, 1\.0+, 1\.0+$/); // held, so shown: never 0.0000
     const shown = await row1.inputValue();
-    await row1.fill(shown.split(', ').map((x, i) => (i === 1 ? '2' : x)).join(', '));
+    await row1.fill(
+      shown
+        .split(', ')
+        .map((x, i) => (i === 1 ? '2' : x))
+        .join(', '),
+    );
     await row1.press('Enter');
     await expect(page).toHaveURL(/m=1e-300,2,1,0,1,0,0,0,1&/);
   });
@@ -247,7 +284,9 @@ test.describe('pasting and typing (item 19)', () => {
     const q = page.getByLabel(Q, { exact: true });
     await q.fill('1,,2,3');
     await q.press('Enter');
-    await expect(page.getByText('A number is missing between 1 and 2 in “1,,2,3”: type it, or remove a separator.')).toBeVisible();
+    await expect(
+      page.getByText('A number is missing between 1 and 2 in “1,,2,3”: type it, or remove a separator.'),
+    ).toBeVisible();
     await expect(angle(page, 'γ')).toHaveValue('0.00');
   });
   test('JSON with quoted keys and three.js console lines are read by component name', async ({ page }) => {
@@ -267,21 +306,34 @@ test.describe('pasting and typing (item 19)', () => {
     await page.keyboard.press('End');
     await page.keyboard.press('ControlOrMeta+V');
     await expect(q).toHaveValue('0, 0, 0, 1');
-    await expect(page.getByText('Not pasted (the field keeps its text): “hello”. Not a number: “hello”.')).toBeVisible();
+    await expect(
+      page.getByText('Not pasted (the field keeps its text): “hello”. Not a number: “hello”.'),
+    ).toBeVisible();
   });
-  test('a 3×4 [R | t] pasted into a 4×4 row is taken, its last row 0, 0, 0, 1, and the page says so', async ({ page }) => {
+  test('a 3×4 [R | t] pasted into a 4×4 row is taken, its last row 0, 0, 0, 1, and the page says so', async ({
+    page,
+  }) => {
     await page.goto('affine/?lang=en');
-    await page.locator('details.key-matrix').first().evaluate((d) => void ((d as HTMLDetailsElement).open = true));
+    await page
+      .locator('details.key-matrix')
+      .first()
+      .evaluate((d) => void ((d as HTMLDetailsElement).open = true));
     const key = page.getByRole('group', { name: 'M₁ as a 4×4 matrix' });
     await paste(page, key.getByRole('textbox', { name: 'Row 1' }), '[[0, -1, 0, 5], [1, 0, 0, 6], [0, 0, 1, 7]]');
-    await expect(key.getByText('Read 12 numbers row by row, as the text gives its rows. A 3×4 matrix [R | t]: its last row is 0, 0, 0, 1.')).toBeVisible();
+    await expect(
+      key.getByText(
+        'Read 12 numbers row by row, as the text gives its rows. A 3×4 matrix [R | t]: its last row is 0, 0, 0, 1.',
+      ),
+    ).toBeVisible();
     await expect(key.getByRole('textbox', { name: 'Row 4' })).toHaveValue('0.0000, 0.0000, 0.0000, 1.0000');
     await expect(key.getByRole('textbox', { name: 'Row 1' })).toHaveValue('0.0000, -1.0000, 0.0000, 5.0000');
     await paste(page, key.getByRole('textbox', { name: 'Row 2' }), '[[2, 0, 0], [0, 1, 0], [0, 0, 1]]');
     await expect(key.getByText('A 3×3 matrix: taken as the linear part, with no translation')).toBeVisible();
     await expect(key.getByRole('textbox', { name: 'Row 1' })).toHaveValue('2.0000, 0.0000, 0.0000, 0.0000');
   });
-  test('exercises: a numpy matrix typed into Row 1, then the first click on Check checks (no layout shift on blur)', async ({ page }) => {
+  test('exercises: a numpy matrix typed into Row 1, then the first click on Check checks (no layout shift on blur)', async ({
+    page,
+  }) => {
     await page.goto('exercises/?lang=en&ex=normal-matrix&seed=1');
     const row1 = page.getByRole('textbox', { name: 'Row 1' });
     await row1.fill('array([[1., 0., 0.], [0., 1., 0.], [0., 0., 1.]])'); // typed or dropped: no paste event
@@ -292,16 +344,24 @@ test.describe('pasting and typing (item 19)', () => {
 });
 
 test.describe('radians and degrees, where they bite (item 18)', () => {
-  test('?units=rad with a URL angle that looks like radians: the rule is said, and a link takes it as radians', async ({ page }) => {
+  test('?units=rad with a URL angle that looks like radians: the rule is said, and a link takes it as radians', async ({
+    page,
+  }) => {
     await page.goto('axis-angle/?lang=en&angle=3.14159&units=rad');
-    await expect(page.getByText('Angles in a URL are in degrees, whatever the unit shown: angle=3.14159 is 3.14159°, that is 0.0548 rad.')).toBeVisible();
+    await expect(
+      page.getByText(
+        'Angles in a URL are in degrees, whatever the unit shown: angle=3.14159 is 3.14159°, that is 0.0548 rad.',
+      ),
+    ).toBeVisible();
     await expect(angle(page, 'θ', 'rad')).toHaveValue('0.0548');
     await page.getByRole('link', { name: 'Did you mean 3.14159 rad = 180.00°?' }).click();
     await expect(angle(page, 'θ', 'rad')).toHaveValue('3.1416');
     await expect(page).toHaveURL(/angle=179\.999847960504\d*(&|$)/);
     await expect(page.getByText('Angles in a URL are in degrees')).toHaveCount(0); // 180° is not asked about
   });
-  test('90 typed in radians: the same angle as 2.0354 rad, or did you mean 90°? A button takes it', async ({ page }) => {
+  test('90 typed in radians: the same angle as 2.0354 rad, or did you mean 90°? A button takes it', async ({
+    page,
+  }) => {
     await page.goto('axis-angle/?lang=en&angle=30&units=rad');
     const theta = angle(page, 'θ', 'rad');
     await theta.fill('90');

@@ -5,29 +5,45 @@ import { downloadText } from './figure-helpers';
 
 /** The 3D view's pixels in each quarter (matrix lerp top left, Euler top right, LERP bottom left, SLERP bottom right), labels hidden. */
 async function quarters(page: Page): Promise<string[]> {
-  const png = await page.locator('.viewport canvas').screenshot({ style: '.viewport > :not(canvas) { visibility: hidden !important; }' });
-  return page.evaluate(async (bytes) => {
-    const bitmap = await createImageBitmap(new Blob([new Uint8Array(bytes)], { type: 'image/png' }));
-    const g = new OffscreenCanvas(bitmap.width, bitmap.height).getContext('2d')!;
-    g.drawImage(bitmap, 0, 0);
-    const w = Math.floor(bitmap.width / 2), h = Math.floor(bitmap.height / 2);
-    return [[0, 0], [w, 0], [0, h], [w, h]].map(([x, y]) => {
-      const data = g.getImageData(x!, y!, w, h).data;
-      let hash = 0;
-      for (let i = 0; i < data.length; i += 4) hash = (hash * 31 + data[i]! + 7 * data[i + 1]! + 13 * data[i + 2]!) % 1_000_000_007;
-      return String(hash);
-    });
-  }, [...png]);
+  const png = await page
+    .locator('.viewport canvas')
+    .screenshot({ style: '.viewport > :not(canvas) { visibility: hidden !important; }' });
+  return page.evaluate(
+    async (bytes) => {
+      const bitmap = await createImageBitmap(new Blob([new Uint8Array(bytes)], { type: 'image/png' }));
+      const g = new OffscreenCanvas(bitmap.width, bitmap.height).getContext('2d')!;
+      g.drawImage(bitmap, 0, 0);
+      const w = Math.floor(bitmap.width / 2),
+        h = Math.floor(bitmap.height / 2);
+      return [
+        [0, 0],
+        [w, 0],
+        [0, h],
+        [w, h],
+      ].map(([x, y]) => {
+        const data = g.getImageData(x!, y!, w, h).data;
+        let hash = 0;
+        for (let i = 0; i < data.length; i += 4)
+          hash = (hash * 31 + data[i]! + 7 * data[i + 1]! + 13 * data[i + 2]!) % 1_000_000_007;
+        return String(hash);
+      });
+    },
+    [...png],
+  );
 }
 
-const row = (page: Page, name: string) => page.locator('table.interp-methods tbody tr').filter({ has: page.getByRole('rowheader', { name, exact: true }) });
+const row = (page: Page, name: string) =>
+  page.locator('table.interp-methods tbody tr').filter({ has: page.getByRole('rowheader', { name, exact: true }) });
 
 test.describe('interpolation', () => {
   test('the t slider moves all four bodies and markers, and every method’s numbers', async ({ page }) => {
     await page.goto('interpolation/?lang=en&t=0.2');
     await expect(page.getByRole('textbox', { name: 't, value' })).toHaveValue('0.20');
     const before = await quarters(page);
-    const cells = async () => Promise.all(['Matrix lerp', 'Euler lerp', 'LERP', 'SLERP'].map((m) => row(page, m).locator('td').first().innerText()));
+    const cells = async () =>
+      Promise.all(
+        ['Matrix lerp', 'Euler lerp', 'LERP', 'SLERP'].map((m) => row(page, m).locator('td').first().innerText()),
+      );
     const numbers = await cells();
     await page.getByRole('slider', { name: 't' }).fill('0.8');
     await expect(page).toHaveURL(/t=0\.8(&|$)/);
@@ -38,7 +54,9 @@ test.describe('interpolation', () => {
     await expect(row(page, 'SLERP').locator('td').first()).toHaveText('94.3°');
   });
 
-  test('the plots follow t: a cursor line, the legend’s values at t in the page’s language; hover reads any t, leaving comes back', async ({ page }) => {
+  test('the plots follow t: a cursor line, the legend’s values at t in the page’s language; hover reads any t, leaving comes back', async ({
+    page,
+  }) => {
     await page.goto('interpolation/?lang=fr&t=0.25');
     const plot = page.getByRole('figure', { name: /Vitesse angulaire/ });
     await plot.scrollIntoViewIfNeeded();
@@ -91,7 +109,8 @@ test.describe('interpolation', () => {
     await expect(page).toHaveURL(/conv=XYZ&from=179,30,20&to=-179,30,20&t=0\.5&shortest=0/);
     await expect(page.getByRole('textbox', { name: 'α (°)' })).toHaveValue('179.00');
     await expect(page.getByRole('checkbox', { name: /Shortest path/ })).not.toBeChecked();
-    const speed = async (m: string) => Number((await row(page, m).locator('td').nth(1).innerText()).replace(/[^\d.]/g, ''));
+    const speed = async (m: string) =>
+      Number((await row(page, m).locator('td').nth(1).innerText()).replace(/[^\d.]/g, ''));
     expect(await speed('LERP')).toBeGreaterThan(50 * (await speed('SLERP')));
     expect(await speed('SLERP')).toBeCloseTo(358, 0);
     // the plot of the angular speeds is drawn, its legend naming each method
@@ -102,23 +121,34 @@ test.describe('interpolation', () => {
     await expect(plot.locator('.u-legend')).toContainText('Matrix lerp');
   });
 
-  test('the matrix lerp between a 180° pair goes flat at t = ½: det 0, its angle undefined, said in words', async ({ page }) => {
+  test('the matrix lerp between a 180° pair goes flat at t = ½: det 0, its angle undefined, said in words', async ({
+    page,
+  }) => {
     await page.goto('interpolation/?lang=en&from=0,0,0&to=180,0,0&t=0.5');
     await expect(page.getByText('Matrix lerp: det M = 0.000, max |MᵀM − I| = 1.00: not a rotation')).toBeVisible();
     await expect(row(page, 'Matrix lerp').locator('td').first()).toHaveText('undefined');
     await expect(row(page, 'SLERP').locator('td').first()).toHaveText('90.0°');
     // at the ends the matrix lerp is R1 or R2: a rotation, said so (the review found "not a rotation" there)
     await page.getByRole('slider', { name: 't' }).fill('0');
-    await expect(page.getByText(/^Matrix lerp: det M = 1\.000, max \|MᵀM − I\| = (0|\d\.\d\d × 10⁻¹[56]): a rotation here, as at the ends/)).toBeVisible();
+    await expect(
+      page.getByText(
+        /^Matrix lerp: det M = 1\.000, max \|MᵀM − I\| = (0|\d\.\d\d × 10⁻¹[56]): a rotation here, as at the ends/,
+      ),
+    ).toBeVisible();
   });
 
   test('SLERP’s formula shows Ω and its weights; R1 exp(t log(R1ᵀR2)) is SLERP to rounding', async ({ page }) => {
     await page.goto('interpolation/?lang=fr&t=0.25');
     await expect(page.locator('.formula .katex').first()).toBeVisible();
-    await expect(page.getByText(/Son plus grand écart à la matrice de SLERP pour ce t : .* × 10⁻¹[⁵⁶⁷]\. C’est SLERP\./)).toBeVisible();
+    await expect(
+      page.getByText(/Son plus grand écart à la matrice de SLERP pour ce t : .* × 10⁻¹[⁵⁶⁷]\. C’est SLERP\./),
+    ).toBeVisible();
   });
 
-  test('a typed end that is not 3 numbers is refused where it was typed, the last state kept', async ({ page, consoleErrors }) => {
+  test('a typed end that is not 3 numbers is refused where it was typed, the last state kept', async ({
+    page,
+    consoleErrors,
+  }) => {
     await page.goto('interpolation/?lang=en');
     const field = page.getByRole('textbox', { name: 'End R2 (α, β, γ) (°)' });
     await field.fill('10, 20');
@@ -128,16 +158,26 @@ test.describe('interpolation', () => {
     await field.fill('370, 20, 30');
     await field.press('Enter');
     await expect(page).toHaveURL(/to=370,20,30/); // kept as typed, the canonical form beside
-    await expect(page.getByText('R2 = (370.0°, 20.0°, 30.0°): the angles as typed. Within the sliders’ ranges the same orientation is (10.0°, 20.0°, 30.0°)')).toBeVisible();
+    await expect(
+      page.getByText(
+        'R2 = (370.0°, 20.0°, 30.0°): the angles as typed. Within the sliders’ ranges the same orientation is (10.0°, 20.0°, 30.0°)',
+      ),
+    ).toBeVisible();
     expect(consoleErrors).toEqual([]);
   });
 
-  test('Euler angles are kept as typed: the URL keeps to=-170,95,60 after load and after another field is edited (issue 21, item 1)', async ({ page }) => {
+  test('Euler angles are kept as typed: the URL keeps to=-170,95,60 after load and after another field is edited (issue 21, item 1)', async ({
+    page,
+  }) => {
     await page.goto('interpolation/?lang=en&conv=ZYX&from=10,80,-30&to=-170,95,60');
     const field = page.getByRole('textbox', { name: 'End R2 (α, β, γ) (°)' });
     await expect(field).toHaveValue('-170.0, 95.0, 60.0');
     await expect(page).toHaveURL(/from=10,80,-30&to=-170,95,60&/);
-    await expect(page.getByText(/^R2 = \(−170\.0°, 95\.0°, 60\.0°\): the angles as typed\. Within the sliders’ ranges the same orientation is \(10\.0°, 85\.0°, −120\.0°\)/)).toBeVisible();
+    await expect(
+      page.getByText(
+        /^R2 = \(−170\.0°, 95\.0°, 60\.0°\): the angles as typed\. Within the sliders’ ranges the same orientation is \(10\.0°, 85\.0°, −120\.0°\)/,
+      ),
+    ).toBeVisible();
     const alpha = page.getByRole('textbox', { name: 'α (°)' });
     await alpha.fill('400');
     await alpha.press('Enter');
@@ -149,23 +189,35 @@ test.describe('interpolation', () => {
     await expect(field).toHaveValue('-170.0, 95.0, 60.0');
   });
 
-  test('the typed angles give q2 its sign: to = (0, 0, 250) unchecked goes the long way, 250° (issue 21, item 1)', async ({ page }) => {
+  test('the typed angles give q2 its sign: to = (0, 0, 250) unchecked goes the long way, 250° (issue 21, item 1)', async ({
+    page,
+  }) => {
     await page.goto('interpolation/?lang=en&conv=ZYX&from=0,0,0&to=0,0,250&shortest=0');
-    await expect(page.getByText('Not checked: LERP and SLERP go the long way, q1 → q2, a turn of 250.0°.')).toBeVisible();
+    await expect(
+      page.getByText('Not checked: LERP and SLERP go the long way, q1 → q2, a turn of 250.0°.'),
+    ).toBeVisible();
     await expect(row(page, 'SLERP').locator('td').nth(2)).toHaveText('250.0°');
     await expect(row(page, 'Euler lerp').locator('td').nth(2)).toHaveText('250.0°');
     await page.getByRole('checkbox', { name: /Shortest path/ }).check();
     await expect(row(page, 'SLERP').locator('td').nth(2)).toHaveText('110.0°');
   });
 
-  test('the matrix lerp through det = 0 jumps 180°: its total turn counts the jump, and says so (issue 21, item 10)', async ({ page }) => {
+  test('the matrix lerp through det = 0 jumps 180°: its total turn counts the jump, and says so (issue 21, item 10)', async ({
+    page,
+  }) => {
     await page.goto('interpolation/?lang=en&conv=zxz&from=40,0,-10&to=90,180,45&t=0.25');
     await expect(row(page, 'Matrix lerp').locator('td').nth(2)).toHaveText('180.0°');
-    await expect(page.getByText('Matrix lerp jumps 180.0° between t = 0.49 and t = 0.51, across the t where it is undefined: its turn in all includes the jump.')).toBeVisible();
+    await expect(
+      page.getByText(
+        'Matrix lerp jumps 180.0° between t = 0.49 and t = 0.51, across the t where it is undefined: its turn in all includes the jump.',
+      ),
+    ).toBeVisible();
     await expect(row(page, 'Matrix lerp').locator('td').first()).toHaveText('0.0°');
   });
 
-  test('the TeX export at shortest = 0 carries the caveat: the SLERP shown turns 358°, not log’s θ = 2° (issue 21, item 15)', async ({ page }) => {
+  test('the TeX export at shortest = 0 carries the caveat: the SLERP shown turns 358°, not log’s θ = 2° (issue 21, item 15)', async ({
+    page,
+  }) => {
     await page.goto('interpolation/?lang=en&from=179,30,20&to=-179,30,20&shortest=0');
     await formulasTypeset(page);
     const { text } = await downloadText(page, /Download TeX/);
@@ -192,7 +244,9 @@ test.describe('interpolation', () => {
     await expect(page.getByRole('button', { name: 'Play all four' })).toBeVisible();
   });
 
-  test('at t = 0 a body dragged turns R1 (the ArcBall): the α β γ sliders and the URL follow; in between, a drag orbits the view', async ({ page }) => {
+  test('at t = 0 a body dragged turns R1 (the ArcBall): the α β γ sliders and the URL follow; in between, a drag orbits the view', async ({
+    page,
+  }) => {
     await page.goto('interpolation/?lang=en&t=0.5');
     const canvas = page.locator('.viewport canvas');
     const box = (await canvas.boundingBox())!;

@@ -4,19 +4,34 @@ import { test, expect } from './fixtures';
 import { SLIDES } from '../../src/pages/lecturer/slides';
 
 for (const lang of ['en', 'fr'] as const) {
-  test(`${lang}: the slide map, every slide by its title, axe clean, no console error`, async ({ page, consoleErrors }) => {
+  test(`${lang}: the slide map, every slide by its title, axe clean, no console error`, async ({
+    page,
+    consoleErrors,
+  }) => {
     await page.goto(`lecturer/?lang=${lang}`);
-    await expect(page.getByRole('heading', { level: 1 })).toHaveText(lang === 'en' ? 'For lecturers: the slide map, embeds, postMessage' : 'Pour l’enseignant : le plan des diapositives, l’intégration, postMessage');
+    await expect(page.getByRole('heading', { level: 1 })).toHaveText(
+      lang === 'en'
+        ? 'For lecturers: the slide map, embeds, postMessage'
+        : 'Pour l’enseignant : le plan des diapositives, l’intégration, postMessage',
+    );
     const rows = page.locator('.slide-row');
     await expect(rows).toHaveCount(SLIDES.length);
     // French always, the English beside it on English pages
-    await expect(rows.nth(4).getByRole('heading')).toHaveText(lang === 'en' ? '5. “Rotation: Focus angles d\'Euler” (Rotation: Euler angles in focus (limitations))' : '5. « Rotation: Focus angles d\'Euler »');
+    await expect(rows.nth(4).getByRole('heading')).toHaveText(
+      lang === 'en'
+        ? "5. “Rotation: Focus angles d'Euler” (Rotation: Euler angles in focus (limitations))"
+        : "5. « Rotation: Focus angles d'Euler »",
+    );
     await expect(rows.first()).toContainText(lang === 'en' ? 'Nothing to show' : 'Rien à montrer');
     // previews load near the screen only
     await expect(page.locator('.slide-preview iframe').first()).toBeAttached();
     expect(await page.locator('.slide-preview iframe').count()).toBeLessThan(10);
     const results = await new AxeBuilder({ page }).exclude('iframe').analyze();
-    expect(results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(' | ')}`)).toEqual([]);
+    expect(
+      results.violations
+        .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+        .map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(' | ')}`),
+    ).toEqual([]);
     expect(consoleErrors).toEqual([]);
   });
 }
@@ -24,23 +39,31 @@ for (const lang of ['en', 'fr'] as const) {
 test('every deep link answers 200 and opens its page at its state, with no notice', async ({ page, context }) => {
   test.setTimeout(120_000);
   await page.goto('lecturer/?lang=fr');
-  const links = await page.locator('.slide-actions a').evaluateAll((as) => as.map((a) => (a as HTMLAnchorElement).href));
+  const links = await page
+    .locator('.slide-actions a')
+    .evaluateAll((as) => as.map((a) => (a as HTMLAnchorElement).href));
   expect(links).toHaveLength(SLIDES.filter((s) => s.page).length);
   for (const href of links) expect(href).toMatch(/lang=fr/);
   for (let i = 0; i < links.length; i += 6) {
-    await Promise.all(links.slice(i, i + 6).map(async (href) => {
-      const tab = await context.newPage();
-      const response = await tab.goto(href);
-      expect(response?.status(), href).toBe(200);
-      await expect(tab.locator('#demo > *').first(), href).toBeVisible();
-      await expect(tab.getByRole('heading', { level: 1 })).toBeVisible();
-      await expect(tab.locator('.notice'), href).toHaveCount(0);
-      await tab.close();
-    }));
+    await Promise.all(
+      links.slice(i, i + 6).map(async (href) => {
+        const tab = await context.newPage();
+        const response = await tab.goto(href);
+        expect(response?.status(), href).toBe(200);
+        await expect(tab.locator('#demo > *').first(), href).toBeVisible();
+        await expect(tab.getByRole('heading', { level: 1 })).toBeVisible();
+        await expect(tab.locator('.notice'), href).toHaveCount(0);
+        await tab.close();
+      }),
+    );
   }
 });
 
-test('the embed builder: the copied code, in a host page, loads the state set in the preview', async ({ page, context, baseURL }) => {
+test('the embed builder: the copied code, in a host page, loads the state set in the preview', async ({
+  page,
+  context,
+  baseURL,
+}) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   await page.goto('lecturer/?lang=en&page=axis-angle&w=640&h=360');
   const builder = page.getByRole('region', { name: 'Embed builder' });
@@ -55,7 +78,9 @@ test('the embed builder: the copied code, in a host page, loads the state set in
   await expect(builder.locator('pre')).toContainText('lang=fr');
   await builder.getByRole('button', { name: 'Copy The <iframe> code' }).click();
   const code = await page.evaluate(() => navigator.clipboard.readText());
-  expect(code).toMatch(/^<iframe src="http:\/\/127\.0\.0\.1:\d+\/axis-angle\/\?[^"]*angle=33&amp;[^"]*embed=1&amp;panels=compact" title="Axe-angle et Rodrigues" width="640" height="360" style="border:0" loading="lazy"/);
+  expect(code).toMatch(
+    /^<iframe src="http:\/\/127\.0\.0\.1:\d+\/axis-angle\/\?[^"]*angle=33&amp;[^"]*embed=1&amp;panels=compact" title="Axe-angle et Rodrigues" width="640" height="360" style="border:0" loading="lazy"/,
+  );
   // the host: a page of the same origin with only the code in it
   const host = await context.newPage();
   await host.goto(baseURL!);
@@ -87,7 +112,9 @@ test('a bad size is said where it was typed and the last valid one kept', async 
   await expect(page.locator('.builder-code, code, textarea').filter({ hasText: 'width="1000"' })).toHaveCount(0);
 });
 
-test('the postMessage demo: a set-state changes the page and the log shows rotations:state; a bad value, rotations:error', async ({ page }) => {
+test('the postMessage demo: a set-state changes the page and the log shows rotations:state; a bad value, rotations:error', async ({
+  page,
+}) => {
   await page.goto('lecturer/?lang=en');
   const api = page.getByRole('region', { name: 'A slide that drives the page: postMessage' });
   const log = api.getByRole('log');
@@ -95,7 +122,9 @@ test('the postMessage demo: a set-state changes the page and the log shows rotat
   await expect(frame.getByRole('textbox', { name: 'α (°)' })).toHaveValue('30.00');
   await api.getByRole('button', { name: 'Send a whole state' }).click();
   await expect(frame.getByRole('textbox', { name: 'β (°)' })).toHaveValue('90.00');
-  await expect(log.locator('li').first()).toContainText('rotations:state {"page":"euler","state":{"conv":"XYZ","euler":"5,90,15"');
+  await expect(log.locator('li').first()).toContainText(
+    'rotations:state {"page":"euler","state":{"conv":"XYZ","euler":"5,90,15"',
+  );
   await api.getByRole('button', { name: 'Send a bad value' }).click();
   await expect(log.locator('li').first()).toContainText('rotations:error {"page":"euler","ignored":[{"name":"euler"');
   await expect(frame.getByRole('textbox', { name: 'β (°)' })).toHaveValue('90.00'); // kept

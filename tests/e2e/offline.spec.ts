@@ -3,12 +3,18 @@ import { resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { test, expect, distinctColors, formulasTypeset } from './fixtures';
 
-const file = (name: string) => `${pathToFileURL(resolve(import.meta.dirname, '../../dist-offline', name)).href}?lang=fr`;
+const file = (name: string) =>
+  `${pathToFileURL(resolve(import.meta.dirname, '../../dist-offline', name)).href}?lang=fr`;
 
 for (const name of ['representations.html', 'euler.html']) {
-  test(`${name} from file://: picture, typeset formulas, sliders and URL state, nothing fetched`, async ({ page, consoleErrors }) => {
+  test(`${name} from file://: picture, typeset formulas, sliders and URL state, nothing fetched`, async ({
+    page,
+    consoleErrors,
+  }) => {
     const fetched: string[] = [];
-    page.on('request', (r) => { if (!/^(file|data):/.test(r.url())) fetched.push(r.url()); });
+    page.on('request', (r) => {
+      if (!/^(file|data):/.test(r.url())) fetched.push(r.url());
+    });
     await page.goto(file(name));
     await expect(page.getByRole('heading', { level: 1 })).toBeVisible();
     expect(await distinctColors(page)).toBeGreaterThan(20);

@@ -14,7 +14,12 @@ interface PageEntry {
    * An angle slider (step 0.1°, Page Up +10°) by its accessible name, the text field beside it, and the
    * one URL parameter it writes: `state(deg)` sets it alone (`name=value`), `url(deg)` matches it in the URL.
    */
-  readonly slider?: { readonly name: string; readonly field: string; state(deg: number): string; url(deg: number): RegExp };
+  readonly slider?: {
+    readonly name: string;
+    readonly field: string;
+    state(deg: number): string;
+    url(deg: number): RegExp;
+  };
   /** A page with no 3D view and no angle slider (the exercises): its own parameter for the URL checks; the canvas and slider checks are skipped. */
   readonly noView?: { readonly param: string };
   /** The page's own parameter (the slider's) given a malformed value, and the start of the French notice about it. */
@@ -25,92 +30,165 @@ interface PageEntry {
 
 const escaped = (deg: number) => String(deg).replace(/[.]/g, '\\.');
 const eulerSlider = {
-  name: 'α', field: 'α (°)',
+  name: 'α',
+  field: 'α (°)',
   state: (deg: number) => `euler=${deg},20,30`,
   url: (deg: number) => new RegExp(`euler=${escaped(deg)},`),
 };
-const eulerMalformed = { value: '1,2', fr: 'Paramètre d’URL « euler » ignoré : il faut 3 nombres entre −10000 et 10000' };
+const eulerMalformed = {
+  value: '1,2',
+  fr: 'Paramètre d’URL « euler » ignoré : il faut 3 nombres entre −10000 et 10000',
+};
 
 const PAGES: readonly PageEntry[] = [
   {
-    path: 'representations/', title: { en: 'Same rotation, every notation', fr: 'Une rotation, toutes les notations' },
-    richState: 'conv=ZXZ&euler=-123.45,0,-67.89', slider: eulerSlider, malformed: eulerMalformed, regionStates: ['passive=1'],
+    path: 'representations/',
+    title: { en: 'Same rotation, every notation', fr: 'Une rotation, toutes les notations' },
+    richState: 'conv=ZXZ&euler=-123.45,0,-67.89',
+    slider: eulerSlider,
+    malformed: eulerMalformed,
+    regionStates: ['passive=1'],
   },
   {
-    path: 'euler/', title: { en: 'Euler angles & gimbal lock', fr: 'Angles d’Euler et blocage de cardan' },
-    richState: 'conv=XYZ&euler=-123.45,-90,-67.89', slider: eulerSlider, malformed: eulerMalformed, regionStates: ['euler=0,90,0'],
+    path: 'euler/',
+    title: { en: 'Euler angles & gimbal lock', fr: 'Angles d’Euler et blocage de cardan' },
+    richState: 'conv=XYZ&euler=-123.45,-90,-67.89',
+    slider: eulerSlider,
+    malformed: eulerMalformed,
+    regionStates: ['euler=0,90,0'],
   },
   {
-    path: 'quaternions/', title: { en: 'Quaternions: the algebra, and how they rotate', fr: 'Quaternions : l’algèbre et les rotations' },
-    richState: 'q1=0,0,2,0.000002&v=0.3,-1,0.8', regionStates: ['q1=0,0,2,0'],
+    path: 'quaternions/',
+    title: { en: 'Quaternions: the algebra, and how they rotate', fr: 'Quaternions : l’algèbre et les rotations' },
+    richState: 'q1=0,0,2,0.000002&v=0.3,-1,0.8',
+    regionStates: ['q1=0,0,2,0'],
     // θ₁ turns q1 about its axis, z here: q1 = (0, 0, sin(θ/2), cos(θ/2)), written with the URL's shortest exact digits
     slider: (() => {
       const short = (x: number) => String(x + 0).replace('e+', 'e');
-      const aboutZ = (deg: number) => `0,0,${short(Math.sin((deg * (Math.PI / 180)) / 2))},${short(Math.cos((deg * (Math.PI / 180)) / 2))}`;
-      return { name: 'θ₁', field: 'θ₁ (°)', state: (deg: number) => `q1=${aboutZ(deg)}`, url: (deg: number) => new RegExp(`q1=${aboutZ(deg).replace(/[.]/g, '\\.')}(&|$)`) };
+      const aboutZ = (deg: number) =>
+        `0,0,${short(Math.sin((deg * (Math.PI / 180)) / 2))},${short(Math.cos((deg * (Math.PI / 180)) / 2))}`;
+      return {
+        name: 'θ₁',
+        field: 'θ₁ (°)',
+        state: (deg: number) => `q1=${aboutZ(deg)}`,
+        url: (deg: number) => new RegExp(`q1=${aboutZ(deg).replace(/[.]/g, '\\.')}(&|$)`),
+      };
     })(),
     malformed: { value: '1,2', fr: 'Paramètre d’URL « q1 » ignoré : il faut 4 nombres entre −1000000 et 1000000' },
   },
   {
-    path: 'axis-angle/', title: { en: 'Axis-angle & Rodrigues', fr: 'Axe-angle et Rodrigues' },
-    richState: 'axis=1,0,1&angle=180&u1=1,0,0&u2=-1,0,0', regionStates: ['view=between&u1=1,0,0&u2=-1,0,0', 'angle=0&view=terms'],
-    slider: { name: 'θ', field: 'θ (°)', state: (deg: number) => `angle=${deg}`, url: (deg: number) => new RegExp(`angle=${escaped(deg)}(&|$)`) },
+    path: 'axis-angle/',
+    title: { en: 'Axis-angle & Rodrigues', fr: 'Axe-angle et Rodrigues' },
+    richState: 'axis=1,0,1&angle=180&u1=1,0,0&u2=-1,0,0',
+    regionStates: ['view=between&u1=1,0,0&u2=-1,0,0', 'angle=0&view=terms'],
+    slider: {
+      name: 'θ',
+      field: 'θ (°)',
+      state: (deg: number) => `angle=${deg}`,
+      url: (deg: number) => new RegExp(`angle=${escaped(deg)}(&|$)`),
+    },
     malformed: { value: '1,2', fr: 'Paramètre d’URL « angle » ignoré : il faut un nombre entre −10000 et 10000' },
   },
   {
-    path: 'affine/', title: { en: 'Affine interpolation & polar decomposition', fr: 'Interpolation affine et décomposition polaire' },
-    richState: 'm2=-1,0,0,0,0,1,0,0.5,0,0,-0.5,0,0,0,0,1&t=0.5', regionStates: ['m2=1,0,0,0,0,1,0,0,0,0,0,0,0,0,0,1&polar=m2'],
+    path: 'affine/',
+    title: { en: 'Affine interpolation & polar decomposition', fr: 'Interpolation affine et décomposition polaire' },
+    richState: 'm2=-1,0,0,0,0,1,0,0.5,0,0,-0.5,0,0,0,0,1&t=0.5',
+    regionStates: ['m2=1,0,0,0,0,1,0,0,0,0,0,0,0,0,0,1&polar=m2'],
     // α₁ turns M₁ about x (M₁ is the identity by default): m1 = Rx(α₁), written with the URL's shortest exact digits
     slider: (() => {
       const short = (x: number) => String(x + 0).replace('e+', 'e');
       const aboutX = (deg: number) => {
-        const c = short(Math.cos(deg * (Math.PI / 180))), s = Math.sin(deg * (Math.PI / 180));
+        const c = short(Math.cos(deg * (Math.PI / 180))),
+          s = Math.sin(deg * (Math.PI / 180));
         return `1,0,0,0,0,${c},${short(-s)},0,0,${short(s)},${c},0,0,0,0,1`;
       };
       // the page builds Rx its own way: the last digits of cos and sin may differ from the test's
-      const loose = (text: string) => text.split(',').map((x) => (x.length > 14 ? `${x.slice(0, 13).replace(/[.]/g, '\\.')}\\d*` : x.replace(/[.]/g, '\\.'))).join(',');
-      return { name: 'α₁', field: 'α₁ (°)', state: (deg: number) => `m1=${aboutX(deg)}`, url: (deg: number) => new RegExp(`m1=${loose(aboutX(deg))}(&|$)`) };
+      const loose = (text: string) =>
+        text
+          .split(',')
+          .map((x) => (x.length > 14 ? `${x.slice(0, 13).replace(/[.]/g, '\\.')}\\d*` : x.replace(/[.]/g, '\\.')))
+          .join(',');
+      return {
+        name: 'α₁',
+        field: 'α₁ (°)',
+        state: (deg: number) => `m1=${aboutX(deg)}`,
+        url: (deg: number) => new RegExp(`m1=${loose(aboutX(deg))}(&|$)`),
+      };
     })(),
     malformed: { value: '1,2', fr: 'Paramètre d’URL « m1 » ignoré : il faut 16 nombres entre −1000000 et 1000000' },
   },
   {
-    path: 'interpolation/', title: { en: 'LERP vs SLERP', fr: 'LERP ou SLERP' },
-    richState: 'from=179,30,20&to=-179,30,20&shortest=0', regionStates: ['from=179,30,20&to=-179,30,20&shortest=0'],
-    slider: { name: 'α', field: 'α (°)', state: (deg: number) => `from=${deg},20,30`, url: (deg: number) => new RegExp(`from=${escaped(deg)},`) },
+    path: 'interpolation/',
+    title: { en: 'LERP vs SLERP', fr: 'LERP ou SLERP' },
+    richState: 'from=179,30,20&to=-179,30,20&shortest=0',
+    regionStates: ['from=179,30,20&to=-179,30,20&shortest=0'],
+    slider: {
+      name: 'α',
+      field: 'α (°)',
+      state: (deg: number) => `from=${deg},20,30`,
+      url: (deg: number) => new RegExp(`from=${escaped(deg)},`),
+    },
     malformed: { value: '1,2', fr: 'Paramètre d’URL « from » ignoré : il faut 3 nombres entre −10000 et 10000' },
   },
   {
-    path: 'camera/', title: { en: 'The view matrix', fr: 'La matrice View' },
-    richState: 'mode=roll&theta=30&phi=0&roll=35&p=0,0,-3', regionStates: ['mode=lookat&eye=1,2,3&up=1,1,0'],
-    slider: { name: 'θ', field: 'θ (°)', state: (deg: number) => `theta=${deg}`, url: (deg: number) => new RegExp(`theta=${escaped(deg)}(&|$)`) },
+    path: 'camera/',
+    title: { en: 'The view matrix', fr: 'La matrice View' },
+    richState: 'mode=roll&theta=30&phi=0&roll=35&p=0,0,-3',
+    regionStates: ['mode=lookat&eye=1,2,3&up=1,1,0'],
+    slider: {
+      name: 'θ',
+      field: 'θ (°)',
+      state: (deg: number) => `theta=${deg}`,
+      url: (deg: number) => new RegExp(`theta=${escaped(deg)}(&|$)`),
+    },
     malformed: { value: '1,2', fr: 'Paramètre d’URL « theta » ignoré : il faut un nombre entre −10000 et 10000' },
   },
   {
-    path: 'arcball/', title: { en: 'ArcBall', fr: 'ArcBall' },
-    richState: 'p1=0.9,-0.6&p2=-0.2,0.1&gesture=square&size=0.9&t=1', regionStates: ['mode=spherical&gesture=lrl&t=0.5'],
+    path: 'arcball/',
+    title: { en: 'ArcBall', fr: 'ArcBall' },
+    richState: 'p1=0.9,-0.6&p2=-0.2,0.1&gesture=square&size=0.9&t=1',
+    regionStates: ['mode=spherical&gesture=lrl&t=0.5'],
     // θ turns q about its axis, z here: q = (0, 0, sin(θ/2), cos(θ/2)), written with the URL's shortest exact digits
     slider: (() => {
       const short = (x: number) => String(x + 0).replace('e+', 'e');
-      const aboutZ = (deg: number) => `0,0,${short(Math.sin((deg * (Math.PI / 180)) / 2))},${short(Math.cos((deg * (Math.PI / 180)) / 2))}`;
-      return { name: 'θ', field: 'θ (°)', state: (deg: number) => `q=${aboutZ(deg)}`, url: (deg: number) => new RegExp(`q=${aboutZ(deg).replace(/[.]/g, '\\.')}(&|$)`) };
+      const aboutZ = (deg: number) =>
+        `0,0,${short(Math.sin((deg * (Math.PI / 180)) / 2))},${short(Math.cos((deg * (Math.PI / 180)) / 2))}`;
+      return {
+        name: 'θ',
+        field: 'θ (°)',
+        state: (deg: number) => `q=${aboutZ(deg)}`,
+        url: (deg: number) => new RegExp(`q=${aboutZ(deg).replace(/[.]/g, '\\.')}(&|$)`),
+      };
     })(),
     malformed: { value: '1,2', fr: 'Paramètre d’URL « q » ignoré : il faut 4 nombres entre −1000000 et 1000000' },
   },
   {
-    path: 'transforms/', title: { en: 'Order of transformations', fr: 'Ordre des transformations' },
-    richState: 'mode=inverse&conv=ZXZ&euler=-123.45,40,-67.89&trans=1.5,-2,0.5&s=-1.5&t=0.5', slider: eulerSlider, malformed: eulerMalformed,
+    path: 'transforms/',
+    title: { en: 'Order of transformations', fr: 'Ordre des transformations' },
+    richState: 'mode=inverse&conv=ZXZ&euler=-123.45,40,-67.89&trans=1.5,-2,0.5&s=-1.5&t=0.5',
+    slider: eulerSlider,
+    malformed: eulerMalformed,
     regionStates: ['mode=pivot', 'mode=barycenter&t=0.3', 'mode=inverse&s=-2'],
   },
   {
-    path: 'normals/', title: { en: 'Transforming normals', fr: 'Transformer les normales' },
-    richState: 'scale=1.2,1,0&shear=0.5,0,0&mesh=teapot&turn=-123.45', regionStates: ['scale=-1.5,0.75,1&flip=0', 'm=0.6,-0.48,0.64,0.8,0.36,-0.48,0,0.8,0.6'],
+    path: 'normals/',
+    title: { en: 'Transforming normals', fr: 'Transformer les normales' },
+    richState: 'scale=1.2,1,0&shear=0.5,0,0&mesh=teapot&turn=-123.45',
+    regionStates: ['scale=-1.5,0.75,1&flip=0', 'm=0.6,-0.48,0.64,0.8,0.36,-0.48,0,0.8,0.6'],
     // θ turns the mesh about y before K: it writes turn alone
-    slider: { name: 'θ', field: 'θ (°)', state: (deg: number) => `turn=${deg}`, url: (deg: number) => new RegExp(`turn=${escaped(deg)}(&|$)`) },
+    slider: {
+      name: 'θ',
+      field: 'θ (°)',
+      state: (deg: number) => `turn=${deg}`,
+      url: (deg: number) => new RegExp(`turn=${escaped(deg)}(&|$)`),
+    },
     malformed: { value: '1,2', fr: 'Paramètre d’URL « turn » ignoré : il faut un nombre entre −10000 et 10000' },
   },
   {
-    path: 'exercises/', title: { en: 'Exercises', fr: 'Exercices' },
-    richState: 'sheet=matrix-to-euler,rotate-about-point,quat-product&seed=3', regionStates: ['sheet=rodrigues,normal-matrix&seed=2', 'ex=quat-product&seed=3&print=1'],
+    path: 'exercises/',
+    title: { en: 'Exercises', fr: 'Exercices' },
+    richState: 'sheet=matrix-to-euler,rotate-about-point,quat-product&seed=3',
+    regionStates: ['sheet=rodrigues,normal-matrix&seed=2', 'ex=quat-product&seed=3&print=1'],
     noView: { param: 'seed' },
     malformed: { value: 'abc', fr: 'Paramètre d’URL « seed » ignoré : il faut un entier de 1 à 999999' },
   },
@@ -123,14 +201,19 @@ const skipNoView = (p: PageEntry) => test.skip(!p.slider, 'no 3D view and no ang
 for (const p of PAGES) {
   test.describe(p.path, () => {
     for (const lang of ['en', 'fr'] as const) {
-      test(`${lang}: loads with no console error, a non-blank canvas, <html lang>, axe clean`, async ({ page, consoleErrors }) => {
+      test(`${lang}: loads with no console error, a non-blank canvas, <html lang>, axe clean`, async ({
+        page,
+        consoleErrors,
+      }) => {
         await page.goto(`${p.path}?lang=${lang}`);
         await expect(page.getByRole('heading', { level: 1, name: p.title[lang] })).toBeVisible();
         await expect(page.locator('html')).toHaveAttribute('lang', lang);
         if (p.slider) expect(await distinctColors(page)).toBeGreaterThan(20);
         const results = await new AxeBuilder({ page }).analyze();
         // axe 4.14 runs WCAG 2.5.3 (label-content-name-mismatch: a link's name holds its visible text, “click rad”); it applies to the °/rad links
-        const ran = p.noView ? [...results.passes, ...results.violations, ...results.incomplete, ...results.inapplicable] : results.passes;
+        const ran = p.noView
+          ? [...results.passes, ...results.violations, ...results.incomplete, ...results.inapplicable]
+          : results.passes;
         expect(ran.map((r) => r.id)).toContain('label-content-name-mismatch');
         const serious = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
         expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(' | ')}`)).toEqual([]);
@@ -156,7 +239,8 @@ for (const p of PAGES) {
       skipNoView(p);
       await page.goto(`${p.path}?lang=en&${p.slider!.state(10)}`);
       const slider = page.getByRole('slider', { name: p.slider!.name });
-      for (let i = 0; i < 40 && !(await slider.evaluate((el) => el === document.activeElement)); i++) await page.keyboard.press('Tab');
+      for (let i = 0; i < 40 && !(await slider.evaluate((el) => el === document.activeElement)); i++)
+        await page.keyboard.press('Tab');
       await expect(slider).toBeFocused();
       await page.keyboard.press('ArrowRight');
       await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('10.10');
@@ -174,10 +258,18 @@ for (const p of PAGES) {
       await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('22,00');
     });
 
-    test('hostile URL parameters change nothing dangerous and leave a working page with a notice', async ({ page, consoleErrors }) => {
+    test('hostile URL parameters change nothing dangerous and leave a working page with a notice', async ({
+      page,
+      consoleErrors,
+    }) => {
       let dialogs = 0;
-      page.on('dialog', (d) => { dialogs++; void d.dismiss(); });
-      await page.goto(`${p.path}?lang=en&conv=<img src=x onerror=alert(1)>&euler=1e999,NaN,<script>alert(2)</script>&to=1,2&layout="><b>x</b>&passive=<svg/onload=alert(3)>&${paramName(p)}=<svg/onload=alert(4)>`);
+      page.on('dialog', (d) => {
+        dialogs++;
+        void d.dismiss();
+      });
+      await page.goto(
+        `${p.path}?lang=en&conv=<img src=x onerror=alert(1)>&euler=1e999,NaN,<script>alert(2)</script>&to=1,2&layout="><b>x</b>&passive=<svg/onload=alert(3)>&${paramName(p)}=<svg/onload=alert(4)>`,
+      );
       await expect(page.getByRole('heading', { level: 1 })).toBeVisible();
       await expect(page.locator('.notice').first()).toContainText('Ignored URL parameter');
       await expect(page.locator('img[src="x"], b, svg[onload]')).toHaveCount(0);
@@ -189,15 +281,21 @@ for (const p of PAGES) {
       expect(consoleErrors).toEqual([]);
     });
 
-    test('a lost WebGL context says so, and the picture comes back when it is restored', async ({ page, consoleErrors }) => {
+    test('a lost WebGL context says so, and the picture comes back when it is restored', async ({
+      page,
+      consoleErrors,
+    }) => {
       skipNoView(p);
       await page.goto(`${p.path}?lang=en`);
       expect(await distinctColors(page)).toBeGreaterThan(20);
       // the extension object is only handed out while the context is alive: keep it for the restore
       await page.locator('.viewport canvas').evaluate((c: HTMLCanvasElement) => {
-        (window as unknown as { lose: WEBGL_lose_context }).lose = c.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+        (window as unknown as { lose: WEBGL_lose_context }).lose = c
+          .getContext('webgl2')!
+          .getExtension('WEBGL_lose_context')!;
       });
-      const lose = (how: 'loseContext' | 'restoreContext') => page.evaluate((h) => (window as unknown as { lose: WEBGL_lose_context }).lose[h](), how);
+      const lose = (how: 'loseContext' | 'restoreContext') =>
+        page.evaluate((h) => (window as unknown as { lose: WEBGL_lose_context }).lose[h](), how);
       await lose('loseContext');
       await expect(page.getByRole('status').filter({ hasText: 'The 3D view was interrupted' })).toBeVisible();
       await page.getByRole('slider', { name: p.slider!.name }).fill('40'); // the numbers keep working meanwhile
@@ -216,37 +314,63 @@ for (const p of PAGES) {
       await expect(page.getByRole('heading', { level: 1 })).toHaveCount(0);
     });
 
-    test('a compact embed (?panels=compact) fits a 16:9 slide at 1024×576 and 640×360, in both languages', async ({ page }) => {
+    test('a compact embed (?panels=compact) fits a 16:9 slide at 1024×576 and 640×360, in both languages', async ({
+      page,
+    }) => {
       skipNoView(p);
-      for (const [width, height] of [[1024, 576], [640, 360]] as const) {
+      for (const [width, height] of [
+        [1024, 576],
+        [640, 360],
+      ] as const) {
         await page.setViewportSize({ width, height });
-        for (const [lang, state] of [['en', ''], ['fr', ''], ['fr', p.richState], ['en', p.richState], ['fr', `${p.richState}&units=rad&layout=threeSet`]]) {
+        for (const [lang, state] of [
+          ['en', ''],
+          ['fr', ''],
+          ['fr', p.richState],
+          ['en', p.richState],
+          ['fr', `${p.richState}&units=rad&layout=threeSet`],
+        ]) {
           await page.goto(`${p.path}?lang=${lang}&embed=1&panels=compact&${state}`);
           await expect(page.locator('.viewport canvas')).toBeVisible();
           await expect(page.getByRole('slider', { name: p.slider!.name })).toBeVisible();
           await formulasTypeset(page);
-          expect(await page.evaluate(() => document.documentElement.scrollHeight), `${width}×${height} ${lang} ${state}`).toBeLessThanOrEqual(height);
+          expect(
+            await page.evaluate(() => document.documentElement.scrollHeight),
+            `${width}×${height} ${lang} ${state}`,
+          ).toBeLessThanOrEqual(height);
           expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(width);
         }
       }
     });
 
     for (const lang of ['en', 'fr'] as const) {
-      test(`${lang}: at 1024×640 every formula is wholly visible in its box, and every label inside the 3D view`, async ({ page }) => {
+      test(`${lang}: at 1024×640 every formula is wholly visible in its box, and every label inside the 3D view`, async ({
+        page,
+      }) => {
         await page.setViewportSize({ width: 1024, height: 640 });
         await page.goto(`${p.path}?lang=${lang}&${p.richState}`);
         await page.evaluate(() => document.fonts.ready);
         await formulasTypeset(page);
-        const overflowing = await page.locator('.formula-body').evaluateAll((els) => els
-          .filter((el) => el.scrollWidth > el.clientWidth + 1).map((el) => el.textContent?.slice(0, 60)));
+        const overflowing = await page
+          .locator('.formula-body')
+          .evaluateAll((els) =>
+            els.filter((el) => el.scrollWidth > el.clientWidth + 1).map((el) => el.textContent?.slice(0, 60)),
+          );
         expect(overflowing).toEqual([]);
         await expect(page.locator('.formula-hint:visible')).toHaveCount(0);
         if (!p.slider) return;
         const box = (await page.locator('.viewport').boundingBox())!;
-        const outside = await page.locator('.axis-label').evaluateAll((els, b) => els
-          .map((el) => ({ text: el.textContent, r: el.getBoundingClientRect() }))
-          .filter(({ r }) => r.width > 0 && (r.left < b.x || r.top < b.y || r.right > b.x + b.width || r.bottom > b.y + b.height))
-          .map(({ text }) => text), box);
+        const outside = await page.locator('.axis-label').evaluateAll(
+          (els, b) =>
+            els
+              .map((el) => ({ text: el.textContent, r: el.getBoundingClientRect() }))
+              .filter(
+                ({ r }) =>
+                  r.width > 0 && (r.left < b.x || r.top < b.y || r.right > b.x + b.width || r.bottom > b.y + b.height),
+              )
+              .map(({ text }) => text),
+          box,
+        );
         expect(outside).toEqual([]);
       });
     }
@@ -257,11 +381,15 @@ for (const p of PAGES) {
       await page.evaluate(() => document.fonts.ready);
       await formulasTypeset(page);
       // the hint follows the fit, a frame after each typesetting or font arrival: it settles to the truth
-      const mismatched = () => page.locator('.formula').evaluateAll((els) => els.filter((el) => {
-        const body = el.querySelector('.formula-body')!;
-        const hint = el.querySelector('.formula-hint') as HTMLElement;
-        return body.clientWidth > 0 && (body.scrollWidth > body.clientWidth + 1) === hint.hidden;
-      }).length);
+      const mismatched = () =>
+        page.locator('.formula').evaluateAll(
+          (els) =>
+            els.filter((el) => {
+              const body = el.querySelector('.formula-body')!;
+              const hint = el.querySelector('.formula-hint') as HTMLElement;
+              return body.clientWidth > 0 && body.scrollWidth > body.clientWidth + 1 === hint.hidden;
+            }).length,
+        );
       await expect.poll(mismatched, { timeout: 3000 }).toBe(0);
       expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(390);
     });
@@ -271,7 +399,8 @@ for (const p of PAGES) {
       await page.goto(`${p.path}?lang=en`);
       const canvas = page.locator('.viewport canvas');
       await expect(canvas).toHaveAttribute('aria-label', /arrow keys to turn it/);
-      for (let i = 0; i < 60 && !(await canvas.evaluate((el) => el === document.activeElement)); i++) await page.keyboard.press('Tab');
+      for (let i = 0; i < 60 && !(await canvas.evaluate((el) => el === document.activeElement)); i++)
+        await page.keyboard.press('Tab');
       await expect(canvas).toBeFocused();
       const shot = () => canvas.screenshot({ style: '.viewport > :not(canvas) { visibility: hidden !important; }' });
       const home = await shot();
@@ -287,20 +416,31 @@ for (const p of PAGES) {
     test('every region has its own name', async ({ page }) => {
       for (const state of ['', ...p.regionStates]) {
         await page.goto(`${p.path}?lang=en&${state}`);
-        const names = await page.locator('section[aria-labelledby]').evaluateAll((els) =>
-          els.map((el) => document.getElementById(el.getAttribute('aria-labelledby')!)?.textContent?.trim()));
+        const names = await page
+          .locator('section[aria-labelledby]')
+          .evaluateAll((els) =>
+            els.map((el) => document.getElementById(el.getAttribute('aria-labelledby')!)?.textContent?.trim()),
+          );
         expect(names.length).toBeGreaterThan(2);
         expect(new Set(names).size, names.join(' | ')).toBe(names.length);
       }
     });
 
-    test('an unknown, repeated or unusable URL parameter is named in a notice, in the page’s language', async ({ page }) => {
+    test('an unknown, repeated or unusable URL parameter is named in a notice, in the page’s language', async ({
+      page,
+    }) => {
       const state = (n: number) => p.slider?.state(n) ?? `${paramName(p)}=${n}`;
       await page.goto(`${p.path}?lang=en&eulr=1,2,3&units=grad&${state(1)}&${state(4)}`);
       const notices = page.locator('.notice');
-      await expect(notices.filter({ hasText: 'Ignored URL parameter “eulr”: not a parameter of this page' })).toHaveCount(1);
-      await expect(notices.filter({ hasText: 'Ignored URL parameter “units”: expected one of deg, rad' })).toHaveCount(1);
-      await expect(notices.filter({ hasText: `Ignored URL parameter “${paramName(p)}”: given 2 times: the first one is used` })).toHaveCount(1);
+      await expect(
+        notices.filter({ hasText: 'Ignored URL parameter “eulr”: not a parameter of this page' }),
+      ).toHaveCount(1);
+      await expect(notices.filter({ hasText: 'Ignored URL parameter “units”: expected one of deg, rad' })).toHaveCount(
+        1,
+      );
+      await expect(
+        notices.filter({ hasText: `Ignored URL parameter “${paramName(p)}”: given 2 times: the first one is used` }),
+      ).toHaveCount(1);
       if (p.slider) await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('1.00');
       await page.goto(`${p.path}?lang=fr&${paramName(p)}=${p.malformed.value}`);
       await expect(notices).toContainText(p.malformed.fr);
@@ -314,24 +454,45 @@ test('each page links to the previous and the next page of the lecture, in its l
   await expect(order.getByRole('link')).toHaveCount(1); // the first page: no previous one
   await order.getByRole('link', { name: 'Angles d’Euler et blocage de cardan →' }).click();
   await expect(page).toHaveURL(/\/euler\/\?.*lang=fr/);
-  await page.getByRole('navigation', { name: 'Dans l’ordre du cours' }).getByRole('link', { name: '← Une rotation, toutes les notations' }).click();
+  await page
+    .getByRole('navigation', { name: 'Dans l’ordre du cours' })
+    .getByRole('link', { name: '← Une rotation, toutes les notations' })
+    .click();
   await expect(page).toHaveURL(/\/representations\/\?.*lang=fr/);
   // radians, once chosen, follow the reader to the next page and back to the gallery
   await page.goto('euler/?lang=en&units=rad');
-  await expect(page.getByRole('link', { name: 'Axis-angle & Rodrigues →' })).toHaveAttribute('href', '../axis-angle/?lang=en&units=rad');
+  await expect(page.getByRole('link', { name: 'Axis-angle & Rodrigues →' })).toHaveAttribute(
+    'href',
+    '../axis-angle/?lang=en&units=rad',
+  );
   await expect(page.getByRole('link', { name: 'All pages' })).toHaveAttribute('href', '../?lang=en&units=rad');
 });
 
 test('gallery: every page, linked, in FR and EN', async ({ page, consoleErrors }) => {
   await page.goto('?lang=en');
-  await expect(page.getByRole('heading', { level: 1, name: 'Rotations in 3D — an interactive companion' })).toBeVisible();
+  await expect(
+    page.getByRole('heading', { level: 1, name: 'Rotations in 3D — an interactive companion' }),
+  ).toBeVisible();
   await expect(page.locator('.gallery li')).toHaveCount(13); // the eleven pages, the lecturer's page and the API reference
   await expect(page.locator('.gallery li h3 a')).toHaveCount(13);
   // the lecture's section titles: French as on the slides, with their English
   await expect(page.getByText('Lecture: “Focus sur quaternions” (Quaternions)')).toBeVisible();
   // grouped by the lecture's parts, in its order
-  await expect(page.getByRole('heading', { level: 2 })).toHaveText(['Representing rotations', 'Interpolating rotations and transforms', 'Transforms, the camera, the ArcBall and normals', 'Exercises', 'For lecturers']);
-  await expect(page.getByRole('region', { name: 'Representing rotations' }).getByRole('heading', { level: 3 })).toHaveText(['Same rotation, every notation', 'Euler angles & gimbal lock', 'Axis-angle & Rodrigues', 'Quaternions: the algebra, and how they rotate']);
+  await expect(page.getByRole('heading', { level: 2 })).toHaveText([
+    'Representing rotations',
+    'Interpolating rotations and transforms',
+    'Transforms, the camera, the ArcBall and normals',
+    'Exercises',
+    'For lecturers',
+  ]);
+  await expect(
+    page.getByRole('region', { name: 'Representing rotations' }).getByRole('heading', { level: 3 }),
+  ).toHaveText([
+    'Same rotation, every notation',
+    'Euler angles & gimbal lock',
+    'Axis-angle & Rodrigues',
+    'Quaternions: the algebra, and how they rotate',
+  ]);
   await page.getByRole('link', { name: 'Euler angles & gimbal lock' }).click();
   await expect(page).toHaveURL(/\/euler\/\?.*lang=en/);
   await page.goto('?lang=fr');
@@ -339,7 +500,9 @@ test('gallery: every page, linked, in FR and EN', async ({ page, consoleErrors }
   await expect(page.getByRole('link', { name: 'Une rotation, toutes les notations' })).toBeVisible();
   await expect(page.getByText('Cours : « Focus sur quaternions »')).toBeVisible();
   const results = await new AxeBuilder({ page }).analyze();
-  expect(results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => v.id)).toEqual([]);
+  expect(results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => v.id)).toEqual(
+    [],
+  );
   expect(consoleErrors).toEqual([]);
 });
 
@@ -374,7 +537,9 @@ for (const { path, slider } of PAGES.filter((p) => p.slider)) {
 }
 
 // History (item 21): discrete changes make entries of their own, drags follow in the current one; Back restores each state.
-test('history: a mode, then a preset, then Back twice restores each state, and the page does not leave', async ({ page }) => {
+test('history: a mode, then a preset, then Back twice restores each state, and the page does not leave', async ({
+  page,
+}) => {
   await page.goto('camera/?lang=en&theta=30');
   const mode = page.getByRole('combobox', { name: 'The camera is set by' });
   const theta = page.getByRole('textbox', { name: 'θ (°)' });

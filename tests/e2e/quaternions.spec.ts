@@ -11,11 +11,15 @@ async function type(page: Page, name: string, text: string) {
 /** The 3D view's own pixels (labels and buttons hidden), once the frame after the last change is drawn. */
 async function canvasShot(page: Page): Promise<Buffer> {
   await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
-  return page.locator('.viewport canvas').screenshot({ style: '.viewport > :not(canvas) { visibility: hidden !important; }' });
+  return page
+    .locator('.viewport canvas')
+    .screenshot({ style: '.viewport > :not(canvas) { visibility: hidden !important; }' });
 }
 
 test.describe('quaternions', () => {
-  test('the product table: a cell says its product both ways, by mouse and by keyboard (one tab stop, arrows move)', async ({ page }) => {
+  test('the product table: a cell says its product both ways, by mouse and by keyboard (one tab stop, arrows move)', async ({
+    page,
+  }) => {
     await page.goto('quaternions/?lang=en');
     const table = page.getByRole('table', { name: /Products of 1, i, j, k/ });
     await expect(table.getByRole('columnheader')).toHaveCount(5);
@@ -34,10 +38,15 @@ test.describe('quaternions', () => {
     await expect(said).toHaveText('i · 1 = i and 1 · i = i: 1 commutes with everything.');
     await page.goto('quaternions/?lang=fr');
     await page.getByRole('table').getByRole('button', { name: 'k · i = j' }).click();
-    await expect(page.getByRole('status').filter({ hasText: /^k · i/ })).toHaveText('k · i = j, mais i · k = −j : échanger les facteurs change le signe.');
+    await expect(page.getByRole('status').filter({ hasText: /^k · i/ })).toHaveText(
+      'k · i = j, mais i · k = −j : échanger les facteurs change le signe.',
+    );
   });
 
-  test('−q1 keeps the picture: the same pixels, the numbers negated, θ1 moved by 360°', async ({ page, consoleErrors }) => {
+  test('−q1 keeps the picture: the same pixels, the numbers negated, θ1 moved by 360°', async ({
+    page,
+    consoleErrors,
+  }) => {
     await page.goto('quaternions/?lang=en');
     const q1 = page.getByRole('textbox', { name: Q1, exact: true });
     await expect(q1).toHaveValue('0.0000, 0.0000, 0.7071, 0.7071');
@@ -46,37 +55,49 @@ test.describe('quaternions', () => {
     await expect(q1).toHaveValue('0.0000, 0.0000, -0.7071, -0.7071');
     await expect(page.getByRole('textbox', { name: 'θ₁ (°)' })).toHaveValue('-270.00');
     await expect(page).toHaveURL(/q1=0,0,-0\.70710678\d*,-0\.70710678\d*&/); // every digit the URL writes of −sin 45°, −cos 45°
-    await expect(page.getByText('−q₁ = (0.0000, 0.0000, 0.7071, 0.7071): θ₁ = −270.00° about n₁ becomes 90.00° about n₁')).toBeVisible();
+    await expect(
+      page.getByText('−q₁ = (0.0000, 0.0000, 0.7071, 0.7071): θ₁ = −270.00° about n₁ becomes 90.00° about n₁'),
+    ).toBeVisible();
     expect((await canvasShot(page)).equals(before)).toBe(true);
     await page.getByRole('slider', { name: 'θ₁' }).fill('100'); // the shot does see a change of rotation
     expect((await canvasShot(page)).equals(before)).toBe(false);
     expect(consoleErrors).toEqual([]);
   });
 
-  test('a typed non-unit q is normalized and said so; the URL keeps what was typed; q v q* with it scales by ‖q‖²', async ({ page }) => {
+  test('a typed non-unit q is normalized and said so; the URL keeps what was typed; q v q* with it scales by ‖q‖²', async ({
+    page,
+  }) => {
     await page.goto('quaternions/?lang=en');
     await type(page, Q1, '0, 0, 2, 2');
-    await expect(page.getByRole('status').filter({ hasText: '‖q₁‖ =' })).toHaveText('‖q₁‖ = 2.828427: not a unit quaternion, normalized to q₁/‖q₁‖ = (0.0000, 0.0000, 0.7071, 0.7071).');
+    await expect(page.getByRole('status').filter({ hasText: '‖q₁‖ =' })).toHaveText(
+      '‖q₁‖ = 2.828427: not a unit quaternion, normalized to q₁/‖q₁‖ = (0.0000, 0.0000, 0.7071, 0.7071).',
+    );
     await expect(page).toHaveURL(/q1=0,0,2,2&/);
     await expect(page.getByRole('textbox', { name: 'θ₁ (°)' })).toHaveValue('90.00');
     await expect(page.getByText('q₁ as typed, (0.0000, 0.0000, 2.0000, 2.0000), has ‖q₁‖ = 2.828427')).toBeVisible();
-    await expect(page.getByText('q v q* = (0.0000, 8.0000, 4.0000) = 8.000000 × R v, with R v = (0.0000, 1.0000, 0.5000)')).toBeVisible();
+    await expect(
+      page.getByText('q v q* = (0.0000, 8.0000, 4.0000) = 8.000000 × R v, with R v = (0.0000, 1.0000, 0.5000)'),
+    ).toBeVisible();
     await page.reload();
     await expect(page.getByRole('status').filter({ hasText: '‖q₁‖ =' })).toContainText('normalized to');
     await page.getByRole('slider', { name: 'θ₁' }).fill('45'); // the slider gives a unit quaternion again
     await expect(page.getByRole('status').filter({ hasText: '‖q₁‖ =' })).toHaveCount(0);
   });
 
-  test('bad input: a message at the field, the state kept (zero, too few numbers, not finite)', async ({ page, consoleErrors }) => {
+  test('bad input: a message at the field, the state kept (zero, too few numbers, not finite)', async ({
+    page,
+    consoleErrors,
+  }) => {
     await page.goto('quaternions/?lang=en&q1=0,0,1,1');
     await expect(page).toHaveURL(/q1=0,0,1,1&/);
     const q1 = page.getByRole('textbox', { name: Q1, exact: true });
     // everything the page shows but the fields' own messages
-    const readout = () => page.locator('.panels').evaluate((el) => {
-      const clone = el.cloneNode(true) as HTMLElement;
-      clone.querySelectorAll('.field-error').forEach((x) => x.remove());
-      return clone.textContent;
-    });
+    const readout = () =>
+      page.locator('.panels').evaluate((el) => {
+        const clone = el.cloneNode(true) as HTMLElement;
+        clone.querySelectorAll('.field-error').forEach((x) => x.remove());
+        return clone.textContent;
+      });
     await formulasTypeset(page); // the formulas arrive after the first frame: compare what is there once typeset
     const kept = await readout();
     for (const [text, message] of [
@@ -95,21 +116,33 @@ test.describe('quaternions', () => {
     expect(consoleErrors).toEqual([]);
   });
 
-  test('the trace shortcut near 180°: digits lost, then no result at 180°, while the site’s branch keeps every digit', async ({ page }) => {
+  test('the trace shortcut near 180°: digits lost, then no result at 180°, while the site’s branch keeps every digit', async ({
+    page,
+  }) => {
     await page.goto('quaternions/?lang=en');
     await expect(page.getByText(/^Shortcut: q = .*\(no digit lost\)$/)).toBeVisible();
     await page.getByRole('button', { name: 'θ₁ = 179.9999°, nearly a half turn' }).click();
     await expect(page.getByRole('textbox', { name: 'θ₁ (°)' })).toHaveValue('179.9999'); // the preset's angle as held, not rounded up to the half turn it is not
     const shortcut = page.getByText(/^Shortcut: q = /);
     await expect(shortcut).toContainText(/about (9|10|11|12) of the 16 digits lost/);
-    await expect(page.getByText(/^This site \(quat\.fromMat3\).*here 4z² = 1 − Mxx − Myy \+ Mzz.*\((no digit lost|about 1 of the 16 digits lost)\)$/)).toBeVisible();
+    await expect(
+      page.getByText(
+        /^This site \(quat\.fromMat3\).*here 4z² = 1 − Mxx − Myy \+ Mzz.*\((no digit lost|about 1 of the 16 digits lost)\)$/,
+      ),
+    ).toBeVisible();
     await page.getByRole('button', { name: 'θ₁ = 180.0000°' }).click();
     await expect(page).toHaveURL(/q1=0,0,1,0&/);
     await expect(page.getByText('Shortcut: r = 0, and it divides by 2r = 0: no result at all.')).toBeVisible();
-    await expect(page.getByText(/^This site \(quat\.fromMat3\).*q = \(0\.0000, 0\.0000, 1\.0000, 0\.0000\), off by 0 \(no digit lost\)$/)).toBeVisible();
+    await expect(
+      page.getByText(
+        /^This site \(quat\.fromMat3\).*q = \(0\.0000, 0\.0000, 1\.0000, 0\.0000\), off by 0 \(no digit lost\)$/,
+      ),
+    ).toBeVisible();
   });
 
-  test('factors that commute: the heading, the note and the other order say so; v = 0 is unchanged, yet the orders differ (item 6)', async ({ page }) => {
+  test('factors that commute: the heading, the note and the other order say so; v = 0 is unchanged, yet the orders differ (item 6)', async ({
+    page,
+  }) => {
     test.slow(); // six page loads
     const heading = page.locator('#product-heading');
     const other = page.getByText(/^The other order, /);
@@ -122,7 +155,9 @@ test.describe('quaternions', () => {
     await expect(other).toHaveText(/is the same vector: here R₁R₂ = R₂R₁/);
     await page.goto('quaternions/?lang=en&v=0,0,0'); // the default factors do not commute
     await expect(heading).toHaveText('The product: q₁q₂ ≠ q₂q₁');
-    await expect(other).toHaveText(/is 0 too: a zero vector is unchanged by any rotation\. Yet the orders are two rotations: the right-hand object is turned otherwise\.$/);
+    await expect(other).toHaveText(
+      /is 0 too: a zero vector is unchanged by any rotation\. Yet the orders are two rotations: the right-hand object is turned otherwise\.$/,
+    );
     await page.goto('quaternions/?lang=en&q1=1,0,0,0&q2=0,1,0,0'); // i and j: ij = −ji, one rotation
     await expect(heading).toHaveText('The product: here q₁q₂ = −q₂q₁');
     await expect(other).toHaveText(/is the same vector: here R₁R₂ = R₂R₁/);

@@ -15,9 +15,15 @@ import './helpers'; // the fixed fast-check seed (FC_SEED to explore others)
 
 // ---- a few lines of 3×3 algebra of the test's own (row-major arrays), and three.js for rotations
 type M3 = number[];
-const mul = (a: readonly number[], b: readonly number[]): M3 => [0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => a[3 * r]! * b[c]! + a[3 * r + 1]! * b[3 + c]! + a[3 * r + 2]! * b[6 + c]!));
+const mul = (a: readonly number[], b: readonly number[]): M3 =>
+  [0, 1, 2].flatMap((r) =>
+    [0, 1, 2].map((c) => a[3 * r]! * b[c]! + a[3 * r + 1]! * b[3 + c]! + a[3 * r + 2]! * b[6 + c]!),
+  );
 const tr = (a: readonly number[]): M3 => [0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => a[3 * c + r]!));
-const det = (a: readonly number[]) => new THREE.Matrix3().set(...(a as [number, number, number, number, number, number, number, number, number])).determinant();
+const det = (a: readonly number[]) =>
+  new THREE.Matrix3()
+    .set(...(a as [number, number, number, number, number, number, number, number, number]))
+    .determinant();
 const diag = (s: readonly number[]): M3 => [s[0]!, 0, 0, 0, s[1]!, 0, 0, 0, s[2]!];
 const dist = (a: readonly number[], b: readonly number[]) => Math.max(...a.map((x, i) => Math.abs(x - b[i]!)));
 const frob = (a: readonly number[], b: readonly number[]) => Math.hypot(...a.map((x, i) => x - b[i]!));
@@ -26,8 +32,15 @@ function rot(axis: readonly number[], angle: number): M3 {
   const e = new THREE.Matrix4().makeRotationAxis(new THREE.Vector3(...axis).normalize(), angle).elements; // column-major
   return [e[0]!, e[4]!, e[8]!, e[1]!, e[5]!, e[9]!, e[2]!, e[6]!, e[10]!];
 }
-const key = (L: readonly number[], p: readonly number[] = [0, 0, 0]): Mat4 => mat4.fromRows([[L[0]!, L[1]!, L[2]!, p[0]!], [L[3]!, L[4]!, L[5]!, p[1]!], [L[6]!, L[7]!, L[8]!, p[2]!], [0, 0, 0, 1]]);
-const RA = rot([1, 2, -0.5], 0.9), RB = rot([-0.3, 0.4, 1], 2.1);
+const key = (L: readonly number[], p: readonly number[] = [0, 0, 0]): Mat4 =>
+  mat4.fromRows([
+    [L[0]!, L[1]!, L[2]!, p[0]!],
+    [L[3]!, L[4]!, L[5]!, p[1]!],
+    [L[6]!, L[7]!, L[8]!, p[2]!],
+    [0, 0, 0, 1],
+  ]);
+const RA = rot([1, 2, -0.5], 0.9),
+  RB = rot([-0.3, 0.4, 1], 2.1);
 /** M = Ra · diag(s) · Rb: its σ are |sᵢ|, det M = s₁s₂s₃, R = Ra Rb when the smallest |s| carries any minus sign. */
 const built = (s: readonly number[], ra: M3 = RA, rb: M3 = RB) => mul(mul(ra, diag(s)), rb);
 
@@ -36,7 +49,9 @@ function iterate(M: readonly number[]): M3[] {
   const out: M3[] = [[...M]];
   for (let i = 0; i < 60; i++) {
     const r = out.at(-1)!;
-    const inv = new THREE.Matrix3().set(...(r as [number, number, number, number, number, number, number, number, number])).invert().elements; // column-major: its transpose read row-major
+    const inv = new THREE.Matrix3()
+      .set(...(r as [number, number, number, number, number, number, number, number, number]))
+      .invert().elements; // column-major: its transpose read row-major
     const next = r.map((x, j) => 0.5 * (x + inv[j]!));
     out.push(next);
     if (dist(next, r) <= 1e-15) break;
@@ -44,7 +59,8 @@ function iterate(M: readonly number[]): M3[] {
   return out;
 }
 
-const en = translator('en', messages), fr = translator('fr', messages);
+const en = translator('en', messages),
+  fr = translator('fr', messages);
 
 describe('affine CLAIMS: the table', () => {
   it('lists every predicate behind a conditional sentence, each with its tolerance, every message in both languages', () => {
@@ -56,7 +72,21 @@ describe('affine CLAIMS: the table', () => {
       }
     }
     const named = CLAIMS.map((c) => c.predicate).join(' ');
-    for (const p of ['polar.rank', 'polar.unique', 'polar.tie', 'polar.agrees', 'polar.phases', 'polar.converged', 'keysPositive', 'detPath', 'stepsRise', 'verdict', 'flipped', 'shortcutNear180']) expect(named).toContain(p);
+    for (const p of [
+      'polar.rank',
+      'polar.unique',
+      'polar.tie',
+      'polar.agrees',
+      'polar.phases',
+      'polar.converged',
+      'keysPositive',
+      'detPath',
+      'stepsRise',
+      'verdict',
+      'flipped',
+      'shortcutNear180',
+    ])
+      expect(named).toContain(p);
   });
 });
 
@@ -68,10 +98,21 @@ describe('affine CLAIMS: is R unique? (item 8: rank 2 yes, rank ≤ 1 no)', () =
   });
 
   it('singular, rank 2 (a flat key): R is unique, the one built on v₁, v₂, v₁ × v₂; the old sentence said "no longer unique"', () => {
-    for (const s of [[2, 1, 0], [1, 1e-6, 0], [3, 3, 0], [1, 1, -0]]) {
+    for (const s of [
+      [2, 1, 0],
+      [1, 1e-6, 0],
+      [3, 3, 0],
+      [1, 1, -0],
+    ]) {
       const M = built(s);
       const p = polarOf(M as unknown as Mat3);
-      expect(p).toMatchObject({ rank: 2, kind: 'singular', reading: 'rank2', unique: true, iterationStart: 'singular' });
+      expect(p).toMatchObject({
+        rank: 2,
+        kind: 'singular',
+        reading: 'rank2',
+        unique: true,
+        iterationStart: 'singular',
+      });
       // the only rotation with R vᵢ = M vᵢ / σᵢ (i = 1, 2) and det 1 maps v₁ × v₂ to w₁ × w₂: Ra Rb here
       expect(dist(p.R, mul(RA, RB))).toBeLessThanOrEqual(1e-9);
       expect(dist(mul(p.R, p.D), M)).toBeLessThanOrEqual(1e-12);
@@ -116,7 +157,10 @@ describe('affine CLAIMS: is R unique? (item 8: rank 2 yes, rank ≤ 1 no)', () =
     const alone = polarOf(built([2, 1, -0.5]) as unknown as Mat3);
     expect(alone).toMatchObject({ kind: 'negative', reading: 'negative', tie: false, unique: true, agrees: true });
     expect(dist(alone.R, mul(RA, RB))).toBeLessThanOrEqual(1e-12);
-    for (const s of [[2, 1, -1], [-1, 1, 1]]) {
+    for (const s of [
+      [2, 1, -1],
+      [-1, 1, 1],
+    ]) {
       const M = built(s);
       const p = polarOf(M as unknown as Mat3);
       expect(p).toMatchObject({ kind: 'negative', reading: 'negativeTie', tie: true, unique: false });
@@ -138,26 +182,47 @@ describe('affine CLAIMS: is R unique? (item 8: rank 2 yes, rank ≤ 1 no)', () =
   });
 
   it('fast-check: rank, uniqueness and agreement match the construction for random rotations and σ patterns', () => {
-    const unit = fc.tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true })).filter((a) => Math.hypot(...a) > 0.1);
+    const unit = fc
+      .tuple(
+        fc.double({ min: -1, max: 1, noNaN: true }),
+        fc.double({ min: -1, max: 1, noNaN: true }),
+        fc.double({ min: -1, max: 1, noNaN: true }),
+      )
+      .filter((a) => Math.hypot(...a) > 0.1);
     const angle = fc.double({ min: -Math.PI, max: Math.PI, noNaN: true });
     const size = fc.double({ min: 1e-3, max: 10, noNaN: true });
-    fc.assert(fc.property(unit, angle, unit, angle, size, size, size, fc.integer({ min: 0, max: 3 }), fc.boolean(), (a1, t1, a2, t2, x, y, z, zeros, negative) => {
-      const s = [x, y, z].sort((u, v) => v - u).map((v, i) => (i >= 3 - zeros ? 0 : v));
-      if (negative && zeros === 0) s[2] = -s[2]!;
-      const ra = rot(a1, t1), rb = rot(a2, t2);
-      const p = polarOf(built(s, ra, rb) as unknown as Mat3);
-      const rank = 3 - zeros;
-      expect(p.rank).toBe(rank);
-      const tie = rank === 3 && negative && Math.abs(s[1]! + s[2]!) <= 1e-14 * s[0]!;
-      expect(p.unique).toBe(rank >= 2 && !tie);
-      if (rank >= 2 && !tie && s[1]! - Math.abs(s[2]!) > 1e-6 * s[0]!) {
-        expect(dist(p.R, mul(ra, rb))).toBeLessThanOrEqual(1e-8);
-        expect(p.agrees).toBe(true);
-      }
-      // "agrees" is what the shown SVD says: W (with its smallest σ's column flipped when det M < 0) Vᵀ against mat3.polar's R
-      const flip = p.kind === 'negative' ? diag([1, 1, -1]) : diag([1, 1, 1]);
-      expect(p.agrees).toBe(dist(mul(mul(p.W, flip), tr(p.V)), p.R) <= 1e-9);
-    }), { numRuns: 300 });
+    fc.assert(
+      fc.property(
+        unit,
+        angle,
+        unit,
+        angle,
+        size,
+        size,
+        size,
+        fc.integer({ min: 0, max: 3 }),
+        fc.boolean(),
+        (a1, t1, a2, t2, x, y, z, zeros, negative) => {
+          const s = [x, y, z].sort((u, v) => v - u).map((v, i) => (i >= 3 - zeros ? 0 : v));
+          if (negative && zeros === 0) s[2] = -s[2]!;
+          const ra = rot(a1, t1),
+            rb = rot(a2, t2);
+          const p = polarOf(built(s, ra, rb) as unknown as Mat3);
+          const rank = 3 - zeros;
+          expect(p.rank).toBe(rank);
+          const tie = rank === 3 && negative && Math.abs(s[1]! + s[2]!) <= 1e-14 * s[0]!;
+          expect(p.unique).toBe(rank >= 2 && !tie);
+          if (rank >= 2 && !tie && s[1]! - Math.abs(s[2]!) > 1e-6 * s[0]!) {
+            expect(dist(p.R, mul(ra, rb))).toBeLessThanOrEqual(1e-8);
+            expect(p.agrees).toBe(true);
+          }
+          // "agrees" is what the shown SVD says: W (with its smallest σ's column flipped when det M < 0) Vᵀ against mat3.polar's R
+          const flip = p.kind === 'negative' ? diag([1, 1, -1]) : diag([1, 1, 1]);
+          expect(p.agrees).toBe(dist(mul(mul(p.W, flip), tr(p.V)), p.R) <= 1e-9);
+        },
+      ),
+      { numRuns: 300 },
+    );
   });
 });
 
@@ -181,38 +246,45 @@ describe('affine CLAIMS: what the iteration’s table shows (item 9)', () => {
 
   it('each phase says what its rows show, for random keys near and far from orthogonal (checked on this test’s own rerun)', () => {
     const size = fc.double({ min: 1e-4, max: 1e3, noNaN: true });
-    fc.assert(fc.property(size, size, size, fc.boolean(), (x, y, z, negative) => {
-      const s = [x, y, negative ? -z : z];
-      const M = built(s);
-      const p = polarOf(M as unknown as Mat3);
-      if (!p.iteration) return;
-      const e = p.iteration.map((row) => row.toLimit);
-      const own = iterate(M).map((r) => dist(r, mul(mul(RA, diag([1, 1, negative ? -1 : 1])), RB)));
-      // the table's errors are the rerun's, to the rounding of the two inverses (cofactors over det: about ε κ² relative)
-      const kappa = Math.max(x, y, z) / Math.min(x, y, z);
-      // the rerun stops once it no longer moves: its last row stands for any further row of the table
-      const ownAt = (i: number) => own[Math.min(i, own.length - 1)]!;
-      e.forEach((v, i) => expect(Math.abs(v - ownAt(i))).toBeLessThanOrEqual(Math.max(1e-9, 1e-15 * kappa ** 2) * Math.max(1, ownAt(i))));
-      // the rounding level: ε κ, κ = σ₁/σ₃ = the largest |s| over the smallest, from the construction
-      const floor = Math.max(1e-13, 1e-15 * Math.max(x, y, z) / Math.min(x, y, z));
-      expect(Math.abs(p.rounding - floor)).toBeLessThanOrEqual(1e-9 * floor);
-      let covered = 0;
-      for (const ph of p.phases) {
-        for (let i = ph.from; i <= ph.to; i++, covered++) {
-          const [a, b] = [e[i - 1]!, e[i]!];
-          if (ph.kind === 'grows') expect(b).toBeGreaterThan(a);
-          if (ph.kind === 'halves') expect([b / a >= 0.4, b / a <= 0.6]).toEqual([true, true]);
-          if (ph.kind === 'faster') expect(b / a).toBeLessThan(0.4);
-          if (ph.kind === 'slower') expect([b / a > 0.6, b <= a]).toEqual([true, true]);
-          if (ph.kind === 'squares') expect([a <= 0.25, b <= Math.max(2 * a * a, floor)]).toEqual([true, true]);
-          if (ph.kind === 'rounding') expect(Math.max(a, b)).toBeLessThanOrEqual(floor);
+    fc.assert(
+      fc.property(size, size, size, fc.boolean(), (x, y, z, negative) => {
+        const s = [x, y, negative ? -z : z];
+        const M = built(s);
+        const p = polarOf(M as unknown as Mat3);
+        if (!p.iteration) return;
+        const e = p.iteration.map((row) => row.toLimit);
+        const own = iterate(M).map((r) => dist(r, mul(mul(RA, diag([1, 1, negative ? -1 : 1])), RB)));
+        // the table's errors are the rerun's, to the rounding of the two inverses (cofactors over det: about ε κ² relative)
+        const kappa = Math.max(x, y, z) / Math.min(x, y, z);
+        // the rerun stops once it no longer moves: its last row stands for any further row of the table
+        const ownAt = (i: number) => own[Math.min(i, own.length - 1)]!;
+        e.forEach((v, i) =>
+          expect(Math.abs(v - ownAt(i))).toBeLessThanOrEqual(
+            Math.max(1e-9, 1e-15 * kappa ** 2) * Math.max(1, ownAt(i)),
+          ),
+        );
+        // the rounding level: ε κ, κ = σ₁/σ₃ = the largest |s| over the smallest, from the construction
+        const floor = Math.max(1e-13, (1e-15 * Math.max(x, y, z)) / Math.min(x, y, z));
+        expect(Math.abs(p.rounding - floor)).toBeLessThanOrEqual(1e-9 * floor);
+        let covered = 0;
+        for (const ph of p.phases) {
+          for (let i = ph.from; i <= ph.to; i++, covered++) {
+            const [a, b] = [e[i - 1]!, e[i]!];
+            if (ph.kind === 'grows') expect(b).toBeGreaterThan(a);
+            if (ph.kind === 'halves') expect([b / a >= 0.4, b / a <= 0.6]).toEqual([true, true]);
+            if (ph.kind === 'faster') expect(b / a).toBeLessThan(0.4);
+            if (ph.kind === 'slower') expect([b / a > 0.6, b <= a]).toEqual([true, true]);
+            if (ph.kind === 'squares') expect([a <= 0.25, b <= Math.max(2 * a * a, floor)]).toEqual([true, true]);
+            if (ph.kind === 'rounding') expect(Math.max(a, b)).toBeLessThanOrEqual(floor);
+          }
+          // the factor is said for the growth only; an error at exactly 0 (reached at rounding level) has no ratio
+          if (ph.kind === 'grows') expect(ph.factor).toBeCloseTo(e[ph.to]! / e[ph.from - 1]!, 12);
         }
-        // the factor is said for the growth only; an error at exactly 0 (reached at rounding level) has no ratio
-        if (ph.kind === 'grows') expect(ph.factor).toBeCloseTo(e[ph.to]! / e[ph.from - 1]!, 12);
-      }
-      expect(covered).toBe(e.length - 1);
-      expect(p.converged).toBe(e.at(-1)! <= floor);
-    }), { numRuns: 200 });
+        expect(covered).toBe(e.length - 1);
+        expect(p.converged).toBe(e.at(-1)! <= floor);
+      }),
+      { numRuns: 200 },
+    );
   });
 
   it('a key close to a rotation: no growth, it squares from the first step', () => {
@@ -225,7 +297,8 @@ describe('affine CLAIMS: det over t (item 11) and the naive verdict', () => {
   const state = (m1: Mat4, m2: Mat4, t = 0.5): State => ({ ...DEFAULT_STATE, m1, m2, t });
   /** det D(t) from this test's own D = Rbᵀ S Rb: the 7 steps' det (det R(t) = 1). */
   const stepsDet = (s1: readonly number[], s2: readonly number[], t: number) => {
-    const D1 = mul(mul(tr(RB), diag(s1)), RB), D2 = mul(mul(tr(RB), diag(s2)), RB);
+    const D1 = mul(mul(tr(RB), diag(s1)), RB),
+      D2 = mul(mul(tr(RB), diag(s2)), RB);
     return det(D1.map((x, i) => (1 - t) * x + t * D2[i]!));
   };
 
@@ -235,7 +308,9 @@ describe('affine CLAIMS: det over t (item 11) and the naive verdict', () => {
     expect(d.steps).toMatchObject({ shape: 'crosses' });
     expect(d.steps.start).toBeCloseTo(1, 12);
     expect(d.steps.end).toBeCloseTo(-1, 12);
-    expect(en('affine.detStepsSignCrosses', { start: '1.000', end: '−1.000' })).toMatch(/goes from 1\.000 at t = 0 to −1\.000 at t = 1 and crosses 0/);
+    expect(en('affine.detStepsSignCrosses', { start: '1.000', end: '−1.000' })).toMatch(
+      /goes from 1\.000 at t = 0 to −1\.000 at t = 1 and crosses 0/,
+    );
     // and the naive lerp, the other way round: from det < 0 back to det > 0
     const back = derive(state(key(diag([1, 1, -1])), mat4.identity()));
     expect(back.naive).toMatchObject({ shape: 'crosses', start: -1, end: 1 });
@@ -282,7 +357,8 @@ describe('affine CLAIMS: det over t (item 11) and the naive verdict', () => {
   });
 
   it('the verdict at t = 0, ½, 1 from this test’s own naive det', () => {
-    const m1 = mat4.identity(), m2 = key(rot([0, 0, 1], Math.PI * 0.9));
+    const m1 = mat4.identity(),
+      m2 = key(rot([0, 0, 1], Math.PI * 0.9));
     for (const t of [0, 0.5, 1]) {
       const d = derive(state(m1, m2, t));
       const own = det([0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => (1 - t) * (r === c ? 1 : 0) + t * m2[4 * r + c]!)));
@@ -300,7 +376,10 @@ describe('affine CLAIMS: SLERP’s flip and the slide’s shortcut', () => {
       const d = derive({ ...DEFAULT_STATE, m1: key(rot([0, 0, 1], -1)), m2: key(rot([0, 1, 1], angle)) });
       const dot = d.k1.q.reduce((acc, x, i) => acc + x * d.k2.q[i]!, 0);
       expect(d.flipped).toBe(dot < 0);
-      for (const [k, R] of [[d.k1, rot([0, 0, 1], -1)], [d.k2, rot([0, 1, 1], angle)]] as const) {
+      for (const [k, R] of [
+        [d.k1, rot([0, 0, 1], -1)],
+        [d.k2, rot([0, 1, 1], angle)],
+      ] as const) {
         const e = new THREE.Matrix4().makeRotationFromQuaternion(new THREE.Quaternion(...k.q)).elements;
         expect(dist([e[0]!, e[4]!, e[8]!, e[1]!, e[5]!, e[9]!, e[2]!, e[6]!, e[10]!], R)).toBeLessThanOrEqual(1e-12);
       }

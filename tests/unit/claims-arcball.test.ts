@@ -6,7 +6,17 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import './helpers'; // the fixed fast-check seed (FC_SEED to explore others)
 import * as THREE from 'three';
-import { DEFAULT_STATE, DRIFT_SIZES, GESTURES, CLAIMS, derive, gesturePath, projection, sphericalTurn, type State } from '../../src/pages/arcball/state';
+import {
+  DEFAULT_STATE,
+  DRIFT_SIZES,
+  GESTURES,
+  CLAIMS,
+  derive,
+  gesturePath,
+  projection,
+  sphericalTurn,
+  type State,
+} from '../../src/pages/arcball/state';
 import { messages } from '../../src/pages/arcball/messages';
 import type { Vec2 } from '../../src/math';
 
@@ -17,15 +27,25 @@ const own = (p: Vec2) => {
   return { d, v, unit: v.clone().normalize() };
 };
 const at = (p1: Vec2, p2: Vec2): State => ({ ...DEFAULT_STATE, p1, p2 });
-const cursor = fc.tuple(fc.double({ min: -3, max: 3, noNaN: true }), fc.double({ min: -3, max: 3, noNaN: true })) as unknown as fc.Arbitrary<Vec2>;
+const cursor = fc.tuple(
+  fc.double({ min: -3, max: 3, noNaN: true }),
+  fc.double({ min: -3, max: 3, noNaN: true }),
+) as unknown as fc.Arbitrary<Vec2>;
 const below = (x: number) => x - Number.EPSILON * x; // the double just under x (x near 1)
 const above = (x: number) => x + Number.EPSILON * x;
 
 /** The named boundary states: inside, on and outside 1/√2 (and just each side of it), the ball's edge, the centre, the corner. */
 const NAMED: readonly (readonly [string, Vec2])[] = [
-  ['the centre', [0, 0]], ['inside the boundary', [0.3, 0.2]], ['just inside 1/√2', [below(Math.SQRT1_2), 0]],
-  ['on 1/√2', [Math.SQRT1_2, 0]], ['just outside 1/√2', [above(Math.SQRT1_2), 0]], ['on 1/√2 diagonally', [0.5, 0.5]],
-  ['the ball’s edge', [0, 1]], ['the default p₂', DEFAULT_STATE.p2], ['outside', [1.2, -0.4]], ['the corner', [3, 3]],
+  ['the centre', [0, 0]],
+  ['inside the boundary', [0.3, 0.2]],
+  ['just inside 1/√2', [below(Math.SQRT1_2), 0]],
+  ['on 1/√2', [Math.SQRT1_2, 0]],
+  ['just outside 1/√2', [above(Math.SQRT1_2), 0]],
+  ['on 1/√2 diagonally', [0.5, 0.5]],
+  ['the ball’s edge', [0, 1]],
+  ['the default p₂', DEFAULT_STATE.p2],
+  ['outside', [1.2, -0.4]],
+  ['the corner', [3, 3]],
 ];
 
 describe('arcball claims: the table', () => {
@@ -41,7 +61,12 @@ describe('arcball claims: the projection’s branch and length (item 3: on the h
   it('the default page: ‖q₂‖ = 1.0247 > 1 on the hyperbola, ‖q₁‖ = 1 on the sphere; no sentence says shorter, in either language', () => {
     const d = derive(DEFAULT_STATE).between;
     expect(own(DEFAULT_STATE.p2).v.length()).toBeCloseTo(1.0247, 4);
-    expect([d.q1.branch, d.q1.lengthVsOne, d.q2.branch, d.q2.lengthVsOne]).toEqual(['sphere', 'one', 'hyperbola', 'longer']);
+    expect([d.q1.branch, d.q1.lengthVsOne, d.q2.branch, d.q2.lengthVsOne]).toEqual([
+      'sphere',
+      'one',
+      'hyperbola',
+      'longer',
+    ]);
     for (const text of [messages.en['arcball.algorithmNote']!, messages.fr['arcball.algorithmNote']!]) {
       expect(text).not.toMatch(/shorter|plus courts?/);
       expect(text).toMatch(/longer than 1|plus long que 1/);
@@ -69,24 +94,31 @@ describe('arcball claims: the projection’s branch and length (item 3: on the h
     expect(near.length.toFixed(near.lengthDigits)).toBe('1.00000002');
   });
   it('random cursors: the same decisions as the test’s own projection', () => {
-    fc.assert(fc.property(cursor, (p) => {
-      const { d, v } = own(p);
-      const pr = projection(p);
-      expect(pr.branch).toBe(d < Math.SQRT1_2 ? 'sphere' : 'hyperbola');
-      expect(pr.lengthVsOne).toBe(Math.abs(v.length() - 1) <= 1e-12 ? 'one' : 'longer');
-      expect(v.length()).toBeGreaterThan(1 - 1e-15);
-      if (pr.lengthVsOne === 'longer') expect(Number(pr.length.toFixed(pr.lengthDigits))).toBeGreaterThan(1);
-      expect(Number(pr.d.toFixed(pr.dDigits)) < Math.SQRT1_2).toBe(d < Math.SQRT1_2);
-    }), { numRuns: 500 });
+    fc.assert(
+      fc.property(cursor, (p) => {
+        const { d, v } = own(p);
+        const pr = projection(p);
+        expect(pr.branch).toBe(d < Math.SQRT1_2 ? 'sphere' : 'hyperbola');
+        expect(pr.lengthVsOne).toBe(Math.abs(v.length() - 1) <= 1e-12 ? 'one' : 'longer');
+        expect(v.length()).toBeGreaterThan(1 - 1e-15);
+        if (pr.lengthVsOne === 'longer') expect(Number(pr.length.toFixed(pr.lengthDigits))).toBeGreaterThan(1);
+        expect(Number(pr.d.toFixed(pr.dDigits)) < Math.SQRT1_2).toBe(d < Math.SQRT1_2);
+      }),
+      { numRuns: 500 },
+    );
   });
 });
 
 describe('arcball claims: R and its axis', () => {
   const cases: readonly (readonly [string, Vec2, Vec2])[] = [
-    ['p₁ = p₂', [0.3, 0.2], [0.3, 0.2]], ['p₁ = p₂ on the hyperbola', [1.5, -1], [1.5, -1]],
-    ['p₁ and p₂ one rounding apart', [0.3, 0.2], [0.3, 0.2 + 2 ** -54]], ['p₁ and p₂ 10⁻⁷ apart', [0.3, 0.2], [0.3, 0.2000001]],
-    ['opposite points inside', [0.3, 0.2], [-0.3, -0.2]], ['opposite points far out', [3, 0], [-3, 0]],
-    ['opposite points across 1/√2', [Math.SQRT1_2, 0], [-Math.SQRT1_2, 0]], ['the centre to the edge', [0, 0], [1, 0]],
+    ['p₁ = p₂', [0.3, 0.2], [0.3, 0.2]],
+    ['p₁ = p₂ on the hyperbola', [1.5, -1], [1.5, -1]],
+    ['p₁ and p₂ one rounding apart', [0.3, 0.2], [0.3, 0.2 + 2 ** -54]],
+    ['p₁ and p₂ 10⁻⁷ apart', [0.3, 0.2], [0.3, 0.2000001]],
+    ['opposite points inside', [0.3, 0.2], [-0.3, -0.2]],
+    ['opposite points far out', [3, 0], [-3, 0]],
+    ['opposite points across 1/√2', [Math.SQRT1_2, 0], [-Math.SQRT1_2, 0]],
+    ['the centre to the edge', [0, 0], [1, 0]],
     ['the default', DEFAULT_STATE.p1, DEFAULT_STATE.p2],
   ];
   for (const [name, p1, p2] of cases) {
@@ -104,11 +136,14 @@ describe('arcball claims: R and its axis', () => {
     });
   }
   it('random pairs: the axis shown exactly when the test’s own cross product is past the tolerance', () => {
-    fc.assert(fc.property(cursor, cursor, (p1, p2) => {
-      const b = derive(at(p1, p2)).between;
-      const cross = own(p1).unit.cross(own(p2).unit).length();
-      expect(b.axis === null).toBe(cross <= 1e-9);
-    }), { numRuns: 300 });
+    fc.assert(
+      fc.property(cursor, cursor, (p1, p2) => {
+        const b = derive(at(p1, p2)).between;
+        const cross = own(p1).unit.cross(own(p2).unit).length();
+        expect(b.axis === null).toBe(cross <= 1e-9);
+      }),
+      { numRuns: 300 },
+    );
   });
 });
 
@@ -116,7 +151,8 @@ describe('arcball claims: the drift', () => {
   /** The trackball along a path, the test's own: each move turns by the rotation between its two projections (three.js). */
   const ownDrift = (path: readonly Vec2[]) => {
     const q = new THREE.Quaternion();
-    for (let i = 1; i < path.length; i++) q.premultiply(new THREE.Quaternion().setFromUnitVectors(own(path[i - 1]!).unit, own(path[i]!).unit));
+    for (let i = 1; i < path.length; i++)
+      q.premultiply(new THREE.Quaternion().setFromUnitVectors(own(path[i - 1]!).unit, own(path[i]!).unit));
     return 2 * Math.acos(Math.min(1, Math.abs(q.w)));
   };
   for (const gesture of GESTURES) {
@@ -136,11 +172,14 @@ describe('arcball claims: the drift', () => {
     expect([g.trackballNow.axis, g.sphericalNow.axis]).toEqual([null, null]);
   });
   it('the spherical camera has no roll: the screen’s y, turned by it, keeps x = 0, wherever the cursor is (three.js applies the turn)', () => {
-    fc.assert(fc.property(cursor, cursor, (from, to) => {
-      const q = sphericalTurn(from, to).turn;
-      const y = new THREE.Vector3(0, 1, 0).applyQuaternion(new THREE.Quaternion(q[0], q[1], q[2], q[3]));
-      expect(Math.abs(y.x)).toBeLessThan(1e-15);
-    }), { numRuns: 300 });
+    fc.assert(
+      fc.property(cursor, cursor, (from, to) => {
+        const q = sphericalTurn(from, to).turn;
+        const y = new THREE.Vector3(0, 1, 0).applyQuaternion(new THREE.Quaternion(q[0], q[1], q[2], q[3]));
+        expect(Math.abs(y.x)).toBeLessThan(1e-15);
+      }),
+      { numRuns: 300 },
+    );
   });
   it('the invariance check with p₁ = p₂: both starts undergo no rotation', () => {
     const inv = derive(at([0.2, 0.1], [0.2, 0.1])).invariance;
@@ -150,7 +189,12 @@ describe('arcball claims: the drift', () => {
 
 describe('arcball claims: q unit or not', () => {
   it('‖q‖ within 10⁻⁶ of 1 is unit (no sentence), past it the sentence names ‖q‖', () => {
-    for (const [q, unit] of [[[0, 0, 0, 1 + 0.9e-6], true], [[0, 0, 0, 1 + 1.1e-6], false], [[0, 0, 0, 2], false], [[0.6, 0, 0, 0.8], true]] as const) {
+    for (const [q, unit] of [
+      [[0, 0, 0, 1 + 0.9e-6], true],
+      [[0, 0, 0, 1 + 1.1e-6], false],
+      [[0, 0, 0, 2], false],
+      [[0.6, 0, 0, 0.8], true],
+    ] as const) {
       expect(derive({ ...DEFAULT_STATE, q }).qNorm === 1).toBe(unit);
     }
   });

@@ -8,7 +8,15 @@ import fc from 'fast-check';
 import './helpers'; // the fixed fast-check seed (FC_SEED to explore others)
 import * as THREE from 'three';
 import {
-  ALIGNED_TOLERANCE_RAD, CLAIMS, DEFAULT_STATE, derive, parse, serialize, withPreset, type BetweenPreset, type State,
+  ALIGNED_TOLERANCE_RAD,
+  CLAIMS,
+  DEFAULT_STATE,
+  derive,
+  parse,
+  serialize,
+  withPreset,
+  type BetweenPreset,
+  type State,
 } from '../../src/pages/axis-angle/state';
 import { formatMagnitude } from '../../src/i18n';
 import type { Vec3 } from '../../src/math';
@@ -27,9 +35,15 @@ const angleBetween = (u1: Vec3, u2: Vec3) => Math.atan2(V(u1).cross(V(u2)).lengt
  * setFromUnitVectors takes vectors 10⁻⁶ from opposite as opposite, so it is not the oracle here.)
  */
 function threeTurnRad(u1: Vec3, u2: Vec3, twistDeg: number): number {
-  const a = V(u1).normalize(), b = V(u2).normalize();
+  const a = V(u1).normalize(),
+    b = V(u2).normalize();
   const cross = V(u1).cross(V(u2));
-  const axis = cross.length() > 0 ? cross.normalize() : new THREE.Vector3(1, 0, 0).cross(a).length() > 0.5 ? new THREE.Vector3(1, 0, 0).cross(a).normalize() : new THREE.Vector3(0, 1, 0).cross(a).normalize();
+  const axis =
+    cross.length() > 0
+      ? cross.normalize()
+      : new THREE.Vector3(1, 0, 0).cross(a).length() > 0.5
+        ? new THREE.Vector3(1, 0, 0).cross(a).normalize()
+        : new THREE.Vector3(0, 1, 0).cross(a).normalize();
   const smallest = new THREE.Quaternion().setFromAxisAngle(axis, angleBetween(u1, u2));
   const q = new THREE.Quaternion().setFromAxisAngle(b, twistDeg * DEG).multiply(smallest);
   return 2 * Math.atan2(Math.hypot(q.x, q.y, q.z), Math.abs(q.w));
@@ -41,7 +55,14 @@ describe('axis-angle claims: the table', () => {
     const keys = CLAIMS.flatMap((c) => c.messages);
     expect(new Set(keys).size).toBe(keys.length);
     for (const c of CLAIMS) expect(c.tolerance.length).toBeGreaterThan(5);
-    expect(keys).toEqual(expect.arrayContaining(['axisAngle.twistWhy', 'axisAngle.twistWhyOpposite', 'axisAngle.twistWhyEqual', 'axisAngle.caseOpposite']));
+    expect(keys).toEqual(
+      expect.arrayContaining([
+        'axisAngle.twistWhy',
+        'axisAngle.twistWhyOpposite',
+        'axisAngle.twistWhyEqual',
+        'axisAngle.caseOpposite',
+      ]),
+    );
   });
 });
 
@@ -70,7 +91,8 @@ describe('axis-angle claims: what ψ does (item 7)', () => {
     expect(derive(between([1, 2, 3], [3, 6, 9])).between.case).toBe('equal');
   });
   it('just each side of the tolerance: u2 = ∓u1 + δ p, δ = 10⁻¹³ is parallel (opposite), 10⁻¹¹ nearly so', () => {
-    const u1: Vec3 = [0, 0, 1], p: Vec3 = [1, 0, 0];
+    const u1: Vec3 = [0, 0, 1],
+      p: Vec3 = [1, 0, 0];
     const at = (sign: number, delta: number) => derive(between(u1, [p[0] * delta, 0, sign])).between;
     expect(ALIGNED_TOLERANCE_RAD).toBeGreaterThan(1e-13);
     expect(ALIGNED_TOLERANCE_RAD).toBeLessThan(1e-11);
@@ -80,7 +102,8 @@ describe('axis-angle claims: what ψ does (item 7)', () => {
     expect(at(-1, 1e-11)).toMatchObject({ case: 'nearlyOpposite', twistEffect: 'smallestAtZero' });
     // independently: at 10⁻¹¹ from opposite, ψ = 0 is still (by a hair) smaller than every other ψ
     const near0 = threeTurnRad(u1, [1e-11, 0, -1], 0);
-    for (const psi of TWISTS_DEG.filter((x) => x !== 0)) expect(threeTurnRad(u1, [1e-11, 0, -1], psi)).toBeGreaterThan(near0);
+    for (const psi of TWISTS_DEG.filter((x) => x !== 0))
+      expect(threeTurnRad(u1, [1e-11, 0, -1], psi)).toBeGreaterThan(near0);
   });
   it('the nearly parallel and nearly opposite presets: ψ = 0 is the smallest, and gives θ itself (three.js)', () => {
     for (const preset of ['nearlyParallel', 'nearlyOpposite'] as const) {
@@ -88,30 +111,49 @@ describe('axis-angle claims: what ψ does (item 7)', () => {
       const b = derive(s).between;
       expect(b.twistEffect).toBe('smallestAtZero');
       expect(threeTurnRad(s.u1, s.u2, 0)).toBeCloseTo(angleBetween(s.u1, s.u2), 12);
-      for (const psi of TWISTS_DEG.filter((x) => x !== 0)) expect(threeTurnRad(s.u1, s.u2, psi)).toBeGreaterThan(threeTurnRad(s.u1, s.u2, 0));
+      for (const psi of TWISTS_DEG.filter((x) => x !== 0))
+        expect(threeTurnRad(s.u1, s.u2, psi)).toBeGreaterThan(threeTurnRad(s.u1, s.u2, 0));
     }
   });
   it('any u1, u2: the angle of R = R(u2, ψ) R(n, θ) is three.js’s, and the sentence chosen is true of it', () => {
-    const dir = fc.tuple(fc.double({ min: -3, max: 3, noNaN: true }), fc.double({ min: -3, max: 3, noNaN: true }), fc.double({ min: -3, max: 3, noNaN: true }))
+    const dir = fc
+      .tuple(
+        fc.double({ min: -3, max: 3, noNaN: true }),
+        fc.double({ min: -3, max: 3, noNaN: true }),
+        fc.double({ min: -3, max: 3, noNaN: true }),
+      )
       .filter((v) => Math.hypot(...v) > 1e-2) as fc.Arbitrary<Vec3>;
     // a family that reaches the boundaries: u2 = k u1 + δ p for k = ±1, δ from 0 to 10⁻²
     const kind = fc.constantFrom('any', 'parallel', 'opposite');
     const delta = fc.constantFrom(0, 1e-14, 1e-9, 1e-4, 1e-2);
-    fc.assert(fc.property(dir, dir, kind, delta, fc.double({ min: -180, max: 180, noNaN: true }), (u1, w, k, d, psi) => {
-      const p = V(w).cross(V(u1)).normalize().multiplyScalar(d * Math.hypot(...u1));
-      const u2: Vec3 = k === 'any' ? w : (V(u1).multiplyScalar(k === 'parallel' ? 2 : -2).add(p).toArray() as unknown as Vec3);
-      if (V(w).cross(V(u1)).length() < 1e-3 * V(w).length() * V(u1).length()) return;
-      const b = derive(between(u1, u2, psi)).between;
-      const phi = threeTurnRad(u1, u2, psi), theta = angleBetween(u1, u2);
-      expect(Math.abs(b.turnRad - phi)).toBeLessThan(1e-7);
-      if (b.twistEffect === 'allHalfTurns') expect(phi).toBeCloseTo(Math.PI, 7);
-      if (b.twistEffect === 'turnIsPsi') expect(phi).toBeCloseTo(Math.abs(psi) * DEG, 7);
-      if (b.twistEffect === 'smallestAtZero') expect(phi).toBeGreaterThanOrEqual(threeTurnRad(u1, u2, 0) - 1e-12);
-      // the case said: opposite and parallel only when three.js finds them so, "nearly" only when they are not exactly
-      if (b.case === 'opposite') expect(Math.PI - theta).toBeLessThan(1e-7);
-      if (b.case === 'equal') expect(theta).toBeLessThan(1e-7);
-      if (k !== 'any' && d >= 1e-9) expect(['nearlyParallel', 'nearlyOpposite']).toContain(b.case);
-    }), { numRuns: 400 });
+    fc.assert(
+      fc.property(dir, dir, kind, delta, fc.double({ min: -180, max: 180, noNaN: true }), (u1, w, k, d, psi) => {
+        const p = V(w)
+          .cross(V(u1))
+          .normalize()
+          .multiplyScalar(d * Math.hypot(...u1));
+        const u2: Vec3 =
+          k === 'any'
+            ? w
+            : (V(u1)
+                .multiplyScalar(k === 'parallel' ? 2 : -2)
+                .add(p)
+                .toArray() as unknown as Vec3);
+        if (V(w).cross(V(u1)).length() < 1e-3 * V(w).length() * V(u1).length()) return;
+        const b = derive(between(u1, u2, psi)).between;
+        const phi = threeTurnRad(u1, u2, psi),
+          theta = angleBetween(u1, u2);
+        expect(Math.abs(b.turnRad - phi)).toBeLessThan(1e-7);
+        if (b.twistEffect === 'allHalfTurns') expect(phi).toBeCloseTo(Math.PI, 7);
+        if (b.twistEffect === 'turnIsPsi') expect(phi).toBeCloseTo(Math.abs(psi) * DEG, 7);
+        if (b.twistEffect === 'smallestAtZero') expect(phi).toBeGreaterThanOrEqual(threeTurnRad(u1, u2, 0) - 1e-12);
+        // the case said: opposite and parallel only when three.js finds them so, "nearly" only when they are not exactly
+        if (b.case === 'opposite') expect(Math.PI - theta).toBeLessThan(1e-7);
+        if (b.case === 'equal') expect(theta).toBeLessThan(1e-7);
+        if (k !== 'any' && d >= 1e-9) expect(['nearlyParallel', 'nearlyOpposite']).toContain(b.case);
+      }),
+      { numRuns: 400 },
+    );
   });
 });
 
@@ -130,7 +172,17 @@ describe('axis-angle claims: the other sentences', () => {
   });
   it('θ at 0, π and 2π (and a hair off): the identity and the half turn, as three.js’s matrices are', () => {
     const n = new THREE.Vector3(1, 2, 2).normalize();
-    for (const [deg, expected] of [[0, 'identity'], [360, 'identity'], [-360, 'identity'], [180, 'halfTurn'], [-180, 'halfTurn'], [180 + 1e-10, 'halfTurn'], [180 + 1e-6, null], [1e-6, null], [90, null]] as const) {
+    for (const [deg, expected] of [
+      [0, 'identity'],
+      [360, 'identity'],
+      [-360, 'identity'],
+      [180, 'halfTurn'],
+      [-180, 'halfTurn'],
+      [180 + 1e-10, 'halfTurn'],
+      [180 + 1e-6, null],
+      [1e-6, null],
+      [90, null],
+    ] as const) {
       const d = derive({ ...DEFAULT_STATE, axis: n.toArray() as unknown as Vec3, angleDeg: deg });
       expect(d.special, `${deg}`).toBe(expected);
       const m = new THREE.Matrix4().makeRotationAxis(n, deg * DEG).elements;
@@ -157,11 +209,19 @@ describe('axis-angle: links keep every digit (item 16)', () => {
   it('every preset, from any u1 and ψ: parse(serialize(s)) is s, bit for bit', () => {
     const component = fc.double({ min: -5, max: 5, noNaN: true });
     const presets: BetweenPreset[] = ['equal', 'opposite', 'nearlyOpposite', 'nearlyParallel'];
-    fc.assert(fc.property(fc.tuple(component, component, component), fc.constantFrom(...presets), fc.double({ min: -180, max: 180, noNaN: true }), (u1, preset, psi) => {
-      if (Math.hypot(...u1) < 1e-3) return;
-      const s = { ...withPreset({ ...DEFAULT_STATE, u1: u1 as Vec3 }, preset), twistDeg: psi + 0 };
-      const back = parse(serialize(s)).state;
-      bits(back).forEach((x, i) => expect(Object.is(x, bits(s)[i])).toBe(true));
-    }), { numRuns: 300 });
+    fc.assert(
+      fc.property(
+        fc.tuple(component, component, component),
+        fc.constantFrom(...presets),
+        fc.double({ min: -180, max: 180, noNaN: true }),
+        (u1, preset, psi) => {
+          if (Math.hypot(...u1) < 1e-3) return;
+          const s = { ...withPreset({ ...DEFAULT_STATE, u1: u1 as Vec3 }, preset), twistDeg: psi + 0 };
+          const back = parse(serialize(s)).state;
+          bits(back).forEach((x, i) => expect(Object.is(x, bits(s)[i])).toBe(true));
+        },
+      ),
+      { numRuns: 300 },
+    );
   });
 });

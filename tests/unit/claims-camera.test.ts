@@ -10,7 +10,18 @@ import './helpers'; // the fixed fast-check seed (FC_SEED to explore others)
 import * as THREE from 'three';
 import { mat4 as gl, type mat4 as GlMat4 } from './gl64';
 import {
-  CLAIMS, DEFAULT_STATE, MODEL_UP, derive, droppedRollDeg, parse, serialize, withMode, withPreset, withSpherical, lookAtCamera, type State,
+  CLAIMS,
+  DEFAULT_STATE,
+  MODEL_UP,
+  derive,
+  droppedRollDeg,
+  parse,
+  serialize,
+  withMode,
+  withPreset,
+  withSpherical,
+  lookAtCamera,
+  type State,
 } from '../../src/pages/camera/state';
 import { messages } from '../../src/pages/camera/messages';
 import type { Vec3 } from '../../src/math';
@@ -24,7 +35,12 @@ const ownEye = (thetaDeg: number, phiDeg: number, radius: number, target: Vec3):
 /** gl-matrix's view matrix (column-major) and its rows: right, up, back. */
 const glView = (eye: Vec3 | THREE.Vector3, target: Vec3, up: Vec3) => {
   const e = eye instanceof THREE.Vector3 ? [eye.x, eye.y, eye.z] : eye;
-  const m = gl.lookAt(gl.create(), e as unknown as Float64Array, target as unknown as Float64Array, up as unknown as Float64Array) as GlMat4;
+  const m = gl.lookAt(
+    gl.create(),
+    e as unknown as Float64Array,
+    target as unknown as Float64Array,
+    up as unknown as Float64Array,
+  ) as GlMat4;
   const row = (r: number) => new THREE.Vector3(m[r]!, m[4 + r]!, m[8 + r]!);
   return { m, right: row(0), up: row(1), back: row(2) };
 };
@@ -38,7 +54,13 @@ const limitAtPole = (thetaDeg: number, phiDeg: number) => {
   const off = phiDeg < 90 ? 1e-6 : 180 - 1e-6;
   return glView(ownEye(thetaDeg, off, 4, [0, 0, 0]), [0, 0, 0], [0, 1, 0]);
 };
-const spherical = (thetaDeg: number, phiDeg: number, extra: Partial<State> = {}): State => ({ ...DEFAULT_STATE, mode: 'spherical', thetaDeg, phiDeg, ...extra });
+const spherical = (thetaDeg: number, phiDeg: number, extra: Partial<State> = {}): State => ({
+  ...DEFAULT_STATE,
+  mode: 'spherical',
+  thetaDeg,
+  phiDeg,
+  ...extra,
+});
 
 describe('camera claims: the table', () => {
   it('lists every conditional sentence with its tolerance, in keys both languages have', () => {
@@ -51,9 +73,17 @@ describe('camera claims: the table', () => {
 
 describe('camera claims: at the pole θ is the roll (item 5)', () => {
   const phis: readonly (readonly [string, number])[] = [
-    ['at the pole φ = 0', 0], ['at the pole φ = 180° (sin φ = 1.2 × 10⁻¹⁶)', 180], ['just off the pole, φ = 10⁻¹¹°', 1e-11],
-    ['just off it, φ = 10⁻⁹°', 1e-9], ['φ = 10⁻⁷°', 1e-7], ['φ = 180° − 10⁻¹¹', 180 - 1e-11], ['φ = 180° − 10⁻⁷', 180 - 1e-7],
-    ['φ = 4.99°', 4.99], ['φ = 5.01°', 5.01], ['φ = 175.5°', 175.5], ['the horizon', 90],
+    ['at the pole φ = 0', 0],
+    ['at the pole φ = 180° (sin φ = 1.2 × 10⁻¹⁶)', 180],
+    ['just off the pole, φ = 10⁻¹¹°', 1e-11],
+    ['just off it, φ = 10⁻⁹°', 1e-9],
+    ['φ = 10⁻⁷°', 1e-7],
+    ['φ = 180° − 10⁻¹¹', 180 - 1e-11],
+    ['φ = 180° − 10⁻⁷', 180 - 1e-7],
+    ['φ = 4.99°', 4.99],
+    ['φ = 5.01°', 5.01],
+    ['φ = 175.5°', 175.5],
+    ['the horizon', 90],
   ];
   for (const [name, phi] of phis) {
     it(`${name}: "at the pole" exactly when θ no longer moves the eye (three.js), "near" within 5°`, () => {
@@ -87,27 +117,47 @@ describe('camera claims: at the pole θ is the roll (item 5)', () => {
   });
   for (const phi of [0, 180]) {
     it(`at the pole φ = ${phi}°: θ turns the picture as a roll (back fixed, right turned by Δθ), the tilt follows the limit camera of gl-matrix`, () => {
-      fc.assert(fc.property(fc.double({ min: -180, max: 180, noNaN: true }), fc.double({ min: -180, max: 180, noNaN: true }), (theta, dTheta) => {
-        const a = derive(spherical(theta, phi)), b = derive(spherical(theta + dTheta, phi));
-        expect(new THREE.Vector3(...a.camera.back).distanceTo(new THREE.Vector3(...b.camera.back))).toBeLessThan(1e-15);
-        expect(new THREE.Vector3(...a.camera.right).dot(new THREE.Vector3(...b.camera.right))).toBeCloseTo(Math.cos(dTheta * DEG), 12);
-        const limit = limitAtPole(theta, phi);
-        expect(angleGap(a.modelTiltDeg!, ownTilt(limit.right, limit.up))).toBeLessThan(1e-3);
-        expect(a.tiltWhy).toBe('pole');
-        const upright = limitAtPole(a.uprightThetaDeg!, phi);
-        expect(Math.abs(ownTilt(upright.right, upright.up))).toBeLessThan(1e-3);
-      }), { numRuns: 100 });
+      fc.assert(
+        fc.property(
+          fc.double({ min: -180, max: 180, noNaN: true }),
+          fc.double({ min: -180, max: 180, noNaN: true }),
+          (theta, dTheta) => {
+            const a = derive(spherical(theta, phi)),
+              b = derive(spherical(theta + dTheta, phi));
+            expect(new THREE.Vector3(...a.camera.back).distanceTo(new THREE.Vector3(...b.camera.back))).toBeLessThan(
+              1e-15,
+            );
+            expect(new THREE.Vector3(...a.camera.right).dot(new THREE.Vector3(...b.camera.right))).toBeCloseTo(
+              Math.cos(dTheta * DEG),
+              12,
+            );
+            const limit = limitAtPole(theta, phi);
+            expect(angleGap(a.modelTiltDeg!, ownTilt(limit.right, limit.up))).toBeLessThan(1e-3);
+            expect(a.tiltWhy).toBe('pole');
+            const upright = limitAtPole(a.uprightThetaDeg!, phi);
+            expect(Math.abs(ownTilt(upright.right, upright.up))).toBeLessThan(1e-3);
+          },
+        ),
+        { numRuns: 100 },
+      );
     });
   }
   it('off the pole, in the spherical mode, a tipped house "cannot be cancelled from here"; upright means within 10⁻⁶° by gl-matrix', () => {
-    fc.assert(fc.property(fc.double({ min: -180, max: 180, noNaN: true }), fc.double({ min: 0.5, max: 179.5, noNaN: true }), (theta, phi) => {
-      const d = derive(spherical(theta, phi));
-      const v = glView(ownEye(theta, phi, 4, [0, 0, 0]), [0, 0, 0], [0, 1, 0]);
-      const tilt = ownTilt(v.right, v.up);
-      expect(angleGap(d.modelTiltDeg!, tilt)).toBeLessThan(1e-9);
-      expect(d.upright).toBe(Math.abs(d.modelTiltDeg!) <= 1e-6);
-      expect(d.tiltWhy).toBe(d.upright ? null : 'stuck');
-    }), { numRuns: 200 });
+    fc.assert(
+      fc.property(
+        fc.double({ min: -180, max: 180, noNaN: true }),
+        fc.double({ min: 0.5, max: 179.5, noNaN: true }),
+        (theta, phi) => {
+          const d = derive(spherical(theta, phi));
+          const v = glView(ownEye(theta, phi, 4, [0, 0, 0]), [0, 0, 0], [0, 1, 0]);
+          const tilt = ownTilt(v.right, v.up);
+          expect(angleGap(d.modelTiltDeg!, tilt)).toBeLessThan(1e-9);
+          expect(d.upright).toBe(Math.abs(d.modelTiltDeg!) <= 1e-6);
+          expect(d.tiltWhy).toBe(d.upright ? null : 'stuck');
+        },
+      ),
+      { numRuns: 200 },
+    );
   });
   it('seen edge-on (the side preset) the house is upright without roll: no "stuck" sentence', () => {
     const d = derive(withPreset(DEFAULT_STATE, 'side'));
@@ -122,7 +172,10 @@ describe('camera claims: the roll', () => {
       const d = derive(s);
       expect(d.tiltWhy).toBe('roll');
       const straight = glView(ownEye(30, 90, 4, [0, 0, 0]), [0, 0, 0], [0, 1, 0]);
-      const up = straight.up.clone().multiplyScalar(Math.cos(roll * DEG)).addScaledVector(straight.right, -Math.sin(roll * DEG));
+      const up = straight.up
+        .clone()
+        .multiplyScalar(Math.cos(roll * DEG))
+        .addScaledVector(straight.right, -Math.sin(roll * DEG));
       const rolled = glView(ownEye(30, 90, 4, [0, 0, 0]), [0, 0, 0], [up.x, up.y, up.z]);
       expect(angleGap(d.modelTiltDeg!, ownTilt(rolled.right, rolled.up))).toBeLessThan(1e-9);
       expect(angleGap(d.modelTiltDeg!, ownTilt(straight.right, straight.up) + roll)).toBeLessThan(1e-9);
@@ -132,18 +185,27 @@ describe('camera claims: the roll', () => {
 
 describe('camera claims: a roll dropped is said (the spherical camera has none)', () => {
   const cases: readonly (readonly [string, State, number | null])[] = [
-    ['a look-at camera with up (1, 1, 0)', { ...DEFAULT_STATE, mode: 'lookat', eye: [0, 0, 4], target: [0, 0, 0], up: [1, 1, 0] }, -45],
+    [
+      'a look-at camera with up (1, 1, 0)',
+      { ...DEFAULT_STATE, mode: 'lookat', eye: [0, 0, 4], target: [0, 0, 0], up: [1, 1, 0] },
+      -45,
+    ],
     ['the roll mode at 35°', { ...DEFAULT_STATE, mode: 'roll', rollDeg: 35 }, 35],
     ['the roll mode at 180°', { ...DEFAULT_STATE, mode: 'roll', rollDeg: 180 }, 180],
     ['the roll mode at 0', { ...DEFAULT_STATE, mode: 'roll', rollDeg: 0 }, null],
-    ['a look-at camera with up y', { ...DEFAULT_STATE, mode: 'lookat', eye: [0, 0, 4], target: [0, 0, 0], up: [0, 1, 0] }, null],
+    [
+      'a look-at camera with up y',
+      { ...DEFAULT_STATE, mode: 'lookat', eye: [0, 0, 4], target: [0, 0, 0], up: [0, 1, 0] },
+      null,
+    ],
   ];
   for (const [name, s, roll] of cases) {
     it(`${name}: ${roll === null ? 'nothing dropped' : `the roll ${roll}° dropped, and the picture turns back by it (gl-matrix)`}`, () => {
       const dropped = droppedRollDeg(s, 'spherical');
       if (roll === null) return expect(dropped).toBeNull();
       expect(angleGap(dropped!, roll)).toBeLessThan(1e-9);
-      const before = derive(s).camera, after = derive(withMode(s, 'spherical')).camera;
+      const before = derive(s).camera,
+        after = derive(withMode(s, 'spherical')).camera;
       const own = (c: typeof before) => glView(c.eye, c.target, c.up);
       const [b, a] = [own(before), own(after)];
       expect(angleGap(ownTilt(b.right, b.up) - ownTilt(a.right, a.up), roll)).toBeLessThan(1e-9);
@@ -163,8 +225,12 @@ describe('camera claims: p in front, beside or behind', () => {
     return m[2]! * p[0] + m[6]! * p[1] + m[10]! * p[2] + m[14]!;
   };
   const cases: readonly (readonly [string, Vec3, 'front' | 'plane' | 'behind'])[] = [
-    ['the target, in front', [0, 0, 0], 'front'], ['the eye itself, in its plane', eye, 'plane'], ['beside the eye, in its plane', [1, 2, 5], 'plane'],
-    ['just in front of the plane', [1, 0, 5 - 1e-9], 'front'], ['just behind it', [1, 0, 5 + 1e-9], 'behind'], ['behind the camera', [0, 0, 6], 'behind'],
+    ['the target, in front', [0, 0, 0], 'front'],
+    ['the eye itself, in its plane', eye, 'plane'],
+    ['beside the eye, in its plane', [1, 2, 5], 'plane'],
+    ['just in front of the plane', [1, 0, 5 - 1e-9], 'front'],
+    ['just behind it', [1, 0, 5 + 1e-9], 'behind'],
+    ['behind the camera', [0, 0, 6], 'behind'],
   ];
   for (const [name, p, side] of cases) {
     it(`${name}: ${side}, by gl-matrix's z_view`, () => {
@@ -175,14 +241,26 @@ describe('camera claims: p in front, beside or behind', () => {
     });
   }
   it('random points and cameras: the side is the sign of gl-matrix’s z_view past the tolerance', () => {
-    const v = fc.tuple(fc.double({ min: -5, max: 5, noNaN: true }), fc.double({ min: -5, max: 5, noNaN: true }), fc.double({ min: -5, max: 5, noNaN: true })) as fc.Arbitrary<Vec3>;
-    fc.assert(fc.property(fc.double({ min: -180, max: 180, noNaN: true }), fc.double({ min: 1, max: 179, noNaN: true }), v, (theta, phi, p) => {
-      const s = spherical(theta, phi, { p });
-      const d = derive(s);
-      const view = glView(ownEye(theta, phi, s.radius, s.target), s.target, [0, 1, 0]);
-      const z = view.m[2]! * p[0] + view.m[6]! * p[1] + view.m[10]! * p[2] + view.m[14]!;
-      if (Math.abs(z) > 1e-9) expect(d.pSide).toBe(z < 0 ? 'front' : 'behind');
-    }), { numRuns: 300 });
+    const v = fc.tuple(
+      fc.double({ min: -5, max: 5, noNaN: true }),
+      fc.double({ min: -5, max: 5, noNaN: true }),
+      fc.double({ min: -5, max: 5, noNaN: true }),
+    ) as fc.Arbitrary<Vec3>;
+    fc.assert(
+      fc.property(
+        fc.double({ min: -180, max: 180, noNaN: true }),
+        fc.double({ min: 1, max: 179, noNaN: true }),
+        v,
+        (theta, phi, p) => {
+          const s = spherical(theta, phi, { p });
+          const d = derive(s);
+          const view = glView(ownEye(theta, phi, s.radius, s.target), s.target, [0, 1, 0]);
+          const z = view.m[2]! * p[0] + view.m[6]! * p[1] + view.m[10]! * p[2] + view.m[14]!;
+          if (Math.abs(z) > 1e-9) expect(d.pSide).toBe(z < 0 ? 'front' : 'behind');
+        },
+      ),
+      { numRuns: 300 },
+    );
   });
 });
 
@@ -196,14 +274,29 @@ describe('camera claims: what is refused, what is kept (item 17)', () => {
     expect([...own].every(Number.isFinite)).toBe(true);
   });
   it('up along the view direction and zero up: refused exactly when the test’s own cross product says so', () => {
-    fc.assert(fc.property(fc.tuple(fc.double({ min: -3, max: 3, noNaN: true }), fc.double({ min: -3, max: 3, noNaN: true }), fc.double({ min: -3, max: 3, noNaN: true })), fc.oneof(fc.constant(0), fc.double({ min: 1e-3, max: 2, noNaN: true }), fc.double({ min: -2, max: -1e-3, noNaN: true })), ([x, y, z], k) => {
-      const eye: Vec3 = [x, y, z + 4];
-      const back = new THREE.Vector3(...eye).normalize();
-      const parallel = back.clone().multiplyScalar(k);
-      const answer = lookAtCamera(eye, [0, 0, 0], [parallel.x, parallel.y, parallel.z]);
-      expect(answer.ok).toBe(false);
-      if (!answer.ok) expect(answer.problem).toBe(k === 0 ? 'zeroUp' : 'upParallel');
-    }), { numRuns: 100 });
+    fc.assert(
+      fc.property(
+        fc.tuple(
+          fc.double({ min: -3, max: 3, noNaN: true }),
+          fc.double({ min: -3, max: 3, noNaN: true }),
+          fc.double({ min: -3, max: 3, noNaN: true }),
+        ),
+        fc.oneof(
+          fc.constant(0),
+          fc.double({ min: 1e-3, max: 2, noNaN: true }),
+          fc.double({ min: -2, max: -1e-3, noNaN: true }),
+        ),
+        ([x, y, z], k) => {
+          const eye: Vec3 = [x, y, z + 4];
+          const back = new THREE.Vector3(...eye).normalize();
+          const parallel = back.clone().multiplyScalar(k);
+          const answer = lookAtCamera(eye, [0, 0, 0], [parallel.x, parallel.y, parallel.z]);
+          expect(answer.ok).toBe(false);
+          if (!answer.ok) expect(answer.problem).toBe(k === 0 ? 'zeroUp' : 'upParallel');
+        },
+      ),
+      { numRuns: 100 },
+    );
     expect(lookAtCamera([0, 0, 5], [0, 0, 0], [0, 1e-3, 1]).ok).toBe(true);
   });
   it('look-at with eye (1000, 2, 3) → spherical keeps the camera: the radius is the eye’s distance, not clamped to 8, and the link keeps it', () => {
@@ -213,7 +306,8 @@ describe('camera claims: what is refused, what is kept (item 17)', () => {
     const before = glView(look.eye, look.target, look.up).m;
     const after = derive(s).camera.View;
     // gl-matrix column-major against the page's row-major View
-    for (let r = 0; r < 4; r++) for (let c = 0; c < 4; c++) expect(Math.abs(after[4 * r + c]! - before[4 * c + r]!)).toBeLessThan(1e-9 * 1000);
+    for (let r = 0; r < 4; r++)
+      for (let c = 0; c < 4; c++) expect(Math.abs(after[4 * r + c]! - before[4 * c + r]!)).toBeLessThan(1e-9 * 1000);
     expect(parse(serialize(s)).state.radius).toBeCloseTo(s.radius, 6);
     expect(withSpherical(look, { thetaDeg: 10 }).radius).toBeCloseTo(Math.hypot(1000, 2, 3), 9);
     // and near: an eye 0.1 from the target stays 0.1 away
@@ -223,6 +317,7 @@ describe('camera claims: what is refused, what is kept (item 17)', () => {
 
 describe('camera claims: every angle in prose follows the reader’s unit (item 15)', () => {
   it('no message writes an angle in degrees itself: they come in as {horizon}, {tilt}, {phi}, {theta}, formatted in the page’s unit', () => {
-    for (const lang of ['en', 'fr'] as const) for (const [key, text] of Object.entries(messages[lang])) expect(text, key).not.toMatch(/\d\s*°/);
+    for (const lang of ['en', 'fr'] as const)
+      for (const [key, text] of Object.entries(messages[lang])) expect(text, key).not.toMatch(/\d\s*°/);
   });
 });

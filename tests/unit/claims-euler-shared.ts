@@ -16,7 +16,11 @@ export function expectClaimsListed(table: readonly Claim[], messages: PageCatalo
 }
 
 const DEG = Math.PI / 180;
-export const AXIS = { x: new THREE.Vector3(1, 0, 0), y: new THREE.Vector3(0, 1, 0), z: new THREE.Vector3(0, 0, 1) } as const;
+export const AXIS = {
+  x: new THREE.Vector3(1, 0, 0),
+  y: new THREE.Vector3(0, 1, 0),
+  z: new THREE.Vector3(0, 0, 1),
+} as const;
 export const letters = (c: string) => [...c.toLowerCase()] as ('x' | 'y' | 'z')[];
 export const isIntrinsic = (c: string) => c === c.toUpperCase();
 

@@ -9,8 +9,19 @@ import fc from 'fast-check';
 import './helpers'; // the fixed fast-check seed (FC_SEED to explore others)
 import * as THREE from 'three';
 import {
-  ANTICOMMUTE_TOLERANCE, CLAIMS, COMMUTE_TOLERANCE, DEFAULT_STATE, derive, negate1, parse, serialize,
-  withAngle, withProductTurned, withQuat, withVector, type State,
+  ANTICOMMUTE_TOLERANCE,
+  CLAIMS,
+  COMMUTE_TOLERANCE,
+  DEFAULT_STATE,
+  derive,
+  negate1,
+  parse,
+  serialize,
+  withAngle,
+  withProductTurned,
+  withQuat,
+  withVector,
+  type State,
 } from '../../src/pages/quaternions/state';
 import { formatMagnitude } from '../../src/i18n';
 import type { Quat, Vec3 } from '../../src/math';
@@ -25,15 +36,27 @@ const typed = (s: State, which: 1 | 2, q: Quat): State => {
   if (typeof next === 'string') throw new Error(next);
   return next;
 };
-const state = (q1: Quat, q2: Quat, v: Vec3 = [1, 0, 0.5]): State => ({ ...typed(typed(DEFAULT_STATE, 1, q1), 2, q2), v });
+const state = (q1: Quat, q2: Quat, v: Vec3 = [1, 0, 0.5]): State => ({
+  ...typed(typed(DEFAULT_STATE, 1, q1), 2, q2),
+  v,
+});
 
 /** three.js: q1 q2 and q2 q1 (normalized), R1R2 v and R2R1 v, and how far apart. */
 function oracle(s: State) {
-  const q1 = new THREE.Quaternion(...s.q1).normalize(), q2 = new THREE.Quaternion(...s.q2).normalize();
-  const p12 = q1.clone().multiply(q2), p21 = q2.clone().multiply(q1);
-  const diff = (a: THREE.Quaternion, b: THREE.Quaternion, sign: number) => Math.hypot(a.x - sign * b.x, a.y - sign * b.y, a.z - sign * b.z, a.w - sign * b.w);
-  const v12 = new THREE.Vector3(...s.v).applyQuaternion(p12), v21 = new THREE.Vector3(...s.v).applyQuaternion(p21);
-  return { commuteGap: diff(p12, p21, 1), antiGap: diff(p12, p21, -1), vectorGap: v12.distanceTo(v21), vLength: new THREE.Vector3(...s.v).length() };
+  const q1 = new THREE.Quaternion(...s.q1).normalize(),
+    q2 = new THREE.Quaternion(...s.q2).normalize();
+  const p12 = q1.clone().multiply(q2),
+    p21 = q2.clone().multiply(q1);
+  const diff = (a: THREE.Quaternion, b: THREE.Quaternion, sign: number) =>
+    Math.hypot(a.x - sign * b.x, a.y - sign * b.y, a.z - sign * b.z, a.w - sign * b.w);
+  const v12 = new THREE.Vector3(...s.v).applyQuaternion(p12),
+    v21 = new THREE.Vector3(...s.v).applyQuaternion(p21);
+  return {
+    commuteGap: diff(p12, p21, 1),
+    antiGap: diff(p12, p21, -1),
+    vectorGap: v12.distanceTo(v21),
+    vLength: new THREE.Vector3(...s.v).length(),
+  };
 }
 
 describe('quaternions claims: the table', () => {
@@ -41,7 +64,15 @@ describe('quaternions claims: the table', () => {
     const keys = CLAIMS.flatMap((c) => c.messages);
     expect(new Set(keys).size).toBe(keys.length);
     for (const c of CLAIMS) expect(c.tolerance.length).toBeGreaterThan(5);
-    expect(keys).toEqual(expect.arrayContaining(['quaternions.product', 'quaternions.productCommute', 'quaternions.stepOther', 'quaternions.stepOtherCommute', 'quaternions.stepOtherZero']));
+    expect(keys).toEqual(
+      expect.arrayContaining([
+        'quaternions.product',
+        'quaternions.productCommute',
+        'quaternions.stepOther',
+        'quaternions.stepOtherCommute',
+        'quaternions.stepOtherZero',
+      ]),
+    );
   });
 });
 
@@ -63,7 +94,16 @@ describe('quaternions claims: the order of the factors (item 6)', () => {
     expect(oracle(other).commuteGap).toBeGreaterThan(0.5);
   });
   it('anti-commuting factors, two half turns about perpendicular axes, q1 = i, q2 = j: q1q2 = −q2q1, one rotation', () => {
-    for (const [q1, q2] of [[[1, 0, 0, 0], [0, 1, 0, 0]], [[1, 1, 0, 0], [2, -2, 3, 0]]] as [Quat, Quat][]) {
+    for (const [q1, q2] of [
+      [
+        [1, 0, 0, 0],
+        [0, 1, 0, 0],
+      ],
+      [
+        [1, 1, 0, 0],
+        [2, -2, 3, 0],
+      ],
+    ] as [Quat, Quat][]) {
       const s = state(q1, q2);
       const c = derive(s).claims;
       expect(c.order).toBe('antiCommute');
@@ -74,7 +114,24 @@ describe('quaternions claims: the order of the factors (item 6)', () => {
     }
   });
   it('parallel vector parts typed as decimals, (0.1, 0.2, 0.3, 1) and (0.3, 0.6, 0.9, −2); q and −q; the identity: commute', () => {
-    for (const [q1, q2] of [[[0.1, 0.2, 0.3, 1], [0.3, 0.6, 0.9, -2]], [[1, 2, 3, 4], [-1, -2, -3, -4]], [[0, 0, 0, 1], [1, 2, 3, 4]], [[0, 0, 0, -5], [1, 0, 0, 0]]] as [Quat, Quat][]) {
+    for (const [q1, q2] of [
+      [
+        [0.1, 0.2, 0.3, 1],
+        [0.3, 0.6, 0.9, -2],
+      ],
+      [
+        [1, 2, 3, 4],
+        [-1, -2, -3, -4],
+      ],
+      [
+        [0, 0, 0, 1],
+        [1, 2, 3, 4],
+      ],
+      [
+        [0, 0, 0, -5],
+        [1, 0, 0, 0],
+      ],
+    ] as [Quat, Quat][]) {
       const s = state(q1, q2);
       expect(derive(s).claims.order, `${q1} ${q2}`).toBe('commute');
       expect(oracle(s).commuteGap).toBeLessThan(1e-15);
@@ -106,7 +163,8 @@ describe('quaternions claims: the order of the factors (item 6)', () => {
   });
   it('v on the one line both orders agree on (the axis of (R2R1)⁻¹ R1R2): the same vector, though the orders differ', () => {
     const s0 = DEFAULT_STATE;
-    const q1 = new THREE.Quaternion(...s0.q1).normalize(), q2 = new THREE.Quaternion(...s0.q2).normalize();
+    const q1 = new THREE.Quaternion(...s0.q1).normalize(),
+      q2 = new THREE.Quaternion(...s0.q2).normalize();
     const c = q2.clone().multiply(q1).invert().multiply(q1.clone().multiply(q2)); // (q2 q1)⁻¹ q1 q2: fixes exactly that line
     const axis = new THREE.Vector3(c.x, c.y, c.z).normalize().multiplyScalar(2);
     const s = { ...s0, v: axis.toArray() as unknown as Vec3 };
@@ -121,26 +179,36 @@ describe('quaternions claims: the order of the factors (item 6)', () => {
     const c = fc.double({ min: -3, max: 3, noNaN: true });
     const q = fc.tuple(c, c, c, c).filter((x) => Math.hypot(...x) > 1e-3) as fc.Arbitrary<Quat>;
     const kind = fc.constantFrom('any', 'parallel', 'antiCommute', 'identity');
-    fc.assert(fc.property(q, q, fc.tuple(c, c, c), kind, fc.double({ min: -2, max: 2, noNaN: true }), (q1, w, v, k, scale) => {
-      const s1 = new THREE.Vector3(q1[0], q1[1], q1[2]);
-      const perpendicular = new THREE.Vector3(w[0], w[1], w[2]).cross(s1);
-      const q2: Quat = k === 'any' ? w : k === 'parallel' ? [q1[0] * scale, q1[1] * scale, q1[2] * scale, w[3]]
-        : k === 'identity' ? [0, 0, 0, w[3] || 1] : [perpendicular.x, perpendicular.y, perpendicular.z, 0];
-      const first: Quat = k === 'antiCommute' ? [q1[0], q1[1], q1[2], 0] : q1;
-      const vLength = Math.hypot(...v);
-      if (Math.hypot(...q2) < 1e-3 || Math.hypot(...first) < 1e-3 || (vLength > 0 && vLength < 1e-100)) return; // three.js's v′ underflows there
-      const s = state(first, q2, v as Vec3);
-      const claims = derive(s).claims;
-      const o = oracle(s);
-      if (claims.order === 'commute') expect(o.commuteGap).toBeLessThan(1e-11);
-      if (claims.order === 'antiCommute') expect(o.antiGap).toBeLessThan(1e-11);
-      if (claims.order === 'neither') expect(Math.min(o.commuteGap, o.antiGap)).toBeGreaterThan(1e-16);
-      if (claims.order !== 'neither' || claims.vector !== 'other') expect(o.vectorGap).toBeLessThanOrEqual(1e-10 * Math.max(o.vLength, 1e-300));
-      if (claims.vector === 'other') expect(o.vectorGap).toBeGreaterThan(1e-13 * o.vLength);
-      if (claims.vector === 'zero') expect(o.vLength).toBe(0);
-      if (k === 'parallel' || k === 'identity') expect(claims.order).toBe('commute');
-      if (k === 'antiCommute' && perpendicular.length() > 1e-3) expect(claims.order).toBe('antiCommute');
-    }), { numRuns: 500 });
+    fc.assert(
+      fc.property(q, q, fc.tuple(c, c, c), kind, fc.double({ min: -2, max: 2, noNaN: true }), (q1, w, v, k, scale) => {
+        const s1 = new THREE.Vector3(q1[0], q1[1], q1[2]);
+        const perpendicular = new THREE.Vector3(w[0], w[1], w[2]).cross(s1);
+        const q2: Quat =
+          k === 'any'
+            ? w
+            : k === 'parallel'
+              ? [q1[0] * scale, q1[1] * scale, q1[2] * scale, w[3]]
+              : k === 'identity'
+                ? [0, 0, 0, w[3] || 1]
+                : [perpendicular.x, perpendicular.y, perpendicular.z, 0];
+        const first: Quat = k === 'antiCommute' ? [q1[0], q1[1], q1[2], 0] : q1;
+        const vLength = Math.hypot(...v);
+        if (Math.hypot(...q2) < 1e-3 || Math.hypot(...first) < 1e-3 || (vLength > 0 && vLength < 1e-100)) return; // three.js's v′ underflows there
+        const s = state(first, q2, v as Vec3);
+        const claims = derive(s).claims;
+        const o = oracle(s);
+        if (claims.order === 'commute') expect(o.commuteGap).toBeLessThan(1e-11);
+        if (claims.order === 'antiCommute') expect(o.antiGap).toBeLessThan(1e-11);
+        if (claims.order === 'neither') expect(Math.min(o.commuteGap, o.antiGap)).toBeGreaterThan(1e-16);
+        if (claims.order !== 'neither' || claims.vector !== 'other')
+          expect(o.vectorGap).toBeLessThanOrEqual(1e-10 * Math.max(o.vLength, 1e-300));
+        if (claims.vector === 'other') expect(o.vectorGap).toBeGreaterThan(1e-13 * o.vLength);
+        if (claims.vector === 'zero') expect(o.vLength).toBe(0);
+        if (k === 'parallel' || k === 'identity') expect(claims.order).toBe('commute');
+        if (k === 'antiCommute' && perpendicular.length() > 1e-3) expect(claims.order).toBe('antiCommute');
+      }),
+      { numRuns: 500 },
+    );
   });
 });
 
@@ -169,17 +237,26 @@ describe('quaternions claims: unit or not, and the shortcut', () => {
   });
   it('at and near π, about any axis: "no result" exactly when the shortcut’s numbers are not numbers; its cause said right', () => {
     const c = fc.double({ min: -3, max: 3, noNaN: true });
-    fc.assert(fc.property(fc.tuple(c, c, c).filter((x) => Math.hypot(...x) > 1e-3), fc.constantFrom(0, 1e-17, 1e-9, 1e-4), (axis, w) => {
-      const d = derive(typed(DEFAULT_STATE, 1, [...axis, w] as unknown as Quat));
-      const m = d.matrix;
-      const finite = m.shortcut.every(Number.isFinite);
-      expect(d.claims.shortcut === 'result').toBe(finite);
-      if (d.claims.shortcut === 'negativeRoot') expect(1 + m.trace).toBeLessThan(0);
-      if (d.claims.shortcut === 'divideByZero') expect(m.r).toBe(0);
-      // three.js's trace agrees with the page's to rounding
-      const e = new THREE.Matrix4().makeRotationFromQuaternion(new THREE.Quaternion(...axis, w).normalize()).elements;
-      expect(Math.abs(e[0]! + e[5]! + e[10]! - m.trace)).toBeLessThan(1e-14);
-    }), { numRuns: 300 });
+    fc.assert(
+      fc.property(
+        fc.tuple(c, c, c).filter((x) => Math.hypot(...x) > 1e-3),
+        fc.constantFrom(0, 1e-17, 1e-9, 1e-4),
+        (axis, w) => {
+          const d = derive(typed(DEFAULT_STATE, 1, [...axis, w] as unknown as Quat));
+          const m = d.matrix;
+          const finite = m.shortcut.every(Number.isFinite);
+          expect(d.claims.shortcut === 'result').toBe(finite);
+          if (d.claims.shortcut === 'negativeRoot') expect(1 + m.trace).toBeLessThan(0);
+          if (d.claims.shortcut === 'divideByZero') expect(m.r).toBe(0);
+          // three.js's trace agrees with the page's to rounding
+          const e = new THREE.Matrix4().makeRotationFromQuaternion(
+            new THREE.Quaternion(...axis, w).normalize(),
+          ).elements;
+          expect(Math.abs(e[0]! + e[5]! + e[10]! - m.trace)).toBeLessThan(1e-14);
+        },
+      ),
+      { numRuns: 300 },
+    );
   });
 });
 
@@ -188,17 +265,30 @@ describe('quaternions: links keep every digit (item 16)', () => {
   const same = (a: State, b: State) => bits(a).forEach((x, i) => expect(Object.is(x, bits(b)[i]), `${i}`).toBe(true));
   it('the presets (θ₁ = 179.9999° and 180°), a slider, −q1, a drag: parse(serialize(s)) is s, bit for bit', () => {
     const c = fc.double({ min: -3, max: 3, noNaN: true });
-    fc.assert(fc.property(fc.tuple(c, c, c, c).filter((x) => Math.hypot(...x) > 1e-3), fc.double({ min: -360, max: 360, noNaN: true }), (q, deg) => {
-      const base = typed(DEFAULT_STATE, 2, q as unknown as Quat);
-      const turn = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(1, 2, 3).normalize(), deg / 100);
-      const states = [withAngle(base, 1, 179.9999), withAngle(base, 1, 180), withAngle(base, 2, deg), negate1(base),
-        withProductTurned(base, 'q2q1', [turn.x, turn.y, turn.z, turn.w]), withVector(base, [deg, -0, 1e-300]) as State];
-      for (const s of states) {
-        const back = parse(serialize(s));
-        expect(back.ignored).toEqual([]);
-        same(back.state, s);
-      }
-    }), { numRuns: 200 });
+    fc.assert(
+      fc.property(
+        fc.tuple(c, c, c, c).filter((x) => Math.hypot(...x) > 1e-3),
+        fc.double({ min: -360, max: 360, noNaN: true }),
+        (q, deg) => {
+          const base = typed(DEFAULT_STATE, 2, q as unknown as Quat);
+          const turn = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(1, 2, 3).normalize(), deg / 100);
+          const states = [
+            withAngle(base, 1, 179.9999),
+            withAngle(base, 1, 180),
+            withAngle(base, 2, deg),
+            negate1(base),
+            withProductTurned(base, 'q2q1', [turn.x, turn.y, turn.z, turn.w]),
+            withVector(base, [deg, -0, 1e-300]) as State,
+          ];
+          for (const s of states) {
+            const back = parse(serialize(s));
+            expect(back.ignored).toEqual([]);
+            same(back.state, s);
+          }
+        },
+      ),
+      { numRuns: 200 },
+    );
     // the near-180° preset keeps its w ≈ 8.7 × 10⁻⁷ to the last bit, and so the digits the shortcut loses
     const preset = withAngle(DEFAULT_STATE, 1, 179.9999);
     const back = parse(serialize(preset)).state;
@@ -209,7 +299,9 @@ describe('quaternions: links keep every digit (item 16)', () => {
 
 describe('quaternions: the same vector near the commuting threshold (review)', () => {
   it('q₂ 5·10⁻¹³ off q₁’s axis: the orders differ, and v = (1, 0, 0), off the line they agree on, is another vector', () => {
-    const s = fromUrl('q1=0,0,0.7071067811865475,0.7071067811865476&q2=5e-13,0,0.25881904510252074,0.9659258262890683&v=1,0,0');
+    const s = fromUrl(
+      'q1=0,0,0.7071067811865475,0.7071067811865476&q2=5e-13,0,0.25881904510252074,0.9659258262890683&v=1,0,0',
+    );
     const d = derive(s);
     expect(d.claims.order).toBe('neither');
     expect(d.claims.vector).toBe('other');

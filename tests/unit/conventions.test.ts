@@ -6,7 +6,11 @@ import * as math from '../../src/math';
 import { angle, maxDiff, rotation, unitQuat, unitVec3, vec3In } from './helpers';
 
 const doc = readFileSync(new URL('../../src/math/conventions.md', import.meta.url), 'utf8');
-const identities = [...doc.matchAll(/^- identity: `(.+)` ≈ `(.+)`$/gm)].map((m) => ({ lhs: m[1]!, rhs: m[2]!, line: m[0] }));
+const identities = [...doc.matchAll(/^- identity: `(.+)` ≈ `(.+)`$/gm)].map((m) => ({
+  lhs: m[1]!,
+  rhs: m[2]!,
+  line: m[0],
+}));
 
 const scope = {
   ...math,
@@ -20,12 +24,23 @@ const evaluate = (expression: string) =>
   new Function(...Object.keys(scope), ...names, `return (${expression});`) as (...args: unknown[]) => unknown;
 
 const inputs = fc.record({
-  a: angle, b: angle, c: angle,
+  a: angle,
+  b: angle,
+  c: angle,
   v: vec3In(3).filter((v) => Math.hypot(v[0], v[2]) > 1e-3),
-  n: unitVec3, q: unitQuat, q1: unitQuat, q2: unitQuat, A: rotation, B: rotation,
-  M: fc.tuple(rotation, vec3In(5), fc.double({ min: 0.2, max: 3, noNaN: true }))
-    .map(([R, t, s]) => math.mat4.compose(t, math.mat3.fromRows(math.mat3.toRows(R).map((row) => row.map((x) => x * s))))),
-  r: fc.integer({ min: 0, max: 3 }), k: fc.integer({ min: 0, max: 3 }),
+  n: unitVec3,
+  q: unitQuat,
+  q1: unitQuat,
+  q2: unitQuat,
+  A: rotation,
+  B: rotation,
+  M: fc
+    .tuple(rotation, vec3In(5), fc.double({ min: 0.2, max: 3, noNaN: true }))
+    .map(([R, t, s]) =>
+      math.mat4.compose(t, math.mat3.fromRows(math.mat3.toRows(R).map((row) => row.map((x) => x * s)))),
+    ),
+  r: fc.integer({ min: 0, max: 3 }),
+  k: fc.integer({ min: 0, max: 3 }),
 });
 
 describe('src/math/conventions.md', () => {
@@ -33,7 +48,8 @@ describe('src/math/conventions.md', () => {
     expect(identities.length).toBeGreaterThanOrEqual(20);
   });
   it.each(identities)('$line', ({ lhs, rhs }) => {
-    const left = evaluate(lhs), right = evaluate(rhs);
+    const left = evaluate(lhs),
+      right = evaluate(rhs);
     fc.assert(
       fc.property(inputs, (x) => {
         const args = [...Object.values(scope), ...names.map((name) => x[name])];

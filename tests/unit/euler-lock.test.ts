@@ -13,7 +13,8 @@ const DEG = Math.PI / 180;
 const rad = (a: readonly number[]): Vec3 => [a[0]! * DEG, a[1]! * DEG, a[2]! * DEG];
 const deg = (a: readonly number[]): number[] => a.map((x) => x / DEG);
 /** The locked values of the middle angle, by the convention's family (letters 1 and 3 the same or not). */
-const locksOf = (c: EulerConvention): number[] => c[0]!.toLowerCase() === c[2]!.toLowerCase() ? [0, Math.PI] : [Math.PI / 2, -Math.PI / 2];
+const locksOf = (c: EulerConvention): number[] =>
+  c[0]!.toLowerCase() === c[2]!.toLowerCase() ? [0, Math.PI] : [Math.PI / 2, -Math.PI / 2];
 const outerAngle = fc.double({ min: -1.2 * Math.PI, max: 1.2 * Math.PI, noNaN: true });
 
 describe('euler at gimbal lock: the whole turn in the first angle, 0 in the last', () => {
@@ -30,26 +31,36 @@ describe('euler at gimbal lock: the whole turn in the first angle, 0 in the last
   it('three.js agrees on the rotation of (50°, 90°, 0°)', () => {
     const m = new THREE.Matrix4().makeRotationFromEuler(new THREE.Euler(30 * DEG, 90 * DEG, 20 * DEG, 'XYZ'));
     const e = new THREE.Euler().setFromRotationMatrix(m, 'XYZ'); // three.js sets z = 0 at the lock too
-    expect(angleDiff([e.x, e.y, e.z], euler.fromMat3(mat3.fromEuler(rad([30, 90, 20]), 'XYZ'), 'XYZ'))).toBeLessThan(1e-7);
+    expect(angleDiff([e.x, e.y, e.z], euler.fromMat3(mat3.fromEuler(rad([30, 90, 20]), 'XYZ'), 'XYZ'))).toBeLessThan(
+      1e-7,
+    );
   });
   for (const convention of euler.CONVENTIONS) {
     for (const lock of locksOf(convention)) {
       it(`${convention} at the lock ${lock / DEG}°, random outer angles: last 0, middle at the lock, rebuilt to 2·10⁻¹⁵`, () => {
-        fc.assert(fc.property(outerAngle, outerAngle, (alpha, gamma) => {
-          const input: Vec3 = [alpha, lock, gamma];
-          for (const [angles, rebuilt] of [
-            [euler.fromMat3(mat3.fromEuler(input, convention), convention), mat3.fromEuler(input, convention)],
-            [euler.fromQuat(quat.fromEuler(input, convention), convention), mat3.fromQuat(quat.fromEuler(input, convention))],
-          ] as const) {
-            expect(angles[2]).toBe(0);
-            expect(Math.abs(Math.cos(angles[1]) ** 2 - Math.cos(lock) ** 2)).toBeLessThan(1e-15);
-            expect(angles[0]).toBeGreaterThan(-Math.PI);
-            expect(angles[0]).toBeLessThanOrEqual(Math.PI);
-            expect(maxDiff(mat3.fromEuler(angles, convention), rebuilt)).toBeLessThan(2e-15);
-            // Only α ± γ survives at the lock: the first angle is one of them.
-            expect(Math.min(angleDiff([angles[0]], [alpha + gamma]), angleDiff([angles[0]], [alpha - gamma]))).toBeLessThan(1e-13);
-          }
-        }), { numRuns: 200 });
+        fc.assert(
+          fc.property(outerAngle, outerAngle, (alpha, gamma) => {
+            const input: Vec3 = [alpha, lock, gamma];
+            for (const [angles, rebuilt] of [
+              [euler.fromMat3(mat3.fromEuler(input, convention), convention), mat3.fromEuler(input, convention)],
+              [
+                euler.fromQuat(quat.fromEuler(input, convention), convention),
+                mat3.fromQuat(quat.fromEuler(input, convention)),
+              ],
+            ] as const) {
+              expect(angles[2]).toBe(0);
+              expect(Math.abs(Math.cos(angles[1]) ** 2 - Math.cos(lock) ** 2)).toBeLessThan(1e-15);
+              expect(angles[0]).toBeGreaterThan(-Math.PI);
+              expect(angles[0]).toBeLessThanOrEqual(Math.PI);
+              expect(maxDiff(mat3.fromEuler(angles, convention), rebuilt)).toBeLessThan(2e-15);
+              // Only α ± γ survives at the lock: the first angle is one of them.
+              expect(
+                Math.min(angleDiff([angles[0]], [alpha + gamma]), angleDiff([angles[0]], [alpha - gamma])),
+              ).toBeLessThan(1e-13);
+            }
+          }),
+          { numRuns: 200 },
+        );
       });
     }
   }
@@ -69,10 +80,19 @@ describe('euler off the lock: results unchanged', () => {
     expect(euler.fromMat3(mat3.fromEuler(rad(input), convention), convention)).toEqual(expected);
   });
   it('every convention, 10⁻³ rad or more from the lock: the input angles back (the decomposition is unique there)', () => {
-    fc.assert(fc.property(fc.constantFrom(...euler.CONVENTIONS), fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: -Math.PI * 0.999, max: Math.PI * 0.999, noNaN: true }), fc.double({ min: -Math.PI * 0.999, max: Math.PI * 0.999, noNaN: true }), (convention, u, alpha, gamma) => {
-      const [lo, hi] = euler.middleAngleRange(convention);
-      const input: Vec3 = [alpha, lo + 1e-3 + u * (hi - lo - 2e-3), gamma];
-      expect(angleDiff(euler.fromMat3(mat3.fromEuler(input, convention), convention), input)).toBeLessThan(1e-11);
-    }), { numRuns: 2000 });
+    fc.assert(
+      fc.property(
+        fc.constantFrom(...euler.CONVENTIONS),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        fc.double({ min: -Math.PI * 0.999, max: Math.PI * 0.999, noNaN: true }),
+        fc.double({ min: -Math.PI * 0.999, max: Math.PI * 0.999, noNaN: true }),
+        (convention, u, alpha, gamma) => {
+          const [lo, hi] = euler.middleAngleRange(convention);
+          const input: Vec3 = [alpha, lo + 1e-3 + u * (hi - lo - 2e-3), gamma];
+          expect(angleDiff(euler.fromMat3(mat3.fromEuler(input, convention), convention), input)).toBeLessThan(1e-11);
+        },
+      ),
+      { numRuns: 2000 },
+    );
   });
 });

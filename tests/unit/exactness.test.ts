@@ -5,7 +5,17 @@
 import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
 import { glMatrix, quat as glQuat, vec3 as glVec3 } from './gl64';
-import { axisAngle, euler, mat3, quat, vec3, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../src/math';
+import {
+  axisAngle,
+  euler,
+  mat3,
+  quat,
+  vec3,
+  type EulerConvention,
+  type Mat3,
+  type Quat,
+  type Vec3,
+} from '../../src/math';
 import { maxDiff, quatDiff, seeded } from './helpers';
 
 const unit = (v: Vec3): Vec3 => {
@@ -18,7 +28,9 @@ const qAxisAngle = (n: Vec3, theta: number): Quat => {
   return [n[0] * s, n[1] * s, n[2] * s, Math.cos(theta / 2)];
 };
 const rodrigues = (n: Vec3, theta: number): Mat3 => {
-  const c = Math.cos(theta), s = Math.sin(theta), t = 2 * Math.sin(theta / 2) ** 2;
+  const c = Math.cos(theta),
+    s = Math.sin(theta),
+    t = 2 * Math.sin(theta / 2) ** 2;
   const [x, y, z] = n;
   return mat3.fromRows([
     [c + x * x * t, x * y * t - z * s, x * z * t + y * s],
@@ -35,24 +47,30 @@ describe('quat.slerp is exact where peers switch to lerp', () => {
   // "x rad apart": the rotation angle between the two orientations (4D angle x/2).
   for (const apart of [0.06, 2.5e-3, 1e-8]) {
     it(`between quaternions ${apart} rad apart: error ≤ 1e-15`, () => {
-      const a = qAxisAngle(n, start), b = qAxisAngle(n, start + apart);
-      for (const t of ts) expect(maxDiff(quat.slerp(a, b, t), qAxisAngle(n, start + t * apart))).toBeLessThanOrEqual(1e-15);
+      const a = qAxisAngle(n, start),
+        b = qAxisAngle(n, start + apart);
+      for (const t of ts)
+        expect(maxDiff(quat.slerp(a, b, t), qAxisAngle(n, start + t * apart))).toBeLessThanOrEqual(1e-15);
       expect(quat.slerp(a, b, 0)).toEqual(a);
       expect(quat.slerp(a, b, 1)).toEqual(b);
     });
   }
   it('between q and nearly −q (dot = −1 + 1e-10) with shortestPath: error ≤ 1e-15', () => {
     const apart = 2 * Math.acos(1 - 1e-10);
-    const a = qAxisAngle(n, start), b = quat.negate(qAxisAngle(n, start + apart));
+    const a = qAxisAngle(n, start),
+      b = quat.negate(qAxisAngle(n, start + apart));
     expect(quat.dot(a, b)).toBeCloseTo(-1 + 1e-10, 15);
-    for (const t of ts) expect(maxDiff(quat.slerp(a, b, t), qAxisAngle(n, start + t * apart))).toBeLessThanOrEqual(1e-15);
+    for (const t of ts)
+      expect(maxDiff(quat.slerp(a, b, t), qAxisAngle(n, start + t * apart))).toBeLessThanOrEqual(1e-15);
   });
   it('where three.js (0.06 rad) and gl-matrix (2.5e-3 rad) lose more than 1e-8', () => {
     const three = (x: Quat) => new THREE.Quaternion(...x);
-    const a = qAxisAngle(n, start), b = qAxisAngle(n, start + 0.06);
+    const a = qAxisAngle(n, start),
+      b = qAxisAngle(n, start + 0.06);
     const t3 = three(a).slerp(three(b), 0.3);
     expect(maxDiff([t3.x, t3.y, t3.z, t3.w], qAxisAngle(n, start + 0.3 * 0.06))).toBeGreaterThan(1e-8);
-    const a2 = qAxisAngle(n, start), b2 = qAxisAngle(n, start + 2.5e-3);
+    const a2 = qAxisAngle(n, start),
+      b2 = qAxisAngle(n, start + 2.5e-3);
     const g = glQuat.slerp(glQuat.create(), [...a2], [...b2], 0.3);
     expect(glMatrix.ARRAY_TYPE).toBe(Array);
     expect(maxDiff(g, qAxisAngle(n, start + 0.3 * 2.5e-3))).toBeGreaterThan(1e-8);
@@ -61,23 +79,43 @@ describe('quat.slerp is exact where peers switch to lerp', () => {
 
 /** A rotation by an exact number of quarter turns about a basis axis: entries exactly 0 and ±1. */
 function quarterTurns(axis: number, turns: number): Mat3 {
-  const c = [1, 0, -1, 0][turns % 4]!, s = [0, 1, 0, -1][turns % 4]!;
-  const rows = [[1, 0, 0], [0, c, -s], [0, s, c]];
-  const perm = [[0, 1, 2], [2, 0, 1], [1, 2, 0]][axis]!; // move the x-rotation pattern to the axis
+  const c = [1, 0, -1, 0][turns % 4]!,
+    s = [0, 1, 0, -1][turns % 4]!;
+  const rows = [
+    [1, 0, 0],
+    [0, c, -s],
+    [0, s, c],
+  ];
+  const perm = [
+    [0, 1, 2],
+    [2, 0, 1],
+    [1, 2, 0],
+  ][axis]!; // move the x-rotation pattern to the axis
   return mat3.fromRows(perm.map((r) => perm.map((k) => rows[r]![k]!)));
 }
 const ELEMENTARY = [mat3.rotationX, mat3.rotationY, mat3.rotationZ];
 
 describe('euler.fromMat3 rebuilds the matrix at and near gimbal lock, in all 24 conventions', () => {
-  const outer = [[0.3, -1.1], [2.9, 0.4], [-3.1, 3.1], [0, 1.234]] as const;
+  const outer = [
+    [0.3, -1.1],
+    [2.9, 0.4],
+    [-3.1, 3.1],
+    [0, 1.234],
+  ] as const;
   for (const convention of euler.CONVENTIONS) {
     const info = euler.conventionInfo(convention);
     const locks = info.properEuler ? [0, Math.PI] : [Math.PI / 2, -Math.PI / 2];
     it(`${convention}: exactly at lock (entries exactly 0 and ±1), error ≤ 1e-14`, () => {
       for (const lockTurns of info.properEuler ? [0, 2] : [1, 3]) {
         for (const [a0, a2] of outer) {
-          const e = [ELEMENTARY[info.axes[0]]!(a0), quarterTurns(info.axes[1], lockTurns), ELEMENTARY[info.axes[2]]!(a2)];
-          const m = info.intrinsic ? mat3.multiply(mat3.multiply(e[0]!, e[1]!), e[2]!) : mat3.multiply(mat3.multiply(e[2]!, e[1]!), e[0]!);
+          const e = [
+            ELEMENTARY[info.axes[0]]!(a0),
+            quarterTurns(info.axes[1], lockTurns),
+            ELEMENTARY[info.axes[2]]!(a2),
+          ];
+          const m = info.intrinsic
+            ? mat3.multiply(mat3.multiply(e[0]!, e[1]!), e[2]!)
+            : mat3.multiply(mat3.multiply(e[2]!, e[1]!), e[0]!);
           const angles = euler.fromMat3(m, convention);
           expect(maxDiff(mat3.fromEuler(angles, convention), m)).toBeLessThanOrEqual(1e-14);
         }
@@ -101,8 +139,10 @@ describe('euler.fromMat3 rebuilds the matrix at and near gimbal lock, in all 24 
   }
   it('where three.js is off by more than 1e-5 at 1e-4 from lock', () => {
     const m = mat3.fromEuler([0.3, Math.PI / 2 - 1e-4, -1.1], 'XYZ');
-    const e = new THREE.Euler().setFromRotationMatrix(new THREE.Matrix4().set(
-      m[0]!, m[1]!, m[2]!, 0, m[3]!, m[4]!, m[5]!, 0, m[6]!, m[7]!, m[8]!, 0, 0, 0, 0, 1), 'XYZ');
+    const e = new THREE.Euler().setFromRotationMatrix(
+      new THREE.Matrix4().set(m[0]!, m[1]!, m[2]!, 0, m[3]!, m[4]!, m[5]!, 0, m[6]!, m[7]!, m[8]!, 0, 0, 0, 0, 1),
+      'XYZ',
+    );
     expect(maxDiff(mat3.fromEuler([e.x, e.y, e.z], 'XYZ'), m)).toBeGreaterThan(1e-5);
   });
 });
@@ -168,14 +208,19 @@ describe('quat.rotationBetween takes the minimal arc, even for nearly opposite v
     expect(aa.angle).toBeLessThan(6e-321);
   });
   it('vec3.normalize and quat.normalize of subnormal inputs give unit results', () => {
-    for (const v of [[5e-324, 5e-324, 0], [3e-320, -7e-321, 1e-322], [1e-310, 1e-310, 1e-310]] as Vec3[]) {
+    for (const v of [
+      [5e-324, 5e-324, 0],
+      [3e-320, -7e-321, 1e-322],
+      [1e-310, 1e-310, 1e-310],
+    ] as Vec3[]) {
       expect(Math.abs(vec3.length(vec3.normalize(v)) - 1)).toBeLessThanOrEqual(2.3e-16);
     }
     expect(maxDiff(vec3.normalize([5e-324, 5e-324, 0]), [Math.SQRT1_2, Math.SQRT1_2, 0])).toBeLessThanOrEqual(1.2e-16);
     expect(Math.abs(quat.norm(quat.normalize([5e-324, 0, 5e-324, 1e-323])) - 1)).toBeLessThanOrEqual(2.3e-16);
   });
   it('where gl-matrix is off by more than 1e-4 at π − 1e-3', () => {
-    const u1 = unit([1, 2, 3]), u2 = turned(u1, Math.PI - 1e-3);
+    const u1 = unit([1, 2, 3]),
+      u2 = turned(u1, Math.PI - 1e-3);
     const g = glQuat.rotationTo(glQuat.create(), [...u1], [...u2]);
     const moved = glVec3.transformQuat(glVec3.create(), [...u1], g);
     expect(maxDiff(moved, u2)).toBeGreaterThan(1e-4);
@@ -185,7 +230,12 @@ describe('quat.rotationBetween takes the minimal arc, even for nearly opposite v
 describe('quat.fromMat3 is exact at and near angle π', () => {
   const axes = { x: [1, 0, 0] as Vec3, '(1,1,0)/√2': unit([1, 1, 0]), '(1,1,1)/√3': unit([1, 1, 1]) };
   for (const [name, n] of Object.entries(axes)) {
-    for (const [label, theta] of [['π', Math.PI], ['π − 1e-9', Math.PI - 1e-9], ['π/2', Math.PI / 2], ['1e-9', 1e-9]] as const) {
+    for (const [label, theta] of [
+      ['π', Math.PI],
+      ['π − 1e-9', Math.PI - 1e-9],
+      ['π/2', Math.PI / 2],
+      ['1e-9', 1e-9],
+    ] as const) {
       it(`angle ${label} about ${name}: ≤ 1e-15`, () => {
         expect(quatDiff(quat.fromMat3(rodrigues(n, theta)), qAxisAngle(n, theta))).toBeLessThanOrEqual(1e-15);
       });
@@ -241,7 +291,13 @@ describe('quat.fromMat3Shortcut is the slide’s r = √(1 + trace), kept to sho
     const near = quatDiff(quat.fromMat3Shortcut(rodrigues(n, Math.PI - 1e-6)).q, qAxisAngle(n, Math.PI - 1e-6));
     expect(near).toBeGreaterThan(1e-12);
     expect(quatDiff(quat.fromMat3(rodrigues(n, Math.PI - 1e-6)), qAxisAngle(n, Math.PI - 1e-6))).toBeLessThan(1e-15);
-    const halfTurn = quat.fromMat3Shortcut(mat3.fromRows([[-1, 0, 0], [0, -1, 0], [0, 0, 1]]));
+    const halfTurn = quat.fromMat3Shortcut(
+      mat3.fromRows([
+        [-1, 0, 0],
+        [0, -1, 0],
+        [0, 0, 1],
+      ]),
+    );
     expect(halfTurn.r).toBe(0);
     expect(halfTurn.q.slice(0, 3).every(Number.isNaN)).toBe(true);
   });

@@ -11,7 +11,22 @@ import { taitBryanEntries } from '../../src/pages/exercises/texts/contract-euler
 import { tdeg, tmFlat, tn, tt } from '../../src/pages/exercises/texts/format';
 import type { Lang } from '../../src/i18n';
 
-const IDS = ['rotate-about-point', 'rotate-about-barycenter', 'inverse-srt', 'euler-to-quat', 'matrix-to-euler', 'quat-to-axis-angle', 'quat-product', 'rodrigues', 'rotation-between', 'slerp', 'view-matrix', 'normal-matrix', 'arcball-project', 'gimbal-lock'];
+const IDS = [
+  'rotate-about-point',
+  'rotate-about-barycenter',
+  'inverse-srt',
+  'euler-to-quat',
+  'matrix-to-euler',
+  'quat-to-axis-angle',
+  'quat-product',
+  'rodrigues',
+  'rotation-between',
+  'slerp',
+  'view-matrix',
+  'normal-matrix',
+  'arcball-project',
+  'gimbal-lock',
+];
 const SEEDS = Array.from({ length: 50 }, (_, i) => i + 1);
 const LANGS: readonly Lang[] = ['en', 'fr'];
 const DEG = Math.PI / 180;
@@ -19,20 +34,40 @@ const DEG = Math.PI / 180;
 /** The ways the answer may be printed: one string, or alternatives (q or −q), every piece of which must appear. */
 function answerForms(id: string, answer: unknown, lang: Lang): string[][] {
   switch (id) {
-    case 'rotate-about-point': case 'rotate-about-barycenter': case 'inverse-srt': case 'view-matrix': case 'normal-matrix':
+    case 'rotate-about-point':
+    case 'rotate-about-barycenter':
+    case 'inverse-srt':
+    case 'view-matrix':
+    case 'normal-matrix':
       return [[tmFlat(answer as number[], lang)]];
-    case 'euler-to-quat': case 'quat-product': case 'rotation-between': case 'slerp': {
+    case 'euler-to-quat':
+    case 'quat-product':
+    case 'rotation-between':
+    case 'slerp': {
       const q = answer as number[];
-      return [[tt(q, lang)], [tt(q.map((x) => -x), lang)]];
+      return [
+        [tt(q, lang)],
+        [
+          tt(
+            q.map((x) => -x),
+            lang,
+          ),
+        ],
+      ];
     }
-    case 'rodrigues': case 'arcball-project': return [[tt(answer as number[], lang)]];
-    case 'matrix-to-euler': return [(answer as number[]).map((x) => tdeg(x, lang))];
+    case 'rodrigues':
+    case 'arcball-project':
+      return [[tt(answer as number[], lang)]];
+    case 'matrix-to-euler':
+      return [(answer as number[]).map((x) => tdeg(x, lang))];
     case 'quat-to-axis-angle': {
       const { axis, angleDeg } = answer as AxisAngleAnswer;
       return [[tt(axis, lang), `\\theta = ${tdeg(angleDeg, lang)}`]];
     }
-    case 'gimbal-lock': return [[`\\beta = ${tdeg(answer as number, lang)}`]];
-    default: throw new Error(`no form for ${id}`);
+    case 'gimbal-lock':
+      return [[`\\beta = ${tdeg(answer as number, lang)}`]];
+    default:
+      throw new Error(`no form for ${id}`);
   }
 }
 
@@ -75,7 +110,11 @@ describe('the contract’s texts', () => {
           }
           if (id === 'gimbal-lock') continue; // its answer (0° or 90°) is a plain number any hint may contain
           for (const hint of text.hints(params, lang)) {
-            for (const pieces of answerForms(id, answer, lang)) expect(pieces.every((piece) => hint.includes(piece)), `seed ${seed} ${lang}: ${hint}`).toBe(false);
+            for (const pieces of answerForms(id, answer, lang))
+              expect(
+                pieces.every((piece) => hint.includes(piece)),
+                `seed ${seed} ${lang}: ${hint}`,
+              ).toBe(false);
           }
         }
       }
@@ -86,9 +125,18 @@ describe('the contract’s texts', () => {
     const angles: Vec3 = [0.7, -0.4, 2.1];
     for (const conv of euler.CONVENTIONS.filter((c) => new Set(c.toUpperCase()).size === 3)) {
       const R = mat3.toRows(mat3.fromEuler(angles, conv));
-      const [a, b, c] = angles, { sb, sa, ca, sc, cc } = taitBryanEntries(conv);
+      const [a, b, c] = angles,
+        { sb, sa, ca, sc, cc } = taitBryanEntries(conv);
       const entry = (x: { row: number; col: number; sign: number }) => x.sign * R[x.row]![x.col]!;
-      expect([entry(sb), entry(sa), entry(ca), entry(sc), entry(cc)], conv).toEqual([Math.sin(b), Math.sin(a) * Math.cos(b), Math.cos(a) * Math.cos(b), Math.sin(c) * Math.cos(b), Math.cos(c) * Math.cos(b)].map((x) => expect.closeTo(x, 12)));
+      expect([entry(sb), entry(sa), entry(ca), entry(sc), entry(cc)], conv).toEqual(
+        [
+          Math.sin(b),
+          Math.sin(a) * Math.cos(b),
+          Math.cos(a) * Math.cos(b),
+          Math.sin(c) * Math.cos(b),
+          Math.cos(c) * Math.cos(b),
+        ].map((x) => expect.closeTo(x, 12)),
+      );
     }
   });
 
@@ -97,12 +145,28 @@ describe('the contract’s texts', () => {
       for (const id of ['rotate-about-point', 'rotate-about-barycenter', 'inverse-srt']) {
         const { params } = generate(id, seed);
         const { query } = CONTRACT_TEXTS[id]!.concept(params);
-        expect(close([...mat3.fromEuler(numbers(query.euler!).map((x) => x * DEG) as unknown as Vec3, query.conv as EulerConvention)], params.R as number[]), `${id} ${seed}`).toBe(true);
+        expect(
+          close(
+            [
+              ...mat3.fromEuler(
+                numbers(query.euler!).map((x) => x * DEG) as unknown as Vec3,
+                query.conv as EulerConvention,
+              ),
+            ],
+            params.R as number[],
+          ),
+          `${id} ${seed}`,
+        ).toBe(true);
       }
       const { params } = generate('slerp', seed);
       const { query } = CONTRACT_TEXTS.slerp!.concept(params);
       const q = (name: string) => quat.fromEuler(numbers(query[name]!).map((x) => x * DEG) as unknown as Vec3, 'XYZ');
-      expect(quat.equals(q('from'), params.q1 as Quat, 1e-8) && quat.equals(q('to'), params.q2 as Quat, 1e-8) && query.shortest === '1', `slerp ${seed}`).toBe(true);
+      expect(
+        quat.equals(q('from'), params.q1 as Quat, 1e-8) &&
+          quat.equals(q('to'), params.q2 as Quat, 1e-8) &&
+          query.shortest === '1',
+        `slerp ${seed}`,
+      ).toBe(true);
     }
   });
 });

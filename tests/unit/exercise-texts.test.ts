@@ -5,7 +5,9 @@ import { TEXTS } from '../../src/pages/exercises/texts';
 import { parseReportingUnknown, type Parsed } from '../../src/ui/page';
 import type { Lang } from '../../src/i18n';
 
-const states = import.meta.glob<{ parse: (params: URLSearchParams) => Parsed<unknown> }>('../../src/pages/*/state.ts', { eager: true });
+const states = import.meta.glob<{ parse: (params: URLSearchParams) => Parsed<unknown> }>('../../src/pages/*/state.ts', {
+  eager: true,
+});
 const parseOf = (page: string) => states[`../../src/pages/${page}/state.ts`]?.parse;
 const SEEDS = [1, 2, 3, 7, 42, 99, 123, 200];
 const LANGS: readonly Lang[] = ['en', 'fr'];
@@ -14,7 +16,11 @@ const LANGS: readonly Lang[] = ['en', 'fr'];
 function expectTypesets(text: string): void {
   const pieces = text.split(/(\$\$[^$]+\$\$|\$[^$]+\$)/);
   for (const piece of pieces) {
-    if (piece.startsWith('$')) expect(() => katex.renderToString(piece.replace(/^\$\$?|\$\$?$/g, ''), { throwOnError: true, strict: 'error' }), piece).not.toThrow();
+    if (piece.startsWith('$'))
+      expect(
+        () => katex.renderToString(piece.replace(/^\$\$?|\$\$?$/g, ''), { throwOnError: true, strict: 'error' }),
+        piece,
+      ).not.toThrow();
     else expect(piece, `a stray $ in “${text.slice(0, 80)}”`).not.toContain('$');
   }
 }
@@ -31,7 +37,8 @@ describe('the exercises’ texts', () => {
       for (const seed of SEEDS) {
         const { params } = generate(id, seed);
         for (const lang of LANGS) {
-          const hints = text.hints(params, lang), steps = text.solution(params, lang);
+          const hints = text.hints(params, lang),
+            steps = text.solution(params, lang);
           expect(hints.length).toBeGreaterThanOrEqual(2);
           expect(hints.length).toBeLessThanOrEqual(3);
           expect(steps.length).toBeGreaterThanOrEqual(1);
@@ -45,7 +52,9 @@ describe('the exercises’ texts', () => {
         const link = text.concept(generate(id, seed).params);
         const parse = parseOf(link.page);
         expect(parse, `no page “${link.page}”`).toBeDefined();
-        expect(parseReportingUnknown(parse!, new URLSearchParams(link.query as Record<string, string>)).ignored).toEqual([]);
+        expect(
+          parseReportingUnknown(parse!, new URLSearchParams(link.query as Record<string, string>)).ignored,
+        ).toEqual([]);
       }
     });
   });

@@ -18,7 +18,27 @@ const SEEDS = Array.from({ length: 200 }, (_, i) => i + 1);
 const all = (id: string) => SEEDS.map((seed) => generate(id, seed));
 const DEG = Math.PI / 180;
 const m3 = (values: unknown): Mat3 => mat3.fromRows([0, 1, 2].map((r) => (values as number[]).slice(3 * r, 3 * r + 3)));
-const threeMat4 = (values: readonly number[]) => new THREE.Matrix4().set(...(values as [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number]));
+const threeMat4 = (values: readonly number[]) =>
+  new THREE.Matrix4().set(
+    ...(values as [
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+    ]),
+  );
 const verdict = (instance: Instance, answer: unknown) => check(instance, answer);
 
 describe('shortest-path-angle', () => {
@@ -66,7 +86,14 @@ describe('polar-decomposition', () => {
   it('is the limit of the lecture’s iteration, a rotation, with D = Rᵀ M symmetric positive definite of small integers', () => {
     for (const { params, answer } of instances) {
       const M = params.M as number[];
-      expect(maxDiff(answer, iterate(new THREE.Matrix3().set(...(M as [number, number, number, number, number, number, number, number, number]))))).toBeLessThan(1e-9);
+      expect(
+        maxDiff(
+          answer,
+          iterate(
+            new THREE.Matrix3().set(...(M as [number, number, number, number, number, number, number, number, number])),
+          ),
+        ),
+      ).toBeLessThan(1e-9);
       const R = m3(answer);
       expect(mat3.isRotation(R, 1e-12)).toBe(true);
       const D = mat3.multiply(mat3.transpose(R), m3(M));
@@ -80,10 +107,14 @@ describe('polar-decomposition', () => {
   });
   it('names Rᵀ; M itself and D are wrong, unnamed', () => {
     for (const instance of instances.slice(0, 40)) {
-      const R = m3(instance.answer), M = m3(instance.params.M);
+      const R = m3(instance.answer),
+        M = m3(instance.params.M);
       expect(verdict(instance, [...mat3.transpose(R)])).toMatchObject({ correct: false, mistake: 'transposed' });
       expect(verdict(instance, [...M])).toEqual({ correct: false, message: expect.any(String) });
-      expect(verdict(instance, [...mat3.multiply(mat3.transpose(R), M)])).toEqual({ correct: false, message: expect.any(String) });
+      expect(verdict(instance, [...mat3.multiply(mat3.transpose(R), M)])).toEqual({
+        correct: false,
+        message: expect.any(String),
+      });
     }
   });
 });
@@ -92,24 +123,59 @@ describe('tr-vs-rt', () => {
   const instances = all('tr-vs-rt');
   it('is T R (rotate first) or R T (translate first), as three.js multiplies them, and moves a point that way', () => {
     for (const { params, answer } of instances) {
-      const R4 = new THREE.Matrix4().setFromMatrix3(new THREE.Matrix3().set(...(params.R as [number, number, number, number, number, number, number, number, number])));
+      const R4 = new THREE.Matrix4().setFromMatrix3(
+        new THREE.Matrix3().set(
+          ...(params.R as [number, number, number, number, number, number, number, number, number]),
+        ),
+      );
       const T = new THREE.Matrix4().makeTranslation(...(params.t as [number, number, number]));
       const first = params.order === 'rotate-first';
-      expect(maxDiff(answer, [...mat4FromThree(first ? new THREE.Matrix4().multiplyMatrices(T, R4) : new THREE.Matrix4().multiplyMatrices(R4, T))])).toBeLessThan(1e-12);
+      expect(
+        maxDiff(answer, [
+          ...mat4FromThree(
+            first ? new THREE.Matrix4().multiplyMatrices(T, R4) : new THREE.Matrix4().multiplyMatrices(R4, T),
+          ),
+        ]),
+      ).toBeLessThan(1e-12);
       const p = new THREE.Vector3(1, -2, 0.5);
-      const moved = first ? p.clone().applyMatrix4(R4).add(new THREE.Vector3(...(params.t as number[]))) : p.clone().add(new THREE.Vector3(...(params.t as number[]))).applyMatrix4(R4);
-      expect(maxDiff(moved.toArray(), p.clone().applyMatrix4(threeMat4(answer as number[])).toArray())).toBeLessThan(1e-12);
+      const moved = first
+        ? p
+            .clone()
+            .applyMatrix4(R4)
+            .add(new THREE.Vector3(...(params.t as number[])))
+        : p
+            .clone()
+            .add(new THREE.Vector3(...(params.t as number[])))
+            .applyMatrix4(R4);
+      expect(
+        maxDiff(
+          moved.toArray(),
+          p
+            .clone()
+            .applyMatrix4(threeMat4(answer as number[]))
+            .toArray(),
+        ),
+      ).toBeLessThan(1e-12);
     }
     expect(new Set(instances.map((i) => i.params.order))).toEqual(new Set(['rotate-first', 'translate-first']));
   });
   it('names the other order and the transposes', () => {
     for (const instance of instances.slice(0, 40)) {
       const { params } = instance;
-      const R = m3(params.R), t = params.t as Vec3, Rt = mat3.transformVector(R, t);
-      const other = [0, 1, 2].flatMap((r) => [...mat3.toRows(R)[r]!, params.order === 'rotate-first' ? Rt[r]! : t[r]!]).concat([0, 0, 0, 1]);
+      const R = m3(params.R),
+        t = params.t as Vec3,
+        Rt = mat3.transformVector(R, t);
+      const other = [0, 1, 2]
+        .flatMap((r) => [...mat3.toRows(R)[r]!, params.order === 'rotate-first' ? Rt[r]! : t[r]!])
+        .concat([0, 0, 0, 1]);
       expect(verdict(instance, other)).toMatchObject({ correct: false, mistake: 'reversed-order' });
       const right = instance.answer as number[];
-      expect(verdict(instance, right.map((_, k) => right[(k % 4) * 4 + Math.floor(k / 4)]!))).toMatchObject({ correct: false, mistake: 'transposed' });
+      expect(
+        verdict(
+          instance,
+          right.map((_, k) => right[(k % 4) * 4 + Math.floor(k / 4)]!),
+        ),
+      ).toMatchObject({ correct: false, mistake: 'transposed' });
     }
   });
 });
@@ -118,7 +184,12 @@ describe('camera-position', () => {
   const instances = all('camera-position');
   it('is −R t read from the View matrix: the eye gl-matrix’s lookAt was given, and the translation of its inverse', () => {
     for (const { params, answer } of instances) {
-      const view = glMat4.lookAt(glMat4.create(), [...(params.eye as number[])], [...(params.target as number[])], [...(params.up as number[])]);
+      const view = glMat4.lookAt(
+        glMat4.create(),
+        [...(params.eye as number[])],
+        [...(params.target as number[])],
+        [...(params.up as number[])],
+      );
       const cam = mat4FromGl(glMat4.invert(glMat4.create(), view)!);
       expect(maxDiff(answer, [cam[3], cam[7], cam[11]])).toBeLessThan(1e-12);
       expect(maxDiff(answer, params.eye)).toBeLessThan(1e-12);
@@ -126,7 +197,12 @@ describe('camera-position', () => {
   });
   it('passes when computed from the View matrix as the statement prints it (4 decimals)', () => {
     for (const instance of instances) {
-      const view = glMat4.lookAt(glMat4.create(), [...(instance.params.eye as number[])], [...(instance.params.target as number[])], [...(instance.params.up as number[])]);
+      const view = glMat4.lookAt(
+        glMat4.create(),
+        [...(instance.params.eye as number[])],
+        [...(instance.params.target as number[])],
+        [...(instance.params.up as number[])],
+      );
       const v = Array.from(view, (x) => Math.round(x * 1e4) / 1e4); // column-major: v[4c + r]
       const e = [0, 1, 2].map((i) => -[0, 1, 2].reduce((s, j) => s + v[4 * i + j]! * v[12 + j]!, 0)); // −R t, R = the block's transpose
       expect(verdict(instance, e).correct).toBe(true);
@@ -135,8 +211,14 @@ describe('camera-position', () => {
   it('names t, −t, −Rᵀ t and R t as the translation’s sign', () => {
     const named = new Set<string>();
     for (const instance of instances.slice(0, 40)) {
-      const view = glMat4.lookAt(glMat4.create(), [...(instance.params.eye as number[])], [...(instance.params.target as number[])], [...(instance.params.up as number[])]);
-      const t = [view[12]!, view[13]!, view[14]!], eye = instance.answer as number[];
+      const view = glMat4.lookAt(
+        glMat4.create(),
+        [...(instance.params.eye as number[])],
+        [...(instance.params.target as number[])],
+        [...(instance.params.up as number[])],
+      );
+      const t = [view[12]!, view[13]!, view[14]!],
+        eye = instance.answer as number[];
       for (const wrong of [t, t.map((x) => -x), eye.map((x) => -x)]) {
         const v = verdict(instance, wrong);
         if (!v.correct) named.add(v.mistake ?? 'unnamed');
@@ -150,11 +232,17 @@ describe('arcball-rotation', () => {
   const instances = all('arcball-rotation');
   /** The lecture's ArcBall, written out: ProjectionArcBall, normalized, then n = u1 × u2/‖u1 × u2‖, θ = arccos(u1 · u2). */
   const lecture = (p1: number[], p2: number[]) => {
-    const project = ([x, y]: number[]) => { const d = Math.hypot(x!, y!); return new THREE.Vector3(x, y, d < 1 / Math.sqrt(2) ? Math.sqrt(1 - d * d) : 1 / (2 * d)).normalize(); };
+    const project = ([x, y]: number[]) => {
+      const d = Math.hypot(x!, y!);
+      return new THREE.Vector3(x, y, d < 1 / Math.sqrt(2) ? Math.sqrt(1 - d * d) : 1 / (2 * d)).normalize();
+    };
     const [u1, u2] = [project(p1), project(p2)];
     const n = new THREE.Vector3().crossVectors(u1, u2).normalize();
     const theta = Math.acos(u1.dot(u2));
-    return { q: [...n.multiplyScalar(Math.sin(theta / 2)).toArray(), Math.cos(theta / 2)], three: new THREE.Quaternion().setFromUnitVectors(u1, u2).toArray() };
+    return {
+      q: [...n.multiplyScalar(Math.sin(theta / 2)).toArray(), Math.cos(theta / 2)],
+      three: new THREE.Quaternion().setFromUnitVectors(u1, u2).toArray(),
+    };
   };
   it('is the rotation between the normalized projections (the lecture’s closed form; three.js setFromUnitVectors)', () => {
     for (const { params, answer } of instances) {
@@ -169,24 +257,40 @@ describe('arcball-rotation', () => {
     expect(banded.length).toBeGreaterThan(60);
     expect(banded.length).toBeLessThan(140);
     for (const instance of banded.slice(0, 30)) {
-      const sphere = ([x, y]: number[]) => { const d = Math.hypot(x!, y!); return new THREE.Vector3(x, y, d < 1 ? Math.sqrt(1 - d * d) : 1 / (2 * d)).normalize(); };
-      const wrong = new THREE.Quaternion().setFromUnitVectors(sphere(instance.params.p1 as number[]), sphere(instance.params.p2 as number[])).toArray();
+      const sphere = ([x, y]: number[]) => {
+        const d = Math.hypot(x!, y!);
+        return new THREE.Vector3(x, y, d < 1 ? Math.sqrt(1 - d * d) : 1 / (2 * d)).normalize();
+      };
+      const wrong = new THREE.Quaternion()
+        .setFromUnitVectors(sphere(instance.params.p1 as number[]), sphere(instance.params.p2 as number[]))
+        .toArray();
       expect(verdict(instance, wrong)).toMatchObject({ correct: false, mistake: 'sphere-only' });
     }
     for (const instance of instances.slice(0, 40)) {
       const q = instance.answer as Quat;
       expect(verdict(instance, [...quat.conjugate(q)])).toMatchObject({ correct: false, mistake: 'passive' });
-      expect(verdict(instance, q.map((x) => 2 * x))).toMatchObject({ correct: false, mistake: 'not-normalized' });
+      expect(
+        verdict(
+          instance,
+          q.map((x) => 2 * x),
+        ),
+      ).toMatchObject({ correct: false, mistake: 'not-normalized' });
     }
     const { u1, u2, instance } = (() => {
       for (const i of instances) {
-        const P = [i.params.p1, i.params.p2].map((p) => { const [x, y] = p as number[]; const d = Math.hypot(x!, y!); return vec3.normalize([x!, y!, d < Math.SQRT1_2 ? Math.sqrt(1 - d * d) : 1 / (2 * d)]); });
+        const P = [i.params.p1, i.params.p2].map((p) => {
+          const [x, y] = p as number[];
+          const d = Math.hypot(x!, y!);
+          return vec3.normalize([x!, y!, d < Math.SQRT1_2 ? Math.sqrt(1 - d * d) : 1 / (2 * d)]);
+        });
         if (Math.abs(vec3.length(vec3.cross(P[0]!, P[1]!)) - 1) > 0.05) return { u1: P[0]!, u2: P[1]!, instance: i };
       }
       throw new Error('no drag whose u1 × u2 is far from unit');
     })();
     const theta = Math.acos(vec3.dot(u1, u2));
-    expect(verdict(instance, [...vec3.scale(vec3.cross(u1, u2), Math.sin(theta / 2)), Math.cos(theta / 2)])).toMatchObject({ correct: false, mistake: 'not-normalized' });
+    expect(
+      verdict(instance, [...vec3.scale(vec3.cross(u1, u2), Math.sin(theta / 2)), Math.cos(theta / 2)]),
+    ).toMatchObject({ correct: false, mistake: 'not-normalized' });
   });
 });
 
@@ -194,37 +298,54 @@ describe('transform-normal', () => {
   const instances = all('transform-normal');
   it('is three.js getNormalMatrix times n, normalized: orthogonal to every transformed tangent', () => {
     for (const { params, answer } of instances) {
-      const M = params.M as number[], n = params.n as Vec3;
-      const M4 = new THREE.Matrix4().setFromMatrix3(new THREE.Matrix3().set(...(M as [number, number, number, number, number, number, number, number, number])));
+      const M = params.M as number[],
+        n = params.n as Vec3;
+      const M4 = new THREE.Matrix4().setFromMatrix3(
+        new THREE.Matrix3().set(...(M as [number, number, number, number, number, number, number, number, number])),
+      );
       const expected = new THREE.Vector3(...n).applyMatrix3(new THREE.Matrix3().getNormalMatrix(M4)).normalize();
       expect(maxDiff(answer, expected.toArray())).toBeLessThan(1e-12);
-      const t1 = vec3.normalize(vec3.cross(n, [0.3, 0.5, 0.7])), t2 = vec3.cross(n, t1);
-      for (const t of [t1, t2]) expect(Math.abs(vec3.dot(answer as Vec3, mat3.transformVector(m3(M), t)))).toBeLessThan(1e-12);
+      const t1 = vec3.normalize(vec3.cross(n, [0.3, 0.5, 0.7])),
+        t2 = vec3.cross(n, t1);
+      for (const t of [t1, t2])
+        expect(Math.abs(vec3.dot(answer as Vec3, mat3.transformVector(m3(M), t)))).toBeLessThan(1e-12);
       expect(vec3.length(answer as Vec3)).toBeCloseTo(1, 12);
     }
   });
   it('names M n (normalized) as not the inverse transpose, and N n unnormalized', () => {
     for (const instance of instances.slice(0, 40)) {
-      const M = m3(instance.params.M), n = instance.params.n as Vec3;
-      expect(verdict(instance, [...vec3.normalize(mat3.transformVector(M, n))])).toMatchObject({ correct: false, mistake: 'not-inverse-transpose' });
+      const M = m3(instance.params.M),
+        n = instance.params.n as Vec3;
+      expect(verdict(instance, [...vec3.normalize(mat3.transformVector(M, n))])).toMatchObject({
+        correct: false,
+        mistake: 'not-inverse-transpose',
+      });
       const Nn = mat3.transformVector(mat3.transpose(mat3.invert(M)), n);
-      if (Math.abs(vec3.length(Nn) - 1) > 0.01) expect(verdict(instance, [...Nn])).toMatchObject({ correct: false, mistake: 'not-normalized' });
+      if (Math.abs(vec3.length(Nn) - 1) > 0.01)
+        expect(verdict(instance, [...Nn])).toMatchObject({ correct: false, mistake: 'not-normalized' });
     }
   });
 });
 
 describe('their texts', () => {
   const shown = (id: string, answer: unknown, lang: 'en' | 'fr') =>
-    typeof answer === 'number' ? tdeg(answer, lang) : (answer as number[]).length >= 9 ? tmFlat(answer as number[], lang) : tt(answer as number[], lang);
-  it.each(Object.keys(TEXTS))('%s: the solution’s last step shows the engine’s answer to 4 decimals; no hint shows it', (id) => {
-    for (const { params, answer } of SEEDS.slice(0, 60).map((seed) => generate(id, seed))) {
-      for (const lang of ['en', 'fr'] as const) {
-        const steps = TEXTS[id]!.solution(params, lang);
-        expect(steps.at(-1)).toContain(shown(id, answer, lang));
-        for (const hint of TEXTS[id]!.hints(params, lang)) expect(hint).not.toContain(shown(id, answer, lang));
+    typeof answer === 'number'
+      ? tdeg(answer, lang)
+      : (answer as number[]).length >= 9
+        ? tmFlat(answer as number[], lang)
+        : tt(answer as number[], lang);
+  it.each(Object.keys(TEXTS))(
+    '%s: the solution’s last step shows the engine’s answer to 4 decimals; no hint shows it',
+    (id) => {
+      for (const { params, answer } of SEEDS.slice(0, 60).map((seed) => generate(id, seed))) {
+        for (const lang of ['en', 'fr'] as const) {
+          const steps = TEXTS[id]!.solution(params, lang);
+          expect(steps.at(-1)).toContain(shown(id, answer, lang));
+          for (const hint of TEXTS[id]!.hints(params, lang)) expect(hint).not.toContain(shown(id, answer, lang));
+        }
       }
-    }
-  });
+    },
+  );
   it('statements carry the instance’s numbers, in each language’s way', () => {
     const { params } = generate('shortest-path-angle', 1);
     expect(TEXTS['shortest-path-angle']!.statement(params, 'en')).toContain(tt(params.q1 as number[], 'en'));

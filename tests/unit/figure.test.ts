@@ -6,10 +6,17 @@ import { wrap } from '../../src/ui/figure';
 
 describe('figureFileName', () => {
   test('after the page and its state', () => {
-    expect(figureFileName('euler', new URLSearchParams('conv=XYZ&euler=0,90,0'), '1920x1080', 'png')).toBe('euler_conv-XYZ_euler-0,90,0_1920x1080.png');
+    expect(figureFileName('euler', new URLSearchParams('conv=XYZ&euler=0,90,0'), '1920x1080', 'png')).toBe(
+      'euler_conv-XYZ_euler-0,90,0_1920x1080.png',
+    );
   });
   test('only letters, digits, - _ , . and a bounded length', () => {
-    const name = figureFileName('camera', new URLSearchParams({ eye: '1/2 3', up: '<script>"', p: 'é'.repeat(300) }), '1280x720', 'png');
+    const name = figureFileName(
+      'camera',
+      new URLSearchParams({ eye: '1/2 3', up: '<script>"', p: 'é'.repeat(300) }),
+      '1280x720',
+      'png',
+    );
     expect(name).toMatch(/^[A-Za-z0-9,._-]+$/);
     expect(name.length).toBeLessThan(140);
     expect(name.endsWith('_1280x720.png')).toBe(true);
@@ -43,18 +50,22 @@ describe('label projection', () => {
     return new THREE.Vector3(x, y, depth).unproject(view);
   };
 
-  test.each([[1920, 1080], [1280, 720], [1080, 1080]])('the view centre lands at the image centre (%i × %i)', (w, hgt) => {
+  test.each([
+    [1920, 1080],
+    [1280, 720],
+    [1080, 1080],
+  ])('the view centre lands at the image centre (%i × %i)', (w, hgt) => {
     const [x, y] = toImage(target, exportCamera(view, w, hgt), w, hgt);
     expect(x).toBeCloseTo(w / 2, 6);
     expect(y).toBeCloseTo(hgt / 2, 6);
   });
-  test('a wider image keeps the view\'s top and bottom edges', () => {
+  test("a wider image keeps the view's top and bottom edges", () => {
     const shot = exportCamera(view, 1920, 1080);
     expect(shot.fov).toBe(40);
     expect(toImage(seenAt(0, 1), shot, 1920, 1080)[1]).toBeCloseTo(0, 6);
     expect(toImage(seenAt(0, -1), shot, 1920, 1080)[1]).toBeCloseTo(1080, 6);
   });
-  test('a square image keeps the view\'s left and right edges (what was in view stays in view)', () => {
+  test("a square image keeps the view's left and right edges (what was in view stays in view)", () => {
     const shot = exportCamera(view, 1080, 1080);
     expect(shot.fov).toBeGreaterThan(40);
     expect(toImage(seenAt(-1, 0), shot, 1080, 1080)[0]).toBeCloseTo(0, 6);
@@ -73,10 +84,17 @@ describe('label projection', () => {
 });
 
 describe('texSnippet', () => {
-  const text = texSnippet('Euler angles & gimbal lock — Rotations in 3D', 'https://example.org/euler/?conv=XYZ&euler=0,90,0&lang=en', [
-    { name: 'The lecture’s example, in your convention', tex: 'R_x(\\alpha)\\,R_y(90^\\circ) = \\begin{pmatrix}0&1\\\\1&0\\end{pmatrix}' },
-    { name: 'Cam\nand View', tex: '\\textcolor{#b2186b}{0{,}5}' },
-  ]);
+  const text = texSnippet(
+    'Euler angles & gimbal lock — Rotations in 3D',
+    'https://example.org/euler/?conv=XYZ&euler=0,90,0&lang=en',
+    [
+      {
+        name: 'The lecture’s example, in your convention',
+        tex: 'R_x(\\alpha)\\,R_y(90^\\circ) = \\begin{pmatrix}0&1\\\\1&0\\end{pmatrix}',
+      },
+      { name: 'Cam\nand View', tex: '\\textcolor{#b2186b}{0{,}5}' },
+    ],
+  );
   test('a comment naming each formula, then \\[ … \\]', () => {
     const lines = text.split('\n');
     expect(lines[0]).toBe('% Euler angles & gimbal lock — Rotations in 3D');
@@ -86,7 +104,7 @@ describe('texSnippet', () => {
     expect(lines).toContain('\\[ R_x(\\alpha)\\,R_y(90^\\circ) = \\begin{pmatrix}0&1\\\\1&0\\end{pmatrix} \\]');
     expect(lines).toContain('% Cam and View'); // a name never breaks out of its comment
   });
-  test('KaTeX\'s #hex colours as xcolor writes them', () => {
+  test("KaTeX's #hex colours as xcolor writes them", () => {
     expect(text).toContain('\\[ \\textcolor[HTML]{b2186b}{0{,}5} \\]');
   });
   test('no xcolor when no colour is used', () => {
@@ -96,15 +114,28 @@ describe('texSnippet', () => {
 
 test('wrap: words in lines no wider than the room', () => {
   const measure = (s: string) => s.length * 10;
-  expect(wrap('The lecture’s example, in your convention', 200, measure)).toEqual(['The lecture’s', 'example, in your', 'convention']);
+  expect(wrap('The lecture’s example, in your convention', 200, measure)).toEqual([
+    'The lecture’s',
+    'example, in your',
+    'convention',
+  ]);
   expect(wrap('unbreakablewordthatislong', 50, measure)).toEqual(['unbreakablewordthatislong']);
 });
 
 describe('texToSvg (MathJax, the SVG download)', () => {
   test('the KaTeX macros the pages use typeset, as paths', async () => {
     const { texToSvg } = await import('../../src/ui/figure-svg');
-    for (const tex of ['\\begin{pmatrix}1&0\\\\0&1\\end{pmatrix}', '\\begin{aligned}a&=b\\\\&=c\\end{aligned}', '\\operatorname{atan2}(y, x)', '\\bm{n}\\cdot\\mathbf{v}',
-      '\\textcolor{#b2186b}{0{,}5}', '\\color{#00697a}x', '\\textsf{R}\\,\\textit{v}\\,n^{\\mathsf T}\\mathtt{M}', '\\tfrac12\\lVert v\\rVert', '\\left(\\begin{array}{c|c}R&t\\\\\\hline 0&1\\end{array}\\right)']) {
+    for (const tex of [
+      '\\begin{pmatrix}1&0\\\\0&1\\end{pmatrix}',
+      '\\begin{aligned}a&=b\\\\&=c\\end{aligned}',
+      '\\operatorname{atan2}(y, x)',
+      '\\bm{n}\\cdot\\mathbf{v}',
+      '\\textcolor{#b2186b}{0{,}5}',
+      '\\color{#00697a}x',
+      '\\textsf{R}\\,\\textit{v}\\,n^{\\mathsf T}\\mathtt{M}',
+      '\\tfrac12\\lVert v\\rVert',
+      '\\left(\\begin{array}{c|c}R&t\\\\\\hline 0&1\\end{array}\\right)',
+    ]) {
       const { svg, error } = texToSvg(tex);
       expect(error, tex).toBeNull();
       expect(svg).toMatch(/^<\?xml[^>]*>\n<svg [^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"/);

@@ -4,7 +4,10 @@ import { resolve } from 'node:path';
 
 // the shared originals exist in the team's checkout, not in a CI clone: compared only where they are
 const root = resolve(import.meta.dirname, '../..');
-const pairs = [['tests/fixtures/math-api.md', '../shared/math-api.md'], ['tests/fixtures/rotations-lecture-fr.md', '../shared/lecture/rotations-lecture-fr.md']] as const;
+const pairs = [
+  ['tests/fixtures/math-api.md', '../shared/math-api.md'],
+  ['tests/fixtures/rotations-lecture-fr.md', '../shared/lecture/rotations-lecture-fr.md'],
+] as const;
 
 describe('the test fixtures are the shared documents', () => {
   it.each(pairs)('%s is a copy of %s', (copy, original) => {

@@ -52,7 +52,14 @@ describe('slerp and nlerp between a quaternion and its opposite (the same rotati
     }
     // and a long way of 350°: the same great circle as the lecture's weights give, to their rounding
     const c: Quat = [Math.sin((175 * Math.PI) / 180), 0, 0, Math.cos((175 * Math.PI) / 180)];
-    expect(maxDiff(quat.slerp([0, 0, 0, 1], c, 0.3, false), [Math.sin((0.3 * 175 * Math.PI) / 180), 0, 0, Math.cos((0.3 * 175 * Math.PI) / 180)])).toBeLessThanOrEqual(1e-15);
+    expect(
+      maxDiff(quat.slerp([0, 0, 0, 1], c, 0.3, false), [
+        Math.sin((0.3 * 175 * Math.PI) / 180),
+        0,
+        0,
+        Math.cos((0.3 * 175 * Math.PI) / 180),
+      ]),
+    ).toBeLessThanOrEqual(1e-15);
   });
 
   it('exactly opposite without shortestPath: the long way, a half turn, unit at every t', () => {
@@ -66,13 +73,16 @@ describe('slerp and nlerp between a quaternion and its opposite (the same rotati
 
 describe('non-unit inputs are normalized first (the same rotations), zero and non-finite throw', () => {
   it('slerp(2a, 3b, t) = slerp(a, b, t) and nlerp alike, over random rotations', () => {
-    property(fc.tuple(unitQuat, unitQuat, unitInterval, fc.double({ min: 1e-3, max: 1e3, noNaN: true })), ([a, b, t, k]) => {
-      const scaledA = a.map((x) => x * k) as unknown as Quat;
-      const scaledB = b.map((x) => x * (2 / k)) as unknown as Quat;
-      expect(maxDiff(quat.slerp(scaledA, scaledB, t), quat.slerp(a, b, t))).toBeLessThanOrEqual(1e-14);
-      expect(maxDiff(quat.nlerp(scaledA, scaledB, t), quat.nlerp(a, b, t))).toBeLessThanOrEqual(1e-14);
-      expect(Math.abs(quat.norm(quat.slerp(scaledA, scaledB, t)) - 1)).toBeLessThanOrEqual(1e-15);
-    });
+    property(
+      fc.tuple(unitQuat, unitQuat, unitInterval, fc.double({ min: 1e-3, max: 1e3, noNaN: true })),
+      ([a, b, t, k]) => {
+        const scaledA = a.map((x) => x * k) as unknown as Quat;
+        const scaledB = b.map((x) => x * (2 / k)) as unknown as Quat;
+        expect(maxDiff(quat.slerp(scaledA, scaledB, t), quat.slerp(a, b, t))).toBeLessThanOrEqual(1e-14);
+        expect(maxDiff(quat.nlerp(scaledA, scaledB, t), quat.nlerp(a, b, t))).toBeLessThanOrEqual(1e-14);
+        expect(Math.abs(quat.norm(quat.slerp(scaledA, scaledB, t)) - 1)).toBeLessThanOrEqual(1e-15);
+      },
+    );
   });
 
   it('the issue’s example: a typed (0.707107, 0, 0, 0.707107) is interpolated as the unit quaternion it stands for', () => {

@@ -17,13 +17,28 @@ import { parse as normals } from '../../src/pages/normals/state';
 import { parse as exercises } from '../../src/pages/exercises/state';
 
 const PARSERS: Record<PageId, (params: URLSearchParams) => Parsed<unknown>> = {
-  representations, euler, 'axis-angle': axisAngle, quaternions, interpolation, affine, transforms, camera, arcball, normals, exercises,
+  representations,
+  euler,
+  'axis-angle': axisAngle,
+  quaternions,
+  interpolation,
+  affine,
+  transforms,
+  camera,
+  arcball,
+  normals,
+  exercises,
 };
 
 const root = resolve(import.meta.dirname, '../..');
 const lecture = readFileSync(resolve(root, 'tests/fixtures/rotations-lecture-fr.md'), 'utf8').split('\n');
 /** A line as the map shows it: no Markdown bold, no link brackets, one kind of apostrophe. */
-const plain = (line: string) => line.replace(/\*\*/g, '').replace(/^<(.*)>$/, '$1').replace(/’/g, "'").trim();
+const plain = (line: string) =>
+  line
+    .replace(/\*\*/g, '')
+    .replace(/^<(.*)>$/, '$1')
+    .replace(/’/g, "'")
+    .trim();
 
 /**
  * The lecture's own slide breaks: the first line after two blank lines or more, unless it goes on the
@@ -57,33 +72,45 @@ describe('the slide map', () => {
     const titles = SLIDES.map((s) => plain(s.fr));
     for (const title of afterBreaks.filter((line) => !(line in NOT_TITLES))) {
       expect(titles, title).toContain(title);
-      expect(titles.filter((t) => t === title).length, title).toBeGreaterThanOrEqual(afterBreaks.filter((l) => l === title).length);
+      expect(titles.filter((t) => t === title).length, title).toBeGreaterThanOrEqual(
+        afterBreaks.filter((l) => l === title).length,
+      );
     }
     expect(SLIDES.length).toBeGreaterThanOrEqual(40);
   });
-  it.each(SLIDES.map((slide, i) => [i + 1, slide] as const))('slide %i: its page exists and uses every parameter of its state', (_, slide) => {
-    expect(slide.en.trim()).not.toBe('');
-    expect(slide.note.en.trim()).not.toBe('');
-    expect(slide.note.fr.trim()).not.toBe('');
-    if (!slide.page) {
-      expect(slide.query).toBeUndefined();
-      return;
-    }
-    expect(PAGE_IDS).toContain(slide.page);
-    expect(existsSync(resolve(root, 'src/pages', slide.page, 'index.html'))).toBe(true);
-    const { ignored } = parseReportingUnknown(PARSERS[slide.page], new URLSearchParams(Object.entries(slide.query ?? {})));
-    expect(ignored).toEqual([]);
-  });
+  it.each(SLIDES.map((slide, i) => [i + 1, slide] as const))(
+    'slide %i: its page exists and uses every parameter of its state',
+    (_, slide) => {
+      expect(slide.en.trim()).not.toBe('');
+      expect(slide.note.en.trim()).not.toBe('');
+      expect(slide.note.fr.trim()).not.toBe('');
+      if (!slide.page) {
+        expect(slide.query).toBeUndefined();
+        return;
+      }
+      expect(PAGE_IDS).toContain(slide.page);
+      expect(existsSync(resolve(root, 'src/pages', slide.page, 'index.html'))).toBe(true);
+      const { ignored } = parseReportingUnknown(
+        PARSERS[slide.page],
+        new URLSearchParams(Object.entries(slide.query ?? {})),
+      );
+      expect(ignored).toEqual([]);
+    },
+  );
   it('the issue’s three examples show what their slides say', () => {
     const on = (fr: string, note: RegExp) => SLIDES.find((s) => s.fr === fr && note.test(s.note.en))!;
-    expect(on('Rotation: Focus angles d\'Euler', /Limitations/).query).toMatchObject({ conv: 'XYZ', euler: '30,90,20' });
-    expect(on('Attention à l\'opposé des quaternions', /q₁·q₂ < 0/).query).toMatchObject({ shortest: '0' });
+    expect(on("Rotation: Focus angles d'Euler", /Limitations/).query).toMatchObject({ conv: 'XYZ', euler: '30,90,20' });
+    expect(on("Attention à l'opposé des quaternions", /q₁·q₂ < 0/).query).toMatchObject({ shortest: '0' });
     const arc = on('Algorithme :', /hyperbola/).query!;
     const [x, y] = arc.p2!.split(',').map(Number) as [number, number];
     expect(Math.hypot(x, y)).toBeGreaterThan(Math.SQRT1_2); // beyond 1/√2: on the hyperbola
   });
   it('slides with nothing to show are title slides, and every page has at least one slide', () => {
     expect(SLIDES.filter((s) => !s.page).map((s) => s.fr)).toEqual(['Rotations', 'Interpolation', 'Interpolation']);
-    for (const id of PAGE_IDS.filter((id) => id !== 'exercises')) expect(SLIDES.some((s) => s.page === id), id).toBe(true);
+    for (const id of PAGE_IDS.filter((id) => id !== 'exercises'))
+      expect(
+        SLIDES.some((s) => s.page === id),
+        id,
+      ).toBe(true);
   });
 });

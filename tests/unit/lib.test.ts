@@ -21,7 +21,11 @@ const jsonFile = resolve(work, 'api.json');
 
 beforeAll(async () => {
   await Promise.all([
-    run(process.execPath, [bin('vite/bin/vite.js'), 'build', '--config', 'vite.lib.config.ts', '--outDir', out, '--logLevel', 'warn'], { cwd: root }),
+    run(
+      process.execPath,
+      [bin('vite/bin/vite.js'), 'build', '--config', 'vite.lib.config.ts', '--outDir', out, '--logLevel', 'warn'],
+      { cwd: root },
+    ),
     run(process.execPath, [bin('typedoc/bin/typedoc'), '--json', jsonFile, '--logLevel', 'Warn'], { cwd: root }),
   ]);
 }, 180_000);
@@ -38,7 +42,12 @@ describe('build:lib', () => {
   it('interop/three.js: mat4ToThree equals three.js set() row by row, three.js not bundled', async () => {
     const { mat4 } = await import(pathToFileURL(resolve(out, 'math.js')).href);
     const { mat4ToThree, mat4FromThree } = await import(pathToFileURL(resolve(out, 'interop/three.js')).href);
-    const rows = [[1, 2, 3, 4], [5, 6, 7, 8], [9, 10, 11, 12], [0, 0, 0, 1]];
+    const rows = [
+      [1, 2, 3, 4],
+      [5, 6, 7, 8],
+      [9, 10, 11, 12],
+      [0, 0, 0, 1],
+    ];
     const m = mat4ToThree(mat4.fromRows(rows));
     expect(m.isMatrix4).toBe(true);
     expect(m.elements).toEqual(new THREE.Matrix4().set(...(rows.flat() as Parameters<THREE.Matrix4['set']>)).elements);
@@ -52,12 +61,18 @@ describe('build:lib', () => {
   });
 
   it('plain Node imports it (no test runner in between)', async () => {
-    const script = `const { quat } = await import(${JSON.stringify(pathToFileURL(resolve(out, 'math.js')).href)});` +
+    const script =
+      `const { quat } = await import(${JSON.stringify(pathToFileURL(resolve(out, 'math.js')).href)});` +
       `const { mat4ToGl } = await import(${JSON.stringify(pathToFileURL(resolve(out, 'interop/gl-matrix.js')).href)});` +
-      'const { mat4 } = await import(' + JSON.stringify(pathToFileURL(resolve(out, 'math.js')).href) + ');' +
+      'const { mat4 } = await import(' +
+      JSON.stringify(pathToFileURL(resolve(out, 'math.js')).href) +
+      ');' +
       'console.log(JSON.stringify([quat.multiply([1, 2, 3, 4], [5, 6, 7, 8]), Array.from(mat4ToGl(mat4.fromTranslation([1, 2, 3])))]));';
     const { stdout } = await run(process.execPath, ['--input-type=module', '-e', script], { cwd: root });
-    expect(JSON.parse(stdout)).toEqual([[24, 48, 48, -6], [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1]]);
+    expect(JSON.parse(stdout)).toEqual([
+      [24, 48, 48, -6],
+      [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1],
+    ]);
   });
 
   it('type declarations beside the modules, with Node-resolvable imports, and a package.json', () => {
@@ -69,7 +84,15 @@ describe('build:lib', () => {
     expect(read('interop/three.d.ts')).toContain('export declare function mat4ToThree(m: Mat4): THREE.Matrix4;');
     expect(read('interop/three.d.ts')).toContain("from '../math/index.js';");
     expect(read('interop/gl-matrix.d.ts')).toContain('export declare function mat4ToGl(');
-    for (const file of ['math/vec3.d.ts', 'math/mat3.d.ts', 'math/mat4.d.ts', 'math/euler.d.ts', 'math/axisAngle.d.ts', 'math/camera.d.ts', 'math/arcball.d.ts']) {
+    for (const file of [
+      'math/vec3.d.ts',
+      'math/mat3.d.ts',
+      'math/mat4.d.ts',
+      'math/euler.d.ts',
+      'math/axisAngle.d.ts',
+      'math/camera.d.ts',
+      'math/arcball.d.ts',
+    ]) {
       expect(existsSync(resolve(out, file)), file).toBe(true);
       expect(read(file), file).not.toMatch(/from '\.[^']*(?<!\.js)'/); // every relative import ends in .js
     }
@@ -106,22 +129,48 @@ function contractNames(text: string): string[] {
   return [...names];
 }
 
-interface Reflection { name: string; kind: number; comment?: Comment; signatures?: { comment?: Comment }[]; children?: Reflection[] }
-interface Comment { summary: { text: string }[] }
+interface Reflection {
+  name: string;
+  kind: number;
+  comment?: Comment;
+  signatures?: { comment?: Comment }[];
+  children?: Reflection[];
+}
+interface Comment {
+  summary: { text: string }[];
+}
 
 describe('API reference', () => {
   it('every public name of math-api.md is in TypeDoc’s output, with a comment', () => {
     const contract = readFileSync(resolve(root, 'tests/fixtures/math-api.md'), 'utf8');
     const names = contractNames(contract);
-    expect(names).toEqual(expect.arrayContaining(['Quat', 'AxisAngle', 'vec3.lerp', 'quat.multiply', 'mat4.interpolateAffine', 'arcball.rotation', 'eulerToThree', 'mat4FromGl']));
+    expect(names).toEqual(
+      expect.arrayContaining([
+        'Quat',
+        'AxisAngle',
+        'vec3.lerp',
+        'quat.multiply',
+        'mat4.interpolateAffine',
+        'arcball.rotation',
+        'eulerToThree',
+        'mat4FromGl',
+      ]),
+    );
     expect(names.length).toBeGreaterThan(70);
     const project = JSON.parse(readFileSync(jsonFile, 'utf8')) as Reflection;
-    const summary = (c?: Comment) => (c?.summary ?? []).map((part) => part.text).join('').trim();
+    const summary = (c?: Comment) =>
+      (c?.summary ?? [])
+        .map((part) => part.text)
+        .join('')
+        .trim();
     const documented = new Map<string, string>();
     const walk = (node: Reflection, path: string[]) => {
       for (const child of node.children ?? []) {
         const name = [...path, child.name].join('.');
-        documented.set(name, [summary(child.comment), ...(child.signatures ?? []).map((s) => summary(s.comment))].join(' ').trim());
+        documented.set(
+          name,
+          [summary(child.comment), ...(child.signatures ?? []).map((s) => summary(s.comment))].join(' ').trim(),
+        );
         walk(child, child.kind === 2 /* module: math, interop/three, interop/gl-matrix */ ? [] : [...path, child.name]);
       }
     };

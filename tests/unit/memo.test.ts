@@ -17,7 +17,11 @@ describe('sameValue', () => {
 describe('memoLast', () => {
   it('recomputes only when an argument changes by value, and hands back the same result object meanwhile', () => {
     let calls = 0;
-    const f = memoLast((v: readonly number[], name: string) => ({ sum: v.reduce((a, b) => a + b, 0), name, call: ++calls }));
+    const f = memoLast((v: readonly number[], name: string) => ({
+      sum: v.reduce((a, b) => a + b, 0),
+      name,
+      call: ++calls,
+    }));
     const first = f([1, 2, 3], 'a');
     expect(f([1, 2, 3], 'a')).toBe(first); // a new array with the same values
     expect(calls).toBe(1);

@@ -30,8 +30,13 @@ describe('meshes as data', () => {
 
   it('the teapot is asymmetric: its vertices\u2019 barycenter is not its bounding box\u2019s centre', () => {
     const { positions } = meshData('teapot');
-    const mean = vec3.scale(positions.reduce((s, p) => vec3.add(s, p), [0, 0, 0]), 1 / positions.length);
-    const centre = [0, 1, 2].map((i) => (Math.min(...positions.map((p) => p[i]!)) + Math.max(...positions.map((p) => p[i]!))) / 2) as [number, number, number];
+    const mean = vec3.scale(
+      positions.reduce((s, p) => vec3.add(s, p), [0, 0, 0]),
+      1 / positions.length,
+    );
+    const centre = [0, 1, 2].map(
+      (i) => (Math.min(...positions.map((p) => p[i]!)) + Math.max(...positions.map((p) => p[i]!))) / 2,
+    ) as [number, number, number];
     expect(vec3.length(vec3.sub(mean, centre))).toBeGreaterThan(0.05);
   });
 

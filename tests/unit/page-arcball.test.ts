@@ -2,8 +2,27 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { arcball, quat, vec3, type Quat, type Vec2 } from '../../src/math';
 import {
-  DEFAULT_STATE, GESTURES, GESTURE_STEPS, derive, follow, gesturePath, parse, serialize, sphericalTurn, surfaceHeight,
-  trackballTurns, withAngle, withCursorMove, withMode, withCursor, withGesture, withQuat, withSize, withT, withTurn, type State,
+  DEFAULT_STATE,
+  GESTURES,
+  GESTURE_STEPS,
+  derive,
+  follow,
+  gesturePath,
+  parse,
+  serialize,
+  sphericalTurn,
+  surfaceHeight,
+  trackballTurns,
+  withAngle,
+  withCursorMove,
+  withMode,
+  withCursor,
+  withGesture,
+  withQuat,
+  withSize,
+  withT,
+  withTurn,
+  type State,
 } from '../../src/pages/arcball/state';
 import { arcballStep } from '../../src/render/arcball-control';
 import { angleAboutDeg } from '../../src/ui/quat-params';
@@ -12,7 +31,10 @@ import { maxDiff, property, unitQuat } from './helpers';
 const params = (s: string) => new URLSearchParams(s);
 const DEG = Math.PI / 180;
 const I: Quat = [0, 0, 0, 1];
-const cursor = fc.tuple(fc.double({ min: -1.5, max: 1.5, noNaN: true }), fc.double({ min: -1.5, max: 1.5, noNaN: true })) as unknown as fc.Arbitrary<Vec2>;
+const cursor = fc.tuple(
+  fc.double({ min: -1.5, max: 1.5, noNaN: true }),
+  fc.double({ min: -1.5, max: 1.5, noNaN: true }),
+) as unknown as fc.Arbitrary<Vec2>;
 
 describe('arcball page: URL state', () => {
   it('defaults with no parameters, nothing ignored: p1 on the sphere, p2 on the hyperbola', () => {
@@ -33,15 +55,30 @@ describe('arcball page: URL state', () => {
     expect(state).toEqual(DEFAULT_STATE);
   });
   it('round-trips exactly through serialize → parse after typing, sliding and dragging', () => {
-    fc.assert(fc.property(unitQuat, cursor, cursor, fc.double({ min: -360, max: 360, noNaN: true }), (q, p1, p2, deg) => {
-      const typed = withQuat(withCursor(withCursor(DEFAULT_STATE, 'p1', p1)!, 'p2', p2)!, q)!;
-      for (const s of [typed, withAngle(typed, deg), withTurn(typed, arcballStep(typed.q, p1, p2, I)), withT(withSize(withGesture(typed, 'square'), 0.7), 0.25)]) {
-        const back = parse(serialize(s));
-        expect(back.ignored).toEqual([]);
-        expect([back.state.p1, back.state.p2, back.state.q, back.state.mode, back.state.gesture, back.state.size, back.state.t])
-          .toEqual([s.p1, s.p2, s.q, s.mode, s.gesture, s.size, s.t]);
-      }
-    }), { numRuns: 200 });
+    fc.assert(
+      fc.property(unitQuat, cursor, cursor, fc.double({ min: -360, max: 360, noNaN: true }), (q, p1, p2, deg) => {
+        const typed = withQuat(withCursor(withCursor(DEFAULT_STATE, 'p1', p1)!, 'p2', p2)!, q)!;
+        for (const s of [
+          typed,
+          withAngle(typed, deg),
+          withTurn(typed, arcballStep(typed.q, p1, p2, I)),
+          withT(withSize(withGesture(typed, 'square'), 0.7), 0.25),
+        ]) {
+          const back = parse(serialize(s));
+          expect(back.ignored).toEqual([]);
+          expect([
+            back.state.p1,
+            back.state.p2,
+            back.state.q,
+            back.state.mode,
+            back.state.gesture,
+            back.state.size,
+            back.state.t,
+          ]).toEqual([s.p1, s.p2, s.q, s.mode, s.gesture, s.size, s.t]);
+        }
+      }),
+      { numRuns: 200 },
+    );
   });
   it('refuses a cursor outside ±3 and the zero quaternion (null: the field says so, the state stays)', () => {
     expect(withCursor(DEFAULT_STATE, 'p1', [3.5, 0])).toBeNull();
@@ -80,7 +117,8 @@ describe('arcball page: the projection and the slide’s algorithm', () => {
       const b = derive({ ...DEFAULT_STATE, p1, p2 }).between;
       expect(b.imageError).toBeLessThan(1e-12);
       expect(quat.equals(b.R, arcball.rotation(p1, p2), 1e-15)).toBe(true);
-      if (b.axis) expect(Math.abs(vec3.dot(b.axis, b.q1.unit)) + Math.abs(vec3.dot(b.axis, b.q2.unit))).toBeLessThan(1e-12);
+      if (b.axis)
+        expect(Math.abs(vec3.dot(b.axis, b.q1.unit)) + Math.abs(vec3.dot(b.axis, b.q2.unit))).toBeLessThan(1e-12);
       expect(Math.abs(quat.angleBetween(b.R, I) - b.angleRad)).toBeLessThan(1e-9);
     });
   });
@@ -100,7 +138,10 @@ describe('arcball page: the drift of a closed gesture', () => {
       expect(d.trackball.angleRad, gesture).toBeGreaterThan(1 * DEG);
       expect(d.spherical.angleRad, gesture).toBeLessThan(1e-12);
       const angles = d.bySize.map((s) => s.angleRad);
-      expect([...angles].sort((a, b) => a - b), gesture).toEqual(angles);
+      expect(
+        [...angles].sort((a, b) => a - b),
+        gesture,
+      ).toEqual(angles);
       expect(angles[0]).toBeLessThan(angles.at(-1)! / 4);
     }
   });
@@ -147,7 +188,13 @@ describe('arcball page: the keyboard’s cursor, as a drag', () => {
   it('ArcBall: each move composes its step; spherical: the offset since the press decides, so coming back comes back', () => {
     const start = withTurn(DEFAULT_STATE, I);
     const press = { from: [0, 0] as Vec2, q0: I };
-    const moves: Vec2[] = [[0, 0], [0.3, 0], [0.3, 0.3], [0, 0.3], [0, 0]];
+    const moves: Vec2[] = [
+      [0, 0],
+      [0.3, 0],
+      [0.3, 0.3],
+      [0, 0.3],
+      [0, 0],
+    ];
     for (const mode of ['arcball', 'spherical'] as const) {
       let s = withMode(start, mode);
       for (let i = 1; i < moves.length; i++) s = withCursorMove(s, press, moves[i - 1]!, moves[i]!);

@@ -3,8 +3,24 @@ import fc from 'fast-check';
 import * as THREE from 'three';
 import { mat3, vec3, type Vec3 } from '../../src/math';
 import {
-  DEFAULT_STATE, NEARLY, derive, digitsLost, follow, hasDirection, parse, serialize, withAngle, withAxis, withOppositeAxis, withOtherTurn,
-  withPreset, withTwist, withU, withV, wrapTurnDeg, type State,
+  DEFAULT_STATE,
+  NEARLY,
+  derive,
+  digitsLost,
+  follow,
+  hasDirection,
+  parse,
+  serialize,
+  withAngle,
+  withAxis,
+  withOppositeAxis,
+  withOtherTurn,
+  withPreset,
+  withTwist,
+  withU,
+  withV,
+  wrapTurnDeg,
+  type State,
 } from '../../src/pages/axis-angle/state';
 import { maxDiff } from './helpers';
 
@@ -19,12 +35,25 @@ const threeRotate = (v: Vec3, axis: Vec3, angleRad: number): Vec3 =>
 describe('axis-angle page: URL state', () => {
   it('defaults, round trip, and every bad parameter ignored with its reason', () => {
     expect(parse(new URLSearchParams(''))).toEqual({ state: DEFAULT_STATE, ignored: [] });
-    const s: State = { axis: [1, 1, 0], angleDeg: -123.5, v: [0.5, -2, 3], u1: [0, 2, 0], u2: [-1, 0, 0.25], twistDeg: 45, view: 'between' };
+    const s: State = {
+      axis: [1, 1, 0],
+      angleDeg: -123.5,
+      v: [0.5, -2, 3],
+      u1: [0, 2, 0],
+      u2: [-1, 0, 0.25],
+      twistDeg: 45,
+      view: 'between',
+    };
     expect(parse(serialize(s))).toEqual({ state: s, ignored: [] });
-    const bad = parse(new URLSearchParams('axis=0,0,0&angle=1,2&v=NaN,1,2&u1=0,0,0&u2=<b>x</b>&twist=1e999&view=sideways'));
+    const bad = parse(
+      new URLSearchParams('axis=0,0,0&angle=1,2&v=NaN,1,2&u1=0,0,0&u2=<b>x</b>&twist=1e999&view=sideways'),
+    );
     expect(bad.state).toEqual(DEFAULT_STATE);
     expect(bad.ignored.map((i) => i.name)).toEqual(['axis', 'angle', 'v', 'u1', 'u2', 'twist', 'view']);
-    expect(bad.ignored.filter((i) => i.reason.key === 'axisAngle.reasonZero').map((i) => i.name)).toEqual(['axis', 'u1']);
+    expect(bad.ignored.filter((i) => i.reason.key === 'axisAngle.reasonZero').map((i) => i.name)).toEqual([
+      'axis',
+      'u1',
+    ]);
   });
   it('θ beyond a turn is the same angle within [−360°, 360°]; ψ within [−180°, 180°]', () => {
     expect(parse(new URLSearchParams('angle=400&twist=190')).state).toMatchObject({ angleDeg: 40, twistDeg: -170 });
@@ -38,13 +67,23 @@ describe('axis-angle page: URL state', () => {
     const next = { ...parse(serialize(current)).state, angleDeg: 12 };
     expect(next.u1).toEqual(current.u1); // the URL keeps every digit (issue 21, item 16)
     expect(follow(current, next, new Set(['angle']))).toEqual({ ...current, angleDeg: 12 });
-    expect(follow(current, { ...next, view: 'between' }, new Set(['view', 'twist']))).toEqual({ ...current, view: 'between', twistDeg: next.twistDeg });
+    expect(follow(current, { ...next, view: 'between' }, new Set(['view', 'twist']))).toEqual({
+      ...current,
+      view: 'between',
+      twistDeg: next.twistDeg,
+    });
   });
 });
 
 describe('axis-angle page: inputs', () => {
   it('zero and non-finite vectors are refused (null: the field says why, the state stays)', () => {
-    for (const bad of [[0, 0, 0], [NaN, 1, 0], [Infinity, 0, 0], [1.7e308, 1.7e308, 0]] as Vec3[]) { // the last: finite, but its length is not
+    for (const bad of [
+      [0, 0, 0],
+      [NaN, 1, 0],
+      [Infinity, 0, 0],
+      [1.7e308, 1.7e308, 0],
+    ] as Vec3[]) {
+      // the last: finite, but its length is not
       expect(hasDirection(bad)).toBe(false);
       expect(withAxis(DEFAULT_STATE, bad)).toBeNull();
       expect(withV(DEFAULT_STATE, bad)).toBeNull();
@@ -60,7 +99,11 @@ describe('axis-angle page: inputs', () => {
     expect(d.n.length).toBeCloseTo(Math.SQRT2, 15);
     expect(maxDiff(d.n.unit, [Math.SQRT1_2, Math.SQRT1_2, 0])).toBeLessThanOrEqual(2 ** -53);
     expect(derive(DEFAULT_STATE).n.normalized).toBe(false);
-    expect(derive({ ...DEFAULT_STATE, u2: [0, 0, 3] }).between.u2).toMatchObject({ unit: [0, 0, 1], length: 3, normalized: true });
+    expect(derive({ ...DEFAULT_STATE, u2: [0, 0, 3] }).between.u2).toMatchObject({
+      unit: [0, 0, 1],
+      length: 3,
+      normalized: true,
+    });
   });
   it('the Rodrigues inputs show v’s parts, the u1/u2 inputs the rotation between them; the terms view stays', () => {
     const between = withU(DEFAULT_STATE, 'u2', [0, 1, 0])!;
@@ -73,32 +116,51 @@ describe('axis-angle page: inputs', () => {
 
 describe('axis-angle page: Rodrigues', () => {
   it('v′ = R v against three.js applyAxisAngle, by the formula, its three terms, the derivation and the matrix', () => {
-    fc.assert(fc.property(direction, finite(-360, 360), vector.filter((v) => vec3.length(v) > 0), (axis, angleDeg, v) => {
-      const d = derive({ ...DEFAULT_STATE, axis, angleDeg, v });
-      const expected = threeRotate(v, axis, angleDeg * DEG);
-      const tolerance = 1e-14 * Math.max(1, vec3.length(v)) * 8;
-      expect(maxDiff(d.vPrime, expected)).toBeLessThan(tolerance);
-      expect(maxDiff(d.termsSum, expected)).toBeLessThan(tolerance);
-      expect(maxDiff(d.Rv, expected)).toBeLessThan(tolerance);
-      expect(maxDiff(vec3.add(d.vPar, d.vPrimePerp), expected)).toBeLessThan(tolerance);
-      expect(d.rvDiff).toBeLessThan(tolerance);
-      // v = v∥ + v⊥, v∥ along n, v⊥ and n×v perpendicular to n, of the same length
-      expect(maxDiff(vec3.add(d.vPar, d.vPerp), v)).toBeLessThan(tolerance);
-      expect(Math.abs(vec3.dot(d.vPerp, d.n.unit))).toBeLessThan(tolerance);
-      expect(Math.abs(vec3.length(d.nxv) - vec3.length(d.vPerp))).toBeLessThan(tolerance);
-    }), { numRuns: 500 });
+    fc.assert(
+      fc.property(
+        direction,
+        finite(-360, 360),
+        vector.filter((v) => vec3.length(v) > 0),
+        (axis, angleDeg, v) => {
+          const d = derive({ ...DEFAULT_STATE, axis, angleDeg, v });
+          const expected = threeRotate(v, axis, angleDeg * DEG);
+          const tolerance = 1e-14 * Math.max(1, vec3.length(v)) * 8;
+          expect(maxDiff(d.vPrime, expected)).toBeLessThan(tolerance);
+          expect(maxDiff(d.termsSum, expected)).toBeLessThan(tolerance);
+          expect(maxDiff(d.Rv, expected)).toBeLessThan(tolerance);
+          expect(maxDiff(vec3.add(d.vPar, d.vPrimePerp), expected)).toBeLessThan(tolerance);
+          expect(d.rvDiff).toBeLessThan(tolerance);
+          // v = v∥ + v⊥, v∥ along n, v⊥ and n×v perpendicular to n, of the same length
+          expect(maxDiff(vec3.add(d.vPar, d.vPerp), v)).toBeLessThan(tolerance);
+          expect(Math.abs(vec3.dot(d.vPerp, d.n.unit))).toBeLessThan(tolerance);
+          expect(Math.abs(vec3.length(d.nxv) - vec3.length(d.vPerp))).toBeLessThan(tolerance);
+        },
+      ),
+      { numRuns: 500 },
+    );
   });
   it('K v = n × v, K² = n nᵀ − I, and R = cos θ I + sin θ K + (1 − cos θ) n nᵀ = I + sin θ K + (1 − cos θ) K²', () => {
-    fc.assert(fc.property(direction, finite(-360, 360), vector, (axis, angleDeg, v) => {
-      const d = derive({ ...DEFAULT_STATE, axis, angleDeg });
-      expect(maxDiff(mat3.transformVector(d.K, v), vec3.cross(d.n.unit, v))).toBeLessThan(1e-14);
-      expect(d.k2Error).toBeLessThan(1e-15);
-      expect(d.formsDiff).toBeLessThan(1e-15);
-      const I = mat3.toRows(mat3.identity());
-      const nnT = mat3.toRows(d.nnT), K = mat3.toRows(d.K);
-      const byHand = I.map((row, r) => row.map((x, c) => Math.cos(angleDeg * DEG) * x + Math.sin(angleDeg * DEG) * K[r]![c]! + (1 - Math.cos(angleDeg * DEG)) * nnT[r]![c]!));
-      expect(maxDiff(mat3.toRows(d.R), byHand)).toBeLessThan(1e-15);
-    }), { numRuns: 300 });
+    fc.assert(
+      fc.property(direction, finite(-360, 360), vector, (axis, angleDeg, v) => {
+        const d = derive({ ...DEFAULT_STATE, axis, angleDeg });
+        expect(maxDiff(mat3.transformVector(d.K, v), vec3.cross(d.n.unit, v))).toBeLessThan(1e-14);
+        expect(d.k2Error).toBeLessThan(1e-15);
+        expect(d.formsDiff).toBeLessThan(1e-15);
+        const I = mat3.toRows(mat3.identity());
+        const nnT = mat3.toRows(d.nnT),
+          K = mat3.toRows(d.K);
+        const byHand = I.map((row, r) =>
+          row.map(
+            (x, c) =>
+              Math.cos(angleDeg * DEG) * x +
+              Math.sin(angleDeg * DEG) * K[r]![c]! +
+              (1 - Math.cos(angleDeg * DEG)) * nnT[r]![c]!,
+          ),
+        );
+        expect(maxDiff(mat3.toRows(d.R), byHand)).toBeLessThan(1e-15);
+      }),
+      { numRuns: 300 },
+    );
   });
   it('the summary slide’s mix cos θ I + sin θ K + (1 − cos θ) K² is R − (1 − cos θ) I: not a rotation, except at θ = 0', () => {
     const d = derive(DEFAULT_STATE);
@@ -109,19 +171,22 @@ describe('axis-angle page: Rodrigues', () => {
     expect(derive(withAngle(DEFAULT_STATE, 0)).slideMixDet).toBe(1);
   });
   it('(n, θ), (−n, −θ) and (n, θ ± 360°) are the same rotation: the same R, the same v′', () => {
-    fc.assert(fc.property(direction, finite(-360, 360), (axis, angleDeg) => {
-      const s: State = { ...DEFAULT_STATE, axis, angleDeg };
-      const d = derive(s);
-      expect(d.oppositeDiff).toBeLessThan(1e-14);
-      expect(d.otherTurnDiff).toBeLessThan(1e-13);
-      for (const other of [withOppositeAxis(s), withOtherTurn(s)]) {
-        expect(Math.abs(other.angleDeg)).toBeLessThanOrEqual(360);
-        expect(maxDiff(derive(other).vPrime, d.vPrime)).toBeLessThan(1e-13);
-      }
-      expect(d.canonical.angleDeg).toBeGreaterThanOrEqual(0);
-      expect(d.canonical.angleDeg).toBeLessThanOrEqual(180 + 1e-9);
-      expect(maxDiff(mat3.fromAxisAngle(d.canonical.axis, d.canonical.angleDeg * DEG), d.R)).toBeLessThan(1e-13);
-    }), { numRuns: 300 });
+    fc.assert(
+      fc.property(direction, finite(-360, 360), (axis, angleDeg) => {
+        const s: State = { ...DEFAULT_STATE, axis, angleDeg };
+        const d = derive(s);
+        expect(d.oppositeDiff).toBeLessThan(1e-14);
+        expect(d.otherTurnDiff).toBeLessThan(1e-13);
+        for (const other of [withOppositeAxis(s), withOtherTurn(s)]) {
+          expect(Math.abs(other.angleDeg)).toBeLessThanOrEqual(360);
+          expect(maxDiff(derive(other).vPrime, d.vPrime)).toBeLessThan(1e-13);
+        }
+        expect(d.canonical.angleDeg).toBeGreaterThanOrEqual(0);
+        expect(d.canonical.angleDeg).toBeLessThanOrEqual(180 + 1e-9);
+        expect(maxDiff(mat3.fromAxisAngle(d.canonical.axis, d.canonical.angleDeg * DEG), d.R)).toBeLessThan(1e-13);
+      }),
+      { numRuns: 300 },
+    );
   });
   it("'θ = 0' and whole turns: the identity (v′ = v, the axis means nothing); 'θ = 180°': the half turn, v′ = 2 v∥ − v", () => {
     for (const deg of [0, 360, -360]) {
@@ -130,7 +195,9 @@ describe('axis-angle page: Rodrigues', () => {
       expect(maxDiff(d.vPrime, DEFAULT_STATE.v)).toBeLessThan(1e-15);
       expect(maxDiff(mat3.toRows(d.R), mat3.toRows(mat3.identity()))).toBeLessThan(1e-15);
       // any other axis gives the same (identity) rotation
-      expect(maxDiff(derive({ ...withAngle(DEFAULT_STATE, deg), axis: [0, 0, 1] }).vPrime, d.vPrime)).toBeLessThan(1e-15);
+      expect(maxDiff(derive({ ...withAngle(DEFAULT_STATE, deg), axis: [0, 0, 1] }).vPrime, d.vPrime)).toBeLessThan(
+        1e-15,
+      );
     }
     for (const deg of [180, -180]) {
       const d = derive(withAngle(DEFAULT_STATE, deg));
@@ -190,18 +257,27 @@ describe('axis-angle page: rotation between two vectors', () => {
     expect(b.acosLost).toBe(0); // an ordinary angle: arccos is correctly rounded, nothing is lost
   });
   it('the twist: for any ψ the image of u1 stays on u2, while the object’s frame turns about u2', () => {
-    fc.assert(fc.property(direction, direction, finite(-180, 180), (u1, u2, twistDeg) => {
-      const b = at(u1, u2, twistDeg);
-      expect(b.imageError).toBeLessThan(1e-14);
-      expect(maxDiff(b.image, vec3.normalize(u2))).toBeLessThan(1e-14);
-      expect(mat3.isRotation(b.R, 1e-13)).toBe(true);
-      // the frame at ψ is the frame at 0 turned by ψ about u2
-      const untwisted = at(u1, u2, 0);
-      expect(b.frameAxis.index).toBe(untwisted.frameAxis.index);
-      expect(maxDiff(b.frameAxis.image, mat3.transformVector(mat3.fromAxisAngle(u2, twistDeg * DEG), untwisted.frameAxis.image))).toBeLessThan(1e-13);
-    }), { numRuns: 300 });
+    fc.assert(
+      fc.property(direction, direction, finite(-180, 180), (u1, u2, twistDeg) => {
+        const b = at(u1, u2, twistDeg);
+        expect(b.imageError).toBeLessThan(1e-14);
+        expect(maxDiff(b.image, vec3.normalize(u2))).toBeLessThan(1e-14);
+        expect(mat3.isRotation(b.R, 1e-13)).toBe(true);
+        // the frame at ψ is the frame at 0 turned by ψ about u2
+        const untwisted = at(u1, u2, 0);
+        expect(b.frameAxis.index).toBe(untwisted.frameAxis.index);
+        expect(
+          maxDiff(
+            b.frameAxis.image,
+            mat3.transformVector(mat3.fromAxisAngle(u2, twistDeg * DEG), untwisted.frameAxis.image),
+          ),
+        ).toBeLessThan(1e-13);
+      }),
+      { numRuns: 300 },
+    );
     // u1 = x: the frame's y′ is shown; the smallest rotation to y takes it to −x, the twist of 90° about y on to z
-    const untwisted = at([1, 0, 0], [0, 1, 0]), turned = at([1, 0, 0], [0, 1, 0], 90);
+    const untwisted = at([1, 0, 0], [0, 1, 0]),
+      turned = at([1, 0, 0], [0, 1, 0], 90);
     expect(turned.frameAxis.index).toBe(1);
     expect(maxDiff(untwisted.frameAxis.image, [-1, 0, 0])).toBeLessThan(1e-15);
     expect(maxDiff(turned.frameAxis.image, [0, 0, 1])).toBeLessThan(1e-15);
@@ -216,23 +292,30 @@ describe('axis-angle page: rotation between two vectors', () => {
     expect(b.axesCircle).toBeNull();
   });
   it("'u1 = −u2': θ = 180° about an axis perpendicular to u1, picked on the drawn circle of possible axes", () => {
-    fc.assert(fc.property(direction, (u) => {
-      const s = withPreset({ ...DEFAULT_STATE, u1: u }, 'opposite');
-      const b = derive(s).between;
-      expect(b.case).toBe('opposite');
-      expect(b.angleRad).toBe(Math.PI);
-      expect(b.slideAxis).toBeNull();
-      const a = vec3.normalize(u);
-      expect(Math.abs(vec3.dot(b.axis, a))).toBeLessThan(1e-15);
-      expect(b.axesCircle).not.toBeNull();
-      for (const p of b.axesCircle!) {
-        expect(Math.abs(vec3.dot(p, a))).toBeLessThan(1e-15);
-        expect(vec3.length(p)).toBeCloseTo(1, 15);
-      }
-      // the picked axis is on that circle, and the rotation takes u1 to u2
-      expect(Math.min(...b.axesCircle!.map((p) => Math.min(vec3.length(vec3.sub(p, b.axis)), vec3.length(vec3.add(p, b.axis)))))).toBeLessThan(1e-15);
-      expect(b.imageError).toBeLessThan(1e-15);
-    }), { numRuns: 200 });
+    fc.assert(
+      fc.property(direction, (u) => {
+        const s = withPreset({ ...DEFAULT_STATE, u1: u }, 'opposite');
+        const b = derive(s).between;
+        expect(b.case).toBe('opposite');
+        expect(b.angleRad).toBe(Math.PI);
+        expect(b.slideAxis).toBeNull();
+        const a = vec3.normalize(u);
+        expect(Math.abs(vec3.dot(b.axis, a))).toBeLessThan(1e-15);
+        expect(b.axesCircle).not.toBeNull();
+        for (const p of b.axesCircle!) {
+          expect(Math.abs(vec3.dot(p, a))).toBeLessThan(1e-15);
+          expect(vec3.length(p)).toBeCloseTo(1, 15);
+        }
+        // the picked axis is on that circle, and the rotation takes u1 to u2
+        expect(
+          Math.min(
+            ...b.axesCircle!.map((p) => Math.min(vec3.length(vec3.sub(p, b.axis)), vec3.length(vec3.add(p, b.axis)))),
+          ),
+        ).toBeLessThan(1e-15);
+        expect(b.imageError).toBeLessThan(1e-15);
+      }),
+      { numRuns: 200 },
+    );
   });
   it("'nearly opposite': θ a hair below 180°, the axis from the tiny cross product, the circle of axes shown", () => {
     const b = derive(withPreset(DEFAULT_STATE, 'nearlyOpposite')).between;

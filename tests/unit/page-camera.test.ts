@@ -3,8 +3,21 @@ import fc from 'fast-check';
 import * as THREE from 'three';
 import { camera, mat4, vec3, type Vec3 } from '../../src/math';
 import {
-  DEFAULT_STATE, MODEL_FRONT, anglesOf, derive, follow, lookAtCamera, parse, serialize, sphericalCamera, withLookAt, withMode, withP, withPreset,
-  withSpherical, type State,
+  DEFAULT_STATE,
+  MODEL_FRONT,
+  anglesOf,
+  derive,
+  follow,
+  lookAtCamera,
+  parse,
+  serialize,
+  sphericalCamera,
+  withLookAt,
+  withMode,
+  withP,
+  withPreset,
+  withSpherical,
+  type State,
 } from '../../src/pages/camera/state';
 import { maxDiff } from './helpers';
 
@@ -14,22 +27,59 @@ const vector = fc.tuple(finite(-5, 5), finite(-5, 5), finite(-5, 5)) as fc.Arbit
 /** A look-at camera that exists: eye ≠ target, up not along the view direction. */
 const lookAtInputs = fc.tuple(vector, vector, vector).filter(([eye, target, up]) => {
   const d = vec3.sub(eye, target);
-  return vec3.length(d) > 1e-2 && vec3.length(up) > 1e-2 && vec3.length(vec3.cross(up, d)) > 1e-2 * vec3.length(up) * vec3.length(d);
+  return (
+    vec3.length(d) > 1e-2 &&
+    vec3.length(up) > 1e-2 &&
+    vec3.length(vec3.cross(up, d)) > 1e-2 * vec3.length(up) * vec3.length(d)
+  );
 });
-const lookAtState = (eye: Vec3, target: Vec3, up: Vec3): State => ({ ...DEFAULT_STATE, mode: 'lookat', eye, target, up });
+const lookAtState = (eye: Vec3, target: Vec3, up: Vec3): State => ({
+  ...DEFAULT_STATE,
+  mode: 'lookat',
+  eye,
+  target,
+  up,
+});
 
 describe('camera page: URL state', () => {
   it('defaults, round trip in each mode, and every bad parameter ignored with its reason', () => {
     expect(parse(new URLSearchParams(''))).toEqual({ state: DEFAULT_STATE, ignored: [] });
-    const lookat: State = { ...DEFAULT_STATE, mode: 'lookat', eye: [1, 2, 3], target: [0.5, 0, -1], up: [0, 0, 1], p: [1, -1, 2] };
-    const roll: State = { ...DEFAULT_STATE, mode: 'roll', thetaDeg: -120, phiDeg: 30, radius: 4.5, rollDeg: 25, target: [0, 1, 0] };
+    const lookat: State = {
+      ...DEFAULT_STATE,
+      mode: 'lookat',
+      eye: [1, 2, 3],
+      target: [0.5, 0, -1],
+      up: [0, 0, 1],
+      p: [1, -1, 2],
+    };
+    const roll: State = {
+      ...DEFAULT_STATE,
+      mode: 'roll',
+      thetaDeg: -120,
+      phiDeg: 30,
+      radius: 4.5,
+      rollDeg: 25,
+      target: [0, 1, 0],
+    };
     for (const s of [DEFAULT_STATE, lookat, roll]) expect(parse(serialize(s))).toEqual({ state: s, ignored: [] });
     // only the mode's own inputs are written: nothing stale from another mode
     expect([...serialize(lookat).keys()]).toEqual(['mode', 'eye', 'target', 'up', 'p']);
     expect([...serialize(DEFAULT_STATE).keys()]).toEqual(['mode', 'theta', 'phi', 'radius', 'target', 'p']);
-    const bad = parse(new URLSearchParams('mode=orbit&eye=1,2&target=NaN,0,0&up=<b>&p=1e999,0,0&theta=1,2&phi=200&roll=x&radius=0'));
+    const bad = parse(
+      new URLSearchParams('mode=orbit&eye=1,2&target=NaN,0,0&up=<b>&p=1e999,0,0&theta=1,2&phi=200&roll=x&radius=0'),
+    );
     expect(bad.state).toEqual(DEFAULT_STATE);
-    expect(bad.ignored.map((i) => i.name)).toEqual(['mode', 'eye', 'target', 'up', 'p', 'theta', 'phi', 'roll', 'radius']);
+    expect(bad.ignored.map((i) => i.name)).toEqual([
+      'mode',
+      'eye',
+      'target',
+      'up',
+      'p',
+      'theta',
+      'phi',
+      'roll',
+      'radius',
+    ]);
   });
   it('the mode follows the parameters named when it is not: eye or up → look-at, roll → roll', () => {
     expect(parse(new URLSearchParams('eye=1,2,3')).state.mode).toBe('lookat');
@@ -41,7 +91,10 @@ describe('camera page: URL state', () => {
   it('a refused look-at camera in the URL: the parameters named given back their defaults, with camera.lookAt’s message', () => {
     const same = parse(new URLSearchParams('eye=1,1,1&target=1,1,1'));
     expect(same.ignored.map((i) => i.name)).toEqual(['eye']);
-    expect(same.ignored[0]!.reason).toEqual({ key: 'camera.reasonCamera', vars: { why: 'The camera cannot look at its own position: eye and target must differ.' } });
+    expect(same.ignored[0]!.reason).toEqual({
+      key: 'camera.reasonCamera',
+      vars: { why: 'The camera cannot look at its own position: eye and target must differ.' },
+    });
     expect(same.state).toMatchObject({ eye: DEFAULT_STATE.eye, target: [1, 1, 1] });
     const parallel = parse(new URLSearchParams('eye=5,0,0&up=3,0,0'));
     expect(parallel.ignored.map((i) => i.name)).toEqual(['up']);
@@ -75,42 +128,55 @@ describe('camera page: URL state', () => {
 
 describe('camera page: the camera', () => {
   it('Cam · View = I and View · Cam = I for random cameras, and View is three.js’s view matrix', () => {
-    fc.assert(fc.property(lookAtInputs, ([eye, target, up]) => {
-      const d = derive(lookAtState(eye, target, up));
-      expect(d.camViewError).toBeLessThan(1e-13 * Math.max(1, vec3.length(eye)));
-      expect(d.viewCamError).toBeLessThan(1e-13 * Math.max(1, vec3.length(eye)));
-      // three.js as the oracle: a camera at eye looking at target with up; its matrixWorldInverse
-      const c = new THREE.PerspectiveCamera();
-      c.position.set(...eye);
-      c.up.set(...up);
-      c.lookAt(...target);
-      c.updateMatrixWorld();
-      const threeView = mat4.fromColumnMajor(c.matrixWorldInverse.elements);
-      expect(maxDiff(d.camera.View, threeView)).toBeLessThan(1e-5 * Math.max(1, vec3.length(eye))); // three.js: float32 quaternion
-    }), { numRuns: 200 });
+    fc.assert(
+      fc.property(lookAtInputs, ([eye, target, up]) => {
+        const d = derive(lookAtState(eye, target, up));
+        expect(d.camViewError).toBeLessThan(1e-13 * Math.max(1, vec3.length(eye)));
+        expect(d.viewCamError).toBeLessThan(1e-13 * Math.max(1, vec3.length(eye)));
+        // three.js as the oracle: a camera at eye looking at target with up; its matrixWorldInverse
+        const c = new THREE.PerspectiveCamera();
+        c.position.set(...eye);
+        c.up.set(...up);
+        c.lookAt(...target);
+        c.updateMatrixWorld();
+        const threeView = mat4.fromColumnMajor(c.matrixWorldInverse.elements);
+        expect(maxDiff(d.camera.View, threeView)).toBeLessThan(1e-5 * Math.max(1, vec3.length(eye))); // three.js: float32 quaternion
+      }),
+      { numRuns: 200 },
+    );
   });
   it('the lecture’s four identities: Cam × eᵢ = right, up, back, eye and View × (right, up, back, eye) = eᵢ', () => {
-    fc.assert(fc.property(lookAtInputs, ([eye, target, up]) => {
-      const d = derive(lookAtState(eye, target, up));
-      const c = d.camera;
-      expect(maxDiff(d.camColumns[0]!, [...c.right, 0])).toBe(0);
-      expect(maxDiff(d.camColumns[3]!, [...c.eye, 1])).toBe(0);
-      expect(maxDiff(d.viewOfFrame[3]!, [0, 0, 0, 1])).toBeLessThan(1e-13 * Math.max(1, vec3.length(eye)));
-      expect(d.identitiesError).toBeLessThan(1e-13 * Math.max(1, vec3.length(eye)));
-      // the frame: orthonormal, right-handed, back away from the target
-      expect(vec3.dot(vec3.cross(c.right, c.up), c.back)).toBeCloseTo(1, 12);
-      expect(vec3.dot(c.back, vec3.sub(eye, target))).toBeGreaterThan(0);
-    }), { numRuns: 200 });
+    fc.assert(
+      fc.property(lookAtInputs, ([eye, target, up]) => {
+        const d = derive(lookAtState(eye, target, up));
+        const c = d.camera;
+        expect(maxDiff(d.camColumns[0]!, [...c.right, 0])).toBe(0);
+        expect(maxDiff(d.camColumns[3]!, [...c.eye, 1])).toBe(0);
+        expect(maxDiff(d.viewOfFrame[3]!, [0, 0, 0, 1])).toBeLessThan(1e-13 * Math.max(1, vec3.length(eye)));
+        expect(d.identitiesError).toBeLessThan(1e-13 * Math.max(1, vec3.length(eye)));
+        // the frame: orthonormal, right-handed, back away from the target
+        expect(vec3.dot(vec3.cross(c.right, c.up), c.back)).toBeCloseTo(1, 12);
+        expect(vec3.dot(c.back, vec3.sub(eye, target))).toBeGreaterThan(0);
+      }),
+      { numRuns: 200 },
+    );
   });
   it('p in view coordinates: its components along right, up, back from the eye, and Cam takes it back to p', () => {
-    fc.assert(fc.property(lookAtInputs, vector, ([eye, target, up], p) => {
-      const d = derive({ ...lookAtState(eye, target, up), p });
-      const rel = vec3.sub(p, eye);
-      const expected: Vec3 = [vec3.dot(rel, d.camera.right), vec3.dot(rel, d.camera.up), vec3.dot(rel, d.camera.back)];
-      const scale = Math.max(1, vec3.length(eye), vec3.length(p));
-      expect(maxDiff(d.pView, expected)).toBeLessThan(1e-13 * scale);
-      expect(maxDiff(d.pBack, p)).toBeLessThan(1e-13 * scale);
-    }), { numRuns: 200 });
+    fc.assert(
+      fc.property(lookAtInputs, vector, ([eye, target, up], p) => {
+        const d = derive({ ...lookAtState(eye, target, up), p });
+        const rel = vec3.sub(p, eye);
+        const expected: Vec3 = [
+          vec3.dot(rel, d.camera.right),
+          vec3.dot(rel, d.camera.up),
+          vec3.dot(rel, d.camera.back),
+        ];
+        const scale = Math.max(1, vec3.length(eye), vec3.length(p));
+        expect(maxDiff(d.pView, expected)).toBeLessThan(1e-13 * scale);
+        expect(maxDiff(d.pBack, p)).toBeLessThan(1e-13 * scale);
+      }),
+      { numRuns: 200 },
+    );
     // the target is straight ahead, on −z at the distance
     const d = derive({ ...DEFAULT_STATE, p: [0, 0, 0] });
     expect(maxDiff(d.pView, [0, 0, -DEFAULT_STATE.radius])).toBeLessThan(1e-14);
@@ -120,20 +186,25 @@ describe('camera page: the camera', () => {
     const s = sphericalCamera(90, 90, 2, [1, 0, 0], 0);
     expect(maxDiff(s.camera.eye, [3, 0, 0])).toBeLessThan(1e-15);
     expect(maxDiff(s.camera.up, [0, 1, 0])).toBeLessThan(1e-15);
-    fc.assert(fc.property(finite(-180, 180), finite(1, 179), finite(1.5, 8), vector, (theta, phi, radius, target) => {
-      const c = sphericalCamera(theta, phi, radius, target, 0);
-      expect(maxDiff(c.camera.eye, camera.spherical(theta * DEG, phi * DEG, radius, target))).toBe(0);
-      // the same camera as camera.lookAt(eye, target, y): the hint only matters at the poles
-      const naive = lookAtCamera(c.camera.eye, target, [0, 1, 0]);
-      expect(naive.ok && maxDiff(naive.camera.View, c.camera.View)).toBeLessThan(1e-9 * Math.max(1, vec3.length(target)));
-      expect(c.refusal).toBeNull();
-      // and θ, φ, radius, roll read back from the camera
-      const back = anglesOf(c.camera, 0);
-      expect(back.thetaDeg).toBeCloseTo(theta, 8);
-      expect(back.phiDeg).toBeCloseTo(phi, 8);
-      expect(back.radius).toBeCloseTo(radius, 10);
-      expect(back.rollDeg).toBeCloseTo(0, 8);
-    }), { numRuns: 200 });
+    fc.assert(
+      fc.property(finite(-180, 180), finite(1, 179), finite(1.5, 8), vector, (theta, phi, radius, target) => {
+        const c = sphericalCamera(theta, phi, radius, target, 0);
+        expect(maxDiff(c.camera.eye, camera.spherical(theta * DEG, phi * DEG, radius, target))).toBe(0);
+        // the same camera as camera.lookAt(eye, target, y): the hint only matters at the poles
+        const naive = lookAtCamera(c.camera.eye, target, [0, 1, 0]);
+        expect(naive.ok && maxDiff(naive.camera.View, c.camera.View)).toBeLessThan(
+          1e-9 * Math.max(1, vec3.length(target)),
+        );
+        expect(c.refusal).toBeNull();
+        // and θ, φ, radius, roll read back from the camera
+        const back = anglesOf(c.camera, 0);
+        expect(back.thetaDeg).toBeCloseTo(theta, 8);
+        expect(back.phiDeg).toBeCloseTo(phi, 8);
+        expect(back.radius).toBeCloseTo(radius, 10);
+        expect(back.rollDeg).toBeCloseTo(0, 8);
+      }),
+      { numRuns: 200 },
+    );
   });
   it('at the poles up = y is along the view direction: camera.lookAt refuses it, the picture is the limit φ → 0⁺ and θ spins it', () => {
     const pole = derive({ ...DEFAULT_STATE, phiDeg: 0, thetaDeg: 0 });
@@ -164,10 +235,13 @@ describe('camera page: the spherical camera is stuck, the roll frees it', () => 
     const front = derive(withPreset(DEFAULT_STATE, 'front'));
     expect(front.modelTiltDeg).toBeCloseTo(-35, 10);
     expect(maxDiff(vec3.normalize(front.camera.back), MODEL_FRONT)).toBeLessThan(1e-12);
-    for (const dTheta of [-20, -5, 5, 20]) for (const dPhi of [-20, 0, 20]) {
-      const s = withPreset(DEFAULT_STATE, 'front');
-      expect(Math.abs(derive({ ...s, thetaDeg: s.thetaDeg + dTheta, phiDeg: s.phiDeg + dPhi }).modelTiltDeg!)).toBeGreaterThan(10);
-    }
+    for (const dTheta of [-20, -5, 5, 20])
+      for (const dPhi of [-20, 0, 20]) {
+        const s = withPreset(DEFAULT_STATE, 'front');
+        expect(
+          Math.abs(derive({ ...s, thetaDeg: s.thetaDeg + dTheta, phiDeg: s.phiDeg + dPhi }).modelTiltDeg!),
+        ).toBeGreaterThan(10);
+      }
     const upright = withPreset(DEFAULT_STATE, 'upright');
     expect(upright.mode).toBe('roll');
     expect(upright.rollDeg).toBeCloseTo(35, 10);
@@ -183,9 +257,17 @@ describe('camera page: inputs', () => {
     const s = DEFAULT_STATE;
     const eye = derive(s).camera.eye;
     const answers = [
-      withLookAt(s, { eye: s.target }), withLookAt(s, { up: [0, 0, 0] }), withLookAt(s, { up: vec3.sub(eye, s.target) }), withLookAt(s, { eye: [NaN, 0, 0] }),
+      withLookAt(s, { eye: s.target }),
+      withLookAt(s, { up: [0, 0, 0] }),
+      withLookAt(s, { up: vec3.sub(eye, s.target) }),
+      withLookAt(s, { eye: [NaN, 0, 0] }),
     ];
-    expect(answers.map((a) => (a.ok ? 'ok' : a.problem))).toEqual(['sameEyeTarget', 'zeroUp', 'upParallel', 'nonFinite']);
+    expect(answers.map((a) => (a.ok ? 'ok' : a.problem))).toEqual([
+      'sameEyeTarget',
+      'zeroUp',
+      'upParallel',
+      'nonFinite',
+    ]);
     expect(answers.map((a) => !a.ok && a.message)).toEqual([
       'The camera cannot look at its own position: eye and target must differ.',
       'The up vector (0, 0, 0) is parallel to the view direction: choose an up that is not.',

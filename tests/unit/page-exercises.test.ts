@@ -1,6 +1,16 @@
 import { describe, expect, it } from 'vitest';
 import { EXERCISES, ORDER } from '../../src/exercises';
-import { DEFAULT_STATE, derive, MAX_SEED, nextSeed, PARTS, parse, serialize, sheetQuery, type State } from '../../src/pages/exercises/state';
+import {
+  DEFAULT_STATE,
+  derive,
+  MAX_SEED,
+  nextSeed,
+  PARTS,
+  parse,
+  serialize,
+  sheetQuery,
+  type State,
+} from '../../src/pages/exercises/state';
 import { parseReportingUnknown } from '../../src/ui/page';
 
 const read = (query: string) => parseReportingUnknown(parse, new URLSearchParams(query));
@@ -28,16 +38,22 @@ describe('exercises page state', () => {
   it('unknown ids are reported by name, and the list is shown', () => {
     const ex = read('ex=no-such<b>thing</b>');
     expect(ex.state).toEqual(DEFAULT_STATE);
-    expect(ex.ignored).toEqual([{ name: 'ex', reason: { key: 'exercises.reasonUnknownIds', vars: { ids: '“no-such<b>thing</b>”' } } }]);
+    expect(ex.ignored).toEqual([
+      { name: 'ex', reason: { key: 'exercises.reasonUnknownIds', vars: { ids: '“no-such<b>thing</b>”' } } },
+    ]);
     const sheet = read('sheet=nope,nada');
     expect(sheet.state.sheet).toBeNull();
-    expect(sheet.ignored).toEqual([{ name: 'sheet', reason: { key: 'exercises.reasonUnknownIds', vars: { ids: '“nope”, “nada”' } } }]);
+    expect(sheet.ignored).toEqual([
+      { name: 'sheet', reason: { key: 'exercises.reasonUnknownIds', vars: { ids: '“nope”, “nada”' } } },
+    ]);
     expect(derive(sheet.state).mode).toBe('list');
   });
   it('a sheet with some unknown ids keeps the others and names the rest', () => {
     const { state, ignored } = read(`sheet=${A},typo,${B}`);
     expect(state.sheet).toEqual([A, B]);
-    expect(ignored).toEqual([{ name: 'sheet', reason: { key: 'exercises.reasonSomeUnknown', vars: { ids: '“typo”' } } }]);
+    expect(ignored).toEqual([
+      { name: 'sheet', reason: { key: 'exercises.reasonSomeUnknown', vars: { ids: '“typo”' } } },
+    ]);
   });
   it('a repeated id appears once on the sheet, and says so: every count is of the same exercises', () => {
     const { state, ignored } = read(`sheet=${A},typo,${A},${B}`);
@@ -52,9 +68,15 @@ describe('exercises page state', () => {
     for (const seed of ['0', '-3', '1.5', 'abc', '', String(MAX_SEED + 1), '1e3']) {
       const { state, ignored } = read(`ex=${A}&seed=${seed}`);
       expect(state.seed, seed).toBe(1);
-      expect(ignored.map((i) => i.name), seed).toEqual(['seed']);
+      expect(
+        ignored.map((i) => i.name),
+        seed,
+      ).toEqual(['seed']);
     }
-    expect(read('print=1')).toEqual({ state: DEFAULT_STATE, ignored: [{ name: 'print', reason: { key: 'exercises.reasonPrintAlone' } }] });
+    expect(read('print=1')).toEqual({
+      state: DEFAULT_STATE,
+      ignored: [{ name: 'print', reason: { key: 'exercises.reasonPrintAlone' } }],
+    });
     expect(read('print=yes').ignored.map((i) => i.name)).toEqual(['print']);
     const both = read(`ex=${A}&sheet=${B}`);
     expect(both.state.sheet).toEqual([B]);
@@ -65,8 +87,12 @@ describe('exercises page state', () => {
   });
   it('round trip: serialize then parse gives the same state, with nothing ignored', () => {
     const states: State[] = [
-      DEFAULT_STATE, { ...DEFAULT_STATE, seed: 5 }, { ex: B, sheet: null, seed: 1, print: false }, { ex: A, sheet: null, seed: 99, print: true },
-      { ex: null, sheet: [C, A, B], seed: 3, print: false }, { ex: null, sheet: [B], seed: MAX_SEED, print: true },
+      DEFAULT_STATE,
+      { ...DEFAULT_STATE, seed: 5 },
+      { ex: B, sheet: null, seed: 1, print: false },
+      { ex: A, sheet: null, seed: 99, print: true },
+      { ex: null, sheet: [C, A, B], seed: 3, print: false },
+      { ex: null, sheet: [B], seed: MAX_SEED, print: true },
     ];
     for (const s of states) expect(read(serialize(s).toString())).toEqual({ state: s, ignored: [] });
     expect(serialize({ ex: A, sheet: null, seed: 1, print: false }).toString()).toBe(`ex=${A}&seed=1`); // a link to exactly this instance

@@ -2,12 +2,33 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { euler, mat3, quat, type Vec3 } from '../../src/math';
 import { toRad } from '../../src/ui/euler-params';
-import { DEFAULT_STATE, METHODS, PRESETS, SAMPLES, TIP, derive, follow, parse, quatArc, serialize, withConvention, withFromAngle, withEndTurned, withPreset, withTo, type State } from '../../src/pages/interpolation/state';
+import {
+  DEFAULT_STATE,
+  METHODS,
+  PRESETS,
+  SAMPLES,
+  TIP,
+  derive,
+  follow,
+  parse,
+  quatArc,
+  serialize,
+  withConvention,
+  withFromAngle,
+  withEndTurned,
+  withPreset,
+  withTo,
+  type State,
+} from '../../src/pages/interpolation/state';
 import { maxDiff, quatDiff } from './helpers';
 
 const DEG = Math.PI / 180;
 const state = (s: Partial<State>): State => ({ ...DEFAULT_STATE, ...s });
-const anglesDeg = fc.tuple(fc.double({ min: -180, max: 180, noNaN: true }), fc.double({ min: -89, max: 89, noNaN: true }), fc.double({ min: -180, max: 180, noNaN: true }));
+const anglesDeg = fc.tuple(
+  fc.double({ min: -180, max: 180, noNaN: true }),
+  fc.double({ min: -89, max: 89, noNaN: true }),
+  fc.double({ min: -180, max: 180, noNaN: true }),
+);
 
 describe('interpolation page: URL state', () => {
   it('defaults, round trip, garbage ignored with a reason', () => {
@@ -35,7 +56,10 @@ describe('interpolation page: URL state', () => {
 describe('interpolation page: transitions', () => {
   it('a convention keeps both orientations; the typed ends are kept as typed', () => {
     const s = withConvention(DEFAULT_STATE, 'zxz');
-    for (const [a, b] of [[s.fromDeg, DEFAULT_STATE.fromDeg], [s.toDeg, DEFAULT_STATE.toDeg]] as const) {
+    for (const [a, b] of [
+      [s.fromDeg, DEFAULT_STATE.fromDeg],
+      [s.toDeg, DEFAULT_STATE.toDeg],
+    ] as const) {
       expect(quatDiff(quat.fromEuler(toRad(a), 'zxz'), quat.fromEuler(toRad(b), 'XYZ'))).toBeLessThan(1e-12);
     }
     expect(withTo(DEFAULT_STATE, [10, 20, 30])).toEqual({ ...DEFAULT_STATE, toDeg: [10, 20, 30] });
@@ -49,16 +73,23 @@ describe('interpolation page: transitions', () => {
     expect(follow(current, next, new Set(['t']))).toEqual(next);
     const conv = follow(current, { ...current, convention: 'ZYX' }, new Set(['conv']));
     expect(conv).toEqual(withConvention(current, 'ZYX'));
-    expect(follow(current, { ...current, convention: 'ZYX', toDeg: [1, 2, 3] }, new Set(['conv', 'to'])).toDeg).toEqual([1, 2, 3]);
+    expect(follow(current, { ...current, convention: 'ZYX', toDeg: [1, 2, 3] }, new Set(['conv', 'to'])).toDeg).toEqual(
+      [1, 2, 3],
+    );
   });
   it('presets are named states', () => {
-    expect(withPreset(state({ t: 0.1 }), 'opposite')).toEqual({ ...PRESETS.opposite, fromDeg: [...PRESETS.opposite.fromDeg], toDeg: [...PRESETS.opposite.toDeg] });
+    expect(withPreset(state({ t: 0.1 }), 'opposite')).toEqual({
+      ...PRESETS.opposite,
+      fromDeg: [...PRESETS.opposite.fromDeg],
+      toDeg: [...PRESETS.opposite.toDeg],
+    });
   });
 });
 
 describe('interpolation page: derive', () => {
   it('scrubbing t recomputes only what depends on t: the curves and the ends are reused', () => {
-    const a = derive(state({ t: 0.2 })), b = derive(state({ t: 0.7 }));
+    const a = derive(state({ t: 0.2 })),
+      b = derive(state({ t: 0.7 }));
     expect(b.curves).toBe(a.curves);
     expect(b.ends).toBe(a.ends);
     expect(b.at.points.slerp).not.toEqual(a.at.points.slerp);
@@ -67,55 +98,85 @@ describe('interpolation page: derive', () => {
   });
 
   it('each method is the math module’s, and all four start at R1 and end at R2', () => {
-    fc.assert(fc.property(anglesDeg, anglesDeg, fc.double({ min: 0, max: 1, noNaN: true }), fc.boolean(), (from, to, t, shortest) => {
-      const s = state({ fromDeg: from, toDeg: to, t, shortest });
-      const d = derive(s);
-      const q1 = quat.fromEuler(toRad(from), 'XYZ'), q2 = quat.fromEuler(toRad(to), 'XYZ');
-      const R1 = mat3.fromQuat(q1), R2 = mat3.fromQuat(q2);
-      expect(maxDiff(d.at.M, mat3.lerp(R1, R2, t))).toBeLessThan(1e-14);
-      expect(maxDiff(d.at.q.slerp, quat.slerp(q1, q2, t, shortest))).toBeLessThan(1e-14);
-      expect(quatDiff(d.at.q.euler!, quat.fromEuler(euler.lerp(toRad(from), toRad(to), t), 'XYZ'))).toBeLessThan(1e-14);
-      if (d.at.q.lerp) expect(maxDiff(d.at.q.lerp, quat.nlerp(q1, q2, t, shortest))).toBeLessThan(1e-14);
-      for (const [k, R] of [[0, R1], [SAMPLES, R2]] as const) {
-        expect(maxDiff(d.curves.paths.matrix[k], mat3.transformVector(R, TIP))).toBeLessThan(1e-12);
-        for (const m of METHODS) expect(maxDiff(d.curves.paths[m][k], mat3.transformVector(R, TIP))).toBeLessThan(1e-9);
-      }
-    }), { numRuns: 100 });
+    fc.assert(
+      fc.property(
+        anglesDeg,
+        anglesDeg,
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        fc.boolean(),
+        (from, to, t, shortest) => {
+          const s = state({ fromDeg: from, toDeg: to, t, shortest });
+          const d = derive(s);
+          const q1 = quat.fromEuler(toRad(from), 'XYZ'),
+            q2 = quat.fromEuler(toRad(to), 'XYZ');
+          const R1 = mat3.fromQuat(q1),
+            R2 = mat3.fromQuat(q2);
+          expect(maxDiff(d.at.M, mat3.lerp(R1, R2, t))).toBeLessThan(1e-14);
+          expect(maxDiff(d.at.q.slerp, quat.slerp(q1, q2, t, shortest))).toBeLessThan(1e-14);
+          expect(quatDiff(d.at.q.euler!, quat.fromEuler(euler.lerp(toRad(from), toRad(to), t), 'XYZ'))).toBeLessThan(
+            1e-14,
+          );
+          if (d.at.q.lerp) expect(maxDiff(d.at.q.lerp, quat.nlerp(q1, q2, t, shortest))).toBeLessThan(1e-14);
+          for (const [k, R] of [
+            [0, R1],
+            [SAMPLES, R2],
+          ] as const) {
+            expect(maxDiff(d.curves.paths.matrix[k], mat3.transformVector(R, TIP))).toBeLessThan(1e-12);
+            for (const m of METHODS)
+              expect(maxDiff(d.curves.paths[m][k], mat3.transformVector(R, TIP))).toBeLessThan(1e-9);
+          }
+        },
+      ),
+      { numRuns: 100 },
+    );
   });
 
   it('SLERP’s angular speed is constant, θ per unit of t (θ the angle between the ends); its angle from the start is tθ', () => {
-    fc.assert(fc.property(anglesDeg, anglesDeg, (from, to) => {
-      const d = derive(state({ fromDeg: from, toDeg: to }));
-      const theta = d.ends.thetaDeg;
-      for (const v of d.curves.speedDeg.slerp) expect(Math.abs(v! - theta)).toBeLessThan(1e-4 * Math.max(1, theta));
-      d.curves.angleDeg.slerp.forEach((a, i) => expect(Math.abs(a! - (i / SAMPLES) * theta)).toBeLessThan(1e-9));
-      expect(d.curves.totalTurnDeg.slerp).toBeCloseTo(theta, 8);
-    }), { numRuns: 50 });
+    fc.assert(
+      fc.property(anglesDeg, anglesDeg, (from, to) => {
+        const d = derive(state({ fromDeg: from, toDeg: to }));
+        const theta = d.ends.thetaDeg;
+        for (const v of d.curves.speedDeg.slerp) expect(Math.abs(v! - theta)).toBeLessThan(1e-4 * Math.max(1, theta));
+        d.curves.angleDeg.slerp.forEach((a, i) => expect(Math.abs(a! - (i / SAMPLES) * theta)).toBeLessThan(1e-9));
+        expect(d.curves.totalTurnDeg.slerp).toBeCloseTo(theta, 8);
+      }),
+      { numRuns: 50 },
+    );
   });
 
   it('LERP’s speed follows the closed form 2 sin Ω / ((1 − t)² + 2t(1 − t) cos Ω + t²): faster in the middle by 1/cos²(Ω/2)', () => {
-    fc.assert(fc.property(anglesDeg, anglesDeg, fc.boolean(), (from, to, shortest) => {
-      const d = derive(state({ fromDeg: from, toDeg: to, shortest }));
-      const omega = d.ends.omegaRad;
-      fc.pre(omega > 0.05 && omega < Math.PI - 0.05);
-      const closed = (t: number) => (2 * Math.sin(omega)) / ((1 - t) ** 2 + 2 * t * (1 - t) * Math.cos(omega) + t ** 2) / DEG;
-      d.curves.speedDeg.lerp.forEach((v, i) => expect(Math.abs(v! - closed(i / SAMPLES)) / closed(i / SAMPLES)).toBeLessThan(1e-4));
-      // angle from the start: 2φ(t), φ = atan2(t sin Ω, (1 − t) + t cos Ω), folded into [0°, 180°] as a rotation's angle
-      d.curves.angleDeg.lerp.forEach((a, i) => {
-        const t = i / SAMPLES;
-        const turn = (2 * Math.atan2(t * Math.sin(omega), 1 - t + t * Math.cos(omega))) / DEG;
-        expect(Math.abs(a! - (turn > 180 ? 360 - turn : turn))).toBeLessThan(1e-8);
-      });
-      const middle = d.curves.speedDeg.lerp[SAMPLES / 2]!, start = d.curves.speedDeg.lerp[0]!;
-      expect(Math.abs((middle / start) * Math.cos(omega / 2) ** 2 - 1)).toBeLessThan(1e-4);
-    }), { numRuns: 50 });
+    fc.assert(
+      fc.property(anglesDeg, anglesDeg, fc.boolean(), (from, to, shortest) => {
+        const d = derive(state({ fromDeg: from, toDeg: to, shortest }));
+        const omega = d.ends.omegaRad;
+        fc.pre(omega > 0.05 && omega < Math.PI - 0.05);
+        const closed = (t: number) =>
+          (2 * Math.sin(omega)) / ((1 - t) ** 2 + 2 * t * (1 - t) * Math.cos(omega) + t ** 2) / DEG;
+        d.curves.speedDeg.lerp.forEach((v, i) =>
+          expect(Math.abs(v! - closed(i / SAMPLES)) / closed(i / SAMPLES)).toBeLessThan(1e-4),
+        );
+        // angle from the start: 2φ(t), φ = atan2(t sin Ω, (1 − t) + t cos Ω), folded into [0°, 180°] as a rotation's angle
+        d.curves.angleDeg.lerp.forEach((a, i) => {
+          const t = i / SAMPLES;
+          const turn = (2 * Math.atan2(t * Math.sin(omega), 1 - t + t * Math.cos(omega))) / DEG;
+          expect(Math.abs(a! - (turn > 180 ? 360 - turn : turn))).toBeLessThan(1e-8);
+        });
+        const middle = d.curves.speedDeg.lerp[SAMPLES / 2]!,
+          start = d.curves.speedDeg.lerp[0]!;
+        expect(Math.abs((middle / start) * Math.cos(omega / 2) ** 2 - 1)).toBeLessThan(1e-4);
+      }),
+      { numRuns: 50 },
+    );
   });
 
   it('the matrix lerp at t = ½ has det cos²(θ/2): 0 for a 180° pair (flat), and its angle is then undefined', () => {
-    fc.assert(fc.property(anglesDeg, anglesDeg, (from, to) => {
-      const d = derive(state({ fromDeg: from, toDeg: to }));
-      expect(d.curves.det[SAMPLES / 2]).toBeCloseTo(Math.cos((d.ends.thetaDeg * DEG) / 2) ** 2, 12);
-    }), { numRuns: 100 });
+    fc.assert(
+      fc.property(anglesDeg, anglesDeg, (from, to) => {
+        const d = derive(state({ fromDeg: from, toDeg: to }));
+        expect(d.curves.det[SAMPLES / 2]).toBeCloseTo(Math.cos((d.ends.thetaDeg * DEG) / 2) ** 2, 12);
+      }),
+      { numRuns: 100 },
+    );
     const half = derive(state({ fromDeg: [0, 0, 0], toDeg: [180, 0, 0], t: 0.5 }));
     expect(half.at.det).toBeLessThanOrEqual(1e-15);
     expect(half.at.angleDeg.matrix).toBeNull();
@@ -127,25 +188,38 @@ describe('interpolation page: derive', () => {
   });
 
   it('R1 exp(t log(R1ᵀ R2)) through axis-angle is SLERP (shortest path), to rounding', () => {
-    fc.assert(fc.property(anglesDeg, anglesDeg, fc.double({ min: 0, max: 1, noNaN: true }), (from, to, t) => {
-      expect(derive(state({ fromDeg: from, toDeg: to, t })).at.manifoldDifference).toBeLessThan(1e-14);
-    }), { numRuns: 200 });
+    fc.assert(
+      fc.property(anglesDeg, anglesDeg, fc.double({ min: 0, max: 1, noNaN: true }), (from, to, t) => {
+        expect(derive(state({ fromDeg: from, toDeg: to, t })).at.manifoldDifference).toBeLessThan(1e-14);
+      }),
+      { numRuns: 200 },
+    );
   });
 
   it('SLERP’s weights are the lecture’s sin((1 − t)Ω)/sin Ω and sin(tΩ)/sin Ω: w1 q1 + w2 q2 is SLERP', () => {
-    fc.assert(fc.property(anglesDeg, anglesDeg, fc.double({ min: 0, max: 1, noNaN: true }), fc.boolean(), (from, to, t, shortest) => {
-      const d = derive(state({ fromDeg: from, toDeg: to, t, shortest }));
-      const [w1, w2] = d.at.weights;
-      const q = d.ends.q1.map((x, i) => w1 * x + w2 * d.ends.q2Used[i]!);
-      // the weights grow as 1 / sin Ω: their rounding too (SLERP itself turns from q1 without them when Ω > 90°)
-      expect(maxDiff(q, d.at.q.slerp)).toBeLessThan(1e-9 * Math.max(1, 1 / Math.sin(d.ends.omegaRad)));
-      expect(Math.cos(d.ends.omegaRad)).toBeCloseTo(quat.dot(d.ends.q1, d.ends.q2Used), 12);
-    }), { numRuns: 200 });
+    fc.assert(
+      fc.property(
+        anglesDeg,
+        anglesDeg,
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        fc.boolean(),
+        (from, to, t, shortest) => {
+          const d = derive(state({ fromDeg: from, toDeg: to, t, shortest }));
+          const [w1, w2] = d.at.weights;
+          const q = d.ends.q1.map((x, i) => w1 * x + w2 * d.ends.q2Used[i]!);
+          // the weights grow as 1 / sin Ω: their rounding too (SLERP itself turns from q1 without them when Ω > 90°)
+          expect(maxDiff(q, d.at.q.slerp)).toBeLessThan(1e-9 * Math.max(1, 1 / Math.sin(d.ends.omegaRad)));
+          expect(Math.cos(d.ends.omegaRad)).toBeCloseTo(quat.dot(d.ends.q1, d.ends.q2Used), 12);
+        },
+      ),
+      { numRuns: 200 },
+    );
   });
 
   it('shortest path: when q1 · q2 < 0, SLERP and LERP turn θ with the flip and 360° − θ without; Euler and matrix lerp do not change', () => {
     const s = state({ convention: 'ZXZ', fromDeg: [0, 20, 0], toDeg: [150, 20, 150] }); // q2 written with cos 150° < 0
-    const short = derive(s), long = derive({ ...s, shortest: false });
+    const short = derive(s),
+      long = derive({ ...s, shortest: false });
     expect(short.ends.dot).toBeLessThan(0);
     expect(short.ends.flipped).toBe(true);
     expect(long.ends.flipped).toBe(false);
@@ -191,13 +265,14 @@ describe('interpolation page: derive', () => {
   });
 
   it('the Euler lerp depends on the convention; the other three do not', () => {
-    const a = derive(DEFAULT_STATE), b = derive(withConvention(DEFAULT_STATE, 'zxz'));
+    const a = derive(DEFAULT_STATE),
+      b = derive(withConvention(DEFAULT_STATE, 'zxz'));
     expect(maxDiff(a.curves.paths.euler, b.curves.paths.euler)).toBeGreaterThan(0.05);
-    for (const m of ['matrix', 'lerp', 'slerp'] as const) expect(maxDiff(a.curves.paths[m], b.curves.paths[m])).toBeLessThan(1e-12);
+    for (const m of ['matrix', 'lerp', 'slerp'] as const)
+      expect(maxDiff(a.curves.paths[m], b.curves.paths[m])).toBeLessThan(1e-12);
     expect(quatArc([0, 0, 0, 1], [0, 0, 0, -1])).toBeCloseTo(Math.PI, 15);
   });
 });
-
 
 describe('interpolation page: an end turned with the pointer (the ArcBall at t = 0 or 1)', () => {
   it('the end takes the new orientation as its canonical angles; the other end stays', () => {
@@ -205,8 +280,15 @@ describe('interpolation page: an end turned with the pointer (the ArcBall at t =
     for (const end of ['from', 'to'] as const) {
       const next = withEndTurned(DEFAULT_STATE, end, q);
       const angles = end === 'from' ? next.fromDeg : next.toDeg;
-      expect(quat.angleBetween(quat.fromEuler(angles.map((x) => (x * Math.PI) / 180) as unknown as Vec3, next.convention), q)).toBeLessThan(1e-12);
-      expect(end === 'from' ? next.toDeg : next.fromDeg).toBe(end === 'from' ? DEFAULT_STATE.toDeg : DEFAULT_STATE.fromDeg);
+      expect(
+        quat.angleBetween(
+          quat.fromEuler(angles.map((x) => (x * Math.PI) / 180) as unknown as Vec3, next.convention),
+          q,
+        ),
+      ).toBeLessThan(1e-12);
+      expect(end === 'from' ? next.toDeg : next.fromDeg).toBe(
+        end === 'from' ? DEFAULT_STATE.toDeg : DEFAULT_STATE.fromDeg,
+      );
     }
   });
 });

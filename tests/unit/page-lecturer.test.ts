@@ -24,11 +24,17 @@ describe('lecturer page state (the embed builder)', () => {
     expect(ignored.map((i) => i.name).sort()).toEqual(['compact', 'elang', 'h', 'page', 'w', 'x']);
   });
   it('the iframe code: the pages’ own 16:9 form, or a chosen size; URL and title escaped', () => {
-    expect(iframeCode('http://h/euler/?a=1&b=2', 'Euler', 'fluid')).toBe('<iframe src="http://h/euler/?a=1&amp;b=2" title="Euler" width="100%" style="border:0;aspect-ratio:16/9" loading="lazy" allow="clipboard-write"></iframe>');
-    expect(iframeCode('x', 'a "b" <c>', { widthPx: 640, heightPx: 360 })).toBe('<iframe src="x" title="a &quot;b&quot; &lt;c&gt;" width="640" height="360" style="border:0" loading="lazy" allow="clipboard-write"></iframe>');
+    expect(iframeCode('http://h/euler/?a=1&b=2', 'Euler', 'fluid')).toBe(
+      '<iframe src="http://h/euler/?a=1&amp;b=2" title="Euler" width="100%" style="border:0;aspect-ratio:16/9" loading="lazy" allow="clipboard-write"></iframe>',
+    );
+    expect(iframeCode('x', 'a "b" <c>', { widthPx: 640, heightPx: 360 })).toBe(
+      '<iframe src="x" title="a &quot;b&quot; &lt;c&gt;" width="640" height="360" style="border:0" loading="lazy" allow="clipboard-write"></iframe>',
+    );
   });
   it('a message received is one line of text; anything not ours is not logged', () => {
-    expect(messageLine({ type: 'rotations:resize', page: 'euler', height: 500 })).toBe('rotations:resize {"page":"euler","height":500}');
+    expect(messageLine({ type: 'rotations:resize', page: 'euler', height: 500 })).toBe(
+      'rotations:resize {"page":"euler","height":500}',
+    );
     expect(messageLine({ type: 'other' })).toBeNull();
     expect(messageLine('rotations:state')).toBeNull();
     expect(messageLine({ type: 'rotations:state', state: { s: 'x'.repeat(1000) } })!.length).toBe(400);

@@ -3,7 +3,12 @@ import { PROGRESS_KEY, progressStore, type Store } from '../../src/ui/progress';
 
 function memory(initial?: string): Store & { data: Map<string, string> } {
   const data = new Map<string, string>(initial === undefined ? [] : [[PROGRESS_KEY, initial]]);
-  return { data, getItem: (k) => data.get(k) ?? null, setItem: (k, v) => void data.set(k, v), removeItem: (k) => void data.delete(k) };
+  return {
+    data,
+    getItem: (k) => data.get(k) ?? null,
+    setItem: (k, v) => void data.set(k, v),
+    removeItem: (k) => void data.delete(k),
+  };
 }
 
 describe('exercise progress in localStorage', () => {
@@ -27,13 +32,30 @@ describe('exercise progress in localStorage', () => {
     for (const text of ['{not json', 'null', '42', '[1,2]', '{"solved":"x","work":7}']) {
       expect(progressStore(memory(text)).read(), text).toEqual({ solved: {}, work: {} });
     }
-    const mixed = progressStore(memory(JSON.stringify({ solved: { a: [1, 'x', -2, 1.5, 3], b: 'no', c: [] }, work: { 'a@1': { lang: 'en', fields: ['1, 2'] }, 'b@1': { fields: [3] } } })));
+    const mixed = progressStore(
+      memory(
+        JSON.stringify({
+          solved: { a: [1, 'x', -2, 1.5, 3], b: 'no', c: [] },
+          work: { 'a@1': { lang: 'en', fields: ['1, 2'] }, 'b@1': { fields: [3] } },
+        }),
+      ),
+    );
     expect(mixed.read()).toEqual({ solved: { a: [1, 3] }, work: { 'a@1': { lang: 'en', fields: ['1, 2'] } } });
     mixed.markSolved('b', 2); // writing over a corrupt record works
     expect(mixed.solvedSeeds('b')).toEqual([2]);
   });
   it('a storage that throws, or none at all, never makes it throw', () => {
-    const throwing: Store = { getItem: () => { throw new Error('SecurityError'); }, setItem: () => { throw new Error('QuotaExceeded'); }, removeItem: () => { throw new Error('SecurityError'); } };
+    const throwing: Store = {
+      getItem: () => {
+        throw new Error('SecurityError');
+      },
+      setItem: () => {
+        throw new Error('QuotaExceeded');
+      },
+      removeItem: () => {
+        throw new Error('SecurityError');
+      },
+    };
     for (const store of [progressStore(throwing), progressStore(null)]) {
       expect(() => {
         store.markSolved('a', 1);

@@ -2,7 +2,18 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { arcball, axisAngle, camera, euler, mat3, mat4, quat, vec3, type Mat3, type Quat } from '../../src/math';
-import { angle, angleDiff, maxDiff, property, quatDiff, rotation, unitInterval, unitQuat, unitVec3, vec3In } from './helpers';
+import {
+  angle,
+  angleDiff,
+  maxDiff,
+  property,
+  quatDiff,
+  rotation,
+  unitInterval,
+  unitQuat,
+  unitVec3,
+  vec3In,
+} from './helpers';
 
 const convention = fc.constantFrom(...euler.CONVENTIONS);
 
@@ -23,13 +34,15 @@ describe('rotations are rotations', () => {
       expect(maxDiff(quat.rotate(p, v), quat.rotate(q, v))).toBe(0);
       // the same angles, up to 2π: at a half turn an outer angle may come out as −π+ε for q and π for −q
       expect(angleDiff(euler.fromQuat(p, c), euler.fromQuat(q, c))).toBeLessThanOrEqual(1e-12);
-      const a = axisAngle.fromQuat(p), b = axisAngle.fromQuat(q);
+      const a = axisAngle.fromQuat(p),
+        b = axisAngle.fromQuat(q);
       expect(maxDiff(a.axis, b.axis) + Math.abs(a.angle - b.angle)).toBeLessThanOrEqual(1e-15);
     });
   });
   it('q ≡ −q at angle = π (found by fast-check): outer angles at the ±π cut, the same rotation', () => {
     const q: Quat = [-0, 0.9999999999999948, 1.019738423044555e-7, -1.420475453758124e-9];
-    const a = euler.fromQuat(q, 'XYZ'), b = euler.fromQuat(quat.negate(q), 'XYZ');
+    const a = euler.fromQuat(q, 'XYZ'),
+      b = euler.fromQuat(quat.negate(q), 'XYZ');
     expect(Math.abs(a[2] - b[2])).toBeCloseTo(2 * Math.PI, 12); // −π+ε and π
     expect(angleDiff(a, b)).toBeLessThanOrEqual(1e-15);
     expect(maxDiff(mat3.fromEuler(a, 'XYZ'), mat3.fromEuler(b, 'XYZ'))).toBeLessThanOrEqual(1e-15);
@@ -37,14 +50,22 @@ describe('rotations are rotations', () => {
   });
   it('the Hamilton product is associative, not commutative, and composes like matrices', () => {
     property(unitQuat, unitQuat, unitQuat, (a, b, c) => {
-      expect(maxDiff(quat.multiply(quat.multiply(a, b), c), quat.multiply(a, quat.multiply(b, c)))).toBeLessThanOrEqual(1e-15 * 4);
-      expect(maxDiff(mat3.fromQuat(quat.multiply(a, b)), mat3.multiply(mat3.fromQuat(a), mat3.fromQuat(b)))).toBeLessThanOrEqual(1e-14);
+      expect(maxDiff(quat.multiply(quat.multiply(a, b), c), quat.multiply(a, quat.multiply(b, c)))).toBeLessThanOrEqual(
+        1e-15 * 4,
+      );
+      expect(
+        maxDiff(mat3.fromQuat(quat.multiply(a, b)), mat3.multiply(mat3.fromQuat(a), mat3.fromQuat(b))),
+      ).toBeLessThanOrEqual(1e-14);
     });
-    const qx = quat.fromAxisAngle([1, 0, 0], Math.PI / 2), qy = quat.fromAxisAngle([0, 1, 0], Math.PI / 2);
+    const qx = quat.fromAxisAngle([1, 0, 0], Math.PI / 2),
+      qy = quat.fromAxisAngle([0, 1, 0], Math.PI / 2);
     expect(quatDiff(quat.multiply(qx, qy), quat.multiply(qy, qx))).toBeGreaterThan(0.5);
   });
   it("the lecture's algebra: i² = j² = k² = ijk = −1, ij = k, jk = i, ki = j", () => {
-    const i: Quat = [1, 0, 0, 0], j: Quat = [0, 1, 0, 0], k: Quat = [0, 0, 1, 0], minusOne: Quat = [0, 0, 0, -1];
+    const i: Quat = [1, 0, 0, 0],
+      j: Quat = [0, 1, 0, 0],
+      k: Quat = [0, 0, 1, 0],
+      minusOne: Quat = [0, 0, 0, -1];
     const same = (a: Quat, b: Quat) => expect(maxDiff(a, b)).toBe(0);
     for (const x of [i, j, k]) same(quat.multiply(x, x), minusOne);
     same(quat.multiply(quat.multiply(i, j), k), minusOne);
@@ -75,7 +96,11 @@ describe('every conversion round-trips among the four representations', () => {
       const info = euler.conventionInfo(c);
       const middle = info.properEuler ? Math.abs(e[1]) : e[1] / 2; // into the middle angle's range
       const angles = [e[0], middle, e[2]] as const;
-      fc.pre(euler.distanceToGimbalLock(angles, c) > 1e-3 && Math.abs(Math.abs(e[0]) - Math.PI) > 1e-9 && Math.abs(Math.abs(e[2]) - Math.PI) > 1e-9);
+      fc.pre(
+        euler.distanceToGimbalLock(angles, c) > 1e-3 &&
+          Math.abs(Math.abs(e[0]) - Math.PI) > 1e-9 &&
+          Math.abs(Math.abs(e[2]) - Math.PI) > 1e-9,
+      );
       expect(maxDiff(euler.fromQuat(quat.fromEuler(angles, c), c), angles)).toBeLessThanOrEqual(1e-10);
     });
   });
@@ -94,7 +119,8 @@ describe('every conversion round-trips among the four representations', () => {
       const expected = Math.abs(euler.conventionInfo(c).properEuler ? Math.sin(e[1]) : Math.cos(e[1]));
       expect(det).toBeCloseTo(expected, 12);
       // and its columns are the rates: R(a + h e_i) Rᵀ ≈ I + h [J_i]×
-      const h = 1e-6, i = 1;
+      const h = 1e-6,
+        i = 1;
       const bumped = [...e] as [number, number, number];
       bumped[i] += h;
       const d = mat3.multiply(mat3.fromEuler(bumped, c), mat3.transpose(mat3.fromEuler(e, c)));
@@ -109,7 +135,18 @@ describe('every conversion round-trips among the four representations', () => {
 const sigma = fc.double({ min: 0.1, max: 3, noNaN: true });
 const invertibleWithSign = (signs: number[]) =>
   fc.tuple(rotation, rotation, sigma, sigma, sigma, fc.constantFrom(...signs)).map(([w, v, s0, s1, s2, sign]) =>
-    mat3.multiply(mat3.multiply(w, mat3.fromRows([[s0, 0, 0], [0, s1, 0], [0, 0, sign * s2]])), mat3.transpose(v)));
+    mat3.multiply(
+      mat3.multiply(
+        w,
+        mat3.fromRows([
+          [s0, 0, 0],
+          [0, s1, 0],
+          [0, 0, sign * s2],
+        ]),
+      ),
+      mat3.transpose(v),
+    ),
+  );
 const generalMat3 = invertibleWithSign([1, -1]);
 const positiveDetMat3 = invertibleWithSign([1]);
 
@@ -118,7 +155,8 @@ describe('interpolation', () => {
     property(unitQuat, unitQuat, unitInterval, unitInterval, (a, b, t, u) => {
       const total = quat.angleBetween(a, b);
       fc.pre(total < Math.PI - 1e-6);
-      const qt = quat.slerp(a, b, t), qu = quat.slerp(a, b, u);
+      const qt = quat.slerp(a, b, t),
+        qu = quat.slerp(a, b, u);
       expect(Math.abs(quat.norm(qt) - 1)).toBeLessThanOrEqual(1e-15 * 4);
       expect(quat.angleBetween(qt, qu)).toBeCloseTo(Math.abs(t - u) * total, 10);
       expect(quat.angleBetween(a, qt)).toBeCloseTo(t * total, 10);
@@ -159,17 +197,27 @@ describe('interpolation', () => {
   });
 });
 
-
 describe('polar decomposition M = R D', () => {
   /** Eigenvalues of a symmetric 3×3 matrix in closed form (Smith 1961), independent of our SVD. */
   const eigenvaluesOfSymmetric = (d: Mat3) => {
-    const [d00, d01, d02, , d11, d12, , , d22] = d as unknown as [number, number, number, number, number, number, number, number, number];
+    const [d00, d01, d02, , d11, d12, , , d22] = d as unknown as [
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+    ];
     const q = (d00 + d11 + d22) / 3;
     const p = Math.sqrt(((d00 - q) ** 2 + (d11 - q) ** 2 + (d22 - q) ** 2 + 2 * (d01 ** 2 + d02 ** 2 + d12 ** 2)) / 6);
     if (p === 0) return [q, q, q];
     const b = mat3.unsafeFromArray(d.map((x, i) => (x - (i % 4 === 0 ? q : 0)) / p));
     const phi = Math.acos(Math.min(1, Math.max(-1, mat3.determinant(b) / 2))) / 3;
-    const l1 = q + 2 * p * Math.cos(phi), l3 = q + 2 * p * Math.cos(phi + (2 * Math.PI) / 3);
+    const l1 = q + 2 * p * Math.cos(phi),
+      l3 = q + 2 * p * Math.cos(phi + (2 * Math.PI) / 3);
     return [l1, 3 * q - l1 - l3, l3];
   };
   it('R·D = M, R a rotation, D symmetric, PSD when det > 0 (one negative eigenvalue when det < 0)', () => {
@@ -199,7 +247,23 @@ describe('polar decomposition M = R D', () => {
     });
   });
   it('handles rank-deficient and zero matrices', () => {
-    for (const m of [mat3.fromRows([[1, 2, 3], [2, 4, 6], [0, 0, 1]]), mat3.fromRows([[1, 0, 0], [0, 0, 0], [0, 0, 0]]), mat3.fromRows([[0, 0, 0], [0, 0, 0], [0, 0, 0]])]) {
+    for (const m of [
+      mat3.fromRows([
+        [1, 2, 3],
+        [2, 4, 6],
+        [0, 0, 1],
+      ]),
+      mat3.fromRows([
+        [1, 0, 0],
+        [0, 0, 0],
+        [0, 0, 0],
+      ]),
+      mat3.fromRows([
+        [0, 0, 0],
+        [0, 0, 0],
+        [0, 0, 0],
+      ]),
+    ]) {
       const { R, D } = mat3.polar(m);
       expect(mat3.isRotation(R, 1e-13)).toBe(true);
       expect(maxDiff(mat3.multiply(R, D), m)).toBeLessThanOrEqual(1e-13);
@@ -222,17 +286,47 @@ describe('transforms', () => {
     property(generalMat3, (m) => {
       const c = mat3.cofactor(m);
       const det = mat3.determinant(m);
-      expect(maxDiff(c, mat3.fromRows(mat3.toRows(mat3.normalMatrix(mat4.fromMat3(m))).map((r) => r.map((x) => x * det))))).toBeLessThanOrEqual(1e-12);
-      expect(maxDiff(mat3.multiply(mat3.transpose(m), c), mat3.fromRows([[det, 0, 0], [0, det, 0], [0, 0, det]]))).toBeLessThanOrEqual(1e-12);
+      expect(
+        maxDiff(c, mat3.fromRows(mat3.toRows(mat3.normalMatrix(mat4.fromMat3(m))).map((r) => r.map((x) => x * det)))),
+      ).toBeLessThanOrEqual(1e-12);
+      expect(
+        maxDiff(
+          mat3.multiply(mat3.transpose(m), c),
+          mat3.fromRows([
+            [det, 0, 0],
+            [0, det, 0],
+            [0, 0, det],
+          ]),
+        ),
+      ).toBeLessThanOrEqual(1e-12);
     });
   });
-  it('cofactor of a matrix flattening space to a plane (rank 2): normals still go to the plane\'s normal', () => {
+  it("cofactor of a matrix flattening space to a plane (rank 2): normals still go to the plane's normal", () => {
     property(rotation, rotation, sigma, sigma, unitVec3, (w, v, s0, s1, n) => {
-      const flat = mat3.multiply(mat3.multiply(w, mat3.fromRows([[s0, 0, 0], [0, s1, 0], [0, 0, 0]])), mat3.transpose(v)); // image: span of w's first two columns
+      const flat = mat3.multiply(
+        mat3.multiply(
+          w,
+          mat3.fromRows([
+            [s0, 0, 0],
+            [0, s1, 0],
+            [0, 0, 0],
+          ]),
+        ),
+        mat3.transpose(v),
+      ); // image: span of w's first two columns
       const planeNormal = mat3.transformVector(w, [0, 0, 1]);
       const c = mat3.cofactor(flat);
       expect(Math.abs(mat3.determinant(c))).toBeLessThanOrEqual(1e-12);
-      expect(maxDiff(mat3.multiply(mat3.transpose(flat), c), mat3.fromRows([[0, 0, 0], [0, 0, 0], [0, 0, 0]]))).toBeLessThanOrEqual(1e-12);
+      expect(
+        maxDiff(
+          mat3.multiply(mat3.transpose(flat), c),
+          mat3.fromRows([
+            [0, 0, 0],
+            [0, 0, 0],
+            [0, 0, 0],
+          ]),
+        ),
+      ).toBeLessThanOrEqual(1e-12);
       const image = mat3.transformVector(c, n);
       fc.pre(vec3.length(image) > 1e-6);
       expect(vec3.length(vec3.cross(vec3.normalize(image), planeNormal))).toBeLessThanOrEqual(1e-9); // along ± the plane's normal
@@ -273,7 +367,10 @@ describe('arcball', () => {
     property(angle, fc.double({ min: -1e-9, max: 1e-9, noNaN: true }), (phi, e) => {
       const d = Math.SQRT1_2;
       const inside = arcball.project([(d - 1e-12) * Math.cos(phi), (d - 1e-12) * Math.sin(phi)]);
-      const outside = arcball.project([(d + Math.abs(e) + 1e-12) * Math.cos(phi), (d + Math.abs(e) + 1e-12) * Math.sin(phi)]);
+      const outside = arcball.project([
+        (d + Math.abs(e) + 1e-12) * Math.cos(phi),
+        (d + Math.abs(e) + 1e-12) * Math.sin(phi),
+      ]);
       expect(maxDiff(inside, outside)).toBeLessThanOrEqual(4e-9);
       expect(inside[2]).toBeCloseTo(Math.SQRT1_2, 11);
     });
@@ -281,7 +378,8 @@ describe('arcball', () => {
   it('rotation(p1, p2) takes the projected p1 to the projected p2', () => {
     const p = fc.tuple(fc.double({ min: -2, max: 2, noNaN: true }), fc.double({ min: -2, max: 2, noNaN: true }));
     property(p, p, (p1, p2) => {
-      const u1 = vec3.normalize(arcball.project(p1)), u2 = vec3.normalize(arcball.project(p2));
+      const u1 = vec3.normalize(arcball.project(p1)),
+        u2 = vec3.normalize(arcball.project(p2));
       expect(maxDiff(quat.rotate(arcball.rotation(p1, p2), u1), u2)).toBeLessThanOrEqual(1e-15 * 4);
     });
   });
@@ -292,7 +390,8 @@ describe('vectors', () => {
     property(vec3In(5), vec3In(5), (u1, u2) => {
       fc.pre(vec3.length(u1) > 1e-3 && vec3.length(u2) > 1e-3);
       const q = quat.rotationBetween(u1, u2);
-      const a = vec3.normalize(u1), b = vec3.normalize(u2);
+      const a = vec3.normalize(u1),
+        b = vec3.normalize(u2);
       expect(maxDiff(quat.rotate(q, a), b)).toBeLessThanOrEqual(1e-15 * 4);
       const between = Math.atan2(vec3.length(vec3.cross(a, b)), vec3.dot(a, b));
       expect(axisAngle.fromQuat(q).angle).toBeCloseTo(between, 14);
@@ -301,7 +400,9 @@ describe('vectors', () => {
   });
   it("axisAngle.rotate is Rodrigues' matrix applied, and quat.rotate is q v q*", () => {
     property(vec3In(5), unitVec3, angle, (v, n, a) => {
-      expect(maxDiff(axisAngle.rotate(v, n, a), mat3.transformVector(mat3.fromAxisAngle(n, a), v))).toBeLessThanOrEqual(1e-14);
+      expect(maxDiff(axisAngle.rotate(v, n, a), mat3.transformVector(mat3.fromAxisAngle(n, a), v))).toBeLessThanOrEqual(
+        1e-14,
+      );
       const q = quat.fromAxisAngle(n, a);
       const qvq = quat.multiply(quat.multiply(q, [v[0], v[1], v[2], 0]), quat.conjugate(q));
       expect(maxDiff(quat.rotate(q, v), qvq.slice(0, 3))).toBeLessThanOrEqual(1e-14);

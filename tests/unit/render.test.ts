@@ -7,13 +7,17 @@ import { homeDistance } from '../../src/render/viewport';
 
 const length = (flat: readonly number[], step: number) => {
   let sum = 0;
-  for (let i = 0; i + 5 < flat.length; i += step) sum += Math.hypot(flat[i + 3]! - flat[i]!, flat[i + 4]! - flat[i + 1]!, flat[i + 5]! - flat[i + 2]!);
+  for (let i = 0; i + 5 < flat.length; i += step)
+    sum += Math.hypot(flat[i + 3]! - flat[i]!, flat[i + 4]! - flat[i + 1]!, flat[i + 5]! - flat[i + 2]!);
   return sum;
 };
 
 describe('dashes of a traced path', () => {
   it('cuts a straight line into 0.08 dashes with 0.05 gaps, the last one clipped', () => {
-    const flat = dashes([[0, 0, 0], [0.95, 0, 0]]);
+    const flat = dashes([
+      [0, 0, 0],
+      [0.95, 0, 0],
+    ]);
     const starts = flat.filter((_, i) => i % 6 === 0);
     expect(starts.length).toBe(8);
     starts.forEach((x, k) => expect(x).toBeCloseTo(k * 0.13, 12));
@@ -30,7 +34,12 @@ describe('dashes of a traced path', () => {
   it('draws nothing for fewer than two points or a zero-length path', () => {
     expect(dashes([])).toEqual([]);
     expect(dashes([[1, 2, 3]])).toEqual([]);
-    expect(dashes([[1, 2, 3], [1, 2, 3]])).toEqual([]);
+    expect(
+      dashes([
+        [1, 2, 3],
+        [1, 2, 3],
+      ]),
+    ).toEqual([]);
   });
 });
 
@@ -65,7 +74,11 @@ describe('disposeObject: what leaves the scene takes its labels with it', () => 
     vi.stubGlobal('document', { createElement: () => new FakeElement() });
     const page: FakeElement[] = []; // the label layer, where CSS2DRenderer puts the elements it draws
     const scene = new THREE.Scene();
-    const gimbal = createGimbal([{ axis: 0, name: 'α' }, { axis: 1, name: 'β' }, { axis: 2, name: 'γ' }]);
+    const gimbal = createGimbal([
+      { axis: 0, name: 'α' },
+      { axis: 1, name: 'β' },
+      { axis: 2, name: 'γ' },
+    ]);
     const lost = axisArrow(2, 0x222222, 'n');
     gimbal.inner.add(lost.group);
     scene.add(gimbal.root);
@@ -74,7 +87,8 @@ describe('disposeObject: what leaves the scene takes its labels with it', () => 
     const resources = new Set<THREE.BufferGeometry | THREE.Material>();
     gimbal.root.traverse((o) => {
       if (o instanceof CSS2DObject) labels.push(o.element as unknown as FakeElement);
-      if (o instanceof THREE.Mesh || o instanceof THREE.Line) [o.geometry, o.material].flat().forEach((r) => resources.add(r));
+      if (o instanceof THREE.Mesh || o instanceof THREE.Line)
+        [o.geometry, o.material].flat().forEach((r) => resources.add(r));
     });
     for (const el of labels) page.push(Object.assign(el, { parentNode: page }));
     for (const r of resources) r.addEventListener('dispose', () => freed.add(r));

@@ -26,10 +26,16 @@ describe('axisAngle.toRotationVector and fromRotationVector', () => {
 
   it('takes a quaternion or an axis-angle (any axis length, any angle: wrapped to [0, π])', () => {
     const n: Vec3 = [0, 0.6, 0.8];
-    expect(maxDiff(axisAngle.toRotationVector({ axis: [0, 3, 4], angle: 1 }), vec3.scale(n, 1))).toBeLessThanOrEqual(2.3e-16);
+    expect(maxDiff(axisAngle.toRotationVector({ axis: [0, 3, 4], angle: 1 }), vec3.scale(n, 1))).toBeLessThanOrEqual(
+      2.3e-16,
+    );
     // 270° about n is 90° about −n
-    expect(maxDiff(axisAngle.toRotationVector({ axis: n, angle: (3 * Math.PI) / 2 }), vec3.scale(n, -Math.PI / 2))).toBeLessThanOrEqual(1e-15);
-    expect(maxDiff(axisAngle.toRotationVector(quat.negate(quat.fromAxisAngle(n, 1))), vec3.scale(n, 1))).toBeLessThanOrEqual(1e-15);
+    expect(
+      maxDiff(axisAngle.toRotationVector({ axis: n, angle: (3 * Math.PI) / 2 }), vec3.scale(n, -Math.PI / 2)),
+    ).toBeLessThanOrEqual(1e-15);
+    expect(
+      maxDiff(axisAngle.toRotationVector(quat.negate(quat.fromAxisAngle(n, 1))), vec3.scale(n, 1)),
+    ).toBeLessThanOrEqual(1e-15);
     expect(axisAngle.toRotationVector([0, 0, 0, 1])).toEqual([0, 0, 0]);
     expect(axisAngle.fromRotationVector([0, 0, 0])).toEqual({ axis: [1, 0, 0], angle: 0 });
   });

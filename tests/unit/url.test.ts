@@ -21,12 +21,15 @@ describe('URL numbers: the English rule, and a reason said right', () => {
       ['t', 'expected a number between 0 and 1'],
       ['euler', 'expected 3 numbers between −10000 and 10000'],
     ]);
-    expect(translator('fr')(read.ignored[1]!.reason.key, read.ignored[1]!.reason.vars)).toBe('il faut 3 nombres entre −10000 et 10000');
+    expect(translator('fr')(read.ignored[1]!.reason.key, read.ignored[1]!.reason.vars)).toBe(
+      'il faut 3 nombres entre −10000 et 10000',
+    );
   });
 });
 
 describe('urlNumbers: what a URL keeps (item 16: every digit)', () => {
-  const readBack = (text: string) => new ParamReader(new URLSearchParams(`v=${text}`)).numbers('v', 1, [NaN], -Infinity, Infinity)[0]!;
+  const readBack = (text: string) =>
+    new ParamReader(new URLSearchParams(`v=${text}`)).numbers('v', 1, [NaN], -Infinity, Infinity)[0]!;
   it('the shortest text that reads back as the same double: tiny and huge values kept, no “+”, no −0', () => {
     expect(urlNumbers([20.1, -35, 0.1 + 0.2])).toBe('20.1,-35,0.30000000000000004');
     expect(urlNumbers([1e-7, 1e-300, 1e300, 1e20, 1.5e21])).toBe('1e-7,1e-300,1e300,100000000000000000000,1.5e21');
@@ -35,20 +38,29 @@ describe('urlNumbers: what a URL keeps (item 16: every digit)', () => {
     expect(readBack(urlNumbers([1.000000000025539e-6]))).toBe(1.000000000025539e-6);
   });
   it('for any finite double x, the URL text reads back as x bit for bit (−0 as 0)', () => {
-    fc.assert(fc.property(fc.double({ noNaN: true, noDefaultInfinity: true }), (x) => {
-      const text = urlNumbers([x]);
-      expect(text).not.toMatch(/[+\s]/);
-      expect(Object.is(readBack(text), x + 0)).toBe(true);
-      expect(new URLSearchParams(`v=${text}`).get('v')).toBe(text);
-    }), { numRuns: 2000 });
+    fc.assert(
+      fc.property(fc.double({ noNaN: true, noDefaultInfinity: true }), (x) => {
+        const text = urlNumbers([x]);
+        expect(text).not.toMatch(/[+\s]/);
+        expect(Object.is(readBack(text), x + 0)).toBe(true);
+        expect(new URLSearchParams(`v=${text}`).get('v')).toBe(text);
+      }),
+      { numRuns: 2000 },
+    );
   });
   it('a page state round-trips exactly: normals’ m of random doubles, the axis-angle nearly-parallel preset', () => {
-    fc.assert(fc.property(fc.array(fc.double({ min: -10, max: 10, noNaN: true }), { minLength: 9, maxLength: 9 }), (entries) => {
-      const m = [0, 1, 2].map((r) => entries.slice(3 * r, 3 * r + 3));
-      const state = normals.withMatrix(normals.parse(new URLSearchParams()).state, m);
-      const back = normals.parse(new URLSearchParams(normals.serialize(state).toString())).state;
-      expect([...back.m!].every((x, i) => Object.is(x, state.m![i]! + 0))).toBe(true);
-    }), { numRuns: 300 });
+    fc.assert(
+      fc.property(
+        fc.array(fc.double({ min: -10, max: 10, noNaN: true }), { minLength: 9, maxLength: 9 }),
+        (entries) => {
+          const m = [0, 1, 2].map((r) => entries.slice(3 * r, 3 * r + 3));
+          const state = normals.withMatrix(normals.parse(new URLSearchParams()).state, m);
+          const back = normals.parse(new URLSearchParams(normals.serialize(state).toString())).state;
+          expect([...back.m!].every((x, i) => Object.is(x, state.m![i]! + 0))).toBe(true);
+        },
+      ),
+      { numRuns: 300 },
+    );
     const preset = axisAngle.withPreset(axisAngle.parse(new URLSearchParams()).state, 'nearlyParallel');
     const back = axisAngle.parse(new URLSearchParams(axisAngle.serialize(preset).toString()));
     expect(back.ignored).toEqual([]);

@@ -1,4 +1,7 @@
-/** Inputs → new states: t, each key built from translation / Euler angles / scale / shear or typed as a 4×4, the key decomposed. */
+/**
+ * Inputs → new states: t, each key built from translation / Euler angles / scale / shear or typed as a 4×4, the key
+ * decomposed.
+ */
 import { h } from '../../ui/dom';
 import { shortNumber } from '../../ui/parse';
 import { listSeparator } from '../../i18n';
@@ -32,37 +35,64 @@ function keyCard(ctx: PageContext<State>, key: Key) {
     built = fromBuild(next);
     ctx.setState({ ...ctx.getState(), [key]: built });
   };
-  const sliders = GREEK.map((name, i) => angleSlider({
-    label: `${name}${sub}`, name: `${name}${sub}`, minDeg: i === 1 ? -90 : -180, maxDeg: i === 1 ? 90 : 180, t, lang, unit: ctx.angleUnit,
-    onInput: (deg) => commit(withBuildAngle(build, i as 0 | 1 | 2, deg)),
-  }));
-  const vectorField = (label: string, part: 'translation' | 'scale' | 'shear') => numbersField({
-    label, count: 3, t, lang, digits: 3, range: [-1e3, 1e3],
-    onCommit: (values) => {
-      commit({ ...build, [part]: values as unknown as Vec3 });
-      return null;
-    },
-  });
+  const sliders = GREEK.map((name, i) =>
+    angleSlider({
+      label: `${name}${sub}`,
+      name: `${name}${sub}`,
+      minDeg: i === 1 ? -90 : -180,
+      maxDeg: i === 1 ? 90 : 180,
+      t,
+      lang,
+      unit: ctx.angleUnit,
+      onInput: (deg) => commit(withBuildAngle(build, i as 0 | 1 | 2, deg)),
+    }),
+  );
+  const vectorField = (label: string, part: 'translation' | 'scale' | 'shear') =>
+    numbersField({
+      label,
+      count: 3,
+      t,
+      lang,
+      digits: 3,
+      range: [-1e3, 1e3],
+      onCommit: (values) => {
+        commit({ ...build, [part]: values as unknown as Vec3 });
+        return null;
+      },
+    });
   const translation = vectorField(t('affine.translation', { sub }), 'translation');
   const scale = vectorField(t('affine.scale', { sub }), 'scale');
   const shear = vectorField(t('affine.shear', { sub }), 'shear');
   const matrix = matrixField({
-    label: t('affine.matrix', { sub }), size: 4, t, lang, digits: 4,
+    label: t('affine.matrix', { sub }),
+    size: 4,
+    t,
+    lang,
+    digits: 4,
     onCommit: (rows) => {
       const next = withKeyRows(ctx.getState(), key, rows);
-      if ('error' in next) return t('affine.projective', { row: rows[3]!.map((x) => shortNumber(x, lang)).join(listSeparator(lang)) });
+      if ('error' in next)
+        return t('affine.projective', { row: rows[3]!.map((x) => shortNumber(x, lang)).join(listSeparator(lang)) });
       ctx.setState(next);
       return null;
     },
   });
   const headingId = `key-${key}-heading`;
-  const el = h('section', { class: 'card key', 'aria-labelledby': headingId },
+  const el = h(
+    'section',
+    { class: 'card key', 'aria-labelledby': headingId },
     h('h2', { id: headingId, text: t('affine.key', { sub }) }),
     h('p', { class: 'explain', text: t('affine.builder', { sub }) }),
     ...sliders.map((s) => s.el),
     h('div', { class: 'secondary stack-fields' }, translation.el, scale.el, shear.el),
-    h('details', { class: 'secondary key-matrix' }, h('summary', { text: t('affine.typeMatrix', { sub }) }),
-      matrix.el, h('p', { class: 'hint', text: t('affine.elementsHint') })));
+    h(
+      'details',
+      { class: 'secondary key-matrix' },
+      h('summary', { text: t('affine.typeMatrix', { sub }) }),
+      matrix.el,
+      h('p', { class: 'hint', text: t('affine.elementsHint') }),
+    ),
+  );
   return {
     el,
     update(state: State) {
@@ -82,14 +112,31 @@ function keyCard(ctx: PageContext<State>, key: Key) {
 
 export function createControls(ctx: PageContext<State>, polarReadout: HTMLElement): Controls {
   const { t, lang } = ctx;
-  const tScrubber = scrubber({ t, lang, playLabel: t('affine.play'), onT: (value) => ctx.setState({ ...ctx.getState(), t: value }) });
+  const tScrubber = scrubber({
+    t,
+    lang,
+    playLabel: t('affine.play'),
+    onT: (value) => ctx.setState({ ...ctx.getState(), t: value }),
+  });
   const keys = (['m1', 'm2'] as const).map((key) => keyCard(ctx, key));
-  const which = select<Key>(t('affine.decompose'), [{ value: 'm1', text: 'M₁' }, { value: 'm2', text: 'M₂' }], (polar) => ctx.setState({ ...ctx.getState(), polar }));
+  const which = select<Key>(
+    t('affine.decompose'),
+    [
+      { value: 'm1', text: 'M₁' },
+      { value: 'm2', text: 'M₂' },
+    ],
+    (polar) => ctx.setState({ ...ctx.getState(), polar }),
+  );
   return {
     scrub: tScrubber.el,
     keys: keys.map((k) => k.el),
-    polar: h('section', { class: 'card secondary', 'aria-labelledby': 'polar-heading' },
-      h('h2', { id: 'polar-heading', text: t('affine.polarHeading') }), which.el, polarReadout),
+    polar: h(
+      'section',
+      { class: 'card secondary', 'aria-labelledby': 'polar-heading' },
+      h('h2', { id: 'polar-heading', text: t('affine.polarHeading') }),
+      which.el,
+      polarReadout,
+    ),
     update(state) {
       tScrubber.set(state.t);
       for (const k of keys) k.update(state);

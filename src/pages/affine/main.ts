@@ -7,12 +7,19 @@ import { createView } from './view';
 import { createControls } from './controls';
 
 runPage<State, Derived>({
-  meta, messages, parse, serialize, derive,
+  meta,
+  messages,
+  parse,
+  serialize,
+  derive,
   mount(ctx) {
     const view = createView(ctx);
     const controls = createControls(ctx, view.polarReadout);
     view.scrubSlot.append(controls.scrub);
-    ctx.demo.append(view.stage, h('div', { class: 'panels' }, ...controls.keys, view.steps, view.detCard, controls.polar, view.orderCard));
+    ctx.demo.append(
+      view.stage,
+      h('div', { class: 'panels' }, ...controls.keys, view.steps, view.detCard, controls.polar, view.orderCard),
+    );
     return {
       update(state, derived) {
         controls.update(state);

@@ -3,62 +3,82 @@ import type { PageCatalog } from '../../i18n';
 
 const en = {
   'affine.reasonProjective': 'its last row is ({row}), not (0, 0, 0, 1): a projective matrix, not an affine one',
-  'affine.projective': 'The last row is ({row}), not (0, 0, 0, 1): this matrix is projective (it would divide by w), not affine. The key was kept.',
+  'affine.projective':
+    'The last row is ({row}), not (0, 0, 0, 1): this matrix is projective (it would divide by w), not affine. The key was kept.',
   'affine.key': 'Key frame M{sub}',
-  'affine.builder': 'M{sub} = T(p{sub}) · R(α{sub}, β{sub}, γ{sub}) · K{sub}: R of the intrinsic XYZ convention, K upper triangular (scales on its diagonal, shears above it). Every 4×4 affine matrix is one of these.',
+  'affine.builder':
+    'M{sub} = T(p{sub}) · R(α{sub}, β{sub}, γ{sub}) · K{sub}: R of the intrinsic XYZ convention, K upper triangular (scales on its diagonal, shears above it). Every 4×4 affine matrix is one of these.',
   'affine.translation': 'Translation p{sub}',
   'affine.scale': 'Diagonal of K{sub} (kxx, kyy, kzz)',
   'affine.shear': 'Shears of K{sub} (kxy, kxz, kyz)',
   'affine.matrix': 'M{sub} as a 4×4 matrix',
   'affine.typeMatrix': 'Type or paste M{sub} as a 4×4 matrix',
-  'affine.elementsHint': 'From three.js: paste matrix.elements (16 numbers column by column) into any row; text naming .elements is read as columns, a bare list of 16 as rows: “Read them as columns” flips it.',
+  'affine.elementsHint':
+    'From three.js: paste matrix.elements (16 numbers column by column) into any row; text naming .elements is read as columns, a bare list of 16 as rows: “Read them as columns” flips it.',
   'affine.play': 'Play the three motions',
   'affine.methods': 'The three ways from M₁ to M₂ at t',
   'affine.naive': 'naive lerp',
   'affine.steps': 'the 7 steps',
   'affine.rigid': 'rigid only',
-  'affine.naiveWhat': '(1 − t) M₁ + t M₂, entry by entry: the rotation is averaged too, so the body flattens and shears on the way.',
+  'affine.naiveWhat':
+    '(1 − t) M₁ + t M₂, entry by entry: the rotation is averaged too, so the body flattens and shears on the way.',
   'affine.stepsWhat': 'The lecture’s algorithm: p and D lerped, R by SLERP of the polar rotations.',
-  'affine.rigidWhat': 'p(t) and SLERP only: the scale and shear of the keys are dropped, so it misses both keys when they have any.',
+  'affine.rigidWhat':
+    'p(t) and SLERP only: the scale and shear of the keys are dropped, so it misses both keys when they have any.',
   'affine.matrixAt': 'M(t): {method}',
   'affine.verdictInside': 'The naive lerp has det = {det}: the body is flat or inside out (a reflection) at this t.',
   'affine.verdictFlat': 'The naive lerp has det = {det}: the body is almost flat at this t.',
-  'affine.describe': 'three lanes side by side: naive lerp, the seven steps, rigid only; at t = {t} the naive lerp has det {naive}, the seven steps {steps}',
+  'affine.describe':
+    'three lanes side by side: naive lerp, the seven steps, rigid only; at t = {t} the naive lerp has det {naive}, the seven steps {steps}',
   'affine.stepsHeading': 'The 7 steps, live',
   'affine.stepsIntro': 'The lecture’s algorithm with the values of your M₁, M₂ and t.',
   'affine.step1': '1. Extract the translations p₁, p₂.',
   'affine.step2': '2. Polar decompositions M₁ = R₁ D₁, M₂ = R₂ D₂ of the 3×3 parts.',
   'affine.step3': '3. Linear interpolation of the position and of the scale/shear.',
-  'affine.step4': '4. Quaternions q₁, q₂ of R₁, R₂: the slide’s shortcut, next to the robust conversion (quat.fromMat3).',
+  'affine.step4':
+    '4. Quaternions q₁, q₂ of R₁, R₂: the slide’s shortcut, next to the robust conversion (quat.fromMat3).',
   'affine.step5': '5. q(t) = SLERP(q₁, q₂, t).',
   'affine.step6': '6. Back to a matrix: q(t) → R(t).',
   'affine.step7': '7. The final matrix: R(t) D(t) with the translation p(t).',
   'affine.shortcutKey': 'R{sub}: trace {trace}, r = {r}, shortcut q = {q}, off the robust one by {error}.',
-  'affine.shortcutFailsKey': 'R{sub}: trace {trace}, 1 + trace ≤ 0: r = 0, the shortcut divides by zero (the angle is 180°).',
-  'affine.shortcutNear180': 'The shortcut weakens as the trace goes to −1 (angle → 180°): here the angle is {angle} and r = {r}, so whatever rounding the three differences carry is divided by 2r, magnified {gain}× (for this key it ends {error} off). quat.fromMat3 divides by the largest of 1 + trace, 1 + 2Mxx − trace, … instead.',
+  'affine.shortcutFailsKey':
+    'R{sub}: trace {trace}, 1 + trace ≤ 0: r = 0, the shortcut divides by zero (the angle is 180°).',
+  'affine.shortcutNear180':
+    'The shortcut weakens as the trace goes to −1 (angle → 180°): here the angle is {angle} and r = {r}, so whatever rounding the three differences carry is divided by 2r, magnified {gain}× (for this key it ends {error} off). quat.fromMat3 divides by the largest of 1 + trace, 1 + 2Mxx − trace, … instead.',
   'affine.slerpKept': 'q₁ · q₂ = {dot} ≥ 0: q₂ is kept, SLERP takes the short way.',
-  'affine.slerpFlipped': 'q₁ · q₂ = {dot} < 0: SLERP uses −q₂ (the same rotation) to take the short way, as the lecture’s “if dot(q1, q2) < 0, q2 = −q2”.',
-  'affine.checkInterpolate': 'Checked against mat4.interpolateAffine, the app’s own function: largest difference {error}.',
+  'affine.slerpFlipped':
+    'q₁ · q₂ = {dot} < 0: SLERP uses −q₂ (the same rotation) to take the short way, as the lecture’s “if dot(q1, q2) < 0, q2 = −q2”.',
+  'affine.checkInterpolate':
+    'Checked against mat4.interpolateAffine, the app’s own function: largest difference {error}.',
   'affine.polarHeading': 'Polar decomposition, two ways',
   'affine.decompose': 'Decompose',
   'affine.svdHeading': 'By the SVD: M = W Σ Vᵀ, R = W Vᵀ, D = V Σ Vᵀ',
   'affine.svdIntro': 'The 3×3 part of {key}, det = {det}:',
-  'affine.polarPositive': 'det M > 0: W Vᵀ is a rotation and is R; D = V Σ Vᵀ is symmetric positive definite, eigenvalues {eigen}.',
-  'affine.polarNegative': 'det M < 0: W Vᵀ has det {detO}, a reflection, not a rotation. The app’s convention: flip W’s column of the smallest σ, so that R is the rotation nearest M and D absorbs the reflection (eigenvalues {eigen}).',
-  'affine.polarNegativeTie': 'det M < 0: W Vᵀ has det {detO}, a reflection, not a rotation. The app’s convention: flip W’s column of the smallest σ, so that R is a rotation nearest M and D absorbs the reflection (eigenvalues {eigen}). Here the smallest σ is not alone (σ = {sigma}): infinitely many rotations are equally near M, so R is not unique; each has its own D with M = R D.',
+  'affine.polarPositive':
+    'det M > 0: W Vᵀ is a rotation and is R; D = V Σ Vᵀ is symmetric positive definite, eigenvalues {eigen}.',
+  'affine.polarNegative':
+    'det M < 0: W Vᵀ has det {detO}, a reflection, not a rotation. The app’s convention: flip W’s column of the smallest σ, so that R is the rotation nearest M and D absorbs the reflection (eigenvalues {eigen}).',
+  'affine.polarNegativeTie':
+    'det M < 0: W Vᵀ has det {detO}, a reflection, not a rotation. The app’s convention: flip W’s column of the smallest σ, so that R is a rotation nearest M and D absorbs the reflection (eigenvalues {eigen}). Here the smallest σ is not alone (σ = {sigma}): infinitely many rotations are equally near M, so R is not unique; each has its own D with M = R D.',
   'affine.polarAgrees': 'The app’s mat3.polar gives the same R to {agree}.',
   'affine.polarDiffers': 'The app’s mat3.polar gives another R ({agree} away); both give M = R D.',
-  'affine.polarRank2': 'M is singular, of rank 2 (σ₃ = 0 to the rounding): the SVD still gives R (W’s last column completes the basis, with the sign that makes det R = 1) and D = V Σ Vᵀ, eigenvalues {eigen}.',
-  'affine.polarRank1': 'M has rank 1 (σ₂ = σ₃ = 0 to the rounding): the SVD still gives a rotation R (W’s last two columns complete the basis, with det R = 1) and D = V Σ Vᵀ, eigenvalues {eigen}.',
+  'affine.polarRank2':
+    'M is singular, of rank 2 (σ₃ = 0 to the rounding): the SVD still gives R (W’s last column completes the basis, with the sign that makes det R = 1) and D = V Σ Vᵀ, eigenvalues {eigen}.',
+  'affine.polarRank1':
+    'M has rank 1 (σ₂ = σ₃ = 0 to the rounding): the SVD still gives a rotation R (W’s last two columns complete the basis, with det R = 1) and D = V Σ Vᵀ, eigenvalues {eigen}.',
   'affine.polarRank0': 'M = 0: its three σ are 0, and D = 0.',
-  'affine.polarNegativeWarning': 'A negative determinant is a mirror: no rotation times a positive D can give it, so one of R and D must hold the reflection. Here D does.',
-  'affine.polarRank2Warning': 'A singular M flattens space onto a plane. D = √(MᵀM) is unique all the same, and so is R: on the plane of v₁, v₂ it is fixed by R vᵢ = M vᵢ / σᵢ, and det R = 1 decides where the flattened direction v₃ goes.',
-  'affine.polarRank1Warning': 'M flattens space onto a line: D = √(MᵀM) is unique, R is not. Turn this R by any angle about that line (W’s first column) and M = R D still holds.',
+  'affine.polarNegativeWarning':
+    'A negative determinant is a mirror: no rotation times a positive D can give it, so one of R and D must hold the reflection. Here D does.',
+  'affine.polarRank2Warning':
+    'A singular M flattens space onto a plane. D = √(MᵀM) is unique all the same, and so is R: on the plane of v₁, v₂ it is fixed by R vᵢ = M vᵢ / σᵢ, and det R = 1 decides where the flattened direction v₃ goes.',
+  'affine.polarRank1Warning':
+    'M flattens space onto a line: D = √(MᵀM) is unique, R is not. Turn this R by any angle about that line (W’s first column) and M = R D still holds.',
   'affine.polarRank0Warning': 'M = 0 flattens space to a point: D = 0, and every rotation R gives M = R D.',
   'affine.iteration': 'iteration',
   'affine.iterations': 'iterations',
   'affine.iterHeading': 'By the iteration R₀ = M, Rᵢ₊₁ = ½ (Rᵢ + Rᵢ⁻ᵀ)',
-  'affine.iterIntro': 'The lecture’s iteration on {key}, read from the table below (the error is ‖Rᵢ − W Vᵀ‖): {phases}.',
+  'affine.iterIntro':
+    'The lecture’s iteration on {key}, read from the table below (the error is ‖Rᵢ − W Vᵀ‖): {phases}.',
   'affine.iterThen': '; then ',
   'affine.iterStep': 'step {n}',
   'affine.iterSteps': 'steps {from}–{to}',
@@ -73,90 +93,129 @@ const en = {
   'affine.iterToLimit': '‖Rᵢ − W Vᵀ‖',
   'affine.iterOrthogonality': '‖RᵢᵀRᵢ − I‖',
   'affine.iterPositive': 'Converged in {count} {iterations} to R (det {det}), the same as the SVD’s.',
-  'affine.iterNegative': 'Converged in {count} {iterations} to W Vᵀ, det {det}: the plain iteration cannot leave the orthogonal matrices of M’s sign, so with det M < 0 it ends at a reflection. The app’s R (a rotation) is the SVD’s, with D taking the reflection.',
-  'affine.iterNotConverged': 'After {count} {iterations} the error is still {error}: the iteration has not reached W Vᵀ yet.',
-  'affine.iterCannot': '{key} is singular: R₀⁻ᵀ does not exist, so the iteration cannot start. The SVD above still gives R.',
-  'affine.iterRefused': '{key} is nearly singular: |det| is below 10⁻¹⁴ times the product of its rows’ lengths, where R₀⁻ᵀ has lost its digits, so the iteration does not start. The SVD above still gives R.',
+  'affine.iterNegative':
+    'Converged in {count} {iterations} to W Vᵀ, det {det}: the plain iteration cannot leave the orthogonal matrices of M’s sign, so with det M < 0 it ends at a reflection. The app’s R (a rotation) is the SVD’s, with D taking the reflection.',
+  'affine.iterNotConverged':
+    'After {count} {iterations} the error is still {error}: the iteration has not reached W Vᵀ yet.',
+  'affine.iterCannot':
+    '{key} is singular: R₀⁻ᵀ does not exist, so the iteration cannot start. The SVD above still gives R.',
+  'affine.iterRefused':
+    '{key} is nearly singular: |det| is below 10⁻¹⁴ times the product of its rows’ lengths, where R₀⁻ᵀ has lost its digits, so the iteration does not start. The SVD above still gives R.',
   'affine.detHeading': 'det over t',
   'affine.detPlot': 'det M(t) for each method',
-  'affine.detCrosses': 'The naive lerp’s det goes down to {min} and crosses 0: on the way the body is flattened, then turned inside out.',
-  'affine.detTouches': 'The naive lerp’s det touches 0 at t = {tZero}: the body is flat there for an instant, then opens out again (it never turns inside out).',
-  'affine.detPositive': 'The naive lerp’s det stays above 0 here (least {min}, at t = {t}); for two rotations 180° apart it reaches 0 half-way.',
+  'affine.detCrosses':
+    'The naive lerp’s det goes down to {min} and crosses 0: on the way the body is flattened, then turned inside out.',
+  'affine.detTouches':
+    'The naive lerp’s det touches 0 at t = {tZero}: the body is flat there for an instant, then opens out again (it never turns inside out).',
+  'affine.detPositive':
+    'The naive lerp’s det stays above 0 here (least {min}, at t = {t}); for two rotations 180° apart it reaches 0 half-way.',
   'affine.detNaiveConstant': 'The naive lerp’s det stays at {start} all the way.',
-  'affine.detNaiveSignCrosses': 'A key has det ≤ 0: the naive lerp’s det goes from {start} at t = 0 to {end} at t = 1 and crosses 0 on the way (the body goes through flat and turns over).',
-  'affine.detNaiveSignTouches': 'A key has det ≤ 0: the naive lerp’s det goes from {start} at t = 0 to {end} at t = 1, reaching 0 at t = {tZero} without changing sign.',
-  'affine.detNaiveSignStays': 'A key has det ≤ 0: the naive lerp’s det goes from {start} at t = 0 to {end} at t = 1 without reaching 0.',
-  'affine.detStepsRises': 'The 7 steps lerp D: their det never falls below the smaller of the keys’ ({low}), since det D(t)^⅓ is concave on positive definite matrices, but it may rise above both: here up to {high}.',
-  'affine.detStepsBetween': 'The 7 steps lerp D: their det never falls below the smaller of the keys’ ({low}), since det D(t)^⅓ is concave on positive definite matrices; here it does not rise above the larger ({high}) either.',
+  'affine.detNaiveSignCrosses':
+    'A key has det ≤ 0: the naive lerp’s det goes from {start} at t = 0 to {end} at t = 1 and crosses 0 on the way (the body goes through flat and turns over).',
+  'affine.detNaiveSignTouches':
+    'A key has det ≤ 0: the naive lerp’s det goes from {start} at t = 0 to {end} at t = 1, reaching 0 at t = {tZero} without changing sign.',
+  'affine.detNaiveSignStays':
+    'A key has det ≤ 0: the naive lerp’s det goes from {start} at t = 0 to {end} at t = 1 without reaching 0.',
+  'affine.detStepsRises':
+    'The 7 steps lerp D: their det never falls below the smaller of the keys’ ({low}), since det D(t)^⅓ is concave on positive definite matrices, but it may rise above both: here up to {high}.',
+  'affine.detStepsBetween':
+    'The 7 steps lerp D: their det never falls below the smaller of the keys’ ({low}), since det D(t)^⅓ is concave on positive definite matrices; here it does not rise above the larger ({high}) either.',
   'affine.detStepsConstant': 'The 7 steps lerp D: here their det stays at {start}.',
-  'affine.detStepsSignCrosses': 'A key has det ≤ 0, which D takes: the 7 steps’ det goes from {start} at t = 0 to {end} at t = 1 and crosses 0 on the way.',
-  'affine.detStepsSignTouches': 'A key has det ≤ 0, which D takes: the 7 steps’ det goes from {start} at t = 0 to {end} at t = 1, reaching 0 at t = {tZero} without changing sign.',
-  'affine.detStepsSignStays': 'A key has det ≤ 0, which D takes: the 7 steps’ det goes from {start} at t = 0 to {end} at t = 1 without reaching 0.',
+  'affine.detStepsSignCrosses':
+    'A key has det ≤ 0, which D takes: the 7 steps’ det goes from {start} at t = 0 to {end} at t = 1 and crosses 0 on the way.',
+  'affine.detStepsSignTouches':
+    'A key has det ≤ 0, which D takes: the 7 steps’ det goes from {start} at t = 0 to {end} at t = 1, reaching 0 at t = {tZero} without changing sign.',
+  'affine.detStepsSignStays':
+    'A key has det ≤ 0, which D takes: the 7 steps’ det goes from {start} at t = 0 to {end} at t = 1 without reaching 0.',
   'affine.detRigid': 'Rigid only stays at 1.',
   'affine.orderHeading': 'Order of operations',
-  'affine.order': 'Read from right to left: D(t) first (scale and shear in the body’s own axes), then R(t) turns about the origin, and T(p(t)) moves last. Put the translation first and the rotation would swing it about the origin.',
+  'affine.order':
+    'Read from right to left: D(t) first (scale and shear in the body’s own axes), then R(t) turns about the origin, and T(p(t)) moves last. Put the translation first and the rotation would swing it about the origin.',
   'affine.orderLink': 'TR against RT, rotation about a point and three.js’s order:',
   'affine.transformsLink': 'the transforms page',
 } as const;
 
 const fr: Record<keyof typeof en, string> = {
-  'affine.reasonProjective': 'sa dernière ligne est ({row}) et non (0, 0, 0, 1) : c’est une matrice projective, pas affine',
-  'affine.projective': 'La dernière ligne est ({row}) et non (0 ; 0 ; 0 ; 1) : cette matrice est projective (elle diviserait par w), pas affine. L’image clé est conservée.',
+  'affine.reasonProjective':
+    'sa dernière ligne est ({row}) et non (0, 0, 0, 1) : c’est une matrice projective, pas affine',
+  'affine.projective':
+    'La dernière ligne est ({row}) et non (0 ; 0 ; 0 ; 1) : cette matrice est projective (elle diviserait par w), pas affine. L’image clé est conservée.',
   'affine.key': 'Image clé M{sub}',
-  'affine.builder': 'M{sub} = T(p{sub}) · R(α{sub}, β{sub}, γ{sub}) · K{sub} : R dans la convention XYZ intrinsèque, K triangulaire supérieure (facteurs d’échelle sur sa diagonale, cisaillements au-dessus). Toute matrice affine 4×4 s’écrit ainsi.',
+  'affine.builder':
+    'M{sub} = T(p{sub}) · R(α{sub}, β{sub}, γ{sub}) · K{sub} : R dans la convention XYZ intrinsèque, K triangulaire supérieure (facteurs d’échelle sur sa diagonale, cisaillements au-dessus). Toute matrice affine 4×4 s’écrit ainsi.',
   'affine.translation': 'Translation p{sub}',
   'affine.scale': 'Diagonale de K{sub} (kxx ; kyy ; kzz)',
   'affine.shear': 'Cisaillements de K{sub} (kxy ; kxz ; kyz)',
   'affine.matrix': 'M{sub} sous forme de matrice 4×4',
   'affine.typeMatrix': 'Saisir ou coller M{sub} sous forme de matrice 4×4',
-  'affine.elementsHint': 'Depuis three.js : collez matrix.elements (16 nombres colonne par colonne) dans une ligne ; un texte qui nomme .elements est lu par colonnes, une simple liste de 16 nombres par lignes : « Les lire comme colonnes » inverse la lecture.',
+  'affine.elementsHint':
+    'Depuis three.js : collez matrix.elements (16 nombres colonne par colonne) dans une ligne ; un texte qui nomme .elements est lu par colonnes, une simple liste de 16 nombres par lignes : « Les lire comme colonnes » inverse la lecture.',
   'affine.play': 'Lancer les trois mouvements',
   'affine.methods': 'Les trois façons d’aller de M₁ à M₂ à l’instant t',
   'affine.naive': 'interpolation naïve',
   'affine.steps': 'les 7 étapes',
   'affine.rigid': 'partie rigide seule',
-  'affine.naiveWhat': '(1 − t) M₁ + t M₂, coefficient par coefficient : la rotation est moyennée elle aussi, l’objet s’aplatit et se cisaille en chemin.',
+  'affine.naiveWhat':
+    '(1 − t) M₁ + t M₂, coefficient par coefficient : la rotation est moyennée elle aussi, l’objet s’aplatit et se cisaille en chemin.',
   'affine.stepsWhat': 'L’algorithme du cours : p et D interpolés linéairement, R par SLERP des rotations polaires.',
-  'affine.rigidWhat': 'p(t) et SLERP seulement : l’échelle et le cisaillement des images clés sont perdus, le mouvement ne passe donc plus par les images clés dès qu’elles en ont.',
+  'affine.rigidWhat':
+    'p(t) et SLERP seulement : l’échelle et le cisaillement des images clés sont perdus, le mouvement ne passe donc plus par les images clés dès qu’elles en ont.',
   'affine.matrixAt': 'M(t) pour {method}',
-  'affine.verdictInside': 'L’interpolation naïve a det = {det} : l’objet est aplati ou retourné (une réflexion) à cet instant.',
+  'affine.verdictInside':
+    'L’interpolation naïve a det = {det} : l’objet est aplati ou retourné (une réflexion) à cet instant.',
   'affine.verdictFlat': 'L’interpolation naïve a det = {det} : l’objet est presque aplati à cet instant.',
-  'affine.describe': 'trois vues côte à côte : interpolation naïve, les sept étapes, partie rigide seule ; à t = {t}, l’interpolation naïve a det {naive}, les sept étapes {steps}',
+  'affine.describe':
+    'trois vues côte à côte : interpolation naïve, les sept étapes, partie rigide seule ; à t = {t}, l’interpolation naïve a det {naive}, les sept étapes {steps}',
   'affine.stepsHeading': 'Les 7 étapes, sur vos valeurs',
   'affine.stepsIntro': 'L’algorithme du cours, avec les valeurs de vos M₁, M₂ et t.',
   'affine.step1': '1. Extraire les translations p₁, p₂.',
   'affine.step2': '2. Décompositions polaires M₁ = R₁ D₁, M₂ = R₂ D₂ des parties 3×3.',
   'affine.step3': '3. Interpoler linéairement la position, puis l’échelle et le cisaillement (D).',
-  'affine.step4': '4. Quaternions q₁, q₂ de R₁, R₂ : le raccourci de la diapositive, à côté de la conversion robuste (quat.fromMat3).',
+  'affine.step4':
+    '4. Quaternions q₁, q₂ de R₁, R₂ : le raccourci de la diapositive, à côté de la conversion robuste (quat.fromMat3).',
   'affine.step5': '5. q(t) = SLERP(q₁, q₂, t).',
   'affine.step6': '6. Reconvertir en matrice : q(t) → R(t).',
   'affine.step7': '7. La matrice finale : R(t) D(t) avec la translation p(t).',
   'affine.shortcutKey': 'R{sub} : trace {trace}, r = {r}, q par le raccourci = {q}, à {error} du q robuste.',
-  'affine.shortcutFailsKey': 'R{sub} : trace {trace}, 1 + trace ≤ 0 : r = 0, le raccourci divise par zéro (l’angle vaut 180°).',
-  'affine.shortcutNear180': 'Le raccourci se dégrade quand la trace tend vers −1 (angle → 180°) : ici l’angle vaut {angle} et r = {r}, l’erreur d’arrondi des trois différences est divisée par 2r, donc multipliée par {gain} (pour cette image clé, l’écart final est de {error}). quat.fromMat3 divise plutôt par le plus grand de 1 + trace, 1 + 2Mxx − trace, …',
+  'affine.shortcutFailsKey':
+    'R{sub} : trace {trace}, 1 + trace ≤ 0 : r = 0, le raccourci divise par zéro (l’angle vaut 180°).',
+  'affine.shortcutNear180':
+    'Le raccourci se dégrade quand la trace tend vers −1 (angle → 180°) : ici l’angle vaut {angle} et r = {r}, l’erreur d’arrondi des trois différences est divisée par 2r, donc multipliée par {gain} (pour cette image clé, l’écart final est de {error}). quat.fromMat3 divise plutôt par le plus grand de 1 + trace, 1 + 2Mxx − trace, …',
   'affine.slerpKept': 'q₁ · q₂ = {dot} ≥ 0 : q₂ est gardé, SLERP prend le chemin court.',
-  'affine.slerpFlipped': 'q₁ · q₂ = {dot} < 0 : SLERP utilise −q₂ (la même rotation) pour prendre le chemin court, comme le « if dot(q1, q2) < 0, q2 = −q2 » du cours.',
-  'affine.checkInterpolate': 'Vérifié avec mat4.interpolateAffine, la fonction de l’application : plus grand écart {error}.',
+  'affine.slerpFlipped':
+    'q₁ · q₂ = {dot} < 0 : SLERP utilise −q₂ (la même rotation) pour prendre le chemin court, comme le « if dot(q1, q2) < 0, q2 = −q2 » du cours.',
+  'affine.checkInterpolate':
+    'Vérifié avec mat4.interpolateAffine, la fonction de l’application : plus grand écart {error}.',
   'affine.polarHeading': 'Décomposition polaire, de deux façons',
   'affine.decompose': 'Décomposer',
   'affine.svdHeading': 'Par la SVD : M = W Σ Vᵀ, R = W Vᵀ, D = V Σ Vᵀ',
   'affine.svdIntro': 'La partie 3×3 de {key}, det = {det} :',
-  'affine.polarPositive': 'det M > 0 : W Vᵀ est une rotation, c’est R ; D = V Σ Vᵀ est symétrique définie positive, de valeurs propres {eigen}.',
-  'affine.polarNegative': 'det M < 0 : W Vᵀ a pour déterminant {detO}, c’est une réflexion et non une rotation. Convention de l’application : on change le signe de la colonne de W de plus petit σ ; R est alors la rotation la plus proche de M et D absorbe la réflexion (valeurs propres {eigen}).',
-  'affine.polarNegativeTie': 'det M < 0 : W Vᵀ a pour déterminant {detO}, c’est une réflexion et non une rotation. Convention de l’application : on change le signe de la colonne de W de plus petit σ ; R est alors une rotation la plus proche de M et D absorbe la réflexion (valeurs propres {eigen}). Ici le plus petit σ n’est pas seul (σ = {sigma}) : une infinité de rotations sont aussi proches de M, R n’est donc pas unique ; chacune a sa D, avec M = R D.',
+  'affine.polarPositive':
+    'det M > 0 : W Vᵀ est une rotation, c’est R ; D = V Σ Vᵀ est symétrique définie positive, de valeurs propres {eigen}.',
+  'affine.polarNegative':
+    'det M < 0 : W Vᵀ a pour déterminant {detO}, c’est une réflexion et non une rotation. Convention de l’application : on change le signe de la colonne de W de plus petit σ ; R est alors la rotation la plus proche de M et D absorbe la réflexion (valeurs propres {eigen}).',
+  'affine.polarNegativeTie':
+    'det M < 0 : W Vᵀ a pour déterminant {detO}, c’est une réflexion et non une rotation. Convention de l’application : on change le signe de la colonne de W de plus petit σ ; R est alors une rotation la plus proche de M et D absorbe la réflexion (valeurs propres {eigen}). Ici le plus petit σ n’est pas seul (σ = {sigma}) : une infinité de rotations sont aussi proches de M, R n’est donc pas unique ; chacune a sa D, avec M = R D.',
   'affine.polarAgrees': 'mat3.polar, dans l’application, donne le même R à {agree} près.',
-  'affine.polarDiffers': 'mat3.polar, dans l’application, donne un autre R, à {agree} de celui-ci ; chacun donne M = R D.',
-  'affine.polarRank2': 'M est singulière, de rang 2 (σ₃ = 0 aux arrondis près) : la SVD donne encore R (la dernière colonne de W complète la base, avec le signe qui donne det R = 1) et D = V Σ Vᵀ, de valeurs propres {eigen}.',
-  'affine.polarRank1': 'M est de rang 1 (σ₂ = σ₃ = 0 aux arrondis près) : la SVD donne encore une rotation R (les deux dernières colonnes de W complètent la base, avec det R = 1) et D = V Σ Vᵀ, de valeurs propres {eigen}.',
+  'affine.polarDiffers':
+    'mat3.polar, dans l’application, donne un autre R, à {agree} de celui-ci ; chacun donne M = R D.',
+  'affine.polarRank2':
+    'M est singulière, de rang 2 (σ₃ = 0 aux arrondis près) : la SVD donne encore R (la dernière colonne de W complète la base, avec le signe qui donne det R = 1) et D = V Σ Vᵀ, de valeurs propres {eigen}.',
+  'affine.polarRank1':
+    'M est de rang 1 (σ₂ = σ₃ = 0 aux arrondis près) : la SVD donne encore une rotation R (les deux dernières colonnes de W complètent la base, avec det R = 1) et D = V Σ Vᵀ, de valeurs propres {eigen}.',
   'affine.polarRank0': 'M = 0 : ses trois σ sont nuls, et D = 0.',
-  'affine.polarNegativeWarning': 'Un déterminant négatif est un miroir : aucune rotation multipliée par une D positive ne le donne, il faut que R ou D porte la réflexion. Ici, c’est D.',
-  'affine.polarRank2Warning': 'Une M singulière écrase l’espace sur un plan. D = √(MᵀM) reste unique, et R aussi : sur le plan de v₁, v₂, R est fixée par R vᵢ = M vᵢ / σᵢ, et det R = 1 décide où va la direction écrasée v₃.',
-  'affine.polarRank1Warning': 'M écrase l’espace sur une droite : D = √(MᵀM) est unique, R ne l’est pas. Composez R à gauche avec une rotation d’angle quelconque autour de cette droite (la première colonne de W) : l’égalité M = R D reste vraie.',
+  'affine.polarNegativeWarning':
+    'Un déterminant négatif est un miroir : aucune rotation multipliée par une D positive ne le donne, il faut que R ou D porte la réflexion. Ici, c’est D.',
+  'affine.polarRank2Warning':
+    'Une M singulière écrase l’espace sur un plan. D = √(MᵀM) reste unique, et R aussi : sur le plan de v₁, v₂, R est fixée par R vᵢ = M vᵢ / σᵢ, et det R = 1 décide où va la direction écrasée v₃.',
+  'affine.polarRank1Warning':
+    'M écrase l’espace sur une droite : D = √(MᵀM) est unique, R ne l’est pas. Composez R à gauche avec une rotation d’angle quelconque autour de cette droite (la première colonne de W) : l’égalité M = R D reste vraie.',
   'affine.polarRank0Warning': 'M = 0 écrase l’espace en un point : D = 0, et toute rotation R donne M = R D.',
   'affine.iteration': 'itération',
   'affine.iterations': 'itérations',
   'affine.iterHeading': 'Par l’itération R₀ = M, Rᵢ₊₁ = ½ (Rᵢ + Rᵢ⁻ᵀ)',
-  'affine.iterIntro': 'L’itération du cours sur {key}, d’après le tableau ci-dessous (l’erreur est ‖Rᵢ − W Vᵀ‖) : {phases}.',
+  'affine.iterIntro':
+    'L’itération du cours sur {key}, d’après le tableau ci-dessous (l’erreur est ‖Rᵢ − W Vᵀ‖) : {phases}.',
   'affine.iterThen': ' ; puis ',
   'affine.iterStep': 'pas {n}',
   'affine.iterSteps': 'pas {from} à {to}',
@@ -171,28 +230,44 @@ const fr: Record<keyof typeof en, string> = {
   'affine.iterToLimit': '‖Rᵢ − W Vᵀ‖',
   'affine.iterOrthogonality': '‖RᵢᵀRᵢ − I‖',
   'affine.iterPositive': 'Convergence en {count} {iterations} vers R (det {det}), la même que par la SVD.',
-  'affine.iterNegative': 'Convergence en {count} {iterations} vers W Vᵀ, de déterminant {det} : l’itération seule ne quitte pas les matrices orthogonales du signe de det M ; avec det M < 0 elle aboutit donc à une réflexion. Le R de l’application (une rotation) est celui de la SVD, D portant la réflexion.',
-  'affine.iterNotConverged': 'Après {count} {iterations}, l’erreur vaut encore {error} : l’itération n’a pas encore atteint W Vᵀ.',
-  'affine.iterCannot': '{key} est singulière : R₀⁻ᵀ n’existe pas, l’itération ne peut pas démarrer. La SVD ci-dessus donne quand même R.',
-  'affine.iterRefused': '{key} est presque singulière : |det| est sous 10⁻¹⁴ fois le produit des longueurs de ses lignes, là où R₀⁻ᵀ a perdu ses chiffres ; l’itération ne démarre donc pas. La SVD ci-dessus donne quand même R.',
+  'affine.iterNegative':
+    'Convergence en {count} {iterations} vers W Vᵀ, de déterminant {det} : l’itération seule ne quitte pas les matrices orthogonales du signe de det M ; avec det M < 0 elle aboutit donc à une réflexion. Le R de l’application (une rotation) est celui de la SVD, D portant la réflexion.',
+  'affine.iterNotConverged':
+    'Après {count} {iterations}, l’erreur vaut encore {error} : l’itération n’a pas encore atteint W Vᵀ.',
+  'affine.iterCannot':
+    '{key} est singulière : R₀⁻ᵀ n’existe pas, l’itération ne peut pas démarrer. La SVD ci-dessus donne quand même R.',
+  'affine.iterRefused':
+    '{key} est presque singulière : |det| est sous 10⁻¹⁴ fois le produit des longueurs de ses lignes, là où R₀⁻ᵀ a perdu ses chiffres ; l’itération ne démarre donc pas. La SVD ci-dessus donne quand même R.',
   'affine.detHeading': 'Le déterminant en fonction de t',
   'affine.detPlot': 'det M(t) pour chaque méthode',
-  'affine.detCrosses': 'Le déterminant de l’interpolation naïve descend jusqu’à {min} et passe sous 0 : en chemin, l’objet est aplati puis retourné.',
-  'affine.detTouches': 'Le déterminant de l’interpolation naïve touche 0 en t = {tZero} : l’objet y est plat un instant, puis se rouvre (il n’est jamais retourné).',
-  'affine.detPositive': 'Le déterminant de l’interpolation naïve reste ici au-dessus de 0 (au plus bas {min}, en t = {t}) ; pour deux rotations à 180° l’une de l’autre, il s’annule à mi-chemin.',
+  'affine.detCrosses':
+    'Le déterminant de l’interpolation naïve descend jusqu’à {min} et passe sous 0 : en chemin, l’objet est aplati puis retourné.',
+  'affine.detTouches':
+    'Le déterminant de l’interpolation naïve touche 0 en t = {tZero} : l’objet y est plat un instant, puis se rouvre (il n’est jamais retourné).',
+  'affine.detPositive':
+    'Le déterminant de l’interpolation naïve reste ici au-dessus de 0 (au plus bas {min}, en t = {t}) ; pour deux rotations à 180° l’une de l’autre, il s’annule à mi-chemin.',
   'affine.detNaiveConstant': 'Le déterminant de l’interpolation naïve reste égal à {start} tout du long.',
-  'affine.detNaiveSignCrosses': 'Une image clé a det ≤ 0 : le déterminant de l’interpolation naïve va de {start} en t = 0 à {end} en t = 1 et passe par 0 en chemin (l’objet devient plat puis se retourne).',
-  'affine.detNaiveSignTouches': 'Une image clé a det ≤ 0 : le déterminant de l’interpolation naïve va de {start} en t = 0 à {end} en t = 1 ; il atteint 0 en t = {tZero} sans changer de signe.',
-  'affine.detNaiveSignStays': 'Une image clé a det ≤ 0 : le déterminant de l’interpolation naïve va de {start} en t = 0 à {end} en t = 1 sans atteindre 0.',
-  'affine.detStepsRises': 'Les 7 étapes interpolent D : leur déterminant ne descend jamais sous le plus petit de ceux des images clés ({low}), car det D(t)^⅓ est concave sur les matrices définies positives, mais il peut dépasser les deux : ici jusqu’à {high}.',
-  'affine.detStepsBetween': 'Les 7 étapes interpolent D : leur déterminant ne descend jamais sous le plus petit de ceux des images clés ({low}), car det D(t)^⅓ est concave sur les matrices définies positives ; ici, il ne dépasse pas non plus le plus grand ({high}).',
+  'affine.detNaiveSignCrosses':
+    'Une image clé a det ≤ 0 : le déterminant de l’interpolation naïve va de {start} en t = 0 à {end} en t = 1 et passe par 0 en chemin (l’objet devient plat puis se retourne).',
+  'affine.detNaiveSignTouches':
+    'Une image clé a det ≤ 0 : le déterminant de l’interpolation naïve va de {start} en t = 0 à {end} en t = 1 ; il atteint 0 en t = {tZero} sans changer de signe.',
+  'affine.detNaiveSignStays':
+    'Une image clé a det ≤ 0 : le déterminant de l’interpolation naïve va de {start} en t = 0 à {end} en t = 1 sans atteindre 0.',
+  'affine.detStepsRises':
+    'Les 7 étapes interpolent D : leur déterminant ne descend jamais sous le plus petit de ceux des images clés ({low}), car det D(t)^⅓ est concave sur les matrices définies positives, mais il peut dépasser les deux : ici jusqu’à {high}.',
+  'affine.detStepsBetween':
+    'Les 7 étapes interpolent D : leur déterminant ne descend jamais sous le plus petit de ceux des images clés ({low}), car det D(t)^⅓ est concave sur les matrices définies positives ; ici, il ne dépasse pas non plus le plus grand ({high}).',
   'affine.detStepsConstant': 'Les 7 étapes interpolent D : ici leur déterminant reste égal à {start}.',
-  'affine.detStepsSignCrosses': 'Une image clé a det ≤ 0, que D reprend : le déterminant des 7 étapes va de {start} en t = 0 à {end} en t = 1 et passe par 0 en chemin.',
-  'affine.detStepsSignTouches': 'Une image clé a det ≤ 0, que D reprend : le déterminant des 7 étapes va de {start} en t = 0 à {end} en t = 1 ; il atteint 0 en t = {tZero} sans changer de signe.',
-  'affine.detStepsSignStays': 'Une image clé a det ≤ 0, que D reprend : le déterminant des 7 étapes va de {start} en t = 0 à {end} en t = 1 sans atteindre 0.',
+  'affine.detStepsSignCrosses':
+    'Une image clé a det ≤ 0, que D reprend : le déterminant des 7 étapes va de {start} en t = 0 à {end} en t = 1 et passe par 0 en chemin.',
+  'affine.detStepsSignTouches':
+    'Une image clé a det ≤ 0, que D reprend : le déterminant des 7 étapes va de {start} en t = 0 à {end} en t = 1 ; il atteint 0 en t = {tZero} sans changer de signe.',
+  'affine.detStepsSignStays':
+    'Une image clé a det ≤ 0, que D reprend : le déterminant des 7 étapes va de {start} en t = 0 à {end} en t = 1 sans atteindre 0.',
   'affine.detRigid': 'La partie rigide seule garde det = 1.',
   'affine.orderHeading': 'Ordre des opérations',
-  'affine.order': 'On lit de droite à gauche : d’abord D(t) (échelle et cisaillement dans les axes propres de l’objet), puis R(t) fait tourner autour de l’origine, et T(p(t)) déplace en dernier. Avec la translation d’abord, la rotation la ferait pivoter autour de l’origine.',
+  'affine.order':
+    'On lit de droite à gauche : d’abord D(t) (échelle et cisaillement dans les axes propres de l’objet), puis R(t) fait tourner autour de l’origine, et T(p(t)) déplace en dernier. Avec la translation d’abord, la rotation la ferait pivoter autour de l’origine.',
   'affine.orderLink': 'TR ou RT, rotation autour d’un point et l’ordre de three.js :',
   'affine.transformsLink': 'la page des transformations',
 };

@@ -41,11 +41,17 @@ export interface Build {
 const DEG = Math.PI / 180;
 
 /** The 16 numbers as their URL gives them back (−0 is 0), so that a reload gives back the very same state. */
-const asInUrl = (values: readonly number[]): Mat4 => mat4.fromRows([0, 1, 2, 3].map((r) => values.slice(4 * r, 4 * r + 4).map((x) => x + 0)));
+const asInUrl = (values: readonly number[]): Mat4 =>
+  mat4.fromRows([0, 1, 2, 3].map((r) => values.slice(4 * r, 4 * r + 4).map((x) => x + 0)));
 
 export function fromBuild(b: Build): Mat4 {
-  const [kxx, kyy, kzz] = b.scale, [kxy, kxz, kyz] = b.shear;
-  const K = mat3.fromRows([[kxx, kxy, kxz], [0, kyy, kyz], [0, 0, kzz]]);
+  const [kxx, kyy, kzz] = b.scale,
+    [kxy, kxz, kyz] = b.shear;
+  const K = mat3.fromRows([
+    [kxx, kxy, kxz],
+    [0, kyy, kyz],
+    [0, 0, kzz],
+  ]);
   return asInUrl(mat4.compose(b.translation, mat3.multiply(mat3.fromEuler(toRad(b.eulerDeg), 'XYZ'), K)));
 }
 
@@ -58,17 +64,31 @@ export function fromBuild(b: Build): Mat4 {
 export function toBuild(m: Mat4): Build {
   const L = mat4.linearPart(m);
   const col = (k: number): Vec3 => [L[k]!, L[3 + k]!, L[6 + k]!];
-  const c0 = col(0), c1 = col(1), c2 = col(2);
+  const c0 = col(0),
+    c1 = col(1),
+    c2 = col(2);
   const kxx = vec3.length(c0);
   const e0 = kxx > 0 ? vec3.scale(c0, 1 / kxx) : ([1, 0, 0] as Vec3);
   const kxy = vec3.dot(e0, c1);
   const w1 = vec3.sub(c1, vec3.scale(e0, kxy));
   const kyy = vec3.length(w1);
-  const e1 = kyy > 1e-14 * vec3.length(c1) ? vec3.scale(w1, 1 / kyy) : vec3.normalize(vec3.cross(e0, Math.abs(e0[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0]));
+  const e1 =
+    kyy > 1e-14 * vec3.length(c1)
+      ? vec3.scale(w1, 1 / kyy)
+      : vec3.normalize(vec3.cross(e0, Math.abs(e0[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0]));
   const e2 = vec3.cross(e0, e1);
-  const Q = mat3.fromRows([[e0[0], e1[0], e2[0]], [e0[1], e1[1], e2[1]], [e0[2], e1[2], e2[2]]]);
+  const Q = mat3.fromRows([
+    [e0[0], e1[0], e2[0]],
+    [e0[1], e1[1], e2[1]],
+    [e0[2], e1[2], e2[2]],
+  ]);
   const eulerDeg = canonicalAnglesDeg(toDeg(euler.fromMat3(Q, 'XYZ')), 'XYZ');
-  return { translation: mat4.translationPart(m), eulerDeg, scale: [kxx, vec3.dot(e1, c1), vec3.dot(e2, c2)], shear: [kxy, vec3.dot(e0, c2), vec3.dot(e1, c2)] };
+  return {
+    translation: mat4.translationPart(m),
+    eulerDeg,
+    scale: [kxx, vec3.dot(e1, c1), vec3.dot(e2, c2)],
+    shear: [kxy, vec3.dot(e0, c2), vec3.dot(e1, c2)],
+  };
 }
 
 /** One of the builder's angles typed or slid: kept as typed (370° stays 370°; the slider's thumb stops at its end). */
@@ -99,10 +119,14 @@ export function parse(params: URLSearchParams): Parsed<State> {
   const key = (name: Key): Mat4 => {
     const values = read.numbers(name, 16, DEFAULT_STATE[name]);
     if (isAffine(values)) return mat4.fromRows([0, 1, 2, 3].map((r) => values.slice(4 * r, 4 * r + 4)));
-    read.ignored.push({ name, reason: { key: 'affine.reasonProjective', vars: { row: urlNumbers(values.slice(12)) } } });
+    read.ignored.push({
+      name,
+      reason: { key: 'affine.reasonProjective', vars: { row: urlNumbers(values.slice(12)) } },
+    });
     return DEFAULT_STATE[name];
   };
-  const m1 = key('m1'), m2 = key('m2');
+  const m1 = key('m1'),
+    m2 = key('m2');
   const [t] = read.numbers('t', 1, [DEFAULT_STATE.t], 0, 1);
   const polar = read.oneOf<Key>('polar', ['m1', 'm2'], DEFAULT_STATE.polar);
   return { state: { m1, m2, t: t!, polar }, ignored: read.ignored };
@@ -118,7 +142,11 @@ export function serialize(state: State): URLSearchParams {
 }
 
 /** A key typed or pasted as 4 rows: refused (a message key) when not affine, else the new state. */
-export function withKeyRows(state: State, key: Key, rows: readonly (readonly number[])[]): State | { error: 'projective' } {
+export function withKeyRows(
+  state: State,
+  key: Key,
+  rows: readonly (readonly number[])[],
+): State | { error: 'projective' } {
   const values = rows.flat();
   if (!isAffine(values)) return { error: 'projective' };
   return { ...state, [key]: asInUrl(values) };
@@ -135,7 +163,8 @@ export function shortcutQuat(R: Mat3): { r: number; q: Quat | null } {
 
 /** How far two quaternions are as rotations: the smaller of ‖a − b‖ and ‖a + b‖. */
 export function quatDistance(a: Quat, b: Quat): number {
-  const minus = Math.hypot(...a.map((x, i) => x - b[i]!)), plus = Math.hypot(...a.map((x, i) => x + b[i]!));
+  const minus = Math.hypot(...a.map((x, i) => x - b[i]!)),
+    plus = Math.hypot(...a.map((x, i) => x + b[i]!));
   return Math.min(minus, plus);
 }
 
@@ -159,10 +188,15 @@ function keyParts(m: Mat4): KeyParts {
   const q = quat.fromMat3(R);
   const s = shortcutQuat(R);
   return {
-    p: mat4.translationPart(m), L, R, D, det: mat3.determinant(L), q,
+    p: mat4.translationPart(m),
+    L,
+    R,
+    D,
+    det: mat3.determinant(L),
+    q,
     trace: R[0]! + R[4]! + R[8]!,
     shortcut: { ...s, error: s.q ? quatDistance(s.q, q) : null },
-    angleDeg: 2 * Math.atan2(Math.hypot(q[0], q[1], q[2]), Math.abs(q[3])) / DEG,
+    angleDeg: (2 * Math.atan2(Math.hypot(q[0], q[1], q[2]), Math.abs(q[3]))) / DEG,
   };
 }
 
@@ -184,7 +218,13 @@ function stepsAt(k1: KeyParts, k2: KeyParts, t: number): StepsAt {
 }
 
 /** Each method's M(t). */
-function methodsAt(m1: Mat4, m2: Mat4, k1: KeyParts, k2: KeyParts, t: number): { steps: StepsAt; M: Record<Method, Mat4> } {
+function methodsAt(
+  m1: Mat4,
+  m2: Mat4,
+  k1: KeyParts,
+  k2: KeyParts,
+  t: number,
+): { steps: StepsAt; M: Record<Method, Mat4> } {
   const steps = stepsAt(k1, k2, t);
   const naive = mat4.fromRows(mat4.toRows(m1).map((row, r) => row.map((x, c) => (1 - t) * x + t * m2[4 * r + c]!)));
   const rigid = mat4.compose(steps.p, steps.R);
@@ -202,7 +242,10 @@ const det4 = (m: Mat4) => mat3.determinant(mat4.linearPart(m));
 
 /** Below this fraction of the largest |det| on the way, a det is 0 to the rounding. */
 export const DET_ZERO = 1e-12;
-/** A det curve whose values differ by at most this fraction of its largest |det| is constant (identical keys, pure turns). */
+/**
+ * A det curve whose values differ by at most this fraction of its largest |det| is constant (identical keys, pure
+ * turns).
+ */
 export const DET_CONSTANT = 1e-9;
 
 /**
@@ -227,30 +270,49 @@ export interface DetPath {
 export function detPath(ts: readonly number[], dets: readonly number[]): DetPath {
   const largest = Math.max(...dets.map(Math.abs));
   const zero = DET_ZERO * largest;
-  let atMin = 0, atMax = 0, atZero = 0;
+  let atMin = 0,
+    atMax = 0,
+    atZero = 0;
   dets.forEach((d, i) => {
     if (d < dets[atMin]!) atMin = i;
     if (d > dets[atMax]!) atMax = i;
     if (Math.abs(d) < Math.abs(dets[atZero]!)) atZero = i;
   });
-  const min = dets[atMin]!, max = dets[atMax]!;
-  const shape: DetShape = max - min <= DET_CONSTANT * largest ? 'constant'
-    : min < -zero && max > zero ? 'crosses'
-      : Math.abs(dets[atZero]!) <= zero ? 'touches'
-        : min > 0 ? 'positive' : 'negative';
+  const min = dets[atMin]!,
+    max = dets[atMax]!;
+  const shape: DetShape =
+    max - min <= DET_CONSTANT * largest
+      ? 'constant'
+      : min < -zero && max > zero
+        ? 'crosses'
+        : Math.abs(dets[atZero]!) <= zero
+          ? 'touches'
+          : min > 0
+            ? 'positive'
+            : 'negative';
   return { shape, start: dets[0]!, end: dets.at(-1)!, min, max, tAtMin: ts[atMin]!, tAtZero: ts[atZero]! };
 }
 
-/** A key's det is positive when it is above DET_ZERO times the larger of the two keys' |det| (else 0 or below, to the rounding). */
+/**
+ * A key's det is positive when it is above DET_ZERO times the larger of the two keys' |det| (else 0 or below, to the
+ * rounding).
+ */
 export const keysPositive = (det1: number, det2: number): boolean => {
   const zero = DET_ZERO * Math.max(Math.abs(det1), Math.abs(det2));
   return det1 > zero && det2 > zero;
 };
 
-/** The seven steps' det rises above both keys' when its largest is above the larger key's by more than DET_CONSTANT of it. */
-export const stepsRiseAbove = (stepsMax: number, det1: number, det2: number): boolean => stepsMax > Math.max(det1, det2) * (1 + DET_CONSTANT);
+/**
+ * The seven steps' det rises above both keys' when its largest is above the larger key's by more than DET_CONSTANT of
+ * it.
+ */
+export const stepsRiseAbove = (stepsMax: number, det1: number, det2: number): boolean =>
+  stepsMax > Math.max(det1, det2) * (1 + DET_CONSTANT);
 
-/** The naive lerp at t: 'inside' out or flat when det ≤ DET_ZERO × the keys' larger |det|, 'flat' below FLAT_FRACTION of the smaller key's |det|. */
+/**
+ * The naive lerp at t: 'inside' out or flat when det ≤ DET_ZERO × the keys' larger |det|, 'flat' below FLAT_FRACTION of
+ * the smaller key's |det|.
+ */
 export const FLAT_FRACTION = 0.25;
 export type Verdict = 'inside' | 'flat' | 'none';
 export function naiveVerdict(det: number, det1: number, det2: number): Verdict {
@@ -263,20 +325,32 @@ export const SHORTCUT_NEAR_180 = 0.2;
 
 /** What depends on the keys only (not on t): scrubbing t reuses all of it. */
 const keysOf = memoLast((m1: Mat4, m2: Mat4) => {
-  const k1 = keyParts(m1), k2 = keyParts(m2);
+  const k1 = keyParts(m1),
+    k2 = keyParts(m2);
   const dot = quat.dot(k1.q, k2.q);
   const ts = Array.from({ length: CURVE_SAMPLES + 1 }, (_, i) => i / CURVE_SAMPLES);
   const samples = ts.map((t) => methodsAt(m1, m2, k1, k2, t).M);
   const det = Object.fromEntries(METHODS.map((m) => [m, samples.map((s) => det4(s[m]))])) as Record<Method, number[]>;
-  const nosePaths = Object.fromEntries(METHODS.map((m) => [m, samples.map((s) => mat4.transformPoint(s[m], NOSE))])) as Record<Method, Vec3[]>;
+  const nosePaths = Object.fromEntries(
+    METHODS.map((m) => [m, samples.map((s) => mat4.transformPoint(s[m], NOSE))]),
+  ) as Record<Method, Vec3[]>;
   const onion = ONION_T.map((t) => methodsAt(m1, m2, k1, k2, t).M);
   const positive = keysPositive(k1.det, k2.det);
   const steps = detPath(ts, det.steps);
   // the key whose shortcut is the worse (the smaller r): the one the warning names
   const worst = k1.shortcut.r <= k2.shortcut.r ? k1 : k2;
   return {
-    k1, k2, dot, flipped: dot < 0, curves: { ts, det }, nosePaths, onion,
-    keysPositive: positive, naive: detPath(ts, det.naive), steps, stepsRise: positive && stepsRiseAbove(steps.max, k1.det, k2.det),
+    k1,
+    k2,
+    dot,
+    flipped: dot < 0,
+    curves: { ts, det },
+    nosePaths,
+    onion,
+    keysPositive: positive,
+    naive: detPath(ts, det.naive),
+    steps,
+    stepsRise: positive && stepsRiseAbove(steps.max, k1.det, k2.det),
     shortcutNear180: worst.shortcut.r < SHORTCUT_NEAR_180 ? worst : null,
   };
 });
@@ -293,7 +367,9 @@ export interface IterationRow {
   readonly orthogonality: number;
 }
 
-/** A σ at most this fraction of σ₁ is 0 to the rounding (the rank counts the others); two σ closer than it are equal. */
+/**
+ * A σ at most this fraction of σ₁ is 0 to the rounding (the rank counts the others); two σ closer than it are equal.
+ */
 export const SIGMA_ROUNDING = 1e-14;
 /** Two rotations agree when no entry of their difference exceeds this. */
 export const AGREE_TOLERANCE = 1e-9;
@@ -303,11 +379,15 @@ export const AGREE_TOLERANCE = 1e-9;
  */
 export const ITERATION_ROUNDING = 1e-13;
 export const ROUNDING_PER_CONDITION = 1e-15;
-export const roundingLevel = (sigma: Vec3): number => Math.max(ITERATION_ROUNDING, ROUNDING_PER_CONDITION * sigma[0] / sigma[2]);
+export const roundingLevel = (sigma: Vec3): number =>
+  Math.max(ITERATION_ROUNDING, (ROUNDING_PER_CONDITION * sigma[0]) / sigma[2]);
 /** The iteration has converged when its last error is at most the rounding level. */
 /** A step "roughly halves" the error when it multiplies it by a factor in this band. */
 export const HALVING_BAND = [0.4, 0.6] as const;
-/** A step "about squares" the error when the error before it is at most this and the one after at most twice its square (or at the rounding level). */
+/**
+ * A step "about squares" the error when the error before it is at most this and the one after at most twice its square
+ * (or at the rounding level).
+ */
 export const SQUARING_BELOW = 0.25;
 
 /** What one step of the iteration does to its error, from row i − 1 to row i of the table. */
@@ -321,7 +401,9 @@ export function stepKind(before: number, after: number, rounding: number): StepK
   return ratio < HALVING_BAND[0] ? 'faster' : ratio <= HALVING_BAND[1] ? 'halves' : 'slower';
 }
 
-/** Consecutive steps of one kind: steps `from`..`to` (rows of the table), the error multiplied by `factor` over them. */
+/**
+ * Consecutive steps of one kind: steps `from`..`to` (rows of the table), the error multiplied by `factor` over them.
+ */
 export interface IterationPhase {
   readonly kind: StepKind;
   readonly from: number;
@@ -335,7 +417,8 @@ export function iterationPhases(errors: readonly number[], rounding: number): It
   for (let i = 1; i < errors.length; i++) {
     const kind = stepKind(errors[i - 1]!, errors[i]!, rounding);
     const last = phases.at(-1);
-    if (last?.kind === kind) phases[phases.length - 1] = { ...last, to: i, factor: errors[i]! / errors[last.from - 1]! };
+    if (last?.kind === kind)
+      phases[phases.length - 1] = { ...last, to: i, factor: errors[i]! / errors[last.from - 1]! };
     else phases.push({ kind, from: i, to: i, factor: errors[i]! / errors[i - 1]! });
   }
   return phases;
@@ -380,7 +463,10 @@ export interface Polar {
   readonly agrees: boolean;
   /** The iteration R₀ = M, Rᵢ₊₁ = ½(Rᵢ + Rᵢ⁻ᵀ); null when M is singular (R₀⁻¹ does not exist). */
   readonly iteration: readonly IterationRow[] | null;
-  /** Why there is no iteration: M singular (rank < 3), or of rank 3 but refused by the inverse (|det| ≤ 10⁻¹⁴ × its rows' lengths' product, mat3.SINGULAR). */
+  /**
+   * Why there is no iteration: M singular (rank < 3), or of rank 3 but refused by the inverse (|det| ≤ 10⁻¹⁴ × its
+   * rows' lengths' product, mat3.SINGULAR).
+   */
   readonly iterationStart: 'runs' | 'singular' | 'refused';
   /** What its table shows, step by step (empty without an iteration). */
   readonly phases: readonly IterationPhase[];
@@ -389,7 +475,6 @@ export interface Polar {
   /** Its last error is at the rounding level. */
   readonly converged: boolean;
 }
-
 
 /** The columns of m in the order `order`, each times `signs`. */
 function columns(m: Mat3, order: readonly number[], signs: readonly number[] = [1, 1, 1]): Mat3 {
@@ -410,13 +495,19 @@ export const polarOf = memoLast((M: Mat3): Polar => {
   const O = mat3.multiply(W, mat3.transpose(V));
   const { R, D } = mat3.polar(M);
   // the sign mat3.polar itself decides by (det W · det V), not a det at the rounding level
-  const kind: Polar['kind'] = singular ? 'singular' : mat3.determinant(W0) * mat3.determinant(V) > 0 ? 'positive' : 'negative';
+  const kind: Polar['kind'] = singular
+    ? 'singular'
+    : mat3.determinant(W0) * mat3.determinant(V) > 0
+      ? 'positive'
+      : 'negative';
   const tie = kind === 'negative' && sigma[1] - sigma[2] <= SIGMA_ROUNDING * sigma[0];
   const flipped = kind === 'negative' ? mat3.multiply(columns(W, [0, 1, 2], [1, 1, -1]), mat3.transpose(V)) : O;
   let iteration: IterationRow[] | null = null;
   if (!singular) {
     try {
-      iteration = mat3.polarIteration(M).map((Ri, i) => ({ i, Ri, toLimit: maxAbsDiff(Ri, O), orthogonality: mat3.orthogonalityError(Ri) }));
+      iteration = mat3
+        .polarIteration(M)
+        .map((Ri, i) => ({ i, Ri, toLimit: maxAbsDiff(Ri, O), orthogonality: mat3.orthogonalityError(Ri) }));
     } catch {
       iteration = null; // nearly singular for the inverse's own test: the iteration cannot start
     }
@@ -424,10 +515,32 @@ export const polarOf = memoLast((M: Mat3): Polar => {
   const svdAgrees = maxAbsDiff(flipped, R);
   const rounding = roundingLevel(sigma);
   return {
-    M, det, rank, kind, reading: kind !== 'singular' ? (tie ? 'negativeTie' : kind) : rank === 2 ? 'rank2' : rank === 1 ? 'rank1' : 'rank0', unique: rank >= 2 && !tie, tie, W, sigma, V, O, detO: mat3.determinant(O), R, D,
+    M,
+    det,
+    rank,
+    kind,
+    reading: kind !== 'singular' ? (tie ? 'negativeTie' : kind) : rank === 2 ? 'rank2' : rank === 1 ? 'rank1' : 'rank0',
+    unique: rank >= 2 && !tie,
+    tie,
+    W,
+    sigma,
+    V,
+    O,
+    detO: mat3.determinant(O),
+    R,
+    D,
     dEigen: [sigma[0], sigma[1], kind === 'negative' ? -sigma[2] : sigma[2]],
-    svdAgrees, agrees: svdAgrees <= AGREE_TOLERANCE, iteration, iterationStart: iteration ? 'runs' : singular ? 'singular' : 'refused',
-    phases: iteration ? iterationPhases(iteration.map((row) => row.toLimit), rounding) : [], rounding,
+    svdAgrees,
+    agrees: svdAgrees <= AGREE_TOLERANCE,
+    iteration,
+    iterationStart: iteration ? 'runs' : singular ? 'singular' : 'refused',
+    phases: iteration
+      ? iterationPhases(
+          iteration.map((row) => row.toLimit),
+          rounding,
+        )
+      : [],
+    rounding,
     converged: iteration !== null && iteration.at(-1)!.toLimit <= rounding,
   };
 });
@@ -452,29 +565,55 @@ export function derive(state: State): Derived {
   const { steps, M } = methodsAt(state.m1, state.m2, keys.k1, keys.k2, state.t);
   const det = { naive: det4(M.naive), steps: det4(M.steps), rigid: det4(M.rigid) };
   const agreement = maxAbsDiff(M.steps, mat4.interpolateAffine(state.m1, state.m2, state.t));
-  return { ...keys, at: { steps, M, det, agreement }, polar: polarOf(mat4.linearPart(state[state.polar])), verdict: naiveVerdict(det.naive, keys.k1.det, keys.k2.det) };
+  return {
+    ...keys,
+    at: { steps, M, det, agreement },
+    polar: polarOf(mat4.linearPart(state[state.polar])),
+    verdict: naiveVerdict(det.naive, keys.k1.det, keys.k2.det),
+  };
 }
 
 /** Every predicate behind a conditional sentence of the page, with its tolerance: the table a reviewer audits. */
 export const CLAIMS = claims([
   {
     predicate: 'polar.rank',
-    messages: ['affine.polarRank2', 'affine.polarRank1', 'affine.polarRank0', 'affine.polarRank2Warning', 'affine.polarRank1Warning', 'affine.polarRank0Warning'],
+    messages: [
+      'affine.polarRank2',
+      'affine.polarRank1',
+      'affine.polarRank0',
+      'affine.polarRank2Warning',
+      'affine.polarRank1Warning',
+      'affine.polarRank0Warning',
+    ],
     tolerance: 'σᵢ counts as 0 when σᵢ ≤ SIGMA_ROUNDING σ₁ = 10⁻¹⁴ σ₁ (rank 0 when σ₁ = 0)',
   },
   {
     predicate: 'polar.unique',
-    messages: ['affine.polarRank2Warning', 'affine.polarRank1Warning', 'affine.polarRank0Warning', 'affine.polarNegative', 'affine.polarNegativeTie'],
-    tolerance: 'R unique ⇔ rank ≥ 2 and no tie: the null space of M (dimension 3 − rank) leaves a rotation free only when its dimension is 2 or 3',
+    messages: [
+      'affine.polarRank2Warning',
+      'affine.polarRank1Warning',
+      'affine.polarRank0Warning',
+      'affine.polarNegative',
+      'affine.polarNegativeTie',
+    ],
+    tolerance:
+      'R unique ⇔ rank ≥ 2 and no tie: the null space of M (dimension 3 − rank) leaves a rotation free only when its dimension is 2 or 3',
   },
   {
     predicate: 'polar.iterationStart',
     messages: ['affine.iterCannot', 'affine.iterRefused'],
-    tolerance: 'singular: rank < 3 (above); refused: rank 3 but |det M| ≤ 10⁻¹⁴ × the product of its rows’ lengths (mat3.SINGULAR, the inverse’s own test)',
+    tolerance:
+      'singular: rank < 3 (above); refused: rank 3 but |det M| ≤ 10⁻¹⁴ × the product of its rows’ lengths (mat3.SINGULAR, the inverse’s own test)',
   },
   {
     predicate: 'polar.kind',
-    messages: ['affine.polarPositive', 'affine.polarNegative', 'affine.polarNegativeWarning', 'affine.iterPositive', 'affine.iterNegative'],
+    messages: [
+      'affine.polarPositive',
+      'affine.polarNegative',
+      'affine.polarNegativeWarning',
+      'affine.iterPositive',
+      'affine.iterNegative',
+    ],
     tolerance: 'rank 3 (above), then the sign of det W · det V of the SVD (the sign mat3.polar flips by): exact',
   },
   {
@@ -489,8 +628,16 @@ export const CLAIMS = claims([
   },
   {
     predicate: 'polar.phases (stepKind)',
-    messages: ['affine.phaseGrows', 'affine.phaseSlower', 'affine.phaseHalves', 'affine.phaseFaster', 'affine.phaseSquares', 'affine.phaseRounding'],
-    tolerance: 'from eᵢ₋₁ to eᵢ (the table’s ‖Rᵢ − W Vᵀ‖), ρ = max(10⁻¹³, 10⁻¹⁵ σ₁/σ₃) the rounding level: rounding when both ≤ ρ; grows when eᵢ > eᵢ₋₁; squares when eᵢ₋₁ ≤ 0.25 and eᵢ ≤ max(2 eᵢ₋₁², ρ); else halves for eᵢ/eᵢ₋₁ in [0.4, 0.6], faster below, slower above',
+    messages: [
+      'affine.phaseGrows',
+      'affine.phaseSlower',
+      'affine.phaseHalves',
+      'affine.phaseFaster',
+      'affine.phaseSquares',
+      'affine.phaseRounding',
+    ],
+    tolerance:
+      'from eᵢ₋₁ to eᵢ (the table’s ‖Rᵢ − W Vᵀ‖), ρ = max(10⁻¹³, 10⁻¹⁵ σ₁/σ₃) the rounding level: rounding when both ≤ ρ; grows when eᵢ > eᵢ₋₁; squares when eᵢ₋₁ ≤ 0.25 and eᵢ ≤ max(2 eᵢ₋₁², ρ); else halves for eᵢ/eᵢ₋₁ in [0.4, 0.6], faster below, slower above',
   },
   {
     predicate: 'polar.converged',
@@ -499,14 +646,34 @@ export const CLAIMS = claims([
   },
   {
     predicate: 'keysPositive',
-    messages: ['affine.detCrosses', 'affine.detTouches', 'affine.detPositive', 'affine.detStepsRises', 'affine.detStepsBetween', 'affine.detNaiveSignCrosses', 'affine.detStepsSignCrosses'],
+    messages: [
+      'affine.detCrosses',
+      'affine.detTouches',
+      'affine.detPositive',
+      'affine.detStepsRises',
+      'affine.detStepsBetween',
+      'affine.detNaiveSignCrosses',
+      'affine.detStepsSignCrosses',
+    ],
     tolerance: 'both keys’ det > DET_ZERO = 10⁻¹² times the larger |det|',
   },
   {
     predicate: 'naive.shape, steps.shape (detPath)',
-    messages: ['affine.detCrosses', 'affine.detTouches', 'affine.detPositive', 'affine.detNaiveConstant', 'affine.detNaiveSignCrosses', 'affine.detNaiveSignTouches', 'affine.detNaiveSignStays',
-      'affine.detStepsConstant', 'affine.detStepsSignCrosses', 'affine.detStepsSignTouches', 'affine.detStepsSignStays'],
-    tolerance: 'over 101 samples of t: constant when max − min ≤ DET_CONSTANT = 10⁻⁹ of the largest |det|; 0 when |det| ≤ DET_ZERO = 10⁻¹² of it; crosses when values of both signs; start and end are det at t = 0 and t = 1',
+    messages: [
+      'affine.detCrosses',
+      'affine.detTouches',
+      'affine.detPositive',
+      'affine.detNaiveConstant',
+      'affine.detNaiveSignCrosses',
+      'affine.detNaiveSignTouches',
+      'affine.detNaiveSignStays',
+      'affine.detStepsConstant',
+      'affine.detStepsSignCrosses',
+      'affine.detStepsSignTouches',
+      'affine.detStepsSignStays',
+    ],
+    tolerance:
+      'over 101 samples of t: constant when max − min ≤ DET_CONSTANT = 10⁻⁹ of the largest |det|; 0 when |det| ≤ DET_ZERO = 10⁻¹² of it; crosses when values of both signs; start and end are det at t = 0 and t = 1',
   },
   {
     predicate: 'stepsRise',
@@ -516,7 +683,8 @@ export const CLAIMS = claims([
   {
     predicate: 'verdict (naiveVerdict)',
     messages: ['affine.verdictInside', 'affine.verdictFlat'],
-    tolerance: 'inside (or flat) when the naive det ≤ 10⁻¹² × the keys’ larger |det|; flat below FLAT_FRACTION = ¼ of the smaller',
+    tolerance:
+      'inside (or flat) when the naive det ≤ 10⁻¹² × the keys’ larger |det|; flat below FLAT_FRACTION = ¼ of the smaller',
   },
   {
     predicate: 'flipped',
@@ -526,6 +694,7 @@ export const CLAIMS = claims([
   {
     predicate: 'shortcutNear180, k.shortcut.q',
     messages: ['affine.shortcutNear180', 'affine.shortcutKey', 'affine.shortcutFailsKey'],
-    tolerance: 'r = √(1 + trace) < SHORTCUT_NEAR_180 = 0.2 for the warning; the shortcut fails where 1 + trace ≤ 0 or it gives a non-finite q',
+    tolerance:
+      'r = √(1 + trace) < SHORTCUT_NEAR_180 = 0.2 for the warning; the shortcut fails where 1 + trace ≤ 0 or it gives a non-finite q',
   },
 ]);

@@ -7,7 +7,12 @@ import { createView } from './view';
 import { createControls } from './controls';
 
 runPage<State, Derived>({
-  meta, messages, parse, serialize, derive, follow,
+  meta,
+  messages,
+  parse,
+  serialize,
+  derive,
+  follow,
   mount(ctx) {
     const view = createView(ctx, {
       cursor: (which, p) => {
@@ -16,8 +21,23 @@ runPage<State, Derived>({
       },
       turn: (q) => ctx.setState(withTurn(ctx.getState(), q)),
     });
-    const controls = createControls(ctx, { cursorsReadout: view.cursorsReadout, showKeyboardCursor: view.showKeyboardCursor });
-    ctx.demo.append(view.stage, h('div', { class: 'panels' }, controls.object, controls.cursors, view.formulaCard, controls.drift, controls.invariance, controls.beyond));
+    const controls = createControls(ctx, {
+      cursorsReadout: view.cursorsReadout,
+      showKeyboardCursor: view.showKeyboardCursor,
+    });
+    ctx.demo.append(
+      view.stage,
+      h(
+        'div',
+        { class: 'panels' },
+        controls.object,
+        controls.cursors,
+        view.formulaCard,
+        controls.drift,
+        controls.invariance,
+        controls.beyond,
+      ),
+    );
     return {
       update(state, derived) {
         controls.update(state, derived);

@@ -3,7 +3,8 @@ import type { PageCatalog } from '../../i18n';
 
 const en = {
   'arcball.object': 'Drag the object',
-  'arcball.dragHint': 'Press on the object, inside the ball’s outline, and drag: each move turns it by the rotation between the last two cursor positions. Outside the ball, the view turns.',
+  'arcball.dragHint':
+    'Press on the object, inside the ball’s outline, and drag: each move turns it by the rotation between the last two cursor positions. Outside the ball, the view turns.',
   'arcball.mode': 'A drag turns the object',
   'arcball.modeArcball': 'as an ArcBall: incremental rotations',
   'arcball.modeSpherical': 'as a spherical camera: (θ, φ) from the cursor',
@@ -13,14 +14,17 @@ const en = {
   'arcball.about': 'θ turns q about n = {axis}.',
   'arcball.nonUnit': '‖q‖ = {norm}: the object is turned by q/‖q‖.',
   'arcball.keyboard': 'Keyboard trackball',
-  'arcball.keyboardHelp': 'Focus it, then: arrows move the cursor (Shift: finer), Enter or Space presses and releases it, as a drag does.',
+  'arcball.keyboardHelp':
+    'Focus it, then: arrows move the cursor (Shift: finer), Enter or Space presses and releases it, as a drag does.',
   'arcball.keyboardUp': 'Cursor at {p}, released: the arrows move it.',
   'arcball.keyboardDown': 'Cursor at {p}, pressed: the arrows turn the object.',
   'arcball.cursors': 'Two cursor positions, projected',
-  'arcball.cursorsIntro': 'p₁ and p₂ in the lecture’s screen units: the unit circle is the ball’s outline, y up. Drag their handles on the screen, or type them.',
+  'arcball.cursorsIntro':
+    'p₁ and p₂ in the lecture’s screen units: the unit circle is the ball’s outline, y up. Drag their handles on the screen, or type them.',
   'arcball.p1': 'p₁ (x, y)',
   'arcball.p2': 'p₂ (x, y)',
-  'arcball.outOfScreen': 'A cursor position is within ±3 on each axis (the unit circle is the ball). The last valid value is kept.',
+  'arcball.outOfScreen':
+    'A cursor position is within ±3 on each axis (the unit circle is the ball). The last valid value is kept.',
   'arcball.onSphere': 'on the sphere (d < 1/√2)',
   'arcball.onHyperbola': 'on the hyperbola (d ≥ 1/√2)',
   'arcball.projected': '{name}: d = {d}, {branch}: q = {q}, {length}, normalized q̂ = {unit}.',
@@ -29,10 +33,13 @@ const en = {
   'arcball.rotation': 'R turns q̂₁ to q̂₂: {angle} about n = {axis}.',
   'arcball.rotationNone': 'p₁ and p₂ project on the same direction (‖q̂₁ × q̂₂‖ ≤ 10⁻⁹): R is the identity.',
   'arcball.algorithm': 'The slide’s algorithm, with the numbers',
-  'arcball.algorithmNote': 'The slide’s “rotation between vectors (q₁, q₂)” is taken between their directions: q₁ and q₂ are normalized first. On the sphere ‖q‖ = 1 already; on the hyperbola ‖q‖² = d² + 1/(4d²) ≥ 1: q is longer than 1 there, and of length 1 only at d = 1/√2, where the two surfaces meet.',
-  'arcball.surfaceNote': 'The sphere and the hyperbola meet at d = 1/√2 at the same height 1/√2: the surface has no step, and far from the ball it flattens towards the screen, so a cursor anywhere still turns the object.',
+  'arcball.algorithmNote':
+    'The slide’s “rotation between vectors (q₁, q₂)” is taken between their directions: q₁ and q₂ are normalized first. On the sphere ‖q‖ = 1 already; on the hyperbola ‖q‖² = d² + 1/(4d²) ≥ 1: q is longer than 1 there, and of length 1 only at d = 1/√2, where the two surfaces meet.',
+  'arcball.surfaceNote':
+    'The sphere and the hyperbola meet at d = 1/√2 at the same height 1/√2: the surface has no step, and far from the ball it flattens towards the screen, so a cursor anywhere still turns the object.',
   'arcball.drift': 'The twist drift of a closed gesture',
-  'arcball.driftIntro': 'The cursor goes round a closed path and ends where it started. The ArcBall, move by move, does not bring the object back: it is left turned about the point that was under the cursor at the start. The spherical camera reads (θ, φ) from where the cursor is: it comes back exactly.',
+  'arcball.driftIntro':
+    'The cursor goes round a closed path and ends where it started. The ArcBall, move by move, does not bring the object back: it is left turned about the point that was under the cursor at the start. The spherical camera reads (θ, φ) from where the cursor is: it comes back exactly.',
   'arcball.gesture': 'Gesture',
   'arcball.gestureCircle': 'a circle about the centre',
   'arcball.gestureSquare': 'a square about the centre',
@@ -46,18 +53,23 @@ const en = {
   'arcball.colAxis': 'about',
   'arcball.wayArcball': 'ArcBall (incremental)',
   'arcball.waySpherical': 'spherical (θ, φ)',
-  'arcball.spherical': 'Spherical camera at t: θ = {theta}, φ = {phi}. It has no roll: the screen’s vertical axis y, turned, stays in the screen’s vertical plane (it never leans left or right), wherever the cursor is.',
+  'arcball.spherical':
+    'Spherical camera at t: θ = {theta}, φ = {phi}. It has no roll: the screen’s vertical axis y, turned, stays in the screen’s vertical plane (it never leans left or right), wherever the cursor is.',
   'arcball.bySize': 'Larger loops, larger drift: the same gesture of size {sizes} leaves {angles}.',
   'arcball.bySizePlain': 'The same gesture of size {sizes} leaves {angles}.',
-  'arcball.tradeOff': 'The slide’s trade-off: the spherical camera (+) turns around an upright object and comes back, (−) misses a degree of freedom, the roll; the ArcBall (+) has no preferred axis and works with incremental rotations, (−) is less precise and drifts in twist on back-and-forth moves.',
+  'arcball.tradeOff':
+    'The slide’s trade-off: the spherical camera (+) turns around an upright object and comes back, (−) misses a degree of freedom, the roll; the ArcBall (+) has no preferred axis and works with incremental rotations, (−) is less precise and drifts in twist on back-and-forth moves.',
   'arcball.invariance': 'No preferred axis',
-  'arcball.invarianceIntro': 'The same move p₁ → p₂ applied to two starting orientations: q, and q turned {angle} about x. The ArcBall works in screen space: both turn by the same rotation, whatever their orientation.',
+  'arcball.invarianceIntro':
+    'The same move p₁ → p₂ applied to two starting orientations: q, and q turned {angle} about x. The ArcBall works in screen space: both turn by the same rotation, whatever their orientation.',
   'arcball.invarianceResult': 'From q: {turn1}. From the other start: {turn2}. Difference: {diff} rad.',
   'arcball.turnAbout': '{angle} about {axis}',
   'arcball.turnNone': 'no rotation',
   'arcball.beyond': 'Beyond the slide',
-  'arcball.shoemake': 'Shoemake’s original ArcBall (1992) turns by twice the angle between the two points of the sphere (q = q̂₂ q̂₁*): a drag’s result depends only on its ends, so a closed gesture comes back exactly; this trackball turns by the angle itself, move by move, and drifts.',
-  'arcball.three': 'three.js: TrackballControls turns the camera, move by move, about the axis perpendicular to the cursor’s motion, by an angle proportional to its length (it drifts as this one does); ArcballControls projects on the same sphere and hyperbola, and turns from where the drag started to where the cursor is.',
+  'arcball.shoemake':
+    'Shoemake’s original ArcBall (1992) turns by twice the angle between the two points of the sphere (q = q̂₂ q̂₁*): a drag’s result depends only on its ends, so a closed gesture comes back exactly; this trackball turns by the angle itself, move by move, and drifts.',
+  'arcball.three':
+    'three.js: TrackballControls turns the camera, move by move, about the axis perpendicular to the cursor’s motion, by an angle proportional to its length (it drifts as this one does); ArcballControls projects on the same sphere and hyperbola, and turns from where the drag started to where the cursor is.',
   'arcball.legend': 'Legend of the 3D view',
   'arcball.legendScreen': 'the screen’s disc: the ball’s outline, the unit circle',
   'arcball.legendSurface': 'the projection surface: sphere, then hyperbola',
@@ -66,12 +78,14 @@ const en = {
   'arcball.legendAxis': 'the axis n of R, and the arc from q̂₁ to q̂₂ on the unit sphere',
   'arcball.legendPath': 'the gesture’s cursor path, and the cursor at t',
   'arcball.screenInset': 'The screen (seen along −z)',
-  'arcball.describe': 'the ArcBall’s projection surface over the screen, p₁ = {p1} and p₂ = {p2} projected, R = {angle} about {axis}; the object at q = {q}',
+  'arcball.describe':
+    'the ArcBall’s projection surface over the screen, p₁ = {p1} and p₂ = {p2} projected, R = {angle} about {axis}; the object at q = {q}',
 } as const;
 
 const fr: Record<keyof typeof en, string> = {
   'arcball.object': 'Faire tourner l’objet',
-  'arcball.dragHint': 'Cliquez sur l’objet, à l’intérieur du contour de la boule, et faites glisser la souris : chaque déplacement le fait tourner de la rotation entre les deux dernières positions du curseur. Hors de la boule, c’est la vue qui tourne.',
+  'arcball.dragHint':
+    'Cliquez sur l’objet, à l’intérieur du contour de la boule, et faites glisser la souris : chaque déplacement le fait tourner de la rotation entre les deux dernières positions du curseur. Hors de la boule, c’est la vue qui tourne.',
   'arcball.mode': 'La souris fait tourner l’objet',
   'arcball.modeArcball': 'comme un ArcBall : par rotations incrémentales',
   'arcball.modeSpherical': 'comme une caméra sphérique : (θ, φ) lus sur la position du curseur',
@@ -81,14 +95,17 @@ const fr: Record<keyof typeof en, string> = {
   'arcball.about': 'θ fait tourner q autour de n = {axis}.',
   'arcball.nonUnit': '‖q‖ = {norm} : l’objet est tourné par q/‖q‖.',
   'arcball.keyboard': 'Trackball au clavier',
-  'arcball.keyboardHelp': 'Placez-vous sur ce bouton (touche Tab), puis : les flèches déplacent le curseur (avec Maj, à petits pas) ; Entrée ou Espace enfonce le bouton de la souris, puis le relâche : entre les deux, les flèches font tourner l’objet, comme la souris qu’on fait glisser.',
+  'arcball.keyboardHelp':
+    'Placez-vous sur ce bouton (touche Tab), puis : les flèches déplacent le curseur (avec Maj, à petits pas) ; Entrée ou Espace enfonce le bouton de la souris, puis le relâche : entre les deux, les flèches font tourner l’objet, comme la souris qu’on fait glisser.',
   'arcball.keyboardUp': 'Curseur en {p}, bouton relâché : les flèches le déplacent.',
   'arcball.keyboardDown': 'Curseur en {p}, bouton enfoncé : les flèches font tourner l’objet.',
   'arcball.cursors': 'Deux positions du curseur, projetées',
-  'arcball.cursorsIntro': 'p₁ et p₂ dans les unités d’écran du cours : le cercle unité est le contour de la boule, y vers le haut. Faites glisser leurs poignées sur l’écran, ou tapez-les.',
+  'arcball.cursorsIntro':
+    'p₁ et p₂ dans les unités d’écran du cours : le cercle unité est le contour de la boule, y vers le haut. Faites glisser leurs poignées sur l’écran, ou tapez-les.',
   'arcball.p1': 'p₁ (x, y)',
   'arcball.p2': 'p₂ (x, y)',
-  'arcball.outOfScreen': 'Une position du curseur reste entre −3 et 3 sur chaque axe (le cercle unité est la boule). La dernière valeur valide est conservée.',
+  'arcball.outOfScreen':
+    'Une position du curseur reste entre −3 et 3 sur chaque axe (le cercle unité est la boule). La dernière valeur valide est conservée.',
   'arcball.onSphere': 'sur la sphère (d < 1/√2)',
   'arcball.onHyperbola': 'sur l’hyperbole (d ≥ 1/√2)',
   'arcball.projected': '{name} : d = {d}, {branch} : q = {q}, {length}, normalisé q̂ = {unit}.',
@@ -97,10 +114,13 @@ const fr: Record<keyof typeof en, string> = {
   'arcball.rotation': 'R amène q̂₁ sur q̂₂ : {angle} autour de n = {axis}.',
   'arcball.rotationNone': 'p₁ et p₂ se projettent sur la même direction (‖q̂₁ × q̂₂‖ ≤ 10⁻⁹) : R est l’identité.',
   'arcball.algorithm': 'L’algorithme du cours, avec les nombres',
-  'arcball.algorithmNote': 'La « rotation entre les vecteurs (q₁, q₂) » du cours se prend entre leurs directions : q₁ et q₂ sont d’abord normalisés. Sur la sphère, ‖q‖ = 1 déjà ; sur l’hyperbole, ‖q‖² = d² + 1/(4d²) ≥ 1 : q y est plus long que 1, et de longueur 1 seulement en d = 1/√2, là où les deux surfaces se raccordent.',
-  'arcball.surfaceNote': 'La sphère et l’hyperbole se raccordent en d = 1/√2 à la même hauteur 1/√2 : la surface n’a pas de marche, et loin de la boule elle s’aplatit vers l’écran, si bien qu’un curseur placé n’importe où fait encore tourner l’objet.',
+  'arcball.algorithmNote':
+    'La « rotation entre les vecteurs (q₁, q₂) » du cours se prend entre leurs directions : q₁ et q₂ sont d’abord normalisés. Sur la sphère, ‖q‖ = 1 déjà ; sur l’hyperbole, ‖q‖² = d² + 1/(4d²) ≥ 1 : q y est plus long que 1, et de longueur 1 seulement en d = 1/√2, là où les deux surfaces se raccordent.',
+  'arcball.surfaceNote':
+    'La sphère et l’hyperbole se raccordent en d = 1/√2 à la même hauteur 1/√2 : la surface n’a pas de marche, et loin de la boule elle s’aplatit vers l’écran, si bien qu’un curseur placé n’importe où fait encore tourner l’objet.',
   'arcball.drift': 'La dérive de twist d’un geste fermé',
-  'arcball.driftIntro': 'Le curseur parcourt un chemin fermé et revient à son point de départ. L’ArcBall, mouvement après mouvement, ne ramène pas l’objet : il reste tourné autour du point qui était sous le curseur au départ. La caméra sphérique lit (θ, φ) sur la position du curseur : elle revient exactement.',
+  'arcball.driftIntro':
+    'Le curseur parcourt un chemin fermé et revient à son point de départ. L’ArcBall, mouvement après mouvement, ne ramène pas l’objet : il reste tourné autour du point qui était sous le curseur au départ. La caméra sphérique lit (θ, φ) sur la position du curseur : elle revient exactement.',
   'arcball.gesture': 'Geste',
   'arcball.gestureCircle': 'un cercle autour du centre',
   'arcball.gestureSquare': 'un carré autour du centre',
@@ -114,18 +134,24 @@ const fr: Record<keyof typeof en, string> = {
   'arcball.colAxis': 'autour de',
   'arcball.wayArcball': 'ArcBall (incrémental)',
   'arcball.waySpherical': 'sphérique (θ, φ)',
-  'arcball.spherical': 'Caméra sphérique à t : θ = {theta}, φ = {phi}. Elle n’a pas de roulis : l’axe vertical y de l’écran, une fois tourné, reste dans le plan vertical de l’écran (il ne penche ni à gauche ni à droite), où que soit le curseur.',
-  'arcball.bySize': 'Plus la boucle est grande, plus la dérive l’est : le même geste de taille {sizes} laisse {angles}.',
+  'arcball.spherical':
+    'Caméra sphérique à t : θ = {theta}, φ = {phi}. Elle n’a pas de roulis : l’axe vertical y de l’écran, une fois tourné, reste dans le plan vertical de l’écran (il ne penche ni à gauche ni à droite), où que soit le curseur.',
+  'arcball.bySize':
+    'Plus la boucle est grande, plus la dérive l’est : le même geste de taille {sizes} laisse {angles}.',
   'arcball.bySizePlain': 'Le même geste de taille {sizes} laisse {angles}.',
-  'arcball.tradeOff': 'Le compromis du cours : la caméra sphérique (+) tourne autour d’un objet bien orienté et revient, (−) il lui manque un degré de liberté, le roulis ; l’ArcBall (+) n’a pas d’axe privilégié et fonctionne par rotations incrémentales, (−) est moins précis et dérive en twist lors des mouvements aller-retour.',
+  'arcball.tradeOff':
+    'Le compromis du cours : la caméra sphérique (+) tourne autour d’un objet bien orienté et revient, (−) il lui manque un degré de liberté, le roulis ; l’ArcBall (+) n’a pas d’axe privilégié et fonctionne par rotations incrémentales, (−) est moins précis et dérive en twist lors des mouvements aller-retour.',
   'arcball.invariance': 'Pas d’axe privilégié',
-  'arcball.invarianceIntro': 'Le même mouvement p₁ → p₂ appliqué à deux orientations de départ : q, et q tourné de {angle} autour de x. L’ArcBall agit dans l’espace de l’écran : les deux tournent de la même rotation, quelle que soit leur orientation.',
+  'arcball.invarianceIntro':
+    'Le même mouvement p₁ → p₂ appliqué à deux orientations de départ : q, et q tourné de {angle} autour de x. L’ArcBall agit dans l’espace de l’écran : les deux tournent de la même rotation, quelle que soit leur orientation.',
   'arcball.invarianceResult': 'Depuis q : {turn1}. Depuis l’autre départ : {turn2}. Écart : {diff} rad.',
   'arcball.turnAbout': '{angle} autour de {axis}',
   'arcball.turnNone': 'aucune rotation',
   'arcball.beyond': 'Au-delà du cours',
-  'arcball.shoemake': 'L’ArcBall original de Shoemake (1992) tourne du double de l’angle entre les deux points de la sphère (q = q̂₂ q̂₁*) : le résultat d’un glissement ne dépend que de ses extrémités, et un geste fermé revient exactement ; ce trackball tourne de l’angle lui-même, mouvement après mouvement, et dérive.',
-  'arcball.three': 'three.js : TrackballControls fait tourner la caméra, mouvement après mouvement, autour de l’axe perpendiculaire au déplacement du curseur, d’un angle proportionnel à sa longueur (il dérive comme celui-ci) ; ArcballControls projette sur la même sphère et la même hyperbole, et tourne du point où le glissement a commencé jusqu’au curseur.',
+  'arcball.shoemake':
+    'L’ArcBall original de Shoemake (1992) tourne du double de l’angle entre les deux points de la sphère (q = q̂₂ q̂₁*) : le résultat d’un glissement ne dépend que de ses extrémités, et un geste fermé revient exactement ; ce trackball tourne de l’angle lui-même, mouvement après mouvement, et dérive.',
+  'arcball.three':
+    'three.js : TrackballControls fait tourner la caméra, mouvement après mouvement, autour de l’axe perpendiculaire au déplacement du curseur, d’un angle proportionnel à sa longueur (il dérive comme celui-ci) ; ArcballControls projette sur la même sphère et la même hyperbole, et tourne du point où le glissement a commencé jusqu’au curseur.',
   'arcball.legend': 'Légende de la vue 3D',
   'arcball.legendScreen': 'le disque de l’écran : le contour de la boule, le cercle unité',
   'arcball.legendSurface': 'la surface de projection : la sphère, puis l’hyperbole',
@@ -134,7 +160,8 @@ const fr: Record<keyof typeof en, string> = {
   'arcball.legendAxis': 'l’axe n de R, et l’arc de q̂₁ à q̂₂ sur la sphère unité',
   'arcball.legendPath': 'le chemin du curseur pendant le geste, et le curseur à t',
   'arcball.screenInset': 'L’écran (vu selon −z)',
-  'arcball.describe': 'la surface de projection de l’ArcBall au-dessus de l’écran, p₁ = {p1} et p₂ = {p2} projetés, R = {angle} autour de {axis} ; l’objet en q = {q}',
+  'arcball.describe':
+    'la surface de projection de l’ArcBall au-dessus de l’écran, p₁ = {p1} et p₂ = {p2} projetés, R = {angle} autour de {axis} ; l’objet en q = {q}',
 };
 
 export const messages: PageCatalog = { en, fr };

@@ -1,3 +1,8 @@
 import type { PageMeta } from '../../ui/page';
 
-export const meta: PageMeta = { id: 'arcball', title: 'arcball.title', goal: 'arcball.goal', section: 'arcball.section' };
+export const meta: PageMeta = {
+  id: 'arcball',
+  title: 'arcball.title',
+  goal: 'arcball.goal',
+  section: 'arcball.section',
+};

@@ -51,7 +51,10 @@ export const GESTURE_STEPS = 240;
 /** The second start of the invariance check: the first, turned 90° about x. */
 export const SECOND_START_DEG = 90;
 export const SECOND_START: Quat = quat.fromAxisAngle([1, 0, 0], SECOND_START_DEG * DEG);
-/** Below this fraction of the largest, a component computed from sin and cos is their rounding (cos 90° = 6 × 10⁻¹⁷): 0. A typed 1e-300 is kept. */
+/**
+ * Below this fraction of the largest, a component computed from sin and cos is their rounding (cos 90° = 6 × 10⁻¹⁷): 0.
+ * A typed 1e-300 is kept.
+ */
 const NOISE = 1e-15;
 /** ‖q‖ within this of 1 is unit (a typed q with 7 digits is 10⁻⁷ off). */
 export const UNIT_TOLERANCE = 1e-6;
@@ -70,10 +73,17 @@ const rounded = <T extends readonly number[]>(values: T): T => {
   return values.map((x) => (Math.abs(x) < noise ? 0 : x + 0)) as unknown as T; // + 0: as the URL gives it back, −0 is 0
 };
 
-const DEFAULT_Q: Quat = rounded(quat.fromAxisAngle([0, 0, 1], 30 * DEG)); // about the view axis: the θ slider rolls the object
+// about the view axis: the θ slider rolls the object
+const DEFAULT_Q: Quat = rounded(quat.fromAxisAngle([0, 0, 1], 30 * DEG));
 export const DEFAULT_STATE: State = {
-  p1: [-0.3, 0.2], p2: [0.75, 0.35], // one on the sphere, one on the hyperbola
-  q: DEFAULT_Q, axis: axisOf(DEFAULT_Q, [0, 0, 1]), mode: 'arcball', gesture: 'circle', size: 0.5, t: 0,
+  p1: [-0.3, 0.2],
+  p2: [0.75, 0.35], // one on the sphere, one on the hyperbola
+  q: DEFAULT_Q,
+  axis: axisOf(DEFAULT_Q, [0, 0, 1]),
+  mode: 'arcball',
+  gesture: 'circle',
+  size: 0.5,
+  t: 0,
 };
 
 export function parse(params: URLSearchParams): Parsed<State> {
@@ -89,7 +99,10 @@ export function parse(params: URLSearchParams): Parsed<State> {
   const gesture = read.oneOf('gesture', GESTURES, DEFAULT_STATE.gesture);
   const [size] = read.numbers('size', 1, [DEFAULT_STATE.size], SIZE_RANGE[0], SIZE_RANGE[1]);
   const [t] = read.numbers('t', 1, [DEFAULT_STATE.t], 0, 1);
-  return { state: { p1, p2, q, axis: axisOf(q, DEFAULT_STATE.axis), mode, gesture, size: size!, t: t! }, ignored: read.ignored };
+  return {
+    state: { p1, p2, q, axis: axisOf(q, DEFAULT_STATE.axis), mode, gesture, size: size!, t: t! },
+    ignored: read.ignored,
+  };
 }
 
 export function serialize(state: State): URLSearchParams {
@@ -105,7 +118,13 @@ export function serialize(state: State): URLSearchParams {
 }
 
 const FIELDS: Readonly<Record<string, readonly (keyof State)[]>> = {
-  p1: ['p1'], p2: ['p2'], q: ['q', 'axis'], mode: ['mode'], gesture: ['gesture'], size: ['size'], t: ['t'],
+  p1: ['p1'],
+  p2: ['p2'],
+  q: ['q', 'axis'],
+  mode: ['mode'],
+  gesture: ['gesture'],
+  size: ['size'],
+  t: ['t'],
 };
 
 /** A set-state message changes what it names and nothing else: `q` alone keeps p1, p2, the gesture, exactly. */
@@ -142,7 +161,9 @@ export function withTurn(state: State, next: Quat): State {
   return { ...state, q, axis: axisOf(q, state.axis), t: 0 };
 }
 
-/** Where a drag was pressed: the cursor there and the orientation then (the spherical camera reads its offset from it). */
+/**
+ * Where a drag was pressed: the cursor there and the orientation then (the spherical camera reads its offset from it).
+ */
 export interface Press {
   readonly from: Vec2;
   readonly q0: Quat;
@@ -154,15 +175,19 @@ export interface Press {
  * camera sets (θ, φ) from the offset since the press.
  */
 export function withCursorMove(state: State, press: Press, last: Vec2, next: Vec2): State {
-  const q = state.mode === 'arcball'
-    ? arcballStep(quat.normalize(state.q), last, next, IDENTITY)
-    : quat.multiply(sphericalTurn(press.from, next).turn, press.q0);
+  const q =
+    state.mode === 'arcball'
+      ? arcballStep(quat.normalize(state.q), last, next, IDENTITY)
+      : quat.multiply(sphericalTurn(press.from, next).turn, press.q0);
   return withTurn(state, q);
 }
 
 export const withMode = (state: State, mode: Mode): State => ({ ...state, mode });
 export const withGesture = (state: State, gesture: Gesture): State => ({ ...state, gesture, t: 0 });
-export const withSize = (state: State, size: number): State => ({ ...state, size: Math.min(SIZE_RANGE[1], Math.max(SIZE_RANGE[0], size)) });
+export const withSize = (state: State, size: number): State => ({
+  ...state,
+  size: Math.min(SIZE_RANGE[1], Math.max(SIZE_RANGE[0], size)),
+});
 export const withT = (state: State, t: number): State => ({ ...state, t: Math.min(1, Math.max(0, t)) });
 
 // ---- the projection ----
@@ -180,7 +205,7 @@ export function digitsKeeping(x: number, bound: number, [min, max]: readonly [nu
   const below = x < bound;
   for (let digits = min; digits < max; digits++) {
     const shown = Number(x.toFixed(digits));
-    if ((shown < bound) === below) return digits;
+    if (shown < bound === below) return digits;
   }
   return max;
 }
@@ -212,23 +237,37 @@ export function projection(p: Vec2): Projection {
   const lengthVsOne = Math.abs(length - 1) <= LENGTH_TOLERANCE ? 'one' : length > 1 ? 'longer' : null;
   if (lengthVsOne === null) throw new RangeError(`‖ProjectionArcBall(p)‖ = ${length} < 1`); // never: the lecture's surface is outside the unit sphere
   return {
-    p, d, dDigits: digitsKeeping(d, Math.SQRT1_2, D_DIGITS), branch: d < Math.SQRT1_2 ? 'sphere' : 'hyperbola',
-    q, length, lengthVsOne, lengthDigits: lengthVsOne === 'one' ? 0 : digitsKeeping(length, 1 + Number.EPSILON, D_DIGITS), unit: vec3.normalize(q),
+    p,
+    d,
+    dDigits: digitsKeeping(d, Math.SQRT1_2, D_DIGITS),
+    branch: d < Math.SQRT1_2 ? 'sphere' : 'hyperbola',
+    q,
+    length,
+    lengthVsOne,
+    lengthDigits: lengthVsOne === 'one' ? 0 : digitsKeeping(length, 1 + Number.EPSILON, D_DIGITS),
+    unit: vec3.normalize(q),
   };
 }
 
 /** The slide's algorithm: q1, q2, then the rotation between (q̂1, q̂2): axis q̂1 × q̂2 / ‖…‖, angle atan2(‖×‖, ·). */
 const between = memoLast((p1: Vec2, p2: Vec2) => {
-  const a = projection(p1), b = projection(p2);
+  const a = projection(p1),
+    b = projection(p2);
   const cross = vec3.cross(a.unit, b.unit);
   const crossLength = vec3.length(cross);
   const angleRad = Math.atan2(crossLength, vec3.dot(a.unit, b.unit));
   const R = arcball.rotation(p1, p2);
   return {
-    q1: a, q2: b, dot: vec3.dot(a.unit, b.unit), cross, crossLength,
+    q1: a,
+    q2: b,
+    dot: vec3.dot(a.unit, b.unit),
+    cross,
+    crossLength,
     /** R's axis, null when ‖q̂₁ × q̂₂‖ ≤ AXIS_TOLERANCE (q̂₁ and q̂₂ the same direction to that: R is the identity). */
     axis: crossLength > AXIS_TOLERANCE ? vec3.scale(cross, 1 / crossLength) : null,
-    angleRad, R, matrix: mat3.fromQuat(R),
+    angleRad,
+    R,
+    matrix: mat3.fromQuat(R),
     /** R q̂1 = q̂2: how far from it. */
     imageError: Math.max(...vec3.sub(quat.rotate(R, a.unit), b.unit).map(Math.abs)),
   };
@@ -239,9 +278,24 @@ const between = memoLast((p1: Vec2, p2: Vec2) => {
 /** The waypoints of a closed gesture of size s (it ends where it starts). */
 function waypoints(gesture: Gesture, s: number): Vec2[] {
   switch (gesture) {
-    case 'circle': return [];
-    case 'square': return [[s, 0], [s, s], [-s, s], [-s, -s], [s, -s], [s, 0]];
-    case 'lrl': return [[0, 0], [-s, 0.3 * s], [s, 0.3 * s], [0, 0]]; // left, right, and left again to the start
+    case 'circle':
+      return [];
+    case 'square':
+      return [
+        [s, 0],
+        [s, s],
+        [-s, s],
+        [-s, -s],
+        [s, -s],
+        [s, 0],
+      ];
+    case 'lrl':
+      return [
+        [0, 0],
+        [-s, 0.3 * s],
+        [s, 0.3 * s],
+        [0, 0],
+      ]; // left, right, and left again to the start
   }
 }
 
@@ -278,9 +332,15 @@ export function trackballTurns(path: readonly Vec2[]): Quat[] {
  * poles); the camera Cam = frame(spherical(θ, φ), 0, y), and the object, seen through it, turned by
  * the transpose of its rotation O. A function of where the cursor is, not of the way it came.
  */
-export function sphericalTurn(from: Vec2, to: Vec2): { readonly thetaRad: number; readonly phiRad: number; readonly turn: Quat } {
+export function sphericalTurn(
+  from: Vec2,
+  to: Vec2,
+): { readonly thetaRad: number; readonly phiRad: number; readonly turn: Quat } {
   const thetaRad = -SPHERICAL_GAIN * (to[0] - from[0]);
-  const phiRad = Math.min(Math.PI - POLE_MARGIN_RAD, Math.max(POLE_MARGIN_RAD, Math.PI / 2 + SPHERICAL_GAIN * (to[1] - from[1])));
+  const phiRad = Math.min(
+    Math.PI - POLE_MARGIN_RAD,
+    Math.max(POLE_MARGIN_RAD, Math.PI / 2 + SPHERICAL_GAIN * (to[1] - from[1])),
+  );
   const rows = mat4.toRows(camera.frame(camera.spherical(thetaRad, phiRad, 1, [0, 0, 0]), [0, 0, 0], [0, 1, 0]));
   const O = mat3.fromRows(rows.slice(0, 3).map((row) => row.slice(0, 3)));
   return { thetaRad, phiRad, turn: quat.fromMat3(mat3.transpose(O)) };
@@ -306,10 +366,14 @@ const drift = memoLast((gesture: Gesture, size: number) => {
   const path = gesturePath(gesture, size);
   const turns = trackballTurns(path);
   return {
-    path, turns,
+    path,
+    turns,
     trackball: residual(turns.at(-1)!),
     spherical: residual(sphericalTurn(path[0]!, path.at(-1)!).turn),
-    bySize: DRIFT_SIZES.map((s) => ({ size: s, angleRad: residual(trackballTurns(gesturePath(gesture, s)).at(-1)!).angleRad })),
+    bySize: DRIFT_SIZES.map((s) => ({
+      size: s,
+      angleRad: residual(trackballTurns(gesturePath(gesture, s)).at(-1)!).angleRad,
+    })),
   };
 });
 
@@ -344,7 +408,10 @@ export interface Derived {
    * underwent (q′ q⁻¹) is the same, and so is a point's screen motion.
    */
   readonly invariance: {
-    readonly starts: readonly [Quat, Quat]; readonly turns: readonly [Quat, Quat]; readonly residuals: readonly [Residual, Residual]; readonly difference: number;
+    readonly starts: readonly [Quat, Quat];
+    readonly turns: readonly [Quat, Quat];
+    readonly residuals: readonly [Residual, Residual];
+    readonly difference: number;
   };
 }
 
@@ -358,17 +425,36 @@ export function derive(state: State): Derived {
   const sph = sphericalTurn(d.path[0]!, cursor);
   const turnNow = state.mode === 'arcball' ? trackballTurn : sph.turn;
   const starts = [unitQ, quat.multiply(SECOND_START, unitQ)] as const;
-  const turns = starts.map((s) => quat.multiply(arcballStep(s, state.p1, state.p2, IDENTITY), quat.conjugate(s))) as unknown as [Quat, Quat];
+  const turns = starts.map((s) =>
+    quat.multiply(arcballStep(s, state.p1, state.p2, IDENTITY), quat.conjugate(s)),
+  ) as unknown as [Quat, Quat];
   return {
-    unitQ, qNorm: Math.abs(qNorm - 1) <= UNIT_TOLERANCE ? 1 : qNorm, angleDeg: angleAboutDeg(state.q, state.axis),
+    unitQ,
+    qNorm: Math.abs(qNorm - 1) <= UNIT_TOLERANCE ? 1 : qNorm,
+    angleDeg: angleAboutDeg(state.q, state.axis),
     between: between(state.p1, state.p2),
     gesture: {
-      path: d.path, cursor, step, trackballTurn, sphericalTurn: sph.turn, trackballNow: residual(trackballTurn), sphericalNow: residual(sph.turn),
-      theta: sph.thetaRad, phi: sph.phiRad,
+      path: d.path,
+      cursor,
+      step,
+      trackballTurn,
+      sphericalTurn: sph.turn,
+      trackballNow: residual(trackballTurn),
+      sphericalNow: residual(sph.turn),
+      theta: sph.thetaRad,
+      phi: sph.phiRad,
       shown: quat.normalize(quat.multiply(turnNow, unitQ)),
-      trackball: d.trackball, spherical: d.spherical, bySize: d.bySize, bySizeGrows: d.bySize.every((s, i) => i === 0 || s.angleRad > d.bySize[i - 1]!.angleRad),
+      trackball: d.trackball,
+      spherical: d.spherical,
+      bySize: d.bySize,
+      bySizeGrows: d.bySize.every((s, i) => i === 0 || s.angleRad > d.bySize[i - 1]!.angleRad),
     },
-    invariance: { starts, turns, residuals: [residual(turns[0]), residual(turns[1])], difference: quat.angleBetween(turns[0], turns[1]) },
+    invariance: {
+      starts,
+      turns,
+      residuals: [residual(turns[0]), residual(turns[1])],
+      difference: quat.angleBetween(turns[0], turns[1]),
+    },
   };
 }
 
@@ -378,10 +464,38 @@ export function derive(state: State): Derived {
  * each against its own computation at the boundary states).
  */
 export const CLAIMS = claims([
-  { predicate: 'Projection.branch', messages: ['arcball.onSphere', 'arcball.onHyperbola'], tolerance: 'none: d < 1/√2 exactly, as ProjectionArcBall chooses; d shown with the decimals that keep it on its side (Projection.dDigits)' },
-  { predicate: 'Projection.lengthVsOne', messages: ['arcball.lengthOne', 'arcball.lengthLonger'], tolerance: '|‖q‖ − 1| ≤ LENGTH_TOLERANCE = 10⁻¹²: 1 (the sphere, and the hyperbola at d = 1/√2), else longer; ‖q‖ shown with the decimals that read more than 1' },
-  { predicate: 'between.axis', messages: ['arcball.rotation', 'arcball.rotationNone'], tolerance: '‖q̂₁ × q̂₂‖ ≤ AXIS_TOLERANCE = 10⁻⁹: the same direction, R the identity (its angle at most 10⁻⁹ rad)' },
-  { predicate: 'Derived.qNorm', messages: ['arcball.nonUnit'], tolerance: '|‖q‖ − 1| ≤ UNIT_TOLERANCE = 10⁻⁶: unit (the URL writes 10 digits)' },
-  { predicate: 'Residual.axis', messages: ['arcball.turnAbout', 'arcball.turnNone'], tolerance: 'angle ≤ RESIDUAL_TOLERANCE = 10⁻⁹ rad: no rotation, no axis (the spherical camera comes back to 6 × 10⁻¹⁷)' },
-  { predicate: 'Derived.gesture.bySize', messages: ['arcball.bySize', 'arcball.bySizePlain'], tolerance: 'none: each of DRIFT_SIZES leaves strictly more drift than the one before (bySizeGrows), or the plain list' },
+  {
+    predicate: 'Projection.branch',
+    messages: ['arcball.onSphere', 'arcball.onHyperbola'],
+    tolerance:
+      'none: d < 1/√2 exactly, as ProjectionArcBall chooses; d shown with the decimals that keep it on its side (Projection.dDigits)',
+  },
+  {
+    predicate: 'Projection.lengthVsOne',
+    messages: ['arcball.lengthOne', 'arcball.lengthLonger'],
+    tolerance:
+      '|‖q‖ − 1| ≤ LENGTH_TOLERANCE = 10⁻¹²: 1 (the sphere, and the hyperbola at d = 1/√2), else longer; ‖q‖ shown with the decimals that read more than 1',
+  },
+  {
+    predicate: 'between.axis',
+    messages: ['arcball.rotation', 'arcball.rotationNone'],
+    tolerance: '‖q̂₁ × q̂₂‖ ≤ AXIS_TOLERANCE = 10⁻⁹: the same direction, R the identity (its angle at most 10⁻⁹ rad)',
+  },
+  {
+    predicate: 'Derived.qNorm',
+    messages: ['arcball.nonUnit'],
+    tolerance: '|‖q‖ − 1| ≤ UNIT_TOLERANCE = 10⁻⁶: unit (the URL writes 10 digits)',
+  },
+  {
+    predicate: 'Residual.axis',
+    messages: ['arcball.turnAbout', 'arcball.turnNone'],
+    tolerance:
+      'angle ≤ RESIDUAL_TOLERANCE = 10⁻⁹ rad: no rotation, no axis (the spherical camera comes back to 6 × 10⁻¹⁷)',
+  },
+  {
+    predicate: 'Derived.gesture.bySize',
+    messages: ['arcball.bySize', 'arcball.bySizePlain'],
+    tolerance:
+      'none: each of DRIFT_SIZES leaves strictly more drift than the one before (bySizeGrows), or the plain list',
+  },
 ]);

@@ -19,7 +19,15 @@ import { axisAngle, quat, type Quat, type Vec2, type Vec3 } from '../../math';
 import { SCREEN_RADIUS, sphericalTurn, surfaceHeight, type Derived, type State } from './state';
 
 const DEG = Math.PI / 180;
-const COLORS = { p1: 0x9a5b00, p2: 0xb2186b, axis: 0x222222, path: 0x5e3c99, keyboard: 0x00697a, screen: 0x3b4350, seam: 0x5a6270 } as const;
+const COLORS = {
+  p1: 0x9a5b00,
+  p2: 0xb2186b,
+  axis: 0x222222,
+  path: 0x5e3c99,
+  keyboard: 0x00697a,
+  screen: 0x3b4350,
+  seam: 0x5a6270,
+} as const;
 const SPHERE_TINT = new THREE.Color(0x6f9fd8);
 const HYPERBOLA_TINT = new THREE.Color(0xe0b25a);
 /** The object inside the ball. */
@@ -40,8 +48,11 @@ const css = (color: number) => `#${color.toString(16).padStart(6, '0')}`;
 function projectionSurface(): THREE.Mesh {
   // 3 000 triangles look as smooth as 9 000 here, and every frame of a drag draws them twice (the view
   // and the inset): a software renderer took a third less time per frame with these
-  const rings = 24, sectors = 64;
-  const positions: number[] = [], colors: number[] = [], index: number[] = [];
+  const rings = 24,
+    sectors = 64;
+  const positions: number[] = [],
+    colors: number[] = [],
+    index: number[] = [];
   const shade = new THREE.Color();
   for (let i = 0; i <= rings; i++) {
     const d = (i / rings) * SCREEN_RADIUS;
@@ -62,17 +73,32 @@ function projectionSurface(): THREE.Mesh {
   geometry.setAttribute('position', new THREE.Float32BufferAttribute(positions, 3));
   geometry.setAttribute('color', new THREE.Float32BufferAttribute(colors, 3));
   geometry.setIndex(index);
-  return new THREE.Mesh(geometry, new THREE.MeshBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.32, side: THREE.DoubleSide, depthWrite: false }));
+  return new THREE.Mesh(
+    geometry,
+    new THREE.MeshBasicMaterial({
+      vertexColors: true,
+      transparent: true,
+      opacity: 0.32,
+      side: THREE.DoubleSide,
+      depthWrite: false,
+    }),
+  );
 }
 
 /** A circle of radius r at height z (about the z axis). */
-const circle = (r: number, z: number, samples = 96): Vec3[] => Array.from({ length: samples + 1 }, (_, i) => [r * Math.cos((2 * Math.PI * i) / samples), r * Math.sin((2 * Math.PI * i) / samples), z]);
+const circle = (r: number, z: number, samples = 96): Vec3[] =>
+  Array.from({ length: samples + 1 }, (_, i) => [
+    r * Math.cos((2 * Math.PI * i) / samples),
+    r * Math.sin((2 * Math.PI * i) / samples),
+    z,
+  ]);
 
 /** The surface's profile along a direction: its shape at a glance, the seam included. */
-const profile = (a: number): Vec3[] => Array.from({ length: 61 }, (_, i) => {
-  const d = (i / 60) * SCREEN_RADIUS;
-  return [d * Math.cos(a), d * Math.sin(a), surfaceHeight(d)];
-});
+const profile = (a: number): Vec3[] =>
+  Array.from({ length: 61 }, (_, i) => {
+    const d = (i / 60) * SCREEN_RADIUS;
+    return [d * Math.cos(a), d * Math.sin(a), surfaceHeight(d)];
+  });
 
 export interface View {
   readonly stage: HTMLElement;
@@ -84,10 +110,13 @@ export interface View {
   showKeyboardCursor(p: Vec2 | null, pressed: boolean): void;
 }
 
-export function createView(ctx: PageContext<State>, on: {
-  cursor(which: 'p1' | 'p2', p: Vec2): void;
-  turn(next: Quat): void;
-}): View {
+export function createView(
+  ctx: PageContext<State>,
+  on: {
+    cursor(which: 'p1' | 'p2', p: Vec2): void;
+    turn(next: Quat): void;
+  },
+): View {
   const { t, lang, angleUnit } = ctx;
   const tuple = (values: readonly number[]) => formatTuple(values, lang, 4);
   const angle = (deg: number, digits = 2) => formatAngle(deg, lang, angleUnit, digits);
@@ -98,7 +127,16 @@ export function createView(ctx: PageContext<State>, on: {
   viewport.scene.add(scene);
 
   // ---- the screen and the surface over it ----
-  const screen = new THREE.Mesh(new THREE.CircleGeometry(SCREEN_RADIUS, 96), new THREE.MeshBasicMaterial({ color: 0xeef0f3, transparent: true, opacity: 0.7, side: THREE.DoubleSide, depthWrite: false }));
+  const screen = new THREE.Mesh(
+    new THREE.CircleGeometry(SCREEN_RADIUS, 96),
+    new THREE.MeshBasicMaterial({
+      color: 0xeef0f3,
+      transparent: true,
+      opacity: 0.7,
+      side: THREE.DoubleSide,
+      depthWrite: false,
+    }),
+  );
   const outline = trace(COLORS.screen);
   outline.set(circle(1, 0));
   const screenEdge = trace(0xa9afb8);
@@ -110,11 +148,18 @@ export function createView(ctx: PageContext<State>, on: {
     line.set(profile((k * Math.PI) / 4));
     return line.line;
   });
-  const xTag = label('x', 'x'), yTag = label('y', 'y');
+  const xTag = label('x', 'x'),
+    yTag = label('y', 'y');
   xTag.position.set(SCREEN_RADIUS + 0.12, 0, 0);
   yTag.position.set(0, SCREEN_RADIUS + 0.12, 0);
   const axes = trace(0xa9afb8);
-  axes.set([[-SCREEN_RADIUS, 0, 0], [SCREEN_RADIUS, 0, 0], [0, 0, 0], [0, -SCREEN_RADIUS, 0], [0, SCREEN_RADIUS, 0]]);
+  axes.set([
+    [-SCREEN_RADIUS, 0, 0],
+    [SCREEN_RADIUS, 0, 0],
+    [0, 0, 0],
+    [0, -SCREEN_RADIUS, 0],
+    [0, SCREEN_RADIUS, 0],
+  ]);
   scene.add(screen, outline.line, screenEdge.line, seam.line, ...profiles, projectionSurface(), xTag, yTag, axes.line);
 
   // ---- p₁, p₂, their projections and R ----
@@ -138,7 +183,10 @@ export function createView(ctx: PageContext<State>, on: {
   // ---- the gesture and the object ----
   const path = trace(COLORS.path);
   const gestureCursor = marker(COLORS.path, 0.05);
-  const keyboardCursor = new THREE.Mesh(new THREE.TorusGeometry(0.09, 0.018, 10, 40), new THREE.MeshBasicMaterial({ color: COLORS.keyboard }));
+  const keyboardCursor = new THREE.Mesh(
+    new THREE.TorusGeometry(0.09, 0.018, 10, 40),
+    new THREE.MeshBasicMaterial({ color: COLORS.keyboard }),
+  );
   keyboardCursor.visible = false;
   const body = rotatedBody();
   body.scale.setScalar(BODY_SCALE);
@@ -150,7 +198,8 @@ export function createView(ctx: PageContext<State>, on: {
   screenCamera.up.set(0, 0, -1); // screen y is world −z
   screenCamera.lookAt(0, 0, 0);
   viewport.inset({
-    camera: screenCamera, label: t('arcball.screenInset'),
+    camera: screenCamera,
+    label: t('arcball.screenInset'),
     place: (width, height) => {
       const side = Math.round(Math.min(width, height) * 0.34);
       return { x: 8, y: height - side - 8, width: side, height: side };
@@ -174,7 +223,8 @@ export function createView(ctx: PageContext<State>, on: {
   };
   const handleAt = (at: PointerAt): 'p1' | 'p2' | null => {
     if (!camera || !current) return null;
-    let best: 'p1' | 'p2' | null = null, bestPx = GRAB_PX;
+    let best: 'p1' | 'p2' | null = null,
+      bestPx = GRAB_PX;
     for (const which of ['p1', 'p2'] as const) {
       const p = current.state[which];
       const s = scene.localToWorld(new THREE.Vector3(p[0], p[1], 0)).project(camera);
@@ -221,15 +271,25 @@ export function createView(ctx: PageContext<State>, on: {
       spherical = null;
     },
   });
-  arcballControl(viewport, { radius: 1, orientation: () => toWorld(current?.derived.unitQ ?? [0, 0, 0, 1]), onTurn: (next) => on.turn(toScreen(next)) });
+  arcballControl(viewport, {
+    radius: 1,
+    orientation: () => toWorld(current?.derived.unitQ ?? [0, 0, 0, 1]),
+    onTurn: (next) => on.turn(toScreen(next)),
+  });
 
   // ---- the legend and the readouts ----
   const legendRow = (color: number, text: string) =>
     h('li', {}, h('span', { 'aria-hidden': 'true', style: `color:${css(color)}`, text: '━ ' }), text);
-  const legend = h('ul', { class: 'legend', 'aria-label': t('arcball.legend') },
-    legendRow(COLORS.screen, t('arcball.legendScreen')), legendRow(0x6f9fd8, t('arcball.legendSurface')),
-    legendRow(COLORS.p1, t('arcball.legendP1')), legendRow(COLORS.p2, t('arcball.legendP2')),
-    legendRow(COLORS.axis, t('arcball.legendAxis')), legendRow(COLORS.path, t('arcball.legendPath')));
+  const legend = h(
+    'ul',
+    { class: 'legend', 'aria-label': t('arcball.legend') },
+    legendRow(COLORS.screen, t('arcball.legendScreen')),
+    legendRow(0x6f9fd8, t('arcball.legendSurface')),
+    legendRow(COLORS.p1, t('arcball.legendP1')),
+    legendRow(COLORS.p2, t('arcball.legendP2')),
+    legendRow(COLORS.axis, t('arcball.legendAxis')),
+    legendRow(COLORS.path, t('arcball.legendPath')),
+  );
   const stageCard = h('div', { class: 'card secondary' }, legend);
   const stage = h('div', { class: 'stage' }, viewport.el, stageCard);
 
@@ -238,18 +298,26 @@ export function createView(ctx: PageContext<State>, on: {
   const cursorsReadout = h('div', {}, projected.p1, projected.p2, rotationNote);
 
   const algorithm = formula();
-  const formulaCard = h('section', { class: 'card secondary', 'aria-labelledby': 'arcball-formula-heading' },
-    h('h2', { id: 'arcball-formula-heading', text: t('arcball.algorithm') }), algorithm.el,
-    h('p', { class: 'explain', text: t('arcball.algorithmNote') }), h('p', { class: 'explain', text: t('arcball.surfaceNote') }));
+  const formulaCard = h(
+    'section',
+    { class: 'card secondary', 'aria-labelledby': 'arcball-formula-heading' },
+    h('h2', { id: 'arcball-formula-heading', text: t('arcball.algorithm') }),
+    algorithm.el,
+    h('p', { class: 'explain', text: t('arcball.algorithmNote') }),
+    h('p', { class: 'explain', text: t('arcball.surfaceNote') }),
+  );
 
   const tex = (x: number, digits = 4) => texNumber(x, lang, digits);
   const sep = lang === 'fr' ? ' \\,;\\, ' : ',\\ ';
   const texTuple = (v: readonly number[]) => `(${v.map((x) => tex(x)).join(sep)})`;
-  const texAngle = (deg: number) => (angleUnit === 'deg' ? `${tex(deg, 2)}^\\circ` : `${tex(deg * DEG, 4)}\\,\\mathrm{rad}`);
+  const texAngle = (deg: number) =>
+    angleUnit === 'deg' ? `${tex(deg, 2)}^\\circ` : `${tex(deg * DEG, 4)}\\,\\mathrm{rad}`;
   const dots = new THREE.Vector3();
 
   return {
-    stage, formulaCard, cursorsReadout,
+    stage,
+    formulaCard,
+    cursorsReadout,
     showKeyboardCursor(p, pressed) {
       keyboardCursor.visible = p !== null;
       if (p) keyboardCursor.position.set(p[0], p[1], 0.005);
@@ -269,17 +337,28 @@ export function createView(ctx: PageContext<State>, on: {
         part.onSurface.position.set(...pr.q);
         part.direction.set([0, 0, 0], pr.unit, `q̂${which === 'p1' ? '₁' : '₂'}`);
         const name = which === 'p1' ? 'p₁' : 'p₂';
-        setText(projected[which], t('arcball.projected', {
-          name, d: formatNumber(pr.d, lang, pr.dDigits), branch: t(pr.branch === 'sphere' ? 'arcball.onSphere' : 'arcball.onHyperbola'), q: tuple(pr.q),
-          length: pr.lengthVsOne === 'one' ? t('arcball.lengthOne') : t('arcball.lengthLonger', { length: formatNumber(pr.length, lang, pr.lengthDigits) }),
-          unit: tuple(pr.unit),
-        }));
+        setText(
+          projected[which],
+          t('arcball.projected', {
+            name,
+            d: formatNumber(pr.d, lang, pr.dDigits),
+            branch: t(pr.branch === 'sphere' ? 'arcball.onSphere' : 'arcball.onHyperbola'),
+            q: tuple(pr.q),
+            length:
+              pr.lengthVsOne === 'one'
+                ? t('arcball.lengthOne')
+                : t('arcball.lengthLonger', { length: formatNumber(pr.length, lang, pr.lengthDigits) }),
+            unit: tuple(pr.unit),
+          }),
+        );
       }
       const angleDeg = b.angleRad / DEG;
       if (b.axis) {
         axisArrow.set([0, 0, 0], vec(b.axis, 1.35), 'n');
         const samples = 32;
-        const points = Array.from({ length: samples + 1 }, (_, i) => axisAngle.rotate(b.q1.unit, b.axis!, (i / samples) * b.angleRad));
+        const points = Array.from({ length: samples + 1 }, (_, i) =>
+          axisAngle.rotate(b.q1.unit, b.axis!, (i / samples) * b.angleRad),
+        );
         arc.set(points);
         const middle = points[samples / 2]!;
         thetaTag.position.copy(dots.set(...middle).multiplyScalar(1.14));
@@ -287,7 +366,10 @@ export function createView(ctx: PageContext<State>, on: {
       }
       axisArrow.group.visible = b.axis !== null;
       arc.line.visible = thetaTag.visible = b.axis !== null;
-      setText(rotationNote, b.axis ? t('arcball.rotation', { angle: angle(angleDeg), axis: tuple(b.axis) }) : t('arcball.rotationNone'));
+      setText(
+        rotationNote,
+        b.axis ? t('arcball.rotation', { angle: angle(angleDeg), axis: tuple(b.axis) }) : t('arcball.rotationNone'),
+      );
 
       const g = d.gesture;
       path.set(g.path.map((p) => [p[0], p[1], 0.004]));
@@ -298,17 +380,27 @@ export function createView(ctx: PageContext<State>, on: {
         const pr = i === 1 ? b.q1 : b.q2;
         const sphere = pr.branch === 'sphere';
         const length = pr.lengthVsOne === 'one' ? '= 1' : `= ${tex(pr.length, pr.lengthDigits)} > 1`;
-        return `d_${i} &= \\lVert p_${i}\\rVert = ${tex(pr.d, pr.dDigits)} ${sphere ? '<' : '\\ge'} \\tfrac{1}{\\sqrt2}\\\\` +
+        return (
+          `d_${i} &= \\lVert p_${i}\\rVert = ${tex(pr.d, pr.dDigits)} ${sphere ? '<' : '\\ge'} \\tfrac{1}{\\sqrt2}\\\\` +
           `q_${i} &= ${sphere ? `\\bigl(p_${i},\\ \\sqrt{1-d_${i}^2}\\bigr)` : `\\bigl(p_${i},\\ \\tfrac{1}{2d_${i}}\\bigr)`} = ${texTuple(pr.q)},\\quad \\lVert q_${i}\\rVert ${length}\\\\` +
-          `\\hat q_${i} &= ${texTuple(pr.unit)}\\\\`;
+          `\\hat q_${i} &= ${texTuple(pr.unit)}\\\\`
+        );
       };
-      algorithm.set(`\\begin{aligned}${line(1)}${line(2)}` +
-        `n &= \\frac{\\hat q_1\\times\\hat q_2}{\\lVert\\hat q_1\\times\\hat q_2\\rVert} = ${b.axis ? texTuple(b.axis) : `\\text{—}\\quad (\\lVert\\hat q_1\\times\\hat q_2\\rVert = ${texNumber(b.crossLength, lang, 2, 'scientific')} \\le 10^{-9})`}\\\\` +
-        `\\theta &= \\operatorname{atan2}(\\lVert\\hat q_1\\times\\hat q_2\\rVert,\\ \\hat q_1\\cdot\\hat q_2) = ${texAngle(angleDeg)}\\end{aligned}`);
+      algorithm.set(
+        `\\begin{aligned}${line(1)}${line(2)}` +
+          `n &= \\frac{\\hat q_1\\times\\hat q_2}{\\lVert\\hat q_1\\times\\hat q_2\\rVert} = ${b.axis ? texTuple(b.axis) : `\\text{—}\\quad (\\lVert\\hat q_1\\times\\hat q_2\\rVert = ${texNumber(b.crossLength, lang, 2, 'scientific')} \\le 10^{-9})`}\\\\` +
+          `\\theta &= \\operatorname{atan2}(\\lVert\\hat q_1\\times\\hat q_2\\rVert,\\ \\hat q_1\\cdot\\hat q_2) = ${texAngle(angleDeg)}\\end{aligned}`,
+      );
 
-      viewport.describe(t('arcball.describe', {
-        p1: tuple(state.p1), p2: tuple(state.p2), angle: angle(angleDeg), axis: b.axis ? tuple(b.axis) : '—', q: tuple(d.unitQ),
-      }) + `${listSeparator(lang)}${t('arcball.screenInset')}`);
+      viewport.describe(
+        t('arcball.describe', {
+          p1: tuple(state.p1),
+          p2: tuple(state.p2),
+          angle: angle(angleDeg),
+          axis: b.axis ? tuple(b.axis) : '—',
+          q: tuple(d.unitQ),
+        }) + `${listSeparator(lang)}${t('arcball.screenInset')}`,
+      );
       viewport.requestRender();
     },
   };

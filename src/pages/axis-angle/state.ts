@@ -33,8 +33,13 @@ export interface State {
 }
 
 export const DEFAULT_STATE: State = {
-  axis: [-0.48, 0.64, 0.6], angleDeg: 80, v: [1.2, -1.2, 0.8], // chosen so that the home view shows every arrow side-on and every label apart
-  u1: [-0.36, 0.8, 0.48], u2: [0.48, -0.6, 0.64], twistDeg: 0, view: 'parts',
+  axis: [-0.48, 0.64, 0.6],
+  angleDeg: 80,
+  v: [1.2, -1.2, 0.8], // chosen so that the home view shows every arrow side-on and every label apart
+  u1: [-0.36, 0.8, 0.48],
+  u2: [0.48, -0.6, 0.64],
+  twistDeg: 0,
+  view: 'parts',
 };
 
 export const ANGLE_RANGE_DEG = [-360, 360] as const;
@@ -71,7 +76,10 @@ export function parse(params: URLSearchParams): Parsed<State> {
   const u2 = direction('u2', DEFAULT_STATE.u2);
   const [twistDeg] = read.numbers('twist', 1, [DEFAULT_STATE.twistDeg], -1e4, 1e4);
   const view = read.oneOf('view', VIEWS, DEFAULT_STATE.view);
-  return { state: { axis, angleDeg: wrapTurnDeg(angleDeg!) + 0, v, u1, u2, twistDeg: wrapDeg(twistDeg!) + 0, view }, ignored: read.ignored };
+  return {
+    state: { axis, angleDeg: wrapTurnDeg(angleDeg!) + 0, v, u1, u2, twistDeg: wrapDeg(twistDeg!) + 0, view },
+    ignored: read.ignored,
+  };
 }
 
 export function serialize(state: State): URLSearchParams {
@@ -86,7 +94,15 @@ export function serialize(state: State): URLSearchParams {
   return p;
 }
 
-const FIELDS: Readonly<Record<string, keyof State>> = { axis: 'axis', angle: 'angleDeg', v: 'v', u1: 'u1', u2: 'u2', twist: 'twistDeg', view: 'view' };
+const FIELDS: Readonly<Record<string, keyof State>> = {
+  axis: 'axis',
+  angle: 'angleDeg',
+  v: 'v',
+  u1: 'u1',
+  u2: 'u2',
+  twist: 'twistDeg',
+  view: 'view',
+};
 
 /**
  * A set-state message changes the parameters it names and nothing else: naming only `angle` keeps
@@ -130,7 +146,11 @@ export function withTwist(state: State, deg: number): State {
 
 /** The same rotation written (−n, −θ): the picture does not move. */
 export function withOppositeAxis(state: State): State {
-  return { ...state, axis: vec3.scale(state.axis, -1).map((x) => x + 0) as unknown as Vec3, angleDeg: -state.angleDeg + 0 };
+  return {
+    ...state,
+    axis: vec3.scale(state.axis, -1).map((x) => x + 0) as unknown as Vec3,
+    angleDeg: -state.angleDeg + 0,
+  };
 }
 
 /** θ ± 360°, whichever stays within [−360°, 360°]: the same rotation. */
@@ -196,7 +216,11 @@ function normalized(v: Vec3): Normalized {
 
 /** The cross-product matrix K of n: `K v = n × v` (the lecture's K). */
 export function crossMatrix(n: Vec3): Mat3 {
-  return mat3.fromRows([[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]]);
+  return mat3.fromRows([
+    [0, -n[2], n[1]],
+    [n[2], 0, -n[0]],
+    [-n[1], n[0], 0],
+  ]);
 }
 
 /** n nᵀ: the projection on the axis, `n nᵀ v = (v · n) n`. */
@@ -206,7 +230,9 @@ export function outer(n: Vec3): Mat3 {
 
 /** a·A + b·B + c·C, entry by entry. */
 function combine(terms: readonly (readonly [number, Mat3])[]): Mat3 {
-  return mat3.fromRows([0, 1, 2].map((r) => [0, 1, 2].map((c) => terms.reduce((sum, [k, m]) => sum + k * m[3 * r + c]!, 0))));
+  return mat3.fromRows(
+    [0, 1, 2].map((r) => [0, 1, 2].map((c) => terms.reduce((sum, [k, m]) => sum + k * m[3 * r + c]!, 0))),
+  );
 }
 
 const matrixDiff = (a: Mat3, b: Mat3) => maxAbs(a.map((x, i) => x - b[i]!));
@@ -236,7 +262,11 @@ export type BetweenCase = 'general' | 'equal' | 'opposite' | 'nearlyParallel' | 
  */
 export type TwistEffect = 'smallestAtZero' | 'allHalfTurns' | 'turnIsPsi';
 const TWIST_EFFECT: Readonly<Record<BetweenCase, TwistEffect>> = {
-  general: 'smallestAtZero', nearlyParallel: 'smallestAtZero', nearlyOpposite: 'smallestAtZero', equal: 'turnIsPsi', opposite: 'allHalfTurns',
+  general: 'smallestAtZero',
+  nearlyParallel: 'smallestAtZero',
+  nearlyOpposite: 'smallestAtZero',
+  equal: 'turnIsPsi',
+  opposite: 'allHalfTurns',
 };
 
 export interface Between {
@@ -248,7 +278,9 @@ export interface Between {
   readonly crossLength: number;
   /** The slide's n = u1×u2/‖u1×u2‖: null when u1×u2 = 0 (0/0). */
   readonly slideAxis: Vec3 | null;
-  /** θ three ways (radians): the slide's arccos(u1·u2), atan2(‖u1×u2‖, u1·u2), and the math module's (the reference). */
+  /**
+   * θ three ways (radians): the slide's arccos(u1·u2), atan2(‖u1×u2‖, u1·u2), and the math module's (the reference).
+   */
   readonly acosRad: number;
   readonly atan2Rad: number;
   /** The smallest rotation, as the app computes it (axisAngle.between): its axis and angle. */
@@ -257,7 +289,9 @@ export interface Between {
   /** Significant digits arccos loses against atan2 on u1, u2 as given (the reference), and its relative difference. */
   readonly acosLost: number;
   readonly acosRelative: number;
-  /** Parallel, opposite (within ALIGNED_TOLERANCE_RAD of the angle as given), nearly so (within NEAR_RAD), or neither. */
+  /**
+   * Parallel, opposite (within ALIGNED_TOLERANCE_RAD of the angle as given), nearly so (within NEAR_RAD), or neither.
+   */
   readonly case: BetweenCase;
   readonly twistEffect: TwistEffect;
   /** The smallest rotation, then ψ about u2: `R = R(u2, ψ) R(n, θ)`, and its angle φ in [0, π] (radians). */
@@ -267,7 +301,10 @@ export interface Between {
   /** R u1: on u2 for every ψ, and how far from it. */
   readonly image: Vec3;
   readonly imageError: number;
-  /** The object's axis most perpendicular to u1 (0 = x′) and where R takes it: it spins with ψ (u1's own image does not). */
+  /**
+   * The object's axis most perpendicular to u1 (0 = x′) and where R takes it: it spins with ψ (u1's own image does
+   * not).
+   */
   readonly frameAxis: { readonly index: 0 | 1 | 2; readonly image: Vec3 };
   /** The path of u1's tip under the smallest rotation (on the drawn sphere). */
   readonly arc: Vec3[];
@@ -277,8 +314,10 @@ export interface Between {
 
 /** The smallest rotation u1 → u2 and what is shown of it: a function of u1 and u2 only (ψ does not change it). */
 const smallestRotation = memoLast((given1: Vec3, given2: Vec3) => {
-  const u1 = normalized(given1), u2 = normalized(given2);
-  const a = u1.unit, b = u2.unit;
+  const u1 = normalized(given1),
+    u2 = normalized(given2);
+  const a = u1.unit,
+    b = u2.unit;
   const dot = vec3.dot(a, b);
   const cross = vec3.cross(a, b);
   const crossLength = vec3.length(cross);
@@ -286,41 +325,75 @@ const smallestRotation = memoLast((given1: Vec3, given2: Vec3) => {
   const acosRad = Math.acos(Math.max(-1, Math.min(1, dot)));
   // the reference: atan2 of the vectors as given, not normalized (it needs no unit length, and
   // normalizing rounds each component, which moves a θ of 10⁻⁶ in its 11th digit)
-  const g1 = exactlyScaled(given1), g2 = exactlyScaled(given2);
+  const g1 = exactlyScaled(given1),
+    g2 = exactlyScaled(given2);
   const atan2Rad = Math.atan2(vec3.length(vec3.cross(g1, g2)), vec3.dot(g1, g2));
   const ref = smallest.angle;
   // decided on the vectors as given (the reference), not on their rounded normalizations
-  const kase: BetweenCase = atan2Rad <= ALIGNED_TOLERANCE_RAD ? 'equal' : Math.PI - atan2Rad <= ALIGNED_TOLERANCE_RAD ? 'opposite'
-    : atan2Rad < NEAR_RAD ? 'nearlyParallel' : Math.PI - atan2Rad < NEAR_RAD ? 'nearlyOpposite' : 'general';
-  const arc = Array.from({ length: ARC_SAMPLES + 1 }, (_, i) => vec3.scale(axisAngle.rotate(a, smallest.axis, (i / ARC_SAMPLES) * smallest.angle), SPHERE_RADIUS));
+  const kase: BetweenCase =
+    atan2Rad <= ALIGNED_TOLERANCE_RAD
+      ? 'equal'
+      : Math.PI - atan2Rad <= ALIGNED_TOLERANCE_RAD
+        ? 'opposite'
+        : atan2Rad < NEAR_RAD
+          ? 'nearlyParallel'
+          : Math.PI - atan2Rad < NEAR_RAD
+            ? 'nearlyOpposite'
+            : 'general';
+  const arc = Array.from({ length: ARC_SAMPLES + 1 }, (_, i) =>
+    vec3.scale(axisAngle.rotate(a, smallest.axis, (i / ARC_SAMPLES) * smallest.angle), SPHERE_RADIUS),
+  );
   let axesCircle: Vec3[] | null = null;
   if (kase === 'opposite' || kase === 'nearlyOpposite') {
-    const e1 = vec3.anyPerpendicular(a), e2 = vec3.cross(a, e1);
+    const e1 = vec3.anyPerpendicular(a),
+      e2 = vec3.cross(a, e1);
     axesCircle = Array.from({ length: CIRCLE_SAMPLES + 1 }, (_, i) => {
       const phi = (2 * Math.PI * i) / CIRCLE_SAMPLES;
       return vec3.add(vec3.scale(e1, Math.cos(phi)), vec3.scale(e2, Math.sin(phi)));
     });
   }
   return {
-    u1, u2, dot, cross, crossLength,
+    u1,
+    u2,
+    dot,
+    cross,
+    crossLength,
     slideAxis: crossLength > 0 ? vec3.scale(cross, 1 / crossLength) : null,
-    acosRad, atan2Rad, axis: smallest.axis, angleRad: ref,
+    acosRad,
+    atan2Rad,
+    axis: smallest.axis,
+    angleRad: ref,
     acosLost: digitsLost(acosRad, atan2Rad),
     acosRelative: atan2Rad === 0 ? Math.abs(acosRad) : Math.abs(acosRad - atan2Rad) / atan2Rad,
-    case: kase, twistEffect: TWIST_EFFECT[kase], arc, axesCircle,
+    case: kase,
+    twistEffect: TWIST_EFFECT[kase],
+    arc,
+    axesCircle,
   };
 });
 
 /** Then ψ about u2. */
 function between(state: State): Between {
   const smallest = smallestRotation(state.u1, state.u2);
-  const a = smallest.u1.unit, b = smallest.u2.unit;
-  const q = quat.multiply(quat.fromAxisAngle(b, state.twistDeg * DEG), quat.fromAxisAngle(smallest.axis, smallest.angleRad));
+  const a = smallest.u1.unit,
+    b = smallest.u2.unit;
+  const q = quat.multiply(
+    quat.fromAxisAngle(b, state.twistDeg * DEG),
+    quat.fromAxisAngle(smallest.axis, smallest.angleRad),
+  );
   const R = mat3.fromQuat(q);
   const image = quat.rotate(q, a);
   const index = [0, 1, 2].reduce((best, i) => (Math.abs(a[i]!) < Math.abs(a[best]!) ? i : best), 0) as 0 | 1 | 2;
   const turnRad = 2 * Math.atan2(vec3.length([q[0], q[1], q[2]]), Math.abs(q[3]));
-  return { ...smallest, q, turnRad, R, image, imageError: vectorDiff(image, b), frameAxis: { index, image: [R[index]!, R[3 + index]!, R[6 + index]!] } };
+  return {
+    ...smallest,
+    q,
+    turnRad,
+    R,
+    image,
+    imageError: vectorDiff(image, b),
+    frameAxis: { index, image: [R[index]!, R[3 + index]!, R[6 + index]!] },
+  };
 }
 
 export interface Derived {
@@ -376,7 +449,10 @@ export interface Derived {
 /** How far from the centre the terms diagram reaches (drawn units): about the view's radius. */
 const TERMS_RADIUS = 1.9;
 
-/** The polygon 0 → cos θ v → + sin θ n×v → + (1 − cos θ)(v·n) n = v′, centred on its corners' mean and scaled to TERMS_RADIUS. */
+/**
+ * The polygon 0 → cos θ v → + sin θ n×v → + (1 − cos θ)(v·n) n = v′, centred on its corners' mean and scaled to
+ * TERMS_RADIUS.
+ */
 function termsDrawing(terms: readonly [Vec3, Vec3, Vec3]): Derived['termsDrawing'] {
   const corners: Vec3[] = [[0, 0, 0]];
   for (const term of terms) corners.push(vec3.add(corners.at(-1)!, term));
@@ -398,7 +474,9 @@ const rodrigues = memoLast((axis: Vec3, angleDeg: number, v: Vec3): Omit<Derived
   const n = normalized(axis);
   const u = n.unit;
   const theta = angleDeg * DEG;
-  const cos = Math.cos(theta), sin = Math.sin(theta), half = Math.sin(theta / 2);
+  const cos = Math.cos(theta),
+    sin = Math.sin(theta),
+    half = Math.sin(theta / 2);
   const oneMinusCos = 2 * half * half;
   const vDotN = vec3.dot(v, u);
   const vPar = vec3.scale(u, vDotN);
@@ -412,23 +490,56 @@ const rodrigues = memoLast((axis: Vec3, angleDeg: number, v: Vec3): Omit<Derived
   const I = mat3.identity();
   const K2 = mat3.multiply(K, K);
   const R = mat3.fromAxisAngle(u, theta);
-  const RfromK2 = combine([[1, I], [sin, K], [oneMinusCos, K2]]);
+  const RfromK2 = combine([
+    [1, I],
+    [sin, K],
+    [oneMinusCos, K2],
+  ]);
   const Rv = mat3.transformVector(R, v);
   const canonical = axisAngle.fromMat3(R);
   const length = vec3.length(v);
   const scale = length < 0.8 || length > 2.4 ? DRAWN_LENGTH / length : 1;
   const drawn = (p: Vec3) => vec3.scale(p, scale);
-  const sweep = (count: number, to: number) => Array.from({ length: count + 1 }, (_, i) => drawn(axisAngle.rotate(v, u, (i / count) * to)));
+  const sweep = (count: number, to: number) =>
+    Array.from({ length: count + 1 }, (_, i) => drawn(axisAngle.rotate(v, u, (i / count) * to)));
   return {
-    n, angleRad: theta, special: specialAngle(angleDeg),
-    v, vDotN, vPar, vPerp, nxv, cos, sin, oneMinusCos, terms,
-    vPrime, termsSum, Rv,
+    n,
+    angleRad: theta,
+    special: specialAngle(angleDeg),
+    v,
+    vDotN,
+    vPar,
+    vPerp,
+    nxv,
+    cos,
+    sin,
+    oneMinusCos,
+    terms,
+    vPrime,
+    termsSum,
+    Rv,
     vPrimePerp: vec3.add(vec3.scale(vPerp, cos), vec3.scale(nxv, sin)),
-    K, nnT, K2, R, RfromK2,
-    k2Error: matrixDiff(K2, combine([[1, nnT], [-1, I]])),
+    K,
+    nnT,
+    K2,
+    R,
+    RfromK2,
+    k2Error: matrixDiff(
+      K2,
+      combine([
+        [1, nnT],
+        [-1, I],
+      ]),
+    ),
     formsDiff: matrixDiff(R, RfromK2),
     rvDiff: vectorDiff(Rv, vPrime),
-    slideMixDet: mat3.determinant(combine([[cos, I], [sin, K], [oneMinusCos, K2]])),
+    slideMixDet: mat3.determinant(
+      combine([
+        [cos, I],
+        [sin, K],
+        [oneMinusCos, K2],
+      ]),
+    ),
     oppositeDiff: matrixDiff(mat3.fromAxisAngle(vec3.scale(u, -1), -theta), R),
     otherTurnDiff: matrixDiff(mat3.fromAxisAngle(u, otherTurnDeg(angleDeg) * DEG), R),
     canonical: { axis: canonical.axis, angleDeg: canonical.angle / DEG },
@@ -444,16 +555,36 @@ const rodrigues = memoLast((axis: Vec3, angleDeg: number, v: Vec3): Omit<Derived
  * their tolerances: one place to audit them.
  */
 export const CLAIMS = claims([
-  { predicate: 'special', messages: ['axisAngle.identity', 'axisAngle.halfTurn', 'axisAngle.canonical', 'axisAngle.canonicalIdentity'],
-    tolerance: `θ within ${SPECIAL_TOLERANCE_DEG}° of a multiple of 360° (identity) or of 180° + k·360° (half turn)` },
-  { predicate: 'n.normalized, between.u1.normalized, between.u2.normalized', messages: ['axisAngle.axisNormalized', 'axisAngle.uNormalized'],
-    tolerance: `the length does not read 1 at the ${LENGTH_DIGITS} significant digits shown (|‖v‖ − 1| ≥ 5 × 10⁻⁷ above 1, 5 × 10⁻⁸ below)` },
-  { predicate: 'between.case', messages: ['axisAngle.caseEqual', 'axisAngle.caseOpposite', 'axisAngle.caseNearlyParallel', 'axisAngle.caseNearlyOpposite'],
-    tolerance: `angle between u₁ and u₂ as given (atan2) within ${ALIGNED_TOLERANCE_RAD} rad of 0 or π: parallel, opposite; within ${NEAR_RAD} rad: nearly` },
-  { predicate: 'between.twistEffect', messages: ['axisAngle.twistWhy', 'axisAngle.twistWhyOpposite', 'axisAngle.twistWhyEqual'],
-    tolerance: 'from between.case: opposite → every ψ a half turn; parallel → a turn of |ψ|; else ψ = 0 the smallest' },
-  { predicate: 'between.acosLost', messages: ['axisAngle.digitsNone', 'axisAngle.digitsLost'],
-    tolerance: 'arccos within 4 ε (relative) of atan2 on the vectors as given: no digit lost' },
+  {
+    predicate: 'special',
+    messages: ['axisAngle.identity', 'axisAngle.halfTurn', 'axisAngle.canonical', 'axisAngle.canonicalIdentity'],
+    tolerance: `θ within ${SPECIAL_TOLERANCE_DEG}° of a multiple of 360° (identity) or of 180° + k·360° (half turn)`,
+  },
+  {
+    predicate: 'n.normalized, between.u1.normalized, between.u2.normalized',
+    messages: ['axisAngle.axisNormalized', 'axisAngle.uNormalized'],
+    tolerance: `the length does not read 1 at the ${LENGTH_DIGITS} significant digits shown (|‖v‖ − 1| ≥ 5 × 10⁻⁷ above 1, 5 × 10⁻⁸ below)`,
+  },
+  {
+    predicate: 'between.case',
+    messages: [
+      'axisAngle.caseEqual',
+      'axisAngle.caseOpposite',
+      'axisAngle.caseNearlyParallel',
+      'axisAngle.caseNearlyOpposite',
+    ],
+    tolerance: `angle between u₁ and u₂ as given (atan2) within ${ALIGNED_TOLERANCE_RAD} rad of 0 or π: parallel, opposite; within ${NEAR_RAD} rad: nearly`,
+  },
+  {
+    predicate: 'between.twistEffect',
+    messages: ['axisAngle.twistWhy', 'axisAngle.twistWhyOpposite', 'axisAngle.twistWhyEqual'],
+    tolerance: 'from between.case: opposite → every ψ a half turn; parallel → a turn of |ψ|; else ψ = 0 the smallest',
+  },
+  {
+    predicate: 'between.acosLost',
+    messages: ['axisAngle.digitsNone', 'axisAngle.digitsLost'],
+    tolerance: 'arccos within 4 ε (relative) of atan2 on the vectors as given: no digit lost',
+  },
 ]);
 
 export function derive(state: State): Derived {

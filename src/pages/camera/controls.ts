@@ -1,12 +1,31 @@
-/** Inputs → new states: the mode; look-at's eye, target, up; θ, φ, roll, radius (sliders or a drag on the small view); p; the named views. */
+/**
+ * Inputs → new states: the mode; look-at's eye, target, up; θ, φ, roll, radius (sliders or a drag on the small view);
+ * p; the named views.
+ */
 import { h, setText } from '../../ui/dom';
 import { angleSlider, numbersField, select, slider } from '../../ui/widgets';
 import type { PageContext } from '../../ui/page';
 import { formatAngle } from '../../i18n';
 import type { Vec3 } from '../../math';
 import {
-  MODEL_TILT_DEG, MODES, droppedRollDeg, PHI_RANGE_DEG, PROBLEM_TEXT, RADIUS_RANGE, ROLL_RANGE_DEG, THETA_RANGE_DEG, lookAtOf, withLookAt, withMode, withP, withPreset, withSpherical,
-  type Derived, type Mode, type Preset, type State,
+  MODEL_TILT_DEG,
+  MODES,
+  droppedRollDeg,
+  PHI_RANGE_DEG,
+  PROBLEM_TEXT,
+  RADIUS_RANGE,
+  ROLL_RANGE_DEG,
+  THETA_RANGE_DEG,
+  lookAtOf,
+  withLookAt,
+  withMode,
+  withP,
+  withPreset,
+  withSpherical,
+  type Derived,
+  type Mode,
+  type Preset,
+  type State,
 } from './state';
 
 export interface Controls {
@@ -26,29 +45,43 @@ export function createControls(ctx: PageContext<State>, readouts: { stuck: HTMLE
   // a mode that cannot hold the camera's roll drops it: said under the choice, until the state changes again
   const modeNote = h('p', { class: 'explain', role: 'status' });
   let noted: State | null = null;
-  const modeChoice = select<Mode>(t('camera.mode'), MODES.map((value) => ({ value, text: t(MODE_TEXT[value]) })), (mode) => {
-    const s = ctx.getState();
-    const dropped = droppedRollDeg(s, mode);
-    const next = withMode(s, mode);
-    noted = dropped === null ? null : next;
-    setText(modeNote, dropped === null ? '' : t('camera.rollDropped', { roll: formatAngle(dropped, lang, angleUnit, 2) }));
-    ctx.setState(next);
-  });
-  /** A look-at vector typed: taken, or why camera.lookAt refuses it, at the field, and the camera kept. */
-  const lookAtField = (label: string, which: 'eye' | 'target' | 'up') => numbersField({
-    label, count: 3, t, lang,
-    onCommit: (values) => {
-      const answer = withLookAt(ctx.getState(), { [which]: values as unknown as Vec3 });
-      if (!answer.ok) return t('camera.refused', { why: t(PROBLEM_TEXT[answer.problem]), math: answer.message });
-      ctx.setState(answer.state);
-      return null;
+  const modeChoice = select<Mode>(
+    t('camera.mode'),
+    MODES.map((value) => ({ value, text: t(MODE_TEXT[value]) })),
+    (mode) => {
+      const s = ctx.getState();
+      const dropped = droppedRollDeg(s, mode);
+      const next = withMode(s, mode);
+      noted = dropped === null ? null : next;
+      setText(
+        modeNote,
+        dropped === null ? '' : t('camera.rollDropped', { roll: formatAngle(dropped, lang, angleUnit, 2) }),
+      );
+      ctx.setState(next);
     },
-  });
+  );
+  /** A look-at vector typed: taken, or why camera.lookAt refuses it, at the field, and the camera kept. */
+  const lookAtField = (label: string, which: 'eye' | 'target' | 'up') =>
+    numbersField({
+      label,
+      count: 3,
+      t,
+      lang,
+      onCommit: (values) => {
+        const answer = withLookAt(ctx.getState(), { [which]: values as unknown as Vec3 });
+        if (!answer.ok) return t('camera.refused', { why: t(PROBLEM_TEXT[answer.problem]), math: answer.message });
+        ctx.setState(answer.state);
+        return null;
+      },
+    });
   const eyeField = lookAtField(t('camera.eye'), 'eye');
   const targetField = lookAtField(t('camera.target'), 'target');
   const upField = lookAtField(t('camera.up'), 'up');
   const pField = numbersField({
-    label: t('camera.p'), count: 3, t, lang,
+    label: t('camera.p'),
+    count: 3,
+    t,
+    lang,
     onCommit: (values) => {
       const next = withP(ctx.getState(), values as unknown as Vec3);
       if (!next) return t('camera.pNotFinite');
@@ -57,19 +90,67 @@ export function createControls(ctx: PageContext<State>, readouts: { stuck: HTMLE
     },
   });
   const spherical = (changes: Parameters<typeof withSpherical>[1]) => set((s) => withSpherical(s, changes));
-  const theta = angleSlider({ label: 'θ', name: 'theta', minDeg: THETA_RANGE_DEG[0], maxDeg: THETA_RANGE_DEG[1], t, lang, unit: angleUnit, onInput: (deg) => spherical({ thetaDeg: deg }) });
-  const phi = angleSlider({ label: 'φ', name: 'phi', minDeg: PHI_RANGE_DEG[0], maxDeg: PHI_RANGE_DEG[1], t, lang, unit: angleUnit, onInput: (deg) => spherical({ phiDeg: deg }) });
-  const roll = angleSlider({ label: t('camera.rollLabel'), name: 'roll', minDeg: ROLL_RANGE_DEG[0], maxDeg: ROLL_RANGE_DEG[1], t, lang, unit: angleUnit, onInput: (deg) => spherical({ rollDeg: deg }) });
+  const theta = angleSlider({
+    label: 'θ',
+    name: 'theta',
+    minDeg: THETA_RANGE_DEG[0],
+    maxDeg: THETA_RANGE_DEG[1],
+    t,
+    lang,
+    unit: angleUnit,
+    onInput: (deg) => spherical({ thetaDeg: deg }),
+  });
+  const phi = angleSlider({
+    label: 'φ',
+    name: 'phi',
+    minDeg: PHI_RANGE_DEG[0],
+    maxDeg: PHI_RANGE_DEG[1],
+    t,
+    lang,
+    unit: angleUnit,
+    onInput: (deg) => spherical({ phiDeg: deg }),
+  });
+  const roll = angleSlider({
+    label: t('camera.rollLabel'),
+    name: 'roll',
+    minDeg: ROLL_RANGE_DEG[0],
+    maxDeg: ROLL_RANGE_DEG[1],
+    t,
+    lang,
+    unit: angleUnit,
+    onInput: (deg) => spherical({ rollDeg: deg }),
+  });
   const radius = slider({
-    label: t('camera.radius'), name: 'radius', min: RADIUS_RANGE[0], max: RADIUS_RANGE[1], step: 0.01, unit: '', digits: 2, t, lang,
+    label: t('camera.radius'),
+    name: 'radius',
+    min: RADIUS_RANGE[0],
+    max: RADIUS_RANGE[1],
+    step: 0.01,
+    unit: '',
+    digits: 2,
+    t,
+    lang,
     onInput: (r) => spherical({ radius: r }),
   });
   let radiusRange: [number, number] = [...RADIUS_RANGE];
   const lookAtGroup = h('div', { class: 'secondary' }, eyeField.el, targetField.el, upField.el);
-  const main = h('section', { class: 'card camera-controls', 'aria-labelledby': 'camera-controls-heading' },
-    h('h2', { id: 'camera-controls-heading', text: t('camera.controls') }), modeChoice.el, modeNote,
-    theta.el, phi.el, roll.el, radius.el, h('p', { class: 'explain secondary', text: t('camera.sphericalHint', { horizon: formatAngle(90, lang, angleUnit, 0) }) }),
-    lookAtGroup, h('div', { class: 'secondary' }, pField.el));
+  const main = h(
+    'section',
+    { class: 'card camera-controls', 'aria-labelledby': 'camera-controls-heading' },
+    h('h2', { id: 'camera-controls-heading', text: t('camera.controls') }),
+    modeChoice.el,
+    modeNote,
+    theta.el,
+    phi.el,
+    roll.el,
+    radius.el,
+    h('p', {
+      class: 'explain secondary',
+      text: t('camera.sphericalHint', { horizon: formatAngle(90, lang, angleUnit, 0) }),
+    }),
+    lookAtGroup,
+    h('div', { class: 'secondary' }, pField.el),
+  );
 
   const button = (text: string, preset: Preset) => {
     const b = h('button', { type: 'button', class: 'quiet', text });
@@ -77,15 +158,28 @@ export function createControls(ctx: PageContext<State>, readouts: { stuck: HTMLE
     return b;
   };
   // a compact embed shows Cam and View instead: the page's subject, in a slide
-  const stuck = h('section', { class: 'card secondary', 'aria-labelledby': 'camera-stuck-heading' },
+  const stuck = h(
+    'section',
+    { class: 'card secondary', 'aria-labelledby': 'camera-stuck-heading' },
     h('h2', { id: 'camera-stuck-heading', text: t('camera.stuck') }),
-    h('p', { class: 'explain secondary', text: t('camera.stuckIntro', { tilt: formatAngle(MODEL_TILT_DEG, lang, angleUnit, 0) }) }),
-    h('div', { class: 'segments', role: 'group', 'aria-label': t('camera.presets') },
-      button(t('camera.presetFront'), 'front'), button(t('camera.presetSide'), 'side'), button(t('camera.presetUpright'), 'upright'), button(t('camera.presetPole'), 'pole')),
-    readouts.stuck);
+    h('p', {
+      class: 'explain secondary',
+      text: t('camera.stuckIntro', { tilt: formatAngle(MODEL_TILT_DEG, lang, angleUnit, 0) }),
+    }),
+    h(
+      'div',
+      { class: 'segments', role: 'group', 'aria-label': t('camera.presets') },
+      button(t('camera.presetFront'), 'front'),
+      button(t('camera.presetSide'), 'side'),
+      button(t('camera.presetUpright'), 'upright'),
+      button(t('camera.presetPole'), 'pole'),
+    ),
+    readouts.stuck,
+  );
 
   return {
-    main, stuck,
+    main,
+    stuck,
     orbit(dThetaDeg, dPhiDeg) {
       const s = ctx.getState();
       const { thetaDeg, phiDeg } = withSpherical(s, {});

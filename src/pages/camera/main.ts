@@ -7,11 +7,28 @@ import { createView } from './view';
 import { createControls } from './controls';
 
 runPage<State, Derived>({
-  meta, messages, parse, serialize, derive, follow, angleParams: ['theta', 'phi', 'roll'],
+  meta,
+  messages,
+  parse,
+  serialize,
+  derive,
+  follow,
+  angleParams: ['theta', 'phi', 'roll'],
   mount(ctx) {
     const view = createView(ctx, (dTheta, dPhi) => controls.orbit(dTheta, dPhi));
     const controls = createControls(ctx, { stuck: view.stuckReadout });
-    ctx.demo.append(view.stage, h('div', { class: 'panels' }, controls.main, controls.stuck, view.matricesCard, view.identitiesCard, view.pointCard));
+    ctx.demo.append(
+      view.stage,
+      h(
+        'div',
+        { class: 'panels' },
+        controls.main,
+        controls.stuck,
+        view.matricesCard,
+        view.identitiesCard,
+        view.pointCard,
+      ),
+    );
     return {
       update(state, derived) {
         controls.update(state, derived);

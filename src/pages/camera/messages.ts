@@ -7,14 +7,16 @@ const en = {
   'camera.modeLookat': 'look-at: eye, target, up',
   'camera.modeSpherical': 'the spherical camera (θ, φ)',
   'camera.modeRoll': 'the spherical camera + roll',
-  'camera.rollDropped': 'The spherical camera has no roll: the camera’s roll of {roll} is dropped, and the picture turns back by as much. “The spherical camera + roll” keeps it.',
+  'camera.rollDropped':
+    'The spherical camera has no roll: the camera’s roll of {roll} is dropped, and the picture turns back by as much. “The spherical camera + roll” keeps it.',
   'camera.eye': 'Eye',
   'camera.target': 'Target',
   'camera.up': 'Up',
   'camera.p': 'Point p (world)',
   'camera.radius': 'Radius',
   'camera.rollLabel': 'Roll',
-  'camera.sphericalHint': 'θ turns the eye about the target’s vertical (from +z towards +x), φ is its angle from +y ({horizon} on the horizon). Drag the small view to orbit.',
+  'camera.sphericalHint':
+    'θ turns the eye about the target’s vertical (from +z towards +x), φ is its angle from +y ({horizon} on the horizon). Drag the small view to orbit.',
   'camera.refused': '{why} The last camera is kept. camera.lookAt says: “{math}”',
   'camera.problemNonFinite': 'Every number must be finite.',
   'camera.problemSame': 'The eye is the target: the camera has no direction to look in.',
@@ -24,7 +26,8 @@ const en = {
   'camera.reasonRadius': 'expected a radius greater than 0',
   'camera.pNotFinite': 'p must be three finite numbers. The last p is kept.',
   'camera.stuck': 'The spherical camera is stuck',
-  'camera.stuckIntro': 'The house is badly oriented: tipped {tilt} about its own front axis. With θ and φ only, the camera’s up always leans towards +y: from the front, no θ, φ shows the house upright. The roll, the third angle, does.',
+  'camera.stuckIntro':
+    'The house is badly oriented: tipped {tilt} about its own front axis. With θ and φ only, the camera’s up always leans towards +y: from the front, no θ, φ shows the house upright. The roll, the third angle, does.',
   'camera.presetFront': 'Its front, spherical',
   'camera.presetSide': 'Edge-on, spherical',
   'camera.presetUpright': 'Its front + roll',
@@ -33,22 +36,28 @@ const en = {
   'camera.tilt': 'The house’s up on screen: {tilt} from the picture’s up.',
   'camera.tiltNone': 'The camera looks along the house’s up: it has no direction on screen.',
   'camera.tiltUpright': 'The house stands upright in the picture.',
-  'camera.tiltSpherical': 'The spherical camera cannot cancel it from here: the only upright views without roll look at the house edge-on (from the plane of y and its up).',
+  'camera.tiltSpherical':
+    'The spherical camera cannot cancel it from here: the only upright views without roll look at the house edge-on (from the plane of y and its up).',
   'camera.tiltRoll': 'Roll {roll}: the third angle turns the picture about the view direction.',
   'camera.tiltPole': 'Here θ is the roll: θ = {theta} sets the house upright.',
-  'camera.pole': 'φ = {phi}: the eye is on the vertical through the target, and up y is along the view direction. θ no longer moves the eye: it turns the picture about the view direction, as the roll does. The picture shown is the limit as φ tends to {pole} at this θ.',
+  'camera.pole':
+    'φ = {phi}: the eye is on the vertical through the target, and up y is along the view direction. θ no longer moves the eye: it turns the picture about the view direction, as the roll does. The picture shown is the limit as φ tends to {pole} at this θ.',
   'camera.poleRefusal': 'camera.lookAt(eye, target, y) refuses y here: “{math}”',
-  'camera.nearPole': 'Near the pole (φ = {phi}) a small move of the eye turns the picture a lot: θ and the roll almost become one angle.',
+  'camera.nearPole':
+    'Near the pole (φ = {phi}) a small move of the eye turns the picture a lot: θ and the roll almost become one angle.',
   'camera.matrices': 'Cam and View = Cam⁻¹',
-  'camera.matricesIntro': 'Cam’s columns are the camera’s axes and its eye in world coordinates, coloured like the arrows at the camera. View = Cam⁻¹: its rows are right, up, back, and its last column −Oᵀ eye.',
+  'camera.matricesIntro':
+    'Cam’s columns are the camera’s axes and its eye in world coordinates, coloured like the arrows at the camera. View = Cam⁻¹: its rows are right, up, back, and its last column −Oᵀ eye.',
   'camera.product': 'Cam · View = I: largest difference from I {error} (View · Cam: {error2}).',
   'camera.identities': 'The lecture’s four identities',
   'camera.identitiesCheck': 'Largest difference of the eight: {error}.',
   'camera.point': 'The point p, world and view',
   'camera.pWorld': 'p in world coordinates: {p}',
-  'camera.pView': 'View · p = {pv}: p is {x} along right, {y} along up and {z} along back from the eye (the dashed path at the camera). {where}',
+  'camera.pView':
+    'View · p = {pv}: p is {x} along right, {y} along up and {z} along back from the eye (the dashed path at the camera). {where}',
   'camera.pFront': 'z < 0: p is in front of the camera (it looks along −z).',
-  'camera.pPlane': 'z = 0: p is in the camera’s own plane, beside the eye, neither in front nor behind; the small view cannot show it.',
+  'camera.pPlane':
+    'z = 0: p is in the camera’s own plane, beside the eye, neither in front nor behind; the small view cannot show it.',
   'camera.pBehind': 'z > 0: p is behind the camera; the small view cannot show it.',
   'camera.pBack': 'Cam · (View · p) = {p}: back to p.',
   'camera.legend': 'Legend of the 3D views',
@@ -59,7 +68,8 @@ const en = {
   'camera.legendP': 'the world point; dashed at the camera, View · p walked along right, up, back from the eye',
   'camera.insetLabel': 'What the camera sees (View)',
   'camera.dragHint': 'Drag the small view to orbit the camera (θ, φ); drag outside it to turn the world view.',
-  'camera.describe': 'The world with the camera at eye {eye} looking at {target}; in the corner, what it sees: the house, the axes and p at view coordinates {pv}',
+  'camera.describe':
+    'The world with the camera at eye {eye} looking at {target}; in the corner, what it sees: the house, the axes and p at view coordinates {pv}',
 };
 
 const fr: Record<keyof typeof en, string> = {
@@ -68,24 +78,28 @@ const fr: Record<keyof typeof en, string> = {
   'camera.modeLookat': 'look-at : œil, cible, haut (up)',
   'camera.modeSpherical': 'la caméra sphérique (θ, φ)',
   'camera.modeRoll': 'la caméra sphérique + roulis',
-  'camera.rollDropped': 'La caméra sphérique n’a pas de roulis : le roulis de {roll} est abandonné, et l’image tourne d’autant en sens inverse. « La caméra sphérique + roulis » le conserve.',
+  'camera.rollDropped':
+    'La caméra sphérique n’a pas de roulis : le roulis de {roll} est abandonné, et l’image tourne d’autant en sens inverse. « La caméra sphérique + roulis » le conserve.',
   'camera.eye': 'Œil (eye)',
   'camera.target': 'Cible (target)',
   'camera.up': 'Haut (up)',
   'camera.p': 'Point p (monde)',
   'camera.radius': 'Rayon',
   'camera.rollLabel': 'Roulis',
-  'camera.sphericalHint': 'θ fait tourner l’œil autour de la verticale de la cible (de +z vers +x), φ est son angle depuis +y ({horizon} à l’horizon). Faites glisser la petite vue pour faire tourner la caméra autour de la cible.',
+  'camera.sphericalHint':
+    'θ fait tourner l’œil autour de la verticale de la cible (de +z vers +x), φ est son angle depuis +y ({horizon} à l’horizon). Faites glisser la petite vue pour faire tourner la caméra autour de la cible.',
   'camera.refused': '{why} La caméra précédente est conservée. camera.lookAt répond : « {math} »',
   'camera.problemNonFinite': 'Tous les nombres doivent être finis.',
   'camera.problemSame': 'L’œil est confondu avec la cible : la caméra n’a pas de direction de visée.',
   'camera.problemZeroUp': 'up = 0 ne donne aucune direction vers le haut.',
-  'camera.problemParallel': 'up est colinéaire à la direction de visée : il ne permet plus de distinguer la droite de la gauche.',
+  'camera.problemParallel':
+    'up est colinéaire à la direction de visée : il ne permet plus de distinguer la droite de la gauche.',
   'camera.reasonCamera': 'la caméra n’existe pas : {why}',
   'camera.reasonRadius': 'il faut un rayon strictement positif',
   'camera.pNotFinite': 'p doit être donné par trois nombres finis. Le p précédent est conservé.',
   'camera.stuck': 'La caméra sphérique est bloquée',
-  'camera.stuckIntro': 'La maison est mal orientée : penchée de {tilt} autour de son propre axe avant. Avec θ et φ seuls, le haut de la caméra penche toujours vers +y : de face, aucun θ, φ ne montre la maison droite. Le roulis, le troisième angle, y parvient.',
+  'camera.stuckIntro':
+    'La maison est mal orientée : penchée de {tilt} autour de son propre axe avant. Avec θ et φ seuls, le haut de la caméra penche toujours vers +y : de face, aucun θ, φ ne montre la maison droite. Le roulis, le troisième angle, y parvient.',
   'camera.presetFront': 'De face, sphérique',
   'camera.presetSide': 'De profil, sphérique',
   'camera.presetUpright': 'De face + roulis',
@@ -94,22 +108,28 @@ const fr: Record<keyof typeof en, string> = {
   'camera.tilt': 'Le haut de la maison à l’écran : {tilt} par rapport au haut de l’image.',
   'camera.tiltNone': 'La caméra regarde dans l’axe du haut de la maison : il n’a pas de direction à l’écran.',
   'camera.tiltUpright': 'La maison est droite dans l’image.',
-  'camera.tiltSpherical': 'D’ici, la caméra sphérique ne peut pas la redresser : les seules vues droites sans roulis regardent la maison par la tranche (depuis le plan de y et de son haut).',
+  'camera.tiltSpherical':
+    'D’ici, la caméra sphérique ne peut pas la redresser : les seules vues droites sans roulis regardent la maison par la tranche (depuis le plan de y et de son haut).',
   'camera.tiltRoll': 'Roulis {roll} : le troisième angle fait tourner l’image autour de la direction de visée.',
   'camera.tiltPole': 'Ici, θ est le roulis : avec θ = {theta}, la maison est droite.',
-  'camera.pole': 'φ = {phi} : l’œil est sur la verticale de la cible, et up = y est colinéaire à la direction de visée. θ ne déplace plus l’œil : il fait tourner l’image autour de la direction de visée, comme le roulis. L’image montrée est la limite quand φ tend vers {pole}, pour ce θ.',
+  'camera.pole':
+    'φ = {phi} : l’œil est sur la verticale de la cible, et up = y est colinéaire à la direction de visée. θ ne déplace plus l’œil : il fait tourner l’image autour de la direction de visée, comme le roulis. L’image montrée est la limite quand φ tend vers {pole}, pour ce θ.',
   'camera.poleRefusal': 'camera.lookAt(eye, target, y) refuse y ici : « {math} »',
-  'camera.nearPole': 'Près du pôle (φ = {phi}), un petit déplacement de l’œil fait beaucoup tourner l’image : θ et le roulis deviennent presque un seul angle.',
+  'camera.nearPole':
+    'Près du pôle (φ = {phi}), un petit déplacement de l’œil fait beaucoup tourner l’image : θ et le roulis deviennent presque un seul angle.',
   'camera.matrices': 'Cam et View = Cam⁻¹',
-  'camera.matricesIntro': 'Les colonnes de Cam sont les axes de la caméra et son œil en coordonnées monde, de la couleur des flèches de la caméra. View = Cam⁻¹ : ses lignes sont right, up, back, et sa dernière colonne −Oᵀ eye.',
+  'camera.matricesIntro':
+    'Les colonnes de Cam sont les axes de la caméra et son œil en coordonnées monde, de la couleur des flèches de la caméra. View = Cam⁻¹ : ses lignes sont right, up, back, et sa dernière colonne −Oᵀ eye.',
   'camera.product': 'Cam · View = I : plus grand écart à I {error} (View · Cam : {error2}).',
   'camera.identities': 'Les quatre identités du cours',
   'camera.identitiesCheck': 'Plus grand écart des huit : {error}.',
   'camera.point': 'Le point p, monde et vue',
   'camera.pWorld': 'p en coordonnées monde : {p}',
-  'camera.pView': 'View · p = {pv} : p est à {x} selon right, {y} selon up et {z} selon back depuis l’œil (le chemin en pointillés à la caméra). {where}',
+  'camera.pView':
+    'View · p = {pv} : p est à {x} selon right, {y} selon up et {z} selon back depuis l’œil (le chemin en pointillés à la caméra). {where}',
   'camera.pFront': 'z < 0 : p est devant la caméra (elle regarde selon −z).',
-  'camera.pPlane': 'z = 0 : p est dans le plan de la caméra, à côté de l’œil, ni devant ni derrière ; la petite vue ne peut pas le montrer.',
+  'camera.pPlane':
+    'z = 0 : p est dans le plan de la caméra, à côté de l’œil, ni devant ni derrière ; la petite vue ne peut pas le montrer.',
   'camera.pBehind': 'z > 0 : p est derrière la caméra ; la petite vue ne peut pas le montrer.',
   'camera.pBack': 'Cam · (View · p) = {p} : on retrouve p.',
   'camera.legend': 'Légende des vues 3D',
@@ -117,10 +137,13 @@ const fr: Record<keyof typeof en, string> = {
   'camera.legendUp': 'up : deuxième colonne de Cam',
   'camera.legendBack': 'back : troisième colonne de Cam (la caméra regarde selon −back)',
   'camera.legendEye': 'eye : quatrième colonne de Cam',
-  'camera.legendP': 'le point du monde ; en pointillés à la caméra, View · p parcouru selon right, up, back depuis l’œil',
+  'camera.legendP':
+    'le point du monde ; en pointillés à la caméra, View · p parcouru selon right, up, back depuis l’œil',
   'camera.insetLabel': 'Ce que voit la caméra (View)',
-  'camera.dragHint': 'Faites glisser la petite vue pour faire tourner la caméra (θ, φ) ; ailleurs, vous tournez la vue du monde.',
-  'camera.describe': 'Le monde avec la caméra en {eye} qui regarde {target} ; dans le coin, ce qu’elle voit : la maison, les axes et p en coordonnées vue {pv}',
+  'camera.dragHint':
+    'Faites glisser la petite vue pour faire tourner la caméra (θ, φ) ; ailleurs, vous tournez la vue du monde.',
+  'camera.describe':
+    'Le monde avec la caméra en {eye} qui regarde {target} ; dans le coin, ce qu’elle voit : la maison, les axes et p en coordonnées vue {pv}',
 };
 
 export const messages: PageCatalog = { en, fr };

@@ -24,7 +24,9 @@ export interface State {
   readonly target: Vec3;
   /** A world point, shown in world and in view coordinates. */
   readonly p: Vec3;
-  /** The spherical camera's inputs (modes 'spherical' and 'roll'), degrees: θ the azimuth, φ the polar angle from +y. */
+  /**
+   * The spherical camera's inputs (modes 'spherical' and 'roll'), degrees: θ the azimuth, φ the polar angle from +y.
+   */
   readonly thetaDeg: number;
   readonly phiDeg: number;
   readonly radius: number;
@@ -33,14 +35,24 @@ export interface State {
 }
 
 export const DEFAULT_STATE: State = {
-  mode: 'spherical', eye: [3.2, 2.4, 4.2], up: [0, 1, 0], target: [0, 0, 0], p: [0.9, 0.9, 0.55],
-  thetaDeg: -30, phiDeg: 70, radius: 4, rollDeg: 0, // seen side-on from the world view's home direction
+  mode: 'spherical',
+  eye: [3.2, 2.4, 4.2],
+  up: [0, 1, 0],
+  target: [0, 0, 0],
+  p: [0.9, 0.9, 0.55],
+  thetaDeg: -30,
+  phiDeg: 70,
+  radius: 4,
+  rollDeg: 0, // seen side-on from the world view's home direction
 };
 
 export const THETA_RANGE_DEG = [-180, 180] as const;
 export const PHI_RANGE_DEG = [0, 180] as const;
 export const ROLL_RANGE_DEG = [-180, 180] as const;
-/** The radius slider's range; a camera carried over from look-at keeps its own distance, whatever it is (the slider widens to it). */
+/**
+ * The radius slider's range; a camera carried over from look-at keeps its own distance, whatever it is (the slider
+ * widens to it).
+ */
 export const RADIUS_RANGE = [1.5, 8] as const;
 /** What a URL's radius may be: positive, up to the distance of two look-at points of the URL (±10⁶ each). */
 const RADIUS_URL_MAX = 1e7;
@@ -53,9 +65,15 @@ const DEG = Math.PI / 180;
 export const POLE_SIN_TOLERANCE = 1e-12;
 /** Within this of a pole (not at it), θ and the roll almost become one angle: said. */
 export const NEAR_POLE_DEG = 5;
-/** The house is upright when its up is within this of the picture's up (degrees; the tilt is shown otherwise, never as 0.00). */
+/**
+ * The house is upright when its up is within this of the picture's up (degrees; the tilt is shown otherwise, never as
+ * 0.00).
+ */
 export const UPRIGHT_TOLERANCE_DEG = 1e-6;
-/** The camera looks along the house's up when its up's projection on the picture is shorter than this (it has no direction there). */
+/**
+ * The camera looks along the house's up when its up's projection on the picture is shorter than this (it has no
+ * direction there).
+ */
 export const ALONG_TOLERANCE = 1e-6;
 /** p is in the camera's plane when |z_view| ≤ this × max(1, ‖p‖, ‖eye‖): the rounding of View · p. */
 export const PLANE_TOLERANCE = 1e-12;
@@ -67,7 +85,10 @@ const WORLD_UP: Vec3 = [0, 1, 0];
  * always leans towards +y, sees it tipped from its front whatever θ and φ.
  */
 export const MODEL_TILT_DEG = 35;
-export const MODEL_ORIENTATION: Quat = quat.multiply(quat.fromAxisAngle([0, 1, 0], 30 * DEG), quat.fromAxisAngle([0, 0, 1], MODEL_TILT_DEG * DEG));
+export const MODEL_ORIENTATION: Quat = quat.multiply(
+  quat.fromAxisAngle([0, 1, 0], 30 * DEG),
+  quat.fromAxisAngle([0, 0, 1], MODEL_TILT_DEG * DEG),
+);
 export const MODEL_UP: Vec3 = quat.rotate(MODEL_ORIENTATION, [0, 1, 0]);
 export const MODEL_FRONT: Vec3 = quat.rotate(MODEL_ORIENTATION, [0, 0, 1]);
 
@@ -88,10 +109,15 @@ export interface Camera {
 /** Why look-at refuses its inputs: the lecture's cases, each with its message. */
 export type Problem = 'nonFinite' | 'sameEyeTarget' | 'zeroUp' | 'upParallel';
 export const PROBLEM_TEXT: Readonly<Record<Problem, MessageKey>> = {
-  nonFinite: 'camera.problemNonFinite', sameEyeTarget: 'camera.problemSame', zeroUp: 'camera.problemZeroUp', upParallel: 'camera.problemParallel',
+  nonFinite: 'camera.problemNonFinite',
+  sameEyeTarget: 'camera.problemSame',
+  zeroUp: 'camera.problemZeroUp',
+  upParallel: 'camera.problemParallel',
 };
 
-export type LookAt = { readonly ok: true; readonly camera: Camera } | { readonly ok: false; readonly problem: Problem; readonly message: string };
+export type LookAt =
+  | { readonly ok: true; readonly camera: Camera }
+  | { readonly ok: false; readonly problem: Problem; readonly message: string };
 
 /** camera.frame and camera.lookAt of (eye, target, up), or which case they refuse and the math module's own message. */
 export function lookAtCamera(eye: Vec3, target: Vec3, up: Vec3): LookAt {
@@ -102,9 +128,13 @@ export function lookAtCamera(eye: Vec3, target: Vec3, up: Vec3): LookAt {
     return { ok: true, camera: { eye, target, right: column(0), up: column(1), back: column(2), Cam, View } };
   } catch (e) {
     const message = e instanceof Error ? e.message : String(e);
-    const problem: Problem = ![...eye, ...target, ...up].every(Number.isFinite) ? 'nonFinite'
-      : vec3.length(vec3.sub(eye, target)) === 0 ? 'sameEyeTarget'
-      : !(vec3.length(up) > 0) ? 'zeroUp' : 'upParallel';
+    const problem: Problem = ![...eye, ...target, ...up].every(Number.isFinite)
+      ? 'nonFinite'
+      : vec3.length(vec3.sub(eye, target)) === 0
+        ? 'sameEyeTarget'
+        : !(vec3.length(up) > 0)
+          ? 'zeroUp'
+          : 'upParallel';
     return { ok: false, problem, message };
   }
 }
@@ -115,7 +145,8 @@ export function lookAtCamera(eye: Vec3, target: Vec3, up: Vec3): LookAt {
  * where y is parallel to the view direction, it is the limit φ → 0⁺ (or 180°⁻) at this θ.
  */
 export function sphericalUpHint(thetaDeg: number, phiDeg: number): Vec3 {
-  const t = thetaDeg * DEG, f = phiDeg * DEG;
+  const t = thetaDeg * DEG,
+    f = phiDeg * DEG;
   return [-Math.cos(f) * Math.sin(t), Math.sin(f), -Math.cos(f) * Math.cos(t)];
 }
 
@@ -127,16 +158,25 @@ function rolledUp(right: Vec3, up: Vec3, rollDeg: number): Vec3 {
 
 export interface SphericalCamera {
   readonly camera: Camera;
-  /** camera.lookAt(eye, target, y), as a naive spherical camera calls it: null when it works, its message at the poles. */
+  /**
+   * camera.lookAt(eye, target, y), as a naive spherical camera calls it: null when it works, its message at the poles.
+   */
   readonly refusal: string | null;
 }
 
 /** The spherical camera at (θ, φ, radius) about target, turned by roll (0 in mode 'spherical'). */
-export function sphericalCamera(thetaDeg: number, phiDeg: number, radius: number, target: Vec3, rollDeg: number): SphericalCamera {
+export function sphericalCamera(
+  thetaDeg: number,
+  phiDeg: number,
+  radius: number,
+  target: Vec3,
+  rollDeg: number,
+): SphericalCamera {
   const eye = camera.spherical(thetaDeg * DEG, phiDeg * DEG, radius, target);
   const straight = lookAtCamera(eye, target, sphericalUpHint(thetaDeg, phiDeg));
   if (!straight.ok) throw new RangeError(straight.message); // radius > 0: never
-  const rolled = rollDeg === 0 ? straight : lookAtCamera(eye, target, rolledUp(straight.camera.right, straight.camera.up, rollDeg));
+  const rolled =
+    rollDeg === 0 ? straight : lookAtCamera(eye, target, rolledUp(straight.camera.right, straight.camera.up, rollDeg));
   if (!rolled.ok) throw new RangeError(rolled.message);
   const naive = lookAtCamera(eye, target, WORLD_UP);
   return { camera: rolled.camera, refusal: naive.ok ? null : naive.message };
@@ -173,7 +213,13 @@ export function currentCamera(state: State): SphericalCamera {
     if (!c.ok) throw new RangeError(c.message); // parse and the transitions keep look-at's inputs valid
     return { camera: c.camera, refusal: null };
   }
-  return sphericalCamera(state.thetaDeg, state.phiDeg, state.radius, state.target, state.mode === 'roll' ? state.rollDeg : 0);
+  return sphericalCamera(
+    state.thetaDeg,
+    state.phiDeg,
+    state.radius,
+    state.target,
+    state.mode === 'roll' ? state.rollDeg : 0,
+  );
 }
 
 // ---- URL ----
@@ -207,20 +253,40 @@ export function parse(params: URLSearchParams): Parsed<State> {
   const ignored: Ignored[] = [];
   const refused = lookAtCamera(eye, target, up);
   if (!refused.ok) {
-    const order = refused.problem === 'sameEyeTarget' ? ['eye', 'target', 'up'] as const : ['up', 'eye', 'target'] as const;
+    const order =
+      refused.problem === 'sameEyeTarget' ? (['eye', 'target', 'up'] as const) : (['up', 'eye', 'target'] as const);
     const named = order.filter((name) => params.has(name) && !read.ignored.some((i) => i.name === name));
-    const subsets = [...named.map((a) => [a]), ...named.flatMap((a, i) => named.slice(i + 1).map((b) => [a, b])), named];
+    const subsets = [
+      ...named.map((a) => [a]),
+      ...named.flatMap((a, i) => named.slice(i + 1).map((b) => [a, b])),
+      named,
+    ];
     const given = { eye, target, up };
     const back = subsets.find((names) => lookAtCamera(...vectors(given, names)).ok) ?? ['eye', 'target', 'up'];
     [eye, target, up] = vectors(given, back);
-    for (const name of back) if (named.includes(name)) ignored.push({ name, reason: { key: 'camera.reasonCamera', vars: { why: refused.message } } });
+    for (const name of back)
+      if (named.includes(name))
+        ignored.push({ name, reason: { key: 'camera.reasonCamera', vars: { why: refused.message } } });
   }
-  const state: State = { mode, eye, target, up, p, thetaDeg: wrapDeg(thetaDeg!), phiDeg: phiDeg!, radius: radius!, rollDeg: wrapDeg(rollDeg!) };
+  const state: State = {
+    mode,
+    eye,
+    target,
+    up,
+    p,
+    thetaDeg: wrapDeg(thetaDeg!),
+    phiDeg: phiDeg!,
+    radius: radius!,
+    rollDeg: wrapDeg(rollDeg!),
+  };
   return { state, ignored: [...read.ignored, ...ignored] };
 }
 
 /** eye, target, up as given, the ones named in `back` given back their defaults. */
-function vectors(given: Pick<State, 'eye' | 'target' | 'up'>, back: readonly ('eye' | 'target' | 'up')[]): [Vec3, Vec3, Vec3] {
+function vectors(
+  given: Pick<State, 'eye' | 'target' | 'up'>,
+  back: readonly ('eye' | 'target' | 'up')[],
+): [Vec3, Vec3, Vec3] {
   const pick = (name: 'eye' | 'target' | 'up') => (back.includes(name) ? DEFAULT_STATE[name] : given[name]);
   return [pick('eye'), pick('target'), pick('up')];
 }
@@ -246,9 +312,14 @@ export function serialize(state: State): URLSearchParams {
 
 // ---- transitions: every input gives a new state through one of these (pure, tested) ----
 
-export type Answer = { readonly ok: true; readonly state: State } | { readonly ok: false; readonly problem: Problem; readonly message: string };
+export type Answer =
+  | { readonly ok: true; readonly state: State }
+  | { readonly ok: false; readonly problem: Problem; readonly message: string };
 
-/** Look-at's three inputs for the camera as it is (what its fields show): the spherical camera's up is y, the roll's its rolled up. */
+/**
+ * Look-at's three inputs for the camera as it is (what its fields show): the spherical camera's up is y, the roll's its
+ * rolled up.
+ */
 export function lookAtOf(state: State): Pick<State, 'eye' | 'target' | 'up'> {
   if (state.mode === 'lookat') return state;
   const now = currentCamera(state).camera;
@@ -262,7 +333,9 @@ export function lookAtOf(state: State): Pick<State, 'eye' | 'target' | 'up'> {
  */
 export function withLookAt(state: State, changes: Partial<Pick<State, 'eye' | 'target' | 'up'>>): Answer {
   const now = lookAtOf(state);
-  const eye = changes.eye ?? now.eye, target = changes.target ?? now.target, up = changes.up ?? now.up;
+  const eye = changes.eye ?? now.eye,
+    target = changes.target ?? now.target,
+    up = changes.up ?? now.up;
   const c = lookAtCamera(eye, target, up);
   if (!c.ok) return c;
   return { ok: true, state: { ...state, mode: 'lookat', eye, target, up } };
@@ -270,15 +343,30 @@ export function withLookAt(state: State, changes: Partial<Pick<State, 'eye' | 't
 
 /**
  * θ, φ, radius or roll moved (or the spherical camera's target): from look-at, the camera as it is,
- * written as θ, φ, radius and roll; the mode becomes 'roll' when the roll is moved or the camera has one, else 'spherical'.
+ * written as θ, φ, radius and roll; the mode becomes 'roll' when the roll is moved or the camera has one, else
+ * 'spherical'.
  */
-export function withSpherical(state: State, changes: Partial<Pick<State, 'thetaDeg' | 'phiDeg' | 'radius' | 'rollDeg' | 'target'>>): State {
-  const base: Angles = state.mode === 'lookat' ? anglesOf(currentCamera(state).camera, state.thetaDeg)
-    : { thetaDeg: state.thetaDeg, phiDeg: state.phiDeg, radius: state.radius, rollDeg: state.mode === 'roll' ? state.rollDeg : 0 };
+export function withSpherical(
+  state: State,
+  changes: Partial<Pick<State, 'thetaDeg' | 'phiDeg' | 'radius' | 'rollDeg' | 'target'>>,
+): State {
+  const base: Angles =
+    state.mode === 'lookat'
+      ? anglesOf(currentCamera(state).camera, state.thetaDeg)
+      : {
+          thetaDeg: state.thetaDeg,
+          phiDeg: state.phiDeg,
+          radius: state.radius,
+          rollDeg: state.mode === 'roll' ? state.rollDeg : 0,
+        };
   const rollDeg = wrapDeg(changes.rollDeg ?? base.rollDeg);
-  const mode: Mode = changes.rollDeg !== undefined || state.mode === 'roll' || Math.abs(rollDeg) > ROLL_TOLERANCE_DEG ? 'roll' : 'spherical';
+  const mode: Mode =
+    changes.rollDeg !== undefined || state.mode === 'roll' || Math.abs(rollDeg) > ROLL_TOLERANCE_DEG
+      ? 'roll'
+      : 'spherical';
   return {
-    ...state, mode,
+    ...state,
+    mode,
     thetaDeg: wrapDeg(changes.thetaDeg ?? base.thetaDeg),
     phiDeg: Math.min(PHI_RANGE_DEG[1], Math.max(PHI_RANGE_DEG[0], changes.phiDeg ?? base.phiDeg)),
     radius: changes.radius ?? base.radius, // kept: a look-at camera 1000 away stays 1000 away (the slider widens to it)
@@ -297,13 +385,21 @@ export function droppedRollDeg(state: State, mode: Mode): number | null {
   return Math.abs(roll) > ROLL_TOLERANCE_DEG ? roll : null;
 }
 
-/** The mode chosen: the camera is carried over as each mode can hold it (the spherical one drops the roll: it has none). */
+/**
+ * The mode chosen: the camera is carried over as each mode can hold it (the spherical one drops the roll: it has none).
+ */
 export function withMode(state: State, mode: Mode): State {
   if (mode === state.mode) return state;
   if (mode === 'lookat') {
     const c = currentCamera(state).camera;
     // its own up: at a pole, y would be refused
-    return { ...state, mode, eye: c.eye, target: c.target, up: state.mode === 'roll' || c.up[1] < 0.999999 ? c.up : WORLD_UP };
+    return {
+      ...state,
+      mode,
+      eye: c.eye,
+      target: c.target,
+      up: state.mode === 'roll' || c.up[1] < 0.999999 ? c.up : WORLD_UP,
+    };
   }
   const moved = withSpherical(state, {});
   return { ...moved, mode, rollDeg: mode === 'roll' ? moved.rollDeg : 0 };
@@ -317,23 +413,41 @@ export function withP(state: State, p: Vec3): State | null {
 export type Preset = 'front' | 'side' | 'upright' | 'pole';
 
 export function withPreset(state: State, preset: Preset): State {
-  const towards = (d: Vec3) => ({ thetaDeg: snapNoise(Math.atan2(d[0], d[2]) / DEG), phiDeg: snapNoise(Math.acos(d[1]) / DEG) });
+  const towards = (d: Vec3) => ({
+    thetaDeg: snapNoise(Math.atan2(d[0], d[2]) / DEG),
+    phiDeg: snapNoise(Math.acos(d[1]) / DEG),
+  });
   switch (preset) {
-    case 'front': return { ...withMode(state, 'spherical'), ...towards(MODEL_FRONT), target: [0, 0, 0] };
+    case 'front':
+      return { ...withMode(state, 'spherical'), ...towards(MODEL_FRONT), target: [0, 0, 0] };
     // along the model's right: its up and y then both lie in the picture's plane… seen edge-on
-    case 'side': return { ...withMode(state, 'spherical'), ...towards(vec3.normalize(vec3.cross(MODEL_UP, MODEL_FRONT))), target: [0, 0, 0] };
+    case 'side':
+      return {
+        ...withMode(state, 'spherical'),
+        ...towards(vec3.normalize(vec3.cross(MODEL_UP, MODEL_FRONT))),
+        target: [0, 0, 0],
+      };
     case 'upright': {
       // the front view, then the roll that cancels the model's tilt on screen
       const front = { ...withMode(state, 'roll'), ...towards(MODEL_FRONT), target: [0, 0, 0] as Vec3, rollDeg: 0 };
       const tilt = modelTiltDeg(currentCamera(front).camera);
       return { ...front, rollDeg: tilt === null ? 0 : snapNoise(wrapDeg(-tilt)) };
     }
-    case 'pole': return { ...withMode(state, 'spherical'), phiDeg: 0 };
+    case 'pole':
+      return { ...withMode(state, 'spherical'), phiDeg: 0 };
   }
 }
 
 const FIELDS: Readonly<Record<string, keyof State>> = {
-  mode: 'mode', eye: 'eye', target: 'target', up: 'up', p: 'p', theta: 'thetaDeg', phi: 'phiDeg', roll: 'rollDeg', radius: 'radius',
+  mode: 'mode',
+  eye: 'eye',
+  target: 'target',
+  up: 'up',
+  p: 'p',
+  theta: 'thetaDeg',
+  phi: 'phiDeg',
+  roll: 'rollDeg',
+  radius: 'radius',
 };
 
 /**
@@ -344,7 +458,12 @@ export function follow(current: State, next: State, named: ReadonlySet<string>):
   let state = named.has('mode') ? withMode(current, next.mode) : current;
   const lookAtNames = (['eye', 'up'] as const).filter((n) => named.has(n));
   if (lookAtNames.length > 0 || (named.has('target') && state.mode === 'lookat')) {
-    const answer = withLookAt(state, Object.fromEntries([...lookAtNames, ...(named.has('target') ? ['target' as const] : [])].map((n) => [n, next[FIELDS[n] as 'eye']])));
+    const answer = withLookAt(
+      state,
+      Object.fromEntries(
+        [...lookAtNames, ...(named.has('target') ? ['target' as const] : [])].map((n) => [n, next[FIELDS[n] as 'eye']]),
+      ),
+    );
     if (answer.ok) state = answer.state;
   }
   const sphericalNames = (['theta', 'phi', 'radius', 'roll'] as const).filter((n) => named.has(n));
@@ -362,7 +481,9 @@ export function follow(current: State, next: State, named: ReadonlySet<string>):
 
 /** (x, y, z, w) ↦ M (x, y, z, w): the lecture's identities act on points (w = 1) and directions (w = 0). */
 export function apply4(m: Mat4, v: readonly [number, number, number, number]): [number, number, number, number] {
-  return [0, 1, 2, 3].map((r) => m[4 * r]! * v[0] + m[4 * r + 1]! * v[1] + m[4 * r + 2]! * v[2] + m[4 * r + 3]! * v[3]) as [number, number, number, number];
+  return [0, 1, 2, 3].map(
+    (r) => m[4 * r]! * v[0] + m[4 * r + 1]! * v[1] + m[4 * r + 2]! * v[2] + m[4 * r + 3]! * v[3],
+  ) as [number, number, number, number];
 }
 
 const IDENTITY4 = mat4.identity();
@@ -372,7 +493,8 @@ const IDENTITY4 = mat4.identity();
  * picture's right (degrees); null when the camera looks along it (it has no direction on screen).
  */
 export function modelTiltDeg(c: Camera): number | null {
-  const x = vec3.dot(MODEL_UP, c.right), y = vec3.dot(MODEL_UP, c.up);
+  const x = vec3.dot(MODEL_UP, c.right),
+    y = vec3.dot(MODEL_UP, c.up);
   return Math.hypot(x, y) < ALONG_TOLERANCE ? null : Math.atan2(x, y) / DEG + 0;
 }
 
@@ -406,7 +528,9 @@ export interface Derived {
   readonly viewCam: Mat4;
   readonly camViewError: number;
   readonly viewCamError: number;
-  /** The lecture's four identities: Cam × e₁…e₄ (= right, up, back, eye) and View × (right, up, back, eye) (= e₁…e₄). */
+  /**
+   * The lecture's four identities: Cam × e₁…e₄ (= right, up, back, eye) and View × (right, up, back, eye) (= e₁…e₄).
+   */
   readonly camColumns: readonly Vec4[];
   readonly viewOfFrame: readonly Vec4[];
   readonly identitiesError: number;
@@ -430,13 +554,25 @@ export interface Derived {
 
 export function derive(state: State): Derived {
   const { camera: c, refusal } = currentCamera(state);
-  const angles = state.mode === 'lookat' ? anglesOf(c, state.thetaDeg)
-    : { thetaDeg: state.thetaDeg, phiDeg: state.phiDeg, radius: state.radius, rollDeg: state.mode === 'roll' ? state.rollDeg : 0 };
+  const angles =
+    state.mode === 'lookat'
+      ? anglesOf(c, state.thetaDeg)
+      : {
+          thetaDeg: state.thetaDeg,
+          phiDeg: state.phiDeg,
+          radius: state.radius,
+          rollDeg: state.mode === 'roll' ? state.rollDeg : 0,
+        };
   const camView = mat4.multiply(c.Cam, c.View);
   const viewCam = mat4.multiply(c.View, c.Cam);
   const e = (i: number): Vec4 => [0, 1, 2, 3].map((j) => (j === i ? 1 : 0)) as Vec4;
   const camColumns = [0, 1, 2, 3].map((i) => apply4(c.Cam, e(i)));
-  const frameVectors: Vec4[] = [[...c.right, 0], [...c.up, 0], [...c.back, 0], [...c.eye, 1]];
+  const frameVectors: Vec4[] = [
+    [...c.right, 0],
+    [...c.up, 0],
+    [...c.back, 0],
+    [...c.eye, 1],
+  ];
   const viewOfFrame = frameVectors.map((v) => apply4(c.View, v));
   const identitiesError = Math.max(
     ...camColumns.map((col, i) => maxAbs(col.map((x, j) => x - frameVectors[i]![j]!))),
@@ -447,18 +583,30 @@ export function derive(state: State): Derived {
   const atPole = spherical && atPoleDeg(state.phiDeg);
   const tilt = modelTiltDeg(c);
   const upright = tilt !== null && Math.abs(tilt) <= UPRIGHT_TOLERANCE_DEG;
-  const tiltWhy = state.mode === 'roll' ? 'roll' : !spherical ? null : atPole ? 'pole' : tilt !== null && !upright ? 'stuck' : null;
+  const tiltWhy =
+    state.mode === 'roll' ? 'roll' : !spherical ? null : atPole ? 'pole' : tilt !== null && !upright ? 'stuck' : null;
   const planeTolerance = PLANE_TOLERANCE * Math.max(1, vec3.length(state.p), vec3.length(c.eye));
   return {
-    camera: c, angles, refusal, atPole, poleDeg: state.phiDeg < 90 ? 0 : 180,
+    camera: c,
+    angles,
+    refusal,
+    atPole,
+    poleDeg: state.phiDeg < 90 ? 0 : 180,
     nearPole: spherical && !atPole && Math.min(state.phiDeg, 180 - state.phiDeg) < NEAR_POLE_DEG,
-    camView, viewCam,
+    camView,
+    viewCam,
     camViewError: maxAbs(camView.map((x, i) => x - IDENTITY4[i]!)),
     viewCamError: maxAbs(viewCam.map((x, i) => x - IDENTITY4[i]!)),
-    camColumns, viewOfFrame, identitiesError,
-    pView, pBack: mat4.transformPoint(c.Cam, pView),
+    camColumns,
+    viewOfFrame,
+    identitiesError,
+    pView,
+    pBack: mat4.transformPoint(c.Cam, pView),
     pSide: Math.abs(pView[2]) <= planeTolerance ? 'plane' : pView[2] < 0 ? 'front' : 'behind',
-    modelTiltDeg: tilt, upright, tiltWhy, uprightThetaDeg: tiltWhy === 'pole' ? uprightThetaAtPoleDeg(state.phiDeg) : null,
+    modelTiltDeg: tilt,
+    upright,
+    tiltWhy,
+    uprightThetaDeg: tiltWhy === 'pole' ? uprightThetaAtPoleDeg(state.phiDeg) : null,
   };
 }
 
@@ -467,13 +615,53 @@ export function derive(state: State): Derived {
  * transitions), with its tolerance: the audit list, checked by tests/unit/claims-camera.test.ts.
  */
 export const CLAIMS = claims([
-  { predicate: 'Derived.atPole', messages: ['camera.pole', 'camera.tiltPole'], tolerance: '|sin φ| ≤ POLE_SIN_TOLERANCE = 10⁻¹² (φ = 180° gives 1.2 × 10⁻¹⁶): the eye within 10⁻¹² r of the vertical, θ a roll' },
-  { predicate: 'Derived.refusal', messages: ['camera.poleRefusal'], tolerance: 'camera.lookAt(eye, target, y) itself: |y × back| ≤ 10⁻¹² ‖y‖, its message quoted' },
-  { predicate: 'Derived.nearPole', messages: ['camera.nearPole'], tolerance: 'not at the pole, and min(φ, 180° − φ) < NEAR_POLE_DEG = 5°' },
-  { predicate: 'Derived.modelTiltDeg', messages: ['camera.tilt', 'camera.tiltNone'], tolerance: 'the house’s up projected on the picture shorter than ALONG_TOLERANCE = 10⁻⁶: no direction on screen' },
-  { predicate: 'Derived.upright', messages: ['camera.tiltUpright'], tolerance: '|tilt| ≤ UPRIGHT_TOLERANCE_DEG = 10⁻⁶°; a tilt past it is shown, in × 10ⁿ form if the decimals would read 0' },
-  { predicate: 'Derived.tiltWhy', messages: ['camera.tiltRoll', 'camera.tiltPole', 'camera.tiltSpherical'], tolerance: 'the mode; at the pole (atPole) θ is the roll, and uprightThetaDeg sets the house upright; elsewhere the spherical camera, tipped (not upright), cannot cancel it' },
-  { predicate: 'Derived.pSide', messages: ['camera.pFront', 'camera.pPlane', 'camera.pBehind'], tolerance: '|z_view| ≤ PLANE_TOLERANCE × max(1, ‖p‖, ‖eye‖) = 10⁻¹² ×: in the camera’s plane; else its sign' },
-  { predicate: 'droppedRollDeg', messages: ['camera.rollDropped'], tolerance: '|roll| > ROLL_TOLERANCE_DEG = 10⁻⁹°: choosing the spherical camera drops it, said at the mode' },
-  { predicate: 'lookAtCamera → Problem', messages: ['camera.problemSame', 'camera.problemZeroUp', 'camera.problemParallel', 'camera.problemNonFinite'], tolerance: 'camera.lookAt’s own tests: eye = target exactly, |up × back| ≤ 10⁻¹² ‖up‖; a URL gives back the defaults of as few named vectors as make the camera exist' },
+  {
+    predicate: 'Derived.atPole',
+    messages: ['camera.pole', 'camera.tiltPole'],
+    tolerance:
+      '|sin φ| ≤ POLE_SIN_TOLERANCE = 10⁻¹² (φ = 180° gives 1.2 × 10⁻¹⁶): the eye within 10⁻¹² r of the vertical, θ a roll',
+  },
+  {
+    predicate: 'Derived.refusal',
+    messages: ['camera.poleRefusal'],
+    tolerance: 'camera.lookAt(eye, target, y) itself: |y × back| ≤ 10⁻¹² ‖y‖, its message quoted',
+  },
+  {
+    predicate: 'Derived.nearPole',
+    messages: ['camera.nearPole'],
+    tolerance: 'not at the pole, and min(φ, 180° − φ) < NEAR_POLE_DEG = 5°',
+  },
+  {
+    predicate: 'Derived.modelTiltDeg',
+    messages: ['camera.tilt', 'camera.tiltNone'],
+    tolerance: 'the house’s up projected on the picture shorter than ALONG_TOLERANCE = 10⁻⁶: no direction on screen',
+  },
+  {
+    predicate: 'Derived.upright',
+    messages: ['camera.tiltUpright'],
+    tolerance:
+      '|tilt| ≤ UPRIGHT_TOLERANCE_DEG = 10⁻⁶°; a tilt past it is shown, in × 10ⁿ form if the decimals would read 0',
+  },
+  {
+    predicate: 'Derived.tiltWhy',
+    messages: ['camera.tiltRoll', 'camera.tiltPole', 'camera.tiltSpherical'],
+    tolerance:
+      'the mode; at the pole (atPole) θ is the roll, and uprightThetaDeg sets the house upright; elsewhere the spherical camera, tipped (not upright), cannot cancel it',
+  },
+  {
+    predicate: 'Derived.pSide',
+    messages: ['camera.pFront', 'camera.pPlane', 'camera.pBehind'],
+    tolerance: '|z_view| ≤ PLANE_TOLERANCE × max(1, ‖p‖, ‖eye‖) = 10⁻¹² ×: in the camera’s plane; else its sign',
+  },
+  {
+    predicate: 'droppedRollDeg',
+    messages: ['camera.rollDropped'],
+    tolerance: '|roll| > ROLL_TOLERANCE_DEG = 10⁻⁹°: choosing the spherical camera drops it, said at the mode',
+  },
+  {
+    predicate: 'lookAtCamera → Problem',
+    messages: ['camera.problemSame', 'camera.problemZeroUp', 'camera.problemParallel', 'camera.problemNonFinite'],
+    tolerance:
+      'camera.lookAt’s own tests: eye = target exactly, |up × back| ≤ 10⁻¹² ‖up‖; a URL gives back the defaults of as few named vectors as make the camera exist',
+  },
 ]);

@@ -7,11 +7,20 @@ import { createView } from './view';
 import { createControls } from './controls';
 
 runPage<State, Derived>({
-  meta, messages, parse, serialize, derive, follow, angleParams: ['euler', 'to'],
+  meta,
+  messages,
+  parse,
+  serialize,
+  derive,
+  follow,
+  angleParams: ['euler', 'to'],
   mount(ctx) {
     const view = createView(ctx);
     const controls = createControls(ctx, { paths: view.pathsReadout, tryLost: view.tryReadout });
-    ctx.demo.append(view.stage, h('div', { class: 'panels' }, controls.angles, controls.tryLost, view.lectureCard, controls.paths));
+    ctx.demo.append(
+      view.stage,
+      h('div', { class: 'panels' }, controls.angles, controls.tryLost, view.lectureCard, controls.paths),
+    );
     return {
       update(state, derived) {
         controls.update(state);

@@ -7,7 +7,14 @@ import { ParamReader, snapNoise, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
 import { claims } from '../../ui/claims';
-import { canonicalAnglesDeg, convertAnglesDeg, toRad as rad, withAngle, wrapDeg, eulerAnglesParam } from '../../ui/euler-params';
+import {
+  canonicalAnglesDeg,
+  convertAnglesDeg,
+  toRad as rad,
+  withAngle,
+  wrapDeg,
+  eulerAnglesParam,
+} from '../../ui/euler-params';
 
 export interface State {
   readonly convention: EulerConvention;
@@ -51,16 +58,28 @@ export { withAngle };
  * whole turns (390° as 30°); 'orientation', the middle angle is beyond its range, so all three are
  * another triple of the same orientation; null, not at all.
  */
-export function withTo(state: State, typedDeg: Vec3): { state: State; canonicalDeg: Vec3; changed: 'angles' | 'orientation' | null } {
+export function withTo(
+  state: State,
+  typedDeg: Vec3,
+): { state: State; canonicalDeg: Vec3; changed: 'angles' | 'orientation' | null } {
   const wrapped = typedDeg.map(wrapDeg) as unknown as Vec3;
   const canonicalDeg = canonicalAnglesDeg(wrapped, state.convention);
   const differs = (a: Vec3, b: Vec3) => a.some((x, i) => x !== b[i]);
-  return { state: { ...state, toDeg: [...typedDeg] }, canonicalDeg, changed: differs(canonicalDeg, wrapped) ? 'orientation' : differs(wrapped, typedDeg) ? 'angles' : null };
+  return {
+    state: { ...state, toDeg: [...typedDeg] },
+    canonicalDeg,
+    changed: differs(canonicalDeg, wrapped) ? 'orientation' : differs(wrapped, typedDeg) ? 'angles' : null,
+  };
 }
 
 /** Another convention: both orientations stay, their angles are re-derived. */
 export function withConvention(state: State, convention: EulerConvention): State {
-  return { ...state, convention, anglesDeg: convertAnglesDeg(state.anglesDeg, state.convention, convention), toDeg: convertAnglesDeg(state.toDeg, state.convention, convention) };
+  return {
+    ...state,
+    convention,
+    anglesDeg: convertAnglesDeg(state.anglesDeg, state.convention, convention),
+    toDeg: convertAnglesDeg(state.toDeg, state.convention, convention),
+  };
 }
 
 /**
@@ -91,7 +110,10 @@ export const LOCK_TOLERANCE_RAD = 1e-9;
  * is then off the exact change by more than 7 % (at 10°, 7 %; at 5°, 21 %; from 10° on it stays below).
  */
 export const NEAR_LOCK_DEG = 10;
-/** The rounding of degrees → radians at the lock (90° is 6 × 10⁻¹⁷ rad off π/2): the distance shown is 0 below it, and only there. */
+/**
+ * The rounding of degrees → radians at the lock (90° is 6 × 10⁻¹⁷ rad off π/2): the distance shown is 0 below it, and
+ * only there.
+ */
 export const LOCK_ROUNDING_RAD = 1e-15;
 /**
  * The Jacobian's singular values are √(1 + cos d), 1, √(1 − cos d) at a distance d from the lock, so
@@ -103,9 +125,17 @@ export const RANK_TOLERANCE = Math.tan(LOCK_TOLERANCE_RAD / 2);
  * Of the two triples of angles of one rotation (off the lock there are exactly two, up to turns of
  * 360°), the one whose largest change from `referenceDeg` is smallest; on a tie, the canonical one.
  */
-function nearestAnglesDeg(q: Quat, convention: EulerConvention, referenceDeg: Vec3): { anglesDeg: Vec3; jumpDeg: number } {
+function nearestAnglesDeg(
+  q: Quat,
+  convention: EulerConvention,
+  referenceDeg: Vec3,
+): { anglesDeg: Vec3; jumpDeg: number } {
   const [a, b, c] = euler.fromQuat(q, convention).map((x) => x / DEG) as unknown as Vec3;
-  const other: Vec3 = [wrapDeg(a + 180), euler.conventionInfo(convention).properEuler ? -b : wrapDeg(180 - b), wrapDeg(c + 180)];
+  const other: Vec3 = [
+    wrapDeg(a + 180),
+    euler.conventionInfo(convention).properEuler ? -b : wrapDeg(180 - b),
+    wrapDeg(c + 180),
+  ];
   const jump = (x: Vec3) => Math.max(...x.map((v, i) => Math.abs(wrapDeg(v - referenceDeg[i]!))));
   const canonical = { anglesDeg: [a, b, c] as Vec3, jumpDeg: jump([a, b, c]) };
   const alternative = { anglesDeg: other, jumpDeg: jump(other) };
@@ -124,9 +154,13 @@ export interface LockEntry {
  * through it: `R_o(outer) M R_i(inner) = R_o(outer ± inner) M`. The entries of `R_o(φ) M` are those
  * of R_o(φ), moved and signed by M.
  */
-export function lockClosedForm(convention: EulerConvention, middleDeg: number): { readonly sign: 1 | -1; readonly entries: readonly (readonly LockEntry[])[] } {
+export function lockClosedForm(
+  convention: EulerConvention,
+  middleDeg: number,
+): { readonly sign: 1 | -1; readonly entries: readonly (readonly LockEntry[])[] } {
   const info = euler.conventionInfo(convention);
-  const outerAxis = info.axes[info.intrinsic ? 0 : 2]!, innerAxis = info.axes[info.intrinsic ? 2 : 0]!;
+  const outerAxis = info.axes[info.intrinsic ? 0 : 2]!,
+    innerAxis = info.axes[info.intrinsic ? 2 : 0]!;
   const M = mat3.toRows(mat3.fromEuler([0, middleDeg * DEG, 0], convention)).map((row) => row.map(Math.round));
   const sign = M[outerAxis]![innerAxis]! > 0 ? 1 : -1; // e_o · (M e_i)
   // R_o(φ): 1 on its own axis, cos on the other two diagonal entries, and with p, q the axes after o
@@ -137,11 +171,13 @@ export function lockClosedForm(convention: EulerConvention, middleDeg: number): 
     if (r === k) return { coefficient: 1, term: 'cos' };
     return { coefficient: r === q ? 1 : -1, term: 'sin' };
   };
-  const entries = [0, 1, 2].map((r) => [0, 1, 2].map((col): LockEntry => {
-    const k = [0, 1, 2].find((row) => M[row]![col] !== 0)!;
-    const e = rotation(r, k);
-    return { coefficient: (e.coefficient * M[k]![col]!) as -1 | 0 | 1, term: e.term };
-  }));
+  const entries = [0, 1, 2].map((r) =>
+    [0, 1, 2].map((col): LockEntry => {
+      const k = [0, 1, 2].find((row) => M[row]![col] !== 0)!;
+      const e = rotation(r, k);
+      return { coefficient: (e.coefficient * M[k]![col]!) as -1 | 0 | 1, term: e.term };
+    }),
+  );
   return { sign, entries };
 }
 
@@ -154,8 +190,13 @@ export function evaluateLockForm(entries: readonly (readonly LockEntry[])[], com
 /** The exact angles of the orientation turned TRY_DEG about n (world frame), nearest to the current ones. */
 function turnedAbout(state: Orientation, axis: Vec3): { anglesDeg: Vec3; jumpDeg: number } {
   const q = quat.fromEuler(rad(state.anglesDeg), state.convention);
-  const turned = nearestAnglesDeg(quat.multiply(quat.fromAxisAngle(axis, TRY_DEG * DEG), q), state.convention, state.anglesDeg);
-  return { ...turned, anglesDeg: turned.anglesDeg.map(snapNoise) as unknown as Vec3 }; // computed: shown and linked without noise
+  const turned = nearestAnglesDeg(
+    quat.multiply(quat.fromAxisAngle(axis, TRY_DEG * DEG), q),
+    state.convention,
+    state.anglesDeg,
+  );
+  // computed: shown and linked without noise
+  return { ...turned, anglesDeg: turned.anglesDeg.map(snapNoise) as unknown as Vec3 };
 }
 
 /** The weakest direction n of the Jacobian J (angles → turn), and its singular values and vectors. */
@@ -191,7 +232,11 @@ export function withLostAxisTurn(state: State): State {
 export function follow(current: State, next: State, named: ReadonlySet<string>): State {
   if (!named.has('conv')) return next;
   const kept = withConvention(current, next.convention);
-  return { ...next, anglesDeg: named.has('euler') ? next.anglesDeg : kept.anglesDeg, toDeg: named.has('to') ? next.toDeg : kept.toDeg };
+  return {
+    ...next,
+    anglesDeg: named.has('euler') ? next.anglesDeg : kept.anglesDeg,
+    toDeg: named.has('to') ? next.toDeg : kept.toDeg,
+  };
 }
 
 export interface Derived {
@@ -203,17 +248,25 @@ export interface Derived {
   readonly intrinsic: boolean;
   readonly properEuler: boolean;
   readonly distanceToLockDeg: number;
-  /** The distance the page prints: 0 at the lock to the rounding of the conversion (LOCK_ROUNDING_RAD), else distanceToLockDeg. */
+  /**
+   * The distance the page prints: 0 at the lock to the rounding of the conversion (LOCK_ROUNDING_RAD), else
+   * distanceToLockDeg.
+   */
   readonly distanceShownDeg: number;
   readonly locked: 1 | -1 | null;
-  /** Singular values of the Jacobian (angles → rotation), largest first, and its numerical rank (2 exactly when locked). */
+  /**
+   * Singular values of the Jacobian (angles → rotation), largest first, and its numerical rank (2 exactly when locked).
+   */
   readonly sigma: readonly [number, number, number];
   readonly rank: number;
   /** Turning TRY_DEG about the direction n the angles control least (the lost one at the lock). */
   readonly lostAxis: {
     /** n, unit, along (outer pivot) × (middle pivot): at the lock, perpendicular to every pivot. */
     readonly axis: Vec3;
-    /** First order: dα/dθ, dβ/dθ, dγ/dθ for a turn θ about n (no unit: ° per ° or rad per rad), of size 1/σ_min; null at the lock, where none exist. */
+    /**
+     * First order: dα/dθ, dβ/dθ, dγ/dθ for a turn θ about n (no unit: ° per ° or rad per rad), of size 1/σ_min; null at
+     * the lock, where none exist.
+     */
     readonly rates: Vec3 | null;
     /** The exact angles (degrees) of the turned orientation, the triple nearest to the current angles. */
     readonly turnedDeg: Vec3;
@@ -256,7 +309,8 @@ export interface Derived {
   };
 }
 
-const maxAbsDifference = (a: number[][], b: number[][]) => Math.max(...a.flatMap((row, i) => row.map((x, j) => Math.abs(x - b[i]![j]!))));
+const maxAbsDifference = (a: number[][], b: number[][]) =>
+  Math.max(...a.flatMap((row, i) => row.map((x, j) => Math.abs(x - b[i]![j]!))));
 
 function polylineLength(points: readonly Vec3[]): number {
   let sum = 0;
@@ -282,18 +336,35 @@ const orientationOf = memoLast((anglesDeg: Vec3, convention: EulerConvention) =>
   const locked = euler.lockedCombination(angles, convention, LOCK_TOLERANCE_RAD);
   const distanceToLockDeg = euler.distanceToGimbalLock(angles, convention) / DEG;
   return {
-    q, R: mat3.fromQuat(q),
+    q,
+    R: mat3.fromQuat(q),
     ringAnglesRad: order.map((i) => angles[i]),
     ringFactors: order.map((i) => ({ axis: info.axes[i]!, index: i })),
-    intrinsic: info.intrinsic, properEuler: info.properEuler,
-    distanceToLockDeg, distanceShownDeg: distanceToLockDeg * DEG <= LOCK_ROUNDING_RAD ? 0 : distanceToLockDeg, locked,
-    sigma, rank,
+    intrinsic: info.intrinsic,
+    properEuler: info.properEuler,
+    distanceToLockDeg,
+    distanceShownDeg: distanceToLockDeg * DEG <= LOCK_ROUNDING_RAD ? 0 : distanceToLockDeg,
+    locked,
+    sigma,
+    rank,
     lostAxis: {
-      axis, rates: rank < 3 ? null : vec3.scale(v, 1 / sigma[2]), turnedDeg: turned.anglesDeg, jumpDeg: turned.jumpDeg,
-      verdict: locked !== null ? 'locked' as const : distanceToLockDeg < NEAR_LOCK_DEG ? 'near' as const : 'free' as const,
+      axis,
+      rates: rank < 3 ? null : vec3.scale(v, 1 / sigma[2]),
+      turnedDeg: turned.anglesDeg,
+      jumpDeg: turned.jumpDeg,
+      verdict:
+        locked !== null
+          ? ('locked' as const)
+          : distanceToLockDeg < NEAR_LOCK_DEG
+            ? ('near' as const)
+            : ('free' as const),
     },
     lock: {
-      middleDeg, sign, combinationDeg, entries, rows: lockRows,
+      middleDeg,
+      sign,
+      combinationDeg,
+      entries,
+      rows: lockRows,
       closedFormError: maxAbsDifference(evaluateLockForm(entries, combinationDeg * DEG), lockRows),
       isSlide: convention === 'XYZ' && ((middleDeg % 360) + 360) % 360 === 90, // a typed β = 450° is the slide's lock too
     },
@@ -307,7 +378,8 @@ const pathsOf = memoLast((anglesDeg: Vec3, toDeg: Vec3, convention: EulerConvent
   const angles = rad(anglesDeg);
   const q = quat.fromEuler(angles, convention);
   const qTo = quat.fromEuler(rad(toDeg), convention);
-  const eulerQs: Quat[] = [], slerpQs: Quat[] = [];
+  const eulerQs: Quat[] = [],
+    slerpQs: Quat[] = [];
   for (let i = 0; i <= SAMPLES; i++) {
     const t = i / SAMPLES;
     eulerQs.push(quat.fromEuler(euler.lerp(angles, rad(toDeg), t), convention));
@@ -316,9 +388,15 @@ const pathsOf = memoLast((anglesDeg: Vec3, toDeg: Vec3, convention: EulerConvent
   const eulerPath = eulerQs.map((x) => quat.rotate(x, TIP));
   const slerpPath = slerpQs.map((x) => quat.rotate(x, TIP));
   return {
-    q, qTo, eulerQs, euler: eulerPath, slerp: slerpPath,
-    eulerTurnDeg: turnDeg(eulerQs), slerpTurnDeg: quat.angleBetween(q, qTo) / DEG,
-    eulerTipLength: polylineLength(eulerPath), slerpTipLength: polylineLength(slerpPath),
+    q,
+    qTo,
+    eulerQs,
+    euler: eulerPath,
+    slerp: slerpPath,
+    eulerTurnDeg: turnDeg(eulerQs),
+    slerpTurnDeg: quat.angleBetween(q, qTo) / DEG,
+    eulerTipLength: polylineLength(eulerPath),
+    slerpTipLength: polylineLength(slerpPath),
   };
 });
 
@@ -333,8 +411,12 @@ export function derive(state: State): Derived {
     paths: {
       ...paths,
       at: {
-        eulerQ: eulerAtT, slerpQ: slerpAtT, euler: quat.rotate(eulerAtT, TIP), slerp: quat.rotate(slerpAtT, TIP),
-        eulerTurnDeg: turnDeg([...before, eulerAtT]), slerpTurnDeg: quat.angleBetween(q, slerpAtT) / DEG,
+        eulerQ: eulerAtT,
+        slerpQ: slerpAtT,
+        euler: quat.rotate(eulerAtT, TIP),
+        slerp: quat.rotate(slerpAtT, TIP),
+        eulerTurnDeg: turnDeg([...before, eulerAtT]),
+        slerpTurnDeg: quat.angleBetween(q, slerpAtT) / DEG,
         apartDeg: quat.angleBetween(eulerAtT, slerpAtT) / DEG,
       },
     },
@@ -343,11 +425,44 @@ export function derive(state: State): Derived {
 
 /** Every conditional sentence of the page, the derived value that chooses it, and its tolerance. */
 export const CLAIMS = claims([
-  { predicate: 'locked', messages: ['euler.lockNow', 'euler.tryIntroLocked', 'euler.tryIntro', 'euler.lockedShort'], tolerance: 'the middle angle within LOCK_TOLERANCE_RAD = 10⁻⁹ rad of its lock (±90° Tait-Bryan, 0° or 180° proper Euler); the rings are highlighted then too' },
-  { predicate: 'rank', messages: ['euler.rank', 'euler.rankSingular', 'euler.tryRates', 'euler.tryRatesNone'], tolerance: 'singular values of the Jacobian above RANK_TOLERANCE · σ_max = tan(10⁻⁹/2) σ_max: σ_min/σ_max = tan(d/2), so rank 2 exactly when locked' },
-  { predicate: 'distanceShownDeg', messages: ['euler.lockDistance'], tolerance: 'printed as 0 only within LOCK_ROUNDING_RAD = 10⁻¹⁵ rad (the rounding of 90° to π/2), else the distance itself' },
-  { predicate: 'lock.sign', messages: ['euler.lectureSum', 'euler.lectureDifference'], tolerance: 'none: the sign of e_outer · M e_inner, M the middle rotation at its lock (a signed permutation, entries rounded to −1, 0, 1)' },
-  { predicate: 'lock.isSlide', messages: ['euler.lectureIsSlide', 'euler.lectureSlide'], tolerance: 'none: the convention is XYZ and the nearest lock is β = 90°' },
-  { predicate: 'lostAxis.verdict', messages: ['euler.tryLocked', 'euler.tryNear', 'euler.tryFree'], tolerance: 'locked, else near when the distance to the lock is below NEAR_LOCK_DEG = 10° (from 10° on, TRY_DEG × the rates is within 7 % of the exact change)' },
-  { predicate: 'intrinsic', messages: ['euler.ringsIntrinsic', 'euler.ringsExtrinsic'], tolerance: 'none: the convention’s case' },
+  {
+    predicate: 'locked',
+    messages: ['euler.lockNow', 'euler.tryIntroLocked', 'euler.tryIntro', 'euler.lockedShort'],
+    tolerance:
+      'the middle angle within LOCK_TOLERANCE_RAD = 10⁻⁹ rad of its lock (±90° Tait-Bryan, 0° or 180° proper Euler); the rings are highlighted then too',
+  },
+  {
+    predicate: 'rank',
+    messages: ['euler.rank', 'euler.rankSingular', 'euler.tryRates', 'euler.tryRatesNone'],
+    tolerance:
+      'singular values of the Jacobian above RANK_TOLERANCE · σ_max = tan(10⁻⁹/2) σ_max: σ_min/σ_max = tan(d/2), so rank 2 exactly when locked',
+  },
+  {
+    predicate: 'distanceShownDeg',
+    messages: ['euler.lockDistance'],
+    tolerance:
+      'printed as 0 only within LOCK_ROUNDING_RAD = 10⁻¹⁵ rad (the rounding of 90° to π/2), else the distance itself',
+  },
+  {
+    predicate: 'lock.sign',
+    messages: ['euler.lectureSum', 'euler.lectureDifference'],
+    tolerance:
+      'none: the sign of e_outer · M e_inner, M the middle rotation at its lock (a signed permutation, entries rounded to −1, 0, 1)',
+  },
+  {
+    predicate: 'lock.isSlide',
+    messages: ['euler.lectureIsSlide', 'euler.lectureSlide'],
+    tolerance: 'none: the convention is XYZ and the nearest lock is β = 90°',
+  },
+  {
+    predicate: 'lostAxis.verdict',
+    messages: ['euler.tryLocked', 'euler.tryNear', 'euler.tryFree'],
+    tolerance:
+      'locked, else near when the distance to the lock is below NEAR_LOCK_DEG = 10° (from 10° on, TRY_DEG × the rates is within 7 % of the exact change)',
+  },
+  {
+    predicate: 'intrinsic',
+    messages: ['euler.ringsIntrinsic', 'euler.ringsExtrinsic'],
+    tolerance: 'none: the convention’s case',
+  },
 ]);

@@ -38,8 +38,22 @@ interface Field {
  */
 function numbers(t: Translate, lang: Lang, label: string, count: number, angle = false): Field {
   let last: number[] | null = null;
-  const field = numbersField({ label, count, t, lang, digits: 4, ...(angle ? { angleUnit: 'deg', otherUnit: true } : {}), onCommit: (values) => ((last = values), null) });
-  return { el: field.el, input: field.el.querySelector('input')!, count, value: () => last, showError: field.showError };
+  const field = numbersField({
+    label,
+    count,
+    t,
+    lang,
+    digits: 4,
+    ...(angle ? { angleUnit: 'deg', otherUnit: true } : {}),
+    onCommit: (values) => ((last = values), null),
+  });
+  return {
+    el: field.el,
+    input: field.el.querySelector('input')!,
+    count,
+    value: () => last,
+    showError: field.showError,
+  };
 }
 
 /** The expression kind: typed as text, its problems (unknown name, syntax, shape) said at the field by the engine. */
@@ -47,7 +61,15 @@ function expression(t: Translate, lang: Lang, id: string): Field {
   const inputId = uid('expression');
   const hint = h('p', { class: 'hint', id: uid('hint'), text: t('exercises.expressionHint') });
   const error = h('p', { class: 'field-error', id: uid('error'), 'aria-live': 'polite' });
-  const input = h('input', { type: 'text', id: inputId, class: 'numbers-field ex-expression', autocomplete: 'off', spellcheck: 'false', autocapitalize: 'off', 'aria-describedby': `${hint.id} ${error.id}` });
+  const input = h('input', {
+    type: 'text',
+    id: inputId,
+    class: 'numbers-field ex-expression',
+    autocomplete: 'off',
+    spellcheck: 'false',
+    autocapitalize: 'off',
+    'aria-describedby': `${hint.id} ${error.id}`,
+  });
   const showError = (text: string | null) => {
     setText(error, text ?? '');
     if (text) input.setAttribute('aria-invalid', 'true');
@@ -59,29 +81,72 @@ function expression(t: Translate, lang: Lang, id: string): Field {
   input.addEventListener('input', () => {
     if (input.getAttribute('aria-invalid') === 'true' && problem() === null) showError(null);
   });
-  const el = h('div', { class: 'numbers ex-expression-field' }, h('label', { for: inputId, text: t('exercises.fieldExpression') }), input, hint, error);
-  return { el, input, count: null, value: () => (input.value.trim() === '' || problem() ? null : input.value), showError };
+  const el = h(
+    'div',
+    { class: 'numbers ex-expression-field' },
+    h('label', { for: inputId, text: t('exercises.fieldExpression') }),
+    input,
+    hint,
+    error,
+  );
+  return {
+    el,
+    input,
+    count: null,
+    value: () => (input.value.trim() === '' || problem() ? null : input.value),
+    showError,
+  };
 }
 
 const GREEK = ['α', 'β', 'γ'];
 
-function fieldsOf(t: Translate, lang: Lang, instance: Instance, kind: AnswerKind): { fields: Field[]; matrix?: { el: HTMLElement; rows: () => number[][] | null; size: 3 | 4 } } {
+function fieldsOf(
+  t: Translate,
+  lang: Lang,
+  instance: Instance,
+  kind: AnswerKind,
+): { fields: Field[]; matrix?: { el: HTMLElement; rows: () => number[][] | null; size: 3 | 4 } } {
   switch (kind) {
-    case 'number': return { fields: [numbers(t, lang, t('exercises.fieldNumber'), 1)] };
-    case 'vec3': return { fields: [numbers(t, lang, t('exercises.fieldVec3'), 3)] };
-    case 'quat': return { fields: [numbers(t, lang, t('exercises.fieldQuat'), 4)] };
-    case 'axisAngle': return { fields: [numbers(t, lang, t('exercises.fieldAxis'), 3), numbers(t, lang, t('exercises.fieldAngle'), 1, true)] };
+    case 'number':
+      return { fields: [numbers(t, lang, t('exercises.fieldNumber'), 1)] };
+    case 'vec3':
+      return { fields: [numbers(t, lang, t('exercises.fieldVec3'), 3)] };
+    case 'quat':
+      return { fields: [numbers(t, lang, t('exercises.fieldQuat'), 4)] };
+    case 'axisAngle':
+      return {
+        fields: [numbers(t, lang, t('exercises.fieldAxis'), 3), numbers(t, lang, t('exercises.fieldAngle'), 1, true)],
+      };
     case 'euler': {
-      const conv = typeof instance.params.conv === 'string' && /^[xyzXYZ]{3}$/.test(instance.params.conv) ? instance.params.conv : null;
-      return { fields: GREEK.map((angle, i) => numbers(t, lang, conv ? t('exercises.fieldEuler', { angle, axis: conv[i]! }) : angle, 1, true)) };
+      const conv =
+        typeof instance.params.conv === 'string' && /^[xyzXYZ]{3}$/.test(instance.params.conv)
+          ? instance.params.conv
+          : null;
+      return {
+        fields: GREEK.map((angle, i) =>
+          numbers(t, lang, conv ? t('exercises.fieldEuler', { angle, axis: conv[i]! }) : angle, 1, true),
+        ),
+      };
     }
-    case 'expression': return { fields: [expression(t, lang, instance.id)] };
-    case 'mat3': case 'mat4': {
+    case 'expression':
+      return { fields: [expression(t, lang, instance.id)] };
+    case 'mat3':
+    case 'mat4': {
       const size = kind === 'mat3' ? 3 : 4;
       let last: number[][] | null = null;
-      const m = matrixField({ label: t('exercises.fieldMatrix'), size, t, lang, digits: 4, onCommit: (rows) => ((last = rows), null) });
+      const m = matrixField({
+        label: t('exercises.fieldMatrix'),
+        size,
+        t,
+        lang,
+        digits: 4,
+        onCommit: (rows) => ((last = rows), null),
+      });
       const fields: Field[] = [...m.el.querySelectorAll<HTMLInputElement>('input')].map((input) => ({
-        el: input, input, count: size, value: () => null,
+        el: input,
+        input,
+        count: size,
+        value: () => null,
         showError: () => undefined, // a row's own message is the widget's
       }));
       return { fields, matrix: { el: m.el, rows: () => last, size } };
@@ -94,7 +159,9 @@ function retyped(text: string, count: number, from: Lang, to: Lang): string {
   if (from === to) return text;
   const parsed = parseNumbers(text, count, from);
   if (!parsed.ok) return text; // not numbers in its own language either: shown as typed, and said so at the field
-  return parsed.values.map((x) => (to === 'fr' ? urlNumber(x).replace('.', ',') : urlNumber(x))).join(to === 'fr' ? ' ; ' : ', ');
+  return parsed.values
+    .map((x) => (to === 'fr' ? urlNumber(x).replace('.', ',') : urlNumber(x)))
+    .join(to === 'fr' ? ' ; ' : ', ');
 }
 
 export function answerFields(t: Translate, lang: Lang, instance: Instance, kind: AnswerKind): AnswerFields {
@@ -134,11 +201,16 @@ export function answerFields(t: Translate, lang: Lang, instance: Instance, kind:
       const values = fields.map((f) => f.value());
       if (values.some((v) => v === null)) return null;
       switch (kind) {
-        case 'number': return (values[0] as number[])[0];
-        case 'axisAngle': return { axis: values[0], angleDeg: (values[1] as number[])[0] };
-        case 'euler': return values.map((v) => (v as number[])[0]);
-        case 'expression': return values[0];
-        default: return values[0];
+        case 'number':
+          return (values[0] as number[])[0];
+        case 'axisAngle':
+          return { axis: values[0], angleDeg: (values[1] as number[])[0] };
+        case 'euler':
+          return values.map((v) => (v as number[])[0]);
+        case 'expression':
+          return values[0];
+        default:
+          return values[0];
       }
     },
   };

@@ -26,42 +26,81 @@ export function listView(ctx: PageContext<State>, store: ProgressStore): HTMLEle
     progress.refresh();
   };
 
-  const parts = PARTS.filter((p) => p.ids.length > 0).map((part, i) => h('section', { class: 'ex-part', 'aria-labelledby': `ex-part-${i}` },
-    h('h3', { id: `ex-part-${i}`, text: t(part.title) }),
-    h('ul', { class: 'ex-list' }, ...part.ids.map((id) => {
-      const title = titleOf(id, lang);
-      const box = h('input', { type: 'checkbox', id: uid('pick'), 'aria-label': t('exercises.addToSheet', { title }) });
-      box.addEventListener('change', () => {
-        picked = box.checked ? [...picked, id] : picked.filter((p) => p !== id);
-        showSheet();
-      });
-      boxes.set(id, box);
-      const mark = h('span', { class: 'ex-mark', hidden: true }, h('span', { 'aria-hidden': 'true', text: '✓' }), h('span', { class: 'sr-only', text: t('exercises.solved') }));
-      marks.push({ id, el: mark });
-      return h('li', {}, box,
-        h('a', { href: pageUrl(ctx, serialize({ ex: id, sheet: null, seed: 1, print: false })), text: title }),
-        h('span', { class: 'ex-kind', text: t('exercises.answerIs', { kind: t(KIND_NAME[kindOf(id)]) }) }), mark);
-    }))));
+  const parts = PARTS.filter((p) => p.ids.length > 0).map((part, i) =>
+    h(
+      'section',
+      { class: 'ex-part', 'aria-labelledby': `ex-part-${i}` },
+      h('h3', { id: `ex-part-${i}`, text: t(part.title) }),
+      h(
+        'ul',
+        { class: 'ex-list' },
+        ...part.ids.map((id) => {
+          const title = titleOf(id, lang);
+          const box = h('input', {
+            type: 'checkbox',
+            id: uid('pick'),
+            'aria-label': t('exercises.addToSheet', { title }),
+          });
+          box.addEventListener('change', () => {
+            picked = box.checked ? [...picked, id] : picked.filter((p) => p !== id);
+            showSheet();
+          });
+          boxes.set(id, box);
+          const mark = h(
+            'span',
+            { class: 'ex-mark', hidden: true },
+            h('span', { 'aria-hidden': 'true', text: '✓' }),
+            h('span', { class: 'sr-only', text: t('exercises.solved') }),
+          );
+          marks.push({ id, el: mark });
+          return h(
+            'li',
+            {},
+            box,
+            h('a', { href: pageUrl(ctx, serialize({ ex: id, sheet: null, seed: 1, print: false })), text: title }),
+            h('span', { class: 'ex-kind', text: t('exercises.answerIs', { kind: t(KIND_NAME[kindOf(id)]) }) }),
+            mark,
+          );
+        }),
+      ),
+    ),
+  );
 
-  const list = h('section', { class: 'card ex-all', 'aria-labelledby': 'ex-all-heading' },
+  const list = h(
+    'section',
+    { class: 'card ex-all', 'aria-labelledby': 'ex-all-heading' },
     h('h2', { id: 'ex-all-heading', text: t('exercises.listHeading') }),
     h('p', { class: 'explain', text: t('exercises.listIntro') }),
     h('div', { class: 'ex-progress-row' }, progress.el, resetProgress(t, store, refreshMarks)),
-    ...parts);
+    ...parts,
+  );
 
   // the builder
   const order = h('ol', { class: 'ex-order', 'aria-labelledby': 'ex-order-heading' });
   const empty = h('p', { class: 'explain', text: t('exercises.builderEmpty') });
   const seedId = uid('seed');
-  const seedInput = h('input', { type: 'text', id: seedId, inputmode: 'numeric', autocomplete: 'off', class: 'ex-seed', value: '1' });
+  const seedInput = h('input', {
+    type: 'text',
+    id: seedId,
+    inputmode: 'numeric',
+    autocomplete: 'off',
+    class: 'ex-seed',
+    value: '1',
+  });
   const seedError = h('p', { class: 'field-error', id: uid('error'), 'aria-live': 'polite' });
   seedInput.setAttribute('aria-describedby', seedError.id);
   const randomButton = h('button', { type: 'button', class: 'quiet', text: t('exercises.random') });
   const linkText = h('p', { class: 'code ex-link', id: uid('link') });
-  const open = h('a', { class: 'ex-open' , text: t('exercises.open') });
+  const open = h('a', { class: 'ex-open', text: t('exercises.open') });
   const print = h('a', { class: 'ex-open', text: t('exercises.printView') });
   const copy = copyButton(t, () => linkText.textContent ?? '', t('exercises.sheetLink'));
-  const result = h('div', { class: 'ex-result' }, h('p', { class: 'ex-result-label', text: t('exercises.sheetLink') }), linkText, h('p', { class: 'ex-actions' }, copy.el, open, print));
+  const result = h(
+    'div',
+    { class: 'ex-result' },
+    h('p', { class: 'ex-result-label', text: t('exercises.sheetLink') }),
+    linkText,
+    h('p', { class: 'ex-actions' }, copy.el, open, print),
+  );
 
   const readSeed = () => {
     const text = seedInput.value.trim();
@@ -102,34 +141,60 @@ export function listView(ctx: PageContext<State>, store: ProgressStore): HTMLEle
     print.href = pageUrl(ctx, sheetQuery(picked, seed, true));
   };
   const showSheet = () => {
-    const focused = document.activeElement instanceof HTMLElement && order.contains(document.activeElement) ? document.activeElement.dataset.focus : undefined;
-    order.replaceChildren(...picked.map((id, i) => {
-      const title = titleOf(id, lang);
-      const up = button('↑', t('exercises.moveUp', { title }), () => move(i, -1), i === 0);
-      const down = button('↓', t('exercises.moveDown', { title }), () => move(i, 1), i === picked.length - 1);
-      const remove = button('✕', t('exercises.remove', { title }), () => {
-        picked = picked.filter((p) => p !== id);
-        boxes.get(id)!.checked = false;
-        showSheet();
-      });
-      up.dataset.focus = `up-${id}`;
-      down.dataset.focus = `down-${id}`;
-      return h('li', {}, h('span', { class: 'ex-order-title', text: title }), h('span', { class: 'ex-order-tools' }, up, down, remove));
-    }));
+    const focused =
+      document.activeElement instanceof HTMLElement && order.contains(document.activeElement)
+        ? document.activeElement.dataset.focus
+        : undefined;
+    order.replaceChildren(
+      ...picked.map((id, i) => {
+        const title = titleOf(id, lang);
+        const up = button('↑', t('exercises.moveUp', { title }), () => move(i, -1), i === 0);
+        const down = button('↓', t('exercises.moveDown', { title }), () => move(i, 1), i === picked.length - 1);
+        const remove = button('✕', t('exercises.remove', { title }), () => {
+          picked = picked.filter((p) => p !== id);
+          boxes.get(id)!.checked = false;
+          showSheet();
+        });
+        up.dataset.focus = `up-${id}`;
+        down.dataset.focus = `down-${id}`;
+        return h(
+          'li',
+          {},
+          h('span', { class: 'ex-order-title', text: title }),
+          h('span', { class: 'ex-order-tools' }, up, down, remove),
+        );
+      }),
+    );
     // a moved exercise keeps the focus on its button (or the nearest that can still take it)
     const again = focused && order.querySelector<HTMLButtonElement>(`[data-focus="${focused}"]`);
     if (again && !again.disabled) again.focus();
-    else if (focused) (order.querySelector<HTMLButtonElement>(`[data-focus="${focused.replace(/^(up|down)/, (w) => (w === 'up' ? 'down' : 'up'))}"]`) ?? seedInput).focus();
+    else if (focused)
+      (
+        order.querySelector<HTMLButtonElement>(
+          `[data-focus="${focused.replace(/^(up|down)/, (w) => (w === 'up' ? 'down' : 'up'))}"]`,
+        ) ?? seedInput
+      ).focus();
     showLink();
   };
 
-  const builder = h('section', { class: 'card ex-builder secondary', 'aria-labelledby': 'ex-builder-heading' },
+  const builder = h(
+    'section',
+    { class: 'card ex-builder secondary', 'aria-labelledby': 'ex-builder-heading' },
     h('h2', { id: 'ex-builder-heading', text: t('exercises.builderHeading') }),
     h('p', { class: 'explain', text: t('exercises.builderIntro') }),
     h('h3', { id: 'ex-order-heading', text: t('exercises.builderOrder') }),
-    empty, order,
-    h('div', { class: 'ex-seed-row' }, h('label', { for: seedId, text: t('exercises.seed', { max: formatNumber(MAX_SEED, lang, 0) }) }), seedInput, randomButton),
-    seedError, result);
+    empty,
+    order,
+    h(
+      'div',
+      { class: 'ex-seed-row' },
+      h('label', { for: seedId, text: t('exercises.seed', { max: formatNumber(MAX_SEED, lang, 0) }) }),
+      seedInput,
+      randomButton,
+    ),
+    seedError,
+    result,
+  );
   showSheet();
   refreshMarks();
   return [list, builder];

@@ -1,4 +1,7 @@
-/** The exercises page's own strings (the gallery's exercises card uses the progress ones too); the exercises' texts are in texts/. */
+/**
+ * The exercises page's own strings (the gallery's exercises card uses the progress ones too); the exercises' texts are
+ * in texts/.
+ */
 import type { PageCatalog } from '../../i18n';
 
 const en = {
@@ -17,12 +20,14 @@ const en = {
   'exercises.kindAxisAngle': 'an axis and an angle',
   'exercises.kindExpression': 'an expression',
   'exercises.listHeading': 'Every exercise, in the lecture’s order',
-  'exercises.listIntro': 'Each exercise has its own numbers; your answer is checked up to its equivalent forms (q or −q, any Euler triple of the same rotation…), and a wrong answer is told what went wrong. Tick exercises to build a sheet.',
+  'exercises.listIntro':
+    'Each exercise has its own numbers; your answer is checked up to its equivalent forms (q or −q, any Euler triple of the same rotation…), and a wrong answer is told what went wrong. Tick exercises to build a sheet.',
   'exercises.answerIs': 'answer: {kind}',
   'exercises.solved': 'solved',
   'exercises.addToSheet': 'Add “{title}” to the sheet',
   'exercises.builderHeading': 'Build a sheet',
-  'exercises.builderIntro': 'The sheet keeps the order in which you tick the exercises. Everyone who opens its link gets the same numbers (the seed).',
+  'exercises.builderIntro':
+    'The sheet keeps the order in which you tick the exercises. Everyone who opens its link gets the same numbers (the seed).',
   'exercises.builderEmpty': 'No exercise on the sheet yet: tick some in the list.',
   'exercises.builderOrder': 'The sheet, in order',
   'exercises.moveUp': 'Move “{title}” up',
@@ -36,8 +41,10 @@ const en = {
   'exercises.printView': 'Print view (with solutions)',
   'exercises.fromPart': 'Lecture part: {part}',
   'exercises.instance': 'Seed {seed}',
-  'exercises.degrees': 'Angles are in degrees, as in the lecture. An angle field also takes 90°, 90 deg, 1.5708 rad or pi/2 rad.',
-  'exercises.conceptLater': 'The “{page}” page shows it; its link comes once you have answered or opened the solution (it may show the answer).',
+  'exercises.degrees':
+    'Angles are in degrees, as in the lecture. An angle field also takes 90°, 90 deg, 1.5708 rad or pi/2 rad.',
+  'exercises.conceptLater':
+    'The “{page}” page shows it; its link comes once you have answered or opened the solution (it may show the answer).',
   'exercises.answerHeading': 'Your answer',
   'exercises.fieldNumber': 'Answer',
   'exercises.fieldVec3': 'Vector (x, y, z)',
@@ -47,7 +54,7 @@ const en = {
   'exercises.fieldEuler': '{angle}, about {axis}',
   'exercises.fieldMatrix': 'Your matrix',
   'exercises.fieldExpression': 'Expression',
-  'exercises.expressionHint': 'As in MATLAB: a block matrix as [A, b; 0, 1], R\' for the transpose, * for products.',
+  'exercises.expressionHint': "As in MATLAB: a block matrix as [A, b; 0, 1], R' for the transpose, * for products.",
   'exercises.check': 'Check',
   'exercises.missing': 'Type your answer here first.',
   'exercises.missingRows': 'Type every row of the matrix (or paste the whole matrix into one row).',
@@ -79,7 +86,8 @@ const en = {
   'exercises.printHeading': 'Statements',
   'exercises.solutionsHeading': 'Solutions',
   'exercises.print': 'Print',
-  'exercises.printIntro': 'Seed {seed}: the same link gives everyone the same numbers. The solutions start on a new page.',
+  'exercises.printIntro':
+    'Seed {seed}: the same link gives everyone the same numbers. The solutions start on a new page.',
   'exercises.interactive': 'Back to the interactive version',
   'exercises.reasonUnknownIds': 'no exercise {ids}: the list of exercises is shown',
   'exercises.reasonSomeUnknown': 'no exercise {ids}: the sheet has the others',
@@ -107,12 +115,14 @@ const fr: Record<keyof typeof en, string> = {
   'exercises.kindAxisAngle': 'un axe et un angle',
   'exercises.kindExpression': 'une expression',
   'exercises.listHeading': 'Tous les exercices, dans l’ordre du cours',
-  'exercises.listIntro': 'Chaque exercice a ses propres nombres ; votre réponse est corrigée aux formes équivalentes près (q ou −q, tout triplet d’Euler de la même rotation…), et une réponse fausse vous dit ce qui ne va pas. Cochez des exercices pour composer une feuille.',
+  'exercises.listIntro':
+    'Chaque exercice a ses propres nombres ; votre réponse est corrigée aux formes équivalentes près (q ou −q, tout triplet d’Euler de la même rotation…), et une réponse fausse vous dit ce qui ne va pas. Cochez des exercices pour composer une feuille.',
   'exercises.answerIs': 'réponse : {kind}',
   'exercises.solved': 'résolu',
   'exercises.addToSheet': 'Ajouter « {title} » à la feuille',
   'exercises.builderHeading': 'Composer une feuille',
-  'exercises.builderIntro': 'La feuille garde l’ordre dans lequel vous cochez les exercices. Tous ceux qui ouvrent son lien ont les mêmes nombres (la graine du tirage).',
+  'exercises.builderIntro':
+    'La feuille garde l’ordre dans lequel vous cochez les exercices. Tous ceux qui ouvrent son lien ont les mêmes nombres (la graine du tirage).',
   'exercises.builderEmpty': 'La feuille est vide : cochez des exercices dans la liste.',
   'exercises.builderOrder': 'La feuille, dans l’ordre',
   'exercises.moveUp': 'Monter « {title} »',
@@ -126,8 +136,10 @@ const fr: Record<keyof typeof en, string> = {
   'exercises.printView': 'Version imprimable (avec corrigés)',
   'exercises.fromPart': 'Partie du cours : {part}',
   'exercises.instance': 'Tirage {seed}',
-  'exercises.degrees': 'Les angles sont en degrés, comme dans le cours. Un champ d’angle accepte aussi 90°, 90 deg, 1,5708 rad ou pi/2 rad.',
-  'exercises.conceptLater': 'La page « {page} » le montre ; son lien apparaît une fois que vous avez répondu ou ouvert le corrigé (elle peut montrer la réponse).',
+  'exercises.degrees':
+    'Les angles sont en degrés, comme dans le cours. Un champ d’angle accepte aussi 90°, 90 deg, 1,5708 rad ou pi/2 rad.',
+  'exercises.conceptLater':
+    'La page « {page} » le montre ; son lien apparaît une fois que vous avez répondu ou ouvert le corrigé (elle peut montrer la réponse).',
   'exercises.answerHeading': 'Votre réponse',
   'exercises.fieldNumber': 'Réponse',
   'exercises.fieldVec3': 'Vecteur (x ; y ; z)',
@@ -137,7 +149,8 @@ const fr: Record<keyof typeof en, string> = {
   'exercises.fieldEuler': '{angle}, autour de {axis}',
   'exercises.fieldMatrix': 'Votre matrice',
   'exercises.fieldExpression': 'Expression',
-  'exercises.expressionHint': 'Comme dans MATLAB : une matrice par blocs s’écrit [A, b; 0, 1], R\' est la transposée, * le produit.',
+  'exercises.expressionHint':
+    "Comme dans MATLAB : une matrice par blocs s’écrit [A, b; 0, 1], R' est la transposée, * le produit.",
   'exercises.check': 'Vérifier',
   'exercises.missing': 'Tapez d’abord votre réponse ici.',
   'exercises.missingRows': 'Tapez chaque ligne de la matrice (ou collez la matrice entière dans une ligne).',
@@ -169,7 +182,8 @@ const fr: Record<keyof typeof en, string> = {
   'exercises.printHeading': 'Énoncés',
   'exercises.solutionsHeading': 'Corrigés',
   'exercises.print': 'Imprimer',
-  'exercises.printIntro': 'Tirage {seed} : le même lien donne à tous les mêmes nombres. Les corrigés commencent sur une nouvelle page.',
+  'exercises.printIntro':
+    'Tirage {seed} : le même lien donne à tous les mêmes nombres. Les corrigés commencent sur une nouvelle page.',
   'exercises.interactive': 'Revenir à la version interactive',
   'exercises.reasonUnknownIds': 'aucun exercice {ids} : voici la liste des exercices',
   'exercises.reasonSomeUnknown': 'aucun exercice {ids} : la feuille contient les autres',

@@ -1,3 +1,8 @@
 import type { PageMeta } from '../../ui/page';
 
-export const meta: PageMeta = { id: 'exercises', title: 'exercises.title', goal: 'exercises.goal', section: 'exercises.section' };
+export const meta: PageMeta = {
+  id: 'exercises',
+  title: 'exercises.title',
+  goal: 'exercises.goal',
+  section: 'exercises.section',
+};

@@ -27,7 +27,10 @@ const KIND = new Map(EXERCISES.map((e) => [e.id, e.kind]));
 export const kindOf = (id: string): AnswerKind => KIND.get(id)!;
 export const isExercise = (id: string): boolean => KIND.has(id);
 
-/** The lecture's parts, each starting at its first exercise in ORDER (new exercises fall into their part by their place). */
+/**
+ * The lecture's parts, each starting at its first exercise in ORDER (new exercises fall into their part by their
+ * place).
+ */
 const PART_STARTS: readonly (readonly [string, MessageKey])[] = [
   ['euler-to-matrix', 'exercises.partEuler'],
   ['rotation-between', 'exercises.partAxisAngle'],
@@ -52,7 +55,11 @@ export const PARTS: readonly Part[] = PART_STARTS.map(([first, title], i) => {
 export const partOf = (id: string): MessageKey => PARTS.find((p) => p.ids.includes(id))?.title ?? PARTS[0]!.title;
 
 /** Shown in a notice: a few ids, each cut short (URL text is shown as text, never as HTML). */
-const listed = (ids: readonly string[]) => ids.slice(0, 5).map((id) => `“${id.slice(0, 40)}”`).join(', ') + (ids.length > 5 ? ', …' : '');
+const listed = (ids: readonly string[]) =>
+  ids
+    .slice(0, 5)
+    .map((id) => `“${id.slice(0, 40)}”`)
+    .join(', ') + (ids.length > 5 ? ', …' : '');
 
 export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);
@@ -62,16 +69,29 @@ export function parse(params: URLSearchParams): Parsed<State> {
   let ex: string | null = null;
   let sheet: string[] | null = null;
   if (sheetText !== null) {
-    const ids = sheetText.split(',').map((id) => id.trim()).filter((id) => id !== '');
+    const ids = sheetText
+      .split(',')
+      .map((id) => id.trim())
+      .filter((id) => id !== '');
     const unknown = ids.filter((id) => !isExercise(id));
     const known = ids.filter(isExercise);
-    if (ids.length > MAX_SHEET) ignored.push({ name: 'sheet', reason: { key: 'exercises.reasonLongSheet', vars: { max: MAX_SHEET } } });
-    else if (known.length === 0) ignored.push({ name: 'sheet', reason: { key: ids.length === 0 ? 'exercises.reasonEmptySheet' : 'exercises.reasonUnknownIds', vars: { ids: listed(unknown) } } });
+    if (ids.length > MAX_SHEET)
+      ignored.push({ name: 'sheet', reason: { key: 'exercises.reasonLongSheet', vars: { max: MAX_SHEET } } });
+    else if (known.length === 0)
+      ignored.push({
+        name: 'sheet',
+        reason: {
+          key: ids.length === 0 ? 'exercises.reasonEmptySheet' : 'exercises.reasonUnknownIds',
+          vars: { ids: listed(unknown) },
+        },
+      });
     else {
       sheet = [...new Set(known)];
       const repeated = [...new Set(known.filter((id, i) => known.indexOf(id) !== i))];
-      if (unknown.length > 0) ignored.push({ name: 'sheet', reason: { key: 'exercises.reasonSomeUnknown', vars: { ids: listed(unknown) } } });
-      if (repeated.length > 0) ignored.push({ name: 'sheet', reason: { key: 'exercises.reasonRepeated', vars: { ids: listed(repeated) } } });
+      if (unknown.length > 0)
+        ignored.push({ name: 'sheet', reason: { key: 'exercises.reasonSomeUnknown', vars: { ids: listed(unknown) } } });
+      if (repeated.length > 0)
+        ignored.push({ name: 'sheet', reason: { key: 'exercises.reasonRepeated', vars: { ids: listed(repeated) } } });
     }
   }
   if (exText !== null) {

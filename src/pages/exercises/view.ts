@@ -16,8 +16,14 @@ import { answerFields } from './controls';
 import { kindOf, partOf, serialize, verdictText, type State } from './state';
 
 export const KIND_NAME = {
-  number: 'exercises.kindNumber', vec3: 'exercises.kindVec3', quat: 'exercises.kindQuat', mat3: 'exercises.kindMat3',
-  mat4: 'exercises.kindMat4', euler: 'exercises.kindEuler', axisAngle: 'exercises.kindAxisAngle', expression: 'exercises.kindExpression',
+  number: 'exercises.kindNumber',
+  vec3: 'exercises.kindVec3',
+  quat: 'exercises.kindQuat',
+  mat3: 'exercises.kindMat3',
+  mat4: 'exercises.kindMat4',
+  euler: 'exercises.kindEuler',
+  axisAngle: 'exercises.kindAxisAngle',
+  expression: 'exercises.kindExpression',
 } as const satisfies Record<AnswerKind, MessageKey>;
 
 export const titleOf = (id: string, lang: Lang): string => TEXTS[id]?.title[lang] ?? id;
@@ -36,9 +42,20 @@ const solutionOf = (instance: Instance, lang: Lang) => TEXTS[instance.id]?.solut
 /** The statement as rich text, or (no text yet) the exercise's numbers, one per line. */
 function statement(t: Translate, lang: Lang, instance: Instance): HTMLElement {
   const text = statementOf(instance, lang);
-  if (text !== undefined) return h('div', { class: 'ex-statement' }, ...text.split(/\n{2,}/).map((para) => richText(para)));
-  return h('div', { class: 'ex-statement' }, h('p', { text: t('exercises.noText') }),
-    h('ul', { class: 'ex-params' }, ...Object.entries(instance.params).map(([name, value]) => h('li', { class: 'value', text: `${name} = ${paramText(value, lang)}` }))));
+  if (text !== undefined)
+    return h('div', { class: 'ex-statement' }, ...text.split(/\n{2,}/).map((para) => richText(para)));
+  return h(
+    'div',
+    { class: 'ex-statement' },
+    h('p', { text: t('exercises.noText') }),
+    h(
+      'ul',
+      { class: 'ex-params' },
+      ...Object.entries(instance.params).map(([name, value]) =>
+        h('li', { class: 'value', text: `${name} = ${paramText(value, lang)}` }),
+      ),
+    ),
+  );
 }
 
 /**
@@ -70,7 +87,12 @@ export interface ExerciseCard {
  * solution, the concept link once answered; solved → progress. The typed work, the hints shown and the
  * solution's state are kept across a reload. `n` numbers it in a sheet; `tools` is its footer.
  */
-export function exerciseCard(ctx: PageContext<State>, store: ProgressStore, instance: Instance, o: { n?: number; tools?: HTMLElement; onSolved: () => void }): ExerciseCard {
+export function exerciseCard(
+  ctx: PageContext<State>,
+  store: ProgressStore,
+  instance: Instance,
+  o: { n?: number; tools?: HTMLElement; onSolved: () => void },
+): ExerciseCard {
   const { t, lang } = ctx;
   const id = instance.id;
   const kind = kindOf(id);
@@ -83,7 +105,14 @@ export function exerciseCard(ctx: PageContext<State>, store: ProgressStore, inst
   const showSolved = () => {
     const seeds = store.solvedSeeds(id);
     const others = seeds.filter((s) => s !== instance.seed);
-    setText(solvedLine, seeds.includes(instance.seed) ? t('exercises.solvedThis', { seed: instance.seed }) : others.length > 0 ? t('exercises.solvedOther', { seeds: others.join(listSeparator(lang)) }) : t('exercises.notSolved'));
+    setText(
+      solvedLine,
+      seeds.includes(instance.seed)
+        ? t('exercises.solvedThis', { seed: instance.seed })
+        : others.length > 0
+          ? t('exercises.solvedOther', { seeds: others.join(listSeparator(lang)) })
+          : t('exercises.notSolved'),
+    );
     solvedLine.classList.toggle('done', seeds.includes(instance.seed));
   };
   showSolved();
@@ -129,17 +158,42 @@ export function exerciseCard(ctx: PageContext<State>, store: ProgressStore, inst
   const showHintButton = () => {
     const done = shown >= hints.length;
     hintButton.disabled = done;
-    setText(hintButton, hints.length === 0 ? t('exercises.noHints') : done ? t('exercises.allHints') : t('exercises.nextHint', { n: shown + 1, total: hints.length }));
+    setText(
+      hintButton,
+      hints.length === 0
+        ? t('exercises.noHints')
+        : done
+          ? t('exercises.allHints')
+          : t('exercises.nextHint', { n: shown + 1, total: hints.length }),
+    );
   };
   const showHint = () => {
-    hintList.append(h('li', {}, h('strong', { text: `${t('exercises.hintOf', { n: shown + 1, total: hints.length })} ` }), richText(hints[shown]!, { tag: 'span' })));
+    hintList.append(
+      h(
+        'li',
+        {},
+        h('strong', { text: `${t('exercises.hintOf', { n: shown + 1, total: hints.length })} ` }),
+        richText(hints[shown]!, { tag: 'span' }),
+      ),
+    );
     shown++;
     showHintButton();
   };
 
   const steps = solutionOf(instance, lang);
-  const solution = h('ol', { class: 'ex-solution', hidden: true, id: `${headingId}-solution`, 'aria-label': t('exercises.solutionHeading') }, ...steps.map((step) => richText(step, { tag: 'li' })));
-  const solutionButton = h('button', { type: 'button', class: 'quiet', 'aria-expanded': 'false', 'aria-controls': solution.id, text: t('exercises.showSolution'), disabled: steps.length === 0 });
+  const solution = h(
+    'ol',
+    { class: 'ex-solution', hidden: true, id: `${headingId}-solution`, 'aria-label': t('exercises.solutionHeading') },
+    ...steps.map((step) => richText(step, { tag: 'li' })),
+  );
+  const solutionButton = h('button', {
+    type: 'button',
+    class: 'quiet',
+    'aria-expanded': 'false',
+    'aria-controls': solution.id,
+    text: t('exercises.showSolution'),
+    disabled: steps.length === 0,
+  });
   const showSolution = (open: boolean) => {
     solution.hidden = !open;
     solutionButton.setAttribute('aria-expanded', String(open));
@@ -147,7 +201,8 @@ export function exerciseCard(ctx: PageContext<State>, store: ProgressStore, inst
     if (open) showConcept(true);
   };
 
-  const save = () => store.saveWork(id, instance.seed, { lang, fields: fields.texts(), hints: shown, solution: !solution.hidden });
+  const save = () =>
+    store.saveWork(id, instance.seed, { lang, fields: fields.texts(), hints: shown, solution: !solution.hidden });
   hintButton.addEventListener('click', () => {
     if (shown >= hints.length) return;
     showHint();
@@ -173,20 +228,41 @@ export function exerciseCard(ctx: PageContext<State>, store: ProgressStore, inst
   showConcept(solvedHere());
   if (work?.solution && steps.length > 0) showSolution(true);
 
-  const el = h('section', { class: 'card ex-card', 'aria-labelledby': headingId, 'data-exercise': id },
+  const el = h(
+    'section',
+    { class: 'card ex-card', 'aria-labelledby': headingId, 'data-exercise': id },
     h('h2', { id: headingId, text: o.n === undefined ? title : t('exercises.numbered', { n: o.n, title }) }),
-    h('p', { class: 'ex-meta' }, `${t('exercises.fromPart', { part: t(partOf(id)) })} · ${t('exercises.instance', { seed: instance.seed })}`),
+    h(
+      'p',
+      { class: 'ex-meta' },
+      `${t('exercises.fromPart', { part: t(partOf(id)) })} · ${t('exercises.instance', { seed: instance.seed })}`,
+    ),
     statement(t, lang, instance),
-    h('div', { class: 'ex-answer', role: 'group', 'aria-label': `${t('exercises.answerHeading')} — ${title}` }, fields.el,
+    h(
+      'div',
+      { class: 'ex-answer', role: 'group', 'aria-label': `${t('exercises.answerHeading')} — ${title}` },
+      fields.el,
       h('p', { class: 'ex-tolerance', text: toleranceNote(kind, lang) }),
-      h('div', { class: 'ex-actions' }, checkButton, hintButton, solutionButton)),
-    verdict, solvedLine, hintList, solution, conceptBox, o.tools);
+      h('div', { class: 'ex-actions' }, checkButton, hintButton, solutionButton),
+    ),
+    verdict,
+    solvedLine,
+    hintList,
+    solution,
+    conceptBox,
+    o.tools,
+  );
   return { el };
 }
 
 /** An absolute link to a state of this page, in the reader's language and unit. */
 export function pageUrl(ctx: PageContext<State>, params: URLSearchParams): string {
-  return stateUrl(window.location.href.split(/[?#]/)[0]!, params, { lang: ctx.lang, embed: false, angleUnit: ctx.angleUnit, compact: false });
+  return stateUrl(window.location.href.split(/[?#]/)[0]!, params, {
+    lang: ctx.lang,
+    embed: false,
+    angleUnit: ctx.angleUnit,
+    compact: false,
+  });
 }
 
 /**
@@ -197,30 +273,71 @@ export function printView(ctx: PageContext<State>, state: State, instances: read
   const { t, lang } = ctx;
   const printButton = h('button', { type: 'button', class: 'primary', text: t('exercises.print') });
   printButton.addEventListener('click', () => window.print());
-  const numbered = (instance: Instance, i: number) => t('exercises.numbered', { n: i + 1, title: titleOf(instance.id, lang) });
+  const numbered = (instance: Instance, i: number) =>
+    t('exercises.numbered', { n: i + 1, title: titleOf(instance.id, lang) });
   const title = state.sheet ? t('exercises.sheetTitle', { count: instances.length }) : titleOf(instances[0]!.id, lang);
   // room to answer, sized in the CSS by the answer's kind (a 4×4 needs more than a number)
-  const room = (instance: Instance) => h('div', { class: 'ex-answer-space', 'data-kind': kindOf(instance.id), 'aria-hidden': 'true' });
-  return h('div', { class: 'ex-print' },
-    h('section', { class: 'card ex-print-tools', 'aria-labelledby': 'ex-print-tools' },
+  const room = (instance: Instance) =>
+    h('div', { class: 'ex-answer-space', 'data-kind': kindOf(instance.id), 'aria-hidden': 'true' });
+  return h(
+    'div',
+    { class: 'ex-print' },
+    h(
+      'section',
+      { class: 'card ex-print-tools', 'aria-labelledby': 'ex-print-tools' },
       h('h2', { id: 'ex-print-tools', class: 'sr-only', text: t('exercises.print') }),
       h('p', { text: t('exercises.printIntro', { seed: state.seed }) }),
-      h('p', { class: 'ex-actions' }, printButton, h('a', { href: pageUrl(ctx, serialize({ ...state, print: false })), text: t('exercises.interactive') }))),
-    h('header', { class: 'ex-print-head' },
+      h(
+        'p',
+        { class: 'ex-actions' },
+        printButton,
+        h('a', { href: pageUrl(ctx, serialize({ ...state, print: false })), text: t('exercises.interactive') }),
+      ),
+    ),
+    h(
+      'header',
+      { class: 'ex-print-head' },
       h('p', { class: 'ex-print-title', text: title }),
       h('p', { class: 'ex-print-seed', text: t('exercises.instance', { seed: state.seed }) }),
-      h('p', { class: 'ex-name-date', text: t('exercises.nameDate') })),
-    h('section', { class: 'ex-statements', 'aria-labelledby': 'ex-statements' },
+      h('p', { class: 'ex-name-date', text: t('exercises.nameDate') }),
+    ),
+    h(
+      'section',
+      { class: 'ex-statements', 'aria-labelledby': 'ex-statements' },
       h('h2', { id: 'ex-statements', text: t('exercises.printHeading') }),
-      ...instances.map((instance, i) => h('article', { class: 'ex-print-item' }, h('h3', { text: numbered(instance, i) }), statement(t, lang, instance), room(instance)))),
-    h('section', { class: 'ex-solutions', 'aria-labelledby': 'ex-solutions' },
+      ...instances.map((instance, i) =>
+        h(
+          'article',
+          { class: 'ex-print-item' },
+          h('h3', { text: numbered(instance, i) }),
+          statement(t, lang, instance),
+          room(instance),
+        ),
+      ),
+    ),
+    h(
+      'section',
+      { class: 'ex-solutions', 'aria-labelledby': 'ex-solutions' },
       h('h2', { id: 'ex-solutions', text: t('exercises.solutionsHeading') }),
-      ...instances.map((instance, i) => h('article', { class: 'ex-print-item' }, h('h3', { text: numbered(instance, i) }),
-        h('ol', { class: 'ex-solution' }, ...solutionOf(instance, lang).map((step) => richText(step, { tag: 'li' })))))));
+      ...instances.map((instance, i) =>
+        h(
+          'article',
+          { class: 'ex-print-item' },
+          h('h3', { text: numbered(instance, i) }),
+          h('ol', { class: 'ex-solution' }, ...solutionOf(instance, lang).map((step) => richText(step, { tag: 'li' }))),
+        ),
+      ),
+    ),
+  );
 }
 
 /** The progress line of a sheet or of the whole list, kept current. */
-export function progressLine(t: Translate, count: () => number, total: number, key: 'exercises.progressAll' | 'exercises.sheetProgress'): { el: HTMLElement; refresh(): void } {
+export function progressLine(
+  t: Translate,
+  count: () => number,
+  total: number,
+  key: 'exercises.progressAll' | 'exercises.sheetProgress',
+): { el: HTMLElement; refresh(): void } {
   const el = h('p', { class: 'ex-progress' });
   const refresh = () => setText(el, t(key, { solved: count(), total }));
   refresh();
@@ -228,8 +345,11 @@ export function progressLine(t: Translate, count: () => number, total: number, k
 }
 
 export function resetProgress(t: Translate, store: ProgressStore, after: () => void): HTMLElement {
-  return resetButton({ reset: t('exercises.reset'), confirm: t('exercises.resetConfirm'), done: t('exercises.resetDone') }, () => {
-    store.reset();
-    after();
-  });
+  return resetButton(
+    { reset: t('exercises.reset'), confirm: t('exercises.resetConfirm'), done: t('exercises.resetDone') },
+    () => {
+      store.reset();
+      after();
+    },
+  );
 }

@@ -1,4 +1,7 @@
-/** Inputs → new states: the convention and the start (sliders), the end (typed), the presets, the shortest-path check, t. */
+/**
+ * Inputs → new states: the convention and the start (sliders), the end (typed), the presets, the shortest-path check,
+ * t.
+ */
 import { h } from '../../ui/dom';
 import { eulerInputs } from '../../ui/euler-inputs';
 import { checkbox, numbersField } from '../../ui/widgets';
@@ -16,16 +19,34 @@ export interface Controls {
 }
 
 const PRESET_NAMES: Readonly<Record<Preset, MessageKey>> = {
-  lecture: 'interp.presetLecture', gimbal: 'interp.presetGimbal', opposite: 'interp.presetOpposite', identical: 'interp.presetIdentical',
+  lecture: 'interp.presetLecture',
+  gimbal: 'interp.presetGimbal',
+  opposite: 'interp.presetOpposite',
+  identical: 'interp.presetIdentical',
 };
 
 /** `readouts.canonical`: the view's note on the ends' angles within the sliders' ranges, under the inputs. */
-export function createControls(ctx: PageContext<State>, readouts: { shortest: HTMLElement; canonical: HTMLElement }): Controls {
+export function createControls(
+  ctx: PageContext<State>,
+  readouts: { shortest: HTMLElement; canonical: HTMLElement },
+): Controls {
   const { t, lang } = ctx;
   const set = (f: (s: State) => State) => ctx.setState(f(ctx.getState()));
-  const start = eulerInputs(t, lang, (c) => set((s) => withConvention(s, c)), (i, deg) => set((s) => withFromAngle(s, i, deg)), ctx.angleUnit);
+  const start = eulerInputs(
+    t,
+    lang,
+    (c) => set((s) => withConvention(s, c)),
+    (i, deg) => set((s) => withFromAngle(s, i, deg)),
+    ctx.angleUnit,
+  );
   const toField = numbersField({
-    label: t('interp.to'), count: 3, t, lang, digits: 1, angleUnit: ctx.angleUnit, range: [-1e4, 1e4],
+    label: t('interp.to'),
+    count: 3,
+    t,
+    lang,
+    digits: 1,
+    angleUnit: ctx.angleUnit,
+    range: [-1e4, 1e4],
     // kept as typed (400°, β beyond its slider): the Euler lerp interpolates these angles
     onCommit: (values) => {
       ctx.setState(withTo(ctx.getState(), values as unknown as Vec3));
@@ -37,16 +58,32 @@ export function createControls(ctx: PageContext<State>, readouts: { shortest: HT
     b.addEventListener('click', () => set((s) => withPreset(s, preset)));
     return b;
   });
-  const tScrubber = scrubber({ t, lang, playLabel: t('interp.play'), onT: (value) => set((s) => ({ ...s, t: value })) });
+  const tScrubber = scrubber({
+    t,
+    lang,
+    playLabel: t('interp.play'),
+    onT: (value) => set((s) => ({ ...s, t: value })),
+  });
   const shortestBox = checkbox(t('interp.shortest'), (checked) => set((s) => ({ ...s, shortest: checked })));
   return {
-    ends: h('section', { class: 'card', 'aria-labelledby': 'interp-ends-heading' },
+    ends: h(
+      'section',
+      { class: 'card', 'aria-labelledby': 'interp-ends-heading' },
       h('h2', { id: 'interp-ends-heading', text: t('interp.ends') }),
-      h('p', { class: 'explain secondary', text: t('interp.startIntro') }), ...start.elements, toField.el, readouts.canonical,
-      h('div', { class: 'segments secondary', role: 'group', 'aria-label': t('interp.presets') }, ...presetButtons)),
+      h('p', { class: 'explain secondary', text: t('interp.startIntro') }),
+      ...start.elements,
+      toField.el,
+      readouts.canonical,
+      h('div', { class: 'segments secondary', role: 'group', 'aria-label': t('interp.presets') }, ...presetButtons),
+    ),
     scrubber: tScrubber.el,
-    shortest: h('section', { class: 'card secondary', 'aria-labelledby': 'interp-shortest-heading' },
-      h('h2', { id: 'interp-shortest-heading', text: t('interp.shortestHeading') }), shortestBox.el, readouts.shortest),
+    shortest: h(
+      'section',
+      { class: 'card secondary', 'aria-labelledby': 'interp-shortest-heading' },
+      h('h2', { id: 'interp-shortest-heading', text: t('interp.shortestHeading') }),
+      shortestBox.el,
+      readouts.shortest,
+    ),
     update(state) {
       start.update(state.convention, state.fromDeg);
       toField.set(state.toDeg);

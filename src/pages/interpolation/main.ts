@@ -7,12 +7,21 @@ import { createView } from './view';
 import { createControls } from './controls';
 
 runPage<State, Derived>({
-  meta, messages, parse, serialize, derive, follow, angleParams: ['from', 'to'],
+  meta,
+  messages,
+  parse,
+  serialize,
+  derive,
+  follow,
+  angleParams: ['from', 'to'],
   mount(ctx) {
     const view = createView(ctx);
     const controls = createControls(ctx, { shortest: view.shortestReadout, canonical: view.canonicalNote });
     view.scrubberSlot.append(controls.scrubber);
-    ctx.demo.append(view.stage, h('div', { class: 'panels' }, controls.ends, view.plots, controls.shortest, view.slerpCard, view.numbersCard));
+    ctx.demo.append(
+      view.stage,
+      h('div', { class: 'panels' }, controls.ends, view.plots, controls.shortest, view.slerpCard, view.numbersCard),
+    );
     return {
       update(state, derived) {
         controls.update(state);

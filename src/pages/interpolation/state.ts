@@ -6,7 +6,14 @@ import { axisAngle, euler, mat3, quat, vec3, type EulerConvention, type Mat3, ty
 import { ParamReader, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
-import { canonicalAnglesDeg, convertAnglesDeg, toDeg, toRad as rad, withAngle as withEulerAngle, eulerAnglesParam } from '../../ui/euler-params';
+import {
+  canonicalAnglesDeg,
+  convertAnglesDeg,
+  toDeg,
+  toRad as rad,
+  withAngle as withEulerAngle,
+  eulerAnglesParam,
+} from '../../ui/euler-params';
 import { claims } from '../../ui/claims';
 
 export interface State {
@@ -25,8 +32,17 @@ export interface State {
 export const METHODS = ['matrix', 'euler', 'lerp', 'slerp'] as const;
 export type Method = (typeof METHODS)[number];
 
-/** The lecture's comparison: two orientations 118° apart, far enough for every method to show its flaw (the matrix lerp's det is 0.27 at t = ½). */
-export const DEFAULT_STATE: State = { convention: 'XYZ', fromDeg: [0, 0, 0], toDeg: [100, 30, 40], t: 0.5, shortest: true };
+/**
+ * The lecture's comparison: two orientations 118° apart, far enough for every method to show its flaw (the matrix
+ * lerp's det is 0.27 at t = ½).
+ */
+export const DEFAULT_STATE: State = {
+  convention: 'XYZ',
+  fromDeg: [0, 0, 0],
+  toDeg: [100, 30, 40],
+  t: 0.5,
+  shortest: true,
+};
 
 /** Named states: each a lesson of the lecture. */
 export const PRESETS = {
@@ -70,7 +86,10 @@ export function serialize(state: State): URLSearchParams {
 
 /** One angle of the start changed (a slider or its field): kept as typed, as on the other pages. */
 export function withFromAngle(state: State, index: 0 | 1 | 2, deg: number): State {
-  return { ...state, fromDeg: withEulerAngle({ anglesDeg: state.fromDeg, convention: state.convention }, index, deg).anglesDeg };
+  return {
+    ...state,
+    fromDeg: withEulerAngle({ anglesDeg: state.fromDeg, convention: state.convention }, index, deg).anglesDeg,
+  };
 }
 
 /** The end typed as any finite angles: kept as typed. */
@@ -84,9 +103,17 @@ export function withEndTurned(state: State, end: 'from' | 'to', q: Quat): State 
   return end === 'from' ? { ...state, fromDeg: anglesDeg } : { ...state, toDeg: anglesDeg };
 }
 
-/** Another convention: both orientations stay, their angles are re-derived (so the Euler path changes, the others do not). */
+/**
+ * Another convention: both orientations stay, their angles are re-derived (so the Euler path changes, the others do
+ * not).
+ */
 export function withConvention(state: State, convention: EulerConvention): State {
-  return { ...state, convention, fromDeg: convertAnglesDeg(state.fromDeg, state.convention, convention), toDeg: convertAnglesDeg(state.toDeg, state.convention, convention) };
+  return {
+    ...state,
+    convention,
+    fromDeg: convertAnglesDeg(state.fromDeg, state.convention, convention),
+    toDeg: convertAnglesDeg(state.toDeg, state.convention, convention),
+  };
 }
 
 export function withPreset(state: State, preset: Preset): State {
@@ -94,14 +121,24 @@ export function withPreset(state: State, preset: Preset): State {
   return { ...state, ...p, fromDeg: [...p.fromDeg], toDeg: [...p.toDeg] };
 }
 
-/** A set-state naming `conv` but not the ends keeps both orientations, as the select does; `t` alone keeps the rest (the default). */
+/**
+ * A set-state naming `conv` but not the ends keeps both orientations, as the select does; `t` alone keeps the rest (the
+ * default).
+ */
 export function follow(current: State, next: State, named: ReadonlySet<string>): State {
   if (!named.has('conv')) return next;
   const kept = withConvention(current, next.convention);
-  return { ...next, fromDeg: named.has('from') ? next.fromDeg : kept.fromDeg, toDeg: named.has('to') ? next.toDeg : kept.toDeg };
+  return {
+    ...next,
+    fromDeg: named.has('from') ? next.fromDeg : kept.fromDeg,
+    toDeg: named.has('to') ? next.toDeg : kept.toDeg,
+  };
 }
 
-/** The point of the body whose paths are traced, on the unit sphere: off every body axis, so that no turn about one of them leaves it in place. */
+/**
+ * The point of the body whose paths are traced, on the unit sphere: off every body axis, so that no turn about one of
+ * them leaves it in place.
+ */
 export const TIP: Vec3 = vec3.normalize([1, 0.6, 0.35]);
 /** Samples of t for the traces and the plots (t = i / SAMPLES): t = ½ is one of them. */
 export const SAMPLES = 100;
@@ -123,8 +160,10 @@ interface Ends {
 }
 
 const endsOf = memoLast((fromDeg: Vec3, toDeg: Vec3, convention: EulerConvention, shortest: boolean): Ends => {
-  const fromRad = rad(fromDeg), toRad = rad(toDeg);
-  const q1 = quat.fromEuler(fromRad, convention), q2 = quat.fromEuler(toRad, convention);
+  const fromRad = rad(fromDeg),
+    toRad = rad(toDeg);
+  const q1 = quat.fromEuler(fromRad, convention),
+    q2 = quat.fromEuler(toRad, convention);
   return { q1, q2, R1: mat3.fromQuat(q1), R2: mat3.fromQuat(q2), fromRad, toRad, convention, shortest };
 });
 
@@ -138,12 +177,16 @@ function lerpAt(e: Ends, t: number): Quat | null {
   return Math.hypot(...sum) < LERP_ZERO ? null : quat.nlerp(e.q1, e.q2, t, e.shortest);
 }
 
-/** Each method's orientation at t, as a quaternion (the matrix lerp: its polar rotation, null where det ≤ 0); and M(t) itself. */
+/**
+ * Each method's orientation at t, as a quaternion (the matrix lerp: its polar rotation, null where det ≤ 0); and M(t)
+ * itself.
+ */
 function rotationsAt(e: Ends, t: number): { M: Mat3; det: number; q: Record<Method, Quat | null> } {
   const M = mat3.lerp(e.R1, e.R2, t);
   const det = mat3.determinant(M);
   return {
-    M, det,
+    M,
+    det,
     q: {
       matrix: det > FLAT_DET ? quat.fromMat3(mat3.polar(M).R) : null,
       euler: quat.fromEuler(euler.lerp(e.fromRad, e.toRad, t), e.convention),
@@ -163,17 +206,26 @@ function speedsAt(e: Ends, t: number, here: Record<Method, Quat | null>): Record
   // two differences, of steps h and h/2, combined (Richardson): the error goes from h² to h⁴, so the
   // digits shown stay true near a spike (the matrix lerp by a turn of 179.9°: 131312.2 °/t, not 131289.2)
   const difference = (step: number) => {
-    const lo = Math.max(0, t - step), hi = Math.min(1, t + step);
-    const a = rotationsAt(e, lo).q, b = rotationsAt(e, hi).q;
+    const lo = Math.max(0, t - step),
+      hi = Math.min(1, t + step);
+    const a = rotationsAt(e, lo).q,
+      b = rotationsAt(e, hi).q;
     return (m: Method) => {
-      const qa = a[m], qb = b[m];
+      const qa = a[m],
+        qb = b[m];
       return qa === null || qb === null ? null : quat.angleBetween(qa, qb) / DEG / (hi - lo);
     };
   };
-  const coarse = difference(SPEED_STEP), fine = difference(SPEED_STEP / 2);
+  const coarse = difference(SPEED_STEP),
+    fine = difference(SPEED_STEP / 2);
   const speed = (m: Method) => {
-    const c = coarse(m), f = fine(m);
-    return c === null || f === null || here[m] === null ? null : t - SPEED_STEP < 0 || t + SPEED_STEP > 1 ? f : (4 * f - c) / 3;
+    const c = coarse(m),
+      f = fine(m);
+    return c === null || f === null || here[m] === null
+      ? null
+      : t - SPEED_STEP < 0 || t + SPEED_STEP > 1
+        ? f
+        : (4 * f - c) / 3;
   };
   return { matrix: speed('matrix'), euler: speed('euler'), lerp: speed('lerp'), slerp: speed('slerp') };
 }
@@ -195,7 +247,10 @@ export interface Curves {
    * the method has no rotation included (the matrix lerp through det = 0 jumps there: its turn counts).
    */
   readonly totalTurnDeg: Readonly<Record<Method, number>>;
-  /** The largest turn made across samples without a rotation (a jump), with the t where it is undefined; null when there is none. */
+  /**
+   * The largest turn made across samples without a rotation (a jump), with the t where it is undefined; null when there
+   * is none.
+   */
   readonly jump: Readonly<Record<Method, Jump | null>>;
 }
 
@@ -206,7 +261,10 @@ export interface Jump {
   readonly turnDeg: number;
 }
 
-/** A step across undefined samples counts as a jump when it turns more than this (degrees): a rounding-level step is no jump. */
+/**
+ * A step across undefined samples counts as a jump when it turns more than this (degrees): a rounding-level step is no
+ * jump.
+ */
 export const JUMP_DEG = 1e-6;
 
 /**
@@ -215,7 +273,11 @@ export const JUMP_DEG = 1e-6;
  * so a step turns twice its 4D arc (LERP through q = 0 between q1 and −q1 turns 360°, not 0°); the matrix
  * lerp's polar rotations have no sign of their own, so its steps are the angles between rotations.
  */
-function turnOf(ts: readonly number[], qs: readonly (Quat | null)[], signed: boolean): { totalDeg: number; jump: Jump | null } {
+function turnOf(
+  ts: readonly number[],
+  qs: readonly (Quat | null)[],
+  signed: boolean,
+): { totalDeg: number; jump: Jump | null } {
   let totalDeg = 0;
   let jump: Jump | null = null;
   let last: { q: Quat; i: number } | null = null;
@@ -224,7 +286,8 @@ function turnOf(ts: readonly number[], qs: readonly (Quat | null)[], signed: boo
     if (last !== null) {
       const stepDeg = (signed ? 2 * quatArc(last.q, q) : quat.angleBetween(last.q, q)) / DEG;
       totalDeg += stepDeg;
-      if (i - last.i > 1 && stepDeg > JUMP_DEG && stepDeg > (jump?.turnDeg ?? 0)) jump = { fromT: ts[last.i]!, toT: ts[i]!, turnDeg: stepDeg };
+      if (i - last.i > 1 && stepDeg > JUMP_DEG && stepDeg > (jump?.turnDeg ?? 0))
+        jump = { fromT: ts[last.i]!, toT: ts[i]!, turnDeg: stepDeg };
     }
     last = { q, i };
   });
@@ -242,14 +305,21 @@ const curvesOf = memoLast((fromDeg: Vec3, toDeg: Vec3, convention: EulerConventi
   const ts = Array.from({ length: SAMPLES + 1 }, (_, i) => i / SAMPLES);
   const at = ts.map((t) => rotationsAt(e, t));
   const speeds = ts.map((t, i) => speedsAt(e, t, at[i]!.q));
-  const turns = perMethod((m) => turnOf(ts, at.map((r) => r.q[m]), m !== 'matrix'));
+  const turns = perMethod((m) =>
+    turnOf(
+      ts,
+      at.map((r) => r.q[m]),
+      m !== 'matrix',
+    ),
+  );
   const other = { ...e, shortest: !shortest };
   return {
     ts,
     paths: {
       matrix: at.map((r) => mat3.transformVector(r.M, TIP)),
       euler: at.map((r) => quat.rotate(r.q.euler!, TIP)),
-      // LERP's path is SLERP's great circle (only the speed differs); where it is undefined, SLERP's point keeps the line whole
+      // LERP's path is SLERP's great circle (only the speed differs); where it is undefined, SLERP's point keeps the
+      // line whole
       lerp: at.map((r) => quat.rotate(r.q.lerp ?? r.q.slerp!, TIP)),
       slerp: at.map((r) => quat.rotate(r.q.slerp!, TIP)),
     },
@@ -274,7 +344,8 @@ export function quatArc(a: Quat, b: Quat): number {
 }
 
 /** `canonical` when it is not `typed` (the typed angles are outside the sliders' ranges), else null. */
-const differs = (canonical: Vec3, typed: Vec3): Vec3 | null => (canonical.some((x, i) => x !== typed[i]) ? canonical : null);
+const differs = (canonical: Vec3, typed: Vec3): Vec3 | null =>
+  canonical.some((x, i) => x !== typed[i]) ? canonical : null;
 
 /** The shortest-path facts: independent of t. */
 const endsFactsOf = memoLast((fromDeg: Vec3, toDeg: Vec3, convention: EulerConvention, shortest: boolean) => {
@@ -288,14 +359,28 @@ const endsFactsOf = memoLast((fromDeg: Vec3, toDeg: Vec3, convention: EulerConve
   const omegaRad = quatArc(e.q1, q2Used);
   const relative = axisAngle.fromMat3(mat3.multiply(mat3.transpose(e.R1), e.R2));
   return {
-    q1: e.q1, q2: e.q2, q2Used, R1: e.R1, R2: e.R2, dot, flipped, thetaDeg, omegaRad,
+    q1: e.q1,
+    q2: e.q2,
+    q2Used,
+    R1: e.R1,
+    R2: e.R2,
+    dot,
+    flipped,
+    thetaDeg,
+    omegaRad,
     /** q1 · q2 ≥ 0: q1 → q2 is the short way already (at 0 both ways turn 180°). */
     shortAlready: dot >= 0,
-    /** Which way LERP and SLERP go when there are two: 'short' (−q2 used) or 'long' (q2 kept); null when q1 → q2 is short already. */
-    way: dot >= 0 ? null : flipped ? 'short' as const : 'long' as const,
+    /**
+     * Which way LERP and SLERP go when there are two: 'short' (−q2 used) or 'long' (q2 kept); null when q1 → q2 is
+     * short already.
+     */
+    way: dot >= 0 ? null : flipped ? ('short' as const) : ('long' as const),
     /** Ω = 0: both ends are the same quaternion (SLERP's sin Ω = 0, its weights are their limits). */
     omegaZero: omegaRad === 0,
-    /** Each end's angles within the sliders' ranges when the typed ones are not (the same orientation, shown beside); else null. */
+    /**
+     * Each end's angles within the sliders' ranges when the typed ones are not (the same orientation, shown beside);
+     * else null.
+     */
     canonicalDeg: {
       from: differs(canonicalAnglesDeg(fromDeg, convention), fromDeg),
       to: differs(canonicalAnglesDeg(toDeg, convention), toDeg),
@@ -306,7 +391,8 @@ const endsFactsOf = memoLast((fromDeg: Vec3, toDeg: Vec3, convention: EulerConve
      * log's axis is opposite to the axis SLERP turns about from R1 (the vector part of q1* q2, q2 the one
      * used): both ways are as short at θ = 180°, and log may take the other one. Decided by the sign.
      */
-    logAgainstSlerp: vec3.dot(relative.axis, quat.multiply(quat.conjugate(e.q1), q2Used).slice(0, 3) as unknown as Vec3) < 0,
+    logAgainstSlerp:
+      vec3.dot(relative.axis, quat.multiply(quat.conjugate(e.q1), q2Used).slice(0, 3) as unknown as Vec3) < 0,
     /** −q2 is R2, but −R2 is not a rotation: its determinant. */
     minusR2Det: mat3.determinant(mat3.fromRows(mat3.toRows(e.R2).map((row) => row.map((x) => -x)))),
   };
@@ -349,14 +435,47 @@ export const ROTATION_TOLERANCE = 1e-9;
 
 /** The predicates behind every conditional sentence of the page, with their tolerances. */
 export const CLAIMS = claims([
-  { predicate: 'ends.shortAlready', messages: ['interp.oneWay', 'interp.bothWays'], tolerance: 'the exact sign of q1 · q2 (q1 · q2 = 0 counts as short: both ways turn 180°)' },
-  { predicate: 'ends.way', messages: ['interp.takesShort', 'interp.takesLong'], tolerance: 'exact: q1 · q2 < 0 and the check' },
-  { predicate: 'ends.omegaZero', messages: ['interp.omegaZero', 'interp.slerpNote'], tolerance: 'Ω = 0 exactly (quatArc: ‖q1 − q2‖ = 0)' },
-  { predicate: 'ends.canonicalDeg', messages: ['interp.canonicalFrom', 'interp.canonicalTo'], tolerance: 'exact: the typed angles outside the sliders’ ranges (|α|, |γ| ≤ 180°, β in its range)' },
-  { predicate: 'at.isRotation', messages: ['interp.matrixNoteRotation', 'interp.matrixNote'], tolerance: `max |MᵀM − I| and |det M − 1| ≤ ROTATION_TOLERANCE = ${ROTATION_TOLERANCE}` },
-  { predicate: 'at.manifoldIs', messages: ['interp.manifoldSame', 'interp.manifoldShort', 'interp.manifoldHalfTurn'], tolerance: 'exact: the SLERP shown goes the long way, or the sign of log’s axis · SLERP’s axis (opposite only at θ = 180° to rounding)' },
-  { predicate: 'at.q (null)', messages: ['interp.undefined'], tolerance: `det M(t) ≤ FLAT_DET = ${FLAT_DET} (matrix lerp); ‖(1 − t) q1 + t q2‖ < LERP_ZERO = ${LERP_ZERO} (LERP)` },
-  { predicate: 'curves.jump', messages: ['interp.jump'], tolerance: `a step across undefined samples turning more than JUMP_DEG = ${JUMP_DEG}°` },
+  {
+    predicate: 'ends.shortAlready',
+    messages: ['interp.oneWay', 'interp.bothWays'],
+    tolerance: 'the exact sign of q1 · q2 (q1 · q2 = 0 counts as short: both ways turn 180°)',
+  },
+  {
+    predicate: 'ends.way',
+    messages: ['interp.takesShort', 'interp.takesLong'],
+    tolerance: 'exact: q1 · q2 < 0 and the check',
+  },
+  {
+    predicate: 'ends.omegaZero',
+    messages: ['interp.omegaZero', 'interp.slerpNote'],
+    tolerance: 'Ω = 0 exactly (quatArc: ‖q1 − q2‖ = 0)',
+  },
+  {
+    predicate: 'ends.canonicalDeg',
+    messages: ['interp.canonicalFrom', 'interp.canonicalTo'],
+    tolerance: 'exact: the typed angles outside the sliders’ ranges (|α|, |γ| ≤ 180°, β in its range)',
+  },
+  {
+    predicate: 'at.isRotation',
+    messages: ['interp.matrixNoteRotation', 'interp.matrixNote'],
+    tolerance: `max |MᵀM − I| and |det M − 1| ≤ ROTATION_TOLERANCE = ${ROTATION_TOLERANCE}`,
+  },
+  {
+    predicate: 'at.manifoldIs',
+    messages: ['interp.manifoldSame', 'interp.manifoldShort', 'interp.manifoldHalfTurn'],
+    tolerance:
+      'exact: the SLERP shown goes the long way, or the sign of log’s axis · SLERP’s axis (opposite only at θ = 180° to rounding)',
+  },
+  {
+    predicate: 'at.q (null)',
+    messages: ['interp.undefined'],
+    tolerance: `det M(t) ≤ FLAT_DET = ${FLAT_DET} (matrix lerp); ‖(1 − t) q1 + t q2‖ < LERP_ZERO = ${LERP_ZERO} (LERP)`,
+  },
+  {
+    predicate: 'curves.jump',
+    messages: ['interp.jump'],
+    tolerance: `a step across undefined samples turning more than JUMP_DEG = ${JUMP_DEG}°`,
+  },
 ]);
 
 export function derive(state: State): Derived {
@@ -366,7 +485,10 @@ export function derive(state: State): Derived {
   const { t } = state;
   const r = rotationsAt(e, t);
   const omega = ends.omegaRad;
-  const weights: readonly [number, number] = Math.sin(omega) === 0 ? [1 - t, t] : [Math.sin((1 - t) * omega) / Math.sin(omega), Math.sin(t * omega) / Math.sin(omega)];
+  const weights: readonly [number, number] =
+    Math.sin(omega) === 0
+      ? [1 - t, t]
+      : [Math.sin((1 - t) * omega) / Math.sin(omega), Math.sin(t * omega) / Math.sin(omega)];
   const manifold = mat3.multiply(e.R1, mat3.fromAxisAngle(ends.log.axis, t * ends.log.angle));
   const shortestSlerp = mat3.fromQuat(quat.slerp(e.q1, e.q2, t, true));
   const manifoldDifference = Math.max(...manifold.map((x, i) => Math.abs(x - shortestSlerp[i]!)));
@@ -374,7 +496,10 @@ export function derive(state: State): Derived {
     curves: curvesOf(...args),
     ends,
     at: {
-      q: r.q, M: r.M, det: r.det, orthogonalityError: mat3.orthogonalityError(r.M),
+      q: r.q,
+      M: r.M,
+      det: r.det,
+      orthogonalityError: mat3.orthogonalityError(r.M),
       eulerDeg: euler.lerp(state.fromDeg, state.toDeg, t),
       angleDeg: perMethod((m) => angleFrom(e.q1, r.q[m])),
       speedDeg: speedsAt(e, t, r.q),
@@ -384,7 +509,10 @@ export function derive(state: State): Derived {
         lerp: quat.rotate(r.q.lerp ?? r.q.slerp!, TIP),
         slerp: quat.rotate(r.q.slerp!, TIP),
       },
-      weights, manifold, manifoldDifference, isRotation: mat3.isRotation(r.M, ROTATION_TOLERANCE),
+      weights,
+      manifold,
+      manifoldDifference,
+      isRotation: mat3.isRotation(r.M, ROTATION_TOLERANCE),
       manifoldIs: ends.way === 'long' ? 'long' : ends.logAgainstSlerp ? 'halfTurn' : 'same',
     },
   };

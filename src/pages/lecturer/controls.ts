@@ -22,9 +22,22 @@ export interface Builder {
  * the field) — not at each keystroke, where `1e3` on the way to `1e300` would be a size nobody asked for.
  * A bad value is said beside it and the last good one kept.
  */
-function sizeField(ctx: PageContext<State>, label: string, range: readonly [number, number], onValue: (px: number) => void) {
+function sizeField(
+  ctx: PageContext<State>,
+  label: string,
+  range: readonly [number, number],
+  onValue: (px: number) => void,
+) {
   const id = uid('size');
-  const input = h('input', { id, type: 'number', inputmode: 'numeric', min: range[0], max: range[1], step: 1, 'aria-describedby': `${id}-error` });
+  const input = h('input', {
+    id,
+    type: 'number',
+    inputmode: 'numeric',
+    min: range[0],
+    max: range[1],
+    step: 1,
+    'aria-describedby': `${id}-error`,
+  });
   const error = h('span', { id: `${id}-error`, class: 'field-error', role: 'status' });
   const read = () => {
     const px = Number(input.value);
@@ -51,19 +64,46 @@ export function embedBuilder(ctx: PageContext<State>): Builder {
   const set = (change: Partial<State>) => ctx.setState({ ...ctx.getState(), ...change });
   const embedLang = (s: State): Lang => s.embedLang ?? ctx.lang;
 
-  const page = select(t('lecturer.pickPage'), PAGE_IDS.map((id) => ({ value: id, text: pageTitle(t, id) })), (id: PageId) => set({ page: id }));
-  const language = select(t('lecturer.embedLang'), LANGS.map((l) => ({ value: l, text: l.toUpperCase() })), (l: Lang) => set({ embedLang: l === ctx.lang ? null : l }));
+  const page = select(
+    t('lecturer.pickPage'),
+    PAGE_IDS.map((id) => ({ value: id, text: pageTitle(t, id) })),
+    (id: PageId) => set({ page: id }),
+  );
+  const language = select(
+    t('lecturer.embedLang'),
+    LANGS.map((l) => ({ value: l, text: l.toUpperCase() })),
+    (l: Lang) => set({ embedLang: l === ctx.lang ? null : l }),
+  );
   const layoutName = uid('layout');
   const layoutRadio = (compact: boolean) => {
-    const input = h('input', { type: 'radio', name: layoutName, id: uid('layout'), value: compact ? 'compact' : 'full' });
+    const input = h('input', {
+      type: 'radio',
+      name: layoutName,
+      id: uid('layout'),
+      value: compact ? 'compact' : 'full',
+    });
     input.addEventListener('change', () => input.checked && set({ compact }));
-    return { input, el: h('span', { class: 'check' }, input, h('label', { for: input.id, text: t(compact ? 'lecturer.compact' : 'lecturer.full') })) };
+    return {
+      input,
+      el: h(
+        'span',
+        { class: 'check' },
+        input,
+        h('label', { for: input.id, text: t(compact ? 'lecturer.compact' : 'lecturer.full') }),
+      ),
+    };
   };
-  const compactRadio = layoutRadio(true), fullRadio = layoutRadio(false);
+  const compactRadio = layoutRadio(true),
+    fullRadio = layoutRadio(false);
   const width = sizeField(ctx, t('lecturer.width'), WIDTH_RANGE_PX, (widthPx) => set({ widthPx }));
   const height = sizeField(ctx, t('lecturer.height'), HEIGHT_RANGE_PX, (heightPx) => set({ heightPx }));
   const presets = SIZE_PRESETS.map(([w, hPx]) => {
-    const button = h('button', { type: 'button', class: 'segment', 'aria-pressed': 'false', text: t('lecturer.preset', { w, h: hPx }) });
+    const button = h('button', {
+      type: 'button',
+      class: 'segment',
+      'aria-pressed': 'false',
+      text: t('lecturer.preset', { w, h: hPx }),
+    });
     button.addEventListener('click', () => set({ widthPx: w, heightPx: hPx }));
     return button;
   });
@@ -83,7 +123,9 @@ export function embedBuilder(ctx: PageContext<State>): Builder {
   listenTo(frame, (data, line) => {
     log.add(line);
     if (data.type !== 'rotations:state' || typeof data.state !== 'object' || data.state === null) return;
-    reported = new URLSearchParams(Object.entries(data.state as Record<string, unknown>).map(([k, v]) => [k, String(v)]));
+    reported = new URLSearchParams(
+      Object.entries(data.state as Record<string, unknown>).map(([k, v]) => [k, String(v)]),
+    );
     code.set(codeFor(ctx.getState()));
   });
 
@@ -97,14 +139,32 @@ export function embedBuilder(ctx: PageContext<State>): Builder {
   };
   new ResizeObserver(fit).observe(frameBox);
 
-  const layoutGroup = h('fieldset', { class: 'builder-layout' }, h('legend', { text: t('lecturer.layout') }), compactRadio.el, fullRadio.el);
-  const sizeGroup = h('fieldset', { class: 'builder-size' }, h('legend', { text: t('lecturer.size') }),
-    h('div', { class: 'segments' }, ...presets), width.el, height.el);
-  const el = h('section', { class: 'card lecturer-builder', id: 'builder', 'aria-labelledby': 'builder-heading' },
+  const layoutGroup = h(
+    'fieldset',
+    { class: 'builder-layout' },
+    h('legend', { text: t('lecturer.layout') }),
+    compactRadio.el,
+    fullRadio.el,
+  );
+  const sizeGroup = h(
+    'fieldset',
+    { class: 'builder-size' },
+    h('legend', { text: t('lecturer.size') }),
+    h('div', { class: 'segments' }, ...presets),
+    width.el,
+    height.el,
+  );
+  const el = h(
+    'section',
+    { class: 'card lecturer-builder', id: 'builder', 'aria-labelledby': 'builder-heading' },
     h('h2', { id: 'builder-heading', text: t('lecturer.builderHeading') }),
     h('p', { text: t('lecturer.builderIntro') }),
     h('div', { class: 'builder-controls' }, page.el, language.el, layoutGroup, sizeGroup),
-    frameBox, scaleNote, code.el, log.el);
+    frameBox,
+    scaleNote,
+    code.el,
+    log.el,
+  );
 
   return {
     el,
@@ -121,7 +181,12 @@ export function embedBuilder(ctx: PageContext<State>): Builder {
       frame.title = t('lecturer.previewOf', { page: pageTitle(t, state.page) });
       // another page starts from its default; another language or layout keeps the state the preview reported
       if (!previous || previous.page !== state.page) reported = new URLSearchParams();
-      if (!previous || previous.page !== state.page || previous.compact !== state.compact || embedLang(previous) !== embedLang(state)) {
+      if (
+        !previous ||
+        previous.page !== state.page ||
+        previous.compact !== state.compact ||
+        embedLang(previous) !== embedLang(state)
+      ) {
         frame.src = pageUrl(ctx, state.page, reported, { lang: embedLang(state), embed: true, compact: state.compact });
       }
       code.set(codeFor(state));

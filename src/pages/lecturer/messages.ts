@@ -3,12 +3,14 @@ import type { PageCatalog } from '../../i18n';
 
 const en = {
   'lecturer.title': 'For lecturers: the slide map, embeds, postMessage',
-  'lecturer.goal': 'Every slide of the lecture with the page and state that show it; embed code for your slides, and a slide that drives the page.',
+  'lecturer.goal':
+    'Every slide of the lecture with the page and state that show it; embed code for your slides, and a slide that drives the page.',
   'lecturer.section': 'the whole lecture, slide by slide',
   'lecturer.contents': 'On this page',
   'lecturer.apiReference': 'The math module as a library: the API reference',
   'lecturer.mapHeading': 'The lecture, slide by slide',
-  'lecturer.mapIntro': 'Each slide by its own title, in the lecture’s order, with the page and the state that show what it says. Open it, or copy its link or its embed code (compact, 16:9, for a slide); the small preview loads when the row comes into view.',
+  'lecturer.mapIntro':
+    'Each slide by its own title, in the lecture’s order, with the page and the state that show what it says. Open it, or copy its link or its embed code (compact, 16:9, for a slide); the small preview loads when the row comes into view.',
   'lecturer.slideLabel': 'Slide {n}',
   'lecturer.nothing': 'Nothing to show',
   'lecturer.open': 'Open {page}',
@@ -20,11 +22,15 @@ const en = {
   'lecturer.embedOf': 'the embed code of slide {n}',
   'lecturer.preview': 'Preview of slide {n}: {page}',
   'lecturer.apiHeading': 'A slide that drives the page: postMessage',
-  'lecturer.apiIntro': 'An embedded page listens to its parent window and answers it. Every message is a plain object with a type; the state holds the page’s URL parameters (angles in degrees), as strings, numbers, booleans or arrays of numbers.',
-  'lecturer.apiSetState': 'to the page: set the parameters named in state, as the page’s own controls would — so a parameter not named may follow (a new conv keeps the orientation and re-derives the angles; on the interpolation page, both keys).',
+  'lecturer.apiIntro':
+    'An embedded page listens to its parent window and answers it. Every message is a plain object with a type; the state holds the page’s URL parameters (angles in degrees), as strings, numbers, booleans or arrays of numbers.',
+  'lecturer.apiSetState':
+    'to the page: set the parameters named in state, as the page’s own controls would — so a parameter not named may follow (a new conv keeps the orientation and re-derives the angles; on the interpolation page, both keys).',
   'lecturer.apiState': 'from the page, after each change: page (its id) and state (all its parameters, as strings).',
-  'lecturer.apiResize': 'from the page, whenever its content’s height changes: page and height in px (a host may size the iframe from it).',
-  'lecturer.apiError': 'from the page, when something sent cannot be used: page and ignored, a list of { name, reason } (reasons in English). What could not be used keeps its value.',
+  'lecturer.apiResize':
+    'from the page, whenever its content’s height changes: page and height in px (a host may size the iframe from it).',
+  'lecturer.apiError':
+    'from the page, when something sent cannot be used: page and ignored, a list of { name, reason } (reasons in English). What could not be used keeps its value.',
   'lecturer.apiSample': 'A host page, as a lecturer writes it',
   'lecturer.demoHeading': 'Try it: the Euler page, embedded',
   'lecturer.demoFrame': 'The Euler page, embedded (compact), driven by the buttons',
@@ -36,7 +42,8 @@ const en = {
   'lecturer.logEmpty': 'None yet.',
   'lecturer.clear': 'Clear the log',
   'lecturer.builderHeading': 'Embed builder',
-  'lecturer.builderIntro': 'Pick a page and set its state in the live preview below (it is the page itself): the code follows what the preview reports.',
+  'lecturer.builderIntro':
+    'Pick a page and set its state in the live preview below (it is the page itself): the code follows what the preview reports.',
   'lecturer.pickPage': 'Page',
   'lecturer.embedLang': 'Language of the embed',
   'lecturer.layout': 'Layout',
@@ -55,12 +62,14 @@ const en = {
 
 const fr: Record<keyof typeof en, string> = {
   'lecturer.title': 'Pour l’enseignant : le plan des diapositives, l’intégration, postMessage',
-  'lecturer.goal': 'Chaque diapositive du cours avec la page et l’état qui la montrent ; le code d’intégration pour vos diapositives, et une diapositive qui pilote la page.',
+  'lecturer.goal':
+    'Chaque diapositive du cours avec la page et l’état qui la montrent ; le code d’intégration pour vos diapositives, et une diapositive qui pilote la page.',
   'lecturer.section': 'tout le cours, diapositive par diapositive',
   'lecturer.contents': 'Sur cette page',
   'lecturer.apiReference': 'Le module de mathématiques comme bibliothèque : la référence de l’API',
   'lecturer.mapHeading': 'Le cours, diapositive par diapositive',
-  'lecturer.mapIntro': 'Chaque diapositive sous son propre titre, dans l’ordre du cours, avec la page et l’état qui montrent ce qu’elle dit. Ouvrez-la, ou copiez son lien ou son code d’intégration (compact, 16:9, pour une diapositive) ; le petit aperçu se charge quand la ligne apparaît à l’écran.',
+  'lecturer.mapIntro':
+    'Chaque diapositive sous son propre titre, dans l’ordre du cours, avec la page et l’état qui montrent ce qu’elle dit. Ouvrez-la, ou copiez son lien ou son code d’intégration (compact, 16:9, pour une diapositive) ; le petit aperçu se charge quand la ligne apparaît à l’écran.',
   'lecturer.slideLabel': 'Diapositive {n}',
   'lecturer.nothing': 'Rien à montrer',
   'lecturer.open': 'Ouvrir {page}',
@@ -72,11 +81,16 @@ const fr: Record<keyof typeof en, string> = {
   'lecturer.embedOf': 'le code d’intégration de la diapositive {n}',
   'lecturer.preview': 'Aperçu de la diapositive {n} : {page}',
   'lecturer.apiHeading': 'Une diapositive qui pilote la page : postMessage',
-  'lecturer.apiIntro': 'Une page intégrée écoute la fenêtre qui la contient et lui répond. Chaque message est un objet simple avec un type ; state contient les paramètres d’URL de la page (angles en degrés), en chaînes, nombres, booléens ou tableaux de nombres.',
-  'lecturer.apiSetState': 'vers la page : fixe les paramètres nommés dans state, comme le feraient les commandes de la page — un paramètre non nommé peut donc suivre (une nouvelle conv garde l’orientation et recalcule les angles ; sur la page d’interpolation, les deux clés).',
-  'lecturer.apiState': 'de la page, après chaque changement : page (son identifiant) et state (tous ses paramètres, en chaînes).',
-  'lecturer.apiResize': 'de la page, chaque fois que la hauteur de son contenu change : page et height en px (l’hôte peut en tirer la hauteur de l’iframe).',
-  'lecturer.apiError': 'de la page, quand une valeur envoyée est inutilisable : page et ignored, une liste de { name, reason } (raisons en anglais). Ce qui n’a pas pu servir garde sa valeur.',
+  'lecturer.apiIntro':
+    'Une page intégrée écoute la fenêtre qui la contient et lui répond. Chaque message est un objet simple avec un type ; state contient les paramètres d’URL de la page (angles en degrés), en chaînes, nombres, booléens ou tableaux de nombres.',
+  'lecturer.apiSetState':
+    'vers la page : fixe les paramètres nommés dans state, comme le feraient les commandes de la page — un paramètre non nommé peut donc suivre (une nouvelle conv garde l’orientation et recalcule les angles ; sur la page d’interpolation, les deux clés).',
+  'lecturer.apiState':
+    'de la page, après chaque changement : page (son identifiant) et state (tous ses paramètres, en chaînes).',
+  'lecturer.apiResize':
+    'de la page, chaque fois que la hauteur de son contenu change : page et height en px (l’hôte peut en tirer la hauteur de l’iframe).',
+  'lecturer.apiError':
+    'de la page, quand une valeur envoyée est inutilisable : page et ignored, une liste de { name, reason } (raisons en anglais). Ce qui n’a pas pu servir garde sa valeur.',
   'lecturer.apiSample': 'Une page hôte, telle qu’un enseignant l’écrit',
   'lecturer.demoHeading': 'Essayez : la page des angles d’Euler, intégrée',
   'lecturer.demoFrame': 'La page des angles d’Euler, intégrée (compacte), pilotée par les boutons',
@@ -88,7 +102,8 @@ const fr: Record<keyof typeof en, string> = {
   'lecturer.logEmpty': 'Aucun pour l’instant.',
   'lecturer.clear': 'Vider le journal',
   'lecturer.builderHeading': 'Générateur d’intégration',
-  'lecturer.builderIntro': 'Choisissez une page et réglez son état dans l’aperçu ci-dessous (c’est la page elle-même) : le code suit ce que l’aperçu annonce.',
+  'lecturer.builderIntro':
+    'Choisissez une page et réglez son état dans l’aperçu ci-dessous (c’est la page elle-même) : le code suit ce que l’aperçu annonce.',
   'lecturer.pickPage': 'Page',
   'lecturer.embedLang': 'Langue de la page intégrée',
   'lecturer.layout': 'Disposition',
@@ -98,7 +113,8 @@ const fr: Record<keyof typeof en, string> = {
   'lecturer.width': 'Largeur (px)',
   'lecturer.height': 'Hauteur (px)',
   'lecturer.preset': '{w} × {h}',
-  'lecturer.sizeInvalid': 'Il faut un nombre entier de pixels de {min} à {max} : la dernière taille valide est conservée.',
+  'lecturer.sizeInvalid':
+    'Il faut un nombre entier de pixels de {min} à {max} : la dernière taille valide est conservée.',
   'lecturer.code': 'Le code <iframe>',
   'lecturer.previewOf': 'Aperçu en direct de la page intégrée : {page}',
   'lecturer.scale': 'L’aperçu est affiché à {percent} % de la taille de l’intégration.',

@@ -18,7 +18,11 @@ export interface State {
 }
 
 /** The 16:9 sizes of a slide (a projector's 720p, the compact layout's 1024, a small box). */
-export const SIZE_PRESETS: readonly (readonly [number, number])[] = [[1280, 720], [1024, 576], [640, 360]];
+export const SIZE_PRESETS: readonly (readonly [number, number])[] = [
+  [1280, 720],
+  [1024, 576],
+  [640, 360],
+];
 export const WIDTH_RANGE_PX = [240, 3840] as const;
 export const HEIGHT_RANGE_PX = [135, 2160] as const;
 
@@ -32,7 +36,13 @@ export function parse(params: URLSearchParams): Parsed<State> {
   const [widthPx] = read.numbers('w', 1, [DEFAULT_STATE.widthPx], WIDTH_RANGE_PX[0], WIDTH_RANGE_PX[1]);
   const [heightPx] = read.numbers('h', 1, [DEFAULT_STATE.heightPx], HEIGHT_RANGE_PX[0], HEIGHT_RANGE_PX[1]);
   return {
-    state: { page, embedLang: embedLang === 'page' ? null : embedLang, compact, widthPx: Math.round(widthPx!), heightPx: Math.round(heightPx!) },
+    state: {
+      page,
+      embedLang: embedLang === 'page' ? null : embedLang,
+      compact,
+      widthPx: Math.round(widthPx!),
+      heightPx: Math.round(heightPx!),
+    },
     ignored: read.ignored,
   };
 }

@@ -13,18 +13,34 @@ import { iframeCode } from '../../ui/embed';
 import { PAGE_IDS, SLIDES, type PageId, type Slide } from './slides';
 
 /** The lecture's pages by id (their titles are shared strings, in every bundle). */
-export const PAGE_METAS: ReadonlyMap<PageId, PageMeta> = new Map(catalog().filter((m) => (PAGE_IDS as readonly string[]).includes(m.id)).map((m) => [m.id as PageId, m]));
+export const PAGE_METAS: ReadonlyMap<PageId, PageMeta> = new Map(
+  catalog()
+    .filter((m) => (PAGE_IDS as readonly string[]).includes(m.id))
+    .map((m) => [m.id as PageId, m]),
+);
 
 export const pageTitle = (t: Translate, id: PageId): string => t(PAGE_METAS.get(id)!.title);
 
-/** A page's address without its query, absolute (pasted in a slide elsewhere), on a web host or side by side offline. */
+/**
+ * A page's address without its query, absolute (pasted in a slide elsewhere), on a web host or side by side offline.
+ */
 export function pageBase(id: PageId): string {
   return new URL(siblingHref(id, 'en'), window.location.href).href.split(/[?#]/)[0]!;
 }
 
 /** A page at a state: opened (with the reader's language and unit), or embedded (compact or full). */
-export function pageUrl(ctx: PageContext<State>, id: PageId, params: URLSearchParams, o: { lang?: Lang; embed?: boolean; compact?: boolean } = {}): string {
-  return stateUrl(pageBase(id), params, { lang: o.lang ?? ctx.lang, angleUnit: ctx.angleUnit, embed: o.embed ?? false, compact: o.compact ?? false });
+export function pageUrl(
+  ctx: PageContext<State>,
+  id: PageId,
+  params: URLSearchParams,
+  o: { lang?: Lang; embed?: boolean; compact?: boolean } = {},
+): string {
+  return stateUrl(pageBase(id), params, {
+    lang: o.lang ?? ctx.lang,
+    angleUnit: ctx.angleUnit,
+    embed: o.embed ?? false,
+    compact: o.compact ?? false,
+  });
 }
 
 export interface MessageLog {
@@ -43,8 +59,13 @@ export function messageLog(t: Translate, label: MessageKey): MessageLog {
     empty.hidden = false;
   });
   return {
-    el: h('div', { class: 'message-box' }, h('div', { class: 'message-head' }, h('h3', { id, text: t(label) }), clear), empty,
-      h('div', { role: 'log', 'aria-labelledby': id }, list)),
+    el: h(
+      'div',
+      { class: 'message-box' },
+      h('div', { class: 'message-head' }, h('h3', { id, text: t(label) }), clear),
+      empty,
+      h('div', { role: 'log', 'aria-labelledby': id }, list),
+    ),
     add(line) {
       empty.hidden = true;
       list.prepend(h('li', { text: line }));
@@ -54,7 +75,10 @@ export function messageLog(t: Translate, label: MessageKey): MessageLog {
 }
 
 /** Messages from one iframe only (the page has several), as log lines. */
-export function listenTo(frame: HTMLIFrameElement, onMessage: (data: Record<string, unknown>, line: string) => void): void {
+export function listenTo(
+  frame: HTMLIFrameElement,
+  onMessage: (data: Record<string, unknown>, line: string) => void,
+): void {
   window.addEventListener('message', (event: MessageEvent<unknown>) => {
     if (event.source !== frame.contentWindow) return;
     const line = messageLine(event.data);
@@ -63,14 +87,20 @@ export function listenTo(frame: HTMLIFrameElement, onMessage: (data: Record<stri
 }
 
 const quoted = (lang: Lang, slide: Slide) => (lang === 'fr' ? `« ${slide.fr} »` : `“${slide.fr}” (${slide.en})`);
-const paramsText = (slide: Slide) => Object.entries(slide.query ?? {}).map(([name, value]) => `${name}=${value}`).join(' · ');
+const paramsText = (slide: Slide) =>
+  Object.entries(slide.query ?? {})
+    .map(([name, value]) => `${name}=${value}`)
+    .join(' · ');
 
 /** One slide: its titles, the page and state in words, Open, the link and the embed code, and its preview. */
 function slideRow(ctx: PageContext<State>, slide: Slide, n: number, previews: IntersectionObserver): HTMLElement {
   const { t, lang } = ctx;
-  const text = h('div', { class: 'slide-text' },
+  const text = h(
+    'div',
+    { class: 'slide-text' },
     h('h3', { class: 'slide-title' }, h('span', { class: 'slide-n', text: `${n}. ` }), quoted(lang, slide)),
-    h('p', { class: 'slide-note', text: slide.note[lang] }));
+    h('p', { class: 'slide-note', text: slide.note[lang] }),
+  );
   if (!slide.page) {
     text.append(h('p', { class: 'slide-page', text: t('lecturer.nothing') }));
     return h('li', { class: 'slide-row slide-empty', 'aria-label': t('lecturer.slideLabel', { n }) }, text);
@@ -82,10 +112,28 @@ function slideRow(ctx: PageContext<State>, slide: Slide, n: number, previews: In
   const embed = () => iframeCode(pageUrl(ctx, id, params, { embed: true, compact: true }), title, 'fluid');
   text.append(
     h('p', { class: 'slide-params', text: t('lecturer.params', { params: paramsText(slide) }) }),
-    h('p', { class: 'slide-actions' },
-      h('a', { href: link(), 'aria-label': t('lecturer.openLabel', { n, page: title }), text: t('lecturer.open', { page: title }) }),
-      h('span', { class: 'copy-pair' }, h('span', { text: t('lecturer.link') }), copyButton(t, link, t('lecturer.linkOf', { n })).el),
-      h('span', { class: 'copy-pair' }, h('span', { text: t('lecturer.embed') }), copyButton(t, embed, t('lecturer.embedOf', { n })).el)));
+    h(
+      'p',
+      { class: 'slide-actions' },
+      h('a', {
+        href: link(),
+        'aria-label': t('lecturer.openLabel', { n, page: title }),
+        text: t('lecturer.open', { page: title }),
+      }),
+      h(
+        'span',
+        { class: 'copy-pair' },
+        h('span', { text: t('lecturer.link') }),
+        copyButton(t, link, t('lecturer.linkOf', { n })).el,
+      ),
+      h(
+        'span',
+        { class: 'copy-pair' },
+        h('span', { text: t('lecturer.embed') }),
+        copyButton(t, embed, t('lecturer.embedOf', { n })).el,
+      ),
+    ),
+  );
   const preview = h('div', { class: 'slide-preview' });
   preview.dataset.src = pageUrl(ctx, id, params, { embed: true, compact: true });
   preview.dataset.title = t('lecturer.preview', { n, page: title });
@@ -98,31 +146,51 @@ function slideRow(ctx: PageContext<State>, slide: Slide, n: number, previews: In
  * keeps only a few of those; a row scrolled away gives its context back.
  */
 function previewObserver(): IntersectionObserver {
-  return new IntersectionObserver((entries) => {
-    for (const { target, isIntersecting } of entries) {
-      const box = target as HTMLElement;
-      if (isIntersecting && !box.firstChild) {
-        // inert: a thumbnail, neither in the tab order nor read out; the Open link is the page to use
-        box.append(h('iframe', { src: box.dataset.src!, title: box.dataset.title!, loading: 'lazy', inert: true, tabindex: -1 }));
-      } else if (!isIntersecting) box.replaceChildren();
-    }
-  }, { rootMargin: '200px 0px' });
+  return new IntersectionObserver(
+    (entries) => {
+      for (const { target, isIntersecting } of entries) {
+        const box = target as HTMLElement;
+        if (isIntersecting && !box.firstChild) {
+          // inert: a thumbnail, neither in the tab order nor read out; the Open link is the page to use
+          box.append(
+            h('iframe', {
+              src: box.dataset.src!,
+              title: box.dataset.title!,
+              loading: 'lazy',
+              inert: true,
+              tabindex: -1,
+            }),
+          );
+        } else if (!isIntersecting) box.replaceChildren();
+      }
+    },
+    { rootMargin: '200px 0px' },
+  );
 }
 
 export function slideMap(ctx: PageContext<State>): HTMLElement {
   const { t } = ctx;
   const previews = previewObserver();
-  return h('section', { class: 'card lecturer-map', id: 'slides', 'aria-labelledby': 'slides-heading' },
+  return h(
+    'section',
+    { class: 'card lecturer-map', id: 'slides', 'aria-labelledby': 'slides-heading' },
     h('h2', { id: 'slides-heading', text: t('lecturer.mapHeading') }),
     h('p', { text: t('lecturer.mapIntro') }),
-    h('ol', { class: 'slide-map' }, ...SLIDES.map((slide, i) => slideRow(ctx, slide, i + 1, previews))));
+    h('ol', { class: 'slide-map' }, ...SLIDES.map((slide, i) => slideRow(ctx, slide, i + 1, previews))),
+  );
 }
 
 /** The protocol in words, a host page to copy, and the demo: buttons that send, a log of what comes back. */
 export function postMessageApi(ctx: PageContext<State>): HTMLElement {
   const { t } = ctx;
-  const src = pageUrl(ctx, 'euler', new URLSearchParams({ conv: 'XYZ', euler: '30,60,20' }), { embed: true, compact: true });
-  const message = (type: string, key: MessageKey) => [h('dt', {}, h('code', { text: type })), h('dd', { text: t(key) })];
+  const src = pageUrl(ctx, 'euler', new URLSearchParams({ conv: 'XYZ', euler: '30,60,20' }), {
+    embed: true,
+    compact: true,
+  });
+  const message = (type: string, key: MessageKey) => [
+    h('dt', {}, h('code', { text: type })),
+    h('dd', { text: t(key) }),
+  ];
   const sample = codeBlock(t, { label: t('lecturer.apiSample') });
   sample.set(hostSample(src));
 
@@ -138,17 +206,29 @@ export function postMessageApi(ctx: PageContext<State>): HTMLElement {
     });
     return button;
   };
-  return h('section', { class: 'card lecturer-api', id: 'api', 'aria-labelledby': 'api-heading' },
+  return h(
+    'section',
+    { class: 'card lecturer-api', id: 'api', 'aria-labelledby': 'api-heading' },
     h('h2', { id: 'api-heading', text: t('lecturer.apiHeading') }),
     h('p', { text: t('lecturer.apiIntro') }),
-    h('dl', { class: 'api-messages' },
+    h(
+      'dl',
+      { class: 'api-messages' },
       ...message('rotations:set-state', 'lecturer.apiSetState'),
       ...message('rotations:state', 'lecturer.apiState'),
       ...message('rotations:resize', 'lecturer.apiResize'),
-      ...message('rotations:error', 'lecturer.apiError')),
+      ...message('rotations:error', 'lecturer.apiError'),
+    ),
     sample.el,
     h('h3', { text: t('lecturer.demoHeading') }),
-    h('p', { class: 'demo-buttons' }, send('lecturer.sendGood', DEMO_MESSAGES.good), send('lecturer.sendPartial', DEMO_MESSAGES.partial), send('lecturer.sendBad', DEMO_MESSAGES.bad)),
+    h(
+      'p',
+      { class: 'demo-buttons' },
+      send('lecturer.sendGood', DEMO_MESSAGES.good),
+      send('lecturer.sendPartial', DEMO_MESSAGES.partial),
+      send('lecturer.sendBad', DEMO_MESSAGES.bad),
+    ),
     sent,
-    h('div', { class: 'demo-pair' }, h('div', { class: 'frame-box' }, frame), log.el));
+    h('div', { class: 'demo-pair' }, h('div', { class: 'frame-box' }, frame), log.el),
+  );
 }

@@ -34,7 +34,15 @@ export interface State {
 export const NEUTRAL_SCALE: Vec3 = [1, 1, 1];
 export const NEUTRAL_SHEAR: Vec3 = [0, 0, 0];
 
-export const DEFAULT_STATE: State = { scale: [2, 0.5, 1], shear: NEUTRAL_SHEAR, m: null, turnDeg: 0, mesh: 'sphere', flip: true, arrows: true };
+export const DEFAULT_STATE: State = {
+  scale: [2, 0.5, 1],
+  shear: NEUTRAL_SHEAR,
+  m: null,
+  turnDeg: 0,
+  mesh: 'sphere',
+  flip: true,
+  arrows: true,
+};
 
 /** Scales, shears and the entries of m stay within this: the scene shows the mesh at its true size up to ~2. */
 export const ENTRY_RANGE = [-10, 10] as const;
@@ -42,7 +50,11 @@ export const TURN_URL_RANGE = [-1e4, 1e4] as const;
 
 /** K: scales on the diagonal, shears above it; so x′ = sx·x + xy·y + xz·z, y′ = sy·y + yz·z, z′ = sz·z. */
 export function buildK(scale: Vec3, shear: Vec3): Mat3 {
-  return mat3.fromRows([[scale[0], shear[0], shear[1]], [0, scale[1], shear[2]], [0, 0, scale[2]]]);
+  return mat3.fromRows([
+    [scale[0], shear[0], shear[1]],
+    [0, scale[1], shear[2]],
+    [0, 0, scale[2]],
+  ]);
 }
 
 /** The linear part before the turn: m when given, else K. */
@@ -57,7 +69,8 @@ export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);
   const [lo, hi] = ENTRY_RANGE;
   const mValues = params.get('m') === null ? null : read.numbers('m', 9, [], lo, hi);
-  const m = mValues && mValues.length === 9 ? mat3.fromRows([0, 1, 2].map((r) => mValues.slice(3 * r, 3 * r + 3))) : null;
+  const m =
+    mValues && mValues.length === 9 ? mat3.fromRows([0, 1, 2].map((r) => mValues.slice(3 * r, 3 * r + 3))) : null;
   // with m given, scale and shear are not in use: neutral unless named
   const scale = read.numbers('scale', 3, m ? NEUTRAL_SCALE : DEFAULT_STATE.scale, lo, hi) as unknown as Vec3;
   const shear = read.numbers('shear', 3, m ? NEUTRAL_SHEAR : DEFAULT_STATE.shear, lo, hi) as unknown as Vec3;
@@ -102,7 +115,11 @@ export const PRESETS = ['stretch', 'shear', 'rotation', 'uniform', 'mirror', 'fl
 export type Preset = (typeof PRESETS)[number];
 
 /** A rotation with short exact entries: R_z(53.13°) R_x(53.13°) (cos 0.6, sin 0.8), so MᵀM = I to the last digit. */
-const ROTATION_ROWS = [[0.6, -0.48, 0.64], [0.8, 0.36, -0.48], [0, 0.8, 0.6]];
+const ROTATION_ROWS = [
+  [0.6, -0.48, 0.64],
+  [0.8, 0.36, -0.48],
+  [0, 0.8, 0.6],
+];
 
 const PRESET_LINEAR: Record<Preset, Pick<State, 'scale' | 'shear' | 'm'>> = {
   stretch: { scale: [2, 0.5, 1], shear: NEUTRAL_SHEAR, m: null },
@@ -119,11 +136,14 @@ export function withPreset(s: State, preset: Preset): State {
 }
 
 export function presetOf(s: State): Preset | null {
-  const same = (a: readonly number[] | null, b: readonly number[] | null) => (a === null || b === null ? a === b : a.every((x, i) => x === b[i]));
-  return PRESETS.find((p) => {
-    const l = PRESET_LINEAR[p];
-    return same(l.m, s.m) && (s.m !== null || (same(l.scale, s.scale) && same(l.shear, s.shear)));
-  }) ?? null;
+  const same = (a: readonly number[] | null, b: readonly number[] | null) =>
+    a === null || b === null ? a === b : a.every((x, i) => x === b[i]);
+  return (
+    PRESETS.find((p) => {
+      const l = PRESET_LINEAR[p];
+      return same(l.m, s.m) && (s.m !== null || (same(l.scale, s.scale) && same(l.shear, s.shear)));
+    }) ?? null
+  );
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -165,7 +185,10 @@ export interface Sample {
   readonly Mp: Vec3;
   readonly Mt: Vec3;
   readonly Mn: Vec3;
-  /** Where p is drawn (k M p, before the lane's offset); M t, M n and N n (or C n) with M and N (or C) over their largest |entry|: the directions, never under- or overflowed. */
+  /**
+   * Where p is drawn (k M p, before the lane's offset); M t, M n and N n (or C n) with M and N (or C) over their
+   * largest |entry|: the directions, never under- or overflowed.
+   */
   readonly Nn: Vec3;
   /** t′ = M t with M itself (not over its largest entry): the numbers the derivation prints. */
   readonly tPrime: Vec3;
@@ -179,7 +202,8 @@ export interface Sample {
 }
 
 /** What the special-cases card says about this M (one sentence, chosen by the predicates of CLAIMS). */
-export type CaseHere = 'singular' | 'rotation' | 'orthogonalMirror' | 'uniform' | 'eigenCube' | 'eigen' | 'nearlyEigen' | 'general';
+export type CaseHere =
+  'singular' | 'rotation' | 'orthogonalMirror' | 'uniform' | 'eigenCube' | 'eigen' | 'nearlyEigen' | 'general';
 
 export interface Derived {
   readonly mesh: MeshData;
@@ -206,29 +230,56 @@ export interface Derived {
   /** Vertices where M n or N n vanishes (a singular M): left out of the largest error. */
   readonly vanished: number;
   readonly samples: readonly Sample[];
-  /** The scene: both lanes draw k·M (k fits a large or a tiny M into the view), moved by ∓offset along the screen's right. */
-  readonly layout: { readonly k: number; readonly offset: Vec3; readonly halfHeight: number; readonly halfWidth: number; readonly box: { readonly min: Vec3; readonly max: Vec3 } };
-  /** The right lane's uModel (4×4, row by row), its (uModel⁻¹)ᵀ (null when singular) and w of (uModel⁻¹)ᵀ (n, 0) at sample 1. */
+  /**
+   * The scene: both lanes draw k·M (k fits a large or a tiny M into the view), moved by ∓offset along the screen's
+   * right.
+   */
+  readonly layout: {
+    readonly k: number;
+    readonly offset: Vec3;
+    readonly halfHeight: number;
+    readonly halfWidth: number;
+    readonly box: { readonly min: Vec3; readonly max: Vec3 };
+  };
+  /**
+   * The right lane's uModel (4×4, row by row), its (uModel⁻¹)ᵀ (null when singular) and w of (uModel⁻¹)ᵀ (n, 0) at
+   * sample 1.
+   */
   /** What both lanes draw: k · M, computed without under- or overflow. */
   readonly drawn: Mat3;
-  /** The lanes' normal matrices as the shader gets them: M and N (or C), each over its largest |entry| (the same directions). */
+  /**
+   * The lanes' normal matrices as the shader gets them: M and N (or C), each over its largest |entry| (the same
+   * directions).
+   */
   readonly laneNormals: { readonly wrong: Mat3; readonly right: Mat3 };
   readonly model4: Mat4;
   readonly model4NormalT: Mat4 | null;
   readonly w: number | null;
-  /** Singular M of rank 2: the unit normal of the plane it flattens onto (C's columns lie along it); null otherwise or when C = 0. */
+  /**
+   * Singular M of rank 2: the unit normal of the plane it flattens onto (C's columns lie along it); null otherwise or
+   * when C = 0.
+   */
   readonly plane: Vec3 | null;
   /** What the page may claim, decided from the numbers (the predicates of CLAIMS). */
   readonly claims: {
-    /** M invertible: (M n)·(N n) = nᵀ Mᵀ (M⁻¹)ᵀ n = n · n > 0, under 90° (det < 0 too). Singular: (M n)·(C n) = det(M) n · n = 0, exactly 90°. */
+    /**
+     * M invertible: (M n)·(N n) = nᵀ Mᵀ (M⁻¹)ᵀ n = n · n > 0, under 90° (det < 0 too). Singular: (M n)·(C n) = det(M) n
+     * · n = 0, exactly 90°.
+     */
     readonly wrongVsRight: 'under90' | 'exactly90';
-    /** Under 90°: the decimals that show the largest error below 90° (null: none up to MAX_BOUND_DIGITS, "< 90°" is shown). */
+    /**
+     * Under 90°: the decimals that show the largest error below 90° (null: none up to MAX_BOUND_DIGITS, "< 90°" is
+     * shown).
+     */
     readonly maxErrorDigits: number | null;
     /** At arrow 1, |cos(M n, M t)| < ZERO_COS (shown 0.0000): M n is normal there (n is an eigenvector of Mᵀ M). */
     readonly wrongNormalAtFirst: boolean;
     /** The largest error is below NO_ERROR_DEG (shown 0.00°). */
     readonly noVisibleError: boolean;
-    /** Every normal of the mesh is an eigenvector of Mᵀ M (M as shown, the turn included), to EIGEN_TOLERANCE: M n ∥ N n everywhere. */
+    /**
+     * Every normal of the mesh is an eigenvector of Mᵀ M (M as shown, the turn included), to EIGEN_TOLERANCE: M n ∥ N n
+     * everywhere.
+     */
     readonly eigenNormals: boolean;
     /** The special case this M is. */
     readonly caseHere: CaseHere;
@@ -243,24 +294,34 @@ export interface Derived {
 
 /** How many arrows each lane shows. */
 export const SAMPLE_COUNT = 5;
-/** The transformed mesh is drawn at its size up to this radius, scaled down beyond (normals do not change under a uniform scale). */
+/**
+ * The transformed mesh is drawn at its size up to this radius, scaled down beyond (normals do not change under a
+ * uniform scale).
+ */
 const FIT_RADIUS = 2.2;
 /** Room between the two lanes (the arrows stick out of the mesh). */
 const LANE_GAP = 0.7;
 
-/** The tangent ⟂ n where the wrong normal M n is furthest from perpendicular to M t (36 directions of the tangent plane). */
+/**
+ * The tangent ⟂ n where the wrong normal M n is furthest from perpendicular to M t (36 directions of the tangent
+ * plane).
+ */
 function worstTangent(M: Mat3, n: Vec3, zero: number): Vec3 {
   // a tangent M sends to (nearly) 0 has no direction: it is not a candidate (a flattening M)
   const cosine = (a: Vec3, b: Vec3) => (vec3.length(b) > zero ? unitDot(a, b) : NaN);
   const e1 = vec3.normalize(vec3.anyPerpendicular(n));
   const e2 = vec3.cross(n, e1);
   const Mn = mat3.transformVector(M, n);
-  let best = e1, worst = -1;
+  let best = e1,
+    worst = -1;
   for (let i = 0; i < 36; i++) {
     const a = (i * Math.PI) / 36;
     const t = vec3.add(vec3.scale(e1, Math.cos(a)), vec3.scale(e2, Math.sin(a)));
     const c = Math.abs(cosine(Mn, mat3.transformVector(M, t)));
-    if (c > worst + 1e-12) { worst = c; best = t; }
+    if (c > worst + 1e-12) {
+      worst = c;
+      best = t;
+    }
   }
   // the sign that makes the angle between M n and M t at most 90°: its distance from 90° is the lie
   return cosine(Mn, mat3.transformVector(M, best)) < 0 ? vec3.scale(best, -1) : best;
@@ -283,11 +344,15 @@ function pickSamples(Mp: readonly Vec3[], Nn: readonly Vec3[], zero: number): nu
   const nearest = candidates.map((i) => vec3.length(vec3.sub(Mp[i]!, Mp[first]!)));
   while (chosen.length < Math.min(SAMPLE_COUNT, candidates.length)) {
     let at = 0;
-    nearest.forEach((d, j) => { if (d > nearest[at]! + 1e-12) at = j; });
+    nearest.forEach((d, j) => {
+      if (d > nearest[at]! + 1e-12) at = j;
+    });
     if (!(nearest[at]! > 1e-9)) break; // the rest coincide with those chosen (a flattened or zero M)
     const pick = candidates[at]!;
     chosen.push(pick);
-    candidates.forEach((i, j) => { nearest[j] = Math.min(nearest[j]!, vec3.length(vec3.sub(Mp[i]!, Mp[pick]!))); });
+    candidates.forEach((i, j) => {
+      nearest[j] = Math.min(nearest[j]!, vec3.length(vec3.sub(Mp[i]!, Mp[pick]!)));
+    });
   }
   return chosen;
 }
@@ -298,11 +363,24 @@ const transposeTimes = (a: Mat3, b: Mat3) => mat3.multiply(mat3.transpose(a), b)
 function similarityOf(MtM: Mat3): number | null {
   const c = (MtM[0]! + MtM[4]! + MtM[8]!) / 3;
   if (!(c > 0)) return null;
-  return maxAbsDiff(MtM, mat3.fromRows([[c, 0, 0], [0, c, 0], [0, 0, c]])) <= SIMILAR_TOLERANCE * c ? c : null;
+  return maxAbsDiff(
+    MtM,
+    mat3.fromRows([
+      [c, 0, 0],
+      [0, c, 0],
+      [0, 0, c],
+    ]),
+  ) <=
+    SIMILAR_TOLERANCE * c
+    ? c
+    : null;
 }
 
 /** The largest |entry| (0 for the zero matrix). */
-/** m over its largest |entry|: the same directions (a positive factor), entries within ±1, so nothing under- or overflows. */
+/**
+ * m over its largest |entry|: the same directions (a positive factor), entries within ±1, so nothing under- or
+ * overflows.
+ */
 const unitScaled = (m: Mat3): Mat3 => {
   const s = maxAbs(m);
   return s > 0 ? mat3.fromRows(mat3.toRows(m).map((r) => r.map((x) => x / s))) : m;
@@ -312,11 +390,15 @@ const unitScaled = (m: Mat3): Mat3 => {
 export const ZERO_COS = 5e-5;
 /** An angle below this shows as 0.00°: no error is claimed. */
 export const NO_ERROR_DEG = 0.005;
-/** Mᵀ M = c I when its largest distance from c I is at most this times c (rounding of a product of unit-sized entries). */
+/**
+ * Mᵀ M = c I when its largest distance from c I is at most this times c (rounding of a product of unit-sized entries).
+ */
 export const SIMILAR_TOLERANCE = 1e-12;
 /** A similarity with |c − 1| ≤ this is orthogonal: a rotation, or a rotation and a mirror. */
 export const ORTHOGONAL_TOLERANCE = 1e-12;
-/** n is an eigenvector of Mᵀ M when |Mᵀ M n × n| ≤ this · |Mᵀ M n| (n unit; M over its largest entry): rounding only. */
+/**
+ * n is an eigenvector of Mᵀ M when |Mᵀ M n × n| ≤ this · |Mᵀ M n| (n unit; M over its largest entry): rounding only.
+ */
 export const EIGEN_TOLERANCE = 1e-9;
 /** The most decimals a bounded angle is shown with; beyond, "< 90°" is written (an angle within 10⁻⁶° of 90°). */
 export const MAX_BOUND_DIGITS = 6;
@@ -331,7 +413,11 @@ export const ANGLE_DIGITS = 2;
 export function digitsBelow(deg: number, boundDeg: number, min: number): number | null {
   if (!(deg < boundDeg)) return deg > boundDeg || Number.isNaN(deg) ? min : null;
   for (let d = min; d <= MAX_BOUND_DIGITS; d++) {
-    if (Number(deg.toFixed(d)) < boundDeg && Number(((deg * Math.PI) / 180).toFixed(d + 2)) < (boundDeg * Math.PI) / 180) return d;
+    if (
+      Number(deg.toFixed(d)) < boundDeg &&
+      Number(((deg * Math.PI) / 180).toFixed(d + 2)) < (boundDeg * Math.PI) / 180
+    )
+      return d;
   }
   return null;
 }
@@ -343,7 +429,10 @@ function normalsAreEigenvectors(A: Mat3, normals: readonly Vec3[]): boolean {
     return vec3.length(vec3.cross(An, n)) <= EIGEN_TOLERANCE * vec3.length(An);
   });
 }
-/** A mesh drawn smaller than this radius is scaled up to it (a tiny M: 1e−300 I is a uniform scale, the normals do not change). */
+/**
+ * A mesh drawn smaller than this radius is scaled up to it (a tiny M: 1e−300 I is a uniform scale, the normals do not
+ * change).
+ */
 const MIN_RADIUS = 0.5;
 
 const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
@@ -370,7 +459,14 @@ const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
   // drawn = kUnit · unitM = k · M: fitted into the view, larger than MIN_RADIUS and smaller than FIT_RADIUS
   const radius = Math.max(...mesh.positions.map((p) => vec3.length(mat3.transformVector(unitM, p))));
   const trueRadius = radius * scaleM; // may over- or underflow: it is only compared
-  const kUnit = trueRadius > FIT_RADIUS ? FIT_RADIUS / radius : radius > 0 && trueRadius < MIN_RADIUS ? MIN_RADIUS / radius : radius > 0 ? scaleM : 1;
+  const kUnit =
+    trueRadius > FIT_RADIUS
+      ? FIT_RADIUS / radius
+      : radius > 0 && trueRadius < MIN_RADIUS
+        ? MIN_RADIUS / radius
+        : radius > 0
+          ? scaleM
+          : 1;
   const k = scaleM > 0 ? kUnit / scaleM : 1;
   const drawn = mat3.fromRows(mat3.toRows(unitM).map((r) => r.map((x) => kUnit * x)));
   const Mp = mesh.positions.map((p) => mat3.transformVector(drawn, p));
@@ -393,33 +489,58 @@ const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
     const n = mesh.normals[i]!;
     const t = worstTangent(unitM, n, zero);
     const Mt = mat3.transformVector(unitM, t);
-    const pair = (nPrime: Vec3) => vec3.length(nPrime) > zero && vec3.length(Mt) > zero
-      ? { dot: unitDot(nPrime, Mt), angleDeg: angleDeg(nPrime, Mt) }
-      : { dot: NaN, angleDeg: NaN };
+    const pair = (nPrime: Vec3) =>
+      vec3.length(nPrime) > zero && vec3.length(Mt) > zero
+        ? { dot: unitDot(nPrime, Mt), angleDeg: angleDeg(nPrime, Mt) }
+        : { dot: NaN, angleDeg: NaN };
     const wrong = pair(Mn[i]!);
     const wrongPerpendicular = Math.abs(wrong.dot) < ZERO_COS;
     return {
-      index: i, p: mesh.positions[i]!, n, t, Mp: Mp[i]!, Mt, Mn: Mn[i]!, Nn: Nn[i]!, tPrime: mat3.transformVector(M, t), wrong, right: pair(Nn[i]!),
-      wrongPerpendicular, wrongDigits: wrongPerpendicular ? ANGLE_DIGITS : digitsBelow(wrong.angleDeg, 90, ANGLE_DIGITS),
+      index: i,
+      p: mesh.positions[i]!,
+      n,
+      t,
+      Mp: Mp[i]!,
+      Mt,
+      Mn: Mn[i]!,
+      Nn: Nn[i]!,
+      tPrime: mat3.transformVector(M, t),
+      wrong,
+      right: pair(Nn[i]!),
+      wrongPerpendicular,
+      wrongDigits: wrongPerpendicular ? ANGLE_DIGITS : digitsBelow(wrong.angleDeg, 90, ANGLE_DIGITS),
     };
   });
 
   const halfWidth = Math.max(...Mp.map((p) => Math.abs(vec3.dot(p, SCREEN_RIGHT))));
   const halfHeight = Math.max(...Mp.map((p) => Math.abs(vec3.dot(p, SCREEN_UP))));
   const offset = vec3.scale(SCREEN_RIGHT, Math.max(halfWidth, 0.6) + LANE_GAP / 2);
-  const box = { min: [0, 1, 2].map((i) => Math.min(...Mp.map((p) => p[i]!))) as unknown as Vec3, max: [0, 1, 2].map((i) => Math.max(...Mp.map((p) => p[i]!))) as unknown as Vec3 };
+  const box = {
+    min: [0, 1, 2].map((i) => Math.min(...Mp.map((p) => p[i]!))) as unknown as Vec3,
+    max: [0, 1, 2].map((i) => Math.max(...Mp.map((p) => p[i]!))) as unknown as Vec3,
+  };
   const model4 = mat4.compose(offset, drawn);
   // (uModel⁻¹)ᵀ = [A⁻ᵀ 0; −(A⁻¹t)ᵀ 1] with A = k M, A⁻ᵀ = N / k: from N, no 4×4 inverse to fail; null when
   // its entries overflow (an M whose rows are 10³⁰⁰ apart: A⁻ᵀ has no floating-point value)
   let model4NormalT: Mat4 | null = null;
   if (N) {
     const AinvT = mat3.toRows(N).map((r) => r.map((x) => x / k));
-    const last = [0, 1, 2].map((c) => -(AinvT[0]![c]! * offset[0] + AinvT[1]![c]! * offset[1] + AinvT[2]![c]! * offset[2]));
-    const rows = [[...AinvT[0]!, 0], [...AinvT[1]!, 0], [...AinvT[2]!, 0], [...last, 1]];
+    const last = [0, 1, 2].map(
+      (c) => -(AinvT[0]![c]! * offset[0] + AinvT[1]![c]! * offset[1] + AinvT[2]![c]! * offset[2]),
+    );
+    const rows = [
+      [...AinvT[0]!, 0],
+      [...AinvT[1]!, 0],
+      [...AinvT[2]!, 0],
+      [...last, 1],
+    ];
     if (rows.flat().every(Number.isFinite)) model4NormalT = mat4.fromRows(rows);
   }
   const first = samples[0];
-  const w = model4NormalT && first ? model4NormalT[12]! * first.n[0] + model4NormalT[13]! * first.n[1] + model4NormalT[14]! * first.n[2] : null;
+  const w =
+    model4NormalT && first
+      ? model4NormalT[12]! * first.n[0] + model4NormalT[13]! * first.n[1] + model4NormalT[14]! * first.n[2]
+      : null;
 
   const unitC = mat3.cofactor(unitM);
   const columns = [0, 1, 2].map((c): Vec3 => [unitC[c]!, unitC[3 + c]!, unitC[6 + c]!]);
@@ -431,25 +552,50 @@ const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
   const similarity = similarUnit === null ? null : similarUnit * scaleM * scaleM;
   const largest = maxError as Derived['maxError']; // assigned in the forEach: TypeScript still sees null
   const noVisibleError = largest !== null && largest.deg < NO_ERROR_DEG;
-  // eigenvectors of Mᵀ M make M n ∥ N n: only a mesh with no visible error can have them (and only then is it worth the loop)
-  const eigenNormals = N !== null && similarUnit === null && noVisibleError && normalsAreEigenvectors(unitMtM, mesh.normals);
-  const caseHere: CaseHere = kind === 'singular' ? 'singular'
-    : similarity !== null && Math.abs(similarity - 1) <= ORTHOGONAL_TOLERANCE ? (det > 0 ? 'rotation' : 'orthogonalMirror')
-    : similarity !== null ? 'uniform'
-    : eigenNormals ? (meshId === 'cube' ? 'eigenCube' : 'eigen')
-    : noVisibleError ? 'nearlyEigen'
-    : 'general';
+  // eigenvectors of Mᵀ M make M n ∥ N n: only a mesh with no visible error can have them (and only then is it worth the
+  // loop)
+  const eigenNormals =
+    N !== null && similarUnit === null && noVisibleError && normalsAreEigenvectors(unitMtM, mesh.normals);
+  const caseHere: CaseHere =
+    kind === 'singular'
+      ? 'singular'
+      : similarity !== null && Math.abs(similarity - 1) <= ORTHOGONAL_TOLERANCE
+        ? det > 0
+          ? 'rotation'
+          : 'orthogonalMirror'
+        : similarity !== null
+          ? 'uniform'
+          : eigenNormals
+            ? meshId === 'cube'
+              ? 'eigenCube'
+              : 'eigen'
+            : noVisibleError
+              ? 'nearlyEigen'
+              : 'general';
   const wrongNormalAtFirst = !!first && first.wrongPerpendicular;
   return {
-    mesh, M, det, kind, N, C, rightNormal, plane,
-    NtM: transposeTimes(rightNormal, M), MtM,
+    mesh,
+    M,
+    det,
+    kind,
+    N,
+    C,
+    rightNormal,
+    plane,
+    NtM: transposeTimes(rightNormal, M),
+    MtM,
     similarity,
     uniformScale: similarUnit === null ? null : Math.sqrt(similarUnit) * scaleM,
     nMinusM: N ? maxAbsDiff(N, M) : null,
-    maxError, vanished, samples,
+    maxError,
+    vanished,
+    samples,
     layout: { k, offset, halfHeight, halfWidth, box },
-    drawn, laneNormals: { wrong: unitM, right: unitRight },
-    model4, model4NormalT, w,
+    drawn,
+    laneNormals: { wrong: unitM, right: unitRight },
+    model4,
+    model4NormalT,
+    w,
     claims: {
       wrongVsRight: N ? 'under90' : 'exactly90',
       maxErrorDigits: largest && N ? digitsBelow(largest.deg, 90, ANGLE_DIGITS) : ANGLE_DIGITS,
@@ -474,34 +620,90 @@ export function derive(s: State): Derived {
  * three.js and the test's own lines in tests/unit/claims-normals.test.ts.
  */
 export const CLAIMS = claims([
-  { predicate: 'claims.wrongVsRight', messages: ['normals.neverPast90', 'normals.exactly90'],
-    tolerance: 'M singular when mat3.normalMatrix refuses it: |det M| ≤ 10⁻¹⁴ × the product of its rows’ lengths (scale-free); then the cofactor matrix, and exactly 90°' },
-  { predicate: 'claims.maxErrorDigits', messages: ['normals.maxError', 'normals.hereGeneral', 'normals.neverPast90'],
-    tolerance: 'under 90°, the largest error is shown with the fewest decimals (2…6) that read strictly below 90° in ° and in rad (89.998° as 89.998°); none: “< 90.00°”' },
-  { predicate: 'samples[i].wrongPerpendicular, samples[i].wrongDigits', messages: ['normals.tableCaption'],
-    tolerance: '|cos(M n, M t)| < ZERO_COS = 5·10⁻⁵ (shown 0.0000) is perpendicular; otherwise ∠ by M is shown with the decimals that keep it below 90°' },
-  { predicate: 'claims.wrongNote', messages: ['normals.wrongNoteSimilar', 'normals.wrongNoteHere', 'normals.wrongNote'],
-    tolerance: 'similar: ‖Mᵀ M − c I‖max ≤ SIMILAR_TOLERANCE = 10⁻¹² c (M over its largest entry); normal at arrow 1: |cos(M n, M t)| < ZERO_COS = 5·10⁻⁵' },
-  { predicate: 'claims.caseHere', messages: ['normals.hereSingular', 'normals.hereRotation', 'normals.hereOrthogonalMirror', 'normals.hereUniform', 'normals.hereGeneralNoError', 'normals.hereEigen', 'normals.hereNearlyEigen', 'normals.hereGeneral'],
-    tolerance: 'orthogonal: similar with |c − 1| ≤ ORTHOGONAL_TOLERANCE = 10⁻¹², rotation if det > 0; eigen: |Mᵀ M n × n| ≤ EIGEN_TOLERANCE = 10⁻⁹ |Mᵀ M n| for every normal n of the mesh (the cube’s clause only on the cube); nearly: largest error < NO_ERROR_DEG = 0.005°' },
-  { predicate: 'claims.drawnScaled', messages: ['normals.drawnAt'], tolerance: 'k ≠ 1 exactly (k = 1 whenever M’s mesh fits between radii 0.5 and 2.2)' },
-  { predicate: 'kind', messages: ['normals.stageSingular', 'normals.stageMirror', 'normals.stageMirrorUnfixed', 'normals.mirrorNow', 'normals.mirrorNot', 'normals.mirrorSingular'],
-    tolerance: 'singular as claims.wrongVsRight; mirror: det M < 0, no tolerance (an invertible M has det ≠ 0)' },
-  { predicate: 'claims.flattened', messages: ['normals.singularNow', 'normals.singularRank1', 'normals.singularNot'],
-    tolerance: 'rank 2 when a column of the cofactor matrix of M over its largest entry is longer than VANISHES = 10⁻¹²; rank ≤ 1 otherwise' },
-  { predicate: 'maxError', messages: ['normals.maxErrorNone'], tolerance: 'no vertex whose M n and N n (or C n) are both longer than VANISHES = 10⁻¹² (singular M; 0 for an invertible one)' },
+  {
+    predicate: 'claims.wrongVsRight',
+    messages: ['normals.neverPast90', 'normals.exactly90'],
+    tolerance:
+      'M singular when mat3.normalMatrix refuses it: |det M| ≤ 10⁻¹⁴ × the product of its rows’ lengths (scale-free); then the cofactor matrix, and exactly 90°',
+  },
+  {
+    predicate: 'claims.maxErrorDigits',
+    messages: ['normals.maxError', 'normals.hereGeneral', 'normals.neverPast90'],
+    tolerance:
+      'under 90°, the largest error is shown with the fewest decimals (2…6) that read strictly below 90° in ° and in rad (89.998° as 89.998°); none: “< 90.00°”',
+  },
+  {
+    predicate: 'samples[i].wrongPerpendicular, samples[i].wrongDigits',
+    messages: ['normals.tableCaption'],
+    tolerance:
+      '|cos(M n, M t)| < ZERO_COS = 5·10⁻⁵ (shown 0.0000) is perpendicular; otherwise ∠ by M is shown with the decimals that keep it below 90°',
+  },
+  {
+    predicate: 'claims.wrongNote',
+    messages: ['normals.wrongNoteSimilar', 'normals.wrongNoteHere', 'normals.wrongNote'],
+    tolerance:
+      'similar: ‖Mᵀ M − c I‖max ≤ SIMILAR_TOLERANCE = 10⁻¹² c (M over its largest entry); normal at arrow 1: |cos(M n, M t)| < ZERO_COS = 5·10⁻⁵',
+  },
+  {
+    predicate: 'claims.caseHere',
+    messages: [
+      'normals.hereSingular',
+      'normals.hereRotation',
+      'normals.hereOrthogonalMirror',
+      'normals.hereUniform',
+      'normals.hereGeneralNoError',
+      'normals.hereEigen',
+      'normals.hereNearlyEigen',
+      'normals.hereGeneral',
+    ],
+    tolerance:
+      'orthogonal: similar with |c − 1| ≤ ORTHOGONAL_TOLERANCE = 10⁻¹², rotation if det > 0; eigen: |Mᵀ M n × n| ≤ EIGEN_TOLERANCE = 10⁻⁹ |Mᵀ M n| for every normal n of the mesh (the cube’s clause only on the cube); nearly: largest error < NO_ERROR_DEG = 0.005°',
+  },
+  {
+    predicate: 'claims.drawnScaled',
+    messages: ['normals.drawnAt'],
+    tolerance: 'k ≠ 1 exactly (k = 1 whenever M’s mesh fits between radii 0.5 and 2.2)',
+  },
+  {
+    predicate: 'kind',
+    messages: [
+      'normals.stageSingular',
+      'normals.stageMirror',
+      'normals.stageMirrorUnfixed',
+      'normals.mirrorNow',
+      'normals.mirrorNot',
+      'normals.mirrorSingular',
+    ],
+    tolerance: 'singular as claims.wrongVsRight; mirror: det M < 0, no tolerance (an invertible M has det ≠ 0)',
+  },
+  {
+    predicate: 'claims.flattened',
+    messages: ['normals.singularNow', 'normals.singularRank1', 'normals.singularNot'],
+    tolerance:
+      'rank 2 when a column of the cofactor matrix of M over its largest entry is longer than VANISHES = 10⁻¹²; rank ≤ 1 otherwise',
+  },
+  {
+    predicate: 'maxError',
+    messages: ['normals.maxErrorNone'],
+    tolerance:
+      'no vertex whose M n and N n (or C n) are both longer than VANISHES = 10⁻¹² (singular M; 0 for an invertible one)',
+  },
 ]);
 
 // ---------------------------------------------------------------------------------------------
 // What the shader and the libraries take
 
-/** A 3×3 (row by row) as GLSL and WebGL take it: column by column (uniformMatrix3fv, mat3(…), three.js Matrix3.elements). */
+/**
+ * A 3×3 (row by row) as GLSL and WebGL take it: column by column (uniformMatrix3fv, mat3(…), three.js
+ * Matrix3.elements).
+ */
 export function glslMat3(m: Mat3): number[] {
   return [0, 1, 2].flatMap((c) => [m[c]!, m[3 + c]!, m[6 + c]!]);
 }
 
 /** The lecture's GLSL. */
-export const GLSL_LECTURE = 'mat4 normalTransform = transpose(inverse(Model));\nvec4 normal = normalTransform * vec4(vertex_normal, 0.0);';
+export const GLSL_LECTURE =
+  'mat4 normalTransform = transpose(inverse(Model));\nvec4 normal = normalTransform * vec4(vertex_normal, 0.0);';
 /** What to write instead of the lecture's GLSL (a mat3, .xyz kept, normalized), its comments in the page's language. */
 export function glslFixed(lang: Lang): string {
   const once = lang === 'fr' ? 'calculée une fois par objet, sur le CPU :' : 'computed once per draw, on the CPU:';
@@ -510,11 +712,15 @@ export function glslFixed(lang: Lang): string {
 
 /** The uniform of the right lane for this M: the numbers the page hands to the shader (GLSL mat3, column by column). */
 export function uniformSnippet(d: Derived, lang: Lang): string {
-  const comment = lang === 'fr' ? 'uNormalMatrix pour cette M, écrite en GLSL' : 'uNormalMatrix for this M, as GLSL writes it';
+  const comment =
+    lang === 'fr' ? 'uNormalMatrix pour cette M, écrite en GLSL' : 'uNormalMatrix for this M, as GLSL writes it';
   return `// ${comment}\n${formatMatrix(mat3.toRows(d.rightNormal), 'glsl', 'en')}`;
 }
 
-/** three.js: getNormalMatrix of the model matrix, and the Matrix3 it gives for this M (null when singular: three.js gives zeros). */
+/**
+ * three.js: getNormalMatrix of the model matrix, and the Matrix3 it gives for this M (null when singular: three.js
+ * gives zeros).
+ */
 export function threeSnippet(d: Derived, lang: Lang): string {
   const call = 'const normalMatrix = new THREE.Matrix3()\n  .getNormalMatrix(mesh.matrixWorld);';
   if (!d.N) {

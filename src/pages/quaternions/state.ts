@@ -31,7 +31,8 @@ const DEG = Math.PI / 180;
 export const COMPONENT_LIMIT = 1e6;
 /**
  * ‖q‖ is said to be 1 when it reads 1 at the significant digits the page shows it with (7): 1 + 4.9 × 10⁻⁷
- * reads 1.000000, 1 − 6 × 10⁻⁸ reads 0.9999999. A unit quaternion typed with 7 digits, (0, 0, 0.7071068, 0.7071068), is unit.
+ * reads 1.000000, 1 − 6 × 10⁻⁸ reads 0.9999999. A unit quaternion typed with 7 digits, (0, 0, 0.7071068, 0.7071068), is
+ * unit.
  */
 export const NORM_DIGITS = 7;
 const readsOne = (norm: number) => Number(norm.toPrecision(NORM_DIGITS)) === 1;
@@ -43,8 +44,11 @@ const asInUrl = <T extends readonly number[]>(values: T): T => values.map((x) =>
 const DEFAULT_Q1: Quat = asInUrl(quat.fromAxisAngle([0, 0, 1], 90 * DEG));
 const DEFAULT_Q2: Quat = asInUrl(quat.fromAxisAngle([1, 0, 0], 90 * DEG));
 export const DEFAULT_STATE: State = {
-  q1: DEFAULT_Q1, q2: DEFAULT_Q2, v: [1, 0, 0.5],
-  axis1: axisOf(DEFAULT_Q1, [0, 0, 1]), axis2: axisOf(DEFAULT_Q2, [0, 0, 1]),
+  q1: DEFAULT_Q1,
+  q2: DEFAULT_Q2,
+  v: [1, 0, 0.5],
+  axis1: axisOf(DEFAULT_Q1, [0, 0, 1]),
+  axis2: axisOf(DEFAULT_Q2, [0, 0, 1]),
 };
 
 export function parse(params: URLSearchParams): Parsed<State> {
@@ -58,7 +62,10 @@ export function parse(params: URLSearchParams): Parsed<State> {
   const q1 = quaternion('q1', DEFAULT_STATE.q1);
   const q2 = quaternion('q2', DEFAULT_STATE.q2);
   const v = asInUrl(read.numbers('v', 3, DEFAULT_STATE.v, -COMPONENT_LIMIT, COMPONENT_LIMIT) as unknown as Vec3);
-  return { state: { q1, q2, v, axis1: axisOf(q1, DEFAULT_STATE.axis1), axis2: axisOf(q2, DEFAULT_STATE.axis2) }, ignored: read.ignored };
+  return {
+    state: { q1, q2, v, axis1: axisOf(q1, DEFAULT_STATE.axis1), axis2: axisOf(q2, DEFAULT_STATE.axis2) },
+    ignored: read.ignored,
+  };
 }
 
 export function serialize(state: State): URLSearchParams {
@@ -72,8 +79,10 @@ export function serialize(state: State): URLSearchParams {
 /** A set-state message keeps what it does not name (q2 alone leaves q1, its axis and v as they are). */
 export function follow(current: State, next: State, named: ReadonlySet<string>): State {
   return {
-    q1: named.has('q1') ? next.q1 : current.q1, axis1: named.has('q1') ? next.axis1 : current.axis1,
-    q2: named.has('q2') ? next.q2 : current.q2, axis2: named.has('q2') ? next.axis2 : current.axis2,
+    q1: named.has('q1') ? next.q1 : current.q1,
+    axis1: named.has('q1') ? next.axis1 : current.axis1,
+    q2: named.has('q2') ? next.q2 : current.q2,
+    axis2: named.has('q2') ? next.axis2 : current.axis2,
     v: named.has('v') ? next.v : current.v,
   };
 }
@@ -88,7 +97,9 @@ export function withQuat(state: State, which: Which, typed: Quat): State | Refus
   if (tooLarge(typed)) return 'tooLarge';
   const q = asInUrl(typed);
   if (!(quat.norm(q) > 0)) return 'zero';
-  return which === 1 ? { ...state, q1: q, axis1: axisOf(q, state.axis1) } : { ...state, q2: q, axis2: axisOf(q, state.axis2) };
+  return which === 1
+    ? { ...state, q1: q, axis1: axisOf(q, state.axis1) }
+    : { ...state, q2: q, axis2: axisOf(q, state.axis2) };
 }
 
 /**
@@ -109,7 +120,11 @@ const NOISE = 1e-15;
 
 /** A θ slider: the unit quaternion of θ about the slider's axis (180° is exactly (n, 0)). */
 export function withAngle(state: State, which: Which, deg: number): State {
-  const q = asInUrl(quat.fromAxisAngle(which === 1 ? state.axis1 : state.axis2, deg * DEG).map((x) => (Math.abs(x) < NOISE ? 0 : x)) as unknown as Quat);
+  const q = asInUrl(
+    quat
+      .fromAxisAngle(which === 1 ? state.axis1 : state.axis2, deg * DEG)
+      .map((x) => (Math.abs(x) < NOISE ? 0 : x)) as unknown as Quat,
+  );
   return which === 1 ? { ...state, q1: q } : { ...state, q2: q };
 }
 
@@ -138,14 +153,18 @@ export function unitProduct(a: Unit, b: Unit): { readonly sign: 1 | -1; readonly
 
 // ---- quaternion → matrix → quaternion ----
 
-
 /**
  * The component quat.fromMat3 takes its square root for: the largest of 4w² = 1 + tr, 4x² = 1 + M_xx − M_yy − M_zz,
  * 4y², 4z² (ties as it breaks them), so that it never divides by a small number.
  */
 function appBranch(m: Mat3): 'w' | 'x' | 'y' | 'z' {
-  const xx = m[0]!, yy = m[4]!, zz = m[8]!;
-  const w4 = xx + yy + zz, x4 = xx - yy - zz, y4 = yy - xx - zz, z4 = zz - xx - yy;
+  const xx = m[0]!,
+    yy = m[4]!,
+    zz = m[8]!;
+  const w4 = xx + yy + zz,
+    x4 = xx - yy - zz,
+    y4 = yy - xx - zz,
+    z4 = zz - xx - yy;
   if (w4 >= x4 && w4 >= y4 && w4 >= z4) return 'w';
   if (x4 >= y4 && x4 >= z4) return 'x';
   return y4 >= z4 ? 'y' : 'z';
@@ -160,7 +179,10 @@ function rotationError(a: Quat, b: Quat): number {
 /** A double's relative rounding, 2⁻⁵³: an error of 10ᵏ times this has lost about k of the 16 digits. */
 const ROUNDING = Number.EPSILON / 2;
 
-/** About how many of the 16 significant digits an error of a unit-sized result has lost (all 16 when it is not a number). */
+/**
+ * About how many of the 16 significant digits an error of a unit-sized result has lost (all 16 when it is not a
+ * number).
+ */
 export function digitsLost(error: number): number {
   if (!Number.isFinite(error)) return 16;
   return error <= ROUNDING ? 0 : Math.min(16, Math.round(Math.log10(error / ROUNDING)));
@@ -170,10 +192,14 @@ export function digitsLost(error: number): number {
 
 /**
  * s₁ × s₂ = 0 (q₁q₂ = q₂q₁) when ‖s₁ × s₂‖ ≤ this × ‖s₁‖ ‖s₂‖: normalizing q rounds each component by
- * 2⁻⁵³ (relative), so parallel vector parts typed as decimals, (0.1, 0.2, 0.3) and (0.3, 0.6, 0.9), cross to about 10⁻¹⁶.
+ * 2⁻⁵³ (relative), so parallel vector parts typed as decimals, (0.1, 0.2, 0.3) and (0.3, 0.6, 0.9), cross to about
+ * 10⁻¹⁶.
  */
 export const COMMUTE_TOLERANCE = 1e-12;
-/** …or when q₁q₂ − q₂q₁ = 2 (s₁ × s₂, 0) is at most this: unit products that close are equal to their own rounding (a few 2⁻⁵³). */
+/**
+ * …or when q₁q₂ − q₂q₁ = 2 (s₁ × s₂, 0) is at most this: unit products that close are equal to their own rounding (a
+ * few 2⁻⁵³).
+ */
 export const PRODUCT_ROUNDING = 1e-15;
 /** q₁q₂ = −q₂q₁ when ‖q₁q₂ + q₂q₁‖ ≤ this (unit quaternions: relative to their size, 1). */
 export const ANTICOMMUTE_TOLERANCE = 1e-12;
@@ -186,7 +212,10 @@ export const SAME_VECTOR_TOLERANCE = 1e-12;
  * about that much, so only a v on the line both orders agree on is the same vector there.
  */
 export function sameVector(distance: number, vLength: number, order: Order, orderDifference: number): boolean {
-  return distance <= SAME_VECTOR_TOLERANCE * vLength && (order !== 'neither' || distance <= ON_LINE_FRACTION * orderDifference * vLength);
+  return (
+    distance <= SAME_VECTOR_TOLERANCE * vLength &&
+    (order !== 'neither' || distance <= ON_LINE_FRACTION * orderDifference * vLength)
+  );
 }
 /** See sameVector. */
 export const ON_LINE_FRACTION = 1e-3;
@@ -195,18 +224,27 @@ export const ON_LINE_FRACTION = 1e-3;
 export type Order = 'commute' | 'antiCommute' | 'neither';
 /** R₂(R₁ v) against R₁(R₂ v): v = 0 (unchanged by any rotation), the same vector, or another one. */
 export type VectorOrder = 'zero' | 'same' | 'other';
-/** The trace shortcut: a quaternion, or none, because 1 + trace < 0 (its root is not real) or r = 0 (it divides by 0). */
+/**
+ * The trace shortcut: a quaternion, or none, because 1 + trace < 0 (its root is not real) or r = 0 (it divides by 0).
+ */
 export type Shortcut = 'result' | 'negativeRoot' | 'divideByZero';
 /** Digits an error has lost: none, some (a count), or all 16 (not a number, or no digit left). */
-export interface Lost { readonly kind: 'none' | 'some' | 'all'; readonly count: number }
+export interface Lost {
+  readonly kind: 'none' | 'some' | 'all';
+  readonly count: number;
+}
 
 /** The order of two unit quaternions, from their vector parts and from q₁q₂ + q₂q₁ = 2 (s₁w₂ + s₂w₁, w₁w₂ − s₁·s₂). */
 function order(u1: Quat, u2: Quat): Order {
-  const s1: Vec3 = [u1[0], u1[1], u1[2]], s2: Vec3 = [u2[0], u2[1], u2[2]];
+  const s1: Vec3 = [u1[0], u1[1], u1[2]],
+    s2: Vec3 = [u2[0], u2[1], u2[2]];
   const cross = vec3.length(vec3.cross(s1, s2));
   if (cross <= COMMUTE_TOLERANCE * vec3.length(s1) * vec3.length(s2) || 2 * cross <= PRODUCT_ROUNDING) return 'commute';
-  const p12 = quat.multiply(u1, u2), p21 = quat.multiply(u2, u1);
-  return quat.norm([p12[0] + p21[0], p12[1] + p21[1], p12[2] + p21[2], p12[3] + p21[3]]) <= ANTICOMMUTE_TOLERANCE ? 'antiCommute' : 'neither';
+  const p12 = quat.multiply(u1, u2),
+    p21 = quat.multiply(u2, u1);
+  return quat.norm([p12[0] + p21[0], p12[1] + p21[1], p12[2] + p21[2], p12[3] + p21[3]]) <= ANTICOMMUTE_TOLERANCE
+    ? 'antiCommute'
+    : 'neither';
 }
 
 function lost(error: number): Lost {
@@ -219,17 +257,54 @@ function lost(error: number): Lost {
  * `unit1`/`unit2`, and unitProduct for the table), with their tolerances: one place to audit them.
  */
 export const CLAIMS = claims([
-  { predicate: 'claims.order', messages: ['quaternions.product', 'quaternions.productCommute', 'quaternions.productAntiCommute', 'quaternions.commute', 'quaternions.antiCommute'],
-    tolerance: `commute: ‖s₁ × s₂‖ ≤ ${COMMUTE_TOLERANCE} ‖s₁‖ ‖s₂‖ or ‖q₁q₂ − q₂q₁‖ ≤ ${PRODUCT_ROUNDING}; anti-commute: ‖q₁q₂ + q₂q₁‖ ≤ ${ANTICOMMUTE_TOLERANCE} (unit q₁, q₂)` },
-  { predicate: 'claims.vector (with claims.order)', messages: ['quaternions.stepOther', 'quaternions.stepOtherSameV', 'quaternions.stepOtherZero', 'quaternions.stepOtherCommute'],
-    tolerance: `v = 0 exactly; same: ‖R₂R₁v − R₁R₂v‖ ≤ ${SAME_VECTOR_TOLERANCE} ‖v‖ and, when q₁q₂ ≠ ±q₂q₁, ≤ ${ON_LINE_FRACTION} × max |R₁R₂ − R₂R₁| ‖v‖` },
-  { predicate: 'unit1, unit2', messages: ['quaternions.nonUnit', 'quaternions.nonUnitMore', 'quaternions.inverse', 'quaternions.inverseUnit', 'quaternions.unitTyped', 'quaternions.unitExample'],
-    tolerance: `‖q‖ reads 1 at the ${NORM_DIGITS} significant digits shown (|‖q‖ − 1| < 5 × 10⁻⁷ above 1, 5 × 10⁻⁸ below)` },
-  { predicate: 'claims.shortcut', messages: ['quaternions.shortcutResult', 'quaternions.shortcutNegative', 'quaternions.shortcutZero'],
-    tolerance: 'exact: 1 + trace < 0, r = 0, else a result' },
-  { predicate: 'claims.shortcutLost, claims.appLost', messages: ['quaternions.lostNone', 'quaternions.lostDigits', 'quaternions.lostAll'],
-    tolerance: 'error ≤ 2⁻⁵³: none; log₁₀(error / 2⁻⁵³) rounded, 16 (or not a number): all' },
-  { predicate: 'unitProduct', messages: ['quaternions.pickedOne', 'quaternions.pickedSquare', 'quaternions.pickedSwap'], tolerance: 'exact: products of 1, i, j, k' },
+  {
+    predicate: 'claims.order',
+    messages: [
+      'quaternions.product',
+      'quaternions.productCommute',
+      'quaternions.productAntiCommute',
+      'quaternions.commute',
+      'quaternions.antiCommute',
+    ],
+    tolerance: `commute: ‖s₁ × s₂‖ ≤ ${COMMUTE_TOLERANCE} ‖s₁‖ ‖s₂‖ or ‖q₁q₂ − q₂q₁‖ ≤ ${PRODUCT_ROUNDING}; anti-commute: ‖q₁q₂ + q₂q₁‖ ≤ ${ANTICOMMUTE_TOLERANCE} (unit q₁, q₂)`,
+  },
+  {
+    predicate: 'claims.vector (with claims.order)',
+    messages: [
+      'quaternions.stepOther',
+      'quaternions.stepOtherSameV',
+      'quaternions.stepOtherZero',
+      'quaternions.stepOtherCommute',
+    ],
+    tolerance: `v = 0 exactly; same: ‖R₂R₁v − R₁R₂v‖ ≤ ${SAME_VECTOR_TOLERANCE} ‖v‖ and, when q₁q₂ ≠ ±q₂q₁, ≤ ${ON_LINE_FRACTION} × max |R₁R₂ − R₂R₁| ‖v‖`,
+  },
+  {
+    predicate: 'unit1, unit2',
+    messages: [
+      'quaternions.nonUnit',
+      'quaternions.nonUnitMore',
+      'quaternions.inverse',
+      'quaternions.inverseUnit',
+      'quaternions.unitTyped',
+      'quaternions.unitExample',
+    ],
+    tolerance: `‖q‖ reads 1 at the ${NORM_DIGITS} significant digits shown (|‖q‖ − 1| < 5 × 10⁻⁷ above 1, 5 × 10⁻⁸ below)`,
+  },
+  {
+    predicate: 'claims.shortcut',
+    messages: ['quaternions.shortcutResult', 'quaternions.shortcutNegative', 'quaternions.shortcutZero'],
+    tolerance: 'exact: 1 + trace < 0, r = 0, else a result',
+  },
+  {
+    predicate: 'claims.shortcutLost, claims.appLost',
+    messages: ['quaternions.lostNone', 'quaternions.lostDigits', 'quaternions.lostAll'],
+    tolerance: 'error ≤ 2⁻⁵³: none; log₁₀(error / 2⁻⁵³) rounded, 16 (or not a number): all',
+  },
+  {
+    predicate: 'unitProduct',
+    messages: ['quaternions.pickedOne', 'quaternions.pickedSquare', 'quaternions.pickedSwap'],
+    tolerance: 'exact: products of 1, i, j, k',
+  },
 ]);
 
 // ---- derive: everything shown ----
@@ -259,7 +334,9 @@ export interface Derived {
   readonly product: {
     readonly p12: Quat;
     readonly p21: Quat;
-    /** The lecture's component form of q1 q2: per component its four products, as the lecture adds and subtracts them. */
+    /**
+     * The lecture's component form of q1 q2: per component its four products, as the lecture adds and subtracts them.
+     */
     readonly terms12: readonly (readonly [number, number, number, number])[];
     readonly vector12: VectorForm;
     readonly vector21: VectorForm;
@@ -302,7 +379,13 @@ export interface Derived {
     readonly minusRDeterminant: number;
   };
   /** q v q* with a non-unit q: q1 as typed, or 2 q1 when q1 is unit; it scales v by ‖q‖². */
-  readonly scaling: { readonly q: Quat; readonly typed: boolean; readonly normSquared: number; readonly result: Vec3; readonly rotated: Vec3 };
+  readonly scaling: {
+    readonly q: Quat;
+    readonly typed: boolean;
+    readonly normSquared: number;
+    readonly result: Vec3;
+    readonly rotated: Vec3;
+  };
   readonly matrix: {
     readonly R: Mat3;
     readonly trace: number;
@@ -333,7 +416,8 @@ export interface Derived {
 }
 
 /** v and v′ are drawn between these lengths (their labels say their real coordinates). */
-const DRAWN_MIN = 0.6, DRAWN_MAX = 1.5;
+const DRAWN_MIN = 0.6,
+  DRAWN_MAX = 1.5;
 
 const ARC_SAMPLES = 48;
 const IDENTITY: Quat = [0, 0, 0, 1];
@@ -343,21 +427,31 @@ const scaleQuat = (q: Quat, k: number): Quat => [q[0] * k, q[1] * k, q[2] * k, q
 const sandwich = (q: Quat, v: Vec3): Vec3 => vectorPart(quat.multiply(quat.multiply(q, pure(v)), quat.conjugate(q)));
 
 function vectorForm(a: Quat, b: Quat): VectorForm {
-  const sa = vectorPart(a), sb = vectorPart(b);
-  return { symmetric: vec3.add(vec3.scale(sa, b[3]), vec3.scale(sb, a[3])), cross: vec3.cross(sa, sb), scalar: a[3] * b[3] - vec3.dot(sa, sb) };
+  const sa = vectorPart(a),
+    sb = vectorPart(b);
+  return {
+    symmetric: vec3.add(vec3.scale(sa, b[3]), vec3.scale(sb, a[3])),
+    cross: vec3.cross(sa, sb),
+    scalar: a[3] * b[3] - vec3.dot(sa, sb),
+  };
 }
 
 export function derive(state: State): Derived {
-  const u1 = quat.normalize(state.q1), u2 = quat.normalize(state.q2);
-  const norm1 = quat.norm(state.q1), norm2 = quat.norm(state.q2);
-  const [x1, y1, z1, w1] = u1, [x2, y2, z2, w2] = u2;
+  const u1 = quat.normalize(state.q1),
+    u2 = quat.normalize(state.q2);
+  const norm1 = quat.norm(state.q1),
+    norm2 = quat.norm(state.q2);
+  const [x1, y1, z1, w1] = u1,
+    [x2, y2, z2, w2] = u2;
   const s1 = vectorPart(u1);
   const v = state.v;
 
-  const p12 = quat.multiply(u1, u2), p21 = quat.multiply(u2, u1);
+  const p12 = quat.multiply(u1, u2),
+    p21 = quat.multiply(u2, u1);
   const twice = vec3.scale(vec3.cross(s1, vectorPart(u2)), 2);
 
-  const R1 = mat3.fromQuat(u1), R2 = mat3.fromQuat(u2);
+  const R1 = mat3.fromQuat(u1),
+    R2 = mat3.fromQuat(u2);
   const R1R2 = mat3.multiply(R1, R2);
   const R2v = quat.rotate(u2, v);
 
@@ -381,59 +475,102 @@ export function derive(state: State): Derived {
   const app = quat.fromMat3(R1);
   const exact = quat.canonical(u1);
 
-  const R1R2v = quat.rotate(u1, R2v), R2R1v = quat.rotate(u2, quat.rotate(u1, v));
+  const R1R2v = quat.rotate(u1, R2v),
+    R2R1v = quat.rotate(u2, quat.rotate(u1, v));
   const vectorDistance = vec3.length(vec3.sub(R2R1v, R1R2v));
   const orderDifference = maxAbsDiff(R1R2, mat3.multiply(R2, R1));
   const orderOfFactors = order(u1, u2);
   const vLength = vec3.length(v);
 
   // the short way from v to v′ (angle ≤ 180°): a picture of the rotation, the same for q1 and −q1
-  const arc = Array.from({ length: ARC_SAMPLES + 1 }, (_, i) => quat.rotate(quat.slerp(IDENTITY, exact, i / ARC_SAMPLES), v));
+  const arc = Array.from({ length: ARC_SAMPLES + 1 }, (_, i) =>
+    quat.rotate(quat.slerp(IDENTITY, exact, i / ARC_SAMPLES), v),
+  );
 
   return {
-    u1, u2, norm1, norm2, unit1, unit2: readsOne(norm2),
-    angle1Deg: angleAboutDeg(u1, state.axis1), angle2Deg: angleAboutDeg(u2, state.axis2),
+    u1,
+    u2,
+    norm1,
+    norm2,
+    unit1,
+    unit2: readsOne(norm2),
+    angle1Deg: angleAboutDeg(u1, state.axis1),
+    angle2Deg: angleAboutDeg(u2, state.axis2),
     algebra: {
       conjugate: quat.conjugate(state.q1),
       inverse: scaleQuat(quat.conjugate(u1), 1 / norm1), // q*/‖q‖², as (q/‖q‖)*/‖q‖: no overflow of ‖q‖²
       identity: quat.multiply(state.q1, scaleQuat(quat.conjugate(u1), 1 / norm1)),
     },
     product: {
-      p12, p21,
+      p12,
+      p21,
       terms12: [
         [x1 * w2, w1 * x2, y1 * z2, z1 * y2],
         [y1 * w2, w1 * y2, z1 * x2, x1 * z2],
         [z1 * w2, w1 * z2, x1 * y2, y1 * x2],
         [w1 * w2, x1 * x2, y1 * y2, z1 * z2],
       ],
-      vector12: vectorForm(u1, u2), vector21: vectorForm(u2, u1),
+      vector12: vectorForm(u1, u2),
+      vector21: vectorForm(u2, u1),
       difference: [p12[0] - p21[0], p12[1] - p21[1], p12[2] - p21[2], p12[3] - p21[3]],
       twiceCross: pure(twice),
     },
     composition: {
-      R2v, R1R2v, p12v: sandwich(p12, v), R2R1v,
+      R2v,
+      R1R2v,
+      p12v: sandwich(p12, v),
+      R2R1v,
       matrixError: maxAbsDiff(mat3.fromQuat(p12), R1R2),
       orderDifference,
     },
     rotation: {
-      qv, left, result, vPrime, scaled, along, turned, lecture, matrix,
+      qv,
+      left,
+      result,
+      vPrime,
+      scaled,
+      along,
+      turned,
+      lecture,
+      matrix,
       agreement: Math.max(maxAbsDiff(vPrime, lecture), maxAbsDiff(vPrime, matrix), maxAbsDiff(lecture, matrix)),
     },
     negation: {
-      minus, sameR: maxAbsDiff(mat3.fromQuat(minus), R1), angleDeg: angleAboutDeg(minus, state.axis1),
-      minusR, minusRDeterminant: mat3.determinant(minusR),
+      minus,
+      sameR: maxAbsDiff(mat3.fromQuat(minus), R1),
+      angleDeg: angleAboutDeg(minus, state.axis1),
+      minusR,
+      minusRDeterminant: mat3.determinant(minusR),
     },
-    scaling: { q: scalingQ, typed: !unit1, normSquared: quat.dot(scalingQ, scalingQ), result: sandwich(scalingQ, v), rotated: vPrime },
+    scaling: {
+      q: scalingQ,
+      typed: !unit1,
+      normSquared: quat.dot(scalingQ, scalingQ),
+      result: sandwich(scalingQ, v),
+      rotated: vPrime,
+    },
     matrix: {
-      R: R1, trace: shortcut.trace, r: shortcut.r, shortcut: shortcut.q, app, branch: appBranch(R1),
-      exact, shortcutError: rotationError(shortcut.q, exact), appError: rotationError(app, exact),
+      R: R1,
+      trace: shortcut.trace,
+      r: shortcut.r,
+      shortcut: shortcut.q,
+      app,
+      branch: appBranch(R1),
+      exact,
+      shortcutError: rotationError(shortcut.q, exact),
+      appError: rotationError(app, exact),
     },
     claims: {
       order: orderOfFactors,
-      vector: v.every((x) => x === 0) ? 'zero' : sameVector(vectorDistance, vLength, orderOfFactors, orderDifference) ? 'same' : 'other',
+      vector: v.every((x) => x === 0)
+        ? 'zero'
+        : sameVector(vectorDistance, vLength, orderOfFactors, orderDifference)
+          ? 'same'
+          : 'other',
       vectorDistance,
       shortcut: 1 + shortcut.trace < 0 ? 'negativeRoot' : shortcut.r === 0 ? 'divideByZero' : 'result',
-      shortcutLost: lost(rotationError(shortcut.q, exact)), appLost: lost(rotationError(app, exact)),
+      shortcutLost: lost(rotationError(shortcut.q, exact)),
+      appLost: lost(rotationError(app, exact)),
     },
     scene: { arc, drawnScale: vLength === 0 ? 1 : Math.min(DRAWN_MAX, Math.max(DRAWN_MIN, vLength)) / vLength },
   };

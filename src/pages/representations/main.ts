@@ -7,12 +7,29 @@ import { createView } from './view';
 import { createControls } from './controls';
 
 runPage<State, Derived>({
-  meta, messages, parse, serialize, derive, follow, angleParams: ['euler'],
+  meta,
+  messages,
+  parse,
+  serialize,
+  derive,
+  follow,
+  angleParams: ['euler'],
   mount(ctx) {
     const view = createView(ctx);
     const controls = createControls(ctx);
-    ctx.demo.append(view.stage, h('div', { class: 'panels' },
-      controls.euler, controls.matrix, controls.axisAngle, controls.quaternion, controls.passive, view.readouts));
+    ctx.demo.append(
+      view.stage,
+      h(
+        'div',
+        { class: 'panels' },
+        controls.euler,
+        controls.matrix,
+        controls.axisAngle,
+        controls.quaternion,
+        controls.passive,
+        view.readouts,
+      ),
+    );
     return {
       update(state, derived) {
         controls.update(state, derived);

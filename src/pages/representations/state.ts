@@ -5,14 +5,28 @@
  * rotation, θ past 180°, a non-unit quaternion). What was typed never goes in the URL. Everything
  * else is derived.
  */
-import { axisAngle, euler, mat3, quat, vec3, type AxisAngle, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../math';
+import {
+  axisAngle,
+  euler,
+  mat3,
+  quat,
+  vec3,
+  type AxisAngle,
+  type EulerConvention,
+  type Mat3,
+  type Quat,
+  type Vec3,
+} from '../../math';
 import { ParamReader, urlNumbers } from '../../ui/url';
 import { LAYOUTS, type Layout } from '../../ui/readout';
 import { convertAnglesDeg, toDeg, toRad, withAngle as withEulerAngle, eulerAnglesParam } from '../../ui/euler-params';
 import type { Parsed } from '../../ui/page';
 import { claims } from '../../ui/claims';
 
-/** Where the scalar goes: `[x, y, z, w]` (the lecture, three.js, gl-matrix) or `(w, x, y, z)` (scipy's scalar_first, Eigen's constructor). */
+/**
+ * Where the scalar goes: `[x, y, z, w]` (the lecture, three.js, gl-matrix) or `(w, x, y, z)` (scipy's scalar_first,
+ * Eigen's constructor).
+ */
 export type QuatOrder = 'xyzw' | 'wxyz';
 const QUAT_ORDERS: readonly QuatOrder[] = ['xyzw', 'wxyz'];
 
@@ -34,7 +48,14 @@ export interface State {
   readonly typed: Typed | null;
 }
 
-export const DEFAULT_STATE: State = { convention: 'XYZ', anglesDeg: [30, 20, 45], passive: false, layout: 'lecture', qOrder: 'xyzw', typed: null };
+export const DEFAULT_STATE: State = {
+  convention: 'XYZ',
+  anglesDeg: [30, 20, 45],
+  passive: false,
+  layout: 'lecture',
+  qOrder: 'xyzw',
+  typed: null,
+};
 
 export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);
@@ -104,18 +125,28 @@ export function follow(current: State, next: State, named: ReadonlySet<string>):
 /** A typed matrix is taken as a rotation when within this of one (then its nearest rotation replaces it). */
 export const MATRIX_TOLERANCE = 1e-3;
 
-/** A typed matrix: a rotation (within MATRIX_TOLERANCE) is cleaned up; anything else is kept as typed, and its nearest rotation used. */
+/**
+ * A typed matrix: a rotation (within MATRIX_TOLERANCE) is cleaned up; anything else is kept as typed, and its nearest
+ * rotation used.
+ */
 export function withMatrix(state: State, m: Mat3): State {
   const next = withRotation(state, quat.fromMat3(mat3.polar(m).R));
-  const nearlyRotation = mat3.orthogonalityError(m) <= MATRIX_TOLERANCE && Math.abs(mat3.determinant(m) - 1) <= MATRIX_TOLERANCE;
+  const nearlyRotation =
+    mat3.orthogonalityError(m) <= MATRIX_TOLERANCE && Math.abs(mat3.determinant(m) - 1) <= MATRIX_TOLERANCE;
   return nearlyRotation ? next : { ...next, typed: { kind: 'matrix', m } };
 }
 
-/** An axis (any non-zero length) and θ in degrees, kept as asked within [0°, 360°] (270° stays 270°; 400° is 40°, −90° is 270°). */
+/**
+ * An axis (any non-zero length) and θ in degrees, kept as asked within [0°, 360°] (270° stays 270°; 400° is 40°, −90°
+ * is 270°).
+ */
 export function withAxisAngle(state: State, axis: Vec3, angleDeg: number): State {
   const n = vec3.normalize(axis, 'rotation axis');
   const asked = angleDeg >= 0 && angleDeg <= 360 ? angleDeg : ((angleDeg % 360) + 360) % 360;
-  return { ...withRotation(state, quat.fromAxisAngle(n, (asked * Math.PI) / 180)), typed: { kind: 'axisAngle', axis: n, angleDeg: asked } };
+  return {
+    ...withRotation(state, quat.fromAxisAngle(n, (asked * Math.PI) / 180)),
+    typed: { kind: 'axisAngle', axis: n, angleDeg: asked },
+  };
 }
 
 /** A rotation vector θn in radians (scipy's rotvec; any length). */
@@ -126,7 +157,10 @@ export function withRotationVector(state: State, v: Vec3): State {
 
 /** A typed quaternion is unit when its norm is within this of 1 (else its norm is shown and q/‖q‖ used). */
 export const UNIT_TOLERANCE = 1e-9;
-/** Four numbers typed in the reader's order: any non-zero, finite-norm quaternion (normalized, its norm shown); else null. */
+/**
+ * Four numbers typed in the reader's order: any non-zero, finite-norm quaternion (normalized, its norm shown); else
+ * null.
+ */
 export function withQuat(state: State, values: readonly number[]): State | null {
   const q = quatFromOrder(values, state.qOrder);
   const norm = quat.norm(q);
@@ -159,7 +193,10 @@ export interface TypedMatrix {
    * kind); 0 when M is flat or rank 1 (what a double computes then is the rounding of the entries).
    */
   readonly determinant: number;
-  /** The eigenvalues of D in M = R D, largest first: the stretches (the last one negative for a reflection, 0 where M flattens). */
+  /**
+   * The eigenvalues of D in M = R D, largest first: the stretches (the last one negative for a reflection, 0 where M
+   * flattens).
+   */
   readonly stretches: Vec3;
   /**
    * A reflection whose two smallest stretches are equal (|σ₂| − |σ₃| ≤ REFLECTION_TIE σ₁, a mirror diag(1, 1, −1)):
@@ -189,13 +226,27 @@ export function typedMatrix(m: Mat3): TypedMatrix {
   // det M ≠ 0 (a row 1e300, 0, 0 scales one row; [[1, 10⁻²⁰], [1, −10⁻²⁰]] one column).
   const [byRows, byColumns] = [rows, columns].map((vs) => volume(vs.map(direction)));
   const signed = Math.abs(byRows!) >= Math.abs(byColumns!) ? byRows! : byColumns!;
-  const allParallel = (vs: Vec3[]) => ([[0, 1], [0, 2], [1, 2]] as const).every(([i, j]) => parallel(direction(vs[i]!), direction(vs[j]!)));
-  const kind: MatrixKind = m.every((x) => x === 0) ? 'zero'
-    : allParallel(rows) && allParallel(columns) ? 'rank1'
-    : signed * signed <= mat3.SINGULAR ? 'flat'
-    : signed < 0 ? 'reflection' : 'stretch';
+  const allParallel = (vs: Vec3[]) =>
+    (
+      [
+        [0, 1],
+        [0, 2],
+        [1, 2],
+      ] as const
+    ).every(([i, j]) => parallel(direction(vs[i]!), direction(vs[j]!)));
+  const kind: MatrixKind = m.every((x) => x === 0)
+    ? 'zero'
+    : allParallel(rows) && allParallel(columns)
+      ? 'rank1'
+      : signed * signed <= mat3.SINGULAR
+        ? 'flat'
+        : signed < 0
+          ? 'reflection'
+          : 'stretch';
   // σ from the side that polar works on (rows when their lengths' product is the smaller): accurate when graded.
-  const sigma = [...mat3.svd(logLengths(rows) < logLengths(columns) ? mat3.transpose(m) : m).sigma].sort((a, b) => b - a) as [number, number, number];
+  const sigma = [...mat3.svd(logLengths(rows) < logLengths(columns) ? mat3.transpose(m) : m).sigma].sort(
+    (a, b) => b - a,
+  ) as [number, number, number];
   if (kind === 'reflection') sigma[2] = -sigma[2];
   if (kind === 'flat' || kind === 'rank1') sigma[2] = 0;
   if (kind === 'rank1') sigma[1] = 0;
@@ -205,7 +256,12 @@ export function typedMatrix(m: Mat3): TypedMatrix {
   return {
     kind,
     orthogonality: Number.isNaN(orthogonality) ? Infinity : orthogonality,
-    determinant: kind === 'reflection' || kind === 'stretch' ? (Number.isFinite(determinant) ? determinant : Math.sign(signed) * Infinity) : 0,
+    determinant:
+      kind === 'reflection' || kind === 'stretch'
+        ? Number.isFinite(determinant)
+          ? determinant
+          : Math.sign(signed) * Infinity
+        : 0,
     stretches: sigma,
     tie: kind === 'reflection' && sigma[1] + sigma[2] <= REFLECTION_TIE * sigma[0], // σ₃ is negative here
   };
@@ -227,13 +283,19 @@ export interface Derived {
   /** What the matrix fields hold: the typed matrix M, or R. */
   readonly fields: Mat3;
   readonly typedMatrix: TypedMatrix | null;
-  /** Why a typed M is not a rotation (at least one is true, as withMatrix kept it): MᵀM ≠ I, det M ≠ 1, each beyond MATRIX_TOLERANCE. */
+  /**
+   * Why a typed M is not a rotation (at least one is true, as withMatrix kept it): MᵀM ≠ I, det M ≠ 1, each beyond
+   * MATRIX_TOLERANCE.
+   */
   readonly fails: { readonly orthogonality: boolean; readonly determinant: boolean } | null;
   /** The canonical axis-angle, θ ∈ [0, π]. */
   readonly axisAngle: AxisAngle;
   /** What the axis and θ fields show: as asked when typed, else the canonical one (θ in degrees). */
   readonly asked: { readonly axis: Vec3; readonly angleDeg: number };
-  /** θ = 180° (to 10⁻⁹°): n and −n give the same rotation, and the canonical axis is the one whose first non-zero component is > 0. */
+  /**
+   * θ = 180° (to 10⁻⁹°): n and −n give the same rotation, and the canonical axis is the one whose first non-zero
+   * component is > 0.
+   */
   readonly halfTurn: boolean;
   /** At a half turn, which of n (as asked) and −n the canonical axis is. */
   readonly halfTurnAxis: 'n' | '−n';
@@ -246,7 +308,12 @@ export interface Derived {
   /** A typed non-unit quaternion: its norm and the normalized one (in the reader's order); else null. */
   readonly nonUnit: { readonly norm: number; readonly normalized: readonly number[] } | null;
   /** What the live checks test: the typed M when there is one, else R; and ‖q‖ of the rotation used. */
-  readonly checks: { readonly of: 'R' | 'M'; readonly orthogonality: Check; readonly determinant: Check; readonly norm: Check };
+  readonly checks: {
+    readonly of: 'R' | 'M';
+    readonly orthogonality: Check;
+    readonly determinant: Check;
+    readonly norm: Check;
+  };
   /** At gimbal lock, the only combination of the outer angles that matters; else null. */
   readonly lockedCombination: 'α + γ' | 'α − γ' | null;
   readonly intrinsic: boolean;
@@ -288,32 +355,48 @@ const check = (value: number, target: number): Check => ({ value, pass: Math.abs
 export function derive(state: State): Derived {
   const R = mat3.fromEuler(toRad(state.anglesDeg), state.convention);
   const fromAngles = rotationOf(state);
-  const nearest = fromAngles[3] < 0 ? quat.negate(fromAngles) : fromAngles; // w ≥ 0, as the formula (n sin θ/2, cos θ/2) writes it
+  // w ≥ 0, as the formula (n sin θ/2, cos θ/2) writes it
+  const nearest = fromAngles[3] < 0 ? quat.negate(fromAngles) : fromAngles;
   const info = euler.conventionInfo(state.convention);
   const letters = [...state.convention.toLowerCase()] as ('x' | 'y' | 'z')[];
   const factors = letters.map((axis, index) => ({ axis, index: index as 0 | 1 | 2 }));
   const typed = state.typed;
   const askedAxis = typed?.kind === 'axisAngle' ? typed : null;
-  const isHalfTurn = Math.abs((askedAxis ? askedAxis.angleDeg : (axisAngle.fromQuat(nearest).angle * 180) / Math.PI) - 180) <= HALF_TURN_TOLERANCE_DEG;
+  const isHalfTurn =
+    Math.abs((askedAxis ? askedAxis.angleDeg : (axisAngle.fromQuat(nearest).angle * 180) / Math.PI) - 180) <=
+    HALF_TURN_TOLERANCE_DEG;
   // At a half turn, the axis typed (exact: its zeros are zeros) or the one of q decides between n and −n.
   const q = isHalfTurn ? halfTurn(askedAxis ? askedAxis.axis : [nearest[0], nearest[1], nearest[2]]) : nearest;
   const canonical = axisAngle.fromQuat(q);
   const matrix = typed?.kind === 'matrix' ? typedMatrix(typed.m) : null;
   const checked = typed?.kind === 'matrix' ? typed.m : R;
   return {
-    q, R,
+    q,
+    R,
     shown: state.passive ? mat3.transpose(R) : R,
     fields: checked,
     typedMatrix: matrix,
-    fails: matrix && { orthogonality: !(matrix.orthogonality <= MATRIX_TOLERANCE), determinant: !(Math.abs(matrix.determinant - 1) <= MATRIX_TOLERANCE) },
+    fails: matrix && {
+      orthogonality: !(matrix.orthogonality <= MATRIX_TOLERANCE),
+      determinant: !(Math.abs(matrix.determinant - 1) <= MATRIX_TOLERANCE),
+    },
     axisAngle: canonical,
-    asked: askedAxis ? { axis: askedAxis.axis, angleDeg: askedAxis.angleDeg } : { axis: canonical.axis, angleDeg: (canonical.angle * 180) / Math.PI },
+    asked: askedAxis
+      ? { axis: askedAxis.axis, angleDeg: askedAxis.angleDeg }
+      : { axis: canonical.axis, angleDeg: (canonical.angle * 180) / Math.PI },
     halfTurn: isHalfTurn,
     halfTurnAxis: askedAxis && vec3.dot(askedAxis.axis, canonical.axis) < 0 ? '−n' : 'n',
-    otherWay: !isHalfTurn && askedAxis !== null && askedAxis.angleDeg > 180 && askedAxis.angleDeg < 360 - HALF_TURN_TOLERANCE_DEG,
+    otherWay:
+      !isHalfTurn &&
+      askedAxis !== null &&
+      askedAxis.angleDeg > 180 &&
+      askedAxis.angleDeg < 360 - HALF_TURN_TOLERANCE_DEG,
     rotationVector: axisAngle.toRotationVector(q),
     quatShown: quatInOrder(q, state.qOrder),
-    nonUnit: typed?.kind === 'quat' ? { norm: quat.norm(typed.q), normalized: quatInOrder(quat.normalize(typed.q), state.qOrder) } : null,
+    nonUnit:
+      typed?.kind === 'quat'
+        ? { norm: quat.norm(typed.q), normalized: quatInOrder(quat.normalize(typed.q), state.qOrder) }
+        : null,
     checks: {
       of: matrix ? 'M' : 'R',
       orthogonality: check(matrix ? matrix.orthogonality : mat3.orthogonalityError(R), 0),
@@ -329,17 +412,56 @@ export function derive(state: State): Derived {
 
 /** Every conditional sentence of the page, the derived value that chooses it, and its tolerance. */
 export const CLAIMS = claims([
-  { predicate: 'typedMatrix', messages: ['rep.matrixTyped', 'rep.matrixEdit', 'rep.matrixNearest', 'rep.matrixNearestPassive', 'rep.matrix', 'rep.matrixPassive', 'rep.notRotation', 'rep.checksTyped'], tolerance: 'a typed M is kept (not a rotation) when ‖MᵀM − I‖max > MATRIX_TOLERANCE = 10⁻³ or |det M − 1| > 10⁻³ (withMatrix); else its nearest rotation replaces it' },
-  { predicate: 'fails.orthogonality', messages: ['rep.failsOrthogonality'], tolerance: '‖MᵀM − I‖max > MATRIX_TOLERANCE = 10⁻³' },
-  { predicate: 'fails.determinant', messages: ['rep.failsDeterminant'], tolerance: '|det M − 1| > MATRIX_TOLERANCE = 10⁻³' },
-  { predicate: 'typedMatrix.tie', messages: ['rep.nearestReflectionTie', 'rep.nearestReflection'], tolerance: `a reflection with |σ₂| − |σ₃| ≤ REFLECTION_TIE = ${REFLECTION_TIE} σ₁: no unique nearest rotation` },
-  { predicate: 'typedMatrix.kind', messages: ['rep.nearestZero', 'rep.nearestRank1', 'rep.nearestFlat', 'rep.nearestReflection', 'rep.nearestStretch'], tolerance: 'by directions: rows and columns pairwise parallel to sin² ≤ mat3.SINGULAR = 10⁻²⁸ (rank 1); the det of the normalized rows or columns, squared, ≤ 10⁻²⁸ (flat, rank 2); else its sign' },
+  {
+    predicate: 'typedMatrix',
+    messages: [
+      'rep.matrixTyped',
+      'rep.matrixEdit',
+      'rep.matrixNearest',
+      'rep.matrixNearestPassive',
+      'rep.matrix',
+      'rep.matrixPassive',
+      'rep.notRotation',
+      'rep.checksTyped',
+    ],
+    tolerance:
+      'a typed M is kept (not a rotation) when ‖MᵀM − I‖max > MATRIX_TOLERANCE = 10⁻³ or |det M − 1| > 10⁻³ (withMatrix); else its nearest rotation replaces it',
+  },
+  {
+    predicate: 'fails.orthogonality',
+    messages: ['rep.failsOrthogonality'],
+    tolerance: '‖MᵀM − I‖max > MATRIX_TOLERANCE = 10⁻³',
+  },
+  {
+    predicate: 'fails.determinant',
+    messages: ['rep.failsDeterminant'],
+    tolerance: '|det M − 1| > MATRIX_TOLERANCE = 10⁻³',
+  },
+  {
+    predicate: 'typedMatrix.tie',
+    messages: ['rep.nearestReflectionTie', 'rep.nearestReflection'],
+    tolerance: `a reflection with |σ₂| − |σ₃| ≤ REFLECTION_TIE = ${REFLECTION_TIE} σ₁: no unique nearest rotation`,
+  },
+  {
+    predicate: 'typedMatrix.kind',
+    messages: ['rep.nearestZero', 'rep.nearestRank1', 'rep.nearestFlat', 'rep.nearestReflection', 'rep.nearestStretch'],
+    tolerance:
+      'by directions: rows and columns pairwise parallel to sin² ≤ mat3.SINGULAR = 10⁻²⁸ (rank 1); the det of the normalized rows or columns, squared, ≤ 10⁻²⁸ (flat, rank 2); else its sign',
+  },
   { predicate: 'halfTurn', messages: ['rep.halfTurn'], tolerance: '|θ − 180°| ≤ HALF_TURN_TOLERANCE_DEG = 10⁻⁹°' },
   { predicate: 'halfTurnAxis', messages: ['rep.halfTurn'], tolerance: 'none: the sign of n_asked · n_canonical' },
   { predicate: 'otherWay', messages: ['rep.otherWay'], tolerance: 'θ asked in (180°, 360° − 10⁻⁹°), not a half turn' },
   { predicate: 'nonUnit', messages: ['rep.nonUnit'], tolerance: '|‖q‖ − 1| > UNIT_TOLERANCE = 10⁻⁹ (withQuat)' },
-  { predicate: 'checks.*.pass', messages: ['rep.checkOrthogonality', 'rep.checkDeterminant', 'rep.checkNorm'], tolerance: 'within CHECK_TOLERANCE = 10⁻⁹ of 0 (‖MᵀM − I‖max) or of 1 (det, ‖q‖)' },
-  { predicate: 'lockedCombination', messages: ['rep.gimbal'], tolerance: 'the middle angle within LOCK_TOLERANCE_RAD = 10⁻⁹ rad of its lock' },
+  {
+    predicate: 'checks.*.pass',
+    messages: ['rep.checkOrthogonality', 'rep.checkDeterminant', 'rep.checkNorm'],
+    tolerance: 'within CHECK_TOLERANCE = 10⁻⁹ of 0 (‖MᵀM − I‖max) or of 1 (det, ‖q‖)',
+  },
+  {
+    predicate: 'lockedCombination',
+    messages: ['rep.gimbal'],
+    tolerance: 'the middle angle within LOCK_TOLERANCE_RAD = 10⁻⁹ rad of its lock',
+  },
   { predicate: 'properEuler', messages: ['rep.proper', 'rep.tait'], tolerance: 'none: first letter = last letter' },
   { predicate: 'intrinsic', messages: ['rep.intrinsic', 'rep.extrinsic'], tolerance: 'none: the convention’s case' },
 ]);

@@ -7,12 +7,21 @@ import { createView } from './view';
 import { createControls } from './controls';
 
 runPage<State, Derived>({
-  meta, messages, parse, serialize, derive, follow, angleParams: ['euler'],
+  meta,
+  messages,
+  parse,
+  serialize,
+  derive,
+  follow,
+  angleParams: ['euler'],
   mount(ctx) {
     const view = createView(ctx);
     const controls = createControls(ctx);
     view.scrubSlot.append(controls.scrub);
-    ctx.demo.append(view.stage, h('div', { class: 'panels' }, controls.main, view.modeCard, view.storageCard, view.exercisesCard));
+    ctx.demo.append(
+      view.stage,
+      h('div', { class: 'panels' }, controls.main, view.modeCard, view.storageCard, view.exercisesCard),
+    );
     return {
       update(state, derived) {
         controls.update(state);

@@ -1,3 +1,8 @@
 import type { PageMeta } from '../../ui/page';
 
-export const meta: PageMeta = { id: 'transforms', title: 'transforms.title', goal: 'transforms.goal', section: 'transforms.section' };
+export const meta: PageMeta = {
+  id: 'transforms',
+  title: 'transforms.title',
+  goal: 'transforms.goal',
+  section: 'transforms.section',
+};

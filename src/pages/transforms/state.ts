@@ -5,7 +5,18 @@
  * animated as the product of its elementary steps, applied right to left; and the code that hands
  * it to three.js is generated here (pure strings, run against three.js in the unit tests).
  */
-import { euler, mat3, mat4, quat, vec3, type EulerConvention, type Mat3, type Mat4, type Quat, type Vec3 } from '../../math';
+import {
+  euler,
+  mat3,
+  mat4,
+  quat,
+  vec3,
+  type EulerConvention,
+  type Mat3,
+  type Mat4,
+  type Quat,
+  type Vec3,
+} from '../../math';
 import { threeOrderOf } from '../../interop/three';
 import { meshData } from '../../render/meshes';
 import { ParamReader, urlNumber, urlNumbers } from '../../ui/url';
@@ -36,9 +47,19 @@ export interface State {
   readonly layout: Layout;
 }
 
-/** A turn of 60° about z: the turns stay in the xy plane, which the home view sees at a slant; t and p₀ well off the origin. */
+/**
+ * A turn of 60° about z: the turns stay in the xy plane, which the home view sees at a slant; t and p₀ well off the
+ * origin.
+ */
 export const DEFAULT_STATE: State = {
-  mode: 'order', convention: 'XYZ', anglesDeg: [0, 0, 60], trans: [2, 0, 0], s: 0.5, p0: [1.5, 1, 0], t: 1, layout: 'lecture',
+  mode: 'order',
+  convention: 'XYZ',
+  anglesDeg: [0, 0, 60],
+  trans: [2, 0, 0],
+  s: 0.5,
+  p0: [1.5, 1, 0],
+  t: 1,
+  layout: 'lecture',
 };
 
 /** The vectors a field or a URL takes (the scene stays drawable). */
@@ -69,13 +90,20 @@ export function parse(params: URLSearchParams): Parsed<State> {
   const mode = params.get('mode') === null ? inferredMode(params) : read.oneOf('mode', MODES, DEFAULT_STATE.mode);
   const convention = read.oneOf('conv', euler.CONVENTIONS, DEFAULT_STATE.convention);
   const anglesDeg = eulerAnglesParam(read, 'euler', DEFAULT_STATE.anglesDeg);
-  const vector = (name: string, fallback: Vec3) => read.numbers(name, 3, fallback, VECTOR_RANGE[0], VECTOR_RANGE[1]) as unknown as Vec3;
+  const vector = (name: string, fallback: Vec3) =>
+    read.numbers(name, 3, fallback, VECTOR_RANGE[0], VECTOR_RANGE[1]) as unknown as Vec3;
   const trans = vector('trans', DEFAULT_STATE.trans);
   const p0 = vector('p0', DEFAULT_STATE.p0);
   let [s] = read.numbers('s', 1, [DEFAULT_STATE.s], -SCALE_MAX, SCALE_MAX);
   const problem = scaleProblem(s!);
   if (problem) {
-    read.ignored.push({ name: 's', reason: { key: problem === 'zero' ? 'transforms.reasonScaleZero' : 'transforms.reasonScaleRange', vars: { min: SCALE_MIN, max: SCALE_MAX } } });
+    read.ignored.push({
+      name: 's',
+      reason: {
+        key: problem === 'zero' ? 'transforms.reasonScaleZero' : 'transforms.reasonScaleRange',
+        vars: { min: SCALE_MIN, max: SCALE_MAX },
+      },
+    });
     s = DEFAULT_STATE.s;
   }
   const [t] = read.numbers('t', 1, [DEFAULT_STATE.t], 0, 1);
@@ -87,8 +115,17 @@ export function parse(params: URLSearchParams): Parsed<State> {
     return true;
   };
   const state: State = {
-    mode, convention, anglesDeg, t: t!, layout,
-    trans: unused('trans', MODES.filter((m) => m !== 'pivot')) ? DEFAULT_STATE.trans : trans,
+    mode,
+    convention,
+    anglesDeg,
+    t: t!,
+    layout,
+    trans: unused(
+      'trans',
+      MODES.filter((m) => m !== 'pivot'),
+    )
+      ? DEFAULT_STATE.trans
+      : trans,
     p0: unused('p0', ['pivot']) ? DEFAULT_STATE.p0 : p0,
     s: unused('s', ['inverse']) ? DEFAULT_STATE.s : s!,
   };
@@ -136,7 +173,8 @@ export function follow(current: State, next: State, named: ReadonlySet<string>):
   if (named.has('euler')) state = { ...state, anglesDeg: next.anglesDeg };
   const mode = named.has('mode') ? next.mode : named.has('p0') ? 'pivot' : named.has('s') ? 'inverse' : state.mode;
   return {
-    ...state, mode,
+    ...state,
+    mode,
     trans: named.has('trans') ? next.trans : state.trans,
     p0: named.has('p0') ? next.p0 : state.p0,
     s: named.has('s') ? next.s : state.s,
@@ -153,7 +191,10 @@ export interface Factor {
   readonly deg: number;
 }
 
-/** R as a product of turns about x, y, z, left to right as the matrices multiply (intrinsic XYZ: Rx Ry Rz; extrinsic xyz: Rz Ry Rx); zero turns left out. */
+/**
+ * R as a product of turns about x, y, z, left to right as the matrices multiply (intrinsic XYZ: Rx Ry Rz; extrinsic
+ * xyz: Rz Ry Rx); zero turns left out.
+ */
 export function rotationFactors(convention: EulerConvention, anglesDeg: Vec3): Factor[] {
   const info = euler.conventionInfo(convention);
   const factors = [0, 1, 2].map((i) => ({ axis: 'XYZ'[info.axes[i]!] as Axis, deg: anglesDeg[i]! }));
@@ -172,14 +213,25 @@ export type StepName = 'R' | 'Rt' | 'T' | 'Tminus' | 'Tp0' | 'Tminusp0' | 'Tbar'
 
 const IDENTITY_QUAT: Quat = [0, 0, 0, 1];
 
-/** The step carried out a fraction f ∈ [0, 1] of the way: a translation by f v, a turn by f θ about R's axis, a scale 1 + f (s − 1). */
+/**
+ * The step carried out a fraction f ∈ [0, 1] of the way: a translation by f v, a turn by f θ about R's axis, a scale 1
+ * + f (s − 1).
+ */
 export function stepAt(step: Step, f: number): Mat4 {
   switch (step.kind) {
-    case 'translate': return mat4.fromTranslation(vec3.scale(step.v, f));
-    case 'rotate': return mat4.fromMat3(mat3.fromQuat(f === 1 ? step.q : quat.slerp(IDENTITY_QUAT, step.q, f)));
+    case 'translate':
+      return mat4.fromTranslation(vec3.scale(step.v, f));
+    case 'rotate':
+      return mat4.fromMat3(mat3.fromQuat(f === 1 ? step.q : quat.slerp(IDENTITY_QUAT, step.q, f)));
     case 'scale': {
       const k = 1 + f * (step.s - 1);
-      return mat4.fromMat3(mat3.fromRows([[k, 0, 0], [0, k, 0], [0, 0, k]]));
+      return mat4.fromMat3(
+        mat3.fromRows([
+          [k, 0, 0],
+          [0, k, 0],
+          [0, 0, k],
+        ]),
+      );
     }
   }
 }
@@ -206,7 +258,10 @@ export interface Lane {
   /** Where the object is before the first step (the teapot placed at t in barycenter mode). */
   readonly start: Mat4;
   readonly steps: readonly Step[];
-  /** The path of the object's own origin over t ∈ [0, 1]: straight for a translation, an arc about the world's origin for a turn. */
+  /**
+   * The path of the object's own origin over t ∈ [0, 1]: straight for a translation, an arc about the world's origin
+   * for a turn.
+   */
   readonly path: readonly Vec3[];
 }
 
@@ -214,7 +269,9 @@ const PATH_SAMPLES_PER_STEP = 32;
 
 function lane(id: LaneId, start: Mat4, steps: Step[]): Lane {
   const count = steps.length * PATH_SAMPLES_PER_STEP;
-  const path = Array.from({ length: count + 1 }, (_, i) => mat4.transformPoint(mat4.multiply(stepsProduct(steps, i / count), start), [0, 0, 0]));
+  const path = Array.from({ length: count + 1 }, (_, i) =>
+    mat4.transformPoint(mat4.multiply(stepsProduct(steps, i / count), start), [0, 0, 0]),
+  );
   return { id, start, steps, path };
 }
 
@@ -250,8 +307,11 @@ export const meshCentres = memoLast((): MeshCentres => {
   // the teapot is symmetric in z: its z mean is 0 but for rounding (1e-18), which the code would print
   const clean = (x: number): number => (Math.abs(x) < 1e-12 ? 0 : x);
   return {
-    count: n, barycenter: [clean(sum[0] / n), clean(sum[1] / n), clean(sum[2] / n)],
-    boxCentre: [clean((min[0] + max[0]) / 2), clean((min[1] + max[1]) / 2), clean((min[2] + max[2]) / 2)], boxMin: min, boxMax: max,
+    count: n,
+    barycenter: [clean(sum[0] / n), clean(sum[1] / n), clean(sum[2] / n)],
+    boxCentre: [clean((min[0] + max[0]) / 2), clean((min[1] + max[1]) / 2), clean((min[2] + max[2]) / 2)],
+    boxMin: min,
+    boxMax: max,
   };
 });
 
@@ -265,7 +325,10 @@ const IDENTITY4 = mat4.identity();
  */
 export type Commute = 'zero' | 'identity' | 'axis' | 'digits' | null;
 
-/** Rt = t within this fraction of ‖t‖ (t on the axis up to the shown decimals, and rounding): TR = RT. R = I within this angle (radians). */
+/**
+ * Rt = t within this fraction of ‖t‖ (t on the axis up to the shown decimals, and rounding): TR = RT. R = I within this
+ * angle (radians).
+ */
 export const COMMUTE_TOLERANCE = 1e-6;
 /** The decimals the page prints t, Rt, p₀ and R p₀ with, and the most it goes to so that two that differ read apart. */
 export const VECTOR_DIGITS = 3;
@@ -280,7 +343,10 @@ export function digitsApart(a: readonly number[], b: readonly number[], min: num
   return null;
 }
 
-/** The decimals that print a turn of angleDeg (≠ 0) as non-zero, in degrees (d) and in radians (d + 2, as formatAngle does). */
+/**
+ * The decimals that print a turn of angleDeg (≠ 0) as non-zero, in degrees (d) and in radians (d + 2, as formatAngle
+ * does).
+ */
 function angleDigitsOf(angleDeg: number): number {
   for (let d = ANGLE_DIGITS; d < MAX_ANGLE_DIGITS; d++) {
     if (Number(angleDeg.toFixed(d)) !== 0 && Number(((angleDeg * Math.PI) / 180).toFixed(d + 2)) !== 0) return d;
@@ -295,13 +361,19 @@ export interface OrderParts {
   readonly commute: Commute;
   /** R's unit axis n (the turn is by angleDeg about it; z when R = I). */
   readonly axis: Vec3;
-  /** t swings to Rt on a circle about R's axis: its centre (t·n) n and radius ‖t − (t·n) n‖, by angleDeg; the chord ‖Rt − t‖. */
+  /**
+   * t swings to Rt on a circle about R's axis: its centre (t·n) n and radius ‖t − (t·n) n‖, by angleDeg; the chord ‖Rt
+   * − t‖.
+   */
   readonly centre: Vec3;
   readonly radius: number;
   readonly chord: number;
   /** The decimals t and Rt are printed with: VECTOR_DIGITS, or more so that they read apart when TR ≠ RT. */
   readonly digits: number;
-  /** The products of the factors, T(t)·R and R·T(t), against the closed forms [R t] and [R Rt]: their largest difference. */
+  /**
+   * The products of the factors, T(t)·R and R·T(t), against the closed forms [R t] and [R Rt]: their largest
+   * difference.
+   */
   readonly productError: number;
 }
 
@@ -374,11 +446,26 @@ function pivotParts(R: Mat3, q: Quat, angleRad: number, point: Vec3): PivotParts
   const Rp = mat3.transformVector(R, point);
   const offset = vec3.sub(point, Rp);
   const M = mat4.compose(offset, R);
-  const product = mat4.multiply(mat4.multiply(mat4.fromTranslation(point), mat4.fromMat3(R)), mat4.fromTranslation(vec3.scale(point, -1)));
+  const product = mat4.multiply(
+    mat4.multiply(mat4.fromTranslation(point), mat4.fromMat3(R)),
+    mat4.fromTranslation(vec3.scale(point, -1)),
+  );
   const Mp = mat4.transformPoint(M, point);
   const { commute: fixed, digits } = orbit(q, angleRad, point, Rp);
-  return { point, M, offset, productError: maxAbsDiff(product, M), Mp, fixedError: maxAbsDiff(Mp, point), Rp, moved: vec3.length(vec3.sub(Rp, point)), fixed, digits,
-    aloneArc: Array.from({ length: ARC_SAMPLES + 1 }, (_, i) => quat.rotate(quat.slerp(IDENTITY_QUAT, q, i / ARC_SAMPLES), point)),
+  return {
+    point,
+    M,
+    offset,
+    productError: maxAbsDiff(product, M),
+    Mp,
+    fixedError: maxAbsDiff(Mp, point),
+    Rp,
+    moved: vec3.length(vec3.sub(Rp, point)),
+    fixed,
+    digits,
+    aloneArc: Array.from({ length: ARC_SAMPLES + 1 }, (_, i) =>
+      quat.rotate(quat.slerp(IDENTITY_QUAT, q, i / ARC_SAMPLES), point),
+    ),
   };
 }
 
@@ -390,11 +477,28 @@ function inverseParts(R: Mat3, t: Vec3, s: number): InverseParts {
   const numeric = mat4.invert(M);
   const product = mat4.multiply(M, inverse);
   const det = mat3.determinant(mat4.linearPart(M));
-  return { M, det, inverse, numeric, inverseError: maxAbsDiff(inverse, numeric), product, productError: maxAbsDiff(product, IDENTITY4), reflection: det < 0 };
+  return {
+    M,
+    det,
+    inverse,
+    numeric,
+    inverseError: maxAbsDiff(inverse, numeric),
+    product,
+    productError: maxAbsDiff(product, IDENTITY4),
+    reflection: det < 0,
+  };
 }
 
-/** Where R carries t: about its axis n, on the circle of centre (t·n) n; and whether it stays (TR = RT), at the digits printed. */
-function orbit(q: Quat, angleRad: number, trans: Vec3, Rt: Vec3): Pick<OrderParts, 'commute' | 'axis' | 'centre' | 'radius' | 'chord' | 'digits'> {
+/**
+ * Where R carries t: about its axis n, on the circle of centre (t·n) n; and whether it stays (TR = RT), at the digits
+ * printed.
+ */
+function orbit(
+  q: Quat,
+  angleRad: number,
+  trans: Vec3,
+  Rt: Vec3,
+): Pick<OrderParts, 'commute' | 'axis' | 'centre' | 'radius' | 'chord' | 'digits'> {
   const v: Vec3 = q[3] < 0 ? [-q[0], -q[1], -q[2]] : [q[0], q[1], q[2]];
   const sin = vec3.length(v);
   const axis: Vec3 = sin === 0 ? [0, 0, 1] : vec3.scale(v, 1 / sin);
@@ -403,45 +507,120 @@ function orbit(q: Quat, angleRad: number, trans: Vec3, Rt: Vec3): Pick<OrderPart
   const chord = vec3.length(vec3.sub(Rt, trans));
   const length = vec3.length(trans);
   const apart = digitsApart(trans, Rt, VECTOR_DIGITS, MAX_VECTOR_DIGITS);
-  const commute: Commute = length === 0 ? 'zero' : angleRad <= COMMUTE_TOLERANCE ? 'identity' : radius <= COMMUTE_TOLERANCE * length ? 'axis' : apart === null ? 'digits' : null;
+  const commute: Commute =
+    length === 0
+      ? 'zero'
+      : angleRad <= COMMUTE_TOLERANCE
+        ? 'identity'
+        : radius <= COMMUTE_TOLERANCE * length
+          ? 'axis'
+          : apart === null
+            ? 'digits'
+            : null;
   return { commute, axis, centre, radius, chord, digits: commute === null ? apart! : VECTOR_DIGITS };
 }
 
-/** The lecture's three affine exercises on the exercises page, in numbers and then as formulas: the sheet this page links to. */
-export const LECTURE_EXERCISES = ['rotate-about-point', 'rotate-about-barycenter', 'inverse-srt', 'rotate-about-point-expr', 'rotate-about-barycenter-expr', 'inverse-srt-expr'] as const;
+/**
+ * The lecture's three affine exercises on the exercises page, in numbers and then as formulas: the sheet this page
+ * links to.
+ */
+export const LECTURE_EXERCISES = [
+  'rotate-about-point',
+  'rotate-about-barycenter',
+  'inverse-srt',
+  'rotate-about-point-expr',
+  'rotate-about-barycenter-expr',
+  'inverse-srt-expr',
+] as const;
 
 /** Everything but t: scrubbing reuses it (the lanes' paths included). */
-const partsOf = memoLast((mode: Mode, convention: EulerConvention, anglesDeg: Vec3, trans: Vec3, s: number, p0: Vec3) => {
-  const R = mat3.fromEuler(toRad(anglesDeg), convention);
-  const q = quat.fromMat3(R);
-  const angleDeg = (2 * Math.atan2(Math.hypot(q[0], q[1], q[2]), Math.abs(q[3])) * 180) / Math.PI;
-  const angleRad = (angleDeg * Math.PI) / 180;
-  const Rt = mat3.transformVector(R, trans);
-  const TR = mat4.compose(trans, R), RT = mat4.compose(Rt, R);
-  const T = mat4.fromTranslation(trans), R4 = mat4.fromMat3(R);
-  const order: OrderParts = { TR, RT, Rt, ...orbit(q, angleRad, trans, Rt), productError: Math.max(maxAbsDiff(mat4.multiply(T, R4), TR), maxAbsDiff(mat4.multiply(R4, T), RT)) };
-  const pivot = pivotParts(R, q, angleRad, p0);
-  const mesh = meshCentres();
-  const barycenter = vec3.add(mesh.barycenter, trans), boxCentre = vec3.add(mesh.boxCentre, trans);
-  const bary: BarycenterParts = { ...pivotParts(R, q, angleRad, barycenter), mesh, barycenter, boxCentre, distance: vec3.length(vec3.sub(barycenter, boxCentre)) };
-  const inverse = inverseParts(R, trans, s);
-  const minus = (v: Vec3) => vec3.scale(v, -1);
-  const I = mat4.identity();
-  const lanes: Lane[] = mode === 'order'
-    ? [lane('m1', I, [{ kind: 'rotate', q, name: 'R' }, { kind: 'translate', v: trans, name: 'T' }]),
-      lane('m2', I, [{ kind: 'translate', v: trans, name: 'T' }, { kind: 'rotate', q, name: 'R' }])]
-    : mode === 'pivot'
-      ? [lane('pivot', I, [{ kind: 'translate', v: minus(p0), name: 'Tminusp0' }, { kind: 'rotate', q, name: 'R' }, { kind: 'translate', v: p0, name: 'Tp0' }])]
-      : mode === 'barycenter'
-        ? [lane('barycenter', mat4.fromTranslation(trans), [{ kind: 'translate', v: minus(barycenter), name: 'Tminusbar' }, { kind: 'rotate', q, name: 'R' }, { kind: 'translate', v: barycenter, name: 'Tbar' }])]
-        : [lane('inverse', I, [
-          { kind: 'scale', s, name: 'S' }, { kind: 'rotate', q, name: 'R' }, { kind: 'translate', v: trans, name: 'T' },
-          { kind: 'translate', v: minus(trans), name: 'Tminus' }, { kind: 'rotate', q: quat.conjugate(q), name: 'Rt' }, { kind: 'scale', s: 1 / s, name: 'Sinv' },
-        ])];
-  const M = mode === 'order' ? TR : mode === 'pivot' ? pivot.M : mode === 'barycenter' ? bary.M : inverse.M;
-  const angleDigits = angleRad <= COMMUTE_TOLERANCE ? ANGLE_DIGITS : angleDigitsOf(angleDeg);
-  return { R, q, angleDeg, angleDigits, factors: rotationFactors(convention, anglesDeg), order, pivot, barycenter: bary, inverse, M, lanes };
-});
+const partsOf = memoLast(
+  (mode: Mode, convention: EulerConvention, anglesDeg: Vec3, trans: Vec3, s: number, p0: Vec3) => {
+    const R = mat3.fromEuler(toRad(anglesDeg), convention);
+    const q = quat.fromMat3(R);
+    const angleDeg = (2 * Math.atan2(Math.hypot(q[0], q[1], q[2]), Math.abs(q[3])) * 180) / Math.PI;
+    const angleRad = (angleDeg * Math.PI) / 180;
+    const Rt = mat3.transformVector(R, trans);
+    const TR = mat4.compose(trans, R),
+      RT = mat4.compose(Rt, R);
+    const T = mat4.fromTranslation(trans),
+      R4 = mat4.fromMat3(R);
+    const order: OrderParts = {
+      TR,
+      RT,
+      Rt,
+      ...orbit(q, angleRad, trans, Rt),
+      productError: Math.max(maxAbsDiff(mat4.multiply(T, R4), TR), maxAbsDiff(mat4.multiply(R4, T), RT)),
+    };
+    const pivot = pivotParts(R, q, angleRad, p0);
+    const mesh = meshCentres();
+    const barycenter = vec3.add(mesh.barycenter, trans),
+      boxCentre = vec3.add(mesh.boxCentre, trans);
+    const bary: BarycenterParts = {
+      ...pivotParts(R, q, angleRad, barycenter),
+      mesh,
+      barycenter,
+      boxCentre,
+      distance: vec3.length(vec3.sub(barycenter, boxCentre)),
+    };
+    const inverse = inverseParts(R, trans, s);
+    const minus = (v: Vec3) => vec3.scale(v, -1);
+    const I = mat4.identity();
+    const lanes: Lane[] =
+      mode === 'order'
+        ? [
+            lane('m1', I, [
+              { kind: 'rotate', q, name: 'R' },
+              { kind: 'translate', v: trans, name: 'T' },
+            ]),
+            lane('m2', I, [
+              { kind: 'translate', v: trans, name: 'T' },
+              { kind: 'rotate', q, name: 'R' },
+            ]),
+          ]
+        : mode === 'pivot'
+          ? [
+              lane('pivot', I, [
+                { kind: 'translate', v: minus(p0), name: 'Tminusp0' },
+                { kind: 'rotate', q, name: 'R' },
+                { kind: 'translate', v: p0, name: 'Tp0' },
+              ]),
+            ]
+          : mode === 'barycenter'
+            ? [
+                lane('barycenter', mat4.fromTranslation(trans), [
+                  { kind: 'translate', v: minus(barycenter), name: 'Tminusbar' },
+                  { kind: 'rotate', q, name: 'R' },
+                  { kind: 'translate', v: barycenter, name: 'Tbar' },
+                ]),
+              ]
+            : [
+                lane('inverse', I, [
+                  { kind: 'scale', s, name: 'S' },
+                  { kind: 'rotate', q, name: 'R' },
+                  { kind: 'translate', v: trans, name: 'T' },
+                  { kind: 'translate', v: minus(trans), name: 'Tminus' },
+                  { kind: 'rotate', q: quat.conjugate(q), name: 'Rt' },
+                  { kind: 'scale', s: 1 / s, name: 'Sinv' },
+                ]),
+              ];
+    const M = mode === 'order' ? TR : mode === 'pivot' ? pivot.M : mode === 'barycenter' ? bary.M : inverse.M;
+    const angleDigits = angleRad <= COMMUTE_TOLERANCE ? ANGLE_DIGITS : angleDigitsOf(angleDeg);
+    return {
+      R,
+      q,
+      angleDeg,
+      angleDigits,
+      factors: rotationFactors(convention, anglesDeg),
+      order,
+      pivot,
+      barycenter: bary,
+      inverse,
+      M,
+      lanes,
+    };
+  },
+);
 
 export function derive(state: State): Derived {
   const parts = partsOf(state.mode, state.convention, state.anglesDeg, state.trans, state.s, state.p0);
@@ -456,24 +635,83 @@ export function derive(state: State): Derived {
  * test's own lines in tests/unit/claims-transforms.test.ts.
  */
 export const CLAIMS = claims([
-  { predicate: 'order.commute', messages: ['transforms.orderHeading', 'transforms.orderHeadingSame', 'transforms.orderLeft', 'transforms.orderLeftSame', 'transforms.done_order', 'transforms.done_orderSame', 'transforms.orderArc', 'transforms.orderSame', 'transforms.orderWhy_zero', 'transforms.orderWhy_identity', 'transforms.orderWhy_axis', 'transforms.orderWhy_digits'],
-    tolerance: 'TR = RT when t = 0 exactly; R = I when its angle ≤ COMMUTE_TOLERANCE = 10⁻⁶ rad; t on R’s axis when its distance from the axis ≤ 10⁻⁶ ‖t‖; or t and Rt equal at every decimal up to MAX_VECTOR_DIGITS = 12 (never “≠” between two that read alike)' },
-  { predicate: 'order.digits', messages: ['transforms.orderArc'], tolerance: 'TR ≠ RT: t and Rt printed with the fewest decimals (VECTOR_DIGITS = 3 … 12) at which they read apart' },
-  { predicate: 'pivot.fixed', messages: ['transforms.pivotAlone', 'transforms.pivotFixed_zero', 'transforms.pivotFixed_identity', 'transforms.pivotFixed_axis', 'transforms.pivotFixed_digits'],
-    tolerance: 'as order.commute with p₀ for t: R p₀ = p₀ and M = R when p₀ = 0, R = I (≤ 10⁻⁶ rad), p₀ within 10⁻⁶ ‖p₀‖ of R’s axis, or p₀ and R p₀ equal to 12 decimals' },
-  { predicate: 'pivot.digits', messages: ['transforms.pivotAlone'], tolerance: 'R p₀ ≠ p₀: both printed with the fewest decimals (3 … 12) at which they read apart' },
-  { predicate: 'angleDigits', messages: ['transforms.stepR', 'transforms.stepRt', 'transforms.orderArc'], tolerance: 'R ≠ I (angle > 10⁻⁶ rad): its angle printed with the fewest decimals (1 … 6) at which it does not read 0, in ° and in rad' },
-  { predicate: 'inverse.reflection', messages: ['transforms.reflection'], tolerance: 'det M = s³ < 0, i.e. s < 0: exact (s is never 0)' },
-  { predicate: 'scaleProblem', messages: ['transforms.scaleZero', 'transforms.scaleRange', 'transforms.reasonScaleZero', 'transforms.reasonScaleRange'], tolerance: 's = 0 exactly; |s| outside [SCALE_MIN, SCALE_MAX] = [0.01, 100]' },
+  {
+    predicate: 'order.commute',
+    messages: [
+      'transforms.orderHeading',
+      'transforms.orderHeadingSame',
+      'transforms.orderLeft',
+      'transforms.orderLeftSame',
+      'transforms.done_order',
+      'transforms.done_orderSame',
+      'transforms.orderArc',
+      'transforms.orderSame',
+      'transforms.orderWhy_zero',
+      'transforms.orderWhy_identity',
+      'transforms.orderWhy_axis',
+      'transforms.orderWhy_digits',
+    ],
+    tolerance:
+      'TR = RT when t = 0 exactly; R = I when its angle ≤ COMMUTE_TOLERANCE = 10⁻⁶ rad; t on R’s axis when its distance from the axis ≤ 10⁻⁶ ‖t‖; or t and Rt equal at every decimal up to MAX_VECTOR_DIGITS = 12 (never “≠” between two that read alike)',
+  },
+  {
+    predicate: 'order.digits',
+    messages: ['transforms.orderArc'],
+    tolerance: 'TR ≠ RT: t and Rt printed with the fewest decimals (VECTOR_DIGITS = 3 … 12) at which they read apart',
+  },
+  {
+    predicate: 'pivot.fixed',
+    messages: [
+      'transforms.pivotAlone',
+      'transforms.pivotFixed_zero',
+      'transforms.pivotFixed_identity',
+      'transforms.pivotFixed_axis',
+      'transforms.pivotFixed_digits',
+    ],
+    tolerance:
+      'as order.commute with p₀ for t: R p₀ = p₀ and M = R when p₀ = 0, R = I (≤ 10⁻⁶ rad), p₀ within 10⁻⁶ ‖p₀‖ of R’s axis, or p₀ and R p₀ equal to 12 decimals',
+  },
+  {
+    predicate: 'pivot.digits',
+    messages: ['transforms.pivotAlone'],
+    tolerance: 'R p₀ ≠ p₀: both printed with the fewest decimals (3 … 12) at which they read apart',
+  },
+  {
+    predicate: 'angleDigits',
+    messages: ['transforms.stepR', 'transforms.stepRt', 'transforms.orderArc'],
+    tolerance:
+      'R ≠ I (angle > 10⁻⁶ rad): its angle printed with the fewest decimals (1 … 6) at which it does not read 0, in ° and in rad',
+  },
+  {
+    predicate: 'inverse.reflection',
+    messages: ['transforms.reflection'],
+    tolerance: 'det M = s³ < 0, i.e. s < 0: exact (s is never 0)',
+  },
+  {
+    predicate: 'scaleProblem',
+    messages: [
+      'transforms.scaleZero',
+      'transforms.scaleRange',
+      'transforms.reasonScaleZero',
+      'transforms.reasonScaleRange',
+    ],
+    tolerance: 's = 0 exactly; |s| outside [SCALE_MIN, SCALE_MAX] = [0.01, 100]',
+  },
 ]);
 
 // ---- code for three.js: generated here, run against three.js in the unit tests ----
 
-/** A number the reader typed (or the page computed), as code: the URL's shortest exact text, so the code gives M as the page holds it. */
+/**
+ * A number the reader typed (or the page computed), as code: the URL's shortest exact text, so the code gives M as the
+ * page holds it.
+ */
 const num = (x: number) => urlNumber(x);
 const degrees = (deg: number) => (deg === 0 ? '0' : `${num(deg)} * deg`);
 
-/** Code and the matrices it builds: `checks[i].expr` evaluated after `code` is a THREE.Matrix4 equal to `checks[i].matrix`. */
+/**
+ * Code and the matrices it builds: `checks[i].expr` evaluated after `code` is a THREE.Matrix4 equal to
+ * `checks[i].matrix`.
+ */
 export interface Snippet {
   readonly code: string;
   readonly checks: readonly { readonly expr: string; readonly matrix: Mat4 }[];
@@ -492,40 +730,79 @@ function threeRotation(convention: EulerConvention, anglesDeg: Vec3): string {
   }
   const factors = rotationFactors(convention, anglesDeg);
   if (factors.length === 0) return 'new THREE.Matrix4()';
-  return factors.map((f, i) => `${i === 0 ? '' : '.multiply('}new THREE.Matrix4().makeRotation${f.axis}(${degrees(f.deg)})${i === 0 ? '' : ')'}`).join('\n  ');
+  return factors
+    .map(
+      (f, i) =>
+        `${i === 0 ? '' : '.multiply('}new THREE.Matrix4().makeRotation${f.axis}(${degrees(f.deg)})${i === 0 ? '' : ')'}`,
+    )
+    .join('\n  ');
 }
 
 const translation = (v: Vec3) => `new THREE.Matrix4().makeTranslation(${v.map(num).join(', ')})`;
 
-/** `a.multiply(b)` is a·b, `a.premultiply(b)` is b·a: the mode's M built both ways where it has several factors. Its comments in the page's language (`t`). */
+/**
+ * `a.multiply(b)` is a·b, `a.premultiply(b)` is b·a: the mode's M built both ways where it has several factors. Its
+ * comments in the page's language (`t`).
+ */
 export function productsSnippet(state: State, d: Derived, t: Translate): Snippet {
   const lines = [DEG_LINE, `const R = ${threeRotation(state.convention, state.anglesDeg)};`];
   const minus = (v: Vec3) => vec3.scale(v, -1);
   switch (state.mode) {
     case 'order':
-      lines.push(`const T = ${translation(state.trans)};`, 'const TR = T.clone().multiply(R);    // T·R = M₁', 'const RT = T.clone().premultiply(R); // R·T = M₂');
-      return { code: lines.join('\n'), checks: [{ expr: 'TR', matrix: d.order.TR }, { expr: 'RT', matrix: d.order.RT }] };
+      lines.push(
+        `const T = ${translation(state.trans)};`,
+        'const TR = T.clone().multiply(R);    // T·R = M₁',
+        'const RT = T.clone().premultiply(R); // R·T = M₂',
+      );
+      return {
+        code: lines.join('\n'),
+        checks: [
+          { expr: 'TR', matrix: d.order.TR },
+          { expr: 'RT', matrix: d.order.RT },
+        ],
+      };
     case 'pivot':
     case 'barycenter': {
       const p = state.mode === 'pivot' ? d.pivot.point : d.barycenter.point;
       const name = state.mode === 'pivot' ? 'p₀' : 'p̄';
       lines.push(
         `// T(${name})·R·T(−${name}), ${t('transforms.codeAsWritten')}`,
-        `const M = ${translation(p)}`, '  .multiply(R)', `  .multiply(${translation(minus(p))});`,
+        `const M = ${translation(p)}`,
+        '  .multiply(R)',
+        `  .multiply(${translation(minus(p))});`,
         `// ${t('transforms.codeAsActing')}`,
-        `const M2 = ${translation(minus(p))}`, '  .premultiply(R)', `  .premultiply(${translation(p)});`,
+        `const M2 = ${translation(minus(p))}`,
+        '  .premultiply(R)',
+        `  .premultiply(${translation(p)});`,
       );
       const M = state.mode === 'pivot' ? d.pivot.M : d.barycenter.M;
-      return { code: lines.join('\n'), checks: [{ expr: 'M', matrix: M }, { expr: 'M2', matrix: M }] };
+      return {
+        code: lines.join('\n'),
+        checks: [
+          { expr: 'M', matrix: M },
+          { expr: 'M2', matrix: M },
+        ],
+      };
     }
     case 'inverse': {
       const s = num(state.s);
       lines.push(
-        `const M = ${translation(state.trans)}`, '  .multiply(R)', `  .multiply(new THREE.Matrix4().makeScale(${s}, ${s}, ${s})); // T·R·S = [sR t; 0 1]`,
+        `const M = ${translation(state.trans)}`,
+        '  .multiply(R)',
+        `  .multiply(new THREE.Matrix4().makeScale(${s}, ${s}, ${s})); // T·R·S = [sR t; 0 1]`,
         'const inverse = M.clone().invert();',
-        `const inverse2 = new THREE.Matrix4().makeScale(1 / ${s}, 1 / ${s}, 1 / ${s})`, '  .multiply(R.clone().transpose())', `  .multiply(${translation(minus(state.trans))}); // S(1/s)·Rᵀ·T(−t)`,
+        `const inverse2 = new THREE.Matrix4().makeScale(1 / ${s}, 1 / ${s}, 1 / ${s})`,
+        '  .multiply(R.clone().transpose())',
+        `  .multiply(${translation(minus(state.trans))}); // S(1/s)·Rᵀ·T(−t)`,
       );
-      return { code: lines.join('\n'), checks: [{ expr: 'M', matrix: d.inverse.M }, { expr: 'inverse', matrix: d.inverse.inverse }, { expr: 'inverse2', matrix: d.inverse.inverse }] };
+      return {
+        code: lines.join('\n'),
+        checks: [
+          { expr: 'M', matrix: d.inverse.M },
+          { expr: 'inverse', matrix: d.inverse.inverse },
+          { expr: 'inverse2', matrix: d.inverse.inverse },
+        ],
+      };
     }
   }
 }
@@ -533,7 +810,8 @@ export function productsSnippet(state: State, d: Derived, t: Translate): Snippet
 /** The rotation of an Object3D: its Euler when three.js has the order, else its quaternion. */
 function objectRotation(name: string, convention: EulerConvention, anglesDeg: Vec3, q: Quat, t: Translate): string {
   const twin = threeOrderOf(convention);
-  if (!twin) return `${name}.quaternion.set(${q.map(num).join(', ')}); // ${t('transforms.codeNoEulerOrder', { convention })}`;
+  if (!twin)
+    return `${name}.quaternion.set(${q.map(num).join(', ')}); // ${t('transforms.codeNoEulerOrder', { convention })}`;
   const inOrder = twin.reversed ? [anglesDeg[2], anglesDeg[1], anglesDeg[0]] : [...anglesDeg];
   const perAxis = [0, 0, 0];
   [...twin.order].forEach((letter, i) => (perAxis['XYZ'.indexOf(letter)] = inOrder[i]!));
@@ -556,14 +834,26 @@ export function object3dSnippet(state: State, d: Derived, t: Translate): Snippet
 }
 
 /** One local call of an Object3D: each multiplies obj.matrix on the right. */
-export type Call = { readonly kind: 'translate'; readonly axis: Axis; readonly amount: number } | { readonly kind: 'rotate'; readonly axis: Axis; readonly deg: number };
+export type Call =
+  | { readonly kind: 'translate'; readonly axis: Axis; readonly amount: number }
+  | { readonly kind: 'rotate'; readonly axis: Axis; readonly deg: number };
 
-const translateCalls = (v: Vec3): Call[] => (['X', 'Y', 'Z'] as const).map((axis, i) => ({ kind: 'translate' as const, axis, amount: v[i]! })).filter((c) => c.amount !== 0);
-const rotateCalls = (factors: readonly Factor[]): Call[] => factors.map((f) => ({ kind: 'rotate', axis: f.axis, deg: f.deg }));
+const translateCalls = (v: Vec3): Call[] =>
+  (['X', 'Y', 'Z'] as const)
+    .map((axis, i) => ({ kind: 'translate' as const, axis, amount: v[i]! }))
+    .filter((c) => c.amount !== 0);
+const rotateCalls = (factors: readonly Factor[]): Call[] =>
+  factors.map((f) => ({ kind: 'rotate', axis: f.axis, deg: f.deg }));
 
 export interface Chain {
   /** The object's name in the code and its calls, in the code's order (= the product's order). */
-  readonly objects: readonly { readonly name: string; readonly calls: readonly Call[]; readonly scale: number; readonly matrix: Mat4; readonly label: 'M' | 'M₁' | 'M₂' }[];
+  readonly objects: readonly {
+    readonly name: string;
+    readonly calls: readonly Call[];
+    readonly scale: number;
+    readonly matrix: Mat4;
+    readonly label: 'M' | 'M₁' | 'M₂';
+  }[];
 }
 
 /** A chain of local calls (translateX, rotateZ…) that builds the mode's M: read left to right, as the product. */
@@ -571,17 +861,39 @@ export function chainOf(state: State, d: Derived): Chain {
   const R = rotateCalls(d.factors);
   switch (state.mode) {
     case 'order':
-      return { objects: [
-        { name: 'a', calls: [...translateCalls(state.trans), ...R], scale: 1, matrix: d.order.TR, label: 'M₁' },
-        { name: 'b', calls: [...R, ...translateCalls(state.trans)], scale: 1, matrix: d.order.RT, label: 'M₂' },
-      ] };
+      return {
+        objects: [
+          { name: 'a', calls: [...translateCalls(state.trans), ...R], scale: 1, matrix: d.order.TR, label: 'M₁' },
+          { name: 'b', calls: [...R, ...translateCalls(state.trans)], scale: 1, matrix: d.order.RT, label: 'M₂' },
+        ],
+      };
     case 'pivot':
     case 'barycenter': {
       const parts = state.mode === 'pivot' ? d.pivot : d.barycenter;
-      return { objects: [{ name: 'obj', calls: [...translateCalls(parts.point), ...R, ...translateCalls(vec3.scale(parts.point, -1))], scale: 1, matrix: parts.M, label: 'M' }] };
+      return {
+        objects: [
+          {
+            name: 'obj',
+            calls: [...translateCalls(parts.point), ...R, ...translateCalls(vec3.scale(parts.point, -1))],
+            scale: 1,
+            matrix: parts.M,
+            label: 'M',
+          },
+        ],
+      };
     }
     case 'inverse':
-      return { objects: [{ name: 'obj', calls: [...translateCalls(state.trans), ...R], scale: state.s, matrix: d.inverse.M, label: 'M' }] };
+      return {
+        objects: [
+          {
+            name: 'obj',
+            calls: [...translateCalls(state.trans), ...R],
+            scale: state.s,
+            matrix: d.inverse.M,
+            label: 'M',
+          },
+        ],
+      };
   }
 }
 
@@ -589,7 +901,12 @@ export function chainSnippet(chain: Chain): Snippet {
   const lines = [DEG_LINE];
   for (const o of chain.objects) {
     lines.push(`const ${o.name} = new THREE.Object3D();`);
-    for (const c of o.calls) lines.push(c.kind === 'translate' ? `${o.name}.translate${c.axis}(${num(c.amount)});` : `${o.name}.rotate${c.axis}(${degrees(c.deg)});`);
+    for (const c of o.calls)
+      lines.push(
+        c.kind === 'translate'
+          ? `${o.name}.translate${c.axis}(${num(c.amount)});`
+          : `${o.name}.rotate${c.axis}(${degrees(c.deg)});`,
+      );
     if (o.scale !== 1) lines.push(`${o.name}.scale.setScalar(${num(o.scale)});`);
     lines.push(`${o.name}.updateMatrix(); // ${o.name}.matrix = ${o.label}`);
   }

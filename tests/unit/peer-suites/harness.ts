@@ -15,9 +15,7 @@ export interface Source {
 }
 
 export type Status =
-  | { kind: 'pass' }
-  | { kind: 'not-applicable'; reason: string }
-  | { kind: 'convention'; difference: string };
+  { kind: 'pass' } | { kind: 'not-applicable'; reason: string } | { kind: 'convention'; difference: string };
 
 export interface Case<Input, Expected> {
   name: string;
@@ -41,7 +39,8 @@ export function runCases<I, E>(cases: readonly Case<I, E>[], measure: (input: I,
   const notApplicableCases = cases.filter((c) => c.status?.kind === 'not-applicable');
   if (notApplicableCases.length > 0) {
     it(`${notApplicableCases.length} case(s) not applicable, each with its reason`, () => {
-      for (const c of notApplicableCases) expect(c.status?.kind === 'not-applicable' && c.status.reason.trim().length > 0, c.name).toBe(true);
+      for (const c of notApplicableCases)
+        expect(c.status?.kind === 'not-applicable' && c.status.reason.trim().length > 0, c.name).toBe(true);
     });
   }
   for (const c of cases) {

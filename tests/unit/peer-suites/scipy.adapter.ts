@@ -25,7 +25,12 @@ export function sequence(seq: string, anglesDeg: readonly number[]): { conventio
  * scipy's `xp_assert_close(actual, desired, rtol, atol)`: `|a − d| ≤ atol + rtol |d|` entry by entry.
  * Returns the worst excess (≤ 0 when close); rtol defaults, as in scipy, to 4 √ε for float64.
  */
-export function closeExcess(actual: readonly number[], desired: readonly number[], rtol = 4 * Math.sqrt(2 ** -52), atol = 0): number {
+export function closeExcess(
+  actual: readonly number[],
+  desired: readonly number[],
+  rtol = 4 * Math.sqrt(2 ** -52),
+  atol = 0,
+): number {
   if (actual.length !== desired.length) return Infinity;
   return Math.max(...desired.map((d, i) => Math.abs(actual[i]! - d) - atol - rtol * Math.abs(d)));
 }

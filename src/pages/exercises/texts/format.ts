@@ -22,15 +22,24 @@ export function tm(rows: readonly (readonly number[])[], lang: Lang): string {
 /** A row-major matrix of 9 or 16 numbers. */
 export function tmFlat(values: readonly number[], lang: Lang): string {
   const n = Math.round(Math.sqrt(values.length));
-  return tm(Array.from({ length: n }, (_, i) => values.slice(i * n, i * n + n)), lang);
+  return tm(
+    Array.from({ length: n }, (_, i) => values.slice(i * n, i * n + n)),
+    lang,
+  );
 }
 
 /** A column vector (a point, a translation). */
 export function tc(values: readonly number[], lang: Lang): string {
-  return tm(values.map((x) => [x]), lang);
+  return tm(
+    values.map((x) => [x]),
+    lang,
+  );
 }
 
-/** A tuple, as a quaternion (x, y, z, w) or a point is written inline: (0.5, −0.5, 0, 0.7071) / (0,5 ; −0,5 ; 0 ; 0,7071). */
+/**
+ * A tuple, as a quaternion (x, y, z, w) or a point is written inline: (0.5, −0.5, 0, 0.7071) / (0,5 ; −0,5 ; 0 ;
+ * 0,7071).
+ */
 export function tt(values: readonly number[], lang: Lang): string {
   return `(${values.map((x) => tn(x, lang)).join(lang === 'fr' ? ' ;\\ ' : ',\\ ')})`;
 }
