@@ -1,6 +1,9 @@
 /** Language: `?lang=`, else the browser's languages, else English. */
 import { en, type CommonKey, type Messages } from './en';
 import { fr } from './fr';
+import { DECIMALS, SIGNIFICANT } from './precision';
+
+export * from './precision';
 
 export type Lang = 'fr' | 'en';
 export const LANGS: readonly Lang[] = ['fr', 'en'];
@@ -60,7 +63,12 @@ export function translator(lang: Lang, page?: PageCatalog): Translate {
  * show as 0 when `small` is 'scientific' (a norm of 1e−200 is not 0). Non-finite values are never shown
  * as if they were numbers: `∞`, `−∞`, and `—` for NaN.
  */
-export function formatNumber(x: number, lang: Lang, digits = 4, small: 'zero' | 'scientific' = 'zero'): string {
+export function formatNumber(
+  x: number,
+  lang: Lang,
+  digits: number = DECIMALS.entryFull,
+  small: 'zero' | 'scientific' = 'zero',
+): string {
   if (Number.isNaN(x)) return '—';
   if (!Number.isFinite(x)) return x > 0 ? '∞' : '−∞';
   const magnitude = Math.abs(x);
@@ -75,7 +83,7 @@ export function formatNumber(x: number, lang: Lang, digits = 4, small: 'zero' | 
  * A magnitude whose scale matters (an error, a norm, a singular value): `significant` figures, fixed
  * between 10⁻³ and 10⁶, else `m × 10ⁿ`; exactly 0 is `0`.
  */
-export function formatMagnitude(x: number, lang: Lang, significant = 3): string {
+export function formatMagnitude(x: number, lang: Lang, significant: number = SIGNIFICANT.magnitude): string {
   if (!Number.isFinite(x)) return formatNumber(x, lang);
   if (x === 0) return '0';
   const magnitude = Math.abs(x);
@@ -117,7 +125,7 @@ export const listSeparator = (lang: Lang): string => (lang === 'fr' ? '\u202f; '
 export function formatTuple(
   values: readonly number[],
   lang: Lang,
-  digits = 4,
+  digits: number = DECIMALS.entryFull,
   small: 'zero' | 'scientific' = 'zero',
 ): string {
   return `(${values.map((x) => formatNumber(x, lang, digits, small)).join(listSeparator(lang))})`;
@@ -131,7 +139,7 @@ export function formatAngle(
   deg: number,
   lang: Lang,
   unit: AngleUnit,
-  digits = 1,
+  digits: number = DECIMALS.angle,
   small: 'zero' | 'scientific' = 'zero',
 ): string {
   return unit === 'deg'

@@ -12,6 +12,7 @@
  * Every error is a `RangeError` whose message says what was wrong and what is expected.
  * @module
  */
+export { DEG } from './angles';
 export * as vec3 from './vec3';
 export * as quat from './quat';
 export * as mat3 from './mat3';

@@ -361,6 +361,27 @@ export function isRotation(m: Mat3, tolerance = 1e-9): boolean {
   return orthogonalityError(m) <= tolerance && Math.abs(determinant(m) - 1) <= tolerance;
 }
 
+/**
+ * `K = [n]×`, the skew-symmetric matrix of the cross product: `K v = n × v` (the lecture's K in
+ * Rodrigues' formula `R = I + sin θ K + (1 − cos θ) K²`).
+ */
+export function skew(n: Vec3): Mat3 {
+  return unsafeFromArray([0, -n[2], n[1], n[2], 0, -n[0], -n[1], n[0], 0]);
+}
+
+/**
+ * `a bᵀ`, the outer product (`b` defaults to `a`): for a unit n, `n nᵀ v = (v · n) n` projects on the
+ * axis. The lecture's summary writes it K²; for a unit n, `K² = n nᵀ − I`.
+ */
+export function outer(a: Vec3, b: Vec3 = a): Mat3 {
+  return unsafeFromArray([0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => a[r]! * b[c]!)));
+}
+
+/** `w₁ A₁ + w₂ A₂ + …`, entry by entry (Rodrigues' formula as three weighted terms). */
+export function weightedSum(terms: readonly (readonly [weight: number, m: Mat3])[]): Mat3 {
+  return unsafeFromArray(Array.from({ length: 9 }, (_, k) => terms.reduce((sum, [w, m]) => sum + w * m[k]!, 0)));
+}
+
 /** `(1 − t) a + t b` entry by entry: the lecture's counter-example, not a rotation in general. */
 export function lerp(a: Mat3, b: Mat3, t: number): Mat3 {
   const s = 1 - t;

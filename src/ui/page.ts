@@ -22,6 +22,8 @@ import { lectureNeighbours } from '../catalog';
 import { urlNumber, urlNumbers } from './url';
 import { parseNumbers, shortNumber } from './parse';
 import { looksLikeRadians } from './angle-units';
+import { formats, type Formats } from './format';
+import type { Card, PageCards } from './card';
 import './styles.css';
 
 export interface PageMeta {
@@ -53,6 +55,8 @@ export interface PageContext<S> {
   readonly embed: boolean;
   /** How the reader wants angles shown (`?units=rad`); URLs and states always hold degrees. */
   readonly angleUnit: AngleUnit;
+  /** Numbers as this reader reads them, digits by role (src/i18n/precision.ts). */
+  readonly format: Formats;
   /** The demo's container: everything the page shows goes in here. */
   readonly demo: HTMLElement;
   readonly getState: () => S;
@@ -72,7 +76,10 @@ export interface PageDefinition<S, D> {
   /** The page's own parameters (degrees in URLs), without lang and embed. */
   readonly serialize: (state: S) => URLSearchParams;
   readonly derive: (state: S) => D;
-  readonly mount: (ctx: PageContext<S>) => PageView<S, D>;
+  /** The page's cards, built once; runPage lays them out in the demo and updates each after every change. */
+  readonly cards?: (ctx: PageContext<S>) => PageCards<S, D>;
+  /** @deprecated while pages move to `cards`: builds the demo by hand. */
+  readonly mount?: (ctx: PageContext<S>) => PageView<S, D>;
   /**
    * How the state follows a `set-state` message that names only some parameters, as the page's own
    * controls would (e.g. `conv` alone keeps the orientation, as the select does). `next` is the
@@ -244,6 +251,26 @@ export function stateUrl(base: string, params: URLSearchParams, p: Presentation)
   if (p.embed) all.set('embed', '1');
   if (p.compact) all.set('panels', 'compact');
   return `${base}?${all.toString().replace(/%2C/gi, ',')}`; // commas need no escaping in a query: keep URLs readable
+}
+
+/**
+ * The cards in the demo: the stage, then the panels in a `.panels` column (without a stage, the cards
+ * themselves); each marked with its id. Their updates run in layout order.
+ */
+export function layOut<S, D>(demo: HTMLElement, cards: PageCards<S, D>): PageView<S, D> {
+  const all: Card<S, D>[] = [...(cards.stage ? [cards.stage] : []), ...cards.panels];
+  const ids = all.map((card) => card.id);
+  const repeated = ids.find((id, i) => ids.indexOf(id) !== i);
+  if (repeated !== undefined) throw new Error(`Two cards have the id "${repeated}"`);
+  for (const card of all) card.el.dataset.card = card.id;
+  const panels = cards.panels.map((card) => card.el);
+  if (cards.stage) demo.append(cards.stage.el, h('div', { class: 'panels' }, ...panels));
+  else demo.append(...panels);
+  return {
+    update(state, derived, previous) {
+      for (const card of all) card.update?.(state, derived, previous);
+    },
+  };
 }
 
 export function runPage<S, D>(page: PageDefinition<S, D>): void {
@@ -458,6 +485,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
     lang,
     embed,
     angleUnit,
+    format: formats(lang, angleUnit),
     demo,
     getState: () => state,
     setState: (next) => {
@@ -475,7 +503,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
       writeUrl('push');
     },
   };
-  const view = page.mount(ctx);
+  const view = page.cards ? layOut(demo, page.cards(ctx)) : page.mount!(ctx);
   view.update(state, page.derive(state), undefined);
   writeUrl();
   // Back and Forward: the entry's URL read again, shown without a new entry (its notices were said when it was made)

@@ -1,0 +1,37 @@
+/**
+ * A page is a list of cards. A card owns its elements (its inputs and its readouts together) and
+ * follows the state through its own update; `runPage` lays the cards out and calls their updates
+ * in order. No card reaches into another's elements: what one card's input changes, it changes in
+ * the state, and every card reads the state.
+ */
+export interface Card<S, D> {
+  /**
+   * Kebab-case, unique in its page, stable across versions: a link's `focus=` target and the element's
+   * `data-card` attribute.
+   */
+  readonly id: string;
+  readonly el: HTMLElement;
+  /** Called after every state change (`previous` undefined the first time); a static card has none. */
+  readonly update?: (state: S, derived: D, previous: S | undefined) => void;
+}
+
+/**
+ * How `runPage` lays a page out: the stage (its 3D view with the readouts under it), then the panels in
+ * order, in a `.panels` column. A page without a stage (the exercises, the lecturer's kit) has its
+ * cards straight in the demo.
+ */
+export interface PageCards<S, D> {
+  readonly stage?: Card<S, D>;
+  readonly panels: readonly Card<S, D>[];
+}
+
+/** One card made of several: they update together, in order (the stage's view and its readouts). */
+export function cardGroup<S, D>(id: string, el: HTMLElement, parts: readonly Card<S, D>[]): Card<S, D> {
+  return {
+    id,
+    el,
+    update: (state, derived, previous) => {
+      for (const part of parts) part.update?.(state, derived, previous);
+    },
+  };
+}
