@@ -14,6 +14,10 @@ export const DECIMALS = {
   angle: 1,
   /** an angle that is whole by construction: a lock at 90°, a preset */
   angleWhole: 0,
+  /** a distance in angle whose smallness is the point (how far from a gimbal lock) */
+  angleDistance: 2,
+  /** a rate of change: degrees of the angles per degree turned */
+  rate: 2,
   /** the interpolation parameter t, and a fraction of a path */
   t: 2,
   /** a length or a distance in the scene's units */

@@ -16,6 +16,7 @@ import {
   type SignificantRole,
 } from '../i18n';
 import { texColumn, texMatrix, texNumber } from './tex';
+import { DEG } from '../math';
 
 /** 'scientific': a tiny non-zero value as m × 10ⁿ rather than 0 (a norm of 10⁻²⁰⁰ is not 0). */
 export type Small = 'zero' | 'scientific';
@@ -30,11 +31,15 @@ export interface Formats {
   magnitude(x: number, role: SignificantRole): string;
   /** An angle given in degrees, in the reader's unit: `61.0°` or `1.065 rad`. */
   angle(deg: number, role?: DecimalsRole, small?: Small): string;
+  /** An angle's number in the reader's unit, without its mark (a column or an axis says the unit): `61.0`, `1.065`. */
+  angleNumber(deg: number, role?: DecimalsRole): string;
   /** `(0.8757, −0.4819, 0.0000)`; in French `(0,8757 ; −0,4819 ; 0,0000)`. */
   tuple(values: readonly number[], role: DecimalsRole, small?: Small): string;
   /** Angles in degrees as a tuple in the reader's unit: `(30.0°, 60.0°, 20.0°)`. */
   angles(deg: readonly number[], role?: DecimalsRole): string;
   tex(x: number, role: DecimalsRole, small?: Small): string;
+  /** An angle given in degrees, in TeX in the reader's unit: `61.0^\\circ` or `1.065\\,\\mathrm{rad}`. */
+  texAngle(deg: number, role?: DecimalsRole): string;
   texMatrix(rows: readonly (readonly number[])[], role: DecimalsRole): string;
   texColumn(values: readonly number[], role: DecimalsRole): string;
 }
@@ -55,10 +60,16 @@ export function formats(
     number: (x, role, small) => formatNumber(x, lang, decimals[role], small),
     magnitude: (x, role) => formatMagnitude(x, lang, significant[role]),
     angle,
+    angleNumber: (deg, role = 'angle') =>
+      angleUnit === 'deg' ? formatNumber(deg, lang, decimals[role]) : formatNumber(deg * DEG, lang, decimals[role] + 2),
     tuple: (values, role, small) =>
       `(${values.map((x) => formatNumber(x, lang, decimals[role], small)).join(listSeparator(lang))})`,
     angles: (deg, role) => `(${deg.map((x) => angle(x, role)).join(listSeparator(lang))})`,
     tex: (x, role, small) => texNumber(x, lang, decimals[role], small),
+    texAngle: (deg, role = 'angle') =>
+      angleUnit === 'deg'
+        ? `${texNumber(deg, lang, decimals[role])}^\\circ`
+        : `${texNumber(deg * DEG, lang, decimals[role] + 2)}\\,\\mathrm{rad}`,
     texMatrix: (rows, role) => texMatrix(rows, lang, decimals[role]),
     texColumn: (values, role) => texColumn(values, lang, decimals[role]),
   };

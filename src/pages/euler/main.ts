@@ -1,10 +1,12 @@
 import { runPage } from '../../ui/page';
-import { h } from '../../ui/dom';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, follow, parse, serialize, type Derived, type State } from './state';
-import { createView } from './view';
-import { createControls } from './controls';
+import { gimbalCard } from './cards/gimbal';
+import { anglesCard } from './cards/angles';
+import { tryLostCard } from './cards/try-lost';
+import { lectureCard } from './cards/lecture';
+import { pathsCard } from './cards/paths';
 
 runPage<State, Derived>({
   meta,
@@ -14,18 +16,8 @@ runPage<State, Derived>({
   derive,
   follow,
   angleParams: ['euler', 'to'],
-  mount(ctx) {
-    const view = createView(ctx);
-    const controls = createControls(ctx, { paths: view.pathsReadout, tryLost: view.tryReadout });
-    ctx.demo.append(
-      view.stage,
-      h('div', { class: 'panels' }, controls.angles, controls.tryLost, view.lectureCard, controls.paths),
-    );
-    return {
-      update(state, derived) {
-        controls.update(state);
-        view.update(state, derived);
-      },
-    };
-  },
+  cards: (ctx) => ({
+    stage: gimbalCard(ctx),
+    panels: [anglesCard(ctx), tryLostCard(ctx), lectureCard(ctx), pathsCard(ctx)],
+  }),
 });

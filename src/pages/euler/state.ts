@@ -2,7 +2,7 @@
  * Euler angles & gimbal lock: the angles of one convention, and a second orientation to compare
  * the Euler-angle path with the shortest one. Everything shown is derived here, purely.
  */
-import { euler, mat3, quat, vec3, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../math';
+import { DEG, euler, mat3, quat, vec3, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../math';
 import { ParamReader, snapNoise, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
@@ -28,7 +28,6 @@ export interface State {
 type Orientation = Pick<State, 'anglesDeg' | 'convention'>;
 
 export const DEFAULT_STATE: State = { convention: 'XYZ', anglesDeg: [30, 60, 20], toDeg: [-80, 30, 150], t: 0.5 };
-const DEG = Math.PI / 180;
 
 export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);

@@ -1,10 +1,13 @@
 import { runPage } from '../../ui/page';
-import { h } from '../../ui/dom';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, follow, parse, serialize, type Derived, type State } from './state';
-import { createView } from './view';
-import { createControls } from './controls';
+import { methodsCard } from './cards/at-t';
+import { endsCard } from './cards/ends';
+import { plotsCard } from './cards/plots';
+import { shortestCard } from './cards/shortest';
+import { slerpCard } from './cards/slerp';
+import { numbersCard } from './cards/numbers';
 
 runPage<State, Derived>({
   meta,
@@ -14,19 +17,12 @@ runPage<State, Derived>({
   derive,
   follow,
   angleParams: ['from', 'to'],
-  mount(ctx) {
-    const view = createView(ctx);
-    const controls = createControls(ctx, { shortest: view.shortestReadout, canonical: view.canonicalNote });
-    view.scrubberSlot.append(controls.scrubber);
-    ctx.demo.append(
-      view.stage,
-      h('div', { class: 'panels' }, controls.ends, view.plots, controls.shortest, view.slerpCard, view.numbersCard),
-    );
+  cards: (ctx) => {
+    // built before the stage, as always: the ends' fields take their element ids before the t slider's
+    const ends = endsCard(ctx);
     return {
-      update(state, derived) {
-        controls.update(state);
-        view.update(state, derived);
-      },
+      stage: methodsCard(ctx),
+      panels: [ends, plotsCard(ctx), shortestCard(ctx), slerpCard(ctx), numbersCard(ctx)],
     };
   },
 });

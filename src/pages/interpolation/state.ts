@@ -2,7 +2,18 @@
  * Interpolating between two orientations four ways, at the same t: the matrices entry by entry, the
  * Euler angles, the quaternions' LERP (normalized) and SLERP. Everything shown is derived here, purely.
  */
-import { axisAngle, euler, mat3, quat, vec3, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../math';
+import {
+  DEG,
+  axisAngle,
+  euler,
+  mat3,
+  quat,
+  vec3,
+  type EulerConvention,
+  type Mat3,
+  type Quat,
+  type Vec3,
+} from '../../math';
 import { ParamReader, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
@@ -60,8 +71,6 @@ export const PRESETS = {
   identical: { convention: 'XYZ', fromDeg: [30, 40, 50], toDeg: [30, 40, 50], t: 0.5, shortest: true },
 } as const satisfies Record<string, State>;
 export type Preset = keyof typeof PRESETS;
-
-const DEG = Math.PI / 180;
 
 export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);

@@ -1,0 +1,73 @@
+/**
+ * The two ends: the convention and the start (sliders), the end (typed), their angles within the sliders' ranges
+ * when the typed ones are not, and the presets.
+ */
+import { h } from '../../../ui/dom';
+import { eulerInputs } from '../../../ui/euler-inputs';
+import { eulerAnglesField } from '../../../ui/euler-field';
+import type { Card } from '../../../ui/card';
+import type { MessageKey } from '../../../i18n';
+import type { PageContext } from '../../../ui/page';
+import { withConvention, withFromAngle, withPreset, withTo, type Derived, type Preset, type State } from '../state';
+
+const PRESET_NAMES: Readonly<Record<Preset, MessageKey>> = {
+  lecture: 'interp.presetLecture',
+  gimbal: 'interp.presetGimbal',
+  opposite: 'interp.presetOpposite',
+  identical: 'interp.presetIdentical',
+};
+
+export function endsCard(ctx: PageContext<State>): Card<State, Derived> {
+  const { t, format } = ctx;
+  const set = (f: (s: State) => State) => ctx.setState(f(ctx.getState()));
+  const start = eulerInputs(
+    t,
+    ctx.lang,
+    (c) => set((s) => withConvention(s, c)),
+    (i, deg) => set((s) => withFromAngle(s, i, deg)),
+    ctx.angleUnit,
+  );
+  const toField = eulerAnglesField({
+    label: t('interp.to'),
+    t,
+    lang: ctx.lang,
+    digits: format.decimals('angle'),
+    angleUnit: ctx.angleUnit,
+    // kept as typed (400°, β beyond its slider): the Euler lerp interpolates these angles
+    onCommit: (typed) => {
+      ctx.setState(withTo(ctx.getState(), typed));
+      return null;
+    },
+  });
+  const canonicalNote = h('div', { class: 'explain' });
+  const presetButtons = (Object.keys(PRESET_NAMES) as Preset[]).map((preset) => {
+    const b = h('button', { type: 'button', class: 'quiet', text: t(PRESET_NAMES[preset]) });
+    b.addEventListener('click', () => set((s) => withPreset(s, preset)));
+    return b;
+  });
+  return {
+    id: 'ends',
+    el: h(
+      'section',
+      { class: 'card', 'aria-labelledby': 'interp-ends-heading' },
+      h('h2', { id: 'interp-ends-heading', text: t('interp.ends') }),
+      h('p', { class: 'explain secondary', text: t('interp.startIntro') }),
+      ...start.elements,
+      toField.el,
+      canonicalNote,
+      h('div', { class: 'segments secondary', role: 'group', 'aria-label': t('interp.presets') }, ...presetButtons),
+    ),
+    update(state, { ends }) {
+      start.update(state.convention, state.fromDeg);
+      toField.set(state.toDeg);
+      // the ends' angles within the sliders' ranges, when the typed ones are not
+      const canonical = (['from', 'to'] as const).flatMap((end) => {
+        const c = ends.canonicalDeg[end];
+        const key = end === 'from' ? 'interp.canonicalFrom' : 'interp.canonicalTo';
+        const typed = end === 'from' ? state.fromDeg : state.toDeg;
+        return c === null ? [] : [t(key, { typed: format.angles(typed), canonical: format.angles(c) })];
+      });
+      canonicalNote.replaceChildren(...canonical.map((text) => h('p', { text })));
+    },
+  };
+}
