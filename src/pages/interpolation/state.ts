@@ -2,18 +2,8 @@
  * Interpolating between two orientations four ways, at the same t: the matrices entry by entry, the
  * Euler angles, the quaternions' LERP (normalized) and SLERP. Everything shown is derived here, purely.
  */
-import {
-  DEG,
-  axisAngle,
-  euler,
-  mat3,
-  quat,
-  vec3,
-  type EulerConvention,
-  type Mat3,
-  type Quat,
-  type Vec3,
-} from '../../math';
+import { axisAngle, euler, mat3, quat, vec3, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../math';
+import { DEG } from '../../math';
 import { ParamReader, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
