@@ -14,6 +14,14 @@ export const DECIMALS = {
   angle: 1,
   /** an angle that is whole by construction: a lock at 90°, a preset */
   angleWhole: 0,
+  /** an angle read off a quaternion (θ of q and of −q), where a hundredth of a degree shows */
+  angleFine: 2,
+  /** an angle written out in full: a preset just short of a half turn (179.9999°) */
+  angleFull: 4,
+  /** a number whole by construction: a tick, a count, a percentage, a seed */
+  whole: 0,
+  /** a matrix's trace near −1, whose last digits decide what the shortcut loses */
+  trace: 6,
   /** the interpolation parameter t, and a fraction of a path */
   t: 2,
   /** a length or a distance in the scene's units */
@@ -29,5 +37,7 @@ export const SIGNIFICANT = {
   error: 2,
   /** a norm or a singular value whose scale is the point (σ_min near a lock) */
   magnitude: 3,
+  /** a quaternion's norm, near 1: enough figures to show it is not quite 1 (the page's NORM_DIGITS) */
+  norm: 7,
 } as const;
 export type SignificantRole = keyof typeof SIGNIFICANT;

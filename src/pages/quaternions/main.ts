@@ -1,10 +1,17 @@
 import { runPage } from '../../ui/page';
-import { h } from '../../ui/dom';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, follow, parse, serialize, type Derived, type State } from './state';
-import { createView } from './view';
-import { createControls } from './controls';
+import { stageCard } from './cards/stage';
+import { inputsCard } from './cards/inputs';
+import { algebraCard } from './cards/algebra';
+import { productCard } from './cards/product';
+import { rotationCard } from './cards/rotation';
+import { compositionCard } from './cards/composition';
+import { negationCard } from './cards/negation';
+import { unitCard } from './cards/unit';
+import { matrixCard } from './cards/matrix';
+import { pictureCard } from './cards/picture';
 
 runPage<State, Derived>({
   meta,
@@ -13,34 +20,18 @@ runPage<State, Derived>({
   serialize,
   derive,
   follow,
-  mount(ctx) {
-    const view = createView(ctx);
-    const controls = createControls(ctx, {
-      algebra: view.algebraReadout,
-      rotation: view.rotationReadout,
-      matrix: view.matrixReadout,
-    });
-    ctx.demo.append(
-      view.stage,
-      h(
-        'div',
-        { class: 'panels' },
-        controls.inputs,
-        controls.algebra,
-        view.product,
-        controls.rotation,
-        view.composition,
-        view.negation,
-        view.unit,
-        controls.matrix,
-        view.picture,
-      ),
-    );
-    return {
-      update(state, derived) {
-        controls.update(state, derived);
-        view.update(state, derived);
-      },
-    };
-  },
+  cards: (ctx) => ({
+    stage: stageCard(ctx),
+    panels: [
+      inputsCard(ctx),
+      algebraCard(ctx),
+      productCard(ctx),
+      rotationCard(ctx),
+      compositionCard(ctx),
+      negationCard(ctx),
+      unitCard(ctx),
+      matrixCard(ctx),
+      pictureCard(ctx),
+    ],
+  }),
 });

@@ -5,12 +5,13 @@
  * from. Everything shown is derived here, purely; every conditional sentence is decided by a predicate
  * of CLAIMS (below), with its tolerance.
  */
-import { mat3, quat, vec3, type Mat3, type Quat, type Vec3 } from '../../math';
+import { DEG, mat3, quat, vec3, type Mat3, type Quat, type Vec3 } from '../../math';
 import { angleAboutDeg, axisOf } from '../../ui/quat-params';
 import { ParamReader, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { maxAbsDiff } from '../../ui/numeric';
 import { claims } from '../../ui/claims';
+import { SIGNIFICANT } from '../../i18n';
 
 export interface State {
   readonly q1: Quat;
@@ -26,7 +27,6 @@ export interface State {
 
 export type Which = 1 | 2;
 
-const DEG = Math.PI / 180;
 /** The largest component (or coordinate of v) a URL or a field takes. */
 export const COMPONENT_LIMIT = 1e6;
 /**
@@ -34,7 +34,7 @@ export const COMPONENT_LIMIT = 1e6;
  * reads 1.000000, 1 − 6 × 10⁻⁸ reads 0.9999999. A unit quaternion typed with 7 digits, (0, 0, 0.7071068, 0.7071068), is
  * unit.
  */
-export const NORM_DIGITS = 7;
+export const NORM_DIGITS = SIGNIFICANT.norm;
 const readsOne = (norm: number) => Number(norm.toPrecision(NORM_DIGITS)) === 1;
 
 /** The values as their URL gives them back (−0 is 0): a state and its link are one state. */
@@ -436,25 +436,33 @@ function vectorForm(a: Quat, b: Quat): VectorForm {
   };
 }
 
-export function derive(state: State): Derived {
-  const u1 = quat.normalize(state.q1),
-    u2 = quat.normalize(state.q2);
-  const norm1 = quat.norm(state.q1),
-    norm2 = quat.norm(state.q2);
+/** The product both ways, term by term and in vector form. */
+function deriveProduct(u1: Quat, u2: Quat): Derived['product'] {
   const [x1, y1, z1, w1] = u1,
     [x2, y2, z2, w2] = u2;
-  const s1 = vectorPart(u1);
-  const v = state.v;
-
   const p12 = quat.multiply(u1, u2),
     p21 = quat.multiply(u2, u1);
-  const twice = vec3.scale(vec3.cross(s1, vectorPart(u2)), 2);
+  const twice = vec3.scale(vec3.cross(vectorPart(u1), vectorPart(u2)), 2);
+  return {
+    p12,
+    p21,
+    terms12: [
+      [x1 * w2, w1 * x2, y1 * z2, z1 * y2],
+      [y1 * w2, w1 * y2, z1 * x2, x1 * z2],
+      [z1 * w2, w1 * z2, x1 * y2, y1 * x2],
+      [w1 * w2, x1 * x2, y1 * y2, z1 * z2],
+    ],
+    vector12: vectorForm(u1, u2),
+    vector21: vectorForm(u2, u1),
+    difference: [p12[0] - p21[0], p12[1] - p21[1], p12[2] - p21[2], p12[3] - p21[3]],
+    twiceCross: pure(twice),
+  };
+}
 
-  const R1 = mat3.fromQuat(u1),
-    R2 = mat3.fromQuat(u2);
-  const R1R2 = mat3.multiply(R1, R2);
-  const R2v = quat.rotate(u2, v);
-
+/** q v q* step by step, the lecture's three terms, and the matrix. */
+function deriveRotation(u1: Quat, v: Vec3): Derived['rotation'] {
+  const w1 = u1[3];
+  const s1 = vectorPart(u1);
   const qv = pure(v);
   const left = quat.multiply(u1, qv);
   const result = quat.multiply(left, quat.conjugate(u1));
@@ -462,31 +470,114 @@ export function derive(state: State): Derived {
   const along = vec3.scale(s1, 2 * vec3.dot(s1, v));
   const turned = vec3.scale(vec3.cross(s1, v), 2 * w1);
   const lecture = vec3.add(vec3.add(scaled, along), turned);
-  const matrix = mat3.transformVector(R1, v);
+  const matrix = mat3.transformVector(mat3.fromQuat(u1), v);
   const vPrime = vectorPart(result);
+  return {
+    qv,
+    left,
+    result,
+    vPrime,
+    scaled,
+    along,
+    turned,
+    lecture,
+    matrix,
+    agreement: Math.max(maxAbsDiff(vPrime, lecture), maxAbsDiff(vPrime, matrix), maxAbsDiff(lecture, matrix)),
+  };
+}
 
-  const minus = quat.negate(u1);
-  const minusR = mat3.fromRows(mat3.toRows(R1).map((row) => row.map((x) => -x)));
-
-  const unit1 = readsOne(norm1);
-  const scalingQ = unit1 ? scaleQuat(u1, 2) : state.q1;
-
+/** The matrix of u1, and back by the shortcut and by the app's branch. */
+function deriveMatrix(u1: Quat): Derived['matrix'] {
+  const R1 = mat3.fromQuat(u1);
   const shortcut = quat.fromMat3Shortcut(R1);
   const app = quat.fromMat3(R1);
   const exact = quat.canonical(u1);
+  return {
+    R: R1,
+    trace: shortcut.trace,
+    r: shortcut.r,
+    shortcut: shortcut.q,
+    app,
+    branch: appBranch(R1),
+    exact,
+    shortcutError: rotationError(shortcut.q, exact),
+    appError: rotationError(app, exact),
+  };
+}
 
+/** −q1 and −R(q1). */
+function deriveNegation(u1: Quat, axis1: Vec3): Derived['negation'] {
+  const R1 = mat3.fromQuat(u1);
+  const minus = quat.negate(u1);
+  const minusR = mat3.fromRows(mat3.toRows(R1).map((row) => row.map((x) => -x)));
+  return {
+    minus,
+    sameR: maxAbsDiff(mat3.fromQuat(minus), R1),
+    angleDeg: angleAboutDeg(minus, axis1),
+    minusR,
+    minusRDeterminant: mat3.determinant(minusR),
+  };
+}
+
+/** The composition R1 ∘ R2 by vectors and by matrices, and the order the factors come in. */
+function deriveComposition(u1: Quat, u2: Quat, p12: Quat, v: Vec3) {
+  const R1 = mat3.fromQuat(u1),
+    R2 = mat3.fromQuat(u2);
+  const R1R2 = mat3.multiply(R1, R2);
+  const R2v = quat.rotate(u2, v);
   const R1R2v = quat.rotate(u1, R2v),
     R2R1v = quat.rotate(u2, quat.rotate(u1, v));
-  const vectorDistance = vec3.length(vec3.sub(R2R1v, R1R2v));
-  const orderDifference = maxAbsDiff(R1R2, mat3.multiply(R2, R1));
-  const orderOfFactors = order(u1, u2);
-  const vLength = vec3.length(v);
+  const composition: Derived['composition'] = {
+    R2v,
+    R1R2v,
+    p12v: sandwich(p12, v),
+    R2R1v,
+    matrixError: maxAbsDiff(mat3.fromQuat(p12), R1R2),
+    orderDifference: maxAbsDiff(R1R2, mat3.multiply(R2, R1)),
+  };
+  return { composition, vectorDistance: vec3.length(vec3.sub(R2R1v, R1R2v)) };
+}
 
+/** The predicates of CLAIMS. */
+function deriveClaims(
+  u1: Quat,
+  u2: Quat,
+  v: Vec3,
+  { composition, vectorDistance }: ReturnType<typeof deriveComposition>,
+  m: Derived['matrix'],
+): Derived['claims'] {
+  const orderOfFactors = order(u1, u2);
+  return {
+    order: orderOfFactors,
+    vector: v.every((x) => x === 0)
+      ? 'zero'
+      : sameVector(vectorDistance, vec3.length(v), orderOfFactors, composition.orderDifference)
+        ? 'same'
+        : 'other',
+    vectorDistance,
+    shortcut: 1 + m.trace < 0 ? 'negativeRoot' : m.r === 0 ? 'divideByZero' : 'result',
+    shortcutLost: lost(m.shortcutError),
+    appLost: lost(m.appError),
+  };
+}
+
+export function derive(state: State): Derived {
+  const u1 = quat.normalize(state.q1),
+    u2 = quat.normalize(state.q2);
+  const norm1 = quat.norm(state.q1),
+    norm2 = quat.norm(state.q2);
+  const v = state.v;
+  const product = deriveProduct(u1, u2);
+  const rotation = deriveRotation(u1, v);
+  const matrix = deriveMatrix(u1);
+  const composed = deriveComposition(u1, u2, product.p12, v);
+  const unit1 = readsOne(norm1);
+  const scalingQ = unit1 ? scaleQuat(u1, 2) : state.q1;
+  const vLength = vec3.length(v);
   // the short way from v to v′ (angle ≤ 180°): a picture of the rotation, the same for q1 and −q1
   const arc = Array.from({ length: ARC_SAMPLES + 1 }, (_, i) =>
-    quat.rotate(quat.slerp(IDENTITY, exact, i / ARC_SAMPLES), v),
+    quat.rotate(quat.slerp(IDENTITY, matrix.exact, i / ARC_SAMPLES), v),
   );
-
   return {
     u1,
     u2,
@@ -501,77 +592,19 @@ export function derive(state: State): Derived {
       inverse: scaleQuat(quat.conjugate(u1), 1 / norm1), // q*/‖q‖², as (q/‖q‖)*/‖q‖: no overflow of ‖q‖²
       identity: quat.multiply(state.q1, scaleQuat(quat.conjugate(u1), 1 / norm1)),
     },
-    product: {
-      p12,
-      p21,
-      terms12: [
-        [x1 * w2, w1 * x2, y1 * z2, z1 * y2],
-        [y1 * w2, w1 * y2, z1 * x2, x1 * z2],
-        [z1 * w2, w1 * z2, x1 * y2, y1 * x2],
-        [w1 * w2, x1 * x2, y1 * y2, z1 * z2],
-      ],
-      vector12: vectorForm(u1, u2),
-      vector21: vectorForm(u2, u1),
-      difference: [p12[0] - p21[0], p12[1] - p21[1], p12[2] - p21[2], p12[3] - p21[3]],
-      twiceCross: pure(twice),
-    },
-    composition: {
-      R2v,
-      R1R2v,
-      p12v: sandwich(p12, v),
-      R2R1v,
-      matrixError: maxAbsDiff(mat3.fromQuat(p12), R1R2),
-      orderDifference,
-    },
-    rotation: {
-      qv,
-      left,
-      result,
-      vPrime,
-      scaled,
-      along,
-      turned,
-      lecture,
-      matrix,
-      agreement: Math.max(maxAbsDiff(vPrime, lecture), maxAbsDiff(vPrime, matrix), maxAbsDiff(lecture, matrix)),
-    },
-    negation: {
-      minus,
-      sameR: maxAbsDiff(mat3.fromQuat(minus), R1),
-      angleDeg: angleAboutDeg(minus, state.axis1),
-      minusR,
-      minusRDeterminant: mat3.determinant(minusR),
-    },
+    product,
+    composition: composed.composition,
+    rotation,
+    negation: deriveNegation(u1, state.axis1),
     scaling: {
       q: scalingQ,
       typed: !unit1,
       normSquared: quat.dot(scalingQ, scalingQ),
       result: sandwich(scalingQ, v),
-      rotated: vPrime,
+      rotated: rotation.vPrime,
     },
-    matrix: {
-      R: R1,
-      trace: shortcut.trace,
-      r: shortcut.r,
-      shortcut: shortcut.q,
-      app,
-      branch: appBranch(R1),
-      exact,
-      shortcutError: rotationError(shortcut.q, exact),
-      appError: rotationError(app, exact),
-    },
-    claims: {
-      order: orderOfFactors,
-      vector: v.every((x) => x === 0)
-        ? 'zero'
-        : sameVector(vectorDistance, vLength, orderOfFactors, orderDifference)
-          ? 'same'
-          : 'other',
-      vectorDistance,
-      shortcut: 1 + shortcut.trace < 0 ? 'negativeRoot' : shortcut.r === 0 ? 'divideByZero' : 'result',
-      shortcutLost: lost(rotationError(shortcut.q, exact)),
-      appLost: lost(rotationError(app, exact)),
-    },
+    matrix,
+    claims: deriveClaims(u1, u2, v, composed, matrix),
     scene: { arc, drawnScale: vLength === 0 ? 1 : Math.min(DRAWN_MAX, Math.max(DRAWN_MIN, vLength)) / vLength },
   };
 }

@@ -1,0 +1,7 @@
+/** The lecture's formulas, as the quaternions page's cards show them. */
+export const COMPONENT_TEX = String.raw`q_1 q_2 = \begin{pmatrix} x_1 w_2 + w_1 x_2 + y_1 z_2 - z_1 y_2 \\ y_1 w_2 + w_1 y_2 + z_1 x_2 - x_1 z_2 \\ z_1 w_2 + w_1 z_2 + x_1 y_2 - y_1 x_2 \\ w_1 w_2 - x_1 x_2 - y_1 y_2 - z_1 z_2 \end{pmatrix}`;
+export const VECTOR_TEX = String.raw`\begin{aligned} q_1 q_2 &= (s_1 w_2 + s_2 w_1 + s_1 \times s_2,\ w_1 w_2 - s_1 \cdot s_2) \\ q_2 q_1 &= (s_1 w_2 + s_2 w_1 + s_2 \times s_1,\ w_1 w_2 - s_1 \cdot s_2) \\ q_1 q_2 - q_2 q_1 &= (2\, s_1 \times s_2,\ 0) \end{aligned}`;
+export const COMPOSITION_TEX = String.raw`\begin{aligned} \mathcal{R}_{q_1 q_2}(v) &= (q_1 q_2)\, v\, (q_1 q_2)^* \\ &= (q_1 q_2)\, v\, (q_2^* q_1^*) \\ &= q_1 (q_2\, v\, q_2^*)\, q_1^* \\ &= \mathcal{R}_{q_1} \circ \mathcal{R}_{q_2}(v) \end{aligned}`;
+export const ROTATION_TEX = String.raw`\begin{aligned} \mathcal{R}_q(v) &= (s, w)\,(v, 0)\,(-s, w) \\ &= \big((w^2 - \|s\|^2)\, v + 2 (s \cdot v)\, s + 2w\, (s \times v),\ 0\big) \end{aligned}`;
+export const MATRIX_TEX = String.raw`R = \begin{pmatrix} 1 - 2(y^2 + z^2) & 2(xy - wz) & 2(xz + wy) \\ 2(xy + wz) & 1 - 2(x^2 + z^2) & 2(yz - wx) \\ 2(xz - wy) & 2(yz + wx) & 1 - 2(x^2 + y^2) \end{pmatrix}`;
+export const SHORTCUT_TEX = String.raw`\begin{gathered} r = \sqrt{1 + M_{xx} + M_{yy} + M_{zz}} \\ q = \left(\frac{M_{zy} - M_{yz}}{2r},\ \frac{M_{xz} - M_{zx}}{2r},\ \frac{M_{yx} - M_{xy}}{2r},\ \frac{r}{2}\right) \end{gathered}`;
