@@ -8,11 +8,12 @@ import { richText } from '../../ui/rich';
 import { siblingHref } from '../../ui/links';
 import { stateUrl, type PageContext } from '../../ui/page';
 import { resetButton, type ProgressStore } from '../../ui/progress';
-import { formatNumber, listSeparator, type Lang, type MessageKey, type Translate } from '../../i18n';
+import { formats } from '../../ui/format';
+import { listSeparator, type Lang, type MessageKey, type Translate } from '../../i18n';
 import { check, toleranceNote, type AnswerKind, type Instance } from '../../exercises';
 import { catalog } from '../../catalog';
 import { TEXTS } from './texts';
-import { answerFields } from './controls';
+import { answerFields, type AnswerFields } from './controls';
 import { kindOf, partOf, serialize, verdictText, type State } from './state';
 
 export const KIND_NAME = {
@@ -30,7 +31,8 @@ export const titleOf = (id: string, lang: Lang): string => TEXTS[id]?.title[lang
 
 /** A parameter's value as read in a statement: numbers through the site's formatter, lists as tuples. */
 function paramText(value: unknown, lang: Lang): string {
-  if (typeof value === 'number') return formatNumber(value, lang, Number.isInteger(value) ? 0 : 4);
+  if (typeof value === 'number')
+    return formats(lang, 'deg').number(value, Number.isInteger(value) ? 'whole' : 'entryFull');
   if (Array.isArray(value)) return `(${value.map((v) => paramText(v, lang)).join(listSeparator(lang))})`;
   return typeof value === 'string' ? value : '—';
 }
@@ -81,6 +83,146 @@ export interface ExerciseCard {
   readonly el: HTMLElement;
 }
 
+/** Whether this instance (or another seed of the exercise) was solved here. */
+function solvedLine(ctx: PageContext<State>, store: ProgressStore, instance: Instance) {
+  const { t, lang } = ctx;
+  const el = h('p', { class: 'ex-solved' });
+  const show = () => {
+    const seeds = store.solvedSeeds(instance.id);
+    const others = seeds.filter((s) => s !== instance.seed);
+    setText(
+      el,
+      seeds.includes(instance.seed)
+        ? t('exercises.solvedThis', { seed: instance.seed })
+        : others.length > 0
+          ? t('exercises.solvedOther', { seeds: others.join(listSeparator(lang)) })
+          : t('exercises.notSolved'),
+    );
+    el.classList.toggle('done', seeds.includes(instance.seed));
+  };
+  show();
+  return { el, show };
+}
+
+/** The hints, one at a time, and the button that shows the next. */
+function hintsPart(ctx: PageContext<State>, instance: Instance) {
+  const { t, lang } = ctx;
+  const hints = hintsOf(instance, lang);
+  const list = h('ul', { class: 'ex-hints', 'aria-live': 'polite' });
+  const button = h('button', { type: 'button', class: 'quiet' });
+  let shown = 0;
+  const showButton = () => {
+    const done = shown >= hints.length;
+    button.disabled = done;
+    setText(
+      button,
+      hints.length === 0
+        ? t('exercises.noHints')
+        : done
+          ? t('exercises.allHints')
+          : t('exercises.nextHint', { n: shown + 1, total: hints.length }),
+    );
+  };
+  const showNext = () => {
+    list.append(
+      h(
+        'li',
+        {},
+        h('strong', { text: `${t('exercises.hintOf', { n: shown + 1, total: hints.length })} ` }),
+        richText(hints[shown]!, { tag: 'span' }),
+      ),
+    );
+    shown++;
+    showButton();
+  };
+  return { list, button, showButton, showNext, total: hints.length, shown: () => shown };
+}
+
+/** The solution, step by step, and the button that opens or closes it; `onOpen` when it opens. */
+function solutionPart(ctx: PageContext<State>, instance: Instance, headingId: string, onOpen: () => void) {
+  const { t, lang } = ctx;
+  const steps = solutionOf(instance, lang);
+  const el = h(
+    'ol',
+    { class: 'ex-solution', hidden: true, id: `${headingId}-solution`, 'aria-label': t('exercises.solutionHeading') },
+    ...steps.map((step) => richText(step, { tag: 'li' })),
+  );
+  const button = h('button', {
+    type: 'button',
+    class: 'quiet',
+    'aria-expanded': 'false',
+    'aria-controls': el.id,
+    text: t('exercises.showSolution'),
+    disabled: steps.length === 0,
+  });
+  const show = (open: boolean) => {
+    el.hidden = !open;
+    button.setAttribute('aria-expanded', String(open));
+    setText(button, t(open ? 'exercises.hideSolution' : 'exercises.showSolution'));
+    if (open) onOpen();
+  };
+  return { el, button, show, steps: steps.length };
+}
+
+/** Check: the verdict under the button, brought into view; right → `onRight`. */
+function checker(ctx: PageContext<State>, instance: Instance, fields: AnswerFields, onRight: () => void) {
+  const { t, lang } = ctx;
+  const verdict = h('p', { class: 'ex-verdict', role: 'status' });
+  const button = h('button', { type: 'button', class: 'primary', text: t('exercises.check') });
+  const reducedMotion = () => window.matchMedia('(prefers-reduced-motion: reduce)').matches;
+  const run = () => {
+    const answer = fields.read();
+    if (answer === null) return clear();
+    const result = check(instance, answer, lang);
+    verdict.className = `ex-verdict ${result.correct ? 'right' : 'wrong'}`;
+    setText(verdict, verdictText(result, t));
+    if (result.correct) onRight();
+    // Enter in the last row of a 4×4 at 1024×640 leaves the verdict below the fold
+    verdict.scrollIntoView({ block: 'nearest', behavior: reducedMotion() ? 'auto' : 'smooth' });
+  };
+  const clear = () => {
+    setText(verdict, '');
+    verdict.className = 'ex-verdict';
+  };
+  button.addEventListener('click', run);
+  // Enter in any field checks, after the field itself took its text (its own keydown runs first)
+  fields.el.addEventListener('keydown', (e) => {
+    if (e.key === 'Enter' && e.target instanceof HTMLInputElement) run();
+  });
+  return { verdict, button, clear };
+}
+
+/** The card's frame: heading, part and seed, statement, the answer group, then what follows it. */
+function exerciseFrame(
+  ctx: PageContext<State>,
+  instance: Instance,
+  headingId: string,
+  n: number | undefined,
+  answer: readonly HTMLElement[],
+  after: readonly (HTMLElement | undefined)[],
+): HTMLElement {
+  const { t, lang } = ctx;
+  const id = instance.id;
+  const title = titleOf(id, lang);
+  return h(
+    'section',
+    { class: 'card ex-card', 'aria-labelledby': headingId, 'data-exercise': id },
+    h('h2', { id: headingId, text: n === undefined ? title : t('exercises.numbered', { n, title }) }),
+    h(
+      'p',
+      { class: 'ex-meta' },
+      `${t('exercises.fromPart', { part: t(partOf(id)) })} · ${t('exercises.instance', { seed: instance.seed })}`,
+    ),
+    statement(t, lang, instance),
+    h(
+      'div',
+      { class: 'ex-answer', role: 'group', 'aria-label': `${t('exercises.answerHeading')} — ${title}` },
+      ...answer,
+    ),
+    ...after,
+  );
+}
+
 /**
  * One exercise, interactive: statement, fields with their kind's tolerance, Check (Enter in any field
  * too) with the verdict right under it, brought into view and announced; hints one at a time, the
@@ -97,162 +239,59 @@ export function exerciseCard(
   const id = instance.id;
   const kind = kindOf(id);
   const headingId = `ex-${o.n ?? 0}-${id}`;
-  const title = titleOf(id, lang);
   const fields = answerFields(t, lang, instance, kind);
-  const verdict = h('p', { class: 'ex-verdict', role: 'status' });
-  const solvedLine = h('p', { class: 'ex-solved' });
-  const solvedHere = () => store.solvedSeeds(id).includes(instance.seed);
-  const showSolved = () => {
-    const seeds = store.solvedSeeds(id);
-    const others = seeds.filter((s) => s !== instance.seed);
-    setText(
-      solvedLine,
-      seeds.includes(instance.seed)
-        ? t('exercises.solvedThis', { seed: instance.seed })
-        : others.length > 0
-          ? t('exercises.solvedOther', { seeds: others.join(listSeparator(lang)) })
-          : t('exercises.notSolved'),
-    );
-    solvedLine.classList.toggle('done', seeds.includes(instance.seed));
-  };
-  showSolved();
-
+  const solved = solvedLine(ctx, store, instance);
   const about = concept(ctx, instance);
   // one place, after the solution: under the verdict when the solution is closed
   const conceptBox = h('div', { class: 'ex-concept-box' });
   const showConcept = (open: boolean) => {
     if (about) conceptBox.replaceChildren(open ? about.link : about.before);
   };
-
-  const checkButton = h('button', { type: 'button', class: 'primary', text: t('exercises.check') });
-  const reducedMotion = () => window.matchMedia('(prefers-reduced-motion: reduce)').matches;
-  const runCheck = () => {
-    const answer = fields.read();
-    if (answer === null) {
-      setText(verdict, '');
-      verdict.className = 'ex-verdict';
-      return;
-    }
-    const result = check(instance, answer, lang);
-    verdict.className = `ex-verdict ${result.correct ? 'right' : 'wrong'}`;
-    setText(verdict, verdictText(result, t));
-    if (result.correct) {
-      store.markSolved(id, instance.seed);
-      showSolved();
-      showConcept(true);
-      o.onSolved();
-    }
-    // Enter in the last row of a 4×4 at 1024×640 leaves the verdict below the fold
-    verdict.scrollIntoView({ block: 'nearest', behavior: reducedMotion() ? 'auto' : 'smooth' });
-  };
-  checkButton.addEventListener('click', runCheck);
-  // Enter in any field checks, after the field itself took its text (its own keydown runs first)
-  fields.el.addEventListener('keydown', (e) => {
-    if (e.key === 'Enter' && e.target instanceof HTMLInputElement) runCheck();
+  const checking = checker(ctx, instance, fields, () => {
+    store.markSolved(id, instance.seed);
+    solved.show();
+    showConcept(true);
+    o.onSolved();
   });
-
-  const hints = hintsOf(instance, lang);
-  const hintList = h('ul', { class: 'ex-hints', 'aria-live': 'polite' });
-  const hintButton = h('button', { type: 'button', class: 'quiet' });
-  let shown = 0;
-  const showHintButton = () => {
-    const done = shown >= hints.length;
-    hintButton.disabled = done;
-    setText(
-      hintButton,
-      hints.length === 0
-        ? t('exercises.noHints')
-        : done
-          ? t('exercises.allHints')
-          : t('exercises.nextHint', { n: shown + 1, total: hints.length }),
-    );
-  };
-  const showHint = () => {
-    hintList.append(
-      h(
-        'li',
-        {},
-        h('strong', { text: `${t('exercises.hintOf', { n: shown + 1, total: hints.length })} ` }),
-        richText(hints[shown]!, { tag: 'span' }),
-      ),
-    );
-    shown++;
-    showHintButton();
-  };
-
-  const steps = solutionOf(instance, lang);
-  const solution = h(
-    'ol',
-    { class: 'ex-solution', hidden: true, id: `${headingId}-solution`, 'aria-label': t('exercises.solutionHeading') },
-    ...steps.map((step) => richText(step, { tag: 'li' })),
-  );
-  const solutionButton = h('button', {
-    type: 'button',
-    class: 'quiet',
-    'aria-expanded': 'false',
-    'aria-controls': solution.id,
-    text: t('exercises.showSolution'),
-    disabled: steps.length === 0,
-  });
-  const showSolution = (open: boolean) => {
-    solution.hidden = !open;
-    solutionButton.setAttribute('aria-expanded', String(open));
-    setText(solutionButton, t(open ? 'exercises.hideSolution' : 'exercises.showSolution'));
-    if (open) showConcept(true);
-  };
-
+  const hints = hintsPart(ctx, instance);
+  const solution = solutionPart(ctx, instance, headingId, () => showConcept(true));
   const save = () =>
-    store.saveWork(id, instance.seed, { lang, fields: fields.texts(), hints: shown, solution: !solution.hidden });
-  hintButton.addEventListener('click', () => {
-    if (shown >= hints.length) return;
-    showHint();
+    store.saveWork(id, instance.seed, {
+      lang,
+      fields: fields.texts(),
+      hints: hints.shown(),
+      solution: !solution.el.hidden,
+    });
+  hints.button.addEventListener('click', () => {
+    if (hints.shown() >= hints.total) return;
+    hints.showNext();
     save();
   });
-  solutionButton.addEventListener('click', () => {
-    showSolution(solution.hidden);
+  solution.button.addEventListener('click', () => {
+    solution.show(solution.el.hidden);
     save();
   });
   fields.el.addEventListener('input', () => {
     save();
-    setText(verdict, ''); // the verdict was about the answer as it was checked
-    verdict.className = 'ex-verdict';
+    checking.clear(); // the verdict was about the answer as it was checked
   });
   fields.el.addEventListener('change', save); // a whole matrix pasted is spread over the rows without an input event
 
   const work = store.work(id, instance.seed);
   if (work) {
     fields.restore(work);
-    while (shown < Math.min(work.hints ?? 0, hints.length)) showHint();
+    while (hints.shown() < Math.min(work.hints ?? 0, hints.total)) hints.showNext();
   }
-  showHintButton();
-  showConcept(solvedHere());
-  if (work?.solution && steps.length > 0) showSolution(true);
-
-  const el = h(
-    'section',
-    { class: 'card ex-card', 'aria-labelledby': headingId, 'data-exercise': id },
-    h('h2', { id: headingId, text: o.n === undefined ? title : t('exercises.numbered', { n: o.n, title }) }),
-    h(
-      'p',
-      { class: 'ex-meta' },
-      `${t('exercises.fromPart', { part: t(partOf(id)) })} · ${t('exercises.instance', { seed: instance.seed })}`,
-    ),
-    statement(t, lang, instance),
-    h(
-      'div',
-      { class: 'ex-answer', role: 'group', 'aria-label': `${t('exercises.answerHeading')} — ${title}` },
-      fields.el,
-      h('p', { class: 'ex-tolerance', text: toleranceNote(kind, lang) }),
-      h('div', { class: 'ex-actions' }, checkButton, hintButton, solutionButton),
-    ),
-    verdict,
-    solvedLine,
-    hintList,
-    solution,
-    conceptBox,
-    o.tools,
-  );
-  return { el };
+  hints.showButton();
+  showConcept(store.solvedSeeds(id).includes(instance.seed));
+  if (work?.solution && solution.steps > 0) solution.show(true);
+  const answer = [
+    fields.el,
+    h('p', { class: 'ex-tolerance', text: toleranceNote(kind, lang) }),
+    h('div', { class: 'ex-actions' }, checking.button, hints.button, solution.button),
+  ];
+  const after = [checking.verdict, solved.el, hints.list, solution.el, conceptBox, o.tools];
+  return { el: exerciseFrame(ctx, instance, headingId, o.n, answer, after) };
 }
 
 /** An absolute link to a state of this page, in the reader's language and unit. */

@@ -1,0 +1,109 @@
+/**
+ * The page's one card, `.ex-root`: what the state asks for, rebuilt when the state changes (a new
+ * seed is another instance: other fields, other work): the list with the sheet builder, one exercise,
+ * a sheet, or the print view.
+ */
+import { h } from '../../ui/dom';
+import { copyButton } from '../../ui/code';
+import { siblingHref } from '../../ui/links';
+import { progressStore, type ProgressStore } from '../../ui/progress';
+import type { Card } from '../../ui/card';
+import type { PageContext } from '../../ui/page';
+import type { Instance } from '../../exercises';
+import { nextSeed, serialize, type Derived, type State } from './state';
+import { exerciseCard, pageUrl, printView, progressLine } from './view';
+import { listView } from './list';
+
+// embedded, the exercise stands alone: no way out to the list
+const back = (ctx: PageContext<State>) =>
+  ctx.embed
+    ? null
+    : h(
+        'p',
+        { class: 'ex-back secondary' },
+        h('a', {
+          href: siblingHref('exercises', ctx.lang, ctx.angleUnit),
+          text: `← ${ctx.t('exercises.allExercises')}`,
+        }),
+      );
+const degrees = (ctx: PageContext<State>) => h('p', { class: 'ex-units', text: ctx.t('exercises.degrees') });
+
+/** A new instance (a link: Back returns to the numbers before), this page's link, the print view. */
+function tools(ctx: PageContext<State>, state: State): HTMLElement {
+  const { t } = ctx;
+  const newInstance = h('a', {
+    href: pageUrl(ctx, serialize({ ...state, seed: nextSeed(state.seed) })),
+    text: t('exercises.newInstance'),
+  });
+  const link = copyButton(t, () => pageUrl(ctx, serialize(ctx.getState())), t('exercises.thisLink'));
+  return h(
+    'p',
+    { class: 'ex-actions ex-tools secondary' },
+    newInstance,
+    h('span', { class: 'ex-copy-label', text: t('exercises.linkHere') }),
+    link.el,
+    h('a', { href: pageUrl(ctx, serialize({ ...state, print: true })), text: t('exercises.printView') }),
+  );
+}
+
+/** One exercise, or a sheet of them under its heading and progress. */
+function exercisesShown(
+  ctx: PageContext<State>,
+  store: ProgressStore,
+  state: State,
+  { mode, instances }: { mode: Derived['mode']; instances: readonly Instance[] },
+): (HTMLElement | string)[] {
+  const { t } = ctx;
+  const ids = instances.map((i) => i.id);
+  const sheet = mode === 'sheet';
+  const progress = progressLine(t, () => store.solvedCount(ids, state.seed), ids.length, 'exercises.sheetProgress');
+  const footer = tools(ctx, state);
+  const cards = instances.map(
+    (instance, i) =>
+      exerciseCard(ctx, store, instance, {
+        n: sheet ? i + 1 : undefined,
+        tools: sheet ? undefined : footer,
+        onSolved: progress.refresh,
+      }).el,
+  );
+  const head = sheet
+    ? h(
+        'section',
+        { class: 'card ex-sheet-head', 'aria-labelledby': 'ex-sheet-heading' },
+        h('h2', {
+          id: 'ex-sheet-heading',
+          text: t(instances.length === 1 ? 'exercises.sheetHeadingOne' : 'exercises.sheetHeading', {
+            count: instances.length,
+            seed: state.seed,
+          }),
+        }),
+        progress.el,
+        degrees(ctx),
+        footer,
+      )
+    : degrees(ctx);
+  return [back(ctx) ?? '', head, ...cards];
+}
+
+export function rootCard(ctx: PageContext<State>): Card<State, Derived> {
+  const store = progressStore();
+  document.body.classList.add('exercises-page');
+  const el = h('div', { class: 'ex-root' });
+  // no 3D view marks the first frame here: the first one that shows the exercise (read by `npm run bench`)
+  requestAnimationFrame(() => setTimeout(() => performance.mark('first-frame')));
+  let shown: string | null = null;
+  return {
+    id: 'exercises',
+    el,
+    update(state, derived) {
+      const key = serialize(state).toString();
+      if (key === shown) return;
+      shown = key;
+      const { mode, instances } = derived;
+      el.className = `ex-root ex-${state.print ? 'print' : mode}-view`;
+      if (mode === 'list') return el.replaceChildren(...listView(ctx, store));
+      if (state.print) return el.replaceChildren(back(ctx) ?? '', printView(ctx, state, instances));
+      el.replaceChildren(...exercisesShown(ctx, store, state, derived));
+    },
+  };
+}
