@@ -3,12 +3,13 @@
  * Euler triple by the rotation it gives (so (n, θ) ≡ (−n, −θ) ≡ (n, θ + 360°), and every triple of
  * the same rotation, at gimbal lock too); numbers and matrices entry by entry within TOLERANCE.
  */
-import { mat3, quat, type EulerConvention, type Quat, type Vec3 } from '../math';
+import { DEG, mat3, quat, type EulerConvention, type Quat, type Vec3 } from '../math';
 import type { Answer, AnswerKind, AxisAngleAnswer, Mistake } from './types';
 
 /** Stated on the page: 4 typed decimals pass. */
 export const TOLERANCE = 1e-3;
-export const DEG = Math.PI / 180;
+/** src/math's radians per degree, still read here by older callers. */
+export { DEG };
 
 const finite = (values: readonly unknown[]): values is number[] =>
   values.every((x) => typeof x === 'number' && Number.isFinite(x));

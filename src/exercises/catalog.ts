@@ -7,6 +7,7 @@ import {
   arcball,
   axisAngle,
   camera,
+  DEG,
   euler,
   mat3,
   mat4,
@@ -17,7 +18,7 @@ import {
   type Quat,
   type Vec3,
 } from '../math';
-import { DEG, GENERIC, same, TOLERANCE } from './answers';
+import { GENERIC, same, TOLERANCE } from './answers';
 import type { Random } from './random';
 import type { Answer, AnswerKind, AxisAngleAnswer, Instance, Lang, Mistake } from './types';
 

@@ -5,7 +5,7 @@
  */
 import { GENERIC, onlyLengthWrong, onlyTranslationWrong, same, TOLERANCE, wellFormed } from './answers';
 import { DEFINITIONS as CONTRACT, drawParams, isRight, type Definition } from './catalog';
-import { MORE } from './more';
+import { BEYOND_CONTRACT } from './beyond-contract';
 import { ORDER } from './order';
 import { SYMBOLIC_DEFINITIONS } from './symbolic';
 import { correctMessage, message } from './messages';
@@ -20,7 +20,7 @@ export { exampleInstance, expressionProblem } from './symbolic';
 
 /** Every definition, in ORDER (for the tests and the page's texts). */
 export const DEFINITIONS: readonly Definition[] = ORDER.flatMap((id) =>
-  [...CONTRACT, ...MORE, ...SYMBOLIC_DEFINITIONS].filter((d) => d.id === id),
+  [...CONTRACT, ...BEYOND_CONTRACT, ...SYMBOLIC_DEFINITIONS].filter((d) => d.id === id),
 );
 
 export const EXERCISES: readonly { readonly id: string; readonly kind: AnswerKind }[] = DEFINITIONS.map(

@@ -3,8 +3,7 @@
  * the 24 conventions, a matrix back to angles at gimbal lock, Rodrigues' matrix, q v q*, the
  * quaternion's matrix and the lecture's LERP, normalized. Their order on the page: order.ts.
  */
-import { euler, mat3, quat, vec3, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../math';
-import { DEG } from './answers';
+import { DEG, euler, mat3, quat, vec3, type EulerConvention, type Quat, type Vec3 } from '../math';
 import {
   AXES,
   angleDeg,
@@ -21,24 +20,6 @@ import {
   type Params,
 } from './catalog';
 import type { Random } from './random';
-
-/** The matrix of the cross product: K v = n × v (the lecture's K). */
-export const crossMatrix = (n: Vec3): Mat3 =>
-  mat3.fromRows([
-    [0, -n[2], n[1]],
-    [n[2], 0, -n[0]],
-    [-n[1], n[0], 0],
-  ]);
-/** n nᵀ, the matrix the lecture's summary calls K² (K² is n nᵀ − I for a unit n). */
-export const outer = (n: Vec3): Mat3 => mat3.fromRows(n.map((a) => n.map((b) => a * b)));
-/** a A + b B + c C, entry by entry. */
-export const combine3 = (terms: readonly (readonly [number, Mat3])[]): Mat3 =>
-  mat3.fromRows(
-    chunk(
-      Array.from({ length: 9 }, (_, k) => terms.reduce((s, [w, m]) => s + w * m[k]!, 0)),
-      3,
-    ),
-  );
 
 /** The middle angle's lock value, drawn: ±90° (Tait-Bryan) or 0°, 180° (proper Euler). */
 const lockDeg = (r: Random, conv: EulerConvention) => r.pick(isProper(conv) ? [0, 180] : [-90, 90]);
@@ -139,13 +120,13 @@ export const MORE_ROTATIONS: readonly Definition[] = [
     mistakes: (p) => {
       const n = p.axis as Vec3,
         theta = (p.angleDeg as number) * DEG,
-        K = crossMatrix(n);
+        K = mat3.skew(n);
       return [
         // the slides' formula (“Axe Angle en Matrice”, then the summary): K² where n nᵀ is meant
         [
           'slide-k-squared',
           rows(
-            combine3([
+            mat3.weightedSum([
               [Math.cos(theta), mat3.identity()],
               [Math.sin(theta), K],
               [1 - Math.cos(theta), mat3.multiply(K, K)],

@@ -5,8 +5,7 @@
  * The computations a worked solution shows step by step are exported, so that the texts show the
  * engine's own numbers.
  */
-import { arcball, camera, mat3, mat4, quat, vec3, type Mat3, type Quat, type Vec2, type Vec3 } from '../math';
-import { DEG } from './answers';
+import { arcball, camera, DEG, mat3, mat4, quat, vec3, type Mat3, type Quat, type Vec2, type Vec3 } from '../math';
 import {
   affine,
   AXES,

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { check, DEFINITIONS, EXERCISES, generate, ORDER, type Instance } from '../../src/exercises';
 import { DEFINITIONS as CONTRACT } from '../../src/exercises/catalog';
-import { MORE } from '../../src/exercises/more';
+import { BEYOND_CONTRACT } from '../../src/exercises/beyond-contract';
 import { SYMBOLIC_DEFINITIONS } from '../../src/exercises/symbolic';
 import { same } from '../../src/exercises/answers';
 
@@ -38,7 +38,7 @@ describe('the exercises engine (contract: exercises-api.md)', () => {
     });
   });
   it('lists every defined exercise once, in the lecture’s order', () => {
-    const defined = [...CONTRACT, ...MORE, ...SYMBOLIC_DEFINITIONS].map((d) => d.id);
+    const defined = [...CONTRACT, ...BEYOND_CONTRACT, ...SYMBOLIC_DEFINITIONS].map((d) => d.id);
     expect(new Set(defined).size).toBe(defined.length);
     expect(defined.filter((id) => !ORDER.includes(id))).toEqual([]);
     expect(EXERCISES.map((e) => e.id)).toEqual(ORDER.filter((id) => defined.includes(id)));

@@ -2,7 +2,7 @@
  * What the contract's texts share: the language switch, the instance's values read back from its
  * params, the engine's answer (the one `check` compares with), and the Euler conventions in words.
  */
-import { euler, mat3, type EulerConvention, type Mat3, type Vec3 } from '../../../math';
+import { DEG, euler, mat3, type EulerConvention, type Mat3, type Vec3 } from '../../../math';
 import { DEFINITIONS } from '../../../exercises';
 import { chunk } from '../../../exercises/catalog';
 import type { Lang } from '../../../i18n';
@@ -84,8 +84,6 @@ export function activeNote(lang: Lang): string {
   );
 }
 
-/** Degrees ↔ radians, as the exercises hold angles. */
-export const DEG = Math.PI / 180;
 export const eulerDegOf = (R: Mat3, conv: EulerConvention): Vec3 =>
   euler.fromMat3(R, conv).map((x) => x / DEG) as unknown as Vec3;
 

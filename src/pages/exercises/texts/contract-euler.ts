@@ -2,7 +2,7 @@
  * The contract's exercises on Euler angles: to a quaternion, from a matrix, and where the gimbal
  * locks. Conventions are scipy's strings (src/math/euler.ts), said in words in every statement.
  */
-import { mat3, quat, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../../math';
+import { DEG, mat3, quat, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../../math';
 import { isProper } from '../../../exercises/catalog';
 import type { Lang } from '../../../i18n';
 import { urlNumbers } from '../../../ui/url';
@@ -14,7 +14,6 @@ import {
   convOf,
   convProduct,
   convWords,
-  DEG,
   tdegTuple,
   engineAnswer,
   factorOrder,

@@ -3,11 +3,11 @@
  * between two vectors, SLERP) and the ArcBall's projection, in the lecture's notation: q = (x, y, z, w)
  * = (s, w) = (n sin(θ/2), cos(θ/2)).
  */
-import { mat3, quat, vec3, type Quat, type Vec3 } from '../../../math';
+import { DEG, mat3, quat, vec3, type Quat, type Vec3 } from '../../../math';
 import type { AxisAngleAnswer } from '../../../exercises';
 import type { Lang } from '../../../i18n';
 import { urlNumbers } from '../../../ui/url';
-import { argSep, DEG, engineAnswer, eulerDegOf, say, slide, vec3Of } from './contract-common';
+import { argSep, engineAnswer, eulerDegOf, say, slide, vec3Of } from './contract-common';
 import { tdeg, tn, tt } from './format';
 import type { ExerciseText, Params } from './types';
 

@@ -4,13 +4,11 @@
  * comma in French. Shared by every exercise's text.
  */
 import type { Lang } from '../../../i18n';
-import { texNumber } from '../../../ui/tex';
-
-export const DIGITS = 4;
+import { formats } from '../../../ui/format';
 
 /** A number: `tn(2/3)` is 0.6667, `tn(3)` is 3. */
 export function tn(x: number, lang: Lang): string {
-  const s = texNumber(x, lang, DIGITS);
+  const s = formats(lang, 'deg').tex(x, 'entryFull');
   return s.includes('.') || s.includes('{,}') ? s.replace(/(\.|\{,\})?0+$/, '') : s;
 }
 

@@ -5,23 +5,14 @@
  * R_x and R_z, the K² under n nᵀ on “Axe Angle en Matrice”, repeated in the summary) the text uses the correct form and
  * says how it relates.
  */
-import { euler, mat3, quat, vec3, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../../math';
+import { DEG, euler, mat3, quat, vec3, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../../math';
 import { chunk, toRad } from '../../../exercises/catalog';
-import {
-  crossMatrix,
-  lerp4,
-  lockSign,
-  MORE_ROTATIONS,
-  nearSide,
-  outer,
-  unitOf,
-} from '../../../exercises/more-rotations';
+import { lerp4, lockSign, MORE_ROTATIONS, nearSide, unitOf } from '../../../exercises/more-rotations';
 import { urlNumbers } from '../../../ui/url';
 import type { Lang } from '../../../i18n';
 import { tdeg, tm, tmFlat, tn, tt } from './format';
 import type { ExerciseText, Params } from './types';
 
-const DEG = Math.PI / 180;
 const ANGLES = ['\\alpha', '\\beta', '\\gamma'] as const;
 const answerOf = (id: string, p: Params) => MORE_ROTATIONS.find((d) => d.id === id)!.answer(p) as number[];
 const by = (lang: Lang, en: string, fr: string) => (lang === 'fr' ? fr : en);
@@ -265,7 +256,7 @@ const axisAngleToMatrix: ExerciseText = {
     const n = p.axis as Vec3,
       theta = (p.angleDeg as number) * DEG;
     const trig = `$\\cos\\theta = ${tn(Math.cos(theta), lang)}$, $\\sin\\theta = ${tn(Math.sin(theta), lang)}$, $1 - \\cos\\theta = ${tn(1 - Math.cos(theta), lang)}$.`;
-    const parts = `$$K = ${tm(rowsOf(crossMatrix(n)), lang)}$$ $$n n^\\top = ${tm(rowsOf(outer(n)), lang)}$$`;
+    const parts = `$$K = ${tm(rowsOf(mat3.skew(n)), lang)}$$ $$n n^\\top = ${tm(rowsOf(mat3.outer(n)), lang)}$$`;
     return [
       trig,
       by(

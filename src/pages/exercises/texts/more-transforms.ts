@@ -2,7 +2,7 @@
  * The texts of the interpolation and transforms exercises beyond the contract's (engine:
  * src/exercises/more-transforms.ts, whose step-by-step computations the solutions show).
  */
-import { euler, mat3, vec3, type Mat3, type Quat, type Vec2, type Vec3 } from '../../../math';
+import { DEG, euler, mat3, vec3, type Mat3, type Quat, type Vec2, type Vec3 } from '../../../math';
 import { affine } from '../../../exercises/catalog';
 import {
   arcballSteps,
@@ -17,7 +17,6 @@ import { urlNumbers } from '../../../ui/url';
 import { tc, tdeg, tm, tmFlat, tn, tt } from './format';
 import type { ExerciseText } from './types';
 
-const DEG = Math.PI / 180;
 const say = (lang: Lang, en: string, fr: string) => (lang === 'fr' ? fr : en);
 /** A factor of a written-out sum: a negative number in parentheses. */
 const tp = (x: number, lang: Lang) => (tn(x, lang).startsWith('-') ? `(${tn(x, lang)})` : tn(x, lang));

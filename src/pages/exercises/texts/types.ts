@@ -1,7 +1,7 @@
 /**
  * What the exercises page says about each exercise: its statement, hints, worked solution and the
  * page that shows its concept. Text is plain, with TeX between `$…$` (inline) or `$$…$$` (display);
- * the TeX is built from the instance's numbers (texNumber, texMatrix, texColumn), never from user text.
+ * the TeX is built from the instance's numbers (format.ts's tn, tm, tt: digits by role), never from user text.
  */
 import type { Lang } from '../../../i18n';
 
