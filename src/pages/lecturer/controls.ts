@@ -2,20 +2,16 @@
  * The embed builder: a page, its language, full or compact, a size (16:9 presets or free values); the
  * page itself as a live preview at that size (scaled to fit), and the <iframe> code of the state it reports.
  */
-import { formatNumber, LANGS, translator, type Lang } from '../../i18n';
+import { LANGS, translator, type Lang } from '../../i18n';
 import { h, setText, uid } from '../../ui/dom';
 import { select } from '../../ui/widgets';
 import { codeBlock } from '../../ui/code';
 import type { PageContext } from '../../ui/page';
+import type { Card } from '../../ui/card';
 import { HEIGHT_RANGE_PX, SIZE_PRESETS, WIDTH_RANGE_PX, type Derived, type State } from './state';
 import { iframeCode } from '../../ui/embed';
 import { PAGE_IDS, type PageId } from './slides';
 import { listenTo, messageLog, pageTitle, pageUrl } from './view';
-
-export interface Builder {
-  readonly el: HTMLElement;
-  update(state: State, derived: Derived, previous: State | undefined): void;
-}
 
 /**
  * A whole number of pixels within a range: checked as it is typed, taken when committed (Enter, leaving
@@ -59,21 +55,11 @@ function sizeField(
   };
 }
 
-export function embedBuilder(ctx: PageContext<State>): Builder {
-  const { t } = ctx;
-  const set = (change: Partial<State>) => ctx.setState({ ...ctx.getState(), ...change });
-  const embedLang = (s: State): Lang => s.embedLang ?? ctx.lang;
+type Set = (change: Partial<State>) => void;
 
-  const page = select(
-    t('lecturer.pickPage'),
-    PAGE_IDS.map((id) => ({ value: id, text: pageTitle(t, id) })),
-    (id: PageId) => set({ page: id }),
-  );
-  const language = select(
-    t('lecturer.embedLang'),
-    LANGS.map((l) => ({ value: l, text: l.toUpperCase() })),
-    (l: Lang) => set({ embedLang: l === ctx.lang ? null : l }),
-  );
+/** Full or compact: two radios. */
+function layoutChoice(ctx: PageContext<State>, set: Set) {
+  const { t } = ctx;
   const layoutName = uid('layout');
   const layoutRadio = (compact: boolean) => {
     const input = h('input', {
@@ -95,6 +81,25 @@ export function embedBuilder(ctx: PageContext<State>): Builder {
   };
   const compactRadio = layoutRadio(true),
     fullRadio = layoutRadio(false);
+  const el = h(
+    'fieldset',
+    { class: 'builder-layout' },
+    h('legend', { text: t('lecturer.layout') }),
+    compactRadio.el,
+    fullRadio.el,
+  );
+  return {
+    el,
+    update(state: State) {
+      compactRadio.input.checked = state.compact;
+      fullRadio.input.checked = !state.compact;
+    },
+  };
+}
+
+/** The size: 16:9 presets, or a width and a height typed. */
+function sizeChoice(ctx: PageContext<State>, set: Set) {
+  const { t } = ctx;
   const width = sizeField(ctx, t('lecturer.width'), WIDTH_RANGE_PX, (widthPx) => set({ widthPx }));
   const height = sizeField(ctx, t('lecturer.height'), HEIGHT_RANGE_PX, (heightPx) => set({ heightPx }));
   const presets = SIZE_PRESETS.map(([w, hPx]) => {
@@ -107,7 +112,28 @@ export function embedBuilder(ctx: PageContext<State>): Builder {
     button.addEventListener('click', () => set({ widthPx: w, heightPx: hPx }));
     return button;
   });
+  const el = h(
+    'fieldset',
+    { class: 'builder-size' },
+    h('legend', { text: t('lecturer.size') }),
+    h('div', { class: 'segments' }, ...presets),
+    width.el,
+    height.el,
+  );
+  return {
+    el,
+    update(state: State, derived: Derived) {
+      width.set(state.widthPx);
+      height.set(state.heightPx);
+      presets.forEach((button, i) => button.setAttribute('aria-pressed', String(i === derived.preset)));
+    },
+  };
+}
 
+/** The page itself at the embed's size (scaled to fit), the code of the state it reports, and its messages. */
+function preview(ctx: PageContext<State>) {
+  const { t } = ctx;
+  const embedLang = (s: State): Lang => s.embedLang ?? ctx.lang;
   const frame = h('iframe', { class: 'builder-frame' });
   const frameBox = h('div', { class: 'builder-preview' }, frame);
   const scaleNote = h('p', { class: 'builder-scale' });
@@ -115,7 +141,6 @@ export function embedBuilder(ctx: PageContext<State>): Builder {
   const log = messageLog(t, 'lecturer.builderLog');
   /** The preview's state as it last reported it (its own parameters): what the code embeds. */
   let reported = new URLSearchParams();
-
   const codeFor = (s: State) => {
     const src = pageUrl(ctx, s.page, reported, { lang: embedLang(s), embed: true, compact: s.compact });
     return iframeCode(src, pageTitle(translator(embedLang(s)), s.page), { widthPx: s.widthPx, heightPx: s.heightPx });
@@ -128,54 +153,18 @@ export function embedBuilder(ctx: PageContext<State>): Builder {
     );
     code.set(codeFor(ctx.getState()));
   });
-
   // the preview at the embed's own size, scaled down to the card: what the slide will show
   const fit = () => {
     const s = ctx.getState();
     const scale = Math.min(1, frameBox.clientWidth / s.widthPx);
     frame.style.transform = `scale(${scale})`;
     frameBox.style.height = `${Math.ceil(s.heightPx * scale)}px`;
-    setText(scaleNote, t('lecturer.scale', { percent: formatNumber(100 * scale, ctx.lang, 0) }));
+    setText(scaleNote, t('lecturer.scale', { percent: ctx.format.number(100 * scale, 'whole') }));
   };
   new ResizeObserver(fit).observe(frameBox);
-
-  const layoutGroup = h(
-    'fieldset',
-    { class: 'builder-layout' },
-    h('legend', { text: t('lecturer.layout') }),
-    compactRadio.el,
-    fullRadio.el,
-  );
-  const sizeGroup = h(
-    'fieldset',
-    { class: 'builder-size' },
-    h('legend', { text: t('lecturer.size') }),
-    h('div', { class: 'segments' }, ...presets),
-    width.el,
-    height.el,
-  );
-  const el = h(
-    'section',
-    { class: 'card lecturer-builder', id: 'builder', 'aria-labelledby': 'builder-heading' },
-    h('h2', { id: 'builder-heading', text: t('lecturer.builderHeading') }),
-    h('p', { text: t('lecturer.builderIntro') }),
-    h('div', { class: 'builder-controls' }, page.el, language.el, layoutGroup, sizeGroup),
-    frameBox,
-    scaleNote,
-    code.el,
-    log.el,
-  );
-
   return {
-    el,
-    update(state, derived, previous) {
-      page.set(state.page);
-      language.set(embedLang(state));
-      compactRadio.input.checked = state.compact;
-      fullRadio.input.checked = !state.compact;
-      width.set(state.widthPx);
-      height.set(state.heightPx);
-      presets.forEach((button, i) => button.setAttribute('aria-pressed', String(i === derived.preset)));
+    els: [frameBox, scaleNote, code.el, log.el],
+    update(state: State, previous: State | undefined) {
       frame.width = String(state.widthPx);
       frame.height = String(state.heightPx);
       frame.title = t('lecturer.previewOf', { page: pageTitle(t, state.page) });
@@ -191,6 +180,44 @@ export function embedBuilder(ctx: PageContext<State>): Builder {
       }
       code.set(codeFor(state));
       fit();
+    },
+  };
+}
+
+export function embedBuilder(ctx: PageContext<State>): Card<State, Derived> {
+  const { t } = ctx;
+  const set = (change: Partial<State>) => ctx.setState({ ...ctx.getState(), ...change });
+  const embedLang = (s: State): Lang => s.embedLang ?? ctx.lang;
+  const page = select(
+    t('lecturer.pickPage'),
+    PAGE_IDS.map((id) => ({ value: id, text: pageTitle(t, id) })),
+    (id: PageId) => set({ page: id }),
+  );
+  const language = select(
+    t('lecturer.embedLang'),
+    LANGS.map((l) => ({ value: l, text: l.toUpperCase() })),
+    (l: Lang) => set({ embedLang: l === ctx.lang ? null : l }),
+  );
+  const layout = layoutChoice(ctx, set);
+  const size = sizeChoice(ctx, set);
+  const shown = preview(ctx);
+  const el = h(
+    'section',
+    { class: 'card lecturer-builder', id: 'builder', 'aria-labelledby': 'builder-heading' },
+    h('h2', { id: 'builder-heading', text: t('lecturer.builderHeading') }),
+    h('p', { text: t('lecturer.builderIntro') }),
+    h('div', { class: 'builder-controls' }, page.el, language.el, layout.el, size.el),
+    ...shown.els,
+  );
+  return {
+    id: 'builder',
+    el,
+    update(state, derived, previous) {
+      page.set(state.page);
+      language.set(embedLang(state));
+      layout.update(state);
+      size.update(state, derived);
+      shown.update(state, previous);
     },
   };
 }
