@@ -1,8 +1,8 @@
-/** The gallery at `/`: every page from its meta, grouped by the lecture's parts, with the exercises' progress. */
+/** The gallery at `/`: the lecture's pages from the registry (src/catalog.ts), by part, with the exercises' score. */
 import { detectLang, LANGS, translator } from './i18n';
 import { h } from './ui/dom';
 import { pageHref } from './ui/links';
-import { catalog, PARTS } from './catalog';
+import { registry } from './catalog';
 import { ORDER } from './exercises/order'; // alone: the engine (and its expression parser) loads on the exercises page only
 import { progressStore, resetButton } from './ui/progress';
 import './ui/styles.css';
@@ -34,27 +34,24 @@ function exercisesProgress(): HTMLElement {
   );
 }
 
-const pages = catalog();
-const parts = PARTS.map((part) =>
+const parts = registry.parts.map((part) =>
   h(
     'section',
-    { class: 'part', 'aria-labelledby': `part-${part.ids[0]}` },
-    h('h2', { id: `part-${part.ids[0]}`, text: t(part.title) }),
+    { class: 'part', 'aria-labelledby': `part-${part.pages[0]!.id}` },
+    h('h2', { id: `part-${part.pages[0]!.id}`, text: t(part.title) }),
     h(
       'ul',
       { class: 'gallery' },
-      ...pages
-        .filter((meta) => part.ids.includes(meta.id))
-        .map((meta) =>
-          h(
-            'li',
-            {},
-            h('h3', {}, h('a', { href: pageHref(meta.id, lang), text: t(meta.title) })),
-            h('p', { text: t(meta.goal) }),
-            h('p', { class: 'section', text: t('gallery.lecture', { section: t(meta.section) }) }),
-            meta.id === 'exercises' ? exercisesProgress() : null,
-          ),
+      ...part.pages.map((meta) =>
+        h(
+          'li',
+          {},
+          h('h3', {}, h('a', { href: pageHref(meta.id, lang), text: t(meta.title) })),
+          h('p', { text: t(meta.goal) }),
+          h('p', { class: 'section', text: t('gallery.lecture', { section: t(meta.section) }) }),
+          meta.id === 'exercises' ? exercisesProgress() : null,
         ),
+      ),
     ),
   ),
 );

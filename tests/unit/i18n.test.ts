@@ -2,37 +2,25 @@ import { describe, expect, it } from 'vitest';
 import { en } from '../../src/i18n/en';
 import { fr } from '../../src/i18n/fr';
 import { detectLang, formatNumber, translator, type PageCatalog } from '../../src/i18n';
-import { messages as representations } from '../../src/pages/representations/messages';
-import { messages as eulerPage } from '../../src/pages/euler/messages';
-import { messages as axisAngle } from '../../src/pages/axis-angle/messages';
-import { messages as quaternions } from '../../src/pages/quaternions/messages';
-import { messages as affine } from '../../src/pages/affine/messages';
-import { messages as interpolation } from '../../src/pages/interpolation/messages';
-import { messages as cameraPage } from '../../src/pages/camera/messages';
-import { messages as arcballPage } from '../../src/pages/arcball/messages';
-import { messages as transformsPage } from '../../src/pages/transforms/messages';
-import { messages as normalsPage } from '../../src/pages/normals/messages';
-import { messages as exercisesPage } from '../../src/pages/exercises/messages';
-import { messages as lecturerPage } from '../../src/pages/lecturer/messages';
+import { registry } from '../../src/catalog';
 
-/** The shared catalog and every page's own: each a whole, and none repeating another's key. */
+/** Every page's own catalog, by its folder. */
+const pageCatalogs = Object.fromEntries(
+  Object.entries(import.meta.glob<{ messages: PageCatalog }>('../../src/pages/*/messages.ts', { eager: true })).map(
+    ([path, { messages }]) => [/([^/]+)\/messages\.ts$/.exec(path)![1]!, messages],
+  ),
+);
+
+/** The shared catalog and every registered page's own: each a whole, and none repeating another's key. */
 const CATALOGS: Record<string, PageCatalog> = {
   shared: { en, fr },
-  representations,
-  euler: eulerPage,
-  'axis-angle': axisAngle,
-  quaternions,
-  affine,
-  interpolation,
-  arcball: arcballPage,
-  camera: cameraPage,
-  transforms: transformsPage,
-  normals: normalsPage,
-  exercises: exercisesPage,
-  lecturer: lecturerPage,
+  ...Object.fromEntries(registry.ids.filter((id) => id in pageCatalogs).map((id) => [id, pageCatalogs[id]!])),
 };
 
 describe('i18n', () => {
+  it('every registered page has its own catalog (messages.ts), and every catalog is a registered page’s', () => {
+    expect(registry.unlisted(Object.keys(pageCatalogs))).toEqual({ missing: [], unknown: [] });
+  });
   it.each(Object.entries(CATALOGS))(
     '%s: fr and en have the same keys, none empty, the same placeholders',
     (_, catalog) => {
@@ -49,8 +37,8 @@ describe('i18n', () => {
     expect(keys.length).toBe(new Set(keys).size);
   });
   it('a page’s translator finds its own strings and the shared ones', () => {
-    const t = translator('fr', eulerPage);
-    expect(t('euler.play')).toBe(eulerPage.fr['euler.play']);
+    const t = translator('fr', CATALOGS.euler);
+    expect(t('euler.play')).toBe(CATALOGS.euler!.fr['euler.play']);
     expect(t('site.gallery')).toBe('Toutes les pages');
   });
   it('uses the lecture’s French terms', () => {

@@ -3,32 +3,15 @@ import { describe, expect, it } from 'vitest';
 import { existsSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { parseReportingUnknown, type Parsed } from '../../src/ui/page';
-import { PAGE_IDS, SLIDES, type PageId } from '../../src/pages/lecturer/slides';
-import { parse as representations } from '../../src/pages/representations/state';
-import { parse as euler } from '../../src/pages/euler/state';
-import { parse as axisAngle } from '../../src/pages/axis-angle/state';
-import { parse as quaternions } from '../../src/pages/quaternions/state';
-import { parse as interpolation } from '../../src/pages/interpolation/state';
-import { parse as affine } from '../../src/pages/affine/state';
-import { parse as transforms } from '../../src/pages/transforms/state';
-import { parse as camera } from '../../src/pages/camera/state';
-import { parse as arcball } from '../../src/pages/arcball/state';
-import { parse as normals } from '../../src/pages/normals/state';
-import { parse as exercises } from '../../src/pages/exercises/state';
+import { SLIDES } from '../../src/pages/lecturer/slides';
+import { PAGE_IDS } from '../../src/pages/lecturer/state';
+import { registry } from '../../src/catalog';
 
-const PARSERS: Record<PageId, (params: URLSearchParams) => Parsed<unknown>> = {
-  representations,
-  euler,
-  'axis-angle': axisAngle,
-  quaternions,
-  interpolation,
-  affine,
-  transforms,
-  camera,
-  arcball,
-  normals,
-  exercises,
-};
+/** Every page's parse, by its folder: the slide map's pages are the registry's lecture pages. */
+const states = import.meta.glob<{ parse: (params: URLSearchParams) => Parsed<unknown> }>('../../src/pages/*/state.ts', {
+  eager: true,
+});
+const parserOf = (id: string) => states[`../../src/pages/${id}/state.ts`]?.parse;
 
 const root = resolve(import.meta.dirname, '../..');
 const lecture = readFileSync(resolve(root, 'tests/fixtures/rotations-lecture-fr.md'), 'utf8').split('\n');
@@ -60,6 +43,10 @@ const NOT_TITLES: Record<string, string> = {
 };
 
 describe('the slide map', () => {
+  it('links to the registry’s lecture pages, in its order, each with its parse', () => {
+    expect(PAGE_IDS).toEqual(registry.lectureIds);
+    for (const id of PAGE_IDS) expect(parserOf(id), id).toBeTypeOf('function');
+  });
   it('every slide is a line of the lecture, in the lecture’s order (a repeated title at its next occurrence)', () => {
     let at = -1;
     for (const slide of SLIDES) {
@@ -91,7 +78,7 @@ describe('the slide map', () => {
       expect(PAGE_IDS).toContain(slide.page);
       expect(existsSync(resolve(root, 'src/pages', slide.page, 'index.html'))).toBe(true);
       const { ignored } = parseReportingUnknown(
-        PARSERS[slide.page],
+        parserOf(slide.page)!,
         new URLSearchParams(Object.entries(slide.query ?? {})),
       );
       expect(ignored).toEqual([]);

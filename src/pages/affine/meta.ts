@@ -1,3 +1,9 @@
-import type { PageMeta } from '../../ui/page';
+import type { RegisteredMeta } from '../../registry';
 
-export const meta: PageMeta = { id: 'affine', title: 'affine.title', goal: 'affine.goal', section: 'affine.section' };
+export const meta: RegisteredMeta = {
+  id: 'affine',
+  title: 'affine.title',
+  goal: 'affine.goal',
+  section: 'affine.section',
+  lecture: { part: 'part.interpolation', step: 6 },
+};

@@ -1,8 +1,9 @@
-import type { PageMeta } from '../../ui/page';
+import type { RegisteredMeta } from '../../registry';
 
-export const meta: PageMeta = {
+export const meta: RegisteredMeta = {
   id: 'arcball',
   title: 'arcball.title',
   goal: 'arcball.goal',
   section: 'arcball.section',
+  lecture: { part: 'part.transforms', step: 9 },
 };

@@ -1,3 +1,9 @@
-import type { PageMeta } from '../../ui/page';
+import type { RegisteredMeta } from '../../registry';
 
-export const meta: PageMeta = { id: 'camera', title: 'camera.title', goal: 'camera.goal', section: 'camera.section' };
+export const meta: RegisteredMeta = {
+  id: 'camera',
+  title: 'camera.title',
+  goal: 'camera.goal',
+  section: 'camera.section',
+  lecture: { part: 'part.transforms', step: 8 },
+};

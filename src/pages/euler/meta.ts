@@ -1,3 +1,9 @@
-import type { PageMeta } from '../../ui/page';
+import type { RegisteredMeta } from '../../registry';
 
-export const meta: PageMeta = { id: 'euler', title: 'euler.title', goal: 'euler.goal', section: 'euler.section' };
+export const meta: RegisteredMeta = {
+  id: 'euler',
+  title: 'euler.title',
+  goal: 'euler.goal',
+  section: 'euler.section',
+  lecture: { part: 'part.rotations', step: 2 },
+};

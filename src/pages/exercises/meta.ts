@@ -1,8 +1,9 @@
-import type { PageMeta } from '../../ui/page';
+import type { RegisteredMeta } from '../../registry';
 
-export const meta: PageMeta = {
+export const meta: RegisteredMeta = {
   id: 'exercises',
   title: 'exercises.title',
   goal: 'exercises.goal',
   section: 'exercises.section',
+  lecture: { part: 'part.exercises', step: 11 },
 };

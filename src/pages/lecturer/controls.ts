@@ -7,9 +7,9 @@ import { h, setText, uid } from '../../ui/dom';
 import { select } from '../../ui/widgets';
 import { codeBlock } from '../../ui/code';
 import type { PageContext } from '../../ui/page';
-import { HEIGHT_RANGE_PX, SIZE_PRESETS, WIDTH_RANGE_PX, type Derived, type State } from './state';
+import { HEIGHT_RANGE_PX, PAGE_IDS, SIZE_PRESETS, WIDTH_RANGE_PX, type Derived, type State } from './state';
 import { iframeCode } from '../../ui/embed';
-import { PAGE_IDS, type PageId } from './slides';
+import type { PageId } from './slides';
 import { listenTo, messageLog, pageTitle, pageUrl } from './view';
 
 export interface Builder {

@@ -1,7 +1,7 @@
-import type { PageMeta } from '../../ui/page';
+import type { RegisteredMeta } from '../../registry';
 
-/** Not one of the lecture's pages: the gallery and the previous/next links leave it out (src/catalog.ts's PARTS). */
-export const meta: PageMeta = {
+/** Registered, but no step of the lecture (no `lecture`): the gallery's parts and previous/next leave it out. */
+export const meta: RegisteredMeta = {
   id: 'lecturer',
   title: 'lecturer.title',
   goal: 'lecturer.goal',

@@ -6,20 +6,8 @@
  * Tested (tests/unit/lecturer-slides.test.ts): each query parses on its page with nothing ignored,
  * and the titles are the lecture's, in order.
  */
-export const PAGE_IDS = [
-  'representations',
-  'euler',
-  'axis-angle',
-  'quaternions',
-  'interpolation',
-  'affine',
-  'transforms',
-  'camera',
-  'arcball',
-  'normals',
-  'exercises',
-] as const;
-export type PageId = (typeof PAGE_IDS)[number];
+/** A registered lecture page's id (the registry's lecture ids: PAGE_IDS in ./state.ts; checked by the test). */
+export type PageId = string;
 
 export interface Slide {
   /** The title as on the slide. */

@@ -6,7 +6,11 @@ import { LANGS, type Lang } from '../../i18n';
 import type { Parsed } from '../../ui/page';
 import { ParamReader } from '../../ui/url';
 import { escapeAttribute } from '../../ui/embed';
-import { PAGE_IDS, type PageId, type Slide } from './slides';
+import { registry } from '../../catalog';
+import type { PageId, Slide } from './slides';
+
+/** The pages the slide map and the embed builder link to: the lecture's, in its order (from the page registry). */
+export const PAGE_IDS: readonly PageId[] = registry.lectureIds;
 
 export interface State {
   readonly page: PageId;

@@ -8,9 +8,9 @@ import { siblingHref } from '../../ui/links';
 import { stateUrl, type PageContext, type PageMeta } from '../../ui/page';
 import { codeBlock, copyButton } from '../../ui/code';
 import { catalog } from '../../catalog';
-import { DEMO_MESSAGES, hostSample, messageLine, slideParams, type State } from './state';
+import { DEMO_MESSAGES, hostSample, messageLine, PAGE_IDS, slideParams, type State } from './state';
 import { iframeCode } from '../../ui/embed';
-import { PAGE_IDS, SLIDES, type PageId, type Slide } from './slides';
+import { SLIDES, type PageId, type Slide } from './slides';
 
 /** The lecture's pages by id (their titles are shared strings, in every bundle). */
 export const PAGE_METAS: ReadonlyMap<PageId, PageMeta> = new Map(

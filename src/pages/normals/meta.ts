@@ -1,8 +1,9 @@
-import type { PageMeta } from '../../ui/page';
+import type { RegisteredMeta } from '../../registry';
 
-export const meta: PageMeta = {
+export const meta: RegisteredMeta = {
   id: 'normals',
   title: 'normals.title',
   goal: 'normals.goal',
   section: 'normals.section',
+  lecture: { part: 'part.transforms', step: 10 },
 };

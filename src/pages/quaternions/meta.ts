@@ -1,8 +1,9 @@
-import type { PageMeta } from '../../ui/page';
+import type { RegisteredMeta } from '../../registry';
 
-export const meta: PageMeta = {
+export const meta: RegisteredMeta = {
   id: 'quaternions',
   title: 'quaternions.title',
   goal: 'quaternions.goal',
   section: 'quaternions.section',
+  lecture: { part: 'part.rotations', step: 4 },
 };

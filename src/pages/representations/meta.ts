@@ -1,3 +1,9 @@
-import type { PageMeta } from '../../ui/page';
+import type { RegisteredMeta } from '../../registry';
 
-export const meta: PageMeta = { id: 'representations', title: 'rep.title', goal: 'rep.goal', section: 'rep.section' };
+export const meta: RegisteredMeta = {
+  id: 'representations',
+  title: 'rep.title',
+  goal: 'rep.goal',
+  section: 'rep.section',
+  lecture: { part: 'part.rotations', step: 1 },
+};

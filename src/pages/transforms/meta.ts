@@ -1,8 +1,9 @@
-import type { PageMeta } from '../../ui/page';
+import type { RegisteredMeta } from '../../registry';
 
-export const meta: PageMeta = {
+export const meta: RegisteredMeta = {
   id: 'transforms',
   title: 'transforms.title',
   goal: 'transforms.goal',
   section: 'transforms.section',
+  lecture: { part: 'part.transforms', step: 7 },
 };
