@@ -4,7 +4,10 @@ import { readdirSync, existsSync, readFileSync, rmSync, writeFileSync } from 'no
 import { resolve } from 'node:path';
 
 const root = resolve(import.meta.dirname, 'src');
-/** Every folder of src/pages with an index.html is a page, served at /<page>/. */
+/**
+ * Every folder of src/pages with an index.html is a page, served at /<page>/: the page registry's ids
+ * (src/catalog.ts; tests/unit/registry.test.ts checks they are the same).
+ */
 const pages = readdirSync(resolve(root, 'pages')).filter((name) =>
   existsSync(resolve(root, 'pages', name, 'index.html')),
 );

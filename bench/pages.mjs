@@ -2,7 +2,7 @@
 // Chromium measures per page the gzip bytes of JS+CSS loaded, the time to the first rendered frame
 // (wall clock, and the steadier main-thread busy time from a trace), the work per input while a slider
 // is dragged (input → readout and picture drawn), median and p95.
-import { build } from 'vite';
+import { build, runnerImport } from 'vite';
 import { chromium } from '@playwright/test';
 import { createServer } from 'node:http';
 import { existsSync, mkdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
@@ -10,6 +10,61 @@ import { extname, join, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 const root = resolve(import.meta.dirname, '..');
+// the page registry (src/catalog.ts, through Vite for its glob of every meta.ts): every page is measured below
+const { registry } = (await runnerImport(join(root, 'src/catalog.ts'), { configFile: false, root, logLevel: 'warn' }))
+  .module;
+/** Registered pages not measured, and why. */
+const NOT_MEASURED = {
+  lecturer: 'no first-frame mark: no 3D view of its own (its previews are the other pages, measured here)',
+};
+const BASELINE = { name: 'bare three.js (baseline)', path: 'bare/', drag: (p) => dragOrbit(p) };
+/** What is measured per page: a page's first segment of `path` is its id in the registry. */
+const MEASURES = [
+  { name: 'representations', path: 'representations/?lang=en', drag: (p) => dragSlider(p, 'β') },
+  { name: 'euler', path: 'euler/?lang=en', drag: (p) => dragSlider(p, 'β') },
+  { name: 'euler, scrubbing t', path: 'euler/?lang=en', drag: (p) => dragSlider(p, 't') },
+  { name: 'axis-angle', path: 'axis-angle/?lang=en', drag: (p) => dragSlider(p, 'θ') },
+  { name: 'quaternions', path: 'quaternions/?lang=en', drag: (p) => dragSlider(p, 'θ₁') },
+  { name: 'interpolation', path: 'interpolation/?lang=en', drag: (p) => dragSlider(p, 'α') },
+  { name: 'interpolation, scrubbing t', path: 'interpolation/?lang=en', drag: (p) => dragSlider(p, 't') },
+  { name: 'affine', path: 'affine/?lang=en', drag: (p) => dragSlider(p, 'α₂') },
+  { name: 'affine, scrubbing t', path: 'affine/?lang=en', drag: (p) => dragSlider(p, 't') },
+  { name: 'camera', path: 'camera/?lang=en', drag: (p) => dragSlider(p, 'θ') },
+  { name: 'camera, orbiting the world view (two views drawn)', path: 'camera/?lang=en', drag: (p) => dragOrbit(p) },
+  {
+    name: 'camera, dragging the inset (two views drawn)',
+    path: 'camera/?lang=en',
+    drag: (p) => dragOrbit(p, '.inset-frame'),
+  },
+  { name: 'arcball', path: 'arcball/?lang=en', drag: (p) => dragSlider(p, 'θ') },
+  { name: 'arcball, dragging the object', path: 'arcball/?lang=en', drag: (p) => dragOrbit(p, '.viewport canvas', 30) }, // on the object, clear of the p1/p2 handles
+  { name: 'transforms', path: 'transforms/?lang=en', drag: (p) => dragSlider(p, 'α') },
+  {
+    name: 'transforms, about the barycenter',
+    path: 'transforms/?lang=en&mode=barycenter',
+    drag: (p) => dragSlider(p, 'α'),
+  },
+  { name: 'normals', path: 'normals/?lang=en', drag: (p) => dragSlider(p, 'θ') },
+  { name: 'normals, orbiting the two renders', path: 'normals/?lang=en', drag: (p) => dragOrbit(p) },
+  { name: 'normals, orbiting the teapot', path: 'normals/?lang=en&mesh=teapot', drag: (p) => dragOrbit(p) },
+  {
+    name: 'exercises, a 4×4 answer typed and checked',
+    path: 'exercises/?lang=en&ex=inverse-srt&seed=3',
+    drag: (p) => typeAndCheck(p, 'Row 1', '4, 0, 0, 0'),
+  },
+  {
+    name: 'exercises, a formula typed and checked',
+    path: 'exercises/?lang=en&ex=inverse-srt-expr',
+    drag: (p) => typeAndCheck(p, 'Expression', "[(1/s)*R', -(1/s)*R'*t; 0, 1]"),
+  },
+];
+const { missing, unknown } = registry.unlisted(
+  MEASURES.map((m) => m.path.split('/')[0]),
+  NOT_MEASURED,
+);
+if (missing.length || unknown.length)
+  throw new Error(`bench/pages.mjs: registered pages not measured: ${missing}; measures of no page: ${unknown}`);
+
 await build({ configFile: join(root, 'vite.config.ts'), logLevel: 'warn' });
 await build({
   configFile: false,
@@ -290,46 +345,7 @@ async function playFrames(page, label) {
   };
 }
 
-const rows = await measureAll([
-  { name: 'bare three.js (baseline)', path: 'bare/', drag: (p) => dragOrbit(p) },
-  { name: 'representations', path: 'representations/?lang=en', drag: (p) => dragSlider(p, 'β') },
-  { name: 'euler', path: 'euler/?lang=en', drag: (p) => dragSlider(p, 'β') },
-  { name: 'euler, scrubbing t', path: 'euler/?lang=en', drag: (p) => dragSlider(p, 't') },
-  { name: 'axis-angle', path: 'axis-angle/?lang=en', drag: (p) => dragSlider(p, 'θ') },
-  { name: 'quaternions', path: 'quaternions/?lang=en', drag: (p) => dragSlider(p, 'θ₁') },
-  { name: 'interpolation', path: 'interpolation/?lang=en', drag: (p) => dragSlider(p, 'α') },
-  { name: 'interpolation, scrubbing t', path: 'interpolation/?lang=en', drag: (p) => dragSlider(p, 't') },
-  { name: 'affine', path: 'affine/?lang=en', drag: (p) => dragSlider(p, 'α₂') },
-  { name: 'affine, scrubbing t', path: 'affine/?lang=en', drag: (p) => dragSlider(p, 't') },
-  { name: 'camera', path: 'camera/?lang=en', drag: (p) => dragSlider(p, 'θ') },
-  { name: 'camera, orbiting the world view (two views drawn)', path: 'camera/?lang=en', drag: (p) => dragOrbit(p) },
-  {
-    name: 'camera, dragging the inset (two views drawn)',
-    path: 'camera/?lang=en',
-    drag: (p) => dragOrbit(p, '.inset-frame'),
-  },
-  { name: 'arcball', path: 'arcball/?lang=en', drag: (p) => dragSlider(p, 'θ') },
-  { name: 'arcball, dragging the object', path: 'arcball/?lang=en', drag: (p) => dragOrbit(p, '.viewport canvas', 30) }, // on the object, clear of the p1/p2 handles
-  { name: 'transforms', path: 'transforms/?lang=en', drag: (p) => dragSlider(p, 'α') },
-  {
-    name: 'transforms, about the barycenter',
-    path: 'transforms/?lang=en&mode=barycenter',
-    drag: (p) => dragSlider(p, 'α'),
-  },
-  { name: 'normals', path: 'normals/?lang=en', drag: (p) => dragSlider(p, 'θ') },
-  { name: 'normals, orbiting the two renders', path: 'normals/?lang=en', drag: (p) => dragOrbit(p) },
-  { name: 'normals, orbiting the teapot', path: 'normals/?lang=en&mesh=teapot', drag: (p) => dragOrbit(p) },
-  {
-    name: 'exercises, a 4×4 answer typed and checked',
-    path: 'exercises/?lang=en&ex=inverse-srt&seed=3',
-    drag: (p) => typeAndCheck(p, 'Row 1', '4, 0, 0, 0'),
-  },
-  {
-    name: 'exercises, a formula typed and checked',
-    path: 'exercises/?lang=en&ex=inverse-srt-expr',
-    drag: (p) => typeAndCheck(p, 'Expression', "[(1/s)*R', -(1/s)*R'*t; 0, 1]"),
-  },
-]);
+const rows = await measureAll([BASELINE, ...MEASURES]);
 const PLAYS = [
   { name: 'bare three.js (baseline)', path: 'bare/', button: 'Play' },
   { name: 'euler', path: 'euler/?lang=en', button: 'Play both paths' },

@@ -5,6 +5,8 @@ import { existsSync, readdirSync, rmSync } from 'node:fs';
 import { resolve } from 'node:path';
 
 const root = resolve(import.meta.dirname, '..');
+// every folder of src/pages with an index.html, as vite.config.ts builds them: the page registry's ids
+// (src/catalog.ts; tests/unit/registry.test.ts checks they are the same)
 const pages = readdirSync(resolve(root, 'src/pages')).filter((name) =>
   existsSync(resolve(root, 'src/pages', name, 'index.html')),
 );

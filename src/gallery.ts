@@ -1,4 +1,4 @@
-/** The gallery at `/`: the lecture's pages from the registry (src/catalog.ts), by part, with the exercises' score. */
+/** The gallery at `/`: the lecture pages from the registry (src/catalog.ts), by part, with the exercises' progress. */
 import { detectLang, LANGS, translator } from './i18n';
 import { h } from './ui/dom';
 import { pageHref } from './ui/links';

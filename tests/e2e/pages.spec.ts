@@ -3,10 +3,10 @@ import AxeBuilder from '@axe-core/playwright';
 import { test, expect, distinctColors, formulasTypeset } from './fixtures';
 import { launchOptions } from '../../playwright.config';
 import { downloadPng, pngSize, pngStats } from './figure-helpers';
+import { registry } from './registry';
 
-/** What the generic checks need to know of a page: one entry per page joins it to all of them. */
+/** What the generic checks need to know of a page: its entry in PAGES, by its id, joins it to all of them. */
 interface PageEntry {
-  readonly path: string;
   readonly title: { readonly en: string; readonly fr: string };
   /** A state with the page's fullest readouts (a lock, a singular case): the fit and compact checks use it. */
   readonly richState: string;
@@ -40,25 +40,23 @@ const eulerMalformed = {
   fr: 'Paramètre d’URL « euler » ignoré : il faut 3 nombres entre −10000 et 10000',
 };
 
-const PAGES: readonly PageEntry[] = [
-  {
-    path: 'representations/',
+/** One entry per registered page (src/pages/<id>/meta.ts), by its id; a test below fails on one missing or astray. */
+const PAGES: Readonly<Record<string, PageEntry>> = {
+  representations: {
     title: { en: 'Same rotation, every notation', fr: 'Une rotation, toutes les notations' },
     richState: 'conv=ZXZ&euler=-123.45,0,-67.89',
     slider: eulerSlider,
     malformed: eulerMalformed,
     regionStates: ['passive=1'],
   },
-  {
-    path: 'euler/',
+  euler: {
     title: { en: 'Euler angles & gimbal lock', fr: 'Angles d’Euler et blocage de cardan' },
     richState: 'conv=XYZ&euler=-123.45,-90,-67.89',
     slider: eulerSlider,
     malformed: eulerMalformed,
     regionStates: ['euler=0,90,0'],
   },
-  {
-    path: 'quaternions/',
+  quaternions: {
     title: { en: 'Quaternions: the algebra, and how they rotate', fr: 'Quaternions : l’algèbre et les rotations' },
     richState: 'q1=0,0,2,0.000002&v=0.3,-1,0.8',
     regionStates: ['q1=0,0,2,0'],
@@ -76,8 +74,7 @@ const PAGES: readonly PageEntry[] = [
     })(),
     malformed: { value: '1,2', fr: 'Paramètre d’URL « q1 » ignoré : il faut 4 nombres entre −1000000 et 1000000' },
   },
-  {
-    path: 'axis-angle/',
+  'axis-angle': {
     title: { en: 'Axis-angle & Rodrigues', fr: 'Axe-angle et Rodrigues' },
     richState: 'axis=1,0,1&angle=180&u1=1,0,0&u2=-1,0,0',
     regionStates: ['view=between&u1=1,0,0&u2=-1,0,0', 'angle=0&view=terms'],
@@ -89,8 +86,7 @@ const PAGES: readonly PageEntry[] = [
     },
     malformed: { value: '1,2', fr: 'Paramètre d’URL « angle » ignoré : il faut un nombre entre −10000 et 10000' },
   },
-  {
-    path: 'affine/',
+  affine: {
     title: { en: 'Affine interpolation & polar decomposition', fr: 'Interpolation affine et décomposition polaire' },
     richState: 'm2=-1,0,0,0,0,1,0,0.5,0,0,-0.5,0,0,0,0,1&t=0.5',
     regionStates: ['m2=1,0,0,0,0,1,0,0,0,0,0,0,0,0,0,1&polar=m2'],
@@ -117,8 +113,7 @@ const PAGES: readonly PageEntry[] = [
     })(),
     malformed: { value: '1,2', fr: 'Paramètre d’URL « m1 » ignoré : il faut 16 nombres entre −1000000 et 1000000' },
   },
-  {
-    path: 'interpolation/',
+  interpolation: {
     title: { en: 'LERP vs SLERP', fr: 'LERP ou SLERP' },
     richState: 'from=179,30,20&to=-179,30,20&shortest=0',
     regionStates: ['from=179,30,20&to=-179,30,20&shortest=0'],
@@ -130,8 +125,7 @@ const PAGES: readonly PageEntry[] = [
     },
     malformed: { value: '1,2', fr: 'Paramètre d’URL « from » ignoré : il faut 3 nombres entre −10000 et 10000' },
   },
-  {
-    path: 'camera/',
+  camera: {
     title: { en: 'The view matrix', fr: 'La matrice View' },
     richState: 'mode=roll&theta=30&phi=0&roll=35&p=0,0,-3',
     regionStates: ['mode=lookat&eye=1,2,3&up=1,1,0'],
@@ -143,8 +137,7 @@ const PAGES: readonly PageEntry[] = [
     },
     malformed: { value: '1,2', fr: 'Paramètre d’URL « theta » ignoré : il faut un nombre entre −10000 et 10000' },
   },
-  {
-    path: 'arcball/',
+  arcball: {
     title: { en: 'ArcBall', fr: 'ArcBall' },
     richState: 'p1=0.9,-0.6&p2=-0.2,0.1&gesture=square&size=0.9&t=1',
     regionStates: ['mode=spherical&gesture=lrl&t=0.5'],
@@ -162,16 +155,14 @@ const PAGES: readonly PageEntry[] = [
     })(),
     malformed: { value: '1,2', fr: 'Paramètre d’URL « q » ignoré : il faut 4 nombres entre −1000000 et 1000000' },
   },
-  {
-    path: 'transforms/',
+  transforms: {
     title: { en: 'Order of transformations', fr: 'Ordre des transformations' },
     richState: 'mode=inverse&conv=ZXZ&euler=-123.45,40,-67.89&trans=1.5,-2,0.5&s=-1.5&t=0.5',
     slider: eulerSlider,
     malformed: eulerMalformed,
     regionStates: ['mode=pivot', 'mode=barycenter&t=0.3', 'mode=inverse&s=-2'],
   },
-  {
-    path: 'normals/',
+  normals: {
     title: { en: 'Transforming normals', fr: 'Transformer les normales' },
     richState: 'scale=1.2,1,0&shear=0.5,0,0&mesh=teapot&turn=-123.45',
     regionStates: ['scale=-1.5,0.75,1&flip=0', 'm=0.6,-0.48,0.64,0.8,0.36,-0.48,0,0.8,0.6'],
@@ -184,8 +175,7 @@ const PAGES: readonly PageEntry[] = [
     },
     malformed: { value: '1,2', fr: 'Paramètre d’URL « turn » ignoré : il faut un nombre entre −10000 et 10000' },
   },
-  {
-    path: 'exercises/',
+  exercises: {
     title: { en: 'Exercises', fr: 'Exercices' },
     richState: 'sheet=matrix-to-euler,rotate-about-point,quat-product&seed=3',
     regionStates: ['sheet=rodrigues,normal-matrix&seed=2', 'ex=quat-product&seed=3&print=1'],
@@ -193,12 +183,22 @@ const PAGES: readonly PageEntry[] = [
     malformed: { value: 'abc', fr: 'Paramètre d’URL « seed » ignoré : il faut un entier de 1 à 999999' },
   },
   // one entry per new page, here
-];
+};
+/** Registered pages the generic checks do not fit, and why (their own suite tests them). */
+const OWN_SUITE: Readonly<Record<string, string>> = {
+  lecturer: 'no 3D view, no state of a figure: a slide map and an embed builder (tests/e2e/lecturer.spec.ts)',
+};
+/** The pages of the generic suite, in the registry's order, each at its URL. */
+const pages = registry.ids.filter((id) => id in PAGES).map((id) => ({ ...PAGES[id]!, path: `${id}/` }));
+
+test('every registered page has its entry in PAGES (or its reason in OWN_SUITE), and every entry is a registered page', () => {
+  expect(registry.unlisted(Object.keys(PAGES), OWN_SUITE)).toEqual({ missing: [], unknown: [] });
+});
 
 const paramName = (p: PageEntry) => p.slider?.state(0).split('=')[0] ?? p.noView!.param;
 const skipNoView = (p: PageEntry) => test.skip(!p.slider, 'no 3D view and no angle slider on this page');
 
-for (const p of PAGES) {
+for (const p of pages) {
   test.describe(p.path, () => {
     for (const lang of ['en', 'fr'] as const) {
       test(`${lang}: loads with no console error, a non-blank canvas, <html lang>, axe clean`, async ({
@@ -473,8 +473,10 @@ test('gallery: every page, linked, in FR and EN', async ({ page, consoleErrors }
   await expect(
     page.getByRole('heading', { level: 1, name: 'Rotations in 3D — an interactive companion' }),
   ).toBeVisible();
-  await expect(page.locator('.gallery li')).toHaveCount(13); // the eleven pages, the lecturer's page and the API reference
-  await expect(page.locator('.gallery li h3 a')).toHaveCount(13);
+  // the lecture's pages, the lecturer's page and the API reference
+  const cards = registry.lecture.length + 2;
+  await expect(page.locator('.gallery li')).toHaveCount(cards);
+  await expect(page.locator('.gallery li h3 a')).toHaveCount(cards);
   // the lecture's section titles: French as on the slides, with their English
   await expect(page.getByText('Lecture: “Focus sur quaternions” (Quaternions)')).toBeVisible();
   // grouped by the lecture's parts, in its order
@@ -507,7 +509,7 @@ test('gallery: every page, linked, in FR and EN', async ({ page, consoleErrors }
 });
 
 // Download figure: every page with a view gives a PNG rendered at the size chosen, not blank.
-for (const { path } of PAGES.filter((p) => p.slider)) {
+for (const { path } of pages.filter((p) => p.slider)) {
   test(`${path} Download figure: a 1280 × 720 PNG of the view, not blank`, async ({ page }) => {
     await page.goto(`${path}?lang=en`);
     await formulasTypeset(page);
@@ -519,7 +521,7 @@ for (const { path } of PAGES.filter((p) => p.slider)) {
 }
 
 // Without WebGL the page says so, and its numbers and formulas still work: a browser of its own, WebGL off.
-for (const { path, slider } of PAGES.filter((p) => p.slider)) {
+for (const { path, slider } of pages.filter((p) => p.slider)) {
   test(`${path} without WebGL: a message, and the numbers still follow`, async ({ playwright, baseURL }) => {
     const browser = await playwright.chromium.launch(launchOptions(['--disable-webgl', '--disable-3d-apis']));
     try {
