@@ -1,6 +1,7 @@
 /**
  * The lecture's own section titles, as its slides name them, so a student finds the slide: in French
- * in both languages, with the English beside it on the English pages.
+ * in both languages, with the English beside it on the English pages. One per lecture page's `section`
+ * key (its meta.ts): tests/unit/registry.test.ts checks them against the page registry (i18n imports no page).
  */
 const SECTIONS = {
   'rep.section': [
