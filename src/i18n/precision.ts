@@ -14,10 +14,16 @@ export const DECIMALS = {
   angle: 1,
   /** an angle that is whole by construction: a lock at 90°, a preset */
   angleWhole: 0,
+  /** an angle measured rather than set, read to a hundredth: a rotation found, a tilt, a drift */
+  angleFine: 2,
+  /** an angle left over that should be small, its size the point: a closed gesture's end drift */
+  angleResidual: 4,
   /** the interpolation parameter t, and a fraction of a path */
   t: 2,
   /** a length or a distance in the scene's units */
   length: 2,
+  /** a length from a fixed list, tenths by construction (the drift's loop sizes) */
+  lengthPreset: 1,
   /** a determinant, a singular value, a scale factor */
   det: 3,
 } as const;
@@ -29,5 +35,7 @@ export const SIGNIFICANT = {
   error: 2,
   /** a norm or a singular value whose scale is the point (σ_min near a lock) */
   magnitude: 3,
+  /** a norm near 1 whose distance from 1 is the point (a typed quaternion off unit: 1.000002) */
+  nearOne: 7,
 } as const;
 export type SignificantRole = keyof typeof SIGNIFICANT;

@@ -1,10 +1,14 @@
 import { runPage } from '../../ui/page';
-import { h } from '../../ui/dom';
 import { meta } from './meta';
 import { messages } from './messages';
-import { derive, follow, parse, serialize, withCursor, withTurn, type Derived, type State } from './state';
-import { createView } from './view';
-import { createControls } from './controls';
+import { derive, follow, parse, serialize, type Derived, type State } from './state';
+import { stageCard } from './cards/stage';
+import { objectCard } from './cards/object';
+import { cursorsCard } from './cards/cursors';
+import { algorithmCard } from './cards/algorithm';
+import { driftCard } from './cards/drift';
+import { invarianceCard } from './cards/invariance';
+import { beyondCard } from './cards/beyond';
 
 runPage<State, Derived>({
   meta,
@@ -13,36 +17,18 @@ runPage<State, Derived>({
   serialize,
   derive,
   follow,
-  mount(ctx) {
-    const view = createView(ctx, {
-      cursor: (which, p) => {
-        const next = withCursor(ctx.getState(), which, p);
-        if (next) ctx.setState(next);
-      },
-      turn: (q) => ctx.setState(withTurn(ctx.getState(), q)),
-    });
-    const controls = createControls(ctx, {
-      cursorsReadout: view.cursorsReadout,
-      showKeyboardCursor: view.showKeyboardCursor,
-    });
-    ctx.demo.append(
-      view.stage,
-      h(
-        'div',
-        { class: 'panels' },
-        controls.object,
-        controls.cursors,
-        view.formulaCard,
-        controls.drift,
-        controls.invariance,
-        controls.beyond,
-      ),
-    );
+  cards(ctx) {
+    const stage = stageCard(ctx);
     return {
-      update(state, derived) {
-        controls.update(state, derived);
-        view.update(state, derived);
-      },
+      stage,
+      panels: [
+        objectCard(ctx, stage),
+        cursorsCard(ctx),
+        algorithmCard(ctx),
+        driftCard(ctx),
+        invarianceCard(ctx),
+        beyondCard(ctx),
+      ],
     };
   },
 });

@@ -6,7 +6,8 @@
  * The screen here is the world's plane z = 0 seen from +z: x right, y up, z towards the viewer.
  * Everything shown is derived here, purely.
  */
-import { arcball, camera, mat3, mat4, quat, vec3, type Quat, type Vec2, type Vec3 } from '../../math';
+import { arcball, camera, DEG, mat3, mat4, quat, vec3, type Quat, type Vec2, type Vec3 } from '../../math';
+import { DECIMALS } from '../../i18n';
 import { angleAboutDeg, axisOf } from '../../ui/quat-params';
 import { arcballStep } from '../../render/arcball-control';
 import { ParamReader, urlNumbers } from '../../ui/url';
@@ -36,7 +37,6 @@ export interface State {
   readonly t: number;
 }
 
-const DEG = Math.PI / 180;
 /** A cursor is typed or dragged within this square (screen units): past it the hyperbola is flat. */
 export const P_LIMIT = 3;
 /** How far the screen is drawn and a cursor dragged (screen units): the hyperbola is nearly flat there. */
@@ -64,8 +64,11 @@ export const LENGTH_TOLERANCE = 1e-12;
 export const AXIS_TOLERANCE = 1e-9;
 /** A residual angle (rad) at most this is rounding (the spherical camera's is 6 × 10⁻¹⁷): no axis is shown. */
 export const RESIDUAL_TOLERANCE = 1e-9;
-/** The fewest and most decimals a distance d is shown with: more when fewer would cross 1/√2. */
-const D_DIGITS = [4, 17] as const;
+/**
+ * The fewest and most decimals a distance d (or ‖q‖) is shown with: an entry's in full, more when fewer would cross
+ * 1/√2 (or read 1), up to all a double holds.
+ */
+const D_DIGITS = [DECIMALS.entryFull, 17] as const;
 
 const IDENTITY: Quat = [0, 0, 0, 1];
 const rounded = <T extends readonly number[]>(values: T): T => {

@@ -1,10 +1,13 @@
 import { runPage } from '../../ui/page';
-import { h } from '../../ui/dom';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, follow, parse, serialize, type Derived, type State } from './state';
-import { createView } from './view';
-import { createControls } from './controls';
+import { stageCard } from './cards/stage';
+import { controlsCard } from './cards/controls';
+import { stuckCard } from './cards/stuck';
+import { matricesCard } from './cards/matrices';
+import { identitiesCard } from './cards/identities';
+import { pointCard } from './cards/point';
 
 runPage<State, Derived>({
   meta,
@@ -14,26 +17,8 @@ runPage<State, Derived>({
   derive,
   follow,
   angleParams: ['theta', 'phi', 'roll'],
-  mount(ctx) {
-    const view = createView(ctx, (dTheta, dPhi) => controls.orbit(dTheta, dPhi));
-    const controls = createControls(ctx, { stuck: view.stuckReadout });
-    ctx.demo.append(
-      view.stage,
-      h(
-        'div',
-        { class: 'panels' },
-        controls.main,
-        controls.stuck,
-        view.matricesCard,
-        view.identitiesCard,
-        view.pointCard,
-      ),
-    );
-    return {
-      update(state, derived) {
-        controls.update(state, derived);
-        view.update(state, derived);
-      },
-    };
-  },
+  cards: (ctx) => ({
+    stage: stageCard(ctx),
+    panels: [controlsCard(ctx), stuckCard(ctx), matricesCard(ctx), identitiesCard(ctx), pointCard(ctx)],
+  }),
 });

@@ -4,7 +4,7 @@
  * spherical camera plus its missing third angle, the roll. The state keeps each mode's inputs; what
  * the camera *is* (and what the other modes' controls show) is derived from the mode's own inputs.
  */
-import { camera, mat4, quat, vec3, type Mat4, type Quat, type Vec3 } from '../../math';
+import { camera, DEG, mat4, quat, vec3, type Mat4, type Quat, type Vec3 } from '../../math';
 import { ParamReader, snapNoise, urlNumbers } from '../../ui/url';
 import { wrapDeg } from '../../ui/euler-params';
 import type { Ignored, Parsed } from '../../ui/page';
@@ -56,7 +56,6 @@ export const ROLL_RANGE_DEG = [-180, 180] as const;
 export const RADIUS_RANGE = [1.5, 8] as const;
 /** What a URL's radius may be: positive, up to the distance of two look-at points of the URL (±10⁶ each). */
 const RADIUS_URL_MAX = 1e7;
-const DEG = Math.PI / 180;
 /**
  * At the pole: |sin φ| ≤ this. The eye is then within 10⁻¹² r of the vertical through the target (θ moves
  * it by less), and camera.lookAt's own test refuses up = y (|y × back| ≤ 10⁻¹²). On sin φ, not φ = 0 or
@@ -373,6 +372,15 @@ export function withSpherical(
     rollDeg: mode === 'roll' ? rollDeg : 0,
     target: changes.target ?? state.target,
   };
+}
+
+/**
+ * The small view dragged: θ and φ moved by these (degrees), from the camera as it is (a look-at camera written as θ, φ
+ * first), as the sliders would.
+ */
+export function orbited(state: State, dThetaDeg: number, dPhiDeg: number): State {
+  const { thetaDeg, phiDeg } = withSpherical(state, {});
+  return withSpherical(state, { thetaDeg: thetaDeg + dThetaDeg, phiDeg: phiDeg + dPhiDeg });
 }
 
 /** A roll within this of 0 (degrees) is none: the mode stays 'spherical', and none is dropped. */

@@ -1,0 +1,74 @@
+/** p₁ and p₂ typed, their projections on the lecture's surface, and the rotation R between them. */
+import { h, setText } from '../../../ui/dom';
+import { numbersField } from '../../../ui/widgets';
+import type { Card } from '../../../ui/card';
+import type { PageContext } from '../../../ui/page';
+import { DEG, type Vec2 } from '../../../math';
+import { keepingSide } from './keeping-side';
+import { withCursor, type Derived, type Projection, type State } from '../state';
+
+/** A typed cursor: taken, or refused outside ±P_LIMIT at the field. */
+function cursorField(ctx: PageContext<State>, which: 'p1' | 'p2') {
+  const { t, lang } = ctx;
+  return numbersField({
+    label: t(which === 'p1' ? 'arcball.p1' : 'arcball.p2'),
+    count: 2,
+    t,
+    lang,
+    onCommit: (values) => {
+      const next = withCursor(ctx.getState(), which, values as unknown as Vec2);
+      if (!next) return t('arcball.outOfScreen');
+      ctx.setState(next);
+      return null;
+    },
+  });
+}
+
+/** "p₁ is at d … from the centre, on the sphere: q = …, of length …, q̂ = …". */
+function projectedText(ctx: PageContext<State>, name: string, pr: Projection): string {
+  const { t, format } = ctx;
+  return t('arcball.projected', {
+    name,
+    d: keepingSide(ctx, pr.dDigits).number(pr.d, 'entryFull'),
+    branch: t(pr.branch === 'sphere' ? 'arcball.onSphere' : 'arcball.onHyperbola'),
+    q: format.tuple(pr.q, 'entryFull'),
+    length:
+      pr.lengthVsOne === 'one'
+        ? t('arcball.lengthOne')
+        : t('arcball.lengthLonger', { length: keepingSide(ctx, pr.lengthDigits).number(pr.length, 'entryFull') }),
+    unit: format.tuple(pr.unit, 'entryFull'),
+  });
+}
+
+export function cursorsCard(ctx: PageContext<State>): Card<State, Derived> {
+  const { t, format } = ctx;
+  const p1Field = cursorField(ctx, 'p1'),
+    p2Field = cursorField(ctx, 'p2');
+  const projected = { p1: h('p', { class: 'value secondary' }), p2: h('p', { class: 'value secondary' }) }; // a compact embed keeps R
+  const rotationNote = h('p', { class: 'value' });
+  const el = h(
+    'section',
+    { class: 'card', 'aria-labelledby': 'arcball-cursors-heading' },
+    h('h2', { id: 'arcball-cursors-heading', text: t('arcball.cursors') }),
+    h('p', { class: 'explain', text: t('arcball.cursorsIntro') }),
+    p1Field.el,
+    p2Field.el,
+    h('div', {}, projected.p1, projected.p2, rotationNote),
+  );
+  return {
+    id: 'cursors',
+    el,
+    update(state, d) {
+      p1Field.set(state.p1);
+      p2Field.set(state.p2);
+      const b = d.between;
+      setText(projected.p1, projectedText(ctx, 'p₁', b.q1));
+      setText(projected.p2, projectedText(ctx, 'p₂', b.q2));
+      const angle = format.angle(b.angleRad / DEG, 'angleFine');
+      setText(
+        rotationNote,
+        b.axis ? t('arcball.rotation', { angle, axis: format.tuple(b.axis, 'entryFull') }) : t('arcball.rotationNone'),
+      );
+    },
+  };
+}

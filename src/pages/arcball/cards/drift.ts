@@ -1,0 +1,117 @@
+/**
+ * The twist drift of a closed gesture: the gesture, its size and t; what the ArcBall and the spherical camera have
+ * turned by now and at the end, and the drift by size.
+ */
+import { h, setText } from '../../../ui/dom';
+import { select, slider } from '../../../ui/widgets';
+import { scrubber } from '../../../ui/scrub';
+import { listSeparator } from '../../../i18n';
+import type { Card } from '../../../ui/card';
+import type { PageContext } from '../../../ui/page';
+import { DEG } from '../../../math';
+import { DRIFT_SIZES, GESTURES, SIZE_RANGE, withGesture, withSize, withT } from '../state';
+import type { Derived, Gesture, State } from '../state';
+
+const GESTURE_TEXT = {
+  circle: 'arcball.gestureCircle',
+  square: 'arcball.gestureSquare',
+  lrl: 'arcball.gestureLrl',
+} as const;
+
+type Way = 'arcball' | 'spherical';
+
+/** The table: each way's turn now, at the end, and its axis at the end; its cells to fill. */
+function driftTable(ctx: PageContext<State>) {
+  const { t } = ctx;
+  const cell = () => h('td', { class: 'value' });
+  const rows = {
+    arcball: { now: cell(), end: cell(), axis: cell() },
+    spherical: { now: cell(), end: cell(), axis: cell() },
+  };
+  const row = (name: string, r: typeof rows.arcball) =>
+    h('tr', {}, h('th', { scope: 'row', text: name }), r.now, r.end, r.axis);
+  const columns = ['arcball.colWay', 'arcball.colNow', 'arcball.colEnd', 'arcball.colAxis'] as const;
+  const el = h(
+    'table',
+    { class: 'arcball-drift' },
+    h('caption', { text: t('arcball.driftTable') }),
+    h('thead', {}, h('tr', {}, ...columns.map((k) => h('th', { scope: 'col', text: t(k) })))),
+    h('tbody', {}, row(t('arcball.wayArcball'), rows.arcball), row(t('arcball.waySpherical'), rows.spherical)),
+  );
+  return { el, rows };
+}
+
+export function driftCard(ctx: PageContext<State>): Card<State, Derived> {
+  const { t, lang, format } = ctx;
+  const set = (f: (s: State) => State) => ctx.setState(f(ctx.getState()));
+  const angle = (rad: number, role: 'angle' | 'angleFine' | 'angleResidual' = 'angleFine') =>
+    format.angle(rad / DEG, role);
+  const gestureChoice = select<Gesture>(
+    t('arcball.gesture'),
+    GESTURES.map((value) => ({ value, text: t(GESTURE_TEXT[value]) })),
+    (g) => set((s) => withGesture(s, g)),
+  );
+  gestureChoice.el.classList.add('arcball-choice');
+  const size = slider({
+    label: t('arcball.size'),
+    name: 'size',
+    min: SIZE_RANGE[0],
+    max: SIZE_RANGE[1],
+    step: 0.01,
+    unit: '',
+    digits: format.decimals('length'),
+    t,
+    lang,
+    onInput: (x) => set((s) => withSize(s, x)),
+  });
+  const play = scrubber({
+    t,
+    lang,
+    playLabel: t('arcball.play'),
+    durationMs: 4000,
+    onT: (x) => set((s) => withT(s, x)),
+  });
+  const table = driftTable(ctx);
+  const sphericalNote = h('p', { class: 'value' });
+  const bySize = h('p', { class: 'value' });
+  const el = h(
+    'section',
+    { class: 'card secondary', 'aria-labelledby': 'arcball-drift-heading' },
+    h('h2', { id: 'arcball-drift-heading', text: t('arcball.drift') }),
+    h('p', { class: 'explain', text: t('arcball.driftIntro') }),
+    gestureChoice.el,
+    size.el,
+    play.el,
+    h('div', { class: 'arcball-scroll' }, table.el),
+    sphericalNote,
+    bySize,
+    h('p', { class: 'explain', text: t('arcball.tradeOff') }),
+  );
+  return {
+    id: 'drift',
+    el,
+    update(state, d) {
+      const g = d.gesture;
+      gestureChoice.set(state.gesture);
+      size.set(state.size);
+      play.set(state.t);
+      const ways: readonly (readonly [Way, typeof g.trackball, typeof g.trackball])[] = [
+        ['arcball', g.trackballNow, g.trackball],
+        ['spherical', g.sphericalNow, g.spherical],
+      ];
+      for (const [way, now, end] of ways) {
+        setText(table.rows[way].now, angle(now.angleRad));
+        setText(table.rows[way].end, angle(end.angleRad, 'angleResidual'));
+        setText(table.rows[way].axis, end.axis ? format.tuple(end.axis, 'entryFull') : '—');
+      }
+      setText(sphericalNote, t('arcball.spherical', { theta: angle(g.theta), phi: angle(g.phi) }));
+      setText(
+        bySize,
+        t(g.bySizeGrows ? 'arcball.bySize' : 'arcball.bySizePlain', {
+          sizes: DRIFT_SIZES.map((s) => format.number(s, 'lengthPreset')).join(listSeparator(lang)),
+          angles: g.bySize.map((s) => angle(s.angleRad, 'angle')).join(listSeparator(lang)),
+        }),
+      );
+    },
+  };
+}

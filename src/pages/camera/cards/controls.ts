@@ -1,0 +1,165 @@
+/**
+ * The camera: its mode; look-at's eye, target, up; θ, φ, roll, radius; and p. A mode that cannot hold the camera's
+ * roll drops it, and says so under the choice.
+ */
+import { h, setText } from '../../../ui/dom';
+import { angleSlider, numbersField, select, slider } from '../../../ui/widgets';
+import type { Card } from '../../../ui/card';
+import type { PageContext } from '../../../ui/page';
+import type { Vec3 } from '../../../math';
+import {
+  droppedRollDeg,
+  lookAtOf,
+  MODES,
+  PHI_RANGE_DEG,
+  PROBLEM_TEXT,
+  RADIUS_RANGE,
+  ROLL_RANGE_DEG,
+  THETA_RANGE_DEG,
+  withLookAt,
+  withMode,
+  withP,
+  withSpherical,
+  type Derived,
+  type Mode,
+  type State,
+} from '../state';
+
+type Range = readonly [number, number];
+
+const MODE_TEXT = { lookat: 'camera.modeLookat', spherical: 'camera.modeSpherical', roll: 'camera.modeRoll' } as const;
+
+/** The mode's choice, and its note: the roll a choice dropped, said until the state changes again. */
+function modeChoice(ctx: PageContext<State>) {
+  const { t, format } = ctx;
+  const note = h('p', { class: 'explain', role: 'status' });
+  let noted: State | null = null;
+  const choice = select<Mode>(
+    t('camera.mode'),
+    MODES.map((value) => ({ value, text: t(MODE_TEXT[value]) })),
+    (mode) => {
+      const s = ctx.getState();
+      const dropped = droppedRollDeg(s, mode);
+      const next = withMode(s, mode);
+      noted = dropped === null ? null : next;
+      setText(note, dropped === null ? '' : t('camera.rollDropped', { roll: format.angle(dropped, 'angleFine') }));
+      ctx.setState(next);
+    },
+  );
+  const show = (state: State) => {
+    if (noted !== state) {
+      noted = null;
+      setText(note, '');
+    }
+    choice.set(state.mode);
+  };
+  return { els: [choice.el, note], show };
+}
+
+/** Look-at's eye, target and up, and p: each typed vector taken, or why it is refused, at its field. */
+function vectorFields(ctx: PageContext<State>) {
+  const { t, lang } = ctx;
+  const lookAtField = (label: string, which: 'eye' | 'target' | 'up') =>
+    numbersField({
+      label,
+      count: 3,
+      t,
+      lang,
+      onCommit: (values) => {
+        const answer = withLookAt(ctx.getState(), { [which]: values as unknown as Vec3 });
+        if (!answer.ok) return t('camera.refused', { why: t(PROBLEM_TEXT[answer.problem]), math: answer.message });
+        ctx.setState(answer.state);
+        return null;
+      },
+    });
+  const eye = lookAtField(t('camera.eye'), 'eye');
+  const target = lookAtField(t('camera.target'), 'target');
+  const up = lookAtField(t('camera.up'), 'up');
+  const p = numbersField({
+    label: t('camera.p'),
+    count: 3,
+    t,
+    lang,
+    onCommit: (values) => {
+      const next = withP(ctx.getState(), values as unknown as Vec3);
+      if (!next) return t('camera.pNotFinite');
+      ctx.setState(next);
+      return null;
+    },
+  });
+  const show = (state: State) => {
+    const look = lookAtOf(state);
+    eye.set(look.eye);
+    target.set(look.target);
+    up.set(look.up);
+    p.set(state.p);
+  };
+  return { lookAt: [eye.el, target.el, up.el], p: p.el, show };
+}
+
+/** θ, φ, roll and radius; the radius slider widens to a camera carried over from look-at (and stays so). */
+function sphericalSliders(ctx: PageContext<State>) {
+  const { t, lang, angleUnit } = ctx;
+  const spherical = (changes: Parameters<typeof withSpherical>[1]) =>
+    ctx.setState(withSpherical(ctx.getState(), changes));
+  type Changes = Parameters<typeof withSpherical>[1];
+  const angle = (label: string, name: string, [minDeg, maxDeg]: Range, changes: (deg: number) => Changes) =>
+    angleSlider({ label, name, minDeg, maxDeg, t, lang, unit: angleUnit, onInput: (deg) => spherical(changes(deg)) });
+  const theta = angle('θ', 'theta', THETA_RANGE_DEG, (thetaDeg) => ({ thetaDeg }));
+  const phi = angle('φ', 'phi', PHI_RANGE_DEG, (phiDeg) => ({ phiDeg }));
+  const roll = angle(t('camera.rollLabel'), 'roll', ROLL_RANGE_DEG, (rollDeg) => ({ rollDeg }));
+  const radius = slider({
+    label: t('camera.radius'),
+    name: 'radius',
+    min: RADIUS_RANGE[0],
+    max: RADIUS_RANGE[1],
+    step: 0.01,
+    unit: '',
+    digits: ctx.format.decimals('length'),
+    t,
+    lang,
+    onInput: (r) => spherical({ radius: r }),
+  });
+  let radiusRange: [number, number] = [...RADIUS_RANGE];
+  const show = (d: Derived) => {
+    theta.set(d.angles.thetaDeg);
+    phi.set(d.angles.phiDeg);
+    roll.set(d.angles.rollDeg);
+    // a camera carried over from look-at keeps its distance: the slider widens to it (and stays so), never clamps it
+    if (d.angles.radius < radiusRange[0] || d.angles.radius > radiusRange[1]) {
+      radiusRange = [Math.min(radiusRange[0], d.angles.radius), Math.max(radiusRange[1], d.angles.radius)];
+      radius.setRange(...radiusRange);
+    }
+    radius.set(d.angles.radius);
+  };
+  return { els: [theta.el, phi.el, roll.el, radius.el], show };
+}
+
+export function controlsCard(ctx: PageContext<State>): Card<State, Derived> {
+  const { t, format } = ctx;
+  const mode = modeChoice(ctx);
+  const vectors = vectorFields(ctx);
+  const sliders = sphericalSliders(ctx);
+  const el = h(
+    'section',
+    { class: 'card camera-controls', 'aria-labelledby': 'camera-controls-heading' },
+    h('h2', { id: 'camera-controls-heading', text: t('camera.controls') }),
+    ...mode.els,
+    ...sliders.els,
+    h('p', {
+      class: 'explain secondary',
+      text: t('camera.sphericalHint', { horizon: format.angle(90, 'angleWhole') }),
+    }),
+    h('div', { class: 'secondary' }, ...vectors.lookAt),
+    h('div', { class: 'secondary' }, vectors.p),
+  );
+  return {
+    id: 'camera',
+    el,
+    update(state, d) {
+      mode.show(state);
+      vectors.show(state);
+      sliders.show(d);
+    },
+  };
+}
