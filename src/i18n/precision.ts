@@ -26,10 +26,14 @@ export const DECIMALS = {
   whole: 0,
   /** a matrix's trace near −1, whose last digits decide what the shortcut loses */
   trace: 6,
+  /** an angle left over that should be small, its size the point: a closed gesture's end drift */
+  angleResidual: 4,
   /** the interpolation parameter t, and a fraction of a path */
   t: 2,
   /** a length or a distance in the scene's units */
   length: 2,
+  /** a length from a fixed list, tenths by construction (the drift's loop sizes) */
+  lengthPreset: 1,
   /** a determinant, a singular value, a scale factor */
   det: 3,
 } as const;
@@ -43,5 +47,7 @@ export const SIGNIFICANT = {
   magnitude: 3,
   /** a quaternion's norm, near 1: enough figures to show it is not quite 1 (the page's NORM_DIGITS) */
   norm: 7,
+  /** a norm near 1 whose distance from 1 is the point (a typed quaternion off unit: 1.000002) */
+  nearOne: 7,
 } as const;
 export type SignificantRole = keyof typeof SIGNIFICANT;
