@@ -14,12 +14,22 @@ export const DECIMALS = {
   angle: 1,
   /** an angle that is whole by construction: a lock at 90°, a preset */
   angleWhole: 0,
+  /** an angle read closely: in a derivation, or in a sentence that sets two angles side by side */
+  angleFine: 2,
+  /** an angle that may be tiny (between nearly parallel vectors): many decimals, and m × 10ⁿ below them */
+  angleTiny: 6,
   /** the interpolation parameter t, and a fraction of a path */
   t: 2,
   /** a length or a distance in the scene's units */
   length: 2,
   /** a determinant, a singular value, a scale factor */
   det: 3,
+  /** a determinant written out in full: a typed matrix's, one that shows a slip in a formula */
+  detFull: 4,
+  /** a quaternion's components, typed or normalized: one decimal more than an entry written in full */
+  quaternion: 5,
+  /** a value that only rounding moves from its exact one (det R = 1, ‖q‖ = 1): enough decimals to show it */
+  exact: 12,
 } as const;
 export type DecimalsRole = keyof typeof DECIMALS;
 
@@ -29,5 +39,11 @@ export const SIGNIFICANT = {
   error: 2,
   /** a norm or a singular value whose scale is the point (σ_min near a lock) */
   magnitude: 3,
+  /** the length of a typed vector or quaternion that was normalized: enough figures to show it was not 1 */
+  normalized: 7,
+  /** a matrix's stretches (singular values) listed side by side, to compare them */
+  stretch: 4,
+  /** every figure a double holds (one angle computed in three ways, to see the digits one loses) */
+  double: 16,
 } as const;
 export type SignificantRole = keyof typeof SIGNIFICANT;

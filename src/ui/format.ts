@@ -16,6 +16,7 @@ import {
   type SignificantRole,
 } from '../i18n';
 import { texColumn, texMatrix, texNumber } from './tex';
+import { DEG } from '../math';
 
 /** 'scientific': a tiny non-zero value as m × 10ⁿ rather than 0 (a norm of 10⁻²⁰⁰ is not 0). */
 export type Small = 'zero' | 'scientific';
@@ -35,6 +36,8 @@ export interface Formats {
   /** Angles in degrees as a tuple in the reader's unit: `(30.0°, 60.0°, 20.0°)`. */
   angles(deg: readonly number[], role?: DecimalsRole): string;
   tex(x: number, role: DecimalsRole, small?: Small): string;
+  /** An angle given in degrees, as TeX in the reader's unit: `61.0^\\circ` or `1.065\\,\\mathrm{rad}`. */
+  texAngle(deg: number, role?: DecimalsRole): string;
   texMatrix(rows: readonly (readonly number[])[], role: DecimalsRole): string;
   texColumn(values: readonly number[], role: DecimalsRole): string;
 }
@@ -59,6 +62,10 @@ export function formats(
       `(${values.map((x) => formatNumber(x, lang, decimals[role], small)).join(listSeparator(lang))})`,
     angles: (deg, role) => `(${deg.map((x) => angle(x, role)).join(listSeparator(lang))})`,
     tex: (x, role, small) => texNumber(x, lang, decimals[role], small),
+    texAngle: (deg, role = 'angle') =>
+      angleUnit === 'deg'
+        ? `${texNumber(deg, lang, decimals[role])}^\\circ`
+        : `${texNumber(deg * DEG, lang, decimals[role] + 2)}\\,\\mathrm{rad}`,
     texMatrix: (rows, role) => texMatrix(rows, lang, decimals[role]),
     texColumn: (values, role) => texColumn(values, lang, decimals[role]),
   };

@@ -1,10 +1,13 @@
 import { runPage } from '../../ui/page';
-import { h } from '../../ui/dom';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, follow, parse, serialize, type Derived, type State } from './state';
-import { createView } from './view';
-import { createControls } from './controls';
+import { stageCard } from './cards/stage';
+import { rotationCard } from './cards/rotation';
+import { formulaCard } from './cards/formula';
+import { matrixCard } from './cards/matrix';
+import { equivalencesCard } from './cards/equivalences';
+import { betweenCard } from './cards/between';
 
 runPage<State, Derived>({
   meta,
@@ -14,31 +17,13 @@ runPage<State, Derived>({
   derive,
   follow,
   angleParams: ['angle', 'twist'],
-  mount(ctx) {
-    const view = createView(ctx, (which, u) => controls.dragTo(which, u));
-    const controls = createControls(ctx, {
-      main: view.mainReadout,
-      equivalences: view.equivalenceReadout,
-      between: view.betweenReadout,
-    });
-    view.stageCard.prepend(controls.viewSelect);
-    ctx.demo.append(
-      view.stage,
-      h(
-        'div',
-        { class: 'panels' },
-        controls.main,
-        view.formulaCard,
-        view.matrixCard,
-        controls.equivalences,
-        controls.between,
-      ),
-    );
+  cards: (ctx) => {
+    // built in the order of their fields as before (the fields' generated ids follow it)
+    const rotation = rotationCard(ctx);
+    const stage = stageCard(ctx);
     return {
-      update(state, derived) {
-        controls.update(state, derived);
-        view.update(state, derived);
-      },
+      stage,
+      panels: [rotation, formulaCard(ctx), matrixCard(ctx), equivalencesCard(ctx), betweenCard(ctx)],
     };
   },
 });

@@ -5,7 +5,8 @@
  * Everything shown is derived here, purely; every conditional sentence is decided by a predicate of
  * CLAIMS (below), with its tolerance. The state is never rounded: the URL writes every bit of it.
  */
-import { axisAngle, mat3, quat, vec3, type Mat3, type Quat, type Vec3 } from '../../math';
+import { axisAngle, DEG, mat3, quat, vec3, type Mat3, type Quat, type Vec3 } from '../../math';
+import { SIGNIFICANT } from '../../i18n/precision';
 import { ParamReader, urlNumbers } from '../../ui/url';
 import { wrapDeg } from '../../ui/euler-params';
 import type { Parsed } from '../../ui/page';
@@ -44,7 +45,6 @@ export const DEFAULT_STATE: State = {
 
 export const ANGLE_RANGE_DEG = [-360, 360] as const;
 export const TWIST_RANGE_DEG = [-180, 180] as const;
-const DEG = Math.PI / 180;
 
 /** θ within [−360°, 360°], unchanged when already there (400° is 40°, −720° is 0°). */
 export function wrapTurnDeg(deg: number): number {
@@ -185,7 +185,7 @@ export const SPECIAL_TOLERANCE_DEG = 1e-9;
  * A given vector is said to be normalized unless its length reads 1 at the significant digits the page
  * shows it with (7): 1 + 4.9 × 10⁻⁷ reads 1.000000 and is unit, 1 − 6 × 10⁻⁸ reads 0.9999999 and is not.
  */
-export const LENGTH_DIGITS = 7;
+export const LENGTH_DIGITS = SIGNIFICANT.normalized;
 const readsOne = (length: number) => Number(length.toPrecision(LENGTH_DIGITS)) === 1;
 /**
  * u1 and u2 are parallel (or opposite) when the angle between them as given is within this of 0 (or π),
@@ -212,27 +212,6 @@ export interface Normalized {
 function normalized(v: Vec3): Normalized {
   const length = vec3.length(v);
   return { unit: vec3.normalize(v), length, normalized: !readsOne(length) };
-}
-
-/** The cross-product matrix K of n: `K v = n × v` (the lecture's K). */
-export function crossMatrix(n: Vec3): Mat3 {
-  return mat3.fromRows([
-    [0, -n[2], n[1]],
-    [n[2], 0, -n[0]],
-    [-n[1], n[0], 0],
-  ]);
-}
-
-/** n nᵀ: the projection on the axis, `n nᵀ v = (v · n) n`. */
-export function outer(n: Vec3): Mat3 {
-  return mat3.fromRows([0, 1, 2].map((r) => [0, 1, 2].map((c) => n[r]! * n[c]!)));
-}
-
-/** a·A + b·B + c·C, entry by entry. */
-function combine(terms: readonly (readonly [number, Mat3])[]): Mat3 {
-  return mat3.fromRows(
-    [0, 1, 2].map((r) => [0, 1, 2].map((c) => terms.reduce((sum, [k, m]) => sum + k * m[3 * r + c]!, 0))),
-  );
 }
 
 const matrixDiff = (a: Mat3, b: Mat3) => maxAbs(a.map((x, i) => x - b[i]!));
@@ -485,12 +464,12 @@ const rodrigues = memoLast((axis: Vec3, angleDeg: number, v: Vec3): Omit<Derived
   const terms: [Vec3, Vec3, Vec3] = [vec3.scale(v, cos), vec3.scale(nxv, sin), vec3.scale(u, oneMinusCos * vDotN)];
   const termsSum = vec3.add(vec3.add(terms[0], terms[1]), terms[2]);
   const vPrime = axisAngle.rotate(v, u, theta);
-  const K = crossMatrix(u);
-  const nnT = outer(u);
+  const K = mat3.skew(u);
+  const nnT = mat3.outer(u);
   const I = mat3.identity();
   const K2 = mat3.multiply(K, K);
   const R = mat3.fromAxisAngle(u, theta);
-  const RfromK2 = combine([
+  const RfromK2 = mat3.weightedSum([
     [1, I],
     [sin, K],
     [oneMinusCos, K2],
@@ -526,7 +505,7 @@ const rodrigues = memoLast((axis: Vec3, angleDeg: number, v: Vec3): Omit<Derived
     RfromK2,
     k2Error: matrixDiff(
       K2,
-      combine([
+      mat3.weightedSum([
         [1, nnT],
         [-1, I],
       ]),
@@ -534,7 +513,7 @@ const rodrigues = memoLast((axis: Vec3, angleDeg: number, v: Vec3): Omit<Derived
     formsDiff: matrixDiff(R, RfromK2),
     rvDiff: vectorDiff(Rv, vPrime),
     slideMixDet: mat3.determinant(
-      combine([
+      mat3.weightedSum([
         [cos, I],
         [sin, K],
         [oneMinusCos, K2],

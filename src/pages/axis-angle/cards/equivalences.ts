@@ -1,0 +1,66 @@
+/** The same rotation written otherwise: (−n, −θ), θ ± 360°, the canonical pair; buttons that take each. */
+import { h, setText } from '../../../ui/dom';
+import type { Card } from '../../../ui/card';
+import type { PageContext } from '../../../ui/page';
+import { vec3 } from '../../../math';
+import { otherTurnDeg, withAngle, withOppositeAxis, withOtherTurn, type Derived, type State } from '../state';
+import { quietButton } from './inputs';
+
+export function equivalencesCard(ctx: PageContext<State>): Card<State, Derived> {
+  const { t, format } = ctx;
+  const set = (f: (s: State) => State) => ctx.setState(f(ctx.getState()));
+  const presetAngle = (deg: number) =>
+    quietButton(t('axisAngle.presetAngle', { angle: format.angle(deg, 'angleWhole') }), () =>
+      set((s) => withAngle(s, deg)),
+    );
+  const otherTurn = quietButton('', () => set(withOtherTurn));
+  const sameNote = h('p', {});
+  const canonicalNote = h('p', { class: 'value' });
+  const el = h(
+    'section',
+    { class: 'card secondary', 'aria-labelledby': 'aa-same-heading' },
+    h('h2', { id: 'aa-same-heading', text: t('axisAngle.equivalences') }),
+    h('div', {}, sameNote, canonicalNote, h('p', { class: 'explain', text: t('axisAngle.specialCases') })),
+    h(
+      'div',
+      { class: 'segments', role: 'group', 'aria-label': t('axisAngle.presets') },
+      presetAngle(0),
+      presetAngle(180),
+      quietButton(t('axisAngle.useOpposite'), () => set(withOppositeAxis)),
+      otherTurn,
+    ),
+  );
+  const tuple = (values: readonly number[]) => format.tuple(values, 'entryFull');
+  const angle = (deg: number) => format.angle(deg, 'angleFine');
+
+  return {
+    id: 'equivalences',
+    el,
+    update(state, d) {
+      const n = d.n.unit;
+      setText(otherTurn, t('axisAngle.useOtherTurn', { angle: format.angle(otherTurnDeg(state.angleDeg)) }));
+      setText(
+        sameNote,
+        t('axisAngle.same', {
+          n: tuple(n),
+          angle: angle(state.angleDeg),
+          minusN: tuple(vec3.scale(n, -1)),
+          minusAngle: angle(-state.angleDeg),
+          plus: angle(otherTurnDeg(state.angleDeg)),
+          diff1: format.magnitude(d.oppositeDiff, 'error'),
+          diff2: format.magnitude(d.otherTurnDiff, 'error'),
+        }),
+      );
+      setText(
+        canonicalNote,
+        d.special === 'identity'
+          ? t('axisAngle.canonicalIdentity')
+          : t('axisAngle.canonical', {
+              n: tuple(d.canonical.axis),
+              angle: angle(d.canonical.angleDeg),
+              half: format.angle(180, 'angleWhole'),
+            }),
+      );
+    },
+  };
+}
