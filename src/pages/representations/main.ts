@@ -1,10 +1,14 @@
 import { runPage } from '../../ui/page';
-import { h } from '../../ui/dom';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, follow, parse, serialize, type Derived, type State } from './state';
-import { createView } from './view';
-import { createControls } from './controls';
+import { stageCard } from './cards/stage';
+import { eulerAnglesCard } from './cards/euler-angles';
+import { matrixInputCard } from './cards/matrix-input';
+import { axisAngleCard } from './cards/axis-angle';
+import { quaternionCard } from './cards/quaternion';
+import { passiveCard } from './cards/passive';
+import { readoutsCard } from './cards/readouts';
 
 runPage<State, Derived>({
   meta,
@@ -14,27 +18,15 @@ runPage<State, Derived>({
   derive,
   follow,
   angleParams: ['euler'],
-  mount(ctx) {
-    const view = createView(ctx);
-    const controls = createControls(ctx);
-    ctx.demo.append(
-      view.stage,
-      h(
-        'div',
-        { class: 'panels' },
-        controls.euler,
-        controls.matrix,
-        controls.axisAngle,
-        controls.quaternion,
-        controls.passive,
-        view.readouts,
-      ),
-    );
-    return {
-      update(state, derived) {
-        controls.update(state, derived);
-        view.update(state, derived);
-      },
-    };
-  },
+  cards: (ctx) => ({
+    stage: stageCard(ctx),
+    panels: [
+      eulerAnglesCard(ctx),
+      matrixInputCard(ctx),
+      axisAngleCard(ctx),
+      quaternionCard(ctx),
+      passiveCard(ctx),
+      readoutsCard(ctx),
+    ],
+  }),
 });

@@ -1,0 +1,27 @@
+/** Euler angles: the convention (24) and three sliders. */
+import { h } from '../../../ui/dom';
+import { eulerInputs } from '../../../ui/euler-inputs';
+import type { Card } from '../../../ui/card';
+import type { PageContext } from '../../../ui/page';
+import { withAngle, withConvention, type Derived, type State } from '../state';
+
+export function eulerAnglesCard(ctx: PageContext<State>): Card<State, Derived> {
+  const { t } = ctx;
+  const inputs = eulerInputs(
+    t,
+    ctx.lang,
+    (c) => ctx.setState(withConvention(ctx.getState(), c)),
+    (i, deg) => ctx.setState(withAngle(ctx.getState(), i, deg)),
+    ctx.angleUnit,
+  );
+  return {
+    id: 'euler-angles',
+    el: h(
+      'section',
+      { class: 'card', 'aria-labelledby': 'euler-heading' },
+      h('h2', { id: 'euler-heading', text: t('shared.eulerAngles') }),
+      ...inputs.elements,
+    ),
+    update: (state) => inputs.update(state.convention, state.anglesDeg),
+  };
+}

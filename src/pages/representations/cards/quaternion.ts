@@ -1,0 +1,55 @@
+/** The quaternion: any non-zero one, in either order; a non-unit one is normalized, and the page says so. */
+import { h, setText } from '../../../ui/dom';
+import { checkbox, numbersField } from '../../../ui/widgets';
+import type { Card } from '../../../ui/card';
+import type { PageContext } from '../../../ui/page';
+import { withQuat, type Derived, type State } from '../state';
+
+export function quaternionCard(ctx: PageContext<State>): Card<State, Derived> {
+  const { t, format } = ctx;
+  const quatNote = h('p', { class: 'warning', role: 'status' });
+  const quatField = numbersField({
+    label: t('rep.quatXyzw'),
+    count: 4,
+    t,
+    lang: ctx.lang,
+    digits: format.decimals('quaternion'),
+    onCommit: (values) => {
+      const next = withQuat(ctx.getState(), values);
+      if (!next) return t('rep.zeroQuat');
+      ctx.setState(next);
+      return null;
+    },
+  });
+  const quatLabel = quatField.el.querySelector('label')!;
+  const scalarFirst = checkbox(t('rep.scalarFirst'), (checked) =>
+    ctx.setState({ ...ctx.getState(), qOrder: checked ? 'wxyz' : 'xyzw' }),
+  );
+
+  return {
+    id: 'quaternion',
+    el: h(
+      'section',
+      { class: 'card secondary stack-fields', 'aria-labelledby': 'q-heading' },
+      h('h2', { id: 'q-heading', text: t('rep.quaternion') }),
+      quatField.el,
+      scalarFirst.el,
+      h('p', { class: 'hint', text: t('rep.scalarFirstNote') }),
+      quatNote,
+    ),
+    update(state, d) {
+      setText(quatLabel, t(state.qOrder === 'wxyz' ? 'rep.quatWxyz' : 'rep.quatXyzw'));
+      quatField.set(d.quatShown);
+      scalarFirst.set(state.qOrder === 'wxyz');
+      setText(
+        quatNote,
+        d.nonUnit
+          ? t('rep.nonUnit', {
+              norm: format.magnitude(d.nonUnit.norm, 'normalized'),
+              normalized: format.tuple(d.nonUnit.normalized, 'quaternion'),
+            })
+          : '',
+      );
+    },
+  };
+}
