@@ -20,6 +20,12 @@ export const DECIMALS = {
   length: 2,
   /** a determinant, a singular value, a scale factor */
   det: 3,
+  /** a determinant or a scale factor beside entries written out in full (det M = s³, 1/s by M⁻¹) */
+  detFull: 4,
+  /** a length beside entries written out in full (‖p̄ − c_box‖ beside p̄ and c_box) */
+  lengthFull: 4,
+  /** the most decimals an angle the reader typed is written with (fewer when it has fewer: 60°, 12.35°) */
+  angleTyped: 2,
 } as const;
 export type DecimalsRole = keyof typeof DECIMALS;
 
@@ -29,5 +35,7 @@ export const SIGNIFICANT = {
   error: 2,
   /** a norm or a singular value whose scale is the point (σ_min near a lock) */
   magnitude: 3,
+  /** a length that may be tiny (a chord, a radius, how far a point moves): 1.745 × 10⁻⁶ rather than 0.000 */
+  tinyLength: 4,
 } as const;
 export type SignificantRole = keyof typeof SIGNIFICANT;

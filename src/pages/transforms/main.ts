@@ -1,10 +1,12 @@
 import { runPage } from '../../ui/page';
-import { h } from '../../ui/dom';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, follow, parse, serialize, type Derived, type State } from './state';
-import { createView } from './view';
-import { createControls } from './controls';
+import { stageCard } from './cards/stage';
+import { controlsCard } from './cards/controls';
+import { formulasCard } from './cards/formulas';
+import { storageCard } from './cards/storage';
+import { exercisesCard } from './cards/exercises';
 
 runPage<State, Derived>({
   meta,
@@ -14,19 +16,8 @@ runPage<State, Derived>({
   derive,
   follow,
   angleParams: ['euler'],
-  mount(ctx) {
-    const view = createView(ctx);
-    const controls = createControls(ctx);
-    view.scrubSlot.append(controls.scrub);
-    ctx.demo.append(
-      view.stage,
-      h('div', { class: 'panels' }, controls.main, view.modeCard, view.storageCard, view.exercisesCard),
-    );
-    return {
-      update(state, derived) {
-        controls.update(state);
-        view.update(state, derived);
-      },
-    };
-  },
+  cards: (ctx) => ({
+    stage: stageCard(ctx),
+    panels: [controlsCard(ctx), formulasCard(ctx), storageCard(ctx), exercisesCard(ctx)],
+  }),
 });

@@ -6,6 +6,7 @@
  * it to three.js is generated here (pure strings, run against three.js in the unit tests).
  */
 import {
+  DEG,
   euler,
   mat3,
   mat4,
@@ -24,7 +25,7 @@ import { LAYOUTS, type Layout } from '../../ui/readout';
 import { convertAnglesDeg, toRad, withAngle as withEulerAngle, eulerAnglesParam } from '../../ui/euler-params';
 import { memoLast } from '../../ui/memo';
 import type { Parsed } from '../../ui/page';
-import type { Translate } from '../../i18n';
+import { DECIMALS, type Translate } from '../../i18n';
 import { maxAbsDiff } from '../../ui/numeric';
 import { claims } from '../../ui/claims';
 
@@ -330,11 +331,14 @@ export type Commute = 'zero' | 'identity' | 'axis' | 'digits' | null;
  * angle (radians).
  */
 export const COMMUTE_TOLERANCE = 1e-6;
-/** The decimals the page prints t, Rt, p₀ and R p₀ with, and the most it goes to so that two that differ read apart. */
-export const VECTOR_DIGITS = 3;
+/**
+ * The decimals the page prints t, Rt, p₀ and R p₀ with (an entry's), and the most it goes to so that two that differ
+ * read apart.
+ */
+export const VECTOR_DIGITS: number = DECIMALS.entry;
 export const MAX_VECTOR_DIGITS = 12;
 /** The decimals R's angle is printed with, and the most it goes to so that a turn that is not I never reads 0. */
-export const ANGLE_DIGITS = 1;
+export const ANGLE_DIGITS: number = DECIMALS.angle;
 export const MAX_ANGLE_DIGITS = 6;
 
 /** The fewest decimals (min…max) at which a and b print apart, as toFixed rounds them; null: equal at every one. */
@@ -349,7 +353,7 @@ export function digitsApart(a: readonly number[], b: readonly number[], min: num
  */
 function angleDigitsOf(angleDeg: number): number {
   for (let d = ANGLE_DIGITS; d < MAX_ANGLE_DIGITS; d++) {
-    if (Number(angleDeg.toFixed(d)) !== 0 && Number(((angleDeg * Math.PI) / 180).toFixed(d + 2)) !== 0) return d;
+    if (Number(angleDeg.toFixed(d)) !== 0 && Number((angleDeg * DEG).toFixed(d + 2)) !== 0) return d;
   }
   return MAX_ANGLE_DIGITS;
 }
@@ -533,13 +537,56 @@ export const LECTURE_EXERCISES = [
   'inverse-srt-expr',
 ] as const;
 
+/** Each mode's lanes: TR and RT side by side, or the one M of the mode, as its steps. */
+function lanesOf(mode: Mode, q: Quat, trans: Vec3, s: number, p0: Vec3, barycenter: Vec3): Lane[] {
+  const minus = (v: Vec3) => vec3.scale(v, -1);
+  const I = mat4.identity();
+  return mode === 'order'
+    ? [
+        lane('m1', I, [
+          { kind: 'rotate', q, name: 'R' },
+          { kind: 'translate', v: trans, name: 'T' },
+        ]),
+        lane('m2', I, [
+          { kind: 'translate', v: trans, name: 'T' },
+          { kind: 'rotate', q, name: 'R' },
+        ]),
+      ]
+    : mode === 'pivot'
+      ? [
+          lane('pivot', I, [
+            { kind: 'translate', v: minus(p0), name: 'Tminusp0' },
+            { kind: 'rotate', q, name: 'R' },
+            { kind: 'translate', v: p0, name: 'Tp0' },
+          ]),
+        ]
+      : mode === 'barycenter'
+        ? [
+            lane('barycenter', mat4.fromTranslation(trans), [
+              { kind: 'translate', v: minus(barycenter), name: 'Tminusbar' },
+              { kind: 'rotate', q, name: 'R' },
+              { kind: 'translate', v: barycenter, name: 'Tbar' },
+            ]),
+          ]
+        : [
+            lane('inverse', I, [
+              { kind: 'scale', s, name: 'S' },
+              { kind: 'rotate', q, name: 'R' },
+              { kind: 'translate', v: trans, name: 'T' },
+              { kind: 'translate', v: minus(trans), name: 'Tminus' },
+              { kind: 'rotate', q: quat.conjugate(q), name: 'Rt' },
+              { kind: 'scale', s: 1 / s, name: 'Sinv' },
+            ]),
+          ];
+}
+
 /** Everything but t: scrubbing reuses it (the lanes' paths included). */
 const partsOf = memoLast(
   (mode: Mode, convention: EulerConvention, anglesDeg: Vec3, trans: Vec3, s: number, p0: Vec3) => {
     const R = mat3.fromEuler(toRad(anglesDeg), convention);
     const q = quat.fromMat3(R);
-    const angleDeg = (2 * Math.atan2(Math.hypot(q[0], q[1], q[2]), Math.abs(q[3])) * 180) / Math.PI;
-    const angleRad = (angleDeg * Math.PI) / 180;
+    const angleDeg = (2 * Math.atan2(Math.hypot(q[0], q[1], q[2]), Math.abs(q[3]))) / DEG;
+    const angleRad = angleDeg * DEG;
     const Rt = mat3.transformVector(R, trans);
     const TR = mat4.compose(trans, R),
       RT = mat4.compose(Rt, R);
@@ -564,46 +611,7 @@ const partsOf = memoLast(
       distance: vec3.length(vec3.sub(barycenter, boxCentre)),
     };
     const inverse = inverseParts(R, trans, s);
-    const minus = (v: Vec3) => vec3.scale(v, -1);
-    const I = mat4.identity();
-    const lanes: Lane[] =
-      mode === 'order'
-        ? [
-            lane('m1', I, [
-              { kind: 'rotate', q, name: 'R' },
-              { kind: 'translate', v: trans, name: 'T' },
-            ]),
-            lane('m2', I, [
-              { kind: 'translate', v: trans, name: 'T' },
-              { kind: 'rotate', q, name: 'R' },
-            ]),
-          ]
-        : mode === 'pivot'
-          ? [
-              lane('pivot', I, [
-                { kind: 'translate', v: minus(p0), name: 'Tminusp0' },
-                { kind: 'rotate', q, name: 'R' },
-                { kind: 'translate', v: p0, name: 'Tp0' },
-              ]),
-            ]
-          : mode === 'barycenter'
-            ? [
-                lane('barycenter', mat4.fromTranslation(trans), [
-                  { kind: 'translate', v: minus(barycenter), name: 'Tminusbar' },
-                  { kind: 'rotate', q, name: 'R' },
-                  { kind: 'translate', v: barycenter, name: 'Tbar' },
-                ]),
-              ]
-            : [
-                lane('inverse', I, [
-                  { kind: 'scale', s, name: 'S' },
-                  { kind: 'rotate', q, name: 'R' },
-                  { kind: 'translate', v: trans, name: 'T' },
-                  { kind: 'translate', v: minus(trans), name: 'Tminus' },
-                  { kind: 'rotate', q: quat.conjugate(q), name: 'Rt' },
-                  { kind: 'scale', s: 1 / s, name: 'Sinv' },
-                ]),
-              ];
+    const lanes = lanesOf(mode, q, trans, s, p0, barycenter);
     const M = mode === 'order' ? TR : mode === 'pivot' ? pivot.M : mode === 'barycenter' ? bary.M : inverse.M;
     const angleDigits = angleRad <= COMMUTE_TOLERANCE ? ANGLE_DIGITS : angleDigitsOf(angleDeg);
     return {
