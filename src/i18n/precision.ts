@@ -44,6 +44,10 @@ export const DECIMALS = {
   quaternion: 5,
   /** a value that only rounding moves from its exact one (det R = 1, ‖q‖ = 1): enough decimals to show it */
   exact: 12,
+  /** a length beside entries written out in full (‖p̄ − c_box‖ beside p̄ and c_box) */
+  lengthFull: 4,
+  /** the most decimals an angle the reader typed is written with (fewer when it has fewer: 60°, 12.35°) */
+  angleTyped: 2,
 } as const;
 export type DecimalsRole = keyof typeof DECIMALS;
 
@@ -63,5 +67,7 @@ export const SIGNIFICANT = {
   stretch: 4,
   /** every figure a double holds (one angle computed in three ways, to see the digits one loses) */
   double: 16,
+  /** a length that may be tiny (a chord, a radius, how far a point moves): 1.745 × 10⁻⁶ rather than 0.000 */
+  tinyLength: 4,
 } as const;
 export type SignificantRole = keyof typeof SIGNIFICANT;
