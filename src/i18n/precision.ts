@@ -20,6 +20,16 @@ export const DECIMALS = {
   length: 2,
   /** a determinant, a singular value, a scale factor */
   det: 3,
+  /** a determinant written out in full, whose sign or 0 a sentence rests on (det M, det Rᵢ of an iteration) */
+  detFull: 4,
+  /** an angle read to the hundredth of a degree: the error between two directions (0.00° is none), one near 180° */
+  angleFine: 2,
+  /** a dot product or a cosine that a sentence calls 0 or not (normals' ZERO_COS is half its last digit) */
+  dot: 4,
+  /** an entry of matrices set side by side in one formula: two or more must fit a card's width */
+  entryCompact: 2,
+  /** a number said in passing: the 3D view's one-line description, an aside in a warning */
+  brief: 2,
 } as const;
 export type DecimalsRole = keyof typeof DECIMALS;
 
@@ -29,5 +39,7 @@ export const SIGNIFICANT = {
   error: 2,
   /** a norm or a singular value whose scale is the point (σ_min near a lock) */
   magnitude: 3,
+  /** a uniform scale factor s (M = s Q), which may be 10⁻³⁰⁰ as well as 10³⁰⁰ */
+  scaleFactor: 4,
 } as const;
 export type SignificantRole = keyof typeof SIGNIFICANT;
