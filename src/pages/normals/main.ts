@@ -1,10 +1,14 @@
 import { runPage } from '../../ui/page';
-import { h } from '../../ui/dom';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, follow, parse, serialize, type Derived, type State } from './state';
-import { createView } from './view';
-import { createControls } from './controls';
+import { rendersCard } from './cards/renders';
+import { modelMatrixCard } from './cards/model-matrix';
+import { arrowsCard } from './cards/arrows';
+import { derivationCard } from './cards/derivation';
+import { specialCasesCard } from './cards/special-cases';
+import { mirrorSingularCard } from './cards/mirror-singular';
+import { codeCard } from './cards/code';
 
 runPage<State, Derived>({
   meta,
@@ -14,28 +18,15 @@ runPage<State, Derived>({
   derive,
   follow,
   angleParams: ['turn'],
-  mount(ctx) {
-    const view = createView(ctx);
-    const controls = createControls(ctx);
-    view.flipSlot.append(controls.flip);
-    ctx.demo.append(
-      view.stage,
-      h(
-        'div',
-        { class: 'panels' },
-        controls.main,
-        view.tableCard,
-        view.derivationCard,
-        view.casesCard,
-        view.mirrorCard,
-        view.codeCard,
-      ),
-    );
-    return {
-      update(state, derived) {
-        controls.update(state);
-        view.update(state, derived);
-      },
-    };
-  },
+  cards: (ctx) => ({
+    stage: rendersCard(ctx),
+    panels: [
+      modelMatrixCard(ctx),
+      arrowsCard(ctx),
+      derivationCard(ctx),
+      specialCasesCard(ctx),
+      mirrorSingularCard(ctx),
+      codeCard(ctx),
+    ],
+  }),
 });

@@ -11,7 +11,7 @@ import { wrapDeg } from '../../ui/euler-params';
 import { memoLast } from '../../ui/memo';
 import { codeNumber, formatMatrix } from '../../ui/readout';
 import type { Parsed } from '../../ui/page';
-import type { Lang } from '../../i18n';
+import { DECIMALS, type Lang } from '../../i18n';
 import { maxAbs, maxAbsDiff } from '../../ui/numeric';
 import { claims } from '../../ui/claims';
 
@@ -158,10 +158,11 @@ export const TOWARDS_VIEWER: Vec3 = BACK;
 
 // ---------------------------------------------------------------------------------------------
 
-const DEG = 180 / Math.PI;
+/** Degrees per radian: the inverse of src/math's DEG, as a factor (`rad / DEG` may differ in the last bit). */
+const DEGREES_PER_RADIAN = 180 / Math.PI;
 /** The angle between two vectors, degrees, accurate at 0°, 90° and 180° (atan2 of |a × b| and a · b). */
 export function angleDeg(a: Vec3, b: Vec3): number {
-  return Math.atan2(vec3.length(vec3.cross(a, b)), vec3.dot(a, b)) * DEG;
+  return Math.atan2(vec3.length(vec3.cross(a, b)), vec3.dot(a, b)) * DEGREES_PER_RADIAN;
 }
 
 /** a · b of the unit vectors along a and b (the cosine of their angle); NaN when one is zero. */
@@ -402,8 +403,8 @@ export const ORTHOGONAL_TOLERANCE = 1e-12;
 export const EIGEN_TOLERANCE = 1e-9;
 /** The most decimals a bounded angle is shown with; beyond, "< 90°" is written (an angle within 10⁻⁶° of 90°). */
 export const MAX_BOUND_DIGITS = 6;
-/** The decimals the table and the largest error are shown with, when nothing forces more. */
-export const ANGLE_DIGITS = 2;
+/** The decimals the table and the largest error are shown with, when nothing forces more: their role's. */
+export const ANGLE_DIGITS = DECIMALS.angleFine;
 
 /**
  * The decimals (at least `min`) that show `deg` strictly below `boundDeg`, both as formatAngle writes it in degrees
@@ -435,8 +436,8 @@ function normalsAreEigenvectors(A: Mat3, normals: readonly Vec3[]): boolean {
  */
 const MIN_RADIUS = 0.5;
 
-const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
-  const mesh = meshData(meshId);
+/** M's normal matrix N = (M⁻¹)ᵀ (null when M is singular), its cofactor matrix C, and which one the right lane uses. */
+function normalMatricesOf(M: Mat3): Pick<Derived, 'det' | 'kind' | 'N' | 'C' | 'rightNormal'> {
   const det = mat3.determinant(M);
   // mat3.normalMatrix decides, with its scale-free test (|det| against the rows' lengths): a tiny but
   // well-shaped M inverts, a flat one throws, and then the cofactor matrix takes over
@@ -449,14 +450,18 @@ const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
   }
   const C = mat3.cofactor(M);
   const kind: Kind = N === null ? 'singular' : det < 0 ? 'mirror' : 'regular';
-  const rightNormal = N ?? C;
-  const MtM = transposeTimes(M, M);
+  return { det, kind, N, C, rightNormal: N ?? C };
+}
 
-  // directions and shapes from M and its normal matrix scaled to entries within ±1: any M, no under- or overflow
+/**
+ * Directions and shapes from M and its normal matrix scaled to entries within ±1 (any M, no under- or overflow),
+ * and what both lanes draw: drawn = kUnit · unitM = k · M, fitted into the view, larger than MIN_RADIUS and smaller
+ * than FIT_RADIUS.
+ */
+function drawnOf(mesh: MeshData, M: Mat3, N: Mat3 | null) {
   const scaleM = maxAbs(M);
   const unitM = unitScaled(M);
   const unitRight = unitScaled(N ?? mat3.cofactor(unitM));
-  // drawn = kUnit · unitM = k · M: fitted into the view, larger than MIN_RADIUS and smaller than FIT_RADIUS
   const radius = Math.max(...mesh.positions.map((p) => vec3.length(mat3.transformVector(unitM, p))));
   const trueRadius = radius * scaleM; // may over- or underflow: it is only compared
   const kUnit =
@@ -469,10 +474,23 @@ const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
           : 1;
   const k = scaleM > 0 ? kUnit / scaleM : 1;
   const drawn = mat3.fromRows(mat3.toRows(unitM).map((r) => r.map((x) => kUnit * x)));
-  const Mp = mesh.positions.map((p) => mat3.transformVector(drawn, p));
-  const Mn = mesh.normals.map((n) => mat3.transformVector(unitM, n));
-  const Nn = mesh.normals.map((n) => mat3.transformVector(unitRight, n));
-  const zero = N ? 0 : VANISHES;
+  return { scaleM, unitM, unitRight, k, drawn };
+}
+
+/** Every vertex drawn: where (k M p), and its normal by M and by N (or C), each matrix over its largest entry. */
+interface Drawn {
+  readonly mesh: MeshData;
+  readonly M: Mat3;
+  readonly unitM: Mat3;
+  readonly Mp: readonly Vec3[];
+  readonly Mn: readonly Vec3[];
+  readonly Nn: readonly Vec3[];
+  /** Shorter than this is 0: 0 for an invertible M, VANISHES for a singular one. */
+  readonly zero: number;
+}
+
+/** The largest angle between M n and N n, over the vertices where neither vanishes, and how many vanish. */
+function largestErrorOf({ Mp, Mn, Nn, zero }: Drawn): Pick<Derived, 'maxError' | 'vanished'> {
   let maxError: Derived['maxError'] = null;
   let vanished = 0;
   Mn.forEach((a, i) => {
@@ -484,34 +502,39 @@ const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
     const deg = angleDeg(a, b);
     if (!maxError || deg > maxError.deg) maxError = { deg, index: i, Mp: Mp[i]! };
   });
+  return { maxError: maxError as Derived['maxError'], vanished }; // assigned in the forEach: TypeScript still sees null
+}
 
-  const samples = pickSamples(Mp, Nn, zero).map((i): Sample => {
-    const n = mesh.normals[i]!;
-    const t = worstTangent(unitM, n, zero);
-    const Mt = mat3.transformVector(unitM, t);
-    const pair = (nPrime: Vec3) =>
-      vec3.length(nPrime) > zero && vec3.length(Mt) > zero
-        ? { dot: unitDot(nPrime, Mt), angleDeg: angleDeg(nPrime, Mt) }
-        : { dot: NaN, angleDeg: NaN };
-    const wrong = pair(Mn[i]!);
-    const wrongPerpendicular = Math.abs(wrong.dot) < ZERO_COS;
-    return {
-      index: i,
-      p: mesh.positions[i]!,
-      n,
-      t,
-      Mp: Mp[i]!,
-      Mt,
-      Mn: Mn[i]!,
-      Nn: Nn[i]!,
-      tPrime: mat3.transformVector(M, t),
-      wrong,
-      right: pair(Nn[i]!),
-      wrongPerpendicular,
-      wrongDigits: wrongPerpendicular ? ANGLE_DIGITS : digitsBelow(wrong.angleDeg, 90, ANGLE_DIGITS),
-    };
-  });
+/** One arrow's vertex: its tangent where M is worst, both normals against M t. */
+function sampleAt(i: number, { mesh, M, unitM, Mp, Mn, Nn, zero }: Drawn): Sample {
+  const n = mesh.normals[i]!;
+  const t = worstTangent(unitM, n, zero);
+  const Mt = mat3.transformVector(unitM, t);
+  const pair = (nPrime: Vec3) =>
+    vec3.length(nPrime) > zero && vec3.length(Mt) > zero
+      ? { dot: unitDot(nPrime, Mt), angleDeg: angleDeg(nPrime, Mt) }
+      : { dot: NaN, angleDeg: NaN };
+  const wrong = pair(Mn[i]!);
+  const wrongPerpendicular = Math.abs(wrong.dot) < ZERO_COS;
+  return {
+    index: i,
+    p: mesh.positions[i]!,
+    n,
+    t,
+    Mp: Mp[i]!,
+    Mt,
+    Mn: Mn[i]!,
+    Nn: Nn[i]!,
+    tPrime: mat3.transformVector(M, t),
+    wrong,
+    right: pair(Nn[i]!),
+    wrongPerpendicular,
+    wrongDigits: wrongPerpendicular ? ANGLE_DIGITS : digitsBelow(wrong.angleDeg, 90, ANGLE_DIGITS),
+  };
+}
 
+/** The two lanes side by side along the screen's right, ∓offset apart; the drawn mesh's extent and box. */
+function layoutOf(Mp: readonly Vec3[], k: number): Derived['layout'] {
   const halfWidth = Math.max(...Mp.map((p) => Math.abs(vec3.dot(p, SCREEN_RIGHT))));
   const halfHeight = Math.max(...Mp.map((p) => Math.abs(vec3.dot(p, SCREEN_UP))));
   const offset = vec3.scale(SCREEN_RIGHT, Math.max(halfWidth, 0.6) + LANE_GAP / 2);
@@ -519,59 +542,85 @@ const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
     min: [0, 1, 2].map((i) => Math.min(...Mp.map((p) => p[i]!))) as unknown as Vec3,
     max: [0, 1, 2].map((i) => Math.max(...Mp.map((p) => p[i]!))) as unknown as Vec3,
   };
-  const model4 = mat4.compose(offset, drawn);
-  // (uModel⁻¹)ᵀ = [A⁻ᵀ 0; −(A⁻¹t)ᵀ 1] with A = k M, A⁻ᵀ = N / k: from N, no 4×4 inverse to fail; null when
-  // its entries overflow (an M whose rows are 10³⁰⁰ apart: A⁻ᵀ has no floating-point value)
-  let model4NormalT: Mat4 | null = null;
-  if (N) {
-    const AinvT = mat3.toRows(N).map((r) => r.map((x) => x / k));
-    const last = [0, 1, 2].map(
-      (c) => -(AinvT[0]![c]! * offset[0] + AinvT[1]![c]! * offset[1] + AinvT[2]![c]! * offset[2]),
-    );
-    const rows = [
-      [...AinvT[0]!, 0],
-      [...AinvT[1]!, 0],
-      [...AinvT[2]!, 0],
-      [...last, 1],
-    ];
-    if (rows.flat().every(Number.isFinite)) model4NormalT = mat4.fromRows(rows);
-  }
+  return { k, offset, halfHeight, halfWidth, box };
+}
+
+/**
+ * (uModel⁻¹)ᵀ = [A⁻ᵀ 0; −(A⁻¹t)ᵀ 1] with A = k M, A⁻ᵀ = N / k: from N, no 4×4 inverse to fail; null when
+ * its entries overflow (an M whose rows are 10³⁰⁰ apart: A⁻ᵀ has no floating-point value).
+ */
+function normalModelOf(N: Mat3, k: number, offset: Vec3): Mat4 | null {
+  const AinvT = mat3.toRows(N).map((r) => r.map((x) => x / k));
+  const last = [0, 1, 2].map(
+    (c) => -(AinvT[0]![c]! * offset[0] + AinvT[1]![c]! * offset[1] + AinvT[2]![c]! * offset[2]),
+  );
+  const rows = [
+    [...AinvT[0]!, 0],
+    [...AinvT[1]!, 0],
+    [...AinvT[2]!, 0],
+    [...last, 1],
+  ];
+  return rows.flat().every(Number.isFinite) ? mat4.fromRows(rows) : null;
+}
+
+/** A singular M of rank 2: the unit normal of the plane it flattens onto, along C's longest column. */
+function planeOf(unitM: Mat3, kind: Kind): Vec3 | null {
+  const unitC = mat3.cofactor(unitM);
+  const columns = [0, 1, 2].map((c): Vec3 => [unitC[c]!, unitC[3 + c]!, unitC[6 + c]!]);
+  const longest = columns.reduce((a, b) => (vec3.length(b) > vec3.length(a) ? b : a));
+  return kind === 'singular' && vec3.length(longest) > VANISHES ? vec3.normalize(longest) : null;
+}
+
+/** The special case this M is (see CLAIMS). */
+function caseHereOf(o: {
+  kind: Kind;
+  det: number;
+  similarity: number | null;
+  eigenNormals: boolean;
+  noVisibleError: boolean;
+  meshId: MeshId;
+}): CaseHere {
+  if (o.kind === 'singular') return 'singular';
+  if (o.similarity !== null && Math.abs(o.similarity - 1) <= ORTHOGONAL_TOLERANCE)
+    return o.det > 0 ? 'rotation' : 'orthogonalMirror';
+  if (o.similarity !== null) return 'uniform';
+  if (o.eigenNormals) return o.meshId === 'cube' ? 'eigenCube' : 'eigen';
+  return o.noVisibleError ? 'nearlyEigen' : 'general';
+}
+
+const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
+  const mesh = meshData(meshId);
+  const { det, kind, N, C, rightNormal } = normalMatricesOf(M);
+  const { scaleM, unitM, unitRight, k, drawn } = drawnOf(mesh, M, N);
+  const vertices: Drawn = {
+    mesh,
+    M,
+    unitM,
+    Mp: mesh.positions.map((p) => mat3.transformVector(drawn, p)),
+    Mn: mesh.normals.map((n) => mat3.transformVector(unitM, n)),
+    Nn: mesh.normals.map((n) => mat3.transformVector(unitRight, n)),
+    zero: N ? 0 : VANISHES,
+  };
+  const { maxError, vanished } = largestErrorOf(vertices);
+  const samples = pickSamples(vertices.Mp, vertices.Nn, vertices.zero).map((i) => sampleAt(i, vertices));
+  const layout = layoutOf(vertices.Mp, k);
+  const model4NormalT = N ? normalModelOf(N, k, layout.offset) : null;
   const first = samples[0];
   const w =
     model4NormalT && first
       ? model4NormalT[12]! * first.n[0] + model4NormalT[13]! * first.n[1] + model4NormalT[14]! * first.n[2]
       : null;
-
-  const unitC = mat3.cofactor(unitM);
-  const columns = [0, 1, 2].map((c): Vec3 => [unitC[c]!, unitC[3 + c]!, unitC[6 + c]!]);
-  const longest = columns.reduce((a, b) => (vec3.length(b) > vec3.length(a) ? b : a));
-  const plane = kind === 'singular' && vec3.length(longest) > VANISHES ? vec3.normalize(longest) : null;
+  const plane = planeOf(unitM, kind);
 
   const unitMtM = transposeTimes(unitM, unitM);
   const similarUnit = similarityOf(unitMtM);
   const similarity = similarUnit === null ? null : similarUnit * scaleM * scaleM;
-  const largest = maxError as Derived['maxError']; // assigned in the forEach: TypeScript still sees null
-  const noVisibleError = largest !== null && largest.deg < NO_ERROR_DEG;
+  const noVisibleError = maxError !== null && maxError.deg < NO_ERROR_DEG;
   // eigenvectors of Mᵀ M make M n ∥ N n: only a mesh with no visible error can have them (and only then is it worth the
   // loop)
   const eigenNormals =
     N !== null && similarUnit === null && noVisibleError && normalsAreEigenvectors(unitMtM, mesh.normals);
-  const caseHere: CaseHere =
-    kind === 'singular'
-      ? 'singular'
-      : similarity !== null && Math.abs(similarity - 1) <= ORTHOGONAL_TOLERANCE
-        ? det > 0
-          ? 'rotation'
-          : 'orthogonalMirror'
-        : similarity !== null
-          ? 'uniform'
-          : eigenNormals
-            ? meshId === 'cube'
-              ? 'eigenCube'
-              : 'eigen'
-            : noVisibleError
-              ? 'nearlyEigen'
-              : 'general';
+  const caseHere = caseHereOf({ kind, det, similarity, eigenNormals, noVisibleError, meshId });
   const wrongNormalAtFirst = !!first && first.wrongPerpendicular;
   return {
     mesh,
@@ -583,22 +632,22 @@ const deriveFor = memoLast((M: Mat3, meshId: MeshId): Derived => {
     rightNormal,
     plane,
     NtM: transposeTimes(rightNormal, M),
-    MtM,
+    MtM: transposeTimes(M, M),
     similarity,
     uniformScale: similarUnit === null ? null : Math.sqrt(similarUnit) * scaleM,
     nMinusM: N ? maxAbsDiff(N, M) : null,
     maxError,
     vanished,
     samples,
-    layout: { k, offset, halfHeight, halfWidth, box },
+    layout,
     drawn,
     laneNormals: { wrong: unitM, right: unitRight },
-    model4,
+    model4: mat4.compose(layout.offset, drawn),
     model4NormalT,
     w,
     claims: {
       wrongVsRight: N ? 'under90' : 'exactly90',
-      maxErrorDigits: largest && N ? digitsBelow(largest.deg, 90, ANGLE_DIGITS) : ANGLE_DIGITS,
+      maxErrorDigits: maxError && N ? digitsBelow(maxError.deg, 90, ANGLE_DIGITS) : ANGLE_DIGITS,
       wrongNormalAtFirst,
       noVisibleError,
       eigenNormals,
