@@ -1,10 +1,13 @@
 import { runPage } from '../../ui/page';
-import { h } from '../../ui/dom';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, parse, serialize, type Derived, type State } from './state';
-import { createView } from './view';
-import { createControls } from './controls';
+import { methodsCard } from './cards/methods';
+import { keyCard } from './cards/key';
+import { stepsCard } from './cards/steps';
+import { detOverTCard } from './cards/det-over-t';
+import { polarCard } from './cards/polar';
+import { orderCard } from './cards/order';
 
 runPage<State, Derived>({
   meta,
@@ -12,19 +15,8 @@ runPage<State, Derived>({
   parse,
   serialize,
   derive,
-  mount(ctx) {
-    const view = createView(ctx);
-    const controls = createControls(ctx, view.polarReadout);
-    view.scrubSlot.append(controls.scrub);
-    ctx.demo.append(
-      view.stage,
-      h('div', { class: 'panels' }, ...controls.keys, view.steps, view.detCard, controls.polar, view.orderCard),
-    );
-    return {
-      update(state, derived) {
-        controls.update(state);
-        view.update(state, derived);
-      },
-    };
-  },
+  cards: (ctx) => ({
+    stage: methodsCard(ctx),
+    panels: [keyCard(ctx, 'm1'), keyCard(ctx, 'm2'), stepsCard(ctx), detOverTCard(ctx), polarCard(ctx), orderCard(ctx)],
+  }),
 });

@@ -4,7 +4,7 @@
  * of the 4×4, the lecture's seven steps, and a rigid motion (translation lerp + SLERP, the rest
  * dropped). Everything shown is derived here, purely.
  */
-import { euler, mat3, mat4, quat, vec3, type Mat3, type Mat4, type Quat, type Vec3 } from '../../math';
+import { DEG, euler, mat3, mat4, quat, vec3, type Mat3, type Mat4, type Quat, type Vec3 } from '../../math';
 import { ParamReader, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
@@ -37,8 +37,6 @@ export interface Build {
   /** K's upper entries: kxy, kxz, kyz. */
   readonly shear: Vec3;
 }
-
-const DEG = Math.PI / 180;
 
 /** The 16 numbers as their URL gives them back (−0 is 0), so that a reload gives back the very same state. */
 const asInUrl = (values: readonly number[]): Mat4 =>
