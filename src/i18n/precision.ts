@@ -48,6 +48,12 @@ export const DECIMALS = {
   lengthFull: 4,
   /** the most decimals an angle the reader typed is written with (fewer when it has fewer: 60°, 12.35°) */
   angleTyped: 2,
+  /** a dot product or a cosine that a sentence calls 0 or not (normals' ZERO_COS is half its last digit) */
+  dot: 4,
+  /** an entry of matrices set side by side in one formula: two or more must fit a card's width */
+  entryCompact: 2,
+  /** a number said in passing: the 3D view's one-line description, an aside in a warning */
+  brief: 2,
 } as const;
 export type DecimalsRole = keyof typeof DECIMALS;
 
@@ -69,5 +75,7 @@ export const SIGNIFICANT = {
   double: 16,
   /** a length that may be tiny (a chord, a radius, how far a point moves): 1.745 × 10⁻⁶ rather than 0.000 */
   tinyLength: 4,
+  /** a uniform scale factor s (M = s Q), which may be 10⁻³⁰⁰ as well as 10³⁰⁰ */
+  scaleFactor: 4,
 } as const;
 export type SignificantRole = keyof typeof SIGNIFICANT;
