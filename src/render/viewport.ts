@@ -7,7 +7,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { CSS2DObject, CSS2DRenderer } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { h } from '../ui/dom';
-import { registerFigureView } from '../ui/figure-views';
+import { registerFigureView } from './figure-views';
 import { drawLabels, exportFovDeg, labelScale, labelStyle, ndcToImage, type FigureLabel } from './figure';
 import type { Translate } from '../i18n';
 

@@ -7,7 +7,7 @@ import { h, setText, uid } from './dom';
 import { pageFormulas } from './formula';
 import { FIGURE_SIZES, figureFileName, texSnippet, type NamedFormula } from '../render/figure';
 import type { Translate } from '../i18n';
-import { currentFigureView, type FigureView } from './figure-views';
+import { currentFigureView, type FigureView } from '../render/figure-views';
 
 export interface FigureOptions {
   readonly width: number;
@@ -132,12 +132,8 @@ export interface FigurePanelOptions {
   readonly title: string;
 }
 
-/**
- * The footer's "Download figure" panel (a <details>, keyboard-usable, every control labelled): its
- * body, put into `panel` (page.ts loads this module when the panel is first opened).
- */
-export function fillFigurePanel(panel: HTMLDetailsElement, o: FigurePanelOptions): void {
-  const { t } = o;
+/** The panel's controls: the PNG's size, background and formula, the formula to export, a status line. */
+function figurePanelBody(t: Translate) {
   const id = (name: string) => uid(`figure-${name}`);
   const sizeId = id('size'),
     backgroundId = id('background'),
@@ -189,26 +185,77 @@ export function fillFigurePanel(panel: HTMLDetailsElement, o: FigurePanelOptions
     noFormulas,
   );
   const status = h('p', { class: 'figure-status', role: 'status' });
-  panel.append(h('div', { class: 'figure-body' }, pngPart, formulaPart, status));
+  const el = h('div', { class: 'figure-body' }, pngPart, formulaPart, status);
+  const parts = { size, background, readout, pngButton, pngPart, formulaSelect, svgButton, texButton };
+  return { el, ...parts, noFormulas, formulaControls, status };
+}
+type FigurePanelBody = ReturnType<typeof figurePanelBody>;
 
-  const view = currentFigureView;
-  const refresh = () => {
-    const v = view();
-    pngPart.hidden = v === null;
-    pngButton.disabled = v?.render === null;
-    if (v && !v.render) setText(status, t('figure.noWebgl'));
-    const formulas = pageFormulas();
-    const chosen = formulaSelect.value;
-    formulaSelect.replaceChildren(...formulas.map((f, i) => h('option', { value: i, text: f.name })));
-    if (chosen !== '' && Number(chosen) < formulas.length) formulaSelect.value = chosen; // ('' before the first list: keep the first formula shown)
-    formulaControls.hidden = formulas.length === 0;
-    noFormulas.hidden = formulas.length > 0;
-  };
+/** The view's and the formulas' state now: the PNG part without a view, the formula list as the page shows it. */
+function refreshFigurePanel(body: FigurePanelBody, t: Translate): void {
+  const v = currentFigureView();
+  body.pngPart.hidden = v === null;
+  body.pngButton.disabled = v?.render === null;
+  if (v && !v.render) setText(body.status, t('figure.noWebgl'));
+  const formulas = pageFormulas();
+  const chosen = body.formulaSelect.value;
+  body.formulaSelect.replaceChildren(...formulas.map((f, i) => h('option', { value: i, text: f.name })));
+  // ('' before the first list: keep the first formula shown)
+  if (chosen !== '' && Number(chosen) < formulas.length) body.formulaSelect.value = chosen;
+  body.formulaControls.hidden = formulas.length === 0;
+  body.noFormulas.hidden = formulas.length > 0;
+}
+
+/** The PNG: the view rendered at the chosen size, with the main formula if asked. */
+async function downloadPng(body: FigurePanelBody, o: FigurePanelOptions): Promise<void> {
+  const { t } = o;
+  const v = currentFigureView();
+  if (!v?.render) return setText(body.status, t('figure.noWebgl'));
+  setText(body.status, t('figure.rendering'));
+  await nextPaint();
+  const { width, height } = FIGURE_SIZES[Number(body.size.value)]!;
+  const main = body.readout.checked ? (pageFormulas()[0] ?? null) : null;
+  const canvas = await makeFigure(v, {
+    width,
+    height,
+    transparent: body.background.value === 'transparent',
+    readout: main,
+  });
+  const blob = await new Promise<Blob | null>((resolve) => canvas.toBlob(resolve, 'image/png'));
+  if (!blob) throw new Error('no PNG');
+  const name = figureFileName(o.pageId, o.params(), `${width}x${height}${main ? '_formula' : ''}`, 'png');
+  download(blob, name);
+  setText(body.status, t('figure.done', { file: name }));
+}
+
+/** One formula as SVG, typeset by MathJax. */
+async function downloadSvg(body: FigurePanelBody, o: FigurePanelOptions): Promise<void> {
+  const { t } = o;
+  const index = Number(body.formulaSelect.value);
+  const chosen = pageFormulas()[index]; // its TeX now: the state may have moved since the list was made
+  if (!chosen) return;
+  setText(body.status, t('figure.typesetting'));
+  const { svg, error } = (await texToSvg())(chosen.tex);
+  if (error) return setText(body.status, t('figure.svgFailed', { error }));
+  const name = figureFileName(o.pageId, o.params(), `formula-${index + 1}`, 'svg');
+  download(new Blob([svg], { type: 'image/svg+xml' }), name);
+  setText(body.status, t('figure.done', { file: name }));
+}
+
+/**
+ * The footer's "Download figure" panel (a <details>, keyboard-usable, every control labelled): its
+ * body, put into `panel` (page.ts loads this module when the panel is first opened).
+ */
+export function fillFigurePanel(panel: HTMLDetailsElement, o: FigurePanelOptions): void {
+  const { t } = o;
+  const body = figurePanelBody(t);
+  panel.append(body.el);
+  const refresh = () => refreshFigurePanel(body, t);
   panel.addEventListener('toggle', () => {
     if (panel.open) refresh();
   });
   refresh(); // it is open now: this module was loaded by the first opening
-  formulaSelect.addEventListener('focus', refresh);
+  body.formulaSelect.addEventListener('focus', refresh);
 
   let busy = false;
   const run = async (work: () => Promise<void>) => {
@@ -217,56 +264,20 @@ export function fillFigurePanel(panel: HTMLDetailsElement, o: FigurePanelOptions
     try {
       await work();
     } catch {
-      setText(status, t('figure.failed'));
+      setText(body.status, t('figure.failed'));
     } finally {
       busy = false;
     }
   };
-  pngButton.addEventListener(
-    'click',
-    () =>
-      void run(async () => {
-        const v = view();
-        if (!v?.render) return setText(status, t('figure.noWebgl'));
-        setText(status, t('figure.rendering'));
-        await nextPaint();
-        const { width, height } = FIGURE_SIZES[Number(size.value)]!;
-        const main = readout.checked ? (pageFormulas()[0] ?? null) : null;
-        const canvas = await makeFigure(v, {
-          width,
-          height,
-          transparent: background.value === 'transparent',
-          readout: main,
-        });
-        const blob = await new Promise<Blob | null>((resolve) => canvas.toBlob(resolve, 'image/png'));
-        if (!blob) throw new Error('no PNG');
-        const name = figureFileName(o.pageId, o.params(), `${width}x${height}${main ? '_formula' : ''}`, 'png');
-        download(blob, name);
-        setText(status, t('figure.done', { file: name }));
-      }),
-  );
-  texButton.addEventListener(
+  body.pngButton.addEventListener('click', () => void run(() => downloadPng(body, o)));
+  body.texButton.addEventListener(
     'click',
     () =>
       void run(async () => {
         const name = figureFileName(o.pageId, o.params(), 'formulas', 'tex');
         download(new Blob([texSnippet(o.title, o.url(), pageFormulas())], { type: 'application/x-tex' }), name);
-        setText(status, t('figure.done', { file: name }));
+        setText(body.status, t('figure.done', { file: name }));
       }),
   );
-  svgButton.addEventListener(
-    'click',
-    () =>
-      void run(async () => {
-        const index = Number(formulaSelect.value);
-        const chosen = pageFormulas()[index]; // its TeX now: the state may have moved since the list was made
-        if (!chosen) return;
-        setText(status, t('figure.typesetting'));
-        const { svg, error } = (await texToSvg())(chosen.tex);
-        if (error) return setText(status, t('figure.svgFailed', { error }));
-        const name = figureFileName(o.pageId, o.params(), `formula-${index + 1}`, 'svg');
-        download(new Blob([svg], { type: 'image/svg+xml' }), name);
-        setText(status, t('figure.done', { file: name }));
-      }),
-  );
+  body.svgButton.addEventListener('click', () => void run(() => downloadSvg(body, o)));
 }

@@ -5,9 +5,7 @@
  */
 import {
   detectLang,
-  formatNumber,
   LANGS,
-  listSeparator,
   translator,
   type AngleUnit,
   type Lang,
@@ -15,15 +13,14 @@ import {
   type PageCatalog,
   type Translate,
 } from '../i18n';
-import { h, setText } from './dom';
-import { iframeCode } from './embed';
-import { galleryHref, siblingHref } from './links';
-import { lectureNeighbours } from '../catalog';
+import { h } from './dom';
 import { urlNumber, urlNumbers } from './url';
-import { parseNumbers, shortNumber } from './parse';
-import { looksLikeRadians } from './angle-units';
+import { ANGLE_UNITS, siteFooter, siteHeader, switchLinks, type PageNeighbours, type SwitchLinks } from './site-frame';
+import { ignoredNotices, radiansNotices } from './notices';
 import { formats, type Formats } from './format';
 import type { Card, PageCards } from './card';
+
+export type { PageNeighbours } from './site-frame';
 import './styles.css';
 
 export interface PageMeta {
@@ -228,7 +225,6 @@ export function messageParams(state: Readonly<Record<string, unknown>>): {
 }
 
 const SITE_PARAMS = ['lang', 'embed', 'units', 'panels'];
-const ANGLE_UNITS: readonly AngleUnit[] = ['deg', 'rad'];
 
 /** How a page is shown, besides its state: the site's own URL parameters. */
 export interface Presentation {
@@ -273,195 +269,49 @@ export function layOut<S, D>(demo: HTMLElement, cards: PageCards<S, D>): PageVie
   };
 }
 
-export function runPage<S, D>(page: PageDefinition<S, D>): void {
-  const url = new URL(window.location.href);
-  const lang = detectLang(url.searchParams.get('lang'), navigator.languages ?? [navigator.language]);
-  const embed = url.searchParams.get('embed') === '1';
-  const angleUnit: AngleUnit = url.searchParams.get('units') === 'rad' ? 'rad' : 'deg';
-  const compact = url.searchParams.get('panels') === 'compact';
-  const shown: Presentation = { lang, embed, angleUnit, compact };
-  const t = translator(lang, page.messages);
-  const english = translator('en', page.messages); // what a host is told
-  document.documentElement.lang = lang;
-  document.title = `${t(page.meta.title)} — ${t('site.title')}`;
-  document.body.classList.toggle('embed', embed);
-  document.body.classList.toggle('compact', compact);
-  if (compact && page.compactZoom !== false) {
-    // a slide smaller than 1024 px wide shows the 1024 layout zoomed down (its width is the host's, not ours);
-    // a narrow column or a phone (below COMPACT_STACK_PX) gets the view above its controls at full size instead
-    const zoom = () =>
-      void (document.documentElement.style.zoom =
-        window.innerWidth < COMPACT_STACK_PX ? '' : String(Math.min(1, window.innerWidth / COMPACT_WIDTH_PX)));
-    zoom();
-    window.addEventListener('resize', zoom);
-  }
+/** What runPage needs from above the framework (src/pages/run.ts reads it from the catalog). */
+export interface RunOptions {
+  /** The lecture's previous and next pages, linked under the header. */
+  readonly neighbours?: PageNeighbours;
+}
 
-  const own = new URLSearchParams([...url.searchParams].filter(([name]) => !SITE_PARAMS.includes(name)));
-  const parsed = parseReportingUnknown(page.parse, own);
-  const siteIgnored = siteParamsIgnored(url.searchParams);
-  let state = parsed.state;
-  const base = url.href.split(/[?#]/)[0]!; // not origin + path: a file:// page's origin is "null"
-
-  const notices = h('div', { class: 'notices', role: 'status', 'aria-live': 'polite' });
-  const demo = h('main', { class: 'demo', id: 'demo', tabindex: -1 });
-  const languageLinks = LANGS.map((l) =>
-    h('a', {
-      class: 'lang',
-      hreflang: l,
-      lang: l,
-      'aria-current': l === lang ? 'true' : undefined,
-      text: l.toUpperCase(),
-    }),
-  );
-  const unitLinks = ANGLE_UNITS.map((u) =>
-    h('a', {
-      class: 'lang',
-      'data-unit': u,
-      'aria-current': u === angleUnit ? 'true' : undefined,
-      'aria-label': t(u === 'deg' ? 'site.degrees' : 'site.radians'),
-      text: u === 'deg' ? '°' : 'rad',
-    }),
-  );
-  const embedButton = h('button', { type: 'button', class: 'quiet', text: t('embed.copy') });
-  const embedCompact = h('input', { type: 'checkbox', id: 'embed-compact', checked: true });
-  const embedStatus = h('span', { class: 'embed-status', role: 'status' });
-  const embedFallback = h('textarea', {
-    class: 'embed-code',
-    readonly: true,
-    rows: 3,
-    hidden: true,
-    'aria-label': t('embed.copy'),
-  });
-
-  if (!embed) {
-    document.body.append(
-      h('a', { class: 'skip', href: '#demo', text: t('site.skip') }),
-      h(
-        'header',
-        { class: 'site-header' },
-        h('a', { class: 'home', href: galleryHref(lang, angleUnit), text: t('site.gallery') }),
-        h('h1', { text: t(page.meta.title) }),
-        page.angleUnits !== false && h('nav', { class: 'units', 'aria-label': t('site.angleUnit') }, ...unitLinks),
-        h('nav', { class: 'languages', 'aria-label': t('site.language') }, ...languageLinks),
-      ),
-      h('p', { class: 'goal', text: t(page.meta.goal) }),
-      lectureOrder(page.meta.id, t, lang, angleUnit),
-    );
-  }
-  document.body.append(notices, demo);
-  if (!embed) {
-    // the panel's code (about 5 KB, and its label drawing) loads when it is first opened
-    const figureTools = h('details', { class: 'figure-tools' }, h('summary', { text: t('figure.open') }));
-    let figureLoading = false;
-    figureTools.addEventListener('toggle', () => {
-      if (!figureTools.open || figureLoading) return;
-      figureLoading = true;
-      void import('./figure').then((m) =>
-        m.fillFigurePanel(figureTools, {
-          t,
-          pageId: page.meta.id,
-          title: `${t(page.meta.title)} — ${t('site.title')}`,
-          params: () => page.serialize(state),
-          url: () => stateUrl(base, page.serialize(state), shown),
-        }),
-      );
-    });
-    document.body.append(
-      h(
-        'footer',
-        { class: 'site-footer' },
-        h('p', { text: t('gallery.lecture', { section: t(page.meta.section) }) }),
-        h(
-          'div',
-          { class: 'embed-tools' },
-          embedButton,
-          h('span', { class: 'check' }, embedCompact, h('label', { for: 'embed-compact', text: t('embed.compact') })),
-          embedStatus,
-          embedFallback,
-        ),
-        figureTools,
-        h('p', { text: t(page.angleUnits === false ? 'site.footerDegrees' : 'site.footer') }),
-      ),
-    );
-  }
-
-  for (const { name, reason } of [...siteIgnored, ...parsed.ignored]) {
-    const dismiss = h('button', { type: 'button', class: 'quiet', text: t('notice.dismiss') });
-    const notice = h(
-      'p',
-      { class: 'notice' },
-      t('notice.ignored', { name: name.slice(0, 40), reason: t(reason.key, reason.vars) }),
-      ' ',
-      dismiss,
-    );
-    dismiss.addEventListener('click', () => notice.remove());
-    notices.append(notice);
-  }
-
-  // URL angles are in degrees whatever the unit shown: with units=rad, say so where it bites (angle=3.14159 is
-  // 3.14159°)
-  if (angleUnit === 'rad') {
-    for (const name of page.angleParams ?? []) {
-      const text = own.get(name);
-      if (text === null || parsed.ignored.some((i) => i.name === name)) continue;
-      const read = parseNumbers(text, text.split(',').length, 'en');
-      // every angle 0 or radian-like (at most 2π, not whole), and one not 0: euler=0,1.5708,0; never euler=0,45,3.5
-      if (!read.ok || !read.values.every((x) => x === 0 || looksLikeRadians(x)) || read.values.every((x) => x === 0))
-        continue;
-      const list = (values: readonly number[], digits: number) =>
-        values.map((x) => formatNumber(x, lang, digits)).join(listSeparator(lang));
-      const asRadians = new URLSearchParams(url.searchParams);
-      asRadians.set(name, urlNumbers(read.values.map((x) => (x * 180) / Math.PI)));
-      const dismiss = h('button', { type: 'button', class: 'quiet', text: t('notice.dismiss') });
-      const vars = {
-        name,
-        value: text,
-        typed: read.values.map((x) => shortNumber(x, lang)).join(listSeparator(lang)),
-        rad: list(
-          read.values.map((x) => (x * Math.PI) / 180),
-          4,
-        ),
-        deg: list(
-          read.values.map((x) => (x * 180) / Math.PI),
-          2,
-        ),
-      };
-      const notice = h(
-        'p',
-        { class: 'notice' },
-        t('notice.degreesInUrl', vars),
-        ' ',
-        h('a', { href: `${base}?${asRadians.toString().replace(/%2C/gi, ',')}`, text: t('notice.meantRadians', vars) }),
-        ' ',
-        dismiss,
-      );
-      dismiss.addEventListener('click', () => notice.remove());
-      notices.append(notice);
-    }
-  }
-
-  const inIframe = window.parent !== window;
-  let urlTimer: number | undefined;
-  /** `push`: a history entry of its own (a discrete change); else the current one follows the state (a drag). */
-  const writeUrl = (entry: 'push' | 'replace' | 'none' = 'replace') => {
-    urlTimer = undefined;
-    const params = page.serialize(state);
-    const href = stateUrl(base, params, shown);
-    if (entry === 'replace') history.replaceState(null, '', href);
-    else if (entry === 'push' && href !== window.location.href) history.pushState(null, '', href);
-    for (const link of languageLinks) link.href = stateUrl(base, params, { ...shown, lang: link.hreflang as Lang });
-    for (const link of unitLinks)
-      link.href = stateUrl(base, params, { ...shown, angleUnit: link.dataset.unit as AngleUnit });
-    if (inIframe)
-      window.parent.postMessage(
-        { type: 'rotations:state', page: page.meta.id, state: Object.fromEntries(params) },
-        '*',
-      );
+/** The site's own parameters read: language, embed, angle unit, compact panels. */
+function readPresentation(params: URLSearchParams): Presentation {
+  return {
+    lang: detectLang(params.get('lang'), navigator.languages ?? [navigator.language]),
+    embed: params.get('embed') === '1',
+    angleUnit: params.get('units') === 'rad' ? 'rad' : 'deg',
+    compact: params.get('panels') === 'compact',
   };
+}
 
-  // History: a discrete change (a select, a checkbox or radio, a committed text field, a button in the
-  // demo) makes an entry of its own, so that Back undoes it; a slider's input, a drag, an animation or a
-  // host's set-state follow in the current entry. A state set while such an event is being dispatched is discrete.
+/** The page's own parameters: all but the site's. */
+const ownParams = (params: URLSearchParams) =>
+  new URLSearchParams([...params].filter(([name]) => !SITE_PARAMS.includes(name)));
+
+/** The document's language, title and classes; a compact slide's zoom, following the window's width. */
+function dressDocument(title: string, shown: Presentation, zoomed: boolean): void {
+  document.documentElement.lang = shown.lang;
+  document.title = title;
+  document.body.classList.toggle('embed', shown.embed);
+  document.body.classList.toggle('compact', shown.compact);
+  if (!shown.compact || !zoomed) return;
+  // a slide smaller than 1024 px wide shows the 1024 layout zoomed down (its width is the host's, not ours);
+  // a narrow column or a phone (below COMPACT_STACK_PX) gets the view above its controls at full size instead
+  const zoom = () =>
+    void (document.documentElement.style.zoom =
+      window.innerWidth < COMPACT_STACK_PX ? '' : String(Math.min(1, window.innerWidth / COMPACT_WIDTH_PX)));
+  zoom();
+  window.addEventListener('resize', zoom);
+}
+
+/**
+ * History: a discrete change (a select, a checkbox or radio, a committed text field, a button in the
+ * demo) makes an entry of its own, so that Back undoes it; a slider's input, a drag, an animation or a
+ * host's set-state follow in the current entry. A state set while such an event is being dispatched is discrete.
+ * In an iframe, the host's Back button is the host's: the embedded page never adds entries to it.
+ */
+function discreteChanges(demo: HTMLElement, inIframe: boolean): () => boolean {
   let discreteEvent: Event | null = null;
   const discrete = (event: Event) => {
     const target = event.target as Element | null;
@@ -470,77 +320,46 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
   };
   demo.addEventListener('change', discrete, true);
   demo.addEventListener('click', discrete, true);
-  // in an iframe, the host's Back button is the host's: the embedded page never adds entries to it
-  const isDiscrete = () => !inIframe && discreteEvent !== null && discreteEvent.eventPhase !== Event.NONE;
+  return () => !inIframe && discreteEvent !== null && discreteEvent.eventPhase !== Event.NONE;
+}
 
-  const show = (next: S) => {
-    // derived before it is taken: a derive that throws (a page's bug) leaves the state as it was, not half-changed
-    const derived = page.derive(next);
-    const previous = state;
-    state = next;
-    view.update(state, derived, previous);
+interface UrlWriterOptions {
+  readonly base: string;
+  readonly shown: Presentation;
+  readonly links: SwitchLinks;
+  readonly pageId: string;
+  readonly inIframe: boolean;
+  readonly params: () => URLSearchParams;
+}
+
+/**
+ * Writes the state into the URL: `push` a history entry of its own (a discrete change), `replace` the current one
+ * following the state (a drag), `none` the links only; and tells a host the state.
+ */
+function urlWriter(o: UrlWriterOptions): (entry?: 'push' | 'replace' | 'none') => void {
+  return (entry = 'replace') => {
+    const params = o.params();
+    const href = stateUrl(o.base, params, o.shown);
+    if (entry === 'replace') history.replaceState(null, '', href);
+    else if (entry === 'push' && href !== window.location.href) history.pushState(null, '', href);
+    for (const link of o.links.languageLinks)
+      link.href = stateUrl(o.base, params, { ...o.shown, lang: link.hreflang as Lang });
+    for (const link of o.links.unitLinks)
+      link.href = stateUrl(o.base, params, { ...o.shown, angleUnit: link.dataset.unit as AngleUnit });
+    if (o.inIframe)
+      window.parent.postMessage({ type: 'rotations:state', page: o.pageId, state: Object.fromEntries(params) }, '*');
   };
-  const ctx: PageContext<S> = {
-    t,
-    lang,
-    embed,
-    angleUnit,
-    format: formats(lang, angleUnit),
-    demo,
-    getState: () => state,
-    setState: (next) => {
-      if (Object.is(next, state)) return;
-      if (!isDiscrete()) {
-        show(next);
-        urlTimer ??= window.setTimeout(writeUrl, URL_THROTTLE_MS);
-        return;
-      }
-      if (urlTimer !== undefined) {
-        window.clearTimeout(urlTimer);
-        writeUrl(); // the entry left behind holds the state as it was (a drag's end not yet written)
-      }
-      show(next);
-      writeUrl('push');
-    },
-  };
-  const view = page.cards ? layOut(demo, page.cards(ctx)) : page.mount!(ctx);
-  view.update(state, page.derive(state), undefined);
-  writeUrl();
-  // Back and Forward: the entry's URL read again, shown without a new entry (its notices were said when it was made)
-  window.addEventListener('popstate', () => {
-    window.clearTimeout(urlTimer);
-    const params = new URLSearchParams(
-      [...new URL(window.location.href).searchParams].filter(([name]) => !SITE_PARAMS.includes(name)),
-    );
-    show(page.parse(params).state);
-    writeUrl('none');
-  });
+}
 
-  embedButton.addEventListener('click', () => {
-    const small = embedCompact.checked;
-    const src = stateUrl(base, page.serialize(state), { ...shown, embed: true, compact: small });
-    // compact fits a 16:9 slide; the full page is as tall as the demo is here (a host may follow rotations:resize)
-    const code = iframeCode(
-      src,
-      t(page.meta.title),
-      small ? 'fluid' : { widthPx: '100%', heightPx: Math.ceil(demo.scrollHeight + 40) },
-    );
-    embedFallback.value = code;
-    navigator.clipboard.writeText(code).then(
-      () => {
-        setText(embedStatus, t('embed.copied'));
-        embedFallback.hidden = true;
-      },
-      () => {
-        setText(embedStatus, t('embed.copyFailed'));
-        embedFallback.hidden = false;
-        embedFallback.select();
-      },
-    );
-  });
-
-  // A lecturer's slide may set the state: the message carries URL parameters, parsed like a URL;
-  // what does not parse keeps its current value (bad input never resets the state) and is answered.
+/**
+ * A lecturer's slide may set the state: the message carries URL parameters, parsed like a URL;
+ * what does not parse keeps its current value (bad input never resets the state) and is answered.
+ */
+function answerHosts<S>(
+  page: Pick<PageDefinition<S, unknown>, 'meta' | 'parse' | 'serialize' | 'follow'>,
+  english: Translate,
+  ctx: PageContext<S>,
+): void {
   window.addEventListener('message', (event: MessageEvent<unknown>) => {
     const data = event.data as { type?: unknown; state?: unknown } | null;
     if (!data || data.type !== 'rotations:set-state') return;
@@ -558,28 +377,121 @@ export function runPage<S, D>(page: PageDefinition<S, D>): void {
       .filter(([name]) => SITE_PARAMS.includes(name))
       .map(([name]) => ({ name, reason: { key: 'reason.siteOnly' } as const }));
     const own = named.filter(([name]) => !SITE_PARAMS.includes(name));
-    const next = stateFromMessage(page, state, own);
+    const next = stateFromMessage(page, ctx.getState(), own);
     if (next.state !== null) ctx.setState(next.state);
     reply([...badValues, ...siteOnly, ...next.ignored]);
   });
-  if (inIframe) {
-    // The content's own height, both ways: the document's scrollHeight never goes below the iframe's height.
-    let lastHeight = 0;
-    new ResizeObserver(() => {
-      const height = Math.ceil(document.body.getBoundingClientRect().height);
-      if (height !== lastHeight)
-        window.parent.postMessage({ type: 'rotations:resize', page: page.meta.id, height: (lastHeight = height) }, '*');
-    }).observe(document.body);
-  }
 }
 
-/** The previous and the next page of the lecture, by their titles. */
-function lectureOrder(id: string, t: Translate, lang: Lang, unit: AngleUnit): HTMLElement {
-  const { previous, next } = lectureNeighbours(id);
-  return h(
-    'nav',
-    { class: 'lecture-order', 'aria-label': t('site.lectureOrder') },
-    previous && h('a', { rel: 'prev', href: siblingHref(previous.id, lang, unit), text: `← ${t(previous.title)}` }),
-    next && h('a', { rel: 'next', href: siblingHref(next.id, lang, unit), text: `${t(next.title)} →` }),
+/** The content's own height, to the host, both ways: the document's scrollHeight never goes below the iframe's. */
+function reportResize(pageId: string): void {
+  let lastHeight = 0;
+  new ResizeObserver(() => {
+    const height = Math.ceil(document.body.getBoundingClientRect().height);
+    if (height !== lastHeight)
+      window.parent.postMessage({ type: 'rotations:resize', page: pageId, height: (lastHeight = height) }, '*');
+  }).observe(document.body);
+}
+
+/** The page's frame and notices around its demo, in the document's order. */
+function buildDocument<S>(
+  page: Pick<PageDefinition<S, unknown>, 'meta' | 'parse' | 'serialize' | 'angleUnits' | 'angleParams'>,
+  o: { t: Translate; shown: Presentation; neighbours: PageNeighbours | undefined; base: string; url: URL },
+  demo: HTMLElement,
+  getState: () => S,
+): { links: SwitchLinks; own: URLSearchParams; parsed: Parsed<S> } {
+  const { t, shown, base } = o;
+  const own = ownParams(o.url.searchParams);
+  const parsed = parseReportingUnknown(page.parse, own);
+  const notices = h('div', { class: 'notices', role: 'status', 'aria-live': 'polite' });
+  const links = switchLinks(t, shown.lang, shown.angleUnit);
+  const angleUnits = page.angleUnits !== false;
+  if (!shown.embed) {
+    const { meta } = page;
+    document.body.append(...siteHeader({ ...shown, meta, t, angleUnits, links, neighbours: o.neighbours }));
+  }
+  document.body.append(notices, demo);
+  if (!shown.embed) {
+    const params = () => page.serialize(getState());
+    const footer = siteFooter({
+      meta: page.meta,
+      t,
+      angleUnits,
+      params,
+      url: () => stateUrl(base, params(), shown),
+      embedUrl: (compact) => stateUrl(base, params(), { ...shown, embed: true, compact }),
+      demoHeight: () => demo.scrollHeight,
+    });
+    document.body.append(footer);
+  }
+  notices.append(...ignoredNotices([...siteParamsIgnored(o.url.searchParams), ...parsed.ignored], t));
+  if (shown.angleUnit === 'rad') {
+    const angleParams = page.angleParams ?? [];
+    const { lang } = shown;
+    notices.append(
+      ...radiansNotices({ t, lang, base, all: o.url.searchParams, own, ignored: parsed.ignored, angleParams }),
+    );
+  }
+  return { links, own, parsed };
+}
+
+export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = {}): void {
+  const url = new URL(window.location.href);
+  const shown = readPresentation(url.searchParams);
+  const { lang, embed, angleUnit } = shown;
+  const t = translator(lang, page.messages);
+  const english = translator('en', page.messages); // what a host is told
+  dressDocument(`${t(page.meta.title)} — ${t('site.title')}`, shown, page.compactZoom !== false);
+  const base = url.href.split(/[?#]/)[0]!; // not origin + path: a file:// page's origin is "null"
+  const demo = h('main', { class: 'demo', id: 'demo', tabindex: -1 });
+  const { links, parsed } = buildDocument(
+    page,
+    { t, shown, neighbours: options.neighbours, base, url },
+    demo,
+    () => state,
   );
+  let state: S = parsed.state;
+
+  const inIframe = window.parent !== window;
+  let urlTimer: number | undefined;
+  const write = urlWriter({ base, shown, links, pageId: page.meta.id, inIframe, params: () => page.serialize(state) });
+  const writeUrl = (entry?: 'push' | 'replace' | 'none') => {
+    urlTimer = undefined;
+    write(entry);
+  };
+  const isDiscrete = discreteChanges(demo, inIframe);
+  const show = (next: S) => {
+    // derived before it is taken: a derive that throws (a page's bug) leaves the state as it was, not half-changed
+    const derived = page.derive(next);
+    const previous = state;
+    state = next;
+    view.update(state, derived, previous);
+  };
+  const setState = (next: S) => {
+    if (Object.is(next, state)) return;
+    if (!isDiscrete()) {
+      show(next);
+      urlTimer ??= window.setTimeout(writeUrl, URL_THROTTLE_MS);
+      return;
+    }
+    if (urlTimer !== undefined) {
+      window.clearTimeout(urlTimer);
+      writeUrl(); // the entry left behind holds the state as it was (a drag's end not yet written)
+    }
+    show(next);
+    writeUrl('push');
+  };
+  const format = formats(lang, angleUnit);
+  const ctx: PageContext<S> = { t, lang, embed, angleUnit, format, demo, getState: () => state, setState };
+  const view = page.cards ? layOut(demo, page.cards(ctx)) : page.mount!(ctx);
+  view.update(state, page.derive(state), undefined);
+  writeUrl();
+  // Back and Forward: the entry's URL read again, shown without a new entry (its notices were said when it was made)
+  window.addEventListener('popstate', () => {
+    window.clearTimeout(urlTimer);
+    show(page.parse(ownParams(new URL(window.location.href).searchParams)).state);
+    writeUrl('none');
+  });
+  answerHosts(page, english, ctx);
+  if (inIframe) reportResize(page.meta.id);
 }

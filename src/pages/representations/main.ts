@@ -1,4 +1,4 @@
-import { runPage } from '../../ui/page';
+import { startPage } from '../run';
 import { h } from '../../ui/dom';
 import { meta } from './meta';
 import { messages } from './messages';
@@ -6,7 +6,7 @@ import { derive, follow, parse, serialize, type Derived, type State } from './st
 import { createView } from './view';
 import { createControls } from './controls';
 
-runPage<State, Derived>({
+startPage<State, Derived>({
   meta,
   messages,
   parse,
