@@ -6,7 +6,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { CSS2DObject, CSS2DRenderer } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
-import { h } from '../ui/dom';
+import { h } from '../dom';
 import { registerFigureView } from './figure-views';
 import { drawLabels, exportFovDeg, labelScale, labelStyle, ndcToImage, type FigureLabel } from './figure';
 import type { Translate } from '../i18n';
@@ -172,58 +172,62 @@ function createRenderer(): THREE.WebGLRenderer | null {
   }
 }
 
-/** `radius`: the part of the scene that the home view keeps in view, whatever the shape of the view. */
-export function createViewport(t: Translate, radius = 2): Viewport {
-  const el = h('div', { class: 'viewport' });
-  const scene = new THREE.Scene();
-  const renderer = createRenderer();
-  if (!renderer) {
-    el.append(h('p', { class: 'fallback', role: 'status', text: t('viewport.noWebgl') }));
-    registerFigureView({ el, render: null });
-    const figure = () => {
-      throw new Error('no WebGL');
-    };
-    return {
-      el,
-      scene,
-      camera: null,
-      webgl: false,
-      requestRender: () => undefined,
-      describe: () => undefined,
-      frame: () => undefined,
-      onDrag: () => undefined,
-      inset: () => NO_INSET,
-      figure,
-    };
-  }
+type Rect = { x: number; y: number; width: number; height: number };
+type Point = readonly [number, number, number];
+
+/** An inset as the viewport holds it: its options, its frame on screen, its rectangle now. */
+interface InsetEntry {
+  readonly o: InsetOptions;
+  readonly frame: HTMLElement;
+  rect: Rect;
+}
+
+/** What the viewport's parts share: its three.js objects, its elements, and where it is now. */
+interface Core {
+  readonly t: Translate;
+  readonly radius: number;
+  readonly el: HTMLElement;
+  readonly scene: THREE.Scene;
+  readonly renderer: THREE.WebGLRenderer;
+  readonly canvas: HTMLCanvasElement;
+  readonly camera: THREE.PerspectiveCamera;
+  readonly labels: CSS2DRenderer;
+  readonly controls: OrbitControls;
+  readonly reset: HTMLElement;
+  readonly insets: InsetEntry[];
+  /** Until the reader turns the view: then a resize keeps their view. */
+  atHome: boolean;
+  /** The drawing buffer's, in CSS pixels. */
+  size: { width: number; height: number };
+  /** The points the page asked the home view to frame. */
+  framed: readonly Point[];
+}
+
+/** Without WebGL: a message, and a viewport that does nothing (the page's numbers keep working). */
+function withoutWebgl(t: Translate, el: HTMLElement, scene: THREE.Scene): Viewport {
+  el.append(h('p', { class: 'fallback', role: 'status', text: t('viewport.noWebgl') }));
+  registerFigureView({ el, render: null });
+  const figure = () => {
+    throw new Error('no WebGL');
+  };
+  return {
+    el,
+    scene,
+    camera: null,
+    webgl: false,
+    requestRender: () => undefined,
+    describe: () => undefined,
+    frame: () => undefined,
+    onDrag: () => undefined,
+    inset: () => NO_INSET,
+    figure,
+  };
+}
+
+/** The canvas (focusable, an image to screen readers), the labels' layer, the context-lost message, the reset. */
+function createCore(t: Translate, radius: number, el: HTMLElement, scene: THREE.Scene, renderer: THREE.WebGLRenderer) {
   const camera = new THREE.PerspectiveCamera(FOV_DEG, 4 / 3, 0.1, 100);
   camera.layers.enable(LAYER_MAIN_ONLY);
-  let atHome = true; // until the reader turns the view: then a resize keeps their view
-  let size = { width: 0, height: 0 }; // the drawing buffer's, in CSS pixels
-  /**
-   * Every label where it is now, and the points the page asked for: the home view frames them all, not only the scene's
-   * radius.
-   */
-  let framed: readonly (readonly [number, number, number])[] = [];
-  const framedPoints = () => {
-    const points: (readonly [number, number, number])[] = [...framed];
-    const at = new THREE.Vector3();
-    scene.updateMatrixWorld();
-    scene.traverseVisible((o) => {
-      if (o instanceof CSS2DObject) points.push(o.getWorldPosition(at).toArray());
-    });
-    return points;
-  };
-  const goHome = () => {
-    const distance =
-      size.width > 0
-        ? fitDistance(framedPoints(), radius, HOME_DIRECTION.toArray(), size.width, size.height, LABEL_MARGIN_PX)
-        : homeDistance(radius, camera.aspect);
-    camera.position.copy(HOME_DIRECTION).multiplyScalar(distance);
-    controls.target.set(0, 0, 0);
-    controls.update();
-    atHome = true;
-  };
   const labels = new CSS2DRenderer();
   labels.domElement.style.position = 'absolute';
   labels.domElement.style.inset = '0';
@@ -235,82 +239,113 @@ export function createViewport(t: Translate, radius = 2): Viewport {
   const lost = h('p', { class: 'fallback', role: 'status', hidden: true, text: t('viewport.contextLost') });
   const reset = h('button', { type: 'button', class: 'quiet reset', text: t('viewport.reset') });
   el.append(canvas, labels.domElement, lost, reset);
-
-  scene.add(new THREE.HemisphereLight(0xffffff, 0xb8bcc4, 2.2));
-  const sun = new THREE.DirectionalLight(0xffffff, 1.6);
-  sun.position.set(4, 6, 5);
-  scene.add(sun);
-
+  addLights(scene);
   const controls = new OrbitControls(camera, canvas);
   controls.enablePan = false;
   controls.minDistance = 2.5;
   controls.maxDistance = 20;
-  controls.addEventListener('start', () => void (atHome = false));
-  goHome();
+  const where = { atHome: true, size: { width: 0, height: 0 }, framed: [], insets: [] };
+  const core: Core = { t, radius, el, scene, renderer, canvas, camera, labels, controls, reset, ...where };
+  controls.addEventListener('start', () => void (core.atHome = false));
+  goHome(core);
+  return { core, lost };
+}
 
+function addLights(scene: THREE.Scene): void {
+  scene.add(new THREE.HemisphereLight(0xffffff, 0xb8bcc4, 2.2));
+  const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+  sun.position.set(4, 6, 5);
+  scene.add(sun);
+}
+
+/**
+ * Every label where it is now, and the points the page asked for: the home view frames them all, not only the scene's
+ * radius.
+ */
+function framedPoints(core: Core): Point[] {
+  const points: Point[] = [...core.framed];
+  const at = new THREE.Vector3();
+  core.scene.updateMatrixWorld();
+  core.scene.traverseVisible((o) => {
+    if (o instanceof CSS2DObject) points.push(o.getWorldPosition(at).toArray());
+  });
+  return points;
+}
+
+function goHome(core: Core): void {
+  const { size, camera, controls } = core;
+  const distance =
+    size.width > 0
+      ? fitDistance(framedPoints(core), core.radius, HOME_DIRECTION.toArray(), size.width, size.height, LABEL_MARGIN_PX)
+      : homeDistance(core.radius, camera.aspect);
+  camera.position.copy(HOME_DIRECTION).multiplyScalar(distance);
+  controls.target.set(0, 0, 0);
+  controls.update();
+  core.atHome = true;
+}
+
+/** Each inset's rectangle, frame and camera for the view's size now. */
+function placeInsets(core: Core): void {
+  for (const inset of core.insets) {
+    inset.rect = inset.o.place(core.size.width, core.size.height);
+    const { x, y, width, height } = inset.rect;
+    Object.assign(inset.frame.style, { left: `${x}px`, top: `${y}px`, width: `${width}px`, height: `${height}px` });
+    inset.o.camera.aspect = width / Math.max(1, height);
+    inset.o.camera.updateProjectionMatrix();
+  }
+}
+
+/** Each inset in its rectangle of a drawing buffer `height` CSS pixels high (the view's, or a figure's). */
+function drawInsets(core: Core, rects: readonly Rect[], width: number, height: number): void {
+  const { renderer } = core;
+  core.insets.forEach(({ o }, i) => {
+    const rect = rects[i]!;
+    if (rect.width < 1 || rect.height < 1) return;
+    const bottom = height - rect.y - rect.height; // three.js counts from the bottom
+    renderer.setViewport(rect.x, bottom, rect.width, rect.height);
+    renderer.setScissor(rect.x, bottom, rect.width, rect.height);
+    renderer.setScissorTest(true);
+    renderer.setClearColor(0xf7f8fa, 1);
+    renderer.clear();
+    renderer.render(core.scene, o.camera);
+  });
+  if (core.insets.length === 0) return;
+  renderer.setScissorTest(false);
+  renderer.setClearColor(0x000000, 0);
+  renderer.setViewport(0, 0, width, height);
+}
+
+/** Fits the drawing buffer to the container; false when it has no size or the same one. */
+function fit(core: Core): boolean {
+  const width = core.el.clientWidth;
+  const height = core.el.clientHeight;
+  if (width < 1 || height < 1 || (width === core.size.width && height === core.size.height)) return false;
+  core.size = { width, height };
+  core.renderer.setSize(width, height, false);
+  core.labels.setSize(width, height);
+  core.camera.aspect = width / height;
+  core.camera.updateProjectionMatrix();
+  placeInsets(core);
+  if (core.atHome) goHome(core);
+  return true;
+}
+
+/** Drawing only when asked: `draw` now, `requestRender` once before the next frame. */
+function drawing(core: Core): { draw: () => void; requestRender: () => void } {
   let pending = false;
   let drawn = false;
-  const insets: {
-    o: InsetOptions;
-    frame: HTMLElement;
-    rect: { x: number; y: number; width: number; height: number };
-  }[] = [];
-  const placeInsets = () => {
-    for (const inset of insets) {
-      inset.rect = inset.o.place(size.width, size.height);
-      const { x, y, width, height } = inset.rect;
-      Object.assign(inset.frame.style, { left: `${x}px`, top: `${y}px`, width: `${width}px`, height: `${height}px` });
-      inset.o.camera.aspect = width / Math.max(1, height);
-      inset.o.camera.updateProjectionMatrix();
-    }
-  };
-  /** Each inset in its rectangle of a drawing buffer `height` CSS pixels high (the view's, or a figure's). */
-  const drawInsets = (
-    rects: readonly { x: number; y: number; width: number; height: number }[],
-    width: number,
-    height: number,
-  ) => {
-    insets.forEach(({ o }, i) => {
-      const rect = rects[i]!;
-      if (rect.width < 1 || rect.height < 1) return;
-      const bottom = height - rect.y - rect.height; // three.js counts from the bottom
-      renderer.setViewport(rect.x, bottom, rect.width, rect.height);
-      renderer.setScissor(rect.x, bottom, rect.width, rect.height);
-      renderer.setScissorTest(true);
-      renderer.setClearColor(0xf7f8fa, 1);
-      renderer.clear();
-      renderer.render(scene, o.camera);
-    });
-    if (insets.length === 0) return;
-    renderer.setScissorTest(false);
-    renderer.setClearColor(0x000000, 0);
-    renderer.setViewport(0, 0, width, height);
-  };
   const draw = () => {
     pending = false;
-    renderer.render(scene, camera);
+    core.renderer.render(core.scene, core.camera);
     drawInsets(
-      insets.map((inset) => inset.rect),
-      size.width,
-      size.height,
+      core,
+      core.insets.map((inset) => inset.rect),
+      core.size.width,
+      core.size.height,
     );
-    labels.render(scene, camera);
+    core.labels.render(core.scene, core.camera);
     if (!drawn) performance.mark('first-frame'); // read by `npm run bench`
     drawn = true;
-  };
-  /** Fits the drawing buffer to the container; false when it has no size or the same one. */
-  const fit = () => {
-    const width = el.clientWidth;
-    const height = el.clientHeight;
-    if (width < 1 || height < 1 || (width === size.width && height === size.height)) return false;
-    size = { width, height };
-    renderer.setSize(width, height, false);
-    labels.setSize(width, height);
-    camera.aspect = width / height;
-    camera.updateProjectionMatrix();
-    placeInsets();
-    if (atHome) goHome();
-    return true;
   };
   const requestRender = () => {
     if (pending) return;
@@ -323,70 +358,87 @@ export function createViewport(t: Translate, radius = 2): Viewport {
     // size; a container without a size yet is drawn by the ResizeObserver once it has one.
     else
       queueMicrotask(() => {
-        if (fit() || size.width > 0) draw();
+        if (fit(core) || core.size.width > 0) draw();
       });
   };
-  controls.addEventListener('change', requestRender);
-  canvas.addEventListener('keydown', (e) => {
+  return { draw, requestRender };
+}
+
+/** A key's step applied to `spherical` (arrows orbit, + and − zoom); false for a key that is not the view's. */
+function keyStep(e: KeyboardEvent, spherical: THREE.Spherical): boolean {
+  const step = e.shiftKey ? ORBIT_STEP_RAD / 5 : ORBIT_STEP_RAD;
+  switch (e.key) {
+    case 'ArrowLeft':
+      spherical.theta -= step;
+      return true;
+    case 'ArrowRight':
+      spherical.theta += step;
+      return true;
+    case 'ArrowUp':
+      spherical.phi -= step;
+      return true;
+    case 'ArrowDown':
+      spherical.phi += step;
+      return true;
+    case '+':
+    case '=':
+      spherical.radius /= ZOOM_STEP;
+      return true;
+    case '-':
+    case '−':
+    case '_':
+      spherical.radius *= ZOOM_STEP;
+      return true;
+    default:
+      return false;
+  }
+}
+
+/** The keyboard turns the view: arrows orbit (Shift: finer), + and − zoom, Home goes home. */
+function keyboardOrbit(core: Core, requestRender: () => void): void {
+  const { camera, controls } = core;
+  core.canvas.addEventListener('keydown', (e) => {
     if (e.altKey || e.ctrlKey || e.metaKey) return;
-    const offset = camera.position.clone().sub(controls.target);
-    const spherical = new THREE.Spherical().setFromVector3(offset);
-    const step = e.shiftKey ? ORBIT_STEP_RAD / 5 : ORBIT_STEP_RAD;
-    switch (e.key) {
-      case 'ArrowLeft':
-        spherical.theta -= step;
-        break;
-      case 'ArrowRight':
-        spherical.theta += step;
-        break;
-      case 'ArrowUp':
-        spherical.phi -= step;
-        break;
-      case 'ArrowDown':
-        spherical.phi += step;
-        break;
-      case '+':
-      case '=':
-        spherical.radius /= ZOOM_STEP;
-        break;
-      case '-':
-      case '−':
-      case '_':
-        spherical.radius *= ZOOM_STEP;
-        break;
-      case 'Home':
-        e.preventDefault();
-        goHome();
-        requestRender();
-        return;
-      default:
-        return;
+    if (e.key === 'Home') {
+      e.preventDefault();
+      goHome(core);
+      requestRender();
+      return;
     }
+    const spherical = new THREE.Spherical().setFromVector3(camera.position.clone().sub(controls.target));
+    if (!keyStep(e, spherical)) return;
     e.preventDefault();
     spherical.phi = Math.min(Math.PI - 1e-3, Math.max(1e-3, spherical.phi));
     spherical.radius = Math.min(controls.maxDistance, Math.max(controls.minDistance, spherical.radius));
     camera.position.copy(controls.target).add(new THREE.Vector3().setFromSpherical(spherical));
-    atHome = false;
+    core.atHome = false;
     controls.update();
     requestRender();
   });
-  reset.addEventListener('click', () => {
-    goHome();
-    requestRender();
+}
+
+/** The reset button, context loss and restoring, and the container's resizes. */
+function viewEvents(core: Core, lost: HTMLElement, view: { draw: () => void; requestRender: () => void }): void {
+  core.reset.addEventListener('click', () => {
+    goHome(core);
+    view.requestRender();
   });
-  canvas.addEventListener('webglcontextlost', (e) => {
+  core.canvas.addEventListener('webglcontextlost', (e) => {
     e.preventDefault();
     lost.hidden = false;
   });
-  canvas.addEventListener('webglcontextrestored', () => {
+  core.canvas.addEventListener('webglcontextrestored', () => {
     lost.hidden = true;
-    requestRender();
+    view.requestRender();
   });
   new ResizeObserver(() => {
-    if (fit()) draw();
-  }).observe(el);
+    if (fit(core)) view.draw();
+  }).observe(core.el);
+}
 
-  // The page's drags, in the capture phase: a press that a handler takes never reaches the orbit controls.
+/** The page's drags, in the capture phase: a press that a handler takes never reaches the orbit controls. */
+function pageDrags(core: Core): DragHandler[] {
+  const { canvas, el } = core;
   const handlers: DragHandler[] = [];
   let dragging: DragHandler | null = null;
   const pointerAt = (e: PointerEvent): PointerAt => {
@@ -395,34 +447,26 @@ export function createViewport(t: Translate, radius = 2): Viewport {
       y = e.clientY - r.top;
     return { px: [x, y], size: [r.width, r.height], ndc: [(x / r.width) * 2 - 1, 1 - (y / r.height) * 2] };
   };
-  canvas.addEventListener(
-    'pointerdown',
-    (e) => {
-      if (e.button !== 0 || dragging) return;
-      const at = pointerAt(e);
-      dragging = handlers.find((handler) => handler.grab(at)) ?? null;
-      if (!dragging) return;
+  const press = (e: PointerEvent) => {
+    if (e.button !== 0 || dragging) return;
+    const at = pointerAt(e);
+    dragging = handlers.find((handler) => handler.grab(at)) ?? null;
+    if (!dragging) return;
+    e.stopImmediatePropagation();
+    e.preventDefault();
+    canvas.setPointerCapture(e.pointerId);
+    canvas.focus({ preventScroll: true });
+    el.style.cursor = 'grabbing';
+  };
+  const move = (e: PointerEvent) => {
+    if (dragging) {
       e.stopImmediatePropagation();
-      e.preventDefault();
-      canvas.setPointerCapture(e.pointerId);
-      canvas.focus({ preventScroll: true });
-      el.style.cursor = 'grabbing';
-    },
-    { capture: true },
-  );
-  canvas.addEventListener(
-    'pointermove',
-    (e) => {
-      if (dragging) {
-        e.stopImmediatePropagation();
-        dragging.move(pointerAt(e));
-      } else if (e.buttons === 0 && handlers.length > 0) {
-        const at = pointerAt(e);
-        el.style.cursor = handlers.some((handler) => handler.hover?.(at)) ? 'grab' : '';
-      }
-    },
-    { capture: true },
-  );
+      dragging.move(pointerAt(e));
+    } else if (e.buttons === 0 && handlers.length > 0) {
+      const at = pointerAt(e);
+      el.style.cursor = handlers.some((handler) => handler.hover?.(at)) ? 'grab' : '';
+    }
+  };
   const release = (e: PointerEvent) => {
     if (!dragging) return;
     e.stopImmediatePropagation();
@@ -432,33 +476,88 @@ export function createViewport(t: Translate, radius = 2): Viewport {
     el.style.cursor = '';
     done.release?.();
   };
+  canvas.addEventListener('pointerdown', press, { capture: true });
+  canvas.addEventListener('pointermove', move, { capture: true });
   canvas.addEventListener('pointerup', release, { capture: true });
   canvas.addEventListener('pointercancel', release, { capture: true });
+  return handlers;
+}
 
-  /**
-   * The labels as the figure's camera sees them (those the view shows: visible, on its layers, in front), at image
-   * pixels.
-   */
-  const figureLabels = (shot: THREE.PerspectiveCamera, width: number, height: number): FigureLabel[] => {
-    const found: FigureLabel[] = [];
-    const at = new THREE.Vector3();
-    scene.updateMatrixWorld();
-    scene.traverseVisible((o) => {
-      if (!(o instanceof CSS2DObject) || !o.layers.test(shot.layers)) return;
-      const text = o.element.textContent ?? '';
-      if (text.trim() === '') return;
-      o.getWorldPosition(at).project(shot);
-      if (at.z < -1 || at.z > 1) return;
-      found.push({
-        lines: text.split('\n'),
-        at: ndcToImage([at.x, at.y], width, height),
-        center: [o.center.x, o.center.y],
-        style: labelStyle(o.element),
-      });
+/**
+ * The labels as the figure's camera sees them (those the view shows: visible, on its layers, in front), at image
+ * pixels.
+ */
+function figureLabels(scene: THREE.Scene, shot: THREE.PerspectiveCamera, width: number, height: number): FigureLabel[] {
+  const found: FigureLabel[] = [];
+  const at = new THREE.Vector3();
+  scene.updateMatrixWorld();
+  scene.traverseVisible((o) => {
+    if (!(o instanceof CSS2DObject) || !o.layers.test(shot.layers)) return;
+    const text = o.element.textContent ?? '';
+    if (text.trim() === '') return;
+    o.getWorldPosition(at).project(shot);
+    if (at.z < -1 || at.z > 1) return;
+    found.push({
+      lines: text.split('\n'),
+      at: ndcToImage([at.x, at.y], width, height),
+      center: [o.center.x, o.center.y],
+      style: labelStyle(o.element),
     });
-    return found;
-  };
-  const figure = (width: number, height: number, transparent: boolean): HTMLCanvasElement => {
+  });
+  return found;
+}
+
+/** The scene through the shot's camera, with the insets in its rects, into `g`; then the screen's view again. */
+function renderFigure(
+  core: Core,
+  g: CanvasRenderingContext2D,
+  shot: { camera: THREE.PerspectiveCamera; rects: readonly Rect[]; transparent: boolean },
+  draw: () => void,
+): void {
+  const { renderer, scene, size } = core;
+  const { width, height } = g.canvas;
+  const { rects, transparent } = shot;
+  const background = scene.background;
+  const pixelRatio = renderer.getPixelRatio();
+  try {
+    if (transparent) scene.background = null;
+    renderer.setPixelRatio(1);
+    renderer.setSize(width, height, false);
+    renderer.setClearColor(0x000000, 0);
+    renderer.render(scene, shot.camera);
+    core.insets.forEach(({ o }, i) => {
+      o.camera.aspect = rects[i]!.width / Math.max(1, rects[i]!.height);
+      o.camera.updateProjectionMatrix();
+    });
+    drawInsets(core, rects, width, height);
+    g.drawImage(core.canvas, 0, 0); // in the same task as the render: no preserveDrawingBuffer needed
+  } finally {
+    scene.background = background;
+    renderer.setPixelRatio(pixelRatio);
+    renderer.setSize(size.width, size.height, false);
+    placeInsets(core);
+    if (size.width > 0) draw(); // the screen's own frame again, before the browser shows the resized canvas
+  }
+}
+
+/** Each inset's frame and caption, as on screen, scaled with it. */
+function drawInsetFrames(core: Core, g: CanvasRenderingContext2D, rects: readonly Rect[]): void {
+  core.insets.forEach((inset, i) => {
+    const rect = rects[i]!;
+    const k = rect.width / Math.max(1, inset.rect.width);
+    const frameStyle = getComputedStyle(inset.frame);
+    g.strokeStyle = frameStyle.borderTopColor;
+    g.lineWidth = (parseFloat(frameStyle.borderTopWidth) || 2) * k;
+    g.strokeRect(rect.x, rect.y, rect.width, rect.height);
+    const caption = inset.frame.firstElementChild as HTMLElement;
+    const at: [number, number] = [rect.x + caption.offsetLeft * k, rect.y + caption.offsetTop * k];
+    drawLabels(g, [{ lines: [inset.o.label], at, center: [0, 0], style: labelStyle(caption) }], k);
+  });
+}
+
+/** Viewport.figure: the view drawn into a 2D canvas of its own, with its insets and labels. */
+function figureOf(core: Core, draw: () => void): Viewport['figure'] {
+  return (width, height, transparent) => {
     const image = h('canvas', { width, height });
     const g = image.getContext('2d');
     if (!g) throw new Error('no 2D canvas');
@@ -466,102 +565,79 @@ export function createViewport(t: Translate, radius = 2): Viewport {
       g.fillStyle = '#ffffff';
       g.fillRect(0, 0, width, height);
     }
-    const view = size.width > 0 ? size : { width, height };
-    const shot = camera.clone();
+    const view = core.size.width > 0 ? core.size : { width, height };
+    const shot = core.camera.clone();
     shot.aspect = width / height;
-    shot.fov = exportFovDeg(camera.fov, view.width / view.height, shot.aspect);
+    shot.fov = exportFovDeg(core.camera.fov, view.width / view.height, shot.aspect);
     shot.updateProjectionMatrix();
-    const rects = insets.map(({ o }) => o.place(width, height));
-    const background = scene.background;
-    const pixelRatio = renderer.getPixelRatio();
-    try {
-      if (transparent) scene.background = null;
-      renderer.setPixelRatio(1);
-      renderer.setSize(width, height, false);
-      renderer.setClearColor(0x000000, 0);
-      renderer.render(scene, shot);
-      insets.forEach(({ o }, i) => {
-        o.camera.aspect = rects[i]!.width / Math.max(1, rects[i]!.height);
-        o.camera.updateProjectionMatrix();
-      });
-      drawInsets(rects, width, height);
-      g.drawImage(canvas, 0, 0); // in the same task as the render: no preserveDrawingBuffer needed
-    } finally {
-      scene.background = background;
-      renderer.setPixelRatio(pixelRatio);
-      renderer.setSize(size.width, size.height, false);
-      placeInsets();
-      if (size.width > 0) draw(); // the screen's own frame again, before the browser shows the resized canvas
-    }
-    const scale = labelScale(view.height, camera.fov, height, shot.fov);
-    drawLabels(g, figureLabels(shot, width, height), scale);
-    insets.forEach((inset, i) => {
-      // the inset's frame and caption, as on screen, scaled with it
-      const rect = rects[i]!;
-      const k = rect.width / Math.max(1, inset.rect.width);
-      const frameStyle = getComputedStyle(inset.frame);
-      g.strokeStyle = frameStyle.borderTopColor;
-      g.lineWidth = (parseFloat(frameStyle.borderTopWidth) || 2) * k;
-      g.strokeRect(rect.x, rect.y, rect.width, rect.height);
-      const caption = inset.frame.firstElementChild as HTMLElement;
-      drawLabels(
-        g,
-        [
-          {
-            lines: [inset.o.label],
-            at: [rect.x + caption.offsetLeft * k, rect.y + caption.offsetTop * k],
-            center: [0, 0],
-            style: labelStyle(caption),
-          },
-        ],
-        k,
-      );
-    });
+    const rects = core.insets.map(({ o }) => o.place(width, height));
+    renderFigure(core, g, { camera: shot, rects, transparent }, draw);
+    const scale = labelScale(view.height, core.camera.fov, height, shot.fov);
+    drawLabels(g, figureLabels(core.scene, shot, width, height), scale);
+    drawInsetFrames(core, g, rects);
     return image;
   };
+}
+
+/** Viewport.inset: a second view in a corner, with its frame and caption. */
+function addInset(core: Core, requestRender: () => void, o: InsetOptions): Inset {
+  o.camera.layers.enable(LAYER_INSET_ONLY);
+  const frame = h(
+    'div',
+    { class: 'inset-frame', 'aria-hidden': 'true' },
+    h('span', { class: 'inset-label', text: o.label }),
+  );
+  core.el.insertBefore(frame, core.reset);
+  const inset: InsetEntry = { o, frame, rect: { x: 0, y: 0, width: 0, height: 0 } };
+  core.insets.push(inset);
+  if (core.size.width > 0) placeInsets(core);
+  requestRender();
+  return {
+    rect: () => inset.rect,
+    contains: (at) =>
+      at.px[0] >= inset.rect.x &&
+      at.px[0] <= inset.rect.x + inset.rect.width &&
+      at.px[1] >= inset.rect.y &&
+      at.px[1] <= inset.rect.y + inset.rect.height,
+  };
+}
+
+/** `radius`: the part of the scene that the home view keeps in view, whatever the shape of the view. */
+export function createViewport(t: Translate, radius = 2): Viewport {
+  const el = h('div', { class: 'viewport' });
+  const scene = new THREE.Scene();
+  const renderer = createRenderer();
+  if (!renderer) return withoutWebgl(t, el, scene);
+  const { core, lost } = createCore(t, radius, el, scene, renderer);
+  const { draw, requestRender } = drawing(core);
+  core.controls.addEventListener('change', requestRender);
+  keyboardOrbit(core, requestRender);
+  viewEvents(core, lost, { draw, requestRender });
+  const handlers = pageDrags(core);
+  const figure = figureOf(core, draw);
   registerFigureView({ el, render: figure });
 
   return {
     el,
     scene,
-    camera,
+    camera: core.camera,
     webgl: true,
     requestRender,
     figure,
     describe(description) {
       // the label puts its own period after the description: a description that is a sentence brings one too
       const label = t('viewport.label', { description: description.trimEnd().replace(/\.+$/, '') });
-      if (canvas.getAttribute('aria-label') !== label) canvas.setAttribute('aria-label', label);
+      if (core.canvas.getAttribute('aria-label') !== label) core.canvas.setAttribute('aria-label', label);
     },
     frame(points) {
-      framed = points;
-      if (!atHome || size.width === 0) return;
-      goHome();
+      core.framed = points;
+      if (!core.atHome || core.size.width === 0) return;
+      goHome(core);
       requestRender();
     },
     onDrag(handler) {
       handlers.push(handler);
     },
-    inset(o) {
-      o.camera.layers.enable(LAYER_INSET_ONLY);
-      const frame = h(
-        'div',
-        { class: 'inset-frame', 'aria-hidden': 'true' },
-        h('span', { class: 'inset-label', text: o.label }),
-      );
-      el.insertBefore(frame, reset);
-      const inset = { o, frame, rect: { x: 0, y: 0, width: 0, height: 0 } };
-      insets.push(inset);
-      if (size.width > 0) placeInsets();
-      requestRender();
-      return {
-        rect: () => inset.rect,
-        contains: (at) =>
-          at.px[0] >= inset.rect.x &&
-          at.px[0] <= inset.rect.x + inset.rect.width &&
-          at.px[1] >= inset.rect.y &&
-          at.px[1] <= inset.rect.y + inset.rect.height,
-      };
-    },
+    inset: (o) => addInset(core, requestRender, o),
   };
 }
