@@ -22,7 +22,10 @@ const domGlobals = [
   'console',
 ];
 
-/** One-way imports: pages → render/ui → interop → math. */
+/**
+ * One-way imports: pages → ui → render → interop → math (src/dom.ts, the DOM builder, under ui and render); the
+ * catalog and the gallery read the pages' metas, so below the pages nothing imports them.
+ */
 const layer = (files, forbidden, extra = []) => ({
   files,
   rules: {
@@ -32,7 +35,7 @@ const layer = (files, forbidden, extra = []) => ({
         patterns: [
           ...forbidden.map((dir) => ({
             group: [`**/${dir}`, `**/${dir}/**`],
-            message: `Imports flow one way: pages → render/ui → interop → math (see DESIGN.md).`,
+            message: `Imports flow one way: pages → ui → render → interop → math (see DESIGN.md).`,
           })),
           ...extra,
         ],
@@ -40,6 +43,26 @@ const layer = (files, forbidden, extra = []) => ({
     ],
   },
 });
+
+/** The catalog and the gallery read every page's meta.ts: only the pages (src/pages/run.ts) may import them. */
+const aboveTheFramework = {
+  group: ['**/catalog', '**/catalog.ts', '**/gallery', '**/gallery.ts'],
+  message: 'The catalog and the gallery are above the framework: pass what it needs in (src/pages/run.ts does).',
+};
+
+/** A page's numbers go through its context's format, by role: no digit count of its own. */
+const digitsByRole = [
+  {
+    group: ['**/i18n', '**/i18n/index', '**/i18n/index.ts'],
+    importNames: ['formatNumber', 'formatTuple', 'formatAngle', 'formatMagnitude', 'formatScientific'],
+    message: "Use the page context's format (ctx.format.number(x, role)…): digits by role, src/i18n/precision.ts.",
+  },
+  {
+    group: ['**/ui/tex', '**/ui/tex.ts'],
+    importNames: ['texNumber', 'texMatrix', 'texColumn'],
+    message: "Use the page context's format (ctx.format.tex(x, role)…): digits by role, src/i18n/precision.ts.",
+  },
+];
 
 export default tseslint.config(
   {
@@ -88,8 +111,9 @@ export default tseslint.config(
   { files: ['bench/**/*.mjs', 'scripts/**/*.mjs'], rules: { 'no-undef': 'off' } },
   layer(
     ['src/math/**/*.ts'],
-    ['interop', 'render', 'ui', 'pages', 'i18n'],
+    ['interop', 'render', 'ui', 'pages', 'i18n', 'dom'],
     [
+      aboveTheFramework,
       {
         group: ['three', 'three/*', 'gl-matrix', 'gl-matrix/*'],
         message:
@@ -106,6 +130,12 @@ export default tseslint.config(
       ],
     },
   },
-  layer(['src/interop/**/*.ts'], ['render', 'ui', 'pages', 'i18n']),
-  layer(['src/render/**/*.ts', 'src/ui/**/*.ts', 'src/i18n/**/*.ts'], ['pages']),
+  layer(['src/interop/**/*.ts'], ['render', 'ui', 'pages', 'i18n'], [aboveTheFramework]),
+  layer(['src/render/**/*.ts'], ['ui', 'pages'], [aboveTheFramework]),
+  layer(['src/ui/**/*.ts', 'src/i18n/**/*.ts'], ['pages'], [aboveTheFramework]),
+  layer(['src/dom.ts'], ['ui', 'render', 'interop', 'pages', 'i18n'], [aboveTheFramework]),
+  // TODO(issue 22): enable once every page is cards (the pages' long views still fail it):
+  // { files: ['src/**/*.ts'], rules: { 'max-lines-per-function': ['error', { max: 80, IIFEs: true }] } },
+  // TODO(issue 22): enable once every page formats through its context (the pages still pass digit counts):
+  // { files: ['src/pages/**/*.ts'], rules: { 'no-restricted-imports': ['error', { patterns: digitsByRole }] } },
 );

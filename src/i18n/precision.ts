@@ -14,6 +14,8 @@ export const DECIMALS = {
   angle: 1,
   /** an angle that is whole by construction: a lock at 90°, a preset */
   angleWhole: 0,
+  /** an angle read to the hundredth of a degree: a URL's angle converted to the unit it was meant in */
+  angleFine: 2,
   /** the interpolation parameter t, and a fraction of a path */
   t: 2,
   /** a length or a distance in the scene's units */

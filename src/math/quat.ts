@@ -8,7 +8,7 @@ import type { EulerConvention, Mat3, Quat, Vec3 } from './types';
 import { fail, isFiniteTuple, show } from './fail';
 import { conventionInfo } from './convention';
 import * as vec3 from './vec3';
-import { TINY_LENGTH, UPSCALE } from './tiny';
+import { TINY_LENGTH, UPSCALE } from './subnormal-scaling';
 
 /** `(0, 0, 0, 1)`: the rotation by angle 0. */
 export function identity(): Quat {

@@ -4,7 +4,7 @@
  */
 import type { Vec3 } from './types';
 import { fail, isFiniteTuple, show } from './fail';
-import { TINY_LENGTH, UPSCALE } from './tiny';
+import { TINY_LENGTH, UPSCALE } from './subnormal-scaling';
 
 /** `a + b`, component by component. */
 export function add(a: Vec3, b: Vec3): Vec3 {

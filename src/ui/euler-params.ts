@@ -4,10 +4,9 @@
  * sign follows them. A slider whose range cannot show a value clamps its thumb; its field and the URL
  * keep the value. The same rotation's canonical angles may be shown beside, never instead.
  */
-import { euler, quat, type EulerConvention, type Vec3 } from '../math';
+import { DEG, euler, quat, type EulerConvention, type Vec3 } from '../math';
 import { snapNoise, type ParamReader } from './url';
 
-const DEG = Math.PI / 180;
 export const toRad = (v: Vec3): Vec3 => [v[0] * DEG, v[1] * DEG, v[2] * DEG];
 export const toDeg = (v: Vec3): Vec3 => [v[0] / DEG, v[1] / DEG, v[2] / DEG];
 /** Angles computed from a rotation, in degrees, without their rounding noise (30.000000000000018 → 30): for links. */

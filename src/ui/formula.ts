@@ -81,7 +81,7 @@ const resizes =
       });
 // KaTeX's fonts change the formulas' widths as they arrive (after the first typesetting, often)
 if (typeof document !== 'undefined')
-  document.fonts?.addEventListener('loadingdone', () => refits.forEach((refit) => refit())); // (not in Node: rich.ts's pure part is unit-tested)
+  document.fonts?.addEventListener('loadingdone', () => refits.forEach((refit) => refit())); // (not in Node: text-with-tex.ts's pure part is unit-tested)
 
 /**
  * Formulas out of sight are typeset when the page is idle (within IDLE_MS), so that a slider or Play

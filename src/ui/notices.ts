@@ -2,7 +2,7 @@
  * The notices above a page's demo: every URL parameter that was not used, with its reason, and with
  * `?units=rad` the angles that look like radians though URLs hold degrees (with a link to what was meant).
  */
-import { formatNumber, listSeparator, type Lang, type Translate } from '../i18n';
+import { DECIMALS, formatNumber, listSeparator, type Lang, type Translate } from '../i18n';
 import { h } from './dom';
 import { looksLikeRadians } from './angle-units';
 import { parseNumbers, shortNumber } from './parse';
@@ -59,13 +59,14 @@ export function radiansNotices(o: RadiansOptions): HTMLElement[] {
       name,
       value: text,
       typed: read.values.map((x) => shortNumber(x, lang)).join(listSeparator(lang)),
+      // as every angle, two decimals more in radians than in degrees
       rad: list(
         read.values.map((x) => (x * Math.PI) / 180),
-        4,
+        DECIMALS.angleFine + 2,
       ),
       deg: list(
         read.values.map((x) => (x * 180) / Math.PI),
-        2,
+        DECIMALS.angleFine,
       ),
     };
     const href = `${o.base}?${asRadians.toString().replace(/%2C/gi, ',')}`;

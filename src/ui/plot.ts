@@ -10,7 +10,7 @@
  */
 import type uPlot from 'uplot';
 import { h } from './dom';
-import { formatNumber, type Lang, type Translate } from '../i18n';
+import { DECIMALS, formatNumber, type Lang, type Translate } from '../i18n';
 
 export interface PlotSeries {
   readonly label: string;
@@ -84,6 +84,88 @@ function loadLibrary(): Promise<typeof uPlot> {
   return library;
 }
 
+/** What a plot's parts share: its chart once loaded, its data, the cursor's x and its marks. */
+interface PlotCore {
+  chart: uPlot | null;
+  data: Data;
+  cursorX: number;
+  /** The sample the legend shows while not hovering (-1: to be set again). */
+  legendIdx: number;
+  readonly line: HTMLElement;
+  readonly dots: readonly HTMLElement[];
+}
+
+/** The cursor's line and dots at the page's x, and the legend's values there while the pointer is elsewhere. */
+function placeCursor(p: PlotCore): void {
+  const chart = p.chart;
+  if (!chart) return;
+  const xs = p.data[0];
+  const inside = xs.length > 0 && p.cursorX >= xs[0]! && p.cursorX <= xs[xs.length - 1]!;
+  p.line.hidden = !inside;
+  if (!inside) return;
+  const left = chart.valToPos(p.cursorX, 'x');
+  const overHeight = chart.bbox.height / devicePixelRatioOf(chart); // the plotting area, without a layout read
+  p.line.style.transform = `translateX(${left}px)`;
+  p.dots.forEach((dot, i) => {
+    const y = valueAt(xs, p.data[i + 1]!, p.cursorX);
+    const top = y === null ? NaN : chart.valToPos(y, 'y');
+    dot.hidden = !Number.isFinite(top) || top < 0 || top > overHeight;
+    if (!dot.hidden) dot.style.transform = `translate(${left}px, ${top}px)`;
+  });
+  if (chart.cursor.idx !== null && chart.cursor.idx !== undefined) return; // hovering: the legend follows the pointer
+  const idx = nearestIndex(xs, p.cursorX);
+  if (idx === p.legendIdx) return;
+  p.legendIdx = idx;
+  chart.setLegend({ idx }, false);
+}
+
+/** uPlot's options: the axes in the page's colours and language, the y range kept, the series and their legend. */
+function chartOptions(o: PlotOptions, size: { width: number; height: number }, onCursor: () => void): uPlot.Options {
+  const number = (x: number, digits: number) => formatNumber(x, o.lang, digits);
+  const style = getComputedStyle(document.documentElement);
+  const ink = style.getPropertyValue('--muted').trim() || '#555b66';
+  const grid = style.getPropertyValue('--line').trim() || '#d9d9d3';
+  const font = '12px system-ui, sans-serif';
+  const axis = (label: string, size: number): uPlot.Axis => ({
+    label,
+    stroke: ink,
+    font,
+    labelFont: font,
+    labelSize: 16,
+    size,
+    grid: { stroke: grid, width: 1 },
+    ticks: { stroke: grid, width: 1 },
+    values: (_u, splits) => splits.map((v) => number(v, tickDecimals(splits))),
+  });
+  const [lo, hi] = o.yRange ?? [Infinity, -Infinity];
+  const range: uPlot.Range.Function = (_u, min, max) => {
+    const a = Math.min(min, lo),
+      b = Math.max(max, hi);
+    const pad = (b - a || Math.abs(a) || 1) * 0.06;
+    return [a - pad, b + pad];
+  };
+  return {
+    ...size,
+    scales: { x: { time: false }, y: { range } },
+    axes: [axis(o.xLabel, 34), axis(o.yLabel, 50)],
+    series: [
+      { label: o.xLabel, value: (_u, v) => (v === null ? '—' : number(v, DECIMALS.t)) },
+      ...o.series.map((s): uPlot.Series => ({
+        label: s.label,
+        stroke: s.color,
+        width: 2,
+        points: { show: false },
+        spanGaps: false,
+        ...(s.dash ? { dash: [...s.dash] } : {}),
+        value: (_u, v) => (v === null || !Number.isFinite(v) ? '—' : number(v, o.digits)),
+      })),
+    ],
+    cursor: { points: { size: 7 }, drag: { x: false, y: false } },
+    legend: { live: true, markers: { fill: (_u, i) => o.series[i - 1]?.color ?? ink } },
+    hooks: { setCursor: [onCursor] },
+  };
+}
+
 export function plot(o: PlotOptions): Plot {
   const height = o.height ?? 180;
   const headingId = `plot-${Math.random().toString(36).slice(2, 9)}`;
@@ -94,105 +176,29 @@ export function plot(o: PlotOptions): Plot {
     h('figcaption', { id: headingId, class: 'plot-title', text: o.title }),
     host,
   );
-  let data: Data = [[]];
-  let cursorX = 0;
-  let legendIdx = -1; // the sample the legend shows while not hovering (-1: to be set again)
-  let chart: uPlot | null = null;
-  let width = 0;
-  const line = h('div', { class: 'plot-cursor', 'aria-hidden': 'true' });
-  const dots = o.series.map((s) =>
-    h('div', { class: 'plot-dot', 'aria-hidden': 'true', style: `background: ${s.color}` }),
-  );
-
-  const number = (x: number, digits: number) => formatNumber(x, o.lang, digits);
-  const placeCursor = () => {
-    if (!chart) return;
-    const xs = data[0];
-    const inside = xs.length > 0 && cursorX >= xs[0]! && cursorX <= xs[xs.length - 1]!;
-    line.hidden = !inside;
-    if (!inside) return;
-    const left = chart.valToPos(cursorX, 'x');
-    const overHeight = chart.bbox.height / devicePixelRatioOf(chart); // the plotting area, without a layout read
-    line.style.transform = `translateX(${left}px)`;
-    dots.forEach((dot, i) => {
-      const y = valueAt(xs, data[i + 1]!, cursorX);
-      const top = y === null ? NaN : chart!.valToPos(y, 'y');
-      dot.hidden = !Number.isFinite(top) || top < 0 || top > overHeight;
-      if (!dot.hidden) dot.style.transform = `translate(${left}px, ${top}px)`;
-    });
-    if (chart.cursor.idx !== null && chart.cursor.idx !== undefined) return; // hovering: the legend follows the pointer
-    const idx = nearestIndex(xs, cursorX);
-    if (idx === legendIdx) return;
-    legendIdx = idx;
-    chart.setLegend({ idx }, false);
+  const p: PlotCore = {
+    chart: null,
+    data: [[]],
+    cursorX: 0,
+    legendIdx: -1,
+    line: h('div', { class: 'plot-cursor', 'aria-hidden': 'true' }),
+    dots: o.series.map((s) => h('div', { class: 'plot-dot', 'aria-hidden': 'true', style: `background: ${s.color}` })),
   };
-
+  let width = 0;
   const create = (U: typeof uPlot) => {
-    const style = getComputedStyle(document.documentElement);
-    const ink = style.getPropertyValue('--muted').trim() || '#555b66';
-    const grid = style.getPropertyValue('--line').trim() || '#d9d9d3';
-    const font = '12px system-ui, sans-serif';
-    const axis = (label: string, size: number): uPlot.Axis => ({
-      label,
-      stroke: ink,
-      font,
-      labelFont: font,
-      labelSize: 16,
-      size,
-      grid: { stroke: grid, width: 1 },
-      ticks: { stroke: grid, width: 1 },
-      values: (_u, splits) => splits.map((v) => number(v, tickDecimals(splits))),
-    });
-    const [lo, hi] = o.yRange ?? [Infinity, -Infinity];
     width = Math.floor(host.clientWidth);
-    chart = new U(
-      {
-        width: Math.max(200, width),
-        height,
-        scales: {
-          x: { time: false },
-          y: {
-            range: (_u, min, max) => {
-              const a = Math.min(min, lo),
-                b = Math.max(max, hi);
-              const pad = (b - a || Math.abs(a) || 1) * 0.06;
-              return [a - pad, b + pad];
-            },
-          },
-        },
-        axes: [axis(o.xLabel, 34), axis(o.yLabel, 50)],
-        series: [
-          { label: o.xLabel, value: (_u, v) => (v === null ? '—' : number(v, 2)) },
-          ...o.series.map((s): uPlot.Series => ({
-            label: s.label,
-            stroke: s.color,
-            width: 2,
-            points: { show: false },
-            spanGaps: false,
-            ...(s.dash ? { dash: [...s.dash] } : {}),
-            value: (_u, v) => (v === null || !Number.isFinite(v) ? '—' : number(v, o.digits)),
-          })),
-        ],
-        cursor: { points: { size: 7 }, drag: { x: false, y: false } },
-        legend: { live: true, markers: { fill: (_u, i) => o.series[i - 1]?.color ?? ink } },
-        hooks: {
-          setCursor: [
-            () => {
-              legendIdx = -1;
-              placeCursor();
-            },
-          ],
-        }, // the pointer moved or left: the legend is set again
-      },
-      data,
-      host,
-    );
+    // the pointer moved or left: the legend is set again
+    const onCursor = () => {
+      p.legendIdx = -1;
+      placeCursor(p);
+    };
+    const chart = (p.chart = new U(chartOptions(o, { width: Math.max(200, width), height }, onCursor), p.data, host));
     host.style.minHeight = '';
     const wrap = chart.root.querySelector('.u-wrap');
     wrap?.setAttribute('role', 'img');
     wrap?.setAttribute('aria-label', `${o.title}: ${o.t('shared.plotAgainst', { y: o.yLabel, x: o.xLabel })}`);
-    chart.over.append(line, ...dots);
-    placeCursor();
+    chart.over.append(p.line, ...p.dots);
+    placeCursor(p);
   };
 
   // Refit on width only: a height that follows the content would loop.
@@ -200,9 +206,9 @@ export function plot(o: PlotOptions): Plot {
     const next = Math.floor(host.clientWidth);
     if (next === width || next === 0) return;
     width = next;
-    if (!chart) return;
-    chart.setSize({ width: Math.max(200, width), height });
-    placeCursor();
+    if (!p.chart) return;
+    p.chart.setSize({ width: Math.max(200, width), height });
+    placeCursor(p);
   }).observe(host);
   new IntersectionObserver(
     (entries, observer) => {
@@ -216,15 +222,15 @@ export function plot(o: PlotOptions): Plot {
   return {
     el,
     setData(xs, ys) {
-      data = [[...xs], ...ys.map((series) => series.map((y) => (y === null || !Number.isFinite(y) ? null : y)))];
-      legendIdx = -1;
-      if (!chart) return;
-      chart.setData(data);
-      placeCursor();
+      p.data = [[...xs], ...ys.map((series) => series.map((y) => (y === null || !Number.isFinite(y) ? null : y)))];
+      p.legendIdx = -1;
+      if (!p.chart) return;
+      p.chart.setData(p.data);
+      placeCursor(p);
     },
     setCursor(x) {
-      cursorX = x;
-      placeCursor();
+      p.cursorX = x;
+      placeCursor(p);
     },
   };
 }

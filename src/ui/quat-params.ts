@@ -1,7 +1,5 @@
 /** A quaternion held with an angle slider: the slider turns it about its own axis (one rule for every page). */
-import { quat, vec3, type Quat, type Vec3 } from '../math';
-
-const DEG = Math.PI / 180;
+import { DEG, quat, vec3, type Quat, type Vec3 } from '../math';
 
 /**
  * q's own axis, its first non-zero component positive (so that q and −q share it); `fallback` when q has none (θ = 0).

@@ -4,7 +4,7 @@
  */
 import { h, setText } from './dom';
 import { copyButton } from './code';
-import { formatNumber, type Lang, type MessageKey, type Translate } from '../i18n';
+import { DECIMALS, formatNumber, type Lang, type MessageKey, type Translate } from '../i18n';
 
 export const LAYOUTS = ['lecture', 'threeSet', 'threeElements', 'gl', 'glsl'] as const;
 export type Layout = (typeof LAYOUTS)[number];
@@ -23,7 +23,7 @@ export function formatMatrix(rows: readonly (readonly number[])[], layout: Layou
   const list = (values: readonly number[]) => values.map(codeNumber).join(', ');
   switch (layout) {
     case 'lecture': {
-      const cells = rows.map((r) => r.map((x) => formatNumber(x, lang, 4)));
+      const cells = rows.map((r) => r.map((x) => formatNumber(x, lang, DECIMALS.entryFull)));
       const width = Math.max(...cells.flat().map((c) => c.length));
       return cells.map((r) => `│ ${r.map((c) => c.padStart(width)).join('  ')} │`).join('\n');
     }

@@ -4,7 +4,7 @@
  * comes from texts/; until it has one, its id and its numbers stand in, so nothing breaks.
  */
 import { h, setText } from '../../ui/dom';
-import { richText } from '../../ui/rich';
+import { richText } from '../../ui/text-with-tex';
 import { siblingHref } from '../../ui/links';
 import { stateUrl, type PageContext } from '../../ui/page';
 import { resetButton, type ProgressStore } from '../../ui/progress';

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { splitRich } from '../../src/ui/rich';
+import { splitRich } from '../../src/ui/text-with-tex';
 
 describe('rich text: prose and TeX', () => {
   it('splits prose, inline $…$ and display $$…$$, in order', () => {
