@@ -51,6 +51,7 @@ const aboveTheFramework = {
 };
 
 /** A page's numbers go through its context's format, by role: no digit count of its own. */
+// eslint-disable-next-line @typescript-eslint/no-unused-vars -- the commented rule at the end uses it, once enabled
 const digitsByRole = [
   {
     group: ['**/i18n', '**/i18n/index', '**/i18n/index.ts'],
