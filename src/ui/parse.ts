@@ -89,7 +89,16 @@ const LETTER = /[A-Za-z_$]/;
 /** Code before the numbers: a name (`R`, `np.array`) or an assignment or prompt (`=`, `:=`, `>>>`). */
 const CODE = /[A-Za-z_$]|^[=:>.]+$/;
 
-function read(text: string, lang: Lang): Reading | ParseError {
+type Piece = { readonly kind: string; readonly text: string };
+const isNumber = (p: Piece) => p.kind === 'word' && NUMBER.test(p.text);
+const invalid = (word: string): ParseError => ({
+  ok: false,
+  key: 'input.invalidNumber',
+  vars: { text: word.slice(0, 30) },
+});
+
+/** The text with console notes and object keys gone, and its decimal commas made points; or why it is refused. */
+function plainText(text: string, lang: Lang): string | ParseError {
   let plain = normalize(text)
     .replace(/\b[A-Za-z_$][\w$]*\(\d+\)/g, ' ') // a console's length note: Float32Array(9) [ … ]
     .replace(/^\s*\(\d+\)(?=\s*[[{])/, ' '); //                            (9) [ … ]
@@ -104,43 +113,33 @@ function read(text: string, lang: Lang): Reading | ParseError {
     if (grouped && commaCells.every((cell) => /^[+-]?[1-9]\d{0,2},\d{3}$/.test(cell)))
       return { ok: false, key: 'input.thousands', vars: { text: grouped } };
   }
-  if (lang === 'fr' || cells) plain = frenchDecimalCommas(plain);
-  const pieces = [...plain.matchAll(PIECES)].map((m) => ({
-    kind: m[1] ? 'row' : m[2] ? 'open' : m[3] ? 'close' : m[4] ? 'row' : m[5] ? 'gap' : 'word',
-    text: m[0],
-  }));
-  const isNumber = (p: { kind: string; text: string }) => p.kind === 'word' && NUMBER.test(p.text);
-  const first = pieces.findIndex(isNumber);
-  const words = (from: number, to: number) => pieces.slice(from, to).filter((p) => p.kind === 'word');
-  const invalid = (word: string): ParseError => ({
-    ok: false,
-    key: 'input.invalidNumber',
-    vars: { text: word.slice(0, 30) },
-  });
-  if (first < 0) {
-    const word = words(0, pieces.length)[0];
-    return word ? invalid(word.text) : { values: [], rowCounts: [] };
-  }
-  let last = pieces.length - 1;
-  while (!isNumber(pieces[last]!)) last--;
-  // Code before the numbers is skipped when it opens them (`(`, `[`, `{`, `=`, `:`); after them, only
-  // `name=value`. Any other word (`1/2`, `%`) is said not to be a number: never dropped.
+  return lang === 'fr' || cells ? frenchDecimalCommas(plain) : plain;
+}
+
+/**
+ * Code before the numbers is skipped when it opens them (`(`, `[`, `{`, `=`, `:`); after them, only
+ * `name=value`. Any other word (`1/2`, `%`) is said not to be a number: never dropped.
+ */
+function codeAround(pieces: readonly Piece[], first: number, last: number): ParseError | null {
+  const words = pieces.slice(0, first).filter((p) => p.kind === 'word');
   const prefix = pieces
     .slice(0, first)
     .map((p) => p.text)
     .join('');
-  const stray = words(0, first).find((p) => !CODE.test(p.text));
+  const stray = words.find((p) => !CODE.test(p.text));
   if (stray) return invalid(stray.text);
-  if (LETTER.test(prefix) && !/[[({=:]/.test(prefix)) return invalid(words(0, first)[0]!.text);
+  if (LETTER.test(prefix) && !/[[({=:]/.test(prefix)) return invalid(words[0]!.text);
   const suffix = pieces
     .slice(last + 1)
     .map((p) => p.text)
     .join('')
     .replace(/\b\w+\s*=\s*[\w.'"]+/g, '');
   const trailing = /[^\s,;|│[\](){}]+/.exec(suffix);
-  if (trailing) return invalid(trailing[0]);
+  return trailing ? invalid(trailing[0]) : null;
+}
 
-  const between = pieces.slice(first, last + 1);
+/** Separators that make the numbers ambiguous: `1,2 3` mixes them; `1,,2` or `1 ; ; 2` leaves a number out. */
+function separatorError(between: readonly Piece[]): ParseError | null {
   const tight = between.findIndex(
     (p, i) => p.kind === 'gap' && p.text === ',' && isNumber(between[i - 1]!) && isNumber(between[i + 1]!),
   );
@@ -162,24 +161,18 @@ function read(text: string, lang: Lang): Reading | ParseError {
   const empty = between.findIndex(
     (p, i) => (p.kind === 'gap' && /,[^\S\n]*,/.test(p.text)) || (p.text === ';' && previous(i)?.text === ';'),
   );
-  if (empty > 0) {
-    const before = between.slice(0, empty).reverse().find(isNumber)!.text;
-    const after = between.slice(empty).find(isNumber)!.text;
-    return {
-      ok: false,
-      key: 'input.emptyEntry',
-      vars: {
-        before,
-        after,
-        text: pieces
-          .slice(first, last + 1)
-          .map((p) => p.text)
-          .join('')
-          .slice(0, 40),
-      },
-    };
-  }
+  if (empty <= 0) return null;
+  const before = between.slice(0, empty).reverse().find(isNumber)!.text;
+  const after = between.slice(empty).find(isNumber)!.text;
+  const text = between
+    .map((p) => p.text)
+    .join('')
+    .slice(0, 40);
+  return { ok: false, key: 'input.emptyEntry', vars: { before, after, text } };
+}
 
+/** The numbers and how many each row has (a newline, a `;`, or a bracket opening after one closed starts a row). */
+function collect(between: readonly Piece[]): Reading | ParseError {
   const values: number[] = [];
   const rowCounts: number[] = [];
   let inRow = 0;
@@ -201,6 +194,24 @@ function read(text: string, lang: Lang): Reading | ParseError {
   }
   endRow();
   return { values, rowCounts };
+}
+
+function read(text: string, lang: Lang): Reading | ParseError {
+  const plain = plainText(text, lang);
+  if (typeof plain !== 'string') return plain;
+  const pieces: Piece[] = [...plain.matchAll(PIECES)].map((m) => ({
+    kind: m[1] ? 'row' : m[2] ? 'open' : m[3] ? 'close' : m[4] ? 'row' : m[5] ? 'gap' : 'word',
+    text: m[0],
+  }));
+  const first = pieces.findIndex(isNumber);
+  if (first < 0) {
+    const word = pieces.find((p) => p.kind === 'word');
+    return word ? invalid(word.text) : { values: [], rowCounts: [] };
+  }
+  let last = pieces.length - 1;
+  while (!isNumber(pieces[last]!)) last--;
+  const between = pieces.slice(first, last + 1);
+  return codeAround(pieces, first, last) ?? separatorError(between) ?? collect(between);
 }
 
 /** The fewest decimals (up to `max`) that show x as it is. */
