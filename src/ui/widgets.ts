@@ -129,12 +129,16 @@ function numberCodec(o: SliderOptions): FieldCodec {
   };
 }
 
-/** A number: a slider and a text field kept in sync (keyboard: arrows, Page Up/Down on both). */
-export function slider(
-  o: SliderOptions,
-  codec: FieldCodec = numberCodec(o),
-): Widget<number> & { setRange(min: number, max: number): void } {
-  const id = uid('slider');
+/** A slider's value and range now, and the value the page set during a commit, if it did. */
+interface SliderHeld {
+  current: number;
+  min: number;
+  max: number;
+  fromPage: number | undefined;
+}
+
+/** A slider's range input and its text field. */
+function sliderInputs(o: SliderOptions, id: string): { range: HTMLInputElement; field: HTMLInputElement } {
   const range = h('input', {
     type: 'range',
     id,
@@ -152,8 +156,50 @@ export function slider(
     autocomplete: 'off',
     spellcheck: 'false',
   });
+  return { range, field };
+}
+
+/**
+ * A typed value committed: the field then shows what the page made of it (720° → 0°), with a note saying so
+ * and a question the codec asks (with its button), if any.
+ */
+function commitTyped(
+  field: HTMLInputElement,
+  msg: ReturnType<typeof fieldMessage>,
+  codec: FieldCodec,
+  held: SliderHeld,
+  commit: (x: number) => void,
+): void {
+  const typed = codec.read(field.value, held.min, held.max);
+  if (!typed.ok) return msg.error(typed.message);
+  commit(typed.value);
+  field.value = codec.text(held.current); // what the page made of it, e.g. 720° → 0°
+  const note =
+    typed.said ?? (held.fromPage === undefined ? null : codec.note(typed.value, held.fromPage, held.min, held.max));
+  const { ask } = typed;
+  msg.note(
+    [note, ask?.text].filter((text) => text).join(' ') || null,
+    ask && {
+      label: ask.label,
+      run: () => {
+        commit(ask.value);
+        field.value = codec.text(held.current);
+        msg.note(null);
+      },
+    },
+  );
+}
+
+/** A number: a slider and a text field kept in sync (keyboard: arrows, Page Up/Down on both). */
+export function slider(
+  o: SliderOptions,
+  codec: FieldCodec = numberCodec(o),
+): Widget<number> & { setRange(min: number, max: number): void } {
+  const id = uid('slider');
+  const { range, field } = sliderInputs(o, id);
+  const held: SliderHeld = { current: 0, min: o.min, max: o.max, fromPage: undefined };
   const msg = fieldMessage(field);
-  msg.clearWhenValid((text) => codec.read(text, min, max).ok);
+  msg.clearWhenValid((text) => codec.read(text, held.min, held.max).ok);
   const el = h(
     'div',
     { class: 'angle' },
@@ -162,12 +208,8 @@ export function slider(
     h('span', { class: 'angle-value' }, field, h('span', { text: o.unit, 'aria-hidden': 'true' })),
     msg.el,
   );
-  let current = 0;
-  let min = o.min,
-    max = o.max;
-  let fromPage: number | undefined; // the value the page set during a commit, if it did
   const show = (x: number) => {
-    current = x;
+    held.current = x;
     range.value = String(x);
     range.setAttribute('aria-valuetext', codec.spoken(x));
     if (document.activeElement !== field) {
@@ -178,46 +220,28 @@ export function slider(
   const commit = (x: number) => {
     msg.error(null);
     show(x);
-    fromPage = undefined;
+    held.fromPage = undefined;
     o.onInput(x);
   };
   range.addEventListener('input', () => commit(Number(range.value)));
-  field.addEventListener('change', () => {
-    const typed = codec.read(field.value, min, max);
-    if (!typed.ok) return msg.error(typed.message);
-    commit(typed.value);
-    field.value = codec.text(current); // what the page made of it, e.g. 720° → 0°
-    const note = typed.said ?? (fromPage === undefined ? null : codec.note(typed.value, fromPage, min, max));
-    const { ask } = typed;
-    msg.note(
-      [note, ask?.text].filter((text) => text).join(' ') || null,
-      ask && {
-        label: ask.label,
-        run: () => {
-          commit(ask.value);
-          field.value = codec.text(current);
-          msg.note(null);
-        },
-      },
-    );
-  });
+  field.addEventListener('change', () => commitTyped(field, msg, codec, held, commit));
   field.addEventListener('keydown', (e) => {
     const steps = { ArrowUp: 10, ArrowDown: -10, PageUp: 100, PageDown: -100 }[e.key];
     if (steps === undefined) return;
     e.preventDefault();
     const scale = 10 ** o.digits;
-    commit(Math.min(max, Math.max(min, Math.round((current + steps * o.step) * scale) / scale)));
-    field.value = codec.text(current);
+    commit(Math.min(held.max, Math.max(held.min, Math.round((held.current + steps * o.step) * scale) / scale)));
+    field.value = codec.text(held.current);
   });
   return {
     el,
     set(x) {
-      fromPage = x;
+      held.fromPage = x;
       show(x);
     },
     setRange(lo, hi) {
-      min = lo;
-      max = hi;
+      held.min = lo;
+      held.max = hi;
       range.min = String(lo);
       range.max = String(hi);
     },
@@ -548,6 +572,47 @@ function readAsKey(whole: WholeMatrix): MessageKey {
 const close = (a: readonly (readonly number[])[], b: readonly (readonly number[])[]) =>
   a.every((row, r) => row.every((x, c) => Math.abs(x - b[r]![c]!) <= 1e-9));
 
+/** The line under a matrix's fields that says how a whole paste was read, and its button to read it the other way. */
+function pasteReadLine(o: MatrixFieldOptions): {
+  el: HTMLElement;
+  button: HTMLElement;
+  say(whole: WholeMatrix | null): void;
+} {
+  const n = o.size;
+  const readText = h('span');
+  const button = h('button', { type: 'button', class: 'quiet' });
+  const el = h('div', { class: 'matrix-read', 'aria-live': 'polite', hidden: true }, readText, button);
+  const say = (whole: WholeMatrix | null) => {
+    el.hidden = whole === null;
+    if (!whole) return;
+    const completed = whole.count === 9 ? 'input.readLinear' : 'input.readAffine'; // into a 4×4
+    setText(
+      readText,
+      [
+        o.t(readAsKey(whole), { count: whole.count, name: whole.name ?? '' }),
+        whole.count > n * n ? o.t('input.readBlock') : whole.count < n * n ? o.t(completed) : '',
+      ]
+        .join(' ')
+        .trim(),
+    );
+    setText(button, o.t(whole.order === 'rows' ? 'input.readAsColumns' : 'input.readAsRows'));
+  };
+  return { el, button, say };
+}
+
+/** A row's text read: its numbers (a row; `keep` keeps the digits typed) or a whole matrix, within the range. */
+function readMatrixRow(o: MatrixFieldOptions, text: string, keep: (values: number[]) => number[]) {
+  const read = parseMatrix(text, o.size, o.lang);
+  if (!read.ok) return read;
+  const parsed = read.kind === 'row' ? { ...read, values: keep(read.values) } : read;
+  return (
+    outOfRange(parsed.kind === 'row' ? parsed.values : parsed.whole.rows.flat(), o.range, o.lang) ?? {
+      ok: true as const,
+      value: { parsed, text },
+    }
+  );
+}
+
 /**
  * A 3×3 or 4×4 matrix typed row by row, as the lecture writes it. Any row also takes a whole matrix
  * pasted from elsewhere (parse.ts: MATLAB, numpy, Mathematica, spreadsheets, three.js, gl-matrix);
@@ -559,25 +624,11 @@ export function matrixField(o: MatrixFieldOptions): Widget<readonly (readonly nu
   // The last whole paste, while the fields show it; `shown` is what the page set while taking it.
   let paste: { text: string; row: number; whole: WholeMatrix; shown?: readonly (readonly number[])[] } | null = null;
   let committing = false;
-  const readText = h('span');
-  const readOther = h('button', { type: 'button', class: 'quiet' });
-  const readLine = h('div', { class: 'matrix-read', 'aria-live': 'polite', hidden: true }, readText, readOther);
+  const line = pasteReadLine(o);
+  const readOther = line.button;
   const showPaste = (next: typeof paste) => {
     paste = next;
-    readLine.hidden = next === null;
-    if (!next) return;
-    const { whole } = next;
-    const completed = whole.count === 9 ? 'input.readLinear' : 'input.readAffine'; // into a 4×4
-    setText(
-      readText,
-      [
-        o.t(readAsKey(whole), { count: whole.count, name: whole.name ?? '' }),
-        whole.count > n * n ? o.t('input.readBlock') : whole.count < n * n ? o.t(completed) : '',
-      ]
-        .join(' ')
-        .trim(),
-    );
-    setText(readOther, o.t(whole.order === 'rows' ? 'input.readAsColumns' : 'input.readAsRows'));
+    line.say(next?.whole ?? null);
   };
   const commit = (next: number[][]) => {
     committing = true;
@@ -600,17 +651,7 @@ export function matrixField(o: MatrixFieldOptions): Widget<readonly (readonly nu
     textField(
       o.t('input.row', { n: r + 1 }),
       o,
-      (text) => {
-        const read = parseMatrix(text, n, o.lang);
-        if (!read.ok) return read;
-        const parsed = read.kind === 'row' ? { ...read, values: rows[r]!.keep(text, read.values) } : read;
-        return (
-          outOfRange(parsed.kind === 'row' ? parsed.values : parsed.whole.rows.flat(), o.range, o.lang) ?? {
-            ok: true,
-            value: { parsed, text },
-          }
-        );
-      },
+      (text) => readMatrixRow(o, text, (values) => rows[r]!.keep(text, values)),
       ({ parsed, text }) => {
         if (parsed.kind === 'whole') return takeWhole(r, text, parsed.whole);
         showPaste(null);
@@ -644,7 +685,7 @@ export function matrixField(o: MatrixFieldOptions): Widget<readonly (readonly nu
   const legend = h('legend', { class: 'sr-only', text: o.label }); // the card's heading says it to the eye
   const hint = h('p', { class: 'hint', text: o.t('input.matrixHint', { example: exampleText(n, o.lang) }) });
   return {
-    el: h('fieldset', { class: 'matrix-field' }, legend, ...rows.map((row) => row.el), readLine, hint),
+    el: h('fieldset', { class: 'matrix-field' }, legend, ...rows.map((row) => row.el), line.el, hint),
     set(matrix) {
       if (paste && committing) paste.shown = matrix;
       // the fields no longer show the paste
