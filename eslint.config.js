@@ -44,14 +44,13 @@ const layer = (files, forbidden, extra = []) => ({
   },
 });
 
-/** The catalog and the gallery read every page's meta.ts: only the pages (src/pages/run.ts) may import them. */
+/** The catalog (and its registry) and the gallery know every page: only the pages (src/pages/run.ts) may import them. */
 const aboveTheFramework = {
-  group: ['**/catalog', '**/catalog.ts', '**/gallery', '**/gallery.ts'],
+  group: ['**/catalog', '**/catalog.ts', '**/registry', '**/registry.ts', '**/gallery', '**/gallery.ts'],
   message: 'The catalog and the gallery are above the framework: pass what it needs in (src/pages/run.ts does).',
 };
 
 /** A page's numbers go through its context's format, by role: no digit count of its own. */
-// eslint-disable-next-line @typescript-eslint/no-unused-vars -- the commented rule at the end uses it, once enabled
 const digitsByRole = [
   {
     group: ['**/i18n', '**/i18n/index', '**/i18n/index.ts'],
@@ -135,8 +134,7 @@ export default tseslint.config(
   layer(['src/render/**/*.ts'], ['ui', 'pages'], [aboveTheFramework]),
   layer(['src/ui/**/*.ts', 'src/i18n/**/*.ts'], ['pages'], [aboveTheFramework]),
   layer(['src/dom.ts'], ['ui', 'render', 'interop', 'pages', 'i18n'], [aboveTheFramework]),
-  // TODO(issue 22): enable once every page is cards (the pages' long views still fail it):
-  // { files: ['src/**/*.ts'], rules: { 'max-lines-per-function': ['error', { max: 80, IIFEs: true }] } },
-  // TODO(issue 22): enable once every page formats through its context (the pages still pass digit counts):
-  // { files: ['src/pages/**/*.ts'], rules: { 'no-restricted-imports': ['error', { patterns: digitsByRole }] } },
+  // Small functions: a page is cards, a card a few parts (nested functions count inside their parent).
+  { files: ['src/**/*.ts'], rules: { 'max-lines-per-function': ['error', { max: 80, IIFEs: true }] } },
+  { files: ['src/pages/**/*.ts'], rules: { 'no-restricted-imports': ['error', { patterns: digitsByRole }] } },
 );

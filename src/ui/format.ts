@@ -41,6 +41,11 @@ export interface Formats {
   /** An angle given in degrees, in TeX in the reader's unit: `61.0^\\circ` or `1.065\\,\\mathrm{rad}`. */
   texAngle(deg: number, role?: DecimalsRole): string;
   texMatrix(rows: readonly (readonly number[])[], role: DecimalsRole): string;
+  /**
+   * The same formats with one role's decimals chosen by the state: where the numbers decide how many
+   * digits keep a sentence true (the fewest at which t and R t read apart, d against 1/√2).
+   */
+  withDecimals(role: DecimalsRole, count: number): Formats;
   texColumn(values: readonly number[], role: DecimalsRole): string;
 }
 
@@ -71,6 +76,7 @@ export function formats(
         ? `${texNumber(deg, lang, decimals[role])}^\\circ`
         : `${texNumber(deg * DEG, lang, decimals[role] + 2)}\\,\\mathrm{rad}`,
     texMatrix: (rows, role) => texMatrix(rows, lang, decimals[role]),
+    withDecimals: (role, count) => formats(lang, angleUnit, { ...decimals, [role]: count }, significant),
     texColumn: (values, role) => texColumn(values, lang, decimals[role]),
   };
 }

@@ -60,6 +60,7 @@ export interface PageContext<S> {
   readonly setState: (next: S) => void;
 }
 
+/** What runPage calls after every change: every card's update, in layout order. */
 export interface PageView<S, D> {
   update(state: S, derived: D, previous: S | undefined): void;
 }
@@ -74,9 +75,7 @@ export interface PageDefinition<S, D> {
   readonly serialize: (state: S) => URLSearchParams;
   readonly derive: (state: S) => D;
   /** The page's cards, built once; runPage lays them out in the demo and updates each after every change. */
-  readonly cards?: (ctx: PageContext<S>) => PageCards<S, D>;
-  /** @deprecated while pages move to `cards`: builds the demo by hand. */
-  readonly mount?: (ctx: PageContext<S>) => PageView<S, D>;
+  readonly cards: (ctx: PageContext<S>) => PageCards<S, D>;
   /**
    * How the state follows a `set-state` message that names only some parameters, as the page's own
    * controls would (e.g. `conv` alone keeps the orientation, as the select does). `next` is the
@@ -483,7 +482,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = 
   };
   const format = formats(lang, angleUnit);
   const ctx: PageContext<S> = { t, lang, embed, angleUnit, format, demo, getState: () => state, setState };
-  const view = page.cards ? layOut(demo, page.cards(ctx)) : page.mount!(ctx);
+  const view = layOut(demo, page.cards(ctx));
   view.update(state, page.derive(state), undefined);
   writeUrl();
   // Back and Forward: the entry's URL read again, shown without a new entry (its notices were said when it was made)

@@ -1,4 +1,4 @@
-import { runPage } from '../../ui/page';
+import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, parse, serialize, type Derived, type State } from './state';
@@ -9,7 +9,7 @@ import { detOverTCard } from './cards/det-over-t';
 import { polarCard } from './cards/polar';
 import { orderCard } from './cards/order';
 
-runPage<State, Derived>({
+startPage<State, Derived>({
   meta,
   messages,
   parse,

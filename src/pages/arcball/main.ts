@@ -1,4 +1,4 @@
-import { runPage } from '../../ui/page';
+import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, follow, parse, serialize, type Derived, type State } from './state';
@@ -10,7 +10,7 @@ import { driftCard } from './cards/drift';
 import { invarianceCard } from './cards/invariance';
 import { beyondCard } from './cards/beyond';
 
-runPage<State, Derived>({
+startPage<State, Derived>({
   meta,
   messages,
   parse,

@@ -1,4 +1,4 @@
-import { runPage } from '../../ui/page';
+import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, follow, parse, serialize, type Derived, type State } from './state';
@@ -9,7 +9,7 @@ import { matrixCard } from './cards/matrix';
 import { equivalencesCard } from './cards/equivalences';
 import { betweenCard } from './cards/between';
 
-runPage<State, Derived>({
+startPage<State, Derived>({
   meta,
   messages,
   parse,

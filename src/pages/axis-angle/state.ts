@@ -185,7 +185,7 @@ export const SPECIAL_TOLERANCE_DEG = 1e-9;
  * A given vector is said to be normalized unless its length reads 1 at the significant digits the page
  * shows it with (7): 1 + 4.9 × 10⁻⁷ reads 1.000000 and is unit, 1 − 6 × 10⁻⁸ reads 0.9999999 and is not.
  */
-export const LENGTH_DIGITS = SIGNIFICANT.normalized;
+export const LENGTH_DIGITS = SIGNIFICANT.nearOne;
 const readsOne = (length: number) => Number(length.toPrecision(LENGTH_DIGITS)) === 1;
 /**
  * u1 and u2 are parallel (or opposite) when the angle between them as given is within this of 0 (or π),

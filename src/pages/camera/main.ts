@@ -1,4 +1,4 @@
-import { runPage } from '../../ui/page';
+import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, follow, parse, serialize, type Derived, type State } from './state';
@@ -9,7 +9,7 @@ import { matricesCard } from './cards/matrices';
 import { identitiesCard } from './cards/identities';
 import { pointCard } from './cards/point';
 
-runPage<State, Derived>({
+startPage<State, Derived>({
   meta,
   messages,
   parse,

@@ -1,4 +1,4 @@
-import { runPage } from '../../ui/page';
+import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, follow, parse, serialize, type Derived, type State } from './state';
@@ -8,7 +8,7 @@ import { tryLostCard } from './cards/try-lost';
 import { lectureCard } from './cards/lecture';
 import { pathsCard } from './cards/paths';
 
-runPage<State, Derived>({
+startPage<State, Derived>({
   meta,
   messages,
   parse,

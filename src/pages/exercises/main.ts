@@ -1,10 +1,10 @@
-import { runPage } from '../../ui/page';
+import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, parse, serialize, type Derived, type State } from './state';
 import { rootCard } from './root';
 
-runPage<State, Derived>({
+startPage<State, Derived>({
   meta,
   messages,
   parse,

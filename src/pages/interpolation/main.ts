@@ -1,4 +1,4 @@
-import { runPage } from '../../ui/page';
+import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, follow, parse, serialize, type Derived, type State } from './state';
@@ -9,7 +9,7 @@ import { shortestCard } from './cards/shortest';
 import { slerpCard } from './cards/slerp';
 import { numbersCard } from './cards/numbers';
 
-runPage<State, Derived>({
+startPage<State, Derived>({
   meta,
   messages,
   parse,

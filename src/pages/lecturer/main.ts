@@ -1,4 +1,4 @@
-import { runPage } from '../../ui/page';
+import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, parse, serialize, type Derived, type State } from './state';
@@ -6,7 +6,7 @@ import { postMessageApi, slideMap } from './view';
 import { embedBuilder } from './controls';
 import { contentsCard } from './contents';
 
-runPage<State, Derived>({
+startPage<State, Derived>({
   meta,
   messages,
   parse,

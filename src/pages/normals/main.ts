@@ -1,4 +1,4 @@
-import { runPage } from '../../ui/page';
+import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, follow, parse, serialize, type Derived, type State } from './state';
@@ -10,7 +10,7 @@ import { specialCasesCard } from './cards/special-cases';
 import { mirrorSingularCard } from './cards/mirror-singular';
 import { codeCard } from './cards/code';
 
-runPage<State, Derived>({
+startPage<State, Derived>({
   meta,
   messages,
   parse,

@@ -3,8 +3,7 @@
  * angle that does not exist (a vanished vector), an angle said to be below 90° with the decimals derive
  * chose to keep it so, and the page's own TeX tuple.
  */
-import { DECIMALS } from '../../i18n';
-import { formats, type Formats, type Small } from '../../ui/format';
+import type { Formats, Small } from '../../ui/format';
 import { mat3, type Mat3 } from '../../math';
 import { ANGLE_DIGITS, type Derived } from './state';
 
@@ -29,9 +28,7 @@ export interface Readings {
 
 export function readings(format: Formats): Readings {
   const angle = (deg: number, decimals: number = ANGLE_DIGITS) =>
-    Number.isNaN(deg)
-      ? '—'
-      : formats(format.lang, format.angleUnit, { ...DECIMALS, angleFine: decimals }).angle(deg, 'angleFine');
+    Number.isNaN(deg) ? '—' : format.withDecimals('angleFine', decimals).angle(deg, 'angleFine');
   const below90 = (deg: number, decimals: number | null) =>
     decimals === null ? `< ${angle(90)}` : angle(deg, decimals);
   return {

@@ -1,4 +1,4 @@
-import { runPage } from '../../ui/page';
+import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, follow, parse, serialize, type Derived, type State } from './state';
@@ -13,7 +13,7 @@ import { unitCard } from './cards/unit';
 import { matrixCard } from './cards/matrix';
 import { pictureCard } from './cards/picture';
 
-runPage<State, Derived>({
+startPage<State, Derived>({
   meta,
   messages,
   parse,

@@ -34,7 +34,7 @@ export const COMPONENT_LIMIT = 1e6;
  * reads 1.000000, 1 − 6 × 10⁻⁸ reads 0.9999999. A unit quaternion typed with 7 digits, (0, 0, 0.7071068, 0.7071068), is
  * unit.
  */
-export const NORM_DIGITS = SIGNIFICANT.norm;
+export const NORM_DIGITS = SIGNIFICANT.nearOne;
 const readsOne = (norm: number) => Number(norm.toPrecision(NORM_DIGITS)) === 1;
 
 /** The values as their URL gives them back (−0 is 0): a state and its link are one state. */

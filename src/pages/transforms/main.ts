@@ -1,4 +1,4 @@
-import { runPage } from '../../ui/page';
+import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
 import { derive, follow, parse, serialize, type Derived, type State } from './state';
@@ -8,7 +8,7 @@ import { formulasCard } from './cards/formulas';
 import { storageCard } from './cards/storage';
 import { exercisesCard } from './cards/exercises';
 
-runPage<State, Derived>({
+startPage<State, Derived>({
   meta,
   messages,
   parse,

@@ -5,14 +5,15 @@ import type { Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { DEG } from '../../../math';
 import type { Derived, Projection, State } from '../state';
-import { keepingSide } from './keeping-side';
 
 /** The lines of one cursor: its distance d against 1/√2, its projection q and ‖q‖, q's direction q̂. */
 function cursorLines(ctx: PageContext<State>, i: 1 | 2, pr: Projection, texTuple: (v: readonly number[]) => string) {
   const sphere = pr.branch === 'sphere';
   const length =
-    pr.lengthVsOne === 'one' ? '= 1' : `= ${keepingSide(ctx, pr.lengthDigits).tex(pr.length, 'entryFull')} > 1`;
-  const d = keepingSide(ctx, pr.dDigits).tex(pr.d, 'entryFull');
+    pr.lengthVsOne === 'one'
+      ? '= 1'
+      : `= ${ctx.format.withDecimals('entryFull', pr.lengthDigits).tex(pr.length, 'entryFull')} > 1`;
+  const d = ctx.format.withDecimals('entryFull', pr.dDigits).tex(pr.d, 'entryFull');
   const surface = sphere ? `\\bigl(p_${i},\\ \\sqrt{1-d_${i}^2}\\bigr)` : `\\bigl(p_${i},\\ \\tfrac{1}{2d_${i}}\\bigr)`;
   return (
     `d_${i} &= \\lVert p_${i}\\rVert = ${d} ${sphere ? '<' : '\\ge'} \\tfrac{1}{\\sqrt2}\\\\` +

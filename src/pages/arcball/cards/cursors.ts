@@ -4,7 +4,6 @@ import { numbersField } from '../../../ui/widgets';
 import type { Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { DEG, type Vec2 } from '../../../math';
-import { keepingSide } from './keeping-side';
 import { withCursor, type Derived, type Projection, type State } from '../state';
 
 /** A typed cursor: taken, or refused outside ±P_LIMIT at the field. */
@@ -29,13 +28,15 @@ function projectedText(ctx: PageContext<State>, name: string, pr: Projection): s
   const { t, format } = ctx;
   return t('arcball.projected', {
     name,
-    d: keepingSide(ctx, pr.dDigits).number(pr.d, 'entryFull'),
+    d: ctx.format.withDecimals('entryFull', pr.dDigits).number(pr.d, 'entryFull'),
     branch: t(pr.branch === 'sphere' ? 'arcball.onSphere' : 'arcball.onHyperbola'),
     q: format.tuple(pr.q, 'entryFull'),
     length:
       pr.lengthVsOne === 'one'
         ? t('arcball.lengthOne')
-        : t('arcball.lengthLonger', { length: keepingSide(ctx, pr.lengthDigits).number(pr.length, 'entryFull') }),
+        : t('arcball.lengthLonger', {
+            length: ctx.format.withDecimals('entryFull', pr.lengthDigits).number(pr.length, 'entryFull'),
+          }),
     unit: format.tuple(pr.unit, 'entryFull'),
   });
 }

@@ -88,7 +88,7 @@ function betweenInputs(ctx: PageContext<State>): { els: HTMLElement[]; update(st
       d.normalized
         ? t('axisAngle.uNormalized', {
             typed: format.tuple(typed, 'entryFull'),
-            length: format.magnitude(d.length, 'normalized'),
+            length: format.magnitude(d.length, 'nearOne'),
             unit: format.tuple(d.unit, 'entryFull'),
           })
         : '',

@@ -48,7 +48,7 @@ export function rotationCard(ctx: PageContext<State>): Card<State, Derived> {
         d.n.normalized
           ? t('axisAngle.axisNormalized', {
               typed: tuple(state.axis),
-              length: format.magnitude(d.n.length, 'normalized'),
+              length: format.magnitude(d.n.length, 'nearOne'),
               n: tuple(d.n.unit),
             })
           : '',

@@ -72,13 +72,13 @@ function quaternionInput(ctx: PageContext<State>, which: Which) {
           ? ''
           : t('quaternions.nonUnit', {
               sub,
-              norm: format.magnitude(norm, 'norm'),
+              norm: format.magnitude(norm, 'nearOne'),
               normalized: format.tuple(u, 'entryFull', 'scientific'),
             }),
       );
       setText(
         nonUnitMore,
-        unit ? '' : t('quaternions.nonUnitMore', { sub, squared: format.magnitude(norm ** 2, 'norm') }),
+        unit ? '' : t('quaternions.nonUnitMore', { sub, squared: format.magnitude(norm ** 2, 'nearOne') }),
       );
       nonUnitMore.hidden = unit;
     },

@@ -28,7 +28,7 @@ export function quaternionFormats(format: Formats) {
     tuple: (values: readonly number[]) => format.tuple(values, 'entryFull'),
     quatText: (q: readonly number[]) => format.tuple(q, 'entryFull', 'scientific'),
     magnitude: (x: number) => format.magnitude(x, 'magnitude'),
-    norm: (x: number) => format.magnitude(x, 'norm'),
+    norm: (x: number) => format.magnitude(x, 'nearOne'),
     angle: (deg: number) => format.angle(deg, 'angleFine'),
     tex: (x: number) => format.tex(x, 'entryFull'),
     texTuple: (values: readonly number[]) =>

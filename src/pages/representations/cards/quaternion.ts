@@ -45,7 +45,7 @@ export function quaternionCard(ctx: PageContext<State>): Card<State, Derived> {
         quatNote,
         d.nonUnit
           ? t('rep.nonUnit', {
-              norm: format.magnitude(d.nonUnit.norm, 'normalized'),
+              norm: format.magnitude(d.nonUnit.norm, 'nearOne'),
               normalized: format.tuple(d.nonUnit.normalized, 'quaternion'),
             })
           : '',

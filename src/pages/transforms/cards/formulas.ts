@@ -10,7 +10,7 @@ import type { Formats } from '../../../ui/format';
 import type { PageContext } from '../../../ui/page';
 import { mat3, vec3 } from '../../../math';
 import { MAX_VECTOR_DIGITS, type Derived, type State } from '../state';
-import { angleText, modeHeading, texBlock, whyCommute, withDecimals } from './texts';
+import { angleText, modeHeading, texBlock, whyCommute } from './texts';
 
 /** What the card shows in one mode, piece by piece. */
 interface ModeTexts {
@@ -28,7 +28,7 @@ interface ModeTexts {
 
 function orderTexts(t: Translate, f: Formats, state: State, d: Derived): ModeTexts {
   const o = d.order;
-  const wide = withDecimals(f, 'entry', o.digits);
+  const wide = f.withDecimals('entry', o.digits);
   const diff = vec3.sub(state.trans, o.Rt);
   const R = f.texMatrix(mat3.toRows(d.R), 'entry');
   return {
@@ -62,7 +62,7 @@ function pivotTexts(
   d: Derived,
 ): Pick<ModeTexts, 'intro' | 'formulaA' | 'noteB' | 'formulaC'> {
   const parts = d.pivot;
-  const wide = withDecimals(f, 'entry', parts.digits);
+  const wide = f.withDecimals('entry', parts.digits);
   const moved = f.magnitude(parts.moved, 'tinyLength');
   return {
     intro: t('transforms.pivotIntro'),
@@ -110,7 +110,7 @@ function fixedPointTexts(t: Translate, f: Formats, state: State, d: Derived): Mo
   const pivot = state.mode === 'pivot';
   const parts = pivot ? d.pivot : d.barycenter;
   const p = pivot ? 'p_0' : '\\bar p';
-  const wide = withDecimals(f, 'entry', parts.digits);
+  const wide = f.withDecimals('entry', parts.digits);
   const column = (v: readonly number[]) => wide.texColumn(v, 'entry');
   return {
     ...(pivot ? pivotTexts(t, f, d) : barycenterTexts(t, f, state, d)),

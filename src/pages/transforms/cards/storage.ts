@@ -21,7 +21,6 @@ import {
   type Derived,
   type State,
 } from '../state';
-import { withDecimals } from './texts';
 
 /** The product a chain of calls builds, factor by factor (consecutive translations as one T(v)). */
 function texChain(f: Formats, calls: readonly Call[], scale: number): string[] {
@@ -37,7 +36,7 @@ function texChain(f: Formats, calls: readonly Call[], scale: number): string[] {
       v['XYZ'.indexOf(c.axis)] = c.amount;
     } else {
       flush();
-      const typed = withDecimals(f, 'angle', decimalsFor(c.deg, f.decimals('angleTyped')));
+      const typed = f.withDecimals('angle', decimalsFor(c.deg, f.decimals('angleTyped')));
       out.push(`R_${c.axis.toLowerCase()}(${typed.tex(c.deg, 'angle')}^\\circ)`);
     }
   }

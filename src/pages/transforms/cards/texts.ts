@@ -2,8 +2,8 @@
  * What several cards write: the mode's heading, why TR = RT, R's angle, M in TeX as its blocks; and the
  * page's formats with the decimals derive chose (so that two vectors, or a tiny turn, read apart).
  */
-import { DECIMALS, type DecimalsRole, type MessageKey, type Translate } from '../../../i18n';
-import { formats, type Formats } from '../../../ui/format';
+import type { DecimalsRole, MessageKey, Translate } from '../../../i18n';
+import type { Formats } from '../../../ui/format';
 import { mat4, type Mat4 } from '../../../math';
 import { MAX_VECTOR_DIGITS, type Derived, type Mode, type State } from '../state';
 
@@ -14,14 +14,9 @@ const MODE_HEADING: Record<Mode, MessageKey> = {
   inverse: 'transforms.inverseHeading',
 };
 
-/** The page's formats with one role printed to `digits` decimals: a count derive chose (never under the role's). */
-export function withDecimals(f: Formats, role: DecimalsRole, digits: number): Formats {
-  return formats(f.lang, f.angleUnit, { ...DECIMALS, [role]: digits });
-}
-
 /** R's angle, with as many decimals as a turn R ≠ I needs not to read 0. */
 export function angleText(f: Formats, d: Derived): string {
-  return withDecimals(f, 'angle', d.angleDigits).angle(d.angleDeg, 'angle');
+  return f.withDecimals('angle', d.angleDigits).angle(d.angleDeg, 'angle');
 }
 
 export function modeHeading(t: Translate, state: State, d: Derived): string {
