@@ -143,8 +143,8 @@ export const en = {
   'readout.copied': 'Copied.',
   'readout.copyWhat': 'Copy {what}',
   'readout.copyFailed': 'Not copied: select the code and copy it.',
-  'rep.title': 'Same rotation, every notation',
-  'rep.goal':
+  'representations.title': 'Same rotation, every notation',
+  'representations.goal':
     'Type or drag any representation — matrix, Euler angles (24 conventions), axis-angle, rotation vector, quaternion — and watch all the others follow.',
   'shared.eulerAngles': 'Euler angles',
   'shared.convention': 'Convention',
@@ -157,8 +157,8 @@ export const en = {
   'quaternions.title': 'Quaternions: the algebra, and how they rotate',
   'quaternions.goal':
     'Multiply 1, i, j, k and two quaternions, turn a vector with q v q*, and see why q and −q are one rotation, what a non-unit q does, and how q comes back from its matrix.',
-  'axisAngle.title': 'Axis-angle & Rodrigues',
-  'axisAngle.goal':
+  'axis-angle.title': 'Axis-angle & Rodrigues',
+  'axis-angle.goal':
     'Turn a vector v by θ about an axis n and watch Rodrigues’ formula at work: v∥, v⊥, n×v, its three terms and its matrix; then the rotation that takes one vector onto another, and its free twist.',
   'interpolation.title': 'LERP vs SLERP',
   'interpolation.goal':

@@ -146,8 +146,8 @@ export const fr: Messages = {
   'readout.copied': 'Copié.',
   'readout.copyWhat': 'Copier {what}',
   'readout.copyFailed': 'Non copié : sélectionnez le code et copiez-le.',
-  'rep.title': 'Une rotation, toutes les notations',
-  'rep.goal':
+  'representations.title': 'Une rotation, toutes les notations',
+  'representations.goal':
     'Saisissez ou faites varier n’importe quelle représentation — matrice, angles d’Euler (24 conventions), axe-angle, vecteur rotation, quaternion — et toutes les autres suivent.',
   'shared.eulerAngles': 'Angles d’Euler',
   'shared.convention': 'Convention',
@@ -160,8 +160,8 @@ export const fr: Messages = {
   'quaternions.title': 'Quaternions : l’algèbre et les rotations',
   'quaternions.goal':
     'Multipliez 1, i, j, k et deux quaternions, faites tourner un vecteur par q v q*, et voyez pourquoi q et −q sont une seule rotation, ce que fait un q non unitaire, et comment retrouver q à partir de sa matrice.',
-  'axisAngle.title': 'Axe-angle et Rodrigues',
-  'axisAngle.goal':
+  'axis-angle.title': 'Axe-angle et Rodrigues',
+  'axis-angle.goal':
     'Faites tourner un vecteur v d’un angle θ autour d’un axe n et regardez la formule de Rodrigues à l’œuvre : v∥, v⊥, n×v, ses trois termes et sa matrice ; puis la rotation qui amène un vecteur sur un autre, et son twist libre.',
   'interpolation.title': 'LERP ou SLERP',
   'interpolation.goal':

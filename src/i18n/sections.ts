@@ -4,12 +4,12 @@
  * key (its meta.ts): tests/unit/registry.test.ts checks them against the page registry (i18n imports no page).
  */
 const SECTIONS = {
-  'rep.section': [
+  'representations.section': [
     'Rotations 3D : 3 degrés de liberté, représentation non unique',
     '3D rotations: 3 degrees of freedom, no unique representation',
   ],
   'euler.section': ['Focus angles d’Euler ; limitations des angles d’Euler', 'Euler angles and their limitations'],
-  'axisAngle.section': ['Focus axe-angle, Rodrigues', 'Axis-angle, Rodrigues’ formula'],
+  'axis-angle.section': ['Focus axe-angle, Rodrigues', 'Axis-angle, Rodrigues’ formula'],
   'quaternions.section': ['Focus sur quaternions', 'Quaternions'],
   'interpolation.section': ['Interpolation de quaternions', 'Interpolating quaternions'],
   'affine.section': ['Transformations affines : décomposition polaire', 'Affine transformations: polar decomposition'],

@@ -77,11 +77,11 @@ export interface PageDefinition<S, D> {
   /** The page's cards, built once; runPage lays them out in the demo and updates each after every change. */
   readonly cards: (ctx: PageContext<S>) => PageCards<S, D>;
   /**
-   * How the state follows a `set-state` message that names only some parameters, as the page's own
+   * How a `set-state` message that names only some parameters changes the state, as the page's own
    * controls would (e.g. `conv` alone keeps the orientation, as the select does). `next` is the
    * current state with the named parameters parsed in. Default: `next`.
    */
-  readonly follow?: (current: S, next: S, named: ReadonlySet<string>) => S;
+  readonly applyNamed?: (current: S, next: S, named: ReadonlySet<string>) => S;
   /** false: the page shows no angle in the reader's unit (the exercises are in degrees): no °/rad switch. */
   readonly angleUnits?: boolean;
   /**
@@ -137,7 +137,7 @@ export function parseReportingUnknown<S>(
  * (another mode's), which the host never sent.
  */
 export function stateFromMessage<S>(
-  page: Pick<PageDefinition<S, unknown>, 'parse' | 'serialize' | 'follow'>,
+  page: Pick<PageDefinition<S, unknown>, 'parse' | 'serialize' | 'applyNamed'>,
   current: S,
   own: readonly (readonly [string, string])[],
 ): { state: S | null; ignored: readonly Ignored[] } {
@@ -157,7 +157,7 @@ export function stateFromMessage<S>(
   }
   const accepted = new Set([...sent].filter((name) => !ignored.some((i) => i.name === name)));
   return {
-    state: accepted.size === 0 ? null : page.follow ? page.follow(current, next.state, accepted) : next.state,
+    state: accepted.size === 0 ? null : page.applyNamed ? page.applyNamed(current, next.state, accepted) : next.state,
     ignored,
   };
 }
@@ -355,7 +355,7 @@ function urlWriter(o: UrlWriterOptions): (entry?: 'push' | 'replace' | 'none') =
  * what does not parse keeps its current value (bad input never resets the state) and is answered.
  */
 function answerHosts<S>(
-  page: Pick<PageDefinition<S, unknown>, 'meta' | 'parse' | 'serialize' | 'follow'>,
+  page: Pick<PageDefinition<S, unknown>, 'meta' | 'parse' | 'serialize' | 'applyNamed'>,
   english: Translate,
   ctx: PageContext<S>,
 ): void {

@@ -57,10 +57,10 @@ describe('axis-angle claims: the table', () => {
     for (const c of CLAIMS) expect(c.tolerance.length).toBeGreaterThan(5);
     expect(keys).toEqual(
       expect.arrayContaining([
-        'axisAngle.twistWhy',
-        'axisAngle.twistWhyOpposite',
-        'axisAngle.twistWhyEqual',
-        'axisAngle.caseOpposite',
+        'axis-angle.twistWhy',
+        'axis-angle.twistWhyOpposite',
+        'axis-angle.twistWhyEqual',
+        'axis-angle.caseOpposite',
       ]),
     );
   });

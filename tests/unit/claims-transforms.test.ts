@@ -9,7 +9,7 @@ import * as THREE from 'three';
 import * as glMatrix from './gl64';
 import { euler, type EulerConvention, type Vec3 } from '../../src/math';
 import { stateFromMessage } from '../../src/ui/page';
-import { CLAIMS, DEFAULT_STATE, derive, follow, parse, serialize, type State } from '../../src/pages/transforms/state';
+import { CLAIMS, DEFAULT_STATE, derive, applyNamed, parse, serialize, type State } from '../../src/pages/transforms/state';
 import { messages } from '../../src/pages/transforms/messages';
 import './helpers'; // fast-check's fixed seed
 
@@ -194,7 +194,7 @@ describe('transforms CLAIMS: TR against RT at its boundaries', () => {
 });
 
 describe('transforms: a set-state names what it sends, and only that is answered (item 20)', () => {
-  const page = { parse, serialize, follow };
+  const page = { parse, serialize, applyNamed };
   const send = (current: State, message: Record<string, string>) =>
     stateFromMessage(page, current, Object.entries(message));
 

@@ -6,7 +6,7 @@ import {
   GESTURES,
   GESTURE_STEPS,
   derive,
-  follow,
+  applyNamed,
   gesturePath,
   parse,
   serialize,
@@ -97,9 +97,9 @@ describe('arcball page: URL state', () => {
   it('a set-state naming only q keeps the rest; naming p1 keeps q', () => {
     const current: State = { ...DEFAULT_STATE, p1: [0.123456789012, 0], gesture: 'square', t: 0.5 };
     const next = parse(params('q=0,1,0,0')).state;
-    const followed = follow(current, next, new Set(['q']));
+    const followed = applyNamed(current, next, new Set(['q']));
     expect(followed).toEqual({ ...current, q: [0, 1, 0, 0], axis: [0, 1, 0] });
-    expect(follow(current, { ...current, p1: [0.5, 0.5] }, new Set(['p1']))).toEqual({ ...current, p1: [0.5, 0.5] });
+    expect(applyNamed(current, { ...current, p1: [0.5, 0.5] }, new Set(['p1']))).toEqual({ ...current, p1: [0.5, 0.5] });
   });
 });
 

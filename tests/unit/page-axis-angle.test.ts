@@ -7,7 +7,7 @@ import {
   NEARLY,
   derive,
   digitsLost,
-  follow,
+  applyNamed,
   hasDirection,
   parse,
   serialize,
@@ -50,7 +50,7 @@ describe('axis-angle page: URL state', () => {
     );
     expect(bad.state).toEqual(DEFAULT_STATE);
     expect(bad.ignored.map((i) => i.name)).toEqual(['axis', 'angle', 'v', 'u1', 'u2', 'twist', 'view']);
-    expect(bad.ignored.filter((i) => i.reason.key === 'axisAngle.reasonZero').map((i) => i.name)).toEqual([
+    expect(bad.ignored.filter((i) => i.reason.key === 'axis-angle.reasonZero').map((i) => i.name)).toEqual([
       'axis',
       'u1',
     ]);
@@ -66,8 +66,8 @@ describe('axis-angle page: URL state', () => {
     const current: State = { ...DEFAULT_STATE, u1: vec3.normalize([1, 2, 3]), axis: [Math.PI, 1, 0], view: 'terms' };
     const next = { ...parse(serialize(current)).state, angleDeg: 12 };
     expect(next.u1).toEqual(current.u1); // the URL keeps every digit (issue 21, item 16)
-    expect(follow(current, next, new Set(['angle']))).toEqual({ ...current, angleDeg: 12 });
-    expect(follow(current, { ...next, view: 'between' }, new Set(['view', 'twist']))).toEqual({
+    expect(applyNamed(current, next, new Set(['angle']))).toEqual({ ...current, angleDeg: 12 });
+    expect(applyNamed(current, { ...next, view: 'between' }, new Set(['view', 'twist']))).toEqual({
       ...current,
       view: 'between',
       twistDeg: next.twistDeg,

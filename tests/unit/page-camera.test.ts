@@ -7,7 +7,7 @@ import {
   MODEL_FRONT,
   anglesOf,
   derive,
-  follow,
+  applyNamed,
   lookAtCamera,
   parse,
   serialize,
@@ -111,18 +111,18 @@ describe('camera page: URL state', () => {
     const current: State = { ...DEFAULT_STATE, phiDeg: 71.123456789012, radius: Math.PI, p: [Math.E, 0, 1] };
     const next = { ...parse(serialize(current)).state, thetaDeg: 12 };
     expect(next.phiDeg).toBe(current.phiDeg); // the URL keeps every digit (issue 21, item 16)
-    expect(follow(current, next, new Set(['theta']))).toEqual({ ...current, thetaDeg: 12 });
+    expect(applyNamed(current, next, new Set(['theta']))).toEqual({ ...current, thetaDeg: 12 });
     const look = lookAtState([0, 0, 4], [0, 0, 0], [0, 1, 0]);
-    const moved = follow(look, { ...parse(serialize(look)).state, thetaDeg: 90 }, new Set(['theta']));
+    const moved = applyNamed(look, { ...parse(serialize(look)).state, thetaDeg: 90 }, new Set(['theta']));
     expect(moved).toMatchObject({ mode: 'spherical', thetaDeg: 90, radius: 4 });
     expect(moved.phiDeg).toBeCloseTo(90, 12);
     expect(maxDiff(derive(moved).camera.eye, [4, 0, 0])).toBeLessThan(1e-12);
     // eye named: look-at, the rest as it was
-    const typed = follow(current, { ...current, eye: [1, 2, 3] }, new Set(['eye']));
+    const typed = applyNamed(current, { ...current, eye: [1, 2, 3] }, new Set(['eye']));
     expect(typed).toMatchObject({ mode: 'lookat', eye: [1, 2, 3], up: [0, 1, 0] });
     expect(typed.target).toEqual(current.target);
     // a refused eye keeps the camera
-    expect(follow(current, { ...current, eye: current.target }, new Set(['eye']))).toEqual(current);
+    expect(applyNamed(current, { ...current, eye: current.target }, new Set(['eye']))).toEqual(current);
   });
 });
 

@@ -9,7 +9,7 @@ import {
   atLock,
   derive,
   evaluateLockForm,
-  follow,
+  applyNamed,
   lockClosedForm,
   parse,
   serialize,
@@ -321,10 +321,10 @@ describe('euler page: derive', () => {
   });
   it('a set-state naming conv alone keeps both orientations, as the select does; named angles are read in the new convention', () => {
     const named = (...names: string[]) => new Set(names);
-    expect(follow(DEFAULT_STATE, { ...DEFAULT_STATE, convention: 'zxz' }, named('conv'))).toEqual(
+    expect(applyNamed(DEFAULT_STATE, { ...DEFAULT_STATE, convention: 'zxz' }, named('conv'))).toEqual(
       withConvention(DEFAULT_STATE, 'zxz'),
     );
-    const told = follow(
+    const told = applyNamed(
       DEFAULT_STATE,
       { ...DEFAULT_STATE, convention: 'zxz', anglesDeg: [1, 2, 3] },
       named('conv', 'euler'),
@@ -332,7 +332,7 @@ describe('euler page: derive', () => {
     expect(told.anglesDeg).toEqual([1, 2, 3]);
     expect(told.toDeg).toEqual(withConvention(DEFAULT_STATE, 'zxz').toDeg);
     const angles: State = { ...DEFAULT_STATE, anglesDeg: [4, 5, 6] };
-    expect(follow(DEFAULT_STATE, angles, named('euler'))).toBe(angles);
+    expect(applyNamed(DEFAULT_STATE, angles, named('euler'))).toBe(angles);
   });
   it('changing the convention keeps both orientations', () => {
     const next = withConvention(DEFAULT_STATE, 'zxz');

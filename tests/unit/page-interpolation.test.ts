@@ -9,7 +9,7 @@ import {
   SAMPLES,
   TIP,
   derive,
-  follow,
+  applyNamed,
   parse,
   quatArc,
   serialize,
@@ -70,10 +70,10 @@ describe('interpolation page: transitions', () => {
   it('follow: t alone keeps everything else; conv alone keeps both orientations and re-derives the angles', () => {
     const current = state({ fromDeg: [10, 20, 30], toDeg: [-40, 50, 60], shortest: false });
     const next = { ...current, t: 0.9 };
-    expect(follow(current, next, new Set(['t']))).toEqual(next);
-    const conv = follow(current, { ...current, convention: 'ZYX' }, new Set(['conv']));
+    expect(applyNamed(current, next, new Set(['t']))).toEqual(next);
+    const conv = applyNamed(current, { ...current, convention: 'ZYX' }, new Set(['conv']));
     expect(conv).toEqual(withConvention(current, 'ZYX'));
-    expect(follow(current, { ...current, convention: 'ZYX', toDeg: [1, 2, 3] }, new Set(['conv', 'to'])).toDeg).toEqual(
+    expect(applyNamed(current, { ...current, convention: 'ZYX', toDeg: [1, 2, 3] }, new Set(['conv', 'to'])).toDeg).toEqual(
       [1, 2, 3],
     );
   });

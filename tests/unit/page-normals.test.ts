@@ -15,7 +15,7 @@ import {
   angleDeg,
   buildK,
   derive,
-  follow,
+  applyNamed,
   glslMat3,
   modelOf,
   parse,
@@ -98,8 +98,8 @@ describe('normals page: URL state', () => {
       [0, 0, 3],
     ]);
     const next = { ...typed, scale: [1, 2, 3] as Vec3 };
-    expect(follow(typed, next, new Set(['scale'])).m).toBeNull();
-    expect(follow(typed, next, new Set(['m', 'scale'])).m).toBe(typed.m);
+    expect(applyNamed(typed, next, new Set(['scale'])).m).toBeNull();
+    expect(applyNamed(typed, next, new Set(['m', 'scale'])).m).toBe(typed.m);
   });
 
   it('K: scales on the diagonal, shears above it, xy in row x and column y (x′ = sx·x + xy·y + xz·z)', () => {

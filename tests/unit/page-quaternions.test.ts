@@ -7,7 +7,7 @@ import {
   UNITS,
   derive,
   digitsLost,
-  follow,
+  applyNamed,
   negate1,
   parse,
   serialize,
@@ -92,9 +92,9 @@ describe('quaternions page: URL state', () => {
     p.set('q2', '0,0,1,0');
     const parsed = parse(p).state;
     expect(parsed.axis1).toEqual(DEFAULT_STATE.axis1); // the URL has no axis for q1 = 1
-    const followed = follow(current, parsed, new Set(['q2']));
+    const followed = applyNamed(current, parsed, new Set(['q2']));
     expect(followed).toEqual({ ...next, q2: [0, 0, 1, 0], axis2: [0, 0, 1] });
-    expect(follow(current, parse(params('q1=1,0,0,0')).state, new Set(['q1']))).toMatchObject({
+    expect(applyNamed(current, parse(params('q1=1,0,0,0')).state, new Set(['q1']))).toMatchObject({
       q1: [1, 0, 0, 0],
       axis1: [1, 0, 0],
       v: current.v,

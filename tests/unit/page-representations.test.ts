@@ -4,7 +4,7 @@ import { axisAngle, euler, mat3, quat, type Vec3 } from '../../src/math';
 import {
   DEFAULT_STATE,
   derive,
-  follow,
+  applyNamed,
   parse,
   quatFromOrder,
   quatInOrder,
@@ -74,16 +74,16 @@ describe('representations: a set-state message (follow)', () => {
       for (const [k, v] of new URLSearchParams(query)) p.set(k, v);
       return parse(p).state;
     };
-    const kept = follow(current, parsed('conv=zyx'), named('conv'));
+    const kept = applyNamed(current, parsed('conv=zyx'), named('conv'));
     expect(kept.convention).toBe('zyx');
     expect(quatDiff(derive(kept).q, derive(current).q)).toBeLessThanOrEqual(1e-12);
     expect(kept.typed).toBe(current.typed); // the same rotation: the typed M stays
-    expect(follow(current, parsed('passive=1'), named('passive'))).toMatchObject({
+    expect(applyNamed(current, parsed('passive=1'), named('passive'))).toMatchObject({
       passive: true,
       anglesDeg: current.anglesDeg,
       typed: current.typed,
     });
-    const moved = follow(current, parse(new URLSearchParams('conv=zyx&euler=1,2,3')).state, named('conv,euler'));
+    const moved = applyNamed(current, parse(new URLSearchParams('conv=zyx&euler=1,2,3')).state, named('conv,euler'));
     expect(moved).toMatchObject({ convention: 'zyx', anglesDeg: [1, 2, 3], typed: null });
   });
 });

@@ -11,7 +11,7 @@ import {
   chainOf,
   chainSnippet,
   derive,
-  follow,
+  applyNamed,
   LECTURE_EXERCISES,
   meshCentres,
   object3dSnippet,
@@ -129,7 +129,7 @@ describe('transforms page: URL state', () => {
   it('set-state: conv alone keeps the orientation; p0 alone opens the pivot; what is not named is kept exactly', () => {
     const current: State = { ...DEFAULT_STATE, anglesDeg: [10, 20, 30], p0: [Math.PI, 0, 1] };
     const next = { ...parse(serialize(current)).state, convention: 'ZYX' as EulerConvention };
-    const followed = follow(current, next, new Set(['conv']));
+    const followed = applyNamed(current, next, new Set(['conv']));
     expect(
       maxDiff(
         mat3.fromEuler(followed.anglesDeg.map((x) => (x * Math.PI) / 180) as unknown as Vec3, 'ZYX'),
@@ -137,12 +137,12 @@ describe('transforms page: URL state', () => {
       ),
     ).toBeLessThan(1e-12);
     expect(followed).toEqual(withConvention(current, 'ZYX'));
-    expect(follow(current, { ...next, p0: [1, 1, 1] }, new Set(['p0']))).toEqual({
+    expect(applyNamed(current, { ...next, p0: [1, 1, 1] }, new Set(['p0']))).toEqual({
       ...current,
       mode: 'pivot',
       p0: [1, 1, 1],
     });
-    expect(follow(current, { ...next, mode: 'order', s: 3 }, new Set(['s', 'mode']))).toEqual({
+    expect(applyNamed(current, { ...next, mode: 'order', s: 3 }, new Set(['s', 'mode']))).toEqual({
       ...current,
       mode: 'order',
       s: 3,

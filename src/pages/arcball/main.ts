@@ -1,7 +1,7 @@
 import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
-import { derive, follow, parse, serialize, type Derived, type State } from './state';
+import { derive, applyNamed, parse, serialize, type Derived, type State } from './state';
 import { stageCard } from './cards/stage';
 import { objectCard } from './cards/object';
 import { cursorsCard } from './cards/cursors';
@@ -16,7 +16,7 @@ startPage<State, Derived>({
   parse,
   serialize,
   derive,
-  follow,
+  applyNamed,
   cards(ctx) {
     const stage = stageCard(ctx);
     return {

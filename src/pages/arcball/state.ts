@@ -131,7 +131,7 @@ const FIELDS: Readonly<Record<string, readonly (keyof State)[]>> = {
 };
 
 /** A set-state message changes what it names and nothing else: `q` alone keeps p1, p2, the gesture, exactly. */
-export function follow(current: State, next: State, named: ReadonlySet<string>): State {
+export function applyNamed(current: State, next: State, named: ReadonlySet<string>): State {
   const changed: Partial<Record<keyof State, unknown>> = {};
   for (const name of named) for (const field of FIELDS[name] ?? []) changed[field] = next[field];
   return { ...current, ...changed } as State;

@@ -1,7 +1,7 @@
 import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
-import { derive, follow, parse, serialize, type Derived, type State } from './state';
+import { derive, applyNamed, parse, serialize, type Derived, type State } from './state';
 import { stageCard } from './cards/stage';
 import { rotationCard } from './cards/rotation';
 import { formulaCard } from './cards/formula';
@@ -15,7 +15,7 @@ startPage<State, Derived>({
   parse,
   serialize,
   derive,
-  follow,
+  applyNamed,
   angleParams: ['angle', 'twist'],
   cards: (ctx) => {
     // built in the order of their fields as before (the fields' generated ids follow it)

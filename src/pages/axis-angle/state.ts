@@ -66,7 +66,7 @@ export function parse(params: URLSearchParams): Parsed<State> {
   const direction = (name: string, fallback: Vec3): Vec3 => {
     const v = kept(read.numbers(name, 3, fallback) as unknown as Vec3);
     if (hasDirection(v)) return v;
-    read.ignored.push({ name, reason: { key: 'axisAngle.reasonZero' } });
+    read.ignored.push({ name, reason: { key: 'axis-angle.reasonZero' } });
     return fallback;
   };
   const axis = direction('axis', DEFAULT_STATE.axis);
@@ -108,7 +108,7 @@ const FIELDS: Readonly<Record<string, keyof State>> = {
  * A set-state message changes the parameters it names and nothing else: naming only `angle` keeps
  * the axis, v, u1, u2 exactly (not as the URL rounds them).
  */
-export function follow(current: State, next: State, named: ReadonlySet<string>): State {
+export function applyNamed(current: State, next: State, named: ReadonlySet<string>): State {
   const changed: Partial<Record<keyof State, unknown>> = {};
   for (const name of named) {
     const field = FIELDS[name];
@@ -536,32 +536,32 @@ const rodrigues = memoLast((axis: Vec3, angleDeg: number, v: Vec3): Omit<Derived
 export const CLAIMS = claims([
   {
     predicate: 'special',
-    messages: ['axisAngle.identity', 'axisAngle.halfTurn', 'axisAngle.canonical', 'axisAngle.canonicalIdentity'],
+    messages: ['axis-angle.identity', 'axis-angle.halfTurn', 'axis-angle.canonical', 'axis-angle.canonicalIdentity'],
     tolerance: `θ within ${SPECIAL_TOLERANCE_DEG}° of a multiple of 360° (identity) or of 180° + k·360° (half turn)`,
   },
   {
     predicate: 'n.normalized, between.u1.normalized, between.u2.normalized',
-    messages: ['axisAngle.axisNormalized', 'axisAngle.uNormalized'],
+    messages: ['axis-angle.axisNormalized', 'axis-angle.uNormalized'],
     tolerance: `the length does not read 1 at the ${LENGTH_DIGITS} significant digits shown (|‖v‖ − 1| ≥ 5 × 10⁻⁷ above 1, 5 × 10⁻⁸ below)`,
   },
   {
     predicate: 'between.case',
     messages: [
-      'axisAngle.caseEqual',
-      'axisAngle.caseOpposite',
-      'axisAngle.caseNearlyParallel',
-      'axisAngle.caseNearlyOpposite',
+      'axis-angle.caseEqual',
+      'axis-angle.caseOpposite',
+      'axis-angle.caseNearlyParallel',
+      'axis-angle.caseNearlyOpposite',
     ],
     tolerance: `angle between u₁ and u₂ as given (atan2) within ${ALIGNED_TOLERANCE_RAD} rad of 0 or π: parallel, opposite; within ${NEAR_RAD} rad: nearly`,
   },
   {
     predicate: 'between.twistEffect',
-    messages: ['axisAngle.twistWhy', 'axisAngle.twistWhyOpposite', 'axisAngle.twistWhyEqual'],
+    messages: ['axis-angle.twistWhy', 'axis-angle.twistWhyOpposite', 'axis-angle.twistWhyEqual'],
     tolerance: 'from between.case: opposite → every ψ a half turn; parallel → a turn of |ψ|; else ψ = 0 the smallest',
   },
   {
     predicate: 'between.acosLost',
-    messages: ['axisAngle.digitsNone', 'axisAngle.digitsLost'],
+    messages: ['axis-angle.digitsNone', 'axis-angle.digitsLost'],
     tolerance: 'arccos within 4 ε (relative) of atan2 on the vectors as given: no digit lost',
   },
 ]);

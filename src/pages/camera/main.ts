@@ -1,7 +1,7 @@
 import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
-import { derive, follow, parse, serialize, type Derived, type State } from './state';
+import { derive, applyNamed, parse, serialize, type Derived, type State } from './state';
 import { stageCard } from './cards/stage';
 import { controlsCard } from './cards/controls';
 import { stuckCard } from './cards/stuck';
@@ -15,7 +15,7 @@ startPage<State, Derived>({
   parse,
   serialize,
   derive,
-  follow,
+  applyNamed,
   angleParams: ['theta', 'phi', 'roll'],
   cards: (ctx) => ({
     stage: stageCard(ctx),

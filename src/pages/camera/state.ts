@@ -462,7 +462,7 @@ const FIELDS: Readonly<Record<string, keyof State>> = {
  * A set-state message changes what it names as the page's controls would: naming only `theta` moves θ
  * (from look-at, the camera as it is, written in θ, φ, radius), and keeps the rest exactly.
  */
-export function follow(current: State, next: State, named: ReadonlySet<string>): State {
+export function applyNamed(current: State, next: State, named: ReadonlySet<string>): State {
   let state = named.has('mode') ? withMode(current, next.mode) : current;
   const lookAtNames = (['eye', 'up'] as const).filter((n) => named.has(n));
   if (lookAtNames.length > 0 || (named.has('target') && state.mode === 'lookat')) {

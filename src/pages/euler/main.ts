@@ -1,7 +1,7 @@
 import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
-import { derive, follow, parse, serialize, type Derived, type State } from './state';
+import { derive, applyNamed, parse, serialize, type Derived, type State } from './state';
 import { gimbalCard } from './cards/gimbal';
 import { anglesCard } from './cards/angles';
 import { tryLostCard } from './cards/try-lost';
@@ -14,7 +14,7 @@ startPage<State, Derived>({
   parse,
   serialize,
   derive,
-  follow,
+  applyNamed,
   angleParams: ['euler', 'to'],
   cards: (ctx) => ({
     stage: gimbalCard(ctx),

@@ -228,7 +228,7 @@ export function withLostAxisTurn(state: State): State {
  * A set-state message naming `conv` but not the angles keeps both orientations, as the select does;
  * angles it names are read in the new convention.
  */
-export function follow(current: State, next: State, named: ReadonlySet<string>): State {
+export function applyNamed(current: State, next: State, named: ReadonlySet<string>): State {
   if (!named.has('conv')) return next;
   const kept = withConvention(current, next.convention);
   return {

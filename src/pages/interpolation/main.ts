@@ -1,7 +1,7 @@
 import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
-import { derive, follow, parse, serialize, type Derived, type State } from './state';
+import { derive, applyNamed, parse, serialize, type Derived, type State } from './state';
 import { methodsCard } from './cards/at-t';
 import { endsCard } from './cards/ends';
 import { plotsCard } from './cards/plots';
@@ -15,7 +15,7 @@ startPage<State, Derived>({
   parse,
   serialize,
   derive,
-  follow,
+  applyNamed,
   angleParams: ['from', 'to'],
   cards: (ctx) => {
     // built before the stage, as always: the ends' fields take their element ids before the t slider's

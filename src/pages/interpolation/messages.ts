@@ -2,168 +2,168 @@
 import type { PageCatalog } from '../../i18n';
 
 const en = {
-  'interp.matrix': 'Matrix lerp',
-  'interp.euler': 'Euler lerp',
-  'interp.matrixLabel': 'Matrix lerp',
-  'interp.eulerLabel': 'Euler lerp',
-  'interp.lerp': 'LERP',
-  'interp.slerp': 'SLERP',
-  'interp.method': 'Method',
-  'interp.angleFromStart': 'Angle from R1',
-  'interp.speed': 'Speed ({unit})',
-  'interp.perTDeg': '° per unit of t',
-  'interp.perTRad': 'rad per unit of t',
-  'interp.atT': 'At t = {t}',
-  'interp.matrixNote': 'Matrix lerp: det M = {det}, max |MᵀM − I| = {error}: not a rotation.',
-  'interp.matrixNoteRotation':
+  'interpolation.matrix': 'Matrix lerp',
+  'interpolation.euler': 'Euler lerp',
+  'interpolation.matrixLabel': 'Matrix lerp',
+  'interpolation.eulerLabel': 'Euler lerp',
+  'interpolation.lerp': 'LERP',
+  'interpolation.slerp': 'SLERP',
+  'interpolation.method': 'Method',
+  'interpolation.angleFromStart': 'Angle from R1',
+  'interpolation.speed': 'Speed ({unit})',
+  'interpolation.perTDeg': '° per unit of t',
+  'interpolation.perTRad': 'rad per unit of t',
+  'interpolation.atT': 'At t = {t}',
+  'interpolation.matrixNote': 'Matrix lerp: det M = {det}, max |MᵀM − I| = {error}: not a rotation.',
+  'interpolation.matrixNoteRotation':
     'Matrix lerp: det M = {det}, max |MᵀM − I| = {error}: a rotation here, as at the ends (and all along when they are equal).',
-  'interp.totalTurn': 'Turn in all',
-  'interp.undefined': 'undefined',
-  'interp.jump':
+  'interpolation.totalTurn': 'Turn in all',
+  'interpolation.undefined': 'undefined',
+  'interpolation.jump':
     '{method} jumps {jump} between t = {from} and t = {to}, across the t where it is undefined: its turn in all includes the jump.',
-  'interp.describe':
+  'interpolation.describe':
     'four copies of the object on their unit spheres at t = {t}: matrix lerp (det {det}), Euler lerp {euler}, LERP {lerp}, SLERP {slerp} from the start',
-  'interp.ends': 'The two orientations',
-  'interp.startIntro':
+  'interpolation.ends': 'The two orientations',
+  'interpolation.startIntro':
     'Start R1 = q1 (the sliders), end R2 = q2 (typed), as Euler angles of one convention. At t = 0 every body shows R1, at t = 1 R2: there, drag a body to turn that end.',
-  'interp.to': 'End R2 (α, β, γ)',
-  'interp.canonicalFrom':
+  'interpolation.to': 'End R2 (α, β, γ)',
+  'interpolation.canonicalFrom':
     'R1 = {typed}: the angles as typed. Within the sliders’ ranges the same orientation is {canonical}; the Euler lerp starts from the typed angles.',
-  'interp.canonicalTo':
+  'interpolation.canonicalTo':
     'R2 = {typed}: the angles as typed. Within the sliders’ ranges the same orientation is {canonical}; the Euler lerp ends at the typed angles.',
-  'interp.presets': 'Examples',
-  'interp.presetLecture': 'The lecture’s comparison',
-  'interp.presetGimbal': 'Near gimbal lock',
-  'interp.presetOpposite': 'Nearly opposite quaternions',
-  'interp.presetIdentical': 'Identical ends',
-  'interp.play': 'Play all four',
-  'interp.plots': 'Over t, from 0 to 1',
-  'interp.plotsIntro':
+  'interpolation.presets': 'Examples',
+  'interpolation.presetLecture': 'The lecture’s comparison',
+  'interpolation.presetGimbal': 'Near gimbal lock',
+  'interpolation.presetOpposite': 'Nearly opposite quaternions',
+  'interpolation.presetIdentical': 'Identical ends',
+  'interpolation.play': 'Play all four',
+  'interpolation.plots': 'Over t, from 0 to 1',
+  'interpolation.plotsIntro':
     'The vertical line is the current t; hover a plot to read any t. The angle from R1 is that of the rotation R1ᵀR(t), from 0° to 180°: a path longer than a half turn comes back down.',
-  'interp.lectureSlip':
+  'interpolation.lectureSlip':
     'The lecture’s slide writes t R1 + (1 − t) R2, which starts at R2: the same segment run backwards. Either way, the object shrinks and shears in between.',
-  'interp.speedPlot': 'Angular speed: how fast the object turns',
-  'interp.anglePlot': 'Angle from the start R1',
-  'interp.matrixPlot': 'Matrix lerp: how far from a rotation',
-  'interp.matrixPlotY': 'det, max |MᵀM − I|',
-  'interp.orthogonality': 'max |MᵀM − I|',
-  'interp.detSeries': 'det M(t)',
-  'interp.shortestHeading': 'Shortest path: q2 or −q2',
-  'interp.shortest': 'Shortest path (if q1 · q2 < 0, use −q2)',
-  'interp.dot': 'q1 · q2 = {dot}, with q1 = {q1}, q2 = {q2}',
-  'interp.bothWays':
+  'interpolation.speedPlot': 'Angular speed: how fast the object turns',
+  'interpolation.anglePlot': 'Angle from the start R1',
+  'interpolation.matrixPlot': 'Matrix lerp: how far from a rotation',
+  'interpolation.matrixPlotY': 'det, max |MᵀM − I|',
+  'interpolation.orthogonality': 'max |MᵀM − I|',
+  'interpolation.detSeries': 'det M(t)',
+  'interpolation.shortestHeading': 'Shortest path: q2 or −q2',
+  'interpolation.shortest': 'Shortest path (if q1 · q2 < 0, use −q2)',
+  'interpolation.dot': 'q1 · q2 = {dot}, with q1 = {q1}, q2 = {q2}',
+  'interpolation.bothWays':
     'q1 · q2 < 0: the two ways round from R1 to R2 are q1 → q2, a turn of {long} (360° − θ), and q1 → −q2, a turn of θ = {theta}.',
-  'interp.oneWay': 'q1 · q2 ≥ 0: q1 → q2 is already the short way, θ = {theta}; the check changes nothing.',
-  'interp.takesShort':
+  'interpolation.oneWay': 'q1 · q2 ≥ 0: q1 → q2 is already the short way, θ = {theta}; the check changes nothing.',
+  'interpolation.takesShort':
     'Checked: LERP and SLERP use −q2 and turn θ = {theta}. The dashed grey line in the SLERP view is the long way, {long}.',
-  'interp.takesLong':
+  'interpolation.takesLong':
     'Not checked: LERP and SLERP go the long way, q1 → q2, a turn of {long}. The dashed grey line in the SLERP view is the short way, θ = {theta}.',
-  'interp.codeLabel': 'The lecture’s algorithm',
-  'interp.minusQ':
+  'interpolation.codeLabel': 'The lecture’s algorithm',
+  'interpolation.minusQ':
     '−q2 is the same rotation as q2 (axis −n, angle 360° − θ), but not the matrix −R2: it is another path in the 4D space of quaternions.',
-  'interp.minusDet': 'det(−R2) = {det}: −R2 is a reflection, not a rotation.',
-  'interp.notAffected': 'The Euler lerp and the matrix lerp use no quaternion: the check does not change them.',
-  'interp.slerpHeading': 'SLERP with its numbers, and on the manifold',
-  'interp.slerpNote':
+  'interpolation.minusDet': 'det(−R2) = {det}: −R2 is a reflection, not a rotation.',
+  'interpolation.notAffected': 'The Euler lerp and the matrix lerp use no quaternion: the check does not change them.',
+  'interpolation.slerpHeading': 'SLERP with its numbers, and on the manifold',
+  'interpolation.slerpNote':
     'Ω = {omega} is the angle between the quaternions in 4D; the object turns 2Ω = {twice}, at a constant speed.',
-  'interp.omegaZero':
+  'interpolation.omegaZero':
     'Ω = 0: both ends are the same, sin Ω = 0, and SLERP is q1 for every t (the weights tend to 1 − t and t).',
-  'interp.manifoldIntro':
+  'interpolation.manifoldIntro':
     'The lecture’s interpolation on the manifold of rotations, computed through axis-angle (log R1ᵀR2 is the rotation (n, θ) from R1 to R2):',
-  'interp.manifoldSame': 'Its largest difference from SLERP’s matrix at this t: {difference}. It is SLERP.',
-  'interp.manifoldHalfTurn':
+  'interpolation.manifoldSame': 'Its largest difference from SLERP’s matrix at this t: {difference}. It is SLERP.',
+  'interpolation.manifoldHalfTurn':
     'Its largest difference from SLERP’s matrix at this t: {difference}. Here θ = 180°: both ways round are as short, and log turns about the axis opposite to SLERP’s (the same ends, another path).',
-  'interp.manifoldShort':
+  'interpolation.manifoldShort':
     'Its largest difference from SLERP’s matrix by the short way at this t: {difference} (log turns the short way; the SLERP above goes the long way).',
-  'interp.numbers': 'The numbers at t',
-  'interp.numbersIntro':
+  'interpolation.numbers': 'The numbers at t',
+  'interpolation.numbersIntro':
     'At t = {t}, each method’s orientation: the matrix lerp’s matrix as it is, the quaternion (x, y, z, w) of the other three.',
-  'interp.matrixNumbers':
+  'interpolation.matrixNumbers':
     'det M = {det}; max |MᵀM − I| = {error}; the traced point is at distance {length} from the centre (1 on the sphere). Its angle and speed are those of its polar rotation (undefined where det = 0).',
-  'interp.eulerAngles': 'Angles (α, β, γ) at t: {angles}',
+  'interpolation.eulerAngles': 'Angles (α, β, γ) at t: {angles}',
 } as const;
 
 const fr: Record<keyof typeof en, string> = {
-  'interp.matrix': 'Interpolation des matrices',
-  'interp.euler': 'Interpolation des angles d’Euler',
-  'interp.matrixLabel': 'Matrices',
-  'interp.eulerLabel': 'Angles d’Euler',
-  'interp.lerp': 'LERP',
-  'interp.slerp': 'SLERP',
-  'interp.method': 'Méthode',
-  'interp.angleFromStart': 'Angle depuis R1',
-  'interp.speed': 'Vitesse ({unit})',
-  'interp.perTDeg': '° par unité de t',
-  'interp.perTRad': 'rad par unité de t',
-  'interp.atT': 'En t = {t}',
-  'interp.matrixNote': 'Interpolation des matrices : det M = {det}, max |MᵀM − I| = {error} : pas une rotation.',
-  'interp.matrixNoteRotation':
+  'interpolation.matrix': 'Interpolation des matrices',
+  'interpolation.euler': 'Interpolation des angles d’Euler',
+  'interpolation.matrixLabel': 'Matrices',
+  'interpolation.eulerLabel': 'Angles d’Euler',
+  'interpolation.lerp': 'LERP',
+  'interpolation.slerp': 'SLERP',
+  'interpolation.method': 'Méthode',
+  'interpolation.angleFromStart': 'Angle depuis R1',
+  'interpolation.speed': 'Vitesse ({unit})',
+  'interpolation.perTDeg': '° par unité de t',
+  'interpolation.perTRad': 'rad par unité de t',
+  'interpolation.atT': 'En t = {t}',
+  'interpolation.matrixNote': 'Interpolation des matrices : det M = {det}, max |MᵀM − I| = {error} : pas une rotation.',
+  'interpolation.matrixNoteRotation':
     'Interpolation des matrices : det M = {det}, max |MᵀM − I| = {error} : une rotation ici, comme aux extrémités (et tout du long quand elles sont égales).',
-  'interp.totalTurn': 'Rotation totale',
-  'interp.undefined': 'non défini',
-  'interp.jump':
+  'interpolation.totalTurn': 'Rotation totale',
+  'interpolation.undefined': 'non défini',
+  'interpolation.jump':
     '{method} : un saut de {jump} entre t = {from} et t = {to}, là où elle n’est pas définie ; la rotation totale compte ce saut.',
-  'interp.describe':
+  'interpolation.describe':
     'quatre copies de l’objet sur leurs sphères unité à t = {t} : interpolation des matrices (det {det}), interpolation des angles d’Euler {euler}, LERP {lerp}, SLERP {slerp} depuis le départ',
-  'interp.ends': 'Les deux orientations',
-  'interp.startIntro':
+  'interpolation.ends': 'Les deux orientations',
+  'interpolation.startIntro':
     'Départ R1 = q1 (les curseurs), arrivée R2 = q2 (à saisir), en angles d’Euler d’une même convention. En t = 0, les quatre objets montrent R1, en t = 1, R2 : faites alors glisser l’un d’eux pour modifier cette orientation.',
-  'interp.to': 'Arrivée R2 (α, β, γ)',
-  'interp.canonicalFrom':
+  'interpolation.to': 'Arrivée R2 (α, β, γ)',
+  'interpolation.canonicalFrom':
     'R1 = {typed} : les angles tels que saisis. Dans les plages des curseurs, la même orientation s’écrit {canonical} ; l’interpolation des angles d’Euler part des angles saisis.',
-  'interp.canonicalTo':
+  'interpolation.canonicalTo':
     'R2 = {typed} : les angles tels que saisis. Dans les plages des curseurs, la même orientation s’écrit {canonical} ; l’interpolation des angles d’Euler arrive aux angles saisis.',
-  'interp.presets': 'Exemples',
-  'interp.presetLecture': 'La comparaison du cours',
-  'interp.presetGimbal': 'Près du blocage de cardan',
-  'interp.presetOpposite': 'Quaternions presque opposés',
-  'interp.presetIdentical': 'Extrémités identiques',
-  'interp.play': 'Lancer l’animation',
-  'interp.plots': 'En fonction de t, de 0 à 1',
-  'interp.plotsIntro':
+  'interpolation.presets': 'Exemples',
+  'interpolation.presetLecture': 'La comparaison du cours',
+  'interpolation.presetGimbal': 'Près du blocage de cardan',
+  'interpolation.presetOpposite': 'Quaternions presque opposés',
+  'interpolation.presetIdentical': 'Extrémités identiques',
+  'interpolation.play': 'Lancer l’animation',
+  'interpolation.plots': 'En fonction de t, de 0 à 1',
+  'interpolation.plotsIntro':
     'La ligne verticale marque le t actuel ; survolez une courbe pour lire n’importe quel t. L’angle depuis R1 est celui de la rotation R1ᵀR(t), entre 0° et 180° : un chemin de plus d’un demi-tour redescend.',
-  'interp.lectureSlip':
+  'interpolation.lectureSlip':
     'La diapositive du cours écrit t R1 + (1 − t) R2, qui part de R2 : le même segment parcouru à l’envers. Dans les deux cas, l’objet rétrécit et se cisaille en chemin.',
-  'interp.speedPlot': 'Vitesse angulaire de l’objet',
-  'interp.anglePlot': 'Angle depuis le départ R1',
-  'interp.matrixPlot': 'Interpolation des matrices : distance à une rotation',
-  'interp.matrixPlotY': 'det, max |MᵀM − I|',
-  'interp.orthogonality': 'max |MᵀM − I|',
-  'interp.detSeries': 'det M(t)',
-  'interp.shortestHeading': 'Plus court chemin : q2 ou −q2',
-  'interp.shortest': 'Plus court chemin (si q1 · q2 < 0, prendre −q2)',
-  'interp.dot': 'q1 · q2 = {dot}, avec q1 = {q1}, q2 = {q2}',
-  'interp.bothWays':
+  'interpolation.speedPlot': 'Vitesse angulaire de l’objet',
+  'interpolation.anglePlot': 'Angle depuis le départ R1',
+  'interpolation.matrixPlot': 'Interpolation des matrices : distance à une rotation',
+  'interpolation.matrixPlotY': 'det, max |MᵀM − I|',
+  'interpolation.orthogonality': 'max |MᵀM − I|',
+  'interpolation.detSeries': 'det M(t)',
+  'interpolation.shortestHeading': 'Plus court chemin : q2 ou −q2',
+  'interpolation.shortest': 'Plus court chemin (si q1 · q2 < 0, prendre −q2)',
+  'interpolation.dot': 'q1 · q2 = {dot}, avec q1 = {q1}, q2 = {q2}',
+  'interpolation.bothWays':
     'q1 · q2 < 0 : les deux chemins de R1 à R2 sont q1 → q2, une rotation de {long} (360° − θ), et q1 → −q2, une rotation de θ = {theta}.',
-  'interp.oneWay': 'q1 · q2 ≥ 0 : q1 → q2 est déjà le plus court chemin, θ = {theta} ; le test ne change rien.',
-  'interp.takesShort':
+  'interpolation.oneWay': 'q1 · q2 ≥ 0 : q1 → q2 est déjà le plus court chemin, θ = {theta} ; le test ne change rien.',
+  'interpolation.takesShort':
     'Coché : LERP et SLERP prennent −q2 et tournent de θ = {theta}. Le trait gris pointillé dans la vue SLERP est le long chemin, {long}.',
-  'interp.takesLong':
+  'interpolation.takesLong':
     'Non coché : LERP et SLERP prennent le long chemin, q1 → q2, une rotation de {long}. Le trait gris pointillé dans la vue SLERP est le plus court, θ = {theta}.',
-  'interp.codeLabel': 'L’algorithme du cours',
-  'interp.minusQ':
+  'interpolation.codeLabel': 'L’algorithme du cours',
+  'interpolation.minusQ':
     '−q2 est la même rotation que q2 (axe −n, angle 360° − θ), mais pas la matrice −R2 : c’est un autre chemin dans l’espace 4D des quaternions.',
-  'interp.minusDet': 'det(−R2) = {det} : −R2 est une réflexion, pas une rotation.',
-  'interp.notAffected':
+  'interpolation.minusDet': 'det(−R2) = {det} : −R2 est une réflexion, pas une rotation.',
+  'interpolation.notAffected':
     'L’interpolation des angles d’Euler et celle des matrices n’utilisent pas de quaternion : le test ne les change pas.',
-  'interp.slerpHeading': 'SLERP en chiffres, et sur la variété',
-  'interp.slerpNote':
+  'interpolation.slerpHeading': 'SLERP en chiffres, et sur la variété',
+  'interpolation.slerpNote':
     'Ω = {omega} est l’angle entre les quaternions dans l’espace 4D ; l’objet tourne de 2Ω = {twice}, à vitesse constante.',
-  'interp.omegaZero':
+  'interpolation.omegaZero':
     'Ω = 0 : les deux extrémités sont identiques, sin Ω = 0, et SLERP vaut q1 pour tout t (les poids tendent vers 1 − t et t).',
-  'interp.manifoldIntro':
+  'interpolation.manifoldIntro':
     'L’interpolation du cours sur la variété des rotations, calculée par axe-angle (log R1ᵀR2 est la rotation (n, θ) qui mène de R1 à R2) :',
-  'interp.manifoldSame': 'Son plus grand écart à la matrice de SLERP pour ce t : {difference}. C’est SLERP.',
-  'interp.manifoldHalfTurn':
+  'interpolation.manifoldSame': 'Son plus grand écart à la matrice de SLERP pour ce t : {difference}. C’est SLERP.',
+  'interpolation.manifoldHalfTurn':
     'Son plus grand écart à la matrice de SLERP pour ce t : {difference}. Ici θ = 180° : les deux chemins sont aussi courts, et log tourne autour de l’axe opposé à celui de SLERP (mêmes extrémités, autre chemin).',
-  'interp.manifoldShort':
+  'interpolation.manifoldShort':
     'Son plus grand écart à la matrice de SLERP par le plus court chemin pour ce t : {difference} (log prend le plus court chemin ; le SLERP ci-dessus prend le long).',
-  'interp.numbers': 'Les valeurs en t',
-  'interp.numbersIntro':
+  'interpolation.numbers': 'Les valeurs en t',
+  'interpolation.numbersIntro':
     'En t = {t}, l’orientation donnée par chaque méthode : la matrice interpolée telle quelle, le quaternion (x, y, z, w) des trois autres.',
-  'interp.matrixNumbers':
+  'interpolation.matrixNumbers':
     'det M = {det} ; max |MᵀM − I| = {error} ; le point suivi est à {length} du centre (1 sur la sphère). Son angle et sa vitesse sont ceux de sa rotation polaire (non définis là où det = 0).',
-  'interp.eulerAngles': 'Angles (α, β, γ) en t : {angles}',
+  'interpolation.eulerAngles': 'Angles (α, β, γ) en t : {angles}',
 };
 
 export const messages: PageCatalog = { en, fr };

@@ -124,7 +124,7 @@ export function withPreset(state: State, preset: Preset): State {
  * A set-state naming `conv` but not the ends keeps both orientations, as the select does; `t` alone keeps the rest (the
  * default).
  */
-export function follow(current: State, next: State, named: ReadonlySet<string>): State {
+export function applyNamed(current: State, next: State, named: ReadonlySet<string>): State {
   if (!named.has('conv')) return next;
   const kept = withConvention(current, next.convention);
   return {
@@ -436,43 +436,43 @@ export const ROTATION_TOLERANCE = 1e-9;
 export const CLAIMS = claims([
   {
     predicate: 'ends.shortAlready',
-    messages: ['interp.oneWay', 'interp.bothWays'],
+    messages: ['interpolation.oneWay', 'interpolation.bothWays'],
     tolerance: 'the exact sign of q1 · q2 (q1 · q2 = 0 counts as short: both ways turn 180°)',
   },
   {
     predicate: 'ends.way',
-    messages: ['interp.takesShort', 'interp.takesLong'],
+    messages: ['interpolation.takesShort', 'interpolation.takesLong'],
     tolerance: 'exact: q1 · q2 < 0 and the check',
   },
   {
     predicate: 'ends.omegaZero',
-    messages: ['interp.omegaZero', 'interp.slerpNote'],
+    messages: ['interpolation.omegaZero', 'interpolation.slerpNote'],
     tolerance: 'Ω = 0 exactly (quatArc: ‖q1 − q2‖ = 0)',
   },
   {
     predicate: 'ends.canonicalDeg',
-    messages: ['interp.canonicalFrom', 'interp.canonicalTo'],
+    messages: ['interpolation.canonicalFrom', 'interpolation.canonicalTo'],
     tolerance: 'exact: the typed angles outside the sliders’ ranges (|α|, |γ| ≤ 180°, β in its range)',
   },
   {
     predicate: 'at.isRotation',
-    messages: ['interp.matrixNoteRotation', 'interp.matrixNote'],
+    messages: ['interpolation.matrixNoteRotation', 'interpolation.matrixNote'],
     tolerance: `max |MᵀM − I| and |det M − 1| ≤ ROTATION_TOLERANCE = ${ROTATION_TOLERANCE}`,
   },
   {
     predicate: 'at.manifoldIs',
-    messages: ['interp.manifoldSame', 'interp.manifoldShort', 'interp.manifoldHalfTurn'],
+    messages: ['interpolation.manifoldSame', 'interpolation.manifoldShort', 'interpolation.manifoldHalfTurn'],
     tolerance:
       'exact: the SLERP shown goes the long way, or the sign of log’s axis · SLERP’s axis (opposite only at θ = 180° to rounding)',
   },
   {
     predicate: 'at.q (null)',
-    messages: ['interp.undefined'],
+    messages: ['interpolation.undefined'],
     tolerance: `det M(t) ≤ FLAT_DET = ${FLAT_DET} (matrix lerp); ‖(1 − t) q1 + t q2‖ < LERP_ZERO = ${LERP_ZERO} (LERP)`,
   },
   {
     predicate: 'curves.jump',
-    messages: ['interp.jump'],
+    messages: ['interpolation.jump'],
     tolerance: `a step across undefined samples turning more than JUMP_DEG = ${JUMP_DEG}°`,
   },
 ]);

@@ -1,7 +1,7 @@
 import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
-import { derive, follow, parse, serialize, type Derived, type State } from './state';
+import { derive, applyNamed, parse, serialize, type Derived, type State } from './state';
 import { rendersCard } from './cards/renders';
 import { modelMatrixCard } from './cards/model-matrix';
 import { arrowsCard } from './cards/arrows';
@@ -16,7 +16,7 @@ startPage<State, Derived>({
   parse,
   serialize,
   derive,
-  follow,
+  applyNamed,
   angleParams: ['turn'],
   cards: (ctx) => ({
     stage: rendersCard(ctx),

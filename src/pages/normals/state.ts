@@ -107,7 +107,7 @@ export function withMatrix(s: State, rows: readonly (readonly number[])[]): Stat
 }
 
 /** A set-state naming scale or shear (not m) builds M from them, as their fields do. */
-export function follow(_current: State, next: State, named: ReadonlySet<string>): State {
+export function applyNamed(_current: State, next: State, named: ReadonlySet<string>): State {
   return (named.has('scale') || named.has('shear')) && !named.has('m') ? { ...next, m: null } : next;
 }
 

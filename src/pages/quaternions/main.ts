@@ -1,7 +1,7 @@
 import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
-import { derive, follow, parse, serialize, type Derived, type State } from './state';
+import { derive, applyNamed, parse, serialize, type Derived, type State } from './state';
 import { stageCard } from './cards/stage';
 import { inputsCard } from './cards/inputs';
 import { algebraCard } from './cards/algebra';
@@ -19,7 +19,7 @@ startPage<State, Derived>({
   parse,
   serialize,
   derive,
-  follow,
+  applyNamed,
   cards: (ctx) => ({
     stage: stageCard(ctx),
     panels: [

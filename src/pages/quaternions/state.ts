@@ -77,7 +77,7 @@ export function serialize(state: State): URLSearchParams {
 }
 
 /** A set-state message keeps what it does not name (q2 alone leaves q1, its axis and v as they are). */
-export function follow(current: State, next: State, named: ReadonlySet<string>): State {
+export function applyNamed(current: State, next: State, named: ReadonlySet<string>): State {
   return {
     q1: named.has('q1') ? next.q1 : current.q1,
     axis1: named.has('q1') ? next.axis1 : current.axis1,

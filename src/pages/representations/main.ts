@@ -1,7 +1,7 @@
 import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
-import { derive, follow, parse, serialize, type Derived, type State } from './state';
+import { derive, applyNamed, parse, serialize, type Derived, type State } from './state';
 import { stageCard } from './cards/stage';
 import { eulerAnglesCard } from './cards/euler-angles';
 import { matrixInputCard } from './cards/matrix-input';
@@ -16,7 +16,7 @@ startPage<State, Derived>({
   parse,
   serialize,
   derive,
-  follow,
+  applyNamed,
   angleParams: ['euler'],
   cards: (ctx) => ({
     stage: stageCard(ctx),

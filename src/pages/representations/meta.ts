@@ -2,8 +2,8 @@ import type { RegisteredMeta } from '../../registry';
 
 export const meta: RegisteredMeta = {
   id: 'representations',
-  title: 'rep.title',
-  goal: 'rep.goal',
-  section: 'rep.section',
+  title: 'representations.title',
+  goal: 'representations.goal',
+  section: 'representations.section',
   lecture: { part: 'part.rotations', step: 1 },
 };

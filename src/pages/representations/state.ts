@@ -116,7 +116,7 @@ export function withConvention(state: State, convention: EulerConvention): State
  * A set-state message: naming `conv` without `euler` keeps the orientation, as the select does; what
  * was typed stays while the rotation does (a lecturer turning on the passive view keeps the typed M).
  */
-export function follow(current: State, next: State, named: ReadonlySet<string>): State {
+export function applyNamed(current: State, next: State, named: ReadonlySet<string>): State {
   if (named.has('euler')) return next;
   const anglesDeg = named.has('conv') ? withConvention(current, next.convention).anglesDeg : current.anglesDeg;
   return { ...next, anglesDeg, typed: current.typed };
@@ -415,53 +415,83 @@ export const CLAIMS = claims([
   {
     predicate: 'typedMatrix',
     messages: [
-      'rep.matrixTyped',
-      'rep.matrixEdit',
-      'rep.matrixNearest',
-      'rep.matrixNearestPassive',
-      'rep.matrix',
-      'rep.matrixPassive',
-      'rep.notRotation',
-      'rep.checksTyped',
+      'representations.matrixTyped',
+      'representations.matrixEdit',
+      'representations.matrixNearest',
+      'representations.matrixNearestPassive',
+      'representations.matrix',
+      'representations.matrixPassive',
+      'representations.notRotation',
+      'representations.checksTyped',
     ],
     tolerance:
       'a typed M is kept (not a rotation) when ‖MᵀM − I‖max > MATRIX_TOLERANCE = 10⁻³ or |det M − 1| > 10⁻³ (withMatrix); else its nearest rotation replaces it',
   },
   {
     predicate: 'fails.orthogonality',
-    messages: ['rep.failsOrthogonality'],
+    messages: ['representations.failsOrthogonality'],
     tolerance: '‖MᵀM − I‖max > MATRIX_TOLERANCE = 10⁻³',
   },
   {
     predicate: 'fails.determinant',
-    messages: ['rep.failsDeterminant'],
+    messages: ['representations.failsDeterminant'],
     tolerance: '|det M − 1| > MATRIX_TOLERANCE = 10⁻³',
   },
   {
     predicate: 'typedMatrix.tie',
-    messages: ['rep.nearestReflectionTie', 'rep.nearestReflection'],
+    messages: ['representations.nearestReflectionTie', 'representations.nearestReflection'],
     tolerance: `a reflection with |σ₂| − |σ₃| ≤ REFLECTION_TIE = ${REFLECTION_TIE} σ₁: no unique nearest rotation`,
   },
   {
     predicate: 'typedMatrix.kind',
-    messages: ['rep.nearestZero', 'rep.nearestRank1', 'rep.nearestFlat', 'rep.nearestReflection', 'rep.nearestStretch'],
+    messages: [
+      'representations.nearestZero',
+      'representations.nearestRank1',
+      'representations.nearestFlat',
+      'representations.nearestReflection',
+      'representations.nearestStretch',
+    ],
     tolerance:
       'by directions: rows and columns pairwise parallel to sin² ≤ mat3.SINGULAR = 10⁻²⁸ (rank 1); the det of the normalized rows or columns, squared, ≤ 10⁻²⁸ (flat, rank 2); else its sign',
   },
-  { predicate: 'halfTurn', messages: ['rep.halfTurn'], tolerance: '|θ − 180°| ≤ HALF_TURN_TOLERANCE_DEG = 10⁻⁹°' },
-  { predicate: 'halfTurnAxis', messages: ['rep.halfTurn'], tolerance: 'none: the sign of n_asked · n_canonical' },
-  { predicate: 'otherWay', messages: ['rep.otherWay'], tolerance: 'θ asked in (180°, 360° − 10⁻⁹°), not a half turn' },
-  { predicate: 'nonUnit', messages: ['rep.nonUnit'], tolerance: '|‖q‖ − 1| > UNIT_TOLERANCE = 10⁻⁹ (withQuat)' },
+  {
+    predicate: 'halfTurn',
+    messages: ['representations.halfTurn'],
+    tolerance: '|θ − 180°| ≤ HALF_TURN_TOLERANCE_DEG = 10⁻⁹°',
+  },
+  {
+    predicate: 'halfTurnAxis',
+    messages: ['representations.halfTurn'],
+    tolerance: 'none: the sign of n_asked · n_canonical',
+  },
+  {
+    predicate: 'otherWay',
+    messages: ['representations.otherWay'],
+    tolerance: 'θ asked in (180°, 360° − 10⁻⁹°), not a half turn',
+  },
+  {
+    predicate: 'nonUnit',
+    messages: ['representations.nonUnit'],
+    tolerance: '|‖q‖ − 1| > UNIT_TOLERANCE = 10⁻⁹ (withQuat)',
+  },
   {
     predicate: 'checks.*.pass',
-    messages: ['rep.checkOrthogonality', 'rep.checkDeterminant', 'rep.checkNorm'],
+    messages: ['representations.checkOrthogonality', 'representations.checkDeterminant', 'representations.checkNorm'],
     tolerance: 'within CHECK_TOLERANCE = 10⁻⁹ of 0 (‖MᵀM − I‖max) or of 1 (det, ‖q‖)',
   },
   {
     predicate: 'lockedCombination',
-    messages: ['rep.gimbal'],
+    messages: ['representations.gimbal'],
     tolerance: 'the middle angle within LOCK_TOLERANCE_RAD = 10⁻⁹ rad of its lock',
   },
-  { predicate: 'properEuler', messages: ['rep.proper', 'rep.tait'], tolerance: 'none: first letter = last letter' },
-  { predicate: 'intrinsic', messages: ['rep.intrinsic', 'rep.extrinsic'], tolerance: 'none: the convention’s case' },
+  {
+    predicate: 'properEuler',
+    messages: ['representations.proper', 'representations.tait'],
+    tolerance: 'none: first letter = last letter',
+  },
+  {
+    predicate: 'intrinsic',
+    messages: ['representations.intrinsic', 'representations.extrinsic'],
+    tolerance: 'none: the convention’s case',
+  },
 ]);

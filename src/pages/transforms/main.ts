@@ -1,7 +1,7 @@
 import { startPage } from '../run';
 import { meta } from './meta';
 import { messages } from './messages';
-import { derive, follow, parse, serialize, type Derived, type State } from './state';
+import { derive, applyNamed, parse, serialize, type Derived, type State } from './state';
 import { stageCard } from './cards/stage';
 import { controlsCard } from './cards/controls';
 import { formulasCard } from './cards/formulas';
@@ -14,7 +14,7 @@ startPage<State, Derived>({
   parse,
   serialize,
   derive,
-  follow,
+  applyNamed,
   angleParams: ['euler'],
   cards: (ctx) => ({
     stage: stageCard(ctx),

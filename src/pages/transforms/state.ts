@@ -168,7 +168,7 @@ export function withScale(state: State, s: number): State | { readonly problem: 
  * A set-state message changes what it names, and only that: `conv` alone keeps the orientation (as
  * the select does); `p0` alone opens the pivot, `s` alone the inverse, unless a mode is named too.
  */
-export function follow(current: State, next: State, named: ReadonlySet<string>): State {
+export function applyNamed(current: State, next: State, named: ReadonlySet<string>): State {
   let state = current;
   if (named.has('conv')) state = withConvention(state, next.convention);
   if (named.has('euler')) state = { ...state, anglesDeg: next.anglesDeg };

@@ -24,15 +24,15 @@ import { texTools } from './tex';
 
 /** The sentence each twist effect (CLAIMS, state.ts) picks. */
 const TWIST_WHY: Readonly<Record<TwistEffect, MessageKey>> = {
-  smallestAtZero: 'axisAngle.twistWhy',
-  allHalfTurns: 'axisAngle.twistWhyOpposite',
-  turnIsPsi: 'axisAngle.twistWhyEqual',
+  smallestAtZero: 'axis-angle.twistWhy',
+  allHalfTurns: 'axis-angle.twistWhyOpposite',
+  turnIsPsi: 'axis-angle.twistWhyEqual',
 };
 const CASE_KEY: Partial<Record<Derived['between']['case'], MessageKey>> = {
-  equal: 'axisAngle.caseEqual',
-  opposite: 'axisAngle.caseOpposite',
-  nearlyOpposite: 'axisAngle.caseNearlyOpposite',
-  nearlyParallel: 'axisAngle.caseNearlyParallel',
+  equal: 'axis-angle.caseEqual',
+  opposite: 'axis-angle.caseOpposite',
+  nearlyOpposite: 'axis-angle.caseNearlyOpposite',
+  nearlyParallel: 'axis-angle.caseNearlyParallel',
 };
 
 export function betweenCard(ctx: PageContext<State>): Card<State, Derived> {
@@ -43,8 +43,8 @@ export function betweenCard(ctx: PageContext<State>): Card<State, Derived> {
   const el = h(
     'section',
     { class: 'card secondary', 'aria-labelledby': 'aa-between-heading' },
-    h('h2', { id: 'aa-between-heading', text: t('axisAngle.between') }),
-    h('p', { class: 'explain secondary', text: t('axisAngle.betweenIntro') }),
+    h('h2', { id: 'aa-between-heading', text: t('axis-angle.between') }),
+    h('p', { class: 'explain secondary', text: t('axis-angle.betweenIntro') }),
     ...inputs.els,
     readout.el,
   );
@@ -62,8 +62,8 @@ export function betweenCard(ctx: PageContext<State>): Card<State, Derived> {
 /** u1 and u2 with what normalizing did to them, ψ, and the named cases. */
 function betweenInputs(ctx: PageContext<State>): { els: HTMLElement[]; update(state: State, d: Derived): void } {
   const { t, format } = ctx;
-  const u1Field = vectorField(ctx, 'u₁', t('axisAngle.zeroU'), (s, u) => withU(s, 'u1', u));
-  const u2Field = vectorField(ctx, 'u₂', t('axisAngle.zeroU'), (s, u) => withU(s, 'u2', u));
+  const u1Field = vectorField(ctx, 'u₁', t('axis-angle.zeroU'), (s, u) => withU(s, 'u1', u));
+  const u2Field = vectorField(ctx, 'u₂', t('axis-angle.zeroU'), (s, u) => withU(s, 'u2', u));
   const u1Note = h('p', { class: 'explain' });
   const u2Note = h('p', { class: 'explain' });
   const twistInput = angleSlider({
@@ -79,14 +79,14 @@ function betweenInputs(ctx: PageContext<State>): { els: HTMLElement[]; update(st
   const presets: [BetweenPreset, string][] = [
     ['equal', 'u₁ = u₂'],
     ['opposite', 'u₁ = −u₂'],
-    ['nearlyOpposite', t('axisAngle.presetNearlyOpposite')],
-    ['nearlyParallel', t('axisAngle.presetNearlyParallel')],
+    ['nearlyOpposite', t('axis-angle.presetNearlyOpposite')],
+    ['nearlyParallel', t('axis-angle.presetNearlyParallel')],
   ];
   const normalizedNote = (el: HTMLElement, typed: Vec3, d: Derived['between']['u1']) => {
     setText(
       el,
       d.normalized
-        ? t('axisAngle.uNormalized', {
+        ? t('axis-angle.uNormalized', {
             typed: format.tuple(typed, 'entryFull'),
             length: format.magnitude(d.length, 'nearOne'),
             unit: format.tuple(d.unit, 'entryFull'),
@@ -102,10 +102,10 @@ function betweenInputs(ctx: PageContext<State>): { els: HTMLElement[]; update(st
       u2Field.el,
       u2Note,
       twistInput.el,
-      h('p', { class: 'explain secondary', text: t('axisAngle.twistHint') }),
+      h('p', { class: 'explain secondary', text: t('axis-angle.twistHint') }),
       h(
         'div',
-        { class: 'segments secondary', role: 'group', 'aria-label': t('axisAngle.presets') },
+        { class: 'segments secondary', role: 'group', 'aria-label': t('axis-angle.presets') },
         ...presets.map(([preset, text]) => quietButton(text, () => ctx.setState(withPreset(ctx.getState(), preset)))),
       ),
     ],
@@ -133,7 +133,7 @@ function betweenReadout(ctx: PageContext<State>): { el: HTMLElement; update(stat
     betweenFormula.el,
     caseNote,
     digitsNote,
-    h('p', { class: 'explain', text: t('axisAngle.digitsWhy') }),
+    h('p', { class: 'explain', text: t('axis-angle.digitsWhy') }),
     twistNote,
     twistWhy,
   );
@@ -160,21 +160,21 @@ function betweenReadout(ctx: PageContext<State>): { el: HTMLElement; update(stat
       setText(caseNote, key ? t(key, { n: tuple(b.axis), angle: tiny }) : '');
       setText(
         digitsNote,
-        t('axisAngle.digits', {
+        t('axis-angle.digits', {
           acos: radians(b.acosRad),
           atan2: radians(b.atan2Rad),
           app: radians(b.angleRad),
           relative: format.magnitude(b.acosRelative, 'error'),
           verdict:
             b.acosLost === 0
-              ? t('axisAngle.digitsNone')
-              : t('axisAngle.digitsLost', { lost: b.acosLost, kept: 16 - b.acosLost }),
+              ? t('axis-angle.digitsNone')
+              : t('axis-angle.digitsLost', { lost: b.acosLost, kept: 16 - b.acosLost }),
         }),
       );
       setText(twistWhy, t(TWIST_WHY[b.twistEffect]));
       setText(
         twistNote,
-        t('axisAngle.twist', {
+        t('axis-angle.twist', {
           twist: angle(state.twistDeg),
           turn: angle(b.turnRad / DEG),
           carried: tuple(b.image),

@@ -10,7 +10,7 @@ export function equivalencesCard(ctx: PageContext<State>): Card<State, Derived> 
   const { t, format } = ctx;
   const set = (f: (s: State) => State) => ctx.setState(f(ctx.getState()));
   const presetAngle = (deg: number) =>
-    quietButton(t('axisAngle.presetAngle', { angle: format.angle(deg, 'angleWhole') }), () =>
+    quietButton(t('axis-angle.presetAngle', { angle: format.angle(deg, 'angleWhole') }), () =>
       set((s) => withAngle(s, deg)),
     );
   const otherTurn = quietButton('', () => set(withOtherTurn));
@@ -19,14 +19,14 @@ export function equivalencesCard(ctx: PageContext<State>): Card<State, Derived> 
   const el = h(
     'section',
     { class: 'card secondary', 'aria-labelledby': 'aa-same-heading' },
-    h('h2', { id: 'aa-same-heading', text: t('axisAngle.equivalences') }),
-    h('div', {}, sameNote, canonicalNote, h('p', { class: 'explain', text: t('axisAngle.specialCases') })),
+    h('h2', { id: 'aa-same-heading', text: t('axis-angle.equivalences') }),
+    h('div', {}, sameNote, canonicalNote, h('p', { class: 'explain', text: t('axis-angle.specialCases') })),
     h(
       'div',
-      { class: 'segments', role: 'group', 'aria-label': t('axisAngle.presets') },
+      { class: 'segments', role: 'group', 'aria-label': t('axis-angle.presets') },
       presetAngle(0),
       presetAngle(180),
-      quietButton(t('axisAngle.useOpposite'), () => set(withOppositeAxis)),
+      quietButton(t('axis-angle.useOpposite'), () => set(withOppositeAxis)),
       otherTurn,
     ),
   );
@@ -38,10 +38,10 @@ export function equivalencesCard(ctx: PageContext<State>): Card<State, Derived> 
     el,
     update(state, d) {
       const n = d.n.unit;
-      setText(otherTurn, t('axisAngle.useOtherTurn', { angle: format.angle(otherTurnDeg(state.angleDeg)) }));
+      setText(otherTurn, t('axis-angle.useOtherTurn', { angle: format.angle(otherTurnDeg(state.angleDeg)) }));
       setText(
         sameNote,
-        t('axisAngle.same', {
+        t('axis-angle.same', {
           n: tuple(n),
           angle: angle(state.angleDeg),
           minusN: tuple(vec3.scale(n, -1)),
@@ -54,8 +54,8 @@ export function equivalencesCard(ctx: PageContext<State>): Card<State, Derived> 
       setText(
         canonicalNote,
         d.special === 'identity'
-          ? t('axisAngle.canonicalIdentity')
-          : t('axisAngle.canonical', {
+          ? t('axis-angle.canonicalIdentity')
+          : t('axis-angle.canonical', {
               n: tuple(d.canonical.axis),
               angle: angle(d.canonical.angleDeg),
               half: format.angle(180, 'angleWhole'),

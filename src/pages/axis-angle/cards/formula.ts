@@ -15,10 +15,10 @@ export function formulaCard(ctx: PageContext<State>): Card<State, Derived> {
   const el = h(
     'section',
     { class: 'card secondary', 'aria-labelledby': 'aa-formula-heading' },
-    h('h2', { id: 'aa-formula-heading', text: t('axisAngle.formula') }),
-    h('p', { class: 'explain', text: t('axisAngle.derivationIntro') }),
+    h('h2', { id: 'aa-formula-heading', text: t('axis-angle.formula') }),
+    h('p', { class: 'explain', text: t('axis-angle.derivationIntro') }),
     derivation.el,
-    h('p', { class: 'explain', text: t('axisAngle.formulaIntro') }),
+    h('p', { class: 'explain', text: t('axis-angle.formulaIntro') }),
     rodriguesFormula.el,
     coefficientNote,
   );
@@ -45,7 +45,7 @@ export function formulaCard(ctx: PageContext<State>): Card<State, Derived> {
       );
       setText(
         coefficientNote,
-        t('axisAngle.coefficients', {
+        t('axis-angle.coefficients', {
           angle: format.angle(state.angleDeg, 'angleFine'),
           cos: entry(d.cos),
           sin: entry(d.sin),

@@ -60,31 +60,31 @@ export function legend(ctx: PageContext<State>): { els: HTMLElement[]; update(st
     between: ['u1', 'u2', 'minAxis'],
   };
   const scaleNote = h('p', { class: 'explain' });
-  const dragHint = h('p', { class: 'explain', text: t('axisAngle.dragHint') });
+  const dragHint = h('p', { class: 'explain', text: t('axis-angle.dragHint') });
   const setRows = (view: State['view'], d: Derived) => {
     const visible = new Set(rowsFor[view]);
     for (const [key, row] of Object.entries(rows)) row.el.hidden = !visible.has(key as keyof typeof rows);
     if (view === 'parts') {
-      rows.n.set('n', d.n.unit, t('axisAngle.legendN'));
-      rows.v.set('v', d.v, t('axisAngle.legendV'));
-      rows.par.set(NAMES.par, d.vPar, t('axisAngle.legendPar'));
-      rows.perp.set(NAMES.perp, d.vPerp, t('axisAngle.legendPerp'));
-      rows.cross.set(NAMES.cross, d.nxv, t('axisAngle.legendCross'));
-      rows.prime.set(NAMES.prime, d.vPrime, t('axisAngle.legendPrime'));
+      rows.n.set('n', d.n.unit, t('axis-angle.legendN'));
+      rows.v.set('v', d.v, t('axis-angle.legendV'));
+      rows.par.set(NAMES.par, d.vPar, t('axis-angle.legendPar'));
+      rows.perp.set(NAMES.perp, d.vPerp, t('axis-angle.legendPerp'));
+      rows.cross.set(NAMES.cross, d.nxv, t('axis-angle.legendCross'));
+      rows.prime.set(NAMES.prime, d.vPrime, t('axis-angle.legendPrime'));
     } else if (view === 'terms') {
       (['term0', 'term1', 'term2'] as const).forEach((key, i) =>
-        rows[key].set(NAMES.terms[i]!, d.terms[i]!, t(`axisAngle.legendTerm${i as 0 | 1 | 2}`)),
+        rows[key].set(NAMES.terms[i]!, d.terms[i]!, t(`axis-angle.legendTerm${i as 0 | 1 | 2}`)),
       );
-      rows.prime.set(NAMES.prime, d.vPrime, t('axisAngle.legendSum'));
+      rows.prime.set(NAMES.prime, d.vPrime, t('axis-angle.legendSum'));
     } else {
-      rows.u1.set('u₁', d.between.u1.unit, t('axisAngle.legendU1'));
-      rows.u2.set('u₂', d.between.u2.unit, t('axisAngle.legendU2'));
-      rows.minAxis.set('n', d.between.axis, t('axisAngle.legendMinAxis'));
+      rows.u1.set('u₁', d.between.u1.unit, t('axis-angle.legendU1'));
+      rows.u2.set('u₂', d.between.u2.unit, t('axis-angle.legendU2'));
+      rows.minAxis.set('n', d.between.axis, t('axis-angle.legendMinAxis'));
     }
   };
   return {
     els: [
-      h('ul', { class: 'legend', 'aria-label': t('axisAngle.legend') }, ...Object.values(rows).map((row) => row.el)),
+      h('ul', { class: 'legend', 'aria-label': t('axis-angle.legend') }, ...Object.values(rows).map((row) => row.el)),
       scaleNote,
       dragHint,
     ],
@@ -94,9 +94,9 @@ export function legend(ctx: PageContext<State>): { els: HTMLElement[]; update(st
       setText(
         scaleNote,
         view === 'terms'
-          ? t('axisAngle.termsScale', { scale: format.magnitude(d.termsDrawing.scale, 'magnitude') })
+          ? t('axis-angle.termsScale', { scale: format.magnitude(d.termsDrawing.scale, 'magnitude') })
           : view === 'parts' && d.scale !== 1
-            ? t('axisAngle.scale', { scale: format.magnitude(d.scale, 'magnitude') })
+            ? t('axis-angle.scale', { scale: format.magnitude(d.scale, 'magnitude') })
             : '',
       );
       scaleNote.hidden = scaleNote.textContent === '';

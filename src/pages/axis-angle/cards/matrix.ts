@@ -15,10 +15,10 @@ export function matrixCard(ctx: PageContext<State>): Card<State, Derived> {
   const el = h(
     'section',
     { class: 'card secondary', 'aria-labelledby': 'aa-matrix-heading' },
-    h('h2', { id: 'aa-matrix-heading', text: t('axisAngle.matrix') }),
+    h('h2', { id: 'aa-matrix-heading', text: t('axis-angle.matrix') }),
     matrixFormula.el,
     rvNote,
-    h('p', { text: t('axisAngle.k2Intro') }),
+    h('p', { text: t('axis-angle.k2Intro') }),
     k2Formula.el,
     slipNote,
   );
@@ -36,7 +36,7 @@ export function matrixCard(ctx: PageContext<State>): Card<State, Derived> {
       );
       setText(
         rvNote,
-        t('axisAngle.rv', { rv: tuple(d.Rv), prime: tuple(d.vPrime), diff: format.magnitude(d.rvDiff, 'error') }),
+        t('axis-angle.rv', { rv: tuple(d.Rv), prime: tuple(d.vPrime), diff: format.magnitude(d.rvDiff, 'error') }),
       );
       k2Formula.set(
         `\\begin{aligned}K^2 &= n n^{\\mathsf T} - I = ${matrix(d.K2)}\\\\` +
@@ -44,7 +44,7 @@ export function matrixCard(ctx: PageContext<State>): Card<State, Derived> {
       );
       setText(
         slipNote,
-        t('axisAngle.slip', {
+        t('axis-angle.slip', {
           error: format.magnitude(d.k2Error, 'error'),
           diff: format.magnitude(d.formsDiff, 'error'),
           det: format.number(d.slideMixDet, 'detFull'),

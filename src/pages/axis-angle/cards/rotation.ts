@@ -8,7 +8,7 @@ import { vectorField } from './inputs';
 
 export function rotationCard(ctx: PageContext<State>): Card<State, Derived> {
   const { t, format } = ctx;
-  const axisField = vectorField(ctx, t('axisAngle.axis'), t('axisAngle.zeroAxis'), withAxis);
+  const axisField = vectorField(ctx, t('axis-angle.axis'), t('axis-angle.zeroAxis'), withAxis);
   const angleInput = angleSlider({
     label: 'θ',
     name: 'angle',
@@ -19,13 +19,13 @@ export function rotationCard(ctx: PageContext<State>): Card<State, Derived> {
     unit: ctx.angleUnit,
     onInput: (deg) => ctx.setState(withAngle(ctx.getState(), deg)),
   });
-  const vField = vectorField(ctx, t('axisAngle.v'), t('axisAngle.zeroV'), withV);
+  const vField = vectorField(ctx, t('axis-angle.v'), t('axis-angle.zeroV'), withV);
   const axisNote = h('p', { class: 'explain' });
   const specialNote = h('p', { class: 'warning', role: 'status' });
   const el = h(
     'section',
     { class: 'card', 'aria-labelledby': 'aa-rotation-heading' },
-    h('h2', { id: 'aa-rotation-heading', text: t('axisAngle.rotation') }),
+    h('h2', { id: 'aa-rotation-heading', text: t('axis-angle.rotation') }),
     axisField.el,
     angleInput.el,
     vField.el,
@@ -46,7 +46,7 @@ export function rotationCard(ctx: PageContext<State>): Card<State, Derived> {
       setText(
         axisNote,
         d.n.normalized
-          ? t('axisAngle.axisNormalized', {
+          ? t('axis-angle.axisNormalized', {
               typed: tuple(state.axis),
               length: format.magnitude(d.n.length, 'nearOne'),
               n: tuple(d.n.unit),
@@ -57,9 +57,9 @@ export function rotationCard(ctx: PageContext<State>): Card<State, Derived> {
       setText(
         specialNote,
         d.special === 'identity'
-          ? t('axisAngle.identity', { angle: angle(state.angleDeg) })
+          ? t('axis-angle.identity', { angle: angle(state.angleDeg) })
           : d.special === 'halfTurn'
-            ? t('axisAngle.halfTurn', { angle: angle(state.angleDeg) })
+            ? t('axis-angle.halfTurn', { angle: angle(state.angleDeg) })
             : '',
       );
     },

@@ -166,7 +166,7 @@ export function betweenLayer(t: Translate, format: Formats): SceneLayer {
   const betweenArc = trace(U1_COLOR);
   const betweenTheta = coloredLabel('', U1_COLOR);
   const axesCircle = trace(COLORS.n, true);
-  const axesTag = coloredLabel(t('axisAngle.axesCircle'), COLORS.n);
+  const axesTag = coloredLabel(t('axis-angle.axesCircle'), COLORS.n);
   // the object turned by R = R(u2, ψ) R(n, θ), carrying a rod along u1 (in its own frame): it lands along u2,
   // its dot just beyond u2's tip, and stays there as ψ spins the object
   const body = rotatedBody();

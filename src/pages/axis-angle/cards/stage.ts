@@ -17,9 +17,9 @@ import { legend } from './legend';
 /** How near (px) to a tip of u1 or u2 a press grabs it. */
 const GRAB_PX = 28;
 const VIEW_TEXT = {
-  parts: 'axisAngle.viewParts',
-  terms: 'axisAngle.viewTerms',
-  between: 'axisAngle.viewBetween',
+  parts: 'axis-angle.viewParts',
+  terms: 'axis-angle.viewTerms',
+  between: 'axis-angle.viewBetween',
 } as const;
 
 export function stageCard(ctx: PageContext<State>): Card<State, Derived> {
@@ -30,7 +30,7 @@ export function stageCard(ctx: PageContext<State>): Card<State, Derived> {
   viewport.scene.add(layers.parts.group, layers.terms.group, layers.between.group);
   const key = legend(ctx);
   const viewChoice = select<SceneView>(
-    t('axisAngle.view'),
+    t('axis-angle.view'),
     VIEWS.map((value) => ({ value, text: t(VIEW_TEXT[value]) })),
     (view) => ctx.setState({ ...ctx.getState(), view }),
   );
@@ -51,14 +51,14 @@ export function stageCard(ctx: PageContext<State>): Card<State, Derived> {
       viewport.requestRender();
       viewport.describe(
         state.view === 'between'
-          ? t('axisAngle.describeBetween', {
+          ? t('axis-angle.describeBetween', {
               u1: tuple(d.between.u1.unit),
               u2: tuple(d.between.u2.unit),
               angle: angle(d.between.angleRad / DEG),
               n: tuple(d.between.axis),
               twist: angle(state.twistDeg),
             })
-          : t('axisAngle.describe', {
+          : t('axis-angle.describe', {
               v: tuple(d.v),
               angle: angle(state.angleDeg),
               n: tuple(d.n.unit),

@@ -41,10 +41,10 @@ function methodsTable(ctx: PageContext<State>) {
       h(
         'tr',
         {},
-        column('interp.method'),
-        column('interp.angleFromStart'),
-        column('interp.speed', { unit: speedUnitShort }),
-        column('interp.totalTurn'),
+        column('interpolation.method'),
+        column('interpolation.angleFromStart'),
+        column('interpolation.speed', { unit: speedUnitShort }),
+        column('interpolation.totalTurn'),
       ),
     ),
     h('tbody', {}, ...METHODS.map((m) => rows[m].row)),
@@ -57,19 +57,20 @@ function atTReadout(ctx: PageContext<State>): Card<State, Derived> {
   const tScrubber = scrubber({
     t,
     lang: ctx.lang,
-    playLabel: t('interp.play'),
+    playLabel: t('interpolation.play'),
     onT: (value) => ctx.setState({ ...ctx.getState(), t: value }),
   });
   const table = methodsTable(ctx);
   const matrixAtT = h('p', { class: 'explain matrix-at' }); // a compact embed leaves it to the picture
   const jumpNote = h('p', { class: 'explain' });
-  const undefinedOr = (x: number | null, f: (x: number) => string) => (x === null ? t('interp.undefined') : f(x));
+  const undefinedOr = (x: number | null, f: (x: number) => string) =>
+    x === null ? t('interpolation.undefined') : f(x);
   return {
     id: 'at-t',
     el: h('div', { class: 'card' }, h('div', {}, tScrubber.el), table.el, jumpNote, matrixAtT),
     update(state, { at, curves }) {
       tScrubber.set(state.t);
-      setText(table.caption, t('interp.atT', { t: format.number(state.t, 't') }));
+      setText(table.caption, t('interpolation.atT', { t: format.number(state.t, 't') }));
       for (const m of METHODS) {
         const r = table.rows[m];
         setText(
@@ -86,13 +87,13 @@ function atTReadout(ctx: PageContext<State>): Card<State, Derived> {
         const jump = curves.jump[m];
         if (jump === null) return [];
         const [from, to] = [format.number(jump.fromT, 't'), format.number(jump.toT, 't')];
-        return [t('interp.jump', { method: t(METHOD_NAME[m]), jump: format.angle(jump.turnDeg), from, to })];
+        return [t('interpolation.jump', { method: t(METHOD_NAME[m]), jump: format.angle(jump.turnDeg), from, to })];
       });
       setText(jumpNote, jumps.join(' '));
       jumpNote.hidden = jumps.length === 0;
       setText(
         matrixAtT,
-        t(at.isRotation ? 'interp.matrixNoteRotation' : 'interp.matrixNote', {
+        t(at.isRotation ? 'interpolation.matrixNoteRotation' : 'interpolation.matrixNote', {
           det: format.number(at.det, 'det'),
           error: format.magnitude(at.orthogonalityError, 'magnitude'),
         }),

@@ -11,10 +11,10 @@ import type { PageContext } from '../../../ui/page';
 import { withConvention, withFromAngle, withPreset, withTo, type Derived, type Preset, type State } from '../state';
 
 const PRESET_NAMES: Readonly<Record<Preset, MessageKey>> = {
-  lecture: 'interp.presetLecture',
-  gimbal: 'interp.presetGimbal',
-  opposite: 'interp.presetOpposite',
-  identical: 'interp.presetIdentical',
+  lecture: 'interpolation.presetLecture',
+  gimbal: 'interpolation.presetGimbal',
+  opposite: 'interpolation.presetOpposite',
+  identical: 'interpolation.presetIdentical',
 };
 
 export function endsCard(ctx: PageContext<State>): Card<State, Derived> {
@@ -28,7 +28,7 @@ export function endsCard(ctx: PageContext<State>): Card<State, Derived> {
     ctx.angleUnit,
   );
   const toField = eulerAnglesField({
-    label: t('interp.to'),
+    label: t('interpolation.to'),
     t,
     lang: ctx.lang,
     digits: format.decimals('angle'),
@@ -50,12 +50,16 @@ export function endsCard(ctx: PageContext<State>): Card<State, Derived> {
     el: h(
       'section',
       { class: 'card', 'aria-labelledby': 'interp-ends-heading' },
-      h('h2', { id: 'interp-ends-heading', text: t('interp.ends') }),
-      h('p', { class: 'explain secondary', text: t('interp.startIntro') }),
+      h('h2', { id: 'interp-ends-heading', text: t('interpolation.ends') }),
+      h('p', { class: 'explain secondary', text: t('interpolation.startIntro') }),
       ...start.elements,
       toField.el,
       canonicalNote,
-      h('div', { class: 'segments secondary', role: 'group', 'aria-label': t('interp.presets') }, ...presetButtons),
+      h(
+        'div',
+        { class: 'segments secondary', role: 'group', 'aria-label': t('interpolation.presets') },
+        ...presetButtons,
+      ),
     ),
     update(state, { ends }) {
       start.update(state.convention, state.fromDeg);
@@ -63,7 +67,7 @@ export function endsCard(ctx: PageContext<State>): Card<State, Derived> {
       // the ends' angles within the sliders' ranges, when the typed ones are not
       const canonical = (['from', 'to'] as const).flatMap((end) => {
         const c = ends.canonicalDeg[end];
-        const key = end === 'from' ? 'interp.canonicalFrom' : 'interp.canonicalTo';
+        const key = end === 'from' ? 'interpolation.canonicalFrom' : 'interpolation.canonicalTo';
         const typed = end === 'from' ? state.fromDeg : state.toDeg;
         return c === null ? [] : [t(key, { typed: format.angles(typed), canonical: format.angles(c) })];
       });

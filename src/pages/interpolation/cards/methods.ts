@@ -10,15 +10,15 @@ export const METHOD_COLOUR: Readonly<Record<Method, string>> = {
   slerp: METHOD_COLOURS.slerp,
 };
 export const METHOD_NAME: Readonly<Record<Method, MessageKey>> = {
-  matrix: 'interp.matrix',
-  euler: 'interp.euler',
-  lerp: 'interp.lerp',
-  slerp: 'interp.slerp',
+  matrix: 'interpolation.matrix',
+  euler: 'interpolation.euler',
+  lerp: 'interpolation.lerp',
+  slerp: 'interpolation.slerp',
 };
 /** The names over the four spheres and in the table: short enough for two side by side, and for a compact embed. */
 export const METHOD_LABEL: Readonly<Record<Method, MessageKey>> = {
-  matrix: 'interp.matrixLabel',
-  euler: 'interp.eulerLabel',
-  lerp: 'interp.lerp',
-  slerp: 'interp.slerp',
+  matrix: 'interpolation.matrixLabel',
+  euler: 'interpolation.eulerLabel',
+  lerp: 'interpolation.lerp',
+  slerp: 'interpolation.slerp',
 };

@@ -16,18 +16,19 @@ export function numbersCard(ctx: PageContext<State>): Card<State, Derived> {
   const eulerLine = h('p', { class: 'value' });
   const heading = (m: Method) => h('h3', { style: `color: ${METHOD_COLOUR[m]}`, text: t(METHOD_NAME[m]) });
   // a card of numbers written out in full: the quaternions' entries and det M(t) get the full decimals
-  const quatText = (q: readonly number[] | null) => (q === null ? t('interp.undefined') : format.tuple(q, 'entryFull'));
+  const quatText = (q: readonly number[] | null) =>
+    q === null ? t('interpolation.undefined') : format.tuple(q, 'entryFull');
   return {
     id: 'numbers',
     el: h(
       'section',
       { class: 'card secondary', 'aria-labelledby': 'interp-numbers-heading' },
-      h('h2', { id: 'interp-numbers-heading', text: t('interp.numbers') }),
+      h('h2', { id: 'interp-numbers-heading', text: t('interpolation.numbers') }),
       numbersIntro,
       heading('matrix'),
       matrixFormula.el,
       matrixNote,
-      h('p', { class: 'explain', text: t('interp.lectureSlip') }),
+      h('p', { class: 'explain', text: t('interpolation.lectureSlip') }),
       heading('euler'),
       eulerLine,
       quatLines.euler,
@@ -37,19 +38,19 @@ export function numbersCard(ctx: PageContext<State>): Card<State, Derived> {
       quatLines.slerp,
     ),
     update(state, { at }) {
-      setText(numbersIntro, t('interp.numbersIntro', { t: format.number(state.t, 't') }));
+      setText(numbersIntro, t('interpolation.numbersIntro', { t: format.number(state.t, 't') }));
       const M = format.texMatrix(mat3.toRows(at.M), 'entry');
       matrixFormula.set(`M(${format.tex(state.t, 't')}) = (1-t)\\,R_1 + t\\,R_2 = ${M}`);
       setText(
         matrixNote,
-        t('interp.matrixNumbers', {
+        t('interpolation.matrixNumbers', {
           det: format.number(at.det, 'entryFull'),
           error: format.magnitude(at.orthogonalityError, 'magnitude'),
           // |M(t) p| of a unit p: how much M(t) shrinks the traced point, a scale factor
           length: format.number(vec3.length(at.points.matrix), 'det'),
         }),
       );
-      setText(eulerLine, t('interp.eulerAngles', { angles: format.angles(at.eulerDeg) }));
+      setText(eulerLine, t('interpolation.eulerAngles', { angles: format.angles(at.eulerDeg) }));
       for (const m of ['euler', 'lerp', 'slerp'] as const) setText(quatLines[m], `q(t) = ${quatText(at.q[m])}`);
     },
   };

@@ -14,9 +14,9 @@ export function plotsCard(ctx: PageContext<State>): Card<State, Derived> {
   const toUnit = rad ? DEG : 1;
   const series = METHODS.map((m) => ({ label: t(METHOD_NAME[m]), color: METHOD_COLOUR[m] }));
   const angleDigits = format.decimals('angle');
-  const speedUnit = t(rad ? 'interp.perTRad' : 'interp.perTDeg');
+  const speedUnit = t(rad ? 'interpolation.perTRad' : 'interpolation.perTDeg');
   const speedPlot = plot({
-    title: t('interp.speedPlot'),
+    title: t('interpolation.speedPlot'),
     xLabel: 't',
     yLabel: `ω (${speedUnit})`,
     series,
@@ -26,7 +26,7 @@ export function plotsCard(ctx: PageContext<State>): Card<State, Derived> {
     yRange: [0, 1],
   });
   const anglePlot = plot({
-    title: t('interp.anglePlot'),
+    title: t('interpolation.anglePlot'),
     xLabel: 't',
     yLabel: `θ(t) (${rad ? 'rad' : '°'})`,
     series,
@@ -36,16 +36,16 @@ export function plotsCard(ctx: PageContext<State>): Card<State, Derived> {
     yRange: [0, 10 * toUnit],
   });
   const matrixPlot = plot({
-    title: t('interp.matrixPlot'),
+    title: t('interpolation.matrixPlot'),
     xLabel: 't',
-    yLabel: t('interp.matrixPlotY'),
+    yLabel: t('interpolation.matrixPlotY'),
     t,
     lang,
     digits: format.decimals('det'),
     yRange: [0, 1],
     series: [
-      { label: t('interp.detSeries'), color: METHOD_COLOURS.componentwise },
-      { label: t('interp.orthogonality'), color: METHOD_COLOURS.reference, dash: [6, 4] },
+      { label: t('interpolation.detSeries'), color: METHOD_COLOURS.componentwise },
+      { label: t('interpolation.orthogonality'), color: METHOD_COLOURS.reference, dash: [6, 4] },
     ],
   });
   const inUnit = (ys: readonly (number | null)[]) => ys.map((y) => (y === null ? null : y * toUnit));
@@ -55,8 +55,8 @@ export function plotsCard(ctx: PageContext<State>): Card<State, Derived> {
     el: h(
       'section',
       { class: 'card secondary', 'aria-labelledby': 'interp-plots-heading' },
-      h('h2', { id: 'interp-plots-heading', text: t('interp.plots') }),
-      h('p', { class: 'explain', text: t('interp.plotsIntro') }),
+      h('h2', { id: 'interp-plots-heading', text: t('interpolation.plots') }),
+      h('p', { class: 'explain', text: t('interpolation.plotsIntro') }),
       speedPlot.el,
       anglePlot.el,
       matrixPlot.el,

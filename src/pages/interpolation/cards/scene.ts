@@ -95,7 +95,7 @@ export function methodsScene(ctx: PageContext<State>): Card<State, Derived> {
   const bodyMatrix = new THREE.Matrix4();
   const scale = new THREE.Matrix4().makeScale(BODY_SCALE, BODY_SCALE, BODY_SCALE);
   let shownCurves: Derived['curves'] | null = null;
-  const orUndefined = (x: number | null) => (x === null ? t('interp.undefined') : format.angle(x));
+  const orUndefined = (x: number | null) => (x === null ? t('interpolation.undefined') : format.angle(x));
   return {
     id: 'methods-view',
     el: viewport.el,
@@ -121,7 +121,7 @@ export function methodsScene(ctx: PageContext<State>): Card<State, Derived> {
       }
       viewport.requestRender();
       viewport.describe(
-        t('interp.describe', {
+        t('interpolation.describe', {
           t: format.number(state.t, 't'),
           det: format.number(at.det, 'det'),
           euler: orUndefined(at.angleDeg.euler),

@@ -7,7 +7,7 @@ import type { Derived, State } from '../state';
 
 export function shortestCard(ctx: PageContext<State>): Card<State, Derived> {
   const { t, format } = ctx;
-  const shortestBox = checkbox(t('interp.shortest'), (checked) =>
+  const shortestBox = checkbox(t('interpolation.shortest'), (checked) =>
     ctx.setState({ ...ctx.getState(), shortest: checked }),
   );
   const dotLine = h('p', { class: 'value' });
@@ -22,11 +22,11 @@ export function shortestCard(ctx: PageContext<State>): Card<State, Derived> {
     takenWay,
     h('pre', {
       class: 'code',
-      'aria-label': t('interp.codeLabel'),
+      'aria-label': t('interpolation.codeLabel'),
       text: 'if dot(q1, q2) < 0:\n    q2 = −q2\nq(t) = SLERP(q1, q2, t)',
     }),
-    h('p', { class: 'explain', text: t('interp.minusQ') }),
-    h('p', { class: 'explain', text: t('interp.notAffected') }),
+    h('p', { class: 'explain', text: t('interpolation.minusQ') }),
+    h('p', { class: 'explain', text: t('interpolation.notAffected') }),
     minusDet,
   );
   return {
@@ -34,7 +34,7 @@ export function shortestCard(ctx: PageContext<State>): Card<State, Derived> {
     el: h(
       'section',
       { class: 'card secondary', 'aria-labelledby': 'interp-shortest-heading' },
-      h('h2', { id: 'interp-shortest-heading', text: t('interp.shortestHeading') }),
+      h('h2', { id: 'interp-shortest-heading', text: t('interpolation.shortestHeading') }),
       shortestBox.el,
       readout,
     ),
@@ -45,16 +45,19 @@ export function shortestCard(ctx: PageContext<State>): Card<State, Derived> {
       // a q1 · q2 that 4 decimals would show as 0 is shown in × 10ⁿ form: its sign decides the sentences below
       setText(
         dotLine,
-        t('interp.dot', {
+        t('interpolation.dot', {
           dot: format.number(ends.dot, 'entryFull', 'scientific'),
           q1: format.tuple(ends.q1, 'entryFull'),
           q2: format.tuple(ends.q2, 'entryFull'),
         }),
       );
-      setText(bothWays, ends.shortAlready ? t('interp.oneWay', { theta }) : t('interp.bothWays', { long, theta }));
-      const taken = ends.way === 'short' ? 'interp.takesShort' : 'interp.takesLong';
+      setText(
+        bothWays,
+        ends.shortAlready ? t('interpolation.oneWay', { theta }) : t('interpolation.bothWays', { long, theta }),
+      );
+      const taken = ends.way === 'short' ? 'interpolation.takesShort' : 'interpolation.takesLong';
       setText(takenWay, ends.way === null ? '' : t(taken, { long, theta }));
-      setText(minusDet, t('interp.minusDet', { det: format.number(ends.minusR2Det, 'det') }));
+      setText(minusDet, t('interpolation.minusDet', { det: format.number(ends.minusR2Det, 'det') }));
     },
   };
 }

@@ -8,9 +8,9 @@ import { DEG, type Vec3 } from '../../../math';
 import type { Derived, State } from '../state';
 
 const MANIFOLD_KEY = {
-  same: 'interp.manifoldSame',
-  long: 'interp.manifoldShort',
-  halfTurn: 'interp.manifoldHalfTurn',
+  same: 'interpolation.manifoldSame',
+  long: 'interpolation.manifoldShort',
+  halfTurn: 'interpolation.manifoldHalfTurn',
 } as const;
 
 /** A unit axis as a TeX tuple (the list separator of the language). */
@@ -57,10 +57,10 @@ export function slerpCard(ctx: PageContext<State>): Card<State, Derived> {
     el: h(
       'section',
       { class: 'card secondary', 'aria-labelledby': 'interp-slerp-heading' },
-      h('h2', { id: 'interp-slerp-heading', text: t('interp.slerpHeading') }),
+      h('h2', { id: 'interp-slerp-heading', text: t('interpolation.slerpHeading') }),
       slerpFormula.el,
       slerpNote,
-      h('p', { text: t('interp.manifoldIntro') }),
+      h('p', { text: t('interpolation.manifoldIntro') }),
       manifoldFormula.el,
       manifoldNote,
     ),
@@ -70,8 +70,8 @@ export function slerpCard(ctx: PageContext<State>): Card<State, Derived> {
       setText(
         slerpNote,
         d.ends.omegaZero
-          ? t('interp.omegaZero')
-          : t('interp.slerpNote', { omega: format.angle(omegaDeg), twice: format.angle(2 * omegaDeg) }),
+          ? t('interpolation.omegaZero')
+          : t('interpolation.slerpNote', { omega: format.angle(omegaDeg), twice: format.angle(2 * omegaDeg) }),
       );
       manifoldFormula.set(manifoldTex(d, format));
       const difference = format.magnitude(d.at.manifoldDifference, 'error');

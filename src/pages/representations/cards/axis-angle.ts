@@ -10,13 +10,13 @@ export function axisAngleCard(ctx: PageContext<State>): Card<State, Derived> {
   const { t, lang, format } = ctx;
   let current: Derived | undefined; // what the fields show, for inputs that change one part of it (θ keeps the axis)
   const axisField = numbersField({
-    label: t('rep.axis'),
+    label: t('representations.axis'),
     count: 3,
     t,
     lang,
     onCommit: (values) => {
       const axis = values as unknown as Vec3;
-      if (!(Math.hypot(...axis) > 0)) return t('rep.zeroAxis');
+      if (!(Math.hypot(...axis) > 0)) return t('representations.zeroAxis');
       ctx.setState(withAxisAngle(ctx.getState(), axis, current?.asked.angleDeg ?? 0));
       return null;
     },
@@ -33,7 +33,7 @@ export function axisAngleCard(ctx: PageContext<State>): Card<State, Derived> {
   });
   const otherWay = h('p', { class: 'explain', 'aria-live': 'polite' });
   const rotationVectorField = numbersField({
-    label: t('rep.rotationVector'),
+    label: t('representations.rotationVector'),
     count: 3,
     t,
     lang,
@@ -48,7 +48,7 @@ export function axisAngleCard(ctx: PageContext<State>): Card<State, Derived> {
     el: h(
       'section',
       { class: 'card secondary stack-fields', 'aria-labelledby': 'aa-heading' },
-      h('h2', { id: 'aa-heading', text: t('rep.axisAngle') }),
+      h('h2', { id: 'aa-heading', text: t('representations.axisAngle') }),
       axisField.el,
       angleInput.el,
       otherWay,
@@ -61,13 +61,13 @@ export function axisAngleCard(ctx: PageContext<State>): Card<State, Derived> {
       setText(
         otherWay,
         d.halfTurn
-          ? t('rep.halfTurn', {
+          ? t('representations.halfTurn', {
               angle: format.angle(180),
               which: d.halfTurnAxis,
               axis: format.tuple(d.axisAngle.axis, 'entryFull'),
             })
           : d.otherWay
-            ? t('rep.otherWay', {
+            ? t('representations.otherWay', {
                 asked: format.angle(d.asked.angleDeg),
                 canonical: format.angle(d.axisAngle.angle / DEG),
               })

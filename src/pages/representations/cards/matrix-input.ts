@@ -11,21 +11,26 @@ import { mat3 } from '../../../math';
 import { withMatrix, type Derived, type MatrixKind, type State } from '../state';
 
 const NEAREST: Record<MatrixKind, MessageKey> = {
-  zero: 'rep.nearestZero',
-  rank1: 'rep.nearestRank1',
-  flat: 'rep.nearestFlat',
-  reflection: 'rep.nearestReflection',
-  stretch: 'rep.nearestStretch',
+  zero: 'representations.nearestZero',
+  rank1: 'representations.nearestRank1',
+  flat: 'representations.nearestFlat',
+  reflection: 'representations.nearestReflection',
+  stretch: 'representations.nearestStretch',
 };
 
 export function matrixInputCard(ctx: PageContext<State>): Card<State, Derived> {
   const { t, lang } = ctx;
   const matrixTitle = h('h2', { id: 'matrix-heading' });
   const matrixNote = h('div', { class: 'warning', role: 'status' });
-  const useNearest = h('button', { type: 'button', class: 'primary', hidden: true, text: t('rep.useNearest') });
+  const useNearest = h('button', {
+    type: 'button',
+    class: 'primary',
+    hidden: true,
+    text: t('representations.useNearest'),
+  });
   const matrix = matrixField({
     // any finite entries: the URL keeps the rotation found, not the typed matrix (1e300 shows a stretch)
-    label: t('rep.matrixInput'),
+    label: t('representations.matrixInput'),
     size: 3,
     t,
     lang,
@@ -50,7 +55,7 @@ export function matrixInputCard(ctx: PageContext<State>): Card<State, Derived> {
     ),
     update(_state, d) {
       matrix.set(mat3.toRows(d.fields));
-      setText(matrixTitle, t(d.typedMatrix ? 'rep.matrixTyped' : 'rep.matrixEdit'));
+      setText(matrixTitle, t(d.typedMatrix ? 'representations.matrixTyped' : 'representations.matrixEdit'));
       useNearest.hidden = !d.typedMatrix;
       setText(matrixNote, d.typedMatrix ? notRotation(d) : '');
     },
@@ -61,21 +66,22 @@ export function matrixInputCard(ctx: PageContext<State>): Card<State, Derived> {
 function whyNotRotation(ctx: PageContext<State>): (d: Derived) => string {
   const { t, lang, format } = ctx;
   const magnitude = (x: number) =>
-    Number.isFinite(x) ? format.magnitude(x, 'magnitude') : t('rep.tooLarge', { sign: '' });
+    Number.isFinite(x) ? format.magnitude(x, 'magnitude') : t('representations.tooLarge', { sign: '' });
   const determinant = (x: number, kind: MatrixKind) =>
     !Number.isFinite(x)
-      ? t('rep.tooLarge', { sign: x < 0 ? '−' : '' })
+      ? t('representations.tooLarge', { sign: x < 0 ? '−' : '' })
       : x === 0 && (kind === 'reflection' || kind === 'stretch')
-        ? t('rep.tooSmall')
+        ? t('representations.tooSmall')
         : format.number(x, 'detFull', 'scientific');
   return (d) => {
     const typed = d.typedMatrix!;
     const reasons: string[] = [];
-    if (d.fails!.orthogonality) reasons.push(t('rep.failsOrthogonality', { value: magnitude(typed.orthogonality) }));
+    if (d.fails!.orthogonality)
+      reasons.push(t('representations.failsOrthogonality', { value: magnitude(typed.orthogonality) }));
     if (d.fails!.determinant)
-      reasons.push(t('rep.failsDeterminant', { value: determinant(typed.determinant, typed.kind) }));
+      reasons.push(t('representations.failsDeterminant', { value: determinant(typed.determinant, typed.kind) }));
     const stretches = `(${typed.stretches.map((x) => format.magnitude(x, 'stretch')).join(listSeparator(lang))})`;
-    const nearest = t(typed.tie ? 'rep.nearestReflectionTie' : NEAREST[typed.kind], { stretches });
-    return `${t('rep.notRotation', { reasons: reasons.join(lang === 'fr' ? ' ; ' : '; ') })} ${nearest}`;
+    const nearest = t(typed.tie ? 'representations.nearestReflectionTie' : NEAREST[typed.kind], { stretches });
+    return `${t('representations.notRotation', { reasons: reasons.join(lang === 'fr' ? ' ; ' : '; ') })} ${nearest}`;
   };
 }

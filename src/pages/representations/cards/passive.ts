@@ -5,7 +5,9 @@ import type { PageContext } from '../../../ui/page';
 import type { Derived, State } from '../state';
 
 export function passiveCard(ctx: PageContext<State>): Card<State, Derived> {
-  const passive = checkbox(ctx.t('rep.passive'), (checked) => ctx.setState({ ...ctx.getState(), passive: checked }));
+  const passive = checkbox(ctx.t('representations.passive'), (checked) =>
+    ctx.setState({ ...ctx.getState(), passive: checked }),
+  );
   passive.el.classList.add('secondary');
   return { id: 'passive', el: passive.el, update: (state) => passive.set(state.passive) };
 }

@@ -9,20 +9,20 @@ export function quaternionCard(ctx: PageContext<State>): Card<State, Derived> {
   const { t, format } = ctx;
   const quatNote = h('p', { class: 'warning', role: 'status' });
   const quatField = numbersField({
-    label: t('rep.quatXyzw'),
+    label: t('representations.quatXyzw'),
     count: 4,
     t,
     lang: ctx.lang,
     digits: format.decimals('quaternion'),
     onCommit: (values) => {
       const next = withQuat(ctx.getState(), values);
-      if (!next) return t('rep.zeroQuat');
+      if (!next) return t('representations.zeroQuat');
       ctx.setState(next);
       return null;
     },
   });
   const quatLabel = quatField.el.querySelector('label')!;
-  const scalarFirst = checkbox(t('rep.scalarFirst'), (checked) =>
+  const scalarFirst = checkbox(t('representations.scalarFirst'), (checked) =>
     ctx.setState({ ...ctx.getState(), qOrder: checked ? 'wxyz' : 'xyzw' }),
   );
 
@@ -31,20 +31,20 @@ export function quaternionCard(ctx: PageContext<State>): Card<State, Derived> {
     el: h(
       'section',
       { class: 'card secondary stack-fields', 'aria-labelledby': 'q-heading' },
-      h('h2', { id: 'q-heading', text: t('rep.quaternion') }),
+      h('h2', { id: 'q-heading', text: t('representations.quaternion') }),
       quatField.el,
       scalarFirst.el,
-      h('p', { class: 'hint', text: t('rep.scalarFirstNote') }),
+      h('p', { class: 'hint', text: t('representations.scalarFirstNote') }),
       quatNote,
     ),
     update(state, d) {
-      setText(quatLabel, t(state.qOrder === 'wxyz' ? 'rep.quatWxyz' : 'rep.quatXyzw'));
+      setText(quatLabel, t(state.qOrder === 'wxyz' ? 'representations.quatWxyz' : 'representations.quatXyzw'));
       quatField.set(d.quatShown);
       scalarFirst.set(state.qOrder === 'wxyz');
       setText(
         quatNote,
         d.nonUnit
-          ? t('rep.nonUnit', {
+          ? t('representations.nonUnit', {
               norm: format.magnitude(d.nonUnit.norm, 'nearOne'),
               normalized: format.tuple(d.nonUnit.normalized, 'quaternion'),
             })

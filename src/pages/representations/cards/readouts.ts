@@ -22,13 +22,13 @@ function checksCard(ctx: PageContext<State>): Card<State, Derived> {
   const { t, format } = ctx;
   const checkItems = [h('li'), h('li'), h('li')] as const;
   const checksNote = h('p', { class: 'explain' });
-  const tooLarge = (x: number) => t('rep.tooLarge', { sign: x < 0 ? '−' : '' });
+  const tooLarge = (x: number) => t('representations.tooLarge', { sign: x < 0 ? '−' : '' });
   return {
     id: 'checks',
     el: h(
       'section',
       { class: 'card secondary', 'aria-labelledby': 'checks-heading' },
-      h('h2', { id: 'checks-heading', text: t('rep.checks') }),
+      h('h2', { id: 'checks-heading', text: t('representations.checks') }),
       h('ul', { class: 'checks' }, ...checkItems),
       checksNote,
     ),
@@ -37,7 +37,7 @@ function checksCard(ctx: PageContext<State>): Card<State, Derived> {
       const { of: m, orthogonality, determinant } = d.checks;
       setText(
         orth,
-        t('rep.checkOrthogonality', {
+        t('representations.checkOrthogonality', {
           m,
           value: Number.isFinite(orthogonality.value)
             ? format.magnitude(orthogonality.value, 'magnitude')
@@ -46,18 +46,18 @@ function checksCard(ctx: PageContext<State>): Card<State, Derived> {
       );
       setText(
         det,
-        t('rep.checkDeterminant', {
+        t('representations.checkDeterminant', {
           m,
           value: Number.isFinite(determinant.value)
             ? format.number(determinant.value, m === 'M' ? 'detFull' : 'exact', 'scientific')
             : tooLarge(determinant.value),
         }),
       );
-      setText(norm, t('rep.checkNorm', { value: format.number(d.checks.norm.value, 'exact') }));
+      setText(norm, t('representations.checkNorm', { value: format.number(d.checks.norm.value, 'exact') }));
       orth.className = orthogonality.pass ? 'pass' : 'fail';
       det.className = determinant.pass ? 'pass' : 'fail';
       norm.className = d.checks.norm.pass ? 'pass' : 'fail';
-      setText(checksNote, m === 'M' ? t('rep.checksTyped') : '');
+      setText(checksNote, m === 'M' ? t('representations.checksTyped') : '');
     },
   };
 }
@@ -74,16 +74,18 @@ function matrixReadoutCard(ctx: PageContext<State>): Card<State, Derived> {
     update(state, d) {
       const title: MessageKey = d.typedMatrix
         ? state.passive
-          ? 'rep.matrixNearestPassive'
-          : 'rep.matrixNearest'
+          ? 'representations.matrixNearestPassive'
+          : 'representations.matrixNearest'
         : state.passive
-          ? 'rep.matrixPassive'
-          : 'rep.matrix';
+          ? 'representations.matrixPassive'
+          : 'representations.matrix';
       setText(matrixTitle, t(title));
       readout.set(mat3.toRows(d.shown), state.layout);
       setText(
         passiveNote,
-        t(state.passive ? 'rep.passiveNote' : 'rep.activeNote', { fields: d.typedMatrix ? 'M' : 'R' }),
+        t(state.passive ? 'representations.passiveNote' : 'representations.activeNote', {
+          fields: d.typedMatrix ? 'M' : 'R',
+        }),
       );
     },
   };
@@ -98,15 +100,18 @@ function threeCard(ctx: PageContext<State>): Card<State, Derived> {
     el: h(
       'section',
       { class: 'card secondary', 'aria-labelledby': 'three-heading' },
-      h('h2', { id: 'three-heading', text: t('rep.threeOrder') }),
+      h('h2', { id: 'three-heading', text: t('representations.threeOrder') }),
       threeCode,
-      h('p', { class: 'explain', text: t('rep.threeAnglesNote') }),
+      h('p', { class: 'explain', text: t('representations.threeAnglesNote') }),
     ),
     update(state, d) {
       const twin = threeOrderOf(state.convention);
       const rad = state.anglesDeg.map((x) => x * DEG);
       if (!twin) {
-        setText(threeCode, t('rep.threeNone', { name: state.convention, quat: d.q.map(codeNumber).join(', ') }));
+        setText(
+          threeCode,
+          t('representations.threeNone', { name: state.convention, quat: d.q.map(codeNumber).join(', ') }),
+        );
         return;
       }
       const inOrder = twin.reversed ? [...rad].reverse() : rad;
@@ -114,7 +119,7 @@ function threeCard(ctx: PageContext<State>): Card<State, Derived> {
       [...twin.order].forEach((letter, i) => (perAxis['XYZ'.indexOf(letter)] = inOrder[i]!));
       setText(
         threeCode,
-        t(twin.reversed ? 'rep.threeReversed' : 'rep.threeSame', {
+        t(twin.reversed ? 'representations.threeReversed' : 'representations.threeSame', {
           args: perAxis.map(codeNumber).join(', '),
           order: twin.order,
           name: state.convention,
@@ -136,7 +141,7 @@ function quaternionFormulaCard(ctx: PageContext<State>): Card<State, Derived> {
     el: h(
       'section',
       { class: 'card secondary', 'aria-labelledby': 'formula-heading' },
-      h('h2', { id: 'formula-heading', text: t('rep.formula') }),
+      h('h2', { id: 'formula-heading', text: t('representations.formula') }),
       quatFormula.el,
     ),
     update(state, d) {

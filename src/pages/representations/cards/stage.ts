@@ -46,19 +46,24 @@ export function stageCard(ctx: PageContext<State>): Card<State, Derived> {
       shown = d.q;
       body.quaternion.copy(quatToThree(d.q));
       viewport.requestRender();
-      viewport.describe(t('rep.describe', { summary: `${state.convention} ${format.angles(state.anglesDeg)}` }));
+      viewport.describe(
+        t('representations.describe', { summary: `${state.convention} ${format.angles(state.anglesDeg)}` }),
+      );
 
       const factors = d.product.map((f) => `R${f.axis}(${GREEK[f.index]})`).join(' ');
       setText(
         conventionNote,
-        t(d.intrinsic ? 'rep.intrinsic' : 'rep.extrinsic', { name: state.convention, product: factors }),
+        t(d.intrinsic ? 'representations.intrinsic' : 'representations.extrinsic', {
+          name: state.convention,
+          product: factors,
+        }),
       );
-      setText(familyNote, t(d.properEuler ? 'rep.proper' : 'rep.tait'));
+      setText(familyNote, t(d.properEuler ? 'representations.proper' : 'representations.tait'));
       const texFactors = d.product.map((f) => `R_${f.axis}(${format.texAngle(state.anglesDeg[f.index]!)})`).join('\\,');
       product.set(
         `\\begin{aligned}R &= ${texFactors}\\\\ &= ${format.texMatrix(mat3.toRows(d.R), 'entry')}\\end{aligned}`,
       );
-      setText(gimbalNote, d.lockedCombination ? t('rep.gimbal', { what: d.lockedCombination }) : '');
+      setText(gimbalNote, d.lockedCombination ? t('representations.gimbal', { what: d.lockedCombination }) : '');
     },
   };
 }
