@@ -132,7 +132,8 @@ export default tseslint.config(
   },
   layer(['src/interop/**/*.ts'], ['render', 'ui', 'pages', 'i18n'], [aboveTheFramework]),
   layer(['src/render/**/*.ts'], ['ui', 'pages'], [aboveTheFramework]),
-  layer(['src/ui/**/*.ts', 'src/i18n/**/*.ts'], ['pages'], [aboveTheFramework]),
+  layer(['src/ui/**/*.ts'], ['pages'], [aboveTheFramework]),
+  layer(['src/i18n/**/*.ts'], ['ui', 'render', 'interop', 'pages'], [aboveTheFramework]),
   layer(['src/dom.ts'], ['ui', 'render', 'interop', 'pages', 'i18n'], [aboveTheFramework]),
   // Small functions: a page is cards, a card a few parts (nested functions count inside their parent).
   { files: ['src/**/*.ts'], rules: { 'max-lines-per-function': ['error', { max: 80, IIFEs: true }] } },

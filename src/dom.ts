@@ -1,5 +1,5 @@
 /** Building DOM without HTML strings: text goes in as text, never parsed as markup. Shared by ui and render. */
-type Child = Node | string | null | undefined | false;
+export type Child = Node | string | null | undefined | false;
 type Attrs = Record<string, string | number | boolean | undefined | null>;
 
 export function h<K extends keyof HTMLElementTagNameMap>(

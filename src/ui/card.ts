@@ -4,6 +4,8 @@
  * in order. No card reaches into another's elements: what one card's input changes, it changes in
  * the state, and every card reads the state.
  */
+import { h, type Child } from '../dom';
+
 export interface Card<S, D> {
   /**
    * Kebab-case, unique in its page, stable across versions: a link's `focus=` target and the element's
@@ -21,6 +23,7 @@ export interface Card<S, D> {
  * cards straight in the demo.
  */
 export interface PageCards<S, D> {
+  /** Its id is `stage` on every page (a link's `focus=stage` is the 3D view wherever it is). */
   readonly stage?: Card<S, D>;
   readonly panels: readonly Card<S, D>[];
 }
@@ -34,4 +37,14 @@ export function cardGroup<S, D>(id: string, el: HTMLElement, parts: readonly Car
       for (const part of parts) part.update?.(state, derived, previous);
     },
   };
+}
+
+/** A card's `<section>`, named by its `<h2>` heading for assistive technology (aria-labelledby), then its content. */
+export function cardSection(className: string, headingId: string, heading: string, ...content: Child[]): HTMLElement {
+  return h(
+    'section',
+    { class: className, 'aria-labelledby': headingId },
+    h('h2', { id: headingId, text: heading }),
+    ...content,
+  );
 }

@@ -132,7 +132,7 @@ export function parseReportingUnknown<S>(
 
 /**
  * A `set-state` message's own parameters (URL texts) applied to the current state: parsed over the current URL, what
- * does not parse keeps its current value, and the page's follow takes what was accepted (null: nothing was).
+ * does not parse keeps its current value, and the page's applyNamed takes what was accepted (null: nothing was).
  * Only parameters the host named are reported: the current URL may hold inputs the message makes unused
  * (another mode's), which the host never sent.
  */
@@ -257,6 +257,8 @@ export function layOut<S, D>(demo: HTMLElement, cards: PageCards<S, D>): PageVie
   const ids = all.map((card) => card.id);
   const repeated = ids.find((id, i) => ids.indexOf(id) !== i);
   if (repeated !== undefined) throw new Error(`Two cards have the id "${repeated}"`);
+  if (cards.stage && cards.stage.id !== 'stage')
+    throw new Error(`The stage card's id is "stage", not "${cards.stage.id}"`);
   for (const card of all) card.el.dataset.card = card.id;
   const panels = cards.panels.map((card) => card.el);
   if (cards.stage) demo.append(cards.stage.el, h('div', { class: 'panels' }, ...panels));

@@ -6,7 +6,7 @@
 import { h } from './dom';
 import { playback } from './playback';
 import { slider } from './widgets';
-import type { Lang, Translate } from '../i18n';
+import { DECIMALS, type Lang, type Translate } from '../i18n';
 
 export interface Scrubber {
   readonly el: HTMLElement;
@@ -32,7 +32,7 @@ export function scrubber(o: {
     max: 1,
     step: 0.01,
     unit: '',
-    digits: 2,
+    digits: DECIMALS.t,
     t: o.t,
     lang: o.lang,
     onInput: (value) => {

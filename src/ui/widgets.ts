@@ -14,7 +14,15 @@ import {
 } from './parse';
 import { wrapDeg } from './euler-params';
 import { looksLikeDegrees, nearFractionOfPi, piText } from './angle-units';
-import { formatAngle, formatNumber, type AngleUnit, type Lang, type MessageKey, type Translate } from '../i18n';
+import {
+  DECIMALS,
+  formatAngle,
+  formatNumber,
+  type AngleUnit,
+  type Lang,
+  type MessageKey,
+  type Translate,
+} from '../i18n';
 
 export interface Widget<T> {
   readonly el: HTMLElement;
@@ -284,17 +292,19 @@ export function angleSlider(o: {
       },
     };
   };
-  const angle = (deg: number) => formatAngle(deg, o.lang, unit, unit === 'deg' ? decimalsFor(deg, 2) : 2);
+  // a typed angle keeps its decimals up to angleTyped (radians two more, as formatAngle gives them)
+  const typed = DECIMALS.angleTyped;
+  const angle = (deg: number) => formatAngle(deg, o.lang, unit, unit === 'deg' ? decimalsFor(deg, typed) : typed);
   const same = (a: number, b: number) => Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a));
   return slider(
-    { ...o, min: o.minDeg, max: o.maxDeg, step: 0.1, unit: unit === 'deg' ? '°' : 'rad', digits: 2 },
+    { ...o, min: o.minDeg, max: o.maxDeg, step: 0.1, unit: unit === 'deg' ? '°' : 'rad', digits: typed },
     {
       text: (deg) =>
         (unit === 'deg'
-          ? formatNumber(deg, o.lang, fieldDecimals(deg, 2))
-          : formatNumber((deg * Math.PI) / 180, o.lang, 4)
+          ? formatNumber(deg, o.lang, fieldDecimals(deg, typed))
+          : formatNumber((deg * Math.PI) / 180, o.lang, typed + 2)
         ).replace('−', '-'),
-      spoken: (deg) => formatAngle(deg, o.lang, unit, 1),
+      spoken: (deg) => formatAngle(deg, o.lang, unit, DECIMALS.angle),
       read(text) {
         const parsed = parseAngle(text, o.lang, unit);
         if (!parsed.ok) return { ok: false, message: message(o.t, parsed) };

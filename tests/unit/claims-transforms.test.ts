@@ -9,7 +9,15 @@ import * as THREE from 'three';
 import * as glMatrix from './gl64';
 import { euler, type EulerConvention, type Vec3 } from '../../src/math';
 import { stateFromMessage } from '../../src/ui/page';
-import { CLAIMS, DEFAULT_STATE, derive, applyNamed, parse, serialize, type State } from '../../src/pages/transforms/state';
+import {
+  CLAIMS,
+  DEFAULT_STATE,
+  derive,
+  applyNamed,
+  parse,
+  serialize,
+  type State,
+} from '../../src/pages/transforms/state';
 import { messages } from '../../src/pages/transforms/messages';
 import './helpers'; // fast-check's fixed seed
 

@@ -99,7 +99,10 @@ describe('arcball page: URL state', () => {
     const next = parse(params('q=0,1,0,0')).state;
     const followed = applyNamed(current, next, new Set(['q']));
     expect(followed).toEqual({ ...current, q: [0, 1, 0, 0], axis: [0, 1, 0] });
-    expect(applyNamed(current, { ...current, p1: [0.5, 0.5] }, new Set(['p1']))).toEqual({ ...current, p1: [0.5, 0.5] });
+    expect(applyNamed(current, { ...current, p1: [0.5, 0.5] }, new Set(['p1']))).toEqual({
+      ...current,
+      p1: [0.5, 0.5],
+    });
   });
 });
 

@@ -67,15 +67,15 @@ describe('interpolation page: transitions', () => {
     expect(withFromAngle(DEFAULT_STATE, 0, 400).fromDeg).toEqual([400, 0, 0]);
     expect(withFromAngle(DEFAULT_STATE, 1, 100).fromDeg).toEqual([0, 100, 0]);
   });
-  it('follow: t alone keeps everything else; conv alone keeps both orientations and re-derives the angles', () => {
+  it('applyNamed: t alone keeps everything else; conv alone keeps both orientations and re-derives the angles', () => {
     const current = state({ fromDeg: [10, 20, 30], toDeg: [-40, 50, 60], shortest: false });
     const next = { ...current, t: 0.9 };
     expect(applyNamed(current, next, new Set(['t']))).toEqual(next);
     const conv = applyNamed(current, { ...current, convention: 'ZYX' }, new Set(['conv']));
     expect(conv).toEqual(withConvention(current, 'ZYX'));
-    expect(applyNamed(current, { ...current, convention: 'ZYX', toDeg: [1, 2, 3] }, new Set(['conv', 'to'])).toDeg).toEqual(
-      [1, 2, 3],
-    );
+    expect(
+      applyNamed(current, { ...current, convention: 'ZYX', toDeg: [1, 2, 3] }, new Set(['conv', 'to'])).toDeg,
+    ).toEqual([1, 2, 3]);
   });
   it('presets are named states', () => {
     expect(withPreset(state({ t: 0.1 }), 'opposite')).toEqual({

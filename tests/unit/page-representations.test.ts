@@ -58,7 +58,7 @@ describe('representations: URL state', () => {
   });
 });
 
-describe('representations: a set-state message (follow)', () => {
+describe('representations: a set-state message (applyNamed)', () => {
   it('conv alone keeps the orientation, as the select does; conv with euler reads the angles in it', () => {
     const current = withMatrix(
       { ...DEFAULT_STATE, anglesDeg: [5, 60, 15] },

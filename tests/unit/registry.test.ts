@@ -85,11 +85,11 @@ describe('the page registry (every src/pages/*/meta.ts)', () => {
 describe('adding a page: a probe page, in memory, reaches everything that lists pages', () => {
   const key = (k: string) => k as MessageKey;
   const probe: RegisteredMeta = {
-    id: 'probe',
+    id: 'registry-probe',
     title: key('probe.title'),
     goal: key('probe.goal'),
     section: key('probe.section'),
-    lecture: { part: 'part.rotations', step: 4.5 }, // after the quaternions, before the interpolation
+    lecture: { part: 'part.rotations', step: 4.25 }, // after the quaternions, before the interpolation
   };
   const withProbe = pageRegistry([...registry.pages, probe]);
 
@@ -99,12 +99,12 @@ describe('adding a page: a probe page, in memory, reaches everything that lists 
       'euler',
       'axis-angle',
       'quaternions',
-      'probe',
+      'registry-probe',
     ]);
     expect(withProbe.parts).toHaveLength(registry.parts.length);
   });
   it('the lecture order: previous and next of it and of its neighbours', () => {
-    expect(withProbe.neighbours('probe')).toEqual({
+    expect(withProbe.neighbours('registry-probe')).toEqual({
       previous: registry.page('quaternions'),
       next: registry.page('interpolation'),
     });
@@ -112,9 +112,9 @@ describe('adding a page: a probe page, in memory, reaches everything that lists 
     expect(withProbe.neighbours('interpolation').previous).toBe(probe);
   });
   it('the slide map’s ids and the list of ids', () => {
-    expect(withProbe.lectureIds).toEqual([...LECTURE.slice(0, 4), 'probe', ...LECTURE.slice(4)]);
-    expect(withProbe.ids).toContain('probe');
-    expect(withProbe.page('probe')).toBe(probe);
+    expect(withProbe.lectureIds).toEqual([...LECTURE.slice(0, 4), 'registry-probe', ...LECTURE.slice(4)]);
+    expect(withProbe.ids).toContain('registry-probe');
+    expect(withProbe.page('registry-probe')).toBe(probe);
   });
   it('the section titles: its section is named as untitled until src/i18n/sections.ts gives it one', () => {
     expect(withProbe.sections).toContain('probe.section');
@@ -123,32 +123,40 @@ describe('adding a page: a probe page, in memory, reaches everything that lists 
     expect(sectionGaps(withProbe, titled)).toEqual({ untitled: [], unused: [] });
   });
   it('the lists kept per page (the e2e PAGES entries, the bench, the catalogs): missing until it has its entry', () => {
-    expect(withProbe.unlisted(registry.ids)).toEqual({ missing: ['probe'], unknown: [] });
-    expect(withProbe.unlisted([...registry.ids, 'probe'])).toEqual({ missing: [], unknown: [] });
-    expect(registry.unlisted([...registry.ids, 'probe'])).toEqual({ missing: [], unknown: ['probe'] });
-    expect(withProbe.unlisted(LECTURE, { lecturer: 'its own suite' })).toEqual({ missing: ['probe'], unknown: [] });
-    expect(registry.unlisted(LECTURE, { lecturer: 'its own suite', probe: 'gone' }).unknown).toEqual(['probe']);
+    expect(withProbe.unlisted(registry.ids)).toEqual({ missing: ['registry-probe'], unknown: [] });
+    expect(withProbe.unlisted([...registry.ids, 'registry-probe'])).toEqual({ missing: [], unknown: [] });
+    expect(registry.unlisted([...registry.ids, 'registry-probe'])).toEqual({
+      missing: [],
+      unknown: ['registry-probe'],
+    });
+    expect(withProbe.unlisted(LECTURE, { lecturer: 'its own suite' })).toEqual({
+      missing: ['registry-probe'],
+      unknown: [],
+    });
+    expect(registry.unlisted(LECTURE, { lecturer: 'its own suite', 'registry-probe': 'gone' }).unknown).toEqual([
+      'registry-probe',
+    ]);
   });
   it('a part of its own: a new gallery group, where its step puts it', () => {
     const own = pageRegistry([...registry.pages, { ...probe, lecture: { part: key('part.probe'), step: 12 } }]);
     expect(own.parts.map((part) => part.title)).toEqual([...registry.parts.map((part) => part.title), 'part.probe']);
-    expect(own.neighbours('exercises').next!.id).toBe('probe');
+    expect(own.neighbours('exercises').next!.id).toBe('registry-probe');
   });
   it('registered with no step (as the lecturer page): in the ids, in no group, no step of the lecture', () => {
     const aside = pageRegistry([...registry.pages, { ...probe, lecture: undefined }]);
-    expect(aside.ids).toContain('probe');
+    expect(aside.ids).toContain('registry-probe');
     expect(aside.lectureIds).toEqual(LECTURE);
     expect(aside.parts).toEqual(registry.parts);
-    expect(aside.neighbours('probe')).toEqual({ previous: null, next: null });
+    expect(aside.neighbours('registry-probe')).toEqual({ previous: null, next: null });
   });
   it('found by the glob in its own folder: its id must be its folder’s name (its URL)', () => {
-    expect(metasOf({ './pages/probe/meta.ts': { meta: probe } })).toEqual([probe]);
+    expect(metasOf({ './pages/registry-probe/meta.ts': { meta: probe } })).toEqual([probe]);
     expect(() => metasOf({ './pages/other/meta.ts': { meta: probe } })).toThrow(/not its folder/);
   });
   it('refuses a second page with its id, a step already taken, a part split by another, an id that is no folder name', () => {
-    expect(() => pageRegistry([...registry.pages, probe, probe])).toThrow(/two pages have the id “probe”/);
+    expect(() => pageRegistry([...registry.pages, probe, probe])).toThrow(/two pages have the id “registry-probe”/);
     const at = (step: number, part = 'part.rotations') => ({ ...probe, lecture: { part: key(part), step } });
-    expect(() => pageRegistry([...registry.pages, at(4)])).toThrow(/quaternions and probe share step 4/);
+    expect(() => pageRegistry([...registry.pages, at(4)])).toThrow(/quaternions and registry-probe share step 4/);
     expect(() => pageRegistry([...registry.pages, at(5.5)])).toThrow(/part\.rotations are not consecutive/);
     expect(() => pageRegistry([...registry.pages, { ...probe, id: 'Probe page' }])).toThrow(/kebab-case/);
   });

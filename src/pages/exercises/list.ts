@@ -3,6 +3,7 @@
  * lecturer's sheet builder: the ticked exercises in the order ticked (each removable, movable), a
  * seed (or a random one), and the sheet's link to copy, open, or open as the print view.
  */
+import { cardSection } from '../../ui/card';
 import { h, setText, uid } from '../../ui/dom';
 import { copyButton } from '../../ui/code';
 import type { PageContext } from '../../ui/page';
@@ -68,10 +69,10 @@ function exerciseList(
       ),
     ),
   );
-  const list = h(
-    'section',
-    { class: 'card ex-all', 'aria-labelledby': 'ex-all-heading' },
-    h('h2', { id: 'ex-all-heading', text: t('exercises.listHeading') }),
+  const list = cardSection(
+    'card ex-all',
+    'ex-all-heading',
+    t('exercises.listHeading'),
     h('p', { class: 'explain', text: t('exercises.listIntro') }),
     h('div', { class: 'ex-progress-row' }, progress.el, resetProgress(t, store, refreshMarks)),
     ...parts,
@@ -217,10 +218,10 @@ function sheetBuilder(ctx: PageContext<State>, onRemove: (id: string) => void) {
     refocus(order, focused, seeds.input);
     showLink();
   };
-  const el = h(
-    'section',
-    { class: 'card ex-builder secondary', 'aria-labelledby': 'ex-builder-heading' },
-    h('h2', { id: 'ex-builder-heading', text: t('exercises.builderHeading') }),
+  const el = cardSection(
+    'card ex-builder secondary',
+    'ex-builder-heading',
+    t('exercises.builderHeading'),
     h('p', { class: 'explain', text: t('exercises.builderIntro') }),
     h('h3', { id: 'ex-order-heading', text: t('exercises.builderOrder') }),
     empty,

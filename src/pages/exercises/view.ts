@@ -3,6 +3,7 @@
  * exercise, a sheet, or the print view. An exercise's text (statement, hints, solution, concept link)
  * comes from texts/; until it has one, its id and its numbers stand in, so nothing breaks.
  */
+import { cardSection } from '../../ui/card';
 import { h, setText } from '../../ui/dom';
 import { richText } from '../../ui/text-with-tex';
 import { siblingHref } from '../../ui/links';
@@ -340,10 +341,10 @@ export function printView(ctx: PageContext<State>, state: State, instances: read
       h('p', { class: 'ex-print-seed', text: t('exercises.instance', { seed: state.seed }) }),
       h('p', { class: 'ex-name-date', text: t('exercises.nameDate') }),
     ),
-    h(
-      'section',
-      { class: 'ex-statements', 'aria-labelledby': 'ex-statements' },
-      h('h2', { id: 'ex-statements', text: t('exercises.printHeading') }),
+    cardSection(
+      'ex-statements',
+      'ex-statements',
+      t('exercises.printHeading'),
       ...instances.map((instance, i) =>
         h(
           'article',
@@ -354,10 +355,10 @@ export function printView(ctx: PageContext<State>, state: State, instances: read
         ),
       ),
     ),
-    h(
-      'section',
-      { class: 'ex-solutions', 'aria-labelledby': 'ex-solutions' },
-      h('h2', { id: 'ex-solutions', text: t('exercises.solutionsHeading') }),
+    cardSection(
+      'ex-solutions',
+      'ex-solutions',
+      t('exercises.solutionsHeading'),
       ...instances.map((instance, i) =>
         h(
           'article',

@@ -1,7 +1,7 @@
 /** det M(t) over t for the three methods, and what each curve does between the keys. */
 import { h, setText } from '../../../ui/dom';
 import { plot } from '../../../ui/plot';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import type { Formats } from '../../../ui/format';
 import type { MessageKey, Translate } from '../../../i18n';
@@ -79,13 +79,7 @@ export function detOverTCard(ctx: PageContext<State>): Card<State, Derived> {
     })),
   });
   const detNote = h('p', { class: 'explain' });
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'det-heading' },
-    h('h2', { id: 'det-heading', text: t('affine.detHeading') }),
-    detPlot.el,
-    detNote,
-  );
+  const el = cardSection('card secondary', 'det-heading', t('affine.detHeading'), detPlot.el, detNote);
   let shownCurves: Derived['curves'] | null = null;
   return {
     id: 'det-over-t',

@@ -87,5 +87,5 @@ export function methodsCard(ctx: PageContext<State>): Card<State, Derived> {
     },
   };
   const readout = methodsReadout(ctx);
-  return cardGroup('methods', h('div', { class: 'stage' }, viewport.el, readout.el), [view, readout]);
+  return cardGroup('stage', h('div', { class: 'stage' }, viewport.el, readout.el), [view, readout]);
 }

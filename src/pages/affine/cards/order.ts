@@ -2,7 +2,7 @@
 import { h } from '../../../ui/dom';
 import { formula } from '../../../ui/formula';
 import { siblingHref } from '../../../ui/links';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import type { Derived, State } from '../state';
 
@@ -15,10 +15,10 @@ export function orderCard(ctx: PageContext<State>): Card<State, Derived> {
   const transformsLink = h('a', { href: siblingHref('transforms', lang, angleUnit), text: t('affine.transformsLink') });
   return {
     id: 'order',
-    el: h(
-      'section',
-      { class: 'card secondary', 'aria-labelledby': 'order-heading' },
-      h('h2', { id: 'order-heading', text: t('affine.orderHeading') }),
+    el: cardSection(
+      'card secondary',
+      'order-heading',
+      t('affine.orderHeading'),
       orderFormula.el,
       h('p', { text: t('affine.order') }),
       h('p', { class: 'explain' }, t('affine.orderLink'), ' ', transformsLink),

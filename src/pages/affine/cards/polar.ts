@@ -2,7 +2,7 @@
 import { h, setText } from '../../../ui/dom';
 import { formula, type Formula } from '../../../ui/formula';
 import { select } from '../../../ui/widgets';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import type { Formats } from '../../../ui/format';
 import type { MessageKey, Translate } from '../../../i18n';
@@ -181,10 +181,10 @@ export function polarCard(ctx: PageContext<State>): Card<State, Derived> {
   );
   const svd = svdPart(ctx);
   const iteration = iterationPart(ctx);
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'polar-heading' },
-    h('h2', { id: 'polar-heading', text: t('affine.polarHeading') }),
+  const el = cardSection(
+    'card secondary',
+    'polar-heading',
+    t('affine.polarHeading'),
     which.el,
     h('div', {}, ...svd.els, ...iteration.els),
   );

@@ -1,7 +1,7 @@
 /** The lecture's seven steps with the values of M₁, M₂ and t, and what the shortcut of step 4 costs. */
 import { h, setText } from '../../../ui/dom';
 import { formula } from '../../../ui/formula';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import type { Formats } from '../../../ui/format';
 import type { MessageKey, Translate } from '../../../i18n';
@@ -97,10 +97,10 @@ export function stepsCard(ctx: PageContext<State>): Card<State, Derived> {
   const checkNote = h('p', { class: 'value' });
   const after = (i: number) =>
     i === 3 ? [shortcutNote, shortcutWarning] : i === 4 ? [slerpNote] : i === 6 ? [checkNote] : [];
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'steps-heading' },
-    h('h2', { id: 'steps-heading', text: t('affine.stepsHeading') }),
+  const el = cardSection(
+    'card secondary',
+    'steps-heading',
+    t('affine.stepsHeading'),
     h('p', { class: 'explain', text: t('affine.stepsIntro') }),
     h(
       'ol',

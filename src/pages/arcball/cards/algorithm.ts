@@ -1,7 +1,7 @@
 /** The slide's algorithm with the numbers: d, q and q̂ of each cursor, then R's axis n and angle θ. */
 import { h } from '../../../ui/dom';
 import { formula } from '../../../ui/formula';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { DEG } from '../../../math';
 import type { Derived, Projection, State } from '../state';
@@ -42,10 +42,10 @@ function algorithmTex(ctx: PageContext<State>, d: Derived): string {
 export function algorithmCard(ctx: PageContext<State>): Card<State, Derived> {
   const { t } = ctx;
   const algorithm = formula();
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'arcball-formula-heading' },
-    h('h2', { id: 'arcball-formula-heading', text: t('arcball.algorithm') }),
+  const el = cardSection(
+    'card secondary',
+    'arcball-formula-heading',
+    t('arcball.algorithm'),
     algorithm.el,
     h('p', { class: 'explain', text: t('arcball.algorithmNote') }),
     h('p', { class: 'explain', text: t('arcball.surfaceNote') }),

@@ -1,7 +1,7 @@
 /** p₁ and p₂ typed, their projections on the lecture's surface, and the rotation R between them. */
 import { h, setText } from '../../../ui/dom';
 import { numbersField } from '../../../ui/widgets';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { DEG, type Vec2 } from '../../../math';
 import { withCursor, type Derived, type Projection, type State } from '../state';
@@ -47,10 +47,10 @@ export function cursorsCard(ctx: PageContext<State>): Card<State, Derived> {
     p2Field = cursorField(ctx, 'p2');
   const projected = { p1: h('p', { class: 'value secondary' }), p2: h('p', { class: 'value secondary' }) }; // a compact embed keeps R
   const rotationNote = h('p', { class: 'value' });
-  const el = h(
-    'section',
-    { class: 'card', 'aria-labelledby': 'arcball-cursors-heading' },
-    h('h2', { id: 'arcball-cursors-heading', text: t('arcball.cursors') }),
+  const el = cardSection(
+    'card',
+    'arcball-cursors-heading',
+    t('arcball.cursors'),
     h('p', { class: 'explain', text: t('arcball.cursorsIntro') }),
     p1Field.el,
     p2Field.el,

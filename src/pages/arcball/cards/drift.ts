@@ -6,7 +6,7 @@ import { h, setText } from '../../../ui/dom';
 import { select, slider } from '../../../ui/widgets';
 import { scrubber } from '../../../ui/scrub';
 import { listSeparator } from '../../../i18n';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { DEG } from '../../../math';
 import { DRIFT_SIZES, GESTURES, SIZE_RANGE, withGesture, withSize, withT } from '../state';
@@ -74,10 +74,10 @@ export function driftCard(ctx: PageContext<State>): Card<State, Derived> {
   const table = driftTable(ctx);
   const sphericalNote = h('p', { class: 'value' });
   const bySize = h('p', { class: 'value' });
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'arcball-drift-heading' },
-    h('h2', { id: 'arcball-drift-heading', text: t('arcball.drift') }),
+  const el = cardSection(
+    'card secondary',
+    'arcball-drift-heading',
+    t('arcball.drift'),
     h('p', { class: 'explain', text: t('arcball.driftIntro') }),
     gestureChoice.el,
     size.el,

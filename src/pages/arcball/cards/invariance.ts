@@ -1,6 +1,6 @@
 /** No preferred axis: the same move p₁ → p₂ from q and from q turned about x turns both by the same rotation. */
 import { h, setText } from '../../../ui/dom';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { DEG } from '../../../math';
 import { SECOND_START_DEG, type Derived, type Residual, type State } from '../state';
@@ -8,10 +8,10 @@ import { SECOND_START_DEG, type Derived, type Residual, type State } from '../st
 export function invarianceCard(ctx: PageContext<State>): Card<State, Derived> {
   const { t, format } = ctx;
   const note = h('p', { class: 'value' });
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'arcball-invariance-heading' },
-    h('h2', { id: 'arcball-invariance-heading', text: t('arcball.invariance') }),
+  const el = cardSection(
+    'card secondary',
+    'arcball-invariance-heading',
+    t('arcball.invariance'),
     h('p', {
       class: 'explain',
       text: t('arcball.invarianceIntro', { angle: format.angle(SECOND_START_DEG, 'angleWhole') }),

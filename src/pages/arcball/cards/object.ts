@@ -3,7 +3,7 @@
  */
 import { h, setText } from '../../../ui/dom';
 import { angleSlider, numbersField, select } from '../../../ui/widgets';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import type { Quat } from '../../../math';
 import { MODES, withAngle, withMode, withQuat, type Derived, type Mode, type State } from '../state';
@@ -46,10 +46,10 @@ export function objectCard(ctx: PageContext<State>, stage: Stage): Card<State, D
   qField.el.classList.add('secondary');
   const nonUnit = h('p', { class: 'explain' });
 
-  const el = h(
-    'section',
-    { class: 'card', 'aria-labelledby': 'arcball-object-heading' },
-    h('h2', { id: 'arcball-object-heading', text: t('arcball.object') }),
+  const el = cardSection(
+    'card',
+    'arcball-object-heading',
+    t('arcball.object'),
     h('p', { class: 'explain', text: t('arcball.dragHint') }),
     modeChoice.el,
     theta.el,

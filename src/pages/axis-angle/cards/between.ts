@@ -5,7 +5,7 @@
 import { h, setText } from '../../../ui/dom';
 import { angleSlider } from '../../../ui/widgets';
 import { formula } from '../../../ui/formula';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import type { MessageKey } from '../../../i18n';
 import { DEG, type Vec3 } from '../../../math';
@@ -40,10 +40,10 @@ export function betweenCard(ctx: PageContext<State>): Card<State, Derived> {
   const inputs = betweenInputs(ctx);
   const readout = betweenReadout(ctx);
   readout.el.classList.add('secondary');
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'aa-between-heading' },
-    h('h2', { id: 'aa-between-heading', text: t('axis-angle.between') }),
+  const el = cardSection(
+    'card secondary',
+    'aa-between-heading',
+    t('axis-angle.between'),
     h('p', { class: 'explain secondary', text: t('axis-angle.betweenIntro') }),
     ...inputs.els,
     readout.el,

@@ -1,6 +1,6 @@
 /** The same rotation written otherwise: (−n, −θ), θ ± 360°, the canonical pair; buttons that take each. */
 import { h, setText } from '../../../ui/dom';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { vec3 } from '../../../math';
 import { otherTurnDeg, withAngle, withOppositeAxis, withOtherTurn, type Derived, type State } from '../state';
@@ -16,10 +16,10 @@ export function equivalencesCard(ctx: PageContext<State>): Card<State, Derived> 
   const otherTurn = quietButton('', () => set(withOtherTurn));
   const sameNote = h('p', {});
   const canonicalNote = h('p', { class: 'value' });
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'aa-same-heading' },
-    h('h2', { id: 'aa-same-heading', text: t('axis-angle.equivalences') }),
+  const el = cardSection(
+    'card secondary',
+    'aa-same-heading',
+    t('axis-angle.equivalences'),
     h('div', {}, sameNote, canonicalNote, h('p', { class: 'explain', text: t('axis-angle.specialCases') })),
     h(
       'div',

@@ -1,7 +1,7 @@
 /** Rodrigues' formula: the lecture's derivation (v∥, v⊥ turned in their plane), then its three terms, in numbers. */
 import { h, setText } from '../../../ui/dom';
 import { formula } from '../../../ui/formula';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { vec3 } from '../../../math';
 import type { Derived, State } from '../state';
@@ -12,10 +12,10 @@ export function formulaCard(ctx: PageContext<State>): Card<State, Derived> {
   const derivation = formula();
   const rodriguesFormula = formula();
   const coefficientNote = h('p', { class: 'value' });
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'aa-formula-heading' },
-    h('h2', { id: 'aa-formula-heading', text: t('axis-angle.formula') }),
+  const el = cardSection(
+    'card secondary',
+    'aa-formula-heading',
+    t('axis-angle.formula'),
     h('p', { class: 'explain', text: t('axis-angle.derivationIntro') }),
     derivation.el,
     h('p', { class: 'explain', text: t('axis-angle.formulaIntro') }),

@@ -1,7 +1,7 @@
 /** The matrix form: R = cos θ I + sin θ K + (1 − cos θ) n nᵀ with K and n nᵀ in numbers, R v, and the K² form. */
 import { h, setText } from '../../../ui/dom';
 import { formula } from '../../../ui/formula';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import type { Derived, State } from '../state';
 import { texTools } from './tex';
@@ -12,10 +12,10 @@ export function matrixCard(ctx: PageContext<State>): Card<State, Derived> {
   const k2Formula = formula();
   const rvNote = h('p', { class: 'value' });
   const slipNote = h('p', { class: 'explain' });
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'aa-matrix-heading' },
-    h('h2', { id: 'aa-matrix-heading', text: t('axis-angle.matrix') }),
+  const el = cardSection(
+    'card secondary',
+    'aa-matrix-heading',
+    t('axis-angle.matrix'),
     matrixFormula.el,
     rvNote,
     h('p', { text: t('axis-angle.k2Intro') }),

@@ -1,7 +1,7 @@
 /** The rotation: the axis n, θ and v typed or dragged, with what the page did to the axis and the special angles. */
 import { h, setText } from '../../../ui/dom';
 import { angleSlider } from '../../../ui/widgets';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { ANGLE_RANGE_DEG, withAngle, withAxis, withV, type Derived, type State } from '../state';
 import { vectorField } from './inputs';
@@ -22,10 +22,10 @@ export function rotationCard(ctx: PageContext<State>): Card<State, Derived> {
   const vField = vectorField(ctx, t('axis-angle.v'), t('axis-angle.zeroV'), withV);
   const axisNote = h('p', { class: 'explain' });
   const specialNote = h('p', { class: 'warning', role: 'status' });
-  const el = h(
-    'section',
-    { class: 'card', 'aria-labelledby': 'aa-rotation-heading' },
-    h('h2', { id: 'aa-rotation-heading', text: t('axis-angle.rotation') }),
+  const el = cardSection(
+    'card',
+    'aa-rotation-heading',
+    t('axis-angle.rotation'),
     axisField.el,
     angleInput.el,
     vField.el,

@@ -4,7 +4,7 @@
  */
 import { h, setText } from '../../../ui/dom';
 import { angleSlider, numbersField, select, slider } from '../../../ui/widgets';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import type { Vec3 } from '../../../math';
 import {
@@ -140,10 +140,10 @@ export function controlsCard(ctx: PageContext<State>): Card<State, Derived> {
   const mode = modeChoice(ctx);
   const vectors = vectorFields(ctx);
   const sliders = sphericalSliders(ctx);
-  const el = h(
-    'section',
-    { class: 'card camera-controls', 'aria-labelledby': 'camera-controls-heading' },
-    h('h2', { id: 'camera-controls-heading', text: t('camera.controls') }),
+  const el = cardSection(
+    'card camera-controls',
+    'camera-controls-heading',
+    t('camera.controls'),
     ...mode.els,
     ...sliders.els,
     h('p', {

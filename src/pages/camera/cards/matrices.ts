@@ -1,7 +1,7 @@
 /** Cam and View, their symbols and then their numbers, and how near each is to the other's inverse. */
 import { h, setText } from '../../../ui/dom';
 import { formula } from '../../../ui/formula';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import type { Derived, State } from '../state';
 import { COLORS } from './scene';
@@ -18,10 +18,10 @@ export function matricesCard(ctx: PageContext<State>): Card<State, Derived> {
   const viewFormula = formula();
   const bothFormula = formula(); // a compact embed: the two, their numbers only
   const productNote = h('p', { class: 'value secondary' }); // a compact embed has no room for it under the two matrices
-  const el = h(
-    'section',
-    { class: 'card camera-matrices', 'aria-labelledby': 'camera-matrices-heading' },
-    h('h2', { id: 'camera-matrices-heading', text: t('camera.matrices') }),
+  const el = cardSection(
+    'card camera-matrices',
+    'camera-matrices-heading',
+    t('camera.matrices'),
     h('p', { class: 'explain', text: t('camera.matricesIntro') }),
     camFormula.el,
     viewFormula.el,

@@ -1,7 +1,7 @@
 /** p in world coordinates, View p in view coordinates (in front of the camera, on its plane, or behind), and back. */
 import { h, setText } from '../../../ui/dom';
 import { formula } from '../../../ui/formula';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import type { Derived, State } from '../state';
 import { texTuple } from './tex';
@@ -15,10 +15,10 @@ export function pointCard(ctx: PageContext<State>): Card<State, Derived> {
   const pFormula = formula();
   const viewNote = h('p', {});
   const backNote = h('p', { class: 'value' });
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'camera-point-heading' },
-    h('h2', { id: 'camera-point-heading', text: t('camera.point') }),
+  const el = cardSection(
+    'card secondary',
+    'camera-point-heading',
+    t('camera.point'),
     worldNote,
     pFormula.el,
     viewNote,

@@ -3,7 +3,7 @@
  * why, and the pole where a naive look-at is refused.
  */
 import { h, setText } from '../../../ui/dom';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { MODEL_TILT_DEG, withPreset, type Derived, type Preset, type State } from '../state';
 
@@ -48,10 +48,10 @@ export function stuckCard(ctx: PageContext<State>): Card<State, Derived> {
   const tiltWhy = h('p', { class: 'explain' });
   const poleNote = h('p', { class: 'warning secondary', role: 'status' }); // long: a compact embed has no room for it
   // a compact embed shows Cam and View instead: the page's subject, in a slide
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'camera-stuck-heading' },
-    h('h2', { id: 'camera-stuck-heading', text: t('camera.stuck') }),
+  const el = cardSection(
+    'card secondary',
+    'camera-stuck-heading',
+    t('camera.stuck'),
     h('p', {
       class: 'explain secondary',
       text: t('camera.stuckIntro', { tilt: format.angle(MODEL_TILT_DEG, 'angleWhole') }),

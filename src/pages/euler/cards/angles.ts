@@ -1,7 +1,7 @@
 /** The convention and the three angles α β γ (sliders), and "go to gimbal lock". */
 import { h } from '../../../ui/dom';
 import { eulerInputs } from '../../../ui/euler-inputs';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { atLock, withAngle, withConvention, type Derived, type State } from '../state';
 
@@ -19,13 +19,7 @@ export function anglesCard(ctx: PageContext<State>): Card<State, Derived> {
   lockButton.addEventListener('click', () => set(atLock));
   return {
     id: 'angles',
-    el: h(
-      'section',
-      { class: 'card', 'aria-labelledby': 'angles-heading' },
-      h('h2', { id: 'angles-heading', text: t('shared.eulerAngles') }),
-      ...inputs.elements,
-      lockButton,
-    ),
+    el: cardSection('card', 'angles-heading', t('shared.eulerAngles'), ...inputs.elements, lockButton),
     update: (state) => inputs.update(state.convention, state.anglesDeg),
   };
 }

@@ -131,5 +131,5 @@ function lockReadout(ctx: PageContext<State>): Card<State, Derived> {
 export function gimbalCard(ctx: PageContext<State>): Card<State, Derived> {
   const view = gimbalView(ctx);
   const readout = lockReadout(ctx);
-  return cardGroup('gimbal', h('div', { class: 'stage' }, view.el, readout.el), [view, readout]);
+  return cardGroup('stage', h('div', { class: 'stage' }, view.el, readout.el), [view, readout]);
 }

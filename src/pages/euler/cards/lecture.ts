@@ -1,7 +1,7 @@
 /** The lecture's example at the lock: the product at the nearest lock, in closed form and in numbers; the slide's. */
 import { h, setText } from '../../../ui/dom';
 import { formula } from '../../../ui/formula';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { Formats } from '../../../ui/format';
 import type { PageContext } from '../../../ui/page';
 import type { Derived, LockEntry, State } from '../state';
@@ -48,10 +48,10 @@ export function lectureCard(ctx: PageContext<State>): Card<State, Derived> {
   slideFormula.set(SLIDE_TEX);
   return {
     id: 'lecture',
-    el: h(
-      'section',
-      { class: 'card secondary', 'aria-labelledby': 'lecture-heading' },
-      h('h2', { id: 'lecture-heading', text: t('euler.lecture') }),
+    el: cardSection(
+      'card secondary',
+      'lecture-heading',
+      t('euler.lecture'),
       lectureIntro,
       lectureFormula.el,
       lectureCheck,

@@ -7,7 +7,7 @@ import { eulerAnglesField } from '../../../ui/euler-field';
 import { scrubber } from '../../../ui/scrub';
 import { middleRangeDeg } from '../../../ui/euler-params';
 import { listSeparator } from '../../../i18n';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { FieldAnswer } from '../../../ui/widgets';
 import type { PageContext } from '../../../ui/page';
 import type { Vec3 } from '../../../math';
@@ -69,10 +69,10 @@ export function pathsCard(ctx: PageContext<State>): Card<State, Derived> {
   const pathAt = h('p', { class: 'value' });
   return {
     id: 'paths',
-    el: h(
-      'section',
-      { class: 'card secondary', 'aria-labelledby': 'paths-heading' },
-      h('h2', { id: 'paths-heading', text: t('euler.paths') }),
+    el: cardSection(
+      'card secondary',
+      'paths-heading',
+      t('euler.paths'),
       toField.el,
       tScrubber.el,
       h('div', {}, pathAt, pathEuler, pathSlerp),

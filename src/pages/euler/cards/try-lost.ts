@@ -1,6 +1,6 @@
 /** A small turn about the direction the angles control least (the lost axis at the lock): what it asks of them. */
 import { h, setText } from '../../../ui/dom';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { TRY_DEG, withLostAxisTurn, type Derived, type State } from '../state';
 
@@ -16,10 +16,10 @@ export function tryLostCard(ctx: PageContext<State>): Card<State, Derived> {
   applyTurn.addEventListener('click', () => ctx.setState(withLostAxisTurn(ctx.getState())));
   return {
     id: 'try-lost',
-    el: h(
-      'section',
-      { class: 'card secondary', 'aria-labelledby': 'try-heading' },
-      h('h2', { id: 'try-heading', text: t('euler.try') }),
+    el: cardSection(
+      'card secondary',
+      'try-heading',
+      t('euler.try'),
       h('div', {}, tryIntro, tryRates, tryExact, tryVerdict),
       applyTurn,
     ),

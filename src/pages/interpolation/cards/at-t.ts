@@ -106,5 +106,5 @@ function atTReadout(ctx: PageContext<State>): Card<State, Derived> {
 export function methodsCard(ctx: PageContext<State>): Card<State, Derived> {
   const view = methodsScene(ctx);
   const readout = atTReadout(ctx);
-  return cardGroup('methods', h('div', { class: 'stage' }, view.el, readout.el), [view, readout]);
+  return cardGroup('stage', h('div', { class: 'stage' }, view.el, readout.el), [view, readout]);
 }

@@ -5,7 +5,7 @@
 import { h } from '../../../ui/dom';
 import { eulerInputs } from '../../../ui/euler-inputs';
 import { eulerAnglesField } from '../../../ui/euler-field';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { MessageKey } from '../../../i18n';
 import type { PageContext } from '../../../ui/page';
 import { withConvention, withFromAngle, withPreset, withTo, type Derived, type Preset, type State } from '../state';
@@ -47,10 +47,10 @@ export function endsCard(ctx: PageContext<State>): Card<State, Derived> {
   });
   return {
     id: 'ends',
-    el: h(
-      'section',
-      { class: 'card', 'aria-labelledby': 'interp-ends-heading' },
-      h('h2', { id: 'interp-ends-heading', text: t('interpolation.ends') }),
+    el: cardSection(
+      'card',
+      'interp-ends-heading',
+      t('interpolation.ends'),
       h('p', { class: 'explain secondary', text: t('interpolation.startIntro') }),
       ...start.elements,
       toField.el,

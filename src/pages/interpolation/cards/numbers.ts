@@ -1,7 +1,7 @@
 /** The numbers at t: the matrix lerp's M(t) itself, each other method's quaternion (and the Euler lerp's angles). */
 import { h, setText } from '../../../ui/dom';
 import { formula } from '../../../ui/formula';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { mat3, vec3 } from '../../../math';
 import { perMethod, type Derived, type Method, type State } from '../state';
@@ -20,10 +20,10 @@ export function numbersCard(ctx: PageContext<State>): Card<State, Derived> {
     q === null ? t('interpolation.undefined') : format.tuple(q, 'entryFull');
   return {
     id: 'numbers',
-    el: h(
-      'section',
-      { class: 'card secondary', 'aria-labelledby': 'interp-numbers-heading' },
-      h('h2', { id: 'interp-numbers-heading', text: t('interpolation.numbers') }),
+    el: cardSection(
+      'card secondary',
+      'interp-numbers-heading',
+      t('interpolation.numbers'),
       numbersIntro,
       heading('matrix'),
       matrixFormula.el,

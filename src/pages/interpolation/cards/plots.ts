@@ -2,7 +2,7 @@
 import { h } from '../../../ui/dom';
 import { plot } from '../../../ui/plot';
 import { METHOD_COLOURS } from '../../../ui/palette';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { DEG } from '../../../math';
 import { METHODS, type Derived, type State } from '../state';
@@ -52,10 +52,10 @@ export function plotsCard(ctx: PageContext<State>): Card<State, Derived> {
   let shownCurves: Derived['curves'] | null = null;
   return {
     id: 'plots',
-    el: h(
-      'section',
-      { class: 'card secondary', 'aria-labelledby': 'interp-plots-heading' },
-      h('h2', { id: 'interp-plots-heading', text: t('interpolation.plots') }),
+    el: cardSection(
+      'card secondary',
+      'interp-plots-heading',
+      t('interpolation.plots'),
       h('p', { class: 'explain', text: t('interpolation.plotsIntro') }),
       speedPlot.el,
       anglePlot.el,

@@ -1,7 +1,7 @@
 /** The shortest path: the check, q1 · q2 and both ways round, the one SLERP takes, and the code behind it. */
 import { h, setText } from '../../../ui/dom';
 import { checkbox } from '../../../ui/widgets';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import type { Derived, State } from '../state';
 
@@ -31,10 +31,10 @@ export function shortestCard(ctx: PageContext<State>): Card<State, Derived> {
   );
   return {
     id: 'shortest',
-    el: h(
-      'section',
-      { class: 'card secondary', 'aria-labelledby': 'interp-shortest-heading' },
-      h('h2', { id: 'interp-shortest-heading', text: t('interpolation.shortestHeading') }),
+    el: cardSection(
+      'card secondary',
+      'interp-shortest-heading',
+      t('interpolation.shortestHeading'),
       shortestBox.el,
       readout,
     ),

@@ -1,7 +1,7 @@
 /** SLERP's formula with its numbers, and the same path on the manifold: R1 exp(t log(R1ᵀ R2)). */
 import { h, setText } from '../../../ui/dom';
 import { formula } from '../../../ui/formula';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { Formats } from '../../../ui/format';
 import type { PageContext } from '../../../ui/page';
 import { DEG, type Vec3 } from '../../../math';
@@ -54,10 +54,10 @@ export function slerpCard(ctx: PageContext<State>): Card<State, Derived> {
   const manifoldNote = h('p', { class: 'value' });
   return {
     id: 'slerp',
-    el: h(
-      'section',
-      { class: 'card secondary', 'aria-labelledby': 'interp-slerp-heading' },
-      h('h2', { id: 'interp-slerp-heading', text: t('interpolation.slerpHeading') }),
+    el: cardSection(
+      'card secondary',
+      'interp-slerp-heading',
+      t('interpolation.slerpHeading'),
       slerpFormula.el,
       slerpNote,
       h('p', { text: t('interpolation.manifoldIntro') }),

@@ -1,7 +1,7 @@
 /** The arrows as numbers: at each, the angle and n′ · t′ by M and by N. */
 import { h, setText } from '../../../ui/dom';
 import { methodTag } from '../../../ui/palette';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { RIGHT_COLOUR, WRONG_COLOUR } from '../scene';
 import { readings } from '../readings';
@@ -29,10 +29,10 @@ export function arrowsCard(ctx: PageContext<State>): Card<State, Derived> {
   const read = readings(ctx.format);
   const tableBody = h('tbody');
   const past90 = h('p', { class: 'explain' });
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'normals-table-heading' },
-    h('h2', { id: 'normals-table-heading', text: t('normals.tableHeading') }),
+  const el = cardSection(
+    'card secondary',
+    'normals-table-heading',
+    t('normals.tableHeading'),
     h('p', { class: 'explain', text: t('normals.tableIntro') }),
     h(
       'div',

@@ -1,7 +1,7 @@
 /** Code: the lecture's GLSL, what to write instead, the uniform for this M, and three.js. */
 import { h, setText } from '../../../ui/dom';
 import { codeBlock } from '../../../ui/code';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { mat4 } from '../../../math';
 import { GLSL_LECTURE, glslFixed, threeSnippet, uniformSnippet, type Derived, type State } from '../state';
@@ -15,10 +15,10 @@ export function codeCard(ctx: PageContext<State>): Card<State, Derived> {
   fixedCode.set(glslFixed(lang));
   const uniformCode = codeBlock(t, { label: t('normals.glslUniform') });
   const threeCode = codeBlock(t, { label: t('normals.threeCode') });
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'normals-code-heading' },
-    h('h2', { id: 'normals-code-heading', text: t('normals.codeHeading') }),
+  const el = cardSection(
+    'card secondary',
+    'normals-code-heading',
+    t('normals.codeHeading'),
     lectureCode.el,
     wNote,
     fixedCode.el,

@@ -1,7 +1,7 @@
 /** Why N = (M⁻¹)ᵀ, live with the current M at the first arrow; and what N = M gives instead. */
 import { h, setText } from '../../../ui/dom';
 import { formula } from '../../../ui/formula';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { mat3, vec3 } from '../../../math';
 import { readings, type Readings } from '../readings';
@@ -47,10 +47,10 @@ export function derivationCard(ctx: PageContext<State>): Card<State, Derived> {
   const notes = steps.map(() => h('p', { class: 'explain' }));
   const wrongFormula = formula();
   const wrongNote = h('p', { class: 'explain' });
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'normals-derivation-heading' },
-    h('h2', { id: 'normals-derivation-heading', text: t('normals.derivationHeading') }),
+  const el = cardSection(
+    'card secondary',
+    'normals-derivation-heading',
+    t('normals.derivationHeading'),
     h('p', { class: 'explain', text: t('normals.derivationIntro') }),
     h('ol', { class: 'steps' }, ...steps.map((f, i) => h('li', {}, notes[i]!, f.el))),
     h('h3', { text: t('normals.wrongHeading') }),

@@ -2,7 +2,7 @@
 import { h, setText } from '../../../ui/dom';
 import { checkbox } from '../../../ui/widgets';
 import { formula } from '../../../ui/formula';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { readings, type Readings } from '../readings';
 import type { Derived, State } from '../state';
@@ -24,10 +24,10 @@ export function mirrorSingularCard(ctx: PageContext<State>): Card<State, Derived
   const mirrorSeen = h('p', { class: 'warning' });
   const singularText = h('p', {});
   const singularFormula = formula();
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'normals-mirror-heading' },
-    h('h2', { id: 'normals-mirror-heading', text: t('normals.mirrorHeading') }),
+  const el = cardSection(
+    'card secondary',
+    'normals-mirror-heading',
+    t('normals.mirrorHeading'),
     mirrorState,
     h('p', { text: t('normals.mirrorText') }),
     h('div', {}, flip.el),

@@ -4,7 +4,7 @@
  */
 import { h } from '../../../ui/dom';
 import { angleSlider, checkbox, matrixField, numbersField, select } from '../../../ui/widgets';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { mat3, type Vec3 } from '../../../math';
 import { MESH_IDS, type MeshId } from '../../../render/meshes';
@@ -132,10 +132,10 @@ export function modelMatrixCard(ctx: PageContext<State>): Card<State, Derived> {
     (value) => set((s) => ({ ...s, mesh: value })),
   );
   const arrows = checkbox(t('normals.arrows'), (checked) => set((s) => ({ ...s, arrows: checked })));
-  const el = h(
-    'section',
-    { class: 'card normals-controls', 'aria-labelledby': 'normals-controls-heading' },
-    h('h2', { id: 'normals-controls-heading', text: t('normals.controlsHeading') }),
+  const el = cardSection(
+    'card normals-controls',
+    'normals-controls-heading',
+    t('normals.controlsHeading'),
     presets.el,
     h('p', { class: 'explain', text: t('normals.modelIs') }),
     turn.el,

@@ -90,5 +90,5 @@ export function rendersCard(ctx: PageContext<State>): Card<State, Derived> {
     },
   };
   const lanes = lanesCard(ctx, read);
-  return cardGroup('renders', h('div', { class: 'stage' }, viewport.el, lanes.el), [view, lanes]);
+  return cardGroup('stage', h('div', { class: 'stage' }, viewport.el, lanes.el), [view, lanes]);
 }

@@ -1,6 +1,6 @@
 /** The special cases: which one this M is, when N = M or N ∝ M, and why translations do not matter. */
 import { h, setText } from '../../../ui/dom';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import type { MessageKey } from '../../../i18n';
 import { readings } from '../readings';
@@ -24,10 +24,10 @@ export function specialCasesCard(ctx: PageContext<State>): Card<State, Derived> 
     caseUniform = h('p', {}),
     caseTranslation = h('p', {}),
     caseHere = h('p', { class: 'normals-here' });
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'normals-cases-heading' },
-    h('h2', { id: 'normals-cases-heading', text: t('normals.casesHeading') }),
+  const el = cardSection(
+    'card secondary',
+    'normals-cases-heading',
+    t('normals.casesHeading'),
     caseHere,
     caseRotation,
     caseUniform,

@@ -2,7 +2,7 @@
 import { h, setText } from '../../../ui/dom';
 import { formula } from '../../../ui/formula';
 import type { Translate } from '../../../i18n';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { UNITS, unitProduct, type Derived, type State, type Unit } from '../state';
 import { line, quaternionFormats } from './parts';
@@ -92,10 +92,10 @@ export function algebraCard(ctx: PageContext<State>): Card<State, Derived> {
   const conjugate = line(),
     norm = line(),
     inverse = line();
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'algebra-heading' },
-    h('h2', { id: 'algebra-heading', text: t('quaternions.algebra') }),
+  const el = cardSection(
+    'card secondary',
+    'algebra-heading',
+    t('quaternions.algebra'),
     unitTable(t),
     h('div', {}, unitsFormula.el, h('p', { text: t('quaternions.algebraOf') }), conjugate, norm, inverse),
   );

@@ -2,7 +2,7 @@
 import { h, setText } from '../../../ui/dom';
 import { angleSlider, numbersField } from '../../../ui/widgets';
 import { codeNumber } from '../../../ui/readout';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import type { Quat } from '../../../math';
 import {
@@ -91,10 +91,10 @@ export function inputsCard(ctx: PageContext<State>): Card<State, Derived> {
     q2 = quaternionInput(ctx, 2);
   const negate = h('button', { type: 'button', class: 'primary', text: t('quaternions.negate') });
   negate.addEventListener('click', () => ctx.setState(negate1(ctx.getState())));
-  const el = h(
-    'section',
-    { class: 'card stack-fields', 'aria-labelledby': 'inputs-heading' },
-    h('h2', { id: 'inputs-heading', text: t('quaternions.inputs') }),
+  const el = cardSection(
+    'card stack-fields',
+    'inputs-heading',
+    t('quaternions.inputs'),
     h('p', { class: 'explain', text: t('quaternions.order') }),
     ...q1.els,
     negate,

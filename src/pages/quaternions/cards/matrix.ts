@@ -1,7 +1,7 @@
 /** Quaternion ↔ matrix: R(q1), the trace shortcut back and the app's branch, and the near-180° presets. */
 import { h, setText } from '../../../ui/dom';
 import { formula } from '../../../ui/formula';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { mat3 } from '../../../math';
 import { withAngle, type Derived, type Lost, type State } from '../state';
@@ -95,10 +95,10 @@ export function matrixCard(ctx: PageContext<State>): Card<State, Derived> {
     button.addEventListener('click', () => ctx.setState(withAngle(ctx.getState(), 1, deg)));
     return button;
   };
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'matrix-heading' },
-    h('h2', { id: 'matrix-heading', text: t('quaternions.matrix') }),
+  const el = cardSection(
+    'card secondary',
+    'matrix-heading',
+    t('quaternions.matrix'),
     readout.el,
     h(
       'div',

@@ -2,7 +2,7 @@
 import { h, setText } from '../../../ui/dom';
 import { formula } from '../../../ui/formula';
 import { numbersField } from '../../../ui/widgets';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import type { Vec3 } from '../../../math';
 import { withVector, type Derived, type State } from '../state';
@@ -65,10 +65,10 @@ export function rotationCard(ctx: PageContext<State>): Card<State, Derived> {
     onCommit: (values) => commit(withVector(ctx.getState(), values as unknown as Vec3)),
   });
   const readout = rotationReadout(ctx);
-  const el = h(
-    'section',
-    { class: 'card secondary stack-fields', 'aria-labelledby': 'rotation-heading' },
-    h('h2', { id: 'rotation-heading', text: t('quaternions.rotation') }),
+  const el = cardSection(
+    'card secondary stack-fields',
+    'rotation-heading',
+    t('quaternions.rotation'),
     vField.el,
     readout.el,
   );

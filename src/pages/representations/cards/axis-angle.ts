@@ -1,7 +1,7 @@
 /** Axis-angle: the axis typed, θ dragged (0…360°), both kept as asked; and the rotation vector θn. */
 import { h, setText } from '../../../ui/dom';
 import { angleSlider, numbersField } from '../../../ui/widgets';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { DEG, type Vec3 } from '../../../math';
 import { withAxisAngle, withRotationVector, type Derived, type State } from '../state';
@@ -45,10 +45,10 @@ export function axisAngleCard(ctx: PageContext<State>): Card<State, Derived> {
 
   return {
     id: 'axis-angle',
-    el: h(
-      'section',
-      { class: 'card secondary stack-fields', 'aria-labelledby': 'aa-heading' },
-      h('h2', { id: 'aa-heading', text: t('representations.axisAngle') }),
+    el: cardSection(
+      'card secondary stack-fields',
+      'aa-heading',
+      t('representations.axisAngle'),
       axisField.el,
       angleInput.el,
       otherWay,

@@ -1,7 +1,6 @@
 /** Euler angles: the convention (24) and three sliders. */
-import { h } from '../../../ui/dom';
 import { eulerInputs } from '../../../ui/euler-inputs';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { withAngle, withConvention, type Derived, type State } from '../state';
 
@@ -16,12 +15,7 @@ export function eulerAnglesCard(ctx: PageContext<State>): Card<State, Derived> {
   );
   return {
     id: 'euler-angles',
-    el: h(
-      'section',
-      { class: 'card', 'aria-labelledby': 'euler-heading' },
-      h('h2', { id: 'euler-heading', text: t('shared.eulerAngles') }),
-      ...inputs.elements,
-    ),
+    el: cardSection('card', 'euler-heading', t('shared.eulerAngles'), ...inputs.elements),
     update: (state) => inputs.update(state.convention, state.anglesDeg),
   };
 }

@@ -1,7 +1,7 @@
 /** The quaternion: any non-zero one, in either order; a non-unit one is normalized, and the page says so. */
 import { h, setText } from '../../../ui/dom';
 import { checkbox, numbersField } from '../../../ui/widgets';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { withQuat, type Derived, type State } from '../state';
 
@@ -28,10 +28,10 @@ export function quaternionCard(ctx: PageContext<State>): Card<State, Derived> {
 
   return {
     id: 'quaternion',
-    el: h(
-      'section',
-      { class: 'card secondary stack-fields', 'aria-labelledby': 'q-heading' },
-      h('h2', { id: 'q-heading', text: t('representations.quaternion') }),
+    el: cardSection(
+      'card secondary stack-fields',
+      'q-heading',
+      t('representations.quaternion'),
       quatField.el,
       scalarFirst.el,
       h('p', { class: 'hint', text: t('representations.scalarFirstNote') }),

@@ -6,7 +6,7 @@ import { threeOrderOf } from '../../../interop/three';
 import { h, setText } from '../../../ui/dom';
 import { formula } from '../../../ui/formula';
 import { codeNumber, matrixReadout } from '../../../ui/readout';
-import { cardGroup, type Card } from '../../../ui/card';
+import { cardSection, cardGroup, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import type { MessageKey } from '../../../i18n';
 import { DEG, mat3, vec3 } from '../../../math';
@@ -25,10 +25,10 @@ function checksCard(ctx: PageContext<State>): Card<State, Derived> {
   const tooLarge = (x: number) => t('representations.tooLarge', { sign: x < 0 ? '−' : '' });
   return {
     id: 'checks',
-    el: h(
-      'section',
-      { class: 'card secondary', 'aria-labelledby': 'checks-heading' },
-      h('h2', { id: 'checks-heading', text: t('representations.checks') }),
+    el: cardSection(
+      'card secondary',
+      'checks-heading',
+      t('representations.checks'),
       h('ul', { class: 'checks' }, ...checkItems),
       checksNote,
     ),
@@ -97,10 +97,10 @@ function threeCard(ctx: PageContext<State>): Card<State, Derived> {
   const threeCode = h('p', { class: 'code' });
   return {
     id: 'three-order',
-    el: h(
-      'section',
-      { class: 'card secondary', 'aria-labelledby': 'three-heading' },
-      h('h2', { id: 'three-heading', text: t('representations.threeOrder') }),
+    el: cardSection(
+      'card secondary',
+      'three-heading',
+      t('representations.threeOrder'),
       threeCode,
       h('p', { class: 'explain', text: t('representations.threeAnglesNote') }),
     ),
@@ -138,12 +138,7 @@ function quaternionFormulaCard(ctx: PageContext<State>): Card<State, Derived> {
     `(${values.map((x) => format.tex(x, 'entryFull')).join(texSeparator)})`;
   return {
     id: 'quaternion-formula',
-    el: h(
-      'section',
-      { class: 'card secondary', 'aria-labelledby': 'formula-heading' },
-      h('h2', { id: 'formula-heading', text: t('representations.formula') }),
-      quatFormula.el,
-    ),
+    el: cardSection('card secondary', 'formula-heading', t('representations.formula'), quatFormula.el),
     update(state, d) {
       const { axis, angle } = d.axisAngle;
       const vector = '\\mathbf{n}\\sin\\tfrac{\\theta}{2}',

@@ -6,7 +6,7 @@ import { h } from '../../../ui/dom';
 import { numbersField, type FieldAnswer } from '../../../ui/widgets';
 import { eulerInputs } from '../../../ui/euler-inputs';
 import { shortNumber } from '../../../ui/parse';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import type { Vec3 } from '../../../math';
 import {
@@ -100,10 +100,10 @@ export function controlsCard(ctx: PageContext<State>): Card<State, Derived> {
   const p0 = vectorField(ctx, t('transforms.p0'), 'p0');
   const scale = scaleField(ctx);
   const scaleHint = h('p', { class: 'hint transforms-scale-hint', text: t('transforms.sHint') });
-  const el = h(
-    'section',
-    { class: 'card transforms-controls', 'aria-labelledby': 'transforms-controls-heading' },
-    h('h2', { id: 'transforms-controls-heading', text: t('transforms.controls') }),
+  const el = cardSection(
+    'card transforms-controls',
+    'transforms-controls-heading',
+    t('transforms.controls'),
     h('div', { class: 'segments', role: 'group', 'aria-label': t('transforms.mode') }, ...modes.map((m) => m.b)),
     h('p', { class: 'explain secondary', text: t('transforms.rotationHint') }),
     convention!,

@@ -1,16 +1,16 @@
 /** The lecture's affine exercises: a link to their sheet on the exercises page. */
 import { h } from '../../../ui/dom';
 import { siblingHref } from '../../../ui/links';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { LECTURE_EXERCISES, type Derived, type State } from '../state';
 
 export function exercisesCard(ctx: PageContext<State>): Card<State, Derived> {
   const { t } = ctx;
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'transforms-exercises-heading' },
-    h('h2', { id: 'transforms-exercises-heading', text: t('transforms.exercisesHeading') }),
+  const el = cardSection(
+    'card secondary',
+    'transforms-exercises-heading',
+    t('transforms.exercisesHeading'),
     h(
       'p',
       {},

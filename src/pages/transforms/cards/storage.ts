@@ -7,7 +7,7 @@ import { formula } from '../../../ui/formula';
 import { codeBlock } from '../../../ui/code';
 import { matrixReadout } from '../../../ui/readout';
 import { decimalsFor } from '../../../ui/parse';
-import type { Card } from '../../../ui/card';
+import { cardSection, type Card } from '../../../ui/card';
 import type { Formats } from '../../../ui/format';
 import type { PageContext } from '../../../ui/page';
 import { mat4 } from '../../../math';
@@ -69,10 +69,10 @@ export function storageCard(ctx: PageContext<State>): Card<State, Derived> {
   const chain = codeBlock(t, { label: t('transforms.chainCode') });
   const chainFormula = formula();
   const object3dNote = h('p', { class: 'explain' });
-  const el = h(
-    'section',
-    { class: 'card secondary', 'aria-labelledby': 'transforms-storage-heading' },
-    h('h2', { id: 'transforms-storage-heading', text: t('transforms.storageHeading') }),
+  const el = cardSection(
+    'card secondary',
+    'transforms-storage-heading',
+    t('transforms.storageHeading'),
     intro,
     readout.el,
     h('h3', { text: t('transforms.productsHeading') }),
