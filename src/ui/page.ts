@@ -169,8 +169,9 @@ function siteParamsIgnored(params: URLSearchParams): Ignored[] {
     embed: ['0', '1'],
     units: ANGLE_UNITS,
     panels: ['all', 'compact'],
+    display: DISPLAYS,
   };
-  return SITE_PARAMS.flatMap((name) => {
+  return SITE_PARAMS.filter((name) => name in allowed).flatMap((name) => {
     const value = params.get(name);
     return value === null || allowed[name]!.includes(value)
       ? []
@@ -223,7 +224,12 @@ export function messageParams(state: Readonly<Record<string, unknown>>): {
   return { params, ignored };
 }
 
-const SITE_PARAMS = ['lang', 'embed', 'units', 'panels'];
+/** `focus` names a card: checked against the page's cards once they are laid out (runPage). */
+const SITE_PARAMS = ['lang', 'embed', 'units', 'panels', 'display', 'focus'];
+
+/** `?display=projector`: larger type, heavier lines, the 3D view taking most of the window (a lecture hall). */
+export const DISPLAYS = ['normal', 'projector'] as const;
+export type Display = (typeof DISPLAYS)[number];
 
 /** How a page is shown, besides its state: the site's own URL parameters. */
 export interface Presentation {
@@ -232,6 +238,10 @@ export interface Presentation {
   readonly angleUnit: AngleUnit;
   /** `?panels=compact`: the 3D view and the main controls only (cards marked `secondary` hidden), for a slide. */
   readonly compact: boolean;
+  /** `?display=`: 'normal' unless asked (a header switch remembers the reader's choice). */
+  readonly display: Display;
+  /** `?focus=<card id>`: the card a link is about (scrolled into view, marked, kept in a compact embed). */
+  readonly focus: string | null;
 }
 const URL_THROTTLE_MS = 150;
 const COMPACT_WIDTH_PX = 1024;
@@ -245,6 +255,8 @@ export function stateUrl(base: string, params: URLSearchParams, p: Presentation)
   if (p.angleUnit === 'rad') all.set('units', 'rad');
   if (p.embed) all.set('embed', '1');
   if (p.compact) all.set('panels', 'compact');
+  if (p.display !== 'normal') all.set('display', p.display);
+  if (p.focus !== null) all.set('focus', p.focus);
   return `${base}?${all.toString().replace(/%2C/gi, ',')}`; // commas need no escaping in a query: keep URLs readable
 }
 
@@ -283,6 +295,8 @@ function readPresentation(params: URLSearchParams): Presentation {
     embed: params.get('embed') === '1',
     angleUnit: params.get('units') === 'rad' ? 'rad' : 'deg',
     compact: params.get('panels') === 'compact',
+    display: params.get('display') === 'projector' ? 'projector' : 'normal',
+    focus: params.get('focus'),
   };
 }
 
@@ -296,6 +310,7 @@ function dressDocument(title: string, shown: Presentation, zoomed: boolean): voi
   document.title = title;
   document.body.classList.toggle('embed', shown.embed);
   document.body.classList.toggle('compact', shown.compact);
+  document.body.classList.toggle('projector', shown.display === 'projector');
   if (!shown.compact || !zoomed) return;
   // a slide smaller than 1024 px wide shows the 1024 layout zoomed down (its width is the host's, not ours);
   // a narrow column or a phone (below COMPACT_STACK_PX) gets the view above its controls at full size instead

@@ -302,6 +302,8 @@ export function pageUrl(ctx: PageContext<State>, params: URLSearchParams): strin
     embed: false,
     angleUnit: ctx.angleUnit,
     compact: false,
+    display: 'normal',
+    focus: null,
   });
 }
 

@@ -33,13 +33,15 @@ export function pageUrl(
   ctx: PageContext<State>,
   id: PageId,
   params: URLSearchParams,
-  o: { lang?: Lang; embed?: boolean; compact?: boolean } = {},
+  o: { lang?: Lang; embed?: boolean; compact?: boolean; focus?: string } = {},
 ): string {
   return stateUrl(pageBase(id), params, {
     lang: o.lang ?? ctx.lang,
     angleUnit: ctx.angleUnit,
     embed: o.embed ?? false,
     compact: o.compact ?? false,
+    display: 'normal',
+    focus: o.focus ?? null,
   });
 }
 
