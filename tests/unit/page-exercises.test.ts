@@ -24,7 +24,7 @@ describe('exercises page state', () => {
   it('ex and seed: one exercise, that instance', () => {
     const { state, ignored } = read(`ex=${A}&seed=42`);
     expect(ignored).toEqual([]);
-    expect(state).toEqual({ ex: A, sheet: null, seed: 42, print: false });
+    expect(state).toEqual({ ex: A, sheet: null, seed: 42, print: false, solutions: true });
     const d = derive(state);
     expect(d.mode).toBe('exercise');
     expect(d.instances.map((i) => [i.id, i.seed])).toEqual([[A, 42]]);
@@ -89,14 +89,35 @@ describe('exercises page state', () => {
     const states: State[] = [
       DEFAULT_STATE,
       { ...DEFAULT_STATE, seed: 5 },
-      { ex: B, sheet: null, seed: 1, print: false },
-      { ex: A, sheet: null, seed: 99, print: true },
-      { ex: null, sheet: [C, A, B], seed: 3, print: false },
-      { ex: null, sheet: [B], seed: MAX_SEED, print: true },
+      { ex: B, sheet: null, seed: 1, print: false, solutions: true },
+      { ex: A, sheet: null, seed: 99, print: true, solutions: true },
+      { ex: A, sheet: null, seed: 99, print: true, solutions: false },
+      { ex: null, sheet: [C, A, B], seed: 3, print: false, solutions: true },
+      { ex: null, sheet: [B], seed: MAX_SEED, print: true, solutions: true },
+      { ex: null, sheet: [C, B], seed: 8, print: true, solutions: false },
     ];
     for (const s of states) expect(read(serialize(s).toString())).toEqual({ state: s, ignored: [] });
-    expect(serialize({ ex: A, sheet: null, seed: 1, print: false }).toString()).toBe(`ex=${A}&seed=1`); // a link to exactly this instance
+    expect(serialize({ ...DEFAULT_STATE, ex: A }).toString()).toBe(`ex=${A}&seed=1`); // a link to exactly this instance
     expect(sheetQuery([B, A], 12, true).toString()).toBe(`sheet=${B}%2C${A}&seed=12&print=1`);
+    expect(sheetQuery([B, A], 12, true, false).toString()).toBe(`sheet=${B}%2C${A}&seed=12&print=1&solutions=0`);
+  });
+  it('solutions=0: the print view without its solutions; a notice without print, a bad value named', () => {
+    expect(read(`sheet=${A},${B}&print=1&solutions=0`)).toEqual({
+      state: { ex: null, sheet: [A, B], seed: 1, print: true, solutions: false },
+      ignored: [],
+    });
+    expect(read(`ex=${A}&print=1&solutions=1`)).toEqual({
+      state: { ...DEFAULT_STATE, ex: A, print: true },
+      ignored: [],
+    });
+    expect(read(`ex=${A}&solutions=0`)).toEqual({
+      state: { ...DEFAULT_STATE, ex: A },
+      ignored: [{ name: 'solutions', reason: { key: 'exercises.reasonSolutionsAlone' } }],
+    });
+    expect(read(`ex=${A}&print=1&solutions=no`).ignored).toEqual([
+      { name: 'solutions', reason: { key: 'reason.oneOf', vars: { allowed: '0, 1' } } },
+    ]);
+    expect(read(`ex=${A}&print=1&solutions=no`).state.solutions).toBe(true);
   });
   it('the lecture parts hold every exercise once, in ORDER', () => {
     expect(PARTS).toHaveLength(6);

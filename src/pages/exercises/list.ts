@@ -10,7 +10,7 @@ import type { PageContext } from '../../ui/page';
 import type { ProgressStore } from '../../ui/progress';
 import { EXERCISES } from '../../exercises';
 import { KIND_NAME, pageUrl, progressLine, resetProgress, titleOf } from './view';
-import { MAX_SEED, nextSeed, PARTS, kindOf, serialize, sheetQuery, type State } from './state';
+import { DEFAULT_STATE, MAX_SEED, nextSeed, PARTS, kindOf, serialize, sheetQuery, type State } from './state';
 
 type Pick = (id: string, checked: boolean) => void;
 
@@ -30,7 +30,7 @@ function exerciseItem(ctx: PageContext<State>, id: string, pick: Pick) {
     'li',
     {},
     box,
-    h('a', { href: pageUrl(ctx, serialize({ ex: id, sheet: null, seed: 1, print: false })), text: title }),
+    h('a', { href: pageUrl(ctx, serialize({ ...DEFAULT_STATE, ex: id })), text: title }),
     h('span', { class: 'ex-kind', text: t('exercises.answerIs', { kind: t(KIND_NAME[kindOf(id)]) }) }),
     mark,
   );
@@ -126,12 +126,16 @@ function seedRow(ctx: PageContext<State>, onSeed: (seed: number) => void) {
   return { row, error, input };
 }
 
-/** The sheet's link, to copy, to open, to open as the print view (hidden while the sheet is empty). */
+/**
+ * The sheet's link, to copy, to open, to open as the print view with or without its solutions (a box,
+ * ticked by default); hidden while the sheet is empty.
+ */
 function sheetLink(ctx: PageContext<State>) {
   const { t } = ctx;
   const linkText = h('p', { class: 'code ex-link', id: uid('link') });
   const open = h('a', { class: 'ex-open', text: t('exercises.open') });
-  const print = h('a', { class: 'ex-open', text: t('exercises.printView') });
+  const print = h('a', { class: 'ex-open' });
+  const withSolutions = h('input', { type: 'checkbox', id: uid('solutions'), checked: true });
   const copy = copyButton(t, () => linkText.textContent ?? '', t('exercises.sheetLink'));
   const el = h(
     'div',
@@ -139,14 +143,24 @@ function sheetLink(ctx: PageContext<State>) {
     h('p', { class: 'ex-result-label', text: t('exercises.sheetLink') }),
     linkText,
     h('p', { class: 'ex-actions' }, copy.el, open, print),
+    h(
+      'p',
+      { class: 'check ex-with-solutions' },
+      withSolutions,
+      h('label', { for: withSolutions.id, text: t('exercises.withSolutions') }),
+    ),
   );
+  let shown: { picked: readonly string[]; seed: number } = { picked: [], seed: 1 };
   const show = (picked: readonly string[], seed: number) => {
+    shown = { picked, seed };
     el.hidden = picked.length === 0;
     if (picked.length === 0) return;
     setText(linkText, pageUrl(ctx, sheetQuery(picked, seed, false)));
     open.href = pageUrl(ctx, sheetQuery(picked, seed, false));
-    print.href = pageUrl(ctx, sheetQuery(picked, seed, true));
+    print.href = pageUrl(ctx, sheetQuery(picked, seed, true, withSolutions.checked));
+    setText(print, t(withSolutions.checked ? 'exercises.printView' : 'exercises.printViewNoSolutions'));
   };
+  withSolutions.addEventListener('change', () => show(shown.picked, shown.seed));
   return { el, show };
 }
 

@@ -39,6 +39,8 @@ const en = {
   'exercises.sheetLink': 'Link to the sheet',
   'exercises.open': 'Open the sheet',
   'exercises.printView': 'Print view (with solutions)',
+  'exercises.printViewNoSolutions': 'Print view (without solutions)',
+  'exercises.withSolutions': 'With the solutions (untick for a student handout)',
   'exercises.fromPart': 'Lecture part: {part}',
   'exercises.instance': 'Seed {seed}',
   'exercises.degrees':
@@ -88,6 +90,10 @@ const en = {
   'exercises.print': 'Print',
   'exercises.printIntro':
     'Seed {seed}: the same link gives everyone the same numbers. The solutions start on a new page.',
+  'exercises.printIntroNoSolutions':
+    'Seed {seed}: the same link gives everyone the same numbers. Without the solutions: a handout for the students.',
+  'exercises.withSolutionsLink': 'The same sheet with its solutions',
+  'exercises.withoutSolutionsLink': 'The same sheet without its solutions',
   'exercises.interactive': 'Back to the interactive version',
   'exercises.reasonUnknownIds': 'no exercise {ids}: the list of exercises is shown',
   'exercises.reasonSomeUnknown': 'no exercise {ids}: the sheet has the others',
@@ -97,6 +103,7 @@ const en = {
   'exercises.reasonExWithSheet': 'a sheet is given, and ex is not used with sheet',
   'exercises.reasonSeed': 'expected a whole number from 1 to {max}: seed 1 is shown',
   'exercises.reasonPrintAlone': 'the print view needs an exercise (ex) or a sheet (sheet)',
+  'exercises.reasonSolutionsAlone': 'solutions=0 is for the print view (print=1): the solutions stay',
 };
 
 const fr: Record<keyof typeof en, string> = {
@@ -134,6 +141,8 @@ const fr: Record<keyof typeof en, string> = {
   'exercises.sheetLink': 'Lien de la feuille',
   'exercises.open': 'Ouvrir la feuille',
   'exercises.printView': 'Version imprimable (avec corrigés)',
+  'exercises.printViewNoSolutions': 'Version imprimable (sans corrigés)',
+  'exercises.withSolutions': 'Avec les corrigés (décochez pour une feuille à distribuer aux étudiants)',
   'exercises.fromPart': 'Partie du cours : {part}',
   'exercises.instance': 'Tirage {seed}',
   'exercises.degrees':
@@ -184,6 +193,10 @@ const fr: Record<keyof typeof en, string> = {
   'exercises.print': 'Imprimer',
   'exercises.printIntro':
     'Tirage {seed} : le même lien donne à tous les mêmes nombres. Les corrigés commencent sur une nouvelle page.',
+  'exercises.printIntroNoSolutions':
+    'Tirage {seed} : le même lien donne à tous les mêmes nombres. Sans les corrigés : une feuille à distribuer aux étudiants.',
+  'exercises.withSolutionsLink': 'La même feuille avec ses corrigés',
+  'exercises.withoutSolutionsLink': 'La même feuille sans ses corrigés',
   'exercises.interactive': 'Revenir à la version interactive',
   'exercises.reasonUnknownIds': 'aucun exercice {ids} : voici la liste des exercices',
   'exercises.reasonSomeUnknown': 'aucun exercice {ids} : la feuille contient les autres',
@@ -193,6 +206,7 @@ const fr: Record<keyof typeof en, string> = {
   'exercises.reasonExWithSheet': 'une feuille est donnée, et ex ne s’emploie pas avec sheet',
   'exercises.reasonSeed': 'il faut un entier de 1 à {max} : voici le tirage 1',
   'exercises.reasonPrintAlone': 'la version imprimable demande un exercice (ex) ou une feuille (sheet)',
+  'exercises.reasonSolutionsAlone': 'solutions=0 vaut pour la version imprimable (print=1) : les corrigés restent',
 };
 
 export const messages: PageCatalog = { en, fr };

@@ -1,7 +1,8 @@
 /**
  * The exercises page's state: the list (with the sheet builder), one exercise (`ex`), or a sheet
  * (`sheet`, in the given order), all with one `seed`; `print=1` is the printable version of an
- * exercise or a sheet. Unknown ids are reported (the framework's notice) and never thrown.
+ * exercise or a sheet, `solutions=0` leaves its solutions out (a student's handout). Unknown ids are
+ * reported (the framework's notice) and never thrown.
  */
 import { EXERCISES, generate, ORDER, type AnswerKind, type Instance, type Verdict } from '../../exercises';
 import { ParamReader } from '../../ui/url';
@@ -15,9 +16,11 @@ export interface State {
   /** A positive integer: the same seed always gives the same numbers. */
   readonly seed: number;
   readonly print: boolean;
+  /** The print view's solutions, after its statements (off: a handout for the students). */
+  readonly solutions: boolean;
 }
 
-export const DEFAULT_STATE: State = { ex: null, sheet: null, seed: 1, print: false };
+export const DEFAULT_STATE: State = { ex: null, sheet: null, seed: 1, print: false, solutions: true };
 /** Below 10⁶: shown as a plain number, and short enough to read out in class. */
 export const MAX_SEED = 999_999;
 /** A sheet longer than this is not a sheet (a URL cannot make the page generate thousands). */
@@ -111,7 +114,12 @@ export function parse(params: URLSearchParams): Parsed<State> {
     ignored.push({ name: 'print', reason: { key: 'exercises.reasonPrintAlone' } });
     print = false;
   }
-  return { state: { ex, sheet, seed, print }, ignored: [...ignored, ...read.ignored] };
+  let solutions = read.flag('solutions', DEFAULT_STATE.solutions);
+  if (!print && params.get('solutions') === '0') {
+    ignored.push({ name: 'solutions', reason: { key: 'exercises.reasonSolutionsAlone' } });
+    solutions = DEFAULT_STATE.solutions;
+  }
+  return { state: { ex, sheet, seed, print, solutions }, ignored: [...ignored, ...read.ignored] };
 }
 
 export function serialize(s: State): URLSearchParams {
@@ -120,6 +128,7 @@ export function serialize(s: State): URLSearchParams {
   else if (s.ex) p.set('ex', s.ex);
   if (s.seed !== DEFAULT_STATE.seed || s.ex || s.sheet) p.set('seed', String(s.seed));
   if (s.print) p.set('print', '1');
+  if (s.print && !s.solutions) p.set('solutions', '0');
   return p;
 }
 
@@ -144,9 +153,14 @@ export function nextSeed(current: number, random: () => number = Math.random): n
   }
 }
 
-/** The query of a sheet at a seed, as the builder links to it. */
-export function sheetQuery(ids: readonly string[], seed: number, print: boolean): URLSearchParams {
-  return serialize({ ex: null, sheet: ids, seed, print });
+/** The query of a sheet at a seed, as the builder links to it (the print view with or without its solutions). */
+export function sheetQuery(
+  ids: readonly string[],
+  seed: number,
+  print: boolean,
+  solutions = DEFAULT_STATE.solutions,
+): URLSearchParams {
+  return serialize({ ex: null, sheet: ids, seed, print, solutions });
 }
 
 /**

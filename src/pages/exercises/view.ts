@@ -307,14 +307,38 @@ export function pageUrl(ctx: PageContext<State>, params: URLSearchParams): strin
   });
 }
 
+/** The print view's tools (not printed): Print, the same sheet with or without its solutions, back to the page. */
+function printTools(ctx: PageContext<State>, state: State): HTMLElement {
+  const { t } = ctx;
+  const printButton = h('button', { type: 'button', class: 'primary', text: t('exercises.print') });
+  printButton.addEventListener('click', () => window.print());
+  return h(
+    'section',
+    { class: 'card ex-print-tools', 'aria-labelledby': 'ex-print-tools' },
+    h('h2', { id: 'ex-print-tools', class: 'sr-only', text: t('exercises.print') }),
+    h('p', {
+      text: t(state.solutions ? 'exercises.printIntro' : 'exercises.printIntroNoSolutions', { seed: state.seed }),
+    }),
+    h(
+      'p',
+      { class: 'ex-actions' },
+      printButton,
+      h('a', {
+        href: pageUrl(ctx, serialize({ ...state, solutions: !state.solutions })),
+        text: t(state.solutions ? 'exercises.withoutSolutionsLink' : 'exercises.withSolutionsLink'),
+      }),
+      h('a', { href: pageUrl(ctx, serialize({ ...state, print: false })), text: t('exercises.interactive') }),
+    ),
+  );
+}
+
 /**
  * The print view: a header (the sheet's or the exercise's title, the seed, a line for the name and
- * the date), every statement numbered with room to answer, then every solution from a new page on.
+ * the date), every statement numbered with room to answer, each whole on its page (styles.css), then
+ * every solution from a new page on, unless `solutions=0` (a handout: the statements only).
  */
 export function printView(ctx: PageContext<State>, state: State, instances: readonly Instance[]): HTMLElement {
   const { t, lang } = ctx;
-  const printButton = h('button', { type: 'button', class: 'primary', text: t('exercises.print') });
-  printButton.addEventListener('click', () => window.print());
   const numbered = (instance: Instance, i: number) =>
     t('exercises.numbered', { n: i + 1, title: titleOf(instance.id, lang) });
   const title = state.sheet ? t('exercises.sheetTitle', { count: instances.length }) : titleOf(instances[0]!.id, lang);
@@ -324,18 +348,7 @@ export function printView(ctx: PageContext<State>, state: State, instances: read
   return h(
     'div',
     { class: 'ex-print' },
-    h(
-      'section',
-      { class: 'card ex-print-tools', 'aria-labelledby': 'ex-print-tools' },
-      h('h2', { id: 'ex-print-tools', class: 'sr-only', text: t('exercises.print') }),
-      h('p', { text: t('exercises.printIntro', { seed: state.seed }) }),
-      h(
-        'p',
-        { class: 'ex-actions' },
-        printButton,
-        h('a', { href: pageUrl(ctx, serialize({ ...state, print: false })), text: t('exercises.interactive') }),
-      ),
-    ),
+    printTools(ctx, state),
     h(
       'header',
       { class: 'ex-print-head' },
@@ -357,19 +370,24 @@ export function printView(ctx: PageContext<State>, state: State, instances: read
         ),
       ),
     ),
-    cardSection(
-      'ex-solutions',
-      'ex-solutions',
-      t('exercises.solutionsHeading'),
-      ...instances.map((instance, i) =>
-        h(
-          'article',
-          { class: 'ex-print-item' },
-          h('h3', { text: numbered(instance, i) }),
-          h('ol', { class: 'ex-solution' }, ...solutionOf(instance, lang).map((step) => richText(step, { tag: 'li' }))),
+    state.solutions &&
+      cardSection(
+        'ex-solutions',
+        'ex-solutions',
+        t('exercises.solutionsHeading'),
+        ...instances.map((instance, i) =>
+          h(
+            'article',
+            { class: 'ex-print-item' },
+            h('h3', { text: numbered(instance, i) }),
+            h(
+              'ol',
+              { class: 'ex-solution' },
+              ...solutionOf(instance, lang).map((step) => richText(step, { tag: 'li' })),
+            ),
+          ),
         ),
       ),
-    ),
   );
 }
 
