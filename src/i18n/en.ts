@@ -42,6 +42,8 @@ export const en = {
   'figure.background': 'Background',
   'figure.transparent': 'Transparent',
   'figure.white': 'White',
+  // issue 23, item 10: the figure for a dark slide
+  'figure.dark': 'Transparent, for a dark slide (light lines and labels)',
   'figure.readout': 'With the main formula beside the view',
   'figure.downloadPng': 'Download PNG',
   'figure.formulas': 'The formulas shown on the page',

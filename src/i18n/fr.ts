@@ -44,6 +44,8 @@ export const fr: Messages = {
   'figure.background': 'Fond',
   'figure.transparent': 'Transparent',
   'figure.white': 'Blanc',
+  // issue 23, item 10 : la figure pour une diapositive sombre
+  'figure.dark': 'Transparent, pour une diapositive sombre (traits et étiquettes clairs)',
   'figure.readout': 'Avec la formule principale à côté de la vue',
   'figure.downloadPng': 'Télécharger le PNG',
   'figure.formulas': 'Les formules affichées sur la page',

@@ -3,10 +3,12 @@
  * (src/render/viewport.ts), so the panel itself (src/ui/figure.ts) can load only when it is opened.
  */
 
+import type { FigureBackground } from './figure';
+
 /** A page's 3D view as "Download figure" sees it: `render` is null without WebGL. */
 export interface FigureView {
   readonly el: HTMLElement;
-  readonly render: ((width: number, height: number, transparent: boolean) => HTMLCanvasElement) | null;
+  readonly render: ((width: number, height: number, background: FigureBackground) => HTMLCanvasElement) | null;
 }
 
 const views: FigureView[] = [];

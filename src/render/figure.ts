@@ -15,6 +15,19 @@ export const FIGURE_SIZES: readonly FigureSize[] = [
   { width: 1080, height: 1080 },
 ];
 
+/**
+ * The PNG's background: transparent, white, or transparent for a dark slide (a dark Beamer theme), where the
+ * lines and labels are made light.
+ */
+export type FigureBackground = 'transparent' | 'white' | 'dark';
+export const FIGURE_BACKGROUNDS: readonly FigureBackground[] = ['transparent', 'white', 'dark'];
+
+/**
+ * For a dark slide: each pixel's lightness turned over, its hue kept (a black arrow or label turns white, a dark red
+ * one light red; the labels' white halo turns dark). A canvas filter, applied once to the whole figure.
+ */
+export const DARK_SLIDE_FILTER = 'invert(1) hue-rotate(180deg)';
+
 const STATE_NAME_MAX = 100;
 const clean = (s: string) => s.replace(/[^A-Za-z0-9,._-]+/g, '-');
 
@@ -30,6 +43,21 @@ export function figureFileName(pageId: string, params: URLSearchParams, suffix: 
     .join('_')
     .replace(/^[-_,.]+/, '');
   return `${name || 'figure'}.${ext}`;
+}
+
+/**
+ * The PNG's file name: the page, its state, the size and the background (`…_1920x1080_white.png`), so that two
+ * backgrounds of one figure never overwrite each other.
+ */
+export function figurePngName(
+  pageId: string,
+  params: URLSearchParams,
+  size: FigureSize,
+  background: FigureBackground,
+  withFormula: boolean,
+): string {
+  const suffix = `${size.width}x${size.height}_${background}${withFormula ? '_formula' : ''}`;
+  return figureFileName(pageId, params, suffix, 'png');
 }
 
 /**

@@ -9,6 +9,7 @@ import { CSS2DObject, CSS2DRenderer } from 'three/examples/jsm/renderers/CSS2DRe
 import { h } from '../dom';
 import { registerFigureView } from './figure-views';
 import { drawLabels, exportFovDeg, labelScale, labelStyle, ndcToImage, type FigureLabel } from './figure';
+import { DARK_SLIDE_FILTER, type FigureBackground } from './figure';
 import type { Translate } from '../i18n';
 
 export interface Viewport {
@@ -36,9 +37,10 @@ export interface Viewport {
   /**
    * The view drawn at `width` × `height` (pixel ratio 1) into a 2D canvas, with its insets and labels,
    * framed as on screen (same camera; a narrower image widens the field so what was seen stays):
-   * one frame, read back in the same task, then the view is drawn again at its own size.
+   * one frame, read back in the same task, then the view is drawn again at its own size. `dark`: transparent, its
+   * lines and labels made light, for a dark slide.
    */
-  figure(width: number, height: number, transparent: boolean): HTMLCanvasElement;
+  figure(width: number, height: number, background: FigureBackground): HTMLCanvasElement;
 }
 
 /** Where the pointer is on the view. */
@@ -557,7 +559,8 @@ function drawInsetFrames(core: Core, g: CanvasRenderingContext2D, rects: readonl
 
 /** Viewport.figure: the view drawn into a 2D canvas of its own, with its insets and labels. */
 function figureOf(core: Core, draw: () => void): Viewport['figure'] {
-  return (width, height, transparent) => {
+  return (width, height, background) => {
+    const transparent = background !== 'white';
     const image = h('canvas', { width, height });
     const g = image.getContext('2d');
     if (!g) throw new Error('no 2D canvas');
@@ -575,8 +578,18 @@ function figureOf(core: Core, draw: () => void): Viewport['figure'] {
     const scale = labelScale(view.height, core.camera.fov, height, shot.fov);
     drawLabels(g, figureLabels(core.scene, shot, width, height), scale);
     drawInsetFrames(core, g, rects);
-    return image;
+    return background === 'dark' ? forDarkSlide(image) : image;
   };
+}
+
+/** The figure for a dark slide (issue 23): the same image through DARK_SLIDE_FILTER, its lines and labels light. */
+function forDarkSlide(image: HTMLCanvasElement): HTMLCanvasElement {
+  const dark = h('canvas', { width: image.width, height: image.height });
+  const g = dark.getContext('2d');
+  if (!g) throw new Error('no 2D canvas');
+  g.filter = DARK_SLIDE_FILTER;
+  g.drawImage(image, 0, 0);
+  return dark;
 }
 
 /** Viewport.inset: a second view in a corner, with its frame and caption. */

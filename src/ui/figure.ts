@@ -5,19 +5,22 @@
  */
 import { h, setText, uid } from './dom';
 import { pageFormulas } from './formula';
-import { FIGURE_SIZES, figureFileName, texSnippet, type NamedFormula } from '../render/figure';
+import { FIGURE_BACKGROUNDS, FIGURE_SIZES, figureFileName, figurePngName, texSnippet } from '../render/figure';
+import type { FigureBackground, NamedFormula } from '../render/figure';
 import type { Translate } from '../i18n';
 import { currentFigureView, type FigureView } from '../render/figure-views';
 
 export interface FigureOptions {
   readonly width: number;
   readonly height: number;
-  readonly transparent: boolean;
+  readonly background: FigureBackground;
   /** The formula laid out beside the view (below it in a square), under its card's name. */
   readonly readout: NamedFormula | null;
 }
 
 const INK = '#1b1d21';
+/** The readout's ink on a dark slide: the site's ink through DARK_SLIDE_FILTER, near white. */
+const INK_ON_DARK = '#e6e8ec';
 /**
  * The offline single-file pages leave MathJax out (it would be inlined: 1.2 MB each): there, the TeX export only, and
  * no formula in the PNG.
@@ -27,10 +30,10 @@ const texToSvg = () =>
   (WITH_SVG ? import('./figure-svg') : Promise.reject(new Error('offline'))).then((m) => m.texToSvg);
 
 /** An SVG's text as an image `widthPx` wide (its own aspect kept). */
-async function svgImage(svg: string, widthPx: number, heightPx: number): Promise<HTMLImageElement> {
+async function svgImage(svg: string, widthPx: number, heightPx: number, ink: string): Promise<HTMLImageElement> {
   const sized = svg
     .replace(/<svg ([^>]*?)width="[^"]*" height="[^"]*"/, `<svg $1width="${widthPx}" height="${heightPx}"`)
-    .replace('<svg ', `<svg color="${INK}" `);
+    .replace('<svg ', `<svg color="${ink}" `);
   const image = new Image(widthPx, heightPx);
   image.src = `data:image/svg+xml;charset=utf-8,${encodeURIComponent(sized)}`;
   await image.decode();
@@ -71,7 +74,8 @@ export async function makeFigure(view: FigureView, o: FigureOptions): Promise<HT
   }
   const image = h('canvas', { width: o.width, height: o.height });
   const g = image.getContext('2d')!;
-  if (!o.transparent) {
+  const ink = o.background === 'dark' ? INK_ON_DARK : INK;
+  if (o.background === 'white') {
     g.fillStyle = '#ffffff';
     g.fillRect(0, 0, o.width, o.height);
   }
@@ -92,11 +96,11 @@ export async function makeFigure(view: FigureView, o: FigureOptions): Promise<HT
     const [w, hgt] = [Math.round(emWidth * emPx), Math.round(emHeight * emPx)];
     const top = py + Math.max(pad, (ph - hgt - headingHeight) / 2);
     heading = { lines, x: px + pad, y: top };
-    formulaImage = { image: await svgImage(formulaSvg, w, hgt), x: px + pad, y: top + headingHeight };
+    formulaImage = { image: await svgImage(formulaSvg, w, hgt, ink), x: px + pad, y: top + headingHeight };
   }
-  g.drawImage(view.render(viewWidth, viewHeight, o.transparent), 0, 0);
+  g.drawImage(view.render(viewWidth, viewHeight, o.background), 0, 0);
   if (formulaImage && heading) {
-    g.fillStyle = INK;
+    g.fillStyle = ink;
     g.font = headingFont;
     g.textBaseline = 'top';
     heading.lines.forEach((line, i) => g.fillText(line, heading.x, heading.y + i * headingPx * 1.2));
@@ -132,6 +136,8 @@ export interface FigurePanelOptions {
   readonly title: string;
 }
 
+const BACKGROUND_NAMES = { transparent: 'figure.transparent', white: 'figure.white', dark: 'figure.dark' } as const;
+
 /** The panel's controls: the PNG's size, background and formula, the formula to export, a status line. */
 function figurePanelBody(t: Translate) {
   const id = (name: string) => uid(`figure-${name}`);
@@ -152,8 +158,7 @@ function figurePanelBody(t: Translate) {
   const background = h(
     'select',
     { id: backgroundId },
-    h('option', { value: 'transparent', text: t('figure.transparent') }),
-    h('option', { value: 'white', text: t('figure.white') }),
+    ...FIGURE_BACKGROUNDS.map((b) => h('option', { value: b, text: t(BACKGROUND_NAMES[b]) })),
   );
   const readout = h('input', { type: 'checkbox', id: readoutId });
   const pngButton = h('button', { type: 'button', text: t('figure.downloadPng') });
@@ -213,17 +218,13 @@ async function downloadPng(body: FigurePanelBody, o: FigurePanelOptions): Promis
   if (!v?.render) return setText(body.status, t('figure.noWebgl'));
   setText(body.status, t('figure.rendering'));
   await nextPaint();
-  const { width, height } = FIGURE_SIZES[Number(body.size.value)]!;
+  const size = FIGURE_SIZES[Number(body.size.value)]!;
   const main = body.readout.checked ? (pageFormulas()[0] ?? null) : null;
-  const canvas = await makeFigure(v, {
-    width,
-    height,
-    transparent: body.background.value === 'transparent',
-    readout: main,
-  });
+  const background = body.background.value as FigureBackground;
+  const canvas = await makeFigure(v, { ...size, background, readout: main });
   const blob = await new Promise<Blob | null>((resolve) => canvas.toBlob(resolve, 'image/png'));
   if (!blob) throw new Error('no PNG');
-  const name = figureFileName(o.pageId, o.params(), `${width}x${height}${main ? '_formula' : ''}`, 'png');
+  const name = figurePngName(o.pageId, o.params(), size, background, main !== null);
   download(blob, name);
   setText(body.status, t('figure.done', { file: name }));
 }

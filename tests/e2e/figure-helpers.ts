@@ -4,9 +4,12 @@ import { readFile } from 'node:fs/promises';
 
 export interface FigureChoice {
   readonly size: '1920 × 1080 (16:9)' | '1280 × 720 (16:9)' | '1080 × 1080 (square)';
-  readonly background: 'Transparent' | 'White';
+  readonly background: 'Transparent' | 'White' | typeof DARK;
   readonly readout?: boolean;
 }
+
+/** The background option for a dark slide (issue 23). */
+export const DARK = 'Transparent, for a dark slide (light lines and labels)';
 
 /** The footer's panel: its controls are found in it (a page may have its own "Size"). */
 export const figurePanel = (page: Page) => page.locator('details.figure-tools');
@@ -60,6 +63,38 @@ export interface PngStats {
   readonly corners: readonly (readonly number[])[];
   /** Pixels within `tolerance` of `color` in each rectangle asked for. */
   readonly matches: readonly number[];
+}
+
+/**
+ * Two PNGs of one figure, pixel by pixel: of the pixels opaque and near black in `dark` (a black arrow, a label's
+ * letters), how many there are and how many are light (luminance over 180) in `light`.
+ */
+export async function darkPixelsTurnedLight(
+  page: Page,
+  dark: Buffer,
+  light: Buffer,
+): Promise<{ dark: number; light: number }> {
+  return page.evaluate(
+    async (images) => {
+      const pixels = async (base64: string) => {
+        const bitmap = await createImageBitmap(await (await fetch(`data:image/png;base64,${base64}`)).blob());
+        const g = new OffscreenCanvas(bitmap.width, bitmap.height).getContext('2d')!;
+        g.drawImage(bitmap, 0, 0);
+        return g.getImageData(0, 0, bitmap.width, bitmap.height).data;
+      };
+      const [a, b] = [await pixels(images[0]), await pixels(images[1])];
+      const luminance = (d: Uint8ClampedArray, i: number) => 0.3 * d[i]! + 0.6 * d[i + 1]! + 0.1 * d[i + 2]!;
+      let darkCount = 0,
+        lightCount = 0;
+      for (let i = 0; i < a.length; i += 4) {
+        if (a[i + 3]! < 250 || luminance(a, i) > 50) continue;
+        darkCount++;
+        if (b[i + 3]! > 200 && luminance(b, i) > 180) lightCount++;
+      }
+      return { dark: darkCount, light: lightCount };
+    },
+    [dark.toString('base64'), light.toString('base64')] as const,
+  );
 }
 
 /** Reads the PNG's pixels in the browser: its variance, its corners, and how many pixels of a colour are in some rectangles. */

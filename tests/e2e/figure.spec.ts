@@ -1,6 +1,7 @@
 /** Download figure: the PNG at the chosen size with its labels, insets and background; the formulas as TeX and SVG. */
 import { test, expect, formulasTypeset } from './fixtures';
 import { downloadPng, downloadText, figurePanel, openFigurePanel, pngSize, pngStats } from './figure-helpers';
+import { DARK, darkPixelsTurnedLight } from './figure-helpers';
 import { launchOptions } from '../../playwright.config';
 
 const LOCK = 'euler/?lang=en&conv=XYZ&euler=0,90,0';
@@ -10,7 +11,7 @@ test('euler at the lock: transparent corners, white corners, the size asked, a f
 }) => {
   await page.goto(LOCK);
   const transparent = await downloadPng(page, { size: '1280 × 720 (16:9)', background: 'Transparent' });
-  expect(transparent.name).toMatch(/^euler_conv-XYZ_euler-0,90,0_.*_1280x720\.png$/);
+  expect(transparent.name).toMatch(/^euler_conv-XYZ_euler-0,90,0_.*_1280x720_transparent\.png$/);
   expect(pngSize(transparent.png)).toEqual([1280, 720]);
   const clear = await pngStats(page, transparent.png);
   for (const corner of clear.corners) expect(corner[3]).toBe(0);
@@ -20,7 +21,9 @@ test('euler at the lock: transparent corners, white corners, the size asked, a f
   const square = await downloadPng(page, { size: '1080 × 1080 (square)', background: 'White' });
   expect(pngSize(square.png)).toEqual([1080, 1080]);
   expect((await pngStats(page, square.png)).variance).toBeGreaterThan(20);
-  await expect(page.getByRole('status').filter({ hasText: /^Downloaded euler_.*_1080x1080\.png$/ })).toBeVisible();
+  await expect(
+    page.getByRole('status').filter({ hasText: /^Downloaded euler_.*_1080x1080_white\.png$/ }),
+  ).toBeVisible();
 });
 
 test('the labels are drawn into the image, where the view shows them', async ({ page }) => {
@@ -44,6 +47,41 @@ test('the labels are drawn into the image, where the view shows them', async ({ 
   expect(stats.matches[1]).toBe(0); // and not in an empty corner
 });
 
+test('for a dark slide: the black arrows and the labels turn light, the file named apart from the white and transparent ones', async ({
+  page,
+}) => {
+  await page.goto('axis-angle/?lang=en');
+  const label = page.locator('.axis-label', { hasText: /^n(?![×\w′])/ }).first();
+  const ink = await label.evaluate((el) => getComputedStyle(el).color.match(/\d+/g)!.map(Number));
+  expect(ink[0]! + ink[1]! + ink[2]!).toBeLessThan(200); // n and its arrow are black on screen
+  const white = await downloadPng(page, { size: '1280 × 720 (16:9)', background: 'White' });
+  const clear = await downloadPng(page, { size: '1280 × 720 (16:9)', background: 'Transparent' });
+  const dark = await downloadPng(page, { size: '1280 × 720 (16:9)', background: DARK });
+  expect(white.name).toMatch(/_1280x720_white\.png$/);
+  expect(clear.name).toMatch(/_1280x720_transparent\.png$/);
+  expect(dark.name).toMatch(/_1280x720_dark\.png$/);
+  expect(dark.name.replace('_dark', '')).toBe(white.name.replace('_white', ''));
+  // every black pixel of the white figure (the n arrow, the letters) is light in the dark one
+  const turned = await darkPixelsTurnedLight(page, white.png, dark.png);
+  expect(turned.dark).toBeGreaterThan(1000);
+  expect(turned.light / turned.dark).toBeGreaterThan(0.95);
+  const control = await darkPixelsTurnedLight(page, white.png, clear.png); // the check can fail: not so in the transparent one
+  expect(control.light / control.dark).toBeLessThan(0.05);
+  // the n label where the view shows it: dark letters in the white figure, light ones in the dark figure
+  const box = (await label.boundingBox())!;
+  const view = (await page.locator('.viewport canvas').boundingBox())!;
+  const k = 720 / view.height;
+  const [cx, cy] = [
+    640 + (box.x + box.width / 2 - view.x - view.width / 2) * k,
+    360 + (box.y + box.height / 2 - view.y - view.height / 2) * k,
+  ];
+  const around: [number, number, number, number] = [cx - 12 * k, cy - 12 * k, 24 * k, 24 * k];
+  expect((await pngStats(page, white.png, ink, [around])).matches[0]).toBeGreaterThan(15);
+  const lightInk = ink.map((c) => 255 - c);
+  expect((await pngStats(page, dark.png, lightInk, [around])).matches[0]).toBeGreaterThan(15);
+  expect((await pngStats(page, dark.png)).corners.every((c) => c[3] === 0)).toBe(true);
+});
+
 test('camera: the inset is composited where it is on screen, with its caption', async ({ page }) => {
   await page.goto('camera/?lang=en');
   const { png } = await downloadPng(page, { size: '1280 × 720 (16:9)', background: 'Transparent' });
@@ -65,7 +103,7 @@ test('camera: the inset is composited where it is on screen, with its caption', 
 test('with the main formula beside the view: the formula typeset in the image', async ({ page }) => {
   await page.goto(LOCK);
   const { name, png } = await downloadPng(page, { size: '1920 × 1080 (16:9)', background: 'White', readout: true });
-  expect(name).toMatch(/_1920x1080_formula\.png$/);
+  expect(name).toMatch(/_1920x1080_white_formula\.png$/);
   expect(pngSize(png)).toEqual([1920, 1080]);
   // black ink in the right-hand panel (the formula), none in the view's empty top-left corner
   const stats = await pngStats(

@@ -1,7 +1,15 @@
 /** "Download figure": file names, where a point of the view lands in the image, the TeX snippet. */
 import { describe, expect, test } from 'vitest';
 import * as THREE from 'three';
-import { exportFovDeg, figureFileName, labelScale, ndcToImage, texSnippet } from '../../src/render/figure';
+import {
+  exportFovDeg,
+  figureFileName,
+  figurePngName,
+  labelScale,
+  ndcToImage,
+  texSnippet,
+} from '../../src/render/figure';
+import { FIGURE_BACKGROUNDS } from '../../src/render/figure';
 import { wrap } from '../../src/ui/figure';
 
 describe('figureFileName', () => {
@@ -21,6 +29,20 @@ describe('figureFileName', () => {
     expect(name.length).toBeLessThan(140);
     expect(name.endsWith('_1280x720.png')).toBe(true);
     expect(figureFileName('euler', new URLSearchParams(), 'formulas', 'tex')).toBe('euler_formulas.tex');
+  });
+  test('a PNG names its size and background: the transparent, white and dark ones never overwrite each other', () => {
+    const params = new URLSearchParams('conv=XYZ&euler=0,90,0');
+    const size = { width: 1920, height: 1080 };
+    expect(figurePngName('euler', params, size, 'white', false)).toBe(
+      'euler_conv-XYZ_euler-0,90,0_1920x1080_white.png',
+    );
+    expect(figurePngName('euler', params, size, 'dark', true)).toBe(
+      'euler_conv-XYZ_euler-0,90,0_1920x1080_dark_formula.png',
+    );
+    const names = FIGURE_BACKGROUNDS.flatMap((b) =>
+      [true, false].map((f) => figurePngName('euler', params, size, b, f)),
+    );
+    expect(new Set(names).size).toBe(6);
   });
 });
 
