@@ -5,10 +5,12 @@
  *   interop/three.js       imports `three` (a peer: never bundled) and ./math.js
  *   interop/gl-matrix.js   imports `gl-matrix` (a peer) and ./math.js
  *   *.d.ts beside them, package.json (ES module, its exports and peers).
+ *   math.iife.js           the same math module as a classic script: a global `rotations` (a page opened from
+ *                          file://, where browsers refuse ES modules, or a notebook's HTML); math.iife.d.ts its type.
  * Not minified: a reader may open it. No DOM: tsconfig.lib.json type-checks it without the DOM library.
  */
 import type { Plugin } from 'vite';
-import { defineConfig } from 'vite';
+import { build, defineConfig } from 'vite';
 import ts from 'typescript';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, relative, resolve } from 'node:path';
@@ -101,6 +103,51 @@ function declarations(): Plugin {
   };
 }
 
+/**
+ * After the ES build, into the same folder: math.iife.js, one classic script that sets the global `rotations` (a
+ * second build, as Vite's library mode makes an IIFE of one entry only), and its declaration.
+ */
+function classicScript(): Plugin {
+  let outDir = '';
+  return {
+    name: 'lib-classic-script',
+    apply: 'build',
+    configResolved(config) {
+      outDir = resolve(config.root, config.build.outDir);
+    },
+    async closeBundle() {
+      await build({
+        configFile: false,
+        publicDir: false,
+        logLevel: 'warn',
+        build: {
+          outDir,
+          emptyOutDir: false,
+          target: 'es2022',
+          minify: false,
+          lib: {
+            entry: resolve(src, 'math/index.ts'),
+            formats: ['iife'],
+            name: 'rotations',
+            fileName: () => 'math.iife.js',
+          },
+        },
+      });
+      writeFileSync(
+        resolve(outDir, 'math.iife.d.ts'),
+        [
+          "// math.iife.js's global, as a <script src> sets it",
+          'declare global {',
+          "  const rotations: typeof import('./math/index.js');",
+          '}',
+          'export {};',
+          '',
+        ].join('\n'),
+      );
+    },
+  };
+}
+
 /** interop's `import … from '../math'` stays an import of ../math.js, so that math.js holds the one copy of the module. */
 function mathAsImport(): Plugin {
   return {
@@ -116,7 +163,7 @@ function mathAsImport(): Plugin {
 
 export default defineConfig({
   publicDir: false,
-  plugins: [mathAsImport(), declarations()],
+  plugins: [mathAsImport(), declarations(), classicScript()],
   build: {
     outDir: resolve(here, 'dist-lib'),
     emptyOutDir: true,

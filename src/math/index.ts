@@ -9,6 +9,14 @@
  * const q = quat.multiply(quat.fromAxisAngle([0, 0, 1], Math.PI / 2), quat.fromAxisAngle([1, 0, 0], Math.PI / 2));
  * console.log(q); // ≈ [0.5, 0.5, 0.5, 0.5]: first 90° about x, then 90° about z
  * ```
+ * That ES module needs a server or a bundler: a page opened from `file://` (a double-click, a notebook's exported
+ * HTML) cannot import it. There, `dist-lib/math.iife.js` is the same module as a classic script, a global `rotations`:
+ * ```html
+ * <script src="dist-lib/math.iife.js"></script>
+ * <script>
+ *   const R = rotations.mat3.fromQuat(rotations.quat.fromAxisAngle([0, 0, 1], Math.PI / 2));
+ * </script>
+ * ```
  * Every error is a `RangeError` whose message says what was wrong and what is expected.
  * @module
  */

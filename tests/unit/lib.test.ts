@@ -8,6 +8,7 @@ import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync } from 'node:f
 import { resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { promisify } from 'node:util';
+import { runInNewContext } from 'node:vm';
 import * as THREE from 'three';
 
 const run = promisify(execFile);
@@ -37,6 +38,17 @@ describe('build:lib', () => {
     // q1 q2 = (w1 s2 + w2 s1 + s1 × s2, w1 w2 − s1 · s2) with s1 = (1, 2, 3), w1 = 4, s2 = (5, 6, 7), w2 = 8
     expect(quat.multiply([1, 2, 3, 4], [5, 6, 7, 8])).toEqual([24, 48, 48, -6]);
     expect(quat.multiply([1, 0, 0, 0], [0, 1, 0, 0])).toEqual([0, 0, 1, 0]); // i j = k
+  });
+
+  it('math.iife.js: a classic script (no import, no export) whose global rotations is the same module', () => {
+    const code = readFileSync(resolve(out, 'math.iife.js'), 'utf8');
+    expect(code).not.toMatch(/^\s*(import|export)\b/m);
+    const page: { rotations?: { quat: { multiply(a: number[], b: number[]): number[] } } } = {};
+    runInNewContext(code, page); // as a <script src> runs it: its top-level var is the global's property
+    expect(page.rotations!.quat.multiply([1, 2, 3, 4], [5, 6, 7, 8])).toEqual([24, 48, 48, -6]);
+    expect(readFileSync(resolve(out, 'math.iife.d.ts'), 'utf8')).toContain(
+      "const rotations: typeof import('./math/index.js');",
+    );
   });
 
   it('interop/three.js: mat4ToThree equals three.js set() row by row, three.js not bundled', async () => {

@@ -1,8 +1,13 @@
-/** The kit's contents: links to its sections and to the API reference; it takes the reader to the URL's #section. */
+/**
+ * The kit's contents: links to its sections and to the API reference; it takes the reader to the URL's #section.
+ * The offline files have no API reference (TypeDoc's pages come with the hosted site): there, a line says so.
+ */
 import { h } from '../../ui/dom';
 import type { Card } from '../../ui/card';
 import type { PageContext } from '../../ui/page';
 import type { Derived, State } from './state';
+
+const OFFLINE = import.meta.env.MODE === 'offline';
 
 export function contentsCard(ctx: PageContext<State>): Card<State, Derived> {
   const { t } = ctx;
@@ -15,7 +20,13 @@ export function contentsCard(ctx: PageContext<State>): Card<State, Derived> {
       h('li', {}, h('a', { href: '#slides', text: t('lecturer.mapHeading') })),
       h('li', {}, h('a', { href: '#api', text: t('lecturer.apiHeading') })),
       h('li', {}, h('a', { href: '#builder', text: t('lecturer.builderHeading') })),
-      h('li', {}, h('a', { href: `../api/?lang=${ctx.lang}`, text: t('lecturer.apiReference') })),
+      h(
+        'li',
+        {},
+        OFFLINE
+          ? h('span', { class: 'lecturer-api-offline', text: t('lecturer.apiReferenceOffline') })
+          : h('a', { href: `../api/?lang=${ctx.lang}`, text: t('lecturer.apiReference') }),
+      ),
     ),
   );
   return {

@@ -8,6 +8,8 @@ const en = {
   'lecturer.section': 'the whole lecture, slide by slide',
   'lecturer.contents': 'On this page',
   'lecturer.apiReference': 'The math module as a library: the API reference',
+  'lecturer.apiReferenceOffline':
+    'The math module’s API reference is not in these offline files: it comes with the hosted site (its api/ folder, made by npm run build).',
   'lecturer.mapHeading': 'The lecture, slide by slide',
   'lecturer.mapIntro':
     'Each slide by its own title, in the lecture’s order, with the page and the state that show what it says. Open it, or copy its link or its embed code (compact, 16:9, for a slide); the small preview loads when the row comes into view.',
@@ -67,6 +69,8 @@ const fr: Record<keyof typeof en, string> = {
   'lecturer.section': 'tout le cours, diapositive par diapositive',
   'lecturer.contents': 'Sur cette page',
   'lecturer.apiReference': 'Le module de mathématiques comme bibliothèque : la référence de l’API',
+  'lecturer.apiReferenceOffline':
+    'La référence de l’API du module de mathématiques n’est pas dans ces fichiers hors ligne : elle accompagne le site en ligne (son dossier api/, produit par npm run build).',
   'lecturer.mapHeading': 'Le cours, diapositive par diapositive',
   'lecturer.mapIntro':
     'Chaque diapositive sous son propre titre, dans l’ordre du cours, avec la page et l’état qui montrent ce qu’elle dit. Ouvrez-la, ou copiez son lien ou son code d’intégration (compact, 16:9, pour une diapositive) ; le petit aperçu se charge quand la ligne apparaît à l’écran.',
