@@ -17,6 +17,10 @@ export const en = {
   'site.angleUnit': 'Angles in',
   'site.degrees': '° — angles in degrees', // the visible text first (WCAG 2.5.3): “click rad” works
   'site.radians': 'rad — angles in radians',
+  // the header's display switch (issue 23, item 4: display=projector)
+  'site.display': 'Display',
+  'site.displayNormal': 'Screen',
+  'site.displayProjector': 'Projector',
   'site.skip': 'Skip to the demo',
   'site.lectureOrder': 'In the lecture’s order',
   'part.rotations': 'Representing rotations',

@@ -19,6 +19,10 @@ export const fr: Messages = {
   'site.angleUnit': 'Angles en',
   'site.degrees': '° — angles en degrés',
   'site.radians': 'rad — angles en radians',
+  // le sélecteur d’affichage de l’en-tête (issue 23, point 4 : display=projector)
+  'site.display': 'Affichage',
+  'site.displayNormal': 'Écran',
+  'site.displayProjector': 'Projecteur',
   'site.skip': 'Aller à la démo',
   'site.lectureOrder': 'Dans l’ordre du cours',
   'part.rotations': 'Représenter les rotations',

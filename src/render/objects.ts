@@ -1,6 +1,7 @@
 /** Labelled building blocks: world axes, a body with its own frame, arrows. Labels are text, not colour alone. */
 import * as THREE from 'three';
 import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
+import { projectorShown, strokeScale } from './display';
 
 export const AXIS_COLORS = [0xc34a00, 0x007a5a, 0x0a5fa0] as const; // x vermillion, y bluish green, z blue
 const AXIS_NAMES = ['x', 'y', 'z'] as const;
@@ -13,8 +14,9 @@ export function label(text: string, className: string): CSS2DObject {
   return new CSS2DObject(el);
 }
 
-export function arrow(direction: THREE.Vector3, length: number, color: number, radius = 0.02): THREE.Group {
+export function arrow(direction: THREE.Vector3, length: number, color: number, thin = 0.02): THREE.Group {
   const group = new THREE.Group();
+  const radius = thin * strokeScale();
   const material = new THREE.MeshStandardMaterial({ color, roughness: 0.5 });
   const headLength = Math.min(0.22, length * 0.3);
   const shaft = new THREE.Mesh(new THREE.CylinderGeometry(radius, radius, length - headLength, 16), material);
@@ -32,7 +34,8 @@ export function worldAxes(length = 2.2): THREE.Group {
   BASIS.forEach((d, i) => {
     const points = [d.clone().multiplyScalar(-length * 0.35), d.clone().multiplyScalar(length)];
     // A paler opaque colour rather than transparency: one shader program fewer to compile before the first frame.
-    const color = new THREE.Color(AXIS_COLORS[i]).lerp(new THREE.Color(0xffffff), 0.45);
+    // on a projector, nearer the full colour: a washed-out projector pales it further
+    const color = new THREE.Color(AXIS_COLORS[i]).lerp(new THREE.Color(0xffffff), projectorShown() ? 0.1 : 0.45);
     const line = new THREE.Line(
       new THREE.BufferGeometry().setFromPoints(points),
       new THREE.LineBasicMaterial({ color }),
@@ -178,8 +181,9 @@ export interface VectorArrow {
  * An arrow of any length between two points, updated in place (no new geometry per frame), with a
  * label in the arrow's own colour: what it is and its numbers, so colour is never the only clue.
  */
-export function vectorArrow(color: number, radius = 0.022): VectorArrow {
+export function vectorArrow(color: number, thin = 0.022): VectorArrow {
   const group = new THREE.Group();
+  const radius = thin * strokeScale();
   const material = new THREE.MeshStandardMaterial({ color, roughness: 0.5 });
   const shaftGeometry = new THREE.CylinderGeometry(radius, radius, 1, 14).translate(0, 0.5, 0); // base at 0, length 1
   const shaft = new THREE.Mesh(shaftGeometry, material);

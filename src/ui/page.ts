@@ -19,6 +19,7 @@ import { ANGLE_UNITS, siteFooter, siteHeader, switchLinks, type PageNeighbours, 
 import { ignoredNotices, radiansNotices } from './notices';
 import { formats, type Formats } from './format';
 import type { Card, PageCards } from './card';
+import { DISPLAYS, rememberedDisplay, shownDisplay, type Display } from './display';
 
 export type { PageNeighbours } from './site-frame';
 import './styles.css';
@@ -228,8 +229,7 @@ export function messageParams(state: Readonly<Record<string, unknown>>): {
 const SITE_PARAMS = ['lang', 'embed', 'units', 'panels', 'display', 'focus'];
 
 /** `?display=projector`: larger type, heavier lines, the 3D view taking most of the window (a lecture hall). */
-export const DISPLAYS = ['normal', 'projector'] as const;
-export type Display = (typeof DISPLAYS)[number];
+export { DISPLAYS, type Display } from './display';
 
 /** How a page is shown, besides its state: the site's own URL parameters. */
 export interface Presentation {
@@ -240,6 +240,8 @@ export interface Presentation {
   readonly compact: boolean;
   /** `?display=`: 'normal' unless asked (a header switch remembers the reader's choice). */
   readonly display: Display;
+  /** The URL named the display: the links keep it, even `normal`, so a reload shows it over a remembered one. */
+  readonly displayAsked?: boolean;
   /** `?focus=<card id>`: the card a link is about (scrolled into view, marked, kept in a compact embed). */
   readonly focus: string | null;
 }
@@ -255,7 +257,7 @@ export function stateUrl(base: string, params: URLSearchParams, p: Presentation)
   if (p.angleUnit === 'rad') all.set('units', 'rad');
   if (p.embed) all.set('embed', '1');
   if (p.compact) all.set('panels', 'compact');
-  if (p.display !== 'normal') all.set('display', p.display);
+  if (p.display !== 'normal' || p.displayAsked === true) all.set('display', p.display);
   if (p.focus !== null) all.set('focus', p.focus);
   return `${base}?${all.toString().replace(/%2C/gi, ',')}`; // commas need no escaping in a query: keep URLs readable
 }
@@ -290,12 +292,15 @@ export interface RunOptions {
 
 /** The site's own parameters read: language, embed, angle unit, compact panels. */
 function readPresentation(params: URLSearchParams): Presentation {
+  const embed = params.get('embed') === '1';
+  const display = shownDisplay(params.get('display'), embed ? null : rememberedDisplay(), embed);
   return {
     lang: detectLang(params.get('lang'), navigator.languages ?? [navigator.language]),
-    embed: params.get('embed') === '1',
+    embed,
     angleUnit: params.get('units') === 'rad' ? 'rad' : 'deg',
     compact: params.get('panels') === 'compact',
-    display: params.get('display') === 'projector' ? 'projector' : 'normal',
+    display,
+    displayAsked: params.get('display') === display,
     focus: params.get('focus'),
   };
 }
@@ -362,6 +367,10 @@ function urlWriter(o: UrlWriterOptions): (entry?: 'push' | 'replace' | 'none') =
       link.href = stateUrl(o.base, params, { ...o.shown, lang: link.hreflang as Lang });
     for (const link of o.links.unitLinks)
       link.href = stateUrl(o.base, params, { ...o.shown, angleUnit: link.dataset.unit as AngleUnit });
+    for (const link of o.links.displayLinks) {
+      const display = link.dataset.display as Display;
+      link.href = stateUrl(o.base, params, { ...o.shown, display, displayAsked: true });
+    }
     if (o.inIframe)
       window.parent.postMessage({ type: 'rotations:state', page: o.pageId, state: Object.fromEntries(params) }, '*');
   };
@@ -420,7 +429,7 @@ function buildDocument<S>(
   const own = ownParams(o.url.searchParams);
   const parsed = parseReportingUnknown(page.parse, own);
   const notices = h('div', { class: 'notices', role: 'status', 'aria-live': 'polite' });
-  const links = switchLinks(t, shown.lang, shown.angleUnit);
+  const links = switchLinks(t, shown.lang, shown.angleUnit, shown.display);
   const angleUnits = page.angleUnits !== false;
   if (!shown.embed) {
     const { meta } = page;

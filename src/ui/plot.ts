@@ -11,6 +11,7 @@
 import type uPlot from 'uplot';
 import { h } from './dom';
 import { DECIMALS, formatNumber, type Lang, type Translate } from '../i18n';
+import { strokeScale } from '../render/display';
 
 export interface PlotSeries {
   readonly label: string;
@@ -125,16 +126,19 @@ function chartOptions(o: PlotOptions, size: { width: number; height: number }, o
   const style = getComputedStyle(document.documentElement);
   const ink = style.getPropertyValue('--muted').trim() || '#555b66';
   const grid = style.getPropertyValue('--line').trim() || '#d9d9d3';
-  const font = '12px system-ui, sans-serif';
+  // the axes' type follows the page's (20 px on a projector: 1.25×), the lines the scenes' strokes
+  const scale = (parseFloat(style.fontSize) || 16) / 16;
+  const stroke = strokeScale();
+  const font = `${Math.round(12 * scale)}px system-ui, sans-serif`;
   const axis = (label: string, size: number): uPlot.Axis => ({
     label,
     stroke: ink,
     font,
     labelFont: font,
-    labelSize: 16,
-    size,
-    grid: { stroke: grid, width: 1 },
-    ticks: { stroke: grid, width: 1 },
+    labelSize: Math.round(16 * scale),
+    size: Math.round(size * scale),
+    grid: { stroke: grid, width: stroke },
+    ticks: { stroke: grid, width: stroke },
     values: (_u, splits) => splits.map((v) => number(v, tickDecimals(splits))),
   });
   const [lo, hi] = o.yRange ?? [Infinity, -Infinity];
@@ -153,7 +157,7 @@ function chartOptions(o: PlotOptions, size: { width: number; height: number }, o
       ...o.series.map((s): uPlot.Series => ({
         label: s.label,
         stroke: s.color,
-        width: 2,
+        width: 2 * stroke,
         points: { show: false },
         spanGaps: false,
         ...(s.dash ? { dash: [...s.dash] } : {}),

@@ -8,6 +8,7 @@ import { h, setText } from './dom';
 import { iframeCode } from './embed';
 import { galleryHref, siblingHref } from './links';
 import type { PageMeta } from './page';
+import { DISPLAYS, rememberDisplay, type Display } from './display';
 
 /** The pages just before and after a page in the lecture's order (src/catalog.ts's lectureNeighbours). */
 export interface PageNeighbours {
@@ -17,13 +18,17 @@ export interface PageNeighbours {
 
 export const ANGLE_UNITS: readonly AngleUnit[] = ['deg', 'rad'];
 
-/** The header's switches: one link per language, one per angle unit (their URLs are set as the state moves). */
+/**
+ * The header's switches: one link per language, one per angle unit, one per display (their URLs are set as the
+ * state moves).
+ */
 export interface SwitchLinks {
   readonly languageLinks: readonly HTMLAnchorElement[];
   readonly unitLinks: readonly HTMLAnchorElement[];
+  readonly displayLinks: readonly HTMLAnchorElement[];
 }
 
-export function switchLinks(t: Translate, lang: Lang, angleUnit: AngleUnit): SwitchLinks {
+export function switchLinks(t: Translate, lang: Lang, angleUnit: AngleUnit, display: Display): SwitchLinks {
   const languageLinks = LANGS.map((l) =>
     h('a', {
       class: 'lang',
@@ -42,7 +47,21 @@ export function switchLinks(t: Translate, lang: Lang, angleUnit: AngleUnit): Swi
       text: u === 'deg' ? '°' : 'rad',
     }),
   );
-  return { languageLinks, unitLinks };
+  return { languageLinks, unitLinks, displayLinks: displayLinks(t, display) };
+}
+
+/** Screen or projector: a link each (its URL names the display), and the browser remembers the one followed. */
+function displayLinks(t: Translate, display: Display): HTMLAnchorElement[] {
+  return DISPLAYS.map((d) => {
+    const link = h('a', {
+      class: 'lang',
+      'data-display': d,
+      'aria-current': d === display ? 'true' : undefined,
+      text: t(d === 'normal' ? 'site.displayNormal' : 'site.displayProjector'),
+    });
+    link.addEventListener('click', () => rememberDisplay(d));
+    return link;
+  });
 }
 
 interface HeaderOptions {
@@ -67,6 +86,7 @@ export function siteHeader(o: HeaderOptions): HTMLElement[] {
       h('a', { class: 'home', href: galleryHref(lang, angleUnit), text: t('site.gallery') }),
       h('h1', { text: t(o.meta.title) }),
       o.angleUnits && h('nav', { class: 'units', 'aria-label': t('site.angleUnit') }, ...o.links.unitLinks),
+      h('nav', { class: 'displays', 'aria-label': t('site.display') }, ...o.links.displayLinks),
       h('nav', { class: 'languages', 'aria-label': t('site.language') }, ...o.links.languageLinks),
     ),
     h('p', { class: 'goal', text: t(o.meta.goal) }),
