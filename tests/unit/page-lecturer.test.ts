@@ -13,10 +13,25 @@ describe('lecturer page state (the embed builder)', () => {
   it('page, elang, compact, w, h round-trip', () => {
     const { state, ignored } = read('page=arcball&elang=fr&compact=0&w=700&h=400');
     expect(ignored).toEqual([]);
-    expect(state).toEqual({ page: 'arcball', embedLang: 'fr', compact: false, widthPx: 700, heightPx: 400 });
+    expect(state).toEqual({
+      page: 'arcball',
+      embedLang: 'fr',
+      compact: false,
+      embedDisplay: 'normal',
+      widthPx: 700,
+      heightPx: 400,
+    });
     expect(read(serialize(state).toString()).state).toEqual(state);
     expect(derive(state).preset).toBe(-1);
     expect(serialize(DEFAULT_STATE).has('elang')).toBe(false); // the page's own language by default
+  });
+  it('edisplay=projector: the embed’s display, round-trip; normal is left out of the URL; anything else reported', () => {
+    const { state, ignored } = read('edisplay=projector');
+    expect(ignored).toEqual([]);
+    expect(state).toEqual({ ...DEFAULT_STATE, embedDisplay: 'projector' });
+    expect(read(serialize(state).toString()).state).toEqual(state);
+    expect(serialize(DEFAULT_STATE).has('edisplay')).toBe(false);
+    expect(read('edisplay=big').ignored.map((i) => i.name)).toEqual(['edisplay']);
   });
   it('every bad value is reported and falls back', () => {
     const { state, ignored } = read('page=lecturer&elang=de&compact=yes&w=10&h=abc&x=1');

@@ -81,20 +81,31 @@ function layoutChoice(ctx: PageContext<State>, set: Set) {
   };
   const compactRadio = layoutRadio(true),
     fullRadio = layoutRadio(false);
+  const projector = projectorChoice(ctx, set);
   const el = h(
     'fieldset',
     { class: 'builder-layout' },
     h('legend', { text: t('lecturer.layout') }),
     compactRadio.el,
     fullRadio.el,
+    projector.el,
   );
   return {
     el,
     update(state: State) {
       compactRadio.input.checked = state.compact;
       fullRadio.input.checked = !state.compact;
+      projector.input.checked = state.embedDisplay === 'projector';
     },
   };
+}
+
+/** The embed's `display=projector` (issue 23, item 4): larger type, heavier lines and labels, for a projector. */
+function projectorChoice(ctx: PageContext<State>, set: Set) {
+  const input = h('input', { type: 'checkbox', id: uid('projector') });
+  input.addEventListener('change', () => set({ embedDisplay: input.checked ? 'projector' : 'normal' }));
+  const el = h('span', { class: 'check' }, input, h('label', { for: input.id, text: ctx.t('lecturer.projector') }));
+  return { input, el };
 }
 
 /** The size: 16:9 presets, or a width and a height typed. */
@@ -141,8 +152,10 @@ function preview(ctx: PageContext<State>) {
   const log = messageLog(t, 'lecturer.builderLog');
   /** The preview's state as it last reported it (its own parameters): what the code embeds. */
   let reported = new URLSearchParams();
+  const frameUrl = (s: State) =>
+    pageUrl(ctx, s.page, reported, { lang: embedLang(s), embed: true, compact: s.compact, display: s.embedDisplay });
   const codeFor = (s: State) => {
-    const src = pageUrl(ctx, s.page, reported, { lang: embedLang(s), embed: true, compact: s.compact });
+    const src = frameUrl(s);
     return iframeCode(src, pageTitle(translator(embedLang(s)), s.page), { widthPx: s.widthPx, heightPx: s.heightPx });
   };
   listenTo(frame, (data, line) => {
@@ -174,9 +187,10 @@ function preview(ctx: PageContext<State>) {
         !previous ||
         previous.page !== state.page ||
         previous.compact !== state.compact ||
+        previous.embedDisplay !== state.embedDisplay ||
         embedLang(previous) !== embedLang(state)
       ) {
-        frame.src = pageUrl(ctx, state.page, reported, { lang: embedLang(state), embed: true, compact: state.compact });
+        frame.src = frameUrl(state);
       }
       code.set(codeFor(state));
       fit();

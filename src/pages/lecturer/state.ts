@@ -3,7 +3,7 @@
  * the iframe's size), in the URL. Also the pure pieces the page writes: links, iframe code, the host sample.
  */
 import { LANGS, type Lang } from '../../i18n';
-import type { Parsed } from '../../ui/page';
+import { DISPLAYS, type Display, type Parsed } from '../../ui/page';
 import { ParamReader } from '../../ui/url';
 import { escapeAttribute } from '../../ui/embed';
 import { registry } from '../../catalog';
@@ -17,6 +17,8 @@ export interface State {
   /** The embed's language; null: the lecturer page's own. */
   readonly embedLang: Lang | null;
   readonly compact: boolean;
+  /** The embed's display (`edisplay=projector`: its `display=projector`, for a washed-out projector). */
+  readonly embedDisplay: Display;
   readonly widthPx: number;
   readonly heightPx: number;
 }
@@ -30,13 +32,21 @@ export const SIZE_PRESETS: readonly (readonly [number, number])[] = [
 export const WIDTH_RANGE_PX = [240, 3840] as const;
 export const HEIGHT_RANGE_PX = [135, 2160] as const;
 
-export const DEFAULT_STATE: State = { page: 'euler', embedLang: null, compact: true, widthPx: 1024, heightPx: 576 };
+export const DEFAULT_STATE: State = {
+  page: 'euler',
+  embedLang: null,
+  compact: true,
+  embedDisplay: 'normal',
+  widthPx: 1024,
+  heightPx: 576,
+};
 
 export function parse(params: URLSearchParams): Parsed<State> {
   const read = new ParamReader(params);
   const page = read.oneOf('page', PAGE_IDS, DEFAULT_STATE.page);
   const embedLang = params.get('elang') === null ? null : read.oneOf<Lang | 'page'>('elang', LANGS, 'page');
   const compact = read.flag('compact', DEFAULT_STATE.compact);
+  const embedDisplay = read.oneOf('edisplay', DISPLAYS, DEFAULT_STATE.embedDisplay);
   const [widthPx] = read.numbers('w', 1, [DEFAULT_STATE.widthPx], WIDTH_RANGE_PX[0], WIDTH_RANGE_PX[1]);
   const [heightPx] = read.numbers('h', 1, [DEFAULT_STATE.heightPx], HEIGHT_RANGE_PX[0], HEIGHT_RANGE_PX[1]);
   return {
@@ -44,6 +54,7 @@ export function parse(params: URLSearchParams): Parsed<State> {
       page,
       embedLang: embedLang === 'page' ? null : embedLang,
       compact,
+      embedDisplay,
       widthPx: Math.round(widthPx!),
       heightPx: Math.round(heightPx!),
     },
@@ -56,6 +67,7 @@ export function serialize(state: State): URLSearchParams {
   p.set('page', state.page);
   if (state.embedLang) p.set('elang', state.embedLang);
   p.set('compact', state.compact ? '1' : '0');
+  if (state.embedDisplay !== 'normal') p.set('edisplay', state.embedDisplay);
   p.set('w', String(state.widthPx));
   p.set('h', String(state.heightPx));
   return p;

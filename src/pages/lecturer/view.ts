@@ -5,7 +5,7 @@
 import type { Lang, MessageKey, Translate } from '../../i18n';
 import { h, setText } from '../../ui/dom';
 import { siblingHref } from '../../ui/links';
-import { stateUrl, type PageContext, type PageMeta } from '../../ui/page';
+import { stateUrl, type Display, type PageContext, type PageMeta } from '../../ui/page';
 import { codeBlock, copyButton } from '../../ui/code';
 import { catalog } from '../../catalog';
 import { DEMO_MESSAGES, hostSample, messageLine, PAGE_IDS, slideParams, type State } from './state';
@@ -33,14 +33,14 @@ export function pageUrl(
   ctx: PageContext<State>,
   id: PageId,
   params: URLSearchParams,
-  o: { lang?: Lang; embed?: boolean; compact?: boolean; focus?: string } = {},
+  o: { lang?: Lang; embed?: boolean; compact?: boolean; display?: Display; focus?: string } = {},
 ): string {
   return stateUrl(pageBase(id), params, {
     lang: o.lang ?? ctx.lang,
     angleUnit: ctx.angleUnit,
     embed: o.embed ?? false,
     compact: o.compact ?? false,
-    display: 'normal',
+    display: o.display ?? 'normal',
     focus: o.focus ?? null,
   });
 }
