@@ -5,6 +5,7 @@ import { pageHref } from './ui/links';
 import { registry } from './catalog';
 import { ORDER } from './exercises/order'; // alone: the engine (and its expression parser) loads on the exercises page only
 import { progressStore, resetButton } from './ui/progress';
+import { rememberedDisplay, shownDisplay } from './ui/display';
 import './ui/styles.css';
 
 const params = new URLSearchParams(window.location.search);
@@ -12,6 +13,11 @@ const lang = detectLang(params.get('lang'), navigator.languages ?? [navigator.la
 const t = translator(lang);
 document.documentElement.lang = lang;
 document.title = t('site.title');
+// the display the pages' header switch remembered (or the URL's): the lecture hall sees the gallery as it sees them
+document.body.classList.toggle(
+  'projector',
+  shownDisplay(params.get('display'), rememberedDisplay(), false) === 'projector',
+);
 
 /** The exercises card: how many are solved in this browser, and a reset that asks first. */
 function exercisesProgress(): HTMLElement {

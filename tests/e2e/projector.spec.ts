@@ -118,6 +118,8 @@ for (const { lang, nav, screen, projector } of [
     // a link into another page from here names no display: the remembered projector, untouched by the URL
     await page.goto(`exercises/?lang=${lang}`);
     expect(await isProjector(page)).toBe(true);
+    await page.goto(`./?lang=${lang}`); // the gallery too
+    expect(await isProjector(page)).toBe(true);
     // an embed shows its URL's display only
     await page.goto(`euler/?lang=${lang}&embed=1`);
     expect(await isProjector(page)).toBe(false);
