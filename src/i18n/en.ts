@@ -66,6 +66,8 @@ export const en = {
     'expected a string, a finite number, a boolean or an array of finite numbers (nested arrays are read row by row)',
   'reason.messageState': 'expected an object of URL parameters',
   'reason.siteOnly': 'set by the page URL only',
+  // ?focus= (issue 23, the slide map): the ids a lecturer can pick from
+  'reason.noCard': 'no card of this page is called “{id}”; its cards: {ids}',
   'notice.dismiss': 'Dismiss',
   'notice.degreesInUrl':
     'Angles in a URL are in degrees, whatever the unit shown: {name}={value} is {typed}°, that is {rad} rad.',

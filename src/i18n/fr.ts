@@ -68,6 +68,8 @@ export const fr: Messages = {
     'il faut une chaîne, un nombre fini, un booléen ou un tableau de nombres finis (des tableaux imbriqués sont lus ligne par ligne)',
   'reason.messageState': 'il faut un objet de paramètres d’URL',
   'reason.siteOnly': 'réglé uniquement par l’URL de la page',
+  // ?focus= (issue 23, la carte des diapositives) : les identifiants parmi lesquels choisir
+  'reason.noCard': 'aucune carte de cette page ne s’appelle « {id} » ; ses cartes : {ids}',
   'notice.dismiss': 'Fermer',
   'notice.degreesInUrl':
     'Dans une URL, les angles sont en degrés, quelle que soit l’unité affichée : {name}={value}, c’est {typed}°, soit {rad} rad.',

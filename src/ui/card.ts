@@ -15,6 +15,8 @@ export interface Card<S, D> {
   readonly el: HTMLElement;
   /** Called after every state change (`previous` undefined the first time); a static card has none. */
   readonly update?: (state: S, derived: D, previous: S | undefined) => void;
+  /** The cards it is made of (cardGroup): marked and reachable by `focus=` too, updated by it. */
+  readonly parts?: readonly Card<S, D>[];
 }
 
 /**
@@ -28,11 +30,15 @@ export interface PageCards<S, D> {
   readonly panels: readonly Card<S, D>[];
 }
 
-/** One card made of several: they update together, in order (the stage's view and its readouts). */
+/**
+ * One card made of several: they update together, in order (the stage's view and its readouts). Each part keeps its
+ * own id, unique in the page: a link may focus a part (the stage's readout) as well as the whole.
+ */
 export function cardGroup<S, D>(id: string, el: HTMLElement, parts: readonly Card<S, D>[]): Card<S, D> {
   return {
     id,
     el,
+    parts,
     update: (state, derived, previous) => {
       for (const part of parts) part.update?.(state, derived, previous);
     },

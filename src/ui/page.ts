@@ -18,6 +18,7 @@ import { urlNumber, urlNumbers } from './url';
 import { ANGLE_UNITS, siteFooter, siteHeader, switchLinks, type PageNeighbours, type SwitchLinks } from './site-frame';
 import { ignoredNotices, radiansNotices } from './notices';
 import { formats, type Formats } from './format';
+import { focusCard } from './focus';
 import type { Card, PageCards } from './card';
 
 export type { PageNeighbours } from './site-frame';
@@ -266,12 +267,15 @@ export function stateUrl(base: string, params: URLSearchParams, p: Presentation)
  */
 export function layOut<S, D>(demo: HTMLElement, cards: PageCards<S, D>): PageView<S, D> {
   const all: Card<S, D>[] = [...(cards.stage ? [cards.stage] : []), ...cards.panels];
-  const ids = all.map((card) => card.id);
+  // a group's parts are cards too (a link may focus one): one id space for the page
+  const withParts = (card: Card<S, D>): Card<S, D>[] => [card, ...(card.parts ?? []).flatMap(withParts)];
+  const marked = all.flatMap(withParts);
+  const ids = marked.map((card) => card.id);
   const repeated = ids.find((id, i) => ids.indexOf(id) !== i);
   if (repeated !== undefined) throw new Error(`Two cards have the id "${repeated}"`);
   if (cards.stage && cards.stage.id !== 'stage')
     throw new Error(`The stage card's id is "stage", not "${cards.stage.id}"`);
-  for (const card of all) card.el.dataset.card = card.id;
+  for (const card of marked) card.el.dataset.card = card.id;
   const panels = cards.panels.map((card) => card.el);
   if (cards.stage) demo.append(cards.stage.el, h('div', { class: 'panels' }, ...panels));
   else demo.append(...panels);
@@ -415,7 +419,7 @@ function buildDocument<S>(
   o: { t: Translate; shown: Presentation; neighbours: PageNeighbours | undefined; base: string; url: URL },
   demo: HTMLElement,
   getState: () => S,
-): { links: SwitchLinks; own: URLSearchParams; parsed: Parsed<S> } {
+): { links: SwitchLinks; own: URLSearchParams; parsed: Parsed<S>; notices: HTMLElement } {
   const { t, shown, base } = o;
   const own = ownParams(o.url.searchParams);
   const parsed = parseReportingUnknown(page.parse, own);
@@ -448,19 +452,20 @@ function buildDocument<S>(
       ...radiansNotices({ t, lang, base, all: o.url.searchParams, own, ignored: parsed.ignored, angleParams }),
     );
   }
-  return { links, own, parsed };
+  return { links, own, parsed, notices };
 }
 
 export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = {}): void {
   const url = new URL(window.location.href);
-  const shown = readPresentation(url.searchParams);
+  // writable: a focus that names no card is dropped from the links once the cards are laid out
+  const shown: { -readonly [K in keyof Presentation]: Presentation[K] } = readPresentation(url.searchParams);
   const { lang, embed, angleUnit } = shown;
   const t = translator(lang, page.messages);
   const english = translator('en', page.messages); // what a host is told
   dressDocument(`${t(page.meta.title)} — ${t('site.title')}`, shown, page.compactZoom !== false);
   const base = url.href.split(/[?#]/)[0]!; // not origin + path: a file:// page's origin is "null"
   const demo = h('main', { class: 'demo', id: 'demo', tabindex: -1 });
-  const { links, parsed } = buildDocument(
+  const { links, parsed, notices } = buildDocument(
     page,
     { t, shown, neighbours: options.neighbours, base, url },
     demo,
@@ -501,6 +506,13 @@ export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = 
   const ctx: PageContext<S> = { t, lang, embed, angleUnit, format, demo, getState: () => state, setState };
   const view = layOut(demo, page.cards(ctx));
   view.update(state, page.derive(state), undefined);
+  if (shown.focus !== null) {
+    const unknown = focusCard(demo, shown.focus, shown.compact);
+    if (unknown) {
+      notices.append(...ignoredNotices([unknown], t));
+      shown.focus = null;
+    }
+  }
   writeUrl();
   // Back and Forward: the entry's URL read again, shown without a new entry (its notices were said when it was made)
   window.addEventListener('popstate', () => {

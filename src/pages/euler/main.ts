@@ -5,6 +5,7 @@ import { derive, applyNamed, parse, serialize, type Derived, type State } from '
 import { gimbalCard } from './cards/gimbal';
 import { anglesCard } from './cards/angles';
 import { tryLostCard } from './cards/try-lost';
+import { factorsCard } from './cards/factors';
 import { lectureCard } from './cards/lecture';
 import { pathsCard } from './cards/paths';
 
@@ -18,6 +19,6 @@ startPage<State, Derived>({
   angleParams: ['euler', 'to'],
   cards: (ctx) => ({
     stage: gimbalCard(ctx),
-    panels: [anglesCard(ctx), tryLostCard(ctx), lectureCard(ctx), pathsCard(ctx)],
+    panels: [anglesCard(ctx), factorsCard(ctx), tryLostCard(ctx), lectureCard(ctx), pathsCard(ctx)],
   }),
 });

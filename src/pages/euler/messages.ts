@@ -22,6 +22,10 @@ const en = {
   'euler.lectureSlide': 'The lecture’s slide shows the same for XYZ at β = π/2:',
   'euler.lecturePassive':
     'The lecture’s first slide on Euler angles prints Rx and Rz transposed — the passive form, which turns the axes rather than the object — beside an active Ry, so their product is neither form. Its gimbal-lock slide, like this site and three.js, uses the active form: its matrices are the ones here.',
+  'euler.factors': 'Three rotations, three matrices',
+  'euler.factorsIntro':
+    'Three rotations in a row about fixed orthogonal axes: in {conv}, R = {product}, each factor a matrix at your angle ({angles}).',
+  'euler.factorsCheck': 'The three matrices multiplied out give R to within {error}.',
   'euler.try': 'Try the lost axis',
   'euler.tryIntro':
     'Ask for a small {deg} turn about n = {axis} (the black arrow n), the direction the angles control least.',
@@ -77,6 +81,10 @@ const fr: Record<keyof typeof en, string> = {
   'euler.lectureSlide': 'La diapositive du cours montre la même chose pour XYZ à β = π/2 :',
   'euler.lecturePassive':
     'La première diapositive du cours sur les angles d’Euler écrit Rx et Rz transposées — la forme passive, qui fait tourner les axes et non l’objet — à côté d’une Ry active : leur produit n’est ni l’une ni l’autre forme. La diapositive du blocage de cardan, comme ce site et three.js, utilise la forme active : ses matrices sont celles d’ici.',
+  'euler.factors': 'Trois rotations, trois matrices',
+  'euler.factorsIntro':
+    'Trois rotations consécutives autour d’axes fixes orthogonaux : en {conv}, R = {product}, chaque facteur étant une matrice à votre angle ({angles}).',
+  'euler.factorsCheck': 'Le produit des trois matrices donne R à {error} près.',
   'euler.try': 'Essayer l’axe perdu',
   'euler.tryIntro':
     'Demandons une petite rotation de {deg} autour de n = {axis} (la flèche noire n), la direction que les angles contrôlent le moins.',

@@ -244,6 +244,9 @@ export interface Derived {
   /** The angles in the order of the written product (outer ring first). */
   readonly ringAnglesRad: readonly number[];
   readonly ringFactors: readonly { axis: number; index: 0 | 1 | 2 }[];
+  /** Each factor of the written product as a matrix at its angle (ringFactors' order); their product's error. */
+  readonly factorMatrices: readonly Mat3[];
+  readonly factorsError: number;
   readonly intrinsic: boolean;
   readonly properEuler: boolean;
   readonly distanceToLockDeg: number;
@@ -317,6 +320,9 @@ function polylineLength(points: readonly Vec3[]): number {
   return sum;
 }
 
+/** The rotation about the x, y or z axis by an angle (radians), active, as the site writes them. */
+const AXIS_ROTATIONS = [mat3.rotationX, mat3.rotationY, mat3.rotationZ];
+
 /** What depends on the orientation alone (not on `to` or `t`). */
 const orientationOf = memoLast((anglesDeg: Vec3, convention: EulerConvention) => {
   const state = { anglesDeg, convention };
@@ -326,6 +332,8 @@ const orientationOf = memoLast((anglesDeg: Vec3, convention: EulerConvention) =>
   const order = (info.intrinsic ? [0, 1, 2] : [2, 1, 0]) as (0 | 1 | 2)[];
   const { sigma, rank, axis, v } = analyse(state);
   const turned = turnedAbout(state, axis);
+  const factorMatrices = order.map((i) => AXIS_ROTATIONS[info.axes[i]!]!(angles[i]));
+  const R = mat3.fromQuat(q);
 
   const middleDeg = lockMiddleDeg(convention, anglesDeg[1]);
   const { sign, entries } = lockClosedForm(convention, middleDeg);
@@ -336,9 +344,11 @@ const orientationOf = memoLast((anglesDeg: Vec3, convention: EulerConvention) =>
   const distanceToLockDeg = euler.distanceToGimbalLock(angles, convention) / DEG;
   return {
     q,
-    R: mat3.fromQuat(q),
+    R,
     ringAnglesRad: order.map((i) => angles[i]),
     ringFactors: order.map((i) => ({ axis: info.axes[i]!, index: i })),
+    factorMatrices,
+    factorsError: maxAbsDifference(mat3.toRows(factorMatrices.reduce(mat3.multiply)), mat3.toRows(R)),
     intrinsic: info.intrinsic,
     properEuler: info.properEuler,
     distanceToLockDeg,

@@ -16,6 +16,7 @@ const en = {
   'lecturer.open': 'Open {page}',
   'lecturer.openLabel': 'Open {page}: slide {n}', // the visible text first (WCAG 2.5.3)
   'lecturer.params': 'State: {params}',
+  'lecturer.focus': 'Opens on the card focus={id}: scrolled to and outlined, and kept in the compact embed.',
   'lecturer.link': 'Link',
   'lecturer.linkOf': 'the link of slide {n}',
   'lecturer.embed': 'Embed code',
@@ -75,6 +76,8 @@ const fr: Record<keyof typeof en, string> = {
   'lecturer.open': 'Ouvrir {page}',
   'lecturer.openLabel': 'Ouvrir {page} : diapositive {n}',
   'lecturer.params': 'État : {params}',
+  'lecturer.focus':
+    'S’ouvre sur la carte focus={id} : la page défile jusqu’à elle et l’encadre, et l’intégration compacte la garde.',
   'lecturer.link': 'Lien',
   'lecturer.linkOf': 'le lien de la diapositive {n}',
   'lecturer.embed': 'Code d’intégration',

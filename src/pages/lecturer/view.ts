@@ -110,10 +110,13 @@ function slideRow(ctx: PageContext<State>, slide: Slide, n: number, previews: In
   const id = slide.page;
   const params = slideParams(slide);
   const title = pageTitle(t, id);
-  const link = () => pageUrl(ctx, id, params);
-  const embed = () => iframeCode(pageUrl(ctx, id, params, { embed: true, compact: true }), title, 'fluid');
+  // the slide's card, scrolled to and marked (and kept in the compact embed): every link of the row says it
+  const focus = slide.focus;
+  const link = () => pageUrl(ctx, id, params, { focus });
+  const embed = () => iframeCode(pageUrl(ctx, id, params, { embed: true, compact: true, focus }), title, 'fluid');
   text.append(
     h('p', { class: 'slide-params', text: t('lecturer.params', { params: paramsText(slide) }) }),
+    ...(focus ? [h('p', { class: 'slide-params', text: t('lecturer.focus', { id: focus }) })] : []),
     h(
       'p',
       { class: 'slide-actions' },
@@ -137,7 +140,7 @@ function slideRow(ctx: PageContext<State>, slide: Slide, n: number, previews: In
     ),
   );
   const preview = h('div', { class: 'slide-preview' });
-  preview.dataset.src = pageUrl(ctx, id, params, { embed: true, compact: true });
+  preview.dataset.src = pageUrl(ctx, id, params, { embed: true, compact: true, focus });
   preview.dataset.title = t('lecturer.preview', { n, page: title });
   previews.observe(preview);
   return h('li', { class: 'slide-row', 'aria-label': t('lecturer.slideLabel', { n }) }, text, preview);

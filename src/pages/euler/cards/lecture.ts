@@ -58,7 +58,6 @@ export function lectureCard(ctx: PageContext<State>): Card<State, Derived> {
       lectureNote,
       slideNote,
       slideFormula.el,
-      h('p', { class: 'explain', text: t('euler.lecturePassive') }),
     ),
     update(_state, d) {
       const { lock } = d;
