@@ -7,7 +7,7 @@ import { loadKatex } from './formula';
 import type { Ignored } from './page';
 
 /** The ids of the cards laid out in the demo (layOut marks each, a group's parts too), in the document's order. */
-export const cardIds = (demo: HTMLElement): string[] =>
+const cardIds = (demo: HTMLElement): string[] =>
   [...demo.querySelectorAll<HTMLElement>('[data-card]')].map((el) => el.dataset.card!);
 
 /** What stays over the top of the window as the page scrolls (the 3D view on a phone): the card goes below it. */
