@@ -149,7 +149,12 @@ test('the first Euler slide’s card: Rx, Ry, Rz written out and at the state’
   await formulasTypeset(page);
   const card = page.locator('[data-card="factors"]');
   const tex = await card.locator('annotation').first().textContent();
-  for (const factor of ['R_x(\\alpha)', 'R_y(\\beta)', 'R_z(\\gamma)', 'R = R_x(\\alpha)\\,R_y(\\beta)\\,R_z(\\gamma)'])
+  for (const factor of [
+    'R_x(\\alpha)',
+    'R_y(\\beta)',
+    'R_z(\\gamma)',
+    'R &= R_x(\\alpha)\\,R_y(\\beta)\\,R_z(\\gamma)',
+  ])
     expect(tex).toContain(factor);
   // cos 40° = 0.766, sin 30° = 0.500, cos 20° = 0.940: each factor at its own angle
   for (const entry of ['0.766', '-0.643', '0.866', '0.940', '-0.342']) expect(tex).toContain(entry);
@@ -159,6 +164,6 @@ test('the first Euler slide’s card: Rx, Ry, Rz written out and at the state’
   await page.goto('euler/?lang=en&conv=ZXZ&euler=40,30,20&focus=factors');
   await formulasTypeset(page);
   expect(await card.locator('annotation').first().textContent()).toContain(
-    'R = R_z(\\alpha)\\,R_x(\\beta)\\,R_z(\\gamma)',
+    'R &= R_z(\\alpha)\\,R_x(\\beta)\\,R_z(\\gamma)',
   );
 });

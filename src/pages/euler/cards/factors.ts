@@ -36,12 +36,13 @@ export function factorsCard(ctx: PageContext<State>): Card<State, Derived> {
     ),
     update(state, d) {
       const name = (f: Derived['ringFactors'][number]) => `R_${AXES[f.axis]}(${GREEK_TEX[f.index]})`;
+      // written out, then in numbers on a line of its own: a 460-px card at 1024×640 holds one matrix and its name
       const lines = d.ringFactors.map(
         (f, i) =>
-          `${name(f)} &= ${SYMBOLIC_TEX[f.axis]!(GREEK_TEX[f.index])} = ` +
-          format.texMatrix(mat3.toRows(d.factorMatrices[i]!), 'entry'),
+          `${name(f)} &= ${SYMBOLIC_TEX[f.axis]!(GREEK_TEX[f.index])} \\\\ ` +
+          `&= ${format.texMatrix(mat3.toRows(d.factorMatrices[i]!), 'entry')}`,
       );
-      const product = `R = ${d.ringFactors.map(name).join('\\,')} &= ${format.texMatrix(mat3.toRows(d.R), 'entry')}`;
+      const product = `R &= ${d.ringFactors.map(name).join('\\,')} \\\\ &= ${format.texMatrix(mat3.toRows(d.R), 'entry')}`;
       factorsFormula.set(`\\begin{aligned}${[...lines, product].join(' \\\\[4pt] ')}\\end{aligned}`);
       const angles = state.anglesDeg.map((x, i) => `${GREEK[i]} = ${format.angle(x)}`).join(listSeparator(ctx.lang));
       const written = d.ringFactors.map((f) => `R${AXES[f.axis]}(${GREEK[f.index]})`).join(' ');
