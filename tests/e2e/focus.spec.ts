@@ -110,13 +110,20 @@ test('the issue’s example: R(q) 4500 px down comes into the window, outlined; 
 test('in reduced motion the page jumps to the card, with no smooth scroll', async ({ page }) => {
   await page.emulateMedia({ reducedMotion: 'reduce' });
   await page.goto('quaternions/?lang=en&focus=matrix');
-  await expect.poll(() => page.evaluate(() => window.scrollY)).toBeGreaterThan(1000);
-  const [a, b] = await page.evaluate(async () => {
-    const first = window.scrollY;
-    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-    return [first, window.scrollY];
-  });
-  expect(b).toBe(a); // no frames of a scroll under way
+  // the first scrolled frame already has the card at the top (a smooth scroll would show it thousands of px below);
+  // formulas typeset later above it move the page, not the card (scroll anchoring)
+  const top = await page.evaluate(
+    () =>
+      new Promise<number>((resolve) => {
+        const check = () =>
+          window.scrollY > 0
+            ? resolve(document.querySelector('[data-card="matrix"]')!.getBoundingClientRect().top)
+            : requestAnimationFrame(check);
+        check();
+      }),
+  );
+  expect(top).toBeGreaterThanOrEqual(0);
+  expect(top).toBeLessThan(100);
 });
 
 test('a part of a card group is reachable: the euler stage’s lock readout', async ({ page }) => {
