@@ -3,6 +3,7 @@
  * lands in the image, the TeX snippet) and the labels drawn into the image. No three.js here: the
  * gallery and the exercises page import the site frame, which imports this.
  */
+import { moved, type Box, type Offset } from './label-placement';
 
 export interface FigureSize {
   readonly width: number;
@@ -115,19 +116,50 @@ export function labelStyle(el: HTMLElement): LabelStyle {
   };
 }
 
-/** Draws labels onto an image, `scale` times their size on screen, each over its box as on screen. */
-export function drawLabels(g: CanvasRenderingContext2D, labels: readonly FigureLabel[], scale: number): void {
-  for (const { lines, at, center, style } of labels) {
-    const size = style.font.sizePx * scale;
-    g.font = `${style.font.style} ${style.font.weight} ${size}px ${style.font.family}`;
+/** A label's size in the image, `scale` times its size on screen (sets `g`'s font to the label's). */
+function measureLabel(g: CanvasRenderingContext2D, { lines, style }: FigureLabel, scale: number) {
+  const size = style.font.sizePx * scale;
+  g.font = `${style.font.style} ${style.font.weight} ${size}px ${style.font.family}`;
+  const lineHeight = size * 1.15;
+  const textWidth = Math.max(...lines.map((line) => g.measureText(line).width));
+  const [padX, padY] = [style.paddingPx[0] * scale, style.paddingPx[1] * scale];
+  return { lineHeight, padX, padY, width: textWidth + 2 * padX, height: lines.length * lineHeight + 2 * padY };
+}
+
+/** A label's box of this size, its `center` point on its anchor. */
+const anchoredBox = ({ at, center }: FigureLabel, { width, height }: { width: number; height: number }): Box => ({
+  x: at[0] - center[0] * width,
+  y: at[1] - center[1] * height,
+  width,
+  height,
+});
+
+/** Each label's box in the image at its anchor, `scale` times its size on screen: what placeLabels moves. */
+export function labelBoxes(g: CanvasRenderingContext2D, labels: readonly FigureLabel[], scale: number): Box[] {
+  return labels.map((label) => anchoredBox(label, measureLabel(g, label, scale)));
+}
+
+/**
+ * Draws labels onto an image, `scale` times their size on screen, each over its box as on screen, moved by its offset
+ * (placeLabels': none by default).
+ */
+export function drawLabels(
+  g: CanvasRenderingContext2D,
+  labels: readonly FigureLabel[],
+  scale: number,
+  offsets: readonly Offset[] = [],
+): void {
+  labels.forEach((label, i) => {
+    const { style, lines } = label;
+    const size = measureLabel(g, label, scale);
+    const { lineHeight, padX, padY } = size;
+    const {
+      x: left,
+      y: top,
+      width: boxWidth,
+      height: boxHeight,
+    } = moved(anchoredBox(label, size), offsets[i] ?? [0, 0]);
     g.textBaseline = 'middle';
-    const lineHeight = size * 1.15;
-    const textWidth = Math.max(...lines.map((line) => g.measureText(line).width));
-    const [padX, padY] = [style.paddingPx[0] * scale, style.paddingPx[1] * scale];
-    const boxWidth = textWidth + 2 * padX,
-      boxHeight = lines.length * lineHeight + 2 * padY;
-    const left = at[0] - center[0] * boxWidth,
-      top = at[1] - center[1] * boxHeight;
     if (style.background) {
       g.fillStyle = style.background;
       g.beginPath();
@@ -141,11 +173,11 @@ export function drawLabels(g: CanvasRenderingContext2D, labels: readonly FigureL
     }
     g.fillStyle = style.color;
     g.textAlign = style.align;
-    lines.forEach((line, i) => {
+    lines.forEach((line, k) => {
       const x = style.align === 'center' ? left + boxWidth / 2 : left + padX;
-      const y = top + padY + (i + 0.5) * lineHeight;
+      const y = top + padY + (k + 0.5) * lineHeight;
       if (!style.background) g.strokeText(line, x, y);
       g.fillText(line, x, y);
     });
-  }
+  });
 }

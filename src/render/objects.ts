@@ -13,6 +13,12 @@ export function label(text: string, className: string): CSS2DObject {
   return new CSS2DObject(el);
 }
 
+/**
+ * Where an arrow's tip is (its world position): the viewport keeps labels off it, on screen and in a figure
+ * (src/render/label-placement.ts). Each arrow carries one.
+ */
+export class ArrowTip extends THREE.Object3D {}
+
 export function arrow(direction: THREE.Vector3, length: number, color: number, radius = 0.02): THREE.Group {
   const group = new THREE.Group();
   const material = new THREE.MeshStandardMaterial({ color, roughness: 0.5 });
@@ -21,7 +27,9 @@ export function arrow(direction: THREE.Vector3, length: number, color: number, r
   shaft.position.y = (length - headLength) / 2;
   const head = new THREE.Mesh(new THREE.ConeGeometry(radius * 3.2, headLength, 20), material);
   head.position.y = length - headLength / 2;
-  group.add(shaft, head);
+  const tip = new ArrowTip();
+  tip.position.y = length;
+  group.add(shaft, head, tip);
   group.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), direction.clone().normalize());
   return group;
 }
@@ -184,6 +192,7 @@ export function vectorArrow(color: number, radius = 0.022): VectorArrow {
   const shaftGeometry = new THREE.CylinderGeometry(radius, radius, 1, 14).translate(0, 0.5, 0); // base at 0, length 1
   const shaft = new THREE.Mesh(shaftGeometry, material);
   const head = new THREE.Mesh(new THREE.ConeGeometry(radius * 3.2, 1, 20).translate(0, -0.5, 0), material); // tip at 0
+  head.add(new ArrowTip()); // the cone's origin is its tip
   const tag = label('', 'vector');
   tag.element.style.color = `#${new THREE.Color(color).getHexString()}`;
   group.add(shaft, head, tag);

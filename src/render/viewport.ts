@@ -8,7 +8,9 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { CSS2DObject, CSS2DRenderer } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { h } from '../dom';
 import { registerFigureView } from './figure-views';
-import { drawLabels, exportFovDeg, labelScale, labelStyle, ndcToImage, type FigureLabel } from './figure';
+import { drawLabels, exportFovDeg, labelBoxes, labelScale, labelStyle, ndcToImage, type FigureLabel } from './figure';
+import { placeLabels, tipBox, TIP_HALF_PX, type Box } from './label-placement';
+import { ArrowTip } from './objects';
 import type { Translate } from '../i18n';
 
 export interface Viewport {
@@ -344,6 +346,7 @@ function drawing(core: Core): { draw: () => void; requestRender: () => void } {
       core.size.height,
     );
     core.labels.render(core.scene, core.camera);
+    placeScreenLabels(core);
     if (!drawn) performance.mark('first-frame'); // read by `npm run bench`
     drawn = true;
   };
@@ -555,6 +558,94 @@ function drawInsetFrames(core: Core, g: CanvasRenderingContext2D, rects: readonl
   });
 }
 
+/*
+ * Issue 23 (items 5, 6, 10): the labels kept off one another, the arrows' tips, the insets and the reset button, and
+ * inside the view, on screen and in a figure alike (label-placement.ts). The tips and the figure's placed boxes are
+ * written on the view's element (data-arrow-tips, data-figure) for the e2e suite's geometry checks.
+ */
+
+/** The arrows' tips that `camera` sees, at pixels of a `width` × `height` image (y down). */
+function arrowTips(scene: THREE.Scene, camera: THREE.Camera, width: number, height: number): [number, number][] {
+  const tips: [number, number][] = [];
+  const at = new THREE.Vector3();
+  scene.updateMatrixWorld();
+  scene.traverseVisible((o) => {
+    if (!(o instanceof ArrowTip) || !o.layers.test(camera.layers)) return;
+    o.getWorldPosition(at).project(camera);
+    if (at.z >= -1 && at.z <= 1) tips.push(ndcToImage([at.x, at.y], width, height));
+  });
+  return tips;
+}
+
+/** An element's box in its offset parent (the view), or null when it is not laid out. */
+function offsetBox(el: HTMLElement): Box | null {
+  return el.offsetWidth > 0
+    ? { x: el.offsetLeft, y: el.offsetTop, width: el.offsetWidth, height: el.offsetHeight }
+    : null;
+}
+
+/** The labels CSS2DRenderer has just shown, each with its element and its box at its anchor (view pixels). */
+function screenLabels(core: Core): { el: HTMLElement; box: Box }[] {
+  const { width, height } = core.size;
+  const found: { el: HTMLElement; box: Box }[] = [];
+  const at = new THREE.Vector3();
+  core.scene.traverseVisible((o) => {
+    if (!(o instanceof CSS2DObject) || o.element.style.display === 'none' || o.element.offsetWidth === 0) return;
+    if (!o.layers.test(core.camera.layers)) return;
+    o.getWorldPosition(at).project(core.camera);
+    const [x, y] = ndcToImage([at.x, at.y], width, height);
+    const [w, h] = [o.element.offsetWidth, o.element.offsetHeight];
+    found.push({ el: o.element, box: { x: x - o.center.x * w, y: y - o.center.y * h, width: w, height: h } });
+  });
+  return found;
+}
+
+/** After CSS2DRenderer has put each label on its anchor: each moved to its placed spot (its transform, extended). */
+function placeScreenLabels(core: Core): void {
+  const { width, height } = core.size;
+  const tips = arrowTips(core.scene, core.camera, width, height);
+  const shown = screenLabels(core);
+  const frames = [...core.insets.map((inset) => offsetBox(inset.frame)), offsetBox(core.reset)];
+  const obstacles = [...tips.map((tip) => tipBox(tip)), ...frames.filter((box) => box !== null)];
+  const offsets = placeLabels(
+    shown.map((label) => label.box),
+    obstacles,
+    { x: 0, y: 0, width, height },
+  );
+  shown.forEach(({ el }, i) => {
+    const [dx, dy] = offsets[i]!;
+    if (dx !== 0 || dy !== 0) el.style.transform += ` translate(${dx}px, ${dy}px)`;
+  });
+  core.el.dataset.arrowTips = JSON.stringify(tips.map(([x, y]) => [Math.round(x), Math.round(y)]));
+}
+
+/**
+ * A figure's labels drawn where placeLabels puts them in the image, off its arrows' tips and its insets (grown by
+ * their frames' line); the boxes written on the view's element.
+ */
+function drawFigureLabels(
+  core: Core,
+  g: CanvasRenderingContext2D,
+  shot: { camera: THREE.PerspectiveCamera; rects: readonly Rect[]; scale: number },
+): void {
+  const { width, height } = g.canvas;
+  const labels = figureLabels(core.scene, shot.camera, width, height);
+  const tips = arrowTips(core.scene, shot.camera, width, height);
+  const line = 2 * shot.scale;
+  const insets = shot.rects.map((r) => ({
+    x: r.x - line,
+    y: r.y - line,
+    width: r.width + 2 * line,
+    height: r.height + 2 * line,
+  }));
+  const obstacles = [...tips.map((tip) => tipBox(tip, TIP_HALF_PX * shot.scale)), ...insets];
+  const boxes = labelBoxes(g, labels, shot.scale);
+  const offsets = placeLabels(boxes, obstacles, { x: 0, y: 0, width, height });
+  drawLabels(g, labels, shot.scale, offsets);
+  const placed = boxes.map((box, i) => ({ ...box, x: box.x + offsets[i]![0], y: box.y + offsets[i]![1] }));
+  core.el.dataset.figure = JSON.stringify({ width, height, labels: placed, tips, insets });
+}
+
 /** Viewport.figure: the view drawn into a 2D canvas of its own, with its insets and labels. */
 function figureOf(core: Core, draw: () => void): Viewport['figure'] {
   return (width, height, transparent) => {
@@ -573,7 +664,7 @@ function figureOf(core: Core, draw: () => void): Viewport['figure'] {
     const rects = core.insets.map(({ o }) => o.place(width, height));
     renderFigure(core, g, { camera: shot, rects, transparent }, draw);
     const scale = labelScale(view.height, core.camera.fov, height, shot.fov);
-    drawLabels(g, figureLabels(core.scene, shot, width, height), scale);
+    drawFigureLabels(core, g, { camera: shot, rects, scale });
     drawInsetFrames(core, g, rects);
     return image;
   };
