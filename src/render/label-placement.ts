@@ -33,12 +33,13 @@ export const tipBox = ([x, y]: readonly [number, number], half = TIP_HALF_PX): B
   height: 2 * half,
 });
 
-/** The area `a` (grown by the gap) and `b` share. */
-function overlap(a: Box, b: Box): number {
-  const w = Math.min(a.x + a.width + LABEL_GAP_PX, b.x + b.width) - Math.max(a.x - LABEL_GAP_PX, b.x);
-  const h = Math.min(a.y + a.height + LABEL_GAP_PX, b.y + b.height) - Math.max(a.y - LABEL_GAP_PX, b.y);
+/** The area a box at x, y of this size (grown by the gap) shares with `b`. */
+function overlapAt(x: number, y: number, width: number, height: number, b: Box): number {
+  const w = Math.min(x + width + LABEL_GAP_PX, b.x + b.width) - Math.max(x - LABEL_GAP_PX, b.x);
+  const h = Math.min(y + height + LABEL_GAP_PX, b.y + b.height) - Math.max(y - LABEL_GAP_PX, b.y);
   return w > 0 && h > 0 ? w * h : 0;
 }
+const overlap = (a: Box, b: Box) => overlapAt(a.x, a.y, a.width, a.height, b);
 
 /** The offset that brings `box` moved by `offset` inside `bounds` (its top-left corner first when it is larger). */
 function clamped(box: Box, [dx, dy]: Offset, bounds: Box): Offset {
@@ -49,23 +50,41 @@ function clamped(box: Box, [dx, dy]: Offset, bounds: Box): Offset {
   ];
 }
 
+/** The candidate offsets by label size: a label keeps its size from frame to frame, so they are sorted once. */
+const candidatesBySize = new Map<string, readonly Offset[]>();
+const CACHED_SIZES = 64;
+
 /**
  * The offsets tried for a label of this size, nearest first: a grid of half its height up and down,
  * and across in steps that grow with its width (a long label moves sideways by less of itself).
  */
-function candidates(box: Box): Offset[] {
+function candidates(box: Box): readonly Offset[] {
+  const key = `${box.width}x${box.height}`;
+  const known = candidatesBySize.get(key);
+  if (known) return known;
   const stepY = box.height / 2;
   const stepX = Math.max(box.height / 2, box.width / STEPS);
   const offsets: Offset[] = [];
   for (let i = -STEPS; i <= STEPS; i++) for (let j = -STEPS; j <= STEPS; j++) offsets.push([i * stepX, j * stepY]);
   // nearest first; at equal distances, the order of the grid (left to right, top to bottom): deterministic
-  return offsets
+  const sorted = offsets
     .map((o, k) => ({ o, k, d: Math.hypot(o[0], o[1]) }))
     .sort((a, b) => a.d - b.d || a.k - b.k)
     .map(({ o }) => o);
+  if (candidatesBySize.size >= CACHED_SIZES) candidatesBySize.clear();
+  candidatesBySize.set(key, sorted);
+  return sorted;
 }
 
-const cost = (box: Box, others: readonly Box[]) => others.reduce((sum, other) => sum + overlap(box, other), 0);
+/** The area `box` moved by dx, dy shares with the others, counted until it reaches `enough` (no better). */
+function cost(box: Box, [dx, dy]: Offset, others: readonly Box[], enough = Infinity): number {
+  let sum = 0;
+  for (const other of others) {
+    sum += overlapAt(box.x + dx, box.y + dy, box.width, box.height, other);
+    if (sum >= enough) break;
+  }
+  return sum;
+}
 
 /** The first free offset nearest the anchor, else the one that covers least. */
 function bestOffset(box: Box, taken: readonly Box[], bounds: Box): Offset {
@@ -73,7 +92,7 @@ function bestOffset(box: Box, taken: readonly Box[], bounds: Box): Offset {
   let least = Infinity;
   for (const candidate of candidates(box)) {
     const offset = clamped(box, candidate, bounds);
-    const c = cost(moved(box, offset), taken);
+    const c = cost(box, offset, taken, least);
     if (c < least) [best, least] = [offset, c];
     if (c === 0) break;
   }
@@ -88,7 +107,8 @@ function bestOffset(box: Box, taken: readonly Box[], bounds: Box): Offset {
 export function placeLabels(labels: readonly Box[], obstacles: readonly Box[], bounds: Box): Offset[] {
   const inBounds = labels.map((box) => moved(box, clamped(box, [0, 0], bounds)));
   const clear = inBounds.map(
-    (box, i) => cost(box, obstacles) === 0 && inBounds.every((other, j) => j === i || overlap(box, other) === 0),
+    (box, i) =>
+      cost(box, [0, 0], obstacles) === 0 && inBounds.every((other, j) => j === i || overlap(box, other) === 0),
   );
   const taken: Box[] = [...obstacles, ...inBounds.filter((_, i) => clear[i])];
   return labels.map((box, i) => {
