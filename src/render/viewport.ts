@@ -8,10 +8,19 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { CSS2DObject, CSS2DRenderer } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { h } from '../dom';
 import { registerFigureView } from './figure-views';
-import { drawLabels, exportFovDeg, labelBoxes, labelScale, labelStyle, ndcToImage, type FigureLabel } from './figure';
+import {
+  DARK_SLIDE_FILTER,
+  drawLabels,
+  exportFovDeg,
+  labelBoxes,
+  labelScale,
+  labelStyle,
+  ndcToImage,
+  type FigureBackground,
+  type FigureLabel,
+} from './figure';
 import { placeLabels, tipBox, TIP_HALF_PX, type Box } from './label-placement';
 import { ArrowTip } from './objects';
-import { DARK_SLIDE_FILTER, type FigureBackground } from './figure';
 import type { Translate } from '../i18n';
 
 export interface Viewport {
