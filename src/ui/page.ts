@@ -19,6 +19,7 @@ import { ANGLE_UNITS, siteFooter, siteHeader, switchLinks, type PageNeighbours, 
 import { ignoredNotices, radiansNotices } from './notices';
 import { formats, type Formats } from './format';
 import type { Card, PageCards } from './card';
+import { forwardDeckKeys } from './deck-keys';
 
 export type { PageNeighbours } from './site-frame';
 import './styles.css';
@@ -314,9 +315,12 @@ function dressDocument(title: string, shown: Presentation, zoomed: boolean): voi
   if (!shown.compact || !zoomed) return;
   // a slide smaller than 1024 px wide shows the 1024 layout zoomed down (its width is the host's, not ours);
   // a narrow column or a phone (below COMPACT_STACK_PX) gets the view above its controls at full size instead
-  const zoom = () =>
-    void (document.documentElement.style.zoom =
-      window.innerWidth < COMPACT_STACK_PX ? '' : String(Math.min(1, window.innerWidth / COMPACT_WIDTH_PX)));
+  const zoom = () => {
+    const root = document.documentElement.style;
+    root.zoom = window.innerWidth < COMPACT_STACK_PX ? '' : String(Math.min(1, window.innerWidth / COMPACT_WIDTH_PX));
+    // the frame's height in the zoomed layout's pixels (100vh is not zoomed): the compact view fills it (styles.css)
+    root.setProperty('--compact-zoom', root.zoom || '1');
+  };
   zoom();
   window.addEventListener('resize', zoom);
 }
@@ -399,12 +403,17 @@ function answerHosts<S>(
   });
 }
 
-/** The content's own height, to the host, both ways: the document's scrollHeight never goes below the iframe's. */
+/**
+ * The content's own height, to the host, both ways: the document's scrollHeight never goes below the iframe's.
+ * A hidden frame (a deck's slide far from the current one is display: none) lays out at zero width or height: it
+ * says nothing, or a host sizing the iframe from it would lay the slide out at 0 (issue 23, item 2).
+ */
 function reportResize(pageId: string): void {
   let lastHeight = 0;
   new ResizeObserver(() => {
     const height = Math.ceil(document.body.getBoundingClientRect().height);
-    if (height !== lastHeight)
+    const shown = window.innerWidth > 0 && window.innerHeight > 0 && height > 0;
+    if (shown && height !== lastHeight)
       window.parent.postMessage({ type: 'rotations:resize', page: pageId, height: (lastHeight = height) }, '*');
   }).observe(document.body);
 }
@@ -510,4 +519,5 @@ export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = 
   });
   answerHosts(page, english, ctx);
   if (inIframe) reportResize(page.meta.id);
+  if (inIframe && embed) forwardDeckKeys(demo, page.meta.id);
 }

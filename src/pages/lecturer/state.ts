@@ -94,7 +94,7 @@ export function hostSample(src: string): string {
     '    if (event.source !== frame.contentWindow) return;',
     '    const m = event.data;',
     "    if (m.type === 'rotations:state') console.log(m.page, m.state);",
-    "    if (m.type === 'rotations:resize') frame.height = m.height;",
+    "    if (m.type === 'rotations:resize' && m.height > 0) frame.height = m.height; // never 0: a hidden slide",
     "    if (m.type === 'rotations:error') console.warn(m.ignored);",
     '  });',
     '</script>',
