@@ -156,7 +156,8 @@ export function forwardDeckKeys(demo: HTMLElement, pageId: string): void {
     window.parent.postMessage(JSON.stringify({ method: move }), '*');
     window.parent.postMessage({ type: 'rotations:key', page: pageId, key: e.key }, '*');
   };
-  const focused = () => keyUser(focusedElement(document.activeElement === document.body ? null : document.activeElement));
+  const focused = () =>
+    keyUser(focusedElement(document.activeElement === document.body ? null : document.activeElement));
   window.addEventListener(
     'keydown',
     (e) => {

@@ -411,7 +411,8 @@ function answerHosts<S>(
 function reportResize(pageId: string): void {
   let lastHeight = 0;
   new ResizeObserver(() => {
-    const height = Math.ceil(document.body.getBoundingClientRect().height);
+    // rounded up, but not for a layout unit's rounding (1/64 px): a compact embed is exactly its frame's height
+    const height = Math.ceil(document.body.getBoundingClientRect().height - 1 / 64);
     const shown = window.innerWidth > 0 && window.innerHeight > 0 && height > 0;
     if (shown && height !== lastHeight)
       window.parent.postMessage({ type: 'rotations:resize', page: pageId, height: (lastHeight = height) }, '*');
