@@ -28,9 +28,13 @@ const en = {
     'to the page: set the parameters named in state, as the page’s own controls would — so a parameter not named may follow (a new conv keeps the orientation and re-derives the angles; on the interpolation page, both keys).',
   'lecturer.apiState': 'from the page, after each change: page (its id) and state (all its parameters, as strings).',
   'lecturer.apiResize':
-    'from the page, whenever its content’s height changes: page and height in px (a host may size the iframe from it).',
+    'from the page, whenever its content’s height changes: page and height in px (a host may size the iframe from it). Never 0: a hidden frame (a slide out of sight) says nothing.',
+  'lecturer.apiKey':
+    'from the page, in a deck: page and key, a key the page does not use (PageDown, PageUp, the arrows, Space, N, P), for the host to move its slides. For reveal.js the page also posts its own message, the string \'{"method":"next"}\' or \'{"method":"prev"}\'.',
   'lecturer.apiError':
     'from the page, when something sent cannot be used: page and ignored, a list of { name, reason } (reasons in English). What could not be used keeps its value.',
+  'lecturer.apiDeck':
+    'In a deck (reveal.js or another): PageDown and PageUp, what a presenter’s remote sends, always go to the deck, even after a click into the embed; the arrows, Space, N and P too, unless the control that has the focus uses them (a slider, a list, a text field, the 3D view). The 3D view keeps the arrows while it has the focus: Escape gives them back to the deck. reveal.js needs nothing more than the iframe code (its postMessage option, on by default); another host listens to rotations:key. An embed keeps its state when the deck leaves its slide and comes back, written with src as the builder writes it (reveal.js unloads an iframe written with data-src).',
   'lecturer.apiSample': 'A host page, as a lecturer writes it',
   'lecturer.demoHeading': 'Try it: the Euler page, embedded',
   'lecturer.demoFrame': 'The Euler page, embedded (compact), driven by the buttons',
@@ -88,9 +92,13 @@ const fr: Record<keyof typeof en, string> = {
   'lecturer.apiState':
     'de la page, après chaque changement : page (son identifiant) et state (tous ses paramètres, en chaînes).',
   'lecturer.apiResize':
-    'de la page, chaque fois que la hauteur de son contenu change : page et height en px (l’hôte peut en tirer la hauteur de l’iframe).',
+    'de la page, chaque fois que la hauteur de son contenu change : page et height en px (l’hôte peut en tirer la hauteur de l’iframe). Jamais 0 : un cadre caché (une diapositive hors de vue) ne dit rien.',
+  'lecturer.apiKey':
+    'de la page, dans une présentation : page et key, une touche dont la page ne se sert pas (Page suivante, Page précédente, les flèches, Espace, N, P), pour que l’hôte change de diapositive. Pour reveal.js, la page envoie aussi son propre message, la chaîne \'{"method":"next"}\' ou \'{"method":"prev"}\'.',
   'lecturer.apiError':
     'de la page, quand une valeur envoyée est inutilisable : page et ignored, une liste de { name, reason } (raisons en anglais). Ce qui n’a pas pu servir garde sa valeur.',
+  'lecturer.apiDeck':
+    'Dans une présentation (reveal.js ou une autre) : Page suivante et Page précédente, ce qu’envoie la télécommande du présentateur, vont toujours à la présentation, même après un clic dans l’intégration ; les flèches, Espace, N et P aussi, sauf si la commande qui a le focus s’en sert (un curseur, une liste, un champ de texte, la vue 3D). La vue 3D garde les flèches tant qu’elle a le focus : Échap les rend à la présentation. reveal.js n’a besoin de rien de plus que le code de l’iframe (son option postMessage, active par défaut) ; un autre hôte écoute rotations:key. Une intégration garde son état quand la présentation quitte sa diapositive et y revient, écrite avec src comme l’écrit le générateur (reveal.js décharge une iframe écrite avec data-src).',
   'lecturer.apiSample': 'Une page hôte, telle qu’un enseignant l’écrit',
   'lecturer.demoHeading': 'Essayez : la page des angles d’Euler, intégrée',
   'lecturer.demoFrame': 'La page des angles d’Euler, intégrée (compacte), pilotée par les boutons',

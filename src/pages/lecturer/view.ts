@@ -220,7 +220,9 @@ export function postMessageApi(ctx: PageContext<State>): HTMLElement {
       ...message('rotations:state', 'lecturer.apiState'),
       ...message('rotations:resize', 'lecturer.apiResize'),
       ...message('rotations:error', 'lecturer.apiError'),
+      ...message('rotations:key', 'lecturer.apiKey'),
     ),
+    h('p', { text: t('lecturer.apiDeck') }),
     sample.el,
     h('h3', { text: t('lecturer.demoHeading') }),
     h(
