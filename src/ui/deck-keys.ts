@@ -2,7 +2,8 @@
  * In a deck the presenter's keys are the deck's (issue 23, item 1): an embedded page (`embed=1` in an iframe) holds
  * the keyboard once it is clicked into, so it hands its parent the keys its focused control does not use. reveal.js
  * reads them through its own postMessage API (its `postMessage: true`, the default: a JSON *string*
- * `'{"method":"next"}'`, parsed and called as `Reveal.next()`); any other host gets `{ type: 'rotations:key', page, key }`.
+ * `'{"method":"next"}'`, parsed and called as `Reveal.next()`); any other host gets
+ * `{ type: 'rotations:key', page, key }`.
  */
 
 export type DeckMove = 'next' | 'prev';
