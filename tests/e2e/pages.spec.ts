@@ -339,6 +339,9 @@ for (const p of pages) {
             `${width}×${height} ${lang} ${state}`,
           ).toBeLessThanOrEqual(height);
           expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(width);
+          // issue 23, item 3: the 3D view fills the frame's height (under a notice, if any), no empty band below it
+          const view = (await page.locator('.viewport').boundingBox())!;
+          expect(view.height / height, `${width}×${height} ${lang} ${state}: the view's share`).toBeGreaterThan(0.8);
         }
       }
     });
