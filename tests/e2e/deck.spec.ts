@@ -102,9 +102,22 @@ const slideIndex = (page: Page) => page.evaluate(() => Reveal.getIndices().h);
 const received = (page: Page) => page.evaluate(() => (window as unknown as { received: Received[] }).received);
 const embed = (page: Page, i: number): FrameLocator => page.frameLocator(`iframe[title="${EMBEDS[i]!.title}"]`);
 
+/** The present slide in the middle of the deck: reveal.js's transition to it over (a click lands where it aims). */
+async function settled(page: Page): Promise<void> {
+  const offCentre = () =>
+    page.evaluate(() => {
+      const box = (el: Element) => el.getBoundingClientRect();
+      const slide = box(document.querySelector('.slides > section.present')!);
+      const slides = box(document.querySelector('.slides')!);
+      return Math.abs(slide.left + slide.width / 2 - (slides.left + slides.width / 2));
+    });
+  await expect.poll(offCentre).toBeLessThan(1);
+}
+
 async function goTo(page: Page, h: number): Promise<void> {
   await page.evaluate((to) => Reveal.slide(to), h);
   await expect.poll(() => slideIndex(page)).toBe(h);
+  await settled(page);
 }
 
 async function ready(frame: FrameLocator): Promise<void> {
@@ -124,6 +137,7 @@ test('PageDown and PageUp reach the deck from every embed, clicked into or not; 
   for (const [i, { slider }] of EMBEDS.entries()) {
     const frame = embed(page, i);
     await ready(frame);
+    await settled(page);
     // a click on a slider: PageDown goes to the deck, and the slider does not jump by a page
     const range = frame.getByRole('slider', { name: slider, exact: true }).first();
     await range.click();
@@ -133,6 +147,7 @@ test('PageDown and PageUp reach the deck from every embed, clicked into or not; 
     await expect.poll(() => slideIndex(page)).toBe(i + 2);
     await page.keyboard.press('PageUp'); // the focus is still in the embed, on a slide now out of sight
     await expect.poll(() => slideIndex(page)).toBe(i + 1);
+    await settled(page);
     await expect(range).toHaveValue(value);
     // the arrows are the slider's while it has the focus
     await page.keyboard.press('ArrowRight');
@@ -153,7 +168,9 @@ test('PageDown and PageUp reach the deck from every embed, clicked into or not; 
     await expect.poll(() => slideIndex(page)).toBe(i);
     await page.keyboard.press('ArrowRight');
     await expect.poll(() => slideIndex(page)).toBe(i + 1);
+    await settled(page);
     await canvas.click({ position: { x: 20, y: 20 } });
+    await expect(canvas).toBeFocused();
     await page.keyboard.press('PageDown');
     await expect.poll(() => slideIndex(page)).toBe(i + 2);
   }
