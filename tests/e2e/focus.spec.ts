@@ -5,7 +5,6 @@
  */
 import type { Page } from '@playwright/test';
 import { test, expect, formulasTypeset } from './fixtures';
-import { registry } from './registry';
 import { CARD_IDS } from '../unit/card-ids';
 import { SLIDES } from '../../src/pages/lecturer/slides';
 
@@ -20,15 +19,15 @@ const inWindow = (page: Page, id: string) =>
     return top >= 0 && top < window.innerHeight / 2;
   });
 
-for (const id of registry.ids)
-  test(`${id}: its cards are the ids the unit tests check focus= against`, async ({ page }) => {
-    await page.goto(`${id}/?lang=en`);
-    await expect(page.locator('#demo [data-card]').first()).toBeAttached();
-    const ids = await page
-      .locator('#demo [data-card]')
-      .evaluateAll((els) => els.map((el) => (el as HTMLElement).dataset.card));
-    expect(ids).toEqual(CARD_IDS[id]);
-  });
+// the other pages' cards are checked as each loads (pages.spec.ts); the lecturer's page has no entry there
+test('lecturer: its cards are the ids the unit tests check focus= against', async ({ page }) => {
+  await page.goto('lecturer/?lang=en');
+  await expect(page.locator('#demo [data-card]').first()).toBeAttached();
+  const ids = await page
+    .locator('#demo [data-card]')
+    .evaluateAll((els) => els.map((el) => (el as HTMLElement).dataset.card));
+  expect(ids).toEqual(CARD_IDS.lecturer);
+});
 
 test('every slide map row about a card carries its focus= in its open link, its preview and its embed code', async ({
   page,

@@ -4,6 +4,7 @@ import { test, expect, distinctColors, formulasTypeset } from './fixtures';
 import { launchOptions } from '../../playwright.config';
 import { downloadPng, pngSize, pngStats } from './figure-helpers';
 import { registry } from './registry';
+import { CARD_IDS } from '../unit/card-ids';
 
 /** What the generic checks need to know of a page: its entry in PAGES, by its id, joins it to all of them. */
 interface PageEntry {
@@ -189,7 +190,7 @@ const OWN_SUITE: Readonly<Record<string, string>> = {
   lecturer: 'no 3D view, no state of a figure: a slide map and an embed builder (tests/e2e/lecturer.spec.ts)',
 };
 /** The pages of the generic suite, in the registry's order, each at its URL. */
-const pages = registry.ids.filter((id) => id in PAGES).map((id) => ({ ...PAGES[id]!, path: `${id}/` }));
+const pages = registry.ids.filter((id) => id in PAGES).map((id) => ({ ...PAGES[id]!, id, path: `${id}/` }));
 
 test('every registered page has its entry in PAGES (or its reason in OWN_SUITE), and every entry is a registered page', () => {
   expect(registry.unlisted(Object.keys(PAGES), OWN_SUITE)).toEqual({ missing: [], unknown: [] });
@@ -218,6 +219,11 @@ for (const p of pages) {
         const serious = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
         expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(' | ')}`)).toEqual([]);
         expect(consoleErrors).toEqual([]);
+        // the cards a link's focus= may name: the ids the unit tests check the slide map against
+        const cards = await page
+          .locator('#demo [data-card]')
+          .evaluateAll((els) => els.map((el) => (el as HTMLElement).dataset.card));
+        expect(cards).toEqual(CARD_IDS[p.id]);
       });
     }
 
