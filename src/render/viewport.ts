@@ -69,8 +69,12 @@ export interface InsetOptions {
    * inset's.
    */
   readonly camera: THREE.PerspectiveCamera;
-  /** The inset's rectangle in CSS pixels from the canvas's top-left, for a canvas of this size. */
-  place(width: number, height: number): { x: number; y: number; width: number; height: number };
+  /**
+   * The inset's frame in CSS pixels from the canvas's top-left, for a canvas of this size. Its top `caption` pixels
+   * hold its caption (measured at the frame's width, a wrapped one included): the scene is drawn below them, so the
+   * caption never covers it; a page that wants a drawing of some shape adds `caption` to its height.
+   */
+  place(width: number, height: number, caption: number): { x: number; y: number; width: number; height: number };
   /** Its caption, on its corner (and for screen readers, in the view's description). */
   readonly label: string;
 }
@@ -97,6 +101,8 @@ export function homeScreenBasis(): { right: THREE.Vector3; up: THREE.Vector3 } {
   return { right, up: back.clone().cross(right) };
 }
 const FOV_DEG = 40;
+/** Between an inset's caption and the scene drawn under it. */
+const CAPTION_GAP_PX = 3;
 const LABEL_MARGIN_PX = 22; // half a label's width or height, and a little air
 
 /** The distance at which a sphere of `radius` fills the narrower of the two fields of view. */
@@ -180,6 +186,16 @@ interface InsetEntry {
   readonly o: InsetOptions;
   readonly frame: HTMLElement;
   rect: Rect;
+  /** The caption's band at the frame's top, in CSS pixels on screen. */
+  caption: number;
+}
+
+/** An inset's frame and the caption's band at its top, on screen or in a figure. */
+type InsetPlace = { readonly frame: Rect; readonly caption: number };
+
+/** Where an inset's scene is drawn: its frame below the caption's band. */
+function drawingOf({ frame, caption }: InsetPlace): Rect {
+  return { x: frame.x, y: frame.y + caption, width: frame.width, height: Math.max(0, frame.height - caption) };
 }
 
 /** What the viewport's parts share: its three.js objects, its elements, and where it is now. */
@@ -284,29 +300,47 @@ function goHome(core: Core): void {
   core.atHome = true;
 }
 
-/** Each inset's rectangle, frame and camera for the view's size now. */
+/**
+ * Each inset's rectangle, frame and camera for the view's size now. The caption's band is measured in a frame of the
+ * inset's width (placed once without it), so a caption that wraps gets its two lines. The frame says where its scene is
+ * drawn (data-drawing: x,y,width,height in the view's pixels) for the layout tests.
+ */
 function placeInsets(core: Core): void {
+  const { width: viewWidth, height: viewHeight } = core.size;
   for (const inset of core.insets) {
-    inset.rect = inset.o.place(core.size.width, core.size.height);
+    inset.frame.style.width = `${inset.o.place(viewWidth, viewHeight, 0).width}px`;
+    const caption = inset.frame.firstElementChild as HTMLElement;
+    inset.caption = Math.ceil(caption.offsetTop + caption.offsetHeight + CAPTION_GAP_PX);
+    inset.rect = inset.o.place(viewWidth, viewHeight, inset.caption);
     const { x, y, width, height } = inset.rect;
     Object.assign(inset.frame.style, { left: `${x}px`, top: `${y}px`, width: `${width}px`, height: `${height}px` });
-    inset.o.camera.aspect = width / Math.max(1, height);
+    const drawing = drawingOf({ frame: inset.rect, caption: inset.caption });
+    inset.frame.dataset.drawing = [drawing.x, drawing.y, drawing.width, drawing.height].join(',');
+    inset.o.camera.aspect = drawing.width / Math.max(1, drawing.height);
     inset.o.camera.updateProjectionMatrix();
   }
 }
 
-/** Each inset in its rectangle of a drawing buffer `height` CSS pixels high (the view's, or a figure's). */
-function drawInsets(core: Core, rects: readonly Rect[], width: number, height: number): void {
+/**
+ * Each inset in its place in a drawing buffer `height` CSS pixels high (the view's, or a figure's): its whole frame
+ * cleared (the caption's band hides the main view behind it too), its scene under the band.
+ */
+function drawInsets(core: Core, places: readonly InsetPlace[], width: number, height: number): void {
   const { renderer } = core;
+  const scissor = (r: Rect) => {
+    const bottom = height - r.y - r.height; // three.js counts from the bottom
+    renderer.setViewport(r.x, bottom, r.width, r.height);
+    renderer.setScissor(r.x, bottom, r.width, r.height);
+  };
   core.insets.forEach(({ o }, i) => {
-    const rect = rects[i]!;
-    if (rect.width < 1 || rect.height < 1) return;
-    const bottom = height - rect.y - rect.height; // three.js counts from the bottom
-    renderer.setViewport(rect.x, bottom, rect.width, rect.height);
-    renderer.setScissor(rect.x, bottom, rect.width, rect.height);
+    const place = places[i]!;
+    const drawing = drawingOf(place);
+    if (drawing.width < 1 || drawing.height < 1) return;
     renderer.setScissorTest(true);
     renderer.setClearColor(0xf7f8fa, 1);
+    scissor(place.frame);
     renderer.clear();
+    scissor(drawing);
     renderer.render(core.scene, o.camera);
   });
   if (core.insets.length === 0) return;
@@ -339,7 +373,7 @@ function drawing(core: Core): { draw: () => void; requestRender: () => void } {
     core.renderer.render(core.scene, core.camera);
     drawInsets(
       core,
-      core.insets.map((inset) => inset.rect),
+      core.insets.map((inset) => ({ frame: inset.rect, caption: inset.caption })),
       core.size.width,
       core.size.height,
     );
@@ -507,16 +541,16 @@ function figureLabels(scene: THREE.Scene, shot: THREE.PerspectiveCamera, width: 
   return found;
 }
 
-/** The scene through the shot's camera, with the insets in its rects, into `g`; then the screen's view again. */
+/** The scene through the shot's camera, with the insets in their places, into `g`; then the screen's view again. */
 function renderFigure(
   core: Core,
   g: CanvasRenderingContext2D,
-  shot: { camera: THREE.PerspectiveCamera; rects: readonly Rect[]; transparent: boolean },
+  shot: { camera: THREE.PerspectiveCamera; places: readonly InsetPlace[]; transparent: boolean },
   draw: () => void,
 ): void {
   const { renderer, scene, size } = core;
   const { width, height } = g.canvas;
-  const { rects, transparent } = shot;
+  const { places, transparent } = shot;
   const background = scene.background;
   const pixelRatio = renderer.getPixelRatio();
   try {
@@ -526,10 +560,11 @@ function renderFigure(
     renderer.setClearColor(0x000000, 0);
     renderer.render(scene, shot.camera);
     core.insets.forEach(({ o }, i) => {
-      o.camera.aspect = rects[i]!.width / Math.max(1, rects[i]!.height);
+      const drawing = drawingOf(places[i]!);
+      o.camera.aspect = drawing.width / Math.max(1, drawing.height);
       o.camera.updateProjectionMatrix();
     });
-    drawInsets(core, rects, width, height);
+    drawInsets(core, places, width, height);
     g.drawImage(core.canvas, 0, 0); // in the same task as the render: no preserveDrawingBuffer needed
   } finally {
     scene.background = background;
@@ -555,6 +590,14 @@ function drawInsetFrames(core: Core, g: CanvasRenderingContext2D, rects: readonl
   });
 }
 
+/** The insets' places in a figure of this size: each caption's band scaled as drawInsetFrames scales its caption. */
+function figurePlaces(core: Core, width: number, height: number): InsetPlace[] {
+  return core.insets.map(({ o, rect, caption }) => {
+    const k = o.place(width, height, 0).width / Math.max(1, rect.width);
+    return { frame: o.place(width, height, caption * k), caption: caption * k };
+  });
+}
+
 /** Viewport.figure: the view drawn into a 2D canvas of its own, with its insets and labels. */
 function figureOf(core: Core, draw: () => void): Viewport['figure'] {
   return (width, height, transparent) => {
@@ -570,11 +613,15 @@ function figureOf(core: Core, draw: () => void): Viewport['figure'] {
     shot.aspect = width / height;
     shot.fov = exportFovDeg(core.camera.fov, view.width / view.height, shot.aspect);
     shot.updateProjectionMatrix();
-    const rects = core.insets.map(({ o }) => o.place(width, height));
-    renderFigure(core, g, { camera: shot, rects, transparent }, draw);
+    const places = figurePlaces(core, width, height);
+    renderFigure(core, g, { camera: shot, places, transparent }, draw);
     const scale = labelScale(view.height, core.camera.fov, height, shot.fov);
     drawLabels(g, figureLabels(core.scene, shot, width, height), scale);
-    drawInsetFrames(core, g, rects);
+    drawInsetFrames(
+      core,
+      g,
+      places.map(({ frame }) => frame),
+    );
     return image;
   };
 }
@@ -588,7 +635,7 @@ function addInset(core: Core, requestRender: () => void, o: InsetOptions): Inset
     h('span', { class: 'inset-label', text: o.label }),
   );
   core.el.insertBefore(frame, core.reset);
-  const inset: InsetEntry = { o, frame, rect: { x: 0, y: 0, width: 0, height: 0 } };
+  const inset: InsetEntry = { o, frame, rect: { x: 0, y: 0, width: 0, height: 0 }, caption: 0 };
   core.insets.push(inset);
   if (core.size.width > 0) placeInsets(core);
   requestRender();

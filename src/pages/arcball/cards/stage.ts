@@ -101,9 +101,9 @@ function screenInset(ctx: PageContext<State>, viewport: Viewport): void {
   viewport.inset({
     camera: screenCamera,
     label: ctx.t('arcball.screenInset'),
-    place: (width, height) => {
-      const side = Math.round(Math.min(width, height) * 0.34);
-      return { x: 8, y: height - side - 8, width: side, height: side };
+    place: (width, height, caption) => {
+      const side = Math.round(Math.min(width, height) * 0.34); // the screen's disc, square, under its caption
+      return { x: 8, y: height - side - caption - 8, width: side, height: side + caption };
     },
   });
 }

@@ -84,9 +84,9 @@ function seenView(ctx: PageContext<State>, viewport: Viewport) {
   seen.matrixWorldAutoUpdate = false;
   const inset = viewport.inset({
     camera: seen,
-    place(width, height) {
+    place(width, height, caption) {
       const w = Math.round(Math.min(width * 0.42, height * 0.5 * INSET_ASPECT));
-      const hgt = Math.round(w / INSET_ASPECT);
+      const hgt = Math.round(w / INSET_ASPECT) + caption; // the camera's picture keeps its aspect under the caption
       return { x: width - w - 8, y: 8, width: w, height: hgt };
     },
     label: ctx.t('camera.insetLabel'),
