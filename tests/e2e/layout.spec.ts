@@ -154,7 +154,7 @@ function coveredInsets(page: Page): Promise<string[]> {
  * must: it stays inside the demo), so there half of the view is asked.
  */
 async function expectViewInSight(page: Page, size: { height: number }, where: string): Promise<void> {
-  const controls = page.locator('.panels :is(input, select, textarea, button)');
+  const controls = page.locator('.panels :is(input, select, textarea, button):visible');
   const count = await controls.count();
   if (count === 0) return;
   for (const [index, share] of [

@@ -94,15 +94,19 @@ function placeKeys(scene: Scene, state: State, d: Derived) {
     lane.path.set(d.nosePaths[lane.method]);
   }
   // the three lanes are wider than they are tall: the home view keeps the outer ones whole (a phone, a compact
-  // embed)
-  const box = new THREE.Box3();
+  // embed); each key frame's own box, not one box around the lanes (it lies across the home view's diagonal and
+  // would keep the camera far from bodies that fill a wide view)
   viewport.scene.updateMatrixWorld();
-  for (const lane of lanes) box.expandByObject(lane.ghosts[0]!).expandByObject(lane.ghosts[1]!);
-  viewport.frame(
-    [0, 1, 2, 3, 4, 5, 6, 7].map(
-      (i) => [i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z] as const,
-    ),
+  const corners = lanes.flatMap((lane) =>
+    lane.ghosts
+      .map((ghost) => new THREE.Box3().expandByObject(ghost))
+      .flatMap((box) =>
+        [0, 1, 2, 3, 4, 5, 6, 7].map(
+          (i) => [i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z] as const,
+        ),
+      ),
   );
+  viewport.frame(corners);
   // each key named beside its centre, M₁ on the left and M₂ on the right: apart even when the two boxes overlap
   keyLabels.forEach((l, i) =>
     l.position

@@ -70,7 +70,7 @@ function methodsReadout(ctx: PageContext<State>): Card<State, Derived> {
 
 export function methodsCard(ctx: PageContext<State>): Card<State, Derived> {
   const { t, format } = ctx;
-  const viewport = createViewport(t, 3.4);
+  const viewport = createViewport(t, 2.2); // the lanes, framed (scene.ts), set the distance: a wide view comes nearer
   const lanes = createLanes(viewport, t, format);
   const view: Card<State, Derived> = {
     id: 'view',
