@@ -102,7 +102,8 @@ function screenInset(ctx: PageContext<State>, viewport: Viewport): void {
     camera: screenCamera,
     label: ctx.t('arcball.screenInset'),
     place: (width, height, caption) => {
-      const side = Math.round(Math.min(width, height) * 0.34); // the screen's disc, square, under its caption
+      // the screen's disc, square, under its caption: wide enough that the caption takes two lines at 1024×640
+      const side = Math.round(Math.min(width, height) * 0.4);
       return { x: 8, y: height - side - caption - 8, width: side, height: side + caption };
     },
   });
