@@ -22,6 +22,10 @@ const ONE_COLUMN_PX = 820;
  */
 const ASPECT = { min: 4 / 3 - 0.01, max: 16 / 9 + 0.01 };
 const MIN_WIDTH_SHARE = 0.4;
+/** A page whose stage card must show its formulas whole lets its view go wider, with its reason. */
+const WIDEST: Readonly<Record<string, { aspect: number; why: string }>> = {
+  transforms: { aspect: 2.25, why: 'its steps card shows its formulas whole (transforms.spec.ts): 485×220 in French' },
+};
 /** On a phone the view is the page's width (its margins aside) and about a third of its height, never a sliver. */
 const PHONE_MIN_HEIGHT_PX = 200;
 /** More states of a page than its default: each loaded in turn (the stage's own selectors are tried on each). */
@@ -70,14 +74,21 @@ async function viewBox(page: Page) {
     });
 }
 
-async function expectUsableView(page: Page, size: { width: number; height: number }, where: string): Promise<void> {
+async function expectUsableView(
+  page: Page,
+  id: string,
+  size: { width: number; height: number },
+  where: string,
+): Promise<void> {
   const view = await viewBox(page);
   const clientWidth = await page.evaluate(() => document.documentElement.clientWidth);
   if (size.width > ONE_COLUMN_PX) {
     expect.soft(view.width, `${where}: the view's width`).toBeGreaterThanOrEqual(MIN_WIDTH_SHARE * size.width);
     const aspect = view.width / view.height;
     expect.soft(aspect, `${where}: the view's shape (${view.width}×${view.height})`).toBeGreaterThanOrEqual(ASPECT.min);
-    expect.soft(aspect, `${where}: the view's shape (${view.width}×${view.height})`).toBeLessThanOrEqual(ASPECT.max);
+    expect
+      .soft(aspect, `${where}: the view's shape (${view.width}×${view.height})`)
+      .toBeLessThanOrEqual(WIDEST[id]?.aspect ?? ASPECT.max);
   } else {
     const margins = 2 * 12; // the body's side padding on a phone (styles.css: clamp(12px, 3vw, 32px))
     expect.soft(view.width, `${where}: the view's width`).toBeGreaterThanOrEqual(clientWidth - margins - 1);
@@ -173,12 +184,17 @@ async function expectViewInSight(page: Page, size: { height: number }, where: st
 }
 
 /** One state: every check, then the same again for each choice of the stage's own selectors (e.g. what the view shows). */
-async function checkState(page: Page, size: { width: number; height: number }, where: string): Promise<void> {
+async function checkState(
+  page: Page,
+  id: string,
+  size: { width: number; height: number },
+  where: string,
+): Promise<void> {
   const hasView = (await page.locator('.viewport').count()) > 0;
   const checks = async (at: string) => {
     expect.soft(await sidewaysOverflow(page), `${at}: sideways`).toEqual([]);
     if (!hasView) return;
-    await expectUsableView(page, size, at);
+    await expectUsableView(page, id, size, at);
     expect.soft(await hiddenStageControls(page), `${at}: controls hidden by a scrolling readout`).toEqual([]);
     expect.soft(await coveredInsets(page), `${at}: inset titles`).toEqual([]);
   };
@@ -205,7 +221,7 @@ for (const size of SIZES) {
         for (const lang of ['en', 'fr'])
           for (const state of ['', ...(STATES[id] ?? [])]) {
             await open(page, id, lang, state);
-            await checkState(page, size, `${id} ${lang}${state ? ` ${state}` : ''} ${size.width}×${size.height}`);
+            await checkState(page, id, size, `${id} ${lang}${state ? ` ${state}` : ''} ${size.width}×${size.height}`);
           }
       });
     }
