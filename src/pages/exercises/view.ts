@@ -341,7 +341,9 @@ export function printView(ctx: PageContext<State>, state: State, instances: read
   const { t, lang } = ctx;
   const numbered = (instance: Instance, i: number) =>
     t('exercises.numbered', { n: i + 1, title: titleOf(instance.id, lang) });
-  const title = state.sheet ? t('exercises.sheetTitle', { count: instances.length }) : titleOf(instances[0]!.id, lang);
+  const count = instances.length;
+  const sheetTitle = t(count === 1 ? 'exercises.sheetTitleOne' : 'exercises.sheetTitle', { count });
+  const title = state.sheet ? sheetTitle : titleOf(instances[0]!.id, lang);
   // room to answer, sized in the CSS by the answer's kind (a 4×4 needs more than a number)
   const room = (instance: Instance) =>
     h('div', { class: 'ex-answer-space', 'data-kind': kindOf(instance.id), 'aria-hidden': 'true' });
