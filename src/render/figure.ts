@@ -154,6 +154,28 @@ function measureLabel(g: CanvasRenderingContext2D, { lines, style }: FigureLabel
   return { lineHeight, padX, padY, width: textWidth + 2 * padX, height: lines.length * lineHeight + 2 * padY };
 }
 
+/**
+ * A caption's words in lines no wider than `maxWidthPx` in the image, as the browser wraps it on screen (a word
+ * longer than the width keeps a line of its own).
+ */
+export function wrappedLines(
+  g: CanvasRenderingContext2D,
+  text: string,
+  style: LabelStyle,
+  scale: number,
+  maxWidthPx: number,
+): string[] {
+  g.font = `${style.font.style} ${style.font.weight} ${style.font.sizePx * scale}px ${style.font.family}`;
+  const lines: string[] = [];
+  for (const word of text.split(/\s+/).filter((w) => w !== '')) {
+    const last = lines.at(-1);
+    if (last !== undefined && g.measureText(`${last} ${word}`).width <= maxWidthPx)
+      lines[lines.length - 1] = `${last} ${word}`;
+    else lines.push(word);
+  }
+  return lines;
+}
+
 /** A label's box of this size, its `center` point on its anchor. */
 const anchoredBox = ({ at, center }: FigureLabel, { width, height }: { width: number; height: number }): Box => ({
   x: at[0] - center[0] * width,

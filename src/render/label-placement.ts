@@ -21,7 +21,7 @@ export const LABEL_GAP_PX = 2;
 /** Half the side of the square an arrow's tip keeps free. */
 export const TIP_HALF_PX = 5;
 /** Candidate offsets: this many steps each way, across and up or down. */
-const STEPS = 8;
+const STEPS = 12;
 
 export const moved = (box: Box, [dx, dy]: Offset): Box => ({ ...box, x: box.x + dx, y: box.y + dy });
 

@@ -18,6 +18,7 @@ import {
   ndcToImage,
   type FigureBackground,
   type FigureLabel,
+  wrappedLines,
 } from './figure';
 import { placeLabels, tipBox, TIP_HALF_PX, type Box } from './label-placement';
 import { ArrowTip } from './objects';
@@ -600,7 +601,11 @@ function drawInsetFrames(core: Core, g: CanvasRenderingContext2D, rects: readonl
     g.strokeRect(rect.x, rect.y, rect.width, rect.height);
     const caption = inset.frame.firstElementChild as HTMLElement;
     const at: [number, number] = [rect.x + caption.offsetLeft * k, rect.y + caption.offsetTop * k];
-    drawLabels(g, [{ lines: [inset.o.label], at, center: [0, 0], style: labelStyle(caption) }], k);
+    const style = labelStyle(caption);
+    // wrapped as on screen: one line of a caption that wraps there runs past the inset's edge
+    const width = (caption.clientWidth - 2 * style.paddingPx[0]) * k;
+    const lines = wrappedLines(g, inset.o.label, style, k, width);
+    drawLabels(g, [{ lines, at, center: [0, 0], style }], k);
   });
 }
 

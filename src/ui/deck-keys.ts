@@ -149,13 +149,15 @@ const focusedElement = (el: Element | null): FocusedElement | null =>
  * Sends the presenter's keys to the parent (runPage calls it for `embed=1` in an iframe). PageUp and PageDown are
  * taken before any control sees them (a slider would jump, the angle field step by 100); the other keys once the
  * page's own handlers have had them. Escape on a control that keeps the arrows (the 3D view, a slider, the ArcBall
- * pad) gives the focus back to the demo, so the arrows go to the deck again.
+ * pad) gives the focus back to the demo, so the arrows go to the deck again; so does every key sent to the deck.
  */
 export function forwardDeckKeys(demo: HTMLElement, pageId: string): void {
   const post = (e: KeyboardEvent, move: DeckMove) => {
     e.preventDefault();
     window.parent.postMessage(JSON.stringify({ method: move }), '*');
     window.parent.postMessage({ type: 'rotations:key', page: pageId, key: e.key }, '*');
+    // the deck leaves this slide: a control keeping the focus would take the next arrows, unseen, off the deck
+    if (document.activeElement !== demo) demo.focus({ preventScroll: true });
   };
   const focused = () =>
     keyUser(focusedElement(document.activeElement === document.body ? null : document.activeElement));

@@ -145,13 +145,18 @@ test('PageDown and PageUp reach the deck from every embed, clicked into or not; 
     const value = await range.inputValue();
     await page.keyboard.press('PageDown');
     await expect.poll(() => slideIndex(page)).toBe(i + 2);
-    await page.keyboard.press('PageUp'); // the focus is still in the embed, on a slide now out of sight
+    // the slide it was on is out of sight: its slider gave up the focus, so ← is the deck's, not a hidden slider's
+    await expect(range).not.toBeFocused();
+    await page.keyboard.press('ArrowLeft');
     await expect.poll(() => slideIndex(page)).toBe(i + 1);
     await settled(page);
     await expect(range).toHaveValue(value);
     // the arrows are the slider's while it has the focus
+    await range.click();
+    await expect(range).toBeFocused();
+    const clicked = await range.inputValue();
     await page.keyboard.press('ArrowRight');
-    await expect.poll(() => range.inputValue()).not.toBe(value);
+    await expect.poll(() => range.inputValue()).not.toBe(clicked);
     expect(await slideIndex(page)).toBe(i + 1);
     // a click into the 3D view: its arrows orbit it, PageDown still goes to the deck
     const canvas = frame.locator('.viewport canvas');

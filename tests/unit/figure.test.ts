@@ -8,8 +8,9 @@ import {
   labelScale,
   ndcToImage,
   texSnippet,
+  FIGURE_BACKGROUNDS,
+  wrappedLines,
 } from '../../src/render/figure';
-import { FIGURE_BACKGROUNDS } from '../../src/render/figure';
 import { wrap } from '../../src/ui/figure';
 
 describe('figureFileName', () => {
@@ -171,5 +172,28 @@ describe('texToSvg (MathJax, the SVG download)', () => {
   test('an unknown macro is reported, not drawn silently', async () => {
     const { texToSvg } = await import('../../src/ui/figure-svg');
     expect(texToSvg('\\nosuchmacro x').error).not.toBeNull();
+  });
+});
+
+describe('wrappedLines (an inset caption in a figure)', () => {
+  // a font where every character is 10 px wide at scale 1
+  const g = {
+    font: '',
+    measureText: (text: string) => ({ width: 10 * text.length }),
+  } as unknown as CanvasRenderingContext2D;
+  const style = {
+    font: { style: 'normal', weight: '700', sizePx: 14, family: 'sans-serif' },
+    color: '#000',
+    background: null,
+    paddingPx: [0, 0],
+    radiusPx: 0,
+    align: 'left',
+  } as const;
+  test('words fill each line up to the width, as the browser wraps them', () => {
+    expect(wrappedLines(g, 'What the camera sees (View)', style, 1, 150)).toEqual(['What the camera', 'sees (View)']);
+    expect(wrappedLines(g, 'What the camera sees (View)', style, 1, 270)).toEqual(['What the camera sees (View)']);
+  });
+  test('a word wider than the line keeps a line of its own; spaces collapse', () => {
+    expect(wrappedLines(g, '  a   extraordinarily b ', style, 1, 50)).toEqual(['a', 'extraordinarily', 'b']);
   });
 });
