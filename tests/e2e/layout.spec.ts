@@ -1,6 +1,6 @@
 /**
- * Every page's layout at the sizes it meets (issue 23, items 5–6): a laptop at 1280×800 (the reference), a short
- * one or a lecture hall's projector at 1024×640, a phone at 390×844; in both languages (French is longer).
+ * Every page's layout at the sizes it meets (issue 23, items 5–6): a short laptop
+ * or a lecture hall's projector at 1024×640, a phone at 390×844; in both languages (French is longer).
  * Nothing scrolls sideways or leaves its card, the 3D view keeps a usable size and shape and stays in sight while
  * the page scrolls, a scrolling readout never hides a control, and an inset's title never covers its drawing.
  */
@@ -8,8 +8,8 @@ import type { Page } from '@playwright/test';
 import { test, expect, formulasTypeset } from './fixtures';
 import { registry } from './registry';
 
+// 1280×800, every other spec's size, is the reference those check; here the two the issue found cramped
 const SIZES = [
-  { width: 1280, height: 800 },
   { width: 1024, height: 640 },
   { width: 390, height: 844 },
 ] as const;

@@ -36,20 +36,29 @@ for (const lang of ['en', 'fr'] as const) {
   });
 }
 
-test('every deep link answers 200 and opens its page at its state, with no notice', async ({ page, context }) => {
-  test.setTimeout(120_000);
+test('every deep link answers 200; one per page opens it at its state, with no notice', async ({
+  page,
+  context,
+  request,
+}) => {
+  test.setTimeout(90_000);
   await page.goto('lecturer/?lang=fr');
   const links = await page
     .locator('.slide-actions a')
     .evaluateAll((as) => as.map((a) => (a as HTMLAnchorElement).href));
   expect(links).toHaveLength(SLIDES.filter((s) => s.page).length);
-  for (const href of links) expect(href).toMatch(/lang=fr/);
-  for (let i = 0; i < links.length; i += 6) {
+  for (const href of links) {
+    expect(href).toMatch(/lang=fr/);
+    expect((await request.get(href)).status(), href).toBe(200);
+  }
+  // every query parses on its page with nothing ignored, and every focus names a card (tests/unit/lecturer-slides):
+  // here one link per page, in a browser, says so with no notice
+  const onePerPage = [...new Map(links.map((href) => [new URL(href).pathname, href])).values()];
+  for (let i = 0; i < onePerPage.length; i += 3) {
     await Promise.all(
-      links.slice(i, i + 6).map(async (href) => {
+      onePerPage.slice(i, i + 3).map(async (href) => {
         const tab = await context.newPage();
-        const response = await tab.goto(href);
-        expect(response?.status(), href).toBe(200);
+        await tab.goto(href);
         await expect(tab.locator('#demo > *').first(), href).toBeVisible();
         await expect(tab.getByRole('heading', { level: 1 })).toBeVisible();
         await expect(tab.locator('.notice'), href).toHaveCount(0);

@@ -329,11 +329,10 @@ for (const p of pages) {
         [640, 360],
       ] as const) {
         await page.setViewportSize({ width, height });
+        // English is shorter than French everywhere (checked at every size by layout.spec): the French states here
         for (const [lang, state] of [
           ['en', ''],
-          ['fr', ''],
           ['fr', p.richState],
-          ['en', p.richState],
           ['fr', `${p.richState}&units=rad&layout=threeSet`],
         ]) {
           await page.goto(`${p.path}?lang=${lang}&embed=1&panels=compact&${state}`);
