@@ -522,7 +522,7 @@ for (const { path } of pages.filter((p) => p.slider)) {
     await page.goto(`${path}?lang=en`);
     await formulasTypeset(page);
     const { name, png } = await downloadPng(page, { size: '1280 × 720 (16:9)', background: 'White' });
-    expect(name).toMatch(/^[a-z-]+_.*_1280x720\.png$/);
+    expect(name).toMatch(/^[a-z-]+_.*_1280x720_white\.png$/);
     expect(pngSize(png)).toEqual([1280, 720]);
     expect((await pngStats(page, png)).variance).toBeGreaterThan(20);
   });
