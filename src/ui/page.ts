@@ -284,7 +284,9 @@ export function layOut<S, D>(demo: HTMLElement, cards: PageCards<S, D>): PageVie
   else demo.append(...panels);
   return {
     update(state, derived, previous) {
-      for (const card of all) card.update?.(state, derived, previous);
+      if (previous !== undefined) for (const card of all) card.update?.(state, derived, previous);
+      // the first update, card by card in the trace `npm run bench` splits the first frame by
+      else for (const card of all) measured(`card:${card.id}`, () => card.update?.(state, derived, previous));
     },
   };
 }
@@ -474,7 +476,18 @@ function buildDocument<S>(
   return { links, own, parsed, notices };
 }
 
+/** Runs `work` inside a user-timing measure named `name` (read from the trace by `npm run bench`). */
+function measured<T>(name: string, work: () => T): T {
+  const start = performance.now();
+  try {
+    return work();
+  } finally {
+    performance.measure(name, { start });
+  }
+}
+
 export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = {}): void {
+  performance.mark('page:run'); // the page's modules are evaluated: what comes before is loading them
   const url = new URL(window.location.href);
   // writable: a focus that names no card is dropped from the links once the cards are laid out
   const shown: { -readonly [K in keyof Presentation]: Presentation[K] } = readPresentation(url.searchParams);
@@ -523,8 +536,12 @@ export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = 
   };
   const format = formats(lang, angleUnit);
   const ctx: PageContext<S> = { t, lang, embed, angleUnit, format, demo, getState: () => state, setState };
-  const view = layOut(demo, page.cards(ctx));
-  view.update(state, page.derive(state), undefined);
+  const view = measured('page:cards', () => layOut(demo, page.cards(ctx)));
+  view.update(
+    state,
+    measured('page:derive', () => page.derive(state)),
+    undefined,
+  );
   if (shown.focus !== null) {
     const unknown = focusCard(demo, shown.focus, shown.compact);
     if (unknown) {
