@@ -323,7 +323,8 @@ function recordBytes(page) {
     if (!isCode(r)) return;
     inFlight--;
     last = Date.now();
-    got.push({ url: r.url(), phase, body: r.response().then((res) => res.body()) });
+    const body = r.response().then((res) => (res ? res.body() : Buffer.alloc(0)));
+    got.push({ url: r.url(), phase, body: body.catch(() => Buffer.alloc(0)) });
   });
   return {
     /** Waits until no code is fetched for 500 ms after an idle callback, then starts the next phase. */
@@ -450,11 +451,13 @@ await browser.close();
 server.close();
 
 // ---- the report ----
-const label = (path) =>
-  path
-    .replace(/[?&]lang=en/, '')
-    .replace(/\?&/, '?')
-    .replace(/\?$/, '');
+/** A page's path without the language every measure sets: `transforms/?mode=barycenter`. */
+const label = (path) => {
+  const [page, query] = path.split('?');
+  const params = new URLSearchParams(query);
+  params.delete('lang');
+  return params.size ? `${page}?${params}` : page;
+};
 const firstFrames = paths.map((path) => {
   const all = splits.get(path);
   return {
