@@ -1,7 +1,8 @@
 /**
  * `npm run bench`, math part: ns/op of our functions next to three.js and gl-matrix (float64) in the
  * same process, interleaved, median of rounds. All three are bundled the same way (bench/vite.config.ts)
- * and run by plain Node, so no one pays for a test runner's module wrappers. A report: it asserts nothing.
+ * and run by plain Node, so no one pays for a test runner's module wrappers. Each op against its budget (issue 24:
+ * ≤ 1.0× the faster peer); with `--check` the process exits with 1 when one is over. `--only=…`: see ONLY.
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import * as THREE from 'three';
@@ -59,97 +60,136 @@ const gl = {
 const DEG = 180 / Math.PI;
 
 type Op = (i: number) => number;
-/** The sum of a whole result, so that no implementation has part of its work optimized away. */
-const all = (r: ArrayLike<number>): number => {
-  let s = 0;
-  for (let k = 0; k < r.length; k++) s += r[k]!;
-  return s;
-};
+type Sum = (r: ArrayLike<number>) => number;
+/**
+ * The sum of a whole result, so that no implementation has part of its work optimized away: a new function for
+ * each implementation (see `fresh`), so that its reads see one kind of array (ours, three.js's `.elements` or
+ * gl-matrix's typed array), not all of them.
+ */
+const sumFor = (label: string): Sum =>
+  fresh<Sum>(
+    label,
+    `return (r) => {
+    let s = 0;
+    for (let k = 0; k < r.length; k++) s += r[k];
+    return s;
+  }`,
+  );
+/**
+ * `new Function(source)()`, its source made unique by a comment: V8 caches the code *and the type feedback* of an
+ * eval'd source, so that the same text twice gives functions that share one feedback vector (their calls then
+ * see every op, and inline none).
+ */
+function fresh<T>(label: string, body: string, ...args: [string, unknown][]): T {
+  return new Function(...args.map(([name]) => name), `// ${label}\n${body}`)(
+    ...args.map(([, value]) => value),
+  ) as T;
+}
 const q4 = (q: THREE.Quaternion) => q.x + q.y + q.z + q.w;
 const v3 = (v: THREE.Vector3 | THREE.Euler) => v.x + v.y + v.z;
-const cases: { name: string; ours: Op; three?: Op; gl?: Op }[] = [
+/** Each op is made with its own `all` (see `sumFor`). */
+const cases: { name: string; ours: (all: Sum) => Op; three?: (all: Sum) => Op; gl?: (all: Sum) => Op }[] = [
   {
     name: 'quat.multiply',
-    ours: (i) => all(quat.multiply(qs[i]!, qs[(i + 1) & 1023]!)),
-    three: (i) => q4(three.outQ.multiplyQuaternions(three.q[i]!, three.q[(i + 1) & 1023]!)),
-    gl: (i) => all(glQuat.multiply(gl.outQ, gl.q[i]!, gl.q[(i + 1) & 1023]!)),
+    ours: (all) => (i) => all(quat.multiply(qs[i]!, qs[(i + 1) & 1023]!)),
+    three: (all) => (i) => q4(three.outQ.multiplyQuaternions(three.q[i]!, three.q[(i + 1) & 1023]!)),
+    gl: (all) => (i) => all(glQuat.multiply(gl.outQ, gl.q[i]!, gl.q[(i + 1) & 1023]!)),
   },
   {
     name: 'quat.rotate',
-    ours: (i) => all(quat.rotate(qs[i]!, vs[i]!)),
-    three: (i) => v3(three.outV.copy(three.v[i]!).applyQuaternion(three.q[i]!)),
-    gl: (i) => all(glVec3.transformQuat(gl.outV, gl.v[i]!, gl.q[i]!)),
+    ours: (all) => (i) => all(quat.rotate(qs[i]!, vs[i]!)),
+    three: (all) => (i) => v3(three.outV.copy(three.v[i]!).applyQuaternion(three.q[i]!)),
+    gl: (all) => (i) => all(glVec3.transformQuat(gl.outV, gl.v[i]!, gl.q[i]!)),
   },
   {
     name: 'quat.slerp',
-    ours: (i) => all(quat.slerp(qs[i]!, qs[(i + 1) & 1023]!, ts[i]!)),
-    three: (i) => q4(three.outQ.slerpQuaternions(three.q[i]!, three.q[(i + 1) & 1023]!, ts[i]!)),
-    gl: (i) => all(glQuat.slerp(gl.outQ, gl.q[i]!, gl.q[(i + 1) & 1023]!, ts[i]!)),
+    ours: (all) => (i) => all(quat.slerp(qs[i]!, qs[(i + 1) & 1023]!, ts[i]!)),
+    three: (all) => (i) => q4(three.outQ.slerpQuaternions(three.q[i]!, three.q[(i + 1) & 1023]!, ts[i]!)),
+    gl: (all) => (i) => all(glQuat.slerp(gl.outQ, gl.q[i]!, gl.q[(i + 1) & 1023]!, ts[i]!)),
   },
   {
     name: 'quat.fromMat3',
-    ours: (i) => all(quat.fromMat3(m3s[i]!)),
-    three: (i) => q4(three.outQ.setFromRotationMatrix(three.r4[i]!)),
-    gl: (i) => all(glQuat.fromMat3(gl.outQ, gl.m3[i]!)),
+    ours: (all) => (i) => all(quat.fromMat3(m3s[i]!)),
+    three: (all) => (i) => q4(three.outQ.setFromRotationMatrix(three.r4[i]!)),
+    gl: (all) => (i) => all(glQuat.fromMat3(gl.outQ, gl.m3[i]!)),
   },
   {
     name: 'quat.fromEuler',
-    ours: (i) => all(quat.fromEuler(es[i]!, 'XYZ')),
-    three: (i) => q4(three.outQ.setFromEuler(three.e[i]!)),
-    gl: (i) => all(glQuat.fromEuler(gl.outQ, es[i]![0] * DEG, es[i]![1] * DEG, es[i]![2] * DEG, 'xyz')),
+    ours: (all) => (i) => all(quat.fromEuler(es[i]!, 'XYZ')),
+    three: (all) => (i) => q4(three.outQ.setFromEuler(three.e[i]!)),
+    gl: (all) => (i) => all(glQuat.fromEuler(gl.outQ, es[i]![0] * DEG, es[i]![1] * DEG, es[i]![2] * DEG, 'xyz')),
   },
   {
     name: 'euler.fromMat3',
-    ours: (i) => all(euler.fromMat3(m3s[i]!, 'XYZ')),
-    three: (i) => v3(three.outE.setFromRotationMatrix(three.r4[i]!, 'XYZ')),
+    ours: (all) => (i) => all(euler.fromMat3(m3s[i]!, 'XYZ')),
+    three: (all) => (i) => v3(three.outE.setFromRotationMatrix(three.r4[i]!, 'XYZ')),
   },
   {
     name: 'mat4.multiply',
-    ours: (i) => all(mat4.multiply(m4s[i]!, m4s[(i + 1) & 1023]!)),
-    three: (i) => all(three.outM.multiplyMatrices(three.m4[i]!, three.m4[(i + 1) & 1023]!).elements),
-    gl: (i) => all(glMat4.multiply(gl.outM, gl.m4[i]!, gl.m4[(i + 1) & 1023]!)),
+    ours: (all) => (i) => all(mat4.multiply(m4s[i]!, m4s[(i + 1) & 1023]!)),
+    three: (all) => (i) => all(three.outM.multiplyMatrices(three.m4[i]!, three.m4[(i + 1) & 1023]!).elements),
+    gl: (all) => (i) => all(glMat4.multiply(gl.outM, gl.m4[i]!, gl.m4[(i + 1) & 1023]!)),
   },
   {
     name: 'mat4.invert',
-    ours: (i) => all(mat4.invert(m4s[i]!)),
-    three: (i) => all(three.outM.copy(three.m4[i]!).invert().elements),
-    gl: (i) => all(glMat4.invert(gl.outM, gl.m4[i]!)!),
+    ours: (all) => (i) => all(mat4.invert(m4s[i]!)),
+    three: (all) => (i) => all(three.outM.copy(three.m4[i]!).invert().elements),
+    gl: (all) => (i) => all(glMat4.invert(gl.outM, gl.m4[i]!)!),
   },
   {
     name: 'mat3.normalMatrix',
-    ours: (i) => all(mat3.normalMatrix(m4s[i]!)),
-    three: (i) => all(three.outN.getNormalMatrix(three.m4[i]!).elements),
-    gl: (i) => all(glMat3.normalFromMat4(gl.outN, gl.m4[i]!)!),
+    ours: (all) => (i) => all(mat3.normalMatrix(m4s[i]!)),
+    three: (all) => (i) => all(three.outN.getNormalMatrix(three.m4[i]!).elements),
+    gl: (all) => (i) => all(glMat3.normalFromMat4(gl.outN, gl.m4[i]!)!),
   },
 ];
 
 let sink = 0;
 /**
- * A timing loop of its own for each op (a new function each time, so its call to `op` stays
- * monomorphic and is inlined, as in real code), returning ns per call.
+ * A timing loop of its own for each op (its own source, see `fresh`, so that its call to `op` stays
+ * monomorphic and is inlined, as in real code), returning ns of CPU time per call: the process's CPU
+ * time, not the wall clock, so that other processes on a shared machine do not count.
  */
-function timer(op: Op): (loops: number) => number {
-  const loop = new Function(
-    'op',
-    'N',
+function timer(label: string, op: Op): (loops: number) => number {
+  const loop = fresh<(loops: number) => number>(
+    label,
     `return function (loops) {
     let s = 0;
     for (let l = 0; l < loops; l++) for (let i = 0; i < N; i++) s += op(i);
     return s;
   }`,
-  )(op, N) as (loops: number) => number;
+    ['op', op],
+    ['N', N],
+  );
   return (loops) => {
-    const start = performance.now();
+    const start = process.cpuUsage();
     sink += loop(loops);
-    return ((performance.now() - start) * 1e6) / (loops * N);
+    const { user, system } = process.cpuUsage(start);
+    return ((user + system) * 1e3) / (loops * N);
   };
 }
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)]!;
 
+/** The issue's budget (24): every op at most as slow as the faster of three.js and gl-matrix. */
+const BUDGET = 1.0;
+const CHECK = process.argv.includes('--check');
+/** `--only=slerp,euler`: the ops whose names contain one of these, and no exercises (while working on an op). */
+const ONLY = process.argv.find((a) => a.startsWith('--only='))?.slice('--only='.length).split(',');
+const over: string[] = [];
 {
   const rows: string[] = [];
-  for (const c of cases) {
-    const impls = [c.ours, c.three, c.gl].filter((f): f is Op => f !== undefined).map(timer);
+  for (const c of cases.filter((c) => !ONLY || ONLY.some((o) => c.name.includes(o)))) {
+    const impls = (
+      [
+        ['ours', c.ours],
+        ['three', c.three],
+        ['gl', c.gl],
+      ] as const
+    ).flatMap(([who, make]) => {
+      if (make === undefined) return [];
+      const label = `${c.name} ${who}`;
+      return [timer(label, make(sumFor(label)))];
+    });
     for (const time of impls) time(300); // warm up every implementation before measuring any
     const samples = impls.map(() => [] as number[]);
     for (let round = 0; round < 15; round++) impls.forEach((time, k) => samples[k]!.push(time(200)));
@@ -157,28 +197,30 @@ const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.len
     const byName = { three: c.three ? peers.shift() : undefined, gl: c.gl ? peers.shift() : undefined };
     const fastest = Math.min(...[byName.three, byName.gl].filter((x): x is number => x !== undefined));
     const cell = (x?: number) => (x === undefined ? '—' : x.toFixed(1));
+    const ratio = ours / fastest;
+    if (ratio > BUDGET) over.push(`${c.name} ${ratio.toFixed(2)}×`);
     rows.push(
-      `| ${c.name} | ${cell(ours)} | ${cell(byName.three)} | ${cell(byName.gl)} | ${(ours / fastest).toFixed(2)}× |`,
+      `| ${c.name} | ${cell(ours)} | ${cell(byName.three)} | ${cell(byName.gl)} | ${ratio.toFixed(2)}× | ${ratio > BUDGET ? 'over' : 'ok'} |`,
     );
   }
   const table = [
-    '| op | ours ns/op | three.js ns/op | gl-matrix (f64) ns/op | ours / faster peer |',
-    '|---|---:|---:|---:|---:|',
+    `| op | ours ns/op | three.js ns/op | gl-matrix (f64) ns/op | ours / faster peer | ≤ ${BUDGET.toFixed(1)}× |`,
+    '|---|---:|---:|---:|---:|---|',
     ...rows,
   ].join('\n');
   mkdirSync('bench/results', { recursive: true });
   writeFileSync('bench/results/math.md', `${table}\n`);
   process.stdout.write(
-    `Math, ns/op (median of 15 rounds; target: ≤ 1.5× the faster peer)\n${table}\n(checksum ${sink.toExponential(3)})\n`,
+    `Math, ns/op of CPU time (median of 15 rounds; budget: ≤ ${BUDGET.toFixed(1)}× the faster peer)\n${table}\n(checksum ${sink.toExponential(3)})\n`,
   );
 }
 
 // The exercises: what one Check costs (an expression is parsed once and evaluated at 4 instances).
-{
+if (!ONLY) {
   const ids = ['quat-product', 'matrix-to-euler', 'rotate-about-point', 'inverse-srt-expr'];
   const rows = ids.map((id) => {
     const instances = Array.from({ length: 64 }, (_, k) => generate(id, k + 1));
-    const time = timer((i) => (check(instances[i & 63]!, instances[i & 63]!.answer).correct ? 1 : 0));
+    const time = timer(`check ${id}`, (i) => (check(instances[i & 63]!, instances[i & 63]!.answer).correct ? 1 : 0));
     time(20);
     const samples = Array.from({ length: 9 }, () => time(10));
     return `| check(${id}) | ${(median(samples) / 1000).toFixed(1)} |`;
@@ -186,4 +228,9 @@ const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.len
   const table = ['| exercise | µs per Check |', '|---|---:|', ...rows].join('\n');
   writeFileSync('bench/results/exercises.md', `${table}\n`);
   process.stdout.write(`\nExercises, one Check (median of 9 rounds; a keypress budget is 16 ms)\n${table}\n`);
+}
+
+if (over.length > 0) {
+  process.stdout.write(`\nOver the budget (≤ ${BUDGET.toFixed(1)}× the faster peer): ${over.join(', ')}\n`);
+  if (CHECK) process.exitCode = 1;
 }

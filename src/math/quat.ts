@@ -273,7 +273,12 @@ const UNIT_NORM2_TOLERANCE = 1e-14;
  * @throws RangeError for a zero or non-finite quaternion.
  */
 function asUnit(q: Quat): Quat {
-  return Math.abs(dot(q, q) - 1) <= UNIT_NORM2_TOLERANCE ? q : normalize(q);
+  return isUnit(q) ? q : normalize(q);
+}
+
+/** ‖q‖² is 1 to rounding (`UNIT_NORM2_TOLERANCE`). */
+function isUnit(q: Quat): boolean {
+  return Math.abs(dot(q, q) - 1) <= UNIT_NORM2_TOLERANCE;
 }
 
 /** `a` or `−a`: the one closer to `b` (dot ≥ 0), so that interpolation takes the shorter path. */
@@ -316,6 +321,18 @@ function halfChords(a: Quat, b: Quat, sign: number): { d: number; s: number } {
   return { d: Math.sqrt(dx * dx + dy * dy + dz * dz + dw * dw), s: Math.sqrt(sx * sx + sy * sy + sz * sz + sw * sw) };
 }
 
+/** `Ω = 2 atan2(‖a − sign·b‖, ‖a + sign·b‖)`: see `halfChords`. */
+function halfChordAngle(a: Quat, b: Quat, sign: number): number {
+  const { d, s } = halfChords(a, b, sign);
+  return 2 * Math.atan2(d, s);
+}
+
+/**
+ * Over this `cos Ω` (Ω < 25.8°) slerp takes Ω from the half chords; under it `acos(cos Ω)` and `√(1 − cos² Ω)`
+ * lose no digit (their error is that of cos Ω over sin Ω ≥ 0.43) and cost less.
+ */
+const FAR_COS = 0.9;
+
 /**
  * SLERP (lecture): `sin((1 − t)Ω)/sin Ω · a + sin(tΩ)/sin Ω · b` with `cos Ω = a · b`.
  * Exact at t = 0 and t = 1; accurate to the last digits when a ≈ b (Ω from `halfChords`, and no
@@ -323,9 +340,32 @@ function halfChords(a: Quat, b: Quat, sign: number): { d: number; s: number } {
  * exactly opposite a and b are the same rotation: the shortest path stays at a. Without
  * shortestPath, exactly opposite a and b give the half-turn through one perpendicular quaternion.
  * Non-unit inputs are normalized first (they are the same rotations).
+ *
+ * Written as the common case (unit inputs, 0 < t < 1, Ω ≤ 90° and a ≠ ±b) in a few lines that the
+ * JavaScript engine inlines into its caller; every other case goes to `slerpOtherwise`, where the
+ * formula of the common case is one branch among the others.
  * @throws RangeError when an input is zero or non-finite.
  */
 export function slerp(qa: Quat, qb: Quat, t: number, shortestPath = true): Quat {
+  const cosAB = dot(qa, qb);
+  const sign = shortestPath && cosAB < 0 ? -1 : 1;
+  const cosOmega = sign * cosAB;
+  const far = cosOmega <= FAR_COS;
+  const omega = far ? Math.acos(cosOmega) : halfChordAngle(qa, qb, sign);
+  if (!(isUnit(qa) && isUnit(qb) && t > 0 && t < 1 && cosOmega >= 0 && omega > 0)) {
+    return slerpOtherwise(qa, qb, t, shortestPath);
+  }
+  const k = far ? 1 / Math.sqrt(1 - cosOmega * cosOmega) : 1 / Math.sin(omega); // 1 / sin Ω
+  return weighted(Math.sin((1 - t) * omega) * k, qa, sign * Math.sin(t * omega) * k, qb);
+}
+
+/** `wa a + wb b`. */
+function weighted(wa: number, a: Quat, wb: number, b: Quat): Quat {
+  return [wa * a[0] + wb * b[0], wa * a[1] + wb * b[1], wa * a[2] + wb * b[2], wa * a[3] + wb * b[3]];
+}
+
+/** `slerp` in every case: non-unit inputs, t at 0 or 1 or outside [0, 1], Ω > 90°, a = ±b. */
+function slerpOtherwise(qa: Quat, qb: Quat, t: number, shortestPath: boolean): Quat {
   const a = asUnit(qa),
     b = asUnit(qb);
   const sign = shortestPath && dot(a, b) < 0 ? -1 : 1;
