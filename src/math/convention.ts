@@ -23,6 +23,20 @@ export interface ConventionInfo {
    */
   readonly extrinsicAxes: readonly [number, number, number];
   readonly parity: 1 | -1;
+  /**
+   * For the closed forms (quat.fromEuler, mat3.fromEuler, euler.fromMat3), which read the rotation as the
+   * intrinsic product `R(p0, α) R(p1, β) R(p2, γ)` (an extrinsic convention is its intrinsic twin reversed,
+   * `α = angles[2]`, `γ = angles[0]`): `[p0, p1, p2]`, except that for proper Euler (p2 = p0) the third is the
+   * axis that does not appear.
+   */
+  readonly productAxes: readonly [number, number, number];
+  /** +1 when `e(p0) × e(p1) = e(third of productAxes)`, else −1. */
+  readonly productParity: 1 | -1;
+}
+
+/** +1 for an even permutation (i, j, k) of (0, 1, 2), −1 for an odd one. */
+function parityOf(i: number, j: number, k: number): 1 | -1 {
+  return ((i - j) * (j - k) * (k - i)) / 2 === 1 ? 1 : -1;
 }
 
 const INFO: Readonly<Record<string, ConventionInfo | undefined>> = Object.fromEntries(
@@ -34,13 +48,18 @@ const INFO: Readonly<Record<string, ConventionInfo | undefined>> = Object.fromEn
     const i = axes[intrinsic ? 2 : 0],
       j = axes[1];
     const k = properEuler ? 3 - i - j : axes[intrinsic ? 0 : 2];
+    const p0 = axes[intrinsic ? 0 : 2],
+      p1 = axes[1];
+    const p2 = properEuler ? 3 - p0 - p1 : axes[intrinsic ? 2 : 0];
     const info: ConventionInfo = {
       convention,
       axes,
       intrinsic,
       properEuler,
       extrinsicAxes: [i, j, k],
-      parity: ((i - j) * (j - k) * (k - i)) / 2 === 1 ? 1 : -1,
+      parity: parityOf(i, j, k),
+      productAxes: [p0, p1, p2],
+      productParity: parityOf(p0, p1, p2),
     };
     return [convention, info];
   }),

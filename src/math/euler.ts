@@ -100,12 +100,48 @@ export function fromQuat(quaternion: Quat, convention: EulerConvention): Vec3 {
 }
 
 /**
- * Euler angles of a rotation matrix: `fromQuat(quat.fromMat3(m))`, exact at and near gimbal lock.
+ * Euler angles of a rotation matrix, exact at and near gimbal lock. Far from the lock (the middle angle's sine
+ * (Tait-Bryan) or cosine (proper Euler) at most `DIRECT_LIMIT` in size), read off the matrix as in the lecture:
+ * one `asin` or `acos` and two `atan2` of its entries, whose errors grow as 1 / cos of the middle angle (Tait-Bryan)
+ * or 1 / sin (proper Euler), at most 1 / 0.14 there. Nearer, `fromQuat(quat.fromMat3(m))`, which keeps every digit
+ * up to the lock and applies its rule there.
  * @throws RangeError for an unknown convention or a matrix with non-finite entries.
  */
 export function fromMat3(m: Mat3, convention: EulerConvention): Vec3 {
-  conventionInfo(convention);
-  return fromQuat(quat.fromMat3(m), convention);
+  const info = conventionInfo(convention);
+  const axes = info.productAxes,
+    sigma = info.productParity;
+  const i = axes[0],
+    j = axes[1],
+    k = axes[2];
+  const rii = m[4 * i]!,
+    rij = m[3 * i + j]!,
+    rik = m[3 * i + k]!;
+  let alpha: number, beta: number, gamma: number; // R = R(i, α) R(j, β) R(·, γ): see ConventionInfo.productAxes
+  if (info.properEuler) {
+    beta = Math.acos(rii);
+    alpha = Math.atan2(m[3 * j + i]!, -sigma * m[3 * k + i]!);
+    gamma = Math.atan2(rij, sigma * rik);
+  } else {
+    beta = Math.asin(sigma * rik);
+    alpha = Math.atan2(-sigma * m[3 * j + k]!, m[4 * k]!);
+    gamma = Math.atan2(-sigma * rij, rii);
+  }
+  const direct = Math.abs(info.properEuler ? rii : rik) <= DIRECT_LIMIT;
+  if (!direct || !isFiniteSum(m)) return fromQuat(quat.fromMat3(m), convention);
+  return info.intrinsic ? [wrap(alpha), beta, wrap(gamma) + 0] : [wrap(gamma), beta, wrap(alpha) + 0];
+}
+
+/**
+ * `euler.fromMat3` reads the angles off the matrix while the middle angle's sine (Tait-Bryan) or cosine (proper
+ * Euler) is at most this in size: the middle angle at least 8.1° from the lock, where the direct formulas lose at
+ * most a factor 7 on the rounding of the entries (a rebuilt matrix within about 10⁻¹⁵ of its input).
+ */
+export const DIRECT_LIMIT = 0.99;
+
+/** Every entry finite (their sum is, unless it overflows: then the caller's exact path decides). */
+function isFiniteSum(m: Mat3): boolean {
+  return Number.isFinite(m[0]! + m[1]! + m[2]! + m[3]! + m[4]! + m[5]! + m[6]! + m[7]! + m[8]!);
 }
 
 /**

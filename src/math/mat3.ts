@@ -560,18 +560,12 @@ export function polarIteration(m: Mat3, maxSteps = 60): Mat3[] {
  * @throws RangeError when the 3×3 part is singular.
  */
 export function normalMatrix(m4: Mat4): Mat3 {
+  return normalMatrixOf(m4, "model matrix's 3×3 part");
+}
+
+/** `normalMatrix`, its error naming the matrix as `what` (mat4.invert inverts an affine matrix with it). */
+export function normalMatrixOf(m4: Mat4, what: string): Mat3 {
   return unsafeFromArray(
-    cofactorsOverDet(
-      m4[0]!,
-      m4[1]!,
-      m4[2]!,
-      m4[4]!,
-      m4[5]!,
-      m4[6]!,
-      m4[8]!,
-      m4[9]!,
-      m4[10]!,
-      "model matrix's 3×3 part",
-    ),
+    cofactorsOverDet(m4[0]!, m4[1]!, m4[2]!, m4[4]!, m4[5]!, m4[6]!, m4[8]!, m4[9]!, m4[10]!, what),
   );
 }

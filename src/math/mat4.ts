@@ -80,7 +80,11 @@ export function multiply(a: Mat4, b: Mat4): Mat4 {
  * (of A's rows, for an affine M).
  */
 export function invert(m: Mat4): Mat4 {
-  if (m[12] === 0 && m[13] === 0 && m[14] === 0 && m[15] === 1) return invertAffine(m);
+  return m[12] === 0 && m[13] === 0 && m[14] === 0 && m[15] === 1 ? invertAffine(m) : invertByCofactors(m);
+}
+
+/** `invert` of a matrix that is not affine: cofactors over 2×2 minors. */
+function invertByCofactors(m: Mat4): Mat4 {
   const a00 = m[0]!,
     a01 = m[1]!,
     a02 = m[2]!,
@@ -137,13 +141,9 @@ export function invert(m: Mat4): Mat4 {
   ]);
 }
 
+/** `[A⁻¹, −A⁻¹t; 0 1]`, A⁻¹ as the transpose of mat3's `(A⁻¹)ᵀ` (which decides whether A is singular). */
 function invertAffine(m: Mat4): Mat4 {
-  let n: Mat3; // (A⁻¹)ᵀ
-  try {
-    n = mat3.normalMatrix(m);
-  } catch {
-    return mat3.singular('4×4 matrix', mat3.determinant(linearPart(m)));
-  }
+  const n = mat3.normalMatrixOf(m, '4×4 matrix'); // (A⁻¹)ᵀ
   const i00 = n[0]!,
     i01 = n[3]!,
     i02 = n[6]!,

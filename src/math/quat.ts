@@ -177,39 +177,63 @@ export function fromMat3Shortcut(m: Mat3): { readonly trace: number; readonly r:
 /**
  * The quaternion of Euler angles in one of the 24 conventions (see `euler` and the conventions, the reference's front
  * page):
- * intrinsic `'XYZ'` is `qx(a0) qy(a1) qz(a2)`, extrinsic `'xyz'` is `qz(a2) qy(a1) qx(a0)`.
+ * intrinsic `'XYZ'` is `qx(a0) qy(a1) qz(a2)`, extrinsic `'xyz'` is `qz(a2) qy(a1) qx(a0)`. The product of the three
+ * elementary quaternions written out once for every sequence of axes (see `eulerProduct`).
  * @throws RangeError for an unknown convention or a non-finite angle.
  */
 export function fromEuler(angles: Vec3, convention: EulerConvention): Quat {
   const info = conventionInfo(convention);
-  if (!isFiniteTuple(angles, 3)) return fail(`The Euler angles ${show(angles)} must be 3 finite numbers of radians.`);
-  const a0 = angles[0] / 2,
-    a1 = angles[1] / 2,
-    a2 = angles[2] / 2;
-  const q = [0, 0, 0, Math.cos(a0)];
-  q[info.axes[0]] = Math.sin(a0);
-  multiplyByAxisRotation(q, info.axes[1], Math.sin(a1), Math.cos(a1), info.intrinsic);
-  multiplyByAxisRotation(q, info.axes[2], Math.sin(a2), Math.cos(a2), info.intrinsic);
-  return q as unknown as Quat;
+  if (!isFiniteTriple(angles)) return fail(`The Euler angles ${show(angles)} must be 3 finite numbers of radians.`);
+  const intrinsic = info.intrinsic;
+  return eulerProduct(
+    (intrinsic ? angles[0] : angles[2]) / 2,
+    angles[1] / 2,
+    (intrinsic ? angles[2] : angles[0]) / 2,
+    info.productAxes,
+    info.productParity,
+    info.properEuler,
+  );
+}
+
+/** Three finite numbers (an array or a typed array of length 3): the cheap form of `isFiniteTuple(v, 3)`. */
+function isFiniteTriple(v: Vec3): boolean {
+  return (
+    v != null && v.length === 3 && Number.isFinite(v[0]) && Number.isFinite(v[1]) && Number.isFinite(v[2])
+  );
 }
 
 /**
- * q ← q (s eₖ, c) when `onRight` (intrinsic: the new rotation is about the turned axis),
- * else q ← (s eₖ, c) q (extrinsic: about the fixed axis). The product of the lecture with one
- * of the factors an elementary rotation, written out to skip the zero terms.
+ * `(s₁ e₀, c₁)(s₂ e₁, c₂)(s₃ e₂, c₃)` with `sᵢ, cᵢ` the sine and cosine of the half angles h1, h2, h3 and
+ * `e₀ × e₁ = σ e₂` (Tait-Bryan: three different axes), or `(s₁ e₀, c₁)(s₂ e₁, c₂)(s₃ e₀, c₃)` with
+ * `e₀ × e₁ = σ e₂` (proper Euler, e₂ the axis that does not appear), by the Hamilton product written out.
  */
-function multiplyByAxisRotation(q: number[], k: number, s: number, c: number, onRight: boolean): void {
-  const i1 = (k + 1) % 3,
-    i2 = (k + 2) % 3;
-  const vk = q[k]!,
-    v1 = q[i1]!,
-    v2 = q[i2]!,
-    w = q[3]!;
-  const sign = onRight ? 1 : -1;
-  q[k] = c * vk + s * w;
-  q[i1] = c * v1 + sign * s * v2;
-  q[i2] = c * v2 - sign * s * v1;
-  q[3] = c * w - s * vk;
+function eulerProduct(
+  h1: number,
+  h2: number,
+  h3: number,
+  axes: readonly [number, number, number],
+  sigma: number,
+  properEuler: boolean,
+): Quat {
+  const c1 = Math.cos(h1),
+    s1 = Math.sin(h1),
+    c2 = Math.cos(h2),
+    s2 = Math.sin(h2),
+    c3 = Math.cos(h3),
+    s3 = Math.sin(h3);
+  const q = [0, 0, 0, 0];
+  if (properEuler) {
+    q[axes[0]] = c2 * (s1 * c3 + c1 * s3);
+    q[axes[1]] = s2 * (c1 * c3 + s1 * s3);
+    q[axes[2]] = sigma * s2 * (s1 * c3 - c1 * s3);
+    q[3] = c2 * (c1 * c3 - s1 * s3);
+  } else {
+    q[axes[0]] = s1 * c2 * c3 + sigma * c1 * s2 * s3;
+    q[axes[1]] = c1 * s2 * c3 - sigma * s1 * c2 * s3;
+    q[axes[2]] = c1 * c2 * s3 + sigma * s1 * s2 * c3;
+    q[3] = c1 * c2 * c3 - sigma * s1 * s2 * s3;
+  }
+  return q as unknown as Quat;
 }
 
 /**

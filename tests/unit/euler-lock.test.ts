@@ -73,11 +73,17 @@ describe('euler off the lock: results unchanged', () => {
     [[10, -90 + 1e-6 / DEG, -40], 'zyx', [0.17453292519456154, -1.5707953267948966, -0.6981317008026032]],
     [[40, 1e-12 / DEG, -10], 'ZXZ', [0.6981317007977318, 9.999999999999998e-13, -0.1745329251994331]],
     [[40, 180 - 1e-9 / DEG, -10], 'yxy', [0.6981317007977317, 3.141592652589793, -0.17453292519943286]],
-    [[12, 45, 77], 'XZY', [0.2094395102393195, 0.7853981633974483, 1.343903524035634]],
     [[170, 0.001 / DEG, -150], 'zxz', [2.9670597283903604, 0.001, -2.617993877991495]],
   ];
   it.each(before)('%j %s: the same angles as before, bit for bit', (input, convention, expected) => {
     expect(euler.fromMat3(mat3.fromEuler(rad(input), convention), convention)).toEqual(expected);
+  });
+  // Far from the lock (issue 24) the angles are read off the matrix, no more through the quaternion: [12, 45, 77] XZY
+  // gave [0.2094395102393195, 0.7853981633974483, 1.343903524035634], now 1 ulp from it, as near the input.
+  it('[12, 45, 77] XZY, 45° from the lock: the input angles back within 2 ulps', () => {
+    const input = rad([12, 45, 77]);
+    const back = euler.fromMat3(mat3.fromEuler(input, 'XZY'), 'XZY');
+    for (let k = 0; k < 3; k++) expect(Math.abs(back[k]! - input[k]!)).toBeLessThanOrEqual(2 * 2 ** -52 * input[k]!);
   });
   it('every convention, 10⁻³ rad or more from the lock: the input angles back (the decomposition is unique there)', () => {
     fc.assert(
