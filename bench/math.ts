@@ -81,9 +81,7 @@ const sumFor = (label: string): Sum =>
  * see every op, and inline none).
  */
 function fresh<T>(label: string, body: string, ...args: [string, unknown][]): T {
-  return new Function(...args.map(([name]) => name), `// ${label}\n${body}`)(
-    ...args.map(([, value]) => value),
-  ) as T;
+  return new Function(...args.map(([name]) => name), `// ${label}\n${body}`)(...args.map(([, value]) => value)) as T;
 }
 const q4 = (q: THREE.Quaternion) => q.x + q.y + q.z + q.w;
 const v3 = (v: THREE.Vector3 | THREE.Euler) => v.x + v.y + v.z;
@@ -92,37 +90,37 @@ const cases: { name: string; ours: (all: Sum) => Op; three?: (all: Sum) => Op; g
   {
     name: 'quat.multiply',
     ours: (all) => (i) => all(quat.multiply(qs[i]!, qs[(i + 1) & 1023]!)),
-    three: (all) => (i) => q4(three.outQ.multiplyQuaternions(three.q[i]!, three.q[(i + 1) & 1023]!)),
+    three: () => (i) => q4(three.outQ.multiplyQuaternions(three.q[i]!, three.q[(i + 1) & 1023]!)),
     gl: (all) => (i) => all(glQuat.multiply(gl.outQ, gl.q[i]!, gl.q[(i + 1) & 1023]!)),
   },
   {
     name: 'quat.rotate',
     ours: (all) => (i) => all(quat.rotate(qs[i]!, vs[i]!)),
-    three: (all) => (i) => v3(three.outV.copy(three.v[i]!).applyQuaternion(three.q[i]!)),
+    three: () => (i) => v3(three.outV.copy(three.v[i]!).applyQuaternion(three.q[i]!)),
     gl: (all) => (i) => all(glVec3.transformQuat(gl.outV, gl.v[i]!, gl.q[i]!)),
   },
   {
     name: 'quat.slerp',
     ours: (all) => (i) => all(quat.slerp(qs[i]!, qs[(i + 1) & 1023]!, ts[i]!)),
-    three: (all) => (i) => q4(three.outQ.slerpQuaternions(three.q[i]!, three.q[(i + 1) & 1023]!, ts[i]!)),
+    three: () => (i) => q4(three.outQ.slerpQuaternions(three.q[i]!, three.q[(i + 1) & 1023]!, ts[i]!)),
     gl: (all) => (i) => all(glQuat.slerp(gl.outQ, gl.q[i]!, gl.q[(i + 1) & 1023]!, ts[i]!)),
   },
   {
     name: 'quat.fromMat3',
     ours: (all) => (i) => all(quat.fromMat3(m3s[i]!)),
-    three: (all) => (i) => q4(three.outQ.setFromRotationMatrix(three.r4[i]!)),
+    three: () => (i) => q4(three.outQ.setFromRotationMatrix(three.r4[i]!)),
     gl: (all) => (i) => all(glQuat.fromMat3(gl.outQ, gl.m3[i]!)),
   },
   {
     name: 'quat.fromEuler',
     ours: (all) => (i) => all(quat.fromEuler(es[i]!, 'XYZ')),
-    three: (all) => (i) => q4(three.outQ.setFromEuler(three.e[i]!)),
+    three: () => (i) => q4(three.outQ.setFromEuler(three.e[i]!)),
     gl: (all) => (i) => all(glQuat.fromEuler(gl.outQ, es[i]![0] * DEG, es[i]![1] * DEG, es[i]![2] * DEG, 'xyz')),
   },
   {
     name: 'euler.fromMat3',
     ours: (all) => (i) => all(euler.fromMat3(m3s[i]!, 'XYZ')),
-    three: (all) => (i) => v3(three.outE.setFromRotationMatrix(three.r4[i]!, 'XYZ')),
+    three: () => (i) => v3(three.outE.setFromRotationMatrix(three.r4[i]!, 'XYZ')),
   },
   {
     name: 'mat4.multiply',
@@ -174,7 +172,10 @@ const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.len
 const BUDGET = 1.0;
 const CHECK = process.argv.includes('--check');
 /** `--only=slerp,euler`: the ops whose names contain one of these, and no exercises (while working on an op). */
-const ONLY = process.argv.find((a) => a.startsWith('--only='))?.slice('--only='.length).split(',');
+const ONLY = process.argv
+  .find((a) => a.startsWith('--only='))
+  ?.slice('--only='.length)
+  .split(',');
 const over: string[] = [];
 {
   const rows: string[] = [];

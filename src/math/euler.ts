@@ -137,7 +137,7 @@ export function fromMat3(m: Mat3, convention: EulerConvention): Vec3 {
  * Euler) is at most this in size: the middle angle at least 8.1° from the lock, where the direct formulas lose at
  * most a factor 7 on the rounding of the entries (a rebuilt matrix within about 10⁻¹⁵ of its input).
  */
-export const DIRECT_LIMIT = 0.99;
+const DIRECT_LIMIT = 0.99;
 
 /** Every entry finite (their sum is, unless it overflows: then the caller's exact path decides). */
 function isFiniteSum(m: Mat3): boolean {

@@ -197,9 +197,7 @@ export function fromEuler(angles: Vec3, convention: EulerConvention): Quat {
 
 /** Three finite numbers (an array or a typed array of length 3): the cheap form of `isFiniteTuple(v, 3)`. */
 function isFiniteTriple(v: Vec3): boolean {
-  return (
-    v != null && v.length === 3 && Number.isFinite(v[0]) && Number.isFinite(v[1]) && Number.isFinite(v[2])
-  );
+  return v != null && v.length === 3 && Number.isFinite(v[0]) && Number.isFinite(v[1]) && Number.isFinite(v[2]);
 }
 
 /**
