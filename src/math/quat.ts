@@ -114,52 +114,56 @@ export function fromAxisAngle(axis: Vec3, angle: number): Quat {
  */
 export function fromMat3(m: Mat3): Quat {
   const m00 = m[0]!,
-    m01 = m[1]!,
-    m02 = m[2]!;
-  const m10 = m[3]!,
     m11 = m[4]!,
-    m12 = m[5]!;
-  const m20 = m[6]!,
-    m21 = m[7]!,
     m22 = m[8]!;
-  const w4 = m00 + m11 + m22;
-  const x4 = m00 - m11 - m22;
-  const y4 = m11 - m00 - m22;
-  const z4 = m22 - m00 - m11;
+  // 4wx, 4wy, 4wz and 4xy, 4xz, 4yz
+  const d0 = m[7]! - m[5]!,
+    d1 = m[2]! - m[6]!,
+    d2 = m[3]! - m[1]!;
+  const p0 = m[1]! + m[3]!,
+    p1 = m[2]! + m[6]!,
+    p2 = m[5]! + m[7]!;
+  const w4 = m00 + m11 + m22,
+    x4 = m00 - m11 - m22,
+    y4 = m11 - m00 - m22,
+    z4 = m22 - m00 - m11;
   let x: number, y: number, z: number, w: number;
   if (w4 >= x4 && w4 >= y4 && w4 >= z4) {
     const r = Math.sqrt(1 + w4),
       s = 0.5 / r;
+    x = d0 * s;
+    y = d1 * s;
+    z = d2 * s;
     w = 0.5 * r;
-    x = (m21 - m12) * s;
-    y = (m02 - m20) * s;
-    z = (m10 - m01) * s;
   } else if (x4 >= y4 && x4 >= z4) {
     const r = Math.sqrt(1 + x4),
       s = 0.5 / r;
     x = 0.5 * r;
-    w = (m21 - m12) * s;
-    y = (m01 + m10) * s;
-    z = (m02 + m20) * s;
+    y = p0 * s;
+    z = p1 * s;
+    w = d0 * s;
   } else if (y4 >= z4) {
     const r = Math.sqrt(1 + y4),
       s = 0.5 / r;
+    x = p0 * s;
     y = 0.5 * r;
-    w = (m02 - m20) * s;
-    x = (m01 + m10) * s;
-    z = (m12 + m21) * s;
+    z = p2 * s;
+    w = d1 * s;
   } else {
     const r = Math.sqrt(1 + z4),
       s = 0.5 / r;
+    x = p1 * s;
+    y = p2 * s;
     z = 0.5 * r;
-    w = (m10 - m01) * s;
-    x = (m02 + m20) * s;
-    y = (m12 + m21) * s;
+    w = d2 * s;
   }
-  if (!Number.isFinite(x + y + z + w)) {
-    return fail(`This matrix is not a rotation (its entries are not all finite): ${show(m)}.`);
-  }
-  return w < 0 ? [-x, -y, -z, -w] : [x, y, z, w];
+  if (!Number.isFinite(x + y + z + w)) return notFinite(m);
+  const sign = w < 0 ? -1 : 1;
+  return [sign * x, sign * y, sign * z, sign * w];
+}
+
+function notFinite(m: Mat3): never {
+  return fail(`This matrix is not a rotation (its entries are not all finite): ${show(m)}.`);
 }
 
 /**
