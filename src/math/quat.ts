@@ -114,52 +114,56 @@ export function fromAxisAngle(axis: Vec3, angle: number): Quat {
  */
 export function fromMat3(m: Mat3): Quat {
   const m00 = m[0]!,
-    m01 = m[1]!,
-    m02 = m[2]!;
-  const m10 = m[3]!,
     m11 = m[4]!,
-    m12 = m[5]!;
-  const m20 = m[6]!,
-    m21 = m[7]!,
     m22 = m[8]!;
-  const w4 = m00 + m11 + m22;
-  const x4 = m00 - m11 - m22;
-  const y4 = m11 - m00 - m22;
-  const z4 = m22 - m00 - m11;
+  // 4wx, 4wy, 4wz and 4xy, 4xz, 4yz
+  const d0 = m[7]! - m[5]!,
+    d1 = m[2]! - m[6]!,
+    d2 = m[3]! - m[1]!;
+  const p0 = m[1]! + m[3]!,
+    p1 = m[2]! + m[6]!,
+    p2 = m[5]! + m[7]!;
+  const w4 = m00 + m11 + m22,
+    x4 = m00 - m11 - m22,
+    y4 = m11 - m00 - m22,
+    z4 = m22 - m00 - m11;
   let x: number, y: number, z: number, w: number;
   if (w4 >= x4 && w4 >= y4 && w4 >= z4) {
     const r = Math.sqrt(1 + w4),
       s = 0.5 / r;
+    x = d0 * s;
+    y = d1 * s;
+    z = d2 * s;
     w = 0.5 * r;
-    x = (m21 - m12) * s;
-    y = (m02 - m20) * s;
-    z = (m10 - m01) * s;
   } else if (x4 >= y4 && x4 >= z4) {
     const r = Math.sqrt(1 + x4),
       s = 0.5 / r;
     x = 0.5 * r;
-    w = (m21 - m12) * s;
-    y = (m01 + m10) * s;
-    z = (m02 + m20) * s;
+    y = p0 * s;
+    z = p1 * s;
+    w = d0 * s;
   } else if (y4 >= z4) {
     const r = Math.sqrt(1 + y4),
       s = 0.5 / r;
+    x = p0 * s;
     y = 0.5 * r;
-    w = (m02 - m20) * s;
-    x = (m01 + m10) * s;
-    z = (m12 + m21) * s;
+    z = p2 * s;
+    w = d1 * s;
   } else {
     const r = Math.sqrt(1 + z4),
       s = 0.5 / r;
+    x = p1 * s;
+    y = p2 * s;
     z = 0.5 * r;
-    w = (m10 - m01) * s;
-    x = (m02 + m20) * s;
-    y = (m12 + m21) * s;
+    w = d2 * s;
   }
-  if (!Number.isFinite(x + y + z + w)) {
-    return fail(`This matrix is not a rotation (its entries are not all finite): ${show(m)}.`);
-  }
-  return w < 0 ? [-x, -y, -z, -w] : [x, y, z, w];
+  if (!Number.isFinite(x + y + z + w)) return notFinite(m);
+  const sign = w < 0 ? -1 : 1;
+  return [sign * x, sign * y, sign * z, sign * w];
+}
+
+function notFinite(m: Mat3): never {
+  return fail(`This matrix is not a rotation (its entries are not all finite): ${show(m)}.`);
 }
 
 /**
@@ -177,39 +181,61 @@ export function fromMat3Shortcut(m: Mat3): { readonly trace: number; readonly r:
 /**
  * The quaternion of Euler angles in one of the 24 conventions (see `euler` and the conventions, the reference's front
  * page):
- * intrinsic `'XYZ'` is `qx(a0) qy(a1) qz(a2)`, extrinsic `'xyz'` is `qz(a2) qy(a1) qx(a0)`.
+ * intrinsic `'XYZ'` is `qx(a0) qy(a1) qz(a2)`, extrinsic `'xyz'` is `qz(a2) qy(a1) qx(a0)`. The product of the three
+ * elementary quaternions written out once for every sequence of axes (see `eulerProduct`).
  * @throws RangeError for an unknown convention or a non-finite angle.
  */
 export function fromEuler(angles: Vec3, convention: EulerConvention): Quat {
   const info = conventionInfo(convention);
-  if (!isFiniteTuple(angles, 3)) return fail(`The Euler angles ${show(angles)} must be 3 finite numbers of radians.`);
-  const a0 = angles[0] / 2,
-    a1 = angles[1] / 2,
-    a2 = angles[2] / 2;
-  const q = [0, 0, 0, Math.cos(a0)];
-  q[info.axes[0]] = Math.sin(a0);
-  multiplyByAxisRotation(q, info.axes[1], Math.sin(a1), Math.cos(a1), info.intrinsic);
-  multiplyByAxisRotation(q, info.axes[2], Math.sin(a2), Math.cos(a2), info.intrinsic);
-  return q as unknown as Quat;
+  if (!isFiniteTriple(angles)) return fail(`The Euler angles ${show(angles)} must be 3 finite numbers of radians.`);
+  const intrinsic = info.intrinsic;
+  return eulerProduct(
+    (intrinsic ? angles[0] : angles[2]) / 2,
+    angles[1] / 2,
+    (intrinsic ? angles[2] : angles[0]) / 2,
+    info.productAxes,
+    info.productParity,
+    info.properEuler,
+  );
+}
+
+/** Three finite numbers (an array or a typed array of length 3): the cheap form of `isFiniteTuple(v, 3)`. */
+function isFiniteTriple(v: Vec3): boolean {
+  return v != null && v.length === 3 && Number.isFinite(v[0]) && Number.isFinite(v[1]) && Number.isFinite(v[2]);
 }
 
 /**
- * q ← q (s eₖ, c) when `onRight` (intrinsic: the new rotation is about the turned axis),
- * else q ← (s eₖ, c) q (extrinsic: about the fixed axis). The product of the lecture with one
- * of the factors an elementary rotation, written out to skip the zero terms.
+ * `(s₁ e₀, c₁)(s₂ e₁, c₂)(s₃ e₂, c₃)` with `sᵢ, cᵢ` the sine and cosine of the half angles h1, h2, h3 and
+ * `e₀ × e₁ = σ e₂` (Tait-Bryan: three different axes), or `(s₁ e₀, c₁)(s₂ e₁, c₂)(s₃ e₀, c₃)` with
+ * `e₀ × e₁ = σ e₂` (proper Euler, e₂ the axis that does not appear), by the Hamilton product written out.
  */
-function multiplyByAxisRotation(q: number[], k: number, s: number, c: number, onRight: boolean): void {
-  const i1 = (k + 1) % 3,
-    i2 = (k + 2) % 3;
-  const vk = q[k]!,
-    v1 = q[i1]!,
-    v2 = q[i2]!,
-    w = q[3]!;
-  const sign = onRight ? 1 : -1;
-  q[k] = c * vk + s * w;
-  q[i1] = c * v1 + sign * s * v2;
-  q[i2] = c * v2 - sign * s * v1;
-  q[3] = c * w - s * vk;
+function eulerProduct(
+  h1: number,
+  h2: number,
+  h3: number,
+  axes: readonly [number, number, number],
+  sigma: number,
+  properEuler: boolean,
+): Quat {
+  const c1 = Math.cos(h1),
+    s1 = Math.sin(h1),
+    c2 = Math.cos(h2),
+    s2 = Math.sin(h2),
+    c3 = Math.cos(h3),
+    s3 = Math.sin(h3);
+  const q = [0, 0, 0, 0];
+  if (properEuler) {
+    q[axes[0]] = c2 * (s1 * c3 + c1 * s3);
+    q[axes[1]] = s2 * (c1 * c3 + s1 * s3);
+    q[axes[2]] = sigma * s2 * (s1 * c3 - c1 * s3);
+    q[3] = c2 * (c1 * c3 - s1 * s3);
+  } else {
+    q[axes[0]] = s1 * c2 * c3 + sigma * c1 * s2 * s3;
+    q[axes[1]] = c1 * s2 * c3 - sigma * s1 * c2 * s3;
+    q[axes[2]] = c1 * c2 * s3 + sigma * s1 * s2 * c3;
+    q[3] = c1 * c2 * c3 - sigma * s1 * s2 * s3;
+  }
+  return q as unknown as Quat;
 }
 
 /**
@@ -273,7 +299,12 @@ const UNIT_NORM2_TOLERANCE = 1e-14;
  * @throws RangeError for a zero or non-finite quaternion.
  */
 function asUnit(q: Quat): Quat {
-  return Math.abs(dot(q, q) - 1) <= UNIT_NORM2_TOLERANCE ? q : normalize(q);
+  return isUnit(q) ? q : normalize(q);
+}
+
+/** ‖q‖² is 1 to rounding (`UNIT_NORM2_TOLERANCE`). */
+function isUnit(q: Quat): boolean {
+  return Math.abs(dot(q, q) - 1) <= UNIT_NORM2_TOLERANCE;
 }
 
 /** `a` or `−a`: the one closer to `b` (dot ≥ 0), so that interpolation takes the shorter path. */
@@ -316,6 +347,18 @@ function halfChords(a: Quat, b: Quat, sign: number): { d: number; s: number } {
   return { d: Math.sqrt(dx * dx + dy * dy + dz * dz + dw * dw), s: Math.sqrt(sx * sx + sy * sy + sz * sz + sw * sw) };
 }
 
+/** `Ω = 2 atan2(‖a − sign·b‖, ‖a + sign·b‖)`: see `halfChords`. */
+function halfChordAngle(a: Quat, b: Quat, sign: number): number {
+  const { d, s } = halfChords(a, b, sign);
+  return 2 * Math.atan2(d, s);
+}
+
+/**
+ * Over this `cos Ω` (Ω < 25.8°) slerp takes Ω from the half chords; under it `acos(cos Ω)` and `√(1 − cos² Ω)`
+ * lose no digit (their error is that of cos Ω over sin Ω ≥ 0.43) and cost less.
+ */
+const FAR_COS = 0.9;
+
 /**
  * SLERP (lecture): `sin((1 − t)Ω)/sin Ω · a + sin(tΩ)/sin Ω · b` with `cos Ω = a · b`.
  * Exact at t = 0 and t = 1; accurate to the last digits when a ≈ b (Ω from `halfChords`, and no
@@ -323,9 +366,32 @@ function halfChords(a: Quat, b: Quat, sign: number): { d: number; s: number } {
  * exactly opposite a and b are the same rotation: the shortest path stays at a. Without
  * shortestPath, exactly opposite a and b give the half-turn through one perpendicular quaternion.
  * Non-unit inputs are normalized first (they are the same rotations).
+ *
+ * Written as the common case (unit inputs, 0 < t < 1, Ω ≤ 90° and a ≠ ±b) in a few lines that the
+ * JavaScript engine inlines into its caller; every other case goes to `slerpOtherwise`, where the
+ * formula of the common case is one branch among the others.
  * @throws RangeError when an input is zero or non-finite.
  */
 export function slerp(qa: Quat, qb: Quat, t: number, shortestPath = true): Quat {
+  const cosAB = dot(qa, qb);
+  const sign = shortestPath && cosAB < 0 ? -1 : 1;
+  const cosOmega = sign * cosAB;
+  const far = cosOmega <= FAR_COS;
+  const omega = far ? Math.acos(cosOmega) : halfChordAngle(qa, qb, sign);
+  if (!(isUnit(qa) && isUnit(qb) && t > 0 && t < 1 && cosOmega >= 0 && omega > 0)) {
+    return slerpOtherwise(qa, qb, t, shortestPath);
+  }
+  const k = far ? 1 / Math.sqrt(1 - cosOmega * cosOmega) : 1 / Math.sin(omega); // 1 / sin Ω
+  return weighted(Math.sin((1 - t) * omega) * k, qa, sign * Math.sin(t * omega) * k, qb);
+}
+
+/** `wa a + wb b`. */
+function weighted(wa: number, a: Quat, wb: number, b: Quat): Quat {
+  return [wa * a[0] + wb * b[0], wa * a[1] + wb * b[1], wa * a[2] + wb * b[2], wa * a[3] + wb * b[3]];
+}
+
+/** `slerp` in every case: non-unit inputs, t at 0 or 1 or outside [0, 1], Ω > 90°, a = ±b. */
+function slerpOtherwise(qa: Quat, qb: Quat, t: number, shortestPath: boolean): Quat {
   const a = asUnit(qa),
     b = asUnit(qb);
   const sign = shortestPath && dot(a, b) < 0 ? -1 : 1;
