@@ -93,12 +93,20 @@ function offlineSingleFile(page: string): Plugin[] {
   ];
 }
 
+/**
+ * Issue 24, the bytes: three.js's own modules (src/) rather than its one-file build, so that the parts a single
+ * page uses (the camera's ExtrudeGeometry, the interpolation's Points) go with that page: one module of the build
+ * is one chunk, the union of what any page imports. Builds only: the dev server and Vitest keep the build file.
+ */
+const threeModules = [{ find: /^three$/, replacement: resolve(import.meta.dirname, 'node_modules/three/src/Three.js') }];
+
 const offlinePage = process.env.OFFLINE_PAGE ?? 'index';
 const htmlOf = (page: string) =>
   page === 'index' ? resolve(root, 'index.html') : resolve(root, 'pages', page, 'index.html');
 
-export default defineConfig(({ mode }) => ({
+export default defineConfig(({ mode, command }) => ({
   root,
+  resolve: command === 'build' ? { alias: threeModules } : {},
   base: './',
   publicDir: mode === 'offline' ? false : resolve(import.meta.dirname, 'public'),
   plugins: mode === 'offline' ? offlineSingleFile(offlinePage) : [pagesAtTopLevel()],
