@@ -98,7 +98,9 @@ function offlineSingleFile(page: string): Plugin[] {
  * page uses (the camera's ExtrudeGeometry, the interpolation's Points) go with that page: one module of the build
  * is one chunk, the union of what any page imports. Builds only: the dev server and Vitest keep the build file.
  */
-const threeModules = [{ find: /^three$/, replacement: resolve(import.meta.dirname, 'node_modules/three/src/Three.js') }];
+const threeModules = [
+  { find: /^three$/, replacement: resolve(import.meta.dirname, 'node_modules/three/src/Three.js') },
+];
 
 const offlinePage = process.env.OFFLINE_PAGE ?? 'index';
 const htmlOf = (page: string) =>

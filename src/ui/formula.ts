@@ -1,6 +1,7 @@
 /**
  * A KaTeX formula that re-renders only when its TeX changed (the TeX is built from numbers, never
- * from user text). KaTeX loads after the first frame, so the picture never waits for the formulas.
+ * from user text). KaTeX loads after the first frame, so the picture never waits for the formulas, and only when a
+ * formula is near the screen or the reader scrolls.
  */
 import type katexModule from 'katex';
 import { h } from './dom';
@@ -16,13 +17,24 @@ type Katex = typeof katexModule;
 let katexLoading: Promise<Katex> | null = null;
 /** After the first frame is drawn: rAF callbacks run before the frame's draw, the timeout after it. */
 const afterFirstFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => setTimeout(resolve)));
+let katexAsked: () => void = () => undefined;
+/** KaTeX, once something asked for it (loadKatex): the formulas set before wait on this, not on a load of their own. */
+const katexReady = new Promise<void>((resolve) => (katexAsked = resolve)).then(() => loadKatex());
 /** KaTeX and its CSS, loaded once, after the first frame. */
 export function loadKatex(): Promise<Katex> {
+  katexAsked();
   katexLoading ??= afterFirstFrame()
     .then(() => Promise.all([import('katex'), import('katex/dist/katex.min.css')]))
     .then(([m]) => m.default);
   return katexLoading;
 }
+/**
+ * Issue 24, the bytes: a page whose formulas all lie below the first screen does not load KaTeX (83 KB gzip) until
+ * the reader goes there: the first scroll asks for it (a formula coming in sight does too, see `sights`), and every
+ * formula is typeset then (out of sight: when idle), well before the reader reaches one.
+ */
+if (typeof window !== 'undefined')
+  window.addEventListener('scroll', () => void loadKatex(), { once: true, passive: true });
 
 /** The smallest font scale a formula is shrunk to before it scrolls (a phone): still legible. */
 const MIN_SCALE = 0.72;
@@ -164,7 +176,7 @@ export function formula(displayMode = true): Formula {
       if (tex === last) return;
       last = tex;
       el.setAttribute('data-pending', '');
-      void loadKatex().then((katex) => {
+      void (sights ? katexReady : loadKatex()).then((katex) => {
         // before the observer's first answer a formula counts as in sight (the first typesetting is at once)
         if (inSight.get(body) !== false) return render(katex);
         if (idle) return;

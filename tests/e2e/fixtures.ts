@@ -39,8 +39,17 @@ export async function distinctColors(page: Page, selector = '.viewport canvas'):
   );
 }
 
+/**
+ * What a reader's first scroll does (asks for KaTeX, which a page whose formulas all lie below the first screen loads
+ * only then), without moving the page: the tests' positions stay the same.
+ */
+export async function readerScrolled(page: Page): Promise<void> {
+  await page.evaluate(() => window.dispatchEvent(new Event('scroll')));
+}
+
 /** Waits until every formula has been typeset (KaTeX loads after the first frame) and fitted to its box (a frame later). */
 export async function formulasTypeset(page: Page): Promise<void> {
+  await readerScrolled(page);
   await expect(page.locator('.formula:not(:has(.katex)), .formula[data-pending]')).toHaveCount(0);
   await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
 }

@@ -1,6 +1,6 @@
 /** The interpolation page: four methods at one t, the shortest-path check, the presets, the plots. */
 import type { Page } from '@playwright/test';
-import { test, expect, formulasTypeset } from './fixtures';
+import { test, expect, formulasTypeset, readerScrolled } from './fixtures';
 import { downloadText } from './figure-helpers';
 
 /** The 3D view's pixels in each quarter (matrix lerp top left, Euler top right, LERP bottom left, SLERP bottom right), labels hidden. */
@@ -139,6 +139,7 @@ test.describe('interpolation', () => {
 
   test('SLERP’s formula shows Ω and its weights; R1 exp(t log(R1ᵀR2)) is SLERP to rounding', async ({ page }) => {
     await page.goto('interpolation/?lang=fr&t=0.25');
+    await readerScrolled(page); // its formulas lie below the first screen
     await expect(page.locator('.formula .katex').first()).toBeVisible();
     await expect(
       page.getByText(/Son plus grand écart à la matrice de SLERP pour ce t : .* × 10⁻¹[⁵⁶⁷]\. C’est SLERP\./),

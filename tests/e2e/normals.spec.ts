@@ -1,6 +1,6 @@
 /** The normals page: two renders under one M, normals by M and by (M⁻¹)ᵀ; typed M, presets, det < 0, singular M, bad input. */
 import type { Page } from '@playwright/test';
-import { test, expect } from './fixtures';
+import { test, expect, readerScrolled } from './fixtures';
 
 /** The canvas (labels hidden) as a PNG. */
 async function shot(page: Page): Promise<Buffer> {
@@ -94,6 +94,7 @@ test.describe('normals', () => {
       await expect(row.locator('td').nth(0)).not.toHaveText('90.00°');
     }
     await expect(page.getByText('Your M stretches unevenly (Mᵀ M is not a multiple of I)')).toBeVisible();
+    await readerScrolled(page); // the derivation lies below the first screen
     await expect(
       page.getByRole('region', { name: 'Why N = (M⁻¹)ᵀ, with your M' }).locator('.katex').first(),
     ).toBeVisible();
@@ -226,6 +227,7 @@ test.describe('normals', () => {
   }) => {
     await page.goto('normals/?lang=en');
     const derivation = page.getByRole('region', { name: 'Why N = (M⁻¹)ᵀ, with your M' });
+    await readerScrolled(page); // the derivation lies below the first screen
     // diag(2, 0.5, 1) t, not (0.379, −0.203, −0.222): M over its largest entry
     await expect(derivation.locator('.steps li').nth(1).locator('.katex-html')).toContainText(
       '(0.759, −0.406, −0.443)',

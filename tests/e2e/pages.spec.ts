@@ -1,6 +1,6 @@
 /** Every built page: what a student and a lecturer meet, in a real Chromium. */
 import AxeBuilder from '@axe-core/playwright';
-import { test, expect, distinctColors, formulasTypeset } from './fixtures';
+import { test, expect, distinctColors, formulasTypeset, readerScrolled } from './fixtures';
 import { launchOptions } from '../../playwright.config';
 import { downloadPng, pngSize, pngStats } from './figure-helpers';
 import { registry } from './registry';
@@ -537,6 +537,7 @@ for (const { path, slider } of pages.filter((p) => p.slider)) {
       await page.goto(`${path}?lang=en`);
       await expect(page.getByText('This browser cannot show the 3D view (WebGL is not available)')).toBeVisible();
       await expect(page.locator('.viewport canvas')).toHaveCount(0);
+      await readerScrolled(page); // on some pages every formula lies below the first screen
       await expect(page.locator('.katex').first()).toBeVisible();
       await page.getByRole('slider', { name: slider!.name }).fill('45');
       await expect(page.getByRole('textbox', { name: slider!.field })).toHaveValue('45.00');
