@@ -97,8 +97,9 @@ if (typeof document !== 'undefined')
 
 /**
  * Formulas out of sight are typeset when the page is idle (within IDLE_MS), so that a slider or Play
- * pays only for the formulas on screen; one coming into sight is typeset at once. Screen readers and
- * the e2e tests still find every formula current shortly after (`data-pending` marks the others).
+ * pays only for the formulas on screen; one coming into sight is typeset at once. Once KaTeX is loaded (a formula
+ * near the screen, the first scroll), screen readers and the e2e tests find every formula current shortly after
+ * (`data-pending` marks the others).
  */
 const IDLE_MS = 150;
 const inSight = new WeakMap<Element, boolean>();

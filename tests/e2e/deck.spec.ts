@@ -236,7 +236,8 @@ for (const deck of [DECK_720, DECK_540]) {
       const frame = embed(page, i);
       await ready(frame);
       await frame.locator('body').evaluate(() => document.fonts.ready);
-      await expect(frame.locator('.formula:not(:has(.katex))')).toHaveCount(0);
+      // the shown formulas typeset (KaTeX loads only for a formula in sight: a compact embed may show none)
+      await expect(frame.locator('.formula:not(:has(.katex))').filter({ visible: true })).toHaveCount(0);
       // reveal.js scales the slide to the window less its margin: the boxes are compared, the frame's own size read inside
       const title = (await section.locator('h2').boundingBox())!;
       const box = (await iframe.boundingBox())!;
