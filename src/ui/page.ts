@@ -20,6 +20,7 @@ import { ignoredNotices, radiansNotices } from './notices';
 import { formats, type Formats } from './format';
 import { focusCard } from './focus';
 import type { Card, PageCards } from './card';
+import { browserHooks, scheduleCards, whenIdle, type ScheduleHooks } from './card-schedule';
 import { DISPLAYS, rememberedDisplay, shownDisplay, type Display } from './display';
 import { forwardDeckKeys } from './deck-keys';
 
@@ -63,9 +64,12 @@ export interface PageContext<S> {
   readonly setState: (next: S) => void;
 }
 
-/** What runPage calls after every change: every card's update, in layout order. */
+/**
+ * What runPage calls after every change: every card's update, in layout order (those off screen in idle time, each
+ * given the state it last showed as `previous`: src/ui/card-schedule.ts).
+ */
 export interface PageView<S, D> {
-  update(state: S, derived: D, previous: S | undefined): void;
+  update(state: S, derived: D): void;
 }
 
 export interface PageDefinition<S, D> {
@@ -268,7 +272,11 @@ export function stateUrl(base: string, params: URLSearchParams, p: Presentation)
  * The cards in the demo: the stage, then the panels in a `.panels` column (without a stage, the cards
  * themselves); each marked with its id. Their updates run in layout order.
  */
-export function layOut<S, D>(demo: HTMLElement, cards: PageCards<S, D>): PageView<S, D> {
+export function layOut<S, D>(
+  demo: HTMLElement,
+  cards: PageCards<S, D>,
+  o: { focus?: string | null; hooks?: ScheduleHooks } = {},
+): PageView<S, D> {
   const all: Card<S, D>[] = [...(cards.stage ? [cards.stage] : []), ...cards.panels];
   // a group's parts are cards too (a link may focus one): one id space for the page
   const withParts = (card: Card<S, D>): Card<S, D>[] => [card, ...(card.parts ?? []).flatMap(withParts)];
@@ -282,13 +290,13 @@ export function layOut<S, D>(demo: HTMLElement, cards: PageCards<S, D>): PageVie
   const panels = cards.panels.map((card) => card.el);
   if (cards.stage) demo.append(cards.stage.el, h('div', { class: 'panels' }, ...panels));
   else demo.append(...panels);
-  return {
-    update(state, derived, previous) {
-      if (previous !== undefined) for (const card of all) card.update?.(state, derived, previous);
-      // the first update, card by card in the trace `npm run bench` splits the first frame by
-      else for (const card of all) measured(`card:${card.id}`, () => card.update?.(state, derived, previous));
-    },
-  };
+  // issue 24, item 2: the cards off screen follow in idle time (card-schedule.ts); the one a link is about at once
+  const schedule = scheduleCards(all, o.hooks ?? browserHooks(), {
+    eager: (card) => o.focus != null && withParts(card).some((c) => c.id === o.focus),
+    // the first update, card by card in the trace `npm run bench` splits the first frame by
+    firstUpdate: (card, run) => measured(`card:${card.id}`, run),
+  });
+  return { update: (state, derived) => schedule.show(state, derived) };
 }
 
 /** What runPage needs from above the framework (src/pages/run.ts reads it from the catalog). */
@@ -486,6 +494,16 @@ function measured<T>(name: string, work: () => T): T {
   }
 }
 
+/**
+ * `loading` on the demo until the first idle moment: the cards off screen skip their layout for the first frame
+ * (styles.css). Not when the page opens scrolled: a link's focus, a reload or Back (the browser restores the scroll)
+ * put the window where the cards' true heights matter.
+ */
+function skipsOffScreenLayout(shown: Presentation): boolean {
+  const navigation = performance.getEntriesByType?.('navigation')[0] as PerformanceNavigationTiming | undefined;
+  return shown.focus === null && (navigation === undefined || navigation.type === 'navigate');
+}
+
 export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = {}): void {
   performance.mark('page:run'); // the page's modules are evaluated: what comes before is loading them
   const url = new URL(window.location.href);
@@ -496,7 +514,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = 
   const english = translator('en', page.messages); // what a host is told
   dressDocument(`${t(page.meta.title)} — ${t('site.title')}`, shown, page.compactZoom !== false);
   const base = url.href.split(/[?#]/)[0]!; // not origin + path: a file:// page's origin is "null"
-  const demo = h('main', { class: 'demo', id: 'demo', tabindex: -1 });
+  const demo = h('main', { class: skipsOffScreenLayout(shown) ? 'demo loading' : 'demo', id: 'demo', tabindex: -1 });
   const { links, parsed, notices } = buildDocument(
     page,
     { t, shown, neighbours: options.neighbours, base, url },
@@ -516,9 +534,8 @@ export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = 
   const show = (next: S) => {
     // derived before it is taken: a derive that throws (a page's bug) leaves the state as it was, not half-changed
     const derived = page.derive(next);
-    const previous = state;
     state = next;
-    view.update(state, derived, previous);
+    view.update(state, derived);
   };
   const setState = (next: S) => {
     if (Object.is(next, state)) return;
@@ -536,11 +553,10 @@ export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = 
   };
   const format = formats(lang, angleUnit);
   const ctx: PageContext<S> = { t, lang, embed, angleUnit, format, demo, getState: () => state, setState };
-  const view = measured('page:cards', () => layOut(demo, page.cards(ctx)));
+  const view = measured('page:cards', () => layOut(demo, page.cards(ctx), { focus: shown.focus }));
   view.update(
     state,
     measured('page:derive', () => page.derive(state)),
-    undefined,
   );
   if (shown.focus !== null) {
     const unknown = focusCard(demo, shown.focus, shown.compact);
@@ -550,6 +566,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = 
     }
   }
   writeUrl();
+  whenIdle(() => demo.classList.remove('loading'));
   // Back and Forward: the entry's URL read again, shown without a new entry (its notices were said when it was made)
   window.addEventListener('popstate', () => {
     window.clearTimeout(urlTimer);
