@@ -104,9 +104,9 @@ export function browserHooks(): ScheduleHooks {
     near(el) {
       const known = reported.get(el);
       if (known !== undefined) return known;
+      // the window itself: those just below it are reported near as soon as the first frame is drawn
       const box = el.getBoundingClientRect();
-      const margin = window.innerHeight;
-      return el.getClientRects().length > 0 && box.bottom >= -margin && box.top <= window.innerHeight + margin;
+      return el.getClientRects().length > 0 && box.bottom >= 0 && box.top <= window.innerHeight;
     },
     idle: whenIdle,
     watch(els, seen) {
