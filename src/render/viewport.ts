@@ -262,6 +262,7 @@ function createCore(t: Translate, radius: number, el: HTMLElement, scene: THREE.
   labels.domElement.style.position = 'absolute';
   labels.domElement.style.inset = '0';
   labels.domElement.style.pointerEvents = 'none';
+  labels.domElement.style.overflow = 'clip'; // issue 24: no scroll container, so moving a label needs no layout of the page
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   const canvas = renderer.domElement;
   canvas.setAttribute('role', 'img');
@@ -374,6 +375,7 @@ function fit(core: Core): boolean {
   core.camera.aspect = width / height;
   core.camera.updateProjectionMatrix();
   placeInsets(core);
+  forgetMeasuredBoxes(); // a narrow window's styles may size the labels otherwise
   if (core.atHome) goHome(core);
   return true;
 }
@@ -391,6 +393,7 @@ function drawing(core: Core): { draw: () => void; requestRender: () => void } {
       core.size.width,
       core.size.height,
     );
+    measureLabels(core); // before CSS2DRenderer writes their transforms: one layout read, not one after the writes
     core.labels.render(core.scene, core.camera);
     placeScreenLabels(core);
     if (!drawn) performance.mark('first-frame'); // read by `npm run bench`
@@ -628,11 +631,49 @@ function arrowTips(scene: THREE.Scene, camera: THREE.Camera, width: number, heig
   return tips;
 }
 
+/*
+ * Issue 24 (item 3): the sizes of the labels, the insets' frames and the reset button read from the layout only when
+ * what sizes them changed (a label's text or class, a frame's inline style), the view was resized or fonts arrived:
+ * reading them every frame forced a layout in the middle of each drawn frame.
+ */
+let layoutGeneration = 0;
+/** Forgets every box measured (the view resized, fonts arrived). */
+function forgetMeasuredBoxes(): void {
+  layoutGeneration++;
+}
+if (typeof document !== 'undefined') document.fonts?.addEventListener('loadingdone', forgetMeasuredBoxes);
+const offsetBoxes = new WeakMap<HTMLElement, { key: string; box: Box }>();
+const labelSizes = new WeakMap<HTMLElement, { key: string; size: readonly [number, number] }>();
+
 /** An element's box in its offset parent (the view), or null when it is not laid out. */
 function offsetBox(el: HTMLElement): Box | null {
-  return el.offsetWidth > 0
-    ? { x: el.offsetLeft, y: el.offsetTop, width: el.offsetWidth, height: el.offsetHeight }
-    : null;
+  const key = `${layoutGeneration}|${el.style.cssText}`;
+  const known = offsetBoxes.get(el);
+  if (known?.key === key) return known.box;
+  if (el.offsetWidth === 0) return null;
+  const box = { x: el.offsetLeft, y: el.offsetTop, width: el.offsetWidth, height: el.offsetHeight };
+  offsetBoxes.set(el, { key, box });
+  return box;
+}
+
+/** A label's offsetWidth and offsetHeight. */
+function labelSize(el: HTMLElement): readonly [number, number] {
+  const key = `${layoutGeneration}|${el.className}|${el.textContent}`;
+  const known = labelSizes.get(el);
+  if (known?.key === key) return known.size;
+  const size = [el.offsetWidth, el.offsetHeight] as const;
+  // a label not laid out (its view hidden: a deck's slide out of sight) is measured again once it is shown
+  if (size[0] > 0 || el.textContent === '') labelSizes.set(el, { key, size });
+  return size;
+}
+
+/** Every visible label's size read (and kept), the frames' boxes too: the frame's reads, done before its writes. */
+function measureLabels(core: Core): void {
+  core.scene.traverseVisible((o) => {
+    if (o instanceof CSS2DObject && o.layers.test(core.camera.layers)) labelSize(o.element);
+  });
+  for (const inset of core.insets) offsetBox(inset.frame);
+  offsetBox(core.reset);
 }
 
 /** The labels CSS2DRenderer has just shown, each with its element and its box at its anchor (view pixels). */
@@ -641,11 +682,12 @@ function screenLabels(core: Core): { el: HTMLElement; box: Box }[] {
   const found: { el: HTMLElement; box: Box }[] = [];
   const at = new THREE.Vector3();
   core.scene.traverseVisible((o) => {
-    if (!(o instanceof CSS2DObject) || o.element.style.display === 'none' || o.element.offsetWidth === 0) return;
+    if (!(o instanceof CSS2DObject) || o.element.style.display === 'none') return;
     if (!o.layers.test(core.camera.layers)) return;
+    const [w, h] = labelSize(o.element);
+    if (w === 0) return;
     o.getWorldPosition(at).project(core.camera);
     const [x, y] = ndcToImage([at.x, at.y], width, height);
-    const [w, h] = [o.element.offsetWidth, o.element.offsetHeight];
     found.push({ el: o.element, box: { x: x - o.center.x * w, y: y - o.center.y * h, width: w, height: h } });
   });
   return found;
@@ -667,7 +709,8 @@ function placeScreenLabels(core: Core): void {
     const [dx, dy] = offsets[i]!;
     if (dx !== 0 || dy !== 0) el.style.transform += ` translate(${dx}px, ${dy}px)`;
   });
-  core.el.dataset.arrowTips = JSON.stringify(tips.map(([x, y]) => [Math.round(x), Math.round(y)]));
+  const tipsText = JSON.stringify(tips.map(([x, y]) => [Math.round(x), Math.round(y)]));
+  if (core.el.dataset.arrowTips !== tipsText) core.el.dataset.arrowTips = tipsText; // unchanged: not written again
 }
 
 /**

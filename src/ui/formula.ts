@@ -27,6 +27,21 @@ export function loadKatex(): Promise<Katex> {
 /** The smallest font scale a formula is shrunk to before it scrolls (a phone): still legible. */
 const MIN_SCALE = 0.72;
 
+/** A shrunk formula grows back only by more than this: the digits changing under a drag do not refit it each frame. */
+const GROW_STEP = 0.015;
+/** The font scale at which a formula `natural` pixels wide fits `room`. */
+const fittedScale = (natural: number, room: number) =>
+  natural > room + 1 ? Math.max(MIN_SCALE, Math.floor((room / natural) * 100) / 100) : 1;
+
+/** The width of what KaTeX drew in `body` (its box may be wider: a display formula is centred in it). */
+function typesetWidth(body: HTMLElement): number {
+  const drawn = body.querySelector('.katex-html');
+  if (!drawn) return body.scrollWidth;
+  const range = document.createRange();
+  range.selectNodeContents(drawn);
+  return range.getBoundingClientRect().width;
+}
+
 /**
  * A formula wider than its box is first shrunk (down to MIN_SCALE), then scrolls, and then says so:
  * at 1024 px every formula fits; on a phone a wide one scrolls with a visible hint. Fitted once per
@@ -41,14 +56,16 @@ function fitter(body: HTMLElement, hint: HTMLElement): () => void {
     let room = body.clientWidth;
     if (room === 0) return; // not laid out (hidden): fitted when it gets a size
     let natural = body.scrollWidth / scale; // the width scales with the font
-    if (scale < 1 && natural <= room / scale + 1) {
-      // it fits shrunk: how wide is it unshrunk?
+    // a shrunk formula that may grow (its typeset width, read without a layout, fits a scale larger by a step more than
+    // a digit's jitter): how wide is it unshrunk? Measured only then, not at every input (two more layouts of the page)
+    if (scale < 1 && fittedScale(typesetWidth(body) / scale, room) > scale + GROW_STEP) {
       body.style.fontSize = '';
       scale = 1;
       room = body.clientWidth;
       natural = body.scrollWidth;
     }
-    const next = natural > room + 1 ? Math.max(MIN_SCALE, Math.floor((room / natural) * 100) / 100) : 1;
+    // a shrunk formula that still fits keeps its scale (scrollWidth then reads its box, not its width)
+    const next = scale < 1 && natural * scale <= room + 1 ? scale : fittedScale(natural, room);
     if (next !== scale) {
       body.style.fontSize = next < 1 ? `${next}em` : '';
       scale = next;
