@@ -262,7 +262,6 @@ function createCore(t: Translate, radius: number, el: HTMLElement, scene: THREE.
   labels.domElement.style.position = 'absolute';
   labels.domElement.style.inset = '0';
   labels.domElement.style.pointerEvents = 'none';
-  labels.domElement.style.overflow = 'clip'; // issue 24: no scroll container, so moving a label needs no layout of the page
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   const canvas = renderer.domElement;
   canvas.setAttribute('role', 'img');
