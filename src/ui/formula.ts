@@ -71,7 +71,8 @@ function fitter(body: HTMLElement, hint: HTMLElement): () => void {
       scale = next;
       natural = body.scrollWidth / scale; // not every part of a formula scales with the font
     }
-    hint.hidden = natural * scale <= room + 1;
+    const fits = natural * scale <= room + 1;
+    if (hint.hidden !== fits) hint.hidden = fits; // not written when unchanged
   };
   return () => {
     if (pending) return;
