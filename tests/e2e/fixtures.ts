@@ -44,3 +44,10 @@ export async function formulasTypeset(page: Page): Promise<void> {
   await expect(page.locator('.formula:not(:has(.katex)), .formula[data-pending]')).toHaveCount(0);
   await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
 }
+
+/** Another state of the same page, as Back or Forward brings it: no new page load (the page's own parameters only). */
+export const showState = (page: Page, query: string) =>
+  page.evaluate((q) => {
+    history.pushState(null, '', `${location.pathname}?${q}`);
+    dispatchEvent(new PopStateEvent('popstate'));
+  }, query);

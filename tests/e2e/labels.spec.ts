@@ -6,7 +6,7 @@
  * screen, the tips the view writes on its element (data-arrow-tips), the figure's placed boxes (data-figure).
  */
 import type { Page } from '@playwright/test';
-import { test, expect } from './fixtures';
+import { test, expect, showState } from './fixtures';
 import { downloadPng } from './figure-helpers';
 import { registry } from './registry';
 
@@ -122,13 +122,6 @@ async function drawnClear(page: Page, what: string, change: () => Promise<unknow
   await expect(view).toHaveAttribute('data-arrow-tips');
   await expect.poll(async () => clashes(await screenScene(page)), { message: what, timeout: 10_000 }).toEqual([]);
 }
-
-/** Another state of the same page, as Back or Forward brings it: no new page load. */
-const showState = (page: Page, query: string) =>
-  page.evaluate((q) => {
-    history.pushState(null, '', `${location.pathname}?${q}`);
-    dispatchEvent(new PopStateEvent('popstate'));
-  }, query);
 
 for (const [id, states] of Object.entries(STATES))
   for (const lang of ['en', 'fr'] as const)
