@@ -1,6 +1,7 @@
 /** Every built page: what a student and a lecturer meet, in a real Chromium. */
 import AxeBuilder from '@axe-core/playwright';
-import { test, expect, distinctColors, formulasTypeset } from './fixtures';
+import type { Browser, Page } from '@playwright/test';
+import { test, expect, distinctColors, formulasTypeset, showState } from './fixtures';
 import { launchOptions } from '../../playwright.config';
 import { downloadPng, pngSize, pngStats } from './figure-helpers';
 import { registry } from './registry';
@@ -199,69 +200,179 @@ test('every registered page has its entry in PAGES (or its reason in OWN_SUITE),
 const paramName = (p: PageEntry) => p.slider?.state(0).split('=')[0] ?? p.noView!.param;
 const skipNoView = (p: PageEntry) => test.skip(!p.slider, 'no 3D view and no angle slider on this page');
 
+/** The page as it loads: its title, <html lang>, a non-blank canvas, axe clean, no console error, its cards' ids. */
+async function expectLoadedClean(page: Page, p: PageEntry & { id: string }, lang: 'en' | 'fr', errors: string[]) {
+  await expect(page.getByRole('heading', { level: 1, name: p.title[lang] })).toBeVisible();
+  await expect(page.locator('html')).toHaveAttribute('lang', lang);
+  if (p.slider) expect(await distinctColors(page)).toBeGreaterThan(20);
+  const results = await new AxeBuilder({ page }).analyze();
+  // axe 4.14 runs WCAG 2.5.3 (label-content-name-mismatch: a link's name holds its visible text, “click rad”); it applies to the °/rad links
+  const ran = p.noView
+    ? [...results.passes, ...results.violations, ...results.incomplete, ...results.inapplicable]
+    : results.passes;
+  expect(ran.map((r) => r.id)).toContain('label-content-name-mismatch');
+  const serious = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+  expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(' | ')}`)).toEqual([]);
+  expect(errors).toEqual([]);
+  // the cards a link's focus= may name: the ids the unit tests check the slide map against
+  const cards = await page
+    .locator('#demo [data-card]')
+    .evaluateAll((els) => els.map((el) => (el as HTMLElement).dataset.card));
+  expect(cards).toEqual(CARD_IDS[p.id]);
+}
+
+/** Every formula wholly visible in its box (no hint), and every label inside the 3D view. */
+async function expectFormulasAndLabelsInside(page: Page, p: PageEntry): Promise<void> {
+  await page.evaluate(() => document.fonts.ready);
+  await formulasTypeset(page);
+  const overflowing = () =>
+    page
+      .locator('.formula-body')
+      .evaluateAll((els) =>
+        els.filter((el) => el.scrollWidth > el.clientWidth + 1).map((el) => el.textContent?.slice(0, 60)),
+      );
+  await expect.poll(overflowing).toEqual([]);
+  await expect(page.locator('.formula-hint:visible')).toHaveCount(0);
+  if (!p.slider) return;
+  const outside = async () => {
+    const box = (await page.locator('.viewport').boundingBox())!;
+    return page.locator('.axis-label').evaluateAll(
+      (els, b) =>
+        els
+          .map((el) => ({ text: el.textContent, r: el.getBoundingClientRect() }))
+          .filter(
+            ({ r }) =>
+              r.width > 0 && (r.left < b.x || r.top < b.y || r.right > b.x + b.width || r.bottom > b.y + b.height),
+          )
+          .map(({ text }) => text),
+      box,
+    );
+  };
+  await expect.poll(outside).toEqual([]);
+}
+
+/** A browser of its own with WebGL off, one per worker: launched for the first page that asks. */
+const noWebgl = test.extend<object, { noWebglBrowser: Browser }>({
+  noWebglBrowser: [
+    async ({ playwright }, use) => {
+      const browser = await playwright.chromium.launch(launchOptions(['--disable-webgl', '--disable-3d-apis']));
+      await use(browser);
+      await browser.close();
+    },
+    { scope: 'worker' },
+  ],
+});
+
+// One page load serves several checks where the page shows a new state or size without one (popstate, a resize):
+// each check is a step of its own, and every test starts from its own load.
 for (const p of pages) {
   test.describe(p.path, () => {
-    for (const lang of ['en', 'fr'] as const) {
-      test(`${lang}: loads with no console error, a non-blank canvas, <html lang>, axe clean`, async ({
-        page,
-        consoleErrors,
-      }) => {
-        await page.goto(`${p.path}?lang=${lang}`);
-        await expect(page.getByRole('heading', { level: 1, name: p.title[lang] })).toBeVisible();
-        await expect(page.locator('html')).toHaveAttribute('lang', lang);
-        if (p.slider) expect(await distinctColors(page)).toBeGreaterThan(20);
-        const results = await new AxeBuilder({ page }).analyze();
-        // axe 4.14 runs WCAG 2.5.3 (label-content-name-mismatch: a link's name holds its visible text, “click rad”); it applies to the °/rad links
-        const ran = p.noView
-          ? [...results.passes, ...results.violations, ...results.incomplete, ...results.inapplicable]
-          : results.passes;
-        expect(ran.map((r) => r.id)).toContain('label-content-name-mismatch');
-        const serious = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
-        expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(' | ')}`)).toEqual([]);
-        expect(consoleErrors).toEqual([]);
-        // the cards a link's focus= may name: the ids the unit tests check the slide map against
-        const cards = await page
-          .locator('#demo [data-card]')
-          .evaluateAll((els) => els.map((el) => (el as HTMLElement).dataset.card));
-        expect(cards).toEqual(CARD_IDS[p.id]);
+    test('en, then fr by its link: loads clean (canvas, <html lang>, axe, no console error); the PNG figure; a lost WebGL context; formulas and labels inside at 1024×640; the switch keeps the state', async ({
+      page,
+      consoleErrors,
+    }) => {
+      test.slow(); // two loads, two axe runs, a figure and four states, on a 2-core CI
+      await test.step('en: loads with no console error, a non-blank canvas, <html lang>, axe clean', async () => {
+        await page.goto(`${p.path}?lang=en`);
+        await expectLoadedClean(page, p, 'en', consoleErrors);
       });
-    }
-
-    test('a slider moves the readouts and the URL; reload restores the state', async ({ page }) => {
-      skipNoView(p);
-      await page.goto(`${p.path}?lang=en`);
-      await page.getByRole('slider', { name: p.slider!.name }).fill('-35');
-      await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('-35.00');
-      await expect(page).toHaveURL(p.slider!.url(-35));
-      await formulasTypeset(page);
-      const readout = await page.locator('.panels').innerText();
-      await page.reload();
-      await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('-35.00');
-      await formulasTypeset(page);
-      expect(await page.locator('.panels').innerText()).toBe(readout);
+      if (p.slider) {
+        await test.step('Download figure: a 1280 × 720 PNG of the view, not blank', async () => {
+          await formulasTypeset(page);
+          const { name, png } = await downloadPng(page, { size: '1280 × 720 (16:9)', background: 'White' });
+          expect(name).toMatch(/^[a-z-]+_.*_1280x720_white\.png$/);
+          expect(pngSize(png)).toEqual([1280, 720]);
+          expect((await pngStats(page, png)).variance).toBeGreaterThan(20);
+        });
+        await test.step('a lost WebGL context says so, and the picture comes back when it is restored', async () => {
+          expect(await distinctColors(page)).toBeGreaterThan(20);
+          // the extension object is only handed out while the context is alive: keep it for the restore
+          await page.locator('.viewport canvas').evaluate((c: HTMLCanvasElement) => {
+            (window as unknown as { lose: WEBGL_lose_context }).lose = c
+              .getContext('webgl2')!
+              .getExtension('WEBGL_lose_context')!;
+          });
+          const lose = (how: 'loseContext' | 'restoreContext') =>
+            page.evaluate((h) => (window as unknown as { lose: WEBGL_lose_context }).lose[h](), how);
+          await lose('loseContext');
+          await expect(page.getByRole('status').filter({ hasText: 'The 3D view was interrupted' })).toBeVisible();
+          await page.getByRole('slider', { name: p.slider!.name }).fill('40'); // the numbers keep working meanwhile
+          await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('40.00');
+          await lose('restoreContext');
+          await expect(page.getByRole('status').filter({ hasText: 'The 3D view was interrupted' })).toBeHidden();
+          await expect.poll(() => distinctColors(page)).toBeGreaterThan(20);
+          expect(consoleErrors).toEqual([]);
+        });
+      }
+      await page.setViewportSize({ width: 1024, height: 640 });
+      await test.step('en: at 1024×640 every formula is wholly visible in its box, and every label inside the 3D view', async () => {
+        await showState(page, `lang=en&${p.richState}`);
+        await expectFormulasAndLabelsInside(page, p);
+      });
+      await test.step('language switch keeps the state', async () => {
+        if (p.slider) await showState(page, `lang=en&${p.slider.state(22)}`);
+        await page.getByRole('link', { name: 'FR' }).click();
+        await expect(page.getByRole('heading', { level: 1, name: p.title.fr })).toBeVisible();
+        if (p.slider) await expect(page.getByRole('textbox', { name: p.slider.field })).toHaveValue('22,00');
+      });
+      await test.step('fr: at 1024×640 every formula is wholly visible in its box, and every label inside the 3D view', async () => {
+        await showState(page, `lang=fr&${p.richState}`);
+        await expectFormulasAndLabelsInside(page, p);
+      });
+      await test.step('fr: loads with no console error, a non-blank canvas, <html lang>, axe clean', async () => {
+        await page.setViewportSize({ width: 1280, height: 800 });
+        await showState(page, 'lang=fr');
+        await expectLoadedClean(page, p, 'fr', consoleErrors);
+      });
     });
 
-    test('keyboard only: Tab to a slider, arrows and Page Up move it', async ({ page }) => {
+    test('keyboard only: Tab to a slider, arrows and Page Up move it; the 3D view takes the focus, arrows turn it, + zooms, Home resets; a slider moves the readouts and the URL, reload restores the state', async ({
+      page,
+    }) => {
       skipNoView(p);
+      test.slow(); // two loads and three checks, on a 2-core CI
       await page.goto(`${p.path}?lang=en&${p.slider!.state(10)}`);
-      const slider = page.getByRole('slider', { name: p.slider!.name });
-      for (let i = 0; i < 40 && !(await slider.evaluate((el) => el === document.activeElement)); i++)
+      await test.step('keyboard only: Tab to a slider, arrows and Page Up move it', async () => {
+        const slider = page.getByRole('slider', { name: p.slider!.name });
+        for (let i = 0; i < 40 && !(await slider.evaluate((el) => el === document.activeElement)); i++)
+          await page.keyboard.press('Tab');
+        await expect(slider).toBeFocused();
+        await page.keyboard.press('ArrowRight');
+        await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('10.10');
         await page.keyboard.press('Tab');
-      await expect(slider).toBeFocused();
-      await page.keyboard.press('ArrowRight');
-      await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('10.10');
-      await page.keyboard.press('Tab');
-      await page.keyboard.press('PageUp');
-      await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('20.10');
-      await expect(page).toHaveURL(p.slider!.url(20.1));
-    });
-
-    test('language switch keeps the state', async ({ page }) => {
-      skipNoView(p);
-      await page.goto(`${p.path}?lang=en&${p.slider!.state(22)}`);
-      await page.getByRole('link', { name: 'FR' }).click();
-      await expect(page.getByRole('heading', { level: 1, name: p.title.fr })).toBeVisible();
-      await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('22,00');
+        await page.keyboard.press('PageUp');
+        await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('20.10');
+        await expect(page).toHaveURL(p.slider!.url(20.1));
+      });
+      await test.step('keyboard: the 3D view takes the focus; arrows turn it, + zooms, Home resets', async () => {
+        // Tab from the page's top again: a click on its heading moves where the next Tab starts
+        await page.getByRole('heading', { level: 1 }).click();
+        const canvas = page.locator('.viewport canvas');
+        await expect(canvas).toHaveAttribute('aria-label', /arrow keys to turn it/);
+        for (let i = 0; i < 60 && !(await canvas.evaluate((el) => el === document.activeElement)); i++)
+          await page.keyboard.press('Tab');
+        await expect(canvas).toBeFocused();
+        const shot = () => canvas.screenshot({ style: '.viewport > :not(canvas) { visibility: hidden !important; }' });
+        const home = await shot();
+        const scrollBefore = await page.evaluate(() => window.scrollY);
+        for (let i = 0; i < 6; i++) await page.keyboard.press('ArrowLeft');
+        await expect.poll(async () => (await shot()).equals(home)).toBe(false);
+        expect(await page.evaluate(() => window.scrollY)).toBe(scrollBefore); // the arrows turn the view, not the page
+        await page.keyboard.press('+');
+        await page.keyboard.press('Home');
+        await expect.poll(async () => (await shot()).equals(home)).toBe(true);
+      });
+      await test.step('a slider moves the readouts and the URL; reload restores the state', async () => {
+        await page.getByRole('slider', { name: p.slider!.name }).fill('-35');
+        await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('-35.00');
+        await expect(page).toHaveURL(p.slider!.url(-35));
+        await formulasTypeset(page);
+        const readout = await page.locator('.panels').innerText();
+        await page.reload();
+        await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('-35.00');
+        await formulasTypeset(page);
+        expect(await page.locator('.panels').innerText()).toBe(readout);
+      });
     });
 
     test('hostile URL parameters change nothing dangerous and leave a working page with a notice', async ({
@@ -287,31 +398,6 @@ for (const p of pages) {
       expect(consoleErrors).toEqual([]);
     });
 
-    test('a lost WebGL context says so, and the picture comes back when it is restored', async ({
-      page,
-      consoleErrors,
-    }) => {
-      skipNoView(p);
-      await page.goto(`${p.path}?lang=en`);
-      expect(await distinctColors(page)).toBeGreaterThan(20);
-      // the extension object is only handed out while the context is alive: keep it for the restore
-      await page.locator('.viewport canvas').evaluate((c: HTMLCanvasElement) => {
-        (window as unknown as { lose: WEBGL_lose_context }).lose = c
-          .getContext('webgl2')!
-          .getExtension('WEBGL_lose_context')!;
-      });
-      const lose = (how: 'loseContext' | 'restoreContext') =>
-        page.evaluate((h) => (window as unknown as { lose: WEBGL_lose_context }).lose[h](), how);
-      await lose('loseContext');
-      await expect(page.getByRole('status').filter({ hasText: 'The 3D view was interrupted' })).toBeVisible();
-      await page.getByRole('slider', { name: p.slider!.name }).fill('40'); // the numbers keep working meanwhile
-      await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('40.00');
-      await lose('restoreContext');
-      await expect(page.getByRole('status').filter({ hasText: 'The 3D view was interrupted' })).toBeHidden();
-      await expect.poll(() => distinctColors(page)).toBeGreaterThan(20);
-      expect(consoleErrors).toEqual([]);
-    });
-
     test('?embed=1 shows only the demo', async ({ page }) => {
       await page.goto(`${p.path}?lang=en&embed=1`);
       await expect(page.locator(p.slider ? '.viewport canvas' : '#demo')).toBeVisible();
@@ -324,114 +410,75 @@ for (const p of pages) {
       page,
     }) => {
       skipNoView(p);
-      for (const [width, height] of [
+      test.slow(); // three loads, six fits, on a 2-core CI
+      const sizes = [
         [1024, 576],
         [640, 360],
-      ] as const) {
-        await page.setViewportSize({ width, height });
-        // English is shorter than French everywhere (checked at every size by layout.spec): the French states here
-        for (const [lang, state] of [
-          ['en', ''],
-          ['fr', p.richState],
-          ['fr', `${p.richState}&units=rad&layout=threeSet`],
-        ]) {
-          await page.goto(`${p.path}?lang=${lang}&embed=1&panels=compact&${state}`);
+      ] as const;
+      // English is shorter than French everywhere (checked at every size by layout.spec): the French states here.
+      // Each state loads at one size and is resized to the other, the first size alternating: both sizes are met
+      // as the page loads and as the window changes.
+      for (const [k, [lang, state]] of [
+        ['en', ''],
+        ['fr', p.richState],
+        ['fr', `${p.richState}&units=rad&layout=threeSet`],
+      ].entries()) {
+        for (const [i, [width, height]] of (k % 2 === 0 ? sizes : [...sizes].reverse()).entries()) {
+          const at = `${width}×${height} ${lang} ${state}${i === 0 ? '' : ' (resized)'}`;
+          await page.setViewportSize({ width, height });
+          if (i === 0) await page.goto(`${p.path}?lang=${lang}&embed=1&panels=compact&${state}`);
           await expect(page.locator('.viewport canvas')).toBeVisible();
           await expect(page.getByRole('slider', { name: p.slider!.name })).toBeVisible();
           await formulasTypeset(page);
-          expect(
-            await page.evaluate(() => document.documentElement.scrollHeight),
-            `${width}×${height} ${lang} ${state}`,
-          ).toBeLessThanOrEqual(height);
-          expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(width);
+          await expect
+            .poll(() => page.evaluate(() => document.documentElement.scrollHeight), at)
+            .toBeLessThanOrEqual(height);
+          expect(await page.evaluate(() => document.documentElement.scrollWidth), at).toBeLessThanOrEqual(width);
           // issue 23, item 3: the 3D view fills the frame's height (under a notice, if any), no empty band below it
-          const view = (await page.locator('.viewport').boundingBox())!;
-          expect(view.height / height, `${width}×${height} ${lang} ${state}: the view's share`).toBeGreaterThan(0.8);
+          await expect
+            .poll(
+              async () => (await page.locator('.viewport').boundingBox())!.height / height,
+              `${at}: the view's share`,
+            )
+            .toBeGreaterThan(0.8);
         }
       }
     });
 
-    for (const lang of ['en', 'fr'] as const) {
-      test(`${lang}: at 1024×640 every formula is wholly visible in its box, and every label inside the 3D view`, async ({
-        page,
-      }) => {
-        await page.setViewportSize({ width: 1024, height: 640 });
-        await page.goto(`${p.path}?lang=${lang}&${p.richState}`);
-        await page.evaluate(() => document.fonts.ready);
-        await formulasTypeset(page);
-        const overflowing = await page
-          .locator('.formula-body')
-          .evaluateAll((els) =>
-            els.filter((el) => el.scrollWidth > el.clientWidth + 1).map((el) => el.textContent?.slice(0, 60)),
-          );
-        expect(overflowing).toEqual([]);
-        await expect(page.locator('.formula-hint:visible')).toHaveCount(0);
-        if (!p.slider) return;
-        const box = (await page.locator('.viewport').boundingBox())!;
-        const outside = await page.locator('.axis-label').evaluateAll(
-          (els, b) =>
-            els
-              .map((el) => ({ text: el.textContent, r: el.getBoundingClientRect() }))
-              .filter(
-                ({ r }) =>
-                  r.width > 0 && (r.left < b.x || r.top < b.y || r.right > b.x + b.width || r.bottom > b.y + b.height),
-              )
-              .map(({ text }) => text),
-          box,
-        );
-        expect(outside).toEqual([]);
-      });
-    }
-
-    test('at phone width a formula too wide for the screen scrolls and says so', async ({ page }) => {
+    test('at phone width a formula too wide for the screen scrolls and says so; every region has its own name', async ({
+      page,
+    }) => {
       await page.setViewportSize({ width: 390, height: 844 });
       await page.goto(`${p.path}?lang=en`);
-      await page.evaluate(() => document.fonts.ready);
-      await formulasTypeset(page);
-      // the hint follows the fit, a frame after each typesetting or font arrival: it settles to the truth
-      const mismatched = () =>
-        page.locator('.formula').evaluateAll(
-          (els) =>
-            els.filter((el) => {
-              const body = el.querySelector('.formula-body')!;
-              const hint = el.querySelector('.formula-hint') as HTMLElement;
-              return body.clientWidth > 0 && body.scrollWidth > body.clientWidth + 1 === hint.hidden;
-            }).length,
-        );
-      await expect.poll(mismatched, { timeout: 3000 }).toBe(0);
-      expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(390);
-    });
-
-    test('keyboard: the 3D view takes the focus; arrows turn it, + zooms, Home resets', async ({ page }) => {
-      skipNoView(p);
-      await page.goto(`${p.path}?lang=en`);
-      const canvas = page.locator('.viewport canvas');
-      await expect(canvas).toHaveAttribute('aria-label', /arrow keys to turn it/);
-      for (let i = 0; i < 60 && !(await canvas.evaluate((el) => el === document.activeElement)); i++)
-        await page.keyboard.press('Tab');
-      await expect(canvas).toBeFocused();
-      const shot = () => canvas.screenshot({ style: '.viewport > :not(canvas) { visibility: hidden !important; }' });
-      const home = await shot();
-      const scrollBefore = await page.evaluate(() => window.scrollY);
-      for (let i = 0; i < 6; i++) await page.keyboard.press('ArrowLeft');
-      await expect.poll(async () => (await shot()).equals(home)).toBe(false);
-      expect(await page.evaluate(() => window.scrollY)).toBe(scrollBefore); // the arrows turn the view, not the page
-      await page.keyboard.press('+');
-      await page.keyboard.press('Home');
-      await expect.poll(async () => (await shot()).equals(home)).toBe(true);
-    });
-
-    test('every region has its own name', async ({ page }) => {
-      for (const state of ['', ...p.regionStates]) {
-        await page.goto(`${p.path}?lang=en&${state}`);
-        const names = await page
-          .locator('section[aria-labelledby]')
-          .evaluateAll((els) =>
-            els.map((el) => document.getElementById(el.getAttribute('aria-labelledby')!)?.textContent?.trim()),
+      await test.step('at phone width a formula too wide for the screen scrolls and says so', async () => {
+        await page.evaluate(() => document.fonts.ready);
+        await formulasTypeset(page);
+        // the hint follows the fit, a frame after each typesetting or font arrival: it settles to the truth
+        const mismatched = () =>
+          page.locator('.formula').evaluateAll(
+            (els) =>
+              els.filter((el) => {
+                const body = el.querySelector('.formula-body')!;
+                const hint = el.querySelector('.formula-hint') as HTMLElement;
+                return body.clientWidth > 0 && body.scrollWidth > body.clientWidth + 1 === hint.hidden;
+              }).length,
           );
-        expect(names.length).toBeGreaterThan(2);
-        expect(new Set(names).size, names.join(' | ')).toBe(names.length);
-      }
+        await expect.poll(mismatched, { timeout: 3000 }).toBe(0);
+        expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(390);
+      });
+      await test.step('every region has its own name', async () => {
+        // the default state is the one loaded above; each other one loads as a link opens it
+        for (const [k, state] of ['', ...p.regionStates].entries()) {
+          if (k > 0) await page.goto(`${p.path}?lang=en&${state}`);
+          const names = await page
+            .locator('section[aria-labelledby]')
+            .evaluateAll((els) =>
+              els.map((el) => document.getElementById(el.getAttribute('aria-labelledby')!)?.textContent?.trim()),
+            );
+          expect(names.length, state).toBeGreaterThan(2);
+          expect(new Set(names).size, names.join(' | ')).toBe(names.length);
+        }
+      });
     });
 
     test('an unknown, repeated or unusable URL parameter is named in a notice, in the page’s language', async ({
@@ -516,24 +563,12 @@ test('gallery: every page, linked, in FR and EN', async ({ page, consoleErrors }
   expect(consoleErrors).toEqual([]);
 });
 
-// Download figure: every page with a view gives a PNG rendered at the size chosen, not blank.
-for (const { path } of pages.filter((p) => p.slider)) {
-  test(`${path} Download figure: a 1280 × 720 PNG of the view, not blank`, async ({ page }) => {
-    await page.goto(`${path}?lang=en`);
-    await formulasTypeset(page);
-    const { name, png } = await downloadPng(page, { size: '1280 × 720 (16:9)', background: 'White' });
-    expect(name).toMatch(/^[a-z-]+_.*_1280x720_white\.png$/);
-    expect(pngSize(png)).toEqual([1280, 720]);
-    expect((await pngStats(page, png)).variance).toBeGreaterThan(20);
-  });
-}
-
-// Without WebGL the page says so, and its numbers and formulas still work: a browser of its own, WebGL off.
+// Without WebGL the page says so, and its numbers and formulas still work: a browser with WebGL off (one per worker).
 for (const { path, slider } of pages.filter((p) => p.slider)) {
-  test(`${path} without WebGL: a message, and the numbers still follow`, async ({ playwright, baseURL }) => {
-    const browser = await playwright.chromium.launch(launchOptions(['--disable-webgl', '--disable-3d-apis']));
+  noWebgl(`${path} without WebGL: a message, and the numbers still follow`, async ({ noWebglBrowser, baseURL }) => {
+    const context = await noWebglBrowser.newContext({ baseURL });
     try {
-      const page = await browser.newPage({ baseURL });
+      const page = await context.newPage();
       await page.goto(`${path}?lang=en`);
       await expect(page.getByText('This browser cannot show the 3D view (WebGL is not available)')).toBeVisible();
       await expect(page.locator('.viewport canvas')).toHaveCount(0);
@@ -541,7 +576,7 @@ for (const { path, slider } of pages.filter((p) => p.slider)) {
       await page.getByRole('slider', { name: slider!.name }).fill('45');
       await expect(page.getByRole('textbox', { name: slider!.field })).toHaveValue('45.00');
     } finally {
-      await browser.close();
+      await context.close();
     }
   });
 }
