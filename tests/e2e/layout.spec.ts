@@ -210,20 +210,25 @@ async function checkState(
   if (hasView) await expectViewInSight(page, size, where);
 }
 
-for (const size of SIZES) {
-  test.describe(`layout at ${size.width}×${size.height}`, () => {
-    test.use({ viewport: size });
-    for (const id of registry.ids) {
-      test(`${id}: no sideways scroll, a usable view in sight, no hidden control, inset titles clear (EN, FR)`, async ({
-        page,
-      }) => {
-        test.slow(); // a dozen states and selector choices per test, on a 2-core CI
-        for (const lang of ['en', 'fr'])
-          for (const state of ['', ...(STATES[id] ?? [])]) {
-            await open(page, id, lang, state);
-            await checkState(page, id, size, `${id} ${lang}${state ? ` ${state}` : ''} ${size.width}×${size.height}`);
+// One load per language and state, checked at one size and then resized to the other (the page adapts as the window
+// changes); the size it loads at alternates with the language, so each size is also met as the page loads.
+for (const id of registry.ids) {
+  test(`${id}: no sideways scroll, a usable view in sight, no hidden control, inset titles clear (EN, FR; ${SIZES.map((s) => `${s.width}×${s.height}`).join(', ')})`, async ({
+    page,
+  }) => {
+    test.setTimeout(180_000); // two dozen states and selector choices, on a 2-core CI
+    for (const [k, lang] of ['en', 'fr'].entries())
+      for (const state of ['', ...(STATES[id] ?? [])]) {
+        for (const [i, size] of (k === 0 ? SIZES : [...SIZES].reverse()).entries()) {
+          const where = `${id} ${lang}${state ? ` ${state}` : ''} ${size.width}×${size.height}`;
+          await page.setViewportSize(size);
+          if (i === 0) await open(page, id, lang, state);
+          else {
+            await page.evaluate(() => window.scrollTo(0, 0));
+            await formulasTypeset(page);
           }
-      });
-    }
+          await checkState(page, id, size, i === 0 ? where : `${where} (resized)`);
+        }
+      }
   });
 }
