@@ -1,5 +1,5 @@
 /** The transforms page: TR vs RT, the pivot, the barycenter, the inverse; s refused at 0; the GLSL constructor compiled for real. */
-import { test, expect } from './fixtures';
+import { test, expect, formulasTypeset, showState } from './fixtures';
 
 test.describe('transforms', () => {
   test('TR vs RT: the steps one factor at a time, the two blocks live, the code built both ways', async ({ page }) => {
@@ -215,22 +215,30 @@ void main() {
   test('at 1024×640 and 1280×800 the steps card shows its formulas whole, without its own scroll bar, even at the page’s end', async ({
     page,
   }) => {
-    test.slow(); // 20 and 24 page loads: near the default timeout on a busy 2-core machine
-    for (const [width, height] of [
+    test.slow(); // ten states at two sizes, on a busy 2-core machine
+    const sizes = [
       [1024, 640],
       [1280, 800],
-    ] as const) {
-      await page.setViewportSize({ width, height });
-      for (const lang of ['en', 'fr'] as const) {
-        for (const state of [
-          'mode=order',
-          'mode=order&euler=0,0,90&trans=0,0,2&t=0.75',
-          'mode=pivot&t=0.3',
-          'mode=barycenter',
-          'mode=inverse&s=-1.5&t=0.5',
-        ]) {
+    ] as const;
+    const states = [
+      'mode=order',
+      'mode=order&euler=0,0,90&trans=0,0,2&t=0.75',
+      'mode=pivot&t=0.3',
+      'mode=barycenter',
+      'mode=inverse&s=-1.5&t=0.5',
+    ];
+    // one load per language (at the first size in English, the second in French), each other state shown as Back
+    // shows it and each size reached by a resize
+    for (const [k, lang] of (['en', 'fr'] as const).entries()) {
+      for (const [j, state] of states.entries()) {
+        if (j === 0) {
+          await page.setViewportSize({ width: sizes[k]![0], height: sizes[k]![1] });
           await page.goto(`transforms/?lang=${lang}&${state}`);
+        } else await showState(page, `lang=${lang}&${state}`);
+        for (const [width, height] of j === 0 ? [sizes[k]!, sizes[1 - k]!] : sizes) {
+          await page.setViewportSize({ width, height });
           await page.evaluate(() => document.fonts.ready);
+          await formulasTypeset(page);
           const card = page.locator('.stage > .card');
           await expect(card.locator('.katex').first()).toBeVisible();
           // the stage sticks under the top of the window: scrolled down (to the end), all of the card is in sight
@@ -256,43 +264,58 @@ void main() {
   });
 
   test('the labels in the view do not overlap one another nor the Reset view button', async ({ page }) => {
-    test.slow(); // 20 and 24 page loads: near the default timeout on a busy 2-core machine
-    const shots = [
-      [1280, 800, ''],
-      [1024, 640, ''],
-      [1024, 576, '&embed=1&panels=compact'],
-    ] as const;
-    for (const [width, height, extra] of shots) {
-      await page.setViewportSize({ width, height });
+    test.slow(); // four loads, 24 states and sizes, on a busy 2-core machine
+    const clashes = () =>
+      page.locator('.viewport').evaluate((viewport) => {
+        const boxes = [...viewport.querySelectorAll<HTMLElement>('.axis-label')]
+          .filter((el) => el.offsetParent !== null && getComputedStyle(el).display !== 'none' && el.textContent !== '')
+          .map((el) => ({ text: el.textContent!, r: el.getBoundingClientRect() }));
+        const button = [...viewport.querySelectorAll('button')].map((b) => ({
+          text: b.textContent!,
+          r: b.getBoundingClientRect(),
+        }));
+        const meet = (a: DOMRect, b: DOMRect) =>
+          a.width > 0 && b.width > 0 && a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+        const out: string[] = [];
+        boxes.forEach((a, i) =>
+          [...boxes.slice(i + 1), ...button].forEach((b) => meet(a.r, b.r) && out.push(`${a.text} / ${b.text}`)),
+        );
+        return out;
+      });
+    /** After `change`, the view drawn again (it writes its arrows' tips at each frame), then its labels clear. */
+    const drawnClear = async (what: string, change: () => Promise<unknown>) => {
+      const view = page.locator('.viewport');
+      if ((await view.count()) > 0) await view.evaluate((el) => delete el.dataset.arrowTips);
+      await change();
+      await expect(page.locator('.viewport canvas')).toBeVisible();
+      await expect(view).toHaveAttribute('data-arrow-tips');
+      await expect.poll(clashes, { message: what }).toEqual([]);
+    };
+    const modes = ['order', 'pivot', 'barycenter', 'inverse'];
+    // the page at 1280×800 then 1024×640, each mode shown as Back shows it; the compact embed (1024×576) a load apart
+    for (const [extra, sizes] of [
+      [
+        '',
+        [
+          [1280, 800],
+          [1024, 640],
+        ],
+      ],
+      ['&embed=1&panels=compact', [[1024, 576]]],
+    ] as const) {
       for (const lang of ['en', 'fr'] as const) {
-        for (const mode of ['order', 'pivot', 'barycenter', 'inverse']) {
-          await page.goto(`transforms/?lang=${lang}&mode=${mode}${extra}`);
-          await expect(page.locator('.viewport canvas')).toBeVisible();
-          await page.waitForTimeout(200);
-          const clashes = await page.locator('.viewport').evaluate((viewport) => {
-            const boxes = [...viewport.querySelectorAll<HTMLElement>('.axis-label')]
-              .filter(
-                (el) => el.offsetParent !== null && getComputedStyle(el).display !== 'none' && el.textContent !== '',
-              )
-              .map((el) => ({ text: el.textContent!, r: el.getBoundingClientRect() }));
-            const button = [...viewport.querySelectorAll('button')].map((b) => ({
-              text: b.textContent!,
-              r: b.getBoundingClientRect(),
-            }));
-            const meet = (a: DOMRect, b: DOMRect) =>
-              a.width > 0 &&
-              b.width > 0 &&
-              a.left < b.right &&
-              b.left < a.right &&
-              a.top < b.bottom &&
-              b.top < a.bottom;
-            const out: string[] = [];
-            boxes.forEach((a, i) =>
-              [...boxes.slice(i + 1), ...button].forEach((b) => meet(a.r, b.r) && out.push(`${a.text} / ${b.text}`)),
-            );
-            return out;
-          });
-          expect(clashes, `${width}×${height}${extra} ${lang} ${mode}`).toEqual([]);
+        for (const [j, mode] of modes.entries()) {
+          for (const [i, [width, height]] of sizes.entries()) {
+            const what = `${width}×${height}${extra} ${lang} ${mode}`;
+            if (i === 0 && j === 0) {
+              await page.setViewportSize({ width, height });
+              await drawnClear(what, () => page.goto(`transforms/?lang=${lang}&mode=${mode}${extra}`));
+            } else if (i === 0) await drawnClear(what, () => showState(page, `lang=${lang}&mode=${mode}${extra}`));
+            else await drawnClear(what, () => page.setViewportSize({ width, height }));
+          }
+          // the next mode at the first size again
+          if (sizes.length > 1 && j < modes.length - 1)
+            await page.setViewportSize({ width: sizes[0]![0], height: sizes[0]![1] });
         }
       }
     }
