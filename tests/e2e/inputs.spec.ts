@@ -1,5 +1,5 @@
 /** How the fields read what students type and paste (src/ui/parse.ts, widgets.ts), on the representations page. */
-import { test, expect } from './fixtures';
+import { test, expect, showState } from './fixtures';
 import type { Locator, Page } from '@playwright/test';
 
 test.use({ permissions: ['clipboard-read', 'clipboard-write'] });
@@ -28,20 +28,33 @@ test.describe('pasting a matrix', () => {
     'gl-matrix': 'mat3.fromValues(0, 1, 0, -1, 0, 0, 0, 0, 1)',
     'three.js Matrix4 .elements (16)': 'Float32Array(16) [0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1]',
   };
-  for (const [format, text] of Object.entries(RZ90)) {
-    test(`${format}: Rz(90°)`, async ({ page, consoleErrors }) => {
-      await page.goto('representations/?lang=en&euler=0,0,0');
-      await paste(page, page.getByRole('textbox', { name: 'Row 2' }), text);
-      await expect(angle(page, 'γ')).toHaveValue('90.00');
-      await expect(angle(page, 'α')).toHaveValue('0.00');
-      await expect(page.getByLabel(Q, { exact: true })).toHaveValue(RZ90_Q);
-      await expect(page.getByRole('textbox', { name: 'Row 1' })).toHaveValue('0.0000, -1.0000, 0.0000');
-      await expect(page.getByText(/^Read (9|16) numbers (row|column) by (row|column)/)).toBeVisible();
-      if (format.includes('(16)'))
-        await expect(page.getByText('A 4×4 matrix: its upper-left 3×3 block is used.')).toBeVisible();
-      expect(consoleErrors).toEqual([]);
-    });
-  }
+  test('every format of Rz(90°) pasted: MATLAB, numpy, Mathematica, spreadsheet cells, three.js, gl-matrix, a 4×4', async ({
+    page,
+    consoleErrors,
+  }) => {
+    test.slow(); // eight pastes, on a 2-core CI
+    await page.goto('representations/?lang=en&euler=0,0,0');
+    for (const [k, [format, text]] of Object.entries(RZ90).entries()) {
+      await test.step(`${format}: Rz(90°)`, async () => {
+        if (k > 0) {
+          // the identity again, as Back shows it: no answer of the paste before is left on the page
+          await showState(page, 'lang=en&euler=0,0,0');
+          await expect(angle(page, 'γ')).toHaveValue('0.00');
+          await expect(page.getByText(/^Read (9|16) numbers/)).toBeHidden();
+        }
+        await paste(page, page.getByRole('textbox', { name: 'Row 2' }), text);
+        await expect(angle(page, 'γ')).toHaveValue('90.00');
+        await expect(angle(page, 'α')).toHaveValue('0.00');
+        await expect(page.getByLabel(Q, { exact: true })).toHaveValue(RZ90_Q);
+        await expect(page.getByRole('textbox', { name: 'Row 1' })).toHaveValue('0.0000, -1.0000, 0.0000');
+        await expect(page.getByText(/^Read (9|16) numbers (row|column) by (row|column)/)).toBeVisible();
+        const block = page.getByText('A 4×4 matrix: its upper-left 3×3 block is used.');
+        if (format.includes('(16)')) await expect(block).toBeVisible();
+        else await expect(block).toBeHidden();
+        expect(consoleErrors).toEqual([]);
+      });
+    }
+  });
 
   test('a whole matrix pasted into a row that holds numbers replaces them and is taken at once (no Enter)', async ({
     page,
