@@ -127,11 +127,9 @@ async function ready(frame: FrameLocator): Promise<void> {
 const DECK_720: Deck = { slide: [1280, 720], frame: [1024, 576] };
 const DECK_540: Deck = { slide: [960, 540], frame: [640, 360] };
 
-test('PageDown and PageUp reach the deck from every embed, clicked into or not; the 3D view keeps the arrows until Escape', async ({
-  page,
-  baseURL,
-}) => {
-  await openDeck(page, baseURL!, DECK_720);
+/** PageDown and PageUp reach the deck from every embed, clicked into or not; the 3D view keeps the arrows until Escape. */
+async function expectDeckKeys(page: Page): Promise<void> {
+  await goTo(page, 0);
   await page.keyboard.press('PageDown'); // the deck has the keys: reveal.js's own
   await expect.poll(() => slideIndex(page)).toBe(1);
   for (const [i, { slider }] of EMBEDS.entries()) {
@@ -182,6 +180,63 @@ test('PageDown and PageUp reach the deck from every embed, clicked into or not; 
   const keys = (await received(page)).filter((m) => (m.data as { type?: string } | null)?.type === 'rotations:key');
   expect(keys.map((m) => m.frame)).toContain('Rodrigues');
   expect(keys[0]!.data).toEqual({ type: 'rotations:key', page: 'euler', key: 'PageDown' });
+}
+
+/** Each embed fits its slide under the title, and its content the frame (the builder's size, no scroll, nothing cut). */
+async function expectEmbedsFit(page: Page, deck: Deck): Promise<void> {
+  const [w, h] = deck.frame;
+  for (const [i] of EMBEDS.entries()) {
+    await goTo(page, i + 1);
+    const section = page.locator('.slides > section.present');
+    const iframe = section.locator('iframe');
+    const frame = embed(page, i);
+    await ready(frame);
+    await frame.locator('body').evaluate(() => document.fonts.ready);
+    await expect(frame.locator('.formula:not(:has(.katex))')).toHaveCount(0);
+    // reveal.js scales the slide to the window less its margin: the boxes are compared, the frame's own size read inside
+    const title = (await section.locator('h2').boundingBox())!;
+    const box = (await iframe.boundingBox())!;
+    const slide = (await page.locator('.reveal .slides').boundingBox())!;
+    expect(box.y).toBeGreaterThanOrEqual(title.y + title.height);
+    expect(box.y + box.height).toBeLessThanOrEqual(slide.y + slide.height); // under the title, within the slide
+    const fit = await frame.locator('body').evaluate(() => {
+      const doc = document.documentElement;
+      const cut = [...document.querySelectorAll('#demo *')]
+        // the 3D view clips its own labels; KaTeX's MathML is for screen readers, clipped to nothing
+        .filter((el) => !el.closest('.viewport, .katex-mathml') && el.getClientRects().length > 0)
+        .filter((el) => {
+          const r = el.getBoundingClientRect();
+          return r.height > 0 && (r.bottom > innerHeight + 0.5 || r.right > innerWidth + 0.5);
+        })
+        .map((el) => `${el.tagName}.${el.className}`);
+      const view = document.querySelector('.viewport')!.getBoundingClientRect();
+      return {
+        size: [innerWidth, innerHeight],
+        scroll: [doc.scrollWidth - innerWidth, doc.scrollHeight - innerHeight],
+        cut,
+        viewShare: view.height / innerHeight,
+      };
+    });
+    expect(fit.size).toEqual([w, h]); // the builder's size, kept: no rotations:resize changed it
+    expect(fit.scroll).toEqual([0, 0]); // no scroll inside the frame
+    expect(fit.cut).toEqual([]); // nothing cut at its bottom or right
+    expect(fit.viewShare).toBeGreaterThan(0.9); // the 3D view fills the frame's height
+  }
+  await goTo(page, 1);
+  await page.screenshot({ path: test.info().outputPath(`deck-${deck.slide.join('x')}.png`) });
+}
+
+// the 1280×720 deck, from another origin: each embed's fit, then the presenter's keys (on embeds as they loaded)
+test('a 1280×720 deck: each 1024×576 embed fits its slide under the title, and its content the frame; PageDown and PageUp reach the deck from every embed, clicked into or not; the 3D view keeps the arrows until Escape', async ({
+  page,
+  baseURL,
+}) => {
+  test.setTimeout(180_000); // the fit and the keys: the two tests of one deck
+  await openDeck(page, baseURL!, DECK_720);
+  await test.step('each embed fits its slide under the title, and its content the frame', () =>
+    expectEmbedsFit(page, DECK_720));
+  await test.step('PageDown and PageUp reach the deck from every embed, clicked into or not; the 3D view keeps the arrows until Escape', () =>
+    expectDeckKeys(page));
 });
 
 test('a hidden slide never sizes its embed to 0, and an embed keeps its state when the deck leaves its slide and comes back', async ({
@@ -222,51 +277,10 @@ test('a hidden slide never sizes its embed to 0, and an embed keeps its state wh
   }
 });
 
-for (const deck of [DECK_720, DECK_540]) {
-  const [w, h] = deck.frame;
-  test(`a ${deck.slide.join('×')} deck: each ${w}×${h} embed fits its slide under the title, and its content the frame`, async ({
-    page,
-    baseURL,
-  }) => {
-    await openDeck(page, baseURL!, deck);
-    for (const [i] of EMBEDS.entries()) {
-      await goTo(page, i + 1);
-      const section = page.locator('.slides > section.present');
-      const iframe = section.locator('iframe');
-      const frame = embed(page, i);
-      await ready(frame);
-      await frame.locator('body').evaluate(() => document.fonts.ready);
-      await expect(frame.locator('.formula:not(:has(.katex))')).toHaveCount(0);
-      // reveal.js scales the slide to the window less its margin: the boxes are compared, the frame's own size read inside
-      const title = (await section.locator('h2').boundingBox())!;
-      const box = (await iframe.boundingBox())!;
-      const slide = (await page.locator('.reveal .slides').boundingBox())!;
-      expect(box.y).toBeGreaterThanOrEqual(title.y + title.height);
-      expect(box.y + box.height).toBeLessThanOrEqual(slide.y + slide.height); // under the title, within the slide
-      const fit = await frame.locator('body').evaluate(() => {
-        const doc = document.documentElement;
-        const cut = [...document.querySelectorAll('#demo *')]
-          // the 3D view clips its own labels; KaTeX's MathML is for screen readers, clipped to nothing
-          .filter((el) => !el.closest('.viewport, .katex-mathml') && el.getClientRects().length > 0)
-          .filter((el) => {
-            const r = el.getBoundingClientRect();
-            return r.height > 0 && (r.bottom > innerHeight + 0.5 || r.right > innerWidth + 0.5);
-          })
-          .map((el) => `${el.tagName}.${el.className}`);
-        const view = document.querySelector('.viewport')!.getBoundingClientRect();
-        return {
-          size: [innerWidth, innerHeight],
-          scroll: [doc.scrollWidth - innerWidth, doc.scrollHeight - innerHeight],
-          cut,
-          viewShare: view.height / innerHeight,
-        };
-      });
-      expect(fit.size).toEqual([w, h]); // the builder's size, kept: no rotations:resize changed it
-      expect(fit.scroll).toEqual([0, 0]); // no scroll inside the frame
-      expect(fit.cut).toEqual([]); // nothing cut at its bottom or right
-      expect(fit.viewShare).toBeGreaterThan(0.9); // the 3D view fills the frame's height
-    }
-    await goTo(page, 1);
-    await page.screenshot({ path: test.info().outputPath(`deck-${deck.slide.join('x')}.png`) });
-  });
-}
+test(`a 960×540 deck: each 640×360 embed fits its slide under the title, and its content the frame`, async ({
+  page,
+  baseURL,
+}) => {
+  await openDeck(page, baseURL!, DECK_540);
+  await expectEmbedsFit(page, DECK_540);
+});
