@@ -231,7 +231,7 @@ test('a 1280×720 deck: each 1024×576 embed fits its slide under the title, and
   page,
   baseURL,
 }) => {
-  test.setTimeout(180_000); // the fit and the keys: the two tests of one deck
+  test.setTimeout(240_000); // the fit and the keys, the two tests of one deck: their two budgets
   await openDeck(page, baseURL!, DECK_720);
   await test.step('each embed fits its slide under the title, and its content the frame', () =>
     expectEmbedsFit(page, DECK_720));

@@ -271,7 +271,7 @@ for (const p of pages) {
       page,
       consoleErrors,
     }) => {
-      test.slow(); // two loads, two axe runs, a figure and four states, on a 2-core CI
+      test.setTimeout(180_000); // the six tests it joins had 30 s each: two loads, two axe runs, a figure, four states
       await test.step('en: loads with no console error, a non-blank canvas, <html lang>, axe clean', async () => {
         await page.goto(`${p.path}?lang=en`);
         await expectLoadedClean(page, p, 'en', consoleErrors);
