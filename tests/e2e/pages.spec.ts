@@ -267,23 +267,16 @@ const noWebgl = test.extend<object, { noWebglBrowser: Browser }>({
 // each check is a step of its own, and every test starts from its own load.
 for (const p of pages) {
   test.describe(p.path, () => {
-    test('en, then fr by its link: loads clean (canvas, <html lang>, axe, no console error); the PNG figure; a lost WebGL context; formulas and labels inside at 1024×640; the switch keeps the state', async ({
+    test('en, then fr by its link: loads clean (canvas, <html lang>, axe, no console error); a lost WebGL context; formulas and labels inside at 1024×640; the switch keeps the state', async ({
       page,
       consoleErrors,
     }) => {
-      test.setTimeout(180_000); // the six tests it joins had 30 s each: two loads, two axe runs, a figure, four states
+      test.setTimeout(180_000); // the six tests it joins had 30 s each: two loads, two axe runs, four states
       await test.step('en: loads with no console error, a non-blank canvas, <html lang>, axe clean', async () => {
         await page.goto(`${p.path}?lang=en`);
         await expectLoadedClean(page, p, 'en', consoleErrors);
       });
       if (p.slider) {
-        await test.step('Download figure: a 1280 × 720 PNG of the view, not blank', async () => {
-          await formulasTypeset(page);
-          const { name, png } = await downloadPng(page, { size: '1280 × 720 (16:9)', background: 'White' });
-          expect(name).toMatch(/^[a-z-]+_.*_1280x720_white\.png$/);
-          expect(pngSize(png)).toEqual([1280, 720]);
-          expect((await pngStats(page, png)).variance).toBeGreaterThan(20);
-        });
         await test.step('a lost WebGL context says so, and the picture comes back when it is restored', async () => {
           expect(await distinctColors(page)).toBeGreaterThan(20);
           // the extension object is only handed out while the context is alive: keep it for the restore
@@ -326,11 +319,11 @@ for (const p of pages) {
       });
     });
 
-    test('keyboard only: Tab to a slider, arrows and Page Up move it; the 3D view takes the focus, arrows turn it, + zooms, Home resets; a slider moves the readouts and the URL, reload restores the state', async ({
+    test('keyboard only: Tab to a slider, arrows and Page Up move it; the 3D view takes the focus, arrows turn it, + zooms, Home resets; a slider moves the readouts and the URL, reload restores the state; the PNG figure', async ({
       page,
     }) => {
       skipNoView(p);
-      test.slow(); // two loads and three checks, on a 2-core CI
+      test.setTimeout(120_000); // the four tests it joins had 30 s each: two loads, three checks and a figure
       await page.goto(`${p.path}?lang=en&${p.slider!.state(10)}`);
       await test.step('keyboard only: Tab to a slider, arrows and Page Up move it', async () => {
         const slider = page.getByRole('slider', { name: p.slider!.name });
@@ -372,6 +365,13 @@ for (const p of pages) {
         await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('-35.00');
         await formulasTypeset(page);
         expect(await page.locator('.panels').innerText()).toBe(readout);
+      });
+      await test.step('Download figure: a 1280 × 720 PNG of the view, not blank', async () => {
+        await formulasTypeset(page);
+        const { name, png } = await downloadPng(page, { size: '1280 × 720 (16:9)', background: 'White' });
+        expect(name).toMatch(/^[a-z-]+_.*_1280x720_white\.png$/);
+        expect(pngSize(png)).toEqual([1280, 720]);
+        expect((await pngStats(page, png)).variance).toBeGreaterThan(20);
       });
     });
 
