@@ -290,13 +290,21 @@ export function layOut<S, D>(
   const panels = cards.panels.map((card) => card.el);
   if (cards.stage) demo.append(cards.stage.el, h('div', { class: 'panels' }, ...panels));
   else demo.append(...panels);
-  // issue 24, item 2: the cards off screen follow in idle time (card-schedule.ts); the one a link is about at once
+  // issue 24, item 2: the cards off screen follow in idle time (card-schedule.ts); the one a link is about at once.
+  // A link's focus opens the page scrolled to its card: at that first show every card is updated at once, so that
+  // the cards (and their formulas) above it have their height when the window goes there.
+  let opening = o.focus != null;
   const schedule = scheduleCards(all, o.hooks ?? browserHooks(), {
-    eager: (card) => o.focus != null && withParts(card).some((c) => c.id === o.focus),
+    eager: (card) => opening || (o.focus != null && withParts(card).some((c) => c.id === o.focus)),
     // the first update, card by card in the trace `npm run bench` splits the first frame by
     firstUpdate: (card, run) => measured(`card:${card.id}`, run),
   });
-  return { update: (state, derived) => schedule.show(state, derived) };
+  return {
+    update: (state, derived) => {
+      schedule.show(state, derived);
+      opening = false;
+    },
+  };
 }
 
 /** What runPage needs from above the framework (src/pages/run.ts reads it from the catalog). */
