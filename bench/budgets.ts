@@ -17,7 +17,7 @@ export interface Budget {
 export const BUDGETS: readonly Budget[] = [
   {
     id: 'bytes',
-    figure: 'JS+CSS gzip loaded without scrolling (KaTeX, plots included)',
+    figure: 'JS+CSS gzip loaded without scrolling (KaTeX and plots counted when the first screen loads them)',
     limit: 250,
     unit: 'KB',
     applies: 'every page',
