@@ -29,10 +29,26 @@ function scrollToCard(card: HTMLElement): void {
     const reduced = window.matchMedia('(prefers-reduced-motion: reduce)').matches;
     window.scrollTo({ top: Math.max(0, top), behavior: reduced ? 'instant' : 'smooth' });
   };
-  // the formulas' renders were asked for before this (the cards' first update): their callbacks run first
+  // the formulas' renders were asked for before this (the cards' first update); those out of sight are typeset in
+  // idle time, so the window goes there once none is pending (within SETTLE_MS: a slow machine still gets there)
   void loadKatex()
     .catch(() => undefined) // no KaTeX (offline, blocked): the card is still there to scroll to
+    .then(() => formulasTypeset(performance.now() + SETTLE_MS))
     .then(() => requestAnimationFrame(scroll));
+}
+
+/** The longest the scroll waits for the formulas above the card to take their height. */
+const SETTLE_MS = 3000;
+
+/** Resolves once no formula of the page waits for KaTeX (`data-pending`, src/ui/formula.ts), or at `deadline`. */
+function formulasTypeset(deadline: number): Promise<void> {
+  return new Promise((resolve) => {
+    const check = () =>
+      document.querySelector('.formula[data-pending]') === null || performance.now() > deadline
+        ? resolve()
+        : requestAnimationFrame(check);
+    check();
+  });
 }
 
 /**
