@@ -1,7 +1,8 @@
 /**
  * The pages' budgets (issue 24), defined once: `bench/pages.mjs` checks its figures against them and
  * README's bench section shows `budgetsTable()` verbatim (tests/unit/bench-budgets.test.ts keeps the two
- * equal). The math part's budget (ours ≤ 1.0× the faster peer) is bench/math.ts's own `--check`.
+ * equal). The math part's budget (ours ≤ 1.0× the faster peer returning a new value) is bench/math.ts's own
+ * `--check`.
  */
 export interface Budget {
   readonly id: 'bytes' | 'busy' | 'input' | 'drag' | 'picture4';
