@@ -16,17 +16,9 @@ import {
   type Quat,
   type Vec3,
 } from '../../src/math';
-import { maxDiff, quatDiff, seeded } from './helpers';
+import { expectSlerpOnArc, maxDiff, qAxisAngle, quatDiff, seeded, unit } from './helpers';
 
-const unit = (v: Vec3): Vec3 => {
-  const n = Math.sqrt(v[0] ** 2 + v[1] ** 2 + v[2] ** 2);
-  return [v[0] / n, v[1] / n, v[2] / n];
-};
-/** Closed forms: the quaternion (n sin(θ/2), cos(θ/2)) and Rodrigues' matrix, written out. */
-const qAxisAngle = (n: Vec3, theta: number): Quat => {
-  const s = Math.sin(theta / 2);
-  return [n[0] * s, n[1] * s, n[2] * s, Math.cos(theta / 2)];
-};
+/** Closed form: Rodrigues' matrix, written out. */
 const rodrigues = (n: Vec3, theta: number): Mat3 => {
   const c = Math.cos(theta),
     s = Math.sin(theta),
@@ -47,12 +39,7 @@ describe('quat.slerp is exact where peers switch to lerp', () => {
   // "x rad apart": the rotation angle between the two orientations (4D angle x/2).
   for (const apart of [0.06, 2.5e-3, 1e-8]) {
     it(`between quaternions ${apart} rad apart: error ≤ 1e-15`, () => {
-      const a = qAxisAngle(n, start),
-        b = qAxisAngle(n, start + apart);
-      for (const t of ts)
-        expect(maxDiff(quat.slerp(a, b, t), qAxisAngle(n, start + t * apart))).toBeLessThanOrEqual(1e-15);
-      expect(quat.slerp(a, b, 0)).toEqual(a);
-      expect(quat.slerp(a, b, 1)).toEqual(b);
+      expectSlerpOnArc(n, start, apart, ts);
     });
   }
   it('between q and nearly −q (dot = −1 + 1e-10) with shortestPath: error ≤ 1e-15', () => {

@@ -1,4 +1,5 @@
 import fc from 'fast-check';
+import { expect } from 'vitest';
 import { mat3, quat, type Mat3, type Quat, type Vec3 } from '../../src/math';
 
 export const RUNS = 1000;
@@ -58,4 +59,27 @@ export function seeded(seed: number): () => number {
     t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
     return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
   };
+}
+
+/** `v / ‖v‖`, written out (independent of `src/math`). */
+export const unit = (v: Vec3): Vec3 => {
+  const n = Math.hypot(...v);
+  return [v[0] / n, v[1] / n, v[2] / n];
+};
+/** The closed form `(n sin(θ/2), cos(θ/2))` of θ about the unit axis n, written out. */
+export const qAxisAngle = (n: Vec3, theta: number): Quat => {
+  const s = Math.sin(theta / 2);
+  return [n[0] * s, n[1] * s, n[2] * s, Math.cos(theta / 2)];
+};
+/**
+ * SLERP between θ₀ and θ₀ + apart about n is the rotation θ₀ + t·apart about n: within 1e-15 of that closed form at
+ * each t of `ts` inside (0, 1), and exactly a and b at t = 0 and 1.
+ */
+export function expectSlerpOnArc(n: Vec3, start: number, apart: number, ts: readonly number[]): void {
+  const a = qAxisAngle(n, start),
+    b = qAxisAngle(n, start + apart);
+  for (const t of ts.filter((t) => t > 0 && t < 1))
+    expect(maxDiff(quat.slerp(a, b, t), qAxisAngle(n, start + t * apart))).toBeLessThanOrEqual(1e-15);
+  expect(quat.slerp(a, b, 0)).toEqual(a);
+  expect(quat.slerp(a, b, 1)).toEqual(b);
 }

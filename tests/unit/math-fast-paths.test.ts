@@ -5,21 +5,13 @@
  */
 import { describe, expect, it } from 'vitest';
 import { euler, mat3, quat, type Quat, type Vec3 } from '../../src/math';
-import { maxDiff, quatDiff, seeded } from './helpers';
+import { expectSlerpOnArc, maxDiff, qAxisAngle, quatDiff, seeded, unit } from './helpers';
 
 /** euler.ts's DIRECT_LIMIT: the middle angle's sine (Tait-Bryan) or cosine (proper Euler) up to which it is direct. */
 const DIRECT_LIMIT = 0.99;
 /** quat.ts's FAR_COS: over this cos Ω, slerp takes Ω from the half chords. */
 const FAR_COS = 0.9;
 
-const unit = (v: Vec3): Vec3 => {
-  const n = Math.hypot(...v);
-  return [v[0] / n, v[1] / n, v[2] / n];
-};
-const qAxisAngle = (n: Vec3, theta: number): Quat => {
-  const s = Math.sin(theta / 2);
-  return [n[0] * s, n[1] * s, n[2] * s, Math.cos(theta / 2)];
-};
 const AXES: Vec3[] = [
   [1, 0, 0],
   [0, 1, 0],
@@ -119,12 +111,7 @@ describe('quat.slerp: acos far apart, the half chords near, the exact path at th
   ] as const;
   for (const [label, apart] of cases) {
     it(`${label}: error ≤ 1e-15 against the closed form, at t in (0, 1) and exact at 0 and 1`, () => {
-      const a = qAxisAngle(n, start),
-        b = qAxisAngle(n, start + apart);
-      for (const t of ts)
-        expect(maxDiff(quat.slerp(a, b, t), qAxisAngle(n, start + t * apart))).toBeLessThanOrEqual(1e-15);
-      expect(quat.slerp(a, b, 0)).toEqual(a);
-      expect(quat.slerp(a, b, 1)).toEqual(b);
+      expectSlerpOnArc(n, start, apart, ts);
     });
   }
   it('past half a turn the shortest path goes through −b, the long way without shortestPath', () => {
