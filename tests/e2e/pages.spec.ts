@@ -293,7 +293,8 @@ for (const p of pages) {
           await expect(page.getByRole('textbox', { name: p.slider!.field })).toHaveValue('40.00');
           await lose('restoreContext');
           await expect(page.getByRole('status').filter({ hasText: 'The 3D view was interrupted' })).toBeHidden();
-          await expect.poll(() => distinctColors(page)).toBeGreaterThan(20);
+          // a restored context compiles every shader program again before it draws: seconds on SwiftShader under load
+          await expect.poll(() => distinctColors(page), { timeout: 20_000 }).toBeGreaterThan(20);
           expect(consoleErrors).toEqual([]);
         });
       }
