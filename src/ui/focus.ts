@@ -3,7 +3,7 @@
  * styles.css), keeps it in a compact embed even if it is secondary, and scrolls it into the window once the page is
  * laid out. A focus naming no card is reported with the ids the page has.
  */
-import { loadKatex } from './formula';
+import { formulasSettled, SETTLE_MS } from './formula';
 import type { Ignored } from './page';
 
 /** The ids of the cards laid out in the demo (layOut marks each, a group's parts too), in the document's order. */
@@ -31,24 +31,7 @@ function scrollToCard(card: HTMLElement): void {
   };
   // the formulas' renders were asked for before this (the cards' first update); those out of sight are typeset in
   // idle time, so the window goes there once none is pending (within SETTLE_MS: a slow machine still gets there)
-  void loadKatex()
-    .catch(() => undefined) // no KaTeX (offline, blocked): the card is still there to scroll to
-    .then(() => formulasTypeset(performance.now() + SETTLE_MS))
-    .then(() => requestAnimationFrame(scroll));
-}
-
-/** The longest the scroll waits for the formulas above the card to take their height. */
-const SETTLE_MS = 3000;
-
-/** Resolves once no formula of the page waits for KaTeX (`data-pending`, src/ui/formula.ts), or at `deadline`. */
-function formulasTypeset(deadline: number): Promise<void> {
-  return new Promise((resolve) => {
-    const check = () =>
-      document.querySelector('.formula[data-pending]') === null || performance.now() > deadline
-        ? resolve()
-        : requestAnimationFrame(check);
-    check();
-  });
+  void formulasSettled(SETTLE_MS).then(() => requestAnimationFrame(scroll));
 }
 
 /**

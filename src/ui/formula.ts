@@ -36,6 +36,30 @@ export function loadKatex(): Promise<Katex> {
 if (typeof window !== 'undefined')
   window.addEventListener('scroll', () => void loadKatex(), { once: true, passive: true });
 
+/** The longest a page waits for its formulas to take their height (a focus link's scroll, an embed's first size). */
+export const SETTLE_MS = 3000;
+
+/**
+ * Loads KaTeX and resolves once no formula of the page waits for it (`data-pending`: those out of sight are typeset in
+ * idle time), or `withinMs` after KaTeX came (a slow machine), or when KaTeX cannot load (offline, blocked): the
+ * formulas' boxes have their height then.
+ */
+export function formulasSettled(withinMs: number): Promise<void> {
+  return loadKatex()
+    .catch(() => undefined)
+    .then(
+      () =>
+        new Promise((resolve) => {
+          const deadline = performance.now() + withinMs;
+          const check = () =>
+            document.querySelector('.formula[data-pending]') === null || performance.now() > deadline
+              ? resolve()
+              : requestAnimationFrame(check);
+          check();
+        }),
+    );
+}
+
 /** The smallest font scale a formula is shrunk to before it scrolls (a phone): still legible. */
 const MIN_SCALE = 0.72;
 

@@ -19,6 +19,7 @@ import { ANGLE_UNITS, siteFooter, siteHeader, switchLinks, type PageNeighbours, 
 import { ignoredNotices, radiansNotices } from './notices';
 import { formats, type Formats } from './format';
 import { focusCard } from './focus';
+import { formulasSettled, SETTLE_MS } from './formula';
 import type { Card, PageCards } from './card';
 import { browserHooks, scheduleCards, whenIdle, type ScheduleHooks } from './card-schedule';
 import { DISPLAYS, rememberedDisplay, shownDisplay, type Display } from './display';
@@ -275,7 +276,7 @@ export function stateUrl(base: string, params: URLSearchParams, p: Presentation)
 export function layOut<S, D>(
   demo: HTMLElement,
   cards: PageCards<S, D>,
-  o: { focus?: string | null; hooks?: ScheduleHooks } = {},
+  o: { focus?: string | null; wholeAtFirst?: boolean; hooks?: ScheduleHooks } = {},
 ): PageView<S, D> {
   const all: Card<S, D>[] = [...(cards.stage ? [cards.stage] : []), ...cards.panels];
   // a group's parts are cards too (a link may focus one): one id space for the page
@@ -292,8 +293,8 @@ export function layOut<S, D>(
   else demo.append(...panels);
   // issue 24, item 2: the cards off screen follow in idle time (card-schedule.ts); the one a link is about at once.
   // A link's focus opens the page scrolled to its card: at that first show every card is updated at once, so that
-  // the cards (and their formulas) above it have their height when the window goes there.
-  let opening = o.focus != null;
+  // the cards (and their formulas) above it have their height when the window goes there. So does `wholeAtFirst`.
+  let opening = o.focus != null || o.wholeAtFirst === true;
   const schedule = scheduleCards(all, o.hooks ?? browserHooks(), {
     eager: (card) => opening || (o.focus != null && withParts(card).some((c) => c.id === o.focus)),
     // the first update, card by card in the trace `npm run bench` splits the first frame by
@@ -438,8 +439,11 @@ function answerHosts<S>(
  * The content's own height, to the host, both ways: the document's scrollHeight never goes below the iframe's.
  * A hidden frame (a deck's slide far from the current one is display: none) lays out at zero width or height: it
  * says nothing, or a host sizing the iframe from it would lay the slide out at 0 (issue 23, item 2).
+ * A whole page (`sizedByHost`) says its first height once its formulas are typeset, so that a host following it
+ * does not grow the frame three times in the first second.
  */
-function reportResize(pageId: string): void {
+async function reportResize(pageId: string, shown: Presentation): Promise<void> {
+  if (sizedByHost(shown)) await formulasSettled(SETTLE_MS);
   let lastHeight = 0;
   new ResizeObserver(() => {
     // rounded up, but not for a layout unit's rounding (1/64 px): a compact embed is exactly its frame's height
@@ -509,7 +513,16 @@ function measured<T>(name: string, work: () => T): T {
  */
 function skipsOffScreenLayout(shown: Presentation): boolean {
   const navigation = performance.getEntriesByType?.('navigation')[0] as PerformanceNavigationTiming | undefined;
-  return shown.focus === null && (navigation === undefined || navigation.type === 'navigate');
+  return shown.focus === null && !sizedByHost(shown) && (navigation === undefined || navigation.type === 'navigate');
+}
+
+/**
+ * A whole page embedded: its host may size the iframe by `rotations:resize`, whose first height must be the page's
+ * own, not one counting cards off screen at their placeholder height or before their first update. (A compact embed
+ * is its frame's height whatever its cards hold.)
+ */
+function sizedByHost(shown: Presentation): boolean {
+  return shown.embed && !shown.compact;
 }
 
 export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = {}): void {
@@ -561,7 +574,9 @@ export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = 
   };
   const format = formats(lang, angleUnit);
   const ctx: PageContext<S> = { t, lang, embed, angleUnit, format, demo, getState: () => state, setState };
-  const view = measured('page:cards', () => layOut(demo, page.cards(ctx), { focus: shown.focus }));
+  const view = measured('page:cards', () =>
+    layOut(demo, page.cards(ctx), { focus: shown.focus, wholeAtFirst: sizedByHost(shown) }),
+  );
   view.update(
     state,
     measured('page:derive', () => page.derive(state)),
@@ -582,6 +597,6 @@ export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = 
     writeUrl('none');
   });
   answerHosts(page, english, ctx);
-  if (inIframe) reportResize(page.meta.id);
+  if (inIframe) void reportResize(page.meta.id, shown);
   if (inIframe && embed) forwardDeckKeys(demo, page.meta.id);
 }

@@ -42,6 +42,16 @@ test('embedded in a host page: set-state in, state and resize out', async ({ pag
   const frame = page.frameLocator('#demo');
   await expect(frame.getByRole('slider', { name: 'β' })).toBeVisible();
   await expect.poll(async () => (await received(page)).some((m) => m.type === 'rotations:resize')).toBe(true);
+  await test.step('the first height it reports is the page’s own: no card counted before its first update or at a placeholder height', async () => {
+    const heights = async () =>
+      (await received(page)).flatMap((m) => (m.type === 'rotations:resize' ? [m.height!] : []));
+    const frameBody = () =>
+      page.frames()[1]!.evaluate(() => Math.ceil(document.body.getBoundingClientRect().height - 1 / 64));
+    await expect.poll(async () => (await heights()).at(-1) === (await frameBody())).toBe(true);
+    const [first, ...later] = await heights();
+    // KaTeX typesets after the first report, and a typeset formula's box is not its source text's: a few lines
+    expect(Math.abs(first! - later.at(-1)!), `first ${first}, then ${later.join(', ')}`).toBeLessThan(120);
+  });
   await send(page, { type: 'rotations:set-state', state: { euler: '5,90,15', conv: 'XYZ' } });
   await expect(frame.getByRole('textbox', { name: 'β (°)' })).toHaveValue('90.00');
   await expect(frame.getByText('Gimbal lock: the outer and inner rings')).toBeVisible();

@@ -21,7 +21,8 @@ const inWindow = (page: Page, id: string) =>
 
 // the other pages' cards are checked as each loads (pages.spec.ts); the lecturer's page has no entry there
 test('lecturer: its cards are the ids the unit tests check focus= against', async ({ page }) => {
-  await page.goto('lecturer/?lang=en');
+  // not until `load`: that waits for the previews, each a whole page in an iframe (half a minute on a loaded machine)
+  await page.goto('lecturer/?lang=en', { waitUntil: 'domcontentloaded' });
   await expect(page.locator('#demo [data-card]').first()).toBeAttached();
   const ids = await page
     .locator('#demo [data-card]')
