@@ -18,7 +18,7 @@ export interface Budget {
 export const BUDGETS: readonly Budget[] = [
   {
     id: 'bytes',
-    figure: 'JS+CSS gzip loaded without scrolling (KaTeX and plots counted when the first screen loads them)',
+    figure: 'JS+CSS gzip loaded without scrolling (KaTeX and plots included: they load after the first frame)',
     limit: 250,
     unit: 'KB',
     applies: 'every page',

@@ -29,9 +29,9 @@ export function loadKatex(): Promise<Katex> {
   return katexLoading;
 }
 /**
- * Issue 24, the bytes: a page whose formulas all lie below the first screen does not load KaTeX (83 KB gzip) until
- * the reader goes there: the first scroll asks for it (a formula coming in sight does too, see `sights`), and every
- * formula is typeset then (out of sight: when idle), well before the reader reaches one.
+ * Issue 24: a page whose formulas all lie below the first screen does not make its first frame wait for KaTeX (83 KB
+ * gzip): the first scroll asks for it (a formula coming in sight does too, see `sights`), and every formula is
+ * typeset then (out of sight: when idle), well before the reader reaches one.
  */
 if (typeof window !== 'undefined')
   window.addEventListener('scroll', () => void loadKatex(), { once: true, passive: true });
@@ -163,6 +163,18 @@ const whenIdle = (run: () => void) =>
 
 /** Every formula of the page with its TeX now: "Download figure" exports the ones shown. */
 const registry: { readonly el: HTMLElement; readonly tex: () => string }[] = [];
+
+/**
+ * KaTeX loads in the first idle moment after the first frame too, whatever the reader does: a screen reader's virtual
+ * cursor reads the page without scrolling it, and a print cannot wait for a load. Not where no formula is shown (a
+ * compact embed whose cards with formulas are hidden).
+ */
+if (typeof window !== 'undefined')
+  void afterFirstFrame().then(() =>
+    whenIdle(() => {
+      if (registry.some((f) => f.el.getClientRects().length > 0)) void loadKatex();
+    }),
+  );
 
 /**
  * The page's formulas that are shown (not hidden, not in a card a compact embed leaves out), in page

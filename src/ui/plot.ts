@@ -4,12 +4,13 @@
  * curve. While the pointer is not over the plot, the legend gives the values at that t, so the plot
  * reads like the other readouts.
  *
- * uPlot (≈ 20 kB gzip) is loaded only when a plot comes near the screen: a compact embed, which
- * hides the plots, never loads it, and the page's first frame does not wait for it. Moving the cursor
- * moves a few elements over the canvas; only new data redraws it.
+ * uPlot (≈ 20 kB gzip) is loaded after the first frame, when a plot comes near the screen or in the first
+ * idle moment: a compact embed, which hides the plots, never loads it, and the page's first frame does not
+ * wait for it. Moving the cursor moves a few elements over the canvas; only new data redraws it.
  */
 import type uPlot from 'uplot';
 import { h } from './dom';
+import { whenIdle } from './card-schedule';
 import { DECIMALS, formatNumber, type Lang, type Translate } from '../i18n';
 import { strokeScale } from '../render/display';
 
@@ -214,14 +215,20 @@ export function plot(o: PlotOptions): Plot {
     p.chart.setSize({ width: Math.max(200, width), height });
     placeCursor(p);
   }).observe(host);
-  new IntersectionObserver(
-    (entries, observer) => {
-      if (!entries.some((e) => e.isIntersecting)) return;
-      observer.disconnect();
-      void loadLibrary().then(create);
-    },
-    { rootMargin: '300px' },
-  ).observe(host);
+  // near the screen at once; else in the first idle moment after the first frame (a print cannot wait for a load),
+  // unless hidden (a compact embed)
+  let asked = false;
+  const draw = () => {
+    if (asked) return;
+    asked = true;
+    near.disconnect();
+    void loadLibrary().then(create);
+  };
+  const near = new IntersectionObserver((entries) => entries.some((e) => e.isIntersecting) && draw(), {
+    rootMargin: '300px',
+  });
+  near.observe(host);
+  requestAnimationFrame(() => setTimeout(() => whenIdle(() => host.getClientRects().length > 0 && draw())));
 
   return {
     el,

@@ -52,6 +52,14 @@ test.describe('interpolation', () => {
     after.forEach((x, i) => expect(x).not.toBe(numbers[i]));
     // SLERP turns at a constant speed: the angle from R1 at t = 0.8 is 0.8 θ, θ = 117.9° between these ends
     await expect(row(page, 'SLERP').locator('td').first()).toHaveText('94.3°');
+    // a screen reader's virtual cursor and a print do not scroll: the formulas and plots below come all the same
+    await test.step('without a scroll, every formula is typeset and every plot drawn', async () => {
+      expect(await page.evaluate(() => window.scrollY)).toBe(0);
+      await expect(page.locator('.formula[data-pending]')).toHaveCount(0);
+      await expect(page.locator('.formula:not(:has(.katex))')).toHaveCount(0);
+      await expect(page.locator('.plot-host:not(:has(canvas))')).toHaveCount(0);
+      expect(await page.locator('.plot-host canvas').count()).toBeGreaterThan(0);
+    });
   });
 
   test('the plots follow t: a cursor line, the legend’s values at t in the page’s language; hover reads any t, leaving comes back', async ({
