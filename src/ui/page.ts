@@ -20,6 +20,7 @@ import { ignoredNotices, radiansNotices } from './notices';
 import { formats, type Formats } from './format';
 import { focusCard } from './focus';
 import { formulasSettled, SETTLE_MS } from './formula';
+import { keepReadingPlace } from './reading-place';
 import type { Card, PageCards } from './card';
 import { browserHooks, scheduleCards, whenIdle, type ScheduleHooks } from './card-schedule';
 import { DISPLAYS, rememberedDisplay, shownDisplay, type Display } from './display';
@@ -512,8 +513,13 @@ function measured<T>(name: string, work: () => T): T {
  * put the window where the cards' true heights matter.
  */
 function skipsOffScreenLayout(shown: Presentation): boolean {
+  return shown.focus === null && !sizedByHost(shown) && !opensScrolled();
+}
+
+/** A reload or Back: the browser restores the scroll, and keepReadingPlace the card the reader was at. */
+function opensScrolled(): boolean {
   const navigation = performance.getEntriesByType?.('navigation')[0] as PerformanceNavigationTiming | undefined;
-  return shown.focus === null && !sizedByHost(shown) && (navigation === undefined || navigation.type === 'navigate');
+  return navigation !== undefined && navigation.type !== 'navigate';
 }
 
 /**
@@ -575,7 +581,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = 
   const format = formats(lang, angleUnit);
   const ctx: PageContext<S> = { t, lang, embed, angleUnit, format, demo, getState: () => state, setState };
   const view = measured('page:cards', () =>
-    layOut(demo, page.cards(ctx), { focus: shown.focus, wholeAtFirst: sizedByHost(shown) }),
+    layOut(demo, page.cards(ctx), { focus: shown.focus, wholeAtFirst: sizedByHost(shown) || opensScrolled() }),
   );
   view.update(
     state,
@@ -589,6 +595,7 @@ export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = 
     }
   }
   writeUrl();
+  if (!embed && shown.focus === null) keepReadingPlace(demo);
   whenIdle(() => demo.classList.remove('loading'));
   // Back and Forward: the entry's URL read again, shown without a new entry (its notices were said when it was made)
   window.addEventListener('popstate', () => {

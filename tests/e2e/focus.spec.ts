@@ -174,3 +174,23 @@ test('the first Euler slide’s card: Rx, Ry, Rz written out and at the state’
     'R &= R_z(\\alpha)\\,R_x(\\beta)\\,R_z(\\gamma)',
   );
 });
+
+// the newcomer review of issue 24: the browser restored the offset before the formulas and cards below had their height
+test('a reload and Back come back to the card the reader was at, at the same height in the window', async ({
+  page,
+}) => {
+  test.setTimeout(90_000); // three loads of a long page
+  await page.goto('interpolation/?lang=en');
+  const heading = page.getByRole('heading', { name: 'The numbers at t' });
+  await heading.scrollIntoViewIfNeeded();
+  await formulasTypeset(page);
+  await page.evaluate(() => window.scrollBy(0, -150)); // the card a little below the window's top
+  const topOf = () => heading.evaluate((el) => Math.round(el.getBoundingClientRect().top));
+  const before = await topOf();
+  expect(before).toBeGreaterThan(100);
+  await page.reload();
+  await expect.poll(async () => Math.abs((await topOf()) - before)).toBeLessThanOrEqual(2);
+  await page.goto('euler/?lang=en');
+  await page.goBack();
+  await expect.poll(async () => Math.abs((await topOf()) - before)).toBeLessThanOrEqual(2);
+});
