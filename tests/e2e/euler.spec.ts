@@ -151,14 +151,16 @@ test.describe('euler', () => {
   test('the t slider moves the dots along both paths; Play runs them to the other orientation', async ({ page }) => {
     await page.goto('euler/?lang=en&t=0');
     const at = page.getByText(/^At t = /);
-    await expect(at).toContainText('At t = 0.00: interpolating the angles has turned the object 0.0°, slerp 0.0°');
+    await expect(at).toContainText(
+      'At t = 0.00, the turn in all so far (the length of the path, not the angle from the start): 0.0° interpolating the angles, 0.0° by slerp',
+    );
     await page.getByRole('slider', { name: 't' }).fill('0.5');
-    await expect(at).toContainText('At t = 0.50:');
+    await expect(at).toContainText('At t = 0.50,');
     await expect(page).toHaveURL(/t=0\.5/);
     await page.getByRole('button', { name: 'Play both paths' }).click();
     await expect(page.getByRole('button', { name: 'Stop' })).toBeVisible();
     await expect(at).toContainText(
-      'At t = 1.00: interpolating the angles has turned the object 98.3°, slerp 81.2°; the two orientations are 0.0° apart',
+      'At t = 1.00, the turn in all so far (the length of the path, not the angle from the start): 98.3° interpolating the angles, 81.2° by slerp; the two orientations are 0.0° apart',
       { timeout: 5000 },
     );
     await expect(page.getByRole('button', { name: 'Play both paths' })).toBeVisible();

@@ -54,7 +54,7 @@ const en = {
   'euler.pathSlerp': 'Shortest path, slerp (solid): {turn}; the grey point travels {length}.',
   'euler.play': 'Play both paths',
   'euler.at':
-    'At t = {t}: interpolating the angles has turned the object {euler}, slerp {slerp}; the two orientations are {apart} apart: the thin orange and blue frames on the object, and the dots on the paths.',
+    'At t = {t}, the turn in all so far (the length of the path, not the angle from the start): {euler} interpolating the angles, {slerp} by slerp; the two orientations are {apart} apart: the thin orange and blue frames on the object, and the dots on the paths.',
   'euler.describe': 'three gimbal rings, convention {conv}, angles {angles}{lock}',
   'euler.lockedShort': ', in gimbal lock',
 } as const;
@@ -114,7 +114,7 @@ const fr: Record<keyof typeof en, string> = {
   'euler.pathSlerp': 'Plus court chemin, SLERP (trait plein) : {turn} ; le point gris parcourt {length}.',
   'euler.play': 'Lancer les deux chemins',
   'euler.at':
-    'À t = {t} : en interpolant les angles, l’objet a tourné de {euler}, par SLERP de {slerp} ; les deux orientations sont à {apart} l’une de l’autre : les repères fins orange et bleu sur l’objet, et les points sur les chemins.',
+    'À t = {t}, la rotation totale parcourue jusqu’ici (la longueur du chemin, pas l’angle depuis le départ) : {euler} en interpolant les angles, {slerp} par SLERP ; les deux orientations sont à {apart} l’une de l’autre : les repères fins orange et bleu sur l’objet, et les points sur les chemins.',
   'euler.describe': 'trois anneaux de cardan, convention {conv}, angles {angles}{lock}',
   'euler.lockedShort': ', en blocage de cardan',
 };
