@@ -105,6 +105,8 @@ test('the issue’s example: R(q) 4500 px down comes into the window, outlined; 
   const box = (await card.boundingBox())!;
   expect(box.x).toBeGreaterThan(view!.x + view!.width - 1);
   expect(view!.y + view!.height).toBeGreaterThan(0);
+  // the page is the frame's height: a focused card taller than the room beside the view scrolls in its column
+  expect(await page.evaluate(() => document.documentElement.scrollHeight)).toBeLessThanOrEqual(576);
 });
 
 test('in reduced motion the page jumps to the card, with no smooth scroll', async ({ page }) => {
