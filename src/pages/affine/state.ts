@@ -215,6 +215,17 @@ function stepsAt(k1: KeyParts, k2: KeyParts, t: number): StepsAt {
   return { p, D, q, R, M: mat4.compose(p, mat3.multiply(R, D)) };
 }
 
+/**
+ * The naive lerp (1 − t) m1 + t m2, entry by entry: written column by column for mat4.fromColumnMajor, which makes no
+ * rows to flatten (fromRows' `flat()` was most of the 101 samples' cost on every input of a key).
+ */
+function naiveLerp(m1: Mat4, m2: Mat4, t: number): Mat4 {
+  const columnMajor = new Array<number>(16);
+  for (let r = 0; r < 4; r++)
+    for (let c = 0; c < 4; c++) columnMajor[4 * c + r] = (1 - t) * m1[4 * r + c]! + t * m2[4 * r + c]!;
+  return mat4.fromColumnMajor(columnMajor);
+}
+
 /** Each method's M(t). */
 function methodsAt(
   m1: Mat4,
@@ -224,7 +235,7 @@ function methodsAt(
   t: number,
 ): { steps: StepsAt; M: Record<Method, Mat4> } {
   const steps = stepsAt(k1, k2, t);
-  const naive = mat4.fromRows(mat4.toRows(m1).map((row, r) => row.map((x, c) => (1 - t) * x + t * m2[4 * r + c]!)));
+  const naive = naiveLerp(m1, m2, t);
   const rigid = mat4.compose(steps.p, steps.R);
   return { steps, M: { naive, steps: steps.M, rigid } };
 }
