@@ -4,7 +4,7 @@
  * for extrinsic ones the last, as `'xyz'` is `Rz(γ) Ry(β) Rx(α)`), and the body sits in the inner ring.
  */
 import * as THREE from 'three';
-import { AXIS_COLORS, label } from './objects';
+import { AXIS_COLORS, label, sharedResource } from './objects';
 
 const BASIS = [new THREE.Vector3(1, 0, 0), new THREE.Vector3(0, 1, 0), new THREE.Vector3(0, 0, 1)];
 const LOCK_COLOR = 0xcc79a7; // reddish purple: the coincident rings
@@ -30,13 +30,19 @@ function ring(
 ): { group: THREE.Group; materials: THREE.MeshStandardMaterial[] } {
   const group = new THREE.Group();
   const material = new THREE.MeshStandardMaterial({ color, roughness: 0.45, metalness: 0.15 });
-  const torus = new THREE.Mesh(new THREE.TorusGeometry(radius, 0.035, 12, 96), material);
+  const torus = new THREE.Mesh(
+    sharedResource(`ring ${radius}`, () => new THREE.TorusGeometry(radius, 0.035, 12, 96)),
+    material,
+  );
   // the ring's plane holds its pivot axis and the next ring's pivot axis
   const normal = new THREE.Vector3().crossVectors(BASIS[pivot]!, BASIS[next]!).normalize();
   torus.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), normal);
   const pinMaterial = new THREE.MeshStandardMaterial({ color, roughness: 0.4 });
   const pins = [1, -1].map((side) => {
-    const pin = new THREE.Mesh(new THREE.CylinderGeometry(0.05, 0.05, 0.22, 16), pinMaterial);
+    const pin = new THREE.Mesh(
+      sharedResource('gimbal pin', () => new THREE.CylinderGeometry(0.05, 0.05, 0.22, 16)),
+      pinMaterial,
+    );
     pin.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), BASIS[pivot]!);
     pin.position.copy(BASIS[pivot]!).multiplyScalar(side * (radius + 0.08));
     return pin;

@@ -20,14 +20,44 @@ export function label(text: string, className: string): CSS2DObject {
  */
 export class ArrowTip extends THREE.Object3D {}
 
+// Issue 24, first frame: one geometry per shape and one material per look, whatever the count of objects drawing it.
+const shared = new Map<string, THREE.BufferGeometry | THREE.Material>();
+
+/**
+ * The geometry or material named `key`, made once per page and drawn by every object of that shape or look (the
+ * interpolation page's four bodies build and upload one set of buffers, not four). Never changed once made; left in
+ * place by disposeObject, as other objects still draw it.
+ */
+export function sharedResource<T extends THREE.BufferGeometry | THREE.Material>(key: string, make: () => T): T {
+  let made = shared.get(key) as T | undefined;
+  if (!made) {
+    made = make();
+    made.userData.shared = true;
+    shared.set(key, made);
+  }
+  return made;
+}
+
+/** The lit material of the arrows of one colour. */
+const arrowMaterial = (color: number) =>
+  sharedResource(`arrow ${color}`, () => new THREE.MeshStandardMaterial({ color, roughness: 0.5 }));
+
 export function arrow(direction: THREE.Vector3, length: number, color: number, thin = 0.02): THREE.Group {
   const group = new THREE.Group();
   const radius = thin * strokeScale();
-  const material = new THREE.MeshStandardMaterial({ color, roughness: 0.5 });
+  const material = arrowMaterial(color);
   const headLength = Math.min(0.22, length * 0.3);
-  const shaft = new THREE.Mesh(new THREE.CylinderGeometry(radius, radius, length - headLength, 16), material);
+  const shaftGeometry = sharedResource(
+    `shaft ${radius} ${length - headLength}`,
+    () => new THREE.CylinderGeometry(radius, radius, length - headLength, 16),
+  );
+  const shaft = new THREE.Mesh(shaftGeometry, material);
   shaft.position.y = (length - headLength) / 2;
-  const head = new THREE.Mesh(new THREE.ConeGeometry(radius * 3.2, headLength, 20), material);
+  const headGeometry = sharedResource(
+    `head ${radius} ${headLength}`,
+    () => new THREE.ConeGeometry(radius * 3.2, headLength, 20),
+  );
+  const head = new THREE.Mesh(headGeometry, material);
   head.position.y = length - headLength / 2;
   const tip = new ArrowTip();
   tip.position.y = length;
@@ -57,26 +87,28 @@ export function worldAxes(length = 2.2): THREE.Group {
 
 /**
  * The rotated body: a flat box, lighter on its +x "nose" end, carrying its own frame x′, y′, z′
- * (the columns of R), so the picture shows where each basis vector went.
+ * (the columns of R), so the picture shows where each basis vector went. Without `frameNames`, the
+ * arrows are not named (a page showing several bodies, where the names would hide the rest).
  */
-export function rotatedBody(): THREE.Group {
+export function rotatedBody(frameNames = true): THREE.Group {
   const group = new THREE.Group();
   const body = new THREE.Mesh(
-    new THREE.BoxGeometry(1.5, 0.5, 1.0),
-    new THREE.MeshStandardMaterial({ color: 0xdfe3ea, roughness: 0.55, metalness: 0.05 }),
+    sharedResource('body box', () => new THREE.BoxGeometry(1.5, 0.5, 1.0)),
+    sharedResource('body', () => new THREE.MeshStandardMaterial({ color: 0xdfe3ea, roughness: 0.55, metalness: 0.05 })),
   );
   const nose = new THREE.Mesh(
-    new THREE.BoxGeometry(0.12, 0.5, 1.0),
-    new THREE.MeshStandardMaterial({ color: 0xe69f00, roughness: 0.5 }),
+    sharedResource('body nose', () => new THREE.BoxGeometry(0.12, 0.5, 1.0)),
+    sharedResource('nose', () => new THREE.MeshStandardMaterial({ color: 0xe69f00, roughness: 0.5 })),
   );
   nose.position.x = 0.75 + 0.06;
   const edges = new THREE.LineSegments(
-    new THREE.EdgesGeometry(body.geometry),
-    new THREE.LineBasicMaterial({ color: 0x5a6270 }),
+    sharedResource('body edges', () => new THREE.EdgesGeometry(body.geometry)),
+    sharedResource('body edge', () => new THREE.LineBasicMaterial({ color: 0x5a6270 })),
   );
   group.add(body, nose, edges);
   BASIS.forEach((d, i) => {
     group.add(arrow(d, 1.45, AXIS_COLORS[i]!, 0.028));
+    if (!frameNames) return;
     const tag = label(`${AXIS_NAMES[i]}′`, `${AXIS_NAMES[i]} local`);
     tag.position.copy(d).multiplyScalar(1.62);
     group.add(tag);
@@ -114,8 +146,10 @@ export function disposeObject(object: THREE.Object3D): void {
   object.traverse((o) => {
     if (o instanceof CSS2DObject) o.element.remove();
     if (o instanceof THREE.Mesh || o instanceof THREE.Line) {
-      (o.geometry as THREE.BufferGeometry).dispose();
-      for (const m of [o.material as THREE.Material | THREE.Material[]].flat()) m.dispose();
+      const geometry = o.geometry as THREE.BufferGeometry;
+      if (geometry.userData.shared !== true) geometry.dispose();
+      for (const m of [o.material as THREE.Material | THREE.Material[]].flat())
+        if (m.userData.shared !== true) m.dispose();
     }
   });
 }
@@ -131,6 +165,16 @@ const SUN_DIRECTION = new THREE.Vector3(4, 6, 5).normalize();
  * interpolation page's Play in `npm run bench`). Not to be rotated: the light is baked in world space.
  */
 export function glassSphere(radius = 1, color = 0xc8ccd4, opacity = 0.16): THREE.Mesh {
+  return new THREE.Mesh(
+    sharedResource(`glass ${radius} ${color}`, () => glassGeometry(radius, color)),
+    sharedResource(
+      `glass ${opacity}`,
+      () => new THREE.MeshBasicMaterial({ vertexColors: true, transparent: true, opacity, depthWrite: false }),
+    ),
+  );
+}
+
+function glassGeometry(radius: number, color: number): THREE.BufferGeometry {
   const geometry = new THREE.SphereGeometry(radius, 32, 16);
   const normal = new THREE.Vector3(),
     base = new THREE.Color(color),
@@ -149,18 +193,27 @@ export function glassSphere(radius = 1, color = 0xc8ccd4, opacity = 0.16): THREE
     colors.set([Math.min(1, tone.r), Math.min(1, tone.g), Math.min(1, tone.b)], 3 * i);
   }
   geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
-  return new THREE.Mesh(
-    geometry,
-    new THREE.MeshBasicMaterial({ vertexColors: true, transparent: true, opacity, depthWrite: false }),
-  );
+  return geometry;
 }
 
 /** A dot that marks a point of a traced path. */
 export function marker(color: number, radius = 0.06): THREE.Mesh {
+  // its material is its own: a page may change its colour
   return new THREE.Mesh(
-    new THREE.SphereGeometry(radius, 20, 12),
+    sharedResource(`marker ${radius}`, () => new THREE.SphereGeometry(radius, 20, 12)),
     new THREE.MeshStandardMaterial({ color, roughness: 0.4 }),
   );
+}
+
+/**
+ * A marker drawn with both faces, for a scene whose bodies are double-sided (a reflection turns them inside out): a
+ * closed sphere looks the same either way, and the scene then compiles one lit shader program, not two, before its
+ * first frame.
+ */
+export function doubleSidedMarker(color: number, radius?: number): THREE.Mesh {
+  const dot = marker(color, radius);
+  (dot.material as THREE.Material).side = THREE.DoubleSide;
+  return dot;
 }
 
 /** A thin rod along +x from `from` to `to` ending in a dot: the point of a body whose path is traced. */
@@ -192,10 +245,17 @@ export interface VectorArrow {
 export function vectorArrow(color: number, thin = 0.022): VectorArrow {
   const group = new THREE.Group();
   const radius = thin * strokeScale();
-  const material = new THREE.MeshStandardMaterial({ color, roughness: 0.5 });
-  const shaftGeometry = new THREE.CylinderGeometry(radius, radius, 1, 14).translate(0, 0.5, 0); // base at 0, length 1
+  const material = arrowMaterial(color);
+  const shaftGeometry = sharedResource(
+    `vector shaft ${radius}`,
+    () => new THREE.CylinderGeometry(radius, radius, 1, 14).translate(0, 0.5, 0), // base at 0, length 1
+  );
   const shaft = new THREE.Mesh(shaftGeometry, material);
-  const head = new THREE.Mesh(new THREE.ConeGeometry(radius * 3.2, 1, 20).translate(0, -0.5, 0), material); // tip at 0
+  const headGeometry = sharedResource(
+    `vector head ${radius}`,
+    () => new THREE.ConeGeometry(radius * 3.2, 1, 20).translate(0, -0.5, 0), // tip at 0
+  );
+  const head = new THREE.Mesh(headGeometry, material);
   head.add(new ArrowTip()); // the cone's origin is its tip
   const tag = label('', 'vector');
   tag.element.style.color = `#${new THREE.Color(color).getHexString()}`;

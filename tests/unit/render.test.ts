@@ -70,7 +70,7 @@ class FakeElement {
 describe('disposeObject: what leaves the scene takes its labels with it', () => {
   afterEach(() => void vi.unstubAllGlobals());
 
-  it('removes the object from its parent, every label of its subtree from the page, and frees geometries and materials', () => {
+  it('removes the object from its parent, every label of its subtree from the page, and frees its own geometries and materials (not those shared with other objects)', () => {
     vi.stubGlobal('document', { createElement: () => new FakeElement() });
     const page: FakeElement[] = []; // the label layer, where CSS2DRenderer puts the elements it draws
     const scene = new THREE.Scene();
@@ -98,6 +98,10 @@ describe('disposeObject: what leaves the scene takes its labels with it', () => 
     expect(gimbal.root.parent).toBeNull();
     expect(scene.children).not.toContain(gimbal.root);
     expect(page).toEqual([]);
-    expect(freed.size).toBe(resources.size);
+    const own = [...resources].filter((r) => r.userData.shared !== true);
+    expect(own.length).toBeGreaterThan(0);
+    expect(own.length).toBeLessThan(resources.size); // the arrow's geometries and material are shared
+    expect([...freed]).toEqual(expect.arrayContaining(own));
+    expect(freed.size).toBe(own.length);
   });
 });

@@ -4,7 +4,7 @@
  */
 import * as THREE from 'three';
 import { homeScreenBasis, type Viewport } from '../../render/viewport';
-import { label, marker } from '../../render/objects';
+import { doubleSidedMarker, label } from '../../render/objects';
 import { trace } from '../../render/gimbal';
 import { mat4ToThree } from '../../interop/three';
 import type { Formats } from '../../ui/format';
@@ -66,7 +66,7 @@ function createLane(viewport: Viewport, method: Method, k: number, right: THREE.
   const onion = ONION_T.map(() => outline(new THREE.Color(colour).lerp(new THREE.Color(0xffffff), 0.55)));
   const moving = body(colour);
   const path = trace(new THREE.Color(colour).getHex());
-  const tip = marker(new THREE.Color(colour).getHex(), 0.07);
+  const tip = doubleSidedMarker(new THREE.Color(colour).getHex(), 0.07);
   const name = label('', 'method');
   name.element.style.color = colour;
   name.position.set(0, k === 1 ? 2.3 : -1.25, 0); // the middle lane's name above: at 1024 px the three would touch

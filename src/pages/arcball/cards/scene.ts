@@ -73,6 +73,21 @@ function projectionSurface(): THREE.Mesh {
   );
 }
 
+/**
+ * The screen's disc, its colour as vertex colours and without normals (an unlit material reads neither): the disc and
+ * the projection surface then share their two shader programs, two fewer to compile before the first frame.
+ */
+function screenDiscGeometry(): THREE.BufferGeometry {
+  const geometry = new THREE.CircleGeometry(SCREEN_RADIUS, 96);
+  geometry.deleteAttribute('normal');
+  const { r, g, b } = new THREE.Color(0xeef0f3);
+  const count = geometry.getAttribute('position').count;
+  const colors = new Float32Array(3 * count);
+  for (let i = 0; i < count; i++) colors.set([r, g, b], 3 * i);
+  geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
+  return geometry;
+}
+
 /** A circle of radius r at height z (about the z axis). */
 const circle = (r: number, z: number, samples = 96): Vec3[] =>
   Array.from({ length: samples + 1 }, (_, i) => [
@@ -91,9 +106,9 @@ const profile = (a: number): Vec3[] =>
 /** The screen's disc, the ball's outline on it, its axes, and the projection surface over it, added to `screen`. */
 export function addScreen(screen: THREE.Group): void {
   const disc = new THREE.Mesh(
-    new THREE.CircleGeometry(SCREEN_RADIUS, 96),
+    screenDiscGeometry(),
     new THREE.MeshBasicMaterial({
-      color: 0xeef0f3,
+      vertexColors: true,
       transparent: true,
       opacity: 0.7,
       side: THREE.DoubleSide,

@@ -4,11 +4,10 @@
  */
 import * as THREE from 'three';
 import { createViewport, homeScreenBasis } from '../../../render/viewport';
-import { disposeObject, glassSphere, label, marker, rotatedBody, tracedPoint } from '../../../render/objects';
+import { glassSphere, label, marker, rotatedBody, tracedPoint } from '../../../render/objects';
 import { trace } from '../../../render/gimbal';
 import { arcballControl } from '../../../render/arcball-control';
 import { mat3ToThreeMatrix4, vec3ToThree } from '../../../interop/three';
-import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { METHOD_COLOURS } from '../../../ui/palette';
 import type { Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
@@ -43,10 +42,9 @@ function createSlot(method: Method, name: string, position: THREE.Vector3): Slot
   const group = new THREE.Group();
   group.position.copy(position);
   const sphere = glassSphere();
-  const body = rotatedBody();
-  body.matrixAutoUpdate = false;
   // its frame's x′ y′ z′ names, four times over, would hide the paths: the coloured arrows say it
-  for (const tag of body.children.filter((o) => o instanceof CSS2DObject)) disposeObject(tag);
+  const body = rotatedBody(false);
+  body.matrixAutoUpdate = false;
   const tip = tracedPoint(0, 1 / BODY_SCALE, 0x5a6270);
   tip.quaternion.setFromUnitVectors(new THREE.Vector3(1, 0, 0), vec3ToThree(TIP));
   body.add(tip);

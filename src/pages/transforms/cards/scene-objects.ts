@@ -4,7 +4,7 @@
  * start's names.
  */
 import * as THREE from 'three';
-import { label, marker, worldAxes } from '../../../render/objects';
+import { doubleSidedMarker, label, worldAxes } from '../../../render/objects';
 import { trace } from '../../../render/gimbal';
 import { meshData, meshGeometry } from '../../../render/meshes';
 import { mat4ToThree } from '../../../interop/three';
@@ -66,7 +66,7 @@ export function laneObjects(scene: THREE.Scene, geometry: THREE.BufferGeometry) 
     const path = trace(hex(COLOURS.m1));
     // the origin to where a turn starts and ends: it turns about the origin
     const radii = trace(hex(COLOURS.reference), true);
-    const centre = marker(hex(COLOURS.m1), 0.05);
+    const centre = doubleSidedMarker(hex(COLOURS.m1), 0.05);
     const name = label('', 'method');
     const axes = worldAxes(AXIS_LENGTH);
     group.add(axes, ghost, moving, path.line, radii.line, centre, name);
@@ -80,13 +80,13 @@ export type Markers = ReturnType<typeof markerObjects>;
 /** The pivot p₀ (or p̄), fixed, and the same point carried along by M(t); R alone, in faint; the box; M; the start. */
 export function markerObjects(group: THREE.Group, geometry: THREE.BufferGeometry) {
   const markers = {
-    pivotDot: marker(hex(COLOURS.p0), 0.06),
+    pivotDot: doubleSidedMarker(hex(COLOURS.p0), 0.06),
     pivotTag: coloured('p₀', COLOURS.p0),
-    carried: marker(hex(COLOURS.p0), 0.04),
+    carried: doubleSidedMarker(hex(COLOURS.p0), 0.04),
     aloneArc: trace(hex(COLOURS.reference), true), // where R alone would carry p₀: about the origin
-    aloneDot: marker(hex(COLOURS.reference), 0.045),
+    aloneDot: doubleSidedMarker(hex(COLOURS.reference), 0.045),
     aloneTag: coloured('R p₀', COLOURS.reference),
-    boxDot: marker(hex(COLOURS.box), 0.035),
+    boxDot: doubleSidedMarker(hex(COLOURS.box), 0.035),
     boxTag: coloured('', COLOURS.box),
     // the bounding box itself, about the teapot where it starts: its centre is then plainly the box's, and p̄ is not
     boxOutline: new THREE.LineSegments(
