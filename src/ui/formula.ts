@@ -7,6 +7,7 @@ import type katexModule from 'katex';
 import { h } from './dom';
 import { isLang, translator } from '../i18n';
 import type { NamedFormula } from '../render/figure';
+import { patchChildren } from './dom-patch';
 
 export interface Formula {
   readonly el: HTMLElement;
@@ -161,6 +162,9 @@ export function pageFormulas(): NamedFormula[] {
   });
 }
 
+/** Where a formula is typeset before it is patched into its box: one for the page (typesetting is synchronous). */
+let scratch: HTMLElement | undefined;
+
 export function formula(displayMode = true): Formula {
   const body = h('div', { class: 'formula-body', tabindex: 0 }); // focusable: a wide formula scrolls, by keyboard too
   const lang = document.documentElement.lang;
@@ -183,7 +187,11 @@ export function formula(displayMode = true): Formula {
     if (rendered === last) return;
     rendered = last;
     el.removeAttribute('data-pending');
-    katex.render(last, body, { displayMode, throwOnError: false, output: 'htmlAndMathml' });
+    // typeset aside, then only what changed written into the page (dom-patch.ts): a slider's input changes digits
+    scratch ??= document.createElement('div');
+    katex.render(last, scratch, { displayMode, throwOnError: false, output: 'htmlAndMathml' });
+    patchChildren(body, scratch);
+    scratch.textContent = '';
     refit();
   };
   onSight.set(body, () => {
