@@ -12,27 +12,34 @@ const sameShape = (a: Node, b: Node) =>
     ((a as Element).localName === (b as Element).localName &&
       (a as Element).namespaceURI === (b as Element).namespaceURI));
 
-/** `live`'s attributes made `next`'s: changed ones written, missing ones removed, equal ones left alone. */
+/** `live`'s attributes made `next`'s: changed ones written, missing ones removed (read by name: no Attr nodes made). */
 function patchAttributes(live: Element, next: Element): void {
-  for (const { name } of [...live.attributes]) if (!next.hasAttribute(name)) live.removeAttribute(name);
-  for (const { name, value } of next.attributes) if (live.getAttribute(name) !== value) live.setAttribute(name, value);
+  const names = next.getAttributeNames();
+  for (const name of names) {
+    const value = next.getAttribute(name)!;
+    if (live.getAttribute(name) !== value) live.setAttribute(name, value);
+  }
+  if (live.attributes.length === names.length) return;
+  for (const name of live.getAttributeNames()) if (!next.hasAttribute(name)) live.removeAttribute(name);
 }
 
 /** Makes `live`'s children equal to `next`'s, moving nodes out of `next` where the shapes differ. */
 export function patchChildren(live: Node, next: Node): void {
-  const shown = [...live.childNodes];
-  const wanted = [...next.childNodes];
-  if (shown.length !== wanted.length) {
+  if (live.childNodes.length !== next.childNodes.length) {
     live.textContent = '';
-    for (const node of wanted) live.appendChild(node);
+    while (next.firstChild) live.appendChild(next.firstChild);
     return;
   }
-  wanted.forEach((node, i) => {
-    const old = shown[i]!;
-    if (!sameShape(old, node)) live.replaceChild(node, old);
+  for (let old = live.firstChild, node = next.firstChild; old && node;) {
+    const [oldAfter, nodeAfter] = [old.nextSibling, node.nextSibling]; // before `node` may move
+    // a part of the formula that did not change (most of it) is compared natively, in one call
+    if (old.isEqualNode(node)) {
+      // nothing to write
+    } else if (!sameShape(old, node)) live.replaceChild(node, old);
     else if (node.nodeType === Node.ELEMENT_NODE) {
       patchAttributes(old as Element, node as Element);
       patchChildren(old, node);
-    } else if (old.nodeValue !== node.nodeValue) old.nodeValue = node.nodeValue;
-  });
+    } else old.nodeValue = node.nodeValue;
+    [old, node] = [oldAfter, nodeAfter];
+  }
 }
