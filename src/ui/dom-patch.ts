@@ -2,7 +2,7 @@
  * Issue 24, item 3: a formula re-typeset at every input of a slider changes a few numbers, not its shape. Patching the
  * shown DOM to the new one (text and attributes where they differ, a node replaced only where the shape differs)
  * leaves the browser to restyle and lay out what changed, not a new tree of a thousand nodes per formula.
- * The result is the new tree exactly: the same nodes, attributes and text, in the same order.
+ * The result is the new tree exactly: the same elements, attributes and text, in the same order.
  */
 
 /** Two nodes of one shape: the same kind and, for elements, the same tag in the same namespace. */

@@ -90,6 +90,24 @@ test.describe('axis-angle', () => {
     ).toBeVisible();
   });
 
+  test('issue 24: a formula θ changes (patched into the page, not rebuilt) is the one a fresh load typesets', async ({
+    page,
+  }) => {
+    test.slow(); // two page loads, each with every formula typeset
+    const formulas = async () => {
+      await formulasTypeset(page);
+      return page.locator('.formula-body').evaluateAll((bodies) => bodies.map((body) => body.innerHTML));
+    };
+    await page.goto('axis-angle/?lang=en');
+    await formulas();
+    // a sign that flips changes a formula's shape (a minus more), the digits its text
+    for (const angle of ['137', '-20']) await page.getByRole('slider', { name: 'θ' }).fill(angle);
+    await expect(page).toHaveURL(/angle=-20(&|$)/);
+    const patched = await formulas();
+    await page.goto(page.url());
+    expect(await formulas()).toEqual(patched);
+  });
+
   test('a typed non-unit axis is normalized and the page says so; from the URL too', async ({ page }) => {
     await page.goto('axis-angle/?lang=en');
     await type(page, 'Axis n', '1, 1, 0');
