@@ -1,6 +1,6 @@
 /** The axis-angle page: Rodrigues taken apart, the named cases, and the rotation between two vectors, typed or dragged. */
 import type { Page } from '@playwright/test';
-import { test, expect, formulasTypeset } from './fixtures';
+import { test, expect, formulasTypeset, readerScrolled } from './fixtures';
 
 async function type(page: Page, name: string, text: string) {
   const field = page.getByRole('textbox', { name, exact: true });
@@ -95,7 +95,12 @@ test.describe('axis-angle', () => {
   }) => {
     test.slow(); // two page loads, each with every formula typeset
     const formulas = async () => {
-      await formulasTypeset(page);
+      await readerScrolled(page);
+      // every formula typeset (those out of sight in idle time: slow on a loaded machine), then fitted a frame later
+      await expect(page.locator('.formula:not(:has(.katex)), .formula[data-pending]')).toHaveCount(0, {
+        timeout: 20_000,
+      });
+      await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
       return page.locator('.formula-body').evaluateAll((bodies) => bodies.map((body) => body.innerHTML));
     };
     await page.goto('axis-angle/?lang=en');
