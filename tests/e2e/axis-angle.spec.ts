@@ -1,6 +1,6 @@
 /** The axis-angle page: Rodrigues taken apart, the named cases, and the rotation between two vectors, typed or dragged. */
 import type { Page } from '@playwright/test';
-import { test, expect, formulasTypeset } from './fixtures';
+import { test, expect, formulasTypeset, readerScrolled } from './fixtures';
 
 async function type(page: Page, name: string, text: string) {
   const field = page.getByRole('textbox', { name, exact: true });
@@ -88,6 +88,29 @@ test.describe('axis-angle', () => {
         /^\(n, θ\) = \(\(0\.4800, −0\.6400, −0\.6000\), 310\.00°\), \(−n, −θ\) = .* are the same rotation/,
       ),
     ).toBeVisible();
+  });
+
+  test('issue 24: a formula θ changes (patched into the page, not rebuilt) is the one a fresh load typesets', async ({
+    page,
+  }) => {
+    test.slow(); // two page loads, each with every formula typeset
+    const formulas = async () => {
+      await readerScrolled(page);
+      // every formula typeset (those out of sight in idle time: slow on a loaded machine), then fitted a frame later
+      await expect(page.locator('.formula:not(:has(.katex)), .formula[data-pending]')).toHaveCount(0, {
+        timeout: 20_000,
+      });
+      await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+      return page.locator('.formula-body').evaluateAll((bodies) => bodies.map((body) => body.innerHTML));
+    };
+    await page.goto('axis-angle/?lang=en');
+    await formulas();
+    // a sign that flips changes a formula's shape (a minus more), the digits its text
+    for (const angle of ['137', '-20']) await page.getByRole('slider', { name: 'θ' }).fill(angle);
+    await expect(page).toHaveURL(/angle=-20(&|$)/);
+    const patched = await formulas();
+    await page.goto(page.url());
+    expect(await formulas()).toEqual(patched);
   });
 
   test('a typed non-unit axis is normalized and the page says so; from the URL too', async ({ page }) => {
