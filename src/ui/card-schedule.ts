@@ -5,6 +5,7 @@
  * so that what a card compares (a readout's change, a diff) stays right across the changes it skipped.
  */
 import type { Card } from './card';
+import { afterViewDrag } from './view-drag';
 
 /** What the scheduler needs from the browser; `browserHooks` is the page's, a unit test passes its own. */
 export interface ScheduleHooks {
@@ -108,7 +109,7 @@ export function browserHooks(): ScheduleHooks {
       const box = el.getBoundingClientRect();
       return el.getClientRects().length > 0 && box.bottom >= 0 && box.top <= window.innerHeight;
     },
-    idle: whenIdle,
+    idle: (pass) => whenIdle(() => afterViewDrag(pass)), // a drag in a 3D view is one burst: its end (view-drag.ts)
     watch(els, seen) {
       if (typeof IntersectionObserver === 'undefined') return; // near() then reads the boxes every time
       const observer = new IntersectionObserver(

@@ -5,6 +5,7 @@
  */
 import type katexModule from 'katex';
 import { h } from './dom';
+import { afterViewDrag } from './view-drag';
 import { isLang, translator } from '../i18n';
 import type { NamedFormula } from '../render/figure';
 
@@ -134,8 +135,12 @@ const sights =
         },
         { rootMargin: '100px' },
       );
-const whenIdle = (run: () => void) =>
-  typeof requestIdleCallback === 'function' ? requestIdleCallback(run, { timeout: IDLE_MS }) : setTimeout(run, IDLE_MS);
+const whenIdle = (run: () => void) => {
+  const later = () => afterViewDrag(run); // not during a drag in a 3D view (view-drag.ts)
+  return typeof requestIdleCallback === 'function'
+    ? requestIdleCallback(later, { timeout: IDLE_MS })
+    : setTimeout(later, IDLE_MS);
+};
 
 /** Every formula of the page with its TeX now: "Download figure" exports the ones shown. */
 const registry: { readonly el: HTMLElement; readonly tex: () => string }[] = [];

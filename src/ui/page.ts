@@ -23,6 +23,7 @@ import type { Card, PageCards } from './card';
 import { browserHooks, scheduleCards, whenIdle, type ScheduleHooks } from './card-schedule';
 import { DISPLAYS, rememberedDisplay, shownDisplay, type Display } from './display';
 import { forwardDeckKeys } from './deck-keys';
+import { afterViewDrag } from './view-drag';
 
 export type { PageNeighbours } from './site-frame';
 import './styles.css';
@@ -549,7 +550,8 @@ export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = 
     if (Object.is(next, state)) return;
     if (!isDiscrete()) {
       show(next);
-      urlTimer ??= window.setTimeout(writeUrl, URL_THROTTLE_MS);
+      // a drag in a 3D view writes it once it ends (view-drag.ts): replaceState took a frame from its moves
+      urlTimer ??= window.setTimeout(() => afterViewDrag(writeUrl), URL_THROTTLE_MS);
       return;
     }
     if (urlTimer !== undefined) {
