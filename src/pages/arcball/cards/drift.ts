@@ -90,11 +90,14 @@ export function driftCard(ctx: PageContext<State>): Card<State, Derived> {
   return {
     id: 'drift',
     el,
-    update(state, d) {
+    update(state, d, previous) {
       const g = d.gesture;
       gestureChoice.set(state.gesture);
       size.set(state.size);
       play.set(state.t);
+      // the table and the notes follow the gesture, its size and t only: the object dragged leaves them as they were
+      const same = previous && previous.gesture === state.gesture && previous.size === state.size;
+      if (same && previous.t === state.t) return;
       const ways: readonly (readonly [Way, typeof g.trackball, typeof g.trackball])[] = [
         ['arcball', g.trackballNow, g.trackball],
         ['spherical', g.sphericalNow, g.spherical],
