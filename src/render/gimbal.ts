@@ -122,10 +122,13 @@ export function trace(
     set(points) {
       if (points === shown) return;
       shown = points;
-      geometry.setAttribute(
-        'position',
-        new THREE.Float32BufferAttribute(dashed ? dashes(points) : (points.flat() as number[]), 3),
-      );
+      const flat = dashed ? dashes(points) : (points.flat() as number[]);
+      // as many points as before (a drag, a slider): written into the same buffer, not a new one per input
+      const position = geometry.getAttribute('position') as THREE.BufferAttribute | undefined;
+      if (position?.array.length === flat.length) {
+        position.array.set(flat);
+        position.needsUpdate = true;
+      } else geometry.setAttribute('position', new THREE.Float32BufferAttribute(flat, 3));
     },
   };
 }

@@ -1,7 +1,7 @@
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import * as THREE from 'three';
 import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
-import { createGimbal, dashes } from '../../src/render/gimbal';
+import { createGimbal, dashes, trace } from '../../src/render/gimbal';
 import { axisArrow, disposeObject } from '../../src/render/objects';
 import { homeDistance } from '../../src/render/viewport';
 
@@ -99,5 +99,32 @@ describe('disposeObject: what leaves the scene takes its labels with it', () => 
     expect(scene.children).not.toContain(gimbal.root);
     expect(page).toEqual([]);
     expect(freed.size).toBe(resources.size);
+  });
+});
+
+describe('a traced path moved (issue 24, drags)', () => {
+  it('writes as many points as before into the same buffer, and makes a new one for another count', () => {
+    const path = trace(0x000000);
+    path.set([
+      [0, 0, 0],
+      [1, 0, 0],
+    ]);
+    const first = path.line.geometry.getAttribute('position');
+    const version = first.version;
+    path.set([
+      [0, 0, 0],
+      [0, 2, 0],
+    ]);
+    expect(path.line.geometry.getAttribute('position')).toBe(first);
+    expect(Array.from(first.array)).toEqual([0, 0, 0, 0, 2, 0]);
+    expect(first.version).toBeGreaterThan(version); // uploaded again
+    path.set([
+      [0, 0, 0],
+      [0, 2, 0],
+      [3, 2, 0],
+    ]);
+    const longer = path.line.geometry.getAttribute('position');
+    expect(longer).not.toBe(first);
+    expect(Array.from(longer.array)).toEqual([0, 0, 0, 0, 2, 0, 3, 2, 0]);
   });
 });
