@@ -109,7 +109,7 @@ describe('a traced path moved (issue 24, drags)', () => {
       [0, 0, 0],
       [1, 0, 0],
     ]);
-    const first = path.line.geometry.getAttribute('position');
+    const first = path.line.geometry.getAttribute('position') as THREE.BufferAttribute;
     const version = first.version;
     path.set([
       [0, 0, 0],
