@@ -327,10 +327,14 @@ function recordBytes(page) {
     got.push({ url: r.url(), phase, body: body.catch(() => Buffer.alloc(0)) });
   });
   return {
-    /** Waits until no code is fetched for 500 ms after an idle callback, then starts the next phase. */
-    async settle(next) {
+    /**
+     * Waits until no code is fetched for `quietMs` after an idle callback, then starts the next phase. After the
+     * load, 1.5 s: KaTeX and uPlot come in the page's first idle moment after the first frame, which may be later
+     * than 500 ms after the last chunk.
+     */
+    async settle(next, quietMs = 500) {
       await page.evaluate(() => new Promise((ok) => requestIdleCallback(ok, { timeout: 3000 })));
-      for (const give = Date.now() + 8000; (inFlight > 0 || Date.now() - last < 500) && Date.now() < give;)
+      for (const give = Date.now() + 8000; (inFlight > 0 || Date.now() - last < quietMs) && Date.now() < give;)
         await sleep(100);
       phase = next;
     },
@@ -365,7 +369,7 @@ async function measurePage(path, pageMeasures) {
   const bytes = recordBytes(page);
   await page.goto(base + path, { waitUntil: 'load' });
   await firstFrameDrawn(page);
-  await bytes.settle('scrolled');
+  await bytes.settle('scrolled', 1500);
   await scrollToBottom(page);
   await bytes.settle('inputs');
   await page.evaluate(() => window.scrollTo(0, 0));

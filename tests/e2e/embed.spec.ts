@@ -48,9 +48,9 @@ test('embedded in a host page: set-state in, state and resize out', async ({ pag
     const frameBody = () =>
       page.frames()[1]!.evaluate(() => Math.ceil(document.body.getBoundingClientRect().height - 1 / 64));
     await expect.poll(async () => (await heights()).at(-1) === (await frameBody())).toBe(true);
-    const [first, ...later] = await heights();
-    // KaTeX typesets after the first report, and a typeset formula's box is not its source text's: a few lines
-    expect(Math.abs(first! - later.at(-1)!), `first ${first}, then ${later.join(', ')}`).toBeLessThan(120);
+    const reported = await heights();
+    // the first report waits for the formulas (at most 3 s after KaTeX came): what follows is a fitted formula's line
+    expect(Math.abs(reported[0]! - reported.at(-1)!), `heights reported: ${reported.join(', ')}`).toBeLessThan(120);
   });
   await send(page, { type: 'rotations:set-state', state: { euler: '5,90,15', conv: 'XYZ' } });
   await expect(frame.getByRole('textbox', { name: 'β (°)' })).toHaveValue('90.00');
