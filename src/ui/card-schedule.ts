@@ -89,11 +89,15 @@ const IDLE_TIMEOUT_MS = 250;
 /** Near the screen: within one window's height above or below it, a card is updated with the ones on screen. */
 const NEAR_MARGIN = '100% 0px';
 
-/** Runs `work` once the page is idle, within IDLE_TIMEOUT_MS (soon, where the browser has no idle callbacks). */
-export function whenIdle(work: () => void): void {
-  if (typeof requestIdleCallback === 'function') requestIdleCallback(work, { timeout: IDLE_TIMEOUT_MS });
-  else setTimeout(work, IDLE_TIMEOUT_MS / 5);
+/** Runs `work` once the page is idle, within `timeoutMs` (soon, where the browser has no idle callbacks). */
+export function whenIdle(work: () => void, timeoutMs = IDLE_TIMEOUT_MS): void {
+  if (typeof requestIdleCallback === 'function') requestIdleCallback(work, { timeout: timeoutMs });
+  else setTimeout(work, timeoutMs / 5);
 }
+
+/** Resolves once the frame being prepared has been painted: a rAF runs before the paint, its timeout after it. */
+export const afterNextPaint = (): Promise<void> =>
+  new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve)));
 
 /**
  * The browser's: nearness read from an IntersectionObserver once it has reported, before that from the card's box

@@ -5,6 +5,7 @@
  */
 import { h, setText, uid } from './dom';
 import { pageFormulas } from './formula';
+import { afterNextPaint } from './card-schedule';
 import { FIGURE_BACKGROUNDS, FIGURE_SIZES, figureFileName, figurePngName, texSnippet } from '../render/figure';
 import type { FigureBackground, NamedFormula } from '../render/figure';
 import type { Translate } from '../i18n';
@@ -124,9 +125,6 @@ function download(blob: Blob, name: string): void {
   setTimeout(() => URL.revokeObjectURL(href), 10_000);
 }
 
-/** After the status text is painted: the render is one frame, but the reader sees "Rendering…" first. */
-const nextPaint = () => new Promise<void>((resolve) => requestAnimationFrame(() => setTimeout(resolve)));
-
 export interface FigurePanelOptions {
   readonly t: Translate;
   readonly pageId: string;
@@ -217,7 +215,7 @@ async function downloadPng(body: FigurePanelBody, o: FigurePanelOptions): Promis
   const v = currentFigureView();
   if (!v?.render) return setText(body.status, t('figure.noWebgl'));
   setText(body.status, t('figure.rendering'));
-  await nextPaint();
+  await afterNextPaint(); // the render is one frame, but the reader sees "Rendering…" first
   const size = FIGURE_SIZES[Number(body.size.value)]!;
   const main = body.readout.checked ? (pageFormulas()[0] ?? null) : null;
   const background = body.background.value as FigureBackground;

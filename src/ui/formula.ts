@@ -6,6 +6,7 @@
 import type katexModule from 'katex';
 import { h } from './dom';
 import { afterViewDrag } from './view-drag';
+import { afterNextPaint, whenIdle } from './card-schedule';
 import { isLang, translator } from '../i18n';
 import type { NamedFormula } from '../render/figure';
 import { patchChildren } from './dom-patch';
@@ -18,14 +19,13 @@ export interface Formula {
 type Katex = typeof katexModule;
 let katexLoading: Promise<Katex> | null = null;
 /** After the first frame is drawn: rAF callbacks run before the frame's draw, the timeout after it. */
-const afterFirstFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => setTimeout(resolve)));
 let katexAsked: () => void = () => undefined;
 /** KaTeX, once something asked for it (loadKatex): the formulas set before wait on this, not on a load of their own. */
 const katexReady = new Promise<void>((resolve) => (katexAsked = resolve)).then(() => loadKatex());
 /** KaTeX and its CSS, loaded once, after the first frame. */
 export function loadKatex(): Promise<Katex> {
   katexAsked();
-  katexLoading ??= afterFirstFrame()
+  katexLoading ??= afterNextPaint()
     .then(() => Promise.all([import('katex'), import('katex/dist/katex.min.css')]))
     .then(([m]) => m.default);
   return katexLoading;
@@ -160,12 +160,8 @@ const sights =
         },
         { rootMargin: '100px' },
       );
-const whenIdle = (run: () => void) => {
-  const later = () => afterViewDrag(run); // not during a drag in a 3D view (view-drag.ts)
-  return typeof requestIdleCallback === 'function'
-    ? requestIdleCallback(later, { timeout: IDLE_MS })
-    : setTimeout(later, IDLE_MS);
-};
+// not during a drag in a 3D view (view-drag.ts)
+const whenIdleNoDrag = (run: () => void) => whenIdle(() => afterViewDrag(run), IDLE_MS);
 
 /** Every formula of the page with its TeX now: "Download figure" exports the ones shown. */
 const registry: { readonly el: HTMLElement; readonly tex: () => string }[] = [];
@@ -176,8 +172,8 @@ const registry: { readonly el: HTMLElement; readonly tex: () => string }[] = [];
  * compact embed whose cards with formulas are hidden).
  */
 if (typeof window !== 'undefined')
-  void afterFirstFrame().then(() =>
-    whenIdle(() => {
+  void afterNextPaint().then(() =>
+    whenIdleNoDrag(() => {
       if (registry.some((f) => f.el.getClientRects().length > 0)) void loadKatex();
     }),
   );
@@ -249,7 +245,7 @@ export function formula(displayMode = true): Formula {
         if (inSight.get(body) !== false) return render(katex);
         if (idle) return;
         idle = true;
-        whenIdle(() => {
+        whenIdleNoDrag(() => {
           idle = false;
           render(katex);
         });

@@ -10,7 +10,7 @@
  */
 import type uPlot from 'uplot';
 import { h } from './dom';
-import { whenIdle } from './card-schedule';
+import { afterNextPaint, whenIdle } from './card-schedule';
 import { DECIMALS, formatNumber, type Lang, type Translate } from '../i18n';
 import { strokeScale } from '../render/display';
 
@@ -228,7 +228,7 @@ export function plot(o: PlotOptions): Plot {
     rootMargin: '300px',
   });
   near.observe(host);
-  requestAnimationFrame(() => setTimeout(() => whenIdle(() => host.getClientRects().length > 0 && draw())));
+  void afterNextPaint().then(() => whenIdle(() => host.getClientRects().length > 0 && draw()));
 
   return {
     el,

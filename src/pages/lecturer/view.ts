@@ -53,7 +53,8 @@ export interface MessageLog {
 /** Every message, newest first, as text. Kept to the last 60: a dragged slider posts one a frame. */
 export function messageLog(t: Translate, label: MessageKey): MessageLog {
   const id = `log-${label.replace(/\W/g, '-')}`;
-  const list = h('ol', { class: 'message-log' });
+  // it scrolls once it has a dozen lines: focusable, so that a keyboard can scroll it (axe scrollable-region-focusable)
+  const list = h('ol', { class: 'message-log', tabindex: '0', 'aria-labelledby': id });
   const empty = h('p', { class: 'message-empty', text: t('lecturer.logEmpty') });
   const clear = h('button', { type: 'button', class: 'quiet', text: t('lecturer.clear') });
   clear.addEventListener('click', () => {
