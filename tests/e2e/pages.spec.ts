@@ -200,11 +200,31 @@ test('every registered page has its entry in PAGES (or its reason in OWN_SUITE),
 const paramName = (p: PageEntry) => p.slider?.state(0).split('=')[0] ?? p.noView!.param;
 const skipNoView = (p: PageEntry) => test.skip(!p.slider, 'no 3D view and no angle slider on this page');
 
-/** The page as it loads: its title, <html lang>, a non-blank canvas, axe clean, no console error, its cards' ids. */
-async function expectLoadedClean(page: Page, p: PageEntry & { id: string }, lang: 'en' | 'fr', errors: string[]) {
+/**
+ * The page as it loads: its title, <html lang>, a non-blank canvas, axe clean (`axe`), no console error, its cards' ids.
+ * axe runs here in English; every page's French is run through axe by projector.spec (in the projector display, whose
+ * sizes are the larger): one run per page and language, the suite's costliest step on a 2-core CI.
+ */
+async function expectLoadedClean(
+  page: Page,
+  p: PageEntry & { id: string },
+  lang: 'en' | 'fr',
+  errors: string[],
+  { axe }: { readonly axe: boolean },
+) {
   await expect(page.getByRole('heading', { level: 1, name: p.title[lang] })).toBeVisible();
   await expect(page.locator('html')).toHaveAttribute('lang', lang);
   if (p.slider) expect(await distinctColors(page)).toBeGreaterThan(20);
+  if (axe) await expectAxeClean(page, p);
+  expect(errors).toEqual([]);
+  // the cards a link's focus= may name: the ids the unit tests check the slide map against
+  const cards = await page
+    .locator('#demo [data-card]')
+    .evaluateAll((els) => els.map((el) => (el as HTMLElement).dataset.card));
+  expect(cards).toEqual(CARD_IDS[p.id]);
+}
+
+async function expectAxeClean(page: Page, p: PageEntry): Promise<void> {
   const results = await new AxeBuilder({ page }).analyze();
   // axe 4.14 runs WCAG 2.5.3 (label-content-name-mismatch: a link's name holds its visible text, “click rad”); it applies to the °/rad links
   const ran = p.noView
@@ -213,12 +233,6 @@ async function expectLoadedClean(page: Page, p: PageEntry & { id: string }, lang
   expect(ran.map((r) => r.id)).toContain('label-content-name-mismatch');
   const serious = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
   expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(' | ')}`)).toEqual([]);
-  expect(errors).toEqual([]);
-  // the cards a link's focus= may name: the ids the unit tests check the slide map against
-  const cards = await page
-    .locator('#demo [data-card]')
-    .evaluateAll((els) => els.map((el) => (el as HTMLElement).dataset.card));
-  expect(cards).toEqual(CARD_IDS[p.id]);
 }
 
 /** Every formula wholly visible in its box (no hint), and every label inside the 3D view. */
@@ -274,7 +288,7 @@ for (const p of pages) {
       test.setTimeout(180_000); // the six tests it joins had 30 s each: two loads, two axe runs, four states
       await test.step('en: loads with no console error, a non-blank canvas, <html lang>, axe clean', async () => {
         await page.goto(`${p.path}?lang=en`);
-        await expectLoadedClean(page, p, 'en', consoleErrors);
+        await expectLoadedClean(page, p, 'en', consoleErrors, { axe: true });
       });
       if (p.slider) {
         await test.step('a lost WebGL context says so, and the picture comes back when it is restored', async () => {
@@ -313,10 +327,10 @@ for (const p of pages) {
         await showState(page, `lang=fr&${p.richState}`);
         await expectFormulasAndLabelsInside(page, p);
       });
-      await test.step('fr: loads with no console error, a non-blank canvas, <html lang>, axe clean', async () => {
+      await test.step('fr: loads with no console error, a non-blank canvas, <html lang> (axe in French: projector.spec)', async () => {
         await page.setViewportSize({ width: 1280, height: 800 });
         await showState(page, 'lang=fr');
-        await expectLoadedClean(page, p, 'fr', consoleErrors);
+        await expectLoadedClean(page, p, 'fr', consoleErrors, { axe: false });
       });
     });
 
