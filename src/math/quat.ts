@@ -433,3 +433,118 @@ export function angleBetween(a: Quat, b: Quat): number {
   const { d, s } = halfChords(a, b, dot(a, b) < 0 ? -1 : 1);
   return 4 * Math.atan2(d, s);
 }
+
+// ── Many keys: piecewise SLERP and SQUAD (issue 25) ──────────────────────────────────────────────
+
+/**
+ * `log q` of a unit quaternion `q = (n sin φ, cos φ)`: the pure quaternion `φ n`, returned as its vector part,
+ * φ ∈ [0, π] (so ‖log q‖ is half the rotation's angle, π for q = −1). Singular case: at q = ±1 the axis is
+ * undefined; log(1) = 0 and log(−1) = (π, 0, 0), one of its values. Non-unit inputs are normalized first.
+ * @throws RangeError for a zero or non-finite quaternion.
+ */
+export function log(qIn: Quat): Vec3 {
+  const q = asUnit(qIn);
+  const v = Math.hypot(q[0], q[1], q[2]);
+  if (v === 0) return q[3] > 0 ? [0, 0, 0] : [Math.PI, 0, 0];
+  const k = Math.atan2(v, q[3]) / v; // atan2 keeps every digit near φ = 0 and φ = π, where acos(w) or asin(v) lose them
+  return [q[0] * k, q[1] * k, q[2] * k];
+}
+
+/** `exp u` of the pure quaternion `u` (its vector part): `(û sin ‖u‖, cos ‖u‖)`, a unit quaternion; exp(0) = 1. */
+export function exp(u: Vec3): Quat {
+  const a = Math.hypot(u[0], u[1], u[2]);
+  if (a === 0) return [0, 0, 0, 1];
+  const k = Math.sin(a) / a;
+  return [u[0] * k, u[1] * k, u[2] * k, Math.cos(a)];
+}
+
+/**
+ * The keys with their signs aligned: the first as given (normalized), each next one replaced by its opposite
+ * when its dot with the previous aligned key is negative. Consecutive keys then differ by at most a half turn
+ * and plain slerps between them take the shortest path. A dot of exactly 0 (two keys a half turn apart) keeps
+ * the key: both ways are as short.
+ * @throws RangeError for a zero or non-finite key.
+ */
+export function alignSigns(keys: readonly Quat[]): Quat[] {
+  const aligned: Quat[] = [];
+  for (const k of keys) {
+    const q = asUnit(k);
+    const previous = aligned[aligned.length - 1];
+    aligned.push(previous === undefined ? q : towards(q, previous));
+  }
+  return aligned;
+}
+
+/** `log(a⁻¹ b)` for unit a, b, b taken as the one of ±b nearer a: the half-angle vector of the shortest turn a → b. */
+function logBetween(a: Quat, b: Quat): Vec3 {
+  return log(towards(multiply(conjugate(a), b), [0, 0, 0, 1]));
+}
+
+/**
+ * Shoemake's (1987) inner control point of key `q` between its neighbours:
+ * `s = q exp(−(log(q⁻¹ qNext) + log(q⁻¹ qPrev)) / 4)`. The neighbours count up to sign (each relative turn is
+ * the shortest one, as after `alignSigns`). Singular cases, exact: equal neighbours on both sides (s = q);
+ * a neighbour a half turn away (the relative quaternion has w = 0: log = (π/2) n, no division by zero);
+ * a neighbour at −q (the same rotation: log = 0). Non-unit inputs are normalized first.
+ * @throws RangeError for a zero or non-finite quaternion.
+ */
+export function squadControl(qPrev: Quat, q: Quat, qNext: Quat): Quat {
+  const a = asUnit(q);
+  const next = logBetween(a, asUnit(qNext)),
+    prev = logBetween(a, asUnit(qPrev));
+  const s = multiply(a, exp(vec3.scale(vec3.add(next, prev), -0.25)));
+  return towards(s, a);
+}
+
+/**
+ * SQUAD (Shoemake 1987) on one segment: `slerp(slerp(q1, q2, h), slerp(s1, s2, h), 2h(1 − h))`, h ∈ [0, 1].
+ * Every slerp is plain (`shortestPath = false`), as Shoemake's: align the keys first (`alignSigns`) and take
+ * s1, s2 from `squadControl`; then nothing flips inside a segment. Exact at h = 0 (q1) and h = 1 (q2).
+ * @throws RangeError when an input is zero or non-finite.
+ */
+export function squad(q1: Quat, q2: Quat, s1: Quat, s2: Quat, h: number): Quat {
+  return slerp(slerp(q1, q2, h, false), slerp(s1, s2, h, false), 2 * h * (1 - h), false);
+}
+
+/** Aligned keys, and each key's SQUAD control point (the end keys' are the keys themselves). */
+export function squadControls(keys: readonly Quat[]): { readonly keys: Quat[]; readonly controls: Quat[] } {
+  const aligned = alignSigns(keys);
+  const last = aligned.length - 1;
+  const controls = aligned.map((q, i) =>
+    i === 0 || i === last ? q : squadControl(aligned[i - 1]!, q, aligned[i + 1]!),
+  );
+  return { keys: aligned, controls };
+}
+
+/** The segment i and the fraction h of a key parameter t ∈ [0, n − 1] over n ≥ 2 keys: t = i + h (the last key: i = n − 2, h = 1). */
+function segmentOf(n: number, t: number): { i: number; h: number } {
+  if (n < 2) return fail(`A path needs at least 2 keys, got ${n}.`);
+  if (!(t >= 0 && t <= n - 1)) return fail(`t must be within [0, ${n - 1}] for ${n} keys, got ${t}.`);
+  const i = Math.min(Math.floor(t), n - 2);
+  return { i, h: t - i };
+}
+
+/**
+ * Piecewise SLERP through n ≥ 2 keys at t ∈ [0, n − 1]: the keys aligned (`alignSigns`), then the slerp of
+ * keys ⌊t⌋ and ⌊t⌋ + 1 at t − ⌊t⌋: the shortest path between consecutive keys, constant speed on each segment
+ * and a jump of speed at each interior key where the neighbouring segments' angles differ. Exact at the keys.
+ * @throws RangeError for fewer than 2 keys, t outside [0, n − 1] (no extrapolation), a zero or non-finite key.
+ */
+export function slerpPath(keys: readonly Quat[], t: number): Quat {
+  const { i, h } = segmentOf(keys.length, t);
+  const aligned = alignSigns(keys);
+  return slerp(aligned[i]!, aligned[i + 1]!, h, false);
+}
+
+/**
+ * SQUAD through n ≥ 2 keys at t ∈ [0, n − 1]: `squad(qᵢ, qᵢ₊₁, sᵢ, sᵢ₊₁, t − i)` on the aligned keys, sᵢ from
+ * `squadControls` (the end keys' sᵢ = qᵢ). Its angular velocity is continuous at the interior keys (C¹); with
+ * two keys it is SLERP. Exact at the keys. Between two equal keys it is not constant unless their neighbours
+ * are equal too: the control points carry the turn through.
+ * @throws RangeError for fewer than 2 keys, t outside [0, n − 1] (no extrapolation), a zero or non-finite key.
+ */
+export function squadPath(keys: readonly Quat[], t: number): Quat {
+  const { i, h } = segmentOf(keys.length, t);
+  const c = squadControls(keys);
+  return squad(c.keys[i]!, c.keys[i + 1]!, c.controls[i]!, c.controls[i + 1]!, h);
+}
