@@ -516,7 +516,7 @@ export function squadControls(keys: readonly Quat[]): { readonly keys: Quat[]; r
   return { keys: aligned, controls };
 }
 
-/** The segment i and the fraction h of a key parameter t ∈ [0, n − 1] over n ≥ 2 keys: t = i + h (the last key: i = n − 2, h = 1). */
+/** Segment i and fraction h of t ∈ [0, n − 1] over n ≥ 2 keys: t = i + h (the last key: i = n − 2, h = 1). */
 function segmentOf(n: number, t: number): { i: number; h: number } {
   if (n < 2) return fail(`A path needs at least 2 keys, got ${n}.`);
   if (!(t >= 0 && t <= n - 1)) return fail(`t must be within [0, ${n - 1}] for ${n} keys, got ${t}.`);

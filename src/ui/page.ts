@@ -268,7 +268,7 @@ export function stateUrl(base: string, params: URLSearchParams, p: Presentation)
   if (p.compact) all.set('panels', 'compact');
   if (p.display !== 'normal' || p.displayAsked === true) all.set('display', p.display);
   if (p.focus !== null) all.set('focus', p.focus);
-  return `${base}?${all.toString().replace(/%2C/gi, ',')}`; // commas need no escaping in a query: keep URLs readable
+  return `${base}?${all.toString().replace(/%2C/gi, ',').replace(/%3B/gi, ';')}`; // , and ; need no escaping in a query: readable URLs
 }
 
 /**

@@ -13,6 +13,8 @@ export interface Scrubber {
   /** Shows the state's t (no callback). */
   set(t: number): void;
   stop(): void;
+  /** t from 0 to `max` (many keys: n − 1), Play running over all of it, and what Play says. */
+  setRange(max: number, playLabel: string): void;
 }
 
 export function scrubber(o: {
@@ -41,15 +43,23 @@ export function scrubber(o: {
     },
   });
   const playButton = h('button', { type: 'button', class: 'primary', text: o.playLabel });
+  const range = { max: 1, playLabel: o.playLabel }; // playback runs u ∈ [0, 1]: t = u · max
   const player = playback({
     durationMs: o.durationMs ?? 2500,
-    onValue: o.onT,
-    onPlaying: (playing) => void (playButton.textContent = playing ? o.t('shared.stop') : o.playLabel),
+    onValue: (u) => o.onT(u * range.max),
+    onPlaying: (playing) => void (playButton.textContent = playing ? o.t('shared.stop') : range.playLabel),
   });
   playButton.addEventListener('click', () => (player.playing ? player.stop() : player.start(0)));
   return {
     el: h('div', { class: 'scrubber' }, tSlider.el, playButton),
     set: (t) => tSlider.set(t),
     stop: () => player.stop(),
+    setRange(max, playLabel) {
+      if (max === range.max && playLabel === range.playLabel) return;
+      range.max = max;
+      range.playLabel = playLabel;
+      tSlider.setRange(0, max);
+      if (!player.playing) playButton.textContent = playLabel;
+    },
   };
 }

@@ -8,6 +8,7 @@ import { plotsCard } from './cards/plots';
 import { shortestCard } from './cards/shortest';
 import { slerpCard } from './cards/slerp';
 import { numbersCard } from './cards/numbers';
+import { keysCard, twoKeysOnly } from './cards/keys';
 
 startPage<State, Derived>({
   meta,
@@ -22,7 +23,12 @@ startPage<State, Derived>({
     const ends = endsCard(ctx);
     return {
       stage: methodsCard(ctx),
-      panels: [ends, plotsCard(ctx), shortestCard(ctx), slerpCard(ctx), numbersCard(ctx)],
+      panels: [
+        ends,
+        keysCard(ctx),
+        plotsCard(ctx),
+        ...[shortestCard(ctx), slerpCard(ctx), numbersCard(ctx)].map(twoKeysOnly),
+      ],
     };
   },
 });

@@ -81,6 +81,36 @@ const en = {
   'interpolation.matrixNumbers':
     'det M = {det}; max |MᵀM − I| = {error}; the traced point is at distance {length} from the centre (1 on the sphere). Its angle and speed are those of its polar rotation (undefined where det = 0).',
   'interpolation.eulerAngles': 'Angles (α, β, γ) at t: {angles}',
+  // many keys (issue 25, part 2)
+  'interpolation.keysHeading': 'Many keys',
+  'interpolation.keysIntro':
+    'An animator has more than two orientations. Give 2 to 8 keys as Euler angles of the convention above, in degrees, written as in the URL (α,β,γ; α,β,γ; …, dot decimals): t then runs from 0 to n − 1, key i at t = i. Piecewise SLERP goes from key to key by the shortest path (each key sign-aligned to the previous one); SQUAD (Shoemake 1987) bends the path between the keys so that the angular velocity does not jump at them.',
+  'interpolation.keysField': 'Keys (α,β,γ; α,β,γ; …) in degrees',
+  'interpolation.keysHint': 'For example 0,0,0; 0,0,90; 60,0,90. Enter takes them.',
+  'interpolation.keysReason':
+    'expected {min} to {max} triples α,β,γ separated by “;”, each angle a number between −10000 and 10000',
+  'interpolation.keysExample': 'Four keys',
+  'interpolation.keysRange':
+    'With {n} keys, t runs from 0 to {max}. A t outside [0, {max}] is refused with a notice: no extrapolation beyond the first and last keys.',
+  'interpolation.keySlerp': 'Piecewise SLERP',
+  'interpolation.squad': 'SQUAD',
+  'interpolation.keysAt': 'At t = {t}: segment from key {from} to key {to}',
+  'interpolation.keysJump':
+    'Piecewise SLERP’s angular speed jumps at key {key}: {before} before, {after} after ({jump}).',
+  'interpolation.keysNoJump':
+    'Piecewise SLERP’s angular speed does not jump at any key: its segments turn equal angles.',
+  'interpolation.squadSmooth':
+    'SQUAD’s angular speed is continuous at every key: just before and just after a key it differs by at most {change} (a numerical difference).',
+  'interpolation.squadNotSmooth':
+    'SQUAD’s speeds just before and just after a key differ by up to {change} here, more than {tolerance}.',
+  'interpolation.keysApart': 'At t = {t}, SQUAD is {angle} from piecewise SLERP; both pass through every key.',
+  'interpolation.keysSpeedPlot': 'Angular speed through the keys',
+  'interpolation.keysPlotIntro':
+    'Piecewise SLERP turns at a constant speed on each segment, which changes at a key where the segments’ angles differ; SQUAD’s speed changes smoothly.',
+  'interpolation.keysPlay': 'Play both',
+  'interpolation.keysPlots': 'Over t, from 0 to {max}',
+  'interpolation.keysDescribe':
+    'two copies of the object at t = {t}: piecewise SLERP and SQUAD through {n} keys, {apart} apart, with their paths and the keys',
 } as const;
 
 const fr: Record<keyof typeof en, string> = {
@@ -164,6 +194,36 @@ const fr: Record<keyof typeof en, string> = {
   'interpolation.matrixNumbers':
     'det M = {det} ; max |MᵀM − I| = {error} ; le point suivi est à {length} du centre (1 sur la sphère). Son angle et sa vitesse sont ceux de sa rotation polaire (non définis là où det = 0).',
   'interpolation.eulerAngles': 'Angles (α, β, γ) en t : {angles}',
+  // plusieurs clés (issue 25, partie 2)
+  'interpolation.keysHeading': 'Plusieurs clés',
+  'interpolation.keysIntro':
+    'Un animateur a plus de deux orientations. Donnez de 2 à 8 clés en angles d’Euler de la convention ci-dessus, en degrés, écrites comme dans l’URL (α,β,γ; α,β,γ; …, décimales avec un point) : t va alors de 0 à n − 1, la clé i en t = i. SLERP par morceaux va de clé en clé par le plus court chemin (chaque clé prise du même signe que la précédente) ; SQUAD (Shoemake 1987) courbe le chemin entre les clés pour que la vitesse angulaire n’y saute pas.',
+  'interpolation.keysField': 'Clés (α,β,γ; α,β,γ; …) en degrés',
+  'interpolation.keysHint': 'Par exemple 0,0,0; 0,0,90; 60,0,90. Entrée les prend.',
+  'interpolation.keysReason':
+    'il faut de {min} à {max} triplets α,β,γ séparés par « ; », chaque angle un nombre entre −10000 et 10000',
+  'interpolation.keysExample': 'Quatre clés',
+  'interpolation.keysRange':
+    'Avec {n} clés, t va de 0 à {max}. Un t hors de [0, {max}] est refusé avec un avis : pas d’extrapolation au-delà de la première et de la dernière clé.',
+  'interpolation.keySlerp': 'SLERP par morceaux',
+  'interpolation.squad': 'SQUAD',
+  'interpolation.keysAt': 'En t = {t} : segment de la clé {from} à la clé {to}',
+  'interpolation.keysJump':
+    'La vitesse angulaire de SLERP par morceaux saute à la clé {key} : {before} avant, {after} après ({jump}).',
+  'interpolation.keysNoJump':
+    'La vitesse angulaire de SLERP par morceaux ne saute à aucune clé : ses segments tournent d’angles égaux.',
+  'interpolation.squadSmooth':
+    'La vitesse angulaire de SQUAD est continue à chaque clé : juste avant et juste après une clé, elle diffère d’au plus {change} (une différence numérique).',
+  'interpolation.squadNotSmooth':
+    'Les vitesses de SQUAD juste avant et juste après une clé diffèrent ici jusqu’à {change}, plus que {tolerance}.',
+  'interpolation.keysApart': 'En t = {t}, SQUAD est à {angle} de SLERP par morceaux ; les deux passent par chaque clé.',
+  'interpolation.keysSpeedPlot': 'Vitesse angulaire à travers les clés',
+  'interpolation.keysPlotIntro':
+    'SLERP par morceaux tourne à vitesse constante sur chaque segment, et elle change à une clé où les angles des segments diffèrent ; celle de SQUAD varie continûment.',
+  'interpolation.keysPlay': 'Lancer les deux',
+  'interpolation.keysPlots': 'En fonction de t, de 0 à {max}',
+  'interpolation.keysDescribe':
+    'deux copies de l’objet en t = {t} : SLERP par morceaux et SQUAD à travers {n} clés, à {apart} l’une de l’autre, avec leurs chemins et les clés',
 };
 
 export const messages: PageCatalog = { en, fr };

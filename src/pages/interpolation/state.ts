@@ -5,6 +5,7 @@
 import { axisAngle, euler, mat3, quat, vec3, type EulerConvention, type Mat3, type Quat, type Vec3 } from '../../math';
 import { DEG } from '../../math';
 import { ParamReader, urlNumbers } from '../../ui/url';
+import { parseNumbers } from '../../ui/parse';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
 import {
@@ -28,6 +29,11 @@ export interface State {
   readonly t: number;
   /** The lecture's algorithm: `if dot(q1, q2) < 0: q2 = −q2` before LERP and SLERP. */
   readonly shortest: boolean;
+  /**
+   * Many keys (`keys=`): 2 to 8 Euler triples of `convention` in degrees, as typed; t then runs over [0, n − 1].
+   * Absent: the two-key page (from, to).
+   */
+  readonly keysDeg?: readonly Vec3[] | undefined;
 }
 
 export const METHODS = ['matrix', 'euler', 'lerp', 'slerp'] as const;
@@ -68,9 +74,10 @@ export function parse(params: URLSearchParams): Parsed<State> {
   const angles = (name: string, fallback: Vec3) => eulerAnglesParam(read, name, fallback);
   const fromDeg = angles('from', DEFAULT_STATE.fromDeg);
   const toDeg = angles('to', DEFAULT_STATE.toDeg);
-  const [t] = read.numbers('t', 1, [DEFAULT_STATE.t], 0, 1);
+  const keysDeg = keysParam(params, read);
+  const [t] = read.numbers('t', 1, [DEFAULT_STATE.t], 0, tMaxOf({ keysDeg }));
   const shortest = read.flag('shortest', DEFAULT_STATE.shortest);
-  return { state: { convention, fromDeg, toDeg, t: t!, shortest }, ignored: read.ignored };
+  return { state: { convention, fromDeg, toDeg, t: t!, shortest, keysDeg }, ignored: read.ignored };
 }
 
 export function serialize(state: State): URLSearchParams {
@@ -80,6 +87,7 @@ export function serialize(state: State): URLSearchParams {
   p.set('to', urlNumbers(state.toDeg));
   p.set('t', urlNumbers([state.t]));
   p.set('shortest', state.shortest ? '1' : '0');
+  if (state.keysDeg) p.set('keys', keysText(state.keysDeg));
   return p;
 }
 
@@ -112,12 +120,13 @@ export function withConvention(state: State, convention: EulerConvention): State
     convention,
     fromDeg: convertAnglesDeg(state.fromDeg, state.convention, convention),
     toDeg: convertAnglesDeg(state.toDeg, state.convention, convention),
+    keysDeg: state.keysDeg?.map((k) => convertAnglesDeg(k, state.convention, convention)),
   };
 }
 
 export function withPreset(state: State, preset: Preset): State {
   const p = PRESETS[preset];
-  return { ...state, ...p, fromDeg: [...p.fromDeg], toDeg: [...p.toDeg] };
+  return { ...state, ...p, fromDeg: [...p.fromDeg], toDeg: [...p.toDeg], keysDeg: undefined }; // back to two keys
 }
 
 /**
@@ -131,6 +140,7 @@ export function applyNamed(current: State, next: State, named: ReadonlySet<strin
     ...next,
     fromDeg: named.has('from') ? next.fromDeg : kept.fromDeg,
     toDeg: named.has('to') ? next.toDeg : kept.toDeg,
+    keysDeg: named.has('keys') ? next.keysDeg : kept.keysDeg,
   };
 }
 
@@ -427,6 +437,185 @@ export interface Derived {
     /** M(t) is a rotation (mat3.isRotation: max |MᵀM − I| and |det M − 1| ≤ ROTATION_TOLERANCE). */
     readonly isRotation: boolean;
   };
+  /** Many keys: piecewise SLERP and SQUAD (null with two ends; the fields above then show keys 0 → 1 at min(t, 1)). */
+  readonly keys: KeysDerived | null;
+}
+
+// ── Many keys (issue 25, part 2): `keys=α,β,γ;α,β,γ;…`, piecewise SLERP and SQUAD over t ∈ [0, n − 1] ──────────
+
+/** How many keys `keys=` takes. */
+export const MIN_KEYS = 2;
+export const MAX_KEYS = 8;
+export const KEY_METHODS = ['keySlerp', 'squad'] as const;
+export type KeyMethod = (typeof KEY_METHODS)[number];
+
+/**
+ * Four keys, all turns about different axes (90° about z, then 60° about x, then 120° about y): piecewise SLERP
+ * turns at 90, 60 and 120 °/t on its three segments, its speed jumps at keys 1 and 2.
+ */
+export const KEYS_EXAMPLE_DEG: readonly Vec3[] = [
+  [0, 0, 0],
+  [0, 0, 90],
+  [60, 0, 90],
+  [60, 120, 90],
+];
+
+/** The keys' text, as the URL and the field write it: `α,β,γ;α,β,γ` with the digits as typed. */
+export function keysText(keysDeg: readonly Vec3[]): string {
+  return keysDeg.map((k) => urlNumbers(k)).join(';');
+}
+
+/** `α,β,γ;…` (dot decimals, as in the URL): 2 to 8 triples of finite angles within ±10⁴°, kept as typed; else null. */
+export function parseKeys(text: string): Vec3[] | null {
+  const triples = text.split(';').map((s) => s.trim());
+  if (triples.length < MIN_KEYS || triples.length > MAX_KEYS) return null;
+  const keys: Vec3[] = [];
+  for (const triple of triples) {
+    const read = parseNumbers(triple, 3, 'en');
+    if (!read.ok || read.values.some((x) => Math.abs(x) > 1e4)) return null;
+    keys.push(read.values as unknown as Vec3);
+  }
+  return keys;
+}
+
+/** The reason a `keys` text is refused, for the notice and the field (one message: what it takes). */
+export const KEYS_REASON = { key: 'interpolation.keysReason', vars: { min: MIN_KEYS, max: MAX_KEYS } } as const;
+
+/** `keys` from the URL: the keys as typed, or undefined (two-key mode; a bad text also gets a notice). */
+function keysParam(params: URLSearchParams, read: ParamReader): Vec3[] | undefined {
+  const text = params.get('keys');
+  if (text === null) return undefined;
+  const keys = parseKeys(text);
+  if (keys === null) read.ignored.push({ name: 'keys', reason: KEYS_REASON });
+  return keys ?? undefined;
+}
+
+/** The largest t of a state: n − 1 with n keys, 1 with two ends. */
+export const tMaxOf = (state: Pick<State, 'keysDeg'>): number => (state.keysDeg ? state.keysDeg.length - 1 : 1);
+
+/** New keys typed (as typed): t kept when it is within the new range, else the last key. */
+export function withKeys(state: State, keysDeg: readonly Vec3[]): State {
+  return { ...state, keysDeg: keysDeg.map((k) => [...k] as unknown as Vec3), t: Math.min(state.t, keysDeg.length - 1) };
+}
+
+/** The four-key example, at t = 1.5 (between the keys where SLERP's speed jumps). */
+export function withKeysExample(state: State): State {
+  return { ...withKeys(state, KEYS_EXAMPLE_DEG), convention: 'XYZ', t: 1.5 };
+}
+
+/** A jump of piecewise SLERP's angular speed at an interior key: the speeds of the segments before and after. */
+export interface KeyJump {
+  readonly key: number;
+  readonly beforeDeg: number;
+  readonly afterDeg: number;
+}
+
+/** A speed change at a key under this (° per unit of t) is no jump: the two segments turn equal angles to rounding. */
+export const KEY_JUMP_DEG = 1e-6;
+/**
+ * SQUAD's speed counts as continuous at a key when its one-sided speeds there differ by at most this (° per unit of t):
+ * the one-sided differences themselves err by about 10⁻⁴.
+ */
+export const SQUAD_SMOOTH_DEG = 0.01;
+/** Samples per segment for the keys' plot and paths. */
+export const KEY_SAMPLES = 50;
+
+export interface KeysDerived {
+  readonly n: number;
+  /** The keys' quaternions, signs aligned (each one's dot with the previous ≥ 0). */
+  readonly quats: readonly Quat[];
+  readonly curves: {
+    /** KEY_SAMPLES per segment, from 0 to n − 1. */
+    readonly ts: readonly number[];
+    readonly speedDeg: Readonly<Record<KeyMethod, readonly number[]>>;
+    readonly paths: Readonly<Record<KeyMethod, readonly Vec3[]>>;
+    /** The traced point at each key. */
+    readonly keyPoints: readonly Vec3[];
+  };
+  /** Piecewise SLERP's speed on each segment: the angle between its keys per unit of t. */
+  readonly segmentSpeedDeg: readonly number[];
+  /** Where piecewise SLERP's speed changes by more than KEY_JUMP_DEG. */
+  readonly jumps: readonly KeyJump[];
+  /** SQUAD's largest change of speed across an interior key (numerical, one-sided differences): ~0, it is C¹. */
+  readonly squadKeyChangeDeg: number;
+  /** squadKeyChangeDeg ≤ SQUAD_SMOOTH_DEG. */
+  readonly squadSmooth: boolean;
+  readonly at: {
+    readonly q: Readonly<Record<KeyMethod, Quat>>;
+    readonly speedDeg: Readonly<Record<KeyMethod, number>>;
+    readonly points: Readonly<Record<KeyMethod, Vec3>>;
+    /** The angle between the two methods' rotations at t. */
+    readonly apartDeg: number;
+  };
+}
+
+/**
+ * SQUAD's |dθ/dt| at t (° per unit of t) from one side: `side` −1 looks back, +1 ahead, 0 both ways (central, with
+ * Richardson's h⁴ step as `speedsAt`). Piecewise SLERP's speed is exact per segment: no difference needed.
+ */
+function squadSpeedDeg(quats: readonly Quat[], t: number, side: -1 | 0 | 1): number {
+  const tMax = quats.length - 1;
+  const difference = (step: number) => {
+    const lo = side > 0 ? t : Math.max(0, t - step),
+      hi = side < 0 ? t : Math.min(tMax, t + step);
+    return quat.angleBetween(quat.squadPath(quats, lo), quat.squadPath(quats, hi)) / DEG / (hi - lo);
+  };
+  const coarse = difference(SPEED_STEP),
+    fine = difference(SPEED_STEP / 2);
+  return side !== 0 || t - SPEED_STEP < 0 || t + SPEED_STEP > tMax ? fine : (4 * fine - coarse) / 3;
+}
+
+/** The segment of t: ⌊t⌋, the last one at t = n − 1. */
+const segmentAt = (n: number, t: number) => Math.min(Math.floor(t), n - 2);
+
+/** Everything over t ∈ [0, n − 1] of one list of keys: not on t (scrubbing reuses it). */
+const keysCurvesOf = memoLast((keysDeg: readonly Vec3[], convention: EulerConvention) => {
+  const quats = quat.alignSigns(keysDeg.map((k) => quat.fromEuler(rad(k), convention)));
+  const n = quats.length;
+  const segmentSpeedDeg = quats.slice(1).map((q, i) => quat.angleBetween(quats[i]!, q) / DEG);
+  const ts = Array.from({ length: KEY_SAMPLES * (n - 1) + 1 }, (_, i) => i / KEY_SAMPLES);
+  const speedDeg = {
+    keySlerp: ts.map((t) => segmentSpeedDeg[segmentAt(n, t)]!),
+    squad: ts.map((t) => squadSpeedDeg(quats, t, 0)),
+  };
+  const paths = {
+    keySlerp: ts.map((t) => quat.rotate(quat.slerpPath(quats, t), TIP)),
+    squad: ts.map((t) => quat.rotate(quat.squadPath(quats, t), TIP)),
+  };
+  const interior = Array.from({ length: n - 2 }, (_, i) => i + 1);
+  const jumps = interior
+    .map((key) => ({ key, beforeDeg: segmentSpeedDeg[key - 1]!, afterDeg: segmentSpeedDeg[key]! }))
+    .filter((j) => Math.abs(j.afterDeg - j.beforeDeg) > KEY_JUMP_DEG);
+  const squadKeyChangeDeg = Math.max(
+    0,
+    ...interior.map((key) => Math.abs(squadSpeedDeg(quats, key, 1) - squadSpeedDeg(quats, key, -1))),
+  );
+  return {
+    n,
+    quats,
+    curves: { ts, speedDeg, paths, keyPoints: quats.map((q) => quat.rotate(q, TIP)) },
+    segmentSpeedDeg,
+    jumps,
+    squadKeyChangeDeg,
+    squadSmooth: squadKeyChangeDeg <= SQUAD_SMOOTH_DEG,
+  };
+});
+
+/** The keys' part of `derive`: null in two-key mode. */
+function deriveKeys(state: State): KeysDerived | null {
+  if (!state.keysDeg) return null;
+  const c = keysCurvesOf(state.keysDeg, state.convention);
+  const t = Math.min(state.t, c.n - 1);
+  const q = { keySlerp: quat.slerpPath(c.quats, t), squad: quat.squadPath(c.quats, t) };
+  return {
+    ...c,
+    at: {
+      q,
+      speedDeg: { keySlerp: c.segmentSpeedDeg[segmentAt(c.n, t)]!, squad: squadSpeedDeg(c.quats, t, 0) },
+      points: { keySlerp: quat.rotate(q.keySlerp, TIP), squad: quat.rotate(q.squad, TIP) },
+      apartDeg: quat.angleBetween(q.keySlerp, q.squad) / DEG,
+    },
+  };
 }
 
 /** M(t) counts as a rotation when max |MᵀM − I| and |det M − 1| are at most this. */
@@ -475,13 +664,23 @@ export const CLAIMS = claims([
     messages: ['interpolation.jump'],
     tolerance: `a step across undefined samples turning more than JUMP_DEG = ${JUMP_DEG}°`,
   },
+  {
+    predicate: 'keys.jumps',
+    messages: ['interpolation.keysJump', 'interpolation.keysNoJump'],
+    tolerance: `|speed after − speed before| > KEY_JUMP_DEG = ${KEY_JUMP_DEG} °/t at an interior key`,
+  },
+  {
+    predicate: 'keys.squadSmooth',
+    messages: ['interpolation.squadSmooth', 'interpolation.squadNotSmooth'],
+    tolerance: `SQUAD's one-sided speeds at each interior key differ by at most SQUAD_SMOOTH_DEG = ${SQUAD_SMOOTH_DEG} °/t`,
+  },
 ]);
 
 export function derive(state: State): Derived {
   const args = [state.fromDeg, state.toDeg, state.convention, state.shortest] as const;
   const e = endsOf(...args);
   const ends = endsFactsOf(...args);
-  const { t } = state;
+  const t = Math.min(state.t, 1); // with many keys t runs to n − 1: the two-key part stays on its [0, 1]
   const r = rotationsAt(e, t);
   const omega = ends.omegaRad;
   const weights: readonly [number, number] =
@@ -514,5 +713,6 @@ export function derive(state: State): Derived {
       isRotation: mat3.isRotation(r.M, ROTATION_TOLERANCE),
       manifoldIs: ends.way === 'long' ? 'long' : ends.logAgainstSlerp ? 'halfTurn' : 'same',
     },
+    keys: deriveKeys(state),
   };
 }

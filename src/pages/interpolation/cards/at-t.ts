@@ -5,9 +5,10 @@ import { methodTag } from '../../../ui/palette';
 import { cardGroup, type Card } from '../../../ui/card';
 import type { MessageKey } from '../../../i18n';
 import type { PageContext } from '../../../ui/page';
-import { METHODS, perMethod, type Derived, type State } from '../state';
+import { METHODS, perMethod, tMaxOf, type Derived, type State } from '../state';
 import { METHOD_COLOUR, METHOD_LABEL, METHOD_NAME } from './methods';
 import { methodsScene } from './scene';
+import { keysAtT } from './keys-at-t';
 
 /** The table of the methods at t: the angle turned so far, the speed, the whole turn. */
 function methodsTable(ctx: PageContext<State>) {
@@ -63,13 +64,20 @@ function atTReadout(ctx: PageContext<State>): Card<State, Derived> {
   const table = methodsTable(ctx);
   const matrixAtT = h('p', { class: 'explain matrix-at' }); // a compact embed leaves it to the picture
   const jumpNote = h('p', { class: 'explain' });
+  const keys = keysAtT(ctx); // many keys: their two methods instead of the four
   const undefinedOr = (x: number | null, f: (x: number) => string) =>
     x === null ? t('interpolation.undefined') : f(x);
   return {
     id: 'at-t',
-    el: h('div', { class: 'card' }, h('div', {}, tScrubber.el), table.el, jumpNote, matrixAtT),
-    update(state, { at, curves }) {
+    el: h('div', { class: 'card' }, h('div', {}, tScrubber.el), table.el, jumpNote, matrixAtT, keys.el),
+    update(state, derived) {
+      const { at, curves } = derived;
+      tScrubber.setRange(tMaxOf(state), t(state.keysDeg ? 'interpolation.keysPlay' : 'interpolation.play'));
       tScrubber.set(state.t);
+      keys.update!(state, derived, undefined);
+      const keyMode = derived.keys !== null;
+      for (const el of [table.el, matrixAtT]) el.hidden = keyMode;
+      if (keyMode) return void (jumpNote.hidden = true);
       setText(table.caption, t('interpolation.atT', { t: format.number(state.t, 't') }));
       for (const m of METHODS) {
         const r = table.rows[m];

@@ -40,6 +40,9 @@ export function endsCard(ctx: PageContext<State>): Card<State, Derived> {
     },
   });
   const canonicalNote = h('div', { class: 'explain' });
+  const startIntro = h('p', { class: 'explain secondary', text: t('interpolation.startIntro') });
+  // many keys: the keys card says them; the convention and the presets (back to two keys) stay
+  const twoKeyOnly = [startIntro, ...start.elements.slice(1), toField.el, canonicalNote];
   const presetButtons = (Object.keys(PRESET_NAMES) as Preset[]).map((preset) => {
     const b = h('button', { type: 'button', class: 'quiet', text: t(PRESET_NAMES[preset]) });
     b.addEventListener('click', () => set((s) => withPreset(s, preset)));
@@ -51,7 +54,7 @@ export function endsCard(ctx: PageContext<State>): Card<State, Derived> {
       'card',
       'interp-ends-heading',
       t('interpolation.ends'),
-      h('p', { class: 'explain secondary', text: t('interpolation.startIntro') }),
+      startIntro,
       ...start.elements,
       toField.el,
       canonicalNote,
@@ -62,6 +65,7 @@ export function endsCard(ctx: PageContext<State>): Card<State, Derived> {
       ),
     ),
     update(state, { ends }) {
+      for (const el of twoKeyOnly) el.hidden = state.keysDeg !== undefined;
       start.update(state.convention, state.fromDeg);
       toField.set(state.toDeg);
       // the ends' angles within the sliders' ranges, when the typed ones are not
