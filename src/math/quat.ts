@@ -477,6 +477,8 @@ export function alignSigns(keys: readonly Quat[]): Quat[] {
 
 /** `log(a⁻¹ b)` for unit a, b, b taken as the one of ±b nearer a: the half-angle vector of the shortest turn a → b. */
 function logBetween(a: Quat, b: Quat): Vec3 {
+  // repeated keys (b = ±a exactly): 0 exactly, where a⁻¹ b would leave rounding in its vector part
+  if (a.every((x, i) => x === b[i]) || a.every((x, i) => x === -b[i]!)) return [0, 0, 0];
   return log(towards(multiply(conjugate(a), b), [0, 0, 0, 1]));
 }
 
@@ -503,7 +505,12 @@ export function squadControl(qPrev: Quat, q: Quat, qNext: Quat): Quat {
  * @throws RangeError when an input is zero or non-finite.
  */
 export function squad(q1: Quat, q2: Quat, s1: Quat, s2: Quat, h: number): Quat {
-  return slerp(slerp(q1, q2, h, false), slerp(s1, s2, h, false), 2 * h * (1 - h), false);
+  return plainSlerp(plainSlerp(q1, q2, h), plainSlerp(s1, s2, h), 2 * h * (1 - h));
+}
+
+/** `slerp(a, b, h, false)`, and exactly a when b = a (repeated keys stay still: (1 − h) a + h a would round). */
+function plainSlerp(a: Quat, b: Quat, h: number): Quat {
+  return a.every((x, i) => x === b[i]) ? asUnit(a) : slerp(a, b, h, false);
 }
 
 /** Aligned keys, and each key's SQUAD control point (the end keys' are the keys themselves). */
@@ -527,13 +534,14 @@ function segmentOf(n: number, t: number): { i: number; h: number } {
 /**
  * Piecewise SLERP through n ≥ 2 keys at t ∈ [0, n − 1]: the keys aligned (`alignSigns`), then the slerp of
  * keys ⌊t⌋ and ⌊t⌋ + 1 at t − ⌊t⌋: the shortest path between consecutive keys, constant speed on each segment
- * and a jump of speed at each interior key where the neighbouring segments' angles differ. Exact at the keys.
+ * and a jump of speed at each interior key where the neighbouring segments' angles differ. Exact at the keys,
+ * and still between two equal keys.
  * @throws RangeError for fewer than 2 keys, t outside [0, n − 1] (no extrapolation), a zero or non-finite key.
  */
 export function slerpPath(keys: readonly Quat[], t: number): Quat {
   const { i, h } = segmentOf(keys.length, t);
   const aligned = alignSigns(keys);
-  return slerp(aligned[i]!, aligned[i + 1]!, h, false);
+  return plainSlerp(aligned[i]!, aligned[i + 1]!, h);
 }
 
 /**

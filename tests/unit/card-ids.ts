@@ -31,7 +31,7 @@ export const CARD_IDS: Readonly<Record<string, readonly string[]>> = {
     'matrix',
     'picture',
   ],
-  interpolation: ['stage', 'methods-view', 'at-t', 'ends', 'plots', 'shortest', 'slerp', 'numbers'],
+  interpolation: ['stage', 'methods-view', 'at-t', 'ends', 'keys', 'plots', 'shortest', 'slerp', 'numbers'],
   affine: ['stage', 'view', 'methods-readout', 'key-m1', 'key-m2', 'steps', 'det-over-t', 'polar', 'order'],
   transforms: ['stage', 'view', 'steps', 'controls', 'formulas', 'storage', 'exercises'],
   camera: ['stage', 'camera', 'stuck', 'matrices', 'identities', 'point'],
