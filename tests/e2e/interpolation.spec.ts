@@ -277,3 +277,130 @@ test.describe('interpolation', () => {
     await expect(page.getByRole('textbox', { name: 'β (°)' })).not.toHaveValue('0.00');
   });
 });
+
+// ── Many keys (issue 25, part 2): the test's own quaternions, [x, y, z, w], for 'XYZ' (R = Rx Ry Rz) ──────────────
+type Q4 = [number, number, number, number];
+const qMul = (a: Q4, b: Q4): Q4 => [
+  a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
+  a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
+  a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3],
+  a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2],
+];
+const qXYZ = ([a, b, c]: number[]): Q4 => {
+  const half = (deg: number) => (deg * Math.PI) / 360;
+  const [ax, ay, az] = [a!, b!, c!].map(half) as [number, number, number];
+  return qMul(qMul([Math.sin(ax), 0, 0, Math.cos(ax)], [0, Math.sin(ay), 0, Math.cos(ay)]), [
+    0,
+    0,
+    Math.sin(az),
+    Math.cos(az),
+  ]);
+};
+const qLog = (q: Q4): number[] => {
+  const v = Math.hypot(q[0], q[1], q[2]);
+  return v === 0 ? [0, 0, 0] : q.slice(0, 3).map((x) => (x * Math.atan2(v, q[3])) / v);
+};
+const qExp = (u: number[]): Q4 => {
+  const a = Math.hypot(...u);
+  return a === 0 ? [0, 0, 0, 1] : ([...u.map((x) => (x * Math.sin(a)) / a), Math.cos(a)] as Q4);
+};
+const qInv = (q: Q4): Q4 => [-q[0], -q[1], -q[2], q[3]];
+const qSlerp = (a: Q4, b: Q4, h: number): Q4 => qMul(a, qExp(qLog(qMul(qInv(a), b)).map((x) => x * h)));
+/** Piecewise SLERP and SQUAD at t through keys given as XYZ Euler angles (degrees), signs aligned. */
+function ownKeys(keysDeg: number[][], t: number): { slerp: Q4; squad: Q4 } {
+  const q: Q4[] = [];
+  for (const k of keysDeg) {
+    const p = qXYZ(k);
+    const last = q[q.length - 1];
+    q.push(last && p.reduce((s, x, i) => s + x * last[i]!, 0) < 0 ? (p.map((x) => -x) as Q4) : p);
+  }
+  const s = q.map((qi, i) =>
+    i === 0 || i === q.length - 1
+      ? qi
+      : qMul(qi, qExp(qLog(qMul(qInv(qi), q[i + 1]!)).map((x, j) => -(x + qLog(qMul(qInv(qi), q[i - 1]!))[j]!) / 4))),
+  );
+  const i = Math.min(Math.floor(t), q.length - 2),
+    h = t - i;
+  const slerp = qSlerp(q[i]!, q[i + 1]!, h);
+  return { slerp, squad: qSlerp(slerp, qSlerp(s[i]!, s[i + 1]!, h), 2 * h * (1 - h)) };
+}
+const keyRow = (page: Page, name: string) =>
+  page.locator('table.interp-keys tbody tr').filter({ has: page.getByRole('rowheader', { name, exact: true }) });
+
+test.describe('interpolation, many keys', () => {
+  const KEYS = '0,0,0;0,0,90.0;60,0,90;420,120,90';
+  const KEYS_DEG = [
+    [0, 0, 0],
+    [0, 0, 90],
+    [60, 0, 90],
+    [420, 120, 90],
+  ];
+  test('keys= as typed, the numbers at t = 1.3 against the test’s own SQUAD, t over [0, 3], keyboard, bad keys refused', async ({
+    page,
+    consoleErrors,
+  }) => {
+    await page.goto(`interpolation/?lang=en&keys=${KEYS}&t=1.3`);
+    await expect(page).toHaveURL(/keys=0,0,0;0,0,90;60,0,90;420,120,90(&|$)/); // 420 stays 420
+    await expect(page.getByRole('textbox', { name: 't, value' })).toHaveValue('1.30');
+    const own = ownKeys(KEYS_DEG, 1.3);
+    for (const [name, q] of [
+      ['Piecewise SLERP', own.slerp],
+      ['SQUAD', own.squad],
+    ] as const) {
+      const cells = await keyRow(page, name).locator('td').allInnerTexts();
+      // up to sign: the page's keys are aligned as the test's are, so the sign is the same
+      cells.slice(0, 4).forEach((text, i) => expect(Number(text.replace('−', '-'))).toBeCloseTo(q[i]!, 4));
+    }
+    await expect(keyRow(page, 'Piecewise SLERP').locator('td').nth(4)).toHaveText('60.0'); // key 1 → 2: 60° about x
+    await expect(
+      page.getByText('Piecewise SLERP’s angular speed jumps at key 1: 90.0 ° per unit of t before, 60.0 ° per unit of t after'),
+    ).toBeVisible();
+    await expect(page.getByText(/^SQUAD’s angular speed is continuous at every key/)).toBeVisible();
+    await expect(page.getByText('With 4 keys, t runs from 0 to 3.')).toBeVisible();
+    await expect(page.getByText('Angular speed through the keys', { exact: true })).toBeVisible();
+    await expect(page.locator('table.interp-methods:not(.interp-keys)')).toBeHidden(); // the four methods give way
+
+    await test.step('the keyboard: the t slider runs to the last key; the keys field takes Enter', async () => {
+      await page.getByRole('slider', { name: 't' }).focus();
+      await page.keyboard.press('End');
+      await expect(page).toHaveURL(/[?&]t=3(&|$)/);
+      const field = page.getByRole('textbox', { name: 'Keys (α,β,γ; α,β,γ; …) in degrees' });
+      await field.focus();
+      await field.fill('1,2,3');
+      await field.press('Enter');
+      await expect(field).toHaveAttribute('aria-invalid', 'true');
+      await expect(page.getByText('expected 2 to 8 triples α,β,γ separated by “;”')).toBeVisible();
+      await field.fill(Array.from({ length: 9 }, (_, i) => `${i},0,0`).join(';'));
+      await field.press('Enter');
+      await expect(field).toHaveAttribute('aria-invalid', 'true');
+      await expect(page).toHaveURL(/keys=0,0,0;0,0,90;60,0,90;420,120,90(&|$)/); // the last valid keys stay
+      await field.fill('0,0,0; 0,0,45; 0,0,90');
+      await field.press('Enter');
+      await expect(page).toHaveURL(/keys=0,0,0;0,0,45;0,0,90(&|$)/);
+      await expect(page).toHaveURL(/[?&]t=2(&|$)/); // t brought within the two segments
+      await expect(page.getByText('Piecewise SLERP’s angular speed does not jump at any key')).toBeVisible();
+      await page.getByRole('button', { name: 'Four keys' }).press('Enter');
+      await expect(page).toHaveURL(/keys=0,0,0;0,0,90;60,0,90;60,120,90&|keys=0,0,0;0,0,90;60,0,90;60,120,90$/);
+      await page.getByRole('button', { name: 'The lecture’s comparison' }).press('Enter');
+      await expect(page).not.toHaveURL(/keys=/); // back to two keys
+      await expect(page.getByText('Angular speed through the keys', { exact: true })).toBeHidden();
+    });
+    expect(consoleErrors).toEqual([]);
+  });
+
+  test('bad keys= or a t beyond the last key: a notice naming the parameter; in French, the same page', async ({
+    page,
+  }) => {
+    await page.goto('interpolation/?lang=en&keys=10,20,30');
+    await expect(page.getByText('Ignored URL parameter “keys”: expected 2 to 8 triples')).toBeVisible();
+    await page.goto('interpolation/?lang=en&keys=0,0,0;0,0,90;0,90,x');
+    await expect(page.getByText('Ignored URL parameter “keys”')).toBeVisible();
+    await page.goto('interpolation/?lang=en&keys=0,0,0;0,0,90;0,90,90&t=2.5');
+    await expect(page.getByText('Ignored URL parameter “t”: expected a number between 0 and 2')).toBeVisible();
+    await page.goto(`interpolation/?lang=fr&keys=${KEYS}&t=1.3`);
+    await expect(keyRow(page, 'SLERP par morceaux').locator('td').nth(4)).toHaveText('60,0');
+    await expect(page.getByText('La vitesse angulaire de SLERP par morceaux saute à la clé 1')).toBeVisible();
+    await expect(page.getByText('Avec 4 clés, t va de 0 à 3.')).toBeVisible();
+    await expect(page.getByRole('button', { name: 'Lancer les deux' })).toBeVisible();
+  });
+});
