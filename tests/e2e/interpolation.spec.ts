@@ -1,5 +1,6 @@
 /** The interpolation page: four methods at one t, the shortest-path check, the presets, the plots. */
 import type { Page } from '@playwright/test';
+import AxeBuilder from '@axe-core/playwright';
 import { test, expect, formulasTypeset, readerScrolled } from './fixtures';
 import { downloadText } from './figure-helpers';
 
@@ -353,7 +354,9 @@ test.describe('interpolation, many keys', () => {
     }
     await expect(keyRow(page, 'Piecewise SLERP').locator('td').nth(4)).toHaveText('60.0'); // key 1 → 2: 60° about x
     await expect(
-      page.getByText('Piecewise SLERP’s angular speed jumps at key 1: 90.0 ° per unit of t before, 60.0 ° per unit of t after'),
+      page.getByText(
+        'Piecewise SLERP’s angular speed jumps at key 1: 90.0 ° per unit of t before, 60.0 ° per unit of t after',
+      ),
     ).toBeVisible();
     await expect(page.getByText(/^SQUAD’s angular speed is continuous at every key/)).toBeVisible();
     await expect(page.getByText('With 4 keys, t runs from 0 to 3.')).toBeVisible();
@@ -402,5 +405,8 @@ test.describe('interpolation, many keys', () => {
     await expect(page.getByText('La vitesse angulaire de SLERP par morceaux saute à la clé 1')).toBeVisible();
     await expect(page.getByText('Avec 4 clés, t va de 0 à 3.')).toBeVisible();
     await expect(page.getByRole('button', { name: 'Lancer les deux' })).toBeVisible();
+    const axe = await new AxeBuilder({ page }).analyze();
+    const serious = axe.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical'); // as pages.spec
+    expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)).toEqual([]);
   });
 });

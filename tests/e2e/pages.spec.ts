@@ -118,7 +118,7 @@ const PAGES: Readonly<Record<string, PageEntry>> = {
   interpolation: {
     title: { en: 'LERP vs SLERP', fr: 'LERP ou SLERP' },
     richState: 'from=179,30,20&to=-179,30,20&shortest=0',
-    regionStates: ['from=179,30,20&to=-179,30,20&shortest=0'],
+    regionStates: ['from=179,30,20&to=-179,30,20&shortest=0', 'keys=0,0,0;0,0,90;60,0,90;60,120,90&t=1.5'],
     slider: {
       name: 'α',
       field: 'α (°)',
