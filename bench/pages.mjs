@@ -50,6 +50,11 @@ const MEASURES = [
   { name: 'quaternions', path: 'quaternions/?lang=en', ...slider('θ₁') },
   { name: 'interpolation', path: 'interpolation/?lang=en', ...slider('α') },
   { name: 'interpolation, scrubbing t', path: 'interpolation/?lang=en', ...slider('t') },
+  {
+    name: 'interpolation, many keys, scrubbing t',
+    path: 'interpolation/?lang=en&keys=0,0,0;0,0,90;60,0,90;60,120,90&t=1.5',
+    ...slider('t'),
+  },
   { name: 'affine', path: 'affine/?lang=en', ...slider('α₂') },
   { name: 'affine, scrubbing t', path: 'affine/?lang=en', ...slider('t') },
   { name: 'camera', path: 'camera/?lang=en', ...slider('θ') },
