@@ -9,6 +9,7 @@ import {
   CLAIMS,
   DEFAULT_STATE,
   KEYS_EXAMPLE_DEG,
+  KEY_JUMP_DEG,
   SQUAD_SMOOTH_DEG,
   applyNamed,
   derive,
@@ -137,6 +138,23 @@ describe('interpolation page, many keys: the numbers', () => {
     const d = derive({ ...example, t: 2.5 });
     expect(d.at.q.slerp).toEqual(derive({ ...example, t: 1, keysDeg: undefined }).at.q.slerp);
     expect(derive(DEFAULT_STATE).keys).toBeNull();
+  });
+  it('keys.jumps at its boundary: equal turns about z give no jump; 10⁻⁵° more on one segment is one (KEY_JUMP_DEG)', () => {
+    const about = (a: number, b: number) =>
+      derive(
+        withKeys(example, [
+          [0, 0, 0],
+          [0, 0, a],
+          [0, 0, a + b],
+        ]),
+      ).keys!;
+    expect(about(30, 30).jumps).toEqual([]);
+    const j = about(30, 30.00001).jumps;
+    expect(j.map((x) => x.key)).toEqual([1]);
+    expect(j[0]!.afterDeg - j[0]!.beforeDeg).toBeCloseTo(1e-5, 9);
+    expect(KEY_JUMP_DEG).toBeLessThan(1e-5);
+    // SQUAD through equal turns about one axis is that uniform turn: speed 30 °/t everywhere (to the difference's error)
+    expect(Math.max(...about(30, 30).curves.speedDeg.squad.map((x) => Math.abs(x - 30)))).toBeLessThanOrEqual(1e-4);
   });
   it('equal keys: no jump, SQUAD constant; the claims name their predicates', () => {
     const k = derive(
