@@ -106,7 +106,7 @@ const en = {
   'interpolation.keysApart': 'At t = {t}, SQUAD is {angle} from piecewise SLERP; both pass through every key.',
   'interpolation.keysSpeedPlot': 'Angular speed through the keys',
   'interpolation.keysPlotIntro':
-    'Piecewise SLERP turns at a constant speed on each segment, which changes at a key where the segments’ angles differ; SQUAD’s speed changes smoothly.',
+    'Piecewise SLERP turns at a constant speed on each segment, which changes at a key where the segments’ angles differ; SQUAD’s speed changes without a jump (its slope may still turn at a key).',
   'interpolation.keysPlay': 'Play both',
   'interpolation.keysPlots': 'Over t, from 0 to {max}',
   'interpolation.keysDescribe':
@@ -219,7 +219,7 @@ const fr: Record<keyof typeof en, string> = {
   'interpolation.keysApart': 'En t = {t}, SQUAD est à {angle} de SLERP par morceaux ; les deux passent par chaque clé.',
   'interpolation.keysSpeedPlot': 'Vitesse angulaire à travers les clés',
   'interpolation.keysPlotIntro':
-    'SLERP par morceaux tourne à vitesse constante sur chaque segment, et elle change à une clé où les angles des segments diffèrent ; celle de SQUAD varie continûment.',
+    'SLERP par morceaux tourne à vitesse constante sur chaque segment, et elle change à une clé où les angles des segments diffèrent ; celle de SQUAD varie sans saut (sa pente peut encore tourner à une clé).',
   'interpolation.keysPlay': 'Lancer les deux',
   'interpolation.keysPlots': 'En fonction de t, de 0 à {max}',
   'interpolation.keysDescribe':
