@@ -46,7 +46,7 @@ export function scrubber(o: {
   const range = { max: 1, playLabel: o.playLabel }; // playback runs u ∈ [0, 1]: t = u · max
   const player = playback({
     durationMs: o.durationMs ?? 2500,
-    onValue: (u) => o.onT(u * range.max),
+    onValue: (u) => o.onT(Math.min(1, Math.max(0, u)) * range.max), // a frame stamped before the start gives u < 0
     onPlaying: (playing) => void (playButton.textContent = playing ? o.t('shared.stop') : range.playLabel),
   });
   playButton.addEventListener('click', () => (player.playing ? player.stop() : player.start(0)));

@@ -383,6 +383,8 @@ test.describe('interpolation, many keys', () => {
       await expect(page).toHaveURL(/[?&]t=2(&|$)/); // t brought within the two segments
       await expect(page.getByText('Piecewise SLERP’s angular speed does not jump at any key')).toBeVisible();
       await page.getByRole('button', { name: 'Four keys' }).press('Enter');
+      await page.getByRole('button', { name: 'Play both' }).press('Enter'); // Play runs t to the last key
+      await expect(page.getByRole('textbox', { name: 't, value' })).toHaveValue('3.00', { timeout: 10_000 });
       await expect(page).toHaveURL(/keys=0,0,0;0,0,90;60,0,90;60,120,90&|keys=0,0,0;0,0,90;60,0,90;60,120,90$/);
       await page.getByRole('button', { name: 'The lecture’s comparison' }).press('Enter');
       await expect(page).not.toHaveURL(/keys=/); // back to two keys

@@ -605,7 +605,7 @@ const keysCurvesOf = memoLast((keysDeg: readonly Vec3[], convention: EulerConven
 function deriveKeys(state: State): KeysDerived | null {
   if (!state.keysDeg) return null;
   const c = keysCurvesOf(state.keysDeg, state.convention);
-  const t = Math.min(state.t, c.n - 1);
+  const t = Math.min(Math.max(state.t, 0), c.n - 1); // a state from the page's controls is within; a stray one is not
   const q = { keySlerp: quat.slerpPath(c.quats, t), squad: quat.squadPath(c.quats, t) };
   return {
     ...c,
