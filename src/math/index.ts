@@ -30,3 +30,5 @@ export * as axisAngle from './axisAngle';
 export * as camera from './camera';
 export * as arcball from './arcball';
 export type * from './types';
+// issue 25 (the S³ view): the stereographic projection of unit quaternions from −1
+export * as s3 from './s3';
