@@ -30,6 +30,7 @@ export const CARD_IDS: Readonly<Record<string, readonly string[]>> = {
     'unit',
     'matrix',
     'picture',
+    's3',
   ],
   interpolation: ['stage', 'methods-view', 'at-t', 'ends', 'plots', 'shortest', 'slerp', 'numbers'],
   affine: ['stage', 'view', 'methods-readout', 'key-m1', 'key-m2', 'steps', 'det-over-t', 'polar', 'order'],

@@ -10,7 +10,11 @@ import { maxDiff, unitInterval, unitQuat, unitVec3 } from './helpers';
 
 const sub = (a: Vec3, b: Vec3): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 const dot3 = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const cross = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+const cross = (a: Vec3, b: Vec3): Vec3 => [
+  a[1] * b[2] - a[2] * b[1],
+  a[2] * b[0] - a[0] * b[2],
+  a[0] * b[1] - a[1] * b[0],
+];
 const len = (a: Vec3) => Math.sqrt(dot3(a, a));
 
 /**
@@ -46,7 +50,9 @@ describe('s3.project: the closed forms', () => {
         const theta = (deg * Math.PI) / 180;
         const t = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(...n), theta);
         const expected = n.map((x) => x * Math.tan(theta / 4));
-        expect(maxDiff(s3.project([t.x, t.y, t.z, t.w]), expected)).toBeLessThan(1e-12 * Math.max(1, len(expected as unknown as Vec3)));
+        expect(maxDiff(s3.project([t.x, t.y, t.z, t.w]), expected)).toBeLessThan(
+          1e-12 * Math.max(1, len(expected as unknown as Vec3)),
+        );
       }),
     );
   });
@@ -74,13 +80,16 @@ describe('s3.project: the closed forms', () => {
 describe('s3.opposite and s3.unproject', () => {
   it('p(−q) = −p(q)/|p(q)|²', () => {
     fc.assert(
-      fc.property(unitQuat.filter((q) => Math.abs(q[3]) < 0.99), (q) => {
-        const minus = s3.project([-q[0], -q[1], -q[2], -q[3]])!;
-        const p = s3.project(q)!;
-        const expected = p.map((x) => -x / dot3(p, p));
-        expect(maxDiff(s3.opposite(p), expected)).toBe(0);
-        expect(maxDiff(minus, expected)).toBeLessThan(1e-10 * Math.max(1, len(minus)));
-      }),
+      fc.property(
+        unitQuat.filter((q) => Math.abs(q[3]) < 0.99),
+        (q) => {
+          const minus = s3.project([-q[0], -q[1], -q[2], -q[3]])!;
+          const p = s3.project(q)!;
+          const expected = p.map((x) => -x / dot3(p, p));
+          expect(maxDiff(s3.opposite(p), expected)).toBe(0);
+          expect(maxDiff(minus, expected)).toBeLessThan(1e-10 * Math.max(1, len(minus)));
+        },
+      ),
     );
     expect(s3.opposite([0, 0, 0])).toBeNull(); // q = 1: −1 has no image
   });

@@ -12,6 +12,7 @@ import { negationCard } from './cards/negation';
 import { unitCard } from './cards/unit';
 import { matrixCard } from './cards/matrix';
 import { pictureCard } from './cards/picture';
+import { s3Card } from './cards/s3';
 
 startPage<State, Derived>({
   meta,
@@ -32,6 +33,7 @@ startPage<State, Derived>({
       unitCard(ctx),
       matrixCard(ctx),
       pictureCard(ctx),
+      s3Card(ctx),
     ],
   }),
 });

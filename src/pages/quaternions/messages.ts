@@ -117,6 +117,41 @@ const en = {
     '−q₁, the same rotation, is the opposite point: −s₁ on the other side of the centre (open dot) and −w₁ on the gauge.',
   'quaternions.pictureLabel':
     'The unit ball with s₁ = {s} and the opposite point −s₁; the gauge with w₁ = {w} and −w₁.',
+  // the S³ view (issue 25)
+  'quaternions.view': 'View',
+  'quaternions.viewProducts': 'q₁q₂, q₂q₁ and v',
+  'quaternions.viewS3': 'S³ (stereographic, from −1)',
+  'quaternions.s3Legend':
+    'S³ seen from −1: q₁ (large dot) and −q₁ (small dot), the identity 1 at the origin, the unit sphere |p| = 1 of the half turns (w = 0), the line of n₁ that q(θ) runs along, and the object turned by q(θ).',
+  'quaternions.describeS3':
+    'the stereographic projection of S³ from −1: q₁ at {p}, −q₁ at {minus}, and q(θ) at {family} for θ = {theta}',
+  'quaternions.s3Heading': 'S³, seen from −1',
+  'quaternions.s3Intro':
+    'A unit quaternion is a point of the sphere S³, in four dimensions. The stereographic projection from −1, p(q) = (x, y, z)/(1 + w), draws it in 3D: the identity 1 at the origin, the rotation by θ about n at tan(θ/4) n, the half turns (w = 0) on the unit sphere |p| = 1, and −q at p(−q) = −p(q)/|p(q)|². Only −1 itself has no point: the projection is from there.',
+  'quaternions.s3Values': 'p(q₁) = {p}, |p(q₁)| = {length}; p(−q₁) = −p/|p|² = {minus}, |p(−q₁)| = {minusLength}',
+  'quaternions.s3NoPoint': 'none (q = −1)',
+  'quaternions.s3Distance': 'θ₁ = {theta} about n₁ = {axis}: p(q₁) = tan(θ₁/4) n₁, tan(θ₁/4) = {tan}.',
+  'quaternions.s3Identity':
+    'q₁ = 1, the identity: its point is the origin; −q₁ = −1 has none (the projection is from it).',
+  'quaternions.s3MinusOne':
+    'q₁ = −1, the identity rotation with the other sign: it has no point (the projection is from it); −q₁ = 1 is the origin.',
+  'quaternions.s3HalfTurn':
+    'q₁ is a half turn (w₁ = 0): its point is on the unit sphere, and so is −q₁’s, opposite it.',
+  'quaternions.s3Inside': 'w₁ > 0 (|θ₁| < 180°): p(q₁) is inside the unit sphere, p(−q₁) outside.',
+  'quaternions.s3Outside': 'w₁ < 0 (180° < |θ₁| < 360°): p(q₁) is outside the unit sphere, p(−q₁) inside.',
+  'quaternions.s3OffPicture': '{which} is off the picture: the view draws |p| ≤ {radius}.',
+  'quaternions.s3Family':
+    'In the S³ view, t runs the family q(θ) = (n₁ sin(θ/2), cos(θ/2)) for θ = 720° t: the object comes back at θ = 360°, its point only at 720°.',
+  'quaternions.familyPlay': 'Play θ from 0 to 720°',
+  'quaternions.familyValues': 'θ = 720° t = {theta}: q(θ) = {q}; p(q(θ)) = tan(θ/4) n₁ = {p}',
+  'quaternions.familyStart': 'θ = 0: q = 1, the object as it was, its point at the origin.',
+  'quaternions.familyFirst': 'The object is turned by θ; its point runs out along n₁, tan(θ/4) = {tan}.',
+  'quaternions.familyObjectBack':
+    'θ = 360°: the object is back where it started (R = I), but q = −1: its point is not back, it has run off to infinity along n₁ and comes back from the other side.',
+  'quaternions.familySecond':
+    'The object is turned as at θ − 360° = {earlier}, but q(θ) = −q(θ − 360°): the other point, tan(θ/4) = {tan} instead of {tanEarlier}.',
+  'quaternions.familyBothBack':
+    'θ = 720°: q = 1 again, the object and its point are both back. Two turns of the object, one loop of S³: the double cover.',
 } as const;
 
 const fr: Record<keyof typeof en, string> = {
@@ -236,6 +271,41 @@ const fr: Record<keyof typeof en, string> = {
   'quaternions.pictureMinus':
     '−q₁, la même rotation, est le point opposé : −s₁ de l’autre côté du centre (point creux) et −w₁ sur la jauge.',
   'quaternions.pictureLabel': 'La boule unité avec s₁ = {s} et le point opposé −s₁ ; la jauge avec w₁ = {w} et −w₁.',
+  // la vue S³ (issue 25)
+  'quaternions.view': 'Vue',
+  'quaternions.viewProducts': 'q₁q₂, q₂q₁ et v',
+  'quaternions.viewS3': 'S³ (stéréographique, depuis −1)',
+  'quaternions.s3Legend':
+    'S³ vue depuis −1 : q₁ (gros point) et −q₁ (petit point), l’identité 1 à l’origine, la sphère unité |p| = 1 des demi-tours (w = 0), la droite de n₁ que parcourt q(θ), et l’objet tourné par q(θ).',
+  'quaternions.describeS3':
+    'la projection stéréographique de S³ depuis −1 : q₁ en {p}, −q₁ en {minus}, et q(θ) en {family} pour θ = {theta}',
+  'quaternions.s3Heading': 'S³, vue depuis −1',
+  'quaternions.s3Intro':
+    'Un quaternion unitaire est un point de la sphère S³, en dimension 4. La projection stéréographique depuis −1, p(q) = (x, y, z)/(1 + w), le dessine en 3D : l’identité 1 à l’origine, la rotation d’angle θ autour de n en tan(θ/4) n, les demi-tours (w = 0) sur la sphère unité |p| = 1, et −q en p(−q) = −p(q)/|p(q)|². Seul −1 n’a pas de point : on projette depuis lui.',
+  'quaternions.s3Values': 'p(q₁) = {p}, |p(q₁)| = {length} ; p(−q₁) = −p/|p|² = {minus}, |p(−q₁)| = {minusLength}',
+  'quaternions.s3NoPoint': 'aucun (q = −1)',
+  'quaternions.s3Distance': 'θ₁ = {theta} autour de n₁ = {axis} : p(q₁) = tan(θ₁/4) n₁, tan(θ₁/4) = {tan}.',
+  'quaternions.s3Identity':
+    'q₁ = 1, l’identité : son point est l’origine ; −q₁ = −1 n’en a pas (on projette depuis lui).',
+  'quaternions.s3MinusOne':
+    'q₁ = −1, la rotation identité avec l’autre signe : il n’a pas de point (on projette depuis lui) ; −q₁ = 1 est l’origine.',
+  'quaternions.s3HalfTurn':
+    'q₁ est un demi-tour (w₁ = 0) : son point est sur la sphère unité, et celui de −q₁ aussi, à l’opposé.',
+  'quaternions.s3Inside': 'w₁ > 0 (|θ₁| < 180°) : p(q₁) est dans la sphère unité, p(−q₁) à l’extérieur.',
+  'quaternions.s3Outside': 'w₁ < 0 (180° < |θ₁| < 360°) : p(q₁) est hors de la sphère unité, p(−q₁) à l’intérieur.',
+  'quaternions.s3OffPicture': '{which} sort de l’image : la vue dessine |p| ≤ {radius}.',
+  'quaternions.s3Family':
+    'In the S³ view, t runs the family q(θ) = (n₁ sin(θ/2), cos(θ/2)) for θ = 720° t: the object comes back at θ = 360°, its point only at 720°.',
+  'quaternions.familyPlay': 'Lancer θ de 0 à 720°',
+  'quaternions.familyValues': 'θ = 720° t = {theta} : q(θ) = {q} ; p(q(θ)) = tan(θ/4) n₁ = {p}',
+  'quaternions.familyStart': 'θ = 0 : q = 1, l’objet tel qu’il était, son point à l’origine.',
+  'quaternions.familyFirst': 'L’objet a tourné de θ ; son point s’éloigne le long de n₁, tan(θ/4) = {tan}.',
+  'quaternions.familyObjectBack':
+    'θ = 360° : l’objet est revenu à sa position de départ (R = I), mais q = −1 : son point, lui, n’est pas revenu ; il est parti à l’infini le long de n₁ et revient de l’autre côté.',
+  'quaternions.familySecond':
+    'L’objet est tourné comme en θ − 360° = {earlier}, mais q(θ) = −q(θ − 360°) : c’est l’autre point, tan(θ/4) = {tan} au lieu de {tanEarlier}.',
+  'quaternions.familyBothBack':
+    'θ = 720° : q = 1 de nouveau, l’objet et son point sont tous deux revenus. Deux tours de l’objet, une seule boucle sur S³ : le revêtement double.',
 };
 
 export const messages: PageCatalog = { en, fr };

@@ -5,12 +5,13 @@
  * from. Everything shown is derived here, purely; every conditional sentence is decided by a predicate
  * of CLAIMS (below), with its tolerance.
  */
-import { DEG, mat3, quat, vec3, type Mat3, type Quat, type Vec3 } from '../../math';
+import { DEG, mat3, quat, s3, vec3, type Mat3, type Quat, type Vec3 } from '../../math';
 import { angleAboutDeg, axisOf } from '../../ui/quat-params';
 import { ParamReader, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { maxAbsDiff } from '../../ui/numeric';
 import { claims } from '../../ui/claims';
+import { memoLast } from '../../ui/memo';
 import { SIGNIFICANT } from '../../i18n';
 
 export interface State {
@@ -23,7 +24,16 @@ export interface State {
    */
   readonly axis1: Vec3;
   readonly axis2: Vec3;
+  /** What the 3D view shows: the two products and v (the default), or S³ seen from −1 (`view=s3`). */
+  readonly view: SceneView;
+  /** The S³ view's scrub: the family q(θ) about n₁ at θ = 720° t (URL `t`, 0 to 1). */
+  readonly t: number;
 }
+
+export const VIEWS = ['products', 's3'] as const;
+export type SceneView = (typeof VIEWS)[number];
+/** The family's whole range: two turns, the double cover. */
+export const FAMILY_TURN_DEG = 720;
 
 export type Which = 1 | 2;
 
@@ -49,6 +59,8 @@ export const DEFAULT_STATE: State = {
   v: [1, 0, 0.5],
   axis1: axisOf(DEFAULT_Q1, [0, 0, 1]),
   axis2: axisOf(DEFAULT_Q2, [0, 0, 1]),
+  view: 'products',
+  t: 0.25, // θ = 180°: a half turn, on the sphere
 };
 
 export function parse(params: URLSearchParams): Parsed<State> {
@@ -62,8 +74,18 @@ export function parse(params: URLSearchParams): Parsed<State> {
   const q1 = quaternion('q1', DEFAULT_STATE.q1);
   const q2 = quaternion('q2', DEFAULT_STATE.q2);
   const v = asInUrl(read.numbers('v', 3, DEFAULT_STATE.v, -COMPONENT_LIMIT, COMPONENT_LIMIT) as unknown as Vec3);
+  const view = read.oneOf('view', VIEWS, DEFAULT_STATE.view);
+  const [t] = read.numbers('t', 1, [DEFAULT_STATE.t], 0, 1);
   return {
-    state: { q1, q2, v, axis1: axisOf(q1, DEFAULT_STATE.axis1), axis2: axisOf(q2, DEFAULT_STATE.axis2) },
+    state: {
+      q1,
+      q2,
+      v,
+      axis1: axisOf(q1, DEFAULT_STATE.axis1),
+      axis2: axisOf(q2, DEFAULT_STATE.axis2),
+      view,
+      t: t! + 0,
+    },
     ignored: read.ignored,
   };
 }
@@ -73,6 +95,8 @@ export function serialize(state: State): URLSearchParams {
   p.set('q1', urlNumbers(state.q1));
   p.set('q2', urlNumbers(state.q2));
   p.set('v', urlNumbers(state.v));
+  if (state.view !== DEFAULT_STATE.view) p.set('view', state.view);
+  if (state.t !== DEFAULT_STATE.t) p.set('t', urlNumbers([state.t]));
   return p;
 }
 
@@ -84,6 +108,8 @@ export function applyNamed(current: State, next: State, named: ReadonlySet<strin
     q2: named.has('q2') ? next.q2 : current.q2,
     axis2: named.has('q2') ? next.axis2 : current.axis2,
     v: named.has('v') ? next.v : current.v,
+    view: named.has('view') ? next.view : current.view,
+    t: named.has('t') ? next.t : current.t,
   };
 }
 
@@ -252,6 +278,14 @@ function lost(error: number): Lost {
   return { kind: count === 0 ? 'none' : count === 16 ? 'all' : 'some', count };
 }
 
+// the S³ view's (issue 25)
+/** q₁ is a half turn (its point on the unit sphere) when |w₁| is at most this: 180° slid gives w = 0 exactly. */
+export const HALF_TURN_TOLERANCE = 1e-12;
+/** q(θ) is ±1 (the object back) when ‖s(θ)‖ is at most this: sin 360° is 2.4 × 10⁻¹⁶ in doubles. */
+export const FAMILY_TOLERANCE = 1e-12;
+/** The S³ view's points and lines are drawn within this radius (a point past it is named, not drawn). */
+export const S3_RADIUS = 3;
+
 /**
  * The page's conditional sentences and the predicates that decide them (fields of `derive(state).claims`,
  * `unit1`/`unit2`, and unitProduct for the table), with their tolerances: one place to audit them.
@@ -304,6 +338,33 @@ export const CLAIMS = claims([
     predicate: 'unitProduct',
     messages: ['quaternions.pickedOne', 'quaternions.pickedSquare', 'quaternions.pickedSwap'],
     tolerance: 'exact: products of 1, i, j, k',
+  },
+  {
+    predicate: 's3.place',
+    messages: [
+      'quaternions.s3Identity',
+      'quaternions.s3MinusOne',
+      'quaternions.s3HalfTurn',
+      'quaternions.s3Inside',
+      'quaternions.s3Outside',
+    ],
+    tolerance: `identity: s₁ = 0 and w₁ > 0 exactly; −1: 1 + w₁ = 0 exactly; half turn: |w₁| ≤ ${HALF_TURN_TOLERANCE} (q₁/‖q₁‖)`,
+  },
+  {
+    predicate: 'family.phase',
+    messages: [
+      'quaternions.familyStart',
+      'quaternions.familyFirst',
+      'quaternions.familyObjectBack',
+      'quaternions.familySecond',
+      'quaternions.familyBothBack',
+    ],
+    tolerance: `back (R = I): ‖s(θ)‖ ≤ ${FAMILY_TOLERANCE}, the point back when w(θ) > 0 too; the second turn: θ > 360° exactly`,
+  },
+  {
+    predicate: 'S3_RADIUS (s3.pLength, s3.pMinusLength)',
+    messages: ['quaternions.s3OffPicture'],
+    tolerance: `exact: |p| > ${S3_RADIUS}`,
   },
 ]);
 
@@ -413,6 +474,10 @@ export interface Derived {
    * are drawn `drawnScale` times their length (1 when it is already between DRAWN_MIN and DRAWN_MAX).
    */
   readonly scene: { readonly arc: readonly Vec3[]; readonly drawnScale: number };
+  /** q1 and −q1 in the S³ view. */
+  readonly s3: S3Facts;
+  /** The family q(θ) about n₁ at the state's t. */
+  readonly family: Family;
 }
 
 /** v and v′ are drawn between these lengths (their labels say their real coordinates). */
@@ -606,5 +671,85 @@ export function derive(state: State): Derived {
     matrix,
     claims: deriveClaims(u1, u2, v, composed, matrix),
     scene: { arc, drawnScale: vLength === 0 ? 1 : Math.min(DRAWN_MAX, Math.max(DRAWN_MIN, vLength)) / vLength },
+    s3: s3Of(u1, state.axis1),
+    family: familyOf(state.axis1, state.t),
   };
 }
+
+// ---- the S³ view (issue 25): q1, −q1 and the family q(θ) by the stereographic projection from −1 ----
+
+const FAMILY_SAMPLES = 192;
+
+/** Where q₁'s point is: the origin (q₁ = 1), none (q₁ = −1), on the unit sphere (a half turn), inside, outside. */
+export type S3Place = 'identity' | 'minusOne' | 'halfTurn' | 'inside' | 'outside';
+
+export interface S3Facts {
+  /** p(q₁) and p(−q₁) (null at −1), and their lengths. */
+  readonly p: Vec3 | null;
+  readonly pMinus: Vec3 | null;
+  readonly pLength: number | null;
+  readonly pMinusLength: number | null;
+  /** θ₁ about n₁ (degrees, as the θ slider) and tan(θ₁/4): p(q₁) = tan(θ₁/4) n₁. */
+  readonly thetaDeg: number;
+  readonly tanQuarter: number;
+  readonly place: S3Place;
+}
+
+function placeOf(u: Quat, p: Vec3 | null): S3Place {
+  if (p === null) return 'minusOne';
+  if (u[0] === 0 && u[1] === 0 && u[2] === 0) return 'identity';
+  if (Math.abs(u[3]) <= HALF_TURN_TOLERANCE) return 'halfTurn';
+  return u[3] > 0 ? 'inside' : 'outside';
+}
+
+const s3Of = memoLast((u1: Quat, axis1: Vec3): S3Facts => {
+  const p = s3.project(u1),
+    pMinus = s3.project(quat.negate(u1));
+  const thetaDeg = angleAboutDeg(u1, axis1);
+  return {
+    p,
+    pMinus,
+    pLength: p && vec3.length(p),
+    pMinusLength: pMinus && vec3.length(pMinus),
+    thetaDeg,
+    tanQuarter: Math.tan((thetaDeg * DEG) / 4),
+    place: placeOf(u1, p),
+  };
+});
+
+/** Along the family: θ = 0 (q = 1), the first turn, 360° (q = −1: the object back, not the point), the second, 720°. */
+export type FamilyPhase = 'start' | 'first' | 'objectBack' | 'second' | 'bothBack';
+
+export interface Family {
+  readonly thetaDeg: number;
+  readonly q: Quat;
+  /** p(q(θ)) = tan(θ/4) n₁; null at q = −1. */
+  readonly p: Vec3 | null;
+  readonly pLength: number | null;
+  readonly phase: FamilyPhase;
+  /** The line of n₁ the family runs along, within S3_RADIUS (broken where it leaves the picture). */
+  readonly line: readonly (Vec3 | null)[];
+}
+
+/** The points of the family's line (its whole 720°), as the S³ view draws them: memoized by the axis alone. */
+const familyLine = memoLast((axis: Vec3) =>
+  s3.projectPath(
+    Array.from({ length: FAMILY_SAMPLES + 1 }, (_, i) => quat.fromAxisAngle(axis, (4 * Math.PI * i) / FAMILY_SAMPLES)),
+    S3_RADIUS,
+  ),
+);
+
+function phaseOf(q: Quat, thetaDeg: number): FamilyPhase {
+  const back = Math.hypot(q[0], q[1], q[2]) <= FAMILY_TOLERANCE;
+  if (back && q[3] < 0) return 'objectBack';
+  if (back) return thetaDeg > 360 ? 'bothBack' : 'start';
+  return thetaDeg > 360 ? 'second' : 'first';
+}
+
+export const familyOf = memoLast((axis1: Vec3, t: number): Family => {
+  const thetaDeg = FAMILY_TURN_DEG * t;
+  // sin 360° = 2.4 × 10⁻¹⁶: a component that small is cos/sin's rounding, shown and projected as 0 (as withAngle does)
+  const q = quat.fromAxisAngle(axis1, thetaDeg * DEG).map((x) => (Math.abs(x) < NOISE ? 0 : x) + 0) as unknown as Quat;
+  const p = s3.project(q);
+  return { thetaDeg, q, p, pLength: p && vec3.length(p), phase: phaseOf(q, thetaDeg), line: familyLine(axis1) };
+});

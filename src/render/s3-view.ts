@@ -1,0 +1,102 @@
+/**
+ * The S³ picture (issue 25): unit quaternions seen in ℝ³ by the stereographic projection from −1 (src/math/s3.ts).
+ * The unit sphere |p| = 1, which holds the half turns (w = 0), drawn lightly; named points (a dot and a label); and
+ * paths (polylines) that break where the projection has no point (at −1) or leaves the picture. The quaternions
+ * page's `view=s3` and the interpolation page's S³ card draw with it, so that both look alike.
+ */
+import * as THREE from 'three';
+import { glassSphere, label, marker } from './objects';
+import { trace } from './gimbal';
+
+type Point = readonly [number, number, number];
+
+/** The sphere's guide circles: pale, as the drawing's background. */
+const GUIDE_COLOR = 0xa9afb8;
+
+export interface S3Point {
+  readonly group: THREE.Group;
+  /** At p with its label; hidden when p is null (at −1: no image). */
+  set(p: Point | null, text: string): void;
+}
+
+export interface S3Path {
+  readonly line: THREE.LineSegments;
+  /** The polyline through the points, broken at each null. */
+  set(points: readonly (Point | null)[]): void;
+}
+
+export interface S3View {
+  readonly group: THREE.Group;
+  /** A named point, its dot in `color` (hollow-looking, smaller, when `opposite`: −q beside q). */
+  point(color: number, opposite?: boolean): S3Point;
+  path(color: number): S3Path;
+}
+
+/** The segments of a polyline broken at its nulls, as LineSegments' flat pairs. */
+export function brokenSegments(points: readonly (Point | null)[]): number[] {
+  const flat: number[] = [];
+  for (let i = 1; i < points.length; i++) {
+    const a = points[i - 1],
+      b = points[i];
+    if (a && b) flat.push(a[0], a[1], a[2], b[0], b[1], b[2]);
+  }
+  return flat;
+}
+
+/** The unit sphere lightly, with its equator and two meridians (the half turns). */
+function unitSphere(): THREE.Group {
+  const group = new THREE.Group();
+  group.add(glassSphere(1, 0xc8ccd4, 0.12));
+  for (const [a, b] of [
+    [0, 2],
+    [0, 1],
+    [1, 2],
+  ] as const) {
+    const circle = trace(GUIDE_COLOR);
+    circle.set(
+      Array.from({ length: 97 }, (_, i) => {
+        const p = [0, 0, 0];
+        p[a] = Math.cos((2 * Math.PI * i) / 96);
+        p[b] = Math.sin((2 * Math.PI * i) / 96);
+        return p;
+      }),
+    );
+    group.add(circle.line);
+  }
+  return group;
+}
+
+export function s3View(): S3View {
+  const group = new THREE.Group();
+  group.add(unitSphere());
+  return {
+    group,
+    point(color, opposite = false) {
+      const dot = marker(color, opposite ? 0.045 : 0.06);
+      const tag = label('', 'vector s3-point');
+      tag.element.style.color = `#${color.toString(16).padStart(6, '0')}`;
+      const at = new THREE.Group().add(dot, tag);
+      group.add(at);
+      return {
+        group: at,
+        set(p, text) {
+          at.visible = p !== null;
+          if (p) at.position.set(p[0], p[1], p[2]);
+          tag.element.textContent = text;
+        },
+      };
+    },
+    path(color) {
+      const geometry = new THREE.BufferGeometry();
+      const line = new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ color }));
+      line.frustumCulled = false; // its points change with the state
+      group.add(line);
+      return {
+        line,
+        set(points) {
+          geometry.setAttribute('position', new THREE.Float32BufferAttribute(brokenSegments(points), 3));
+        },
+      };
+    },
+  };
+}
