@@ -8,6 +8,7 @@ import { plotsCard } from './cards/plots';
 import { shortestCard } from './cards/shortest';
 import { slerpCard } from './cards/slerp';
 import { numbersCard } from './cards/numbers';
+import { s3Card } from './cards/s3';
 
 startPage<State, Derived>({
   meta,
@@ -22,7 +23,7 @@ startPage<State, Derived>({
     const ends = endsCard(ctx);
     return {
       stage: methodsCard(ctx),
-      panels: [ends, plotsCard(ctx), shortestCard(ctx), slerpCard(ctx), numbersCard(ctx)],
+      panels: [ends, plotsCard(ctx), shortestCard(ctx), slerpCard(ctx), numbersCard(ctx), s3Card(ctx)],
     };
   },
 });

@@ -166,9 +166,48 @@ const fr: Record<keyof typeof en, string> = {
   'interpolation.eulerAngles': 'Angles (α, β, γ) en t : {angles}',
 };
 
-export const messages: PageCatalog = { en, fr };
+// the S³ inset (issue 25), in a block of its own
+const s3En = {
+  'interpolation.s3Heading': 'S³: the two keys as points, the paths as arcs',
+  'interpolation.s3Intro':
+    'Unit quaternions are the points of the sphere S³ in four dimensions, drawn here by the stereographic projection from −1, p(q) = (x, y, z)/(1 + w): the identity 1 at the origin, the half turns on the unit sphere, −q at −p/|p|². SLERP follows the great circle through q1 and q2, which also holds −q1 and −q2: the short way and the long way are its two arcs from q1. LERP follows the straight chord, which the projection keeps straight.',
+  'interpolation.s3Points': 'p(q1) = {p1}; p(q2) = {p2}; p(−q2) = {minus}',
+  'interpolation.s3NoPoint': 'none (q = −1)',
+  'interpolation.s3NearerQ2':
+    'q1 · q2 = {dot} ≥ 0: q2 is the nearer of q2 and −q2 (‖q1 − q2‖ = {chordQ2}, ‖q1 + q2‖ = {chordMinus}), so `if dot < 0` keeps q2: the short arc (blue) ends at q2, the long one (grey) at −q2.',
+  'interpolation.s3NearerMinus':
+    'q1 · q2 = {dot} < 0: −q2 is the nearer of q2 and −q2 (‖q1 + q2‖ = {chordMinus}, ‖q1 − q2‖ = {chordQ2}), so `if dot < 0` takes −q2: the short arc (blue) ends at −q2, the long one (grey) at q2.',
+  'interpolation.s3Same':
+    'q1 · q2 = {dot}: q2 = ±q1, one rotation; both are on every great circle through q1, and there is no path to draw.',
+  'interpolation.s3AtT': 'At t = {t}: p(SLERP) = {slerp}; p(LERP) = {lerp}',
+  'interpolation.s3Legend':
+    'Drawn: the great circle (pale), SLERP’s short arc (blue) and long arc (grey), LERP’s chord (green), q1, q2 and −q2, and each method’s point at t. Two keys: from and to.',
+  'interpolation.s3Describe':
+    'the stereographic projection of S³ from −1: q1 at {p1}, q2 at {p2}, −q2 at {minus}, the great circle through them and LERP’s chord',
+} as const;
+
+const s3Fr: Record<keyof typeof s3En, string> = {
+  'interpolation.s3Heading': 'S³ : les deux clés comme points, les chemins comme arcs',
+  'interpolation.s3Intro':
+    'Les quaternions unitaires sont les points de la sphère S³, en dimension 4, dessinés ici par la projection stéréographique depuis −1, p(q) = (x, y, z)/(1 + w) : l’identité 1 à l’origine, les demi-tours sur la sphère unité, −q en −p/|p|². SLERP suit le grand cercle qui passe par q1 et q2, et aussi par −q1 et −q2 : le chemin court et le chemin long en sont les deux arcs depuis q1. LERP suit la corde, que la projection garde droite.',
+  'interpolation.s3Points': 'p(q1) = {p1} ; p(q2) = {p2} ; p(−q2) = {minus}',
+  'interpolation.s3NoPoint': 'aucun (q = −1)',
+  'interpolation.s3NearerQ2':
+    'q1 · q2 = {dot} ≥ 0 : q2 est le plus proche de q2 et −q2 (‖q1 − q2‖ = {chordQ2}, ‖q1 + q2‖ = {chordMinus}), donc `if dot < 0` garde q2 : l’arc court (bleu) finit en q2, le long (gris) en −q2.',
+  'interpolation.s3NearerMinus':
+    'q1 · q2 = {dot} < 0 : −q2 est le plus proche de q2 et −q2 (‖q1 + q2‖ = {chordMinus}, ‖q1 − q2‖ = {chordQ2}), donc `if dot < 0` prend −q2 : l’arc court (bleu) finit en −q2, le long (gris) en q2.',
+  'interpolation.s3Same':
+    'q1 · q2 = {dot} : q2 = ±q1, une seule rotation ; tous deux sont sur chaque grand cercle passant par q1, et il n’y a pas de chemin à dessiner.',
+  'interpolation.s3AtT': 'En t = {t} : p(SLERP) = {slerp} ; p(LERP) = {lerp}',
+  'interpolation.s3Legend':
+    'Dessinés : le grand cercle (pâle), l’arc court de SLERP (bleu) et son arc long (gris), la corde de LERP (vert), q1, q2 et −q2, et le point de chaque méthode en t. Deux clés : from et to.',
+  'interpolation.s3Describe':
+    'la projection stéréographique de S³ depuis −1 : q1 en {p1}, q2 en {p2}, −q2 en {minus}, le grand cercle qui les porte et la corde de LERP',
+};
+
+export const messages: PageCatalog = { en: { ...en, ...s3En }, fr: { ...fr, ...s3Fr } };
 
 // its keys join the site's MessageKey (src/i18n): every t(key) is type-checked
 declare module '../../i18n' {
-  interface PageMessages extends Record<keyof typeof en, string> {}
+  interface PageMessages extends Record<keyof typeof en | keyof typeof s3En, string> {}
 }

@@ -1,0 +1,152 @@
+/**
+ * The S³ inset (issue 25): the two keys' quaternions by the stereographic projection from −1 (src/render/s3-view.ts),
+ * SLERP's short and long paths as the two arcs of the one great circle through q1, q2, −q1 and −q2, LERP's chord
+ * (a straight segment: the projection is central, from −1), the current t's points, and the lecture's `if dot < 0`
+ * as the choice of the nearer of q2 and −q2, both drawn. It shows the two keys `from` and `to`.
+ * Its 3D view is built at the card's first update (idle time or scrolled near): the page's first frame does not pay
+ * for a second WebGL context.
+ */
+import { createViewport, type Viewport } from '../../../render/viewport';
+import { s3View, type S3View } from '../../../render/s3-view';
+import { worldAxes } from '../../../render/objects';
+import { h, setText } from '../../../ui/dom';
+import { cardSection, type Card } from '../../../ui/card';
+import { memoLast } from '../../../ui/memo';
+import { METHOD_COLOURS } from '../../../ui/palette';
+import type { PageContext } from '../../../ui/page';
+import { quat, s3, type Quat, type Vec3 } from '../../../math';
+import type { Derived, State } from '../state';
+
+/** The inset draws |p| ≤ this (a point past it is named in the numbers, not drawn). */
+export const INSET_RADIUS = 3;
+/** q2 = ±q1 when |q1 · q2| is within this of 1: no single great circle through them (any one would do). */
+export const SAME_CIRCLE_TOLERANCE = 1e-12;
+const SAMPLES = 96;
+
+const hex = (css: string) => Number.parseInt(css.slice(1), 16);
+const LONG_COLOR = 0x6b7280;
+const Q_COLOR = 0x222222;
+
+/** What the inset draws and says, from the two keys' quaternions as the page derives them (pure). */
+export const insetOf = memoLast((q1: Quat, q2: Quat, q2Used: Quat) => {
+  const dot = quat.dot(q1, q2);
+  const nearer = dot >= 0 ? q2 : quat.negate(q2);
+  const degenerate = Math.abs(dot) > 1 - SAME_CIRCLE_TOLERANCE;
+  const path = (to: Quat) =>
+    s3.projectPath(
+      Array.from({ length: SAMPLES + 1 }, (_, i) => quat.slerp(q1, to, i / SAMPLES, false)),
+      INSET_RADIUS,
+    );
+  return {
+    dot,
+    /** Which of q2 and −q2 is nearer q1 on S³ (the larger dot, the shorter chord): the one `if dot < 0` keeps. */
+    nearerIs: dot >= 0 ? ('q2' as const) : ('minusQ2' as const),
+    chordToQ2: Math.hypot(...q1.map((x, i) => x - q2[i]!)),
+    chordToMinusQ2: Math.hypot(...q1.map((x, i) => x + q2[i]!)),
+    p1: s3.project(q1),
+    p2: s3.project(q2),
+    pMinus2: s3.project(quat.negate(q2)),
+    degenerate,
+    /** The whole great circle through q1 and q2, projected (empty when q2 = ±q1). */
+    circle: degenerate ? [] : s3.projectPath(s3.greatCircle(q1, q2, 2 * SAMPLES), INSET_RADIUS),
+    shortArc: path(nearer),
+    longArc: degenerate ? [] : path(quat.negate(nearer)),
+    /** LERP's chord (1 − t) q1 + t q2used: the projection from −1 of a segment is the segment between its ends. */
+    chord: [s3.project(q1), s3.project(q2Used)] as const,
+  };
+});
+
+export type Inset = ReturnType<typeof insetOf>;
+
+interface Drawing {
+  readonly viewport: Viewport;
+  update(inset: Inset, slerpAt: Vec3 | null, lerpAt: Vec3 | null): void;
+}
+
+const within = (p: Vec3 | null) => (p && Math.hypot(...p) <= INSET_RADIUS ? p : null);
+
+function drawing(ctx: PageContext<State>): Drawing {
+  const viewport = createViewport(ctx.t, 1.35); // the unit sphere of the half turns fills the view
+  viewport.scene.add(worldAxes(1.3));
+  const view: S3View = s3View();
+  viewport.scene.add(view.group);
+  const circle = view.path(0xa9afb8);
+  const longArc = view.path(LONG_COLOR);
+  const shortArc = view.path(hex(METHOD_COLOURS.slerp));
+  const chord = view.path(hex(METHOD_COLOURS.nlerp));
+  const origin = view.point(Q_COLOR, true);
+  const [p1, p2, pMinus2] = [view.point(Q_COLOR), view.point(Q_COLOR), view.point(Q_COLOR, true)];
+  const slerpPoint = view.point(hex(METHOD_COLOURS.slerp));
+  const lerpPoint = view.point(hex(METHOD_COLOURS.nlerp), true);
+  return {
+    viewport,
+    update(inset, slerpAt, lerpAt) {
+      circle.set(inset.circle);
+      longArc.set(inset.longArc);
+      shortArc.set(inset.shortArc);
+      chord.set(inset.chord.every((p) => within(p)) ? inset.chord : []);
+      // the identity is named 1 unless q1 is it
+      origin.set(inset.p1?.every((x) => x === 0) ? null : [0, 0, 0], '1');
+      p1.set(within(inset.p1), 'q1');
+      p2.set(within(inset.p2), 'q2');
+      pMinus2.set(within(inset.pMinus2), '−q2');
+      slerpPoint.set(within(slerpAt), 'SLERP(t)');
+      lerpPoint.set(within(lerpAt), 'LERP(t)');
+      viewport.requestRender();
+    },
+  };
+}
+
+export function s3Card(ctx: PageContext<State>): Card<State, Derived> {
+  const { t, format } = ctx;
+  const tuple = (p: Vec3 | null) => (p ? format.tuple(p, 'entryFull') : t('interpolation.s3NoPoint'));
+  const holder = h('div', { class: 'interp-s3-view' });
+  const points = h('p', { class: 'value' });
+  const nearer = h('p', {});
+  const atT = h('p', { class: 'value' });
+  let shown: Drawing | null = null;
+  const el = cardSection(
+    'card secondary',
+    'interp-s3-heading',
+    t('interpolation.s3Heading'),
+    h('p', { text: t('interpolation.s3Intro') }),
+    holder,
+    points,
+    nearer,
+    atT,
+    h('p', { class: 'explain', text: t('interpolation.s3Legend') }),
+  );
+  return {
+    id: 's3',
+    el,
+    update(state, { ends, at }) {
+      if (!shown) holder.append((shown = drawing(ctx)).viewport.el);
+      const inset = insetOf(ends.q1, ends.q2, ends.q2Used);
+      const slerpAt = at.q.slerp && s3.project(at.q.slerp),
+        lerpAt = at.q.lerp && s3.project(at.q.lerp);
+      shown.update(inset, slerpAt, lerpAt);
+      const chordQ2 = format.number(inset.chordToQ2, 'entryFull'),
+        chordMinus = format.number(inset.chordToMinusQ2, 'entryFull');
+      setText(
+        points,
+        t('interpolation.s3Points', { p1: tuple(inset.p1), p2: tuple(inset.p2), minus: tuple(inset.pMinus2) }),
+      );
+      const dot = format.number(inset.dot, 'entryFull', 'scientific');
+      setText(
+        nearer,
+        inset.degenerate
+          ? t('interpolation.s3Same', { dot })
+          : t(inset.nearerIs === 'q2' ? 'interpolation.s3NearerQ2' : 'interpolation.s3NearerMinus', {
+              dot,
+              chordQ2,
+              chordMinus,
+            }),
+      );
+      const tText = format.number(state.t, 't');
+      setText(atT, t('interpolation.s3AtT', { t: tText, slerp: tuple(slerpAt), lerp: tuple(lerpAt) }));
+      shown.viewport.describe(
+        t('interpolation.s3Describe', { p1: tuple(inset.p1), p2: tuple(inset.p2), minus: tuple(inset.pMinus2) }),
+      );
+    },
+  };
+}
