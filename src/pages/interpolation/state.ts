@@ -475,6 +475,12 @@ export const CLAIMS = claims([
     messages: ['interpolation.jump'],
     tolerance: `a step across undefined samples turning more than JUMP_DEG = ${JUMP_DEG}°`,
   },
+  // the S³ inset (issue 25, cards/s3.ts: insetOf)
+  {
+    predicate: 'insetOf: nearerIs, degenerate',
+    messages: ['interpolation.s3NearerQ2', 'interpolation.s3NearerMinus', 'interpolation.s3Same'],
+    tolerance: 'nearer: the exact sign of q1 · q2 (as ends.shortAlready); q2 = ±q1: |q1 · q2| > 1 − 1e-12',
+  },
 ]);
 
 export function derive(state: State): Derived {

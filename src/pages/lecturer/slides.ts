@@ -291,10 +291,11 @@ export const SLIDES: readonly Slide[] = [
     en: 'Beware of the opposite quaternion',
     page: 'interpolation',
     query: { conv: 'XYZ', from: '179,30,20', to: '-179,30,20', t: '0.5', shortest: '0' },
-    focus: 'shortest',
+    // issue 25: the S³ inset, q2 and −q2 as two points and the two ways as the two arcs of one great circle
+    focus: 's3',
     note: {
-      en: 'Two orientations 2° apart with q₁·q₂ < 0: without the slide’s `if dot < 0`, the long way round (358°) is shown.',
-      fr: 'Deux orientations à 2° l’une de l’autre, avec q₁·q₂ < 0 : sans le `if dot < 0` de la diapositive, le long chemin (358°) est montré.',
+      en: 'Two orientations 2° apart with q₁·q₂ < 0: without the slide’s `if dot < 0`, the long way round (358°) is shown. The S³ card draws q₂ and −q₂ as two points, and the two ways as the two arcs of one great circle.',
+      fr: 'Deux orientations à 2° l’une de l’autre, avec q₁·q₂ < 0 : sans le `if dot < 0` de la diapositive, le long chemin (358°) est montré. La carte S³ dessine q₂ et −q₂, deux points, et les deux chemins, les deux arcs d’un même grand cercle.',
     },
   },
   {
