@@ -1,6 +1,6 @@
 /** The quaternions page: the table of 1, i, j, k, q and −q, a non-unit q, bad input, and the trace shortcut near 180°. */
 import type { Page } from '@playwright/test';
-import { test, expect, formulasTypeset } from './fixtures';
+import { test, expect, formulasTypeset, distinctColors } from './fixtures';
 
 const Q1 = 'q₁ = (x, y, z, w)';
 async function type(page: Page, name: string, text: string) {
@@ -185,5 +185,60 @@ test.describe('quaternions', () => {
     await page.mouse.up();
     await expect.poll(() => new URL(page.url()).searchParams.get('q1')).not.toBe(before.get('q1'));
     expect(q2()).toBe(q2Before);
+  });
+
+  test('view=s3: q1 and −q1 seen from −1 in numbers, the family scrubbed by keyboard to 360° and 720°, the view switched and back in the URL, FR', async ({
+    page,
+  }) => {
+    await page.goto('quaternions/?q1=0,0,0.866,0.5&view=s3&lang=en');
+    const card = page.locator('[data-card="s3"]');
+    await expect(
+      card.getByText(
+        /^p\(q₁\) = \(0\.0000, 0\.0000, 0\.5773\), \|p\(q₁\)\| = 0\.577; p\(−q₁\) = −p\/\|p\|² = \(0\.0000, 0\.0000, −1\.7321\)/,
+      ),
+    ).toBeVisible();
+    await expect(
+      card.getByText(
+        /^θ₁ = 120\.00° about n₁ = \(0\.0000, 0\.0000, 1\.0000\): p\(q₁\) = tan\(θ₁\/4\) n₁, tan\(θ₁\/4\) = 0\.5773\.$/,
+      ),
+    ).toBeVisible();
+    await expect(
+      card.getByText('w₁ > 0 (|θ₁| < 180°): p(q₁) is inside the unit sphere, p(−q₁) outside.'),
+    ).toBeVisible();
+    expect(await distinctColors(page)).toBeGreaterThan(12);
+    const phase = page.locator('[data-card="stage"]').getByRole('status');
+    await expect(phase).toHaveText(/^The object is turned by θ; its point runs out along n₁, tan\(θ\/4\) = 1\.0000\.$/); // t = 0.25: 180°
+    const t = page.getByRole('slider', { name: 't', exact: true });
+    await t.focus();
+    await page.keyboard.press('End');
+    await expect(phase).toHaveText(/^θ = 720°: q = 1 again, the object and its point are both back\./);
+    await expect(page).toHaveURL(/[?&]t=1(&|$)/);
+    await page.getByRole('textbox', { name: 't, value' }).fill('0.5');
+    await page.getByRole('textbox', { name: 't, value' }).press('Enter');
+    await expect(phase).toHaveText(
+      /^θ = 360°: the object is back where it started \(R = I\), but q = −1: its point is not back/,
+    );
+    await expect(
+      page.getByText(
+        /^θ = 720° t = 360\.00°: q\(θ\) = \(0\.0000, 0\.0000, 0\.0000, −1\.0000\); p\(q\(θ\)\) = tan\(θ\/4\) n₁ = none \(q = −1\)$/,
+      ),
+    ).toBeVisible();
+    // a half turn is on the sphere
+    await page.getByRole('slider', { name: 'θ₁' }).fill('180');
+    await expect(
+      card.getByText('q₁ is a half turn (w₁ = 0): its point is on the unit sphere, and so is −q₁’s, opposite it.'),
+    ).toBeVisible();
+    // the view's select: back to the products, then Back to S³ (a history entry)
+    await page.getByRole('combobox', { name: 'View' }).selectOption('products');
+    await expect(page).not.toHaveURL(/view=/);
+    await expect(page.getByRole('slider', { name: 't', exact: true })).toBeHidden();
+    await page.goBack();
+    await expect(page).toHaveURL(/view=s3/);
+    await expect(page.getByRole('combobox', { name: 'View' })).toHaveValue('s3');
+    await page.goto('quaternions/?q1=0,0,0.866,0.5&view=s3&t=0.75&lang=fr');
+    await expect(page.getByRole('heading', { name: 'S³, vue depuis −1' })).toBeAttached();
+    await expect(page.locator('[data-card="stage"]').getByRole('status')).toHaveText(
+      /^L’objet est tourné comme en θ − 360° = 180,00°, mais q\(θ\) = −q\(θ − 360°\) : c’est l’autre point, tan\(θ\/4\) = −1,0000 au lieu de 1,0000\.$/,
+    );
   });
 });

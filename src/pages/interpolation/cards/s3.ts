@@ -67,6 +67,8 @@ const within = (p: Vec3 | null) => (p && Math.hypot(...p) <= INSET_RADIUS ? p : 
 
 function drawing(ctx: PageContext<State>): Drawing {
   const viewport = createViewport(ctx.t, 1.35); // the unit sphere of the half turns fills the view
+  // a card's own view, not the page's `.viewport`: the page's layout, its figure and its tests mean the stage's one
+  viewport.el.classList.replace('viewport', 'card-view');
   viewport.scene.add(worldAxes(1.3));
   const view: S3View = s3View();
   viewport.scene.add(view.group);

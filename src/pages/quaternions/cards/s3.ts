@@ -62,7 +62,7 @@ export function s3Card(ctx: PageContext<State>): Card<State, Derived> {
         t('quaternions.s3Distance', {
           theta: angle(s3.thetaDeg),
           axis: tuple(state.axis1),
-          tan: magnitude(s3.tanQuarter),
+          tan: format.number(s3.tanQuarter, 'entryFull'),
         }),
       );
       setText(place, t(PLACE[s3.place]));
@@ -81,10 +81,10 @@ export function s3Card(ctx: PageContext<State>): Card<State, Derived> {
 /** The family q(θ) at the scrub's θ, in numbers, and where it is in the double cover (under the S³ view). */
 export function familyReadout(ctx: PageContext<State>) {
   const { t, format } = ctx;
-  const { tuple, quatText, angle, magnitude } = quaternionFormats(format);
+  const { tuple, quatText, angle } = quaternionFormats(format);
   const values = line(),
     phase = h('p', { role: 'status' });
-  const tanOf = (deg: number) => magnitude(Math.tan((deg * Math.PI) / 720));
+  const tanOf = (deg: number) => format.number(Math.tan((deg * Math.PI) / 720), 'entryFull');
   return {
     els: [values, phase],
     update(family: Derived['family']) {
