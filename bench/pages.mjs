@@ -48,6 +48,7 @@ const MEASURES = [
   { name: 'euler, scrubbing t', path: 'euler/?lang=en', ...slider('t') },
   { name: 'axis-angle', path: 'axis-angle/?lang=en', ...slider('θ') },
   { name: 'quaternions', path: 'quaternions/?lang=en', ...slider('θ₁') },
+  { name: 'quaternions, S³ view, scrubbing t', path: 'quaternions/?lang=en&view=s3', ...slider('t') }, // issue 25
   { name: 'interpolation', path: 'interpolation/?lang=en', ...slider('α') },
   { name: 'interpolation, scrubbing t', path: 'interpolation/?lang=en', ...slider('t') },
   { name: 'affine', path: 'affine/?lang=en', ...slider('α₂') },

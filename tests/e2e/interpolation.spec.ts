@@ -1,6 +1,6 @@
 /** The interpolation page: four methods at one t, the shortest-path check, the presets, the plots. */
 import type { Page } from '@playwright/test';
-import { test, expect, formulasTypeset, readerScrolled } from './fixtures';
+import { test, expect, formulasTypeset, readerScrolled, distinctColors } from './fixtures';
 import { downloadText } from './figure-helpers';
 
 /** The 3D view's pixels in each quarter (matrix lerp top left, Euler top right, LERP bottom left, SLERP bottom right), labels hidden. */
@@ -275,5 +275,31 @@ test.describe('interpolation', () => {
     await expect(page).not.toHaveURL(/from=0,0,0&/);
     await expect(page).toHaveURL(/to=100,30,40&/);
     await expect(page.getByRole('textbox', { name: 'β (°)' })).not.toHaveValue('0.00');
+  });
+
+  test('the S³ inset: q2 and −q2 both drawn, the nearer chosen as `if dot < 0` does, the points at t by keyboard, FR', async ({
+    page,
+  }) => {
+    await page.goto('interpolation/?conv=XYZ&from=179,30,20&to=-179,30,20&t=0.5&shortest=0&lang=en');
+    const card = page.locator('[data-card="s3"]');
+    await card.scrollIntoViewIfNeeded();
+    await expect(
+      card.getByText(
+        /^q1 · q2 = −0\.\d+ < 0: −q2 is the nearer of q2 and −q2 \(‖q1 \+ q2‖ = 0\.0175, ‖q1 − q2‖ = 1\.9999\), so `if dot < 0` takes −q2/,
+      ),
+    ).toBeVisible();
+    await expect(card.getByText(/^p\(q1\) = \(.+\); p\(q2\) = \(.+\); p\(−q2\) = \(.+\)$/)).toBeVisible();
+    await expect.poll(() => distinctColors(page, '.card-view canvas')).toBeGreaterThan(12);
+    const atT = card.getByText(/^At t = /);
+    await expect(atT).toHaveText(/^At t = 0\.50: p\(SLERP\) = \(.+\); p\(LERP\) = \(.+\)$/);
+    const before = await atT.textContent();
+    await page.getByRole('slider', { name: 't' }).focus();
+    await page.keyboard.press('ArrowRight');
+    await expect(atT).toHaveText(/^At t = 0\.51: /);
+    expect(await atT.textContent()).not.toBe(before);
+    await page.goto('interpolation/?conv=XYZ&from=0,0,0&to=100,30,40&lang=fr');
+    await expect(
+      page.locator('[data-card="s3"]').getByText(/^q1 · q2 = 0,\d+ ≥ 0 : q2 est le plus proche de q2 et −q2/),
+    ).toBeAttached();
   });
 });

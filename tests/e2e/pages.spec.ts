@@ -61,7 +61,7 @@ const PAGES: Readonly<Record<string, PageEntry>> = {
   quaternions: {
     title: { en: 'Quaternions: the algebra, and how they rotate', fr: 'Quaternions : l’algèbre et les rotations' },
     richState: 'q1=0,0,2,0.000002&v=0.3,-1,0.8',
-    regionStates: ['q1=0,0,2,0'],
+    regionStates: ['q1=0,0,2,0', 'view=s3'],
     // θ₁ turns q1 about its axis, z here: q1 = (0, 0, sin(θ/2), cos(θ/2)), written with the URL's shortest exact digits
     slider: (() => {
       const short = (x: number) => String(x + 0).replace('e+', 'e');
