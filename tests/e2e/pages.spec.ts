@@ -236,7 +236,8 @@ async function expectFormulasAndLabelsInside(page: Page, p: PageEntry): Promise<
   if (!p.slider) return;
   const outside = async () => {
     const box = (await page.locator('.viewport').boundingBox())!;
-    return page.locator('.axis-label').evaluateAll(
+    // the labels of the page's 3D view (a card's own view, the interpolation page's S³ card, holds its own)
+    return page.locator('.viewport .axis-label').evaluateAll(
       (els, b) =>
         els
           .map((el) => ({ text: el.textContent, r: el.getBoundingClientRect() }))

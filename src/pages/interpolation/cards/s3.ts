@@ -122,7 +122,11 @@ export function s3Card(ctx: PageContext<State>): Card<State, Derived> {
     id: 's3',
     el,
     update(state, { ends, at }) {
-      if (!shown) holder.append((shown = drawing(ctx)).viewport.el);
+      // without WebGL the page's own view says so once; this card keeps its numbers
+      if (!shown) {
+        shown = drawing(ctx);
+        if (shown.viewport.webgl) holder.append(shown.viewport.el);
+      }
       const inset = insetOf(ends.q1, ends.q2, ends.q2Used);
       const slerpAt = at.q.slerp && s3.project(at.q.slerp),
         lerpAt = at.q.lerp && s3.project(at.q.lerp);
@@ -145,7 +149,9 @@ export function s3Card(ctx: PageContext<State>): Card<State, Derived> {
             }),
       );
       const tText = format.number(state.t, 't');
-      setText(atT, t('interpolation.s3AtT', { t: tText, slerp: tuple(slerpAt), lerp: tuple(lerpAt) }));
+      // LERP has no point where (1 − t) q1 + t q2 vanishes (the page says undefined); p has none at −1
+      const lerp = at.q.lerp === null ? t('interpolation.undefined') : tuple(lerpAt);
+      setText(atT, t('interpolation.s3AtT', { t: tText, slerp: tuple(slerpAt), lerp }));
       shown.viewport.describe(
         t('interpolation.s3Describe', { p1: tuple(inset.p1), p2: tuple(inset.p2), minus: tuple(inset.pMinus2) }),
       );
