@@ -9,6 +9,7 @@ import { shortestCard } from './cards/shortest';
 import { slerpCard } from './cards/slerp';
 import { numbersCard } from './cards/numbers';
 import { keysCard, twoKeysOnly } from './cards/keys';
+import { s3Card } from './cards/s3';
 
 startPage<State, Derived>({
   meta,
@@ -28,6 +29,7 @@ startPage<State, Derived>({
         keysCard(ctx),
         plotsCard(ctx),
         ...[shortestCard(ctx), slerpCard(ctx), numbersCard(ctx)].map(twoKeysOnly),
+        s3Card(ctx),
       ],
     };
   },

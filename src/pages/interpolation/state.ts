@@ -674,6 +674,12 @@ export const CLAIMS = claims([
     messages: ['interpolation.squadSmooth', 'interpolation.squadNotSmooth'],
     tolerance: `SQUAD's one-sided speeds at each interior key differ by at most SQUAD_SMOOTH_DEG = ${SQUAD_SMOOTH_DEG} °/t`,
   },
+  // the S³ inset (issue 25, cards/s3.ts: insetOf)
+  {
+    predicate: 'insetOf: nearerIs, degenerate',
+    messages: ['interpolation.s3NearerQ2', 'interpolation.s3NearerMinus', 'interpolation.s3Same'],
+    tolerance: 'nearer: the exact sign of q1 · q2 (as ends.shortAlready); q2 = ±q1: |q1 · q2| > 1 − 1e-12',
+  },
 ]);
 
 export function derive(state: State): Derived {
