@@ -28,8 +28,7 @@ startPage<State, Derived>({
         ends,
         keysCard(ctx),
         plotsCard(ctx),
-        ...[shortestCard(ctx), slerpCard(ctx), numbersCard(ctx)].map(twoKeysOnly),
-        s3Card(ctx),
+        ...[shortestCard(ctx), slerpCard(ctx), numbersCard(ctx), s3Card(ctx)].map(twoKeysOnly),
       ],
     };
   },
