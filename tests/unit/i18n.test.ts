@@ -32,6 +32,12 @@ describe('i18n', () => {
       }
     },
   );
+  it.each(Object.entries(CATALOGS))('%s: no French message left in English', (_, catalog) => {
+    // two of English's commonest words, outside placeholders and `code` (a URL's `from`, `keys=`): a string left untranslated
+    const english = (s: string) =>
+      (s.replace(/\{\w+\}|`[^`]*`/g, '').match(/\b(the|is|and|of|with|its|when|from)\b/g) ?? []).length >= 2;
+    expect(Object.keys(catalog.fr).filter((key) => english(catalog.fr[key]!))).toEqual([]);
+  });
   it('no key is in two catalogs (a page’s string never shadows a shared one)', () => {
     const keys = Object.values(CATALOGS).flatMap((c) => Object.keys(c.en));
     expect(keys.length).toBe(new Set(keys).size);

@@ -141,9 +141,9 @@ const en = {
   'quaternions.s3Outside': 'w₁ < 0 (180° < |θ₁| < 360°): p(q₁) is outside the unit sphere, p(−q₁) inside.',
   'quaternions.s3OffPicture': '{which} is off the picture: the view draws |p| ≤ {radius}.',
   'quaternions.s3Family':
-    'In the S³ view, t runs the family q(θ) = (n₁ sin(θ/2), cos(θ/2)) for θ = 720° t: the object comes back at θ = 360°, its point only at 720°.',
+    'In the S³ view, t runs the family q(θ) = (n₁ sin(θ/2), cos(θ/2)) for θ = 720° × t: the object comes back at θ = 360°, its point only at 720°.',
   'quaternions.familyPlay': 'Play θ from 0 to 720°',
-  'quaternions.familyValues': 'θ = 720° t = {theta}: q(θ) = {q}; p(q(θ)) = tan(θ/4) n₁ = {p}',
+  'quaternions.familyValues': 'θ = 720° × t = {theta}: q(θ) = {q}; p(q(θ)) = tan(θ/4) n₁ = {p}',
   'quaternions.familyStart': 'θ = 0: q = 1, the object as it was, its point at the origin.',
   'quaternions.familyFirst': 'The object is turned by θ; its point runs out along n₁, tan(θ/4) = {tan}.',
   'quaternions.familyObjectBack':
@@ -295,9 +295,9 @@ const fr: Record<keyof typeof en, string> = {
   'quaternions.s3Outside': 'w₁ < 0 (180° < |θ₁| < 360°) : p(q₁) est hors de la sphère unité, p(−q₁) à l’intérieur.',
   'quaternions.s3OffPicture': '{which} sort de l’image : la vue dessine |p| ≤ {radius}.',
   'quaternions.s3Family':
-    'In the S³ view, t runs the family q(θ) = (n₁ sin(θ/2), cos(θ/2)) for θ = 720° t: the object comes back at θ = 360°, its point only at 720°.',
+    'Dans la vue S³, t parcourt la famille q(θ) = (n₁ sin(θ/2), cos(θ/2)) pour θ = 720° × t : l’objet revient à θ = 360°, son point seulement à 720°.',
   'quaternions.familyPlay': 'Lancer θ de 0 à 720°',
-  'quaternions.familyValues': 'θ = 720° t = {theta} : q(θ) = {q} ; p(q(θ)) = tan(θ/4) n₁ = {p}',
+  'quaternions.familyValues': 'θ = 720° × t = {theta} : q(θ) = {q} ; p(q(θ)) = tan(θ/4) n₁ = {p}',
   'quaternions.familyStart': 'θ = 0 : q = 1, l’objet tel qu’il était, son point à l’origine.',
   'quaternions.familyFirst': 'L’objet a tourné de θ ; son point s’éloigne le long de n₁, tan(θ/4) = {tan}.',
   'quaternions.familyObjectBack':
