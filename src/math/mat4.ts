@@ -4,7 +4,7 @@
  * order of three.js `.elements`, gl-matrix, WebGL uniforms and GLSL `mat4(…)`.
  * @module
  */
-import type { Mat3, Mat4, Vec3 } from './types';
+import type { Mat3, Mat4, Quat, Vec3 } from './types';
 import { fail, isFiniteTuple, show } from './fail';
 import * as mat3 from './mat3';
 import * as quat from './quat';
@@ -257,4 +257,115 @@ export function interpolateAffine(m1: Mat4, m2: Mat4, t: number): Mat4 {
   const d = mat3.lerp(polar1.D, polar2.D, t);
   const q = quat.slerp(quat.fromMat3(polar1.R), quat.fromMat3(polar2.R), t);
   return compose(p, mat3.multiply(mat3.fromQuat(q), d));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Screw motion (Chasles): the rigid parts of two keys joined by one turn about a line and a slide along it
+
+/** Below this angle (radians) the relative motion is a pure translation: the axis would lie farther than 1/it away. */
+export const SCREW_ANGLE_ZERO = 1e-12;
+
+/** What the relative motion `G₂ G₁⁻¹` of two rigid keys is. */
+export type ScrewKind = 'screw' | 'translation' | 'identity';
+
+/**
+ * The screw of the relative motion `Δ = G₂ · G₁⁻¹` (in the world's frame: `M₂ = Δ M₁`), where `Gᵢ = [Rᵢ, pᵢ]` is
+ * key i's rigid part (Rᵢ its polar rotation, pᵢ its translation): `Δ x = R(n, θ)(x − c) + c + d n`, a turn by θ about
+ * the line through c along n, then d along that line. Its quaternion is `q₂ q₁⁻¹`, sign-aligned (`q₁ · q₂ ≥ 0`, as
+ * `quat.slerp`'s shortest path), so θ ∈ [0, π].
+ * - 'screw': θ > SCREW_ANGLE_ZERO; c is the axis point nearest the origin, pitch = d / θ (0 for a pure turn).
+ * - 'translation': θ ≤ SCREW_ANGLE_ZERO, a slide by d > 0: no axis line (`point` null), `direction` along the
+ *   slide, pitch `Infinity`.
+ * - 'identity': no motion (θ ≤ SCREW_ANGLE_ZERO and the slide ≤ 10⁻¹² × the larger of 1, |p₁|, |p₂|): direction and
+ *   point null, d and pitch 0.
+ * At θ = π (`halfTurn`, q₂ q₁⁻¹ with w = 0) either way round is as short: the direction is the one `q₂ q₁⁻¹` gives,
+ * as SLERP keeps q₂ when q₁ · q₂ = 0.
+ */
+export interface Screw {
+  readonly kind: ScrewKind;
+  readonly direction: Vec3 | null;
+  readonly point: Vec3 | null;
+  readonly angleRad: number;
+  /** The slide along the axis (signed, along `direction`; ≥ 0 for a pure translation). */
+  readonly d: number;
+  readonly pitch: number;
+  /** q₁ · q₂ < 0: q₂ was negated (the same rotation) for the shortest path. */
+  readonly flipped: boolean;
+  /** θ = π to within SCREW_ANGLE_ZERO. */
+  readonly halfTurn: boolean;
+  /** The keys' rigid parts: polar rotations as quaternions (q₂ sign-aligned to q₁), translations. */
+  readonly q1: Quat;
+  readonly q2: Quat;
+  readonly p1: Vec3;
+  readonly p2: Vec3;
+  /** Δ's translation p₂ − R_Δ p₁, split along n (d n) and across it. */
+  readonly across: Vec3;
+}
+
+/** The screw from the rigid part of m1 to that of m2 (polar rotations, translations; scale and shear dropped). */
+export function screwOf(m1: Mat4, m2: Mat4): Screw {
+  const q1 = quat.fromMat3(mat3.polar(linearPart(m1)).R);
+  const q2raw = quat.fromMat3(mat3.polar(linearPart(m2)).R);
+  const flipped = quat.dot(q1, q2raw) < 0;
+  const q2 = flipped ? quat.negate(q2raw) : q2raw;
+  const p1 = translationPart(m1),
+    p2 = translationPart(m2);
+  const rel = quat.multiply(q2, quat.conjugate(q1)); // w = q₁ · q₂ ≥ 0
+  const v: Vec3 = [rel[0], rel[1], rel[2]];
+  const sinHalf = vec3.length(v);
+  const angleRad = 2 * Math.atan2(sinHalf, rel[3]);
+  const u = vec3.sub(p2, quat.rotate(rel, p1));
+  const common = { flipped, halfTurn: Math.abs(angleRad - Math.PI) <= SCREW_ANGLE_ZERO, q1, q2, p1, p2 };
+  if (angleRad <= SCREW_ANGLE_ZERO) {
+    const slide = vec3.length(u);
+    if (slide <= 1e-12 * Math.max(1, vec3.length(p1), vec3.length(p2))) {
+      return { ...common, kind: 'identity', direction: null, point: null, angleRad, d: 0, pitch: 0, across: [0, 0, 0] };
+    }
+    const direction = vec3.scale(u, 1 / slide);
+    return {
+      ...common,
+      kind: 'translation',
+      direction,
+      point: null,
+      angleRad,
+      d: slide,
+      pitch: Infinity,
+      across: [0, 0, 0],
+    };
+  }
+  const n = vec3.scale(v, 1 / sinHalf);
+  const d = vec3.dot(u, n);
+  const across = vec3.sub(u, vec3.scale(n, d));
+  // (I − R) c = across with c ⟂ n: c = ½ (across + cot(θ/2) n × across)
+  const point = vec3.scale(vec3.add(across, vec3.scale(vec3.cross(n, across), 1 / Math.tan(angleRad / 2))), 0.5);
+  return { ...common, kind: 'screw', direction: n, point, angleRad, d, pitch: d / angleRad, across };
+}
+
+/**
+ * The screw motion at t: `Δ(t) G₁`, Δ(t) the turn by θt about the axis and the slide d t along it (Chasles), which is
+ * the dual-quaternion ScLERP `σ₁ (σ₁⁻¹ σ₂)ᵗ` of the rigid keys. Δ(t)'s translation is written without the axis point
+ * c (which goes to infinity as θ → 0): with s = sin(θt/2) / sin(θ/2) (→ t), it is
+ * `s (cos(θ(1 − t)/2) a − sin(θ(1 − t)/2) n × a) + d t n`, a = the slide across the axis.
+ */
+export function screwAt(screw: Screw, t: number): Mat4 {
+  const { q1, p1, angleRad: theta } = screw;
+  if (screw.kind !== 'screw') return compose(vec3.lerp(p1, screw.p2, t), mat3.fromQuat(q1));
+  const n = screw.direction!,
+    a = screw.across;
+  const turn = quat.fromAxisAngle(n, theta * t);
+  const s = Math.sin((theta * t) / 2) / Math.sin(theta / 2);
+  const rest = (theta * (1 - t)) / 2;
+  const slide = vec3.add(
+    vec3.scale(vec3.sub(vec3.scale(a, Math.cos(rest)), vec3.scale(vec3.cross(n, a), Math.sin(rest))), s),
+    vec3.scale(n, screw.d * t),
+  );
+  return compose(vec3.add(quat.rotate(turn, p1), slide), mat3.fromQuat(quat.multiply(turn, q1)));
+}
+
+/**
+ * The rigid part of each key (polar rotation R, translation) interpolated as a screw: `screwAt(screwOf(m1, m2), t)`.
+ * Scale and shear (the polar D) are dropped, as the affine page's "rigid only" drops them; det = 1 for every t.
+ */
+export function interpolateScrew(m1: Mat4, m2: Mat4, t: number): Mat4 {
+  return screwAt(screwOf(m1, m2), t);
 }
