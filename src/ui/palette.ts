@@ -19,6 +19,8 @@ export const METHOD_COLOURS = {
   rigid: '#8a6d00',
   /** key frames and other references */
   reference: '#6b7280',
+  /** the affine page's screw (issue 25, part 3): the rigid parts as one turn about an axis and a slide along it */
+  screw: '#6a3d9a',
 } as const;
 
 /** A method's name in its colour after a swatch of it: the same tag in every table, legend and readout. */

@@ -32,7 +32,7 @@ export const CARD_IDS: Readonly<Record<string, readonly string[]>> = {
     'picture',
   ],
   interpolation: ['stage', 'methods-view', 'at-t', 'ends', 'plots', 'shortest', 'slerp', 'numbers'],
-  affine: ['stage', 'view', 'methods-readout', 'key-m1', 'key-m2', 'steps', 'det-over-t', 'polar', 'order'],
+  affine: ['stage', 'view', 'methods-readout', 'key-m1', 'key-m2', 'screw', 'steps', 'det-over-t', 'polar', 'order'],
   transforms: ['stage', 'view', 'steps', 'controls', 'formulas', 'storage', 'exercises'],
   camera: ['stage', 'camera', 'stuck', 'matrices', 'identities', 'point'],
   arcball: ['stage', 'object', 'cursors', 'algorithm', 'drift', 'invariance', 'beyond'],

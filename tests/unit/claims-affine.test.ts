@@ -392,7 +392,7 @@ describe('affine CLAIMS: SLERP’s flip and the slide’s shortcut', () => {
 describe('affine French (item 23): one verb for Play, images clés, det as notation', () => {
   it('no calque left in the page’s French strings', () => {
     const all = Object.values(messages.fr).join('\n');
-    expect(messages.fr['affine.play']).toBe('Lancer les trois mouvements');
+    expect(messages.fr['affine.play']).toBe('Lancer les quatre mouvements');
     expect(all).not.toMatch(/Jouer|manque les clés|rigide seulement|\bcorps\b|(^|[^\p{L}])dét([^\p{L}]|$)/u);
     // every « clé » is an « image clé »
     expect(all.match(/clés?/gi)!.length).toBe(all.match(/images? clés?/gi)!.length);

@@ -8,6 +8,7 @@ import { stepsCard } from './cards/steps';
 import { detOverTCard } from './cards/det-over-t';
 import { polarCard } from './cards/polar';
 import { orderCard } from './cards/order';
+import { screwCard } from './cards/screw';
 
 startPage<State, Derived>({
   meta,
@@ -17,6 +18,14 @@ startPage<State, Derived>({
   derive,
   cards: (ctx) => ({
     stage: methodsCard(ctx),
-    panels: [keyCard(ctx, 'm1'), keyCard(ctx, 'm2'), stepsCard(ctx), detOverTCard(ctx), polarCard(ctx), orderCard(ctx)],
+    panels: [
+      keyCard(ctx, 'm1'),
+      keyCard(ctx, 'm2'),
+      screwCard(ctx),
+      stepsCard(ctx),
+      detOverTCard(ctx),
+      polarCard(ctx),
+      orderCard(ctx),
+    ],
   }),
 });

@@ -15,8 +15,8 @@ const en = {
   'affine.typeMatrix': 'Type or paste M{sub} as a 4×4 matrix',
   'affine.elementsHint':
     'From three.js: paste matrix.elements (16 numbers column by column) into any row; text naming .elements is read as columns, a bare list of 16 as rows: “Read them as columns” flips it.',
-  'affine.play': 'Play the three motions',
-  'affine.methods': 'The three ways from M₁ to M₂ at t',
+  'affine.play': 'Play the four motions',
+  'affine.methods': 'The four ways from M₁ to M₂ at t',
   'affine.naive': 'naive lerp',
   'affine.steps': 'the 7 steps',
   'affine.rigid': 'rigid only',
@@ -29,7 +29,7 @@ const en = {
   'affine.verdictInside': 'The naive lerp has det = {det}: the body is flat or inside out (a reflection) at this t.',
   'affine.verdictFlat': 'The naive lerp has det = {det}: the body is almost flat at this t.',
   'affine.describe':
-    'three lanes side by side: naive lerp, the seven steps, rigid only; at t = {t} the naive lerp has det {naive}, the seven steps {steps}',
+    'four lanes side by side: naive lerp, the seven steps, rigid only, screw (with its axis and the origin’s two paths); at t = {t} the naive lerp has det {naive}, the seven steps {steps}',
   'affine.stepsHeading': 'The 7 steps, live',
   'affine.stepsIntro': 'The lecture’s algorithm with the values of your M₁, M₂ and t.',
   'affine.step1': '1. Extract the translations p₁, p₂.',
@@ -127,12 +127,47 @@ const en = {
     'A key has det ≤ 0, which D takes: the 7 steps’ det goes from {start} at t = 0 to {end} at t = 1, reaching 0 at t = {tZero} without changing sign.',
   'affine.detStepsSignStays':
     'A key has det ≤ 0, which D takes: the 7 steps’ det goes from {start} at t = 0 to {end} at t = 1 without reaching 0.',
-  'affine.detRigid': 'Rigid only stays at 1.',
+  'affine.detRigid': 'Rigid only and the screw stay at 1.',
   'affine.orderHeading': 'Order of operations',
   'affine.order':
     'Read from right to left: D(t) first (scale and shear in the body’s own axes), then R(t) turns about the origin, and T(p(t)) moves last. Put the translation first and the rotation would swing it about the origin.',
   'affine.orderLink': 'TR against RT, rotation about a point and three.js’s order:',
   'affine.transformsLink': 'the transforms page',
+  // part 3 of issue 25: the screw (mat4.screwOf)
+  'affine.screw': 'screw',
+  'affine.screwWhat':
+    'The same rigid parts as rigid only, by one turn about an axis and a slide along it (Chasles; dual-quaternion ScLERP): every point on a helix.',
+  'affine.screwHeading': 'Screw motion: the axis of M₂ M₁⁻¹',
+  'affine.screwIntro':
+    'The rigid parts Gᵢ = [Rᵢ, pᵢ] of the keys (polar rotation, translation). Their relative motion Δ = G₂ G₁⁻¹, in the world’s frame (G₂ = Δ G₁), is by Chasles’ theorem a turn by θ about one line and a slide d along it; at t the screw has done θt and dt.',
+  'affine.screwDirection': 'axis direction n',
+  'affine.screwPoint': 'point c of the axis (nearest the origin)',
+  'affine.screwAngle': 'angle θ',
+  'affine.screwSlide': 'slide along the axis d',
+  'affine.screwPitch': 'pitch d/θ (per radian)',
+  'affine.screwNone': 'none',
+  'affine.screwInfinite': 'infinite',
+  'affine.screwOrigin': 'The origin at t = {t}',
+  'affine.screwByScrew': 'by the screw',
+  'affine.screwByRigid': 'by rigid only',
+  'affine.screwIdentity': 'No motion: the keys’ rigid parts are the same, so there is no axis.',
+  'affine.screwTranslation':
+    'Pure translation: the rotations are the same (θ = 0), so there is no axis; the slide is {d} along n, the pitch infinite, and the screw is rigid only.',
+  'affine.screwTurn':
+    'Pitch 0: a pure turn of {angle} about the axis, no slide along it; every point moves on an arc of a circle.',
+  'affine.screwScrew':
+    'A turn of {angle} about the axis and a slide of {d} along it: every point moves on a helix of pitch {pitch} per radian.',
+  'affine.screwPathsCoincide':
+    'The origin’s two paths coincide: M₁’s origin is on the axis, or there is no axis, so the screw’s path is rigid only’s straight segment.',
+  'affine.screwPathsDiffer':
+    'The origin’s two paths have the same ends but differ: the screw’s goes round the axis at the distance {radius}, rigid only’s is the straight segment from p₁ to p₂.',
+  'affine.screwHalfTurn':
+    'θ = 180°: turning either way about the axis is as short (q₁ · q₂ = 0); the screw turns the way SLERP does, towards q₂ as given.',
+  'affine.screwRigidOnly':
+    'The keys have scale or shear (D ≠ I): the screw, like rigid only, moves their rigid parts R, p only, and misses the keys’ shapes.',
+  'affine.screwDrawn':
+    'In the screw’s lane: its axis (the line named “screw axis”), the origin’s path by the screw and, dashed in gold, by rigid only.',
+  'affine.screwAxisLabel': 'screw axis',
 } as const;
 
 const fr: Record<keyof typeof en, string> = {
@@ -150,8 +185,8 @@ const fr: Record<keyof typeof en, string> = {
   'affine.typeMatrix': 'Saisir ou coller M{sub} sous forme de matrice 4×4',
   'affine.elementsHint':
     'Depuis three.js : collez matrix.elements (16 nombres colonne par colonne) dans une ligne ; un texte qui nomme .elements est lu par colonnes, une simple liste de 16 nombres par lignes : « Les lire comme colonnes » inverse la lecture.',
-  'affine.play': 'Lancer les trois mouvements',
-  'affine.methods': 'Les trois façons d’aller de M₁ à M₂ à l’instant t',
+  'affine.play': 'Lancer les quatre mouvements',
+  'affine.methods': 'Les quatre façons d’aller de M₁ à M₂ à l’instant t',
   'affine.naive': 'interpolation naïve',
   'affine.steps': 'les 7 étapes',
   'affine.rigid': 'partie rigide seule',
@@ -165,7 +200,7 @@ const fr: Record<keyof typeof en, string> = {
     'L’interpolation naïve a det = {det} : l’objet est aplati ou retourné (une réflexion) à cet instant.',
   'affine.verdictFlat': 'L’interpolation naïve a det = {det} : l’objet est presque aplati à cet instant.',
   'affine.describe':
-    'trois vues côte à côte : interpolation naïve, les sept étapes, partie rigide seule ; à t = {t}, l’interpolation naïve a det {naive}, les sept étapes {steps}',
+    'quatre vues côte à côte : interpolation naïve, les sept étapes, partie rigide seule, vissage (avec son axe et les deux chemins de l’origine) ; à t = {t}, l’interpolation naïve a det {naive}, les sept étapes {steps}',
   'affine.stepsHeading': 'Les 7 étapes, sur vos valeurs',
   'affine.stepsIntro': 'L’algorithme du cours, avec les valeurs de vos M₁, M₂ et t.',
   'affine.step1': '1. Extraire les translations p₁, p₂.',
@@ -264,12 +299,47 @@ const fr: Record<keyof typeof en, string> = {
     'Une image clé a det ≤ 0, que D reprend : le déterminant des 7 étapes va de {start} en t = 0 à {end} en t = 1 ; il atteint 0 en t = {tZero} sans changer de signe.',
   'affine.detStepsSignStays':
     'Une image clé a det ≤ 0, que D reprend : le déterminant des 7 étapes va de {start} en t = 0 à {end} en t = 1 sans atteindre 0.',
-  'affine.detRigid': 'La partie rigide seule garde det = 1.',
+  'affine.detRigid': 'La partie rigide seule et le vissage gardent det = 1.',
   'affine.orderHeading': 'Ordre des opérations',
   'affine.order':
     'On lit de droite à gauche : d’abord D(t) (échelle et cisaillement dans les axes propres de l’objet), puis R(t) fait tourner autour de l’origine, et T(p(t)) déplace en dernier. Avec la translation d’abord, la rotation la ferait pivoter autour de l’origine.',
   'affine.orderLink': 'TR ou RT, rotation autour d’un point et l’ordre de three.js :',
   'affine.transformsLink': 'la page des transformations',
+  // partie 3 de l’issue 25 : le vissage (mat4.screwOf)
+  'affine.screw': 'vissage',
+  'affine.screwWhat':
+    'Les mêmes parties rigides que « partie rigide seule », par une seule rotation autour d’un axe et une translation le long de cet axe (Chasles ; ScLERP des quaternions duaux) : chaque point suit une hélice.',
+  'affine.screwHeading': 'Le vissage : l’axe de M₂ M₁⁻¹',
+  'affine.screwIntro':
+    'Les parties rigides Gᵢ = [Rᵢ, pᵢ] des images clés (rotation polaire, translation). Leur mouvement relatif Δ = G₂ G₁⁻¹, dans le repère du monde (G₂ = Δ G₁), est d’après le théorème de Chasles une rotation d’angle θ autour d’une droite suivie d’une translation d le long de celle-ci ; à l’instant t, le vissage en a fait θt et dt.',
+  'affine.screwDirection': 'direction de l’axe n',
+  'affine.screwPoint': 'point c de l’axe (le plus proche de l’origine)',
+  'affine.screwAngle': 'angle θ',
+  'affine.screwSlide': 'translation le long de l’axe d',
+  'affine.screwPitch': 'pas d/θ (par radian)',
+  'affine.screwNone': 'aucun',
+  'affine.screwInfinite': 'infini',
+  'affine.screwOrigin': 'L’origine à t = {t}',
+  'affine.screwByScrew': 'par le vissage',
+  'affine.screwByRigid': 'par la partie rigide seule',
+  'affine.screwIdentity': 'Aucun mouvement : les parties rigides des images clés sont les mêmes, il n’y a pas d’axe.',
+  'affine.screwTranslation':
+    'Translation pure : les rotations sont les mêmes (θ = 0), il n’y a donc pas d’axe ; la translation vaut {d} le long de n, le pas est infini et le vissage est la partie rigide seule.',
+  'affine.screwTurn':
+    'Pas nul : une rotation pure de {angle} autour de l’axe, sans translation le long de celui-ci ; chaque point décrit un arc de cercle.',
+  'affine.screwScrew':
+    'Une rotation de {angle} autour de l’axe et une translation de {d} le long de celui-ci : chaque point décrit une hélice de pas {pitch} par radian.',
+  'affine.screwPathsCoincide':
+    'Les deux chemins de l’origine sont confondus : l’origine de M₁ est sur l’axe, ou il n’y a pas d’axe, donc le chemin du vissage est le segment de la partie rigide seule.',
+  'affine.screwPathsDiffer':
+    'Les deux chemins de l’origine ont les mêmes extrémités mais diffèrent : celui du vissage tourne autour de l’axe à la distance {radius}, celui de la partie rigide seule est le segment de p₁ à p₂.',
+  'affine.screwHalfTurn':
+    'θ = 180° : tourner dans un sens ou dans l’autre autour de l’axe est aussi court (q₁ · q₂ = 0) ; le vissage tourne comme SLERP, vers q₂ tel quel.',
+  'affine.screwRigidOnly':
+    'Les images clés ont une échelle ou un cisaillement (D ≠ I) : le vissage, comme la partie rigide seule, ne déplace que leurs parties rigides R, p et ne reproduit pas leur forme.',
+  'affine.screwDrawn':
+    'Dans la vue du vissage : son axe (la droite nommée « axe du vissage »), le chemin de l’origine par le vissage et, en tirets dorés, par la partie rigide seule.',
+  'affine.screwAxisLabel': 'axe du vissage',
 };
 
 export const messages: PageCatalog = { en, fr };

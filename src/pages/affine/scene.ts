@@ -1,6 +1,7 @@
 /**
- * Three lanes side by side (naive lerp, the seven steps, rigid), each with the key frames as ghosts, an
- * onion skin and the body at M(t), its nose's path, and its name with det M(t).
+ * Four lanes side by side (naive lerp, the seven steps, rigid, screw), each with the key frames as ghosts, an
+ * onion skin and the body at M(t), its nose's path, and its name with det M(t). The screw's lane traces the origin
+ * instead (its helix, beside rigid only's straight path of the origin, dashed) and draws the screw axis.
  */
 import * as THREE from 'three';
 import { homeScreenBasis, type Viewport } from '../../render/viewport';
@@ -9,24 +10,31 @@ import { trace } from '../../render/gimbal';
 import { mat4ToThree } from '../../interop/three';
 import type { Formats } from '../../ui/format';
 import type { Translate } from '../../i18n';
-import { mat4, type Mat4 } from '../../math';
+import { mat4, vec3, type Mat4, type Vec3 } from '../../math';
 import { METHODS, NOSE, ONION_T, type Derived, type Method, type State } from './state';
+import { METHOD_COLOURS } from '../../ui/palette';
 import { METHOD_COLOUR, METHOD_NAME } from './methods';
 
-const LANE_SPACING = 3.6;
+const LANE_SPACING = 3.2;
 const LANE_SCALE = 1.05;
 const BOX: [number, number, number] = [1.5, 0.5, 1.0];
 
 /**
  * The body: a box with an orange nose, drawn as any 4×4 makes it (both faces lit: a reflection turns it inside out).
+ * See-through, the screw's: the origin's paths and the axis run through it.
  */
-function body(color: string): THREE.Group {
+function body(color: string, seeThrough = false): THREE.Group {
   const group = new THREE.Group();
   group.matrixAutoUpdate = false;
   const tint = new THREE.Color(color).lerp(new THREE.Color(0xffffff), 0.7);
   const box = new THREE.Mesh(
     new THREE.BoxGeometry(...BOX),
-    new THREE.MeshStandardMaterial({ color: tint, roughness: 0.6, side: THREE.DoubleSide }),
+    new THREE.MeshStandardMaterial({
+      color: tint,
+      roughness: 0.6,
+      side: THREE.DoubleSide,
+      ...(seeThrough ? { transparent: true, opacity: 0.45, depthWrite: false } : {}),
+    }),
   );
   const nose = new THREE.Mesh(
     new THREE.BoxGeometry(0.12, BOX[1], BOX[2]),
@@ -58,27 +66,60 @@ function createLane(viewport: Viewport, method: Method, k: number, right: THREE.
   const group = new THREE.Group();
   group.position
     .copy(right)
-    .multiplyScalar((k - 1) * LANE_SPACING)
+    .multiplyScalar((k - (METHODS.length - 1) / 2) * LANE_SPACING)
     .add(new THREE.Vector3(0, -0.2, 0));
   group.scale.setScalar(LANE_SCALE);
   const colour = METHOD_COLOUR[method];
   const ghosts = [outline(0x8a9099), outline(0x8a9099)];
   const onion = ONION_T.map(() => outline(new THREE.Color(colour).lerp(new THREE.Color(0xffffff), 0.55)));
-  const moving = body(colour);
+  const moving = body(colour, method === 'screw');
   const path = trace(new THREE.Color(colour).getHex());
   const tip = doubleSidedMarker(new THREE.Color(colour).getHex(), 0.07);
   const name = label('', 'method');
   name.element.style.color = colour;
-  name.position.set(0, k === 1 ? 2.3 : -1.25, 0); // the middle lane's name above: at 1024 px the three would touch
+  name.position.set(0, k % 2 === 1 ? 2.3 : -1.25, 0); // every other lane's name above: at 1024 px they would touch
   group.add(...ghosts, ...onion, moving, path.line, tip, name);
   viewport.scene.add(group);
   return { method, ghosts, onion, moving, path, tip, name };
 }
 type Lane = ReturnType<typeof createLane>;
 
+/** The traced point of a lane: the screw's traces the origin (its helix), every other lane the nose. */
+const tracedPointOf = (method: Method): Vec3 => (method === 'screw' ? [0, 0, 0] : NOSE);
+
+/** Half the length of the drawn screw axis; an axis farther than AXIS_FAR from the keys' origins is not drawn. */
+const AXIS_HALF = 1.8;
+const AXIS_FAR = 3;
+
+/** The screw lane's own: its axis (named) and rigid only's path of the origin (dashed gold), with its dot. */
+function createScrewExtras(lane: Lane, t: Translate) {
+  const axis = trace(new THREE.Color(METHOD_COLOURS.screw).getHex());
+  const rigidPath = trace(new THREE.Color(METHOD_COLOURS.rigid).getHex(), true);
+  const rigidTip = doubleSidedMarker(new THREE.Color(METHOD_COLOURS.rigid).getHex(), 0.06);
+  const axisName = label(t('affine.screwAxisLabel'), 'method');
+  axisName.element.style.color = METHOD_COLOURS.screw;
+  lane.moving.parent!.add(axis.line, rigidPath.line, rigidTip, axisName);
+  return { axis, axisName, rigidPath, rigidTip };
+}
+type ScrewExtras = ReturnType<typeof createScrewExtras>;
+
+/** The axis line near the keys: through the axis point nearest the middle of p₁ and p₂; none when far or absent. */
+function placeScrewAxis(extras: ScrewExtras, d: Derived) {
+  const { direction: n, point: c, p1, p2 } = d.screw;
+  const mid = vec3.lerp(p1, p2, 0.5);
+  const foot = n && c ? vec3.add(c, vec3.scale(n, vec3.dot(vec3.sub(mid, c), n))) : null;
+  const shown = foot !== null && vec3.length(vec3.sub(foot, mid)) <= AXIS_FAR;
+  extras.axis.line.visible = extras.axisName.visible = shown;
+  if (!shown) return;
+  const end = vec3.add(foot, vec3.scale(n!, AXIS_HALF));
+  extras.axis.set([vec3.sub(foot, vec3.scale(n!, AXIS_HALF)), end]);
+  extras.axisName.position.set(...vec3.add(end, vec3.scale(n!, 0.25)));
+}
+
 interface Scene {
   readonly viewport: Viewport;
   readonly lanes: readonly Lane[];
+  readonly screw: ScrewExtras;
   readonly keyLabels: readonly THREE.Object3D[];
   /** The home view's right, along which the lanes lie. */
   readonly right: THREE.Vector3;
@@ -91,9 +132,11 @@ function placeKeys(scene: Scene, state: State, d: Derived) {
     setMatrix(lane.ghosts[0]!, state.m1);
     setMatrix(lane.ghosts[1]!, state.m2);
     lane.onion.forEach((o, i) => setMatrix(o, d.onion[i]![lane.method]));
-    lane.path.set(d.nosePaths[lane.method]);
+    lane.path.set(lane.method === 'screw' ? d.originPaths.screw : d.nosePaths[lane.method]);
   }
-  // the three lanes are wider than they are tall: the home view keeps the outer ones whole (a phone, a compact
+  scene.screw.rigidPath.set(d.originPaths.rigid);
+  placeScrewAxis(scene.screw, d);
+  // the four lanes are wider than they are tall: the home view keeps the outer ones whole (a phone, a compact
   // embed); each key frame's own box, not one box around the lanes (it lies across the home view's diagonal and
   // would keep the camera far from bodies that fill a wide view)
   viewport.scene.updateMatrixWorld();
@@ -122,7 +165,11 @@ export function createLanes(viewport: Viewport, t: Translate, format: Formats) {
   // the key frames named once, in the first lane
   const keyLabels = [label('M₁', 'key'), label('M₂', 'key')];
   lanes[0]!.moving.parent!.add(...keyLabels);
-  const scene: Scene = { viewport, lanes, keyLabels, right };
+  const screw = createScrewExtras(
+    lanes.find((lane) => lane.method === 'screw')!,
+    t,
+  );
+  const scene: Scene = { viewport, lanes, keyLabels, right, screw };
   let shownKeys: readonly Mat4[] | null = null;
   return {
     update(state: State, d: Derived) {
@@ -133,10 +180,11 @@ export function createLanes(viewport: Viewport, t: Translate, format: Formats) {
       for (const lane of lanes) {
         const M = d.at.M[lane.method];
         setMatrix(lane.moving, M);
-        lane.tip.position.set(...mat4.transformPoint(M, NOSE));
+        lane.tip.position.set(...mat4.transformPoint(M, tracedPointOf(lane.method)));
         const text = `${t(METHOD_NAME[lane.method])}\ndet ${format.number(d.at.det[lane.method], 'det')}`;
         if (lane.name.element.textContent !== text) lane.name.element.textContent = text;
       }
+      screw.rigidTip.position.set(...d.at.origin.rigid);
       viewport.requestRender();
     },
   };

@@ -1,8 +1,8 @@
 /**
  * Affine interpolation: two key frames M1, M2 (4×4, row by row as the lecture writes them), t, and
- * which key's polar decomposition is shown. Three ways from M1 to M2: the naive component-wise lerp
- * of the 4×4, the lecture's seven steps, and a rigid motion (translation lerp + SLERP, the rest
- * dropped). Everything shown is derived here, purely.
+ * which key's polar decomposition is shown. Four ways from M1 to M2: the naive component-wise lerp
+ * of the 4×4, the lecture's seven steps, a rigid motion (translation lerp + SLERP, the rest
+ * dropped) and the screw of the same rigid parts (mat4.screwOf). Everything shown is derived here, purely.
  */
 import { DEG, euler, mat3, mat4, quat, vec3, type Mat3, type Mat4, type Quat, type Vec3 } from '../../math';
 import { ParamReader, urlNumbers } from '../../ui/url';
@@ -13,7 +13,7 @@ import { maxAbsDiff } from '../../ui/numeric';
 import { claims } from '../../ui/claims';
 
 export type Key = 'm1' | 'm2';
-export const METHODS = ['naive', 'steps', 'rigid'] as const;
+export const METHODS = ['naive', 'steps', 'rigid', 'screw'] as const;
 export type Method = (typeof METHODS)[number];
 
 export interface State {
@@ -232,12 +232,13 @@ function methodsAt(
   m2: Mat4,
   k1: KeyParts,
   k2: KeyParts,
+  screw: mat4.Screw,
   t: number,
 ): { steps: StepsAt; M: Record<Method, Mat4> } {
   const steps = stepsAt(k1, k2, t);
   const naive = naiveLerp(m1, m2, t);
   const rigid = mat4.compose(steps.p, steps.R);
-  return { steps, M: { naive, steps: steps.M, rigid } };
+  return { steps, M: { naive, steps: steps.M, rigid, screw: mat4.screwAt(screw, t) } };
 }
 
 /** The t of the onion skin: faint copies of each method's body along the way. */
@@ -332,18 +333,66 @@ export function naiveVerdict(det: number, det1: number, det2: number): Verdict {
 /** Below this r = √(1 + trace) the slide's shortcut is said to lose digits (the angle is within about 23° of 180°). */
 export const SHORTCUT_NEAR_180 = 0.2;
 
+// ---------------------------------------------------------------------------------------------
+// The screw (mat4.screwOf): what its card says
+
+/** Below this (relative to 1 + the keys' |p|) a slide along the axis, a distance to it, is 0. */
+export const SCREW_TOLERANCE = 1e-9;
+/** A key's D is the identity when no entry of D − I exceeds this: else the screw (as rigid only) drops it. */
+export const D_IDENTITY = 1e-9;
+
+/**
+ * Which sentence tells the screw: no motion, a pure translation (no axis), a pure turn (|d| ≤ tolerance: pitch 0),
+ * or a screw (turn and slide).
+ */
+export type ScrewReading = 'identity' | 'translation' | 'turn' | 'screw';
+
+export interface ScrewParts extends mat4.Screw {
+  readonly reading: ScrewReading;
+  /** The helix's radius: M₁'s origin p₁ from the axis (0 without an axis). */
+  readonly radius: number;
+  /**
+   * The origin's screw path is rigid only's straight one: no axis (identity, translation), or p₁ on the axis (its
+   * distance ≤ SCREW_TOLERANCE × (1 + |p₁| + |p₂|)): the helix through an axis point is a segment along it.
+   */
+  readonly pathsCoincide: boolean;
+  /** A key has scale or shear (its D is not I to D_IDENTITY): the screw moves the rigid part only. */
+  readonly scaled: boolean;
+}
+
+export function screwReadingOf(screw: mat4.Screw, k1: KeyParts, k2: KeyParts): ScrewParts {
+  const tolerance = SCREW_TOLERANCE * (1 + vec3.length(k1.p) + vec3.length(k2.p));
+  const radius =
+    screw.point && screw.direction ? vec3.length(vec3.cross(vec3.sub(k1.p, screw.point), screw.direction)) : 0;
+  const reading: ScrewReading = screw.kind !== 'screw' ? screw.kind : Math.abs(screw.d) <= tolerance ? 'turn' : 'screw';
+  const identityD = mat3.identity();
+  return {
+    ...screw,
+    reading,
+    radius,
+    pathsCoincide: screw.kind !== 'screw' || radius <= tolerance,
+    scaled: [k1.D, k2.D].some((D) => maxAbsDiff(D, identityD) > D_IDENTITY),
+  };
+}
+
 /** What depends on the keys only (not on t): scrubbing t reuses all of it. */
 const keysOf = memoLast((m1: Mat4, m2: Mat4) => {
   const k1 = keyParts(m1),
     k2 = keyParts(m2);
   const dot = quat.dot(k1.q, k2.q);
+  const screw = mat4.screwOf(m1, m2);
   const ts = Array.from({ length: CURVE_SAMPLES + 1 }, (_, i) => i / CURVE_SAMPLES);
-  const samples = ts.map((t) => methodsAt(m1, m2, k1, k2, t).M);
+  const samples = ts.map((t) => methodsAt(m1, m2, k1, k2, screw, t).M);
   const det = Object.fromEntries(METHODS.map((m) => [m, samples.map((s) => det4(s[m]))])) as Record<Method, number[]>;
   const nosePaths = Object.fromEntries(
     METHODS.map((m) => [m, samples.map((s) => mat4.transformPoint(s[m], NOSE))]),
   ) as Record<Method, Vec3[]>;
-  const onion = ONION_T.map((t) => methodsAt(m1, m2, k1, k2, t).M);
+  // the origin's paths by the screw and by rigid only: the translation column of each M(t)
+  const originPaths = {
+    screw: samples.map((s) => mat4.translationPart(s.screw)),
+    rigid: samples.map((s) => mat4.translationPart(s.rigid)),
+  };
+  const onion = ONION_T.map((t) => methodsAt(m1, m2, k1, k2, screw, t).M);
   const positive = keysPositive(k1.det, k2.det);
   const steps = detPath(ts, det.steps);
   // the key whose shortcut is the worse (the smaller r): the one the warning names
@@ -355,6 +404,8 @@ const keysOf = memoLast((m1: Mat4, m2: Mat4) => {
     flipped: dot < 0,
     curves: { ts, det },
     nosePaths,
+    originPaths,
+    screw: screwReadingOf(screw, k1, k2),
     onion,
     keysPositive: positive,
     naive: detPath(ts, det.naive),
@@ -563,6 +614,8 @@ export interface Derived extends ReturnType<typeof keysOf> {
     readonly det: Record<Method, number>;
     /** The seven steps here against mat4.interpolateAffine: the largest entry of their difference. */
     readonly agreement: number;
+    /** The origin at t: by the screw and by rigid only. */
+    readonly origin: { readonly screw: Vec3; readonly rigid: Vec3 };
   };
   readonly polar: Polar;
   /** The naive lerp at this t: inside out or flat, almost flat, or neither. */
@@ -571,12 +624,13 @@ export interface Derived extends ReturnType<typeof keysOf> {
 
 export function derive(state: State): Derived {
   const keys = keysOf(state.m1, state.m2);
-  const { steps, M } = methodsAt(state.m1, state.m2, keys.k1, keys.k2, state.t);
-  const det = { naive: det4(M.naive), steps: det4(M.steps), rigid: det4(M.rigid) };
+  const { steps, M } = methodsAt(state.m1, state.m2, keys.k1, keys.k2, keys.screw, state.t);
+  const det = { naive: det4(M.naive), steps: det4(M.steps), rigid: det4(M.rigid), screw: det4(M.screw) };
+  const origin = { screw: mat4.translationPart(M.screw), rigid: mat4.translationPart(M.rigid) };
   const agreement = maxAbsDiff(M.steps, mat4.interpolateAffine(state.m1, state.m2, state.t));
   return {
     ...keys,
-    at: { steps, M, det, agreement },
+    at: { steps, M, det, agreement, origin },
     polar: polarOf(mat4.linearPart(state[state.polar])),
     verdict: naiveVerdict(det.naive, keys.k1.det, keys.k2.det),
   };
@@ -705,5 +759,26 @@ export const CLAIMS = claims([
     messages: ['affine.shortcutNear180', 'affine.shortcutKey', 'affine.shortcutFailsKey'],
     tolerance:
       'r = √(1 + trace) < SHORTCUT_NEAR_180 = 0.2 for the warning; the shortcut fails where 1 + trace ≤ 0 or it gives a non-finite q',
+  },
+  {
+    predicate: 'screw.reading (screwReadingOf)',
+    messages: ['affine.screwIdentity', 'affine.screwTranslation', 'affine.screwTurn', 'affine.screwScrew'],
+    tolerance:
+      'identity / translation: the relative turn θ ≤ mat4.SCREW_ANGLE_ZERO = 10⁻¹² rad (identity when the slide ≤ 10⁻¹² × max(1, |p₁|, |p₂|)); turn: |d| ≤ SCREW_TOLERANCE = 10⁻⁹ × (1 + |p₁| + |p₂|)',
+  },
+  {
+    predicate: 'screw.pathsCoincide',
+    messages: ['affine.screwPathsCoincide', 'affine.screwPathsDiffer'],
+    tolerance: 'no axis, or p₁ within SCREW_TOLERANCE = 10⁻⁹ × (1 + |p₁| + |p₂|) of the axis line',
+  },
+  {
+    predicate: 'screw.halfTurn',
+    messages: ['affine.screwHalfTurn'],
+    tolerance: '|θ − π| ≤ mat4.SCREW_ANGLE_ZERO = 10⁻¹² rad',
+  },
+  {
+    predicate: 'screw.scaled',
+    messages: ['affine.screwRigidOnly'],
+    tolerance: 'a key’s polar D differs from I by more than D_IDENTITY = 10⁻⁹ in some entry',
   },
 ]);

@@ -1,4 +1,4 @@
-/** det M(t) over t for the three methods, and what each curve does between the keys. */
+/** det M(t) over t for the four methods, and what each curve does between the keys. */
 import { h, setText } from '../../../ui/dom';
 import { plot } from '../../../ui/plot';
 import { cardSection, type Card } from '../../../ui/card';
@@ -75,7 +75,7 @@ export function detOverTCard(ctx: PageContext<State>): Card<State, Derived> {
     series: METHODS.map((m) => ({
       label: t(METHOD_NAME[m]),
       color: METHOD_COLOUR[m],
-      dash: m === 'rigid' ? [6, 4] : undefined,
+      dash: m === 'rigid' ? [6, 4] : m === 'screw' ? [2, 5] : undefined, // the two rigid motions' det 1, both seen
     })),
   });
   const detNote = h('p', { class: 'explain' });

@@ -1,4 +1,4 @@
-/** The stage: the three lanes, and under them t and each method's M(t) as numbers, named in its colour. */
+/** The stage: the four lanes, and under them t and each method's M(t) as numbers, named in its colour. */
 import { createViewport } from '../../../render/viewport';
 import { h, setText } from '../../../ui/dom';
 import { scrubber } from '../../../ui/scrub';
@@ -37,7 +37,7 @@ function methodRow(ctx: PageContext<State>, method: (typeof METHODS)[number]) {
   };
 }
 
-/** The card under the view: the t scrubber, the three M(t), and what the naive lerp's det says. */
+/** The card under the view: the t scrubber, the four M(t), and what the naive lerp's det says. */
 function methodsReadout(ctx: PageContext<State>): Card<State, Derived> {
   const { t, lang, format } = ctx;
   const tScrubber = scrubber({
