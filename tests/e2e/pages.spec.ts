@@ -91,7 +91,11 @@ const PAGES: Readonly<Record<string, PageEntry>> = {
   affine: {
     title: { en: 'Affine interpolation & polar decomposition', fr: 'Interpolation affine et décomposition polaire' },
     richState: 'm2=-1,0,0,0,0,1,0,0.5,0,0,-0.5,0,0,0,0,1&t=0.5',
-    regionStates: ['m2=1,0,0,0,0,1,0,0,0,0,0,0,0,0,0,1&polar=m2'],
+    regionStates: [
+      'm2=1,0,0,0,0,1,0,0,0,0,0,0,0,0,0,1&polar=m2',
+      // the screw of issue 25: Rz(90°) moved by (2, 0, 1), its helix beside rigid only's straight path
+      'm2=0,-1,0,2,1,0,0,0,0,0,1,1,0,0,0,1',
+    ],
     // α₁ turns M₁ about x (M₁ is the identity by default): m1 = Rx(α₁), written with the URL's shortest exact digits
     slider: (() => {
       const short = (x: number) => String(x + 0).replace('e+', 'e');
