@@ -79,7 +79,7 @@ const PLAYS = [
   { name: 'bare three.js (baseline)', path: 'bare/', button: 'Play' },
   { name: 'euler', path: 'euler/?lang=en', button: 'Play both paths' },
   { name: 'interpolation (four methods, three plots)', path: 'interpolation/?lang=en', button: 'Play all four' },
-  { name: 'affine (three methods, det plot)', path: 'affine/?lang=en', button: 'Play the three motions' },
+  { name: 'affine (four methods, det plot)', path: 'affine/?lang=en', button: 'Play the four motions' },
   { name: 'transforms (TR and RT, step by step)', path: 'transforms/?lang=en', button: 'Play the steps' },
 ];
 const pageId = (path) => path.split('/')[0];

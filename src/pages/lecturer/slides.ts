@@ -317,8 +317,8 @@ export const SLIDES: readonly Slide[] = [
     },
     focus: 'stage',
     note: {
-      en: 'Two rigid keys (a turn of 120° about z and a translation): the position lerped, the rotation by SLERP.',
-      fr: 'Deux clés rigides (un tour de 120° autour de z et une translation) : la position interpolée linéairement, la rotation par SLERP.',
+      en: 'Two rigid keys (a turn of 120° about z and a translation): the position lerped, the rotation by SLERP. Beside it the screw of the same keys (one turn about an axis, Chasles): the same ends by another path, its axis drawn in its lane.',
+      fr: 'Deux clés rigides (un tour de 120° autour de z et une translation) : la position interpolée linéairement, la rotation par SLERP. À côté, le vissage des mêmes clés (une seule rotation autour d’un axe, Chasles) : les mêmes extrémités par un autre chemin, son axe tracé dans sa vue.',
     },
   },
   {
