@@ -226,7 +226,7 @@ test.describe('affine', () => {
     const card = page.getByRole('region', { name: 'Screw motion: the axis of M₂ M₁⁻¹' });
     await expect(card.locator('[data-origin="screw"]')).toHaveText('(1.000, −0.414, 0.500)');
     await expect(card.locator('[data-origin="rigid"]')).toHaveText('(1.000, 0.000, 0.500)');
-    for (const [row, value] of [
+    for (const [row, value] of <const>[
       ['axis direction n', '(0.000, 0.000, 1.000)'],
       ['point c of the axis (nearest the origin)', '(1.000, 1.000, 0.000)'],
       ['angle θ', '90.0°'],

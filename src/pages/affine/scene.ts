@@ -91,15 +91,37 @@ const tracedPointOf = (method: Method): Vec3 => (method === 'screw' ? [0, 0, 0] 
 const AXIS_HALF = 1.8;
 const AXIS_FAR = 3;
 
-/** The screw lane's own: its axis (named) and rigid only's path of the origin (dashed gold), with its dot. */
+/**
+ * A thin tube along points: a path that reads at 1024 px, where a 1 px line is lost among the ghosts. Its geometry
+ * is made anew when the keys change (not per frame); a path of no length hides it.
+ */
+function tube(colour: string, radius: number) {
+  const mesh = new THREE.Mesh(new THREE.BufferGeometry(), new THREE.MeshBasicMaterial({ color: colour }));
+  return {
+    mesh,
+    set(points: readonly Vec3[]) {
+      const vectors = points.map((p) => new THREE.Vector3(...p));
+      const long = vectors.some((v) => v.distanceTo(vectors[0]!) > 1e-9);
+      mesh.visible = long;
+      mesh.geometry.dispose();
+      mesh.geometry = long
+        ? new THREE.TubeGeometry(new THREE.CatmullRomCurve3(vectors), Math.max(1, points.length - 1), radius, 6)
+        : new THREE.BufferGeometry();
+    },
+  };
+}
+
+/** The screw lane's own: its axis (named), the origin's helix, rigid only's path of the origin (gold) with its dot. */
 function createScrewExtras(lane: Lane, t: Translate) {
-  const axis = trace(new THREE.Color(METHOD_COLOURS.screw).getHex());
-  const rigidPath = trace(new THREE.Color(METHOD_COLOURS.rigid).getHex(), true);
-  const rigidTip = doubleSidedMarker(new THREE.Color(METHOD_COLOURS.rigid).getHex(), 0.06);
+  const axis = tube(METHOD_COLOURS.screw, 0.012);
+  const helix = tube(METHOD_COLOURS.screw, 0.03);
+  const rigidPath = tube(METHOD_COLOURS.rigid, 0.03);
+  const rigidTip = doubleSidedMarker(new THREE.Color(METHOD_COLOURS.rigid).getHex(), 0.07);
   const axisName = label(t('affine.screwAxisLabel'), 'method');
   axisName.element.style.color = METHOD_COLOURS.screw;
-  lane.moving.parent!.add(axis.line, rigidPath.line, rigidTip, axisName);
-  return { axis, axisName, rigidPath, rigidTip };
+  lane.path.line.visible = false; // the helix of the origin instead of the nose's line
+  lane.moving.parent!.add(axis.mesh, helix.mesh, rigidPath.mesh, rigidTip, axisName);
+  return { axis, axisName, helix, rigidPath, rigidTip };
 }
 type ScrewExtras = ReturnType<typeof createScrewExtras>;
 
@@ -109,7 +131,7 @@ function placeScrewAxis(extras: ScrewExtras, d: Derived) {
   const mid = vec3.lerp(p1, p2, 0.5);
   const foot = n && c ? vec3.add(c, vec3.scale(n, vec3.dot(vec3.sub(mid, c), n))) : null;
   const shown = foot !== null && vec3.length(vec3.sub(foot, mid)) <= AXIS_FAR;
-  extras.axis.line.visible = extras.axisName.visible = shown;
+  extras.axis.mesh.visible = extras.axisName.visible = shown;
   if (!shown) return;
   const end = vec3.add(foot, vec3.scale(n!, AXIS_HALF));
   extras.axis.set([vec3.sub(foot, vec3.scale(n!, AXIS_HALF)), end]);
@@ -132,8 +154,9 @@ function placeKeys(scene: Scene, state: State, d: Derived) {
     setMatrix(lane.ghosts[0]!, state.m1);
     setMatrix(lane.ghosts[1]!, state.m2);
     lane.onion.forEach((o, i) => setMatrix(o, d.onion[i]![lane.method]));
-    lane.path.set(lane.method === 'screw' ? d.originPaths.screw : d.nosePaths[lane.method]);
+    if (lane.method !== 'screw') lane.path.set(d.nosePaths[lane.method]);
   }
+  scene.screw.helix.set(d.originPaths.screw);
   scene.screw.rigidPath.set(d.originPaths.rigid);
   placeScrewAxis(scene.screw, d);
   // the four lanes are wider than they are tall: the home view keeps the outer ones whole (a phone, a compact
