@@ -91,6 +91,9 @@ const tracedPointOf = (method: Method): Vec3 => (method === 'screw' ? [0, 0, 0] 
 const AXIS_HALF = 1.8;
 const AXIS_FAR = 3;
 
+/** A tube goes through every TUBE_STRIDE-th sample of its path. */
+const TUBE_STRIDE = 4;
+
 /**
  * A thin tube along points: a path that reads at 1024 px, where a 1 px line is lost among the ghosts. Its geometry
  * is made anew when the keys change (not per frame); a path of no length hides it.
@@ -100,12 +103,14 @@ function tube(colour: string, radius: number) {
   return {
     mesh,
     set(points: readonly Vec3[]) {
-      const vectors = points.map((p) => new THREE.Vector3(...p));
+      // every TUBE_STRIDE-th sample (and the last): the curve through them is smooth, and its frames cost less
+      const kept = points.filter((_, i) => i % TUBE_STRIDE === 0 || i === points.length - 1);
+      const vectors = kept.map((p) => new THREE.Vector3(...p));
       const long = vectors.some((v) => v.distanceTo(vectors[0]!) > 1e-9);
       mesh.visible = long;
       mesh.geometry.dispose();
       mesh.geometry = long
-        ? new THREE.TubeGeometry(new THREE.CatmullRomCurve3(vectors), Math.max(1, points.length - 1), radius, 6)
+        ? new THREE.TubeGeometry(new THREE.CatmullRomCurve3(vectors), 2 * (kept.length - 1), radius, 6)
         : new THREE.BufferGeometry();
     },
   };
