@@ -166,7 +166,7 @@ const en = {
   'affine.screwRigidOnly':
     'The keys have scale or shear (D ≠ I): the screw, like rigid only, moves their rigid parts R, p only, and misses the keys’ shapes.',
   'affine.screwDrawn':
-    'In the screw’s lane: its axis (the line named “screw axis”), the origin’s path by the screw (a helix, in purple) and by rigid only (straight, in gold).',
+    'In the screw’s lane: its axis (the line named “screw axis”), the origin’s path by the screw (in purple) and by rigid only (straight, in gold).',
   'affine.screwAxisLabel': 'screw axis',
 } as const;
 
@@ -338,7 +338,7 @@ const fr: Record<keyof typeof en, string> = {
   'affine.screwRigidOnly':
     'Les images clés ont une échelle ou un cisaillement (D ≠ I) : le vissage, comme la partie rigide seule, ne déplace que leurs parties rigides R, p et ne reproduit pas leur forme.',
   'affine.screwDrawn':
-    'Dans la vue du vissage : son axe (la droite nommée « axe du vissage »), le chemin de l’origine par le vissage (une hélice, en violet) et par la partie rigide seule (droit, en doré).',
+    'Dans la vue du vissage : son axe (la droite nommée « axe du vissage »), le chemin de l’origine par le vissage (en violet) et par la partie rigide seule (droit, en doré).',
   'affine.screwAxisLabel': 'axe du vissage',
 };
 
