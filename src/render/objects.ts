@@ -280,3 +280,58 @@ export function vectorArrow(color: number, thin = 0.022): VectorArrow {
     },
   };
 }
+
+type PathPoint = readonly [number, number, number];
+
+/** The runs of a path between its nulls, each of two points or more (a lone point draws nothing). */
+export function unbrokenRuns(points: readonly (PathPoint | null)[]): PathPoint[][] {
+  const runs: PathPoint[][] = [[]];
+  for (const p of points) {
+    if (p) runs[runs.length - 1]!.push(p);
+    else if (runs[runs.length - 1]!.length > 0) runs.push([]);
+  }
+  return runs.filter((run) => run.length >= 2);
+}
+
+const samePoints = (a: readonly (PathPoint | null)[], b: readonly (PathPoint | null)[]): boolean =>
+  a === b ||
+  (a.length === b.length &&
+    a.every((p, i) => {
+      const q = b[i];
+      return p === q || (p !== null && q != null && p[0] === q[0] && p[1] === q[1] && p[2] === q[2]);
+    }));
+
+export interface PathTube {
+  readonly group: THREE.Group;
+  /** The path through the points, broken at each null; a run of no length draws nothing. */
+  set(points: readonly (PathPoint | null)[]): void;
+}
+
+/**
+ * A thin tube along a path: a WebGL line is 1 px wide whatever its width, lost at 1024 px among the ghosts and the
+ * guides. Its geometry is made anew only when the points change (a scrub moves a point at t, seldom a path). The curve
+ * goes through every `stride`-th sample (and the last): smooth, and its frames cost less on a long path.
+ */
+export function pathTube(color: THREE.ColorRepresentation, radius: number, stride = 1): PathTube {
+  const material = new THREE.MeshBasicMaterial({ color });
+  const group = new THREE.Group();
+  let drawn: readonly (PathPoint | null)[] = [];
+  return {
+    group,
+    set(points) {
+      if (samePoints(points, drawn)) return;
+      drawn = points;
+      for (const old of group.children) (old as THREE.Mesh).geometry.dispose();
+      group.clear();
+      for (const run of unbrokenRuns(points)) {
+        const kept = run
+          .filter((_, i) => i % stride === 0 || i === run.length - 1)
+          .map((p) => new THREE.Vector3(...p))
+          .filter((v, i, all) => i === 0 || v.distanceTo(all[i - 1]!) > 1e-9); // a repeated point has no tangent
+        if (kept.length < 2) continue;
+        const curve = new THREE.CatmullRomCurve3(kept);
+        group.add(new THREE.Mesh(new THREE.TubeGeometry(curve, 2 * (kept.length - 1), radius, 6), material));
+      }
+    },
+  };
+}

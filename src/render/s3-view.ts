@@ -5,7 +5,7 @@
  * page's `view=s3` and the interpolation page's S³ card draw with it, so that both look alike.
  */
 import * as THREE from 'three';
-import { glassSphere, label, marker } from './objects';
+import { glassSphere, label, marker, pathTube, type PathTube } from './objects';
 import { trace } from './gimbal';
 
 type Point = readonly [number, number, number];
@@ -19,28 +19,14 @@ export interface S3Point {
   set(p: Point | null, text: string): void;
 }
 
-export interface S3Path {
-  readonly line: THREE.LineSegments;
-  /** The polyline through the points, broken at each null. */
-  set(points: readonly (Point | null)[]): void;
-}
+export type S3Path = PathTube;
 
 export interface S3View {
   readonly group: THREE.Group;
   /** A named point, its dot in `color` (hollow-looking, smaller, when `opposite`: −q beside q). */
   point(color: number, opposite?: boolean): S3Point;
-  path(color: number): S3Path;
-}
-
-/** The segments of a polyline broken at its nulls, as LineSegments' flat pairs. */
-export function brokenSegments(points: readonly (Point | null)[]): number[] {
-  const flat: number[] = [];
-  for (let i = 1; i < points.length; i++) {
-    const a = points[i - 1],
-      b = points[i];
-    if (a && b) flat.push(a[0], a[1], a[2], b[0], b[1], b[2]);
-  }
-  return flat;
+  /** A path in `color`, as a tube of `radius` (a guide: thinner). */
+  path(color: number, radius?: number): S3Path;
 }
 
 /** The unit sphere lightly, with its equator and two meridians (the half turns). */
@@ -86,17 +72,10 @@ export function s3View(): S3View {
         },
       };
     },
-    path(color) {
-      const geometry = new THREE.BufferGeometry();
-      const line = new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ color }));
-      line.frustumCulled = false; // its points change with the state
-      group.add(line);
-      return {
-        line,
-        set(points) {
-          geometry.setAttribute('position', new THREE.Float32BufferAttribute(brokenSegments(points), 3));
-        },
-      };
+    path(color, radius = 0.014) {
+      const tube = pathTube(color, radius);
+      group.add(tube.group);
+      return tube;
     },
   };
 }

@@ -5,7 +5,7 @@
  */
 import * as THREE from 'three';
 import { homeScreenBasis, type Viewport } from '../../render/viewport';
-import { doubleSidedMarker, label } from '../../render/objects';
+import { doubleSidedMarker, label, pathTube } from '../../render/objects';
 import { trace } from '../../render/gimbal';
 import { mat4ToThree } from '../../interop/three';
 import type { Formats } from '../../ui/format';
@@ -91,41 +91,19 @@ const tracedPointOf = (method: Method): Vec3 => (method === 'screw' ? [0, 0, 0] 
 const AXIS_HALF = 1.8;
 const AXIS_FAR = 3;
 
-/** A tube goes through every TUBE_STRIDE-th sample of its path. */
+/** A tube goes through every TUBE_STRIDE-th sample of its path: smooth, and cheaper. */
 const TUBE_STRIDE = 4;
-
-/**
- * A thin tube along points: a path that reads at 1024 px, where a 1 px line is lost among the ghosts. Its geometry
- * is made anew when the keys change (not per frame); a path of no length hides it.
- */
-function tube(colour: string, radius: number) {
-  const mesh = new THREE.Mesh(new THREE.BufferGeometry(), new THREE.MeshBasicMaterial({ color: colour }));
-  return {
-    mesh,
-    set(points: readonly Vec3[]) {
-      // every TUBE_STRIDE-th sample (and the last): the curve through them is smooth, and its frames cost less
-      const kept = points.filter((_, i) => i % TUBE_STRIDE === 0 || i === points.length - 1);
-      const vectors = kept.map((p) => new THREE.Vector3(...p));
-      const long = vectors.some((v) => v.distanceTo(vectors[0]!) > 1e-9);
-      mesh.visible = long;
-      mesh.geometry.dispose();
-      mesh.geometry = long
-        ? new THREE.TubeGeometry(new THREE.CatmullRomCurve3(vectors), 2 * (kept.length - 1), radius, 6)
-        : new THREE.BufferGeometry();
-    },
-  };
-}
 
 /** The screw lane's own: its axis (named), the origin's helix, rigid only's path of the origin (gold) with its dot. */
 function createScrewExtras(lane: Lane, t: Translate) {
-  const axis = tube(METHOD_COLOURS.screw, 0.012);
-  const helix = tube(METHOD_COLOURS.screw, 0.03);
-  const rigidPath = tube(METHOD_COLOURS.rigid, 0.03);
+  const axis = pathTube(METHOD_COLOURS.screw, 0.012);
+  const helix = pathTube(METHOD_COLOURS.screw, 0.03, TUBE_STRIDE);
+  const rigidPath = pathTube(METHOD_COLOURS.rigid, 0.03, TUBE_STRIDE);
   const rigidTip = doubleSidedMarker(new THREE.Color(METHOD_COLOURS.rigid).getHex(), 0.07);
   const axisName = label(t('affine.screwAxisLabel'), 'method');
   axisName.element.style.color = METHOD_COLOURS.screw;
   lane.path.line.visible = false; // the helix of the origin instead of the nose's line
-  lane.moving.parent!.add(axis.mesh, helix.mesh, rigidPath.mesh, rigidTip, axisName);
+  lane.moving.parent!.add(axis.group, helix.group, rigidPath.group, rigidTip, axisName);
   return { axis, axisName, helix, rigidPath, rigidTip };
 }
 type ScrewExtras = ReturnType<typeof createScrewExtras>;
@@ -136,7 +114,7 @@ function placeScrewAxis(extras: ScrewExtras, d: Derived) {
   const mid = vec3.lerp(p1, p2, 0.5);
   const foot = n && c ? vec3.add(c, vec3.scale(n, vec3.dot(vec3.sub(mid, c), n))) : null;
   const shown = foot !== null && vec3.length(vec3.sub(foot, mid)) <= AXIS_FAR;
-  extras.axis.mesh.visible = extras.axisName.visible = shown;
+  extras.axis.group.visible = extras.axisName.visible = shown;
   if (!shown) return;
   const end = vec3.add(foot, vec3.scale(n!, AXIS_HALF));
   extras.axis.set([vec3.sub(foot, vec3.scale(n!, AXIS_HALF)), end]);

@@ -72,7 +72,7 @@ function drawing(ctx: PageContext<State>): Drawing {
   viewport.scene.add(worldAxes(1.3));
   const view: S3View = s3View();
   viewport.scene.add(view.group);
-  const circle = view.path(0xa9afb8);
+  const circle = view.path(0xa9afb8, 0.005);
   const longArc = view.path(LONG_COLOR);
   const shortArc = view.path(hex(METHOD_COLOURS.slerp));
   const chord = view.path(hex(METHOD_COLOURS.nlerp));

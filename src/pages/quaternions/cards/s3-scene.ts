@@ -30,9 +30,9 @@ export function s3Layer(): S3Layer {
   const family = view.point(FAMILY_COLOR);
   const sphereName = label('|p| = 1: w = 0', 's3-sphere');
   sphereName.position.set(0, 1.12, 0);
-  // the object turned by q(θ): down and to the left of the sphere, clear of the points near the origin (computed
-  // here, not at import: stage.ts, which gives the screen's directions, imports this module)
-  const bodyAt = vec3.add(vec3.scale(SCREEN_RIGHT, -2.1), vec3.scale(SCREEN_UP, -1.2));
+  // the object turned by q(θ): up and to the left of the sphere, clear of the points near the origin and of n₁'s
+  // line (computed here, not at import: stage.ts, which gives the screen's directions, imports this module)
+  const bodyAt = vec3.add(vec3.scale(SCREEN_RIGHT, -2.1), vec3.scale(SCREEN_UP, 0.9));
   const body = rotatedBody(false);
   body.scale.setScalar(BODY_SCALE);
   body.position.set(...bodyAt);
