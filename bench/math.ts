@@ -35,6 +35,9 @@ const m4s: Mat4[] = qs.map((q, i) =>
   ),
 );
 
+/** N + 1 keys, aligned, and their SQUAD control points: segment i runs from key i to key i + 1. */
+const sq = quat.squadControls([...qs, qs[0]!]);
+
 const three = {
   q: qs.map(quatToThree),
   v: vs.map((v) => new THREE.Vector3(...v)),
@@ -47,6 +50,8 @@ const gl = {
   v: vs.map((v) => [...v]),
   m3: m3s.map((m) => [0, 1, 2].flatMap((c) => [m[c]!, m[3 + c]!, m[6 + c]!])),
   m4: m4s.map((m) => Array.from(mat4.toColumnMajor(m))),
+  sqKeys: sq.keys.map((q) => [...q]),
+  sqControls: sq.controls.map((q) => [...q]),
 };
 const DEG = 180 / Math.PI;
 
@@ -108,6 +113,18 @@ const cases: { name: string; size: number; ours: (all: Sum) => Op; three?: Peer<
       (_, out) => (i) => q4(out().slerpQuaternions(three.q[i]!, three.q[(i + 1) & 1023]!, ts[i]!)),
     ),
     gl: peer(glQuat.create, (all, out) => (i) => all(glQuat.slerp(out(), gl.q[i]!, gl.q[(i + 1) & 1023]!, ts[i]!))),
+  },
+  {
+    // SQUAD as it is used: consecutive keys sign-aligned, each with its control point (quat.squadControls). gl-matrix's
+    // sqlerp(a, b, c, d, t) is squad(a, d, b, c, t); three.js has none.
+    name: 'quat.squad',
+    size: 4,
+    ours: (all) => (i) => all(quat.squad(sq.keys[i]!, sq.keys[i + 1]!, sq.controls[i]!, sq.controls[i + 1]!, ts[i]!)),
+    gl: peer(
+      glQuat.create,
+      (all, out) => (i) =>
+        all(glQuat.sqlerp(out(), gl.sqKeys[i]!, gl.sqControls[i]!, gl.sqControls[i + 1]!, gl.sqKeys[i + 1]!, ts[i]!)),
+    ),
   },
   {
     name: 'quat.fromMat3',

@@ -510,7 +510,8 @@ export function squad(q1: Quat, q2: Quat, s1: Quat, s2: Quat, h: number): Quat {
 
 /** `slerp(a, b, h, false)`, and exactly a when b = a (repeated keys stay still: (1 − h) a + h a would round). */
 function plainSlerp(a: Quat, b: Quat, h: number): Quat {
-  return a.every((x, i) => x === b[i]) ? asUnit(a) : slerp(a, b, h, false);
+  const same = a[0] === b[0] && a[1] === b[1] && a[2] === b[2] && a[3] === b[3]; // not .every: a closure per call
+  return same ? asUnit(a) : slerp(a, b, h, false);
 }
 
 /** Aligned keys, and each key's SQUAD control point (the end keys' are the keys themselves). */

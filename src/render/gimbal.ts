@@ -138,3 +138,25 @@ export function trace(
     },
   };
 }
+
+/** A faint sphere of `radius`: its equator and two meridians, as 1 px guides. */
+export function guideCircles(radius: number, color: number): THREE.Group {
+  const group = new THREE.Group();
+  for (const [a, b] of [
+    [0, 1],
+    [0, 2],
+    [1, 2],
+  ] as const) {
+    const circle = trace(color);
+    circle.set(
+      Array.from({ length: 97 }, (_, i) => {
+        const p = [0, 0, 0];
+        p[a] = radius * Math.cos((2 * Math.PI * i) / 96);
+        p[b] = radius * Math.sin((2 * Math.PI * i) / 96);
+        return p;
+      }),
+    );
+    group.add(circle.line);
+  }
+  return group;
+}

@@ -6,7 +6,7 @@
  */
 import * as THREE from 'three';
 import { glassSphere, label, marker, pathTube, type PathTube } from './objects';
-import { trace } from './gimbal';
+import { guideCircles } from './gimbal';
 
 type Point = readonly [number, number, number];
 
@@ -30,27 +30,8 @@ export interface S3View {
 }
 
 /** The unit sphere lightly, with its equator and two meridians (the half turns). */
-function unitSphere(): THREE.Group {
-  const group = new THREE.Group();
-  group.add(glassSphere(1, 0xc8ccd4, 0.12));
-  for (const [a, b] of [
-    [0, 2],
-    [0, 1],
-    [1, 2],
-  ] as const) {
-    const circle = trace(GUIDE_COLOR);
-    circle.set(
-      Array.from({ length: 97 }, (_, i) => {
-        const p = [0, 0, 0];
-        p[a] = Math.cos((2 * Math.PI * i) / 96);
-        p[b] = Math.sin((2 * Math.PI * i) / 96);
-        return p;
-      }),
-    );
-    group.add(circle.line);
-  }
-  return group;
-}
+const unitSphere = (): THREE.Group =>
+  new THREE.Group().add(glassSphere(1, 0xc8ccd4, 0.12), guideCircles(1, GUIDE_COLOR));
 
 export function s3View(): S3View {
   const group = new THREE.Group();

@@ -5,7 +5,7 @@
 import * as THREE from 'three';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { label, marker, rotatedBody, tracedPoint, vectorArrow, type VectorArrow } from '../../../render/objects';
-import { trace } from '../../../render/gimbal';
+import { guideCircles, trace } from '../../../render/gimbal';
 import { quatToThree } from '../../../interop/three';
 import { setText } from '../../../ui/dom';
 import type { Formats } from '../../../ui/format';
@@ -54,26 +54,7 @@ function namedAtMiddle(color: number): VectorArrow {
 }
 
 /** A faint sphere to drag on: its equator and two meridians. */
-function sphereGuide(): THREE.Group {
-  const group = new THREE.Group();
-  for (const [a, b] of [
-    [0, 1],
-    [0, 2],
-    [1, 2],
-  ] as const) {
-    const line = trace(GUIDE_COLOR);
-    line.set(
-      Array.from({ length: 97 }, (_, i) => {
-        const p = [0, 0, 0];
-        p[a] = SPHERE_RADIUS * Math.cos((2 * Math.PI * i) / 96);
-        p[b] = SPHERE_RADIUS * Math.sin((2 * Math.PI * i) / 96);
-        return p;
-      }),
-    );
-    group.add(line.line);
-  }
-  return group;
-}
+const sphereGuide = () => guideCircles(SPHERE_RADIUS, GUIDE_COLOR);
 
 /** v taken apart: the axis and n, v, v∥, v⊥, n×v, v′, the circle v's tip sweeps and its arc θ. */
 export function partsLayer(format: Formats): SceneLayer {
