@@ -34,7 +34,7 @@ test('math.iife.js from file://: the global rotations turns a quaternion into it
   await page.goto(url);
   await expect(page.locator('#out')).toHaveText('[[0,-1,0],[1,0,0],[0,0,1]]'); // 90° about z: x → y
   expect(await page.evaluate(() => Object.keys((window as unknown as { rotations: object }).rotations).sort())).toEqual(
-    ['DEG', 'arcball', 'axisAngle', 'camera', 'euler', 'mat3', 'mat4', 'quat', 'vec3'],
+    ['DEG', 'arcball', 'axisAngle', 'camera', 'euler', 'mat3', 'mat4', 'quat', 's3', 'vec3'],
   );
   expect(consoleErrors).toEqual([]);
 });
