@@ -301,6 +301,34 @@ const samePoints = (a: readonly (PathPoint | null)[], b: readonly (PathPoint | n
       return p === q || (p !== null && q != null && p[0] === q[0] && p[1] === q[1] && p[2] === q[2]);
     }));
 
+/**
+ * A polyline as a three.js curve parametrized by its samples, not by arc length: a tube of (samples − 1) segments has
+ * its rings on the samples, and no arc-length table or spline is computed (a Catmull-Rom tube cost more than the
+ * rest of a slider's input on the interpolation page).
+ */
+class SampledCurve extends THREE.Curve<THREE.Vector3> {
+  constructor(private readonly samples: readonly THREE.Vector3[]) {
+    super();
+  }
+  override getPoint(u: number, target = new THREE.Vector3()): THREE.Vector3 {
+    const x = u * (this.samples.length - 1);
+    const i = Math.min(Math.floor(x), this.samples.length - 2);
+    return target.lerpVectors(this.samples[i]!, this.samples[i + 1]!, x - i);
+  }
+  override getPointAt(u: number, target?: THREE.Vector3): THREE.Vector3 {
+    return this.getPoint(u, target);
+  }
+  /** At a sample, the direction from the one before to the one after (one-sided at the ends). */
+  override getTangentAt(u: number, target = new THREE.Vector3()): THREE.Vector3 {
+    const last = this.samples.length - 1;
+    const i = Math.round(u * last);
+    return target.subVectors(this.samples[Math.min(i + 1, last)]!, this.samples[Math.max(i - 1, 0)]!).normalize();
+  }
+  override getTangent(u: number, target?: THREE.Vector3): THREE.Vector3 {
+    return this.getTangentAt(u, target);
+  }
+}
+
 export interface PathTube {
   readonly group: THREE.Group;
   /** The path through the points, broken at each null; a run of no length draws nothing. */
@@ -310,7 +338,7 @@ export interface PathTube {
 /**
  * A thin tube along a path: a WebGL line is 1 px wide whatever its width, lost at 1024 px among the ghosts and the
  * guides. Its geometry is made anew only when the points change (a scrub moves a point at t, seldom a path). The curve
- * goes through every `stride`-th sample (and the last): smooth, and its frames cost less on a long path.
+ * goes through every `stride`-th sample (and the last), straight between them.
  */
 export function pathTube(color: THREE.ColorRepresentation, radius: number, stride = 1): PathTube {
   const material = new THREE.MeshBasicMaterial({ color });
@@ -329,8 +357,7 @@ export function pathTube(color: THREE.ColorRepresentation, radius: number, strid
           .map((p) => new THREE.Vector3(...p))
           .filter((v, i, all) => i === 0 || v.distanceTo(all[i - 1]!) > 1e-9); // a repeated point has no tangent
         if (kept.length < 2) continue;
-        const curve = new THREE.CatmullRomCurve3(kept);
-        group.add(new THREE.Mesh(new THREE.TubeGeometry(curve, 2 * (kept.length - 1), radius, 6), material));
+        group.add(new THREE.Mesh(new THREE.TubeGeometry(new SampledCurve(kept), kept.length - 1, radius, 6), material));
       }
     },
   };
