@@ -10,7 +10,9 @@ import { snapNoise, type ParamReader } from './url';
 export const toRad = (v: Vec3): Vec3 => [v[0] * DEG, v[1] * DEG, v[2] * DEG];
 export const toDeg = (v: Vec3): Vec3 => [v[0] / DEG, v[1] / DEG, v[2] / DEG];
 /** Angles computed from a rotation, in degrees, without their rounding noise (30.000000000000018 → 30): for links. */
-const computedDeg = (v: Vec3): Vec3 => [snapNoise(v[0] / DEG), snapNoise(v[1] / DEG), snapNoise(v[2] / DEG)];
+const computedDeg = (v: Vec3): Vec3 => [snapDeg(v[0] / DEG), snapDeg(v[1] / DEG), snapDeg(v[2] / DEG)];
+/** Degrees computed through radians carry noise of the turn (see snapNoise). */
+const snapDeg = (deg: number) => snapNoise(deg, 360);
 
 /** The middle slider's range: the canonical range of euler.fromQuat, in degrees. */
 export function middleRangeDeg(convention: EulerConvention): [number, number] {

@@ -59,11 +59,13 @@ export function urlNumbers(values: readonly number[]): string {
 /**
  * A value a page computed from others (an angle from a vector, the same rotation in another convention)
  * that is a short decimal but for its rounding (29.999999999999996 → 30, 35.00000000000001 → 35): that
- * decimal, so that a link does not carry the noise. Within 10⁻¹⁴ of the value (relative; absolute below
- * 1), far below every tolerance and digit shown. Never for what a user typed: that is kept as typed.
+ * decimal, so that a link does not carry the noise. Within 10⁻¹⁴ of the value, relative to the larger of |x| and
+ * `scale`, the size of what it was computed from: 1 by default; 360 for degrees, where a 0° that three conversions
+ * made 2.5 × 10⁻¹⁴° is noise of the turn, not of the zero. Far below every tolerance and digit shown. Never for what a
+ * user typed: that is kept as typed.
  */
-export function snapNoise(x: number): number {
+export function snapNoise(x: number, scale = 1): number {
   if (!Number.isFinite(x)) return x;
   const snapped = Number(x.toFixed(9)) + 0;
-  return Math.abs(snapped - x) <= 1e-14 * Math.max(1, Math.abs(x)) ? snapped : x;
+  return Math.abs(snapped - x) <= 1e-14 * Math.max(scale, Math.abs(x)) ? snapped : x;
 }

@@ -84,4 +84,12 @@ describe('snapNoise: a computed value without its rounding noise (review)', () =
     expect(snapNoise(Math.PI)).toBe(Math.PI); // no short decimal within 10⁻¹⁴
     expect(snapNoise(Infinity)).toBe(Infinity);
   });
+  it('relative to a scale: degrees carry noise of the turn (XYZ → ZYX → zxz → XYZ made 0° into 2.5 × 10⁻¹⁴°)', () => {
+    expect(snapNoise(2.5444437451708134e-14)).toBe(2.5444437451708134e-14); // noise of 1: kept
+    expect(snapNoise(2.5444437451708134e-14, 360)).toBe(0);
+    expect(snapNoise(1.90833280887811e-14, 360)).toBe(0);
+    expect(snapNoise(-89.99999999999997, 360)).toBe(-90);
+    expect(snapNoise(1e-9 + 1e-13, 360)).toBe(1e-9); // a 9-decimal value, within 3.6 × 10⁻¹²
+    expect(snapNoise(1e-11, 360)).toBe(1e-11); // beyond 3.6 × 10⁻¹²: not noise, kept
+  });
 });
