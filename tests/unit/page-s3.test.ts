@@ -135,7 +135,7 @@ describe('interpolation: the S³ inset', () => {
     // the short arc ends at −q2's point, the long one at q2's; the chord joins q1 to the q2 used
     expect(inset.shortArc.at(-1)![1]).toBeCloseTo(inset.pMinus2![1], 12);
     expect(inset.longArc.at(-1)![1]).toBeCloseTo(inset.p2![1], 12);
-    expect(inset.chord[1]![1]).toBeCloseTo(inset.pMinus2![1], 12);
+    expect(inset.chord.at(-1)![1]).toBeCloseTo(inset.pMinus2![1], 12);
   });
   it('has no circle for q2 = ±q1', () => {
     const q: Quat = rot(1, 2, 3, 40);

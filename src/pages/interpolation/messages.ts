@@ -230,7 +230,7 @@ const fr: Record<keyof typeof en, string> = {
 const s3En = {
   'interpolation.s3Heading': 'S³: the two keys as points, the paths as arcs',
   'interpolation.s3Intro':
-    'Unit quaternions are the points of the sphere S³ in four dimensions, drawn here by the stereographic projection from −1, p(q) = (x, y, z)/(1 + w): the identity 1 at the origin, the half turns on the unit sphere, −q at −p/|p|². SLERP follows the great circle through q1 and q2, which also holds −q1 and −q2: the short way and the long way are its two arcs from q1. LERP follows the straight chord, which the projection keeps straight.',
+    'Unit quaternions are the points of the sphere S³ in four dimensions, drawn here by the stereographic projection from −1, p(q) = (x, y, z)/(1 + w): the identity 1 at the origin, the half turns on the unit sphere, −q at −p/|p|². SLERP follows the great circle through q1 and q2, which also holds −q1 and −q2: the short way and the long way are its two arcs from q1. LERP’s combination (1 − t) q1 + t q2, before it is normalized, runs along the chord, a segment inside the ball of ℝ⁴; p is the central projection from −1 onto w = 0, so the chord’s image is straight. Normalizing pushes each point of the chord out to the great circle along its ray from the origin of ℝ⁴, drawn as a line from 1: LERP’s point at t is on SLERP’s arc, but elsewhere than SLERP’s at the same t, except at t = 0, ½ and 1.',
   'interpolation.s3Points': 'p(q1) = {p1}; p(q2) = {p2}; p(−q2) = {minus}',
   'interpolation.s3NoPoint': 'none (q = −1)',
   'interpolation.s3NearerQ2':
@@ -239,17 +239,22 @@ const s3En = {
     'q1 · q2 = {dot} < 0: −q2 is the nearer of q2 and −q2 (‖q1 + q2‖ = {chordMinus}, ‖q1 − q2‖ = {chordQ2}), so `if dot < 0` takes −q2: the short arc (blue) ends at −q2, the long one (grey) at q2.',
   'interpolation.s3Same':
     'q1 · q2 = {dot}: q2 = ±q1, one rotation; both are on every great circle through q1, and there is no path to draw.',
-  'interpolation.s3AtT': 'At t = {t}: p(SLERP) = {slerp}; p(LERP) = {lerp}',
+  'interpolation.s3AtT':
+    'At t = {t}: p(SLERP) = {slerp}; p(LERP) = {lerp}; the chord’s point p((1 − t) q1 + t q2) = {chord}',
+  'interpolation.s3ChordLabel': 'chord(t)',
+  'interpolation.s3SamePoint': 'At t = {t}, LERP’s point is SLERP’s (‖LERP − SLERP‖ ≤ 10⁻⁹ in ℝ⁴).',
+  'interpolation.s3OtherPoint':
+    'LERP’s point is on SLERP’s circle, but not at SLERP’s point: ‖LERP − SLERP‖ = {gap} in ℝ⁴ (they meet at t = 0, ½ and 1).',
   'interpolation.s3Legend':
-    'Drawn: the great circle (pale), SLERP’s short arc (blue) and long arc (grey), LERP’s chord (green), q1, q2 and −q2, and each method’s point at t. Two keys: from and to.',
+    'Drawn: the great circle (pale), SLERP’s short arc (blue) and long arc (grey), LERP’s chord before normalizing (green, straight), q1, q2 and −q2, and at t: SLERP’s point, LERP’s point (on the circle) and the chord’s point it comes from. The two keys are q1 and q2, the start and the end.',
   'interpolation.s3Describe':
-    'the stereographic projection of S³ from −1: q1 at {p1}, q2 at {p2}, −q2 at {minus}, the great circle through them and LERP’s chord',
+    'the stereographic projection of S³ from −1: q1 at {p1}, q2 at {p2}, −q2 at {minus}, the great circle through them, LERP’s chord before normalizing (straight), and the points of SLERP, LERP and the chord at t',
 } as const;
 
 const s3Fr: Record<keyof typeof s3En, string> = {
   'interpolation.s3Heading': 'S³ : les deux clés comme points, les chemins comme arcs',
   'interpolation.s3Intro':
-    'Les quaternions unitaires sont les points de la sphère S³, en dimension 4, dessinés ici par la projection stéréographique depuis −1, p(q) = (x, y, z)/(1 + w) : l’identité 1 à l’origine, les demi-tours sur la sphère unité, −q en −p/|p|². SLERP suit le grand cercle qui passe par q1 et q2, et aussi par −q1 et −q2 : le chemin court et le chemin long en sont les deux arcs depuis q1. LERP suit la corde, que la projection garde droite.',
+    'Les quaternions unitaires sont les points de la sphère S³, en dimension 4, dessinés ici par la projection stéréographique depuis −1, p(q) = (x, y, z)/(1 + w) : l’identité 1 à l’origine, les demi-tours sur la sphère unité, −q en −p/|p|². SLERP suit le grand cercle qui passe par q1 et q2, et aussi par −q1 et −q2 : le chemin court et le chemin long en sont les deux arcs depuis q1. La combinaison de LERP, (1 − t) q1 + t q2, avant normalisation, parcourt la corde, un segment intérieur à la boule de ℝ⁴ ; p est la projection centrale depuis −1 sur l’hyperplan w = 0, si bien que l’image de la corde est droite. La normalisation repousse chaque point de la corde jusqu’au grand cercle, le long de son rayon issu de l’origine de ℝ⁴, dessiné comme une demi-droite partant de 1 : le point de LERP en t est sur l’arc de SLERP, mais ailleurs que celui de SLERP au même t, sauf en t = 0, ½ et 1.',
   'interpolation.s3Points': 'p(q1) = {p1} ; p(q2) = {p2} ; p(−q2) = {minus}',
   'interpolation.s3NoPoint': 'aucun (q = −1)',
   'interpolation.s3NearerQ2':
@@ -258,11 +263,16 @@ const s3Fr: Record<keyof typeof s3En, string> = {
     'q1 · q2 = {dot} < 0 : −q2 est le plus proche de q2 et −q2 (‖q1 + q2‖ = {chordMinus}, ‖q1 − q2‖ = {chordQ2}), donc `if dot < 0` prend −q2 : l’arc court (bleu) finit en −q2, le long (gris) en q2.',
   'interpolation.s3Same':
     'q1 · q2 = {dot} : q2 = ±q1, une seule rotation ; tous deux sont sur chaque grand cercle passant par q1, et il n’y a pas de chemin à dessiner.',
-  'interpolation.s3AtT': 'En t = {t} : p(SLERP) = {slerp} ; p(LERP) = {lerp}',
+  'interpolation.s3AtT':
+    'En t = {t} : p(SLERP) = {slerp} ; p(LERP) = {lerp} ; le point de la corde p((1 − t) q1 + t q2) = {chord}',
+  'interpolation.s3ChordLabel': 'corde(t)',
+  'interpolation.s3SamePoint': 'En t = {t}, le point de LERP est celui de SLERP (‖LERP − SLERP‖ ≤ 10⁻⁹ dans ℝ⁴).',
+  'interpolation.s3OtherPoint':
+    'Le point de LERP est sur le cercle de SLERP, mais pas au point de SLERP : ‖LERP − SLERP‖ = {gap} dans ℝ⁴ (ils se rejoignent en t = 0, ½ et 1).',
   'interpolation.s3Legend':
-    'Dessinés : le grand cercle (pâle), l’arc court de SLERP (bleu) et son arc long (gris), la corde de LERP (vert), q1, q2 et −q2, et le point de chaque méthode en t. Deux clés : from et to.',
+    'Dessinés : le grand cercle (pâle), l’arc court de SLERP (bleu) et son arc long (gris), la corde de LERP avant normalisation (vert, droite), q1, q2 et −q2, et en t : le point de SLERP, celui de LERP (sur le cercle) et le point de la corde dont il provient. Les deux clés sont q1 et q2, le départ et l’arrivée.',
   'interpolation.s3Describe':
-    'la projection stéréographique de S³ depuis −1 : q1 en {p1}, q2 en {p2}, −q2 en {minus}, le grand cercle qui les porte et la corde de LERP',
+    'la projection stéréographique de S³ depuis −1 : q1 en {p1}, q2 en {p2}, −q2 en {minus}, le grand cercle qui les porte, la corde de LERP avant normalisation (droite), et les points de SLERP, de LERP et de la corde en t',
 };
 
 export const messages: PageCatalog = { en: { ...en, ...s3En }, fr: { ...fr, ...s3Fr } };

@@ -680,6 +680,11 @@ export const CLAIMS = claims([
     messages: ['interpolation.s3NearerQ2', 'interpolation.s3NearerMinus', 'interpolation.s3Same'],
     tolerance: 'nearer: the exact sign of q1 · q2 (as ends.shortAlready); q2 = ±q1: |q1 · q2| > 1 − 1e-12',
   },
+  {
+    predicate: 'lerpAgainstSlerp: samePoint',
+    messages: ['interpolation.s3SamePoint', 'interpolation.s3OtherPoint'],
+    tolerance: '‖LERP(t) − SLERP(t)‖ in ℝ⁴ ≤ SAME_POINT_TOLERANCE = 1e-9',
+  },
 ]);
 
 export function derive(state: State): Derived {
