@@ -291,12 +291,16 @@ test.describe('interpolation', () => {
     ).toBeVisible();
     await expect(card.getByText(/^p\(q1\) = \(.+\); p\(q2\) = \(.+\); p\(−q2\) = \(.+\)$/)).toBeVisible();
     await expect.poll(() => distinctColors(page, '.card-view canvas')).toBeGreaterThan(12);
-    const atT = card.getByText(/^At t = /);
-    await expect(atT).toHaveText(/^At t = 0\.50: p\(SLERP\) = \(.+\); p\(LERP\) = \(.+\)$/);
+    const atT = card.getByText(/^At t = [\d.]+: p/);
+    await expect(atT).toHaveText(
+      /^At t = 0\.50: p\(SLERP\) = \(.+\); p\(LERP\) = \(.+\); the chord’s point p\(\(1 − t\) q1 \+ t q2\) = \(.+\)$/,
+    );
+    await expect(card.getByText(/^At t = 0\.50, LERP’s point is SLERP’s/)).toBeVisible();
     const before = await atT.textContent();
     await page.getByRole('slider', { name: 't' }).focus();
     await page.keyboard.press('ArrowRight');
     await expect(atT).toHaveText(/^At t = 0\.51: /);
+    await expect(card.getByText(/^LERP’s point is on SLERP’s circle, but not at SLERP’s point/)).toBeVisible();
     expect(await atT.textContent()).not.toBe(before);
     await page.goto('interpolation/?conv=XYZ&from=0,0,0&to=100,30,40&lang=fr');
     await expect(
@@ -436,5 +440,13 @@ test.describe('interpolation, many keys', () => {
     const axe = await new AxeBuilder({ page }).analyze();
     const serious = axe.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical'); // as pages.spec
     expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)).toEqual([]);
+    // the widest at-t table (French names): no sideways scroll on a phone nor in a compact embed
+    const noSidewaysScroll = () => page.evaluate(() => document.documentElement.scrollWidth <= window.innerWidth);
+    await page.setViewportSize({ width: 390, height: 844 });
+    await expect.poll(noSidewaysScroll).toBe(true);
+    await page.setViewportSize({ width: 1024, height: 576 });
+    await page.goto(`interpolation/?lang=fr&keys=${KEYS}&t=1.3&embed=1&panels=compact`);
+    await expect(keyRow(page, 'SLERP par morceaux').locator('td').nth(4)).toBeVisible();
+    await expect.poll(noSidewaysScroll).toBe(true);
   });
 });
