@@ -4,6 +4,8 @@
  * test's own SQUAD control points from axis-angle).
  */
 import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { formatNumber } from '../../src/i18n';
 import * as THREE from 'three';
 import {
   CLAIMS,
@@ -12,6 +14,7 @@ import {
   KEY_JUMP_DEG,
   SQUAD_SMOOTH_DEG,
   applyNamed,
+  isKeyJump,
   derive,
   parse,
   serialize,
@@ -139,7 +142,7 @@ describe('interpolation page, many keys: the numbers', () => {
     expect(d.at.q.slerp).toEqual(derive({ ...example, t: 1, keysDeg: undefined }).at.q.slerp);
     expect(derive(DEFAULT_STATE).keys).toBeNull();
   });
-  it('keys.jumps at its boundary: equal turns about z give no jump; 10⁻⁵° more on one segment is one (KEY_JUMP_DEG)', () => {
+  it('keys.jumps at its boundary: a jump only when the speeds shown (one decimal) differ (KEY_JUMP_DEG)', () => {
     const about = (a: number, b: number) =>
       derive(
         withKeys(example, [
@@ -149,10 +152,34 @@ describe('interpolation page, many keys: the numbers', () => {
         ]),
       ).keys!;
     expect(about(30, 30).jumps).toEqual([]);
-    const j = about(30, 30.00001).jumps;
+    // the review's cases: 90.0 before and 90.0 after, printed, are no jump
+    expect(about(90, 90.00001).jumps).toEqual([]);
+    expect(about(90, 90.04).jumps).toEqual([]);
+    expect(about(90, 90.09).jumps).toEqual([]);
+    const j = about(90, 90.2).jumps;
     expect(j.map((x) => x.key)).toEqual([1]);
-    expect(j[0]!.afterDeg - j[0]!.beforeDeg).toBeCloseTo(1e-5, 9);
-    expect(KEY_JUMP_DEG).toBeLessThan(1e-5);
+    expect(formatNumber(j[0]!.beforeDeg, 'en', 1)).not.toBe(formatNumber(j[0]!.afterDeg, 'en', 1));
+    // the threshold itself, both sides: one unit of the digit shown
+    expect(KEY_JUMP_DEG).toBe(0.1);
+    expect(isKeyJump(0, 0.1)).toBe(true);
+    expect(isKeyJump(0, -0.1)).toBe(true);
+    expect(isKeyJump(0, 0.0999999)).toBe(false);
+    // at the rounding boundary: values within 0.1 may print alike (no jump); a jump never prints one value twice
+    expect(isKeyJump(89.96, 90.04)).toBe(false);
+    expect(formatNumber(89.96, 'en', 1)).toBe(formatNumber(90.04, 'en', 1)); // both 90.0: no jump to say
+    expect(isKeyJump(89.9, 90.05)).toBe(true);
+    expect(formatNumber(89.9, 'en', 1)).not.toBe(formatNumber(90.05, 'en', 1));
+    fc.assert(
+      fc.property(
+        fc.double({ min: 0, max: 720, noNaN: true }),
+        fc.double({ min: 0, max: 720, noNaN: true }),
+        (a, b) => {
+          fc.pre(isKeyJump(a, b));
+          expect(formatNumber(a, 'en', 1)).not.toBe(formatNumber(b, 'en', 1));
+        },
+      ),
+      { numRuns: 5000 },
+    );
     // SQUAD through equal turns about one axis is that uniform turn: speed 30 °/t everywhere (to the difference's error)
     expect(Math.max(...about(30, 30).curves.speedDeg.squad.map((x) => Math.abs(x - 30)))).toBeLessThanOrEqual(1e-4);
   });

@@ -98,7 +98,7 @@ const en = {
   'interpolation.keysJump':
     'Piecewise SLERP’s angular speed jumps at key {key}: {before} before, {after} after ({jump}).',
   'interpolation.keysNoJump':
-    'Piecewise SLERP’s angular speed does not jump at any key: its segments turn equal angles.',
+    'Piecewise SLERP’s angular speed does not jump at any key: on either side of each key, its speeds agree to the digit shown (they differ by less than {tolerance}).',
   'interpolation.squadSmooth':
     'SQUAD’s angular speed is continuous at every key: just before and just after a key it differs by at most {change} (a numerical difference).',
   'interpolation.squadNotSmooth':
@@ -211,7 +211,7 @@ const fr: Record<keyof typeof en, string> = {
   'interpolation.keysJump':
     'La vitesse angulaire de SLERP par morceaux saute à la clé {key} : {before} avant, {after} après ({jump}).',
   'interpolation.keysNoJump':
-    'La vitesse angulaire de SLERP par morceaux ne saute à aucune clé : ses segments tournent d’angles égaux.',
+    'La vitesse angulaire de SLERP par morceaux ne saute à aucune clé : de part et d’autre de chaque clé, ses vitesses coïncident au chiffre affiché près (elles diffèrent de moins de {tolerance}).',
   'interpolation.squadSmooth':
     'La vitesse angulaire de SQUAD est continue à chaque clé : juste avant et juste après une clé, elle diffère d’au plus {change} (une différence numérique).',
   'interpolation.squadNotSmooth':

@@ -17,6 +17,7 @@ import {
   eulerAnglesParam,
 } from '../../ui/euler-params';
 import { claims } from '../../ui/claims';
+import { DECIMALS } from '../../i18n';
 
 export interface State {
   readonly convention: EulerConvention;
@@ -510,8 +511,16 @@ export interface KeyJump {
   readonly afterDeg: number;
 }
 
-/** A speed change at a key under this (° per unit of t) is no jump: the two segments turn equal angles to rounding. */
-export const KEY_JUMP_DEG = 1e-6;
+/**
+ * A speed change at a key of at least this (° per unit of t) is a jump: one unit of the last digit the page shows of a
+ * speed (DECIMALS.angle; in radians two more digits, 0.001 rad < 0.1°). Two speeds this far apart never round to the
+ * same printed value, so a jump said is one the reader sees; under it the speeds agree to the digit shown.
+ */
+export const KEY_JUMP_DEG = 10 ** -DECIMALS.angle;
+
+/** Whether piecewise SLERP's speed jumps at a key: |after − before| ≥ KEY_JUMP_DEG. */
+export const isKeyJump = (beforeDeg: number, afterDeg: number): boolean =>
+  Math.abs(afterDeg - beforeDeg) >= KEY_JUMP_DEG;
 /**
  * SQUAD's speed counts as continuous at a key when its one-sided speeds there differ by at most this (° per unit of t):
  * the one-sided differences themselves err by about 10⁻⁴.
@@ -534,7 +543,7 @@ export interface KeysDerived {
   };
   /** Piecewise SLERP's speed on each segment: the angle between its keys per unit of t. */
   readonly segmentSpeedDeg: readonly number[];
-  /** Where piecewise SLERP's speed changes by more than KEY_JUMP_DEG. */
+  /** Where piecewise SLERP's speed changes by KEY_JUMP_DEG or more (isKeyJump). */
   readonly jumps: readonly KeyJump[];
   /** SQUAD's largest change of speed across an interior key (numerical, one-sided differences): ~0, it is C¹. */
   readonly squadKeyChangeDeg: number;
@@ -585,7 +594,7 @@ const keysCurvesOf = memoLast((keysDeg: readonly Vec3[], convention: EulerConven
   const interior = Array.from({ length: n - 2 }, (_, i) => i + 1);
   const jumps = interior
     .map((key) => ({ key, beforeDeg: segmentSpeedDeg[key - 1]!, afterDeg: segmentSpeedDeg[key]! }))
-    .filter((j) => Math.abs(j.afterDeg - j.beforeDeg) > KEY_JUMP_DEG);
+    .filter((j) => isKeyJump(j.beforeDeg, j.afterDeg));
   const squadKeyChangeDeg = Math.max(
     0,
     ...interior.map((key) => Math.abs(squadSpeedDeg(quats, key, 1) - squadSpeedDeg(quats, key, -1))),
@@ -667,7 +676,7 @@ export const CLAIMS = claims([
   {
     predicate: 'keys.jumps',
     messages: ['interpolation.keysJump', 'interpolation.keysNoJump'],
-    tolerance: `|speed after − speed before| > KEY_JUMP_DEG = ${KEY_JUMP_DEG} °/t at an interior key`,
+    tolerance: `|speed after − speed before| ≥ KEY_JUMP_DEG = ${KEY_JUMP_DEG} °/t (the last digit shown) at an interior key`,
   },
   {
     predicate: 'keys.squadSmooth',

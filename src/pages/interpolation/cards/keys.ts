@@ -7,6 +7,7 @@ import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import {
   KEYS_REASON,
+  KEY_JUMP_DEG,
   SQUAD_SMOOTH_DEG,
   keysText,
   parseKeys,
@@ -97,7 +98,7 @@ export function keysCard(ctx: PageContext<State>): Card<State, Derived> {
       setText(
         jumps,
         keys.jumps.length === 0
-          ? t('interpolation.keysNoJump')
+          ? t('interpolation.keysNoJump', { tolerance: speed(KEY_JUMP_DEG) })
           : keys.jumps
               .map((j) =>
                 t('interpolation.keysJump', {
