@@ -26,6 +26,7 @@ import {
 } from '../../src/pages/interpolation/state';
 import type { Quat } from '../../src/math';
 import { quatDiff } from './helpers';
+import { messageParams } from '../../src/ui/page';
 
 const DEG = Math.PI / 180;
 const three = (deg: readonly number[]) =>
@@ -50,6 +51,31 @@ describe('interpolation page, many keys: the URL', () => {
     expect(parse(serialize(state)).state).toEqual(state);
     expect(parse(new URLSearchParams('')).state.keysDeg).toBeUndefined();
     expect(serialize(DEFAULT_STATE).has('keys')).toBe(false);
+  });
+  it('takes a flat list of 3n numbers without “;” as n keys: a set-state array, flat or nested (issue 25 review)', () => {
+    const keysOf = (text: string) => parse(new URLSearchParams({ keys: text })).state.keysDeg;
+    expect(keysOf('0,0,0,0,0,90')).toEqual([
+      [0, 0, 0],
+      [0, 0, 90],
+    ]);
+    expect(keysOf('0,0,0,0,0,90,60,0,90')).toEqual(keysOf('0,0,0;0,0,90;60,0,90'));
+    for (const bad of ['0,0,0,0,0', '0,0,0', Array.from({ length: 27 }, () => '0').join(','), '0,0,0,0,0,x']) {
+      expect(keysOf(bad)).toBeUndefined();
+    }
+    for (const keys of [
+      [0, 0, 0, 0, 0, 90],
+      [
+        [0, 0, 0],
+        [0, 0, 90],
+      ],
+    ]) {
+      const { params, ignored } = messageParams({ keys });
+      expect(ignored).toEqual([]);
+      expect(parse(new URLSearchParams(params)).state.keysDeg).toEqual([
+        [0, 0, 0],
+        [0, 0, 90],
+      ]);
+    }
   });
   it('refuses 1 key, 9 keys, a bad triple and a t beyond the last key, naming the parameter', () => {
     const nine = Array.from({ length: 9 }, (_, i) => `${i},0,0`).join(';');

@@ -88,7 +88,7 @@ const en = {
   'interpolation.keysField': 'Keys (α,β,γ; α,β,γ; …) in degrees',
   'interpolation.keysHint': 'For example 0,0,0; 0,0,90; 60,0,90. Enter takes them.',
   'interpolation.keysReason':
-    'expected {min} to {max} triples α,β,γ separated by “;”, each angle a number between −10000 and 10000',
+    'expected {min} to {max} triples α,β,γ separated by “;” (or, without “;”, {minNumbers} to {maxNumbers} numbers taken three by three), each angle a number between −10000 and 10000',
   'interpolation.keysExample': 'Four keys',
   'interpolation.keysRange':
     'With {n} keys, t runs from 0 to {max}. A t outside [0, {max}] is refused with a notice: no extrapolation beyond the first and last keys.',
@@ -201,7 +201,7 @@ const fr: Record<keyof typeof en, string> = {
   'interpolation.keysField': 'Clés (α,β,γ; α,β,γ; …) en degrés',
   'interpolation.keysHint': 'Par exemple 0,0,0; 0,0,90; 60,0,90. Entrée les prend.',
   'interpolation.keysReason':
-    'il faut de {min} à {max} triplets α,β,γ séparés par « ; », chaque angle un nombre entre −10000 et 10000',
+    'il faut de {min} à {max} triplets α,β,γ séparés par « ; » (ou, sans « ; », de {minNumbers} à {maxNumbers} nombres pris trois par trois), chaque angle étant un nombre entre −10000 et 10000',
   'interpolation.keysExample': 'Quatre clés',
   'interpolation.keysRange':
     'Avec {n} clés, t va de 0 à {max}. Un t hors de [0, {max}] est refusé avec un avis : pas d’extrapolation au-delà de la première et de la dernière clé.',

@@ -466,9 +466,13 @@ export function keysText(keysDeg: readonly Vec3[]): string {
   return keysDeg.map((k) => urlNumbers(k)).join(';');
 }
 
-/** `α,β,γ;…` (dot decimals, as in the URL): 2 to 8 triples of finite angles within ±10⁴°, kept as typed; else null. */
+/**
+ * `α,β,γ;…` (dot decimals, as in the URL): 2 to 8 triples of finite angles within ±10⁴°, kept as typed; else null.
+ * Without a `;`, a flat list of 3n numbers is n keys, three by three: what a `set-state` array (`[0,0,0, 0,0,90]`, or
+ * nested `[[0,0,0],[0,0,90]]`, flattened) arrives as.
+ */
 export function parseKeys(text: string): Vec3[] | null {
-  const triples = text.split(';').map((s) => s.trim());
+  const triples = text.includes(';') ? text.split(';').map((s) => s.trim()) : flatTriples(text);
   if (triples.length < MIN_KEYS || triples.length > MAX_KEYS) return null;
   const keys: Vec3[] = [];
   for (const triple of triples) {
@@ -479,8 +483,18 @@ export function parseKeys(text: string): Vec3[] | null {
   return keys;
 }
 
+/** A flat `a,b,c,d,e,f,…` as its triples' texts (`a,b,c`, `d,e,f`, …); a count not a multiple of 3 keeps one bad. */
+function flatTriples(text: string): string[] {
+  const numbers = text.split(',');
+  if (numbers.length % 3 !== 0) return [text];
+  return Array.from({ length: numbers.length / 3 }, (_, i) => numbers.slice(3 * i, 3 * i + 3).join(','));
+}
+
 /** The reason a `keys` text is refused, for the notice and the field (one message: what it takes). */
-export const KEYS_REASON = { key: 'interpolation.keysReason', vars: { min: MIN_KEYS, max: MAX_KEYS } } as const;
+export const KEYS_REASON = {
+  key: 'interpolation.keysReason',
+  vars: { min: MIN_KEYS, max: MAX_KEYS, minNumbers: 3 * MIN_KEYS, maxNumbers: 3 * MAX_KEYS },
+} as const;
 
 /** `keys` from the URL: the keys as typed, or undefined (two-key mode; a bad text also gets a notice). */
 function keysParam(params: URLSearchParams, read: ParamReader): Vec3[] | undefined {
