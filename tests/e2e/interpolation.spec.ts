@@ -286,7 +286,7 @@ test.describe('interpolation', () => {
     await card.scrollIntoViewIfNeeded();
     await expect(
       card.getByText(
-        /^q1 · q2 = −0\.\d+ < 0: −q2 is the nearer of q2 and −q2 \(‖q1 \+ q2‖ = 0\.0175, ‖q1 − q2‖ = 1\.9999\), so `if dot < 0` takes −q2/,
+        /^q1 · q2 = −0\.\d+ < 0: −q2 is the nearer to q1 of q2 and −q2 \(‖q1 \+ q2‖ = 0\.0175, ‖q1 − q2‖ = 1\.9999\), so `if dot < 0` takes −q2/,
       ),
     ).toBeVisible();
     await expect(card.getByText(/^p\(q1\) = \(.+\); p\(q2\) = \(.+\); p\(−q2\) = \(.+\)$/)).toBeVisible();
@@ -304,7 +304,7 @@ test.describe('interpolation', () => {
     expect(await atT.textContent()).not.toBe(before);
     await page.goto('interpolation/?conv=XYZ&from=0,0,0&to=100,30,40&lang=fr');
     await expect(
-      page.locator('[data-card="s3"]').getByText(/^q1 · q2 = 0,\d+ ≥ 0 : q2 est le plus proche de q2 et −q2/),
+      page.locator('[data-card="s3"]').getByText(/^q1 · q2 = 0,\d+ ≥ 0 : de q2 et −q2, c’est q2 le plus proche de q1/),
     ).toBeAttached();
   });
 });
@@ -435,7 +435,9 @@ test.describe('interpolation, many keys', () => {
     await page.goto(`interpolation/?lang=fr&keys=${KEYS}&t=1.3`);
     await expect(keyRow(page, 'SLERP par morceaux').locator('td').nth(4)).toHaveText('60,0');
     await expect(page.getByText('La vitesse angulaire de SLERP par morceaux saute à la clé 1')).toBeVisible();
-    await expect(page.getByText('Avec 4 clés, t va de 0 à 3.')).toBeVisible();
+    await expect(
+      page.getByText('Avec 4 clés, t va de 0 à 3. Un t hors de [0\u202f; 3] est refusé, avec un message'),
+    ).toBeVisible();
     await expect(page.getByRole('button', { name: 'Lancer les deux' })).toBeVisible();
     const axe = await new AxeBuilder({ page }).analyze();
     const serious = axe.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical'); // as pages.spec

@@ -86,27 +86,27 @@ const en = {
   'interpolation.keysIntro':
     'An animator has more than two orientations. Give 2 to 8 keys as Euler angles of the convention above, in degrees, written as in the URL (α,β,γ; α,β,γ; …, dot decimals): t then runs from 0 to n − 1, key i at t = i. Piecewise SLERP goes from key to key by the shortest path (each key sign-aligned to the previous one); SQUAD (Shoemake 1987) bends the path between the keys so that the angular velocity does not jump at them.',
   'interpolation.keysField': 'Keys (α,β,γ; α,β,γ; …) in degrees',
-  'interpolation.keysHint': 'For example 0,0,0; 0,0,90; 60,0,90. Enter takes them.',
+  'interpolation.keysHint': 'For example 0,0,0; 0,0,90; 60,0,90. Press Enter to apply them.',
   'interpolation.keysReason':
     'expected {min} to {max} triples α,β,γ separated by “;” (or, without “;”, {minNumbers} to {maxNumbers} numbers taken three by three), each angle a number between −10000 and 10000',
   'interpolation.keysExample': 'Four keys',
   'interpolation.keysRange':
-    'With {n} keys, t runs from 0 to {max}. A t outside [0, {max}] is refused with a notice: no extrapolation beyond the first and last keys.',
+    'With {n} keys, t runs from 0 to {max}. A t outside {interval} is refused, with a notice: no extrapolation beyond the first and last keys.',
   'interpolation.keySlerp': 'Piecewise SLERP',
   'interpolation.squad': 'SQUAD',
   'interpolation.keysAt': 'At t = {t}: segment from key {from} to key {to}',
   'interpolation.keysJump':
-    'Piecewise SLERP’s angular speed jumps at key {key}: {before} before, {after} after ({jump}).',
+    'Piecewise SLERP’s angular speed jumps at key {key}: {before} before, {after} after (a change of {jump}).',
   'interpolation.keysNoJump':
     'Piecewise SLERP’s angular speed does not jump at any key: on either side of each key, its speeds agree to the digit shown (they differ by less than {tolerance}).',
   'interpolation.squadSmooth':
-    'SQUAD’s angular speed is continuous at every key: just before and just after a key it differs by at most {change} (a numerical difference).',
+    'SQUAD’s angular speed is continuous at every key: just before and just after a key, its values differ by at most {change}, an error of the numerical computation.',
   'interpolation.squadNotSmooth':
     'SQUAD’s speeds just before and just after a key differ by up to {change} here, more than {tolerance}.',
   'interpolation.keysApart': 'At t = {t}, SQUAD is {angle} from piecewise SLERP; both pass through every key.',
   'interpolation.keysSpeedPlot': 'Angular speed through the keys',
   'interpolation.keysPlotIntro':
-    'Piecewise SLERP turns at a constant speed on each segment, which changes at a key where the segments’ angles differ; SQUAD’s speed changes without a jump (its slope may still turn at a key).',
+    'Piecewise SLERP turns at a constant speed on each segment; that speed changes at a key where the segments turn different angles. SQUAD’s speed changes without a jump (its curve may still have a corner at a key).',
   'interpolation.keysPlay': 'Play both',
   'interpolation.keysPlots': 'Over t, from 0 to {max}',
   'interpolation.keysDescribe':
@@ -197,29 +197,29 @@ const fr: Record<keyof typeof en, string> = {
   // plusieurs clés (issue 25, partie 2)
   'interpolation.keysHeading': 'Plusieurs clés',
   'interpolation.keysIntro':
-    'Un animateur a plus de deux orientations. Donnez de 2 à 8 clés en angles d’Euler de la convention ci-dessus, en degrés, écrites comme dans l’URL (α,β,γ; α,β,γ; …, décimales avec un point) : t va alors de 0 à n − 1, la clé i en t = i. SLERP par morceaux va de clé en clé par le plus court chemin (chaque clé prise du même signe que la précédente) ; SQUAD (Shoemake 1987) courbe le chemin entre les clés pour que la vitesse angulaire n’y saute pas.',
+    'Un animateur a plus de deux orientations. Donnez de 2 à 8 clés en angles d’Euler de la convention ci-dessus, en degrés, écrites comme dans l’URL (α,β,γ; α,β,γ; …, avec un point décimal) : t va alors de 0 à n − 1, la clé i étant en t = i. SLERP par morceaux va de clé en clé par le plus court chemin (le quaternion de chaque clé pris du même signe que celui de la précédente) ; SQUAD (Shoemake 1987) courbe le chemin entre les clés pour que la vitesse angulaire n’y saute pas.',
   'interpolation.keysField': 'Clés (α,β,γ; α,β,γ; …) en degrés',
-  'interpolation.keysHint': 'Par exemple 0,0,0; 0,0,90; 60,0,90. Entrée les prend.',
+  'interpolation.keysHint': 'Par exemple 0,0,0; 0,0,90; 60,0,90. Validez avec Entrée.',
   'interpolation.keysReason':
     'il faut de {min} à {max} triplets α,β,γ séparés par « ; » (ou, sans « ; », de {minNumbers} à {maxNumbers} nombres pris trois par trois), chaque angle étant un nombre entre −10000 et 10000',
   'interpolation.keysExample': 'Quatre clés',
   'interpolation.keysRange':
-    'Avec {n} clés, t va de 0 à {max}. Un t hors de [0, {max}] est refusé avec un avis : pas d’extrapolation au-delà de la première et de la dernière clé.',
+    'Avec {n} clés, t va de 0 à {max}. Un t hors de {interval} est refusé, avec un message : pas d’extrapolation au-delà de la première et de la dernière clé.',
   'interpolation.keySlerp': 'SLERP par morceaux',
   'interpolation.squad': 'SQUAD',
   'interpolation.keysAt': 'En t = {t} : segment de la clé {from} à la clé {to}',
   'interpolation.keysJump':
-    'La vitesse angulaire de SLERP par morceaux saute à la clé {key} : {before} avant, {after} après ({jump}).',
+    'La vitesse angulaire de SLERP par morceaux saute à la clé {key} : {before} avant, {after} après (un saut de {jump}).',
   'interpolation.keysNoJump':
     'La vitesse angulaire de SLERP par morceaux ne saute à aucune clé : de part et d’autre de chaque clé, ses vitesses coïncident au chiffre affiché près (elles diffèrent de moins de {tolerance}).',
   'interpolation.squadSmooth':
-    'La vitesse angulaire de SQUAD est continue à chaque clé : juste avant et juste après une clé, elle diffère d’au plus {change} (une différence numérique).',
+    'La vitesse angulaire de SQUAD est continue à chaque clé : juste avant et juste après une clé, ses valeurs diffèrent d’au plus {change}, une erreur due au calcul numérique.',
   'interpolation.squadNotSmooth':
-    'Les vitesses de SQUAD juste avant et juste après une clé diffèrent ici jusqu’à {change}, plus que {tolerance}.',
+    'Juste avant et juste après une clé, les vitesses de SQUAD diffèrent ici jusqu’à {change}, soit plus que {tolerance}.',
   'interpolation.keysApart': 'En t = {t}, SQUAD est à {angle} de SLERP par morceaux ; les deux passent par chaque clé.',
   'interpolation.keysSpeedPlot': 'Vitesse angulaire à travers les clés',
   'interpolation.keysPlotIntro':
-    'SLERP par morceaux tourne à vitesse constante sur chaque segment, et elle change à une clé où les angles des segments diffèrent ; celle de SQUAD varie sans saut (sa pente peut encore tourner à une clé).',
+    'Sur chaque segment, SLERP par morceaux tourne à vitesse constante ; cette vitesse change à une clé où les segments tournent d’angles différents. Celle de SQUAD varie sans saut (sa courbe peut toutefois faire un angle à une clé).',
   'interpolation.keysPlay': 'Lancer les deux',
   'interpolation.keysPlots': 'En fonction de t, de 0 à {max}',
   'interpolation.keysDescribe':
@@ -234,9 +234,9 @@ const s3En = {
   'interpolation.s3Points': 'p(q1) = {p1}; p(q2) = {p2}; p(−q2) = {minus}',
   'interpolation.s3NoPoint': 'none (q = −1)',
   'interpolation.s3NearerQ2':
-    'q1 · q2 = {dot} ≥ 0: q2 is the nearer of q2 and −q2 (‖q1 − q2‖ = {chordQ2}, ‖q1 + q2‖ = {chordMinus}), so `if dot < 0` keeps q2: the short arc (blue) ends at q2, the long one (grey) at −q2.',
+    'q1 · q2 = {dot} ≥ 0: q2 is the nearer to q1 of q2 and −q2 (‖q1 − q2‖ = {chordQ2}, ‖q1 + q2‖ = {chordMinus}), so `if dot < 0` keeps q2: the short arc (blue) ends at q2, the long one (grey) at −q2.',
   'interpolation.s3NearerMinus':
-    'q1 · q2 = {dot} < 0: −q2 is the nearer of q2 and −q2 (‖q1 + q2‖ = {chordMinus}, ‖q1 − q2‖ = {chordQ2}), so `if dot < 0` takes −q2: the short arc (blue) ends at −q2, the long one (grey) at q2.',
+    'q1 · q2 = {dot} < 0: −q2 is the nearer to q1 of q2 and −q2 (‖q1 + q2‖ = {chordMinus}, ‖q1 − q2‖ = {chordQ2}), so `if dot < 0` takes −q2: the short arc (blue) ends at −q2, the long one (grey) at q2.',
   'interpolation.s3Same':
     'q1 · q2 = {dot}: q2 = ±q1, one rotation; both are on every great circle through q1, and there is no path to draw.',
   'interpolation.s3AtT':
@@ -258,9 +258,9 @@ const s3Fr: Record<keyof typeof s3En, string> = {
   'interpolation.s3Points': 'p(q1) = {p1} ; p(q2) = {p2} ; p(−q2) = {minus}',
   'interpolation.s3NoPoint': 'aucun (q = −1)',
   'interpolation.s3NearerQ2':
-    'q1 · q2 = {dot} ≥ 0 : q2 est le plus proche de q2 et −q2 (‖q1 − q2‖ = {chordQ2}, ‖q1 + q2‖ = {chordMinus}), donc `if dot < 0` garde q2 : l’arc court (bleu) finit en q2, le long (gris) en −q2.',
+    'q1 · q2 = {dot} ≥ 0 : de q2 et −q2, c’est q2 le plus proche de q1 (‖q1 − q2‖ = {chordQ2}, ‖q1 + q2‖ = {chordMinus}), donc `if dot < 0` garde q2 : l’arc court (bleu) finit en q2, le long (gris) en −q2.',
   'interpolation.s3NearerMinus':
-    'q1 · q2 = {dot} < 0 : −q2 est le plus proche de q2 et −q2 (‖q1 + q2‖ = {chordMinus}, ‖q1 − q2‖ = {chordQ2}), donc `if dot < 0` prend −q2 : l’arc court (bleu) finit en −q2, le long (gris) en q2.',
+    'q1 · q2 = {dot} < 0 : de q2 et −q2, c’est −q2 le plus proche de q1 (‖q1 + q2‖ = {chordMinus}, ‖q1 − q2‖ = {chordQ2}), donc `if dot < 0` prend −q2 : l’arc court (bleu) finit en −q2, le long (gris) en q2.',
   'interpolation.s3Same':
     'q1 · q2 = {dot} : q2 = ±q1, une seule rotation ; tous deux sont sur chaque grand cercle passant par q1, et il n’y a pas de chemin à dessiner.',
   'interpolation.s3AtT':

@@ -2,6 +2,7 @@
  * Many keys: the keys typed (as in the URL, kept as typed), the four-key example, t's range, and what the two methods
  * do at the keys (each sentence a named predicate of state.ts's CLAIMS).
  */
+import { listSeparator } from '../../../i18n';
 import { h, setText, uid } from '../../../ui/dom';
 import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
@@ -94,7 +95,8 @@ export function keysCard(ctx: PageContext<State>): Card<State, Derived> {
       field.set(state);
       for (const p of [range, jumps, smooth]) p.hidden = keys === null;
       if (keys === null) return;
-      setText(range, t('interpolation.keysRange', { n: keys.n, max: keys.n - 1 }));
+      const interval = `[0${listSeparator(ctx.lang)}${keys.n - 1}]`; // [0, 3], in French [0 ; 3]
+      setText(range, t('interpolation.keysRange', { n: keys.n, max: keys.n - 1, interval }));
       setText(
         jumps,
         keys.jumps.length === 0
