@@ -109,6 +109,16 @@ describe('interpolation page, many keys: the URL', () => {
     const named = applyNamed(s, { ...DEFAULT_STATE, convention: 'ZYX' }, new Set(['conv']));
     expect(named.keysDeg).toEqual(zyx.keysDeg);
   });
+  it('a key converts exactly as from and to do, digit for digit, on every convention switch and from the URL', () => {
+    let state = parse(new URLSearchParams('from=60,0,90&to=00.50,9e1,0&keys=60,0,90;00.50,9e1,0')).state;
+    const same = (s: State) => expect(s.keysDeg).toEqual([s.fromDeg, s.toDeg]);
+    same(state);
+    for (const convention of ['ZYX', 'zxz', 'XYZ', 'yxy', 'XYZ'] as const) {
+      state = withConvention(state, convention);
+      same(state);
+      expect(serialize(state).get('keys')).toBe(`${serialize(state).get('from')};${serialize(state).get('to')}`);
+    }
+  });
 });
 
 describe('interpolation page, many keys: the numbers', () => {
