@@ -286,21 +286,25 @@ test.describe('interpolation', () => {
     await card.scrollIntoViewIfNeeded();
     await expect(
       card.getByText(
-        /^q1 · q2 = −0\.\d+ < 0: −q2 is the nearer of q2 and −q2 \(‖q1 \+ q2‖ = 0\.0175, ‖q1 − q2‖ = 1\.9999\), so `if dot < 0` takes −q2/,
+        /^q1 · q2 = −0\.\d+ < 0: −q2 is the nearer to q1 of q2 and −q2 \(‖q1 \+ q2‖ = 0\.0175, ‖q1 − q2‖ = 1\.9999\), so `if dot < 0` takes −q2/,
       ),
     ).toBeVisible();
     await expect(card.getByText(/^p\(q1\) = \(.+\); p\(q2\) = \(.+\); p\(−q2\) = \(.+\)$/)).toBeVisible();
     await expect.poll(() => distinctColors(page, '.card-view canvas')).toBeGreaterThan(12);
-    const atT = card.getByText(/^At t = /);
-    await expect(atT).toHaveText(/^At t = 0\.50: p\(SLERP\) = \(.+\); p\(LERP\) = \(.+\)$/);
+    const atT = card.getByText(/^At t = [\d.]+: p/);
+    await expect(atT).toHaveText(
+      /^At t = 0\.50: p\(SLERP\) = \(.+\); p\(LERP\) = \(.+\); the chord’s point p\(\(1 − t\) q1 \+ t q2\) = \(.+\)$/,
+    );
+    await expect(card.getByText(/^At t = 0\.50, LERP’s point is SLERP’s/)).toBeVisible();
     const before = await atT.textContent();
     await page.getByRole('slider', { name: 't' }).focus();
     await page.keyboard.press('ArrowRight');
     await expect(atT).toHaveText(/^At t = 0\.51: /);
+    await expect(card.getByText(/^LERP’s point is on SLERP’s circle, but not at SLERP’s point/)).toBeVisible();
     expect(await atT.textContent()).not.toBe(before);
     await page.goto('interpolation/?conv=XYZ&from=0,0,0&to=100,30,40&lang=fr');
     await expect(
-      page.locator('[data-card="s3"]').getByText(/^q1 · q2 = 0,\d+ ≥ 0 : q2 est le plus proche de q2 et −q2/),
+      page.locator('[data-card="s3"]').getByText(/^q1 · q2 = 0,\d+ ≥ 0 : de q2 et −q2, c’est q2 le plus proche de q1/),
     ).toBeAttached();
   });
 });
@@ -431,10 +435,20 @@ test.describe('interpolation, many keys', () => {
     await page.goto(`interpolation/?lang=fr&keys=${KEYS}&t=1.3`);
     await expect(keyRow(page, 'SLERP par morceaux').locator('td').nth(4)).toHaveText('60,0');
     await expect(page.getByText('La vitesse angulaire de SLERP par morceaux saute à la clé 1')).toBeVisible();
-    await expect(page.getByText('Avec 4 clés, t va de 0 à 3.')).toBeVisible();
+    await expect(
+      page.getByText('Avec 4 clés, t va de 0 à 3. Un t hors de [0\u202f; 3] est refusé, avec un message'),
+    ).toBeVisible();
     await expect(page.getByRole('button', { name: 'Lancer les deux' })).toBeVisible();
     const axe = await new AxeBuilder({ page }).analyze();
     const serious = axe.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical'); // as pages.spec
     expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)).toEqual([]);
+    // the widest at-t table (French names): no sideways scroll on a phone nor in a compact embed
+    const noSidewaysScroll = () => page.evaluate(() => document.documentElement.scrollWidth <= window.innerWidth);
+    await page.setViewportSize({ width: 390, height: 844 });
+    await expect.poll(noSidewaysScroll).toBe(true);
+    await page.setViewportSize({ width: 1024, height: 576 });
+    await page.goto(`interpolation/?lang=fr&keys=${KEYS}&t=1.3&embed=1&panels=compact`);
+    await expect(keyRow(page, 'SLERP par morceaux').locator('td').nth(4)).toBeVisible();
+    await expect.poll(noSidewaysScroll).toBe(true);
   });
 });

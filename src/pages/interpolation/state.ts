@@ -17,6 +17,7 @@ import {
   eulerAnglesParam,
 } from '../../ui/euler-params';
 import { claims } from '../../ui/claims';
+import { DECIMALS } from '../../i18n';
 
 export interface State {
   readonly convention: EulerConvention;
@@ -465,9 +466,13 @@ export function keysText(keysDeg: readonly Vec3[]): string {
   return keysDeg.map((k) => urlNumbers(k)).join(';');
 }
 
-/** `α,β,γ;…` (dot decimals, as in the URL): 2 to 8 triples of finite angles within ±10⁴°, kept as typed; else null. */
+/**
+ * `α,β,γ;…` (dot decimals, as in the URL): 2 to 8 triples of finite angles within ±10⁴°, kept as typed; else null.
+ * Without a `;`, a flat list of 3n numbers is n keys, three by three: what a `set-state` array (`[0,0,0, 0,0,90]`, or
+ * nested `[[0,0,0],[0,0,90]]`, flattened) arrives as.
+ */
 export function parseKeys(text: string): Vec3[] | null {
-  const triples = text.split(';').map((s) => s.trim());
+  const triples = text.includes(';') ? text.split(';').map((s) => s.trim()) : flatTriples(text);
   if (triples.length < MIN_KEYS || triples.length > MAX_KEYS) return null;
   const keys: Vec3[] = [];
   for (const triple of triples) {
@@ -478,8 +483,18 @@ export function parseKeys(text: string): Vec3[] | null {
   return keys;
 }
 
+/** A flat `a,b,c,d,e,f,…` as its triples' texts (`a,b,c`, `d,e,f`, …); a count not a multiple of 3 keeps one bad. */
+function flatTriples(text: string): string[] {
+  const numbers = text.split(',');
+  if (numbers.length % 3 !== 0) return [text];
+  return Array.from({ length: numbers.length / 3 }, (_, i) => numbers.slice(3 * i, 3 * i + 3).join(','));
+}
+
 /** The reason a `keys` text is refused, for the notice and the field (one message: what it takes). */
-export const KEYS_REASON = { key: 'interpolation.keysReason', vars: { min: MIN_KEYS, max: MAX_KEYS } } as const;
+export const KEYS_REASON = {
+  key: 'interpolation.keysReason',
+  vars: { min: MIN_KEYS, max: MAX_KEYS, minNumbers: 3 * MIN_KEYS, maxNumbers: 3 * MAX_KEYS },
+} as const;
 
 /** `keys` from the URL: the keys as typed, or undefined (two-key mode; a bad text also gets a notice). */
 function keysParam(params: URLSearchParams, read: ParamReader): Vec3[] | undefined {
@@ -510,8 +525,16 @@ export interface KeyJump {
   readonly afterDeg: number;
 }
 
-/** A speed change at a key under this (° per unit of t) is no jump: the two segments turn equal angles to rounding. */
-export const KEY_JUMP_DEG = 1e-6;
+/**
+ * A speed change at a key of at least this (° per unit of t) is a jump: one unit of the last digit the page shows of a
+ * speed (DECIMALS.angle; in radians two more digits, 0.001 rad < 0.1°). Two speeds this far apart never round to the
+ * same printed value, so a jump said is one the reader sees; under it the speeds agree to the digit shown.
+ */
+export const KEY_JUMP_DEG = 10 ** -DECIMALS.angle;
+
+/** Whether piecewise SLERP's speed jumps at a key: |after − before| ≥ KEY_JUMP_DEG. */
+export const isKeyJump = (beforeDeg: number, afterDeg: number): boolean =>
+  Math.abs(afterDeg - beforeDeg) >= KEY_JUMP_DEG;
 /**
  * SQUAD's speed counts as continuous at a key when its one-sided speeds there differ by at most this (° per unit of t):
  * the one-sided differences themselves err by about 10⁻⁴.
@@ -534,7 +557,7 @@ export interface KeysDerived {
   };
   /** Piecewise SLERP's speed on each segment: the angle between its keys per unit of t. */
   readonly segmentSpeedDeg: readonly number[];
-  /** Where piecewise SLERP's speed changes by more than KEY_JUMP_DEG. */
+  /** Where piecewise SLERP's speed changes by KEY_JUMP_DEG or more (isKeyJump). */
   readonly jumps: readonly KeyJump[];
   /** SQUAD's largest change of speed across an interior key (numerical, one-sided differences): ~0, it is C¹. */
   readonly squadKeyChangeDeg: number;
@@ -585,7 +608,7 @@ const keysCurvesOf = memoLast((keysDeg: readonly Vec3[], convention: EulerConven
   const interior = Array.from({ length: n - 2 }, (_, i) => i + 1);
   const jumps = interior
     .map((key) => ({ key, beforeDeg: segmentSpeedDeg[key - 1]!, afterDeg: segmentSpeedDeg[key]! }))
-    .filter((j) => Math.abs(j.afterDeg - j.beforeDeg) > KEY_JUMP_DEG);
+    .filter((j) => isKeyJump(j.beforeDeg, j.afterDeg));
   const squadKeyChangeDeg = Math.max(
     0,
     ...interior.map((key) => Math.abs(squadSpeedDeg(quats, key, 1) - squadSpeedDeg(quats, key, -1))),
@@ -667,7 +690,7 @@ export const CLAIMS = claims([
   {
     predicate: 'keys.jumps',
     messages: ['interpolation.keysJump', 'interpolation.keysNoJump'],
-    tolerance: `|speed after − speed before| > KEY_JUMP_DEG = ${KEY_JUMP_DEG} °/t at an interior key`,
+    tolerance: `|speed after − speed before| ≥ KEY_JUMP_DEG = ${KEY_JUMP_DEG} °/t (the last digit shown) at an interior key`,
   },
   {
     predicate: 'keys.squadSmooth',
@@ -679,6 +702,11 @@ export const CLAIMS = claims([
     predicate: 'insetOf: nearerIs, degenerate',
     messages: ['interpolation.s3NearerQ2', 'interpolation.s3NearerMinus', 'interpolation.s3Same'],
     tolerance: 'nearer: the exact sign of q1 · q2 (as ends.shortAlready); q2 = ±q1: |q1 · q2| > 1 − 1e-12',
+  },
+  {
+    predicate: 'lerpAgainstSlerp: samePoint',
+    messages: ['interpolation.s3SamePoint', 'interpolation.s3OtherPoint'],
+    tolerance: '‖LERP(t) − SLERP(t)‖ in ℝ⁴ ≤ SAME_POINT_TOLERANCE = 1e-9',
   },
 ]);
 

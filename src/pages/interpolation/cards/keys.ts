@@ -2,11 +2,13 @@
  * Many keys: the keys typed (as in the URL, kept as typed), the four-key example, t's range, and what the two methods
  * do at the keys (each sentence a named predicate of state.ts's CLAIMS).
  */
+import { listSeparator } from '../../../i18n';
 import { h, setText, uid } from '../../../ui/dom';
 import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import {
   KEYS_REASON,
+  KEY_JUMP_DEG,
   SQUAD_SMOOTH_DEG,
   keysText,
   parseKeys,
@@ -93,11 +95,12 @@ export function keysCard(ctx: PageContext<State>): Card<State, Derived> {
       field.set(state);
       for (const p of [range, jumps, smooth]) p.hidden = keys === null;
       if (keys === null) return;
-      setText(range, t('interpolation.keysRange', { n: keys.n, max: keys.n - 1 }));
+      const interval = `[0${listSeparator(ctx.lang)}${keys.n - 1}]`; // [0, 3], in French [0 ; 3]
+      setText(range, t('interpolation.keysRange', { n: keys.n, max: keys.n - 1, interval }));
       setText(
         jumps,
         keys.jumps.length === 0
-          ? t('interpolation.keysNoJump')
+          ? t('interpolation.keysNoJump', { tolerance: speed(KEY_JUMP_DEG) })
           : keys.jumps
               .map((j) =>
                 t('interpolation.keysJump', {
