@@ -220,7 +220,7 @@ test.describe('quaternions', () => {
     );
     await expect(
       page.getByText(
-        /^θ = 720° × t = 360\.00°: q\(θ\) = \(0\.0000, 0\.0000, 0\.0000, −1\.0000\); p\(q\(θ\)\) = tan\(θ\/4\) n₁ = none \(q = −1\)$/,
+        /^θ = 720° × t = 360\.00°: q\(θ\) = \(0\.0000, 0\.0000, 0\.0000, −1\.0000\); p\(q\(θ\)\) has no image \(1 \+ w = 0\)$/,
       ),
     ).toBeVisible();
     // a half turn is on the sphere

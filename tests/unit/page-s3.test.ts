@@ -16,6 +16,9 @@ import {
   type State,
 } from '../../src/pages/quaternions/state';
 import { insetOf } from '../../src/pages/interpolation/cards/s3';
+import { s3Sentences } from '../../src/pages/quaternions/cards/s3';
+import { messages } from '../../src/pages/quaternions/messages';
+import { translator } from '../../src/i18n';
 import { quat, type Quat, type Vec3 } from '../../src/math';
 import { unitQuat } from './helpers';
 
@@ -73,11 +76,73 @@ describe('quaternions: q1 and −q1 seen from −1', () => {
     const place = (q1: Quat) => derive({ ...DEFAULT_STATE, q1 }).s3.place;
     expect(place([0, 0, 0, 1])).toBe('identity');
     expect(place([0, 0, 0, -2])).toBe('minusOne');
+    expect(place([1e-300, 0, 0, 1])).toBe('identityRounding');
+    expect(place([1e-300, 0, 0, -1])).toBe('minusOneRounding');
+    expect(place([1e-7, 0, 0, 1])).toBe('inside'); // w = 1 − 5 × 10⁻¹⁵: −q₁ has its (far) point
     expect(derive({ ...DEFAULT_STATE, q1: [0, 0, 0, -1] }).s3.p).toBeNull();
     expect(place([1, 0, 0, 0])).toBe('halfTurn');
     expect(place([1, 0, 0, HALF_TURN_TOLERANCE / 2])).toBe('halfTurn');
     expect(place([1, 0, 0, 1e-9])).toBe('inside');
     expect(place([1, 0, 0, -1e-9])).toBe('outside');
+  });
+});
+
+describe('quaternions: the S³ card’s sentences at the singular quaternions', () => {
+  const en = translator('en', messages),
+    fr = translator('fr', messages);
+  const facts = (q1: Quat) => derive({ ...DEFAULT_STATE, q1 }).s3;
+  const text = (q1: Quat, lang = en) => {
+    const say = s3Sentences(facts(q1));
+    return [say.q1, say.minus, say.distance, say.place].map((key) => lang(key)).join(' | ');
+  };
+  it('q₁ = −1: no image, p(−q₁) = p(1) the origin (not −p/|p|²), no tan(90°), and no length of nothing', () => {
+    const s = facts([0, 0, 0, -1]);
+    expect([s.image, s.minusImage, s.place]).toEqual(['minusOne', 'point', 'minusOne']);
+    expect(s.pMinus!.map((x) => Math.abs(x))).toEqual([0, 0, 0]);
+    const said = text([0, 0, 0, -1]);
+    expect(said).toContain('p(−q₁) = p(1) = (0, 0, 0), the origin');
+    expect(said).toContain('tan 90° has no value');
+    expect(said).not.toMatch(/−p\/\|p\|²|tan\(θ₁\/4\) = \{tan\}|\|p\(q₁\)\| =|none/);
+    expect(text([0, 0, 0, -1], fr)).toContain('pas d’image');
+  });
+  it('q₁ = (10⁻³⁰⁰, 0, 0, 1): −q₁ is −1 to rounding (1 + w = 0, s ≠ 0), with no image, and nothing says it is outside', () => {
+    const s = facts([1e-300, 0, 0, 1]);
+    expect([s.image, s.minusImage, s.place]).toEqual(['point', 'minusOneRounding', 'identityRounding']);
+    const said = text([1e-300, 0, 0, 1]);
+    expect(said).toContain('−q₁ is −1 to rounding (1 + w = 0 in floating point): p(−q₁) has no image');
+    expect(said).not.toMatch(/outside|q = −1\)|none/);
+    const minus = s3Sentences(facts([-1e-300, 0, 0, -1]));
+    expect([minus.q1, minus.minus]).toEqual(['quaternions.s3NoImageRounding', 'quaternions.s3MinusDirect']);
+  });
+  it('says an image exactly when 1 + w ≠ 0, “−1 exactly” only for (0, 0, 0, −1), and inside/outside as |p| < 1 < |p(−q)|', () => {
+    const singular = fc.constantFrom<Quat>(
+      [0, 0, 0, 1],
+      [0, 0, 0, -1],
+      [1e-300, 0, 0, 1],
+      [0, -1e-200, 0, -1],
+      [1e-8, 0, 0, -1],
+    );
+    fc.assert(
+      fc.property(fc.oneof(unitQuat, singular), (q1) => {
+        const s = facts(q1);
+        const u = derive({ ...DEFAULT_STATE, q1 }).u1;
+        // independently: a double w has 1 + w = 0 only when w = −1 exactly (Sterbenz); s = 0 makes it −1 itself
+        const kind = (q: readonly number[]) =>
+          q[3] !== -1 ? 'point' : q[0] === 0 && q[1] === 0 && q[2] === 0 ? 'minusOne' : 'minusOneRounding';
+        expect(s.image).toBe(kind(u));
+        expect(s.minusImage).toBe(kind(u.map((x) => -x)));
+        expect(s.p === null).toBe(s.image !== 'point');
+        const say = s3Sentences(s);
+        if (s.place === 'inside') expect([s.pLength! < 1, s.pMinusLength! > 1]).toEqual([true, true]);
+        if (s.place === 'outside') expect([s.pLength! > 1, s.pMinusLength! < 1]).toEqual([true, true]);
+        if (s.image !== 'point') expect(say.distance).toBe('quaternions.s3DistanceNone');
+        if (s.minusImage !== 'point') expect(['identity', 'identityRounding']).toContain(s.place);
+      }),
+    );
+  });
+  it('the picture’s sphere label in both languages', () => {
+    expect(en('quaternions.s3SphereName')).toBe('|p| = 1: w = 0');
+    expect(fr('quaternions.s3SphereName')).toBe('|p| = 1 : w = 0');
   });
 });
 

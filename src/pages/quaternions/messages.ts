@@ -128,9 +128,24 @@ const en = {
   'quaternions.s3Heading': 'S³, seen from −1',
   'quaternions.s3Intro':
     'A unit quaternion is a point of the sphere S³, in four dimensions. The stereographic projection from −1, p(q) = (x, y, z)/(1 + w), draws it in 3D: the identity 1 at the origin, the rotation by θ about n at tan(θ/4) n, the half turns (w = 0) on the unit sphere |p| = 1, and −q at p(−q) = −p(q)/|p(q)|². Only −1 itself has no point: the projection is from there.',
-  'quaternions.s3Values': 'p(q₁) = {p}, |p(q₁)| = {length}; p(−q₁) = −p/|p|² = {minus}, |p(−q₁)| = {minusLength}',
-  'quaternions.s3NoPoint': 'none (q = −1)',
+  'quaternions.s3Values': '{q1}; {minus}',
+  'quaternions.s3Point': 'p(q₁) = {p}, |p(q₁)| = {length}',
+  'quaternions.s3NoImage': 'q₁ = −1: p(q₁) has no image (the projection is from −1)',
+  'quaternions.s3NoImageRounding': 'q₁ is −1 to rounding (1 + w₁ = 0 in floating point): p(q₁) has no image',
+  'quaternions.s3MinusPoint': 'p(−q₁) = −p/|p|² = {minus}, |p(−q₁)| = {minusLength}',
+  'quaternions.s3MinusOrigin': 'p(−q₁) = p(1) = (0, 0, 0), the origin',
+  'quaternions.s3MinusDirect': 'p(−q₁) = (x, y, z)/(1 + w) = {minus}, the origin to rounding',
+  'quaternions.s3MinusNoImage': '−q₁ = −1: p(−q₁) has no image',
+  'quaternions.s3MinusNoImageRounding': '−q₁ is −1 to rounding (1 + w = 0 in floating point): p(−q₁) has no image',
+  'quaternions.s3NoPoint': 'no image (q = −1)',
   'quaternions.s3Distance': 'θ₁ = {theta} about n₁ = {axis}: p(q₁) = tan(θ₁/4) n₁, tan(θ₁/4) = {tan}.',
+  'quaternions.s3DistanceNone':
+    'θ₁ = {theta} about n₁ = {axis}: tan(θ₁/4) = tan 90° has no value, and p(q₁) has no image.',
+  'quaternions.s3SphereName': '|p| = 1: w = 0',
+  'quaternions.s3IdentityRounding':
+    'q₁ is 1 to rounding: its point is at the origin to rounding; −q₁ is −1 to rounding (1 + w = 0 in floating point), with no image.',
+  'quaternions.s3MinusOneRounding':
+    'q₁ is −1 to rounding (1 + w₁ = 0 in floating point): it has no image; −q₁ is 1 to rounding, its point at the origin to rounding.',
   'quaternions.s3Identity':
     'q₁ = 1, the identity: its point is the origin; −q₁ = −1 has none (the projection is from it).',
   'quaternions.s3MinusOne':
@@ -144,6 +159,7 @@ const en = {
     'In the S³ view, t runs the family q(θ) = (n₁ sin(θ/2), cos(θ/2)) for θ = 720° × t: the object comes back at θ = 360°, its point only at 720°.',
   'quaternions.familyPlay': 'Play θ from 0 to 720°',
   'quaternions.familyValues': 'θ = 720° × t = {theta}: q(θ) = {q}; p(q(θ)) = tan(θ/4) n₁ = {p}',
+  'quaternions.familyValuesNone': 'θ = 720° × t = {theta}: q(θ) = {q}; p(q(θ)) has no image (1 + w = 0)',
   'quaternions.familyStart': 'θ = 0: q = 1, the object as it was, its point at the origin.',
   'quaternions.familyFirst': 'The object is turned by θ; its point runs out along n₁, tan(θ/4) = {tan}.',
   'quaternions.familyObjectBack':
@@ -282,9 +298,26 @@ const fr: Record<keyof typeof en, string> = {
   'quaternions.s3Heading': 'S³, vue depuis −1',
   'quaternions.s3Intro':
     'Un quaternion unitaire est un point de la sphère S³, en dimension 4. La projection stéréographique depuis −1, p(q) = (x, y, z)/(1 + w), le dessine en 3D : l’identité 1 à l’origine, la rotation d’angle θ autour de n en tan(θ/4) n, les demi-tours (w = 0) sur la sphère unité |p| = 1, et −q en p(−q) = −p(q)/|p(q)|². Seul −1 n’a pas de point : on projette depuis lui.',
-  'quaternions.s3Values': 'p(q₁) = {p}, |p(q₁)| = {length} ; p(−q₁) = −p/|p|² = {minus}, |p(−q₁)| = {minusLength}',
-  'quaternions.s3NoPoint': 'aucun (q = −1)',
+  'quaternions.s3Values': '{q1} ; {minus}',
+  'quaternions.s3Point': 'p(q₁) = {p}, |p(q₁)| = {length}',
+  'quaternions.s3NoImage': 'q₁ = −1 : p(q₁) n’a pas d’image (on projette depuis −1)',
+  'quaternions.s3NoImageRounding':
+    'q₁ vaut −1 aux arrondis près (1 + w₁ = 0 en virgule flottante) : p(q₁) n’a pas d’image',
+  'quaternions.s3MinusPoint': 'p(−q₁) = −p/|p|² = {minus}, |p(−q₁)| = {minusLength}',
+  'quaternions.s3MinusOrigin': 'p(−q₁) = p(1) = (0, 0, 0), l’origine',
+  'quaternions.s3MinusDirect': 'p(−q₁) = (x, y, z)/(1 + w) = {minus}, l’origine aux arrondis près',
+  'quaternions.s3MinusNoImage': '−q₁ = −1 : p(−q₁) n’a pas d’image',
+  'quaternions.s3MinusNoImageRounding':
+    '−q₁ vaut −1 aux arrondis près (1 + w = 0 en virgule flottante) : p(−q₁) n’a pas d’image',
+  'quaternions.s3NoPoint': 'pas d’image (q = −1)',
   'quaternions.s3Distance': 'θ₁ = {theta} autour de n₁ = {axis} : p(q₁) = tan(θ₁/4) n₁, tan(θ₁/4) = {tan}.',
+  'quaternions.s3DistanceNone':
+    'θ₁ = {theta} autour de n₁ = {axis} : tan(θ₁/4) = tan 90° n’existe pas, et p(q₁) n’a pas d’image.',
+  'quaternions.s3SphereName': '|p| = 1 : w = 0',
+  'quaternions.s3IdentityRounding':
+    'q₁ vaut 1 aux arrondis près : son point est à l’origine aux arrondis près ; −q₁ vaut −1 aux arrondis près (1 + w = 0 en virgule flottante) et n’a pas d’image.',
+  'quaternions.s3MinusOneRounding':
+    'q₁ vaut −1 aux arrondis près (1 + w₁ = 0 en virgule flottante) : il n’a pas d’image ; −q₁ vaut 1 aux arrondis près, son point à l’origine aux arrondis près.',
   'quaternions.s3Identity':
     'q₁ = 1, l’identité : son point est l’origine ; −q₁ = −1 n’en a pas (on projette depuis lui).',
   'quaternions.s3MinusOne':
@@ -298,6 +331,7 @@ const fr: Record<keyof typeof en, string> = {
     'Dans la vue S³, t parcourt la famille q(θ) = (n₁ sin(θ/2), cos(θ/2)) pour θ = 720° × t : l’objet revient à θ = 360°, son point seulement à 720°.',
   'quaternions.familyPlay': 'Lancer θ de 0 à 720°',
   'quaternions.familyValues': 'θ = 720° × t = {theta} : q(θ) = {q} ; p(q(θ)) = tan(θ/4) n₁ = {p}',
+  'quaternions.familyValuesNone': 'θ = 720° × t = {theta} : q(θ) = {q} ; p(q(θ)) n’a pas d’image (1 + w = 0)',
   'quaternions.familyStart': 'θ = 0 : q = 1, l’objet tel qu’il était, son point à l’origine.',
   'quaternions.familyFirst': 'L’objet a tourné de θ ; son point s’éloigne le long de n₁, tan(θ/4) = {tan}.',
   'quaternions.familyObjectBack':

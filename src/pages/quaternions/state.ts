@@ -343,12 +343,30 @@ export const CLAIMS = claims([
     predicate: 's3.place',
     messages: [
       'quaternions.s3Identity',
+      'quaternions.s3IdentityRounding',
       'quaternions.s3MinusOne',
+      'quaternions.s3MinusOneRounding',
       'quaternions.s3HalfTurn',
       'quaternions.s3Inside',
       'quaternions.s3Outside',
     ],
-    tolerance: `identity: s₁ = 0 and w₁ > 0 exactly; −1: 1 + w₁ = 0 exactly; half turn: |w₁| ≤ ${HALF_TURN_TOLERANCE} (q₁/‖q₁‖)`,
+    tolerance: `from s3.image, s3.minusImage; half turn: |w₁| ≤ ${HALF_TURN_TOLERANCE} (q₁/‖q₁‖)`,
+  },
+  {
+    predicate: 's3.image, s3.minusImage',
+    messages: [
+      'quaternions.s3Point',
+      'quaternions.s3NoImage',
+      'quaternions.s3NoImageRounding',
+      'quaternions.s3MinusPoint',
+      'quaternions.s3MinusOrigin',
+      'quaternions.s3MinusDirect',
+      'quaternions.s3MinusNoImage',
+      'quaternions.s3MinusNoImageRounding',
+      'quaternions.s3Distance',
+      'quaternions.s3DistanceNone',
+    ],
+    tolerance: 'exact: no image when 1 + w = 0 in doubles; −1 exactly when s = 0 too, else −1 to rounding',
   },
   {
     predicate: 'family.phase',
@@ -360,6 +378,11 @@ export const CLAIMS = claims([
       'quaternions.familyBothBack',
     ],
     tolerance: `back (R = I): ‖s(θ)‖ ≤ ${FAMILY_TOLERANCE}, the point back when w(θ) > 0 too; the second turn: θ > 360° exactly`,
+  },
+  {
+    predicate: 'family.p',
+    messages: ['quaternions.familyValues', 'quaternions.familyValuesNone'],
+    tolerance: 'exact: no image when 1 + w(θ) = 0 in doubles',
   },
   {
     predicate: 'S3_RADIUS (s3.pLength, s3.pMinusLength)',
@@ -680,8 +703,18 @@ export function derive(state: State): Derived {
 
 const FAMILY_SAMPLES = 192;
 
-/** Where q₁'s point is: the origin (q₁ = 1), none (q₁ = −1), on the unit sphere (a half turn), inside, outside. */
-export type S3Place = 'identity' | 'minusOne' | 'halfTurn' | 'inside' | 'outside';
+/**
+ * Where q₁'s point is: the origin (q₁ = 1), 1 to rounding (−q₁ has no image though q₁'s vector part is not 0), no
+ * image (q₁ = −1 exactly, or −1 to rounding), on the unit sphere (a half turn), inside, outside.
+ */
+export type S3Place =
+  'identity' | 'identityRounding' | 'minusOne' | 'minusOneRounding' | 'halfTurn' | 'inside' | 'outside';
+
+/**
+ * A quaternion's image: a point, none at q = −1 exactly, or none at −1 to rounding (1 + w = 0 in floating point while
+ * the vector part is not 0: |s| is below w's rounding, as for (10⁻³⁰⁰, 0, 0, −1)).
+ */
+export type S3Image = 'point' | 'minusOne' | 'minusOneRounding';
 
 export interface S3Facts {
   /** p(q₁) and p(−q₁) (null at −1), and their lengths. */
@@ -689,31 +722,46 @@ export interface S3Facts {
   readonly pMinus: Vec3 | null;
   readonly pLength: number | null;
   readonly pMinusLength: number | null;
-  /** θ₁ about n₁ (degrees, as the θ slider) and tan(θ₁/4): p(q₁) = tan(θ₁/4) n₁. */
+  /** Which of q₁ and −q₁ have an image (the card says which, and which formula gives the other). */
+  readonly image: S3Image;
+  readonly minusImage: S3Image;
+  /** θ₁ about n₁ (degrees, as the θ slider) and tan(θ₁/4): p(q₁) = tan(θ₁/4) n₁ (no value when q₁ has no image). */
   readonly thetaDeg: number;
   readonly tanQuarter: number;
   readonly place: S3Place;
 }
 
-function placeOf(u: Quat, p: Vec3 | null): S3Place {
-  if (p === null) return 'minusOne';
-  if (u[0] === 0 && u[1] === 0 && u[2] === 0) return 'identity';
+/** `project` returns null exactly when 1 + w = 0 in doubles: −1 itself, or −1 to rounding when s ≠ 0. */
+function imageOf(q: Quat, p: Vec3 | null): S3Image {
+  if (p !== null) return 'point';
+  return q[0] === 0 && q[1] === 0 && q[2] === 0 ? 'minusOne' : 'minusOneRounding';
+}
+
+function placeOf(u: Quat, image: S3Image, minusImage: S3Image): S3Place {
+  if (image !== 'point') return image;
+  if (minusImage === 'minusOne') return 'identity';
+  if (minusImage === 'minusOneRounding') return 'identityRounding';
   if (Math.abs(u[3]) <= HALF_TURN_TOLERANCE) return 'halfTurn';
   return u[3] > 0 ? 'inside' : 'outside';
 }
 
 const s3Of = memoLast((u1: Quat, axis1: Vec3): S3Facts => {
+  const minusU1 = quat.negate(u1);
   const p = s3.project(u1),
-    pMinus = s3.project(quat.negate(u1));
+    pMinus = s3.project(minusU1);
+  const image = imageOf(u1, p),
+    minusImage = imageOf(minusU1, pMinus);
   const thetaDeg = angleAboutDeg(u1, axis1);
   return {
     p,
     pMinus,
     pLength: p && vec3.length(p),
     pMinusLength: pMinus && vec3.length(pMinus),
+    image,
+    minusImage,
     thetaDeg,
     tanQuarter: Math.tan((thetaDeg * DEG) / 4),
-    place: placeOf(u1, p),
+    place: placeOf(u1, image, minusImage),
   };
 });
 

@@ -7,6 +7,7 @@ import { s3View } from '../../../render/s3-view';
 import { label, rotatedBody } from '../../../render/objects';
 import { quatToThree } from '../../../interop/three';
 import { vec3, type Vec3 } from '../../../math';
+import type { Translate } from '../../../i18n';
 import { S3_RADIUS, type Derived } from '../state';
 import { SCREEN_RIGHT, SCREEN_UP } from './stage';
 
@@ -20,7 +21,7 @@ export interface S3Layer {
   update(d: Derived): void;
 }
 
-export function s3Layer(): S3Layer {
+export function s3Layer(t: Translate): S3Layer {
   const view = s3View();
   const identity = view.point(IDENTITY_COLOR, true);
   identity.set([0, 0, 0], '1');
@@ -28,7 +29,7 @@ export function s3Layer(): S3Layer {
   const q1 = view.point(Q1_COLOR);
   const minusQ1 = view.point(Q1_COLOR, true);
   const family = view.point(FAMILY_COLOR);
-  const sphereName = label('|p| = 1: w = 0', 's3-sphere');
+  const sphereName = label(t('quaternions.s3SphereName'), 's3-sphere');
   sphereName.position.set(0, 1.12, 0);
   // the object turned by q(θ): up and to the left of the sphere, clear of the points near the origin and of n₁'s
   // line (computed here, not at import: stage.ts, which gives the screen's directions, imports this module)

@@ -136,7 +136,7 @@ export function stageCard(ctx: PageContext<State>): Card<State, Derived> {
   const viewport = createViewport(t, 2.3);
   viewport.scene.add(worldAxes(1.6));
   const products = productsScene(ctx, viewport);
-  const s3 = s3Layer();
+  const s3 = s3Layer(t);
   viewport.scene.add(products.group, s3.group);
   const { viewChoice, familyScrub } = viewControls(ctx);
   const family = familyReadout(ctx);
