@@ -168,6 +168,18 @@ const en = {
   'affine.screwDrawn':
     'In the screw’s lane: its axis (the line named “screw axis”), the origin’s path by the screw (in purple) and by rigid only (straight, in gold).',
   'affine.screwAxisLabel': 'screw axis',
+  'affine.screwMirror':
+    'With a mirror (det < 0): {keys}. No rigid motion follows a mirror: the screw interpolates the rigid parts mat3.polar gives, R with det +1, the reflection left in D.',
+  'affine.screwFlat':
+    'Flat (det = 0): {keys}. No rigid motion follows a flattening: the screw interpolates the rigid parts mat3.polar gives, R with det +1, the flattening left in D.',
+  'affine.screwPolarUnique': 'The polar R is the only one here (see the polar card).',
+  'affine.screwPolarNotUnique':
+    'The polar R is not unique here (see the polar card): another choice would give another screw.',
+  'affine.screwIdentityPolar':
+    'No motion between the rigid parts: the keys’ polar rotations and translations are the same, so there is no axis.',
+  'affine.screwTranslationPolar':
+    'Pure translation: the keys’ polar rotations are the same (θ = 0), so there is no axis; the slide is {d} along n, the pitch infinite, and the screw is rigid only.',
+  'affine.keysAnd': '{a} and {b}',
 } as const;
 
 const fr: Record<keyof typeof en, string> = {
@@ -340,6 +352,18 @@ const fr: Record<keyof typeof en, string> = {
   'affine.screwDrawn':
     'Dans la vue du vissage : son axe (la droite nommée « axe du vissage »), le chemin de l’origine par le vissage (en violet) et par la partie rigide seule (droit, en doré).',
   'affine.screwAxisLabel': 'axe du vissage',
+  'affine.screwMirror':
+    'Avec une symétrie (det < 0) : {keys}. Aucun mouvement rigide ne suit une symétrie : le vissage interpole les parties rigides que donne mat3.polar, R de det +1, la symétrie restant dans D.',
+  'affine.screwFlat':
+    'Sans volume (det = 0) : {keys}. Aucun mouvement rigide ne suit un aplatissement : le vissage interpole les parties rigides que donne mat3.polar, R de det +1, l’aplatissement restant dans D.',
+  'affine.screwPolarUnique': 'Le R polaire est ici le seul (voir la carte de la décomposition polaire).',
+  'affine.screwPolarNotUnique':
+    'Le R polaire n’est pas unique ici (voir la carte de la décomposition polaire) : un autre choix donnerait un autre vissage.',
+  'affine.screwIdentityPolar':
+    'Aucun mouvement entre les parties rigides : les rotations polaires et les translations des images clés sont les mêmes, il n’y a pas d’axe.',
+  'affine.screwTranslationPolar':
+    'Translation pure : les rotations polaires des images clés sont les mêmes (θ = 0), il n’y a donc pas d’axe ; la translation vaut {d} le long de n, le pas est infini et le vissage est la partie rigide seule.',
+  'affine.keysAnd': '{a} et {b}',
 };
 
 export const messages: PageCatalog = { en, fr };

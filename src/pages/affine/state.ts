@@ -358,7 +358,14 @@ export interface ScrewParts extends mat4.Screw {
   readonly pathsCoincide: boolean;
   /** A key has scale or shear (its D is not I to D_IDENTITY): the screw moves the rigid part only. */
   readonly scaled: boolean;
+  /** The keys with a mirror (det < 0) and the flat ones (det = 0), as polarOf decides them (its kind). */
+  readonly mirrored: readonly KeyName[];
+  readonly flat: readonly KeyName[];
+  /** Every mirrored or flat key's polar R is the only one (polarOf's `unique`); true when there is none. */
+  readonly polarUnique: boolean;
 }
+
+export type KeyName = 'm1' | 'm2';
 
 export function screwReadingOf(screw: mat4.Screw, k1: KeyParts, k2: KeyParts): ScrewParts {
   const tolerance = SCREW_TOLERANCE * (1 + vec3.length(k1.p) + vec3.length(k2.p));
@@ -372,8 +379,25 @@ export function screwReadingOf(screw: mat4.Screw, k1: KeyParts, k2: KeyParts): S
     radius,
     pathsCoincide: screw.kind !== 'screw' || radius <= tolerance,
     scaled: [k1.D, k2.D].some((D) => maxAbsDiff(D, identityD) > D_IDENTITY),
+    ...handsOf(k1.L, k2.L),
   };
 }
+
+/**
+ * Which keys no rigid motion follows, by the polar card's own predicate (polarOf's kind): mirrored when of rank 3
+ * (σ₃ > SIGMA_ROUNDING σ₁) with det < 0, flat when of rank < 3 (det = 0 to that tolerance); and whether their polar
+ * R is unique (else the screw is of one R among others).
+ */
+function handsOf(L1: Mat3, L2: Mat3): Pick<ScrewParts, 'mirrored' | 'flat' | 'polarUnique'> {
+  const polars = [polarOf(L1), polarOf(L2)].map(({ kind, unique }) => ({ kind, unique }));
+  const which = (kind: Polar['kind']) => KEY_NAMES.filter((_, i) => polars[i]!.kind === kind);
+  return {
+    mirrored: which('negative'),
+    flat: which('singular'),
+    polarUnique: polars.every((p) => p.kind === 'positive' || p.unique),
+  };
+}
+const KEY_NAMES: readonly KeyName[] = ['m1', 'm2'];
 
 /** What depends on the keys only (not on t): scrubbing t reuses all of it. */
 const keysOf = memoLast((m1: Mat4, m2: Mat4) => {
@@ -775,6 +799,19 @@ export const CLAIMS = claims([
     predicate: 'screw.halfTurn',
     messages: ['affine.screwHalfTurn'],
     tolerance: '|θ − π| ≤ mat4.SCREW_ANGLE_ZERO = 10⁻¹² rad',
+  },
+  {
+    predicate: 'screw.mirrored, screw.flat, screw.polarUnique (handsOf)',
+    messages: [
+      'affine.screwMirror',
+      'affine.screwFlat',
+      'affine.screwPolarUnique',
+      'affine.screwPolarNotUnique',
+      'affine.screwIdentityPolar',
+      'affine.screwTranslationPolar',
+    ],
+    tolerance:
+      'polarOf’s kind: mirrored when rank 3 (σ₃ > SIGMA_ROUNDING σ₁ = 10⁻¹⁴ σ₁) and det W det V < 0 (det < 0); flat when rank < 3; unique: polarOf’s (rank ≥ 2, no tie σ₂ = σ₃ for a mirror)',
   },
   {
     predicate: 'screw.scaled',

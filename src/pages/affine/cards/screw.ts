@@ -9,7 +9,7 @@ import type { PageContext } from '../../../ui/page';
 import type { Formats } from '../../../ui/format';
 import type { MessageKey, Translate } from '../../../i18n';
 import { DEG } from '../../../math';
-import type { Derived, ScrewParts, ScrewReading, State } from '../state';
+import type { Derived, KeyName, ScrewParts, ScrewReading, State } from '../state';
 import { METHOD_COLOUR, METHOD_NAME } from '../methods';
 
 const READING: Record<ScrewReading, MessageKey> = {
@@ -35,16 +35,36 @@ function screwValues(t: Translate, format: Formats, s: ScrewParts): string[] {
   ];
 }
 
+/** With a mirrored or flat key, the keys' own rotations differ from the polar ones the screw is of: say which. */
+const READING_POLAR: Partial<Record<ScrewReading, MessageKey>> = {
+  identity: 'affine.screwIdentityPolar',
+  translation: 'affine.screwTranslationPolar',
+};
+const KEY_TEXT: Record<KeyName, string> = { m1: 'M₁', m2: 'M₂' };
+
+/** First, when a key has a mirror or is flat: no rigid motion follows it, the screw is of mat3.polar's R. */
+export function handSentence(t: Translate, s: ScrewParts): string {
+  const keys = (names: readonly KeyName[]) =>
+    names.length === 2 ? t('affine.keysAnd', { a: KEY_TEXT.m1, b: KEY_TEXT.m2 }) : KEY_TEXT[names[0]!];
+  const parts = [
+    s.mirrored.length > 0 ? t('affine.screwMirror', { keys: keys(s.mirrored) }) : '',
+    s.flat.length > 0 ? t('affine.screwFlat', { keys: keys(s.flat) }) : '',
+  ].filter((text) => text !== '');
+  if (parts.length === 0) return '';
+  return [...parts, t(s.polarUnique ? 'affine.screwPolarUnique' : 'affine.screwPolarNotUnique')].join(' ');
+}
+
 /** What the screw is, whether the origin's two paths coincide, the half turn, the dropped D. */
-function screwSentences(t: Translate, format: Formats, s: ScrewParts): string[] {
+export function screwSentences(t: Translate, format: Formats, s: ScrewParts): string[] {
   const vars = {
     angle: format.angle(s.angleRad / DEG),
     d: format.number(s.d, 'entry'),
     pitch: format.number(s.pitch, 'entry'),
     radius: format.number(s.radius, 'entry'),
   };
+  const polar = s.mirrored.length + s.flat.length > 0;
   return [
-    t(READING[s.reading], vars),
+    t((polar && READING_POLAR[s.reading]) || READING[s.reading], vars),
     s.reading === 'identity' ? '' : t(s.pathsCoincide ? 'affine.screwPathsCoincide' : 'affine.screwPathsDiffer', vars),
     s.halfTurn ? t('affine.screwHalfTurn') : '',
     s.scaled ? t('affine.screwRigidOnly') : '',
@@ -79,11 +99,14 @@ export function screwCard(ctx: PageContext<State>): Card<State, Derived> {
     byRigid = origin('rigid');
   const sentences = [0, 1, 2, 3].map(() => h('p', { class: 'explain' }));
   sentences[3]!.classList.add('warning');
+  // said before the numbers: with a mirrored or flat key, they are of the polar rigid parts, not of the keys
+  const hand = h('p', { class: 'explain warning' });
   const el = cardSection(
     'card secondary',
     'screw-heading',
     t('affine.screwHeading'),
     h('p', { class: 'explain', text: t('affine.screwIntro') }),
+    hand,
     table,
     originHeading,
     byScrew.el,
@@ -99,6 +122,8 @@ export function screwCard(ctx: PageContext<State>): Card<State, Derived> {
       if (shown !== d.screw) {
         shown = d.screw;
         screwValues(t, format, d.screw).forEach((text, i) => setText(cells[i]!, text));
+        setText(hand, handSentence(t, d.screw));
+        hand.hidden = hand.textContent === '';
         screwSentences(t, format, d.screw).forEach((text, i) => {
           setText(sentences[i]!, text);
           sentences[i]!.hidden = text === '';
