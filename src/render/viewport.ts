@@ -698,7 +698,11 @@ function placeScreenLabels(core: Core): void {
   const tips = arrowTips(core.scene, core.camera, width, height);
   const shown = screenLabels(core);
   const frames = [...core.insets.map((inset) => offsetBox(inset.frame)), offsetBox(core.reset)];
-  const obstacles = [...tips.map((tip) => tipBox(tip)), ...frames.filter((box) => box !== null)];
+  const obstacles = [
+    ...tips.map((tip) => tipBox(tip)),
+    ...frames.filter((box) => box !== null),
+    ...keptOffBoxes(core.scene, core.camera, width, height),
+  ];
   const offsets = placeLabels(
     shown.map((label) => label.box),
     obstacles,
@@ -731,7 +735,11 @@ function drawFigureLabels(
     width: r.width + 2 * line,
     height: r.height + 2 * line,
   }));
-  const obstacles = [...tips.map((tip) => tipBox(tip, TIP_HALF_PX * shot.scale)), ...insets];
+  const obstacles = [
+    ...tips.map((tip) => tipBox(tip, TIP_HALF_PX * shot.scale)),
+    ...insets,
+    ...keptOffBoxes(core.scene, shot.camera, width, height),
+  ];
   const boxes = labelBoxes(g, labels, shot.scale);
   const offsets = placeLabels(boxes, obstacles, { x: 0, y: 0, width, height });
   drawLabels(g, labels, shot.scale, offsets);
@@ -844,4 +852,36 @@ export function createViewport(t: Translate, radius = 2): Viewport {
     },
     inset: (o) => addInset(core, requestRender, o),
   };
+}
+
+// ---- issue 25 (affine's screw lane): bodies the labels keep off, on screen and in a figure alike ----
+
+/** Marks `o` so that the view's labels keep off its box on screen: a body a label would otherwise hide. */
+export function keepLabelsOff(o: THREE.Object3D): void {
+  o.userData.keepLabelsOff = true;
+}
+
+/** The screen boxes (pixels of a `width` × `height` image, y down) of the visible objects marked by keepLabelsOff. */
+function keptOffBoxes(scene: THREE.Scene, camera: THREE.Camera, width: number, height: number): Box[] {
+  const boxes: Box[] = [];
+  const box = new THREE.Box3(),
+    at = new THREE.Vector3();
+  scene.traverseVisible((o) => {
+    if (o.userData.keepLabelsOff !== true || !o.layers.test(camera.layers)) return;
+    box.setFromObject(o);
+    if (box.isEmpty()) return;
+    const xs: number[] = [],
+      ys: number[] = [];
+    for (let i = 0; i < 8; i++) {
+      at.set(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z);
+      at.project(camera);
+      if (at.z < -1 || at.z > 1) return; // partly behind the camera: no box to keep off
+      const [x, y] = ndcToImage([at.x, at.y], width, height);
+      xs.push(x);
+      ys.push(y);
+    }
+    const [x, y] = [Math.min(...xs), Math.min(...ys)];
+    boxes.push({ x, y, width: Math.max(...xs) - x, height: Math.max(...ys) - y });
+  });
+  return boxes;
 }

@@ -4,7 +4,7 @@
  * instead (its helix, beside rigid only's straight path of the origin, dashed) and draws the screw axis.
  */
 import * as THREE from 'three';
-import { homeScreenBasis, type Viewport } from '../../render/viewport';
+import { homeScreenBasis, keepLabelsOff, type Viewport } from '../../render/viewport';
 import { doubleSidedMarker, label, pathTube } from '../../render/objects';
 import { trace } from '../../render/gimbal';
 import { mat4ToThree } from '../../interop/three';
@@ -73,11 +73,11 @@ function createLane(viewport: Viewport, method: Method, k: number, right: THREE.
   const ghosts = [outline(0x8a9099), outline(0x8a9099)];
   const onion = ONION_T.map(() => outline(new THREE.Color(colour).lerp(new THREE.Color(0xffffff), 0.55)));
   const moving = body(colour, method === 'screw');
+  keepLabelsOff(moving); // the lane's names and the screw axis's move off the body it names
   const path = trace(new THREE.Color(colour).getHex());
   const tip = doubleSidedMarker(new THREE.Color(colour).getHex(), 0.07);
   const name = label('', 'method');
   name.element.style.color = colour;
-  name.position.set(0, k % 2 === 1 ? 2.3 : -1.25, 0); // every other lane's name above: at 1024 px they would touch
   group.add(...ghosts, ...onion, moving, path.line, tip, name);
   viewport.scene.add(group);
   return { method, ghosts, onion, moving, path, tip, name };
@@ -108,18 +108,52 @@ function createScrewExtras(lane: Lane, t: Translate) {
 }
 type ScrewExtras = ReturnType<typeof createScrewExtras>;
 
-/** The axis line near the keys: through the axis point nearest the middle of p₁ and p₂; none when far or absent. */
-function placeScrewAxis(extras: ScrewExtras, d: Derived) {
+/** Past the drawn bodies, the air before a name (lane units): half a two-line label and a little more. */
+const NAME_CLEARANCE = 0.55;
+
+/** The corners of a lane's drawn key frames and onion skins, in the lane's own frame (it is moved and scaled only). */
+function laneCorners(lane: Lane): THREE.Vector3[] {
+  const group = lane.moving.parent!;
+  return [...lane.ghosts, ...lane.onion].flatMap((o) => {
+    const box = new THREE.Box3().setFromObject(o);
+    return [0, 1, 2, 3, 4, 5, 6, 7].map((i) =>
+      group.worldToLocal(
+        new THREE.Vector3(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z),
+      ),
+    );
+  });
+}
+
+/**
+ * The axis line near the keys: through the axis point nearest the middle of p₁ and p₂; none when far or absent. Its
+ * name goes at the end that points down the screen (or right, for an axis across it: the screw's lane is the last),
+ * past the bodies along the axis, so that it names the line and not a body.
+ */
+function placeScrewAxis(extras: ScrewExtras, d: Derived, corners: readonly THREE.Vector3[], basis: ScreenBasis) {
   const { direction: n, point: c, p1, p2 } = d.screw;
   const mid = vec3.lerp(p1, p2, 0.5);
   const foot = n && c ? vec3.add(c, vec3.scale(n, vec3.dot(vec3.sub(mid, c), n))) : null;
   const shown = foot !== null && vec3.length(vec3.sub(foot, mid)) <= AXIS_FAR;
   extras.axis.group.visible = extras.axisName.visible = shown;
   if (!shown) return;
-  const end = vec3.add(foot, vec3.scale(n!, AXIS_HALF));
-  extras.axis.set([vec3.sub(foot, vec3.scale(n!, AXIS_HALF)), end]);
-  extras.axisName.position.set(...vec3.add(end, vec3.scale(n!, 0.25)));
+  const axis = new THREE.Vector3(...n!);
+  const up = axis.dot(basis.up);
+  const side = Math.abs(up) >= 0.3 ? (up > 0 ? -1 : 1) : axis.dot(basis.right) >= 0 ? 1 : -1;
+  const along = (p: THREE.Vector3) => side * vec3.dot(vec3.sub([p.x, p.y, p.z], foot), n!);
+  const reach = Math.max(AXIS_HALF, ...corners.map(along));
+  const toward = vec3.scale(n!, side);
+  const end = vec3.add(foot, vec3.scale(toward, reach));
+  extras.axis.set([vec3.sub(foot, vec3.scale(toward, AXIS_HALF)), end]);
+  extras.axisName.position.set(...vec3.add(end, vec3.scale(toward, NAME_CLEARANCE)));
 }
+
+/** Each lane's name above or below its bodies (every other one above: side by side at 1024 px they would touch). */
+function placeLaneName(lane: Lane, k: number, corners: readonly THREE.Vector3[]) {
+  const ys = corners.map((p) => p.y);
+  lane.name.position.set(0, k % 2 === 1 ? Math.max(...ys) + NAME_CLEARANCE : Math.min(...ys) - NAME_CLEARANCE, 0);
+}
+
+type ScreenBasis = ReturnType<typeof homeScreenBasis>;
 
 interface Scene {
   readonly viewport: Viewport;
@@ -128,6 +162,7 @@ interface Scene {
   readonly keyLabels: readonly THREE.Object3D[];
   /** The home view's right, along which the lanes lie. */
   readonly right: THREE.Vector3;
+  readonly basis: ScreenBasis;
 }
 
 /** What depends on the keys only: the ghosts, the onion skins, the paths, the home view, the keys' names. */
@@ -141,7 +176,6 @@ function placeKeys(scene: Scene, state: State, d: Derived) {
   }
   scene.screw.helix.set(d.originPaths.screw);
   scene.screw.rigidPath.set(d.originPaths.rigid);
-  placeScrewAxis(scene.screw, d);
   // the four lanes are wider than they are tall: the home view keeps the outer ones whole (a phone, a compact
   // embed); each key frame's own box, not one box around the lanes (it lies across the home view's diagonal and
   // would keep the camera far from bodies that fill a wide view)
@@ -156,6 +190,11 @@ function placeKeys(scene: Scene, state: State, d: Derived) {
       ),
   );
   viewport.frame(corners);
+  lanes.forEach((lane, k) => {
+    const own = laneCorners(lane);
+    placeLaneName(lane, k, own);
+    if (lane.method === 'screw') placeScrewAxis(scene.screw, d, own, scene.basis);
+  });
   // each key named beside its centre, M₁ on the left and M₂ on the right: apart even when the two boxes overlap
   keyLabels.forEach((l, i) =>
     l.position
@@ -166,7 +205,8 @@ function placeKeys(scene: Scene, state: State, d: Derived) {
 
 /** The lanes in the viewport's scene; their update sets them to the state (the keys' part only when they change). */
 export function createLanes(viewport: Viewport, t: Translate, format: Formats) {
-  const { right } = homeScreenBasis();
+  const basis = homeScreenBasis();
+  const { right } = basis;
   const lanes = METHODS.map((method, k) => createLane(viewport, method, k, right));
   // the key frames named once, in the first lane
   const keyLabels = [label('M₁', 'key'), label('M₂', 'key')];
@@ -175,7 +215,7 @@ export function createLanes(viewport: Viewport, t: Translate, format: Formats) {
     lanes.find((lane) => lane.method === 'screw')!,
     t,
   );
-  const scene: Scene = { viewport, lanes, keyLabels, right, screw };
+  const scene: Scene = { viewport, lanes, keyLabels, right, basis, screw };
   let shownKeys: readonly Mat4[] | null = null;
   return {
     update(state: State, d: Derived) {
