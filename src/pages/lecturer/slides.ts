@@ -318,8 +318,8 @@ export const SLIDES: readonly Slide[] = [
     },
     focus: 'stage',
     note: {
-      en: 'Two rigid keys (a turn of 120° about z and a translation): the position lerped, the rotation by SLERP. Beside it the screw of the same keys (one turn about an axis, Chasles): the same ends by another path, its axis drawn in its lane.',
-      fr: 'Deux clés rigides (un tour de 120° autour de z et une translation) : la position interpolée linéairement, la rotation par SLERP. À côté, le vissage des mêmes clés (une seule rotation autour d’un axe, Chasles) : les mêmes extrémités par un autre chemin, son axe tracé dans sa vue.',
+      en: 'Two rigid keys (a turn of 120° about z and a translation): the position lerped, the rotation by SLERP. Beside it the screw of the same keys (one turn about an axis, Chasles): the same ends by another path, its axis drawn in its lane. For the screw’s numbers on the slide (axis, angle, slide, the origin at t), use focus=screw: a compact embed keeps that card.',
+      fr: 'Deux clés rigides (un tour de 120° autour de z et une translation) : la position interpolée linéairement, la rotation par SLERP. À côté, le vissage des mêmes clés (une seule rotation autour d’un axe, Chasles) : les mêmes extrémités par un autre chemin, son axe tracé dans sa vue. Pour montrer les nombres du vissage sur la diapositive (axe, angle, translation, l’origine à t), utiliser focus=screw : la disposition compacte garde alors cette carte.',
     },
   },
   {
