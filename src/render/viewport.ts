@@ -862,7 +862,7 @@ export function keepLabelsOff(o: THREE.Object3D): void {
 }
 
 /** The screen boxes (pixels of a `width` × `height` image, y down) of the visible objects marked by keepLabelsOff. */
-function keptOffBoxes(scene: THREE.Scene, camera: THREE.Camera, width: number, height: number): Box[] {
+export function keptOffBoxes(scene: THREE.Scene, camera: THREE.Camera, width: number, height: number): Box[] {
   const boxes: Box[] = [];
   const box = new THREE.Box3(),
     at = new THREE.Vector3();
