@@ -130,6 +130,8 @@ describe('affine screw: a key with a mirror (det < 0) or flat (det = 0) is said 
     );
     const said = screwSentences(en, formats('en', 'deg'), s).join(' ');
     expect(said).not.toContain('the rotations are the same');
+    expect(said).toContain('a mirror’s reflection');
+    expect(said).not.toContain('The keys have scale or shear');
     expect(s.reading).toBe('translation');
     expect(said).toContain('the keys’ polar rotations are the same (θ = 0)');
     expect(handSentence(fr, s)).toMatch(/^Avec une symétrie \(det < 0\) : M₂\./);

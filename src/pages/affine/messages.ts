@@ -165,6 +165,8 @@ const en = {
     'θ = 180°: turning either way about the axis is as short (q₁ · q₂ = 0); the screw turns the way SLERP does, towards q₂ as given.',
   'affine.screwRigidOnly':
     'The keys have scale or shear (D ≠ I): the screw, like rigid only, moves their rigid parts R, p only, and misses the keys’ shapes.',
+  'affine.screwRigidOnlyPolar':
+    'The keys’ D ≠ I (scale, shear, a mirror’s reflection or a flattening): the screw, like rigid only, moves their polar rigid parts R, p only, and misses the keys’ shapes, mirror included.',
   'affine.screwDrawn':
     'In the screw’s lane: its axis (the line named “screw axis”), the origin’s path by the screw (in purple) and by rigid only (straight, in gold).',
   'affine.screwAxisLabel': 'screw axis',
@@ -349,6 +351,8 @@ const fr: Record<keyof typeof en, string> = {
     'θ = 180° : tourner dans un sens ou dans l’autre autour de l’axe est aussi court (q₁ · q₂ = 0) ; le vissage tourne comme SLERP, vers q₂ tel quel.',
   'affine.screwRigidOnly':
     'Les images clés ont une échelle ou un cisaillement (D ≠ I) : le vissage, comme la partie rigide seule, ne déplace que leurs parties rigides R, p et ne reproduit pas leur forme.',
+  'affine.screwRigidOnlyPolar':
+    'Le D des images clés n’est pas I (échelle, cisaillement, symétrie ou aplatissement) : le vissage, comme la partie rigide seule, ne déplace que leurs parties rigides polaires R, p et ne reproduit pas leur forme, symétrie comprise.',
   'affine.screwDrawn':
     'Dans la vue du vissage : son axe (la droite nommée « axe du vissage »), le chemin de l’origine par le vissage (en violet) et par la partie rigide seule (droit, en doré).',
   'affine.screwAxisLabel': 'axe du vissage',

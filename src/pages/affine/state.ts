@@ -809,6 +809,7 @@ export const CLAIMS = claims([
       'affine.screwPolarNotUnique',
       'affine.screwIdentityPolar',
       'affine.screwTranslationPolar',
+      'affine.screwRigidOnlyPolar',
     ],
     tolerance:
       'polarOf’s kind: mirrored when rank 3 (σ₃ > SIGMA_ROUNDING σ₁ = 10⁻¹⁴ σ₁) and det W det V < 0 (det < 0); flat when rank < 3; unique: polarOf’s (rank ≥ 2, no tie σ₂ = σ₃ for a mirror)',

@@ -67,7 +67,7 @@ export function screwSentences(t: Translate, format: Formats, s: ScrewParts): st
     t((polar && READING_POLAR[s.reading]) || READING[s.reading], vars),
     s.reading === 'identity' ? '' : t(s.pathsCoincide ? 'affine.screwPathsCoincide' : 'affine.screwPathsDiffer', vars),
     s.halfTurn ? t('affine.screwHalfTurn') : '',
-    s.scaled ? t('affine.screwRigidOnly') : '',
+    s.scaled ? t(polar ? 'affine.screwRigidOnlyPolar' : 'affine.screwRigidOnly') : '',
   ];
 }
 
