@@ -379,10 +379,30 @@ function fit(core: Core): boolean {
   return true;
 }
 
-/** Drawing only when asked: `draw` now, `requestRender` once before the next frame. */
+/**
+ * Drawing only when asked: `draw` now, `requestRender` once before the next frame. A view out of the window (a card's
+ * own view below, a slide of a deck not shown, a card hidden) is not drawn: asked meanwhile, it is drawn when it comes
+ * into sight. On a software renderer a frame of a second view costs as much as the stage's: Play went at half speed.
+ */
 function drawing(core: Core): { draw: () => void; requestRender: () => void } {
   let pending = false;
   let drawn = false;
+  let inSight = true; // until the observer's first report: the first frame never waits for it
+  let missed = false;
+  if (typeof IntersectionObserver === 'function')
+    new IntersectionObserver(([entry]) => {
+      inSight = entry!.isIntersecting;
+      if (inSight && missed) {
+        missed = false;
+        requestRender();
+      }
+    }).observe(core.renderer.domElement);
+  // paper shows every view as the state is: what was skipped out of sight is drawn before a print
+  window.addEventListener('beforeprint', () => {
+    if (!missed) return;
+    missed = false;
+    draw();
+  });
   const draw = () => {
     pending = false;
     core.renderer.render(core.scene, core.camera);
@@ -403,8 +423,11 @@ function drawing(core: Core): { draw: () => void; requestRender: () => void } {
     pending = true;
     if (drawn)
       requestAnimationFrame(() => {
-        if (pending) draw();
-      }); // a resize may have drawn it meanwhile
+        if (!pending) return; // a resize may have drawn it meanwhile
+        if (inSight) return draw();
+        pending = false;
+        missed = true;
+      });
     // The first frame is drawn as soon as the page has built itself (not a vsync later), at its real
     // size; a container without a size yet is drawn by the ResizeObserver once it has one.
     else
