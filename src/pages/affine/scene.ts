@@ -91,7 +91,7 @@ const tracedPointOf = (method: Method): Vec3 => (method === 'screw' ? [0, 0, 0] 
 const AXIS_HALF = 1.8;
 const AXIS_FAR = 3;
 
-/** A tube goes through every TUBE_STRIDE-th sample of its path: smooth, and cheaper. */
+/** A tube goes through every TUBE_STRIDE-th sample of its path, straight between them: fewer rings to build. */
 const TUBE_STRIDE = 4;
 
 /** The screw lane's own: its axis (named), the origin's helix, rigid only's path of the origin (gold) with its dot. */
