@@ -194,9 +194,11 @@ test.describe('axis-angle', () => {
     for (let i = 1; i <= 8; i++)
       await page.mouse.move(from.x + ((to.x - from.x) * i) / 10, from.y + ((to.y - from.y) * i) / 10);
     await page.mouse.up();
-    const u2 = (await page.getByRole('textbox', { name: 'u₂', exact: true }).inputValue()).split(',').map(Number);
+    const u2Field = page.getByRole('textbox', { name: 'u₂', exact: true });
+    // the field follows the drag's last move once the page has handled it: wait for it, on a loaded CI
+    await expect.poll(async () => Number((await u2Field.inputValue()).split(',')[0])).toBeGreaterThan(0.3); // towards u1
+    const u2 = (await u2Field.inputValue()).split(',').map(Number);
     expect(Math.hypot(...u2)).toBeCloseTo(1, 3);
-    expect(u2[0]).toBeGreaterThan(0.3); // towards u1
     await expect(page.locator('.axis-label', { hasText: 'θ = 90.0°' })).toBeHidden();
     expect(await xLabel.boundingBox()).toEqual(xBefore); // the view did not orbit
     await expect(page).not.toHaveURL(/u2=0,1,0/);
