@@ -57,7 +57,7 @@ const CONTRACT: Record<string, string[]> = {
   euler: ['fromMat3', 'fromQuat', 'isGimbalLock', 'lerp', 'parseConvention'],
   axisAngle: ['fromQuat', 'fromMat3', 'rotate', 'between'],
   camera: ['lookAt', 'frame', 'spherical'],
-  arcball: ['project', 'rotation'],
+  arcball: ['project', 'rotation', 'shoemake'],
 };
 
 it.each(Object.entries(CONTRACT))('%s has every function of the contract', (namespace, names) => {
