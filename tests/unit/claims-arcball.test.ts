@@ -11,6 +11,7 @@ import {
   DRIFT_SIZES,
   GESTURES,
   CLAIMS,
+  GESTURE_STEPS,
   derive,
   gesturePath,
   projection,
@@ -196,6 +197,62 @@ describe('arcball claims: q unit or not', () => {
       [[0.6, 0, 0, 0.8], true],
     ] as const) {
       expect(derive({ ...DEFAULT_STATE, q }).qNorm === 1).toBe(unit);
+    }
+  });
+});
+
+describe('arcball claims: Shoemake’s mode', () => {
+  /** Shoemake's turn from the press to the cursor, the test's own: twice the arc û_press → û, by three.js. */
+  // atan2(‖a × b‖, a · b): three.js's angleTo (an arccos) keeps only half the digits of a tiny angle
+  const ownArc = (a: THREE.Vector3, b: THREE.Vector3) =>
+    Math.atan2(new THREE.Vector3().crossVectors(a, b).length(), a.dot(b));
+  const ownShoemake = (from: Vec2, to: Vec2) => {
+    const [a, b] = [own(from).unit, own(to).unit];
+    const axis = new THREE.Vector3().crossVectors(a, b);
+    return axis.length() === 0
+      ? new THREE.Quaternion()
+      : new THREE.Quaternion().setFromAxisAngle(axis.normalize(), 2 * ownArc(a, b));
+  };
+  for (const gesture of GESTURES) {
+    it(`${gesture}: "comes back exactly" decided by the residual at the end (≤ 10⁻⁹ rad), as the test recomputes it from the press`, () => {
+      for (const size of [0.1, 0.6, 0.9]) {
+        const state: State = { ...DEFAULT_STATE, mode: 'shoemake', gesture, size, t: 1 };
+        const g = derive(state).gesture;
+        const path = gesturePath(gesture, size);
+        const left = 2 * Math.acos(Math.min(1, Math.abs(ownShoemake(path[0]!, path.at(-1)!).w)));
+        expect(g.shoemakeBack).toBe(left <= 1e-9);
+        expect(g.shoemakeBack).toBe(true);
+        // halfway the object is turned, and the residual says so (an axis): the predicate is not a constant
+        const half = derive({ ...state, t: 0.5 }).gesture.shoemakeNow;
+        const halfOwn = 2 * Math.acos(Math.min(1, Math.abs(ownShoemake(path[0]!, path[GESTURE_STEPS / 2]!).w)));
+        expect(half.angleRad).toBeCloseTo(halfOwn, 9);
+        expect(half.axis === null).toBe(halfOwn <= 1e-9);
+      }
+    });
+  }
+  const NAMED_DRAGS: readonly (readonly [string, Vec2, Vec2])[] = [
+    ['the default p₁, p₂', DEFAULT_STATE.p1, DEFAULT_STATE.p2],
+    ['the same point (no axis: no arc, no turn)', [0.2, 0.1], [0.2, 0.1]],
+    ['a tiny drag', [0.2, 0.1], [0.2 + 1e-7, 0.1]],
+    ['across the seam, a half turn (arc 90°)', [-Math.SQRT1_2, 0], [Math.SQRT1_2, 0]],
+    ['far on the hyperbola, a turn past 180°', [-3, 0], [3, 0]],
+  ];
+  for (const [name, p1, p2] of NAMED_DRAGS) {
+    it(`${name}: "turn = 2 × arc" decided by |turn − 2 arc| ≤ 10⁻⁹ rad, both against three.js`, () => {
+      const b = derive(at(p1, p2)).between;
+      const arc = ownArc(own(p1).unit, own(p2).unit);
+      expect(b.angleRad).toBeCloseTo(arc, 9);
+      const s = ownShoemake(p1, p2);
+      const turn = 2 * Math.atan2(Math.hypot(s.x, s.y, s.z), s.w); // in [0, 2π], as the page's
+      expect(b.turnRad).toBeCloseTo(turn, 9);
+      expect(b.turnIsDouble).toBe(Math.abs(b.turnRad - 2 * b.angleRad) <= 1e-9);
+      expect(b.turnIsDouble).toBe(true);
+    });
+  }
+  it('the two sentences of each claim exist in both languages, and the doubled one names both numbers', () => {
+    for (const lang of ['en', 'fr'] as const) {
+      expect(messages[lang]['arcball.shoemakeDouble']).toMatch(/\{turn\} = 2 × \{arc\}/);
+      expect(messages[lang]['arcball.shoemakeNotBack']).toMatch(/\{angle\}/);
     }
   });
 });

@@ -229,3 +229,61 @@ describe('arcball page: a typed tiny q is a rotation', () => {
     expect(withAngle(DEFAULT_STATE, 180).q.filter((x) => x === 0).length).toBe(3);
   });
 });
+
+describe('arcball page: Shoemake’s mode (mode=shoemake)', () => {
+  it('reads and writes mode=shoemake, round trip exact after a drag in it; the default mode stays arcball', () => {
+    expect(DEFAULT_STATE.mode).toBe('arcball');
+    expect(serialize(DEFAULT_STATE).get('mode')).toBe('arcball');
+    const { state, ignored } = parse(params('mode=shoemake&q=0,0,0.6,0.8'));
+    expect([ignored, state.mode]).toEqual([[], 'shoemake']);
+    property(unitQuat, cursor, cursor, (q, from, to) => {
+      const s = withCursorMove(withQuat(state, q)!, { from, q0: q }, from, to);
+      const back = parse(serialize(s));
+      expect(back.ignored).toEqual([]);
+      expect([back.state.mode, back.state.q]).toEqual(['shoemake', s.q]);
+    });
+  });
+  it('a drag turns from the press: q = shoemake(press, cursor) q_press, whatever the way; out and back returns q exactly', () => {
+    const start = withMode(withTurn(DEFAULT_STATE, DEFAULT_STATE.q), 'shoemake');
+    const press = { from: [0.1, -0.2] as Vec2, q0: quat.normalize(start.q) };
+    const moves: Vec2[] = [press.from, [0.4, -0.1], [0.9, 0.5], [0.2, 0.6], press.from];
+    let s = start;
+    for (let i = 1; i < moves.length; i++) {
+      s = withCursorMove(s, press, moves[i - 1]!, moves[i]!);
+      const expected = quat.multiply(arcball.shoemake(press.from, moves[i]!), press.q0);
+      expect(maxDiff(s.q, expected)).toBeLessThan(1e-15);
+    }
+    expect(s.q).toEqual(start.q);
+  });
+  it('the drift table’s Shoemake row: every gesture at every size comes back (no axis), where the ArcBall drifts; composed move by move it telescopes to the same', () => {
+    for (const gesture of GESTURES)
+      for (const size of [0.2, 0.6, 0.9]) {
+        const g = derive({ ...DEFAULT_STATE, gesture, size, t: 1 }).gesture;
+        expect([g.shoemake.axis, g.shoemakeBack], gesture).toEqual([null, true]);
+        expect(g.shoemake.angleRad).toBe(0);
+        const path = gesturePath(gesture, size);
+        let composed = I;
+        for (let i = 1; i < path.length; i++)
+          composed = quat.multiply(arcball.shoemake(path[i - 1]!, path[i]!), composed);
+        expect(quat.angleBetween(composed, I)).toBeLessThan(1e-12);
+        expect(g.trackball.angleRad).toBeGreaterThan(0.1 * DEG);
+      }
+    // the figure: the circle of size 0.6 leaves the incremental ArcBall 72.0° turned
+    expect(derive({ ...DEFAULT_STATE, size: 0.6, t: 1 }).gesture.trackball.angleRad / DEG).toBeCloseTo(72, 0);
+  });
+  it('t plays the gesture in Shoemake’s mode: the object shown is shoemake(start, cursor) q; at t = 1 it is q again', () => {
+    const s: State = { ...DEFAULT_STATE, mode: 'shoemake', gesture: 'lrl', t: 0.3 };
+    const d = derive(s);
+    const expected = quat.multiply(arcball.shoemake(d.gesture.path[0]!, d.gesture.cursor), d.unitQ);
+    expect(maxDiff(d.gesture.shown, expected)).toBeLessThan(1e-15);
+    expect(maxDiff(derive({ ...s, t: 1 }).gesture.shown, d.unitQ)).toBeLessThan(1e-15);
+  });
+  it('between: Shoemake’s turn of p₁ → p₂ is twice the arc, about the same axis', () => {
+    property(cursor, cursor, (p1, p2) => {
+      const b = derive({ ...DEFAULT_STATE, p1, p2 }).between;
+      expect(Math.abs(b.turnRad - 2 * b.angleRad)).toBeLessThan(1e-12);
+      expect(b.turnIsDouble).toBe(true);
+      expect(maxDiff(b.shoemake, quat.multiply(b.R, b.R))).toBeLessThan(1e-12);
+    });
+  });
+});

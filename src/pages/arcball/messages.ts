@@ -46,7 +46,7 @@ const en = {
   'arcball.gestureLrl': 'left, right, left',
   'arcball.size': 'Size',
   'arcball.play': 'Play the gesture',
-  'arcball.driftTable': 'The same gesture, both ways',
+  'arcball.driftTable': 'The same gesture, three ways',
   'arcball.colWay': 'a drag turns the object',
   'arcball.colNow': 'turned so far, at t',
   'arcball.colEnd': 'left over at the end',
@@ -67,9 +67,25 @@ const en = {
   'arcball.turnNone': 'no rotation',
   'arcball.beyond': 'Beyond the slide',
   'arcball.shoemake':
-    'Shoemake’s original ArcBall (1992) turns by twice the angle between the two points of the sphere (q = q̂₂ q̂₁*): a drag’s result depends only on its ends, so a closed gesture comes back exactly; this trackball turns by the angle itself, move by move, and drifts.',
-  'arcball.three':
-    'three.js: TrackballControls turns the camera, move by move, about the axis perpendicular to the cursor’s motion, by an angle proportional to its length (it drifts as this one does); ArcballControls projects on the same sphere and hyperbola, and turns from where the drag started to where the cursor is.',
+    'Shoemake’s original ArcBall (1992) turns by twice the angle between the two points of the sphere (q = q̂₂ q̂₁*): a drag’s result depends only on its ends, so a closed gesture comes back exactly; this trackball turns by the angle itself, move by move, and drifts. The page’s third mode turns the object so: choose it in the card “Drag the object”.',
+  'arcball.shoemakeSurface':
+    'Shoemake’s mode here projects on the lecture’s sphere and hyperbola, as the ArcBall mode does, so that the two differ by the factor 2 alone. Shoemake’s paper takes the sphere only and puts a cursor outside the ball on its rim: there a cursor moving straight away from the ball no longer turns the object.',
+  'arcball.threeArcball':
+    ' (three.js) turns the camera about its target, from the press: about the axis from the point where the drag started to the cursor, both on the same sphere and hyperbola (with a perspective camera), by the larger of their angle and their distance over the ball’s radius (times rotateSpeed, 1), not twice the angle, applied to the camera as it was at the press: a drag depends on its ends only, but turns half as far as Shoemake’s.',
+  'arcball.threeTrackball':
+    ' (three.js) turns the camera about its target, move by move: each pointer move turns it about the axis perpendicular to the move and to the line of sight, by an angle proportional to the move’s length on the screen (no sphere), and keeps turning a little after the release unless staticMoving is set: incremental, it drifts as the lecture’s ArcBall does.',
+  'arcball.modeShoemake': 'as Shoemake’s ArcBall (1992): from the press, by twice the arc',
+  'arcball.wayShoemake': 'Shoemake (1992)',
+  'arcball.shoemakeBack':
+    'Shoemake’s ArcBall turns from the press to where the cursor is: with the cursor back at its start, the object is back exactly (what is left is at most 10⁻⁹ rad).',
+  'arcball.shoemakeNotBack': 'Shoemake’s ArcBall turns from the press to where the cursor is: here it leaves {angle}.',
+  'arcball.arcLabel': 'arc {angle}',
+  'arcball.turnLabel': 'turn {angle}',
+  'arcball.shoemakeDouble':
+    'Shoemake’s mode: the arc from q̂₁ to q̂₂ on the sphere is {arc}; a drag from p₁ to p₂ turns the object by {turn} = 2 × {arc}, about the same axis n: q̂₁ is carried past q̂₂, as far again.',
+  'arcball.shoemakeTurn':
+    'Shoemake’s mode: the arc from q̂₁ to q̂₂ on the sphere is {arc}; a drag from p₁ to p₂ turns the object by {turn}.',
+  'arcball.legendTurn': 'in Shoemake’s mode: where the object’s turn carries q̂₁, twice the arc',
   'arcball.legend': 'Legend of the 3D view',
   'arcball.legendScreen': 'the screen’s disc: the ball’s outline, the unit circle',
   'arcball.legendSurface': 'the projection surface: sphere, then hyperbola',
@@ -127,7 +143,7 @@ const fr: Record<keyof typeof en, string> = {
   'arcball.gestureLrl': 'gauche, droite, gauche',
   'arcball.size': 'Taille',
   'arcball.play': 'Lancer le geste',
-  'arcball.driftTable': 'Le même geste, des deux façons',
+  'arcball.driftTable': 'Le même geste, de trois façons',
   'arcball.colWay': 'la souris fait tourner l’objet',
   'arcball.colNow': 'rotation déjà faite, à t',
   'arcball.colEnd': 'rotation résiduelle à la fin',
@@ -149,9 +165,25 @@ const fr: Record<keyof typeof en, string> = {
   'arcball.turnNone': 'aucune rotation',
   'arcball.beyond': 'Au-delà du cours',
   'arcball.shoemake':
-    'L’ArcBall original de Shoemake (1992) tourne du double de l’angle entre les deux points de la sphère (q = q̂₂ q̂₁*) : le résultat d’un glissement ne dépend que de ses extrémités, et un geste fermé revient exactement ; ce trackball tourne de l’angle lui-même, mouvement après mouvement, et dérive.',
-  'arcball.three':
-    'three.js : TrackballControls fait tourner la caméra, mouvement après mouvement, autour de l’axe perpendiculaire au déplacement du curseur, d’un angle proportionnel à sa longueur (il dérive comme celui-ci) ; ArcballControls projette sur la même sphère et la même hyperbole, et tourne du point où le glissement a commencé jusqu’au curseur.',
+    'L’ArcBall original de Shoemake (1992) tourne du double de l’angle entre les deux points de la sphère (q = q̂₂ q̂₁*) : le résultat d’un glissement ne dépend que de ses extrémités, et un geste fermé revient exactement ; ce trackball tourne de l’angle lui-même, mouvement après mouvement, et dérive. Le troisième mode de la page fait tourner l’objet ainsi : choisissez-le dans la carte « Faire tourner l’objet ».',
+  'arcball.shoemakeSurface':
+    'Le mode Shoemake projette ici sur la sphère et l’hyperbole du cours, comme le mode ArcBall, pour que les deux ne diffèrent que par le facteur 2. L’article de Shoemake ne prend que la sphère et ramène un curseur situé hors de la boule sur son bord : un curseur qui s’éloigne tout droit de la boule n’y fait plus tourner l’objet.',
+  'arcball.threeArcball':
+    ' (three.js) fait tourner la caméra autour de sa cible, depuis le clic : autour de l’axe qui va du point où le glissement a commencé au curseur, tous deux sur la même sphère et la même hyperbole (avec une caméra perspective), du plus grand de leur angle et de leur distance rapportée au rayon de la boule (multiplié par rotateSpeed, 1), et non du double de l’angle, appliqué à la caméra telle qu’elle était au clic : un glissement ne dépend que de ses extrémités, mais tourne moitié moins que celui de Shoemake.',
+  'arcball.threeTrackball':
+    ' (three.js) fait tourner la caméra autour de sa cible, mouvement après mouvement : chaque déplacement du pointeur la fait tourner autour de l’axe perpendiculaire au déplacement et à la ligne de visée, d’un angle proportionnel à la longueur du déplacement à l’écran (sans sphère), et elle continue un peu de tourner après le relâchement, sauf si staticMoving est activé : incrémental, il dérive comme l’ArcBall du cours.',
+  'arcball.modeShoemake': 'comme l’ArcBall de Shoemake (1992) : depuis le clic, du double de l’arc',
+  'arcball.wayShoemake': 'Shoemake (1992)',
+  'arcball.shoemakeBack':
+    'L’ArcBall de Shoemake tourne du point du clic jusqu’au curseur : le curseur revenu à son départ, l’objet revient exactement (il reste au plus 10⁻⁹ rad).',
+  'arcball.shoemakeNotBack': 'L’ArcBall de Shoemake tourne du point du clic jusqu’au curseur : ici, il reste {angle}.',
+  'arcball.arcLabel': 'arc {angle}',
+  'arcball.turnLabel': 'rotation {angle}',
+  'arcball.shoemakeDouble':
+    'Mode Shoemake : l’arc de q̂₁ à q̂₂ sur la sphère mesure {arc} ; un glissement de p₁ à p₂ fait tourner l’objet de {turn} = 2 × {arc}, autour du même axe n : q̂₁ est emporté au-delà de q̂₂, d’autant encore.',
+  'arcball.shoemakeTurn':
+    'Mode Shoemake : l’arc de q̂₁ à q̂₂ sur la sphère mesure {arc} ; un glissement de p₁ à p₂ fait tourner l’objet de {turn}.',
+  'arcball.legendTurn': 'en mode Shoemake : là où la rotation de l’objet emporte q̂₁, le double de l’arc',
   'arcball.legend': 'Légende de la vue 3D',
   'arcball.legendScreen': 'le disque de l’écran : le contour de la boule, le cercle unité',
   'arcball.legendSurface': 'la surface de projection : la sphère, puis l’hyperbole',

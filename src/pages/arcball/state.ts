@@ -15,8 +15,9 @@ import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
 import { claims } from '../../ui/claims';
 
-export type Mode = 'arcball' | 'spherical';
-export const MODES: readonly Mode[] = ['arcball', 'spherical'];
+/** arcball: the lecture's, move by move; spherical: (θ, φ) from the press; shoemake: Shoemake's (1992), from the press. */
+export type Mode = 'arcball' | 'spherical' | 'shoemake';
+export const MODES: readonly Mode[] = ['arcball', 'spherical', 'shoemake'];
 /** The closed gestures: a circle about the ball's centre, a square, and left-right-left strokes. */
 export type Gesture = 'circle' | 'square' | 'lrl';
 export const GESTURES: readonly Gesture[] = ['circle', 'square', 'lrl'];
@@ -62,6 +63,8 @@ export const UNIT_TOLERANCE = 1e-6;
 export const LENGTH_TOLERANCE = 1e-12;
 /** Below this ‖q̂₁ × q̂₂‖ (the sine of R's angle), R's axis is its rounding: R is the identity to that (rad). */
 export const AXIS_TOLERANCE = 1e-9;
+/** Shoemake's turn within this of twice the arc (rad) is twice it: their rounding (10⁻¹⁵ rad here). */
+export const DOUBLE_TOLERANCE = 1e-9;
 /** A residual angle (rad) at most this is rounding (the spherical camera's is 6 × 10⁻¹⁷): no axis is shown. */
 export const RESIDUAL_TOLERANCE = 1e-9;
 /**
@@ -181,8 +184,16 @@ export function withCursorMove(state: State, press: Press, last: Vec2, next: Vec
   const q =
     state.mode === 'arcball'
       ? arcballStep(quat.normalize(state.q), last, next, IDENTITY)
-      : quat.multiply(sphericalTurn(press.from, next).turn, press.q0);
+      : quat.multiply(turnFromPress(state.mode, press.from, next), press.q0);
   return withTurn(state, q);
+}
+
+/**
+ * The turn of a drag read from where it was pressed to where the cursor is (screen units), to apply to the
+ * orientation at the press: the spherical camera's, or Shoemake's (twice the arc û_press → û). Path-independent.
+ */
+export function turnFromPress(mode: 'spherical' | 'shoemake', from: Vec2, to: Vec2): Quat {
+  return mode === 'spherical' ? sphericalTurn(from, to).turn : arcball.shoemake(from, to);
 }
 
 export const withMode = (state: State, mode: Mode): State => ({ ...state, mode });
@@ -260,6 +271,9 @@ const between = memoLast((p1: Vec2, p2: Vec2) => {
   const crossLength = vec3.length(cross);
   const angleRad = Math.atan2(crossLength, vec3.dot(a.unit, b.unit));
   const R = arcball.rotation(p1, p2);
+  const S = arcball.shoemake(p1, p2);
+  // in [0, 2π]: far on the hyperbola the arc passes 90° and Shoemake's turn 180° (w < 0)
+  const turnRad = 2 * Math.atan2(Math.hypot(S[0], S[1], S[2]), S[3]);
   return {
     q1: a,
     q2: b,
@@ -271,6 +285,11 @@ const between = memoLast((p1: Vec2, p2: Vec2) => {
     angleRad,
     R,
     matrix: mat3.fromQuat(R),
+    /** Shoemake's q = q̂₂ q̂₁* of the same two points, and its angle: twice the arc (angleRad). */
+    shoemake: S,
+    turnRad,
+    /** The turn is twice the arc, to DOUBLE_TOLERANCE (rad). */
+    turnIsDouble: Math.abs(turnRad - 2 * angleRad) <= DOUBLE_TOLERANCE,
     /** R q̂1 = q̂2: how far from it. */
     imageError: Math.max(...vec3.sub(quat.rotate(R, a.unit), b.unit).map(Math.abs)),
   };
@@ -330,6 +349,11 @@ export function trackballTurns(path: readonly Vec2[]): Quat[] {
   return turns;
 }
 
+/** Shoemake's ArcBall along a path, as the page drags it: from the press (the path's start) to each cursor. */
+export function shoemakeTurns(path: readonly Vec2[]): Quat[] {
+  return path.map((p) => arcball.shoemake(path[0]!, p));
+}
+
 /**
  * The spherical camera driven by the cursor: θ = −k (x − x0), φ = π/2 + k (y − y0) (φ kept off the
  * poles); the camera Cam = frame(spherical(θ, φ), 0, y), and the object, seen through it, turned by
@@ -368,10 +392,13 @@ export const DRIFT_SIZES = [0.2, 0.4, 0.6, 0.8] as const;
 const drift = memoLast((gesture: Gesture, size: number) => {
   const path = gesturePath(gesture, size);
   const turns = trackballTurns(path);
+  const shoemake = shoemakeTurns(path);
   return {
     path,
     turns,
+    shoemake,
     trackball: residual(turns.at(-1)!),
+    shoemakeEnd: residual(shoemake.at(-1)!),
     spherical: residual(sphericalTurn(path[0]!, path.at(-1)!).turn),
     bySize: DRIFT_SIZES.map((s) => ({
       size: s,
@@ -394,14 +421,19 @@ export interface Derived {
     /** The rotation done so far by each way at t (and as angle, axis), and the object as shown (the page's mode). */
     readonly trackballTurn: Quat;
     readonly sphericalTurn: Quat;
+    readonly shoemakeTurn: Quat;
     readonly trackballNow: Residual;
     readonly sphericalNow: Residual;
+    readonly shoemakeNow: Residual;
     readonly theta: number;
     readonly phi: number;
     readonly shown: Quat;
     /** After the whole gesture: the cursor is back, the orientation is not (the trackball) or is (spherical). */
     readonly trackball: Residual;
     readonly spherical: Residual;
+    readonly shoemake: Residual;
+    /** Shoemake's ArcBall brings the object back: its residual at the end has no axis (≤ RESIDUAL_TOLERANCE). */
+    readonly shoemakeBack: boolean;
     readonly bySize: readonly { readonly size: number; readonly angleRad: number }[];
     /** Each size of bySize leaves more drift than the one before ("larger loops, larger drift"). */
     readonly bySizeGrows: boolean;
@@ -426,7 +458,8 @@ export function derive(state: State): Derived {
   const cursor = d.path[step]!;
   const trackballTurn = d.turns[step]!;
   const sph = sphericalTurn(d.path[0]!, cursor);
-  const turnNow = state.mode === 'arcball' ? trackballTurn : sph.turn;
+  const shoemakeTurn = d.shoemake[step]!;
+  const turnNow = { arcball: trackballTurn, spherical: sph.turn, shoemake: shoemakeTurn }[state.mode];
   const starts = [unitQ, quat.multiply(SECOND_START, unitQ)] as const;
   const turns = starts.map((s) =>
     quat.multiply(arcballStep(s, state.p1, state.p2, IDENTITY), quat.conjugate(s)),
@@ -442,13 +475,17 @@ export function derive(state: State): Derived {
       step,
       trackballTurn,
       sphericalTurn: sph.turn,
+      shoemakeTurn,
       trackballNow: residual(trackballTurn),
       sphericalNow: residual(sph.turn),
+      shoemakeNow: residual(shoemakeTurn),
       theta: sph.thetaRad,
       phi: sph.phiRad,
       shown: quat.normalize(quat.multiply(turnNow, unitQ)),
       trackball: d.trackball,
       spherical: d.spherical,
+      shoemake: d.shoemakeEnd,
+      shoemakeBack: d.shoemakeEnd.axis === null,
       bySize: d.bySize,
       bySizeGrows: d.bySize.every((s, i) => i === 0 || s.angleRad > d.bySize[i - 1]!.angleRad),
     },
@@ -500,5 +537,17 @@ export const CLAIMS = claims([
     messages: ['arcball.bySize', 'arcball.bySizePlain'],
     tolerance:
       'none: each of DRIFT_SIZES leaves strictly more drift than the one before (bySizeGrows), or the plain list',
+  },
+  {
+    predicate: 'Derived.gesture.shoemakeBack',
+    messages: ['arcball.shoemakeBack', 'arcball.shoemakeNotBack'],
+    tolerance:
+      'Shoemake’s residual at the end ≤ RESIDUAL_TOLERANCE = 10⁻⁹ rad: back exactly (the cursor ends where it was pressed: exactly the identity)',
+  },
+  {
+    predicate: 'between.turnIsDouble',
+    messages: ['arcball.shoemakeDouble', 'arcball.shoemakeTurn'],
+    tolerance:
+      '|turn − 2 arc| ≤ DOUBLE_TOLERANCE = 10⁻⁹ rad: twice the arc (each shown at its own digits: the shown turn is 2 × the shown arc to one unit of the last digit)',
   },
 ]);

@@ -1,4 +1,7 @@
-/** p₁ and p₂ typed, their projections on the lecture's surface, and the rotation R between them. */
+/**
+ * p₁ and p₂ typed, their projections on the lecture's surface, and the rotation R between them (in Shoemake's mode,
+ * the object's turn of twice its arc).
+ */
 import { h, setText } from '../../../ui/dom';
 import { numbersField } from '../../../ui/widgets';
 import { cardSection, type Card } from '../../../ui/card';
@@ -47,6 +50,7 @@ export function cursorsCard(ctx: PageContext<State>): Card<State, Derived> {
     p2Field = cursorField(ctx, 'p2');
   const projected = { p1: h('p', { class: 'value secondary' }), p2: h('p', { class: 'value secondary' }) }; // a compact embed keeps R
   const rotationNote = h('p', { class: 'value' });
+  const shoemakeNote = h('p', { class: 'value arcball-shoemake-note' });
   const el = cardSection(
     'card',
     'arcball-cursors-heading',
@@ -54,7 +58,7 @@ export function cursorsCard(ctx: PageContext<State>): Card<State, Derived> {
     h('p', { class: 'explain', text: t('arcball.cursorsIntro') }),
     p1Field.el,
     p2Field.el,
-    h('div', {}, projected.p1, projected.p2, rotationNote),
+    h('div', {}, projected.p1, projected.p2, rotationNote, shoemakeNote),
   );
   return {
     id: 'cursors',
@@ -69,6 +73,15 @@ export function cursorsCard(ctx: PageContext<State>): Card<State, Derived> {
       setText(
         rotationNote,
         b.axis ? t('arcball.rotation', { angle, axis: format.tuple(b.axis, 'entryFull') }) : t('arcball.rotationNone'),
+      );
+      // Shoemake's mode: the same two points turn the object by twice the arc (the stage labels both)
+      shoemakeNote.hidden = state.mode !== 'shoemake';
+      const turn = format.angle(b.turnRad / DEG, 'angleFine');
+      setText(
+        shoemakeNote,
+        state.mode !== 'shoemake'
+          ? ''
+          : t(b.turnIsDouble ? 'arcball.shoemakeDouble' : 'arcball.shoemakeTurn', { arc: angle, turn }),
       );
     },
   };

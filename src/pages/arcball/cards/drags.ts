@@ -7,7 +7,7 @@ import type { PointerAt, Viewport } from '../../../render/viewport';
 import { arcballControl, pointerInBall } from '../../../render/arcball-control';
 import type { PageContext } from '../../../ui/page';
 import { quat, type Quat, type Vec2 } from '../../../math';
-import { SCREEN_RADIUS, sphericalTurn, withCursor, withTurn, type Derived, type State } from '../state';
+import { SCREEN_RADIUS, turnFromPress, withCursor, withTurn, type Derived, type State } from '../state';
 import { toScreen, toWorld } from './scene';
 
 /** How near (CSS px) to a handle a press grabs it: a fingertip. */
@@ -63,32 +63,36 @@ export function dragCursors(ctx: PageContext<State>, viewport: Viewport, screen:
   });
 }
 
-/** The object dragged: by (θ, φ) from the press in the spherical mode, else by the ArcBall, move by move. */
+/**
+ * The object dragged: from the press in the spherical and Shoemake modes (the turn from the press to the cursor, on
+ * the orientation at the press), else by the ArcBall, move by move.
+ */
 export function dragObject(ctx: PageContext<State>, viewport: Viewport, shown: Shown): void {
   const camera = viewport.camera;
   const turn = (q: Quat) => ctx.setState(withTurn(ctx.getState(), toScreen(q)));
-  // the spherical camera: (θ, φ) from the cursor's offset since the press, in the main view's frame
-  let spherical: { from: Vec2; q0: Quat; view: Quat } | null = null;
+  // the spherical camera or Shoemake's ArcBall: the turn from the press to the cursor, in the main view's frame
+  let pressed: { mode: 'spherical' | 'shoemake'; from: Vec2; q0: Quat; view: Quat } | null = null;
   /** The pointer in the ball's units (its outline the unit circle), on the main view. */
   const inBall = (at: PointerAt): Vec2 | null => (camera ? pointerInBall(camera, at, [0, 0, 0], 1) : null);
   viewport.onDrag({
     grab(at) {
       const p = inBall(at);
       const current = shown();
-      if (!current || current.state.mode !== 'spherical' || !p || Math.hypot(...p) > 1) return false;
+      const mode = current?.state.mode;
+      if (!current || !p || mode === undefined || mode === 'arcball' || Math.hypot(...p) > 1) return false;
       const c = camera!.quaternion;
-      spherical = { from: p, q0: toWorld(current.derived.unitQ), view: [c.x, c.y, c.z, c.w] };
+      pressed = { mode, from: p, q0: toWorld(current.derived.unitQ), view: [c.x, c.y, c.z, c.w] };
       return true;
     },
     move(at) {
       const p = inBall(at);
-      if (!spherical || !p) return;
-      const { from, q0, view } = spherical;
-      const inWorld = quat.multiply(quat.multiply(view, sphericalTurn(from, p).turn), quat.conjugate(view));
+      if (!pressed || !p) return;
+      const { mode, from, q0, view } = pressed;
+      const inWorld = quat.multiply(quat.multiply(view, turnFromPress(mode, from, p)), quat.conjugate(view));
       turn(quat.multiply(inWorld, q0));
     },
     release() {
-      spherical = null;
+      pressed = null;
     },
   });
   arcballControl(viewport, {

@@ -1,6 +1,6 @@
 /**
- * The twist drift of a closed gesture: the gesture, its size and t; what the ArcBall and the spherical camera have
- * turned by now and at the end, and the drift by size.
+ * The twist drift of a closed gesture: the gesture, its size and t; what the ArcBall, the spherical camera and
+ * Shoemake's ArcBall have turned by now and at the end, and the drift by size.
  */
 import { h, setText } from '../../../ui/dom';
 import { select, slider } from '../../../ui/widgets';
@@ -18,7 +18,7 @@ const GESTURE_TEXT = {
   lrl: 'arcball.gestureLrl',
 } as const;
 
-type Way = 'arcball' | 'spherical';
+type Way = 'arcball' | 'spherical' | 'shoemake';
 
 /** The table: each way's turn now, at the end, and its axis at the end; its cells to fill. */
 function driftTable(ctx: PageContext<State>) {
@@ -27,6 +27,7 @@ function driftTable(ctx: PageContext<State>) {
   const rows = {
     arcball: { now: cell(), end: cell(), axis: cell() },
     spherical: { now: cell(), end: cell(), axis: cell() },
+    shoemake: { now: cell(), end: cell(), axis: cell() },
   };
   const row = (name: string, r: typeof rows.arcball) =>
     h('tr', {}, h('th', { scope: 'row', text: name }), r.now, r.end, r.axis);
@@ -36,7 +37,13 @@ function driftTable(ctx: PageContext<State>) {
     { class: 'arcball-drift' },
     h('caption', { text: t('arcball.driftTable') }),
     h('thead', {}, h('tr', {}, ...columns.map((k) => h('th', { scope: 'col', text: t(k) })))),
-    h('tbody', {}, row(t('arcball.wayArcball'), rows.arcball), row(t('arcball.waySpherical'), rows.spherical)),
+    h(
+      'tbody',
+      {},
+      row(t('arcball.wayArcball'), rows.arcball),
+      row(t('arcball.waySpherical'), rows.spherical),
+      row(t('arcball.wayShoemake'), rows.shoemake),
+    ),
   );
   return { el, rows };
 }
@@ -73,6 +80,7 @@ export function driftCard(ctx: PageContext<State>): Card<State, Derived> {
   });
   const table = driftTable(ctx);
   const sphericalNote = h('p', { class: 'value' });
+  const shoemakeNote = h('p', { class: 'value' });
   const bySize = h('p', { class: 'value' });
   const el = cardSection(
     'card secondary',
@@ -84,6 +92,7 @@ export function driftCard(ctx: PageContext<State>): Card<State, Derived> {
     play.el,
     h('div', { class: 'arcball-scroll' }, table.el),
     sphericalNote,
+    shoemakeNote,
     bySize,
     h('p', { class: 'explain', text: t('arcball.tradeOff') }),
   );
@@ -101,6 +110,7 @@ export function driftCard(ctx: PageContext<State>): Card<State, Derived> {
       const ways: readonly (readonly [Way, typeof g.trackball, typeof g.trackball])[] = [
         ['arcball', g.trackballNow, g.trackball],
         ['spherical', g.sphericalNow, g.spherical],
+        ['shoemake', g.shoemakeNow, g.shoemake],
       ];
       for (const [way, now, end] of ways) {
         setText(table.rows[way].now, angle(now.angleRad));
@@ -108,6 +118,12 @@ export function driftCard(ctx: PageContext<State>): Card<State, Derived> {
         setText(table.rows[way].axis, end.axis ? format.tuple(end.axis, 'entryFull') : '—');
       }
       setText(sphericalNote, t('arcball.spherical', { theta: angle(g.theta), phi: angle(g.phi) }));
+      setText(
+        shoemakeNote,
+        g.shoemakeBack
+          ? t('arcball.shoemakeBack')
+          : t('arcball.shoemakeNotBack', { angle: angle(g.shoemake.angleRad, 'angleResidual') }),
+      );
       setText(
         bySize,
         t(g.bySizeGrows ? 'arcball.bySize' : 'arcball.bySizePlain', {

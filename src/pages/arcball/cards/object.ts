@@ -10,7 +10,11 @@ import { MODES, withAngle, withMode, withQuat, type Derived, type Mode, type Sta
 import { keyboardPad } from './keyboard';
 import type { Stage } from './stage';
 
-const MODE_TEXT = { arcball: 'arcball.modeArcball', spherical: 'arcball.modeSpherical' } as const;
+const MODE_TEXT = {
+  arcball: 'arcball.modeArcball',
+  spherical: 'arcball.modeSpherical',
+  shoemake: 'arcball.modeShoemake',
+} as const;
 
 export function objectCard(ctx: PageContext<State>, stage: Stage): Card<State, Derived> {
   const { t, lang, angleUnit, format } = ctx;

@@ -12,6 +12,7 @@ export const COLORS = {
   p1: 0x9a5b00,
   p2: 0xb2186b,
   axis: 0x222222,
+  turn: 0x1b7837,
   path: 0x5e3c99,
   keyboard: 0x00697a,
   screen: 0x3b4350,

@@ -6,7 +6,7 @@
  */
 import * as THREE from 'three';
 import { createViewport, type Viewport } from '../../../render/viewport';
-import { label, marker, rotatedBody, vectorArrow } from '../../../render/objects';
+import { label, marker, pathTube, rotatedBody, vectorArrow } from '../../../render/objects';
 import { trace } from '../../../render/gimbal';
 import { quatToThree } from '../../../interop/three';
 import { h, setText } from '../../../ui/dom';
@@ -14,7 +14,7 @@ import { listSeparator } from '../../../i18n';
 import type { Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { axisAngle, DEG, vec3 } from '../../../math';
-import type { Derived, State } from '../state';
+import type { Derived, Mode, State } from '../state';
 import { addScreen, COLORS, css, SCREEN_IN_WORLD } from './scene';
 import { dragCursors, dragObject } from './drags';
 
@@ -50,28 +50,54 @@ function cursorParts(screen: THREE.Group, color: number, name: string) {
   };
 }
 
-/** R between q̂₁ and q̂₂: its axis n and the arc of its angle θ from q̂₁, hidden when R has no axis. */
+/** Shoemake's turn drawn just outside the unit sphere, so that it shows beside the arc it doubles. */
+const TURN_RADIUS = 1.1;
+const ARC_SAMPLES = 32;
+/** q̂₁ turned about n through `angleRad` in ARC_SAMPLES steps, at `radius`. */
+const arcPoints = (b: Between, angleRad: number, radius = 1) =>
+  Array.from({ length: ARC_SAMPLES + 1 }, (_, i) =>
+    vec3.scale(axisAngle.rotate(b.q1.unit, b.axis!, (i / ARC_SAMPLES) * angleRad), radius),
+  );
+
+/**
+ * R between q̂₁ and q̂₂: its axis n and the arc of its angle θ from q̂₁, hidden when R has no axis. In Shoemake's
+ * mode the arc says "arc θ", and a tube from q̂₁ shows the object's turn, "turn 2θ", past q̂₂.
+ */
 function rotationParts(ctx: PageContext<State>, screen: THREE.Group) {
   const axisArrow = vectorArrow(COLORS.axis, 0.016);
   const arc = trace(COLORS.axis);
   const thetaTag = label('', 'vector');
   thetaTag.element.style.color = css(COLORS.axis);
-  screen.add(axisArrow.group, arc.line, thetaTag);
-  const middle = new THREE.Vector3();
+  const turn = pathTube(COLORS.turn, 0.012);
+  const turnEnd = marker(COLORS.turn, 0.035);
+  const turnTag = label('', 'vector');
+  turnTag.element.style.color = css(COLORS.turn);
+  turnTag.element.classList.add('arcball-turn-label');
+  thetaTag.element.classList.add('arcball-arc-label');
+  screen.add(axisArrow.group, arc.line, thetaTag, turn.group, turnEnd, turnTag);
+  const at = new THREE.Vector3();
+  const angle = (rad: number) => ctx.format.angle(rad / DEG);
   return {
-    set(b: Between) {
+    set(b: Between, mode: Mode) {
+      const shoemake = mode === 'shoemake' && b.axis !== null;
       if (b.axis) {
         axisArrow.set([0, 0, 0], vec3.scale(b.axis, 1.35), 'n');
-        const samples = 32;
-        const points = Array.from({ length: samples + 1 }, (_, i) =>
-          axisAngle.rotate(b.q1.unit, b.axis!, (i / samples) * b.angleRad),
-        );
+        const points = arcPoints(b, b.angleRad);
         arc.set(points);
-        thetaTag.position.copy(middle.set(...points[samples / 2]!).multiplyScalar(1.14));
-        setText(thetaTag.element, `θ = ${ctx.format.angle(b.angleRad / DEG)}`);
+        thetaTag.position.copy(at.set(...points[ARC_SAMPLES / 2]!).multiplyScalar(1.14));
+        const arcText = shoemake ? ctx.t('arcball.arcLabel', { angle: angle(b.angleRad) }) : `θ = ${angle(b.angleRad)}`;
+        setText(thetaTag.element, arcText);
+      }
+      if (shoemake) {
+        const points = arcPoints(b, b.turnRad, TURN_RADIUS);
+        turn.set(points);
+        turnEnd.position.set(...points[ARC_SAMPLES]!);
+        turnTag.position.copy(at.set(...points[ARC_SAMPLES]!).multiplyScalar(1.16));
+        setText(turnTag.element, ctx.t('arcball.turnLabel', { angle: angle(b.turnRad) }));
       }
       axisArrow.group.visible = b.axis !== null;
       arc.line.visible = thetaTag.visible = b.axis !== null;
+      turn.group.visible = turnEnd.visible = turnTag.visible = shoemake;
     },
   };
 }
@@ -121,6 +147,7 @@ function legend(ctx: PageContext<State>): HTMLElement {
     row(COLORS.p1, t('arcball.legendP1')),
     row(COLORS.p2, t('arcball.legendP2')),
     row(COLORS.axis, t('arcball.legendAxis')),
+    row(COLORS.turn, t('arcball.legendTurn')),
     row(COLORS.path, t('arcball.legendPath')),
   );
 }
@@ -165,7 +192,7 @@ export function stageCard(ctx: PageContext<State>): Stage {
       shown = { state, derived: d };
       cursors.p1.set(d.between.q1, 'q̂₁');
       cursors.p2.set(d.between.q2, 'q̂₂');
-      rotation.set(d.between);
+      rotation.set(d.between, state.mode);
       gesture.set(d.gesture);
       viewport.describe(describe(ctx, state, d));
       viewport.requestRender();
