@@ -15,7 +15,7 @@ import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
 import { claims } from '../../ui/claims';
 
-/** arcball: the lecture's, move by move; spherical: (θ, φ) from the press; shoemake: Shoemake's (1992), from the press. */
+/** How a drag turns the object: the lecture's ArcBall move by move; (θ, φ) or Shoemake's turn, from the press. */
 export type Mode = 'arcball' | 'spherical' | 'shoemake';
 export const MODES: readonly Mode[] = ['arcball', 'spherical', 'shoemake'];
 /** The closed gestures: a circle about the ball's centre, a square, and left-right-left strokes. */

@@ -20,9 +20,11 @@ const GESTURE_TEXT = {
 
 type Way = 'arcball' | 'spherical' | 'shoemake';
 
-/** The table: each way's turn now, at the end, and its axis at the end; its cells to fill. */
-function driftTable(ctx: PageContext<State>) {
-  const { t } = ctx;
+type AngleText = (rad: number, role?: 'angle' | 'angleFine' | 'angleResidual') => string;
+
+/** The table: each way's turn now, at the end, and its axis at the end, filled from the gesture. */
+function driftTable(ctx: PageContext<State>, angle: AngleText) {
+  const { t, format } = ctx;
   const cell = () => h('td', { class: 'value' });
   const rows = {
     arcball: { now: cell(), end: cell(), axis: cell() },
@@ -45,14 +47,27 @@ function driftTable(ctx: PageContext<State>) {
       row(t('arcball.wayShoemake'), rows.shoemake),
     ),
   );
-  return { el, rows };
+  return {
+    el,
+    set(g: Derived['gesture']) {
+      const ways: readonly (readonly [Way, typeof g.trackball, typeof g.trackball])[] = [
+        ['arcball', g.trackballNow, g.trackball],
+        ['spherical', g.sphericalNow, g.spherical],
+        ['shoemake', g.shoemakeNow, g.shoemake],
+      ];
+      for (const [way, now, end] of ways) {
+        setText(rows[way].now, angle(now.angleRad));
+        setText(rows[way].end, angle(end.angleRad, 'angleResidual'));
+        setText(rows[way].axis, end.axis ? format.tuple(end.axis, 'entryFull') : '—');
+      }
+    },
+  };
 }
 
 export function driftCard(ctx: PageContext<State>): Card<State, Derived> {
   const { t, lang, format } = ctx;
   const set = (f: (s: State) => State) => ctx.setState(f(ctx.getState()));
-  const angle = (rad: number, role: 'angle' | 'angleFine' | 'angleResidual' = 'angleFine') =>
-    format.angle(rad / DEG, role);
+  const angle: AngleText = (rad, role = 'angleFine') => format.angle(rad / DEG, role);
   const gestureChoice = select<Gesture>(
     t('arcball.gesture'),
     GESTURES.map((value) => ({ value, text: t(GESTURE_TEXT[value]) })),
@@ -78,7 +93,7 @@ export function driftCard(ctx: PageContext<State>): Card<State, Derived> {
     durationMs: 4000,
     onT: (x) => set((s) => withT(s, x)),
   });
-  const table = driftTable(ctx);
+  const table = driftTable(ctx, angle);
   const sphericalNote = h('p', { class: 'value' });
   const shoemakeNote = h('p', { class: 'value' });
   const bySize = h('p', { class: 'value' });
@@ -107,16 +122,7 @@ export function driftCard(ctx: PageContext<State>): Card<State, Derived> {
       // the table and the notes follow the gesture, its size and t only: the object dragged leaves them as they were
       const same = previous && previous.gesture === state.gesture && previous.size === state.size;
       if (same && previous.t === state.t) return;
-      const ways: readonly (readonly [Way, typeof g.trackball, typeof g.trackball])[] = [
-        ['arcball', g.trackballNow, g.trackball],
-        ['spherical', g.sphericalNow, g.spherical],
-        ['shoemake', g.shoemakeNow, g.shoemake],
-      ];
-      for (const [way, now, end] of ways) {
-        setText(table.rows[way].now, angle(now.angleRad));
-        setText(table.rows[way].end, angle(end.angleRad, 'angleResidual'));
-        setText(table.rows[way].axis, end.axis ? format.tuple(end.axis, 'entryFull') : '—');
-      }
+      table.set(g);
       setText(sphericalNote, t('arcball.spherical', { theta: angle(g.theta), phi: angle(g.phi) }));
       setText(
         shoemakeNote,
