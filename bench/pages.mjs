@@ -63,6 +63,11 @@ const MEASURES = [
   { name: 'camera, dragging the inset (two views drawn)', path: 'camera/?lang=en', ...orbit('.inset-frame') },
   { name: 'arcball', path: 'arcball/?lang=en', ...slider('θ') },
   { name: 'arcball, dragging the object', path: 'arcball/?lang=en', ...orbit('.viewport canvas', 30) }, // on the object, clear of the p1/p2 handles
+  {
+    name: 'arcball, Shoemake, dragging the object',
+    path: 'arcball/?lang=en&mode=shoemake',
+    ...orbit('.viewport canvas', 30),
+  },
   { name: 'transforms', path: 'transforms/?lang=en', ...slider('α') },
   { name: 'transforms, about the barycenter', path: 'transforms/?lang=en&mode=barycenter', ...slider('α') },
   { name: 'normals', path: 'normals/?lang=en', ...slider('θ') },

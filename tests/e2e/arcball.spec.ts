@@ -125,7 +125,7 @@ test.describe('arcball', () => {
     await page.getByRole('combobox', { name: 'Gesture' }).selectOption('square');
     await page.getByRole('slider', { name: 't' }).fill('1');
     await expect(page).toHaveURL(/gesture=square&size=0\.5&t=1/);
-    const table = page.getByRole('table', { name: 'The same gesture, both ways' });
+    const table = page.getByRole('table', { name: 'The same gesture, three ways' });
     const arcball = table.getByRole('row', { name: /ArcBall/ });
     const spherical = table.getByRole('row', { name: /spherical/ });
     await expect(spherical.getByRole('cell').nth(1)).toHaveText('0.0000°');
@@ -136,6 +136,80 @@ test.describe('arcball', () => {
     await expect
       .poll(async () => Number((await arcball.getByRole('cell').nth(1).innerText()).replace('°', '')))
       .toBeGreaterThan(left);
+  });
+
+  test('mode=shoemake: arc and turn labels read a double; the drift table’s third row comes back; a mouse drag out and back, and the keyboard’s, return q; in French too', async ({
+    page,
+    consoleErrors,
+  }) => {
+    await page.goto('arcball/?lang=en&mode=shoemake');
+    await expect(page.getByRole('combobox', { name: 'A drag turns the object' })).toHaveValue('shoemake');
+    /** A label's angle and the unit of its last digit. */
+    const degrees = async (selector: string, prefix: string) => {
+      const text = (await page.locator(selector).innerText()).replace(',', '.');
+      const m = new RegExp(`^${prefix} (\\d+)\\.?(\\d*)°$`).exec(text);
+      expect(m, text).not.toBeNull();
+      return { value: Number(`${m![1]}.${m![2]}`), unit: 10 ** -m![2]!.length };
+    };
+    // Shoemake's turn is twice the arc q̂₁ → q̂₂, each rounded at its own digits: within 1.5 units of the last
+    await expect(page.locator('.arcball-turn-label')).toBeVisible();
+    const arc = await degrees('.arcball-arc-label', 'arc'),
+      turn = await degrees('.arcball-turn-label', 'turn');
+    expect(arc.value).toBeGreaterThan(1);
+    expect(Math.abs(turn.value - 2 * arc.value)).toBeLessThanOrEqual(1.5 * arc.unit);
+    const said = await page.locator('.arcball-shoemake-note').innerText();
+    const [, turnSaid, arcSaid] = /turns the object by ([\d.]+)° = 2 × ([\d.]+)°/.exec(said)!;
+    expect(Math.abs(Number(turnSaid) - 2 * Number(arcSaid))).toBeLessThanOrEqual(0.015);
+    expect(Math.abs(Number(arcSaid) - arc.value)).toBeLessThanOrEqual(arc.unit / 2);
+    const table = page.getByRole('table', { name: 'The same gesture, three ways' });
+    await expect(
+      table
+        .getByRole('row', { name: /Shoemake \(1992\)/ })
+        .getByRole('cell')
+        .nth(1),
+    ).toHaveText('0.0000°');
+    await expect(page.getByText('with the cursor back at its start, the object is back exactly')).toBeVisible();
+
+    const field = page.getByRole('textbox', { name: 'Orientation q (x, y, z, w)' });
+    const q0 = await field.inputValue();
+    const box = (await page.locator('.viewport canvas').boundingBox())!;
+    const x = box.x + box.width / 2,
+      y = box.y + box.height / 2 + 30; // on the object, off the handles
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    await page.mouse.move(x + 70, y - 20, { steps: 6 });
+    await page.mouse.move(x + 40, y - 60, { steps: 6 });
+    await expect(field).not.toHaveValue(q0);
+    await page.mouse.move(x, y, { steps: 6 }); // back by another way: from the press, the way does not count
+    await page.mouse.up();
+    await expect(field).toHaveValue(q0);
+
+    const pad = page.getByRole('button', { name: 'Keyboard trackball' });
+    await pad.focus();
+    await page.keyboard.press('Enter');
+    for (let i = 0; i < 4; i++) await page.keyboard.press('ArrowRight');
+    for (let i = 0; i < 3; i++) await page.keyboard.press('ArrowUp');
+    await expect(field).not.toHaveValue(q0);
+    for (let i = 0; i < 3; i++) await page.keyboard.press('ArrowDown');
+    for (let i = 0; i < 4; i++) await page.keyboard.press('ArrowLeft');
+    await expect(page.getByText('Cursor at (0.00, 0.00), pressed')).toBeVisible();
+    await expect(field).toHaveValue(q0);
+    await expect.poll(() => urlParam(page, 'mode')).toBe('shoemake');
+
+    await page.goto('arcball/?lang=fr&mode=shoemake');
+    const tableau = page.getByRole('table', { name: 'Le même geste, de trois façons' });
+    await expect(
+      tableau
+        .getByRole('row', { name: /Shoemake \(1992\)/ })
+        .getByRole('cell')
+        .nth(1),
+    ).toHaveText('0,0000°');
+    await expect(page.locator('.arcball-turn-label')).toHaveText(/^rotation \d+,\d°$/);
+    await expect(page.getByRole('link', { name: 'ArcballControls' })).toHaveAttribute(
+      'href',
+      'https://threejs.org/docs/#examples/en/controls/ArcballControls',
+    );
+    expect(consoleErrors).toEqual([]);
   });
 
   test('a set-state naming only q keeps p₁, p₂ and the gesture', async ({ page }) => {

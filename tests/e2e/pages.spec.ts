@@ -146,7 +146,7 @@ const PAGES: Readonly<Record<string, PageEntry>> = {
   arcball: {
     title: { en: 'ArcBall', fr: 'ArcBall' },
     richState: 'p1=0.9,-0.6&p2=-0.2,0.1&gesture=square&size=0.9&t=1',
-    regionStates: ['mode=spherical&gesture=lrl&t=0.5'],
+    regionStates: ['mode=spherical&gesture=lrl&t=0.5', 'mode=shoemake&gesture=square&t=1'],
     // θ turns q about its axis, z here: q = (0, 0, sin(θ/2), cos(θ/2)), written with the URL's shortest exact digits
     slider: (() => {
       const short = (x: number) => String(x + 0).replace('e+', 'e');
