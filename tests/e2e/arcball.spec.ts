@@ -149,18 +149,18 @@ test.describe('arcball', () => {
       const text = (await page.locator(selector).innerText()).replace(',', '.');
       const m = new RegExp(`^${prefix} (\\d+)\\.?(\\d*)°$`).exec(text);
       expect(m, text).not.toBeNull();
-      return { value: Number(`${m![1]}.${m![2]}`), unit: 10 ** -m![2]!.length };
+      return { value: Number(`${m![1]}.${m![2]}`), decimals: m![2]!.length };
     };
-    // Shoemake's turn is twice the arc q̂₁ → q̂₂, each rounded at its own digits: within 1.5 units of the last
+    // Shoemake's turn reads twice the arc q̂₁ → q̂₂ (the arc shown with a digit more where it needs one)
     await expect(page.locator('.arcball-turn-label')).toBeVisible();
     const arc = await degrees('.arcball-arc-label', 'arc'),
       turn = await degrees('.arcball-turn-label', 'turn');
     expect(arc.value).toBeGreaterThan(1);
-    expect(Math.abs(turn.value - 2 * arc.value)).toBeLessThanOrEqual(1.5 * arc.unit);
+    expect((2 * arc.value).toFixed(turn.decimals)).toBe(turn.value.toFixed(turn.decimals));
     const said = await page.locator('.arcball-shoemake-note').innerText();
     const [, turnSaid, arcSaid] = /turns the object by ([\d.]+)° = 2 × ([\d.]+)°/.exec(said)!;
-    expect(Math.abs(Number(turnSaid) - 2 * Number(arcSaid))).toBeLessThanOrEqual(0.015);
-    expect(Math.abs(Number(arcSaid) - arc.value)).toBeLessThanOrEqual(arc.unit / 2);
+    expect((2 * Number(arcSaid)).toFixed(2)).toBe(turnSaid);
+    expect(Math.abs(Number(arcSaid) - arc.value)).toBeLessThanOrEqual(0.5 * 10 ** -arc.decimals);
     const table = page.getByRole('table', { name: 'The same gesture, three ways' });
     await expect(
       table

@@ -3,6 +3,7 @@ import fc from 'fast-check';
 import { arcball, quat, vec3, type Quat, type Vec2 } from '../../src/math';
 import {
   DEFAULT_STATE,
+  arcDecimals,
   GESTURES,
   GESTURE_STEPS,
   derive,
@@ -284,6 +285,25 @@ describe('arcball page: Shoemake’s mode (mode=shoemake)', () => {
       expect(Math.abs(b.turnRad - 2 * b.angleRad)).toBeLessThan(1e-12);
       expect(b.turnIsDouble).toBe(true);
       expect(maxDiff(b.shoemake, quat.multiply(b.R, b.R))).toBeLessThan(1e-12);
+    });
+  });
+});
+
+describe('arcball page: Shoemake’s turn reads twice its arc', () => {
+  it('the arc gets a decimal more where 2 × its rounding would not read the turn: 66.505° beside 133.01°', () => {
+    expect(arcDecimals(66.505, 133.01, 2)).toBe(3);
+    expect(arcDecimals(66.5, 133.0, 1)).toBe(1);
+  });
+  it('for any drag, 2 × the arc as shown, rounded as the turn, reads the turn (in the rare fallback, within one unit)', () => {
+    property(cursor, cursor, (p1, p2) => {
+      const b = derive({ ...DEFAULT_STATE, p1, p2 }).between;
+      for (const decimals of [1, 2]) {
+        const [arc, turn] = [b.angleRad / DEG, b.turnRad / DEG];
+        const d = arcDecimals(arc, turn, decimals);
+        const read = Number((2 * Number(arc.toFixed(d))).toFixed(decimals));
+        if (d < decimals + 3) expect(read).toBe(Number(turn.toFixed(decimals)));
+        else expect(Math.abs(read - turn)).toBeLessThanOrEqual(10 ** -decimals);
+      }
     });
   });
 });

@@ -5,6 +5,8 @@ const en = {
   'arcball.object': 'Drag the object',
   'arcball.dragHint':
     'Press on the object, inside the ball’s outline, and drag: each move turns it by the rotation between the last two cursor positions. Outside the ball, the view turns.',
+  'arcball.dragHintShoemake':
+    'Press on the object, inside the ball’s outline, and drag: Shoemake’s ArcBall turns it from where you pressed to where the cursor is, by twice the arc between their points on the sphere, whatever the way; back at the press, the object is back. Outside the ball, the view turns.',
   'arcball.mode': 'A drag turns the object',
   'arcball.modeArcball': 'as an ArcBall: incremental rotations',
   'arcball.modeSpherical': 'as a spherical camera: (θ, φ) from the cursor',
@@ -102,6 +104,8 @@ const fr: Record<keyof typeof en, string> = {
   'arcball.object': 'Faire tourner l’objet',
   'arcball.dragHint':
     'Cliquez sur l’objet, à l’intérieur du contour de la boule, et faites glisser la souris : chaque déplacement le fait tourner de la rotation entre les deux dernières positions du curseur. Hors de la boule, c’est la vue qui tourne.',
+  'arcball.dragHintShoemake':
+    'Cliquez sur l’objet, à l’intérieur du contour de la boule, et faites glisser la souris : l’ArcBall de Shoemake le fait tourner du point du clic jusqu’au curseur, du double de l’arc entre leurs points sur la sphère, quel que soit le chemin suivi ; revenu au point du clic, l’objet est revenu. Hors de la boule, c’est la vue qui tourne.',
   'arcball.mode': 'La souris fait tourner l’objet',
   'arcball.modeArcball': 'comme un ArcBall : par rotations incrémentales',
   'arcball.modeSpherical': 'comme une caméra sphérique : (θ, φ) lus sur la position du curseur',

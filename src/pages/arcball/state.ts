@@ -548,6 +548,18 @@ export const CLAIMS = claims([
     predicate: 'between.turnIsDouble',
     messages: ['arcball.shoemakeDouble', 'arcball.shoemakeTurn'],
     tolerance:
-      '|turn − 2 arc| ≤ DOUBLE_TOLERANCE = 10⁻⁹ rad: twice the arc (each shown at its own digits: the shown turn is 2 × the shown arc to one unit of the last digit)',
+      '|turn − 2 arc| ≤ DOUBLE_TOLERANCE = 10⁻⁹ rad: twice the arc; the arc is shown with the decimals (arcDecimals) at which 2 × it, rounded as the turn, reads the turn',
   },
 ]);
+
+/**
+ * The decimals to show Shoemake's arc with, so that the turn reads twice it: from `decimals` (the turn's), one more
+ * at a time (up to 3 more) until 2 × the arc as shown, rounded as the turn is, reads as the turn (2 × 66.51 would
+ * read 133.02 beside a turn of 133.01: the arc is then shown 66.505). Both in the unit shown.
+ */
+export function arcDecimals(arc: number, turn: number, decimals: number): number {
+  const shownTurn = Number(turn.toFixed(decimals));
+  for (let d = decimals; d < decimals + 3; d++)
+    if (Number((2 * Number(arc.toFixed(d))).toFixed(decimals)) === shownTurn) return d;
+  return decimals + 3;
+}

@@ -8,6 +8,7 @@ import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { DEG, type Vec2 } from '../../../math';
 import { withCursor, type Derived, type Projection, type State } from '../state';
+import { doubledAngles } from './doubled';
 
 /** A typed cursor: taken, or refused outside ±P_LIMIT at the field. */
 function cursorField(ctx: PageContext<State>, which: 'p1' | 'p2') {
@@ -76,12 +77,10 @@ export function cursorsCard(ctx: PageContext<State>): Card<State, Derived> {
       );
       // Shoemake's mode: the same two points turn the object by twice the arc (the stage labels both)
       shoemakeNote.hidden = state.mode !== 'shoemake';
-      const turn = format.angle(b.turnRad / DEG, 'angleFine');
+      const doubled = doubledAngles(format, b.angleRad, b.turnRad, 'angleFine');
       setText(
         shoemakeNote,
-        state.mode !== 'shoemake'
-          ? ''
-          : t(b.turnIsDouble ? 'arcball.shoemakeDouble' : 'arcball.shoemakeTurn', { arc: angle, turn }),
+        state.mode !== 'shoemake' ? '' : t(b.turnIsDouble ? 'arcball.shoemakeDouble' : 'arcball.shoemakeTurn', doubled),
       );
     },
   };

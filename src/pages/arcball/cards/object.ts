@@ -50,11 +50,12 @@ export function objectCard(ctx: PageContext<State>, stage: Stage): Card<State, D
   qField.el.classList.add('secondary');
   const nonUnit = h('p', { class: 'explain' });
 
+  const hint = h('p', { class: 'explain' });
   const el = cardSection(
     'card',
     'arcball-object-heading',
     t('arcball.object'),
-    h('p', { class: 'explain', text: t('arcball.dragHint') }),
+    hint,
     modeChoice.el,
     theta.el,
     about,
@@ -67,6 +68,7 @@ export function objectCard(ctx: PageContext<State>, stage: Stage): Card<State, D
     el,
     update(state, d) {
       modeChoice.set(state.mode);
+      setText(hint, t(state.mode === 'shoemake' ? 'arcball.dragHintShoemake' : 'arcball.dragHint'));
       theta.set(d.angleDeg);
       setText(about, t('arcball.about', { axis: format.tuple(state.axis, 'entryFull') }));
       qField.set(state.q);

@@ -16,6 +16,7 @@ import type { PageContext } from '../../../ui/page';
 import { axisAngle, DEG, vec3 } from '../../../math';
 import type { Derived, Mode, State } from '../state';
 import { addScreen, COLORS, css, SCREEN_IN_WORLD } from './scene';
+import { doubledAngles } from './doubled';
 import { dragCursors, dragObject } from './drags';
 
 /** The object inside the ball. */
@@ -85,15 +86,18 @@ function rotationParts(ctx: PageContext<State>, screen: THREE.Group) {
         const points = arcPoints(b, b.angleRad);
         arc.set(points);
         thetaTag.position.copy(at.set(...points[ARC_SAMPLES / 2]!).multiplyScalar(1.14));
-        const arcText = shoemake ? ctx.t('arcball.arcLabel', { angle: angle(b.angleRad) }) : `θ = ${angle(b.angleRad)}`;
-        setText(thetaTag.element, arcText);
+        const doubled = doubledAngles(ctx.format, b.angleRad, b.turnRad, 'angle');
+        setText(
+          thetaTag.element,
+          shoemake ? ctx.t('arcball.arcLabel', { angle: doubled.arc }) : `θ = ${angle(b.angleRad)}`,
+        );
+        setText(turnTag.element, ctx.t('arcball.turnLabel', { angle: doubled.turn }));
       }
       if (shoemake) {
         const points = arcPoints(b, b.turnRad, TURN_RADIUS);
         turn.set(points);
         turnEnd.position.set(...points[ARC_SAMPLES]!);
         turnTag.position.copy(at.set(...points[ARC_SAMPLES]!).multiplyScalar(1.16));
-        setText(turnTag.element, ctx.t('arcball.turnLabel', { angle: angle(b.turnRad) }));
       }
       axisArrow.group.visible = b.axis !== null;
       arc.line.visible = thetaTag.visible = b.axis !== null;
