@@ -32,7 +32,8 @@ export function rotation(p1: Vec2, p2: Vec2): Quat {
  * Shoemake's ArcBall (1992) of a drag from p1 to p2: the quaternion product `q = û₂ û₁*` of the two unit
  * points seen as pure quaternions, `q = (u1 × u2, u1 · u2)` with `u = project(p) / ‖project(p)‖` (the
  * lecture's sphere + hyperbola, as `rotation`): a rotation about `u1 × u2` by **twice** the arc from u1 to u2,
- * so `shoemake(p1, p2) = rotation(p1, p2)²`. Apply it to the orientation at the press: `q = shoemake(p_press, p) q_press`.
+ * so `shoemake(p1, p2) = rotation(p1, p2)²`. Apply it to the orientation at the press:
+ * `q = shoemake(p_press, p) q_press`.
  * A product of successive drags telescopes, `shoemake(p1, p2) shoemake(p0, p1) = shoemake(p0, p2)`: the result
  * depends on the drag's ends only, and a closed gesture comes back. Singular cases: none. The same point gives
  * exactly (0, 0, 0, 1); opposite points cannot occur (every projected point has z > 0), and an arc past 90° (far
