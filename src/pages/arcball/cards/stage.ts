@@ -78,8 +78,12 @@ function rotationParts(ctx: PageContext<State>, screen: THREE.Group) {
   screen.add(axisArrow.group, arc.line, thetaTag, turn.group, turnEnd, turnTag);
   const at = new THREE.Vector3();
   const angle = (rad: number) => ctx.format.angle(rad / DEG);
+  let drawn: { b: Between; mode: Mode } | null = null;
   return {
     set(b: Between, mode: Mode) {
+      // a drag of the object leaves p₁, p₂ (and between, memoized) as they were: nothing to redraw here
+      if (drawn?.b === b && drawn.mode === mode) return;
+      drawn = { b, mode };
       const shoemake = mode === 'shoemake' && b.axis !== null;
       if (b.axis) {
         axisArrow.set([0, 0, 0], vec3.scale(b.axis, 1.35), 'n');
