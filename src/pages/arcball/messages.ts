@@ -76,7 +76,7 @@ const en = {
     ' (three.js) turns the camera about its target, from the press: about the axis from the point where the drag started to the cursor, both on the same sphere and hyperbola (with a perspective camera), by the larger of their angle and their distance over the ball’s radius (times rotateSpeed, 1), not twice the angle, applied to the camera as it was at the press: a drag depends on its ends only, but turns half as far as Shoemake’s.',
   'arcball.threeTrackball':
     ' (three.js) turns the camera about its target, move by move: each pointer move turns it about the axis perpendicular to the move and to the line of sight, by an angle proportional to the move’s length on the screen (no sphere), and keeps turning a little after the release unless staticMoving is set: incremental, it drifts as the lecture’s ArcBall does.',
-  'arcball.modeShoemake': 'as Shoemake’s ArcBall (1992): from the press, by twice the arc',
+  'arcball.modeShoemake': 'as Shoemake’s ArcBall (1992), from the press',
   'arcball.wayShoemake': 'Shoemake (1992)',
   'arcball.shoemakeBack':
     'Shoemake’s ArcBall turns from the press to where the cursor is: with the cursor back at its start, the object is back exactly (what is left is at most 10⁻⁹ rad).',
@@ -176,7 +176,7 @@ const fr: Record<keyof typeof en, string> = {
     ' (three.js) fait tourner la caméra autour de sa cible, depuis le clic : autour de l’axe qui va du point où le glissement a commencé au curseur, tous deux sur la même sphère et la même hyperbole (avec une caméra perspective), du plus grand de leur angle et de leur distance rapportée au rayon de la boule (multiplié par rotateSpeed, 1), et non du double de l’angle, appliqué à la caméra telle qu’elle était au clic : un glissement ne dépend que de ses extrémités, mais tourne moitié moins que celui de Shoemake.',
   'arcball.threeTrackball':
     ' (three.js) fait tourner la caméra autour de sa cible, mouvement après mouvement : chaque déplacement du pointeur la fait tourner autour de l’axe perpendiculaire au déplacement et à la ligne de visée, d’un angle proportionnel à la longueur du déplacement à l’écran (sans sphère), et elle continue un peu de tourner après le relâchement, sauf si staticMoving est activé : incrémental, il dérive comme l’ArcBall du cours.',
-  'arcball.modeShoemake': 'comme l’ArcBall de Shoemake (1992) : depuis le clic, du double de l’arc',
+  'arcball.modeShoemake': 'comme l’ArcBall de Shoemake (1992), depuis le clic',
   'arcball.wayShoemake': 'Shoemake (1992)',
   'arcball.shoemakeBack':
     'L’ArcBall de Shoemake tourne du point du clic jusqu’au curseur : le curseur revenu à son départ, l’objet revient exactement (il reste au plus 10⁻⁹ rad).',
