@@ -8,6 +8,7 @@ import { stuckCard } from './cards/stuck';
 import { matricesCard } from './cards/matrices';
 import { identitiesCard } from './cards/identities';
 import { pointCard } from './cards/point';
+import { librariesCard } from './cards/libraries';
 
 startPage<State, Derived>({
   meta,
@@ -19,6 +20,13 @@ startPage<State, Derived>({
   angleParams: ['theta', 'phi', 'roll'],
   cards: (ctx) => ({
     stage: stageCard(ctx),
-    panels: [controlsCard(ctx), stuckCard(ctx), matricesCard(ctx), identitiesCard(ctx), pointCard(ctx)],
+    panels: [
+      controlsCard(ctx),
+      stuckCard(ctx),
+      matricesCard(ctx),
+      identitiesCard(ctx),
+      pointCard(ctx),
+      librariesCard(ctx),
+    ],
   }),
 });

@@ -70,6 +70,29 @@ const en = {
   'camera.dragHint': 'Drag the small view to orbit the camera (θ, φ); drag outside it to turn the world view.',
   'camera.describe':
     'The world with the camera at eye {eye} looking at {target}; in the corner, what it sees: the house, the axes and p at view coordinates {pv}',
+  // lookAt in three.js, gl-matrix and glm (cards/libraries.ts)
+  'camera.libs': 'lookAt in three.js, gl-matrix and glm',
+  'camera.libsIntro':
+    'The camera’s eye, target and up as in the look-at fields, given to three libraries. Each block is code to copy; under it, what it returns, as the library stores it (16 numbers, column by column), then as a matrix, and what it is for this page.',
+  'camera.libsThree': 'three.js',
+  'camera.libsGlMatrix': 'gl-matrix',
+  'camera.libsGlm': 'glm (C++)',
+  'camera.libsStored': '{expr}, as stored (column-major, one column a line)',
+  'camera.libsThreeNote':
+    'camera.lookAt(target) turns the camera itself (its quaternion) so that its −z looks at the target: it sets the camera’s world rotation, Cam’s, not View. three.js keeps both: camera.matrixWorld is Cam, camera.matrixWorldInverse is View. On an object that is not a camera (nor a light), Object3D.lookAt turns its +z towards the target instead.',
+  'camera.libsMatrix4Note':
+    'new Matrix4().lookAt(eye, target, up) builds a rotation only: right, up, back as its columns (back = eye − target normalized), no translation.',
+  'camera.libsGlMatrixNote':
+    'mat4.lookAt(out, eye, center, up) writes View into out, a Float32Array, column after column: out[12], out[13], out[14] are its translation −Oᵀ eye. Read as rows, the 16 numbers would be Viewᵀ.',
+  'camera.libsGlmNote':
+    'glm::lookAt(eye, center, up) returns View (right-handed, as OpenGL), in floats; glm::mat4 is column-major too: m[3] is the translation column, m[3][0] = −dot(right, eye). glm is not run here: its formula is checked in the tests.',
+  'camera.libsIsView': '{expr} is the page’s View (largest difference {error}).',
+  'camera.libsIsCam': '{expr} is the page’s Cam (largest difference {error}).',
+  'camera.libsIsRotation':
+    '{expr} is Cam’s rotation only: Cam with its eye column replaced by 0 (largest difference {error}).',
+  'camera.libsIsIdentity':
+    '{expr} is the identity: gl-matrix returns it when eye and center are closer than its EPSILON ({epsilon}) in x, y and z. The page’s View differs from it by {error}.',
+  'camera.libsIsNone': '{expr} is neither Cam nor View (largest difference from View {error}).',
 };
 
 const fr: Record<keyof typeof en, string> = {
@@ -144,6 +167,29 @@ const fr: Record<keyof typeof en, string> = {
     'Faites glisser la petite vue pour faire tourner la caméra (θ, φ) ; ailleurs, vous tournez la vue du monde.',
   'camera.describe':
     'Le monde avec la caméra en {eye} qui regarde {target} ; dans le coin, ce qu’elle voit : la maison, les axes et p en coordonnées vue {pv}',
+  // lookAt dans three.js, gl-matrix et glm (cards/libraries.ts)
+  'camera.libs': 'lookAt dans three.js, gl-matrix et glm',
+  'camera.libsIntro':
+    'L’œil, la cible et le haut de la caméra, tels que dans les champs look-at, donnés à trois bibliothèques. Chaque bloc est du code à copier ; dessous, ce qu’il renvoie, tel que la bibliothèque le stocke (16 nombres, colonne par colonne), puis sous forme de matrice, et ce que c’est pour cette page.',
+  'camera.libsThree': 'three.js',
+  'camera.libsGlMatrix': 'gl-matrix',
+  'camera.libsGlm': 'glm (C++)',
+  'camera.libsStored': '{expr}, tel que stocké (par colonnes, une colonne par ligne)',
+  'camera.libsThreeNote':
+    'camera.lookAt(target) fait tourner la caméra elle-même (son quaternion) pour que son −z vise la cible : il fixe la rotation de la caméra dans le monde, celle de Cam, pas View. three.js garde les deux : camera.matrixWorld est Cam, camera.matrixWorldInverse est View. Sur un objet qui n’est ni une caméra ni une lumière, Object3D.lookAt tourne au contraire son +z vers la cible.',
+  'camera.libsMatrix4Note':
+    'new Matrix4().lookAt(eye, target, up) ne construit qu’une rotation : right, up, back en colonnes (back = eye − target normalisé), sans translation.',
+  'camera.libsGlMatrixNote':
+    'mat4.lookAt(out, eye, center, up) écrit View dans out, un Float32Array, colonne après colonne : out[12], out[13], out[14] sont sa translation −Oᵀ eye. Lus comme des lignes, les 16 nombres donneraient Viewᵀ.',
+  'camera.libsGlmNote':
+    'glm::lookAt(eye, center, up) renvoie View (repère direct, comme OpenGL), en float ; glm::mat4 est lui aussi stocké par colonnes : m[3] est la colonne de translation, m[3][0] = −dot(right, eye). glm n’est pas exécuté ici : sa formule est vérifiée dans les tests.',
+  'camera.libsIsView': '{expr} est la View de la page (plus grand écart {error}).',
+  'camera.libsIsCam': '{expr} est la Cam de la page (plus grand écart {error}).',
+  'camera.libsIsRotation':
+    '{expr} n’est que la rotation de Cam : Cam dont la colonne eye est remplacée par 0 (plus grand écart {error}).',
+  'camera.libsIsIdentity':
+    '{expr} est l’identité : gl-matrix la renvoie quand eye et center sont plus proches que son EPSILON ({epsilon}) en x, y et z. La View de la page en diffère de {error}.',
+  'camera.libsIsNone': '{expr} n’est ni Cam ni View (plus grand écart à View {error}).',
 };
 
 export const messages: PageCatalog = { en, fr };

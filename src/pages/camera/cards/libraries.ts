@@ -1,0 +1,129 @@
+/**
+ * lookAt in three.js, gl-matrix and glm for the camera as it is: the code with the page's numbers, what each call
+ * returns (as the library stores it, then as a matrix) and what it is for the page: its View, its Cam, Cam's rotation.
+ */
+import { h, setText } from '../../../ui/dom';
+import { formula } from '../../../ui/formula';
+import { codeBlock } from '../../../ui/code';
+import { cardSection, type Card } from '../../../ui/card';
+import type { PageContext } from '../../../ui/page';
+import { mat4 } from '../../../math';
+import type { MessageKey } from '../../../i18n';
+import { lookAtCamera, lookAtOf, type Derived, type State } from '../state';
+import {
+  GL_MATRIX_EPSILON,
+  LIBRARIES,
+  librarySnippets,
+  storedText,
+  type Library,
+  type LibraryResult,
+  type Relation,
+} from '../libraries';
+import { texCam, texView } from './tex';
+
+const HEADING: Readonly<Record<Library, MessageKey>> = {
+  three: 'camera.libsThree',
+  glMatrix: 'camera.libsGlMatrix',
+  glm: 'camera.libsGlm',
+};
+const NOTES: Readonly<Record<Library, readonly MessageKey[]>> = {
+  three: ['camera.libsThreeNote', 'camera.libsMatrix4Note'],
+  glMatrix: ['camera.libsGlMatrixNote'],
+  glm: ['camera.libsGlmNote'],
+};
+const RELATION_TEXT: Readonly<Record<Relation, MessageKey>> = {
+  view: 'camera.libsIsView',
+  cam: 'camera.libsIsCam',
+  camRotation: 'camera.libsIsRotation',
+  identity: 'camera.libsIsIdentity',
+  none: 'camera.libsIsNone',
+};
+/** The most results a library returns (three.js: matrixWorld, matrixWorldInverse, rotation). */
+const MAX_RESULTS = 3;
+
+/** One returned matrix: its stored numbers, the matrix, and what it is. */
+function resultView(ctx: PageContext<State>) {
+  const { t, format } = ctx;
+  const stored = codeBlock(t, { label: '' });
+  const matrix = formula();
+  const says = h('p', { class: 'value' });
+  const el = h('div', { class: 'camera-lib-result' }, stored.el, matrix.el, says);
+  let label = '';
+  const show = (r: LibraryResult | undefined) => {
+    el.hidden = r === undefined;
+    if (!r) return;
+    const name = t('camera.libsStored', { expr: r.expr });
+    if (name !== label) {
+      label = name;
+      const caption = stored.el.querySelector('figcaption')!;
+      setText(caption, name);
+      stored.el.querySelector('pre')!.setAttribute('aria-label', name);
+    }
+    stored.set(storedText(r.stored, format.decimals('entry')));
+    const tex =
+      r.relation === 'view'
+        ? texView(format, r.matrix)
+        : r.relation === 'cam' || r.relation === 'camRotation'
+          ? texCam(format, r.matrix)
+          : format.texMatrix(mat4.toRows(r.matrix), 'entry');
+    matrix.set(`\\mathtt{${r.expr}} = ${tex}`);
+    setText(
+      says,
+      t(RELATION_TEXT[r.relation], {
+        expr: r.expr,
+        error: format.magnitude(r.error, 'error'),
+        epsilon: format.magnitude(GL_MATRIX_EPSILON, 'error'),
+      }),
+    );
+  };
+  return { el, show };
+}
+
+/** A library's heading, its notes, its code, and the results under it. */
+function libraryView(ctx: PageContext<State>, library: Library) {
+  const { t } = ctx;
+  const code = codeBlock(t, { label: t(HEADING[library]) });
+  const results = Array.from({ length: library === 'three' ? MAX_RESULTS : 1 }, () => resultView(ctx));
+  const el = h(
+    'div',
+    { class: 'camera-lib', 'data-library': library },
+    h('h3', { text: t(HEADING[library]) }),
+    ...NOTES[library].map((key) => h('p', { class: 'explain', text: t(key) })),
+    code.el,
+    ...results.map((r) => r.el),
+  );
+  return { el, code, results };
+}
+
+export function librariesCard(ctx: PageContext<State>): Card<State, Derived> {
+  const { t } = ctx;
+  const views = LIBRARIES.map((library) => libraryView(ctx, library));
+  const refused = h('p', { class: 'warning', role: 'status' });
+  const body = h('div', {}, ...views.map((v) => v.el));
+  const el = cardSection(
+    'card secondary camera-libraries',
+    'camera-libraries-heading',
+    t('camera.libs'),
+    h('p', { class: 'explain', text: t('camera.libsIntro') }),
+    refused,
+    body,
+  );
+  return {
+    id: 'libraries',
+    el,
+    update(state, d) {
+      const inputs = lookAtOf(state);
+      const accepted = lookAtCamera(inputs.eye, inputs.target, inputs.up);
+      // the spherical camera at a pole: up y along the view direction, the libraries would divide by 0
+      setText(refused, accepted.ok ? '' : t('camera.poleRefusal', { math: accepted.message }));
+      body.hidden = !accepted.ok;
+      if (!accepted.ok) return;
+      const snippets = librarySnippets(inputs, d.camera);
+      snippets.forEach((s, i) => {
+        const view = views[i]!;
+        view.code.set(s.code);
+        view.results.forEach((r, j) => r.show(s.results[j]));
+      });
+    },
+  };
+}
