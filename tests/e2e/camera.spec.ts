@@ -198,4 +198,39 @@ test.describe('camera', () => {
       'back (0,0000 ; 0,0000 ; 1,0000)',
     );
   });
+
+  test('lookAt in three.js, gl-matrix and glm: the typed eye, target and up in the three snippets, what each returns; in French; none at the pole', async ({
+    page,
+  }) => {
+    await page.goto('camera/?lang=en&mode=lookat&eye=1,2,3&target=0,0.5,0&up=1,1,0');
+    const card = page.getByRole('region', { name: 'lookAt in three.js, gl-matrix and glm' });
+    const code = (label: string) => card.getByRole('figure').filter({ has: page.getByText(label, { exact: true }) });
+    await expect(code('three.js').locator('pre')).toContainText(
+      'camera.position.set(1, 2, 3);\ncamera.up.set(1, 1, 0);\ncamera.lookAt(0, 0.5, 0);',
+    );
+    await expect(code('gl-matrix').locator('pre')).toContainText(
+      'mat4.lookAt(out, [1, 2, 3], [0, 0.5, 0], [1, 1, 0]);',
+    );
+    await expect(code('glm (C++)').locator('pre')).toContainText('glm::vec3(1, 2, 3),\n  glm::vec3(0, 0.5, 0),');
+    await expect(card.getByText('camera.matrixWorld is the page’s Cam (largest difference 0).')).toBeVisible();
+    await expect(card.getByText('camera.matrixWorldInverse is the page’s View (largest difference 0).')).toBeVisible();
+    await expect(card.getByText(/^rotation is Cam’s rotation only/)).toBeVisible();
+    await expect(card.getByText(/^out is the page’s View/)).toBeVisible();
+    await expect(card.getByText(/^m is the page’s View/)).toBeVisible();
+    // gl-matrix's out, column by column: its last line the translation −Oᵀ eye, as the matrices card's View has it
+    await expect(card.getByLabel(/^out, as stored/)).toContainText('0.351, -0.284, -3.714,  1.000]');
+    await type(page, 'Eye', '2, 0, 4');
+    await expect(code('gl-matrix').locator('pre')).toContainText(
+      'mat4.lookAt(out, [2, 0, 4], [0, 0.5, 0], [1, 1, 0]);',
+    );
+    await page.goto('camera/?lang=fr&mode=lookat&eye=1,2,3&target=0,0.5,0&up=1,1,0');
+    const carte = page.getByRole('region', { name: 'lookAt dans three.js, gl-matrix et glm' });
+    await expect(carte.locator('pre').first()).toContainText('camera.position.set(1, 2, 3);'); // code stays code
+    await expect(carte.getByText('camera.matrixWorld est la Cam de la page (plus grand écart 0).')).toBeVisible();
+    await expect(carte.getByText(/^out est la View de la page \(plus grand écart 1,0 × 10/)).toBeVisible();
+    await page.goto('camera/?lang=en&phi=0');
+    const pole = page.getByRole('region', { name: 'lookAt in three.js, gl-matrix and glm' });
+    await expect(pole.locator('.warning')).toContainText('camera.lookAt(eye, target, y) refuses y here');
+    await expect(pole.locator('pre').first()).toBeHidden();
+  });
 });

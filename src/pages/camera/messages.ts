@@ -77,7 +77,7 @@ const en = {
   'camera.libsThree': 'three.js',
   'camera.libsGlMatrix': 'gl-matrix',
   'camera.libsGlm': 'glm (C++)',
-  'camera.libsStored': '{expr}, as stored (column-major, one column a line)',
+  'camera.libsStored': '{expr}, as stored (column-major, one column a line), and as a matrix',
   'camera.libsThreeNote':
     'camera.lookAt(target) turns the camera itself (its quaternion) so that its −z looks at the target: it sets the camera’s world rotation, Cam’s, not View. three.js keeps both: camera.matrixWorld is Cam, camera.matrixWorldInverse is View. On an object that is not a camera (nor a light), Object3D.lookAt turns its +z towards the target instead.',
   'camera.libsMatrix4Note':
@@ -174,7 +174,7 @@ const fr: Record<keyof typeof en, string> = {
   'camera.libsThree': 'three.js',
   'camera.libsGlMatrix': 'gl-matrix',
   'camera.libsGlm': 'glm (C++)',
-  'camera.libsStored': '{expr}, tel que stocké (par colonnes, une colonne par ligne)',
+  'camera.libsStored': '{expr}, tel que stocké (par colonnes, une colonne par ligne), et sous forme de matrice',
   'camera.libsThreeNote':
     'camera.lookAt(target) fait tourner la caméra elle-même (son quaternion) pour que son −z vise la cible : il fixe la rotation de la caméra dans le monde, celle de Cam, pas View. three.js garde les deux : camera.matrixWorld est Cam, camera.matrixWorldInverse est View. Sur un objet qui n’est ni une caméra ni une lumière, Object3D.lookAt tourne au contraire son +z vers la cible.',
   'camera.libsMatrix4Note':

@@ -41,32 +41,35 @@ const RELATION_TEXT: Readonly<Record<Relation, MessageKey>> = {
 /** The most results a library returns (three.js: matrixWorld, matrixWorldInverse, rotation). */
 const MAX_RESULTS = 3;
 
-/** One returned matrix: its stored numbers, the matrix, and what it is. */
+/** One returned matrix: its stored numbers beside the matrix they are, and what it is. */
 function resultView(ctx: PageContext<State>) {
   const { t, format } = ctx;
-  const stored = codeBlock(t, { label: '' });
+  const caption = h('p', { class: 'camera-lib-caption' });
+  // output, not code to copy: focusable for its scrolling, no Copy button
+  const stored = h('pre', { class: 'matrix-code', tabindex: 0 });
   const matrix = formula();
-  const says = h('p', { class: 'value' });
-  const el = h('div', { class: 'camera-lib-result' }, stored.el, matrix.el, says);
-  let label = '';
+  const says = h('p', {});
+  const el = h(
+    'div',
+    { class: 'camera-lib-result' },
+    caption,
+    h('div', { class: 'camera-lib-pair' }, stored, matrix.el),
+    says,
+  );
   const show = (r: LibraryResult | undefined) => {
     el.hidden = r === undefined;
     if (!r) return;
     const name = t('camera.libsStored', { expr: r.expr });
-    if (name !== label) {
-      label = name;
-      const caption = stored.el.querySelector('figcaption')!;
-      setText(caption, name);
-      stored.el.querySelector('pre')!.setAttribute('aria-label', name);
-    }
-    stored.set(storedText(r.stored, format.decimals('entry')));
-    const tex =
+    setText(caption, name);
+    if (stored.getAttribute('aria-label') !== name) stored.setAttribute('aria-label', name);
+    setText(stored, storedText(r.stored, format.decimals('entry')));
+    matrix.set(
       r.relation === 'view'
         ? texView(format, r.matrix)
         : r.relation === 'cam' || r.relation === 'camRotation'
           ? texCam(format, r.matrix)
-          : format.texMatrix(mat4.toRows(r.matrix), 'entry');
-    matrix.set(`\\mathtt{${r.expr}} = ${tex}`);
+          : format.texMatrix(mat4.toRows(r.matrix), 'entry'),
+    );
     setText(
       says,
       t(RELATION_TEXT[r.relation], {
