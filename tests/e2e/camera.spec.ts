@@ -209,7 +209,7 @@ test.describe('camera', () => {
       'camera.position.set(1, 2, 3);\ncamera.up.set(1, 1, 0);\ncamera.lookAt(0, 0.5, 0);',
     );
     await expect(code('gl-matrix').locator('pre')).toContainText(
-      'mat4.lookAt(out, [1, 2, 3], [0, 0.5, 0], [1, 1, 0]);',
+      'const eye = [1, 2, 3];\nconst center = [0, 0.5, 0];\nconst up = [1, 1, 0];\nconst out = mat4.create();\nmat4.lookAt(out, eye, center, up);',
     );
     await expect(code('glm (C++)').locator('pre')).toContainText('glm::vec3(1, 2, 3),\n  glm::vec3(0, 0.5, 0),');
     await expect(card.getByText('camera.matrixWorld is the page’s Cam (largest difference 0).')).toBeVisible();
@@ -220,9 +220,7 @@ test.describe('camera', () => {
     // gl-matrix's out, column by column: its last line the translation −Oᵀ eye, as the matrices card's View has it
     await expect(card.getByLabel(/^out, as stored/)).toContainText('0.351, -0.284, -3.714,  1.000]');
     await type(page, 'Eye', '2, 0, 4');
-    await expect(code('gl-matrix').locator('pre')).toContainText(
-      'mat4.lookAt(out, [2, 0, 4], [0, 0.5, 0], [1, 1, 0]);',
-    );
+    await expect(code('gl-matrix').locator('pre')).toContainText('const eye = [2, 0, 4];');
     await page.goto('camera/?lang=fr&mode=lookat&eye=1,2,3&target=0,0.5,0&up=1,1,0');
     const carte = page.getByRole('region', { name: 'lookAt dans three.js, gl-matrix et glm' });
     await expect(carte.locator('pre').first()).toContainText('camera.position.set(1, 2, 3);'); // code stays code

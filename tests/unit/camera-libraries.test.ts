@@ -184,7 +184,7 @@ describe('camera page: lookAt in three.js, gl-matrix and glm', () => {
     });
     expect(three!.code).toContain('camera.position.set(1, 2, 3);\ncamera.up.set(1, 1, 0);\ncamera.lookAt(0, 0, 0);');
     expect(three!.code).toContain('new THREE.Vector3(1, 2, 3),');
-    expect(gl!.code).toContain('mat4.lookAt(out, [1, 2, 3], [0, 0, 0], [1, 1, 0]);');
+    expect(gl!.code).toContain('const eye = [1, 2, 3];\nconst center = [0, 0, 0];\nconst up = [1, 1, 0];');
     expect(glm!.code).toContain('glm::vec3(1, 2, 3),\n  glm::vec3(0, 0, 0),\n  glm::vec3(1, 1, 0));');
     const typed = librarySnippets(
       { eye: [0.1, -2.5, 1e-7], target: [0, 0, 0], up: [0, 1, 0] },

@@ -139,8 +139,11 @@ const threeCode = ({ eye, target, up }: LookAtInputs): string =>
 const glMatrixCode = ({ eye, target, up }: LookAtInputs): string =>
   [
     IMPORTS.glMatrix,
+    `const eye = [${list(eye)}];`,
+    `const center = [${list(target)}];`,
+    `const up = [${list(up)}];`,
     'const out = mat4.create();',
-    `mat4.lookAt(out, [${list(eye)}], [${list(target)}], [${list(up)}]);`,
+    'mat4.lookAt(out, eye, center, up);',
   ].join('\n');
 
 const glmCode = ({ eye, target, up }: LookAtInputs): string =>

@@ -410,10 +410,10 @@ export const SLIDES: readonly Slide[] = [
     en: 'The view matrix: a reminder',
     page: 'camera',
     query: { mode: 'lookat', eye: '3.2,2.4,4.2', target: '0,0,0', up: '0,1,0', p: '0.9,0.9,0.55' },
-    focus: 'stage',
+    focus: 'libraries',
     note: {
-      en: 'View takes world coordinates to view coordinates: the camera as a frustum, and what it sees.',
-      fr: 'View fait passer des coordonnées du monde à celles de la vue : la caméra en pyramide de vue, et ce qu’elle voit.',
+      en: 'View takes world coordinates to view coordinates: the camera as a frustum, what it sees, and View as three.js, gl-matrix and glm build it from eye, target, up.',
+      fr: 'View fait passer des coordonnées du monde à celles de la vue : la caméra en pyramide de vue, ce qu’elle voit, et View telle que three.js, gl-matrix et glm la construisent à partir de eye, target, up.',
     },
   },
   {

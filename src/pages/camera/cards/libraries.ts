@@ -44,7 +44,7 @@ const MAX_RESULTS = 3;
 /** One returned matrix: its stored numbers beside the matrix they are, and what it is. */
 function resultView(ctx: PageContext<State>) {
   const { t, format } = ctx;
-  const caption = h('p', { class: 'camera-lib-caption' });
+  const caption = h('p', { class: 'camera-lib-caption secondary' });
   // output, not code to copy: focusable for its scrolling, no Copy button
   const stored = h('pre', { class: 'matrix-code', tabindex: 0 });
   const matrix = formula();
@@ -53,7 +53,7 @@ function resultView(ctx: PageContext<State>) {
     'div',
     { class: 'camera-lib-result' },
     caption,
-    h('div', { class: 'camera-lib-pair' }, stored, matrix.el),
+    h('div', { class: 'camera-lib-pair secondary' }, stored, matrix.el),
     says,
   );
   const show = (r: LibraryResult | undefined) => {
@@ -91,7 +91,7 @@ function libraryView(ctx: PageContext<State>, library: Library) {
     'div',
     { class: 'camera-lib', 'data-library': library },
     h('h3', { text: t(HEADING[library]) }),
-    ...NOTES[library].map((key) => h('p', { class: 'explain', text: t(key) })),
+    ...NOTES[library].map((key) => h('p', { class: 'explain secondary', text: t(key) })),
     code.el,
     ...results.map((r) => r.el),
   );
@@ -107,7 +107,8 @@ export function librariesCard(ctx: PageContext<State>): Card<State, Derived> {
     'card secondary camera-libraries',
     'camera-libraries-heading',
     t('camera.libs'),
-    h('p', { class: 'explain', text: t('camera.libsIntro') }),
+    // a compact embed (a slide's focus) keeps the code and what each result is: the notes and numbers are secondary
+    h('p', { class: 'explain secondary', text: t('camera.libsIntro') }),
     refused,
     body,
   );
