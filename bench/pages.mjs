@@ -61,6 +61,12 @@ const MEASURES = [
   { name: 'camera', path: 'camera/?lang=en', ...slider('θ') },
   { name: 'camera, orbiting the world view (two views drawn)', path: 'camera/?lang=en', ...orbit() },
   { name: 'camera, dragging the inset (two views drawn)', path: 'camera/?lang=en', ...orbit('.inset-frame') },
+  // issue 26: the slide's compact embed, the libraries card in view beside θ (three snippets, five matrices)
+  {
+    name: 'camera, the libraries card in view (compact embed)',
+    path: 'camera/?lang=en&mode=spherical&focus=libraries&embed=1&panels=compact',
+    ...slider('θ'),
+  },
   { name: 'arcball', path: 'arcball/?lang=en', ...slider('θ') },
   { name: 'arcball, dragging the object', path: 'arcball/?lang=en', ...orbit('.viewport canvas', 30) }, // on the object, clear of the p1/p2 handles
   { name: 'transforms', path: 'transforms/?lang=en', ...slider('α') },
