@@ -194,7 +194,7 @@ export function storedText(stored: readonly number[], decimals: number): string 
   return `[${lines.join(',\n ')}]`;
 }
 
-/** The card's conditional sentences and their predicates (joined to the page's CLAIMS). */
+/** The card's conditional sentences and their predicates: its own table, beside the page's CLAIMS (state.ts). */
 export const LIBRARY_CLAIMS = claims([
   {
     predicate: 'relationOf (libraries.ts)',

@@ -73,7 +73,7 @@ const en = {
   // lookAt in three.js, gl-matrix and glm (cards/libraries.ts)
   'camera.libs': 'lookAt in three.js, gl-matrix and glm',
   'camera.libsIntro':
-    'The camera’s eye, target and up as in the look-at fields, given to three libraries. Each block is code to copy; under it, what it returns, as the library stores it (16 numbers, column by column), then as a matrix, and what it is for this page.',
+    'The camera’s eye, target and up (the look-at fields’, each number in full: typed ones stay as typed), given to three libraries. Each block is code to copy; under it, what it returns, as the library stores it (16 numbers, column by column), then as a matrix, and what it is for this page.',
   'camera.libsThree': 'three.js',
   'camera.libsGlMatrix': 'gl-matrix',
   'camera.libsGlm': 'glm (C++)',
@@ -170,7 +170,7 @@ const fr: Record<keyof typeof en, string> = {
   // lookAt dans three.js, gl-matrix et glm (cards/libraries.ts)
   'camera.libs': 'lookAt dans three.js, gl-matrix et glm',
   'camera.libsIntro':
-    'L’œil, la cible et le haut de la caméra, tels que dans les champs look-at, donnés à trois bibliothèques. Chaque bloc est du code à copier ; dessous, ce qu’il renvoie, tel que la bibliothèque le stocke (16 nombres, colonne par colonne), puis sous forme de matrice, et ce que c’est pour cette page.',
+    'L’œil, la cible et le haut de la caméra (ceux des champs look-at, chaque nombre en entier : ceux que vous avez tapés restent tels quels), donnés à trois bibliothèques. Chaque bloc est du code à copier ; dessous, ce qu’il renvoie, tel que la bibliothèque le stocke (16 nombres, colonne par colonne), puis sous forme de matrice, et ce que c’est pour cette page.',
   'camera.libsThree': 'three.js',
   'camera.libsGlMatrix': 'gl-matrix',
   'camera.libsGlm': 'glm (C++)',
