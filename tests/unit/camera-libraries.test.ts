@@ -200,6 +200,36 @@ describe('camera page: lookAt in three.js, gl-matrix and glm', () => {
     );
   });
 
+  it('the spherical camera and the roll, near the poles too: the card says the page’s Cam and View, or gives the refusal', () => {
+    const phiArb = fc.oneof(
+      fc.double({ min: 0, max: 180, noNaN: true }),
+      fc.double({ min: 0, max: 1e-6, noNaN: true }),
+      fc.double({ min: 180 - 1e-6, max: 180, noNaN: true }),
+    );
+    fc.assert(
+      fc.property(
+        fc.constantFrom('spherical' as const, 'roll' as const),
+        fc.double({ min: -180, max: 180, noNaN: true }),
+        phiArb,
+        fc.double({ min: -180, max: 180, noNaN: true }),
+        (mode, thetaDeg, phiDeg, rollDeg) => {
+          const state: State = { ...DEFAULT_STATE, mode, thetaDeg, phiDeg, rollDeg: mode === 'roll' ? rollDeg : 0 };
+          const inputs = lookAtOf(state);
+          const d = derive(state);
+          // the snippets' up is y in the spherical mode: refused exactly where the page says camera.lookAt refuses it
+          const accepted = lookAtCamera(inputs.eye, inputs.target, inputs.up).ok;
+          if (mode === 'spherical') expect(accepted).toBe(d.refusal === null);
+          else expect(accepted).toBe(true);
+          if (!accepted) return;
+          const relations = librarySnippets(inputs, d.camera).flatMap((s) => s.results.map((r) => r.relation));
+          expect(relations).toEqual(['cam', 'view', 'camRotation', 'view', 'view']);
+          if (phiDeg > 1 && phiDeg < 179) checkAll(inputs);
+        },
+      ),
+      { numRuns: 300 },
+    );
+  });
+
   it('gl-matrix’s EPSILON: eye and center closer than 10⁻⁶ in x, y and z give the identity, said; just past it, View', () => {
     const target: Vec3 = [1, 2, 3];
     for (const [offset, identity] of [
