@@ -75,3 +75,18 @@ export function spherical(theta: number, phi: number, radius: number, target: Ve
     target[2] + radius * s * Math.cos(theta),
   ];
 }
+
+/**
+ * The front vector of a first-person (yaw/pitch) camera, LearnOpenGL's convention, y up:
+ * `front = (cos yaw cos pitch, sin pitch, sin yaw cos pitch)` (unit length). yaw is about +y from +x towards +z,
+ * so yaw = −π/2 looks along −z (the default camera's view direction); pitch is the angle above the horizon.
+ * The camera turns about its own eye: `View = lookAt(eye, eye + front, [0, 1, 0])`; at pitch = ±π/2 front is
+ * parallel to up and lookAt throws (LearnOpenGL holds the pitch within ±89°).
+ * Beside `spherical`: its θ is the azimuth of the *eye* about the target, the yaw that of the direction the
+ * camera looks; the spherical camera looking at its target from the same eye has
+ * `yaw = −π/2 − θ` and `pitch = φ − π/2` (its view direction is −(sin φ sin θ, cos φ, sin φ cos θ)).
+ */
+export function yawPitchFront(yawRad: number, pitchRad: number): Vec3 {
+  const c = Math.cos(pitchRad);
+  return [Math.cos(yawRad) * c, Math.sin(pitchRad), Math.sin(yawRad) * c];
+}

@@ -8,6 +8,7 @@ import { stuckCard } from './cards/stuck';
 import { matricesCard } from './cards/matrices';
 import { identitiesCard } from './cards/identities';
 import { pointCard } from './cards/point';
+import { yawPitchCard } from './cards/yawpitch';
 
 startPage<State, Derived>({
   meta,
@@ -16,9 +17,9 @@ startPage<State, Derived>({
   serialize,
   derive,
   applyNamed,
-  angleParams: ['theta', 'phi', 'roll'],
+  angleParams: ['theta', 'phi', 'roll', 'yaw', 'pitch'],
   cards: (ctx) => ({
     stage: stageCard(ctx),
-    panels: [controlsCard(ctx), stuckCard(ctx), matricesCard(ctx), identitiesCard(ctx), pointCard(ctx)],
+    panels: [controlsCard(ctx), stuckCard(ctx), matricesCard(ctx), identitiesCard(ctx), pointCard(ctx), yawPitchCard(ctx)],
   }),
 });

@@ -67,9 +67,27 @@ const en = {
   'camera.legendEye': 'eye: Cam’s fourth column',
   'camera.legendP': 'the world point; dashed at the camera, View · p walked along right, up, back from the eye',
   'camera.insetLabel': 'What the camera sees (View)',
-  'camera.dragHint': 'Drag the small view to orbit the camera (θ, φ); drag outside it to turn the world view.',
+  'camera.dragHint':
+    'Drag the small view to orbit the camera (θ, φ; the yaw/pitch camera turns about its eye); drag outside it to turn the world view.',
   'camera.describe':
     'The world with the camera at eye {eye} looking at {target}; in the corner, what it sees: the house, the axes and p at view coordinates {pv}',
+  // issue 26: the yaw/pitch (first-person) camera
+  'camera.modeYawPitch': 'yaw/pitch: first-person, at the eye',
+  'camera.yawLabel': 'Yaw',
+  'camera.pitchLabel': 'Pitch',
+  'camera.rollDroppedYawPitch':
+    'The yaw/pitch camera has no roll: the camera’s roll of {roll} is dropped, and the picture turns back by as much.',
+  'camera.pitchHeld': 'Pitch {typed} is beyond the limit: the camera is held at {limit}.',
+  'camera.pitchLimitWhy':
+    'Why {limit}: at ±{pole} front would be along up = y, and lookAt’s right = normalize(up × back) would have no direction (up × back = 0: the lecture’s poles, where lookAt refuses up). Here |up × back| = cos(pitch) = {cross}.',
+  'camera.yawPitch': 'The yaw/pitch camera and the spherical one',
+  'camera.yawPitchIntro':
+    'The spherical camera turns about its target: θ, φ move its eye on a sphere, and it keeps looking at the target. The yaw/pitch camera of first-person games (LearnOpenGL) turns about its eye: yaw and pitch turn its front, View = lookAt(eye, eye + front, y), and its target eye + front moves.',
+  'camera.yawPitchFront': 'front = (cos yaw cos pitch, sin pitch, sin yaw cos pitch); yaw = −90° looks along −z.',
+  'camera.yawPitchNow':
+    'This camera looks along front = {front}: yaw {yaw}, pitch {pitch}. From the same eye, looking the same way, the spherical camera has θ = {theta}, φ = {phi}: yaw = −90° − θ and pitch = φ − 90°.',
+  'camera.yawPitchRoll':
+    'Neither has a roll: both keep the picture’s up leaning towards +y. “The spherical camera + roll” adds the third angle.',
 };
 
 const fr: Record<keyof typeof en, string> = {
@@ -141,9 +159,27 @@ const fr: Record<keyof typeof en, string> = {
     'le point du monde ; en pointillés à la caméra, View · p parcouru selon right, up, back depuis l’œil',
   'camera.insetLabel': 'Ce que voit la caméra (View)',
   'camera.dragHint':
-    'Faites glisser la petite vue pour faire tourner la caméra (θ, φ) ; ailleurs, vous tournez la vue du monde.',
+    'Faites glisser la petite vue pour faire tourner la caméra (θ, φ ; la caméra lacet/tangage tourne autour de son œil) ; ailleurs, vous tournez la vue du monde.',
   'camera.describe':
     'Le monde avec la caméra en {eye} qui regarde {target} ; dans le coin, ce qu’elle voit : la maison, les axes et p en coordonnées vue {pv}',
+  // issue 26 : la caméra lacet/tangage (à la première personne)
+  'camera.modeYawPitch': 'lacet/tangage (yaw/pitch) : à la première personne, depuis l’œil',
+  'camera.yawLabel': 'Lacet (yaw)',
+  'camera.pitchLabel': 'Tangage (pitch)',
+  'camera.rollDroppedYawPitch':
+    'La caméra lacet/tangage n’a pas de roulis : le roulis de {roll} est abandonné, et l’image tourne d’autant en sens inverse.',
+  'camera.pitchHeld': 'Le tangage {typed} dépasse la limite : la caméra est maintenue à {limit}.',
+  'camera.pitchLimitWhy':
+    'Pourquoi {limit} : à ±{pole}, front serait colinéaire à up = y, et le right = normalize(up × back) de lookAt n’aurait plus de direction (up × back = 0 : les pôles du cours, où lookAt refuse up). Ici |up × back| = cos(tangage) = {cross}.',
+  'camera.yawPitch': 'La caméra lacet/tangage et la caméra sphérique',
+  'camera.yawPitchIntro':
+    'La caméra sphérique tourne autour de sa cible : θ, φ déplacent son œil sur une sphère, et elle regarde toujours la cible. La caméra lacet/tangage des jeux à la première personne (LearnOpenGL) tourne autour de son œil : le lacet et le tangage font tourner son vecteur front, View = lookAt(eye, eye + front, y), et sa cible eye + front se déplace.',
+  'camera.yawPitchFront':
+    'front = (cos lacet cos tangage, sin tangage, sin lacet cos tangage) ; un lacet de −90° regarde selon −z.',
+  'camera.yawPitchNow':
+    'Cette caméra regarde selon front = {front} : lacet {yaw}, tangage {pitch}. Du même œil, dans la même direction, la caméra sphérique a θ = {theta}, φ = {phi} : lacet = −90° − θ et tangage = φ − 90°.',
+  'camera.yawPitchRoll':
+    'Aucune des deux n’a de roulis : le haut de l’image penche toujours vers +y. « La caméra sphérique + roulis » ajoute le troisième angle.',
 };
 
 export const messages: PageCatalog = { en, fr };

@@ -12,8 +12,8 @@ import type { MessageKey } from '../../i18n';
 import { maxAbs } from '../../ui/numeric';
 import { claims } from '../../ui/claims';
 
-export type Mode = 'lookat' | 'spherical' | 'roll';
-export const MODES: readonly Mode[] = ['lookat', 'spherical', 'roll'];
+export type Mode = 'lookat' | 'spherical' | 'roll' | 'yawpitch';
+export const MODES: readonly Mode[] = ['lookat', 'spherical', 'roll', 'yawpitch'];
 
 export interface State {
   readonly mode: Mode;
@@ -32,6 +32,12 @@ export interface State {
   readonly radius: number;
   /** The third angle (mode 'roll' only): the camera turned about its own back axis. */
   readonly rollDeg: number;
+  /**
+   * The first-person camera's inputs (mode 'yawpitch', at `eye`), degrees: LearnOpenGL's yaw and pitch of the
+   * front vector. The pitch is kept as typed (95 stays 95); the camera uses it held within ±PITCH_LIMIT_DEG.
+   */
+  readonly yawDeg: number;
+  readonly pitchDeg: number;
 }
 
 export const DEFAULT_STATE: State = {
@@ -44,11 +50,23 @@ export const DEFAULT_STATE: State = {
   phiDeg: 70,
   radius: 4,
   rollDeg: 0, // seen side-on from the world view's home direction
+  // from the default eye, about the view direction towards the house: (−0.55, −0.41, −0.72) is yaw −127.3°, pitch −24.4°
+  yawDeg: -127,
+  pitchDeg: -24,
 };
 
 export const THETA_RANGE_DEG = [-180, 180] as const;
 export const PHI_RANGE_DEG = [0, 180] as const;
 export const ROLL_RANGE_DEG = [-180, 180] as const;
+export const YAW_RANGE_DEG = [-180, 180] as const;
+/**
+ * LearnOpenGL's limit: at pitch ±90° front is parallel to up y, and lookAt's right = normalize(up × back) has no
+ * direction (the poles). A pitch beyond it, typed or in a URL, is held at it, and said.
+ */
+export const PITCH_LIMIT_DEG = 89;
+export const PITCH_RANGE_DEG = [-PITCH_LIMIT_DEG, PITCH_LIMIT_DEG] as const;
+/** A pitch within this of ±PITCH_LIMIT_DEG (degrees) is at the limit: the rounding of a typed 89. */
+export const PITCH_LIMIT_TOLERANCE_DEG = 1e-9;
 /**
  * The radius slider's range; a camera carried over from look-at keeps its own distance, whatever it is (the slider
  * widens to it).
@@ -205,8 +223,51 @@ export function anglesOf(c: Camera, thetaDeg: number): Angles {
   return { thetaDeg: snapNoise(theta), phiDeg: snapNoise(phiDeg), radius, rollDeg: snapNoise(rollDeg) };
 }
 
+/** The pitch the yaw/pitch camera uses: the state's, held within ±PITCH_LIMIT_DEG. */
+export const heldPitchDeg = (pitchDeg: number): number =>
+  Math.min(PITCH_LIMIT_DEG, Math.max(-PITCH_LIMIT_DEG, pitchDeg));
+
+/** The yaw/pitch camera's front (unit), its pitch held. */
+export const frontOf = (yawDeg: number, pitchDeg: number): Vec3 =>
+  camera.yawPitchFront(yawDeg * DEG, heldPitchDeg(pitchDeg) * DEG);
+
+/** The first-person camera: at eye, looking along front, up y: View = lookAt(eye, eye + front, y). */
+export function yawPitchCamera(eye: Vec3, yawDeg: number, pitchDeg: number): Camera {
+  const c = lookAtCamera(eye, vec3.add(eye, frontOf(yawDeg, pitchDeg)), WORLD_UP);
+  if (!c.ok) throw new RangeError(c.message); // |pitch| ≤ 89° and a finite eye: never
+  return c.camera;
+}
+
+export interface YawPitch {
+  readonly yawDeg: number;
+  readonly pitchDeg: number;
+}
+
+/** Any camera's view direction −back as yaw and pitch; the yaw kept as given when it looks straight up or down. */
+export function yawPitchOf(c: Camera, yawDeg: number): YawPitch {
+  const [x, y, z] = c.back;
+  const pitchDeg = Math.asin(Math.max(-1, Math.min(1, -y))) / DEG + 0;
+  const yaw = Math.hypot(x, z) > 1e-12 ? Math.atan2(-z, -x) / DEG + 0 : yawDeg;
+  return { yawDeg: snapNoise(yaw), pitchDeg: snapNoise(pitchDeg) };
+}
+
+/**
+ * The spherical camera with the same eye and view direction (its target ahead on that line): θ = −90° − yaw,
+ * φ = 90° + pitch, since its view direction is −(sin φ sin θ, cos φ, sin φ cos θ).
+ */
+export const sphericalOfYawPitch = (yp: YawPitch): { thetaDeg: number; phiDeg: number } => ({
+  thetaDeg: snapNoise(wrapDeg(-90 - yp.yawDeg)),
+  phiDeg: snapNoise(90 + yp.pitchDeg),
+});
+
+/** The target the spherical camera turns about when it takes over from the yaw/pitch camera: radius ahead of eye. */
+const aheadTarget = (state: State): Vec3 =>
+  vec3.add(state.eye, vec3.scale(frontOf(state.yawDeg, state.pitchDeg), state.radius));
+
 /** The camera that a state describes: from its mode's inputs only. */
 export function currentCamera(state: State): SphericalCamera {
+  if (state.mode === 'yawpitch')
+    return { camera: yawPitchCamera(state.eye, state.yawDeg, state.pitchDeg), refusal: null };
   if (state.mode === 'lookat') {
     const c = lookAtCamera(state.eye, state.target, state.up);
     if (!c.ok) throw new RangeError(c.message); // parse and the transitions keep look-at's inputs valid
@@ -223,8 +284,12 @@ export function currentCamera(state: State): SphericalCamera {
 
 // ---- URL ----
 
-/** Mode not named: look-at when eye or up is named, the roll when roll is, else the spherical camera. */
+/**
+ * Mode not named: yaw/pitch when yaw or pitch is named, look-at when eye or up is, the roll when roll is, else the
+ * spherical camera.
+ */
 function inferredMode(params: URLSearchParams): Mode {
+  if (params.has('yaw') || params.has('pitch')) return 'yawpitch';
   if (params.has('eye') || params.has('up')) return 'lookat';
   if (params.has('roll')) return 'roll';
   return DEFAULT_STATE.mode;
@@ -241,6 +306,8 @@ export function parse(params: URLSearchParams): Parsed<State> {
   const [thetaDeg] = read.numbers('theta', 1, [DEFAULT_STATE.thetaDeg], -1e4, 1e4);
   const [phiDeg] = read.numbers('phi', 1, [DEFAULT_STATE.phiDeg], PHI_RANGE_DEG[0], PHI_RANGE_DEG[1]);
   const [rollDeg] = read.numbers('roll', 1, [DEFAULT_STATE.rollDeg], -1e4, 1e4);
+  const [yawDeg] = read.numbers('yaw', 1, [DEFAULT_STATE.yawDeg], -1e4, 1e4);
+  const [pitchDeg] = read.numbers('pitch', 1, [DEFAULT_STATE.pitchDeg], -1e4, 1e4); // kept as typed, held in use
   let [radius] = read.numbers('radius', 1, [DEFAULT_STATE.radius], 0, RADIUS_URL_MAX);
   if (radius === 0) {
     read.ignored.push({ name: 'radius', reason: { key: 'camera.reasonRadius' } });
@@ -251,7 +318,8 @@ export function parse(params: URLSearchParams): Parsed<State> {
   // eye = target is the eye's (or the target's) fault, not up's: up is kept
   const ignored: Ignored[] = [];
   const refused = lookAtCamera(eye, target, up);
-  if (!refused.ok) {
+  // the yaw/pitch camera uses the eye only: any finite eye makes it
+  if (!refused.ok && mode !== 'yawpitch') {
     const order =
       refused.problem === 'sameEyeTarget' ? (['eye', 'target', 'up'] as const) : (['up', 'eye', 'target'] as const);
     const named = order.filter((name) => params.has(name) && !read.ignored.some((i) => i.name === name));
@@ -277,6 +345,8 @@ export function parse(params: URLSearchParams): Parsed<State> {
     phiDeg: phiDeg!,
     radius: radius!,
     rollDeg: wrapDeg(rollDeg!),
+    yawDeg: wrapDeg(yawDeg!),
+    pitchDeg: pitchDeg!,
   };
   return { state, ignored: [...read.ignored, ...ignored] };
 }
@@ -298,6 +368,10 @@ export function serialize(state: State): URLSearchParams {
     out.set('eye', urlNumbers(state.eye));
     out.set('target', urlNumbers(state.target));
     out.set('up', urlNumbers(state.up));
+  } else if (state.mode === 'yawpitch') {
+    out.set('eye', urlNumbers(state.eye));
+    out.set('yaw', urlNumbers([state.yawDeg]));
+    out.set('pitch', urlNumbers([state.pitchDeg]));
   } else {
     out.set('theta', urlNumbers([state.thetaDeg]));
     out.set('phi', urlNumbers([state.phiDeg]));
@@ -321,6 +395,9 @@ export type Answer =
  */
 export function lookAtOf(state: State): Pick<State, 'eye' | 'target' | 'up'> {
   if (state.mode === 'lookat') return state;
+  // LearnOpenGL's lookAt(position, position + front, worldUp)
+  if (state.mode === 'yawpitch')
+    return { eye: state.eye, target: vec3.add(state.eye, frontOf(state.yawDeg, state.pitchDeg)), up: WORLD_UP };
   const now = currentCamera(state).camera;
   return { eye: now.eye, target: now.target, up: state.mode === 'roll' ? now.up : WORLD_UP };
 }
@@ -349,15 +426,7 @@ export function withSpherical(
   state: State,
   changes: Partial<Pick<State, 'thetaDeg' | 'phiDeg' | 'radius' | 'rollDeg' | 'target'>>,
 ): State {
-  const base: Angles =
-    state.mode === 'lookat'
-      ? anglesOf(currentCamera(state).camera, state.thetaDeg)
-      : {
-          thetaDeg: state.thetaDeg,
-          phiDeg: state.phiDeg,
-          radius: state.radius,
-          rollDeg: state.mode === 'roll' ? state.rollDeg : 0,
-        };
+  const base = sphericalAnglesOf(state, currentCamera(state).camera);
   const rollDeg = wrapDeg(changes.rollDeg ?? base.rollDeg);
   const mode: Mode =
     changes.rollDeg !== undefined || state.mode === 'roll' || Math.abs(rollDeg) > ROLL_TOLERANCE_DEG
@@ -370,7 +439,43 @@ export function withSpherical(
     phiDeg: Math.min(PHI_RANGE_DEG[1], Math.max(PHI_RANGE_DEG[0], changes.phiDeg ?? base.phiDeg)),
     radius: changes.radius ?? base.radius, // kept: a look-at camera 1000 away stays 1000 away (the slider widens to it)
     rollDeg: mode === 'roll' ? rollDeg : 0,
-    target: changes.target ?? state.target,
+    target: changes.target ?? (state.mode === 'yawpitch' ? aheadTarget(state) : state.target),
+  };
+}
+
+/**
+ * The camera as θ, φ, radius and roll: the spherical modes' own inputs; a look-at camera about its target, a yaw/pitch
+ * one about the target radius ahead of its eye (so that switching keeps the camera and the spherical radius).
+ */
+function sphericalAnglesOf(state: State, c: Camera): Angles {
+  if (state.mode === 'lookat') return anglesOf(c, state.thetaDeg);
+  if (state.mode === 'yawpitch') return anglesOf({ ...c, target: aheadTarget(state) }, state.thetaDeg);
+  return {
+    thetaDeg: state.thetaDeg,
+    phiDeg: state.phiDeg,
+    radius: state.radius,
+    rollDeg: state.mode === 'roll' ? state.rollDeg : 0,
+  };
+}
+
+/**
+ * Yaw, pitch or (in mode 'yawpitch') the eye moved: the mode becomes 'yawpitch', from the camera as it is (its eye,
+ * the yaw and pitch of its view direction, its distance to its target as the radius a later spherical camera keeps).
+ * The pitch is kept as given (held in use, and said, beyond ±PITCH_LIMIT_DEG).
+ */
+export function withYawPitch(state: State, changes: Partial<Pick<State, 'yawDeg' | 'pitchDeg' | 'eye'>>): State {
+  const c = currentCamera(state).camera;
+  const base =
+    state.mode === 'yawpitch'
+      ? state
+      : { eye: c.eye, ...yawPitchOf(c, state.yawDeg), radius: vec3.length(vec3.sub(c.eye, c.target)) };
+  return {
+    ...state,
+    mode: 'yawpitch',
+    eye: changes.eye ?? base.eye,
+    yawDeg: wrapDeg(changes.yawDeg ?? base.yawDeg),
+    pitchDeg: changes.pitchDeg ?? base.pitchDeg,
+    radius: base.radius,
   };
 }
 
@@ -379,6 +484,13 @@ export function withSpherical(
  * first), as the sliders would.
  */
 export function orbited(state: State, dThetaDeg: number, dPhiDeg: number): State {
+  // the yaw/pitch camera turns about its eye: its view direction turns as the orbit's would (yaw = −90° − θ, pitch =
+  // φ − 90°), held at the limit by a drag
+  if (state.mode === 'yawpitch')
+    return withYawPitch(state, {
+      yawDeg: state.yawDeg - dThetaDeg,
+      pitchDeg: heldPitchDeg(heldPitchDeg(state.pitchDeg) + dPhiDeg),
+    });
   const { thetaDeg, phiDeg } = withSpherical(state, {});
   return withSpherical(state, { thetaDeg: thetaDeg + dThetaDeg, phiDeg: phiDeg + dPhiDeg });
 }
@@ -388,8 +500,14 @@ export const ROLL_TOLERANCE_DEG = 1e-9;
 
 /** The roll that choosing `mode` drops (the spherical camera has none), for the page to say so; null when none is. */
 export function droppedRollDeg(state: State, mode: Mode): number | null {
-  if (mode !== 'spherical' || state.mode === 'spherical') return null;
-  const roll = state.mode === 'roll' ? state.rollDeg : anglesOf(currentCamera(state).camera, state.thetaDeg).rollDeg;
+  if ((mode !== 'spherical' && mode !== 'yawpitch') || state.mode === mode) return null;
+  // the yaw/pitch camera's up leans towards y as the spherical one's does: a look-at camera's roll is the same for both
+  const roll =
+    state.mode === 'roll'
+      ? state.rollDeg
+      : state.mode === 'lookat'
+        ? anglesOf(currentCamera(state).camera, state.thetaDeg).rollDeg
+        : 0;
   return Math.abs(roll) > ROLL_TOLERANCE_DEG ? roll : null;
 }
 
@@ -398,6 +516,8 @@ export function droppedRollDeg(state: State, mode: Mode): number | null {
  */
 export function withMode(state: State, mode: Mode): State {
   if (mode === state.mode) return state;
+  if (mode === 'yawpitch') return withYawPitch(state, {});
+  if (mode === 'lookat' && state.mode === 'yawpitch') return { ...state, mode, ...lookAtOf(state) };
   if (mode === 'lookat') {
     const c = currentCamera(state).camera;
     // its own up: at a pole, y would be refused
@@ -456,6 +576,8 @@ const FIELDS: Readonly<Record<string, keyof State>> = {
   phi: 'phiDeg',
   roll: 'rollDeg',
   radius: 'radius',
+  yaw: 'yawDeg',
+  pitch: 'pitchDeg',
 };
 
 /**
@@ -464,7 +586,9 @@ const FIELDS: Readonly<Record<string, keyof State>> = {
  */
 export function applyNamed(current: State, next: State, named: ReadonlySet<string>): State {
   let state = named.has('mode') ? withMode(current, next.mode) : current;
-  const lookAtNames = (['eye', 'up'] as const).filter((n) => named.has(n));
+  // in mode 'yawpitch' the eye is the yaw/pitch camera's own
+  const yawPitchEye = named.has('eye') && state.mode === 'yawpitch';
+  const lookAtNames = (['eye', 'up'] as const).filter((n) => named.has(n) && !(n === 'eye' && yawPitchEye));
   if (lookAtNames.length > 0 || (named.has('target') && state.mode === 'lookat')) {
     const answer = withLookAt(
       state,
@@ -479,6 +603,13 @@ export function applyNamed(current: State, next: State, named: ReadonlySet<strin
     state = withSpherical(state, {
       ...Object.fromEntries(sphericalNames.map((n) => [FIELDS[n], next[FIELDS[n]!]])),
       ...(named.has('target') && lookAtNames.length === 0 ? { target: next.target } : {}),
+    });
+  }
+  const yawPitchNames = (['yaw', 'pitch'] as const).filter((n) => named.has(n));
+  if (yawPitchNames.length > 0 || yawPitchEye) {
+    state = withYawPitch(state, {
+      ...Object.fromEntries(yawPitchNames.map((n) => [FIELDS[n], next[FIELDS[n]!]])),
+      ...(yawPitchEye ? { eye: next.eye } : {}),
     });
   }
   if (named.has('p')) state = { ...state, p: next.p };
@@ -558,19 +689,25 @@ export interface Derived {
   readonly uprightThetaDeg: number | null;
   /** p in front (z_view < 0), in the camera's plane (|z_view| within PLANE_TOLERANCE) or behind. */
   readonly pSide: 'front' | 'plane' | 'behind';
+  /**
+   * The camera's view direction as yaw and pitch (mode 'yawpitch': the state's yaw and its held pitch), and the
+   * spherical camera's θ, φ with the same eye and view direction.
+   */
+  readonly yawPitch: YawPitch;
+  readonly sameSpherical: { readonly thetaDeg: number; readonly phiDeg: number };
+  /** What the pitch field shows: mode 'yawpitch', the state's pitch as typed; else the view direction's. */
+  readonly pitchShownDeg: number;
+  /** Mode 'yawpitch' and |pitch| > PITCH_LIMIT_DEG (+ tolerance): held at ±PITCH_LIMIT_DEG, and said. */
+  readonly pitchHeld: boolean;
+  /** Mode 'yawpitch' and the held pitch within PITCH_LIMIT_TOLERANCE_DEG of ±PITCH_LIMIT_DEG: why the limit. */
+  readonly pitchAtLimit: boolean;
+  /** |up × back| with up = y: cos(pitch), what lookAt's right is normalized from (0 at ±90°). */
+  readonly upCrossBack: number;
 }
 
 export function derive(state: State): Derived {
   const { camera: c, refusal } = currentCamera(state);
-  const angles =
-    state.mode === 'lookat'
-      ? anglesOf(c, state.thetaDeg)
-      : {
-          thetaDeg: state.thetaDeg,
-          phiDeg: state.phiDeg,
-          radius: state.radius,
-          rollDeg: state.mode === 'roll' ? state.rollDeg : 0,
-        };
+  const angles = sphericalAnglesOf(state, c);
   const camView = mat4.multiply(c.Cam, c.View);
   const viewCam = mat4.multiply(c.View, c.Cam);
   const e = (i: number): Vec4 => [0, 1, 2, 3].map((j) => (j === i ? 1 : 0)) as Vec4;
@@ -587,7 +724,7 @@ export function derive(state: State): Derived {
     ...viewOfFrame.map((v, i) => maxAbs(v.map((x, j) => x - e(i)[j]!))),
   );
   const pView = mat4.transformPoint(c.View, state.p);
-  const spherical = state.mode !== 'lookat';
+  const spherical = state.mode === 'spherical' || state.mode === 'roll';
   const atPole = spherical && atPoleDeg(state.phiDeg);
   const tilt = modelTiltDeg(c);
   const upright = tilt !== null && Math.abs(tilt) <= UPRIGHT_TOLERANCE_DEG;
@@ -615,6 +752,21 @@ export function derive(state: State): Derived {
     upright,
     tiltWhy,
     uprightThetaDeg: tiltWhy === 'pole' ? uprightThetaAtPoleDeg(state.phiDeg) : null,
+    ...yawPitchDerived(state, c),
+  };
+}
+
+/** The yaw/pitch part of derive: the view direction's angles, the held pitch and the limit. */
+function yawPitchDerived(state: State, c: Camera) {
+  const own = state.mode === 'yawpitch';
+  const yawPitch = own ? { yawDeg: state.yawDeg, pitchDeg: heldPitchDeg(state.pitchDeg) } : yawPitchOf(c, state.yawDeg);
+  return {
+    yawPitch,
+    sameSpherical: sphericalOfYawPitch(yawPitch),
+    pitchShownDeg: own ? state.pitchDeg : yawPitch.pitchDeg,
+    pitchHeld: own && Math.abs(state.pitchDeg) > PITCH_LIMIT_DEG + PITCH_LIMIT_TOLERANCE_DEG,
+    pitchAtLimit: own && Math.abs(yawPitch.pitchDeg) >= PITCH_LIMIT_DEG - PITCH_LIMIT_TOLERANCE_DEG,
+    upCrossBack: vec3.length(vec3.cross(WORLD_UP, c.back)),
   };
 }
 
@@ -663,8 +815,21 @@ export const CLAIMS = claims([
   },
   {
     predicate: 'droppedRollDeg',
-    messages: ['camera.rollDropped'],
-    tolerance: '|roll| > ROLL_TOLERANCE_DEG = 10⁻⁹°: choosing the spherical camera drops it, said at the mode',
+    messages: ['camera.rollDropped', 'camera.rollDroppedYawPitch'],
+    tolerance:
+      '|roll| > ROLL_TOLERANCE_DEG = 10⁻⁹°: choosing the spherical or the yaw/pitch camera drops it, said at the mode',
+  },
+  {
+    predicate: 'Derived.pitchHeld',
+    messages: ['camera.pitchHeld'],
+    tolerance:
+      'mode yawpitch and |pitch| > PITCH_LIMIT_DEG + PITCH_LIMIT_TOLERANCE_DEG = 89° + 10⁻⁹°: held at ±89°, the typed value kept and named',
+  },
+  {
+    predicate: 'Derived.pitchAtLimit',
+    messages: ['camera.pitchLimitWhy'],
+    tolerance:
+      'mode yawpitch and the held |pitch| ≥ PITCH_LIMIT_DEG − PITCH_LIMIT_TOLERANCE_DEG = 89° − 10⁻⁹°: why 89° (at 90° up × back = 0)',
   },
   {
     predicate: 'lookAtCamera → Problem',

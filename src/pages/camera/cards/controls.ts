@@ -12,14 +12,18 @@ import {
   lookAtOf,
   MODES,
   PHI_RANGE_DEG,
+  PITCH_LIMIT_DEG,
+  PITCH_RANGE_DEG,
   PROBLEM_TEXT,
   RADIUS_RANGE,
   ROLL_RANGE_DEG,
   THETA_RANGE_DEG,
+  YAW_RANGE_DEG,
   withLookAt,
   withMode,
   withP,
   withSpherical,
+  withYawPitch,
   type Derived,
   type Mode,
   type State,
@@ -27,7 +31,12 @@ import {
 
 type Range = readonly [number, number];
 
-const MODE_TEXT = { lookat: 'camera.modeLookat', spherical: 'camera.modeSpherical', roll: 'camera.modeRoll' } as const;
+const MODE_TEXT = {
+  lookat: 'camera.modeLookat',
+  spherical: 'camera.modeSpherical',
+  roll: 'camera.modeRoll',
+  yawpitch: 'camera.modeYawPitch',
+} as const;
 
 /** The mode's choice, and its note: the roll a choice dropped, said until the state changes again. */
 function modeChoice(ctx: PageContext<State>) {
@@ -42,7 +51,8 @@ function modeChoice(ctx: PageContext<State>) {
       const dropped = droppedRollDeg(s, mode);
       const next = withMode(s, mode);
       noted = dropped === null ? null : next;
-      setText(note, dropped === null ? '' : t('camera.rollDropped', { roll: format.angle(dropped, 'angleFine') }));
+      const droppedKey = mode === 'yawpitch' ? 'camera.rollDroppedYawPitch' : 'camera.rollDropped';
+      setText(note, dropped === null ? '' : t(droppedKey, { roll: format.angle(dropped, 'angleFine') }));
       ctx.setState(next);
     },
   );
@@ -66,7 +76,13 @@ function vectorFields(ctx: PageContext<State>) {
       t,
       lang,
       onCommit: (values) => {
-        const answer = withLookAt(ctx.getState(), { [which]: values as unknown as Vec3 });
+        const state = ctx.getState();
+        // the yaw/pitch camera stands at the eye: it stays first-person
+        if (which === 'eye' && state.mode === 'yawpitch') {
+          ctx.setState(withYawPitch(state, { eye: values as unknown as Vec3 }));
+          return null;
+        }
+        const answer = withLookAt(state, { [which]: values as unknown as Vec3 });
         if (!answer.ok) return t('camera.refused', { why: t(PROBLEM_TEXT[answer.problem]), math: answer.message });
         ctx.setState(answer.state);
         return null;
@@ -135,17 +151,62 @@ function sphericalSliders(ctx: PageContext<State>) {
   return { els: [theta.el, phi.el, roll.el, radius.el], show };
 }
 
+/**
+ * Yaw and pitch (the first-person camera at the eye), the same widgets as θ and φ; under them, a pitch held at the
+ * limit (the field keeps what was typed) and why the limit.
+ */
+function yawPitchSliders(ctx: PageContext<State>) {
+  const { t, lang, angleUnit, format } = ctx;
+  type Changes = Parameters<typeof withYawPitch>[1];
+  const angle = (label: string, name: string, [minDeg, maxDeg]: Range, changes: (deg: number) => Changes) =>
+    angleSlider({
+      label,
+      name,
+      minDeg,
+      maxDeg,
+      t,
+      lang,
+      unit: angleUnit,
+      onInput: (deg) => ctx.setState(withYawPitch(ctx.getState(), changes(deg))),
+    });
+  const yaw = angle(t('camera.yawLabel'), 'yaw', YAW_RANGE_DEG, (yawDeg) => ({ yawDeg }));
+  const pitch = angle(t('camera.pitchLabel'), 'pitch', PITCH_RANGE_DEG, (pitchDeg) => ({ pitchDeg }));
+  const held = h('p', { class: 'warning', role: 'status' });
+  const why = h('p', { class: 'explain' });
+  const show = (state: State, d: Derived) => {
+    yaw.set(d.yawPitch.yawDeg);
+    pitch.set(d.pitchShownDeg);
+    const limit = format.angle(Math.sign(d.yawPitch.pitchDeg) * PITCH_LIMIT_DEG, 'angleWhole');
+    setText(held, d.pitchHeld ? t('camera.pitchHeld', { typed: format.angle(state.pitchDeg, 'angleTyped'), limit }) : '');
+    held.hidden = !d.pitchHeld;
+    setText(
+      why,
+      d.pitchAtLimit
+        ? t('camera.pitchLimitWhy', {
+            limit,
+            pole: format.angle(90, 'angleWhole'),
+            cross: format.number(d.upCrossBack, 'dot'),
+          })
+        : '',
+    );
+    why.hidden = !d.pitchAtLimit;
+  };
+  return { els: [yaw.el, pitch.el, held, why], show };
+}
+
 export function controlsCard(ctx: PageContext<State>): Card<State, Derived> {
   const { t, format } = ctx;
   const mode = modeChoice(ctx);
   const vectors = vectorFields(ctx);
   const sliders = sphericalSliders(ctx);
+  const yawPitch = yawPitchSliders(ctx);
   const el = cardSection(
     'card camera-controls',
     'camera-controls-heading',
     t('camera.controls'),
     ...mode.els,
     ...sliders.els,
+    ...yawPitch.els,
     h('p', {
       class: 'explain secondary',
       text: t('camera.sphericalHint', { horizon: format.angle(90, 'angleWhole') }),
@@ -160,6 +221,7 @@ export function controlsCard(ctx: PageContext<State>): Card<State, Derived> {
       mode.show(state);
       vectors.show(state);
       sliders.show(d);
+      yawPitch.show(state, d);
     },
   };
 }
