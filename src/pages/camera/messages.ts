@@ -83,9 +83,9 @@ const en = {
   'camera.yawPitch': 'The yaw/pitch camera and the spherical one',
   'camera.yawPitchIntro':
     'The spherical camera turns about its target: θ, φ move its eye on a sphere, and it keeps looking at the target. The yaw/pitch camera of first-person games (LearnOpenGL) turns about its eye: yaw and pitch turn its front, View = lookAt(eye, eye + front, y), and its target eye + front moves.',
-  'camera.yawPitchFront': 'front = (cos yaw cos pitch, sin pitch, sin yaw cos pitch); yaw = −90° looks along −z.',
+  'camera.yawPitchFront': 'front = (cos yaw cos pitch, sin pitch, sin yaw cos pitch); yaw = {quarterBack} looks along −z.',
   'camera.yawPitchNow':
-    'This camera looks along front = {front}: yaw {yaw}, pitch {pitch}. From the same eye, looking the same way, the spherical camera has θ = {theta}, φ = {phi}: yaw = −90° − θ and pitch = φ − 90°.',
+    'This camera looks along front = {front}: yaw {yaw}, pitch {pitch}. From the same eye, looking the same way, the spherical camera has θ = {theta}, φ = {phi}: yaw = {quarterBack} − θ and pitch = φ − {quarter}.',
   'camera.yawPitchRoll':
     'Neither has a roll: both keep the picture’s up leaning towards +y. “The spherical camera + roll” adds the third angle.',
 };
@@ -175,9 +175,9 @@ const fr: Record<keyof typeof en, string> = {
   'camera.yawPitchIntro':
     'La caméra sphérique tourne autour de sa cible : θ, φ déplacent son œil sur une sphère, et elle regarde toujours la cible. La caméra lacet/tangage des jeux à la première personne (LearnOpenGL) tourne autour de son œil : le lacet et le tangage font tourner son vecteur front, View = lookAt(eye, eye + front, y), et sa cible eye + front se déplace.',
   'camera.yawPitchFront':
-    'front = (cos lacet cos tangage, sin tangage, sin lacet cos tangage) ; un lacet de −90° regarde selon −z.',
+    'front = (cos lacet cos tangage, sin tangage, sin lacet cos tangage) ; un lacet de {quarterBack} regarde selon −z.',
   'camera.yawPitchNow':
-    'Cette caméra regarde selon front = {front} : lacet {yaw}, tangage {pitch}. Du même œil, dans la même direction, la caméra sphérique a θ = {theta}, φ = {phi} : lacet = −90° − θ et tangage = φ − 90°.',
+    'Cette caméra regarde selon front = {front} : lacet {yaw}, tangage {pitch}. Du même œil, dans la même direction, la caméra sphérique a θ = {theta}, φ = {phi} : lacet = {quarterBack} − θ et tangage = φ − {quarter}.',
   'camera.yawPitchRoll':
     'Aucune des deux n’a de roulis : le haut de l’image penche toujours vers +y. « La caméra sphérique + roulis » ajoute le troisième angle.',
 };

@@ -16,7 +16,7 @@ export function yawPitchCard(ctx: PageContext<State>): Card<State, Derived> {
     'camera-yawpitch-heading',
     t('camera.yawPitch'),
     h('p', { class: 'explain', text: t('camera.yawPitchIntro') }),
-    h('p', { class: 'explain', text: t('camera.yawPitchFront') }),
+    h('p', { class: 'explain', text: t('camera.yawPitchFront', { quarterBack: format.angle(-90, 'angleWhole') }) }),
     now,
     h('p', { class: 'explain', text: t('camera.yawPitchRoll') }),
   );
@@ -33,6 +33,8 @@ export function yawPitchCard(ctx: PageContext<State>): Card<State, Derived> {
           pitch: angle(d.yawPitch.pitchDeg),
           theta: angle(d.sameSpherical.thetaDeg),
           phi: angle(d.sameSpherical.phiDeg),
+          quarter: format.angle(90, 'angleWhole'),
+          quarterBack: format.angle(-90, 'angleWhole'),
         }),
       );
     },
