@@ -198,4 +198,44 @@ test.describe('camera', () => {
       'back (0,0000 ; 0,0000 ; 1,0000)',
     );
   });
+  test('the yaw/pitch camera (issue 26): yaw −90°, pitch 0 looks along −z; the sliders by keyboard; pitch 95 held at 89°, said, kept as typed', async ({
+    page,
+  }) => {
+    await page.goto('camera/?lang=en&mode=yawpitch&yaw=-90&pitch=0');
+    const legend = page.getByRole('list', { name: 'Legend of the 3D views' });
+    await expect(legend).toContainText('back (0.0000, 0.0000, 1.0000)');
+    await expect(page.getByRole('combobox', { name: 'The camera is set by' })).toHaveValue('yawpitch');
+    await expect(
+      page.getByText('This camera looks along front = (0.0000, 0.0000, −1.0000): yaw −90.00°, pitch 0.00°.'),
+    ).toContainText('the spherical camera has θ = 0.00°, φ = 90.00°');
+    // the keyboard: the arrows step the sliders, End goes to the limit, which says why
+    const pitch = page.getByRole('slider', { name: 'Pitch' });
+    await pitch.focus();
+    await pitch.press('ArrowUp');
+    await expect(page).toHaveURL(/mode=yawpitch&eye=3\.2,2\.4,4\.2&yaw=-90&pitch=0\.1&/);
+    await page.getByRole('slider', { name: 'Yaw' }).press('ArrowRight');
+    await expect(page).toHaveURL(/yaw=-89\.9&/);
+    const why = page.getByText(/^Why 89°: at ±90° front would be along up = y/);
+    await expect(why).toHaveCount(0);
+    await pitch.press('End');
+    await expect(page).toHaveURL(/pitch=89&/);
+    await expect(why).toContainText('|up × back| = cos(pitch) = 0.0175');
+    const view = await viewText(page);
+    // 95 typed: held at 89° and said at the field, which keeps 95; the URL keeps it too
+    const field = page.getByRole('textbox', { name: 'Pitch (°)' });
+    await field.fill('95');
+    await field.press('Enter');
+    await expect(page.getByText('Pitch 95.00° is beyond the limit: the camera is held at 89°.')).toBeVisible();
+    await expect(page).toHaveURL(/pitch=95&/);
+    await expect(field).toHaveValue('95.00');
+    expect(await viewText(page)).toBe(view);
+    // a link says it too; switching to the spherical camera keeps the picture
+    await page.goto('camera/?lang=en&mode=yawpitch&yaw=-89.9&pitch=95');
+    await expect(page.getByText('Pitch 95.00° is beyond the limit: the camera is held at 89°.')).toBeVisible();
+    await expect(page.getByRole('textbox', { name: 'Pitch (°)' })).toHaveValue('95.00');
+    expect(await viewText(page)).toBe(view);
+    await page.getByRole('combobox', { name: 'The camera is set by' }).selectOption('spherical');
+    await expect(page).toHaveURL(/mode=spherical&theta=-0\.1&phi=179&radius=4&/);
+    expect(await viewText(page)).toBe(view);
+  });
 });

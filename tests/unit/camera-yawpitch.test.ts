@@ -86,9 +86,9 @@ describe('camera.yawPitchFront: LearnOpenGL’s front', () => {
 
   it('at pitch ±90° lookAt refuses up = y (the poles): why the limit', () => {
     for (const pitch of [90, -90])
-      expect(() =>
-        camera.lookAt([0, 0, 0], camera.yawPitchFront(-90 * DEG, pitch * DEG), [0, 1, 0]),
-      ).toThrow(/parallel to the view direction/);
+      expect(() => camera.lookAt([0, 0, 0], camera.yawPitchFront(-90 * DEG, pitch * DEG), [0, 1, 0])).toThrow(
+        /parallel to the view direction/,
+      );
     expect(() => camera.lookAt([0, 0, 0], camera.yawPitchFront(-90 * DEG, 89 * DEG), [0, 1, 0])).not.toThrow();
   });
 });

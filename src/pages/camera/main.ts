@@ -20,6 +20,13 @@ startPage<State, Derived>({
   angleParams: ['theta', 'phi', 'roll', 'yaw', 'pitch'],
   cards: (ctx) => ({
     stage: stageCard(ctx),
-    panels: [controlsCard(ctx), stuckCard(ctx), matricesCard(ctx), identitiesCard(ctx), pointCard(ctx), yawPitchCard(ctx)],
+    panels: [
+      controlsCard(ctx),
+      stuckCard(ctx),
+      matricesCard(ctx),
+      identitiesCard(ctx),
+      pointCard(ctx),
+      yawPitchCard(ctx),
+    ],
   }),
 });

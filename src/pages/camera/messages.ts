@@ -72,7 +72,7 @@ const en = {
   'camera.describe':
     'The world with the camera at eye {eye} looking at {target}; in the corner, what it sees: the house, the axes and p at view coordinates {pv}',
   // issue 26: the yaw/pitch (first-person) camera
-  'camera.modeYawPitch': 'yaw/pitch: first-person, at the eye',
+  'camera.modeYawPitch': 'yaw/pitch: first-person',
   'camera.yawLabel': 'Yaw',
   'camera.pitchLabel': 'Pitch',
   'camera.rollDroppedYawPitch':
@@ -83,7 +83,8 @@ const en = {
   'camera.yawPitch': 'The yaw/pitch camera and the spherical one',
   'camera.yawPitchIntro':
     'The spherical camera turns about its target: θ, φ move its eye on a sphere, and it keeps looking at the target. The yaw/pitch camera of first-person games (LearnOpenGL) turns about its eye: yaw and pitch turn its front, View = lookAt(eye, eye + front, y), and its target eye + front moves.',
-  'camera.yawPitchFront': 'front = (cos yaw cos pitch, sin pitch, sin yaw cos pitch); yaw = {quarterBack} looks along −z.',
+  'camera.yawPitchFront':
+    'front = (cos yaw cos pitch, sin pitch, sin yaw cos pitch); yaw = {quarterBack} looks along −z.',
   'camera.yawPitchNow':
     'This camera looks along front = {front}: yaw {yaw}, pitch {pitch}. From the same eye, looking the same way, the spherical camera has θ = {theta}, φ = {phi}: yaw = {quarterBack} − θ and pitch = φ − {quarter}.',
   'camera.yawPitchRoll':
@@ -163,9 +164,9 @@ const fr: Record<keyof typeof en, string> = {
   'camera.describe':
     'Le monde avec la caméra en {eye} qui regarde {target} ; dans le coin, ce qu’elle voit : la maison, les axes et p en coordonnées vue {pv}',
   // issue 26 : la caméra lacet/tangage (à la première personne)
-  'camera.modeYawPitch': 'lacet/tangage (yaw/pitch) : à la première personne, depuis l’œil',
-  'camera.yawLabel': 'Lacet (yaw)',
-  'camera.pitchLabel': 'Tangage (pitch)',
+  'camera.modeYawPitch': 'lacet/tangage : à la première personne',
+  'camera.yawLabel': 'Lacet',
+  'camera.pitchLabel': 'Tangage',
   'camera.rollDroppedYawPitch':
     'La caméra lacet/tangage n’a pas de roulis : le roulis de {roll} est abandonné, et l’image tourne d’autant en sens inverse.',
   'camera.pitchHeld': 'Le tangage {typed} dépasse la limite : la caméra est maintenue à {limit}.',

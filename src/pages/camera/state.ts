@@ -256,8 +256,8 @@ export function yawPitchOf(c: Camera, yawDeg: number): YawPitch {
  * φ = 90° + pitch, since its view direction is −(sin φ sin θ, cos φ, sin φ cos θ).
  */
 export const sphericalOfYawPitch = (yp: YawPitch): { thetaDeg: number; phiDeg: number } => ({
-  thetaDeg: snapNoise(wrapDeg(-90 - yp.yawDeg)),
-  phiDeg: snapNoise(90 + yp.pitchDeg),
+  thetaDeg: snapNoise(wrapDeg(-90 - yp.yawDeg), 360),
+  phiDeg: snapNoise(90 + yp.pitchDeg, 360),
 });
 
 /** The target the spherical camera turns about when it takes over from the yaw/pitch camera: radius ahead of eye. */
@@ -449,7 +449,13 @@ export function withSpherical(
  */
 function sphericalAnglesOf(state: State, c: Camera): Angles {
   if (state.mode === 'lookat') return anglesOf(c, state.thetaDeg);
-  if (state.mode === 'yawpitch') return anglesOf({ ...c, target: aheadTarget(state) }, state.thetaDeg);
+  // the spherical camera with the same eye and view direction (its up leans towards y too): the same camera
+  if (state.mode === 'yawpitch')
+    return {
+      ...sphericalOfYawPitch({ yawDeg: state.yawDeg, pitchDeg: heldPitchDeg(state.pitchDeg) }),
+      radius: state.radius,
+      rollDeg: 0,
+    };
   return {
     thetaDeg: state.thetaDeg,
     phiDeg: state.phiDeg,

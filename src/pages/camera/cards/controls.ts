@@ -177,7 +177,10 @@ function yawPitchSliders(ctx: PageContext<State>) {
     yaw.set(d.yawPitch.yawDeg);
     pitch.set(d.pitchShownDeg);
     const limit = format.angle(Math.sign(d.yawPitch.pitchDeg) * PITCH_LIMIT_DEG, 'angleWhole');
-    setText(held, d.pitchHeld ? t('camera.pitchHeld', { typed: format.angle(state.pitchDeg, 'angleTyped'), limit }) : '');
+    setText(
+      held,
+      d.pitchHeld ? t('camera.pitchHeld', { typed: format.angle(state.pitchDeg, 'angleTyped'), limit }) : '',
+    );
     held.hidden = !d.pitchHeld;
     setText(
       why,
