@@ -59,6 +59,7 @@ const MEASURES = [
   { name: 'affine', path: 'affine/?lang=en', ...slider('α₂') },
   { name: 'affine, scrubbing t', path: 'affine/?lang=en', ...slider('t') },
   { name: 'camera', path: 'camera/?lang=en', ...slider('θ') },
+  { name: 'camera, yaw/pitch: the yaw slider', path: 'camera/?lang=en&mode=yawpitch', ...slider('Yaw') }, // issue 26
   { name: 'camera, orbiting the world view (two views drawn)', path: 'camera/?lang=en', ...orbit() },
   { name: 'camera, dragging the inset (two views drawn)', path: 'camera/?lang=en', ...orbit('.inset-frame') },
   { name: 'arcball', path: 'arcball/?lang=en', ...slider('θ') },

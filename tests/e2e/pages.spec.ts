@@ -134,7 +134,7 @@ const PAGES: Readonly<Record<string, PageEntry>> = {
   camera: {
     title: { en: 'The view matrix', fr: 'La matrice View' },
     richState: 'mode=roll&theta=30&phi=0&roll=35&p=0,0,-3',
-    regionStates: ['mode=lookat&eye=1,2,3&up=1,1,0'],
+    regionStates: ['mode=lookat&eye=1,2,3&up=1,1,0', 'mode=yawpitch&yaw=-90&pitch=95'], // issue 26: yaw/pitch, held
     slider: {
       name: 'θ',
       field: 'θ (°)',

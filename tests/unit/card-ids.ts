@@ -35,7 +35,7 @@ export const CARD_IDS: Readonly<Record<string, readonly string[]>> = {
   interpolation: ['stage', 'methods-view', 'at-t', 'ends', 'keys', 'plots', 'shortest', 'slerp', 'numbers', 's3'],
   affine: ['stage', 'view', 'methods-readout', 'key-m1', 'key-m2', 'screw', 'steps', 'det-over-t', 'polar', 'order'],
   transforms: ['stage', 'view', 'steps', 'controls', 'formulas', 'storage', 'exercises'],
-  camera: ['stage', 'camera', 'stuck', 'matrices', 'identities', 'point'],
+  camera: ['stage', 'camera', 'stuck', 'matrices', 'identities', 'point', 'yawpitch'],
   arcball: ['stage', 'object', 'cursors', 'algorithm', 'drift', 'invariance', 'beyond'],
   normals: [
     'stage',

@@ -431,11 +431,12 @@ export const SLIDES: readonly Slide[] = [
     fr: 'Interaction avec la caméra',
     en: 'Interacting with the camera',
     page: 'camera',
-    query: { mode: 'spherical', theta: '-30', phi: '70', radius: '4', p: '0.9,0.9,0.55' },
-    focus: 'camera',
+    // issue 26: the slide's common approaches side by side, the spherical camera and the yaw/pitch one
+    query: { mode: 'yawpitch', eye: '3.2,2.4,4.2', yaw: '-127', pitch: '-24', p: '0.9,0.9,0.55' },
+    focus: 'yawpitch',
     note: {
-      en: 'The spherical camera (θ, φ): two degrees of freedom from the mouse, the roll imposed.',
-      fr: 'La caméra sphérique (θ, ϕ) : deux degrés de liberté à la souris, le roulis imposé.',
+      en: 'Two degrees of freedom from the mouse, the roll imposed: the spherical camera (θ, φ) turns about its target, the yaw/pitch camera (lacet, tangage) about its eye, its pitch held within ±89° (the poles); the roll mode adds the third angle.',
+      fr: 'Deux degrés de liberté à la souris, le roulis imposé : la caméra sphérique (θ, ϕ) tourne autour de sa cible, la caméra lacet/tangage autour de son œil, son tangage maintenu dans ±89° (les pôles) ; le mode roulis ajoute le troisième angle.',
     },
   },
   {
