@@ -1,5 +1,6 @@
 /** The camera page: look-at typed, refused inputs, the spherical camera dragged and stuck, the pole. */
 import type { Page } from '@playwright/test';
+import AxeBuilder from '@axe-core/playwright';
 import { test, expect, formulasTypeset } from './fixtures';
 
 async function type(page: Page, name: string, text: string) {
@@ -234,6 +235,10 @@ test.describe('camera', () => {
     await expect(page.getByText('Pitch 95.00° is beyond the limit: the camera is held at 89°.')).toBeVisible();
     await expect(page.getByRole('textbox', { name: 'Pitch (°)' })).toHaveValue('95.00');
     expect(await viewText(page)).toBe(view);
+    const axe = await new AxeBuilder({ page }).analyze(); // the held pitch's warning and the limit's why shown
+    expect(axe.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => v.id)).toEqual(
+      [],
+    );
     await page.getByRole('combobox', { name: 'The camera is set by' }).selectOption('spherical');
     await expect(page).toHaveURL(/mode=spherical&theta=-0\.1&phi=179&radius=4&/);
     expect(await viewText(page)).toBe(view);
