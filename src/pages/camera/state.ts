@@ -50,7 +50,7 @@ export const DEFAULT_STATE: State = {
   phiDeg: 70,
   radius: 4,
   rollDeg: 0, // seen side-on from the world view's home direction
-  // from the default eye, about the view direction towards the house: (−0.55, −0.41, −0.72) is yaw −127.3°, pitch −24.4°
+  // from the default eye, about towards the house: (−0.55, −0.41, −0.72) is yaw −127.3°, pitch −24.4°
   yawDeg: -127,
   pitchDeg: -24,
 };
