@@ -9,6 +9,7 @@ import { matricesCard } from './cards/matrices';
 import { identitiesCard } from './cards/identities';
 import { pointCard } from './cards/point';
 import { librariesCard } from './cards/libraries';
+import { yawPitchCard } from './cards/yawpitch';
 
 startPage<State, Derived>({
   meta,
@@ -17,12 +18,13 @@ startPage<State, Derived>({
   serialize,
   derive,
   applyNamed,
-  angleParams: ['theta', 'phi', 'roll'],
+  angleParams: ['theta', 'phi', 'roll', 'yaw', 'pitch'],
   cards: (ctx) => ({
     stage: stageCard(ctx),
     panels: [
       controlsCard(ctx),
       stuckCard(ctx),
+      yawPitchCard(ctx),
       matricesCard(ctx),
       identitiesCard(ctx),
       pointCard(ctx),
