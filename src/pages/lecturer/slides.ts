@@ -477,11 +477,11 @@ export const SLIDES: readonly Slide[] = [
     fr: 'Interaction avec la caméra - Métaphore ArcBall / Trackball',
     en: 'Interacting with the camera: the ArcBall (pros and cons)',
     page: 'arcball',
-    query: { p1: '-0.3,0.2', p2: '0.75,0.35', mode: 'shoemake', gesture: 'circle', size: '0.9', t: '1' },
+    query: { p1: '-0.3,0.2', p2: '0.75,0.35', mode: 'arcball', gesture: 'circle', size: '0.9', t: '1' },
     focus: 'drift',
     note: {
-      en: 'The twist drift: after a closed gesture the incremental ArcBall is left turned (the table’s first row), where the spherical mode and Shoemake’s original ArcBall (1992, the mode set here: the object is back) come back exactly.',
-      fr: 'La dérive de twist : après un geste fermé l’ArcBall incrémental reste tourné (première ligne du tableau), alors que le mode sphérique et l’ArcBall original de Shoemake (1992, le mode choisi ici : l’objet est revenu) reviennent exactement.',
+      en: 'The twist drift: after a closed gesture the incremental ArcBall (the mode set here) is left turned, where the spherical mode and Shoemake’s original ArcBall (1992, the table’s third row; mode=shoemake drags by it) come back exactly.',
+      fr: 'La dérive de twist : après un geste fermé l’ArcBall incrémental (le mode choisi ici) reste tourné, alors que le mode sphérique et l’ArcBall original de Shoemake (1992, troisième ligne du tableau ; mode=shoemake fait tourner par lui) reviennent exactement.',
     },
   },
   {
