@@ -17,6 +17,8 @@ const en = {
   'camera.rollLabel': 'Roll',
   'camera.sphericalHint':
     'θ turns the eye about the target’s vertical (from +z towards +x), φ is its angle from +y ({horizon} on the horizon). Drag the small view to orbit.',
+  'camera.yawPitchHint':
+    'Yaw turns the camera’s front about the vertical through its eye ({quarterBack} looks along −z), pitch raises it, within ±{limit}. Drag the small view to turn the camera about its eye.',
   'camera.refused': '{why} The last camera is kept. camera.lookAt says: “{math}”',
   'camera.problemNonFinite': 'Every number must be finite.',
   'camera.problemSame': 'The eye is the target: the camera has no direction to look in.',
@@ -130,6 +132,8 @@ const fr: Record<keyof typeof en, string> = {
   'camera.rollLabel': 'Roulis',
   'camera.sphericalHint':
     'θ fait tourner l’œil autour de la verticale de la cible (de +z vers +x), φ est son angle depuis +y ({horizon} à l’horizon). Faites glisser la petite vue pour faire tourner la caméra autour de la cible.',
+  'camera.yawPitchHint':
+    'Le lacet fait tourner l’avant de la caméra autour de la verticale de son œil ({quarterBack} regarde selon −z), le tangage le relève, dans ±{limit}. Faites glisser la petite vue pour faire tourner la caméra autour de son œil.',
   'camera.refused': '{why} La caméra précédente est conservée. camera.lookAt répond : « {math} »',
   'camera.problemNonFinite': 'Tous les nombres doivent être finis.',
   'camera.problemSame': 'L’œil est confondu avec la cible : la caméra n’a pas de direction de visée.',

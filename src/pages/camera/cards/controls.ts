@@ -203,6 +203,15 @@ export function controlsCard(ctx: PageContext<State>): Card<State, Derived> {
   const vectors = vectorFields(ctx);
   const sliders = sphericalSliders(ctx);
   const yawPitch = yawPitchSliders(ctx);
+  // the hint speaks of the angles that make the camera: about its target (θ, φ) or about its eye (yaw, pitch)
+  const hint = h('p', { class: 'explain secondary' });
+  const hintText = {
+    spherical: t('camera.sphericalHint', { horizon: format.angle(90, 'angleWhole') }),
+    yawpitch: t('camera.yawPitchHint', {
+      quarterBack: format.angle(-90, 'angleWhole'),
+      limit: format.angle(PITCH_LIMIT_DEG, 'angleWhole'),
+    }),
+  };
   const el = cardSection(
     'card camera-controls',
     'camera-controls-heading',
@@ -210,10 +219,7 @@ export function controlsCard(ctx: PageContext<State>): Card<State, Derived> {
     ...mode.els,
     ...sliders.els,
     ...yawPitch.els,
-    h('p', {
-      class: 'explain secondary',
-      text: t('camera.sphericalHint', { horizon: format.angle(90, 'angleWhole') }),
-    }),
+    hint,
     h('div', { class: 'secondary' }, ...vectors.lookAt),
     h('div', { class: 'secondary' }, vectors.p),
   );
@@ -225,6 +231,7 @@ export function controlsCard(ctx: PageContext<State>): Card<State, Derived> {
       vectors.show(state);
       sliders.show(d);
       yawPitch.show(state, d);
+      setText(hint, state.mode === 'yawpitch' ? hintText.yawpitch : hintText.spherical);
     },
   };
 }
