@@ -7,6 +7,7 @@ import fc from 'fast-check';
 import * as THREE from 'three';
 import { maxDiff } from './helpers';
 import { arcball, quat, type Quat, type Vec2 } from '../../src/math';
+import { messages } from '../../src/pages/arcball/messages';
 
 const cursor = fc.tuple(
   fc.double({ min: -3, max: 3, noNaN: true }),
@@ -111,5 +112,44 @@ describe('arcball.shoemake: the singular cases, named', () => {
     expect(far[3]).toBeLessThan(-0.98);
     // û = (3, 0, 1/6)/‖…‖ is 3.18° above the screen: the arc is 173.6°, the turn 347.3°
     expect(angleOf(far) / (Math.PI / 180)).toBeCloseTo(360 - (4 * Math.atan(1 / 18)) / (Math.PI / 180), 9);
+  });
+});
+
+describe('three.js ArcballControls beside Shoemake: the numbers the "Beyond the slide" card says', () => {
+  /**
+   * ArcballControls' turn of a drag (node_modules/three/examples/jsm/controls/ArcballControls.js): its orthographic
+   * unprojectOnTbSurface, (x, y, √(r² − d²)) for d² ≤ r²/2 else (x, y, (r²/2)/d) — the lecture's surface for r = 1 —
+   * and its onPointerMove's amount, max(distance / r, angle) × rotateSpeed (1), from the press's point.
+   */
+  const surface = (p: Vec2) => {
+    const d2 = p[0] ** 2 + p[1] ** 2;
+    return new THREE.Vector3(p[0], p[1], d2 <= 0.5 ? Math.sqrt(1 - d2) : 0.5 / Math.sqrt(d2));
+  };
+  const threeAmountDeg = (from: Vec2, to: Vec2) => {
+    const [a, b] = [surface(from), surface(to)];
+    return (Math.max(a.distanceTo(b), a.angleTo(b)) * 180) / Math.PI;
+  };
+  const shoemakeDeg = (from: Vec2, to: Vec2) => (angleOf(arcball.shoemake(from, to)) * 180) / Math.PI;
+  it('on the sphere it turns by the angle, half Shoemake’s; (0, 0) → (2, 0): 122.4° against 165.7°; → (3, 0): 178.4° past 173.6°', () => {
+    fc.assert(
+      fc.property(
+        fc.double({ min: -0.7, max: 0.7, noNaN: true }),
+        fc.double({ min: -0.7, max: 0.7, noNaN: true }),
+        (x, y) => {
+          const to: Vec2 = [x / 2, y / 2]; // within 1/√2 of the centre: on the sphere
+          expect(threeAmountDeg([0, 0], to)).toBeCloseTo(shoemakeDeg([0, 0], to) / 2, 9);
+        },
+      ),
+    );
+    expect(threeAmountDeg([0, 0], [2, 0]).toFixed(1)).toBe('122.4');
+    expect(shoemakeDeg([0, 0], [2, 0]).toFixed(1)).toBe('165.7');
+    expect(threeAmountDeg([0, 0], [3, 0]).toFixed(1)).toBe('178.4');
+    expect(shoemakeDeg([0, 0], [3, 0]).toFixed(1)).toBe('173.6');
+    for (const lang of ['en', 'fr'] as const) {
+      const said = messages[lang]['arcball.threeArcball'];
+      for (const n of ['122.4', '165.7', '178.4', '173.6'])
+        expect(said).toContain(lang === 'fr' ? n.replace('.', ',') : n);
+      expect(said).toContain('enableAnimations');
+    }
   });
 });

@@ -230,15 +230,26 @@ describe('arcball claims: Shoemake’s mode', () => {
       }
     });
   }
-  const NAMED_DRAGS: readonly (readonly [string, Vec2, Vec2])[] = [
-    ['the default p₁, p₂', DEFAULT_STATE.p1, DEFAULT_STATE.p2],
-    ['the same point (no axis: no arc, no turn)', [0.2, 0.1], [0.2, 0.1]],
-    ['a tiny drag', [0.2, 0.1], [0.2 + 1e-7, 0.1]],
-    ['across the seam, a half turn (arc 90°)', [-Math.SQRT1_2, 0], [Math.SQRT1_2, 0]],
-    ['far on the hyperbola, a turn past 180°', [-3, 0], [3, 0]],
+  /** Which of Shoemake's sentences is true, by the test's own projection: no axis, a half turn (arc 90°), past it, or below. */
+  const ownCase = (p1: Vec2, p2: Vec2) => {
+    const [a, b] = [own(p1).unit, own(p2).unit];
+    if (new THREE.Vector3().crossVectors(a, b).length() <= 1e-9) return 'none';
+    const arc = ownArc(a, b);
+    return Math.abs(arc - Math.PI / 2) <= 1e-9 ? 'halfTurn' : arc > Math.PI / 2 ? 'pastHalfTurn' : 'double';
+  };
+  const NAMED_DRAGS: readonly (readonly [string, Vec2, Vec2, string])[] = [
+    ['the default p₁, p₂', DEFAULT_STATE.p1, DEFAULT_STATE.p2, 'double'],
+    ['the same point (no axis: no arc, no turn)', [0.2, 0.1], [0.2, 0.1], 'none'],
+    ['the centre, twice (no axis)', [0, 0], [0, 0], 'none'],
+    ['a tiny drag', [0.2, 0.1], [0.2 + 1e-7, 0.1], 'double'],
+    ['across the seam, a half turn (arc 90°)', [-Math.SQRT1_2, 0], [Math.SQRT1_2, 0], 'halfTurn'],
+    ['a hair past it, within 10⁻⁹ rad: a half turn', [-Math.SQRT1_2, 0], [Math.SQRT1_2 + 1e-12, 0], 'halfTurn'],
+    ['just short of the arc 90° (10⁻⁶): below a half turn', [-Math.SQRT1_2, 0], [Math.SQRT1_2 - 1e-6, 0], 'double'],
+    ['just past the arc 90° (10⁻⁶): past a half turn', [-Math.SQRT1_2, 0], [Math.SQRT1_2 + 1e-6, 0], 'pastHalfTurn'],
+    ['far on the hyperbola, a turn past 180°', [-3, 0], [3, 0], 'pastHalfTurn'],
   ];
-  for (const [name, p1, p2] of NAMED_DRAGS) {
-    it(`${name}: "turn = 2 × arc" decided by |turn − 2 arc| ≤ 10⁻⁹ rad, both against three.js`, () => {
+  for (const [name, p1, p2, expected] of NAMED_DRAGS) {
+    it(`${name}: Shoemake's sentence is "${expected}", decided by the axis, |turn − 2 arc| and |arc − 90°|, against three.js`, () => {
       const b = derive(at(p1, p2)).between;
       const arc = ownArc(own(p1).unit, own(p2).unit);
       expect(b.angleRad).toBeCloseTo(arc, 9);
@@ -247,11 +258,26 @@ describe('arcball claims: Shoemake’s mode', () => {
       expect(b.turnRad).toBeCloseTo(turn, 9);
       expect(b.turnIsDouble).toBe(Math.abs(b.turnRad - 2 * b.angleRad) <= 1e-9);
       expect(b.turnIsDouble).toBe(true);
+      expect(ownCase(p1, p2)).toBe(expected);
+      expect(b.shoemakeCase).toBe(expected);
+      if (expected === 'pastHalfTurn') expect(s.w).toBeLessThan(0);
     });
   }
+  it('Shoemake’s sentence follows its case on random drags', () => {
+    fc.assert(
+      fc.property(cursor, cursor, (p1, p2) => {
+        const b = derive(at(p1, p2)).between;
+        expect(b.shoemakeCase).toBe(ownCase(p1, p2));
+      }),
+      { numRuns: 2000 },
+    );
+  });
   it('the two sentences of each claim exist in both languages, and the doubled one names both numbers', () => {
     for (const lang of ['en', 'fr'] as const) {
-      expect(messages[lang]['arcball.shoemakeDouble']).toMatch(/\{turn\} = 2 × \{arc\}/);
+      for (const key of ['arcball.shoemakeDouble', 'arcball.shoemakeHalfTurn', 'arcball.shoemakePastHalfTurn'] as const)
+        expect(messages[lang][key]).toMatch(/\{turn\} = 2 × \{arc\}/);
+      // no axis: neither a turn nor an axis n is said
+      expect(messages[lang]['arcball.shoemakeNone']).not.toMatch(/\{turn\}|\{arc\}| n\b|2 ×/);
       expect(messages[lang]['arcball.shoemakeNotBack']).toMatch(/\{angle\}/);
     }
   });

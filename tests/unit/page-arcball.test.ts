@@ -18,6 +18,7 @@ import {
   withCursorMove,
   withMode,
   withCursor,
+  withCursorDragged,
   withGesture,
   withQuat,
   withSize,
@@ -305,5 +306,33 @@ describe('arcball page: Shoemake’s turn reads twice its arc', () => {
         else expect(Math.abs(read - turn)).toBeLessThanOrEqual(10 ** -decimals);
       }
     });
+  });
+});
+
+describe('arcball page: numbers computed from a pointer or a key are written without their rounding noise', () => {
+  it('a handle dragged to the centre writes p1=0,0, not 3.99e-15,-3.1e-15; 0.30000000000000004 is 0.3; typed is kept as typed', () => {
+    expect(serialize(withCursorDragged(DEFAULT_STATE, 'p1', [3.99e-15, -3.1e-15])!).get('p1')).toBe('0,0');
+    expect(serialize(withCursorDragged(DEFAULT_STATE, 'p2', [0.30000000000000004, -0.7])!).get('p2')).toBe('0.3,-0.7');
+    expect(serialize(withCursor(DEFAULT_STATE, 'p1', [1e-15, -3.1e-15])!).get('p1')).toBe('1e-15,-3.1e-15');
+    expect(withCursorDragged(DEFAULT_STATE, 'p1', [3.5, 0])).toBeNull();
+  });
+  it('a turn (a drag, the keyboard) and the θ slider write q without noise: sin 30° = 0.49999999999999994 is 0.5', () => {
+    expect(serialize(withTurn(DEFAULT_STATE, [0.49999999999999994, 0.5000000000000001, -0.5, 0.5])).get('q')).toBe(
+      '0.5,0.5,-0.5,0.5',
+    );
+    expect(serialize(withAngle(DEFAULT_STATE, 60)).get('q')).toBe(`0,0,0.5,${Math.cos(30 * DEG)}`);
+  });
+  it('every dragged cursor and turned q is what was computed to 10⁻¹⁴, and reads back exactly', () => {
+    fc.assert(
+      fc.property(cursor, unitQuat, (p, q) => {
+        const dragged = withCursorDragged(DEFAULT_STATE, 'p1', p)!;
+        const turned = withTurn(dragged, q);
+        expect(maxDiff(dragged.p1, p)).toBeLessThanOrEqual(3e-14);
+        expect(maxDiff(turned.q, q)).toBeLessThanOrEqual(1e-14);
+        const back = parse(serialize(turned)).state;
+        expect([back.p1, back.q]).toEqual([turned.p1, turned.q]);
+      }),
+      { numRuns: 1000 },
+    );
   });
 });

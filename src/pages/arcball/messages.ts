@@ -4,9 +4,9 @@ import type { PageCatalog } from '../../i18n';
 const en = {
   'arcball.object': 'Drag the object',
   'arcball.dragHint':
-    'Press on the object, inside the ball’s outline, and drag: each move turns it by the rotation between the last two cursor positions. Outside the ball, the view turns.',
+    'In the 3D view, press on the object, inside the ball’s outline, and drag (a press on p₁’s or p₂’s handle moves it): each move turns the object by the rotation between the last two cursor positions. Outside the ball, the view turns.',
   'arcball.dragHintShoemake':
-    'Press on the object, inside the ball’s outline, and drag: Shoemake’s ArcBall turns it from where you pressed to where the cursor is, by twice the arc between their points on the sphere, whatever the way; back at the press, the object is back. Outside the ball, the view turns.',
+    'In the 3D view, press on the object, inside the ball’s outline, and drag (a press on p₁’s or p₂’s handle moves it): Shoemake’s ArcBall turns the object from where you pressed to where the cursor is, by twice the arc between their points on the sphere, whatever the way; with the cursor back where you pressed, the object is back as it was. Outside the ball, the view turns.',
   'arcball.mode': 'A drag turns the object',
   'arcball.modeArcball': 'as an ArcBall: incremental rotations',
   'arcball.modeSpherical': 'as a spherical camera: (θ, φ) from the cursor',
@@ -25,8 +25,6 @@ const en = {
     'p₁ and p₂ in the lecture’s screen units: the unit circle is the ball’s outline, y up. Drag their handles on the screen, or type them.',
   'arcball.p1': 'p₁ (x, y)',
   'arcball.p2': 'p₂ (x, y)',
-  'arcball.outOfScreen':
-    'A cursor position is within ±3 on each axis (the unit circle is the ball). The last valid value is kept.',
   'arcball.onSphere': 'on the sphere (d < 1/√2)',
   'arcball.onHyperbola': 'on the hyperbola (d ≥ 1/√2)',
   'arcball.projected': '{name}: d = {d}, {branch}: q = {q}, {length}, normalized q̂ = {unit}.',
@@ -73,10 +71,10 @@ const en = {
   'arcball.shoemakeSurface':
     'Shoemake’s mode here projects on the lecture’s sphere and hyperbola, as the ArcBall mode does, so that the two differ by the factor 2 alone. Shoemake’s paper takes the sphere only and puts a cursor outside the ball on its rim: there a cursor moving straight away from the ball no longer turns the object.',
   'arcball.threeArcball':
-    ' (three.js) turns the camera about its target, from the press: about the axis from the point where the drag started to the cursor, both on the same sphere and hyperbola (with a perspective camera), by the larger of their angle and their distance over the ball’s radius (times rotateSpeed, 1), not twice the angle, applied to the camera as it was at the press: a drag depends on its ends only, but turns half as far as Shoemake’s.',
+    ' (three.js) turns the camera about its target from where it was at the press, about the axis from the press’s point to the cursor’s on its own sphere and hyperbola (the lecture’s projection with an orthographic camera; with a perspective one, where the cursor’s ray meets that surface), by the larger of their angle and their distance over the radius (× rotateSpeed, 1): their angle on the sphere, half Shoemake’s turn, more off it (from (0, 0) to (2, 0): 122.4° against Shoemake’s 165.7°; to (3, 0): 178.4°, past his 173.6°); and with enableAnimations, on by default, a quick release leaves the camera spinning.',
   'arcball.threeTrackball':
-    ' (three.js) turns the camera about its target, move by move: each pointer move turns it about the axis perpendicular to the move and to the line of sight, by an angle proportional to the move’s length on the screen (no sphere), and keeps turning a little after the release unless staticMoving is set: incremental, it drifts as the lecture’s ArcBall does.',
-  'arcball.modeShoemake': 'as Shoemake’s ArcBall (1992), from the press',
+    ' (three.js) turns the camera about its target once per update(), that is per frame, by the cursor’s move since the last frame: about the axis perpendicular to that move and to the line of sight, by an angle proportional to its length on the screen (no sphere), and keeps turning a little after the release unless staticMoving is set: incremental, it drifts as the lecture’s ArcBall does.',
+  'arcball.modeShoemake': 'as Shoemake’s ArcBall (1992)',
   'arcball.wayShoemake': 'Shoemake (1992)',
   'arcball.shoemakeBack':
     'Shoemake’s ArcBall turns from the press to where the cursor is: with the cursor back at its start, the object is back exactly (what is left is at most 10⁻⁹ rad).',
@@ -85,6 +83,12 @@ const en = {
   'arcball.turnLabel': 'turn {angle}',
   'arcball.shoemakeDouble':
     'Shoemake’s mode: the arc from q̂₁ to q̂₂ on the sphere is {arc}; a drag from p₁ to p₂ turns the object by {turn} = 2 × {arc}, about the same axis n: q̂₁ is carried past q̂₂, as far again.',
+  'arcball.shoemakeNone':
+    'Shoemake’s mode: p₁ and p₂ project on the same direction (‖q̂₁ × q̂₂‖ ≤ 10⁻⁹): no arc, no axis; a drag from p₁ to p₂ does not turn the object.',
+  'arcball.shoemakeHalfTurn':
+    'Shoemake’s mode: the arc from q̂₁ to q̂₂ on the sphere is a right angle, {arc}; a drag from p₁ to p₂ turns the object by {turn} = 2 × {arc}, a half turn about n: q̂₁ is carried past q̂₂, as far again, to −q̂₁.',
+  'arcball.shoemakePastHalfTurn':
+    'Shoemake’s mode: the arc from q̂₁ to q̂₂ on the sphere is {arc}, more than a right angle; a drag from p₁ to p₂ turns the object by {turn} = 2 × {arc} about n, more than a half turn (w < 0): q̂₁ is carried past q̂₂, as far again, beyond −q̂₁.',
   'arcball.shoemakeTurn':
     'Shoemake’s mode: the arc from q̂₁ to q̂₂ on the sphere is {arc}; a drag from p₁ to p₂ turns the object by {turn}.',
   'arcball.legendTurn': 'in Shoemake’s mode: where the object’s turn carries q̂₁, twice the arc',
@@ -103,12 +107,12 @@ const en = {
 const fr: Record<keyof typeof en, string> = {
   'arcball.object': 'Faire tourner l’objet',
   'arcball.dragHint':
-    'Cliquez sur l’objet, à l’intérieur du contour de la boule, et faites glisser la souris : chaque déplacement le fait tourner de la rotation entre les deux dernières positions du curseur. Hors de la boule, c’est la vue qui tourne.',
+    'Dans la vue 3D, cliquez sur l’objet, à l’intérieur du contour de la boule, et faites glisser la souris (un clic sur la poignée de p₁ ou de p₂ la déplace) : chaque déplacement fait tourner l’objet de la rotation entre les deux dernières positions du curseur. Hors de la boule, c’est la vue qui tourne.',
   'arcball.dragHintShoemake':
-    'Cliquez sur l’objet, à l’intérieur du contour de la boule, et faites glisser la souris : l’ArcBall de Shoemake le fait tourner du point du clic jusqu’au curseur, du double de l’arc entre leurs points sur la sphère, quel que soit le chemin suivi ; revenu au point du clic, l’objet est revenu. Hors de la boule, c’est la vue qui tourne.',
+    'Dans la vue 3D, cliquez sur l’objet, à l’intérieur du contour de la boule, et faites glisser la souris (un clic sur la poignée de p₁ ou de p₂ la déplace) : l’ArcBall de Shoemake fait tourner l’objet du point du clic jusqu’au curseur, du double de l’arc entre leurs points sur la sphère, quel que soit le chemin suivi ; quand le curseur revient au point du clic, l’objet retrouve son orientation de départ. Hors de la boule, c’est la vue qui tourne.',
   'arcball.mode': 'La souris fait tourner l’objet',
-  'arcball.modeArcball': 'comme un ArcBall : par rotations incrémentales',
-  'arcball.modeSpherical': 'comme une caméra sphérique : (θ, φ) lus sur la position du curseur',
+  'arcball.modeArcball': 'comme un ArcBall : rotations incrémentales',
+  'arcball.modeSpherical': 'comme une caméra sphérique : (θ, φ) du curseur',
   'arcball.q': 'Orientation q (x, y, z, w)',
   'arcball.zeroQ': 'Le quaternion nul n’est pas une rotation : tapez un q non nul. Le dernier q valide est conservé.',
   'arcball.reasonZero': 'il faut un quaternion non nul',
@@ -124,8 +128,6 @@ const fr: Record<keyof typeof en, string> = {
     'p₁ et p₂ dans les unités d’écran du cours : le cercle unité est le contour de la boule, y vers le haut. Faites glisser leurs poignées sur l’écran, ou tapez-les.',
   'arcball.p1': 'p₁ (x, y)',
   'arcball.p2': 'p₂ (x, y)',
-  'arcball.outOfScreen':
-    'Une position du curseur reste entre −3 et 3 sur chaque axe (le cercle unité est la boule). La dernière valeur valide est conservée.',
   'arcball.onSphere': 'sur la sphère (d < 1/√2)',
   'arcball.onHyperbola': 'sur l’hyperbole (d ≥ 1/√2)',
   'arcball.projected': '{name} : d = {d}, {branch} : q = {q}, {length}, normalisé q̂ = {unit}.',
@@ -169,14 +171,14 @@ const fr: Record<keyof typeof en, string> = {
   'arcball.turnNone': 'aucune rotation',
   'arcball.beyond': 'Au-delà du cours',
   'arcball.shoemake':
-    'L’ArcBall original de Shoemake (1992) tourne du double de l’angle entre les deux points de la sphère (q = q̂₂ q̂₁*) : le résultat d’un glissement ne dépend que de ses extrémités, et un geste fermé revient exactement ; ce trackball tourne de l’angle lui-même, mouvement après mouvement, et dérive. Le troisième mode de la page fait tourner l’objet ainsi : choisissez-le dans la carte « Faire tourner l’objet ».',
+    'L’ArcBall original de Shoemake (1992) tourne du double de l’angle entre les deux points de la sphère (q = q̂₂ q̂₁*) : le résultat d’un cliquer-glisser ne dépend que de ses extrémités, et un geste fermé revient exactement ; ce trackball tourne de l’angle lui-même, mouvement après mouvement, et dérive. Le troisième mode de la page fait tourner l’objet ainsi : choisissez-le dans la carte « Faire tourner l’objet ».',
   'arcball.shoemakeSurface':
     'Le mode Shoemake projette ici sur la sphère et l’hyperbole du cours, comme le mode ArcBall, pour que les deux ne diffèrent que par le facteur 2. L’article de Shoemake ne prend que la sphère et ramène un curseur situé hors de la boule sur son bord : un curseur qui s’éloigne tout droit de la boule n’y fait plus tourner l’objet.',
   'arcball.threeArcball':
-    ' (three.js) fait tourner la caméra autour de sa cible, depuis le clic : autour de l’axe qui va du point où le glissement a commencé au curseur, tous deux sur la même sphère et la même hyperbole (avec une caméra perspective), du plus grand de leur angle et de leur distance rapportée au rayon de la boule (multiplié par rotateSpeed, 1), et non du double de l’angle, appliqué à la caméra telle qu’elle était au clic : un glissement ne dépend que de ses extrémités, mais tourne moitié moins que celui de Shoemake.',
+    ' (three.js) fait tourner la caméra autour de sa cible à partir de sa position au clic, autour de l’axe qui va du point du clic à celui du curseur sur sa propre sphère et sa propre hyperbole (la projection du cours avec une caméra orthographique ; avec une caméra perspective, là où le rayon du curseur rencontre cette surface), du plus grand de leur angle et de leur distance rapportée au rayon (× rotateSpeed, 1) : leur angle sur la sphère, la moitié de la rotation de Shoemake, davantage au-delà (de (0, 0) à (2, 0) : 122,4° contre 165,7° chez Shoemake ; jusqu’à (3, 0) : 178,4°, au-delà de ses 173,6°) ; et avec enableAnimations, activé par défaut, un relâchement rapide laisse la caméra tourner sur sa lancée.',
   'arcball.threeTrackball':
-    ' (three.js) fait tourner la caméra autour de sa cible, mouvement après mouvement : chaque déplacement du pointeur la fait tourner autour de l’axe perpendiculaire au déplacement et à la ligne de visée, d’un angle proportionnel à la longueur du déplacement à l’écran (sans sphère), et elle continue un peu de tourner après le relâchement, sauf si staticMoving est activé : incrémental, il dérive comme l’ArcBall du cours.',
-  'arcball.modeShoemake': 'comme l’ArcBall de Shoemake (1992), depuis le clic',
+    ' (three.js) fait tourner la caméra autour de sa cible une fois par update(), c’est-à-dire à chaque image, du déplacement du curseur depuis l’image précédente : autour de l’axe perpendiculaire à ce déplacement et à la ligne de visée, d’un angle proportionnel à sa longueur à l’écran (sans sphère), et elle continue un peu de tourner après le relâchement, sauf si staticMoving est activé : incrémental, il dérive comme l’ArcBall du cours.',
+  'arcball.modeShoemake': 'comme l’ArcBall de Shoemake (1992)',
   'arcball.wayShoemake': 'Shoemake (1992)',
   'arcball.shoemakeBack':
     'L’ArcBall de Shoemake tourne du point du clic jusqu’au curseur : le curseur revenu à son départ, l’objet revient exactement (il reste au plus 10⁻⁹ rad).',
@@ -184,9 +186,15 @@ const fr: Record<keyof typeof en, string> = {
   'arcball.arcLabel': 'arc {angle}',
   'arcball.turnLabel': 'rotation {angle}',
   'arcball.shoemakeDouble':
-    'Mode Shoemake : l’arc de q̂₁ à q̂₂ sur la sphère mesure {arc} ; un glissement de p₁ à p₂ fait tourner l’objet de {turn} = 2 × {arc}, autour du même axe n : q̂₁ est emporté au-delà de q̂₂, d’autant encore.',
+    'Mode Shoemake : l’arc de q̂₁ à q̂₂ sur la sphère mesure {arc} ; faire glisser la souris de p₁ à p₂ fait tourner l’objet de {turn} = 2 × {arc}, autour du même axe n : q̂₁ est emporté au-delà de q̂₂, d’autant encore.',
+  'arcball.shoemakeNone':
+    'Mode Shoemake : p₁ et p₂ se projettent sur la même direction (‖q̂₁ × q̂₂‖ ≤ 10⁻⁹) : ni arc ni axe ; faire glisser la souris de p₁ à p₂ ne fait pas tourner l’objet.',
+  'arcball.shoemakeHalfTurn':
+    'Mode Shoemake : l’arc de q̂₁ à q̂₂ sur la sphère est un angle droit, {arc} ; faire glisser la souris de p₁ à p₂ fait tourner l’objet de {turn} = 2 × {arc}, un demi-tour autour de n : q̂₁ est emporté au-delà de q̂₂, d’autant encore, jusqu’en −q̂₁.',
+  'arcball.shoemakePastHalfTurn':
+    'Mode Shoemake : l’arc de q̂₁ à q̂₂ sur la sphère mesure {arc}, plus qu’un angle droit ; faire glisser la souris de p₁ à p₂ fait tourner l’objet de {turn} = 2 × {arc} autour de n, plus d’un demi-tour (w < 0) : q̂₁ est emporté au-delà de q̂₂, d’autant encore, au-delà de −q̂₁.',
   'arcball.shoemakeTurn':
-    'Mode Shoemake : l’arc de q̂₁ à q̂₂ sur la sphère mesure {arc} ; un glissement de p₁ à p₂ fait tourner l’objet de {turn}.',
+    'Mode Shoemake : l’arc de q̂₁ à q̂₂ sur la sphère mesure {arc} ; faire glisser la souris de p₁ à p₂ fait tourner l’objet de {turn}.',
   'arcball.legendTurn': 'en mode Shoemake : là où la rotation de l’objet emporte q̂₁, le double de l’arc',
   'arcball.legend': 'Légende de la vue 3D',
   'arcball.legendScreen': 'le disque de l’écran : le contour de la boule, le cercle unité',

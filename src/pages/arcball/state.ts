@@ -10,7 +10,7 @@ import { arcball, camera, DEG, mat3, mat4, quat, vec3, type Quat, type Vec2, typ
 import { DECIMALS } from '../../i18n';
 import { angleAboutDeg, axisOf } from '../../ui/quat-params';
 import { arcballStep } from '../../render/arcball-control';
-import { ParamReader, urlNumbers } from '../../ui/url';
+import { ParamReader, snapNoise, urlNumbers } from '../../ui/url';
 import type { Parsed } from '../../ui/page';
 import { memoLast } from '../../ui/memo';
 import { claims } from '../../ui/claims';
@@ -65,6 +65,19 @@ export const LENGTH_TOLERANCE = 1e-12;
 export const AXIS_TOLERANCE = 1e-9;
 /** Shoemake's turn within this of twice the arc (rad) is twice it: their rounding (10⁻¹⁵ rad here). */
 export const DOUBLE_TOLERANCE = 1e-9;
+/** The arc within this of 90° (rad) is a right angle: Shoemake's turn is a half turn (w = 0 to rounding). */
+export const RIGHT_ANGLE_TOLERANCE = 1e-9;
+/**
+ * What Shoemake's sentence says of a drag p₁ → p₂: no turn (the same direction: no arc, no axis); twice the arc, below
+ * a half turn, a half turn (the arc 90°), or past it (w < 0, far on the hyperbola); or the turn alone (never: rounding).
+ */
+export type ShoemakeCase = 'none' | 'double' | 'halfTurn' | 'pastHalfTurn' | 'turn';
+function shoemakeCase(hasAxis: boolean, turnIsDouble: boolean, arcRad: number): ShoemakeCase {
+  if (!hasAxis) return 'none';
+  if (!turnIsDouble) return 'turn';
+  if (Math.abs(arcRad - Math.PI / 2) <= RIGHT_ANGLE_TOLERANCE) return 'halfTurn';
+  return arcRad > Math.PI / 2 ? 'pastHalfTurn' : 'double';
+}
 /** A residual angle (rad) at most this is rounding (the spherical camera's is 6 × 10⁻¹⁷): no axis is shown. */
 export const RESIDUAL_TOLERANCE = 1e-9;
 /**
@@ -78,6 +91,13 @@ const rounded = <T extends readonly number[]>(values: T): T => {
   const noise = NOISE * Math.max(...values.map(Math.abs));
   return values.map((x) => (Math.abs(x) < noise ? 0 : x + 0)) as unknown as T; // + 0: as the URL gives it back, −0 is 0
 };
+/**
+ * Numbers computed from a pointer or a key (a ray met with the screen, a product of turns, sin and cos): also without
+ * their rounding noise against `scale`, the size of what they were computed from (snapNoise): a press at the centre is
+ * 0, not 3.99e-15, and 0.49999999999999994 is 0.5. Never for what was typed: that is kept as typed.
+ */
+const computed = <T extends readonly number[]>(values: T, scale: number): T =>
+  rounded(values).map((x) => snapNoise(x, scale)) as unknown as T;
 
 // about the view axis: the θ slider rolls the object
 const DEFAULT_Q: Quat = rounded(quat.fromAxisAngle([0, 0, 1], 30 * DEG));
@@ -144,9 +164,14 @@ export function applyNamed(current: State, next: State, named: ReadonlySet<strin
 
 const within = (p: Vec2) => p.every((x) => Number.isFinite(x) && Math.abs(x) <= P_LIMIT);
 
-/** p1 or p2 typed or dragged: null outside ±P_LIMIT (the field says so, the state stays). */
+/** p1 or p2 typed (kept as typed): null outside ±P_LIMIT (the field's range; the state stays). */
 export function withCursor(state: State, which: 'p1' | 'p2', p: Vec2): State | null {
   return within(p) ? { ...state, [which]: rounded(p) } : null;
+}
+
+/** p1 or p2 dragged (computed from the pointer's ray): without the rounding noise; null outside ±P_LIMIT. */
+export function withCursorDragged(state: State, which: 'p1' | 'p2', p: Vec2): State | null {
+  return within(p) ? { ...state, [which]: computed(p, P_LIMIT) } : null;
 }
 
 /** A typed q: null for the zero quaternion (no rotation). The gesture starts again from it. */
@@ -158,12 +183,12 @@ export function withQuat(state: State, typed: Quat): State | null {
 
 /** The θ slider: θ about the slider's axis (180° is exactly (n, 0)). */
 export function withAngle(state: State, deg: number): State {
-  return { ...state, q: rounded(quat.fromAxisAngle(state.axis, deg * DEG)), t: 0 };
+  return { ...state, q: computed(quat.fromAxisAngle(state.axis, deg * DEG), 1), t: 0 };
 }
 
 /** The object turned by a drag (or the keyboard's cursor): q as the control gives it; the gesture starts again. */
 export function withTurn(state: State, next: Quat): State {
-  const q = rounded(next);
+  const q = computed(next, 1);
   return { ...state, q, axis: axisOf(q, state.axis), t: 0 };
 }
 
@@ -274,6 +299,8 @@ const between = memoLast((p1: Vec2, p2: Vec2) => {
   const S = arcball.shoemake(p1, p2);
   // in [0, 2π]: far on the hyperbola the arc passes 90° and Shoemake's turn 180° (w < 0)
   const turnRad = 2 * Math.atan2(Math.hypot(S[0], S[1], S[2]), S[3]);
+  const turnIsDouble = Math.abs(turnRad - 2 * angleRad) <= DOUBLE_TOLERANCE;
+  const hasAxis = crossLength > AXIS_TOLERANCE;
   return {
     q1: a,
     q2: b,
@@ -281,7 +308,7 @@ const between = memoLast((p1: Vec2, p2: Vec2) => {
     cross,
     crossLength,
     /** R's axis, null when ‖q̂₁ × q̂₂‖ ≤ AXIS_TOLERANCE (q̂₁ and q̂₂ the same direction to that: R is the identity). */
-    axis: crossLength > AXIS_TOLERANCE ? vec3.scale(cross, 1 / crossLength) : null,
+    axis: hasAxis ? vec3.scale(cross, 1 / crossLength) : null,
     angleRad,
     R,
     matrix: mat3.fromQuat(R),
@@ -289,7 +316,9 @@ const between = memoLast((p1: Vec2, p2: Vec2) => {
     shoemake: S,
     turnRad,
     /** The turn is twice the arc, to DOUBLE_TOLERANCE (rad). */
-    turnIsDouble: Math.abs(turnRad - 2 * angleRad) <= DOUBLE_TOLERANCE,
+    turnIsDouble,
+    /** Which of Shoemake's sentences is true of this drag. */
+    shoemakeCase: shoemakeCase(hasAxis, turnIsDouble, angleRad),
     /** R q̂1 = q̂2: how far from it. */
     imageError: Math.max(...vec3.sub(quat.rotate(R, a.unit), b.unit).map(Math.abs)),
   };
@@ -545,10 +574,16 @@ export const CLAIMS = claims([
       'Shoemake’s residual at the end ≤ RESIDUAL_TOLERANCE = 10⁻⁹ rad: back exactly (the cursor ends where it was pressed: exactly the identity)',
   },
   {
-    predicate: 'between.turnIsDouble',
-    messages: ['arcball.shoemakeDouble', 'arcball.shoemakeTurn'],
+    predicate: 'between.shoemakeCase',
+    messages: [
+      'arcball.shoemakeNone',
+      'arcball.shoemakeDouble',
+      'arcball.shoemakeHalfTurn',
+      'arcball.shoemakePastHalfTurn',
+      'arcball.shoemakeTurn',
+    ],
     tolerance:
-      '|turn − 2 arc| ≤ DOUBLE_TOLERANCE = 10⁻⁹ rad: twice the arc; the arc is shown with the decimals (arcDecimals) at which 2 × it, rounded as the turn, reads the turn',
+      'no axis (‖q̂₁ × q̂₂‖ ≤ AXIS_TOLERANCE = 10⁻⁹): no turn; else |turn − 2 arc| ≤ DOUBLE_TOLERANCE = 10⁻⁹ rad: twice the arc (the arc shown with the decimals, arcDecimals, at which 2 × it reads the turn), a half turn when |arc − 90°| ≤ RIGHT_ANGLE_TOLERANCE = 10⁻⁹ rad, past it (w < 0) beyond; else the turn alone',
   },
 ]);
 

@@ -7,10 +7,10 @@ import { numbersField } from '../../../ui/widgets';
 import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { DEG, type Vec2 } from '../../../math';
-import { withCursor, type Derived, type Projection, type State } from '../state';
+import { P_LIMIT, withCursor, type Derived, type Projection, type ShoemakeCase, type State } from '../state';
 import { doubledAngles } from './doubled';
 
-/** A typed cursor: taken, or refused outside ±P_LIMIT at the field. */
+/** A typed cursor: taken, or refused outside ±P_LIMIT by the field, with the URL's range and message. */
 function cursorField(ctx: PageContext<State>, which: 'p1' | 'p2') {
   const { t, lang } = ctx;
   return numbersField({
@@ -18,14 +18,22 @@ function cursorField(ctx: PageContext<State>, which: 'p1' | 'p2') {
     count: 2,
     t,
     lang,
+    range: [-P_LIMIT, P_LIMIT],
     onCommit: (values) => {
-      const next = withCursor(ctx.getState(), which, values as unknown as Vec2);
-      if (!next) return t('arcball.outOfScreen');
-      ctx.setState(next);
+      const next = withCursor(ctx.getState(), which, values as unknown as Vec2); // within the range: never null
+      if (next) ctx.setState(next);
       return null;
     },
   });
 }
+
+const SHOEMAKE_TEXT = {
+  none: 'arcball.shoemakeNone',
+  double: 'arcball.shoemakeDouble',
+  halfTurn: 'arcball.shoemakeHalfTurn',
+  pastHalfTurn: 'arcball.shoemakePastHalfTurn',
+  turn: 'arcball.shoemakeTurn',
+} as const satisfies Record<ShoemakeCase, string>;
 
 /** "p₁ is at d … from the centre, on the sphere: q = …, of length …, q̂ = …". */
 function projectedText(ctx: PageContext<State>, name: string, pr: Projection): string {
@@ -78,10 +86,7 @@ export function cursorsCard(ctx: PageContext<State>): Card<State, Derived> {
       // Shoemake's mode: the same two points turn the object by twice the arc (the stage labels both)
       shoemakeNote.hidden = state.mode !== 'shoemake';
       const doubled = doubledAngles(format, b.angleRad, b.turnRad, 'angleFine');
-      setText(
-        shoemakeNote,
-        state.mode !== 'shoemake' ? '' : t(b.turnIsDouble ? 'arcball.shoemakeDouble' : 'arcball.shoemakeTurn', doubled),
-      );
+      setText(shoemakeNote, state.mode !== 'shoemake' ? '' : t(SHOEMAKE_TEXT[b.shoemakeCase], doubled));
     },
   };
 }

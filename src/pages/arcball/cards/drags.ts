@@ -1,13 +1,14 @@
 /**
- * Dragging on the stage: p₁'s or p₂'s handle first (they sit inside the ball), then the object, turned by the spherical
- * camera or by the ArcBall (the page's mode). Every drag sets the state.
+ * Dragging on the stage: p₁'s or p₂'s handle where it shows (not hidden by the object: a press on the object turns it),
+ * then the object, turned by the spherical camera, the ArcBall or Shoemake's (the page's mode). Every drag sets the
+ * state.
  */
 import * as THREE from 'three';
 import type { PointerAt, Viewport } from '../../../render/viewport';
 import { arcballControl, pointerInBall } from '../../../render/arcball-control';
 import type { PageContext } from '../../../ui/page';
 import { quat, type Quat, type Vec2 } from '../../../math';
-import { SCREEN_RADIUS, turnFromPress, withCursor, withTurn, type Derived, type State } from '../state';
+import { SCREEN_RADIUS, turnFromPress, withCursorDragged, withTurn, type Derived, type State } from '../state';
 import { toScreen, toWorld } from './scene';
 
 /** How near (CSS px) to a handle a press grabs it: a fingertip. */
@@ -16,8 +17,17 @@ const GRAB_PX = 26;
 /** What the drags read: the state and derived the stage shows now (null before its first update). */
 export type Shown = () => { state: State; derived: Derived } | null;
 
-/** p₁ and p₂ dragged on the screen (the plane z = 0 of `screen`), kept on the drawn disc. */
-export function dragCursors(ctx: PageContext<State>, viewport: Viewport, screen: THREE.Group, shown: Shown): void {
+/**
+ * p₁ and p₂ dragged on the screen (the plane z = 0 of `screen`), kept on the drawn disc. A handle behind `body` (the
+ * object, over the ball's centre) is not grabbed: the press is on the object, and turns it.
+ */
+export function dragCursors(
+  ctx: PageContext<State>,
+  viewport: Viewport,
+  screen: THREE.Group,
+  body: THREE.Object3D,
+  shown: Shown,
+): void {
   const camera = viewport.camera;
   const raycaster = new THREE.Raycaster();
   const screenPlane = new THREE.Plane(new THREE.Vector3(0, 1, 0), 0); // the world's image of z = 0
@@ -34,11 +44,16 @@ export function dragCursors(ctx: PageContext<State>, viewport: Viewport, screen:
   const handleAt = (at: PointerAt): 'p1' | 'p2' | null => {
     const current = shown();
     if (!camera || !current) return null;
+    raycaster.setFromCamera(new THREE.Vector2(at.ndc[0], at.ndc[1]), camera);
+    // its faces only: a line is hit within Raycaster's threshold, a whole unit wide
+    const onBody = raycaster.intersectObject(body, true).find((hit) => hit.object instanceof THREE.Mesh)?.distance;
     let best: 'p1' | 'p2' | null = null,
       bestPx = GRAB_PX;
     for (const which of ['p1', 'p2'] as const) {
       const p = current.state[which];
-      const s = screen.localToWorld(new THREE.Vector3(p[0], p[1], 0)).project(camera);
+      const world = screen.localToWorld(new THREE.Vector3(p[0], p[1], 0));
+      if (onBody !== undefined && onBody < world.distanceTo(camera.position)) continue; // the object is in front of it
+      const s = world.project(camera);
       const px = Math.hypot(((s.x - at.ndc[0]) * at.size[0]) / 2, ((s.y - at.ndc[1]) * at.size[1]) / 2);
       if (px < bestPx) [best, bestPx] = [which, px];
     }
@@ -53,7 +68,7 @@ export function dragCursors(ctx: PageContext<State>, viewport: Viewport, screen:
     move(at) {
       const p = dragging && onScreen(at);
       if (!p) return;
-      const next = withCursor(ctx.getState(), dragging!, p);
+      const next = withCursorDragged(ctx.getState(), dragging!, p);
       if (next) ctx.setState(next);
     },
     release() {

@@ -118,6 +118,7 @@ function gestureParts(screen: THREE.Group) {
   body.scale.setScalar(BODY_SCALE);
   screen.add(path.line, cursor, body);
   return {
+    body,
     set(g: Derived['gesture']) {
       path.set(g.path.map((p) => [p[0], p[1], 0.004]));
       cursor.position.set(g.cursor[0], g.cursor[1], 0.004);
@@ -187,7 +188,7 @@ export function stageCard(ctx: PageContext<State>): Stage {
   screenInset(ctx, viewport);
 
   let shown: { state: State; derived: Derived } | null = null;
-  dragCursors(ctx, viewport, screen, () => shown);
+  dragCursors(ctx, viewport, screen, gesture.body, () => shown);
   dragObject(ctx, viewport, () => shown);
 
   const el = h('div', { class: 'stage' }, viewport.el, h('div', { class: 'card secondary' }, legend(ctx)));
