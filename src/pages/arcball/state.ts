@@ -69,7 +69,8 @@ export const DOUBLE_TOLERANCE = 1e-9;
 export const RIGHT_ANGLE_TOLERANCE = 1e-9;
 /**
  * What Shoemake's sentence says of a drag p₁ → p₂: no turn (the same direction: no arc, no axis); twice the arc, below
- * a half turn, a half turn (the arc 90°), or past it (w < 0, far on the hyperbola); or the turn alone (never: rounding).
+ * a half turn, a half turn (the arc 90°), or past it (w < 0, far on the hyperbola); or the turn alone (only if rounding
+ * parted them).
  */
 export type ShoemakeCase = 'none' | 'double' | 'halfTurn' | 'pastHalfTurn' | 'turn';
 function shoemakeCase(hasAxis: boolean, turnIsDouble: boolean, arcRad: number): ShoemakeCase {
