@@ -194,6 +194,30 @@ test.describe('arcball', () => {
     for (let i = 0; i < 4; i++) await page.keyboard.press('ArrowLeft');
     await expect(page.getByText('Cursor at (0.00, 0.00), pressed')).toBeVisible();
     await expect(field).toHaveValue(q0);
+    // one range, one message for a typed cursor: the URL's ±3
+    const p1Field = page.getByRole('textbox', { name: 'p₁ (x, y)' }),
+      p2Field = page.getByRole('textbox', { name: 'p₂ (x, y)' });
+    for (const typed of ['1e300, 0', '-999999, 0']) {
+      await p1Field.fill(typed);
+      await p1Field.press('Enter');
+      await expect(page.getByText(/Expected between −3 and 3\./)).toBeVisible();
+    }
+    // p₁ = p₂: no arc, no axis, no turn said; p₁ at the centre is behind the object: a press there turns the object
+    for (const f of [p1Field, p2Field]) {
+      await f.fill('0, 0');
+      await f.press('Enter');
+    }
+    await expect(page.locator('.arcball-shoemake-note')).toHaveText(
+      /no arc, no axis; a drag from p₁ to p₂ does not turn/,
+    );
+    const q1 = await field.inputValue();
+    await page.mouse.move(x, y - 30); // the centre of the view: the object, over p₁'s handle
+    await page.mouse.down();
+    await page.mouse.move(x + 50, y - 40, { steps: 4 });
+    await page.mouse.up();
+    await expect(field).not.toHaveValue(q1);
+    await expect(p1Field).toHaveValue('0, 0'); // as typed: the press did not move p₁
+    await expect.poll(() => urlParam(page, 'p1')).toBe('0,0');
     await expect.poll(() => urlParam(page, 'mode')).toBe('shoemake');
 
     await page.goto('arcball/?lang=fr&mode=shoemake');

@@ -25,12 +25,10 @@ type AngleText = (rad: number, role?: 'angle' | 'angleFine' | 'angleResidual') =
 /** The table: each way's turn now, at the end, and its axis at the end, filled from the gesture. */
 function driftTable(ctx: PageContext<State>, angle: AngleText) {
   const { t, format } = ctx;
-  const cell = () => h('td', { class: 'value' });
-  const rows = {
-    arcball: { now: cell(), end: cell(), axis: cell() },
-    spherical: { now: cell(), end: cell(), axis: cell() },
-    shoemake: { now: cell(), end: cell(), axis: cell() },
-  };
+  const cell = (wraps = '') => h('td', { class: `value${wraps}` });
+  // the axis's tuple wraps after its commas: the table fits at 1024 px and on a phone without scrolling
+  const cells = () => ({ now: cell(), end: cell(), axis: cell(' arcball-axis') });
+  const rows = { arcball: cells(), spherical: cells(), shoemake: cells() };
   const row = (name: string, r: typeof rows.arcball) =>
     h('tr', {}, h('th', { scope: 'row', text: name }), r.now, r.end, r.axis);
   const columns = ['arcball.colWay', 'arcball.colNow', 'arcball.colEnd', 'arcball.colAxis'] as const;

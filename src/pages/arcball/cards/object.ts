@@ -59,7 +59,7 @@ export function objectCard(ctx: PageContext<State>, stage: Stage): Card<State, D
     modeChoice.el,
     theta.el,
     about,
-    qField.el,
+    h('div', { class: 'stack-fields' }, qField.el), // under its label: the four numbers show at 1024 px, in French too
     nonUnit,
     keyboardPad(ctx, stage),
   );
