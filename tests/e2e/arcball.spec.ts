@@ -29,7 +29,7 @@ test.describe('arcball', () => {
     await expect(page.getByText('R turns q̂₁ to q̂₂: 33.43° about n = (0.0000, 1.0000, 0.0000).')).toBeVisible();
     await expect(page).toHaveURL(/p1=0\.5,0&p2=1,0/);
     await type(page, 'p₂ (x, y)', '4, 0');
-    await expect(page.getByText('A cursor position is within ±3 on each axis')).toBeVisible();
+    await expect(page.getByText('Out of range: 4. Expected between −3 and 3.')).toBeVisible(); // the URL's range and message
     await expect(page).toHaveURL(/p2=1,0/);
     expect(consoleErrors).toEqual([]);
   });
