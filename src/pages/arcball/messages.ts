@@ -4,9 +4,9 @@ import type { PageCatalog } from '../../i18n';
 const en = {
   'arcball.object': 'Drag the object',
   'arcball.dragHint':
-    'In the 3D view, press on the object, inside the ball’s outline, and drag (a press on p₁’s or p₂’s handle moves it): each move turns the object by the rotation between the last two cursor positions. Outside the ball, the view turns.',
+    'In the 3D view (not its screen inset), press on the object, inside the ball’s outline, and drag (a press on p₁’s or p₂’s handle moves it): each move turns the object by the rotation between the last two cursor positions. Outside the ball, the view turns.',
   'arcball.dragHintShoemake':
-    'In the 3D view, press on the object, inside the ball’s outline, and drag (a press on p₁’s or p₂’s handle moves it): Shoemake’s ArcBall turns the object from where you pressed to where the cursor is, by twice the arc between their points on the sphere, whatever the way; with the cursor back where you pressed, the object is back as it was. Outside the ball, the view turns.',
+    'In the 3D view (not its screen inset), press on the object, inside the ball’s outline, and drag (a press on p₁’s or p₂’s handle moves it): Shoemake’s ArcBall turns the object from where you pressed to where the cursor is, by twice the arc between their points on the sphere, whatever the way; with the cursor back where you pressed, the object is back as it was. Outside the ball, the view turns.',
   'arcball.mode': 'A drag turns the object',
   'arcball.modeArcball': 'as an ArcBall: incremental rotations',
   'arcball.modeSpherical': 'as a spherical camera: (θ, φ) from the cursor',
@@ -107,9 +107,9 @@ const en = {
 const fr: Record<keyof typeof en, string> = {
   'arcball.object': 'Faire tourner l’objet',
   'arcball.dragHint':
-    'Dans la vue 3D, cliquez sur l’objet, à l’intérieur du contour de la boule, et faites glisser la souris (un clic sur la poignée de p₁ ou de p₂ la déplace) : chaque déplacement fait tourner l’objet de la rotation entre les deux dernières positions du curseur. Hors de la boule, c’est la vue qui tourne.',
+    'Dans la vue 3D (pas dans l’encart de l’écran), cliquez sur l’objet, à l’intérieur du contour de la boule, et faites glisser la souris (un clic sur la poignée de p₁ ou de p₂ la déplace) : chaque déplacement fait tourner l’objet de la rotation entre les deux dernières positions du curseur. Hors de la boule, c’est la vue qui tourne.',
   'arcball.dragHintShoemake':
-    'Dans la vue 3D, cliquez sur l’objet, à l’intérieur du contour de la boule, et faites glisser la souris (un clic sur la poignée de p₁ ou de p₂ la déplace) : l’ArcBall de Shoemake fait tourner l’objet du point du clic jusqu’au curseur, du double de l’arc entre leurs points sur la sphère, quel que soit le chemin suivi ; quand le curseur revient au point du clic, l’objet retrouve son orientation de départ. Hors de la boule, c’est la vue qui tourne.',
+    'Dans la vue 3D (pas dans l’encart de l’écran), cliquez sur l’objet, à l’intérieur du contour de la boule, et faites glisser la souris (un clic sur la poignée de p₁ ou de p₂ la déplace) : l’ArcBall de Shoemake fait tourner l’objet du point du clic jusqu’au curseur, du double de l’arc entre leurs points sur la sphère, quel que soit le chemin suivi ; quand le curseur revient au point du clic, l’objet retrouve son orientation de départ. Hors de la boule, c’est la vue qui tourne.',
   'arcball.mode': 'La souris fait tourner l’objet',
   'arcball.modeArcball': 'comme un ArcBall : rotations incrémentales',
   'arcball.modeSpherical': 'comme une caméra sphérique : (θ, φ) du curseur',
