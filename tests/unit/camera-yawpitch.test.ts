@@ -98,7 +98,9 @@ describe('camera page: mode=yawpitch URL contract', () => {
     const { state, ignored } = parse(new URLSearchParams('mode=yawpitch&eye=1,2,3&yaw=-90&pitch=12.345'));
     expect(ignored).toEqual([]);
     expect(state).toMatchObject({ mode: 'yawpitch', eye: [1, 2, 3], yawDeg: -90, pitchDeg: 12.345 });
-    expect(serialize(state).toString()).toBe('mode=yawpitch&eye=1%2C2%2C3&yaw=-90&pitch=12.345&p=0.9%2C0.9%2C0.55');
+    expect(serialize(state).toString()).toBe(
+      'mode=yawpitch&eye=1%2C2%2C3&yaw=-90&pitch=12.345&radius=4&p=0.9%2C0.9%2C0.55',
+    );
     expect(parse(new URLSearchParams('pitch=10')).state.mode).toBe('yawpitch');
     fc.assert(
       fc.property(finite(-180, 180), finite(-200, 200), (yawDeg, pitchDeg) => {
@@ -122,12 +124,17 @@ describe('camera page: mode=yawpitch URL contract', () => {
     expect(Math.acos(vec3.dot(d, toHouse)) / DEG).toBeLessThan(1);
   });
 
-  it('lookAtOf and currentCamera: eye, target = eye + front, up = y', () => {
-    const s = yawPitchState(30, 20, [1, 2, 3]);
+  it('lookAtOf and currentCamera: eye, target = eye + radius front, up = y (LearnOpenGL’s View, the Radius true)', () => {
+    const s = { ...yawPitchState(30, 20, [1, 2, 3]), radius: 2.5 };
     const front = camera.yawPitchFront(30 * DEG, 20 * DEG);
     const look = lookAtOf(s);
     expect(look.eye).toEqual([1, 2, 3]);
-    expect(maxDiff(look.target, vec3.add([1, 2, 3], front))).toBeLessThan(1e-15);
+    expect(maxDiff(look.target, vec3.add([1, 2, 3], vec3.scale(front, 2.5)))).toBeLessThan(1e-15);
+    // LearnOpenGL's lookAt(eye, eye + front, y): the same View
+    expect(
+      maxDiff(currentCamera(s).camera.View, camera.lookAt([1, 2, 3], vec3.add([1, 2, 3], front), [0, 1, 0])),
+    ).toBeLessThan(1e-15);
+    expect(derive(s).angles.radius).toBeCloseTo(2.5, 14);
     expect(look.up).toEqual([0, 1, 0]);
     const c = currentCamera(s).camera;
     expect(maxDiff(c.View, camera.lookAt(look.eye, look.target, look.up))).toBeLessThan(1e-15);
@@ -224,5 +231,104 @@ describe('camera page: switching to and from yaw/pitch keeps the camera', () => 
     const fromSpherical = applyNamed(DEFAULT_STATE, next, new Set(['yaw']));
     expect(fromSpherical).toMatchObject({ mode: 'yawpitch', yawDeg: 10 });
     expect(withYawPitch(s, { yawDeg: 370 }).yawDeg).toBe(10);
+  });
+});
+
+describe('camera page: the yaw/pitch camera’s radius (its target eye + radius front), one rule for every way out', () => {
+  const s: State = { ...yawPitchState(-120, -20, [1, 2, 3]), radius: 3 };
+  const ahead = vec3.add([1, 2, 3], vec3.scale(camera.yawPitchFront(-120 * DEG, -20 * DEG), 3));
+
+  it('the mode selector, θ and the Radius slider all leave with the target 3 ahead, the Radius shown 3', () => {
+    for (const out of [
+      withMode(s, 'lookat'),
+      withMode(s, 'spherical'),
+      withMode(s, 'roll'),
+      applyNamed(s, { ...s, thetaDeg: 0 }, new Set(['theta'])),
+    ]) {
+      expect(maxDiff(currentCamera(out).camera.target, ahead)).toBeLessThan(1e-12);
+    }
+    expect(withMode(s, 'lookat').target).toEqual(currentCamera(s).camera.target);
+    expect(derive(withMode(s, 'lookat')).angles.radius).toBeCloseTo(3, 12);
+    // the radius moved keeps the target ahead, moves the eye
+    const r = applyNamed(s, { ...s, radius: 5 }, new Set(['radius']));
+    expect(maxDiff(r.target, ahead)).toBeLessThan(1e-12);
+    expect(vec3.length(vec3.sub(currentCamera(r).camera.eye, ahead))).toBeCloseTo(5, 12);
+  });
+
+  it('coming in from look-at, the radius is the distance to the target: look-at → yaw/pitch → look-at keeps it', () => {
+    const look: State = { ...DEFAULT_STATE, mode: 'lookat', eye: [0, 0, 5], target: [1, 0, 0], up: [0, 1, 0] };
+    const back = withMode(withMode(look, 'yawpitch'), 'lookat');
+    expect(maxDiff(back.target, look.target)).toBeLessThan(1e-14);
+    expect(maxDiff(back.eye, look.eye)).toBe(0);
+  });
+
+  it('the URL keeps it', () => {
+    expect(parse(serialize(s)).state).toEqual(s);
+  });
+});
+
+describe('camera page: yaw/pitch at the poles (φ = 0, 180: the view direction along ∓y)', () => {
+  const spherical = (phiDeg: number): State => ({ ...DEFAULT_STATE, thetaDeg: 20, phiDeg, radius: 4 });
+
+  it.each([0, 180, 0.5, 179.5])(
+    'φ = %s: the card’s yaw is −90° − θ = −110°, its θ 20°, the same as near the pole',
+    (phi) => {
+      const d = derive(spherical(phi));
+      expect(d.yawPitch.yawDeg).toBeCloseTo(-110, 9);
+      expect(d.yawPitch.pitchDeg).toBeCloseTo(phi - 90, 9);
+      expect(d.sameSpherical.thetaDeg).toBeCloseTo(20, 9);
+      expect(d.sameSpherical.phiDeg).toBeCloseTo(phi, 9);
+      // the yaw along ±y is the limit of the yaw near it, said only there; beyond ±89°, the yaw/pitch camera holds it
+      expect(d.alongY).toBe(phi === 0 || phi === 180);
+      expect(d.beyondPitchLimit).toBe(true);
+      expect(d.handedOver).toBeNull();
+    },
+  );
+
+  it.each([0, 180, 0.5, 179.5])('φ = %s: spherical → yaw/pitch → spherical gives the camera back, no noise', (phi) => {
+    const s = spherical(phi);
+    const y = withMode(s, 'yawpitch');
+    expect(y.yawDeg).toBeCloseTo(-110, 9);
+    expect(y.pitchDeg).toBeCloseTo(phi - 90, 9);
+    const d = derive(y);
+    expect(d.pitchHeld).toBe(true);
+    expect(d.handedOver!.thetaDeg).toBeCloseTo(20, 9);
+    expect(d.handedOver!.phiDeg).toBeCloseTo(phi, 9);
+    expect(y.eye.every((x) => x === 0 || Math.abs(x) > 1e-9)).toBe(true); // snapped: no 2 × 10⁻¹⁶
+    const back = withMode(y, 'spherical');
+    expect(back.thetaDeg).toBeCloseTo(20, 9);
+    expect(back.phiDeg).toBeCloseTo(phi, 9);
+    expect(back.radius).toBeCloseTo(4, 12);
+    expect(maxDiff(back.target, [0, 0, 0])).toBeLessThan(1e-12);
+    if (phi === 0 || phi === 180) expect(back.target).toEqual([0, 0, 0]);
+    expect(derive(back).atPole).toBe(phi === 0 || phi === 180);
+  });
+
+  it('the messages say it in EN and FR', () => {
+    for (const key of ['camera.yawPitchAlongY', 'camera.yawPitchBeyond', 'camera.yawPitchHandedOver'] as const) {
+      expect(messages.en[key]).toBeTruthy();
+      expect(messages.fr[key]).toBeTruthy();
+    }
+  });
+});
+
+describe('camera page: a pitch the field takes survives a reload (PITCH_TYPED_RANGE_DEG, one range)', () => {
+  it.each([1e300, -1e300, 95, 1e5])('pitch %s: typed, in a URL, in a set-state, kept and held', (pitch) => {
+    const typed = withYawPitch(yawPitchState(0, 0), { pitchDeg: pitch });
+    expect(typed.pitchDeg).toBe(pitch);
+    const reloaded = parse(serialize(typed));
+    expect(reloaded.ignored).toEqual([]);
+    expect(reloaded.state).toEqual(typed);
+    const set = applyNamed(
+      DEFAULT_STATE,
+      parse(new URLSearchParams({ mode: 'yawpitch', pitch: String(pitch) })).state,
+      new Set(['mode', 'pitch']),
+    );
+    expect(set.pitchDeg).toBe(pitch);
+    expect(derive(set).pitchHeld).toBe(true);
+  });
+
+  it('what no field takes (not a number) is refused in the URL, said', () => {
+    expect(parse(new URLSearchParams('mode=yawpitch&pitch=abc')).ignored.map((i) => i.name)).toEqual(['pitch']);
   });
 });

@@ -107,7 +107,13 @@ const en = {
     'Why {limit}: at ±{pole} front would be along up = y, and lookAt’s right = normalize(up × back) would have no direction (up × back = 0: the lecture’s poles, where lookAt refuses up). Here |up × back| = cos(pitch) = {cross}.',
   'camera.yawPitch': 'The yaw/pitch camera and the spherical one',
   'camera.yawPitchIntro':
-    'The spherical camera turns about its target: θ, φ move its eye on a sphere, and it keeps looking at the target. The yaw/pitch camera of first-person games (LearnOpenGL) turns about its eye: yaw and pitch turn its front, View = lookAt(eye, eye + front, y), and its target eye + front moves.',
+    'The spherical camera turns about its target: θ, φ move its eye on a sphere, and it keeps looking at the target. The yaw/pitch camera of first-person games (LearnOpenGL) turns about its eye: yaw and pitch turn its front, View = lookAt(eye, eye + front, y), and its target moves: here eye + radius · front, Radius ahead (the same View), so that the Radius shown is its distance to its target, as in every mode.',
+  'camera.yawPitchAlongY':
+    'It looks along ±y, where front has no yaw of its own: the yaw is its limit, read from the camera’s right (−sin yaw, 0, cos yaw), still yaw = {quarterBack} − θ.',
+  'camera.yawPitchBeyond':
+    'Pitch {pitch} is beyond the yaw/pitch camera’s ±{limit}: switched to it, this camera is held at {held}, and that is said there.',
+  'camera.yawPitchHandedOver':
+    'Pitch {typed} is held at {limit} here; the spherical camera can look along ±y: switched to it, it takes pitch {pitch}, θ = {theta}, φ = {phi}.',
   'camera.yawPitchFront':
     'front = (cos yaw cos pitch, sin pitch, sin yaw cos pitch); yaw = {quarterBack} looks along −z.',
   'camera.yawPitchNow':
@@ -224,7 +230,13 @@ const fr: Record<keyof typeof en, string> = {
     'Pourquoi {limit} : à ±{pole}, front serait colinéaire à up = y, et le right = normalize(up × back) de lookAt n’aurait plus de direction (up × back = 0 : les pôles du cours, où lookAt refuse up). Ici |up × back| = cos(tangage) = {cross}.',
   'camera.yawPitch': 'La caméra lacet/tangage et la caméra sphérique',
   'camera.yawPitchIntro':
-    'La caméra sphérique tourne autour de sa cible : θ, φ déplacent son œil sur une sphère, et elle regarde toujours la cible. La caméra lacet/tangage des jeux à la première personne (LearnOpenGL) tourne autour de son œil : le lacet et le tangage font tourner son vecteur front, View = lookAt(eye, eye + front, y), et sa cible eye + front se déplace.',
+    'La caméra sphérique tourne autour de sa cible : θ, φ déplacent son œil sur une sphère, et elle regarde toujours la cible. La caméra lacet/tangage des jeux à la première personne (LearnOpenGL) tourne autour de son œil : le lacet et le tangage font tourner son vecteur front, View = lookAt(eye, eye + front, y), et sa cible se déplace : ici eye + rayon · front, à la distance Rayon (la même View), pour que le Rayon affiché soit sa distance à sa cible, comme dans chaque mode.',
+  'camera.yawPitchAlongY':
+    'Elle regarde selon ±y, où front n’a pas de lacet propre : le lacet est sa limite, lu sur le right de la caméra (−sin lacet, 0, cos lacet), toujours lacet = {quarterBack} − θ.',
+  'camera.yawPitchBeyond':
+    'Le tangage {pitch} dépasse les ±{limit} de la caméra lacet/tangage : en passant à elle, cette caméra est maintenue à {held}, et c’est dit.',
+  'camera.yawPitchHandedOver':
+    'Le tangage {typed} est maintenu ici à {limit} ; la caméra sphérique peut regarder selon ±y : en passant à elle, elle prend le tangage {pitch}, θ = {theta}, φ = {phi}.',
   'camera.yawPitchFront':
     'front = (cos lacet cos tangage, sin tangage, sin lacet cos tangage) ; un lacet de {quarterBack} regarde selon −z.',
   'camera.yawPitchNow':

@@ -65,6 +65,11 @@ export const YAW_RANGE_DEG = [-180, 180] as const;
  */
 export const PITCH_LIMIT_DEG = 89;
 export const PITCH_RANGE_DEG = [-PITCH_LIMIT_DEG, PITCH_LIMIT_DEG] as const;
+/**
+ * What a pitch may be, typed in the field (any finite angle, as every angle field takes), in a URL or a set-state: the
+ * one range both read, so that a pitch the field takes survives a reload. Kept as given, held in use.
+ */
+export const PITCH_TYPED_RANGE_DEG = [-Number.MAX_VALUE, Number.MAX_VALUE] as const;
 /** A pitch within this of ±PITCH_LIMIT_DEG (degrees) is at the limit: the rounding of a typed 89. */
 export const PITCH_LIMIT_TOLERANCE_DEG = 1e-9;
 /**
@@ -231,9 +236,13 @@ export const heldPitchDeg = (pitchDeg: number): number =>
 export const frontOf = (yawDeg: number, pitchDeg: number): Vec3 =>
   camera.yawPitchFront(yawDeg * DEG, heldPitchDeg(pitchDeg) * DEG);
 
-/** The first-person camera: at eye, looking along front, up y: View = lookAt(eye, eye + front, y). */
-export function yawPitchCamera(eye: Vec3, yawDeg: number, pitchDeg: number): Camera {
-  const c = lookAtCamera(eye, vec3.add(eye, frontOf(yawDeg, pitchDeg)), WORLD_UP);
+/**
+ * The first-person camera: at eye, looking along front, up y, its target radius ahead: View = lookAt(eye, eye + radius
+ * front, y), the same View as LearnOpenGL's lookAt(eye, eye + front, y) (View depends on the target's direction only),
+ * and the Radius shown is the camera's distance to its target, as in the other modes.
+ */
+export function yawPitchCamera(eye: Vec3, yawDeg: number, pitchDeg: number, radius: number): Camera {
+  const c = lookAtCamera(eye, aheadOf(eye, frontOf(yawDeg, pitchDeg), radius), WORLD_UP);
   if (!c.ok) throw new RangeError(c.message); // |pitch| ≤ 89° and a finite eye: never
   return c.camera;
 }
@@ -243,13 +252,30 @@ export interface YawPitch {
   readonly pitchDeg: number;
 }
 
-/** Any camera's view direction −back as yaw and pitch; the yaw kept as given when it looks straight up or down. */
-export function yawPitchOf(c: Camera, yawDeg: number): YawPitch {
+/** The view direction along ±y: its horizontal part within this (it has no yaw of its own there). */
+export const ALONG_Y_TOLERANCE = 1e-12;
+
+/** The camera looks along ±y (the spherical camera at a pole): its view direction has no yaw of its own. */
+export const looksAlongY = (c: Camera): boolean => Math.hypot(c.back[0], c.back[2]) <= ALONG_Y_TOLERANCE;
+
+/**
+ * Any camera's view direction −back as yaw and pitch. Along ±y the direction has no yaw: the yaw is then its limit,
+ * read from the camera's right (horizontal there), as the yaw/pitch camera's right = (−sin yaw, 0, cos yaw) has it at
+ * every pitch; for the spherical camera at a pole that is yaw = −90° − θ, the same rule as elsewhere.
+ */
+export function yawPitchOf(c: Camera): YawPitch {
   const [x, y, z] = c.back;
   const pitchDeg = Math.asin(Math.max(-1, Math.min(1, -y))) / DEG + 0;
-  const yaw = Math.hypot(x, z) > 1e-12 ? Math.atan2(-z, -x) / DEG + 0 : yawDeg;
+  const yaw = looksAlongY(c) ? Math.atan2(-c.right[0], c.right[2]) / DEG + 0 : Math.atan2(-z, -x) / DEG + 0;
   return { yawDeg: snapNoise(yaw), pitchDeg: snapNoise(pitchDeg) };
 }
+
+/**
+ * The pitch the spherical camera takes over from the yaw/pitch one: as given, within ±90° (φ from 0 to 180°). It can
+ * look along ±y, which the yaw/pitch camera holds at ±PITCH_LIMIT_DEG: spherical → yaw/pitch → spherical at a pole
+ * gives the pole back (pitch −90°, held at −89° while in yaw/pitch, and said).
+ */
+export const handedOverPitchDeg = (pitchDeg: number): number => Math.min(90, Math.max(-90, pitchDeg));
 
 /**
  * The spherical camera with the same eye and view direction (its target ahead on that line): θ = −90° − yaw,
@@ -260,14 +286,23 @@ export const sphericalOfYawPitch = (yp: YawPitch): { thetaDeg: number; phiDeg: n
   phiDeg: snapNoise(90 + yp.pitchDeg, 360),
 });
 
-/** The target the spherical camera turns about when it takes over from the yaw/pitch camera: radius ahead of eye. */
+/** eye + radius · front, its rounding noise snapped (a target at the origin reads 0, not 2 × 10⁻¹⁶). */
+function aheadOf(eye: Vec3, front: Vec3, radius: number): Vec3 {
+  const scale = Math.max(vec3.length(eye), radius);
+  return vec3.add(eye, vec3.scale(front, radius)).map((x) => snapNoise(x, scale)) as unknown as Vec3;
+}
+
+/**
+ * The target the spherical camera turns about when it takes over from the yaw/pitch camera: radius ahead of eye, along
+ * the front of the pitch handed over (handedOverPitchDeg).
+ */
 const aheadTarget = (state: State): Vec3 =>
-  vec3.add(state.eye, vec3.scale(frontOf(state.yawDeg, state.pitchDeg), state.radius));
+  aheadOf(state.eye, camera.yawPitchFront(state.yawDeg * DEG, handedOverPitchDeg(state.pitchDeg) * DEG), state.radius);
 
 /** The camera that a state describes: from its mode's inputs only. */
 export function currentCamera(state: State): SphericalCamera {
   if (state.mode === 'yawpitch')
-    return { camera: yawPitchCamera(state.eye, state.yawDeg, state.pitchDeg), refusal: null };
+    return { camera: yawPitchCamera(state.eye, state.yawDeg, state.pitchDeg, state.radius), refusal: null };
   if (state.mode === 'lookat') {
     const c = lookAtCamera(state.eye, state.target, state.up);
     if (!c.ok) throw new RangeError(c.message); // parse and the transitions keep look-at's inputs valid
@@ -307,7 +342,7 @@ export function parse(params: URLSearchParams): Parsed<State> {
   const [phiDeg] = read.numbers('phi', 1, [DEFAULT_STATE.phiDeg], PHI_RANGE_DEG[0], PHI_RANGE_DEG[1]);
   const [rollDeg] = read.numbers('roll', 1, [DEFAULT_STATE.rollDeg], -1e4, 1e4);
   const [yawDeg] = read.numbers('yaw', 1, [DEFAULT_STATE.yawDeg], -1e4, 1e4);
-  const [pitchDeg] = read.numbers('pitch', 1, [DEFAULT_STATE.pitchDeg], -1e4, 1e4); // kept as typed, held in use
+  const [pitchDeg] = read.numbers('pitch', 1, [DEFAULT_STATE.pitchDeg], ...PITCH_TYPED_RANGE_DEG); // held in use
   let [radius] = read.numbers('radius', 1, [DEFAULT_STATE.radius], 0, RADIUS_URL_MAX);
   if (radius === 0) {
     read.ignored.push({ name: 'radius', reason: { key: 'camera.reasonRadius' } });
@@ -372,6 +407,7 @@ export function serialize(state: State): URLSearchParams {
     out.set('eye', urlNumbers(state.eye));
     out.set('yaw', urlNumbers([state.yawDeg]));
     out.set('pitch', urlNumbers([state.pitchDeg]));
+    out.set('radius', urlNumbers([state.radius])); // the distance to its target, eye + radius front
   } else {
     out.set('theta', urlNumbers([state.thetaDeg]));
     out.set('phi', urlNumbers([state.phiDeg]));
@@ -395,9 +431,11 @@ export type Answer =
  */
 export function lookAtOf(state: State): Pick<State, 'eye' | 'target' | 'up'> {
   if (state.mode === 'lookat') return state;
-  // LearnOpenGL's lookAt(position, position + front, worldUp)
-  if (state.mode === 'yawpitch')
-    return { eye: state.eye, target: vec3.add(state.eye, frontOf(state.yawDeg, state.pitchDeg)), up: WORLD_UP };
+  // LearnOpenGL's lookAt(position, position + front, worldUp), its target radius ahead (the same View)
+  if (state.mode === 'yawpitch') {
+    const c = currentCamera(state).camera;
+    return { eye: c.eye, target: c.target, up: WORLD_UP };
+  }
   const now = currentCamera(state).camera;
   return { eye: now.eye, target: now.target, up: state.mode === 'roll' ? now.up : WORLD_UP };
 }
@@ -452,7 +490,7 @@ function sphericalAnglesOf(state: State, c: Camera): Angles {
   // the spherical camera with the same eye and view direction (its up leans towards y too): the same camera
   if (state.mode === 'yawpitch')
     return {
-      ...sphericalOfYawPitch({ yawDeg: state.yawDeg, pitchDeg: heldPitchDeg(state.pitchDeg) }),
+      ...sphericalOfYawPitch({ yawDeg: state.yawDeg, pitchDeg: handedOverPitchDeg(state.pitchDeg) }),
       radius: state.radius,
       rollDeg: 0,
     };
@@ -471,16 +509,23 @@ function sphericalAnglesOf(state: State, c: Camera): Angles {
  */
 export function withYawPitch(state: State, changes: Partial<Pick<State, 'yawDeg' | 'pitchDeg' | 'eye'>>): State {
   const c = currentCamera(state).camera;
+  const scale = vec3.length(c.eye);
   const base =
     state.mode === 'yawpitch'
       ? state
-      : { eye: c.eye, ...yawPitchOf(c, state.yawDeg), radius: vec3.length(vec3.sub(c.eye, c.target)) };
+      : {
+          eye: c.eye.map((x) => snapNoise(x, scale)) as unknown as Vec3,
+          ...yawPitchOf(c),
+          radius: vec3.length(vec3.sub(c.eye, c.target)),
+        };
+  const pitchDeg = changes.pitchDeg ?? base.pitchDeg;
+  const [minDeg, maxDeg] = PITCH_TYPED_RANGE_DEG;
   return {
     ...state,
     mode: 'yawpitch',
     eye: changes.eye ?? base.eye,
     yawDeg: wrapDeg(changes.yawDeg ?? base.yawDeg),
-    pitchDeg: changes.pitchDeg ?? base.pitchDeg,
+    pitchDeg: pitchDeg >= minDeg && pitchDeg <= maxDeg ? pitchDeg : base.pitchDeg, // the URL's range: not NaN, ±∞
     radius: base.radius,
   };
 }
@@ -701,6 +746,15 @@ export interface Derived {
    */
   readonly yawPitch: YawPitch;
   readonly sameSpherical: { readonly thetaDeg: number; readonly phiDeg: number };
+  /**
+   * Mode 'yawpitch', pitch held: the spherical camera the mode switch gives, from the pitch as given within ±90°
+   * (handedOverPitchDeg: it can look along ±y); null when it is sameSpherical.
+   */
+  readonly handedOver: { readonly thetaDeg: number; readonly phiDeg: number } | null;
+  /** The camera looks along ±y (looksAlongY): its yaw is the limit, from its right (yaw = −90° − θ at a pole). */
+  readonly alongY: boolean;
+  /** Not mode 'yawpitch', and the view direction's |pitch| beyond PITCH_LIMIT_DEG: a yaw/pitch camera would hold it. */
+  readonly beyondPitchLimit: boolean;
   /** What the pitch field shows: mode 'yawpitch', the state's pitch as typed; else the view direction's. */
   readonly pitchShownDeg: number;
   /** Mode 'yawpitch' and |pitch| > PITCH_LIMIT_DEG (+ tolerance): held at ±PITCH_LIMIT_DEG, and said. */
@@ -765,12 +819,17 @@ export function derive(state: State): Derived {
 /** The yaw/pitch part of derive: the view direction's angles, the held pitch and the limit. */
 function yawPitchDerived(state: State, c: Camera) {
   const own = state.mode === 'yawpitch';
-  const yawPitch = own ? { yawDeg: state.yawDeg, pitchDeg: heldPitchDeg(state.pitchDeg) } : yawPitchOf(c, state.yawDeg);
+  const yawPitch = own ? { yawDeg: state.yawDeg, pitchDeg: heldPitchDeg(state.pitchDeg) } : yawPitchOf(c);
+  const beyond = Math.abs(yawPitch.pitchDeg) > PITCH_LIMIT_DEG + PITCH_LIMIT_TOLERANCE_DEG;
+  const held = own && Math.abs(state.pitchDeg) > PITCH_LIMIT_DEG + PITCH_LIMIT_TOLERANCE_DEG;
   return {
     yawPitch,
     sameSpherical: sphericalOfYawPitch(yawPitch),
+    handedOver: held ? sphericalOfYawPitch({ ...yawPitch, pitchDeg: handedOverPitchDeg(state.pitchDeg) }) : null,
+    alongY: looksAlongY(c),
+    beyondPitchLimit: !own && beyond,
     pitchShownDeg: own ? state.pitchDeg : yawPitch.pitchDeg,
-    pitchHeld: own && Math.abs(state.pitchDeg) > PITCH_LIMIT_DEG + PITCH_LIMIT_TOLERANCE_DEG,
+    pitchHeld: held,
     pitchAtLimit: own && Math.abs(yawPitch.pitchDeg) >= PITCH_LIMIT_DEG - PITCH_LIMIT_TOLERANCE_DEG,
     upCrossBack: vec3.length(vec3.cross(WORLD_UP, c.back)),
   };
@@ -830,6 +889,22 @@ export const CLAIMS = claims([
     messages: ['camera.pitchHeld'],
     tolerance:
       'mode yawpitch and |pitch| > PITCH_LIMIT_DEG + PITCH_LIMIT_TOLERANCE_DEG = 89° + 10⁻⁹°: held at ±89°, the typed value kept and named',
+  },
+  {
+    predicate: 'Derived.alongY',
+    messages: ['camera.yawPitchAlongY'],
+    tolerance: 'the view direction’s horizontal part ≤ ALONG_Y_TOLERANCE = 10⁻¹²: the yaw read from the camera’s right',
+  },
+  {
+    predicate: 'Derived.beyondPitchLimit',
+    messages: ['camera.yawPitchBeyond'],
+    tolerance:
+      'not mode yawpitch and |pitch| > PITCH_LIMIT_DEG + PITCH_LIMIT_TOLERANCE_DEG: the yaw/pitch camera holds it',
+  },
+  {
+    predicate: 'Derived.handedOver',
+    messages: ['camera.yawPitchHandedOver'],
+    tolerance: 'Derived.pitchHeld: the spherical camera takes the pitch as given within ±90° (handedOverPitchDeg)',
   },
   {
     predicate: 'Derived.pitchAtLimit',
