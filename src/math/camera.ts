@@ -18,7 +18,8 @@ function basis(eye: Vec3, target: Vec3, up: Vec3): { right: Vec3; up: Vec3; back
   const back = vec3.normalize(toEye);
   const upLength = vec3.length(up);
   const side = vec3.cross(up, back);
-  if (!(upLength > 0) || vec3.length(side) <= 1e-12 * upLength) {
+  if (!(upLength > 0)) return fail(`The up vector ${show(up)} is zero: it gives no direction up.`);
+  if (vec3.length(side) <= 1e-12 * upLength) {
     return fail(`The up vector ${show(up)} is parallel to the view direction: choose an up that is not.`);
   }
   const right = vec3.normalize(side);
@@ -28,7 +29,7 @@ function basis(eye: Vec3, target: Vec3, up: Vec3): { right: Vec3; up: Vec3; back
 /**
  * View matrix (world → view) like gluLookAt, three.js and gl-matrix: `back = normalize(eye − target)`,
  * `right = normalize(up × back)`, `up' = back × right`, `View = [[Oᵀ, −Oᵀ eye], [0, 1]]`, O = [right up' back].
- * @throws RangeError when up is parallel to the view direction or eye = target.
+ * @throws RangeError when up is zero or parallel to the view direction, or eye = target.
  */
 export function lookAt(eye: Vec3, target: Vec3, up: Vec3): Mat4 {
   const { right: r, up: u, back: b } = basis(eye, target, up);
@@ -55,7 +56,7 @@ export function lookAt(eye: Vec3, target: Vec3, up: Vec3): Mat4 {
 /**
  * The camera frame (view → world), `Cam = [[right up' back eye], [0 0 0 1]] = lookAt(…)⁻¹`, built
  * directly from its columns rather than by inverting.
- * @throws RangeError when up is parallel to the view direction or eye = target.
+ * @throws RangeError when up is zero or parallel to the view direction, or eye = target.
  */
 export function frame(eye: Vec3, target: Vec3, up: Vec3): Mat4 {
   const { right: r, up: u, back: b } = basis(eye, target, up);

@@ -15,11 +15,15 @@ import {
   camRotation,
   GL_MATRIX_EPSILON,
   glMatrixGivesIdentity,
+  glMatrixGivesZeroRows,
+  glmGivesNaN,
   IMPORTS,
+  librariesAtSingular,
   LIBRARY_CLAIMS,
   librarySnippets,
   relationOf,
   storedText,
+  threeNudges,
   type LibraryResult,
   type LibrarySnippet,
   type LookAtInputs,
@@ -298,5 +302,99 @@ describe('camera page: lookAt in three.js, gl-matrix and glm', () => {
         expect(messages.fr[key], key).toBeTruthy();
       }
     expect(DEFAULT_STATE.mode).toBe('spherical');
+  });
+});
+
+describe('camera page: where the page’s camera.lookAt refuses, what each library does (run, not said)', () => {
+  /** glm's lookAtRH in float32, step by step: normalize(v) = v · inversesqrt(dot(v, v)). */
+  function glmFloat(eye: Vec3, center: Vec3, up: Vec3): number[] {
+    const f = Math.fround;
+    const sub = (a: Vec3, b: Vec3): Vec3 => [f(f(a[0]) - f(b[0])), f(f(a[1]) - f(b[1])), f(f(a[2]) - f(b[2]))];
+    const dot = (a: Vec3, b: Vec3) => f(f(f(a[0] * b[0]) + f(a[1] * b[1])) + f(a[2] * b[2]));
+    const normalize = (v: Vec3): Vec3 => {
+      const k = f(1 / Math.sqrt(dot(v, v)));
+      return [f(v[0] * k), f(v[1] * k), f(v[2] * k)];
+    };
+    const cross = (a: Vec3, b: Vec3): Vec3 => [
+      f(f(a[1] * b[2]) - f(a[2] * b[1])),
+      f(f(a[2] * b[0]) - f(a[0] * b[2])),
+      f(f(a[0] * b[1]) - f(a[1] * b[0])),
+    ];
+    const F = normalize(sub(center, eye));
+    const S = normalize(cross(F, [f(up[0]), f(up[1]), f(up[2])]));
+    const U = cross(S, F);
+    return [...S, ...U, ...F, -dot(S, eye), -dot(U, eye), dot(F, eye)];
+  }
+  const pole = (phiDeg: number): LookAtInputs => lookAtOf(stateOf(`theta=20&phi=${phiDeg}`));
+  const cases: readonly (readonly [string, LookAtInputs, string])[] = [
+    ['eye = target', { eye: [1, 2, 3], target: [1, 2, 3], up: [0, 1, 0] }, 'sameEyeTarget'],
+    ['eye = target, up = z', { eye: [0, 0, 0], target: [0, 0, 0], up: [0, 0, 1] }, 'sameEyeTarget'],
+    ['up = 0', { eye: [0, 0, 5], target: [0, 0, 0], up: [0, 0, 0] }, 'zeroUp'],
+    ['up ∥ the view, exactly', { eye: [0, 0, 5], target: [0, 0, 0], up: [0, 0, 2] }, 'upParallel'],
+    ['the pole φ = 0 (up y)', pole(0), 'upParallel'],
+    ['the pole φ = 180 (up y, sin 180° = 1.2 × 10⁻¹⁶)', pole(180), 'upParallel'],
+  ];
+
+  it.each(cases)(
+    '%s: the page refuses; three.js, gl-matrix and glm do as their predicates say',
+    (_, inputs, problem) => {
+      const page = lookAtCamera(inputs.eye, inputs.target, inputs.up);
+      expect(!page.ok && page.problem).toBe(problem);
+      const { eye, target, up } = inputs;
+      // three.js: never throws, a finite matrix; it nudged iff its back is not normalize(eye − target) or its right is 0
+      const m = new THREE.Matrix4().lookAt(
+        new THREE.Vector3(...eye),
+        new THREE.Vector3(...target),
+        new THREE.Vector3(...up),
+      );
+      const e = Array.from(m.elements);
+      expect(e.every(Number.isFinite)).toBe(true);
+      const d = vec3.sub(eye, target);
+      const back = vec3.length(d) === 0 ? null : vec3.scale(d, 1 / vec3.length(d));
+      const nudged =
+        back === null || maxDiff([e[8]!, e[9]!, e[10]!], back) > 1e-6 || Math.hypot(e[0]!, e[1]!, e[2]!) === 0;
+      expect(threeNudges(inputs)).toBe(nudged);
+      // gl-matrix: the identity, or zero right and up rows, or a View from the noise
+      const out = glMatrix.mat4.lookAt(glMatrix.mat4.create(), eye, target, up);
+      const identity = Array.from(out).every((x, i) => x === (i % 5 === 0 ? 1 : 0));
+      expect(glMatrixGivesIdentity(inputs)).toBe(identity);
+      const zeroRows = [0, 4, 8, 1, 5, 9].every((i) => out[i] === 0);
+      expect(glMatrixGivesZeroRows(inputs)).toBe(zeroRows && !identity);
+      // glm's formula in floats: NaN
+      expect(glmGivesNaN(inputs)).toBe(glmFloat(eye, target, up).some(Number.isNaN));
+      // and the card's sentence for each is its library's own outcome
+      const outcomes = librariesAtSingular(inputs);
+      expect(outcomes.three).toBe(nudged ? 'nudges' : 'rounding');
+      expect(outcomes.glMatrix).toBe(identity ? 'identity' : zeroRows ? 'zeroRows' : 'rounding');
+    },
+  );
+
+  it('the named outcomes at each singular state', () => {
+    expect(cases.map(([, inputs]) => librariesAtSingular(inputs))).toEqual([
+      { three: 'nudges', glMatrix: 'identity', glm: 'nan' },
+      { three: 'nudges', glMatrix: 'identity', glm: 'nan' },
+      { three: 'nudges', glMatrix: 'zeroRows', glm: 'nan' },
+      { three: 'nudges', glMatrix: 'zeroRows', glm: 'nan' },
+      { three: 'nudges', glMatrix: 'zeroRows', glm: 'nan' },
+      { three: 'rounding', glMatrix: 'rounding', glm: 'rounding' },
+    ]);
+  });
+
+  it('EN and FR say each; the field’s refusal names the page’s own camera.lookAt (src/math), not three.js’s', () => {
+    for (const key of [
+      'camera.libsSingular',
+      'camera.libsThreeNudges',
+      'camera.libsGlMatrixIdentity',
+      'camera.libsGlMatrixZeroRows',
+      'camera.libsGlmNaN',
+      'camera.libsRounding',
+    ] as const) {
+      expect(messages.en[key]).toBeTruthy();
+      expect(messages.fr[key]).toBeTruthy();
+    }
+    expect(messages.en['camera.refused']).toContain('src/math');
+    expect(messages.fr['camera.refused']).toContain('src/math');
+    const zero = lookAtCamera([0, 0, 5], [0, 0, 0], [0, 0, 0]);
+    expect(!zero.ok && zero.message).toBe('The up vector (0, 0, 0) is zero: it gives no direction up.');
   });
 });

@@ -112,7 +112,7 @@ describe('bad input gets a RangeError a student understands', () => {
     expect(euler.parseConvention('zyz')).toBe('zyz');
     rangeError(() => mat3.fromEuler([0, NaN, 0], 'XYZ'), /Euler angles \(0, NaN, 0\) must be 3 finite numbers/);
   });
-  it('lookAt with up parallel to the view direction, or eye = target', () => {
+  it('lookAt with up zero or parallel to the view direction, or eye = target', () => {
     rangeError(
       () => camera.lookAt([0, 5, 0], [0, 0, 0], [0, 1, 0]),
       /up vector \(0, 1, 0\) is parallel to the view direction/,
@@ -120,7 +120,10 @@ describe('bad input gets a RangeError a student understands', () => {
     rangeError(() => camera.lookAt([0, 5, 0], [0, 0, 0], [0, -3, 1e-14]), /parallel/);
     rangeError(() => camera.lookAt([1, 2, 3], [1, 2, 3], [0, 1, 0]), /eye and target must differ/);
     rangeError(() => camera.frame([1, 2, 3], [1, 2, 3], [0, 1, 0]), /eye and target must differ/);
-    rangeError(() => camera.lookAt([1, 2, 3], [0, 0, 0], [0, 0, 0]), /parallel/);
+    rangeError(
+      () => camera.lookAt([1, 2, 3], [0, 0, 0], [0, 0, 0]),
+      /up vector \(0, 0, 0\) is zero: it gives no direction up/,
+    );
     rangeError(() => camera.lookAt([NaN, 2, 3], [0, 0, 0], [0, 1, 0]), /must be finite/);
   });
   it('functions never change their inputs', () => {

@@ -270,7 +270,7 @@ describe('camera page: inputs', () => {
     ]);
     expect(answers.map((a) => !a.ok && a.message)).toEqual([
       'The camera cannot look at its own position: eye and target must differ.',
-      'The up vector (0, 0, 0) is parallel to the view direction: choose an up that is not.',
+      'The up vector (0, 0, 0) is zero: it gives no direction up.',
       expect.stringMatching(/^The up vector .* is parallel to the view direction/),
       expect.stringMatching(/must be finite\.$/),
     ]);

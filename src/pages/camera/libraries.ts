@@ -217,6 +217,85 @@ export const LIBRARY_CLAIMS = claims([
   {
     predicate: 'Derived.refusal (the snippets)',
     messages: ['camera.poleRefusal'],
-    tolerance: 'camera.lookAt(eye, target, y) refused at the pole: no snippet, the page’s refusal instead',
+    tolerance:
+      'camera.lookAt(eye, target, y) refused at the pole: no snippet; the page’s refusal and what each library does instead (librariesAtSingular)',
+  },
+  {
+    predicate: 'threeNudges (libraries.ts)',
+    messages: ['camera.libsThreeNudges', 'camera.libsRounding'],
+    tolerance: 'three.js’s own tests, exact: |eye − target|² = 0 or |up × back|² = 0; else its right is the noise’s',
+  },
+  {
+    predicate: 'glMatrixGivesIdentity, glMatrixGivesZeroRows (libraries.ts)',
+    messages: ['camera.libsGlMatrixIdentity', 'camera.libsGlMatrixZeroRows', 'camera.libsRounding'],
+    tolerance: 'gl-matrix’s own tests: |eye − center| < EPSILON = 10⁻⁶ in x, y, z; then |up × z| = 0 exactly',
+  },
+  {
+    predicate: 'glmGivesNaN (libraries.ts)',
+    messages: ['camera.libsGlmNaN', 'camera.libsRounding'],
+    tolerance: 'glm’s formula in floats: |center − eye|² or |f × up|² = 0 in float32: normalize(0) = NaN',
   },
 ]);
+
+// ---- where the page's camera.lookAt refuses (eye = target, up = 0, up ∥ the view): what each library does ----
+
+/** What a library does with inputs the page refuses, each decided by the library's own test (never an error). */
+export type SingularOutcome = 'nudges' | 'identity' | 'zeroRows' | 'nan' | 'rounding';
+
+const cross = (a: Vec3, b: Vec3): Vec3 => [
+  a[1] * b[2] - a[2] * b[1],
+  a[2] * b[0] - a[0] * b[2],
+  a[0] * b[1] - a[1] * b[0],
+];
+const lengthSq = (v: Vec3): number => v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+
+/**
+ * three.js Matrix4.lookAt's own two tests, in doubles as it computes: z = eye − target of length 0 (it takes z = +z),
+ * or up × normalize(z) of length 0 (it nudges z by 0.0001). Either way it returns a matrix.
+ */
+export function threeNudges({ eye, target, up }: LookAtInputs): boolean {
+  const z: Vec3 = [eye[0] - target[0], eye[1] - target[1], eye[2] - target[2]];
+  if (lengthSq(z) === 0) return true;
+  const length = Math.sqrt(lengthSq(z));
+  return lengthSq(cross(up, [z[0] / length, z[1] / length, z[2] / length])) === 0;
+}
+
+/** gl-matrix's own test for its right row, after its early exit: up × normalize(eye − center) of length 0 (then 0). */
+export function glMatrixGivesZeroRows({ eye, target, up }: LookAtInputs): boolean {
+  if (glMatrixGivesIdentity({ eye, target, up })) return false;
+  const z: Vec3 = [eye[0] - target[0], eye[1] - target[1], eye[2] - target[2]];
+  const inverse = 1 / Math.sqrt(lengthSq(z));
+  const [z0, z1, z2] = [z[0] * inverse, z[1] * inverse, z[2] * inverse];
+  const x: Vec3 = [up[1] * z2 - up[2] * z1, up[2] * z0 - up[0] * z2, up[0] * z1 - up[1] * z0];
+  return !Math.sqrt(lengthSq(x));
+}
+
+/**
+ * glm's lookAtRH in floats: f = normalize(center − eye), s = normalize(cross(f, up)); normalize(v) =
+ * v · inversesqrt(v · v) is 0 · ∞ = NaN when v = 0 in float.
+ */
+export function glmGivesNaN({ eye, target, up }: LookAtInputs): boolean {
+  const f32 = (v: Vec3): Vec3 => [Math.fround(v[0]), Math.fround(v[1]), Math.fround(v[2])];
+  const [e, c, u] = [f32(eye), f32(target), f32(up)];
+  const d = f32([c[0] - e[0], c[1] - e[1], c[2] - e[2]]);
+  if (Math.fround(lengthSq(d)) === 0) return true;
+  const inverse = Math.fround(1 / Math.sqrt(Math.fround(lengthSq(d))));
+  const f = f32([d[0] * inverse, d[1] * inverse, d[2] * inverse]);
+  return Math.fround(lengthSq(f32(cross(f, u)))) === 0;
+}
+
+/** Each library's outcome at inputs the page refuses: its own singular way, else a matrix from rounding noise. */
+export function librariesAtSingular(inputs: LookAtInputs): Readonly<Record<Library, SingularOutcome>> {
+  return {
+    three: threeNudges(inputs) ? 'nudges' : 'rounding',
+    glMatrix: glMatrixGivesIdentity(inputs) ? 'identity' : glMatrixGivesZeroRows(inputs) ? 'zeroRows' : 'rounding',
+    glm: glmGivesNaN(inputs) ? 'nan' : 'rounding',
+  };
+}
+
+/** |up × back|, back = normalize(eye − target): what the libraries normalize their right from (0 where singular). */
+export function upCrossBack({ eye, target, up }: LookAtInputs): number {
+  const z: Vec3 = [eye[0] - target[0], eye[1] - target[1], eye[2] - target[2]];
+  const length = Math.sqrt(lengthSq(z));
+  return length === 0 ? 0 : Math.sqrt(lengthSq(cross(up, [z[0] / length, z[1] / length, z[2] / length])));
+}

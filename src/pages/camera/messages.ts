@@ -19,7 +19,8 @@ const en = {
     'θ turns the eye about the target’s vertical (from +z towards +x), φ is its angle from +y ({horizon} on the horizon). Drag the small view to orbit.',
   'camera.yawPitchHint':
     'Yaw turns the camera’s front about the vertical through its eye ({quarterBack} looks along −z), pitch raises it, within ±{limit}. Drag the small view to turn the camera about its eye.',
-  'camera.refused': '{why} The last camera is kept. camera.lookAt says: “{math}”',
+  'camera.refused':
+    '{why} The last camera is kept. The page’s own camera.lookAt (src/math, not three.js’s) says: “{math}”{libraries}',
   'camera.problemNonFinite': 'Every number must be finite.',
   'camera.problemSame': 'The eye is the target: the camera has no direction to look in.',
   'camera.problemZeroUp': 'up = 0 gives no up direction.',
@@ -44,7 +45,7 @@ const en = {
   'camera.tiltPole': 'Here θ is the roll: θ = {theta} sets the house upright.',
   'camera.pole':
     'φ = {phi}: the eye is on the vertical through the target, and up y is along the view direction. θ no longer moves the eye: it turns the picture about the view direction, as the roll does. The picture shown is the limit as φ tends to {pole} at this θ.',
-  'camera.poleRefusal': 'camera.lookAt(eye, target, y) refuses y here: “{math}”',
+  'camera.poleRefusal': 'The page’s own camera.lookAt(eye, target, y) (src/math) refuses y here: “{math}”',
   'camera.nearPole':
     'Near the pole (φ = {phi}) a small move of the eye turns the picture a lot: θ and the roll almost become one angle.',
   'camera.matrices': 'Cam and View = Cam⁻¹',
@@ -96,6 +97,15 @@ const en = {
   'camera.libsIsIdentity':
     '{expr} is the identity: gl-matrix returns it when eye and center are closer than its EPSILON ({epsilon}) in x, y and z. The page’s View differs from it by {error}.',
   'camera.libsIsNone': '{expr} is neither Cam nor View (largest difference from View {error}).',
+  'camera.libsSingular': 'Where the page refuses, the libraries do not:',
+  'camera.libsThreeNudges':
+    'three.js never throws: Matrix4.lookAt looks along +z when eye = target, nudges the direction by 0.0001 when up × back = 0, and returns a matrix anyway (with up = 0, its right and up are 0).',
+  'camera.libsGlMatrixIdentity': 'gl-matrix returns the identity: eye and center are within its EPSILON.',
+  'camera.libsGlMatrixZeroRows':
+    'gl-matrix returns View with zero right and up rows: up × back = 0, and it sets a vector of length 0 to 0.',
+  'camera.libsGlmNaN': 'glm divides by zero: normalize of a zero vector fills the matrix with NaN, and no error.',
+  'camera.libsRounding':
+    '{library} computes from |up × back| = {cross}, rounding noise, not 0: it returns a matrix, its right the noise’s direction.',
   // issue 26: the yaw/pitch (first-person) camera
   'camera.modeYawPitch': 'yaw/pitch: first-person',
   'camera.yawLabel': 'Yaw',
@@ -140,7 +150,8 @@ const fr: Record<keyof typeof en, string> = {
     'θ fait tourner l’œil autour de la verticale de la cible (de +z vers +x), φ est son angle depuis +y ({horizon} à l’horizon). Faites glisser la petite vue pour faire tourner la caméra autour de la cible.',
   'camera.yawPitchHint':
     'Le lacet fait tourner l’avant de la caméra autour de la verticale de son œil ({quarterBack} regarde selon −z), le tangage le relève, dans ±{limit}. Faites glisser la petite vue pour faire tourner la caméra autour de son œil.',
-  'camera.refused': '{why} La caméra précédente est conservée. camera.lookAt répond : « {math} »',
+  'camera.refused':
+    '{why} La caméra précédente est conservée. Le camera.lookAt de la page (src/math, pas celui de three.js) répond : « {math} »{libraries}',
   'camera.problemNonFinite': 'Tous les nombres doivent être finis.',
   'camera.problemSame': 'L’œil est confondu avec la cible : la caméra n’a pas de direction de visée.',
   'camera.problemZeroUp': 'up = 0 ne donne aucune direction vers le haut.',
@@ -166,7 +177,7 @@ const fr: Record<keyof typeof en, string> = {
   'camera.tiltPole': 'Ici, θ est le roulis : avec θ = {theta}, la maison est droite.',
   'camera.pole':
     'φ = {phi} : l’œil est sur la verticale de la cible, et up = y est colinéaire à la direction de visée. θ ne déplace plus l’œil : il fait tourner l’image autour de la direction de visée, comme le roulis. L’image montrée est la limite quand φ tend vers {pole}, pour ce θ.',
-  'camera.poleRefusal': 'camera.lookAt(eye, target, y) refuse y ici : « {math} »',
+  'camera.poleRefusal': 'Le camera.lookAt(eye, target, y) de la page (src/math) refuse y ici : « {math} »',
   'camera.nearPole':
     'Près du pôle (φ = {phi}), un petit déplacement de l’œil fait beaucoup tourner l’image : θ et le roulis deviennent presque un seul angle.',
   'camera.matrices': 'Cam et View = Cam⁻¹',
@@ -219,6 +230,15 @@ const fr: Record<keyof typeof en, string> = {
   'camera.libsIsIdentity':
     '{expr} est l’identité : gl-matrix la renvoie quand eye et center sont plus proches que son EPSILON ({epsilon}) en x, y et z. La View de la page en diffère de {error}.',
   'camera.libsIsNone': '{expr} n’est ni Cam ni View (plus grand écart à View {error}).',
+  'camera.libsSingular': 'Là où la page refuse, les bibliothèques ne refusent pas :',
+  'camera.libsThreeNudges':
+    'three.js ne lève jamais d’erreur : Matrix4.lookAt regarde selon +z quand eye = target, décale la direction de 0,0001 quand up × back = 0, et renvoie quand même une matrice (avec up = 0, son right et son up sont nuls).',
+  'camera.libsGlMatrixIdentity': 'gl-matrix renvoie l’identité : eye et center sont à moins de son EPSILON.',
+  'camera.libsGlMatrixZeroRows':
+    'gl-matrix renvoie une View dont les lignes right et up sont nulles : up × back = 0, et il met à 0 un vecteur de longueur 0.',
+  'camera.libsGlmNaN': 'glm divise par zéro : normaliser un vecteur nul remplit la matrice de NaN, sans erreur.',
+  'camera.libsRounding':
+    '{library} calcule avec |up × back| = {cross}, un bruit d’arrondi, pas 0 : il renvoie une matrice, dont le right suit la direction de ce bruit.',
   // issue 26 : la caméra lacet/tangage (à la première personne)
   'camera.modeYawPitch': 'lacet/tangage : à la première personne',
   'camera.yawLabel': 'Lacet',

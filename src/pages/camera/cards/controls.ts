@@ -28,6 +28,7 @@ import {
   type Mode,
   type State,
 } from '../state';
+import { singularText } from './libraries';
 
 type Range = readonly [number, number];
 
@@ -83,7 +84,11 @@ function vectorFields(ctx: PageContext<State>) {
           return null;
         }
         const answer = withLookAt(state, { [which]: values as unknown as Vec3 });
-        if (!answer.ok) return t('camera.refused', { why: t(PROBLEM_TEXT[answer.problem]), math: answer.message });
+        if (!answer.ok) {
+          const tried = { ...lookAtOf(state), [which]: values as unknown as Vec3 };
+          const libraries = answer.problem === 'nonFinite' ? '' : ` ${singularText(t, ctx.format, tried)}`;
+          return t('camera.refused', { why: t(PROBLEM_TEXT[answer.problem]), math: answer.message, libraries });
+        }
         ctx.setState(answer.state);
         return null;
       },

@@ -8,16 +8,20 @@ import { codeBlock } from '../../../ui/code';
 import { cardSection, type Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { mat4 } from '../../../math';
-import type { MessageKey } from '../../../i18n';
+import type { MessageKey, Translate } from '../../../i18n';
 import { lookAtCamera, lookAtOf, type Derived, type State } from '../state';
 import {
   GL_MATRIX_EPSILON,
   LIBRARIES,
+  librariesAtSingular,
   librarySnippets,
   storedText,
+  upCrossBack,
   type Library,
   type LibraryResult,
+  type LookAtInputs,
   type Relation,
+  type SingularOutcome,
 } from '../libraries';
 import { texCam, texView } from './tex';
 
@@ -38,6 +42,28 @@ const RELATION_TEXT: Readonly<Record<Relation, MessageKey>> = {
   identity: 'camera.libsIsIdentity',
   none: 'camera.libsIsNone',
 };
+const SINGULAR_TEXT: Readonly<Record<SingularOutcome, MessageKey>> = {
+  nudges: 'camera.libsThreeNudges',
+  identity: 'camera.libsGlMatrixIdentity',
+  zeroRows: 'camera.libsGlMatrixZeroRows',
+  nan: 'camera.libsGlmNaN',
+  rounding: 'camera.libsRounding',
+};
+const LIBRARY_NAME: Readonly<Record<Library, string>> = { three: 'three.js', glMatrix: 'gl-matrix', glm: 'glm' };
+
+/**
+ * What each library does with look-at inputs the page's camera.lookAt refuses (librariesAtSingular): one sentence
+ * each, after a lead-in; here in the card and at a look-at field that refuses them.
+ */
+export function singularText(t: Translate, format: PageContext<State>['format'], inputs: LookAtInputs): string {
+  const outcomes = librariesAtSingular(inputs);
+  const cross = format.magnitude(upCrossBack(inputs), 'error');
+  return [
+    t('camera.libsSingular'),
+    ...LIBRARIES.map((library) => t(SINGULAR_TEXT[outcomes[library]], { library: LIBRARY_NAME[library], cross })),
+  ].join(' ');
+}
+
 /** The most results a library returns (three.js: matrixWorld, matrixWorldInverse, rotation). */
 const MAX_RESULTS = 3;
 
@@ -102,6 +128,7 @@ export function librariesCard(ctx: PageContext<State>): Card<State, Derived> {
   const { t } = ctx;
   const views = LIBRARIES.map((library) => libraryView(ctx, library));
   const refused = h('p', { class: 'warning', role: 'status' });
+  const singular = h('p', { class: 'explain' });
   const body = h('div', {}, ...views.map((v) => v.el));
   const el = cardSection(
     'card secondary camera-libraries',
@@ -110,6 +137,7 @@ export function librariesCard(ctx: PageContext<State>): Card<State, Derived> {
     // a compact embed (a slide's focus) keeps the code and what each result is: the notes and numbers are secondary
     h('p', { class: 'explain secondary', text: t('camera.libsIntro') }),
     refused,
+    singular,
     body,
   );
   return {
@@ -120,6 +148,9 @@ export function librariesCard(ctx: PageContext<State>): Card<State, Derived> {
       const accepted = lookAtCamera(inputs.eye, inputs.target, inputs.up);
       // the spherical camera at a pole: up y along the view direction, the libraries would divide by 0
       setText(refused, accepted.ok ? '' : t('camera.poleRefusal', { math: accepted.message }));
+      // not only hidden: what each library does there instead
+      setText(singular, accepted.ok ? '' : singularText(t, ctx.format, inputs));
+      singular.hidden = accepted.ok;
       body.hidden = !accepted.ok;
       if (!accepted.ok) return;
       const snippets = librarySnippets(inputs, d.camera);
