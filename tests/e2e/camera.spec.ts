@@ -57,17 +57,21 @@ test.describe('camera', () => {
     await expect(eyeField).toHaveAttribute('aria-invalid', 'true');
     await expect(
       page.getByText(
-        'The eye is the target: the camera has no direction to look in. The last camera is kept. camera.lookAt says: “The camera cannot look at its own position: eye and target must differ.”',
+        'The eye is the target: the camera has no direction to look in. The last camera is kept. The page’s own camera.lookAt (src/math, not three.js’s) says: “The camera cannot look at its own position: eye and target must differ.” Where the page refuses, the libraries do not: three.js never throws',
       ),
-    ).toBeVisible();
+    ).toContainText('gl-matrix returns the identity: eye and center are within its EPSILON. glm divides by zero');
     await type(page, 'Up', '0, 0, 2');
     await expect(
       page.getByText(
-        /^up is along the view direction: .*“The up vector \(0, 0, 2\) is parallel to the view direction: choose an up that is not\.”$/,
+        /^up is along the view direction: .*“The up vector \(0, 0, 2\) is parallel to the view direction: choose an up that is not\.” .*gl-matrix returns View with zero right and up rows/,
       ),
     ).toBeVisible();
     await type(page, 'Up', '0, 0, 0');
-    await expect(page.getByText(/^up = 0 gives no up direction\./)).toBeVisible();
+    await expect(
+      page.getByText(
+        /^up = 0 gives no up direction\. .*“The up vector \(0, 0, 0\) is zero: it gives no direction up\.”/,
+      ),
+    ).toBeVisible();
     expect(await viewText(page)).toBe(view);
     expect((await insetShot(page)).equals(picture)).toBe(true);
     await expect(page).toHaveURL(/eye=0,0,5&/);
@@ -76,7 +80,7 @@ test.describe('camera', () => {
     await type(page, 'Œil (eye)', '0 ; 0 ; 0');
     await expect(
       page.getByText(
-        /^L’œil est confondu avec la cible : .* camera\.lookAt répond : « The camera cannot look at its own position/,
+        /^L’œil est confondu avec la cible : .* camera\.lookAt de la page \(src\/math, pas celui de three\.js\) répond : « The camera cannot look at its own position/,
       ),
     ).toBeVisible();
     // a refused camera in the URL: a notice, and a working page
@@ -133,7 +137,7 @@ test.describe('camera', () => {
         hasText: 'φ = 0.00°: the eye is on the vertical through the target, and up y is along the view direction',
       }),
     ).toContainText(
-      'camera.lookAt(eye, target, y) refuses y here: “The up vector (0, 1, 0) is parallel to the view direction: choose an up that is not.”',
+      'The page’s own camera.lookAt(eye, target, y) (src/math) refuses y here: “The up vector (0, 1, 0) is parallel to the view direction: choose an up that is not.”',
     );
     // at the pole θ is the roll: the page names the θ that sets the house upright, and does not say it cannot
     await expect(page.getByText('Here θ is the roll: θ = 120.00° sets the house upright.')).toBeVisible();
@@ -229,8 +233,12 @@ test.describe('camera', () => {
     await expect(carte.getByText(/^out est la View de la page \(plus grand écart 1,0 × 10/)).toBeVisible();
     await page.goto('camera/?lang=en&phi=0');
     const pole = page.getByRole('region', { name: 'lookAt in three.js, gl-matrix and glm' });
-    await expect(pole.locator('.warning')).toContainText('camera.lookAt(eye, target, y) refuses y here');
+    await expect(pole.locator('.warning')).toContainText('camera.lookAt(eye, target, y) (src/math) refuses y here');
     await expect(pole.locator('pre').first()).toBeHidden();
+    // not only hidden: what each library does there instead (φ = 0: up × back is exactly 0)
+    await expect(pole.getByText(/^Where the page refuses, the libraries do not: three\.js never throws/)).toContainText(
+      'gl-matrix returns View with zero right and up rows: up × back = 0, and it sets a vector of length 0 to 0. glm divides by zero',
+    );
   });
 
   test('the yaw/pitch camera (issue 26): yaw −90°, pitch 0 looks along −z; the sliders by keyboard; pitch 95 held at 89°, said, kept as typed', async ({
@@ -273,8 +281,22 @@ test.describe('camera', () => {
     expect(axe.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => v.id)).toEqual(
       [],
     );
-    await page.getByRole('combobox', { name: 'The camera is set by' }).selectOption('spherical');
-    await expect(page).toHaveURL(/mode=spherical&theta=-0\.1&phi=179&radius=4&/);
-    expect(await viewText(page)).toBe(view);
+    // the spherical camera can look along +y: it takes the pitch as given within ±90°, which the card says first
+    const card = page.getByRole('region', { name: 'The yaw/pitch camera and the spherical one' });
+    await expect(card).toContainText(
+      'Pitch 95.00° is held at 89° here; the spherical camera can look along ±y: switched to it, it takes pitch 90.00°, θ = −0.10°, φ = 180.00°.',
+    );
+    const mode = page.getByRole('combobox', { name: 'The camera is set by' });
+    await mode.selectOption('spherical');
+    await expect(page).toHaveURL(/mode=spherical&theta=-0\.1&phi=180&radius=4&target=3\.2,6\.4,4\.2&/);
+    // at the pole: the yaw is θ's limit (−90° − θ), the pitch beyond the limit, said; the round trip gives it back
+    await expect(card).toContainText('yaw −89.90°, pitch 90.00°');
+    await expect(card).toContainText('It looks along ±y, where front has no yaw of its own');
+    await expect(card).toContainText('Pitch 90.00° is beyond the yaw/pitch camera’s ±89°');
+    await mode.selectOption('yawpitch');
+    await expect(page).toHaveURL(/mode=yawpitch&eye=3\.2,2\.4,4\.2&yaw=-89\.9&pitch=90&radius=4&/);
+    await expect(page.getByText('Pitch 90.00° is beyond the limit: the camera is held at 89°.')).toBeVisible();
+    await mode.selectOption('spherical');
+    await expect(page).toHaveURL(/mode=spherical&theta=-0\.1&phi=180&radius=4&target=3\.2,6\.4,4\.2&/);
   });
 });
