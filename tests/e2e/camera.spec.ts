@@ -293,10 +293,15 @@ test.describe('camera', () => {
     await expect(card).toContainText('yaw −89.90°, pitch 90.00°');
     await expect(card).toContainText('It looks along ±y, where front has no yaw of its own');
     await expect(card).toContainText('Pitch 90.00° is beyond the yaw/pitch camera’s ±89°');
+    // from (3.2, 2.4, 4.2) looking straight up, the small view is blank: said, with the house in sight it is not
+    const blank = page.getByText(/^Nothing of the scene is in sight: the house, the axes and p/);
+    await expect(blank).toBeVisible();
     await mode.selectOption('yawpitch');
     await expect(page).toHaveURL(/mode=yawpitch&eye=3\.2,2\.4,4\.2&yaw=-89\.9&pitch=90&radius=4&/);
     await expect(page.getByText('Pitch 90.00° is beyond the limit: the camera is held at 89°.')).toBeVisible();
     await mode.selectOption('spherical');
     await expect(page).toHaveURL(/mode=spherical&theta=-0\.1&phi=180&radius=4&target=3\.2,6\.4,4\.2&/);
+    await page.getByRole('button', { name: 'Its front, spherical' }).click();
+    await expect(blank).toHaveCount(0);
   });
 });

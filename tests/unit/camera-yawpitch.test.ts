@@ -7,7 +7,8 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import './helpers';
 import { mat4 as gl } from './gl64';
-import { camera, vec3, type Vec3 } from '../../src/math';
+import * as THREE from 'three';
+import { camera, mat4, vec3, type Vec3 } from '../../src/math';
 import {
   CLAIMS,
   DEFAULT_STATE,
@@ -18,6 +19,7 @@ import {
   lookAtOf,
   orbited,
   parse,
+  sceneOutOfSight,
   serialize,
   withMode,
   withYawPitch,
@@ -330,5 +332,31 @@ describe('camera page: a pitch the field takes survives a reload (PITCH_TYPED_RA
 
   it('what no field takes (not a number) is refused in the URL, said', () => {
     expect(parse(new URLSearchParams('mode=yawpitch&pitch=abc')).ignored.map((i) => i.name)).toEqual(['pitch']);
+  });
+});
+
+describe('camera page: the small view blank when the camera looks away (sceneOutOfSight)', () => {
+  const view = { fovDeg: 40, aspect: 4 / 3, near: 0.05, far: 100 };
+  const blank = (s: State) => sceneOutOfSight(currentCamera(s).camera, s.p, view);
+
+  it('the default cameras see the house; yaw 30°, pitch 89° looks above everything: said', () => {
+    expect(blank(DEFAULT_STATE)).toBe(false);
+    expect(blank(yawPitchState(-127, -24))).toBe(false);
+    expect(blank(yawPitchState(30, 89))).toBe(true);
+    expect(blank(yawPitchState(30, 89, [0, 0, 0]))).toBe(false); // at the origin, the axes pass through the eye's picture
+  });
+
+  it('p in sight is enough to be seen; three.js’s Frustum agrees on the points it tests', () => {
+    const s = yawPitchState(30, 89);
+    const c = currentCamera(s).camera;
+    const ahead = vec3.add(c.eye, vec3.scale(c.back, -2));
+    expect(blank({ ...s, p: ahead })).toBe(false);
+    const projection = new THREE.PerspectiveCamera(40, 4 / 3, 0.05, 100).projectionMatrix;
+    const frustum = new THREE.Frustum().setFromProjectionMatrix(
+      projection.clone().multiply(new THREE.Matrix4().fromArray(Array.from(mat4.toColumnMajor(c.View)))),
+    );
+    expect(frustum.containsPoint(new THREE.Vector3(...ahead))).toBe(true);
+    expect(frustum.containsPoint(new THREE.Vector3(0, 0, 0))).toBe(false);
+    expect(frustum.containsPoint(new THREE.Vector3(...s.p))).toBe(false);
   });
 });

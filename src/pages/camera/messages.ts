@@ -118,6 +118,8 @@ const en = {
   'camera.yawPitch': 'The yaw/pitch camera and the spherical one',
   'camera.yawPitchIntro':
     'The spherical camera turns about its target: θ, φ move its eye on a sphere, and it keeps looking at the target. The yaw/pitch camera of first-person games (LearnOpenGL) turns about its eye: yaw and pitch turn its front, View = lookAt(eye, eye + front, y), and its target moves: here eye + radius · front, Radius ahead (the same View), so that the Radius shown is its distance to its target, as in every mode.',
+  'camera.outOfSight':
+    'Nothing of the scene is in sight: the house, the axes and p are all outside what the camera sees, so the small view is blank. It looks away from them.',
   'camera.yawPitchAlongY':
     'It looks along ±y, where front has no yaw of its own: the yaw is its limit, read from the camera’s right (−sin yaw, 0, cos yaw), still yaw = {quarterBack} − θ.',
   'camera.yawPitchBeyond':
@@ -251,6 +253,8 @@ const fr: Record<keyof typeof en, string> = {
   'camera.yawPitch': 'La caméra lacet/tangage et la caméra sphérique',
   'camera.yawPitchIntro':
     'La caméra sphérique tourne autour de sa cible : θ, φ déplacent son œil sur une sphère, et elle regarde toujours la cible. La caméra lacet/tangage des jeux à la première personne (LearnOpenGL) tourne autour de son œil : le lacet et le tangage font tourner son vecteur front, View = lookAt(eye, eye + front, y), et sa cible se déplace : ici eye + rayon · front, à la distance Rayon (la même View), pour que le Rayon affiché soit sa distance à sa cible, comme dans chaque mode.',
+  'camera.outOfSight':
+    'Rien de la scène n’est en vue : la maison, les axes et p sont tous hors de ce que voit la caméra, d’où la petite vue vide. Elle regarde ailleurs.',
   'camera.yawPitchAlongY':
     'Elle regarde selon ±y, où front n’a pas de lacet propre : le lacet est sa limite, lu sur le right de la caméra (−sin lacet, 0, cos lacet), toujours lacet = {quarterBack} − θ.',
   'camera.yawPitchBeyond':

@@ -891,6 +891,12 @@ export const CLAIMS = claims([
       'mode yawpitch and |pitch| > PITCH_LIMIT_DEG + PITCH_LIMIT_TOLERANCE_DEG = 89° + 10⁻⁹°: held at ±89°, the typed value kept and named',
   },
   {
+    predicate: 'sceneOutOfSight',
+    messages: ['camera.outOfSight'],
+    tolerance:
+      'every sampled point of the house (9 × 9 × 9 of its box), of the axes (9 each) and p outside the small view’s frustum (40° × 4/3, 0.05 to 100), exactly',
+  },
+  {
     predicate: 'Derived.alongY',
     messages: ['camera.yawPitchAlongY'],
     tolerance: 'the view direction’s horizontal part ≤ ALONG_Y_TOLERANCE = 10⁻¹²: the yaw read from the camera’s right',
@@ -919,3 +925,43 @@ export const CLAIMS = claims([
       'camera.lookAt’s own tests: eye = target exactly, |up × back| ≤ 10⁻¹² ‖up‖; a URL gives back the defaults of as few named vectors as make the camera exist',
   },
 ]);
+
+// ---- what the small view sees ----
+
+/** The house's box in its own coordinates (lawn to chimney), sampled on a grid, and the world axes' segments. */
+const HOUSE_BOX: readonly [Vec3, Vec3] = [
+  [-0.75, -0.39, -0.65],
+  [0.75, 0.97, 0.65],
+];
+/** The world axes drawn (worldAxes(1.8)): from −0.35 × 1.8 to 1.8 on each. */
+const AXIS_SPAN = [-0.63, 1.8] as const;
+const SAMPLES = 9;
+const steps = (a: number, b: number) => Array.from({ length: SAMPLES }, (_, i) => a + ((b - a) * i) / (SAMPLES - 1));
+const SCENE_POINTS: readonly Vec3[] = [
+  ...steps(HOUSE_BOX[0][0], HOUSE_BOX[1][0]).flatMap((x) =>
+    steps(HOUSE_BOX[0][1], HOUSE_BOX[1][1]).flatMap((y) =>
+      steps(HOUSE_BOX[0][2], HOUSE_BOX[1][2]).map((z) => quat.rotate(MODEL_ORIENTATION, [x, y, z])),
+    ),
+  ),
+  ...[0, 1, 2].flatMap((axis) =>
+    steps(...AXIS_SPAN).map((s) => [0, 1, 2].map((i) => (i === axis ? s : 0)) as unknown as Vec3),
+  ),
+];
+
+/**
+ * Nothing of the scene in sight: the house's points (a 9 × 9 × 9 grid of its box), the axes' (9 on each) and p all
+ * outside the small view's frustum (`fovDeg` vertical, `aspect`, from `near` to `far`), so its picture is blank.
+ */
+export function sceneOutOfSight(
+  c: Camera,
+  p: Vec3,
+  view: { fovDeg: number; aspect: number; near: number; far: number },
+) {
+  const tanY = Math.tan((view.fovDeg * DEG) / 2),
+    tanX = tanY * view.aspect;
+  return [...SCENE_POINTS, p].every((point) => {
+    const [x, y, z] = mat4.transformPoint(c.View, point);
+    const depth = -z;
+    return !(depth >= view.near && depth <= view.far && Math.abs(x) <= tanX * depth && Math.abs(y) <= tanY * depth);
+  });
+}

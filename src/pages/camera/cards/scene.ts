@@ -14,6 +14,9 @@ export const FRUSTUM_DEPTH = 0.7;
 /** The camera's field of view (vertical), for the small view and the frustum drawn. */
 export const INSET_FOV_DEG = 40;
 export const INSET_ASPECT = 4 / 3;
+/** The small view's near and far planes (world units). */
+export const INSET_NEAR = 0.05;
+export const INSET_FAR = 100;
 
 /** Every object of `o` (labels too: layers are not inherited) drawn in the world view only. */
 export function mainOnly(o: THREE.Object3D): void {

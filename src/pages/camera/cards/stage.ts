@@ -12,7 +12,7 @@ import { h, setText } from '../../../ui/dom';
 import type { Card } from '../../../ui/card';
 import type { PageContext } from '../../../ui/page';
 import { mat4, vec3 } from '../../../math';
-import { MODEL_ORIENTATION, orbited, type Derived, type State } from '../state';
+import { MODEL_ORIENTATION, orbited, sceneOutOfSight, type Derived, type State } from '../state';
 import {
   COLORS,
   coloredLabel,
@@ -22,7 +22,9 @@ import {
   FRUSTUM_DEPTH,
   house,
   INSET_ASPECT,
+  INSET_FAR,
   INSET_FOV_DEG,
+  INSET_NEAR,
   mainOnly,
 } from './scene';
 
@@ -78,7 +80,7 @@ function drawnCamera(viewport: Viewport) {
 
 /** The small view: what the camera sees, through View; a drag on it orbits the camera (θ across, φ up and down). */
 function seenView(ctx: PageContext<State>, viewport: Viewport) {
-  const seen = new THREE.PerspectiveCamera(INSET_FOV_DEG, INSET_ASPECT, 0.05, 100);
+  const seen = new THREE.PerspectiveCamera(INSET_FOV_DEG, INSET_ASPECT, INSET_NEAR, INSET_FAR);
   seen.matrixAutoUpdate = false;
   // the renderer would otherwise rebuild matrixWorldInverse by inverting: View is ours
   seen.matrixWorldAutoUpdate = false;
@@ -171,9 +173,12 @@ export function stageCard(ctx: PageContext<State>): Card<State, Derived> {
   const showCamera = drawnCamera(viewport);
   const showSeen = seenView(ctx, viewport);
   const legendCard = legend(ctx);
+  // the small view blank because the camera looks away: said, not left for a bug
+  const outOfSight = h('p', { class: 'warning', role: 'status', hidden: true });
+  const view = { fovDeg: INSET_FOV_DEG, aspect: INSET_ASPECT, near: INSET_NEAR, far: INSET_FAR };
   return {
     id: 'stage',
-    el: h('div', { class: 'stage' }, viewport.el, legendCard.el),
+    el: h('div', { class: 'stage' }, viewport.el, outOfSight, legendCard.el),
     update(state, d) {
       const c = d.camera;
       showCamera(d);
@@ -185,6 +190,9 @@ export function stageCard(ctx: PageContext<State>): Card<State, Derived> {
       viewport.requestRender();
       viewport.describe(t('camera.describe', { eye: tuple(c.eye), target: tuple(c.target), pv: tuple(d.pView) }));
       legendCard.show(state, d);
+      const blank = sceneOutOfSight(c, state.p, view);
+      setText(outOfSight, blank ? t('camera.outOfSight') : '');
+      outOfSight.hidden = !blank;
     },
   };
 }
