@@ -253,11 +253,17 @@ const lengthSq = (v: Vec3): number => v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
  * three.js Matrix4.lookAt's own two tests, in doubles as it computes: z = eye − target of length 0 (it takes z = +z),
  * or up × normalize(z) of length 0 (it nudges z by 0.0001). Either way it returns a matrix.
  */
-export function threeNudges({ eye, target, up }: LookAtInputs): boolean {
+export function threeNudges(inputs: LookAtInputs): boolean {
+  const back = backOf(inputs);
+  return back === null || lengthSq(cross(inputs.up, back)) === 0;
+}
+
+/** normalize(eye − target) as three.js computes it (divided by its length), null when eye = target exactly. */
+function backOf({ eye, target }: LookAtInputs): Vec3 | null {
   const z: Vec3 = [eye[0] - target[0], eye[1] - target[1], eye[2] - target[2]];
-  if (lengthSq(z) === 0) return true;
+  if (lengthSq(z) === 0) return null;
   const length = Math.sqrt(lengthSq(z));
-  return lengthSq(cross(up, [z[0] / length, z[1] / length, z[2] / length])) === 0;
+  return [z[0] / length, z[1] / length, z[2] / length];
 }
 
 /** gl-matrix's own test for its right row, after its early exit: up × normalize(eye − center) of length 0 (then 0). */
@@ -294,8 +300,7 @@ export function librariesAtSingular(inputs: LookAtInputs): Readonly<Record<Libra
 }
 
 /** |up × back|, back = normalize(eye − target): what the libraries normalize their right from (0 where singular). */
-export function upCrossBack({ eye, target, up }: LookAtInputs): number {
-  const z: Vec3 = [eye[0] - target[0], eye[1] - target[1], eye[2] - target[2]];
-  const length = Math.sqrt(lengthSq(z));
-  return length === 0 ? 0 : Math.sqrt(lengthSq(cross(up, [z[0] / length, z[1] / length, z[2] / length])));
+export function upCrossBack(inputs: LookAtInputs): number {
+  const back = backOf(inputs);
+  return back === null ? 0 : Math.sqrt(lengthSq(cross(inputs.up, back)));
 }
