@@ -8,12 +8,15 @@ import { DEFINITIONS as CONTRACT, drawParams, isRight, type Definition } from '.
 import { BEYOND_CONTRACT } from './beyond-contract';
 import { ORDER } from './order';
 import { SYMBOLIC_DEFINITIONS } from './symbolic';
-import { correctMessage, message } from './messages';
+import { correctMessage, message, offMessage } from './messages';
+import { partialCredit } from './credit';
 import { seeded } from './random';
 import type { Answer, AnswerKind, AxisAngleAnswer, Instance, Lang, Verdict } from './types';
 
 export type { Answer, AnswerKind, AxisAngleAnswer, Instance, Lang, Mistake, Verdict } from './types';
 export { TOLERANCE } from './answers';
+export { ANGLE_TOLERANCE_DEG, partialCredit, type Credit } from './credit';
+export { offMessage } from './messages';
 export { ORDER } from './order';
 export { toleranceNote } from './messages';
 export { exampleInstance, expressionProblem } from './symbolic';
@@ -54,7 +57,28 @@ function idHash(id: string): number {
   return h >>> 0;
 }
 
+type Judged = Pick<Verdict, 'correct' | 'mistake' | 'message'>;
+
+/**
+ * The verdict, with its partial credit (credit.ts): the score and the entries off, counted against the equivalent right
+ * answer nearest to the given one, and said in words where no mistake was named.
+ */
 export function check(instance: Instance, answer: unknown, lang: Lang = 'en'): Verdict {
+  const judged = judge(instance, answer, lang);
+  const found = DEFINITIONS.find((d) => d.id === instance?.id);
+  if (!found || judged.mistake === 'malformed')
+    return { ...judged, score: 0, entries: found ? entryCount(found.kind) : 1, off: [] };
+  const conv = found.conv?.(instance.params);
+  const credit = partialCredit(found.kind, answer as Answer, found.answer(instance.params), judged.correct, conv);
+  const said = !judged.correct && !judged.mistake && credit.entries > 1;
+  return { ...judged, ...credit, ...(said && { offMessage: offMessage(found.kind, credit.off, lang) }) };
+}
+
+function entryCount(kind: AnswerKind): number {
+  return { number: 1, vec3: 3, quat: 4, mat3: 9, mat4: 16, euler: 3, axisAngle: 4, expression: 1 }[kind];
+}
+
+function judge(instance: Instance, answer: unknown, lang: Lang): Judged {
   const found = DEFINITIONS.find((d) => d.id === instance?.id);
   if (!found || !wellFormed(found.kind, answer)) {
     const zeroAxis =

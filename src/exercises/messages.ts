@@ -117,3 +117,50 @@ export function toleranceNote(kind: AnswerKind, lang: Lang): string {
 export function correctMessage(kind: AnswerKind, lang: Lang): string {
   return `${lang === 'fr' ? 'Juste.' : 'Correct.'} ${toleranceNote(kind, lang)}`;
 }
+
+/** "a, b and c" (EN) or "a, b et c" (FR). */
+function joined(items: readonly string[], lang: Lang): string {
+  if (items.length <= 1) return items.join('');
+  return `${items.slice(0, -1).join(', ')} ${lang === 'fr' ? 'et' : 'and'} ${items.at(-1)!}`;
+}
+
+/** The names of a non-matrix answer's entries, in the order of `partialCredit`'s indices. */
+const ENTRY_NAMES: Partial<Record<AnswerKind, readonly string[]>> = {
+  vec3: ['x', 'y', 'z'],
+  quat: ['x', 'y', 'z', 'w'],
+  euler: ['α', 'β', 'γ'],
+  axisAngle: ['nₓ', 'n_y', 'n_z', 'θ'],
+};
+
+/**
+ * Which entries are off, in words: by row for a matrix ("Row 2: entries 1 and 3 are off."), by name for the other
+ * kinds ("Off: x and w."); `off` as `partialCredit` gives it (row-major indices).
+ */
+export function offMessage(kind: AnswerKind, off: readonly number[], lang: Lang): string {
+  const fr = lang === 'fr';
+  if (kind === 'mat3' || kind === 'mat4') {
+    const size = kind === 'mat3' ? 3 : 4;
+    const byRow = new Map<number, number[]>();
+    for (const k of off)
+      byRow.set(Math.floor(k / size) + 1, [...(byRow.get(Math.floor(k / size) + 1) ?? []), (k % size) + 1]);
+    const parts = [...byRow].map(([row, cols]) => {
+      const many = cols.length > 1;
+      const list = joined(cols.map(String), lang);
+      return fr
+        ? `ligne ${row} : ${many ? 'coefficients' : 'coefficient'} ${list} faux`
+        : `row ${row}: ${many ? 'entries' : 'entry'} ${list} ${many ? 'are' : 'is'} off`;
+    });
+    const text = parts.join(fr ? ' ; ' : '; ');
+    return `${text.charAt(0).toUpperCase()}${text.slice(1)}.`;
+  }
+  const names = ENTRY_NAMES[kind];
+  const list = names
+    ? joined(
+        off.map((k) => names[k]!),
+        lang,
+      )
+    : fr
+      ? 'la réponse'
+      : 'the answer';
+  return fr ? `Faux : ${list}.` : `Off: ${list}.`;
+}

@@ -61,6 +61,20 @@ export interface Verdict {
   readonly correct: boolean;
   readonly mistake?: Mistake;
   readonly message: string;
+  /**
+   * Partial credit (credit.ts): entries right / entries, in [0, 1], against the equivalent right answer nearest to the
+   * given one; 1 when correct, 0 when malformed. A named mistake scores what its entries give.
+   */
+  readonly score: number;
+  /** How many entries the answer has (9 for a 3×3, 4 for an axis-angle: its axis' 3 components and the angle). */
+  readonly entries: number;
+  /** The entries off (indices into the answer's numbers, row-major; an axis-angle's angle is 3), ascending. */
+  readonly off: readonly number[];
+  /**
+   * Which entries are off, in words ("Row 2: entries 1 and 3 are off."): only for a wrong answer of several entries
+   * with no named mistake (a transposed matrix is named as such, not as six entries off).
+   */
+  readonly offMessage?: string;
 }
 
 export type Lang = 'en' | 'fr';
