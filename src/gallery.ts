@@ -4,7 +4,7 @@ import { h } from './ui/dom';
 import { pageHref } from './ui/links';
 import { registry } from './catalog';
 import { ORDER } from './exercises/order'; // alone: the engine (and its expression parser) loads on the exercises page only
-import { progressStore, resetButton } from './ui/progress';
+import { percentText, progressStore, resetButton } from './ui/progress';
 import { rememberedDisplay, shownDisplay } from './ui/display';
 import './ui/styles.css';
 
@@ -19,17 +19,21 @@ document.body.classList.toggle(
   shownDisplay(params.get('display'), rememberedDisplay(), false) === 'projector',
 );
 
-/** The exercises card: how many are solved in this browser, and a reset that asks first. */
+/** The exercises card: how many are solved in this browser, the score (best of each), and a reset that asks first. */
 function exercisesProgress(): HTMLElement {
   const store = progressStore();
   const line = h('p', { class: 'ex-progress' });
-  const show = () =>
-    void (line.textContent = t('exercises.progressAll', { solved: store.solvedCount(ORDER), total: ORDER.length }));
+  const score = h('p', { class: 'ex-progress ex-score-all' }); // partial credit (issue 27): the best of each
+  const show = () => {
+    line.textContent = t('exercises.progressAll', { solved: store.solvedCount(ORDER), total: ORDER.length });
+    score.textContent = t('exercises.scoreAll', { percent: percentText(store.meanBestScore(ORDER), lang) });
+  };
   show();
   return h(
     'div',
     { class: 'ex-progress-row' },
     line,
+    score,
     resetButton(
       { reset: t('exercises.reset'), confirm: t('exercises.resetConfirm'), done: t('exercises.resetDone') },
       () => {

@@ -189,6 +189,8 @@ export const en = {
   'exercises.resetDone': 'Progress reset.',
   'exercises.title': 'Exercises',
   'exercises.goal': 'The lecture’s exercises and generated ones, checked up to equivalence, with hints.',
+  // partial credit (issue 27): the score over every exercise, shown by the gallery too
+  'exercises.scoreAll': 'Score over every exercise (the best of each): {percent}.',
   ...LECTURE_SECTIONS_EN,
 } as const;
 

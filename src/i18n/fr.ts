@@ -193,5 +193,7 @@ export const fr: Messages = {
   'exercises.resetDone': 'Progression effacée.',
   'exercises.title': 'Exercices',
   'exercises.goal': 'Les exercices du cours et d’autres générés, corrigés à l’équivalence près, avec indices.',
+  // note partielle (issue 27) : la note sur l’ensemble des exercices, montrée aussi par la galerie
+  'exercises.scoreAll': 'Note sur l’ensemble des exercices (la meilleure de chacun) : {percent}.',
   ...LECTURE_SECTIONS_FR,
 };

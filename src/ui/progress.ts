@@ -36,6 +36,8 @@ export interface Progress {
   readonly solved: Readonly<Record<string, readonly number[]>>;
   /** `id@seed` → what was typed. */
   readonly work: Readonly<Record<string, Work>>;
+  /** id → the best score in [0, 1] a Check gave it (partial credit, issue 27), any seed. */
+  readonly best?: Readonly<Record<string, number>>;
 }
 
 /** What a store needs of localStorage (tests pass their own). */
@@ -80,7 +82,11 @@ function clean(raw: unknown): Progress {
       }
     }
   }
-  return { solved, work };
+  const best: Record<string, number> = {};
+  if (isRecord(raw.best))
+    for (const [id, score] of Object.entries(raw.best))
+      if (typeof score === 'number' && score >= 0 && score <= 1) best[id] = score;
+  return { solved, work, ...(Object.keys(best).length > 0 && { best }) };
 }
 
 export interface ProgressStore {
@@ -93,6 +99,12 @@ export interface ProgressStore {
   saveWork(id: string, seed: number, work: Work): void;
   work(id: string, seed: number): Work | null;
   reset(): void;
+  /** Keeps `score` (in [0, 1]) as `id`'s best if it beats the one kept. */
+  recordScore(id: string, score: number): void;
+  /** `id`'s best score: 1 once solved, else the best a Check gave, else null (never checked). */
+  bestScore(id: string): number | null;
+  /** The mean of `ids`' best scores, 0 for those never checked (what the progress lines show). */
+  meanBestScore(ids: readonly string[]): number;
 }
 
 export function progressStore(store: Store | null = defaultStore()): ProgressStore {
@@ -135,6 +147,7 @@ export function progressStore(store: Store | null = defaultStore()): ProgressSto
       write({ ...p, work: Object.fromEntries([...rest, [key, cleanWork({ ...work, fields: [...work.fields] })]]) });
     },
     work: (id, seed) => read().work[`${id}@${seed}`] ?? null,
+    ...scoreMethods(read, write),
     reset() {
       try {
         store?.removeItem(PROGRESS_KEY);
@@ -178,4 +191,32 @@ export function resetButton(
     setText(status, labels.done);
   });
   return h('span', { class: 'copy' }, button, status);
+}
+
+/** The best scores (partial credit, issue 27): a solved exercise counts 1 whatever was kept. */
+function scoreMethods(
+  read: () => Progress,
+  write: (p: Progress) => void,
+): Pick<ProgressStore, 'recordScore' | 'bestScore' | 'meanBestScore'> {
+  const bestOf = (p: Progress, id: string): number | null =>
+    (p.solved[id]?.length ?? 0) > 0 ? 1 : (p.best?.[id] ?? null);
+  return {
+    recordScore(id, score) {
+      const p = read();
+      if (!(score >= 0 && score <= 1) || (p.best?.[id] ?? -1) >= score) return;
+      write({ ...p, best: { ...p.best, [id]: score } });
+    },
+    bestScore: (id) => bestOf(read(), id),
+    meanBestScore(ids) {
+      const p = read();
+      const unique = [...new Set(ids)];
+      return unique.length === 0 ? 0 : unique.reduce((s, id) => s + (bestOf(p, id) ?? 0), 0) / unique.length;
+    },
+  };
+}
+
+/** A score in [0, 1] as a whole percentage, in the language's way ("78%", « 78 % »). */
+export function percentText(score: number, lang: string): string {
+  const n = Math.round(score * 100);
+  return lang === 'fr' ? `${n}\u202f%` : `${n}%`;
 }

@@ -192,6 +192,40 @@ test('a transposed matrix and a reversed product are named; Enter checks; a bad 
   await expect(verdict(page)).toHaveText(/^✗ Pas encore\. Les facteurs sont multipliés dans l’autre ordre/);
 });
 
+test('partial credit: two entries off are marked and said, the score shown and kept as the best (EN, FR, gallery)', async ({
+  page,
+  consoleErrors,
+}) => {
+  for (const [lang, name, said, score] of [
+    ['en', 'Row', 'Row 2: entries 1 and 3 are off.', 'Score: 14/16 right (88%).'],
+    ['fr', 'Ligne', 'Ligne 2 : coefficients 1 et 3 faux.', 'Note : 14/16 justes (88\u202f%).'],
+  ] as const) {
+    await page.goto(`exercises/?lang=${lang}&ex=rotate-about-point&seed=3`);
+    const rows = Object.values(await SOLVERS.mat4!.solve(page)).map(nums);
+    rows[1] = rows[1]!.map((x, j) => (j === 0 || j === 2 ? x + 1 : x));
+    const typed = (r: number[]) =>
+      lang === 'fr'
+        ? row(r)
+            .replace(/\./g, ',')
+            .replace(/, (?=-?\d)/g, ' ; ')
+        : row(r);
+    await fill(page, Object.fromEntries(rows.map((r, i) => [`${name} ${i + 1}`, typed(r)])));
+    await page.getByRole('textbox', { name: `${name} 4`, exact: true }).press('Enter');
+    await expect(verdict(page)).toContainText(said);
+    await expect(verdict(page)).toContainText(score);
+    await expect(page.getByRole('textbox', { name: `${name} 2`, exact: true })).toHaveAttribute('aria-invalid', 'true');
+    for (const other of [1, 3, 4])
+      await expect(page.getByRole('textbox', { name: `${name} ${other}`, exact: true })).not.toHaveAttribute(
+        'aria-invalid',
+      );
+    await expect(page.locator('.ex-off-grid .off')).toHaveCount(2);
+    await expect(page.locator('.ex-solved')).toContainText(lang === 'fr' ? '88\u202f%' : '88%');
+  }
+  await page.goto('./?lang=fr');
+  await expect(page.locator('.ex-score-all')).toHaveText(/^Note sur l’ensemble des exercices .*: 3\u202f%\.$/);
+  expect(consoleErrors).toEqual([]);
+});
+
 test('hints one at a time, the solution, and the concept link to a page that loads with no notice', async ({
   page,
   consoleErrors,

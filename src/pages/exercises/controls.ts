@@ -20,6 +20,29 @@ export interface AnswerFields {
   texts(): string[];
   /** Puts back texts saved earlier, each read as it was typed and shown in `lang`'s way. */
   restore(work: Work): void;
+  /**
+   * Marks the fields holding the entries off (the check's `off`): aria-invalid and the `ex-off` class on the row or
+   * field, and for a matrix a grid of its entries under it, ✗ where off (said in words by the verdict); [] clears.
+   */
+  markOff(off: readonly number[]): void;
+}
+
+/** Which field holds entry k of an answer of this kind (a matrix: its row; an axis-angle's angle: the second). */
+function fieldOfEntry(kind: AnswerKind, k: number, size: number): number {
+  if (kind === 'mat3' || kind === 'mat4') return Math.floor(k / size);
+  if (kind === 'euler') return k;
+  return kind === 'axisAngle' && k === 3 ? 1 : 0;
+}
+
+/** The matrix's entries as a small grid under it, ✗ on those off (aria-hidden: the verdict says them). */
+function offGrid(size: number, off: readonly number[]): HTMLElement {
+  return h(
+    'div',
+    { class: 'ex-off-grid', 'aria-hidden': 'true', style: `grid-template-columns: repeat(${size}, 1.5em)` },
+    ...Array.from({ length: size * size }, (_, k) =>
+      h('span', { class: off.includes(k) ? 'off' : 'ok', text: off.includes(k) ? '✗' : '·' }),
+    ),
+  );
 }
 
 interface Field {
@@ -169,8 +192,24 @@ export function answerFields(t: Translate, lang: Lang, instance: Instance, kind:
   const missing = h('p', { class: 'field-error', 'aria-live': 'polite' });
   const el = h('div', { class: 'ex-fields' }, ...(matrix ? [matrix.el] : fields.map((f) => f.el)), missing);
   const commitAll = () => fields.forEach((f) => f.input.dispatchEvent(new Event('change')));
+  const grid = h('div', { class: 'ex-off-box' });
+  if (matrix) missing.before(grid);
+  const markOff = (off: readonly number[]) => {
+    const marked = new Set(off.map((k) => fieldOfEntry(kind, k, matrix?.size ?? 0)));
+    fields.forEach((f, i) => {
+      if (marked.has(i)) {
+        f.input.setAttribute('aria-invalid', 'true');
+        f.input.classList.add('ex-off');
+      } else if (f.input.classList.contains('ex-off')) {
+        f.input.removeAttribute('aria-invalid'); // only the marks set here: a field's own parse error stays
+        f.input.classList.remove('ex-off');
+      }
+    });
+    grid.replaceChildren(...(matrix && off.length > 0 ? [offGrid(matrix.size, off)] : []));
+  };
   return {
     el,
+    markOff,
     texts: () => fields.map((f) => f.input.value),
     restore(work) {
       const from = work.lang === 'fr' ? 'fr' : 'en';
@@ -182,6 +221,7 @@ export function answerFields(t: Translate, lang: Lang, instance: Instance, kind:
       });
     },
     read() {
+      markOff([]); // the marks were about the answer as it was checked, not a field's error
       setText(missing, '');
       commitAll(); // a text typed but not yet taken (no change event yet) is taken now
       const empty = fields.find((f) => f.input.value.trim() === '');

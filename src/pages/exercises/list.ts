@@ -1,5 +1,5 @@
 /**
- * The list of every exercise by lecture part (title, kind, ✓ when solved, a link to it), and the
+ * The list of every exercise by lecture part (title, kind, ✓ when solved or its best score, a link to it), and the
  * lecturer's sheet builder: the ticked exercises in the order ticked (each removable, movable), a
  * seed (or a random one), and the sheet's link to copy, open, or open as the print view.
  */
@@ -7,9 +7,9 @@ import { cardSection } from '../../ui/card';
 import { h, setText, uid } from '../../ui/dom';
 import { copyButton } from '../../ui/code';
 import type { PageContext } from '../../ui/page';
-import type { ProgressStore } from '../../ui/progress';
+import { percentText, type ProgressStore } from '../../ui/progress';
 import { EXERCISES } from '../../exercises';
-import { KIND_NAME, pageUrl, progressLine, resetProgress, titleOf } from './view';
+import { KIND_NAME, pageUrl, progressLine, resetProgress, scoreLine, titleOf } from './view';
 import { DEFAULT_STATE, MAX_SEED, nextSeed, PARTS, kindOf, serialize, sheetQuery, type State } from './state';
 
 type Pick = (id: string, checked: boolean) => void;
@@ -26,6 +26,7 @@ function exerciseItem(ctx: PageContext<State>, id: string, pick: Pick) {
     h('span', { 'aria-hidden': 'true', text: '✓' }),
     h('span', { class: 'sr-only', text: t('exercises.solved') }),
   );
+  const best = h('span', { class: 'ex-best', hidden: true }); // the best partial score, until solved
   const el = h(
     'li',
     {},
@@ -33,8 +34,9 @@ function exerciseItem(ctx: PageContext<State>, id: string, pick: Pick) {
     h('a', { href: pageUrl(ctx, serialize({ ...DEFAULT_STATE, ex: id })), text: title }),
     h('span', { class: 'ex-kind', text: t('exercises.answerIs', { kind: t(KIND_NAME[kindOf(id)]) }) }),
     mark,
+    best,
   );
-  return { el, box, mark };
+  return { el, box, mark, best };
 }
 
 /** Every exercise by lecture part, with the progress over all of them; `boxes` gets each one's box. */
@@ -44,13 +46,21 @@ function exerciseList(
   boxes: Map<string, HTMLInputElement>,
   pick: Pick,
 ): HTMLElement {
-  const { t } = ctx;
-  const marks: { id: string; el: HTMLElement }[] = [];
+  const { t, lang } = ctx;
+  const marks: { id: string; el: HTMLElement; best: HTMLElement }[] = [];
   const all = EXERCISES.map((e) => e.id);
   const progress = progressLine(t, () => store.solvedCount(all), all.length, 'exercises.progressAll');
+  const score = scoreLine(t, lang, store, all);
   const refreshMarks = () => {
-    for (const { id, el } of marks) el.hidden = store.solvedSeeds(id).length === 0;
+    for (const { id, el, best } of marks) {
+      const solved = store.solvedSeeds(id).length > 0;
+      const bestScore = store.bestScore(id);
+      el.hidden = !solved;
+      best.hidden = solved || bestScore === null;
+      setText(best, bestScore === null ? '' : t('exercises.bestMark', { percent: percentText(bestScore, lang) }));
+    }
     progress.refresh();
+    score.refresh();
   };
   const parts = PARTS.filter((p) => p.ids.length > 0).map((part, i) =>
     h(
@@ -63,7 +73,7 @@ function exerciseList(
         ...part.ids.map((id) => {
           const item = exerciseItem(ctx, id, pick);
           boxes.set(id, item.box);
-          marks.push({ id, el: item.mark });
+          marks.push({ id, el: item.mark, best: item.best });
           return item.el;
         }),
       ),
@@ -75,6 +85,7 @@ function exerciseList(
     t('exercises.listHeading'),
     h('p', { class: 'explain', text: t('exercises.listIntro') }),
     h('div', { class: 'ex-progress-row' }, progress.el, resetProgress(t, store, refreshMarks)),
+    score.el,
     ...parts,
   );
   refreshMarks();

@@ -105,6 +105,10 @@ const en = {
   'exercises.reasonSeed': 'expected a whole number from 1 to {max}: seed 1 is shown',
   'exercises.reasonPrintAlone': 'the print view needs an exercise (ex) or a sheet (sheet)',
   'exercises.reasonSolutionsAlone': 'solutions=0 is for the print view (print=1): the solutions stay',
+  // partial credit (issue 27): the score after a Check, the best one kept in this browser
+  'exercises.score': 'Score: {right}/{entries} right ({percent}).',
+  'exercises.bestScore': 'Not solved yet; best score so far: {percent}.',
+  'exercises.bestMark': 'best {percent}',
 };
 
 const fr: Record<keyof typeof en, string> = {
@@ -209,6 +213,10 @@ const fr: Record<keyof typeof en, string> = {
   'exercises.reasonSeed': 'il faut un entier de 1 à {max} : voici le tirage 1',
   'exercises.reasonPrintAlone': 'la version imprimable demande un exercice (ex) ou une feuille (sheet)',
   'exercises.reasonSolutionsAlone': 'solutions=0 vaut pour la version imprimable (print=1) : les corrigés restent',
+  // note partielle (issue 27) : la note après « Vérifier », la meilleure gardée dans ce navigateur
+  'exercises.score': 'Note : {right}/{entries} justes ({percent}).',
+  'exercises.bestScore': 'Pas encore résolu ; meilleure note jusqu’ici : {percent}.',
+  'exercises.bestMark': 'au mieux {percent}',
 };
 
 export const messages: PageCatalog = { en, fr };

@@ -6,8 +6,9 @@
  */
 import { EXERCISES, generate, ORDER, type AnswerKind, type Instance, type Verdict } from '../../exercises';
 import { ParamReader } from '../../ui/url';
+import { percentText } from '../../ui/progress';
 import type { Ignored, Parsed } from '../../ui/page';
-import type { MessageKey, Translate } from '../../i18n';
+import type { Lang, MessageKey, Translate } from '../../i18n';
 
 export interface State {
   readonly ex: string | null;
@@ -169,4 +170,10 @@ export function sheetQuery(
  */
 export function verdictText(verdict: Pick<Verdict, 'correct' | 'message'>, t: Translate): string {
   return verdict.correct ? `✓ ${verdict.message}` : `${t('exercises.wrong')} ${verdict.message}`;
+}
+
+/** The partial credit after a Check: "Score: 7/9 right (78%)." */
+export function scoreText(verdict: Pick<Verdict, 'score' | 'entries'>, t: Translate, lang: Lang): string {
+  const right = Math.round(verdict.score * verdict.entries);
+  return t('exercises.score', { right, entries: verdict.entries, percent: percentText(verdict.score, lang) });
 }

@@ -8,14 +8,14 @@ import { h, setText } from '../../ui/dom';
 import { richText } from '../../ui/text-with-tex';
 import { siblingHref } from '../../ui/links';
 import { stateUrl, type PageContext } from '../../ui/page';
-import { resetButton, type ProgressStore } from '../../ui/progress';
+import { percentText, resetButton, type ProgressStore } from '../../ui/progress';
 import { formats } from '../../ui/format';
 import { listSeparator, type Lang, type MessageKey, type Translate } from '../../i18n';
 import { check, toleranceNote, type AnswerKind, type Instance } from '../../exercises';
 import { catalog } from '../../catalog';
 import { TEXTS } from './texts';
 import { answerFields, type AnswerFields } from './controls';
-import { kindOf, partOf, serialize, verdictText, type State } from './state';
+import { kindOf, partOf, scoreText, serialize, verdictText, type State } from './state';
 
 export const KIND_NAME = {
   number: 'exercises.kindNumber',
@@ -91,13 +91,16 @@ function solvedLine(ctx: PageContext<State>, store: ProgressStore, instance: Ins
   const show = () => {
     const seeds = store.solvedSeeds(instance.id);
     const others = seeds.filter((s) => s !== instance.seed);
+    const best = store.bestScore(instance.id);
     setText(
       el,
       seeds.includes(instance.seed)
         ? t('exercises.solvedThis', { seed: instance.seed })
         : others.length > 0
           ? t('exercises.solvedOther', { seeds: others.join(listSeparator(lang)) })
-          : t('exercises.notSolved'),
+          : best !== null
+            ? t('exercises.bestScore', { percent: percentText(best, lang) })
+            : t('exercises.notSolved'),
     );
     el.classList.toggle('done', seeds.includes(instance.seed));
   };
@@ -165,8 +168,17 @@ function solutionPart(ctx: PageContext<State>, instance: Instance, headingId: st
   return { el, button, show, steps: steps.length };
 }
 
-/** Check: the verdict under the button, brought into view; right → `onRight`. */
-function checker(ctx: PageContext<State>, instance: Instance, fields: AnswerFields, onRight: () => void) {
+/**
+ * Check: the verdict under the button, brought into view, with the entries off (said, and marked at the fields) and
+ * the score; every score → `onScore`, right → `onRight`.
+ */
+function checker(
+  ctx: PageContext<State>,
+  instance: Instance,
+  fields: AnswerFields,
+  onRight: () => void,
+  onScore: (score: number) => void,
+) {
   const { t, lang } = ctx;
   const verdict = h('p', { class: 'ex-verdict', role: 'status' });
   const button = h('button', { type: 'button', class: 'primary', text: t('exercises.check') });
@@ -176,7 +188,14 @@ function checker(ctx: PageContext<State>, instance: Instance, fields: AnswerFiel
     if (answer === null) return clear();
     const result = check(instance, answer, lang);
     verdict.className = `ex-verdict ${result.correct ? 'right' : 'wrong'}`;
-    setText(verdict, verdictText(result, t));
+    verdict.replaceChildren(
+      verdictText(result, t),
+      ...(result.offMessage ? [' ', h('span', { class: 'ex-off-text', text: result.offMessage })] : []),
+      ' ',
+      h('span', { class: 'ex-score', text: scoreText(result, t, lang) }),
+    );
+    fields.markOff(result.correct || result.mistake ? [] : result.off);
+    onScore(result.score);
     if (result.correct) onRight();
     // Enter in the last row of a 4×4 at 1024×640 leaves the verdict below the fold
     verdict.scrollIntoView({ block: 'nearest', behavior: reducedMotion() ? 'auto' : 'smooth' });
@@ -184,6 +203,7 @@ function checker(ctx: PageContext<State>, instance: Instance, fields: AnswerFiel
   const clear = () => {
     setText(verdict, '');
     verdict.className = 'ex-verdict';
+    fields.markOff([]);
   };
   button.addEventListener('click', run);
   // Enter in any field checks, after the field itself took its text (its own keydown runs first)
@@ -248,12 +268,21 @@ export function exerciseCard(
   const showConcept = (open: boolean) => {
     if (about) conceptBox.replaceChildren(open ? about.link : about.before);
   };
-  const checking = checker(ctx, instance, fields, () => {
-    store.markSolved(id, instance.seed);
-    solved.show();
-    showConcept(true);
-    o.onSolved();
-  });
+  const checking = checker(
+    ctx,
+    instance,
+    fields,
+    () => {
+      store.markSolved(id, instance.seed);
+      solved.show();
+      showConcept(true);
+      o.onSolved();
+    },
+    (score) => {
+      store.recordScore(id, score);
+      solved.show();
+    },
+  );
   const hints = hintsPart(ctx, instance);
   const solution = solutionPart(ctx, instance, headingId, () => showConcept(true));
   const save = () =>
@@ -402,6 +431,19 @@ export function progressLine(
 ): { el: HTMLElement; refresh(): void } {
   const el = h('p', { class: 'ex-progress' });
   const refresh = () => setText(el, t(key, { solved: count(), total }));
+  refresh();
+  return { el, refresh };
+}
+
+/** The score over `ids` (the best of each, 0 for those never checked), kept current. */
+export function scoreLine(
+  t: Translate,
+  lang: Lang,
+  store: ProgressStore,
+  ids: readonly string[],
+): { el: HTMLElement; refresh(): void } {
+  const el = h('p', { class: 'ex-progress ex-score-all' });
+  const refresh = () => setText(el, t('exercises.scoreAll', { percent: percentText(store.meanBestScore(ids), lang) }));
   refresh();
   return { el, refresh };
 }
