@@ -10,7 +10,7 @@
  * most entries are right, ties broken by the smaller sum of squared differences. A wrong answer never scores 1: when
  * every entry is within its tolerance but the whole is not (the small errors add up), the entry furthest off is off.
  */
-import { same, TOLERANCE } from './answers';
+import { rotationOf, TOLERANCE } from './answers';
 import type { Answer, AnswerKind, AxisAngleAnswer } from './types';
 import type { EulerConvention } from '../math';
 
@@ -77,7 +77,12 @@ export function equivalentForms(kind: AnswerKind, right: Answer, given: Answer, 
       [x! + s * (gc! - z!), y!, gc!],
     ]),
   );
-  return [...branches, ...splits].filter((form) => same('euler', form, right, conv));
+  const q = rotationOf('euler', right, conv);
+  // exactly the rotation (to rounding), not within the check's tolerance: a form 0.3° away would take the credit
+  return [...branches, ...splits].filter((form) => {
+    const p = rotationOf('euler', form, conv);
+    return Math.min(...[1, -1].map((sign) => Math.max(...p.map((x, i) => Math.abs(x - sign * q[i]!))))) <= 1e-9;
+  });
 }
 
 /**

@@ -38,7 +38,7 @@ function fieldOfEntry(kind: AnswerKind, k: number, size: number): number {
 function offGrid(size: number, off: readonly number[]): HTMLElement {
   return h(
     'div',
-    { class: 'ex-off-grid', 'aria-hidden': 'true', style: `grid-template-columns: repeat(${size}, 1.5em)` },
+    { class: 'ex-off-grid', 'aria-hidden': 'true', style: `grid-template-columns: repeat(${size}, 24px)` },
     ...Array.from({ length: size * size }, (_, k) =>
       h('span', { class: off.includes(k) ? 'off' : 'ok', text: off.includes(k) ? '✗' : '·' }),
     ),
