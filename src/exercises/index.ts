@@ -1,7 +1,8 @@
 /**
  * The exercises of the /exercises/ page (contract: exercises-api.md): `generate(id, seed)` is
  * deterministic; `check(instance, answer)` says correct up to equivalence and a tolerance, or
- * names the mistake; it never throws.
+ * names the mistake; it never throws. Its result also gives the partial credit (credit.ts: `score`
+ * in [0, 1], `entries`, the entries `off`, and `offMessage` where no mistake is named).
  */
 import { GENERIC, onlyLengthWrong, onlyTranslationWrong, same, TOLERANCE, wellFormed } from './answers';
 import { DEFINITIONS as CONTRACT, drawParams, isRight, type Definition } from './catalog';

@@ -138,13 +138,17 @@ const ENTRY_NAMES: Partial<Record<AnswerKind, readonly string[]>> = {
  */
 export function offMessage(kind: AnswerKind, off: readonly number[], lang: Lang): string {
   const fr = lang === 'fr';
-  if (kind === 'mat3' || kind === 'mat4') {
-    const size = kind === 'mat3' ? 3 : 4;
+  const size = kind === 'mat3' ? 3 : kind === 'mat4' ? 4 : 0;
+  if (off.length > 1 && off.length === (size > 0 ? size * size : ENTRY_NAMES[kind]?.length))
+    return fr ? (size > 0 ? 'Tous les coefficients sont faux.' : 'Tout est faux.') : 'Every entry is off.';
+  if (size > 0) {
     const byRow = new Map<number, number[]>();
     for (const k of off)
       byRow.set(Math.floor(k / size) + 1, [...(byRow.get(Math.floor(k / size) + 1) ?? []), (k % size) + 1]);
     const parts = [...byRow].map(([row, cols]) => {
       const many = cols.length > 1;
+      if (cols.length === size)
+        return fr ? `ligne ${row} : tous les coefficients faux` : `row ${row}: every entry is off`;
       const list = joined(cols.map(String), lang);
       return fr
         ? `ligne ${row} : ${many ? 'coefficients' : 'coefficient'} ${list} faux`

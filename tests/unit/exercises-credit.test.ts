@@ -185,5 +185,9 @@ describe('offMessage', () => {
     expect(offMessage('quat', [0, 3], 'en')).toBe('Off: x and w.');
     expect(offMessage('euler', [1], 'fr')).toBe('Faux : β.');
     expect(offMessage('axisAngle', [0, 3], 'en')).toBe('Off: nₓ and θ.');
+    expect(offMessage('mat3', [0, 1, 2, 4], 'en')).toBe('Row 1: every entry is off; row 2: entry 2 is off.');
+    expect(offMessage('mat3', [0, 1, 2, 3, 4, 5, 6, 7, 8], 'fr')).toBe('Tous les coefficients sont faux.');
+    expect(offMessage('quat', [0, 1, 2, 3], 'en')).toBe('Every entry is off.');
+    expect(offMessage('vec3', [0, 1, 2], 'fr')).toBe('Tout est faux.');
   });
 });

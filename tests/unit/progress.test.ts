@@ -76,3 +76,23 @@ describe('exercise progress in localStorage', () => {
     expect(store.work('a', 205)).toEqual({ lang: 'en', fields: ['205'] });
   });
 });
+
+describe('best scores (partial credit, issue 27)', () => {
+  it('keeps the best score per exercise, 1 once solved; the mean counts the unchecked as 0; bad stored scores dropped', () => {
+    const mem = memory(JSON.stringify({ solved: {}, work: {}, best: { a: 0.5, b: 2, c: 'x' } }));
+    const store = progressStore(mem);
+    expect(store.bestScore('a')).toBe(0.5);
+    expect(store.bestScore('b')).toBeNull();
+    store.recordScore('a', 0.25);
+    expect(store.bestScore('a')).toBe(0.5);
+    store.recordScore('a', 7 / 9);
+    expect(store.bestScore('a')).toBeCloseTo(7 / 9, 12);
+    store.recordScore('b', Number.NaN);
+    expect(store.bestScore('b')).toBeNull();
+    store.markSolved('b', 3);
+    expect(store.bestScore('b')).toBe(1);
+    expect(store.meanBestScore(['a', 'b', 'c', 'a'])).toBeCloseTo((7 / 9 + 1 + 0) / 3, 12);
+    store.reset();
+    expect(store.bestScore('a')).toBeNull();
+  });
+});

@@ -35,12 +35,17 @@ function fieldOfEntry(kind: AnswerKind, k: number, size: number): number {
 }
 
 /** The matrix's entries as a small grid under it, ✗ on those off (aria-hidden: the verdict says them). */
-function offGrid(size: number, off: readonly number[]): HTMLElement {
+function offGrid(t: Translate, size: number, off: readonly number[]): HTMLElement {
   return h(
     'div',
-    { class: 'ex-off-grid', 'aria-hidden': 'true', style: `grid-template-columns: repeat(${size}, 24px)` },
-    ...Array.from({ length: size * size }, (_, k) =>
-      h('span', { class: off.includes(k) ? 'off' : 'ok', text: off.includes(k) ? '✗' : '·' }),
+    { class: 'ex-off-map', 'aria-hidden': 'true' },
+    h('span', { class: 'ex-off-caption', text: t('exercises.offGrid') }),
+    h(
+      'div',
+      { class: 'ex-off-grid', style: `grid-template-columns: repeat(${size}, 24px)` },
+      ...Array.from({ length: size * size }, (_, k) =>
+        h('span', { class: off.includes(k) ? 'off' : 'ok', text: off.includes(k) ? '✗' : '·' }),
+      ),
     ),
   );
 }
@@ -205,7 +210,7 @@ export function answerFields(t: Translate, lang: Lang, instance: Instance, kind:
         f.input.classList.remove('ex-off');
       }
     });
-    grid.replaceChildren(...(matrix && off.length > 0 ? [offGrid(matrix.size, off)] : []));
+    grid.replaceChildren(...(matrix && off.length > 0 ? [offGrid(t, matrix.size, off)] : []));
   };
   return {
     el,

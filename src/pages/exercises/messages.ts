@@ -109,6 +109,7 @@ const en = {
   'exercises.score': 'Score: {right}/{entries} right ({percent}).',
   'exercises.bestScore': 'Not solved yet; best score so far: {percent}.',
   'exercises.bestMark': 'best {percent}',
+  'exercises.offGrid': 'Your entries (✗: off):',
 };
 
 const fr: Record<keyof typeof en, string> = {
@@ -217,6 +218,7 @@ const fr: Record<keyof typeof en, string> = {
   'exercises.score': 'Note : {right}/{entries} justes ({percent}).',
   'exercises.bestScore': 'Pas encore résolu ; meilleure note jusqu’ici : {percent}.',
   'exercises.bestMark': 'au mieux {percent}',
+  'exercises.offGrid': 'Vos coefficients (✗ : faux) :',
 };
 
 export const messages: PageCatalog = { en, fr };
