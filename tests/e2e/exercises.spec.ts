@@ -1,5 +1,6 @@
 /** The exercises page: solving by typing the answer read from the page's own statement, mistakes named, hints, sheets, print, progress. */
 import { Matrix3, Matrix4, Euler } from 'three';
+import AxeBuilder from '@axe-core/playwright';
 import { test, expect } from './fixtures';
 import type { Page } from '@playwright/test';
 
@@ -220,6 +221,10 @@ test('partial credit: two entries off are marked and said, the score shown and k
       );
     await expect(page.locator('.ex-off-grid .off')).toHaveCount(2);
     await expect(page.locator('.ex-solved')).toContainText(lang === 'fr' ? '88\u202f%' : '88%');
+    if (lang === 'en') {
+      const { violations } = await new AxeBuilder({ page }).include('.ex-card').analyze(); // the marks: axe clean
+      expect(violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => v.id)).toEqual([]);
+    }
   }
   await page.goto('./?lang=fr');
   await expect(page.locator('.ex-score-all')).toHaveText(/^Note sur l’ensemble des exercices .*: 3\u202f%\.$/);
