@@ -1,9 +1,9 @@
 /**
  * The exercises' progress, kept in the browser (localStorage): which exercise ids were solved and for
  * which seeds, and the work by id and seed (the fields' texts, with the language they were typed in,
- * the hints shown and whether the solution was open). A storage that is missing, blocked (a sandboxed iframe, a private
- * window) or holds
- * something else is an empty record: nothing here ever throws. Imports no engine: the gallery uses it.
+ * the hints shown and whether the solution was open), and each exercise's best score (partial credit). A storage that
+ * is missing, blocked (a sandboxed iframe, a private window) or holds something else is an empty record: nothing here
+ * ever throws. Imports no engine: the gallery uses it.
  */
 import { h, setText } from './dom';
 
