@@ -3,6 +3,9 @@ import { meta } from './meta';
 import { messages } from './messages';
 import { derive, parse, serialize, type Derived, type State } from './state';
 import { rootCard } from './root';
+import { showPackagedSheet } from './scorm';
+
+showPackagedSheet(); // a SCORM package's page: its sheet at its seed, before the state is read from the URL
 
 startPage<State, Derived>({
   meta,

@@ -13,6 +13,7 @@ import type { Instance } from '../../exercises';
 import { nextSeed, serialize, type Derived, type State } from './state';
 import { exerciseCard, pageUrl, printView, progressLine } from './view';
 import { listView } from './list';
+import { lmsReport, type CheckReport } from './scorm';
 
 // embedded, the exercise stands alone: no way out to the list
 const back = (ctx: PageContext<State>) =>
@@ -52,9 +53,11 @@ function exercisesShown(
   store: ProgressStore,
   state: State,
   { mode, instances }: { mode: Derived['mode']; instances: readonly Instance[] },
+  lms: (ids: readonly string[], seed: number) => CheckReport | null,
 ): (HTMLElement | string)[] {
   const { t } = ctx;
   const ids = instances.map((i) => i.id);
+  const report = lms(ids, state.seed); // first: what the LMS kept goes into the progress shown
   const sheet = mode === 'sheet';
   const progress = progressLine(t, () => store.solvedCount(ids, state.seed), ids.length, 'exercises.sheetProgress');
   const footer = tools(ctx, state);
@@ -64,6 +67,7 @@ function exercisesShown(
         n: sheet ? i + 1 : undefined,
         tools: sheet ? undefined : footer,
         onSolved: progress.refresh,
+        ...(report && { onChecked: (verdict, texts) => report(i, verdict, texts) }),
       }).el,
   );
   const head = sheet
@@ -92,6 +96,13 @@ export function rootCard(ctx: PageContext<State>): Card<State, Derived> {
   // no 3D view marks the first frame here: the first one that shows the exercise (read by `npm run bench`)
   requestAnimationFrame(() => setTimeout(() => performance.mark('first-frame')));
   let shown: string | null = null;
+  // the LMS's session is of the first exercises shown (a package's sheet): another seed or sheet is not its
+  let session: { key: string; report: CheckReport | null } | null = null;
+  const lms = (ids: readonly string[], seed: number) => {
+    const key = `${ids.join(',')}@${seed}`;
+    session ??= { key, report: lmsReport(ids, seed, store, ctx.lang) };
+    return session.key === key ? session.report : null;
+  };
   return {
     id: 'exercises',
     el,
@@ -103,7 +114,7 @@ export function rootCard(ctx: PageContext<State>): Card<State, Derived> {
       el.className = `ex-root ex-${state.print ? 'print' : mode}-view`;
       if (mode === 'list') return el.replaceChildren(...listView(ctx, store));
       if (state.print) return el.replaceChildren(back(ctx) ?? '', printView(ctx, state, instances));
-      el.replaceChildren(...exercisesShown(ctx, store, state, derived));
+      el.replaceChildren(...exercisesShown(ctx, store, state, derived, lms));
     },
   };
 }

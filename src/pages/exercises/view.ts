@@ -11,7 +11,7 @@ import { stateUrl, type PageContext } from '../../ui/page';
 import { resetButton, type ProgressStore } from '../../ui/progress';
 import { formats } from '../../ui/format';
 import { listSeparator, type Lang, type MessageKey, type Translate } from '../../i18n';
-import { check, toleranceNote, type AnswerKind, type Instance } from '../../exercises';
+import { check, toleranceNote, type AnswerKind, type Instance, type Verdict } from '../../exercises';
 import { catalog } from '../../catalog';
 import { TEXTS } from './texts';
 import { answerFields, type AnswerFields } from './controls';
@@ -165,8 +165,14 @@ function solutionPart(ctx: PageContext<State>, instance: Instance, headingId: st
   return { el, button, show, steps: steps.length };
 }
 
-/** Check: the verdict under the button, brought into view; right → `onRight`. */
-function checker(ctx: PageContext<State>, instance: Instance, fields: AnswerFields, onRight: () => void) {
+/** Check: the verdict under the button, brought into view; right → `onRight`; every verdict → `onChecked`. */
+function checker(
+  ctx: PageContext<State>,
+  instance: Instance,
+  fields: AnswerFields,
+  onRight: () => void,
+  onChecked?: (verdict: Verdict) => void,
+) {
   const { t, lang } = ctx;
   const verdict = h('p', { class: 'ex-verdict', role: 'status' });
   const button = h('button', { type: 'button', class: 'primary', text: t('exercises.check') });
@@ -178,6 +184,7 @@ function checker(ctx: PageContext<State>, instance: Instance, fields: AnswerFiel
     verdict.className = `ex-verdict ${result.correct ? 'right' : 'wrong'}`;
     setText(verdict, verdictText(result, t));
     if (result.correct) onRight();
+    onChecked?.(result);
     // Enter in the last row of a 4×4 at 1024×640 leaves the verdict below the fold
     verdict.scrollIntoView({ block: 'nearest', behavior: reducedMotion() ? 'auto' : 'smooth' });
   };
@@ -234,7 +241,13 @@ export function exerciseCard(
   ctx: PageContext<State>,
   store: ProgressStore,
   instance: Instance,
-  o: { n?: number; tools?: HTMLElement; onSolved: () => void },
+  o: {
+    n?: number;
+    tools?: HTMLElement;
+    onSolved: () => void;
+    /** Every Check's verdict and the fields' texts (an LMS hears them). */
+    onChecked?: (verdict: Verdict, texts: readonly string[]) => void;
+  },
 ): ExerciseCard {
   const { t, lang } = ctx;
   const id = instance.id;
@@ -248,12 +261,18 @@ export function exerciseCard(
   const showConcept = (open: boolean) => {
     if (about) conceptBox.replaceChildren(open ? about.link : about.before);
   };
-  const checking = checker(ctx, instance, fields, () => {
-    store.markSolved(id, instance.seed);
-    solved.show();
-    showConcept(true);
-    o.onSolved();
-  });
+  const checking = checker(
+    ctx,
+    instance,
+    fields,
+    () => {
+      store.markSolved(id, instance.seed);
+      solved.show();
+      showConcept(true);
+      o.onSolved();
+    },
+    o.onChecked && ((verdict) => o.onChecked!(verdict, fields.texts())),
+  );
   const hints = hintsPart(ctx, instance);
   const solution = solutionPart(ctx, instance, headingId, () => showConcept(true));
   const save = () =>

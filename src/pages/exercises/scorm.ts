@@ -1,0 +1,95 @@
+/**
+ * The exercises page inside an LMS (issue 27). A SCORM package's page carries its sheet in a
+ * `<meta name="rotations-scorm">` (the sheet, its fixed seed, the lecturer's pass mark): that sheet is
+ * what the page shows. Wherever an LMS's API is found (src/ui/lms.ts), each Check of a sheet's exercise is
+ * reported to it; without one nothing here does anything.
+ */
+import { findLmsApi, lmsConnection, sheetSession, type SheetSession } from '../../ui/lms';
+import type { ProgressStore } from '../../ui/progress';
+import type { Verdict } from '../../exercises';
+import type { Lang } from '../../i18n';
+import { MAX_SEED, isExercise } from './state';
+
+export const PACKAGE_META = 'rotations-scorm';
+
+/** An exercise's score in [0, 1] for the LMS: 1 right, 0 wrong (partial credit, issue 27 §2, replaces this). */
+export const scoreOf = (verdict: Pick<Verdict, 'correct'>): number => (verdict.correct ? 1 : 0);
+
+export interface PackageConfig {
+  readonly sheet: readonly string[];
+  readonly seed: number;
+  /** A percentage of the sheet's score, 1 to 100; null: none (the status is then “completed”). */
+  readonly passMarkPercent: number | null;
+}
+
+/** The package's query `sheet=…&seed=…&pass=…` as its builder wrote it (null when it is not one). */
+export function readPackageConfig(content: string): PackageConfig | null {
+  const params = new URLSearchParams(content);
+  const sheet = (params.get('sheet') ?? '').split(',').filter(isExercise);
+  const seed = Number(params.get('seed'));
+  const pass = params.get('pass');
+  const passMark = pass === null || pass === '' ? null : Number(pass);
+  if (sheet.length === 0 || !Number.isInteger(seed) || seed < 1 || seed > MAX_SEED) return null;
+  if (passMark !== null && !(Number.isInteger(passMark) && passMark >= 1 && passMark <= 100)) return null;
+  return { sheet, seed, passMarkPercent: passMark };
+}
+
+export function packageContent(config: PackageConfig): string {
+  const p = new URLSearchParams({ sheet: config.sheet.join(','), seed: String(config.seed) });
+  if (config.passMarkPercent !== null) p.set('pass', String(config.passMarkPercent));
+  return p.toString().replace(/%2C/gi, ',');
+}
+
+/** This page's package, if it is one. */
+export function packageHere(): PackageConfig | null {
+  const meta = document.querySelector<HTMLMetaElement>(`meta[name="${PACKAGE_META}"]`);
+  return meta ? readPackageConfig(meta.content) : null;
+}
+
+/**
+ * A package's page shows its sheet at its seed whatever its URL says (an LMS may add its own query); the
+ * reader's language and the site's parameters stay.
+ */
+export function showPackagedSheet(): void {
+  const config = packageHere();
+  if (!config) return;
+  const url = new URL(window.location.href);
+  for (const name of ['ex', 'sheet', 'seed', 'print', 'solutions']) url.searchParams.delete(name);
+  url.searchParams.set('sheet', config.sheet.join(','));
+  url.searchParams.set('seed', String(config.seed));
+  window.history.replaceState(window.history.state, '', url);
+}
+
+/** Reports a Check to the LMS: the exercise's place on the sheet, its verdict, the fields' texts. */
+export type CheckReport = (index: number, verdict: Pick<Verdict, 'correct'>, texts: readonly string[]) => void;
+
+/** Fields' texts as one answer, and back (a matrix's rows, an axis and its angle). */
+const FIELD_SEPARATOR = ' | ';
+
+/**
+ * The LMS's session for these exercises at this seed, or null (no LMS, or it refused). What it kept from
+ * an earlier visit goes into the local progress first (solved marks, the typed answers when none is kept
+ * here), so the cards restore it as they restore a reload.
+ */
+export function lmsReport(
+  ids: readonly string[],
+  seed: number,
+  store: ProgressStore,
+  lang: Lang,
+  win: Window = window,
+): CheckReport | null {
+  const found = findLmsApi(win);
+  if (!found) return null;
+  const passMarkPercent = packageHere()?.passMarkPercent ?? null;
+  const session: SheetSession | null = sheetSession(lmsConnection(found), { ids, seed, passMarkPercent });
+  if (!session) return null;
+  session.restored?.scores.forEach((score, i) => {
+    if (score !== null && score >= 1) store.markSolved(ids[i]!, seed);
+    const response = session.restored!.responses[i]!;
+    if (response !== '' && !store.work(ids[i]!, seed))
+      store.saveWork(ids[i]!, seed, { lang, fields: response.split(FIELD_SEPARATOR) });
+  });
+  win.addEventListener('pagehide', () => session.finish());
+  return (index, verdict, texts) =>
+    session.report(index, { id: ids[index]!, response: texts.join(FIELD_SEPARATOR), score: scoreOf(verdict) });
+}
