@@ -102,6 +102,34 @@ const threeModules = [
   { find: /^three$/, replacement: resolve(import.meta.dirname, 'node_modules/three/src/Three.js') },
 ];
 
+/**
+ * Issue 27, the SCORM package: the offline build's self-contained exercises page, built beside the site as
+ * dist/scorm/exercises.html, which the page's “SCORM package” button zips with its sheet (a sheet is made in the
+ * browser, so its package can only be assembled there). A second build, of that one page, after the site's.
+ */
+function scormPackagePage(): Plugin {
+  return {
+    name: 'scorm-package-page',
+    apply: 'build',
+    async closeBundle() {
+      const { build } = await import('vite');
+      const before = process.env.OFFLINE_PAGE;
+      process.env.OFFLINE_PAGE = 'exercises';
+      try {
+        await build({
+          configFile: resolve(import.meta.dirname, 'vite.config.ts'),
+          mode: 'offline',
+          logLevel: 'warn',
+          build: { outDir: resolve(import.meta.dirname, 'dist/scorm') },
+        });
+      } finally {
+        if (before === undefined) delete process.env.OFFLINE_PAGE;
+        else process.env.OFFLINE_PAGE = before;
+      }
+    },
+  };
+}
+
 const offlinePage = process.env.OFFLINE_PAGE ?? 'index';
 const htmlOf = (page: string) =>
   page === 'index' ? resolve(root, 'index.html') : resolve(root, 'pages', page, 'index.html');
@@ -111,7 +139,7 @@ export default defineConfig(({ mode, command }) => ({
   resolve: command === 'build' ? { alias: threeModules } : {},
   base: './',
   publicDir: mode === 'offline' ? false : resolve(import.meta.dirname, 'public'),
-  plugins: mode === 'offline' ? offlineSingleFile(offlinePage) : [pagesAtTopLevel()],
+  plugins: mode === 'offline' ? offlineSingleFile(offlinePage) : [pagesAtTopLevel(), scormPackagePage()],
   server: { host: '127.0.0.1', port: 5173 },
   preview: { host: '127.0.0.1', port: 4173 },
   build:

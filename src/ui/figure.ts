@@ -116,7 +116,8 @@ export async function makeFigure(view: FigureView, o: FigureOptions): Promise<HT
   return image;
 }
 
-function download(blob: Blob, name: string): void {
+/** Saves `blob` as the file `name` (the browser's download; the exercises' SCORM package uses it too). */
+export function download(blob: Blob, name: string): void {
   const href = URL.createObjectURL(blob);
   const a = h('a', { href, download: name, hidden: true });
   document.body.append(a);

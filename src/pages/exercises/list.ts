@@ -9,6 +9,7 @@ import { copyButton } from '../../ui/code';
 import type { PageContext } from '../../ui/page';
 import type { ProgressStore } from '../../ui/progress';
 import { EXERCISES } from '../../exercises';
+import { canPackage, packageRow } from './package';
 import { KIND_NAME, pageUrl, progressLine, resetProgress, titleOf } from './view';
 import { DEFAULT_STATE, MAX_SEED, nextSeed, PARTS, kindOf, serialize, sheetQuery, type State } from './state';
 
@@ -195,8 +196,10 @@ function sheetBuilder(ctx: PageContext<State>, onRemove: (id: string) => void) {
     showLink();
   });
   const link = sheetLink(ctx);
+  const packaging = packageRow(ctx, () => ({ ids: picked, seed }));
   const showLink = () => {
     empty.hidden = picked.length > 0;
+    packaging.hidden = picked.length === 0 || !canPackage();
     link.show(picked, seed);
   };
   const move = (i: number, by: number) => {
@@ -243,6 +246,7 @@ function sheetBuilder(ctx: PageContext<State>, onRemove: (id: string) => void) {
     seeds.row,
     seeds.error,
     link.el,
+    packaging,
   );
   showSheet();
   const pick = (id: string, checked: boolean) => {

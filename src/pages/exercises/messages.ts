@@ -105,6 +105,15 @@ const en = {
   'exercises.reasonSeed': 'expected a whole number from 1 to {max}: seed 1 is shown',
   'exercises.reasonPrintAlone': 'the print view needs an exercise (ex) or a sheet (sheet)',
   'exercises.reasonSolutionsAlone': 'solutions=0 is for the print view (print=1): the solutions stay',
+  'exercises.scormPackage': 'SCORM package',
+  'exercises.scormIntro':
+    'For an LMS (Moodle, Canvas, Blackboard…): a zip to upload as a SCORM activity. Inside it, the sheet at this seed reports each Check, the score (the share of exercises right) and the status to the LMS.',
+  'exercises.passMark': 'Pass mark in % (empty: none, “completed” once every exercise was checked)',
+  'exercises.passMarkError': 'A pass mark is a whole percentage from 1 to 100, or nothing.',
+  'exercises.scormMaking': 'Making the package…',
+  'exercises.scormDone': 'Package downloaded.',
+  'exercises.scormFailed': 'The package could not be made here: it needs the online site (not the offline files).',
+  'exercises.scormFile': 'exercise-sheet-{count}-seed-{seed}',
 };
 
 const fr: Record<keyof typeof en, string> = {
@@ -209,6 +218,16 @@ const fr: Record<keyof typeof en, string> = {
   'exercises.reasonSeed': 'il faut un entier de 1 à {max} : voici le tirage 1',
   'exercises.reasonPrintAlone': 'la version imprimable demande un exercice (ex) ou une feuille (sheet)',
   'exercises.reasonSolutionsAlone': 'solutions=0 vaut pour la version imprimable (print=1) : les corrigés restent',
+  'exercises.scormPackage': 'Paquetage SCORM',
+  'exercises.scormIntro':
+    'Pour une plateforme de cours (Moodle, Canvas, Blackboard…) : un zip à déposer comme activité SCORM. La feuille qu’il contient, à ce tirage, transmet à la plateforme chaque vérification, la note (la part d’exercices justes) et l’état.',
+  'exercises.passMark': 'Seuil de réussite en % (vide : aucun, « terminé » une fois chaque exercice vérifié)',
+  'exercises.passMarkError': 'Le seuil de réussite est un pourcentage entier de 1 à 100, ou rien.',
+  'exercises.scormMaking': 'Préparation du paquetage…',
+  'exercises.scormDone': 'Paquetage téléchargé.',
+  'exercises.scormFailed':
+    'Le paquetage ne peut pas être préparé ici : il faut le site en ligne (pas les fichiers hors ligne).',
+  'exercises.scormFile': 'feuille-{count}-exercices-tirage-{seed}',
 };
 
 export const messages: PageCatalog = { en, fr };

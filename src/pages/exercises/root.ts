@@ -14,6 +14,7 @@ import { nextSeed, serialize, type Derived, type State } from './state';
 import { exerciseCard, pageUrl, printView, progressLine } from './view';
 import { listView } from './list';
 import { lmsReport, type CheckReport } from './scorm';
+import { canPackage, packageButton } from './package';
 
 // embedded, the exercise stands alone: no way out to the list
 const back = (ctx: PageContext<State>) =>
@@ -44,6 +45,10 @@ function tools(ctx: PageContext<State>, state: State): HTMLElement {
     h('span', { class: 'ex-copy-label', text: t('exercises.linkHere') }),
     link.el,
     h('a', { href: pageUrl(ctx, serialize({ ...state, print: true })), text: t('exercises.printView') }),
+    // an open sheet packaged as it is (no pass mark: a lecturer wanting one sets it in the builder)
+    state.sheet && canPackage()
+      ? packageButton(ctx, () => ({ sheet: state.sheet!, seed: state.seed, passMarkPercent: null }))
+      : '',
   );
 }
 

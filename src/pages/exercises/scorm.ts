@@ -57,6 +57,8 @@ export function showPackagedSheet(): void {
   for (const name of ['ex', 'sheet', 'seed', 'print', 'solutions']) url.searchParams.delete(name);
   url.searchParams.set('sheet', config.sheet.join(','));
   url.searchParams.set('seed', String(config.seed));
+  // the language the lecturer made it in (packagedPage writes it on <html>), unless the LMS's link says one
+  if (!url.searchParams.has('lang')) url.searchParams.set('lang', document.documentElement.lang);
   window.history.replaceState(window.history.state, '', url);
 }
 

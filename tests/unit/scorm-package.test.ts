@@ -1,0 +1,94 @@
+import { describe, expect, it } from 'vitest';
+import { DOMParser } from '@xmldom/xmldom';
+import { packagedPage, readPassMark, scormManifest, zipName, PACKAGE_PAGE } from '../../src/pages/exercises/package';
+import { packageContent, readPackageConfig, scoreOf, PACKAGE_META } from '../../src/pages/exercises/scorm';
+import { EXERCISES } from '../../src/exercises';
+
+const CP = 'http://www.imsproject.org/xsd/imscp_rootv1p1p2';
+const ADLCP = 'http://www.adlnet.org/xsd/adlcp_rootv1p2';
+const [A, B] = EXERCISES.map((e) => e.id) as [string, string];
+
+describe('the SCORM 1.2 manifest', () => {
+  it('has what the 1.2 schema requires: metadata, a default organization with an item, a SCO resource with href', () => {
+    const text = scormManifest({
+      identifier: 'rotations-sheet-7-2',
+      title: 'Sheet <2> & “seed” 7',
+      passMarkPercent: 80,
+    });
+    const errors: string[] = [];
+    const doc = new DOMParser({ onError: (level, msg) => void errors.push(`${level}: ${msg}`) }).parseFromString(
+      text,
+      'text/xml',
+    );
+    expect(errors).toEqual([]);
+    const root = doc.documentElement!;
+    expect([root.namespaceURI, root.localName, root.getAttribute('identifier')]).toEqual([
+      CP,
+      'manifest',
+      'rotations-sheet-7-2',
+    ]);
+    type El = ReturnType<typeof doc.createElement>;
+    /** The one child element of `parent` named so (the schema's elements are each in their place, not anywhere below). */
+    const one = (parent: El, ns: string, name: string): El => {
+      const found = [...(parent.childNodes as unknown as El[])].filter(
+        (n) => n.nodeType === 1 && n.namespaceURI === ns && n.localName === name,
+      );
+      expect(found.length, name).toBe(1);
+      return found[0]!;
+    };
+    const metadata = one(root, CP, 'metadata');
+    expect(one(metadata, CP, 'schema').textContent).toBe('ADL SCORM');
+    expect(one(metadata, CP, 'schemaversion').textContent).toBe('1.2');
+    const organizations = one(root, CP, 'organizations');
+    const organization = one(organizations, CP, 'organization');
+    expect(organizations.getAttribute('default')).toBe(organization.getAttribute('identifier'));
+    expect(one(organization, CP, 'title').textContent).toBe('Sheet <2> & “seed” 7');
+    const item = one(organization, CP, 'item');
+    const resource = one(one(root, CP, 'resources'), CP, 'resource');
+    expect(item.getAttribute('identifierref')).toBe(resource.getAttribute('identifier'));
+    expect(one(item, ADLCP, 'masteryscore').textContent).toBe('80');
+    expect(resource.getAttributeNS(ADLCP, 'scormtype')).toBe('sco');
+    expect(resource.getAttribute('type')).toBe('webcontent');
+    expect(resource.getAttribute('href')).toBe(PACKAGE_PAGE);
+    expect(one(resource, CP, 'file').getAttribute('href')).toBe(PACKAGE_PAGE);
+    // identifiers are XML IDs: unique, and no mastery score without a pass mark
+    const ids = [organization, item, resource].map((e) => e.getAttribute('identifier'));
+    expect(new Set(ids).size).toBe(3);
+    expect(scormManifest({ identifier: 'x', title: 't', passMarkPercent: null })).not.toContain('masteryscore');
+  });
+});
+
+describe('the packaged page and its config', () => {
+  const config = { sheet: [A, B], seed: 42, passMarkPercent: 75 };
+  it('writes the sheet, seed and pass mark into the head, and the language on <html>; they read back', () => {
+    const html = '<!doctype html><html lang="en"><head><meta charset="utf-8"></head><body></body></html>';
+    const page = packagedPage(html, config, 'fr');
+    expect(page).toContain(
+      `<html lang="fr"><head><meta name="${PACKAGE_META}" content="sheet=${A},${B}&amp;seed=42&amp;pass=75">`,
+    );
+    expect(readPackageConfig(packageContent(config))).toEqual(config);
+    expect(readPackageConfig(packageContent({ ...config, passMarkPercent: null }))).toEqual({
+      ...config,
+      passMarkPercent: null,
+    });
+    expect(() => packagedPage('<html></html>', config, 'en')).toThrow();
+  });
+  it('a config that is not one is none: no known exercise, a bad seed, a bad pass mark', () => {
+    expect(readPackageConfig('sheet=nope&seed=1')).toBeNull();
+    expect(readPackageConfig(`sheet=${A}&seed=0`)).toBeNull();
+    expect(readPackageConfig(`sheet=${A}&seed=1&pass=101`)).toBeNull();
+    expect(readPackageConfig(`sheet=${A},nope&seed=1`)).toEqual({ sheet: [A], seed: 1, passMarkPercent: null });
+  });
+  it('the pass mark as typed, the zip’s name, the score behind one function', () => {
+    expect([
+      readPassMark(''),
+      readPassMark(' 80 '),
+      readPassMark('80 %'),
+      readPassMark('0'),
+      readPassMark('8.5'),
+    ]).toEqual([null, 80, 80, undefined, undefined]);
+    expect(zipName('feuille-3-exercices-tirage-42')).toBe('feuille-3-exercices-tirage-42.zip');
+    expect(zipName('Feuille d’exercices : é')).toBe('feuille-d-exercices-e.zip');
+    expect([scoreOf({ correct: true }), scoreOf({ correct: false })]).toEqual([1, 0]);
+  });
+});
