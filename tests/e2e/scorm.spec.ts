@@ -1,0 +1,126 @@
+/**
+ * A sheet as a SCORM package (issue 27), against scorm-again as the LMS: the builder's zip, unzipped and
+ * framed by a host page whose `window.API` is scorm-again's Scorm12API; a right and a wrong answer give the
+ * interactions, score and status expected; a reload (a new API loaded with what the first one kept, the
+ * page's own storage emptied) brings the progress back from cmi.suspend_data.
+ */
+import { readFile } from 'node:fs/promises';
+import { resolve } from 'node:path';
+import { unzipSync, strFromU8 } from 'fflate';
+import { test, expect } from './fixtures';
+import type { Frame, Page } from '@playwright/test';
+
+const LMS = 'http://lms.test/';
+const scormAgain = resolve(import.meta.dirname, '../../node_modules/scorm-again/dist/scorm12.min.js');
+
+/** The LMS's page: scorm-again's SCORM 1.2 API on its window (loaded with `kept`, a first visit's data), the SCO framed. */
+const hostPage = (kept: string) => `<!doctype html><html lang="en"><head><title>LMS</title>
+<script src="scorm12.min.js"></script>
+<script>
+  window.API = new Scorm12API({ logLevel: 5, autocommit: false });
+  const kept = ${kept};
+  if (kept) window.API.loadFromJSON(kept);
+</script></head>
+<body><iframe title="SCO" src="sco/exercises.html" style="width: 1200px; height: 700px"></iframe></body></html>`;
+
+/** The builder's “SCORM package” for two exercises at seed 5 with a pass mark of 80 %: its files. */
+async function downloadPackage(page: Page): Promise<{ name: string; files: Record<string, Uint8Array> }> {
+  await page.goto('exercises/?lang=en');
+  for (const id of ['gimbal-lock', 'rodrigues'])
+    await page
+      .locator('.ex-list li')
+      .filter({ has: page.locator(`a[href*="ex=${id}&"]`) })
+      .getByRole('checkbox')
+      .check();
+  await page.getByLabel(/^Seed/).fill('5');
+  await page.getByLabel(/^Pass mark/).fill('80');
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    page.getByRole('button', { name: 'SCORM package' }).click(),
+  ]);
+  await expect(page.getByText('Package downloaded.')).toBeVisible();
+  return {
+    name: download.suggestedFilename(),
+    files: unzipSync(new Uint8Array(await readFile((await download.path())!))),
+  };
+}
+
+/** Serves the host page, scorm-again and the unzipped package at LMS, as an LMS's server would. */
+async function serveLms(page: Page, files: Record<string, Uint8Array>, kept: () => string): Promise<void> {
+  const script = await readFile(scormAgain);
+  await page.route(`${LMS}**`, (route) => {
+    const path = new URL(route.request().url()).pathname.slice(1);
+    if (path === 'host.html') return route.fulfill({ contentType: 'text/html', body: hostPage(kept()) });
+    if (path === 'scorm12.min.js') return route.fulfill({ contentType: 'text/javascript', body: script });
+    const file = path.startsWith('sco/') ? files[path.slice(4)] : undefined;
+    if (file) return route.fulfill({ contentType: 'text/html', body: Buffer.from(file) });
+    return route.fulfill({ status: 404, body: '' });
+  });
+}
+
+const sco = (page: Page): Frame => page.frame({ url: /\/sco\/exercises\.html/ })!;
+const cmi = (page: Page) =>
+  page.evaluate(() => (window as unknown as { API: { renderCMIToJSONObject(): unknown } }).API.renderCMIToJSONObject());
+
+test('a SCORM package in scorm-again: interactions, score and status from two Checks; a reload keeps the progress', async ({
+  page,
+  consoleErrors,
+}) => {
+  const { name, files } = await downloadPackage(page);
+  expect(name).toBe('exercise-sheet-2-seed-5.zip');
+  expect(Object.keys(files).sort()).toEqual(['exercises.html', 'imsmanifest.xml']);
+  const manifest = strFromU8(files['imsmanifest.xml']!);
+  expect(manifest).toContain('adlcp:scormtype="sco" href="exercises.html"');
+  expect(manifest).toContain('<adlcp:masteryscore>80</adlcp:masteryscore>');
+
+  let kept = 'null';
+  await serveLms(page, files, () => kept);
+  await page.goto(`${LMS}host.html`);
+  await expect.poll(() => sco(page)?.locator('.ex-card h2').count()).toBe(2);
+  const frame = sco(page);
+  await expect(frame.locator('main h2').first()).toHaveText('A sheet of 2 exercises, seed 5');
+  // the package's page has no way to make another package, nor another seed to report
+  await expect(frame.getByRole('button', { name: 'SCORM package' })).toHaveCount(0);
+  const first = frame.locator('.ex-card').nth(0);
+  const conv = /convention (\w{3})/.exec(await first.locator('.ex-statement').innerText())![1]!;
+  await first.getByRole('textbox', { name: 'Answer' }).fill(new Set(conv.toUpperCase()).size === 3 ? '90' : '0');
+  await first.getByRole('button', { name: 'Check' }).click();
+  await expect(first.locator('.ex-verdict')).toHaveClass(/right/);
+  const second = frame.locator('.ex-card').nth(1);
+  await second.getByRole('textbox', { name: 'Vector (x, y, z)' }).fill('1, 2, 3');
+  await second.getByRole('button', { name: 'Check' }).click();
+  await expect(second.locator('.ex-verdict')).toHaveClass(/wrong/);
+
+  const { cmi: data } = (await cmi(page)) as {
+    cmi: {
+      core: { lesson_status: string; score: { raw: string; min: string; max: string } };
+      suspend_data: string;
+      interactions: Record<string, { id: string; type: string; student_response: string; result: string }>;
+    };
+  };
+  expect(data.core.lesson_status).toBe('failed'); // 50 % < 80 %, both checked
+  expect(data.core.score).toMatchObject({ raw: '50', min: '0', max: '100' });
+  const interactions = Object.values(data.interactions).map(({ id, type, student_response, result }) => ({
+    id,
+    type,
+    student_response,
+    result,
+  }));
+  expect(interactions).toEqual([
+    { id: 'gimbal-lock', type: 'fill-in', student_response: expect.stringMatching(/^(90|0)$/), result: 'correct' },
+    { id: 'rodrigues', type: 'fill-in', student_response: '1, 2, 3', result: 'wrong' },
+  ]);
+
+  // a reload: the LMS gives back what it kept; the page's own storage is empty, so only suspend_data can restore
+  kept = JSON.stringify({ suspend_data: data.suspend_data, core: { lesson_status: data.core.lesson_status } });
+  await frame.evaluate(() => localStorage.clear());
+  await page.reload();
+  await expect.poll(() => sco(page)?.locator('.ex-card h2').count()).toBe(2);
+  const again = sco(page);
+  await expect(again.getByText('1 of 2 solved on this sheet')).toBeVisible();
+  await expect(again.locator('.ex-card').nth(0).locator('.ex-solved')).toHaveText('Solved for seed 5.');
+  await expect(again.locator('.ex-card').nth(1).getByRole('textbox', { name: 'Vector (x, y, z)' })).toHaveValue(
+    '1, 2, 3',
+  );
+  expect(consoleErrors).toEqual([]);
+});
