@@ -86,6 +86,10 @@ test('a SCORM package in scorm-again: interactions, score and status from two Ch
   await first.getByRole('textbox', { name: 'Answer' }).fill(new Set(conv.toUpperCase()).size === 3 ? '90' : '0');
   await first.getByRole('button', { name: 'Check' }).click();
   await expect(first.locator('.ex-verdict')).toHaveClass(/right/);
+  // the concept page is not in the zip: its link is the online site's, in a new window (the LMS's frame stays)
+  const concept = first.locator('.ex-concept a');
+  await expect(concept).toHaveAttribute('href', /^http:\/\/127\.0\.0\.1:\d+\/euler\/\?lang=en&/);
+  await expect(concept).toHaveAttribute('target', '_blank');
   const second = frame.locator('.ex-card').nth(1);
   await second.getByRole('textbox', { name: 'Vector (x, y, z)' }).fill('1, 2, 3');
   await second.getByRole('button', { name: 'Check' }).click();

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { DOMParser } from '@xmldom/xmldom';
 import { packagedPage, readPassMark, scormManifest, zipName, PACKAGE_PAGE } from '../../src/pages/exercises/package';
-import { packageContent, readPackageConfig, scoreOf, PACKAGE_META } from '../../src/pages/exercises/scorm';
+import { onlineHref, packageContent, readPackageConfig, scoreOf, PACKAGE_META } from '../../src/pages/exercises/scorm';
 import { EXERCISES } from '../../src/exercises';
 
 const CP = 'http://www.imsproject.org/xsd/imscp_rootv1p1p2';
@@ -59,12 +59,12 @@ describe('the SCORM 1.2 manifest', () => {
 });
 
 describe('the packaged page and its config', () => {
-  const config = { sheet: [A, B], seed: 42, passMarkPercent: 75 };
+  const config = { sheet: [A, B], seed: 42, passMarkPercent: 75, site: 'https://example.org/rotations/' };
   it('writes the sheet, seed and pass mark into the head, and the language on <html>; they read back', () => {
     const html = '<!doctype html><html lang="en"><head><meta charset="utf-8"></head><body></body></html>';
     const page = packagedPage(html, config, 'fr');
     expect(page).toContain(
-      `<html lang="fr"><head><meta name="${PACKAGE_META}" content="sheet=${A},${B}&amp;seed=42&amp;pass=75">`,
+      `<html lang="fr"><head><meta name="${PACKAGE_META}" content="sheet=${A},${B}&amp;seed=42&amp;pass=75&amp;site=https%3A%2F%2Fexample.org%2Frotations%2F">`,
     );
     expect(readPackageConfig(packageContent(config))).toEqual(config);
     expect(readPackageConfig(packageContent({ ...config, passMarkPercent: null }))).toEqual({
@@ -72,12 +72,23 @@ describe('the packaged page and its config', () => {
       passMarkPercent: null,
     });
     expect(() => packagedPage('<html></html>', config, 'en')).toThrow();
+    // the concept pages, not in the zip, are the online site's
+    expect(onlineHref('./euler.html?lang=fr&euler=10,20,30', config.site)).toBe(
+      'https://example.org/rotations/euler/?lang=fr&euler=10,20,30',
+    );
+    expect(onlineHref('./index.html?lang=en', config.site)).toBe('https://example.org/rotations/?lang=en');
   });
   it('a config that is not one is none: no known exercise, a bad seed, a bad pass mark', () => {
     expect(readPackageConfig('sheet=nope&seed=1')).toBeNull();
     expect(readPackageConfig(`sheet=${A}&seed=0`)).toBeNull();
     expect(readPackageConfig(`sheet=${A}&seed=1&pass=101`)).toBeNull();
-    expect(readPackageConfig(`sheet=${A},nope&seed=1`)).toEqual({ sheet: [A], seed: 1, passMarkPercent: null });
+    expect(readPackageConfig(`sheet=${A},nope&seed=1`)).toEqual({
+      sheet: [A],
+      seed: 1,
+      passMarkPercent: null,
+      site: null,
+    });
+    expect(readPackageConfig(`sheet=${A}&seed=1&site=javascript:alert(1)`)?.site).toBeNull();
   });
   it('the pass mark as typed, the zip’s name, the score behind one function', () => {
     expect([

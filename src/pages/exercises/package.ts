@@ -87,6 +87,9 @@ async function buildZip(config: PackageConfig, title: string, lang: string): Pro
   return new Blob([zipSync(files, { level: 6 }) as Uint8Array<ArrayBuffer>], { type: 'application/zip' });
 }
 
+/** The site's root, from the exercises page (at <site>/exercises/). */
+export const siteHere = (): string => new URL('../', window.location.href).href.replace(/[?#].*$/, '');
+
 /**
  * Where a package can be made: the built site (not the offline files, which cannot read the page beside them,
  * nor a package's own page).
@@ -157,7 +160,7 @@ export function packageRow(
       input.focus();
       return null;
     }
-    return { sheet: ids, seed, passMarkPercent };
+    return { sheet: ids, seed, passMarkPercent, site: siteHere() };
   });
   return h(
     'div',

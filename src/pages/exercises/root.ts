@@ -13,12 +13,12 @@ import type { Instance } from '../../exercises';
 import { nextSeed, serialize, type Derived, type State } from './state';
 import { exerciseCard, pageUrl, printView, progressLine } from './view';
 import { listView } from './list';
-import { lmsReport, type CheckReport } from './scorm';
-import { canPackage, packageButton } from './package';
+import { lmsReport, packageHere, type CheckReport } from './scorm';
+import { canPackage, packageButton, siteHere } from './package';
 
-// embedded, the exercise stands alone: no way out to the list
+// embedded, the exercise stands alone: no way out to the list (nor in a SCORM package, which holds no list)
 const back = (ctx: PageContext<State>) =>
-  ctx.embed
+  ctx.embed || packageHere()
     ? null
     : h(
         'p',
@@ -38,16 +38,22 @@ function tools(ctx: PageContext<State>, state: State): HTMLElement {
     text: t('exercises.newInstance'),
   });
   const link = copyButton(t, () => pageUrl(ctx, serialize(ctx.getState())), t('exercises.thisLink'));
+  // a package's page is its one instance (its seed is fixed) at an address inside the LMS: no other, no link to it
+  const own = packageHere() === null;
   return h(
     'p',
     { class: 'ex-actions ex-tools secondary' },
-    newInstance,
-    h('span', { class: 'ex-copy-label', text: t('exercises.linkHere') }),
-    link.el,
-    h('a', { href: pageUrl(ctx, serialize({ ...state, print: true })), text: t('exercises.printView') }),
+    own ? newInstance : '',
+    own ? h('span', { class: 'ex-copy-label', text: t('exercises.linkHere') }) : '',
+    own ? link.el : '',
+    h('a', {
+      href: pageUrl(ctx, serialize({ ...state, print: true })),
+      text: t('exercises.printView'),
+      ...(own ? {} : { target: '_blank', rel: 'noopener' }), // in the LMS's frame, leaving would end its session
+    }),
     // an open sheet packaged as it is (no pass mark: a lecturer wanting one sets it in the builder)
     state.sheet && canPackage()
-      ? packageButton(ctx, () => ({ sheet: state.sheet!, seed: state.seed, passMarkPercent: null }))
+      ? packageButton(ctx, () => ({ sheet: state.sheet!, seed: state.seed, passMarkPercent: null, site: siteHere() }))
       : '',
   );
 }

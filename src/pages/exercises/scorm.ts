@@ -20,7 +20,17 @@ export interface PackageConfig {
   readonly seed: number;
   /** A percentage of the sheet's score, 1 to 100; null: none (the status is then “completed”). */
   readonly passMarkPercent: number | null;
+  /** The site the package was made on (http or https): the concept pages, absent from the zip, are there. */
+  readonly site: string | null;
 }
+
+const webAddress = (text: string | null): string | null => {
+  try {
+    return text !== null && /^https?:$/.test(new URL(text).protocol) ? new URL(text).href : null;
+  } catch {
+    return null;
+  }
+};
 
 /** The package's query `sheet=…&seed=…&pass=…` as its builder wrote it (null when it is not one). */
 export function readPackageConfig(content: string): PackageConfig | null {
@@ -31,12 +41,13 @@ export function readPackageConfig(content: string): PackageConfig | null {
   const passMark = pass === null || pass === '' ? null : Number(pass);
   if (sheet.length === 0 || !Number.isInteger(seed) || seed < 1 || seed > MAX_SEED) return null;
   if (passMark !== null && !(Number.isInteger(passMark) && passMark >= 1 && passMark <= 100)) return null;
-  return { sheet, seed, passMarkPercent: passMark };
+  return { sheet, seed, passMarkPercent: passMark, site: webAddress(params.get('site')) };
 }
 
 export function packageContent(config: PackageConfig): string {
   const p = new URLSearchParams({ sheet: config.sheet.join(','), seed: String(config.seed) });
   if (config.passMarkPercent !== null) p.set('pass', String(config.passMarkPercent));
+  if (config.site !== null) p.set('site', config.site);
   return p.toString().replace(/%2C/gi, ',');
 }
 
@@ -48,13 +59,13 @@ export function packageHere(): PackageConfig | null {
 
 /**
  * A package's page shows its sheet at its seed whatever its URL says (an LMS may add its own query); the
- * reader's language and the site's parameters stay.
+ * print view, the reader's language and the site's parameters stay.
  */
 export function showPackagedSheet(): void {
   const config = packageHere();
   if (!config) return;
   const url = new URL(window.location.href);
-  for (const name of ['ex', 'sheet', 'seed', 'print', 'solutions']) url.searchParams.delete(name);
+  for (const name of ['ex', 'sheet', 'seed']) url.searchParams.delete(name); // its print view stays reachable
   url.searchParams.set('sheet', config.sheet.join(','));
   url.searchParams.set('seed', String(config.seed));
   // the language the lecturer made it in (packagedPage writes it on <html>), unless the LMS's link says one
@@ -94,4 +105,21 @@ export function lmsReport(
   win.addEventListener('pagehide', () => session.finish());
   return (index, verdict, texts) =>
     session.report(index, { id: ids[index]!, response: texts.join(FIELD_SEPARATOR), score: scoreOf(verdict) });
+}
+
+/** `./euler.html?…` (the offline build's link to a page) as that page's address on `site`. */
+export const onlineHref = (offlineHref: string, site: string): string =>
+  new URL(
+    offlineHref.replace(/^\.\/([\w-]+)\.html/, (_, page: string) => (page === 'index' ? './' : `./${page}/`)),
+    site,
+  ).href;
+
+/**
+ * A link from a package's page to another page of the site: to that page on the site the package was made on,
+ * in a new window (leaving the LMS's frame would end its session); null when this page is not a package's, or
+ * the package knows no site.
+ */
+export function packagedLink(offlineHref: string): { href: string; target: '_blank'; rel: 'noopener' } | null {
+  const site = packageHere()?.site;
+  return site ? { href: onlineHref(offlineHref, site), target: '_blank', rel: 'noopener' } : null;
 }

@@ -16,6 +16,7 @@ import { catalog } from '../../catalog';
 import { TEXTS } from './texts';
 import { answerFields, type AnswerFields } from './controls';
 import { kindOf, partOf, serialize, verdictText, type State } from './state';
+import { packagedLink } from './scorm';
 
 export const KIND_NAME = {
   number: 'exercises.kindNumber',
@@ -74,8 +75,9 @@ function concept(ctx: PageContext<State>, instance: Instance): { link: HTMLEleme
   const pageTitle = catalog().find((meta) => meta.id === page)?.title;
   const name = pageTitle ? ctx.t(pageTitle) : page;
   const href = siblingHref(page, ctx.lang, ctx.angleUnit) + (extra ? `&${extra}` : '');
+  const to = packagedLink(href) ?? { href }; // a SCORM package holds no other page: the online site's
   return {
-    link: h('p', { class: 'ex-concept' }, h('a', { href, text: ctx.t('exercises.concept', { page: name }) })),
+    link: h('p', { class: 'ex-concept' }, h('a', { ...to, text: ctx.t('exercises.concept', { page: name }) })),
     before: h('p', { class: 'ex-concept ex-concept-later', text: ctx.t('exercises.conceptLater', { page: name }) }),
   };
 }
