@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { DOMParser } from '@xmldom/xmldom';
-import { packagedPage, readPassMark, scormManifest, zipName, PACKAGE_PAGE } from '../../src/pages/exercises/package';
+import { readPassMark, zipName } from '../../src/pages/exercises/package';
+import { packagedPage, scormManifest, PACKAGE_PAGE } from '../../src/pages/exercises/package-zip';
 import { onlineHref, packageContent, readPackageConfig, scoreOf, PACKAGE_META } from '../../src/pages/exercises/scorm';
 import { EXERCISES } from '../../src/exercises';
 

@@ -8,60 +8,7 @@ import { h, setText, uid } from '../../ui/dom';
 import { download } from '../../ui/figure';
 import type { PageContext } from '../../ui/page';
 import type { State } from './state';
-import { PACKAGE_META, packageContent, packageHere, type PackageConfig } from './scorm';
-
-/** The page inside the package, and where the built site keeps it (beside the exercises page's folder). */
-export const PACKAGE_PAGE = 'exercises.html';
-const PACKAGE_SOURCE = '../scorm/exercises.html';
-
-const xml = (text: string) =>
-  text.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
-
-/**
- * SCORM 1.2's manifest: one organization, one item, one SCO resource launching the page. The pass mark is also
- * the item's `adlcp:masteryscore`, by which a 1.2 LMS may set passed/failed itself (the same rule as the page's).
- */
-export function scormManifest(o: {
-  readonly identifier: string;
-  readonly title: string;
-  readonly passMarkPercent: number | null;
-}): string {
-  const mastery =
-    o.passMarkPercent === null ? '' : `\n        <adlcp:masteryscore>${o.passMarkPercent}</adlcp:masteryscore>`;
-  return `<?xml version="1.0" encoding="UTF-8"?>
-<manifest identifier="${xml(o.identifier)}" version="1.0"
-  xmlns="http://www.imsproject.org/xsd/imscp_rootv1p1p2"
-  xmlns:adlcp="http://www.adlnet.org/xsd/adlcp_rootv1p2"
-  xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
-  xsi:schemaLocation="http://www.imsproject.org/xsd/imscp_rootv1p1p2 imscp_rootv1p1p2.xsd http://www.adlnet.org/xsd/adlcp_rootv1p2 adlcp_rootv1p2.xsd">
-  <metadata>
-    <schema>ADL SCORM</schema>
-    <schemaversion>1.2</schemaversion>
-  </metadata>
-  <organizations default="sheet-organization">
-    <organization identifier="sheet-organization">
-      <title>${xml(o.title)}</title>
-      <item identifier="sheet-item" identifierref="sheet-resource" isvisible="true">
-        <title>${xml(o.title)}</title>${mastery}
-      </item>
-    </organization>
-  </organizations>
-  <resources>
-    <resource identifier="sheet-resource" type="webcontent" adlcp:scormtype="sco" href="${PACKAGE_PAGE}">
-      <file href="${PACKAGE_PAGE}"/>
-    </resource>
-  </resources>
-</manifest>
-`;
-}
-
-/** The self-contained page with the package's sheet in its head (read by `packageHere`), and its language. */
-export function packagedPage(html: string, config: PackageConfig, lang: string): string {
-  const meta = `<meta name="${PACKAGE_META}" content="${xml(packageContent(config))}">`;
-  const withMeta = html.replace(/<head>/i, () => `<head>${meta}`);
-  if (withMeta === html) throw new Error('the exercises page has no <head>');
-  return withMeta.replace(/<html lang="[^"]*"/i, () => `<html lang="${xml(lang)}"`);
-}
+import { packageHere, type PackageConfig } from './scorm';
 
 /** A file name of ASCII letters, digits and hyphens (LMSes and mail filters take it as is). */
 export const zipName = (title: string) =>
@@ -73,19 +20,6 @@ export const zipName = (title: string) =>
       .replace(/[^a-z0-9]+/g, '-')
       .replace(/^-|-$/g, '') || 'sheet'
   }.zip`;
-
-async function buildZip(config: PackageConfig, title: string, lang: string): Promise<Blob> {
-  const response = await fetch(new URL(PACKAGE_SOURCE, window.location.href));
-  if (!response.ok) throw new Error(`${PACKAGE_SOURCE}: ${response.status}`);
-  const html = packagedPage(await response.text(), config, lang);
-  const { zipSync, strToU8 } = await import('fflate');
-  const identifier = `rotations-sheet-${config.seed}-${config.sheet.length}`;
-  const files = {
-    'imsmanifest.xml': strToU8(scormManifest({ identifier, title, passMarkPercent: config.passMarkPercent })),
-    [PACKAGE_PAGE]: strToU8(html),
-  };
-  return new Blob([zipSync(files, { level: 6 }) as Uint8Array<ArrayBuffer>], { type: 'application/zip' });
-}
 
 /** The site's root, from the exercises page (at <site>/exercises/). */
 export const siteHere = (): string => new URL('../', window.location.href).href.replace(/[?#].*$/, '');
@@ -111,7 +45,9 @@ export function packageButton(ctx: PageContext<State>, config: () => PackageConf
     setText(status, t('exercises.scormMaking'));
     try {
       download(
-        await buildZip(c, `${title} (${t('exercises.instance', { seed: c.seed })})`, ctx.lang),
+        await (
+          await import('./package-zip')
+        ).buildZip(c, `${title} (${t('exercises.instance', { seed: c.seed })})`, ctx.lang),
         zipName(t('exercises.scormFile', { count: c.sheet.length, seed: c.seed })),
       );
       setText(status, t('exercises.scormDone'));
