@@ -7,6 +7,7 @@
 import { readFile } from 'node:fs/promises';
 import { resolve } from 'node:path';
 import { unzipSync, strFromU8 } from 'fflate';
+import AxeBuilder from '@axe-core/playwright';
 import { test, expect } from './fixtures';
 import type { Frame, Page } from '@playwright/test';
 
@@ -33,6 +34,9 @@ async function downloadPackage(page: Page): Promise<{ name: string; files: Recor
       .getByRole('checkbox')
       .check();
   await page.getByLabel(/^Seed/).fill('5');
+  await page.getByLabel(/^Pass mark/).fill('180');
+  await expect(page.getByText('A pass mark is a whole percentage from 1 to 100, or nothing.')).toBeVisible();
+  expect((await new AxeBuilder({ page }).include('.ex-builder').analyze()).violations).toEqual([]);
   await page.getByLabel(/^Pass mark/).fill('80');
   const [download] = await Promise.all([
     page.waitForEvent('download'),
