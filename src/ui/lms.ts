@@ -271,7 +271,7 @@ export function sheetSession(lms: LmsConnection, config: SheetConfig): SheetSess
       lms.set('cmi.core.score.min', '0');
       lms.set('cmi.core.score.max', '100');
       lms.set('cmi.core.score.raw', String(percent));
-      if (lms.version === '2004') lms.set('cmi.score.scaled', String(percent / 100));
+      if (lms.version === '2004') lms.set('cmi.score.scaled', String(Math.round(percent * 100) / 10_000)); // 66.67 → 0.6667, no float tail
       lms.set('cmi.core.lesson_status', lessonStatus(scores, passMarkPercent));
       lms.set('cmi.suspend_data', encodeSuspend(ids, seed, { scores, responses }));
       lms.commit();

@@ -14,6 +14,7 @@ import {
   type WindowLike,
 } from '../../src/ui/lms';
 import { EXERCISES } from '../../src/exercises';
+import { Scorm12API, Scorm2004API } from 'scorm-again';
 
 /** A SCORM 1.2 LMS that records every call, in order, and keeps what was set. */
 function fake12(initial: Record<string, string> = {}) {
@@ -232,5 +233,61 @@ describe('suspend_data within SCORM 1.2’s 4096 characters', () => {
     expect(decodeSuspend(ids, 1, '{"k":"x","s":[1,2,3]}')).toBeNull();
     const text = encodeSuspend(ids, 1, { scores: [1, null, 0], responses: ['a', 'b', 'c'] });
     expect(decodeSuspend(ids.slice(0, 2), 1, text)).toBeNull();
+  });
+});
+
+describe('against a real LMS runtime: scorm-again', () => {
+  /** Every SetValue the session makes is accepted (the runtime checks names, vocabularies and formats). */
+  const refused: string[] = [];
+  type Stored = { interactions: Record<string, Record<string, string>> };
+  const stored = (api: { renderCMIToJSONObject(): unknown }) => (api.renderCMIToJSONObject() as { cmi: Stored }).cmi;
+  it('SCORM 1.2: every value accepted; read back from the runtime', () => {
+    const api = new Scorm12API({ logLevel: 5 });
+    const set = api.LMSSetValue.bind(api);
+    api.LMSSetValue = (k: string, v: string) => {
+      const result = set(k, v);
+      if (result !== 'true') refused.push(`${k}=${v}: ${api.LMSGetLastError()}`);
+      return result;
+    };
+    const session = sheetSession(lmsConnection({ version: '1.2', api: api as unknown as Scorm12Api }), {
+      ids,
+      seed: 7,
+      passMarkPercent: 60,
+    })!;
+    session.report(0, { id: 'quat-product', response: '0, 0, 0, 1', score: 1 });
+    session.report(1, { id: 'rodrigues', response: '1, 2, 3', score: 0 });
+    session.finish();
+    expect(refused).toEqual([]);
+    expect(api.cmi.core.lesson_status).toBe('incomplete');
+    expect(api.cmi.core.score.raw).toBe('33.33');
+    // 1.2's interactions are write-only to the SCO: read as the LMS reads them, from the runtime's JSON
+    expect(Object.values(stored(api).interactions).map((i) => [i.id, i.result])).toEqual([
+      ['quat-product', 'correct'],
+      ['rodrigues', 'wrong'],
+    ]);
+  });
+  it('SCORM 2004: every value accepted; completion, success, scaled score, learner_response', () => {
+    const api = new Scorm2004API({ logLevel: 5 });
+    const set = api.SetValue.bind(api);
+    api.SetValue = (k: string, v: string) => {
+      const result = set(k, v);
+      if (result !== 'true') refused.push(`${k}=${v}: ${api.GetLastError()}`);
+      return result;
+    };
+    const session = sheetSession(lmsConnection({ version: '2004', api: api as unknown as Scorm2004Api }), {
+      ids,
+      seed: 7,
+      passMarkPercent: 50,
+    })!;
+    for (const [i, id] of ids.entries()) session.report(i, { id, response: `answer ${i}`, score: i === 2 ? 0 : 1 });
+    session.finish();
+    expect(refused).toEqual([]);
+    expect([api.cmi.completion_status, api.cmi.success_status]).toEqual(['completed', 'passed']);
+    expect([api.cmi.score.raw, api.cmi.score.scaled]).toEqual(['66.67', '0.6667']);
+    expect(Object.values(stored(api).interactions).map((i) => [i.type, i.learner_response, i.result])).toEqual([
+      ['other', 'answer 0', 'correct'],
+      ['other', 'answer 1', 'correct'],
+      ['other', 'answer 2', 'incorrect'],
+    ]);
   });
 });
