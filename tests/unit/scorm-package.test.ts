@@ -5,58 +5,83 @@ import { packagedPage, scormManifest, PACKAGE_PAGE } from '../../src/pages/exerc
 import { onlineHref, packageContent, readPackageConfig, scoreOf, PACKAGE_META } from '../../src/pages/exercises/scorm';
 import { EXERCISES } from '../../src/exercises';
 
-const CP = 'http://www.imsproject.org/xsd/imscp_rootv1p1p2';
-const ADLCP = 'http://www.adlnet.org/xsd/adlcp_rootv1p2';
 const [A, B] = EXERCISES.map((e) => e.id) as [string, string];
+const FORMATS = {
+  '1.2': {
+    cp: 'http://www.imsproject.org/xsd/imscp_rootv1p1p2',
+    adlcp: 'http://www.adlnet.org/xsd/adlcp_rootv1p2',
+    version: '1.2',
+    scormType: 'scormtype',
+  },
+  '2004': {
+    cp: 'http://www.imsglobal.org/xsd/imscp_v1p1',
+    adlcp: 'http://www.adlnet.org/xsd/adlcp_v1p3',
+    version: '2004 4th Edition',
+    scormType: 'scormType',
+  },
+} as const;
+const IMSSS = 'http://www.imsglobal.org/xsd/imsss';
 
-describe('the SCORM 1.2 manifest', () => {
-  it('has what the 1.2 schema requires: metadata, a default organization with an item, a SCO resource with href', () => {
-    const text = scormManifest({
-      identifier: 'rotations-sheet-7-2',
-      title: 'Sheet <2> & “seed” 7',
-      passMarkPercent: 80,
-    });
-    const errors: string[] = [];
-    const doc = new DOMParser({ onError: (level, msg) => void errors.push(`${level}: ${msg}`) }).parseFromString(
-      text,
-      'text/xml',
-    );
-    expect(errors).toEqual([]);
-    const root = doc.documentElement!;
-    expect([root.namespaceURI, root.localName, root.getAttribute('identifier')]).toEqual([
-      CP,
-      'manifest',
-      'rotations-sheet-7-2',
-    ]);
-    type El = ReturnType<typeof doc.createElement>;
-    /** The one child element of `parent` named so (the schema's elements are each in their place, not anywhere below). */
-    const one = (parent: El, ns: string, name: string): El => {
-      const found = [...(parent.childNodes as unknown as El[])].filter(
-        (n) => n.nodeType === 1 && n.namespaceURI === ns && n.localName === name,
+type El = ReturnType<Document['createElement']>;
+/** The one child element of `parent` named so (the schema's elements are each in their place, not anywhere below). */
+function one(parent: El, ns: string, name: string): El {
+  const found = [...(parent.childNodes as unknown as El[])].filter(
+    (n) => n.nodeType === 1 && n.namespaceURI === ns && n.localName === name,
+  );
+  expect(found.length, name).toBe(1);
+  return found[0]!;
+}
+
+describe('the SCORM manifest, 1.2 and 2004 4th edition', () => {
+  for (const format of ['1.2', '2004'] as const)
+    it(`${format}: what its schema requires: metadata, a default organization with an item, a SCO resource with href`, () => {
+      const { cp, adlcp, version, scormType } = FORMATS[format];
+      const text = scormManifest({
+        identifier: 'rotations-sheet-7-2',
+        title: 'Sheet <2> & “seed” 7',
+        passMarkPercent: 80,
+        format,
+      });
+      const errors: string[] = [];
+      const doc = new DOMParser({ onError: (level, msg) => void errors.push(`${level}: ${msg}`) }).parseFromString(
+        text,
+        'text/xml',
       );
-      expect(found.length, name).toBe(1);
-      return found[0]!;
-    };
-    const metadata = one(root, CP, 'metadata');
-    expect(one(metadata, CP, 'schema').textContent).toBe('ADL SCORM');
-    expect(one(metadata, CP, 'schemaversion').textContent).toBe('1.2');
-    const organizations = one(root, CP, 'organizations');
-    const organization = one(organizations, CP, 'organization');
-    expect(organizations.getAttribute('default')).toBe(organization.getAttribute('identifier'));
-    expect(one(organization, CP, 'title').textContent).toBe('Sheet <2> & “seed” 7');
-    const item = one(organization, CP, 'item');
-    const resource = one(one(root, CP, 'resources'), CP, 'resource');
-    expect(item.getAttribute('identifierref')).toBe(resource.getAttribute('identifier'));
-    expect(one(item, ADLCP, 'masteryscore').textContent).toBe('80');
-    expect(resource.getAttributeNS(ADLCP, 'scormtype')).toBe('sco');
-    expect(resource.getAttribute('type')).toBe('webcontent');
-    expect(resource.getAttribute('href')).toBe(PACKAGE_PAGE);
-    expect(one(resource, CP, 'file').getAttribute('href')).toBe(PACKAGE_PAGE);
-    // identifiers are XML IDs: unique, and no mastery score without a pass mark
-    const ids = [organization, item, resource].map((e) => e.getAttribute('identifier'));
-    expect(new Set(ids).size).toBe(3);
-    expect(scormManifest({ identifier: 'x', title: 't', passMarkPercent: null })).not.toContain('masteryscore');
-  });
+      expect(errors).toEqual([]);
+      const root = doc.documentElement! as unknown as El;
+      expect([root.namespaceURI, root.localName, root.getAttribute('identifier')]).toEqual([
+        cp,
+        'manifest',
+        'rotations-sheet-7-2',
+      ]);
+      const metadata = one(root, cp, 'metadata');
+      expect(one(metadata, cp, 'schema').textContent).toBe('ADL SCORM');
+      expect(one(metadata, cp, 'schemaversion').textContent).toBe(version);
+      const organizations = one(root, cp, 'organizations');
+      const organization = one(organizations, cp, 'organization');
+      expect(organizations.getAttribute('default')).toBe(organization.getAttribute('identifier'));
+      expect(one(organization, cp, 'title').textContent).toBe('Sheet <2> & “seed” 7');
+      const item = one(organization, cp, 'item');
+      expect(one(item, cp, 'title').textContent).toBe('Sheet <2> & “seed” 7');
+      const resource = one(one(root, cp, 'resources'), cp, 'resource');
+      expect(item.getAttribute('identifierref')).toBe(resource.getAttribute('identifier'));
+      if (format === '1.2') expect(one(item, adlcp, 'masteryscore').textContent).toBe('80');
+      else {
+        const objective = one(one(one(item, IMSSS, 'sequencing'), IMSSS, 'objectives'), IMSSS, 'primaryObjective');
+        expect(objective.getAttribute('satisfiedByMeasure')).toBe('true');
+        expect(one(objective, IMSSS, 'minNormalizedMeasure').textContent).toBe('0.8');
+      }
+      expect(resource.getAttributeNS(adlcp, scormType)).toBe('sco');
+      expect(resource.getAttribute('type')).toBe('webcontent');
+      expect(resource.getAttribute('href')).toBe(PACKAGE_PAGE);
+      expect(one(resource, cp, 'file').getAttribute('href')).toBe(PACKAGE_PAGE);
+      // identifiers are XML IDs: unique; no pass mark, no mastery score nor objective
+      const ids = [organization, item, resource].map((e) => e.getAttribute('identifier'));
+      expect(new Set(ids).size).toBe(3);
+      expect(scormManifest({ identifier: 'x', title: 't', passMarkPercent: null, format })).not.toMatch(
+        /masteryscore|imsss:sequencing/,
+      );
+    });
 });
 
 describe('the packaged page and its config', () => {

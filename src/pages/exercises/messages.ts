@@ -114,6 +114,9 @@ const en = {
   'exercises.scormDone': 'Package downloaded.',
   'exercises.scormFailed': 'The package could not be made here: it needs the online site (not the offline files).',
   'exercises.scormFile': 'exercise-sheet-{count}-seed-{seed}',
+  'exercises.scormFormat': 'Format',
+  'exercises.scormFormat12': 'SCORM 1.2 (every LMS)',
+  'exercises.scormFormat2004': 'SCORM 2004 4th edition',
 };
 
 const fr: Record<keyof typeof en, string> = {
@@ -228,6 +231,9 @@ const fr: Record<keyof typeof en, string> = {
   'exercises.scormFailed':
     'Le paquetage ne peut pas être préparé ici : il faut le site en ligne (pas les fichiers hors ligne).',
   'exercises.scormFile': 'feuille-{count}-exercices-tirage-{seed}',
+  'exercises.scormFormat': 'Format',
+  'exercises.scormFormat12': 'SCORM 1.2 (toutes les plateformes)',
+  'exercises.scormFormat2004': 'SCORM 2004 4e édition',
 };
 
 export const messages: PageCatalog = { en, fr };

@@ -9,6 +9,7 @@ import { download } from '../../ui/figure';
 import type { PageContext } from '../../ui/page';
 import type { State } from './state';
 import { packageHere, type PackageConfig } from './scorm';
+import type { PackageFormat } from './package-zip';
 
 /** A file name of ASCII letters, digits and hyphens (LMSes and mail filters take it as is). */
 export const zipName = (title: string) =>
@@ -31,7 +32,11 @@ export const siteHere = (): string => new URL('../', window.location.href).href.
 export const canPackage = (): boolean => window.location.protocol !== 'file:' && packageHere() === null;
 
 /** The “SCORM package” button and its status; `config` says the sheet when pressed (null: nothing to package). */
-export function packageButton(ctx: PageContext<State>, config: () => PackageConfig | null): HTMLElement {
+export function packageButton(
+  ctx: PageContext<State>,
+  config: () => PackageConfig | null,
+  format: () => PackageFormat = () => '1.2',
+): HTMLElement {
   const { t } = ctx;
   const button = h('button', { type: 'button', class: 'quiet ex-scorm', text: t('exercises.scormPackage') });
   const status = h('span', { class: 'copy-status', role: 'status' });
@@ -44,12 +49,9 @@ export function packageButton(ctx: PageContext<State>, config: () => PackageConf
     button.disabled = true;
     setText(status, t('exercises.scormMaking'));
     try {
-      download(
-        await (
-          await import('./package-zip')
-        ).buildZip(c, `${title} (${t('exercises.instance', { seed: c.seed })})`, ctx.lang),
-        zipName(t('exercises.scormFile', { count: c.sheet.length, seed: c.seed })),
-      );
+      const { buildZip } = await import('./package-zip');
+      const zip = await buildZip(c, `${title} (${t('exercises.instance', { seed: c.seed })})`, ctx.lang, format());
+      download(zip, zipName(t('exercises.scormFile', { count: c.sheet.length, seed: c.seed })));
       setText(status, t('exercises.scormDone'));
     } catch {
       setText(status, t('exercises.scormFailed'));
@@ -89,21 +91,33 @@ export function packageRow(
     if (bad) input.setAttribute('aria-invalid', 'true');
     else input.removeAttribute('aria-invalid');
   });
-  const button = packageButton(ctx, () => {
-    const passMarkPercent = readPassMark(input.value);
-    const { ids, seed } = sheet();
-    if (passMarkPercent === undefined || ids.length === 0) {
-      input.focus();
-      return null;
-    }
-    return { sheet: ids, seed, passMarkPercent, site: siteHere() };
-  });
+  const formatId = uid('format');
+  const select = h(
+    'select',
+    { id: formatId },
+    h('option', { value: '1.2', text: t('exercises.scormFormat12') }),
+    h('option', { value: '2004', text: t('exercises.scormFormat2004') }),
+  );
+  const button = packageButton(
+    ctx,
+    () => {
+      const passMarkPercent = readPassMark(input.value);
+      const { ids, seed } = sheet();
+      if (passMarkPercent === undefined || ids.length === 0) {
+        input.focus();
+        return null;
+      }
+      return { sheet: ids, seed, passMarkPercent, site: siteHere() };
+    },
+    () => (select.value === '2004' ? '2004' : '1.2'),
+  );
   return h(
     'div',
     { class: 'ex-scorm-row' },
     h('p', { class: 'explain', text: t('exercises.scormIntro') }),
     h('div', { class: 'ex-seed-row' }, h('label', { for: input.id, text: t('exercises.passMark') }), input),
     error,
+    h('div', { class: 'ex-seed-row' }, h('label', { for: formatId, text: t('exercises.scormFormat') }), select),
     h('p', { class: 'ex-actions' }, button),
   );
 }
