@@ -241,22 +241,22 @@ describe('against a real LMS runtime: scorm-again', () => {
   const refused: string[] = [];
   type Stored = { interactions: Record<string, Record<string, string>> };
   const stored = (api: { renderCMIToJSONObject(): unknown }) => (api.renderCMIToJSONObject() as { cmi: Stored }).cmi;
+  /** The runtime's setter, each refusal noted with the runtime's error code. */
+  const noting = (set: (k: string, v: string) => string, lastError: () => string) => (k: string, v: string) => {
+    const result = set(k, v);
+    if (result !== 'true') refused.push(`${k}=${v}: ${lastError()}`);
+    return result;
+  };
+  /** A session of the sheet `ids` at seed 7. */
+  const session = (connection: ReturnType<typeof lmsConnection>, passMarkPercent: number) =>
+    sheetSession(connection, { ids, seed: 7, passMarkPercent })!;
   it('SCORM 1.2: every value accepted; read back from the runtime', () => {
     const api = new Scorm12API({ logLevel: 5 });
-    const set = api.LMSSetValue.bind(api);
-    api.LMSSetValue = (k: string, v: string) => {
-      const result = set(k, v);
-      if (result !== 'true') refused.push(`${k}=${v}: ${api.LMSGetLastError()}`);
-      return result;
-    };
-    const session = sheetSession(lmsConnection({ version: '1.2', api: api as unknown as Scorm12Api }), {
-      ids,
-      seed: 7,
-      passMarkPercent: 60,
-    })!;
-    session.report(0, { id: 'quat-product', response: '0, 0, 0, 1', score: 1 });
-    session.report(1, { id: 'rodrigues', response: '1, 2, 3', score: 0 });
-    session.finish();
+    api.LMSSetValue = noting(api.LMSSetValue.bind(api), () => api.LMSGetLastError());
+    const s = session(lmsConnection({ version: '1.2', api: api as unknown as Scorm12Api }), 60);
+    s.report(0, { id: 'quat-product', response: '0, 0, 0, 1', score: 1 });
+    s.report(1, { id: 'rodrigues', response: '1, 2, 3', score: 0 });
+    s.finish();
     expect(refused).toEqual([]);
     expect(api.cmi.core.lesson_status).toBe('incomplete');
     expect(api.cmi.core.score.raw).toBe('33.33');
@@ -268,19 +268,10 @@ describe('against a real LMS runtime: scorm-again', () => {
   });
   it('SCORM 2004: every value accepted; completion, success, scaled score, learner_response', () => {
     const api = new Scorm2004API({ logLevel: 5 });
-    const set = api.SetValue.bind(api);
-    api.SetValue = (k: string, v: string) => {
-      const result = set(k, v);
-      if (result !== 'true') refused.push(`${k}=${v}: ${api.GetLastError()}`);
-      return result;
-    };
-    const session = sheetSession(lmsConnection({ version: '2004', api: api as unknown as Scorm2004Api }), {
-      ids,
-      seed: 7,
-      passMarkPercent: 50,
-    })!;
-    for (const [i, id] of ids.entries()) session.report(i, { id, response: `answer ${i}`, score: i === 2 ? 0 : 1 });
-    session.finish();
+    api.SetValue = noting(api.SetValue.bind(api), () => api.GetLastError());
+    const s = session(lmsConnection({ version: '2004', api: api as unknown as Scorm2004Api }), 50);
+    for (const [i, id] of ids.entries()) s.report(i, { id, response: `answer ${i}`, score: i === 2 ? 0 : 1 });
+    s.finish();
     expect(refused).toEqual([]);
     expect([api.cmi.completion_status, api.cmi.success_status]).toEqual(['completed', 'passed']);
     expect([api.cmi.score.raw, api.cmi.score.scaled]).toEqual(['66.67', '0.6667']);
