@@ -110,6 +110,18 @@ const en = {
   'exercises.bestScore': 'Not solved yet; best score so far: {percent}.',
   'exercises.bestMark': 'best {percent}',
   'exercises.offGrid': 'Your entries (✗: off):',
+  'exercises.scormPackage': 'SCORM package',
+  'exercises.scormIntro':
+    'For an LMS (Moodle, Canvas, Blackboard…): a zip to upload as a SCORM activity. Inside it, the sheet at this seed reports each Check, the score (the mean of the exercises’ best scores) and the status to the LMS.',
+  'exercises.passMark': 'Pass mark in % (empty: none, “completed” once every exercise was checked)',
+  'exercises.passMarkError': 'A pass mark is a whole percentage from 1 to 100, or nothing.',
+  'exercises.scormMaking': 'Making the package…',
+  'exercises.scormDone': 'Package downloaded.',
+  'exercises.scormFailed': 'The package could not be made here: it needs the online site (not the offline files).',
+  'exercises.scormFile': 'exercise-sheet-{count}-seed-{seed}',
+  'exercises.scormFormat': 'Format',
+  'exercises.scormFormat12': 'SCORM 1.2 (every LMS)',
+  'exercises.scormFormat2004': 'SCORM 2004 4th edition',
 };
 
 const fr: Record<keyof typeof en, string> = {
@@ -219,6 +231,19 @@ const fr: Record<keyof typeof en, string> = {
   'exercises.bestScore': 'Pas encore résolu ; meilleure note jusqu’ici : {percent}.',
   'exercises.bestMark': 'au mieux {percent}',
   'exercises.offGrid': 'Vos coefficients (✗ : faux) :',
+  'exercises.scormPackage': 'Paquetage SCORM',
+  'exercises.scormIntro':
+    'Pour une plateforme de cours (Moodle, Canvas, Blackboard…) : un zip à déposer comme activité SCORM. La feuille qu’il contient, à ce tirage, transmet à la plateforme chaque vérification, la note (la moyenne des meilleures notes des exercices) et l’état.',
+  'exercises.passMark': 'Seuil de réussite en % (vide : aucun, « terminé » une fois chaque exercice vérifié)',
+  'exercises.passMarkError': 'Le seuil de réussite est un pourcentage entier de 1 à 100, ou rien.',
+  'exercises.scormMaking': 'Préparation du paquetage…',
+  'exercises.scormDone': 'Paquetage téléchargé.',
+  'exercises.scormFailed':
+    'Le paquetage ne peut pas être préparé ici : il faut le site en ligne (pas les fichiers hors ligne).',
+  'exercises.scormFile': 'feuille-{count}-exercices-tirage-{seed}',
+  'exercises.scormFormat': 'Format',
+  'exercises.scormFormat12': 'SCORM 1.2 (toutes les plateformes)',
+  'exercises.scormFormat2004': 'SCORM 2004 4e édition',
 };
 
 export const messages: PageCatalog = { en, fr };

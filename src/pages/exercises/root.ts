@@ -13,10 +13,12 @@ import type { Instance } from '../../exercises';
 import { nextSeed, serialize, type Derived, type State } from './state';
 import { exerciseCard, pageUrl, printView, progressLine } from './view';
 import { listView } from './list';
+import { lmsReport, packageHere, type CheckReport } from './scorm';
+import { canPackage, packageButton, siteHere } from './package';
 
-// embedded, the exercise stands alone: no way out to the list
+// embedded, the exercise stands alone: no way out to the list (nor in a SCORM package, which holds no list)
 const back = (ctx: PageContext<State>) =>
-  ctx.embed
+  ctx.embed || packageHere()
     ? null
     : h(
         'p',
@@ -36,13 +38,23 @@ function tools(ctx: PageContext<State>, state: State): HTMLElement {
     text: t('exercises.newInstance'),
   });
   const link = copyButton(t, () => pageUrl(ctx, serialize(ctx.getState())), t('exercises.thisLink'));
+  // a package's page is its one instance (its seed is fixed) at an address inside the LMS: no other, no link to it
+  const own = packageHere() === null;
   return h(
     'p',
     { class: 'ex-actions ex-tools secondary' },
-    newInstance,
-    h('span', { class: 'ex-copy-label', text: t('exercises.linkHere') }),
-    link.el,
-    h('a', { href: pageUrl(ctx, serialize({ ...state, print: true })), text: t('exercises.printView') }),
+    own ? newInstance : '',
+    own ? h('span', { class: 'ex-copy-label', text: t('exercises.linkHere') }) : '',
+    own ? link.el : '',
+    h('a', {
+      href: pageUrl(ctx, serialize({ ...state, print: true })),
+      text: t('exercises.printView'),
+      ...(own ? {} : { target: '_blank', rel: 'noopener' }), // in the LMS's frame, leaving would end its session
+    }),
+    // an open sheet packaged as it is (no pass mark: a lecturer wanting one sets it in the builder)
+    state.sheet && canPackage()
+      ? packageButton(ctx, () => ({ sheet: state.sheet!, seed: state.seed, passMarkPercent: null, site: siteHere() }))
+      : '',
   );
 }
 
@@ -52,9 +64,11 @@ function exercisesShown(
   store: ProgressStore,
   state: State,
   { mode, instances }: { mode: Derived['mode']; instances: readonly Instance[] },
+  lms: (ids: readonly string[], seed: number) => CheckReport | null,
 ): (HTMLElement | string)[] {
   const { t } = ctx;
   const ids = instances.map((i) => i.id);
+  const report = lms(ids, state.seed); // first: what the LMS kept goes into the progress shown
   const sheet = mode === 'sheet';
   const progress = progressLine(t, () => store.solvedCount(ids, state.seed), ids.length, 'exercises.sheetProgress');
   const footer = tools(ctx, state);
@@ -64,6 +78,7 @@ function exercisesShown(
         n: sheet ? i + 1 : undefined,
         tools: sheet ? undefined : footer,
         onSolved: progress.refresh,
+        ...(report && { onChecked: (verdict, texts) => report(i, verdict, texts) }),
       }).el,
   );
   const head = sheet
@@ -92,6 +107,13 @@ export function rootCard(ctx: PageContext<State>): Card<State, Derived> {
   // no 3D view marks the first frame here: the first one that shows the exercise (read by `npm run bench`)
   requestAnimationFrame(() => setTimeout(() => performance.mark('first-frame')));
   let shown: string | null = null;
+  // the LMS's session is of the first exercises shown (a package's sheet): another seed or sheet is not its
+  let session: { key: string; report: CheckReport | null } | null = null;
+  const lms = (ids: readonly string[], seed: number) => {
+    const key = `${ids.join(',')}@${seed}`;
+    session ??= { key, report: lmsReport(ids, seed, store, ctx.lang) };
+    return session.key === key ? session.report : null;
+  };
   return {
     id: 'exercises',
     el,
@@ -103,7 +125,7 @@ export function rootCard(ctx: PageContext<State>): Card<State, Derived> {
       el.className = `ex-root ex-${state.print ? 'print' : mode}-view`;
       if (mode === 'list') return el.replaceChildren(...listView(ctx, store));
       if (state.print) return el.replaceChildren(back(ctx) ?? '', printView(ctx, state, instances));
-      el.replaceChildren(...exercisesShown(ctx, store, state, derived));
+      el.replaceChildren(...exercisesShown(ctx, store, state, derived, lms));
     },
   };
 }

@@ -11,11 +11,12 @@ import { stateUrl, type PageContext } from '../../ui/page';
 import { percentText, resetButton, type ProgressStore } from '../../ui/progress';
 import { formats } from '../../ui/format';
 import { listSeparator, type Lang, type MessageKey, type Translate } from '../../i18n';
-import { check, toleranceNote, type AnswerKind, type Instance } from '../../exercises';
+import { check, toleranceNote, type AnswerKind, type Instance, type Verdict } from '../../exercises';
 import { catalog } from '../../catalog';
 import { TEXTS } from './texts';
 import { answerFields, type AnswerFields } from './controls';
 import { kindOf, partOf, scoreText, serialize, verdictText, type State } from './state';
+import { packagedLink } from './scorm';
 
 export const KIND_NAME = {
   number: 'exercises.kindNumber',
@@ -74,8 +75,9 @@ function concept(ctx: PageContext<State>, instance: Instance): { link: HTMLEleme
   const pageTitle = catalog().find((meta) => meta.id === page)?.title;
   const name = pageTitle ? ctx.t(pageTitle) : page;
   const href = siblingHref(page, ctx.lang, ctx.angleUnit) + (extra ? `&${extra}` : '');
+  const to = packagedLink(href) ?? { href }; // a SCORM package holds no other page: the online site's
   return {
-    link: h('p', { class: 'ex-concept' }, h('a', { href, text: ctx.t('exercises.concept', { page: name }) })),
+    link: h('p', { class: 'ex-concept' }, h('a', { ...to, text: ctx.t('exercises.concept', { page: name }) })),
     before: h('p', { class: 'ex-concept ex-concept-later', text: ctx.t('exercises.conceptLater', { page: name }) }),
   };
 }
@@ -170,14 +172,13 @@ function solutionPart(ctx: PageContext<State>, instance: Instance, headingId: st
 
 /**
  * Check: the verdict under the button, brought into view, with the entries off (said, and marked at the fields) and
- * the score; every score → `onScore`, right → `onRight`.
+ * the score; every verdict → `onChecked`.
  */
 function checker(
   ctx: PageContext<State>,
   instance: Instance,
   fields: AnswerFields,
-  onRight: () => void,
-  onScore: (score: number) => void,
+  onChecked: (verdict: Verdict) => void,
 ) {
   const { t, lang } = ctx;
   const verdict = h('p', { class: 'ex-verdict', role: 'status' });
@@ -195,8 +196,7 @@ function checker(
       h('span', { class: 'ex-score', text: scoreText(result, t, lang) }),
     );
     fields.markOff(result.correct || result.mistake ? [] : result.off);
-    onScore(result.score);
-    if (result.correct) onRight();
+    onChecked(result);
     // Enter in the last row of a 4×4 at 1024×640 leaves the verdict below the fold
     verdict.scrollIntoView({ block: 'nearest', behavior: reducedMotion() ? 'auto' : 'smooth' });
   };
@@ -254,7 +254,13 @@ export function exerciseCard(
   ctx: PageContext<State>,
   store: ProgressStore,
   instance: Instance,
-  o: { n?: number; tools?: HTMLElement; onSolved: () => void },
+  o: {
+    n?: number;
+    tools?: HTMLElement;
+    onSolved: () => void;
+    /** Every Check's verdict and the fields' texts (an LMS hears them). */
+    onChecked?: (verdict: Verdict, texts: readonly string[]) => void;
+  },
 ): ExerciseCard {
   const { t, lang } = ctx;
   const id = instance.id;
@@ -268,21 +274,16 @@ export function exerciseCard(
   const showConcept = (open: boolean) => {
     if (about) conceptBox.replaceChildren(open ? about.link : about.before);
   };
-  const checking = checker(
-    ctx,
-    instance,
-    fields,
-    () => {
+  const checking = checker(ctx, instance, fields, (verdict) => {
+    store.recordScore(id, verdict.score);
+    if (verdict.correct) {
       store.markSolved(id, instance.seed);
-      solved.show();
       showConcept(true);
       o.onSolved();
-    },
-    (score) => {
-      store.recordScore(id, score);
-      solved.show();
-    },
-  );
+    }
+    solved.show();
+    o.onChecked?.(verdict, fields.texts());
+  });
   const hints = hintsPart(ctx, instance);
   const solution = solutionPart(ctx, instance, headingId, () => showConcept(true));
   const save = () =>

@@ -1,0 +1,123 @@
+/**
+ * A sheet as a SCORM 1.2 package (issue 27): `<sheet>.zip` with `imsmanifest.xml` and `exercises.html`,
+ * the offline build's self-contained exercises page (built beside the site as scorm/exercises.html, see
+ * vite.config.ts) with the sheet, its seed and the pass mark written into its head. Sheets are made by
+ * the lecturer in the browser, so the zip is made there too; fflate is loaded only when the button is used.
+ */
+import { h, setText, uid } from '../../ui/dom';
+import { download } from '../../ui/figure';
+import type { PageContext } from '../../ui/page';
+import type { State } from './state';
+import { packageHere, type PackageConfig } from './scorm';
+import type { PackageFormat } from './package-zip';
+
+/** A file name of ASCII letters, digits and hyphens (LMSes and mail filters take it as is). */
+export const zipName = (title: string) =>
+  `${
+    title
+      .normalize('NFD')
+      .replace(/[\u0300-\u036f]/g, '')
+      .toLowerCase()
+      .replace(/[^a-z0-9]+/g, '-')
+      .replace(/^-|-$/g, '') || 'sheet'
+  }.zip`;
+
+/** The site's root, from the exercises page (at <site>/exercises/). */
+export const siteHere = (): string => new URL('../', window.location.href).href.replace(/[?#].*$/, '');
+
+/**
+ * Where a package can be made: the built site (not the offline files, which cannot read the page beside them,
+ * nor a package's own page).
+ */
+export const canPackage = (): boolean => window.location.protocol !== 'file:' && packageHere() === null;
+
+/** The “SCORM package” button and its status; `config` says the sheet when pressed (null: nothing to package). */
+export function packageButton(
+  ctx: PageContext<State>,
+  config: () => PackageConfig | null,
+  format: () => PackageFormat = () => '1.2',
+): HTMLElement {
+  const { t } = ctx;
+  const button = h('button', { type: 'button', class: 'quiet ex-scorm', text: t('exercises.scormPackage') });
+  const status = h('span', { class: 'copy-status', role: 'status' });
+  button.addEventListener('click', async () => {
+    const c = config();
+    if (!c) return;
+    const title = t(c.sheet.length === 1 ? 'exercises.sheetTitleOne' : 'exercises.sheetTitle', {
+      count: c.sheet.length,
+    });
+    button.disabled = true;
+    setText(status, t('exercises.scormMaking'));
+    try {
+      const { buildZip } = await import('./package-zip');
+      const zip = await buildZip(c, `${title} (${t('exercises.instance', { seed: c.seed })})`, ctx.lang, format());
+      download(zip, zipName(t('exercises.scormFile', { count: c.sheet.length, seed: c.seed })));
+      setText(status, t('exercises.scormDone'));
+    } catch {
+      setText(status, t('exercises.scormFailed'));
+    } finally {
+      button.disabled = false;
+    }
+  });
+  return h('span', { class: 'copy ex-scorm-box' }, button, status);
+}
+
+/** The pass mark as typed: '' none, a whole percentage 1 to 100, else undefined (said at the field). */
+export function readPassMark(text: string): number | null | undefined {
+  const trimmed = text.trim().replace(/\s*%$/, '');
+  if (trimmed === '') return null;
+  const n = Number(trimmed);
+  return /^\d+$/.test(trimmed) && n >= 1 && n <= 100 ? n : undefined;
+}
+
+/** The builder's package row: the pass mark (a percentage, or none) and the button; `sheet` is what is built now. */
+export function packageRow(
+  ctx: PageContext<State>,
+  sheet: () => { readonly ids: readonly string[]; readonly seed: number },
+): HTMLElement {
+  const { t } = ctx;
+  const input = h('input', {
+    type: 'text',
+    id: uid('pass'),
+    inputmode: 'numeric',
+    autocomplete: 'off',
+    class: 'ex-seed',
+  });
+  const error = h('p', { class: 'field-error', id: uid('error'), 'aria-live': 'polite' });
+  input.setAttribute('aria-describedby', error.id);
+  input.addEventListener('input', () => {
+    const bad = readPassMark(input.value) === undefined;
+    setText(error, bad ? t('exercises.passMarkError') : '');
+    if (bad) input.setAttribute('aria-invalid', 'true');
+    else input.removeAttribute('aria-invalid');
+  });
+  const formatId = uid('format');
+  const select = h(
+    'select',
+    { id: formatId },
+    h('option', { value: '1.2', text: t('exercises.scormFormat12') }),
+    h('option', { value: '2004', text: t('exercises.scormFormat2004') }),
+  );
+  const button = packageButton(
+    ctx,
+    () => {
+      const passMarkPercent = readPassMark(input.value);
+      const { ids, seed } = sheet();
+      if (passMarkPercent === undefined || ids.length === 0) {
+        input.focus();
+        return null;
+      }
+      return { sheet: ids, seed, passMarkPercent, site: siteHere() };
+    },
+    () => (select.value === '2004' ? '2004' : '1.2'),
+  );
+  return h(
+    'div',
+    { class: 'ex-scorm-row' },
+    h('p', { class: 'explain', text: t('exercises.scormIntro') }),
+    h('div', { class: 'ex-seed-row' }, h('label', { for: input.id, text: t('exercises.passMark') }), input),
+    error,
+    h('div', { class: 'ex-seed-row' }, h('label', { for: formatId, text: t('exercises.scormFormat') }), select),
+    h('p', { class: 'ex-actions' }, button),
+  );
+}
