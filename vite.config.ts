@@ -1,5 +1,6 @@
-import type { Plugin } from 'vite';
+import type { Plugin, PluginOption } from 'vite';
 import { defineConfig } from 'vitest/config';
+import { VitePWA } from 'vite-plugin-pwa';
 import { readdirSync, existsSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 
@@ -32,7 +33,10 @@ function pagesAtTopLevel(): Plugin {
         const match = /^pages\/([^/]+)\/index\.html$/.exec(file.fileName);
         if (!match || file.type !== 'asset') continue;
         file.fileName = `${match[1]}/index.html`;
-        file.source = String(file.source).replaceAll('"../../', '"../');
+        // the manifest's link (vite-plugin-pwa writes it as the gallery sees it) moves up with the page too
+        file.source = String(file.source)
+          .replaceAll('"../../', '"../')
+          .replaceAll('"./manifest.webmanifest"', '"../manifest.webmanifest"');
       }
     },
   };
@@ -102,6 +106,52 @@ const threeModules = [
   { find: /^three$/, replacement: resolve(import.meta.dirname, 'node_modules/three/src/Three.js') },
 ];
 
+/**
+ * Issue 27, the site in a pocket: a service worker (Workbox's, by vite-plugin-pwa) that precaches every page, its
+ * chunks, its CSS and KaTeX's woff2 fonts at the first visit, so that any page opens with the network cut; and the
+ * web manifest that makes the site installable. `registerType: 'prompt'`: a new deployment waits until the reader
+ * presses Reload (src/ui/offline.ts registers the worker after the first frame and says so), never mid-lecture.
+ * Left out of the precache: the API reference (dist/api, TypeDoc's pages: a lecturer's, online); MathJax for the SVG
+ * formulas of "Download figure" (1.6 MB; offline, the figure is exported as the offline files export it: TeX beside a
+ * PNG without formulas); KaTeX's woff and ttf (every browser with WebGL2 and a service worker reads woff2).
+ */
+function siteOffline(): PluginOption {
+  return VitePWA({
+    registerType: 'prompt',
+    injectRegister: false, // src/ui/offline.ts registers it, with the site's root as scope from any page
+    filename: 'sw.js',
+    manifestFilename: 'manifest.webmanifest',
+    includeAssets: [],
+    manifest: {
+      // one manifest for the site (a page links one; the languages share the scope): both languages' names
+      name: 'Rotations in 3D · Rotations 3D',
+      short_name: 'Rotations 3D',
+      description:
+        'An interactive companion to the lecture on 3D rotations · Le cours sur les rotations 3D en version interactive',
+      lang: 'en',
+      start_url: './',
+      scope: './',
+      display: 'standalone',
+      theme_color: '#0a5fa0', // --accent (src/ui/styles.css)
+      background_color: '#f6f6f3', // --paper
+      icons: [
+        { src: 'icons/icon-192.png', sizes: '192x192', type: 'image/png', purpose: 'any' },
+        { src: 'icons/icon-512.png', sizes: '512x512', type: 'image/png', purpose: 'any' },
+        { src: 'icons/maskable-512.png', sizes: '512x512', type: 'image/png', purpose: 'maskable' },
+      ],
+    },
+    workbox: {
+      globPatterns: ['**/*.{html,js,css,woff2,svg,png,webmanifest}'],
+      globIgnores: ['api/**', 'sw.js', 'workbox-*.js', 'assets/figure-svg-*.js'],
+      // a page's URL state is the client's (?lang=fr&ex=…): every query opens the same precached file
+      ignoreURLParametersMatching: [/./],
+      navigateFallback: null, // many pages, not one app: a page never visited offline and not precached is not faked
+      cleanupOutdatedCaches: true,
+      maximumFileSizeToCacheInBytes: 4 * 1024 * 1024,
+    },
+  });
+}
+
 const offlinePage = process.env.OFFLINE_PAGE ?? 'index';
 const htmlOf = (page: string) =>
   page === 'index' ? resolve(root, 'index.html') : resolve(root, 'pages', page, 'index.html');
@@ -111,7 +161,7 @@ export default defineConfig(({ mode, command }) => ({
   resolve: command === 'build' ? { alias: threeModules } : {},
   base: './',
   publicDir: mode === 'offline' ? false : resolve(import.meta.dirname, 'public'),
-  plugins: mode === 'offline' ? offlineSingleFile(offlinePage) : [pagesAtTopLevel()],
+  plugins: mode === 'offline' ? offlineSingleFile(offlinePage) : [pagesAtTopLevel(), siteOffline()],
   server: { host: '127.0.0.1', port: 5173 },
   preview: { host: '127.0.0.1', port: 4173 },
   build:

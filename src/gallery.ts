@@ -6,6 +6,7 @@ import { registry } from './catalog';
 import { ORDER } from './exercises/order'; // alone: the engine (and its expression parser) loads on the exercises page only
 import { progressStore, resetButton } from './ui/progress';
 import { rememberedDisplay, shownDisplay } from './ui/display';
+import { keepSiteOffline } from './ui/offline';
 import './ui/styles.css';
 
 const params = new URLSearchParams(window.location.search);
@@ -114,3 +115,5 @@ document.body.append(
   ),
   h('footer', { class: 'site-footer' }, h('p', { text: t('site.footer') })),
 );
+// issue 27: every page kept for offline use once the gallery is idle
+keepSiteOffline({ t, rootHref: './', quiet: window.parent !== window });

@@ -75,6 +75,9 @@ export const en = {
   // ?focus= (issue 23, the slide map): the ids a lecturer can pick from
   'reason.noCard': 'no card of this page is called “{id}”; its cards: {ids}',
   'notice.dismiss': 'Dismiss',
+  // issue 27, the site offline (src/ui/offline.ts)
+  'update.ready': 'New version of the site — reload to use it.',
+  'update.reload': 'Reload',
   'notice.degreesInUrl':
     'Angles in a URL are in degrees, whatever the unit shown: {name}={value} is {typed}°, that is {rad} rad.',
   'notice.meantRadians': 'Did you mean {typed} rad = {deg}°?',

@@ -77,6 +77,9 @@ export const fr: Messages = {
   // ?focus= (issue 23, la carte des diapositives) : les identifiants parmi lesquels choisir
   'reason.noCard': 'aucune carte de cette page ne s’appelle « {id} » ; ses cartes : {ids}',
   'notice.dismiss': 'Fermer',
+  // issue 27, le site hors ligne (src/ui/offline.ts)
+  'update.ready': 'Nouvelle version du site — rechargez la page pour l’utiliser.',
+  'update.reload': 'Recharger',
   'notice.degreesInUrl':
     'Dans une URL, les angles sont en degrés, quelle que soit l’unité affichée : {name}={value}, c’est {typed}°, soit {rad} rad.',
   'notice.meantRadians': 'Vouliez-vous dire {typed} rad = {deg}° ?',

@@ -26,6 +26,7 @@ import { browserHooks, scheduleCards, whenIdle, type ScheduleHooks } from './car
 import { DISPLAYS, rememberedDisplay, shownDisplay, type Display } from './display';
 import { forwardDeckKeys } from './deck-keys';
 import { afterViewDrag } from './view-drag';
+import { keepSiteOffline } from './offline';
 
 export type { PageNeighbours } from './site-frame';
 import './styles.css';
@@ -608,4 +609,5 @@ export function runPage<S, D>(page: PageDefinition<S, D>, options: RunOptions = 
   answerHosts(page, english, ctx);
   if (inIframe) void reportResize(page.meta.id, shown);
   if (inIframe && embed) forwardDeckKeys(demo, page.meta.id);
+  keepSiteOffline({ t, rootHref: '../', quiet: embed || inIframe }); // issue 27: a slide's page never pops a notice
 }
