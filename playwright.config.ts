@@ -41,6 +41,10 @@ export default defineConfig({
     baseURL: `http://127.0.0.1:${PORT}/`,
     viewport: { width: 1280, height: 800 },
     launchOptions: launchOptions(),
+    // issue 27: the site registers a service worker that downloads every page in idle time; a test would pay for
+    // it in CPU (contexts are fresh per test, so no stale file could pass from one to another).
+    // tests/e2e/pwa.spec.ts allows it.
+    serviceWorkers: 'block',
   },
   webServer: {
     command: `npx vite preview --port ${PORT} --strictPort --bypass-lock --outDir ${DIST}`, // a preview left running for screenshots must not stop the tests

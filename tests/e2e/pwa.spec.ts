@@ -1,0 +1,113 @@
+/**
+ * Issue 27, the site in a pocket: after one visit to the gallery, every page opens with the network cut (the service
+ * worker's precache, vite.config.ts `siteOffline`); a new deployment waits for the reader's Reload.
+ */
+import type { BrowserContext, Page } from '@playwright/test';
+import { readFileSync, writeFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { test, expect, distinctColors, formulasTypeset } from './fixtures';
+
+// the other specs block service workers (playwright.config.ts): these are about it
+test.use({ serviceWorkers: 'allow' });
+
+/** Until the page's service worker is active: its install step is the precache, so every page is kept by then. */
+const workerActive = (page: Page) =>
+  expect
+    .poll(() => page.evaluate(async () => (await navigator.serviceWorker.getRegistration())?.active?.state ?? null), {
+      timeout: 20_000,
+    })
+    .toBe('activated');
+
+/** KaTeX's main font is loaded (not only asked for: `check` alone is true for a font no rule names). */
+const katexFontLoaded = (page: Page) =>
+  page.evaluate(
+    () =>
+      document.fonts.check('16px KaTeX_Main') &&
+      [...document.fonts].some((face) => face.family.replace(/"/g, '') === 'KaTeX_Main' && face.status === 'loaded'),
+  );
+
+test('after one visit to the gallery, pages never opened render with the network cut', async ({
+  page,
+  context,
+  consoleErrors,
+}) => {
+  test.setTimeout(60_000);
+  await page.goto('./?lang=en');
+  await workerActive(page);
+  const manifest = await page.evaluate(async () => {
+    const href = document.querySelector<HTMLLinkElement>('link[rel="manifest"]')!.href;
+    return (await fetch(href)).json();
+  });
+  expect(manifest).toMatchObject({ short_name: 'Rotations 3D', display: 'standalone', start_url: './' });
+  await context.setOffline(true);
+  await test.step('the camera page: heading, a drawn 3D view, formulas in KaTeX’s fonts', async () => {
+    await page.goto('camera/?lang=fr');
+    await expect(page.getByRole('heading', { level: 1 })).toBeVisible();
+    expect(await distinctColors(page)).toBeGreaterThan(20);
+    await formulasTypeset(page);
+    expect(await katexFontLoaded(page)).toBe(true);
+  });
+  await test.step('an exercise by its URL, and the gallery again', async () => {
+    await page.goto('exercises/?lang=en&ex=quat-product&seed=3');
+    await expect(page.getByRole('heading', { level: 1 })).toBeVisible();
+    await expect(page.getByRole('button', { name: 'Check' })).toBeVisible();
+    await formulasTypeset(page);
+    expect(await katexFontLoaded(page)).toBe(true);
+    await page.goto('./?lang=fr');
+    await expect(page.getByRole('link', { name: 'Angles d’Euler et blocage de cardan' })).toBeVisible();
+  });
+  expect(await page.evaluate(() => navigator.onLine)).toBe(false);
+  await context.setOffline(false);
+  expect(consoleErrors).toEqual([]);
+});
+
+test('a new deployment is said with a notice and taken by its Reload; an embed says nothing', async ({
+  page,
+  context,
+  consoleErrors,
+}) => {
+  test.setTimeout(60_000);
+  await page.goto('euler/?lang=fr');
+  await workerActive(page);
+  await page.reload(); // now served by the worker, as a page is once the site was visited
+  const first = await page.evaluate(async () => (await navigator.serviceWorker.getRegistration())!.active!.scriptURL);
+  // a new deployment: the worker's script changes (a new build's precache list does). `vite preview` reads the file at
+  // every request; a route cannot stand in for it (Chromium fetches a worker's script past Playwright's routes).
+  const worker = resolve(import.meta.dirname, '../..', process.env.E2E_DIST ?? 'dist', 'sw.js');
+  const served = readFileSync(worker, 'utf8');
+  writeFileSync(worker, `${served}\n// the next deployment\n`);
+  try {
+    await newVersion(page, context);
+  } finally {
+    writeFileSync(worker, served);
+  }
+  expect(first).toMatch(/\/sw\.js$/);
+  expect(consoleErrors).toEqual([]);
+});
+
+/** A worker waiting: the notice in a page, none in an embed; Reload from the keyboard takes the new version. */
+async function newVersion(page: Page, context: BrowserContext): Promise<void> {
+  const embed = await context.newPage();
+  await embed.goto('euler/?lang=fr&embed=1');
+  await page.evaluate(async () => (await navigator.serviceWorker.getRegistration())!.update());
+  const notice = page.getByRole('status').filter({ hasText: 'Nouvelle version du site' });
+  await expect(notice).toBeVisible({ timeout: 20_000 });
+  await expect(notice.getByRole('button', { name: 'Fermer' })).toBeVisible();
+  // early in the tab order: after the skip link
+  await page.locator('body').focus();
+  await page.keyboard.press('Tab');
+  await page.keyboard.press('Tab');
+  await expect(notice.getByRole('button', { name: 'Recharger' })).toBeFocused();
+  await Promise.all([page.waitForEvent('load'), page.keyboard.press('Enter')]);
+  await expect(page.getByRole('heading', { level: 1 })).toBeVisible();
+  await expect(page.locator('.update-notice')).toHaveCount(0);
+  const now = await page.evaluate(async () => {
+    const registration = (await navigator.serviceWorker.getRegistration())!;
+    return { waiting: registration.waiting, controlled: navigator.serviceWorker.controller?.state };
+  });
+  expect(now).toEqual({ waiting: null, controlled: 'activated' });
+  // the embed, open all along (a lecturer's slide), said nothing: shown as it was, no notice
+  await expect(embed.locator('#demo')).toBeVisible();
+  await expect(embed.locator('.update-notice')).toHaveCount(0);
+  await embed.close();
+}
