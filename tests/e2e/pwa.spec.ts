@@ -5,6 +5,7 @@
 import type { BrowserContext, Page } from '@playwright/test';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
+import AxeBuilder from '@axe-core/playwright';
 import { test, expect, distinctColors, formulasTypeset } from './fixtures';
 
 // the other specs block service workers (playwright.config.ts): these are about it
@@ -39,6 +40,13 @@ test('after one visit to the gallery, pages never opened render with the network
     return (await fetch(href)).json();
   });
   expect(manifest).toMatchObject({ short_name: 'Rotations 3D', display: 'standalone', start_url: './' });
+  // Chromium's own installability criteria (manifest, icons, a worker controlling the scope), but for the one a test
+  // browser cannot meet: its contexts are incognito ones
+  const cdp = await context.newCDPSession(page);
+  expect((await cdp.send('Page.getAppManifest')).errors).toEqual([]);
+  const { installabilityErrors } = await cdp.send('Page.getInstallabilityErrors');
+  expect(installabilityErrors.map((e) => e.errorId).filter((id) => id !== 'in-incognito')).toEqual([]);
+  await cdp.detach(); // its own session would keep the network on for the page
   await context.setOffline(true);
   await test.step('the camera page: heading, a drawn 3D view, formulas in KaTeX’s fonts', async () => {
     await page.goto('camera/?lang=fr');
@@ -56,9 +64,21 @@ test('after one visit to the gallery, pages never opened render with the network
     await page.goto('./?lang=fr');
     await expect(page.getByRole('link', { name: 'Angles d’Euler et blocage de cardan' })).toBeVisible();
   });
-  expect(await page.evaluate(() => navigator.onLine)).toBe(false);
-  await context.setOffline(false);
   expect(consoleErrors).toEqual([]);
+  // the network was cut indeed: what the worker does not keep (the API reference) is not there, and Chromium says so
+  expect(await page.evaluate(() => navigator.onLine)).toBe(false);
+  const [refused, fetched] = await Promise.all([
+    page.waitForEvent('console', (m) => m.type() === 'error'),
+    page.evaluate(() =>
+      fetch('api/').then(
+        () => 'fetched',
+        () => 'failed',
+      ),
+    ),
+  ]);
+  expect([fetched, refused.text()]).toEqual(['failed', 'Failed to load resource: net::ERR_INTERNET_DISCONNECTED']);
+  consoleErrors.splice(consoleErrors.indexOf(refused.text()), 1);
+  await context.setOffline(false);
 });
 
 test('a new deployment is said with a notice and taken by its Reload; an embed says nothing', async ({
@@ -93,6 +113,7 @@ async function newVersion(page: Page, context: BrowserContext): Promise<void> {
   const notice = page.getByRole('status').filter({ hasText: 'Nouvelle version du site' });
   await expect(notice).toBeVisible({ timeout: 20_000 });
   await expect(notice.getByRole('button', { name: 'Fermer' })).toBeVisible();
+  expect((await new AxeBuilder({ page }).include('.update-notice').analyze()).violations).toEqual([]);
   // early in the tab order: after the skip link
   await page.locator('body').focus();
   await page.keyboard.press('Tab');
