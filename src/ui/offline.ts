@@ -46,7 +46,8 @@ async function register(o: OfflineOptions): Promise<void> {
         worker.messageSkipWaiting();
       });
     });
-  await worker.register();
+  // refused (a private window, a browser or a test that blocks workers): the site works online as before, unkept
+  await worker.register().catch(() => undefined);
 }
 
 /**
