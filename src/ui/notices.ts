@@ -10,7 +10,7 @@ import { urlNumbers } from './url';
 import type { Ignored } from './page';
 
 /** A notice the reader can dismiss. */
-function notice(t: Translate, ...content: (Node | string)[]): HTMLElement {
+export function notice(t: Translate, ...content: (Node | string)[]): HTMLElement {
   const dismiss = h('button', { type: 'button', class: 'quiet', text: t('notice.dismiss') });
   const el = h('p', { class: 'notice' }, ...content, ' ', dismiss);
   dismiss.addEventListener('click', () => el.remove());

@@ -6,6 +6,7 @@
 import type { Translate } from '../i18n';
 import { h } from './dom';
 import { whenIdle } from './card-schedule';
+import { notice } from './notices';
 
 export interface OfflineOptions {
   readonly t: Translate;
@@ -52,18 +53,18 @@ async function register(o: OfflineOptions): Promise<void> {
 
 /**
  * "New version — reload", fixed at the window's foot (the reader may be anywhere in the page) and early in the tab
- * order (after the skip link), with a Reload button and a dismiss. A status: said once, not an alert.
+ * order (after the skip link), with a Reload button and the notices' dismiss. A status: said once, not an alert.
  */
 function updateNotice(t: Translate, reload: () => void): void {
   const text = h('span');
-  const reloadButton = h('button', { type: 'button', text: t('update.reload') });
-  const dismiss = h('button', { type: 'button', class: 'quiet', text: t('notice.dismiss') });
-  const el = h('div', { class: 'notice update-notice', role: 'status' }, text, ' ', reloadButton, ' ', dismiss);
+  const reloadButton = h('button', { type: 'button', class: 'primary', text: t('update.reload') });
+  const el = notice(t, text, reloadButton);
+  el.classList.add('update-notice');
+  el.setAttribute('role', 'status');
   reloadButton.addEventListener('click', () => {
     reloadButton.disabled = true;
     reload();
   });
-  dismiss.addEventListener('click', () => el.remove());
   const skip = document.querySelector('body > .skip');
   if (skip) skip.after(el);
   else document.body.prepend(el);
