@@ -23,7 +23,8 @@ function pagesAtTopLevel(): Plugin {
     enforce: 'post',
     configureServer(server) {
       server.middlewares.use((req, _res, next) => {
-        const first = req.url?.split('/')[1];
+        // the page's own URL only (/exercises/?ex=…): a module of src/exercises is not the exercises page's
+        const first = /^\/([^/?#]+)(?:\/(?:index\.html)?)?(?:[?#].*)?$/.exec(req.url ?? '')?.[1];
         if (first && pages.includes(first)) req.url = `/pages${req.url}`;
         next();
       });
