@@ -5,7 +5,7 @@
  */
 import type { Translate } from '../i18n';
 import { h } from './dom';
-import { whenIdle } from './card-schedule';
+import { afterNextPaint, whenIdle } from './card-schedule';
 import { notice } from './notices';
 
 export interface OfflineOptions {
@@ -25,10 +25,13 @@ export interface OfflineOptions {
  */
 const WITH_WORKER = import.meta.env.PROD && import.meta.env.MODE !== 'offline';
 
+const REGISTER_WITHIN_MS = 5_000;
+
 export function keepSiteOffline(o: OfflineOptions): void {
   if (!WITH_WORKER || !('serviceWorker' in navigator)) return;
-  // after the first frame, in idle time: registering, then the precache's downloads, never delay the picture
-  whenIdle(() => void register(o));
+  // after the first paint, in idle time (waited for up to 5 s: nothing is urgent here): registering, then the
+  // precache's downloads, never delay the picture
+  void afterNextPaint().then(() => whenIdle(() => void register(o), REGISTER_WITHIN_MS));
 }
 
 async function register(o: OfflineOptions): Promise<void> {
