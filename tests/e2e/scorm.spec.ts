@@ -1,7 +1,7 @@
 /**
  * A sheet as a SCORM package (issue 27), against scorm-again as the LMS: the builder's zip, unzipped and
- * framed by a host page whose `window.API` is scorm-again's Scorm12API; a right and a wrong answer give the
- * interactions, score and status expected; a reload (a new API loaded with what the first one kept, the
+ * framed by a host page whose `window.API` is scorm-again's Scorm12API; a right and a partly wrong answer give
+ * the interactions, the partial score and the status expected; a reload (a new API loaded with what the first one kept, the
  * page's own storage emptied) brings the progress back from cmi.suspend_data.
  */
 import { readFile } from 'node:fs/promises';
@@ -9,6 +9,7 @@ import { resolve } from 'node:path';
 import { unzipSync, strFromU8 } from 'fflate';
 import AxeBuilder from '@axe-core/playwright';
 import { test, expect } from './fixtures';
+import { generate } from '../../src/exercises';
 import type { Frame, Page } from '@playwright/test';
 
 const LMS = 'http://lms.test/';
@@ -24,7 +25,7 @@ const hostPage = (kept: string) => `<!doctype html><html lang="en"><head><title>
 </script></head>
 <body><iframe title="SCO" src="sco/exercises.html" style="width: 1200px; height: 700px"></iframe></body></html>`;
 
-/** The builder's “SCORM package” for two exercises at seed 5 with a pass mark of 80 %: its files. */
+/** The builder's “SCORM package” for two exercises at seed 5 with a pass mark of 90 %: its files. */
 async function downloadPackage(page: Page): Promise<{ name: string; files: Record<string, Uint8Array> }> {
   await page.goto('exercises/?lang=en');
   for (const id of ['gimbal-lock', 'rodrigues'])
@@ -37,7 +38,7 @@ async function downloadPackage(page: Page): Promise<{ name: string; files: Recor
   await page.getByLabel(/^Pass mark/).fill('180');
   await expect(page.getByText('A pass mark is a whole percentage from 1 to 100, or nothing.')).toBeVisible();
   expect((await new AxeBuilder({ page }).include('.ex-builder').analyze()).violations).toEqual([]);
-  await page.getByLabel(/^Pass mark/).fill('80');
+  await page.getByLabel(/^Pass mark/).fill('90');
   const [download] = await Promise.all([
     page.waitForEvent('download'),
     page.getByRole('button', { name: 'SCORM package' }).click(),
@@ -75,7 +76,7 @@ test('a SCORM package in scorm-again: interactions, score and status from two Ch
   expect(Object.keys(files).sort()).toEqual(['exercises.html', 'imsmanifest.xml']);
   const manifest = strFromU8(files['imsmanifest.xml']!);
   expect(manifest).toContain('adlcp:scormtype="sco" href="exercises.html"');
-  expect(manifest).toContain('<adlcp:masteryscore>80</adlcp:masteryscore>');
+  expect(manifest).toContain('<adlcp:masteryscore>90</adlcp:masteryscore>');
 
   let kept = 'null';
   await serveLms(page, files, () => kept);
@@ -95,9 +96,13 @@ test('a SCORM package in scorm-again: interactions, score and status from two Ch
   await expect(concept).toHaveAttribute('href', /^http:\/\/127\.0\.0\.1:\d+\/euler\/\?lang=en&/);
   await expect(concept).toHaveAttribute('target', '_blank');
   const second = frame.locator('.ex-card').nth(1);
-  await second.getByRole('textbox', { name: 'Vector (x, y, z)' }).fill('1, 2, 3');
+  // the right vector with its y off by 1: 2 of 3 entries right
+  const [x, y, z] = generate('rodrigues', 5).answer as number[];
+  const partly = `${x!.toFixed(4)}, ${(y! + 1).toFixed(4)}, ${z!.toFixed(4)}`;
+  await second.getByRole('textbox', { name: 'Vector (x, y, z)' }).fill(partly);
   await second.getByRole('button', { name: 'Check' }).click();
   await expect(second.locator('.ex-verdict')).toHaveClass(/wrong/);
+  await expect(second.locator('.ex-verdict')).toContainText('Score: 2/3 right (67%).');
 
   const { cmi: data } = (await cmi(page)) as {
     cmi: {
@@ -106,8 +111,8 @@ test('a SCORM package in scorm-again: interactions, score and status from two Ch
       interactions: Record<string, { id: string; type: string; student_response: string; result: string }>;
     };
   };
-  expect(data.core.lesson_status).toBe('failed'); // 50 % < 80 %, both checked
-  expect(data.core.score).toMatchObject({ raw: '50', min: '0', max: '100' });
+  expect(data.core.lesson_status).toBe('failed'); // (1 + 2/3) / 2 = 83.33 % < 90 %, both checked
+  expect(data.core.score).toMatchObject({ raw: '83.33', min: '0', max: '100' });
   const interactions = Object.values(data.interactions).map(({ id, type, student_response, result }) => ({
     id,
     type,
@@ -116,7 +121,7 @@ test('a SCORM package in scorm-again: interactions, score and status from two Ch
   }));
   expect(interactions).toEqual([
     { id: 'gimbal-lock', type: 'fill-in', student_response: expect.stringMatching(/^(90|0)$/), result: 'correct' },
-    { id: 'rodrigues', type: 'fill-in', student_response: '1, 2, 3', result: 'wrong' },
+    { id: 'rodrigues', type: 'fill-in', student_response: partly, result: 'wrong' },
   ]);
 
   // a reload: the LMS gives back what it kept; the page's own storage is empty, so only suspend_data can restore
@@ -127,8 +132,9 @@ test('a SCORM package in scorm-again: interactions, score and status from two Ch
   const again = sco(page);
   await expect(again.getByText('1 of 2 solved on this sheet')).toBeVisible();
   await expect(again.locator('.ex-card').nth(0).locator('.ex-solved')).toHaveText('Solved for seed 5.');
-  await expect(again.locator('.ex-card').nth(1).getByRole('textbox', { name: 'Vector (x, y, z)' })).toHaveValue(
-    '1, 2, 3',
+  await expect(again.locator('.ex-card').nth(1).getByRole('textbox', { name: 'Vector (x, y, z)' })).toHaveValue(partly);
+  await expect(again.locator('.ex-card').nth(1).locator('.ex-solved')).toHaveText(
+    'Not solved yet; best score so far: 67%.',
   );
   expect(consoleErrors).toEqual([]);
 });
