@@ -42,10 +42,13 @@ async function register(o: OfflineOptions): Promise<void> {
     worker.addEventListener('waiting', (event) => {
       if (document.querySelector('.update-notice')) return;
       updateNotice(o.t, () => {
+        const sw = event.sw;
+        // already taken by another tab's Reload (its notice was pressed first): this page only has to reload
+        if (!sw || sw.state === 'activated' || sw.state === 'redundant') return window.location.reload();
         // reloaded once the new worker is active (whether this page was controlled by the old one or, on a first
         // visit, by none): every file it loads is then the new version's
-        event.sw?.addEventListener('statechange', () => {
-          if (event.sw?.state === 'activated') window.location.reload();
+        sw.addEventListener('statechange', () => {
+          if (sw.state === 'activated') window.location.reload();
         });
         worker.messageSkipWaiting();
       });

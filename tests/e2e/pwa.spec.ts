@@ -105,10 +105,15 @@ test('a new deployment is said with a notice and taken by its Reload; an embed s
   expect(consoleErrors).toEqual([]);
 });
 
-/** A worker waiting: the notice in a page, none in an embed; Reload from the keyboard takes the new version. */
+/**
+ * A worker waiting: the notice in a page and in another tab, none in an embed; Reload from the keyboard takes the new
+ * version; the other tab's Reload, pressed after, still reloads it (its worker was already taken).
+ */
 async function newVersion(page: Page, context: BrowserContext): Promise<void> {
   const embed = await context.newPage();
   await embed.goto('euler/?lang=fr&embed=1');
+  const other = await context.newPage();
+  await other.goto('camera/?lang=en');
   await page.evaluate(async () => (await navigator.serviceWorker.getRegistration())!.update());
   const notice = page.getByRole('status').filter({ hasText: 'Nouvelle version du site' });
   await expect(notice).toBeVisible({ timeout: 20_000 });
@@ -131,4 +136,10 @@ async function newVersion(page: Page, context: BrowserContext): Promise<void> {
   await expect(embed.locator('#demo')).toBeVisible();
   await expect(embed.locator('.update-notice')).toHaveCount(0);
   await embed.close();
+  const otherNotice = other.getByRole('status').filter({ hasText: 'New version of the site' });
+  await expect(otherNotice).toBeVisible();
+  await Promise.all([other.waitForEvent('load'), otherNotice.getByRole('button', { name: 'Reload' }).click()]);
+  await expect(other.getByRole('heading', { level: 1 })).toBeVisible();
+  await expect(other.locator('.update-notice')).toHaveCount(0);
+  await other.close();
 }

@@ -110,11 +110,12 @@ describe('polar-decomposition', () => {
       const R = m3(instance.answer),
         M = m3(instance.params.M);
       expect(verdict(instance, [...mat3.transpose(R)])).toMatchObject({ correct: false, mistake: 'transposed' });
-      expect(verdict(instance, [...M])).toEqual({ correct: false, message: expect.any(String) });
-      expect(verdict(instance, [...mat3.multiply(mat3.transpose(R), M)])).toEqual({
-        correct: false,
-        message: expect.any(String),
-      });
+      for (const wrong of [M, mat3.multiply(mat3.transpose(R), M)]) {
+        const v = verdict(instance, [...wrong]);
+        expect(v).toMatchObject({ correct: false, message: expect.any(String) });
+        expect(v).not.toHaveProperty('mistake');
+        expect(v.score).toBeLessThan(1);
+      }
     }
   });
 });
