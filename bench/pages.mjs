@@ -41,6 +41,8 @@ const orbit = (from, below = 0) => ({
 });
 const typed = (label, text) => ({ kind: 'type', event: 'keydown', act: (p) => typeAndCheck(p, label, text) });
 const BASELINE = { name: 'bare three.js (baseline), orbiting', path: 'bare/', ...orbit() };
+/** The gallery at `/` (the site's index, no registered page, no input): its first frame and bytes only (issue 27). */
+const GALLERY = { name: 'gallery', path: '?lang=en' };
 /** What is measured per page: a page's first segment of `path` is its id in the registry. */
 const MEASURES = [
   { name: 'representations', path: 'representations/?lang=en', ...slider('β') },
@@ -100,7 +102,7 @@ const PLAYS = [
   { name: 'affine (four methods, det plot)', path: 'affine/?lang=en', button: 'Play the four motions' },
   { name: 'transforms (TR and RT, step by step)', path: 'transforms/?lang=en', button: 'Play the steps' },
 ];
-const pageId = (path) => path.split('/')[0];
+const pageId = (path) => (path === GALLERY.path ? 'gallery' : path.split('/')[0]);
 {
   const { missing, unknown } = registry.unlisted(
     MEASURES.map((m) => pageId(m.path)),
@@ -109,14 +111,14 @@ const pageId = (path) => path.split('/')[0];
   if (missing.length || unknown.length)
     throw new Error(`bench/pages.mjs: registered pages not measured: ${missing}; measures of no page: ${unknown}`);
   const named = options.only?.filter((id) => id !== 'math' && id !== 'bare') ?? [];
-  const strangers = named.filter((id) => !MEASURES.some((m) => pageId(m.path) === id));
+  const strangers = named.filter((id) => id !== 'gallery' && !MEASURES.some((m) => pageId(m.path) === id));
   if (strangers.length)
     throw new Error(
       `--only: no measures of ${strangers} (the pages measured: ${[...new Set(MEASURES.map((m) => pageId(m.path)))]})`,
     );
 }
 const chosen = (path) => path === 'bare/' || options.only === null || options.only.includes(pageId(path));
-const measures = [BASELINE, ...MEASURES].filter((m) => chosen(m.path));
+const measures = [BASELINE, GALLERY, ...MEASURES].filter((m) => chosen(m.path));
 if (measures.length === 1 && options.only !== null) {
   process.stdout.write('bench/pages.mjs: no page chosen by --only\n');
   process.exit(0);
@@ -456,7 +458,7 @@ for (const path of paths) {
   loads.push(
     await measurePage(
       path,
-      measures.filter((m) => m.path === path),
+      measures.filter((m) => m.path === path && m.act), // the gallery: no input
     ),
   );
 }
@@ -478,7 +480,7 @@ const label = (path) => {
   const [page, query] = path.split('?');
   const params = new URLSearchParams(query);
   params.delete('lang');
-  return params.size ? `${page}?${params}` : page;
+  return (params.size ? `${page}?${params}` : page) || 'gallery';
 };
 const firstFrames = paths.map((path) => {
   const all = splits.get(path);

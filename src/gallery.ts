@@ -114,3 +114,5 @@ document.body.append(
   ),
   h('footer', { class: 'site-footer' }, h('p', { text: t('site.footer') })),
 );
+// the gallery has no 3D view to mark its first frame: the first one that shows the cards (read by `npm run bench`)
+requestAnimationFrame(() => setTimeout(() => performance.mark('first-frame')));
