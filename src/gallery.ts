@@ -6,6 +6,7 @@ import { registry } from './catalog';
 import { ORDER } from './exercises/order'; // alone: the engine (and its expression parser) loads on the exercises page only
 import { progressStore, resetButton } from './ui/progress';
 import { rememberedDisplay, shownDisplay } from './ui/display';
+import { GALLERY_PICTURE, PICTURE_ALT, pictureFile } from './gallery-pictures';
 import './ui/styles.css';
 
 const params = new URLSearchParams(window.location.search);
@@ -40,6 +41,25 @@ function exercisesProgress(): HTMLElement {
   );
 }
 
+/**
+ * A page's picture (issue 27), shown above its title (CSS order; after it in the DOM, so that a screen reader meets
+ * the title first): lazy, decoded off the main thread, its size given (no layout shift). The offline files have none
+ * (they are single pages, without public/).
+ */
+function picture(pageId: string): HTMLElement | null {
+  const alt = PICTURE_ALT[pageId];
+  if (import.meta.env.MODE === 'offline' || alt === undefined) return null;
+  return h('img', {
+    class: 'gallery-picture',
+    loading: 'lazy', // before src: the fetch waits for the card to come near the window
+    decoding: 'async',
+    width: GALLERY_PICTURE.width,
+    height: GALLERY_PICTURE.height,
+    alt: t(alt),
+    src: pictureFile(pageId),
+  });
+}
+
 const parts = registry.parts.map((part) =>
   h(
     'section',
@@ -53,6 +73,7 @@ const parts = registry.parts.map((part) =>
           'li',
           {},
           h('h3', {}, h('a', { href: pageHref(meta.id, lang), text: t(meta.title) })),
+          picture(meta.id),
           h('p', { text: t(meta.goal) }),
           h('p', { class: 'section', text: t('gallery.lecture', { section: t(meta.section) }) }),
           meta.id === 'exercises' ? exercisesProgress() : null,
@@ -98,6 +119,7 @@ document.body.append(
           'li',
           {},
           h('h3', {}, h('a', { href: pageHref('lecturer', lang), text: t('gallery.lecturerTitle') })),
+          picture('lecturer'),
           h('p', { text: t('gallery.lecturerGoal') }),
         ),
         // TypeDoc's pages (English only) are part of the hosted site, not of the offline files

@@ -35,6 +35,31 @@ export const en = {
   'gallery.apiTitle': 'The math module: API reference',
   'gallery.apiGoal':
     'Every function of src/math and its interop with three.js and gl-matrix, with its formula and conventions; usable from your own page or Node (npm run build:lib).',
+  // the gallery's pictures (issue 27): what each shows, by page (src/gallery-pictures.ts)
+  'gallery.alt.representations':
+    'A box turned by one rotation (XYZ Euler angles 30°, 20°, 45°), its turned axes x′, y′, z′ over the world’s x, y, z.',
+  'gallery.alt.euler':
+    'Three nested gimbal rings, orange, blue and green, turning a box by the XYZ Euler angles 30°, 60°, 20°.',
+  'gallery.alt.axisAngle':
+    'Rodrigues’ formula in arrows: the axis n, a vector v split along and across n, and v turned by 80° about n into v′ on its circle.',
+  'gallery.alt.quaternions':
+    'Two copies of a box, turned by q₁q₂ and by q₂q₁: the same two quarter turns in the two orders give two orientations.',
+  'gallery.alt.interpolation':
+    'Four spheres side by side, matrix lerp, Euler lerp, LERP and SLERP, each with a box halfway between the same two orientations and its path traced.',
+  'gallery.alt.affine':
+    'Four blocks halfway between two 4×4 keys: the naive lerp nearly flat (det near 0), the lecture’s 7 steps, rigid only, and the screw about its axis.',
+  'gallery.alt.transforms':
+    'One teapot under M₁ = TR and under M₂ = RT: turned where it stands then moved, or moved then swung about the origin along an arc.',
+  'gallery.alt.camera':
+    'The world from outside: a camera with its right, up and back axes looking at a small house, and an inset of what the camera sees.',
+  'gallery.alt.arcball':
+    'The ArcBall: a sphere over the screen’s disc, the points p₁ and p₂ on it and the arc between them, and the screen seen along −z in an inset.',
+  'gallery.alt.normals':
+    'One ellipsoid drawn twice with its normal arrows: its normals transformed by M (wrong) and by (M⁻¹)ᵀ (right).',
+  'gallery.alt.exercises':
+    'The list of exercises in the lecture’s order, grouped by part, each with the kind of answer it takes, and the count solved.',
+  'gallery.alt.lecturer':
+    'The lecture’s slides in order, each with its title, the page and state that show it, and a small live preview of the 3D view.',
   'embed.copy': 'Copy embed code',
   'embed.compact': 'Compact (the main part only, to fit a 16:9 slide)',
   'embed.copied': 'Embed code copied to the clipboard.',

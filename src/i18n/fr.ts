@@ -37,6 +37,31 @@ export const fr: Messages = {
   'gallery.apiTitle': 'Le module mathématique : référence de l’API (en anglais)',
   'gallery.apiGoal':
     'Chaque fonction de src/math et son interopérabilité avec three.js et gl-matrix, avec sa formule et ses conventions ; utilisable depuis votre page ou Node (npm run build:lib).',
+  // the gallery's pictures (issue 27): what each shows, by page (src/gallery-pictures.ts)
+  'gallery.alt.representations':
+    'Une boîte tournée par une rotation (angles d’Euler XYZ 30°, 20°, 45°), ses axes tournés x′, y′, z′ sur les axes x, y, z du monde.',
+  'gallery.alt.euler':
+    'Trois anneaux de cardan imbriqués, orange, bleu et vert, qui tournent une boîte des angles d’Euler XYZ 30°, 60°, 20°.',
+  'gallery.alt.axisAngle':
+    'La formule de Rodrigues en flèches : l’axe n, un vecteur v décomposé le long de n et perpendiculairement à n, et v tourné de 80° autour de n en v′ sur son cercle.',
+  'gallery.alt.quaternions':
+    'Deux copies d’une boîte, tournées par q₁q₂ et par q₂q₁ : les deux mêmes quarts de tour, dans les deux ordres, donnent deux orientations.',
+  'gallery.alt.interpolation':
+    'Quatre sphères côte à côte, lerp de matrices, lerp d’Euler, LERP et SLERP, chacune avec une boîte à mi-chemin entre les deux mêmes orientations et son chemin tracé.',
+  'gallery.alt.affine':
+    'Quatre blocs à mi-chemin entre deux clés 4×4 : le lerp naïf presque aplati (det proche de 0), les 7 étapes du cours, rigide seulement, et le vissage autour de son axe.',
+  'gallery.alt.transforms':
+    'Une théière sous M₁ = TR et sous M₂ = RT : tournée sur place puis déplacée, ou déplacée puis emportée autour de l’origine le long d’un arc.',
+  'gallery.alt.camera':
+    'Le monde vu de l’extérieur : une caméra, avec ses axes droite, haut et arrière, qui regarde une petite maison, et en incrustation ce que voit la caméra.',
+  'gallery.alt.arcball':
+    'L’ArcBall : une sphère au-dessus du disque de l’écran, les points p₁ et p₂ sur elle et l’arc qui les relie, et l’écran vu le long de −z en incrustation.',
+  'gallery.alt.normals':
+    'Un même ellipsoïde dessiné deux fois avec ses flèches normales : normales transformées par M (faux) et par (M⁻¹)ᵀ (juste).',
+  'gallery.alt.exercises':
+    'La liste des exercices dans l’ordre du cours, groupés par partie, chacun avec le type de réponse attendu, et le nombre d’exercices résolus.',
+  'gallery.alt.lecturer':
+    'Les diapositives du cours dans l’ordre, chacune avec son titre, la page et l’état qui la montrent, et un petit aperçu vivant de la vue 3D.',
   'embed.copy': 'Copier le code d’intégration',
   'embed.compact': 'Compact (l’essentiel seulement, pour une diapositive 16:9)',
   'embed.copied': 'Code d’intégration copié dans le presse-papiers.',
