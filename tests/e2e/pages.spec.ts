@@ -6,6 +6,7 @@ import { launchOptions } from '../../playwright.config';
 import { downloadPng, pngSize, pngStats } from './figure-helpers';
 import { registry } from './registry';
 import { CARD_IDS } from '../unit/card-ids';
+import { galleryPicturesShown } from './gallery-pictures'; // issue 27
 
 /** What the generic checks need to know of a page: its entry in PAGES, by its id, joins it to all of them. */
 interface PageEntry {
@@ -570,12 +571,14 @@ test('gallery: every page, linked, in FR and EN', async ({ page, consoleErrors }
     'Axis-angle & Rodrigues',
     'Quaternions: the algebra, and how they rotate',
   ]);
+  await galleryPicturesShown(page, 'en'); // issue 27: each card's picture
   await page.getByRole('link', { name: 'Euler angles & gimbal lock' }).click();
   await expect(page).toHaveURL(/\/euler\/\?.*lang=en/);
   await page.goto('?lang=fr');
   await expect(page.locator('html')).toHaveAttribute('lang', 'fr');
   await expect(page.getByRole('link', { name: 'Une rotation, toutes les notations' })).toBeVisible();
   await expect(page.getByText('Cours : « Focus sur quaternions »')).toBeVisible();
+  await galleryPicturesShown(page, 'fr'); // issue 27
   const results = await new AxeBuilder({ page }).analyze();
   expect(results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => v.id)).toEqual(
     [],
