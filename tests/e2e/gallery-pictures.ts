@@ -10,11 +10,11 @@ import { en } from '../../src/i18n/en';
 import { fr } from '../../src/i18n/fr';
 
 export async function galleryPicturesShown(page: Page, lang: 'en' | 'fr'): Promise<void> {
-  const catalog = { en, fr }[lang];
+  const catalog: Readonly<Record<string, string>> = { en, fr }[lang]; // the shared catalog, read by any key
   await expect(page.locator('.gallery img')).toHaveCount(registry.ids.length);
   for (const id of registry.ids) {
     const picture = page.locator(`.gallery img[src="${pictureFile(id)}"]`);
-    await expect(picture).toHaveAttribute('alt', catalog[PICTURE_ALT[id]!]);
+    await expect(picture).toHaveAttribute('alt', catalog[PICTURE_ALT[id]!]!);
     await expect(picture).toHaveAttribute('loading', 'lazy');
     await expect(picture).toHaveAttribute('width', String(GALLERY_PICTURE.width));
     await expect(picture).toHaveAttribute('height', String(GALLERY_PICTURE.height));

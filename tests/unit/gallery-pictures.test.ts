@@ -8,6 +8,8 @@ import { en } from '../../src/i18n/en';
 import { fr } from '../../src/i18n/fr';
 
 const PUBLIC = resolve(import.meta.dirname, '../../public');
+/** The shared catalogs, by language, read by any key (the alt texts are there, not in a page's messages). */
+const CATALOGS: Readonly<Record<'en' | 'fr', Readonly<Record<string, string>>>> = { en, fr };
 
 /**
  * A WebP's size from its header (RIFF, then a lossy `VP8 ` frame — what Chromium's canvas encodes — or an extended
@@ -39,13 +41,13 @@ describe('the gallery’s pictures', () => {
   });
 
   it('each alt text says what its picture shows: its own in each language, EN and FR apart', () => {
-    for (const catalog of [en, fr]) {
-      const alts = registry.ids.map((id) => catalog[PICTURE_ALT[id]!]);
+    for (const catalog of Object.values(CATALOGS)) {
+      const alts = registry.ids.map((id) => catalog[PICTURE_ALT[id]!] ?? '');
       for (const alt of alts) expect(alt.length).toBeGreaterThan(40);
       expect(new Set(alts).size).toBe(alts.length);
       // what it shows, not what it is
       for (const alt of alts) expect(alt).not.toMatch(/screenshot|capture d’écran|picture of|image de/i);
     }
-    for (const id of registry.ids) expect(fr[PICTURE_ALT[id]!]).not.toBe(en[PICTURE_ALT[id]!]);
+    for (const id of registry.ids) expect(CATALOGS.fr[PICTURE_ALT[id]!]).not.toBe(CATALOGS.en[PICTURE_ALT[id]!]);
   });
 });
