@@ -14,10 +14,22 @@ const load = async (file) =>
   (await runnerImport(join(root, file), { configFile: false, root, logLevel: 'warn' })).module;
 const { registry } = await load('src/catalog.ts');
 const { GALLERY_PICTURE, pictureFile } = await load('src/gallery-pictures.ts');
+const { launchOptions } = await load('playwright.config.ts');
 /** The figure's size as the panel offers it (FIGURE_SIZES' 16:9 one at 1280 × 720) and its background. */
 const FIGURE = { size: '1280 × 720 (16:9)', background: 'white' };
 const TEXT_WIDTH_PX = 960;
+const NETWORK_QUIET_MS = 10_000;
 const port = Number(process.env.PORT ?? 4291);
+
+/**
+ * The page drawn as a reader first sees it: the network quiet (the lecturer's lazy previews may keep it busy: then
+ * after NETWORK_QUIET_MS), its fonts in, two frames drawn.
+ */
+async function settled(page) {
+  await page.waitForLoadState('networkidle', { timeout: NETWORK_QUIET_MS }).catch(() => {});
+  await page.evaluate(() => document.fonts.ready);
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+}
 
 /** The page's PNG as "Download figure" writes it: the panel opened, the size and background chosen, the button pressed. */
 async function figurePng(page) {
@@ -79,27 +91,15 @@ const server = await preview({
   logLevel: 'warn',
   preview: { host: '127.0.0.1', port, strictPort: true },
 });
-const browser = await chromium.launch({
-  executablePath: '/usr/bin/chromium',
-  args: [
-    '--headless',
-    '--no-sandbox',
-    '--disable-gpu',
-    '--disable-quic',
-    '--no-first-run',
-    '--disable-background-networking',
-    '--disable-component-update',
-    '--disable-sync',
-  ],
-});
+const browser = await chromium.launch(launchOptions()); // the e2e suite's Chromium and flags
 const failed = [];
 try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
   page.on('pageerror', (e) => failed.push(`${page.url()}: ${e.message}`));
   mkdirSync(join(root, 'public/gallery'), { recursive: true });
   for (const { id } of registry.pages) {
-    await page.goto(`http://127.0.0.1:${port}/${id}/?lang=en`, { waitUntil: 'networkidle' });
-    await page.evaluate(() => document.fonts.ready);
+    await page.goto(`http://127.0.0.1:${port}/${id}/?lang=en`, { waitUntil: 'load' });
+    await settled(page);
     const hasView = (await page.locator('.viewport canvas').count()) > 0;
     const file = join(root, 'public', pictureFile(id));
     const bytes = await webp(page, hasView ? await figurePng(page) : await mainRegionPng(page));
