@@ -137,7 +137,7 @@ function scormPackagePage(): Plugin {
 
 /**
  * Issue 27, the site in a pocket: a service worker (Workbox's, by vite-plugin-pwa) that precaches every page, its
- * chunks, its CSS and KaTeX's woff2 fonts at the first visit, so that any page opens with the network cut; and the
+ * chunks, its CSS, KaTeX's woff2 fonts and the gallery's pictures at the first visit, so that any page opens with the network cut; and the
  * web manifest that makes the site installable. `registerType: 'prompt'`: a new deployment waits until the reader
  * presses Reload (src/ui/offline.ts registers the worker after the first frame and says so), never mid-lecture.
  * Left out of the precache: the API reference (dist/api, TypeDoc's pages: a lecturer's, online); the SCORM package's
@@ -171,7 +171,7 @@ function siteOffline(): PluginOption {
       ],
     },
     workbox: {
-      globPatterns: ['**/*.{html,js,css,woff2,svg,png,webmanifest}'],
+      globPatterns: ['**/*.{html,js,css,woff2,svg,png,webp,webmanifest}'],
       // dist/scorm: the page a SCORM package is made of, fetched only by its button (1.3 MB)
       globIgnores: ['api/**', 'scorm/**', 'sw.js', 'workbox-*.js', 'assets/figure-svg-*.js'],
       // a page's URL state is the client's (?lang=fr&ex=…): every query opens the same precached file

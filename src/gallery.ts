@@ -7,6 +7,7 @@ import { ORDER } from './exercises/order'; // alone: the engine (and its express
 import { percentText, progressStore, resetButton } from './ui/progress';
 import { rememberedDisplay, shownDisplay } from './ui/display';
 import { keepSiteOffline } from './ui/offline';
+import { GALLERY_PICTURE, PICTURE_ALT, pictureFile } from './gallery-pictures';
 import './ui/styles.css';
 
 const params = new URLSearchParams(window.location.search);
@@ -45,6 +46,25 @@ function exercisesProgress(): HTMLElement {
   );
 }
 
+/**
+ * A page's picture (issue 27), shown above its title (CSS order; after it in the DOM, so that a screen reader meets
+ * the title first): lazy, decoded off the main thread, its size given (no layout shift). The offline files have none
+ * (they are single pages, without public/).
+ */
+function picture(pageId: string): HTMLElement | null {
+  const alt = PICTURE_ALT[pageId];
+  if (import.meta.env.MODE === 'offline' || alt === undefined) return null;
+  return h('img', {
+    class: 'gallery-picture',
+    loading: 'lazy', // before src: the fetch waits for the card to come near the window
+    decoding: 'async',
+    width: GALLERY_PICTURE.width,
+    height: GALLERY_PICTURE.height,
+    alt: t(alt),
+    src: pictureFile(pageId),
+  });
+}
+
 const parts = registry.parts.map((part) =>
   h(
     'section',
@@ -58,6 +78,7 @@ const parts = registry.parts.map((part) =>
           'li',
           {},
           h('h3', {}, h('a', { href: pageHref(meta.id, lang), text: t(meta.title) })),
+          picture(meta.id),
           h('p', { text: t(meta.goal) }),
           h('p', { class: 'section', text: t('gallery.lecture', { section: t(meta.section) }) }),
           meta.id === 'exercises' ? exercisesProgress() : null,
@@ -103,6 +124,7 @@ document.body.append(
           'li',
           {},
           h('h3', {}, h('a', { href: pageHref('lecturer', lang), text: t('gallery.lecturerTitle') })),
+          picture('lecturer'),
           h('p', { text: t('gallery.lecturerGoal') }),
         ),
         // TypeDoc's pages (English only) are part of the hosted site, not of the offline files
@@ -121,3 +143,5 @@ document.body.append(
 );
 // issue 27: every page kept for offline use once the gallery is idle
 keepSiteOffline({ t, rootHref: './', quiet: window.parent !== window });
+// the gallery has no 3D view to mark its first frame: the first one that shows the cards (read by `npm run bench`)
+requestAnimationFrame(() => setTimeout(() => performance.mark('first-frame')));
