@@ -113,9 +113,13 @@ const threeModules = [
  * browser, so its package can only be assembled there). A second build, of that one page, after the site's.
  */
 function scormPackagePage(): Plugin {
+  let outDir = resolve(import.meta.dirname, 'dist');
   return {
     name: 'scorm-package-page',
     apply: 'build',
+    configResolved(config) {
+      outDir = resolve(config.root, config.build.outDir); // `--outDir` too: the package's page beside the site it is of
+    },
     async closeBundle() {
       const { build } = await import('vite');
       const before = process.env.OFFLINE_PAGE;
@@ -125,7 +129,7 @@ function scormPackagePage(): Plugin {
           configFile: resolve(import.meta.dirname, 'vite.config.ts'),
           mode: 'offline',
           logLevel: 'warn',
-          build: { outDir: resolve(import.meta.dirname, 'dist/scorm') },
+          build: { outDir: resolve(outDir, 'scorm') },
         });
       } finally {
         if (before === undefined) delete process.env.OFFLINE_PAGE;

@@ -63,6 +63,12 @@ test('after one visit to the gallery, pages never opened render with the network
     expect(await katexFontLoaded(page)).toBe(true);
     await page.goto('./?lang=fr');
     await expect(page.getByRole('link', { name: 'Angles d’Euler et blocage de cardan' })).toBeVisible();
+    // every card's picture, the lazy ones below the fold too, comes from the precache
+    const pictures = page.locator('img.gallery-picture');
+    for (const picture of await pictures.all()) await picture.scrollIntoViewIfNeeded();
+    await expect
+      .poll(() => pictures.evaluateAll((imgs) => imgs.map((img) => (img as HTMLImageElement).naturalWidth > 0)))
+      .toEqual(Array(12).fill(true));
   });
   expect(consoleErrors).toEqual([]);
   // the network was cut indeed: what the worker does not keep (the API reference) is not there, and Chromium says so
