@@ -86,6 +86,8 @@ export const en = {
   'figure.noWebgl':
     'No picture: this browser cannot draw the 3D view (WebGL is not available). The formulas can still be downloaded.',
   'figure.failed': 'The figure could not be made (the 3D view may have been interrupted): try again.',
+  'figure.needsNetwork':
+    'A formula as SVG, or in the PNG, needs the network: its typesetter (MathJax, 1.6 MB) is not kept offline. The PNG (without “With the main formula beside the view”) and the TeX work offline.',
   'figure.svgFailed': 'This formula could not be typeset as SVG ({error}); its TeX can still be downloaded.',
   'notice.ignored': 'Ignored URL parameter “{name}”: {reason}',
   'reason.number': 'expected a number between {min} and {max}',

@@ -88,6 +88,8 @@ export const fr: Messages = {
   'figure.noWebgl':
     'Pas d’image : ce navigateur ne peut pas dessiner la vue 3D (WebGL n’est pas disponible). Les formules restent téléchargeables.',
   'figure.failed': 'La figure n’a pas pu être produite (la vue 3D a peut-être été interrompue) : réessayez.',
+  'figure.needsNetwork':
+    'Une formule en SVG, ou dans le PNG, demande le réseau : son compositeur (MathJax, 1,6 Mo) n’est pas gardé hors ligne. Le PNG (sans « Avec la formule principale à côté de la vue ») et le TeX marchent hors ligne.',
   'figure.svgFailed': 'Cette formule n’a pas pu être composée en SVG ({error}) ; son TeX reste téléchargeable.',
   'notice.ignored': 'Paramètre d’URL « {name} » ignoré : {reason}',
   'reason.number': 'il faut un nombre entre {min} et {max}',

@@ -27,8 +27,15 @@ const INK_ON_DARK = '#e6e8ec';
  * no formula in the PNG.
  */
 const WITH_SVG = import.meta.env.MODE !== 'offline';
+/** MathJax's chunk could not be loaded: the site kept offline by its service worker leaves it out (vite.config.ts). */
+class TypesetterUnreachable extends Error {}
 const texToSvg = () =>
-  (WITH_SVG ? import('./figure-svg') : Promise.reject(new Error('offline'))).then((m) => m.texToSvg);
+  (WITH_SVG ? import('./figure-svg') : Promise.reject(new Error('offline'))).then(
+    (m) => m.texToSvg,
+    () => {
+      throw new TypesetterUnreachable();
+    },
+  );
 
 /** An SVG's text as an image `widthPx` wide (its own aspect kept). */
 async function svgImage(svg: string, widthPx: number, heightPx: number, ink: string): Promise<HTMLImageElement> {
@@ -263,8 +270,8 @@ export function fillFigurePanel(panel: HTMLDetailsElement, o: FigurePanelOptions
     busy = true;
     try {
       await work();
-    } catch {
-      setText(body.status, t('figure.failed'));
+    } catch (error) {
+      setText(body.status, t(error instanceof TypesetterUnreachable ? 'figure.needsNetwork' : 'figure.failed'));
     } finally {
       busy = false;
     }

@@ -113,14 +113,30 @@ function key2004(key: string): string {
     .replace(/^cmi\.core\.score\./, 'cmi.score.')
     .replace(/^cmi\.core\.exit$/, 'cmi.exit')
     .replace(/^cmi\.core\.entry$/, 'cmi.entry')
+    .replace(/^cmi\.core\.session_time$/, 'cmi.session_time')
     .replace(/\.student_response$/, '.learner_response');
 }
 
-/** SCORM 2004's value of a 1.2 value (“wrong” became “incorrect”; 1.2's fill-in of free text is 2004's “other”). */
+/**
+ * SCORM 2004's value of a 1.2 value (“wrong” became “incorrect”; 1.2's fill-in of free text is 2004's “other”; a
+ * 1.2 timespan HHHH:MM:SS.SS is an ISO 8601 duration).
+ */
 function value2004(key: string, value: string): string {
   if (/\.result$/.test(key) && value === 'wrong') return 'incorrect';
   if (/\.type$/.test(key) && value === 'fill-in') return 'other';
+  const span = /^(\d{2,4}):(\d{2}):(\d{2}(?:\.\d{1,2})?)$/.exec(value);
+  if (key === 'cmi.core.session_time' && span) return `PT${Number(span[1])}H${Number(span[2])}M${Number(span[3])}S`;
   return value;
+}
+
+/** A duration as SCORM 1.2's CMITimespan, HHHH:MM:SS.SS (hours up to 9999). */
+export function timespan12(durationMs: number): string {
+  const centis = Math.min(Math.max(0, Math.round(durationMs / 10)), 9999 * 360_000 + 359_999);
+  const two = (n: number) => String(n).padStart(2, '0');
+  const hours = Math.floor(centis / 360_000);
+  const minutes = Math.floor((centis % 360_000) / 6000);
+  const seconds = Math.floor((centis % 6000) / 100);
+  return `${two(hours)}:${two(minutes)}:${two(seconds)}.${two(centis % 100)}`;
 }
 
 export function lmsConnection(found: FoundApi): LmsConnection {
@@ -165,7 +181,7 @@ export interface SheetProgress {
 export const SUSPEND_LIMIT = 4096;
 
 /** FNV-1a of the sheet, base 36: another sheet's suspend data (a package replaced in its activity) is not read. */
-function sheetKey(ids: readonly string[], seed: number): string {
+export function sheetKey(ids: readonly string[], seed: number): string {
   let h = 0x811c9dc5;
   const text = `${ids.join(',')}@${seed}`;
   for (let i = 0; i < text.length; i++) h = Math.imul(h ^ text.charCodeAt(i), 0x01000193);
@@ -242,9 +258,17 @@ export interface SheetSession {
 
 const whole = (text: string) => (/^\d+$/.test(text) ? Number(text) : 0);
 
-/** Initializes the LMS for this sheet (null if it refuses: the page then goes on without it). */
-export function sheetSession(lms: LmsConnection, config: SheetConfig): SheetSession | null {
+/**
+ * Initializes the LMS for this sheet (null if it refuses: the page then goes on without it). `nowMs` times the
+ * session (its time is sent at the finish).
+ */
+export function sheetSession(
+  lms: LmsConnection,
+  config: SheetConfig,
+  nowMs: () => number = () => Date.now(),
+): SheetSession | null {
   if (!lms.initialize()) return null;
+  const startMs = nowMs();
   const { ids, seed, passMarkPercent } = config;
   const restored = decodeSuspend(ids, seed, lms.get('cmi.suspend_data'));
   const scores = restored ? [...restored.scores] : ids.map(() => null as number | null);
@@ -280,8 +304,11 @@ export function sheetSession(lms: LmsConnection, config: SheetConfig): SheetSess
     finish() {
       if (finished) return;
       finished = true;
-      // suspend: the LMS gives the progress back at the next visit of the same attempt
-      lms.set('cmi.core.exit', lessonStatus(scores, passMarkPercent) === 'incomplete' ? 'suspend' : '');
+      // suspend: the LMS gives the progress back at the next visit of the same attempt (failed too: the best scores
+      // stay, and the next Checks may pass); a normal exit once passed or completed
+      const done = ['passed', 'completed'].includes(lessonStatus(scores, passMarkPercent));
+      lms.set('cmi.core.exit', done ? '' : 'suspend');
+      lms.set('cmi.core.session_time', timespan12(nowMs() - startMs));
       lms.commit();
       lms.finish();
     },

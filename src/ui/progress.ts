@@ -48,6 +48,19 @@ const EMPTY: Progress = { solved: {}, work: {} };
 const MAX_WORK = 200;
 const MAX_TEXT = 2000;
 
+/**
+ * A store for this page's life only: a SCORM package in its LMS keeps its learner's progress in the LMS, not in a
+ * browser that the next learner of a lab machine opens too.
+ */
+export function memoryStore(): Store {
+  const items = new Map<string, string>();
+  return {
+    getItem: (key) => items.get(key) ?? null,
+    setItem: (key, value) => void items.set(key, value),
+    removeItem: (key) => void items.delete(key),
+  };
+}
+
 function defaultStore(): Store | null {
   try {
     return window.localStorage; // reading the property itself throws where storage is blocked

@@ -54,6 +54,11 @@ test('after one visit to the gallery, pages never opened render with the network
     expect(await distinctColors(page)).toBeGreaterThan(20);
     await formulasTypeset(page);
     expect(await katexFontLoaded(page)).toBe(true);
+    // a formula as SVG needs MathJax, not kept offline: said so, not as a failed 3D view
+    await page.getByText('Télécharger la figure', { exact: true }).click();
+    await page.locator('details.figure-tools').getByRole('button', { name: 'Télécharger le SVG' }).click();
+    await expect(page.locator('.figure-status')).toContainText('demande le réseau');
+    consoleErrors.splice(0, consoleErrors.length, ...consoleErrors.filter((e) => !/ERR_INTERNET_DISCONNECTED/.test(e)));
   });
   await test.step('an exercise by its URL, and the gallery again', async () => {
     await page.goto('exercises/?lang=en&ex=quat-product&seed=3');

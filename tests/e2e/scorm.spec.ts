@@ -36,7 +36,9 @@ async function downloadPackage(page: Page): Promise<{ name: string; files: Recor
       .check();
   await page.getByLabel(/^Seed/).fill('5');
   await page.getByLabel(/^Pass mark/).fill('180');
-  await expect(page.getByText('A pass mark is a whole percentage from 1 to 100, or nothing.')).toBeVisible();
+  await expect(
+    page.getByText('A pass mark is a percentage from 0 to 100 (up to 2 decimals), or nothing.'),
+  ).toBeVisible();
   expect((await new AxeBuilder({ page }).include('.ex-builder').analyze()).violations).toEqual([]);
   await page.getByLabel(/^Pass mark/).fill('90');
   const [download] = await Promise.all([
@@ -44,6 +46,9 @@ async function downloadPackage(page: Page): Promise<{ name: string; files: Recor
     page.getByRole('button', { name: 'SCORM package' }).click(),
   ]);
   await expect(page.getByText('Package downloaded.')).toBeVisible();
+  // said of the package made: another pass mark is another package
+  await page.getByLabel(/^Pass mark/).fill('85');
+  await expect(page.getByText('Package downloaded.')).toHaveCount(0);
   return {
     name: download.suggestedFilename(),
     files: unzipSync(new Uint8Array(await readFile((await download.path())!))),
@@ -84,8 +89,19 @@ test('a SCORM package in scorm-again: interactions, score and status from two Ch
   await expect.poll(() => sco(page)?.locator('.ex-card h2').count()).toBe(2);
   const frame = sco(page);
   await expect(frame.locator('main h2').first()).toHaveText('A sheet of 2 exercises, seed 5');
-  // the package's page has no way to make another package, nor another seed to report
+  // the package's page has no way to make another package, nor another seed to report; no solutions (the builder's
+  // box was left unticked); no switch that would reload it (the LMS's session would not survive); the site's links
+  // open the site in a new window
   await expect(frame.getByRole('button', { name: 'SCORM package' })).toHaveCount(0);
+  await expect(frame.getByRole('button', { name: 'Show the solution' })).toHaveCount(0);
+  await expect(frame.getByRole('link', { name: 'Print view (without solutions)' })).toHaveAttribute(
+    'href',
+    /print=1&.*solutions=0|solutions=0&.*print=1/,
+  );
+  await expect(frame.getByRole('navigation', { name: 'Language' })).toHaveCount(0);
+  const home = frame.locator('.site-header a.home');
+  await expect(home).toHaveAttribute('href', /^http:\/\/127\.0\.0\.1:\d+\/\?lang=en/);
+  await expect(home).toHaveAttribute('target', '_blank');
   const first = frame.locator('.ex-card').nth(0);
   const conv = /convention (\w{3})/.exec(await first.locator('.ex-statement').innerText())![1]!;
   await first.getByRole('textbox', { name: 'Answer' }).fill(new Set(conv.toUpperCase()).size === 3 ? '90' : '0');
@@ -124,9 +140,10 @@ test('a SCORM package in scorm-again: interactions, score and status from two Ch
     { id: 'rodrigues', type: 'fill-in', student_response: partly, result: 'wrong' },
   ]);
 
-  // a reload: the LMS gives back what it kept; the page's own storage is empty, so only suspend_data can restore
+  // a reload: the LMS gives back what it kept; the page kept nothing in the browser (the next learner of a lab
+  // machine would see it), so only suspend_data can restore
   kept = JSON.stringify({ suspend_data: data.suspend_data, core: { lesson_status: data.core.lesson_status } });
-  await frame.evaluate(() => localStorage.clear());
+  expect(await frame.evaluate(() => localStorage.getItem('rotations:exercises-progress'))).toBeNull();
   await page.reload();
   await expect.poll(() => sco(page)?.locator('.ex-card h2').count()).toBe(2);
   const again = sco(page);

@@ -7,6 +7,7 @@ import {
   lmsConnection,
   MAX_FRAME_DEPTH,
   sheetPercent,
+  timespan12,
   sheetSession,
   SUSPEND_LIMIT,
   type Scorm12Api,
@@ -93,7 +94,10 @@ const ids = ['quat-product', 'rodrigues', 'normal-matrix'];
 describe('a sheet session over SCORM 1.2', () => {
   it('initializes, marks incomplete, journals each Check as an interaction, scores, keeps progress, commits, finishes', () => {
     const { api, calls, data } = fake12({ 'cmi.core.lesson_status': 'not attempted' });
-    const session = sheetSession(lmsConnection({ version: '1.2', api }), { ids, seed: 7, passMarkPercent: 60 })!;
+    const clock = [1_000, 1_000 + 3_723_450]; // started, then finished 1 h 2 min 3.45 s later
+    const session = sheetSession(lmsConnection({ version: '1.2', api }), { ids, seed: 7, passMarkPercent: 60 }, () =>
+      clock.shift()!,
+    )!;
     expect(session.restored).toBeNull();
     expect(calls).toEqual([
       'LMSInitialize',
@@ -126,9 +130,9 @@ describe('a sheet session over SCORM 1.2', () => {
     calls.length = 0;
     session.finish();
     session.finish();
-    expect(calls).toEqual(['set cmi.core.exit=', 'LMSCommit', 'LMSFinish']);
+    expect(calls).toEqual(['set cmi.core.exit=', 'set cmi.core.session_time=01:02:03.45', 'LMSCommit', 'LMSFinish']);
     session.report(0, { id: 'quat-product', response: 'x', score: 0 });
-    expect(calls).toHaveLength(3); // after LMSFinish nothing more is sent
+    expect(calls).toHaveLength(4); // after LMSFinish nothing more is sent
   });
 
   it('a reload restores the progress from suspend_data and appends after the interactions already there', () => {
@@ -186,7 +190,35 @@ describe('the same session over SCORM 2004', () => {
     expect(calls).toContain('set cmi.score.raw=33.33');
     expect(calls).toContain('set cmi.score.scaled=0.3333');
     expect(calls).toContain('set cmi.success_status=unknown'); // 33 % < 50 %, one exercise left
-    expect(calls.slice(-3)).toEqual(['set cmi.exit=suspend', 'Commit', 'Terminate']);
+    expect(calls.slice(-2)).toEqual(['Commit', 'Terminate']);
+    expect(calls).toContain('set cmi.exit=suspend');
+    expect(calls.find((c) => c.startsWith('set cmi.session_time='))).toMatch(
+      /^set cmi\.session_time=PT0H0M\d+(\.\d+)?S$/,
+    );
+  });
+});
+
+describe('the finish', () => {
+  it('suspends while not passed (failed too: the best scores stay for the next visit), a normal exit once passed', () => {
+    const exitAfter = (scores: number[], passMarkPercent: number | null) => {
+      const { api, data } = fake12();
+      const s = sheetSession(lmsConnection({ version: '1.2', api }), { ids, seed: 7, passMarkPercent })!;
+      scores.forEach((score, i) => s.report(i, { id: ids[i]!, response: 'x', score }));
+      s.finish();
+      return [data.get('cmi.core.lesson_status'), data.get('cmi.core.exit')];
+    };
+    expect(exitAfter([1, 0, 0], 50)).toEqual(['failed', 'suspend']);
+    expect(exitAfter([1], 50)).toEqual(['incomplete', 'suspend']);
+    expect(exitAfter([1, 1, 0], 50)).toEqual(['passed', '']);
+    expect(exitAfter([1, 0, 0], null)).toEqual(['completed', '']);
+  });
+  it('times the session as SCORM 1.2 writes a timespan: HHHH:MM:SS.SS', () => {
+    expect([0, 3_723_450, 59_994, 36_000_000_000].map(timespan12)).toEqual([
+      '00:00:00.00',
+      '01:02:03.45',
+      '00:00:59.99',
+      '9999:59:59.99',
+    ]);
   });
 });
 

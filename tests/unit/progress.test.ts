@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { PROGRESS_KEY, progressStore, type Store } from '../../src/ui/progress';
+import { memoryStore, PROGRESS_KEY, progressStore, type Store } from '../../src/ui/progress';
 
 function memory(initial?: string): Store & { data: Map<string, string> } {
   const data = new Map<string, string>(initial === undefined ? [] : [[PROGRESS_KEY, initial]]);
@@ -66,6 +66,14 @@ describe('exercise progress in localStorage', () => {
       expect(store.work('a', 1)).toBeNull();
     }
     expect(() => progressStore()).not.toThrow(); // no window in Node: no storage
+  });
+  it('a memory store (a package in its LMS) keeps the progress for the page’s life, in no other store', () => {
+    const one = progressStore(memoryStore());
+    one.markSolved('rodrigues', 3);
+    one.recordScore('quat-product', 0.5);
+    expect([one.solvedCount(['rodrigues'], 3), one.bestScore('quat-product')]).toEqual([1, 0.5]);
+    const next = progressStore(memoryStore()); // the next learner's page
+    expect([next.solvedCount(['rodrigues'], 3), next.bestScore('quat-product')]).toEqual([0, null]);
   });
   it('typed work is bounded: the oldest instances are dropped first', () => {
     const m = memory();

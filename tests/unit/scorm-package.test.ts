@@ -1,8 +1,14 @@
 import { describe, expect, it } from 'vitest';
 import { DOMParser } from '@xmldom/xmldom';
-import { readPassMark, zipName } from '../../src/pages/exercises/package';
+import { zipName } from '../../src/pages/exercises/package';
 import { packagedPage, scormManifest, PACKAGE_PAGE } from '../../src/pages/exercises/package-zip';
-import { onlineHref, packageContent, readPackageConfig, PACKAGE_META } from '../../src/pages/exercises/scorm';
+import {
+  onlineHref,
+  packageContent,
+  readPackageConfig,
+  readPassMark,
+  PACKAGE_META,
+} from '../../src/pages/exercises/scorm';
 import { EXERCISES } from '../../src/exercises';
 
 const [A, B] = EXERCISES.map((e) => e.id) as [string, string];
@@ -85,7 +91,13 @@ describe('the SCORM manifest, 1.2 and 2004 4th edition', () => {
 });
 
 describe('the packaged page and its config', () => {
-  const config = { sheet: [A, B], seed: 42, passMarkPercent: 75, site: 'https://example.org/rotations/' };
+  const config = {
+    sheet: [A, B],
+    seed: 42,
+    passMarkPercent: 75,
+    solutions: false,
+    site: 'https://example.org/rotations/',
+  };
   it('writes the sheet, seed and pass mark into the head, and the language on <html>; they read back', () => {
     const html = '<!doctype html><html lang="en"><head><meta charset="utf-8"></head><body></body></html>';
     const page = packagedPage(html, config, 'fr');
@@ -97,6 +109,14 @@ describe('the packaged page and its config', () => {
       ...config,
       passMarkPercent: null,
     });
+    // the solutions, off unless the lecturer let them in; a pass mark of 0 or with decimals reads back
+    expect(packageContent({ ...config, solutions: true })).toContain('&solutions=1');
+    expect(readPackageConfig(packageContent({ ...config, solutions: true, passMarkPercent: 50.5 }))).toEqual({
+      ...config,
+      solutions: true,
+      passMarkPercent: 50.5,
+    });
+    expect(readPackageConfig(packageContent({ ...config, passMarkPercent: 0 }))?.passMarkPercent).toBe(0);
     expect(() => packagedPage('<html></html>', config, 'en')).toThrow();
     // the concept pages, not in the zip, are the online site's
     expect(onlineHref('./euler.html?lang=fr&euler=10,20,30', config.site)).toBe(
@@ -112,18 +132,29 @@ describe('the packaged page and its config', () => {
       sheet: [A],
       seed: 1,
       passMarkPercent: null,
+      solutions: false,
       site: null,
     });
     expect(readPackageConfig(`sheet=${A}&seed=1&site=javascript:alert(1)`)?.site).toBeNull();
   });
-  it('the pass mark as typed, the zip’s name, the score behind one function', () => {
-    expect([
-      readPassMark(''),
-      readPassMark(' 80 '),
-      readPassMark('80 %'),
-      readPassMark('0'),
-      readPassMark('8.5'),
-    ]).toEqual([null, 80, 80, undefined, undefined]);
+  it('the pass mark as typed (0 to 100, 2 decimals, SCORM’s range), the zip’s name', () => {
+    const typed = ['', ' 80 ', '80 %', '80%', '0', '8.5', '50,25', '100', '100.01', '101', '-1', '1e2', 'NaN', '8.555'];
+    expect(typed.map(readPassMark)).toEqual([
+      null,
+      80,
+      80,
+      80,
+      0,
+      8.5,
+      50.25,
+      100,
+      undefined,
+      undefined,
+      undefined,
+      undefined,
+      undefined,
+      undefined,
+    ]);
     expect(zipName('feuille-3-exercices-tirage-42')).toBe('feuille-3-exercices-tirage-42.zip');
     expect(zipName('Feuille d’exercices : é')).toBe('feuille-d-exercices-e.zip');
   });

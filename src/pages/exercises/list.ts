@@ -210,7 +210,8 @@ function sheetBuilder(ctx: PageContext<State>, onRemove: (id: string) => void) {
   const packaging = packageRow(ctx, () => ({ ids: picked, seed }));
   const showLink = () => {
     empty.hidden = picked.length > 0;
-    packaging.hidden = picked.length === 0 || !canPackage();
+    packaging.el.hidden = picked.length === 0 || !canPackage();
+    packaging.clear();
     link.show(picked, seed);
   };
   const move = (i: number, by: number) => {
@@ -257,7 +258,7 @@ function sheetBuilder(ctx: PageContext<State>, onRemove: (id: string) => void) {
     seeds.row,
     seeds.error,
     link.el,
-    packaging,
+    packaging.el,
   );
   showSheet();
   const pick = (id: string, checked: boolean) => {

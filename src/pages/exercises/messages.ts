@@ -111,17 +111,20 @@ const en = {
   'exercises.bestMark': 'best {percent}',
   'exercises.offGrid': 'Your entries (✗: off):',
   'exercises.scormPackage': 'SCORM package',
+  'exercises.scormHeading': 'For an LMS: a SCORM package',
   'exercises.scormIntro':
-    'For an LMS (Moodle, Canvas, Blackboard…): a zip to upload as a SCORM activity. Inside it, the sheet at this seed reports each Check, the score (the mean of the exercises’ best scores) and the status to the LMS.',
+    'A zip to upload as a SCORM activity (Moodle, Canvas, Blackboard…). Inside it, the sheet at this seed reports each Check, the score (the mean of the exercises’ best scores) and the status to the LMS.',
   'exercises.passMark': 'Pass mark in % (empty: none, “completed” once every exercise was checked)',
-  'exercises.passMarkError': 'A pass mark is a whole percentage from 1 to 100, or nothing.',
+  'exercises.passMarkError': 'A pass mark is a percentage from 0 to 100 (up to 2 decimals), or nothing.',
   'exercises.scormMaking': 'Making the package…',
   'exercises.scormDone': 'Package downloaded.',
-  'exercises.scormFailed': 'The package could not be made here: it needs the online site (not the offline files).',
+  'exercises.scormFailed':
+    'The package could not be made: its page comes from the site, and the site could not be reached (is the network on?).',
   'exercises.scormFile': 'exercise-sheet-{count}-seed-{seed}',
   'exercises.scormFormat': 'Format',
   'exercises.scormFormat12': 'SCORM 1.2 (every LMS)',
   'exercises.scormFormat2004': 'SCORM 2004 4th edition',
+  'exercises.packageSolutions': 'Students can open the solutions (off for a graded sheet: they would give the answers)',
 };
 
 const fr: Record<keyof typeof en, string> = {
@@ -232,18 +235,21 @@ const fr: Record<keyof typeof en, string> = {
   'exercises.bestMark': 'au mieux {percent}',
   'exercises.offGrid': 'Vos coefficients (✗ : faux) :',
   'exercises.scormPackage': 'Paquetage SCORM',
+  'exercises.scormHeading': 'Pour une plateforme de cours : un paquetage SCORM',
   'exercises.scormIntro':
-    'Pour une plateforme de cours (Moodle, Canvas, Blackboard…) : un zip à déposer comme activité SCORM. La feuille qu’il contient, à ce tirage, transmet à la plateforme chaque vérification, la note (la moyenne des meilleures notes des exercices) et l’état.',
+    'Un zip à déposer comme activité SCORM (Moodle, Canvas, Blackboard…). La feuille qu’il contient, à ce tirage, transmet à la plateforme chaque vérification, la note (la moyenne des meilleures notes des exercices) et l’état.',
   'exercises.passMark': 'Seuil de réussite en % (vide : aucun, « terminé » une fois chaque exercice vérifié)',
-  'exercises.passMarkError': 'Le seuil de réussite est un pourcentage entier de 1 à 100, ou rien.',
+  'exercises.passMarkError': 'Le seuil de réussite est un pourcentage de 0 à 100 (2 décimales au plus), ou rien.',
   'exercises.scormMaking': 'Préparation du paquetage…',
   'exercises.scormDone': 'Paquetage téléchargé.',
   'exercises.scormFailed':
-    'Le paquetage ne peut pas être préparé ici : il faut le site en ligne (pas les fichiers hors ligne).',
+    'Le paquetage n’a pas pu être préparé : sa page vient du site, qui n’a pas pu être joint (le réseau est-il coupé ?).',
   'exercises.scormFile': 'feuille-{count}-exercices-tirage-{seed}',
   'exercises.scormFormat': 'Format',
   'exercises.scormFormat12': 'SCORM 1.2 (toutes les plateformes)',
   'exercises.scormFormat2004': 'SCORM 2004 4e édition',
+  'exercises.packageSolutions':
+    'Les étudiants peuvent ouvrir les corrigés (à laisser décoché pour une feuille notée : ils donneraient les réponses)',
 };
 
 export const messages: PageCatalog = { en, fr };

@@ -2,6 +2,7 @@
  * The SCORM package's contents (issue 27), loaded only when the button is pressed (with fflate): the manifest, the
  * self-contained page with the sheet written into it, the zip.
  */
+import { sheetKey } from '../../ui/lms';
 import { PACKAGE_META, packageContent, type PackageConfig } from './scorm';
 
 /** The page inside the package, and where the built site keeps it (beside the exercises page's folder). */
@@ -38,7 +39,7 @@ const FORMATS = {
         <imsss:sequencing>
           <imsss:objectives>
             <imsss:primaryObjective objectiveID="sheet-pass-mark" satisfiedByMeasure="true">
-              <imsss:minNormalizedMeasure>${percent / 100}</imsss:minNormalizedMeasure>
+              <imsss:minNormalizedMeasure>${Math.round(percent * 100) / 10_000}</imsss:minNormalizedMeasure>
             </imsss:primaryObjective>
           </imsss:objectives>
         </imsss:sequencing>`,
@@ -100,7 +101,8 @@ export async function buildZip(
   if (!response.ok) throw new Error(`${PACKAGE_SOURCE}: ${response.status}`);
   const html = packagedPage(await response.text(), config, lang);
   const { zipSync, strToU8 } = await import('fflate');
-  const identifier = `rotations-sheet-${config.seed}-${config.sheet.length}`;
+  // one per sheet and seed (an LMS may key what it keeps by it)
+  const identifier = `rotations-sheet-${sheetKey(config.sheet, config.seed)}-${config.seed}`;
   const files = {
     'imsmanifest.xml': strToU8(scormManifest({ identifier, title, passMarkPercent: config.passMarkPercent, format })),
     [PACKAGE_PAGE]: strToU8(html),

@@ -8,7 +8,7 @@ import { h, setText, uid } from '../../ui/dom';
 import { download } from '../../ui/figure';
 import type { PageContext } from '../../ui/page';
 import type { State } from './state';
-import { packageHere, type PackageConfig } from './scorm';
+import { packageHere, readPassMark, type PackageConfig } from './scorm';
 import type { PackageFormat } from './package-zip';
 
 /** A file name of ASCII letters, digits and hyphens (LMSes and mail filters take it as is). */
@@ -31,12 +31,15 @@ export const siteHere = (): string => new URL('../', window.location.href).href.
  */
 export const canPackage = (): boolean => window.location.protocol !== 'file:' && packageHere() === null;
 
-/** The “SCORM package” button and its status; `config` says the sheet when pressed (null: nothing to package). */
+/**
+ * The “SCORM package” button and its status (`clear`ed when what it would package changes); `config` says the sheet
+ * when pressed (null: nothing to package).
+ */
 export function packageButton(
   ctx: PageContext<State>,
   config: () => PackageConfig | null,
   format: () => PackageFormat = () => '1.2',
-): HTMLElement {
+): { el: HTMLElement; clear: () => void } {
   const { t } = ctx;
   const button = h('button', { type: 'button', class: 'quiet ex-scorm', text: t('exercises.scormPackage') });
   const status = h('span', { class: 'copy-status', role: 'status' });
@@ -59,27 +62,22 @@ export function packageButton(
       button.disabled = false;
     }
   });
-  return h('span', { class: 'copy ex-scorm-box' }, button, status);
+  return { el: h('span', { class: 'copy ex-scorm-box' }, button, status), clear: () => setText(status, '') };
 }
 
-/** The pass mark as typed: '' none, a whole percentage 1 to 100, else undefined (said at the field). */
-export function readPassMark(text: string): number | null | undefined {
-  const trimmed = text.trim().replace(/\s*%$/, '');
-  if (trimmed === '') return null;
-  const n = Number(trimmed);
-  return /^\d+$/.test(trimmed) && n >= 1 && n <= 100 ? n : undefined;
-}
-
-/** The builder's package row: the pass mark (a percentage, or none) and the button; `sheet` is what is built now. */
+/**
+ * The builder's package row: the pass mark (a percentage, or none), the format, whether the solutions go in, and the
+ * button; `sheet` is what is built now (`clear` when it changes).
+ */
 export function packageRow(
   ctx: PageContext<State>,
   sheet: () => { readonly ids: readonly string[]; readonly seed: number },
-): HTMLElement {
+): { el: HTMLElement; clear: () => void } {
   const { t } = ctx;
   const input = h('input', {
     type: 'text',
     id: uid('pass'),
-    inputmode: 'numeric',
+    inputmode: 'decimal',
     autocomplete: 'off',
     class: 'ex-seed',
   });
@@ -98,6 +96,7 @@ export function packageRow(
     h('option', { value: '1.2', text: t('exercises.scormFormat12') }),
     h('option', { value: '2004', text: t('exercises.scormFormat2004') }),
   );
+  const solutions = h('input', { type: 'checkbox', id: uid('package-solutions') });
   const button = packageButton(
     ctx,
     () => {
@@ -107,17 +106,28 @@ export function packageRow(
         input.focus();
         return null;
       }
-      return { sheet: ids, seed, passMarkPercent, site: siteHere() };
+      return { sheet: ids, seed, passMarkPercent, solutions: solutions.checked, site: siteHere() };
     },
     () => (select.value === '2004' ? '2004' : '1.2'),
   );
-  return h(
+  const row = h(
     'div',
     { class: 'ex-scorm-row' },
+    h('p', { class: 'ex-result-label', text: t('exercises.scormHeading') }),
     h('p', { class: 'explain', text: t('exercises.scormIntro') }),
     h('div', { class: 'ex-seed-row' }, h('label', { for: input.id, text: t('exercises.passMark') }), input),
     error,
     h('div', { class: 'ex-seed-row' }, h('label', { for: formatId, text: t('exercises.scormFormat') }), select),
-    h('p', { class: 'ex-actions' }, button),
+    h(
+      'p',
+      { class: 'check ex-with-solutions' },
+      solutions,
+      h('label', { for: solutions.id, text: t('exercises.packageSolutions') }),
+    ),
+    h('p', { class: 'ex-actions' }, button.el),
   );
+  // “Package downloaded.” is of the package made: a changed pass mark, format or box is another one
+  row.addEventListener('input', button.clear);
+  row.addEventListener('change', button.clear);
+  return { el: row, clear: button.clear };
 }

@@ -6,14 +6,15 @@
 import { h } from '../../ui/dom';
 import { copyButton } from '../../ui/code';
 import { siblingHref } from '../../ui/links';
-import { progressStore, type ProgressStore } from '../../ui/progress';
+import { findLmsApi } from '../../ui/lms';
+import { memoryStore, progressStore, type ProgressStore } from '../../ui/progress';
 import type { Card } from '../../ui/card';
 import type { PageContext } from '../../ui/page';
 import type { Instance } from '../../exercises';
 import { nextSeed, serialize, type Derived, type State } from './state';
 import { exerciseCard, pageUrl, printView, progressLine } from './view';
 import { listView } from './list';
-import { lmsReport, packageHere, type CheckReport } from './scorm';
+import { lmsReport, packageHere, solutionsAllowed, type CheckReport } from './scorm';
 import { canPackage, packageButton, siteHere } from './package';
 
 // embedded, the exercise stands alone: no way out to the list (nor in a SCORM package, which holds no list)
@@ -47,13 +48,19 @@ function tools(ctx: PageContext<State>, state: State): HTMLElement {
     own ? h('span', { class: 'ex-copy-label', text: t('exercises.linkHere') }) : '',
     own ? link.el : '',
     h('a', {
-      href: pageUrl(ctx, serialize({ ...state, print: true })),
-      text: t('exercises.printView'),
+      href: pageUrl(ctx, serialize({ ...state, print: true, solutions: solutionsAllowed() })),
+      text: t(solutionsAllowed() ? 'exercises.printView' : 'exercises.printViewNoSolutions'),
       ...(own ? {} : { target: '_blank', rel: 'noopener' }), // in the LMS's frame, leaving would end its session
     }),
     // an open sheet packaged as it is (no pass mark: a lecturer wanting one sets it in the builder)
     state.sheet && canPackage()
-      ? packageButton(ctx, () => ({ sheet: state.sheet!, seed: state.seed, passMarkPercent: null, site: siteHere() }))
+      ? packageButton(ctx, () => ({
+          sheet: state.sheet!,
+          seed: state.seed,
+          passMarkPercent: null,
+          solutions: false, // a graded sheet's default, as the builder's
+          site: siteHere(),
+        })).el
       : '',
   );
 }
@@ -101,7 +108,8 @@ function exercisesShown(
 }
 
 export function rootCard(ctx: PageContext<State>): Card<State, Derived> {
-  const store = progressStore();
+  // in an LMS, a package's progress is the LMS's (cmi.suspend_data), its learner's alone
+  const store = progressStore(packageHere() && findLmsApi(window) ? memoryStore() : undefined);
   document.body.classList.add('exercises-page');
   const el = h('div', { class: 'ex-root' });
   // no 3D view marks the first frame here: the first one that shows the exercise (read by `npm run bench`)

@@ -15,8 +15,10 @@ export const PACKAGE_META = 'rotations-scorm';
 export interface PackageConfig {
   readonly sheet: readonly string[];
   readonly seed: number;
-  /** A percentage of the sheet's score, 1 to 100; null: none (the status is then “completed”). */
+  /** A percentage of the sheet's score, 0 to 100 (2 decimals); null: none (the status is then “completed”). */
   readonly passMarkPercent: number | null;
+  /** Whether a student may open the solutions (off by default: a graded sheet's solutions would give its answers). */
+  readonly solutions: boolean;
   /** The site the package was made on (http or https): the concept pages, absent from the zip, are there. */
   readonly site: string | null;
 }
@@ -35,18 +37,33 @@ export function readPackageConfig(content: string): PackageConfig | null {
   const sheet = (params.get('sheet') ?? '').split(',').filter(isExercise);
   const seed = Number(params.get('seed'));
   const pass = params.get('pass');
-  const passMark = pass === null || pass === '' ? null : Number(pass);
+  const passMark = pass === null || pass === '' ? null : readPassMark(pass);
   if (sheet.length === 0 || !Number.isInteger(seed) || seed < 1 || seed > MAX_SEED) return null;
-  if (passMark !== null && !(Number.isInteger(passMark) && passMark >= 1 && passMark <= 100)) return null;
-  return { sheet, seed, passMarkPercent: passMark, site: webAddress(params.get('site')) };
+  if (passMark === undefined) return null;
+  const solutions = params.get('solutions') === '1';
+  return { sheet, seed, passMarkPercent: passMark, solutions, site: webAddress(params.get('site')) };
 }
 
 export function packageContent(config: PackageConfig): string {
   const p = new URLSearchParams({ sheet: config.sheet.join(','), seed: String(config.seed) });
   if (config.passMarkPercent !== null) p.set('pass', String(config.passMarkPercent));
+  if (config.solutions) p.set('solutions', '1');
   if (config.site !== null) p.set('site', config.site);
   return p.toString().replace(/%2C/gi, ',');
 }
+
+/**
+ * The pass mark as typed: '' none; a percentage from 0 to 100 with up to 2 decimals (a decimal comma too, an ending
+ * % sign), else undefined (said at the field). SCORM 1.2's mastery score and 2004's normalized measure take them.
+ */
+export function readPassMark(text: string): number | null | undefined {
+  const trimmed = text.trim().replace(/\s*%$/, '').replace(',', '.');
+  if (trimmed === '') return null;
+  return /^\d{1,3}(\.\d{1,2})?$/.test(trimmed) && Number(trimmed) <= 100 ? Number(trimmed) : undefined;
+}
+
+/** Whether this page may show the solutions: always, but in a package whose lecturer left them out. */
+export const solutionsAllowed = (): boolean => packageHere()?.solutions ?? true;
 
 /** This page's package, if it is one. */
 export function packageHere(): PackageConfig | null {
@@ -67,6 +84,8 @@ export function showPackagedSheet(): void {
   url.searchParams.set('seed', String(config.seed));
   // the language the lecturer made it in (packagedPage writes it on <html>), unless the LMS's link says one
   if (!url.searchParams.has('lang')) url.searchParams.set('lang', document.documentElement.lang);
+  // its print view without the solutions when they are left out (whatever was typed after its address)
+  if (!config.solutions && url.searchParams.get('print') === '1') url.searchParams.set('solutions', '0');
   window.history.replaceState(window.history.state, '', url);
 }
 
@@ -120,4 +139,21 @@ export const onlineHref = (offlineHref: string, site: string): string =>
 export function packagedLink(offlineHref: string): { href: string; target: '_blank'; rel: 'noopener' } | null {
   const site = packageHere()?.site;
   return site ? { href: onlineHref(offlineHref, site), target: '_blank', rel: 'noopener' } : null;
+}
+
+/**
+ * A package's page, in its LMS's frame: the site's links around the sheet (the gallery, the lecture's previous and
+ * next pages) lead to the site the package was made on, in a new window (the zip holds no other page, and leaving
+ * the frame would end the LMS's session), or go when the package knows no site. The language and display switches
+ * go too: they reload the page, and an LMS's session does not survive that (its API takes one Initialize); a
+ * package is in the language it was made in.
+ */
+export function packagedChrome(doc: Document = document): void {
+  if (!packageHere()) return;
+  doc.querySelectorAll('.site-header nav.languages, .site-header nav.displays').forEach((nav) => nav.remove());
+  for (const a of doc.querySelectorAll<HTMLAnchorElement>('.site-header a.home, .lecture-order a')) {
+    const to = packagedLink(a.getAttribute('href') ?? '');
+    if (to) Object.assign(a, to);
+    else a.remove();
+  }
 }

@@ -16,7 +16,7 @@ import { catalog } from '../../catalog';
 import { TEXTS } from './texts';
 import { answerFields, type AnswerFields } from './controls';
 import { kindOf, partOf, scoreText, serialize, verdictText, type State } from './state';
-import { packagedLink } from './scorm';
+import { packagedLink, solutionsAllowed } from './scorm';
 
 export const KIND_NAME = {
   number: 'exercises.kindNumber',
@@ -144,10 +144,13 @@ function hintsPart(ctx: PageContext<State>, instance: Instance) {
   return { list, button, showButton, showNext, total: hints.length, shown: () => shown };
 }
 
-/** The solution, step by step, and the button that opens or closes it; `onOpen` when it opens. */
+/**
+ * The solution, step by step, and the button that opens or closes it; `onOpen` when it opens. None in a package whose
+ * lecturer left the solutions out (the button is then not shown).
+ */
 function solutionPart(ctx: PageContext<State>, instance: Instance, headingId: string, onOpen: () => void) {
   const { t, lang } = ctx;
-  const steps = solutionOf(instance, lang);
+  const steps = solutionsAllowed() ? solutionOf(instance, lang) : [];
   const el = h(
     'ol',
     { class: 'ex-solution', hidden: true, id: `${headingId}-solution`, 'aria-label': t('exercises.solutionHeading') },
@@ -319,7 +322,7 @@ export function exerciseCard(
   const answer = [
     fields.el,
     h('p', { class: 'ex-tolerance', text: toleranceNote(kind, lang) }),
-    h('div', { class: 'ex-actions' }, checking.button, hints.button, solution.button),
+    h('div', { class: 'ex-actions' }, checking.button, hints.button, solutionsAllowed() ? solution.button : ''),
   ];
   const after = [checking.verdict, solved.el, hints.list, solution.el, conceptBox, o.tools];
   return { el: exerciseFrame(ctx, instance, headingId, o.n, answer, after) };
@@ -353,10 +356,12 @@ function printTools(ctx: PageContext<State>, state: State): HTMLElement {
       'p',
       { class: 'ex-actions' },
       printButton,
-      h('a', {
-        href: pageUrl(ctx, serialize({ ...state, solutions: !state.solutions })),
-        text: t(state.solutions ? 'exercises.withoutSolutionsLink' : 'exercises.withSolutionsLink'),
-      }),
+      solutionsAllowed()
+        ? h('a', {
+            href: pageUrl(ctx, serialize({ ...state, solutions: !state.solutions })),
+            text: t(state.solutions ? 'exercises.withoutSolutionsLink' : 'exercises.withSolutionsLink'),
+          })
+        : '',
       h('a', { href: pageUrl(ctx, serialize({ ...state, print: false })), text: t('exercises.interactive') }),
     ),
   );
