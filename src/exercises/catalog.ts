@@ -27,6 +27,8 @@ export type Params = Record<string, unknown>;
 export interface Definition {
   readonly id: string;
   readonly kind: AnswerKind;
+  /** A `number` answer that is an angle, in degrees (its field takes `°`, `rad` and `pi/2 rad` as the others do). */
+  readonly angle?: true;
   make(random: Random): Params;
   answer(params: Params): Answer;
   /** Likely wrong answers, most specific first: the first that matches names the mistake. */
@@ -383,6 +385,7 @@ export const DEFINITIONS: readonly Definition[] = [
   {
     id: 'gimbal-lock',
     kind: 'number',
+    angle: true,
     make: (r) => ({ conv: r.pick(euler.CONVENTIONS) }),
     answer: (p) => (isProper(p.conv as EulerConvention) ? 0 : 90),
     accepts: (p, answer) => euler.isGimbalLock([0, (answer as number) * DEG, 0], p.conv as EulerConvention, 1e-3 * DEG),

@@ -1,6 +1,8 @@
 /**
- * Partial credit: which entries of a wrong answer are off, and a score in [0, 1] (entries right / entries), counted
- * against the equivalent right answer nearest to the student's — equivalence first, then entries:
+ * Partial credit: which entries of a wrong answer are off, and a score in [0, 1], counted against the equivalent right
+ * answer nearest to the student's — equivalence first, then entries. The score is entries right / entries, less the
+ * entries an answer of zeros would have right on that same form (`free`: the 0s of a matrix, a 4×4's last row):
+ * (right − free) / (entries − free), at least 0, so that typing zeros earns nothing. The entries:
  * - number: 1 entry; vec3: 3; quat: 4, against q or −q; mat3: 9; mat4: 16 (its last row too);
  * - euler: its 3 angles, against every triple of the rotation (both branches; at a gimbal lock, the split of the
  *   locked angles that keeps the student's first or last angle); angles compared modulo 360°;
@@ -21,10 +23,12 @@ import type { EulerConvention } from '../math';
 export const ANGLE_TOLERANCE_DEG = 0.1;
 
 export interface Credit {
-  /** Entries right / entries, in [0, 1]. */
+  /** (Entries right − free) / (entries − free), in [0, 1]; 1 only when right. */
   readonly score: number;
   /** How many entries the answer has (9 for a 3×3). */
   readonly entries: number;
+  /** Of a wrong answer, the entries an answer of zeros would have right too (not credited); 0 for a right one. */
+  readonly free: number;
   /**
    * The entries off, as indices into the answer's numbers in order (row-major for a matrix; for an axis-angle 0–2 the
    * axis, 3 the angle), ascending.
@@ -96,15 +100,23 @@ export function partialCredit(
   correct: boolean,
   conv?: EulerConvention,
 ): Credit {
-  if (kind === 'expression') return { score: correct ? 1 : 0, entries: 1, off: correct ? [] : [0] };
+  if (kind === 'expression') return { score: correct ? 1 : 0, entries: 1, free: 0, off: correct ? [] : [0] };
   const scored = equivalentForms(kind, right, given, conv).map((form) => {
     const g = gaps(kind, given, form);
-    return { g, right: g.filter((x) => x <= 1).length, spread: g.reduce((s, x) => s + x * x, 0) };
+    return { form, g, right: g.filter((x) => x <= 1).length, spread: g.reduce((s, x) => s + x * x, 0) };
   });
   const n = scored[0]!.g.length;
-  if (correct) return { score: 1, entries: n, off: [] };
+  if (correct) return { score: 1, entries: n, free: 0, off: [] };
   const best = scored.reduce((a, b) => (b.right > a.right || (b.right === a.right && b.spread < a.spread) ? b : a));
   let off = best.g.flatMap((x, i) => (x > 1 ? [i] : []));
   if (off.length === 0) off = [best.g.indexOf(Math.max(...best.g))];
-  return { score: (n - off.length) / n, entries: n, off };
+  const free = gaps(kind, zerosOf(kind, n), best.form).filter((x) => x <= 1).length;
+  return { score: n > free ? Math.max(0, n - off.length - free) / (n - free) : 0, entries: n, free, off };
+}
+
+/** An answer of zeros of the kind (what typing 0 in every field gives). */
+function zerosOf(kind: AnswerKind, n: number): Answer {
+  if (kind === 'number') return 0;
+  if (kind === 'axisAngle') return { axis: [0, 0, 0], angleDeg: 0 };
+  return Array.from({ length: n }, () => 0);
 }

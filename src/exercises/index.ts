@@ -27,9 +27,9 @@ export const DEFINITIONS: readonly Definition[] = ORDER.flatMap((id) =>
   [...CONTRACT, ...BEYOND_CONTRACT, ...SYMBOLIC_DEFINITIONS].filter((d) => d.id === id),
 );
 
-export const EXERCISES: readonly { readonly id: string; readonly kind: AnswerKind }[] = DEFINITIONS.map(
-  ({ id, kind }) => ({ id, kind }),
-);
+/** Every exercise: its id, its answer's kind, and `angle` for a number that is an angle in degrees. */
+export const EXERCISES: readonly { readonly id: string; readonly kind: AnswerKind; readonly angle?: true }[] =
+  DEFINITIONS.map(({ id, kind, angle }) => ({ id, kind, ...(angle && { angle }) }));
 
 function definition(id: string): Definition {
   const found = DEFINITIONS.find((d) => d.id === id);
@@ -68,7 +68,7 @@ export function check(instance: Instance, answer: unknown, lang: Lang = 'en'): V
   const judged = judge(instance, answer, lang);
   const found = DEFINITIONS.find((d) => d.id === instance?.id);
   if (!found || judged.mistake === 'malformed')
-    return { ...judged, score: 0, entries: found ? entryCount(found.kind) : 1, off: [] };
+    return { ...judged, score: 0, entries: found ? entryCount(found.kind) : 1, free: 0, off: [] };
   const conv = found.conv?.(instance.params);
   const credit = partialCredit(found.kind, answer as Answer, found.answer(instance.params), judged.correct, conv);
   const said = !judged.correct && !judged.mistake && credit.entries > 1;

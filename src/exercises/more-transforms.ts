@@ -135,6 +135,7 @@ export const MORE_TRANSFORMS: readonly Definition[] = [
   {
     id: 'shortest-path-angle',
     kind: 'number',
+    angle: true,
     make: (r) => {
       const negative = r.next() < 0.5; // q1 · q2 < 0 about half the time: the case the lecture warns about
       for (;;) {

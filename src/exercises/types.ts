@@ -62,12 +62,14 @@ export interface Verdict {
   readonly mistake?: Mistake;
   readonly message: string;
   /**
-   * Partial credit (credit.ts): entries right / entries, in [0, 1], against the equivalent right answer nearest to the
-   * given one; 1 when correct, 0 when malformed. A named mistake scores what its entries give.
+   * Partial credit (credit.ts): (entries right − free) / (entries − free), in [0, 1], against the equivalent right
+   * answer nearest to the given one; 1 when correct, 0 when malformed. A named mistake scores what its entries give.
    */
   readonly score: number;
   /** How many entries the answer has (9 for a 3×3, 4 for an axis-angle: its axis' 3 components and the angle). */
   readonly entries: number;
+  /** Of a wrong answer, the entries an answer of zeros would have right too, not credited (a 4×4's last 0 0 0). */
+  readonly free: number;
   /** The entries off (indices into the answer's numbers, row-major; an axis-angle's angle is 3), ascending. */
   readonly off: readonly number[];
   /**

@@ -12,7 +12,7 @@ export const en = {
   'site.footerDegrees':
     'Companion to the lecture “Rotations” (3D computer graphics). The math runs in radians; angles here are in degrees, as in the lecture.',
   'site.footer':
-    'Companion to the lecture “Rotations” (3D computer graphics). The math runs in radians; angles are shown in degrees or radians (the switch at the top).',
+    'Companion to the lecture “Rotations” (3D computer graphics). The math runs in radians; angles are shown in degrees or radians (the switch at the top of each page).',
   'site.conventions': 'Conventions',
   'site.angleUnit': 'Angles in',
   'site.degrees': '° — angles in degrees', // the visible text first (WCAG 2.5.3): “click rad” works

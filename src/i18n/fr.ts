@@ -14,7 +14,7 @@ export const fr: Messages = {
   'site.footerDegrees':
     'Complément interactif du cours « Rotations » (informatique graphique 3D). Les calculs se font en radians ; ici, les angles sont en degrés, comme dans le cours.',
   'site.footer':
-    'Complément interactif du cours « Rotations » (informatique graphique 3D). Les calculs se font en radians ; les angles s’affichent en degrés ou en radians (au choix, en haut de la page).',
+    'Complément interactif du cours « Rotations » (informatique graphique 3D). Les calculs se font en radians ; les angles s’affichent en degrés ou en radians (au choix, en haut de chaque page).',
   'site.conventions': 'Conventions',
   'site.angleUnit': 'Angles en',
   'site.degrees': '° — angles en degrés',

@@ -101,6 +101,11 @@ export interface LmsConnection {
   initialize(): boolean;
   get(key: string): string;
   set(key: string, value: string): boolean;
+  /**
+   * The sheet's status: 1.2's one `lesson_status` (passed, failed, completed, incomplete); 2004's completion (completed
+   * once `everyChecked`) and success (passed, failed, or unknown) apart.
+   */
+  setStatus(status: string, everyChecked: boolean): boolean;
   commit(): boolean;
   finish(): boolean;
 }
@@ -147,6 +152,7 @@ export function lmsConnection(found: FoundApi): LmsConnection {
       initialize: () => ok(api.LMSInitialize('')),
       get: (key) => String(api.LMSGetValue(key) ?? ''),
       set: (key, value) => ok(api.LMSSetValue(key, value)),
+      setStatus: (status) => ok(api.LMSSetValue('cmi.core.lesson_status', status)),
       commit: () => ok(api.LMSCommit('')),
       finish: () => ok(api.LMSFinish('')),
     };
@@ -157,12 +163,13 @@ export function lmsConnection(found: FoundApi): LmsConnection {
     version: '2004',
     initialize: () => ok(api.Initialize('')),
     get: (key) => String(api.GetValue(key === 'cmi.core.lesson_status' ? 'cmi.completion_status' : key2004(key)) ?? ''),
-    set(key, value) {
-      if (key !== 'cmi.core.lesson_status') return set(key2004(key), value2004(key, value));
-      // 1.2's one status is 2004's two: completion, and success by the pass mark
-      const completion = value === 'incomplete' ? 'incomplete' : 'completed';
-      const success = value === 'passed' || value === 'failed' ? value : 'unknown';
-      return set('cmi.completion_status', completion) && set('cmi.success_status', success);
+    set: (key, value) => set(key2004(key), value2004(key, value)),
+    setStatus(status, everyChecked) {
+      // 1.2's one status is 2004's two: completion (every exercise checked), and success by the pass mark
+      const success = status === 'passed' || status === 'failed' ? status : 'unknown';
+      return (
+        set('cmi.completion_status', everyChecked ? 'completed' : 'incomplete') && set('cmi.success_status', success)
+      );
     },
     commit: () => ok(api.Commit('')),
     finish: () => ok(api.Terminate('')),
@@ -256,6 +263,8 @@ export interface SheetSession {
   finish(): void;
 }
 
+const round4 = (x: number) => Math.round(x * 10_000) / 10_000;
+
 const whole = (text: string) => (/^\d+$/.test(text) ? Number(text) : 0);
 
 /**
@@ -277,7 +286,7 @@ export function sheetSession(
   let next = whole(lms.get('cmi.interactions._count'));
   const status = lms.get('cmi.core.lesson_status');
   if (status === '' || status === 'not attempted' || status === 'unknown') {
-    lms.set('cmi.core.lesson_status', 'incomplete');
+    lms.setStatus('incomplete', false);
     lms.commit();
   }
   let finished = false;
@@ -291,23 +300,26 @@ export function sheetSession(
       lms.set(`cmi.interactions.${n}.id`, id);
       lms.set(`cmi.interactions.${n}.type`, 'fill-in');
       lms.set(`cmi.interactions.${n}.student_response`, response.slice(0, 255));
-      lms.set(`cmi.interactions.${n}.result`, score >= 1 ? 'correct' : 'wrong');
+      // partial credit as the standard allows it: a decimal result between wrong (0) and correct (1)
+      lms.set(`cmi.interactions.${n}.result`, score >= 1 ? 'correct' : score <= 0 ? 'wrong' : String(round4(score)));
       const percent = sheetPercent(scores);
       lms.set('cmi.core.score.min', '0');
       lms.set('cmi.core.score.max', '100');
       lms.set('cmi.core.score.raw', String(percent));
       if (lms.version === '2004') lms.set('cmi.score.scaled', String(Math.round(percent * 100) / 10_000)); // 66.67 → 0.6667, no float tail
-      lms.set('cmi.core.lesson_status', lessonStatus(scores, passMarkPercent));
+      lms.setStatus(
+        lessonStatus(scores, passMarkPercent),
+        scores.every((x) => x !== null),
+      );
       lms.set('cmi.suspend_data', encodeSuspend(ids, seed, { scores, responses }));
       lms.commit();
     },
     finish() {
       if (finished) return;
       finished = true;
-      // suspend: the LMS gives the progress back at the next visit of the same attempt (failed too: the best scores
-      // stay, and the next Checks may pass); a normal exit once passed or completed
-      const done = ['passed', 'completed'].includes(lessonStatus(scores, passMarkPercent));
-      lms.set('cmi.core.exit', done ? '' : 'suspend');
+      // suspend: the LMS gives the progress back at the next visit of the same attempt, while any exercise can still
+      // be bettered (passed or failed too: the best scores stay); a normal exit once every one is solved
+      lms.set('cmi.core.exit', scores.every((x) => x !== null && x >= 1) ? '' : 'suspend');
       lms.set('cmi.core.session_time', timespan12(nowMs() - startMs));
       lms.commit();
       lms.finish();

@@ -42,7 +42,7 @@ const SOLVERS: Record<string, { id: string; solve(page: Page): Promise<Record<st
     id: 'gimbal-lock',
     async solve(page) {
       const conv = /convention (\w{3})/.exec(await prose(page))![1]!;
-      return { Answer: new Set(conv.toUpperCase()).size === 3 ? '90' : '0' };
+      return { 'Answer (°)': new Set(conv.toUpperCase()).size === 3 ? '90' : '0' };
     },
   },
   vec3: {
@@ -197,12 +197,23 @@ test('partial credit: two entries off are marked and said, the score shown and k
   page,
   consoleErrors,
 }) => {
-  for (const [lang, name, said, score] of [
-    ['en', 'Row', 'Row 2: entries 1 and 3 are off.', 'Score: 14/16 right (88%).'],
-    ['fr', 'Ligne', 'Ligne 2 : coefficients 1 et 3 faux.', 'Note : 14/16 justes (88\u202f%).'],
+  let credit = 0;
+  for (const [lang, name, said] of [
+    ['en', 'Row', 'Row 2: entries 1 and 3 are off.'],
+    ['fr', 'Ligne', 'Ligne 2 : coefficients 1 et 3 faux.'],
   ] as const) {
     await page.goto(`exercises/?lang=${lang}&ex=rotate-about-point&seed=3`);
     const rows = Object.values(await SOLVERS.mat4!.solve(page)).map(nums);
+    // the entries an answer of zeros has right too (the last row's 0 0 0 among them) are not credited: counted here
+    const free = rows.flat().filter((x) => Math.abs(x) <= 1e-3).length;
+    expect(free).toBeGreaterThanOrEqual(3);
+    credit = (14 - free) / (16 - free);
+    const percent = Math.round(100 * credit);
+    const pc = lang === 'fr' ? `${percent}\u202f%` : `${percent}%`;
+    const score =
+      lang === 'fr'
+        ? `Note : ${14 - free}/${16 - free} (${pc}) : 14 coefficients justes sur 16, moins les ${free} qu’une réponse de zéros aurait justes.`
+        : `Score: ${14 - free}/${16 - free} (${pc}): 14 of the 16 entries right, less the ${free} that an answer of zeros would have right.`;
     rows[1] = rows[1]!.map((x, j) => (j === 0 || j === 2 ? x + 1 : x));
     const typed = (r: number[]) =>
       lang === 'fr'
@@ -220,14 +231,17 @@ test('partial credit: two entries off are marked and said, the score shown and k
         'aria-invalid',
       );
     await expect(page.locator('.ex-off-grid .off')).toHaveCount(2);
-    await expect(page.locator('.ex-solved')).toContainText(lang === 'fr' ? '88\u202f%' : '88%');
+    await expect(page.locator('.ex-solved')).toContainText(pc);
     if (lang === 'en') {
       const { violations } = await new AxeBuilder({ page }).include('.ex-card').analyze(); // the marks: axe clean
       expect(violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => v.id)).toEqual([]);
     }
   }
   await page.goto('./?lang=fr');
-  await expect(page.locator('.ex-score-all')).toHaveText(/^Note sur l’ensemble des exercices .*: 3\u202f%\.$/);
+  const all = Math.round((100 * credit) / 29); // the best of one exercise over the 29, none other checked
+  await expect(page.locator('.ex-score-all')).toHaveText(
+    new RegExp(`^Note sur l’ensemble des exercices .*: ${all}\u202f%\\.$`),
+  );
   expect(consoleErrors).toEqual([]);
 });
 
@@ -350,7 +364,7 @@ test('after a field error, the first click on Check checks (the message goes as 
   page,
 }) => {
   for (const [id, name, bad, good] of [
-    ['gimbal-lock', 'Answer', 'abc', '0'],
+    ['gimbal-lock', 'Answer (°)', 'abc', '0'],
     ['quat-product', 'Quaternion [x, y, z, w], scalar w last', '1, 2', '0, 0, 0, 1'],
   ] as const) {
     await page.goto(`exercises/?lang=en&ex=${id}&seed=1`);
@@ -393,6 +407,13 @@ test('angles in degrees: no °/rad switch here, said once, units carried on link
   const deg = Number(right['Angle θ (°)']);
   await fill(page, { ...right, 'Angle θ (°)': `${(deg * DEG).toFixed(6)} rad` });
   await page.getByRole('button', { name: 'Check' }).click();
+  await expect(verdict(page)).toHaveText(/^✓/);
+  // a number that is an angle (where the gimbal locks) takes the units too
+  await page.goto('exercises/?lang=en&ex=gimbal-lock&seed=1');
+  const answer = page.getByRole('textbox', { name: 'Answer (°)' });
+  const locking = (await SOLVERS.number!.solve(page))['Answer (°)']!;
+  await answer.fill(locking === '90' ? 'pi/2 rad' : '0 rad');
+  await answer.press('Enter');
   await expect(verdict(page)).toHaveText(/^✓/);
 });
 

@@ -77,7 +77,7 @@ test('a SCORM package in scorm-again: interactions, score and status from two Ch
   consoleErrors,
 }) => {
   const { name, files } = await downloadPackage(page);
-  expect(name).toBe('exercise-sheet-2-seed-5.zip');
+  expect(name).toMatch(/^exercise-sheet-2-seed-5-[0-9a-z]+\.zip$/); // the sheet's key: two sheets, two names
   expect(Object.keys(files).sort()).toEqual(['exercises.html', 'imsmanifest.xml']);
   const manifest = strFromU8(files['imsmanifest.xml']!);
   expect(manifest).toContain('adlcp:scormtype="sco" href="exercises.html"');
@@ -137,7 +137,7 @@ test('a SCORM package in scorm-again: interactions, score and status from two Ch
   }));
   expect(interactions).toEqual([
     { id: 'gimbal-lock', type: 'fill-in', student_response: expect.stringMatching(/^(90|0)$/), result: 'correct' },
-    { id: 'rodrigues', type: 'fill-in', student_response: partly, result: 'wrong' },
+    { id: 'rodrigues', type: 'fill-in', student_response: partly, result: '0.6667' }, // 1.2's decimal result
   ]);
 
   // a reload: the LMS gives back what it kept; the page kept nothing in the browser (the next learner of a lab
@@ -153,5 +153,8 @@ test('a SCORM package in scorm-again: interactions, score and status from two Ch
   await expect(again.locator('.ex-card').nth(1).locator('.ex-solved')).toHaveText(
     'Not solved yet; best score so far: 67%.',
   );
+  // the package's page opened alone, outside any LMS: it says that nothing is recorded
+  await page.goto(`${LMS}sco/exercises.html`);
+  await expect(page.getByRole('status').filter({ hasText: 'No LMS was found around this page' })).toBeVisible();
   expect(consoleErrors).toEqual([]);
 });

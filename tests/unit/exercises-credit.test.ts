@@ -32,6 +32,18 @@ const offFrom = (given: number[], right: number[], angleAt: (i: number) => boole
     return gap > 1 ? [i] : [];
   });
 
+/** How many entries of a right form an answer of zeros has right too (written here: 0 within 10⁻³, or 0° mod 360°). */
+const zerosIn = (form: number[], angleAt: (i: number) => boolean) =>
+  form.length -
+  offFrom(
+    form.map(() => 0),
+    form,
+    angleAt,
+  ).length;
+/** The score the file's comment defines: (right − free) / (entries − free), at least 0. */
+const creditOf = (n: number, off: number, free: number) => (n > free ? Math.max(0, n - off - free) / (n - free) : 0);
+const angleAtOf = (kind: string) => (i: number) => kind === 'euler' || (kind === 'axisAngle' && i === 3);
+
 const arbInstance = (ids: readonly string[]) =>
   fc.tuple(fc.constantFrom(...ids), fc.integer({ min: 1, max: 100000 })).map(([id, seed]) => generate(id, seed));
 /** A perturbation well past every tolerance (an angle's is about 0.1°), and no angle's turn. */
@@ -71,6 +83,7 @@ describe('partial credit', () => {
       fc.property(arbInstance(NUMERIC), fc.boolean(), fc.nat(), arbDelta, (instance, other, pick, delta) => {
         const kind = kindOf(instance.id);
         const v = flat(other ? otherForm(instance) : instance.answer);
+        const free = zerosIn(v, angleAtOf(kind)); // of the form the answer is nearest to: the one perturbed
         // at a lock, α alone (or γ alone) moved is another split of the same rotation: right, not off
         const i = instance.id === 'matrix-to-euler-at-lock' ? 1 : pick % v.length;
         v[i] = v[i]! + delta;
@@ -78,7 +91,8 @@ describe('partial credit', () => {
         const n = SIZE[kind];
         expect(verdict.correct).toBe(false);
         expect(verdict.off).toEqual([i]);
-        expect(verdict.score).toBeCloseTo((n - 1) / n, 12);
+        expect(verdict.free).toBe(free);
+        expect(verdict.score).toBeCloseTo(creditOf(n, 1, free), 12);
         if (!verdict.mistake && n > 1) expect(verdict.offMessage).toBeTruthy();
       }),
       { numRuns: 2000 },
@@ -115,7 +129,8 @@ describe('partial credit', () => {
         if (verdict.correct) return;
         if (verdict.mistake) return; // named: its entries still counted, tested below for the transpose
         expect(verdict.off).toEqual(off.length > 0 ? off : verdict.off);
-        expect(verdict.score).toBeCloseTo((right.length - verdict.off.length) / right.length, 12);
+        const free = zerosIn(right, () => false);
+        expect(verdict.score).toBeCloseTo(creditOf(right.length, verdict.off.length, free), 12);
       }),
       { numRuns: 500 },
     );
@@ -136,7 +151,8 @@ describe('partial credit', () => {
         const right = flat(instance.answer);
         const off = offFrom(flat(t), right, () => false);
         expect(verdict.off).toEqual(off);
-        expect(verdict.score).toBeCloseTo((right.length - off.length) / right.length, 12);
+        const free = zerosIn(right, () => false);
+        expect(verdict.score).toBeCloseTo(creditOf(right.length, off.length, free), 12);
       }),
       { numRuns: 300 },
     );
@@ -150,7 +166,10 @@ describe('partial credit', () => {
       const verdict = check(instance, given);
       expect(verdict.correct).toBe(false);
       expect(verdict.off).toHaveLength(1);
-      expect(verdict.score).toBeCloseTo(2 / 3, 12);
+      // β is right; it is free where it is 0 (a proper convention's lock); α = 37° never is
+      const free = angleGapDeg(b!, 0) <= 0.1 ? 1 : 0;
+      expect(verdict.free - free).toBeGreaterThanOrEqual(0); // γ's new split may be 0 too
+      expect(verdict.score).toBeCloseTo(creditOf(3, 1, verdict.free), 12);
     }
   });
 
@@ -159,10 +178,38 @@ describe('partial credit', () => {
       const instance = generate('quat-to-axis-angle', seed);
       const { axis, angleDeg } = instance.answer as AxisAngleAnswer;
       const verdict = check(instance, { axis: axis.map((x) => -x), angleDeg: -angleDeg + 360 + 7 });
-      expect(verdict).toMatchObject({ correct: false, off: [3], entries: 4, score: 0.75, offMessage: 'Off: θ.' });
+      const free = zerosIn([...axis.map((x) => -x), -angleDeg], angleAtOf('axisAngle'));
+      expect(verdict).toMatchObject({ correct: false, off: [3], entries: 4, free, offMessage: 'Off: θ.' });
+      expect(verdict.score).toBeCloseTo(creditOf(4, 1, free), 12);
     }
     expect(angleGapDeg(359.95, -0.05)).toBeCloseTo(0, 9);
     expect(angleGapDeg(10, 200)).toBeCloseTo(170, 9);
+  });
+
+  it('an answer of zeros scores 0 (or 1 where the answer is zeros): the entries it has right are not credited', () => {
+    for (const id of NUMERIC)
+      for (let seed = 1; seed <= 20; seed++) {
+        const instance = generate(id, seed);
+        const kind = kindOf(id);
+        const zeros = unflat(
+          kind,
+          flat(instance.answer).map(() => 0),
+        );
+        const verdict = check(instance, kind === 'axisAngle' ? { axis: [1, 0, 0], angleDeg: 0 } : zeros);
+        if (kind === 'axisAngle') continue; // a zero axis is malformed: the axis below
+        expect(verdict.score, `${id} ${seed}`).toBe(verdict.correct ? 1 : 0);
+      }
+    // a 4×4 with its zeros and its last row (0 0 0 1) right, and of its other entries one translation entry only:
+    // worth that entry and the last row's 1
+    const instance = generate('rotate-about-point', 3);
+    const right = flat(instance.answer);
+    const kept = [3, 7, 11].find((k) => Math.abs(right[k]!) > 1e-3)!;
+    const given = right.map((x, k) => (k === kept || k >= 12 || Math.abs(x) <= 1e-3 ? x : x + 0.5));
+    const free = zerosIn(right, () => false);
+    const verdict = check(instance, given);
+    expect(free).toBeGreaterThanOrEqual(3);
+    expect(verdict.score).toBeCloseTo(creditOf(16, verdict.off.length, free), 12);
+    expect(verdict.score).toBeCloseTo(2 / (16 - free), 12); // the translation entry and the last row's 1
   });
 
   it('a malformed answer scores 0; a wrong number 0; an expression 1 or 0', () => {

@@ -130,7 +130,13 @@ describe('a sheet session over SCORM 1.2', () => {
     calls.length = 0;
     session.finish();
     session.finish();
-    expect(calls).toEqual(['set cmi.core.exit=', 'set cmi.core.session_time=01:02:03.45', 'LMSCommit', 'LMSFinish']);
+    // passed, but the second exercise can still be bettered: suspended, so that its progress comes back
+    expect(calls).toEqual([
+      'set cmi.core.exit=suspend',
+      'set cmi.core.session_time=01:02:03.45',
+      'LMSCommit',
+      'LMSFinish',
+    ]);
     session.report(0, { id: 'quat-product', response: 'x', score: 0 });
     expect(calls).toHaveLength(4); // after LMSFinish nothing more is sent
   });
@@ -183,6 +189,9 @@ describe('the same session over SCORM 2004', () => {
     session.report(1, { id: 'rodrigues', response: '1', score: 0 });
     session.finish();
     expect(calls).toContain('get cmi.completion_status');
+    expect(calls.filter((c) => c.startsWith('set cmi.completion_status='))).toEqual(
+      Array(3).fill('set cmi.completion_status=incomplete'), // one exercise never checked: not completed
+    );
     expect(calls).toContain('set cmi.completion_status=incomplete');
     expect(calls).toContain('set cmi.interactions.0.type=other');
     expect(calls).toContain('set cmi.interactions.0.learner_response=0, 0, 0, 1');
@@ -199,7 +208,7 @@ describe('the same session over SCORM 2004', () => {
 });
 
 describe('the finish', () => {
-  it('suspends while not passed (failed too: the best scores stay for the next visit), a normal exit once passed', () => {
+  it('suspends while an exercise can still be bettered (passed or failed too), a normal exit once all are solved', () => {
     const exitAfter = (scores: number[], passMarkPercent: number | null) => {
       const { api, data } = fake12();
       const s = sheetSession(lmsConnection({ version: '1.2', api }), { ids, seed: 7, passMarkPercent })!;
@@ -209,8 +218,10 @@ describe('the finish', () => {
     };
     expect(exitAfter([1, 0, 0], 50)).toEqual(['failed', 'suspend']);
     expect(exitAfter([1], 50)).toEqual(['incomplete', 'suspend']);
-    expect(exitAfter([1, 1, 0], 50)).toEqual(['passed', '']);
-    expect(exitAfter([1, 0, 0], null)).toEqual(['completed', '']);
+    expect(exitAfter([1, 1, 0], 50)).toEqual(['passed', 'suspend']);
+    expect(exitAfter([1, 0, 0], null)).toEqual(['completed', 'suspend']);
+    expect(exitAfter([1, 1, 1], 50)).toEqual(['passed', '']);
+    expect(exitAfter([1, 1, 1], null)).toEqual(['completed', '']);
   });
   it('times the session as SCORM 1.2 writes a timespan: HHHH:MM:SS.SS', () => {
     expect([0, 3_723_450, 59_994, 36_000_000_000].map(timespan12)).toEqual([
@@ -295,28 +306,30 @@ describe('against a real LMS runtime: scorm-again', () => {
     const s = session(lmsConnection({ version: '1.2', api: api as unknown as Scorm12Api }), 60);
     s.report(0, { id: 'quat-product', response: '0, 0, 0, 1', score: 1 });
     s.report(1, { id: 'rodrigues', response: '1, 2, 3', score: 0 });
+    s.report(1, { id: 'rodrigues', response: '1, 2, 4', score: 2 / 3 });
     s.finish();
     expect(refused).toEqual([]);
     expect(api.cmi.core.lesson_status).toBe('incomplete');
-    expect(api.cmi.core.score.raw).toBe('33.33');
+    expect(api.cmi.core.score.raw).toBe('55.56');
     // 1.2's interactions are write-only to the SCO: read as the LMS reads them, from the runtime's JSON
     expect(Object.values(stored(api).interactions).map((i) => [i.id, i.result])).toEqual([
       ['quat-product', 'correct'],
       ['rodrigues', 'wrong'],
+      ['rodrigues', '0.6667'], // partial credit: 1.2's decimal result
     ]);
   });
   it('SCORM 2004: every value accepted; completion, success, scaled score, learner_response', () => {
     const api = new Scorm2004API({ logLevel: 5 });
     api.SetValue = noting(api.SetValue.bind(api), () => api.GetLastError());
     const s = session(lmsConnection({ version: '2004', api: api as unknown as Scorm2004Api }), 50);
-    for (const [i, id] of ids.entries()) s.report(i, { id, response: `answer ${i}`, score: i === 2 ? 0 : 1 });
+    for (const [i, id] of ids.entries()) s.report(i, { id, response: `answer ${i}`, score: [1, 7 / 9, 0][i]! });
     s.finish();
     expect(refused).toEqual([]);
     expect([api.cmi.completion_status, api.cmi.success_status]).toEqual(['completed', 'passed']);
-    expect([api.cmi.score.raw, api.cmi.score.scaled]).toEqual(['66.67', '0.6667']);
+    expect([api.cmi.score.raw, api.cmi.score.scaled]).toEqual(['59.26', '0.5926']); // (1 + 7/9 + 0) / 3
     expect(Object.values(stored(api).interactions).map((i) => [i.type, i.learner_response, i.result])).toEqual([
       ['other', 'answer 0', 'correct'],
-      ['other', 'answer 1', 'correct'],
+      ['other', 'answer 1', '0.7778'], // partial credit: 2004's real result
       ['other', 'answer 2', 'incorrect'],
     ]);
   });

@@ -8,7 +8,7 @@ import { h, setText, uid } from '../../ui/dom';
 import { matrixField, numbersField } from '../../ui/widgets';
 import { parseNumbers } from '../../ui/parse';
 import { urlNumber } from '../../ui/url';
-import { expressionProblem, type AnswerKind, type Instance } from '../../exercises';
+import { EXERCISES, expressionProblem, type AnswerKind, type Instance } from '../../exercises';
 import type { Lang, Translate } from '../../i18n';
 import type { Work } from '../../ui/progress';
 
@@ -135,8 +135,10 @@ function fieldsOf(
   kind: AnswerKind,
 ): { fields: Field[]; matrix?: { el: HTMLElement; rows: () => number[][] | null; size: 3 | 4 } } {
   switch (kind) {
-    case 'number':
-      return { fields: [numbers(t, lang, t('exercises.fieldNumber'), 1)] };
+    case 'number': {
+      const angle = EXERCISES.some((e) => e.id === instance.id && e.angle);
+      return { fields: [numbers(t, lang, t('exercises.fieldNumber'), 1, angle)] };
+    }
     case 'vec3':
       return { fields: [numbers(t, lang, t('exercises.fieldVec3'), 3)] };
     case 'quat':

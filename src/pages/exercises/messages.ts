@@ -107,6 +107,8 @@ const en = {
   'exercises.reasonSolutionsAlone': 'solutions=0 is for the print view (print=1): the solutions stay',
   // partial credit (issue 27): the score after a Check, the best one kept in this browser
   'exercises.score': 'Score: {right}/{entries} right ({percent}).',
+  'exercises.scoreLessFree':
+    'Score: {credited}/{counted} ({percent}): {right} of the {entries} entries right, less the {free} that an answer of zeros would have right.',
   'exercises.bestScore': 'Not solved yet; best score so far: {percent}.',
   'exercises.bestMark': 'best {percent}',
   'exercises.offGrid': 'Your entries (✗: off):',
@@ -118,6 +120,9 @@ const en = {
   'exercises.passMarkError': 'A pass mark is a percentage from 0 to 100 (up to 2 decimals), or nothing.',
   'exercises.scormMaking': 'Making the package…',
   'exercises.scormDone': 'Package downloaded.',
+  'exercises.scormFixFirst': 'No package: correct the pass mark first (its message is under it).',
+  'exercises.noLms':
+    'No LMS was found around this page: your Checks are not recorded. Open the sheet from your course’s activity to have them counted.',
   'exercises.scormFailed':
     'The package could not be made: its page comes from the site, and the site could not be reached (is the network on?).',
   'exercises.scormFile': 'exercise-sheet-{count}-seed-{seed}',
@@ -231,6 +236,8 @@ const fr: Record<keyof typeof en, string> = {
   'exercises.reasonSolutionsAlone': 'solutions=0 vaut pour la version imprimable (print=1) : les corrigés restent',
   // note partielle (issue 27) : la note après « Vérifier », la meilleure gardée dans ce navigateur
   'exercises.score': 'Note : {right}/{entries} justes ({percent}).',
+  'exercises.scoreLessFree':
+    'Note : {credited}/{counted} ({percent}) : {right} coefficients justes sur {entries}, moins les {free} qu’une réponse de zéros aurait justes.',
   'exercises.bestScore': 'Pas encore résolu ; meilleure note jusqu’ici : {percent}.',
   'exercises.bestMark': 'au mieux {percent}',
   'exercises.offGrid': 'Vos coefficients (✗ : faux) :',
@@ -242,6 +249,9 @@ const fr: Record<keyof typeof en, string> = {
   'exercises.passMarkError': 'Le seuil de réussite est un pourcentage de 0 à 100 (2 décimales au plus), ou rien.',
   'exercises.scormMaking': 'Préparation du paquetage…',
   'exercises.scormDone': 'Paquetage téléchargé.',
+  'exercises.scormFixFirst': 'Pas de paquetage : corrigez d’abord le seuil de réussite (son message est dessous).',
+  'exercises.noLms':
+    'Aucune plateforme de cours n’a été trouvée autour de cette page : vos vérifications ne sont pas enregistrées. Ouvrez la feuille depuis l’activité de votre cours pour qu’elles comptent.',
   'exercises.scormFailed':
     'Le paquetage n’a pas pu être préparé : sa page vient du site, qui n’a pas pu être joint (le réseau est-il coupé ?).',
   'exercises.scormFile': 'feuille-{count}-exercices-tirage-{seed}',

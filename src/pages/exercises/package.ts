@@ -5,6 +5,8 @@
  * the lecturer in the browser, so the zip is made there too; fflate is loaded only when the button is used.
  */
 import { h, setText, uid } from '../../ui/dom';
+import { sheetKey } from '../../ui/lms';
+import { titleOf } from './view';
 import { download } from '../../ui/figure';
 import type { PageContext } from '../../ui/page';
 import type { State } from './state';
@@ -21,6 +23,10 @@ export const zipName = (title: string) =>
       .replace(/[^a-z0-9]+/g, '-')
       .replace(/^-|-$/g, '') || 'sheet'
   }.zip`;
+
+/** SCORM 2004's titles are up to 200 characters (an LMS may cut a longer one anywhere). */
+const TITLE_LIMIT = 200;
+const shortened = (text: string, limit: number) => (text.length <= limit ? text : `${text.slice(0, limit - 1)}…`);
 
 /** The site's root, from the exercises page (at <site>/exercises/). */
 export const siteHere = (): string => new URL('../', window.location.href).href.replace(/[?#].*$/, '');
@@ -45,16 +51,20 @@ export function packageButton(
   const status = h('span', { class: 'copy-status', role: 'status' });
   button.addEventListener('click', async () => {
     const c = config();
-    if (!c) return;
+    if (!c) return setText(status, t('exercises.scormFixFirst'));
     const title = t(c.sheet.length === 1 ? 'exercises.sheetTitleOne' : 'exercises.sheetTitle', {
       count: c.sheet.length,
     });
+    // what the LMS lists: two sheets of as many exercises at one seed are told apart by their exercises
+    const names = c.sheet.map((id) => titleOf(id, ctx.lang)).join(', ');
+    const fullTitle = `${title} (${t('exercises.instance', { seed: c.seed })}): ${names}`;
     button.disabled = true;
     setText(status, t('exercises.scormMaking'));
     try {
       const { buildZip } = await import('./package-zip');
-      const zip = await buildZip(c, `${title} (${t('exercises.instance', { seed: c.seed })})`, ctx.lang, format());
-      download(zip, zipName(t('exercises.scormFile', { count: c.sheet.length, seed: c.seed })));
+      const zip = await buildZip(c, shortened(fullTitle, TITLE_LIMIT), ctx.lang, format());
+      const file = `${t('exercises.scormFile', { count: c.sheet.length, seed: c.seed })} ${sheetKey(c.sheet, c.seed)}`;
+      download(zip, zipName(file));
       setText(status, t('exercises.scormDone'));
     } catch {
       setText(status, t('exercises.scormFailed'));

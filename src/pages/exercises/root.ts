@@ -100,6 +100,8 @@ function exercisesShown(
           }),
         }),
         progress.el,
+        // a package's page opened outside its LMS (or refused by it) says that nothing is recorded
+        packageHere() && !report ? h('p', { class: 'ex-no-lms', role: 'status', text: t('exercises.noLms') }) : '',
         degrees(ctx),
         footer,
       )

@@ -150,7 +150,10 @@ export function packagedLink(offlineHref: string): { href: string; target: '_bla
  */
 export function packagedChrome(doc: Document = document): void {
   if (!packageHere()) return;
-  doc.querySelectorAll('.site-header nav.languages, .site-header nav.displays').forEach((nav) => nav.remove());
+  // and the embed code: a package is not embedded from the LMS
+  doc
+    .querySelectorAll('.site-header nav.languages, .site-header nav.displays, .embed-tools')
+    .forEach((el) => el.remove());
   for (const a of doc.querySelectorAll<HTMLAnchorElement>('.site-header a.home, .lecture-order a')) {
     const to = packagedLink(a.getAttribute('href') ?? '');
     if (to) Object.assign(a, to);

@@ -173,7 +173,22 @@ export function verdictText(verdict: Pick<Verdict, 'correct' | 'message'>, t: Tr
 }
 
 /** The partial credit after a Check: "Score: 7/9 right (78%)." */
-export function scoreText(verdict: Pick<Verdict, 'score' | 'entries'>, t: Translate, lang: Lang): string {
-  const right = Math.round(verdict.score * verdict.entries);
-  return t('exercises.score', { right, entries: verdict.entries, percent: percentText(verdict.score, lang) });
+export function scoreText(
+  verdict: Pick<Verdict, 'score' | 'entries' | 'free' | 'off'>,
+  t: Translate,
+  lang: Lang,
+): string {
+  const { entries, free } = verdict;
+  const right = verdict.score === 1 ? entries : entries - verdict.off.length;
+  const percent = percentText(verdict.score, lang);
+  if (free === 0) return t('exercises.score', { right, entries, percent });
+  // what an answer of zeros would have right is not credited: said, so that the fraction shown is the score
+  return t('exercises.scoreLessFree', {
+    credited: Math.max(0, right - free),
+    counted: entries - free,
+    percent,
+    right,
+    entries,
+    free,
+  });
 }
