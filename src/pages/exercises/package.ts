@@ -7,7 +7,6 @@
 import { h, setText, uid } from '../../ui/dom';
 import { sheetKey } from '../../ui/lms';
 import { titleOf } from './view';
-import { download } from '../../ui/figure';
 import type { PageContext } from '../../ui/page';
 import type { State } from './state';
 import { packageHere, readPassMark, type PackageConfig } from './scorm';
@@ -61,7 +60,8 @@ export function packageButton(
     button.disabled = true;
     setText(status, t('exercises.scormMaking'));
     try {
-      const { buildZip } = await import('./package-zip');
+      // loaded on the press, as fflate: the page's first load carries only the button
+      const [{ buildZip }, { download }] = await Promise.all([import('./package-zip'), import('../../ui/figure')]);
       const zip = await buildZip(c, shortened(fullTitle, TITLE_LIMIT), ctx.lang, format());
       const file = `${t('exercises.scormFile', { count: c.sheet.length, seed: c.seed })} ${sheetKey(c.sheet, c.seed)}`;
       download(zip, zipName(file));
